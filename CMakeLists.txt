@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(modopt VERSION 0.1.0 LANGUAGES CXX)
+
+# modopt: finding structure configurations for flying modular robots (Gabrich et al., IROS 2021).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MODOPT_BUILD_TESTS "Build the Boost.Test unit tests" ON)
+option(MODOPT_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(MODOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(MODOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ModoptDependencies)
+
+include(GNUInstallDirs)
+add_subdirectory(libmodopt)
+add_subdirectory(allocation)
+add_subdirectory(integrators)
+add_subdirectory(simulation)
+add_subdirectory(search)
+add_subdirectory(cli)
+if(MODOPT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(MODOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installable package: find_package(modopt) then link modopt::core, modopt::search, ...
+include(CMakePackageConfigHelpers)
+install(EXPORT modoptTargets NAMESPACE modopt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/modopt)
+configure_package_config_file(cmake/modoptConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/modoptConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/modopt)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/modoptConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modoptConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/modoptConfigVersion.cmake
+  cmake/ModoptDependencies.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/modopt)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/modopt)

@@ -1,0 +1,9 @@
+#pragma once
+// One registration function per subcommand; main() only calls these.
+#include <CLI/CLI.hpp>
+
+namespace modopt::cli {
+void register_form(CLI::App& app);
+void register_rank(CLI::App& app);
+void register_subgroups(CLI::App& app);
+}  // namespace modopt::cli

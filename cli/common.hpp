@@ -1,0 +1,35 @@
+#pragma once
+// Shared pieces of the modopt subcommands: the options every command takes and JSON output.
+#include "modopt/form.hpp"
+#include "modopt/params.hpp"
+#include "modopt/structure.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace modopt::cli {
+
+struct FormOptions {
+  std::string form;
+  bool json = false;
+};
+
+// Registers --form (required) and --json on a subcommand.
+void add_form_options(CLI::App& app, FormOptions& options);
+
+// Module parameters from defaults, optionally overridden by --params FILE (JSON object of fields).
+struct ParamOptions {
+  std::string params_file;
+};
+void add_param_options(CLI::App& app, ParamOptions& options);
+ModuleParams load_params(const ParamOptions& options);
+
+Structure load_structure(const FormOptions& form, const ParamOptions& params);
+
+// Writes j to stdout, pretty and newline-terminated.
+void print_json(const nlohmann::json& j);
+// JSON for doubles that may be infinite or NaN (JSON has neither): null.
+nlohmann::json number_or_null(double x);
+
+}  // namespace modopt::cli

@@ -1,0 +1,49 @@
+#pragma once
+// Form configuration (paper Def. 4): the grid cells occupied by n docked modules.
+// Sources: a JSON file, a text picture, or a built-in spec (line:N, rect:RxC, square:N, ring:N,
+// corner:3). Module order is the order of the source; it is the order of every bit string.
+#include <string>
+#include <vector>
+
+namespace modopt {
+
+struct Cell {
+  int col = 0;  // +x
+  int row = 0;  // +y
+  bool operator==(const Cell& o) const { return col == o.col && row == o.row; }
+};
+
+struct Form {
+  std::string name;
+  std::vector<Cell> cells;
+  double spacing_m = 0.0;  // 0: use the module parameters' spacing
+  int size() const { return static_cast<int>(cells.size()); }
+};
+
+// Largest form accepted: beyond this a request is a typo, not a structure.
+constexpr int kMaxModules = 4096;
+
+// Loads FILE or SPEC; throws std::invalid_argument with a message naming the problem.
+Form load_form(const std::string& file_or_spec);
+Form form_from_spec(const std::string& spec);
+Form form_from_json(const std::string& text, const std::string& origin);
+// Picture: '#' module, '.' empty, top line = highest row, +x to the right. Optional leading
+// lines "name: ..." and "spacing_m: ...". Modules are numbered row by row from the top-left.
+Form form_from_picture(const std::string& text, const std::string& origin);
+
+// Throws unless the form is non-empty, duplicate-free and edge-connected.
+void validate_form(const Form& form);
+
+// True when every module lies on one grid line (such a form is never fully actuated).
+bool is_collinear(const Form& form);
+// Fewer than 3 modules or collinear: no configuration has rank 6.
+bool never_fully_actuated(const Form& form);
+// Human-readable reason for never_fully_actuated, empty otherwise.
+std::string actuation_limit_reason(const Form& form);
+
+// Picture with module indices, top row first (for the command line).
+std::string draw_form(const Form& form);
+// Canonical text of the cells, used to stamp result files.
+std::string form_signature(const Form& form);
+
+}  // namespace modopt

@@ -6,4 +6,5 @@ namespace modopt::cli {
 void register_form(CLI::App& app);
 void register_rank(CLI::App& app);
 void register_subgroups(CLI::App& app);
+void register_allocate(CLI::App& app);
 }  // namespace modopt::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   modopt::cli::register_form(app);
   modopt::cli::register_rank(app);
   modopt::cli::register_subgroups(app);
+  modopt::cli::register_allocate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,67 @@
+#include "active_set.hpp"
+
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+
+namespace modopt::allocation {
+namespace {
+constexpr int kLateralRows[3] = {0, 1, 5};   // Fx, Fy, Mz
+constexpr int kVerticalRows[3] = {2, 3, 4};  // Fz, Mx, My
+}  // namespace
+
+void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
+  if (a.rows() != 6 || a.cols() % 2 != 0 || a.cols() == 0)
+    throw std::invalid_argument("allocation matrix must be 6 x 2n");
+  const Eigen::Index n = a.cols() / 2;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> lat(3, n), vert(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int r = 0; r < 3; ++r) {
+      lat(r, i) = a(kLateralRows[r], 2 * i);
+      vert(r, i) = a(kVerticalRows[r], 2 * i + 1);
+      if (a(kVerticalRows[r], 2 * i) != 0.0 || a(kLateralRows[r], 2 * i + 1) != 0.0)
+        throw std::invalid_argument("active-set allocator: matrix is not a structure allocation matrix "
+                                    "(Fy columns must touch only Fx, Fy, Mz; Fz columns only Fz, Mx, My)");
+    }
+  }
+  a_ = a;
+  lateral_.set(lat, -limits_.fy_max, limits_.fy_max);
+  vertical_.set(vert, limits_.fz_min, limits_.fz_max);
+}
+
+void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::Index n = a_.cols() / 2;
+  if (n == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
+  if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
+  if (!options_.warm_start) lateral_.reset_warm_start(), vertical_.reset_warm_start();
+  int it_lat = 0, it_vert = 0;
+  const Status s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), options_.tolerance,
+                                        options_.max_iterations, it_vert);
+  const Status s_lat = s_vert == Status::solved
+                           ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), options_.tolerance,
+                                            options_.max_iterations, it_lat)
+                           : s_vert;
+  out.iterations = it_lat + it_vert;
+  out.forces.resize(2 * n);
+  if (s_vert == Status::solved && s_lat == Status::solved) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out.forces[2 * i] = lateral_.x()[i];
+      out.forces[2 * i + 1] = vertical_.x()[i];
+    }
+    out.status = Status::solved;
+    out.objective = 0.5 * out.forces.squaredNorm();
+    out.residual = (a_ * out.forces - w).norm();
+    out.message.clear();
+  } else {
+    out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());
+    out.status = s_vert != Status::solved ? s_vert : s_lat;
+    out.objective = out.residual = std::numeric_limits<double>::infinity();
+    const char* part = s_vert != Status::solved ? "vertical (Fz, Mx, My)" : "lateral (Fx, Fy, Mz)";
+    out.message = std::string(out.status == Status::infeasible ? "wrench outside the reachable set in its "
+                                                               : "iteration limit in the ") + part + " part";
+  }
+  out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace modopt::allocation

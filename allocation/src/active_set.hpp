@@ -1,0 +1,23 @@
+#pragma once
+// The dedicated exact backend ("active-set"). A(k) decouples by construction (DESIGN.md §2):
+// the Fy columns touch only (Fx, Fy, Mz) and the Fz columns only (Fz, Mx, My), so eq. (6) splits
+// into two independent 3-row box QPs, each solved exactly by BoxQp3.
+#include "box_qp3.hpp"
+
+namespace modopt::allocation {
+
+class ActiveSetAllocator final : public Allocator {
+ public:
+  ActiveSetAllocator(const ForceLimits& limits, const Options& options) : limits_(limits), options_(options) {}
+  std::string name() const override { return "active-set"; }
+  void set_matrix(const Matrix6X& a) override;
+  void solve(const Vector6& wrench, Result& out) override;
+
+ private:
+  ForceLimits limits_;
+  Options options_;
+  Matrix6X a_;
+  BoxQp3 lateral_, vertical_;
+};
+
+}  // namespace modopt::allocation

@@ -1,0 +1,99 @@
+#include "box_qp3.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace modopt::allocation {
+namespace {
+// Largest number of step doublings when bracketing the line-search root.
+constexpr int kMaxExpansions = 60;
+constexpr int kMaxLineSearch = 60;
+}  // namespace
+
+void BoxQp3::set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, double hi) {
+  b_ = b;
+  lo_ = lo;
+  hi_ = hi;
+  const auto n = b.cols();
+  s_.resize(n);
+  x_.resize(n);
+  g_.resize(n);
+  col_scale_ = std::max(1.0, b.cwiseAbs().maxCoeff());
+  lambda_.setZero();
+}
+
+double BoxQp3::slope(double t, double dtw) const {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < g_.size(); ++i) sum += g_[i] * clip(s_[i] + t * g_[i]);
+  return sum - dtw;
+}
+
+Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations) {
+  const Eigen::Index n = b_.cols();
+  const double scale = std::max({w.cwiseAbs().maxCoeff(), std::abs(lo_), std::abs(hi_)}) * col_scale_;
+  const double tol = rel_tol * scale * std::sqrt(static_cast<double>(n) + 1.0);
+  for (iterations = 0; iterations < max_iterations; ++iterations) {
+    Eigen::Vector3d r = w;
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto bi = b_.col(i);
+      const double s = bi.dot(lambda_);
+      s_[i] = s;
+      x_[i] = clip(s);
+      r.noalias() -= x_[i] * bi;
+      if (s >= lo_ && s <= hi_) h.noalias() += bi * bi.transpose();  // free (kinks count as free)
+    }
+    if (r.cwiseAbs().maxCoeff() <= tol) return Status::solved;
+
+    // Newton direction; a singular free set (rank-deficient S(k), or all at bounds) is regularised.
+    Eigen::LLT<Eigen::Matrix3d> llt(h);
+    const double min_pivot = 1e-12 * (h.trace() + col_scale_ * col_scale_);
+    if (llt.info() != Eigen::Success || llt.matrixLLT().diagonal().minCoeff() < std::sqrt(min_pivot))
+      llt.compute(h + min_pivot * Eigen::Matrix3d::Identity());
+    const Eigen::Vector3d d = llt.solve(r);
+    const double dtw = d.dot(w);
+
+    double at_infinity = -dtw;  // σ(d) − wᵀd
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double g = b_.col(i).dot(d);
+      g_[i] = g;
+      at_infinity += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
+    }
+    if (at_infinity < -tol * d.lpNorm<1>()) return Status::infeasible;
+
+    // Exact line search: φ' is monotone and piecewise linear, φ'(0) = −dᵀr < 0.
+    const double d0 = -d.dot(r);
+    double lo_t = 0, lo_v = d0, hi_t = 1, hi_v = slope(1.0, dtw);
+    int expansions = 0;
+    while (hi_v < 0 && expansions++ < kMaxExpansions) {
+      lo_t = hi_t, lo_v = hi_v;
+      hi_t *= 2;
+      hi_v = slope(hi_t, dtw);
+    }
+    if (hi_v < 0) return Status::infeasible;  // only on the boundary of the reachable set
+    double t = hi_t;
+    if (hi_v > 0) {
+      const double stop = 1e-3 * std::abs(d0);
+      int side = 0;  // Illinois: halve a stale end's value so the bracket shrinks from both sides
+      for (int k = 0; k < kMaxLineSearch; ++k) {
+        t = (lo_t * hi_v - hi_t * lo_v) / (hi_v - lo_v);  // secant: exact on one linear piece
+        const double v = slope(t, dtw);
+        if (std::abs(v) <= stop) break;
+        if (v < 0) {
+          lo_t = t, lo_v = v;
+          if (side == -1) hi_v *= 0.5;
+          side = -1;
+        } else {
+          hi_t = t, hi_v = v;
+          if (side == 1) lo_v *= 0.5;
+          side = 1;
+        }
+      }
+    }
+    lambda_ += t * d;
+  }
+  return Status::failed;
+}
+
+}  // namespace modopt::allocation

@@ -1,0 +1,34 @@
+#pragma once
+// Exact solver for   min ½‖x‖²  s.t.  B x = w,  lo ≤ x_i ≤ hi,   B ∈ R^{3×n}.
+// Primal-dual active set, i.e. semismooth Newton on the dual: x(λ) = clip(Bᵀλ, lo, hi), and
+// λ solves B x(λ) = w. Each iteration is O(n) (a 3x3 system over the free columns) with an exact
+// line search on the convex dual; λ is kept between solves as the warm start. A Newton direction
+// d with σ(d) < wᵀd (σ the support function of the box image B·[lo,hi]^n) is a Farkas
+// certificate that w cannot be produced, so infeasibility is exact, never a NaN or a violation.
+// All storage is sized in set(); solve() allocates nothing.
+#include "modopt/allocation/allocator.hpp"
+
+#include <Eigen/Core>
+
+namespace modopt::allocation {
+
+class BoxQp3 {
+ public:
+  void set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, double hi);
+  void reset_warm_start() { lambda_.setZero(); }
+  // Returns solved, infeasible, or failed (iteration limit); x() holds the forces when solved.
+  Status solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations);
+  const Eigen::VectorXd& x() const { return x_; }
+
+ private:
+  double clip(double s) const { return s < lo_ ? lo_ : (s > hi_ ? hi_ : s); }
+  // φ'(t) for the line search: dᵀ(B x(λ + t d) − w) = Σ g_i clip(s_i + t g_i) − dᵀw.
+  double slope(double t, double dtw) const;
+
+  Eigen::Matrix<double, 3, Eigen::Dynamic> b_;
+  double lo_ = 0, hi_ = 0, col_scale_ = 1;
+  Eigen::Vector3d lambda_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd s_, x_, g_;
+};
+
+}  // namespace modopt::allocation

@@ -1,0 +1,239 @@
+// Ipopt adapter. The TNLP holds the sparse triplets of A(k) (at most 5 nonzeros per module:
+// Fy touches 2 rows, Fz 3) and, for the cone variant, 3 inequalities per module. The
+// application is created once and reused; the previous solution is the next initial point.
+#include "ipopt_backend.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace modopt::allocation {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+struct Triplet {
+  Index row, col;
+  Number value;
+};
+
+class QpTnlp final : public Ipopt::TNLP {
+ public:
+  QpTnlp(const ForceLimits& limits, bool cone) : limits_(limits), cone_(cone) {}
+
+  void set_matrix(const Matrix6X& a) {
+    n_ = static_cast<Index>(a.cols() / 2);
+    triplets_.clear();
+    for (Index c = 0; c < a.cols(); ++c)
+      for (Index r = 0; r < 6; ++r)
+        if (a(r, c) != 0.0) triplets_.push_back({r, c, a(r, c)});
+    x0_.assign(2 * n_, 0.0);
+    for (Index i = 0; i < n_; ++i) x0_[2 * i + 1] = 0.5 * (limits_.fz_min + limits_.fz_max);
+  }
+  void set_wrench(const Vector6& w) {
+    w_ = w;
+    x_.clear();
+  }
+  const std::vector<Number>& solution() const { return x_; }
+  Ipopt::SolverReturn solver_status() const { return status_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = 2 * n_;
+    m = 6 + (cone_ ? 3 * n_ : 0);
+    nnz_jac = static_cast<Index>(triplets_.size()) + (cone_ ? 6 * n_ : 0);
+    nnz_h = 2 * n_;  // diagonal
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    for (Index i = 0; i < n / 2; ++i) {
+      if (cone_) {
+        xl[2 * i] = -limits_.thrust_max, xu[2 * i] = limits_.thrust_max;
+        xl[2 * i + 1] = 0.0, xu[2 * i + 1] = limits_.thrust_max;
+      } else {
+        xl[2 * i] = -limits_.fy_max, xu[2 * i] = limits_.fy_max;
+        xl[2 * i + 1] = limits_.fz_min, xu[2 * i + 1] = limits_.fz_max;
+      }
+    }
+    for (Index r = 0; r < 6; ++r) gl[r] = gu[r] = w_[r];
+    for (Index c = 6; c < m; ++c) {
+      gl[c] = -1e19;  // Ipopt's -infinity
+      gu[c] = (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max : 0.0;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x)
+      for (Index i = 0; i < n; ++i) x[i] = x0_[i];
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = 0;
+    for (Index i = 0; i < n; ++i) f += 0.5 * x[i] * x[i];
+    return true;
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    for (Index i = 0; i < n; ++i) g[i] = x[i];
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    for (Index r = 0; r < m; ++r) g[r] = 0.0;
+    for (const auto& t : triplets_) g[t.row] += t.value * x[t.col];
+    for (Index i = 0; cone_ && i < n_; ++i) {
+      const Number fy = x[2 * i], fz = x[2 * i + 1];
+      g[6 + 3 * i] = fy * fy + fz * fz;                        // ‖F_i‖² ≤ T²
+      g[6 + 3 * i + 1] = fy - limits_.tan_roll_max * fz;       // Fy ≤ tanφ Fz
+      g[6 + 3 * i + 2] = -fy - limits_.tan_roll_max * fz;      // −Fy ≤ tanφ Fz
+    }
+    return true;
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
+    const Index nt = static_cast<Index>(triplets_.size());
+    if (values == nullptr) {
+      for (Index k = 0; k < nt; ++k) rows[k] = triplets_[k].row, cols[k] = triplets_[k].col;
+      for (Index i = 0, k = nt; cone_ && i < n_; ++i)
+        for (Index c = 0; c < 3; ++c)
+          for (Index v = 0; v < 2; ++v, ++k) rows[k] = 6 + 3 * i + c, cols[k] = 2 * i + v;
+      return true;
+    }
+    for (Index k = 0; k < nt; ++k) values[k] = triplets_[k].value;
+    for (Index i = 0, k = nt; cone_ && i < n_; ++i) {
+      values[k++] = 2 * x[2 * i];
+      values[k++] = 2 * x[2 * i + 1];
+      values[k++] = 1.0;
+      values[k++] = -limits_.tan_roll_max;
+      values[k++] = -1.0;
+      values[k++] = -limits_.tan_roll_max;
+    }
+    return true;
+  }
+  bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      for (Index i = 0; i < n; ++i) rows[i] = cols[i] = i;
+      return true;
+    }
+    for (Index i = 0; i < n; ++i) values[i] = obj_factor + (cone_ ? 2.0 * lambda[6 + 3 * (i / 2)] : 0.0);
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    x_.assign(x, x + n);
+    if (status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT) x0_ = x_;
+  }
+
+ private:
+  ForceLimits limits_;
+  bool cone_;
+  Index n_ = 0;
+  std::vector<Triplet> triplets_;
+  Vector6 w_ = Vector6::Zero();
+  std::vector<Number> x0_, x_;
+  Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
+};
+
+class IpoptAllocator final : public Allocator {
+ public:
+  IpoptAllocator(const ForceLimits& limits, const Options& options, bool cone)
+      : options_(options), cone_(cone), tnlp_(new QpTnlp(limits, cone)), app_(IpoptApplicationFactory()) {
+    auto& o = *app_->Options();
+    o.SetIntegerValue("print_level", options.verbose ? 5 : 0);
+    o.SetStringValue("sb", "yes");
+    o.SetStringValue("linear_solver", "mumps");  // the only one Debian's Ipopt has (DEPS.md)
+    o.SetNumericValue("tol", options.tolerance);
+    o.SetNumericValue("mu_target", 1e-14);
+    o.SetNumericValue("bound_relax_factor", 0.0);
+    o.SetStringValue("honor_original_bounds", "yes");
+    o.SetIntegerValue("max_iter", std::max(options.max_iterations, 100));
+    o.SetIntegerValue("mumps_mem_percent", 10);
+    o.SetStringValue("jac_c_constant", "yes");
+    o.SetStringValue("jac_d_constant", cone ? "no" : "yes");
+    o.SetStringValue("hessian_constant", cone ? "no" : "yes");
+    // No mehrotra_algorithm: with it Ipopt 3.11.9 segfaults in the restoration phase that an
+    // infeasible wrench triggers.
+    if (app_->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+  }
+  std::string name() const override { return cone_ ? "ipopt-cone" : "ipopt"; }
+  bool uses_cone() const override { return cone_; }
+  void set_matrix(const Matrix6X& a) override {
+    if (a.rows() != 6 || a.cols() % 2 != 0 || a.cols() == 0)
+      throw std::invalid_argument("allocation matrix must be 6 x 2n");
+    a_ = a;
+    static_cast<QpTnlp*>(Ipopt::GetRawPtr(tnlp_))->set_matrix(a);
+  }
+  void solve(const Vector6& w, Result& out) override {
+    if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
+    if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
+    const auto start = std::chrono::steady_clock::now();
+    auto* qp = static_cast<QpTnlp*>(Ipopt::GetRawPtr(tnlp_));
+    qp->set_wrench(w);
+    if (!options_.warm_start) qp->set_matrix(a_);
+    const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(tnlp_);
+    const auto stats = app_->Statistics();
+    out.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+    out.message.clear();
+    if (static_cast<Eigen::Index>(qp->solution().size()) != a_.cols()) {  // Ipopt stopped before solving
+      out.forces.setConstant(a_.cols(), std::numeric_limits<double>::quiet_NaN());
+      out.status = Status::failed;
+      out.message = "Ipopt: " + describe(rs);
+      out.objective = out.residual = std::numeric_limits<double>::infinity();
+      out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return;
+    }
+    out.forces = Eigen::Map<const Eigen::VectorXd>(qp->solution().data(), a_.cols());
+    if (rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level) {
+      out.status = Status::solved;
+    } else if (rs == Ipopt::Infeasible_Problem_Detected || rs == Ipopt::Restoration_Failed ||
+               rs == Ipopt::Search_Direction_Becomes_Too_Small) {
+      out.status = Status::infeasible;
+      out.message = "Ipopt: " + describe(rs);
+    } else {
+      out.status = Status::failed;
+      out.message = "Ipopt: " + describe(rs);
+    }
+    out.objective = 0.5 * out.forces.squaredNorm();
+    out.residual = (a_ * out.forces - w).norm();
+    if (out.status == Status::solved && !(out.residual <= 1e-6 * std::max(1.0, w.norm()))) {
+      out.status = Status::infeasible;  // "solved" with an equality violation is not a distribution
+      out.message = "Ipopt: converged to an infeasible point";
+    }
+    out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+ private:
+  static std::string describe(Ipopt::ApplicationReturnStatus rs) {
+    switch (rs) {
+      case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
+      case Ipopt::Restoration_Failed: return "restoration failed (no feasible point found)";
+      case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction became too small";
+      case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
+      default: return "return status " + std::to_string(static_cast<int>(rs));
+    }
+  }
+
+  Options options_;
+  bool cone_;
+  Matrix6X a_;
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+};
+
+}  // namespace
+
+std::unique_ptr<Allocator> make_ipopt_allocator(const ForceLimits& limits, const Options& options, bool cone) {
+  return std::make_unique<IpoptAllocator>(limits, options, cone);
+}
+
+}  // namespace modopt::allocation

@@ -1,0 +1,258 @@
+#define BOOST_TEST_MODULE allocation
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/allocation/allocator.hpp"
+#include "modopt/module_control.hpp"
+#include "modopt/rank.hpp"
+#include "test_support.hpp"
+
+#include <Eigen/QR>
+#include <random>
+
+using namespace modopt;
+using namespace modopt::allocation;
+
+namespace {
+
+const ModuleParams kParams{};
+const ForceLimits kLimits = ForceLimits::from(kParams);
+
+// Independent KKT check of eq. (6) at x: multipliers λ from least squares on the free variables,
+// then stationarity, sign of the bound multipliers (complementarity) and primal feasibility.
+// λ is unique only when the free columns span R^6; otherwise only primal feasibility is checked
+// and *multipliers_checked is false.
+double kkt_violation(const Matrix6X& a, const Vector6& w, const Eigen::VectorXd& x, bool* multipliers_checked) {
+  const double tol = 1e-9;
+  std::vector<int> free;
+  for (int i = 0; i < x.size(); ++i) {
+    const double lo = i % 2 ? kLimits.fz_min : -kLimits.fy_max, hi = i % 2 ? kLimits.fz_max : kLimits.fy_max;
+    if (x[i] > lo + tol && x[i] < hi - tol) free.push_back(i);
+  }
+  Eigen::MatrixXd af(6, free.size());
+  Eigen::VectorXd xf(free.size());
+  for (std::size_t j = 0; j < free.size(); ++j) af.col(j) = a.col(free[j]), xf[j] = x[free[j]];
+  const auto cod = af.transpose().completeOrthogonalDecomposition();
+  const Eigen::VectorXd lambda = cod.solve(xf);
+  *multipliers_checked = cod.rank() == 6;
+  double worst = (a * x - w).cwiseAbs().maxCoeff();
+  for (int i = 0; i < x.size(); ++i) {
+    const double lo = i % 2 ? kLimits.fz_min : -kLimits.fy_max, hi = i % 2 ? kLimits.fz_max : kLimits.fy_max;
+    const double mu = x[i] - a.col(i).dot(lambda);  // = μ_lower − μ_upper
+    worst = std::max({worst, lo - x[i], x[i] - hi});
+    if (!*multipliers_checked) continue;
+    if (x[i] > lo + tol && x[i] < hi - tol) worst = std::max(worst, std::abs(mu));
+    else if (x[i] <= lo + tol) worst = std::max(worst, -mu);  // μ_lower ≥ 0
+    else worst = std::max(worst, mu);                         // μ_upper ≥ 0
+  }
+  return worst;
+}
+
+Config full_rank_config(const Structure& s, std::mt19937& rng) {
+  for (;;) {
+    Config k(s.size());
+    for (auto& b : k) b = rng() & 1U;
+    if (!analyze_rank(s, k).singular) return k;
+  }
+}
+
+// A reachable wrench: W = A x for a random x inside the box (2 % margin, so W is interior to the
+// reachable set); large pushes make the minimum-norm distribution hit the bounds.
+Vector6 reachable_wrench(const Matrix6X& a, std::mt19937& rng, double push) {
+  // push in (0, 1]: modules on one side of a random line through S work at push × their limits
+  // and the others lightly, so large pushes ask for moments that put the minimum-norm
+  // distribution on its bounds. x stays 2 % inside the box: W is interior to the reachable set.
+  std::uniform_real_distribution<double> u(0.0, 1.0), dir(-1.0, 1.0);
+  const double cx = dir(rng), cy = dir(rng), lx = dir(rng), ly = dir(rng);
+  Eigen::VectorXd x(a.cols());
+  for (int i = 0; i < x.size(); i += 2) {
+    const double y = a(3, i + 1), xpos = -a(4, i + 1);
+    const double high = push * (1 - 0.2 * u(rng)), low = 0.05 + 0.2 * u(rng);
+    x[i] = 0.98 * kLimits.fy_max * (lx * xpos + ly * y > 0 ? high : -low);
+    x[i + 1] = 0.98 * kLimits.fz_max * (cx * xpos + cy * y > 0 ? high : low);
+  }
+  return a * x;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(backends_agree_and_satisfy_kkt) {
+  std::mt19937 rng(3);
+  auto exact = make_allocator("active-set", kLimits);
+  auto ipopt = make_allocator("ipopt", kLimits);
+  Result re, ri;
+  int active_cases = 0, kkt_cases = 0;
+  for (const char* spec : {"corner:3", "rect:2x5", "square:6", "square:8"}) {
+    const Structure s(load_form(spec), kParams);
+    for (int trial = 0; trial < 4; ++trial) {
+      const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+      exact->set_matrix(a);
+      ipopt->set_matrix(a);
+      for (int step = 0; step < 6; ++step) {
+        const Vector6 w = reachable_wrench(a, rng, step < 3 ? 0.5 : 1.0);
+        exact->solve(w, re);
+        ipopt->solve(w, ri);
+        BOOST_REQUIRE_MESSAGE(re.status == Status::solved, spec << ": " << re.message);
+        BOOST_REQUIRE_MESSAGE(ri.status == Status::solved, spec << ": " << ri.message);
+        BOOST_TEST((re.forces - ri.forces).cwiseAbs().maxCoeff() <= 1e-6 * kLimits.fz_max);
+        bool multipliers_checked = false;
+        BOOST_TEST(kkt_violation(a, w, re.forces, &multipliers_checked) < 1e-9);
+        kkt_cases += multipliers_checked;
+        BOOST_TEST(re.residual < 1e-10);
+        const double margin = 1e-9;
+        for (int i = 0; i < re.forces.size(); ++i)
+          active_cases += std::abs(re.forces[i]) > (i % 2 ? kLimits.fz_max : kLimits.fy_max) - margin;
+      }
+    }
+  }
+  BOOST_TEST(active_cases > 20);  // the data exercised active bounds
+  BOOST_TEST(kkt_cases > 40);     // and unique multipliers in most cases
+}
+
+BOOST_AUTO_TEST_CASE(cone_backend_respects_physical_limits) {
+  std::mt19937 rng(5);
+  auto cone = make_allocator("ipopt-cone", kLimits);
+  auto exact = make_allocator("active-set", kLimits);
+  Result rc, re;
+  int compared = 0;
+  const Structure s(load_form("rect:2x5"), kParams);
+  const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+  cone->set_matrix(a);
+  exact->set_matrix(a);
+  for (int step = 0; step < 20; ++step) {
+    const Vector6 w = reachable_wrench(a, rng, step < 14 ? 0.3 : 0.9);
+    cone->solve(w, rc);
+    if (rc.status != Status::solved) continue;  // the cone is smaller than the box
+    BOOST_TEST(rc.residual < 1e-8);
+    for (int i = 0; i < s.size(); ++i) {
+      const double fy = rc.forces[2 * i], fz = rc.forces[2 * i + 1];
+      BOOST_TEST(std::hypot(fy, fz) <= kLimits.thrust_max * (1 + 1e-8));
+      BOOST_TEST(std::abs(fy) <= kLimits.tan_roll_max * fz + 1e-8);
+    }
+    exact->solve(w, re);
+    // Where neither the box nor the cone binds, both are the unconstrained minimum-norm solution.
+    if (re.status != Status::solved) continue;
+    bool inactive = true;
+    for (int i = 0; i < s.size(); ++i) {
+      const double fy = re.forces[2 * i], fz = re.forces[2 * i + 1], m = 1e-6;
+      inactive = inactive && std::abs(fy) < kLimits.fy_max - m && fz > kLimits.fz_min + m &&
+                 fz < kLimits.fz_max - m && std::hypot(fy, fz) < kLimits.thrust_max - m &&
+                 std::abs(fy) < kLimits.tan_roll_max * fz - m;
+    }
+    if (inactive) {
+      BOOST_TEST((re.forces - rc.forces).cwiseAbs().maxCoeff() < 1e-6 * kLimits.fz_max);
+      ++compared;
+    }
+  }
+  BOOST_TEST(compared >= 3);
+}
+
+BOOST_AUTO_TEST_CASE(hover_gives_mg_per_module_for_every_configuration) {
+  for (const char* spec : {"corner:3", "rect:2x5", "line:4"}) {
+    const Structure s(load_form(spec), kParams);
+    const double mg = kParams.mass_kg * kParams.gravity_m_s2;
+    Vector6 w = Vector6::Zero();
+    w[2] = s.size() * mg;
+    for (const auto& name : allocator_names()) {
+      auto alloc = make_allocator(name, kLimits);
+      Result r;
+      const std::uint64_t total = std::uint64_t{1} << s.size();
+      for (std::uint64_t idx = 0; idx < total; idx += (total > 64 ? 37 : 1)) {
+        alloc->set_matrix(allocation_matrix(s, config_from_index(idx, s.size())));
+        alloc->solve(w, r);
+        BOOST_REQUIRE_MESSAGE(r.status == Status::solved, name << " " << spec << ": " << r.message);
+        const double tol = name == "active-set" ? 1e-12 : 1e-7;
+        for (int i = 0; i < s.size(); ++i) {
+          BOOST_TEST(std::abs(r.forces[2 * i]) < tol);
+          BOOST_TEST(std::abs(r.forces[2 * i + 1] - mg) < tol);
+        }
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(infeasible_wrenches_are_infeasible_for_every_backend) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  Vector6 too_heavy = Vector6::Zero();
+  too_heavy[2] = 1.05 * s.size() * kLimits.fz_max;
+  Vector6 sideways = Vector6::Zero();
+  sideways[0] = 0.05;  // Fx, which the all-parallel configuration cannot produce
+  sideways[2] = s.size() * kParams.mass_kg * kParams.gravity_m_s2;
+  Config full(s.size(), 0);
+  full[0] = full[4] = 1;
+  for (const auto& name : allocator_names()) {
+    auto alloc = make_allocator(name, kLimits);
+    Result r;
+    alloc->set_matrix(allocation_matrix(s, full));
+    alloc->solve(too_heavy, r);
+    BOOST_TEST((r.status == Status::infeasible), name << " too heavy: " << to_string(r.status));
+    alloc->set_matrix(allocation_matrix(s, Config(s.size(), 0)));
+    alloc->solve(sideways, r);
+    BOOST_TEST((r.status == Status::infeasible), name << " sideways: " << to_string(r.status));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(warm_start_matches_cold_start_on_a_slowly_varying_sequence) {
+  const Structure s(load_form("square:6"), kParams);
+  std::mt19937 rng(9);
+  const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+  Options cold;
+  cold.warm_start = false;
+  auto warm_alloc = make_allocator("active-set", kLimits), cold_alloc = make_allocator("active-set", kLimits, cold);
+  warm_alloc->set_matrix(a);
+  cold_alloc->set_matrix(a);
+  const Vector6 w0 = reachable_wrench(a, rng, 1.0), w1 = reachable_wrench(a, rng, 0.9);
+  Result rw, rc;
+  for (int k = 0; k <= 100; ++k) {
+    const Vector6 w = w0 + (w1 - w0) * (k / 100.0);
+    warm_alloc->solve(w, rw);
+    cold_alloc->solve(w, rc);
+    BOOST_REQUIRE(rw.status == Status::solved);
+    BOOST_TEST((rw.forces - rc.forces).cwiseAbs().maxCoeff() < 1e-10);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(min_norm_floor_matches_unconstrained_solution) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  Config k(10, 0);
+  k[0] = k[4] = 1;
+  const Matrix6X a = allocation_matrix(s, k);
+  Vector6 w;
+  w << 0.01, -0.02, 3.9, 0.001, -0.002, 0.0005;
+  Eigen::VectorXd x;
+  min_norm_solve(a, w, x);
+  auto alloc = make_allocator("active-set", kLimits);
+  alloc->set_matrix(a);
+  Result r;
+  alloc->solve(w, r);
+  BOOST_TEST((a * x - w).norm() < 1e-12);
+  BOOST_TEST((x - r.forces).norm() < 1e-10);  // no bound active for this small wrench
+}
+
+BOOST_AUTO_TEST_CASE(rotor_mixing_reproduces_thrust_and_moment) {
+  const double thrust = 0.3, moment = 0.001;
+  const MixResult m = mix_rotors(thrust, moment, kParams);
+  BOOST_TEST(m.saturated == 0);
+  BOOST_TEST(std::abs(m.thrust() - thrust) < 1e-15);
+  BOOST_TEST(std::abs(m.roll_moment(kParams.rotor_offset_m) - moment) < 1e-15);
+  const MixResult sat = mix_rotors(0.58, 0.004, kParams);
+  BOOST_TEST(sat.saturated == 2);
+  BOOST_TEST(sat.applied.maxCoeff() <= kParams.rotor_force_max_n);
+  BOOST_TEST(sat.applied.minCoeff() >= 0.0);
+  BOOST_TEST(std::abs(desired_roll(-1.0, 1.0, kParams.roll_limit_rad) - M_PI / 4) < 1e-15);
+  BOOST_TEST(std::abs(desired_roll(1.0, 0.1, kParams.roll_limit_rad) + kParams.roll_limit_rad) < 1e-15);
+  BOOST_TEST(std::abs(thrust_along_roll(-0.1, 0.1, M_PI / 4) - std::sqrt(0.02)) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
+  BOOST_CHECK_THROW(make_allocator("quadprog", kLimits), std::invalid_argument);
+  auto alloc = make_allocator("active-set", kLimits);
+  alloc->set_matrix(allocation_matrix(Structure(load_form("corner:3"), kParams), Config(3, 0)));
+  Result r;
+  Vector6 w = Vector6::Zero();
+  w[1] = std::nan("");
+  BOOST_CHECK_THROW(alloc->solve(w, r), std::invalid_argument);
+  ForceLimits bad = kLimits;
+  bad.fz_max = -1;
+  BOOST_CHECK_THROW(make_allocator("ipopt", bad), std::invalid_argument);
+  BOOST_CHECK_THROW(alloc->set_matrix(Matrix6X::Ones(6, 4)), std::invalid_argument);
+}

@@ -7,4 +7,5 @@ void register_form(CLI::App& app);
 void register_rank(CLI::App& app);
 void register_subgroups(CLI::App& app);
 void register_allocate(CLI::App& app);
+void register_simulate(CLI::App& app);
 }  // namespace modopt::cli

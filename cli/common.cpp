@@ -58,6 +58,29 @@ ModuleParams load_params(const ParamOptions& options) {
   return p;
 }
 
+void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
+  app.add_option("--trajectory", o.trajectory,
+                 "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
+      ->capture_default_str();
+  app.add_option("--integrator", o.integrator, "rk4 (default), cvode, cvode-bdf, cvode-dense, cvode-klu")->capture_default_str();
+  app.add_option("--allocator", o.allocator, "active-set (exact, default), ipopt, ipopt-cone")->capture_default_str();
+  app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str();
+  app.add_option("--rtol", o.rel_tol, "CVODE relative tolerance")->capture_default_str();
+  app.add_option("--atol", o.abs_tol, "CVODE absolute tolerance")->capture_default_str();
+}
+
+simulation::Options simulation_options(const SimulationCliOptions& o) {
+  simulation::Options s;
+  s.integrator = integrators::parse_integrator(o.integrator);
+  s.integrator.rel_tol = o.rel_tol;
+  s.integrator.abs_tol = o.abs_tol;
+  s.allocator = o.allocator;
+  s.control_rate_hz = o.rate_hz;
+  allocation::make_allocator(o.allocator, allocation::ForceLimits::from(ModuleParams{}));  // name check
+  s.validate();
+  return s;
+}
+
 Structure load_structure(const FormOptions& form, const ParamOptions& params) {
   return Structure(load_form(form.form), load_params(params));
 }

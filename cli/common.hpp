@@ -2,6 +2,7 @@
 // Shared pieces of the modopt subcommands: the options every command takes and JSON output.
 #include "modopt/form.hpp"
 #include "modopt/params.hpp"
+#include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -24,6 +25,18 @@ struct ParamOptions {
 };
 void add_param_options(CLI::App& app, ParamOptions& options);
 ModuleParams load_params(const ParamOptions& options);
+
+// Options shared by simulate and search.
+struct SimulationCliOptions {
+  std::string trajectory = "lissajous";
+  std::string integrator = "rk4";
+  std::string allocator = "active-set";
+  double rate_hz = 200.0;
+  double rel_tol = 1e-8, abs_tol = 1e-10;
+};
+void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
+// Validated simulation options; throws std::invalid_argument naming the bad value.
+simulation::Options simulation_options(const SimulationCliOptions& options);
 
 Structure load_structure(const FormOptions& form, const ParamOptions& params);
 

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   modopt::cli::register_rank(app);
   modopt::cli::register_subgroups(app);
   modopt::cli::register_allocate(app);
+  modopt::cli::register_simulate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

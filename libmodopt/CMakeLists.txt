@@ -2,7 +2,7 @@
 # law and plant right-hand side. Public interface: Eigen only (JSON parsing is private).
 add_library(modopt_core
   src/params.cpp src/form.cpp src/config.cpp src/structure.cpp src/rank.cpp src/subgroups.cpp
-  src/module_control.cpp)
+  src/module_control.cpp src/trajectory.cpp src/controller.cpp src/plant.cpp)
 add_library(modopt::core ALIAS modopt_core)
 set_target_properties(modopt_core PROPERTIES EXPORT_NAME core)
 target_include_directories(modopt_core PUBLIC

@@ -9,12 +9,14 @@
 
 namespace modopt {
 
-// Roll loop: ω_n = 40 rad/s, critically damped. The structure's attitude loop (KR = 5, KΩ = 3)
-// has ω ≈ 2.2 rad/s and the position loop ≈ 3.2 rad/s, so the roll settles >10x faster than
-// anything it serves, while 40 rad/s stays well below the 200 Hz control rate.
+// Roll loop: ω_n = 120 rad/s (19 Hz), critically damped. The structure's attitude loop
+// (KR = 5, KΩ = 3) has ω ≈ 2.2 rad/s and the position loop ≈ 3.2 rad/s; the paper's controller
+// assumes instantaneous lateral forces, and the roll lag (≈ 2/ω_n = 17 ms) is what remains of
+// that assumption: on `lissajous` (lateral jerk up to 8 m/s³) it costs ≈ 8 mm RMS of tracking,
+// against 23 mm at ω_n = 40 rad/s. 19 Hz is within a Crazyflie-class attitude bandwidth.
 struct RollGains {
-  double kp = 1600.0;  // 1/s²
-  double kd = 80.0;    // 1/s
+  double kp = 14400.0;  // 1/s²
+  double kd = 240.0;    // 1/s
   void validate() const;
 };
 

@@ -1,0 +1,75 @@
+#pragma once
+// Time integration of an ODE y' = f(t, y) with quadratures q' = g(t, y), behind one interface:
+// CVODE (Adams or BDF; dense or KLU sparse linear solver using the system's Jacobian pattern)
+// and a fixed-step classical RK4 as the reference. SUNDIALS types never leave cvode.cpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace modopt::integrators {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual int quadrature_size() const { return 0; }
+  virtual void rhs(double t, const double* y, double* ydot) = 0;
+  virtual void quadratures(double, const double*, double*) {}
+  // Both at once; systems whose quadratures reuse the right-hand side's work override this.
+  virtual void rhs_and_quadratures(double t, const double* y, double* ydot, double* qdot) {
+    rhs(t, y, ydot);
+    quadratures(t, y, qdot);
+  }
+  // Compressed-column sparsity of ∂f/∂y and the values in that order.
+  virtual void jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const = 0;
+  virtual void jacobian_values(double t, const double* y, double* values) = 0;
+};
+
+enum class Kind { cvode, rk4 };
+enum class Method { adams, bdf };
+enum class LinearSolver { automatic, dense, klu };
+
+// The default is RK4 at h = 1.25 ms (4 steps per 200 Hz control period): the input jumps at every
+// control update, so CVODE restarts at order 1 each period and costs 10-40x more for the same
+// effort (agreement ~1e-6 relative, see tests/test_simulation.cpp and bench_simulation).
+struct Options {
+  Kind kind = Kind::rk4;
+  Method method = Method::adams;
+  LinearSolver linear_solver = LinearSolver::automatic;
+  int klu_from_states = 80;   // automatic: KLU from this many states on (dense below)
+  bool adams_fixed_point = false;  // Adams with functional iteration (no Jacobian) instead of Newton
+  double initial_step_s = 0;       // 0: CVODE estimates it after every reset
+  double rel_tol = 1e-8;
+  double abs_tol = 1e-10;
+  double rk4_step_s = 1.25e-3;
+  long max_steps = 100000;    // per advance() call
+  void validate() const;
+  std::string describe() const;  // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10"
+};
+
+// "rk4"; "cvode" (Adams, functional iteration); "cvode-dense" / "cvode-klu" (Adams, Newton with
+// that linear solver); "cvode-bdf" (BDF, Newton, dense or KLU by size).
+Options parse_integrator(const std::string& name);
+
+struct Stats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long jacobian_evals = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Restarts at (t0, y0, q0); used at every control update, where the input jumps.
+  virtual void reset(double t0, const double* y0, const double* q0) = 0;
+  // Integrates to t_out, writing y and q. False on failure; message() says why.
+  virtual bool advance(double t_out, double* y, double* q) = 0;
+  virtual const std::string& message() const = 0;
+  virtual Stats stats() const = 0;
+};
+
+std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const Options& options);
+
+}  // namespace modopt::integrators

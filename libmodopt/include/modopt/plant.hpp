@@ -1,0 +1,72 @@
+#pragma once
+// Plant of paper Sec. II: the structure's rigid-body dynamics driven by the module thrusts, plus
+// each quadrotor's roll about its module x-axis, I_x φ̈_i = M_xi. Rotor forces come from the
+// held module commands (F_i*, φ_i*) through the onboard roll PD and the mixer, saturated to
+// [0, f_max]; the thrust of module i acts along R_Mi (0, −sin φ_i, cos φ_i).
+//
+// State y (13 + 2n): p (3, world), v (3, world), q (4, w x y z: S -> W), Ω (3, in S),
+// then (φ_i, φ̇_i) per module. Quadratures: effort ∫‖u‖₂ and ∫‖p − p*‖² dt.
+#include "modopt/config.hpp"
+#include "modopt/controller.hpp"
+#include "modopt/module_control.hpp"
+#include "modopt/structure.hpp"
+#include "modopt/trajectory.hpp"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace modopt {
+
+constexpr int kRigidStates = 13;
+
+struct ModuleCommand {
+  double fy = 0, fz = 0;  // allocated force in M_i, N
+  double roll = 0;        // φ_i*, rad
+};
+
+class Plant {
+ public:
+  Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference);
+
+  void set_config(const Config& k);
+  int state_size() const { return kRigidStates + 2 * n_; }
+  static constexpr int quadrature_size() { return 2; }
+  // Held commands (zero-order hold between control updates).
+  std::vector<ModuleCommand>& commands() { return commands_; }
+
+  void rhs(double t, const double* y, double* ydot) const;
+  void quadratures(double t, const double* y, double* qdot) const;
+  void rhs_and_quadratures(double t, const double* y, double* ydot, double* qdot) const;
+  // Sparsity of ∂f/∂y in compressed columns: the rigid block is dense (13x13), module i's two
+  // columns touch v̇, Ω̇ and its own two rows.
+  void jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const;
+  // Values in pattern order (analytic for module columns, finite differences for the rigid block).
+  void jacobian_values(double t, const double* y, double* values) const;
+
+  // Rotor forces at state y (4n), for reporting.
+  void rotor_forces(const double* y, Eigen::VectorXd& u) const;
+
+ private:
+  struct ModuleForce {
+    Eigen::Vector3d force;   // in S
+    double roll_accel;       // φ̈
+    double rotor_norm2;      // Σ_j f_ij²
+  };
+  ModuleForce module_force(int i, double roll, double roll_rate) const;
+  void rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const;
+  void sum_forces(const double* y, Eigen::Vector3d& f, Eigen::Vector3d& m) const;
+
+  const Structure& s_;
+  Config k_;
+  RollGains gains_;
+  const Trajectory* reference_;
+  int n_;
+  Eigen::Matrix3d inertia_inv_;
+  std::vector<ModuleCommand> commands_;
+};
+
+// Rigid-body part of y as controller input (normalises q).
+RigidBodyState rigid_state(const double* y);
+void set_rigid_state(const RigidBodyState& x, double* y);
+
+}  // namespace modopt

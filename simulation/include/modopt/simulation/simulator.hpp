@@ -1,0 +1,89 @@
+#pragma once
+// Closed-loop simulation of one structure configuration along a trajectory (paper Fig. 4):
+// at the control rate, the SE(3) controller gives W* (eq. 1-2), the allocator distributes it
+// (eq. 6), each module gets (F_i*, φ_i*) held until the next update (zero-order hold); in between
+// the plant (rigid body + roll PD + rotor mixing, eq. 7) is integrated continuously, with the
+// effort e = ∫‖u‖₂ dt and ∫‖p − p*‖² dt as exact quadratures.
+// A Simulator is a per-thread workspace: it owns its allocator, plant and integrator.
+#include "modopt/allocation/allocator.hpp"
+#include "modopt/controller.hpp"
+#include "modopt/integrators/integrator.hpp"
+#include "modopt/module_control.hpp"
+#include "modopt/structure.hpp"
+#include "modopt/trajectory.hpp"
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace modopt::simulation {
+
+enum class Outcome { completed, infeasible, allocation_failure, diverged, integrator_failure, stopped_at_bound };
+const char* to_string(Outcome o);
+
+struct Options {
+  ControllerGains gains;
+  RollGains roll_gains;
+  double control_rate_hz = 200.0;
+  std::string allocator = allocation::default_allocator();
+  allocation::Options allocation;
+  integrators::Options integrator;
+  double max_position_error_m = 1.0;     // beyond this the run has diverged
+  double max_attitude_error_rad = 1.0;   // ≈ 57°
+  void validate() const;
+};
+
+struct Result {
+  Outcome outcome = Outcome::completed;
+  std::string message;
+  double effort = 0;            // ∫‖u‖₂ dt up to time_reached_s, N s
+  double time_reached_s = 0;
+  long control_steps = 0;
+  double rms_position_error_m = 0;
+  double max_position_error_m = 0;
+  double max_attitude_error_rad = 0;
+  long saturated_rotor_updates = 0;  // rotors commanded outside [0, f_max] at control updates
+  double wall_time_s = 0;
+  double allocation_time_s = 0;
+  double integration_time_s = 0;
+  integrators::Stats integrator_stats;
+};
+
+// One control update, for time series.
+struct Sample {
+  double t = 0;
+  TrajectoryPoint reference;
+  RigidBodyState state;
+  double attitude_error_rad = 0;
+  Vector6 wrench;
+  std::vector<double> thrust, roll;  // per module: allocated thrust along the current roll, roll angle
+  double effort = 0;
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_sample(const Sample& s) = 0;
+};
+
+class Simulator {
+ public:
+  Simulator(const Structure& s, const Trajectory& trajectory, const Options& options);
+  ~Simulator();
+  // effort_bound: stop as soon as the running effort exceeds it (branch and bound).
+  // effort_curve, if given, receives the effort after every control step.
+  Result run(const Config& k, double effort_bound = std::numeric_limits<double>::infinity(),
+             Observer* observer = nullptr, std::vector<double>* effort_curve = nullptr);
+  const Options& options() const { return options_; }
+  long control_steps_total() const;
+
+ private:
+  class Workspace;
+  const Structure& s_;
+  const Trajectory& trajectory_;
+  Options options_;
+  std::unique_ptr<Workspace> ws_;
+};
+
+}  // namespace modopt::simulation

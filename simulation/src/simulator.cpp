@@ -1,0 +1,186 @@
+#include "modopt/simulation/simulator.hpp"
+
+#include "modopt/plant.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace modopt::simulation {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The plant seen by the integrators.
+class PlantOde final : public integrators::OdeSystem {
+ public:
+  explicit PlantOde(Plant& p) : p_(p) {}
+  int size() const override { return p_.state_size(); }
+  int quadrature_size() const override { return Plant::quadrature_size(); }
+  void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
+  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
+  void rhs_and_quadratures(double t, const double* y, double* ydot, double* q) override {
+    p_.rhs_and_quadratures(t, y, ydot, q);
+  }
+  void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
+  void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
+
+ private:
+  Plant& p_;
+};
+
+}  // namespace
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::completed: return "completed";
+    case Outcome::infeasible: return "infeasible";
+    case Outcome::allocation_failure: return "allocation-failure";
+    case Outcome::diverged: return "diverged";
+    case Outcome::integrator_failure: return "integrator-failure";
+    case Outcome::stopped_at_bound: return "stopped-at-bound";
+  }
+  return "?";
+}
+
+void Options::validate() const {
+  gains.validate();
+  roll_gains.validate();
+  require_positive(control_rate_hz, "control rate (Hz)");
+  require_positive(max_position_error_m, "max_position_error_m");
+  require_positive(max_attitude_error_rad, "max_attitude_error_rad");
+  allocation.validate();
+  integrator.validate();
+}
+
+class Simulator::Workspace {
+ public:
+  Workspace(const Structure& s, const Trajectory& traj, const Options& o)
+      : plant(s, Config(s.size(), 0), o.roll_gains, &traj),
+        ode(plant),
+        allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
+        integrator(integrators::make_integrator(ode, o.integrator)),
+        y(plant.state_size()),
+        q(Plant::quadrature_size()) {}
+  Plant plant;
+  PlantOde ode;
+  std::unique_ptr<allocation::Allocator> allocator;
+  std::unique_ptr<integrators::Integrator> integrator;
+  std::vector<double> y, q;
+  Matrix6X a;
+  allocation::Result alloc;
+  long control_steps_total = 0;
+};
+
+Simulator::Simulator(const Structure& s, const Trajectory& trajectory, const Options& options)
+    : s_(s), trajectory_(trajectory), options_(options) {
+  options_.validate();
+  ws_ = std::make_unique<Workspace>(s, trajectory, options_);
+}
+
+Simulator::~Simulator() = default;
+
+long Simulator::control_steps_total() const { return ws_->control_steps_total; }
+
+Result Simulator::run(const Config& k, double effort_bound, Observer* observer, std::vector<double>* effort_curve) {
+  const auto start = Clock::now();
+  Workspace& w = *ws_;
+  const int n = s_.size();
+  w.plant.set_config(k);
+  fill_allocation_matrix(s_, k, w.a);
+  w.allocator->set_matrix(w.a);
+  const integrators::Stats stats_before = w.integrator->stats();
+
+  const double tf = trajectory_.duration_s(), dt = 1.0 / options_.control_rate_hz;
+  const long steps = std::max(1L, static_cast<long>(std::ceil(tf * options_.control_rate_hz - 1e-9)));
+  const TrajectoryPoint ref0 = trajectory_.sample(0.0);
+  set_rigid_state({ref0.position, ref0.velocity, ref0.attitude, ref0.angular_velocity}, w.y.data());
+  for (int i = 0; i < n; ++i) w.y[kRigidStates + 2 * i] = w.y[kRigidStates + 2 * i + 1] = 0.0;
+  std::fill(w.q.begin(), w.q.end(), 0.0);
+  if (effort_curve) effort_curve->clear();
+
+  Result r;
+  Sample sample;
+  double t = 0;
+  auto finish = [&](Outcome o, std::string message) {
+    r.outcome = o;
+    r.message = std::move(message);
+    r.time_reached_s = t;
+    r.effort = w.q[0];
+    r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
+    const integrators::Stats after = w.integrator->stats();
+    r.integrator_stats = {after.steps - stats_before.steps, after.rhs_evals - stats_before.rhs_evals,
+                          after.jacobian_evals - stats_before.jacobian_evals,
+                          after.error_test_failures - stats_before.error_test_failures,
+                          after.convergence_failures - stats_before.convergence_failures};
+    r.wall_time_s = seconds_since(start);
+    w.control_steps_total += r.control_steps;
+    return r;
+  };
+  auto check_tracking = [&](const RigidBodyState& x, const TrajectoryPoint& ref) -> bool {
+    const TrackingError e = tracking_error(x, ref);
+    r.max_position_error_m = std::max(r.max_position_error_m, e.position_m);
+    r.max_attitude_error_rad = std::max(r.max_attitude_error_rad, e.attitude_rad);
+    sample.attitude_error_rad = e.attitude_rad;
+    return e.position_m <= options_.max_position_error_m && e.attitude_rad <= options_.max_attitude_error_rad;
+  };
+
+  for (long j = 0; j < steps; ++j) {
+    t = j * dt;
+    const double t_next = std::min((j + 1) * dt, tf);
+    const RigidBodyState x = rigid_state(w.y.data());
+    const TrajectoryPoint ref = trajectory_.sample(t);
+    if (!check_tracking(x, ref))
+      return finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t) + " s");
+    const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
+    const auto alloc_start = Clock::now();
+    w.allocator->solve(wrench, w.alloc);
+    r.allocation_time_s += seconds_since(alloc_start);
+    if (w.alloc.status != allocation::Status::solved)
+      return finish(w.alloc.status == allocation::Status::infeasible ? Outcome::infeasible : Outcome::allocation_failure,
+                    "allocation " + std::string(allocation::to_string(w.alloc.status)) + " at t = " +
+                        std::to_string(t) + " s: " + w.alloc.message);
+    for (int i = 0; i < n; ++i) {
+      ModuleCommand& c = w.plant.commands()[i];
+      c.fy = w.alloc.forces[2 * i];
+      c.fz = w.alloc.forces[2 * i + 1];
+      c.roll = desired_roll(c.fy, c.fz, s_.params().roll_limit_rad);
+      if (j == 0) w.y[kRigidStates + 2 * i] = c.roll;  // start trimmed: the roll loop is already settled
+      const double roll = w.y[kRigidStates + 2 * i];
+      r.saturated_rotor_updates +=
+          mix_rotors(thrust_along_roll(c.fy, c.fz, roll),
+                     roll_moment(s_.params(), options_.roll_gains, c.roll, roll, w.y[kRigidStates + 2 * i + 1]),
+                     s_.params()).saturated;
+    }
+    if (observer) {
+      sample.t = t;
+      sample.reference = ref;
+      sample.state = x;
+      sample.wrench = wrench;
+      sample.effort = w.q[0];
+      sample.thrust.resize(n);
+      sample.roll.resize(n);
+      for (int i = 0; i < n; ++i) {
+        const ModuleCommand& c = w.plant.commands()[i];
+        sample.roll[i] = w.y[kRigidStates + 2 * i];
+        sample.thrust[i] = thrust_along_roll(c.fy, c.fz, sample.roll[i]);
+      }
+      observer->on_sample(sample);
+    }
+    const auto int_start = Clock::now();
+    w.integrator->reset(t, w.y.data(), w.q.data());
+    const bool ok = w.integrator->advance(t_next, w.y.data(), w.q.data());
+    r.integration_time_s += seconds_since(int_start);
+    if (!ok) return finish(Outcome::integrator_failure, w.integrator->message());
+    ++r.control_steps;
+    t = t_next;
+    if (effort_curve) effort_curve->push_back(w.q[0]);
+    if (w.q[0] > effort_bound) return finish(Outcome::stopped_at_bound, "effort exceeded the bound");
+  }
+  if (!check_tracking(rigid_state(w.y.data()), trajectory_.sample(tf)))
+    return finish(Outcome::diverged, "tracking error beyond the divergence thresholds at the end");
+  return finish(Outcome::completed, "");
+}
+
+}  // namespace modopt::simulation

@@ -1,0 +1,222 @@
+#define BOOST_TEST_MODULE simulation
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/plant.hpp"
+#include "modopt/simulation/simulator.hpp"
+#include "test_support.hpp"
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <random>
+
+using namespace modopt;
+
+namespace {
+
+const ModuleParams kParams{};
+
+// Checkerboard: full rank on every square and rectangle of at least 2x2 used here.
+Config checkerboard(const Form& f) {
+  Config k(f.size());
+  for (int i = 0; i < f.size(); ++i) k[i] = (f.cells[i].col + f.cells[i].row) % 2;
+  return k;
+}
+
+simulation::Options with_integrator(const std::string& name) {
+  simulation::Options o;
+  o.integrator = integrators::parse_integrator(name);
+  return o;
+}
+
+// Plant seen as an ODE, for integrating with held commands.
+class PlantOde final : public integrators::OdeSystem {
+ public:
+  explicit PlantOde(Plant& p) : p_(p) {}
+  int size() const override { return p_.state_size(); }
+  int quadrature_size() const override { return Plant::quadrature_size(); }
+  void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
+  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
+  void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
+  void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
+
+ private:
+  Plant& p_;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
+  const auto hover = load_trajectory("hover:1.5");
+  for (const char* spec : {"corner:3", "rect:2x5"}) {
+    const Structure s(load_form(spec), kParams);
+    const double expected = 1.5 * kParams.mass_kg * kParams.gravity_m_s2 * std::sqrt(s.size()) / 2;
+    for (const char* integrator : {"rk4", "cvode"}) {
+      simulation::Simulator sim(s, *hover, with_integrator(integrator));
+      const std::uint64_t total = std::uint64_t{1} << s.size();
+      for (std::uint64_t idx = 0; idx < total; idx += total > 8 ? 97 : 1) {
+        const auto r = sim.run(config_from_index(idx, s.size()));
+        BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+        BOOST_TEST(std::abs(r.effort - expected) <= 1e-6 * expected);
+        BOOST_TEST(r.max_position_error_m < 1e-9);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
+  const Structure s(load_form("rect:2x3"), kParams);
+  Plant plant(s, checkerboard(s.form()), RollGains{}, nullptr);
+  PlantOde ode(plant);
+  const double g = kParams.gravity_m_s2, spin = 0.7, t_end = 1.3;
+  for (double fz : {0.0, 0.5 * kParams.fz_max_n()}) {
+    for (auto& c : plant.commands()) c = {0.0, fz, 0.0};
+    for (const char* name : {"rk4", "cvode", "cvode-bdf", "cvode-klu"}) {
+      std::vector<double> y(plant.state_size(), 0.0), q(2, 0.0);
+      RigidBodyState x0{{1, 2, 3}, {0.5, -0.2, 1.0}, Eigen::Matrix3d::Identity(), {0, 0, spin}};
+      set_rigid_state(x0, y.data());
+      auto integ = integrators::make_integrator(ode, integrators::parse_integrator(name));
+      integ->reset(0.0, y.data(), q.data());
+      BOOST_REQUIRE(integ->advance(t_end, y.data(), q.data()));
+      // Uniform vertical acceleration fz/m − g, rotated thrust stays vertical (spin about z).
+      const double az = s.size() * fz / s.total_mass_kg() - g;
+      const Eigen::Vector3d p = x0.position + x0.velocity * t_end + Eigen::Vector3d(0, 0, 0.5 * az * t_end * t_end);
+      const Eigen::Map<const Eigen::Vector3d> p_sim(y.data());
+      BOOST_TEST((p_sim - p).norm() < 1e-6, name);  // CVODE at rtol 1e-8 over 1.3 s
+      const Eigen::Quaterniond qs(y[6], y[7], y[8], y[9]);
+      BOOST_TEST(std::abs(qs.norm() - 1.0) < 1e-6, name);
+      const Eigen::Quaterniond expected(Eigen::AngleAxisd(spin * t_end, Eigen::Vector3d::UnitZ()));
+      BOOST_TEST(qs.angularDistance(expected) < 1e-6, name);
+      // Effort of a constant thrust: t · √(4n) · fz/4.
+      BOOST_TEST(std::abs(q[0] - t_end * std::sqrt(4.0 * s.size()) * fz / 4) < 1e-7, name);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences) {
+  const Structure s(load_form("corner:3"), kParams);
+  Plant plant(s, Config{1, 0, 1}, RollGains{}, nullptr);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (auto& c : plant.commands()) c = {u(rng), 0.4 + u(rng), u(rng)};
+  std::vector<double> y(plant.state_size());
+  for (auto& v : y) v = u(rng);
+  y[6] = 1.0;  // near-unit quaternion
+  std::vector<int> colptr, rowind;
+  plant.jacobian_pattern(colptr, rowind);
+  std::vector<double> values(rowind.size());
+  plant.jacobian_values(0.0, y.data(), values.data());
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(y.size(), y.size()), fd(y.size(), y.size());
+  for (std::size_t c = 0; c + 1 < colptr.size(); ++c)
+    for (int k = colptr[c]; k < colptr[c + 1]; ++k) dense(rowind[k], c) = values[k];
+  std::vector<double> fp(y.size()), fm(y.size());
+  for (std::size_t c = 0; c < y.size(); ++c) {
+    const double h = 1e-7, keep = y[c];
+    y[c] = keep + h;
+    plant.rhs(0.0, y.data(), fp.data());
+    y[c] = keep - h;
+    plant.rhs(0.0, y.data(), fm.data());
+    y[c] = keep;
+    for (std::size_t r = 0; r < y.size(); ++r) fd(r, c) = (fp[r] - fm[r]) / (2 * h);
+  }
+  BOOST_TEST((dense - fd).cwiseAbs().maxCoeff() < 1e-5 * std::max(1.0, fd.cwiseAbs().maxCoeff()));
+}
+
+BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  const auto traj = load_trajectory("lissajous:2");
+  const Config k = parse_config("1000110001", 10);
+  simulation::Simulator rk4(s, *traj, with_integrator("rk4"));
+  const auto ref = rk4.run(k);
+  BOOST_REQUIRE(ref.outcome == simulation::Outcome::completed);
+  double previous = 1e9;
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
+    auto o = with_integrator("cvode");
+    o.integrator.rel_tol = tol;
+    o.integrator.abs_tol = tol * 1e-2;
+    simulation::Simulator cv(s, *traj, o);
+    const auto r = cv.run(k);
+    BOOST_REQUIRE(r.outcome == simulation::Outcome::completed);
+    const double diff = std::abs(r.effort - ref.effort) / ref.effort;
+    if (tol == 1e-8) BOOST_TEST(diff < 1e-6);
+    BOOST_TEST(diff <= previous * 1.01 + 1e-9);  // shrinks (to RK4's own error) as the tolerance does
+    previous = diff;
+  }
+  for (const char* variant : {"cvode-bdf", "cvode-dense", "cvode-klu"}) {
+    simulation::Simulator cv(s, *traj, with_integrator(variant));
+    const auto r = cv.run(k);
+    BOOST_TEST(std::abs(r.effort - ref.effort) < 1e-5 * ref.effort, variant);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rectangle_tracks_lissajous_and_all_parallel_fails) {
+  const Structure s(load_form(test::data_path("forms/rect-2x5.txt")), kParams);
+  const auto traj = load_trajectory("lissajous");
+  simulation::Simulator sim(s, *traj, simulation::Options{});
+  const auto good = sim.run(parse_config("1000110001", 10));
+  BOOST_REQUIRE_MESSAGE(good.outcome == simulation::Outcome::completed, good.message);
+  BOOST_TEST(good.rms_position_error_m < 0.01);
+  BOOST_TEST(good.time_reached_s == traj->duration_s());
+  const auto bad = sim.run(Config(10, 0));
+  BOOST_TEST((bad.outcome == simulation::Outcome::infeasible));
+  BOOST_TEST(bad.time_reached_s < 0.1);  // Fx is asked for almost at once and cannot be produced
+  BOOST_TEST(test::contains(bad.message, "lateral (Fx, Fy, Mz)"));
+}
+
+BOOST_AUTO_TEST_CASE(paper_squares_track_lissajous_paper) {
+  const auto traj = load_trajectory("lissajous-paper");
+  for (const char* file : {"forms/square-36.json", "forms/square-64.json"}) {
+    const Structure s(load_form(test::data_path(file)), kParams);
+    simulation::Simulator sim(s, *traj, simulation::Options{});
+    const auto r = sim.run(checkerboard(s.form()));
+    BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+    BOOST_TEST(r.rms_position_error_m < 0.01, file);
+    BOOST_TEST(r.max_attitude_error_rad < M_PI / 180, file);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(yaw_needs_mz_and_is_tracked) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  const auto traj = load_trajectory("yaw");
+  simulation::Simulator sim(s, *traj, simulation::Options{});
+  const auto r = sim.run(parse_config("1000110001", 10));
+  BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+  BOOST_TEST(r.max_attitude_error_rad < 2 * M_PI / 180);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
+  BOOST_CHECK_THROW(load_trajectory("zigzag"), std::invalid_argument);
+  BOOST_CHECK_THROW(load_trajectory("hover:-1"), std::invalid_argument);
+  BOOST_CHECK_THROW(load_trajectory("hover:abc"), std::invalid_argument);
+  BOOST_CHECK_THROW(load_trajectory("/nonexistent/trajectory.json"), std::invalid_argument);
+  const Structure s(load_form("corner:3"), kParams);
+  const auto traj = load_trajectory("hover");
+  simulation::Options o;
+  o.control_rate_hz = 0;
+  BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
+  o = {};
+  o.allocator = "nope";
+  BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
+  ModuleParams p;
+  p.mass_kg = std::nan("");
+  BOOST_CHECK_THROW(Structure(load_form("corner:3"), p), std::invalid_argument);
+  BOOST_CHECK_THROW(integrators::parse_integrator("euler"), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_files_and_derivatives) {
+  const auto t = load_trajectory(test::data_path("trajectories/lissajous-slow.json"));
+  BOOST_TEST(t->duration_s() == 3.0);
+  // Analytic derivatives against central differences, every built-in trajectory.
+  for (const auto& name : trajectory_names()) {
+    const auto tr = load_trajectory(name);
+    const double h = 1e-5, tt = 0.37;
+    const auto p = tr->sample(tt), pp = tr->sample(tt + h), pm = tr->sample(tt - h);
+    BOOST_TEST((p.velocity - (pp.position - pm.position) / (2 * h)).norm() < 1e-6, name);
+    BOOST_TEST((p.acceleration - (pp.velocity - pm.velocity) / (2 * h)).norm() < 1e-6, name);
+    const Eigen::Matrix3d rdot = (pp.attitude - pm.attitude) / (2 * h), w = p.attitude.transpose() * rdot;
+    BOOST_TEST((Eigen::Vector3d(w(2, 1), w(0, 2), w(1, 0)) - p.angular_velocity).norm() < 1e-6, name);
+    BOOST_TEST((p.position - tr->position(tt)).norm() < 1e-15, name);
+  }
+  const std::string bad = "/tmp/modopt_bad_trajectory.json";
+  std::ofstream(bad) << R"({"type":"lissajous","amplitude":[1,2,3]})";
+  BOOST_CHECK_THROW(load_trajectory(bad), std::invalid_argument);
+}

@@ -8,4 +8,5 @@ void register_rank(CLI::App& app);
 void register_subgroups(CLI::App& app);
 void register_allocate(CLI::App& app);
 void register_simulate(CLI::App& app);
+void register_search(CLI::App& app);
 }  // namespace modopt::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   modopt::cli::register_subgroups(app);
   modopt::cli::register_allocate(app);
   modopt::cli::register_simulate(app);
+  modopt::cli::register_search(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

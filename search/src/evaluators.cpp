@@ -1,0 +1,203 @@
+#include "modopt/search/evaluator.hpp"
+
+#include "modopt/allocation/allocator.hpp"
+#include "modopt/controller.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace modopt::search {
+namespace {
+
+// ‖u‖ of a static distribution: each module's thrust ‖F_i‖ split evenly over its 4 rotors.
+double static_rotor_norm(const Eigen::VectorXd& forces) {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < forces.size(); i += 2) sum += forces[i] * forces[i] + forces[i + 1] * forces[i + 1];
+  return 0.5 * std::sqrt(sum);
+}
+
+// Σ over wrenches of the static ‖u‖, weighted by dt; +inf when one cannot be allocated.
+double static_cost(const Structure& s, allocation::Allocator& alloc, const Config& k, const std::vector<Vector6>& ws,
+                   double dt, Matrix6X& a, allocation::Result& r) {
+  fill_allocation_matrix(s, k, a);
+  alloc.set_matrix(a);
+  double cost = 0;
+  for (const auto& w : ws) {
+    alloc.solve(w, r);
+    if (r.status != allocation::Status::solved) return std::numeric_limits<double>::infinity();
+    cost += dt * static_rotor_norm(r.forces);
+  }
+  return cost;
+}
+
+class SimulateEvaluator final : public Evaluator {
+ public:
+  SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o)
+      : s_(s), t_(t), o_(o), sim_(s, t, o),
+        alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)) {
+    // Feed-forward wrenches (zero tracking error) at 64 points: the surrogate's task.
+    const int samples = 64;
+    for (int j = 0; j < samples; ++j) {
+      const TrajectoryPoint ref = t.sample(t.duration_s() * j / samples);
+      feed_forward_.push_back(
+          desired_wrench(s, o.gains, {ref.position, ref.velocity, ref.attitude, ref.angular_velocity}, ref));
+    }
+  }
+  std::unique_ptr<Evaluator> clone() const override { return std::make_unique<SimulateEvaluator>(s_, t_, o_); }
+  std::string signature() const override {
+    std::ostringstream out;
+    out << "simulate " << t_.signature() << " rate=" << o_.control_rate_hz << " allocator=" << o_.allocator
+        << " integrator=" << o_.integrator.describe();
+    return out.str();
+  }
+  Evaluation evaluate(const Config& k, double bound) override {
+    Evaluation e;
+    const simulation::Result r = sim_.run(k, bound, nullptr, &e.curve);
+    e.effort = r.effort;
+    e.time_reached_s = r.time_reached_s;
+    e.steps = r.control_steps;
+    e.step = 1.0 / o_.control_rate_hz;
+    switch (r.outcome) {
+      case simulation::Outcome::completed: e.status = RowStatus::evaluated; break;
+      case simulation::Outcome::infeasible: e.status = RowStatus::infeasible; break;
+      case simulation::Outcome::diverged: e.status = RowStatus::diverged; break;
+      case simulation::Outcome::stopped_at_bound: e.status = RowStatus::pruned_bound; break;
+      default: e.status = RowStatus::integrator_failure; break;
+    }
+    return e;
+  }
+  double surrogate(const Config& k) override {
+    return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
+  }
+
+ private:
+  const Structure& s_;
+  const Trajectory& t_;
+  simulation::Options o_;
+  simulation::Simulator sim_;
+  std::unique_ptr<allocation::Allocator> alloc_;
+  std::vector<Vector6> feed_forward_;
+  Matrix6X a_;
+  allocation::Result r_;
+};
+
+class WrenchSetEvaluator final : public Evaluator {
+ public:
+  WrenchSetEvaluator(const Structure& s, std::vector<Vector6> ws, const std::string& allocator, std::string name)
+      : s_(s), ws_(std::move(ws)), allocator_(allocator), name_(std::move(name)),
+        alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()))) {
+    if (ws_.empty()) throw std::invalid_argument("wrench set '" + name_ + "' is empty");
+  }
+  std::unique_ptr<Evaluator> clone() const override {
+    return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_);
+  }
+  std::string signature() const override {
+    std::ostringstream out;
+    out.precision(17);
+    out << "wrench-set " << name_ << " allocator=" << allocator_ << " wrenches=" << ws_.size();
+    double checksum = 0;
+    for (std::size_t j = 0; j < ws_.size(); ++j) checksum += (j + 1) * ws_[j].sum();
+    out << " checksum=" << checksum;
+    return out.str();
+  }
+  Evaluation evaluate(const Config& k, double bound) override {
+    Evaluation e;
+    e.step = 1.0;
+    e.effort = 0;
+    fill_allocation_matrix(s_, k, a_);
+    alloc_->set_matrix(a_);
+    for (const auto& w : ws_) {
+      alloc_->solve(w, r_);
+      if (r_.status != allocation::Status::solved) {
+        e.status = RowStatus::infeasible;
+        return e;
+      }
+      e.effort += static_rotor_norm(r_.forces);
+      e.curve.push_back(e.effort);
+      ++e.steps;
+      e.time_reached_s = static_cast<double>(e.steps);
+      if (e.effort > bound) {
+        e.status = RowStatus::pruned_bound;
+        return e;
+      }
+    }
+    e.status = RowStatus::evaluated;
+    return e;
+  }
+  double surrogate(const Config& k) override {
+    return static_cost(s_, *alloc_, k, {ws_.front()}, 1.0, a_, r_);
+  }
+
+ private:
+  const Structure& s_;
+  std::vector<Vector6> ws_;
+  std::string allocator_, name_;
+  std::unique_ptr<allocation::Allocator> alloc_;
+  Matrix6X a_;
+  allocation::Result r_;
+};
+
+}  // namespace
+
+const char* to_string(RowStatus s) {
+  switch (s) {
+    case RowStatus::evaluated: return "evaluated";
+    case RowStatus::infeasible: return "infeasible";
+    case RowStatus::diverged: return "diverged";
+    case RowStatus::integrator_failure: return "integrator-failure";
+    case RowStatus::pruned_singular: return "pruned-singular";
+    case RowStatus::pruned_bound: return "pruned-bound";
+  }
+  return "?";
+}
+
+RowStatus parse_row_status(const std::string& s) {
+  for (RowStatus r : {RowStatus::evaluated, RowStatus::infeasible, RowStatus::diverged, RowStatus::integrator_failure,
+                      RowStatus::pruned_singular, RowStatus::pruned_bound})
+    if (s == to_string(r)) return r;
+  throw std::invalid_argument("unknown row status '" + s + "'");
+}
+
+std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& t,
+                                                   const simulation::Options& o) {
+  return std::make_unique<SimulateEvaluator>(s, t, o);
+}
+
+std::unique_ptr<Evaluator> make_wrench_set_evaluator(const Structure& s, std::vector<Vector6> ws,
+                                                     const std::string& allocator, std::string name) {
+  return std::make_unique<WrenchSetEvaluator>(s, std::move(ws), allocator, std::move(name));
+}
+
+std::vector<Vector6> load_wrench_set(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read wrench file '" + path + "'");
+  std::vector<Vector6> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    if (out.empty() && line.find_first_of("fmFM") != std::string::npos) continue;  // header fx,fy,...
+    std::stringstream cells(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(cells, cell, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end == cell.c_str() || *end != '\0' || !std::isfinite(x))
+        throw std::invalid_argument(path + ":" + std::to_string(number) + ": '" + cell + "' is not a finite number");
+      v.push_back(x);
+    }
+    if (v.size() != 6)
+      throw std::invalid_argument(path + ":" + std::to_string(number) + ": expected 6 values fx,fy,fz,mx,my,mz, got " +
+                                  std::to_string(v.size()));
+    out.push_back(Eigen::Map<const Vector6>(v.data()));
+  }
+  if (out.empty()) throw std::invalid_argument(path + ": no wrenches");
+  return out;
+}
+
+}  // namespace modopt::search

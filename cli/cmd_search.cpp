@@ -67,7 +67,7 @@ void run(const SearchCliOptions& o) {
                 {"wall_time_s", r.wall_time_s}, {"threads", o.threads}, {"form", s.form().name},
                 {"task", evaluator->signature()}});
   } else {
-    std::cout << std::left << std::setw(18) << r.method << std::setw(14) << s.form().name.substr(0, 13)
+    std::cout << std::left << std::setw(18) << r.method << std::setw(14) << s.form().name.substr(0, s.form().name.find(' ')).substr(0, 13)
               << std::setw(std::max<std::size_t>(12, r.best_config.size() + 2))
               << (r.best_config.empty() ? "none" : r.best_config) << std::right << std::setw(12) << std::setprecision(6)
               << (r.best_config.empty() ? 0.0 : r.best_effort) << std::setw(10) << r.configurations_total
@@ -95,13 +95,6 @@ void register_search(CLI::App& app) {
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->add_flag("--quiet", opt->quiet, "no progress bar");
   cmd->callback([opt]() { run(*opt); });
-}
-
-void print_search_header() {
-  std::cout << std::left << std::setw(18) << "method" << std::setw(14) << "form" << std::setw(12) << "best"
-            << std::right << std::setw(12) << "effort_Ns" << std::setw(10) << "count" << std::setw(10) << "simulated"
-            << std::setw(9) << "singular" << std::setw(9) << "bound" << std::setw(11) << "steps" << std::setw(10)
-            << "wall_s" << '\n';
 }
 
 }  // namespace modopt::cli

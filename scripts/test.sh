@@ -11,8 +11,7 @@ flags=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-sanitize
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DMODOPT_SANITIZE=ON -DMODOPT_BUILD_BENCHMARKS=OFF)
-  # Leak checking is off: third-party runtimes (MUMPS, OpenMP) keep allocations until exit.
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1

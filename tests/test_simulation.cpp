@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modopt/plant.hpp"
+#include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "test_support.hpp"
 
@@ -28,21 +29,6 @@ simulation::Options with_integrator(const std::string& name) {
   return o;
 }
 
-// Plant seen as an ODE, for integrating with held commands.
-class PlantOde final : public integrators::OdeSystem {
- public:
-  explicit PlantOde(Plant& p) : p_(p) {}
-  int size() const override { return p_.state_size(); }
-  int quadrature_size() const override { return Plant::quadrature_size(); }
-  void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
-  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
-  void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
-  void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
-
- private:
-  Plant& p_;
-};
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
@@ -66,7 +52,7 @@ BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
 BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
   const Structure s(load_form("rect:2x3"), kParams);
   Plant plant(s, checkerboard(s.form()), RollGains{}, nullptr);
-  PlantOde ode(plant);
+  simulation::PlantOde ode(plant);
   const double g = kParams.gravity_m_s2, spin = 0.7, t_end = 1.3;
   for (double fz : {0.0, 0.5 * kParams.fz_max_n()}) {
     for (auto& c : plant.commands()) c = {0.0, fz, 0.0};

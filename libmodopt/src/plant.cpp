@@ -50,14 +50,19 @@ void Plant::set_config(const Config& k) {
   k_ = k;
 }
 
-Plant::ModuleForce Plant::module_force(int i, double roll, double roll_rate) const {
+MixResult Plant::mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const {
   const ModuleParams& p = s_.params();
   const ModuleCommand& c = commands_[i];
+  return mix_rotors(-c.fy * sin_roll + c.fz * cos_roll,  // thrust_along_roll
+                    roll_moment(p, gains_, c.roll, roll, roll_rate), p);
+}
+
+Plant::ModuleForce Plant::module_force(int i, double roll, double roll_rate) const {
+  const ModuleParams& p = s_.params();
   const double sn = std::sin(roll), cs = std::cos(roll);
-  const MixResult mix = mix_rotors(-c.fy * sn + c.fz * cs,  // thrust_along_roll
-                                   roll_moment(p, gains_, c.roll, roll, roll_rate), p);
-  return {mix.thrust() * thrust_direction(k_[i], sn, cs), mix.roll_moment(p.rotor_offset_m) / p.roll_inertia_kg_m2,
-          mix.applied.squaredNorm()};
+  const MixResult m = mix(i, roll, roll_rate, sn, cs);
+  return {m.thrust() * thrust_direction(k_[i], sn, cs), m.roll_moment(p.rotor_offset_m) / p.roll_inertia_kg_m2,
+          m.applied.squaredNorm()};
 }
 
 void Plant::rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const {
@@ -108,15 +113,13 @@ void Plant::rhs(double t, const double* y, double* ydot) const { rhs_and_quadrat
 
 void Plant::quadratures(double t, const double* y, double* qdot) const { rhs_and_quadratures(t, y, nullptr, qdot); }
 
-void Plant::rotor_forces(const double* y, Eigen::VectorXd& u) const {
-  const ModuleParams& p = s_.params();
-  u.resize(4 * n_);
+int Plant::saturated_rotors(const double* y) const {
+  int count = 0;
   for (int i = 0; i < n_; ++i) {
-    const ModuleCommand& c = commands_[i];
-    const double roll = y[roll_index(i)], rate = y[roll_index(i) + 1];
-    u.segment<4>(4 * i) =
-        mix_rotors(thrust_along_roll(c.fy, c.fz, roll), roll_moment(p, gains_, c.roll, roll, rate), p).applied;
+    const double roll = y[roll_index(i)];
+    count += mix(i, roll, y[roll_index(i) + 1], std::sin(roll), std::cos(roll)).saturated;
   }
+  return count;
 }
 
 void Plant::jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const {
@@ -161,7 +164,7 @@ void Plant::jacobian_values(double, const double* y, double* values) const {
   for (int i = 0; i < n_; ++i) {
     const ModuleCommand& c = commands_[i];
     const double roll = y[roll_index(i)], rate = y[roll_index(i) + 1];
-    const MixResult mix = mix_rotors(thrust_along_roll(c.fy, c.fz, roll), roll_moment(p, gains_, c.roll, roll, rate), p);
+    const MixResult mixed = mix(i, roll, rate, std::sin(roll), std::cos(roll));
     const double dthrust_cmd = -c.fy * std::cos(roll) - c.fz * std::sin(roll);
     const double dmoment[2] = {-ix * gains_.kp, -ix * gains_.kd};  // ∂M_x/∂φ, ∂M_x/∂φ̇
     const Eigen::Vector3d dir = thrust_direction(k_[i], std::sin(roll), std::cos(roll)),
@@ -169,12 +172,12 @@ void Plant::jacobian_values(double, const double* y, double* values) const {
     for (int v = 0; v < 2; ++v) {
       double dthrust = 0, dmx = 0;
       for (int j = 0; j < 4; ++j) {
-        if (mix.applied[j] != mix.commanded[j]) continue;  // saturated
+        if (mixed.applied[j] != mixed.commanded[j]) continue;  // saturated
         const double dfj = (v == 0 ? dthrust_cmd / 4 : 0.0) + dmoment[v] / (4 * yj[j]);
         dthrust += dfj;
         dmx += yj[j] * dfj;
       }
-      const Eigen::Vector3d dforce = dthrust * dir + (v == 0 ? mix.thrust() : 0.0) * ddir;
+      const Eigen::Vector3d dforce = dthrust * dir + (v == 0 ? mixed.thrust() : 0.0) * ddir;
       const Eigen::Vector3d dacc = r * dforce / nm;
       const Eigen::Vector3d dalpha = inertia_inv_ * s_.positions()[i].cross(dforce);
       for (int q = 0; q < 3; ++q) values[k++] = dacc[q];

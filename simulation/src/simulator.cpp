@@ -1,6 +1,6 @@
 #include "modopt/simulation/simulator.hpp"
 
-#include "modopt/plant.hpp"
+#include "modopt/simulation/plant_ode.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -11,24 +11,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// The plant seen by the integrators.
-class PlantOde final : public integrators::OdeSystem {
- public:
-  explicit PlantOde(Plant& p) : p_(p) {}
-  int size() const override { return p_.state_size(); }
-  int quadrature_size() const override { return Plant::quadrature_size(); }
-  void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
-  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
-  void rhs_and_quadratures(double t, const double* y, double* ydot, double* q) override {
-    p_.rhs_and_quadratures(t, y, ydot, q);
-  }
-  void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
-  void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
-
- private:
-  Plant& p_;
-};
 
 }  // namespace
 
@@ -147,12 +129,8 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       c.fz = w.alloc.forces[2 * i + 1];
       c.roll = desired_roll(c.fy, c.fz, s_.params().roll_limit_rad);
       if (j == 0) w.y[kRigidStates + 2 * i] = c.roll;  // start trimmed: the roll loop is already settled
-      const double roll = w.y[kRigidStates + 2 * i];
-      r.saturated_rotor_updates +=
-          mix_rotors(thrust_along_roll(c.fy, c.fz, roll),
-                     roll_moment(s_.params(), options_.roll_gains, c.roll, roll, w.y[kRigidStates + 2 * i + 1]),
-                     s_.params()).saturated;
     }
+    r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
     if (observer) {
       sample.t = t;
       sample.reference = ref;

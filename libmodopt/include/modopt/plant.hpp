@@ -43,8 +43,8 @@ class Plant {
   // Values in pattern order (analytic for module columns, finite differences for the rigid block).
   void jacobian_values(double t, const double* y, double* values) const;
 
-  // Rotor forces at state y (4n), for reporting.
-  void rotor_forces(const double* y, Eigen::VectorXd& u) const;
+  // Rotors commanded outside [0, f_max] at state y, over all modules.
+  int saturated_rotors(const double* y) const;
 
  private:
   struct ModuleForce {
@@ -53,6 +53,8 @@ class Plant {
     double rotor_norm2;      // Σ_j f_ij²
   };
   ModuleForce module_force(int i, double roll, double roll_rate) const;
+  // Onboard roll PD and mixer of module i at (φ, φ̇), with sin φ and cos φ given.
+  MixResult mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const;
   void rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const;
   void sum_forces(const double* y, Eigen::Vector3d& f, Eigen::Vector3d& m) const;
 

@@ -1,0 +1,25 @@
+#pragma once
+// The plant (libmodopt/plant.hpp) seen as an ODE by the integrators.
+#include "modopt/integrators/integrator.hpp"
+#include "modopt/plant.hpp"
+
+namespace modopt::simulation {
+
+class PlantOde final : public integrators::OdeSystem {
+ public:
+  explicit PlantOde(Plant& p) : p_(p) {}
+  int size() const override { return p_.state_size(); }
+  int quadrature_size() const override { return Plant::quadrature_size(); }
+  void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
+  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
+  void rhs_and_quadratures(double t, const double* y, double* ydot, double* q) override {
+    p_.rhs_and_quadratures(t, y, ydot, q);
+  }
+  void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
+  void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
+
+ private:
+  Plant& p_;
+};
+
+}  // namespace modopt::simulation

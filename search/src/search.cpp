@@ -20,6 +20,25 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Minimum over a prefix of indices, with point updates that only lower values (Fenwick tree):
+// O(log m) per bound lookup instead of a scan, which matters for 2^20-configuration batches.
+class PrefixMin {
+ public:
+  explicit PrefixMin(std::size_t m) : tree_(m + 1, std::numeric_limits<double>::infinity()) {}
+  void lower(std::size_t index, double value) {
+    for (std::size_t i = index + 1; i < tree_.size(); i += i & (~i + 1)) tree_[i] = std::min(tree_[i], value);
+  }
+  // Minimum over indices [0, count).
+  double before(std::size_t count) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = count; i > 0; i -= i & (~i + 1)) best = std::min(best, tree_[i]);
+    return best;
+  }
+
+ private:
+  std::vector<double> tree_;
+};
+
 bool better(double e, const std::string& bits, double best_e, const std::string& best_bits) {
   return e < best_e || (e == best_e && (best_bits.empty() || bits < best_bits));
 }
@@ -41,7 +60,7 @@ class Engine {
   void set_total(long total) { total_ = total; }
 
   // Returns the rows of `batch` (in order); rows already known are reused.
-  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular, bool bounded, double incoming_best) {
+  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular, bool bounded) {
     const std::size_t m = batch.size();
     std::vector<Row> rows(m);
     std::vector<Evaluation> evals(m);
@@ -53,7 +72,7 @@ class Engine {
     std::condition_variable cv;
     // Complete efforts by batch index; a run's bound is the best among the items before it that
     // have finished, which is never below B_j.
-    std::vector<double> finished(m, kInf);
+    PrefixMin finished(m);
 
     auto worker = [&](Evaluator& ev) {
       for (;;) {
@@ -76,7 +95,7 @@ class Engine {
             double bound = kInf;
             if (bounded) {
               std::lock_guard<std::mutex> lock(mu);
-              bound = std::min(incoming_best, *std::min_element(finished.begin(), finished.begin() + j + 1));
+              bound = finished.before(j);
             }
             evals[j] = ev.evaluate(batch[j], bound);
             row.status = evals[j].status;
@@ -88,7 +107,7 @@ class Engine {
           row.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
         }
         std::lock_guard<std::mutex> lock(mu);
-        if (row.status == RowStatus::evaluated) finished[j] = row.effort;
+        if (row.status == RowStatus::evaluated) finished.lower(j, row.effort);
         rows[j] = row;
         fresh[j] = !have;
         ready[j] = 1;
@@ -101,7 +120,7 @@ class Engine {
     std::thread main_worker(worker, std::ref(*evaluators_[0]));
 
     // Emit in order, canonicalising against B_j.
-    double bj = incoming_best;
+    double bj = kInf;
     for (std::size_t j = 0; j < m; ++j) {
       {
         std::unique_lock<std::mutex> lock(mu);
@@ -181,8 +200,7 @@ std::vector<Config> all_configs(int n) {
   return out;
 }
 
-void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
-  const Subgroups groups = create_subgroups(s.form());
+void subgroup_search(const Structure& s, const Subgroups& groups, Engine& engine, bool skip_singular) {
   engine.set_total(static_cast<long>(subgroup_count(groups).exact));
   Config k(s.size(), 0);
   for (const auto& g : groups) {
@@ -192,7 +210,7 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
       for (std::size_t b = 0; b < g.size(); ++b) c[g[b]] = (setting >> (g.size() - 1 - b)) & 1U;
       batch.push_back(c);
     }
-    const std::vector<Row> rows = engine.run(batch, skip_singular, false, kInf);
+    const std::vector<Row> rows = engine.run(batch, skip_singular, false);
     double best = kInf;
     std::string best_bits;
     for (std::size_t j = 0; j < rows.size(); ++j)
@@ -224,8 +242,9 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   Engine engine(s, prototype, o);
   const int n = s.size();
   if (o.method == "subgroup" || o.method == "subgroup-rank") {
-    subgroup_search(s, engine, o.method == "subgroup-rank");
-    engine.result().configurations_total = subgroup_count(create_subgroups(s.form())).to_string();
+    const Subgroups groups = create_subgroups(s.form());
+    subgroup_search(s, groups, engine, o.method == "subgroup-rank");
+    engine.result().configurations_total = subgroup_count(groups).to_string();
   } else {
     std::vector<Config> batch = all_configs(n);
     engine.set_total(static_cast<long>(batch.size()));
@@ -240,7 +259,7 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
       for (const auto& key : keys) ordered.push_back(batch[key.second]);
       batch.swap(ordered);
     }
-    engine.run(batch, o.method == "exhaustive-rank", bounded, kInf);
+    engine.run(batch, o.method == "exhaustive-rank", bounded);
     engine.result().configurations_total = exhaustive_count(n).to_string();
   }
   Result r = engine.result();

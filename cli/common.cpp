@@ -76,7 +76,6 @@ simulation::Options simulation_options(const SimulationCliOptions& o) {
   s.integrator.abs_tol = o.abs_tol;
   s.allocator = o.allocator;
   s.control_rate_hz = o.rate_hz;
-  allocation::make_allocator(o.allocator, allocation::ForceLimits::from(ModuleParams{}));  // name check
   s.validate();
   return s;
 }

@@ -4,6 +4,7 @@
 #include "ipopt_backend.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,16 +46,21 @@ const char* to_string(Status s) {
 std::vector<std::string> allocator_names() { return {"active-set", "ipopt", "ipopt-cone"}; }
 const char* default_allocator() { return "active-set"; }
 
+void check_allocator_name(const std::string& name) {
+  const auto names = allocator_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known + ")");
+}
+
 std::unique_ptr<Allocator> make_allocator(const std::string& name, const ForceLimits& limits,
                                           const Options& options) {
+  check_allocator_name(name);
   limits.validate();
   options.validate();
   if (name == "active-set") return std::make_unique<ActiveSetAllocator>(limits, options);
-  if (name == "ipopt") return make_ipopt_allocator(limits, options, false);
-  if (name == "ipopt-cone") return make_ipopt_allocator(limits, options, true);
-  std::string known;
-  for (const auto& n : allocator_names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known + ")");
+  return make_ipopt_allocator(limits, options, name == "ipopt-cone");
 }
 
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {

@@ -34,6 +34,7 @@ void Options::validate() const {
   require_positive(max_attitude_error_rad, "max_attitude_error_rad");
   allocation.validate();
   integrator.validate();
+  allocation::check_allocator_name(allocator);
 }
 
 class Simulator::Workspace {

@@ -62,6 +62,8 @@ class Allocator {
 // Names: "active-set" (dedicated exact solver, the default), "ipopt", "ipopt-cone".
 std::vector<std::string> allocator_names();
 const char* default_allocator();
+// Throws std::invalid_argument for an unknown backend name, listing the known ones.
+void check_allocator_name(const std::string& name);
 // Throws std::invalid_argument for an unknown name, listing the known ones.
 std::unique_ptr<Allocator> make_allocator(const std::string& name, const ForceLimits& limits,
                                           const Options& options = {});

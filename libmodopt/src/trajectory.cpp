@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -140,6 +141,28 @@ double json_num(const nlohmann::json& j, const std::string& key, const std::stri
   return x;
 }
 
+// Type and parameters of a trajectory; defaults are DESIGN.md §4. Names and files both fill one.
+struct TrajectorySpec {
+  std::string type, name;
+  Eigen::Vector3d amplitude_m{2, 1, 0.5}, frequency_rad_s{1, 2, 1}, phase_rad{M_PI / 2, 0, 0};  // lissajous
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();                                          // hover
+  double radius_m = 0.5, climb_m_s = 0.1;                                                        // helix
+  double amplitude_rad = M_PI / 4;                                                               // yaw
+  double scalar_frequency_rad_s = 1.0;                                                           // helix, yaw
+  double duration_s = 0;  // 0: the type's default
+
+  double default_duration_s() const { return type == "hover" ? 2.0 : 2 * M_PI; }
+};
+
+std::unique_ptr<Trajectory> build(const TrajectorySpec& t) {
+  const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();
+  if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
+  if (t.type == "hover") return make_hover(t.position_m, tf);
+  if (t.type == "helix") return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf);
+  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf);
+  fail("unknown trajectory type \"" + t.type + "\" (lissajous, hover, helix, yaw)");
+}
+
 std::unique_ptr<Trajectory> from_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) fail("cannot read trajectory file '" + path + "'");
@@ -151,31 +174,30 @@ std::unique_ptr<Trajectory> from_json(const std::string& path) {
   }
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     fail(path + ": a trajectory file is a JSON object with a \"type\"");
-  const std::string type = j["type"];
-  // Defaults come from the built-in trajectory of the same type; the file overrides them.
-  Eigen::Vector3d a(2, 1, 0.5), w(1, 2, 1), d(M_PI / 2, 0, 0), p = Eigen::Vector3d::Zero();
-  double duration = 2 * M_PI, radius = 0.5, freq = 1.0, climb = 0.1, amp = M_PI / 4;
+  TrajectorySpec t;
+  t.type = j["type"];
+  t.name = path;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
-    if (k == "type" || k == "name" || k == "description") continue;
-    if (k == "duration_s") duration = json_num(*it, k, path);
-    else if (type == "lissajous" && k == "amplitude_m") a = json_vec(*it, k, path);
-    else if (type == "lissajous" && k == "frequency_rad_s") w = json_vec(*it, k, path);
-    else if (type == "lissajous" && k == "phase_rad") d = json_vec(*it, k, path);
-    else if (type == "hover" && k == "position_m") p = json_vec(*it, k, path);
-    else if (type == "helix" && k == "radius_m") radius = json_num(*it, k, path);
-    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") freq = json_num(*it, k, path);
-    else if (type == "helix" && k == "climb_m_s") climb = json_num(*it, k, path);
-    else if (type == "yaw" && k == "amplitude_rad") amp = json_num(*it, k, path);
+    const std::string& type = t.type;
+    if (k == "type" || k == "description") continue;
+    if (k == "name") {
+      if (!it->is_string()) fail(path + ": \"name\" must be a string");
+      t.name = it->get<std::string>();
+    } else if (k == "duration_s") {
+      t.duration_s = json_num(*it, k, path);
+      require_positive(t.duration_s, path + ": duration_s");
+    } else if (type == "lissajous" && k == "amplitude_m") t.amplitude_m = json_vec(*it, k, path);
+    else if (type == "lissajous" && k == "frequency_rad_s") t.frequency_rad_s = json_vec(*it, k, path);
+    else if (type == "lissajous" && k == "phase_rad") t.phase_rad = json_vec(*it, k, path);
+    else if (type == "hover" && k == "position_m") t.position_m = json_vec(*it, k, path);
+    else if (type == "helix" && k == "radius_m") t.radius_m = json_num(*it, k, path);
+    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") t.scalar_frequency_rad_s = json_num(*it, k, path);
+    else if (type == "helix" && k == "climb_m_s") t.climb_m_s = json_num(*it, k, path);
+    else if (type == "yaw" && k == "amplitude_rad") t.amplitude_rad = json_num(*it, k, path);
     else fail(path + ": unknown field \"" + k + "\" for a " + type + " trajectory");
   }
-  require_positive(duration, path + ": duration_s");
-  const std::string name = j.value("name", path);
-  if (type == "lissajous") return make_lissajous(a, w, d, duration, name);
-  if (type == "hover") return make_hover(p, duration);
-  if (type == "helix") return make_helix(radius, freq, climb, duration);
-  if (type == "yaw") return make_yaw(amp, freq, duration);
-  fail(path + ": unknown trajectory type \"" + type + "\" (lissajous, hover, helix, yaw)");
+  return build(t);
 }
 
 }  // namespace
@@ -214,15 +236,20 @@ std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
     if (text.empty() || *end != '\0') fail("trajectory '" + source + "': '" + text + "' is not a duration in seconds");
     require_positive(duration, "trajectory duration");
   }
-  const Eigen::Vector3d a(2, 1, 0.5), w(1, 2, 1), d(M_PI / 2, 0, 0);
-  if (name == "lissajous") return make_lissajous(a, w, d, duration > 0 ? duration : 2 * M_PI, "lissajous");
-  if (name == "lissajous-paper")
-    return make_lissajous(a, 0.75 * w, d, duration > 0 ? duration : 4 * M_PI, "lissajous-paper");
-  if (name == "hover") return make_hover(Eigen::Vector3d::Zero(), duration > 0 ? duration : 2.0);
-  if (name == "helix") return make_helix(0.5, 1.0, 0.1, duration > 0 ? duration : 2 * M_PI);
-  if (name == "yaw") return make_yaw(M_PI / 4, 1.0, duration > 0 ? duration : 2 * M_PI);
+  const auto names = trajectory_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) {
+    TrajectorySpec t;
+    t.type = name == "lissajous-paper" ? "lissajous" : name;
+    t.name = name;
+    t.duration_s = duration;
+    if (name == "lissajous-paper") {  // Figs. 10-11 as read off the plots: ω × 0.75 over 4π s
+      t.frequency_rad_s *= 0.75;
+      if (duration == 0) t.duration_s = 4 * M_PI;
+    }
+    return build(t);
+  }
   std::string known;
-  for (const auto& n : trajectory_names()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
   fail("unknown trajectory '" + source + "' (known: " + known + ", or a JSON file)");
 }
 

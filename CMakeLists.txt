@@ -22,6 +22,7 @@ add_compile_options(-Wall -Wextra)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ModoptDependencies)
+include(ModoptLayer)
 
 include(GNUInstallDirs)
 add_subdirectory(libmodopt)

@@ -25,3 +25,12 @@ target_link_libraries(test_simulation PRIVATE modopt::simulation)
 modopt_test(test_search)
 target_link_libraries(test_search PRIVATE modopt::search)
 add_dependencies(test_search modopt)
+
+# The installed package works for another CMake project (not under sanitizers: the consumer
+# is built without them).
+if(NOT MODOPT_SANITIZE)
+  add_test(NAME install_consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
+  set_tests_properties(install_consumer PROPERTIES PASS_REGULAR_EXPRESSION "subgroups 3")
+endif()

@@ -17,6 +17,10 @@ namespace {
 const ModuleParams kParams{};
 const ForceLimits kLimits = ForceLimits::from(kParams);
 
+// Box of eq. (6) for variable i of x = (Fy_0, Fz_0, ...).
+double lower_bound(int i) { return i % 2 ? kLimits.fz_min : -kLimits.fy_max; }
+double upper_bound(int i) { return i % 2 ? kLimits.fz_max : kLimits.fy_max; }
+
 // Independent KKT check of eq. (6) at x: multipliers λ from least squares on the free variables,
 // then stationarity, sign of the bound multipliers (complementarity) and primal feasibility.
 // λ is unique only when the free columns span R^6; otherwise only primal feasibility is checked
@@ -24,10 +28,8 @@ const ForceLimits kLimits = ForceLimits::from(kParams);
 double kkt_violation(const Matrix6X& a, const Vector6& w, const Eigen::VectorXd& x, bool* multipliers_checked) {
   const double tol = 1e-9;
   std::vector<int> free;
-  for (int i = 0; i < x.size(); ++i) {
-    const double lo = i % 2 ? kLimits.fz_min : -kLimits.fy_max, hi = i % 2 ? kLimits.fz_max : kLimits.fy_max;
-    if (x[i] > lo + tol && x[i] < hi - tol) free.push_back(i);
-  }
+  for (int i = 0; i < x.size(); ++i)
+    if (x[i] > lower_bound(i) + tol && x[i] < upper_bound(i) - tol) free.push_back(i);
   Eigen::MatrixXd af(6, free.size());
   Eigen::VectorXd xf(free.size());
   for (std::size_t j = 0; j < free.size(); ++j) af.col(j) = a.col(free[j]), xf[j] = x[free[j]];
@@ -36,7 +38,7 @@ double kkt_violation(const Matrix6X& a, const Vector6& w, const Eigen::VectorXd&
   *multipliers_checked = cod.rank() == 6;
   double worst = (a * x - w).cwiseAbs().maxCoeff();
   for (int i = 0; i < x.size(); ++i) {
-    const double lo = i % 2 ? kLimits.fz_min : -kLimits.fy_max, hi = i % 2 ? kLimits.fz_max : kLimits.fy_max;
+    const double lo = lower_bound(i), hi = upper_bound(i);
     const double mu = x[i] - a.col(i).dot(lambda);  // = μ_lower − μ_upper
     worst = std::max({worst, lo - x[i], x[i] - hi});
     if (!*multipliers_checked) continue;
@@ -100,7 +102,7 @@ BOOST_AUTO_TEST_CASE(backends_agree_and_satisfy_kkt) {
         BOOST_TEST(re.residual < 1e-10);
         const double margin = 1e-9;
         for (int i = 0; i < re.forces.size(); ++i)
-          active_cases += std::abs(re.forces[i]) > (i % 2 ? kLimits.fz_max : kLimits.fy_max) - margin;
+          active_cases += re.forces[i] < lower_bound(i) + margin || re.forces[i] > upper_bound(i) - margin;
       }
     }
   }

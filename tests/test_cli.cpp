@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(bad_input_fails_with_a_message) {
 }
 
 BOOST_AUTO_TEST_CASE(every_subcommand_has_help) {
-  for (const char* sub : {"form", "rank", "subgroups"}) {
+  for (const char* sub : {"form", "rank", "subgroups", "allocate", "simulate", "search"}) {
     const auto r = run_cli(std::string(sub) + " --help");
     BOOST_TEST(r.exit_code == 0);
     BOOST_TEST(contains(r.out, "--form"));

@@ -18,7 +18,7 @@ namespace {
 
 class CvodeIntegrator final : public Integrator {
  public:
-  CvodeIntegrator(OdeSystem& system, const Options& options) : sys_(system), options_(options) {
+  CvodeIntegrator(OdeSystem& system, const Options& options) : sys_(system) {
     n_ = system.size();
     nq_ = system.quadrature_size();
     system.jacobian_pattern(colptr_, rowind_);
@@ -153,7 +153,6 @@ class CvodeIntegrator final : public Integrator {
   }
 
   OdeSystem& sys_;
-  Options options_;
   int n_ = 0, nq_ = 0;
   bool sparse_ = false;
   std::vector<int> colptr_, rowind_;

@@ -1,0 +1,91 @@
+// bench_simulation: wall time per simulated second of the closed loop (paper Fig. 4) against n,
+// by integrator and allocator, with the shares spent in allocation and in the integrator.
+// A suite's "runs" each expand forms × integrators × allocators along one trajectory; the same
+// rows give the box-versus-cone comparison (effort and tracking with each allocator).
+#include "study/app.hpp"
+#include "study/csv.hpp"
+#include "study/instances.hpp"
+
+#include "modopt/simulation/simulator.hpp"
+
+#include <cmath>
+
+namespace {
+
+using namespace modopt;
+
+struct RunSpec {
+  std::string name, trajectory;
+  std::vector<std::string> forms, integrators, allocators;
+};
+
+std::vector<RunSpec> run_specs(const study::Suite& suite) {
+  std::vector<RunSpec> out;
+  const auto& runs = suite.at("runs");
+  if (!runs.is_array() || runs.empty()) throw std::invalid_argument(suite.path + ": \"runs\" must be a non-empty list");
+  for (const auto& r : runs) {
+    const std::string where = suite.path + " (a run)";
+    RunSpec spec;
+    spec.name = study::string_in(r, "name", where);
+    spec.trajectory = study::string_in(r, "trajectory", where);
+    spec.forms = study::strings_in(r, "forms", where);
+    spec.integrators = study::strings_in(r, "integrators", where);
+    spec.allocators = study::strings_in(r, "allocators", where);
+    out.push_back(spec);
+  }
+  return out;
+}
+
+void run(const study::StudyContext& ctx) {
+  const auto& suite = ctx.suite;
+  const auto specs = run_specs(suite);
+  const int repeats = suite.integer("repeats");
+  const double rate_hz = suite.number("rate_hz");
+  if (repeats < 1) throw std::invalid_argument(suite.path + ": repeats must be positive");
+  study::CsvWriter csv(ctx.out, suite,
+                       {"run", "instance", "n", "config", "trajectory", "integrator", "allocator", "repeat", "outcome",
+                        "sim_time_s", "wall_s", "wall_per_sim_s", "allocation_share", "integrator_share",
+                        "control_steps", "rhs_evals", "jacobian_evals", "effort_ns", "rms_position_error_m",
+                        "max_position_error_m", "max_attitude_error_deg", "saturated_rotor_updates"});
+  long total = 0, done = 0;
+  for (const auto& r : specs) total += static_cast<long>(r.forms.size() * r.integrators.size() * r.allocators.size()) * repeats;
+  for (const auto& r : specs) {
+    const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
+    for (const auto& form : r.forms) {
+      const Structure s = study::structure_from(suite, form);
+      const Config k = study::reference_config(s);
+      for (const auto& integrator : r.integrators)
+        for (const auto& allocator : r.allocators) {
+          simulation::Options o;
+          o.control_rate_hz = rate_hz;
+          o.allocator = allocator;
+          o.integrator = integrators::parse_integrator(integrator);
+          simulation::Simulator sim(s, *trajectory, o);
+          for (int rep = 0; rep < repeats; ++rep) {
+            const simulation::Result res = sim.run(k);
+            const double sim_t = res.time_reached_s;
+            csv.row({r.name, form, study::cell(s.size()), to_string(k), r.trajectory, integrator, allocator,
+                     study::cell(rep), simulation::to_string(res.outcome), study::cell(sim_t),
+                     study::cell(res.wall_time_s), study::cell(sim_t > 0 ? res.wall_time_s / sim_t : NAN),
+                     study::cell(res.allocation_time_s / res.wall_time_s),
+                     study::cell(res.integration_time_s / res.wall_time_s), study::cell(res.control_steps),
+                     study::cell(res.integrator_stats.rhs_evals), study::cell(res.integrator_stats.jacobian_evals),
+                     study::cell(res.effort), study::cell(res.rms_position_error_m),
+                     study::cell(res.max_position_error_m), study::cell(res.max_attitude_error_rad * 180 / M_PI),
+                     study::cell(res.saturated_rotor_updates)});
+            ctx.progress(++done, total, r.name + " " + form + " " + integrator + " " + allocator + ": " +
+                                            simulation::to_string(res.outcome) + ", " +
+                                            study::cell(res.wall_time_s * 1e3) + " ms");
+          }
+        }
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return study::run_study(argc, argv, "bench_simulation",
+                          "Closed-loop simulation cost against n by integrator and allocator; writes long-format CSV.",
+                          run);
+}

@@ -1,0 +1,55 @@
+#include "csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+
+namespace modopt::study {
+namespace {
+
+// RFC 4180: a cell holding a comma, a quote or a newline is quoted, its quotes doubled.
+std::string quoted(const std::string& c) {
+  if (c.find_first_of(",\"\n") == std::string::npos) return c;
+  std::string out = "\"";
+  for (char ch : c) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const Suite& suite, std::vector<std::string> columns)
+    : path_(path), out_(path), columns_(std::move(columns)) {
+  if (!out_) throw std::invalid_argument(path + ": cannot write the CSV file");
+  out_ << "# study: " << suite.study << '\n'
+       << "# suite: " << suite.path << '\n'
+       << "# mode: " << suite.mode << '\n'
+       << "# params: " << suite.params.dump() << '\n'
+       << "# modopt: " << MODOPT_VERSION << '\n'
+       << "# hardware_threads: " << std::thread::hardware_concurrency() << '\n';
+  for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];
+  out_ << '\n' << std::flush;
+}
+
+void CsvWriter::row(const std::vector<std::string>& cells) {
+  if (cells.size() != columns_.size())
+    throw std::logic_error(path_ + ": a row of " + std::to_string(cells.size()) + " cells for " +
+                           std::to_string(columns_.size()) + " columns");
+  for (std::size_t i = 0; i < cells.size(); ++i) out_ << (i ? "," : "") << quoted(cells[i]);
+  out_ << '\n' << std::flush;
+  if (!out_) throw std::runtime_error(path_ + ": write failed");
+  ++rows_;
+}
+
+std::string cell(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  return buf;
+}
+
+std::string cell(long x) { return std::to_string(x); }
+std::string cell(int x) { return std::to_string(x); }
+
+}  // namespace modopt::study

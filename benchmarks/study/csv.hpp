@@ -1,0 +1,34 @@
+#pragma once
+// Long-format CSV for the studies: one row per (instance, method, repeat), written and flushed
+// as soon as it is known, so an interrupted study keeps every finished row. The file opens with
+// "# key: value" lines that stamp the study, the suite, the mode, the effective parameters and
+// the machine, then one header line of column names.
+#include "suite.hpp"
+
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace modopt::study {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const Suite& suite, std::vector<std::string> columns);
+  // One cell per column, in column order; throws std::logic_error on a count mismatch.
+  void row(const std::vector<std::string>& cells);
+  long rows_written() const { return rows_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::vector<std::string> columns_;
+  long rows_ = 0;
+};
+
+// Cells: numbers with 9 significant digits ("inf", "nan" kept as such), empty for "not measured".
+std::string cell(double x);
+std::string cell(long x);
+std::string cell(int x);
+
+}  // namespace modopt::study

@@ -1,0 +1,93 @@
+#include "suite.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace modopt::study {
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+}  // namespace
+
+Suite load_suite(const std::string& path, const std::string& mode, const std::string& expected_study) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot read the suite file");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(path, std::string("malformed JSON: ") + e.what());
+  }
+  if (!j.is_object()) fail(path, "a suite is a JSON object");
+  if (!j.contains("study") || !j["study"].is_string()) fail(path, "missing \"study\"");
+  Suite s;
+  s.path = path;
+  s.study = j["study"];
+  s.mode = mode;
+  if (s.study != expected_study)
+    fail(path, "this suite drives the study '" + s.study + "', not '" + expected_study + "'");
+  if (mode != "full" && mode != "quick" && mode != "tiny") fail(path, "unknown mode '" + mode + "' (full, quick, tiny)");
+  if (!j.contains("full") || !j["full"].is_object()) fail(path, "missing the \"full\" parameters object");
+  s.params = j["full"];
+  if (mode != "full") {
+    if (!j.contains(mode) || !j[mode].is_object()) fail(path, "no \"" + mode + "\" overrides");
+    s.params.merge_patch(j[mode]);
+  }
+  return s;
+}
+
+std::string Suite::resolve(const std::string& name) const {
+  namespace fs = std::filesystem;
+  const bool file_like = name.find('/') != std::string::npos || name.find(".json") != std::string::npos ||
+                         name.find(".txt") != std::string::npos || name.find(".csv") != std::string::npos;
+  if (!file_like || fs::path(name).is_absolute()) return name;
+  return (fs::path(path).parent_path() / name).lexically_normal().string();
+}
+
+const nlohmann::json& Suite::at(const std::string& key) const {
+  if (!params.contains(key)) fail(path, "mode '" + mode + "' has no parameter \"" + key + "\"");
+  return params.at(key);
+}
+
+std::string string_in(const nlohmann::json& o, const std::string& key, const std::string& where) {
+  if (!o.contains(key)) fail(where, "missing \"" + key + "\"");
+  if (!o[key].is_string() || o[key].get<std::string>().empty()) fail(where, "\"" + key + "\" must be a non-empty string");
+  return o[key];
+}
+
+double number_in(const nlohmann::json& o, const std::string& key, const std::string& where) {
+  if (!o.contains(key)) fail(where, "missing \"" + key + "\"");
+  if (!o[key].is_number()) fail(where, "\"" + key + "\" must be a number");
+  return o[key].get<double>();
+}
+
+std::vector<std::string> strings_in(const nlohmann::json& o, const std::string& key, const std::string& where) {
+  if (!o.contains(key)) fail(where, "missing \"" + key + "\"");
+  const auto& v = o[key];
+  if (!v.is_array() || v.empty()) fail(where, "\"" + key + "\" must be a non-empty list of strings");
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.is_string()) fail(where, "\"" + key + "\" must be a non-empty list of strings");
+    out.push_back(e);
+  }
+  return out;
+}
+
+double Suite::number(const std::string& key) const { return number_in(params, key, path); }
+
+int Suite::integer(const std::string& key) const {
+  const double v = number(key);
+  if (v != static_cast<int>(v)) fail(path, "\"" + key + "\" must be an integer");
+  return static_cast<int>(v);
+}
+
+std::vector<std::string> Suite::strings(const std::string& key) const { return strings_in(params, key, path); }
+
+}  // namespace modopt::study

@@ -1,7 +1,9 @@
 // bench_search: every search strategy (paper Sec. IV) on a suite's forms along its trajectory,
 // on each thread count: e_min, gap to the exact optimum, configurations and control steps
 // simulated, wall time. A run lists the exact methods first so that every later row of the
-// same instance knows the optimum its gap is measured against.
+// same instance knows the optimum its gap is measured against. Only exhaustive and
+// exhaustive-bound are exact by construction; the -rank variants are exact when no singular
+// configuration completes the task, so they never set the optimum.
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/instances.hpp"
@@ -14,7 +16,7 @@ namespace {
 
 using namespace modopt;
 
-bool exact(const std::string& method) { return method.rfind("exhaustive", 0) == 0; }
+bool exact(const std::string& method) { return method == "exhaustive" || method == "exhaustive-bound"; }
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;

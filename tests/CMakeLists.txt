@@ -34,3 +34,42 @@ if(NOT MODOPT_SANITIZE)
             ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
   set_tests_properties(install_consumer PROPERTIES PASS_REGULAR_EXPRESSION "subgroups 3")
 endif()
+
+# Every study in tiny mode: documented CSV columns, then its figure script (docs/benchmarks.md).
+if(MODOPT_BUILD_BENCHMARKS)
+  set(suites ${PROJECT_SOURCE_DIR}/data/suites)
+  set(figures ${PROJECT_SOURCE_DIR}/paper_figures)
+  function(modopt_study_test name study suite script header)
+    add_test(NAME study_${name}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny_study.sh $<TARGET_FILE:${study}> ${suites}/${suite}.json
+              ${CMAKE_CURRENT_BINARY_DIR}/studies ${name} ${figures}/${script}.py "${header}")
+  endfunction()
+  modopt_study_test(fig3 study_fig3 study_fig3 fig3
+    "instance,n,cells,config,rank,singular,sigma1,sigma2,sigma3,sigma4,sigma5,sigma6,condition_number,rank_tol,lost_wrenches")
+  modopt_study_test(fig8 study_fig8 study_fig8 fig8
+    "family,instance,n,method,configurations_to_check,log2_to_check,configurations_simulated,pruned_singular,pruned_bound,best_config,wall_s")
+  modopt_study_test(fig9 study_fig9 study_fig9 fig9
+    "instance,n,trajectory,method,best_config,final_effort_ns,configurations_simulated,search_wall_s,t_s,effort_ns")
+  foreach(fig fig10 fig11)
+    modopt_study_test(${fig} study_flight ${fig} flight
+      "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_ns")
+  endforeach()
+  modopt_study_test(allocation bench_allocation bench_allocation perf_allocation
+    "instance,n,config,backend,repeat,solves,active_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt")
+  modopt_study_test(simulation bench_simulation bench_simulation perf_simulation
+    "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_ns,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
+  modopt_study_test(search bench_search bench_search perf_search
+    "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_ns,optimum_effort_ns,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
+
+  # Bad suites are refused with a message naming the file and the problem.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/malformed.json "{\"study\": \"bench_search\", \"full\": {")
+  add_test(NAME study_refuses_malformed_suite
+    COMMAND bench_search --suite ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/malformed.json --out ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/x.csv)
+  set_tests_properties(study_refuses_malformed_suite PROPERTIES WILL_FAIL ON)
+  add_test(NAME study_malformed_suite_message
+    COMMAND bench_search --suite ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/malformed.json --out ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/x.csv)
+  set_tests_properties(study_malformed_suite_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.json: malformed JSON")
+  add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/y.csv)
+  set_tests_properties(study_refuses_other_study_suite PROPERTIES
+    PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
+endif()

@@ -80,6 +80,8 @@ std::vector<std::string> strings_in(const nlohmann::json& o, const std::string& 
   return out;
 }
 
+std::string Suite::string(const std::string& key) const { return string_in(params, key, path); }
+
 double Suite::number(const std::string& key) const { return number_in(params, key, path); }
 
 int Suite::integer(const std::string& key) const {

@@ -19,6 +19,7 @@ struct Suite {
   std::string resolve(const std::string& file_or_name) const;
   // Typed access that names the suite and key when the value is missing or of the wrong type.
   const nlohmann::json& at(const std::string& key) const;
+  std::string string(const std::string& key) const;
   double number(const std::string& key) const;
   int integer(const std::string& key) const;
   std::vector<std::string> strings(const std::string& key) const;

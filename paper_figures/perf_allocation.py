@@ -1,0 +1,26 @@
+"""Allocation cost: median time per solve of eq. (6) against n for every backend (log-log),
+with the minimum-norm solve as the floor; p99 as the upper end of each bar."""
+import plotting
+
+
+def draw(table):
+    fig, ax = plotting.plt.subplots(figsize=(6.4, 4.4))
+    for backend in table.distinct("backend"):
+        rows = table.where(backend=backend)
+        ns = sorted({int(r["n"]) for r in rows})
+        med = [min(plotting.number(r["median_us"]) for r in rows if int(r["n"]) == n) for n in ns]
+        p99 = [min(plotting.number(r["p99_us"]) for r in rows if int(r["n"]) == n) for n in ns]
+        ax.errorbar(ns, med, yerr=[[0] * len(ns), [p - m for p, m in zip(p99, med)]], marker="o", capsize=3,
+                    color=plotting.color(backend), label=backend)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("modules n")
+    ax.set_ylabel("time per solve [µs] (median, bar to p99)")
+    ax.set_title("Force allocation (eq. 6) per solve")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+if __name__ == "__main__":
+    plotting.main(__doc__, ["n", "backend", "median_us", "p99_us"], draw)

@@ -1,0 +1,97 @@
+"""Shared plotting module for the figure scripts: reads the studies' stamped long-format CSV
+("# key: value" lines, then a header) and writes each figure as PNG and PDF.
+
+Every script calls main(description, required_columns, draw) and takes the CSV path and an
+output prefix as arguments, so one module serves every figure."""
+import argparse
+import csv
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLORS = {"exhaustive": "#1f77b4", "exhaustive-rank": "#17becf", "exhaustive-bound": "#9467bd",
+          "subgroup": "#d62728", "subgroup-rank": "#ff7f0e", "active-set": "#2ca02c", "ipopt": "#1f77b4",
+          "ipopt-cone": "#9467bd", "min-norm": "#7f7f7f", "rk4": "#2ca02c", "cvode-dense": "#d62728",
+          "cvode-klu": "#1f77b4"}
+
+
+class Table:
+    """The rows of one study CSV, with its stamp."""
+
+    def __init__(self, path):
+        self.path = path
+        self.stamp = {}
+        lines = []
+        with open(path, newline="") as f:
+            for line in f:
+                if line.startswith("#"):
+                    key, _, value = line[1:].partition(":")
+                    self.stamp[key.strip()] = value.strip()
+                else:
+                    lines.append(line)
+        reader = csv.DictReader(lines)
+        self.columns = reader.fieldnames or []
+        self.rows = list(reader)
+
+    def require(self, columns):
+        missing = [c for c in columns if c not in self.columns]
+        if missing:
+            sys.exit(f"{self.path}: missing column(s) {', '.join(missing)} (study {self.stamp.get('study', '?')})")
+        if not self.rows:
+            sys.exit(f"{self.path}: no data rows")
+
+    def where(self, **match):
+        return [r for r in self.rows if all(r[k] == v for k, v in match.items())]
+
+    def distinct(self, column, rows=None):
+        seen = []
+        for r in rows if rows is not None else self.rows:
+            if r[column] not in seen:
+                seen.append(r[column])
+        return seen
+
+
+def number(text):
+    """A CSV cell as a float: empty cells are NaN."""
+    return float(text) if text not in ("", None) else math.nan
+
+
+def numbers(rows, column):
+    return [number(r[column]) for r in rows]
+
+
+def short(instance):
+    """'../forms/rect-2x5.txt' -> 'rect-2x5'; specs stay as they are."""
+    name = instance.rsplit("/", 1)[-1]
+    return name.rsplit(".", 1)[0] if "." in name else name
+
+
+def color(key):
+    return COLORS.get(key)
+
+
+def save(fig, prefix, dpi):
+    fig.tight_layout()
+    for ext in ("png", "pdf"):
+        fig.savefig(f"{prefix}.{ext}", dpi=dpi)
+    plt.close(fig)
+    print(f"wrote {prefix}.png and {prefix}.pdf")
+
+
+def main(description, required_columns, draw):
+    """draw(table) returns a matplotlib figure."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("csv", help="study CSV written by the benchmark executable")
+    parser.add_argument("out", help="output prefix: writes OUT.png and OUT.pdf")
+    parser.add_argument("--dpi", type=int, default=150)
+    args = parser.parse_args()
+    try:
+        table = Table(args.csv)
+    except OSError as e:
+        sys.exit(f"{args.csv}: {e.strerror}")
+    table.require(required_columns)
+    save(draw(table), args.out, args.dpi)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Regenerates every study CSV and every figure (paper Figs. 3, 8-11 and the performance figures).
+#   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs]
+#   --quick   minutes on 2 cores (shorter sequences, fewer forms and repeats); default: full
+#   --out     output folder (default figures-out/, ignored by git): DIR/csv/*.csv, DIR/*.png|pdf
+#   --docs    also write small PNGs into docs/figures/ (what the README shows)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=full out=figures-out docs=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) mode=quick ;;
+    --tiny) mode=tiny ;;
+    --out) out="$2"; shift ;;
+    --docs) docs=1 ;;
+    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs]" >&2; exit 2 ;;
+  esac
+  shift
+done
+bash scripts/setup.sh
+export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build -j "$(nproc)"
+mkdir -p "$out/csv"
+bench=build/benchmarks
+python=/usr/bin/python3  # Debian's, with numpy and matplotlib (see DEPS.md)
+
+# study executable, suite, CSV name, figure script
+while read -r study suite name script; do
+  echo "== $name ($study, $mode)"
+  "$bench/$study" --suite "data/suites/$suite.json" --mode "$mode" --out "$out/csv/$name.csv"
+  "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "$out/$name"
+  if [ "$docs" = 1 ]; then
+    mkdir -p docs/figures
+    "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "docs/figures/$name" --dpi 70 > /dev/null
+    rm -f "docs/figures/$name.pdf"
+  fi
+done <<'STUDIES'
+study_fig3 study_fig3 fig3 fig3
+study_fig8 study_fig8 fig8 fig8
+study_fig9 study_fig9 fig9 fig9
+study_flight fig10 fig10 flight
+study_flight fig11 fig11 flight
+bench_allocation bench_allocation allocation perf_allocation
+bench_simulation bench_simulation simulation perf_simulation
+bench_search bench_search search perf_search
+STUDIES
+echo "figures in $out/, CSV in $out/csv/"

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# One study in tiny mode, then its figure script on that CSV:
+#   tiny_study.sh STUDY_EXE SUITE OUT_DIR NAME FIGURE_SCRIPT EXPECTED_HEADER
+# Fails unless the study exits 0, its CSV has exactly the documented columns and at least one
+# row, and the figure script writes a non-empty PNG and PDF.
+set -euo pipefail
+exe=$1 suite=$2 out=$3 name=$4 script=$5 expected=$6
+mkdir -p "$out"
+csv="$out/$name.csv"
+rm -f "$csv" "$out/$name.png" "$out/$name.pdf"
+"$exe" --suite "$suite" --mode tiny --quiet --out "$csv"
+header=$(grep -v '^#' "$csv" | head -n 1)
+if [ "$header" != "$expected" ]; then
+  echo "columns differ from the documented ones:"; echo "  got      $header"; echo "  expected $expected"; exit 1
+fi
+rows=$(grep -v '^#' "$csv" | tail -n +2 | wc -l)
+[ "$rows" -ge 1 ] || { echo "$csv has no data rows"; exit 1; }
+grep -q '^# params: {' "$csv" || { echo "$csv lacks the effective-parameters stamp"; exit 1; }
+/usr/bin/python3 "$script" "$csv" "$out/$name"
+for ext in png pdf; do
+  [ -s "$out/$name.$ext" ] || { echo "$out/$name.$ext is missing or empty"; exit 1; }
+done
+echo "$name: $rows rows, figure written"

@@ -29,10 +29,12 @@ ModuleParams load_params(const ParamOptions& options);
 // Options shared by simulate and search.
 struct SimulationCliOptions {
   std::string trajectory = "lissajous";
-  std::string integrator = "rk4";
+  std::string integrator = "split";
   std::string allocator = "active-set";
   double rate_hz = 200.0;
   double rel_tol = 1e-8, abs_tol = 1e-10;
+  double rk4_step_s = integrators::Options{}.rk4_step_s;
+  int split_substeps = integrators::Options{}.split_substeps;
 };
 void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 // Validated simulation options; throws std::invalid_argument naming the bad value.

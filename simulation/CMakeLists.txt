@@ -1,3 +1,3 @@
 # modopt::simulation: the closed loop of paper Fig. 4 (controller, allocation, plant, integrator).
-modopt_add_layer(simulation src/simulator.cpp)
+modopt_add_layer(simulation src/simulator.cpp src/split_integrator.cpp)
 target_link_libraries(modopt_simulation PUBLIC modopt::core modopt::allocation modopt::integrators)

@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
   for (const char* spec : {"corner:3", "rect:2x5"}) {
     const Structure s(load_form(spec), kParams);
     const double expected = 1.5 * kParams.mass_kg * kParams.gravity_m_s2 * std::sqrt(s.size()) / 2;
-    for (const char* integrator : {"rk4", "cvode"}) {
+    for (const char* integrator : {"split", "rk4", "cvode"}) {
       simulation::Simulator sim(s, *hover, with_integrator(integrator));
       const std::uint64_t total = std::uint64_t{1} << s.size();
       for (std::uint64_t idx = 0; idx < total; idx += total > 8 ? 97 : 1) {
@@ -132,6 +132,51 @@ BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
     const auto r = cv.run(k);
     BOOST_TEST(std::abs(r.effort - ref.effort) < 1e-5 * ref.effort, variant);
   }
+}
+
+// The split scheme is 4th order in its substep (exact roll loops, RK4 rigid body): against a
+// tight CVODE reference the effort error falls ~16x per doubling of the substeps.
+BOOST_AUTO_TEST_CASE(split_scheme_converges_to_tight_cvode) {
+  const auto traj = load_trajectory("lissajous:2");
+  for (const char* spec : {"rect:2x5", "square:6"}) {
+    const Structure s(load_form(spec), kParams);
+    const Config k = checkerboard(s.form());
+    auto tight = with_integrator("cvode-klu");
+    tight.integrator.rel_tol = 1e-11;
+    tight.integrator.abs_tol = 1e-13;
+    const auto ref = simulation::Simulator(s, *traj, tight).run(k);
+    BOOST_REQUIRE_MESSAGE(ref.outcome == simulation::Outcome::completed, ref.message);
+    std::vector<double> errors;
+    for (int substeps : {1, 2, 4}) {
+      auto o = with_integrator("split");
+      o.integrator.split_substeps = substeps;
+      const auto r = simulation::Simulator(s, *traj, o).run(k);
+      BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+      errors.push_back(std::abs(r.effort - ref.effort) / ref.effort);
+      BOOST_TEST(std::abs(r.rms_position_error_m - ref.rms_position_error_m) < 1e-3 * ref.rms_position_error_m);
+    }
+    BOOST_TEST(errors[1] < 2e-6, spec);  // the default: as close as RK4 at h = 1.25 ms
+    BOOST_TEST(errors[1] < errors[0] / 8, spec);
+    BOOST_TEST(errors[2] < errors[1] / 8, spec);
+  }
+}
+
+// Where a rotor saturates the roll loop is nonlinear: those periods fall back to the full RHS,
+// and the run still agrees with RK4 throughout.
+BOOST_AUTO_TEST_CASE(split_scheme_falls_back_where_rotors_saturate) {
+  ModuleParams weak = kParams;
+  weak.rotor_force_max_n = 0.12;  // hover needs 0.098 N per rotor: roll moments saturate rotors
+  const Structure s(load_form("rect:2x5"), weak);
+  const auto traj = load_trajectory("lissajous");
+  const Config k = parse_config("1000110001", 10);
+  const auto split = simulation::Simulator(s, *traj, with_integrator("split")).run(k);
+  const auto rk4 = simulation::Simulator(s, *traj, with_integrator("rk4")).run(k);
+  BOOST_REQUIRE_MESSAGE(split.outcome == simulation::Outcome::completed, split.message);
+  BOOST_REQUIRE(rk4.outcome == simulation::Outcome::completed);
+  BOOST_TEST(split.saturated_rotor_updates > 0);
+  // 5 module sweeps per split period; a fallback period costs 4 RK4 steps of 4 evaluations.
+  BOOST_TEST(split.integrator_stats.rhs_evals > 5 * split.control_steps);
+  BOOST_TEST(std::abs(split.effort - rk4.effort) < 2e-6 * rk4.effort);
 }
 
 BOOST_AUTO_TEST_CASE(rectangle_tracks_lissajous_and_all_parallel_fails) {

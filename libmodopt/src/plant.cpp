@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,7 @@ Eigen::Vector3d thrust_direction_derivative(std::uint8_t k, double roll) {
   const double s = std::sin(roll), c = std::cos(roll);
   return k ? Eigen::Vector3d(c, 0, -s) : Eigen::Vector3d(0, -c, -s);
 }
+
 }  // namespace
 
 RigidBodyState rigid_state(const double* y) {

@@ -1,6 +1,7 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/simulation/plant_ode.hpp"
+#include "split_integrator.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::unique_ptr<integrators::Integrator> make_plant_integrator(Plant& plant, PlantOde& ode,
+                                                               const integrators::Options& o) {
+  if (o.kind == integrators::Kind::split) return std::make_unique<SplitIntegrator>(plant, ode, o);
+  return integrators::make_integrator(ode, o);
+}
 
 }  // namespace
 
@@ -43,7 +50,7 @@ class Simulator::Workspace {
       : plant(s, Config(s.size(), 0), o.roll_gains, &traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
-        integrator(integrators::make_integrator(ode, o.integrator)),
+        integrator(make_plant_integrator(plant, ode, o.integrator)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}
   Plant plant;
@@ -126,9 +133,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
                         std::to_string(t) + " s: " + w.alloc.message);
     for (int i = 0; i < n; ++i) {
       ModuleCommand& c = w.plant.commands()[i];
-      c.fy = w.alloc.forces[2 * i];
-      c.fz = w.alloc.forces[2 * i + 1];
-      c.roll = desired_roll(c.fy, c.fz, s_.params().roll_limit_rad);
+      c = module_command(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
       if (j == 0) w.y[kRigidStates + 2 * i] = c.roll;  // start trimmed: the roll loop is already settled
     }
     r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());

@@ -9,7 +9,7 @@ mkdir -p "$out"
 csv="$out/$name.csv"
 rm -f "$csv" "$out/$name.png" "$out/$name.pdf"
 "$exe" --suite "$suite" --mode tiny --quiet --out "$csv"
-header=$(grep -v '^#' "$csv" | head -n 1)
+header=$(sed -n '/^#/!{p;q}' "$csv")
 if [ "$header" != "$expected" ]; then
   echo "columns differ from the documented ones:"; echo "  got      $header"; echo "  expected $expected"; exit 1
 fi

@@ -22,7 +22,12 @@ constexpr int kRigidStates = 13;
 struct ModuleCommand {
   double fy = 0, fz = 0;  // allocated force in M_i, N
   double roll = 0;        // φ_i*, rad
+  double sin_roll = 0, cos_roll = 1;  // of roll (used by the split scheme); module_command keeps them so
 };
+
+// The command for an allocated force: φ* = desired_roll(fy, fz), and its sine and cosine from
+// (−Fy, Fz)/‖F‖ without trigonometry unless φ* is clamped at the roll limit.
+ModuleCommand module_command(double fy, double fz, double roll_limit_rad);
 
 class Plant {
  public:
@@ -46,6 +51,14 @@ class Plant {
   // Rotors commanded outside [0, f_max] at state y, over all modules.
   int saturated_rotors(const double* y) const;
 
+  // One hold period [t, t + h] by the split scheme: while no rotor saturates, each roll loop is
+  // linear with a constant set point, so (φ_i − φ_i*, φ̇_i) advances exactly by exp(A τ); the
+  // module forces are then known functions of time, the rigid body takes `substeps` RK4 steps
+  // driven by them at each step's start, middle and end, and the effort and error quadratures use
+  // the same nodes (Simpson). Returns false, with y and q untouched, when a rotor saturates or a
+  // roll error exceeds 0.25 rad at a node; the caller then integrates the period with the full RHS.
+  bool advance_split(double t, double h, int substeps, double* y, double* q);
+
  private:
   struct ModuleForce {
     Eigen::Vector3d force;   // in S
@@ -57,6 +70,14 @@ class Plant {
   MixResult mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const;
   void rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const;
   void sum_forces(const double* y, Eigen::Vector3d& f, Eigen::Vector3d& m) const;
+  struct NodeSums {
+    Eigen::Vector3d force, moment;  // in S
+    double u_norm = 0;              // ‖u‖₂ over all rotors
+    bool ok = false;                // false: a rotor saturates or a roll error is large
+  };
+  // Split scheme (plant_split.cpp): the sums with every roll error at propagator · e_start.
+  NodeSums split_node(const Eigen::Matrix2d& propagator) const;
+  double error_rate(double t, const double* rigid) const;  // ‖p − p*‖²
 
   const Structure& s_;
   Config k_;
@@ -65,6 +86,13 @@ class Plant {
   int n_;
   Eigen::Matrix3d inertia_inv_;
   std::vector<ModuleCommand> commands_;
+  // Split scheme: roll-error propagators for the cached substep length and, per module and
+  // per period, flat arrays so that the node loop stays free of branches and small objects.
+  struct SplitWorkspace {
+    double h = -1;
+    Eigen::Matrix2d half, full;
+    std::vector<double> e0, e1, sin_ref, cos_ref, fy, fz, px, py, kx, ky;
+  } split_;
 };
 
 // Rigid-body part of y as controller input (normalises q).

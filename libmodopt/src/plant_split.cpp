@@ -1,0 +1,140 @@
+// The split scheme of Plant::advance_split (see plant.hpp): exact roll loops, RK4 rigid body.
+#include "modopt/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace modopt {
+namespace {
+
+constexpr int kP = 0;
+constexpr double kMaxRollError = 0.25;  // rad; beyond it the Taylor sin/cos below is not used
+// Taylor coefficients of sin (e³ … e¹³) and cos (e² … e¹⁴): for |e| ≤ 0.25 the remainders are
+// below 1e-21, so the series is as exact as std::sin and std::cos.
+constexpr double kSin[6] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800};
+constexpr double kCos[7] = {-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
+                            -1.0 / 87178291200};
+
+// exp(A τ) of the roll-error dynamics ė = A e, A = [[0, 1], [−kp, −kd]], by scaling and squaring
+// of the Taylor series (exact to rounding for any gains).
+Eigen::Matrix2d roll_propagator(const RollGains& g, double tau) {
+  Eigen::Matrix2d a;
+  a << 0.0, 1.0, -g.kp, -g.kd;
+  a *= tau;
+  int squarings = 0;
+  for (double norm = a.cwiseAbs().rowwise().sum().maxCoeff(); norm > 0.5; norm /= 2) a /= 2, ++squarings;
+  Eigen::Matrix2d term = Eigen::Matrix2d::Identity(), sum = term;
+  for (int k = 1; k <= 20; ++k) sum += (term = term * a / k);
+  for (int i = 0; i < squarings; ++i) sum = sum * sum;
+  return sum;
+}
+
+}  // namespace
+
+ModuleCommand module_command(double fy, double fz, double roll_limit_rad) {
+  ModuleCommand c{fy, fz, desired_roll(fy, fz, roll_limit_rad)};
+  const double norm = std::sqrt(fy * fy + fz * fz);
+  if (norm > 0 && std::abs(c.roll) < roll_limit_rad) {
+    c.sin_roll = -fy / norm;
+    c.cos_roll = fz / norm;
+  } else {
+    c.sin_roll = std::sin(c.roll);
+    c.cos_roll = std::cos(c.roll);
+  }
+  return c;
+}
+
+double Plant::error_rate(double t, const double* rigid) const {
+  return reference_ ? (Eigen::Map<const Eigen::Vector3d>(rigid + kP) - reference_->position(t)).squaredNorm() : 0.0;
+}
+
+Plant::NodeSums Plant::split_node(const Eigen::Matrix2d& propagator) const {
+  const ModuleParams& p = s_.params();
+  const double rotor_max = p.rotor_force_max_n, ix_over_d4 = p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m);
+  const double p00 = propagator(0, 0), p01 = propagator(0, 1), p10 = propagator(1, 0), p11 = propagator(1, 1);
+  const SplitWorkspace& w = split_;
+  double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, u2 = 0;
+  bool ok = true;
+  for (int i = 0; i < n_; ++i) {
+    const double e = p00 * w.e0[i] + p01 * w.e1[i], rate = p10 * w.e0[i] + p11 * w.e1[i];
+    ok &= std::abs(e) <= kMaxRollError;
+    // sin, cos of φ = φ* + e from those of φ* and the Taylor series of the small error e.
+    const double e2 = e * e;
+    const double se = e * (1 + e2 * (kSin[0] + e2 * (kSin[1] + e2 * (kSin[2] + e2 * (kSin[3] + e2 * (kSin[4] + e2 * kSin[5]))))));
+    const double ce = 1 + e2 * (kCos[0] + e2 * (kCos[1] + e2 * (kCos[2] + e2 * (kCos[3] + e2 * (kCos[4] + e2 * (kCos[5] + e2 * kCos[6]))))));
+    const double sn = w.sin_ref[i] * ce + w.cos_ref[i] * se, cs = w.cos_ref[i] * ce - w.sin_ref[i] * se;
+    // Mixer of eq. (7) while unsaturated: rotor forces F/4 ± M/(4d), so Σ f² = F²/4 + 4 (M/4d)².
+    const double thrust = -w.fy[i] * sn + w.fz[i] * cs;
+    const double spread = std::abs(ix_over_d4 * (gains_.kp * e + gains_.kd * rate));  // |M| / 4d
+    ok &= thrust / 4 - spread >= 0 && thrust / 4 + spread <= rotor_max;
+    const double ax = thrust * w.kx[i] * sn, ay = thrust * w.ky[i] * sn, az = thrust * cs;  // R_Mi (0, −sin, cos)
+    fx += ax, fy += ay, fz += az;
+    mx += w.py[i] * az, my -= w.px[i] * az, mz += w.px[i] * ay - w.py[i] * ax;  // r_i × force, r_i = (x, y, 0)
+    u2 += thrust * thrust / 4 + 4 * spread * spread;
+  }
+  return {{fx, fy, fz}, {mx, my, mz}, std::sqrt(u2), ok};
+}
+
+bool Plant::advance_split(double t, double h, int substeps, double* y, double* q) {
+  SplitWorkspace& w = split_;
+  const double hs = h / substeps;
+  // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
+  if (std::abs(hs - w.h) > 1e-12 * hs) {
+    w.h = hs;
+    w.half = roll_propagator(gains_, hs / 2);
+    w.full = roll_propagator(gains_, hs);
+  }
+  for (auto* v : {&w.e0, &w.e1, &w.sin_ref, &w.cos_ref, &w.fy, &w.fz, &w.px, &w.py, &w.kx, &w.ky}) v->resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    const ModuleCommand& c = commands_[i];
+    w.e0[i] = y[kRigidStates + 2 * i] - c.roll;
+    w.e1[i] = y[kRigidStates + 2 * i + 1];
+    w.sin_ref[i] = c.sin_roll;
+    w.cos_ref[i] = c.cos_roll;
+    w.fy[i] = c.fy;
+    w.fz[i] = c.fz;
+    w.px[i] = s_.positions()[i].x();
+    w.py[i] = s_.positions()[i].y();
+    w.kx[i] = k_[i] ? 1.0 : 0.0;  // thrust direction in S: k = 1 (sin φ, 0, cos φ), k = 0 (0, −sin φ, cos φ)
+    w.ky[i] = k_[i] ? 0.0 : -1.0;
+  }
+  double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
+  std::copy(y, y + kRigidStates, rigid);
+  double effort = q[0], error = q[1];
+  NodeSums start = split_node(Eigen::Matrix2d::Identity());
+  for (int sub = 0; sub < substeps; ++sub) {
+    const NodeSums mid = split_node(w.half), end = split_node(w.full);
+    if (!start.ok || !mid.ok || !end.ok) return false;
+    const double ts = t + sub * hs;
+    double e[4];
+    rigid_rhs(rigid, start.force, start.moment, k[0]);
+    e[0] = error_rate(ts, rigid);
+    for (int s = 1; s < 4; ++s) {
+      const double c = s == 3 ? hs : hs / 2;
+      const NodeSums& node = s == 3 ? end : mid;
+      for (int j = 0; j < kRigidStates; ++j) stage[j] = rigid[j] + c * k[s - 1][j];
+      rigid_rhs(stage, node.force, node.moment, k[s]);
+      e[s] = error_rate(ts + c, stage);
+    }
+    for (int j = 0; j < kRigidStates; ++j) rigid[j] += hs / 6 * (k[0][j] + 2 * k[1][j] + 2 * k[2][j] + k[3][j]);
+    error += hs / 6 * (e[0] + 2 * e[1] + 2 * e[2] + e[3]);
+    effort += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
+    // The roll errors move to the end of this substep, whose node is the next one's start.
+    for (int i = 0; i < n_; ++i) {
+      const double e0 = w.e0[i], e1 = w.e1[i];
+      w.e0[i] = w.full(0, 0) * e0 + w.full(0, 1) * e1;
+      w.e1[i] = w.full(1, 0) * e0 + w.full(1, 1) * e1;
+    }
+    start = end;
+  }
+  std::copy(rigid, rigid + kRigidStates, y);
+  for (int i = 0; i < n_; ++i) {
+    y[kRigidStates + 2 * i] = commands_[i].roll + w.e0[i];
+    y[kRigidStates + 2 * i + 1] = w.e1[i];
+  }
+  q[0] = effort;
+  q[1] = error;
+  return true;
+}
+
+}  // namespace modopt

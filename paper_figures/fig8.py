@@ -24,15 +24,8 @@ def draw(table):
             counts = [max(c, 0.8) for c in plotting.numbers(mrows, "configurations_simulated")]
             left.plot(plotting.numbers(mrows, "n"), counts, markers.get(family, "x"), mfc="none",
                       color=plotting.color(method), label=f"{method} simulated, {family}s")
-    left.set_yscale("log")
-    left.set_xscale("log", base=2)
-    left.set_title("to check (lines) and simulated (markers)")
-    right.set_title("SubGroup: Σ 2^|G| grows linearly in n")
-    for ax in (left, right):
-        ax.set_xlabel("modules n")
-        ax.set_ylabel("configurations")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+    plotting.label(left, "modules n", "configurations", "to check (lines) and simulated (markers)", log="xy", legend=7)
+    plotting.label(right, "modules n", "configurations", "SubGroup: Σ 2^|G| grows linearly in n", legend=7)
     return fig
 
 

@@ -1,5 +1,6 @@
 """Fig. 9: accumulated effort e(t) along the trajectory of the configuration each method chose,
-one panel per form, with e_min and the gap to the exhaustive optimum in the legend."""
+one panel per form, with e_min and the gap to the exhaustive optimum in the legend and, inset,
+SubGroup's e(t) minus the optimum's."""
 import math
 
 import plotting
@@ -28,15 +29,29 @@ def draw(table):
             dashed = method not in ("exhaustive", "subgroup")
             ax.plot(plotting.numbers(mrows, "t_s"), plotting.numbers(mrows, "effort_ns"), "--" if dashed else "-",
                     lw=1 if dashed else 1.8, color=plotting.color(method), label=label)
+        # Inset: SubGroup's e(t) minus the exhaustive optimum's, where both flew the whole way.
+        ref = [r for r in rows if r["method"] == "exhaustive" and r["t_s"] != ""]
+        others = [m for m in table.distinct("method", rows) if m.startswith("subgroup")]
+        curves = {}
+        for method in others:
+            mrows = [r for r in rows if r["method"] == method and r["t_s"] != ""]
+            if ref and len(mrows) == len(ref):
+                curves[method] = (plotting.numbers(mrows, "t_s"),
+                                  [1000 * (plotting.number(a["effort_ns"]) - plotting.number(b["effort_ns"]))
+                                   for a, b in zip(mrows, ref)])
+        if curves:
+            inset = ax.inset_axes([0.58, 0.1, 0.39, 0.33])
+            for method, (t, diff) in curves.items():
+                inset.plot(t, diff, color=plotting.color(method), lw=1)
+            inset.set_title("e(t) − e_exhaustive(t) [mN s]", fontsize=6)
+            inset.tick_params(labelsize=6)
+            inset.grid(True, alpha=0.3)
         failed = [m for m in finals if finals[m] != finals[m]]
         if failed:
             ax.text(0.98, 0.04, "no configuration completed: " + ", ".join(failed), transform=ax.transAxes,
                     ha="right", fontsize=7, color="#b2182b")
-        ax.set_title(f"{plotting.short(instance)} (n = {rows[0]['n']}) along {rows[0]['trajectory']}")
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("accumulated effort ∫‖u‖dt [N s]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+        plotting.label(ax, "t [s]", "accumulated effort ∫‖u‖dt [N s]",
+                       f"{plotting.short(instance)} (n = {rows[0]['n']}) along {rows[0]['trajectory']}", legend=7)
     return fig
 
 

@@ -10,17 +10,12 @@ def draw(table):
     for ax, axis in zip((axes[0][0], axes[0][1], axes[1][0]), "xyz"):
         ax.plot(t, plotting.numbers(rows, f"ref_{axis}_m"), "--", color="k", lw=1, label=f"{axis}* reference")
         ax.plot(t, plotting.numbers(rows, f"{axis}_m"), color="#d62728", lw=1.4, label=f"{axis} flown")
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel(f"{axis} [m]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+        plotting.label(ax, "t [s]", f"{axis} [m]", legend=7)
     ax = axes[1][1]
     error_cm = [100 * sum((plotting.number(r[f"{a}_m"]) - plotting.number(r[f"ref_{a}_m"])) ** 2 for a in "xyz") ** 0.5
                 for r in rows]
     ax.plot(t, error_cm, color="#d62728", label="position error")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("position error [cm]", color="#d62728")
-    ax.grid(True, alpha=0.3)
+    plotting.label(ax, "t [s]", "position error [cm]", legend=0)
     twin = ax.twinx()
     twin.plot(t, plotting.numbers(rows, "attitude_error_deg"), color="#1f77b4", lw=1)
     twin.set_ylabel("attitude error [deg]", color="#1f77b4")

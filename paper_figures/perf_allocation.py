@@ -12,13 +12,8 @@ def draw(table):
         p99 = [min(plotting.number(r["p99_us"]) for r in rows if int(r["n"]) == n) for n in ns]
         ax.errorbar(ns, med, yerr=[[0] * len(ns), [p - m for p, m in zip(p99, med)]], marker="o", capsize=3,
                     color=plotting.color(backend), label=backend)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("modules n")
-    ax.set_ylabel("time per solve [µs] (median, bar to p99)")
-    ax.set_title("Force allocation (eq. 6) per solve")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    plotting.label(ax, "modules n", "time per solve [µs] (median, bar to p99)", "Force allocation (eq. 6) per solve",
+                   log="xy")
     return fig
 
 

@@ -7,7 +7,7 @@ def draw(table):
     instances = table.distinct("instance")
     methods = table.distinct("method")
     threads = table.distinct("threads")
-    fig, ax = plotting.plt.subplots(figsize=(max(6.4, 1.6 * len(instances) + 2), 4.6))
+    fig, ax = plotting.plt.subplots(figsize=(max(8, 1.6 * len(instances) + 4), 4.6))
     width = 0.8 / (len(methods) * len(threads))
     for i, instance in enumerate(instances):
         for j, method in enumerate(methods):
@@ -22,11 +22,8 @@ def draw(table):
                 ax.text(x, wall, rows[0]["configurations_simulated"], ha="center", va="bottom", fontsize=5, rotation=90)
     ax.set_xticks(range(len(instances)))
     ax.set_xticklabels([plotting.short(s) for s in instances])
-    ax.set_yscale("log")
-    ax.set_ylabel("wall time [s]")
-    ax.set_title("Search wall time by method (numbers: configurations simulated)")
-    ax.grid(True, axis="y", alpha=0.3)
-    ax.legend(fontsize=6, ncol=2)
+    plotting.label(ax, "", "wall time [s]", "Search wall time by method (numbers: configurations simulated)", log="y",
+                   legend=7, legend_outside=True)
     return fig
 
 

@@ -11,13 +11,8 @@ def draw(table):
         ns = sorted({int(r["n"]) for r in irows})
         cost = [min(plotting.number(r["wall_per_sim_s"]) for r in irows if int(r["n"]) == n) for n in ns]
         ax.plot(ns, cost, "o-", color=plotting.color(integrator), label=integrator)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("modules n")
-    ax.set_ylabel("wall time per simulated second [s]")
-    ax.set_title("Closed-loop simulation cost (200 Hz control)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    plotting.label(ax, "modules n", "wall time per simulated second [s]", "Closed-loop simulation cost (200 Hz control)",
+                   log="xy")
     return fig
 
 

@@ -74,6 +74,24 @@ def color(key):
     return COLORS.get(key)
 
 
+def label(ax, xlabel, ylabel, title=None, log=(), legend=8, legend_outside=False):
+    """Axis labels, optional title, log scales ("x", "y" in log), grid and legend (font size;
+    0 for none), optionally to the right of the axes."""
+    if "x" in log:
+        ax.set_xscale("log")
+    if "y" in log:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, which="major", alpha=0.3)
+    if legend and legend_outside:
+        ax.legend(fontsize=legend, bbox_to_anchor=(1.01, 1), loc="upper left")
+    elif legend:
+        ax.legend(fontsize=legend)
+
+
 def save(fig, prefix, dpi):
     fig.tight_layout()
     for ext in ("png", "pdf"):

@@ -1,34 +1,40 @@
 #!/usr/bin/env bash
 # Regenerates every study CSV and every figure (paper Figs. 3, 8-11 and the performance figures).
-#   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs]
+#   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot]
 #   --quick   minutes on 2 cores (shorter sequences, fewer forms and repeats); default: full
 #   --out     output folder (default figures-out/, ignored by git): DIR/csv/*.csv, DIR/*.png|pdf
 #   --docs    also write small PNGs into docs/figures/ (what the README shows)
+#   --replot  only redraw the figures and tables from the CSV already in DIR/csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mode=full out=figures-out docs=0
+mode=full out=figures-out docs=0 replot=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) mode=quick ;;
     --tiny) mode=tiny ;;
     --out) out="$2"; shift ;;
     --docs) docs=1 ;;
-    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs]" >&2; exit 2 ;;
+    --replot) replot=1 ;;
+    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot]" >&2; exit 2 ;;
   esac
   shift
 done
-bash scripts/setup.sh
-export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build -j "$(nproc)"
+if [ "$replot" = 0 ]; then
+  bash scripts/setup.sh
+  export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+  cmake --build build -j "$(nproc)"
+fi
 mkdir -p "$out/csv"
 bench=build/benchmarks
 python=/usr/bin/python3  # Debian's, with numpy and matplotlib (see DEPS.md)
 
 # study executable, suite, CSV name, figure script
 while read -r study suite name script; do
-  echo "== $name ($study, $mode)"
-  "$bench/$study" --suite "data/suites/$suite.json" --mode "$mode" --out "$out/csv/$name.csv"
+  if [ "$replot" = 0 ]; then
+    echo "== $name ($study, $mode)"
+    "$bench/$study" --suite "data/suites/$suite.json" --mode "$mode" --out "$out/csv/$name.csv"
+  fi
   "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "$out/$name"
   if [ "$docs" = 1 ]; then
     mkdir -p docs/figures
@@ -45,4 +51,5 @@ bench_allocation bench_allocation allocation perf_allocation
 bench_simulation bench_simulation simulation perf_simulation
 bench_search bench_search search perf_search
 STUDIES
-echo "figures in $out/, CSV in $out/csv/"
+"$python" paper_figures/tables.py "$out/csv" > "$out/tables.md"
+echo "figures in $out/, CSV in $out/csv/, README tables in $out/tables.md"

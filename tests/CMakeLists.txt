@@ -43,6 +43,7 @@ if(MODOPT_BUILD_BENCHMARKS)
     add_test(NAME study_${name}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny_study.sh $<TARGET_FILE:${study}> ${suites}/${suite}.json
               ${CMAKE_CURRENT_BINARY_DIR}/studies ${name} ${figures}/${script}.py "${header}")
+    set_tests_properties(study_${name} PROPERTIES FIXTURES_SETUP study_csv)
   endfunction()
   modopt_study_test(fig3 study_fig3 study_fig3 fig3
     "instance,n,cells,config,rank,singular,sigma1,sigma2,sigma3,sigma4,sigma5,sigma6,condition_number,rank_tol,lost_wrenches")
@@ -60,6 +61,10 @@ if(MODOPT_BUILD_BENCHMARKS)
     "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_ns,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
   modopt_study_test(search bench_search bench_search perf_search
     "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_ns,optimum_effort_ns,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
+
+  # The README tables come from the same CSVs.
+  add_test(NAME study_tables COMMAND /usr/bin/python3 ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)
+  set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
 
   # Bad suites are refused with a message naming the file and the problem.
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/malformed.json "{\"study\": \"bench_search\", \"full\": {")

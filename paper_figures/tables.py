@@ -1,0 +1,128 @@
+"""Markdown tables of the paper's claims next to modopt's numbers, and of the performance
+studies, from the CSV folder that scripts/figures.sh writes (used for the README)."""
+import argparse
+import os
+import statistics
+
+import plotting
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def fig3(t):
+    rows = []
+    for instance in t.distinct("instance"):
+        r = t.where(instance=instance)
+        singular = [x for x in r if x["singular"] == "1"]
+        paper = "4 singular of 8" if plotting.short(instance) == "corner-3" else "-"
+        rows.append([plotting.short(instance), paper, f"{len(singular)} singular of {len(r)}",
+                     "; ".join(sorted({x["lost_wrenches"] for x in singular}))])
+    return table(["form", "paper (Fig. 3)", "modopt", "what the singular ones lose"], rows)
+
+
+def fig8(t):
+    rows = []
+    for r in t.rows:
+        if r["method"] == "subgroup" and r["configurations_simulated"] == "" and int(r["n"]) in (4, 9, 10, 16, 36, 64, 100, 144, 256):
+            ex = next(x for x in t.where(instance=r["instance"], method="exhaustive") if x["configurations_simulated"] == "")
+            rows.append([r["family"], r["n"], ex["configurations_to_check"], r["configurations_to_check"]])
+    return table(["family", "n", "exhaustive 2^n", "SubGroup Σ 2^|G| (paper: O(n))"], rows)
+
+
+def fig9(t):
+    rows = []
+    for instance in t.distinct("instance"):
+        final = {m: t.where(instance=instance, method=m)[0] for m in t.distinct("method", t.where(instance=instance))}
+        best = final.get("exhaustive") or final.get("exhaustive-bound")
+        sg = final.get("subgroup")
+        if not best or not sg:
+            continue
+        e_best = plotting.number(best["final_effort_ns"])
+        if sg["best_config"]:
+            e_sg = plotting.number(sg["final_effort_ns"])
+            gap = f"{100 * (e_sg - e_best) / e_best:.3f} %"
+            sg_text = f"{sg['best_config']}, {e_sg:.5f}"
+        else:
+            gap, sg_text = "none found", "no setting completes"
+        rows.append([plotting.short(instance), f"{best['best_config']}, {e_best:.5f}", best["configurations_simulated"],
+                     sg_text, sg["configurations_simulated"], gap])
+    return table(["form", "exhaustive k_min, e_min [N s]", "simulated", "SubGroup k, e [N s]", "simulated",
+                  "gap (paper: near-optimal)"], rows)
+
+
+def flights(tables):
+    rows = []
+    for name, t in tables:
+        r = t.rows[0]
+        rows.append([name, plotting.short(r["instance"]), r["trajectory"], r["outcome"],
+                     f"{100 * float(r['rms_position_error_m']):.2f} cm", f"{float(r['max_attitude_error_deg']):.3g}°"])
+    return table(["figure", "form", "trajectory", "outcome", "RMS position error", "max attitude error (paper: very small)"], rows)
+
+
+def allocation(t):
+    ns = sorted({int(r["n"]) for r in t.rows})
+    backends = t.distinct("backend")
+    median = {(b, n): statistics.median(plotting.numbers(t.where(backend=b, n=str(n)), "median_us")) for b in backends for n in ns}
+    rows = []
+    for n in ns:
+        active = t.where(n=str(n))[0]["active_share"]
+        cells = [f"{median[(b, n)]:.3g}" for b in backends]
+        ratio_floor = median[("active-set", n)] / median[("min-norm", n)]
+        ratio_ipopt = median[("ipopt", n)] / median[("active-set", n)]
+        diff = max(plotting.numbers(t.where(backend="active-set", n=str(n)), "max_diff_vs_ipopt"))
+        rows.append([n, f"{100 * float(active):.0f} %"] + cells + [f"{ratio_floor:.2f}", f"{ratio_ipopt:.0f}", f"{diff:.1e}"])
+    return table(["n", "bounds active"] + [f"{b} [µs]" for b in backends] +
+                 ["active-set / floor", "ipopt / active-set", "max ΔF vs ipopt"], rows)
+
+
+def simulation(t):
+    rows_in = [r for r in t.rows if r["run"] == "scaling"]
+    integrators = t.distinct("integrator", rows_in)
+    rows = []
+    for n in sorted({int(r["n"]) for r in rows_in}):
+        cells = []
+        for i in integrators:
+            rr = [r for r in rows_in if r["integrator"] == i and int(r["n"]) == n]
+            cells.append(f"{1000 * min(plotting.numbers(rr, 'wall_per_sim_s')):.3g}" if rr else "")
+        split = [r for r in rows_in if r["integrator"] == "split" and int(r["n"]) == n]
+        share = f"{100 * statistics.median(plotting.numbers(split, 'allocation_share')):.0f} %" if split else ""
+        rows.append([n, rows_in[[int(r["n"]) for r in rows_in].index(n)]["trajectory"]] + cells + [share])
+    out = table(["n", "trajectory"] + [f"{i} [ms per s]" for i in integrators] + ["allocation share (split)"], rows)
+    cone = [r for r in t.rows if r["run"] == "box-vs-cone"]
+    crow = []
+    for instance in t.distinct("instance", cone):
+        for r in [x for x in cone if x["instance"] == instance and x["repeat"] == "0"]:
+            crow.append([plotting.short(instance), r["trajectory"], r["allocator"], r["outcome"], r["effort_ns"],
+                         f"{100 * float(r['rms_position_error_m']):.3f} cm", f"{1000 * float(r['wall_s']):.3g}"])
+    return out + "\n" + table(["form", "trajectory", "allocator", "outcome", "effort [N s]", "RMS error", "wall [ms]"], crow)
+
+
+def search(t):
+    rows = []
+    for r in t.rows:
+        rows.append([plotting.short(r["instance"]), r["method"], r["threads"], r["best_config"] or "none",
+                     r["best_effort_ns"], r["gap_percent"], r["configurations_simulated"], r["control_steps"],
+                     f"{float(r['wall_s']):.3g}"])
+    return table(["form", "method", "threads", "k", "e [N s]", "gap %", "simulated", "control steps", "wall [s]"], rows)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("csv_dir", help="folder with fig3.csv ... search.csv")
+    args = parser.parse_args()
+    load = lambda name: plotting.Table(os.path.join(args.csv_dir, name + ".csv"))  # noqa: E731
+    print("### Fig. 3\n\n" + fig3(load("fig3")))
+    print("### Fig. 8\n\n" + fig8(load("fig8")))
+    print("### Fig. 9\n\n" + fig9(load("fig9")))
+    print("### Figs. 10-11\n\n" + flights([("Fig. 10", load("fig10")), ("Fig. 11", load("fig11"))]))
+    print("### Allocation per solve (median)\n\n" + allocation(load("allocation")))
+    print("### Simulation cost\n\n" + simulation(load("simulation")))
+    print("### Search\n\n" + search(load("search")))
+
+
+if __name__ == "__main__":
+    main()

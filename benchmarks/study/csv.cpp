@@ -38,7 +38,6 @@ void CsvWriter::row(const std::vector<std::string>& cells) {
   for (std::size_t i = 0; i < cells.size(); ++i) out_ << (i ? "," : "") << quoted(cells[i]);
   out_ << '\n' << std::flush;
   if (!out_) throw std::runtime_error(path_ + ": write failed");
-  ++rows_;
 }
 
 std::string cell(double x) {

@@ -6,7 +6,6 @@
 #include "suite.hpp"
 
 #include <fstream>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -17,13 +16,11 @@ class CsvWriter {
   CsvWriter(const std::string& path, const Suite& suite, std::vector<std::string> columns);
   // One cell per column, in column order; throws std::logic_error on a count mismatch.
   void row(const std::vector<std::string>& cells);
-  long rows_written() const { return rows_; }
 
  private:
   std::string path_;
   std::ofstream out_;
   std::vector<std::string> columns_;
-  long rows_ = 0;
 };
 
 // Cells: numbers with 9 significant digits ("inf", "nan" kept as such), empty for "not measured".

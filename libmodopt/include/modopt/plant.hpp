@@ -22,7 +22,7 @@ constexpr int kRigidStates = 13;
 struct ModuleCommand {
   double fy = 0, fz = 0;  // allocated force in M_i, N
   double roll = 0;        // φ_i*, rad
-  double sin_roll = 0, cos_roll = 1;  // of roll (used by the split scheme); module_command keeps them so
+  double sin_roll = 0, cos_roll = 1;  // sin and cos of roll for the split scheme (module_command sets all)
 };
 
 // The command for an allocated force: φ* = desired_roll(fy, fz), and its sine and cosine from

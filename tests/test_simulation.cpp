@@ -55,7 +55,7 @@ BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
   simulation::PlantOde ode(plant);
   const double g = kParams.gravity_m_s2, spin = 0.7, t_end = 1.3;
   for (double fz : {0.0, 0.5 * kParams.fz_max_n()}) {
-    for (auto& c : plant.commands()) c = {0.0, fz, 0.0};
+    for (auto& c : plant.commands()) c = ModuleCommand::with_roll(0.0, fz, 0.0);
     for (const char* name : {"rk4", "cvode", "cvode-bdf", "cvode-klu"}) {
       std::vector<double> y(plant.state_size(), 0.0), q(2, 0.0);
       RigidBodyState x0{{1, 2, 3}, {0.5, -0.2, 1.0}, Eigen::Matrix3d::Identity(), {0, 0, spin}};
@@ -83,7 +83,10 @@ BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences) {
   Plant plant(s, Config{1, 0, 1}, RollGains{}, nullptr);
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (auto& c : plant.commands()) c = {u(rng), 0.4 + u(rng), u(rng)};
+  for (auto& c : plant.commands()) {
+    const double fy = u(rng), fz = 0.4 + u(rng), roll = u(rng);  // in this order (argument order is unspecified)
+    c = ModuleCommand::with_roll(fy, fz, roll);
+  }
   std::vector<double> y(plant.state_size());
   for (auto& v : y) v = u(rng);
   y[6] = 1.0;  // near-unit quaternion

@@ -1,5 +1,7 @@
 #include "modopt/plant.hpp"
 
+#include "roll_trig.hpp"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
@@ -16,12 +18,37 @@ int roll_index(int i) { return kRigidStates + 2 * i; }
 Eigen::Vector3d thrust_direction(std::uint8_t k, double s, double c) {
   return k ? Eigen::Vector3d(s, 0, c) : Eigen::Vector3d(0, -s, c);
 }
-Eigen::Vector3d thrust_direction_derivative(std::uint8_t k, double roll) {
-  const double s = std::sin(roll), c = std::cos(roll);
+Eigen::Vector3d thrust_direction_derivative(std::uint8_t k, double s, double c) {
   return k ? Eigen::Vector3d(c, 0, -s) : Eigen::Vector3d(0, -c, -s);
 }
 
 }  // namespace
+
+ModuleCommand ModuleCommand::for_force(double fy, double fz, double roll_limit_rad) {
+  ModuleCommand c;
+  c.fy_ = fy;
+  c.fz_ = fz;
+  c.roll_ = desired_roll(fy, fz, roll_limit_rad);
+  const double norm = std::sqrt(fy * fy + fz * fz);
+  if (norm > 0 && std::abs(c.roll_) < roll_limit_rad) {
+    c.sin_roll_ = -fy / norm;
+    c.cos_roll_ = fz / norm;
+  } else {
+    c.sin_roll_ = std::sin(c.roll_);
+    c.cos_roll_ = std::cos(c.roll_);
+  }
+  return c;
+}
+
+ModuleCommand ModuleCommand::with_roll(double fy, double fz, double roll) {
+  ModuleCommand c;
+  c.fy_ = fy;
+  c.fz_ = fz;
+  c.roll_ = roll;
+  c.sin_roll_ = std::sin(roll);
+  c.cos_roll_ = std::cos(roll);
+  return c;
+}
 
 RigidBodyState rigid_state(const double* y) {
   RigidBodyState x;
@@ -55,13 +82,14 @@ void Plant::set_config(const Config& k) {
 MixResult Plant::mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const {
   const ModuleParams& p = s_.params();
   const ModuleCommand& c = commands_[i];
-  return mix_rotors(-c.fy * sin_roll + c.fz * cos_roll,  // thrust_along_roll
-                    roll_moment(p, gains_, c.roll, roll, roll_rate), p);
+  return mix_rotors(-c.fy() * sin_roll + c.fz() * cos_roll,  // thrust_along_roll
+                    roll_moment(p, gains_, c.roll(), roll, roll_rate), p);
 }
 
 Plant::ModuleForce Plant::module_force(int i, double roll, double roll_rate) const {
   const ModuleParams& p = s_.params();
-  const double sn = std::sin(roll), cs = std::cos(roll);
+  double sn, cs;
+  detail::roll_sincos(commands_[i], roll, sn, cs);
   const MixResult m = mix(i, roll, roll_rate, sn, cs);
   return {m.thrust() * thrust_direction(k_[i], sn, cs), m.roll_moment(p.rotor_offset_m) / p.roll_inertia_kg_m2,
           m.applied.squaredNorm()};
@@ -107,8 +135,16 @@ void Plant::rhs_and_quadratures(double t, const double* y, double* ydot, double*
   if (ydot) rigid_rhs(y, f, m, ydot);
   if (qdot) {
     qdot[0] = std::sqrt(u2);
-    qdot[1] = reference_ ? (Eigen::Map<const Eigen::Vector3d>(y + kP) - reference_->position(t)).squaredNorm() : 0.0;
+    qdot[1] = error_rate(reference_position(t), y);
   }
+}
+
+Eigen::Vector3d Plant::reference_position(double t) const {
+  return reference_ ? reference_->position(t) : Eigen::Vector3d::Zero();
+}
+
+double Plant::error_rate(const Eigen::Vector3d& reference, const double* rigid) const {
+  return reference_ ? (Eigen::Map<const Eigen::Vector3d>(rigid + kP) - reference).squaredNorm() : 0.0;
 }
 
 void Plant::rhs(double t, const double* y, double* ydot) const { rhs_and_quadratures(t, y, ydot, nullptr); }
@@ -119,7 +155,9 @@ int Plant::saturated_rotors(const double* y) const {
   int count = 0;
   for (int i = 0; i < n_; ++i) {
     const double roll = y[roll_index(i)];
-    count += mix(i, roll, y[roll_index(i) + 1], std::sin(roll), std::cos(roll)).saturated;
+    double sn, cs;
+    detail::roll_sincos(commands_[i], roll, sn, cs);
+    count += mix(i, roll, y[roll_index(i) + 1], sn, cs).saturated;
   }
   return count;
 }
@@ -166,11 +204,12 @@ void Plant::jacobian_values(double, const double* y, double* values) const {
   for (int i = 0; i < n_; ++i) {
     const ModuleCommand& c = commands_[i];
     const double roll = y[roll_index(i)], rate = y[roll_index(i) + 1];
-    const MixResult mixed = mix(i, roll, rate, std::sin(roll), std::cos(roll));
-    const double dthrust_cmd = -c.fy * std::cos(roll) - c.fz * std::sin(roll);
+    double sn, cs;
+    detail::roll_sincos(c, roll, sn, cs);
+    const MixResult mixed = mix(i, roll, rate, sn, cs);
+    const double dthrust_cmd = -c.fy() * cs - c.fz() * sn;
     const double dmoment[2] = {-ix * gains_.kp, -ix * gains_.kd};  // ∂M_x/∂φ, ∂M_x/∂φ̇
-    const Eigen::Vector3d dir = thrust_direction(k_[i], std::sin(roll), std::cos(roll)),
-                          ddir = thrust_direction_derivative(k_[i], roll);
+    const Eigen::Vector3d dir = thrust_direction(k_[i], sn, cs), ddir = thrust_direction_derivative(k_[i], sn, cs);
     for (int v = 0; v < 2; ++v) {
       double dthrust = 0, dmx = 0;
       for (int j = 0; j < 4; ++j) {

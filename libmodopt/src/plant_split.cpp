@@ -1,19 +1,13 @@
 // The split scheme of Plant::advance_split (see plant.hpp): exact roll loops, RK4 rigid body.
 #include "modopt/plant.hpp"
 
+#include "roll_trig.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace modopt {
 namespace {
-
-constexpr int kP = 0;
-constexpr double kMaxRollError = 0.25;  // rad; beyond it the Taylor sin/cos below is not used
-// Taylor coefficients of sin (e³ … e¹³) and cos (e² … e¹⁴): for |e| ≤ 0.25 the remainders are
-// below 1e-21, so the series is as exact as std::sin and std::cos.
-constexpr double kSin[6] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800};
-constexpr double kCos[7] = {-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
-                            -1.0 / 87178291200};
 
 // exp(A τ) of the roll-error dynamics ė = A e, A = [[0, 1], [−kp, −kd]], by scaling and squaring
 // of the Taylor series (exact to rounding for any gains).
@@ -31,23 +25,6 @@ Eigen::Matrix2d roll_propagator(const RollGains& g, double tau) {
 
 }  // namespace
 
-ModuleCommand module_command(double fy, double fz, double roll_limit_rad) {
-  ModuleCommand c{fy, fz, desired_roll(fy, fz, roll_limit_rad)};
-  const double norm = std::sqrt(fy * fy + fz * fz);
-  if (norm > 0 && std::abs(c.roll) < roll_limit_rad) {
-    c.sin_roll = -fy / norm;
-    c.cos_roll = fz / norm;
-  } else {
-    c.sin_roll = std::sin(c.roll);
-    c.cos_roll = std::cos(c.roll);
-  }
-  return c;
-}
-
-double Plant::error_rate(double t, const double* rigid) const {
-  return reference_ ? (Eigen::Map<const Eigen::Vector3d>(rigid + kP) - reference_->position(t)).squaredNorm() : 0.0;
-}
-
 Plant::NodeSums Plant::split_node(const Eigen::Matrix2d& propagator) const {
   const ModuleParams& p = s_.params();
   const double rotor_max = p.rotor_force_max_n, ix_over_d4 = p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m);
@@ -57,12 +34,8 @@ Plant::NodeSums Plant::split_node(const Eigen::Matrix2d& propagator) const {
   bool ok = true;
   for (int i = 0; i < n_; ++i) {
     const double e = p00 * w.e0[i] + p01 * w.e1[i], rate = p10 * w.e0[i] + p11 * w.e1[i];
-    ok &= std::abs(e) <= kMaxRollError;
-    // sin, cos of φ = φ* + e from those of φ* and the Taylor series of the small error e.
-    const double e2 = e * e;
-    const double se = e * (1 + e2 * (kSin[0] + e2 * (kSin[1] + e2 * (kSin[2] + e2 * (kSin[3] + e2 * (kSin[4] + e2 * kSin[5]))))));
-    const double ce = 1 + e2 * (kCos[0] + e2 * (kCos[1] + e2 * (kCos[2] + e2 * (kCos[3] + e2 * (kCos[4] + e2 * (kCos[5] + e2 * kCos[6]))))));
-    const double sn = w.sin_ref[i] * ce + w.cos_ref[i] * se, cs = w.cos_ref[i] * ce - w.sin_ref[i] * se;
+    double sn, cs;
+    ok &= detail::sincos_about(w.sin_ref[i], w.cos_ref[i], e, sn, cs);
     // Mixer of eq. (7) while unsaturated: rotor forces F/4 ± M/(4d), so Σ f² = F²/4 + 4 (M/4d)².
     const double thrust = -w.fy[i] * sn + w.fz[i] * cs;
     const double spread = std::abs(ix_over_d4 * (gains_.kp * e + gains_.kd * rate));  // |M| / 4d
@@ -87,12 +60,12 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
   for (auto* v : {&w.e0, &w.e1, &w.sin_ref, &w.cos_ref, &w.fy, &w.fz, &w.px, &w.py, &w.kx, &w.ky}) v->resize(n_);
   for (int i = 0; i < n_; ++i) {
     const ModuleCommand& c = commands_[i];
-    w.e0[i] = y[kRigidStates + 2 * i] - c.roll;
+    w.e0[i] = y[kRigidStates + 2 * i] - c.roll();
     w.e1[i] = y[kRigidStates + 2 * i + 1];
-    w.sin_ref[i] = c.sin_roll;
-    w.cos_ref[i] = c.cos_roll;
-    w.fy[i] = c.fy;
-    w.fz[i] = c.fz;
+    w.sin_ref[i] = c.sin_roll();
+    w.cos_ref[i] = c.cos_roll();
+    w.fy[i] = c.fy();
+    w.fz[i] = c.fz();
     w.px[i] = s_.positions()[i].x();
     w.py[i] = s_.positions()[i].y();
     w.kx[i] = k_[i] ? 1.0 : 0.0;  // thrust direction in S: k = 1 (sin φ, 0, cos φ), k = 0 (0, −sin φ, cos φ)
@@ -101,20 +74,23 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
   double effort = q[0], error = q[1];
+  // Module sums and reference positions at the nodes; a substep's end is the next one's start.
   NodeSums start = split_node(Eigen::Matrix2d::Identity());
+  Eigen::Vector3d ref_start = reference_position(t);
   for (int sub = 0; sub < substeps; ++sub) {
     const NodeSums mid = split_node(w.half), end = split_node(w.full);
     if (!start.ok || !mid.ok || !end.ok) return false;
     const double ts = t + sub * hs;
+    const Eigen::Vector3d ref_mid = reference_position(ts + hs / 2), ref_end = reference_position(ts + hs);
     double e[4];
     rigid_rhs(rigid, start.force, start.moment, k[0]);
-    e[0] = error_rate(ts, rigid);
+    e[0] = error_rate(ref_start, rigid);
     for (int s = 1; s < 4; ++s) {
       const double c = s == 3 ? hs : hs / 2;
       const NodeSums& node = s == 3 ? end : mid;
       for (int j = 0; j < kRigidStates; ++j) stage[j] = rigid[j] + c * k[s - 1][j];
       rigid_rhs(stage, node.force, node.moment, k[s]);
-      e[s] = error_rate(ts + c, stage);
+      e[s] = error_rate(s == 3 ? ref_end : ref_mid, stage);
     }
     for (int j = 0; j < kRigidStates; ++j) rigid[j] += hs / 6 * (k[0][j] + 2 * k[1][j] + 2 * k[2][j] + k[3][j]);
     error += hs / 6 * (e[0] + 2 * e[1] + 2 * e[2] + e[3]);
@@ -126,10 +102,11 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
       w.e1[i] = w.full(1, 0) * e0 + w.full(1, 1) * e1;
     }
     start = end;
+    ref_start = ref_end;
   }
   std::copy(rigid, rigid + kRigidStates, y);
   for (int i = 0; i < n_; ++i) {
-    y[kRigidStates + 2 * i] = commands_[i].roll + w.e0[i];
+    y[kRigidStates + 2 * i] = commands_[i].roll() + w.e0[i];
     y[kRigidStates + 2 * i + 1] = w.e1[i];
   }
   q[0] = effort;

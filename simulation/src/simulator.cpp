@@ -133,8 +133,8 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
                         std::to_string(t) + " s: " + w.alloc.message);
     for (int i = 0; i < n; ++i) {
       ModuleCommand& c = w.plant.commands()[i];
-      c = module_command(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
-      if (j == 0) w.y[kRigidStates + 2 * i] = c.roll;  // start trimmed: the roll loop is already settled
+      c = ModuleCommand::for_force(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
+      if (j == 0) w.y[kRigidStates + 2 * i] = c.roll();  // start trimmed: the roll loop is already settled
     }
     r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
     if (observer) {
@@ -148,7 +148,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       for (int i = 0; i < n; ++i) {
         const ModuleCommand& c = w.plant.commands()[i];
         sample.roll[i] = w.y[kRigidStates + 2 * i];
-        sample.thrust[i] = thrust_along_roll(c.fy, c.fz, sample.roll[i]);
+        sample.thrust[i] = thrust_along_roll(c.fy(), c.fz(), sample.roll[i]);
       }
       observer->on_sample(sample);
     }

@@ -19,15 +19,25 @@ namespace modopt {
 
 constexpr int kRigidStates = 13;
 
-struct ModuleCommand {
-  double fy = 0, fz = 0;  // allocated force in M_i, N
-  double roll = 0;        // φ_i*, rad
-  double sin_roll = 0, cos_roll = 1;  // sin and cos of roll for the split scheme (module_command sets all)
-};
+// A module's held command: the allocated force in M_i (N) and the roll set point φ_i* (rad),
+// with the sine and cosine of φ_i* that the plant evaluates rolls about. Only the two factories
+// build one, so the sine and cosine always belong to the set point.
+class ModuleCommand {
+ public:
+  ModuleCommand() = default;  // no force, zero roll
+  // φ* = desired_roll(fy, fz); its sine and cosine from (−Fy, Fz)/‖F‖ unless φ* is clamped.
+  static ModuleCommand for_force(double fy, double fz, double roll_limit_rad);
+  // Any set point, independent of the force (open-loop use, tests).
+  static ModuleCommand with_roll(double fy, double fz, double roll);
+  double fy() const { return fy_; }
+  double fz() const { return fz_; }
+  double roll() const { return roll_; }
+  double sin_roll() const { return sin_roll_; }
+  double cos_roll() const { return cos_roll_; }
 
-// The command for an allocated force: φ* = desired_roll(fy, fz), and its sine and cosine from
-// (−Fy, Fz)/‖F‖ without trigonometry unless φ* is clamped at the roll limit.
-ModuleCommand module_command(double fy, double fz, double roll_limit_rad);
+ private:
+  double fy_ = 0, fz_ = 0, roll_ = 0, sin_roll_ = 0, cos_roll_ = 1;
+};
 
 class Plant {
  public:
@@ -77,7 +87,9 @@ class Plant {
   };
   // Split scheme (plant_split.cpp): the sums with every roll error at propagator · e_start.
   NodeSums split_node(const Eigen::Matrix2d& propagator) const;
-  double error_rate(double t, const double* rigid) const;  // ‖p − p*‖²
+  Eigen::Vector3d reference_position(double t) const;  // p*(t); zero without a reference
+  // ‖p − p*‖² of the rigid state for p* = reference; zero without a reference.
+  double error_rate(const Eigen::Vector3d& reference, const double* rigid) const;
 
   const Structure& s_;
   Config k_;

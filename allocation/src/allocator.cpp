@@ -49,9 +49,7 @@ const char* default_allocator() { return "active-set"; }
 void check_allocator_name(const std::string& name) {
   const auto names = allocator_names();
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + join_names(names) + ")");
 }
 
 std::unique_ptr<Allocator> make_allocator(const std::string& name, const ForceLimits& limits,

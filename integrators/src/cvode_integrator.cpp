@@ -69,9 +69,7 @@ class CvodeIntegrator final : public Integrator {
 
   void reset(double t0, const double* y0, const double* q0) override {
     // CVodeReInit zeroes CVODE's counters; keep the totals across control updates.
-    const Stats now = current_stats();
-    total_.steps += now.steps, total_.rhs_evals += now.rhs_evals, total_.jacobian_evals += now.jacobian_evals;
-    total_.error_test_failures += now.error_test_failures, total_.convergence_failures += now.convergence_failures;
+    total_ += current_stats();
     std::copy(y0, y0 + n_, N_VGetArrayPointer(y_));
     std::copy(q0, q0 + nq_, N_VGetArrayPointer(q_));
     check(CVodeReInit(mem_, t0, y_), "CVodeReInit");
@@ -99,9 +97,7 @@ class CvodeIntegrator final : public Integrator {
 
   Stats stats() const override {
     Stats s = current_stats();
-    s.steps += total_.steps, s.rhs_evals += total_.rhs_evals, s.jacobian_evals += total_.jacobian_evals;
-    s.error_test_failures += total_.error_test_failures, s.convergence_failures += total_.convergence_failures;
-    return s;
+    return s += total_;
   }
 
  private:

@@ -5,6 +5,12 @@
 
 namespace modopt {
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 void require_positive(double value, const std::string& name) {
   if (!std::isfinite(value) || value <= 0.0)
     throw std::invalid_argument(name + " must be a finite positive number (got " +

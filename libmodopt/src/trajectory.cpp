@@ -248,9 +248,7 @@ std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
     }
     return build(t);
   }
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  fail("unknown trajectory '" + source + "' (known: " + known + ", or a JSON file)");
+  fail("unknown trajectory '" + source + "' (known: " + join_names(names) + ", or a JSON file)");
 }
 
 }  // namespace modopt

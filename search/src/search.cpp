@@ -227,11 +227,8 @@ std::vector<std::string> method_names() {
 
 void Options::validate() const {
   const auto names = method_names();
-  if (std::find(names.begin(), names.end(), method) == names.end()) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown search method '" + method + "' (known: " + known + ")");
-  }
+  if (std::find(names.begin(), names.end(), method) == names.end())
+    throw std::invalid_argument("unknown search method '" + method + "' (known: " + join_names(names) + ")");
   if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be between 1 and 1024");
   if (!(rank_tol > 0 && rank_tol < 1)) throw std::invalid_argument("rank tolerance must lie in (0, 1)");
 }

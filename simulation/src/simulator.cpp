@@ -99,11 +99,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     r.time_reached_s = t;
     r.effort = w.q[0];
     r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
-    const integrators::Stats after = w.integrator->stats();
-    r.integrator_stats = {after.steps - stats_before.steps, after.rhs_evals - stats_before.rhs_evals,
-                          after.jacobian_evals - stats_before.jacobian_evals,
-                          after.error_test_failures - stats_before.error_test_failures,
-                          after.convergence_failures - stats_before.convergence_failures};
+    r.integrator_stats = w.integrator->stats().since(stats_before);
     r.wall_time_s = seconds_since(start);
     w.control_steps_total += r.control_steps;
     return r;

@@ -3,6 +3,7 @@
 // All values are SI; every field is overridable and checked by validate().
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace modopt {
 
@@ -35,5 +36,7 @@ struct ControllerGains {
 
 // Throws std::invalid_argument("<name> must be ...") unless value is finite and > 0.
 void require_positive(double value, const std::string& name);
+// "a, b, c": the known names that an "unknown ..." error lists.
+std::string join_names(const std::vector<std::string>& names);
 
 }  // namespace modopt

@@ -61,6 +61,16 @@ struct Stats {
   long jacobian_evals = 0;
   long error_test_failures = 0;
   long convergence_failures = 0;
+  Stats& operator+=(const Stats& o) {
+    steps += o.steps, rhs_evals += o.rhs_evals, jacobian_evals += o.jacobian_evals;
+    error_test_failures += o.error_test_failures, convergence_failures += o.convergence_failures;
+    return *this;
+  }
+  // The counts since `earlier` (stats are cumulative totals).
+  Stats since(const Stats& earlier) const {
+    return {steps - earlier.steps, rhs_evals - earlier.rhs_evals, jacobian_evals - earlier.jacobian_evals,
+            error_test_failures - earlier.error_test_failures, convergence_failures - earlier.convergence_failures};
+  }
 };
 
 class Integrator {

@@ -101,10 +101,10 @@ void run(const study::StudyContext& ctx) {
   const auto instances = suite.strings("instances");
   auto backends = suite.strings("backends");
   backends.push_back("min-norm");
-  const int steps = suite.integer("steps"), repeats = suite.integer("repeats");
+  const int steps = suite.count("steps"), repeats = suite.count("repeats");
   const double rate_hz = suite.number("rate_hz");
-  if (steps < 1 || repeats < 1 || !(rate_hz > 0)) throw std::invalid_argument(suite.path + ": steps, repeats and rate_hz must be positive");
-  std::mt19937 rng(static_cast<unsigned>(suite.integer("seed")));
+  if (!(rate_hz > 0)) throw std::invalid_argument(suite.path + ": rate_hz must be positive");
+  std::mt19937 rng(static_cast<unsigned>(suite.count("seed")));
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "config", "backend", "repeat", "solves", "active_share", "infeasible", "failed",
                         "median_us", "p99_us", "mean_us", "mean_iterations", "max_diff_vs_ipopt"});

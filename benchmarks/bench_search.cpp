@@ -20,42 +20,35 @@ bool exact(const std::string& method) { return method == "exhaustive" || method 
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const auto& runs = suite.at("runs");
-  if (!runs.is_array() || runs.empty()) throw std::invalid_argument(suite.path + ": \"runs\" must be a non-empty list");
-  const int repeats = suite.integer("repeats");
-  if (repeats < 1) throw std::invalid_argument(suite.path + ": repeats must be positive");
+  const auto runs = study::runs_of(suite);
+  const int repeats = suite.count("repeats");
+  long total = 0, done = 0;  // also checks every run before the CSV is created
+  for (const auto& r : runs)
+    total += static_cast<long>(r.forms.size() * study::strings_in(r.entry, "methods", r.where).size() *
+                               study::counts_in(r.entry, "threads", r.where).size()) * repeats;
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "trajectory", "method", "threads", "repeat", "best_config",
                         "best_effort_ns", "optimum_effort_ns", "gap_percent", "configurations_total",
                         "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "wall_s"});
-  long total = 0, done = 0;
   for (const auto& r : runs) {
-    const std::string where = suite.path + " (a run)";
-    total += static_cast<long>(study::strings_in(r, "forms", where).size() * study::strings_in(r, "methods", where).size() *
-                               r.value("threads", nlohmann::json::array()).size()) * repeats;
-  }
-  for (const auto& r : runs) {
-    const std::string where = suite.path + " (a run)";
-    const std::string name = study::string_in(r, "name", where), traj_name = study::string_in(r, "trajectory", where);
-    const auto methods = study::strings_in(r, "methods", where);
-    if (!r.contains("threads") || !r["threads"].is_array() || r["threads"].empty())
-      throw std::invalid_argument(where + ": \"threads\" must be a non-empty list of counts");
-    const auto trajectory = load_trajectory(suite.resolve(traj_name));
-    for (const auto& form : study::strings_in(r, "forms", where)) {
+    const auto methods = study::strings_in(r.entry, "methods", r.where);
+    const auto thread_counts = study::counts_in(r.entry, "threads", r.where);
+    const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
+    for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);
       const auto evaluator = search::make_simulate_evaluator(s, *trajectory, simulation::Options{});
       double optimum = NAN;
       for (const auto& method : methods)
-        for (const auto& threads : r["threads"])
+        for (int threads : thread_counts)
           for (int rep = 0; rep < repeats; ++rep) {
             search::Options o;
             o.method = method;
-            o.threads = threads.get<int>();
+            o.threads = threads;
             const search::Result res = search::run_search(s, *evaluator, o);
             const bool found = !res.best_config.empty();
             if (found && exact(method)) optimum = res.best_effort;
             const double gap = found ? 100 * (res.best_effort - optimum) / optimum : NAN;
-            csv.row({name, form, study::cell(s.size()), traj_name, method, study::cell(o.threads), study::cell(rep),
+            csv.row({r.name, form, study::cell(s.size()), r.trajectory, method, study::cell(threads), study::cell(rep),
                      res.best_config, found ? study::cell(res.best_effort) : "", study::cell(optimum),
                      std::isnan(gap) ? "" : study::cell(gap), res.configurations_total,
                      study::cell(res.configurations_simulated), study::cell(res.pruned_singular),

@@ -14,48 +14,27 @@ namespace {
 
 using namespace modopt;
 
-struct RunSpec {
-  std::string name, trajectory;
-  std::vector<std::string> forms, integrators, allocators;
-};
-
-std::vector<RunSpec> run_specs(const study::Suite& suite) {
-  std::vector<RunSpec> out;
-  const auto& runs = suite.at("runs");
-  if (!runs.is_array() || runs.empty()) throw std::invalid_argument(suite.path + ": \"runs\" must be a non-empty list");
-  for (const auto& r : runs) {
-    const std::string where = suite.path + " (a run)";
-    RunSpec spec;
-    spec.name = study::string_in(r, "name", where);
-    spec.trajectory = study::string_in(r, "trajectory", where);
-    spec.forms = study::strings_in(r, "forms", where);
-    spec.integrators = study::strings_in(r, "integrators", where);
-    spec.allocators = study::strings_in(r, "allocators", where);
-    out.push_back(spec);
-  }
-  return out;
-}
-
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const auto specs = run_specs(suite);
-  const int repeats = suite.integer("repeats");
+  const auto runs = study::runs_of(suite);
+  const int repeats = suite.count("repeats");
   const double rate_hz = suite.number("rate_hz");
-  if (repeats < 1) throw std::invalid_argument(suite.path + ": repeats must be positive");
+  long total = 0, done = 0;  // also checks every run before the CSV is created
+  for (const auto& r : runs)
+    total += static_cast<long>(r.forms.size() * study::strings_in(r.entry, "integrators", r.where).size() *
+                               study::strings_in(r.entry, "allocators", r.where).size()) * repeats;
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "config", "trajectory", "integrator", "allocator", "repeat", "outcome",
                         "sim_time_s", "wall_s", "wall_per_sim_s", "allocation_share", "integrator_share",
                         "control_steps", "rhs_evals", "jacobian_evals", "effort_ns", "rms_position_error_m",
                         "max_position_error_m", "max_attitude_error_deg", "saturated_rotor_updates"});
-  long total = 0, done = 0;
-  for (const auto& r : specs) total += static_cast<long>(r.forms.size() * r.integrators.size() * r.allocators.size()) * repeats;
-  for (const auto& r : specs) {
+  for (const auto& r : runs) {
     const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
     for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);
       const Config k = study::reference_config(s);
-      for (const auto& integrator : r.integrators)
-        for (const auto& allocator : r.allocators) {
+      for (const auto& integrator : study::strings_in(r.entry, "integrators", r.where))
+        for (const auto& allocator : study::strings_in(r.entry, "allocators", r.where)) {
           simulation::Options o;
           o.control_rate_hz = rate_hz;
           o.allocator = allocator;

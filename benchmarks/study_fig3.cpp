@@ -15,7 +15,7 @@ void run(const study::StudyContext& ctx) {
   RankOptions ro;
   ro.rel_tol = suite.number("rank_tol");
   ro.validate();
-  const int max_n = suite.integer("max_modules");
+  const int max_n = suite.count("max_modules");
   std::vector<std::string> columns = {"instance", "n", "cells", "config", "rank", "singular"};
   for (int i = 1; i <= 6; ++i) columns.push_back("sigma" + std::to_string(i));
   columns.insert(columns.end(), {"condition_number", "rank_tol", "lost_wrenches"});

@@ -18,7 +18,7 @@ double log2_of(const ConfigCount& c) { return c.fits ? std::log2(static_cast<dou
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const int max_simulated = suite.integer("max_simulated_modules");
+  const int max_simulated = suite.count("max_simulated_modules");
   const auto methods = suite.strings("simulated_methods");
   const auto trajectory = load_trajectory(suite.resolve(suite.string("trajectory")));
   const auto& families = suite.at("families");
@@ -42,7 +42,7 @@ void run(const study::StudyContext& ctx) {
         for (const auto& method : methods) {
           search::Options o;
           o.method = method;
-          o.threads = std::max(1, suite.integer("threads"));
+          o.threads = suite.count("threads");
           const search::Result r = search::run_search(s, *evaluator, o);
           const ConfigCount& to_check = method.rfind("subgroup", 0) == 0 ? sg : ex;
           csv.row({family, form, n, method, to_check.to_string(), study::cell(log2_of(to_check)),

@@ -15,8 +15,7 @@ void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto forms = suite.strings("forms"), methods = suite.strings("methods");
   const std::string traj_name = suite.string("trajectory");
-  const int every = suite.integer("sample_every_steps"), threads = suite.integer("threads");
-  if (every < 1) throw std::invalid_argument(suite.path + ": sample_every_steps must be at least 1");
+  const int every = suite.count("sample_every_steps"), threads = suite.count("threads");
   const auto trajectory = load_trajectory(suite.resolve(traj_name));
   const simulation::Options sim_options;
   study::CsvWriter csv(ctx.out, suite,

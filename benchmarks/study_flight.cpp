@@ -31,8 +31,7 @@ void run(const study::StudyContext& ctx) {
   const auto forms = suite.strings("forms");
   const std::string method = suite.string("method"), traj_name = suite.string("trajectory"),
                     search_traj_name = suite.string("search_trajectory");
-  const int every = suite.integer("sample_every_steps"), threads = suite.integer("threads");
-  if (every < 1) throw std::invalid_argument(suite.path + ": sample_every_steps must be at least 1");
+  const int every = suite.count("sample_every_steps"), threads = suite.count("threads");
   const auto trajectory = load_trajectory(suite.resolve(traj_name));
   const auto search_trajectory = load_trajectory(suite.resolve(search_traj_name));
   const simulation::Options sim_options;

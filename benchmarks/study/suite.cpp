@@ -84,10 +84,38 @@ std::string Suite::string(const std::string& key) const { return string_in(param
 
 double Suite::number(const std::string& key) const { return number_in(params, key, path); }
 
-int Suite::integer(const std::string& key) const {
-  const double v = number(key);
-  if (v != static_cast<int>(v)) fail(path, "\"" + key + "\" must be an integer");
-  return static_cast<int>(v);
+namespace {
+int as_count(const nlohmann::json& v, const std::string& key, const std::string& where) {
+  if (!v.is_number_integer() || v.get<long>() < 1 || v.get<long>() > 1000000000)
+    fail(where, "\"" + key + "\" must be a positive integer");
+  return v.get<int>();
+}
+}  // namespace
+
+int Suite::count(const std::string& key) const { return as_count(at(key), key, path); }
+
+std::vector<int> counts_in(const nlohmann::json& o, const std::string& key, const std::string& where) {
+  if (!o.contains(key) || !o[key].is_array() || o[key].empty())
+    fail(where, "\"" + key + "\" must be a non-empty list of positive integers");
+  std::vector<int> out;
+  for (const auto& v : o[key]) out.push_back(as_count(v, key, where));
+  return out;
+}
+
+std::vector<Run> runs_of(const Suite& suite) {
+  const auto& runs = suite.at("runs");
+  if (!runs.is_array() || runs.empty()) fail(suite.path, "\"runs\" must be a non-empty list");
+  std::vector<Run> out;
+  for (const auto& r : runs) {
+    Run run;
+    run.where = suite.path + " (a run)";
+    run.name = string_in(r, "name", run.where);
+    run.trajectory = string_in(r, "trajectory", run.where);
+    run.forms = strings_in(r, "forms", run.where);
+    run.entry = r;
+    out.push_back(run);
+  }
+  return out;
 }
 
 std::vector<std::string> Suite::strings(const std::string& key) const { return strings_in(params, key, path); }

@@ -21,9 +21,18 @@ struct Suite {
   const nlohmann::json& at(const std::string& key) const;
   std::string string(const std::string& key) const;
   double number(const std::string& key) const;
-  int integer(const std::string& key) const;
+  int count(const std::string& key) const;  // an integer ≥ 1
   std::vector<std::string> strings(const std::string& key) const;
 };
+
+// One entry of a suite's "runs" list: forms flown along one trajectory; the study reads its own
+// lists from `entry` (integrators, methods, threads, ...).
+struct Run {
+  std::string name, trajectory, where;
+  std::vector<std::string> forms;
+  nlohmann::json entry;
+};
+std::vector<Run> runs_of(const Suite& suite);
 
 // Modes: "full", "quick", "tiny". Throws std::invalid_argument naming the file and the problem
 // (unreadable, malformed JSON, a different study, an unknown mode).
@@ -33,5 +42,6 @@ Suite load_suite(const std::string& path, const std::string& mode, const std::st
 std::string string_in(const nlohmann::json& object, const std::string& key, const std::string& where);
 double number_in(const nlohmann::json& object, const std::string& key, const std::string& where);
 std::vector<std::string> strings_in(const nlohmann::json& object, const std::string& key, const std::string& where);
+std::vector<int> counts_in(const nlohmann::json& object, const std::string& key, const std::string& where);
 
 }  // namespace modopt::study

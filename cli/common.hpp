@@ -27,12 +27,13 @@ void add_param_options(CLI::App& app, ParamOptions& options);
 ModuleParams load_params(const ParamOptions& options);
 
 // Options shared by simulate and search.
+// Defaults are the library's, so that the command line and code cannot drift apart.
 struct SimulationCliOptions {
   std::string trajectory = "lissajous";
-  std::string integrator = "split";
-  std::string allocator = "active-set";
-  double rate_hz = 200.0;
-  double rel_tol = 1e-8, abs_tol = 1e-10;
+  std::string integrator = "split";  // integrators::Options{}.kind
+  std::string allocator = allocation::default_allocator();
+  double rate_hz = simulation::Options{}.control_rate_hz;
+  double rel_tol = integrators::Options{}.rel_tol, abs_tol = integrators::Options{}.abs_tol;
   double rk4_step_s = integrators::Options{}.rk4_step_s;
   int split_substeps = integrators::Options{}.split_substeps;
 };

@@ -68,15 +68,25 @@ void set_rigid_state(const RigidBodyState& x, double* y) {
 }
 
 Plant::Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference)
-    : s_(s), k_(k), gains_(roll_gains), reference_(reference), n_(s.size()), commands_(s.size()) {
-  if (static_cast<int>(k.size()) != n_) throw std::invalid_argument("configuration size does not match the form");
+    : s_(s), gains_(roll_gains), reference_(reference), n_(s.size()), commands_(s.size()) {
   roll_gains.validate();
   inertia_inv_ = s.inertia().inverse();
+  set_config(k);
 }
 
 void Plant::set_config(const Config& k) {
   if (static_cast<int>(k.size()) != n_) throw std::invalid_argument("configuration size does not match the form");
   k_ = k;
+  // The split scheme's per-module geometry: position and thrust direction in S,
+  // k = 1 (sin φ, 0, cos φ), k = 0 (0, −sin φ, cos φ).
+  SplitWorkspace& w = split_;
+  for (auto* v : {&w.e0, &w.e1, &w.sin_ref, &w.cos_ref, &w.fy, &w.fz, &w.px, &w.py, &w.kx, &w.ky}) v->resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    w.px[i] = s_.positions()[i].x();
+    w.py[i] = s_.positions()[i].y();
+    w.kx[i] = k_[i] ? 1.0 : 0.0;
+    w.ky[i] = k_[i] ? 0.0 : -1.0;
+  }
 }
 
 MixResult Plant::mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const {

@@ -57,8 +57,7 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
     w.half = roll_propagator(gains_, hs / 2);
     w.full = roll_propagator(gains_, hs);
   }
-  for (auto* v : {&w.e0, &w.e1, &w.sin_ref, &w.cos_ref, &w.fy, &w.fz, &w.px, &w.py, &w.kx, &w.ky}) v->resize(n_);
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < n_; ++i) {  // this period's commands and roll errors (geometry: set_config)
     const ModuleCommand& c = commands_[i];
     w.e0[i] = y[kRigidStates + 2 * i] - c.roll();
     w.e1[i] = y[kRigidStates + 2 * i + 1];
@@ -66,10 +65,6 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
     w.cos_ref[i] = c.cos_roll();
     w.fy[i] = c.fy();
     w.fz[i] = c.fz();
-    w.px[i] = s_.positions()[i].x();
-    w.py[i] = s_.positions()[i].y();
-    w.kx[i] = k_[i] ? 1.0 : 0.0;  // thrust direction in S: k = 1 (sin φ, 0, cos φ), k = 0 (0, −sin φ, cos φ)
-    w.ky[i] = k_[i] ? 0.0 : -1.0;
   }
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);

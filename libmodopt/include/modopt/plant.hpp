@@ -98,8 +98,9 @@ class Plant {
   int n_;
   Eigen::Matrix3d inertia_inv_;
   std::vector<ModuleCommand> commands_;
-  // Split scheme: roll-error propagators for the cached substep length and, per module and
-  // per period, flat arrays so that the node loop stays free of branches and small objects.
+  // Split scheme: roll-error propagators for the cached substep length, and flat per-module
+  // arrays (geometry per configuration, commands and roll errors per period) so that the node
+  // loop stays free of branches and small objects.
   struct SplitWorkspace {
     double h = -1;
     Eigen::Matrix2d half, full;

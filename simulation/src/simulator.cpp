@@ -88,7 +88,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   set_rigid_state({ref0.position, ref0.velocity, ref0.attitude, ref0.angular_velocity}, w.y.data());
   for (int i = 0; i < n; ++i) w.y[kRigidStates + 2 * i] = w.y[kRigidStates + 2 * i + 1] = 0.0;
   std::fill(w.q.begin(), w.q.end(), 0.0);
-  if (effort_curve) effort_curve->clear();
+  if (effort_curve) effort_curve->clear(), effort_curve->reserve(steps);
 
   Result r;
   Sample sample;

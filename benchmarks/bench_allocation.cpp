@@ -73,7 +73,7 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
     }
     return p;
   }
-  auto alloc = allocation::make_allocator(backend, allocation::ForceLimits::from(s.params()));
+  auto alloc = allocation::make_allocator(allocation::parse_backend(backend), allocation::ForceLimits::from(s.params()));
   alloc->set_matrix(a);
   allocation::Result r;
   for (const auto& w : ws) {
@@ -81,9 +81,9 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
     alloc->solve(w, r);
     p.times_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     p.iterations += r.iterations;
-    p.infeasible += r.status == allocation::Status::infeasible;
-    p.failed += r.status == allocation::Status::failed;
-    p.forces.push_back(r.status == allocation::Status::solved ? r.forces : Eigen::VectorXd());
+    p.infeasible += r.status == Outcome::infeasible;
+    p.failed += r.status != Outcome::infeasible && r.status != Outcome::completed;
+    p.forces.push_back(r.status == Outcome::completed ? r.forces : Eigen::VectorXd());
   }
   return p;
 }

@@ -16,8 +16,6 @@ namespace {
 
 using namespace modopt;
 
-bool exact(const std::string& method) { return method == "exhaustive" || method == "exhaustive-bound"; }
-
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto runs = study::runs_of(suite);
@@ -28,7 +26,7 @@ void run(const study::StudyContext& ctx) {
                                study::counts_in(r.entry, "threads", r.where).size()) * repeats;
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "trajectory", "method", "threads", "repeat", "best_config",
-                        "best_effort_ns", "optimum_effort_ns", "gap_percent", "configurations_total",
+                        "best_effort_n_s", "optimum_effort_n_s", "gap_percent", "configurations_total",
                         "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "wall_s"});
   for (const auto& r : runs) {
     const auto methods = study::strings_in(r.entry, "methods", r.where);
@@ -42,11 +40,11 @@ void run(const study::StudyContext& ctx) {
         for (int threads : thread_counts)
           for (int rep = 0; rep < repeats; ++rep) {
             search::Options o;
-            o.method = method;
+            o.method = search::parse_method(method);
             o.threads = threads;
             const search::Result res = search::run_search(s, *evaluator, o);
             const bool found = !res.best_config.empty();
-            if (found && exact(method)) optimum = res.best_effort;
+            if (found && search::is_exact(o.method)) optimum = res.best_effort;
             const double gap = found ? 100 * (res.best_effort - optimum) / optimum : NAN;
             csv.row({r.name, form, study::cell(s.size()), r.trajectory, method, study::cell(threads), study::cell(rep),
                      res.best_config, found ? study::cell(res.best_effort) : "", study::cell(optimum),

@@ -41,7 +41,7 @@ void run(const study::StudyContext& ctx) {
         const auto evaluator = search::make_simulate_evaluator(s, *trajectory, simulation::Options{});
         for (const auto& method : methods) {
           search::Options o;
-          o.method = method;
+          o.method = search::parse_method(method);
           o.threads = suite.count("threads");
           const search::Result r = search::run_search(s, *evaluator, o);
           const ConfigCount& to_check = method.rfind("subgroup", 0) == 0 ? sg : ex;

@@ -19,8 +19,8 @@ void run(const study::StudyContext& ctx) {
   const auto trajectory = load_trajectory(suite.resolve(traj_name));
   const simulation::Options sim_options;
   study::CsvWriter csv(ctx.out, suite,
-                       {"instance", "n", "trajectory", "method", "best_config", "final_effort_ns",
-                        "configurations_simulated", "search_wall_s", "t_s", "effort_ns"});
+                       {"instance", "n", "trajectory", "method", "best_config", "final_effort_n_s",
+                        "configurations_simulated", "search_wall_s", "t_s", "effort_n_s"});
   long done = 0;
   const long total = static_cast<long>(forms.size() * methods.size());
   for (const auto& form : forms) {
@@ -29,7 +29,7 @@ void run(const study::StudyContext& ctx) {
     simulation::Simulator sim(s, *trajectory, sim_options);
     for (const auto& method : methods) {
       search::Options o;
-      o.method = method;
+      o.method = search::parse_method(method);
       o.threads = threads;
       const search::Result r = search::run_search(s, *evaluator, o);
       if (r.best_config.empty()) {  // kept in the data: no configuration completed
@@ -41,7 +41,7 @@ void run(const study::StudyContext& ctx) {
         const double dt = 1.0 / sim_options.control_rate_hz;
         for (std::size_t j = 0; j < curve.size(); ++j)
           if (j % every == 0 || j + 1 == curve.size())
-            csv.row({form, study::cell(s.size()), traj_name, method, r.best_config, study::cell(flight.effort),
+            csv.row({form, study::cell(s.size()), traj_name, method, r.best_config, study::cell(flight.effort_n_s),
                      study::cell(r.configurations_simulated), study::cell(r.wall_time_s),
                      study::cell(std::min((j + 1) * dt, flight.time_reached_s)), study::cell(curve[j])});
       }

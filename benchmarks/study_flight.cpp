@@ -38,12 +38,12 @@ void run(const study::StudyContext& ctx) {
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "trajectory", "method", "search_trajectory", "config", "outcome",
                         "rms_position_error_m", "max_attitude_error_deg", "t_s", "ref_x_m", "ref_y_m", "ref_z_m",
-                        "x_m", "y_m", "z_m", "attitude_error_deg", "effort_ns"});
+                        "x_m", "y_m", "z_m", "attitude_error_deg", "effort_n_s"});
   long done = 0;
   for (const auto& form : forms) {
     const Structure s = study::structure_from(suite, form);
     search::Options o;
-    o.method = method;
+    o.method = search::parse_method(method);
     o.threads = threads;
     const search::Result r = search::run_search(s, *search::make_simulate_evaluator(s, *search_trajectory, sim_options), o);
     if (r.best_config.empty()) throw std::runtime_error(form + ": " + method + " found no configuration that completes " + search_traj_name);
@@ -54,13 +54,13 @@ void run(const study::StudyContext& ctx) {
       const Eigen::Vector3d& ref = p.reference.position;
       const Eigen::Vector3d& x = p.state.position;
       csv.row({form, study::cell(s.size()), traj_name, method, search_traj_name, r.best_config,
-               simulation::to_string(flight.outcome), study::cell(flight.rms_position_error_m),
+               to_string(flight.outcome), study::cell(flight.rms_position_error_m),
                study::cell(flight.max_attitude_error_rad * 180 / M_PI), study::cell(p.t), study::cell(ref.x()),
                study::cell(ref.y()), study::cell(ref.z()), study::cell(x.x()), study::cell(x.y()), study::cell(x.z()),
                study::cell(p.attitude_error_rad * 180 / M_PI), study::cell(p.effort)});
     }
     ctx.progress(++done, static_cast<long>(forms.size()),
-                 form + ": " + r.best_config + ", " + simulation::to_string(flight.outcome) + ", rms " +
+                 form + ": " + r.best_config + ", " + to_string(flight.outcome) + ", rms " +
                      study::cell(flight.rms_position_error_m * 100) + " cm");
   }
 }

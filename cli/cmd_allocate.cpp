@@ -16,7 +16,7 @@ namespace {
 struct AllocateOptions {
   FormOptions form;
   ParamOptions params;
-  std::string config, wrench, allocator = allocation::default_allocator();
+  std::string config, wrench, allocator = allocation::to_string(allocation::kDefaultBackend);
 };
 
 Vector6 parse_wrench(const std::string& text) {
@@ -41,11 +41,11 @@ void run(const AllocateOptions& o) {
   const Config k = parse_config(o.config, s.size());
   const Vector6 w = parse_wrench(o.wrench);
   const auto limits = allocation::ForceLimits::from(s.params());
-  auto alloc = allocation::make_allocator(o.allocator, limits);
+  auto alloc = allocation::make_allocator(allocation::parse_backend(o.allocator), limits);
   alloc->set_matrix(allocation_matrix(s, k));
   allocation::Result r;
   alloc->solve(w, r);
-  const bool ok = r.status == allocation::Status::solved;
+  const bool ok = r.status == Outcome::completed;
   if (o.form.json) {
     nlohmann::json forces = nlohmann::json::array(), positions = nlohmann::json::array();
     for (int i = 0; i < s.size(); ++i) {
@@ -76,7 +76,7 @@ void run(const AllocateOptions& o) {
                 << r.residual << '\n';
     }
   }
-  if (!ok) throw std::runtime_error(std::string("allocation ") + to_string(r.status) + ": " + r.message);
+  if (!ok) throw NegativeOutcome(std::string("allocation ") + to_string(r.status) + ": " + r.message);
 }
 
 }  // namespace
@@ -88,7 +88,7 @@ void register_allocate(CLI::App& app) {
   add_param_options(*cmd, opt->params);
   cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
   cmd->add_option("--wrench", opt->wrench, "desired wrench in S: fx,fy,fz,mx,my,mz (N, N m)")->required();
-  cmd->add_option("--allocator", opt->allocator, "active-set (exact, default), ipopt, ipopt-cone")
+  cmd->add_option("--allocator", opt->allocator, "allocation backend: " + join_names(allocation::backend_names()))
       ->capture_default_str();
   cmd->callback([opt]() { run(*opt); });
 }

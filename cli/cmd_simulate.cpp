@@ -3,6 +3,10 @@
 #include "common.hpp"
 #include "modopt/simulation/simulator.hpp"
 
+#include "modopt/errors.hpp"
+
+#include <Eigen/Geometry>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -16,21 +20,24 @@ struct SimulateOptions {
   ParamOptions params;
   SimulationCliOptions sim;
   std::string config, out;
+  bool overwrite = false;
 };
 
 // Writes one CSV row per control update.
 class CsvSeries final : public simulation::Observer {
  public:
   CsvSeries(std::ostream& out, int n) : out_(out) {
-    out_ << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_rad,fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm";
+    out_ << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,qw,qx,qy,qz,attitude_error_rad,fx_n,fy_n,fz_n,mx_n_m,my_n_m,mz_n_m";
     for (int i = 0; i < n; ++i) out_ << ",thrust_" << i << "_n";
     for (int i = 0; i < n; ++i) out_ << ",roll_" << i << "_rad";
-    out_ << ",effort_ns\n" << std::setprecision(10);
+    out_ << ",effort_n_s\n" << std::setprecision(10);
   }
   void on_sample(const simulation::Sample& s) override {
     out_ << s.t;
     for (int i = 0; i < 3; ++i) out_ << ',' << s.reference.position[i];
     for (int i = 0; i < 3; ++i) out_ << ',' << s.state.position[i];
+    const Eigen::Quaterniond q(s.state.attitude);  // S -> W
+    out_ << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
     out_ << ',' << s.attitude_error_rad;
     for (int i = 0; i < 6; ++i) out_ << ',' << s.wrench[i];
     for (double v : s.thrust) out_ << ',' << v;
@@ -51,40 +58,46 @@ void run(const SimulateOptions& o) {
   std::ofstream csv;
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
-    csv.open(o.out);
+    if (std::filesystem::exists(o.out) && !o.overwrite)
+      throw std::invalid_argument("'" + o.out + "' exists: pass --overwrite to replace it");
+    csv.open(o.out, std::ios::trunc);
     if (!csv) throw std::invalid_argument("cannot write '" + o.out + "'");
     series = std::make_unique<CsvSeries>(csv, s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
+  if (series) {
+    csv.close();
+    if (csv.fail()) throw IoError("writing the time series to '" + o.out + "' failed");
+  }
   const nlohmann::json summary = {
-      {"status", to_string(r.outcome)}, {"message", r.message}, {"effort_ns", r.effort},
+      {"outcome", to_string(r.outcome)}, {"reason", r.reason}, {"effort_n_s", number_or_null(r.effort_n_s)},
       {"rms_position_error_m", r.rms_position_error_m}, {"max_position_error_m", r.max_position_error_m},
       {"max_attitude_error_rad", r.max_attitude_error_rad}, {"simulated_time_s", r.time_reached_s},
-      {"control_steps", r.control_steps}, {"wall_time_s", r.wall_time_s},
+      {"control_steps", r.steps}, {"wall_time_s", r.wall_time_s},
       {"allocation_time_s", r.allocation_time_s}, {"integration_time_s", r.integration_time_s},
       {"rhs_evaluations", r.integrator_stats.rhs_evals}, {"integrator_steps", r.integrator_stats.steps},
       {"saturated_rotor_updates", r.saturated_rotor_updates}, {"config", o.config},
       {"trajectory", trajectory->name()}, {"integrator", options.integrator.describe()},
-      {"allocator", options.allocator}, {"control_rate_hz", options.control_rate_hz},
+      {"allocator", allocation::to_string(options.allocator)}, {"control_rate_hz", options.control_rate_hz},
       {"parameters", {{"n", s.size()}, {"mass_kg", s.params().mass_kg}, {"gravity_m_s2", s.params().gravity_m_s2},
                       {"spacing_m", s.spacing_m()}, {"rotor_force_max_n", s.params().rotor_force_max_n}}}};
   if (o.form.json) {
     print_json(summary);
   } else {
     std::cout << "configuration " << o.config << " on " << s.form().name << " along " << trajectory->name() << ": "
-              << to_string(r.outcome) << (r.message.empty() ? "" : " (" + r.message + ")") << '\n'
-              << std::setprecision(6) << "  effort            " << r.effort << " N s over " << r.time_reached_s << " s\n"
+              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
+              << std::setprecision(6) << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n"
               << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
               << r.max_position_error_m * 100 << " cm\n"
               << "  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg\n"
               << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
               << " ms, integration " << r.integration_time_s * 1e3 << " ms), " << r.integrator_stats.rhs_evals
               << " rhs evaluations\n"
-              << "  " << options.integrator.describe() << ", allocator " << options.allocator << ", "
+              << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "
               << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
               << " kg, g = " << s.params().gravity_m_s2 << " m/s^2\n";
   }
-  if (r.outcome != simulation::Outcome::completed) throw std::runtime_error(std::string("run ") + to_string(r.outcome));
+  if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
 }
 
 }  // namespace
@@ -97,6 +110,7 @@ void register_simulate(CLI::App& app) {
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
   cmd->add_option("--out", opt->out, "write the time series (one row per control update) to this CSV file");
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });
 }
 

@@ -63,7 +63,8 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
                  "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
       ->capture_default_str();
   app.add_option("--integrator", o.integrator, "split (exact roll loops + RK4, default), rk4, cvode, cvode-bdf, cvode-dense, cvode-klu")->capture_default_str();
-  app.add_option("--allocator", o.allocator, "active-set (exact, default), ipopt, ipopt-cone")->capture_default_str();
+  app.add_option("--allocator", o.allocator, "allocation backend: " + join_names(allocation::backend_names()))
+      ->capture_default_str();
   app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str();
   app.add_option("--rtol", o.rel_tol, "CVODE relative tolerance")->capture_default_str();
   app.add_option("--atol", o.abs_tol, "CVODE absolute tolerance")->capture_default_str();
@@ -78,7 +79,7 @@ simulation::Options simulation_options(const SimulationCliOptions& o) {
   s.integrator.abs_tol = o.abs_tol;
   s.integrator.rk4_step_s = o.rk4_step_s;
   s.integrator.split_substeps = o.split_substeps;
-  s.allocator = o.allocator;
+  s.allocator = allocation::parse_backend(o.allocator);
   s.control_rate_hz = o.rate_hz;
   s.validate();
   return s;

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 namespace modopt::cli {
@@ -31,7 +32,7 @@ ModuleParams load_params(const ParamOptions& options);
 struct SimulationCliOptions {
   std::string trajectory = "lissajous";
   std::string integrator = "split";  // integrators::Options{}.kind
-  std::string allocator = allocation::default_allocator();
+  std::string allocator = allocation::to_string(allocation::kDefaultBackend);
   double rate_hz = simulation::Options{}.control_rate_hz;
   double rel_tol = integrators::Options{}.rel_tol, abs_tol = integrators::Options{}.abs_tol;
   double rk4_step_s = integrators::Options{}.rk4_step_s;
@@ -42,6 +43,12 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 simulation::Options simulation_options(const SimulationCliOptions& options);
 
 Structure load_structure(const FormOptions& form, const ParamOptions& params);
+
+// A run that went but did not succeed (infeasible, none found): exit code 1, not an error.
+class NegativeOutcome : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // Writes j to stdout, pretty and newline-terminated.
 void print_json(const nlohmann::json& j);

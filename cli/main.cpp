@@ -1,11 +1,35 @@
 // modopt command line: inspect structures, allocate forces, simulate and search configurations.
+// Exit codes: 0 success; 1 a negative outcome (infeasible, diverged, no configuration found);
+// 2 bad input or usage; 3 an I/O or internal failure. With --json, a failure that prevents the
+// normal output prints {"error": {"kind": ..., "message": ...}, "exit_code": N} on stdout.
 #include "commands.hpp"
+#include "common.hpp"
+#include "modopt/errors.hpp"
 
+#include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
+
+namespace {
+
+enum ExitCode { kSuccess = 0, kNegativeOutcome = 1, kBadInput = 2, kFailure = 3 };
+
+int fail(bool json, ExitCode code, const char* kind, const std::string& message) {
+  std::cerr << "modopt: " << (code == kNegativeOutcome ? "" : "error: ") << message << '\n';
+  if (json && code != kNegativeOutcome)  // a negative outcome has printed its own JSON result
+    std::cout << nlohmann::json{{"error", {{"kind", kind}, {"message", message}}}, {"exit_code", code}}.dump(2)
+              << '\n';
+  return code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)"};
+  bool json = false;
+  for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;
+  CLI::App app{"modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)\n"
+               "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure"};
   app.require_subcommand(1);
   modopt::cli::register_form(app);
   modopt::cli::register_rank(app);
@@ -13,13 +37,24 @@ int main(int argc, char** argv) {
   modopt::cli::register_allocate(app);
   modopt::cli::register_simulate(app);
   modopt::cli::register_search(app);
+  int code = kSuccess;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    code = fail(json, kBadInput, "usage", std::string(e.what()) + " (see --help)");
+  } catch (const modopt::cli::NegativeOutcome& e) {
+    code = fail(json, kNegativeOutcome, "outcome", e.what());
+  } catch (const std::invalid_argument& e) {
+    code = fail(json, kBadInput, "bad-input", e.what());
+  } catch (const modopt::IoError& e) {
+    code = fail(json, kFailure, "io", e.what());
+  } catch (const std::bad_alloc&) {
+    code = fail(json, kFailure, "internal", "out of memory");
   } catch (const std::exception& e) {
-    std::cerr << "modopt: error: " << e.what() << '\n';
-    return 1;
+    code = fail(json, kFailure, "internal", e.what());
   }
-  return 0;
+  std::cout.flush();
+  if (code == kSuccess && !std::cout) return fail(false, kFailure, "io", "writing to stdout failed");
+  return code;
 }

@@ -15,7 +15,7 @@ def draw(table):
         ax.set_axis_off()
     for ax, instance in zip(axes.flat, instances):
         rows = table.where(instance=instance)
-        finals = {m: plotting.number(table.where(instance=instance, method=m)[0]["final_effort_ns"])
+        finals = {m: plotting.number(table.where(instance=instance, method=m)[0]["final_effort_n_s"])
                   for m in table.distinct("method", rows)}
         best = finals.get("exhaustive", finals.get("exhaustive-bound", math.nan))
         for method in table.distinct("method", rows):
@@ -27,7 +27,7 @@ def draw(table):
             if method.startswith("subgroup") and gap == gap:
                 label += f" (+{gap:.3f} %)"
             dashed = method not in ("exhaustive", "subgroup")
-            ax.plot(plotting.numbers(mrows, "t_s"), plotting.numbers(mrows, "effort_ns"), "--" if dashed else "-",
+            ax.plot(plotting.numbers(mrows, "t_s"), plotting.numbers(mrows, "effort_n_s"), "--" if dashed else "-",
                     lw=1 if dashed else 1.8, color=plotting.color(method), label=label)
         # Inset: SubGroup's e(t) minus the exhaustive optimum's, where both flew the whole way.
         ref = [r for r in rows if r["method"] == "exhaustive" and r["t_s"] != ""]
@@ -37,7 +37,7 @@ def draw(table):
             mrows = [r for r in rows if r["method"] == method and r["t_s"] != ""]
             if ref and len(mrows) == len(ref):
                 curves[method] = (plotting.numbers(mrows, "t_s"),
-                                  [1000 * (plotting.number(a["effort_ns"]) - plotting.number(b["effort_ns"]))
+                                  [1000 * (plotting.number(a["effort_n_s"]) - plotting.number(b["effort_n_s"]))
                                    for a, b in zip(mrows, ref)])
         if curves:
             inset = ax.inset_axes([0.58, 0.1, 0.39, 0.33])
@@ -56,5 +56,5 @@ def draw(table):
 
 
 if __name__ == "__main__":
-    plotting.main(__doc__, ["instance", "n", "trajectory", "method", "best_config", "final_effort_ns", "t_s",
-                            "effort_ns"], draw)
+    plotting.main(__doc__, ["instance", "n", "trajectory", "method", "best_config", "final_effort_n_s", "t_s",
+                            "effort_n_s"], draw)

@@ -41,9 +41,9 @@ def fig9(t):
         sg = final.get("subgroup")
         if not best or not sg:
             continue
-        e_best = plotting.number(best["final_effort_ns"])
+        e_best = plotting.number(best["final_effort_n_s"])
         if sg["best_config"]:
-            e_sg = plotting.number(sg["final_effort_ns"])
+            e_sg = plotting.number(sg["final_effort_n_s"])
             gap = f"{100 * (e_sg - e_best) / e_best:.3f} %"
             sg_text = f"{sg['best_config']}, {e_sg:.5f}"
         else:
@@ -96,7 +96,7 @@ def simulation(t):
     crow = []
     for instance in t.distinct("instance", cone):
         for r in [x for x in cone if x["instance"] == instance and x["repeat"] == "0"]:
-            crow.append([plotting.short(instance), r["trajectory"], r["allocator"], r["outcome"], r["effort_ns"],
+            crow.append([plotting.short(instance), r["trajectory"], r["allocator"], r["outcome"], r["effort_n_s"],
                          f"{100 * float(r['rms_position_error_m']):.3f} cm", f"{1000 * float(r['wall_s']):.3g}"])
     return out + "\n" + table(["form", "trajectory", "allocator", "outcome", "effort [N s]", "RMS error", "wall [ms]"], crow)
 
@@ -105,7 +105,7 @@ def search(t):
     rows = []
     for r in t.rows:
         rows.append([plotting.short(r["instance"]), r["method"], r["threads"], r["best_config"] or "none",
-                     r["best_effort_ns"], r["gap_percent"], r["configurations_simulated"], r["control_steps"],
+                     r["best_effort_n_s"], r["gap_percent"], r["configurations_simulated"], r["control_steps"],
                      f"{float(r['wall_s']):.3g}"])
     return table(["form", "method", "threads", "k", "e [N s]", "gap %", "simulated", "control steps", "wall [s]"], rows)
 

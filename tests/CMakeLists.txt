@@ -10,7 +10,8 @@ endfunction()
 add_library(modopt_test_support INTERFACE)
 target_link_libraries(modopt_test_support INTERFACE modopt::core Boost::unit_test_framework)
 target_compile_definitions(modopt_test_support INTERFACE
-  MODOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MODOPT_CLI="$<TARGET_FILE:modopt>")
+  MODOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MODOPT_CLI="$<TARGET_FILE:modopt>"
+  MODOPT_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 modopt_test(test_forms)
@@ -19,7 +20,7 @@ modopt_test(test_subgroups)
 modopt_test(test_cli)
 add_dependencies(test_cli modopt)
 modopt_test(test_allocation)
-target_link_libraries(test_allocation PRIVATE modopt::allocation)
+target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
 modopt_test(test_simulation)
 target_link_libraries(test_simulation PRIVATE modopt::simulation)
 modopt_test(test_search)
@@ -50,17 +51,17 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(fig8 study_fig8 study_fig8 fig8
     "family,instance,n,method,configurations_to_check,log2_to_check,configurations_simulated,pruned_singular,pruned_bound,best_config,wall_s")
   modopt_study_test(fig9 study_fig9 study_fig9 fig9
-    "instance,n,trajectory,method,best_config,final_effort_ns,configurations_simulated,search_wall_s,t_s,effort_ns")
+    "instance,n,trajectory,method,best_config,final_effort_n_s,configurations_simulated,search_wall_s,t_s,effort_n_s")
   foreach(fig fig10 fig11)
     modopt_study_test(${fig} study_flight ${fig} flight
-      "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_ns")
+      "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_n_s")
   endforeach()
   modopt_study_test(allocation bench_allocation bench_allocation perf_allocation
     "instance,n,config,backend,repeat,solves,active_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt")
   modopt_study_test(simulation bench_simulation bench_simulation perf_simulation
-    "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_ns,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
+    "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_n_s,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
   modopt_study_test(search bench_search bench_search perf_search
-    "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_ns,optimum_effort_ns,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
+    "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_n_s,optimum_effort_n_s,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
 
   # The README tables come from the same CSVs.
   add_test(NAME study_tables COMMAND /usr/bin/python3 ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)

@@ -8,6 +8,7 @@
 
 #include <Eigen/QR>
 #include <random>
+#include <thread>
 
 using namespace modopt;
 using namespace modopt::allocation;
@@ -79,8 +80,8 @@ Vector6 reachable_wrench(const Matrix6X& a, std::mt19937& rng, double push) {
 
 BOOST_AUTO_TEST_CASE(backends_agree_and_satisfy_kkt) {
   std::mt19937 rng(3);
-  auto exact = make_allocator("active-set", kLimits);
-  auto ipopt = make_allocator("ipopt", kLimits);
+  auto exact = make_allocator(Backend::active_set, kLimits);
+  auto ipopt = make_allocator(Backend::ipopt, kLimits);
   Result re, ri;
   int active_cases = 0, kkt_cases = 0;
   for (const char* spec : {"corner:3", "rect:2x5", "square:6", "square:8"}) {
@@ -93,8 +94,8 @@ BOOST_AUTO_TEST_CASE(backends_agree_and_satisfy_kkt) {
         const Vector6 w = reachable_wrench(a, rng, step < 3 ? 0.5 : 1.0);
         exact->solve(w, re);
         ipopt->solve(w, ri);
-        BOOST_REQUIRE_MESSAGE(re.status == Status::solved, spec << ": " << re.message);
-        BOOST_REQUIRE_MESSAGE(ri.status == Status::solved, spec << ": " << ri.message);
+        BOOST_REQUIRE_MESSAGE(re.status == Outcome::completed, spec << ": " << re.message);
+        BOOST_REQUIRE_MESSAGE(ri.status == Outcome::completed, spec << ": " << ri.message);
         BOOST_TEST((re.forces - ri.forces).cwiseAbs().maxCoeff() <= 1e-6 * kLimits.fz_max);
         bool multipliers_checked = false;
         BOOST_TEST(kkt_violation(a, w, re.forces, &multipliers_checked) < 1e-9);
@@ -112,8 +113,8 @@ BOOST_AUTO_TEST_CASE(backends_agree_and_satisfy_kkt) {
 
 BOOST_AUTO_TEST_CASE(cone_backend_respects_physical_limits) {
   std::mt19937 rng(5);
-  auto cone = make_allocator("ipopt-cone", kLimits);
-  auto exact = make_allocator("active-set", kLimits);
+  auto cone = make_allocator(Backend::ipopt_cone, kLimits);
+  auto exact = make_allocator(Backend::active_set, kLimits);
   Result rc, re;
   int compared = 0;
   const Structure s(load_form("rect:2x5"), kParams);
@@ -123,7 +124,7 @@ BOOST_AUTO_TEST_CASE(cone_backend_respects_physical_limits) {
   for (int step = 0; step < 20; ++step) {
     const Vector6 w = reachable_wrench(a, rng, step < 14 ? 0.3 : 0.9);
     cone->solve(w, rc);
-    if (rc.status != Status::solved) continue;  // the cone is smaller than the box
+    if (rc.status != Outcome::completed) continue;  // the cone is smaller than the box
     BOOST_TEST(rc.residual < 1e-8);
     for (int i = 0; i < s.size(); ++i) {
       const double fy = rc.forces[2 * i], fz = rc.forces[2 * i + 1];
@@ -132,7 +133,7 @@ BOOST_AUTO_TEST_CASE(cone_backend_respects_physical_limits) {
     }
     exact->solve(w, re);
     // Where neither the box nor the cone binds, both are the unconstrained minimum-norm solution.
-    if (re.status != Status::solved) continue;
+    if (re.status != Outcome::completed) continue;
     bool inactive = true;
     for (int i = 0; i < s.size(); ++i) {
       const double fy = re.forces[2 * i], fz = re.forces[2 * i + 1], m = 1e-6;
@@ -154,14 +155,14 @@ BOOST_AUTO_TEST_CASE(hover_gives_mg_per_module_for_every_configuration) {
     const double mg = kParams.mass_kg * kParams.gravity_m_s2;
     Vector6 w = Vector6::Zero();
     w[2] = s.size() * mg;
-    for (const auto& name : allocator_names()) {
-      auto alloc = make_allocator(name, kLimits);
+    for (const auto& name : backend_names()) {
+      auto alloc = make_allocator(parse_backend(name), kLimits);
       Result r;
       const std::uint64_t total = std::uint64_t{1} << s.size();
       for (std::uint64_t idx = 0; idx < total; idx += (total > 64 ? 37 : 1)) {
         alloc->set_matrix(allocation_matrix(s, config_from_index(idx, s.size())));
         alloc->solve(w, r);
-        BOOST_REQUIRE_MESSAGE(r.status == Status::solved, name << " " << spec << ": " << r.message);
+        BOOST_REQUIRE_MESSAGE(r.status == Outcome::completed, name << " " << spec << ": " << r.message);
         const double tol = name == "active-set" ? 1e-12 : 1e-7;
         for (int i = 0; i < s.size(); ++i) {
           BOOST_TEST(std::abs(r.forces[2 * i]) < tol);
@@ -181,15 +182,15 @@ BOOST_AUTO_TEST_CASE(infeasible_wrenches_are_infeasible_for_every_backend) {
   sideways[2] = s.size() * kParams.mass_kg * kParams.gravity_m_s2;
   Config full(s.size(), 0);
   full[0] = full[4] = 1;
-  for (const auto& name : allocator_names()) {
-    auto alloc = make_allocator(name, kLimits);
+  for (const auto& name : backend_names()) {
+    auto alloc = make_allocator(parse_backend(name), kLimits);
     Result r;
     alloc->set_matrix(allocation_matrix(s, full));
     alloc->solve(too_heavy, r);
-    BOOST_TEST((r.status == Status::infeasible), name << " too heavy: " << to_string(r.status));
+    BOOST_TEST((r.status == Outcome::infeasible), name << " too heavy: " << to_string(r.status));
     alloc->set_matrix(allocation_matrix(s, Config(s.size(), 0)));
     alloc->solve(sideways, r);
-    BOOST_TEST((r.status == Status::infeasible), name << " sideways: " << to_string(r.status));
+    BOOST_TEST((r.status == Outcome::infeasible), name << " sideways: " << to_string(r.status));
   }
 }
 
@@ -199,7 +200,7 @@ BOOST_AUTO_TEST_CASE(warm_start_matches_cold_start_on_a_slowly_varying_sequence)
   const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
   Options cold;
   cold.warm_start = false;
-  auto warm_alloc = make_allocator("active-set", kLimits), cold_alloc = make_allocator("active-set", kLimits, cold);
+  auto warm_alloc = make_allocator(Backend::active_set, kLimits), cold_alloc = make_allocator(Backend::active_set, kLimits, cold);
   warm_alloc->set_matrix(a);
   cold_alloc->set_matrix(a);
   const Vector6 w0 = reachable_wrench(a, rng, 1.0), w1 = reachable_wrench(a, rng, 0.9);
@@ -208,7 +209,7 @@ BOOST_AUTO_TEST_CASE(warm_start_matches_cold_start_on_a_slowly_varying_sequence)
     const Vector6 w = w0 + (w1 - w0) * (k / 100.0);
     warm_alloc->solve(w, rw);
     cold_alloc->solve(w, rc);
-    BOOST_REQUIRE(rw.status == Status::solved);
+    BOOST_REQUIRE(rw.status == Outcome::completed);
     BOOST_TEST((rw.forces - rc.forces).cwiseAbs().maxCoeff() < 1e-10);
   }
 }
@@ -222,7 +223,7 @@ BOOST_AUTO_TEST_CASE(min_norm_floor_matches_unconstrained_solution) {
   w << 0.01, -0.02, 3.9, 0.001, -0.002, 0.0005;
   Eigen::VectorXd x;
   min_norm_solve(a, w, x);
-  auto alloc = make_allocator("active-set", kLimits);
+  auto alloc = make_allocator(Backend::active_set, kLimits);
   alloc->set_matrix(a);
   Result r;
   alloc->solve(w, r);
@@ -246,8 +247,8 @@ BOOST_AUTO_TEST_CASE(rotor_mixing_reproduces_thrust_and_moment) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
-  BOOST_CHECK_THROW(make_allocator("quadprog", kLimits), std::invalid_argument);
-  auto alloc = make_allocator("active-set", kLimits);
+  BOOST_CHECK_THROW(parse_backend("quadprog"), std::invalid_argument);
+  auto alloc = make_allocator(Backend::active_set, kLimits);
   alloc->set_matrix(allocation_matrix(Structure(load_form("corner:3"), kParams), Config(3, 0)));
   Result r;
   Vector6 w = Vector6::Zero();
@@ -255,6 +256,76 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   BOOST_CHECK_THROW(alloc->solve(w, r), std::invalid_argument);
   ForceLimits bad = kLimits;
   bad.fz_max = -1;
-  BOOST_CHECK_THROW(make_allocator("ipopt", bad), std::invalid_argument);
+  BOOST_CHECK_THROW(make_allocator(Backend::ipopt, bad), std::invalid_argument);
   BOOST_CHECK_THROW(alloc->set_matrix(Matrix6X::Ones(6, 4)), std::invalid_argument);
+}
+
+// Sequential MUMPS keeps global state: Ipopt in two threads at once crashed (SIGSEGV, double free)
+// before every Ipopt call took one process-wide lock. Two threads with their own allocators must
+// give the answers of one thread.
+BOOST_AUTO_TEST_CASE(ipopt_is_safe_under_threads) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  std::mt19937 rng(11);
+  const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+  std::vector<Vector6> ws;
+  for (int j = 0; j < 40; ++j) ws.push_back(reachable_wrench(a, rng, 0.8));
+  auto solve_all = [&](Backend b) {
+    auto alloc = make_allocator(b, kLimits);
+    alloc->set_matrix(a);
+    std::vector<Eigen::VectorXd> out;
+    Result r;
+    for (const auto& w : ws) {
+      alloc->solve(w, r);
+      out.push_back(r.status == Outcome::completed ? r.forces : Eigen::VectorXd());
+    }
+    return out;
+  };
+  const auto reference = solve_all(Backend::ipopt);
+  std::vector<std::vector<Eigen::VectorXd>> results(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] { results[t] = solve_all(t % 2 ? Backend::ipopt_cone : Backend::ipopt); });
+  for (auto& t : threads) t.join();
+  for (int t = 0; t < 4; t += 2)
+    for (std::size_t j = 0; j < ws.size(); ++j) {
+      BOOST_REQUIRE(results[t][j].size() == reference[j].size());
+      BOOST_TEST((results[t][j] - reference[j]).cwiseAbs().maxCoeff() == 0.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(ipopt_keeps_the_users_iteration_limit_and_certifies_infeasibility) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  std::mt19937 rng(13);
+  const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+  Options one;
+  one.max_iterations = 1;  // was silently raised to 100
+  auto ipopt = make_allocator(Backend::ipopt, kLimits, one);
+  ipopt->set_matrix(a);
+  Result r;
+  ipopt->solve(reachable_wrench(a, rng, 0.9), r);
+  BOOST_TEST(to_string(r.status) == "iteration-limit");
+  Vector6 too_heavy = Vector6::Zero();
+  too_heavy[2] = 1.05 * s.size() * kLimits.fz_max;
+  for (Backend b : {Backend::ipopt, Backend::ipopt_cone}) {
+    auto alloc = make_allocator(b, kLimits);
+    alloc->set_matrix(a);
+    alloc->solve(too_heavy, r);
+    BOOST_TEST((r.status == Outcome::infeasible), to_string(b));
+    BOOST_TEST(test::contains(r.message, "certified by the box's Farkas direction"), r.message);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(options_describe_every_setting_exactly) {
+  Options a, b;
+  b.tolerance = a.tolerance * (1 + 1e-15);
+  BOOST_TEST(a.describe() != b.describe());
+  b = a;
+  b.ipopt_mu_target = 2e-14;
+  BOOST_TEST(a.describe() != b.describe());
+  b = a;
+  b.verbose = true;  // output only: the same answers
+  BOOST_TEST(a.describe() == b.describe());
+  Options bad;
+  bad.tolerance = 1.0;
+  BOOST_CHECK_THROW(bad.validate(), std::invalid_argument);
 }

@@ -8,6 +8,7 @@
 using modopt::test::contains;
 using modopt::test::data_path;
 using modopt::test::run_cli;
+using modopt::test::run_shell;
 
 namespace {
 nlohmann::json json_of(const std::string& args) {
@@ -72,4 +73,73 @@ BOOST_AUTO_TEST_CASE(every_subcommand_has_help) {
     BOOST_TEST(r.exit_code == 0);
     BOOST_TEST(contains(r.out, "--form"));
   }
+}
+
+// Exit codes: 0 success, 1 negative outcome, 2 bad input or usage, 3 I/O or internal failure.
+BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
+  const std::pair<const char*, int> cases[] = {
+      {"form --form rect:2x2", 0},
+      {"allocate --form rect:2x5 --config 0000000000 --wrench 0.1,0,3.9,0,0,0", 1},  // no Fx: infeasible
+      {"simulate --form rect:2x5 --config 0000000000 --trajectory lissajous:1", 1},
+      {"form --form nope:3", 2},
+      {"rank --form corner:3 --config 01", 2},
+      {"search --form rect:2x3 --frobnicate", 2},
+      {"form --form rect:2x2 > /dev/full", 3},
+  };
+  for (const auto& [args, code] : cases) {
+    const auto r = run_cli(args);
+    BOOST_TEST(r.exit_code == code, args << " -> " << r.exit_code << ": " << r.out);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(json_errors_are_an_object_on_stdout) {
+  const auto r = run_shell("\"$MODOPT\" rank --form nope:3 --config 0 --json 2>/dev/null");
+  BOOST_TEST(r.exit_code == 2);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["exit_code"].get<int>() == 2);
+  BOOST_TEST(j["error"]["kind"].get<std::string>() == "bad-input");
+  BOOST_TEST(contains(j["error"]["message"].get<std::string>(), "unknown form spec kind 'nope'"));
+}
+
+BOOST_AUTO_TEST_CASE(simulate_out_refuses_an_existing_file_and_detects_write_errors) {
+  const std::string path = modopt::test::scratch_path("series.csv");
+  std::remove(path.c_str());
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory lissajous:0.5 --out " + path;
+  BOOST_TEST(run_cli(sim).exit_code == 0);
+  const auto again = run_cli(sim);
+  BOOST_TEST(again.exit_code == 2);
+  BOOST_TEST(contains(again.out, "--overwrite"));
+  BOOST_TEST(run_cli(sim + " --overwrite").exit_code == 0);
+  // A file size limit stands in for a full disk.
+  const auto full = run_shell("ulimit -f 4; trap \"\" XFSZ; \"$MODOPT\" " + sim + " --overwrite");
+  BOOST_TEST(full.exit_code == 3, full.out);
+  BOOST_TEST(contains(full.out, "failed"));
+  std::remove(path.c_str());
+}
+
+// A write error on --out ends the search with exit code 3; the rows written stay, and --resume
+// completes the same search.
+BOOST_AUTO_TEST_CASE(search_out_write_error_keeps_rows_and_resumes) {
+  const std::string path = modopt::test::scratch_path("search_full_disk.csv");
+  std::remove(path.c_str());
+  const std::string search = "search --form rect:2x3 --trajectory lissajous:1 --method exhaustive --quiet --out " + path;
+  const auto cut = run_shell("ulimit -f 2; trap \"\" XFSZ; \"$MODOPT\" " + search);
+  BOOST_TEST(cut.exit_code == 3, cut.out);
+  BOOST_TEST(contains(cut.out, "writing results file failed"));
+  const auto resumed = run_cli(search + " --resume --json");
+  BOOST_REQUIRE_MESSAGE(resumed.exit_code == 0, resumed.out);
+  const auto whole = run_cli("search --form rect:2x3 --trajectory lissajous:1 --method exhaustive --quiet --json");
+  BOOST_TEST(nlohmann::json::parse(resumed.out)["best_config"] == nlohmann::json::parse(whole.out)["best_config"]);
+  BOOST_TEST(nlohmann::json::parse(resumed.out)["best_effort"] == nlohmann::json::parse(whole.out)["best_effort"]);
+  std::remove(path.c_str());
+}
+
+// Before Ipopt calls were serialised this crashed (SIGSEGV, double free inside MUMPS).
+BOOST_AUTO_TEST_CASE(ipopt_search_on_two_threads_matches_one_thread) {
+  const std::string search = "search --form rect:2x3 --wrenches " + data_path("wrenches/lateral-and-yaw.csv") +
+                             " --allocator ipopt --method exhaustive --quiet --json --threads ";
+  const auto one = json_of(search + "1"), two = json_of(search + "2");
+  BOOST_TEST(one["best_config"] == two["best_config"]);
+  BOOST_TEST(one["best_effort"] == two["best_effort"]);
+  BOOST_TEST(one["configurations_simulated"].get<int>() == 64);
 }

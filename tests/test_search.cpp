@@ -5,6 +5,9 @@
 #include "modopt/search/search.hpp"
 #include "test_support.hpp"
 
+#include "modopt/errors.hpp"
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,10 +23,11 @@ struct Fixture {
   std::unique_ptr<Trajectory> traj = load_trajectory("lissajous:1");
   std::unique_ptr<search::Evaluator> sim = search::make_simulate_evaluator(rect, *traj, simulation::Options{});
   std::unique_ptr<search::Evaluator> wrenches = search::make_wrench_set_evaluator(
-      rect, search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")), "active-set", "lateral-and-yaw");
+      rect, search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")), allocation::Backend::active_set,
+      "lateral-and-yaw");
 };
 
-search::Result run(const Structure& s, const search::Evaluator& ev, const std::string& method, int threads,
+search::Result run(const Structure& s, const search::Evaluator& ev, search::Method method, int threads,
                    std::vector<search::Row>* rows = nullptr) {
   search::Options o;
   o.method = method;
@@ -36,16 +40,16 @@ search::Result run(const Structure& s, const search::Evaluator& ev, const std::s
 
 BOOST_FIXTURE_TEST_CASE(exact_variants_return_the_exhaustive_optimum, Fixture) {
   for (const search::Evaluator* ev : {sim.get(), wrenches.get()}) {
-    const auto ex = run(rect, *ev, "exhaustive", 2);
+    const auto ex = run(rect, *ev, search::Method::exhaustive, 2);
     BOOST_REQUIRE(!ex.best_config.empty());
     BOOST_TEST(ex.configurations_simulated == 64);
-    for (const char* m : {"exhaustive-rank", "exhaustive-bound"}) {
+    for (search::Method m : {search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
       const auto r = run(rect, *ev, m, 2);
-      BOOST_TEST(r.best_config == ex.best_config, m);
-      BOOST_TEST(r.best_effort == ex.best_effort, m);
-      BOOST_TEST(r.control_steps <= ex.control_steps, m);
+      BOOST_TEST(r.best_config == ex.best_config, to_string(m));
+      BOOST_TEST(r.best_effort == ex.best_effort, to_string(m));
+      BOOST_TEST(r.control_steps <= ex.control_steps, to_string(m));
     }
-    const auto ranked = run(rect, *ev, "exhaustive-rank", 1);
+    const auto ranked = run(rect, *ev, search::Method::exhaustive_rank, 1);
     BOOST_TEST(ranked.pruned_singular > 0);
     BOOST_TEST(ranked.pruned_singular + ranked.configurations_simulated == 64);
   }
@@ -56,7 +60,7 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   const auto traj2 = load_trajectory("lissajous:1");
   const auto ev = search::make_simulate_evaluator(s, *traj2, simulation::Options{});
   std::vector<search::Row> rows;
-  const auto sg = run(s, *ev, "subgroup", 2, &rows);
+  const auto sg = run(s, *ev, search::Method::subgroup, 2, &rows);
   BOOST_TEST(sg.configurations_total == "36");
   BOOST_TEST(sg.configurations_considered == static_cast<long>(rows.size()));
   BOOST_TEST(rows.size() <= 36u);
@@ -65,12 +69,12 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   BOOST_TEST(rows[0].bits == "0000000000");
   BOOST_TEST(rows[1].bits == "0000000001");
   BOOST_TEST(rows[2].bits == "0000010000");
-  const auto ex = run(rect, *sim, "exhaustive", 2), sg_small = run(rect, *sim, "subgroup", 2);
+  const auto ex = run(rect, *sim, search::Method::exhaustive, 2), sg_small = run(rect, *sim, search::Method::subgroup, 2);
   BOOST_TEST(sg_small.best_effort >= ex.best_effort);
 }
 
 BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture) {
-  for (const char* m : {"exhaustive-bound", "subgroup", "exhaustive"}) {
+  for (search::Method m : {search::Method::exhaustive_bound, search::Method::subgroup, search::Method::exhaustive}) {
     std::vector<search::Row> one, two;
     const auto r1 = run(rect, *sim, m, 1, &one), r2 = run(rect, *sim, m, 2, &two);
     BOOST_TEST(r1.best_config == r2.best_config);
@@ -78,75 +82,206 @@ BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture)
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
       BOOST_TEST(one[i].bits == two[i].bits);
-      BOOST_TEST((one[i].status == two[i].status));
-      BOOST_TEST(one[i].effort == two[i].effort);
+      BOOST_TEST((one[i].outcome == two[i].outcome));
+      BOOST_TEST(one[i].reason == two[i].reason);
+      BOOST_TEST((one[i].effort_n_s == two[i].effort_n_s || (std::isnan(one[i].effort_n_s) && std::isnan(two[i].effort_n_s))));
       BOOST_TEST(one[i].steps == two[i].steps);
     }
   }
 }
 
 BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixture) {
-  const std::string path = (std::filesystem::temp_directory_path() / "modopt_resume_test.csv").string();
-  const search::ResultsStamp stamp{form_signature(rect.form()), sim->signature(), "exhaustive-bound"};
+  const std::string path = test::scratch_path("resume_test.csv");
+  search::Options o;
+  o.method = search::Method::exhaustive_bound;
+  o.threads = 2;
+  const search::ResultsStamp stamp = search::make_stamp(rect, *sim, o);
   std::vector<search::Row> full;
   search::Result whole;
   {
     search::ResultsWriter w(path, stamp, false, true);
-    search::Options o;
-    o.method = "exhaustive-bound";
-    o.threads = 2;
-    o.on_row = [&](const search::Row& r) { w.write(r); full.push_back(r); };
-    whole = search::run_search(rect, *sim, o);
+    search::Options first = o;
+    first.on_row = [&](const search::Row& r) { w.write(r); full.push_back(r); };
+    whole = search::run_search(rect, *sim, first);
   }
-  // Simulate a kill: keep 5 header lines and 20 rows, plus half a row.
+  // Simulate a kill: keep the stamp, the column line and 20 rows, plus half a row.
+  const int header_lines = static_cast<int>(stamp.fields.size()) + 2;
   std::ifstream in(path);
   std::string text, line;
-  for (int i = 0; i < 25 && std::getline(in, line); ++i) text += line + "\n";
+  for (int i = 0; i < header_lines + 20 && std::getline(in, line); ++i) text += line + "\n";
   std::getline(in, line);
   text += line.substr(0, line.size() / 2);
   in.close();
   std::ofstream(path, std::ios::trunc) << text;
 
   std::vector<search::Row> appended;
-  search::ResultsWriter w(path, stamp, true, false);
-  BOOST_TEST(w.rows().size() == 20u);
-  search::Options o;
-  o.method = "exhaustive-bound";
-  o.threads = 2;
-  o.resume_rows = w.rows();
-  o.on_row = [&](const search::Row& r) { w.write(r); appended.push_back(r); };
-  const auto resumed = search::run_search(rect, *sim, o);
+  search::Result resumed;
+  {
+    search::ResultsWriter w(path, stamp, true, false);
+    BOOST_TEST(w.rows().size() == 20u);
+    search::Options again = o;
+    again.resume_rows = w.rows();
+    again.on_row = [&](const search::Row& r) { w.write(r); appended.push_back(r); };
+    resumed = search::run_search(rect, *sim, again);
+  }
   BOOST_TEST(resumed.best_config == whole.best_config);
   BOOST_TEST(resumed.best_effort == whole.best_effort);
   BOOST_REQUIRE(appended.size() + 20 == full.size());
-  for (std::size_t i = 0; i < appended.size(); ++i) {
-    BOOST_TEST(appended[i].bits == full[20 + i].bits);
-    BOOST_TEST(appended[i].effort == full[20 + i].effort);
+  for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(search::format_row(appended[i]).substr(0, 60) ==
+                                                               search::format_row(full[20 + i]).substr(0, 60));
+  // The file now reads back as exactly the rows of the uninterrupted search (wall time aside).
+  search::ResultsWriter reread(path, stamp, true, false);
+  BOOST_REQUIRE(reread.rows().size() == full.size());
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    search::Row a = reread.rows()[i], b = full[i];
+    a.wall_time_s = b.wall_time_s = 0;
+    BOOST_TEST(search::format_row(a) == search::format_row(b));
   }
-  // A file from another method is refused and left untouched.
-  const auto size = std::filesystem::file_size(path);
-  BOOST_CHECK_THROW(search::ResultsWriter(path, {stamp.form, stamp.task, "subgroup"}, true, false),
-                    std::invalid_argument);
-  BOOST_CHECK_THROW(search::ResultsWriter(path, stamp, false, false), std::invalid_argument);
-  BOOST_TEST(std::filesystem::file_size(path) == size);
   std::remove(path.c_str());
 }
 
+// The stamp identifies the experiment exactly: each change below changes a row, so resuming
+// across it is refused, naming the field.
+BOOST_FIXTURE_TEST_CASE(resume_refuses_another_experiment_naming_the_field, Fixture) {
+  const std::string path = test::scratch_path("stamp_test.csv");
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  const auto stamp = search::make_stamp(rect, *sim, o);
+  { search::ResultsWriter w(path, stamp, false, true); }
+  const auto size = std::filesystem::file_size(path);
+  auto refused_for = [&](const search::ResultsStamp& other, const std::string& field) {
+    try {
+      search::ResultsWriter w(path, other, true, false);
+    } catch (const std::invalid_argument& e) {
+      BOOST_TEST(test::contains(e.what(), "different " + field), e.what());
+      return;
+    }
+    BOOST_ERROR("resume accepted a different " + field);
+  };
+  ModuleParams heavier;
+  heavier.mass_kg *= 1.5;
+  const Structure heavy(rect.form(), heavier);
+  refused_for(search::make_stamp(heavy, *search::make_simulate_evaluator(heavy, *traj, simulation::Options{}), o),
+              "module");
+  simulation::Options gains;
+  gains.gains.kp = 10.000000001;
+  refused_for(search::make_stamp(rect, *search::make_simulate_evaluator(rect, *traj, gains), o), "task");
+  simulation::Options divergence;
+  divergence.max_position_error_m = 0.5;
+  refused_for(search::make_stamp(rect, *search::make_simulate_evaluator(rect, *traj, divergence), o), "task");
+  const auto hover_a = load_trajectory("hover:1"), hover_b = load_trajectory("hover:1.0000001");
+  BOOST_TEST(search::make_simulate_evaluator(rect, *hover_a, {})->signature() !=
+             search::make_simulate_evaluator(rect, *hover_b, {})->signature());
+  search::Options ranked = o;
+  ranked.rank_tol = 1e-8;
+  refused_for(search::make_stamp(rect, *sim, ranked), "method");
+  Form wide = rect.form();
+  wide.spacing_m = 0.2;
+  const Structure spaced(wide, kParams);
+  refused_for(search::make_stamp(spaced, *search::make_simulate_evaluator(spaced, *traj, simulation::Options{}), o),
+              "spacing_m");
+  // A wrench set is identified by its content: moving a value within a row changes the stamp.
+  std::vector<Vector6> ws = search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv"));
+  std::vector<Vector6> moved = ws;
+  std::swap(moved[1][0], moved[1][1]);  // (0.15, 0) -> (0, 0.15): same sum
+  BOOST_TEST(search::make_wrench_set_evaluator(rect, ws, allocation::Backend::active_set, "a")->signature() !=
+             search::make_wrench_set_evaluator(rect, moved, allocation::Backend::active_set, "a")->signature());
+  BOOST_TEST(std::filesystem::file_size(path) == size);  // refused files are left untouched
+  BOOST_CHECK_THROW(search::ResultsWriter(path, stamp, false, false), std::invalid_argument);
+  std::remove(path.c_str());
+}
+
+BOOST_FIXTURE_TEST_CASE(a_second_writer_of_the_same_file_is_refused, Fixture) {
+  const std::string path = test::scratch_path("lock_test.csv");
+  search::Options o;
+  const auto stamp = search::make_stamp(rect, *sim, o);
+  search::ResultsWriter first(path, stamp, false, true);
+  try {
+    search::ResultsWriter second(path, stamp, true, false);
+    BOOST_ERROR("a second writer was accepted");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(test::contains(e.what(), "being written by another process"), e.what());
+  }
+  std::remove(path.c_str());
+}
+
+// An allocation failure is filed as such, with its reason, and a failed row has no effort.
+BOOST_FIXTURE_TEST_CASE(failed_rows_carry_outcome_and_reason, Fixture) {
+  std::vector<search::Row> rows;
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+  search::run_search(rect, *sim, o);
+  const search::Row& parallel = rows.front();  // 000000: no Fx, and lissajous needs it at t = 0
+  BOOST_TEST(parallel.bits == "000000");
+  BOOST_TEST(to_string(parallel.outcome) == "infeasible");
+  BOOST_TEST(test::contains(parallel.reason, "allocation infeasible at t = 0"), parallel.reason);
+  BOOST_TEST(std::isnan(parallel.effort_n_s));
+  const std::string line = search::format_row(parallel);
+  BOOST_TEST(test::contains(line, ",infeasible,"), line);
+  BOOST_TEST(search::parse_row(line).reason == parallel.reason);
+  BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,,0,0,0"), std::invalid_argument);  // no effort
+  BOOST_CHECK_THROW(search::parse_row("000000,5,infeasible,x,0x1,0,0,0"), std::invalid_argument);
+  BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,inf,0,0,0"), std::invalid_argument);
+}
+
+namespace {
+// Throws on one configuration, as a failing worker would.
+class ThrowingEvaluator final : public search::Evaluator {
+ public:
+  explicit ThrowingEvaluator(std::unique_ptr<search::Evaluator> inner) : inner_(std::move(inner)) {}
+  std::unique_ptr<search::Evaluator> clone() const override {
+    return std::make_unique<ThrowingEvaluator>(inner_->clone());
+  }
+  std::string signature() const override { return inner_->signature(); }
+  search::Evaluation evaluate(const Config& k, double bound) override {
+    if (to_string(k) == "001010") throw std::runtime_error("worker failed on 001010");
+    return inner_->evaluate(k, bound);
+  }
+  double surrogate(const Config& k) override { return inner_->surrogate(k); }
+
+ private:
+  std::unique_ptr<search::Evaluator> inner_;
+};
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(a_failing_worker_ends_the_search_with_its_error_after_the_rows_before_it, Fixture) {
+  const ThrowingEvaluator failing(sim->clone());
+  for (int threads : {1, 2}) {
+    std::vector<search::Row> rows;
+    search::Options o;
+    o.method = search::Method::exhaustive;
+    o.threads = threads;
+    o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+    BOOST_CHECK_EXCEPTION(search::run_search(rect, failing, o), std::runtime_error,
+                          [](const std::runtime_error& e) { return test::contains(e.what(), "001010"); });
+    BOOST_TEST(rows.size() == 10u);  // 000000 ... 001001, in order
+    for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 6)));
+  }
+  // A failing consumer (a write error on --out) ends the search the same way.
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  o.threads = 2;
+  int written = 0;
+  o.on_row = [&](const search::Row&) {
+    if (++written == 5) throw IoError("disk full");
+  };
+  BOOST_CHECK_THROW(search::run_search(rect, *sim, o), IoError);
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_fails_clearly) {
-  const std::string empty = (std::filesystem::temp_directory_path() / "modopt_empty_wrenches.csv").string();
+  const std::string empty = test::scratch_path("empty_wrenches.csv");
   std::ofstream(empty) << "fx,fy,fz,mx,my,mz\n";
   BOOST_CHECK_THROW(search::load_wrench_set(empty), std::invalid_argument);
   std::ofstream(empty) << "1,2,3\n";
   BOOST_CHECK_THROW(search::load_wrench_set(empty), std::invalid_argument);
   std::ofstream(empty) << "1,2,3,4,5,nan\n";
   BOOST_CHECK_THROW(search::load_wrench_set(empty), std::invalid_argument);
-  search::Options o;
-  o.method = "random";
-  BOOST_CHECK_THROW(o.validate(), std::invalid_argument);
+  BOOST_CHECK_THROW(search::parse_method("random"), std::invalid_argument);
   const auto r = test::run_cli("search --form rect:2x3 --method random");
-  BOOST_TEST(r.exit_code != 0);
+  BOOST_TEST(r.exit_code == 2);
   BOOST_TEST(test::contains(r.out, "unknown search method"));
   const auto e = test::run_cli("search --form rect:2x3 --wrenches " + empty);
-  BOOST_TEST(e.exit_code != 0);
+  BOOST_TEST(e.exit_code == 2);
   std::remove(empty.c_str());
 }

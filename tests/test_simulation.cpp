@@ -41,8 +41,8 @@ BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
       const std::uint64_t total = std::uint64_t{1} << s.size();
       for (std::uint64_t idx = 0; idx < total; idx += total > 8 ? 97 : 1) {
         const auto r = sim.run(config_from_index(idx, s.size()));
-        BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
-        BOOST_TEST(std::abs(r.effort - expected) <= 1e-6 * expected);
+        BOOST_REQUIRE_MESSAGE(r.completed(), r.reason);
+        BOOST_TEST(std::abs(r.effort_n_s - expected) <= 1e-6 * expected);
         BOOST_TEST(r.max_position_error_m < 1e-9);
       }
     }
@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
   const Config k = parse_config("1000110001", 10);
   simulation::Simulator rk4(s, *traj, with_integrator("rk4"));
   const auto ref = rk4.run(k);
-  BOOST_REQUIRE(ref.outcome == simulation::Outcome::completed);
+  BOOST_REQUIRE(ref.completed());
   double previous = 1e9;
   for (double tol : {1e-4, 1e-6, 1e-8}) {
     auto o = with_integrator("cvode");
@@ -124,8 +124,8 @@ BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
     o.integrator.abs_tol = tol * 1e-2;
     simulation::Simulator cv(s, *traj, o);
     const auto r = cv.run(k);
-    BOOST_REQUIRE(r.outcome == simulation::Outcome::completed);
-    const double diff = std::abs(r.effort - ref.effort) / ref.effort;
+    BOOST_REQUIRE(r.completed());
+    const double diff = std::abs(r.effort_n_s - ref.effort_n_s) / ref.effort_n_s;
     if (tol == 1e-8) BOOST_TEST(diff < 1e-6);
     BOOST_TEST(diff <= previous * 1.01 + 1e-9);  // shrinks (to RK4's own error) as the tolerance does
     previous = diff;
@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
   for (const char* variant : {"cvode-bdf", "cvode-dense", "cvode-klu"}) {
     simulation::Simulator cv(s, *traj, with_integrator(variant));
     const auto r = cv.run(k);
-    BOOST_TEST(std::abs(r.effort - ref.effort) < 1e-5 * ref.effort, variant);
+    BOOST_TEST(std::abs(r.effort_n_s - ref.effort_n_s) < 1e-5 * ref.effort_n_s, variant);
   }
 }
 
@@ -148,14 +148,14 @@ BOOST_AUTO_TEST_CASE(split_scheme_converges_to_tight_cvode) {
     tight.integrator.rel_tol = 1e-11;
     tight.integrator.abs_tol = 1e-13;
     const auto ref = simulation::Simulator(s, *traj, tight).run(k);
-    BOOST_REQUIRE_MESSAGE(ref.outcome == simulation::Outcome::completed, ref.message);
+    BOOST_REQUIRE_MESSAGE(ref.completed(), ref.reason);
     std::vector<double> errors;
     for (int substeps : {1, 2, 4}) {
       auto o = with_integrator("split");
       o.integrator.split_substeps = substeps;
       const auto r = simulation::Simulator(s, *traj, o).run(k);
-      BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
-      errors.push_back(std::abs(r.effort - ref.effort) / ref.effort);
+      BOOST_REQUIRE_MESSAGE(r.completed(), r.reason);
+      errors.push_back(std::abs(r.effort_n_s - ref.effort_n_s) / ref.effort_n_s);
       BOOST_TEST(std::abs(r.rms_position_error_m - ref.rms_position_error_m) < 1e-3 * ref.rms_position_error_m);
     }
     BOOST_TEST(errors[1] < 2e-6, spec);  // the default: as close as RK4 at h = 1.25 ms
@@ -174,12 +174,12 @@ BOOST_AUTO_TEST_CASE(split_scheme_falls_back_where_rotors_saturate) {
   const Config k = parse_config("1000110001", 10);
   const auto split = simulation::Simulator(s, *traj, with_integrator("split")).run(k);
   const auto rk4 = simulation::Simulator(s, *traj, with_integrator("rk4")).run(k);
-  BOOST_REQUIRE_MESSAGE(split.outcome == simulation::Outcome::completed, split.message);
-  BOOST_REQUIRE(rk4.outcome == simulation::Outcome::completed);
+  BOOST_REQUIRE_MESSAGE(split.completed(), split.reason);
+  BOOST_REQUIRE(rk4.completed());
   BOOST_TEST(split.saturated_rotor_updates > 0);
   // 5 module sweeps per split period; a fallback period costs 4 RK4 steps of 4 evaluations.
-  BOOST_TEST(split.integrator_stats.rhs_evals > 5 * split.control_steps);
-  BOOST_TEST(std::abs(split.effort - rk4.effort) < 2e-6 * rk4.effort);
+  BOOST_TEST(split.integrator_stats.rhs_evals > 5 * split.steps);
+  BOOST_TEST(std::abs(split.effort_n_s - rk4.effort_n_s) < 2e-6 * rk4.effort_n_s);
 }
 
 BOOST_AUTO_TEST_CASE(rectangle_tracks_lissajous_and_all_parallel_fails) {
@@ -187,13 +187,13 @@ BOOST_AUTO_TEST_CASE(rectangle_tracks_lissajous_and_all_parallel_fails) {
   const auto traj = load_trajectory("lissajous");
   simulation::Simulator sim(s, *traj, simulation::Options{});
   const auto good = sim.run(parse_config("1000110001", 10));
-  BOOST_REQUIRE_MESSAGE(good.outcome == simulation::Outcome::completed, good.message);
+  BOOST_REQUIRE_MESSAGE(good.completed(), good.reason);
   BOOST_TEST(good.rms_position_error_m < 0.01);
   BOOST_TEST(good.time_reached_s == traj->duration_s());
   const auto bad = sim.run(Config(10, 0));
-  BOOST_TEST((bad.outcome == simulation::Outcome::infeasible));
+  BOOST_TEST((bad.outcome == Outcome::infeasible));
   BOOST_TEST(bad.time_reached_s < 0.1);  // Fx is asked for almost at once and cannot be produced
-  BOOST_TEST(test::contains(bad.message, "lateral (Fx, Fy, Mz)"));
+  BOOST_TEST(test::contains(bad.reason, "lateral (Fx, Fy, Mz)"));
 }
 
 BOOST_AUTO_TEST_CASE(paper_squares_track_lissajous_paper) {
@@ -202,7 +202,7 @@ BOOST_AUTO_TEST_CASE(paper_squares_track_lissajous_paper) {
     const Structure s(load_form(test::data_path(file)), kParams);
     simulation::Simulator sim(s, *traj, simulation::Options{});
     const auto r = sim.run(checkerboard(s.form()));
-    BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+    BOOST_REQUIRE_MESSAGE(r.completed(), r.reason);
     BOOST_TEST(r.rms_position_error_m < 0.01, file);
     BOOST_TEST(r.max_attitude_error_rad < M_PI / 180, file);
   }
@@ -213,7 +213,7 @@ BOOST_AUTO_TEST_CASE(yaw_needs_mz_and_is_tracked) {
   const auto traj = load_trajectory("yaw");
   simulation::Simulator sim(s, *traj, simulation::Options{});
   const auto r = sim.run(parse_config("1000110001", 10));
-  BOOST_REQUIRE_MESSAGE(r.outcome == simulation::Outcome::completed, r.message);
+  BOOST_REQUIRE_MESSAGE(r.completed(), r.reason);
   BOOST_TEST(r.max_attitude_error_rad < 2 * M_PI / 180);
 }
 
@@ -228,8 +228,11 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   o.control_rate_hz = 0;
   BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
   o = {};
-  o.allocator = "nope";
-  BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
+  o.control_rate_hz = 2e4;  // 1e9 s of hover at 2e4 Hz would be 2e13 steps
+  const auto endless = load_trajectory("hover:1e9");
+  BOOST_CHECK_EXCEPTION(simulation::Simulator(s, *endless, o), std::invalid_argument,
+                        [](const std::invalid_argument& e) { return test::contains(e.what(), "control steps (limit"); });
+  BOOST_CHECK_THROW(allocation::parse_backend("nope"), std::invalid_argument);
   ModuleParams p;
   p.mass_kg = std::nan("");
   BOOST_CHECK_THROW(Structure(load_form("corner:3"), p), std::invalid_argument);
@@ -250,7 +253,7 @@ BOOST_AUTO_TEST_CASE(trajectory_files_and_derivatives) {
     BOOST_TEST((Eigen::Vector3d(w(2, 1), w(0, 2), w(1, 0)) - p.angular_velocity).norm() < 1e-6, name);
     BOOST_TEST((p.position - tr->position(tt)).norm() < 1e-15, name);
   }
-  const std::string bad = "/tmp/modopt_bad_trajectory.json";
+  const std::string bad = test::scratch_path("bad_trajectory.json");
   std::ofstream(bad) << R"({"type":"lissajous","amplitude":[1,2,3]})";
   BOOST_CHECK_THROW(load_trajectory(bad), std::invalid_argument);
 }

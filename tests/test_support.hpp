@@ -2,6 +2,7 @@
 // Helpers shared by the test suites: data paths and running the modopt command line.
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <sys/wait.h>
@@ -10,14 +11,21 @@ namespace modopt::test {
 
 inline std::string data_path(const std::string& relative) { return std::string(MODOPT_DATA_DIR) + "/" + relative; }
 
+// A file in this build's scratch directory (created on first use), so that two builds' test
+// runs never share files.
+inline std::string scratch_path(const std::string& name) {
+  std::filesystem::create_directories(MODOPT_SCRATCH_DIR);
+  return std::string(MODOPT_SCRATCH_DIR) + "/" + name;
+}
+
 struct CommandResult {
   int exit_code = -1;
   std::string out;  // stdout and stderr together
 };
 
-// Runs `modopt ARGS` through the shell, capturing stdout and stderr.
-inline CommandResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(MODOPT_CLI) + " " + args + " 2>&1";
+// Runs a bash command line, capturing stdout and stderr; "$MODOPT" in it is the modopt binary.
+inline CommandResult run_shell(const std::string& command) {
+  const std::string cmd = "MODOPT='" + std::string(MODOPT_CLI) + "' bash -c '" + command + "' 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("popen failed");
   CommandResult r;
@@ -28,6 +36,9 @@ inline CommandResult run_cli(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+// Runs `modopt ARGS` through the shell, capturing stdout and stderr.
+inline CommandResult run_cli(const std::string& args) { return run_shell("\"$MODOPT\" " + args); }
 
 inline bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;

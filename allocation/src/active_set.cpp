@@ -36,29 +36,29 @@ void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
   if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
   if (!options_.warm_start) lateral_.reset_warm_start(), vertical_.reset_warm_start();
   int it_lat = 0, it_vert = 0;
-  const Status s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), options_.tolerance,
+  const Outcome s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), options_.tolerance,
                                         options_.max_iterations, it_vert);
-  const Status s_lat = s_vert == Status::solved
+  const Outcome s_lat = s_vert == Outcome::completed
                            ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), options_.tolerance,
                                             options_.max_iterations, it_lat)
                            : s_vert;
   out.iterations = it_lat + it_vert;
   out.forces.resize(2 * n);
-  if (s_vert == Status::solved && s_lat == Status::solved) {
+  if (s_vert == Outcome::completed && s_lat == Outcome::completed) {
     for (Eigen::Index i = 0; i < n; ++i) {
       out.forces[2 * i] = lateral_.x()[i];
       out.forces[2 * i + 1] = vertical_.x()[i];
     }
-    out.status = Status::solved;
+    out.status = Outcome::completed;
     out.objective = 0.5 * out.forces.squaredNorm();
     out.residual = (a_ * out.forces - w).norm();
     out.message.clear();
   } else {
     out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());
-    out.status = s_vert != Status::solved ? s_vert : s_lat;
+    out.status = s_vert != Outcome::completed ? s_vert : s_lat;
     out.objective = out.residual = std::numeric_limits<double>::infinity();
-    const char* part = s_vert != Status::solved ? "vertical (Fz, Mx, My)" : "lateral (Fx, Fy, Mz)";
-    out.message = std::string(out.status == Status::infeasible ? "wrench outside the reachable set in its "
+    const char* part = s_vert != Outcome::completed ? "vertical (Fz, Mx, My)" : "lateral (Fx, Fy, Mz)";
+    out.message = std::string(out.status == Outcome::infeasible ? "wrench outside the reachable set in its "
                                                                : "iteration limit in the ") + part + " part";
   }
   out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,5 @@
 #pragma once
-// The dedicated exact backend ("active-set"). A(k) decouples by construction (DESIGN.md §2):
+// The dedicated exact backend ("active-set"). A(k) decouples by construction (docs/conventions.md):
 // the Fy columns touch only (Fx, Fy, Mz) and the Fz columns only (Fz, Mx, My), so eq. (6) splits
 // into two independent 3-row box QPs, each solved exactly by BoxQp3.
 #include "box_qp3.hpp"
@@ -9,7 +9,7 @@ namespace modopt::allocation {
 class ActiveSetAllocator final : public Allocator {
  public:
   ActiveSetAllocator(const ForceLimits& limits, const Options& options) : limits_(limits), options_(options) {}
-  std::string name() const override { return "active-set"; }
+  std::string name() const override { return to_string(Backend::active_set); }
   void set_matrix(const Matrix6X& a) override;
   void solve(const Vector6& wrench, Result& out) override;
 

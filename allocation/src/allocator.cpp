@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace modopt::allocation {
@@ -30,35 +31,50 @@ void ForceLimits::validate() const {
 }
 
 void Options::validate() const {
-  require_positive(tolerance, "allocation tolerance");
-  if (max_iterations < 1) throw std::invalid_argument("allocation max_iterations must be at least 1");
+  if (!(tolerance > 0 && tolerance < 1e-2))
+    throw std::invalid_argument("allocation tolerance must lie in (0, 0.01), got " + std::to_string(tolerance));
+  if (max_iterations < 1 || max_iterations > 100000)
+    throw std::invalid_argument("allocation max_iterations must lie in [1, 100000], got " + std::to_string(max_iterations));
+  if (!(ipopt_mu_target > 0 && ipopt_mu_target < 1e-2))
+    throw std::invalid_argument("ipopt_mu_target must lie in (0, 0.01)");
 }
 
-const char* to_string(Status s) {
-  switch (s) {
-    case Status::solved: return "solved";
-    case Status::infeasible: return "infeasible";
-    case Status::failed: return "failed";
+std::string Options::describe() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "tolerance=%.17g max_iterations=%d warm_start=%d ipopt_mu_target=%.17g", tolerance,
+                max_iterations, warm_start ? 1 : 0, ipopt_mu_target);
+  return buf;
+}
+
+double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w) {
+  const double scale = std::max(w.cwiseAbs().maxCoeff(), limits.fz_max) * std::max(1.0, a.cwiseAbs().maxCoeff());
+  return o.tolerance * scale * std::sqrt(static_cast<double>(a.cols()) + 1.0);
+}
+
+const char* to_string(Backend b) {
+  switch (b) {
+    case Backend::active_set: return "active-set";
+    case Backend::ipopt: return "ipopt";
+    case Backend::ipopt_cone: return "ipopt-cone";
   }
   return "?";
 }
 
-std::vector<std::string> allocator_names() { return {"active-set", "ipopt", "ipopt-cone"}; }
-const char* default_allocator() { return "active-set"; }
-
-void check_allocator_name(const std::string& name) {
-  const auto names = allocator_names();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + join_names(names) + ")");
+std::vector<std::string> backend_names() {
+  return {to_string(Backend::active_set), to_string(Backend::ipopt), to_string(Backend::ipopt_cone)};
 }
 
-std::unique_ptr<Allocator> make_allocator(const std::string& name, const ForceLimits& limits,
-                                          const Options& options) {
-  check_allocator_name(name);
+Backend parse_backend(const std::string& name) {
+  for (Backend b : {Backend::active_set, Backend::ipopt, Backend::ipopt_cone})
+    if (name == to_string(b)) return b;
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + join_names(backend_names()) + ")");
+}
+
+std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options) {
   limits.validate();
   options.validate();
-  if (name == "active-set") return std::make_unique<ActiveSetAllocator>(limits, options);
-  return make_ipopt_allocator(limits, options, name == "ipopt-cone");
+  if (backend == Backend::active_set) return std::make_unique<ActiveSetAllocator>(limits, options);
+  return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone);
 }
 
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {

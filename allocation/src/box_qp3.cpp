@@ -29,7 +29,7 @@ double BoxQp3::slope(double t, double dtw) const {
   return sum - dtw;
 }
 
-Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations) {
+Outcome BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations) {
   const Eigen::Index n = b_.cols();
   const double scale = std::max({w.cwiseAbs().maxCoeff(), std::abs(lo_), std::abs(hi_)}) * col_scale_;
   const double tol = rel_tol * scale * std::sqrt(static_cast<double>(n) + 1.0);
@@ -44,7 +44,7 @@ Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteration
       r.noalias() -= x_[i] * bi;
       if (s >= lo_ && s <= hi_) h.noalias() += bi * bi.transpose();  // free (kinks count as free)
     }
-    if (r.cwiseAbs().maxCoeff() <= tol) return Status::solved;
+    if (r.cwiseAbs().maxCoeff() <= tol) return Outcome::completed;
 
     // Newton direction; a singular free set (rank-deficient S(k), or all at bounds) is regularised.
     Eigen::LLT<Eigen::Matrix3d> llt(h);
@@ -60,7 +60,7 @@ Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteration
       g_[i] = g;
       at_infinity += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
     }
-    if (at_infinity < -tol * d.lpNorm<1>()) return Status::infeasible;
+    if (at_infinity < -tol * d.lpNorm<1>()) return Outcome::infeasible;
 
     // Exact line search: φ' is monotone and piecewise linear, φ'(0) = −dᵀr < 0.
     const double d0 = -d.dot(r);
@@ -71,7 +71,7 @@ Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteration
       hi_t *= 2;
       hi_v = slope(hi_t, dtw);
     }
-    if (hi_v < 0) return Status::infeasible;  // only on the boundary of the reachable set
+    if (hi_v < 0) return Outcome::infeasible;  // only on the boundary of the reachable set
     double t = hi_t;
     if (hi_v > 0) {
       const double stop = 1e-3 * std::abs(d0);
@@ -93,7 +93,7 @@ Status BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteration
     }
     lambda_ += t * d;
   }
-  return Status::failed;
+  return Outcome::iteration_limit;
 }
 
 }  // namespace modopt::allocation

@@ -16,8 +16,9 @@ class BoxQp3 {
  public:
   void set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, double hi);
   void reset_warm_start() { lambda_.setZero(); }
-  // Returns solved, infeasible, or failed (iteration limit); x() holds the forces when solved.
-  Status solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations);
+  // Returns completed, infeasible (a Farkas certificate) or iteration_limit; x() holds the
+  // forces when completed.
+  Outcome solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations);
   const Eigen::VectorXd& x() const { return x_; }
 
  private:

@@ -1,7 +1,12 @@
 // Ipopt adapter. The TNLP holds the sparse triplets of A(k) (at most 5 nonzeros per module:
 // Fy touches 2 rows, Fz 3) and, for the cone variant, 3 inequalities per module. The
 // application is created once and reused; the previous solution is the next initial point.
+// Debian's Ipopt uses the sequential MUMPS, which keeps global state: two threads inside Ipopt at
+// once crash or abort. Every Ipopt call (creation, solve, destruction) holds one process-wide
+// lock, so Ipopt backends are safe under any thread count (and serialised).
 #include "ipopt_backend.hpp"
+
+#include "active_set.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -10,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -18,6 +24,11 @@ namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 struct Triplet {
   Index row, col;
@@ -147,17 +158,20 @@ class QpTnlp final : public Ipopt::TNLP {
 class IpoptAllocator final : public Allocator {
  public:
   IpoptAllocator(const ForceLimits& limits, const Options& options, bool cone)
-      : options_(options), cone_(cone), tnlp_(new QpTnlp(limits, cone)), app_(IpoptApplicationFactory()) {
+      : limits_(limits), options_(options), cone_(cone), certifier_(limits, options) {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    tnlp_ = new QpTnlp(limits, cone);
+    app_ = IpoptApplicationFactory();
     auto& o = *app_->Options();
     o.SetIntegerValue("print_level", options.verbose ? 5 : 0);
     o.SetStringValue("sb", "yes");
-    o.SetStringValue("linear_solver", "mumps");  // the only one Debian's Ipopt has (DEPS.md)
+    o.SetStringValue("linear_solver", "mumps");  // the only one Debian's Ipopt has
     o.SetNumericValue("tol", options.tolerance);
-    o.SetNumericValue("mu_target", 1e-14);
-    o.SetNumericValue("bound_relax_factor", 0.0);
+    o.SetNumericValue("mu_target", options.ipopt_mu_target);
+    o.SetNumericValue("bound_relax_factor", 0.0);  // the box exactly, not a relaxed one
     o.SetStringValue("honor_original_bounds", "yes");
-    o.SetIntegerValue("max_iter", std::max(options.max_iterations, 100));
-    o.SetIntegerValue("mumps_mem_percent", 10);
+    o.SetIntegerValue("max_iter", options.max_iterations);
+    o.SetIntegerValue("mumps_mem_percent", 10);  // speed only: 30-40 % less time per solve
     o.SetStringValue("jac_c_constant", "yes");
     o.SetStringValue("jac_d_constant", cone ? "no" : "yes");
     o.SetStringValue("hessian_constant", cone ? "no" : "yes");
@@ -165,66 +179,99 @@ class IpoptAllocator final : public Allocator {
     // infeasible wrench triggers.
     if (app_->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
   }
-  std::string name() const override { return cone_ ? "ipopt-cone" : "ipopt"; }
+  ~IpoptAllocator() override {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    app_ = nullptr;
+    tnlp_ = nullptr;
+  }
+  std::string name() const override { return to_string(cone_ ? Backend::ipopt_cone : Backend::ipopt); }
   bool uses_cone() const override { return cone_; }
   void set_matrix(const Matrix6X& a) override {
     if (a.rows() != 6 || a.cols() % 2 != 0 || a.cols() == 0)
       throw std::invalid_argument("allocation matrix must be 6 x 2n");
+    certifier_.set_matrix(a);
     a_ = a;
-    static_cast<QpTnlp*>(Ipopt::GetRawPtr(tnlp_))->set_matrix(a);
+    qp()->set_matrix(a);
   }
   void solve(const Vector6& w, Result& out) override {
     if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
     if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
     const auto start = std::chrono::steady_clock::now();
-    auto* qp = static_cast<QpTnlp*>(Ipopt::GetRawPtr(tnlp_));
+    QpTnlp* qp = this->qp();
     qp->set_wrench(w);
     if (!options_.warm_start) qp->set_matrix(a_);
-    const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(tnlp_);
-    const auto stats = app_->Statistics();
-    out.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
-    out.message.clear();
-    if (static_cast<Eigen::Index>(qp->solution().size()) != a_.cols()) {  // Ipopt stopped before solving
-      out.forces.setConstant(a_.cols(), std::numeric_limits<double>::quiet_NaN());
-      out.status = Status::failed;
-      out.message = "Ipopt: " + describe(rs);
-      out.objective = out.residual = std::numeric_limits<double>::infinity();
-      out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return;
+    Ipopt::ApplicationReturnStatus rs;
+    {
+      std::lock_guard<std::mutex> lock(ipopt_mutex());
+      rs = app_->OptimizeTNLP(tnlp_);
+      const auto stats = app_->Statistics();
+      out.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
     }
-    out.forces = Eigen::Map<const Eigen::VectorXd>(qp->solution().data(), a_.cols());
-    if (rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level) {
-      out.status = Status::solved;
-    } else if (rs == Ipopt::Infeasible_Problem_Detected || rs == Ipopt::Restoration_Failed ||
-               rs == Ipopt::Search_Direction_Becomes_Too_Small) {
-      out.status = Status::infeasible;
+    out.message.clear();
+    const bool have_point = static_cast<Eigen::Index>(qp->solution().size()) == a_.cols();
+    if (have_point) {
+      out.forces = Eigen::Map<const Eigen::VectorXd>(qp->solution().data(), a_.cols());
+      out.objective = 0.5 * out.forces.squaredNorm();
+      out.residual = (a_ * out.forces - w).norm();
+    } else {
+      out.forces.setConstant(a_.cols(), std::numeric_limits<double>::quiet_NaN());
+      out.objective = out.residual = std::numeric_limits<double>::infinity();
+    }
+    const double limit = residual_limit(options_, limits_, a_, w);
+    if (have_point && (rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level)) {
+      const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
+      out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
+      if (out.status != Outcome::completed)
+        out.message = "Ipopt converged to a point whose wrench misses W* by " + std::to_string(violation) +
+                      " (limit " + std::to_string(limit) + ")";
+    } else if (rs == Ipopt::Maximum_Iterations_Exceeded || rs == Ipopt::Maximum_CpuTime_Exceeded) {
+      out.status = Outcome::iteration_limit;
       out.message = "Ipopt: " + describe(rs);
     } else {
-      out.status = Status::failed;
-      out.message = "Ipopt: " + describe(rs);
-    }
-    out.objective = 0.5 * out.forces.squaredNorm();
-    out.residual = (a_ * out.forces - w).norm();
-    if (out.status == Status::solved && !(out.residual <= 1e-6 * std::max(1.0, w.norm()))) {
-      out.status = Status::infeasible;  // "solved" with an equality violation is not a distribution
-      out.message = "Ipopt: converged to an infeasible point";
+      classify_failure(rs, w, out);
     }
     out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
  private:
+  QpTnlp* qp() const { return static_cast<QpTnlp*>(Ipopt::GetRawPtr(tnlp_)); }
+
+  // Ipopt's infeasibility is local, not a proof. The exact box solver's Farkas direction is one:
+  // the cone lies inside the box (|Fy| ≤ T sin φ_max = fy_max, 0 ≤ Fz ≤ T = fz_max), so a wrench
+  // the box cannot produce the cone cannot either. Anything else is a solver failure.
+  void classify_failure(Ipopt::ApplicationReturnStatus rs, const Vector6& w, Result& out) {
+    out.status = Outcome::solver_failure;
+    out.message = "Ipopt: " + describe(rs);
+    Result exact;
+    certifier_.solve(w, exact);
+    if (exact.status == Outcome::infeasible) {
+      out.status = Outcome::infeasible;
+      out.message += "; certified by the box's Farkas direction" + std::string(cone_ ? " (the cone lies in the box)" : "") +
+                     ": " + exact.message;
+    } else if (exact.status == Outcome::completed) {
+      out.message += cone_ ? " (no certificate: the box around the cone can produce the wrench)"
+                           : " (the wrench is reachable: the exact solver found a distribution)";
+    }
+  }
+
   static std::string describe(Ipopt::ApplicationReturnStatus rs) {
     switch (rs) {
       case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
       case Ipopt::Restoration_Failed: return "restoration failed (no feasible point found)";
       case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction became too small";
       case Ipopt::Maximum_Iterations_Exceeded: return "maximum iterations exceeded";
+      case Ipopt::Maximum_CpuTime_Exceeded: return "maximum CPU time exceeded";
+      case Ipopt::Error_In_Step_Computation: return "error in step computation";
+      case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not enough degrees of freedom";
+      case Ipopt::Invalid_Number_Detected: return "invalid number detected";
       default: return "return status " + std::to_string(static_cast<int>(rs));
     }
   }
 
+  ForceLimits limits_;
   Options options_;
   bool cone_;
+  ActiveSetAllocator certifier_;
   Matrix6X a_;
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;

@@ -55,7 +55,10 @@ class Hover final : public Trajectory {
   Hover(const Eigen::Vector3d& p, double tf) : p_(p) {
     duration_s_ = tf;
     name_ = "hover";
-    signature_ = "hover p=" + vec_text(p) + " tf=" + std::to_string(tf);
+    std::ostringstream s;
+    s.precision(17);
+    s << "hover p=" << vec_text(p) << " tf=" << tf;
+    signature_ = s.str();
   }
   Eigen::Vector3d position(double) const override { return p_; }
   TrajectoryPoint sample(double) const override {

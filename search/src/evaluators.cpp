@@ -4,6 +4,9 @@
 #include "modopt/controller.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -26,7 +29,7 @@ double static_cost(const Structure& s, allocation::Allocator& alloc, const Confi
   double cost = 0;
   for (const auto& w : ws) {
     alloc.solve(w, r);
-    if (r.status != allocation::Status::solved) return std::numeric_limits<double>::infinity();
+    if (r.status != Outcome::completed) return std::numeric_limits<double>::infinity();
     cost += dt * static_rotor_norm(r.forces);
   }
   return cost;
@@ -46,26 +49,11 @@ class SimulateEvaluator final : public Evaluator {
     }
   }
   std::unique_ptr<Evaluator> clone() const override { return std::make_unique<SimulateEvaluator>(s_, t_, o_); }
-  std::string signature() const override {
-    std::ostringstream out;
-    out << "simulate " << t_.signature() << " rate=" << o_.control_rate_hz << " allocator=" << o_.allocator
-        << " integrator=" << o_.integrator.describe();
-    return out.str();
-  }
+  std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
     Evaluation e;
-    const simulation::Result r = sim_.run(k, bound, nullptr, &e.curve);
-    e.effort = r.effort;
-    e.time_reached_s = r.time_reached_s;
-    e.steps = r.control_steps;
+    static_cast<RunSummary&>(e) = sim_.run(k, bound, nullptr, &e.curve);
     e.step = 1.0 / o_.control_rate_hz;
-    switch (r.outcome) {
-      case simulation::Outcome::completed: e.status = RowStatus::evaluated; break;
-      case simulation::Outcome::infeasible: e.status = RowStatus::infeasible; break;
-      case simulation::Outcome::diverged: e.status = RowStatus::diverged; break;
-      case simulation::Outcome::stopped_at_bound: e.status = RowStatus::pruned_bound; break;
-      default: e.status = RowStatus::integrator_failure; break;
-    }
     return e;
   }
   double surrogate(const Config& k) override {
@@ -85,45 +73,53 @@ class SimulateEvaluator final : public Evaluator {
 
 class WrenchSetEvaluator final : public Evaluator {
  public:
-  WrenchSetEvaluator(const Structure& s, std::vector<Vector6> ws, const std::string& allocator, std::string name)
-      : s_(s), ws_(std::move(ws)), allocator_(allocator), name_(std::move(name)),
-        alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()))) {
+  WrenchSetEvaluator(const Structure& s, std::vector<Vector6> ws, allocation::Backend allocator, std::string name,
+                     const allocation::Options& options)
+      : s_(s), ws_(std::move(ws)), allocator_(allocator), name_(std::move(name)), options_(options),
+        alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()), options)) {
     if (ws_.empty()) throw std::invalid_argument("wrench set '" + name_ + "' is empty");
   }
   std::unique_ptr<Evaluator> clone() const override {
-    return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_);
+    return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_, options_);
   }
+  // The wrenches by content (a hash of their exact binary values, order included), not by name.
   std::string signature() const override {
-    std::ostringstream out;
-    out.precision(17);
-    out << "wrench-set " << name_ << " allocator=" << allocator_ << " wrenches=" << ws_.size();
-    double checksum = 0;
-    for (std::size_t j = 0; j < ws_.size(); ++j) checksum += (j + 1) * ws_[j].sum();
-    out << " checksum=" << checksum;
-    return out.str();
+    std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a
+    for (const auto& w : ws_)
+      for (int i = 0; i < 6; ++i) {
+        unsigned char bytes[sizeof(double)];
+        std::memcpy(bytes, &w[i], sizeof bytes);
+        for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
+      }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+    return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + buf +
+           " allocator=" + allocation::to_string(allocator_) + " [" + options_.describe() + "]";
   }
   Evaluation evaluate(const Config& k, double bound) override {
     Evaluation e;
     e.step = 1.0;
-    e.effort = 0;
+    e.effort_n_s = 0;
     fill_allocation_matrix(s_, k, a_);
     alloc_->set_matrix(a_);
     for (const auto& w : ws_) {
       alloc_->solve(w, r_);
-      if (r_.status != allocation::Status::solved) {
-        e.status = RowStatus::infeasible;
+      if (r_.status != Outcome::completed) {
+        e.outcome = r_.status;
+        e.reason = "wrench " + std::to_string(e.steps + 1) + " " + to_string(r_.status) + ": " + r_.message;
         return e;
       }
-      e.effort += static_rotor_norm(r_.forces);
-      e.curve.push_back(e.effort);
+      e.effort_n_s += static_rotor_norm(r_.forces);
+      e.curve.push_back(e.effort_n_s);
       ++e.steps;
       e.time_reached_s = static_cast<double>(e.steps);
-      if (e.effort > bound) {
-        e.status = RowStatus::pruned_bound;
+      if (e.effort_n_s > bound) {
+        e.outcome = Outcome::stopped_at_bound;
+        e.reason = "effort exceeded the bound";
         return e;
       }
     }
-    e.status = RowStatus::evaluated;
+    e.outcome = Outcome::completed;
     return e;
   }
   double surrogate(const Config& k) override {
@@ -133,7 +129,9 @@ class WrenchSetEvaluator final : public Evaluator {
  private:
   const Structure& s_;
   std::vector<Vector6> ws_;
-  std::string allocator_, name_;
+  allocation::Backend allocator_;
+  std::string name_;
+  allocation::Options options_;
   std::unique_ptr<allocation::Allocator> alloc_;
   Matrix6X a_;
   allocation::Result r_;
@@ -141,33 +139,15 @@ class WrenchSetEvaluator final : public Evaluator {
 
 }  // namespace
 
-const char* to_string(RowStatus s) {
-  switch (s) {
-    case RowStatus::evaluated: return "evaluated";
-    case RowStatus::infeasible: return "infeasible";
-    case RowStatus::diverged: return "diverged";
-    case RowStatus::integrator_failure: return "integrator-failure";
-    case RowStatus::pruned_singular: return "pruned-singular";
-    case RowStatus::pruned_bound: return "pruned-bound";
-  }
-  return "?";
-}
-
-RowStatus parse_row_status(const std::string& s) {
-  for (RowStatus r : {RowStatus::evaluated, RowStatus::infeasible, RowStatus::diverged, RowStatus::integrator_failure,
-                      RowStatus::pruned_singular, RowStatus::pruned_bound})
-    if (s == to_string(r)) return r;
-  throw std::invalid_argument("unknown row status '" + s + "'");
-}
-
 std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& t,
                                                    const simulation::Options& o) {
   return std::make_unique<SimulateEvaluator>(s, t, o);
 }
 
 std::unique_ptr<Evaluator> make_wrench_set_evaluator(const Structure& s, std::vector<Vector6> ws,
-                                                     const std::string& allocator, std::string name) {
-  return std::make_unique<WrenchSetEvaluator>(s, std::move(ws), allocator, std::move(name));
+                                                     allocation::Backend allocator, std::string name,
+                                                     const allocation::Options& options) {
+  return std::make_unique<WrenchSetEvaluator>(s, std::move(ws), allocator, std::move(name), options);
 }
 
 std::vector<Vector6> load_wrench_set(const std::string& path) {

@@ -1,104 +1,224 @@
 #include "modopt/search/results_file.hpp"
 
+#include "modopt/errors.hpp"
+
+#include <cerrno>
 #include <cmath>
-#include <filesystem>
-#include <iomanip>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace modopt::search {
 
-const char* const kResultsColumns = "bits,rank,status,effort_ns,time_reached_s,control_steps,wall_time_s";
+const char* const kResultsColumns =
+    "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s";
 
 namespace {
 
-const char* const kMagic = "# modopt search results v1";
+const char* const kMagic = "# modopt search results v2";
+constexpr std::size_t kMaxLine = 1 << 16;
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  return out;
+std::string number(double x, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
 }
 
-double parse_double(const std::string& s) {
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  std::size_t used = 0;
-  const double v = std::stod(s, &used);
-  if (used != s.size()) throw std::invalid_argument(s);
+// RFC 4180: a cell holding a comma, a quote or a line break is quoted, its quotes doubled.
+std::string quoted(const std::string& c) {
+  if (c.find_first_of(",\"\r\n") == std::string::npos) return c;
+  std::string out = "\"";
+  for (char ch : c) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c != '"') cells.back() += c;
+      else if (i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
+      else in_quotes = false;
+    } else if (c == '"' && cells.back().empty()) {
+      in_quotes = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c == '"') {
+      throw std::invalid_argument("a quote inside an unquoted cell");
+    } else {
+      cells.back() += c;
+    }
+  }
+  if (in_quotes) throw std::invalid_argument("an unterminated quoted cell");
+  return cells;
+}
+
+// Decimal numbers only: no blanks, hex, "inf" or trailing characters.
+double strict_double(const std::string& s, const char* what) {
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos)
+    throw std::invalid_argument(std::string(what) + " '" + s + "' is not a decimal number");
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " '" + s + "' is not a finite number");
   return v;
 }
 
-// Reads stamp and complete rows; returns the byte length of the complete part of the file.
-std::uintmax_t read_existing(const std::string& path, const ResultsStamp& stamp, std::vector<Row>& rows) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read results file '" + path + "' to resume");
-  const std::string expected[4] = {kMagic, "# form: " + stamp.form, "# task: " + stamp.task,
-                                   "# method: " + stamp.method};
-  const char* what[4] = {"is not a modopt search results file", "was written for another form",
-                         "was written for another task", "was written by another method"};
-  std::string line;
-  std::uintmax_t good = 0;
-  for (int i = 0; i < 4; ++i) {
-    if (!std::getline(in, line) || line != expected[i])
-      throw std::invalid_argument("cannot resume: '" + path + "' " + what[i] + " (expected \"" + expected[i] +
-                                  "\", found \"" + line + "\")");
-    good += line.size() + 1;
-  }
-  if (!std::getline(in, line) || line != kResultsColumns)
-    throw std::invalid_argument("cannot resume: '" + path + "' has no column header");
-  good += line.size() + 1;
-  while (std::getline(in, line)) {
-    if (in.eof()) break;  // no newline: a row cut short by a kill; it is redone
-    const auto c = split(line);
-    try {
-      if (c.size() != 7) throw std::invalid_argument("columns");
-      Row r;
-      r.bits = c[0];
-      r.rank = std::stoi(c[1]);
-      r.status = parse_row_status(c[2]);
-      r.effort = parse_double(c[3]);
-      r.time_reached_s = parse_double(c[4]);
-      r.steps = std::stol(c[5]);
-      r.wall_time_s = parse_double(c[6]);
-      rows.push_back(r);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("cannot resume: '" + path + "' has a malformed row: " + line);
-    }
-    good += line.size() + 1;
-  }
-  return good;
+long strict_long(const std::string& s, const char* what) {
+  if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos)
+    throw std::invalid_argument(std::string(what) + " '" + s + "' is not a non-negative integer");
+  return std::stol(s);
+}
+
+std::string stamp_line(const std::pair<std::string, std::string>& f) { return "# " + f.first + ": " + f.second; }
+
+std::string error_text(const std::string& what, const std::string& path) {
+  return what + " '" + path + "': " + std::strerror(errno);
 }
 
 }  // namespace
 
-ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
-    : path_(path) {
-  namespace fs = std::filesystem;
-  if (resume && fs::exists(path)) {
-    const std::uintmax_t good = read_existing(path, stamp, rows_);
-    if (fs::file_size(path) != good) fs::resize_file(path, good);  // drop a partial last row
-    out_.open(path, std::ios::app);
-  } else {
-    if (!resume && fs::exists(path) && !overwrite)
-      throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
-    out_.open(path, std::ios::trunc);
-    if (out_) {
-      out_ << kMagic << "\n# form: " << stamp.form << "\n# task: " << stamp.task << "\n# method: " << stamp.method
-           << '\n' << kResultsColumns << '\n';
-      out_.flush();
-    }
-  }
-  if (!out_) throw std::invalid_argument("cannot write results file '" + path + "'");
+ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
+  char spacing[40];
+  std::snprintf(spacing, sizeof spacing, "%.17g", s.spacing_m());
+  return {{{"form", form_signature(s.form())},
+           {"modules", std::to_string(s.size())},
+           {"spacing_m", spacing},
+           {"module", s.params().describe()},
+           {"task", evaluator.signature()},
+           {"method", options.describe()}}};
 }
 
-void ResultsWriter::write(const Row& r) {
-  out_ << r.bits << ',' << r.rank << ',' << to_string(r.status) << ',' << std::setprecision(17) << r.effort << ','
-       << r.time_reached_s << ',' << r.steps << ',' << std::setprecision(6) << r.wall_time_s << '\n';
-  out_.flush();  // a kill loses nothing written
-  if (!out_) throw std::runtime_error("writing results file '" + path_ + "' failed");
+std::string format_row(const Row& r) {
+  return r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
+         (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
+         std::to_string(r.steps) + ',' + number(r.wall_time_s, 6);
 }
+
+Row parse_row(const std::string& line) {
+  const auto c = split_csv(line);
+  if (c.size() != 8) throw std::invalid_argument("expected 8 cells, found " + std::to_string(c.size()));
+  Row r;
+  r.bits = c[0];
+  if (r.bits.empty() || r.bits.find_first_not_of("01") != std::string::npos)
+    throw std::invalid_argument("bits '" + r.bits + "' is not a bit string");
+  r.rank = static_cast<int>(strict_long(c[1], "rank"));
+  if (r.rank > 6) throw std::invalid_argument("rank " + c[1] + " exceeds 6");
+  r.outcome = parse_outcome(c[2]);
+  if (r.outcome == Outcome::not_run) throw std::invalid_argument("a row cannot be 'not-run'");
+  r.reason = c[3];
+  if (r.completed() != !c[4].empty())
+    throw std::invalid_argument(r.completed() ? "a completed row has no effort" : "a row that did not complete has an effort");
+  r.effort_n_s = r.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
+  r.time_reached_s = strict_double(c[5], "time reached");
+  r.steps = strict_long(c[6], "control steps");
+  r.wall_time_s = strict_double(c[7], "wall time");
+  if (r.time_reached_s < 0 || r.wall_time_s < 0 || (r.completed() && r.effort_n_s < 0))
+    throw std::invalid_argument("a negative time or effort");
+  return r;
+}
+
+ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
+    : path_(path) {
+  struct stat st {};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) throw std::invalid_argument("results file '" + path + "' is not a regular file");
+  if (exists && !resume && !overwrite)
+    throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
+  fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_.fd < 0) throw std::invalid_argument(error_text("cannot open results file", path));
+  if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
+    throw std::invalid_argument("results file '" + path + "' is being written by another process (it holds the lock)");
+  }
+  std::string header = kMagic + std::string("\n");
+  for (const auto& f : stamp.fields) header += stamp_line(f) + "\n";
+  header += std::string(kResultsColumns) + "\n";
+
+  off_t good = 0;
+  if (resume && exists && st.st_size > 0) {
+    FILE* in = ::fdopen(::dup(fd_.fd), "r");
+    if (!in) throw IoError(error_text("cannot read results file", path));
+    std::string text;
+    char buf[1 << 16];
+    std::size_t got;
+    while ((got = std::fread(buf, 1, sizeof buf, in)) > 0) text.append(buf, got);
+    const bool read_failed = std::ferror(in);
+    std::fclose(in);
+    if (read_failed) throw IoError(error_text("cannot read results file", path));
+    std::size_t pos = 0;
+    auto next_line = [&](std::string& line) {
+      const std::size_t end = text.find('\n', pos);
+      if (end == std::string::npos) return false;  // no newline: a line cut short by a kill
+      line = text.substr(pos, end - pos);
+      pos = end + 1;
+      return true;
+    };
+    std::string line;
+    auto refuse = [&](const std::string& why) {
+      throw std::invalid_argument("cannot resume: '" + path + "' " + why);
+    };
+    if (!next_line(line) || line != kMagic) refuse("is not a modopt search results file (v2)");
+    for (const auto& f : stamp.fields) {
+      const std::string expected = stamp_line(f), prefix = "# " + f.first + ": ";
+      if (!next_line(line)) refuse("ends inside its stamp");
+      if (line.compare(0, prefix.size(), prefix) != 0)
+        refuse("has no '" + f.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")");
+      if (line != expected)
+        refuse("was written for a different " + f.first + " (file: " + line.substr(prefix.size()) +
+               "; this search: " + f.second + ")");
+    }
+    if (!next_line(line) || line != kResultsColumns) refuse("has no column header after its stamp");
+    good = static_cast<off_t>(pos);
+    const std::size_t modules = stamp.fields.size() > 1 ? static_cast<std::size_t>(std::stoul(stamp.fields[1].second)) : 0;
+    int number_of_line = static_cast<int>(stamp.fields.size()) + 2;
+    while (next_line(line)) {
+      ++number_of_line;
+      try {
+        if (line.size() > kMaxLine) throw std::invalid_argument("line too long");
+        Row r = parse_row(line);
+        if (modules && r.bits.size() != modules)
+          throw std::invalid_argument("bits '" + r.bits + "' do not have " + std::to_string(modules) + " modules");
+        rows_.push_back(std::move(r));
+      } catch (const std::invalid_argument& e) {
+        refuse("has a malformed row at line " + std::to_string(number_of_line) + " (" + e.what() + "): " +
+               line.substr(0, 200));
+      }
+      good = static_cast<off_t>(pos);
+    }
+    if (::ftruncate(fd_.fd, good) != 0 || ::lseek(fd_.fd, 0, SEEK_END) < 0)  // drop a partial last row
+      throw IoError(error_text("cannot truncate results file", path));
+  } else {
+    if (::ftruncate(fd_.fd, 0) != 0) throw IoError(error_text("cannot truncate results file", path));
+    try {
+      write_text(header);
+    } catch (const IoError&) {
+      ::unlink(path.c_str());  // no zero-byte or headless file left behind
+      throw;
+    }
+  }
+}
+
+ResultsWriter::Descriptor::~Descriptor() {
+  if (fd >= 0) ::close(fd);  // releases the lock
+}
+
+void ResultsWriter::write_text(const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd_.fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw IoError(error_text("writing results file failed:", path_));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void ResultsWriter::write(const Row& r) { write_text(format_row(r) + "\n"); }
 
 }  // namespace modopt::search

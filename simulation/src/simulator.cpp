@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace modopt::simulation {
@@ -21,28 +22,38 @@ std::unique_ptr<integrators::Integrator> make_plant_integrator(Plant& plant, Pla
 
 }  // namespace
 
-const char* to_string(Outcome o) {
-  switch (o) {
-    case Outcome::completed: return "completed";
-    case Outcome::infeasible: return "infeasible";
-    case Outcome::allocation_failure: return "allocation-failure";
-    case Outcome::diverged: return "diverged";
-    case Outcome::integrator_failure: return "integrator-failure";
-    case Outcome::stopped_at_bound: return "stopped-at-bound";
-  }
-  return "?";
-}
-
 void Options::validate() const {
   gains.validate();
   roll_gains.validate();
   require_positive(control_rate_hz, "control rate (Hz)");
   require_positive(max_position_error_m, "max_position_error_m");
   require_positive(max_attitude_error_rad, "max_attitude_error_rad");
+  if (control_rate_hz > 1e5) throw std::invalid_argument("control rate must be at most 1e5 Hz, got " + std::to_string(control_rate_hz));
   allocation.validate();
   integrator.validate();
-  allocation::check_allocator_name(allocator);
 }
+
+std::string Options::describe() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "rate_hz=%.17g gains=(%.17g,%.17g,%.17g,%.17g) roll_gains=(%.17g,%.17g) allocator=%s [%s] "
+                "integrator=[%s] divergence=(%.17g m,%.17g rad)",
+                control_rate_hz, gains.kp, gains.kd, gains.kr, gains.komega, roll_gains.kp, roll_gains.kd,
+                allocation::to_string(allocator), allocation.describe().c_str(), integrator.describe().c_str(),
+                max_position_error_m, max_attitude_error_rad);
+  return buf;
+}
+
+namespace {
+long control_steps_for(double duration_s, double rate_hz) {
+  const double steps = std::ceil(duration_s * rate_hz - 1e-9);
+  if (!(steps <= static_cast<double>(kMaxControlSteps)))
+    throw std::invalid_argument("a " + std::to_string(duration_s) + " s trajectory at " + std::to_string(rate_hz) +
+                                " Hz needs " + std::to_string(steps) + " control steps (limit " +
+                                std::to_string(kMaxControlSteps) + ")");
+  return std::max(1L, static_cast<long>(steps));
+}
+}  // namespace
 
 class Simulator::Workspace {
  public:
@@ -66,6 +77,7 @@ class Simulator::Workspace {
 Simulator::Simulator(const Structure& s, const Trajectory& trajectory, const Options& options)
     : s_(s), trajectory_(trajectory), options_(options) {
   options_.validate();
+  control_steps_for(trajectory.duration_s(), options_.control_rate_hz);
   ws_ = std::make_unique<Workspace>(s, trajectory, options_);
 }
 
@@ -83,7 +95,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   const integrators::Stats stats_before = w.integrator->stats();
 
   const double tf = trajectory_.duration_s(), dt = 1.0 / options_.control_rate_hz;
-  const long steps = std::max(1L, static_cast<long>(std::ceil(tf * options_.control_rate_hz - 1e-9)));
+  const long steps = control_steps_for(tf, options_.control_rate_hz);
   const TrajectoryPoint ref0 = trajectory_.sample(0.0);
   set_rigid_state({ref0.position, ref0.velocity, ref0.attitude, ref0.angular_velocity}, w.y.data());
   for (int i = 0; i < n; ++i) w.y[kRigidStates + 2 * i] = w.y[kRigidStates + 2 * i + 1] = 0.0;
@@ -93,15 +105,15 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   Result r;
   Sample sample;
   double t = 0;
-  auto finish = [&](Outcome o, std::string message) {
+  auto finish = [&](Outcome o, std::string reason) {
     r.outcome = o;
-    r.message = std::move(message);
+    r.reason = std::move(reason);
     r.time_reached_s = t;
-    r.effort = w.q[0];
+    r.effort_n_s = w.q[0];
     r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
     r.integrator_stats = w.integrator->stats().since(stats_before);
     r.wall_time_s = seconds_since(start);
-    w.control_steps_total += r.control_steps;
+    w.control_steps_total += r.steps;
     return r;
   };
   auto check_tracking = [&](const RigidBodyState& x, const TrajectoryPoint& ref) -> bool {
@@ -123,10 +135,9 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     const auto alloc_start = Clock::now();
     w.allocator->solve(wrench, w.alloc);
     r.allocation_time_s += seconds_since(alloc_start);
-    if (w.alloc.status != allocation::Status::solved)
-      return finish(w.alloc.status == allocation::Status::infeasible ? Outcome::infeasible : Outcome::allocation_failure,
-                    "allocation " + std::string(allocation::to_string(w.alloc.status)) + " at t = " +
-                        std::to_string(t) + " s: " + w.alloc.message);
+    if (w.alloc.status != Outcome::completed)
+      return finish(w.alloc.status, "allocation " + std::string(to_string(w.alloc.status)) + " at t = " +
+                                        std::to_string(t) + " s: " + w.alloc.message);
     for (int i = 0; i < n; ++i) {
       ModuleCommand& c = w.plant.commands()[i];
       c = ModuleCommand::for_force(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
@@ -153,7 +164,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     const bool ok = w.integrator->advance(t_next, w.y.data(), w.q.data());
     r.integration_time_s += seconds_since(int_start);
     if (!ok) return finish(Outcome::integrator_failure, w.integrator->message());
-    ++r.control_steps;
+    ++r.steps;
     t = t_next;
     if (effort_curve) effort_curve->push_back(w.q[0]);
     if (w.q[0] > effort_bound) return finish(Outcome::stopped_at_bound, "effort exceeded the bound");

@@ -1,5 +1,5 @@
 #pragma once
-// Physical parameters of one module and the structure controller gains (DESIGN.md §3).
+// Physical parameters of one module and the structure controller gains (docs/conventions.md).
 // All values are SI; every field is overridable and checked by validate().
 #include <Eigen/Core>
 #include <string>
@@ -17,12 +17,14 @@ struct ModuleParams {
   double roll_limit_rad = 0.7853981633974483;                // ±45°
   double gravity_m_s2 = 9.81;
 
-  // Box bounds of eq. (6) derived from the rotor limit (DESIGN.md §3).
+  // Box bounds of eq. (6) derived from the rotor limit (docs/conventions.md).
   double fz_max_n() const { return 4.0 * rotor_force_max_n; }
   double fy_max_n() const;
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;
+  // Every field at full precision ("mass_kg=0.040000000000000001 ..."), to stamp result files.
+  std::string describe() const;
 };
 
 // Acceleration-level gains of eq. (1)-(2); the moment gains are multiplied by I_S.

@@ -11,8 +11,11 @@
 
 namespace modopt {
 
+// The one default of the rank tolerance (command line, searches, studies).
+constexpr double kDefaultRankTol = 1e-9;
+
 struct RankOptions {
-  double rel_tol = 1e-9;
+  double rel_tol = kDefaultRankTol;
   void validate() const;
 };
 

@@ -2,9 +2,12 @@
 // Module force distribution, the QP of eq. (6):
 //     min ½‖x‖²   s.t.  A(k) x = W*,   F_min ≤ x ≤ F_max
 // with x = (Fy_0, Fz_0, ..., Fy_{n-1}, Fz_{n-1}) and A(k) the 6x2n allocation matrix.
-// Every backend sits behind Allocator; backends are chosen by name and their solver types never
-// appear here. "ipopt-cone" solves the same objective under the physical per-module limits
+// Every backend sits behind Allocator; backends are chosen by `Backend` and their solver types
+// never appear here. Outcomes use the one vocabulary of modopt/outcome.hpp: `completed` (a
+// distribution within `Options::tolerance`), `infeasible` only with a certificate (a Farkas
+// direction of the box), `iteration_limit`, or `solver_failure`. "ipopt-cone" solves the same objective under the physical per-module limits
 // (‖F_i‖ ≤ 4 f_max, |Fy_i| ≤ tan(φ_max) Fz_i) instead of the box.
+#include "modopt/outcome.hpp"
 #include "modopt/params.hpp"
 #include "modopt/structure.hpp"
 
@@ -26,11 +29,15 @@ struct ForceLimits {
   void validate() const;
 };
 
-enum class Status { solved, infeasible, failed };
-const char* to_string(Status s);
+enum class Backend { active_set, ipopt, ipopt_cone };
+const char* to_string(Backend b);  // "active-set", "ipopt", "ipopt-cone"
+// Throws std::invalid_argument for an unknown name, listing the known ones.
+Backend parse_backend(const std::string& name);
+std::vector<std::string> backend_names();
+constexpr Backend kDefaultBackend = Backend::active_set;
 
 struct Result {
-  Status status = Status::failed;
+  Outcome status = Outcome::not_run;
   Eigen::VectorXd forces;  // 2n, module order (Fy_i, Fz_i)
   double objective = 0;    // ½‖x‖²
   double residual = 0;     // ‖A x − W*‖₂
@@ -39,13 +46,23 @@ struct Result {
   std::string message;     // why, when not solved
 };
 
+// Settings that change an answer are all here, and all in describe() (the results stamp).
 struct Options {
-  double tolerance = 1e-12;  // relative to the wrench and bound scale
+  // One meaning for every backend: a distribution is accepted when
+  //   ‖A x − W*‖∞ ≤ tolerance · max(‖W*‖∞, fz_max) · max(1, max|A_ij|) · √(2n + 1)
+  // (residual_limit). The active-set solver iterates to it; Ipopt gets it as its `tol` and its
+  // answer is then checked against it.
+  double tolerance = 1e-12;
   int max_iterations = 200;
   bool warm_start = true;
-  bool verbose = false;      // solver output on stdout (Ipopt)
+  double ipopt_mu_target = 1e-14;  // Ipopt's final barrier parameter (accuracy against the bounds)
+  bool verbose = false;            // solver output on stdout (Ipopt); does not change an answer
   void validate() const;
+  std::string describe() const;    // every field that changes an answer, at full precision
 };
+
+// The residual bound of Options::tolerance for A (6 x 2n) and W*.
+double residual_limit(const Options& options, const ForceLimits& limits, const Matrix6X& a, const Vector6& wrench);
 
 class Allocator {
  public:
@@ -59,14 +76,9 @@ class Allocator {
   virtual bool uses_cone() const { return false; }
 };
 
-// Names: "active-set" (dedicated exact solver, the default), "ipopt", "ipopt-cone".
-std::vector<std::string> allocator_names();
-const char* default_allocator();
-// Throws std::invalid_argument for an unknown backend name, listing the known ones.
-void check_allocator_name(const std::string& name);
-// Throws std::invalid_argument for an unknown name, listing the known ones.
-std::unique_ptr<Allocator> make_allocator(const std::string& name, const ForceLimits& limits,
-                                          const Options& options = {});
+// active-set: the dedicated exact solver (the default); ipopt: the box through Ipopt (MUMPS);
+// ipopt-cone: the physical cone through Ipopt. Throws std::invalid_argument on bad limits or options.
+std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options = {});
 
 // Unconstrained minimum-norm solve x = Aᵀ(AAᵀ)⁻¹w (the speed floor; ignores bounds).
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x);

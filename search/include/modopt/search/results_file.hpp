@@ -1,33 +1,57 @@
 #pragma once
 // Search results as CSV, one row per configuration, written (and flushed) as each is known.
-// A header of "# key: value" lines stamps the form, task and method; --resume checks them and
-// continues after the last complete row.
+// The file opens with a stamp: "# key: value" lines that identify the experiment exactly (form
+// cells and spacing, module parameters, the task with every setting that changes a row at full
+// precision and files by content hash, the method and its rank tolerance). --resume checks every
+// stamp line and refuses a file whose stamp differs, naming the field; it then continues after
+// the last complete row. The writer holds an exclusive lock on the file, so a second process
+// writing the same file is refused instead of interleaving rows.
+//
+// Columns: bits, rank, outcome, reason, effort_n_s (empty unless completed), time_reached_s,
+// control_steps, wall_time_s. Cells holding a comma or a quote are quoted (RFC 4180).
 #include "modopt/search/search.hpp"
 
-#include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace modopt::search {
 
+// Ordered (key, value) pairs; values are single lines.
 struct ResultsStamp {
-  std::string form, task, method;
+  std::vector<std::pair<std::string, std::string>> fields;
 };
+// The stamp of a search of `s` with `evaluator` and `options`.
+ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options);
+
+extern const char* const kResultsColumns;
 
 class ResultsWriter {
  public:
-  // resume = false: the file must not exist unless overwrite. resume = true: the file must
-  // match `stamp`; its rows are returned by rows() and new rows are appended.
+  // resume = false: the file must not exist unless overwrite. resume = true: an existing file
+  // must match `stamp` (its rows are returned by rows() and new rows are appended); a missing
+  // one is started. Throws std::invalid_argument for a refused file, IoError when I/O fails.
   ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite);
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
   const std::vector<Row>& rows() const { return rows_; }
+  // Appends one row and hands it to the kernel; throws IoError when the write fails.
   void write(const Row& row);
 
  private:
+  void write_text(const std::string& text);
+  // Closes (and so unlocks) on every exit, including a constructor that throws.
+  struct Descriptor {
+    int fd = -1;
+    ~Descriptor();
+  };
   std::string path_;
-  std::ofstream out_;
+  Descriptor fd_;
   std::vector<Row> rows_;
 };
 
-extern const char* const kResultsColumns;
+// One results row as written (no newline), and its inverse (throws std::invalid_argument).
+std::string format_row(const Row& row);
+Row parse_row(const std::string& line);
 
 }  // namespace modopt::search

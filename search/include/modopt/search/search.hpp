@@ -7,6 +7,9 @@
 //                     effort exceeds the best complete effort before it in that order
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
 // for every thread count, and a resumed search ends exactly like an uninterrupted one.
+// A failure inside a worker (an exception) stops the search and is rethrown to the caller after
+// every row before it has been delivered to on_row.
+#include "modopt/rank.hpp"
 #include "modopt/search/evaluator.hpp"
 #include "modopt/subgroups.hpp"
 
@@ -16,13 +19,19 @@
 
 namespace modopt::search {
 
-struct Row {
+enum class Method { exhaustive, exhaustive_rank, exhaustive_bound, subgroup, subgroup_rank };
+const char* to_string(Method m);  // "exhaustive", "exhaustive-rank", ...
+// Throws std::invalid_argument for an unknown name, listing the known ones.
+Method parse_method(const std::string& name);
+std::vector<Method> all_methods();
+std::vector<std::string> method_names();
+// True for the methods that are exact by construction (exhaustive, exhaustive-bound).
+bool is_exact(Method m);
+
+// One configuration considered: its summary (effort_n_s is NaN unless completed), rank and wall time.
+struct Row : RunSummary {
   std::string bits;
   int rank = 0;
-  RowStatus status = RowStatus::evaluated;
-  double effort = 0;
-  double time_reached_s = 0;
-  long steps = 0;
   double wall_time_s = 0;
 };
 
@@ -34,17 +43,19 @@ struct Progress {
 };
 
 struct Options {
-  std::string method = "subgroup";
+  Method method = Method::subgroup;
   int threads = 1;
-  double rank_tol = 1e-9;
+  double rank_tol = kDefaultRankTol;             // rank(S(k)) from σ_i > rank_tol σ_max
   std::vector<Row> resume_rows;                 // rows already known (from a results file)
   std::function<void(const Row&)> on_row;       // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
   void validate() const;
+  // The settings that change rows (method, rank tolerance) at full precision, for the stamp.
+  std::string describe() const;
 };
 
 struct Result {
-  std::string method;
+  Method method = Method::subgroup;
   std::string best_config;                // empty when no configuration completed
   double best_effort = 0;
   std::string configurations_total;       // 2^n, or Σ 2^|G| for SubGroup (the paper's count)
@@ -55,7 +66,6 @@ struct Result {
   double wall_time_s = 0;
 };
 
-std::vector<std::string> method_names();
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& options);
 
 }  // namespace modopt::search

@@ -4,11 +4,13 @@
 // (eq. 6), each module gets (F_i*, φ_i*) held until the next update (zero-order hold); in between
 // the plant (rigid body + roll PD + rotor mixing, eq. 7) is integrated continuously, with the
 // effort e = ∫‖u‖₂ dt and ∫‖p − p*‖² dt as exact quadratures.
-// A Simulator is a per-thread workspace: it owns its allocator, plant and integrator.
+// A Simulator is a per-thread workspace: it owns its allocator, plant and integrator, and borrows
+// the structure and trajectory it was built with (temporaries are refused at compile time).
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/module_control.hpp"
+#include "modopt/outcome.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
 
@@ -19,27 +21,27 @@
 
 namespace modopt::simulation {
 
-enum class Outcome { completed, infeasible, allocation_failure, diverged, integrator_failure, stopped_at_bound };
-const char* to_string(Outcome o);
+// Beyond this many control steps a run is refused before it starts (memory and hours of wall time).
+constexpr long kMaxControlSteps = 10'000'000;
 
 struct Options {
   ControllerGains gains;
   RollGains roll_gains;
   double control_rate_hz = 200.0;
-  std::string allocator = allocation::default_allocator();
+  allocation::Backend allocator = allocation::kDefaultBackend;
   allocation::Options allocation;
   integrators::Options integrator;
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
+  // Throws std::invalid_argument naming the bad value.
   void validate() const;
+  // Every setting that changes a run's numbers, at full precision (the results stamp).
+  std::string describe() const;
 };
 
-struct Result {
-  Outcome outcome = Outcome::completed;
-  std::string message;
-  double effort = 0;            // ∫‖u‖₂ dt up to time_reached_s, N s
-  double time_reached_s = 0;
-  long control_steps = 0;
+// The summary (outcome, reason, time reached, effort ∫‖u‖₂dt in N s, control steps) and the
+// run's tracking and timing figures.
+struct Result : RunSummary {
   double rms_position_error_m = 0;
   double max_position_error_m = 0;
   double max_attitude_error_rad = 0;
@@ -69,7 +71,10 @@ class Observer {
 
 class Simulator {
  public:
+  // Throws std::invalid_argument when the options are bad or the run would exceed kMaxControlSteps.
   Simulator(const Structure& s, const Trajectory& trajectory, const Options& options);
+  Simulator(Structure&&, const Trajectory&, const Options&) = delete;
+  Simulator(const Structure&, Trajectory&&, const Options&) = delete;
   ~Simulator();
   // effort_bound: stop as soon as the running effort exceeds it (branch and bound).
   // effort_curve, if given, receives the effort after every control step.

@@ -1,0 +1,14 @@
+#pragma once
+// The search strategies of paper Sec. IV, each a sequence of Engine batches.
+#include "engine.hpp"
+
+namespace modopt::search {
+
+// Alg. 1 over all 2^n configurations (n ≤ 24). bounded: exact branch and bound in the order of
+// the evaluator's surrogate (ties: lowest bits).
+void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, bool bounded);
+// Alg. 3 with the subgroups of Alg. 2: from k = 0, each subgroup's 2^|G| settings with the other
+// bits fixed, keeping the least-effort completing setting (none: the bits stay).
+void subgroup_search(const Structure& s, Engine& engine, bool skip_singular);
+
+}  // namespace modopt::search

@@ -6,6 +6,7 @@ namespace modopt::cli {
 void register_form(CLI::App& app);
 void register_rank(CLI::App& app);
 void register_subgroups(CLI::App& app);
+void register_draw(CLI::App& app);
 void register_allocate(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_search(CLI::App& app);

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   modopt::cli::register_form(app);
   modopt::cli::register_rank(app);
   modopt::cli::register_subgroups(app);
+  modopt::cli::register_draw(app);
   modopt::cli::register_allocate(app);
   modopt::cli::register_simulate(app);
   modopt::cli::register_search(app);

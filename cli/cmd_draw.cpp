@@ -1,0 +1,77 @@
+// `modopt draw`: a top view of the structure in SVG, to a file or stdout.
+#include "commands.hpp"
+#include "common.hpp"
+#include "modopt/draw.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace modopt::cli {
+namespace {
+
+struct DrawCliOptions {
+  FormOptions form;
+  std::string config, out;
+  bool has_config = false;  // --config given, even as an empty (and then refused) string
+  bool overwrite = false;
+  DrawOptions draw;
+};
+
+// Writes text to path. Mode "wx" refuses an existing file in the same call that creates it, so
+// nothing can slip in between a check and the write.
+void write_file(const std::string& path, const std::string& text, bool overwrite) {
+  std::FILE* file = std::fopen(path.c_str(), overwrite ? "w" : "wx");
+  if (!file) {
+    if (errno == EEXIST) throw std::invalid_argument("'" + path + "' exists; pass --overwrite to replace it");
+    throw std::invalid_argument("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int error = errno;
+  if (std::fclose(file) != 0 || !written)
+    throw std::runtime_error("writing '" + path + "' failed: " + std::strerror(written ? errno : error));
+}
+
+void run(const DrawCliOptions& o) {
+  const Structure s(load_form(o.form.form), ModuleParams{});  // the drawing is in cage sides: no parameters needed
+  std::optional<Config> k;
+  if (o.has_config) k = parse_config(o.config, s.size());
+  const std::string svg = draw_svg(s, k ? &*k : nullptr, o.draw);
+  if (!o.out.empty()) write_file(o.out, svg, o.overwrite);
+  if (o.form.json) {
+    nlohmann::json j = {{"form", s.form().name}, {"modules", s.size()}, {"config", o.config},
+                        {"subgroups", o.draw.show_subgroups}};
+    if (o.out.empty()) j["svg"] = svg;
+    else j["out"] = o.out;
+    print_json(j);
+  } else if (o.out.empty()) {
+    std::cout << svg;
+  }
+  if (!std::cout.flush()) throw std::runtime_error("writing to stdout failed");
+}
+
+}  // namespace
+
+void register_draw(CLI::App& app) {
+  auto opt = std::make_shared<DrawCliOptions>();
+  auto* cmd = app.add_subcommand("draw", "top view of the structure in SVG: cages, force planes, indices, axes of S");
+  add_form_options(*cmd, opt->form);
+  auto* config = cmd->add_option("--config", opt->config,
+                  "configuration bit string, character i = k_i; without it no force planes are drawn");
+  cmd->add_flag("--subgroups", opt->draw.show_subgroups, "colour the subgroups of Alg. 2 in search order, with a legend");
+  cmd->add_option("--cage-px", opt->draw.cage_px, "side of one cage in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(kMinCagePx, kMaxCagePx));
+  cmd->add_option("--out", opt->out, "write the SVG to this file instead of stdout");
+  cmd->add_flag("--overwrite", opt->overwrite, "let --out replace an existing file");
+  cmd->callback([opt, config]() {
+    opt->has_config = config->count() > 0;
+    run(*opt);
+  });
+}
+
+}  // namespace modopt::cli

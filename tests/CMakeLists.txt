@@ -18,6 +18,21 @@ modopt_test(test_structure)
 modopt_test(test_subgroups)
 modopt_test(test_cli)
 add_dependencies(test_cli modopt)
+modopt_test(test_draw)
+add_dependencies(test_draw modopt)
+
+# `modopt draw` output is well-formed XML, parsed by the XML parser of Debian's Python.
+function(modopt_draw_xml_test name)
+  list(JOIN ARGN " " args)
+  add_test(NAME draw_xml_${name}
+    COMMAND bash -c "set -o pipefail; '$<TARGET_FILE:modopt>' draw ${args} | /usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.stdin)'")
+endfunction()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json
+  "{\"name\": \"<a & \\\"b\\\"> 'c' \\u00e9\", \"cells\": [[0, 0], [1, 0], [1, 1]]}")
+modopt_draw_xml_test(fig9_1 --form ${PROJECT_SOURCE_DIR}/data/forms/fig9-1.json --subgroups --config 0101010101)
+modopt_draw_xml_test(rect_2x5 --form rect:2x5 --config 1111100000)
+modopt_draw_xml_test(square_64 --form square:64 --subgroups --cage-px 8)
+modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json --subgroups --config 011)
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation)
 modopt_test(test_simulation)

@@ -1,0 +1,259 @@
+#define BOOST_TEST_MODULE draw
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/draw.hpp"
+#include "modopt/subgroups.hpp"
+#include "test_support.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+using namespace modopt;
+using test::contains;
+using test::data_path;
+using test::run_cli;
+
+namespace {
+
+// The start tags "<name ...>" of an SVG text in order (attribute values never hold '>': draw_svg escapes it).
+std::vector<std::string> tags(const std::string& svg, const std::string& name) {
+  std::vector<std::string> out;
+  const std::string open = "<" + name + " ";
+  for (auto at = svg.find(open); at != std::string::npos; at = svg.find(open, at + 1))
+    out.push_back(svg.substr(at, svg.find('>', at) - at + 1));
+  return out;
+}
+
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const auto at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const auto begin = at + key.size();
+  return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
+std::set<std::string> classes(const std::string& tag) {
+  std::istringstream in(attribute(tag, "class"));
+  std::set<std::string> out;
+  for (std::string c; in >> c;) out.insert(c);
+  return out;
+}
+
+std::vector<std::string> with_class(const std::vector<std::string>& all, const std::string& name) {
+  std::vector<std::string> out;
+  for (const auto& t : all)
+    if (classes(t).count(name)) out.push_back(t);
+  return out;
+}
+
+// The cage of each module, by data-index; fails the test unless each index 0..n-1 has exactly one.
+std::vector<std::string> cages_by_index(const std::string& svg, int n) {
+  const auto cages = with_class(tags(svg, "rect"), "module");
+  BOOST_TEST(cages.size() == static_cast<std::size_t>(n));
+  std::vector<std::string> by_index(n);
+  for (const auto& c : cages) {
+    const int i = std::stoi(attribute(c, "data-index"));
+    BOOST_REQUIRE(i >= 0 && i < n);
+    BOOST_TEST(by_index[i].empty(), "two cages for module " << i);
+    by_index[i] = c;
+  }
+  return by_index;
+}
+
+// Parses the text with Python's XML parser (the one the ctest pipes `modopt draw` into).
+bool well_formed(const std::string& svg) {
+  const auto path = std::filesystem::temp_directory_path() / ("modopt-draw-" + std::to_string(getpid()) + ".svg");
+  std::ofstream(path, std::ios::binary) << svg;
+  const std::string cmd = "/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' " +
+                          path.string();
+  const int status = std::system(cmd.c_str());
+  std::filesystem::remove(path);
+  return status == 0;
+}
+
+Structure structure(const std::string& form) { return Structure(load_form(form), ModuleParams{}); }
+
+const char* kForms[] = {"forms/fig9-1.json", "rect:2x5", "corner:3", "forms/t-10.txt", "line:1", "ring:5", "square:6"};
+
+std::string form_source(const char* form) { return contains(form, ":") ? form : data_path(form); }
+
+// Configurations that exercise both orientations: all 0, all 1, alternating, and a few others.
+std::vector<Config> configurations(int n) {
+  std::vector<Config> out{Config(n, 0), Config(n, 1), Config(n), Config(n)};
+  for (int i = 0; i < n; ++i) out[2][i] = i % 2, out[3][i] = (i * 7 + 3) % 5 < 2;
+  out.push_back(config_from_index((std::uint64_t{1} << std::min(n, 62)) / 3, n));
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(one_cage_per_module_marked_with_its_orientation) {
+  for (const char* form : kForms) {
+    const Structure s = structure(form_source(form));
+    for (const Config& k : configurations(s.size())) {
+      BOOST_TEST_CONTEXT(form << " " << to_string(k)) {
+        const std::string svg = draw_svg(s, &k, {});
+        const auto cages = cages_by_index(svg, s.size());
+        const auto planes = with_class(tags(svg, "path"), "force-plane");
+        BOOST_TEST(planes.size() == static_cast<std::size_t>(s.size()));
+        for (int i = 0; i < s.size(); ++i) {
+          BOOST_TEST(classes(cages[i]).count("perpendicular") == k[i]);
+          BOOST_TEST(classes(cages[i]).count("parallel") == 1u - k[i]);
+        }
+        for (const auto& p : planes) {
+          const int i = std::stoi(attribute(p, "data-index"));
+          BOOST_TEST(classes(p).count(k[i] ? "along-x" : "along-y") == 1u, "module " << i);
+        }
+        BOOST_TEST(contains(svg, "<title>form " + s.form().name + ", configuration " + to_string(k) + "</title>"));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(without_a_configuration_no_force_planes) {
+  const Structure s = structure(data_path("forms/fig9-1.json"));
+  const std::string svg = draw_svg(s, nullptr, {});
+  for (const auto& cage : cages_by_index(svg, s.size())) BOOST_TEST(attribute(cage, "class") == "module");
+  BOOST_TEST(with_class(tags(svg, "path"), "force-plane").empty());
+  BOOST_TEST(contains(svg, "force planes not drawn"));
+  BOOST_TEST(with_class(tags(svg, "path"), "axis").size() == 2u);
+}
+
+BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
+  for (const char* form : {"forms/fig9-1.json", "rect:2x5", "forms/cross-12.txt", "square:6", "square:16"}) {
+    BOOST_TEST_CONTEXT(form) {
+      const Structure s = structure(form_source(form));
+      const Subgroups groups = create_subgroups(s.form());
+      DrawOptions options;
+      options.show_subgroups = true;
+      const std::string svg = draw_svg(s, nullptr, options);
+      // Legend: one item per subgroup in search order, naming its modules as `modopt subgroups` does.
+      std::vector<std::string> fill(groups.size());
+      std::size_t items = 0;
+      for (auto at = svg.find("<g class=\"legend-item\""); at != std::string::npos;
+           at = svg.find("<g class=\"legend-item\"", at + 1), ++items) {
+        const std::string item = svg.substr(at, svg.find("</g>", at) - at);
+        const std::size_t g = std::stoul(attribute(item, "data-subgroup"));
+        BOOST_REQUIRE(g < groups.size());
+        fill[g] = attribute(tags(item, "rect").at(0), "fill");
+        std::string label = "G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+        for (int i : groups[g]) label += ' ' + std::to_string(i);
+        BOOST_TEST(contains(item, ">" + label + "</text>"), item);
+      }
+      BOOST_TEST(items == groups.size());
+      BOOST_TEST(std::set<std::string>(fill.begin(), fill.end()).size() == groups.size(), "colours are distinct");
+      const auto cages = cages_by_index(svg, s.size());
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        for (int i : groups[g]) {
+          BOOST_TEST(attribute(cages[i], "data-subgroup") == std::to_string(g), "module " << i);
+          BOOST_TEST(attribute(cages[i], "fill") == fill[g], "module " << i);
+        }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_view_box_holds_every_cage_and_swatch) {
+  for (const char* form : {"line:1", "line:20", "rect:20x1", "forms/fig9-1.json", "square:64"})
+    for (double cage_px : {kMinCagePx, 48.0, kMaxCagePx}) {
+      BOOST_TEST_CONTEXT(form << " at " << cage_px << " px") {
+        const Structure s = structure(form_source(form));
+        const Config k(s.size(), 1);
+        DrawOptions options;
+        options.show_subgroups = true;
+        options.cage_px = cage_px;
+        const std::string svg = draw_svg(s, &k, options);
+        const std::string svg_tag = tags(svg, "svg").at(0);
+        double x0, y0, width, height;
+        std::istringstream(attribute(svg_tag, "viewBox")) >> x0 >> y0 >> width >> height;
+        BOOST_TEST((x0 == 0 && y0 == 0 && width > 0 && height > 0));
+        for (const auto& r : tags(svg, "rect")) {
+          if (classes(r).count("background")) continue;
+          const double x = std::stod(attribute(r, "x")), y = std::stod(attribute(r, "y"));
+          BOOST_TEST((x >= 0 && y >= 0 && x + std::stod(attribute(r, "width")) <= width &&
+                      y + std::stod(attribute(r, "height")) <= height), r);
+        }
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(well_formed_even_for_names_with_markup_or_bad_bytes) {
+  Form form = form_from_spec("corner:3");
+  form.name = "a<b & \"c\" 'd' \xc3\xa9 \xff\x01 \xed\xa0\x80 \xef\xbf\xbe";
+  const Structure s(form, ModuleParams{});
+  const Config k{0, 1, 1};
+  DrawOptions options;
+  options.show_subgroups = true;
+  const std::string svg = draw_svg(s, &k, options);
+  BOOST_TEST(contains(svg, ">a&lt;b &amp; &quot;c&quot; &apos;d&apos; \xc3\xa9 ?? ??? ??\?</text>"));
+  BOOST_TEST(well_formed(svg));
+  for (const char* f : kForms) BOOST_TEST(well_formed(draw_svg(structure(form_source(f)), nullptr, options)), f);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused) {
+  const Structure s = structure("corner:3");
+  const Config short_k{0, 1}, bad_bit{0, 2, 1}, k{0, 1, 1};
+  BOOST_CHECK_THROW(draw_svg(s, &short_k, {}), std::invalid_argument);
+  BOOST_CHECK_THROW(draw_svg(s, &bad_bit, {}), std::invalid_argument);
+  for (double cage_px : {0.0, kMinCagePx / 2, kMaxCagePx * 2, std::nan("")}) {
+    DrawOptions options;
+    options.cage_px = cage_px;
+    BOOST_CHECK_THROW(draw_svg(s, &k, options), std::invalid_argument);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(cli_prints_the_library_drawing) {
+  const Structure s = structure("rect:2x5");
+  const Config k = parse_config("0110011001", s.size());
+  DrawOptions options;
+  options.show_subgroups = true;
+  const auto r = run_cli("draw --form rect:2x5 --config 0110011001 --subgroups");
+  BOOST_TEST(r.exit_code == 0);
+  BOOST_TEST(r.out == draw_svg(s, &k, options));
+  const auto help = run_cli("draw --help");
+  BOOST_TEST(contains(help.out, "--form"));
+  BOOST_TEST(contains(help.out, "without it no force planes are drawn"));
+}
+
+BOOST_AUTO_TEST_CASE(cli_refuses_an_existing_out_file_unless_overwrite) {
+  const auto path = std::filesystem::temp_directory_path() / ("modopt-draw-out-" + std::to_string(getpid()) + ".svg");
+  std::ofstream(path) << "keep";
+  const auto read = [&]() {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const auto refused = run_cli("draw --form rect:2x2 --out " + path.string());
+  BOOST_TEST(refused.exit_code != 0);
+  BOOST_TEST(contains(refused.out, "exists; pass --overwrite to replace it"), refused.out);
+  BOOST_TEST(read() == "keep");
+  const auto replaced = run_cli("draw --form rect:2x2 --out " + path.string() + " --overwrite");
+  BOOST_TEST(replaced.exit_code == 0, replaced.out);
+  BOOST_TEST(replaced.out.empty());
+  BOOST_TEST(read() == draw_svg(structure("rect:2x2"), nullptr, {}));
+  std::filesystem::remove(path);
+  const auto fresh = run_cli("draw --form rect:2x2 --out " + path.string());
+  BOOST_TEST(fresh.exit_code == 0, fresh.out);
+  BOOST_TEST(std::filesystem::file_size(path) > 0u);
+  std::filesystem::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"draw --form rect:2x2 --config 01", "has 2 bits"},
+      {"draw --form rect:2x2 --config ''", "has 0 bits"},
+      {"draw --form rect:2x2 --cage-px 4", "--cage-px"},
+      {"draw --form rect:2x2 --out /nonexistent-dir/x.svg", "cannot write '/nonexistent-dir/x.svg'"},
+      {"draw --form rect:2x2 --out /dev/full --overwrite", "writing '/dev/full' failed"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_cli(args);
+    BOOST_TEST(r.exit_code != 0, args);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+  BOOST_TEST(run_cli("draw --form rect:2x2 >/dev/full").exit_code != 0);  // stdout cannot take the picture
+}

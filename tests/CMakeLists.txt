@@ -33,6 +33,10 @@ modopt_draw_xml_test(fig9_1 --form ${PROJECT_SOURCE_DIR}/data/forms/fig9-1.json 
 modopt_draw_xml_test(rect_2x5 --form rect:2x5 --config 1111100000)
 modopt_draw_xml_test(square_64 --form square:64 --subgroups --cage-px 8)
 modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json --subgroups --config 011)
+# paper_figures/animate.py on a tiny flight, from the CSV layout of today and the newer one.
+add_test(NAME animate_tiny_flight
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation)
 modopt_test(test_simulation)

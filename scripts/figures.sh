@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates every study CSV and every figure (paper Figs. 3, 8-11 and the performance figures).
-#   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot]
+#   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot] [--animate]
 #   --quick   minutes on 2 cores (shorter sequences, fewer forms and repeats); default: full
 #   --out     output folder (default figures-out/, ignored by git): DIR/csv/*.csv, DIR/*.png|pdf
 #   --docs    also write small PNGs into docs/figures/ (what the README shows)
 #   --replot  only redraw the figures and tables from the CSV already in DIR/csv
+#   --animate also fly the 2x5 rectangle's SubGroup configuration along lissajous and write
+#             DIR/flight-rect-2x5.gif (paper_figures/animate.py; fewer frames in quick and tiny)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mode=full out=figures-out docs=0 replot=0
+mode=full out=figures-out docs=0 replot=0 animate=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) mode=quick ;;
@@ -15,7 +17,8 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift ;;
     --docs) docs=1 ;;
     --replot) replot=1 ;;
-    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot]" >&2; exit 2 ;;
+    --animate) animate=1 ;;
+    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot] [--animate]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -52,4 +55,15 @@ bench_simulation bench_simulation simulation perf_simulation
 bench_search bench_search search perf_search
 STUDIES
 "$python" paper_figures/tables.py "$out/csv" > "$out/tables.md"
+if [ "$animate" = 1 ]; then
+  modopt=build/cli/modopt form=data/forms/rect-2x5.txt run="$out/csv/flight-rect-2x5.csv"
+  if [ "$replot" = 0 ]; then
+    echo "== animation (rect-2x5 along lissajous)"
+    best=$("$modopt" search --form "$form" --method subgroup --json |
+           "$python" -c 'import json, sys; print(json.load(sys.stdin)["best_config"])')
+    "$modopt" simulate --form "$form" --config "$best" --trajectory lissajous --out "$run" > /dev/null
+  fi
+  case "$mode" in full) frames=150 ;; quick) frames=60 ;; *) frames=10 ;; esac
+  "$python" paper_figures/animate.py "$run" "$out/flight-rect-2x5.gif" --form "$form" --modopt "$modopt" --frames "$frames"
+fi
 echo "figures in $out/, CSV in $out/csv/, README tables in $out/tables.md"

@@ -5,11 +5,12 @@
 #include "modopt/subgroups.hpp"
 #include "test_support.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -215,6 +216,9 @@ BOOST_AUTO_TEST_CASE(cli_prints_the_library_drawing) {
   const auto r = run_cli("draw --form rect:2x5 --config 0110011001 --subgroups");
   BOOST_TEST(r.exit_code == 0);
   BOOST_TEST(r.out == draw_svg(s, &k, options));
+  const auto json = run_cli("draw --form rect:2x5 --config 0110011001 --subgroups --json");
+  BOOST_TEST(json.exit_code == 0);
+  BOOST_TEST(nlohmann::json::parse(json.out)["svg"].get<std::string>() == r.out);
   const auto help = run_cli("draw --help");
   BOOST_TEST(contains(help.out, "--form"));
   BOOST_TEST(contains(help.out, "without it no force planes are drawn"));

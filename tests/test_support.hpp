@@ -25,7 +25,9 @@ struct CommandResult {
 
 // Runs a bash command line, capturing stdout and stderr; "$MODOPT" in it is the modopt binary.
 inline CommandResult run_shell(const std::string& command) {
-  const std::string cmd = "MODOPT='" + std::string(MODOPT_CLI) + "' bash -c '" + command + "' 2>&1";
+  std::string quoted;  // inside '...': each ' becomes '\''
+  for (char c : command) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string cmd = "MODOPT='" + std::string(MODOPT_CLI) + "' bash -c '" + quoted + "' 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("popen failed");
   CommandResult r;

@@ -2,9 +2,7 @@ cmake_minimum_required(VERSION 3.18)
 project(modopt VERSION 0.1.0 LANGUAGES CXX)
 
 # modopt: finding structure configurations for flying modular robots (Gabrich et al., IROS 2021).
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_EXTENSIONS OFF)  # the standard itself is a PUBLIC compile feature of each layer
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -23,6 +21,13 @@ add_compile_options(-Wall -Wextra)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ModoptDependencies)
 include(ModoptLayer)
+# What only the command line and the tests use (not needed by an installed package's consumers).
+find_package(CLI11 2 QUIET CONFIG)
+modopt_require(CLI11_FOUND "CLI11" libcli11-dev)
+if(MODOPT_BUILD_TESTS)
+  find_package(Boost 1.74 QUIET COMPONENTS unit_test_framework)
+  modopt_require(Boost_FOUND "Boost.Test" libboost-test-dev)
+endif()
 
 include(GNUInstallDirs)
 add_subdirectory(libmodopt)

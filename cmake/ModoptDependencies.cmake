@@ -1,5 +1,6 @@
-# Finds every dependency of modopt; a missing one stops configuration naming its Debian package.
-# Also used by the installed modoptConfig.cmake (static libraries need their private deps).
+# Finds the dependencies of modopt's libraries; a missing one stops configuration naming its
+# Debian package. Also used by the installed modoptConfig.cmake (static libraries need their
+# private deps), so it finds nothing that only the command line or the tests use.
 include_guard(GLOBAL)
 find_package(PkgConfig QUIET)
 
@@ -37,15 +38,7 @@ if(NOT TARGET modopt_suitesparse)
   target_link_libraries(modopt_suitesparse INTERFACE ${MODOPT_KLU_LIBRARY} ${MODOPT_CHOLMOD_LIBRARY} ${MODOPT_SSCONFIG_LIBRARY})
 endif()
 
-find_package(CLI11 2 QUIET CONFIG)
-modopt_require(CLI11_FOUND "CLI11" libcli11-dev)
-
 find_package(nlohmann_json 3 QUIET CONFIG)
 modopt_require(nlohmann_json_FOUND "nlohmann_json" nlohmann-json3-dev)
 
 find_package(Threads REQUIRED)
-
-if(MODOPT_BUILD_TESTS)
-  find_package(Boost 1.74 QUIET COMPONENTS unit_test_framework)
-  modopt_require(Boost_FOUND "Boost.Test" libboost-test-dev)
-endif()

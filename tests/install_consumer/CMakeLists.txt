@@ -1,6 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
 project(consumer CXX)
-set(CMAKE_CXX_STANDARD 17)
 find_package(modopt REQUIRED)
 add_executable(app app.cpp)
 target_link_libraries(app PRIVATE modopt::search)

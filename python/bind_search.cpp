@@ -1,0 +1,150 @@
+// Configuration searches (paper Sec. IV) with the results file of `modopt search --out`.
+// The search runs without the GIL. Rows reach Python's thread through on_row, which takes the GIL
+// briefly, writes the row, and checks for signals: Ctrl-C then throws error_already_set
+// (KeyboardInterrupt) after that row is written; the engine stops and rethrows it, so the file
+// holds every row delivered and --resume / resume=True continues it.
+#include "bindings.hpp"
+#include "convert.hpp"
+
+#include "modopt/search/results_file.hpp"
+#include "modopt/search/search.hpp"
+#include "modopt/structure.hpp"
+#include "modopt/trajectory.hpp"
+
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <thread>
+
+namespace modopt::python {
+namespace {
+
+py::dict row_dict(const search::Row& r) {
+  py::dict d;
+  d["bits"] = r.bits;
+  d["rank"] = r.rank;
+  d["outcome"] = to_string(r.outcome);
+  d["reason"] = r.reason;
+  d["effort_n_s"] = r.completed() ? number_or_none(r.effort_n_s) : py::object(py::none());
+  d["time_reached_s"] = r.time_reached_s;
+  d["control_steps"] = r.steps;
+  d["wall_time_s"] = r.wall_time_s;
+  return d;
+}
+
+py::dict progress_dict(const search::Progress& p) {
+  py::dict d;
+  d["done"] = p.done, d["total"] = p.total;
+  d["best_config"] = p.best_config.empty() ? py::object(py::none()) : py::object(py::str(p.best_config));
+  d["best_effort"] = number_or_none(p.best_effort);
+  d["elapsed_s"] = p.elapsed_s;
+  return d;
+}
+
+// A task is a trajectory (closed-loop effort) or a wrench set (CSV file of fx..mz).
+struct Task {
+  std::unique_ptr<Trajectory> trajectory;
+  std::unique_ptr<search::Evaluator> evaluator;
+};
+
+Task make_task(const Structure& s, const std::string& trajectory, py::handle wrenches, const py::kwargs& kwargs) {
+  Task task;
+  const simulation::Options sim = to_simulation_options(kwargs);
+  if (!wrenches.is_none()) {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(wrenches));
+    task.evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(path), sim.allocator, path,
+                                                       sim.allocation);
+  } else {
+    task.trajectory = load_trajectory(trajectory);
+    task.evaluator = search::make_simulate_evaluator(s, *task.trajectory, sim);
+  }
+  return task;
+}
+
+py::dict run(const Structure& s, const std::string& trajectory, const std::string& method, py::object threads,
+             py::object out, bool resume, bool overwrite, py::object progress, double rank_tol, py::object wrenches,
+             const py::kwargs& kwargs) {
+  // Everything is validated before the results file is touched, as on the command line.
+  search::Options so;
+  so.method = search::parse_method(method);
+  so.threads = threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                 : threads.cast<int>();
+  so.rank_tol = rank_tol;
+  so.validate();
+  const Task task = make_task(s, trajectory, wrenches, kwargs);
+  if (resume && out.is_none()) throw std::invalid_argument("resume needs out=FILE");
+  std::unique_ptr<search::ResultsWriter> writer;
+  std::vector<search::Row> rows;
+  if (!out.is_none()) {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(out));
+    writer = std::make_unique<search::ResultsWriter>(path, search::make_stamp(s, *task.evaluator, so), resume, overwrite);
+    so.resume_rows = rows = writer->rows();
+  }
+  // A signal seen while reporting progress is raised once the row it came with is written.
+  std::optional<py::error_already_set> pending;
+  so.on_row = [&](const search::Row& r) {
+    if (writer) writer->write(r);
+    rows.push_back(r);
+    py::gil_scoped_acquire gil;
+    if (pending) throw *pending;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+  if (!progress.is_none()) {
+    so.on_progress = [&](const search::Progress& p) {
+      py::gil_scoped_acquire gil;
+      progress(progress_dict(p));
+      if (!pending && PyErr_CheckSignals() != 0) pending.emplace();
+    };
+  }
+  search::Result r;
+  {
+    py::gil_scoped_release release;
+    r = search::run_search(s, *task.evaluator, so);
+  }
+  if (pending) throw *pending;  // every row was resumed, none new: raise it now
+  py::list row_list;
+  for (const auto& row : rows) row_list.append(row_dict(row));
+  // The keys and values of `modopt search --json`, and the rows.
+  py::dict d;
+  const bool found = !r.best_config.empty();
+  d["best_config"] = found ? py::object(py::str(r.best_config)) : py::object(py::none());
+  d["best_effort"] = found ? py::object(py::float_(r.best_effort)) : py::object(py::none());
+  d["method"] = search::to_string(r.method);
+  d["configurations_total"] = r.configurations_total;
+  d["configurations_considered"] = r.configurations_considered;
+  d["configurations_simulated"] = r.configurations_simulated;
+  d["pruned_singular"] = r.pruned_singular;
+  d["pruned_bound"] = r.pruned_bound;
+  d["control_steps"] = r.control_steps;
+  d["wall_time_s"] = r.wall_time_s;
+  d["threads"] = so.threads;
+  d["form"] = s.form().name;
+  d["task"] = task.evaluator->signature();
+  d["rows"] = row_list;
+  return d;
+}
+
+}  // namespace
+
+void bind_search(py::module_& m) {
+  m.def("search", &run, py::arg("structure"), py::kw_only(), py::arg("trajectory") = "lissajous",
+        py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
+        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("wrenches") = py::none(),
+        "Find the configuration with the least control effort (paper Sec. IV); releases the GIL.\n\n"
+        "trajectory: as in simulate(). method: exhaustive, exhaustive-rank, exhaustive-bound, subgroup,\n"
+        "subgroup-rank. threads: worker threads (None: all cores); the result does not depend on it.\n"
+        "out: a results file (str or os.PathLike), the same CSV as `modopt search --out`, written row by\n"
+        "row; resume=True continues it (its stamp must match), overwrite=True replaces it.\n"
+        "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s],\n"
+        "elapsed_s [s]), called on this thread. rank_tol: relative singular-value tolerance of the -rank\n"
+        "methods. wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
+        "instead of the trajectory. Other keywords are simulation options as in simulate().\n\n"
+        "Returns the summary of `modopt search --json` (best_config [None if none completed],\n"
+        "best_effort [N s], method, configurations_total, ..., task) and rows: a list of dicts (bits,\n"
+        "rank, outcome, reason, effort_n_s [None unless completed], time_reached_s, control_steps,\n"
+        "wall_time_s), in the file's order. Ctrl-C raises KeyboardInterrupt after the current row is\n"
+        "written; resume=True then completes the file to the uninterrupted result.");
+}
+
+}  // namespace modopt::python

@@ -1,0 +1,103 @@
+// One closed-loop flight (paper Fig. 4): the summary of `modopt simulate --json` and the time series.
+#include "bindings.hpp"
+#include "convert.hpp"
+
+#include "modopt/simulation/simulator.hpp"
+#include "modopt/structure.hpp"
+#include "modopt/trajectory.hpp"
+
+#include <Eigen/Geometry>
+
+namespace modopt::python {
+namespace {
+
+// Collects every control update into flat row-major buffers, without touching Python (no GIL).
+class Series final : public simulation::Observer {
+ public:
+  std::vector<double> t, position, position_desired, attitude, attitude_error, wrench, thrust, roll, effort;
+  void on_sample(const simulation::Sample& s) override {
+    t.push_back(s.t);
+    position.insert(position.end(), s.state.position.data(), s.state.position.data() + 3);
+    position_desired.insert(position_desired.end(), s.reference.position.data(), s.reference.position.data() + 3);
+    const Eigen::Quaterniond q(s.state.attitude);
+    attitude.insert(attitude.end(), {q.w(), q.x(), q.y(), q.z()});
+    attitude_error.push_back(s.attitude_error_rad);
+    wrench.insert(wrench.end(), s.wrench.data(), s.wrench.data() + 6);
+    thrust.insert(thrust.end(), s.thrust.begin(), s.thrust.end());
+    roll.insert(roll.end(), s.roll.begin(), s.roll.end());
+    effort.push_back(s.effort);
+  }
+};
+
+py::dict simulate(const Structure& s, py::handle config, const std::string& trajectory_name, const py::kwargs& kwargs) {
+  const Config k = to_config(config, s.size());
+  const auto trajectory = load_trajectory(trajectory_name);
+  const simulation::Options options = to_simulation_options(kwargs);
+  simulation::Simulator sim(s, *trajectory, options);
+  Series series;
+  simulation::Result r;
+  {
+    py::gil_scoped_release release;
+    r = sim.run(k, std::numeric_limits<double>::infinity(), &series);
+  }
+  // The keys and values of `modopt simulate --json`.
+  py::dict parameters;
+  parameters["n"] = s.size(), parameters["mass_kg"] = s.params().mass_kg;
+  parameters["gravity_m_s2"] = s.params().gravity_m_s2, parameters["spacing_m"] = s.spacing_m();
+  parameters["rotor_force_max_n"] = s.params().rotor_force_max_n;
+  py::dict d;
+  d["outcome"] = to_string(r.outcome);
+  d["reason"] = r.reason;
+  d["effort_n_s"] = number_or_none(r.effort_n_s);
+  d["rms_position_error_m"] = r.rms_position_error_m;
+  d["max_position_error_m"] = r.max_position_error_m;
+  d["max_attitude_error_rad"] = r.max_attitude_error_rad;
+  d["simulated_time_s"] = r.time_reached_s;
+  d["control_steps"] = r.steps;
+  d["wall_time_s"] = r.wall_time_s;
+  d["allocation_time_s"] = r.allocation_time_s;
+  d["integration_time_s"] = r.integration_time_s;
+  d["rhs_evaluations"] = r.integrator_stats.rhs_evals;
+  d["integrator_steps"] = r.integrator_stats.steps;
+  d["saturated_rotor_updates"] = r.saturated_rotor_updates;
+  d["config"] = to_string(k);
+  d["trajectory"] = trajectory->name();
+  d["integrator"] = options.integrator.describe();
+  d["allocator"] = allocation::to_string(options.allocator);
+  d["control_rate_hz"] = options.control_rate_hz;
+  d["parameters"] = parameters;
+  // The time series, one row per control update (taken over, not copied).
+  const py::ssize_t steps = static_cast<py::ssize_t>(series.t.size()), n = s.size();
+  d["t"] = owning_array(std::move(series.t), {steps});
+  d["position"] = owning_array(std::move(series.position), {steps, 3});
+  d["position_desired"] = owning_array(std::move(series.position_desired), {steps, 3});
+  d["attitude"] = owning_array(std::move(series.attitude), {steps, 4});
+  d["attitude_error"] = owning_array(std::move(series.attitude_error), {steps});
+  d["wrench"] = owning_array(std::move(series.wrench), {steps, 6});
+  d["thrust"] = owning_array(std::move(series.thrust), {steps, n});
+  d["roll"] = owning_array(std::move(series.roll), {steps, n});
+  d["effort"] = owning_array(std::move(series.effort), {steps});
+  return d;
+}
+
+}  // namespace
+
+void bind_simulate(py::module_& m) {
+  m.def("simulate", &simulate, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
+        "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
+        "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
+        "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
+        "Options (keywords): integrator (split, rk4, cvode, cvode-bdf, cvode-dense, cvode-klu),\n"
+        "allocator (active-set, ipopt, ipopt-cone), control_rate_hz (Hz, zero-order hold), gains (a dict\n"
+        "of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"
+        "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
+        "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
+        "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"
+        "t (steps,) s; position, position_desired (steps, 3) m in the world frame; attitude (steps, 4)\n"
+        "quaternion (w, x, y, z) of R: S -> world; attitude_error (steps,) rad, the angle of R^T R*;\n"
+        "wrench (steps, 6) W* in S (N, N m); thrust (steps, n) N along each module's roll; roll\n"
+        "(steps, n) rad; effort (steps,) N s, the integral of |u| at the start of each update.\n"
+        "A diverged or infeasible run is an outcome, not an exception.");
+}
+
+}  // namespace modopt::python

@@ -98,3 +98,11 @@ if(MODOPT_BUILD_BENCHMARKS)
   set_tests_properties(study_refuses_other_study_suite PROPERTIES
     PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
 endif()
+
+# import modopt: the pytest suite of python/tests against the module in the build tree.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MODOPT_CLI=$<TARGET_FILE:modopt>;MODOPT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()

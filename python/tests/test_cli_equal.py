@@ -1,0 +1,84 @@
+"""The Python results equal `modopt ... --json` on the paper's forms."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+import modopt
+from conftest import DATA, PAPER_FORMS, form_path
+
+
+@pytest.mark.parametrize("name", PAPER_FORMS)
+def test_subgroups(cli, name):
+    assert modopt.subgroups(modopt.load_form(form_path(name))) == cli("subgroups", "--form", form_path(name))["subgroups"]
+
+
+@pytest.mark.parametrize("name", PAPER_FORMS)
+def test_rank(cli, name):
+    s = modopt.Structure(form_path(name))
+    for bits in ["0" * s.n, "1" * s.n, ("01" * s.n)[: s.n], "1" + "0" * (s.n - 1)]:
+        py, c = modopt.rank(s, bits), cli("rank", "--form", form_path(name), "--config", bits)
+        assert py["rank"] == c["rank"] and py["singular"] == c["singular"] and py["lost"] == c["lost"]
+        np.testing.assert_array_equal(py["singular_values"], c["singular_values"])
+        expected = math.inf if c["condition_number"] is None else c["condition_number"]
+        assert py["condition_number"] == expected
+
+
+@pytest.mark.parametrize("allocator", ["active-set", "ipopt"])
+def test_allocate(cli, rect, allocator):
+    wrench = [0.1, -0.05, 4.2, 0.01, -0.02, 0.003]
+    py = modopt.allocate(rect, "1111100000", wrench, allocator=allocator)
+    c = cli("allocate", "--form", form_path("rect-2x5.txt"), "--config", "1111100000",
+            "--wrench", ",".join(repr(w) for w in wrench), "--allocator", allocator)
+    assert py["status"] == c["status"] == "completed"
+    np.testing.assert_array_equal(py["forces"], np.array(c["forces"]))
+    assert py["objective"] == c["objective"] and py["bounds"] == c["bounds"]
+
+
+def test_allocate_infeasible_is_a_status(cli, rect):
+    py = modopt.allocate(rect, "0000000000", [50, 0, 0, 0, 0, 0])
+    c = cli("allocate", "--form", form_path("rect-2x5.txt"), "--config", "0000000000", "--wrench", "50,0,0,0,0,0")
+    assert py["status"] == c["status"] == "infeasible"
+    assert np.isnan(py["forces"]).all()
+
+
+@pytest.mark.parametrize("name,bits,trajectory", [
+    ("rect-2x5.txt", "1111100000", "lissajous"),
+    ("plus-10.txt", "0101010101", "lissajous"),
+    ("corner-3.json", "010", os.path.join(DATA, "trajectories", "lissajous-slow.json")),
+    ("rect-2x5.txt", "0000000000", "lissajous"),
+])
+def test_simulate(cli, name, bits, trajectory):
+    py = modopt.simulate(modopt.Structure(form_path(name)), bits, trajectory=trajectory)
+    c = cli("simulate", "--form", form_path(name), "--config", bits, "--trajectory", trajectory)
+    assert py["outcome"] == c["outcome"] and py["reason"] == c["reason"]
+    for key in ["rms_position_error_m", "max_position_error_m", "max_attitude_error_rad", "simulated_time_s",
+                "control_steps", "integrator", "allocator", "trajectory", "parameters", "saturated_rotor_updates"]:
+        assert py[key] == c[key], key
+    if c["effort_n_s"] is None:
+        assert py["effort_n_s"] is None
+    else:
+        assert py["effort_n_s"] == pytest.approx(c["effort_n_s"], rel=1e-12, abs=1e-12)
+
+
+def test_simulate_options_match_the_command_line(cli, rect):
+    py = modopt.simulate(rect, "1111100000", trajectory="hover:1", integrator="rk4", control_rate_hz=100)
+    c = cli("simulate", "--form", form_path("rect-2x5.txt"), "--config", "1111100000", "--trajectory", "hover:1",
+            "--integrator", "rk4", "--rate", "100")
+    assert py["effort_n_s"] == pytest.approx(c["effort_n_s"], rel=1e-12) and py["integrator"] == c["integrator"]
+
+
+@pytest.mark.parametrize("method", ["subgroup", "exhaustive-bound"])
+def test_search(cli, method, tmp_path):
+    s = modopt.Structure(form_path("rect-2x5.txt"))
+    py = modopt.search(s, method=method, threads=2, out=tmp_path / "py.csv")
+    c = cli("search", "--form", form_path("rect-2x5.txt"), "--method", method, "--threads", "2",
+            "--out", str(tmp_path / "cli.csv"))
+    for key in ["best_config", "best_effort", "method", "configurations_total", "configurations_considered",
+                "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "form", "task"]:
+        assert py[key] == c[key], key
+    assert len(py["rows"]) == c["configurations_considered"]
+    # The same results file (the wall-time column aside).
+    strip = lambda p: [line.rsplit(",", 1)[0] for line in open(p)]
+    assert strip(tmp_path / "py.csv") == strip(tmp_path / "cli.csv")

@@ -105,4 +105,9 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MODOPT_CLI=$<TARGET_FILE:modopt>;MODOPT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  add_test(NAME python_quickstart
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)
+  set_tests_properties(python_quickstart PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+                       PASS_REGULAR_EXPRESSION "SubGroup is \\+0\\.105 % from the optimum")
 endif()

@@ -80,7 +80,7 @@ py::dict run(const Structure& s, const std::string& trajectory, const std::strin
     writer = std::make_unique<search::ResultsWriter>(path, search::make_stamp(s, *task.evaluator, so), resume, overwrite);
     so.resume_rows = rows = writer->rows();
   }
-  // A signal seen while reporting progress is raised once the row it came with is written.
+  // A signal or an exception of `progress` is raised once the row it came with is written.
   std::optional<py::error_already_set> pending;
   so.on_row = [&](const search::Row& r) {
     if (writer) writer->write(r);
@@ -92,8 +92,13 @@ py::dict run(const Structure& s, const std::string& trajectory, const std::strin
   if (!progress.is_none()) {
     so.on_progress = [&](const search::Progress& p) {
       py::gil_scoped_acquire gil;
-      progress(progress_dict(p));
-      if (!pending && PyErr_CheckSignals() != 0) pending.emplace();
+      if (pending) return;
+      try {
+        progress(progress_dict(p));
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      } catch (py::error_already_set& e) {
+        pending.emplace(std::move(e));
+      }
     };
   }
   search::Result r;

@@ -82,3 +82,12 @@ def test_search(cli, method, tmp_path):
     # The same results file (the wall-time column aside).
     strip = lambda p: [line.rsplit(",", 1)[0] for line in open(p)]
     assert strip(tmp_path / "py.csv") == strip(tmp_path / "cli.csv")
+
+
+def test_wrench_set_search(cli, tmp_path):
+    wrenches = tmp_path / "wrenches.csv"
+    wrenches.write_text("fx,fy,fz,mx,my,mz\n0.2,0,3.9,0,0,0\n0,0.3,4.1,0.01,0,0.002\n")
+    py = modopt.search(modopt.Structure(form_path("rect-2x5.txt")), method="exhaustive", threads=2, wrenches=wrenches)
+    c = cli("search", "--form", form_path("rect-2x5.txt"), "--method", "exhaustive", "--threads", "2",
+            "--wrenches", str(wrenches))
+    assert (py["best_config"], py["best_effort"], py["task"]) == (c["best_config"], c["best_effort"], c["task"])

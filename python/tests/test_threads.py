@@ -36,7 +36,7 @@ def test_search_releases_the_gil(rect):
 
 def test_simulate_releases_the_gil():
     square = modopt.Structure(form_path("square-64.json"))
-    assert count_while(lambda: modopt.simulate(square, "0" * 64, trajectory="hover:3")) > 10_000
+    assert count_while(lambda: modopt.simulate(square, "0" * 64, trajectory="hover:60")) > 10_000
 
 
 def rows_of(path):
@@ -66,3 +66,13 @@ def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
     assert rows_of(out)[: len(kept)] == kept
     assert rows_of(out) == rows_of(tmp_path / "whole.csv")
     assert [r["bits"] for r in resumed["rows"]] == [r["bits"] for r in whole["rows"]]
+
+
+def test_progress_exception_after_its_row(rect, tmp_path):
+    def progress(p):
+        if p["done"] == 5:
+            raise ZeroDivisionError("stop here")
+    out = tmp_path / "r.csv"
+    with pytest.raises(ZeroDivisionError, match="stop here"):
+        modopt.search(rect, method="exhaustive", threads=1, out=out, progress=progress)
+    assert len(rows_of(out)) == 1 + 5  # the header and the row that came with the exception

@@ -18,13 +18,15 @@ const char* to_string(Method m) {
     case Method::exhaustive_bound: return "exhaustive-bound";
     case Method::subgroup: return "subgroup";
     case Method::subgroup_rank: return "subgroup-rank";
+    case Method::guided: return "guided";
+    case Method::guided_rank: return "guided-rank";
   }
   return "?";
 }
 
 std::vector<Method> all_methods() {
   return {Method::exhaustive, Method::exhaustive_rank, Method::exhaustive_bound, Method::subgroup,
-          Method::subgroup_rank};
+          Method::subgroup_rank, Method::guided, Method::guided_rank};
 }
 
 std::vector<std::string> method_names() {
@@ -60,6 +62,8 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   switch (o.method) {
     case Method::subgroup:
     case Method::subgroup_rank: subgroup_search(s, engine, o.method == Method::subgroup_rank); break;
+    case Method::guided:
+    case Method::guided_rank: guided_search(s, engine, o.method == Method::guided_rank); break;
     case Method::exhaustive:
     case Method::exhaustive_rank:
     case Method::exhaustive_bound:

@@ -5,6 +5,9 @@
 //   exhaustive-rank, subgroup-rank   the same, singular configurations skipped unsimulated
 //   exhaustive-bound  exact branch and bound: surrogate order, each run stops once its running
 //                     effort exceeds the best complete effort before it in that order
+//   guided, guided-rank  a surrogate-screened start, then local search over single and
+//                     mirror-pair flips within 6n simulations, more only while nothing
+//                     completes (docs/architecture.md); not exact
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
 // for every thread count, and a resumed search ends exactly like an uninterrupted one.
 // A failure inside a worker (an exception) stops the search and is rethrown to the caller after
@@ -19,7 +22,7 @@
 
 namespace modopt::search {
 
-enum class Method { exhaustive, exhaustive_rank, exhaustive_bound, subgroup, subgroup_rank };
+enum class Method { exhaustive, exhaustive_rank, exhaustive_bound, subgroup, subgroup_rank, guided, guided_rank };
 const char* to_string(Method m);  // "exhaustive", "exhaustive-rank", ...
 // Throws std::invalid_argument for an unknown name, listing the known ones.
 Method parse_method(const std::string& name);

@@ -1,12 +1,15 @@
 # Benchmark and study executables: each reads a suite from data/suites/ and writes long-format
 # CSV (see docs/benchmarks.md). They share the study library; none is installed.
-add_library(modopt_study STATIC study/suite.cpp study/csv.cpp study/app.cpp study/instances.cpp)
+# zlib reads and writes the gzipped ground truth (data/ground_truth/).
+find_package(ZLIB REQUIRED)
+add_library(modopt_study STATIC study/suite.cpp study/csv.cpp study/app.cpp study/instances.cpp
+  study/ground_truth.cpp)
 target_include_directories(modopt_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE ZLIB::ZLIB)
 target_compile_definitions(modopt_study PRIVATE
   MODOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MODOPT_VERSION="${PROJECT_VERSION}")
 
-set(MODOPT_STUDIES bench_allocation bench_simulation bench_search study_fig3 study_fig8 study_fig9 study_flight)
+set(MODOPT_STUDIES bench_allocation bench_simulation bench_search bench_guided study_fig3 study_fig8 study_fig9 study_flight)
 foreach(study IN LISTS MODOPT_STUDIES)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE modopt_study)

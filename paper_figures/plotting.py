@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 COLORS = {"exhaustive": "#1f77b4", "exhaustive-rank": "#17becf", "exhaustive-bound": "#9467bd",
-          "subgroup": "#d62728", "subgroup-rank": "#ff7f0e", "active-set": "#2ca02c", "ipopt": "#1f77b4",
+          "subgroup": "#d62728", "subgroup-rank": "#ff7f0e", "guided": "#2ca02c", "guided-rank": "#8c564b", "active-set": "#2ca02c", "ipopt": "#1f77b4",
           "ipopt-cone": "#9467bd", "min-norm": "#7f7f7f", "split": "#ff7f0e", "rk4": "#2ca02c", "cvode-dense": "#d62728",
           "cvode-klu": "#1f77b4"}
 

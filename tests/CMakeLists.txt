@@ -82,6 +82,9 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(search bench_search bench_search perf_search
     "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_n_s,optimum_effort_n_s,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
 
+  modopt_study_test(guided bench_guided bench_guided guided
+    "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
+
   # The README tables come from the same CSVs.
   add_test(NAME study_tables COMMAND /usr/bin/python3 ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)
   set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
@@ -97,4 +100,10 @@ if(MODOPT_BUILD_BENCHMARKS)
   add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${CMAKE_CURRENT_BINARY_DIR}/studies-bad/y.csv)
   set_tests_properties(study_refuses_other_study_suite PROPERTIES
     PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
+endif()
+
+# Guided search against exhaustive, and the stored ground truth (read by the study library).
+if(MODOPT_BUILD_BENCHMARKS)
+  modopt_test(test_guided)
+  target_link_libraries(test_guided PRIVATE modopt_study)
 endif()

@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Seeded random edge-connected polyominoes for the guided-search benchmark (data/suites/bench_guided.json).
+
+Each form grows from one cell: at every step one cell of the frontier (free cells sharing an
+edge with the form, sorted) is added, chosen by random.Random(seed). The same (n, seed) always
+gives the same picture. Writes data/forms/random/poly-N-sSEED.txt:
+    scripts/random_polyominoes.py [N:SEED ...]   (default: the suite's list below)"""
+import pathlib
+import random
+import sys
+
+SUITE = ["8:1", "8:2", "8:3", "8:4", "9:5", "9:6", "9:7", "9:8", "11:9", "11:10", "11:11", "11:12",
+         "12:13", "12:14", "12:15", "12:16", "13:17", "13:18", "14:19", "14:20"]
+
+
+def grow(n, seed):
+    rng = random.Random(seed)
+    cells = {(0, 0)}
+    while len(cells) < n:
+        frontier = sorted({(x + dx, y + dy) for x, y in cells for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))} - cells)
+        cells.add(frontier[rng.randrange(len(frontier))])
+    return cells
+
+
+def picture(cells):
+    xs, ys = [x for x, _ in cells], [y for _, y in cells]
+    return ["".join("#" if (x, y) in cells else "." for x in range(min(xs), max(xs) + 1))
+            for y in range(max(ys), min(ys) - 1, -1)]
+
+
+def main():
+    out = pathlib.Path(__file__).resolve().parent.parent / "data" / "forms" / "random"
+    out.mkdir(parents=True, exist_ok=True)
+    for item in sys.argv[1:] or SUITE:
+        n, seed = (int(v) for v in item.split(":"))
+        path = out / f"poly-{n}-s{seed}.txt"
+        lines = [f"name: poly-{n}-s{seed} (random polyomino, scripts/random_polyominoes.py n={n} seed={seed})"]
+        path.write_text("\n".join(lines + picture(grow(n, seed))) + "\n")
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

@@ -76,7 +76,8 @@ BOOST_AUTO_TEST_CASE(actuation_limits) {
 
 BOOST_AUTO_TEST_CASE(every_shipped_form_loads) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::data_path("forms"))) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::data_path("forms"))) {
+    if (!entry.is_regular_file()) continue;
     BOOST_CHECK_NO_THROW(load_form(entry.path().string()));
     ++count;
   }

@@ -44,6 +44,8 @@ modopt_test(test_simulation)
 target_link_libraries(test_simulation PRIVATE modopt::simulation)
 modopt_test(test_search)
 target_link_libraries(test_search PRIVATE modopt::search)
+modopt_test(test_regression)
+target_link_libraries(test_regression PRIVATE modopt::search nlohmann_json::nlohmann_json)
 add_dependencies(test_search modopt)
 
 # The installed package works for another CMake project (not under sanitizers: the consumer

@@ -1,13 +1,12 @@
 #include "modopt/form.hpp"
 
-#include <nlohmann/json.hpp>
+#include "json_input.hpp"
+#include "modopt/text_input.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <queue>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,16 +17,16 @@ namespace {
 
 int parse_count(const std::string& text, const std::string& spec) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-    fail("bad form spec '" + spec + "': '" + text + "' is not a positive integer");
-  if (text.size() > 6) fail("bad form spec '" + spec + "': size " + text + " is absurd");
+    fail("bad form spec " + quote(spec) + ": " + quote(text) + " is not a positive integer");
+  if (text.size() > 6) fail("bad form spec " + quote(spec) + ": size " + text + " is absurd");
   const int value = std::stoi(text);
-  if (value <= 0) fail("bad form spec '" + spec + "': sizes must be at least 1");
+  if (value <= 0) fail("bad form spec " + quote(spec) + ": sizes must be at least 1");
   return value;
 }
 
 void require_size(long long n, const std::string& spec) {
   if (n > kMaxModules)
-    fail("bad form spec '" + spec + "': " + std::to_string(n) + " modules exceeds the limit of " +
+    fail("bad form spec " + quote(spec) + ": " + std::to_string(n) + " modules exceeds the limit of " +
          std::to_string(kMaxModules));
 }
 
@@ -39,38 +38,33 @@ Form rectangle(int rows, int cols, const std::string& name) {
   return f;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot read form file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-int json_int(const nlohmann::json& v, const std::string& where) {
-  if (v.is_number_integer()) {
-    const auto x = v.get<long long>();
-    if (x < -1000000 || x > 1000000) fail(where + ": coordinate " + std::to_string(x) + " is absurd");
-    return static_cast<int>(x);
-  }
-  if (v.is_number_float()) fail(where + ": coordinate " + v.dump() + " is not an integer grid index");
-  fail(where + ": coordinate must be an integer, got " + v.dump());
+std::string cell_range_text() { return "within ±" + std::to_string(kMaxCoordinate); }
+
+bool coordinate_in_range(long long x) { return x >= -kMaxCoordinate && x <= kMaxCoordinate; }
+
+// A grid coordinate: a JSON integer (signed or unsigned) within ±kMaxCoordinate.
+int json_coordinate(const nlohmann::json& v, const std::string& where) {
+  if (v.is_number_float()) fail(where + ": coordinate " + json_input::excerpt(v) + " is not an integer grid index");
+  if (!v.is_number_integer()) fail(where + ": coordinate must be an integer, got " + json_input::excerpt(v));
+  const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxCoordinate
+                                               : coordinate_in_range(v.get<std::int64_t>());
+  if (!in_range) fail(where + ": coordinate " + v.dump() + " is not " + cell_range_text());
+  return v.get<int>();
+}
+
+void require_module_count(const Form& f, const std::string& origin) {
+  if (f.size() > kMaxModules) fail(origin + ": more than " + std::to_string(kMaxModules) + " modules");
 }
 
 }  // namespace
 
 Form form_from_spec(const std::string& spec) {
   const auto colon = spec.find(':');
-  if (colon == std::string::npos) fail("bad form spec '" + spec + "'");
+  if (colon == std::string::npos) fail("bad form spec " + quote(spec));
   const std::string kind = spec.substr(0, colon), arg = spec.substr(colon + 1);
   if (kind == "line") {
     const int n = parse_count(arg, spec);
@@ -79,7 +73,7 @@ Form form_from_spec(const std::string& spec) {
   }
   if (kind == "rect") {
     const auto x = arg.find('x');
-    if (x == std::string::npos) fail("bad form spec '" + spec + "': expected rect:RxC (rows x columns)");
+    if (x == std::string::npos) fail("bad form spec " + quote(spec) + ": expected rect:RxC (rows x columns)");
     const int rows = parse_count(arg.substr(0, x), spec), cols = parse_count(arg.substr(x + 1), spec);
     require_size(1LL * rows * cols, spec);
     return rectangle(rows, cols, spec);
@@ -103,7 +97,7 @@ Form form_from_spec(const std::string& spec) {
   if (kind == "corner") {
     const int n = parse_count(arg, spec);  // an L with two arms of (n+1)/2 modules
     require_size(n, spec);
-    if (n % 2 == 0) fail("bad form spec '" + spec + "': corner:N needs an odd N");
+    if (n % 2 == 0) fail("bad form spec " + quote(spec) + ": corner:N needs an odd N");
     Form f;
     f.name = spec;
     const int arm = (n - 1) / 2;
@@ -111,39 +105,32 @@ Form form_from_spec(const std::string& spec) {
     for (int c = 0; c <= arm; ++c) f.cells.push_back({c, 0});
     return f;
   }
-  fail("unknown form spec kind '" + kind + "' (expected line:N, rect:RxC, square:N, ring:N, corner:N or a file)");
+  fail("unknown form spec kind " + quote(kind) + " (expected line:N, rect:RxC, square:N, ring:N, corner:N or a file)");
 }
 
 Form form_from_json(const std::string& text, const std::string& origin) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    fail(origin + ": malformed JSON (" + std::string(e.what()) + ")");
-  }
-  if (!j.is_object()) fail(origin + ": a form file is a JSON object with a \"cells\" list");
+  const nlohmann::json j =
+      json_input::parse_object(text, origin, "a form file is a JSON object with a \"cells\" list");
   Form f;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& key = it.key();
     if (key == "name") {
-      if (!it->is_string()) fail(origin + ": \"name\" must be a string");
-      f.name = it->get<std::string>();
+      f.name = json_input::string(*it, key, origin);
     } else if (key == "spacing_m") {
-      if (!it->is_number()) fail(origin + ": \"spacing_m\" must be a number");
-      f.spacing_m = it->get<double>();
-      if (!std::isfinite(f.spacing_m) || f.spacing_m <= 0)
-        fail(origin + ": \"spacing_m\" must be a finite positive number");
+      f.spacing_m = json_input::number(*it, key, origin);
+      if (f.spacing_m <= 0) fail(origin + ": \"spacing_m\" must be a finite positive number");
     } else if (key == "cells") {
       if (!it->is_array()) fail(origin + ": \"cells\" must be a list of [col,row] pairs");
       int index = 0;
       for (const auto& c : *it) {
         const std::string where = origin + ": cell " + std::to_string(index++);
-        if (!c.is_array() || c.size() != 2) fail(where + " must be a [col,row] pair, got " + c.dump());
-        f.cells.push_back({json_int(c[0], where), json_int(c[1], where)});
-        if (f.size() > kMaxModules) fail(origin + ": more than " + std::to_string(kMaxModules) + " modules");
+        if (!c.is_array() || c.size() != 2)
+          fail(where + " must be a [col,row] pair, got " + json_input::excerpt(c));
+        f.cells.push_back({json_coordinate(c[0], where), json_coordinate(c[1], where)});
+        require_module_count(f, origin);
       }
     } else if (key == "description") {
-      if (!it->is_string()) fail(origin + ": \"description\" must be a string");
+      json_input::string(*it, key, origin);
     } else {
       fail(origin + ": unknown field \"" + key + "\" (allowed: name, description, spacing_m, cells)");
     }
@@ -155,38 +142,43 @@ Form form_from_json(const std::string& text, const std::string& origin) {
 
 Form form_from_picture(const std::string& text, const std::string& origin) {
   Form f;
-  std::vector<std::string> rows;
-  std::istringstream in(text);
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (header && line.rfind("name:", 0) == 0) {
+  const std::vector<std::string> lines = split_lines(text);
+  // Header lines first, each at most once; every line after them is a row of the picture.
+  std::size_t first_row = 0;
+  bool named = false, spaced = false;
+  for (; first_row < lines.size(); ++first_row) {
+    const std::string& line = lines[first_row];
+    const std::string where = origin + ": line " + std::to_string(first_row + 1);
+    if (line.rfind("name:", 0) == 0) {
+      if (named) fail(where + ": a second \"name:\" line");
+      named = true;
       f.name = trim(line.substr(5));
-      continue;
+    } else if (line.rfind("spacing_m:", 0) == 0) {
+      if (spaced) fail(where + ": a second \"spacing_m:\" line");
+      spaced = true;
+      const std::string value = trim(line.substr(10));
+      f.spacing_m = parse_number(value, where + ": spacing_m");
+      if (f.spacing_m <= 0) fail(where + ": spacing_m must be a finite positive number, got " + quote(value));
+    } else {
+      break;
     }
-    if (header && line.rfind("spacing_m:", 0) == 0) {
-      const std::string value = line.substr(10);
-      char* end = nullptr;
-      f.spacing_m = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || !std::isfinite(f.spacing_m) || f.spacing_m <= 0)
-        fail(origin + ": spacing_m must be a finite positive number, got '" + value + "'");
-      continue;
-    }
-    header = false;
-    rows.push_back(line);
   }
-  while (!rows.empty() && rows.back().find_first_not_of(" \t") == std::string::npos) rows.pop_back();
-  const int height = static_cast<int>(rows.size());
-  for (int li = 0; li < height; ++li) {
-    for (int c = 0; c < static_cast<int>(rows[li].size()); ++c) {
-      const char ch = rows[li][c];
+  std::size_t end = lines.size();
+  while (end > first_row && trim(lines[end - 1]).empty()) --end;
+  for (std::size_t li = first_row; li < end; ++li) {
+    const std::string& row = lines[li];
+    const std::size_t grid_row = end - 1 - li;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const char ch = row[c];
       if (ch == '#') {
-        f.cells.push_back({c, height - 1 - li});
-        if (f.size() > kMaxModules) fail(origin + ": more than " + std::to_string(kMaxModules) + " modules");
+        if (c > kMaxCoordinate || grid_row > kMaxCoordinate)  // before the cast to int
+          fail(origin + ": line " + std::to_string(li + 1) + ": a module at column " + std::to_string(c) +
+               ", row " + std::to_string(grid_row) + " is not " + cell_range_text());
+        f.cells.push_back({static_cast<int>(c), static_cast<int>(grid_row)});
+        require_module_count(f, origin);
       } else if (ch != '.' && ch != ' ' && ch != '\t') {
-        fail(origin + ": line " + std::to_string(li + 1) + " has '" + std::string(1, ch) +
-             "'; a picture uses '#' for a module and '.' for an empty cell");
+        fail(origin + ": line " + std::to_string(li + 1) + " has " + quote(std::string(1, ch)) +
+             "; a picture uses '#' for a module and '.' for an empty cell");
       }
     }
   }
@@ -196,15 +188,14 @@ Form form_from_picture(const std::string& text, const std::string& origin) {
 
 Form load_form(const std::string& source) {
   if (source.empty()) fail("empty form name: give a file or a spec such as rect:2x5");
-  std::ifstream probe(source);
   Form f;
-  if (probe.good()) {
-    const std::string text = read_file(source);
+  if (path_exists(source)) {
+    const std::string text = read_text_file(source, "form file");
     f = ends_with(source, ".json") ? form_from_json(text, source) : form_from_picture(text, source);
   } else if (source.find(':') != std::string::npos && source.find('/') == std::string::npos) {
     f = form_from_spec(source);
   } else {
-    fail("cannot read form file '" + source + "' (and it is not a spec such as rect:2x5)");
+    fail("cannot read form file '" + source + "': it does not exist (and it is not a spec such as rect:2x5)");
   }
   validate_form(f);
   return f;
@@ -214,6 +205,12 @@ void validate_form(const Form& form) {
   const std::string who = "form '" + form.name + "'";
   if (form.cells.empty()) fail(who + " has no modules");
   if (form.size() > kMaxModules) fail(who + " exceeds " + std::to_string(kMaxModules) + " modules");
+  for (int i = 0; i < form.size(); ++i) {
+    const Cell& c = form.cells[i];
+    if (!coordinate_in_range(c.col) || !coordinate_in_range(c.row))
+      fail(who + ": module " + std::to_string(i) + " at [" + std::to_string(c.col) + "," + std::to_string(c.row) +
+           "] is not " + cell_range_text());
+  }
   std::map<std::pair<int, int>, int> index;
   for (int i = 0; i < form.size(); ++i) {
     const auto key = std::make_pair(form.cells[i].col, form.cells[i].row);

@@ -22,16 +22,24 @@ struct Form {
 
 // Largest form accepted: beyond this a request is a typo, not a structure.
 constexpr int kMaxModules = 4096;
+// Largest |col| and |row| accepted: a connected form of kMaxModules fits with room to spare, and
+// every coordinate difference stays far inside int.
+constexpr int kMaxCoordinate = 1000000;
 
-// Loads FILE or SPEC; throws std::invalid_argument with a message naming the problem.
+// Loads FILE (at most kMaxInputBytes, text_input.hpp) or SPEC; throws std::invalid_argument with
+// a message naming the file, the line where it applies, and the problem.
 Form load_form(const std::string& file_or_spec);
 Form form_from_spec(const std::string& spec);
+// JSON: {"name", "description", "spacing_m", "cells": [[col,row], ...]}, each key at most once,
+// coordinates integers within ±kMaxCoordinate.
 Form form_from_json(const std::string& text, const std::string& origin);
 // Picture: '#' module, '.' empty, top line = highest row, +x to the right. Optional leading
-// lines "name: ..." and "spacing_m: ...". Modules are numbered row by row from the top-left.
+// lines "name: ..." and "spacing_m: ..." (each at most once). Modules are numbered row by row
+// from the top-left. CRLF line ends read like LF.
 Form form_from_picture(const std::string& text, const std::string& origin);
 
-// Throws unless the form is non-empty, duplicate-free and edge-connected.
+// Throws unless the form is non-empty, at most kMaxModules, within ±kMaxCoordinate,
+// duplicate-free and edge-connected.
 void validate_form(const Form& form);
 
 // True when every module lies on one grid line (such a form is never fully actuated).

@@ -1,12 +1,12 @@
 #include "modopt/trajectory.hpp"
 
+#include "json_input.hpp"
 #include "modopt/params.hpp"
-
-#include <nlohmann/json.hpp>
+#include "modopt/text_input.hpp"
+#include "modopt/trajectory_file.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -126,22 +126,23 @@ class Yaw final : public Trajectory {
   double a_, w_;
 };
 
-Eigen::Vector3d json_vec(const nlohmann::json& j, const std::string& key, const std::string& origin) {
-  if (!j.is_array() || j.size() != 3) fail(origin + ": \"" + key + "\" must be a list of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    if (!j[i].is_number()) fail(origin + ": \"" + key + "\" must be a list of 3 numbers");
-    v[i] = j[i].get<double>();
-  }
-  if (!v.allFinite()) fail(origin + ": \"" + key + "\" is not finite");
-  return v;
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-double json_num(const nlohmann::json& j, const std::string& key, const std::string& origin) {
-  if (!j.is_number()) fail(origin + ": \"" + key + "\" must be a number");
-  const double x = j.get<double>();
-  if (!std::isfinite(x)) fail(origin + ": \"" + key + "\" is not finite");
-  return x;
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+// A duration in seconds: finite, > 0 and at most kMaxTrajectoryDurationS.
+double checked_duration(double seconds, const std::string& origin) {
+  require_positive(seconds, origin + ": duration_s");
+  if (seconds > kMaxTrajectoryDurationS)
+    fail(origin + ": duration_s " + number_text(seconds) + " exceeds the limit of " +
+         number_text(kMaxTrajectoryDurationS) + " s");
+  return seconds;
 }
 
 // Type and parameters of a trajectory; defaults are DESIGN.md §4. Names and files both fill one.
@@ -157,50 +158,41 @@ struct TrajectorySpec {
   double default_duration_s() const { return type == "hover" ? 2.0 : 2 * M_PI; }
 };
 
-std::unique_ptr<Trajectory> build(const TrajectorySpec& t) {
-  const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();
-  if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
-  if (t.type == "hover") return make_hover(t.position_m, tf);
-  if (t.type == "helix") return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf);
-  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf);
-  fail("unknown trajectory type \"" + t.type + "\" (lissajous, hover, helix, yaw)");
+// Every sample of a spec is finite when its peak position, velocity and acceleration and its
+// largest phase ω t are: checked here, so that no parameter overflows into inf or NaN later.
+void require_finite_motion(const TrajectorySpec& t, double tf, const std::string& origin) {
+  std::vector<double> peaks;
+  const auto add = [&](double amplitude, double frequency) {
+    const double a = std::abs(amplitude), w = std::abs(frequency);
+    peaks.insert(peaks.end(), {a * w, a * w * w, w * tf});
+  };
+  if (t.type == "lissajous")
+    for (int i = 0; i < 3; ++i) {
+      add(t.amplitude_m[i], t.frequency_rad_s[i]);
+      peaks.push_back(std::abs(t.frequency_rad_s[i]) * tf + std::abs(t.phase_rad[i]));
+    }
+  if (t.type == "helix") {
+    add(t.radius_m, t.scalar_frequency_rad_s);
+    peaks.push_back(std::abs(t.climb_m_s) * tf);
+  }
+  if (t.type == "yaw") add(t.amplitude_rad, t.scalar_frequency_rad_s);
+  for (const double p : peaks)
+    if (!std::isfinite(p))
+      fail(origin + ": the " + t.type +
+           " parameters overflow (amplitude x frequency^2 or frequency x duration is not finite)");
 }
 
-std::unique_ptr<Trajectory> from_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail("cannot read trajectory file '" + path + "'");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    fail(path + ": malformed JSON (" + std::string(e.what()) + ")");
+std::unique_ptr<Trajectory> build(const TrajectorySpec& t, const std::string& origin) {
+  const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();  // files and names check theirs
+  require_finite_motion(t, tf, origin);
+  if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
+  if (t.type == "hover") return make_hover(t.position_m, tf);
+  if (t.type == "helix") {
+    require_positive(t.radius_m, origin + ": radius_m");
+    return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf);
   }
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    fail(path + ": a trajectory file is a JSON object with a \"type\"");
-  TrajectorySpec t;
-  t.type = j["type"];
-  t.name = path;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string& type = t.type;
-    if (k == "type" || k == "description") continue;
-    if (k == "name") {
-      if (!it->is_string()) fail(path + ": \"name\" must be a string");
-      t.name = it->get<std::string>();
-    } else if (k == "duration_s") {
-      t.duration_s = json_num(*it, k, path);
-      require_positive(t.duration_s, path + ": duration_s");
-    } else if (type == "lissajous" && k == "amplitude_m") t.amplitude_m = json_vec(*it, k, path);
-    else if (type == "lissajous" && k == "frequency_rad_s") t.frequency_rad_s = json_vec(*it, k, path);
-    else if (type == "lissajous" && k == "phase_rad") t.phase_rad = json_vec(*it, k, path);
-    else if (type == "hover" && k == "position_m") t.position_m = json_vec(*it, k, path);
-    else if (type == "helix" && k == "radius_m") t.radius_m = json_num(*it, k, path);
-    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") t.scalar_frequency_rad_s = json_num(*it, k, path);
-    else if (type == "helix" && k == "climb_m_s") t.climb_m_s = json_num(*it, k, path);
-    else if (type == "yaw" && k == "amplitude_rad") t.amplitude_rad = json_num(*it, k, path);
-    else fail(path + ": unknown field \"" + k + "\" for a " + type + " trajectory");
-  }
-  return build(t);
+  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf);
+  fail(origin + ": unknown trajectory type \"" + t.type + "\" (lissajous, hover, helix, yaw)");
 }
 
 }  // namespace
@@ -226,18 +218,44 @@ std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf) {
 
 std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-paper", "hover", "helix", "yaw"}; }
 
+std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const std::string& origin) {
+  const nlohmann::json j =
+      json_input::parse_object(text, origin, "a trajectory file is a JSON object with a \"type\"");
+  if (!j.contains("type")) fail(origin + ": a trajectory file is a JSON object with a \"type\"");
+  TrajectorySpec t;
+  t.type = json_input::string(j.at("type"), "type", origin);
+  t.name = origin;
+  using json_input::number, json_input::vector3;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string& type = t.type;
+    if (k == "type") continue;
+    if (k == "description") json_input::string(*it, k, origin);
+    else if (k == "name") t.name = json_input::string(*it, k, origin);
+    else if (k == "duration_s") t.duration_s = checked_duration(number(*it, k, origin), origin);
+    else if (type == "lissajous" && k == "amplitude_m") t.amplitude_m = vector3(*it, k, origin);
+    else if (type == "lissajous" && k == "frequency_rad_s") t.frequency_rad_s = vector3(*it, k, origin);
+    else if (type == "lissajous" && k == "phase_rad") t.phase_rad = vector3(*it, k, origin);
+    else if (type == "hover" && k == "position_m") t.position_m = vector3(*it, k, origin);
+    else if (type == "helix" && k == "radius_m") t.radius_m = number(*it, k, origin);
+    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") t.scalar_frequency_rad_s = number(*it, k, origin);
+    else if (type == "helix" && k == "climb_m_s") t.climb_m_s = number(*it, k, origin);
+    else if (type == "yaw" && k == "amplitude_rad") t.amplitude_rad = number(*it, k, origin);
+    else fail(origin + ": unknown field \"" + k + "\" for a " + type + " trajectory");
+  }
+  return build(t, origin);
+}
+
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
-  std::ifstream probe(source);
-  if (probe.good()) return from_json(source);
+  // A path is read as a file even when it is missing, so the error says so instead of listing names.
+  const bool path_like = source.find('/') != std::string::npos || ends_with(source, ".json");
+  if (path_like || path_exists(source)) return trajectory_from_json(read_text_file(source, "trajectory file"), source);
+  const std::string origin = "trajectory " + quote(source);
   std::string name = source;
   double duration = 0;
   if (const auto colon = source.find(':'); colon != std::string::npos) {
     name = source.substr(0, colon);
-    const std::string text = source.substr(colon + 1);
-    char* end = nullptr;
-    duration = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') fail("trajectory '" + source + "': '" + text + "' is not a duration in seconds");
-    require_positive(duration, "trajectory duration");
+    duration = checked_duration(parse_number(source.substr(colon + 1), origin + ": duration"), origin);
   }
   const auto names = trajectory_names();
   if (std::find(names.begin(), names.end(), name) != names.end()) {
@@ -249,9 +267,9 @@ std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
       t.frequency_rad_s *= 0.75;
       if (duration == 0) t.duration_s = 4 * M_PI;
     }
-    return build(t);
+    return build(t, origin);
   }
-  fail("unknown trajectory '" + source + "' (known: " + join_names(names) + ", or a JSON file)");
+  fail("unknown trajectory " + quote(source) + " (known: " + join_names(names) + ", or a JSON file)");
 }
 
 }  // namespace modopt

@@ -1,0 +1,21 @@
+#pragma once
+// A trajectory written as JSON, the FILE of load_trajectory (trajectory.hpp):
+// {"type": lissajous|hover|helix|yaw, "name", "description", the type's parameters, "duration_s"},
+// each key at most once. Also the limits that a file and a NAME:SECONDS must both respect.
+#include "modopt/trajectory.hpp"
+
+#include <memory>
+#include <string>
+
+namespace modopt {
+
+// Longest trajectory accepted (about 28 hours): beyond this a duration is a typo, and a run would
+// not end in any useful time.
+constexpr double kMaxTrajectoryDurationS = 1e5;
+
+// The trajectory in text; throws std::invalid_argument starting with origin. Durations are finite,
+// > 0 and at most kMaxTrajectoryDurationS; every parameter is finite, and so are the peak
+// position, velocity and acceleration they imply.
+std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const std::string& origin);
+
+}  // namespace modopt

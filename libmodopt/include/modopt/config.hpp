@@ -10,11 +10,16 @@ namespace modopt {
 
 using Config = std::vector<std::uint8_t>;
 
+// Largest n whose 2^n configurations have an index (an unsigned 64-bit count with room to spare).
+constexpr int kMaxEnumerableModules = 62;
+
 // Throws std::invalid_argument unless text has exactly n characters, each '0' or '1'.
 Config parse_config(const std::string& text, int n);
 std::string to_string(const Config& k);
-// The index-th configuration in lexicographic order (n <= 62).
+// The index-th configuration in lexicographic order; throws unless 0 <= n <= kMaxEnumerableModules
+// and index < 2^n.
 Config config_from_index(std::uint64_t index, int n);
+// Inverse of config_from_index; throws for more than kMaxEnumerableModules bits.
 std::uint64_t config_index(const Config& k);
 
 }  // namespace modopt

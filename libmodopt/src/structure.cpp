@@ -1,9 +1,22 @@
 #include "modopt/structure.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace modopt {
+namespace {
+
+// Farthest a module may sit from the centre of mass: 10 km is no flying structure, and below it
+// m r² and the moments r × F stay far from overflow.
+constexpr double kMaxModuleDistanceM = 1e4;
+
+[[noreturn]] void refuse_geometry(const Form& form, const std::string& problem) {
+  throw std::invalid_argument("form '" + form.name + "': " + problem);
+}
+
+}  // namespace
 
 Structure::Structure(Form form, ModuleParams params) : form_(std::move(form)), params_(params) {
   validate_form(form_);
@@ -17,9 +30,18 @@ Structure::Structure(Form form, ModuleParams params) : form_(std::move(form)), p
   inertia_ = n * params_.inertia_kg_m2.asDiagonal().toDenseMatrix();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d p = spacing_m_ * (Eigen::Vector2d(form_.cells[i].col, form_.cells[i].row) - centroid);
+    const double distance = std::hypot(p.x(), p.y());  // p.norm() would overflow first
+    if (!(distance <= kMaxModuleDistanceM)) {        // also catches inf and NaN
+      std::ostringstream msg;
+      msg << "module " << i << " lies " << distance << " m from the centre of mass with spacing_m " << spacing_m_
+          << "; the limit is " << kMaxModuleDistanceM << " m";
+      refuse_geometry(form_, msg.str());
+    }
     positions_[i] = Eigen::Vector3d(p.x(), p.y(), 0.0);
     inertia_.diagonal() += params_.mass_kg * Eigen::Vector3d(p.y() * p.y(), p.x() * p.x(), p.squaredNorm());
   }
+  if (!inertia_.allFinite())
+    refuse_geometry(form_, "the structure inertia overflows (mass_kg or inertia_kg_m2 too large)");
 }
 
 Eigen::Matrix3d module_rotation(std::uint8_t k) {

@@ -3,12 +3,12 @@
 #include "common.hpp"
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/module_control.hpp"
+#include "modopt/wrench_text.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace modopt::cli {
 namespace {
@@ -18,23 +18,6 @@ struct AllocateOptions {
   ParamOptions params;
   std::string config, wrench, allocator = allocation::to_string(allocation::kDefaultBackend);
 };
-
-Vector6 parse_wrench(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') throw std::invalid_argument("--wrench: '" + item + "' is not a number");
-    if (!std::isfinite(x)) throw std::invalid_argument("--wrench: component '" + item + "' is not finite");
-    v.push_back(x);
-  }
-  if (v.size() != 6)
-    throw std::invalid_argument("--wrench needs 6 comma-separated numbers fx,fy,fz,mx,my,mz (got " +
-                                std::to_string(v.size()) + ")");
-  return Eigen::Map<const Vector6>(v.data());
-}
 
 void run(const AllocateOptions& o) {
   const Structure s = load_structure(o.form, o.params);

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -148,36 +147,6 @@ std::unique_ptr<Evaluator> make_wrench_set_evaluator(const Structure& s, std::ve
                                                      allocation::Backend allocator, std::string name,
                                                      const allocation::Options& options) {
   return std::make_unique<WrenchSetEvaluator>(s, std::move(ws), allocator, std::move(name), options);
-}
-
-std::vector<Vector6> load_wrench_set(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read wrench file '" + path + "'");
-  std::vector<Vector6> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    if (out.empty() && line.find_first_of("fmFM") != std::string::npos) continue;  // header fx,fy,...
-    std::stringstream cells(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(cells, cell, ',')) {
-      char* end = nullptr;
-      const double x = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || end == cell.c_str() || *end != '\0' || !std::isfinite(x))
-        throw std::invalid_argument(path + ":" + std::to_string(number) + ": '" + cell + "' is not a finite number");
-      v.push_back(x);
-    }
-    if (v.size() != 6)
-      throw std::invalid_argument(path + ":" + std::to_string(number) + ": expected 6 values fx,fy,fz,mx,my,mz, got " +
-                                  std::to_string(v.size()));
-    out.push_back(Eigen::Map<const Vector6>(v.data()));
-  }
-  if (out.empty()) throw std::invalid_argument(path + ": no wrenches");
-  return out;
 }
 
 }  // namespace modopt::search

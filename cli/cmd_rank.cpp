@@ -10,6 +10,10 @@
 namespace modopt::cli {
 namespace {
 
+// Largest --max-modules: 2^20 configurations take seconds to list, and --json keeps every record
+// in memory (about 2.5 kB each, so 2.7 GB at 2^20).
+constexpr int kMaxEnumeratedModules = 20;
+
 struct RankCliOptions {
   FormOptions form;
   ParamOptions params;
@@ -51,6 +55,9 @@ void run(const RankCliOptions& o) {
     }
     return;
   }
+  if (o.max_modules > kMaxEnumeratedModules)
+    throw std::invalid_argument("--max-modules " + std::to_string(o.max_modules) + " exceeds the limit of " +
+                                std::to_string(kMaxEnumeratedModules));
   if (n > o.max_modules)
     throw std::invalid_argument("--all on " + std::to_string(n) + " modules would list 2^" + std::to_string(n) +
                                 " configurations; the limit is --max-modules " + std::to_string(o.max_modules));
@@ -88,7 +95,9 @@ void register_rank(CLI::App& app) {
   auto* config = cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i");
   auto* all = cmd->add_flag("--all", opt->all, "enumerate every configuration of the form");
   config->excludes(all);
-  cmd->add_option("--max-modules", opt->max_modules, "largest form --all will enumerate")->capture_default_str();
+  cmd->add_option("--max-modules", opt->max_modules,
+                  "largest form --all will enumerate (at most " + std::to_string(kMaxEnumeratedModules) + ")")
+      ->capture_default_str();
   cmd->add_option("--rank-tol", opt->rel_tol, "relative singular-value tolerance")->capture_default_str();
   cmd->callback([opt]() {
     if (!opt->all && opt->config.empty()) throw std::invalid_argument("rank needs --config BITS or --all");

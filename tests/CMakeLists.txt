@@ -47,6 +47,9 @@ target_link_libraries(test_search PRIVATE modopt::search)
 modopt_test(test_regression)
 target_link_libraries(test_regression PRIVATE modopt::search nlohmann_json::nlohmann_json)
 add_dependencies(test_search modopt)
+modopt_test(test_parsers)
+target_link_libraries(test_parsers PRIVATE modopt::search)
+add_dependencies(test_parsers modopt)
 
 # The installed package works for another CMake project (not under sanitizers: the consumer
 # is built without them).

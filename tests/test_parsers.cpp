@@ -1,0 +1,284 @@
+#define BOOST_TEST_MODULE parsers
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/config.hpp"
+#include "modopt/form.hpp"
+#include "modopt/parameter_file.hpp"
+#include "modopt/search/evaluator.hpp"
+#include "modopt/structure.hpp"
+#include "modopt/text_input.hpp"
+#include "modopt/trajectory_file.hpp"
+#include "modopt/wrench_text.hpp"
+#include "test_support.hpp"
+
+#include <atomic>
+#include <climits>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace modopt;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// A fresh scratch directory per test case, removed at its end.
+struct Scratch {
+  fs::path dir;
+  Scratch() : dir(fs::temp_directory_path() / ("modopt_parsers_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+};
+
+Form json_form(const std::string& text) {
+  Form f = form_from_json(text, "f.json");
+  validate_form(f);
+  return f;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(numbers_are_plain_decimal) {
+  for (const char* ok : {"1.5", "-2", "+3", ".5", "5.", "1e-3", "2E+2", "0"})
+    BOOST_TEST(error_of([ok] { parse_number(ok, "x"); }) == "(no error)", ok);
+  BOOST_TEST(parse_number("2E+2", "x") == 200.0);
+  BOOST_TEST(parse_number(".5", "x") == 0.5);
+  for (const char* bad : {"1.5x", "0x10", "1e", "1e+", "inf", "nan", "-inf", " 1", "1 ", "", "+", ".", "--1", "1,5"})
+    BOOST_TEST(test::contains(error_of([bad] { parse_number(bad, "x"); }), "is not a finite decimal number"), bad);
+  BOOST_TEST(test::contains(error_of([] { parse_number("1e400", "x"); }), "out of range"));
+}
+
+BOOST_AUTO_TEST_CASE(duplicate_json_keys_are_refused_by_name) {
+  BOOST_TEST(test::contains(error_of([] { form_from_json(R"({"cells":[[0,0],[1,0]],"cells":[[0,0]]})", "f.json"); }),
+                            "f.json: duplicate key \"cells\""));
+  BOOST_TEST(test::contains(
+      error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":1,"duration_s":2})", "t.json"); }),
+      "t.json: duplicate key \"duration_s\""));
+  BOOST_TEST(test::contains(error_of([] { parameters_from_json(R"({"controller":{"kp":1,"kp":2}})", "p.json"); }),
+                            "p.json: duplicate key \"kp\""));
+  // Equal keys in different objects are not duplicates.
+  BOOST_TEST(error_of([] { parameters_from_json(R"({"controller":{"kp":9},"roll":{"kp":9000}})", "p.json"); }) ==
+             "(no error)");
+  const std::string deep = "{\"cells\":" + std::string(100, '[') + std::string(100, ']') + "}";
+  BOOST_TEST(test::contains(error_of([&] { form_from_json(deep, "f.json"); }), "nested deeper than"));
+}
+
+BOOST_AUTO_TEST_CASE(coordinates_are_integers_within_the_limit) {
+  for (const char* c : {"4294967297", "18446744073709551615", "-9223372036854775808", "1000001", "-1000001"})
+    BOOST_TEST(test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }),
+                              "within ±1000000"),
+               c);
+  for (const char* c : {"1e30", "2.5", "1.0", "-0.0"})
+    BOOST_TEST(test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }),
+                              "not an integer"),
+               c);
+  BOOST_TEST((json_form(R"({"cells":[[1000000,-1000000]]})").cells[0] == Cell{kMaxCoordinate, -kMaxCoordinate}));
+  // Forms built in code and pictures are held to the same limit.
+  Form far{"far", {{INT_MIN, 0}}};
+  BOOST_TEST(test::contains(error_of([&] { validate_form(far); }), "within ±1000000"));
+  const std::string wide = std::string(kMaxCoordinate + 1, '.') + "#\n";
+  BOOST_TEST(test::contains(error_of([&] { form_from_picture(wide, "p.txt"); }), "p.txt: line 1"));
+}
+
+BOOST_AUTO_TEST_CASE(picture_numbers_and_headers_are_strict) {
+  for (const char* spacing : {"1.5x", "0x10", "1e", "inf"})
+    BOOST_TEST(test::contains(error_of([spacing] { form_from_picture(std::string("spacing_m: ") + spacing + "\n##\n", "p"); }),
+                              "p: line 1: spacing_m"),
+               spacing);
+  BOOST_TEST(test::contains(error_of([] { form_from_picture("name: a\nname: b\n##\n", "p"); }), "p: line 2"));
+  // The line number counts the header lines.
+  BOOST_TEST(test::contains(error_of([] { form_from_picture("name: a\n##\n#x\n", "p"); }), "p: line 3 has 'x'"));
+  BOOST_TEST(test::contains(error_of([] { form_from_picture("#\x01\n", "p"); }), "'\\x01'"));
+}
+
+BOOST_AUTO_TEST_CASE(crlf_reads_like_lf) {
+  const std::string lf = "name: tee\nspacing_m: 0.2\n###\n.#.\n\n";
+  std::string crlf;
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Form a = form_from_picture(lf, "p"), b = form_from_picture(crlf, "p");
+  BOOST_TEST(a.name == b.name);
+  BOOST_TEST(a.spacing_m == b.spacing_m);
+  BOOST_TEST(form_signature(a) == form_signature(b));
+  const std::string csv = "fx,fy,fz,mx,my,mz\n1,2,3,4,5,6\n0.5,0,2.5,0,0,-1\n";
+  std::string csv_crlf;
+  for (char c : csv) csv_crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const auto x = wrench_set_from_csv(csv, "w.csv"), y = wrench_set_from_csv(csv_crlf, "w.csv");
+  BOOST_TEST(x.size() == 2u);
+  BOOST_TEST(y.size() == 2u);
+  BOOST_TEST((x[1] == y[1]));
+}
+
+BOOST_AUTO_TEST_CASE(wrench_strings_have_six_plain_numbers) {
+  const Vector6 w = parse_wrench("1, 2 ,3,4,5,-6e-1");
+  BOOST_TEST(w[1] == 2.0);
+  BOOST_TEST(w[5] == -0.6);
+  BOOST_TEST(test::contains(error_of([] { parse_wrench("1,2,3,4,5,6,"); }), "got 7 fields"));
+  BOOST_TEST(test::contains(error_of([] { parse_wrench("1,2,3,4,5"); }), "got 5 fields"));
+  BOOST_TEST(test::contains(error_of([] { parse_wrench("0x10,0,0,0,0,0"); }), "Fx: '0x10' is not a finite"));
+  BOOST_TEST(test::contains(error_of([] { parse_wrench("1,2,3,4,5,nan"); }), "Mz: 'nan'"));
+  BOOST_TEST(test::contains(error_of([] { parse_wrench("1,,3,4,5,6"); }), "Fy: ''"));
+  const auto r = test::run_cli("allocate --form rect:2x5 --config 0000000000 --wrench 1,2,3,4,5,6,");
+  BOOST_TEST(r.exit_code != 0);
+  BOOST_TEST(test::contains(r.out, "got 7 fields"), r.out);
+}
+
+BOOST_AUTO_TEST_CASE(wrench_csv_header_is_names_only) {
+  BOOST_TEST(wrench_set_from_csv("# task\nfx, fy, fz, mx, my, mz\n\n1,2,3,4,5,6\n", "w.csv").size() == 1u);
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("inf,1,2,3,4,5\n1,2,3,4,5,6\n", "w.csv"); }),
+                            "w.csv:1: Fx: 'inf'"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("nan,nan,nan,nan,nan,nan\n1,2,3,4,5,6\n", "w.csv"); }),
+                            "w.csv:1:"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("1,2,3,4,5,6\nfx,fy,fz,mx,my,mz\n", "w.csv"); }),
+                            "w.csv:2: Fx: 'fx'"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("1,2,3,4,5,6,\n", "w.csv"); }), "w.csv:1:"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("fx,fy,fz,mx,my,mz\n", "w.csv"); }), "no wrenches"));
+}
+
+BOOST_AUTO_TEST_CASE(files_are_read_up_to_a_limit) {
+  Scratch s;
+  const std::string small = s.write("small.txt", "0123456789abc");
+  BOOST_TEST(read_text_file(small, "file", 13) == "0123456789abc");
+  BOOST_TEST(test::contains(error_of([&] { read_text_file(small, "file", 12); }), "larger than the limit of 12 bytes"));
+  // Endless devices stop at the documented limit.
+  BOOST_TEST(test::contains(error_of([] { load_form("/dev/zero"); }), "larger than the limit of 16 MiB"));
+  BOOST_TEST(test::contains(error_of([] { load_trajectory("/dev/urandom"); }), "larger than the limit of 16 MiB"));
+  BOOST_TEST(test::contains(error_of([] { load_parameter_file("/dev/zero"); }), "parameter file '/dev/zero'"));
+  BOOST_TEST(test::contains(error_of([] { search::load_wrench_set("/dev/zero"); }), "wrench file '/dev/zero'"));
+}
+
+BOOST_AUTO_TEST_CASE(a_fifo_neither_hangs_nor_grows_without_bound) {
+  Scratch s;
+  const std::string fifo = (s.dir / "endless.txt").string();
+  BOOST_REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // Without a writer the FIFO reads as empty instead of blocking.
+  BOOST_TEST(test::contains(error_of([&] { load_form(fifo); }), "has no modules"));
+  // With a writer that never stops, reading stops at the limit. O_RDWR opens without a reader.
+  const int fd = ::open(fifo.c_str(), O_RDWR | O_NONBLOCK);
+  BOOST_REQUIRE(fd >= 0);
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    const std::string chunk(4096, '.');
+    while (!stop)
+      if (::write(fd, chunk.data(), chunk.size()) < 0) std::this_thread::yield();
+  });
+  const std::string error = error_of([&] { load_form(fifo); });
+  stop = true;
+  writer.join();
+  ::close(fd);
+  BOOST_TEST(test::contains(error, "larger than the limit of 16 MiB"), error);
+}
+
+BOOST_AUTO_TEST_CASE(messages_say_what_is_wrong_with_a_path) {
+  Scratch s;
+  fs::create_directories(s.dir / "form.json");
+  BOOST_TEST(test::contains(error_of([&] { load_form((s.dir / "form.json").string()); }), "is a directory"));
+  BOOST_TEST(test::contains(error_of([&] { load_form((s.dir / "none.txt").string()); }), "does not exist"));
+  BOOST_TEST(test::contains(error_of([] { load_trajectory("missing.json"); }),
+                            "cannot read trajectory file 'missing.json': it does not exist"));
+  BOOST_TEST(test::contains(error_of([] { load_trajectory("trajectories/missing"); }), "does not exist"));
+  BOOST_TEST(test::contains(error_of([] { load_trajectory("lisajous"); }), "known: lissajous"));
+  BOOST_TEST(test::contains(error_of([&] { load_trajectory(s.dir.string()); }), "is a directory"));
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
+  for (const char* bad : {"hover:0", "hover:-1", "hover:1e300", "hover:100001", "lissajous:0x10", "helix:1e",
+                          "yaw:inf", "hover:"})
+    BOOST_TEST(error_of([bad] { load_trajectory(bad); }) != "(no error)", bad);
+  BOOST_TEST(test::contains(error_of([] { load_trajectory("hover:1e300"); }), "exceeds the limit of 100000 s"));
+  BOOST_TEST(load_trajectory("hover:100000")->duration_s() == kMaxTrajectoryDurationS);
+  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":1e6})", "t.json"); }),
+                            "t.json: duration_s 1e+06 exceeds the limit"));
+  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":0})", "t.json"); }),
+                            "t.json: duration_s"));
+  // Parameters whose samples overflow are refused up front.
+  BOOST_TEST(test::contains(
+      error_of([] { trajectory_from_json(R"({"type":"lissajous","amplitude_m":[1e200,0,0],"frequency_rad_s":[1e200,1,1]})", "t.json"); }),
+      "t.json: the lissajous parameters overflow"));
+  BOOST_TEST(test::contains(
+      error_of([] { trajectory_from_json(R"({"type":"yaw","frequency_rad_s":1e305,"duration_s":1e4})", "t.json"); }),
+      "overflow"));
+  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"helix","radius_m":-1})", "t.json"); }),
+                            "t.json: radius_m"));
+}
+
+BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
+  const Form f = form_from_json(R"({"cells":[[0,0],[1,0],[2,0]],"spacing_m":1e300})", "far.json");
+  const std::string error = error_of([&] { Structure(f, ModuleParams{}); });
+  BOOST_TEST(test::contains(error, "module 0 lies 1e+300 m from the centre of mass with spacing_m 1e+300"), error);
+  BOOST_TEST(test::contains(error, "the limit is 10000 m"), error);
+  BOOST_TEST(error_of([] { Structure(form_from_spec("line:3"), ModuleParams{}); }) == "(no error)");
+  ModuleParams heavy;
+  heavy.inertia_kg_m2.setConstant(1e308);  // n I overflows
+  BOOST_TEST(test::contains(error_of([&] { Structure(form_from_spec("line:3"), heavy); }), "inertia overflows"));
+}
+
+BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
+  const ParameterSet p = parameters_from_json(
+      R"({"mass_kg": 0.05, "inertia_kg_m2": [1e-5, 2e-5, 3e-5], "spacing_m": 0.12,
+          "controller": {"kp": 12, "komega": 4}, "roll": {"kd": 200}})",
+      "p.json");
+  BOOST_TEST(p.module.mass_kg == 0.05);
+  BOOST_TEST(p.module.inertia_kg_m2[2] == 3e-5);
+  BOOST_TEST(p.module.spacing_m == 0.12);
+  BOOST_TEST(p.module.gravity_m_s2 == ModuleParams{}.gravity_m_s2);
+  BOOST_TEST(p.controller.kp == 12.0);
+  BOOST_TEST(p.controller.kd == ControllerGains{}.kd);
+  BOOST_TEST(p.controller.komega == 4.0);
+  BOOST_TEST(p.roll.kd == 200.0);
+  BOOST_TEST(p.roll.kp == RollGains{}.kp);
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"mas_kg": 1})", "p.json: unknown parameter \"mas_kg\""},
+      {R"({"controller": {"kq": 1}})", "p.json: \"controller\": unknown parameter \"kq\" (allowed: kd, komega, kp, kr)"},
+      {R"({"roll": {"kp": -1}})", "p.json: \"roll\": roll kp must be a finite positive number"},
+      {R"({"controller": {"kd": 0}})", "p.json: \"controller\": kd must be"},
+      {R"({"mass_kg": -1})", "p.json: mass_kg must be"},
+      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must be below pi/2"},
+      {R"({"mass_kg": "1"})", "p.json: \"mass_kg\" must be a number"},
+      {R"({"inertia_kg_m2": [1, 2]})", "\"inertia_kg_m2\" must be a list of 3 numbers"},
+      {R"({"controller": 5})", "p.json: \"controller\" must be a JSON object"},
+      {R"({"mass_kg": 1e400})", "p.json: malformed JSON"},
+      {R"([1, 2])", "p.json: a parameter file is a JSON object"},
+  };
+  for (const auto& [text, message] : cases)
+    BOOST_TEST(test::contains(error_of([text = text] { parameters_from_json(text, "p.json"); }), message), text);
+  BOOST_TEST(test::contains(error_of([] { load_parameter_file("/nonexistent/p.json"); }), "does not exist"));
+}
+
+BOOST_AUTO_TEST_CASE(bit_strings_and_indices_are_checked) {
+  BOOST_TEST(test::contains(error_of([] { parse_config("01\r", 3); }), "bit 2 is '\\x0d'"));
+  BOOST_TEST(test::contains(error_of([] { parse_config("", -1); }), "the form has -1 modules"));
+  BOOST_TEST(test::contains(error_of([] { config_from_index(0, -1); }), "cannot be enumerated"));
+  BOOST_TEST(test::contains(error_of([] { config_from_index(8, 3); }), "not below 2^3"));
+  BOOST_TEST(test::contains(error_of([] { config_index(Config(63, 1)); }), "63 modules cannot be enumerated"));
+  BOOST_TEST(config_index(config_from_index((std::uint64_t{1} << 62) - 1, 62)) == (std::uint64_t{1} << 62) - 1);
+  const std::string long_bits(1000, '2');
+  BOOST_TEST(error_of([&] { parse_config(long_bits, 1000); }).size() < 200u);
+}
+
+BOOST_AUTO_TEST_CASE(rank_all_enumeration_is_bounded) {
+  const auto r = test::run_cli("rank --form line:3 --all --max-modules 64");
+  BOOST_TEST(r.exit_code != 0);
+  BOOST_TEST(test::contains(r.out, "--max-modules 64 exceeds the limit of 20"), r.out);
+  BOOST_TEST(test::run_cli("rank --form line:3 --all --max-modules 20").exit_code == 0);
+}

@@ -1,5 +1,7 @@
 #include "modopt/text_input.hpp"
 
+#include "modopt/errors.hpp"
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -54,20 +56,22 @@ std::string read_text_file(const std::string& path, const std::string& what, std
   // Non-blocking open: a FIFO without a writer would otherwise block here for ever.
   Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (file.fd < 0) fail(who + (errno == ENOENT ? "it does not exist" : std::strerror(errno)));
+  // The file opened, so a failure from here on is an I/O error, not bad input.
+  const auto io_failure = [&] { throw IoError(who + std::strerror(errno)); };
   struct stat st {};
-  if (::fstat(file.fd, &st) != 0) fail(who + std::strerror(errno));
+  if (::fstat(file.fd, &st) != 0) io_failure();
   if (S_ISDIR(st.st_mode)) fail(who + "it is a directory");
   const std::string too_big = who + "it is larger than the limit of " + size_text(max_bytes);
   if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > max_bytes) fail(too_big);
   // Blocking reads from here on, so a pipe whose writer is still writing is read to its end.
   const int flags = ::fcntl(file.fd, F_GETFL);
-  if (flags < 0 || ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(who + std::strerror(errno));
+  if (flags < 0 || ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK) != 0) io_failure();
   std::string text;
   char buffer[1 << 16];
   for (;;) {
     const ::ssize_t got = ::read(file.fd, buffer, sizeof buffer);
     if (got < 0 && errno == EINTR) continue;
-    if (got < 0) fail(who + std::strerror(errno));
+    if (got < 0) io_failure();
     if (got == 0) return text;
     if (text.size() + static_cast<std::size_t>(got) > max_bytes) fail(too_big + " (an endless stream?)");
     text.append(buffer, static_cast<std::size_t>(got));

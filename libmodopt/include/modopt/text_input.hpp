@@ -3,7 +3,7 @@
 // up to a size limit, so an endless stream (/dev/zero, a FIFO) ends in an error instead of a hang
 // or exhausted memory; a number is plain decimal, so "0x10", "1.5x", "1e" and "inf" are refused
 // instead of half-read. Every function throws std::invalid_argument naming the input and the
-// problem.
+// problem; read_text_file throws IoError (errors.hpp) when a file that opened cannot be read.
 #include <cstddef>
 #include <string>
 #include <vector>

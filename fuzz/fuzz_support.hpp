@@ -35,8 +35,7 @@ inline void check_form(const Form& form) {
   validate_form(form);
   require(form.size() >= 1 && form.size() <= kMaxModules, "1 to kMaxModules modules");
   for (const Cell& c : form.cells)
-    require(c.col >= -kMaxCoordinate && c.col <= kMaxCoordinate && c.row >= -kMaxCoordinate &&
-                c.row <= kMaxCoordinate,
+    require(c.col >= -kMaxCoordinate && c.col <= kMaxCoordinate && c.row >= -kMaxCoordinate && c.row <= kMaxCoordinate,
             "coordinates within ±kMaxCoordinate");
   require(!draw_form(form).empty() && !form_signature(form).empty(), "a drawing and a signature");
   const Structure s(form, ModuleParams{});

@@ -7,17 +7,7 @@
 #include <filesystem>
 
 using namespace modopt;
-
-namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-}  // namespace
+using test::error_of;
 
 BOOST_AUTO_TEST_CASE(specs_build_the_expected_shapes) {
   BOOST_TEST(form_from_spec("line:4").size() == 4);

@@ -15,7 +15,6 @@
 #include <climits>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <thread>
 
 #include <fcntl.h>
@@ -25,21 +24,14 @@
 using namespace modopt;
 namespace fs = std::filesystem;
 
-namespace {
+using test::error_of;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+namespace {
 
 // A fresh scratch directory per test case, removed at its end.
 struct Scratch {
   fs::path dir;
-  Scratch() : dir(fs::temp_directory_path() / ("modopt_parsers_" + std::to_string(::getpid()))) {
+  Scratch() : dir(test::scratch_path("parsers")) {
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -57,6 +49,10 @@ Form json_form(const std::string& text) {
   return f;
 }
 
+std::string trajectory_error(const std::string& json) {
+  return error_of([&] { trajectory_from_json(json, "t.json"); });
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(numbers_are_plain_decimal) {
@@ -72,9 +68,8 @@ BOOST_AUTO_TEST_CASE(numbers_are_plain_decimal) {
 BOOST_AUTO_TEST_CASE(duplicate_json_keys_are_refused_by_name) {
   BOOST_TEST(test::contains(error_of([] { form_from_json(R"({"cells":[[0,0],[1,0]],"cells":[[0,0]]})", "f.json"); }),
                             "f.json: duplicate key \"cells\""));
-  BOOST_TEST(test::contains(
-      error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":1,"duration_s":2})", "t.json"); }),
-      "t.json: duplicate key \"duration_s\""));
+  BOOST_TEST(test::contains(trajectory_error(R"({"type":"hover","duration_s":1,"duration_s":2})"),
+                            "t.json: duplicate key \"duration_s\""));
   BOOST_TEST(test::contains(error_of([] { parameters_from_json(R"({"controller":{"kp":1,"kp":2}})", "p.json"); }),
                             "p.json: duplicate key \"kp\""));
   // Equal keys in different objects are not duplicates.
@@ -86,13 +81,11 @@ BOOST_AUTO_TEST_CASE(duplicate_json_keys_are_refused_by_name) {
 
 BOOST_AUTO_TEST_CASE(coordinates_are_integers_within_the_limit) {
   for (const char* c : {"4294967297", "18446744073709551615", "-9223372036854775808", "1000001", "-1000001"})
-    BOOST_TEST(test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }),
-                              "within ±1000000"),
-               c);
+    BOOST_TEST(
+        test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }), "within ±1000000"), c);
   for (const char* c : {"1e30", "2.5", "1.0", "-0.0"})
-    BOOST_TEST(test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }),
-                              "not an integer"),
-               c);
+    BOOST_TEST(
+        test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }), "not an integer"), c);
   BOOST_TEST((json_form(R"({"cells":[[1000000,-1000000]]})").cells[0] == Cell{kMaxCoordinate, -kMaxCoordinate}));
   // Forms built in code and pictures are held to the same limit.
   Form far{"far", {{INT_MIN, 0}}};
@@ -103,9 +96,10 @@ BOOST_AUTO_TEST_CASE(coordinates_are_integers_within_the_limit) {
 
 BOOST_AUTO_TEST_CASE(picture_numbers_and_headers_are_strict) {
   for (const char* spacing : {"1.5x", "0x10", "1e", "inf"})
-    BOOST_TEST(test::contains(error_of([spacing] { form_from_picture(std::string("spacing_m: ") + spacing + "\n##\n", "p"); }),
-                              "p: line 1: spacing_m"),
-               spacing);
+    BOOST_TEST(
+        test::contains(error_of([spacing] { form_from_picture(std::string("spacing_m: ") + spacing + "\n##\n", "p"); }),
+                       "p: line 1: spacing_m"),
+        spacing);
   BOOST_TEST(test::contains(error_of([] { form_from_picture("name: a\nname: b\n##\n", "p"); }), "p: line 2"));
   // The line number counts the header lines.
   BOOST_TEST(test::contains(error_of([] { form_from_picture("name: a\n##\n#x\n", "p"); }), "p: line 3 has 'x'"));
@@ -202,24 +196,21 @@ BOOST_AUTO_TEST_CASE(messages_say_what_is_wrong_with_a_path) {
 }
 
 BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
-  for (const char* bad : {"hover:0", "hover:-1", "hover:1e300", "hover:100001", "lissajous:0x10", "helix:1e",
-                          "yaw:inf", "hover:"})
+  for (const char* bad :
+       {"hover:0", "hover:-1", "hover:1e300", "hover:100001", "lissajous:0x10", "helix:1e", "yaw:inf", "hover:"})
     BOOST_TEST(error_of([bad] { load_trajectory(bad); }) != "(no error)", bad);
   BOOST_TEST(test::contains(error_of([] { load_trajectory("hover:1e300"); }), "exceeds the limit of 100000 s"));
   BOOST_TEST(load_trajectory("hover:100000")->duration_s() == kMaxTrajectoryDurationS);
-  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":1e6})", "t.json"); }),
+  BOOST_TEST(test::contains(trajectory_error(R"({"type":"hover","duration_s":1e6})"),
                             "t.json: duration_s 1e+06 exceeds the limit"));
-  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"hover","duration_s":0})", "t.json"); }),
-                            "t.json: duration_s"));
+  BOOST_TEST(test::contains(trajectory_error(R"({"type":"hover","duration_s":0})"), "t.json: duration_s"));
   // Parameters whose samples overflow are refused up front.
   BOOST_TEST(test::contains(
-      error_of([] { trajectory_from_json(R"({"type":"lissajous","amplitude_m":[1e200,0,0],"frequency_rad_s":[1e200,1,1]})", "t.json"); }),
+      trajectory_error(R"({"type":"lissajous","amplitude_m":[1e200,0,0],"frequency_rad_s":[1e200,1,1]})"),
       "t.json: the lissajous parameters overflow"));
-  BOOST_TEST(test::contains(
-      error_of([] { trajectory_from_json(R"({"type":"yaw","frequency_rad_s":1e305,"duration_s":1e4})", "t.json"); }),
-      "overflow"));
-  BOOST_TEST(test::contains(error_of([] { trajectory_from_json(R"({"type":"helix","radius_m":-1})", "t.json"); }),
-                            "t.json: radius_m"));
+  BOOST_TEST(
+      test::contains(trajectory_error(R"({"type":"yaw","frequency_rad_s":1e305,"duration_s":1e4})"), "overflow"));
+  BOOST_TEST(test::contains(trajectory_error(R"({"type":"helix","radius_m":-1})"), "t.json: radius_m"));
 }
 
 BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
@@ -249,7 +240,8 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
   BOOST_TEST(p.roll.kp == RollGains{}.kp);
   const std::pair<const char*, const char*> cases[] = {
       {R"({"mas_kg": 1})", "p.json: unknown parameter \"mas_kg\""},
-      {R"({"controller": {"kq": 1}})", "p.json: \"controller\": unknown parameter \"kq\" (allowed: kd, komega, kp, kr)"},
+      {R"({"controller": {"kq": 1}})",
+       "p.json: \"controller\": unknown parameter \"kq\" (allowed: kd, komega, kp, kr)"},
       {R"({"roll": {"kp": -1}})", "p.json: \"roll\": roll kp must be a finite positive number"},
       {R"({"controller": {"kd": 0}})", "p.json: \"controller\": kd must be"},
       {R"({"mass_kg": -1})", "p.json: mass_kg must be"},

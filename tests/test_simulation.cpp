@@ -228,8 +228,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   o.control_rate_hz = 0;
   BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
   o = {};
-  o.control_rate_hz = 2e4;  // 1e9 s of hover at 2e4 Hz would be 2e13 steps
-  const auto endless = load_trajectory("hover:1e9");
+  o.control_rate_hz = 2e4;  // the longest trajectory, 1e5 s of hover, at 2e4 Hz would be 2e9 steps
+  const auto endless = load_trajectory("hover:100000");
   BOOST_CHECK_EXCEPTION(simulation::Simulator(s, *endless, o), std::invalid_argument,
                         [](const std::invalid_argument& e) { return test::contains(e.what(), "control steps (limit"); });
   BOOST_CHECK_THROW(allocation::parse_backend("nope"), std::invalid_argument);

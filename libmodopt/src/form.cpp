@@ -4,7 +4,6 @@
 #include "modopt/text_input.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <queue>
 #include <sstream>
@@ -36,10 +35,6 @@ Form rectangle(int rows, int cols, const std::string& name) {
   for (int r = rows - 1; r >= 0; --r)  // top row first, like a picture
     for (int c = 0; c < cols; ++c) f.cells.push_back({c, r});
   return f;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string cell_range_text() { return "within ±" + std::to_string(kMaxCoordinate); }

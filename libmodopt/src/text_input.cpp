@@ -125,6 +125,10 @@ std::string trim(const std::string& text) {
   return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
 }
 
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::string quote(const std::string& text) {
   const std::size_t shown = 64;
   std::string out = "'";

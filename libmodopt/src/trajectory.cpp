@@ -126,10 +126,6 @@ class Yaw final : public Trajectory {
   double a_, w_;
 };
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 std::string number_text(double x) {
   std::ostringstream out;
   out << x;

@@ -1,5 +1,5 @@
-# libFuzzer targets, one per parser, on the core library built with ASan + UBSan (scripts/fuzz.sh).
-# A project of its own over the main one, so that the g++ build never sees it:
+# libFuzzer targets, one per parser, under ASan + UBSan (scripts/fuzz.sh). A project of its own,
+# so that the g++ build never sees it:
 #   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
 cmake_minimum_required(VERSION 3.18)
 project(modopt_fuzz LANGUAGES CXX)
@@ -7,7 +7,6 @@ project(modopt_fuzz LANGUAGES CXX)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "fuzz/ needs clang for libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
-
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # Debug keeps Eigen's assertions; -O1 keeps the fuzzers fast. The library gets the coverage
@@ -16,14 +15,24 @@ set(CMAKE_BUILD_TYPE Debug CACHE STRING "Build type" FORCE)
 add_compile_options(-O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
                     -fno-sanitize-recover=undefined)
 add_link_options(-fsanitize=address,undefined)
-set(MODOPT_BUILD_TESTS OFF CACHE BOOL "" FORCE)
-set(MODOPT_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
-add_subdirectory(.. modopt EXCLUDE_FROM_ALL)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+
+# The parsers and what they build on, not all of modopt::core: less to build, and only the code
+# the targets reach is instrumented.
+set(core ${CMAKE_CURRENT_SOURCE_DIR}/../libmodopt)
+add_library(modopt_parsers STATIC
+  ${core}/src/text_input.cpp ${core}/src/json_input.cpp ${core}/src/form.cpp ${core}/src/config.cpp
+  ${core}/src/params.cpp ${core}/src/structure.cpp ${core}/src/trajectory.cpp ${core}/src/module_control.cpp
+  ${core}/src/parameter_file.cpp ${core}/src/wrench_text.cpp)
+target_include_directories(modopt_parsers PUBLIC ${core}/include)
+target_link_libraries(modopt_parsers PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
 set(MODOPT_FUZZ_TARGETS form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string
     wrench_string)
 foreach(target ${MODOPT_FUZZ_TARGETS})
   add_executable(fuzz_${target} ${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE modopt::core)
+  target_link_libraries(fuzz_${target} PRIVATE modopt_parsers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

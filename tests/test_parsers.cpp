@@ -208,6 +208,10 @@ BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
   BOOST_TEST(test::contains(
       trajectory_error(R"({"type":"lissajous","amplitude_m":[1e200,0,0],"frequency_rad_s":[1e200,1,1]})"),
       "t.json: the lissajous parameters overflow"));
+  // Found by fuzz_trajectory_json: a zero amplitude times an infinite ω² is NaN.
+  BOOST_TEST(test::contains(
+      trajectory_error(R"({"type":"lissajous","amplitude_m":[0,0,0],"frequency_rad_s":[1e200,1,1]})"),
+      "t.json: the lissajous parameters overflow"));
   BOOST_TEST(
       test::contains(trajectory_error(R"({"type":"yaw","frequency_rad_s":1e305,"duration_s":1e4})"), "overflow"));
   BOOST_TEST(test::contains(trajectory_error(R"({"type":"helix","radius_m":-1})"), "t.json: radius_m"));

@@ -156,11 +156,12 @@ struct TrajectorySpec {
 
 // Every sample of a spec is finite when its peak position, velocity and acceleration and its
 // largest phase ω t are: checked here, so that no parameter overflows into inf or NaN later.
+// ω² on its own too, since the samples may form a ω² as a (ω²), where a = 0 and ω² = inf is NaN.
 void require_finite_motion(const TrajectorySpec& t, double tf, const std::string& origin) {
   std::vector<double> peaks;
   const auto add = [&](double amplitude, double frequency) {
     const double a = std::abs(amplitude), w = std::abs(frequency);
-    peaks.insert(peaks.end(), {a * w, a * w * w, w * tf});
+    peaks.insert(peaks.end(), {a * w, w * w, a * w * w, w * tf});
   };
   if (t.type == "lissajous")
     for (int i = 0; i < 3; ++i) {

@@ -56,8 +56,9 @@ struct Task {
   std::string name;
   std::unique_ptr<Trajectory> trajectory;
   std::vector<Vector6> wrenches;
+  simulation::Options options;
   std::unique_ptr<search::Evaluator> evaluator(const Structure& s) const {
-    if (trajectory) return search::make_simulate_evaluator(s, *trajectory, simulation::Options{});
+    if (trajectory) return search::make_simulate_evaluator(s, *trajectory, options);
     return search::make_wrench_set_evaluator(s, wrenches, allocation::Backend::active_set, name);
   }
 };
@@ -122,6 +123,7 @@ void run(const study::StudyContext& ctx) {
                         "completing", "spearman", "feasibility_agreement"});
   for (const auto& r : runs) {
     Task task;
+    task.options = study::simulation_options_of(suite);
     if (r.entry.contains("wrenches")) {
       const std::string file = study::string_in(r.entry, "wrenches", r.where);
       task.name = fs::path(file).stem().string();

@@ -34,7 +34,7 @@ void run(const study::StudyContext& ctx) {
     const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
     for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);
-      const auto evaluator = search::make_simulate_evaluator(s, *trajectory, simulation::Options{});
+      const auto evaluator = search::make_simulate_evaluator(s, *trajectory, study::simulation_options_of(suite));
       double optimum = NAN;
       for (const auto& method : methods)
         for (int threads : thread_counts)

@@ -38,7 +38,7 @@ void run(const study::StudyContext& ctx) {
       csv.row({family, form, n, "exhaustive", ex.to_string(), study::cell(log2_of(ex)), "", "", "", "", ""});
       csv.row({family, form, n, "subgroup", sg.to_string(), study::cell(log2_of(sg)), "", "", "", "", ""});
       if (s.size() <= max_simulated) {
-        const auto evaluator = search::make_simulate_evaluator(s, *trajectory, simulation::Options{});
+        const auto evaluator = search::make_simulate_evaluator(s, *trajectory, study::simulation_options_of(suite));
         for (const auto& method : methods) {
           search::Options o;
           o.method = search::parse_method(method);

@@ -17,7 +17,7 @@ void run(const study::StudyContext& ctx) {
   const std::string traj_name = suite.string("trajectory");
   const int every = suite.count("sample_every_steps"), threads = suite.count("threads");
   const auto trajectory = load_trajectory(suite.resolve(traj_name));
-  const simulation::Options sim_options;
+  const simulation::Options sim_options = study::simulation_options_of(suite);
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "trajectory", "method", "best_config", "final_effort_n_s",
                         "configurations_simulated", "search_wall_s", "t_s", "effort_n_s"});

@@ -34,7 +34,7 @@ void run(const study::StudyContext& ctx) {
   const int every = suite.count("sample_every_steps"), threads = suite.count("threads");
   const auto trajectory = load_trajectory(suite.resolve(traj_name));
   const auto search_trajectory = load_trajectory(suite.resolve(search_traj_name));
-  const simulation::Options sim_options;
+  const simulation::Options sim_options = study::simulation_options_of(suite);
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "trajectory", "method", "search_trajectory", "config", "outcome",
                         "rms_position_error_m", "max_attitude_error_deg", "t_s", "ref_x_m", "ref_y_m", "ref_z_m",

@@ -34,7 +34,8 @@ void print_progress(const search::Progress& p) {
 
 void run(const SearchCliOptions& o) {
   // Everything is validated before the results file is touched.
-  const Structure s = load_structure(o.form, o.params);
+  const ParameterSet parameters = load_parameters(o.params);
+  const Structure s = load_structure(o.form, parameters);
   std::unique_ptr<search::Evaluator> evaluator;
   std::unique_ptr<Trajectory> trajectory;
   search::Options so;
@@ -43,12 +44,12 @@ void run(const SearchCliOptions& o) {
   so.rank_tol = o.rank_tol;
   so.validate();
   if (!o.wrenches.empty()) {
-    const simulation::Options sim = simulation_options(o.sim);
+    const simulation::Options sim = simulation_options(o.sim, parameters);
     evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(o.wrenches), sim.allocator, o.wrenches,
                                                   sim.allocation);
   } else {
     trajectory = load_trajectory(o.sim.trajectory);
-    evaluator = search::make_simulate_evaluator(s, *trajectory, simulation_options(o.sim));
+    evaluator = search::make_simulate_evaluator(s, *trajectory, simulation_options(o.sim, parameters));
   }
   std::unique_ptr<search::ResultsWriter> writer;
   if (!o.out.empty()) {

@@ -50,10 +50,11 @@ class CsvSeries final : public simulation::Observer {
 };
 
 void run(const SimulateOptions& o) {
-  const Structure s = load_structure(o.form, o.params);
+  const ParameterSet parameters = load_parameters(o.params);
+  const Structure s = load_structure(o.form, parameters);
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(o.sim.trajectory);
-  const simulation::Options options = simulation_options(o.sim);
+  const simulation::Options options = simulation_options(o.sim, parameters);
   simulation::Simulator sim(s, *trajectory, options);
   std::ofstream csv;
   std::unique_ptr<CsvSeries> series;

@@ -18,44 +18,12 @@ void add_form_options(CLI::App& app, FormOptions& options) {
 void add_param_options(CLI::App& app, ParamOptions& options) {
   app.add_option("--params", options.params_file,
                  "JSON file overriding module parameters (mass_kg, roll_inertia_kg_m2, spacing_m, "
-                 "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2)");
+                 "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2) and "
+                 "gains (\"controller\": {kp, kd, kr, komega}, \"roll\": {kp, kd})");
 }
 
-ModuleParams load_params(const ParamOptions& options) {
-  ModuleParams p;
-  if (options.params_file.empty()) return p;
-  std::ifstream in(options.params_file);
-  if (!in) throw std::invalid_argument("cannot read parameter file '" + options.params_file + "'");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(options.params_file + ": malformed JSON (" + e.what() + ")");
-  }
-  if (!j.is_object()) throw std::invalid_argument(options.params_file + ": expected a JSON object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& key = it.key();
-    auto number = [&]() {
-      if (!it->is_number()) throw std::invalid_argument(options.params_file + ": \"" + key + "\" must be a number");
-      return it->get<double>();
-    };
-    if (key == "mass_kg") p.mass_kg = number();
-    else if (key == "roll_inertia_kg_m2") p.roll_inertia_kg_m2 = number();
-    else if (key == "spacing_m") p.spacing_m = number();
-    else if (key == "rotor_offset_m") p.rotor_offset_m = number();
-    else if (key == "rotor_force_max_n") p.rotor_force_max_n = number();
-    else if (key == "roll_limit_rad") p.roll_limit_rad = number();
-    else if (key == "gravity_m_s2") p.gravity_m_s2 = number();
-    else if (key == "inertia_kg_m2") {
-      if (!it->is_array() || it->size() != 3 || !(*it)[0].is_number() || !(*it)[1].is_number() || !(*it)[2].is_number())
-        throw std::invalid_argument(options.params_file + ": \"inertia_kg_m2\" must be [Ixx, Iyy, Izz]");
-      p.inertia_kg_m2 = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
-    } else {
-      throw std::invalid_argument(options.params_file + ": unknown parameter \"" + key + "\"");
-    }
-  }
-  p.validate();
-  return p;
+ParameterSet load_parameters(const ParamOptions& options) {
+  return options.params_file.empty() ? ParameterSet{} : load_parameter_file(options.params_file);
 }
 
 void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
@@ -72,8 +40,10 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   app.add_option("--split-substeps", o.split_substeps, "split: RK4 steps per control period")->capture_default_str();
 }
 
-simulation::Options simulation_options(const SimulationCliOptions& o) {
+simulation::Options simulation_options(const SimulationCliOptions& o, const ParameterSet& parameters) {
   simulation::Options s;
+  s.gains = parameters.controller;
+  s.roll_gains = parameters.roll;
   s.integrator = integrators::parse_integrator(o.integrator);
   s.integrator.rel_tol = o.rel_tol;
   s.integrator.abs_tol = o.abs_tol;
@@ -85,8 +55,8 @@ simulation::Options simulation_options(const SimulationCliOptions& o) {
   return s;
 }
 
-Structure load_structure(const FormOptions& form, const ParamOptions& params) {
-  return Structure(load_form(form.form), load_params(params));
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters) {
+  return Structure(load_form(form.form), parameters.module);
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the modopt subcommands: the options every command takes and JSON output.
 #include "modopt/form.hpp"
+#include "modopt/parameter_file.hpp"
 #include "modopt/params.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
@@ -20,12 +21,13 @@ struct FormOptions {
 // Registers --form (required) and --json on a subcommand.
 void add_form_options(CLI::App& app, FormOptions& options);
 
-// Module parameters from defaults, optionally overridden by --params FILE (JSON object of fields).
+// Module parameters and gains from defaults, optionally overridden by --params FILE
+// (parameter_file.hpp).
 struct ParamOptions {
   std::string params_file;
 };
 void add_param_options(CLI::App& app, ParamOptions& options);
-ModuleParams load_params(const ParamOptions& options);
+ParameterSet load_parameters(const ParamOptions& options);
 
 // Options shared by simulate and search.
 // Defaults are the library's, so that the command line and code cannot drift apart.
@@ -40,9 +42,9 @@ struct SimulationCliOptions {
 };
 void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 // Validated simulation options; throws std::invalid_argument naming the bad value.
-simulation::Options simulation_options(const SimulationCliOptions& options);
+simulation::Options simulation_options(const SimulationCliOptions& options, const ParameterSet& parameters);
 
-Structure load_structure(const FormOptions& form, const ParamOptions& params);
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters);
 
 // A run that went but did not succeed (infeasible, none found): exit code 1, not an error.
 class NegativeOutcome : public std::runtime_error {

@@ -3,6 +3,7 @@
 
 #include "test_support.hpp"
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 using modopt::test::contains;
@@ -142,4 +143,17 @@ BOOST_AUTO_TEST_CASE(ipopt_search_on_two_threads_matches_one_thread) {
   BOOST_TEST(one["best_config"] == two["best_config"]);
   BOOST_TEST(one["best_effort"] == two["best_effort"]);
   BOOST_TEST(one["configurations_simulated"].get<int>() == 64);
+}
+
+// --params carries the gains as well as the module: a softer position loop changes the flight.
+BOOST_AUTO_TEST_CASE(params_file_sets_module_and_gains) {
+  const std::string path = modopt::test::scratch_path("soft_gains.json");
+  std::ofstream(path) << R"({"mass_kg": 0.04, "controller": {"kp": 4, "kd": 3}, "roll": {"kp": 10000, "kd": 200}})";
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory lissajous:1 --json";
+  const auto base = json_of(sim), soft = json_of(sim + " --params " + path);
+  BOOST_TEST(base["rms_position_error_m"].get<double>() < soft["rms_position_error_m"].get<double>());
+  std::ofstream(path) << R"({"controller": {"kp": 4, "kp": 5}})";
+  const auto dup = run_cli(sim + " --params " + path);
+  BOOST_TEST(dup.exit_code == 2);
+  BOOST_TEST(contains(dup.out, "kp"), dup.out);
 }

@@ -1,5 +1,7 @@
 #include "csv.hpp"
 
+#include "instances.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -25,6 +27,8 @@ CsvWriter::CsvWriter(const std::string& path, const Suite& suite, std::vector<st
        << "# suite: " << suite.path << '\n'
        << "# mode: " << suite.mode << '\n'
        << "# params: " << suite.params.dump() << '\n'
+       << "# module: " << parameters_of(suite).module.describe() << '\n'
+       << "# simulation: " << simulation_options_of(suite).describe() << '\n'
        << "# modopt: " << MODOPT_VERSION << '\n'
        << "# hardware_threads: " << std::thread::hardware_concurrency() << '\n';
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];

@@ -10,8 +10,21 @@
 
 namespace modopt::study {
 
+ParameterSet parameters_of(const Suite& suite) {
+  if (!suite.params.contains("parameters")) return {};
+  return load_parameter_file(suite.resolve(suite.string("parameters")));
+}
+
 Structure structure_from(const Suite& suite, const std::string& form) {
-  return Structure(load_form(suite.resolve(form)), ModuleParams{});
+  return Structure(load_form(suite.resolve(form)), parameters_of(suite).module);
+}
+
+simulation::Options simulation_options_of(const Suite& suite) {
+  const ParameterSet p = parameters_of(suite);
+  simulation::Options o;
+  o.gains = p.controller;
+  o.roll_gains = p.roll;
+  return o;
 }
 
 Config reference_config(const Structure& s, double rank_tol) {

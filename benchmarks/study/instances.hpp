@@ -4,6 +4,8 @@
 #include "suite.hpp"
 
 #include "modopt/config.hpp"
+#include "modopt/parameter_file.hpp"
+#include "modopt/simulation/simulator.hpp"
 #include "modopt/rank.hpp"
 #include "modopt/structure.hpp"
 
@@ -12,8 +14,13 @@
 
 namespace modopt::study {
 
-// The form named in a suite (spec or file) with the default module parameters.
+// The suite's parameter set: its optional "parameters" file (parameter_file.hpp, relative to the
+// suite), else the defaults.
+ParameterSet parameters_of(const Suite& suite);
+// The form named in a suite (spec or file) with the suite's module parameters.
 Structure structure_from(const Suite& suite, const std::string& form);
+// Default simulation options with the suite's controller and roll gains.
+simulation::Options simulation_options_of(const Suite& suite);
 
 // A full-rank configuration chosen without searching: the checkerboard k_i = (col + row) mod 2,
 // else alternating by module index, else the lowest full-rank bit string (n ≤ 20). Throws when

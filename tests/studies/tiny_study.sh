@@ -16,6 +16,7 @@ fi
 rows=$(grep -v '^#' "$csv" | tail -n +2 | wc -l)
 [ "$rows" -ge 1 ] || { echo "$csv has no data rows"; exit 1; }
 grep -q '^# params: {' "$csv" || { echo "$csv lacks the effective-parameters stamp"; exit 1; }
+grep -q "^# module: mass_kg=" "$csv" && grep -q "^# simulation: rate_hz=" "$csv" || { echo "$csv lacks the module and simulation stamp"; exit 1; }
 /usr/bin/python3 "$script" "$csv" "$out/$name"
 for ext in png pdf; do
   [ -s "$out/$name.$ext" ] || { echo "$out/$name.$ext is missing or empty"; exit 1; }

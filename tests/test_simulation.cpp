@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <fstream>
 #include <random>
+#include <type_traits>
 
 using namespace modopt;
 
@@ -51,7 +52,7 @@ BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
 
 BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
   const Structure s(load_form("rect:2x3"), kParams);
-  Plant plant(s, checkerboard(s.form()), RollGains{}, nullptr);
+  Plant plant(s, checkerboard(s.form()), RollGains{});
   simulation::PlantOde ode(plant);
   const double g = kParams.gravity_m_s2, spin = 0.7, t_end = 1.3;
   for (double fz : {0.0, 0.5 * kParams.fz_max_n()}) {
@@ -68,7 +69,8 @@ BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
       const Eigen::Vector3d p = x0.position + x0.velocity * t_end + Eigen::Vector3d(0, 0, 0.5 * az * t_end * t_end);
       const Eigen::Map<const Eigen::Vector3d> p_sim(y.data());
       BOOST_TEST((p_sim - p).norm() < 1e-6, name);  // CVODE at rtol 1e-8 over 1.3 s
-      const Eigen::Quaterniond qs(y[6], y[7], y[8], y[9]);
+      const double* qa = y.data() + state::kAttitude;
+      const Eigen::Quaterniond qs(qa[0], qa[1], qa[2], qa[3]);
       BOOST_TEST(std::abs(qs.norm() - 1.0) < 1e-6, name);
       const Eigen::Quaterniond expected(Eigen::AngleAxisd(spin * t_end, Eigen::Vector3d::UnitZ()));
       BOOST_TEST(qs.angularDistance(expected) < 1e-6, name);
@@ -80,7 +82,7 @@ BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
 
 BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences) {
   const Structure s(load_form("corner:3"), kParams);
-  Plant plant(s, Config{1, 0, 1}, RollGains{}, nullptr);
+  Plant plant(s, Config{1, 0, 1}, RollGains{});
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   for (auto& c : plant.commands()) {
@@ -89,7 +91,7 @@ BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences) {
   }
   std::vector<double> y(plant.state_size());
   for (auto& v : y) v = u(rng);
-  y[6] = 1.0;  // near-unit quaternion
+  y[state::kAttitude] = 1.0;  // near-unit quaternion
   std::vector<int> colptr, rowind;
   plant.jacobian_pattern(colptr, rowind);
   std::vector<double> values(rowind.size());
@@ -235,6 +237,11 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   BOOST_CHECK_THROW(Structure(load_form("corner:3"), p), std::invalid_argument);
   BOOST_CHECK_THROW(integrators::parse_integrator("euler"), std::invalid_argument);
 }
+
+// The plant borrows its structure and reference: temporaries do not compile.
+static_assert(!std::is_constructible_v<Plant, Structure&&, const Config&, const RollGains&>);
+static_assert(!std::is_constructible_v<Plant, const Structure&, const Config&, const RollGains&, Trajectory&&>);
+static_assert(std::is_constructible_v<Plant, const Structure&, const Config&, const RollGains&, const Trajectory&>);
 
 BOOST_AUTO_TEST_CASE(trajectory_files_and_derivatives) {
   const auto t = load_trajectory(test::data_path("trajectories/lissajous-slow.json"));

@@ -14,22 +14,32 @@ double desired_roll(double fy, double fz, double roll_limit_rad) {
   return std::clamp(std::atan2(-fy, fz), -roll_limit_rad, roll_limit_rad);
 }
 
-double thrust_along_roll(double fy, double fz, double roll) { return -fy * std::sin(roll) + fz * std::cos(roll); }
-
-double roll_moment(const ModuleParams& p, const RollGains& g, double roll_desired, double roll, double roll_rate) {
-  return p.roll_inertia_kg_m2 * (g.kp * (roll_desired - roll) - g.kd * roll_rate);
-}
-
-MixResult mix_rotors(double thrust, double moment, const ModuleParams& p) {
-  MixResult m;
-  const double d = p.rotor_offset_m;
-  const double y[4] = {d, d, -d, -d};
-  for (int j = 0; j < 4; ++j) {
-    m.commanded[j] = thrust / 4.0 + moment / (4.0 * y[j]);
-    m.applied[j] = std::clamp(m.commanded[j], 0.0, p.rotor_force_max_n);
-    m.saturated += m.applied[j] != m.commanded[j];
+ModuleCommand ModuleCommand::for_force(double fy, double fz, double roll_limit_rad) {
+  ModuleCommand c;
+  c.fy_ = fy;
+  c.fz_ = fz;
+  c.roll_ = desired_roll(fy, fz, roll_limit_rad);
+  const double norm = std::sqrt(fy * fy + fz * fz);
+  if (norm > 0 && std::abs(c.roll_) < roll_limit_rad) {
+    c.sin_roll_ = -fy / norm;
+    c.cos_roll_ = fz / norm;
+  } else {
+    c.sin_roll_ = std::sin(c.roll_);
+    c.cos_roll_ = std::cos(c.roll_);
   }
-  return m;
+  return c;
 }
+
+ModuleCommand ModuleCommand::with_roll(double fy, double fz, double roll) {
+  ModuleCommand c;
+  c.fy_ = fy;
+  c.fz_ = fz;
+  c.roll_ = roll;
+  c.sin_roll_ = std::sin(roll);
+  c.cos_roll_ = std::cos(roll);
+  return c;
+}
+
+double thrust_along_roll(double fy, double fz, double roll) { return thrust_along(fy, fz, std::sin(roll), std::cos(roll)); }
 
 }  // namespace modopt

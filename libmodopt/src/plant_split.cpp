@@ -26,45 +26,45 @@ Eigen::Matrix2d roll_propagator(const RollGains& g, double tau) {
 }  // namespace
 
 Plant::NodeSums Plant::split_node(const Eigen::Matrix2d& propagator) const {
-  const ModuleParams& p = s_.params();
-  const double rotor_max = p.rotor_force_max_n, ix_over_d4 = p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m);
+  // Copies and local sums: the loop then stores nothing, so nothing is reloaded per module.
+  const double ix = s_.params().roll_inertia_kg_m2;
+  const RollGains gains = gains_;
+  const RotorMixer mixer = mixer_;
+  const ModuleCommand* commands = commands_.data();
+  const ModuleGeometry* geometry = geometry_.data();
+  const double *e0 = split_.e0.data(), *e1 = split_.e1.data();
   const double p00 = propagator(0, 0), p01 = propagator(0, 1), p10 = propagator(1, 0), p11 = propagator(1, 1);
-  const SplitWorkspace& w = split_;
-  double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, u2 = 0;
+  Eigen::Vector3d force_sum = Eigen::Vector3d::Zero(), moment_sum = Eigen::Vector3d::Zero();
+  double u2 = 0;
   bool ok = true;
   for (int i = 0; i < n_; ++i) {
-    const double e = p00 * w.e0[i] + p01 * w.e1[i], rate = p10 * w.e0[i] + p11 * w.e1[i];
+    const double e = p00 * e0[i] + p01 * e1[i], rate = p10 * e0[i] + p11 * e1[i];
+    const ModuleCommand& c = commands[i];
     double sn, cs;
-    ok &= detail::sincos_about(w.sin_ref[i], w.cos_ref[i], e, sn, cs);
-    // Mixer of eq. (7) while unsaturated: rotor forces F/4 ± M/(4d), so Σ f² = F²/4 + 4 (M/4d)².
-    const double thrust = -w.fy[i] * sn + w.fz[i] * cs;
-    const double spread = std::abs(ix_over_d4 * (gains_.kp * e + gains_.kd * rate));  // |M| / 4d
-    ok &= thrust / 4 - spread >= 0 && thrust / 4 + spread <= rotor_max;
-    const double ax = thrust * w.kx[i] * sn, ay = thrust * w.ky[i] * sn, az = thrust * cs;  // R_Mi (0, −sin, cos)
-    fx += ax, fy += ay, fz += az;
-    mx += w.py[i] * az, my -= w.px[i] * az, mz += w.px[i] * ay - w.py[i] * ax;  // r_i × force, r_i = (x, y, 0)
-    u2 += thrust * thrust / 4 + 4 * spread * spread;
+    ok &= detail::sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
+    const double thrust = thrust_along(c.fy(), c.fz(), sn, cs);
+    const RotorPair f = mixer.command(thrust, roll_moment(ix, gains, e, rate));
+    ok &= mixer.within_limits(f.plus) & mixer.within_limits(f.minus);
+    // While no rotor saturates the rotor forces add up to the commanded thrust.
+    const Eigen::Vector3d force = thrust * thrust_direction(geometry[i].axis, sn, cs);
+    force_sum += force;
+    moment_sum += moment_about_centre(geometry[i], force);
+    u2 += 2 * (f.plus * f.plus + f.minus * f.minus);
   }
-  return {{fx, fy, fz}, {mx, my, mz}, std::sqrt(u2), ok};
+  return {force_sum, moment_sum, std::sqrt(u2), ok};
 }
 
 bool Plant::advance_split(double t, double h, int substeps, double* y, double* q) {
-  SplitWorkspace& w = split_;
   const double hs = h / substeps;
   // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
-  if (std::abs(hs - w.h) > 1e-12 * hs) {
-    w.h = hs;
-    w.half = roll_propagator(gains_, hs / 2);
-    w.full = roll_propagator(gains_, hs);
+  if (std::abs(hs - split_.h) > 1e-12 * hs) {
+    split_.h = hs;
+    split_.half = roll_propagator(gains_, hs / 2);
+    split_.full = roll_propagator(gains_, hs);
   }
-  for (int i = 0; i < n_; ++i) {  // this period's commands and roll errors (geometry: set_config)
-    const ModuleCommand& c = commands_[i];
-    w.e0[i] = y[kRigidStates + 2 * i] - c.roll();
-    w.e1[i] = y[kRigidStates + 2 * i + 1];
-    w.sin_ref[i] = c.sin_roll();
-    w.cos_ref[i] = c.cos_roll();
-    w.fy[i] = c.fy();
-    w.fz[i] = c.fz();
+  for (int i = 0; i < n_; ++i) {
+    split_.e0[i] = y[state::roll(i)] - commands_[i].roll();
+    split_.e1[i] = y[state::roll_rate(i)];
   }
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
@@ -73,7 +73,7 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
   NodeSums start = split_node(Eigen::Matrix2d::Identity());
   Eigen::Vector3d ref_start = reference_position(t);
   for (int sub = 0; sub < substeps; ++sub) {
-    const NodeSums mid = split_node(w.half), end = split_node(w.full);
+    const NodeSums mid = split_node(split_.half), end = split_node(split_.full);
     if (!start.ok || !mid.ok || !end.ok) return false;
     const double ts = t + sub * hs;
     const Eigen::Vector3d ref_mid = reference_position(ts + hs / 2), ref_end = reference_position(ts + hs);
@@ -82,9 +82,9 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
     e[0] = error_rate(ref_start, rigid);
     for (int s = 1; s < 4; ++s) {
       const double c = s == 3 ? hs : hs / 2;
-      const NodeSums& node = s == 3 ? end : mid;
+      const NodeSums& at = s == 3 ? end : mid;
       for (int j = 0; j < kRigidStates; ++j) stage[j] = rigid[j] + c * k[s - 1][j];
-      rigid_rhs(stage, node.force, node.moment, k[s]);
+      rigid_rhs(stage, at.force, at.moment, k[s]);
       e[s] = error_rate(s == 3 ? ref_end : ref_mid, stage);
     }
     for (int j = 0; j < kRigidStates; ++j) rigid[j] += hs / 6 * (k[0][j] + 2 * k[1][j] + 2 * k[2][j] + k[3][j]);
@@ -92,17 +92,17 @@ bool Plant::advance_split(double t, double h, int substeps, double* y, double* q
     effort += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
     // The roll errors move to the end of this substep, whose node is the next one's start.
     for (int i = 0; i < n_; ++i) {
-      const double e0 = w.e0[i], e1 = w.e1[i];
-      w.e0[i] = w.full(0, 0) * e0 + w.full(0, 1) * e1;
-      w.e1[i] = w.full(1, 0) * e0 + w.full(1, 1) * e1;
+      const double e0 = split_.e0[i], e1 = split_.e1[i];
+      split_.e0[i] = split_.full(0, 0) * e0 + split_.full(0, 1) * e1;
+      split_.e1[i] = split_.full(1, 0) * e0 + split_.full(1, 1) * e1;
     }
     start = end;
     ref_start = ref_end;
   }
   std::copy(rigid, rigid + kRigidStates, y);
   for (int i = 0; i < n_; ++i) {
-    y[kRigidStates + 2 * i] = commands_[i].roll() + w.e0[i];
-    y[kRigidStates + 2 * i + 1] = w.e1[i];
+    y[state::roll(i)] = commands_[i].roll() + split_.e0[i];
+    y[state::roll_rate(i)] = split_.e1[i];
   }
   q[0] = effort;
   q[1] = error;

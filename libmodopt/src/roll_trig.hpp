@@ -1,8 +1,9 @@
 #pragma once
-// sin and cos of a module roll φ = φ* + e close to its set point φ*, from the command's sin φ*
-// and cos φ* and the Taylor series of the roll error e, so that the plant's inner loops (every
-// RHS evaluation and every split node, for every module) make no trigonometric call.
-#include "modopt/plant.hpp"
+// sin and cos of a module roll φ = φ* + e close to its set point φ*, from the
+// command's sin φ* and cos φ* and the Taylor series of the roll error e, so that the plant's
+// inner loops (every right-hand side evaluation and every split node, for every module) make no
+// trigonometric call.
+#include "modopt/module_control.hpp"
 
 #include <cmath>
 

@@ -47,7 +47,7 @@ void Options::validate() const {
 class Simulator::Workspace {
  public:
   Workspace(const Structure& s, const Trajectory& traj, const Options& o)
-      : plant(s, Config(s.size(), 0), o.roll_gains, &traj),
+      : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
         integrator(make_plant_integrator(plant, ode, o.integrator)),

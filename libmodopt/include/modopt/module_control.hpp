@@ -1,11 +1,17 @@
 #pragma once
 // Module level of the controller (paper Sec. III-C and III-D): from an allocated module force
-// F_i* = (Fy, Fz) in M_i to a thrust along the current roll, a desired roll, the roll PD and
-// the rotor forces of eq. (7): f_ij = F_i/4 + M_xi/(4 y_ij), y_ij = (+d, +d, −d, −d).
+// F_i* = (Fy, Fz) in M_i to the held command with its desired roll φ_i*, the thrust along the
+// current roll, the onboard roll PD, the rotor forces of eq. (7),
+//   f_ij = F_i/4 + M_xi/(4 y_ij),  y_ij = (+d, +d, −d, −d),  saturated to [0, f_max],
+// and the direction R_Mi (0, −sin φ_i, cos φ_i) of the thrust in S. Each law is written once,
+// here: the plant's right-hand side, its Jacobian and the split scheme's nodes all use these
+// helpers (inline, because they run for every module at every evaluation).
 // The roll PD is the quadrotor's onboard loop; its gains are acceleration-level (rad/s² per rad).
 #include "modopt/params.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cstdint>
 
 namespace modopt {
 
@@ -20,26 +26,108 @@ struct RollGains {
   void validate() const;
 };
 
-using RotorForces = Eigen::Vector4d;
-
 // Desired roll φ* = atan2(−Fy, Fz), clamped to ±roll_limit_rad.
 double desired_roll(double fy, double fz, double roll_limit_rad);
-// Thrust along the current roll: F_i* · (0, −sin φ, cos φ).
-double thrust_along_roll(double fy, double fz, double roll);
-// Roll moment of the PD: I_x (kp (φ* − φ) − kd φ̇).
-double roll_moment(const ModuleParams& p, const RollGains& g, double roll_desired, double roll, double roll_rate);
 
-// Mixer of eq. (7) and its saturation to [0, f_max].
+// A module's held command: the allocated force in M_i (N) and the roll set point φ_i* (rad),
+// with the sine and cosine of φ_i* that the plant evaluates rolls about. Only the two factories
+// build one, so the sine and cosine always belong to the set point.
+class ModuleCommand {
+ public:
+  ModuleCommand() = default;  // no force, zero roll
+  // φ* = desired_roll(fy, fz); its sine and cosine from (−Fy, Fz)/‖F‖ unless φ* is clamped.
+  static ModuleCommand for_force(double fy, double fz, double roll_limit_rad);
+  // Any set point, independent of the force (open-loop use, tests).
+  static ModuleCommand with_roll(double fy, double fz, double roll);
+  double fy() const { return fy_; }
+  double fz() const { return fz_; }
+  double roll() const { return roll_; }
+  double sin_roll() const { return sin_roll_; }
+  double cos_roll() const { return cos_roll_; }
+
+ private:
+  double fy_ = 0, fz_ = 0, roll_ = 0, sin_roll_ = 0, cos_roll_ = 1;
+};
+
+// Thrust along the current roll φ, F_i* · (0, −sin φ, cos φ), from sin φ and cos φ.
+inline double thrust_along(double fy, double fz, double sin_roll, double cos_roll) {
+  return -fy * sin_roll + fz * cos_roll;
+}
+// The same from φ itself.
+double thrust_along_roll(double fy, double fz, double roll);
+
+// Roll moment of the PD at roll error e = φ − φ*: I_x (kp (φ* − φ) − kd φ̇).
+inline double roll_moment(double roll_inertia_kg_m2, const RollGains& g, double roll_error, double roll_rate) {
+  return -roll_inertia_kg_m2 * (g.kp * roll_error + g.kd * roll_rate);
+}
+
+using RotorForces = Eigen::Vector4d;
+
+// Thrust Σ_j f_ij and roll moment Σ_j y_ij f_ij that four rotor forces produce.
+inline double rotor_thrust(const RotorForces& f) { return f.sum(); }
+inline double rotor_roll_moment(const RotorForces& f, double rotor_offset_m) {
+  return rotor_offset_m * (f[0] + f[1] - f[2] - f[3]);
+}
+
+// The mixer's output for all four rotors.
 struct MixResult {
   RotorForces commanded;   // before saturation
   RotorForces applied;     // after saturation
   int saturated = 0;       // rotors clipped
-  double thrust() const { return applied.sum(); }
+  double thrust() const { return rotor_thrust(applied); }
   // Actual roll moment Σ y_j f_j after saturation.
-  double roll_moment(double rotor_offset_m) const {
-    return rotor_offset_m * (applied[0] + applied[1] - applied[2] - applied[3]);
-  }
+  double roll_moment(double rotor_offset_m) const { return rotor_roll_moment(applied, rotor_offset_m); }
 };
-MixResult mix_rotors(double thrust, double roll_moment, const ModuleParams& p);
+
+// Forces of eq. (7) on the rotors at y = +d (rotors 0 and 1) and at y = −d (rotors 2 and 3).
+struct RotorPair {
+  double plus, minus;
+};
+inline RotorForces rotor_forces(RotorPair f) { return {f.plus, f.plus, f.minus, f.minus}; }
+
+// Eq. (7) and the saturation for one module's rotors.
+class RotorMixer {
+ public:
+  explicit RotorMixer(const ModuleParams& p)
+      : offset_(p.rotor_offset_m), quarter_inverse_offset_(0.25 / p.rotor_offset_m), force_max_(p.rotor_force_max_n) {}
+  // f = F/4 ± M_x/(4d) before saturation. Linear in (F, M_x), so it also maps their derivatives.
+  RotorPair command(double thrust, double roll_moment) const {
+    const double spread = roll_moment * quarter_inverse_offset_;  // a product: this runs in the split's node loop
+    return {thrust / 4 + spread, thrust / 4 - spread};
+  }
+  // Saturation to [0, f_max]; within_limits(f) is saturate(f) == f without the clamp.
+  double saturate(double rotor_force) const { return std::clamp(rotor_force, 0.0, force_max_); }
+  bool within_limits(double rotor_force) const { return rotor_force >= 0 && rotor_force <= force_max_; }
+  MixResult mix(double thrust, double roll_moment) const {
+    MixResult m;
+    m.commanded = rotor_forces(command(thrust, roll_moment));
+    for (int j = 0; j < 4; ++j) {
+      m.applied[j] = saturate(m.commanded[j]);
+      m.saturated += m.applied[j] != m.commanded[j];
+    }
+    return m;
+  }
+  double rotor_offset_m() const { return offset_; }
+
+ private:
+  double offset_, quarter_inverse_offset_, force_max_;
+};
+
+inline MixResult mix_rotors(double thrust, double roll_moment, const ModuleParams& p) {
+  return RotorMixer(p).mix(thrust, roll_moment);
+}
+
+// In-plane part of R_Mi (0, −1, 0) in S, the way a positive roll tilts module i's thrust:
+// k = 0 gives (0, −1), k = 1 (R_Mi = Rz(π/2)) gives (1, 0).
+struct ThrustAxis {
+  double x, y;
+};
+inline ThrustAxis thrust_axis(std::uint8_t k) { return k ? ThrustAxis{1.0, 0.0} : ThrustAxis{0.0, -1.0}; }
+
+// Thrust direction R_Mi (0, −sin φ, cos φ) in S. Its derivative in φ is
+// thrust_direction(axis, cos φ, −sin φ).
+inline Eigen::Vector3d thrust_direction(ThrustAxis axis, double sin_roll, double cos_roll) {
+  return {axis.x * sin_roll, axis.y * sin_roll, cos_roll};
+}
 
 }  // namespace modopt

@@ -1,11 +1,11 @@
 #pragma once
 // Plant of paper Sec. II: the structure's rigid-body dynamics driven by the module thrusts, plus
 // each quadrotor's roll about its module x-axis, I_x φ̈_i = M_xi. Rotor forces come from the
-// held module commands (F_i*, φ_i*) through the onboard roll PD and the mixer, saturated to
-// [0, f_max]; the thrust of module i acts along R_Mi (0, −sin φ_i, cos φ_i).
-//
-// State y (13 + 2n): p (3, world), v (3, world), q (4, w x y z: S -> W), Ω (3, in S),
-// then (φ_i, φ̇_i) per module. Quadratures: effort ∫‖u‖₂ and ∫‖p − p*‖² dt.
+// held module commands (F_i*, φ_i*) through the onboard roll PD and the mixer of eq. (7),
+// saturated to [0, f_max]; the thrust of module i acts along R_Mi (0, −sin φ_i, cos φ_i)
+// (module_control.hpp). Quadratures: effort ∫‖u‖₂ and ∫‖p − p*‖² dt.
+// The plant is the model and its held inputs; integrators (integrators/, and the split scheme
+// of simulation/) advance its state.
 #include "modopt/config.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/module_control.hpp"
@@ -17,37 +17,51 @@
 
 namespace modopt {
 
+// The plant's state y, 13 + 2n values: p (3, world), v (3, world), q (4, w x y z: S -> W),
+// Ω (3, in S), then (φ_i, φ̇_i) for each module i.
 constexpr int kRigidStates = 13;
+namespace state {
+constexpr int kPosition = 0, kVelocity = 3, kAttitude = 6, kAngularVelocity = 10;
+constexpr int roll(int module) { return kRigidStates + 2 * module; }
+constexpr int roll_rate(int module) { return roll(module) + 1; }
+constexpr int size(int modules) { return roll(modules); }
+}  // namespace state
 
-// A module's held command: the allocated force in M_i (N) and the roll set point φ_i* (rad),
-// with the sine and cosine of φ_i* that the plant evaluates rolls about. Only the two factories
-// build one, so the sine and cosine always belong to the set point.
-class ModuleCommand {
- public:
-  ModuleCommand() = default;  // no force, zero roll
-  // φ* = desired_roll(fy, fz); its sine and cosine from (−Fy, Fz)/‖F‖ unless φ* is clamped.
-  static ModuleCommand for_force(double fy, double fz, double roll_limit_rad);
-  // Any set point, independent of the force (open-loop use, tests).
-  static ModuleCommand with_roll(double fy, double fz, double roll);
-  double fy() const { return fy_; }
-  double fz() const { return fz_; }
-  double roll() const { return roll_; }
-  double sin_roll() const { return sin_roll_; }
-  double cos_roll() const { return cos_roll_; }
+// Rigid-body part of y as controller input (normalises q).
+RigidBodyState rigid_state(const double* y);
+void set_rigid_state(const RigidBodyState& x, double* y);
 
- private:
-  double fy_ = 0, fz_ = 0, roll_ = 0, sin_roll_ = 0, cos_roll_ = 1;
+// Where module i sits in S and which way its thrust tilts, for the configuration set.
+struct ModuleGeometry {
+  double x, y;      // r_i in S (z = 0), m
+  ThrustAxis axis;  // from k_i
 };
+// r_i × F in S for r_i = (x, y, 0).
+inline Eigen::Vector3d moment_about_centre(const ModuleGeometry& g, const Eigen::Vector3d& f) {
+  return {g.y * f.z(), -g.x * f.z(), g.x * f.y() - g.y * f.x()};
+}
 
 class Plant {
  public:
-  Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference);
+  // The plant borrows s and reference: both must outlive it, so temporaries are refused (the
+  // deleted overloads). Without a reference the error quadrature is zero.
+  Plant(const Structure& s, const Config& k, const RollGains& roll_gains);
+  Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory& reference);
+  Plant(Structure&&, const Config&, const RollGains&) = delete;
+  Plant(Structure&&, const Config&, const RollGains&, const Trajectory&) = delete;
+  Plant(const Structure&, const Config&, const RollGains&, Trajectory&&) = delete;
 
   void set_config(const Config& k);
-  int state_size() const { return kRigidStates + 2 * n_; }
+  int modules() const { return n_; }
+  int state_size() const { return state::size(n_); }
   static constexpr int quadrature_size() { return 2; }
+  const Structure& structure() const { return s_; }
+  const RollGains& roll_gains() const { return gains_; }
+  const RotorMixer& mixer() const { return mixer_; }
+  const std::vector<ModuleGeometry>& geometry() const { return geometry_; }
   // Held commands (zero-order hold between control updates).
   std::vector<ModuleCommand>& commands() { return commands_; }
+  const std::vector<ModuleCommand>& commands() const { return commands_; }
 
   void rhs(double t, const double* y, double* ydot) const;
   void quadratures(double t, const double* y, double* qdot) const;
@@ -61,6 +75,12 @@ class Plant {
   // Rotors commanded outside [0, f_max] at state y, over all modules.
   int saturated_rotors(const double* y) const;
 
+  // Sec. II: the 13 rigid-state derivatives of y under the module force and moment sums in S.
+  void rigid_rhs(const double* y, const Eigen::Vector3d& force, const Eigen::Vector3d& moment, double* rigid_dot) const;
+  Eigen::Vector3d reference_position(double t) const;  // p*(t); zero without a reference
+  // ‖p − p*‖² for the rigid states of y and p* = reference; zero without a reference.
+  double error_rate(const Eigen::Vector3d& reference, const double* y) const;
+
   // One hold period [t, t + h] by the split scheme: while no rotor saturates, each roll loop is
   // linear with a constant set point, so (φ_i − φ_i*, φ̇_i) advances exactly by exp(A τ); the
   // module forces are then known functions of time, the rigid body takes `substeps` RK4 steps
@@ -70,16 +90,31 @@ class Plant {
   bool advance_split(double t, double h, int substeps, double* y, double* q);
 
  private:
+  Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference);
   struct ModuleForce {
-    Eigen::Vector3d force;   // in S
-    double roll_accel;       // φ̈
-    double rotor_norm2;      // Σ_j f_ij²
+    Eigen::Vector3d force;  // in S
+    double roll_accel;      // φ̈
+    double rotor_norm2;     // Σ_j f_ij²
   };
   ModuleForce module_force(int i, double roll, double roll_rate) const;
-  // Onboard roll PD and mixer of module i at (φ, φ̇), with sin φ and cos φ given.
+  // Roll PD and mixer of module i at (φ, φ̇), with sin φ and cos φ given.
   MixResult mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const;
-  void rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const;
-  void sum_forces(const double* y, Eigen::Vector3d& f, Eigen::Vector3d& m) const;
+  struct ModuleSums {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();  // in S
+    double rotor_norm2 = 0;                                                             // over all rotors
+  };
+  // The sums over the modules at state y; writes the roll rows of ydot when given.
+  ModuleSums module_sums(const double* y, double* ydot) const;
+
+  const Structure& s_;
+  Config k_;
+  RollGains gains_;
+  RotorMixer mixer_;
+  const Trajectory* reference_;
+  int n_;
+  Eigen::Matrix3d inertia_inv_;
+  std::vector<ModuleGeometry> geometry_;
+  std::vector<ModuleCommand> commands_;
   struct NodeSums {
     Eigen::Vector3d force, moment;  // in S
     double u_norm = 0;              // ‖u‖₂ over all rotors
@@ -87,29 +122,13 @@ class Plant {
   };
   // Split scheme (plant_split.cpp): the sums with every roll error at propagator · e_start.
   NodeSums split_node(const Eigen::Matrix2d& propagator) const;
-  Eigen::Vector3d reference_position(double t) const;  // p*(t); zero without a reference
-  // ‖p − p*‖² of the rigid state for p* = reference; zero without a reference.
-  double error_rate(const Eigen::Vector3d& reference, const double* rigid) const;
-
-  const Structure& s_;
-  Config k_;
-  RollGains gains_;
-  const Trajectory* reference_;
-  int n_;
-  Eigen::Matrix3d inertia_inv_;
-  std::vector<ModuleCommand> commands_;
-  // Split scheme: roll-error propagators for the cached substep length, and flat per-module
-  // arrays (geometry per configuration, commands and roll errors per period) so that the node
-  // loop stays free of branches and small objects.
+  // Split scheme: roll-error propagators for the cached substep length, and the roll errors
+  // (φ_i − φ_i*, φ̇_i) per module at the substep's start.
   struct SplitWorkspace {
     double h = -1;
     Eigen::Matrix2d half, full;
-    std::vector<double> e0, e1, sin_ref, cos_ref, fy, fz, px, py, kx, ky;
+    std::vector<double> e0, e1;
   } split_;
 };
-
-// Rigid-body part of y as controller input (normalises q).
-RigidBodyState rigid_state(const double* y);
-void set_rigid_state(const RigidBodyState& x, double* y);
 
 }  // namespace modopt

@@ -2,5 +2,5 @@
 # law and plant right-hand side. Public interface: Eigen only (JSON parsing is private).
 modopt_add_layer(core
   src/outcome.cpp src/params.cpp src/form.cpp src/config.cpp src/structure.cpp src/rank.cpp src/subgroups.cpp
-  src/module_control.cpp src/trajectory.cpp src/controller.cpp src/plant.cpp src/plant_split.cpp)
+  src/module_control.cpp src/trajectory.cpp src/controller.cpp src/plant.cpp)
 target_link_libraries(modopt_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -238,10 +238,11 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   BOOST_CHECK_THROW(integrators::parse_integrator("euler"), std::invalid_argument);
 }
 
-// The plant borrows its structure and reference: temporaries do not compile.
+// The plant and its ODE view borrow: temporaries do not compile.
 static_assert(!std::is_constructible_v<Plant, Structure&&, const Config&, const RollGains&>);
 static_assert(!std::is_constructible_v<Plant, const Structure&, const Config&, const RollGains&, Trajectory&&>);
 static_assert(std::is_constructible_v<Plant, const Structure&, const Config&, const RollGains&, const Trajectory&>);
+static_assert(!std::is_constructible_v<simulation::PlantOde, Plant&&>);
 
 BOOST_AUTO_TEST_CASE(trajectory_files_and_derivatives) {
   const auto t = load_trajectory(test::data_path("trajectories/lissajous-slow.json"));

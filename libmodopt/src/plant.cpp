@@ -1,6 +1,6 @@
 #include "modopt/plant.hpp"
 
-#include "roll_trig.hpp"
+#include "modopt/roll_trig.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -46,8 +46,6 @@ Plant::Plant(const Structure& s, const Config& k, const RollGains& roll_gains, c
       commands_(s.size()) {
   roll_gains.validate();
   inertia_inv_ = s.inertia().inverse();
-  split_.e0.resize(n_);
-  split_.e1.resize(n_);
   set_config(k);
 }
 

@@ -1,7 +1,7 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/simulation/plant_ode.hpp"
-#include "split_integrator.hpp"
+#include "split_stepper.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,9 +13,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::unique_ptr<integrators::Integrator> make_plant_integrator(Plant& plant, PlantOde& ode,
-                                                               const integrators::Options& o) {
-  if (o.kind == integrators::Kind::split) return std::make_unique<SplitIntegrator>(plant, ode, o);
+std::unique_ptr<integrators::Integrator> make_plant_integrator(PlantOde& ode, const integrators::Options& o) {
+  if (o.kind == integrators::Kind::split) return std::make_unique<SplitIntegrator>(ode, o);
   return integrators::make_integrator(ode, o);
 }
 
@@ -50,7 +49,7 @@ class Simulator::Workspace {
       : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
-        integrator(make_plant_integrator(plant, ode, o.integrator)),
+        integrator(make_plant_integrator(ode, o.integrator)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}
   Plant plant;

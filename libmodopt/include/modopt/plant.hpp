@@ -81,14 +81,6 @@ class Plant {
   // ‖p − p*‖² for the rigid states of y and p* = reference; zero without a reference.
   double error_rate(const Eigen::Vector3d& reference, const double* y) const;
 
-  // One hold period [t, t + h] by the split scheme: while no rotor saturates, each roll loop is
-  // linear with a constant set point, so (φ_i − φ_i*, φ̇_i) advances exactly by exp(A τ); the
-  // module forces are then known functions of time, the rigid body takes `substeps` RK4 steps
-  // driven by them at each step's start, middle and end, and the effort and error quadratures use
-  // the same nodes (Simpson). Returns false, with y and q untouched, when a rotor saturates or a
-  // roll error exceeds 0.25 rad at a node; the caller then integrates the period with the full RHS.
-  bool advance_split(double t, double h, int substeps, double* y, double* q);
-
  private:
   Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference);
   struct ModuleForce {
@@ -115,20 +107,6 @@ class Plant {
   Eigen::Matrix3d inertia_inv_;
   std::vector<ModuleGeometry> geometry_;
   std::vector<ModuleCommand> commands_;
-  struct NodeSums {
-    Eigen::Vector3d force, moment;  // in S
-    double u_norm = 0;              // ‖u‖₂ over all rotors
-    bool ok = false;                // false: a rotor saturates or a roll error is large
-  };
-  // Split scheme (plant_split.cpp): the sums with every roll error at propagator · e_start.
-  NodeSums split_node(const Eigen::Matrix2d& propagator) const;
-  // Split scheme: roll-error propagators for the cached substep length, and the roll errors
-  // (φ_i − φ_i*, φ̇_i) per module at the substep's start.
-  struct SplitWorkspace {
-    double h = -1;
-    Eigen::Matrix2d half, full;
-    std::vector<double> e0, e1;
-  } split_;
 };
 
 }  // namespace modopt

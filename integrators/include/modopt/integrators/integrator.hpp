@@ -25,8 +25,8 @@ class OdeSystem {
   virtual void jacobian_values(double t, const double* y, double* values) = 0;
 };
 
-// split: the plant-specific scheme of Plant::advance_split (roll loops in closed form, rigid body
-// by RK4 per hold period); the simulation layer builds it, make_integrator refuses it.
+// split: the plant-specific scheme of simulation/split_stepper (roll loops in closed form, rigid
+// body by RK4 per hold period); the simulation layer builds it, make_integrator refuses it.
 enum class Kind { cvode, rk4, split };
 enum class Method { adams, bdf };
 enum class LinearSolver { automatic, dense, klu };

@@ -1,5 +1,5 @@
 #pragma once
-// The plant (libmodopt/plant.hpp) seen as an ODE by the integrators.
+// The plant of paper Sec. II (libmodopt/plant.hpp) seen as an ODE by the integrators.
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 
@@ -7,7 +7,10 @@ namespace modopt::simulation {
 
 class PlantOde final : public integrators::OdeSystem {
  public:
-  explicit PlantOde(Plant& p) : p_(p) {}
+  // Borrows the plant, which must outlive this view: temporaries are refused.
+  explicit PlantOde(const Plant& p) : p_(p) {}
+  explicit PlantOde(Plant&&) = delete;
+  const Plant& plant() const { return p_; }
   int size() const override { return p_.state_size(); }
   int quadrature_size() const override { return Plant::quadrature_size(); }
   void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
@@ -19,7 +22,7 @@ class PlantOde final : public integrators::OdeSystem {
   void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
 
  private:
-  Plant& p_;
+  const Plant& p_;
 };
 
 }  // namespace modopt::simulation

@@ -1,8 +1,8 @@
 #pragma once
-// sin and cos of a module roll φ = φ* + e close to its set point φ*, from the
+// sin and cos of a module roll φ = φ* + e close to its set point φ* (paper Sec. III-C), from the
 // command's sin φ* and cos φ* and the Taylor series of the roll error e, so that the plant's
 // inner loops (every right-hand side evaluation and every split node, for every module) make no
-// trigonometric call.
+// trigonometric call. Public because the split scheme (simulation/) evaluates its nodes with it.
 #include "modopt/module_control.hpp"
 
 #include <cmath>

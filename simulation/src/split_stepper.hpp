@@ -1,0 +1,68 @@
+#pragma once
+// The split scheme, the default integrator of the plant (paper Sec. II with the roll PD and
+// eq. 7) between control updates. Within a hold period the set points are constant and, while
+// no rotor saturates, each roll loop is linear, so (φ_i − φ_i*, φ̇_i) advances exactly by
+// exp(A τ), A = [[0, 1], [−kp, −kd]]; the module forces are then known functions of time. The
+// rigid body takes RK4 steps driven by them at each step's start, middle and end, and the
+// effort and error quadratures use the same nodes (Simpson). A period in which a rotor
+// saturates or a roll error exceeds 0.25 rad is integrated with the full right-hand side by RK4.
+#include "modopt/integrators/integrator.hpp"
+#include "modopt/plant.hpp"
+#include "modopt/simulation/plant_ode.hpp"
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace modopt::simulation {
+
+// One hold period by the split scheme, from the plant's commands, geometry, gains and rigid
+// right-hand side.
+class SplitStepper {
+ public:
+  // Borrows the plant, which must outlive the stepper: temporaries are refused.
+  SplitStepper(const Plant& plant, int substeps);
+  SplitStepper(Plant&&, int) = delete;
+  // [t, t + h]: true with y and q advanced, or false, with y and q untouched, when a rotor
+  // saturates or a roll error exceeds 0.25 rad at a node.
+  bool advance(double t, double h, double* y, double* q);
+  int substeps() const { return substeps_; }
+
+ private:
+  struct NodeSums {
+    Eigen::Vector3d force, moment;  // in S
+    double u_norm = 0;              // ‖u‖₂ over all rotors
+    bool ok = false;                // false: a rotor saturates or a roll error is large
+  };
+  // The module sums with every roll error at propagator · (its value at the substep's start).
+  NodeSums node(const Eigen::Matrix2d& propagator) const;
+
+  const Plant& plant_;
+  int substeps_;
+  double h_ = -1;                // substep length of the propagators below
+  Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
+  std::vector<double> e0_, e1_;  // per module, φ_i − φ_i* and φ̇_i at the substep's start
+};
+
+// The split scheme behind the integrator interface, with RK4 of the full right-hand side for
+// the periods it cannot take.
+class SplitIntegrator final : public integrators::Integrator {
+ public:
+  // Borrows ode and its plant: temporaries are refused.
+  SplitIntegrator(PlantOde& ode, const integrators::Options& options);
+  SplitIntegrator(PlantOde&&, const integrators::Options&) = delete;
+  void reset(double t0, const double* y0, const double* q0) override;
+  bool advance(double t_out, double* y, double* q) override;
+  const std::string& message() const override { return fallback_->message(); }
+  integrators::Stats stats() const override;
+
+ private:
+  SplitStepper split_;
+  std::unique_ptr<integrators::Integrator> fallback_;
+  double t0_ = 0;
+  std::vector<double> y0_, q0_;
+  long split_steps_ = 0, split_nodes_ = 0;
+};
+
+}  // namespace modopt::simulation

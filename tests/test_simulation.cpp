@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <type_traits>
 
@@ -63,7 +64,7 @@ BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
       set_rigid_state(x0, y.data());
       auto integ = integrators::make_integrator(ode, integrators::parse_integrator(name));
       integ->reset(0.0, y.data(), q.data());
-      BOOST_REQUIRE(integ->advance(t_end, y.data(), q.data()));
+      BOOST_REQUIRE(integ->advance(t_end, y.data(), q.data()) == Outcome::completed);
       // Uniform vertical acceleration fz/m − g, rotated thrust stays vertical (spin about z).
       const double az = s.size() * fz / s.total_mass_kg() - g;
       const Eigen::Vector3d p = x0.position + x0.velocity * t_end + Eigen::Vector3d(0, 0, 0.5 * az * t_end * t_end);
@@ -236,6 +237,65 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   p.mass_kg = std::nan("");
   BOOST_CHECK_THROW(Structure(load_form("corner:3"), p), std::invalid_argument);
   BOOST_CHECK_THROW(integrators::parse_integrator("euler"), std::invalid_argument);
+}
+
+namespace {
+
+// y' = −y with the quadrature q' = y_0; from t = nan_from_s on, the derivative is NaN.
+class Decay final : public integrators::OdeSystem {
+ public:
+  explicit Decay(int size, double nan_from_s = std::numeric_limits<double>::infinity())
+      : n_(size), nan_from_s_(nan_from_s) {}
+  int size() const override { return n_; }
+  int quadrature_size() const override { return 1; }
+  void rhs(double t, const double* y, double* ydot) override {
+    for (int i = 0; i < n_; ++i) ydot[i] = t >= nan_from_s_ ? std::nan("") : -y[i];
+  }
+  void quadratures(double, const double* y, double* q) override { q[0] = n_ > 0 ? y[0] : 0.0; }
+  void jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const override {
+    colptr.assign(1, 0);
+    rowind.clear();
+    for (int i = 0; i < n_; ++i) rowind.push_back(i), colptr.push_back(i + 1);
+  }
+  void jacobian_values(double, const double*, double* values) override { std::fill(values, values + n_, -1.0); }
+
+ private:
+  int n_;
+  double nan_from_s_;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_non_finite_derivative_is_an_integrator_failure_with_a_reason) {
+  for (const char* name : {"rk4", "cvode", "cvode-bdf", "cvode-dense", "cvode-klu"}) {
+    Decay ode(3, 0.5);
+    integrators::Options o = integrators::parse_integrator(name);
+    o.max_steps = 1000;  // CVODE creeps up to t = 0.5 with ever smaller steps until it gives up
+    const auto integ = integrators::make_integrator(ode, o);
+    std::vector<double> y{1, 2, 3}, q{0};
+    integ->reset(0.0, y.data(), q.data());
+    BOOST_TEST((integ->advance(0.4, y.data(), q.data()) == Outcome::completed), name);
+    BOOST_TEST((integ->advance(1.0, y.data(), q.data()) == Outcome::integrator_failure), name);
+    BOOST_TEST(test::contains(integ->message(), "non-finite"), name << ": " << integ->message());
+  }
+}
+
+// SUNDIALS refuses an empty matrix: the constructor throws midway, after the context, vectors and
+// CVODE memory exist (the sanitizer build checks that they are freed).
+BOOST_AUTO_TEST_CASE(cvode_reports_a_solver_it_cannot_build) {
+  Decay empty(0);
+  try {
+    integrators::make_integrator(empty, integrators::parse_integrator("cvode-dense"));
+    BOOST_FAIL("CVODE built a dense solver for no states");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(test::contains(e.what(), "SUNDenseMatrix"), e.what());
+  }
+  try {
+    integrators::make_integrator(empty, integrators::parse_integrator("cvode-klu"));
+    BOOST_FAIL("CVODE built a KLU solver for no states");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(test::contains(e.what(), "SUNSparseMatrix"), e.what());
+  }
 }
 
 // The plant and its ODE view borrow: temporaries do not compile.

@@ -4,6 +4,13 @@
 #include <cmath>
 
 namespace modopt::integrators {
+namespace {
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+}  // namespace
 
 Rk4Integrator::Rk4Integrator(OdeSystem& system, const Options& options) : sys_(system), options_(options) {
   const int n = system.size(), nq = system.quadrature_size();
@@ -19,7 +26,8 @@ void Rk4Integrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q_.size(), q_.begin());
 }
 
-bool Rk4Integrator::advance(double t_out, double* y, double* q) {
+Outcome Rk4Integrator::advance(double t_out, double* y, double* q) {
+  message_.clear();
   const std::size_t n = y_.size(), nq = q_.size();
   const long steps = std::max(1L, static_cast<long>(std::ceil((t_out - t_) / options_.rk4_step_s - 1e-9)));
   const double h = (t_out - t_) / steps;
@@ -36,16 +44,17 @@ bool Rk4Integrator::advance(double t_out, double* y, double* q) {
     }
     for (std::size_t i = 0; i < n; ++i) y_[i] += h / 6 * (k_[0][i] + 2 * k_[1][i] + 2 * k_[2][i] + k_[3][i]);
     for (std::size_t i = 0; i < nq; ++i) q_[i] += h / 6 * (kq_[0][i] + 2 * kq_[1][i] + 2 * kq_[2][i] + kq_[3][i]);
-    t_ = step + 1 == steps ? t_out : t_ + h;
     ++stats_.steps;
-  }
-  if (!std::all_of(y_.begin(), y_.end(), [](double v) { return std::isfinite(v); })) {
-    message_ = "rk4: state became non-finite";
-    return false;
+    // A non-finite derivative makes the state non-finite: one check per step finds both.
+    if (!all_finite(y_) || !all_finite(q_)) {
+      message_ = "rk4: non-finite state or derivative in the step from t = " + std::to_string(t_) + " s";
+      return Outcome::integrator_failure;
+    }
+    t_ = step + 1 == steps ? t_out : t_ + h;
   }
   std::copy(y_.begin(), y_.end(), y);
   std::copy(q_.begin(), q_.end(), q);
-  return true;
+  return Outcome::completed;
 }
 
 }  // namespace modopt::integrators

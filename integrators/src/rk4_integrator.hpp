@@ -1,6 +1,7 @@
 #pragma once
-// Classical fixed-step RK4, the reference integrator. Steps of at most rk4_step_s land exactly
-// on every t_out; quadratures use the same stages, so both are fourth order.
+// Classical fixed-step RK4. Steps of at most rk4_step_s land exactly on every t_out;
+// quadratures use the same stages, so both are fourth order. A non-finite state or quadrature
+// after a step ends the advance as a failure.
 #include "modopt/integrators/integrator.hpp"
 
 #include <vector>
@@ -11,7 +12,7 @@ class Rk4Integrator final : public Integrator {
  public:
   Rk4Integrator(OdeSystem& system, const Options& options);
   void reset(double t0, const double* y0, const double* q0) override;
-  bool advance(double t_out, double* y, double* q) override;
+  Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }
   Stats stats() const override { return stats_; }
 

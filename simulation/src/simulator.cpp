@@ -149,9 +149,9 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     }
     const auto int_start = Clock::now();
     w.integrator->reset(t, w.y.data(), w.q.data());
-    const bool ok = w.integrator->advance(t_next, w.y.data(), w.q.data());
+    const modopt::Outcome advanced = w.integrator->advance(t_next, w.y.data(), w.q.data());
     r.integration_time_s += seconds_since(int_start);
-    if (!ok) return finish(Outcome::integrator_failure, w.integrator->message());
+    if (advanced != modopt::Outcome::completed) return finish(Outcome::integrator_failure, w.integrator->message());
     ++r.control_steps;
     t = t_next;
     if (effort_curve) effort_curve->push_back(w.q[0]);

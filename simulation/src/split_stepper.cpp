@@ -130,16 +130,23 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-bool SplitIntegrator::advance(double t_out, double* y, double* q) {
+modopt::Outcome SplitIntegrator::advance(double t_out, double* y, double* q) {
   std::copy(y0_.begin(), y0_.end(), y);
   std::copy(q0_.begin(), q0_.end(), q);
-  if (split_.advance(t0_, t_out - t0_, y, q)) {
-    split_steps_ += split_.substeps();
-    split_nodes_ += 2L * split_.substeps() + 1;
-    return all_finite(y, static_cast<int>(y0_.size()));
+  if (!split_.advance(t0_, t_out - t0_, y, q)) {
+    fallback_->reset(t0_, y0_.data(), q0_.data());
+    const modopt::Outcome fallback = fallback_->advance(t_out, y, q);
+    message_ = fallback_->message();
+    return fallback;
   }
-  fallback_->reset(t0_, y0_.data(), q0_.data());
-  return fallback_->advance(t_out, y, q);
+  split_steps_ += split_.substeps();
+  split_nodes_ += 2L * split_.substeps() + 1;
+  if (!all_finite(y, static_cast<int>(y0_.size())) || !all_finite(q, static_cast<int>(q0_.size()))) {
+    message_ = "split: non-finite state in the period from t = " + std::to_string(t0_) + " s";
+    return modopt::Outcome::integrator_failure;
+  }
+  message_.clear();
+  return modopt::Outcome::completed;
 }
 
 integrators::Stats SplitIntegrator::stats() const {

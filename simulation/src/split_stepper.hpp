@@ -53,8 +53,8 @@ class SplitIntegrator final : public integrators::Integrator {
   SplitIntegrator(PlantOde& ode, const integrators::Options& options);
   SplitIntegrator(PlantOde&&, const integrators::Options&) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
-  bool advance(double t_out, double* y, double* q) override;
-  const std::string& message() const override { return fallback_->message(); }
+  modopt::Outcome advance(double t_out, double* y, double* q) override;
+  const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
 
  private:
@@ -62,6 +62,7 @@ class SplitIntegrator final : public integrators::Integrator {
   std::unique_ptr<integrators::Integrator> fallback_;
   double t0_ = 0;
   std::vector<double> y0_, q0_;
+  std::string message_;
   long split_steps_ = 0, split_nodes_ = 0;
 };
 

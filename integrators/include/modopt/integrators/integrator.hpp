@@ -1,7 +1,11 @@
 #pragma once
 // Time integration of an ODE y' = f(t, y) with quadratures q' = g(t, y), behind one interface:
 // CVODE (Adams or BDF; dense or KLU sparse linear solver using the system's Jacobian pattern)
-// and a fixed-step classical RK4 as the reference. SUNDIALS types never leave cvode.cpp.
+// and a fixed-step classical RK4. The simulation integrates the plant of paper Sec. II with
+// them, and the effort ∫‖u‖₂dt of eq. (6)'s forces is one of the quadratures. SUNDIALS types
+// and return codes never leave cvode_integrator.cpp; a failure is an Outcome with a message.
+#include "modopt/outcome.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,12 +82,15 @@ class Integrator {
   virtual ~Integrator() = default;
   // Restarts at (t0, y0, q0); used at every control update, where the input jumps.
   virtual void reset(double t0, const double* y0, const double* q0) = 0;
-  // Integrates to t_out, writing y and q. False on failure; message() says why.
-  virtual bool advance(double t_out, double* y, double* q) = 0;
+  // Integrates to t_out, writing y and q: Outcome::completed, or Outcome::integrator_failure
+  // (a failed step, a non-finite state or derivative) with message() the reason.
+  virtual Outcome advance(double t_out, double* y, double* q) = 0;
   virtual const std::string& message() const = 0;
   virtual Stats stats() const = 0;
 };
 
+// Throws std::invalid_argument for bad options, std::runtime_error when SUNDIALS cannot build
+// the solver. The integrator keeps a reference to system.
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const Options& options);
 
 }  // namespace modopt::integrators

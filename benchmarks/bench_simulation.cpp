@@ -38,7 +38,7 @@ void run(const study::StudyContext& ctx) {
           simulation::Options o;
           o.control_rate_hz = rate_hz;
           o.allocator = allocator;
-          o.integrator = integrators::parse_integrator(integrator);
+          o.integrator.scheme = simulation::parse_scheme(integrator);
           simulation::Simulator sim(s, *trajectory, o);
           for (int rep = 0; rep < repeats; ++rep) {
             const simulation::Result res = sim.run(k);

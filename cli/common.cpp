@@ -62,7 +62,9 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   app.add_option("--trajectory", o.trajectory,
                  "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
       ->capture_default_str();
-  app.add_option("--integrator", o.integrator, "split (exact roll loops + RK4, default), rk4, cvode, cvode-bdf, cvode-dense, cvode-klu")->capture_default_str();
+  app.add_option("--integrator", o.integrator,
+                 join_names(simulation::scheme_names()) + " (split: exact roll loops + RK4 per control period)")
+      ->capture_default_str();
   app.add_option("--allocator", o.allocator, "active-set (exact, default), ipopt, ipopt-cone")->capture_default_str();
   app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str();
   app.add_option("--rtol", o.rel_tol, "CVODE relative tolerance")->capture_default_str();
@@ -73,10 +75,10 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
 
 simulation::Options simulation_options(const SimulationCliOptions& o) {
   simulation::Options s;
-  s.integrator = integrators::parse_integrator(o.integrator);
-  s.integrator.rel_tol = o.rel_tol;
-  s.integrator.abs_tol = o.abs_tol;
-  s.integrator.rk4_step_s = o.rk4_step_s;
+  s.integrator.scheme = simulation::parse_scheme(o.integrator);
+  s.integrator.settings.rel_tol = o.rel_tol;
+  s.integrator.settings.abs_tol = o.abs_tol;
+  s.integrator.settings.rk4_step_s = o.rk4_step_s;
   s.integrator.split_substeps = o.split_substeps;
   s.allocator = o.allocator;
   s.control_rate_hz = o.rate_hz;

@@ -30,12 +30,13 @@ ModuleParams load_params(const ParamOptions& options);
 // Defaults are the library's, so that the command line and code cannot drift apart.
 struct SimulationCliOptions {
   std::string trajectory = "lissajous";
-  std::string integrator = "split";  // integrators::Options{}.kind
+  std::string integrator = to_string(simulation::IntegratorOptions{}.scheme);
   std::string allocator = allocation::default_allocator();
   double rate_hz = simulation::Options{}.control_rate_hz;
-  double rel_tol = integrators::Options{}.rel_tol, abs_tol = integrators::Options{}.abs_tol;
-  double rk4_step_s = integrators::Options{}.rk4_step_s;
-  int split_substeps = integrators::Options{}.split_substeps;
+  double rel_tol = simulation::IntegratorOptions{}.settings.rel_tol;
+  double abs_tol = simulation::IntegratorOptions{}.settings.abs_tol;
+  double rk4_step_s = simulation::IntegratorOptions{}.settings.rk4_step_s;
+  int split_substeps = simulation::IntegratorOptions{}.split_substeps;
 };
 void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 // Validated simulation options; throws std::invalid_argument naming the bad value.

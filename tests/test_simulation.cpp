@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modopt/plant.hpp"
+#include "modopt/simulation/integration.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "test_support.hpp"
@@ -27,7 +28,7 @@ Config checkerboard(const Form& f) {
 
 simulation::Options with_integrator(const std::string& name) {
   simulation::Options o;
-  o.integrator = integrators::parse_integrator(name);
+  o.integrator.scheme = simulation::parse_scheme(name);
   return o;
 }
 
@@ -62,7 +63,9 @@ BOOST_AUTO_TEST_CASE(free_fall_and_constant_thrust_match_closed_forms) {
       std::vector<double> y(plant.state_size(), 0.0), q(2, 0.0);
       RigidBodyState x0{{1, 2, 3}, {0.5, -0.2, 1.0}, Eigen::Matrix3d::Identity(), {0, 0, spin}};
       set_rigid_state(x0, y.data());
-      auto integ = integrators::make_integrator(ode, integrators::parse_integrator(name));
+      simulation::IntegratorOptions o;
+      o.scheme = simulation::parse_scheme(name);
+      auto integ = simulation::make_plant_integrator(ode, o);
       integ->reset(0.0, y.data(), q.data());
       BOOST_REQUIRE(integ->advance(t_end, y.data(), q.data()) == Outcome::completed);
       // Uniform vertical acceleration fz/m − g, rotated thrust stays vertical (spin about z).
@@ -123,8 +126,8 @@ BOOST_AUTO_TEST_CASE(cvode_and_rk4_agree_and_cvode_converges) {
   double previous = 1e9;
   for (double tol : {1e-4, 1e-6, 1e-8}) {
     auto o = with_integrator("cvode");
-    o.integrator.rel_tol = tol;
-    o.integrator.abs_tol = tol * 1e-2;
+    o.integrator.settings.rel_tol = tol;
+    o.integrator.settings.abs_tol = tol * 1e-2;
     simulation::Simulator cv(s, *traj, o);
     const auto r = cv.run(k);
     BOOST_REQUIRE(r.outcome == simulation::Outcome::completed);
@@ -148,8 +151,8 @@ BOOST_AUTO_TEST_CASE(split_scheme_converges_to_tight_cvode) {
     const Structure s(load_form(spec), kParams);
     const Config k = checkerboard(s.form());
     auto tight = with_integrator("cvode-klu");
-    tight.integrator.rel_tol = 1e-11;
-    tight.integrator.abs_tol = 1e-13;
+    tight.integrator.settings.rel_tol = 1e-11;
+    tight.integrator.settings.abs_tol = 1e-13;
     const auto ref = simulation::Simulator(s, *traj, tight).run(k);
     BOOST_REQUIRE_MESSAGE(ref.outcome == simulation::Outcome::completed, ref.message);
     std::vector<double> errors;
@@ -236,7 +239,15 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   ModuleParams p;
   p.mass_kg = std::nan("");
   BOOST_CHECK_THROW(Structure(load_form("corner:3"), p), std::invalid_argument);
-  BOOST_CHECK_THROW(integrators::parse_integrator("euler"), std::invalid_argument);
+  try {
+    simulation::parse_scheme("euler");
+    BOOST_FAIL("parse_scheme accepted 'euler'");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(test::contains(e.what(), "split, rk4, cvode, cvode-bdf, cvode-dense, cvode-klu"));
+  }
+  o = {};
+  o.integrator.split_substeps = 0;
+  BOOST_CHECK_THROW(simulation::Simulator(s, *traj, o), std::invalid_argument);
 }
 
 namespace {
@@ -264,12 +275,43 @@ class Decay final : public integrators::OdeSystem {
   double nan_from_s_;
 };
 
+// The integrator of the full right-hand side that a scheme names.
+integrators::Options full_rhs(const std::string& scheme) {
+  simulation::IntegratorOptions o;
+  o.scheme = simulation::parse_scheme(scheme);
+  return o.full_rhs();
+}
+
 }  // namespace
 
+BOOST_AUTO_TEST_CASE(default_integrator_options_build_an_integrator) {
+  Decay ode(3);
+  const auto integ = integrators::make_integrator(ode, integrators::Options{});
+  std::vector<double> y{1, 2, 3}, q{0};
+  integ->reset(0.0, y.data(), q.data());
+  BOOST_REQUIRE((integ->advance(1.0, y.data(), q.data()) == Outcome::completed));
+  BOOST_TEST(std::abs(y[2] - 3 * std::exp(-1.0)) < 1e-12);  // RK4 at h = 1.25 ms
+  BOOST_TEST(std::abs(q[0] - (1 - std::exp(-1.0))) < 1e-12);
+  BOOST_TEST(integrators::Options{}.describe() == "rk4 h=0.00125");
+}
+
+BOOST_AUTO_TEST_CASE(schemes_parse_their_names_and_describe_themselves_at_full_precision) {
+  for (const std::string& name : simulation::scheme_names())
+    BOOST_TEST(simulation::to_string(simulation::parse_scheme(name)) == name);
+  simulation::IntegratorOptions o;
+  BOOST_TEST(o.describe() == "split substeps=2 (rk4 h=0.00125 where rotors saturate)");
+  o.scheme = simulation::Scheme::cvode_klu;
+  o.settings.rel_tol = 1.0 / 3;
+  BOOST_TEST(o.describe() == "cvode-adams-klu rtol=0.33333333333333331 atol=1e-10");
+  o.scheme = simulation::Scheme::cvode;
+  BOOST_TEST(o.describe() == "cvode-adams-fixedpoint rtol=0.33333333333333331 atol=1e-10");
+}
+
 BOOST_AUTO_TEST_CASE(a_non_finite_derivative_is_an_integrator_failure_with_a_reason) {
-  for (const char* name : {"rk4", "cvode", "cvode-bdf", "cvode-dense", "cvode-klu"}) {
+  for (const std::string& name : simulation::scheme_names()) {
+    if (name == "split") continue;  // the plant's scheme: next test
     Decay ode(3, 0.5);
-    integrators::Options o = integrators::parse_integrator(name);
+    integrators::Options o = full_rhs(name);
     o.max_steps = 1000;  // CVODE creeps up to t = 0.5 with ever smaller steps until it gives up
     const auto integ = integrators::make_integrator(ode, o);
     std::vector<double> y{1, 2, 3}, q{0};
@@ -280,18 +322,39 @@ BOOST_AUTO_TEST_CASE(a_non_finite_derivative_is_an_integrator_failure_with_a_rea
   }
 }
 
+BOOST_AUTO_TEST_CASE(the_split_scheme_reports_a_non_finite_state) {
+  const Structure s(load_form("rect:2x3"), kParams);
+  Plant plant(s, checkerboard(s.form()), RollGains{});
+  simulation::PlantOde ode(plant);
+  const auto split = simulation::make_plant_integrator(ode, simulation::IntegratorOptions{});
+  for (auto& c : plant.commands()) c = ModuleCommand::with_roll(0.0, 0.3, 0.0);
+  std::vector<double> y(plant.state_size(), 0.0), q(2, 0.0);
+  y[state::kAttitude] = 1.0;
+  // The module forces do not depend on the position: the split period runs, and its end is not finite.
+  y[state::kPosition] = std::numeric_limits<double>::infinity();
+  split->reset(0.0, y.data(), q.data());
+  BOOST_TEST((split->advance(0.005, y.data(), q.data()) == Outcome::integrator_failure));
+  BOOST_TEST(test::contains(split->message(), "split: non-finite"), split->message());
+  // A non-finite command fails every node: the period falls back to RK4, which reports it.
+  y[state::kPosition] = 0.0;
+  plant.commands()[0] = ModuleCommand::with_roll(std::nan(""), 0.3, 0.0);
+  split->reset(0.0, y.data(), q.data());
+  BOOST_TEST((split->advance(0.005, y.data(), q.data()) == Outcome::integrator_failure));
+  BOOST_TEST(test::contains(split->message(), "rk4: non-finite"), split->message());
+}
+
 // SUNDIALS refuses an empty matrix: the constructor throws midway, after the context, vectors and
 // CVODE memory exist (the sanitizer build checks that they are freed).
 BOOST_AUTO_TEST_CASE(cvode_reports_a_solver_it_cannot_build) {
   Decay empty(0);
   try {
-    integrators::make_integrator(empty, integrators::parse_integrator("cvode-dense"));
+    integrators::make_integrator(empty, full_rhs("cvode-dense"));
     BOOST_FAIL("CVODE built a dense solver for no states");
   } catch (const std::runtime_error& e) {
     BOOST_TEST(test::contains(e.what(), "SUNDenseMatrix"), e.what());
   }
   try {
-    integrators::make_integrator(empty, integrators::parse_integrator("cvode-klu"));
+    integrators::make_integrator(empty, full_rhs("cvode-klu"));
     BOOST_FAIL("CVODE built a KLU solver for no states");
   } catch (const std::runtime_error& e) {
     BOOST_TEST(test::contains(e.what(), "SUNSparseMatrix"), e.what());

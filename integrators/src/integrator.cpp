@@ -4,57 +4,43 @@
 #include "rk4_integrator.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 namespace modopt::integrators {
+namespace {
+
+// Every digit a double needs to read back the same: describe() stamps result files.
+std::string full_precision(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+}  // namespace
 
 void Options::validate() const {
   if (!(std::isfinite(rel_tol) && rel_tol > 0)) throw std::invalid_argument("integrator rel_tol must be positive");
   if (!(std::isfinite(abs_tol) && abs_tol > 0)) throw std::invalid_argument("integrator abs_tol must be positive");
   if (!(std::isfinite(rk4_step_s) && rk4_step_s > 0)) throw std::invalid_argument("rk4 step must be positive");
+  if (!(std::isfinite(initial_step_s) && initial_step_s >= 0))
+    throw std::invalid_argument("integrator initial step must be zero (estimated) or positive");
   if (max_steps < 1) throw std::invalid_argument("integrator max_steps must be at least 1");
-  if (split_substeps < 1 || split_substeps > 1000) throw std::invalid_argument("split substeps must lie in [1, 1000]");
 }
 
 std::string Options::describe() const {
-  std::ostringstream out;
-  if (kind == Kind::rk4) {
-    out << "rk4 h=" << rk4_step_s;
-  } else if (kind == Kind::split) {
-    out << "split substeps=" << split_substeps << " (rk4 h=" << rk4_step_s << " where rotors saturate)";
-  } else {
-    out << "cvode-" << (method == Method::adams ? "adams" : "bdf") << '-'
-        << (adams_fixed_point && method == Method::adams ? "fixedpoint"
-            : linear_solver == LinearSolver::dense     ? "dense"
-            : linear_solver == LinearSolver::klu       ? "klu"
-                                                       : "auto")
-        << " rtol=" << rel_tol << " atol=" << abs_tol;
-  }
-  return out.str();
-}
-
-Options parse_integrator(const std::string& name) {
-  Options o;
-  if (name == "split") return o;
-  if (name == "rk4") {
-    o.kind = Kind::rk4;
-    return o;
-  }
-  o.kind = Kind::cvode;
-  if (name == "cvode") o.adams_fixed_point = true;
-  else if (name == "cvode-bdf") o.method = Method::bdf;
-  else if (name == "cvode-dense") o.linear_solver = LinearSolver::dense;
-  else if (name == "cvode-klu") o.linear_solver = LinearSolver::klu;
-  else throw std::invalid_argument("unknown integrator '" + name + "' (known: split, rk4, cvode, cvode-bdf, cvode-dense, cvode-klu)");
-  return o;
+  if (kind == Kind::rk4) return "rk4 h=" + full_precision(rk4_step_s);
+  const char* solver = adams_fixed_point && method == Method::adams ? "fixedpoint"
+                       : linear_solver == LinearSolver::dense       ? "dense"
+                       : linear_solver == LinearSolver::klu         ? "klu"
+                                                                    : "auto";
+  return std::string("cvode-") + (method == Method::adams ? "adams" : "bdf") + '-' + solver +
+         " rtol=" + full_precision(rel_tol) + " atol=" + full_precision(abs_tol);
 }
 
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const Options& options) {
   options.validate();
   if (options.kind == Kind::rk4) return std::make_unique<Rk4Integrator>(system, options);
-  if (options.kind == Kind::split)
-    throw std::invalid_argument("the split integrator needs the plant; the simulator builds it");
   return make_cvode_integrator(system, options);
 }
 

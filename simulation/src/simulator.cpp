@@ -1,7 +1,6 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/simulation/plant_ode.hpp"
-#include "split_stepper.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -12,11 +11,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::unique_ptr<integrators::Integrator> make_plant_integrator(PlantOde& ode, const integrators::Options& o) {
-  if (o.kind == integrators::Kind::split) return std::make_unique<SplitIntegrator>(ode, o);
-  return integrators::make_integrator(ode, o);
-}
 
 }  // namespace
 

@@ -117,12 +117,11 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
   return true;
 }
 
-SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& options)
-    : split_(ode.plant(), options.split_substeps), y0_(ode.size()), q0_(ode.quadrature_size()) {
-  integrators::Options rk4 = options;
-  rk4.kind = integrators::Kind::rk4;
-  fallback_ = integrators::make_integrator(ode, rk4);
-}
+SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps)
+    : split_(ode.plant(), substeps),
+      fallback_(integrators::make_integrator(ode, fallback)),
+      y0_(ode.size()),
+      q0_(ode.quadrature_size()) {}
 
 void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   t0_ = t0;

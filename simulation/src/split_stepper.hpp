@@ -50,8 +50,8 @@ class SplitStepper {
 class SplitIntegrator final : public integrators::Integrator {
  public:
   // Borrows ode and its plant: temporaries are refused.
-  SplitIntegrator(PlantOde& ode, const integrators::Options& options);
-  SplitIntegrator(PlantOde&&, const integrators::Options&) = delete;
+  SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps);
+  SplitIntegrator(PlantOde&&, const integrators::Options&, int) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
   modopt::Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }

@@ -29,18 +29,15 @@ class OdeSystem {
   virtual void jacobian_values(double t, const double* y, double* values) = 0;
 };
 
-// split: the plant-specific scheme of simulation/split_stepper (roll loops in closed form, rigid
-// body by RK4 per hold period); the simulation layer builds it, make_integrator refuses it.
-enum class Kind { cvode, rk4, split };
+enum class Kind { rk4, cvode };
 enum class Method { adams, bdf };
 enum class LinearSolver { automatic, dense, klu };
 
-// The default is the split scheme with 2 RK4 steps per 200 Hz control period (exact roll loops;
-// ~5e-7 relative effort error against tight CVODE, like RK4 at h = 1.25 ms, at a third of its
-// cost). The input jumps at every control update, so CVODE restarts at order 1 each period and
-// costs 10-40x more for the same effort (see tests/test_simulation.cpp and bench_simulation).
+// The default is RK4 at h = 1.25 ms: on the plant, with the input jumping at every 200 Hz
+// control update, CVODE restarts at order 1 each period and costs 10-40x more for the same
+// effort (see tests/test_simulation.cpp and bench_simulation).
 struct Options {
-  Kind kind = Kind::split;
+  Kind kind = Kind::rk4;
   Method method = Method::adams;
   LinearSolver linear_solver = LinearSolver::automatic;
   int klu_from_states = 80;   // automatic: KLU from this many states on (dense below)
@@ -49,15 +46,11 @@ struct Options {
   double rel_tol = 1e-8;
   double abs_tol = 1e-10;
   double rk4_step_s = 1.25e-3;
-  int split_substeps = 2;     // split: RK4 steps per hold period
   long max_steps = 100000;    // per advance() call
   void validate() const;
-  std::string describe() const;  // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10"
+  // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10", every number at full precision (stamps).
+  std::string describe() const;
 };
-
-// "split"; "rk4"; "cvode" (Adams, functional iteration); "cvode-dense" / "cvode-klu" (Adams, Newton with
-// that linear solver); "cvode-bdf" (BDF, Newton, dense or KLU by size).
-Options parse_integrator(const std::string& name);
 
 struct Stats {
   long steps = 0;

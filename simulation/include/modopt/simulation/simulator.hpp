@@ -9,6 +9,7 @@
 #include "modopt/controller.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/module_control.hpp"
+#include "modopt/simulation/integration.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
 
@@ -28,7 +29,7 @@ struct Options {
   double control_rate_hz = 200.0;
   std::string allocator = allocation::default_allocator();
   allocation::Options allocation;
-  integrators::Options integrator;
+  IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
   void validate() const;

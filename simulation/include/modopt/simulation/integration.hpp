@@ -1,0 +1,36 @@
+#pragma once
+// How the closed loop of paper Fig. 4 integrates the plant (Sec. II, with the roll PD and the
+// mixer of eq. 7) between control updates: the scheme, the integrators' tolerances and steps,
+// the split scheme's substeps, and the integrator built from them.
+//
+// The default is the split scheme with 2 RK4 steps per 200 Hz control period (exact roll loops;
+// ~5e-7 relative effort error against tight CVODE, like RK4 at h = 1.25 ms, at a third of its
+// cost). The input jumps at every control update, so CVODE restarts at order 1 each period and
+// costs 10-40x more for the same effort (see tests/test_simulation.cpp and bench_simulation).
+#include "modopt/integrators/integrator.hpp"
+#include "modopt/simulation/plant_ode.hpp"
+#include "modopt/simulation/scheme.hpp"
+
+#include <memory>
+#include <string>
+
+namespace modopt::simulation {
+
+struct IntegratorOptions {
+  Scheme scheme = Scheme::split;
+  // Tolerances and steps. The scheme sets the kind, method, linear solver and iteration; the
+  // split scheme takes a period in which a rotor saturates by RK4 with these settings.
+  integrators::Options settings;
+  int split_substeps = 2;  // split: RK4 steps of the rigid body per hold period
+  void validate() const;
+  // The effective integrator, every number at full precision (it stamps results files), e.g.
+  // "split substeps=2 (rk4 h=0.00125 where rotors saturate)".
+  std::string describe() const;
+  // The integrator of the full right-hand side: the scheme's own, or the split scheme's RK4.
+  integrators::Options full_rhs() const;
+};
+
+// The chosen scheme's integrator for ode's plant; it keeps a reference to ode.
+std::unique_ptr<integrators::Integrator> make_plant_integrator(PlantOde& ode, const IntegratorOptions& options);
+
+}  // namespace modopt::simulation

@@ -54,7 +54,7 @@ std::string linear_flag_name(int flag) { return owned_name(CVodeGetLinReturnFlag
 // SUNDIALS constructors report failure by returning null.
 template <class T>
 T created(T object, const char* what) {
-  if (!object) throw std::runtime_error(std::string("CVODE: ") + what + " failed");
+  if (!object) throw std::runtime_error(std::string("cvode: ") + what + " returned null");
   return object;
 }
 
@@ -73,7 +73,7 @@ class CvodeIntegrator final : public Integrator {
     sparse_ = options.linear_solver == LinearSolver::klu ||
               (options.linear_solver == LinearSolver::automatic && n_ >= options.klu_from_states);
     SUNContext ctx = nullptr;
-    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("CVODE: SUNContext_Create failed");
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("cvode: SUNContext_Create failed");
     ctx_.reset(created(ctx, "SUNContext_Create"));
     y_.reset(created(N_VNew_Serial(n_, ctx), "N_VNew_Serial"));
     q_.reset(created(N_VNew_Serial(std::max(nq_, 1), ctx), "N_VNew_Serial"));
@@ -153,7 +153,7 @@ class CvodeIntegrator final : public Integrator {
   long counter(int (*get)(void*, long*), const char* what) const {
     long value = 0;
     const int flag = get(mem_.get(), &value);
-    if (flag < 0) throw std::logic_error(std::string("CVODE: ") + what + " failed (" + flag_name(flag) + ")");
+    if (flag < 0) throw std::logic_error(std::string("cvode: ") + what + " returned " + flag_name(flag));
     return value;
   }
   Stats current_stats() const {

@@ -2,8 +2,8 @@
 // Time integration of an ODE y' = f(t, y) with quadratures q' = g(t, y), behind one interface:
 // CVODE (Adams or BDF; dense or KLU sparse linear solver using the system's Jacobian pattern)
 // and a fixed-step classical RK4. The simulation integrates the plant of paper Sec. II with
-// them, and the effort ∫‖u‖₂dt of eq. (6)'s forces is one of the quadratures. SUNDIALS types
-// and return codes never leave cvode_integrator.cpp; a failure is an Outcome with a message.
+// them, the control effort ∫‖u‖₂dt being one of the quadratures. SUNDIALS types and return
+// codes never leave cvode_integrator.cpp; a failure is an Outcome with a message.
 #include "modopt/outcome.hpp"
 
 #include <memory>

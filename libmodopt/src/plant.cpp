@@ -58,7 +58,7 @@ void Plant::set_config(const Config& k) {
 MixResult Plant::mix(int i, double roll, double roll_rate, double sin_roll, double cos_roll) const {
   const ModuleCommand& c = commands_[i];
   return mixer_.mix(thrust_along(c.fy(), c.fz(), sin_roll, cos_roll),
-                    roll_moment(s_.params().roll_inertia_kg_m2, gains_, roll - c.roll(), roll_rate));
+                    roll_acceleration(gains_, roll - c.roll(), roll_rate));
 }
 
 Plant::ModuleForce Plant::module_force(int i, double roll, double roll_rate) const {
@@ -165,7 +165,7 @@ void Plant::jacobian_values(double, const double* y, double* values) const {
   // Module columns, analytic. The roll PD and eq. (7) are linear, so their own formulas give
   // the derivatives; a saturated rotor contributes nothing.
   const double ix = s_.params().roll_inertia_kg_m2, nm = s_.total_mass_kg();
-  const double dmoment[2] = {roll_moment(ix, gains_, 1, 0), roll_moment(ix, gains_, 0, 1)};  // ∂M_x/∂φ, ∂M_x/∂φ̇
+  const double daccel[2] = {roll_acceleration(gains_, 1, 0), roll_acceleration(gains_, 0, 1)};  // ∂/∂φ, ∂/∂φ̇
   const Eigen::Matrix3d r = rigid_state(y).attitude;
   for (int i = 0; i < n_; ++i) {
     const ModuleCommand& c = commands_[i];
@@ -177,7 +177,7 @@ void Plant::jacobian_values(double, const double* y, double* values) const {
     const ThrustAxis axis = geometry_[i].axis;
     const Eigen::Vector3d dir = thrust_direction(axis, sn, cs), ddir = thrust_direction(axis, cs, -sn);
     for (int v = 0; v < 2; ++v) {
-      RotorForces drotor = rotor_forces(mixer_.command(v == 0 ? dthrust_cmd : 0.0, dmoment[v]));
+      RotorForces drotor = rotor_forces(mixer_.command(v == 0 ? dthrust_cmd : 0.0, daccel[v]));
       for (int j = 0; j < 4; ++j)
         if (mixed.applied[j] != mixed.commanded[j]) drotor[j] = 0;
       const Eigen::Vector3d dforce = rotor_thrust(drotor) * dir + (v == 0 ? mixed.thrust() : 0.0) * ddir;

@@ -33,7 +33,6 @@ SplitStepper::SplitStepper(const Plant& plant, int substeps)
 
 SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator) const {
   // Copies and local sums: the loop then stores nothing, so nothing is reloaded per module.
-  const double ix = plant_.structure().params().roll_inertia_kg_m2;
   const RollGains gains = plant_.roll_gains();
   const RotorMixer mixer = plant_.mixer();
   const ModuleCommand* commands = plant_.commands().data();
@@ -50,13 +49,13 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator) con
     double sn, cs;
     ok &= detail::sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
     const double thrust = thrust_along(c.fy(), c.fz(), sn, cs);
-    const RotorPair f = mixer.command(thrust, roll_moment(ix, gains, e, rate));
-    ok &= mixer.within_limits(f.plus) & mixer.within_limits(f.minus);
+    const RotorPair f = mixer.command(thrust, roll_acceleration(gains, e, rate));
+    ok &= mixer.within_limits(f.plus()) & mixer.within_limits(f.minus());
     // While no rotor saturates the rotor forces add up to the commanded thrust.
     const Eigen::Vector3d force = thrust * thrust_direction(geometry[i].axis, sn, cs);
     force_sum += force;
     moment_sum += moment_about_centre(geometry[i], force);
-    u2 += 2 * (f.plus * f.plus + f.minus * f.minus);
+    u2 += f.norm2();
   }
   return {force_sum, moment_sum, std::sqrt(u2), ok};
 }

@@ -56,9 +56,10 @@ inline double thrust_along(double fy, double fz, double sin_roll, double cos_rol
 // The same from φ itself.
 double thrust_along_roll(double fy, double fz, double roll);
 
-// Roll moment of the PD at roll error e = φ − φ*: I_x (kp (φ* − φ) − kd φ̇).
-inline double roll_moment(double roll_inertia_kg_m2, const RollGains& g, double roll_error, double roll_rate) {
-  return -roll_inertia_kg_m2 * (g.kp * roll_error + g.kd * roll_rate);
+// Roll acceleration the onboard PD commands at roll error e = φ − φ*: kp (φ* − φ) − kd φ̇.
+// The moment is I_x times it.
+inline double roll_acceleration(const RollGains& g, double roll_error, double roll_rate) {
+  return -(g.kp * roll_error + g.kd * roll_rate);
 }
 
 using RotorForces = Eigen::Vector4d;
@@ -79,28 +80,32 @@ struct MixResult {
   double roll_moment(double rotor_offset_m) const { return rotor_roll_moment(applied, rotor_offset_m); }
 };
 
-// Forces of eq. (7) on the rotors at y = +d (rotors 0 and 1) and at y = −d (rotors 2 and 3).
+// Eq. (7) before saturation: every rotor carries F/4, the rotors at y = +d (0 and 1) plus and
+// those at y = −d (2 and 3) minus M_x/(4d).
 struct RotorPair {
-  double plus, minus;
+  double quarter_thrust, spread;  // F/4 and M_x/(4d), N
+  double plus() const { return quarter_thrust + spread; }
+  double minus() const { return quarter_thrust - spread; }
+  double norm2() const { return 4 * (quarter_thrust * quarter_thrust + spread * spread); }  // Σ_j f_ij²
 };
-inline RotorForces rotor_forces(RotorPair f) { return {f.plus, f.plus, f.minus, f.minus}; }
+inline RotorForces rotor_forces(const RotorPair& f) { return {f.plus(), f.plus(), f.minus(), f.minus()}; }
 
 // Eq. (7) and the saturation for one module's rotors.
 class RotorMixer {
  public:
   explicit RotorMixer(const ModuleParams& p)
-      : offset_(p.rotor_offset_m), quarter_inverse_offset_(0.25 / p.rotor_offset_m), force_max_(p.rotor_force_max_n) {}
-  // f = F/4 ± M_x/(4d) before saturation. Linear in (F, M_x), so it also maps their derivatives.
-  RotorPair command(double thrust, double roll_moment) const {
-    const double spread = roll_moment * quarter_inverse_offset_;  // a product: this runs in the split's node loop
-    return {thrust / 4 + spread, thrust / 4 - spread};
-  }
+      : offset_(p.rotor_offset_m),
+        inertia_per_arm_(p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m)),
+        force_max_(p.rotor_force_max_n) {}
+  // For thrust F and the roll moment M_x = I_x · roll_accel, so that M_x/(4d) is one product
+  // (the split scheme's node loop runs this). Linear in both, so it also maps derivatives.
+  RotorPair command(double thrust, double roll_accel) const { return {thrust / 4, inertia_per_arm_ * roll_accel}; }
   // Saturation to [0, f_max]; within_limits(f) is saturate(f) == f without the clamp.
   double saturate(double rotor_force) const { return std::clamp(rotor_force, 0.0, force_max_); }
   bool within_limits(double rotor_force) const { return rotor_force >= 0 && rotor_force <= force_max_; }
-  MixResult mix(double thrust, double roll_moment) const {
+  MixResult mix(double thrust, double roll_accel) const {
     MixResult m;
-    m.commanded = rotor_forces(command(thrust, roll_moment));
+    m.commanded = rotor_forces(command(thrust, roll_accel));
     for (int j = 0; j < 4; ++j) {
       m.applied[j] = saturate(m.commanded[j]);
       m.saturated += m.applied[j] != m.commanded[j];
@@ -110,11 +115,12 @@ class RotorMixer {
   double rotor_offset_m() const { return offset_; }
 
  private:
-  double offset_, quarter_inverse_offset_, force_max_;
+  double offset_, inertia_per_arm_, force_max_;  // d, I_x/(4d), f_max
 };
 
+// The mixer for a roll moment M_x.
 inline MixResult mix_rotors(double thrust, double roll_moment, const ModuleParams& p) {
-  return RotorMixer(p).mix(thrust, roll_moment);
+  return RotorMixer(p).mix(thrust, roll_moment / p.roll_inertia_kg_m2);
 }
 
 // In-plane part of R_Mi (0, −1, 0) in S, the way a positive roll tilts module i's thrust:

@@ -89,7 +89,7 @@ simulation::Options to_simulation_options(const py::kwargs& options) {
   for (auto [key, item] : options) {
     const std::string name = py::str(key);
     if (name == "integrator") {
-      s.integrator = integrators::parse_integrator(item.cast<std::string>());
+      s.integrator.scheme = simulation::parse_scheme(item.cast<std::string>());
     } else if (name == "allocator") {
       s.allocator = allocation::parse_backend(item.cast<std::string>());
     } else if (name == "control_rate_hz") {

@@ -1,7 +1,6 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/simulation/plant_ode.hpp"
-#include "split_integrator.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,12 +12,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::unique_ptr<integrators::Integrator> make_plant_integrator(Plant& plant, PlantOde& ode,
-                                                               const integrators::Options& o) {
-  if (o.kind == integrators::Kind::split) return std::make_unique<SplitIntegrator>(plant, ode, o);
-  return integrators::make_integrator(ode, o);
-}
 
 }  // namespace
 
@@ -58,10 +51,10 @@ long control_steps_for(double duration_s, double rate_hz) {
 class Simulator::Workspace {
  public:
   Workspace(const Structure& s, const Trajectory& traj, const Options& o)
-      : plant(s, Config(s.size(), 0), o.roll_gains, &traj),
+      : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
-        integrator(make_plant_integrator(plant, ode, o.integrator)),
+        integrator(make_plant_integrator(ode, o.integrator)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}
   Plant plant;
@@ -98,7 +91,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   const long steps = control_steps_for(tf, options_.control_rate_hz);
   const TrajectoryPoint ref0 = trajectory_.sample(0.0);
   set_rigid_state({ref0.position, ref0.velocity, ref0.attitude, ref0.angular_velocity}, w.y.data());
-  for (int i = 0; i < n; ++i) w.y[kRigidStates + 2 * i] = w.y[kRigidStates + 2 * i + 1] = 0.0;
+  for (int i = 0; i < n; ++i) w.y[state::roll(i)] = w.y[state::roll_rate(i)] = 0.0;
   std::fill(w.q.begin(), w.q.end(), 0.0);
   if (effort_curve) effort_curve->clear(), effort_curve->reserve(steps);
 
@@ -141,7 +134,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     for (int i = 0; i < n; ++i) {
       ModuleCommand& c = w.plant.commands()[i];
       c = ModuleCommand::for_force(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
-      if (j == 0) w.y[kRigidStates + 2 * i] = c.roll();  // start trimmed: the roll loop is already settled
+      if (j == 0) w.y[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
     }
     r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
     if (observer) {
@@ -154,16 +147,16 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       sample.roll.resize(n);
       for (int i = 0; i < n; ++i) {
         const ModuleCommand& c = w.plant.commands()[i];
-        sample.roll[i] = w.y[kRigidStates + 2 * i];
+        sample.roll[i] = w.y[state::roll(i)];
         sample.thrust[i] = thrust_along_roll(c.fy(), c.fz(), sample.roll[i]);
       }
       observer->on_sample(sample);
     }
     const auto int_start = Clock::now();
     w.integrator->reset(t, w.y.data(), w.q.data());
-    const bool ok = w.integrator->advance(t_next, w.y.data(), w.q.data());
+    const modopt::Outcome advanced = w.integrator->advance(t_next, w.y.data(), w.q.data());
     r.integration_time_s += seconds_since(int_start);
-    if (!ok) return finish(Outcome::integrator_failure, w.integrator->message());
+    if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, w.integrator->message());
     ++r.steps;
     t = t_next;
     if (effort_curve) effort_curve->push_back(w.q[0]);

@@ -11,6 +11,7 @@
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/module_control.hpp"
 #include "modopt/outcome.hpp"
+#include "modopt/simulation/integration.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
 
@@ -30,7 +31,7 @@ struct Options {
   double control_rate_hz = 200.0;
   allocation::Backend allocator = allocation::kDefaultBackend;
   allocation::Options allocation;
-  integrators::Options integrator;
+  IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
   // Throws std::invalid_argument naming the bad value.

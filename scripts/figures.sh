@@ -30,7 +30,7 @@ if [ "$replot" = 0 ]; then
 fi
 mkdir -p "$out/csv"
 bench=build/benchmarks
-python=/usr/bin/python3  # Debian's, with numpy and matplotlib (see DEPS.md)
+python=/usr/bin/python3  # Debian's, with numpy and matplotlib (docs/dependencies.md)
 
 # study executable, suite, CSV name, figure script
 while read -r study suite name script; do

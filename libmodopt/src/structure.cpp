@@ -66,7 +66,7 @@ Matrix6X structure_matrix(const Structure& s, const Config& k) {
 
 void fill_allocation_matrix(const Structure& s, const Config& k, Matrix6X& a) {
   const int n = s.size();
-  // Closed form of S's (Fy, Fz) columns: Fy along ±y or -x of S, Fz along z (see DESIGN.md §2).
+  // Closed form of S's (Fy, Fz) columns: Fy along ±y or -x of S, Fz along z (docs/conventions.md).
   a.setZero(6, 2 * n);
   for (int i = 0; i < n; ++i) {
     const double x = s.positions()[i].x(), y = s.positions()[i].y();

@@ -141,7 +141,7 @@ double checked_duration(double seconds, const std::string& origin) {
   return seconds;
 }
 
-// Type and parameters of a trajectory; defaults are DESIGN.md §4. Names and files both fill one.
+// Type and parameters of a trajectory; defaults are docs/conventions.md. Names and files both fill one.
 struct TrajectorySpec {
   std::string type, name;
   Eigen::Vector3d amplitude_m{2, 1, 0.5}, frequency_rad_s{1, 2, 1}, phase_rad{M_PI / 2, 0, 0};  // lissajous

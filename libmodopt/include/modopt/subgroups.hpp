@@ -1,5 +1,5 @@
 #pragma once
-// CreateSubGroups (paper Alg. 2, as read in DESIGN.md §5) and the configuration counts of
+// CreateSubGroups (paper Alg. 2, as read in docs/conventions.md) and the configuration counts of
 // Fig. 8. Layer ℓ of module i is max(|x_i|, |y_i|) in grid units about S; layers are visited
 // outermost first, and within a layer modules at equal distance to S form one subgroup,
 // farthest first. Equalities use a relative tolerance.

@@ -1,6 +1,6 @@
 #pragma once
 // Reference trajectories T = (r*(t), R*(t)) of paper Sec. III-A, with analytic derivatives
-// (DESIGN.md §4): lissajous, lissajous-paper, hover, helix and yaw (a rotation about z, which
+// (docs/conventions.md): lissajous, lissajous-paper, hover, helix and yaw (a rotation about z, which
 // needs Mz). Built by name or read from a JSON file {"type": ..., parameters..., "duration_s"}.
 #include <Eigen/Core>
 #include <memory>

@@ -13,10 +13,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-COLORS = {"exhaustive": "#1f77b4", "exhaustive-rank": "#17becf", "exhaustive-bound": "#9467bd",
-          "subgroup": "#d62728", "subgroup-rank": "#ff7f0e", "guided": "#2ca02c", "guided-rank": "#8c564b", "active-set": "#2ca02c", "ipopt": "#1f77b4",
-          "ipopt-cone": "#9467bd", "min-norm": "#7f7f7f", "split": "#ff7f0e", "rk4": "#2ca02c", "cvode-dense": "#d62728",
-          "cvode-klu": "#1f77b4"}
+# Methods, allocators and integrators get colours by their position in the library's own lists,
+# which every study CSV stamps ("# methods: ...", "# allocators: ...", "# integrators: ..."),
+# so no name is typed here; anything else (the min-norm floor) is grey.
+PALETTE = ["#1f77b4", "#17becf", "#9467bd", "#d62728", "#ff7f0e", "#2ca02c", "#8c564b", "#e377c2"]
+VOCABULARIES = ("methods", "allocators", "integrators")
+_positions = {}
 
 
 class Table:
@@ -33,6 +35,9 @@ class Table:
                     self.stamp[key.strip()] = value.strip()
                 else:
                     lines.append(line)
+        for vocabulary in VOCABULARIES:
+            for i, name in enumerate(filter(None, self.stamp.get(vocabulary, "").split(","))):
+                _positions[name] = i
         reader = csv.DictReader(lines)
         self.columns = reader.fieldnames or []
         self.rows = list(reader)
@@ -71,7 +76,7 @@ def short(instance):
 
 
 def color(key):
-    return COLORS.get(key)
+    return PALETTE[_positions[key] % len(PALETTE)] if key in _positions else "#7f7f7f"
 
 
 def label(ax, xlabel, ylabel, title=None, log=(), legend=8, legend_outside=False):

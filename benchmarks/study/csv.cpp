@@ -2,6 +2,9 @@
 
 #include "instances.hpp"
 
+#include "modopt/search/search.hpp"
+#include "modopt/simulation/scheme.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -18,6 +21,12 @@ std::string quoted(const std::string& c) {
   return out + "\"";
 }
 
+std::string comma_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
 }  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, const Suite& suite, std::vector<std::string> columns)
@@ -29,6 +38,9 @@ CsvWriter::CsvWriter(const std::string& path, const Suite& suite, std::vector<st
        << "# params: " << suite.params.dump() << '\n'
        << "# module: " << parameters_of(suite).module.describe() << '\n'
        << "# simulation: " << simulation_options_of(suite).describe() << '\n'
+       << "# methods: " << comma_list(search::method_names()) << '\n'
+       << "# allocators: " << comma_list(allocation::backend_names()) << '\n'
+       << "# integrators: " << comma_list(simulation::scheme_names()) << '\n'
        << "# modopt: " << MODOPT_VERSION << '\n'
        << "# hardware_threads: " << std::thread::hardware_concurrency() << '\n';
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];

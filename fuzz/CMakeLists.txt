@@ -29,10 +29,16 @@ add_library(modopt_parsers STATIC
 target_include_directories(modopt_parsers PUBLIC ${core}/include)
 target_link_libraries(modopt_parsers PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
+# The results rows (search/src/results_row.cpp) need only the outcome names and the search headers.
+add_library(modopt_results_row STATIC ${core}/src/outcome.cpp ${core}/../search/src/results_row.cpp)
+target_include_directories(modopt_results_row PUBLIC ${core}/../search/include ${core}/../simulation/include
+                           ${core}/../allocation/include ${core}/../integrators/include)
+target_link_libraries(modopt_results_row PUBLIC modopt_parsers)
+
 set(MODOPT_FUZZ_TARGETS form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string
-    wrench_string)
+    wrench_string results_row)
 foreach(target ${MODOPT_FUZZ_TARGETS})
   add_executable(fuzz_${target} ${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE modopt_parsers)
+  target_link_libraries(fuzz_${target} PRIVATE modopt_parsers modopt_results_row)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -10,7 +10,7 @@ bash scripts/setup.sh
 
 seconds=${1:-15}
 build=build-fuzz
-targets=(form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string wrench_string)
+targets=(form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string wrench_string results_row)
 json_targets=" form_json trajectory_json parameter_file "
 
 cmake -S fuzz -B "$build" -DCMAKE_CXX_COMPILER=clang++ > /dev/null

@@ -24,59 +24,6 @@ namespace {
 const char* const kMagic = "# modopt search results v2";
 constexpr std::size_t kMaxLine = 1 << 16;
 
-std::string number(double x, int digits) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
-
-// RFC 4180: a cell holding a comma, a quote or a line break is quoted, its quotes doubled.
-std::string quoted(const std::string& c) {
-  if (c.find_first_of(",\"\r\n") == std::string::npos) return c;
-  std::string out = "\"";
-  for (char ch : c) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool in_quotes = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (in_quotes) {
-      if (c != '"') cells.back() += c;
-      else if (i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
-      else in_quotes = false;
-    } else if (c == '"' && cells.back().empty()) {
-      in_quotes = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else if (c == '"') {
-      throw std::invalid_argument("a quote inside an unquoted cell");
-    } else {
-      cells.back() += c;
-    }
-  }
-  if (in_quotes) throw std::invalid_argument("an unterminated quoted cell");
-  return cells;
-}
-
-// Decimal numbers only: no blanks, hex, "inf" or trailing characters.
-double strict_double(const std::string& s, const char* what) {
-  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos)
-    throw std::invalid_argument(std::string(what) + " '" + s + "' is not a decimal number");
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (*end != '\0' || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " '" + s + "' is not a finite number");
-  return v;
-}
-
-long strict_long(const std::string& s, const char* what) {
-  if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos)
-    throw std::invalid_argument(std::string(what) + " '" + s + "' is not a non-negative integer");
-  return std::stol(s);
-}
-
 std::string stamp_line(const std::pair<std::string, std::string>& f) { return "# " + f.first + ": " + f.second; }
 
 std::string error_text(const std::string& what, const std::string& path) {
@@ -94,35 +41,6 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
            {"module", s.params().describe()},
            {"task", evaluator.signature()},
            {"method", options.describe()}}};
-}
-
-std::string format_row(const Row& r) {
-  return r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
-         (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
-         std::to_string(r.steps) + ',' + number(r.wall_time_s, 6);
-}
-
-Row parse_row(const std::string& line) {
-  const auto c = split_csv(line);
-  if (c.size() != 8) throw std::invalid_argument("expected 8 cells, found " + std::to_string(c.size()));
-  Row r;
-  r.bits = c[0];
-  if (r.bits.empty() || r.bits.find_first_not_of("01") != std::string::npos)
-    throw std::invalid_argument("bits '" + r.bits + "' is not a bit string");
-  r.rank = static_cast<int>(strict_long(c[1], "rank"));
-  if (r.rank > 6) throw std::invalid_argument("rank " + c[1] + " exceeds 6");
-  r.outcome = parse_outcome(c[2]);
-  if (r.outcome == Outcome::not_run) throw std::invalid_argument("a row cannot be 'not-run'");
-  r.reason = c[3];
-  if (r.completed() != !c[4].empty())
-    throw std::invalid_argument(r.completed() ? "a completed row has no effort" : "a row that did not complete has an effort");
-  r.effort_n_s = r.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
-  r.time_reached_s = strict_double(c[5], "time reached");
-  r.steps = strict_long(c[6], "control steps");
-  r.wall_time_s = strict_double(c[7], "wall time");
-  if (r.time_reached_s < 0 || r.wall_time_s < 0 || (r.completed() && r.effort_n_s < 0))
-    throw std::invalid_argument("a negative time or effort");
-  return r;
 }
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)

@@ -28,13 +28,13 @@ BOOST_AUTO_TEST_CASE(picture_axes_and_numbering) {
   BOOST_TEST((f.cells[2] == Cell{1, 0}));
   const Form named = form_from_picture("name: tee\nspacing_m: 0.2\n###\n.#.\n", "pic");
   BOOST_TEST(named.name == "tee");
-  BOOST_TEST(named.spacing_m == 0.2);
+  BOOST_TEST(named.spacing_m.value_or(0) == 0.2);
 }
 
 BOOST_AUTO_TEST_CASE(json_forms) {
   const Form f = form_from_json(R"({"name":"x","spacing_m":0.1,"cells":[[0,0],[1,0],[1,1]]})", "j");
   BOOST_TEST(f.size() == 3);
-  BOOST_TEST(f.spacing_m == 0.1);
+  BOOST_TEST(f.spacing_m.value_or(0) == 0.1);
   BOOST_TEST((f.cells[2] == Cell{1, 1}));
 }
 

@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(crlf_reads_like_lf) {
   for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   const Form a = form_from_picture(lf, "p"), b = form_from_picture(crlf, "p");
   BOOST_TEST(a.name == b.name);
-  BOOST_TEST(a.spacing_m == b.spacing_m);
+  BOOST_TEST((a.spacing_m == b.spacing_m));
   BOOST_TEST(form_signature(a) == form_signature(b));
   const std::string csv = "fx,fy,fz,mx,my,mz\n1,2,3,4,5,6\n0.5,0,2.5,0,0,-1\n";
   std::string csv_crlf;

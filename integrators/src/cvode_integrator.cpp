@@ -102,7 +102,7 @@ class CvodeIntegrator final : public Integrator {
       check_linear(CVodeSetLinearSolver(mem, ls_.get(), a_.get()), "CVodeSetLinearSolver");
       check_linear(CVodeSetJacFn(mem, &CvodeIntegrator::jac), "CVodeSetJacFn");
     }
-    if (options.initial_step_s > 0) check(CVodeSetInitStep(mem, options.initial_step_s), "CVodeSetInitStep");
+    if (options.initial_step_s) check(CVodeSetInitStep(mem, *options.initial_step_s), "CVodeSetInitStep");
     if (nq_ > 0) check(CVodeQuadInit(mem, &CvodeIntegrator::fq, q_.get()), "CVodeQuadInit");
   }
 

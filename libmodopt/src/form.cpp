@@ -113,7 +113,7 @@ Form form_from_json(const std::string& text, const std::string& origin) {
       f.name = json_input::string(*it, key, origin);
     } else if (key == "spacing_m") {
       f.spacing_m = json_input::number(*it, key, origin);
-      if (f.spacing_m <= 0) fail(origin + ": \"spacing_m\" must be a finite positive number");
+      if (*f.spacing_m <= 0) fail(origin + ": \"spacing_m\" must be a finite positive number");
     } else if (key == "cells") {
       if (!it->is_array()) fail(origin + ": \"cells\" must be a list of [col,row] pairs");
       int index = 0;
@@ -153,7 +153,7 @@ Form form_from_picture(const std::string& text, const std::string& origin) {
       spaced = true;
       const std::string value = trim(line.substr(10));
       f.spacing_m = parse_number(value, where + ": spacing_m");
-      if (f.spacing_m <= 0) fail(where + ": spacing_m must be a finite positive number, got " + quote(value));
+      if (*f.spacing_m <= 0) fail(where + ": spacing_m must be a finite positive number, got " + quote(value));
     } else {
       break;
     }

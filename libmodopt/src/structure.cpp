@@ -21,7 +21,7 @@ constexpr double kMaxModuleDistanceM = 1e4;
 Structure::Structure(Form form, ModuleParams params) : form_(std::move(form)), params_(params) {
   validate_form(form_);
   params_.validate();
-  spacing_m_ = form_.spacing_m > 0 ? form_.spacing_m : params_.spacing_m;
+  spacing_m_ = form_.spacing_m.value_or(params_.spacing_m);
   const int n = size();
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const auto& c : form_.cells) centroid += Eigen::Vector2d(c.col, c.row);

@@ -2,6 +2,7 @@
 // Form configuration (paper Def. 4): the grid cells occupied by n docked modules.
 // Sources: a JSON file, a text picture, or a built-in spec (line:N, rect:RxC, square:N, ring:N,
 // corner:3). Module order is the order of the source; it is the order of every bit string.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct Cell {
 struct Form {
   std::string name;
   std::vector<Cell> cells;
-  double spacing_m = 0.0;  // 0: use the module parameters' spacing
+  std::optional<double> spacing_m;  // unset: the module parameters' spacing
   int size() const { return static_cast<int>(cells.size()); }
 };
 

@@ -7,6 +7,7 @@
 #include "modopt/outcome.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct Options {
   LinearSolver linear_solver = LinearSolver::automatic;
   int klu_from_states = 80;   // automatic: KLU from this many states on (dense below)
   bool adams_fixed_point = false;  // Adams with functional iteration (no Jacobian) instead of Newton
-  double initial_step_s = 0;       // 0: CVODE estimates it after every reset
+  std::optional<double> initial_step_s;  // unset: CVODE estimates it after every reset
   double rel_tol = 1e-8;
   double abs_tol = 1e-10;
   double rk4_step_s = 1.25e-3;

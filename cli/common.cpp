@@ -26,6 +26,14 @@ ParameterSet load_parameters(const ParamOptions& options) {
   return options.params_file.empty() ? ParameterSet{} : load_parameter_file(options.params_file);
 }
 
+namespace {
+std::string shortest(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+}  // namespace
+
 void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   app.add_option("--trajectory", o.trajectory,
                  "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
@@ -36,21 +44,43 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   app.add_option("--allocator", o.allocator, "allocation backend: " + join_names(allocation::backend_names()))
       ->capture_default_str();
   app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str();
-  app.add_option("--rtol", o.rel_tol, "CVODE relative tolerance")->capture_default_str();
-  app.add_option("--atol", o.abs_tol, "CVODE absolute tolerance")->capture_default_str();
-  app.add_option("--rk4-step", o.rk4_step_s, "RK4 step in seconds")->capture_default_str();
-  app.add_option("--split-substeps", o.split_substeps, "split: RK4 steps per control period")->capture_default_str();
+  const simulation::IntegratorOptions defaults;
+  app.add_option("--rtol", o.rel_tol, "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")");
+  app.add_option("--atol", o.abs_tol, "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")");
+  app.add_option("--rk4-step", o.rk4_step_s,
+                 "rk4: step in seconds; split: the step only in control periods where a rotor saturates (default " +
+                     shortest(defaults.settings.rk4_step_s) + ")");
+  app.add_option("--split-substeps", o.split_substeps,
+                 "split: rigid-body RK4 steps per control period (default " +
+                     std::to_string(defaults.split_substeps) + ")");
 }
+
+namespace {
+// A scheme-specific option given to a scheme that does not use it would change nothing.
+void refuse_unused(const char* option, bool given, bool used, simulation::Scheme scheme, const char* users) {
+  if (given && !used)
+    throw std::invalid_argument(std::string(option) + " is not used by --integrator " + to_string(scheme) +
+                                "; it applies to " + users);
+}
+}  // namespace
 
 simulation::Options simulation_options(const SimulationCliOptions& o, const ParameterSet& parameters) {
   simulation::Options s;
   s.gains = parameters.controller;
   s.roll_gains = parameters.roll;
-  s.integrator.scheme = simulation::parse_scheme(o.integrator);
-  s.integrator.settings.rel_tol = o.rel_tol;
-  s.integrator.settings.abs_tol = o.abs_tol;
-  s.integrator.settings.rk4_step_s = o.rk4_step_s;
-  s.integrator.split_substeps = o.split_substeps;
+  using simulation::Scheme;
+  const Scheme scheme = simulation::parse_scheme(o.integrator);
+  const bool cvode = scheme != Scheme::split && scheme != Scheme::rk4;
+  refuse_unused("--rtol", o.rel_tol.has_value(), cvode, scheme, "the cvode integrators");
+  refuse_unused("--atol", o.abs_tol.has_value(), cvode, scheme, "the cvode integrators");
+  refuse_unused("--rk4-step", o.rk4_step_s.has_value(), !cvode, scheme,
+                "rk4, and split in the control periods where a rotor saturates");
+  refuse_unused("--split-substeps", o.split_substeps.has_value(), scheme == Scheme::split, scheme, "split");
+  s.integrator.scheme = scheme;
+  if (o.rel_tol) s.integrator.settings.rel_tol = *o.rel_tol;
+  if (o.abs_tol) s.integrator.settings.abs_tol = *o.abs_tol;
+  if (o.rk4_step_s) s.integrator.settings.rk4_step_s = *o.rk4_step_s;
+  if (o.split_substeps) s.integrator.split_substeps = *o.split_substeps;
   s.allocator = allocation::parse_backend(o.allocator);
   s.control_rate_hz = o.rate_hz;
   s.validate();

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -36,10 +37,10 @@ struct SimulationCliOptions {
   std::string integrator = to_string(simulation::IntegratorOptions{}.scheme);
   std::string allocator = allocation::to_string(allocation::kDefaultBackend);
   double rate_hz = simulation::Options{}.control_rate_hz;
-  double rel_tol = simulation::IntegratorOptions{}.settings.rel_tol;
-  double abs_tol = simulation::IntegratorOptions{}.settings.abs_tol;
-  double rk4_step_s = simulation::IntegratorOptions{}.settings.rk4_step_s;
-  int split_substeps = simulation::IntegratorOptions{}.split_substeps;
+  // Set only when given: each is used by some schemes, and one given to a scheme that does not
+  // use it is refused rather than silently dropped.
+  std::optional<double> rel_tol, abs_tol, rk4_step_s;
+  std::optional<int> split_substeps;
 };
 void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 // Validated simulation options; throws std::invalid_argument naming the bad value.

@@ -83,21 +83,23 @@ py::dict simulate(const Structure& s, py::handle config, const std::string& traj
 }  // namespace
 
 void bind_simulate(py::module_& m) {
+  static const std::string doc =
+      "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
+      "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
+      "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
+      "Options (keywords): integrator (" + join_names(simulation::scheme_names()) + "),\n"
+      "allocator (" + join_names(allocation::backend_names()) + "), control_rate_hz (Hz, zero-order hold),\n"
+      "gains (a dict of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"
+      "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
+      "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
+      "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"
+      "t (steps,) s; position, position_desired (steps, 3) m in the world frame; attitude (steps, 4)\n"
+      "quaternion (w, x, y, z) of R: S -> world; attitude_error (steps,) rad, the angle of R^T R*;\n"
+      "wrench (steps, 6) W* in S (N, N m); thrust (steps, n) N along each module's roll; roll\n"
+      "(steps, n) rad; effort (steps,) N s, the integral of |u| at the start of each update.\n"
+      "A diverged or infeasible run is an outcome, not an exception.";
   m.def("simulate", &simulate, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
-        "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
-        "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
-        "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
-        "Options (keywords): integrator (split, rk4, cvode, cvode-bdf, cvode-dense, cvode-klu),\n"
-        "allocator (active-set, ipopt, ipopt-cone), control_rate_hz (Hz, zero-order hold), gains (a dict\n"
-        "of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"
-        "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
-        "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
-        "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"
-        "t (steps,) s; position, position_desired (steps, 3) m in the world frame; attitude (steps, 4)\n"
-        "quaternion (w, x, y, z) of R: S -> world; attitude_error (steps,) rad, the angle of R^T R*;\n"
-        "wrench (steps, 6) W* in S (N, N m); thrust (steps, n) N along each module's roll; roll\n"
-        "(steps, n) rad; effort (steps,) N s, the integral of |u| at the start of each update.\n"
-        "A diverged or infeasible run is an outcome, not an exception.");
+        doc.c_str());
 }
 
 }  // namespace modopt::python

@@ -7,6 +7,7 @@
 #   --replot  only redraw the figures and tables from the CSV already in DIR/csv
 #   --animate also fly the 2x5 rectangle's SubGroup configuration along lissajous and write
 #             DIR/flight-rect-2x5.gif (paper_figures/animate.py; fewer frames in quick and tiny)
+# The figure scripts run on Debian's /usr/bin/python3; PYTHON=... names another interpreter.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=full out=figures-out docs=0 replot=0 animate=0
@@ -30,7 +31,7 @@ if [ "$replot" = 0 ]; then
 fi
 mkdir -p "$out/csv"
 bench=build/benchmarks
-python=/usr/bin/python3  # Debian's, with numpy and matplotlib (docs/dependencies.md)
+python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and matplotlib (docs/dependencies.md)
 
 # study executable, suite, CSV name, figure script
 while read -r study suite name script; do

@@ -22,11 +22,15 @@ add_dependencies(test_cli modopt)
 modopt_test(test_draw)
 add_dependencies(test_draw modopt)
 
-# `modopt draw` output is well-formed XML, parsed by the XML parser of Debian's Python.
+# The figure scripts, the animation and the XML checks run on the interpreter that the top-level
+# CMakeLists.txt chose (Debian's, with numpy and matplotlib).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+# `modopt draw` output is well-formed XML, parsed by Python's XML parser.
 function(modopt_draw_xml_test name)
   list(JOIN ARGN " " args)
   add_test(NAME draw_xml_${name}
-    COMMAND bash -c "set -o pipefail; '$<TARGET_FILE:modopt>' draw ${args} | /usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.stdin)'")
+    COMMAND bash -c "set -o pipefail; '$<TARGET_FILE:modopt>' draw ${args} | '${Python3_EXECUTABLE}' -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.stdin)'")
 endfunction()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json
   "{\"name\": \"<a & \\\"b\\\"> 'c' \\u00e9\", \"cells\": [[0, 0], [1, 0], [1, 1]]}")
@@ -36,7 +40,7 @@ modopt_draw_xml_test(square_64 --form square:64 --subgroups --cage-px 8)
 modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json --subgroups --config 011)
 # paper_figures/animate.py on a tiny flight, from the CSV layout of today and the newer one.
 add_test(NAME animate_tiny_flight
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh $<TARGET_FILE:modopt>
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
@@ -66,7 +70,7 @@ if(MODOPT_BUILD_BENCHMARKS)
   set(figures ${PROJECT_SOURCE_DIR}/paper_figures)
   function(modopt_study_test name study suite script header)
     add_test(NAME study_${name}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny_study.sh $<TARGET_FILE:${study}> ${suites}/${suite}.json
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny_study.sh ${Python3_EXECUTABLE} $<TARGET_FILE:${study}> ${suites}/${suite}.json
               ${CMAKE_CURRENT_BINARY_DIR}/studies ${name} ${figures}/${script}.py "${header}")
     set_tests_properties(study_${name} PROPERTIES FIXTURES_SETUP study_csv)
   endfunction()
@@ -91,7 +95,7 @@ if(MODOPT_BUILD_BENCHMARKS)
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
 
   # The README tables come from the same CSVs.
-  add_test(NAME study_tables COMMAND /usr/bin/python3 ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)
+  add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)
   set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
 
   # Bad suites are refused with a message naming the file and the problem.

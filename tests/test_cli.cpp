@@ -93,6 +93,31 @@ BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
   }
 }
 
+// An integrator option that the chosen scheme does not use is refused, not silently dropped; one
+// that it uses takes effect (an RK4 step h gives ceil(period / h) steps per control period).
+BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
+  const std::string flight = "simulate --form rect:2x5 --config 0000000000 --trajectory hover:0.1 ";
+  const std::pair<const char*, const char*> refused[] = {
+      {"--rtol 1e-3", "--rtol is not used by --integrator split"},
+      {"--atol 1e-6 --integrator rk4", "--atol is not used by --integrator rk4"},
+      {"--rk4-step 1e-4 --integrator cvode-klu", "--rk4-step is not used by --integrator cvode-klu"},
+      {"--split-substeps 4 --integrator cvode", "--split-substeps is not used by --integrator cvode"},
+  };
+  for (const auto& [args, message] : refused) {
+    const auto r = run_cli(flight + args);
+    BOOST_TEST(r.exit_code == 2, args);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+  const auto rk4 = json_of(flight + "--integrator rk4 --rk4-step 1e-4 --json");
+  BOOST_TEST(rk4["control_steps"].get<long>() == 20);  // 0.1 s at 200 Hz
+  BOOST_TEST(rk4["integrator_steps"].get<long>() == 20 * 50);
+  const auto split = json_of(flight + "--rk4-step 1e-4 --split-substeps 3 --json");
+  BOOST_TEST(split["integrator"].get<std::string>() == "split substeps=3 (rk4 h=0.0001 where rotors saturate)");
+  BOOST_TEST(split["integrator_steps"].get<long>() == 20 * 3);  // no rotor saturates while hovering
+  const auto cvode = json_of(flight + "--integrator cvode-dense --rtol 1e-6 --atol 1e-9 --json");
+  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09");
+}
+
 BOOST_AUTO_TEST_CASE(json_errors_are_an_object_on_stdout) {
   const auto r = run_shell("\"$MODOPT\" rank --form nope:3 --config 0 --json 2>/dev/null");
   BOOST_TEST(r.exit_code == 2);

@@ -2,9 +2,9 @@
 # paper_figures/animate.py on a tiny flight, from the CSV that `modopt simulate --out` writes and
 # from the same CSV in the newer layout (attitude quaternion qw,qx,qy,qz after z_m, effort_ns
 # renamed effort_n_s); each GIF must be written and non-empty:
-#   tiny_animation.sh MODOPT ANIMATE_PY OUT_DIR
+#   tiny_animation.sh PYTHON MODOPT ANIMATE_PY OUT_DIR
 set -euo pipefail
-modopt=$1 script=$2 out=$3
+python=$1 modopt=$2 script=$3 out=$4
 mkdir -p "$out"
 rm -f "$out/run.csv" "$out/run-quaternion.csv" "$out/run.gif" "$out/run-quaternion.gif"
 "$modopt" simulate --form rect:2x2 --config 0110 --trajectory yaw:0.3 --out "$out/run.csv" > /dev/null
@@ -16,7 +16,7 @@ awk -F, -v OFS=, '{
   print line
 }' "$out/run.csv" > "$out/run-quaternion.csv"
 for run in run run-quaternion; do
-  /usr/bin/python3 "$script" "$out/$run.csv" "$out/$run.gif" --form rect:2x2 --modopt "$modopt" --frames 4
+  "$python" "$script" "$out/$run.csv" "$out/$run.gif" --form rect:2x2 --modopt "$modopt" --frames 4
   [ -s "$out/$run.gif" ] || { echo "$out/$run.gif is missing or empty"; exit 1; }
   [ "$(head -c 4 "$out/$run.gif")" = GIF8 ] || { echo "$out/$run.gif is not a GIF"; exit 1; }
 done

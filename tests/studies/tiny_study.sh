@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # One study in tiny mode, then its figure script on that CSV:
-#   tiny_study.sh STUDY_EXE SUITE OUT_DIR NAME FIGURE_SCRIPT EXPECTED_HEADER
+#   tiny_study.sh PYTHON STUDY_EXE SUITE OUT_DIR NAME FIGURE_SCRIPT EXPECTED_HEADER
 # Fails unless the study exits 0, its CSV has exactly the documented columns and at least one
 # row, and the figure script writes a non-empty PNG and PDF.
 set -euo pipefail
-exe=$1 suite=$2 out=$3 name=$4 script=$5 expected=$6
+python=$1 exe=$2 suite=$3 out=$4 name=$5 script=$6 expected=$7
 mkdir -p "$out"
 csv="$out/$name.csv"
 rm -f "$csv" "$out/$name.png" "$out/$name.pdf"
@@ -17,7 +17,7 @@ rows=$(grep -v '^#' "$csv" | tail -n +2 | wc -l)
 [ "$rows" -ge 1 ] || { echo "$csv has no data rows"; exit 1; }
 grep -q '^# params: {' "$csv" || { echo "$csv lacks the effective-parameters stamp"; exit 1; }
 grep -q "^# module: mass_kg=" "$csv" && grep -q "^# simulation: rate_hz=" "$csv" || { echo "$csv lacks the module and simulation stamp"; exit 1; }
-/usr/bin/python3 "$script" "$csv" "$out/$name"
+"$python" "$script" "$csv" "$out/$name"
 for ext in png pdf; do
   [ -s "$out/$name.$ext" ] || { echo "$out/$name.$ext is missing or empty"; exit 1; }
 done

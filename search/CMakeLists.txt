@@ -1,3 +1,3 @@
 # modopt::search: evaluators (simulate, wrench-set), strategies, results files.
-modopt_add_layer(search src/evaluators.cpp src/engine.cpp src/strategies.cpp src/guided.cpp src/search.cpp src/results_file.cpp)
+modopt_add_layer(search src/evaluators.cpp src/engine.cpp src/pipeline.cpp src/strategies.cpp src/guided.cpp src/search.cpp src/results_file.cpp)
 target_link_libraries(modopt_search PUBLIC modopt::simulation PRIVATE Threads::Threads)

@@ -1,13 +1,17 @@
 #define BOOST_TEST_MODULE search
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/search/remote.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
 #include "test_support.hpp"
 
 #include "modopt/errors.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +40,208 @@ search::Result run(const Structure& s, const search::Evaluator& ev, search::Meth
   return search::run_search(s, ev, o);
 }
 
+std::unique_ptr<search::Evaluator> wrench_set(const Structure& s) {
+  return search::make_wrench_set_evaluator(s, search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")),
+                                           allocation::Backend::active_set, "lateral-and-yaw");
+}
+
+// A row as written, wall time aside.
+std::string canonical(search::Row r) {
+  r.wall_time_s = 0;
+  return search::format_row(r);
+}
+
+// The oracle of the exhaustive methods: one configuration after the other in the method's order
+// (lexicographic, or surrogate then bits), each run bounded by B_j itself, the best complete
+// effort before it, so that nothing needs rewriting afterwards.
+std::vector<search::Row> sequential_rows(const Structure& s, const search::Evaluator& proto, search::Method m) {
+  const auto ev = proto.clone();
+  const int n = s.size();
+  std::vector<std::pair<double, std::uint64_t>> order;
+  for (std::uint64_t i = 0; i < (std::uint64_t{1} << n); ++i)
+    order.emplace_back(m == search::Method::exhaustive_bound ? ev->surrogate(config_from_index(i, n)) : 0.0, i);
+  std::sort(order.begin(), order.end());
+  double bj = INFINITY;
+  std::vector<search::Row> rows;
+  for (const auto& [key, i] : order) {
+    search::Evaluation e;
+    rows.push_back(search::evaluate_row(s, *ev, config_from_index(i, n), m == search::Method::exhaustive_rank,
+                                        m == search::Method::exhaustive_bound ? bj : INFINITY, kDefaultRankTol, e));
+    if (rows.back().completed()) bj = std::min(bj, rows.back().effort_n_s);
+  }
+  return rows;
+}
+
+void check_against_sequential(const Structure& s, const search::Evaluator& ev, int threads, const std::string& what) {
+  for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
+    const std::vector<search::Row> expected = sequential_rows(s, ev, m);
+    std::vector<search::Row> rows;
+    const auto r = run(s, ev, m, threads, &rows);
+    BOOST_REQUIRE_MESSAGE(rows.size() == expected.size(), what << " " << to_string(m));
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) differ += canonical(rows[i]) != canonical(expected[i]);
+    BOOST_TEST(differ == 0u, what << " " << to_string(m) << " on " << threads << " threads");
+    double best = INFINITY;
+    for (const auto& row : expected)
+      if (row.completed()) best = std::min(best, row.effort_n_s);
+    if (best < INFINITY) BOOST_TEST(r.best_effort == best, what << " " << to_string(m));
+    else BOOST_TEST(r.best_config.empty(), what << " " << to_string(m));
+  }
+}
+
 }  // namespace
+
+// Every form of data/forms with at most 12 modules, along the wrench set (fast), and two small
+// ones along lissajous: the streaming engine gives exactly the rows of one-by-one evaluation.
+BOOST_AUTO_TEST_CASE(exhaustive_rows_equal_one_by_one_evaluation_on_every_small_form) {
+  int forms = 0;
+  for (const auto& dir : {test::data_path("forms"), test::data_path("forms/random")})
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (!entry.is_regular_file()) continue;
+      const Structure s(load_form(entry.path().string()), kParams);
+      if (s.size() > 12) continue;
+      check_against_sequential(s, *wrench_set(s), 3, entry.path().filename().string());
+      ++forms;
+    }
+  BOOST_TEST(forms >= 20);
+  const auto traj = load_trajectory("lissajous:1");
+  for (const std::string form : {"rect:2x3", "corner:3"}) {
+    const Structure s(load_form(form), kParams);
+    check_against_sequential(s, *search::make_simulate_evaluator(s, *traj, simulation::Options{}), 2, form);
+  }
+}
+
+namespace {
+// Records how far ahead of the emitted rows each configuration is evaluated.
+class LeadRecorder final : public search::Evaluator {
+ public:
+  LeadRecorder(std::unique_ptr<search::Evaluator> inner, const std::atomic<long>& emitted, std::atomic<long>& lead)
+      : inner_(std::move(inner)), emitted_(emitted), lead_(lead) {}
+  std::unique_ptr<search::Evaluator> clone() const override {
+    return std::make_unique<LeadRecorder>(inner_->clone(), emitted_, lead_);
+  }
+  std::string signature() const override { return inner_->signature(); }
+  search::Evaluation evaluate(const Config& k, double bound) override {
+    const long ahead = static_cast<long>(config_index(k)) - emitted_;
+    for (long seen = lead_; ahead > seen && !lead_.compare_exchange_weak(seen, ahead);) {
+    }
+    return inner_->evaluate(k, bound);
+  }
+  double surrogate(const Config& k) override { return inner_->surrogate(k); }
+
+ private:
+  std::unique_ptr<search::Evaluator> inner_;
+  const std::atomic<long>& emitted_;
+  std::atomic<long>& lead_;
+};
+}  // namespace
+
+// Memory does not grow with 2^n: no worker runs more than 64 items per thread ahead of the rows
+// emitted, and a 30-module exhaustive search emits its first rows at once.
+BOOST_AUTO_TEST_CASE(exhaustive_search_streams_through_a_bounded_window) {
+  const Structure s(load_form("rect:3x4"), kParams);
+  std::atomic<long> emitted{0}, lead{0};
+  const LeadRecorder recorder(wrench_set(s), emitted, lead);
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  o.threads = 3;
+  o.on_row = [&](const search::Row&) { ++emitted; };
+  search::run_search(s, recorder, o);
+  BOOST_TEST(emitted == 4096);
+  BOOST_TEST(lead > 0);
+  BOOST_TEST(lead <= 64 * 3);  // the rows counted here trail the engine's by at most one
+
+  const Structure big(load_form("rect:5x6"), kParams);
+  const auto ev = wrench_set(big);
+  std::vector<search::Row> rows;
+  o.on_row = [&](const search::Row& r) {
+    rows.push_back(r);
+    if (rows.size() == 5) throw std::runtime_error("enough");
+  };
+  o.threads = 2;
+  BOOST_CHECK_THROW(search::run_search(big, *ev, o), std::runtime_error);
+  BOOST_REQUIRE(rows.size() == 5u);
+  for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 30)));
+}
+
+BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit) {
+  const Structure line41(load_form("line:41"), kParams), line29(load_form("line:29"), kParams);
+  auto refused = [](const Structure& s, search::Method m, const std::string& limit) {
+    try {
+      run(s, *wrench_set(s), m, 1);
+    } catch (const std::invalid_argument& e) {
+      BOOST_TEST(test::contains(e.what(), limit), e.what());
+      return;
+    }
+    BOOST_ERROR("accepted " << s.size() << " modules");
+  };
+  refused(line41, search::Method::exhaustive, "limit 40 modules");
+  refused(line29, search::Method::exhaustive_bound, "limit 28 modules");
+}
+
+// Resume streams the file: its rows are counted and skipped, never all held.
+BOOST_AUTO_TEST_CASE(exhaustive_resume_streams_the_file_and_refuses_rows_out_of_order) {
+  const Structure s(load_form("rect:3x4"), kParams);
+  const auto ev = wrench_set(s);
+  const std::string path = test::scratch_path("stream_resume.csv");
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  o.threads = 2;
+  const auto stamp = search::make_stamp(s, *ev, o);
+  std::vector<search::Row> full;
+  {
+    search::ResultsWriter w(path, stamp, false, true);
+    search::Options first = o;
+    first.on_row = [&](const search::Row& r) { w.write(r); full.push_back(r); };
+    search::run_search(s, *ev, first);
+  }
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  in.close();
+  const std::size_t header = stamp.fields.size() + 2, kept = 1000;
+  auto rewrite = [&](std::vector<std::string> keep) {
+    std::ofstream out(path, std::ios::trunc);
+    for (const auto& line : keep) out << line << '\n';
+    out << lines[header + kept].substr(0, 7);  // half a row, as a kill leaves it
+  };
+  rewrite({lines.begin(), lines.begin() + header + kept});
+  std::vector<search::Row> appended;
+  search::Progress last;
+  search::Result resumed;
+  {
+    search::ResultsWriter w(path, stamp, true, false);
+    BOOST_TEST(w.resumed_rows() == static_cast<long>(kept));
+    search::Options again = o;
+    again.resume_from = [&w](const search::RowVisitor& visit) { w.for_each_row(visit); };
+    again.on_row = [&](const search::Row& r) { w.write(r); appended.push_back(r); };
+    again.on_progress = [&](const search::Progress& p) { last = p; };
+    resumed = search::run_search(s, *ev, again);
+  }
+  BOOST_TEST(last.done == 4096);
+  BOOST_TEST(last.resumed == static_cast<long>(kept));
+  BOOST_TEST(resumed.configurations_simulated == 4096);
+  BOOST_REQUIRE(appended.size() + kept == full.size());
+  for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(canonical(appended[i]) == canonical(full[kept + i]));
+
+  // Two rows swapped: not this search's order, refused before anything is evaluated.
+  std::vector<std::string> swapped(lines.begin(), lines.begin() + header + kept);
+  std::swap(swapped[header + 3], swapped[header + 4]);
+  rewrite(swapped);
+  search::ResultsWriter w(path, stamp, true, false);
+  search::Options again = o;
+  again.resume_from = [&w](const search::RowVisitor& visit) { w.for_each_row(visit); };
+  long written = 0;
+  again.on_row = [&](const search::Row&) { ++written; };
+  try {
+    search::run_search(s, *ev, again);
+    BOOST_ERROR("rows out of order were resumed");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(test::contains(e.what(), "resumed row 4 is 000000000100"), e.what());
+  }
+  BOOST_TEST(written == 0);
+  std::remove(path.c_str());
+}
 
 BOOST_FIXTURE_TEST_CASE(exact_variants_return_the_exhaustive_optimum, Fixture) {
   for (const search::Evaluator* ev : {sim.get(), wrenches.get()}) {
@@ -131,9 +336,11 @@ BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixtu
                                                                search::format_row(full[20 + i]).substr(0, 60));
   // The file now reads back as exactly the rows of the uninterrupted search (wall time aside).
   search::ResultsWriter reread(path, stamp, true, false);
-  BOOST_REQUIRE(reread.rows().size() == full.size());
+  const std::vector<search::Row> back = reread.rows();
+  BOOST_TEST(reread.resumed_rows() == static_cast<long>(full.size()));
+  BOOST_REQUIRE(back.size() == full.size());
   for (std::size_t i = 0; i < full.size(); ++i) {
-    search::Row a = reread.rows()[i], b = full[i];
+    search::Row a = back[i], b = full[i];
     a.wall_time_s = b.wall_time_s = 0;
     BOOST_TEST(search::format_row(a) == search::format_row(b));
   }

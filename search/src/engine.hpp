@@ -1,13 +1,21 @@
 #pragma once
-// The evaluation engine every strategy shares: it evaluates a batch of configurations in order on
-// several threads (one evaluator clone each) and emits canonical rows in batch order, so rows do
-// not depend on the thread count. Rows already known (resume) are reused, and each distinct
-// configuration counts once in the result. An exception in a worker or in on_row stops the batch:
-// the workers are joined and the exception of the earliest failing item is rethrown, after every
-// row before that item was emitted.
+// The evaluation engine every strategy shares. It runs batches of configurations through the
+// windowed pipeline (pipeline.hpp: local threads, one evaluator clone each, plus any
+// RemoteWorkers) and emits canonical rows in batch order, so rows do not depend on the thread or
+// rank count. Two kinds of batch:
+//   run     small batches that may revisit configurations (subgroup, guided): rows already known
+//           (resumed, or from an earlier batch) are reused, and each distinct configuration
+//           counts once in the result; the engine remembers every row it has seen.
+//   stream  every configuration once (exhaustive): positions are generated on demand and rows are
+//           emitted and forgotten, so memory does not depend on the batch size; resumed rows must
+//           be its first positions, which are counted and skipped.
+// An exception in a worker or in on_row stops the batch: the workers are joined and the exception
+// of the earliest failing item is rethrown, after every row before that item was emitted.
 #include "modopt/search/search.hpp"
 
 #include <chrono>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -25,26 +33,32 @@ class Engine {
   Engine(Structure&&, const Evaluator&, const Options&) = delete;
 
   // Rows of `batch`, in order. skip_singular: rank-deficient configurations are not simulated.
-  // bounded: item j stops once its running effort exceeds the best complete effort before it.
-  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular, bool bounded);
+  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular);
+  // Positions 0..count-1, item(j) the configuration at j (called concurrently). bounded: item j
+  // stops once its running effort exceeds the best complete effort before it.
+  void stream(std::uint64_t count, const std::function<Config(std::uint64_t)>& item, bool skip_singular,
+              bool bounded);
+  // body(evaluator, j) for j in [0, count) on the local threads, each with its own evaluator.
+  void parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body);
   void set_total(long total) { total_ = total; }
   Evaluator& evaluator() { return *evaluators_.front(); }
   Result& result() { return result_; }
 
  private:
-  Row evaluate(Evaluator& ev, const Config& k, const std::string& bits, bool skip_singular, double bound,
-               Evaluation& eval) const;
-  void account(const Row& row);
+  void for_each_resumed(const RowVisitor& visit) const;
+  // distinct: the row's configuration is counted in the result (not seen before).
+  void account(const Row& row, bool distinct, bool resumed);
 
   const Structure& s_;
   const Options& o_;
   std::chrono::steady_clock::time_point start_;
   std::vector<std::unique_ptr<Evaluator>> evaluators_;
-  std::map<std::string, Row> known_;
-  std::set<std::string> counted_;  // distinct configurations already in the result
+  bool known_loaded_ = false;
+  std::map<std::string, Row> known_;  // run batches only
+  std::set<std::string> counted_;     // run batches only: configurations already in the result
   Result result_;
   double best_effort_;
-  long done_ = 0, total_ = 0;
+  long done_ = 0, resumed_ = 0, total_ = 0;
 };
 
 }  // namespace modopt::search

@@ -141,7 +141,7 @@ class Guided {
       batch.push_back(k);
     }
     if (batch.empty()) return 0;
-    const std::vector<Row> rows = engine_.run(batch, skip_singular_, false);
+    const std::vector<Row> rows = engine_.run(batch, skip_singular_);
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Row& row = rows[j];
       if (row.outcome != Outcome::pruned_singular) ++simulated_;

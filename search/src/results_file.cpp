@@ -83,6 +83,50 @@ std::string error_text(const std::string& what, const std::string& path) {
   return what + " '" + path + "': " + std::strerror(errno);
 }
 
+// The lines of a file region, read with pread: the descriptor's offset, where rows are appended,
+// is left alone, and at most one buffer (plus a line) is held whatever the file's size.
+class LineReader {
+ public:
+  LineReader(int fd, off_t begin, off_t end, const std::string& path) : fd_(fd), end_(end), base_(begin), path_(path) {}
+  // The next line without its newline; false at the end or at a last line without a newline
+  // (cut short by a kill). A line longer than kMaxLine is returned cut, for the caller to refuse.
+  bool next(std::string& line) {
+    for (;;) {
+      const std::size_t nl = buf_.find('\n', at_);
+      if (nl != std::string::npos || buf_.size() - at_ > kMaxLine) {
+        const std::size_t stop = nl != std::string::npos ? nl : buf_.size();
+        line.assign(buf_, at_, stop - at_);
+        at_ = std::min(buf_.size(), stop + 1);
+        return true;
+      }
+      if (!fill()) return false;
+    }
+  }
+  off_t offset() const { return base_ + static_cast<off_t>(at_); }  // just past the last line returned
+
+ private:
+  bool fill() {
+    buf_.erase(0, at_);
+    base_ += static_cast<off_t>(at_);
+    at_ = 0;
+    const off_t from = base_ + static_cast<off_t>(buf_.size());
+    if (from >= end_) return false;
+    char chunk[1 << 16];
+    ssize_t got;
+    do got = ::pread(fd_, chunk, static_cast<std::size_t>(std::min<off_t>(sizeof chunk, end_ - from)), from);
+    while (got < 0 && errno == EINTR);
+    if (got < 0) throw IoError(error_text("cannot read results file", path_));
+    if (got == 0) return false;
+    buf_.append(chunk, static_cast<std::size_t>(got));
+    return true;
+  }
+  int fd_;
+  off_t end_, base_;  // base_: the file offset of buf_[0]
+  std::string buf_;
+  std::size_t at_ = 0;
+  const std::string& path_;
+};
+
 }  // namespace
 
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
@@ -141,58 +185,41 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   for (const auto& f : stamp.fields) header += stamp_line(f) + "\n";
   header += std::string(kResultsColumns) + "\n";
 
-  off_t good = 0;
   if (resume && exists && st.st_size > 0) {
-    FILE* in = ::fdopen(::dup(fd_.fd), "r");
-    if (!in) throw IoError(error_text("cannot read results file", path));
-    std::string text;
-    char buf[1 << 16];
-    std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, in)) > 0) text.append(buf, got);
-    const bool read_failed = std::ferror(in);
-    std::fclose(in);
-    if (read_failed) throw IoError(error_text("cannot read results file", path));
-    std::size_t pos = 0;
-    auto next_line = [&](std::string& line) {
-      const std::size_t end = text.find('\n', pos);
-      if (end == std::string::npos) return false;  // no newline: a line cut short by a kill
-      line = text.substr(pos, end - pos);
-      pos = end + 1;
-      return true;
-    };
+    LineReader in(fd_.fd, 0, st.st_size, path);
     std::string line;
     auto refuse = [&](const std::string& why) {
       throw std::invalid_argument("cannot resume: '" + path + "' " + why);
     };
-    if (!next_line(line) || line != kMagic) refuse("is not a modopt search results file (v2)");
+    if (!in.next(line) || line != kMagic) refuse("is not a modopt search results file (v2)");
     for (const auto& f : stamp.fields) {
       const std::string expected = stamp_line(f), prefix = "# " + f.first + ": ";
-      if (!next_line(line)) refuse("ends inside its stamp");
+      if (!in.next(line)) refuse("ends inside its stamp");
       if (line.compare(0, prefix.size(), prefix) != 0)
         refuse("has no '" + f.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")");
       if (line != expected)
         refuse("was written for a different " + f.first + " (file: " + line.substr(prefix.size()) +
                "; this search: " + f.second + ")");
     }
-    if (!next_line(line) || line != kResultsColumns) refuse("has no column header after its stamp");
-    good = static_cast<off_t>(pos);
+    if (!in.next(line) || line != kResultsColumns) refuse("has no column header after its stamp");
+    rows_begin_ = rows_end_ = in.offset();
     const std::size_t modules = stamp.fields.size() > 1 ? static_cast<std::size_t>(std::stoul(stamp.fields[1].second)) : 0;
-    int number_of_line = static_cast<int>(stamp.fields.size()) + 2;
-    while (next_line(line)) {
+    long number_of_line = static_cast<long>(stamp.fields.size()) + 2;
+    while (in.next(line)) {  // every row is checked here; for_each_row reads them again
       ++number_of_line;
       try {
         if (line.size() > kMaxLine) throw std::invalid_argument("line too long");
-        Row r = parse_row(line);
+        const Row r = parse_row(line);
         if (modules && r.bits.size() != modules)
           throw std::invalid_argument("bits '" + r.bits + "' do not have " + std::to_string(modules) + " modules");
-        rows_.push_back(std::move(r));
       } catch (const std::invalid_argument& e) {
         refuse("has a malformed row at line " + std::to_string(number_of_line) + " (" + e.what() + "): " +
                line.substr(0, 200));
       }
-      good = static_cast<off_t>(pos);
+      rows_end_ = in.offset();
+      ++resumed_;
     }
-    if (::ftruncate(fd_.fd, good) != 0 || ::lseek(fd_.fd, 0, SEEK_END) < 0)  // drop a partial last row
+    if (::ftruncate(fd_.fd, rows_end_) != 0 || ::lseek(fd_.fd, 0, SEEK_END) < 0)  // drop a partial last row
       throw IoError(error_text("cannot truncate results file", path));
   } else {
     if (::ftruncate(fd_.fd, 0) != 0) throw IoError(error_text("cannot truncate results file", path));
@@ -203,6 +230,17 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
       throw;
     }
   }
+}
+
+void ResultsWriter::for_each_row(const RowVisitor& visit) const {
+  LineReader in(fd_.fd, rows_begin_, rows_end_, path_);
+  for (std::string line; in.next(line);) visit(parse_row(line));
+}
+
+std::vector<Row> ResultsWriter::rows() const {
+  std::vector<Row> rows;
+  for_each_row([&](const Row& r) { rows.push_back(r); });
+  return rows;
 }
 
 ResultsWriter::Descriptor::~Descriptor() {

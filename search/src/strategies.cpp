@@ -8,33 +8,36 @@
 namespace modopt::search {
 namespace {
 
-constexpr int kMaxExhaustiveModules = 24;
+constexpr int kMaxExhaustiveModules = 40;  // 2^40 ≈ 1.1e12 configurations
+constexpr int kMaxBoundModules = 28;       // its order holds 16 bytes per configuration: 4 GiB at 28
 
-std::vector<Config> all_configs(int n) {
-  if (n > kMaxExhaustiveModules)
-    throw std::invalid_argument("exhaustive search over " + std::to_string(n) + " modules (2^" + std::to_string(n) +
-                                " configurations) is refused (limit " + std::to_string(kMaxExhaustiveModules) +
-                                " modules); use subgroup");
-  std::vector<Config> out;
-  for (std::uint64_t i = 0; i < (std::uint64_t{1} << n); ++i) out.push_back(config_from_index(i, n));
-  return out;
+void check_size(int n, bool bounded) {
+  const int limit = bounded ? kMaxBoundModules : kMaxExhaustiveModules;
+  if (n <= limit) return;
+  throw std::invalid_argument(
+      "exhaustive search over " + std::to_string(n) + " modules (2^" + std::to_string(n) +
+      " configurations) is refused (limit " + std::to_string(limit) + " modules" +
+      (bounded ? ": exhaustive-bound sorts all 2^n surrogate keys, 16 bytes each" : "") + "); use " +
+      (bounded && n <= kMaxExhaustiveModules ? "exhaustive, subgroup or guided" : "subgroup or guided"));
 }
 
 }  // namespace
 
 void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, bool bounded) {
-  std::vector<Config> batch = all_configs(s.size());
-  engine.set_total(static_cast<long>(batch.size()));
+  const int n = s.size();
+  check_size(n, bounded);
+  const std::uint64_t count = std::uint64_t{1} << n;
+  engine.set_total(static_cast<long>(count));
   if (bounded) {
-    std::vector<std::pair<double, std::uint64_t>> keys;
-    for (std::uint64_t i = 0; i < batch.size(); ++i) keys.emplace_back(engine.evaluator().surrogate(batch[i]), i);
+    // The surrogate order (ties: lowest bits), the only thing exhaustive search keeps per configuration.
+    std::vector<std::pair<double, std::uint64_t>> keys(count);
+    engine.parallel_for(count, [&](Evaluator& ev, std::uint64_t i) { keys[i] = {ev.surrogate(config_from_index(i, n)), i}; });
     std::sort(keys.begin(), keys.end());
-    std::vector<Config> ordered;
-    for (const auto& key : keys) ordered.push_back(batch[key.second]);
-    batch.swap(ordered);
+    engine.stream(count, [&](std::uint64_t j) { return config_from_index(keys[j].second, n); }, skip_singular, true);
+  } else {
+    engine.stream(count, [n](std::uint64_t j) { return config_from_index(j, n); }, skip_singular, false);
   }
-  engine.run(batch, skip_singular, bounded);
-  engine.result().configurations_total = exhaustive_count(s.size()).to_string();
+  engine.result().configurations_total = exhaustive_count(n).to_string();
 }
 
 void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
@@ -48,7 +51,7 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
       for (std::size_t b = 0; b < g.size(); ++b) c[g[b]] = (setting >> (g.size() - 1 - b)) & 1U;
       batch.push_back(c);
     }
-    const std::vector<Row> rows = engine.run(batch, skip_singular, false);
+    const std::vector<Row> rows = engine.run(batch, skip_singular);
     double best = std::numeric_limits<double>::infinity();
     std::string best_bits;
     for (std::size_t j = 0; j < rows.size(); ++j)

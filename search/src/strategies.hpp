@@ -4,8 +4,9 @@
 
 namespace modopt::search {
 
-// Alg. 1 over all 2^n configurations (n ≤ 24). bounded: exact branch and bound in the order of
-// the evaluator's surrogate (ties: lowest bits).
+// Alg. 1 over all 2^n configurations (n ≤ 40), streamed in lexicographic order. bounded: exact
+// branch and bound in the order of the evaluator's surrogate (ties: lowest bits), which is held:
+// 16 bytes per configuration (n ≤ 28; 16 MiB at n = 20, 256 MiB at 24).
 void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, bool bounded);
 // Alg. 3 with the subgroups of Alg. 2: from k = 0, each subgroup's 2^|G| settings with the other
 // bits fixed, keeping the least-effort completing setting (none: the bits stay).

@@ -4,7 +4,8 @@
 // cells and spacing, module parameters, the task with every setting that changes a row at full
 // precision and files by content hash, the method and its rank tolerance). --resume checks every
 // stamp line and refuses a file whose stamp differs, naming the field; it then continues after
-// the last complete row. The writer holds an exclusive lock on the file, so a second process
+// the last complete row. The rows of a resumed file are checked and counted when it is opened,
+// and read again on demand (for_each_row), never all held: a 2^20-row file is about 100 MB. The writer holds an exclusive lock on the file, so a second process
 // writing the same file is refused instead of interleaving rows.
 //
 // Columns: bits, rank, outcome, reason, effort_n_s (empty unless completed), time_reached_s,
@@ -12,6 +13,7 @@
 #include "modopt/search/search.hpp"
 
 #include <string>
+#include <sys/types.h>
 #include <utility>
 #include <vector>
 
@@ -29,12 +31,15 @@ extern const char* const kResultsColumns;
 class ResultsWriter {
  public:
   // resume = false: the file must not exist unless overwrite. resume = true: an existing file
-  // must match `stamp` (its rows are returned by rows() and new rows are appended); a missing
+  // must match `stamp` (its rows are read by for_each_row and new rows are appended); a missing
   // one is started. Throws std::invalid_argument for a refused file, IoError when I/O fails.
   ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
-  const std::vector<Row>& rows() const { return rows_; }
+  // The rows the file held when it was opened, in file order (Options::resume_from).
+  long resumed_rows() const { return resumed_; }
+  void for_each_row(const RowVisitor& visit) const;
+  std::vector<Row> rows() const;  // all of them at once, for small searches
   // Appends one row and hands it to the kernel; throws IoError when the write fails.
   void write(const Row& row);
 
@@ -47,7 +52,8 @@ class ResultsWriter {
   };
   std::string path_;
   Descriptor fd_;
-  std::vector<Row> rows_;
+  off_t rows_begin_ = 0, rows_end_ = 0;  // the resumed rows' bytes
+  long resumed_ = 0;
 };
 
 // One results row as written (no newline), and its inverse (throws std::invalid_argument).

@@ -9,7 +9,9 @@
 //                     mirror-pair flips within 6n simulations, more only while nothing
 //                     completes (docs/architecture.md); not exact
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
-// for every thread count, and a resumed search ends exactly like an uninterrupted one.
+// for every thread count (and every number of MPI ranks), and a resumed search ends exactly like
+// an uninterrupted one. Exhaustive search streams: memory does not grow with 2^n (n ≤ 40), except
+// exhaustive-bound's surrogate order, 16 bytes per configuration (n ≤ 28).
 // A failure inside a worker (an exception) stops the search and is rethrown to the caller after
 // every row before it has been delivered to on_row.
 #include "modopt/rank.hpp"
@@ -40,16 +42,25 @@ struct Row : RunSummary {
 
 struct Progress {
   long done = 0, total = 0;
+  long resumed = 0;  // of done: rows taken from resume_rows / resume_from, not evaluated now
   double best_effort = 0;
   std::string best_config;
   double elapsed_s = 0;
 };
+
+using RowVisitor = std::function<void(const Row&)>;
+class RemoteWorkers;  // modopt/search/remote.hpp
 
 struct Options {
   Method method = Method::subgroup;
   int threads = 1;
   double rank_tol = kDefaultRankTol;             // rank(S(k)) from σ_i > rank_tol σ_max
   std::vector<Row> resume_rows;                 // rows already known (from a results file)
+  // The same, streamed (ResultsWriter::for_each_row), for files too large to hold: called once
+  // with a visitor for every row in file order. Exhaustive methods need the rows to be a prefix
+  // of their order (as they write it) and refuse a file that is not.
+  std::function<void(const RowVisitor&)> resume_from;
+  RemoteWorkers* remote = nullptr;              // evaluation in other processes (MPI ranks)
   std::function<void(const Row&)> on_row;       // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
   void validate() const;

@@ -1,0 +1,60 @@
+#pragma once
+// Evaluation outside the searching process (modopt's MPI driver implements it). The engine
+// offers the items of each batch to RemoteWorkers through a WorkQueue; they are evaluated
+// elsewhere with evaluate_row and handed back raw. The engine canonicalises and emits them like
+// its own rows, so rows and result do not depend on where an item was evaluated. Nothing here
+// knows MPI.
+#include "modopt/search/search.hpp"
+
+#include <cstdint>
+#include <exception>
+#include <vector>
+
+namespace modopt::search {
+
+// A configuration's row as any worker computes it, before the engine canonicalises it against
+// the bound: the rank, then the evaluator's run (skipped when skip_singular and the rank is < 6).
+Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
+                 double rank_tol, Evaluation& eval);
+
+// One batch, as the engine hands it out.
+class WorkQueue {
+ public:
+  struct Item {
+    std::uint64_t position = 0;  // in the batch's canonical order
+    Config config;
+  };
+  struct Chunk {
+    std::vector<Item> items;  // increasing positions
+    double bound = 0;         // a complete effort before the first item (+inf if none): valid for all
+  };
+  virtual ~WorkQueue() = default;
+  virtual bool skip_singular() const = 0;
+  virtual bool bounded() const = 0;
+  virtual int local_threads() const = 0;
+  // Up to `max` items not taken yet; none while the engine's window is full. Never blocks.
+  virtual Chunk take(std::size_t max) = 0;
+  // Items not taken yet (0 once the batch is stopping).
+  virtual std::uint64_t remaining() const = 0;
+  // The batch ends early (a failure): return without waiting for deliveries.
+  virtual bool stopping() const = 0;
+  // Mean wall time of the rows evaluated so far in this batch (0 before the first).
+  virtual double mean_item_seconds() const = 0;
+  // The best complete effort emitted so far: a valid bound for every item not yet delivered.
+  virtual double incumbent() const = 0;
+  virtual void deliver(std::uint64_t position, Row row, Evaluation eval) = 0;
+  // The item at `position` failed: the batch stops after every row before it is emitted.
+  virtual void fail(std::uint64_t position, std::exception_ptr error) = 0;
+};
+
+class RemoteWorkers {
+ public:
+  virtual ~RemoteWorkers() = default;
+  // Worker threads elsewhere (they widen the engine's window).
+  virtual int threads() const = 0;
+  // Serves one batch, on a thread of its own: returns once nothing remains to take and every
+  // item it took is delivered or failed, or at once when the queue is stopping.
+  virtual void serve(WorkQueue& queue) = 0;
+};
+
+}  // namespace modopt::search

@@ -1,0 +1,236 @@
+#include "pipeline.hpp"
+
+#include "modopt/rank.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace modopt::search {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A run that got past B_j (possible when it ran with a weaker bound) is recorded as stopped
+// where its running effort first exceeded B_j.
+void canonicalise(Row& row, const Evaluation& e, double bj) {
+  if (!(bj < kInf) || row.outcome == Outcome::pruned_singular) return;
+  const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
+  if (it == e.curve.end()) return;  // never exceeded B_j: the run's own outcome stands
+  const long steps = static_cast<long>(it - e.curve.begin()) + 1;
+  row.outcome = Outcome::stopped_at_bound;
+  row.reason = "effort exceeded the bound";
+  row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+  row.steps = steps;
+  row.time_reached_s = steps * e.step;
+}
+
+class Pipeline final : public WorkQueue {
+ public:
+  Pipeline(const BatchSpec& spec, int local_threads, std::size_t window)
+      : spec_(spec), local_threads_(local_threads), window_(window), slots_(window), next_(spec.first),
+        emitted_(spec.first), failed_at_(spec.end), bj_(spec.bound) {}
+
+  bool skip_singular() const override { return spec_.skip_singular; }
+  bool bounded() const override { return spec_.bounded; }
+  int local_threads() const override { return local_threads_; }
+  Chunk take(std::size_t max) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    return take_locked(max);
+  }
+  std::uint64_t remaining() const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    return stop_ || next_ >= limit() ? 0 : limit() - next_;
+  }
+  bool stopping() const override { return stop_; }
+  double mean_item_seconds() const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    return evaluated_ ? wall_sum_ / evaluated_ : 0;
+  }
+  double incumbent() const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    return bj_;
+  }
+  void deliver(std::uint64_t position, Row row, Evaluation eval) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (stop_) return;
+    wall_sum_ += row.wall_time_s, ++evaluated_;
+    Slot& slot = slot_of(position);
+    slot.row = std::move(row);
+    slot.eval = std::move(eval);
+    slot.fresh = true;
+    slot.ready = true;
+    ready_cv_.notify_all();
+  }
+  void fail(std::uint64_t position, std::exception_ptr error) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (position < failed_at_) failed_at_ = position, failure_ = error;
+    ready_cv_.notify_all();
+    room_cv_.notify_all();
+  }
+
+  // A local thread: one item at a time, with the best bound known when it is taken.
+  void work(const Structure& s, double rank_tol, Evaluator& ev) {
+    std::uint64_t position = 0;
+    try {
+      for (;;) {
+        Chunk chunk;
+        {
+          std::unique_lock<std::mutex> lock(mu_);
+          room_cv_.wait(lock, [&] { return stop_ || next_ >= limit() || next_ < emitted_ + window_; });
+          if (stop_ || next_ >= limit()) return;
+          chunk = take_locked(1);
+        }
+        for (auto& item : chunk.items) {
+          position = item.position;
+          Evaluation eval;
+          Row row = evaluate_row(s, ev, item.config, spec_.skip_singular, chunk.bound, rank_tol, eval);
+          deliver(position, std::move(row), std::move(eval));
+        }
+      }
+    } catch (...) {
+      fail(position, std::current_exception());
+    }
+  }
+
+  void serve(RemoteWorkers& remote) {
+    try {
+      remote.serve(*this);
+    } catch (...) {  // serve reports item failures itself; anything else stops the batch here
+      std::lock_guard<std::mutex> lock(mu_);
+      if (emitted_ < failed_at_) failed_at_ = emitted_, failure_ = std::current_exception();
+      ready_cv_.notify_all();
+    }
+  }
+
+  // The calling thread: every position in order.
+  void emit_all(const EmitRow& emit) {
+    for (std::uint64_t position = spec_.first; position < spec_.end; ++position) {
+      Row row;
+      Evaluation eval;
+      bool fresh;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        Slot& slot = slot_of(position);
+        ready_cv_.wait(lock, [&] { return slot.ready || position >= failed_at_; });
+        if (!slot.ready) std::rethrow_exception(failure_);
+        row = std::move(slot.row), eval = std::move(slot.eval), fresh = slot.fresh;
+        slot = Slot{};
+      }
+      if (fresh && spec_.bounded) canonicalise(row, eval, bj_);
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (row.completed()) bj_ = std::min(bj_, row.effort_n_s);
+        emitted_ = position + 1;
+      }
+      room_cv_.notify_all();
+      emit(position, row, fresh);
+    }
+  }
+
+  void stop() {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+    ready_cv_.notify_all();
+    room_cv_.notify_all();
+  }
+
+ private:
+  struct Slot {
+    Row row;
+    Evaluation eval;
+    bool ready = false, fresh = false;
+  };
+  Slot& slot_of(std::uint64_t position) { return slots_[position % window_]; }
+  std::uint64_t limit() const { return std::min(spec_.end, failed_at_); }
+
+  Chunk take_locked(std::size_t max) {
+    Chunk chunk;
+    while (!stop_ && chunk.items.size() < max && next_ < limit() && next_ < emitted_ + window_) {
+      const std::uint64_t position = next_++;
+      if (const Row* row = spec_.known ? spec_.known(position) : nullptr) {
+        Slot& slot = slot_of(position);
+        slot.row = *row;
+        slot.ready = true;
+        ready_cv_.notify_all();
+        continue;
+      }
+      chunk.items.push_back({position, spec_.config(position)});
+    }
+    chunk.bound = spec_.bounded && !chunk.items.empty() ? bound_before(chunk.items.front().position) : kInf;
+    return chunk;
+  }
+
+  // Any complete effort before `position` is ≥ B_position, so the least one known is a valid bound.
+  double bound_before(std::uint64_t position) {
+    double bound = bj_;
+    for (std::uint64_t q = emitted_; q < position; ++q) {
+      const Slot& slot = slot_of(q);
+      if (slot.ready && slot.row.completed()) bound = std::min(bound, slot.row.effort_n_s);
+    }
+    return bound;
+  }
+
+  const BatchSpec& spec_;
+  const int local_threads_;
+  const std::size_t window_;
+  mutable std::mutex mu_;
+  std::condition_variable ready_cv_, room_cv_;  // a slot became ready; the window moved or ended
+  std::vector<Slot> slots_;
+  std::uint64_t next_, emitted_, failed_at_;
+  std::exception_ptr failure_;
+  std::atomic<bool> stop_{false};
+  double bj_;  // B at the emitter; written by the emitter under mu_
+  double wall_sum_ = 0;
+  long evaluated_ = 0;
+};
+
+// Stops the pipeline and joins its threads on every exit path.
+struct JoinGuard {
+  Pipeline& pipeline;
+  std::vector<std::thread>& threads;
+  ~JoinGuard() {
+    pipeline.stop();
+    for (auto& t : threads)
+      if (t.joinable()) t.join();
+  }
+};
+
+}  // namespace
+
+Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
+                 double rank_tol, Evaluation& eval) {
+  const auto t0 = Clock::now();
+  Row row;
+  row.bits = modopt::to_string(k);
+  row.rank = structure_rank(allocation_matrix(s, k), rank_tol);
+  if (skip_singular && row.rank < 6) {
+    row.outcome = Outcome::pruned_singular;
+    row.reason = "rank " + std::to_string(row.rank) + " < 6";
+  } else {
+    eval = ev.evaluate(k, bound);
+    static_cast<RunSummary&>(row) = eval;
+    if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+  }
+  row.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return row;
+}
+
+void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<Evaluator>>& evaluators,
+               RemoteWorkers* remote, const BatchSpec& spec, const EmitRow& emit) {
+  if (spec.first >= spec.end) return;
+  const int local = static_cast<int>(evaluators.size());
+  const std::size_t window = kWindowPerThread * static_cast<std::size_t>(local + (remote ? remote->threads() : 0));
+  Pipeline pipeline(spec, local, window);
+  std::vector<std::thread> threads;
+  JoinGuard guard{pipeline, threads};
+  for (auto& ev : evaluators) threads.emplace_back([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); });
+  if (remote) threads.emplace_back([&] { pipeline.serve(*remote); });
+  pipeline.emit_all(emit);
+}
+
+}  // namespace modopt::search

@@ -1,6 +1,9 @@
 // `modopt search`: find the configuration with the least effort (paper Sec. IV).
 #include "commands.hpp"
 #include "common.hpp"
+#include "progress_meter.hpp"
+#include "search_estimate.hpp"
+#include "search_world.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
 
@@ -14,6 +17,8 @@
 namespace modopt::cli {
 namespace {
 
+constexpr double kAnnounceSeconds = 10;  // a search expected to take longer says so first
+
 struct SearchCliOptions {
   FormOptions form;
   ParamOptions params;
@@ -24,43 +29,68 @@ struct SearchCliOptions {
   bool resume = false, overwrite = false, quiet = false;
 };
 
-void print_progress(const search::Progress& p) {
-  const double rate = p.elapsed_s > 0 ? p.done / p.elapsed_s : 0;
-  const double left = rate > 0 ? (p.total - p.done) / rate : 0;
-  std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s %.6g   ", p.done, p.total, rate, left,
-               p.best_config.empty() ? "-" : p.best_config.c_str(), p.best_effort);
-  if (p.done == p.total) std::fprintf(stderr, "\n");
-}
-
-void run(const SearchCliOptions& o) {
-  // Everything is validated before the results file is touched.
-  const Structure s = load_structure(o.form, o.params);
-  std::unique_ptr<search::Evaluator> evaluator;
+// Everything one process searches with, validated before any results file is touched.
+struct SearchInputs {
+  std::unique_ptr<Structure> structure;
   std::unique_ptr<Trajectory> trajectory;
-  search::Options so;
+  std::unique_ptr<search::Evaluator> evaluator;
+  search::Options options;
+};
+
+RankTask set_up(const SearchCliOptions& o, SearchInputs& in) {
+  in.structure = std::make_unique<Structure>(load_structure(o.form, o.params));
+  const Structure& s = *in.structure;
+  search::Options& so = in.options;
   so.method = search::parse_method(o.method);
   so.threads = o.threads;
   so.rank_tol = o.rank_tol;
   so.validate();
   if (!o.wrenches.empty()) {
     const simulation::Options sim = simulation_options(o.sim);
-    evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(o.wrenches), sim.allocator, o.wrenches,
-                                                  sim.allocation);
+    in.evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(o.wrenches), sim.allocator,
+                                                     o.wrenches, sim.allocation);
   } else {
-    trajectory = load_trajectory(o.sim.trajectory);
-    evaluator = search::make_simulate_evaluator(s, *trajectory, simulation_options(o.sim));
+    in.trajectory = load_trajectory(o.sim.trajectory);
+    in.evaluator = search::make_simulate_evaluator(s, *in.trajectory, simulation_options(o.sim));
   }
+  if (o.resume && o.out.empty()) throw std::invalid_argument("--resume needs --out FILE");
+  std::string stamp;
+  for (const auto& [key, value] : search::make_stamp(s, *in.evaluator, so).fields) stamp += key + ": " + value + "\n";
+  return {&s, in.evaluator.get(), so.rank_tol, so.threads, stamp};
+}
+
+std::string duration_text(double seconds) {
+  char buf[48];
+  if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
+  else if (seconds < 172800) std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  else std::snprintf(buf, sizeof buf, "%.1f days", seconds / 86400);
+  return buf;
+}
+
+void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* remote) {
+  const Structure& s = *in.structure;
+  search::Options so = in.options;
+  so.remote = remote;
   std::unique_ptr<search::ResultsWriter> writer;
   if (!o.out.empty()) {
-    writer = std::make_unique<search::ResultsWriter>(o.out, search::make_stamp(s, *evaluator, so), o.resume,
+    writer = std::make_unique<search::ResultsWriter>(o.out, search::make_stamp(s, *in.evaluator, so), o.resume,
                                                      o.overwrite);
-    so.resume_rows = writer->rows();
+    so.resume_from = [&writer](const search::RowVisitor& visit) { writer->for_each_row(visit); };
     so.on_row = [&writer](const search::Row& r) { writer->write(r); };
-  } else if (o.resume) {
-    throw std::invalid_argument("--resume needs --out FILE");
   }
-  if (!o.quiet && isatty(STDERR_FILENO)) so.on_progress = print_progress;
-  const search::Result r = search::run_search(s, *evaluator, so);
+  if (!o.quiet) {
+    const auto estimate = estimate_search(s, *in.evaluator, so, writer ? writer->resumed_rows() : 0,
+                                          so.threads + (remote ? remote->threads() : 0), kAnnounceSeconds);
+    if (estimate.seconds() > kAnnounceSeconds)
+      std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
+                   duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
+                   estimate.workers);
+  }
+  ProgressMeter meter;
+  if (!o.quiet && isatty(STDERR_FILENO)) so.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
+  const search::Result r = search::run_search(s, *in.evaluator, so);
+  const auto& evaluator = in.evaluator;
   if (o.form.json) {
     print_json({{"best_config", r.best_config.empty() ? nlohmann::json() : nlohmann::json(r.best_config)},
                 {"best_effort", r.best_config.empty() ? nlohmann::json() : nlohmann::json(r.best_effort)},
@@ -68,7 +98,8 @@ void run(const SearchCliOptions& o) {
                 {"configurations_considered", r.configurations_considered},
                 {"configurations_simulated", r.configurations_simulated}, {"pruned_singular", r.pruned_singular},
                 {"pruned_bound", r.pruned_bound}, {"control_steps", r.control_steps},
-                {"wall_time_s", r.wall_time_s}, {"threads", o.threads}, {"form", s.form().name},
+                {"wall_time_s", r.wall_time_s}, {"threads", o.threads},
+                {"workers", so.threads + (remote ? remote->threads() : 0)}, {"form", s.form().name},
                 {"task", evaluator->signature()}});
   } else {
     std::cout << std::left << std::setw(18) << search::to_string(r.method) << std::setw(14) << s.form().name.substr(0, s.form().name.find(' ')).substr(0, 13)
@@ -80,6 +111,11 @@ void run(const SearchCliOptions& o) {
               << r.wall_time_s << '\n';
   }
   if (r.best_config.empty()) throw NegativeOutcome("no configuration completed the task");
+}
+
+void run(const SearchCliOptions& o) {
+  SearchInputs in;
+  run_search_world([&] { return set_up(o, in); }, [&](search::RemoteWorkers* remote) { lead(o, in, remote); });
 }
 
 }  // namespace
@@ -95,7 +131,8 @@ void register_search(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods)")
       ->capture_default_str();
-  cmd->add_option("--threads", opt->threads, "worker threads (default: all cores)")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "worker threads (default: all cores); under mpiexec or srun, per rank")
+      ->capture_default_str();
   cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
   cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");

@@ -1,0 +1,32 @@
+#include "progress_meter.hpp"
+
+#include <cstdio>
+
+namespace modopt::cli {
+namespace {
+
+constexpr double kRecentSeconds = 10;
+constexpr double kRedrawSeconds = 0.2;
+
+}  // namespace
+
+void ProgressMeter::update(const search::Progress& p) {
+  const bool last = p.done == p.total;
+  if (!last && p.elapsed_s - last_draw_s_ < kRedrawSeconds) return;
+  last_draw_s_ = p.elapsed_s;
+  const long evaluated = p.done - p.resumed;
+  recent_.push_back({p.elapsed_s, evaluated});
+  while (recent_.size() > 2 && recent_[1].elapsed_s < p.elapsed_s - kRecentSeconds) recent_.pop_front();
+  const Sample& from = recent_.front();
+  const double span = p.elapsed_s - from.elapsed_s;
+  const double rate = span > 0 ? (evaluated - from.evaluated) / span : 0;
+  if (rate > 0)
+    std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s %.6g   ", p.done, p.total, rate,
+                 (p.total - p.done) / rate, p.best_config.empty() ? "-" : p.best_config.c_str(), p.best_effort);
+  else
+    std::fprintf(stderr, "\r%ld/%ld  best %s %.6g   ", p.done, p.total, p.best_config.empty() ? "-" : p.best_config.c_str(),
+                 p.best_effort);
+  if (last) std::fprintf(stderr, "\n");
+}
+
+}  // namespace modopt::cli

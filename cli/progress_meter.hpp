@@ -1,0 +1,25 @@
+#pragma once
+// The progress line of `modopt search` on stderr. The rate and the time left come from the rows
+// of the last kRecentSeconds, not from the start and not from resumed rows, so they follow a
+// search whose configurations get cheaper or dearer as it goes.
+#include "modopt/search/search.hpp"
+
+#include <deque>
+
+namespace modopt::cli {
+
+class ProgressMeter {
+ public:
+  // Redraws at most every kRedrawSeconds, and at the last row.
+  void update(const search::Progress& p);
+
+ private:
+  struct Sample {
+    double elapsed_s;
+    long evaluated;
+  };
+  std::deque<Sample> recent_;
+  double last_draw_s_ = -1;
+};
+
+}  // namespace modopt::cli

@@ -1,0 +1,26 @@
+#pragma once
+// The processes of one `modopt search`: this one alone, or the ranks of an MPI job (mpiexec,
+// srun). Rank 0 leads: it runs the search, writes the results file and prints, with the other
+// ranks' threads as its search::RemoteWorkers; the other ranks evaluate what it hands out and
+// print nothing. search_world_mpi.cpp or search_world_local.cpp is built, as MODOPT_MPI says.
+#include "modopt/search/remote.hpp"
+
+#include <functional>
+#include <string>
+
+namespace modopt::cli {
+
+// What a rank evaluates with, set up by that rank; every rank must have the same stamp.
+struct RankTask {
+  const Structure* structure = nullptr;
+  const search::Evaluator* evaluator = nullptr;
+  double rank_tol = 0;
+  int threads = 1;
+  std::string stamp;
+};
+
+// setup() runs on every process (it throws for bad input); lead(remote) runs the search on the
+// leading process, remote being null when it runs alone.
+void run_search_world(const std::function<RankTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead);
+
+}  // namespace modopt::cli

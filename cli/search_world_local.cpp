@@ -1,0 +1,11 @@
+// A build without MPI: every `modopt search` runs alone.
+#include "search_world.hpp"
+
+namespace modopt::cli {
+
+void run_search_world(const std::function<RankTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead) {
+  setup();
+  lead(nullptr);
+}
+
+}  // namespace modopt::cli

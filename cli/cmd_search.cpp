@@ -37,7 +37,7 @@ struct SearchInputs {
   search::Options options;
 };
 
-RankTask set_up(const SearchCliOptions& o, SearchInputs& in) {
+search::WorkerTask set_up(const SearchCliOptions& o, SearchInputs& in) {
   in.structure = std::make_unique<Structure>(load_structure(o.form, o.params));
   const Structure& s = *in.structure;
   search::Options& so = in.options;

@@ -6,21 +6,11 @@
 #include "modopt/search/remote.hpp"
 
 #include <functional>
-#include <string>
 
 namespace modopt::cli {
 
-// What a rank evaluates with, set up by that rank; every rank must have the same stamp.
-struct RankTask {
-  const Structure* structure = nullptr;
-  const search::Evaluator* evaluator = nullptr;
-  double rank_tol = 0;
-  int threads = 1;
-  std::string stamp;
-};
-
-// setup() runs on every process (it throws for bad input); lead(remote) runs the search on the
-// leading process, remote being null when it runs alone.
-void run_search_world(const std::function<RankTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead);
+// setup() runs on every process (it throws for bad input) and returns what that process evaluates
+// with; lead(remote) runs the search on the leading process, remote being null when it runs alone.
+void run_search_world(const std::function<search::WorkerTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead);
 
 }  // namespace modopt::cli

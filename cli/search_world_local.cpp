@@ -3,7 +3,7 @@
 
 namespace modopt::cli {
 
-void run_search_world(const std::function<RankTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead) {
+void run_search_world(const std::function<search::WorkerTask()>& setup, const std::function<void(search::RemoteWorkers*)>& lead) {
   setup();
   lead(nullptr);
 }

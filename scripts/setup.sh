@@ -8,6 +8,7 @@ packages=(
   coinor-libipopt-dev libsundials-dev libeigen3-dev libsuitesparse-dev
   libcli11-dev nlohmann-json3-dev libboost-test-dev
   python3-numpy python3-matplotlib python3-pil zlib1g-dev python3-pybind11 python3-pytest
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -2,7 +2,7 @@
 // One engine batch as a bounded pipeline. Positions [first, end) are evaluated by the local
 // threads (one evaluator clone each) and by RemoteWorkers, and emitted in position order on the
 // calling thread. No item is taken more than `window` positions ahead of the emitter
-// (kWindowPerThread per local or remote thread), so memory is O(threads × window) whatever the
+// (kWindowPerThread, remote.hpp, per local or remote thread), so memory is O(threads × window) whatever the
 // batch size.
 //
 // Bounded batches (exhaustive-bound): item j runs with the best complete effort known before it,
@@ -16,8 +16,6 @@
 #include <vector>
 
 namespace modopt::search {
-
-constexpr std::size_t kWindowPerThread = 64;
 
 struct BatchSpec {
   std::uint64_t first = 0, end = 0;

@@ -8,9 +8,24 @@
 
 #include <cstdint>
 #include <exception>
+#include <string>
 #include <vector>
 
 namespace modopt::search {
+
+// The engine takes no item more than this many positions per worker thread (its own and the
+// remote ones) ahead of the last row it emitted.
+constexpr std::size_t kWindowPerThread = 64;
+
+// What a process evaluating for another one works with: its own structure and evaluator, set up
+// from the same inputs, the rank tolerance, its threads, and the stamp (make_stamp) both share.
+struct WorkerTask {
+  const Structure* structure = nullptr;
+  const Evaluator* evaluator = nullptr;
+  double rank_tol = 0;
+  int threads = 1;
+  std::string stamp;
+};
 
 // A configuration's row as any worker computes it, before the engine canonicalises it against
 // the bound: the rank, then the evaluator's run (skipped when skip_singular and the rank is < 6).

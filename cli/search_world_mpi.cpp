@@ -1,0 +1,56 @@
+// A build with MPI: under mpiexec or srun the ranks share the search (modopt::distributed).
+#include "search_world.hpp"
+
+#include "modopt/distributed/coordinator.hpp"
+#include "modopt/distributed/session.hpp"
+#include "modopt/distributed/worker_rank.hpp"
+
+#include <csignal>
+#include <exception>
+#include <unistd.h>
+
+namespace modopt::cli {
+namespace {
+
+// mpiexec and srun end a job whose rank died by sending SIGTERM to the others: rank 0 says what
+// that means for the results file before it goes.
+void explain_termination(int signal) {
+  static const char text[] =
+      "\nmodopt search: ended by SIGTERM (mpiexec and srun end the job so when a rank dies, or when it is "
+      "cancelled). Every row written so far is in the results file: the same command with --resume, on any "
+      "number of ranks, completes the search.\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text, sizeof text - 1);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+}  // namespace
+
+void run_search_world(const std::function<search::WorkerTask()>& setup,
+                      const std::function<void(search::RemoteWorkers*)>& lead) {
+  distributed::Session session;
+  if (session.size() == 1) {
+    setup();
+    lead(nullptr);
+    return;
+  }
+  if (session.rank() > 0) {
+    distributed::serve_rank(setup);
+    return;
+  }
+  search::WorkerTask task;
+  std::exception_ptr failure;
+  try {
+    task = setup();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  distributed::Coordinator coordinator(session, failure ? nullptr : &task);
+  if (failure) std::rethrow_exception(failure);  // the coordinator's destructor releases the ranks
+  coordinator.check();
+  std::signal(SIGTERM, explain_termination);
+  lead(&coordinator);
+  coordinator.shutdown();
+}
+
+}  // namespace modopt::cli

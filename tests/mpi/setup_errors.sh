@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# A rank that cannot set up the search, or sets up a different one (an MPMD launch with other
+# arguments), ends the job before anything is evaluated, and rank 0 names the rank and why.
+# usage: setup_errors.sh MODOPT MPIEXEC DATA_DIR WORKDIR
+set -euo pipefail
+modopt=$1 mpiexec=$2 data=$3 work=$4
+mkdir -p "$work" && cd "$work" && rm -f never.csv
+search=(search --form rect:2x3 --method exhaustive --threads 1 --quiet --out never.csv --wrenches)
+wrenches=$data/wrenches/lateral-and-yaw.csv
+
+expect() {  # expect WHAT EXIT_CODE MESSAGE -- mpiexec arguments
+  local what=$1 code=$2 message=$3 got=0
+  shift 4
+  "$mpiexec" --oversubscribe "$@" > out.txt 2>&1 || got=$?
+  if [ "$got" -ne "$code" ] || ! grep -qF "$message" out.txt; then
+    echo "FAIL $what: exit $got (expected $code), output:"; cat out.txt; exit 1
+  fi
+  [ ! -e never.csv ] || { echo "FAIL $what: the results file was written"; exit 1; }
+  echo "ok $what: $(grep -F "$message" out.txt | head -1)"
+}
+expect "a rank with a missing wrench file" 2 "rank 1 could not set up the search: cannot read wrench file" -- \
+  -n 1 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$work/missing.csv"
+expect "a rank with another rank tolerance" 2 "rank 2 set up a different search: its method differs" -- \
+  -n 2 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$wrenches" --rank-tol 1e-8
+expect "rank 0 with a bad form" 2 "modopt: error:" -- \
+  -n 1 "$modopt" search --form rect:0x3 --wrenches "$wrenches" --out never.csv : -n 1 "$modopt" "${search[@]}" "$wrenches"

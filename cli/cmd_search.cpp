@@ -25,7 +25,8 @@ struct SearchCliOptions {
   SimulationCliOptions sim;
   std::string wrenches, method = search::to_string(search::Options{}.method), out;
   double rank_tol = kDefaultRankTol;
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = 0;
+  bool threads_given = false;  // if not: the cores, shared among the ranks of an MPI job on this machine
   bool resume = false, overwrite = false, quiet = false;
 };
 
@@ -37,12 +38,13 @@ struct SearchInputs {
   search::Options options;
 };
 
-search::WorkerTask set_up(const SearchCliOptions& o, SearchInputs& in) {
+search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchInputs& in) {
   in.structure = std::make_unique<Structure>(load_structure(o.form, o.params));
   const Structure& s = *in.structure;
   search::Options& so = in.options;
   so.method = search::parse_method(o.method);
-  so.threads = o.threads;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  so.threads = o.threads_given ? o.threads : std::max(1, cores / std::max(1, ranks_on_node));
   so.rank_tol = o.rank_tol;
   so.validate();
   if (!o.wrenches.empty()) {
@@ -98,7 +100,7 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
                 {"configurations_considered", r.configurations_considered},
                 {"configurations_simulated", r.configurations_simulated}, {"pruned_singular", r.pruned_singular},
                 {"pruned_bound", r.pruned_bound}, {"control_steps", r.control_steps},
-                {"wall_time_s", r.wall_time_s}, {"threads", o.threads},
+                {"wall_time_s", r.wall_time_s}, {"threads", so.threads},
                 {"workers", so.threads + (remote ? remote->threads() : 0)}, {"form", s.form().name},
                 {"task", evaluator->signature()}});
   } else {
@@ -115,7 +117,8 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
 
 void run(const SearchCliOptions& o) {
   SearchInputs in;
-  run_search_world([&] { return set_up(o, in); }, [&](search::RemoteWorkers* remote) { lead(o, in, remote); });
+  run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in); },
+                   [&](search::RemoteWorkers* remote) { lead(o, in, remote); });
 }
 
 }  // namespace
@@ -131,13 +134,16 @@ void register_search(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods)")
       ->capture_default_str();
-  cmd->add_option("--threads", opt->threads, "worker threads (default: all cores); under mpiexec or srun, per rank")
-      ->capture_default_str();
+  auto* threads = cmd->add_option(
+      "--threads", opt->threads, "worker threads of this process (default: the cores, shared among the MPI ranks on this machine)");
   cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
   cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->add_flag("--quiet", opt->quiet, "no progress bar");
-  cmd->callback([opt]() { run(*opt); });
+  cmd->callback([opt, threads]() {
+    opt->threads_given = threads->count() > 0;
+    run(*opt);
+  });
 }
 
 }  // namespace modopt::cli

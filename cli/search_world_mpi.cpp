@@ -26,22 +26,23 @@ void explain_termination(int signal) {
 
 }  // namespace
 
-void run_search_world(const std::function<search::WorkerTask()>& setup,
+void run_search_world(const std::function<search::WorkerTask(int)>& setup,
                       const std::function<void(search::RemoteWorkers*)>& lead) {
   distributed::Session session;
+  const auto set_up_here = [&] { return setup(session.ranks_on_node()); };
   if (session.size() == 1) {
-    setup();
+    set_up_here();
     lead(nullptr);
     return;
   }
   if (session.rank() > 0) {
-    distributed::serve_rank(setup);
+    distributed::serve_rank(set_up_here);
     return;
   }
   search::WorkerTask task;
   std::exception_ptr failure;
   try {
-    task = setup();
+    task = set_up_here();
   } catch (...) {
     failure = std::current_exception();
   }

@@ -70,7 +70,7 @@ std::size_t Coordinator::chunk_size(const search::WorkQueue& queue, const Rank& 
   const double t = std::max(1, rank.threads), cost = queue.mean_item_seconds();
   const double by_time = cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t;
   const double by_tail = std::ceil(static_cast<double>(queue.remaining()) / (2.0 * (queue.local_threads() + threads())));
-  const double by_window = search::kWindowPerThread / 2 * t;
+  const double by_window = search::kWindowPerThread / 4 * t;  // two held leave room for the others
   return static_cast<std::size_t>(std::max(1.0, std::min({by_time, by_tail, by_window})));
 }
 

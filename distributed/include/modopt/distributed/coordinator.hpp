@@ -5,7 +5,8 @@
 // (one running, one queued), and rank 0 answers from the engine's queue with a chunk sized to
 // about kChunkSeconds of that rank's threads at the mean cost measured so far, never more than
 // 1/(2 × all threads) of what remains (guided self-scheduling, so the last chunks are small) nor
-// half of that rank's share of the engine's window. Configurations differ in cost by 100× (failed
+// a quarter of that rank's share of the engine's window (it holds two, and the emitter waits for
+// the oldest position). Configurations differ in cost by 100× (failed
 // runs stop early), which a static split cannot absorb.
 #include "modopt/distributed/session.hpp"
 #include "modopt/search/remote.hpp"

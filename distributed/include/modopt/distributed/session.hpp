@@ -14,10 +14,11 @@ class Session {
   Session& operator=(const Session&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
+  int ranks_on_node() const { return ranks_on_node_; }  // sharing this machine's cores
 
  private:
   bool initialised_ = false;
-  int rank_ = 0, size_ = 1;
+  int rank_ = 0, size_ = 1, ranks_on_node_ = 1;
 };
 
 }  // namespace modopt::distributed

@@ -3,7 +3,7 @@
 # zlib reads and writes the gzipped ground truth (data/ground_truth/).
 find_package(ZLIB REQUIRED)
 add_library(modopt_study STATIC study/suite.cpp study/csv.cpp study/app.cpp study/instances.cpp
-  study/ground_truth.cpp)
+  study/ground_truth.cpp study/child_process.cpp)
 target_include_directories(modopt_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE ZLIB::ZLIB)
 target_compile_definitions(modopt_study PRIVATE
@@ -14,3 +14,10 @@ foreach(study IN LISTS MODOPT_STUDIES)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE modopt_study)
 endforeach()
+
+# bench_scaling measures whole modopt processes, alone or under mpiexec.
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE modopt_study)
+target_compile_definitions(bench_scaling PRIVATE MODOPT_CLI="$<TARGET_FILE:modopt>"
+  MODOPT_MPIEXEC="$<$<BOOL:${MODOPT_MPI}>:${MPIEXEC_EXECUTABLE}>")
+add_dependencies(bench_scaling modopt)

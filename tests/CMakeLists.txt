@@ -113,6 +113,14 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(guided bench_guided bench_guided guided
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
 
+  # bench_scaling runs modopt alone and under mpiexec.
+  if(MODOPT_MPI)
+    add_test(NAME study_scaling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/scaling_study.sh
+             $<TARGET_FILE:bench_scaling> ${CMAKE_CURRENT_BINARY_DIR}/studies)
+    set_tests_properties(study_scaling PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+      RESOURCE_LOCK mpi_ranks)
+  endif()
+
   # The README tables come from the same CSVs.
   add_test(NAME study_tables COMMAND /usr/bin/python3 ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR}/studies)
   set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")

@@ -1,0 +1,212 @@
+// bench_scaling: exhaustive search through the modopt binary, on R MPI ranks × T threads for each
+// layout "RxT" of a suite run: wall time, configurations per second, parallel efficiency against
+// the run's 1x1 layout (end to end, mpiexec's launch included, and of the search alone, as rank 0
+// times it), peak memory, and whether the rows equal those of the run's first layout (wall time
+// aside). A task ending in .csv is a wrench set, anything else a trajectory.
+// A second CSV, OUT_projection.csv, projects exhaustive search to larger n and more cores from
+// the cost per configuration measured here and rank 0's measured cost per row
+// (docs/benchmarks.md states the assumptions).
+#include "study/app.hpp"
+#include "study/child_process.hpp"
+#include "study/csv.hpp"
+#include "study/instances.hpp"
+
+#include "modopt/search/results_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+namespace {
+
+using namespace modopt;
+namespace fs = std::filesystem;
+
+struct Layout {
+  int ranks = 1, threads = 1;
+  int workers() const { return ranks * threads; }
+  std::string text() const { return std::to_string(ranks) + "x" + std::to_string(threads); }
+};
+
+Layout parse_layout(const std::string& text, const std::string& where) {
+  Layout l;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &l.ranks, &x, &l.threads, &rest) != 3 || x != 'x' || l.ranks < 1 ||
+      l.threads < 1)
+    throw std::invalid_argument(where + ": layout '" + text + "' is not RANKSxTHREADS");
+  return l;
+}
+
+// What a projection needs from one measured run.
+struct Measured {
+  int n = 0;
+  double seconds_each = 0;  // wall × workers per configuration, at the layout with fewest workers
+  int workers = 0;
+  double efficiency = NAN;  // the lowest over its layouts with more than one worker
+  double row_bytes = 0;
+};
+
+std::vector<std::string> command(const Layout& l, const std::vector<std::string>& search) {
+  std::vector<std::string> argv;
+  if (l.ranks > 1) {
+    if (std::string(MODOPT_MPIEXEC).empty()) throw std::invalid_argument("this build has no MPI: layout " + l.text());
+    argv = {MODOPT_MPIEXEC, "-n", std::to_string(l.ranks)};
+    if (l.ranks > static_cast<int>(std::thread::hardware_concurrency())) argv.push_back("--oversubscribe");
+  }
+  argv.push_back(MODOPT_CLI);
+  argv.insert(argv.end(), search.begin(), search.end());
+  argv.insert(argv.end(), {"--threads", std::to_string(l.threads)});
+  return argv;
+}
+
+// The rows of a results file as written, without the stamp and wall_time_s (the last column).
+std::vector<std::string> rows_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  bool header = true;
+  for (std::string line; std::getline(in, line);) {
+    if (header) {
+      header = line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0;
+      if (header) continue;
+    }
+    rows.push_back(line.substr(0, line.rfind(',')));
+  }
+  return rows;
+}
+
+double mean_row_bytes(const std::string& path, std::size_t rows) {
+  std::ifstream in(path);
+  std::size_t header = 0;
+  for (std::string line; std::getline(in, line) && (line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0);)
+    header += line.size() + 1;
+  return rows ? static_cast<double>(fs::file_size(path) - header) / rows : 0;
+}
+
+// The emitter's work per row on rank 0, which no thread count shares: format the row and write it
+// to the results file (one write each, so a kill loses nothing). Decoding rows from their
+// messages runs on the coordinator's thread; accounting and the engine's hand-off come on top.
+double rank0_seconds_per_row(const std::string& results, const std::string& scratch, int repeats) {
+  std::vector<search::Row> sample;
+  std::ifstream in(results);
+  for (std::string line; std::getline(in, line) && sample.size() < 1000;)
+    if (!line.empty() && line[0] != '#' && line.rfind("bits,", 0) != 0) sample.push_back(search::parse_row(line));
+  if (sample.empty()) return NAN;
+  search::ResultsWriter writer(scratch, {{{"study", "bench_scaling rank 0 rows"}}}, false, true);
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < repeats; ++i) writer.write(sample[i % sample.size()]);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fs::remove(scratch);
+  return seconds / repeats;
+}
+
+// c(n) = a + b n through the measured runs (a constant from one n), the least-squares line.
+double cost_at(const std::vector<Measured>& m, int n) {
+  double sn = 0, sc = 0, snn = 0, snc = 0;
+  for (const auto& x : m) sn += x.n, sc += x.seconds_each, snn += 1.0 * x.n * x.n, snc += x.n * x.seconds_each;
+  const double k = static_cast<double>(m.size()), det = k * snn - sn * sn;
+  if (std::abs(det) < 1e-9) return sc / k;
+  const double b = (k * snc - sn * sc) / det;
+  return (sc - b * sn) / k + b * n;
+}
+
+void project(const study::StudyContext& ctx, const std::vector<Measured>& measured, double row_cost) {
+  const auto& p = ctx.suite.at("projection");
+  const std::string where = ctx.suite.path + " (projection)";
+  double efficiency = 1;
+  for (const auto& m : measured)
+    if (!std::isnan(m.efficiency)) efficiency = std::min(efficiency, m.efficiency);
+  const double row_bytes = std::max_element(measured.begin(), measured.end(), [](auto& a, auto& b) { return a.n < b.n; })->row_bytes;
+  const std::string out = ctx.out.substr(0, ctx.out.size() - (ctx.out.size() > 4 && ctx.out.substr(ctx.out.size() - 4) == ".csv" ? 4 : 0)) + "_projection.csv";
+  study::CsvWriter csv(out, ctx.suite,
+                       {"n", "cores", "configurations", "seconds_each", "efficiency", "wall_s", "bound_by",
+                        "rank0_rows_per_s", "rank0_seconds_per_row", "rank0_busy", "results_file_gb"});
+  for (int n : study::counts_in(p, "n", where))
+    for (int cores : study::counts_in(p, "cores", where)) {
+      const double configurations = std::ldexp(1.0, n), each = cost_at(measured, n);
+      const double by_workers = configurations * each / (cores * efficiency), by_rank0 = configurations * row_cost;
+      const double wall = std::max(by_workers, by_rank0);
+      csv.row({study::cell(n), study::cell(cores), study::cell(configurations), study::cell(each), study::cell(efficiency),
+               study::cell(wall), by_workers >= by_rank0 ? "workers" : "rank 0", study::cell(configurations / wall),
+               study::cell(row_cost), study::cell(configurations / wall * row_cost),
+               study::cell(configurations * row_bytes / 1e9)});
+    }
+}
+
+void run(const study::StudyContext& ctx) {
+  const auto& suite = ctx.suite;
+  const auto runs = study::runs_of(suite);
+  const int repeats = suite.count("repeats");
+  const auto projected = study::strings_in(suite.at("projection"), "runs", suite.path + " (projection)");
+  long total = 0, done = 0;  // also checks every layout before the CSV is created
+  for (const auto& r : runs)
+    for (const auto& l : study::strings_in(r.entry, "layouts", r.where)) parse_layout(l, r.where), total += r.forms.size() * repeats;
+  const fs::path scratch = ctx.out + ".runs";
+  fs::create_directories(scratch);
+  study::CsvWriter csv(ctx.out, suite,
+                       {"run", "instance", "n", "task", "method", "ranks", "threads", "workers", "repeat",
+                        "configurations", "wall_s", "configurations_per_s", "efficiency", "search_wall_s",
+                        "search_efficiency", "peak_rss_mb", "best_config",
+                        "best_effort_n_s", "rows_match_first"});
+  std::vector<Measured> measured;
+  double row_cost = NAN;
+  for (const auto& r : runs) {
+    const std::string method = study::string_in(r.entry, "method", r.where), task = suite.resolve(r.trajectory);
+    const bool wrenches = task.size() > 4 && task.substr(task.size() - 4) == ".csv";
+    for (const auto& form : r.forms) {
+      const int n = study::structure_from(suite, form).size();
+      Measured m;
+      m.n = n;
+      double reference_wall = NAN, reference_search = NAN;
+      std::vector<std::string> first_rows;
+      for (const auto& layout_text : study::strings_in(r.entry, "layouts", r.where))
+        for (int rep = 0; rep < repeats; ++rep) {
+          const Layout l = parse_layout(layout_text, r.where);
+          const std::string results = (scratch / (r.name + "-" + l.text() + ".csv")).string();
+          const auto child = study::run_child(command(
+              l, {"search", "--form", suite.resolve(form), "--method", method, wrenches ? "--wrenches" : "--trajectory",
+                  task, "--out", results, "--overwrite", "--quiet", "--json"}));
+          if (child.exit_code != 0) throw std::runtime_error(r.name + " " + form + " on " + l.text() + ": modopt exited with " + std::to_string(child.exit_code));
+          const auto summary = nlohmann::json::parse(child.out);
+          const double configurations = std::ldexp(1.0, n);
+          const double search_wall = summary.at("wall_time_s").get<double>();
+          if (l.workers() == 1 && std::isnan(reference_wall)) reference_wall = child.wall_s, reference_search = search_wall;
+          const double efficiency = reference_wall / (child.wall_s * l.workers());
+          const double search_efficiency = reference_search / (search_wall * l.workers());
+          const std::vector<std::string> rows = rows_of(results);
+          if (first_rows.empty()) first_rows = rows;
+          if (std::isnan(row_cost)) row_cost = rank0_seconds_per_row(results, (scratch / "rows.csv").string(), 200000);
+          if (m.workers == 0 || l.workers() < m.workers)
+            m.workers = l.workers(), m.seconds_each = child.wall_s * l.workers() / configurations;
+          if (l.workers() > 1 && !std::isnan(efficiency)) m.efficiency = std::isnan(m.efficiency) ? efficiency : std::min(m.efficiency, efficiency);
+          m.row_bytes = mean_row_bytes(results, rows.size());
+          csv.row({r.name, form, study::cell(n), r.trajectory, method, study::cell(l.ranks), study::cell(l.threads),
+                   study::cell(l.workers()), study::cell(rep), study::cell(configurations), study::cell(child.wall_s),
+                   study::cell(configurations / child.wall_s), std::isnan(efficiency) ? "" : study::cell(efficiency),
+                   study::cell(search_wall), std::isnan(search_efficiency) ? "" : study::cell(search_efficiency),
+                   study::cell(child.peak_rss_mb), summary.value("best_config", std::string()),
+                   summary["best_effort"].is_null() ? "" : study::cell(summary["best_effort"].get<double>()),
+                   rows == first_rows ? "yes" : "no"});
+          ctx.progress(++done, total, r.name + " " + form + " on " + l.text() + ": " + study::cell(child.wall_s) +
+                                          " s, " + study::cell(child.peak_rss_mb) + " MB");
+        }
+      if (std::find(projected.begin(), projected.end(), r.name) != projected.end()) measured.push_back(m);
+    }
+  }
+  fs::remove_all(scratch);
+  if (measured.empty()) throw std::invalid_argument(suite.path + ": no run named in \"projection\" was measured");
+  project(ctx, measured, row_cost);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return study::run_study(argc, argv, "bench_scaling",
+                          "Exhaustive search on MPI ranks x threads: wall time, rate, efficiency, memory; writes long-format CSV.",
+                          run);
+}

@@ -3,8 +3,10 @@
 // the run's 1x1 layout (end to end, mpiexec's launch included, and of the search alone, as rank 0
 // times it), peak memory, and whether the rows equal those of the run's first layout (wall time
 // aside). A task ending in .csv is a wrench set, anything else a trajectory.
-// A second CSV, OUT_projection.csv, projects exhaustive search to larger n and more cores from
-// the cost per configuration measured here and rank 0's measured cost per row
+// OUT_partition.csv: what static splits would have given, from the per-row costs of each run's
+// 1x1 layout: the busiest of W workers against the mean, for contiguous blocks and for rows
+// dealt round robin. OUT_projection.csv projects exhaustive search to larger n and more cores
+// from the cost per configuration measured here and rank 0's measured cost per row
 // (docs/benchmarks.md states the assumptions).
 #include "study/app.hpp"
 #include "study/child_process.hpp"
@@ -65,6 +67,41 @@ std::vector<std::string> command(const Layout& l, const std::vector<std::string>
   return argv;
 }
 
+std::string with_suffix(const std::string& out, const std::string& suffix) {
+  const bool csv = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0;
+  return out.substr(0, out.size() - (csv ? 4 : 0)) + suffix + ".csv";
+}
+
+// The wall_time_s column of a results file.
+std::vector<double> row_seconds(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<double> seconds;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#' && line.rfind("bits,", 0) != 0) seconds.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  return seconds;
+}
+
+// The busiest worker's load over the mean when row j goes to worker owner(j).
+template <typename Owner>
+double imbalance(const std::vector<double>& seconds, int workers, Owner owner) {
+  std::vector<double> load(static_cast<std::size_t>(workers), 0.0);
+  double sum = 0;
+  for (std::size_t j = 0; j < seconds.size(); ++j) load[owner(j)] += seconds[j], sum += seconds[j];
+  return *std::max_element(load.begin(), load.end()) / (sum / workers);
+}
+
+void write_partitions(study::CsvWriter& csv, const std::string& run, const std::string& form, const std::string& results,
+                      const std::vector<int>& worker_counts) {
+  const std::vector<double> seconds = row_seconds(results);
+  const std::size_t m = seconds.size();
+  for (int w : worker_counts) {
+    const std::size_t workers = static_cast<std::size_t>(w);
+    csv.row({run, form, study::cell(w), "contiguous",
+             study::cell(imbalance(seconds, w, [&](std::size_t j) { return j * workers / m; }))});
+    csv.row({run, form, study::cell(w), "interleaved", study::cell(imbalance(seconds, w, [&](std::size_t j) { return j % workers; }))});
+  }
+}
+
 // The rows of a results file as written, without the stamp and wall_time_s (the last column).
 std::vector<std::string> rows_of(const std::string& path) {
   std::ifstream in(path);
@@ -122,8 +159,7 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
   for (const auto& m : measured)
     if (!std::isnan(m.efficiency)) efficiency = std::min(efficiency, m.efficiency);
   const double row_bytes = std::max_element(measured.begin(), measured.end(), [](auto& a, auto& b) { return a.n < b.n; })->row_bytes;
-  const std::string out = ctx.out.substr(0, ctx.out.size() - (ctx.out.size() > 4 && ctx.out.substr(ctx.out.size() - 4) == ".csv" ? 4 : 0)) + "_projection.csv";
-  study::CsvWriter csv(out, ctx.suite,
+  study::CsvWriter csv(with_suffix(ctx.out, "_projection"), ctx.suite,
                        {"n", "cores", "configurations", "seconds_each", "efficiency", "wall_s", "bound_by",
                         "rank0_rows_per_s", "rank0_seconds_per_row", "rank0_busy", "results_file_gb"});
   for (int n : study::counts_in(p, "n", where))
@@ -153,6 +189,9 @@ void run(const study::StudyContext& ctx) {
                         "configurations", "wall_s", "configurations_per_s", "efficiency", "search_wall_s",
                         "search_efficiency", "peak_rss_mb", "best_config",
                         "best_effort_n_s", "rows_match_first"});
+  study::CsvWriter partitions(with_suffix(ctx.out, "_partition"), suite,
+                              {"run", "instance", "workers", "partition", "max_over_mean"});
+  const std::vector<int> partition_workers = study::counts_in(suite.params, "partition_workers", suite.path);
   std::vector<Measured> measured;
   double row_cost = NAN;
   for (const auto& r : runs) {
@@ -175,7 +214,10 @@ void run(const study::StudyContext& ctx) {
           const auto summary = nlohmann::json::parse(child.out);
           const double configurations = std::ldexp(1.0, n);
           const double search_wall = summary.at("wall_time_s").get<double>();
-          if (l.workers() == 1 && std::isnan(reference_wall)) reference_wall = child.wall_s, reference_search = search_wall;
+          if (l.workers() == 1 && std::isnan(reference_wall)) {
+            reference_wall = child.wall_s, reference_search = search_wall;
+            write_partitions(partitions, r.name, form, results, partition_workers);
+          }
           const double efficiency = reference_wall / (child.wall_s * l.workers());
           const double search_efficiency = reference_search / (search_wall * l.workers());
           const std::vector<std::string> rows = rows_of(results);

@@ -46,6 +46,24 @@ modopt_test(test_search)
 target_link_libraries(test_search PRIVATE modopt::search)
 add_dependencies(test_search modopt)
 
+# Exhaustive search reproduces results files of data/ground_truth/, which the engine wrote before
+# it streamed (one process, 2 threads; the script lives with the MPI tests, which use it too).
+set(stored ${PROJECT_SOURCE_DIR}/data/ground_truth)
+foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/poly-8-s1:random/poly-8-s1.txt
+              lissajous/poly-9-s5:random/poly-9-s5.txt lateral-and-yaw/fig9-2:fig9-2.json)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 file)
+  list(GET parts 1 form)
+  set(task)
+  if(file MATCHES "^lateral-and-yaw/")
+    set(task --wrenches ${PROJECT_SOURCE_DIR}/data/wrenches/lateral-and-yaw.csv)
+  endif()
+  string(REPLACE "/" "_" name ${file})
+  add_test(NAME search_ground_truth_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ground_truth.sh $<TARGET_FILE:modopt> none 1 ${stored}/${file}.csv.gz
+            ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
+endforeach()
+
 # Distributed search (MPI): ranks against one process and against the stored ground truth, a
 # killed job resumed on another rank count, setup errors, and the link order that keeps MUMPS'
 # do-nothing MPI_Init out of the way. Short runs (n ≤ 11, lissajous:1–2 or the wrench set).

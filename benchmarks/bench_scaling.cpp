@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -48,9 +49,9 @@ Layout parse_layout(const std::string& text, const std::string& where) {
 // What a projection needs from one measured run.
 struct Measured {
   int n = 0;
-  double seconds_each = 0;  // wall × workers per configuration, at the layout with fewest workers
+  double seconds_each = 0;  // wall × workers per configuration, at the layout with fewest workers (least of repeats)
   int workers = 0;
-  double efficiency = NAN;  // the lowest over its layouts with more than one worker
+  double efficiency = NAN;  // over repeats the median, over layouts of more than one worker the lowest
   double row_bytes = 0;
 };
 
@@ -102,19 +103,29 @@ void write_partitions(study::CsvWriter& csv, const std::string& run, const std::
   }
 }
 
-// The rows of a results file as written, without the stamp and wall_time_s (the last column).
-std::vector<std::string> rows_of(const std::string& path) {
+// The rows of a results file as written, without the stamp and wall_time_s (the last column), as
+// a count and an FNV-1a digest: the study holds no rows, because a child's peak memory
+// (ru_maxrss) counts the pages it shared with the study when it was forked.
+struct RowsDigest {
+  std::size_t rows = 0;
+  std::uint64_t hash = 14695981039346656037ULL;
+  bool operator==(const RowsDigest& o) const { return rows == o.rows && hash == o.hash; }
+};
+
+RowsDigest digest_rows(const std::string& path) {
   std::ifstream in(path);
-  std::vector<std::string> rows;
+  RowsDigest d;
   bool header = true;
   for (std::string line; std::getline(in, line);) {
     if (header) {
       header = line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0;
       if (header) continue;
     }
-    rows.push_back(line.substr(0, line.rfind(',')));
+    for (char c : line.substr(0, line.rfind(','))) d.hash = (d.hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    d.hash = (d.hash ^ '\n') * 1099511628211ULL;
+    ++d.rows;
   }
-  return rows;
+  return d;
 }
 
 double mean_row_bytes(const std::string& path, std::size_t rows) {
@@ -177,11 +188,17 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto runs = study::runs_of(suite);
-  const int repeats = suite.count("repeats");
+  // A run may repeat itself more or less often than the suite says ("repeats" in the run).
+  const int suite_repeats = suite.count("repeats");
+  auto repeats_of = [&](const study::Run& r) {
+    return r.entry.contains("repeats") ? study::counts_in({{"repeats", {r.entry["repeats"]}}}, "repeats", r.where)[0]
+                                       : suite_repeats;
+  };
   const auto projected = study::strings_in(suite.at("projection"), "runs", suite.path + " (projection)");
   long total = 0, done = 0;  // also checks every layout before the CSV is created
   for (const auto& r : runs)
-    for (const auto& l : study::strings_in(r.entry, "layouts", r.where)) parse_layout(l, r.where), total += r.forms.size() * repeats;
+    for (const auto& l : study::strings_in(r.entry, "layouts", r.where))
+      parse_layout(l, r.where), total += static_cast<long>(r.forms.size()) * repeats_of(r);
   const fs::path scratch = ctx.out + ".runs";
   fs::create_directories(scratch);
   study::CsvWriter csv(ctx.out, suite,
@@ -201,42 +218,51 @@ void run(const study::StudyContext& ctx) {
       const int n = study::structure_from(suite, form).size();
       Measured m;
       m.n = n;
-      double reference_wall = NAN, reference_search = NAN;
-      std::vector<std::string> first_rows;
-      for (const auto& layout_text : study::strings_in(r.entry, "layouts", r.where))
-        for (int rep = 0; rep < repeats; ++rep) {
-          const Layout l = parse_layout(layout_text, r.where);
+      const auto layouts = study::strings_in(r.entry, "layouts", r.where);
+      std::vector<std::vector<double>> efficiencies(layouts.size());
+      RowsDigest first;
+      // Repeats outside, layouts inside: a drift of the machine's other load touches every layout.
+      for (int rep = 0; rep < repeats_of(r); ++rep) {
+        double reference_wall = NAN, reference_search = NAN;
+        for (std::size_t li = 0; li < layouts.size(); ++li) {
+          const Layout l = parse_layout(layouts[li], r.where);
           const std::string results = (scratch / (r.name + "-" + l.text() + ".csv")).string();
           const auto child = study::run_child(command(
               l, {"search", "--form", suite.resolve(form), "--method", method, wrenches ? "--wrenches" : "--trajectory",
                   task, "--out", results, "--overwrite", "--quiet", "--json"}));
-          if (child.exit_code != 0) throw std::runtime_error(r.name + " " + form + " on " + l.text() + ": modopt exited with " + std::to_string(child.exit_code));
+          if (child.exit_code != 0)
+            throw std::runtime_error(r.name + " " + form + " on " + l.text() + ": modopt exited with " +
+                                     std::to_string(child.exit_code));
           const auto summary = nlohmann::json::parse(child.out);
           const double configurations = std::ldexp(1.0, n);
           const double search_wall = summary.at("wall_time_s").get<double>();
           if (l.workers() == 1 && std::isnan(reference_wall)) {
             reference_wall = child.wall_s, reference_search = search_wall;
-            write_partitions(partitions, r.name, form, results, partition_workers);
+            if (rep == 0) write_partitions(partitions, r.name, form, results, partition_workers);
           }
           const double efficiency = reference_wall / (child.wall_s * l.workers());
           const double search_efficiency = reference_search / (search_wall * l.workers());
-          const std::vector<std::string> rows = rows_of(results);
-          if (first_rows.empty()) first_rows = rows;
+          const RowsDigest rows = digest_rows(results);
+          if (first.rows == 0) first = rows;
           if (std::isnan(row_cost)) row_cost = rank0_seconds_per_row(results, (scratch / "rows.csv").string(), 200000);
-          if (m.workers == 0 || l.workers() < m.workers)
-            m.workers = l.workers(), m.seconds_each = child.wall_s * l.workers() / configurations;
-          if (l.workers() > 1 && !std::isnan(efficiency)) m.efficiency = std::isnan(m.efficiency) ? efficiency : std::min(m.efficiency, efficiency);
-          m.row_bytes = mean_row_bytes(results, rows.size());
+          const double each = child.wall_s * l.workers() / configurations;
+          if (m.workers == 0 || l.workers() < m.workers || (l.workers() == m.workers && each < m.seconds_each))
+            m.workers = l.workers(), m.seconds_each = each;
+          if (l.workers() > 1 && !std::isnan(efficiency)) efficiencies[li].push_back(efficiency);
+          m.row_bytes = mean_row_bytes(results, rows.rows);
           csv.row({r.name, form, study::cell(n), r.trajectory, method, study::cell(l.ranks), study::cell(l.threads),
                    study::cell(l.workers()), study::cell(rep), study::cell(configurations), study::cell(child.wall_s),
                    study::cell(configurations / child.wall_s), std::isnan(efficiency) ? "" : study::cell(efficiency),
                    study::cell(search_wall), std::isnan(search_efficiency) ? "" : study::cell(search_efficiency),
                    study::cell(child.peak_rss_mb), summary.value("best_config", std::string()),
                    summary["best_effort"].is_null() ? "" : study::cell(summary["best_effort"].get<double>()),
-                   rows == first_rows ? "yes" : "no"});
+                   rows == first ? "yes" : "no"});
           ctx.progress(++done, total, r.name + " " + form + " on " + l.text() + ": " + study::cell(child.wall_s) +
                                           " s, " + study::cell(child.peak_rss_mb) + " MB");
         }
+      }
+      for (const auto& e : efficiencies)  // the layout whose median efficiency is lowest
+        if (!e.empty()) m.efficiency = std::isnan(m.efficiency) ? study::quantile(e, 0.5) : std::min(m.efficiency, study::quantile(e, 0.5));
       if (std::find(projected.begin(), projected.end(), r.name) != projected.end()) measured.push_back(m);
     }
   }

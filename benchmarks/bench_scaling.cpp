@@ -49,9 +49,10 @@ Layout parse_layout(const std::string& text, const std::string& where) {
 // What a projection needs from one measured run.
 struct Measured {
   int n = 0;
-  double seconds_each = 0;  // wall × workers per configuration, at the layout with fewest workers (least of repeats)
-  int workers = 0;
-  double efficiency = NAN;  // over repeats the median, over layouts of more than one worker the lowest
+  double seconds_each = 0;  // wall × workers per configuration, at the layout with fewest workers
+  double efficiency = NAN;  // the lowest over layouts of more than one worker
+  // Both from each layout's least wall over the repeats: on a shared machine the least
+  // disturbed run is the best estimate, and one disturbed 1x1 would make efficiencies exceed 1.
   double row_bytes = 0;
 };
 
@@ -219,7 +220,7 @@ void run(const study::StudyContext& ctx) {
       Measured m;
       m.n = n;
       const auto layouts = study::strings_in(r.entry, "layouts", r.where);
-      std::vector<std::vector<double>> efficiencies(layouts.size());
+      std::vector<double> least_wall(layouts.size(), INFINITY);
       RowsDigest first;
       // Repeats outside, layouts inside: a drift of the machine's other load touches every layout.
       for (int rep = 0; rep < repeats_of(r); ++rep) {
@@ -245,10 +246,7 @@ void run(const study::StudyContext& ctx) {
           const RowsDigest rows = digest_rows(results);
           if (first.rows == 0) first = rows;
           if (std::isnan(row_cost)) row_cost = rank0_seconds_per_row(results, (scratch / "rows.csv").string(), 200000);
-          const double each = child.wall_s * l.workers() / configurations;
-          if (m.workers == 0 || l.workers() < m.workers || (l.workers() == m.workers && each < m.seconds_each))
-            m.workers = l.workers(), m.seconds_each = each;
-          if (l.workers() > 1 && !std::isnan(efficiency)) efficiencies[li].push_back(efficiency);
+          least_wall[li] = std::min(least_wall[li], child.wall_s);
           m.row_bytes = mean_row_bytes(results, rows.rows);
           csv.row({r.name, form, study::cell(n), r.trajectory, method, study::cell(l.ranks), study::cell(l.threads),
                    study::cell(l.workers()), study::cell(rep), study::cell(configurations), study::cell(child.wall_s),
@@ -261,8 +259,17 @@ void run(const study::StudyContext& ctx) {
                                           " s, " + study::cell(child.peak_rss_mb) + " MB");
         }
       }
-      for (const auto& e : efficiencies)  // the layout whose median efficiency is lowest
-        if (!e.empty()) m.efficiency = std::isnan(m.efficiency) ? study::quantile(e, 0.5) : std::min(m.efficiency, study::quantile(e, 0.5));
+      std::size_t fewest = 0;
+      for (std::size_t li = 0; li < layouts.size(); ++li)
+        if (parse_layout(layouts[li], r.where).workers() < parse_layout(layouts[fewest], r.where).workers()) fewest = li;
+      const int fewest_workers = parse_layout(layouts[fewest], r.where).workers();
+      m.seconds_each = least_wall[fewest] * fewest_workers / std::ldexp(1.0, n);
+      for (std::size_t li = 0; li < layouts.size(); ++li) {
+        const int workers = parse_layout(layouts[li], r.where).workers();
+        if (fewest_workers != 1 || workers == 1) continue;
+        const double e = least_wall[fewest] / (workers * least_wall[li]);
+        m.efficiency = std::isnan(m.efficiency) ? e : std::min(m.efficiency, e);
+      }
       if (std::find(projected.begin(), projected.end(), r.name) != projected.end()) measured.push_back(m);
     }
   }

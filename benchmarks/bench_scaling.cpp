@@ -154,14 +154,18 @@ double rank0_seconds_per_row(const std::string& results, const std::string& scra
   return seconds / repeats;
 }
 
-// c(n) = a + b n through the measured runs (a constant from one n), the least-squares line.
+// c(n) = a + b n through the measured runs (a constant from one n), the least-squares line, never
+// below the cheapest measured cost (a falling line would reach zero).
 double cost_at(const std::vector<Measured>& m, int n) {
-  double sn = 0, sc = 0, snn = 0, snc = 0;
-  for (const auto& x : m) sn += x.n, sc += x.seconds_each, snn += 1.0 * x.n * x.n, snc += x.n * x.seconds_each;
+  double sn = 0, sc = 0, snn = 0, snc = 0, cheapest = INFINITY;
+  for (const auto& x : m) {
+    sn += x.n, sc += x.seconds_each, snn += 1.0 * x.n * x.n, snc += x.n * x.seconds_each;
+    cheapest = std::min(cheapest, x.seconds_each);
+  }
   const double k = static_cast<double>(m.size()), det = k * snn - sn * sn;
   if (std::abs(det) < 1e-9) return sc / k;
   const double b = (k * snc - sn * sc) / det;
-  return (sc - b * sn) / k + b * n;
+  return std::max(cheapest, (sc - b * sn) / k + b * n);
 }
 
 void project(const study::StudyContext& ctx, const std::vector<Measured>& measured, double row_cost) {
@@ -197,9 +201,14 @@ void run(const study::StudyContext& ctx) {
   };
   const auto projected = study::strings_in(suite.at("projection"), "runs", suite.path + " (projection)");
   long total = 0, done = 0;  // also checks every layout before the CSV is created
-  for (const auto& r : runs)
-    for (const auto& l : study::strings_in(r.entry, "layouts", r.where))
-      parse_layout(l, r.where), total += static_cast<long>(r.forms.size()) * repeats_of(r);
+  for (const auto& r : runs) {
+    const auto layouts = study::strings_in(r.entry, "layouts", r.where);
+    for (std::size_t li = 0; li < layouts.size(); ++li) {
+      if (parse_layout(layouts[li], r.where).workers() == 1 && li > 0)
+        throw std::invalid_argument(r.where + ": a one-worker layout is the efficiency reference and must come first");
+      total += static_cast<long>(r.forms.size()) * repeats_of(r);
+    }
+  }
   const fs::path scratch = ctx.out + ".runs";
   fs::create_directories(scratch);
   study::CsvWriter csv(ctx.out, suite,

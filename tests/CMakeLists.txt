@@ -98,7 +98,7 @@ if(MODOPT_MPI)
   # Root may run Open MPI only when asked; the tests take both cores, so one at a time.
   set_tests_properties(mpi_identity_2_ranks mpi_identity_3_ranks mpi_ground_truth_3_ranks mpi_kill_and_resume
     mpi_setup_errors PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    RESOURCE_LOCK mpi_ranks)
+    RESOURCE_LOCK mpi_ranks TIMEOUT 300)  # a protocol deadlock fails instead of hanging ctest
 endif()
 
 # The installed package works for another CMake project (not under sanitizers: the consumer

@@ -88,7 +88,7 @@ BOOST_AUTO_TEST_CASE(coordinates_are_integers_within_the_limit) {
         test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }), "not an integer"), c);
   BOOST_TEST((json_form(R"({"cells":[[1000000,-1000000]]})").cells[0] == Cell{kMaxCoordinate, -kMaxCoordinate}));
   // Forms built in code and pictures are held to the same limit.
-  Form far{"far", {{INT_MIN, 0}}};
+  Form far{"far", {{INT_MIN, 0}}, std::nullopt};
   BOOST_TEST(test::contains(error_of([&] { validate_form(far); }), "within ±1000000"));
   const std::string wide = std::string(kMaxCoordinate + 1, '.') + "#\n";
   BOOST_TEST(test::contains(error_of([&] { form_from_picture(wide, "p.txt"); }), "p.txt: line 1"));

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace modopt;
 
@@ -162,6 +163,130 @@ BOOST_AUTO_TEST_CASE(exhaustive_search_streams_through_a_bounded_window) {
   BOOST_CHECK_THROW(search::run_search(big, *ev, o), std::runtime_error);
   BOOST_REQUIRE(rows.size() == 5u);
   for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 30)));
+}
+
+namespace {
+// RemoteWorkers in this process: takes chunks of up to 7 items, evaluates them with the chunk's
+// bound on its own thread, and delivers each chunk in reverse order (as rows from several ranks
+// arrive). Items from `fail_at` on fail instead, as a rank reports an evaluator's exception.
+class FailingFrom final : public search::Evaluator {
+ public:
+  FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at) : inner_(std::move(inner)), fail_at_(fail_at) {}
+  std::unique_ptr<search::Evaluator> clone() const override {
+    return std::make_unique<FailingFrom>(inner_->clone(), fail_at_);
+  }
+  std::string signature() const override { return inner_->signature(); }
+  search::Evaluation evaluate(const Config& k, double bound) override {
+    if (config_index(k) >= fail_at_) throw std::runtime_error("local item failed");
+    return inner_->evaluate(k, bound);
+  }
+  double surrogate(const Config& k) override { return inner_->surrogate(k); }
+
+ private:
+  std::unique_ptr<search::Evaluator> inner_;
+  std::uint64_t fail_at_;
+};
+
+class ReversingRemote final : public search::RemoteWorkers {
+ public:
+  ReversingRemote(const Structure& s, const search::Evaluator& proto, std::uint64_t fail_at)
+      : s_(s), ev_(proto.clone()), fail_at_(fail_at) {}
+  int threads() const override { return 1; }
+  void serve(search::WorkQueue& queue) override {
+    while (!queue.stopping() && queue.remaining() > 0) {
+      search::WorkQueue::Chunk chunk = queue.take(7);
+      if (chunk.items.empty()) {
+        std::this_thread::sleep_for(std::chrono::microseconds(50));  // the window is full
+        continue;
+      }
+      const double bound = std::min(chunk.bound, queue.incumbent());
+      for (auto it = chunk.items.rbegin(); it != chunk.items.rend(); ++it) {
+        if (it->position >= fail_at_) {
+          queue.fail(it->position, std::make_exception_ptr(std::runtime_error("remote item failed")));
+          continue;
+        }
+        search::Evaluation e;
+        search::Row row = search::evaluate_row(s_, *ev_, it->config, queue.skip_singular(),
+                                               queue.bounded() ? bound : INFINITY, kDefaultRankTol, e);
+        queue.deliver(it->position, std::move(row), std::move(e));
+      }
+    }
+  }
+
+ private:
+  const Structure& s_;
+  std::unique_ptr<search::Evaluator> ev_;
+  std::uint64_t fail_at_;
+};
+}  // namespace
+
+// Remote workers that deliver out of order give the rows of one-by-one evaluation, the bounded
+// method included; a remote failure ends the search after exactly the rows before it.
+BOOST_AUTO_TEST_CASE(remote_workers_out_of_order_and_failing) {
+  const Structure s(load_form("rect:2x4"), kParams);
+  const auto traj = load_trajectory("lissajous:1");
+  const auto ev = search::make_simulate_evaluator(s, *traj, simulation::Options{});
+  for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound}) {
+    const std::vector<search::Row> expected = sequential_rows(s, *ev, m);
+    ReversingRemote remote(s, *ev, UINT64_MAX);
+    search::Options o;
+    o.method = m;
+    o.threads = 1;
+    o.remote = &remote;
+    std::vector<search::Row> rows;
+    o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+    search::run_search(s, *ev, o);
+    BOOST_REQUIRE(rows.size() == expected.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) differ += canonical(rows[i]) != canonical(expected[i]);
+    BOOST_TEST(differ == 0u, to_string(m));
+  }
+  // Items from 100 on fail wherever they run (the remote workers take most, 7 at a time).
+  const std::uint64_t fail_at = 100;
+  ReversingRemote failing(s, *ev, fail_at);
+  const FailingFrom local(ev->clone(), fail_at);
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  o.threads = 1;
+  o.remote = &failing;
+  std::vector<search::Row> rows;
+  o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+  try {
+    search::run_search(s, local, o);
+    BOOST_ERROR("a failure was not reported");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(test::contains(e.what(), "item failed"), e.what());
+  }
+  BOOST_TEST(rows.size() == fail_at);
+  for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 8)));
+}
+
+// A resumed exhaustive-bound search starts from the resumed rows' best effort as its bound, so
+// it appends exactly the rows of the uninterrupted search (stopped-at-bound where those were).
+BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
+  const Structure s(load_form("rect:2x4"), kParams);
+  const auto traj = load_trajectory("lissajous:1");
+  const auto ev = search::make_simulate_evaluator(s, *traj, simulation::Options{});
+  search::Options o;
+  o.method = search::Method::exhaustive_bound;
+  o.threads = 2;
+  std::vector<search::Row> full;
+  o.on_row = [&](const search::Row& r) { full.push_back(r); };
+  const search::Result whole = search::run_search(s, *ev, o);
+  const std::size_t kept = 100;
+  BOOST_REQUIRE(full.size() == 256u);
+  const long stopped = std::count_if(full.begin() + kept, full.end(),
+                                     [](const search::Row& r) { return r.outcome == Outcome::stopped_at_bound; });
+  BOOST_TEST(stopped > 0);  // the bound matters after the resumed rows
+  search::Options again = o;
+  again.resume_rows.assign(full.begin(), full.begin() + kept);
+  std::vector<search::Row> appended;
+  again.on_row = [&](const search::Row& r) { appended.push_back(r); };
+  const search::Result resumed = search::run_search(s, *ev, again);
+  BOOST_REQUIRE(appended.size() + kept == full.size());
+  for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(canonical(appended[i]) == canonical(full[kept + i]));
+  BOOST_TEST(resumed.best_config == whole.best_config);
+  BOOST_TEST(resumed.best_effort == whole.best_effort);
 }
 
 BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit) {

@@ -1,6 +1,8 @@
 #include "polling.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <string>
 #include <stdexcept>
 
 namespace modopt::distributed {
@@ -38,11 +40,14 @@ bool poll(Incoming& message, int source) {
 }
 
 void Outbox::send(int destination, int tag, std::string bytes) {
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: a message of " + std::to_string(bytes.size()) + " bytes is over the 2 GiB limit");
   Pending& p = pending_.emplace_back();
   p.bytes = std::move(bytes);
-  check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD,
-                  &p.request),
-        "MPI_Isend");
+  const int rc = MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, tag,
+                           MPI_COMM_WORLD, &p.request);
+  if (rc != MPI_SUCCESS) pending_.pop_back();  // no request to test later
+  check(rc, "MPI_Isend");
 }
 
 void Outbox::flush() {

@@ -46,6 +46,13 @@ class Unpacker {
     at_ += n;
     return s;
   }
+  // An item count, refused when the bytes left cannot hold that many items of at least
+  // `min_item_bytes` each (so a corrupt count is a message error, not an allocation of 2^64).
+  std::uint64_t count(std::size_t min_item_bytes) {
+    const std::uint64_t n = u64();
+    if (n > (bytes_.size() - at_) / min_item_bytes) throw std::runtime_error("malformed message: count too large");
+    return n;
+  }
   void raw(void* p, std::size_t n) {
     need(n);
     std::memcpy(p, bytes_.data() + at_, n);
@@ -94,7 +101,7 @@ Grant decode_grant(const std::string& bytes) {
   m.bounded = in.u64() != 0;
   m.bound = in.f64();
   m.incumbent = in.f64();
-  m.items.resize(in.u64());
+  m.items.resize(in.count(2 * sizeof(std::uint64_t)));  // a position and a text length each
   for (auto& item : m.items) {
     item.position = in.u64();
     const std::string bits = in.text();
@@ -121,7 +128,7 @@ Rows decode_rows(const std::string& bytes) {
   Rows m;
   m.batch = in.u64();
   m.with_curves = in.u64() != 0;
-  m.items.resize(in.u64());
+  m.items.resize(in.count(2 * sizeof(std::uint64_t)));
   for (auto& item : m.items) {
     item.position = in.u64();
     try {
@@ -131,8 +138,7 @@ Rows decode_rows(const std::string& bytes) {
     }
     if (!m.with_curves) continue;
     item.eval.step = in.f64();
-    const std::uint64_t n = in.u64();
-    if (n > bytes.size() / sizeof(double)) throw std::runtime_error("malformed message: curve too long");
+    const std::uint64_t n = in.count(sizeof(double));
     item.eval.curve.resize(n);
     in.raw(item.eval.curve.data(), n * sizeof(double));
   }

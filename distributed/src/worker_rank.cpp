@@ -115,22 +115,29 @@ class WorkerRank {
       });
       if (stop_) return;
       const std::size_t i = chunk->next++;
+      if (i > chunk->failed) {  // after the chunk's first failure: its row would not be sent
+        if (++chunk->finished == chunk->grant.items.size()) done_cv_.notify_all();
+        continue;
+      }
       const search::WorkQueue::Item& item = chunk->grant.items[i];
       const double bound = chunk->grant.bounded ? bound_for(*chunk, item.position) : kInf;
       lock.unlock();
       search::Row row;
       search::Evaluation eval;
+      bool failed = false;
       std::string error;
       try {
         row = search::evaluate_row(*task_.structure, ev, item.config, chunk->grant.skip_singular, bound, task_.rank_tol,
                                    eval);
       } catch (const std::exception& e) {
-        error = e.what();
+        failed = true;
+        error = *e.what() ? e.what() : "an exception without a message";
       } catch (...) {
+        failed = true;
         error = "an unknown failure";
       }
       lock.lock();
-      if (!error.empty() && i < chunk->failed) chunk->failed = i, chunk->error = error;
+      if (failed && i < chunk->failed) chunk->failed = i, chunk->error = error;
       chunk->rows[i] = std::move(row);
       if (chunk->grant.bounded) chunk->evals[i] = std::move(eval);  // only bounded rows need their curve
       if (++chunk->finished == chunk->grant.items.size()) done_cv_.notify_all();

@@ -49,7 +49,9 @@ std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singula
   std::vector<Row> rows;
   rows.reserve(batch.size());
   run_batch(s_, o_.rank_tol, evaluators_, o_.remote, spec, [&](std::uint64_t, const Row& row, bool fresh) {
-    account(row, counted_.insert(row.bits).second, false);
+    // A row known before it was fresh here came from the results file.
+    const bool distinct = counted_.insert(row.bits).second;
+    account(row, distinct, distinct && !fresh);
     if (fresh) {
       known_.emplace(row.bits, row);
       if (o_.on_row) o_.on_row(row);

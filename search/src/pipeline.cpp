@@ -68,9 +68,7 @@ class Pipeline final : public WorkQueue {
   }
   void fail(std::uint64_t position, std::exception_ptr error) override {
     std::lock_guard<std::mutex> lock(mu_);
-    if (position < failed_at_) failed_at_ = position, failure_ = error;
-    ready_cv_.notify_all();
-    room_cv_.notify_all();
+    fail_locked(position, error);
   }
 
   // A local thread: one item at a time, with the best bound known when it is taken.
@@ -116,8 +114,9 @@ class Pipeline final : public WorkQueue {
       {
         std::unique_lock<std::mutex> lock(mu_);
         Slot& slot = slot_of(position);
-        ready_cv_.wait(lock, [&] { return slot.ready || position >= failed_at_; });
-        if (!slot.ready) std::rethrow_exception(failure_);
+        // The failure first: rows at or after the failing position are not emitted, even if ready.
+        ready_cv_.wait(lock, [&] { return position >= failed_at_ || slot.ready; });
+        if (position >= failed_at_) std::rethrow_exception(failure_);
         row = std::move(slot.row), eval = std::move(slot.eval), fresh = slot.fresh;
         slot = Slot{};
       }
@@ -148,27 +147,41 @@ class Pipeline final : public WorkQueue {
   Slot& slot_of(std::uint64_t position) { return slots_[position % window_]; }
   std::uint64_t limit() const { return std::min(spec_.end, failed_at_); }
 
+  void fail_locked(std::uint64_t position, std::exception_ptr error) {
+    if (position < failed_at_) failed_at_ = position, failure_ = error;
+    ready_cv_.notify_all();
+    room_cv_.notify_all();
+  }
+
   Chunk take_locked(std::size_t max) {
     Chunk chunk;
     while (!stop_ && chunk.items.size() < max && next_ < limit() && next_ < emitted_ + window_) {
       const std::uint64_t position = next_++;
-      if (const Row* row = spec_.known ? spec_.known(position) : nullptr) {
-        Slot& slot = slot_of(position);
-        slot.row = *row;
-        slot.ready = true;
-        ready_cv_.notify_all();
-        continue;
+      try {
+        if (const Row* row = spec_.known ? spec_.known(position) : nullptr) {
+          Slot& slot = slot_of(position);
+          slot.row = *row;
+          slot.ready = true;
+          ready_cv_.notify_all();
+          continue;
+        }
+        chunk.items.push_back({position, spec_.config(position)});
+      } catch (...) {  // the item at `position` could not be made: it is the failing one
+        fail_locked(position, std::current_exception());
+        break;
       }
-      chunk.items.push_back({position, spec_.config(position)});
     }
     chunk.bound = spec_.bounded && !chunk.items.empty() ? bound_before(chunk.items.front().position) : kInf;
     return chunk;
   }
 
   // Any complete effort before `position` is ≥ B_position, so the least one known is a valid bound.
+  // At most kBoundScan slots are looked at, so the time under the lock does not grow with the
+  // window (64 per thread of every rank).
   double bound_before(std::uint64_t position) {
+    constexpr std::uint64_t kBoundScan = 256;
     double bound = bj_;
-    for (std::uint64_t q = emitted_; q < position; ++q) {
+    for (std::uint64_t q = position > emitted_ + kBoundScan ? position - kBoundScan : emitted_; q < position; ++q) {
       const Slot& slot = slot_of(q);
       if (slot.ready && slot.row.completed()) bound = std::min(bound, slot.row.effort_n_s);
     }

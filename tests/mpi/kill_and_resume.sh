@@ -11,8 +11,11 @@ search=(search --form "$data/forms/random/poly-11-s9.txt" --method exhaustive --
 
 "$modopt" "${search[@]}" --out one.csv > one.json
 
-data_rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 8)) || echo 0; }
-wait_for_rows() { for _ in $(seq 600); do [ "$(data_rows "$1")" -ge "$2" ] && return; sleep 0.05; done; }
+data_rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - header_lines)) || echo 0; }
+wait_for_rows() {
+  for _ in $(seq 600); do [ "$(data_rows "$1")" -ge "$2" ] && return; sleep 0.05; done
+  echo "FAIL: $1 did not reach $2 rows in 30 s"; exit 1
+}
 
 # 1. Kill rank 1 of 3 once the file holds 300 rows.
 "$mpiexec" --oversubscribe -n 3 "$modopt" "${search[@]}" --out ranks.csv > /dev/null 2> ranks.err &
@@ -28,7 +31,9 @@ grep -q "exited on signal 9" ranks.err || { echo "FAIL: mpiexec did not say a ra
 grep -q -- "--resume" ranks.err || { echo "FAIL: rank 0 did not say how to continue"; cat ranks.err; exit 1; }
 kept=$(data_rows ranks.csv)
 [ "$kept" -lt 2048 ] || { echo "FAIL: the search completed before the kill"; exit 1; }
-diff <(rows_of ranks.csv | sed '$d') <(rows_of one.csv | head -n $((kept + 7))) > /dev/null \
+# Complete lines only (wc -l counts them): a row cut short by the kill would be dropped on resume.
+diff <(head -n $((kept + header_lines)) ranks.csv | rows_of /dev/stdin) \
+     <(head -n $((kept + header_lines)) one.csv | rows_of /dev/stdin) > /dev/null \
   || { echo "FAIL: the rows written before the kill are not the uninterrupted search's"; exit 1; }
 echo "ok: rank 1 killed after $kept rows; mpiexec ended the job"
 "$mpiexec" --oversubscribe -n 2 "$modopt" "${search[@]}" --out ranks.csv --resume > ranks.json

@@ -22,5 +22,5 @@ expect "a rank with a missing wrench file" 2 "rank 1 could not set up the search
   -n 1 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$work/missing.csv"
 expect "a rank with another rank tolerance" 2 "rank 2 set up a different search: its method differs" -- \
   -n 2 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$wrenches" --rank-tol 1e-8
-expect "rank 0 with a bad form" 2 "modopt: error:" -- \
+expect "rank 0 with a bad form" 2 "sizes must be at least 1" -- \
   -n 1 "$modopt" search --form rect:0x3 --wrenches "$wrenches" --out never.csv : -n 1 "$modopt" "${search[@]}" "$wrenches"

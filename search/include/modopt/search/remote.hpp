@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ class WorkQueue {
   };
   struct Chunk {
     std::vector<Item> items;  // increasing positions
-    double bound = 0;         // a complete effort before the first item (+inf if none): valid for all
+    double bound = std::numeric_limits<double>::infinity();  // a complete effort before the first item: valid for all
   };
   virtual ~WorkQueue() = default;
   virtual bool skip_singular() const = 0;

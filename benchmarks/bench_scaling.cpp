@@ -74,12 +74,17 @@ std::string with_suffix(const std::string& out, const std::string& suffix) {
   return out.substr(0, out.size() - (csv ? 4 : 0)) + suffix + ".csv";
 }
 
+// A results file's stamp, blank and column-header lines, which carry no row.
+bool is_header_line(const std::string& line) {
+  return line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0;
+}
+
 // The wall_time_s column of a results file.
 std::vector<double> row_seconds(const std::string& path) {
   std::ifstream in(path);
   std::vector<double> seconds;
   for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#' && line.rfind("bits,", 0) != 0) seconds.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    if (!is_header_line(line)) seconds.push_back(std::stod(line.substr(line.rfind(',') + 1)));
   return seconds;
 }
 
@@ -119,7 +124,7 @@ RowsDigest digest_rows(const std::string& path) {
   bool header = true;
   for (std::string line; std::getline(in, line);) {
     if (header) {
-      header = line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0;
+      header = is_header_line(line);
       if (header) continue;
     }
     for (char c : line.substr(0, line.rfind(','))) d.hash = (d.hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
@@ -132,7 +137,7 @@ RowsDigest digest_rows(const std::string& path) {
 double mean_row_bytes(const std::string& path, std::size_t rows) {
   std::ifstream in(path);
   std::size_t header = 0;
-  for (std::string line; std::getline(in, line) && (line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0);)
+  for (std::string line; std::getline(in, line) && is_header_line(line);)
     header += line.size() + 1;
   return rows ? static_cast<double>(fs::file_size(path) - header) / rows : 0;
 }
@@ -144,7 +149,7 @@ double rank0_seconds_per_row(const std::string& results, const std::string& scra
   std::vector<search::Row> sample;
   std::ifstream in(results);
   for (std::string line; std::getline(in, line) && sample.size() < 1000;)
-    if (!line.empty() && line[0] != '#' && line.rfind("bits,", 0) != 0) sample.push_back(search::parse_row(line));
+    if (!is_header_line(line)) sample.push_back(search::parse_row(line));
   if (sample.empty()) return NAN;
   search::ResultsWriter writer(scratch, {{{"study", "bench_scaling rank 0 rows"}}}, false, true);
   const auto start = std::chrono::steady_clock::now();

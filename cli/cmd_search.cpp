@@ -83,8 +83,11 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
     so.on_row = [&writer](const search::Row& r) { writer->write(r); };
   }
   if (!o.quiet) {
+    // Threads beyond this machine's cores add no speed.
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto estimate = estimate_search(s, *in.evaluator, so, writer ? writer->resumed_rows() : 0,
-                                          so.threads + (remote ? remote->threads() : 0), kAnnounceSeconds);
+                                          std::min(so.threads, cores) + (remote ? remote->threads() : 0),
+                                          kAnnounceSeconds);
     if (estimate.seconds() > kAnnounceSeconds)
       std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
                    duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
@@ -137,12 +140,17 @@ void register_search(CLI::App& app) {
       ->capture_default_str();
   auto* threads = cmd->add_option(
       "--threads", opt->threads, "worker threads of this process (default: the cores, shared among the MPI ranks on this machine)");
-  cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
-  cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out");
-  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
-  cmd->add_flag("--quiet", opt->quiet, "no progress bar");
-  cmd->callback([opt, threads]() {
+  auto* out = cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
+  auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
+  cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
+  cmd->callback([opt, threads, cmd]() {
     opt->threads_given = threads->count() > 0;
+    if (cmd->count("--out") && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
+    if (!opt->wrenches.empty())  // a wrench set is allocated, not flown
+      for (const char* flight : {"--trajectory", "--integrator", "--rate", "--rtol", "--atol", "--rk4-step", "--split-substeps"})
+        if (cmd->count(flight))
+          throw std::invalid_argument(std::string(flight) + " is not used by a wrench-set task (--wrenches)");
     run(*opt);
   });
 }

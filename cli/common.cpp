@@ -48,7 +48,8 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   app.add_option("--rtol", o.rel_tol, "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")");
   app.add_option("--atol", o.abs_tol, "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")");
   app.add_option("--rk4-step", o.rk4_step_s,
-                 "rk4: step in seconds; split: the step only in control periods where a rotor saturates (default " +
+                 "rk4: step in seconds, at least " + shortest(integrators::kMinRk4Step) +
+                     "; split: the step only in control periods where a rotor saturates (default " +
                      shortest(defaults.settings.rk4_step_s) + ")");
   app.add_option("--split-substeps", o.split_substeps,
                  "split: rigid-body RK4 steps per control period (default " +

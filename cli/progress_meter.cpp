@@ -26,7 +26,12 @@ void ProgressMeter::update(const search::Progress& p) {
   else
     std::fprintf(stderr, "\r%ld/%ld  best %s %.6g   ", p.done, p.total, p.best_config.empty() ? "-" : p.best_config.c_str(),
                  p.best_effort);
+  line_open_ = !last;
   if (last) std::fprintf(stderr, "\n");
+}
+
+ProgressMeter::~ProgressMeter() {
+  if (line_open_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace modopt::cli

@@ -10,6 +10,11 @@ namespace modopt::cli {
 
 class ProgressMeter {
  public:
+  ProgressMeter() = default;
+  ProgressMeter(const ProgressMeter&) = delete;
+  ProgressMeter& operator=(const ProgressMeter&) = delete;
+  // Ends a line left open (a search that stops early, or ends before its upper bound of rows).
+  ~ProgressMeter();
   // Redraws at most every kRedrawSeconds, and at the last row.
   void update(const search::Progress& p);
 
@@ -20,6 +25,7 @@ class ProgressMeter {
   };
   std::deque<Sample> recent_;
   double last_draw_s_ = -1;
+  bool line_open_ = false;
 };
 
 }  // namespace modopt::cli

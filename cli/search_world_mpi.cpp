@@ -5,8 +5,15 @@
 #include "modopt/distributed/session.hpp"
 #include "modopt/distributed/worker_rank.hpp"
 
+#include <chrono>
+#include <condition_variable>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <unistd.h>
 
 namespace modopt::cli {
@@ -24,11 +31,55 @@ void explain_termination(int signal) {
   std::raise(signal);
 }
 
+// A rank that never joins (an MPMD launch whose other program is not `modopt search`, or a rank
+// that printed --help) leaves MPI_Init and the collective after it waiting forever. Unless every
+// rank has joined within MODOPT_MPI_JOIN_SECONDS (default 120), this rank ends the job.
+class JoinWatchdog {
+ public:
+  JoinWatchdog() : seconds_(join_seconds()), thread_([this] { watch(); }) {}
+  ~JoinWatchdog() {
+    joined();
+    thread_.join();
+  }
+  void joined() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      joined_ = true;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  static double join_seconds() {
+    const char* text = std::getenv("MODOPT_MPI_JOIN_SECONDS");
+    char* end = nullptr;
+    const double seconds = text ? std::strtod(text, &end) : 120;
+    return text && (end == text || *end || !(seconds > 0)) ? 120 : seconds;
+  }
+  void watch() {
+    std::unique_lock<std::mutex> lock(mu_);
+    if (cv_.wait_for(lock, std::chrono::duration<double>(seconds_), [this] { return joined_; })) return;
+    std::fprintf(stderr, "modopt: error: not every rank of the MPI job joined the search within %g s "
+                         "(does every rank run the same modopt search?)\n", seconds_);
+    std::_Exit(2);  // MPI cannot be left cleanly from here; mpiexec then ends the other ranks
+  }
+  const double seconds_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool joined_ = false;
+  std::thread thread_;
+};
+
 }  // namespace
 
 void run_search_world(const std::function<search::WorkerTask(int)>& setup,
                       const std::function<void(search::RemoteWorkers*)>& lead) {
-  distributed::Session session;
+  std::optional<distributed::Session> session_holder;
+  {
+    JoinWatchdog watchdog;
+    session_holder.emplace();  // returns once every rank has initialised MPI (a collective)
+  }
+  const distributed::Session& session = *session_holder;
   const auto set_up_here = [&] { return setup(session.ranks_on_node()); };
   if (session.size() == 1) {
     set_up_here();

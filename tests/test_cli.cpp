@@ -118,6 +118,27 @@ BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09");
 }
 
+// Options that would change nothing, or contradict each other, are usage errors (exit 2).
+BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
+  const std::string search = "search --form rect:2x3 --method subgroup --quiet ";
+  const std::string wrenches = "--wrenches " + data_path("wrenches/lateral-and-yaw.csv") + " ";
+  const std::pair<std::string, const char*> refused[] = {
+      {wrenches + "--trajectory hover:1", "--trajectory is not used by a wrench-set task"},
+      {wrenches + "--integrator rk4", "--integrator is not used by a wrench-set task"},
+      {wrenches + "--rate 100", "--rate is not used by a wrench-set task"},
+      {"--out x.csv --resume --overwrite", "excludes"},
+      {"--overwrite", "requires --out"},
+      {"--resume", "requires --out"},
+      {"--out ''", "--out needs a file name"},
+      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4 step 1.0000000000000001e-09 s is below the limit"},
+  };
+  for (const auto& [args, message] : refused) {
+    const auto r = run_cli(search + args);
+    BOOST_TEST(r.exit_code == 2, args);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(json_errors_are_an_object_on_stdout) {
   const auto r = run_shell("\"$MODOPT\" rank --form nope:3 --config 0 --json 2>/dev/null");
   BOOST_TEST(r.exit_code == 2);

@@ -23,6 +23,9 @@ void Options::validate() const {
   if (!(std::isfinite(rel_tol) && rel_tol > 0)) throw std::invalid_argument("integrator rel_tol must be positive");
   if (!(std::isfinite(abs_tol) && abs_tol > 0)) throw std::invalid_argument("integrator abs_tol must be positive");
   if (!(std::isfinite(rk4_step_s) && rk4_step_s > 0)) throw std::invalid_argument("rk4 step must be positive");
+  if (rk4_step_s < kMinRk4Step)  // far below the roll loop's time scale (ms); a typo would run for days
+    throw std::invalid_argument("rk4 step " + full_precision(rk4_step_s) + " s is below the limit of " +
+                                full_precision(kMinRk4Step) + " s");
   if (initial_step_s && !(std::isfinite(*initial_step_s) && *initial_step_s > 0))
     throw std::invalid_argument("integrator initial step must be positive (unset: CVODE estimates it)");
   if (max_steps < 1) throw std::invalid_argument("integrator max_steps must be at least 1");

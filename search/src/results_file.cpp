@@ -94,7 +94,11 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   if (exists && !S_ISREG(st.st_mode)) throw std::invalid_argument("results file '" + path + "' is not a regular file");
   if (exists && !resume && !overwrite)
     throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
-  fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | O_CREAT | O_CLOEXEC, 0644);
+  // A new file is created exclusively: another search may create it between stat and open.
+  const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
+  fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
+  if (fd_.fd < 0 && errno == EEXIST)
+    throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
   if (fd_.fd < 0) throw std::invalid_argument(error_text("cannot open results file", path));
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
     throw std::invalid_argument("results file '" + path + "' is being written by another process (it holds the lock)");

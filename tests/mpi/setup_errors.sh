@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A rank that cannot set up the search, or sets up a different one (an MPMD launch with other
-# arguments), ends the job before anything is evaluated, and rank 0 names the rank and why.
+# A rank that cannot set up the search, sets up a different one (an MPMD launch with other
+# arguments) or never joins ends the job before anything is evaluated, with a message naming why.
 # usage: setup_errors.sh MODOPT MPIEXEC DATA_DIR WORKDIR
 set -euo pipefail
 modopt=$1 mpiexec=$2 data=$3 work=$4
@@ -24,3 +24,9 @@ expect "a rank with another rank tolerance" 2 "rank 2 set up a different search:
   -n 2 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$wrenches" --rank-tol 1e-8
 expect "rank 0 with a bad form" 2 "sizes must be at least 1" -- \
   -n 1 "$modopt" search --form rect:0x3 --wrenches "$wrenches" --out never.csv : -n 1 "$modopt" "${search[@]}" "$wrenches"
+# A rank that never joins (it runs another command) ends the job after MODOPT_MPI_JOIN_SECONDS.
+export MODOPT_MPI_JOIN_SECONDS=3
+expect "a rank that runs another command" 2 "not every rank of the MPI job joined the search within 3 s" -- \
+  -n 1 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" form --form rect:2x3
+expect "rank 0 that runs another command" 2 "not every rank of the MPI job joined the search within 3 s" -- \
+  -n 1 "$modopt" form --form rect:2x3 : -n 1 "$modopt" "${search[@]}" "$wrenches"

@@ -34,6 +34,8 @@ enum class Kind { rk4, cvode };
 enum class Method { adams, bdf };
 enum class LinearSolver { automatic, dense, klu };
 
+constexpr double kMinRk4Step = 1e-6;  // s
+
 // The default is RK4 at h = 1.25 ms: on the plant, with the input jumping at every 200 Hz
 // control update, CVODE restarts at order 1 each period and costs 10-40x more for the same
 // effort (see tests/test_simulation.cpp and bench_simulation).
@@ -46,7 +48,7 @@ struct Options {
   std::optional<double> initial_step_s;  // unset: CVODE estimates it after every reset
   double rel_tol = 1e-8;
   double abs_tol = 1e-10;
-  double rk4_step_s = 1.25e-3;
+  double rk4_step_s = 1.25e-3;  // the longest step (an interval shorter than it is one step); >= kMinRk4Step
   long max_steps = 100000;    // per advance() call
   void validate() const;
   // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10", every number at full precision (stamps).

@@ -56,7 +56,6 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchIn
     in.trajectory = load_trajectory(o.sim.trajectory);
     in.evaluator = search::make_simulate_evaluator(s, *in.trajectory, simulation_options(o.sim, parameters));
   }
-  if (o.resume && o.out.empty()) throw std::invalid_argument("--resume needs --out FILE");
   std::string stamp;
   for (const auto& [key, value] : search::make_stamp(s, *in.evaluator, so).fields) stamp += key + ": " + value + "\n";
   return {&s, in.evaluator.get(), so.rank_tol, so.threads, stamp};

@@ -37,24 +37,22 @@ void explain_termination(int signal) {
 class JoinWatchdog {
  public:
   JoinWatchdog() : seconds_(join_seconds()), thread_([this] { watch(); }) {}
-  ~JoinWatchdog() {
-    joined();
-    thread_.join();
-  }
-  void joined() {
+  ~JoinWatchdog() {  // joined
     {
       std::lock_guard<std::mutex> lock(mu_);
       joined_ = true;
     }
     cv_.notify_all();
+    thread_.join();
   }
 
  private:
-  static double join_seconds() {
+  static double join_seconds() {  // 120 unless the variable holds a number of seconds in (0, 1e6]
     const char* text = std::getenv("MODOPT_MPI_JOIN_SECONDS");
+    if (!text) return 120;
     char* end = nullptr;
-    const double seconds = text ? std::strtod(text, &end) : 120;
-    return text && (end == text || *end || !(seconds > 0)) ? 120 : seconds;
+    const double seconds = std::strtod(text, &end);
+    return end != text && !*end && seconds > 0 && seconds <= 1e6 ? seconds : 120;
   }
   void watch() {
     std::unique_lock<std::mutex> lock(mu_);

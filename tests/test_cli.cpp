@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 using modopt::test::contains;
 using modopt::test::data_path;
@@ -16,6 +17,15 @@ nlohmann::json json_of(const std::string& args) {
   const auto r = run_cli(args);
   BOOST_REQUIRE_MESSAGE(r.exit_code == 0, args + " -> " + r.out);
   return nlohmann::json::parse(r.out);
+}
+
+// Each case (the arguments after `prefix`, and part of the message) is a usage error: exit 2.
+void expect_usage_errors(const std::string& prefix, const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [args, message] : cases) {
+    const auto r = run_cli(prefix + args);
+    BOOST_TEST(r.exit_code == 2, args);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
 }
 }  // namespace
 
@@ -97,17 +107,12 @@ BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
 // that it uses takes effect (an RK4 step h gives ceil(period / h) steps per control period).
 BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   const std::string flight = "simulate --form rect:2x5 --config 0000000000 --trajectory hover:0.1 ";
-  const std::pair<const char*, const char*> refused[] = {
+  expect_usage_errors(flight, {
       {"--rtol 1e-3", "--rtol is not used by --integrator split"},
       {"--atol 1e-6 --integrator rk4", "--atol is not used by --integrator rk4"},
       {"--rk4-step 1e-4 --integrator cvode-klu", "--rk4-step is not used by --integrator cvode-klu"},
       {"--split-substeps 4 --integrator cvode", "--split-substeps is not used by --integrator cvode"},
-  };
-  for (const auto& [args, message] : refused) {
-    const auto r = run_cli(flight + args);
-    BOOST_TEST(r.exit_code == 2, args);
-    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
-  }
+  });
   const auto rk4 = json_of(flight + "--integrator rk4 --rk4-step 1e-4 --json");
   BOOST_TEST(rk4["control_steps"].get<long>() == 20);  // 0.1 s at 200 Hz
   BOOST_TEST(rk4["integrator_steps"].get<long>() == 20 * 50);
@@ -122,7 +127,7 @@ BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
 BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
   const std::string search = "search --form rect:2x3 --method subgroup --quiet ";
   const std::string wrenches = "--wrenches " + data_path("wrenches/lateral-and-yaw.csv") + " ";
-  const std::pair<std::string, const char*> refused[] = {
+  expect_usage_errors(search, {
       {wrenches + "--trajectory hover:1", "--trajectory is not used by a wrench-set task"},
       {wrenches + "--integrator rk4", "--integrator is not used by a wrench-set task"},
       {wrenches + "--rate 100", "--rate is not used by a wrench-set task"},
@@ -131,12 +136,7 @@ BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
       {"--resume", "requires --out"},
       {"--out ''", "--out needs a file name"},
       {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4 step 1.0000000000000001e-09 s is below the limit"},
-  };
-  for (const auto& [args, message] : refused) {
-    const auto r = run_cli(search + args);
-    BOOST_TEST(r.exit_code == 2, args);
-    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
-  }
+  });
 }
 
 BOOST_AUTO_TEST_CASE(json_errors_are_an_object_on_stdout) {

@@ -33,10 +33,11 @@ struct Fixture {
 };
 
 search::Result run(const Structure& s, const search::Evaluator& ev, search::Method method, int threads,
-                   std::vector<search::Row>* rows = nullptr) {
+                   std::vector<search::Row>* rows = nullptr, search::RemoteWorkers* remote = nullptr) {
   search::Options o;
   o.method = method;
   o.threads = threads;
+  o.remote = remote;
   if (rows) o.on_row = [rows](const search::Row& r) { rows->push_back(r); };
   return search::run_search(s, ev, o);
 }
@@ -73,11 +74,12 @@ std::vector<search::Row> sequential_rows(const Structure& s, const search::Evalu
   return rows;
 }
 
-void check_against_sequential(const Structure& s, const search::Evaluator& ev, int threads, const std::string& what) {
+void check_against_sequential(const Structure& s, const search::Evaluator& ev, int threads, const std::string& what,
+                              search::RemoteWorkers* remote = nullptr) {
   for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
     const std::vector<search::Row> expected = sequential_rows(s, ev, m);
     std::vector<search::Row> rows;
-    const auto r = run(s, ev, m, threads, &rows);
+    const auto r = run(s, ev, m, threads, &rows, remote);
     BOOST_REQUIRE_MESSAGE(rows.size() == expected.size(), what << " " << to_string(m));
     std::size_t differ = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) differ += canonical(rows[i]) != canonical(expected[i]);
@@ -166,9 +168,7 @@ BOOST_AUTO_TEST_CASE(exhaustive_search_streams_through_a_bounded_window) {
 }
 
 namespace {
-// RemoteWorkers in this process: takes chunks of up to 7 items, evaluates them with the chunk's
-// bound on its own thread, and delivers each chunk in reverse order (as rows from several ranks
-// arrive). Items from `fail_at` on fail instead, as a rank reports an evaluator's exception.
+// Throws on every configuration from index fail_at on, as a failing worker would.
 class FailingFrom final : public search::Evaluator {
  public:
   FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at) : inner_(std::move(inner)), fail_at_(fail_at) {}
@@ -177,7 +177,7 @@ class FailingFrom final : public search::Evaluator {
   }
   std::string signature() const override { return inner_->signature(); }
   search::Evaluation evaluate(const Config& k, double bound) override {
-    if (config_index(k) >= fail_at_) throw std::runtime_error("local item failed");
+    if (config_index(k) >= fail_at_) throw std::runtime_error("item failed on " + to_string(k));
     return inner_->evaluate(k, bound);
   }
   double surrogate(const Config& k) override { return inner_->surrogate(k); }
@@ -187,6 +187,9 @@ class FailingFrom final : public search::Evaluator {
   std::uint64_t fail_at_;
 };
 
+// RemoteWorkers in this process: takes chunks of up to 7 items, evaluates them with the chunk's
+// bound on its own thread, and delivers each chunk in reverse order (as rows from several ranks
+// arrive). Items from `fail_at` on fail instead, as a rank reports an evaluator's exception.
 class ReversingRemote final : public search::RemoteWorkers {
  public:
   ReversingRemote(const Structure& s, const search::Evaluator& proto, std::uint64_t fail_at)
@@ -226,21 +229,8 @@ BOOST_AUTO_TEST_CASE(remote_workers_out_of_order_and_failing) {
   const Structure s(load_form("rect:2x4"), kParams);
   const auto traj = load_trajectory("lissajous:1");
   const auto ev = search::make_simulate_evaluator(s, *traj, simulation::Options{});
-  for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound}) {
-    const std::vector<search::Row> expected = sequential_rows(s, *ev, m);
-    ReversingRemote remote(s, *ev, UINT64_MAX);
-    search::Options o;
-    o.method = m;
-    o.threads = 1;
-    o.remote = &remote;
-    std::vector<search::Row> rows;
-    o.on_row = [&](const search::Row& r) { rows.push_back(r); };
-    search::run_search(s, *ev, o);
-    BOOST_REQUIRE(rows.size() == expected.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i) differ += canonical(rows[i]) != canonical(expected[i]);
-    BOOST_TEST(differ == 0u, to_string(m));
-  }
+  ReversingRemote remote(s, *ev, UINT64_MAX);
+  check_against_sequential(s, *ev, 1, "rect:2x4 with remote workers out of order", &remote);
   // Items from 100 on fail wherever they run (the remote workers take most, 7 at a time).
   const std::uint64_t fail_at = 100;
   ReversingRemote failing(s, *ev, fail_at);
@@ -557,28 +547,8 @@ BOOST_FIXTURE_TEST_CASE(failed_rows_carry_outcome_and_reason, Fixture) {
   BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,inf,0,0,0"), std::invalid_argument);
 }
 
-namespace {
-// Throws on one configuration, as a failing worker would.
-class ThrowingEvaluator final : public search::Evaluator {
- public:
-  explicit ThrowingEvaluator(std::unique_ptr<search::Evaluator> inner) : inner_(std::move(inner)) {}
-  std::unique_ptr<search::Evaluator> clone() const override {
-    return std::make_unique<ThrowingEvaluator>(inner_->clone());
-  }
-  std::string signature() const override { return inner_->signature(); }
-  search::Evaluation evaluate(const Config& k, double bound) override {
-    if (to_string(k) == "001010") throw std::runtime_error("worker failed on 001010");
-    return inner_->evaluate(k, bound);
-  }
-  double surrogate(const Config& k) override { return inner_->surrogate(k); }
-
- private:
-  std::unique_ptr<search::Evaluator> inner_;
-};
-}  // namespace
-
 BOOST_FIXTURE_TEST_CASE(a_failing_worker_ends_the_search_with_its_error_after_the_rows_before_it, Fixture) {
-  const ThrowingEvaluator failing(sim->clone());
+  const FailingFrom failing(sim->clone(), config_index(parse_config("001010", 6)));
   for (int threads : {1, 2}) {
     std::vector<search::Row> rows;
     search::Options o;

@@ -116,9 +116,7 @@ void run(const study::StudyContext& ctx) {
                        {"run", "instance", "n", "task", "method", "found", "best_config", "best_effort_n_s",
                         "optimum_config", "optimum_effort_n_s", "gap_percent", "configurations_simulated",
                         "control_steps", "wall_s"});
-  const std::string stem = ctx.out.size() > 4 && ctx.out.substr(ctx.out.size() - 4) == ".csv"
-                               ? ctx.out.substr(0, ctx.out.size() - 4) : ctx.out;
-  study::CsvWriter sur(stem + "_surrogate.csv", suite,
+  study::CsvWriter sur(study::companion_csv(ctx.out, "_surrogate"), suite,
                        {"kind", "run", "instance", "n", "task", "bits", "surrogate", "effort_n_s", "completed",
                         "completing", "spearman", "feasibility_agreement"});
   for (const auto& r : runs) {

@@ -14,6 +14,7 @@
 #include "study/instances.hpp"
 
 #include "modopt/search/results_file.hpp"
+#include "modopt/text_input.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -67,11 +68,6 @@ std::vector<std::string> command(const Layout& l, const std::vector<std::string>
   argv.insert(argv.end(), search.begin(), search.end());
   argv.insert(argv.end(), {"--threads", std::to_string(l.threads)});
   return argv;
-}
-
-std::string with_suffix(const std::string& out, const std::string& suffix) {
-  const bool csv = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0;
-  return out.substr(0, out.size() - (csv ? 4 : 0)) + suffix + ".csv";
 }
 
 // A results file's stamp, blank and column-header lines, which carry no row.
@@ -180,7 +176,7 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
   for (const auto& m : measured)
     if (!std::isnan(m.efficiency)) efficiency = std::min(efficiency, m.efficiency);
   const double row_bytes = std::max_element(measured.begin(), measured.end(), [](auto& a, auto& b) { return a.n < b.n; })->row_bytes;
-  study::CsvWriter csv(with_suffix(ctx.out, "_projection"), ctx.suite,
+  study::CsvWriter csv(study::companion_csv(ctx.out, "_projection"), ctx.suite,
                        {"n", "cores", "configurations", "seconds_each", "efficiency", "wall_s", "bound_by",
                         "rank0_rows_per_s", "rank0_seconds_per_row", "rank0_busy", "results_file_gb"});
   for (int n : study::counts_in(p, "n", where))
@@ -221,14 +217,14 @@ void run(const study::StudyContext& ctx) {
                         "configurations", "wall_s", "configurations_per_s", "efficiency", "search_wall_s",
                         "search_efficiency", "peak_rss_mb", "best_config",
                         "best_effort_n_s", "rows_match_first"});
-  study::CsvWriter partitions(with_suffix(ctx.out, "_partition"), suite,
+  study::CsvWriter partitions(study::companion_csv(ctx.out, "_partition"), suite,
                               {"run", "instance", "workers", "partition", "max_over_mean"});
   const std::vector<int> partition_workers = study::counts_in(suite.params, "partition_workers", suite.path);
   std::vector<Measured> measured;
   double row_cost = NAN;
   for (const auto& r : runs) {
     const std::string method = study::string_in(r.entry, "method", r.where), task = suite.resolve(r.trajectory);
-    const bool wrenches = task.size() > 4 && task.substr(task.size() - 4) == ".csv";
+    const bool wrenches = ends_with(task, ".csv");
     for (const auto& form : r.forms) {
       const int n = study::structure_from(suite, form).size();
       Measured m;

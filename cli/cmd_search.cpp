@@ -19,6 +19,8 @@ namespace {
 
 constexpr double kAnnounceSeconds = 10;  // a search expected to take longer says so first
 
+int machine_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 struct SearchCliOptions {
   FormOptions form;
   ParamOptions params;
@@ -44,8 +46,7 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchIn
   const Structure& s = *in.structure;
   search::Options& so = in.options;
   so.method = search::parse_method(o.method);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  so.threads = o.threads_given ? o.threads : std::max(1, cores / std::max(1, ranks_on_node));
+  so.threads = o.threads_given ? o.threads : std::max(1, machine_cores() / std::max(1, ranks_on_node));
   so.rank_tol = o.rank_tol;
   so.validate();
   if (!o.wrenches.empty()) {
@@ -83,9 +84,8 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
   }
   if (!o.quiet) {
     // Threads beyond this machine's cores add no speed.
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto estimate = estimate_search(s, *in.evaluator, so, writer ? writer->resumed_rows() : 0,
-                                          std::min(so.threads, cores) + (remote ? remote->threads() : 0),
+                                          std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0),
                                           kAnnounceSeconds);
     if (estimate.seconds() > kAnnounceSeconds)
       std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
@@ -131,7 +131,7 @@ void register_search(CLI::App& app) {
   auto* cmd = app.add_subcommand("search", "find the configuration with the least control effort (Sec. IV)");
   add_form_options(*cmd, opt->form);
   add_param_options(*cmd, opt->params);
-  add_simulation_options(*cmd, opt->sim);
+  const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method, "search method: " + join_names(search::method_names()))
       ->capture_default_str();
@@ -143,13 +143,13 @@ void register_search(CLI::App& app) {
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
-  cmd->callback([opt, threads, cmd]() {
+  cmd->callback([opt, threads, out, flight_options]() {
     opt->threads_given = threads->count() > 0;
-    if (cmd->count("--out") && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
+    if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
     if (!opt->wrenches.empty())  // a wrench set is allocated, not flown
-      for (const char* flight : {"--trajectory", "--integrator", "--rate", "--rtol", "--atol", "--rk4-step", "--split-substeps"})
-        if (cmd->count(flight))
-          throw std::invalid_argument(std::string(flight) + " is not used by a wrench-set task (--wrenches)");
+      for (const CLI::Option* flight : flight_options)
+        if (flight->count())
+          throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
     run(*opt);
   });
 }

@@ -34,26 +34,32 @@ std::string shortest(double x) {
 }
 }  // namespace
 
-void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
-  app.add_option("--trajectory", o.trajectory,
-                 "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
-      ->capture_default_str();
-  app.add_option("--integrator", o.integrator,
-                 join_names(simulation::scheme_names()) + " (split: exact roll loops + RK4 per control period)")
-      ->capture_default_str();
+std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
+  std::vector<CLI::Option*> flight;
+  flight.push_back(
+      app.add_option("--trajectory", o.trajectory,
+                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
+          ->capture_default_str());
+  flight.push_back(app.add_option("--integrator", o.integrator,
+                                  join_names(simulation::scheme_names()) +
+                                      " (split: exact roll loops + RK4 per control period)")
+                       ->capture_default_str());
   app.add_option("--allocator", o.allocator, "allocation backend: " + join_names(allocation::backend_names()))
       ->capture_default_str();
-  app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str();
+  flight.push_back(app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str());
   const simulation::IntegratorOptions defaults;
-  app.add_option("--rtol", o.rel_tol, "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")");
-  app.add_option("--atol", o.abs_tol, "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")");
-  app.add_option("--rk4-step", o.rk4_step_s,
-                 "rk4: step in seconds, at least " + shortest(integrators::kMinRk4Step) +
-                     "; split: the step only in control periods where a rotor saturates (default " +
-                     shortest(defaults.settings.rk4_step_s) + ")");
-  app.add_option("--split-substeps", o.split_substeps,
-                 "split: rigid-body RK4 steps per control period (default " +
-                     std::to_string(defaults.split_substeps) + ")");
+  flight.push_back(app.add_option("--rtol", o.rel_tol,
+                                  "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")"));
+  flight.push_back(app.add_option("--atol", o.abs_tol,
+                                  "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")"));
+  flight.push_back(app.add_option("--rk4-step", o.rk4_step_s,
+                                  "rk4: step in seconds, at least " + shortest(integrators::kMinRk4Step) +
+                                      "; split: the step only in control periods where a rotor saturates (default " +
+                                      shortest(defaults.settings.rk4_step_s) + ")"));
+  flight.push_back(app.add_option("--split-substeps", o.split_substeps,
+                                  "split: rigid-body RK4 steps per control period (default " +
+                                      std::to_string(defaults.split_substeps) + ")"));
+  return flight;
 }
 
 namespace {

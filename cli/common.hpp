@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace modopt::cli {
 
@@ -42,7 +43,8 @@ struct SimulationCliOptions {
   std::optional<double> rel_tol, abs_tol, rk4_step_s;
   std::optional<int> split_substeps;
 };
-void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
+// Returns the options that only a flight uses (all but --allocator), which a wrench-set task refuses.
+std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 // Validated simulation options; throws std::invalid_argument naming the bad value.
 simulation::Options simulation_options(const SimulationCliOptions& options, const ParameterSet& parameters);
 

@@ -4,6 +4,7 @@
 
 #include "modopt/search/search.hpp"
 #include "modopt/simulation/scheme.hpp"
+#include "modopt/text_input.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -66,5 +67,9 @@ std::string cell(double x) {
 
 std::string cell(long x) { return std::to_string(x); }
 std::string cell(int x) { return std::to_string(x); }
+
+std::string companion_csv(const std::string& out, const std::string& suffix) {
+  return (ends_with(out, ".csv") ? out.substr(0, out.size() - 4) : out) + suffix + ".csv";
+}
 
 }  // namespace modopt::study

@@ -28,4 +28,7 @@ std::string cell(double x);
 std::string cell(long x);
 std::string cell(int x);
 
+// A second CSV beside `out`: "runs.csv" with "_partition" is "runs_partition.csv".
+std::string companion_csv(const std::string& out, const std::string& suffix);
+
 }  // namespace modopt::study

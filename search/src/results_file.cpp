@@ -92,9 +92,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && !S_ISREG(st.st_mode)) throw std::invalid_argument("results file '" + path + "' is not a regular file");
-  if (exists && !resume && !overwrite)
-    throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
-  // A new file is created exclusively: another search may create it between stat and open.
+  // A new file is created exclusively, so an existing one (or one another search creates after
+  // the stat) is refused here.
   const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
   if (fd_.fd < 0 && errno == EEXIST)

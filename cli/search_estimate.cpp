@@ -53,8 +53,7 @@ SearchEstimate estimate_search(const Structure& s, const search::Evaluator& eval
   e.workers = std::max(1, workers);
   e.configurations = std::max(0.0, configurations_of(s, o.method) - resumed);
   const auto ev = evaluator.clone();
-  const bool skip = o.method == search::Method::exhaustive_rank || o.method == search::Method::subgroup_rank ||
-                    o.method == search::Method::guided_rank;
+  const bool skip = search::prunes_singular(o.method);
   const auto start = std::chrono::steady_clock::now();
   double spent = 0;
   int done = 0;

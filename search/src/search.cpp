@@ -43,6 +43,10 @@ Method parse_method(const std::string& name) {
 
 bool is_exact(Method m) { return m == Method::exhaustive || m == Method::exhaustive_bound; }
 
+bool prunes_singular(Method m) {
+  return m == Method::exhaustive_rank || m == Method::subgroup_rank || m == Method::guided_rank;
+}
+
 void Options::validate() const {
   if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be between 1 and 1024");
   if (!(rank_tol > 0 && rank_tol < 1))
@@ -59,15 +63,16 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   o.validate();
   const auto start = std::chrono::steady_clock::now();
   Engine engine(s, prototype, o);
+  const bool skip_singular = prunes_singular(o.method);
   switch (o.method) {
     case Method::subgroup:
-    case Method::subgroup_rank: subgroup_search(s, engine, o.method == Method::subgroup_rank); break;
+    case Method::subgroup_rank: subgroup_search(s, engine, skip_singular); break;
     case Method::guided:
-    case Method::guided_rank: guided_search(s, engine, o.method == Method::guided_rank); break;
+    case Method::guided_rank: guided_search(s, engine, skip_singular); break;
     case Method::exhaustive:
     case Method::exhaustive_rank:
     case Method::exhaustive_bound:
-      exhaustive_search(s, engine, o.method == Method::exhaustive_rank, o.method == Method::exhaustive_bound);
+      exhaustive_search(s, engine, skip_singular, o.method == Method::exhaustive_bound);
       break;
   }
   Result r = engine.result();

@@ -32,6 +32,8 @@ std::vector<Method> all_methods();
 std::vector<std::string> method_names();
 // True for the methods that are exact by construction (exhaustive, exhaustive-bound).
 bool is_exact(Method m);
+// True for the -rank methods, which skip configurations with rank(S(k)) < 6 without simulating.
+bool prunes_singular(Method m);
 
 // One configuration considered: its summary (effort_n_s is NaN unless completed), rank and wall time.
 struct Row : RunSummary {

@@ -15,6 +15,7 @@ target_compile_definitions(modopt_test_support INTERFACE
 target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 modopt_test(test_forms)
+modopt_test(test_polyomino)
 modopt_test(test_structure)
 modopt_test(test_subgroups)
 modopt_test(test_cli)

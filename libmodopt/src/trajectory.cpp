@@ -4,6 +4,7 @@
 #include "modopt/params.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
+#include "waypoint_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -189,7 +190,7 @@ std::unique_ptr<Trajectory> build(const TrajectorySpec& t, const std::string& or
     return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf);
   }
   if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf);
-  fail(origin + ": unknown trajectory type \"" + t.type + "\" (lissajous, hover, helix, yaw)");
+  fail(origin + ": unknown trajectory type \"" + t.type + "\" (" + join_names(trajectory_file_types()) + ")");
 }
 
 }  // namespace
@@ -213,6 +214,8 @@ std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf) {
   return std::make_unique<Yaw>(a, w, tf);
 }
 
+std::vector<std::string> trajectory_file_types() { return {"lissajous", "hover", "helix", "yaw", "waypoints"}; }
+
 std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-paper", "hover", "helix", "yaw"}; }
 
 std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const std::string& origin) {
@@ -221,6 +224,10 @@ std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const 
   if (!j.contains("type")) fail(origin + ": a trajectory file is a JSON object with a \"type\"");
   TrajectorySpec t;
   t.type = json_input::string(j.at("type"), "type", origin);
+  const auto types = trajectory_file_types();
+  if (std::find(types.begin(), types.end(), t.type) == types.end())
+    fail(origin + ": unknown trajectory type \"" + t.type + "\" (" + join_names(types) + ")");
+  if (t.type == "waypoints") return waypoints_from_json(j, origin);
   t.name = origin;
   using json_input::number, json_input::vector3;
   for (auto it = j.begin(); it != j.end(); ++it) {

@@ -1,17 +1,21 @@
 #pragma once
 // A trajectory written as JSON, the FILE of load_trajectory (trajectory.hpp):
-// {"type": lissajous|hover|helix|yaw, "name", "description", the type's parameters, "duration_s"},
+// {"type": lissajous|hover|helix|yaw|waypoints (waypoint_trajectory.hpp), "name", "description", the type's parameters, "duration_s"},
 // each key at most once. Also the limits that a file and a NAME:SECONDS must both respect.
 #include "modopt/trajectory.hpp"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace modopt {
 
 // Longest trajectory accepted (about 28 hours): beyond this a duration is a typo, and a run would
 // not end in any useful time.
 constexpr double kMaxTrajectoryDurationS = 1e5;
+
+// The values of a file's "type".
+std::vector<std::string> trajectory_file_types();
 
 // The trajectory in text; throws std::invalid_argument starting with origin. Durations are finite,
 // > 0 and at most kMaxTrajectoryDurationS; every parameter is finite, and so are the peak

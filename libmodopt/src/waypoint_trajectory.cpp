@@ -1,0 +1,195 @@
+#include "modopt/waypoint_trajectory.hpp"
+
+#include "modopt/min_snap.hpp"
+#include "modopt/params.hpp"
+#include "modopt/text_input.hpp"
+#include "modopt/trajectory_file.hpp"
+#include "waypoint_json.hpp"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+namespace modopt {
+namespace {
+
+[[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument(msg); }
+
+// A number for a message: %g-like, never hundreds of digits.
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+std::string list_text(const std::vector<double>& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << '[';
+  for (std::size_t i = 0; i < v.size(); ++i) out << (i ? "," : "") << v[i];
+  out << ']';
+  return out.str();
+}
+
+std::vector<double> point_times(const WaypointSpec& w, const std::string& origin) {
+  if (!w.times_s.empty()) {
+    if (w.speed_m_s) fail(origin + ": give times_s or speed_m_s, not both");
+    if (w.times_s.size() != w.points_m.size())
+      fail(origin + ": times_s has " + std::to_string(w.times_s.size()) + " times for " +
+           std::to_string(w.points_m.size()) + " points");
+    if (w.times_s[0] != 0) fail(origin + ": times_s must start at 0 (the start of the task)");
+    for (std::size_t i = 1; i < w.times_s.size(); ++i)
+      if (!(w.times_s[i] > w.times_s[i - 1]))
+        fail(origin + ": times_s must increase (point " + std::to_string(i + 1) + " at " +
+             number_text(w.times_s[i]) + " s is not after point " + std::to_string(i) + ")");
+    return w.times_s;
+  }
+  if (!w.speed_m_s) fail(origin + ": give times_s (one per point) or speed_m_s");
+  require_positive(*w.speed_m_s, origin + ": speed_m_s");
+  std::vector<double> t{0.0};
+  for (std::size_t i = 1; i < w.points_m.size(); ++i) {
+    const double length = (w.points_m[i] - w.points_m[i - 1]).norm();
+    if (length == 0)
+      fail(origin + ": points " + std::to_string(i) + " and " + std::to_string(i + 1) +
+           " coincide, so speed_m_s gives no time between them: give times_s");
+    t.push_back(t.back() + length / *w.speed_m_s);
+  }
+  return t;
+}
+
+class Waypoints final : public Trajectory {
+ public:
+  Waypoints(std::vector<PiecewisePolynomial> axes, std::optional<PiecewisePolynomial> yaw, double tf,
+            std::string name, std::string signature)
+      : axes_(std::move(axes)), yaw_(std::move(yaw)) {
+    duration_s_ = tf;
+    name_ = std::move(name);
+    signature_ = std::move(signature);
+  }
+  Eigen::Vector3d position(double t) const override { return {axes_[0].eval(t), axes_[1].eval(t), axes_[2].eval(t)}; }
+  TrajectoryPoint sample(double t) const override {
+    TrajectoryPoint p;
+    for (int i = 0; i < 3; ++i) {
+      p.position[i] = axes_[i].eval(t);
+      p.velocity[i] = axes_[i].eval(t, 1);
+      p.acceleration[i] = axes_[i].eval(t, 2);
+    }
+    if (yaw_) {
+      const double psi = yaw_->eval(t), c = std::cos(psi), s = std::sin(psi);
+      p.attitude << c, -s, 0, s, c, 0, 0, 0, 1;
+      p.angular_velocity = {0, 0, yaw_->eval(t, 1)};  // about z, the same in W and in the desired frame
+      p.angular_acceleration = {0, 0, yaw_->eval(t, 2)};
+    }
+    return p;
+  }
+
+ private:
+  std::vector<PiecewisePolynomial> axes_;
+  std::optional<PiecewisePolynomial> yaw_;
+};
+
+// The controller reads position, velocity and acceleration: each is bounded on a segment by
+// Σ_j |c_j| j!/(j−k)! / h^k, which must be finite.
+void require_finite_motion(const PiecewisePolynomial& p, const std::string& origin) {
+  for (std::size_t s = 0; s < p.segments().size(); ++s) {
+    const double h = p.knots()[s + 1] - p.knots()[s];
+    for (int k = 0; k <= 2; ++k) {
+      double bound = 0;
+      for (int j = k; j < 8; ++j) {
+        double falling = 1;
+        for (int i = 0; i < k; ++i) falling *= j - i;
+        bound += std::abs(p.segments()[s][j]) * falling;
+      }
+      if (!std::isfinite(bound / std::pow(h, k)))
+        fail(origin + ": the waypoint times are too close for their distances (the motion overflows)");
+    }
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
+  const std::string origin = "waypoint task " + quote(w.name);
+  const std::size_t n = w.points_m.size();
+  if (n < 2) fail(origin + ": needs at least 2 points, got " + std::to_string(n));
+  if (n > static_cast<std::size_t>(kMaxWaypoints))
+    fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " + std::to_string(kMaxWaypoints));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!w.points_m[i].allFinite()) fail(origin + ": point " + std::to_string(i + 1) + " is not finite");
+  if (!w.yaw_rad.empty() && w.yaw_rad.size() != n)
+    fail(origin + ": yaw_rad has " + std::to_string(w.yaw_rad.size()) + " angles for " + std::to_string(n) + " points");
+  for (const double psi : w.yaw_rad)
+    if (!std::isfinite(psi)) fail(origin + ": yaw_rad is not finite");
+  if (!w.start_velocity_m_s.allFinite() || !w.end_velocity_m_s.allFinite())
+    fail(origin + ": an end velocity is not finite");
+  const std::vector<double> t = point_times(w, origin);
+  double tf = t.back();
+  if (w.duration_s) {
+    if (!(*w.duration_s >= t.back()))
+      fail(origin + ": duration_s " + number_text(*w.duration_s) + " ends before the last point at " +
+           number_text(t.back()) + " s");
+    if (*w.duration_s > t.back() && !w.end_velocity_m_s.isZero())
+      fail(origin + ": duration_s beyond the last point needs the task to end at rest (end_velocity_m_s is not zero)");
+    tf = *w.duration_s;
+  }
+  if (tf > kMaxTrajectoryDurationS)
+    fail(origin + ": lasts " + number_text(tf) + " s, beyond the limit of " + number_text(kMaxTrajectoryDurationS) + " s");
+
+  std::vector<PiecewisePolynomial> axes;
+  std::vector<double> flat;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> values(n);
+    for (std::size_t i = 0; i < n; ++i) values[i] = w.points_m[i][axis];
+    flat.insert(flat.end(), values.begin(), values.end());
+    axes.push_back(min_snap(t, values, {w.start_velocity_m_s[axis], 0, 0}, {w.end_velocity_m_s[axis], 0, 0}));
+    require_finite_motion(axes.back(), origin);
+  }
+  std::optional<PiecewisePolynomial> yaw;
+  if (!w.yaw_rad.empty()) {
+    yaw = min_snap(t, w.yaw_rad);
+    require_finite_motion(*yaw, origin);
+  }
+  std::ostringstream signature;
+  signature.precision(17);
+  signature << "waypoints xyz=" << list_text(flat) << " t=" << list_text(t) << " yaw=" << list_text(w.yaw_rad)
+            << " v0=" << list_text({w.start_velocity_m_s.x(), w.start_velocity_m_s.y(), w.start_velocity_m_s.z()})
+            << " vf=" << list_text({w.end_velocity_m_s.x(), w.end_velocity_m_s.y(), w.end_velocity_m_s.z()})
+            << " tf=" << tf;
+  return std::make_unique<Waypoints>(std::move(axes), std::move(yaw), tf, w.name, signature.str());
+}
+
+std::unique_ptr<Trajectory> waypoints_from_json(const nlohmann::json& j, const std::string& origin) {
+  using json_input::number, json_input::vector3;
+  WaypointSpec w;
+  w.name = origin;
+  const auto numbers = [&](const nlohmann::json& value, const std::string& key) {
+    if (!value.is_array()) fail(origin + ": \"" + key + "\" must be a list of numbers, got " + json_input::excerpt(value));
+    std::vector<double> out;
+    for (const auto& x : value) out.push_back(number(x, key, origin));
+    return out;
+  };
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    if (k == "type") continue;
+    if (k == "description") json_input::string(*it, k, origin);
+    else if (k == "name") w.name = json_input::string(*it, k, origin);
+    else if (k == "points") {
+      if (!it->is_array()) fail(origin + ": \"points\" must be a list of [x, y, z], got " + json_input::excerpt(*it));
+      for (const auto& p : *it) w.points_m.push_back(vector3(p, k, origin));
+    } else if (k == "times_s") w.times_s = numbers(*it, k);
+    else if (k == "speed_m_s") w.speed_m_s = number(*it, k, origin);
+    else if (k == "yaw_rad") w.yaw_rad = numbers(*it, k);
+    else if (k == "start_velocity_m_s") w.start_velocity_m_s = vector3(*it, k, origin);
+    else if (k == "end_velocity_m_s") w.end_velocity_m_s = vector3(*it, k, origin);
+    else if (k == "duration_s") w.duration_s = number(*it, k, origin);
+    else
+      fail(origin + ": unknown field \"" + k + "\" for a waypoints trajectory (known: " +
+           join_names({"points", "times_s", "speed_m_s", "yaw_rad", "start_velocity_m_s", "end_velocity_m_s",
+                       "duration_s", "name", "description"}) + ")");
+  }
+  if (w.points_m.empty()) fail(origin + ": a waypoints trajectory needs \"points\"");
+  return make_waypoints(w);
+}
+
+}  // namespace modopt

@@ -25,7 +25,7 @@ set(core ${CMAKE_CURRENT_SOURCE_DIR}/../libmodopt)
 add_library(modopt_parsers STATIC
   ${core}/src/text_input.cpp ${core}/src/json_input.cpp ${core}/src/form.cpp ${core}/src/config.cpp
   ${core}/src/params.cpp ${core}/src/structure.cpp ${core}/src/trajectory.cpp ${core}/src/module_control.cpp
-  ${core}/src/parameter_file.cpp ${core}/src/wrench_text.cpp ${core}/src/min_snap.cpp ${core}/src/waypoint_trajectory.cpp)
+  ${core}/src/parameter_file.cpp ${core}/src/wrench_text.cpp ${core}/src/piecewise_polynomial.cpp ${core}/src/polynomial_trajectory.cpp src/waypoint_trajectory.cpp src/sampled_trajectory.cpp)
 target_include_directories(modopt_parsers PUBLIC ${core}/include)
 target_link_libraries(modopt_parsers PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 

@@ -16,9 +16,9 @@ target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 modopt_test(test_forms)
 modopt_test(test_polyomino)
-modopt_test(test_min_snap)
-modopt_test(test_waypoints)
-add_dependencies(test_waypoints modopt)
+modopt_test(test_piecewise_polynomial)
+modopt_test(test_planner_tasks)
+add_dependencies(test_planner_tasks modopt)
 modopt_test(test_structure)
 modopt_test(test_subgroups)
 modopt_test(test_cli)

@@ -2,6 +2,7 @@
 
 #include "json_input.hpp"
 #include "modopt/params.hpp"
+#include "modopt/sampled_trajectory.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
 #include "waypoint_json.hpp"
@@ -53,9 +54,9 @@ class Lissajous final : public Trajectory {
 
 class Hover final : public Trajectory {
  public:
-  Hover(const Eigen::Vector3d& p, double tf) : p_(p) {
+  Hover(const Eigen::Vector3d& p, double tf, std::string name) : p_(p) {
     duration_s_ = tf;
-    name_ = "hover";
+    name_ = std::move(name);
     std::ostringstream s;
     s.precision(17);
     s << "hover p=" << vec_text(p) << " tf=" << tf;
@@ -76,9 +77,9 @@ class Hover final : public Trajectory {
 
 class Helix final : public Trajectory {
  public:
-  Helix(double r, double w, double c, double tf) : r_(r), w_(w), c_(c) {
+  Helix(double r, double w, double c, double tf, std::string name) : r_(r), w_(w), c_(c) {
     duration_s_ = tf;
-    name_ = "helix";
+    name_ = std::move(name);
     std::ostringstream s;
     s.precision(17);
     s << "helix r=" << r << " w=" << w << " c=" << c << " tf=" << tf;
@@ -102,9 +103,9 @@ class Helix final : public Trajectory {
 
 class Yaw final : public Trajectory {
  public:
-  Yaw(double a, double w, double tf) : a_(a), w_(w) {
+  Yaw(double a, double w, double tf, std::string name) : a_(a), w_(w) {
     duration_s_ = tf;
-    name_ = "yaw";
+    name_ = std::move(name);
     std::ostringstream s;
     s.precision(17);
     s << "yaw a=" << a << " w=" << w << " tf=" << tf;
@@ -184,12 +185,12 @@ std::unique_ptr<Trajectory> build(const TrajectorySpec& t, const std::string& or
   const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();  // files and names check theirs
   require_finite_motion(t, tf, origin);
   if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
-  if (t.type == "hover") return make_hover(t.position_m, tf);
+  if (t.type == "hover") return make_hover(t.position_m, tf, t.name);
   if (t.type == "helix") {
     require_positive(t.radius_m, origin + ": radius_m");
-    return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf);
+    return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf, t.name);
   }
-  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf);
+  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf, t.name);
   fail(origin + ": unknown trajectory type \"" + t.type + "\" (" + join_names(trajectory_file_types()) + ")");
 }
 
@@ -200,18 +201,18 @@ std::unique_ptr<Trajectory> make_lissajous(const Eigen::Vector3d& a, const Eigen
   require_positive(tf, "trajectory duration");
   return std::make_unique<Lissajous>(a, w, d, tf, std::move(name));
 }
-std::unique_ptr<Trajectory> make_hover(const Eigen::Vector3d& p, double tf) {
+std::unique_ptr<Trajectory> make_hover(const Eigen::Vector3d& p, double tf, std::string name) {
   require_positive(tf, "trajectory duration");
-  return std::make_unique<Hover>(p, tf);
+  return std::make_unique<Hover>(p, tf, std::move(name));
 }
-std::unique_ptr<Trajectory> make_helix(double r, double w, double c, double tf) {
+std::unique_ptr<Trajectory> make_helix(double r, double w, double c, double tf, std::string name) {
   require_positive(tf, "trajectory duration");
   require_positive(r, "helix radius");
-  return std::make_unique<Helix>(r, w, c, tf);
+  return std::make_unique<Helix>(r, w, c, tf, std::move(name));
 }
-std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf) {
+std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf, std::string name) {
   require_positive(tf, "trajectory duration");
-  return std::make_unique<Yaw>(a, w, tf);
+  return std::make_unique<Yaw>(a, w, tf, std::move(name));
 }
 
 std::vector<std::string> trajectory_file_types() { return {"lissajous", "hover", "helix", "yaw", "waypoints"}; }
@@ -252,8 +253,11 @@ std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const 
 
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
-  const bool path_like = source.find('/') != std::string::npos || ends_with(source, ".json");
-  if (path_like || path_exists(source)) return trajectory_from_json(read_text_file(source, "trajectory file"), source);
+  const bool path_like = source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
+  if (path_like || path_exists(source)) {
+    const std::string text = read_text_file(source, "trajectory file");
+    return ends_with(source, ".csv") ? sampled_trajectory_from_csv(text, source) : trajectory_from_json(text, source);
+  }
   const std::string origin = "trajectory " + quote(source);
   std::string name = source;
   double duration = 0;
@@ -273,7 +277,7 @@ std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
     }
     return build(t, origin);
   }
-  fail("unknown trajectory " + quote(source) + " (known: " + join_names(names) + ", or a JSON file)");
+  fail("unknown trajectory " + quote(source) + " (known: " + join_names(names) + ", or a JSON or CSV file)");
 }
 
 }  // namespace modopt

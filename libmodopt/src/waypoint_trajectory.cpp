@@ -1,9 +1,10 @@
 #include "modopt/waypoint_trajectory.hpp"
 
-#include "modopt/min_snap.hpp"
+#include "modopt/piecewise_polynomial.hpp"
 #include "modopt/params.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
+#include "polynomial_trajectory.hpp"
 #include "waypoint_json.hpp"
 
 #include <cmath>
@@ -58,63 +59,14 @@ std::vector<double> point_times(const WaypointSpec& w, const std::string& origin
   return t;
 }
 
-class Waypoints final : public Trajectory {
- public:
-  Waypoints(std::vector<PiecewisePolynomial> axes, std::optional<PiecewisePolynomial> yaw, double tf,
-            std::string name, std::string signature)
-      : axes_(std::move(axes)), yaw_(std::move(yaw)) {
-    duration_s_ = tf;
-    name_ = std::move(name);
-    signature_ = std::move(signature);
-  }
-  Eigen::Vector3d position(double t) const override { return {axes_[0].eval(t), axes_[1].eval(t), axes_[2].eval(t)}; }
-  TrajectoryPoint sample(double t) const override {
-    TrajectoryPoint p;
-    for (int i = 0; i < 3; ++i) {
-      p.position[i] = axes_[i].eval(t);
-      p.velocity[i] = axes_[i].eval(t, 1);
-      p.acceleration[i] = axes_[i].eval(t, 2);
-    }
-    if (yaw_) {
-      const double psi = yaw_->eval(t), c = std::cos(psi), s = std::sin(psi);
-      p.attitude << c, -s, 0, s, c, 0, 0, 0, 1;
-      p.angular_velocity = {0, 0, yaw_->eval(t, 1)};  // about z, the same in W and in the desired frame
-      p.angular_acceleration = {0, 0, yaw_->eval(t, 2)};
-    }
-    return p;
-  }
-
- private:
-  std::vector<PiecewisePolynomial> axes_;
-  std::optional<PiecewisePolynomial> yaw_;
-};
-
-// The controller reads position, velocity and acceleration: each is bounded on a segment by
-// Σ_j |c_j| j!/(j−k)! / h^k, which must be finite.
-void require_finite_motion(const PiecewisePolynomial& p, const std::string& origin) {
-  for (std::size_t s = 0; s < p.segments().size(); ++s) {
-    const double h = p.knots()[s + 1] - p.knots()[s];
-    for (int k = 0; k <= 2; ++k) {
-      double bound = 0;
-      for (int j = k; j < 8; ++j) {
-        double falling = 1;
-        for (int i = 0; i < k; ++i) falling *= j - i;
-        bound += std::abs(p.segments()[s][j]) * falling;
-      }
-      if (!std::isfinite(bound / std::pow(h, k)))
-        fail(origin + ": the waypoint times are too close for their distances (the motion overflows)");
-    }
-  }
-}
-
 }  // namespace
 
 std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
   const std::string origin = "waypoint task " + quote(w.name);
   const std::size_t n = w.points_m.size();
   if (n < 2) fail(origin + ": needs at least 2 points, got " + std::to_string(n));
-  if (n > static_cast<std::size_t>(kMaxWaypoints))
-    fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " + std::to_string(kMaxWaypoints));
+  if (n > static_cast<std::size_t>(kMaxTrajectorySamples))
+    fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " + std::to_string(kMaxTrajectorySamples));
   for (std::size_t i = 0; i < n; ++i)
     if (!w.points_m[i].allFinite()) fail(origin + ": point " + std::to_string(i + 1) + " is not finite");
   if (!w.yaw_rad.empty() && w.yaw_rad.size() != n)
@@ -156,7 +108,7 @@ std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
             << " v0=" << list_text({w.start_velocity_m_s.x(), w.start_velocity_m_s.y(), w.start_velocity_m_s.z()})
             << " vf=" << list_text({w.end_velocity_m_s.x(), w.end_velocity_m_s.y(), w.end_velocity_m_s.z()})
             << " tf=" << tf;
-  return std::make_unique<Waypoints>(std::move(axes), std::move(yaw), tf, w.name, signature.str());
+  return std::make_unique<PolynomialTrajectory>(std::move(axes), std::move(yaw), tf, w.name, signature.str());
 }
 
 std::unique_ptr<Trajectory> waypoints_from_json(const nlohmann::json& j, const std::string& origin) {

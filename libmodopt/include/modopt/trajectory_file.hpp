@@ -13,6 +13,8 @@ namespace modopt {
 // Longest trajectory accepted (about 28 hours): beyond this a duration is a typo, and a run would
 // not end in any useful time.
 constexpr double kMaxTrajectoryDurationS = 1e5;
+// Most waypoints or samples a task takes (each solve is sparse, linear in the count).
+constexpr int kMaxTrajectorySamples = 100000;
 
 // The values of a file's "type".
 std::vector<std::string> trajectory_file_types();

@@ -1,5 +1,5 @@
 #pragma once
-// A task from a planner's waypoints: minimum-snap position (min_snap.hpp) per axis through the
+// A task from a planner's waypoints: minimum-snap position (piecewise_polynomial.hpp) per axis through the
 // points, and yaw ψ through its own values the same way, R* = Rz(ψ). Rest to rest unless end
 // velocities are given. JSON: {"type": "waypoints", "points": [[x, y, z], ...], "times_s": [...]
 // or "speed_m_s": v, "yaw_rad": [...], "start_velocity_m_s": [...], "end_velocity_m_s": [...],
@@ -29,9 +29,6 @@ struct WaypointSpec {
   std::optional<double> duration_s;
   std::string name = "waypoints";
 };
-
-// Most points a task takes (the solve is sparse, linear in the count).
-constexpr int kMaxWaypoints = 100000;
 
 // Throws std::invalid_argument naming the point or field at fault.
 std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& spec);

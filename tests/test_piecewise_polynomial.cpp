@@ -1,11 +1,12 @@
-#define BOOST_TEST_MODULE min_snap
+#define BOOST_TEST_MODULE piecewise_polynomial
 #include <boost/test/unit_test.hpp>
 
-#include "modopt/min_snap.hpp"
+#include "modopt/piecewise_polynomial.hpp"
 #include "test_support.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 using namespace modopt;
@@ -73,9 +74,9 @@ Eigen::VectorXd solve_kkt(const SnapQp& qp) {
 // min_snap's coefficients in the oracle's parametrisation: a_j = c_j / h^j.
 Eigen::VectorXd unscaled(const PiecewisePolynomial& p) {
   const auto& t = p.knots();
-  Eigen::VectorXd a(8 * static_cast<Eigen::Index>(p.segments().size()));
-  for (std::size_t s = 0; s < p.segments().size(); ++s)
-    for (int j = 0; j < 8; ++j) a[8 * s + j] = p.segments()[s][j] / std::pow(t[s + 1] - t[s], j);
+  Eigen::VectorXd a(8 * static_cast<Eigen::Index>(p.pieces().size()));
+  for (std::size_t s = 0; s < p.pieces().size(); ++s)
+    for (int j = 0; j < 8; ++j) a[8 * s + j] = p.pieces()[s][j] / std::pow(t[s + 1] - t[s], j);
   return a;
 }
 
@@ -95,7 +96,7 @@ BOOST_AUTO_TEST_CASE(two_waypoints_give_the_rest_to_rest_septic) {
   // x(τ) = x0 + Δ (35 τ⁴ − 84 τ⁵ + 70 τ⁶ − 20 τ⁷), the minimum-snap rest-to-rest polynomial.
   const PiecewisePolynomial p = min_snap({1.0, 3.0}, {0.5, 2.5});
   const double expected[8] = {0.5, 0, 0, 0, 2 * 35.0, 2 * -84.0, 2 * 70.0, 2 * -20.0};
-  for (int j = 0; j < 8; ++j) BOOST_TEST(p.segments()[0][j] == expected[j], boost::test_tools::tolerance(1e-9));
+  for (int j = 0; j < 8; ++j) BOOST_TEST(p.pieces()[0][j] == expected[j], boost::test_tools::tolerance(1e-9));
   BOOST_TEST(p.eval(2.0) == 1.5, boost::test_tools::tolerance(1e-12));             // symmetric midpoint
   BOOST_TEST(p.eval(2.0, 1) == (2.0 / 2.0) * 35.0 / 16.0, boost::test_tools::tolerance(1e-12));  // Δ/h · 35/16
   BOOST_TEST(p.eval(0.0) == 0.5);  // held before the first knot and after the last
@@ -162,4 +163,50 @@ BOOST_AUTO_TEST_CASE(bad_knots_are_named) {
   BOOST_TEST(test::contains(test::error_of([] { min_snap({0.0, 1.0}, {1.0}); }), "2 knots but 1 values"));
   BOOST_TEST(test::contains(test::error_of([] { min_snap({0.0, 1.0, 1.0}, {0, 1, 2}); }), "knot 2"));
   BOOST_TEST(test::contains(test::error_of([] { min_snap({0.0, NAN}, {0, 1}); }), "not finite"));
+}
+
+BOOST_AUTO_TEST_CASE(cubic_spline_is_c2_not_a_knot_and_exact_on_cubics) {
+  // A cubic through any samples is reproduced exactly: not-a-knot adds no condition it violates.
+  const auto cubic = [](double t) { return 0.5 - t + 0.25 * t * t - 0.125 * t * t * t; };
+  const std::vector<double> t{0, 0.4, 1.1, 1.5, 2.6, 3.0};
+  std::vector<double> x;
+  for (double v : t) x.push_back(cubic(v));
+  const PiecewisePolynomial p = cubic_spline(t, x);
+  for (double at = 0; at <= 3; at += 0.05) {
+    BOOST_TEST(p.eval(at) == cubic(at), boost::test_tools::tolerance(1e-10));
+    BOOST_TEST(p.eval(at, 2) == 0.5 - 0.75 * at, boost::test_tools::tolerance(1e-8));
+  }
+  // Any samples: C² at every knot, C³ at the second and the last but one.
+  const std::vector<double> y{0, 1, -1, 2, 0.5, 0};
+  const PiecewisePolynomial q = cubic_spline(t, y);
+  for (std::size_t s = 0; s < t.size(); ++s) BOOST_TEST(q.eval(t[s]) + 1 == y[s] + 1, boost::test_tools::tolerance(1e-12));
+  for (std::size_t s = 1; s + 1 < t.size(); ++s)
+    for (int k = 1; k <= 3; ++k) {
+      const double jump = std::abs(q.eval(t[s] - 1e-9, k) - q.eval(t[s] + 1e-9, k));
+      const bool continuous = k <= 2 || s == 1 || s == t.size() - 2;
+      if (continuous) BOOST_TEST(jump < 1e-5, "knot " << s << " order " << k);
+      else BOOST_TEST(jump > 1e-3, "knot " << s << " order " << k);
+    }
+  // Two samples: the line; three: the parabola.
+  const PiecewisePolynomial line = cubic_spline({1, 3}, {2, 6});
+  BOOST_TEST(line.eval(2.5) == 5.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(line.eval(2.5, 2) == 0.0);
+  const PiecewisePolynomial parabola = cubic_spline({0, 1, 3}, {0, 1, 9});  // x = t²
+  BOOST_TEST(parabola.eval(2.0) == 4.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(parabola.eval(0.5, 2) == 2.0, boost::test_tools::tolerance(1e-10));
+}
+
+BOOST_AUTO_TEST_CASE(hermite_takes_the_given_derivatives_at_every_sample) {
+  const std::vector<double> t{0, 0.5, 1.7, 2.0}, x{0, 1, 0.5, 2}, v{1, -2, 0.5, 0}, a{0, 3, -1, 4};
+  const PiecewisePolynomial cubic = hermite(t, x, v), quintic = hermite(t, x, v, a);
+  for (std::size_t s = 0; s < t.size(); ++s)
+    for (const double side : {-1e-12, 1e-12}) {
+      const double at = std::clamp(t[s] + side, t.front(), t.back());
+      BOOST_TEST(cubic.eval(at) + 1 == x[s] + 1, boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(cubic.eval(at, 1) + 1 == v[s] + 1, boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(quintic.eval(at) + 1 == x[s] + 1, boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(quintic.eval(at, 1) + 1 == v[s] + 1, boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(quintic.eval(at, 2) + 1 == a[s] + 1, boost::test_tools::tolerance(1e-8));
+    }
+  BOOST_TEST(test::contains(test::error_of([] { hermite({0, 1}, {0, 1}, {0}); }), "2 knots but 1 values"));
 }

@@ -1,7 +1,8 @@
-#define BOOST_TEST_MODULE waypoints
+#define BOOST_TEST_MODULE planner_tasks
 #include <boost/test/unit_test.hpp>
 
-#include "modopt/min_snap.hpp"
+#include "modopt/piecewise_polynomial.hpp"
+#include "modopt/sampled_trajectory.hpp"
 #include "modopt/trajectory.hpp"
 #include "modopt/trajectory_file.hpp"
 #include "modopt/waypoint_trajectory.hpp"
@@ -106,7 +107,7 @@ BOOST_AUTO_TEST_CASE(bad_waypoint_tasks_are_named) {
                                        R"("end_velocity_m_s":[1,0,0],"duration_s":3})"),
                             "end at rest"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1e300,0,0]],"times_s":[0,1e-300]})"),
-                            "too close"));
+                            "too close for the distances"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2e5]})"),
                             "beyond the limit of 100000 s"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[0,1]})"), "must be a list of 3 numbers"));
@@ -117,4 +118,74 @@ BOOST_AUTO_TEST_CASE(a_structure_flies_a_waypoint_task) {
                                test::data_path("trajectories/waypoints-box.json") + " --json");
   BOOST_TEST(r.exit_code == 0, r.out);
   BOOST_TEST(test::contains(r.out, "\"outcome\": \"completed\""), r.out);
+}
+
+namespace {
+
+std::string csv_error(const std::string& text) {
+  return test::error_of([&] { sampled_trajectory_from_csv(text, "plan.csv"); });
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(samples_with_velocities_are_followed_with_the_planners_derivatives) {
+  const auto t = load_trajectory(test::data_path("trajectories/sampled-arc.csv"));
+  BOOST_TEST(t->duration_s() == 4.0, tolerance(1e-12));
+  BOOST_TEST(test::contains(t->signature(), "interpolation=hermite3"));
+  // Between the samples the quarter circle of radius 1 about (0, 1) is kept to well under a mm.
+  for (double at = 0; at <= 4; at += 0.013) {
+    const TrajectoryPoint p = t->sample(at);
+    BOOST_TEST(std::abs((p.position.head<2>() - Eigen::Vector2d(0, 1)).norm() - 1) < 1e-4);
+    BOOST_TEST(p.position.z() == 0.3, tolerance(1e-12));
+  }
+  const double th = M_PI / 2 * (3 * 0.25 - 2 * 0.125), dth = M_PI / 2 * (6 * 0.5 - 6 * 0.25) / 4;  // at t = 2
+  BOOST_TEST(t->sample(2.0).velocity.x() == std::cos(th) * dth, tolerance(1e-8));
+  BOOST_TEST(t->sample(2.0).angular_velocity.z() == dth, tolerance(1e-3));  // yaw by the spline of its samples
+}
+
+BOOST_AUTO_TEST_CASE(positions_alone_use_the_not_a_knot_spline_and_times_start_at_the_first_sample) {
+  const auto t = sampled_trajectory_from_csv("# a plan\nt, x, y, z\n10, 0, 0, 1\n10.5, 1, 0, 1\n11, 2, 1, 1\n12, 3, 3, 1\n", "p");
+  BOOST_TEST(t->duration_s() == 2.0);
+  const PiecewisePolynomial x = cubic_spline({0, 0.5, 1, 2}, {0, 1, 2, 3});
+  for (double at = 0; at <= 2; at += 0.1) {
+    BOOST_TEST(t->sample(at).position.x() == x.eval(at));
+    BOOST_TEST(t->sample(at).acceleration.x() == x.eval(at, 2));
+  }
+  BOOST_TEST(test::contains(t->signature(), "interpolation=cubic-spline"));
+  const auto q = sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,ax,ay,az\n0,0,0,0,0,0,0,0,0,0\n1,1,0,0,1,0,0,2,0,0\n", "q");
+  BOOST_TEST(q->sample(1.0).acceleration.x() == 2.0, tolerance(1e-10));
+  BOOST_TEST(test::contains(q->signature(), "interpolation=hermite5"));
+  BOOST_TEST(q->signature() != sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,ax,ay,az\n0,0,0,0,0,0,0,0,0,0\n"
+                                                           "1,1,0,0,1,0,0,2.0000001,0,0\n", "q")->signature());
+}
+
+BOOST_AUTO_TEST_CASE(bad_samples_are_named_with_their_line) {
+  BOOST_TEST(test::contains(csv_error("t,x,y\n0,0,0\n"), "plan.csv:1: the header has no column 'z'"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z,w\n"), "unknown column 'w' (known: t, x, y, z, vx"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z,x\n"), "column 'x' appears twice"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z,vx\n"), "give all of vx, vy, vz or none"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z,ax,ay,az\n"), "accelerations need the velocities"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,1\n"), "plan.csv:3: 3 fields, but the header names 4"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,,1\n"), "plan.csv:3: column 'y' is empty"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,nan,1\n"), "plan.csv:3: y: 'nan' is not a finite decimal number"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n# skip\n0.5,1,1,1\n0.5,1,1,1\n"),
+                            "plan.csv:5: t = 0.5 is not after t = 0.5 on line 4"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n"), "1 samples; a task needs at least 2"));
+  BOOST_TEST(test::contains(csv_error("# nothing\n"), "no header line"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n2e5,0,0,0\n"), "beyond the limit of 100000 s"));
+  BOOST_TEST(test::contains(test::error_of([] { load_trajectory("/nonexistent/plan.csv"); }), "cannot read"));
+}
+
+BOOST_AUTO_TEST_CASE(a_structure_flies_a_sampled_task) {
+  const auto r = test::run_cli("simulate --form rect:2x5 --config 0110000110 --trajectory " +
+                               test::data_path("trajectories/sampled-arc.csv") + " --json");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  BOOST_TEST(test::contains(r.out, "\"outcome\": \"completed\""), r.out);
+}
+
+BOOST_AUTO_TEST_CASE(every_trajectory_file_keeps_its_name) {
+  for (const char* type : {"lissajous", "hover", "helix", "yaw"})
+    BOOST_TEST(trajectory_from_json("{\"type\":\"" + std::string(type) + "\",\"name\":\"mine\"}", "f.json")->name() == "mine",
+               type);
+  BOOST_TEST(trajectory_from_json(R"({"type":"hover"})", "f.json")->name() == "f.json");
 }

@@ -38,7 +38,7 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   std::vector<CLI::Option*> flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
-                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
+                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file (waypoints too) or a CSV of samples (docs/trajectories.md)")
           ->capture_default_str());
   flight.push_back(app.add_option("--integrator", o.integrator,
                                   join_names(simulation::scheme_names()) +

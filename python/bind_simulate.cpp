@@ -86,7 +86,8 @@ void bind_simulate(py::module_& m) {
   static const std::string doc =
       "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
       "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
-      "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
+      "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file (waypoints\n"
+      "too) or a CSV of samples (docs/trajectories.md).\n"
       "Options (keywords): integrator (" + join_names(simulation::scheme_names()) + "),\n"
       "allocator (" + join_names(allocation::backend_names()) + "), control_rate_hz (Hz, zero-order hold),\n"
       "gains (a dict of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"

@@ -10,6 +10,8 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <filesystem>
+#include <set>
 
 using namespace modopt;
 using boost::test_tools::tolerance;
@@ -188,4 +190,14 @@ BOOST_AUTO_TEST_CASE(every_trajectory_file_keeps_its_name) {
     BOOST_TEST(trajectory_from_json("{\"type\":\"" + std::string(type) + "\",\"name\":\"mine\"}", "f.json")->name() == "mine",
                type);
   BOOST_TEST(trajectory_from_json(R"({"type":"hover"})", "f.json")->name() == "f.json");
+}
+
+BOOST_AUTO_TEST_CASE(every_shipped_trajectory_loads_and_each_file_type_has_an_example) {
+  std::set<std::string> types;
+  for (const auto& entry : std::filesystem::directory_iterator(test::data_path("trajectories"))) {
+    const auto t = load_trajectory(entry.path().string());
+    BOOST_TEST(t->duration_s() > 0, entry.path());
+    types.insert(t->signature().substr(0, t->signature().find(' ')));
+  }
+  for (const char* type : {"lissajous", "hover", "helix", "yaw", "waypoints", "sampled"}) BOOST_TEST(types.count(type) == 1, type);
 }

@@ -1,0 +1,190 @@
+#define BOOST_TEST_MODULE dock_loads
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/dock_loads.hpp"
+#include "modopt/form.hpp"
+#include "test_support.hpp"
+
+#include <Eigen/Dense>
+#include <functional>
+#include <random>
+#include <set>
+
+using namespace modopt;
+
+namespace {
+
+Structure make(const std::string& spec) { return Structure(load_form(spec), ModuleParams{}); }
+
+Structure picture(const std::string& text) { return Structure(form_from_picture(text, "form"), ModuleParams{}); }
+
+std::vector<Eigen::Vector3d> random_forces(int n, std::mt19937& rng) {
+  std::normal_distribution<double> f(0, 0.3);
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(f(rng), f(rng), 0.4 + f(rng));
+  return out;
+}
+
+// A dock wrench (second on first, dock frame, about the dock point) in S, about `point`.
+Vector6 in_s(const Dock& d, const Vector6& local, const Eigen::Vector3d& point) {
+  Vector6 w;
+  w.head<3>() = d.frame * local.head<3>();
+  w.tail<3>() = d.frame * local.tail<3>() + (d.point - point).cross(Eigen::Vector3d(w.head<3>()));
+  return w;
+}
+
+double scale(const std::vector<Vector6>& loads) {
+  double s = 0;
+  for (const auto& l : loads) s = std::max(s, l.norm());
+  return s;
+}
+
+const std::vector<std::string> kForms{"rect:2x5", "line:5", "corner:5", "square:3", "ring:4", "data/forms/l-10.txt", "data/forms/cross-20-asym.txt",
+                                      "data/forms/t-10.txt", "data/forms/fig9-2.json"};
+
+std::string form_source(const std::string& f) { return f.rfind("data/", 0) == 0 ? test::data_path(f.substr(5)) : f; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(uniform_hover_loads_no_dock) {
+  for (const auto& f : kForms) {
+    const Structure s = make(form_source(f));
+    const double mg = s.params().mass_kg * s.params().gravity_m_s2;
+    const std::vector<Eigen::Vector3d> forces(s.size(), Eigen::Vector3d(0, 0, mg));
+    const auto loads = module_loads(s, forces, Eigen::Vector3d::Zero());
+    BOOST_TEST(scale(loads) < 1e-15, f);
+    const DockLoadMap map(s, DockParams{});
+    for (const auto& w : map.dock_wrenches(loads)) BOOST_TEST(w.norm() < 1e-14, f);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(module_loads_balance_the_motion_on_every_form) {
+  std::mt19937 rng(11);
+  for (const auto& f : kForms) {
+    const Structure s = make(form_source(f));
+    const auto loads = module_loads(s, random_forces(s.size(), rng), Eigen::Vector3d(0.3, -0.7, 1.9));
+    const Vector6 total = cut_wrench(s, loads, [&] {
+      std::vector<int> all(s.size());
+      for (int i = 0; i < s.size(); ++i) all[i] = i;
+      return all;
+    }(), Eigen::Vector3d(0.2, -0.1, 0.05));
+    BOOST_TEST(total.norm() < 1e-13 * scale(loads), f << ": " << total.transpose());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(docks_across_every_straight_cut_carry_the_exact_cut_wrench) {
+  std::mt19937 rng(5);
+  for (const auto& f : kForms) {
+    const Structure s = make(form_source(f));
+    const DockLoadMap map(s, DockParams{});
+    const auto loads = module_loads(s, random_forces(s.size(), rng), Eigen::Vector3d(-0.4, 0.2, 1.1));
+    const auto wrenches = map.dock_wrenches(loads);
+    const auto cuts = straight_cuts(s, map.docks());
+    BOOST_TEST(!cuts.empty());
+    for (const Cut& cut : cuts) {
+      const std::set<int> side(cut.side.begin(), cut.side.end());
+      const Eigen::Vector3d point(0.05, 0.02, 0);
+      Vector6 through_docks = Vector6::Zero();
+      for (const int e : cut.docks) {
+        const Dock& d = map.docks()[e];
+        through_docks += side.count(d.first) ? in_s(d, wrenches[e], point) : Vector6(-in_s(d, wrenches[e], point));
+      }
+      const Vector6 exact = cut_wrench(s, loads, cut.side, point);
+      BOOST_TEST((through_docks - exact).norm() < 1e-10 * scale(loads), f << " cut " << cut.index);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(on_forms_without_cycles_each_dock_carries_the_wrench_of_the_part_it_holds) {
+  std::mt19937 rng(8);
+  const std::vector<Structure> trees{make("line:6"), make("corner:5"), picture("###\n.#.\n.#.\n"),
+                                     picture("#...\n####\n..#.\n")};
+  for (const Structure& s : trees) {
+    const auto loads = module_loads(s, random_forces(s.size(), rng), Eigen::Vector3d(0.5, 0.1, -0.8));
+    DockParams flat, tall;
+    flat.cage_height_m = 0.005, tall.cage_height_m = 0.4;
+    const DockLoadMap a(s, flat), b(s, tall);
+    BOOST_REQUIRE(static_cast<int>(a.docks().size()) == s.size() - 1);  // a tree
+    const auto wa = a.dock_wrenches(loads), wb = b.dock_wrenches(loads);
+    for (std::size_t e = 0; e < wa.size(); ++e) {
+      BOOST_TEST((wa[e] - wb[e]).norm() < 1e-10 * scale(loads));  // statically determinate
+      // The part on the first module's side once this dock is removed.
+      const Dock& d = a.docks()[e];
+      std::set<int> part{d.first};
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (std::size_t g = 0; g < a.docks().size(); ++g) {
+          if (g == e) continue;
+          const int x = a.docks()[g].first, y = a.docks()[g].second;
+          if (part.count(x) != part.count(y)) part.insert(part.count(x) ? y : x), grew = true;
+        }
+      }
+      const Vector6 exact = cut_wrench(s, loads, {part.begin(), part.end()}, d.point);
+      BOOST_TEST((in_s(d, wa[e], d.point) - exact).norm() < 1e-10 * scale(loads));
+    }
+  }
+  // With a cycle the split depends on the docks' compliance (the 2x2 square, by its symmetry, not).
+  const Structure square = make("rect:2x3");
+  const auto loads = module_loads(square, random_forces(6, rng), Eigen::Vector3d(0.5, 0.1, -0.8));
+  DockParams flat, tall;
+  flat.cage_height_m = 0.005, tall.cage_height_m = 0.4;
+  const auto wa = DockLoadMap(square, flat).dock_wrenches(loads), wb = DockLoadMap(square, tall).dock_wrenches(loads);
+  double differ = 0;
+  for (std::size_t e = 0; e < wa.size(); ++e) differ = std::max(differ, (wa[e] - wb[e]).norm());
+  BOOST_TEST(differ > 1e-6 * scale(loads));
+}
+
+BOOST_AUTO_TEST_CASE(yaw_acceleration_gives_the_hand_written_tangential_and_centripetal_loads) {
+  const Structure s = make("line:3");  // modules at x = -s, 0, +s
+  const double sp = s.spacing_m(), m = s.params().mass_kg, mg = m * s.params().gravity_m_s2, push = 0.05;
+  const std::vector<Eigen::Vector3d> forces{{0, -push, mg}, {0, 0, mg}, {0, push, mg}};
+  const double w = 2.0;
+  const auto loads = module_loads(s, forces, Eigen::Vector3d(0, 0, w));
+  const double izz = s.inertia()(2, 2), alpha = 2 * sp * push / izz, own = s.params().inertia_kg_m2.z();
+  // The module at +s: it needs m α s along y and m ω² s towards the centre, and I α about z.
+  BOOST_TEST(loads[2][0] == -m * w * w * sp, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(loads[2][1] == m * alpha * sp - push, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(loads[2][5] == own * alpha, boost::test_tools::tolerance(1e-12));
+  const DockLoadMap map(s, DockParams{});
+  const auto wrenches = map.dock_wrenches(loads);
+  const Dock& d = map.docks()[1];  // modules 1 -> 2, n = +x, t = +y
+  BOOST_REQUIRE((d.first == 1 && d.second == 2));
+  BOOST_TEST(wrenches[1][0] == m * w * w * sp, boost::test_tools::tolerance(1e-10));     // tension
+  BOOST_TEST(wrenches[1][1] == push - m * alpha * sp, boost::test_tools::tolerance(1e-10));  // shear
+  BOOST_TEST(wrenches[1][5] == -(own * alpha + sp / 2 * (m * alpha * sp - push)), boost::test_tools::tolerance(1e-10));
+}
+
+BOOST_AUTO_TEST_CASE(outer_modules_hanging_from_the_middle_one_shear_and_peel_its_docks) {
+  const Structure s = make("line:3");  // modules at x = -s, 0, +s; the middle one lifts all three
+  const double sp = s.spacing_m(), mg = s.params().mass_kg * s.params().gravity_m_s2;
+  const auto loads = module_loads(s, {{0, 0, 0}, {0, 0, 3 * mg}, {0, 0, 0}}, Eigen::Vector3d::Zero());
+  BOOST_TEST(loads[2][2] == mg, boost::test_tools::tolerance(1e-12));  // at hover each must be held up
+  const auto w = DockLoadMap(s, DockParams{}).dock_wrenches(loads);
+  // Dock 1 -> 2 (n = +x, t = +y): the middle module holds the outer one with mg upwards at half a
+  // cage from its centre: vertical shear mg and, about t, the moment that peels the upper magnets.
+  BOOST_TEST(w[1][2] == -mg, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(w[1][4] == sp / 2 * mg, boost::test_tools::tolerance(1e-10));
+  BOOST_TEST(std::abs(w[1][0]) + std::abs(w[1][1]) + std::abs(w[1][3]) + std::abs(w[1][5]) < 1e-15);
+  // By the model: the upper magnets take M/(2h) of tension and all four a quarter of the shear.
+  const DockParams p;
+  const double upper = sp / 2 * mg / (2 * p.cage_height_m), shear = mg / 4;
+  BOOST_TEST(dock_utilisation(w[1], sp, p) == upper / p.magnet_pull_n + shear / (p.magnet_friction * p.magnet_pull_n),
+             boost::test_tools::tolerance(1e-10));
+}
+
+BOOST_AUTO_TEST_CASE(utilisation_of_pull_peel_and_shear) {
+  DockParams p;
+  p.magnet_pull_n = 2.0, p.magnet_friction = 0.5, p.cage_height_m = 0.04;
+  const double s = 0.1;
+  Vector6 pull = Vector6::Zero(), peel = Vector6::Zero(), shear = Vector6::Zero(), press = Vector6::Zero();
+  pull[0] = 1.0;    // each magnet pulled by 0.25 N
+  peel[4] = 0.01;   // about t: the upper magnets pulled by M / (2h)
+  shear[1] = 0.4;   // 0.1 N per magnet against μ P = 1 N
+  press[0] = -3.0;  // compression opens nothing
+  BOOST_TEST(dock_utilisation(pull, s, p) == 0.25 / 2.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(dock_utilisation(peel, s, p) == 0.01 / (2 * 0.04) / 2.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(dock_utilisation(shear, s, p) == 0.1 / 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(dock_utilisation(press, s, p) == 0.0);
+  p.magnet_pull_n = -1;
+  BOOST_TEST(test::contains(test::error_of([&] { p.validate(); }), "magnet_pull_n"));
+}

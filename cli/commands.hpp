@@ -10,4 +10,5 @@ void register_draw(CLI::App& app);
 void register_allocate(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_search(CLI::App& app);
+void register_loads(CLI::App& app);
 }  // namespace modopt::cli

@@ -6,6 +6,9 @@
 #include "test_support.hpp"
 
 #include <Eigen/Dense>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <random>
 #include <set>
@@ -187,4 +190,42 @@ BOOST_AUTO_TEST_CASE(utilisation_of_pull_peel_and_shear) {
   BOOST_TEST(dock_utilisation(press, s, p) == 0.0);
   p.magnet_pull_n = -1;
   BOOST_TEST(test::contains(test::error_of([&] { p.validate(); }), "magnet_pull_n"));
+}
+
+BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
+  const auto hover = test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory hover:0.5 --json");
+  BOOST_TEST(hover.exit_code == 0, hover.out);
+  const auto h = nlohmann::json::parse(hover.out);
+  BOOST_TEST(h["docks"].size() == 13u);  // 2 x 4 along the rows and 5 between them
+  BOOST_TEST(h["cuts"].size() == 5u);    // 4 between columns, 1 between the rows
+  BOOST_TEST(h["peak_utilisation"].get<double>() < 1e-9);  // uniform hover loads no dock
+
+  const auto flight = test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory lissajous --json");
+  BOOST_TEST(flight.exit_code == 0, flight.out);
+  const auto f = nlohmann::json::parse(flight.out);
+  double peak = 0;
+  int worst = -1;
+  for (std::size_t e = 0; e < f["docks"].size(); ++e)
+    if (f["docks"][e]["peak_utilisation"].get<double>() > peak) peak = f["docks"][e]["peak_utilisation"], worst = static_cast<int>(e);
+  BOOST_TEST(peak > 0.01);
+  BOOST_TEST(f["worst_dock"].get<int>() == worst);
+  BOOST_TEST(f["peak_utilisation"].get<double>() == peak);
+  // Weaker magnets, the same loads: utilisation scales with 1/pull.
+  const auto weak = nlohmann::json::parse(
+      test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory lissajous --json --magnet-pull-n 0.25").out);
+  BOOST_TEST(weak["peak_utilisation"].get<double>() == 4 * peak, boost::test_tools::tolerance(1e-9));
+
+  const std::string csv = test::scratch_path("loads-series.csv");
+  std::filesystem::remove(csv);
+  const auto series = test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --out " + csv);
+  BOOST_TEST(series.exit_code == 0, series.out);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  BOOST_TEST(header == "t_s,dock_0_1,dock_1_2");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  BOOST_TEST(rows == 20);  // 0.1 s at 200 Hz
+  BOOST_TEST(test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --out " + csv).exit_code == 2);
+  BOOST_TEST(test::run_cli("loads --form line:3 --config 000 --magnet-pull-n -1").exit_code == 2);
 }

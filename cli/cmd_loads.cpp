@@ -1,0 +1,154 @@
+// `modopt loads`: fly one configuration and report the load on every dock (docs/dock_loads.md):
+// peak utilisation per dock and when, peak force and moment per straight cut, the worst dock.
+#include "commands.hpp"
+#include "common.hpp"
+#include "modopt/errors.hpp"
+#include "modopt/simulation/dock_load_recorder.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace modopt::cli {
+namespace {
+
+struct LoadsOptions {
+  FormOptions form;
+  ParamOptions params;
+  SimulationCliOptions sim;
+  DockParams dock;
+  std::string config, out;
+  bool overwrite = false;
+};
+
+std::string dock_name(const Structure& s, const Dock& d) {
+  const Cell a = s.form().cells[d.first], b = s.form().cells[d.second];
+  return std::to_string(d.first) + "-" + std::to_string(d.second) + " (" + std::to_string(a.col) + "," +
+         std::to_string(a.row) + ")-(" + std::to_string(b.col) + "," + std::to_string(b.row) + ")";
+}
+
+std::string cut_name(const Cut& c) {
+  return std::string(c.between_columns ? "between columns " : "between rows ") + std::to_string(c.index) + " and " +
+         std::to_string(c.index + 1);
+}
+
+nlohmann::json to_json(const Structure& s, const simulation::DockLoadRecorder& rec) {
+  nlohmann::json docks = nlohmann::json::array(), cuts = nlohmann::json::array();
+  for (std::size_t e = 0; e < rec.docks().size(); ++e) {
+    const Dock& d = rec.docks()[e];
+    const auto& p = rec.dock_peaks()[e];
+    docks.push_back({{"modules", {d.first, d.second}},
+                     {"cells", {{s.form().cells[d.first].col, s.form().cells[d.first].row},
+                                {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
+                     {"peak_utilisation", p.utilisation},
+                     {"time_s", p.time_s},
+                     {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
+  }
+  for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
+    const auto& p = rec.cut_peaks()[c];
+    cuts.push_back({{"line", cut_name(rec.cuts()[c])},
+                    {"docks", rec.cuts()[c].docks.size()},
+                    {"peak_force_n", p.force_n},
+                    {"force_time_s", p.force_time_s},
+                    {"peak_moment_n_m", p.moment_n_m},
+                    {"moment_time_s", p.moment_time_s}});
+  }
+  const int worst = rec.worst_dock();
+  return {{"docks", docks}, {"cuts", cuts}, {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
+          {"peak_utilisation", rec.peak_utilisation()}};
+}
+
+void run(const LoadsOptions& o) {
+  const ParameterSet parameters = load_parameters(o.params);
+  const Structure s = load_structure(o.form, parameters);
+  const Config k = parse_config(o.config, s.size());
+  const auto trajectory = load_trajectory(o.sim.trajectory);
+  const simulation::Options options = simulation_options(o.sim, parameters);
+  o.dock.validate();
+  std::ofstream csv;
+  if (!o.out.empty()) {
+    if (std::filesystem::exists(o.out) && !o.overwrite)
+      throw std::invalid_argument("'" + o.out + "' exists: pass --overwrite to replace it");
+    csv.open(o.out, std::ios::trunc);
+    if (!csv) throw IoError("cannot write '" + o.out + "'");
+    csv << std::setprecision(10) << "t_s";
+    for (const Dock& d : docks_of(s)) csv << ",dock_" << d.first << "_" << d.second;
+    csv << '\n';
+  }
+  simulation::DockLoadRecorder rec(s, k, o.dock, [&](double t, const std::vector<double>& u) {
+    if (!csv.is_open()) return;
+    csv << t;
+    for (const double v : u) csv << ',' << v;
+    csv << '\n';
+  });
+  simulation::Simulator sim(s, *trajectory, options);
+  const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), &rec);
+  if (csv.is_open()) {
+    csv.close();
+    if (csv.fail()) throw IoError("writing the dock loads to '" + o.out + "' failed");
+  }
+  nlohmann::json j = to_json(s, rec);
+  j["outcome"] = to_string(r.outcome);
+  j["reason"] = r.reason;
+  j["simulated_time_s"] = r.time_reached_s;
+  j["config"] = o.config;
+  j["trajectory"] = trajectory->name();
+  j["dock_parameters"] = {{"cage_height_m", o.dock.cage_height_m}, {"magnet_pull_n", o.dock.magnet_pull_n},
+                          {"magnet_friction", o.dock.magnet_friction}};
+  if (o.form.json) {
+    print_json(j);
+  } else {
+    std::cout << "dock loads of " << o.config << " on " << s.form().name << " along " << trajectory->name() << ": "
+              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << " over " << r.time_reached_s
+              << " s\n";
+    const int worst = rec.worst_dock();
+    if (worst < 0) {
+      std::cout << "  a single module has no docks\n";
+    } else {
+      std::cout << std::setprecision(4) << "  worst dock        " << dock_name(s, rec.docks()[worst]) << ": utilisation "
+                << rec.peak_utilisation() << " at t = " << rec.dock_peaks()[worst].time_s << " s"
+                << (rec.peak_utilisation() >= 1 ? "  (opens)" : "") << "\n  dock  modules (cells)              peak   at t (s)\n";
+      std::vector<int> order(rec.docks().size());
+      for (std::size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return rec.dock_peaks()[a].utilisation > rec.dock_peaks()[b].utilisation;
+      });
+      for (const int e : order)
+        std::cout << "  " << std::left << std::setw(5) << e << std::setw(28) << dock_name(s, rec.docks()[e]) << std::right
+                  << std::setw(7) << rec.dock_peaks()[e].utilisation << std::setw(10) << rec.dock_peaks()[e].time_s << '\n';
+      std::cout << "  cut                            docks  peak force (N)  peak moment (N m)\n";
+      for (std::size_t c = 0; c < rec.cuts().size(); ++c)
+        std::cout << "  " << std::left << std::setw(31) << cut_name(rec.cuts()[c]) << std::right << std::setw(5)
+                  << rec.cuts()[c].docks.size() << std::setw(16) << rec.cut_peaks()[c].force_n << std::setw(19)
+                  << rec.cut_peaks()[c].moment_n_m << '\n';
+      std::cout << "  magnets: pull " << o.dock.magnet_pull_n << " N, friction " << o.dock.magnet_friction
+                << ", cage height " << o.dock.cage_height_m << " m (docs/dock_loads.md)\n";
+    }
+  }
+  if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
+}
+
+}  // namespace
+
+void register_loads(CLI::App& app) {
+  auto opt = std::make_shared<LoadsOptions>();
+  auto* cmd = app.add_subcommand("loads", "fly one configuration and report the load on every dock (docs/dock_loads.md)");
+  add_form_options(*cmd, opt->form);
+  add_param_options(*cmd, opt->params);
+  add_simulation_options(*cmd, opt->sim);
+  cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
+  cmd->add_option("--cage-height-m", opt->dock.cage_height_m, "vertical distance between a dock's upper and lower magnets (m)")
+      ->capture_default_str();
+  cmd->add_option("--magnet-pull-n", opt->dock.magnet_pull_n, "normal force at which one magnet lets go (N)")
+      ->capture_default_str();
+  cmd->add_option("--magnet-friction", opt->dock.magnet_friction, "shear a magnet holds per newton of pull")
+      ->capture_default_str();
+  cmd->add_option("--out", opt->out, "write every dock's utilisation at each control update to this CSV file");
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
+  cmd->callback([opt]() { run(*opt); });
+}
+
+}  // namespace modopt::cli

@@ -15,6 +15,13 @@ target_compile_definitions(modopt_test_support INTERFACE
 target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 modopt_test(test_forms)
+modopt_test(test_polyomino)
+modopt_test(test_piecewise_polynomial)
+modopt_test(test_planner_tasks)
+modopt_test(test_dock_loads)
+add_dependencies(test_dock_loads modopt)
+target_link_libraries(test_dock_loads PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_planner_tasks modopt)
 modopt_test(test_structure)
 modopt_test(test_subgroups)
 modopt_test(test_cli)

@@ -51,6 +51,8 @@ add_test(NAME animate_tiny_flight
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
+modopt_test(test_dual_active_set)
+target_link_libraries(test_dual_active_set PRIVATE modopt::allocation)
 modopt_test(test_simulation)
 target_link_libraries(test_simulation PRIVATE modopt::simulation)
 modopt_test(test_search)

@@ -3,6 +3,7 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -77,6 +78,15 @@ class WrenchSetEvaluator final : public Evaluator {
       : s_(s), ws_(std::move(ws)), allocator_(allocator), name_(std::move(name)), options_(options),
         alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()), options)) {
     if (ws_.empty()) throw std::invalid_argument("wrench set '" + name_ + "' is empty");
+    // A set, whatever the order of its rows: every result is computed in one canonical order
+    // (lexicographic by value), so a permutation of the rows changes no effort, bound stop or
+    // surrogate, only the row numbers in messages.
+    order_.resize(ws_.size());
+    for (std::size_t j = 0; j < order_.size(); ++j) order_[j] = j;
+    std::stable_sort(order_.begin(), order_.end(), [this](std::size_t a, std::size_t b) {
+      return std::lexicographical_compare(ws_[a].data(), ws_[a].data() + 6, ws_[b].data(), ws_[b].data() + 6);
+    });
+    for (std::size_t j : order_) canonical_.push_back(ws_[j]);
   }
   std::unique_ptr<Evaluator> clone() const override {
     return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_, options_);
@@ -101,11 +111,11 @@ class WrenchSetEvaluator final : public Evaluator {
     e.effort_n_s = 0;
     fill_allocation_matrix(s_, k, a_);
     alloc_->set_matrix(a_);
-    for (const auto& w : ws_) {
-      alloc_->solve(w, r_);
+    for (std::size_t j = 0; j < canonical_.size(); ++j) {
+      alloc_->solve(canonical_[j], r_);
       if (r_.status != Outcome::completed) {
         e.outcome = r_.status;
-        e.reason = "wrench " + std::to_string(e.steps + 1) + " " + to_string(r_.status) + ": " + r_.message;
+        e.reason = "wrench " + std::to_string(order_[j] + 1) + " " + to_string(r_.status) + ": " + r_.message;
         return e;
       }
       e.effort_n_s += static_rotor_norm(r_.forces);
@@ -121,13 +131,15 @@ class WrenchSetEvaluator final : public Evaluator {
     e.outcome = Outcome::completed;
     return e;
   }
-  double surrogate(const Config& k) override {
-    return static_cost(s_, *alloc_, k, {ws_.front()}, 1.0, a_, r_);
-  }
+  // Every wrench: +inf unless all can be allocated (the conjunction), else the sum of their
+  // static ‖u‖, which is the effort evaluate() reports.
+  double surrogate(const Config& k) override { return static_cost(s_, *alloc_, k, canonical_, 1.0, a_, r_); }
 
  private:
   const Structure& s_;
-  std::vector<Vector6> ws_;
+  std::vector<Vector6> ws_;          // file order (the signature)
+  std::vector<std::size_t> order_;   // canonical position -> file row
+  std::vector<Vector6> canonical_;   // ws_ in canonical order
   allocation::Backend allocator_;
   std::string name_;
   allocation::Options options_;

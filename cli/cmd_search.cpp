@@ -27,6 +27,7 @@ struct SearchCliOptions {
   SimulationCliOptions sim;
   std::string wrenches, method = search::to_string(search::Options{}.method), out;
   double rank_tol = kDefaultRankTol;
+  long budget = 0;
   int threads = 0;
   bool threads_given = false;  // if not: the cores, shared among the ranks of an MPI job on this machine
   bool resume = false, overwrite = false, quiet = false;
@@ -48,6 +49,7 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchIn
   so.method = search::parse_method(o.method);
   so.threads = o.threads_given ? o.threads : std::max(1, machine_cores() / std::max(1, ranks_on_node));
   so.rank_tol = o.rank_tol;
+  so.budget = o.budget;
   so.validate();
   if (!o.wrenches.empty()) {
     const simulation::Options sim = simulation_options(o.sim, parameters);
@@ -115,7 +117,8 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
               << r.pruned_bound << std::setw(11) << r.control_steps << std::setw(10) << std::setprecision(3)
               << r.wall_time_s << '\n';
   }
-  if (r.best_config.empty()) throw NegativeOutcome("no configuration completed the task");
+  if (r.best_config.empty())
+    throw NegativeOutcome(r.message.empty() ? "no configuration completed the task" : r.message);
 }
 
 void run(const SearchCliOptions& o) {
@@ -137,14 +140,17 @@ void register_search(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods)")
       ->capture_default_str();
+  auto* budget = cmd->add_option("--budget", opt->budget,
+                                 "guided, guided-rank: at most this many configurations, fallback included (default 6n)");
   auto* threads = cmd->add_option(
       "--threads", opt->threads, "worker threads of this process (default: the cores, shared among the MPI ranks on this machine)");
   auto* out = cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
-  cmd->callback([opt, threads, out, flight_options]() {
+  cmd->callback([opt, threads, out, budget, flight_options]() {
     opt->threads_given = threads->count() > 0;
+    if (budget->count() && opt->budget < 1) throw std::invalid_argument("--budget must be at least 1 configuration");
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
     if (!opt->wrenches.empty())  // a wrench set is allocated, not flown
       for (const CLI::Option* flight : flight_options)

@@ -15,16 +15,16 @@ constexpr int kSamples = 32;
 constexpr double kMaxCalibrationSeconds = 0.5;
 constexpr double kCostSpread = 100;  // a full flight against a failure at the first step
 
-// The configurations a method evaluates at most (guided: its budget of 6n, as it reports).
-double configurations_of(const Structure& s, search::Method m) {
-  switch (m) {
+// The configurations a method evaluates at most (guided: its budget, as it reports).
+double configurations_of(const Structure& s, const search::Options& o) {
+  switch (o.method) {
     case search::Method::subgroup:
     case search::Method::subgroup_rank: {
       const ConfigCount c = subgroup_count(create_subgroups(s.form()));
       return c.fits ? static_cast<double>(c.exact) : std::ldexp(1.0, c.log2);
     }
     case search::Method::guided:
-    case search::Method::guided_rank: return 6.0 * s.size();
+    case search::Method::guided_rank: return static_cast<double>(search::guided_budget(o, s.size()));
     default: return std::ldexp(1.0, s.size());
   }
 }
@@ -51,7 +51,7 @@ SearchEstimate estimate_search(const Structure& s, const search::Evaluator& eval
                                long resumed, int workers, double announce_s) {
   SearchEstimate e;
   e.workers = std::max(1, workers);
-  e.configurations = std::max(0.0, configurations_of(s, o.method) - resumed);
+  e.configurations = std::max(0.0, configurations_of(s, o) - resumed);
   const auto ev = evaluator.clone();
   const bool skip = search::prunes_singular(o.method);
   const auto start = std::chrono::steady_clock::now();

@@ -89,6 +89,11 @@ py::dict run(const Structure& s, const std::string& trajectory, const std::strin
     if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
+  // Ctrl-C during work that emits no rows (guided's screening) is seen here.
+  so.poll = [] {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
   if (!progress.is_none()) {
     so.on_progress = [&](const search::Progress& p) {
       py::gil_scoped_acquire gil;
@@ -122,6 +127,7 @@ py::dict run(const Structure& s, const std::string& trajectory, const std::strin
   d["pruned_bound"] = r.pruned_bound;
   d["control_steps"] = r.control_steps;
   d["wall_time_s"] = r.wall_time_s;
+  d["message"] = r.message.empty() ? py::object(py::none()) : py::object(py::str(r.message));
   d["threads"] = so.threads;
   d["form"] = s.form().name;
   d["task"] = task.evaluator->signature();

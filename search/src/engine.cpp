@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -86,21 +87,39 @@ void Engine::stream(std::uint64_t count, const std::function<Config(std::uint64_
 
 void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body) {
   constexpr std::uint64_t kBlock = 1024;
+  constexpr auto kPollEvery = std::chrono::milliseconds(50);
   std::atomic<std::uint64_t> next{0};
   std::exception_ptr failure;
   std::mutex mu;
+  std::condition_variable finished_cv;
+  int running = static_cast<int>(evaluators_.size());
+  auto stop_with = [&](std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(mu);
+    if (!failure) failure = e;
+    next = count;
+  };
   auto work = [&](Evaluator& ev) {
     try {
       for (std::uint64_t begin; (begin = next.fetch_add(kBlock)) < count;)
         for (std::uint64_t j = begin; j < std::min(count, begin + kBlock); ++j) body(ev, j);
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!failure) failure = std::current_exception();
-      next = count;
+      stop_with(std::current_exception());
     }
+    std::lock_guard<std::mutex> lock(mu);
+    --running;
+    finished_cv.notify_all();
   };
   std::vector<std::thread> pool;
   for (auto& ev : evaluators_) pool.emplace_back(work, std::ref(*ev));
+  for (std::unique_lock<std::mutex> lock(mu); !finished_cv.wait_for(lock, kPollEvery, [&] { return running == 0; });) {
+    lock.unlock();
+    try {
+      poll();
+    } catch (...) {
+      stop_with(std::current_exception());
+    }
+    lock.lock();
+  }
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 }

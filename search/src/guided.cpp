@@ -1,7 +1,8 @@
-// Guided search (docs/architecture.md, Decisions): a start screened by the static surrogate,
-// then best-improvement local search over single and mirror-pair flips, each round one Engine
-// batch. Every batch is a function of the rows before it and of the surrogate (deterministic),
-// so the rows do not depend on the thread count and a resumed search replays exactly.
+// Guided search (docs/guided.md): a start screened by the static surrogate, best-improvement
+// local search over single and mirror-pair flips, then escapes from the local minimum through
+// ever larger flip sets ranked by the surrogate, all within a hard budget of configurations.
+// Every batch is a function of the rows before it and of the surrogate (deterministic), so the
+// rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
 
 #include <algorithm>
@@ -14,10 +15,10 @@
 namespace modopt::search {
 namespace {
 
-constexpr int kScreenAllModules = 16;    // up to here the surrogate screens all 2^n
-constexpr int kSampleCount = 4096;       // beyond: a seeded sample, then surrogate descent
-constexpr int kBudgetPerModule = 6;      // simulations per module for start and local search
-constexpr double kMirrorTol = 1e-9;      // relative, on module positions
+constexpr int kSampleCount = 4096;      // the surrogate screens min(2^n, this many) configurations
+constexpr int kSampleBits = 12;         // 2^12 = kSampleCount: beyond, a seeded sample and a descent
+constexpr double kMirrorTol = 1e-9;     // relative, on module positions
+constexpr std::size_t kMaxLevel = 4096; // an escape level with more flip sets than this is not ranked
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
@@ -47,35 +48,56 @@ std::vector<std::pair<int, int>> mirror_pairs(const Structure& s) {
   return {pairs.begin(), pairs.end()};
 }
 
+// The Fz columns of A(k), (1, y_i, -x_i) in (Fz, Mx, My), do not depend on k. When they have rank
+// < 3 (the modules lie on one line), every configuration is singular, whatever its Fy columns.
+bool every_configuration_singular(const Structure& s, double rank_tol) {
+  Matrix6X a = allocation_matrix(s, Config(s.size(), 0));
+  for (int i = 0; i < s.size(); ++i) a.col(2 * i).setZero();
+  return structure_rank(a, rank_tol) < 3;
+}
+
+// Number of d-subsets of n, or kMaxLevel + 1 once it exceeds kMaxLevel.
+std::size_t subsets(int n, int d) {
+  double c = 1;
+  for (int i = 0; i < d; ++i) c = c * (n - i) / (i + 1);
+  return c > kMaxLevel ? kMaxLevel + 1 : static_cast<std::size_t>(std::llround(c));
+}
+
 class Guided {
  public:
   Guided(const Structure& s, Engine& engine, bool skip_singular)
       : s_(s), engine_(engine), skip_singular_(skip_singular), n_(s.size()), pairs_(mirror_pairs(s)),
-        budget_(static_cast<long>(kBudgetPerModule) * n_) {}
+        budget_(guided_budget(engine.options(), n_)) {}
 
   void run() {
     engine_.set_total(budget_);
+    Result& result = engine_.result();
+    result.configurations_total = std::to_string(budget_);
+    if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
+      result.message = "every configuration of this form is singular: its modules lie on one line, which has no "
+                       "moment about that line; use guided";
+      return;
+    }
     const std::vector<Config> ranked = screen();
     // The start: the best-ranked half-n configurations the surrogate finds feasible.
     std::vector<Config> start;
     for (const Config& k : ranked)
-      if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf) start.push_back(k);
+      if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
-    local_search();
-    // Nothing completed: go down the surrogate ranking (the whole space for n ≤ 16) until a
-    // configuration completes, so guided never answers "none" where exhaustive finds one.
-    // The configuration found that way then gets a local search of its own.
-    if (best_.empty()) {
-      for (std::size_t next = 0; best_.empty() && next < ranked.size();) {
-        std::vector<Config> batch;
-        for (; next < ranked.size() && static_cast<int>(batch.size()) < 2 * n_; ++next)
-          if (!rows_.count(modopt::to_string(ranked[next]))) batch.push_back(ranked[next]);
-        simulate(batch, false);
-      }
-      budget_ = simulated_ + static_cast<long>(kBudgetPerModule) * n_;
-      local_search();
+    descend();
+    // Nothing completed: go down the surrogate ranking, n at a time, while the budget lasts.
+    for (std::size_t next = 0; best_.empty() && simulated_ < budget_ && next < ranked.size();) {
+      std::vector<Config> batch;
+      for (; next < ranked.size() && static_cast<int>(batch.size()) < n_; ++next)
+        if (!rows_.count(modopt::to_string(ranked[next])) && admissible(ranked[next])) batch.push_back(ranked[next]);
+      simulate(batch);
+      if (!best_.empty()) descend();
     }
-    engine_.result().configurations_total = std::to_string(budget_);
+    if (!best_.empty()) escape();
+    if (best_.empty())
+      result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
+                       " configurations (" + std::to_string(simulated_) +
+                       " considered); guided is not exhaustive: raise --budget or use exhaustive";
   }
 
  private:
@@ -83,6 +105,16 @@ class Guided {
     const std::string bits = modopt::to_string(k);
     auto it = surrogate_.find(bits);
     if (it == surrogate_.end()) it = surrogate_.emplace(bits, engine_.evaluator().surrogate(k)).first;
+    return it->second;
+  }
+
+  // guided-rank considers full-rank configurations only, so its budget is spent on simulations.
+  bool admissible(const Config& k) {
+    if (!skip_singular_) return true;
+    const std::string bits = modopt::to_string(k);
+    auto it = full_rank_.find(bits);
+    if (it == full_rank_.end())
+      it = full_rank_.emplace(bits, structure_rank(allocation_matrix(s_, k), engine_.options().rank_tol) == 6).first;
     return it->second;
   }
 
@@ -95,10 +127,11 @@ class Guided {
     for (auto& e : keyed) ks.push_back(std::move(e.second));
   }
 
-  // Candidates ranked by the surrogate: all 2^n, or a seeded sample with its surrogate descent.
+  // Candidates ranked by the surrogate: all 2^n up to 2^12, else a seeded sample of as many with
+  // its single-flip surrogate descent. The surrogates are computed on the engine's threads.
   std::vector<Config> screen() {
     std::vector<Config> out;
-    if (n_ <= kScreenAllModules) {
+    if (n_ <= kSampleBits) {
       for (std::uint64_t i = 0; i < (std::uint64_t{1} << n_); ++i) out.push_back(config_from_index(i, n_));
     } else {
       std::set<Config> sample{Config(n_, 0), Config(n_, 1)};
@@ -112,8 +145,14 @@ class Guided {
         sample.insert(k);
       }
       out.assign(sample.begin(), sample.end());
-      order(out);
+    }
+    std::vector<double> values(out.size());
+    engine_.parallel_for(out.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.surrogate(out[j]); });
+    for (std::size_t j = 0; j < out.size(); ++j) surrogate_.emplace(modopt::to_string(out[j]), values[j]);
+    order(out);
+    if (n_ > kSampleBits) {
       for (Config k = out.front();;) {  // single-flip descent on the surrogate
+        engine_.poll();
         Config best = k;
         for (int i = 0; i < n_; ++i) {
           Config c = k;
@@ -124,27 +163,27 @@ class Guided {
         if (best == k) break;
         out.push_back(k = best);
       }
+      order(out);
     }
-    order(out);
     return out;
   }
 
-  // Simulates the configurations not yet seen (in the given order), within the budget unless
-  // capped is false; returns how many were new.
-  int simulate(const std::vector<Config>& ks, bool capped = true) {
+  // Simulates the configurations not yet seen, in the given order, while the budget lasts;
+  // returns how many.
+  int simulate(const std::vector<Config>& ks) {
     std::vector<Config> batch;
     std::set<std::string> queued;
     for (const Config& k : ks) {
+      if (simulated_ + static_cast<long>(batch.size()) >= budget_) break;
       const std::string bits = modopt::to_string(k);
-      if (rows_.count(bits) || !queued.insert(bits).second) continue;
-      if (capped && simulated_ + static_cast<long>(batch.size()) >= budget_) break;
+      if (rows_.count(bits) || !queued.insert(bits).second || !admissible(k)) continue;
       batch.push_back(k);
     }
     if (batch.empty()) return 0;
     const std::vector<Row> rows = engine_.run(batch, skip_singular_);
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Row& row = rows[j];
-      if (row.outcome != Outcome::pruned_singular) ++simulated_;
+      ++simulated_;
       rows_[row.bits] = row;
       if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_)) {
         best_effort_ = row.effort_n_s, best_ = row.bits, best_config_ = batch[j];
@@ -162,11 +201,13 @@ class Guided {
     return std::make_pair(surrogate(k), row.bits) < std::make_pair(surrogate(furthest_), lead.bits);
   }
 
-  // Best improvement over the flips of the incumbent (the best completing configuration, else
-  // the one that flew longest) until a round moves nothing or the budget is spent.
-  void local_search() {
+  const Config& incumbent() const { return best_.empty() ? furthest_ : best_config_; }
+
+  // Best improvement over the single and mirror-pair flips of the incumbent (the best completing
+  // configuration, else the one that flew longest) until a round moves nothing or the budget is spent.
+  void descend() {
     for (;;) {
-      const Config centre = best_.empty() ? furthest_ : best_config_;
+      const Config centre = incumbent();
       if (centre.empty() || simulated_ >= budget_) return;
       std::vector<Config> moves;
       for (int i = 0; i < n_; ++i) {
@@ -180,8 +221,53 @@ class Guided {
         moves.push_back(c);
       }
       order(moves);
-      if (simulate(moves) == 0) return;
-      if ((best_.empty() ? furthest_ : best_config_) == centre) return;
+      if (simulate(moves) == 0 || incumbent() == centre) return;
+    }
+  }
+
+  // The d-flip neighbours of k (d = 2, 3, ...), best surrogate first, n at a time: after a move
+  // that improves, descend from the new best and start again at d = 2. Ends at the budget, or
+  // when a level has more than kMaxLevel members (the budget is spent long before, for n > 12).
+  void escape() {
+    int level = 2;
+    std::vector<Config> moves;
+    std::size_t next = 0;
+    Config ranked_for;
+    while (simulated_ < budget_ && level <= n_) {
+      const Config centre = best_config_;
+      if (centre != ranked_for) level = 2, moves.clear(), next = 0, ranked_for = centre;
+      if (moves.empty()) {
+        if (subsets(n_, level) > kMaxLevel) return;
+        moves = flips(centre, level);
+        order(moves);
+        next = 0;
+      }
+      std::vector<Config> batch;
+      for (; next < moves.size() && static_cast<int>(batch.size()) < n_; ++next)
+        if (!rows_.count(modopt::to_string(moves[next])) && admissible(moves[next])) batch.push_back(moves[next]);
+      if (batch.empty()) {  // this level is spent
+        ++level, moves.clear();
+        continue;
+      }
+      simulate(batch);
+      if (best_config_ != centre) descend();
+    }
+  }
+
+  // Every configuration that differs from k in exactly d modules.
+  std::vector<Config> flips(const Config& k, int d) const {
+    std::vector<Config> out;
+    std::vector<int> idx(d);
+    for (int i = 0; i < d; ++i) idx[i] = i;
+    for (;;) {
+      Config c = k;
+      for (int i : idx) c[i] ^= 1U;
+      out.push_back(std::move(c));
+      int p = d - 1;
+      while (p >= 0 && idx[p] == n_ - d + p) --p;
+      if (p < 0) return out;
+      ++idx[p];
+      for (int q = p + 1; q < d; ++q) idx[q] = idx[q - 1] + 1;
     }
   }
 
@@ -190,8 +276,10 @@ class Guided {
   const bool skip_singular_;
   const int n_;
   const std::vector<std::pair<int, int>> pairs_;
-  long budget_, simulated_ = 0;
+  const long budget_;
+  long simulated_ = 0;  // configurations considered, resumed ones included
   std::map<std::string, double> surrogate_;
+  std::map<std::string, bool> full_rank_;
   std::map<std::string, Row> rows_;
   std::string best_;
   double best_effort_ = kInf;

@@ -10,6 +10,12 @@
 #include <stdexcept>
 
 namespace modopt::search {
+namespace {
+
+constexpr long kBudgetPerModule = 6;          // guided's default budget: 6n configurations
+constexpr long kMaxBudget = 1000000000;       // a budget past 2^30 configurations is a typo
+
+}  // namespace
 
 const char* to_string(Method m) {
   switch (m) {
@@ -51,12 +57,20 @@ void Options::validate() const {
   if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be between 1 and 1024");
   if (!(rank_tol > 0 && rank_tol < 1))
     throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + std::to_string(rank_tol));
+  if (budget < 0 || budget > kMaxBudget)
+    throw std::invalid_argument("--budget must be between 1 and " + std::to_string(kMaxBudget) + " configurations, got " +
+                                std::to_string(budget));
+  if (budget != 0 && method != Method::guided && method != Method::guided_rank)
+    throw std::invalid_argument(std::string("--budget applies to guided and guided-rank, not ") + to_string(method));
 }
 
+long guided_budget(const Options& o, int n) { return o.budget != 0 ? o.budget : kBudgetPerModule * n; }
+
 std::string Options::describe() const {
-  char buf[96];
+  char buf[128];
   std::snprintf(buf, sizeof buf, "%s rank_tol=%.17g", to_string(method), rank_tol);
-  return buf;
+  // A given budget changes which rows exist; the default is left out, so older stamps still match.
+  return budget != 0 ? std::string(buf) + " budget=" + std::to_string(budget) : std::string(buf);
 }
 
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& o) {

@@ -5,9 +5,9 @@
 //   exhaustive-rank, subgroup-rank   the same, singular configurations skipped unsimulated
 //   exhaustive-bound  exact branch and bound: surrogate order, each run stops once its running
 //                     effort exceeds the best complete effort before it in that order
-//   guided, guided-rank  a surrogate-screened start, then local search over single and
-//                     mirror-pair flips within 6n simulations, more only while nothing
-//                     completes (docs/architecture.md); not exact
+//   guided, guided-rank  a surrogate-screened start, local search over single and mirror-pair
+//                     flips, then escapes from its local minima, within a hard budget of 6n
+//                     configurations (Options::budget) (docs/guided.md); not exact
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
 // for every thread count (and every number of MPI ranks), and a resumed search ends exactly like
 // an uninterrupted one. Exhaustive search streams: memory does not grow with 2^n (n ≤ 40), except
@@ -65,6 +65,13 @@ struct Options {
   RemoteWorkers* remote = nullptr;              // evaluation in other processes (MPI ranks)
   std::function<void(const Row&)> on_row;       // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
+  // Called on the calling thread at least every 0.1 s of work that emits no rows (the surrogate
+  // screening of guided and exhaustive-bound); an exception from it stops the search and is
+  // rethrown (Ctrl-C in Python). Like on_row, it never changes a row.
+  std::function<void()> poll;
+  // guided and guided-rank: at most this many configurations are considered, fallback included
+  // (0: 6n). Other methods refuse a budget.
+  long budget = 0;
   void validate() const;
   // The settings that change rows (method, rank tolerance) at full precision, for the stamp.
   std::string describe() const;
@@ -74,13 +81,17 @@ struct Result {
   Method method = Method::subgroup;
   std::string best_config;                // empty when no configuration completed
   double best_effort = 0;
-  std::string configurations_total;       // 2^n, or Σ 2^|G| for SubGroup (the paper's count)
+  std::string configurations_total;       // 2^n, Σ 2^|G| for SubGroup (the paper's count), guided's budget
   long configurations_considered = 0;     // rows
   long configurations_simulated = 0;      // evaluator runs (rows not pruned before simulating)
   long pruned_singular = 0, pruned_bound = 0;
   long control_steps = 0;                 // canonical steps simulated (for the bound's savings)
   double wall_time_s = 0;
+  std::string message;                    // why best_config is empty, when the method can say
 };
+
+// guided's budget for n modules: Options::budget, or 6n when it is 0.
+long guided_budget(const Options& options, int n);
 
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& options);
 

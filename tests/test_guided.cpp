@@ -132,3 +132,229 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
                           return std::string(e.what()).find("does not match: its task is") != std::string::npos;
                         });
 }
+
+namespace {
+
+// A wrench-set task with its evaluator.
+struct WrenchCase {
+  Structure s;
+  std::unique_ptr<search::Evaluator> ev;
+  WrenchCase(const std::string& form, std::vector<Vector6> ws)
+      : s(load_form(form), kParams),
+        ev(search::make_wrench_set_evaluator(s, std::move(ws), allocation::Backend::active_set, "test")) {}
+};
+
+std::string without_reason(search::Row r) {  // a row without its wall time and message
+  r.reason.clear();
+  return cut(r);
+}
+
+search::Result run_with_budget(const Structure& s, const search::Evaluator& ev, search::Method m, long budget,
+                               std::vector<search::Row>& rows, long& most_done, long& total) {
+  search::Options o;
+  o.method = m;
+  o.threads = 2;
+  o.budget = budget;
+  o.on_row = [&rows](const search::Row& r) { rows.push_back(r); };
+  o.on_progress = [&](const search::Progress& p) {
+    most_done = std::max(most_done, p.done);
+    total = p.total;
+  };
+  return search::run_search(s, ev, o);
+}
+
+}  // namespace
+
+// Reordering the rows of a wrench set changes neither the task nor guided's rows and result:
+// every wrench is scored (feasibility the conjunction, effort the sum) in one canonical order.
+BOOST_AUTO_TEST_CASE(wrench_set_row_order_changes_no_row_and_no_result) {
+  const auto ws = search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv"));
+  std::vector<Vector6> hover_last(ws.begin() + 1, ws.end()), reversed(ws.rbegin(), ws.rend());
+  hover_last.push_back(ws.front());
+  for (const char* form : {"forms/fig9-2.json", "forms/random/poly-11-s9.txt", "forms/t-10.txt"}) {
+    WrenchCase base(test::data_path(form), ws);
+    for (const auto& order : {hover_last, reversed}) {
+      WrenchCase other(test::data_path(form), order);
+      const Config k = parse_config(std::string(base.s.size(), '0'), base.s.size());
+      BOOST_TEST(base.ev->surrogate(k) == other.ev->surrogate(k));
+      for (search::Method m : {search::Method::guided, search::Method::guided_rank, search::Method::exhaustive}) {
+        std::vector<search::Row> a, b;
+        const auto ra = run(base.s, *base.ev, m, 2, &a), rb = run(other.s, *other.ev, m, 2, &b);
+        BOOST_TEST(ra.best_config == rb.best_config, form << " " << to_string(m));
+        BOOST_TEST(ra.best_effort == rb.best_effort);
+        BOOST_REQUIRE(a.size() == b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) BOOST_TEST(without_reason(a[i]) == without_reason(b[i]));
+      }
+    }
+  }
+}
+
+// The wrench-set surrogate is the effort itself (the sum of every wrench's static ‖u‖), +inf
+// exactly when a wrench cannot be allocated.
+BOOST_AUTO_TEST_CASE(wrench_set_surrogate_scores_every_wrench) {
+  WrenchCase c(test::data_path("forms/fig9-1.json"),
+               search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw-hover-last.csv")));
+  int infeasible = 0;
+  for (std::uint64_t i = 0; i < 1024; i += 7) {
+    const Config k = config_from_index(i, 10);
+    const auto e = c.ev->evaluate(k, INFINITY);
+    const double g = c.ev->surrogate(k);
+    BOOST_TEST((g < INFINITY) == e.completed());
+    if (e.completed()) BOOST_TEST(g == e.effort_n_s);
+    infeasible += !e.completed();
+  }
+  BOOST_TEST(infeasible > 0);  // the first row alone (lateral) would not tell these apart
+}
+
+// The budget is hard: rows, the progress count and the result never pass it, the fallback
+// included, and configurations_total is the budget; where nothing completes the result says so.
+BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
+  struct Task {
+    std::string form;
+    std::unique_ptr<Trajectory> traj;
+    std::vector<Vector6> ws;
+  };
+  std::vector<Task> tasks;
+  tasks.push_back({"forms/l-10.txt", load_trajectory("lissajous:1"), {}});
+  tasks.push_back({"forms/random/poly-9-s6.txt", load_trajectory("lissajous:1"), {}});
+  tasks.push_back({"forms/t-10.txt", nullptr, search::load_wrench_set(test::data_path("wrenches/climb-and-turn.csv"))});
+  // Nothing completes: a lift of 100 N is beyond every configuration.
+  tasks.push_back({"forms/random/poly-8-s2.txt", nullptr, {Vector6(0, 0, 100, 0, 0, 0)}});
+  tasks.push_back({"forms/fig9-3.json", load_trajectory("lissajous:0.5"), {}});
+  for (const auto& t : tasks) {
+    const Structure s(load_form(test::data_path(t.form)), kParams);
+    const auto ev = t.traj ? search::make_simulate_evaluator(s, *t.traj, simulation::Options{})
+                           : search::make_wrench_set_evaluator(s, t.ws, allocation::Backend::active_set, "t");
+    for (search::Method m : kGuided)
+      for (long budget : {0L, 1L, 7L, 3L * s.size()}) {
+        std::vector<search::Row> rows;
+        long most_done = 0, total = 0;
+        const auto r = run_with_budget(s, *ev, m, budget, rows, most_done, total);
+        const long cap = budget ? budget : 6L * s.size();
+        BOOST_TEST(r.configurations_total == std::to_string(cap), t.form << " budget " << budget);
+        BOOST_TEST(static_cast<long>(rows.size()) <= cap);
+        BOOST_TEST(r.configurations_considered == static_cast<long>(rows.size()));
+        BOOST_TEST(most_done <= total);
+        BOOST_TEST(total == cap);
+        if (t.ws.size() == 1) {
+          BOOST_TEST(r.best_config.empty());
+          BOOST_TEST(static_cast<long>(rows.size()) == cap);  // the fallback spends it all
+          BOOST_TEST(test::contains(r.message, "budget of " + std::to_string(cap)), r.message);
+        } else if (budget == 0) {
+          BOOST_TEST(!r.best_config.empty(), t.form);
+        }
+        if (!r.best_config.empty()) BOOST_TEST(r.message.empty());
+      }
+  }
+}
+
+// On small forms guided never reports less than the exhaustive optimum, and with the default
+// budget it finds a completing configuration wherever exhaustive search does.
+BOOST_AUTO_TEST_CASE(guided_never_beats_exhaustive_on_small_forms) {
+  for (const char* form : {"rect:2x3", "corner:3", "forms/random/poly-8-s1.txt", "forms/random/poly-9-s7.txt"}) {
+    const std::string spec = std::string(form).rfind("forms/", 0) == 0 ? test::data_path(form) : form;
+    Case c(spec, "lissajous:1");
+    const auto ex = run(c.s, *c.ev, search::Method::exhaustive, 2);
+    for (search::Method m : kGuided) {
+      const auto g = run(c.s, *c.ev, m, 2);
+      BOOST_TEST(g.best_config.empty() == ex.best_config.empty(), form);
+      if (!g.best_config.empty()) BOOST_TEST(g.best_effort >= ex.best_effort, form);
+    }
+  }
+}
+
+// A resume cut inside the escape phase, with a budget given, replays exactly.
+BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
+  Case c(test::data_path("forms/random/poly-9-s5.txt"), "lissajous:1");
+  std::vector<search::Row> full, again;
+  long done = 0, total = 0;
+  const auto whole = run_with_budget(c.s, *c.ev, search::Method::guided, 40, full, done, total);
+  BOOST_REQUIRE(full.size() == 40u);
+  for (std::size_t cut_at : {5u, 23u, 39u}) {
+    search::Options o;
+    o.method = search::Method::guided;
+    o.threads = 1;
+    o.budget = 40;
+    o.resume_rows.assign(full.begin(), full.begin() + cut_at);
+    std::vector<search::Row> appended;
+    o.on_row = [&](const search::Row& r) { appended.push_back(r); };
+    const auto resumed = search::run_search(c.s, *c.ev, o);
+    BOOST_TEST(resumed.best_config == whole.best_config);
+    BOOST_TEST(resumed.best_effort == whole.best_effort);
+    BOOST_REQUIRE(appended.size() + cut_at == full.size());
+    for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(cut(appended[i]) == cut(full[cut_at + i]));
+  }
+}
+
+// A line has no moment about its axis: guided-rank says so at once and considers nothing; the
+// command line exits 1 with that message and counts that agree.
+BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
+  Case c("line:7", "lissajous:1");
+  std::vector<search::Row> rows;
+  const auto r = run(c.s, *c.ev, search::Method::guided_rank, 2, &rows);
+  BOOST_TEST(r.best_config.empty());
+  BOOST_TEST(rows.empty());
+  BOOST_TEST(r.configurations_considered == 0);
+  BOOST_TEST(r.configurations_total == "42");
+  BOOST_TEST(test::contains(r.message, "every configuration of this form is singular"), r.message);
+  BOOST_TEST(test::contains(r.message, "use guided"), r.message);
+  const auto cli = test::run_cli("search --form line:12 --method guided-rank --trajectory lissajous:1 --quiet --json");
+  BOOST_TEST(cli.exit_code == 1, cli.out);
+  BOOST_TEST(test::contains(cli.out, "every configuration of this form is singular: its modules lie on one line"), cli.out);
+  BOOST_TEST(test::contains(cli.out, "\"configurations_considered\": 0"), cli.out);
+  BOOST_TEST(test::contains(cli.out, "\"configurations_total\": \"72\""), cli.out);
+  // guided itself flies the line (it needs no full rank along lissajous' plane? it may fail,
+  // but it is not refused).
+  BOOST_TEST(run(c.s, *c.ev, search::Method::guided, 2).message.find("singular") == std::string::npos);
+}
+
+// --budget is guided's; the CLI and the options refuse it elsewhere and below 1, and a given
+// budget is stamped (so a file is resumed only with the same budget).
+BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
+  search::Options o;
+  o.method = search::Method::subgroup;
+  o.budget = 10;
+  BOOST_TEST(test::contains(test::error_of([&] { o.validate(); }), "--budget applies to guided"));
+  o.method = search::Method::guided;
+  BOOST_TEST(test::error_of([&] { o.validate(); }) == "(no error)");
+  BOOST_TEST(test::contains(o.describe(), "budget=10"));
+  o.budget = 0;
+  BOOST_TEST(!test::contains(o.describe(), "budget"));
+  const auto zero = test::run_cli("search --form rect:2x3 --method guided --budget 0 --quiet");
+  BOOST_TEST(zero.exit_code == 2, zero.out);
+  BOOST_TEST(test::contains(zero.out, "--budget must be at least 1"), zero.out);
+  const auto sg = test::run_cli("search --form rect:2x3 --method subgroup --budget 5 --quiet");
+  BOOST_TEST(sg.exit_code == 2);
+  const auto ok = test::run_cli("search --form rect:2x3 --method guided --budget 5 --trajectory lissajous:1 --quiet --json");
+  BOOST_TEST(test::contains(ok.out, "\"configurations_total\": \"5\""), ok.out);
+  BOOST_TEST(test::contains(ok.out, "\"configurations_considered\": 5"), ok.out);
+}
+
+// Ctrl-C is the engine's poll throwing: it is seen during the surrogate screening, before any
+// row exists (Python checks its signals there), for the full screen and the sampled one.
+BOOST_AUTO_TEST_CASE(poll_is_called_during_the_screening) {
+  for (const char* form : {"rect:3x4", "rect:4x4"}) {
+    Case c(form, "lissajous:1");
+    search::Options o;
+    o.method = search::Method::guided;
+    o.threads = 2;
+    int polls = 0, rows = 0;
+    o.poll = [&] {
+      if (++polls == 1) throw std::runtime_error("interrupted");
+    };
+    o.on_row = [&](const search::Row&) { ++rows; };
+    BOOST_CHECK_EXCEPTION(search::run_search(c.s, *c.ev, o), std::runtime_error,
+                          [](const std::runtime_error& e) { return std::string(e.what()) == "interrupted"; });
+    BOOST_TEST(polls == 1, form);
+    BOOST_TEST(rows == 0, form);
+  }
+  // Beyond 2^12 the sampled screen also polls at every step of its surrogate descent.
+  Case c("rect:4x4", "lissajous:1");
+  search::Options o;
+  o.method = search::Method::guided;
+  int polls_before_rows = 0, rows = 0;
+  o.poll = [&] { polls_before_rows += rows == 0; };
+  o.on_row = [&](const search::Row&) { ++rows; };
+  search::run_search(c.s, *c.ev, o);
+  BOOST_TEST(polls_before_rows >= 2);
+}

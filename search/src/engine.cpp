@@ -111,14 +111,18 @@ void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluato
   };
   std::vector<std::thread> pool;
   for (auto& ev : evaluators_) pool.emplace_back(work, std::ref(*ev));
-  for (std::unique_lock<std::mutex> lock(mu); !finished_cv.wait_for(lock, kPollEvery, [&] { return running == 0; });) {
-    lock.unlock();
-    try {
-      poll();
-    } catch (...) {
-      stop_with(std::current_exception());
+  // The first poll comes at once, so even a short loop sees a pending request.
+  for (std::unique_lock<std::mutex> lock(mu); running > 0;) {
+    if (!failure) {
+      lock.unlock();
+      try {
+        poll();
+      } catch (...) {
+        stop_with(std::current_exception());
+      }
+      lock.lock();
     }
-    lock.lock();
+    finished_cv.wait_for(lock, kPollEvery, [&] { return running == 0; });
   }
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);

@@ -8,6 +8,9 @@
 // Spearman correlation of surrogate and simulated effort over the completing configurations
 // and how often the surrogate's feasibility verdict matches the run, plus every configuration
 // of the suite's "scatter_forms".
+// A third CSV (OUT with "_cost") holds guided's cost against exhaustive-bound's surrogate order of
+// all 2^n configurations, both on one thread in CPU seconds, along every trajectory of the suite
+// for each form of "cost_forms".
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/ground_truth.hpp"
@@ -17,6 +20,7 @@
 #include "modopt/search/search.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
@@ -96,6 +100,29 @@ std::vector<search::Row> ground_truth(const study::Suite& suite, const std::stri
   return rows;
 }
 
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+void cost_rows(const study::Suite& suite, const std::string& run, const Task& task, study::CsvWriter& out) {
+  for (const auto& form : suite.strings("cost_forms")) {
+    const Structure s = study::structure_from(suite, form);
+    const auto ev = task.evaluator(s);
+    const int n = s.size();
+    double start = cpu_seconds();
+    std::vector<std::pair<double, std::uint64_t>> keys(std::uint64_t{1} << n);  // as exhaustive-bound orders
+    for (std::uint64_t i = 0; i < keys.size(); ++i) keys[i] = {ev->surrogate(config_from_index(i, n)), i};
+    std::sort(keys.begin(), keys.end());
+    const double order_s = cpu_seconds() - start;
+    search::Options o;
+    o.method = search::Method::guided;
+    o.threads = 1;
+    start = cpu_seconds();
+    const search::Result r = search::run_search(s, *ev, o);
+    const double guided_s = cpu_seconds() - start;
+    out.row({run, form, study::cell(n), task.name, study::cell(order_s), study::cell(guided_s),
+             study::cell(guided_s / order_s), study::cell(r.configurations_simulated)});
+  }
+}
+
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto methods = suite.strings("methods");
@@ -119,6 +146,9 @@ void run(const study::StudyContext& ctx) {
   study::CsvWriter sur(study::companion_csv(ctx.out, "_surrogate"), suite,
                        {"kind", "run", "instance", "n", "task", "bits", "surrogate", "effort_n_s", "completed",
                         "completing", "spearman", "feasibility_agreement"});
+  study::CsvWriter cost(study::companion_csv(ctx.out, "_cost"), suite,
+                        {"run", "instance", "n", "task", "surrogate_order_cpu_s", "guided_cpu_s", "ratio",
+                         "configurations_simulated"});
   for (const auto& r : runs) {
     Task task;
     task.options = study::simulation_options_of(suite);
@@ -129,6 +159,7 @@ void run(const study::StudyContext& ctx) {
     } else {
       task.name = study::string_in(r.entry, "trajectory", r.where);
       task.trajectory = load_trajectory(suite.resolve(task.name));
+      cost_rows(suite, r.name, task, cost);
     }
     for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);

@@ -1,6 +1,6 @@
 """Markdown summary of bench_guided: per task and method, forms found against forms exhaustive
-finds, median and worst gap, simulations against the target max(3 x SubGroup's, 6n), wall time;
-then one line per form and task.
+finds, median and worst gap (and the form of the worst), simulations within guided's budget of
+6n, wall time; then one line per form and task.
     guided_table.py GUIDED_CSV"""
 import statistics
 import sys
@@ -11,24 +11,24 @@ import plotting
 def main():
     table = plotting.Table(sys.argv[1])
     table.require(["run", "instance", "n", "method", "found", "gap_percent", "configurations_simulated", "wall_s"])
-    print("| task | method | found / exhaustive finds | median gap | worst gap | sims ≤ max(3×SubGroup, 6n) | total wall [s] |")
-    print("|---|---|---|---|---|---|---|")
+    print("| task | method | found / exhaustive finds | median gap | worst gap | worst form | sims ≤ 6n | total wall [s] |")
+    print("|---|---|---|---|---|---|---|---|")
     for task in table.distinct("task"):
         exact = {r["instance"]: r for r in table.where(task=task, method="exhaustive")}
-        subgroup = {r["instance"]: r for r in table.where(task=task, method="subgroup")}
         for method in ("subgroup", "subgroup-rank", "guided", "guided-rank"):
             rows = table.where(task=task, method=method)
             if not rows:
                 continue
             feasible = [r for r in rows if exact[r["instance"]]["found"] == "found"]
-            gaps = [plotting.number(r["gap_percent"]) for r in feasible if r["found"] == "found"]
-            within = sum(plotting.number(r["configurations_simulated"]) <=
-                         max(3 * plotting.number(subgroup[r["instance"]]["configurations_simulated"]), 6 * int(r["n"]))
-                         for r in rows)
+            found = [r for r in feasible if r["found"] == "found"]
+            gaps = [plotting.number(r["gap_percent"]) for r in found]
+            within = sum(plotting.number(r["configurations_simulated"]) <= 6 * int(r["n"]) for r in rows)
             wall = sum(plotting.numbers(rows, "wall_s"))
             med = f"{statistics.median(gaps):.4f} %" if gaps else "-"
             worst = f"{max(gaps):.4f} %" if gaps else "-"
-            print(f"| {task} | {method} | {len(gaps)} / {len(feasible)} | {med} | {worst} | {within} / {len(rows)} | {wall:.2f} |")
+            worst_form = plotting.short(max(found, key=lambda r: plotting.number(r["gap_percent"]))["instance"]) if found else "-"
+            print(f"| {task} | {method} | {len(gaps)} / {len(feasible)} | {med} | {worst} | {worst_form} | "
+                  f"{within} / {len(rows)} | {wall:.2f} |")
     print()
     print("| task | form | n | optimum | SubGroup gap | SubGroup sims | SubGroup wall [s] | guided gap | guided sims | guided wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")

@@ -248,6 +248,18 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
   }
 }
 
+// A space smaller than the budget: guided considers all of it, and says that rather than blaming
+// the budget.
+BOOST_AUTO_TEST_CASE(nothing_completes_in_a_space_smaller_than_the_budget) {
+  WrenchCase c("corner:3", {Vector6(0, 0, 100, 0, 0, 0)});
+  std::vector<search::Row> rows;
+  long done = 0, total = 0;
+  const auto r = run_with_budget(c.s, *c.ev, search::Method::guided, 0, rows, done, total);
+  BOOST_TEST(rows.size() == 8u);
+  BOOST_TEST(r.configurations_total == "18");
+  BOOST_TEST(test::contains(r.message, "guided considered all 8 configurations it ranks"), r.message);
+}
+
 // On small forms guided never reports less than the exhaustive optimum, and with the default
 // budget it finds a completing configuration wherever exhaustive search does.
 BOOST_AUTO_TEST_CASE(guided_never_beats_exhaustive_on_small_forms) {
@@ -303,8 +315,7 @@ BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
   BOOST_TEST(test::contains(cli.out, "every configuration of this form is singular: its modules lie on one line"), cli.out);
   BOOST_TEST(test::contains(cli.out, "\"configurations_considered\": 0"), cli.out);
   BOOST_TEST(test::contains(cli.out, "\"configurations_total\": \"72\""), cli.out);
-  // guided itself flies the line (it needs no full rank along lissajous' plane? it may fail,
-  // but it is not refused).
+  // guided itself is not refused: it flies singular configurations too.
   BOOST_TEST(run(c.s, *c.ev, search::Method::guided, 2).message.find("singular") == std::string::npos);
 }
 

@@ -1,6 +1,8 @@
-// Guided search (docs/guided.md): a start screened by the static surrogate, best-improvement
-// local search over single and mirror-pair flips, then escapes from the local minimum through
-// ever larger flip sets ranked by the surrogate, all within a hard budget of configurations.
+// Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
+// local search: the best completing configuration not yet expanded has its single and
+// mirror-pair flips simulated, so the search descends while it can and then goes on from the
+// next best configuration it knows instead of stopping at the first local minimum; all within
+// a hard budget of configurations.
 // Every batch is a function of the rows before it and of the surrogate (deterministic), so the
 // rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
@@ -10,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace modopt::search {
@@ -18,7 +21,6 @@ namespace {
 constexpr int kSampleCount = 4096;      // the surrogate screens min(2^n, this many) configurations
 constexpr int kSampleBits = 12;         // 2^12 = kSampleCount: beyond, a seeded sample and a descent
 constexpr double kMirrorTol = 1e-9;     // relative, on module positions
-constexpr std::size_t kMaxLevel = 4096; // an escape level with more flip sets than this is not ranked
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
@@ -56,13 +58,6 @@ bool every_configuration_singular(const Structure& s, double rank_tol) {
   return structure_rank(a, rank_tol) < 3;
 }
 
-// Number of d-subsets of n, or kMaxLevel + 1 once it exceeds kMaxLevel.
-std::size_t subsets(int n, int d) {
-  double c = 1;
-  for (int i = 0; i < d; ++i) c = c * (n - i) / (i + 1);
-  return c > kMaxLevel ? kMaxLevel + 1 : static_cast<std::size_t>(std::llround(c));
-}
-
 class Guided {
  public:
   Guided(const Structure& s, Engine& engine, bool skip_singular)
@@ -84,16 +79,20 @@ class Guided {
     for (const Config& k : ranked)
       if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
-    descend();
-    // Nothing completed: go down the surrogate ranking, n at a time, while the budget lasts.
-    for (std::size_t next = 0; best_.empty() && simulated_ < budget_ && next < ranked.size();) {
+    climb();
+    // Expand the best configuration not yet expanded; when there is none (nothing completed, or
+    // every completing one is expanded), simulate the next n of the surrogate ranking.
+    for (std::size_t next = 0; simulated_ < budget_;) {
+      if (const auto centre = best_unexpanded()) {
+        expand(*centre, true);
+        continue;
+      }
       std::vector<Config> batch;
       for (; next < ranked.size() && static_cast<int>(batch.size()) < n_; ++next)
         if (!rows_.count(modopt::to_string(ranked[next])) && admissible(ranked[next])) batch.push_back(ranked[next]);
+      if (batch.empty()) break;
       simulate(batch);
-      if (!best_.empty()) descend();
     }
-    if (!best_.empty()) escape();
     if (best_.empty() && simulated_ >= budget_)
       result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
                        " configurations; guided is not exhaustive: raise --budget or use exhaustive";
@@ -187,9 +186,9 @@ class Guided {
       const Row& row = rows[j];
       ++simulated_;
       rows_[row.bits] = row;
-      if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_)) {
-        best_effort_ = row.effort_n_s, best_ = row.bits, best_config_ = batch[j];
-      }
+      if (row.completed()) completed_.insert({row.effort_n_s, row.bits});
+      if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_))
+        best_effort_ = row.effort_n_s, best_ = row.bits;
       // Without a completing run, the one that flew longest leads (ties: surrogate, bits).
       if (best_.empty() && furthest(row, batch[j])) furthest_ = batch[j];
     }
@@ -203,73 +202,44 @@ class Guided {
     return std::make_pair(surrogate(k), row.bits) < std::make_pair(surrogate(furthest_), lead.bits);
   }
 
-  const Config& incumbent() const { return best_.empty() ? furthest_ : best_config_; }
-
-  // Best improvement over the single and mirror-pair flips of the incumbent (the best completing
-  // configuration, else the one that flew longest) until a round moves nothing or the budget is spent.
-  void descend() {
-    for (;;) {
-      const Config centre = incumbent();
-      if (centre.empty() || simulated_ >= budget_) return;
-      std::vector<Config> moves;
-      for (int i = 0; i < n_; ++i) {
-        Config c = centre;
-        c[i] ^= 1U;
-        moves.push_back(c);
-      }
-      for (const auto& [i, j] : pairs_) {
-        Config c = centre;
-        c[i] ^= 1U, c[j] ^= 1U;
-        moves.push_back(c);
-      }
-      order(moves);
-      if (simulate(moves) == 0 || incumbent() == centre) return;
-    }
-  }
-
-  // The d-flip neighbours of k (d = 2, 3, ...), best surrogate first, n at a time: after a move
-  // that improves, descend from the new best and start again at d = 2. Ends at the budget, or
-  // when a level has more than kMaxLevel members (the budget is spent long before, for n > 12).
-  void escape() {
-    int level = 2;
+  // Simulates the single and mirror-pair flips of k not yet seen, in surrogate order; with
+  // feasible_only, only those the surrogate finds feasible (one completing run is known then,
+  // and a statically infeasible neighbour all but never flies).
+  void expand(const Config& k, bool feasible_only) {
+    expanded_.insert(modopt::to_string(k));
     std::vector<Config> moves;
-    std::size_t next = 0;
-    Config ranked_for;
-    while (simulated_ < budget_ && level <= n_) {
-      const Config centre = best_config_;
-      if (centre != ranked_for) level = 2, moves.clear(), next = 0, ranked_for = centre;
-      if (moves.empty()) {
-        if (subsets(n_, level) > kMaxLevel) return;
-        moves = flips(centre, level);
-        order(moves);
-        next = 0;
-      }
-      std::vector<Config> batch;
-      for (; next < moves.size() && static_cast<int>(batch.size()) < n_; ++next)
-        if (!rows_.count(modopt::to_string(moves[next])) && admissible(moves[next])) batch.push_back(moves[next]);
-      if (batch.empty()) {  // this level is spent
-        ++level, moves.clear();
-        continue;
-      }
-      simulate(batch);
-      if (best_config_ != centre) descend();
+    for (int i = 0; i < n_; ++i) {
+      Config c = k;
+      c[i] ^= 1U;
+      moves.push_back(c);
     }
+    for (const auto& [i, j] : pairs_) {
+      Config c = k;
+      c[i] ^= 1U, c[j] ^= 1U;
+      moves.push_back(c);
+    }
+    order(moves);
+    if (feasible_only)
+      moves.erase(std::find_if(moves.begin(), moves.end(), [this](const Config& c) { return !(surrogate(c) < kInf); }),
+                  moves.end());
+    simulate(moves);
   }
 
-  // Every configuration that differs from k in exactly d modules.
-  std::vector<Config> flips(const Config& k, int d) const {
-    std::vector<Config> out;
-    std::vector<int> idx(d);
-    for (int i = 0; i < d; ++i) idx[i] = i;
-    for (;;) {
-      Config c = k;
-      for (int i : idx) c[i] ^= 1U;
-      out.push_back(std::move(c));
-      int p = d - 1;
-      while (p >= 0 && idx[p] == n_ - d + p) --p;
-      if (p < 0) return out;
-      ++idx[p];
-      for (int q = p + 1; q < d; ++q) idx[q] = idx[q - 1] + 1;
+  // The completing configuration of least effort (ties: bits) not yet expanded.
+  std::optional<Config> best_unexpanded() const {
+    for (const auto& [effort, bits] : completed_)
+      if (!expanded_.count(bits)) return parse_config(bits, n_);
+    return std::nullopt;
+  }
+
+  // While nothing completes: expand the run that flew longest while that changes it, so the
+  // search climbs out of an infeasible plateau.
+  void climb() {
+    while (best_.empty() && !furthest_.empty() && simulated_ < budget_ &&
+           !expanded_.count(modopt::to_string(furthest_))) {
+      const Config lead = furthest_;
+      expand(lead, false);
+      if (furthest_ == lead) return;
     }
   }
 
@@ -283,9 +253,11 @@ class Guided {
   std::map<std::string, double> surrogate_;
   std::map<std::string, bool> full_rank_;
   std::map<std::string, Row> rows_;
+  std::set<std::pair<double, std::string>> completed_;  // (effort, bits) of every completing row
+  std::set<std::string> expanded_;
   std::string best_;
   double best_effort_ = kInf;
-  Config best_config_, furthest_;
+  Config furthest_;
 };
 
 }  // namespace

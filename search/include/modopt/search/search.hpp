@@ -5,9 +5,9 @@
 //   exhaustive-rank, subgroup-rank   the same, singular configurations skipped unsimulated
 //   exhaustive-bound  exact branch and bound: surrogate order, each run stops once its running
 //                     effort exceeds the best complete effort before it in that order
-//   guided, guided-rank  a surrogate-screened start, local search over single and mirror-pair
-//                     flips, then escapes from its local minima, within a hard budget of 6n
-//                     configurations (Options::budget) (docs/guided.md); not exact
+//   guided, guided-rank  a surrogate-screened start, then best-first local search over single
+//                     and mirror-pair flips, which goes on past local minima, within a hard
+//                     budget of 6n configurations (Options::budget) (docs/guided.md); not exact
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
 // for every thread count (and every number of MPI ranks), and a resumed search ends exactly like
 // an uninterrupted one. Exhaustive search streams: memory does not grow with 2^n (n ≤ 40), except

@@ -91,7 +91,8 @@ class WrenchSetEvaluator final : public Evaluator {
   std::unique_ptr<Evaluator> clone() const override {
     return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_, options_);
   }
-  // The wrenches by content (a hash of their exact binary values, order included), not by name.
+  // The wrenches by content (a hash of their exact binary values in file order), not by name;
+  // order=sorted: results come from the canonical order (files written before it differ).
   std::string signature() const override {
     std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a
     for (const auto& w : ws_)
@@ -102,7 +103,7 @@ class WrenchSetEvaluator final : public Evaluator {
       }
     char buf[64];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-    return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + buf +
+    return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + buf + " order=sorted" +
            " allocator=" + allocation::to_string(allocator_) + " [" + options_.describe() + "]";
   }
   Evaluation evaluate(const Config& k, double bound) override {

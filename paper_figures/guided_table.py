@@ -13,10 +13,10 @@ def main():
     table.require(["run", "instance", "n", "method", "found", "gap_percent", "configurations_simulated", "wall_s"])
     print("| task | method | found / exhaustive finds | median gap | worst gap | worst form | sims ≤ 6n | total wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
-    for task in table.distinct("task"):
-        exact = {r["instance"]: r for r in table.where(task=task, method="exhaustive")}
+    for task in table.distinct("run"):
+        exact = {r["instance"]: r for r in table.where(run=task, method="exhaustive")}
         for method in ("subgroup", "subgroup-rank", "guided", "guided-rank"):
-            rows = table.where(task=task, method=method)
+            rows = table.where(run=task, method=method)
             if not rows:
                 continue
             feasible = [r for r in rows if exact[r["instance"]]["found"] == "found"]
@@ -33,10 +33,10 @@ def main():
     print("| task | form | n | optimum | SubGroup gap | SubGroup sims | SubGroup wall [s] | guided gap | guided sims | guided wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in table.where(method="exhaustive"):
-        sg, gd = (table.where(task=r["task"], instance=r["instance"], method=m)[0] for m in ("subgroup", "guided"))
+        sg, gd = (table.where(run=r["run"], instance=r["instance"], method=m)[0] for m in ("subgroup", "guided"))
         gap = lambda x: "none" if x["found"] == "none" else f"{plotting.number(x['gap_percent']):+.4f} %"  # noqa: E731
         opt = f"{plotting.number(r['optimum_effort_n_s']):.6f}" if r["found"] == "found" else "none"
-        print(f"| {r['task']} | {plotting.short(r['instance'])} | {r['n']} | {opt} | {gap(sg)} | "
+        print(f"| {r['run']} | {plotting.short(r['instance'])} | {r['n']} | {opt} | {gap(sg)} | "
               f"{sg['configurations_simulated']} | {plotting.number(sg['wall_s']):.3f} | {gap(gd)} | "
               f"{gd['configurations_simulated']} | {plotting.number(gd['wall_s']):.3f} |")
 

@@ -369,3 +369,28 @@ BOOST_AUTO_TEST_CASE(poll_is_called_during_the_screening) {
   search::run_search(c.s, *c.ev, o);
   BOOST_TEST(polls_before_rows >= 2);
 }
+
+// The same past 2^12 (a sampled screen), with a budget and on a wrench set, for 1, 2 and 3 threads.
+BOOST_AUTO_TEST_CASE(sampled_screen_and_budget_rows_do_not_depend_on_thread_count) {
+  Case c("rect:3x5", "lissajous:1");
+  WrenchCase w(test::data_path("forms/random/poly-13-s17.txt"),
+               search::load_wrench_set(test::data_path("wrenches/climb-and-turn.csv")));
+  auto check = [](const Structure& s, const search::Evaluator& ev) {
+    std::vector<std::vector<search::Row>> rows(3);
+    for (int threads = 1; threads <= 3; ++threads) {
+      search::Options o;
+      o.method = search::Method::guided;
+      o.threads = threads;
+      o.budget = 40;
+      o.on_row = [&rows, threads](const search::Row& r) { rows[threads - 1].push_back(r); };
+      search::run_search(s, ev, o);
+    }
+    BOOST_REQUIRE(rows[0].size() == 40u);
+    for (int t = 1; t < 3; ++t) {
+      BOOST_REQUIRE(rows[t].size() == rows[0].size());
+      for (std::size_t i = 0; i < rows[0].size(); ++i) BOOST_TEST(cut(rows[t][i]) == cut(rows[0][i]));
+    }
+  };
+  check(c.s, *c.ev);
+  check(w.s, *w.ev);
+}

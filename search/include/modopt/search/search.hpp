@@ -73,7 +73,7 @@ struct Options {
   // (0: 6n). Other methods refuse a budget.
   long budget = 0;
   void validate() const;
-  // The settings that change rows (method, rank tolerance) at full precision, for the stamp.
+  // The settings that change rows (method, rank tolerance, a given budget) at full precision, for the stamp.
   std::string describe() const;
 };
 

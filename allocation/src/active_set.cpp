@@ -1,6 +1,5 @@
 #include "active_set.hpp"
 
-#include <chrono>
 #include <limits>
 #include <stdexcept>
 
@@ -30,7 +29,6 @@ void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
 }
 
 void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
-  const auto start = std::chrono::steady_clock::now();
   const Eigen::Index n = a_.cols() / 2;
   if (n == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
   if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
@@ -61,7 +59,6 @@ void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
     out.message = std::string(out.status == Outcome::infeasible ? "wrench outside the reachable set in its "
                                                                : "iteration limit in the ") + part + " part";
   }
-  out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace modopt::allocation

@@ -12,7 +12,6 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -196,7 +195,6 @@ class IpoptAllocator final : public Allocator {
   void solve(const Vector6& w, Result& out) override {
     if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
     if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
-    const auto start = std::chrono::steady_clock::now();
     QpTnlp* qp = this->qp();
     qp->set_wrench(w);
     if (!options_.warm_start) qp->set_matrix(a_);
@@ -230,7 +228,6 @@ class IpoptAllocator final : public Allocator {
     } else {
       classify_failure(rs, w, out);
     }
-    out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
  private:

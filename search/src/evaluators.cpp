@@ -2,6 +2,7 @@
 
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
+#include "modopt/simulation/tabulated_trajectory.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -34,10 +35,20 @@ double static_cost(const Structure& s, allocation::Allocator& alloc, const Confi
   return cost;
 }
 
+// A search's runs read no clock per step.
+simulation::Options untimed(simulation::Options o) {
+  o.time_phases = false;
+  return o;
+}
+
 class SimulateEvaluator final : public Evaluator {
  public:
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o)
-      : s_(s), t_(t), o_(o), sim_(s, t, o),
+      : SimulateEvaluator(s, t, o, std::make_shared<const simulation::TabulatedTrajectory>(t, o)) {}
+  // The clones share the prototype's reference table.
+  SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
+                    std::shared_ptr<const simulation::TabulatedTrajectory> reference)
+      : s_(s), t_(t), o_(o), reference_(std::move(reference)), sim_(s, *reference_, untimed(o)),
         alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)) {
     // Feed-forward wrenches (zero tracking error) at 64 points: the surrogate's task.
     const int samples = 64;
@@ -47,7 +58,9 @@ class SimulateEvaluator final : public Evaluator {
           desired_wrench(s, o.gains, {ref.position, ref.velocity, ref.attitude, ref.angular_velocity}, ref));
     }
   }
-  std::unique_ptr<Evaluator> clone() const override { return std::make_unique<SimulateEvaluator>(s_, t_, o_); }
+  std::unique_ptr<Evaluator> clone() const override {
+    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_);
+  }
   std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
     Evaluation e;
@@ -63,6 +76,7 @@ class SimulateEvaluator final : public Evaluator {
   const Structure& s_;
   const Trajectory& t_;
   simulation::Options o_;
+  std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
   simulation::Simulator sim_;
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;

@@ -1,6 +1,8 @@
 #include "modopt/simulation/simulator.hpp"
 
+#include "control_grid.hpp"
 #include "modopt/simulation/plant_ode.hpp"
+#include "split_stepper.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -37,7 +39,6 @@ std::string Options::describe() const {
   return buf;
 }
 
-namespace {
 long control_steps_for(double duration_s, double rate_hz) {
   const double steps = std::ceil(duration_s * rate_hz - 1e-9);
   if (!(steps <= static_cast<double>(kMaxControlSteps)))
@@ -45,6 +46,18 @@ long control_steps_for(double duration_s, double rate_hz) {
                                 " Hz needs " + std::to_string(steps) + " control steps (limit " +
                                 std::to_string(kMaxControlSteps) + ")");
   return std::max(1L, static_cast<long>(steps));
+}
+
+namespace {
+// The split scheme's integrator, kept by type so that the saturated rotors at each update come
+// from its first node sweep; any other scheme through make_plant_integrator.
+std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const IntegratorOptions& o, SplitIntegrator*& split) {
+  split = nullptr;
+  if (o.scheme != Scheme::split) return make_plant_integrator(ode, o);
+  o.validate();
+  auto made = std::make_unique<SplitIntegrator>(ode, o.full_rhs(), o.split_substeps);
+  split = made.get();
+  return made;
 }
 }  // namespace
 
@@ -54,12 +67,13 @@ class Simulator::Workspace {
       : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
-        integrator(make_plant_integrator(ode, o.integrator)),
+        integrator(make_integrator(ode, o.integrator, split)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}
   Plant plant;
   PlantOde ode;
   std::unique_ptr<allocation::Allocator> allocator;
+  SplitIntegrator* split = nullptr;  // set before `integrator`, which owns it, when the scheme is split
   std::unique_ptr<integrators::Integrator> integrator;
   std::vector<double> y, q;
   Matrix6X a;
@@ -117,17 +131,18 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
     return e.position_m <= options_.max_position_error_m && e.attitude_rad <= options_.max_attitude_error_rad;
   };
 
+  const bool timed = options_.time_phases;
   for (long j = 0; j < steps; ++j) {
-    t = j * dt;
-    const double t_next = std::min((j + 1) * dt, tf);
+    t = control_time(j, dt);
+    const double t_next = period_end(j, dt, tf);
     const RigidBodyState x = rigid_state(w.y.data());
     const TrajectoryPoint ref = trajectory_.sample(t);
     if (!check_tracking(x, ref))
       return finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t) + " s");
     const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
-    const auto alloc_start = Clock::now();
+    const auto alloc_start = timed ? Clock::now() : Clock::time_point();
     w.allocator->solve(wrench, w.alloc);
-    r.allocation_time_s += seconds_since(alloc_start);
+    if (timed) r.allocation_time_s += seconds_since(alloc_start);
     if (w.alloc.status != Outcome::completed)
       return finish(w.alloc.status, "allocation " + std::string(to_string(w.alloc.status)) + " at t = " +
                                         std::to_string(t) + " s: " + w.alloc.message);
@@ -136,7 +151,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       c = ModuleCommand::for_force(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
       if (j == 0) w.y[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
     }
-    r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
+    if (!w.split) r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
     if (observer) {
       sample.t = t;
       sample.reference = ref;
@@ -152,10 +167,12 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       }
       observer->on_sample(sample);
     }
-    const auto int_start = Clock::now();
+    const auto int_start = timed ? Clock::now() : Clock::time_point();
     w.integrator->reset(t, w.y.data(), w.q.data());
     const modopt::Outcome advanced = w.integrator->advance(t_next, w.y.data(), w.q.data());
-    r.integration_time_s += seconds_since(int_start);
+    if (timed) r.integration_time_s += seconds_since(int_start);
+    // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
+    if (w.split) r.saturated_rotor_updates += w.split->saturated_rotors_at_start();
     if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, w.integrator->message());
     ++r.steps;
     t = t_next;

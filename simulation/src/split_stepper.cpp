@@ -1,5 +1,6 @@
 #include "split_stepper.hpp"
 
+#include "control_grid.hpp"
 #include "modopt/roll_trig.hpp"
 
 #include <algorithm>
@@ -41,23 +42,25 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator) con
   const double p00 = propagator(0, 0), p01 = propagator(0, 1), p10 = propagator(1, 0), p11 = propagator(1, 1);
   Eigen::Vector3d force_sum = Eigen::Vector3d::Zero(), moment_sum = Eigen::Vector3d::Zero();
   double u2 = 0;
-  bool ok = true;
+  bool rolls_near = true;
+  int saturated = 0;
   const int n = plant_.modules();
   for (int i = 0; i < n; ++i) {
     const double e = p00 * e0[i] + p01 * e1[i], rate = p10 * e0[i] + p11 * e1[i];
     const ModuleCommand& c = commands[i];
     double sn, cs;
-    ok &= detail::sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
+    rolls_near &= detail::sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
     const double thrust = thrust_along(c.fy(), c.fz(), sn, cs);
     const RotorPair f = mixer.command(thrust, roll_acceleration(gains, e, rate));
-    ok &= mixer.within_limits(f.plus()) & mixer.within_limits(f.minus());
+    // Rotors 0 and 1 carry plus(), 2 and 3 minus().
+    saturated += 2 * (!mixer.within_limits(f.plus()) + !mixer.within_limits(f.minus()));
     // While no rotor saturates the rotor forces add up to the commanded thrust.
     const Eigen::Vector3d force = thrust * thrust_direction(geometry[i].axis, sn, cs);
     force_sum += force;
     moment_sum += moment_about_centre(geometry[i], force);
     u2 += f.norm2();
   }
-  return {force_sum, moment_sum, std::sqrt(u2), ok};
+  return {force_sum, moment_sum, std::sqrt(u2), rolls_near, saturated};
 }
 
 bool SplitStepper::advance(double t, double h, double* y, double* q) {
@@ -78,12 +81,13 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
   double effort = q[0], error = q[1];
   // Module sums and reference positions at the nodes; a substep's end is the next one's start.
   NodeSums start = node(Eigen::Matrix2d::Identity());
+  saturated_at_start_ = start.rolls_near ? start.saturated : -1;
   Eigen::Vector3d ref_start = plant_.reference_position(t);
   for (int sub = 0; sub < substeps_; ++sub) {
     const NodeSums mid = node(half_), end = node(full_);
-    if (!start.ok || !mid.ok || !end.ok) return false;
-    const double ts = t + sub * hs;
-    const Eigen::Vector3d ref_mid = plant_.reference_position(ts + hs / 2), ref_end = plant_.reference_position(ts + hs);
+    if (!start.ok() || !mid.ok() || !end.ok()) return false;
+    const Eigen::Vector3d ref_mid = plant_.reference_position(split_node_time(t, hs, 2 * sub + 1)),
+                          ref_end = plant_.reference_position(split_node_time(t, hs, 2 * sub + 2));
     double e[4];
     plant_.rigid_rhs(rigid, start.force, start.moment, k[0]);
     e[0] = plant_.error_rate(ref_start, rigid);
@@ -145,6 +149,11 @@ modopt::Outcome SplitIntegrator::advance(double t_out, double* y, double* q) {
   }
   message_.clear();
   return modopt::Outcome::completed;
+}
+
+int SplitIntegrator::saturated_rotors_at_start() const {
+  const int counted = split_.saturated_at_start();
+  return counted >= 0 ? counted : split_.plant().saturated_rotors(y0_.data());
 }
 
 integrators::Stats SplitIntegrator::stats() const {

@@ -28,12 +28,19 @@ class SplitStepper {
   // saturates or a roll error exceeds 0.25 rad at a node.
   bool advance(double t, double h, double* y, double* q);
   int substeps() const { return substeps_; }
+  const Plant& plant() const { return plant_; }
+  // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
+  // Plant::saturated_rotors, or -1 when a roll error there exceeded 0.25 rad (the series of
+  // roll_trig.hpp is not what the plant uses then).
+  int saturated_at_start() const { return saturated_at_start_; }
 
  private:
   struct NodeSums {
     Eigen::Vector3d force, moment;  // in S
     double u_norm = 0;              // ‖u‖₂ over all rotors
-    bool ok = false;                // false: a rotor saturates or a roll error is large
+    bool rolls_near = false;        // every roll error within 0.25 rad
+    int saturated = 0;              // rotors commanded outside [0, f_max]
+    bool ok() const { return rolls_near && saturated == 0; }
   };
   // The module sums with every roll error at propagator · (its value at the substep's start).
   NodeSums node(const Eigen::Matrix2d& propagator) const;
@@ -41,6 +48,7 @@ class SplitStepper {
   const Plant& plant_;
   int substeps_;
   double h_ = -1;                // substep length of the propagators below
+  int saturated_at_start_ = -1;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
   std::vector<double> e0_, e1_;  // per module, φ_i − φ_i* and φ̇_i at the substep's start
 };
@@ -56,6 +64,9 @@ class SplitIntegrator final : public integrators::Integrator {
   modopt::Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
+  // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
+  // sweep when it could tell (no extra sweep), else from the plant.
+  int saturated_rotors_at_start() const;
 
  private:
   SplitStepper split_;

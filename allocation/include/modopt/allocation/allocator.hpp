@@ -42,7 +42,6 @@ struct Result {
   double objective = 0;    // ½‖x‖²
   double residual = 0;     // ‖A x − W*‖₂
   int iterations = 0;
-  double solve_time_s = 0;
   std::string message;     // why, when not solved
 };
 

@@ -34,6 +34,10 @@ struct Options {
   IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
+  // Clock reads around each step's allocation and integration, for Result's allocation_time_s
+  // and integration_time_s. A search turns them off (they cost ~8 % of a step); wall_time_s is
+  // always measured, once per run. Changes no number of a run, so describe() leaves it out.
+  bool time_phases = true;
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
   // Every setting that changes a run's numbers, at full precision (the results stamp).
@@ -48,8 +52,8 @@ struct Result : RunSummary {
   double max_attitude_error_rad = 0;
   long saturated_rotor_updates = 0;  // rotors commanded outside [0, f_max] at control updates
   double wall_time_s = 0;
-  double allocation_time_s = 0;
-  double integration_time_s = 0;
+  double allocation_time_s = 0;   // zero unless Options::time_phases
+  double integration_time_s = 0;  // zero unless Options::time_phases
   integrators::Stats integrator_stats;
 };
 

@@ -1,0 +1,57 @@
+#include "modopt/simulation/tabulated_trajectory.hpp"
+
+#include "control_grid.hpp"
+
+#include <cmath>
+
+namespace modopt::simulation {
+
+TabulatedTrajectory::TabulatedTrajectory(const Trajectory& trajectory, const Options& options)
+    : trajectory_(trajectory), rate_hz_(options.control_rate_hz) {
+  duration_s_ = trajectory.duration_s();
+  name_ = trajectory.name();
+  signature_ = trajectory.signature();
+  options.validate();
+  const long steps = control_steps_for(duration_s_, rate_hz_);
+  if (steps > kMaxTabulatedSteps) return;
+  const double tf = duration_s_, dt = 1.0 / rate_hz_;
+  const bool split = options.integrator.scheme == Scheme::split;
+  const int substeps = options.integrator.split_substeps;
+  nodes_per_period_ = split ? 2 * substeps + 1 : 0;
+  for (long j = 0; j <= steps; ++j) {
+    const double t = j < steps ? control_time(j, dt) : tf;
+    sample_times_.push_back(t);
+    samples_.push_back(trajectory.sample(t));
+    if (!split || j == steps) continue;
+    const double hs = (period_end(j, dt, tf) - t) / substeps;
+    for (int m = 0; m < nodes_per_period_; ++m) {
+      node_times_.push_back(split_node_time(t, hs, m));
+      node_positions_.push_back(trajectory.position(node_times_.back()));
+    }
+  }
+}
+
+TrajectoryPoint TabulatedTrajectory::sample(double t) const {
+  const long steps = static_cast<long>(sample_times_.size()) - 1;
+  if (steps > 0 && t == sample_times_[steps]) return samples_[steps];
+  const double j = std::nearbyint(t * rate_hz_);
+  if (j >= 0 && j < steps && sample_times_[static_cast<long>(j)] == t) return samples_[static_cast<long>(j)];
+  return trajectory_.sample(t);
+}
+
+Eigen::Vector3d TabulatedTrajectory::position(double t) const {
+  const long periods = nodes_per_period_ > 0 ? static_cast<long>(node_times_.size()) / nodes_per_period_ : 0;
+  // A node of period j lies in [t_j, t_{j+1}] up to rounding: try the period t falls in and the one before.
+  const double guess = std::floor(t * rate_hz_);
+  for (double j = guess; j >= guess - 1; --j) {
+    if (j < 0 || j >= periods) continue;
+    const double from = sample_times_[static_cast<long>(j)], to = sample_times_[static_cast<long>(j) + 1];
+    const double m = std::nearbyint((t - from) / (to - from) * (nodes_per_period_ - 1));
+    if (m < 0 || m >= nodes_per_period_) continue;
+    const long at = static_cast<long>(j) * nodes_per_period_ + static_cast<long>(m);
+    if (node_times_[at] == t) return node_positions_[at];
+  }
+  return trajectory_.position(t);
+}
+
+}  // namespace modopt::simulation

@@ -1,0 +1,111 @@
+#define BOOST_TEST_MODULE simulation_internals
+#include <boost/test/unit_test.hpp>
+
+// The simulation layer's private pieces against the public models they stand in for: the
+// reference table against the trajectory, the split scheme's saturated-rotor count against the
+// plant's.
+#include "control_grid.hpp"
+#include "modopt/roll_trig.hpp"
+#include "modopt/simulation/plant_ode.hpp"
+#include "modopt/simulation/tabulated_trajectory.hpp"
+#include "split_stepper.hpp"
+
+#include <cstring>
+#include <random>
+
+using namespace modopt;
+
+namespace {
+
+// Counts the calls that reach the trajectory.
+class CountingTrajectory final : public Trajectory {
+ public:
+  explicit CountingTrajectory(const Trajectory& t) : t_(t) { duration_s_ = t.duration_s(); }
+  TrajectoryPoint sample(double t) const override { return ++calls, t_.sample(t); }
+  Eigen::Vector3d position(double t) const override { return ++calls, t_.position(t); }
+  mutable long calls = 0;
+
+ private:
+  const Trajectory& t_;
+};
+
+bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_calls_it_only_between_nodes) {
+  // 2.0037 s: the last hold period is short, so its nodes are not on the regular grid.
+  for (const std::string name : {"lissajous:2.0037", "helix:1", "yaw:0.5"})
+    for (int substeps : {1, 2, 3}) {
+      const auto t = load_trajectory(name);
+      const CountingTrajectory counted(*t);
+      simulation::Options o;
+      o.control_rate_hz = 300;
+      o.integrator.split_substeps = substeps;
+      const simulation::TabulatedTrajectory table(counted, o);
+      BOOST_REQUIRE(table.tabulated());
+      counted.calls = 0;
+      const double dt = 1.0 / o.control_rate_hz, tf = t->duration_s();
+      const long steps = simulation::control_steps_for(tf, o.control_rate_hz);
+      for (long j = 0; j < steps; ++j) {
+        const double at = simulation::control_time(j, dt), hs = (simulation::period_end(j, dt, tf) - at) / substeps;
+        const TrajectoryPoint p = table.sample(at), q = t->sample(at);
+        BOOST_TEST(same_bits(p.position, q.position));
+        BOOST_TEST(same_bits(p.velocity, q.velocity));
+        BOOST_TEST(same_bits(p.acceleration, q.acceleration));
+        BOOST_TEST(std::memcmp(p.attitude.data(), q.attitude.data(), sizeof(double) * 9) == 0);
+        BOOST_TEST(same_bits(p.angular_velocity, q.angular_velocity));
+        for (int m = 0; m <= 2 * substeps; ++m) {
+          const double node = simulation::split_node_time(at, hs, m);
+          BOOST_TEST(same_bits(table.position(node), t->position(node)), name << " node " << m << " of period " << j);
+        }
+      }
+      BOOST_TEST(same_bits(table.sample(tf).position, t->sample(tf).position));
+      BOOST_TEST(counted.calls == 0, name << ": " << counted.calls << " calls reached the trajectory at nodes");
+      const double between = 0.3 * dt;  // no node: the trajectory answers
+      BOOST_TEST(same_bits(table.position(between), t->position(between)));
+      BOOST_TEST(same_bits(table.sample(between).velocity, t->sample(between).velocity));
+      BOOST_TEST(same_bits(table.position(-1.0), t->position(-1.0)));
+      BOOST_TEST(same_bits(table.position(tf + 1.0), t->position(tf + 1.0)));
+      BOOST_TEST(counted.calls == 4);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(runs_beyond_the_table_limit_read_the_trajectory) {
+  const auto t = load_trajectory("hover:400");  // 80000 steps at 200 Hz
+  const simulation::TabulatedTrajectory table(*t, simulation::Options{});
+  BOOST_TEST(!table.tabulated());
+  BOOST_TEST(same_bits(table.position(1.0), t->position(1.0)));
+}
+
+BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does) {
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.12;
+  const Structure s(load_form("rect:2x3"), weak);
+  const auto traj = load_trajectory("hover:1");
+  Plant plant(s, parse_config("101100", 6), RollGains{}, *traj);
+  simulation::PlantOde ode(plant);
+  simulation::SplitIntegrator split(ode, integrators::Options{}, 2);
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> force(-0.1, 0.6), roll(-0.5, 0.5), rate(-20, 20);
+  int saturating = 0, far = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<double> y(plant.state_size(), 0.0), q(2, 0.0);
+    y[state::kAttitude] = 1;
+    for (int i = 0; i < plant.modules(); ++i) {
+      plant.commands()[i] = ModuleCommand::for_force(0.3 * force(rng), force(rng), weak.roll_limit_rad);
+      // Roll errors mostly within the series' 0.25 rad, some beyond it.
+      const double e = trial % 4 == 0 ? roll(rng) : 0.4 * roll(rng);
+      far += std::abs(e) > detail::kMaxRollError;
+      y[state::roll(i)] = plant.commands()[i].roll() + e;
+      y[state::roll_rate(i)] = rate(rng);
+    }
+    const int expected = plant.saturated_rotors(y.data());
+    saturating += expected > 0;
+    split.reset(0.0, y.data(), q.data());
+    split.advance(0.005, y.data(), q.data());
+    BOOST_TEST(split.saturated_rotors_at_start() == expected, "trial " << trial);
+  }
+  BOOST_TEST(saturating > 50);
+  BOOST_TEST(far > 10);
+}

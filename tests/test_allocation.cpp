@@ -231,6 +231,52 @@ BOOST_AUTO_TEST_CASE(min_norm_floor_matches_unconstrained_solution) {
   BOOST_TEST((x - r.forces).norm() < 1e-10);  // no bound active for this small wrench
 }
 
+// The fast path: when the minimum-norm distribution lies in the box it is the answer, taken
+// without iterating; otherwise the exact solver runs (iterations > 0) and its certificates stay.
+BOOST_AUTO_TEST_CASE(interior_solutions_take_the_fast_path_and_the_rest_the_exact_solver) {
+  std::mt19937 rng(25);
+  auto alloc = make_allocator(Backend::active_set, kLimits);
+  auto ipopt = make_allocator(Backend::ipopt, kLimits);
+  Result r, ri;
+  Eigen::VectorXd x;
+  int interior = 0, exact = 0;
+  for (const char* spec : {"rect:2x5", "square:6", "corner:3"}) {
+    const Structure s(load_form(spec), kParams);
+    for (int trial = 0; trial < 4; ++trial) {
+      const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+      alloc->set_matrix(a);
+      ipopt->set_matrix(a);
+      for (int step = 0; step < 8; ++step) {
+        const Vector6 w = reachable_wrench(a, rng, step < 4 ? 0.3 : 1.0);
+        min_norm_solve(a, w, x);
+        bool inside = true;
+        for (int i = 0; i < x.size(); ++i) inside &= x[i] >= lower_bound(i) && x[i] <= upper_bound(i);
+        alloc->solve(w, r);
+        BOOST_REQUIRE_MESSAGE(r.status == Outcome::completed, spec << ": " << r.message);
+        if (inside) {
+          ++interior;
+          BOOST_TEST(r.iterations == 0);
+          BOOST_TEST((r.forces - x).cwiseAbs().maxCoeff() <= 1e-12 * kLimits.fz_max);
+        } else {
+          ++exact;
+          BOOST_TEST(r.iterations > 0);
+          ipopt->solve(w, ri);
+          BOOST_TEST((r.forces - ri.forces).cwiseAbs().maxCoeff() <= 1e-6 * kLimits.fz_max);
+        }
+      }
+    }
+  }
+  BOOST_TEST(interior > 20);
+  BOOST_TEST(exact > 20);
+  // Beyond the reachable set the certificate still comes from the exact solver.
+  const Structure s(load_form("rect:2x5"), kParams);
+  alloc->set_matrix(allocation_matrix(s, full_rank_config(s, rng)));
+  Vector6 heavy = Vector6::Zero();
+  heavy[2] = 2 * s.size() * kLimits.fz_max;
+  alloc->solve(heavy, r);
+  BOOST_TEST((r.status == Outcome::infeasible));
+}
+
 BOOST_AUTO_TEST_CASE(rotor_mixing_reproduces_thrust_and_moment) {
   const double thrust = 0.3, moment = 0.001;
   const MixResult m = mix_rotors(thrust, moment, kParams);

@@ -21,6 +21,7 @@ void BoxQp3::set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, d
   g_.resize(n);
   col_scale_ = std::max(1.0, b.cwiseAbs().maxCoeff());
   lambda_.setZero();
+  set_interior();
 }
 
 double BoxQp3::slope(double t, double dtw) const {
@@ -33,6 +34,8 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteratio
   const Eigen::Index n = b_.cols();
   const double scale = std::max({w.cwiseAbs().maxCoeff(), std::abs(lo_), std::abs(hi_)}) * col_scale_;
   const double tol = rel_tol * scale * std::sqrt(static_cast<double>(n) + 1.0);
+  iterations = 0;
+  if (solve_interior(w, tol)) return Outcome::completed;
   for (iterations = 0; iterations < max_iterations; ++iterations) {
     Eigen::Vector3d r = w;
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();

@@ -6,6 +6,9 @@
 // d with σ(d) < wᵀd (σ the support function of the box image B·[lo,hi]^n) is a Farkas
 // certificate that w cannot be produced, so infeasibility is exact, never a NaN or a violation.
 // All storage is sized in set(); solve() allocates nothing.
+// Fast path (box_qp3_interior.cpp): the minimum-norm solution x = Bᵀ(BBᵀ)⁻¹w solves the QP
+// whenever it lies in the box, which along a trajectory is nearly every solve; solve() takes it
+// when it does and its residual is within the tolerance, and runs the exact solver otherwise.
 #include "modopt/allocation/allocator.hpp"
 
 #include <Eigen/Core>
@@ -25,10 +28,17 @@ class BoxQp3 {
   double clip(double s) const { return s < lo_ ? lo_ : (s > hi_ ? hi_ : s); }
   // φ'(t) for the line search: dᵀ(B x(λ + t d) − w) = Σ g_i clip(s_i + t g_i) − dᵀw.
   double slope(double t, double dtw) const;
+  // (BBᵀ)⁻¹ when BBᵀ is positive definite (then has_interior_), for the fast path.
+  void set_interior();
+  // The fast path: true with x_ and the warm start λ = (BBᵀ)⁻¹w when x(λ) = Bᵀλ lies in the
+  // box and B x − w is within tol; false, with the warm start untouched, otherwise.
+  bool solve_interior(const Eigen::Vector3d& w, double tol);
 
   Eigen::Matrix<double, 3, Eigen::Dynamic> b_;
   double lo_ = 0, hi_ = 0, col_scale_ = 1;
   Eigen::Vector3d lambda_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d gram_inverse_;
+  bool has_interior_ = false;
   Eigen::VectorXd s_, x_, g_;
 };
 

@@ -1,0 +1,34 @@
+// BoxQp3's fast path: the QP's solution when no bound is active (box_qp3.hpp).
+#include "box_qp3.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace modopt::allocation {
+
+void BoxQp3::set_interior() {
+  const Eigen::Matrix3d gram = b_ * b_.transpose();
+  const Eigen::LLT<Eigen::Matrix3d> llt(gram);
+  // A singular BBᵀ (a rank-deficient S(k)) leaves every solve to the exact solver; a nearly
+  // singular one is caught by the residual test of solve_interior.
+  has_interior_ = llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 0;
+  if (has_interior_) gram_inverse_ = llt.solve(Eigen::Matrix3d::Identity());
+}
+
+bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double tol) {
+  if (!has_interior_) return false;
+  const Eigen::Vector3d lambda = gram_inverse_ * w;
+  Eigen::Vector3d r = w;
+  bool inside = true;
+  for (Eigen::Index i = 0; i < b_.cols(); ++i) {
+    const auto bi = b_.col(i);
+    const double x = bi.dot(lambda);
+    x_[i] = x;
+    inside &= x >= lo_ && x <= hi_;
+    r.noalias() -= x * bi;
+  }
+  if (!inside || !(r.cwiseAbs().maxCoeff() <= tol)) return false;
+  lambda_ = lambda;
+  return true;
+}
+
+}  // namespace modopt::allocation

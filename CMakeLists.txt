@@ -21,6 +21,10 @@ if(MODOPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
+# One floating-point contraction policy for every unit: no a·b + c fused into an FMA where the
+# target has one, so the split scheme's SIMD kernels (built with AVX flags) and the scalar code
+# give the same bits (docs/performance.md). Plain x86-64 has no FMA, so nothing changes there.
+add_compile_options(-ffp-contract=off)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ModoptDependencies)

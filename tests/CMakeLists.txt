@@ -76,6 +76,15 @@ foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/p
             ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
 endforeach()
 
+# The split scheme's SIMD node sweeps against its scalar sweeps, row for row, on every level
+# this CPU runs: rect-2x5 along lissajous (1024 rows), rect-2x7 along its first half second (16384).
+add_test(NAME search_simd_levels_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
+          --form rect:2x5 --trajectory lissajous)
+add_test(NAME search_simd_levels_rect_2x7
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
+          --form rect:2x7 --trajectory lissajous:0.5)
+
 # Distributed search (MPI): ranks against one process and against the stored ground truth, a
 # killed job resumed on another rank count, setup errors, and the link order that keeps MUMPS'
 # do-nothing MPI_Init out of the way. Short runs (n ≤ 11, lissajous:1–2 or the wrench set).

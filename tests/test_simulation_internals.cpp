@@ -109,3 +109,68 @@ BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does)
   BOOST_TEST(saturating > 50);
   BOOST_TEST(far > 10);
 }
+
+// Every SIMD level of the node sweeps gives the scalar stepper's periods bit for bit: the state,
+// the quadratures, whether the period was taken and the saturated rotors, on random commands
+// and roll states (some saturating, some with roll errors beyond the series' range), for 1 to 4
+// substeps (up to 9 nodes: more than one pass of 8 lanes) and structures of 1 to 17 modules.
+BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
+  using simulation::kernels::SimdLevel;
+  std::vector<SimdLevel> levels;
+  for (SimdLevel l : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512})
+    if (simulation::kernels::supported(l)) levels.push_back(l);
+  BOOST_TEST_MESSAGE("levels run here: " << levels.size() << " of 3");
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.12;
+  std::mt19937 rng(2525);
+  std::uniform_real_distribution<double> force(-0.1, 0.6), light(0.2, 0.3), roll(-0.3, 0.3), rate(-10, 10), unit(-1, 1);
+  int taken = 0, declined = 0;
+  for (const char* spec : {"line:1", "rect:2x5", "corner:3", "line:17"}) {
+    const Structure s(load_form(spec), weak);
+    const auto traj = load_trajectory("lissajous:1");
+    Config k(s.size());
+    for (auto& b : k) b = rng() & 1U;
+    Plant plant(s, k, RollGains{}, *traj);
+    for (int substeps = 1; substeps <= 4; ++substeps) {
+      simulation::SplitStepper reference(plant, substeps, SimdLevel::scalar);
+      std::vector<simulation::SplitStepper> batched;
+      for (SimdLevel l : levels) batched.emplace_back(plant, substeps, l);
+      for (int trial = 0; trial < 40; ++trial) {
+        std::vector<double> y0(plant.state_size()), q0 = {unit(rng), unit(rng)};
+        for (double& v : y0) v = unit(rng);
+        for (int i = 0; i < plant.modules(); ++i) {
+          // Odd trials: forces within the rotors' range, so that most of these periods are taken.
+          const double fy = (trial % 2 ? 0.05 : 0.3) * force(rng), fz = trial % 2 ? light(rng) : force(rng);
+          plant.commands()[i] = ModuleCommand::for_force(fy, fz, weak.roll_limit_rad);
+          y0[state::roll(i)] = plant.commands()[i].roll() + (trial % 3 ? 0.2 : 1.0) * roll(rng);
+          y0[state::roll_rate(i)] = (trial % 2 ? 0.1 : 1.0) * rate(rng);
+        }
+        std::vector<double> y = y0, q = q0;
+        const bool ok = reference.advance(0.01, 0.005, y.data(), q.data());
+        (ok ? taken : declined)++;
+        for (std::size_t b = 0; b < batched.size(); ++b) {
+          std::vector<double> yb = y0, qb = q0;
+          BOOST_TEST(batched[b].advance(0.01, 0.005, yb.data(), qb.data()) == ok);
+          BOOST_TEST(std::memcmp(yb.data(), y.data(), y.size() * sizeof(double)) == 0,
+                     spec << " substeps " << substeps << " level " << to_string(levels[b]) << " trial " << trial);
+          BOOST_TEST(std::memcmp(qb.data(), q.data(), q.size() * sizeof(double)) == 0);
+          BOOST_TEST(batched[b].saturated_at_start() == reference.saturated_at_start());
+        }
+      }
+    }
+  }
+  BOOST_TEST(taken > 50);
+  BOOST_TEST(declined > 50);
+}
+
+BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {
+  using namespace simulation::kernels;
+  for (SimdLevel l : {SimdLevel::scalar, SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512})
+    BOOST_TEST((parse_simd_level(to_string(l)) == l));
+  BOOST_CHECK_THROW(parse_simd_level("sse9"), std::invalid_argument);
+  BOOST_TEST(supported(best_simd_level()));
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const Plant plant(s, Config(6, 0), RollGains{});
+  for (SimdLevel l : {SimdLevel::avx2, SimdLevel::avx512})
+    if (!supported(l)) BOOST_CHECK_THROW(simulation::SplitStepper(plant, 2, l), std::invalid_argument);
+}

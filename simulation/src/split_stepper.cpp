@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace modopt::simulation {
 namespace {
@@ -29,16 +31,25 @@ bool all_finite(const double* v, int size) {
 
 }  // namespace
 
-SplitStepper::SplitStepper(const Plant& plant, int substeps)
-    : plant_(plant), substeps_(substeps), e0_(plant.modules()), e1_(plant.modules()) {}
+SplitStepper::SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel level)
+    : plant_(plant),
+      substeps_(substeps),
+      level_(level),
+      starts_(2 * (substeps + 1) * plant.modules()),
+      nodes_(2 * substeps + 1),
+      shared_(8 * plant.modules()),
+      lanes_(2 * kernels::kLanes * plant.modules()) {
+  if (level != kernels::SimdLevel::scalar && !kernels::supported(level))
+    throw std::invalid_argument(std::string("split scheme: this CPU does not run the ") + kernels::to_string(level) +
+                                " kernels");
+}
 
-SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator) const {
+SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const {
   // Copies and local sums: the loop then stores nothing, so nothing is reloaded per module.
   const RollGains gains = plant_.roll_gains();
   const RotorMixer mixer = plant_.mixer();
   const ModuleCommand* commands = plant_.commands().data();
   const ModuleGeometry* geometry = plant_.geometry().data();
-  const double *e0 = e0_.data(), *e1 = e1_.data();
   const double p00 = propagator(0, 0), p01 = propagator(0, 1), p10 = propagator(1, 0), p11 = propagator(1, 1);
   Eigen::Vector3d force_sum = Eigen::Vector3d::Zero(), moment_sum = Eigen::Vector3d::Zero();
   double u2 = 0;
@@ -63,6 +74,57 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator) con
   return {force_sum, moment_sum, std::sqrt(u2), rolls_near, saturated};
 }
 
+const Eigen::Matrix2d& SplitStepper::propagator_of(int node) const {
+  static const Eigen::Matrix2d identity = Eigen::Matrix2d::Identity();
+  return node == 0 ? identity : node % 2 ? half_ : full_;
+}
+
+void SplitStepper::sweep_nodes() {
+  const int n = plant_.modules(), count = static_cast<int>(nodes_.size());
+  // Node m starts from the roll errors at its substep's start.
+  auto start_of = [&](int m) { return m == 0 ? 0 : (m - 1) / 2; };
+  if (level_ == kernels::SimdLevel::scalar) {
+    for (int m = 0; m < count; ++m) {
+      const double* e = starts_.data() + 2 * n * start_of(m);
+      nodes_[m] = node(propagator_of(m), e, e + n);
+    }
+    return;
+  }
+  double* shared = shared_.data();
+  for (int i = 0; i < n; ++i) {
+    const ModuleCommand& c = plant_.commands()[i];
+    const ModuleGeometry& g = plant_.geometry()[i];
+    const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
+    for (int v = 0; v < 8; ++v) shared[v * n + i] = values[v];
+  }
+  kernels::NodeSweepInput in;
+  in.modules = n;
+  in.sin_ref = shared, in.cos_ref = shared + n, in.fy = shared + 2 * n, in.fz = shared + 3 * n;
+  in.axis_x = shared + 4 * n, in.axis_y = shared + 5 * n, in.x = shared + 6 * n, in.y = shared + 7 * n;
+  in.roll_error = lanes_.data(), in.roll_rate = lanes_.data() + kernels::kLanes * n;
+  in.kp = plant_.roll_gains().kp, in.kd = plant_.roll_gains().kd;
+  in.inertia_per_arm = plant_.mixer().inertia_per_arm(), in.force_max = plant_.mixer().force_max();
+  kernels::NodeSweepOutput out;
+  for (int first = 0; first < count; first += kernels::kLanes) {
+    for (int l = 0; l < kernels::kLanes; ++l) {
+      const int m = std::min(first + l, count - 1);  // spare lanes repeat the last node
+      const Eigen::Matrix2d& p = propagator_of(m);
+      in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
+      const double* e = starts_.data() + 2 * n * start_of(m);
+      for (int i = 0; i < n; ++i) lanes_[i * kernels::kLanes + l] = e[i], lanes_[(n + i) * kernels::kLanes + l] = e[n + i];
+    }
+    kernels::node_sweep(level_, in, out);
+    for (int l = 0; l < kernels::kLanes && first + l < count; ++l) {
+      NodeSums& sums = nodes_[first + l];
+      sums.force = {out.force[0][l], out.force[1][l], out.force[2][l]};
+      sums.moment = {out.moment[0][l], out.moment[1][l], out.moment[2][l]};
+      sums.u_norm = out.u_norm[l];
+      sums.rolls_near = out.rolls_near[l] != 0;
+      sums.saturated = out.saturated[l];
+    }
+  }
+}
+
 bool SplitStepper::advance(double t, double h, double* y, double* q) {
   const double hs = h / substeps_;
   // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
@@ -71,21 +133,34 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
     half_ = roll_propagator(plant_.roll_gains(), hs / 2);
     full_ = roll_propagator(plant_.roll_gains(), hs);
   }
+  // The roll errors and rates at every substep's start: a substep moves them by exp(A hs).
+  const int n = plant_.modules();
   const std::vector<ModuleCommand>& commands = plant_.commands();
-  for (int i = 0; i < plant_.modules(); ++i) {
-    e0_[i] = y[state::roll(i)] - commands[i].roll();
-    e1_[i] = y[state::roll_rate(i)];
+  for (int i = 0; i < n; ++i) {
+    starts_[i] = y[state::roll(i)] - commands[i].roll();
+    starts_[n + i] = y[state::roll_rate(i)];
   }
+  for (int sub = 0; sub < substeps_; ++sub) {
+    const double* from = starts_.data() + 2 * n * sub;
+    double* to = starts_.data() + 2 * n * (sub + 1);
+    for (int i = 0; i < n; ++i) {
+      const double e0 = from[i], e1 = from[n + i];
+      to[i] = full_(0, 0) * e0 + full_(0, 1) * e1;
+      to[n + i] = full_(1, 0) * e0 + full_(1, 1) * e1;
+    }
+  }
+  sweep_nodes();
+  saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
+  for (const NodeSums& at : nodes_)
+    if (!at.ok()) return false;
+
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
   double effort = q[0], error = q[1];
-  // Module sums and reference positions at the nodes; a substep's end is the next one's start.
-  NodeSums start = node(Eigen::Matrix2d::Identity());
-  saturated_at_start_ = start.rolls_near ? start.saturated : -1;
   Eigen::Vector3d ref_start = plant_.reference_position(t);
   for (int sub = 0; sub < substeps_; ++sub) {
-    const NodeSums mid = node(half_), end = node(full_);
-    if (!start.ok() || !mid.ok() || !end.ok()) return false;
+    // A substep's end is the next one's start.
+    const NodeSums &start = nodes_[2 * sub], &mid = nodes_[2 * sub + 1], &end = nodes_[2 * sub + 2];
     const Eigen::Vector3d ref_mid = plant_.reference_position(split_node_time(t, hs, 2 * sub + 1)),
                           ref_end = plant_.reference_position(split_node_time(t, hs, 2 * sub + 2));
     double e[4];
@@ -101,27 +176,22 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
     for (int j = 0; j < kRigidStates; ++j) rigid[j] += hs / 6 * (k[0][j] + 2 * k[1][j] + 2 * k[2][j] + k[3][j]);
     error += hs / 6 * (e[0] + 2 * e[1] + 2 * e[2] + e[3]);
     effort += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
-    // The roll errors move to the end of this substep, whose node is the next one's start.
-    for (int i = 0; i < plant_.modules(); ++i) {
-      const double e0 = e0_[i], e1 = e1_[i];
-      e0_[i] = full_(0, 0) * e0 + full_(0, 1) * e1;
-      e1_[i] = full_(1, 0) * e0 + full_(1, 1) * e1;
-    }
-    start = end;
     ref_start = ref_end;
   }
   std::copy(rigid, rigid + kRigidStates, y);
-  for (int i = 0; i < plant_.modules(); ++i) {
-    y[state::roll(i)] = commands[i].roll() + e0_[i];
-    y[state::roll_rate(i)] = e1_[i];
+  const double* last = starts_.data() + 2 * n * substeps_;
+  for (int i = 0; i < n; ++i) {
+    y[state::roll(i)] = commands[i].roll() + last[i];
+    y[state::roll_rate(i)] = last[n + i];
   }
   q[0] = effort;
   q[1] = error;
   return true;
 }
 
-SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps)
-    : split_(ode.plant(), substeps),
+SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
+                                 kernels::SimdLevel level)
+    : split_(ode.plant(), substeps, level),
       fallback_(integrators::make_integrator(ode, fallback)),
       y0_(ode.size()),
       q0_(ode.quadrature_size()) {}

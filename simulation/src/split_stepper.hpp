@@ -9,6 +9,7 @@
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
+#include "kernels/node_sweep.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -21,9 +22,12 @@ namespace modopt::simulation {
 // right-hand side.
 class SplitStepper {
  public:
-  // Borrows the plant, which must outlive the stepper: temporaries are refused.
-  SplitStepper(const Plant& plant, int substeps);
-  SplitStepper(Plant&&, int) = delete;
+  // Borrows the plant, which must outlive the stepper: temporaries are refused. `level` sweeps
+  // a period's nodes together in SIMD lanes (kernels/node_sweep.hpp), or one at a time
+  // (SimdLevel::scalar, the reference); the results are the same bit for bit. Throws
+  // std::invalid_argument when the CPU does not run the level.
+  SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel level = kernels::default_simd_level());
+  SplitStepper(Plant&&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   // [t, t + h]: true with y and q advanced, or false, with y and q untouched, when a rotor
   // saturates or a roll error exceeds 0.25 rad at a node.
   bool advance(double t, double h, double* y, double* q);
@@ -42,15 +46,23 @@ class SplitStepper {
     int saturated = 0;              // rotors commanded outside [0, f_max]
     bool ok() const { return rolls_near && saturated == 0; }
   };
-  // The module sums with every roll error at propagator · (its value at the substep's start).
-  NodeSums node(const Eigen::Matrix2d& propagator) const;
+  // The module sums with every roll error at propagator · (e0, e1), per module, one node.
+  NodeSums node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const;
+  // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
+  const Eigen::Matrix2d& propagator_of(int node) const;
+  // nodes_ from starts_, by the level's kernel or one node at a time.
+  void sweep_nodes();
 
   const Plant& plant_;
   int substeps_;
   double h_ = -1;                // substep length of the propagators below
   int saturated_at_start_ = -1;
+  kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
-  std::vector<double> e0_, e1_;  // per module, φ_i − φ_i* and φ̇_i at the substep's start
+  // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
+  std::vector<double> starts_;
+  std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
+  std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -58,8 +70,9 @@ class SplitStepper {
 class SplitIntegrator final : public integrators::Integrator {
  public:
   // Borrows ode and its plant: temporaries are refused.
-  SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps);
-  SplitIntegrator(PlantOde&&, const integrators::Options&, int) = delete;
+  SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
+                  kernels::SimdLevel level = kernels::default_simd_level());
+  SplitIntegrator(PlantOde&&, const integrators::Options&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
   modopt::Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }

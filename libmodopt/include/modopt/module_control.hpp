@@ -113,6 +113,8 @@ class RotorMixer {
     return m;
   }
   double rotor_offset_m() const { return offset_; }
+  double inertia_per_arm() const { return inertia_per_arm_; }
+  double force_max() const { return force_max_; }
 
  private:
   double offset_, inertia_per_arm_, force_max_;  // d, I_x/(4d), f_max

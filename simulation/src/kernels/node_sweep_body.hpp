@@ -1,0 +1,85 @@
+#pragma once
+// The node sweep's body, included once by each level's translation unit and compiled with that
+// unit's target flags. Everything here has internal linkage and calls no library function, so
+// no code built with one unit's flags can be picked by the linker for another (node_sweep.hpp).
+#include "node_sweep.hpp"
+
+namespace modopt::simulation::kernels {
+namespace {
+
+// roll_trig.hpp's series, coefficient for coefficient.
+constexpr double kS[6] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800};
+constexpr double kC[7] = {-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
+                          -1.0 / 87178291200};
+constexpr double kMaxRollError = 0.25;
+
+// W doubles (GCC/Clang vector extensions), W the unit's register width: 2 for SSE2, 4 for
+// AVX2, 8 for AVX-512. The lanes are swept W at a time, so that the nine accumulators stay in
+// registers.
+template <int W>
+struct Vector {
+  typedef double type __attribute__((vector_size(8 * W)));
+};
+template <int W>
+using Lanes = typename Vector<W>::type;
+
+// The helpers below take and return vectors, which GCC warns changes the ABI between units of
+// different flags; they have internal linkage and are inlined, so no call crosses a unit.
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <int W>
+inline Lanes<W> load(const double* p) {
+  Lanes<W> v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+template <int W>
+inline void store(double* p, Lanes<W> v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+
+template <int W>
+inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
+  static_assert(kLanes % W == 0, "the lanes split into whole registers");
+  using V = Lanes<W>;
+  const double kp = in.kp, kd = in.kd, ipa = in.inertia_per_arm, fmax = in.force_max;
+  for (int base = 0; base < kLanes; base += W) {
+    const V zero = {}, one = zero + 1;
+    V fx = zero, fy_sum = zero, fz_sum = zero, mx = zero, my = zero, mz = zero, u2 = zero;
+    V far = zero, bad = zero;  // roll errors beyond the series' range; rotor pairs out of limits
+    const V p00 = load<W>(in.p00 + base), p01 = load<W>(in.p01 + base), p10 = load<W>(in.p10 + base),
+            p11 = load<W>(in.p11 + base);
+    for (int i = 0; i < in.modules; ++i) {
+      const double px = in.x[i], py = in.y[i], sr = in.sin_ref[i], cr = in.cos_ref[i], fy = in.fy[i], fz = in.fz[i];
+      const double ax = in.axis_x[i], ay = in.axis_y[i];
+      const V e0 = load<W>(in.roll_error + i * kLanes + base), e1 = load<W>(in.roll_rate + i * kLanes + base);
+      const V e = p00 * e0 + p01 * e1, rate = p10 * e0 + p11 * e1;
+      const V e2 = e * e;
+      const V se = e * (1 + e2 * (kS[0] + e2 * (kS[1] + e2 * (kS[2] + e2 * (kS[3] + e2 * (kS[4] + e2 * kS[5]))))));
+      const V ce =
+          1 + e2 * (kC[0] + e2 * (kC[1] + e2 * (kC[2] + e2 * (kC[3] + e2 * (kC[4] + e2 * (kC[5] + e2 * kC[6]))))));
+      const V sn = sr * ce + cr * se, cs = cr * ce - sr * se;
+      far += ((e < 0 ? -e : e) <= kMaxRollError) ? zero : one;  // NaN counts as far
+      const V thrust = -fy * sn + fz * cs;
+      const V quarter = thrust / 4, spread = ipa * -(kp * e + kd * rate);
+      const V plus = quarter + spread, minus = quarter - spread;
+      bad += ((plus >= 0) & (plus <= fmax)) ? zero : one;
+      bad += ((minus >= 0) & (minus <= fmax)) ? zero : one;
+      const V f0 = thrust * (ax * sn), f1 = thrust * (ay * sn), f2 = thrust * cs;
+      fx += f0, fy_sum += f1, fz_sum += f2;
+      mx += py * f2, my += -px * f2, mz += px * f1 - py * f0;
+      u2 += 4 * (quarter * quarter + spread * spread);
+    }
+    store<W>(out.force[0] + base, fx), store<W>(out.force[1] + base, fy_sum), store<W>(out.force[2] + base, fz_sum);
+    store<W>(out.moment[0] + base, mx), store<W>(out.moment[1] + base, my), store<W>(out.moment[2] + base, mz);
+    double norm2[W], far_count[W], bad_count[W];
+    store<W>(norm2, u2), store<W>(far_count, far), store<W>(bad_count, bad);
+    for (int l = 0; l < W; ++l) {
+      out.u_norm[base + l] = __builtin_sqrt(norm2[l]);
+      out.rolls_near[base + l] = far_count[l] == 0;
+      out.saturated[base + l] = 2 * static_cast<int>(bad_count[l]);  // 2 rotors per pair
+    }
+  }
+}
+
+}  // namespace
+}  // namespace modopt::simulation::kernels

@@ -116,8 +116,10 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
   double best = INFINITY;
   for (const auto& r : rows)
     if (r.completed()) best = std::min(best, r.effort_n_s);
-  for (search::Method m : kGuided) BOOST_TEST(run(s, *ev, m, 2).best_effort >= best);
-  BOOST_TEST(run(s, *ev, search::Method::exhaustive, 2).best_effort == best);
+  // The stored efforts hold to 1e-12 relative (the allocation's fast path agrees with the exact
+  // solver to rounding), as in the search_ground_truth tests.
+  for (search::Method m : kGuided) BOOST_TEST(run(s, *ev, m, 2).best_effort >= best * (1 - 1e-12));
+  BOOST_TEST(std::abs(run(s, *ev, search::Method::exhaustive, 2).best_effort - best) <= 1e-12 * best);
 
   const Structure other(load_form(test::data_path("forms/fig9-3.json")), kParams);
   const auto other_ev = search::make_wrench_set_evaluator(other, wrenches, allocation::Backend::active_set, "x");

@@ -10,7 +10,9 @@
 #include "modopt/simulation/tabulated_trajectory.hpp"
 #include "split_stepper.hpp"
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 using namespace modopt;
@@ -67,7 +69,10 @@ BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_
       BOOST_TEST(same_bits(table.sample(between).velocity, t->sample(between).velocity));
       BOOST_TEST(same_bits(table.position(-1.0), t->position(-1.0)));
       BOOST_TEST(same_bits(table.position(tf + 1.0), t->position(tf + 1.0)));
-      BOOST_TEST(counted.calls == 4);
+      const double inf = std::numeric_limits<double>::infinity();
+      BOOST_TEST(same_bits(table.position(inf), t->position(inf)));
+      BOOST_TEST(std::isnan(table.position(std::nan(""))[0]) == std::isnan(t->position(std::nan(""))[0]));
+      BOOST_TEST(counted.calls == 6);
     }
 }
 

@@ -43,12 +43,13 @@ Eigen::Vector3d TabulatedTrajectory::position(double t) const {
   const long periods = nodes_per_period_ > 0 ? static_cast<long>(node_times_.size()) / nodes_per_period_ : 0;
   // A node of period j lies in [t_j, t_{j+1}] up to rounding: try the period t falls in and the one before.
   const double guess = std::floor(t * rate_hz_);
-  for (double j = guess; j >= guess - 1; --j) {
-    if (j < 0 || j >= periods) continue;
-    const double from = sample_times_[static_cast<long>(j)], to = sample_times_[static_cast<long>(j) + 1];
+  if (!(guess >= 0 && guess <= periods)) return trajectory_.position(t);  // NaN, infinite or off the table
+  for (long j = static_cast<long>(guess); j >= 0 && j >= static_cast<long>(guess) - 1; --j) {
+    if (j >= periods) continue;
+    const double from = sample_times_[j], to = sample_times_[j + 1];
     const double m = std::nearbyint((t - from) / (to - from) * (nodes_per_period_ - 1));
     if (m < 0 || m >= nodes_per_period_) continue;
-    const long at = static_cast<long>(j) * nodes_per_period_ + static_cast<long>(m);
+    const long at = j * nodes_per_period_ + static_cast<long>(m);
     if (node_times_[at] == t) return node_positions_[at];
   }
   return trajectory_.position(t);

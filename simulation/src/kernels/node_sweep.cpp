@@ -28,18 +28,18 @@ SimdLevel parse_simd_level(const std::string& name) {
 }
 
 bool supported(SimdLevel level) {
-  if (level == SimdLevel::scalar || level == SimdLevel::portable) return true;
-#if defined(__x86_64__) || defined(__i386__)
   switch (level) {
     case SimdLevel::scalar:
     case SimdLevel::portable: return true;
+#if defined(__x86_64__) || defined(__i386__)
     case SimdLevel::avx2: return __builtin_cpu_supports("avx2");
     case SimdLevel::avx512: return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+#else
+    case SimdLevel::avx2:
+    case SimdLevel::avx512: return false;
+#endif
   }
   return false;
-#else
-  return false;
-#endif
 }
 
 SimdLevel best_simd_level() {

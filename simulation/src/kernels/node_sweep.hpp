@@ -4,7 +4,7 @@
 // its own propagator), sin and cos of the rolls by the series of roll_trig.hpp, the roll PD,
 // the mixer of eq. (7) and the module force and moment sums. The nodes of a period depend only
 // on the roll errors at the substeps' starts, so they need not be swept one after the other.
-// Each lane is bit-identical to the scalar sweep (SplitStepper::node_scalar): the same
+// Each lane is bit-identical to the scalar sweep (SplitStepper::node): the same
 // operations in the same order, and no contraction into FMA (-ffp-contract=off everywhere).
 //
 // Plain arrays at the interface and no Eigen or library call inside: the wide versions are

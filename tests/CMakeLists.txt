@@ -55,6 +55,9 @@ modopt_test(test_dual_active_set)
 target_link_libraries(test_dual_active_set PRIVATE modopt::allocation)
 modopt_test(test_simulation)
 target_link_libraries(test_simulation PRIVATE modopt::simulation)
+modopt_test(test_simulation_internals)
+target_link_libraries(test_simulation_internals PRIVATE modopt::simulation)
+target_include_directories(test_simulation_internals PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
 modopt_test(test_search)
 target_link_libraries(test_search PRIVATE modopt::search)
 modopt_test(test_regression)
@@ -81,6 +84,15 @@ foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/p
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ground_truth.sh $<TARGET_FILE:modopt> none 1 ${stored}/${file}.csv.gz
             ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
 endforeach()
+
+# The split scheme's SIMD node sweeps against its scalar sweeps, row for row, on every level
+# this CPU runs: rect-2x5 along lissajous (1024 rows), rect-2x7 along its first half second (16384).
+add_test(NAME search_simd_levels_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
+          --form rect:2x5 --trajectory lissajous)
+add_test(NAME search_simd_levels_rect_2x7
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
+          --form rect:2x7 --trajectory lissajous:0.5)
 
 # Distributed search (MPI): ranks against one process and against the stored ground truth, a
 # killed job resumed on another rank count, setup errors, and the link order that keeps MUMPS'

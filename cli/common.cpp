@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 namespace modopt::cli {
@@ -16,10 +15,11 @@ void add_form_options(CLI::App& app, FormOptions& options) {
 }
 
 void add_param_options(CLI::App& app, ParamOptions& options) {
+  std::string keys;
+  for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
   app.add_option("--params", options.params_file,
-                 "JSON file overriding module parameters (mass_kg, roll_inertia_kg_m2, spacing_m, "
-                 "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2) and "
-                 "gains (\"controller\": {kp, kd, kr, komega}, \"roll\": {kp, kd})");
+                 "JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+                 "{\"controller\": {\"kp\": ...}}): " + keys);
 }
 
 ParameterSet load_parameters(const ParamOptions& options) {
@@ -27,11 +27,17 @@ ParameterSet load_parameters(const ParamOptions& options) {
 }
 
 namespace {
-std::string shortest(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
+
+// The help of an option from its field (fields.hpp): "description [unit] (default D, in R)".
+std::string help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+  for (const FieldDoc& d : docs)
+    if (d.name == name)
+      return d.description + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" + d.name + ", default " +
+             d.default_value + (d.range.empty() ? "" : d.kind == "name" ? ": " + d.range : ", in " + d.range) + ")";
+  throw std::logic_error("no simulation field " + name);
 }
+
 }  // namespace
 
 std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
@@ -40,49 +46,27 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
       app.add_option("--trajectory", o.trajectory,
                      "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
           ->capture_default_str());
-  flight.push_back(app.add_option("--integrator", o.integrator,
-                                  join_names(simulation::scheme_names()) +
-                                      " (split: exact roll loops + RK4 per control period)")
-                       ->capture_default_str());
-  app.add_option("--allocator", o.allocator, "allocation backend: " + join_names(allocation::backend_names()))
-      ->capture_default_str();
-  flight.push_back(app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str());
-  const simulation::IntegratorOptions defaults;
-  flight.push_back(app.add_option("--rtol", o.rel_tol,
-                                  "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")"));
-  flight.push_back(app.add_option("--atol", o.abs_tol,
-                                  "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")"));
-  flight.push_back(app.add_option("--rk4-step", o.rk4_step_s,
-                                  "rk4: step in seconds, at least " + shortest(integrators::kMinRk4Step) +
-                                      "; split: the step only in control periods where a rotor saturates (default " +
-                                      shortest(defaults.settings.rk4_step_s) + ")"));
-  flight.push_back(app.add_option("--split-substeps", o.split_substeps,
-                                  "split: rigid-body RK4 steps per control period (default " +
-                                      std::to_string(defaults.split_substeps) + ")"));
+  flight.push_back(app.add_option("--integrator", o.integrator, help_of("integrator")));
+  app.add_option("--allocator", o.allocator, help_of("allocator"));
+  flight.push_back(app.add_option("--rate", o.rate_hz, help_of("control_rate_hz")));
+  flight.push_back(app.add_option("--rtol", o.rel_tol, help_of("rel_tol")));
+  flight.push_back(app.add_option("--atol", o.abs_tol, help_of("abs_tol")));
+  flight.push_back(app.add_option("--rk4-step", o.rk4_step_s, help_of("rk4_step_s")));
+  flight.push_back(app.add_option("--split-substeps", o.split_substeps, help_of("split_substeps")));
   return flight;
 }
-
-namespace {
-// A scheme-specific option given to a scheme that does not use it would change nothing.
-void refuse_unused(const char* option, bool given, bool used, simulation::Scheme scheme, const char* users) {
-  if (given && !used)
-    throw std::invalid_argument(std::string(option) + " is not used by --integrator " + to_string(scheme) +
-                                "; it applies to " + users);
-}
-}  // namespace
 
 simulation::Options simulation_options(const SimulationCliOptions& o, const ParameterSet& parameters) {
   simulation::Options s;
   s.gains = parameters.controller;
   s.roll_gains = parameters.roll;
-  using simulation::Scheme;
-  const Scheme scheme = simulation::parse_scheme(o.integrator);
-  const bool cvode = scheme != Scheme::split && scheme != Scheme::rk4;
-  refuse_unused("--rtol", o.rel_tol.has_value(), cvode, scheme, "the cvode integrators");
-  refuse_unused("--atol", o.abs_tol.has_value(), cvode, scheme, "the cvode integrators");
-  refuse_unused("--rk4-step", o.rk4_step_s.has_value(), !cvode, scheme,
-                "rk4, and split in the control periods where a rotor saturates");
-  refuse_unused("--split-substeps", o.split_substeps.has_value(), scheme == Scheme::split, scheme, "split");
+  const simulation::Scheme scheme = simulation::parse_scheme(o.integrator);
+  std::vector<std::string> given;  // the field names of the scheme-specific options given
+  if (o.rel_tol) given.push_back("rel_tol");
+  if (o.abs_tol) given.push_back("abs_tol");
+  if (o.rk4_step_s) given.push_back("rk4_step_s");
+  if (o.split_substeps) given.push_back("split_substeps");
+  simulation::refuse_unused(scheme, given);
   s.integrator.scheme = scheme;
   if (o.rel_tol) s.integrator.settings.rel_tol = *o.rel_tol;
   if (o.abs_tol) s.integrator.settings.abs_tol = *o.abs_tol;

@@ -29,9 +29,9 @@ class Series final : public simulation::Observer {
   }
 };
 
-py::dict simulate(const Structure& s, py::handle config, const std::string& trajectory_name, const py::kwargs& kwargs) {
+py::dict simulate(const Structure& s, py::handle config, py::handle trajectory_name, const py::kwargs& kwargs) {
   const Config k = to_config(config, s.size());
-  const auto trajectory = load_trajectory(trajectory_name);
+  const auto trajectory = load_trajectory(to_trajectory(trajectory_name));
   const simulation::Options options = to_simulation_options(kwargs);
   simulation::Simulator sim(s, *trajectory, options);
   Series series;
@@ -87,9 +87,8 @@ void bind_simulate(py::module_& m) {
       "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
       "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
       "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
-      "Options (keywords): integrator (" + join_names(simulation::scheme_names()) + "),\n"
-      "allocator (" + join_names(allocation::backend_names()) + "), control_rate_hz (Hz, zero-order hold),\n"
-      "gains (a dict of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"
+      "Options (keywords; a dotted name is a dict, gains={\"kp\": 12}; a setting the integrator does\n"
+      "not use is refused):\n" + field_help(field_docs(simulation::Options{})) + "\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
       "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
       "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"

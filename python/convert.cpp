@@ -1,33 +1,99 @@
 #include "convert.hpp"
 
 #include "modopt/allocation/allocator.hpp"
+#include "modopt/field_reader.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace modopt::python {
+
 namespace {
 
-// The scalar fields of ModuleParams, by the names of the command line's --params file.
-const std::vector<std::pair<const char*, double ModuleParams::*>>& scalar_params() {
-  static const std::vector<std::pair<const char*, double ModuleParams::*>> fields = {
-      {"mass_kg", &ModuleParams::mass_kg},
-      {"roll_inertia_kg_m2", &ModuleParams::roll_inertia_kg_m2},
-      {"spacing_m", &ModuleParams::spacing_m},
-      {"rotor_offset_m", &ModuleParams::rotor_offset_m},
-      {"rotor_force_max_n", &ModuleParams::rotor_force_max_n},
-      {"roll_limit_rad", &ModuleParams::roll_limit_rad},
-      {"gravity_m_s2", &ModuleParams::gravity_m_s2}};
-  return fields;
-}
+[[noreturn]] void refuse(const std::string& msg) { throw std::invalid_argument(msg); }
 
-double to_number(py::handle value, const std::string& what) {
-  if (!py::isinstance(value, py::module_::import("numbers").attr("Real")))
-    throw std::invalid_argument(what + " must be a number");
-  return value.cast<double>();
+std::string repr_text(py::handle value) { return py::repr(value).cast<std::string>().substr(0, 80); }
+
+bool is_bool(py::handle v) {
+  return py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
 }
 
 }  // namespace
+
+PySource::PySource(py::handle dict, std::string where) : where_(std::move(where)) {
+  if (!py::isinstance<py::dict>(dict)) refuse(where_ + " must be a dict, got " + repr_text(dict));
+  d_ = py::reinterpret_borrow<py::dict>(dict);
+  for (auto [key, item] : d_) {
+    if (!py::isinstance<py::str>(key)) refuse(where_ + ": a name must be a str, got " + repr_text(key));
+    keys_.push_back(key.cast<std::string>());
+  }
+}
+
+py::object PySource::at(const std::string& key) const { return d_[py::str(key)]; }
+
+std::string PySource::what(const std::string& key) const { return where_ + ": \"" + key + "\""; }
+
+double PySource::number(const std::string& key) const { return to_number(at(key), what(key)); }
+
+long long PySource::integer(const std::string& key) const {
+  const py::object v = at(key);
+  if (is_bool(v) || !py::isinstance(v, py::module_::import("numbers").attr("Integral")))
+    refuse(what(key) + " must be an integer, got " + repr_text(v));
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(py::int_(v).ptr(), &overflow);
+  if (overflow != 0) refuse(what(key) + " is out of range, got " + repr_text(v));
+  return x;
+}
+
+bool PySource::flag(const std::string& key) const {
+  const py::object v = at(key);
+  if (!is_bool(v)) refuse(what(key) + " must be True or False, got " + repr_text(v));
+  return v.cast<bool>();
+}
+
+std::string PySource::text(const std::string& key) const {
+  const py::object v = at(key);
+  if (!py::isinstance<py::str>(v)) refuse(what(key) + " must be a str, got " + repr_text(v));
+  return v.cast<std::string>();
+}
+
+Eigen::Vector3d PySource::vector3(const std::string& key) const {
+  const py::object v = at(key);
+  const auto abc = py::module_::import("collections.abc");
+  if (py::isinstance<py::str>(v) || py::isinstance<py::bytes>(v) || py::isinstance(v, abc.attr("Mapping")) ||
+      !py::isinstance(v, abc.attr("Iterable")))
+    refuse(what(key) + " must be a sequence of 3 numbers, got " + repr_text(v));
+  const py::list xyz = py::module_::import("builtins").attr("list")(v);
+  if (xyz.size() != 3) refuse(what(key) + " must be a sequence of 3 numbers, got " + repr_text(v));
+  return {to_number(xyz[0], what(key)), to_number(xyz[1], what(key)), to_number(xyz[2], what(key))};
+}
+
+bool PySource::is_null(const std::string& key) const { return at(key).is_none(); }
+
+PySource PySource::child(const std::string& key) const { return PySource(at(key), what(key)); }
+
+double to_number(py::handle value, const std::string& what) {
+  if (is_bool(value) || !py::isinstance(value, py::module_::import("numbers").attr("Real")))
+    refuse(what + " must be a number, got " + repr_text(value));
+  const double x = PyFloat_AsDouble(value.ptr());
+  if (x == -1.0 && PyErr_Occurred()) {
+    PyErr_Clear();
+    refuse(what + " is out of range, got " + repr_text(value));
+  }
+  if (!std::isfinite(x)) refuse(what + " is not finite");
+  return x;
+}
+
+std::string to_path(py::handle value, const std::string& what) {
+  if (!py::isinstance<py::str>(value) && !py::isinstance<py::bytes>(value) &&
+      !py::isinstance(value, py::module_::import("os").attr("PathLike")))
+    throw py::type_error(what + " must be a path (str, bytes or os.PathLike), got " + repr_text(value));
+  // The bytes Python's open() would use: os.fsencode of the path.
+  const auto os = py::module_::import("os");
+  const std::string path = os.attr("fsencode")(os.attr("fspath")(value)).cast<py::bytes>();
+  if (path.find('\0') != std::string::npos) refuse(what + ": embedded null byte");
+  return path;
+}
 
 Config to_config(py::handle value, int n) {
   if (py::isinstance<py::str>(value)) return parse_config(value.cast<std::string>(), n);
@@ -48,10 +114,15 @@ Config to_config(py::handle value, int n) {
   return parse_config(text, n);
 }
 
+std::string to_trajectory(py::handle value) {
+  return py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "trajectory");
+}
+
 Form to_form(py::handle value) {
   if (py::isinstance<Form>(value)) return value.cast<Form>();
-  if (py::isinstance<py::str>(value) || py::isinstance(value, py::module_::import("os").attr("PathLike")))
-    return load_form(py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>());
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) ||
+      py::isinstance(value, py::module_::import("os").attr("PathLike")))
+    return load_form(to_path(value, "form"));
   throw std::invalid_argument("a form is a modopt.Form, a form file or a spec (line:N, rect:RxC, square:N, ...)");
 }
 
@@ -59,55 +130,34 @@ ModuleParams to_params(py::handle value) {
   ModuleParams p;
   if (value.is_none()) return p;
   if (!py::isinstance<py::dict>(value)) throw std::invalid_argument("params must be a dict of module parameters or None");
-  for (auto [key, item] : value.cast<py::dict>()) {
-    const std::string name = py::str(key);
-    const std::string what = "params: \"" + name + "\"";
-    bool known = false;
-    for (const auto& [field, member] : scalar_params())
-      if (name == field) p.*member = to_number(item, what), known = true;
-    if (name == "inertia_kg_m2") {
-      const py::list xyz = py::module_::import("builtins").attr("list")(item);
-      if (xyz.size() != 3) throw std::invalid_argument(what + " must be [Ixx, Iyy, Izz]");
-      p.inertia_kg_m2 = {to_number(xyz[0], what), to_number(xyz[1], what), to_number(xyz[2], what)};
-      known = true;
-    }
-    if (!known) throw std::invalid_argument("params: unknown parameter \"" + name + "\"");
-  }
+  read_fields(p, PySource(value, "params"), "parameter");
   p.validate();
   return p;
 }
 
-py::dict params_dict(const ModuleParams& p) {
+namespace {
+// Every field as a Python value under its name, in visit() order (3-vectors as tuples).
+struct DictWriter {
+  template <class T>
+  void operator()(const Field<T>& f) {
+    if constexpr (std::is_same_v<T, Eigen::Vector3d>) d[f.name] = py::make_tuple(f.value[0], f.value[1], f.value[2]);
+    else d[f.name] = f.value;
+  }
   py::dict d;
-  for (const auto& [field, member] : scalar_params()) d[field] = p.*member;
-  d["inertia_kg_m2"] = py::make_tuple(p.inertia_kg_m2.x(), p.inertia_kg_m2.y(), p.inertia_kg_m2.z());
-  return d;
+};
+}  // namespace
+
+py::dict params_dict(const ModuleParams& p) {
+  DictWriter w;
+  visit_copy(p, w);
+  return w.d;
 }
 
 simulation::Options to_simulation_options(const py::kwargs& options) {
   simulation::Options s;
-  for (auto [key, item] : options) {
-    const std::string name = py::str(key);
-    if (name == "integrator") {
-      s.integrator.scheme = simulation::parse_scheme(item.cast<std::string>());
-    } else if (name == "allocator") {
-      s.allocator = allocation::parse_backend(item.cast<std::string>());
-    } else if (name == "control_rate_hz") {
-      s.control_rate_hz = to_number(item, "control_rate_hz");
-    } else if (name == "gains") {
-      if (!py::isinstance<py::dict>(item)) throw std::invalid_argument("gains must be a dict of kp, kd, kr, komega");
-      for (auto [gain, g] : item.cast<py::dict>()) {
-        const std::string gname = py::str(gain);
-        double* field = gname == "kp" ? &s.gains.kp : gname == "kd" ? &s.gains.kd : gname == "kr" ? &s.gains.kr
-                      : gname == "komega" ? &s.gains.komega : nullptr;
-        if (!field) throw std::invalid_argument("unknown gain \"" + gname + "\"; known: kp, kd, kr, komega");
-        *field = to_number(g, "gain " + gname);
-      }
-    } else {
-      throw std::invalid_argument("unknown simulation option \"" + name +
-                                  "\"; known: integrator, allocator, control_rate_hz, gains");
-    }
-  }
+  const PySource source(options, "simulation options");
+  read_fields(s, source, "simulation option");
+  simulation::refuse_unused(s.integrator.scheme, source.keys());
   s.validate();
   return s;
 }

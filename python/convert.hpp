@@ -18,14 +18,47 @@ namespace modopt::python {
 
 namespace py = pybind11;
 
+// A FieldReader source (field_reader.hpp) over a dict of Python values: the same names and
+// refusals as a JSON file, with Python's types (True is not a number, a dict is not 3 numbers).
+class PySource {
+ public:
+  PySource(py::handle dict, std::string where);  // throws unless dict is a dict with str keys
+  const std::vector<std::string>& keys() const { return keys_; }
+  const std::string& where() const { return where_; }
+  double number(const std::string& key) const;
+  long long integer(const std::string& key) const;
+  bool flag(const std::string& key) const;
+  std::string text(const std::string& key) const;
+  Eigen::Vector3d vector3(const std::string& key) const;
+  bool is_null(const std::string& key) const;
+  PySource child(const std::string& key) const;
+
+ private:
+  py::object at(const std::string& key) const;
+  std::string what(const std::string& key) const;  // <where>: "<key>"
+  py::dict d_;
+  std::string where_;
+  std::vector<std::string> keys_;
+};
+
+// A finite real number, not a bool; `what` names it in the error.
+double to_number(py::handle value, const std::string& what);
+// A path as Python's open() takes it (str, bytes or os.PathLike), as the bytes of os.fsencode.
+// Throws TypeError for another type.
+std::string to_path(py::handle value, const std::string& what);
+
+// A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike).
+std::string to_trajectory(py::handle value);
+
 // A bit string, a sequence of 0/1 or a numpy integer or bool array, checked as parse_config does.
 Config to_config(py::handle value, int n);
 // A Form, or a file or spec for load_form.
 Form to_form(py::handle value);
-// None (the defaults) or a dict of ModuleParams fields; unknown names and non-numbers are refused.
+// None (the defaults) or a dict of ModuleParams fields (ModuleParams::visit).
 ModuleParams to_params(py::handle value);
 py::dict params_dict(const ModuleParams& p);
-// The keyword options of simulate and search: integrator, allocator, control_rate_hz, gains.
+// The keyword options of simulate and search: the fields of simulation::Options::visit, with the
+// command line's refusal of a setting the integrator does not use.
 simulation::Options to_simulation_options(const py::kwargs& options);
 // Six finite numbers (fx, fy, fz, mx, my, mz).
 Vector6 to_wrench(py::handle value);

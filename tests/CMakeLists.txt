@@ -183,3 +183,7 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_test(test_guided)
   target_link_libraries(test_guided PRIVATE modopt_study)
 endif()
+
+# Every field of every options struct in the stamp, the readers, the checks and the docs.
+modopt_test(test_fields)
+target_link_libraries(test_fields PRIVATE modopt::search nlohmann_json::nlohmann_json)

@@ -108,10 +108,10 @@ BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
 BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   const std::string flight = "simulate --form rect:2x5 --config 0000000000 --trajectory hover:0.1 ";
   expect_usage_errors(flight, {
-      {"--rtol 1e-3", "--rtol is not used by --integrator split"},
-      {"--atol 1e-6 --integrator rk4", "--atol is not used by --integrator rk4"},
-      {"--rk4-step 1e-4 --integrator cvode-klu", "--rk4-step is not used by --integrator cvode-klu"},
-      {"--split-substeps 4 --integrator cvode", "--split-substeps is not used by --integrator cvode"},
+      {"--rtol 1e-3", "rel_tol is not used by integrator split"},
+      {"--atol 1e-6 --integrator rk4", "abs_tol is not used by integrator rk4"},
+      {"--rk4-step 1e-4 --integrator cvode-klu", "rk4_step_s is not used by integrator cvode-klu"},
+      {"--split-substeps 4 --integrator cvode", "split_substeps is not used by integrator cvode"},
   });
   const auto rk4 = json_of(flight + "--integrator rk4 --rk4-step 1e-4 --json");
   BOOST_TEST(rk4["control_steps"].get<long>() == 20);  // 0.1 s at 200 Hz
@@ -120,7 +120,8 @@ BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   BOOST_TEST(split["integrator"].get<std::string>() == "split substeps=3 (rk4 h=0.0001 where rotors saturate)");
   BOOST_TEST(split["integrator_steps"].get<long>() == 20 * 3);  // no rotor saturates while hovering
   const auto cvode = json_of(flight + "--integrator cvode-dense --rtol 1e-6 --atol 1e-9 --json");
-  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09");
+  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09 "
+                                                     "initial_step_s=unset max_steps=100000");
 }
 
 // Options that would change nothing, or contradict each other, are usage errors (exit 2).
@@ -135,7 +136,7 @@ BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
       {"--overwrite", "requires --out"},
       {"--resume", "requires --out"},
       {"--out ''", "--out needs a file name"},
-      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4 step 1.0000000000000001e-09 s is below the limit"},
+      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4_step_s must lie in [1e-06, inf), got 1e-09"},
   });
 }
 

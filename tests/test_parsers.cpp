@@ -243,13 +243,15 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
   BOOST_TEST(p.roll.kd == 200.0);
   BOOST_TEST(p.roll.kp == RollGains{}.kp);
   const std::pair<const char*, const char*> cases[] = {
-      {R"({"mas_kg": 1})", "p.json: unknown parameter \"mas_kg\""},
+      {R"({"mas_kg": 1})", "p.json: unknown parameter \"mas_kg\" (allowed: mass_kg, inertia_kg_m2, "},
       {R"({"controller": {"kq": 1}})",
-       "p.json: \"controller\": unknown parameter \"kq\" (allowed: kd, komega, kp, kr)"},
-      {R"({"roll": {"kp": -1}})", "p.json: \"roll\": roll kp must be a finite positive number"},
-      {R"({"controller": {"kd": 0}})", "p.json: \"controller\": kd must be"},
-      {R"({"mass_kg": -1})", "p.json: mass_kg must be"},
-      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must be below pi/2"},
+       "p.json: \"controller\": unknown parameter \"kq\" (allowed: kp, kd, kr, komega)"},
+      {R"({"roll": {"kp": -1}})", "p.json: roll.kp must lie in (0, inf), got -1"},
+      {R"({"controller": {"kd": 0}})", "p.json: controller.kd must lie in (0, inf), got 0"},
+      {R"({"mass_kg": -1})", "p.json: mass_kg must lie in (0, inf), got -1"},
+      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must lie in (0, 1.5707963267948966), got 2"},
+      {R"({"mass_kg": true})", "p.json: \"mass_kg\" must be a number, got 'true'"},
+      {R"({"inertia_kg_m2": {"a": 1, "b": 2, "c": 3}})", "\"inertia_kg_m2\" must be a list of 3 numbers"},
       {R"({"mass_kg": "1"})", "p.json: \"mass_kg\" must be a number"},
       {R"({"inertia_kg_m2": [1, 2]})", "\"inertia_kg_m2\" must be a list of 3 numbers"},
       {R"({"controller": 5})", "p.json: \"controller\" must be a JSON object"},

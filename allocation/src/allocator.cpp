@@ -30,22 +30,6 @@ void ForceLimits::validate() const {
     throw std::invalid_argument("fz_min must lie in [0, fz_max)");
 }
 
-void Options::validate() const {
-  if (!(tolerance > 0 && tolerance < 1e-2))
-    throw std::invalid_argument("allocation tolerance must lie in (0, 0.01), got " + std::to_string(tolerance));
-  if (max_iterations < 1 || max_iterations > 100000)
-    throw std::invalid_argument("allocation max_iterations must lie in [1, 100000], got " + std::to_string(max_iterations));
-  if (!(ipopt_mu_target > 0 && ipopt_mu_target < 1e-2))
-    throw std::invalid_argument("ipopt_mu_target must lie in (0, 0.01)");
-}
-
-std::string Options::describe() const {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "tolerance=%.17g max_iterations=%d warm_start=%d ipopt_mu_target=%.17g", tolerance,
-                max_iterations, warm_start ? 1 : 0, ipopt_mu_target);
-  return buf;
-}
-
 double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w) {
   const double scale = std::max(w.cwiseAbs().maxCoeff(), limits.fz_max) * std::max(1.0, a.cwiseAbs().maxCoeff());
   return o.tolerance * scale * std::sqrt(static_cast<double>(a.cols()) + 1.0);

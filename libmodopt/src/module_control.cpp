@@ -5,11 +5,6 @@
 
 namespace modopt {
 
-void RollGains::validate() const {
-  require_positive(kp, "roll kp");
-  require_positive(kd, "roll kd");
-}
-
 double desired_roll(double fy, double fz, double roll_limit_rad) {
   return std::clamp(std::atan2(-fy, fz), -roll_limit_rad, roll_limit_rad);
 }

@@ -89,6 +89,8 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
     : path_(path) {
+  if (resume && overwrite)
+    throw std::invalid_argument("resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && !S_ISREG(st.st_mode)) throw std::invalid_argument("results file '" + path + "' is not a regular file");

@@ -47,17 +47,7 @@ bool prunes_singular(Method m) {
   return m == Method::exhaustive_rank || m == Method::subgroup_rank || m == Method::guided_rank;
 }
 
-void Options::validate() const {
-  if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be between 1 and 1024");
-  if (!(rank_tol > 0 && rank_tol < 1))
-    throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + std::to_string(rank_tol));
-}
-
-std::string Options::describe() const {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s rank_tol=%.17g", to_string(method), rank_tol);
-  return buf;
-}
+std::string Options::describe() const { return std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol); }
 
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& o) {
   o.validate();

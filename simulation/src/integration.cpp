@@ -6,9 +6,41 @@
 
 namespace modopt::simulation {
 
-void IntegratorOptions::validate() const {
-  settings.validate();
-  if (split_substeps < 1 || split_substeps > 1000) throw std::invalid_argument("split substeps must lie in [1, 1000]");
+namespace {
+
+// The schemes that use a setting, as refusals name them; a setting not listed is used by all.
+struct Users {
+  const char* field;
+  bool (*uses)(Scheme);
+  const char* text;
+};
+
+bool cvode(Scheme s) { return s != Scheme::split && s != Scheme::rk4; }
+
+const Users kUsers[] = {
+    {"rel_tol", cvode, "the cvode integrators"},
+    {"abs_tol", cvode, "the cvode integrators"},
+    {"initial_step_s", cvode, "the cvode integrators"},
+    {"max_steps", cvode, "the cvode integrators"},
+    {"klu_from_states", [](Scheme s) { return s == Scheme::cvode_bdf; }, "cvode-bdf (dense or KLU by size)"},
+    {"rk4_step_s", [](Scheme s) { return !cvode(s); }, "rk4, and split in the control periods where a rotor saturates"},
+    {"split_substeps", [](Scheme s) { return s == Scheme::split; }, "split"},
+};
+
+}  // namespace
+
+bool scheme_uses(Scheme scheme, const std::string& name) {
+  for (const Users& u : kUsers)
+    if (name == u.field) return u.uses(scheme);
+  return true;
+}
+
+void refuse_unused(Scheme scheme, const std::vector<std::string>& given) {
+  for (const std::string& name : given)
+    for (const Users& u : kUsers)
+      if (name == u.field && !u.uses(scheme))
+        throw std::invalid_argument(name + " is not used by integrator " + to_string(scheme) + "; it applies to " +
+                                    u.text);
 }
 
 integrators::Options IntegratorOptions::full_rhs() const {

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace modopt::simulation {
@@ -15,26 +14,14 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 }  // namespace
 
-void Options::validate() const {
-  gains.validate();
-  roll_gains.validate();
-  require_positive(control_rate_hz, "control rate (Hz)");
-  require_positive(max_position_error_m, "max_position_error_m");
-  require_positive(max_attitude_error_rad, "max_attitude_error_rad");
-  if (control_rate_hz > 1e5) throw std::invalid_argument("control rate must be at most 1e5 Hz, got " + std::to_string(control_rate_hz));
-  allocation.validate();
-  integrator.validate();
-}
+void Options::validate() const { check_ranges(*this); }
 
+// The layout of results files written before the field lists; the values come from them.
 std::string Options::describe() const {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "rate_hz=%.17g gains=(%.17g,%.17g,%.17g,%.17g) roll_gains=(%.17g,%.17g) allocator=%s [%s] "
-                "integrator=[%s] divergence=(%.17g m,%.17g rad)",
-                control_rate_hz, gains.kp, gains.kd, gains.kr, gains.komega, roll_gains.kp, roll_gains.kd,
-                allocation::to_string(allocator), allocation.describe().c_str(), integrator.describe().c_str(),
-                max_position_error_m, max_attitude_error_rad);
-  return buf;
+  return "rate_hz=" + full_precision(control_rate_hz) + " gains=" + values_tuple(gains) +
+         " roll_gains=" + values_tuple(roll_gains) + " allocator=" + allocation::to_string(allocator) + " [" +
+         allocation.describe() + "] integrator=[" + integrator.describe() + "] divergence=(" +
+         full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)";
 }
 
 namespace {

@@ -23,7 +23,12 @@ namespace modopt {
 struct RollGains {
   double kp = 14400.0;  // 1/s²
   double kd = 240.0;    // 1/s
-  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v(field(kp, "kp", "1/s^2", "onboard roll PD: proportional gain", Range::positive()));
+    v(field(kd, "kd", "1/s", "onboard roll PD: derivative gain", Range::positive()));
+  }
+  void validate() const { check_ranges(*this); }
 };
 
 // Desired roll φ* = atan2(−Fy, Fz), clamped to ±roll_limit_rad.

@@ -1,11 +1,10 @@
 #pragma once
 // A parameter file: one JSON object overriding the defaults of the module parameters, the
-// structure controller gains and the roll loop gains (params.hpp, module_control.hpp):
-//   {"mass_kg", "roll_inertia_kg_m2", "spacing_m", "rotor_offset_m", "rotor_force_max_n",
-//    "roll_limit_rad", "gravity_m_s2", "inertia_kg_m2": [Ixx, Iyy, Izz],
-//    "controller": {"kp", "kd", "kr", "komega"}, "roll": {"kp", "kd"}}
-// Every key is optional and at most once; an unknown key is refused by name, and the result is
-// checked by the validate() of each part.
+// structure controller gains and the roll loop gains (params.hpp, module_control.hpp), by the
+// names of their visit() lists:
+//   {"mass_kg", ..., "inertia_kg_m2": [Ixx, Iyy, Izz], "controller": {"kp", ...}, "roll": {"kp", "kd"}}
+// (docs/parameters.md lists them). Every key is optional and at most once; an unknown key is
+// refused listing the known ones, and the result is checked against every field's range.
 #include "modopt/module_control.hpp"
 #include "modopt/params.hpp"
 
@@ -17,6 +16,17 @@ struct ParameterSet {
   ModuleParams module;
   ControllerGains controller;
   RollGains roll;
+  template <class V>
+  void visit(V& v) {
+    module.visit(v);
+    v(group(controller, "controller", "structure controller gains of eq. (1)-(2)"));
+    v(group(roll, "roll", "onboard roll loop gains"));
+  }
+  // The module's own checks, then every field's range, named as in the file ("controller.kd").
+  void validate() const {
+    module.validate();
+    check_ranges(*this);
+  }
 };
 
 // Throws std::invalid_argument starting with origin.

@@ -1,7 +1,11 @@
 #pragma once
 // Physical parameters of one module and the structure controller gains (docs/conventions.md).
-// All values are SI; every field is overridable and checked by validate().
+// All values are SI; every field is listed once in visit() (fields.hpp), overridable and checked
+// by validate().
+#include "modopt/fields.hpp"
+
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -17,12 +21,27 @@ struct ModuleParams {
   double roll_limit_rad = 0.7853981633974483;                // ±45°
   double gravity_m_s2 = 9.81;
 
+  template <class V>
+  void visit(V& v) {
+    v(field(mass_kg, "mass_kg", "kg", "mass of one module with its cage", Range::positive()));
+    v(field(inertia_kg_m2, "inertia_kg_m2", "kg m^2", "diagonal inertia (Ixx, Iyy, Izz) of one module in its frame",
+            Range::positive()));
+    v(field(roll_inertia_kg_m2, "roll_inertia_kg_m2", "kg m^2", "inertia of a quadrotor about its roll axis",
+            Range::positive()));
+    v(field(spacing_m, "spacing_m", "m", "grid pitch, the side of a cage", Range::positive()));
+    v(field(rotor_offset_m, "rotor_offset_m", "m", "lateral offset d of a rotor from the roll axis", Range::positive()));
+    v(field(rotor_force_max_n, "rotor_force_max_n", "N", "largest force of one rotor", Range::positive()));
+    v(field(roll_limit_rad, "roll_limit_rad", "rad", "largest roll of a module (the thrust must keep pointing up)",
+            Range::open(0.0, M_PI / 2)));
+    v(field(gravity_m_s2, "gravity_m_s2", "m/s^2", "gravitational acceleration", Range::positive()));
+  }
+
   // Box bounds of eq. (6) derived from the rotor limit (docs/conventions.md).
   double fz_max_n() const { return 4.0 * rotor_force_max_n; }
   double fy_max_n() const;
 
-  // Throws std::invalid_argument naming the first bad field.
-  void validate() const;
+  // Throws std::invalid_argument naming the first field outside its range.
+  void validate() const { check_ranges(*this); }
   // Every field at full precision ("mass_kg=0.040000000000000001 ..."), to stamp result files.
   std::string describe() const;
 };
@@ -33,7 +52,14 @@ struct ControllerGains {
   double kd = 5.0;       // 1/s
   double kr = 5.0;       // 1/s^2
   double komega = 3.0;   // 1/s
-  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v(field(kp, "kp", "1/s^2", "position gain Kp of eq. (1)", Range::positive()));
+    v(field(kd, "kd", "1/s", "velocity gain Kd of eq. (1)", Range::positive()));
+    v(field(kr, "kr", "1/s^2", "attitude gain KR of eq. (2), times I_S", Range::positive()));
+    v(field(komega, "komega", "1/s", "angular-velocity gain KOmega of eq. (2), times I_S", Range::positive()));
+  }
+  void validate() const { check_ranges(*this); }
 };
 
 // Throws std::invalid_argument("<name> must be ...") unless value is finite and > 0.

@@ -57,8 +57,17 @@ struct Options {
   bool warm_start = true;
   double ipopt_mu_target = 1e-14;  // Ipopt's final barrier parameter (accuracy against the bounds)
   bool verbose = false;            // solver output on stdout (Ipopt); does not change an answer
-  void validate() const;
-  std::string describe() const;    // every field that changes an answer, at full precision
+  template <class V>
+  void visit(V& v) {
+    v(field(tolerance, "tolerance", "", "relative wrench residual a distribution is accepted within",
+            Range::open(0.0, 1e-2)));
+    v(field(max_iterations, "max_iterations", "", "iterations of one solve", Range::closed(1, 100000)));
+    v(field(warm_start, "warm_start", "", "start each solve from the previous active set"));
+    v(field(ipopt_mu_target, "ipopt_mu_target", "", "Ipopt's final barrier parameter", Range::open(0.0, 1e-2)));
+    v(field(verbose, "verbose", "", "Ipopt's output on stdout", Range::any(), /*stamped=*/false));
+  }
+  void validate() const { check_ranges(*this); }
+  std::string describe() const { return describe_fields(*this); }  // every field that changes an answer
 };
 
 // The residual bound of Options::tolerance for A (6 x 2n) and W*.

@@ -4,6 +4,7 @@
 // and a fixed-step classical RK4. The simulation integrates the plant of paper Sec. II with
 // them, the control effort ∫‖u‖₂dt being one of the quadratures. SUNDIALS types and return
 // codes never leave cvode_integrator.cpp; a failure is an Outcome with a message.
+#include "modopt/fields.hpp"
 #include "modopt/outcome.hpp"
 
 #include <memory>
@@ -36,6 +37,8 @@ enum class LinearSolver { automatic, dense, klu };
 
 constexpr double kMinRk4Step = 1e-6;  // s
 
+// kind, method, linear_solver and adams_fixed_point are set by the simulation's scheme
+// (simulation/scheme.hpp); visit() lists the settings a user gives.
 // The default is RK4 at h = 1.25 ms: on the plant, with the input jumping at every 200 Hz
 // control update, CVODE restarts at order 1 each period and costs 10-40x more for the same
 // effort (see tests/test_simulation.cpp and bench_simulation).
@@ -50,8 +53,22 @@ struct Options {
   double abs_tol = 1e-10;
   double rk4_step_s = 1.25e-3;  // the longest step (an interval shorter than it is one step); >= kMinRk4Step
   long max_steps = 100000;    // per advance() call
-  void validate() const;
-  // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10", every number at full precision (stamps).
+  template <class V>
+  void visit(V& v) {
+    v(field(rel_tol, "rel_tol", "", "cvode: relative tolerance", Range::positive()));
+    v(field(abs_tol, "abs_tol", "", "cvode: absolute tolerance", Range::positive()));
+    v(field(rk4_step_s, "rk4_step_s", "s", "rk4: the longest step (split: in periods where a rotor saturates)",
+            Range::closed_open(kMinRk4Step, std::numeric_limits<double>::infinity())));
+    v(field(initial_step_s, "initial_step_s", "s", "cvode: first step after each reset (unset: estimated)",
+            Range::positive()));
+    v(field(max_steps, "max_steps", "", "cvode: steps per control period before it fails",
+            Range::closed(1, 1e12)));
+    v(field(klu_from_states, "klu_from_states", "", "cvode-bdf: the KLU sparse solver from this many states on",
+            Range::closed(1, 1e9)));
+  }
+  void validate() const { check_ranges(*this); }
+  // e.g. "cvode-adams-dense rtol=1e-08 atol=1e-10 initial_step_s=unset max_steps=100000", every
+  // setting the kind uses at full precision (stamps).
   std::string describe() const;
 };
 

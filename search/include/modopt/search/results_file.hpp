@@ -32,7 +32,7 @@ class ResultsWriter {
  public:
   // resume = false: the file must not exist unless overwrite. resume = true: an existing file
   // must match `stamp` (its rows are read by for_each_row and new rows are appended); a missing
-  // one is started. Throws std::invalid_argument for a refused file, IoError when I/O fails.
+  // one is started; resume and overwrite together are refused. Throws std::invalid_argument for a refused file, IoError when I/O fails.
   ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;

@@ -65,7 +65,16 @@ struct Options {
   RemoteWorkers* remote = nullptr;              // evaluation in other processes (MPI ranks)
   std::function<void(const Row&)> on_row;       // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
-  void validate() const;
+  // The settings (the rows, callbacks and remote workers are the run's, not the experiment's).
+  template <class V>
+  void visit(V& v) {
+    v(choice(method, "method", "search method (Sec. IV)", &method_names, &parse_method));
+    v(field(threads, "threads", "", "worker threads of this process; rows do not depend on it", Range::closed(1, 1024),
+            /*stamped=*/false));
+    v(field(rank_tol, "rank_tol", "", "rank(S(k)) counts singular values above rank_tol times the largest",
+            Range::open(0.0, 1.0)));
+  }
+  void validate() const { check_ranges(*this); }
   // The settings that change rows (method, rank tolerance) at full precision, for the stamp.
   std::string describe() const;
 };

@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace modopt::simulation {
 
@@ -22,13 +23,28 @@ struct IntegratorOptions {
   // split scheme takes a period in which a rotor saturates by RK4 with these settings.
   integrators::Options settings;
   int split_substeps = 2;  // split: RK4 steps of the rigid body per hold period
-  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v(choice(scheme, "integrator", "how the plant is integrated between control updates", &scheme_names, &parse_scheme));
+    settings.visit(v);
+    v(field(split_substeps, "split_substeps", "", "split: rigid-body RK4 steps per control period",
+            Range::closed(1, 1000)));
+  }
+  void validate() const { check_ranges(*this); }
   // The effective integrator, every number at full precision (it stamps results files), e.g.
   // "split substeps=2 (rk4 h=0.00125 where rotors saturate)".
   std::string describe() const;
   // The integrator of the full right-hand side: the scheme's own, or the split scheme's RK4.
   integrators::Options full_rhs() const;
 };
+
+// Whether `scheme` uses the field of IntegratorOptions::visit named `name`; one it does not use
+// would change nothing.
+bool scheme_uses(Scheme scheme, const std::string& name);
+// Throws std::invalid_argument for the first of `given` (field names) that `scheme` does not use,
+// e.g. "rel_tol is not used by integrator split; it applies to the cvode integrators". The command
+// line and Python refuse such a setting instead of silently dropping it.
+void refuse_unused(Scheme scheme, const std::vector<std::string>& given);
 
 // The chosen scheme's integrator for ode's plant; it keeps a reference to ode.
 std::unique_ptr<integrators::Integrator> make_plant_integrator(PlantOde& ode, const IntegratorOptions& options);

@@ -34,6 +34,21 @@ struct Options {
   IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
+  template <class V>
+  void visit(V& v) {
+    integrator.visit(v);
+    v(field(control_rate_hz, "control_rate_hz", "Hz", "rate of the controller and the allocation (zero-order hold)",
+            Range{0.0, 1e5, false, true}));
+    v(choice(allocator, "allocator", "allocation backend of eq. (6)", &allocation::backend_names,
+             &allocation::parse_backend));
+    v(group(allocation, "allocation", "the allocation's tolerance and iterations"));
+    v(group(gains, "gains", "structure controller gains of eq. (1)-(2)"));
+    v(group(roll_gains, "roll_gains", "onboard roll loop gains"));
+    v(field(max_position_error_m, "max_position_error_m", "m", "a run diverges beyond this position error",
+            Range::positive()));
+    v(field(max_attitude_error_rad, "max_attitude_error_rad", "rad", "a run diverges beyond this attitude error",
+            Range::positive()));
+  }
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
   // Every setting that changes a run's numbers, at full precision (the results stamp).

@@ -4,7 +4,8 @@
 #include "progress_meter.hpp"
 #include "search_estimate.hpp"
 #include "search_world.hpp"
-#include "modopt/search/results_file.hpp"
+#include "modopt/experiment/report.hpp"
+#include "modopt/experiment/run.hpp"
 #include "modopt/search/search.hpp"
 
 #include <cstdio>
@@ -25,41 +26,33 @@ struct SearchCliOptions {
   FormOptions form;
   ParamOptions params;
   SimulationCliOptions sim;
-  std::string wrenches, method = search::to_string(search::Options{}.method), out;
-  double rank_tol = kDefaultRankTol;
-  int threads = 0;
-  bool threads_given = false;  // if not: the cores, shared among the ranks of an MPI job on this machine
+  ExperimentCliOptions experiment;
+  std::optional<std::string> wrenches, method;
+  std::optional<double> rank_tol;
+  std::optional<int> threads;
+  std::string out;
   bool resume = false, overwrite = false, quiet = false;
 };
 
-// Everything one process searches with, validated before any results file is touched.
-struct SearchInputs {
-  std::unique_ptr<Structure> structure;
-  std::unique_ptr<Trajectory> trajectory;
-  std::unique_ptr<search::Evaluator> evaluator;
-  search::Options options;
-};
+// The experiment of the file and the options given; threads: --threads, else the file's, else
+// the cores, shared among the ranks of an MPI job on this machine.
+experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on_node) {
+  experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
+  if (o.wrenches) e.wrenches = *o.wrenches;
+  if (o.method) e.search.method = search::parse_method(*o.method);
+  if (o.rank_tol) e.search.rank_tol = *o.rank_tol;
+  if (o.threads) e.search.threads = *o.threads;
+  else if (o.experiment.file.empty()) e.search.threads = std::max(1, machine_cores() / std::max(1, ranks_on_node));
+  e.validate();
+  return e;
+}
 
-search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchInputs& in) {
-  const ParameterSet parameters = load_parameters(o.params);
-  in.structure = std::make_unique<Structure>(load_structure(o.form, parameters));
-  const Structure& s = *in.structure;
-  search::Options& so = in.options;
-  so.method = search::parse_method(o.method);
-  so.threads = o.threads_given ? o.threads : std::max(1, machine_cores() / std::max(1, ranks_on_node));
-  so.rank_tol = o.rank_tol;
-  so.validate();
-  if (!o.wrenches.empty()) {
-    const simulation::Options sim = simulation_options(o.sim, parameters);
-    in.evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(o.wrenches), sim.allocator,
-                                                     o.wrenches, sim.allocation);
-  } else {
-    in.trajectory = load_trajectory(o.sim.trajectory);
-    in.evaluator = search::make_simulate_evaluator(s, *in.trajectory, simulation_options(o.sim, parameters));
-  }
+// Everything one process searches with, validated before any results file is touched.
+search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experiment::PreparedSearch& in) {
+  in = experiment::prepare_search(search_experiment(o, ranks_on_node));
   std::string stamp;
-  for (const auto& [key, value] : search::make_stamp(s, *in.evaluator, so).fields) stamp += key + ": " + value + "\n";
-  return {&s, in.evaluator.get(), so.rank_tol, so.threads, stamp};
+  for (const auto& [key, value] : in.stamp().fields) stamp += key + ": " + value + "\n";
+  return {in.structure.get(), in.evaluator.get(), in.options.rank_tol, in.options.threads, stamp};
 }
 
 std::string duration_text(double seconds) {
@@ -71,41 +64,30 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* remote) {
+void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, search::RemoteWorkers* remote) {
   const Structure& s = *in.structure;
-  search::Options so = in.options;
-  so.remote = remote;
-  std::unique_ptr<search::ResultsWriter> writer;
-  if (!o.out.empty()) {
-    writer = std::make_unique<search::ResultsWriter>(o.out, search::make_stamp(s, *in.evaluator, so), o.resume,
-                                                     o.overwrite);
-    so.resume_from = [&writer](const search::RowVisitor& visit) { writer->for_each_row(visit); };
-    so.on_row = [&writer](const search::Row& r) { writer->write(r); };
-  }
+  const search::Options& so = in.options;
+  experiment::SearchRun run;
+  run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite, run.remote = remote;
   if (!o.quiet) {
-    // Threads beyond this machine's cores add no speed.
-    const auto estimate = estimate_search(s, *in.evaluator, so, writer ? writer->resumed_rows() : 0,
-                                          std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0),
-                                          kAnnounceSeconds);
-    if (estimate.seconds() > kAnnounceSeconds)
-      std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
-                   duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
-                   estimate.workers);
+    run.before_run = [&](long resumed_rows) {
+      // Threads beyond this machine's cores add no speed.
+      const auto estimate = estimate_search(s, *in.evaluator, so, resumed_rows,
+                                            std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0),
+                                            kAnnounceSeconds);
+      if (estimate.seconds() > kAnnounceSeconds)
+        std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
+                     duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
+                     estimate.workers);
+    };
   }
   ProgressMeter meter;
-  if (!o.quiet && isatty(STDERR_FILENO)) so.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
-  const search::Result r = search::run_search(s, *in.evaluator, so);
-  const auto& evaluator = in.evaluator;
+  if (!o.quiet && isatty(STDERR_FILENO)) run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
+  const search::Result r = experiment::run_search(in, run);
   if (o.form.json) {
-    print_json({{"best_config", r.best_config.empty() ? nlohmann::json() : nlohmann::json(r.best_config)},
-                {"best_effort", r.best_config.empty() ? nlohmann::json() : nlohmann::json(r.best_effort)},
-                {"method", search::to_string(r.method)}, {"configurations_total", r.configurations_total},
-                {"configurations_considered", r.configurations_considered},
-                {"configurations_simulated", r.configurations_simulated}, {"pruned_singular", r.pruned_singular},
-                {"pruned_bound", r.pruned_bound}, {"control_steps", r.control_steps},
-                {"wall_time_s", r.wall_time_s}, {"threads", so.threads},
-                {"workers", so.threads + (remote ? remote->threads() : 0)}, {"form", s.form().name},
-                {"task", evaluator->signature()}});
+    nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
+    summary["workers"] = so.threads + (remote ? remote->threads() : 0);
+    print_json(summary);
   } else {
     std::cout << std::left << std::setw(18) << search::to_string(r.method) << std::setw(14) << s.form().name.substr(0, s.form().name.find(' ')).substr(0, 13)
               << std::setw(std::max<std::size_t>(12, r.best_config.size() + 2))
@@ -119,7 +101,11 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
 }
 
 void run(const SearchCliOptions& o) {
-  SearchInputs in;
+  if (o.experiment.print) {
+    std::cout << experiment::experiment_to_json(search_experiment(o, 1));
+    return;
+  }
+  experiment::PreparedSearch in;
   run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in); },
                    [&](search::RemoteWorkers* remote) { lead(o, in, remote); });
 }
@@ -129,24 +115,24 @@ void run(const SearchCliOptions& o) {
 void register_search(CLI::App& app) {
   auto opt = std::make_shared<SearchCliOptions>();
   auto* cmd = app.add_subcommand("search", "find the configuration with the least control effort (Sec. IV)");
-  add_form_options(*cmd, opt->form);
+  add_form_options(*cmd, opt->form, /*required=*/false);
   add_param_options(*cmd, opt->params);
+  add_experiment_options(*cmd, opt->experiment);
   const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
-  cmd->add_option("--method", opt->method, "search method: " + join_names(search::method_names()))
-      ->capture_default_str();
-  cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods)")
-      ->capture_default_str();
-  auto* threads = cmd->add_option(
-      "--threads", opt->threads, "worker threads of this process (default: the cores, shared among the MPI ranks on this machine)");
+  cmd->add_option("--method", opt->method, "search method: " + join_names(search::method_names()) + " (default " +
+                                               search::to_string(search::Options{}.method) + ")");
+  cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods; default " +
+                                                   shortest_text(kDefaultRankTol) + ")");
+  cmd->add_option(
+      "--threads", opt->threads, "worker threads of this process (default: the --experiment file's, else the cores, shared among the MPI ranks on this machine)");
   auto* out = cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
-  cmd->callback([opt, threads, out, flight_options]() {
-    opt->threads_given = threads->count() > 0;
+  cmd->callback([opt, out, flight_options]() {
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
-    if (!opt->wrenches.empty())  // a wrench set is allocated, not flown
+    if (opt->wrenches)  // a wrench set is allocated, not flown
       for (const CLI::Option* flight : flight_options)
         if (flight->count())
           throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");

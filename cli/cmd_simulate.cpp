@@ -1,6 +1,7 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
+#include "modopt/experiment/report.hpp"
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/errors.hpp"
@@ -19,6 +20,7 @@ struct SimulateOptions {
   FormOptions form;
   ParamOptions params;
   SimulationCliOptions sim;
+  ExperimentCliOptions experiment;
   std::string config, out;
   bool overwrite = false;
 };
@@ -50,11 +52,17 @@ class CsvSeries final : public simulation::Observer {
 };
 
 void run(const SimulateOptions& o) {
-  const ParameterSet parameters = load_parameters(o.params);
-  const Structure s = load_structure(o.form, parameters);
-  const Config k = parse_config(o.config, s.size());
-  const auto trajectory = load_trajectory(o.sim.trajectory);
-  const simulation::Options options = simulation_options(o.sim, parameters);
+  experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
+  if (!o.config.empty()) e.config = o.config;
+  if (o.experiment.print) {
+    std::cout << experiment::experiment_to_json(e);
+    return;
+  }
+  if (e.config.empty()) throw std::invalid_argument("--config is required (or an --experiment file's \"config\")");
+  const Structure s(load_form(e.form), e.module);
+  const Config k = parse_config(e.config, s.size());
+  const auto trajectory = load_trajectory(e.trajectory);
+  const simulation::Options& options = e.simulation;
   simulation::Simulator sim(s, *trajectory, options);
   std::ofstream csv;
   std::unique_ptr<CsvSeries> series;
@@ -70,22 +78,11 @@ void run(const SimulateOptions& o) {
     csv.close();
     if (csv.fail()) throw IoError("writing the time series to '" + o.out + "' failed");
   }
-  const nlohmann::json summary = {
-      {"outcome", to_string(r.outcome)}, {"reason", r.reason}, {"effort_n_s", number_or_null(r.effort_n_s)},
-      {"rms_position_error_m", r.rms_position_error_m}, {"max_position_error_m", r.max_position_error_m},
-      {"max_attitude_error_rad", r.max_attitude_error_rad}, {"simulated_time_s", r.time_reached_s},
-      {"control_steps", r.steps}, {"wall_time_s", r.wall_time_s},
-      {"allocation_time_s", r.allocation_time_s}, {"integration_time_s", r.integration_time_s},
-      {"rhs_evaluations", r.integrator_stats.rhs_evals}, {"integrator_steps", r.integrator_stats.steps},
-      {"saturated_rotor_updates", r.saturated_rotor_updates}, {"config", o.config},
-      {"trajectory", trajectory->name()}, {"integrator", options.integrator.describe()},
-      {"allocator", allocation::to_string(options.allocator)}, {"control_rate_hz", options.control_rate_hz},
-      {"parameters", {{"n", s.size()}, {"mass_kg", s.params().mass_kg}, {"gravity_m_s2", s.params().gravity_m_s2},
-                      {"spacing_m", s.spacing_m()}, {"rotor_force_max_n", s.params().rotor_force_max_n}}}};
+  const nlohmann::json summary = experiment::to_json(r, s, k, *trajectory, options);
   if (o.form.json) {
     print_json(summary);
   } else {
-    std::cout << "configuration " << o.config << " on " << s.form().name << " along " << trajectory->name() << ": "
+    std::cout << "configuration " << e.config << " on " << s.form().name << " along " << trajectory->name() << ": "
               << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
               << std::setprecision(6) << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n"
               << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
@@ -106,10 +103,11 @@ void run(const SimulateOptions& o) {
 void register_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "fly one configuration along a trajectory (closed loop, Fig. 4)");
-  add_form_options(*cmd, opt->form);
+  add_form_options(*cmd, opt->form, /*required=*/false);
   add_param_options(*cmd, opt->params);
+  add_experiment_options(*cmd, opt->experiment);
   add_simulation_options(*cmd, opt->sim);
-  cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
+  cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i (required unless in --experiment)");
   cmd->add_option("--out", opt->out, "write the time series (one row per control update) to this CSV file");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });

@@ -7,10 +7,10 @@
 
 namespace modopt::cli {
 
-void add_form_options(CLI::App& app, FormOptions& options) {
+void add_form_options(CLI::App& app, FormOptions& options, bool required) {
   app.add_option("--form", options.form,
                  "form: a .json or picture file, or a spec line:N, rect:RxC, square:N, ring:N, corner:N")
-      ->required();
+      ->required(required);
   app.add_flag("--json", options.json, "print one JSON object on stdout");
 }
 
@@ -44,8 +44,8 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   std::vector<CLI::Option*> flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
-                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file")
-          ->capture_default_str());
+                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file "
+                     "(default lissajous)"));
   flight.push_back(app.add_option("--integrator", o.integrator, help_of("integrator")));
   app.add_option("--allocator", o.allocator, help_of("allocator"));
   flight.push_back(app.add_option("--rate", o.rate_hz, help_of("control_rate_hz")));
@@ -56,26 +56,36 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   return flight;
 }
 
-simulation::Options simulation_options(const SimulationCliOptions& o, const ParameterSet& parameters) {
-  simulation::Options s;
-  s.gains = parameters.controller;
-  s.roll_gains = parameters.roll;
-  const simulation::Scheme scheme = simulation::parse_scheme(o.integrator);
+void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
+  app.add_option("--experiment", o.file,
+                 "JSON file of a whole experiment (the settings below); options given here override it");
+  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON and exit (for --experiment)");
+  app.footer("Settings of an --experiment file (a dotted name is a nested object; docs/parameters.md):\n" +
+             field_help(field_docs(experiment::Experiment{})));
+}
+
+experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                      const ParamOptions& params, const SimulationCliOptions& o) {
+  experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
+  if (!form.form.empty()) e.form = form.form;
+  if (!params.params_file.empty()) {
+    const ParameterSet p = load_parameter_file(params.params_file);
+    e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
+  }
+  if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  simulation::IntegratorOptions& integrator = e.simulation.integrator;
+  if (o.trajectory) e.trajectory = *o.trajectory;
+  if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);
+  if (o.allocator) e.simulation.allocator = allocation::parse_backend(*o.allocator);
+  if (o.rate_hz) e.simulation.control_rate_hz = *o.rate_hz;
   std::vector<std::string> given;  // the field names of the scheme-specific options given
-  if (o.rel_tol) given.push_back("rel_tol");
-  if (o.abs_tol) given.push_back("abs_tol");
-  if (o.rk4_step_s) given.push_back("rk4_step_s");
-  if (o.split_substeps) given.push_back("split_substeps");
-  simulation::refuse_unused(scheme, given);
-  s.integrator.scheme = scheme;
-  if (o.rel_tol) s.integrator.settings.rel_tol = *o.rel_tol;
-  if (o.abs_tol) s.integrator.settings.abs_tol = *o.abs_tol;
-  if (o.rk4_step_s) s.integrator.settings.rk4_step_s = *o.rk4_step_s;
-  if (o.split_substeps) s.integrator.split_substeps = *o.split_substeps;
-  s.allocator = allocation::parse_backend(o.allocator);
-  s.control_rate_hz = o.rate_hz;
-  s.validate();
-  return s;
+  if (o.rel_tol) given.push_back("rel_tol"), integrator.settings.rel_tol = *o.rel_tol;
+  if (o.abs_tol) given.push_back("abs_tol"), integrator.settings.abs_tol = *o.abs_tol;
+  if (o.rk4_step_s) given.push_back("rk4_step_s"), integrator.settings.rk4_step_s = *o.rk4_step_s;
+  if (o.split_substeps) given.push_back("split_substeps"), integrator.split_substeps = *o.split_substeps;
+  simulation::refuse_unused(integrator.scheme, given);
+  e.validate();
+  return e;
 }
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters) {
@@ -83,7 +93,5 @@ Structure load_structure(const FormOptions& form, const ParameterSet& parameters
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 }  // namespace modopt::cli

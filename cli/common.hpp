@@ -1,5 +1,7 @@
 #pragma once
 // Shared pieces of the modopt subcommands: the options every command takes and JSON output.
+#include "modopt/experiment/experiment.hpp"
+#include "modopt/experiment/report.hpp"
 #include "modopt/form.hpp"
 #include "modopt/parameter_file.hpp"
 #include "modopt/params.hpp"
@@ -20,8 +22,8 @@ struct FormOptions {
   bool json = false;
 };
 
-// Registers --form (required) and --json on a subcommand.
-void add_form_options(CLI::App& app, FormOptions& options);
+// Registers --form (required unless an experiment file may give it) and --json on a subcommand.
+void add_form_options(CLI::App& app, FormOptions& options, bool required = true);
 
 // Module parameters and gains from defaults, optionally overridden by --params FILE
 // (parameter_file.hpp).
@@ -31,22 +33,28 @@ struct ParamOptions {
 void add_param_options(CLI::App& app, ParamOptions& options);
 ParameterSet load_parameters(const ParamOptions& options);
 
-// Options shared by simulate and search.
-// Defaults are the library's, so that the command line and code cannot drift apart.
+// Options shared by simulate and search, each set only when given: it then overrides the
+// experiment file's setting (or the library's default, experiment.hpp). A scheme-specific one
+// given to a scheme that does not use it is refused rather than silently dropped.
 struct SimulationCliOptions {
-  std::string trajectory = "lissajous";
-  std::string integrator = to_string(simulation::IntegratorOptions{}.scheme);
-  std::string allocator = allocation::to_string(allocation::kDefaultBackend);
-  double rate_hz = simulation::Options{}.control_rate_hz;
-  // Set only when given: each is used by some schemes, and one given to a scheme that does not
-  // use it is refused rather than silently dropped.
-  std::optional<double> rel_tol, abs_tol, rk4_step_s;
+  std::optional<std::string> trajectory, integrator, allocator;
+  std::optional<double> rate_hz, rel_tol, abs_tol, rk4_step_s;
   std::optional<int> split_substeps;
 };
 // Returns the options that only a flight uses (all but --allocator), which a wrench-set task refuses.
 std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& options);
-// Validated simulation options; throws std::invalid_argument naming the bad value.
-simulation::Options simulation_options(const SimulationCliOptions& options, const ParameterSet& parameters);
+
+// --experiment FILE (experiment.hpp) and --print-experiment, and the footer listing every setting
+// of an experiment file.
+struct ExperimentCliOptions {
+  std::string file;
+  bool print = false;
+};
+void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
+// The experiment of the file (or the defaults) with --form, --params and the simulation options
+// given on the command line over it, validated.
+experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                      const ParamOptions& params, const SimulationCliOptions& sim);
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters);
 
@@ -59,6 +67,6 @@ class NegativeOutcome : public std::runtime_error {
 // Writes j to stdout, pretty and newline-terminated.
 void print_json(const nlohmann::json& j);
 // JSON for doubles that may be infinite or NaN (JSON has neither): null.
-nlohmann::json number_or_null(double x);
+using experiment::number_or_null;
 
 }  // namespace modopt::cli

@@ -6,7 +6,9 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 
-#include "modopt/search/results_file.hpp"
+#include "modopt/experiment/report.hpp"
+#include "modopt/experiment/run.hpp"
+#include "modopt/json_fields.hpp"
 #include "modopt/field_reader.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/structure.hpp"
@@ -20,19 +22,6 @@
 namespace modopt::python {
 namespace {
 
-py::dict row_dict(const search::Row& r) {
-  py::dict d;
-  d["bits"] = r.bits;
-  d["rank"] = r.rank;
-  d["outcome"] = to_string(r.outcome);
-  d["reason"] = r.reason;
-  d["effort_n_s"] = r.completed() ? number_or_none(r.effort_n_s) : py::object(py::none());
-  d["time_reached_s"] = r.time_reached_s;
-  d["control_steps"] = r.steps;
-  d["wall_time_s"] = r.wall_time_s;
-  return d;
-}
-
 py::dict progress_dict(const search::Progress& p) {
   py::dict d;
   d["done"] = p.done, d["total"] = p.total;
@@ -42,69 +31,30 @@ py::dict progress_dict(const search::Progress& p) {
   return d;
 }
 
-// A task is a trajectory (closed-loop effort) or a wrench set (CSV file of fx..mz).
-struct Task {
-  std::unique_ptr<Trajectory> trajectory;
-  std::unique_ptr<search::Evaluator> evaluator;
-};
-
-Task make_task(const Structure& s, py::handle trajectory, py::handle wrenches, const py::kwargs& kwargs) {
-  Task task;
-  const simulation::Options sim = to_simulation_options(kwargs);
-  if (!wrenches.is_none()) {
-    for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
-      if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
-        throw std::invalid_argument(key.cast<std::string>() + " is not used by a wrench-set task");
-    const std::string path = to_path(wrenches, "wrenches");
-    task.evaluator = search::make_wrench_set_evaluator(s, search::load_wrench_set(path), sim.allocator, path,
-                                                       sim.allocation);
-  } else {
-    task.trajectory = load_trajectory(to_trajectory(trajectory));
-    task.evaluator = search::make_simulate_evaluator(s, *task.trajectory, sim);
-  }
-  return task;
-}
-
-py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads,
-             py::object out, bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object wrenches,
-             bool keep_rows, const py::kwargs& kwargs) {
-  // Everything is validated before the results file is touched, as on the command line.
-  search::Options so;
-  so.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  py::dict settings;
-  settings["method"] = method, settings["rank_tol"] = rank_tol;
-  if (!threads.is_none()) settings["threads"] = threads;
-  read_fields(so, PySource(settings, "search"), "search option");
-  so.validate();
-  const Task task = make_task(s, trajectory, wrenches, kwargs);
+// Runs the prepared search with the results file `out` (None: none): the summary of
+// `modopt search --json` and, if keep_rows, every row (resumed and new) in the file's order.
+py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool resume, bool overwrite,
+                      py::object progress, bool keep_rows) {
+  experiment::SearchRun run;
+  if (!out.is_none()) run.out = to_path(out, "out");
+  run.resume = resume, run.overwrite = overwrite;
   if (resume && out.is_none()) throw std::invalid_argument("resume needs out=FILE");
-  std::unique_ptr<search::ResultsWriter> writer;
   std::vector<search::Row> rows;  // only when asked for: without them memory does not grow with 2^n
-  if (!out.is_none()) {
-    const std::string path = to_path(out, "out");
-    writer = std::make_unique<search::ResultsWriter>(path, search::make_stamp(s, *task.evaluator, so), resume, overwrite);
-    so.resume_from = [&](const search::RowVisitor& visit) {
-      writer->for_each_row([&](const search::Row& r) {
-        if (keep_rows) rows.push_back(r);
-        visit(r);
-      });
-    };
-  }
+  if (keep_rows) run.on_resumed_row = [&](const search::Row& r) { rows.push_back(r); };
   // A signal or an exception of `progress` is raised once the row it came with is written.
   std::optional<py::error_already_set> pending;
-  so.on_row = [&](const search::Row& r) {
-    if (writer) writer->write(r);
+  run.on_row = [&](const search::Row& r) {
     if (keep_rows) rows.push_back(r);
     py::gil_scoped_acquire gil;
     if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
   if (!progress.is_none()) {
-    so.on_progress = [&](const search::Progress& p) {
+    run.on_progress = [&](const search::Progress& pr) {
       py::gil_scoped_acquire gil;
       if (pending) return;
       try {
-        progress(progress_dict(p));
+        progress(progress_dict(pr));
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       } catch (py::error_already_set& e) {
         pending.emplace(std::move(e));
@@ -114,29 +64,43 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
   search::Result r;
   {
     py::gil_scoped_release release;
-    r = search::run_search(s, *task.evaluator, so);
+    r = experiment::run_search(p, run);
   }
   if (pending) throw *pending;  // every row was resumed, none new: raise it now
-  py::list row_list;
-  for (const auto& row : rows) row_list.append(row_dict(row));
-  // The keys and values of `modopt search --json`, and the rows.
-  py::dict d;
-  const bool found = !r.best_config.empty();
-  d["best_config"] = found ? py::object(py::str(r.best_config)) : py::object(py::none());
-  d["best_effort"] = found ? py::object(py::float_(r.best_effort)) : py::object(py::none());
-  d["method"] = search::to_string(r.method);
-  d["configurations_total"] = r.configurations_total;
-  d["configurations_considered"] = r.configurations_considered;
-  d["configurations_simulated"] = r.configurations_simulated;
-  d["pruned_singular"] = r.pruned_singular;
-  d["pruned_bound"] = r.pruned_bound;
-  d["control_steps"] = r.control_steps;
-  d["wall_time_s"] = r.wall_time_s;
-  d["threads"] = so.threads;
-  d["form"] = s.form().name;
-  d["task"] = task.evaluator->signature();
-  if (keep_rows) d["rows"] = row_list;
+  py::dict d = to_python(experiment::to_json(r, *p.structure, p.evaluator->signature(), p.options.threads));
+  if (keep_rows) {
+    py::list row_list;
+    for (const auto& row : rows) row_list.append(to_python(experiment::to_json(row)));
+    d["rows"] = row_list;
+  }
   return d;
+}
+
+py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads, py::object out,
+             bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object wrenches,
+             bool keep_rows, const py::kwargs& kwargs) {
+  // Everything is validated before the results file is touched, as on the command line.
+  experiment::Experiment e;
+  e.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  py::dict settings;
+  settings["method"] = method, settings["rank_tol"] = rank_tol;
+  if (!threads.is_none()) settings["threads"] = threads;
+  read_fields(e.search, PySource(settings, "search"), "search option");
+  e.simulation = to_simulation_options(kwargs);
+  if (!wrenches.is_none()) {
+    for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
+      if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
+        throw std::invalid_argument(key.cast<std::string>() + " is not used by a wrench-set task");
+    e.wrenches = to_path(wrenches, "wrenches");
+  } else {
+    e.trajectory = to_trajectory(trajectory);
+  }
+  return run_prepared(experiment::prepare_search(e, s), out, resume, overwrite, progress, keep_rows);
+}
+
+experiment::Experiment experiment_from_dict(py::handle d) {
+  const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+  return experiment::experiment_from_json(text, "experiment");
 }
 
 }  // namespace
@@ -166,6 +130,27 @@ void bind_search(py::module_& m) {
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("wrenches") = py::none(),
         py::arg("rows") = true, doc.c_str());
+
+  py::class_<experiment::Experiment>(m, "Experiment",
+                                     "A whole experiment (form, module parameters, task, simulation and search\n"
+                                     "settings), the JSON object of `modopt search --experiment FILE`; its keys are\n"
+                                     "listed in docs/parameters.md and by `modopt search --help`.")
+      .def(py::init([](py::object d) { return d.is_none() ? experiment::Experiment{} : experiment_from_dict(d); }),
+           py::arg("settings") = py::none(), "From a dict of settings (as to_dict() gives); None: the defaults.")
+      .def_static("from_file", [](py::object path) { return experiment::load_experiment(to_path(path, "path")); },
+                  py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
+      .def("to_dict", [](const experiment::Experiment& e) { return to_python(fields_to_json(e)); },
+           "Every setting as a dict (what `modopt search --print-experiment` prints).")
+      .def(
+          "search",
+          [](const experiment::Experiment& e, py::object out, bool resume, bool overwrite, py::object progress,
+             bool keep_rows) {
+            return run_prepared(experiment::prepare_search(e), out, resume, overwrite, progress, keep_rows);
+          },
+          py::kw_only(), py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+          py::arg("progress") = py::none(), py::arg("rows") = true,
+          "Runs the experiment's search as modopt.search() does, with the same results file and stamp\n"
+          "as `modopt search --experiment FILE --out OUT`.");
 }
 
 }  // namespace modopt::python

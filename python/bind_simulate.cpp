@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 
+#include "modopt/experiment/report.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
@@ -41,31 +42,7 @@ py::dict simulate(const Structure& s, py::handle config, py::handle trajectory_n
     r = sim.run(k, std::numeric_limits<double>::infinity(), &series);
   }
   // The keys and values of `modopt simulate --json`.
-  py::dict parameters;
-  parameters["n"] = s.size(), parameters["mass_kg"] = s.params().mass_kg;
-  parameters["gravity_m_s2"] = s.params().gravity_m_s2, parameters["spacing_m"] = s.spacing_m();
-  parameters["rotor_force_max_n"] = s.params().rotor_force_max_n;
-  py::dict d;
-  d["outcome"] = to_string(r.outcome);
-  d["reason"] = r.reason;
-  d["effort_n_s"] = number_or_none(r.effort_n_s);
-  d["rms_position_error_m"] = r.rms_position_error_m;
-  d["max_position_error_m"] = r.max_position_error_m;
-  d["max_attitude_error_rad"] = r.max_attitude_error_rad;
-  d["simulated_time_s"] = r.time_reached_s;
-  d["control_steps"] = r.steps;
-  d["wall_time_s"] = r.wall_time_s;
-  d["allocation_time_s"] = r.allocation_time_s;
-  d["integration_time_s"] = r.integration_time_s;
-  d["rhs_evaluations"] = r.integrator_stats.rhs_evals;
-  d["integrator_steps"] = r.integrator_stats.steps;
-  d["saturated_rotor_updates"] = r.saturated_rotor_updates;
-  d["config"] = to_string(k);
-  d["trajectory"] = trajectory->name();
-  d["integrator"] = options.integrator.describe();
-  d["allocator"] = allocation::to_string(options.allocator);
-  d["control_rate_hz"] = options.control_rate_hz;
-  d["parameters"] = parameters;
+  py::dict d = to_python(experiment::to_json(r, s, k, *trajectory, options));
   // The time series, one row per control update (taken over, not copied).
   const py::ssize_t steps = static_cast<py::ssize_t>(series.t.size()), n = s.size();
   d["t"] = owning_array(std::move(series.t), {steps});

@@ -14,8 +14,11 @@ namespace {
 
 std::string repr_text(py::handle value) { return py::repr(value).cast<std::string>().substr(0, 80); }
 
+// True and numpy.bool_ (only when numpy is loaded already: importing it costs 20 MB).
 bool is_bool(py::handle v) {
-  return py::isinstance<py::bool_>(v) || py::isinstance(v, py::module_::import("numpy").attr("bool_"));
+  if (py::isinstance<py::bool_>(v)) return true;
+  const py::dict modules = py::module_::import("sys").attr("modules");
+  return modules.contains("numpy") && py::isinstance(v, modules["numpy"].attr("bool_"));
 }
 
 }  // namespace
@@ -173,6 +176,28 @@ Vector6 to_wrench(py::handle value) {
     if (!std::isfinite(out[i])) throw std::invalid_argument("wrench component " + std::to_string(i) + " is not finite");
   }
   return out;
+}
+
+py::object to_python(const nlohmann::json& v) {
+  switch (v.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(v.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(v.get<long long>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(v.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float: return py::float_(v.get<double>());
+    case nlohmann::json::value_t::string: return py::str(v.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list out;
+      for (const auto& item : v) out.append(to_python(item));
+      return out;
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict out;
+      for (auto it = v.begin(); it != v.end(); ++it) out[py::str(it.key())] = to_python(it.value());
+      return out;
+    }
+    default: throw std::logic_error("a JSON value of no Python type");
+  }
 }
 
 py::object number_or_none(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }

@@ -6,6 +6,7 @@
 #include "modopt/params.hpp"
 #include "modopt/simulation/simulator.hpp"
 
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -62,6 +63,9 @@ py::dict params_dict(const ModuleParams& p);
 simulation::Options to_simulation_options(const py::kwargs& options);
 // Six finite numbers (fx, fy, fz, mx, my, mz).
 Vector6 to_wrench(py::handle value);
+
+// A JSON value as Python's json.loads would give it (numbers exactly, null as None).
+py::object to_python(const nlohmann::json& value);
 
 // None for a NaN or infinite number (the command line's JSON null).
 py::object number_or_none(double x);

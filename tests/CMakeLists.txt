@@ -186,4 +186,5 @@ endif()
 
 # Every field of every options struct in the stamp, the readers, the checks and the docs.
 modopt_test(test_fields)
-target_link_libraries(test_fields PRIVATE modopt::search nlohmann_json::nlohmann_json)
+target_link_libraries(test_fields PRIVATE modopt::experiment)
+add_dependencies(test_fields modopt)

@@ -11,6 +11,7 @@ using modopt::test::contains;
 using modopt::test::data_path;
 using modopt::test::run_cli;
 using modopt::test::run_shell;
+using modopt::test::scratch_path;
 
 namespace {
 nlohmann::json json_of(const std::string& args) {
@@ -203,4 +204,45 @@ BOOST_AUTO_TEST_CASE(params_file_sets_module_and_gains) {
   const auto dup = run_cli(sim + " --params " + path);
   BOOST_TEST(dup.exit_code == 2);
   BOOST_TEST(contains(dup.out, "kp"), dup.out);
+}
+
+// --print-experiment writes the effective experiment; --experiment reads it back to the same
+// search: the results stamps are byte-identical, and an option given on the command line
+// overrides the file's setting.
+BOOST_AUTO_TEST_CASE(an_experiment_file_round_trips_to_the_same_stamp) {
+  const std::string exp = scratch_path("round-trip.json"), a = scratch_path("round-trip-a.csv"),
+                    b = scratch_path("round-trip-b.csv"), c = scratch_path("round-trip-c.csv");
+  const std::string flags = "--form rect:2x3 --method exhaustive-bound --trajectory hover:0.2 --integrator cvode-bdf "
+                            "--rtol 1e-7 --rate 150 --rank-tol 1e-8 --quiet";
+  BOOST_TEST(run_cli("search " + flags + " --print-experiment > " + exp).exit_code == 0);
+  BOOST_TEST(run_cli("search " + flags + " --out " + a + " --overwrite").exit_code == 0);
+  BOOST_TEST(run_cli("search --experiment " + exp + " --out " + b + " --overwrite --quiet").exit_code == 0);
+  const auto stamp = [](const std::string& path) { return run_shell("sed -n '1,/^bits,/p' " + path).out; };
+  BOOST_TEST(contains(stamp(a), "cvode-bdf-auto rtol=9.9999999999999995e-08 atol=1e-10 initial_step_s=unset "
+                                "max_steps=100000 klu_from_states=80"));
+  BOOST_TEST(stamp(a) == stamp(b));
+  BOOST_TEST(run_shell("diff <(cut -d, -f1-7 " + a + ") <(cut -d, -f1-7 " + b + ")").exit_code == 0);
+  // A command-line option overrides the file; the file's other settings stay.
+  BOOST_TEST(run_cli("search --experiment " + exp + " --method exhaustive --out " + c + " --overwrite --quiet").exit_code == 0);
+  BOOST_TEST(contains(stamp(c), "# method: exhaustive rank_tol=1e-08"));
+  BOOST_TEST(contains(stamp(c), "rate_hz=150"));
+  // The printed experiment of the file is the file.
+  BOOST_TEST(run_shell("diff " + exp + " <(\"$MODOPT\" search --experiment " + exp + " --print-experiment)").exit_code == 0);
+  expect_usage_errors("search ", {
+      {"--method exhaustive", "--form is required (or an --experiment file's \"form\")"},
+      {"--experiment /nonexistent.json", "/nonexistent.json"},
+  });
+  const std::string bad = scratch_path("bad-experiment.json");
+  run_shell("echo '{\"simulation\": {\"gains\": {\"kq\": 1}}}' > " + bad);
+  expect_usage_errors("search ", {{"--experiment " + bad,
+                                   "\"simulation\": \"gains\": unknown setting \"kq\" (allowed: kp, kd, kr, komega)"}});
+}
+
+BOOST_AUTO_TEST_CASE(simulate_reads_an_experiment_file_too) {
+  const std::string exp = scratch_path("simulate.json");
+  const std::string flags = "--form rect:2x5 --config 0100000110 --trajectory hover:0.2 --integrator rk4";
+  BOOST_TEST(run_cli("simulate " + flags + " --print-experiment > " + exp).exit_code == 0);
+  const auto direct = json_of("simulate " + flags + " --json"), file = json_of("simulate --experiment " + exp + " --json");
+  BOOST_TEST(direct["effort_n_s"].get<double>() == file["effort_n_s"].get<double>());
+  BOOST_TEST(direct["integrator"] == file["integrator"]);
 }

@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE fields
 #include <boost/test/included/unit_test.hpp>
 
+#include "modopt/experiment/experiment.hpp"
 #include "modopt/form.hpp"
 #include "modopt/json_fields.hpp"
 #include "modopt/parameter_file.hpp"
@@ -216,4 +217,29 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
     std::ofstream(test::scratch_path("parameters.md")) << generated;
     BOOST_ERROR("docs/parameters.md is not the generated table; the current one is " + test::scratch_path("parameters.md"));
   }
+}
+
+// Every setting of an experiment is in the help of `modopt search` and `modopt simulate`, by the
+// name an experiment file gives it.
+BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
+  const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
+  BOOST_TEST(docs.size() == 4u + 8u + 23u + 3u);  // form, trajectory, wrenches, config, then the groups
+  for (const char* command : {"search", "simulate"}) {
+    const std::string help = test::run_cli(std::string(command) + " --help").out;
+    for (const FieldDoc& d : docs)
+      BOOST_TEST((test::contains(help, "\n  " + d.name + ":") || test::contains(help, "\n  " + d.name + " [")),
+                 command << ": " << d.name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_experiment_reads_back_what_it_writes) {
+  experiment::Experiment e;
+  e.form = "rect:2x3", e.trajectory = "hover:1", e.module.mass_kg = 0.05, e.simulation.gains.kp = 12;
+  e.simulation.integrator.settings.initial_step_s = 1e-5, e.search.method = search::Method::guided;
+  const std::string text = experiment::experiment_to_json(e);
+  BOOST_TEST(experiment::experiment_to_json(experiment::experiment_from_json(text, "e.json")) == text);
+  BOOST_TEST(test::error_of([] { experiment::experiment_from_json(R"({"simulation": {"gains": {"kp": -1}}})", "e.json"); }) ==
+             "e.json: simulation.gains.kp must lie in (0, inf), got -1");
+  BOOST_TEST(test::contains(test::error_of([] { experiment::experiment_from_json(R"({"forms": 1})", "e.json"); }),
+                            "e.json: unknown setting \"forms\" (allowed: form, module, trajectory"));
 }

@@ -264,6 +264,7 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
 }
 
 BOOST_AUTO_TEST_CASE(bit_strings_and_indices_are_checked) {
+  BOOST_TEST(error_of([] { require_config_size(Config(9, 0), 10); }) == "configuration has 9 bits but the form has 10 modules");
   BOOST_TEST(test::contains(error_of([] { parse_config("01\r", 3); }), "bit 2 is '\\x0d'"));
   BOOST_TEST(test::contains(error_of([] { parse_config("", -1); }), "the form has -1 modules"));
   BOOST_TEST(test::contains(error_of([] { config_from_index(0, -1); }), "cannot be enumerated"));

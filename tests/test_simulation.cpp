@@ -305,9 +305,9 @@ BOOST_AUTO_TEST_CASE(schemes_parse_their_names_and_describe_themselves_at_full_p
   BOOST_TEST(o.describe() == "split substeps=2 (rk4 h=0.00125 where rotors saturate)");
   o.scheme = simulation::Scheme::cvode_klu;
   o.settings.rel_tol = 1.0 / 3;
-  BOOST_TEST(o.describe() == "cvode-adams-klu rtol=0.33333333333333331 atol=1e-10");
+  BOOST_TEST(o.describe() == "cvode-adams-klu rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
   o.scheme = simulation::Scheme::cvode;
-  BOOST_TEST(o.describe() == "cvode-adams-fixedpoint rtol=0.33333333333333331 atol=1e-10");
+  BOOST_TEST(o.describe() == "cvode-adams-fixedpoint rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
 }
 
 BOOST_AUTO_TEST_CASE(a_non_finite_derivative_is_an_integrator_failure_with_a_reason) {

@@ -52,4 +52,10 @@ std::uint64_t config_index(const Config& k) {
   return index;
 }
 
+void require_config_size(const Config& k, int n) {
+  if (static_cast<int>(k.size()) != n)
+    throw std::invalid_argument("configuration has " + std::to_string(k.size()) + " bits but the form has " +
+                                std::to_string(n) + " modules");
+}
+
 }  // namespace modopt

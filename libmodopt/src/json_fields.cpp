@@ -6,6 +6,10 @@
 
 namespace modopt {
 
+nlohmann::json parse_json_object(const std::string& text, const std::string& origin, const std::string& what) {
+  return json_input::parse_object(text, origin, what);
+}
+
 namespace {
 [[noreturn]] void refuse(const std::string& msg) { throw std::invalid_argument(msg); }
 }  // namespace

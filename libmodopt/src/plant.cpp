@@ -50,7 +50,7 @@ Plant::Plant(const Structure& s, const Config& k, const RollGains& roll_gains, c
 }
 
 void Plant::set_config(const Config& k) {
-  if (static_cast<int>(k.size()) != n_) throw std::invalid_argument("configuration size does not match the form");
+  require_config_size(k, n_);
   k_ = k;
   for (int i = 0; i < n_; ++i) geometry_[i] = {s_.positions()[i].x(), s_.positions()[i].y(), thrust_axis(k_[i])};
 }

@@ -50,7 +50,7 @@ Eigen::Matrix3d module_rotation(std::uint8_t k) {
 
 Matrix6X structure_matrix(const Structure& s, const Config& k) {
   const int n = s.size();
-  if (static_cast<int>(k.size()) != n) throw std::invalid_argument("configuration size does not match the form");
+  require_config_size(k, n);
   Matrix6X out(6, 3 * n);
   const Eigen::Matrix3d ic = Eigen::Vector3d(0, 1, 1).asDiagonal();
   for (int i = 0; i < n; ++i) {
@@ -84,7 +84,7 @@ void fill_allocation_matrix(const Structure& s, const Config& k, Matrix6X& a) {
 }
 
 Matrix6X allocation_matrix(const Structure& s, const Config& k) {
-  if (static_cast<int>(k.size()) != s.size()) throw std::invalid_argument("configuration size does not match the form");
+  require_config_size(k, s.size());
   Matrix6X a;
   fill_allocation_matrix(s, k, a);
   return a;

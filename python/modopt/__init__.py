@@ -14,6 +14,6 @@ the structure frame S (N, N m).
 Bad input raises ValueError with the command line's message; other failures RuntimeError.
 Outcomes (an infeasible wrench, a diverged flight) are statuses in the returned dicts.
 """
-from ._modopt import Form, Structure, allocate, load_form, rank, search, simulate, subgroups
+from ._modopt import Experiment, Form, Structure, allocate, load_form, rank, search, simulate, subgroups
 
-__all__ = ["Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]
+__all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]

@@ -109,3 +109,35 @@ def test_an_unused_setting_is_refused_with_the_command_lines_message(rect, cli, 
                           capture_output=True, text=True, check=False)
     assert done.returncode == 2
     assert str(python.value) in done.stderr
+
+
+def test_an_experiment_file_gives_the_command_lines_search(tmp_path, cli):
+    exe = os.environ["MODOPT_CLI"]
+    import subprocess
+    flags = ["--form", "rect:2x3", "--method", "exhaustive", "--trajectory", "hover:0.2", "--integrator", "rk4"]
+    text = subprocess.run([exe, "search", *flags, "--print-experiment"], capture_output=True, text=True,
+                          check=True).stdout
+    (tmp_path / "e.json").write_text(text)
+    e = modopt.Experiment.from_file(tmp_path / "e.json")
+    assert e.to_dict()["simulation"]["integrator"] == "rk4"
+    assert modopt.Experiment(e.to_dict()).to_dict() == e.to_dict()
+    python = e.search(out=tmp_path / "p.csv", rows=False)
+    assert "rows" not in python
+    subprocess.run([exe, "search", "--experiment", str(tmp_path / "e.json"), "--out", str(tmp_path / "c.csv"),
+                    "--quiet"], check=True, capture_output=True)
+    stamp = lambda p: [line for line in open(p, encoding="utf-8") if line.startswith("#")]
+    assert stamp(tmp_path / "p.csv") == stamp(tmp_path / "c.csv")
+    rows = lambda p: [line.rsplit(",", 1)[0] for line in open(p, encoding="utf-8") if not line.startswith("#")]
+    assert rows(tmp_path / "p.csv") == rows(tmp_path / "c.csv")
+    with pytest.raises(ValueError, match='unknown setting "forms"'):
+        modopt.Experiment({"forms": "rect:2x3"})
+
+
+def test_rows_false_keeps_no_rows_and_resume_still_counts_them(rect, tmp_path):
+    out = tmp_path / "r.csv"
+    full = modopt.search(rect, method="exhaustive", out=out, trajectory="hover:0.1")
+    again = modopt.search(rect, method="exhaustive", out=out, trajectory="hover:0.1", resume=True, rows=False)
+    assert "rows" not in again
+    assert again["best_config"] == full["best_config"] and again["best_effort"] == full["best_effort"]
+    kept = modopt.search(rect, method="exhaustive", out=out, trajectory="hover:0.1", resume=True)
+    assert [r["bits"] for r in kept["rows"]] == [r["bits"] for r in full["rows"]]

@@ -16,6 +16,8 @@ constexpr int kMaxEnumerableModules = 62;
 // Throws std::invalid_argument unless text has exactly n characters, each '0' or '1'.
 Config parse_config(const std::string& text, int n);
 std::string to_string(const Config& k);
+// Throws std::invalid_argument("configuration has 9 bits but the form has 10 modules") unless k has n bits.
+void require_config_size(const Config& k, int n);
 // The index-th configuration in lexicographic order; throws unless 0 <= n <= kMaxEnumerableModules
 // and index < 2^n.
 Config config_from_index(std::uint64_t index, int n);

@@ -45,6 +45,8 @@ class FieldReader {
       else f.value = source_.number(f.name);
     } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
       f.value = source_.vector3(f.name);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      f.value = source_.text(f.name);
     } else {
       static_assert(sizeof(T) == 0, "a field type FieldReader does not read");
     }

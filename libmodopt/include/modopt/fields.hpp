@@ -7,7 +7,7 @@
 // and of Python keywords (FieldReader), the help texts and docs/parameters.md (field_docs). A new
 // setting is one line in its struct's visit().
 //
-// A field is a number (double, int, long, optionally unset), a 3-vector, a flag, or a choice
+// A field is a number (double, int, long, optionally unset), a 3-vector, a flag, a text, or a choice
 // among an enum's names; a group is a nested struct with its own visit() (the controller gains
 // inside the simulation options), read from a nested object.
 #include <Eigen/Core>
@@ -134,6 +134,7 @@ inline std::string value_text(int x) { return std::to_string(x); }
 inline std::string value_text(long x) { return std::to_string(x); }
 inline std::string value_text(bool x) { return x ? "1" : "0"; }
 inline std::string value_text(const std::optional<double>& x) { return x ? value_text(*x) : "unset"; }
+inline std::string value_text(const std::string& x) { return x; }
 std::string value_text(const Eigen::Vector3d& x);
 
 // "name=value name=value ..." of the stamped fields.
@@ -230,6 +231,7 @@ class Docs {
     if constexpr (std::is_same_v<T, bool>) return "flag";
     else if constexpr (std::is_integral_v<T>) return "integer";
     else if constexpr (std::is_same_v<T, Eigen::Vector3d>) return "3 numbers";
+    else if constexpr (std::is_same_v<T, std::string>) return "text";
     else return "number";
   }
   static std::string default_text(double x) { return shortest_text(x); }
@@ -237,6 +239,7 @@ class Docs {
   static std::string default_text(long x) { return std::to_string(x); }
   static std::string default_text(bool x) { return x ? "true" : "false"; }
   static std::string default_text(const std::optional<double>& x) { return x ? shortest_text(*x) : "unset"; }
+  static std::string default_text(const std::string& x) { return x.empty() ? "none" : "\"" + x + "\""; }
   static std::string default_text(const Eigen::Vector3d& x) {
     return "[" + shortest_text(x[0]) + ", " + shortest_text(x[1]) + ", " + shortest_text(x[2]) + "]";
   }

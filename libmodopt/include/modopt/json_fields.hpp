@@ -13,6 +13,10 @@
 
 namespace modopt {
 
+// The JSON object in text, strictly (a duplicate key or deep nesting is refused); `what` says
+// what the object holds. Throws std::invalid_argument starting with origin.
+nlohmann::json parse_json_object(const std::string& text, const std::string& origin, const std::string& what);
+
 // A FieldReader source over a JSON object; errors start with `where`.
 class JsonSource {
  public:

@@ -1,0 +1,50 @@
+#pragma once
+// One experiment, described once: the form, the module parameters, the task (a trajectory flown
+// in closed loop, or a wrench set allocated), the simulation options and the search method, each
+// by the field lists of its options struct (fields.hpp). An experiment file is this struct as
+// one JSON object whose keys are the field names (docs/parameters.md):
+//   {"form": "rect:2x5", "module": {"mass_kg": 0.05}, "trajectory": "hover:1",
+//    "simulation": {"integrator": "rk4", "gains": {"kp": 12}}, "search": {"method": "exhaustive"}}
+// Every key is optional; experiment_to_json writes every field, so that a run can be repeated
+// exactly (the round trip gives the same results stamp). prepare_search and run_search
+// (run.hpp) turn it into a search that the command line and Python only call.
+#include "modopt/fields.hpp"
+#include "modopt/params.hpp"
+#include "modopt/search/search.hpp"
+#include "modopt/simulation/simulator.hpp"
+
+#include <string>
+
+namespace modopt::experiment {
+
+struct Experiment {
+  std::string form;                // a form file or spec (load_form)
+  ModuleParams module;
+  std::string trajectory = "lissajous";
+  std::string wrenches;            // a wrench-set CSV: when given, the task instead of the trajectory
+  std::string config;              // simulate: the configuration flown
+  simulation::Options simulation;  // the controller gains and the roll gains among them
+  search::Options search;
+
+  template <class V>
+  void visit(V& v) {
+    v(field(form, "form", "", "a form file (.json or picture) or a spec line:N, rect:RxC, square:N, ring:N, corner:N"));
+    v(group(module, "module", "module parameters"));
+    v(field(trajectory, "trajectory", "", "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS) or a JSON file"));
+    v(field(wrenches, "wrenches", "", "a CSV of wrenches fx,fy,fz,mx,my,mz as the task instead of the trajectory"));
+    v(field(config, "config", "", "simulate: the configuration bit string, character i = k_i"));
+    v(group(simulation, "simulation", "closed-loop simulation settings"));
+    v(group(search, "search", "search settings"));
+  }
+  // Every field's range, named by its path ("simulation.gains.kp must lie in ...").
+  void validate() const;
+};
+
+// The experiment of an experiment file's text; throws std::invalid_argument starting with origin.
+Experiment experiment_from_json(const std::string& text, const std::string& origin);
+// The file at path (at most kMaxInputBytes, text_input.hpp).
+Experiment load_experiment(const std::string& path);
+// Every field, pretty-printed (2 spaces) and newline-terminated; experiment_from_json reads it back.
+std::string experiment_to_json(const Experiment& e);
+
+}  // namespace modopt::experiment

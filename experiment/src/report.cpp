@@ -1,0 +1,66 @@
+#include "modopt/experiment/report.hpp"
+
+#include <cmath>
+
+namespace modopt::experiment {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json to_json(const search::Row& r) {
+  return {{"bits", r.bits},
+          {"rank", r.rank},
+          {"outcome", to_string(r.outcome)},
+          {"reason", r.reason},
+          {"effort_n_s", r.completed() ? number_or_null(r.effort_n_s) : nlohmann::json()},
+          {"time_reached_s", r.time_reached_s},
+          {"control_steps", r.steps},
+          {"wall_time_s", r.wall_time_s}};
+}
+
+nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads) {
+  const bool found = !r.best_config.empty();
+  return {{"best_config", found ? nlohmann::json(r.best_config) : nlohmann::json()},
+          {"best_effort", found ? nlohmann::json(r.best_effort) : nlohmann::json()},
+          {"method", search::to_string(r.method)},
+          {"configurations_total", r.configurations_total},
+          {"configurations_considered", r.configurations_considered},
+          {"configurations_simulated", r.configurations_simulated},
+          {"pruned_singular", r.pruned_singular},
+          {"pruned_bound", r.pruned_bound},
+          {"control_steps", r.control_steps},
+          {"wall_time_s", r.wall_time_s},
+          {"threads", threads},
+          {"form", s.form().name},
+          {"task", task}};
+}
+
+nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
+                       const simulation::Options& options) {
+  return {{"outcome", to_string(r.outcome)},
+          {"reason", r.reason},
+          {"effort_n_s", number_or_null(r.effort_n_s)},
+          {"rms_position_error_m", r.rms_position_error_m},
+          {"max_position_error_m", r.max_position_error_m},
+          {"max_attitude_error_rad", r.max_attitude_error_rad},
+          {"simulated_time_s", r.time_reached_s},
+          {"control_steps", r.steps},
+          {"wall_time_s", r.wall_time_s},
+          {"allocation_time_s", r.allocation_time_s},
+          {"integration_time_s", r.integration_time_s},
+          {"rhs_evaluations", r.integrator_stats.rhs_evals},
+          {"integrator_steps", r.integrator_stats.steps},
+          {"saturated_rotor_updates", r.saturated_rotor_updates},
+          {"config", to_string(k)},
+          {"trajectory", trajectory.name()},
+          {"integrator", options.integrator.describe()},
+          {"allocator", allocation::to_string(options.allocator)},
+          {"control_rate_hz", options.control_rate_hz},
+          {"parameters",
+           {{"n", s.size()},
+            {"mass_kg", s.params().mass_kg},
+            {"gravity_m_s2", s.params().gravity_m_s2},
+            {"spacing_m", s.spacing_m()},
+            {"rotor_force_max_n", s.params().rotor_force_max_n}}}};
+}
+
+}  // namespace modopt::experiment

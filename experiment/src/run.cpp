@@ -1,0 +1,53 @@
+#include "modopt/experiment/run.hpp"
+
+#include "modopt/form.hpp"
+
+#include <stdexcept>
+
+namespace modopt::experiment {
+
+PreparedSearch prepare_search(const Experiment& e) {
+  e.validate();
+  if (e.form.empty()) throw std::invalid_argument("the experiment has no form (a file or spec such as rect:2x5)");
+  return prepare_search(e, Structure(load_form(e.form), e.module));
+}
+
+PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {
+  e.validate();
+  PreparedSearch p;
+  p.structure = std::make_unique<Structure>(structure);
+  p.options = e.search;
+  if (!e.wrenches.empty()) {
+    p.evaluator = search::make_wrench_set_evaluator(*p.structure, search::load_wrench_set(e.wrenches),
+                                                    e.simulation.allocator, e.wrenches, e.simulation.allocation);
+  } else {
+    p.trajectory = load_trajectory(e.trajectory);
+    p.evaluator = search::make_simulate_evaluator(*p.structure, *p.trajectory, e.simulation);
+  }
+  return p;
+}
+
+search::Result run_search(const PreparedSearch& p, const SearchRun& run) {
+  if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a results file");
+  search::Options so = p.options;
+  so.remote = run.remote;
+  so.on_progress = run.on_progress;
+  std::unique_ptr<search::ResultsWriter> writer;
+  if (!run.out.empty()) {
+    writer = std::make_unique<search::ResultsWriter>(run.out, p.stamp(), run.resume, run.overwrite);
+    so.resume_from = [&](const search::RowVisitor& visit) {
+      writer->for_each_row([&](const search::Row& r) {
+        if (run.on_resumed_row) run.on_resumed_row(r);
+        visit(r);
+      });
+    };
+  }
+  so.on_row = [&](const search::Row& r) {
+    if (writer) writer->write(r);
+    if (run.on_row) run.on_row(r);
+  };
+  if (run.before_run) run.before_run(writer ? writer->resumed_rows() : 0);
+  return search::run_search(*p.structure, *p.evaluator, so);
+}
+
+}  // namespace modopt::experiment

@@ -29,6 +29,7 @@ struct SearchCliOptions {
   ExperimentCliOptions experiment;
   std::optional<std::string> wrenches, method;
   std::optional<double> rank_tol;
+  std::optional<long> budget;
   std::optional<int> threads;
   std::string out;
   bool resume = false, overwrite = false, quiet = false;
@@ -41,6 +42,7 @@ experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on
   if (o.wrenches) e.wrenches = *o.wrenches;
   if (o.method) e.search.method = search::parse_method(*o.method);
   if (o.rank_tol) e.search.rank_tol = *o.rank_tol;
+  if (o.budget) e.search.budget = *o.budget;
   if (o.threads) e.search.threads = *o.threads;
   else if (o.experiment.file.empty()) e.search.threads = std::max(1, machine_cores() / std::max(1, ranks_on_node));
   e.validate();
@@ -97,7 +99,8 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
               << r.pruned_bound << std::setw(11) << r.control_steps << std::setw(10) << std::setprecision(3)
               << r.wall_time_s << '\n';
   }
-  if (r.best_config.empty()) throw NegativeOutcome("no configuration completed the task");
+  if (r.best_config.empty())
+    throw NegativeOutcome(r.message.empty() ? "no configuration completed the task" : r.message);
 }
 
 void run(const SearchCliOptions& o) {
@@ -124,6 +127,8 @@ void register_search(CLI::App& app) {
                                                search::to_string(search::Options{}.method) + ")");
   cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods; default " +
                                                    shortest_text(kDefaultRankTol) + ")");
+  cmd->add_option("--budget", opt->budget,
+                  "guided, guided-rank: at most this many configurations, fallback included (default 6n)");
   cmd->add_option(
       "--threads", opt->threads, "worker threads of this process (default: the --experiment file's, else the cores, shared among the MPI ranks on this machine)");
   auto* out = cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
@@ -131,6 +136,7 @@ void register_search(CLI::App& app) {
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
   cmd->callback([opt, out, flight_options]() {
+    if (opt->budget && *opt->budget < 1) throw std::invalid_argument("--budget must be at least 1 configuration");
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
     if (opt->wrenches)  // a wrench set is allocated, not flown
       for (const CLI::Option* flight : flight_options)

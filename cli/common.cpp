@@ -44,8 +44,8 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   std::vector<CLI::Option*> flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
-                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file "
-                     "(default lissajous)"));
+                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file "
+                     "(waypoints too) or a CSV of samples (docs/trajectories.md) (default lissajous)"));
   flight.push_back(app.add_option("--integrator", o.integrator, help_of("integrator")));
   app.add_option("--allocator", o.allocator, help_of("allocator"));
   flight.push_back(app.add_option("--rate", o.rate_hz, help_of("control_rate_hz")));

@@ -49,6 +49,11 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
     if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
+  // Ctrl-C during work that emits no rows (guided's screening) is seen here.
+  run.poll = [] {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
   if (!progress.is_none()) {
     run.on_progress = [&](const search::Progress& pr) {
       py::gil_scoped_acquire gil;
@@ -68,6 +73,7 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
   }
   if (pending) throw *pending;  // every row was resumed, none new: raise it now
   py::dict d = to_python(experiment::to_json(r, *p.structure, p.evaluator->signature(), p.options.threads));
+  d["message"] = r.message.empty() ? py::object(py::none()) : py::object(py::str(r.message));
   if (keep_rows) {
     py::list row_list;
     for (const auto& row : rows) row_list.append(to_python(experiment::to_json(row)));
@@ -77,13 +83,13 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
 }
 
 py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads, py::object out,
-             bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object wrenches,
-             bool keep_rows, const py::kwargs& kwargs) {
+             bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object budget,
+             py::object wrenches, bool keep_rows, const py::kwargs& kwargs) {
   // Everything is validated before the results file is touched, as on the command line.
   experiment::Experiment e;
   e.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   py::dict settings;
-  settings["method"] = method, settings["rank_tol"] = rank_tol;
+  settings["method"] = method, settings["rank_tol"] = rank_tol, settings["budget"] = budget;
   if (!threads.is_none()) settings["threads"] = threads;
   read_fields(e.search, PySource(settings, "search"), "search option");
   e.simulation = to_simulation_options(kwargs);
@@ -115,7 +121,8 @@ void bind_search(py::module_& m) {
       "overwrite=True replaces it (not both).\n"
       "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s],\n"
       "elapsed_s [s]), called on this thread. rank_tol: relative singular-value tolerance of the -rank\n"
-      "methods. wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
+      "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
+      "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
       "instead of the trajectory (then only allocator and allocation apply).\n"
       "rows: True to return every row; False keeps none, so that memory does not grow with 2^n\n"
       "(the rows are in out=).\n"
@@ -128,8 +135,8 @@ void bind_search(py::module_& m) {
   m.def("search", &run, py::arg("structure"), py::kw_only(), py::arg("trajectory") = "lissajous",
         py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
-        py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("wrenches") = py::none(),
-        py::arg("rows") = true, doc.c_str());
+        py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("budget") = 0,
+        py::arg("wrenches") = py::none(), py::arg("rows") = true, doc.c_str());
 
   py::class_<experiment::Experiment>(m, "Experiment",
                                      "A whole experiment (form, module parameters, task, simulation and search\n"

@@ -63,7 +63,8 @@ void bind_simulate(py::module_& m) {
   static const std::string doc =
       "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
       "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
-      "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration) or a JSON file.\n"
+      "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file (waypoints\n"
+      "too) or a CSV of samples (docs/trajectories.md).\n"
       "Options (keywords; a dotted name is a dict, gains={\"kp\": 12}; a setting the integrator does\n"
       "not use is refused):\n" + field_help(field_docs(simulation::Options{})) + "\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"

@@ -139,9 +139,13 @@ BOOST_AUTO_TEST_CASE(every_simulation_setting_is_stamped_read_checked_and_docume
 }
 
 BOOST_AUTO_TEST_CASE(every_search_setting_is_stamped_read_checked_and_documented) {
-  BOOST_TEST(field_count<search::Options>() == 3);
+  BOOST_TEST(field_count<search::Options>() == 4);
   for (int i = 0; i < field_count<search::Options>(); ++i)
-    check_field<search::Options>(i, [](const search::Options& o) { return stamp_text({}, {}, o); });
+    check_field<search::Options>(
+        i, [](const search::Options& o) { return stamp_text({}, {}, o); },
+        [](search::Options& o, const std::string& name) {
+          if (name == "budget") o.method = search::Method::guided;  // only guided takes one
+        });
 }
 
 BOOST_AUTO_TEST_CASE(every_parameter_file_key_is_read) {
@@ -223,7 +227,7 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
 // name an experiment file gives it.
 BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
   const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
-  BOOST_TEST(docs.size() == 4u + 8u + 23u + 3u);  // form, trajectory, wrenches, config, then the groups
+  BOOST_TEST(docs.size() == 4u + 8u + 23u + 4u);  // form, trajectory, wrenches, config, then the groups
   for (const char* command : {"search", "simulate"}) {
     const std::string help = test::run_cli(std::string(command) + " --help").out;
     for (const FieldDoc& d : docs)

@@ -32,6 +32,7 @@ search::Result run_search(const PreparedSearch& p, const SearchRun& run) {
   search::Options so = p.options;
   so.remote = run.remote;
   so.on_progress = run.on_progress;
+  so.poll = run.poll;
   std::unique_ptr<search::ResultsWriter> writer;
   if (!run.out.empty()) {
     writer = std::make_unique<search::ResultsWriter>(run.out, p.stamp(), run.resume, run.overwrite);

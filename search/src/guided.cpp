@@ -1,7 +1,10 @@
-// Guided search (docs/architecture.md, Decisions): a start screened by the static surrogate,
-// then best-improvement local search over single and mirror-pair flips, each round one Engine
-// batch. Every batch is a function of the rows before it and of the surrogate (deterministic),
-// so the rows do not depend on the thread count and a resumed search replays exactly.
+// Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
+// local search: the best completing configuration not yet expanded has its single and
+// mirror-pair flips simulated, so the search descends while it can and then goes on from the
+// next best configuration it knows instead of stopping at the first local minimum; all within
+// a hard budget of configurations.
+// Every batch is a function of the rows before it and of the surrogate (deterministic), so the
+// rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
 
 #include <algorithm>
@@ -9,15 +12,15 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace modopt::search {
 namespace {
 
-constexpr int kScreenAllModules = 16;    // up to here the surrogate screens all 2^n
-constexpr int kSampleCount = 4096;       // beyond: a seeded sample, then surrogate descent
-constexpr int kBudgetPerModule = 6;      // simulations per module for start and local search
-constexpr double kMirrorTol = 1e-9;      // relative, on module positions
+constexpr int kSampleCount = 4096;      // the surrogate screens min(2^n, this many) configurations
+constexpr int kSampleBits = 12;         // 2^12 = kSampleCount: beyond, a seeded sample and a descent
+constexpr double kMirrorTol = 1e-9;     // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
@@ -47,35 +50,55 @@ std::vector<std::pair<int, int>> mirror_pairs(const Structure& s) {
   return {pairs.begin(), pairs.end()};
 }
 
+// The Fz columns of A(k), (1, y_i, -x_i) in (Fz, Mx, My), do not depend on k. When they have rank
+// < 3 (the modules lie on one line), every configuration is singular, whatever its Fy columns.
+bool every_configuration_singular(const Structure& s, double rank_tol) {
+  Matrix6X a = allocation_matrix(s, Config(s.size(), 0));
+  for (int i = 0; i < s.size(); ++i) a.col(2 * i).setZero();
+  return structure_rank(a, rank_tol) < 3;
+}
+
 class Guided {
  public:
   Guided(const Structure& s, Engine& engine, bool skip_singular)
       : s_(s), engine_(engine), skip_singular_(skip_singular), n_(s.size()), pairs_(mirror_pairs(s)),
-        budget_(static_cast<long>(kBudgetPerModule) * n_) {}
+        budget_(guided_budget(engine.options(), n_)) {}
 
   void run() {
     engine_.set_total(budget_);
+    Result& result = engine_.result();
+    result.configurations_total = std::to_string(budget_);
+    if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
+      result.message = "every configuration of this form is singular: its modules lie on one line, which has no "
+                       "moment about that line; use guided";
+      return;
+    }
     const std::vector<Config> ranked = screen();
     // The start: the best-ranked half-n configurations the surrogate finds feasible.
     std::vector<Config> start;
     for (const Config& k : ranked)
-      if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf) start.push_back(k);
+      if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
-    local_search();
-    // Nothing completed: go down the surrogate ranking (the whole space for n ≤ 16) until a
-    // configuration completes, so guided never answers "none" where exhaustive finds one.
-    // The configuration found that way then gets a local search of its own.
-    if (best_.empty()) {
-      for (std::size_t next = 0; best_.empty() && next < ranked.size();) {
-        std::vector<Config> batch;
-        for (; next < ranked.size() && static_cast<int>(batch.size()) < 2 * n_; ++next)
-          if (!rows_.count(modopt::to_string(ranked[next]))) batch.push_back(ranked[next]);
-        simulate(batch, false);
+    climb();
+    // Expand the best configuration not yet expanded; when there is none (nothing completed, or
+    // every completing one is expanded), simulate the next n of the surrogate ranking.
+    for (std::size_t next = 0; simulated_ < budget_;) {
+      if (const auto centre = best_unexpanded()) {
+        expand(*centre, true);
+        continue;
       }
-      budget_ = simulated_ + static_cast<long>(kBudgetPerModule) * n_;
-      local_search();
+      std::vector<Config> batch;
+      for (; next < ranked.size() && static_cast<int>(batch.size()) < n_; ++next)
+        if (!rows_.count(modopt::to_string(ranked[next])) && admissible(ranked[next])) batch.push_back(ranked[next]);
+      if (batch.empty()) break;
+      simulate(batch);
     }
-    engine_.result().configurations_total = std::to_string(budget_);
+    if (best_.empty() && simulated_ >= budget_)
+      result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
+                       " configurations; guided is not exhaustive: raise --budget or use exhaustive";
+    else if (best_.empty())
+      result.message = "no configuration completed: guided considered all " + std::to_string(simulated_) +
+                       " configurations it ranks, within its budget of " + std::to_string(budget_);
   }
 
  private:
@@ -83,6 +106,16 @@ class Guided {
     const std::string bits = modopt::to_string(k);
     auto it = surrogate_.find(bits);
     if (it == surrogate_.end()) it = surrogate_.emplace(bits, engine_.evaluator().surrogate(k)).first;
+    return it->second;
+  }
+
+  // guided-rank considers full-rank configurations only, so its budget is spent on simulations.
+  bool admissible(const Config& k) {
+    if (!skip_singular_) return true;
+    const std::string bits = modopt::to_string(k);
+    auto it = full_rank_.find(bits);
+    if (it == full_rank_.end())
+      it = full_rank_.emplace(bits, structure_rank(allocation_matrix(s_, k), engine_.options().rank_tol) == 6).first;
     return it->second;
   }
 
@@ -95,10 +128,11 @@ class Guided {
     for (auto& e : keyed) ks.push_back(std::move(e.second));
   }
 
-  // Candidates ranked by the surrogate: all 2^n, or a seeded sample with its surrogate descent.
+  // Candidates ranked by the surrogate: all 2^n up to 2^12, else a seeded sample of as many with
+  // its single-flip surrogate descent. The surrogates are computed on the engine's threads.
   std::vector<Config> screen() {
     std::vector<Config> out;
-    if (n_ <= kScreenAllModules) {
+    if (n_ <= kSampleBits) {
       for (std::uint64_t i = 0; i < (std::uint64_t{1} << n_); ++i) out.push_back(config_from_index(i, n_));
     } else {
       std::set<Config> sample{Config(n_, 0), Config(n_, 1)};
@@ -112,8 +146,14 @@ class Guided {
         sample.insert(k);
       }
       out.assign(sample.begin(), sample.end());
-      order(out);
+    }
+    std::vector<double> values(out.size());
+    engine_.parallel_for(out.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.surrogate(out[j]); });
+    for (std::size_t j = 0; j < out.size(); ++j) surrogate_.emplace(modopt::to_string(out[j]), values[j]);
+    order(out);
+    if (n_ > kSampleBits) {
       for (Config k = out.front();;) {  // single-flip descent on the surrogate
+        engine_.poll();
         Config best = k;
         for (int i = 0; i < n_; ++i) {
           Config c = k;
@@ -124,31 +164,31 @@ class Guided {
         if (best == k) break;
         out.push_back(k = best);
       }
+      order(out);
     }
-    order(out);
     return out;
   }
 
-  // Simulates the configurations not yet seen (in the given order), within the budget unless
-  // capped is false; returns how many were new.
-  int simulate(const std::vector<Config>& ks, bool capped = true) {
+  // Simulates the configurations not yet seen, in the given order, while the budget lasts;
+  // returns how many.
+  int simulate(const std::vector<Config>& ks) {
     std::vector<Config> batch;
     std::set<std::string> queued;
     for (const Config& k : ks) {
+      if (simulated_ + static_cast<long>(batch.size()) >= budget_) break;
       const std::string bits = modopt::to_string(k);
-      if (rows_.count(bits) || !queued.insert(bits).second) continue;
-      if (capped && simulated_ + static_cast<long>(batch.size()) >= budget_) break;
+      if (rows_.count(bits) || !queued.insert(bits).second || !admissible(k)) continue;
       batch.push_back(k);
     }
     if (batch.empty()) return 0;
     const std::vector<Row> rows = engine_.run(batch, skip_singular_);
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Row& row = rows[j];
-      if (row.outcome != Outcome::pruned_singular) ++simulated_;
+      ++simulated_;
       rows_[row.bits] = row;
-      if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_)) {
-        best_effort_ = row.effort_n_s, best_ = row.bits, best_config_ = batch[j];
-      }
+      if (row.completed()) completed_.insert({row.effort_n_s, row.bits});
+      if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_))
+        best_effort_ = row.effort_n_s, best_ = row.bits;
       // Without a completing run, the one that flew longest leads (ties: surrogate, bits).
       if (best_.empty() && furthest(row, batch[j])) furthest_ = batch[j];
     }
@@ -162,26 +202,44 @@ class Guided {
     return std::make_pair(surrogate(k), row.bits) < std::make_pair(surrogate(furthest_), lead.bits);
   }
 
-  // Best improvement over the flips of the incumbent (the best completing configuration, else
-  // the one that flew longest) until a round moves nothing or the budget is spent.
-  void local_search() {
-    for (;;) {
-      const Config centre = best_.empty() ? furthest_ : best_config_;
-      if (centre.empty() || simulated_ >= budget_) return;
-      std::vector<Config> moves;
-      for (int i = 0; i < n_; ++i) {
-        Config c = centre;
-        c[i] ^= 1U;
-        moves.push_back(c);
-      }
-      for (const auto& [i, j] : pairs_) {
-        Config c = centre;
-        c[i] ^= 1U, c[j] ^= 1U;
-        moves.push_back(c);
-      }
-      order(moves);
-      if (simulate(moves) == 0) return;
-      if ((best_.empty() ? furthest_ : best_config_) == centre) return;
+  // Simulates the single and mirror-pair flips of k not yet seen, in surrogate order; with
+  // feasible_only, only those the surrogate finds feasible (one completing run is known then,
+  // and a statically infeasible neighbour all but never flies).
+  void expand(const Config& k, bool feasible_only) {
+    expanded_.insert(modopt::to_string(k));
+    std::vector<Config> moves;
+    for (int i = 0; i < n_; ++i) {
+      Config c = k;
+      c[i] ^= 1U;
+      moves.push_back(c);
+    }
+    for (const auto& [i, j] : pairs_) {
+      Config c = k;
+      c[i] ^= 1U, c[j] ^= 1U;
+      moves.push_back(c);
+    }
+    order(moves);
+    if (feasible_only)
+      moves.erase(std::find_if(moves.begin(), moves.end(), [this](const Config& c) { return !(surrogate(c) < kInf); }),
+                  moves.end());
+    simulate(moves);
+  }
+
+  // The completing configuration of least effort (ties: bits) not yet expanded.
+  std::optional<Config> best_unexpanded() const {
+    for (const auto& [effort, bits] : completed_)
+      if (!expanded_.count(bits)) return parse_config(bits, n_);
+    return std::nullopt;
+  }
+
+  // While nothing completes: expand the run that flew longest while that changes it, so the
+  // search climbs out of an infeasible plateau.
+  void climb() {
+    while (best_.empty() && !furthest_.empty() && simulated_ < budget_ &&
+           !expanded_.count(modopt::to_string(furthest_))) {
+      const Config lead = furthest_;
+      expand(lead, false);
+      if (furthest_ == lead) return;
     }
   }
 
@@ -190,12 +248,16 @@ class Guided {
   const bool skip_singular_;
   const int n_;
   const std::vector<std::pair<int, int>> pairs_;
-  long budget_, simulated_ = 0;
+  const long budget_;
+  long simulated_ = 0;  // configurations considered, resumed ones included
   std::map<std::string, double> surrogate_;
+  std::map<std::string, bool> full_rank_;
   std::map<std::string, Row> rows_;
+  std::set<std::pair<double, std::string>> completed_;  // (effort, bits) of every completing row
+  std::set<std::string> expanded_;
   std::string best_;
   double best_effort_ = kInf;
-  Config best_config_, furthest_;
+  Config furthest_;
 };
 
 }  // namespace

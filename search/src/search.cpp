@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <stdexcept>
 
 namespace modopt::search {
+namespace {
+
+constexpr long kBudgetPerModule = 6;          // guided's default budget: 6n configurations
+
+}  // namespace
 
 const char* to_string(Method m) {
   switch (m) {
@@ -47,7 +51,19 @@ bool prunes_singular(Method m) {
   return m == Method::exhaustive_rank || m == Method::subgroup_rank || m == Method::guided_rank;
 }
 
-std::string Options::describe() const { return std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol); }
+void Options::validate() const {
+  check_ranges(*this);
+  if (budget != 0 && method != Method::guided && method != Method::guided_rank)
+    throw std::invalid_argument(std::string("--budget applies to guided and guided-rank, not ") + to_string(method));
+}
+
+long guided_budget(const Options& o, int n) { return o.budget != 0 ? o.budget : kBudgetPerModule * n; }
+
+std::string Options::describe() const {
+  const std::string text = std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol);
+  // A given budget changes which rows exist; the default is left out, so older stamps still match.
+  return budget != 0 ? text + " budget=" + std::to_string(budget) : text;
+}
 
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& o) {
   o.validate();

@@ -9,6 +9,7 @@
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
+#include "kernels/node_sweep.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -21,28 +22,47 @@ namespace modopt::simulation {
 // right-hand side.
 class SplitStepper {
  public:
-  // Borrows the plant, which must outlive the stepper: temporaries are refused.
-  SplitStepper(const Plant& plant, int substeps);
-  SplitStepper(Plant&&, int) = delete;
+  // Borrows the plant, which must outlive the stepper: temporaries are refused. `level` sweeps
+  // a period's nodes together in SIMD lanes (kernels/node_sweep.hpp), or one at a time
+  // (SimdLevel::scalar, the reference); the results are the same bit for bit. Throws
+  // std::invalid_argument when the CPU does not run the level.
+  SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel level = kernels::default_simd_level());
+  SplitStepper(Plant&&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   // [t, t + h]: true with y and q advanced, or false, with y and q untouched, when a rotor
   // saturates or a roll error exceeds 0.25 rad at a node.
   bool advance(double t, double h, double* y, double* q);
   int substeps() const { return substeps_; }
+  const Plant& plant() const { return plant_; }
+  // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
+  // Plant::saturated_rotors, or -1 when a roll error there exceeded 0.25 rad (the series of
+  // roll_trig.hpp is not what the plant uses then).
+  int saturated_at_start() const { return saturated_at_start_; }
 
  private:
   struct NodeSums {
     Eigen::Vector3d force, moment;  // in S
     double u_norm = 0;              // ‖u‖₂ over all rotors
-    bool ok = false;                // false: a rotor saturates or a roll error is large
+    bool rolls_near = false;        // every roll error within 0.25 rad
+    int saturated = 0;              // rotors commanded outside [0, f_max]
+    bool ok() const { return rolls_near && saturated == 0; }
   };
-  // The module sums with every roll error at propagator · (its value at the substep's start).
-  NodeSums node(const Eigen::Matrix2d& propagator) const;
+  // The module sums with every roll error at propagator · (e0, e1), per module, one node.
+  NodeSums node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const;
+  // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
+  const Eigen::Matrix2d& propagator_of(int node) const;
+  // nodes_ from starts_, by the level's kernel or one node at a time.
+  void sweep_nodes();
 
   const Plant& plant_;
   int substeps_;
   double h_ = -1;                // substep length of the propagators below
+  int saturated_at_start_ = -1;
+  kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
-  std::vector<double> e0_, e1_;  // per module, φ_i − φ_i* and φ̇_i at the substep's start
+  // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
+  std::vector<double> starts_;
+  std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
+  std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -50,12 +70,16 @@ class SplitStepper {
 class SplitIntegrator final : public integrators::Integrator {
  public:
   // Borrows ode and its plant: temporaries are refused.
-  SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps);
-  SplitIntegrator(PlantOde&&, const integrators::Options&, int) = delete;
+  SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
+                  kernels::SimdLevel level = kernels::default_simd_level());
+  SplitIntegrator(PlantOde&&, const integrators::Options&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
   modopt::Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
+  // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
+  // sweep when it could tell (no extra sweep), else from the plant.
+  int saturated_rotors_at_start() const;
 
  private:
   SplitStepper split_;

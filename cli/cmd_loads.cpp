@@ -62,11 +62,11 @@ nlohmann::json to_json(const Structure& s, const simulation::DockLoadRecorder& r
 }
 
 void run(const LoadsOptions& o) {
-  const ParameterSet parameters = load_parameters(o.params);
-  const Structure s = load_structure(o.form, parameters);
+  const experiment::Experiment e = cli_experiment({}, o.form, o.params, o.sim);
+  const Structure s(load_form(e.form), e.module);
   const Config k = parse_config(o.config, s.size());
-  const auto trajectory = load_trajectory(o.sim.trajectory);
-  const simulation::Options options = simulation_options(o.sim, parameters);
+  const auto trajectory = load_trajectory(e.trajectory);
+  const simulation::Options& options = e.simulation;
   o.dock.validate();
   std::ofstream csv;
   if (!o.out.empty()) {

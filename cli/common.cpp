@@ -3,23 +3,23 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 namespace modopt::cli {
 
-void add_form_options(CLI::App& app, FormOptions& options) {
+void add_form_options(CLI::App& app, FormOptions& options, bool required) {
   app.add_option("--form", options.form,
                  "form: a .json or picture file, or a spec line:N, rect:RxC, square:N, ring:N, corner:N")
-      ->required();
+      ->required(required);
   app.add_flag("--json", options.json, "print one JSON object on stdout");
 }
 
 void add_param_options(CLI::App& app, ParamOptions& options) {
+  std::string keys;
+  for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
   app.add_option("--params", options.params_file,
-                 "JSON file overriding module parameters (mass_kg, roll_inertia_kg_m2, spacing_m, "
-                 "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2) and "
-                 "gains (\"controller\": {kp, kd, kr, komega}, \"roll\": {kp, kd})");
+                 "JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+                 "{\"controller\": {\"kp\": ...}}): " + keys);
 }
 
 ParameterSet load_parameters(const ParamOptions& options) {
@@ -27,71 +27,65 @@ ParameterSet load_parameters(const ParamOptions& options) {
 }
 
 namespace {
-std::string shortest(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
+
+// The help of an option from its field (fields.hpp): "description [unit] (default D, in R)".
+std::string help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+  for (const FieldDoc& d : docs)
+    if (d.name == name)
+      return d.description + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" + d.name + ", default " +
+             d.default_value + (d.range.empty() ? "" : d.kind == "name" ? ": " + d.range : ", in " + d.range) + ")";
+  throw std::logic_error("no simulation field " + name);
 }
+
 }  // namespace
 
 std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
   std::vector<CLI::Option*> flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
-                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file (waypoints too) or a CSV of samples (docs/trajectories.md)")
-          ->capture_default_str());
-  flight.push_back(app.add_option("--integrator", o.integrator,
-                                  join_names(simulation::scheme_names()) +
-                                      " (split: exact roll loops + RK4 per control period)")
-                       ->capture_default_str());
-  app.add_option("--allocator", o.allocator, "allocation backend: " + join_names(allocation::backend_names()))
-      ->capture_default_str();
-  flight.push_back(app.add_option("--rate", o.rate_hz, "control rate in Hz (zero-order hold)")->capture_default_str());
-  const simulation::IntegratorOptions defaults;
-  flight.push_back(app.add_option("--rtol", o.rel_tol,
-                                  "cvode*: relative tolerance (default " + shortest(defaults.settings.rel_tol) + ")"));
-  flight.push_back(app.add_option("--atol", o.abs_tol,
-                                  "cvode*: absolute tolerance (default " + shortest(defaults.settings.abs_tol) + ")"));
-  flight.push_back(app.add_option("--rk4-step", o.rk4_step_s,
-                                  "rk4: step in seconds, at least " + shortest(integrators::kMinRk4Step) +
-                                      "; split: the step only in control periods where a rotor saturates (default " +
-                                      shortest(defaults.settings.rk4_step_s) + ")"));
-  flight.push_back(app.add_option("--split-substeps", o.split_substeps,
-                                  "split: rigid-body RK4 steps per control period (default " +
-                                      std::to_string(defaults.split_substeps) + ")"));
+                     "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file "
+                     "(waypoints too) or a CSV of samples (docs/trajectories.md) (default lissajous)"));
+  flight.push_back(app.add_option("--integrator", o.integrator, help_of("integrator")));
+  app.add_option("--allocator", o.allocator, help_of("allocator"));
+  flight.push_back(app.add_option("--rate", o.rate_hz, help_of("control_rate_hz")));
+  flight.push_back(app.add_option("--rtol", o.rel_tol, help_of("rel_tol")));
+  flight.push_back(app.add_option("--atol", o.abs_tol, help_of("abs_tol")));
+  flight.push_back(app.add_option("--rk4-step", o.rk4_step_s, help_of("rk4_step_s")));
+  flight.push_back(app.add_option("--split-substeps", o.split_substeps, help_of("split_substeps")));
   return flight;
 }
 
-namespace {
-// A scheme-specific option given to a scheme that does not use it would change nothing.
-void refuse_unused(const char* option, bool given, bool used, simulation::Scheme scheme, const char* users) {
-  if (given && !used)
-    throw std::invalid_argument(std::string(option) + " is not used by --integrator " + to_string(scheme) +
-                                "; it applies to " + users);
+void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
+  app.add_option("--experiment", o.file,
+                 "JSON file of a whole experiment (the settings below); options given here override it");
+  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON and exit (for --experiment)");
+  app.footer("Settings of an --experiment file (a dotted name is a nested object; docs/parameters.md):\n" +
+             field_help(field_docs(experiment::Experiment{})));
 }
-}  // namespace
 
-simulation::Options simulation_options(const SimulationCliOptions& o, const ParameterSet& parameters) {
-  simulation::Options s;
-  s.gains = parameters.controller;
-  s.roll_gains = parameters.roll;
-  using simulation::Scheme;
-  const Scheme scheme = simulation::parse_scheme(o.integrator);
-  const bool cvode = scheme != Scheme::split && scheme != Scheme::rk4;
-  refuse_unused("--rtol", o.rel_tol.has_value(), cvode, scheme, "the cvode integrators");
-  refuse_unused("--atol", o.abs_tol.has_value(), cvode, scheme, "the cvode integrators");
-  refuse_unused("--rk4-step", o.rk4_step_s.has_value(), !cvode, scheme,
-                "rk4, and split in the control periods where a rotor saturates");
-  refuse_unused("--split-substeps", o.split_substeps.has_value(), scheme == Scheme::split, scheme, "split");
-  s.integrator.scheme = scheme;
-  if (o.rel_tol) s.integrator.settings.rel_tol = *o.rel_tol;
-  if (o.abs_tol) s.integrator.settings.abs_tol = *o.abs_tol;
-  if (o.rk4_step_s) s.integrator.settings.rk4_step_s = *o.rk4_step_s;
-  if (o.split_substeps) s.integrator.split_substeps = *o.split_substeps;
-  s.allocator = allocation::parse_backend(o.allocator);
-  s.control_rate_hz = o.rate_hz;
-  s.validate();
-  return s;
+experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                      const ParamOptions& params, const SimulationCliOptions& o) {
+  experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
+  if (!form.form.empty()) e.form = form.form;
+  if (!params.params_file.empty()) {
+    const ParameterSet p = load_parameter_file(params.params_file);
+    e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
+  }
+  if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  simulation::IntegratorOptions& integrator = e.simulation.integrator;
+  if (o.trajectory) e.trajectory = *o.trajectory;
+  if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);
+  if (o.allocator) e.simulation.allocator = allocation::parse_backend(*o.allocator);
+  if (o.rate_hz) e.simulation.control_rate_hz = *o.rate_hz;
+  std::vector<std::string> given;  // the field names of the scheme-specific options given
+  if (o.rel_tol) given.push_back("rel_tol"), integrator.settings.rel_tol = *o.rel_tol;
+  if (o.abs_tol) given.push_back("abs_tol"), integrator.settings.abs_tol = *o.abs_tol;
+  if (o.rk4_step_s) given.push_back("rk4_step_s"), integrator.settings.rk4_step_s = *o.rk4_step_s;
+  if (o.split_substeps) given.push_back("split_substeps"), integrator.split_substeps = *o.split_substeps;
+  simulation::refuse_unused(integrator.scheme, given);
+  e.validate();
+  return e;
 }
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters) {
@@ -99,7 +93,5 @@ Structure load_structure(const FormOptions& form, const ParameterSet& parameters
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 }  // namespace modopt::cli

@@ -205,3 +205,8 @@ if(MODOPT_BUILD_BENCHMARKS)
   target_link_libraries(test_guided PRIVATE modopt_study)
   add_dependencies(test_guided modopt)
 endif()
+
+# Every field of every options struct in the stamp, the readers, the checks and the docs.
+modopt_test(test_fields)
+target_link_libraries(test_fields PRIVATE modopt::experiment)
+add_dependencies(test_fields modopt)

@@ -11,6 +11,7 @@ using modopt::test::contains;
 using modopt::test::data_path;
 using modopt::test::run_cli;
 using modopt::test::run_shell;
+using modopt::test::scratch_path;
 
 namespace {
 nlohmann::json json_of(const std::string& args) {
@@ -108,10 +109,10 @@ BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
 BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   const std::string flight = "simulate --form rect:2x5 --config 0000000000 --trajectory hover:0.1 ";
   expect_usage_errors(flight, {
-      {"--rtol 1e-3", "--rtol is not used by --integrator split"},
-      {"--atol 1e-6 --integrator rk4", "--atol is not used by --integrator rk4"},
-      {"--rk4-step 1e-4 --integrator cvode-klu", "--rk4-step is not used by --integrator cvode-klu"},
-      {"--split-substeps 4 --integrator cvode", "--split-substeps is not used by --integrator cvode"},
+      {"--rtol 1e-3", "rel_tol is not used by integrator split"},
+      {"--atol 1e-6 --integrator rk4", "abs_tol is not used by integrator rk4"},
+      {"--rk4-step 1e-4 --integrator cvode-klu", "rk4_step_s is not used by integrator cvode-klu"},
+      {"--split-substeps 4 --integrator cvode", "split_substeps is not used by integrator cvode"},
   });
   const auto rk4 = json_of(flight + "--integrator rk4 --rk4-step 1e-4 --json");
   BOOST_TEST(rk4["control_steps"].get<long>() == 20);  // 0.1 s at 200 Hz
@@ -120,7 +121,8 @@ BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   BOOST_TEST(split["integrator"].get<std::string>() == "split substeps=3 (rk4 h=0.0001 where rotors saturate)");
   BOOST_TEST(split["integrator_steps"].get<long>() == 20 * 3);  // no rotor saturates while hovering
   const auto cvode = json_of(flight + "--integrator cvode-dense --rtol 1e-6 --atol 1e-9 --json");
-  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09");
+  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09 "
+                                                     "initial_step_s=unset max_steps=100000");
 }
 
 // Options that would change nothing, or contradict each other, are usage errors (exit 2).
@@ -135,7 +137,7 @@ BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
       {"--overwrite", "requires --out"},
       {"--resume", "requires --out"},
       {"--out ''", "--out needs a file name"},
-      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4 step 1.0000000000000001e-09 s is below the limit"},
+      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4_step_s must lie in [1e-06, inf), got 1e-09"},
   });
 }
 
@@ -202,4 +204,45 @@ BOOST_AUTO_TEST_CASE(params_file_sets_module_and_gains) {
   const auto dup = run_cli(sim + " --params " + path);
   BOOST_TEST(dup.exit_code == 2);
   BOOST_TEST(contains(dup.out, "kp"), dup.out);
+}
+
+// --print-experiment writes the effective experiment; --experiment reads it back to the same
+// search: the results stamps are byte-identical, and an option given on the command line
+// overrides the file's setting.
+BOOST_AUTO_TEST_CASE(an_experiment_file_round_trips_to_the_same_stamp) {
+  const std::string exp = scratch_path("round-trip.json"), a = scratch_path("round-trip-a.csv"),
+                    b = scratch_path("round-trip-b.csv"), c = scratch_path("round-trip-c.csv");
+  const std::string flags = "--form rect:2x3 --method exhaustive-bound --trajectory hover:0.2 --integrator cvode-bdf "
+                            "--rtol 1e-7 --rate 150 --rank-tol 1e-8 --quiet";
+  BOOST_TEST(run_cli("search " + flags + " --print-experiment > " + exp).exit_code == 0);
+  BOOST_TEST(run_cli("search " + flags + " --out " + a + " --overwrite").exit_code == 0);
+  BOOST_TEST(run_cli("search --experiment " + exp + " --out " + b + " --overwrite --quiet").exit_code == 0);
+  const auto stamp = [](const std::string& path) { return run_shell("sed -n '1,/^bits,/p' " + path).out; };
+  BOOST_TEST(contains(stamp(a), "cvode-bdf-auto rtol=9.9999999999999995e-08 atol=1e-10 initial_step_s=unset "
+                                "max_steps=100000 klu_from_states=80"));
+  BOOST_TEST(stamp(a) == stamp(b));
+  BOOST_TEST(run_shell("diff <(cut -d, -f1-7 " + a + ") <(cut -d, -f1-7 " + b + ")").exit_code == 0);
+  // A command-line option overrides the file; the file's other settings stay.
+  BOOST_TEST(run_cli("search --experiment " + exp + " --method exhaustive --out " + c + " --overwrite --quiet").exit_code == 0);
+  BOOST_TEST(contains(stamp(c), "# method: exhaustive rank_tol=1e-08"));
+  BOOST_TEST(contains(stamp(c), "rate_hz=150"));
+  // The printed experiment of the file is the file.
+  BOOST_TEST(run_shell("diff " + exp + " <(\"$MODOPT\" search --experiment " + exp + " --print-experiment)").exit_code == 0);
+  expect_usage_errors("search ", {
+      {"--method exhaustive", "--form is required (or an --experiment file's \"form\")"},
+      {"--experiment /nonexistent.json", "/nonexistent.json"},
+  });
+  const std::string bad = scratch_path("bad-experiment.json");
+  run_shell("echo '{\"simulation\": {\"gains\": {\"kq\": 1}}}' > " + bad);
+  expect_usage_errors("search ", {{"--experiment " + bad,
+                                   "\"simulation\": \"gains\": unknown setting \"kq\" (allowed: kp, kd, kr, komega)"}});
+}
+
+BOOST_AUTO_TEST_CASE(simulate_reads_an_experiment_file_too) {
+  const std::string exp = scratch_path("simulate.json");
+  const std::string flags = "--form rect:2x5 --config 0100000110 --trajectory hover:0.2 --integrator rk4";
+  BOOST_TEST(run_cli("simulate " + flags + " --print-experiment > " + exp).exit_code == 0);
+  const auto direct = json_of("simulate " + flags + " --json"), file = json_of("simulate --experiment " + exp + " --json");
+  BOOST_TEST(direct["effort_n_s"].get<double>() == file["effort_n_s"].get<double>());
+  BOOST_TEST(direct["integrator"] == file["integrator"]);
 }

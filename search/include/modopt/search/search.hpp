@@ -53,6 +53,9 @@ struct Progress {
 using RowVisitor = std::function<void(const Row&)>;
 class RemoteWorkers;  // modopt/search/remote.hpp
 
+// A guided budget past 2^30 configurations is a typo.
+constexpr long kMaxBudget = 1000000000;
+
 struct Options {
   Method method = Method::subgroup;
   int threads = 1;
@@ -72,6 +75,18 @@ struct Options {
   // guided and guided-rank: at most this many configurations are considered, fallback included
   // (0: 6n). Other methods refuse a budget.
   long budget = 0;
+  // The settings (the rows, callbacks and remote workers are the run's, not the experiment's).
+  template <class V>
+  void visit(V& v) {
+    v(choice(method, "method", "search method (Sec. IV)", &method_names, &parse_method));
+    v(field(threads, "threads", "", "worker threads of this process; rows do not depend on it", Range::closed(1, 1024),
+            /*stamped=*/false));
+    v(field(rank_tol, "rank_tol", "", "rank(S(k)) counts singular values above rank_tol times the largest",
+            Range::open(0.0, 1.0)));
+    v(field(budget, "budget", "", "guided: configurations considered at most, fallback included (0: 6n)",
+            Range::closed(0, double(kMaxBudget))));
+  }
+  // Every field's range, and a budget only for guided.
   void validate() const;
   // The settings that change rows (method, rank tolerance, a given budget) at full precision, for the stamp.
   std::string describe() const;

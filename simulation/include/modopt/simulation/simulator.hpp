@@ -36,8 +36,24 @@ struct Options {
   double max_attitude_error_rad = 1.0;   // ≈ 57°
   // Clock reads around each step's allocation and integration, for Result's allocation_time_s
   // and integration_time_s. A search turns them off (they cost ~8 % of a step); wall_time_s is
-  // always measured, once per run. Changes no number of a run, so describe() leaves it out.
+  // always measured, once per run. Changes no number of a run, so describe() and
+  // visit() leave it out (the evaluator sets it, not the experiment).
   bool time_phases = true;
+  template <class V>
+  void visit(V& v) {
+    integrator.visit(v);
+    v(field(control_rate_hz, "control_rate_hz", "Hz", "rate of the controller and the allocation (zero-order hold)",
+            Range{0.0, 1e5, false, true}));
+    v(choice(allocator, "allocator", "allocation backend of eq. (6)", &allocation::backend_names,
+             &allocation::parse_backend));
+    v(group(allocation, "allocation", "the allocation's tolerance and iterations"));
+    v(group(gains, "gains", "structure controller gains of eq. (1)-(2)"));
+    v(group(roll_gains, "roll_gains", "onboard roll loop gains"));
+    v(field(max_position_error_m, "max_position_error_m", "m", "a run diverges beyond this position error",
+            Range::positive()));
+    v(field(max_attitude_error_rad, "max_attitude_error_rad", "rad", "a run diverges beyond this attitude error",
+            Range::positive()));
+  }
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
   // Every setting that changes a run's numbers, at full precision (the results stamp).

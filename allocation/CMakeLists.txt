@@ -1,3 +1,7 @@
 # modopt::allocation: eq. (6) behind one interface; Ipopt is linked here and only here.
 modopt_add_layer(allocation src/allocator.cpp src/box_qp3.cpp src/active_set.cpp src/ipopt_backend.cpp)
 target_link_libraries(modopt_allocation PUBLIC modopt::core PRIVATE PkgConfig::IPOPT)
+# Every executable of this build that links the allocation (the modopt binary, the tests, the
+# benchmarks) keeps the BLAS under MUMPS to one thread from before its libraries load.
+target_sources(modopt_allocation INTERFACE
+  $<BUILD_INTERFACE:$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_CURRENT_SOURCE_DIR}/src/one_blas_thread.cpp>>)

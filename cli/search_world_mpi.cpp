@@ -4,6 +4,7 @@
 #include "modopt/distributed/coordinator.hpp"
 #include "modopt/distributed/session.hpp"
 #include "modopt/distributed/worker_rank.hpp"
+#include "modopt/threads.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -36,7 +37,7 @@ void explain_termination(int signal) {
 // rank has joined within MODOPT_MPI_JOIN_SECONDS (default 120), this rank ends the job.
 class JoinWatchdog {
  public:
-  JoinWatchdog() : seconds_(join_seconds()), thread_([this] { watch(); }) {}
+  JoinWatchdog() : seconds_(join_seconds()), thread_(start_thread([this] { watch(); })) {}
   ~JoinWatchdog() {  // joined
     {
       std::lock_guard<std::mutex> lock(mu_);

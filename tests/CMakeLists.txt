@@ -55,6 +55,18 @@ modopt_test(test_parsers)
 target_link_libraries(test_parsers PRIVATE modopt::search)
 add_dependencies(test_parsers modopt)
 
+# Under ulimit -v every command exits, and threads it cannot start are an error naming the limit
+# (not under the sanitizers, whose shadow memory does not fit in any such limit).
+if(NOT MODOPT_SANITIZE)
+  set(python_module_args)
+  if(MODOPT_BUILD_PYTHON)
+    set(python_module_args ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME memory_limit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits/memory_limit.sh $<TARGET_FILE:modopt>
+            ${CMAKE_CURRENT_BINARY_DIR}/limits ${python_module_args})
+endif()
+
 # Exhaustive search reproduces results files of data/ground_truth/, which the engine wrote before
 # it streamed (one process, 2 threads; the script lives with the MPI tests, which use it too).
 set(stored ${PROJECT_SOURCE_DIR}/data/ground_truth)

@@ -2,6 +2,7 @@
 
 #include "polling.hpp"
 #include "wire.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <condition_variable>
@@ -35,8 +36,7 @@ class WorkerRank {
     std::vector<std::unique_ptr<search::Evaluator>> evaluators;
     for (int t = 0; t < std::max(1, task_.threads); ++t) evaluators.push_back(task_.evaluator->clone());
     std::vector<std::thread> threads;
-    for (auto& ev : evaluators) threads.emplace_back([this, e = ev.get()] { compute(*e); });
-    struct Join {  // the threads end on every exit path, MPI failures included
+    struct Join {  // the threads end on every exit path, MPI failures and a failed start included
       WorkerRank& self;
       std::vector<std::thread>& threads;
       ~Join() {
@@ -44,6 +44,7 @@ class WorkerRank {
         for (auto& t : threads) t.join();
       }
     } join{*this, threads};
+    for (auto& ev : evaluators) threads.push_back(start_thread([this, e = ev.get()] { compute(*e); }));
     talk();
   }
 

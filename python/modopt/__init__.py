@@ -14,6 +14,19 @@ the structure frame S (N, N m).
 Bad input raises ValueError with the command line's message; other failures RuntimeError.
 Outcomes (an infeasible wrench, a diverged flight) are statuses in the returned dicts.
 """
-from ._modopt import Form, Structure, allocate, load_form, rank, search, simulate, subgroups
+import os as _os
+
+# OpenBLAS, the system BLAS under Ipopt's MUMPS on many machines, starts a thread pool when it
+# loads unless OPENBLAS_NUM_THREADS is set; under a memory limit that pool hangs the interpreter at
+# exit. modopt's parallelism is its own, so the variable is 1 while the extension loads (an
+# explicit value is kept, and a BLAS that numpy loaded earlier keeps its own setting).
+_blas_threads_unset = "OPENBLAS_NUM_THREADS" not in _os.environ
+if _blas_threads_unset:
+    _os.environ["OPENBLAS_NUM_THREADS"] = "1"
+try:
+    from ._modopt import Form, Structure, allocate, load_form, rank, search, simulate, subgroups
+finally:
+    if _blas_threads_unset:
+        del _os.environ["OPENBLAS_NUM_THREADS"]
 
 __all__ = ["Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]

@@ -1,6 +1,7 @@
 #include "engine.hpp"
 
 #include "pipeline.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -100,7 +101,13 @@ void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluato
     }
   };
   std::vector<std::thread> pool;
-  for (auto& ev : evaluators_) pool.emplace_back(work, std::ref(*ev));
+  try {
+    for (auto& ev : evaluators_) pool.push_back(start_thread([&work, e = ev.get()] { work(*e); }));
+  } catch (...) {  // the threads already started stop at their next block
+    next = count;
+    for (auto& t : pool) t.join();
+    throw;
+  }
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 }

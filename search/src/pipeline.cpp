@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include "modopt/rank.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -241,8 +242,8 @@ void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<
   Pipeline pipeline(spec, local, window);
   std::vector<std::thread> threads;
   JoinGuard guard{pipeline, threads};
-  for (auto& ev : evaluators) threads.emplace_back([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); });
-  if (remote) threads.emplace_back([&] { pipeline.serve(*remote); });
+  for (auto& ev : evaluators) threads.push_back(start_thread([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); }));
+  if (remote) threads.push_back(start_thread([&] { pipeline.serve(*remote); }));
   pipeline.emit_all(emit);
 }
 

@@ -173,6 +173,35 @@ BOOST_AUTO_TEST_CASE(hover_gives_mg_per_module_for_every_configuration) {
   }
 }
 
+// The residual test is relative to the wrench asked for, not to the force limits: with a rotor
+// limit of 1e12 N the limit-relative test accepted x = 0 (the whole wrench unmet) as completed.
+// No bound is active, so the answer is the unconstrained minimum-norm one.
+BOOST_AUTO_TEST_CASE(huge_force_limits_still_produce_the_wrench) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  const Matrix6X a = allocation_matrix(s, parse_config("0100000110", s.size()));
+  ForceLimits huge;
+  huge.fz_max = huge.thrust_max = 4e12;
+  huge.fy_max = 4e12 * std::sin(kParams.roll_limit_rad);
+  huge.tan_roll_max = kLimits.tan_roll_max;
+  Vector6 w = Vector6::Zero();
+  w[2] = s.size() * kParams.mass_kg * kParams.gravity_m_s2;  // 3.924 N, hover
+  w[3] = 0.01;
+  Eigen::VectorXd exact;
+  min_norm_solve(a, w, exact);
+  for (const char* name : {"active-set", "ipopt"}) {
+    auto alloc = make_allocator(parse_backend(name), huge);
+    alloc->set_matrix(a);
+    Result r;
+    alloc->solve(w, r);
+    // Ipopt may fail to converge from its start in the middle of such a box; it must not claim success.
+    if (std::string(name) == "active-set") BOOST_TEST((r.status == Outcome::completed), r.message);
+    if (r.status == Outcome::completed) {
+      BOOST_TEST(r.residual <= 1e-9 * w.norm(), name << ": residual " << r.residual);
+      BOOST_TEST((r.forces - exact).cwiseAbs().maxCoeff() <= 1e-6, name);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(infeasible_wrenches_are_infeasible_for_every_backend) {
   const Structure s(load_form("rect:2x5"), kParams);
   Vector6 too_heavy = Vector6::Zero();

@@ -224,8 +224,9 @@ BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
   BOOST_TEST(test::contains(error, "the limit is 10000 m"), error);
   BOOST_TEST(error_of([] { Structure(form_from_spec("line:3"), ModuleParams{}); }) == "(no error)");
   ModuleParams heavy;
-  heavy.inertia_kg_m2.setConstant(1e308);  // n I overflows
-  BOOST_TEST(test::contains(error_of([&] { Structure(form_from_spec("line:3"), heavy); }), "inertia overflows"));
+  heavy.inertia_kg_m2.setConstant(1e308);  // far outside the physical range
+  BOOST_TEST(test::contains(error_of([&] { Structure(form_from_spec("line:3"), heavy); }),
+                            "inertia_kg_m2 must lie in [1e-10, 1000] kg m^2 (got 1e+308)"));
 }
 
 BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
@@ -248,8 +249,11 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
        "p.json: \"controller\": unknown parameter \"kq\" (allowed: kd, komega, kp, kr)"},
       {R"({"roll": {"kp": -1}})", "p.json: \"roll\": roll kp must be a finite positive number"},
       {R"({"controller": {"kd": 0}})", "p.json: \"controller\": kd must be"},
-      {R"({"mass_kg": -1})", "p.json: mass_kg must be"},
-      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must be below pi/2"},
+      {R"({"mass_kg": -1})", "p.json: mass_kg must lie in [0.001, 1000] kg (got -1)"},
+      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must lie in [0.001, 1.55334] rad (89 degrees) (got 2)"},
+      {R"({"rotor_force_max_n": 1e12})", "p.json: rotor_force_max_n must lie in [0.001, 100000] N (got 1e+12)"},
+      {R"({"gravity_m_s2": 0})", "p.json: gravity_m_s2 must lie in [0.1, 100] m/s^2 (got 0)"},
+      {R"({"inertia_kg_m2": [1e-5, 1e9, 1e-5]})", "p.json: inertia_kg_m2 must lie in [1e-10, 1000] kg m^2 (got 1e+09)"},
       {R"({"mass_kg": "1"})", "p.json: \"mass_kg\" must be a number"},
       {R"({"inertia_kg_m2": [1, 2]})", "\"inertia_kg_m2\" must be a list of 3 numbers"},
       {R"({"controller": 5})", "p.json: \"controller\" must be a JSON object"},

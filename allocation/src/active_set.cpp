@@ -36,10 +36,11 @@ void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
   if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
   if (!options_.warm_start) lateral_.reset_warm_start(), vertical_.reset_warm_start();
   int it_lat = 0, it_vert = 0;
-  const Outcome s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), options_.tolerance,
+  const double scale = w.cwiseAbs().maxCoeff();  // each part is held to the whole wrench's scale
+  const Outcome s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), scale, options_.tolerance,
                                         options_.max_iterations, it_vert);
   const Outcome s_lat = s_vert == Outcome::completed
-                           ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), options_.tolerance,
+                           ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), scale, options_.tolerance,
                                             options_.max_iterations, it_lat)
                            : s_vert;
   out.iterations = it_lat + it_vert;

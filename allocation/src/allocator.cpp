@@ -46,9 +46,9 @@ std::string Options::describe() const {
   return buf;
 }
 
-double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w) {
-  const double scale = std::max(w.cwiseAbs().maxCoeff(), limits.fz_max) * std::max(1.0, a.cwiseAbs().maxCoeff());
-  return o.tolerance * scale * std::sqrt(static_cast<double>(a.cols()) + 1.0);
+double residual_limit(const Options& o, const Matrix6X& a, const Vector6& w, const Eigen::VectorXd& x) {
+  const double terms = (a.cwiseAbs() * x.cwiseAbs()).maxCoeff();
+  return o.tolerance * std::max(w.cwiseAbs().maxCoeff(), terms) * std::sqrt(static_cast<double>(a.cols()) + 1.0);
 }
 
 const char* to_string(Backend b) {

@@ -29,12 +29,19 @@ double BoxQp3::slope(double t, double dtw) const {
   return sum - dtw;
 }
 
-Outcome BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations) {
+Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations,
+                      int& iterations) {
   const Eigen::Index n = b_.cols();
-  const double scale = std::max({w.cwiseAbs().maxCoeff(), std::abs(lo_), std::abs(hi_)}) * col_scale_;
-  const double tol = rel_tol * scale * std::sqrt(static_cast<double>(n) + 1.0);
+  const double sqrt_terms = std::sqrt(static_cast<double>(n) + 1.0);
+  // The residual is measured against the wrench asked for and the terms that make it up (what
+  // rounding can resolve), never against the bounds: with a huge force limit, a bound-relative
+  // test accepted x = 0 for any wrench. Only the Farkas test, whose support function sums terms
+  // of the size of the bounds, keeps the bounds in its scale.
+  wrench_scale = std::max(wrench_scale, w.cwiseAbs().maxCoeff());
+  const double farkas_tol =
+      rel_tol * std::max({wrench_scale, std::abs(lo_), std::abs(hi_)}) * col_scale_ * sqrt_terms;
   for (iterations = 0; iterations < max_iterations; ++iterations) {
-    Eigen::Vector3d r = w;
+    Eigen::Vector3d r = w, terms = Eigen::Vector3d::Zero();
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto bi = b_.col(i);
@@ -42,9 +49,11 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteratio
       s_[i] = s;
       x_[i] = clip(s);
       r.noalias() -= x_[i] * bi;
+      terms.noalias() += std::abs(x_[i]) * bi.cwiseAbs();
       if (s >= lo_ && s <= hi_) h.noalias() += bi * bi.transpose();  // free (kinks count as free)
     }
-    if (r.cwiseAbs().maxCoeff() <= tol) return Outcome::completed;
+    if (r.cwiseAbs().maxCoeff() <= rel_tol * std::max(wrench_scale, terms.maxCoeff()) * sqrt_terms)
+      return Outcome::completed;
 
     // Newton direction; a singular free set (rank-deficient S(k), or all at bounds) is regularised.
     Eigen::LLT<Eigen::Matrix3d> llt(h);
@@ -60,7 +69,7 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double rel_tol, int max_iteratio
       g_[i] = g;
       at_infinity += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
     }
-    if (at_infinity < -tol * d.lpNorm<1>()) return Outcome::infeasible;
+    if (at_infinity < -farkas_tol * d.lpNorm<1>()) return Outcome::infeasible;
 
     // Exact line search: φ' is monotone and piecewise linear, φ'(0) = −dᵀr < 0.
     const double d0 = -d.dot(r);

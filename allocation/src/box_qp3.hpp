@@ -17,8 +17,9 @@ class BoxQp3 {
   void set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, double hi);
   void reset_warm_start() { lambda_.setZero(); }
   // Returns completed, infeasible (a Farkas certificate) or iteration_limit; x() holds the
-  // forces when completed.
-  Outcome solve(const Eigen::Vector3d& w, double rel_tol, int max_iterations, int& iterations);
+  // forces when completed. w is part of a wrench whose largest component is wrench_scale; the
+  // residual is accepted within rel_tol · max(wrench_scale, ‖|B| |x|‖∞) · √(n + 1).
+  Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations);
   const Eigen::VectorXd& x() const { return x_; }
 
  private:

@@ -217,8 +217,8 @@ class IpoptAllocator final : public Allocator {
       out.forces.setConstant(a_.cols(), std::numeric_limits<double>::quiet_NaN());
       out.objective = out.residual = std::numeric_limits<double>::infinity();
     }
-    const double limit = residual_limit(options_, limits_, a_, w);
     if (have_point && (rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level)) {
+      const double limit = residual_limit(options_, a_, w, out.forces);
       const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
       out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
       if (out.status != Outcome::completed)

@@ -12,6 +12,12 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
+std::string format_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
 void require_positive(double value, const std::string& name) {
   if (!std::isfinite(value) || value <= 0.0)
     throw std::invalid_argument(name + " must be a finite positive number (got " +
@@ -20,17 +26,43 @@ void require_positive(double value, const std::string& name) {
 
 double ModuleParams::fy_max_n() const { return fz_max_n() * std::sin(roll_limit_rad); }
 
+namespace {
+
+// The physical range of each module parameter, inclusive, in the field's SI unit: wide enough
+// for any flying module from a 1 g micro-robot to a 1 t drone (the defaults are a 40 g module).
+// Outside them the numbers stop describing a structure that flies (a rotor limit of 1e12 N, zero
+// gravity, a roll limit at 90 degrees where the thrust no longer points up).
+struct Range {
+  const char* name;
+  double min, max;
+  const char* unit;
+};
+struct ScalarField {
+  double ModuleParams::*field;
+  Range range;
+};
+constexpr ScalarField kScalars[] = {
+    {&ModuleParams::mass_kg, {"mass_kg", 1e-3, 1e3, "kg"}},
+    {&ModuleParams::roll_inertia_kg_m2, {"roll_inertia_kg_m2", 1e-10, 1e2, "kg m^2"}},
+    {&ModuleParams::spacing_m, {"spacing_m", 1e-2, 10, "m"}},
+    {&ModuleParams::rotor_offset_m, {"rotor_offset_m", 1e-3, 5, "m"}},
+    {&ModuleParams::rotor_force_max_n, {"rotor_force_max_n", 1e-3, 1e5, "N"}},
+    {&ModuleParams::roll_limit_rad, {"roll_limit_rad", 1e-3, 1.5533430342749532, "rad (89 degrees)"}},
+    {&ModuleParams::gravity_m_s2, {"gravity_m_s2", 0.1, 100, "m/s^2"}},
+};
+constexpr Range kInertia{"inertia_kg_m2", 1e-10, 1e3, "kg m^2"};  // each diagonal element
+
+void require_in(const Range& range, double value) {
+  if (!(value >= range.min && value <= range.max))
+    throw std::invalid_argument(std::string(range.name) + " must lie in [" + format_number(range.min) + ", " +
+                                format_number(range.max) + "] " + range.unit + " (got " + format_number(value) + ")");
+}
+
+}  // namespace
+
 void ModuleParams::validate() const {
-  require_positive(mass_kg, "mass_kg");
-  for (int i = 0; i < 3; ++i) require_positive(inertia_kg_m2[i], "inertia_kg_m2");
-  require_positive(roll_inertia_kg_m2, "roll_inertia_kg_m2");
-  require_positive(spacing_m, "spacing_m");
-  require_positive(rotor_offset_m, "rotor_offset_m");
-  require_positive(rotor_force_max_n, "rotor_force_max_n");
-  require_positive(roll_limit_rad, "roll_limit_rad");
-  require_positive(gravity_m_s2, "gravity_m_s2");
-  if (roll_limit_rad >= M_PI / 2)
-    throw std::invalid_argument("roll_limit_rad must be below pi/2 (the thrust must keep pointing up)");
+  for (const ScalarField& f : kScalars) require_in(f.range, this->*f.field);
+  for (int i = 0; i < 3; ++i) require_in(kInertia, inertia_kg_m2[i]);
 }
 
 std::string ModuleParams::describe() const {

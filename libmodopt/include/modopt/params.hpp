@@ -21,7 +21,7 @@ struct ModuleParams {
   double fz_max_n() const { return 4.0 * rotor_force_max_n; }
   double fy_max_n() const;
 
-  // Throws std::invalid_argument naming the first bad field.
+  // Throws std::invalid_argument naming the first field outside its physical range, and the range.
   void validate() const;
   // Every field at full precision ("mass_kg=0.040000000000000001 ..."), to stamp result files.
   std::string describe() const;
@@ -38,6 +38,8 @@ struct ControllerGains {
 
 // Throws std::invalid_argument("<name> must be ...") unless value is finite and > 0.
 void require_positive(double value, const std::string& name);
+// A number as messages print it: %g, six significant digits ("1e+300", "0.149", "inf").
+std::string format_number(double x);
 // "a, b, c": the known names that an "unknown ..." error lists.
 std::string join_names(const std::vector<std::string>& names);
 

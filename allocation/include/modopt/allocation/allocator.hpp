@@ -49,9 +49,11 @@ struct Result {
 // Settings that change an answer are all here, and all in describe() (the results stamp).
 struct Options {
   // One meaning for every backend: a distribution is accepted when
-  //   ‖A x − W*‖∞ ≤ tolerance · max(‖W*‖∞, fz_max) · max(1, max|A_ij|) · √(2n + 1)
-  // (residual_limit). The active-set solver iterates to it; Ipopt gets it as its `tol` and its
-  // answer is then checked against it.
+  //   ‖A x − W*‖∞ ≤ tolerance · max(‖W*‖∞, ‖|A| |x|‖∞) · √(2n + 1)
+  // (residual_limit): relative to the wrench asked for and to the terms of A x, never to the
+  // force limits. The active-set solver iterates to it (in each of its two 3-row parts, with the
+  // terms of that part: stricter); Ipopt gets it as its `tol` and its answer is then checked
+  // against it.
   double tolerance = 1e-12;
   int max_iterations = 200;
   bool warm_start = true;
@@ -61,8 +63,8 @@ struct Options {
   std::string describe() const;    // every field that changes an answer, at full precision
 };
 
-// The residual bound of Options::tolerance for A (6 x 2n) and W*.
-double residual_limit(const Options& options, const ForceLimits& limits, const Matrix6X& a, const Vector6& wrench);
+// The residual bound of Options::tolerance for A (6 x 2n), W* and the forces x (2n).
+double residual_limit(const Options& options, const Matrix6X& a, const Vector6& wrench, const Eigen::VectorXd& x);
 
 class Allocator {
  public:

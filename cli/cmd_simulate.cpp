@@ -72,6 +72,7 @@ void run(const SimulateOptions& o) {
   }
   const nlohmann::json summary = {
       {"outcome", to_string(r.outcome)}, {"reason", r.reason}, {"effort_n_s", number_or_null(r.effort_n_s)},
+      {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
       {"rms_position_error_m", r.rms_position_error_m}, {"max_position_error_m", r.max_position_error_m},
       {"max_attitude_error_rad", r.max_attitude_error_rad}, {"simulated_time_s", r.time_reached_s},
       {"control_steps", r.steps}, {"wall_time_s", r.wall_time_s},
@@ -87,7 +88,9 @@ void run(const SimulateOptions& o) {
   } else {
     std::cout << "configuration " << o.config << " on " << s.form().name << " along " << trajectory->name() << ": "
               << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
-              << std::setprecision(6) << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n"
+              << std::setprecision(6) << "  effort            "
+              << (r.completed() ? "" : "none (the run did not complete; partial ") << r.partial_effort_n_s << " N s"
+              << (r.completed() ? "" : ")") << " over " << r.time_reached_s << " s\n"
               << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
               << r.max_position_error_m * 100 << " cm\n"
               << "  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg\n"

@@ -48,7 +48,8 @@ py::dict simulate(const Structure& s, py::handle config, const std::string& traj
   py::dict d;
   d["outcome"] = to_string(r.outcome);
   d["reason"] = r.reason;
-  d["effort_n_s"] = number_or_none(r.effort_n_s);
+  d["effort_n_s"] = number_or_none(r.effort_n_s);  // None unless completed (RunSummary)
+  d["partial_effort_n_s"] = number_or_none(r.partial_effort_n_s);
   d["rms_position_error_m"] = r.rms_position_error_m;
   d["max_position_error_m"] = r.max_position_error_m;
   d["max_attitude_error_rad"] = r.max_attitude_error_rad;
@@ -91,7 +92,7 @@ void bind_simulate(py::module_& m) {
       "allocator (" + join_names(allocation::backend_names()) + "), control_rate_hz (Hz, zero-order hold),\n"
       "gains (a dict of kp [1/s^2], kd [1/s], kr [1/s^2], komega [1/s]).\n\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
-      "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
+      "completed], partial_effort_n_s [N s spent up to simulated_time_s, whatever the outcome], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
       "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"
       "t (steps,) s; position, position_desired (steps, 3) m in the world frame; attitude (steps, 4)\n"
       "quaternion (w, x, y, z) of R: S -> world; attitude_error (steps,) rad, the angle of R^T R*;\n"

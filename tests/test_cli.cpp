@@ -203,3 +203,20 @@ BOOST_AUTO_TEST_CASE(params_file_sets_module_and_gains) {
   BOOST_TEST(dup.exit_code == 2);
   BOOST_TEST(contains(dup.out, "kp"), dup.out);
 }
+
+// One rule everywhere: no effort unless the run completed; what a stopped run spent is its
+// partial effort. A script taking the least effort can then never pick a failure.
+BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
+  for (const std::string& run : {"simulate --form " + data_path("forms/l-10.txt") + " --config 0100000100",
+                                 std::string("simulate --form rect:2x5 --config 0000000000 --trajectory lissajous:1")}) {
+    const auto r = run_cli(run + " --json");
+    BOOST_TEST(r.exit_code == 1, run);
+    const auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+    BOOST_TEST(j["outcome"].get<std::string>() != "completed");
+    BOOST_TEST(j["effort_n_s"].is_null(), run << ": " << j["effort_n_s"]);
+    BOOST_TEST(j["partial_effort_n_s"].get<double>() >= 0.0);
+    BOOST_TEST(contains(run_cli(run).out, "effort            none (the run did not complete; partial "));
+  }
+  const auto done = json_of("simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.5 --json");
+  BOOST_TEST(done["effort_n_s"].get<double>() == done["partial_effort_n_s"].get<double>());
+}

@@ -98,27 +98,27 @@ class WrenchSetEvaluator final : public Evaluator {
   Evaluation evaluate(const Config& k, double bound) override {
     Evaluation e;
     e.step = 1.0;
-    e.effort_n_s = 0;
+    double effort = 0;
     fill_allocation_matrix(s_, k, a_);
     alloc_->set_matrix(a_);
     for (const auto& w : ws_) {
       alloc_->solve(w, r_);
       if (r_.status != Outcome::completed) {
-        e.outcome = r_.status;
+        e.finish(r_.status, effort);
         e.reason = "wrench " + std::to_string(e.steps + 1) + " " + to_string(r_.status) + ": " + r_.message;
         return e;
       }
-      e.effort_n_s += static_rotor_norm(r_.forces);
-      e.curve.push_back(e.effort_n_s);
+      effort += static_rotor_norm(r_.forces);
+      e.curve.push_back(effort);
       ++e.steps;
       e.time_reached_s = static_cast<double>(e.steps);
-      if (e.effort_n_s > bound) {
-        e.outcome = Outcome::stopped_at_bound;
+      if (effort > bound) {
+        e.finish(Outcome::stopped_at_bound, effort);
         e.reason = "effort exceeded the bound";
         return e;
       }
     }
-    e.outcome = Outcome::completed;
+    e.finish(Outcome::completed, effort);
     return e;
   }
   double surrogate(const Config& k) override {

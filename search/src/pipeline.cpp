@@ -23,9 +23,8 @@ void canonicalise(Row& row, const Evaluation& e, double bj) {
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
   if (it == e.curve.end()) return;  // never exceeded B_j: the run's own outcome stands
   const long steps = static_cast<long>(it - e.curve.begin()) + 1;
-  row.outcome = Outcome::stopped_at_bound;
+  row.finish(Outcome::stopped_at_bound, *it);
   row.reason = "effort exceeded the bound";
-  row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
   row.steps = steps;
   row.time_reached_s = steps * e.step;
 }

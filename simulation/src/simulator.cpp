@@ -99,10 +99,9 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   Sample sample;
   double t = 0;
   auto finish = [&](Outcome o, std::string reason) {
-    r.outcome = o;
+    r.finish(o, w.q[0]);
     r.reason = std::move(reason);
     r.time_reached_s = t;
-    r.effort_n_s = w.q[0];
     r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
     r.integrator_stats = w.integrator->stats().since(stats_before);
     r.wall_time_s = seconds_since(start);

@@ -32,9 +32,19 @@ struct RunSummary {
   Outcome outcome = Outcome::not_run;
   std::string reason;          // why, when not completed ("allocation infeasible at t = 1.23 s: ...")
   double time_reached_s = 0;   // simulated time reached (a wrench set: wrenches allocated)
-  double effort_n_s = std::numeric_limits<double>::quiet_NaN();  // ∫‖u‖₂dt reached (final when completed)
+  // One rule everywhere (results, --json, Python, files): a run has an effort only when it
+  // completed, so the least effort can never be a run that stopped early. What a stopped run
+  // had spent is its partial effort.
+  double effort_n_s = std::numeric_limits<double>::quiet_NaN();          // ∫‖u‖₂dt; NaN unless completed
+  double partial_effort_n_s = std::numeric_limits<double>::quiet_NaN();  // ∫‖u‖₂dt up to time_reached_s
   long steps = 0;              // control steps taken (a wrench set: wrenches allocated)
   bool completed() const { return outcome == Outcome::completed; }
+  // Sets the outcome and the efforts by that rule from the effort reached.
+  void finish(Outcome o, double effort_reached) {
+    outcome = o;
+    partial_effort_n_s = effort_reached;
+    effort_n_s = completed() ? effort_reached : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 }  // namespace modopt

@@ -2,10 +2,8 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/draw.hpp"
+#include "modopt/output_file.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,26 +20,16 @@ struct DrawCliOptions {
   DrawOptions draw;
 };
 
-// Writes text to path. Mode "wx" refuses an existing file in the same call that creates it, so
-// nothing can slip in between a check and the write.
-void write_file(const std::string& path, const std::string& text, bool overwrite) {
-  std::FILE* file = std::fopen(path.c_str(), overwrite ? "w" : "wx");
-  if (!file) {
-    if (errno == EEXIST) throw std::invalid_argument("'" + path + "' exists; pass --overwrite to replace it");
-    throw std::invalid_argument("cannot write '" + path + "': " + std::strerror(errno));
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const int error = errno;
-  if (std::fclose(file) != 0 || !written)
-    throw std::runtime_error("writing '" + path + "' failed: " + std::strerror(written ? errno : error));
-}
-
 void run(const DrawCliOptions& o) {
   const Structure s(load_form(o.form.form), ModuleParams{});  // the drawing is in cage sides: no parameters needed
   std::optional<Config> k;
   if (o.has_config) k = parse_config(o.config, s.size());
   const std::string svg = draw_svg(s, k ? &*k : nullptr, o.draw);
-  if (!o.out.empty()) write_file(o.out, svg, o.overwrite);
+  if (!o.out.empty()) {
+    AtomicFile file(o.out, o.overwrite);  // refuses an existing file (unless --overwrite) and FIFOs
+    file.stream() << svg;
+    file.commit();
+  }
   if (o.form.json) {
     nlohmann::json j = {{"form", s.form().name}, {"modules", s.size()}, {"config", o.config},
                         {"subgroups", o.draw.show_subgroups}};

@@ -4,10 +4,9 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/errors.hpp"
+#include "modopt/output_file.hpp"
 
 #include <Eigen/Geometry>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -56,20 +55,14 @@ void run(const SimulateOptions& o) {
   const auto trajectory = load_trajectory(o.sim.trajectory);
   const simulation::Options options = simulation_options(o.sim, parameters);
   simulation::Simulator sim(s, *trajectory, options);
-  std::ofstream csv;
+  std::unique_ptr<AtomicFile> csv;  // in place only once complete
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
-    if (std::filesystem::exists(o.out) && !o.overwrite)
-      throw std::invalid_argument("'" + o.out + "' exists: pass --overwrite to replace it");
-    csv.open(o.out, std::ios::trunc);
-    if (!csv) throw std::invalid_argument("cannot write '" + o.out + "'");
-    series = std::make_unique<CsvSeries>(csv, s.size());
+    csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
+    series = std::make_unique<CsvSeries>(csv->stream(), s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
-  if (series) {
-    csv.close();
-    if (csv.fail()) throw IoError("writing the time series to '" + o.out + "' failed");
-  }
+  if (csv) csv->commit();
   const nlohmann::json summary = {
       {"outcome", to_string(r.outcome)}, {"reason", r.reason}, {"effort_n_s", number_or_null(r.effort_n_s)},
       {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},

@@ -157,11 +157,56 @@ BOOST_AUTO_TEST_CASE(simulate_out_refuses_an_existing_file_and_detects_write_err
   BOOST_TEST(again.exit_code == 2);
   BOOST_TEST(contains(again.out, "--overwrite"));
   BOOST_TEST(run_cli(sim + " --overwrite").exit_code == 0);
-  // A file size limit stands in for a full disk.
+  // A file size limit stands in for a full disk: the file that was there stays whole, and no
+  // temporary file is left beside it.
+  const auto before = run_shell("cksum < " + path).out;
   const auto full = run_shell("ulimit -f 4; trap \"\" XFSZ; \"$MODOPT\" " + sim + " --overwrite");
   BOOST_TEST(full.exit_code == 3, full.out);
-  BOOST_TEST(contains(full.out, "failed"));
+  BOOST_TEST(contains(full.out, "failed (nothing was replaced)"), full.out);
+  BOOST_TEST(run_shell("cksum < " + path).out == before);
+  BOOST_TEST(run_shell("ls -a " + modopt::test::scratch_path("") + " | grep -c '^.series.csv.'").out == "0\n");
   std::remove(path.c_str());
+}
+
+// What is at an --out path is checked before anything is written: a FIFO without a reader would
+// block forever, a dangling link is named as one, a missing directory gives the OS reason.
+BOOST_AUTO_TEST_CASE(out_paths_that_are_not_files_are_refused) {
+  const std::string fifo = modopt::test::scratch_path("out.fifo"), link = modopt::test::scratch_path("dangling.csv");
+  run_shell("rm -f " + fifo + " " + link + "; mkfifo " + fifo + "; ln -s nowhere/x.csv " + link);
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out ";
+  const std::string search = "search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out ";
+  const std::pair<std::string, std::string> cases[] = {
+      {sim + fifo + " --overwrite", "is a FIFO, not a regular file"},
+      {"draw --form rect:2x5 --overwrite --out " + fifo, "is a FIFO, not a regular file"},
+      {search + fifo + " --overwrite", "is a FIFO, not a regular file"},
+      {search + link, "is a dangling symbolic link (to 'nowhere/x.csv'), not a regular file"},
+      {sim + link, "is a dangling symbolic link (to 'nowhere/x.csv')"},
+      {sim + "/nonexistent-dir/run.csv", "cannot write '/nonexistent-dir/run.csv': No such file or directory"},
+      {"draw --form rect:2x5 --out /nonexistent-dir/d.svg", "No such file or directory"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_shell("timeout 20 \"$MODOPT\" " + args);
+    BOOST_TEST(r.exit_code == 2, args << " -> " << r.exit_code << ": " << r.out);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+  std::remove(fifo.c_str());
+  std::remove(link.c_str());
+}
+
+// A read-only file system is the storage failing (exit 3), not bad input; a private mount
+// namespace gives one (skipped where unshare is not allowed).
+BOOST_AUTO_TEST_CASE(read_only_file_system_is_an_io_failure) {
+  const std::string dir = modopt::test::scratch_path("read-only");
+  run_shell("mkdir -p " + dir);
+  if (run_shell("unshare -m true").exit_code != 0) return;
+  const std::string mount = "unshare -m bash -c '\''mount -t tmpfs -o ro none " + dir + " && exec \"$0\" \"$@\"'\'' \"$MODOPT\" ";
+  for (const std::string& args : {"search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out " + dir + "/r.csv",
+                                  "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out " + dir + "/s.csv",
+                                  "draw --form rect:2x5 --out " + dir + "/d.svg"}) {
+    const auto r = run_shell(mount + args);
+    BOOST_TEST(r.exit_code == 3, args << " -> " << r.exit_code << ": " << r.out);
+    BOOST_TEST(contains(r.out, "Read-only file system"), args << " -> " << r.out);
+  }
 }
 
 // A write error on --out ends the search with exit code 3; the rows written stay, and --resume

@@ -1,6 +1,7 @@
 #include "modopt/search/results_file.hpp"
 
 #include "modopt/errors.hpp"
+#include "modopt/output_file.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -89,16 +90,16 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
     : path_(path) {
+  require_regular_or_absent(path, "results file");  // a FIFO would block; a dangling link is named
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
-  if (exists && !S_ISREG(st.st_mode)) throw std::invalid_argument("results file '" + path + "' is not a regular file");
   // A new file is created exclusively, so an existing one (or one another search creates after
   // the stat) is refused here.
   const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
   if (fd_.fd < 0 && errno == EEXIST)
     throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
-  if (fd_.fd < 0) throw std::invalid_argument(error_text("cannot open results file", path));
+  if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
     throw std::invalid_argument("results file '" + path + "' is being written by another process (it holds the lock)");
   }

@@ -1,0 +1,43 @@
+#pragma once
+// The files that modopt writes (results files, time series, drawings). What is at the path is
+// checked before anything is written: a FIFO, a device or a directory is refused (writing to a
+// FIFO without a reader would block forever), and so is a dangling symbolic link, named as one.
+// A file that failed to open is bad input (std::invalid_argument) unless the cause is the
+// storage itself (a read-only file system, a full disk, an I/O error), which is IoError.
+// AtomicFile writes a whole file at once: into a temporary file in the same directory, renamed
+// into place only when complete, so a full disk or a kill never leaves a cut or empty file.
+#include <fstream>
+#include <string>
+
+namespace modopt {
+
+// What is at path, for refusals: "" when nothing is, else e.g. "a regular file", "a FIFO",
+// "a directory", "a dangling symbolic link (to 'x')".
+std::string describe_path(const std::string& path);
+// Throws std::invalid_argument unless path names nothing or a regular file (through symlinks).
+// `what` names the file in the message ("results file").
+void require_regular_or_absent(const std::string& path, const std::string& what);
+// Throws the error for a failed open of path with errno `error`: IoError for the storage's
+// faults (EROFS, ENOSPC, EDQUOT, EIO), std::invalid_argument otherwise. The message is
+// "<what> '<path>': <OS reason>".
+[[noreturn]] void throw_open_error(const std::string& what, const std::string& path, int error);
+
+class AtomicFile {
+ public:
+  // Opens a temporary file beside path; throws as throw_open_error does ("cannot write").
+  // With replace false, an existing path is refused now and again when committing.
+  AtomicFile(const std::string& path, bool replace);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile();  // removes the temporary file unless committed
+  std::ostream& stream() { return out_; }
+  // Flushes and renames the temporary file into place; throws IoError if writing failed.
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  bool replace_, committed_ = false;
+  std::ofstream out_;
+};
+
+}  // namespace modopt

@@ -32,7 +32,7 @@ void ForceLimits::validate() const {
 
 void Options::validate() const {
   if (!(tolerance > 0 && tolerance < 1e-2))
-    throw std::invalid_argument("allocation tolerance must lie in (0, 0.01), got " + std::to_string(tolerance));
+    throw std::invalid_argument("allocation tolerance must lie in (0, 0.01), got " + format_number(tolerance));
   if (max_iterations < 1 || max_iterations > 100000)
     throw std::invalid_argument("allocation max_iterations must lie in [1, 100000], got " + std::to_string(max_iterations));
   if (!(ipopt_mu_target > 0 && ipopt_mu_target < 1e-2))

@@ -222,8 +222,8 @@ class IpoptAllocator final : public Allocator {
       const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
       out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
       if (out.status != Outcome::completed)
-        out.message = "Ipopt converged to a point whose wrench misses W* by " + std::to_string(violation) +
-                      " (limit " + std::to_string(limit) + ")";
+        out.message = "Ipopt converged to a point whose wrench misses W* by " + format_number(violation) +
+                      " (limit " + format_number(limit) + ")";
     } else if (rs == Ipopt::Maximum_Iterations_Exceeded || rs == Ipopt::Maximum_CpuTime_Exceeded) {
       out.status = Outcome::iteration_limit;
       out.message = "Ipopt: " + describe(rs);

@@ -42,7 +42,7 @@ std::string join_names(const std::vector<int>& rows) {
 
 void RankOptions::validate() const {
   if (!std::isfinite(rel_tol) || rel_tol <= 0 || rel_tol >= 1)
-    throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + std::to_string(rel_tol));
+    throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + format_number(rel_tol));
 }
 
 std::string describe_lost_wrench(const Vector6& v) {

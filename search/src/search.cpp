@@ -50,7 +50,7 @@ bool prunes_singular(Method m) {
 void Options::validate() const {
   if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be between 1 and 1024");
   if (!(rank_tol > 0 && rank_tol < 1))
-    throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + std::to_string(rank_tol));
+    throw std::invalid_argument("rank tolerance must lie in (0, 1), got " + format_number(rank_tol));
 }
 
 std::string Options::describe() const {

@@ -21,7 +21,7 @@ void Options::validate() const {
   require_positive(control_rate_hz, "control rate (Hz)");
   require_positive(max_position_error_m, "max_position_error_m");
   require_positive(max_attitude_error_rad, "max_attitude_error_rad");
-  if (control_rate_hz > 1e5) throw std::invalid_argument("control rate must be at most 1e5 Hz, got " + std::to_string(control_rate_hz));
+  if (control_rate_hz > 1e5) throw std::invalid_argument("control rate must be at most 1e5 Hz, got " + format_number(control_rate_hz));
   allocation.validate();
   integrator.validate();
 }
@@ -41,8 +41,8 @@ namespace {
 long control_steps_for(double duration_s, double rate_hz) {
   const double steps = std::ceil(duration_s * rate_hz - 1e-9);
   if (!(steps <= static_cast<double>(kMaxControlSteps)))
-    throw std::invalid_argument("a " + std::to_string(duration_s) + " s trajectory at " + std::to_string(rate_hz) +
-                                " Hz needs " + std::to_string(steps) + " control steps (limit " +
+    throw std::invalid_argument("a " + format_number(duration_s) + " s trajectory at " + format_number(rate_hz) +
+                                " Hz needs " + format_number(steps) + " control steps (limit " +
                                 std::to_string(kMaxControlSteps) + ")");
   return std::max(1L, static_cast<long>(steps));
 }

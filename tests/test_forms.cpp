@@ -26,6 +26,8 @@ BOOST_AUTO_TEST_CASE(picture_axes_and_numbering) {
   BOOST_TEST((f.cells[0] == Cell{0, 1}));
   BOOST_TEST((f.cells[1] == Cell{0, 0}));
   BOOST_TEST((f.cells[2] == Cell{1, 0}));
+  BOOST_TEST(error_of([] { form_from_picture("spacing: 0.1\n###\n", "pic"); }) ==
+             "pic: line 1: unknown header 'spacing' (known: name, spacing_m)");
   const Form named = form_from_picture("name: tee\nspacing_m: 0.2\n###\n.#.\n", "pic");
   BOOST_TEST(named.name == "tee");
   BOOST_TEST(named.spacing_m.value_or(0) == 0.2);

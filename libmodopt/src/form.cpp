@@ -154,6 +154,9 @@ Form form_from_picture(const std::string& text, const std::string& origin) {
       const std::string value = trim(line.substr(10));
       f.spacing_m = parse_number(value, where + ": spacing_m");
       if (*f.spacing_m <= 0) fail(where + ": spacing_m must be a finite positive number, got " + quote(value));
+    } else if (const std::size_t colon = line.find(':'); colon != std::string::npos) {
+      // A picture row holds only '#', '.' and blanks: anything with a colon is a header, or a typo of one.
+      fail(where + ": unknown header " + quote(trim(line.substr(0, colon))) + " (known: name, spacing_m)");
     } else {
       break;
     }

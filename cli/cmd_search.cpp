@@ -95,6 +95,7 @@ void lead(const SearchCliOptions& o, SearchInputs& in, search::RemoteWorkers* re
   ProgressMeter meter;
   if (!o.quiet && isatty(STDERR_FILENO)) so.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
   const search::Result r = search::run_search(s, *in.evaluator, so);
+  meter.finish();
   const auto& evaluator = in.evaluator;
   if (o.form.json) {
     print_json({{"best_config", r.best_config.empty() ? nlohmann::json() : nlohmann::json(r.best_config)},

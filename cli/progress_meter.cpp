@@ -30,8 +30,11 @@ void ProgressMeter::update(const search::Progress& p) {
   if (last) std::fprintf(stderr, "\n");
 }
 
-ProgressMeter::~ProgressMeter() {
+void ProgressMeter::finish() {
   if (line_open_) std::fprintf(stderr, "\n");
+  line_open_ = false;
 }
+
+ProgressMeter::~ProgressMeter() { finish(); }
 
 }  // namespace modopt::cli

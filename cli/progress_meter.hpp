@@ -17,6 +17,9 @@ class ProgressMeter {
   ~ProgressMeter();
   // Redraws at most every kRedrawSeconds, and at the last row.
   void update(const search::Progress& p);
+  // Ends the line when the search stops, whatever its count (guided stops below its upper bound
+  // of rows), so that what is printed next starts a line of its own.
+  void finish();
 
  private:
   struct Sample {

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <limits>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -75,6 +77,38 @@ class LineReader {
   const std::string& path_;
 };
 
+// The results files that this process's writers hold, so that a refusal can say whose lock it
+// met: flock conflicts between two descriptors of one process as between two processes.
+class WritersHere {
+ public:
+  using File = std::pair<dev_t, ino_t>;
+  static bool holds(const struct stat& st) {
+    std::lock_guard<std::mutex> lock(mu());
+    return files().count({st.st_dev, st.st_ino}) > 0;
+  }
+  static File add(int fd) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) return {0, 0};
+    std::lock_guard<std::mutex> lock(mu());
+    files().insert({st.st_dev, st.st_ino});
+    return {st.st_dev, st.st_ino};
+  }
+  static void remove(const File& file) {
+    std::lock_guard<std::mutex> lock(mu());
+    files().erase(file);
+  }
+
+ private:
+  static std::mutex& mu() {
+    static std::mutex m;
+    return m;
+  }
+  static std::set<File>& files() {
+    static std::set<File> f;
+    return f;
+  }
+};
+
 }  // namespace
 
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
@@ -101,8 +135,12 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
     throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
   if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
-    throw std::invalid_argument("results file '" + path + "' is being written by another process (it holds the lock)");
+    struct stat held {};
+    const bool here = ::fstat(fd_.fd, &held) == 0 && WritersHere::holds(held);
+    throw std::invalid_argument("results file '" + path + "' is being written by " +
+                                (here ? "another search in this process" : "another process (it holds the lock)"));
   }
+  fd_.file = WritersHere::add(fd_.fd);
   std::string header = kMagic + std::string("\n");
   for (const auto& f : stamp.fields) header += stamp_line(f) + "\n";
   header += std::string(kResultsColumns) + "\n";
@@ -166,6 +204,7 @@ std::vector<Row> ResultsWriter::rows() const {
 }
 
 ResultsWriter::Descriptor::~Descriptor() {
+  if (file.second != 0) WritersHere::remove(file);
   if (fd >= 0) ::close(fd);  // releases the lock
 }
 

@@ -48,6 +48,7 @@ class ResultsWriter {
   // Closes (and so unlocks) on every exit, including a constructor that throws.
   struct Descriptor {
     int fd = -1;
+    std::pair<dev_t, ino_t> file{0, 0};  // registered as written by this process once locked
     ~Descriptor();
   };
   std::string path_;

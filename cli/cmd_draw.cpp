@@ -54,8 +54,8 @@ void register_draw(CLI::App& app) {
   cmd->add_option("--cage-px", opt->draw.cage_px, "side of one cage in pixels")
       ->capture_default_str()
       ->check(CLI::Range(kMinCagePx, kMaxCagePx));
-  cmd->add_option("--out", opt->out, "write the SVG to this file instead of stdout");
-  cmd->add_flag("--overwrite", opt->overwrite, "let --out replace an existing file");
+  auto* out = cmd->add_option("--out", opt->out, "write the SVG to this file instead of stdout");
+  cmd->add_flag("--overwrite", opt->overwrite, "let --out replace an existing file")->needs(out);
   cmd->callback([opt, config]() {
     opt->has_config = config->count() > 0;
     run(*opt);

@@ -265,3 +265,28 @@ BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
   const auto done = json_of("simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.5 --json");
   BOOST_TEST(done["effort_n_s"].get<double>() == done["partial_effort_n_s"].get<double>());
 }
+
+// Numbers in messages are printed %g-like: 1e300 is "1e+300", not 301 digits.
+BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 ";
+  expect_usage_errors(sim, {
+      {"--rate 1e300", "control rate must be at most 1e5 Hz, got 1e+300"},
+      {"--rate -1", "control rate (Hz) must be a finite positive number (got -1)"},
+  });
+  expect_usage_errors("rank --form corner:3 --all ", {{"--rank-tol 1e300", "got 1e+300"}});
+}
+
+// A second search of this process on the same results file is told so; another process's lock
+// (flock(1) holds it while modopt runs) is named as another process's.
+BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
+  const std::string path = modopt::test::scratch_path("held.csv");
+  std::remove(path.c_str());
+  const auto r = run_shell("flock -n " + path + " \"$MODOPT\" search --form rect:2x3 --trajectory hover:0.1 --quiet --resume --out " + path);
+  BOOST_TEST(r.exit_code == 2, r.out);
+  BOOST_TEST(contains(r.out, "is being written by another process (it holds the lock)"), r.out);
+  std::remove(path.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(draw_overwrite_needs_out) {
+  expect_usage_errors("draw --form rect:2x5 ", {{"--overwrite", "--overwrite requires --out"}});
+}

@@ -290,3 +290,15 @@ BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
 BOOST_AUTO_TEST_CASE(draw_overwrite_needs_out) {
   expect_usage_errors("draw --form rect:2x5 ", {{"--overwrite", "--overwrite requires --out"}});
 }
+
+// On a terminal, the progress line ends when the search stops: guided stops below its upper
+// bound of rows, and its result used to land on the progress line (script(1) gives a terminal).
+BOOST_AUTO_TEST_CASE(the_result_starts_its_own_line_after_the_progress_meter) {
+  const auto r = run_shell("script -qec \"'$MODOPT' search --form " + data_path("forms/t-10.txt") +
+                           " --method guided --trajectory lissajous:0.5 --threads 1\" /dev/null");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  const std::size_t result = r.out.find("guided ");
+  BOOST_REQUIRE(result != std::string::npos);
+  BOOST_TEST((result == 0 || r.out[result - 1] == '\n'), r.out);  // the terminal turns \n into \r\n
+  BOOST_TEST(contains(r.out, "best"), r.out);  // the meter did draw
+}

@@ -183,6 +183,10 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MODOPT_CLI=$<TARGET_FILE:modopt>;MODOPT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  add_test(NAME python_readme_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/python_example.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/README.md
+            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-python)
+  set_tests_properties(python_readme_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   add_test(NAME python_quickstart
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
             --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)

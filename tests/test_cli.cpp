@@ -302,3 +302,22 @@ BOOST_AUTO_TEST_CASE(the_result_starts_its_own_line_after_the_progress_meter) {
   BOOST_TEST((result == 0 || r.out[result - 1] == '\n'), r.out);  // the terminal turns \n into \r\n
   BOOST_TEST(contains(r.out, "best"), r.out);  // the meter did draw
 }
+
+// Subgroup and guided keep every row they resume; a configuration written twice (an appended,
+// worse copy of the best row) is refused, naming the rows, instead of the last copy winning.
+BOOST_AUTO_TEST_CASE(resume_refuses_a_repeated_configuration) {
+  const std::string path = modopt::test::scratch_path("repeated.csv");
+  for (const char* method : {"subgroup", "guided"}) {
+    std::remove(path.c_str());
+    const std::string search = std::string("search --form rect:2x3 --trajectory hover:0.2 --quiet --method ") + method +
+                               " --out " + path;
+    BOOST_REQUIRE(run_cli(search).exit_code == 0);
+    // The first row again, completed with a larger effort.
+    run_shell("grep -v '^#' " + path + " | sed -n 2p | awk -F, -v OFS=, '{$5 = $5 * 2; print}' >> " + path);
+    const auto r = run_cli(search + " --resume");
+    BOOST_TEST(r.exit_code == 2, method << ": " << r.out);
+    BOOST_TEST(contains(r.out, "cannot resume: resumed row "), method << ": " << r.out);
+    BOOST_TEST(contains(r.out, "of resumed row 1 (a search writes each configuration once)"), method << ": " << r.out);
+  }
+  std::remove(path.c_str());
+}

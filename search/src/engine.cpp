@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 
 namespace modopt::search {
 namespace {
@@ -35,7 +36,18 @@ void Engine::for_each_resumed(const RowVisitor& visit) const {
 
 std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singular) {
   if (!known_loaded_) {
-    for_each_resumed([this](const Row& r) { known_[r.bits] = r; });
+    // A search writes each configuration once, so a repeated one means an edited file; keeping
+    // either copy could change the result, so it is refused.
+    std::unordered_map<std::string, long> row_of;
+    long number = 0;
+    for_each_resumed([&](const Row& r) {
+      ++number;
+      if (const auto [it, fresh] = row_of.emplace(r.bits, number); !fresh)
+        throw std::invalid_argument("cannot resume: resumed row " + std::to_string(number) + " repeats configuration " +
+                                    r.bits + " of resumed row " + std::to_string(it->second) +
+                                    " (a search writes each configuration once)");
+      known_.emplace(r.bits, r);
+    });
     known_loaded_ = true;
   }
   // Resolved before the batch starts: the emitter adds to known_ while the workers take items.

@@ -59,6 +59,10 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, SearchIn
   }
   std::string stamp;
   for (const auto& [key, value] : search::make_stamp(s, *in.evaluator, so).fields) stamp += key + ": " + value + "\n";
+  // Compared among the ranks too, though not in the file: an --out given only to a rank other
+  // than 0 would otherwise write nothing and say nothing.
+  stamp += "results file (--out, written by rank 0 alone): " + (o.out.empty() ? std::string("none") : o.out) +
+           (o.resume ? " --resume" : "") + (o.overwrite ? " --overwrite" : "") + "\n";
   return {&s, in.evaluator.get(), so.rank_tol, so.threads, stamp};
 }
 

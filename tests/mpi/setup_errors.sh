@@ -22,6 +22,10 @@ expect "a rank with a missing wrench file" 2 "rank 1 could not set up the search
   -n 1 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$work/missing.csv"
 expect "a rank with another rank tolerance" 2 "rank 2 set up a different search: its method differs" -- \
   -n 2 "$modopt" "${search[@]}" "$wrenches" : -n 1 "$modopt" "${search[@]}" "$wrenches" --rank-tol 1e-8
+expect "an --out given to rank 1 only" 2 \
+  "rank 1 set up a different search: its results file (--out, written by rank 0 alone) differs (rank 0: results file (--out, written by rank 0 alone): none; there: results file (--out, written by rank 0 alone): never.csv)" -- \
+  -n 1 "$modopt" search --form rect:2x3 --method exhaustive --threads 1 --quiet --wrenches "$wrenches" : \
+  -n 1 "$modopt" "${search[@]}" "$wrenches"
 expect "rank 0 with a bad form" 2 "sizes must be at least 1" -- \
   -n 1 "$modopt" search --form rect:0x3 --wrenches "$wrenches" --out never.csv : -n 1 "$modopt" "${search[@]}" "$wrenches"
 # A rank that never joins (it runs another command) ends the job after MODOPT_MPI_JOIN_SECONDS.

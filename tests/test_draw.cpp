@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(cli_refuses_an_existing_out_file_unless_overwrite) {
   };
   const auto refused = run_cli("draw --form rect:2x2 --out " + path.string());
   BOOST_TEST(refused.exit_code != 0);
-  BOOST_TEST(contains(refused.out, "exists; pass --overwrite to replace it"), refused.out);
+  BOOST_TEST(contains(refused.out, "exists: pass --overwrite to replace it"), refused.out);
   BOOST_TEST(read() == "keep");
   const auto replaced = run_cli("draw --form rect:2x2 --out " + path.string() + " --overwrite");
   BOOST_TEST(replaced.exit_code == 0, replaced.out);
@@ -252,7 +252,7 @@ BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
       {"draw --form rect:2x2 --config ''", "has 0 bits"},
       {"draw --form rect:2x2 --cage-px 4", "--cage-px"},
       {"draw --form rect:2x2 --out /nonexistent-dir/x.svg", "cannot write '/nonexistent-dir/x.svg'"},
-      {"draw --form rect:2x2 --out /dev/full --overwrite", "writing '/dev/full' failed"},
+      {"draw --form rect:2x2 --out /dev/full --overwrite", "output file '/dev/full' is a device, not a regular file"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_cli(args);
@@ -260,4 +260,11 @@ BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
     BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
   }
   BOOST_TEST(run_cli("draw --form rect:2x2 >/dev/full").exit_code != 0);  // stdout cannot take the picture
+  // A file size limit stands in for a full disk: exit 3, and no file is left behind.
+  const std::string out = modopt::test::scratch_path("cut.svg");
+  std::remove(out.c_str());
+  const auto cut = modopt::test::run_shell("ulimit -f 0; trap \"\" XFSZ; \"$MODOPT\" draw --form square:8 --out " + out);
+  BOOST_TEST(cut.exit_code == 3, cut.out);
+  BOOST_TEST(contains(cut.out, "failed (nothing was replaced)"), cut.out);
+  BOOST_TEST(!std::filesystem::exists(out));
 }

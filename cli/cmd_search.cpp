@@ -54,6 +54,10 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experime
   in = experiment::prepare_search(search_experiment(o, ranks_on_node));
   std::string stamp;
   for (const auto& [key, value] : in.stamp().fields) stamp += key + ": " + value + "\n";
+  // Compared among the ranks too, though not in the file: an --out given only to a rank other
+  // than 0 would otherwise write nothing and say nothing.
+  stamp += "results file (--out, written by rank 0 alone): " + (o.out.empty() ? std::string("none") : o.out) +
+           (o.resume ? " --resume" : "") + (o.overwrite ? " --overwrite" : "") + "\n";
   return {in.structure.get(), in.evaluator.get(), in.options.rank_tol, in.options.threads, stamp};
 }
 
@@ -86,6 +90,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
   ProgressMeter meter;
   if (!o.quiet && isatty(STDERR_FILENO)) run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
   const search::Result r = experiment::run_search(in, run);
+  meter.finish();
   if (o.form.json) {
     nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);

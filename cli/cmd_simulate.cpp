@@ -5,10 +5,9 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/errors.hpp"
+#include "modopt/output_file.hpp"
 
 #include <Eigen/Geometry>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -64,27 +63,23 @@ void run(const SimulateOptions& o) {
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
   simulation::Simulator sim(s, *trajectory, options);
-  std::ofstream csv;
+  std::unique_ptr<AtomicFile> csv;  // in place only once complete
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
-    if (std::filesystem::exists(o.out) && !o.overwrite)
-      throw std::invalid_argument("'" + o.out + "' exists: pass --overwrite to replace it");
-    csv.open(o.out, std::ios::trunc);
-    if (!csv) throw std::invalid_argument("cannot write '" + o.out + "'");
-    series = std::make_unique<CsvSeries>(csv, s.size());
+    csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
+    series = std::make_unique<CsvSeries>(csv->stream(), s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
-  if (series) {
-    csv.close();
-    if (csv.fail()) throw IoError("writing the time series to '" + o.out + "' failed");
-  }
+  if (csv) csv->commit();
   const nlohmann::json summary = experiment::to_json(r, s, k, *trajectory, options);
   if (o.form.json) {
     print_json(summary);
   } else {
     std::cout << "configuration " << e.config << " on " << s.form().name << " along " << trajectory->name() << ": "
               << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
-              << std::setprecision(6) << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n"
+              << std::setprecision(6) << "  effort            "
+              << (r.completed() ? "" : "none (the run did not complete; partial ") << r.partial_effort_n_s << " N s"
+              << (r.completed() ? "" : ")") << " over " << r.time_reached_s << " s\n"
               << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
               << r.max_position_error_m * 100 << " cm\n"
               << "  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg\n"

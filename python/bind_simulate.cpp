@@ -68,7 +68,7 @@ void bind_simulate(py::module_& m) {
       "Options (keywords; a dotted name is a dict, gains={\"kp\": 12}; a setting the integrator does\n"
       "not use is refused):\n" + field_help(field_docs(simulation::Options{})) + "\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
-      "completed], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
+      "completed], partial_effort_n_s [N s spent up to simulated_time_s, whatever the outcome], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
       "control_steps, ...) and the time series, one row per control update taken (steps rows):\n"
       "t (steps,) s; position, position_desired (steps, 3) m in the world frame; attitude (steps, 4)\n"
       "quaternion (w, x, y, z) of R: S -> world; attitude_error (steps,) rad, the angle of R^T R*;\n"

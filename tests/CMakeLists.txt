@@ -67,6 +67,18 @@ modopt_test(test_parsers)
 target_link_libraries(test_parsers PRIVATE modopt::search)
 add_dependencies(test_parsers modopt)
 
+# Under ulimit -v every command exits, and threads it cannot start are an error naming the limit
+# (not under the sanitizers, whose shadow memory does not fit in any such limit).
+if(NOT MODOPT_SANITIZE)
+  set(python_module_args)
+  if(MODOPT_BUILD_PYTHON)
+    set(python_module_args ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME memory_limit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits/memory_limit.sh $<TARGET_FILE:modopt>
+            ${CMAKE_CURRENT_BINARY_DIR}/limits ${python_module_args})
+endif()
+
 # Exhaustive search reproduces results files of data/ground_truth/, which the engine wrote before
 # it streamed (one process, 2 threads; the script lives with the MPI tests, which use it too).
 set(stored ${PROJECT_SOURCE_DIR}/data/ground_truth)
@@ -192,6 +204,10 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MODOPT_CLI=$<TARGET_FILE:modopt>;MODOPT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  add_test(NAME python_readme_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/python_example.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/README.md
+            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-python)
+  set_tests_properties(python_readme_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   add_test(NAME python_quickstart
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
             --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)

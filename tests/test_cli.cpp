@@ -159,11 +159,56 @@ BOOST_AUTO_TEST_CASE(simulate_out_refuses_an_existing_file_and_detects_write_err
   BOOST_TEST(again.exit_code == 2);
   BOOST_TEST(contains(again.out, "--overwrite"));
   BOOST_TEST(run_cli(sim + " --overwrite").exit_code == 0);
-  // A file size limit stands in for a full disk.
+  // A file size limit stands in for a full disk: the file that was there stays whole, and no
+  // temporary file is left beside it.
+  const auto before = run_shell("cksum < " + path).out;
   const auto full = run_shell("ulimit -f 4; trap \"\" XFSZ; \"$MODOPT\" " + sim + " --overwrite");
   BOOST_TEST(full.exit_code == 3, full.out);
-  BOOST_TEST(contains(full.out, "failed"));
+  BOOST_TEST(contains(full.out, "failed (nothing was replaced)"), full.out);
+  BOOST_TEST(run_shell("cksum < " + path).out == before);
+  BOOST_TEST(run_shell("ls -a " + modopt::test::scratch_path("") + " | grep -c '^.series.csv.'").out == "0\n");
   std::remove(path.c_str());
+}
+
+// What is at an --out path is checked before anything is written: a FIFO without a reader would
+// block forever, a dangling link is named as one, a missing directory gives the OS reason.
+BOOST_AUTO_TEST_CASE(out_paths_that_are_not_files_are_refused) {
+  const std::string fifo = modopt::test::scratch_path("out.fifo"), link = modopt::test::scratch_path("dangling.csv");
+  run_shell("rm -f " + fifo + " " + link + "; mkfifo " + fifo + "; ln -s nowhere/x.csv " + link);
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out ";
+  const std::string search = "search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out ";
+  const std::pair<std::string, std::string> cases[] = {
+      {sim + fifo + " --overwrite", "is a FIFO, not a regular file"},
+      {"draw --form rect:2x5 --overwrite --out " + fifo, "is a FIFO, not a regular file"},
+      {search + fifo + " --overwrite", "is a FIFO, not a regular file"},
+      {search + link, "is a dangling symbolic link (to 'nowhere/x.csv'), not a regular file"},
+      {sim + link, "is a dangling symbolic link (to 'nowhere/x.csv')"},
+      {sim + "/nonexistent-dir/run.csv", "cannot write '/nonexistent-dir/run.csv': No such file or directory"},
+      {"draw --form rect:2x5 --out /nonexistent-dir/d.svg", "No such file or directory"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_shell("timeout 20 \"$MODOPT\" " + args);
+    BOOST_TEST(r.exit_code == 2, args << " -> " << r.exit_code << ": " << r.out);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+  std::remove(fifo.c_str());
+  std::remove(link.c_str());
+}
+
+// A read-only file system is the storage failing (exit 3), not bad input; a private mount
+// namespace gives one (skipped where unshare is not allowed).
+BOOST_AUTO_TEST_CASE(read_only_file_system_is_an_io_failure) {
+  const std::string dir = modopt::test::scratch_path("read-only");
+  run_shell("mkdir -p " + dir);
+  if (run_shell("unshare -m true").exit_code != 0) return;
+  const std::string mount = "unshare -m bash -c '\''mount -t tmpfs -o ro none " + dir + " && exec \"$0\" \"$@\"'\'' \"$MODOPT\" ";
+  for (const std::string& args : {"search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out " + dir + "/r.csv",
+                                  "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out " + dir + "/s.csv",
+                                  "draw --form rect:2x5 --out " + dir + "/d.svg"}) {
+    const auto r = run_shell(mount + args);
+    BOOST_TEST(r.exit_code == 3, args << " -> " << r.exit_code << ": " << r.out);
+    BOOST_TEST(contains(r.out, "Read-only file system"), args << " -> " << r.out);
+  }
 }
 
 // A write error on --out ends the search with exit code 3; the rows written stay, and --resume
@@ -245,4 +290,77 @@ BOOST_AUTO_TEST_CASE(simulate_reads_an_experiment_file_too) {
   const auto direct = json_of("simulate " + flags + " --json"), file = json_of("simulate --experiment " + exp + " --json");
   BOOST_TEST(direct["effort_n_s"].get<double>() == file["effort_n_s"].get<double>());
   BOOST_TEST(direct["integrator"] == file["integrator"]);
+}
+
+// One rule everywhere: no effort unless the run completed; what a stopped run spent is its
+// partial effort. A script taking the least effort can then never pick a failure.
+BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
+  for (const std::string& run : {"simulate --form " + data_path("forms/l-10.txt") + " --config 0100000100",
+                                 std::string("simulate --form rect:2x5 --config 0000000000 --trajectory lissajous:1")}) {
+    const auto r = run_cli(run + " --json");
+    BOOST_TEST(r.exit_code == 1, run);
+    const auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+    BOOST_TEST(j["outcome"].get<std::string>() != "completed");
+    BOOST_TEST(j["effort_n_s"].is_null(), run << ": " << j["effort_n_s"]);
+    BOOST_TEST(j["partial_effort_n_s"].get<double>() >= 0.0);
+    BOOST_TEST(contains(run_cli(run).out, "effort            none (the run did not complete; partial "));
+  }
+  const auto done = json_of("simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.5 --json");
+  BOOST_TEST(done["effort_n_s"].get<double>() == done["partial_effort_n_s"].get<double>());
+}
+
+// Numbers in messages are printed %g-like: 1e300 is "1e+300", not 301 digits.
+BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
+  const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 ";
+  expect_usage_errors(sim, {
+      {"--rate 1e300", "simulation.control_rate_hz must lie in (0, 100000], got 1e+300"},
+      {"--rate -1", "simulation.control_rate_hz must lie in (0, 100000], got -1"},
+  });
+  expect_usage_errors("rank --form corner:3 --all ", {{"--rank-tol 1e300", "got 1e+300"}});
+}
+
+// A second search of this process on the same results file is told so; another process's lock
+// (flock(1) holds it while modopt runs) is named as another process's.
+BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
+  const std::string path = modopt::test::scratch_path("held.csv");
+  std::remove(path.c_str());
+  const auto r = run_shell("flock -n " + path + " \"$MODOPT\" search --form rect:2x3 --trajectory hover:0.1 --quiet --resume --out " + path);
+  BOOST_TEST(r.exit_code == 2, r.out);
+  BOOST_TEST(contains(r.out, "is being written by another process (it holds the lock)"), r.out);
+  std::remove(path.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(draw_overwrite_needs_out) {
+  expect_usage_errors("draw --form rect:2x5 ", {{"--overwrite", "--overwrite requires --out"}});
+}
+
+// On a terminal, the progress line ends when the search stops: guided stops below its upper
+// bound of rows, and its result used to land on the progress line (script(1) gives a terminal).
+BOOST_AUTO_TEST_CASE(the_result_starts_its_own_line_after_the_progress_meter) {
+  const auto r = run_shell("script -qec \"'$MODOPT' search --form " + data_path("forms/t-10.txt") +
+                           " --method guided --trajectory lissajous:0.5 --threads 1\" /dev/null");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  const std::size_t result = r.out.find("guided ");
+  BOOST_REQUIRE(result != std::string::npos);
+  BOOST_TEST((result == 0 || r.out[result - 1] == '\n'), r.out);  // the terminal turns \n into \r\n
+  BOOST_TEST(contains(r.out, "best"), r.out);  // the meter did draw
+}
+
+// Subgroup and guided keep every row they resume; a configuration written twice (an appended,
+// worse copy of the best row) is refused, naming the rows, instead of the last copy winning.
+BOOST_AUTO_TEST_CASE(resume_refuses_a_repeated_configuration) {
+  const std::string path = modopt::test::scratch_path("repeated.csv");
+  for (const char* method : {"subgroup", "guided"}) {
+    std::remove(path.c_str());
+    const std::string search = std::string("search --form rect:2x3 --trajectory hover:0.2 --quiet --method ") + method +
+                               " --out " + path;
+    BOOST_REQUIRE(run_cli(search).exit_code == 0);
+    // The first row again, completed with a larger effort.
+    run_shell("grep -v '^#' " + path + " | sed -n 2p | awk -F, -v OFS=, '{$5 = $5 * 2; print}' >> " + path);
+    const auto r = run_cli(search + " --resume");
+    BOOST_TEST(r.exit_code == 2, method << ": " << r.out);
+    BOOST_TEST(contains(r.out, "cannot resume: resumed row "), method << ": " << r.out);
+    BOOST_TEST(contains(r.out, "of resumed row 1 (a search writes each configuration once)"), method << ": " << r.out);
+  }
+  std::remove(path.c_str());
 }

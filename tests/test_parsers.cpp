@@ -224,8 +224,9 @@ BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
   BOOST_TEST(test::contains(error, "the limit is 10000 m"), error);
   BOOST_TEST(error_of([] { Structure(form_from_spec("line:3"), ModuleParams{}); }) == "(no error)");
   ModuleParams heavy;
-  heavy.inertia_kg_m2.setConstant(1e308);  // n I overflows
-  BOOST_TEST(test::contains(error_of([&] { Structure(form_from_spec("line:3"), heavy); }), "inertia overflows"));
+  heavy.inertia_kg_m2.setConstant(1e308);  // far outside the physical range
+  BOOST_TEST(test::contains(error_of([&] { Structure(form_from_spec("line:3"), heavy); }),
+                            "inertia_kg_m2 must lie in [1e-10, 1000], got 1e+308"));
 }
 
 BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
@@ -248,8 +249,11 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
        "p.json: \"controller\": unknown parameter \"kq\" (allowed: kp, kd, kr, komega)"},
       {R"({"roll": {"kp": -1}})", "p.json: roll.kp must lie in (0, inf), got -1"},
       {R"({"controller": {"kd": 0}})", "p.json: controller.kd must lie in (0, inf), got 0"},
-      {R"({"mass_kg": -1})", "p.json: mass_kg must lie in (0, inf), got -1"},
-      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must lie in (0, 1.5707963267948966), got 2"},
+      {R"({"mass_kg": -1})", "p.json: mass_kg must lie in [0.001, 1000], got -1"},
+      {R"({"roll_limit_rad": 2})", "p.json: roll_limit_rad must lie in [0.001, 1.5533430342749535], got 2"},
+      {R"({"rotor_force_max_n": 1e12})", "p.json: rotor_force_max_n must lie in [0.001, 100000], got 1000000000000"},
+      {R"({"gravity_m_s2": 0})", "p.json: gravity_m_s2 must lie in [0.1, 100], got 0"},
+      {R"({"inertia_kg_m2": [1e-5, 1e9, 1e-5]})", "p.json: inertia_kg_m2 must lie in [1e-10, 1000], got 1000000000"},
       {R"({"mass_kg": true})", "p.json: \"mass_kg\" must be a number, got 'true'"},
       {R"({"inertia_kg_m2": {"a": 1, "b": 2, "c": 3}})", "\"inertia_kg_m2\" must be a list of 3 numbers"},
       {R"({"mass_kg": "1"})", "p.json: \"mass_kg\" must be a number"},

@@ -2,6 +2,8 @@
 #include "box_qp3.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 
 namespace modopt::allocation {
 
@@ -14,10 +16,10 @@ void BoxQp3::set_interior() {
   if (has_interior_) gram_inverse_ = llt.solve(Eigen::Matrix3d::Identity());
 }
 
-bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double tol) {
+bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol) {
   if (!has_interior_) return false;
   const Eigen::Vector3d lambda = gram_inverse_ * w;
-  Eigen::Vector3d r = w;
+  Eigen::Vector3d r = w, terms = Eigen::Vector3d::Zero();
   bool inside = true;
   for (Eigen::Index i = 0; i < b_.cols(); ++i) {
     const auto bi = b_.col(i);
@@ -25,8 +27,10 @@ bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double tol) {
     x_[i] = x;
     inside &= x >= lo_ && x <= hi_;
     r.noalias() -= x * bi;
+    terms.noalias() += std::abs(x) * bi.cwiseAbs();
   }
-  if (!inside || !(r.cwiseAbs().maxCoeff() <= tol)) return false;
+  // The exact solver's acceptance test (box_qp3.hpp), so both paths accept the same residuals.
+  if (!inside || !(r.cwiseAbs().maxCoeff() <= residual_tol * std::max(wrench_scale, terms.maxCoeff()))) return false;
   lambda_ = lambda;
   return true;
 }

@@ -38,7 +38,8 @@ nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Co
                        const simulation::Options& options) {
   return {{"outcome", to_string(r.outcome)},
           {"reason", r.reason},
-          {"effort_n_s", number_or_null(r.effort_n_s)},
+          {"effort_n_s", number_or_null(r.effort_n_s)},  // NaN unless completed (RunSummary::finish)
+          {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
           {"rms_position_error_m", r.rms_position_error_m},
           {"max_position_error_m", r.max_position_error_m},
           {"max_attitude_error_rad", r.max_attitude_error_rad},

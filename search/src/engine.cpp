@@ -1,6 +1,7 @@
 #include "engine.hpp"
 
 #include "pipeline.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 
 namespace modopt::search {
 namespace {
@@ -35,7 +37,18 @@ void Engine::for_each_resumed(const RowVisitor& visit) const {
 
 std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singular) {
   if (!known_loaded_) {
-    for_each_resumed([this](const Row& r) { known_[r.bits] = r; });
+    // A search writes each configuration once, so a repeated one means an edited file; keeping
+    // either copy could change the result, so it is refused.
+    std::unordered_map<std::string, long> row_of;
+    long number = 0;
+    for_each_resumed([&](const Row& r) {
+      ++number;
+      if (const auto [it, fresh] = row_of.emplace(r.bits, number); !fresh)
+        throw std::invalid_argument("cannot resume: resumed row " + std::to_string(number) + " repeats configuration " +
+                                    r.bits + " of resumed row " + std::to_string(it->second) +
+                                    " (a search writes each configuration once)");
+      known_.emplace(r.bits, r);
+    });
     known_loaded_ = true;
   }
   // Resolved before the batch starts: the emitter adds to known_ while the workers take items.
@@ -110,7 +123,13 @@ void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluato
     finished_cv.notify_all();
   };
   std::vector<std::thread> pool;
-  for (auto& ev : evaluators_) pool.emplace_back(work, std::ref(*ev));
+  try {
+    for (auto& ev : evaluators_) pool.push_back(start_thread([&work, e = ev.get()] { work(*e); }));
+  } catch (...) {  // the threads already started stop at their next block
+    next = count;
+    for (auto& t : pool) t.join();
+    throw;
+  }
   // The first poll comes at once, so even a short loop sees a pending request.
   for (std::unique_lock<std::mutex> lock(mu); running > 0;) {
     if (!failure) {

@@ -123,27 +123,27 @@ class WrenchSetEvaluator final : public Evaluator {
   Evaluation evaluate(const Config& k, double bound) override {
     Evaluation e;
     e.step = 1.0;
-    e.effort_n_s = 0;
+    double effort = 0;
     fill_allocation_matrix(s_, k, a_);
     alloc_->set_matrix(a_);
     for (std::size_t j = 0; j < canonical_.size(); ++j) {
       alloc_->solve(canonical_[j], r_);
       if (r_.status != Outcome::completed) {
-        e.outcome = r_.status;
+        e.finish(r_.status, effort);
         e.reason = "wrench " + std::to_string(order_[j] + 1) + " " + to_string(r_.status) + ": " + r_.message;
         return e;
       }
-      e.effort_n_s += static_rotor_norm(r_.forces);
-      e.curve.push_back(e.effort_n_s);
+      effort += static_rotor_norm(r_.forces);
+      e.curve.push_back(effort);
       ++e.steps;
       e.time_reached_s = static_cast<double>(e.steps);
-      if (e.effort_n_s > bound) {
-        e.outcome = Outcome::stopped_at_bound;
+      if (effort > bound) {
+        e.finish(Outcome::stopped_at_bound, effort);
         e.reason = "effort exceeded the bound";
         return e;
       }
     }
-    e.outcome = Outcome::completed;
+    e.finish(Outcome::completed, effort);
     return e;
   }
   // Every wrench: +inf unless all can be allocated (the conjunction), else the sum of their

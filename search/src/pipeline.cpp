@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include "modopt/rank.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -22,9 +23,8 @@ void canonicalise(Row& row, const Evaluation& e, double bj) {
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
   if (it == e.curve.end()) return;  // never exceeded B_j: the run's own outcome stands
   const long steps = static_cast<long>(it - e.curve.begin()) + 1;
-  row.outcome = Outcome::stopped_at_bound;
+  row.finish(Outcome::stopped_at_bound, *it);
   row.reason = "effort exceeded the bound";
-  row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
   row.steps = steps;
   row.time_reached_s = steps * e.step;
 }
@@ -241,8 +241,8 @@ void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<
   Pipeline pipeline(spec, local, window);
   std::vector<std::thread> threads;
   JoinGuard guard{pipeline, threads};
-  for (auto& ev : evaluators) threads.emplace_back([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); });
-  if (remote) threads.emplace_back([&] { pipeline.serve(*remote); });
+  for (auto& ev : evaluators) threads.push_back(start_thread([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); }));
+  if (remote) threads.push_back(start_thread([&] { pipeline.serve(*remote); }));
   pipeline.emit_all(emit);
 }
 

@@ -29,8 +29,8 @@ std::string Options::describe() const {
 long control_steps_for(double duration_s, double rate_hz) {
   const double steps = std::ceil(duration_s * rate_hz - 1e-9);
   if (!(steps <= static_cast<double>(kMaxControlSteps)))
-    throw std::invalid_argument("a " + std::to_string(duration_s) + " s trajectory at " + std::to_string(rate_hz) +
-                                " Hz needs " + std::to_string(steps) + " control steps (limit " +
+    throw std::invalid_argument("a " + format_number(duration_s) + " s trajectory at " + format_number(rate_hz) +
+                                " Hz needs " + format_number(steps) + " control steps (limit " +
                                 std::to_string(kMaxControlSteps) + ")");
   return std::max(1L, static_cast<long>(steps));
 }
@@ -100,10 +100,9 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   Sample sample;
   double t = 0;
   auto finish = [&](Outcome o, std::string reason) {
-    r.outcome = o;
+    r.finish(o, w.q[0]);
     r.reason = std::move(reason);
     r.time_reached_s = t;
-    r.effort_n_s = w.q[0];
     r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
     r.integrator_stats = w.integrator->stats().since(stats_before);
     r.wall_time_s = seconds_since(start);

@@ -23,17 +23,22 @@ struct ModuleParams {
 
   template <class V>
   void visit(V& v) {
-    v(field(mass_kg, "mass_kg", "kg", "mass of one module with its cage", Range::positive()));
+    // Physical ranges, inclusive: wide enough for any flying module from a 1 g micro-robot to a
+    // 1 t drone (the defaults are a 40 g module). Outside them the numbers stop describing a
+    // structure that flies (a rotor limit of 1e12 N, zero gravity, a roll limit where the thrust
+    // no longer points up).
+    v(field(mass_kg, "mass_kg", "kg", "mass of one module with its cage", Range::closed(1e-3, 1e3)));
     v(field(inertia_kg_m2, "inertia_kg_m2", "kg m^2", "diagonal inertia (Ixx, Iyy, Izz) of one module in its frame",
-            Range::positive()));
+            Range::closed(1e-10, 1e3)));
     v(field(roll_inertia_kg_m2, "roll_inertia_kg_m2", "kg m^2", "inertia of a quadrotor about its roll axis",
-            Range::positive()));
-    v(field(spacing_m, "spacing_m", "m", "grid pitch, the side of a cage", Range::positive()));
-    v(field(rotor_offset_m, "rotor_offset_m", "m", "lateral offset d of a rotor from the roll axis", Range::positive()));
-    v(field(rotor_force_max_n, "rotor_force_max_n", "N", "largest force of one rotor", Range::positive()));
+            Range::closed(1e-10, 1e2)));
+    v(field(spacing_m, "spacing_m", "m", "grid pitch, the side of a cage", Range::closed(1e-2, 10)));
+    v(field(rotor_offset_m, "rotor_offset_m", "m", "lateral offset d of a rotor from the roll axis",
+            Range::closed(1e-3, 5)));
+    v(field(rotor_force_max_n, "rotor_force_max_n", "N", "largest force of one rotor", Range::closed(1e-3, 1e5)));
     v(field(roll_limit_rad, "roll_limit_rad", "rad", "largest roll of a module (the thrust must keep pointing up)",
-            Range::open(0.0, M_PI / 2)));
-    v(field(gravity_m_s2, "gravity_m_s2", "m/s^2", "gravitational acceleration", Range::positive()));
+            Range::closed(1e-3, 89 * M_PI / 180)));
+    v(field(gravity_m_s2, "gravity_m_s2", "m/s^2", "gravitational acceleration", Range::closed(0.1, 100)));
   }
 
   // Box bounds of eq. (6) derived from the rotor limit (docs/conventions.md).
@@ -64,6 +69,8 @@ struct ControllerGains {
 
 // Throws std::invalid_argument("<name> must be ...") unless value is finite and > 0.
 void require_positive(double value, const std::string& name);
+// A number as messages print it: %g, six significant digits ("1e+300", "0.149", "inf").
+std::string format_number(double x);
 // "a, b, c": the known names that an "unknown ..." error lists.
 std::string join_names(const std::vector<std::string>& names);
 

@@ -4,6 +4,7 @@
 #include "test_support.hpp"
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -363,4 +364,31 @@ BOOST_AUTO_TEST_CASE(resume_refuses_a_repeated_configuration) {
     BOOST_TEST(contains(r.out, "of resumed row 1 (a search writes each configuration once)"), method << ": " << r.out);
   }
   std::remove(path.c_str());
+}
+
+// A wrench-set task's results hold other quantities under the flight's column names; its stamp
+// says which, and a failing row names the wrench by its data row in the file: with the rows
+// reversed, the same configuration fails on the same wrench, numbered from the other end.
+BOOST_AUTO_TEST_CASE(wrench_set_stamp_names_what_its_columns_hold) {
+  std::map<std::string, std::string> reasons[2];
+  const char* files[2] = {"wrenches/lateral-and-yaw.csv", "wrenches/lateral-and-yaw-reversed.csv"};
+  for (int f = 0; f < 2; ++f) {
+    const std::string path = scratch_path("wrench-columns.csv");
+    std::remove(path.c_str());
+    const auto r = run_cli("search --form rect:2x3 --method exhaustive --quiet --wrenches " + data_path(files[f]) +
+                           " --out " + path);
+    BOOST_TEST(r.exit_code == 0, r.out);
+    const std::string file = run_shell("cat " + path).out;
+    BOOST_TEST(contains(file, " columns=effort_n_s:sum_of_static_u_n,time_reached_s:wrenches_allocated "));
+    for (const std::string& row : {run_shell("grep -o '^[01]*,[0-9]*,infeasible,\"wrench [0-9]' " + path).out})
+      for (std::size_t at = 0, end; (end = row.find('\n', at)) != std::string::npos; at = end + 1) {
+        const std::string line = row.substr(at, end - at);
+        reasons[f][line.substr(0, line.find(','))] = line.substr(line.size() - 1);
+      }
+    std::remove(path.c_str());
+  }
+  BOOST_TEST(reasons[0].size() >= 2u);
+  BOOST_TEST(reasons[0].size() == reasons[1].size());
+  for (const auto& [bits, wrench] : reasons[0])
+    BOOST_TEST(std::stoi(reasons[1][bits]) == 6 - std::stoi(wrench), bits);  // 5 rows
 }

@@ -106,7 +106,8 @@ class WrenchSetEvaluator final : public Evaluator {
     return std::make_unique<WrenchSetEvaluator>(s_, ws_, allocator_, name_, options_);
   }
   // The wrenches by content (a hash of their exact binary values in file order), not by name;
-  // order=sorted: results come from the canonical order (files written before it differ).
+  // order=sorted: results come from the canonical order (files written before it differ);
+  // columns: what the flight's column names hold for this task.
   std::string signature() const override {
     std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a
     for (const auto& w : ws_)
@@ -118,6 +119,7 @@ class WrenchSetEvaluator final : public Evaluator {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
     return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + buf + " order=sorted" +
+           " columns=effort_n_s:sum_of_static_u_n,time_reached_s:wrenches_allocated" +
            " allocator=" + allocation::to_string(allocator_) + " [" + options_.describe() + "]";
   }
   Evaluation evaluate(const Config& k, double bound) override {

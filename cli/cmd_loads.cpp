@@ -3,11 +3,10 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/output_file.hpp"
 #include "modopt/simulation/dock_load_recorder.hpp"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -68,28 +67,22 @@ void run(const LoadsOptions& o) {
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
   o.dock.validate();
-  std::ofstream csv;
+  std::unique_ptr<AtomicFile> csv;  // in place only once complete (output_file.hpp)
   if (!o.out.empty()) {
-    if (std::filesystem::exists(o.out) && !o.overwrite)
-      throw std::invalid_argument("'" + o.out + "' exists: pass --overwrite to replace it");
-    csv.open(o.out, std::ios::trunc);
-    if (!csv) throw IoError("cannot write '" + o.out + "'");
-    csv << std::setprecision(10) << "t_s";
-    for (const Dock& d : docks_of(s)) csv << ",dock_" << d.first << "_" << d.second;
-    csv << '\n';
+    csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
+    csv->stream() << std::setprecision(10) << "t_s";
+    for (const Dock& d : docks_of(s)) csv->stream() << ",dock_" << d.first << "_" << d.second;
+    csv->stream() << '\n';
   }
   simulation::DockLoadRecorder rec(s, k, o.dock, [&](double t, const std::vector<double>& u) {
-    if (!csv.is_open()) return;
-    csv << t;
-    for (const double v : u) csv << ',' << v;
-    csv << '\n';
+    if (!csv) return;
+    csv->stream() << t;
+    for (const double v : u) csv->stream() << ',' << v;
+    csv->stream() << '\n';
   });
   simulation::Simulator sim(s, *trajectory, options);
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), &rec);
-  if (csv.is_open()) {
-    csv.close();
-    if (csv.fail()) throw IoError("writing the dock loads to '" + o.out + "' failed");
-  }
+  if (csv) csv->commit();
   nlohmann::json j = to_json(s, rec);
   j["outcome"] = to_string(r.outcome);
   j["reason"] = r.reason;

@@ -228,4 +228,12 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   BOOST_TEST(rows == 20);  // 0.1 s at 200 Hz
   BOOST_TEST(test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --out " + csv).exit_code == 2);
   BOOST_TEST(test::run_cli("loads --form line:3 --config 000 --magnet-pull-n -1").exit_code == 2);
+  // --out as simulate's: a FIFO is refused rather than blocking on it.
+  const std::string fifo = test::scratch_path("loads-fifo");
+  std::filesystem::remove(fifo);
+  test::run_shell("mkfifo " + fifo);
+  const auto refused = test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --overwrite --out " + fifo);
+  BOOST_TEST(refused.exit_code == 2, refused.out);
+  BOOST_TEST(test::contains(refused.out, "is a FIFO"), refused.out);
+  std::filesystem::remove(fifo);
 }

@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+jobs=$(nproc)  # before OMP_NUM_THREADS=1 below, which GNU nproc obeys
 
 build_dir=build
 flags=(-DCMAKE_BUILD_TYPE=Release)
@@ -16,5 +17,5 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 cmake -S . -B "$build_dir" "${flags[@]}"
-cmake --build "$build_dir" -j "$(nproc)"
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+cmake --build "$build_dir" -j "$jobs"
+ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"

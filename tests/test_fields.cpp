@@ -3,7 +3,7 @@
 // message, and documented. A field missing from any one of them fails here; the command line's
 // help and Python's keywords are checked against the same lists in test_cli and python/tests.
 #define BOOST_TEST_MODULE fields
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include "modopt/experiment/experiment.hpp"
 #include "modopt/form.hpp"

@@ -1,5 +1,6 @@
 #include "modopt/sampled_trajectory.hpp"
 
+#include "modopt/fnv1a.hpp"
 #include "modopt/params.hpp"
 #include "modopt/piecewise_polynomial.hpp"
 #include "modopt/text_input.hpp"
@@ -7,9 +8,6 @@
 #include "polynomial_trajectory.hpp"
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -45,17 +43,13 @@ std::map<std::string, std::size_t> read_header(const std::string& line, const st
   return at;
 }
 
-std::uint64_t fnv1a(const std::map<std::string, std::vector<double>>& columns) {
-  std::uint64_t hash = 14695981039346656037ULL;
+std::string content_hash(const std::map<std::string, std::vector<double>>& columns) {
+  Fnv1a hash;
   for (const auto& [name, values] : columns) {
-    for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-    for (const double v : values) {
-      unsigned char bytes[sizeof(double)];
-      std::memcpy(bytes, &v, sizeof bytes);
-      for (const unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-    }
+    hash.add(name);
+    for (const double v : values) hash.add(v);
   }
-  return hash;
+  return hash.hex();
 }
 
 }  // namespace
@@ -82,11 +76,9 @@ std::unique_ptr<Trajectory> sampled_trajectory_from_csv(const std::string& text,
       columns[name].push_back(parse_number(field, where + ": " + name));
     }
     const auto& t = columns["t"];
-    if (t.size() > 1 && !(t.back() > t[t.size() - 2])) {
-      std::ostringstream msg;
-      msg << where << ": t = " << t.back() << " is not after t = " << t[t.size() - 2] << " on line " << previous_line;
-      fail(msg.str());
-    }
+    if (t.size() > 1 && !(t.back() > t[t.size() - 2]))
+      fail(where + ": t = " + format_number(t.back()) + " is not after t = " + format_number(t[t.size() - 2]) +
+           " on line " + std::to_string(previous_line));
     if (t.size() > static_cast<std::size_t>(kMaxTrajectorySamples))
       fail(origin + ": more than " + std::to_string(kMaxTrajectorySamples) + " samples");
     previous_line = i + 1;
@@ -99,11 +91,9 @@ std::unique_ptr<Trajectory> sampled_trajectory_from_csv(const std::string& text,
   const double t0 = t.front();
   for (double& v : t) v -= t0;
   const double tf = t.back();
-  if (tf > kMaxTrajectoryDurationS) {
-    std::ostringstream msg;
-    msg << origin << ": the samples span " << tf << " s, beyond the limit of " << kMaxTrajectoryDurationS << " s";
-    fail(msg.str());
-  }
+  if (tf > kMaxTrajectoryDurationS)
+    fail(origin + ": the samples span " + format_number(tf) + " s, beyond the limit of " +
+         format_number(kMaxTrajectoryDurationS) + " s");
   const char* interpolation = has(at, "ax") ? "hermite5" : has(at, "vx") ? "hermite3" : "cubic-spline";
   std::vector<PiecewisePolynomial> axes;
   for (const char* axis : {"x", "y", "z"}) {
@@ -118,11 +108,9 @@ std::unique_ptr<Trajectory> sampled_trajectory_from_csv(const std::string& text,
     yaw = cubic_spline(t, columns["yaw"]);
     require_finite_motion(*yaw, origin);
   }
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(columns)));
   std::ostringstream signature;
   signature.precision(17);
-  signature << "sampled samples=" << n << " fnv1a64=" << hash << " interpolation=" << interpolation << " tf=" << tf;
+  signature << "sampled samples=" << n << " fnv1a64=" << content_hash(columns) << " interpolation=" << interpolation << " tf=" << tf;
   return std::make_unique<PolynomialTrajectory>(std::move(axes), std::move(yaw), tf, origin, signature.str());
 }
 

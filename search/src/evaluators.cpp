@@ -2,6 +2,7 @@
 
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
+#include "modopt/fnv1a.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
 
 #include <algorithm>
@@ -109,16 +110,10 @@ class WrenchSetEvaluator final : public Evaluator {
   // order=sorted: results come from the canonical order (files written before it differ);
   // columns: what the flight's column names hold for this task.
   std::string signature() const override {
-    std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a
+    Fnv1a hash;
     for (const auto& w : ws_)
-      for (int i = 0; i < 6; ++i) {
-        unsigned char bytes[sizeof(double)];
-        std::memcpy(bytes, &w[i], sizeof bytes);
-        for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-      }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-    return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + buf + " order=sorted" +
+      for (int i = 0; i < 6; ++i) hash.add(w[i]);
+    return "wrench-set wrenches=" + std::to_string(ws_.size()) + " fnv1a64=" + hash.hex() + " order=sorted" +
            " columns=effort_n_s:sum_of_static_u_n,time_reached_s:wrenches_allocated" +
            " allocator=" + allocation::to_string(allocator_) + " [" + options_.describe() + "]";
   }

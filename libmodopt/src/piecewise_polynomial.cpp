@@ -108,6 +108,12 @@ double PiecewisePolynomial::eval(double t, int order) const {
   return value / std::pow(h, order);
 }
 
+double PiecewisePolynomial::derivative_bound(std::size_t s, int order) const {
+  double bound = 0;
+  for (int j = order; j < kCoefficients; ++j) bound += std::abs(pieces_[s][j]) * falling_factorial(j, order);
+  return bound / std::pow(knots_[s + 1] - knots_[s], order);
+}
+
 double PiecewisePolynomial::snap_cost() const {
   double cost = 0;
   for (std::size_t s = 0; s < pieces_.size(); ++s) {

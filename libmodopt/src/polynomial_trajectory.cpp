@@ -33,21 +33,11 @@ TrajectoryPoint PolynomialTrajectory::sample(double t) const {
   return p;
 }
 
-// Each derivative is bounded on a piece by Σ_j |c_j| j!/(j−k)! / h^k.
 void require_finite_motion(const PiecewisePolynomial& p, const std::string& origin) {
-  for (std::size_t s = 0; s < p.pieces().size(); ++s) {
-    const double h = p.knots()[s + 1] - p.knots()[s];
-    for (int k = 0; k <= 2; ++k) {
-      double bound = 0;
-      for (int j = k; j < 8; ++j) {
-        double falling = 1;
-        for (int i = 0; i < k; ++i) falling *= j - i;
-        bound += std::abs(p.pieces()[s][j]) * falling;
-      }
-      if (!std::isfinite(bound / std::pow(h, k)))
+  for (std::size_t s = 0; s < p.pieces().size(); ++s)
+    for (int k = 0; k <= 2; ++k)
+      if (!std::isfinite(p.derivative_bound(s, k)))
         throw std::invalid_argument(origin + ": the times are too close for the distances (the motion overflows)");
-    }
-  }
 }
 
 }  // namespace modopt

@@ -17,13 +17,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument(msg); }
 
-// A number for a message: %g-like, never hundreds of digits.
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
 std::string list_text(const std::vector<double>& v) {
   std::ostringstream out;
   out.precision(17);
@@ -43,7 +36,7 @@ std::vector<double> point_times(const WaypointSpec& w, const std::string& origin
     for (std::size_t i = 1; i < w.times_s.size(); ++i)
       if (!(w.times_s[i] > w.times_s[i - 1]))
         fail(origin + ": times_s must increase (point " + std::to_string(i + 1) + " at " +
-             number_text(w.times_s[i]) + " s is not after point " + std::to_string(i) + ")");
+             format_number(w.times_s[i]) + " s is not after point " + std::to_string(i) + ")");
     return w.times_s;
   }
   if (!w.speed_m_s) fail(origin + ": give times_s (one per point) or speed_m_s");
@@ -79,14 +72,14 @@ std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
   double tf = t.back();
   if (w.duration_s) {
     if (!(*w.duration_s >= t.back()))
-      fail(origin + ": duration_s " + number_text(*w.duration_s) + " ends before the last point at " +
-           number_text(t.back()) + " s");
+      fail(origin + ": duration_s " + format_number(*w.duration_s) + " ends before the last point at " +
+           format_number(t.back()) + " s");
     if (*w.duration_s > t.back() && !w.end_velocity_m_s.isZero())
       fail(origin + ": duration_s beyond the last point needs the task to end at rest (end_velocity_m_s is not zero)");
     tf = *w.duration_s;
   }
   if (tf > kMaxTrajectoryDurationS)
-    fail(origin + ": lasts " + number_text(tf) + " s, beyond the limit of " + number_text(kMaxTrajectoryDurationS) + " s");
+    fail(origin + ": lasts " + format_number(tf) + " s, beyond the limit of " + format_number(kMaxTrajectoryDurationS) + " s");
 
   std::vector<PiecewisePolynomial> axes;
   std::vector<double> flat;

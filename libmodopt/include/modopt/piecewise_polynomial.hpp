@@ -22,6 +22,8 @@ class PiecewisePolynomial {
   // d^order x / dt^order at t (order 0..7); t is clamped to [t_0, t_m], so the curve holds its end
   // value and its end derivatives beyond the knots.
   double eval(double t, int order = 0) const;
+  // A bound on |d^order x / dt^order| over piece s: Σ_j |c_j| j!/(j−order)! / h^order.
+  double derivative_bound(std::size_t s, int order) const;
   // ∫ (d⁴x/dt⁴)² dt over [t_0, t_m], exact.
   double snap_cost() const;
   const std::vector<double>& knots() const { return knots_; }

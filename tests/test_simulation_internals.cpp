@@ -173,7 +173,12 @@ BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {
   for (SimdLevel l : {SimdLevel::scalar, SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512})
     BOOST_TEST((parse_simd_level(to_string(l)) == l));
   BOOST_CHECK_THROW(parse_simd_level("sse9"), std::invalid_argument);
-  BOOST_TEST(supported(best_simd_level()));
+  // The best level is the widest wide level this CPU runs; without AVX2 the scalar sweeps
+  // (the portable kernel measured slower).
+  SimdLevel widest = SimdLevel::scalar;
+  for (SimdLevel l : {SimdLevel::avx2, SimdLevel::avx512})
+    if (supported(l)) widest = l;
+  BOOST_TEST((best_simd_level() == widest));
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const Plant plant(s, Config(6, 0), RollGains{});
   for (SimdLevel l : {SimdLevel::avx2, SimdLevel::avx512})

@@ -33,8 +33,9 @@ void DockLoadRecorder::on_sample(const Sample& sample) {
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
     const Vector6 w = cut_wrench(s_, loads, cuts_[c].side, cut_points_[c]);
     CutPeak& peak = cut_peaks_[c];
-    if (w.head<3>().norm() > peak.force_n) peak.force_n = w.head<3>().norm(), peak.force_time_s = sample.t;
-    if (w.tail<3>().norm() > peak.moment_n_m) peak.moment_n_m = w.tail<3>().norm(), peak.moment_time_s = sample.t;
+    const double force = w.head<3>().norm(), moment = w.tail<3>().norm();
+    if (force > peak.force_n) peak.force_n = force, peak.force_time_s = sample.t;
+    if (moment > peak.moment_n_m) peak.moment_n_m = moment, peak.moment_time_s = sample.t;
   }
   if (per_sample_) per_sample_(sample.t, utilisation_);
 }

@@ -59,9 +59,7 @@ SimdLevel default_simd_level() {
 }
 
 void node_sweep(SimdLevel level, const NodeSweepInput& in, NodeSweepOutput& out) {
-  if (!supported(level))
-    throw std::invalid_argument(std::string("node sweep: this CPU does not run the ") + to_string(level) + " level");
-  switch (level) {
+  switch (level) {  // supported(level) was checked once, where the level was chosen (SplitStepper)
     case SimdLevel::scalar: throw std::logic_error("node sweep: the scalar level has no kernel");
     case SimdLevel::portable: return node_sweep_portable(in, out);
     case SimdLevel::avx2: return node_sweep_avx2(in, out);

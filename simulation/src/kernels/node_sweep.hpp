@@ -53,6 +53,7 @@ struct NodeSweepOutput {
   int saturated[kLanes];                       // rotors commanded outside [0, f_max]
 };
 
+// level must be supported(): SplitStepper checks it once, so the sweeps of every period do not.
 void node_sweep(SimdLevel level, const NodeSweepInput& in, NodeSweepOutput& out);
 
 }  // namespace modopt::simulation::kernels

@@ -263,25 +263,4 @@ std::string field_help(const std::vector<FieldDoc>& docs, const std::string& ind
 // The same as a Markdown table (docs/parameters.md).
 std::string field_table(const std::vector<FieldDoc>& docs);
 
-// The names at the top level of s (fields, choices and groups), in visit() order.
-template <class S>
-std::vector<std::string> field_names(const S& s);
-
-namespace fields_detail {
-struct Names {
-  template <class F>
-  void operator()(const F& f) {
-    names.push_back(f.name);
-  }
-  std::vector<std::string> names;
-};
-}  // namespace fields_detail
-
-template <class S>
-std::vector<std::string> field_names(const S& s) {
-  fields_detail::Names n;
-  visit_copy(s, n);
-  return n.names;
-}
-
 }  // namespace modopt

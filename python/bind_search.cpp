@@ -33,18 +33,26 @@ py::dict progress_dict(const search::Progress& p) {
 
 // Runs the prepared search with the results file `out` (None: none): the summary of
 // `modopt search --json` and, if keep_rows, every row (resumed and new) in the file's order.
+// on_row (None or a callable) gets each of those rows as a dict once it is written, under the GIL.
 py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool resume, bool overwrite,
-                      py::object progress, bool keep_rows) {
+                      py::object progress, bool keep_rows, py::object on_row) {
   experiment::SearchRun run;
   if (!out.is_none()) run.out = to_path(out, "out");
   run.resume = resume, run.overwrite = overwrite;
   if (resume && out.is_none()) throw std::invalid_argument("resume needs out=FILE");
   std::vector<search::Row> rows;  // only when asked for: without them memory does not grow with 2^n
-  if (keep_rows) run.on_resumed_row = [&](const search::Row& r) { rows.push_back(r); };
-  // A signal or an exception of `progress` is raised once the row it came with is written.
+  // Both run while the search holds no GIL.
+  const auto hand_over = [&](const search::Row& r) {
+    if (keep_rows) rows.push_back(r);
+    if (on_row.is_none()) return;
+    py::gil_scoped_acquire gil;
+    on_row(to_python(experiment::to_json(r)));
+  };
+  run.on_resumed_row = hand_over;
+  // A signal or an exception of `progress` or on_row is raised once the row it came with is written.
   std::optional<py::error_already_set> pending;
   run.on_row = [&](const search::Row& r) {
-    if (keep_rows) rows.push_back(r);
+    hand_over(r);
     py::gil_scoped_acquire gil;
     if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -84,7 +92,7 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
 
 py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads, py::object out,
              bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object budget,
-             py::object wrenches, bool keep_rows, const py::kwargs& kwargs) {
+             py::object wrenches, bool keep_rows, py::object on_row, const py::kwargs& kwargs) {
   // Everything is validated before the results file is touched, as on the command line.
   experiment::Experiment e;
   e.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -101,7 +109,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
   } else {
     e.trajectory = to_trajectory(trajectory);
   }
-  return run_prepared(experiment::prepare_search(e, s), out, resume, overwrite, progress, keep_rows);
+  return run_prepared(experiment::prepare_search(e, s), out, resume, overwrite, progress, keep_rows, on_row);
 }
 
 experiment::Experiment experiment_from_dict(py::handle d) {
@@ -125,7 +133,8 @@ void bind_search(py::module_& m) {
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
       "instead of the trajectory (then only allocator and allocation apply).\n"
       "rows: True to return every row; False keeps none, so that memory does not grow with 2^n\n"
-      "(the rows are in out=).\n"
+      "(the rows are in out=); \"iterator\" gives a generator of the rows as they are written, whose\n"
+      "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) as it is written.\n"
       "Other keywords are simulation options as in simulate():\n" + field_help(field_docs(simulation::Options{})) +
       "\nReturns the summary of `modopt search --json` (best_config [None if none completed],\n"
       "best_effort [N s], method, configurations_total, ..., task) and, with rows=True, rows: a list of\n"
@@ -136,7 +145,7 @@ void bind_search(py::module_& m) {
         py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("budget") = 0,
-        py::arg("wrenches") = py::none(), py::arg("rows") = true, doc.c_str());
+        py::arg("wrenches") = py::none(), py::arg("rows") = true, py::arg("on_row") = py::none(), doc.c_str());
 
   py::class_<experiment::Experiment>(m, "Experiment",
                                      "A whole experiment (form, module parameters, task, simulation and search\n"
@@ -151,11 +160,11 @@ void bind_search(py::module_& m) {
       .def(
           "search",
           [](const experiment::Experiment& e, py::object out, bool resume, bool overwrite, py::object progress,
-             bool keep_rows) {
-            return run_prepared(experiment::prepare_search(e), out, resume, overwrite, progress, keep_rows);
+             bool keep_rows, py::object on_row) {
+            return run_prepared(experiment::prepare_search(e), out, resume, overwrite, progress, keep_rows, on_row);
           },
           py::kw_only(), py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
-          py::arg("progress") = py::none(), py::arg("rows") = true,
+          py::arg("progress") = py::none(), py::arg("rows") = true, py::arg("on_row") = py::none(),
           "Runs the experiment's search as modopt.search() does, with the same results file and stamp\n"
           "as `modopt search --experiment FILE --out OUT`.");
 }

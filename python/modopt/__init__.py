@@ -10,6 +10,7 @@ the structure frame S (N, N m).
     modopt.rank(s, "0101010101")["rank"]
     run = modopt.simulate(s, "1111100000", trajectory="lissajous")
     best = modopt.search(s, method="subgroup")["best_config"]
+    for row in modopt.search(s, method="exhaustive", rows="iterator", out="rows.csv"): ...
 
 Bad input raises ValueError with the command line's message; other failures RuntimeError.
 Outcomes (an infeasible wrench, a diverged flight) are statuses in the returned dicts.
@@ -24,9 +25,32 @@ _blas_threads_unset = "OPENBLAS_NUM_THREADS" not in _os.environ
 if _blas_threads_unset:
     _os.environ["OPENBLAS_NUM_THREADS"] = "1"
 try:
-    from ._modopt import Experiment, Form, Structure, allocate, load_form, rank, search, simulate, subgroups
+    from ._modopt import Experiment, Form, Structure, allocate, load_form, rank, simulate, subgroups
+    from ._modopt import search as _search
 finally:
     if _blas_threads_unset:
         del _os.environ["OPENBLAS_NUM_THREADS"]
+from ._rows import iterate_rows as _iterate_rows
+
+
+def search(structure, *, rows=True, **kwargs):
+    if rows == "iterator":
+        return _iterate_rows(_search, structure, **kwargs)
+    return _search(structure, rows=rows, **kwargs)
+
+
+search.__doc__ = _search.__doc__
+
+_experiment_search = Experiment.search
+
+
+def _search_experiment(self, *, rows=True, **kwargs):
+    if rows == "iterator":
+        return _iterate_rows(_experiment_search, self, **kwargs)
+    return _experiment_search(self, rows=rows, **kwargs)
+
+
+_search_experiment.__doc__ = _experiment_search.__doc__
+Experiment.search = _search_experiment
 
 __all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]

@@ -2,7 +2,8 @@
 // The processes of one `modopt search`: this one alone, or the ranks of an MPI job (mpiexec,
 // srun). Rank 0 leads: it runs the search, writes the results file and prints, with the other
 // ranks' threads as its search::RemoteWorkers; the other ranks evaluate what it hands out and
-// print nothing. search_world_mpi.cpp or search_world_local.cpp is built, as MODOPT_MPI says.
+// print nothing. search_world_mpi.cpp (modopt::distributed's life cycle) or search_world_local.cpp
+// is built, as MODOPT_MPI says.
 #include "modopt/search/remote.hpp"
 
 #include <functional>

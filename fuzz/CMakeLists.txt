@@ -19,27 +19,22 @@ add_link_options(-fsanitize=address,undefined)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 
-# The parsers and what they build on, not all of modopt::core: less to build, and only the code
-# the targets reach is instrumented.
+# libmodopt's own target (modopt::core), so that a source added there is built here too.
+include(GNUInstallDirs)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/ModoptLayer.cmake)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../libmodopt libmodopt)
 set(core ${CMAKE_CURRENT_SOURCE_DIR}/../libmodopt)
-add_library(modopt_parsers STATIC
-  ${core}/src/text_input.cpp ${core}/src/json_input.cpp ${core}/src/form.cpp ${core}/src/config.cpp
-  ${core}/src/params.cpp ${core}/src/structure.cpp ${core}/src/trajectory.cpp ${core}/src/module_control.cpp
-  ${core}/src/parameter_file.cpp ${core}/src/wrench_text.cpp ${core}/src/piecewise_polynomial.cpp ${core}/src/polynomial_trajectory.cpp
-  ${core}/src/waypoint_trajectory.cpp ${core}/src/sampled_trajectory.cpp ${core}/src/fields.cpp ${core}/src/json_fields.cpp)
-target_include_directories(modopt_parsers PUBLIC ${core}/include)
-target_link_libraries(modopt_parsers PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
-# The results rows (search/src/results_row.cpp) need only the outcome names and the search headers.
-add_library(modopt_results_row STATIC ${core}/src/outcome.cpp ${core}/../search/src/results_row.cpp)
+# The results rows (search/src/results_row.cpp) need only the core and the search headers.
+add_library(modopt_results_row STATIC ${core}/../search/src/results_row.cpp)
 target_include_directories(modopt_results_row PUBLIC ${core}/../search/include ${core}/../simulation/include
                            ${core}/../allocation/include ${core}/../integrators/include)
-target_link_libraries(modopt_results_row PUBLIC modopt_parsers)
+target_link_libraries(modopt_results_row PUBLIC modopt::core)
 
 set(MODOPT_FUZZ_TARGETS form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string
     wrench_string results_row)
 foreach(target ${MODOPT_FUZZ_TARGETS})
   add_executable(fuzz_${target} ${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE modopt_parsers modopt_results_row)
+  target_link_libraries(fuzz_${target} PRIVATE modopt::core modopt_results_row)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -158,8 +158,9 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
 
   // Layout: heading on top, the structure below it with a margin for the axes, the legend to its right.
   const double margin = std::max(c, 3 * kTextPx), left = margin, top = heading_height + margin;
-  const auto px = [&](double uu) { return left + (uu - *umin + 0.5) * c; };
-  const auto py = [&](double vv) { return top + (*vmax - vv + 0.5) * c; };
+  const double u_first = *umin, v_last = *vmax;  // (clang 14 cannot capture structured bindings)
+  const auto px = [&](double uu) { return left + (uu - u_first + 0.5) * c; };
+  const auto py = [&](double vv) { return top + (v_last - vv + 0.5) * c; };
   // The legend fills columns about as tall as the structure, so that a large form's many
   // subgroups do not make the picture a tall strip.
   const std::string legend_title = "subgroups of Alg. 2, in search order";

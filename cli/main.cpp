@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
     code = fail(json, kBadInput, "usage", std::string(e.what()) + " (see --help)");
   } catch (const modopt::cli::NegativeOutcome& e) {
     code = fail(json, kNegativeOutcome, "outcome", e.what());
+  } catch (const modopt::FileExistsError& e) {
+    code = fail(json, kBadInput, "bad-input",
+                std::string(e.what()) + ": pass --overwrite to replace it" + (e.resumable ? " or --resume to continue it" : ""));
   } catch (const std::invalid_argument& e) {
     code = fail(json, kBadInput, "bad-input", e.what());
   } catch (const modopt::IoError& e) {

@@ -327,7 +327,7 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   search::Options o;
   o.method = search::Method::subgroup;
   o.budget = 10;
-  BOOST_TEST(test::contains(test::error_of([&] { o.validate(); }), "--budget applies to guided"));
+  BOOST_TEST(test::contains(test::error_of([&] { o.validate(); }), "budget applies to guided"));
   o.method = search::Method::guided;
   BOOST_TEST(test::error_of([&] { o.validate(); }) == "(no error)");
   BOOST_TEST(test::contains(o.describe(), "budget=10"));

@@ -55,7 +55,7 @@ void throw_open_error(const std::string& what, const std::string& path, int erro
 AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), replace_(replace) {
   require_regular_or_absent(path, "output file");
   if (!replace && !describe_path(path).empty())
-    throw std::invalid_argument("'" + path + "' exists: pass --overwrite to replace it");
+    throw FileExistsError("'" + path + "' exists", false);
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -82,7 +82,7 @@ void AtomicFile::commit() {
   out_.close();
   if (out_.fail()) throw IoError("writing '" + path_ + "' failed (nothing was replaced)");
   if (!replace_ && ::link(temp_.c_str(), path_.c_str()) != 0) {  // link refuses an existing path
-    if (errno == EEXIST) throw std::invalid_argument("'" + path_ + "' exists: pass --overwrite to replace it");
+    if (errno == EEXIST) throw FileExistsError("'" + path_ + "' exists", false);
     throw_open_error("cannot write", path_, errno);
   }
   if (!replace_) {

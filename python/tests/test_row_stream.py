@@ -51,3 +51,14 @@ def test_closing_the_iterator_early_keeps_the_file_resumable(rect, tmp_path):
 def test_an_experiment_streams_its_rows_too():
     e = modopt.Experiment({"form": "rect:2x3", "trajectory": "hover:0.1", "search": {"method": "exhaustive"}})
     assert len(list(e.search(rows="iterator"))) == 2 ** 6
+
+
+def test_an_existing_results_file_names_the_keywords_that_replace_or_continue_it(rect, tmp_path):
+    out = tmp_path / "r.csv"
+    modopt.search(rect, out=out, rows=False, **TASK)
+    try:
+        modopt.search(rect, out=out, rows=False, **TASK)
+    except ValueError as e:
+        assert str(e) == f"results file '{out}' exists: pass overwrite=True to replace it or resume=True to continue it"
+    else:
+        raise AssertionError("an existing results file was not refused")

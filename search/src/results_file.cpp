@@ -134,7 +134,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
   if (fd_.fd < 0 && errno == EEXIST)
-    throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
+    throw FileExistsError("results file '" + path + "' exists", true);
   if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
     struct stat held {};

@@ -54,7 +54,7 @@ bool prunes_singular(Method m) {
 void Options::validate() const {
   check_ranges(*this);
   if (budget != 0 && method != Method::guided && method != Method::guided_rank)
-    throw std::invalid_argument(std::string("--budget applies to guided and guided-rank, not ") + to_string(method));
+    throw std::invalid_argument(std::string("budget applies to guided and guided-rank, not ") + to_string(method));
 }
 
 long guided_budget(const Options& o, int n) { return o.budget != 0 ? o.budget : kBudgetPerModule * n; }

@@ -1,6 +1,6 @@
 """Markdown summary of bench_guided: per task and method, forms found against forms exhaustive
 finds, median and worst gap (and the form of the worst), simulations within guided's budget of
-6n, wall time; then one line per form and task.
+6n, wall time; guided's worst case per task; then one line per form and task.
     guided_table.py GUIDED_CSV"""
 import statistics
 import sys
@@ -30,6 +30,8 @@ def main():
             print(f"| {task} | {method} | {len(gaps)} / {len(feasible)} | {med} | {worst} | {worst_form} | "
                   f"{within} / {len(rows)} | {wall:.2f} |")
     print()
+    worst_cases(table)
+    print()
     print("| task | form | n | optimum | SubGroup gap | SubGroup sims | SubGroup wall [s] | guided gap | guided sims | guided wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in table.where(method="exhaustive"):
@@ -39,6 +41,21 @@ def main():
         print(f"| {r['run']} | {plotting.short(r['instance'])} | {r['n']} | {opt} | {gap(sg)} | "
               f"{sg['configurations_simulated']} | {plotting.number(sg['wall_s']):.3f} | {gap(gd)} | "
               f"{gd['configurations_simulated']} | {plotting.number(gd['wall_s']):.3f} |")
+
+
+def worst_cases(table):
+    """Per task, guided's worst case: what it returned against the optimum, and how many module
+    flips apart they are."""
+    print("| task | worst form | n | guided | optimum | flips apart | gap | sims / budget |")
+    print("|---|---|---|---|---|---|---|---|")
+    for task in table.distinct("run"):
+        found = [r for r in table.where(run=task, method="guided") if r["found"] == "found" and r["gap_percent"]]
+        if not found:
+            continue
+        w = max(found, key=lambda r: plotting.number(r["gap_percent"]))
+        flips = sum(a != b for a, b in zip(w["best_config"], w["optimum_config"]))
+        print(f"| {task} | {plotting.short(w['instance'])} | {w['n']} | {w['best_config']} | {w['optimum_config']} | "
+              f"{flips} | {plotting.number(w['gap_percent']):.4f} % | {w['configurations_simulated']} / {6 * int(w['n'])} |")
 
 
 if __name__ == "__main__":

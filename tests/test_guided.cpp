@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 using namespace modopt;
 
@@ -215,14 +216,21 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
     std::string form;
     std::unique_ptr<Trajectory> traj;
     std::vector<Vector6> ws;
+    bool nothing_completes = false;
   };
   std::vector<Task> tasks;
   tasks.push_back({"forms/l-10.txt", load_trajectory("lissajous:1"), {}});
   tasks.push_back({"forms/random/poly-9-s6.txt", load_trajectory("lissajous:1"), {}});
   tasks.push_back({"forms/t-10.txt", nullptr, search::load_wrench_set(test::data_path("wrenches/climb-and-turn.csv"))});
-  // Nothing completes: a lift of 100 N is beyond every configuration.
-  tasks.push_back({"forms/random/poly-8-s2.txt", nullptr, {Vector6(0, 0, 100, 0, 0, 0)}});
+  // Nothing completes: a lift of 100 N is beyond every configuration; alone, and after a hover
+  // that every configuration allocates (its surrogate must not stop at the first wrench).
+  tasks.push_back({"forms/random/poly-8-s2.txt", nullptr, {Vector6(0, 0, 100, 0, 0, 0)}, true});
+  tasks.push_back({"forms/random/poly-10-s28.txt", nullptr, {Vector6(0, 0, 3.924, 0, 0, 0), Vector6(0, 0, 100, 0, 0, 0)},
+                   true});
   tasks.push_back({"forms/fig9-3.json", load_trajectory("lissajous:0.5"), {}});
+  // Tasks and forms guided was not designed on.
+  tasks.push_back({"forms/random/poly-11-s29.txt", load_trajectory(test::data_path("trajectories/waypoints-box-fast.json")), {}});
+  tasks.push_back({"forms/random/poly-12-s31.txt", load_trajectory(test::data_path("trajectories/helix-fast.json")), {}});
   for (const auto& t : tasks) {
     const Structure s(load_form(test::data_path(t.form)), kParams);
     const auto ev = t.traj ? search::make_simulate_evaluator(s, *t.traj, simulation::Options{})
@@ -238,7 +246,7 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
         BOOST_TEST(r.configurations_considered == static_cast<long>(rows.size()));
         BOOST_TEST(most_done <= total);
         BOOST_TEST(total == cap);
-        if (t.ws.size() == 1) {
+        if (t.nothing_completes) {
           BOOST_TEST(r.best_config.empty());
           BOOST_TEST(static_cast<long>(rows.size()) == cap);  // the fallback spends it all
           BOOST_TEST(test::contains(r.message, "budget of " + std::to_string(cap)), r.message);
@@ -273,6 +281,40 @@ BOOST_AUTO_TEST_CASE(guided_never_beats_exhaustive_on_small_forms) {
       const auto g = run(c.s, *c.ev, m, 2);
       BOOST_TEST(g.best_config.empty() == ex.best_config.empty(), form);
       if (!g.best_config.empty()) BOOST_TEST(g.best_effort >= ex.best_effort, form);
+    }
+  }
+}
+
+// Along the validation tasks (data/ground_truth/, checked against its stamp): guided finds a
+// completing configuration, never one better than the exhaustive optimum, within 6n, and every
+// configuration it flies has the outcome, steps and effort of its stored exhaustive row.
+BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks) {
+  for (const char* task : {"helix-fast", "waypoints-box-fast"}) {
+    Case c(test::data_path("forms/random/poly-10-s28.txt"), test::data_path(std::string("trajectories/") + task + ".json"));
+    search::Options o;
+    o.method = search::Method::exhaustive;
+    const auto truth = study::read_ground_truth(test::data_path(std::string("ground_truth/") + task + "/poly-10-s28.csv.gz"),
+                                                search::make_stamp(c.s, *c.ev, o));
+    BOOST_REQUIRE(truth.size() == 1024u);
+    std::map<std::string, search::Row> stored;
+    double best = INFINITY;
+    for (const auto& r : truth) {
+      stored.emplace(r.bits, r);
+      if (r.completed()) best = std::min(best, r.effort_n_s);
+    }
+    BOOST_REQUIRE(best < INFINITY);
+    for (search::Method m : kGuided) {
+      std::vector<search::Row> rows;
+      const auto g = run(c.s, *c.ev, m, 2, &rows);
+      BOOST_TEST(!g.best_config.empty(), task);
+      BOOST_TEST(g.best_effort >= best * (1 - 1e-12), task);
+      BOOST_TEST(rows.size() <= 60u);
+      for (const auto& r : rows) {  // to rounding: the allocator's warm start depends on what ran before
+        const search::Row& s = stored.at(r.bits);
+        BOOST_TEST((r.outcome == s.outcome), task << " " << r.bits);
+        BOOST_TEST(r.steps == s.steps, task << " " << r.bits);
+        if (r.completed()) BOOST_TEST(std::abs(r.effort_n_s - s.effort_n_s) <= 1e-9 * s.effort_n_s, task << " " << r.bits);
+      }
     }
   }
 }

@@ -319,6 +319,23 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
   }
 }
 
+// Along waypoints-box-fast the optimum of poly-11-s30 leans into the acceleration (0.38 rad of
+// attitude error), so its effort is 0.3 % below what the static surrogate says and it ranks low.
+// Expanding only the best configurations stopped 0.61 % above it; every second expansion on the
+// configuration the surrogate underrates most comes within 0.15 % (docs/guided.md).
+BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
+  Case c(test::data_path("forms/random/poly-11-s30.txt"), test::data_path("trajectories/waypoints-box-fast.json"));
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  double best = INFINITY;
+  for (const auto& r : study::read_ground_truth(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
+                                                search::make_stamp(c.s, *c.ev, o)))
+    if (r.completed()) best = std::min(best, r.effort_n_s);
+  const auto g = run(c.s, *c.ev, search::Method::guided, 2);
+  BOOST_TEST(g.best_effort >= best * (1 - 1e-12));
+  BOOST_TEST(g.best_effort <= best * 1.002, g.best_config << " " << g.best_effort << " against " << best);
+}
+
 // A resume cut inside the escape phase, with a budget given, replays exactly.
 BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
   Case c(test::data_path("forms/random/poly-9-s5.txt"), "lissajous:1");

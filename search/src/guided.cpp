@@ -1,8 +1,9 @@
 // Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
 // local search: the best completing configuration not yet expanded has its single and
 // mirror-pair flips simulated, so the search descends while it can and then goes on from the
-// next best configuration it knows instead of stopping at the first local minimum; all within
-// a hard budget of configurations.
+// next best configuration it knows instead of stopping at the first local minimum; every second
+// expansion is of the configuration the surrogate underrates most; all within a hard budget of
+// configurations.
 // Every batch is a function of the rows before it and of the surrogate (deterministic), so the
 // rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
@@ -80,10 +81,11 @@ class Guided {
       if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
     climb();
-    // Expand the best configuration not yet expanded; when there is none (nothing completed, or
-    // every completing one is expanded), simulate the next n of the surrogate ranking.
-    for (std::size_t next = 0; simulated_ < budget_;) {
-      if (const auto centre = best_unexpanded()) {
+    // Expand a completing configuration not yet expanded, in turn the best one and the one the
+    // surrogate underrates most; when there is none (nothing completed, or every completing one
+    // is expanded), simulate the next n of the surrogate ranking.
+    for (std::size_t next = 0, expansions = 0; simulated_ < budget_;) {
+      if (const auto centre = unexpanded(++expansions % 2 == 0)) {
         expand(*centre, true);
         continue;
       }
@@ -225,11 +227,21 @@ class Guided {
     simulate(moves);
   }
 
-  // The completing configuration of least effort (ties: bits) not yet expanded.
-  std::optional<Config> best_unexpanded() const {
-    for (const auto& [effort, bits] : completed_)
-      if (!expanded_.count(bits)) return parse_config(bits, n_);
-    return std::nullopt;
+  // A completing configuration not yet expanded: the one of least effort (ties: bits), or with
+  // underrated, the one whose effort is the smallest fraction of its surrogate (ties: effort,
+  // bits). Where the closed loop beats the static surrogate most, the surrogate's ranking is
+  // least to be trusted (on demanding tasks the optimum often leans into the acceleration, which
+  // the surrogate, at zero attitude error, cannot see), so half the expansions look there.
+  std::optional<Config> unexpanded(bool underrated) {
+    std::optional<std::pair<double, std::string>> pick;
+    for (const auto& [effort, bits] : completed_) {
+      if (expanded_.count(bits)) continue;
+      if (!underrated) return parse_config(bits, n_);
+      const double ratio = effort / surrogate(parse_config(bits, n_));
+      if (!pick || ratio < pick->first) pick.emplace(ratio, bits);
+    }
+    if (!pick) return std::nullopt;
+    return parse_config(pick->second, n_);
   }
 
   // While nothing completes: expand the run that flew longest while that changes it, so the

@@ -10,8 +10,8 @@
 // of the suite's "scatter_forms".
 // A third CSV (OUT with "_cost") holds guided's cost against exhaustive-bound's surrogate order of
 // all 2^n configurations, both on one thread in CPU seconds, along every trajectory of the suite
-// for each form of "cost_forms", and the part of guided's that is not its flights (the surrogate
-// screening and the search itself) against the same order.
+// for each form of "cost_forms", and guided's screening (guided with a budget of one flight)
+// against the same order.
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/ground_truth.hpp"
@@ -116,14 +116,18 @@ void cost_rows(const study::Suite& suite, const std::string& run, const Task& ta
     search::Options o;
     o.method = search::Method::guided;
     o.threads = 1;
-    double flights_s = 0;  // the flights' own time (one thread), so the rest is screening and search
-    o.on_row = [&](const search::Row& row) { flights_s += row.wall_time_s; };
     start = cpu_seconds();
     const search::Result r = search::run_search(s, *ev, o);
     const double guided_s = cpu_seconds() - start;
+    // With a budget of 1, guided does its whole screening and a single flight: the screening's cost
+    // (CPU time; a flight's wall time would count the other jobs on the machine).
+    o.budget = 1;
+    start = cpu_seconds();
+    search::run_search(s, *ev, o);
+    const double screening_s = cpu_seconds() - start;
     out.row({run, form, study::cell(n), task.name, study::cell(order_s), study::cell(guided_s),
-             study::cell(guided_s / order_s), study::cell(r.configurations_simulated), study::cell(flights_s),
-             study::cell((guided_s - flights_s) / order_s)});
+             study::cell(guided_s / order_s), study::cell(r.configurations_simulated), study::cell(screening_s),
+             study::cell(screening_s / order_s)});
   }
 }
 
@@ -152,7 +156,7 @@ void run(const study::StudyContext& ctx) {
                         "completing", "spearman", "feasibility_agreement"});
   study::CsvWriter cost(study::companion_csv(ctx.out, "_cost"), suite,
                         {"run", "instance", "n", "task", "surrogate_order_cpu_s", "guided_cpu_s", "ratio",
-                         "configurations_simulated", "flights_s", "screening_ratio"});
+                         "configurations_simulated", "screening_cpu_s", "screening_ratio"});
   for (const auto& r : runs) {
     Task task;
     task.options = study::simulation_options_of(suite);

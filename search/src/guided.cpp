@@ -1,9 +1,9 @@
 // Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
 // local search: the best completing configuration not yet expanded has its single and
 // mirror-pair flips simulated, so the search descends while it can and then goes on from the
-// next best configuration it knows instead of stopping at the first local minimum; every second
-// expansion is of the configuration the surrogate underrates most; all within a hard budget of
-// configurations.
+// next best configuration it knows instead of stopping at the first local minimum, and from
+// then on every second expansion is of the configuration the surrogate underrates most; all
+// within a hard budget of configurations.
 // Every batch is a function of the rows before it and of the surrogate (deterministic), so the
 // rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
@@ -81,12 +81,17 @@ class Guided {
       if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
     climb();
-    // Expand a completing configuration not yet expanded, in turn the best one and the one the
-    // surrogate underrates most; when there is none (nothing completed, or every completing one
-    // is expanded), simulate the next n of the surrogate ranking.
-    for (std::size_t next = 0, expansions = 0; simulated_ < budget_;) {
-      if (const auto centre = unexpanded(++expansions % 2 == 0)) {
+    // Expand the best completing configuration not yet expanded; once that has failed to improve
+    // on the best (a local minimum), every second expansion is of the one the surrogate
+    // underrates most instead. When there is none (nothing completed, or every completing one is
+    // expanded), simulate the next n of the surrogate ranking.
+    bool stuck = false;
+    for (std::size_t next = 0, escapes = 0; simulated_ < budget_;) {
+      const bool underrated = stuck && escapes++ % 2 == 1;
+      if (const auto centre = unexpanded(underrated)) {
+        const std::string before = best_;
         expand(*centre, true);
+        stuck = stuck || (!underrated && best_ == before);
         continue;
       }
       std::vector<Config> batch;
@@ -231,7 +236,7 @@ class Guided {
   // underrated, the one whose effort is the smallest fraction of its surrogate (ties: effort,
   // bits). Where the closed loop beats the static surrogate most, the surrogate's ranking is
   // least to be trusted (on demanding tasks the optimum often leans into the acceleration, which
-  // the surrogate, at zero attitude error, cannot see), so half the expansions look there.
+  // the surrogate, at zero attitude error, cannot see), so half the escapes look there.
   std::optional<Config> unexpanded(bool underrated) {
     std::optional<std::pair<double, std::string>> pick;
     for (const auto& [effort, bits] : completed_) {

@@ -320,9 +320,9 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
 }
 
 // Along waypoints-box-fast the optimum of poly-11-s30 leans into the acceleration (0.38 rad of
-// attitude error), so its effort is 0.3 % below what the static surrogate says and it ranks low.
+// attitude error), so its effort is 0.55 % below what the static surrogate says and it ranks low.
 // Expanding only the best configurations stopped 0.61 % above it; once the descent is stuck,
-// every second expansion on the configuration the surrogate underrates most comes within 0.15 %
+// every second expansion of the configuration the surrogate underrates most comes within 0.15 %
 // (docs/guided.md).
 BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
   Case c(test::data_path("forms/random/poly-11-s30.txt"), test::data_path("trajectories/waypoints-box-fast.json"));

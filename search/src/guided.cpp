@@ -102,7 +102,7 @@ class Guided {
     }
     if (best_.empty() && simulated_ >= budget_)
       result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
-                       " configurations; guided is not exhaustive: raise --budget or use exhaustive";
+                       " configurations; guided is not exhaustive: raise its budget or use exhaustive";
     else if (best_.empty())
       result.message = "no configuration completed: guided considered all " + std::to_string(simulated_) +
                        " configurations it ranks, within its budget of " + std::to_string(budget_);

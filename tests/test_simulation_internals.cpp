@@ -3,9 +3,10 @@
 
 // The simulation layer's private pieces against the public models they stand in for: the
 // reference table against the trajectory, the split scheme's saturated-rotor count against the
-// plant's.
+// plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator.
 #include "control_grid.hpp"
 #include "modopt/roll_trig.hpp"
+#include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
 #include "split_stepper.hpp"
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <memory>
 #include <random>
 
 using namespace modopt;
@@ -166,6 +169,114 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
   }
   BOOST_TEST(taken > 50);
   BOOST_TEST(declined > 50);
+}
+
+// Steppers of different configurations swept together (one lane each, 1 to 8 of them) take
+// each one's period bit for bit as the scalar stepper alone: state, quadratures, whether it was
+// taken and the saturated rotors, on random commands and roll states, on every level here.
+BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
+  using simulation::kernels::SimdLevel;
+  using simulation::kernels::kLanes;
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.12;
+  std::mt19937 rng(2526);
+  std::uniform_real_distribution<double> force(-0.1, 0.6), light(0.2, 0.3), roll(-0.3, 0.3), rate(-10, 10), unit(-1, 1);
+  const Structure s(load_form("rect:2x5"), weak);
+  const auto traj = load_trajectory("lissajous:1");
+  int taken = 0, declined = 0, compared = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!simulation::kernels::supported(level)) continue;
+    for (int substeps = 1; substeps <= 3; ++substeps) {
+      for (int count = 1; count <= kLanes; ++count) {
+        std::vector<std::unique_ptr<Plant>> plants;
+        std::vector<std::unique_ptr<simulation::SplitStepper>> alone, together;
+        std::vector<std::vector<double>> y0(count), q0(count), y(count), q(count);
+        for (int l = 0; l < count; ++l) {
+          Config k(s.size());
+          for (auto& b : k) b = rng() & 1U;
+          plants.push_back(std::make_unique<Plant>(s, k, RollGains{}, *traj));
+          Plant& plant = *plants.back();
+          const bool mild = (l + count) % 2;  // within the rotors' range: most of these periods are taken
+          y0[l].resize(plant.state_size());
+          for (double& v : y0[l]) v = unit(rng);
+          for (int i = 0; i < plant.modules(); ++i) {
+            const double fy = (mild ? 0.05 : 0.3) * force(rng), fz = mild ? light(rng) : force(rng);
+            plant.commands()[i] = ModuleCommand::for_force(fy, fz, weak.roll_limit_rad);
+            y0[l][state::roll(i)] = plant.commands()[i].roll() + (mild ? 0.01 : 1.0) * roll(rng);
+            y0[l][state::roll_rate(i)] = (mild ? 0.01 : 1.0) * rate(rng);
+          }
+          q0[l] = {unit(rng), unit(rng)};
+          alone.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, SimdLevel::scalar));
+          together.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, level));
+          together.back()->begin(0.01, 0.005, y0[l].data());
+        }
+        std::vector<simulation::SplitStepper*> lanes;
+        for (auto& t : together) lanes.push_back(t.get());
+        simulation::SplitStepper::sweep_together(lanes.data(), count);
+        for (int l = 0; l < count; ++l) {
+          std::vector<double> ya = y0[l], qa = q0[l], yt = y0[l], qt = q0[l];
+          const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
+          (ok ? taken : declined)++;
+          BOOST_TEST(together[l]->end(yt.data(), qt.data()) == ok);
+          BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
+                     to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
+          BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
+          BOOST_TEST(together[l]->saturated_at_start() == alone[l]->saturated_at_start());
+          ++compared;
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("periods compared: " << compared);
+  if (compared > 0) {
+    BOOST_TEST(taken > 20);
+    BOOST_TEST(declined > 20);
+  }
+}
+
+// The batch simulator's results are the Simulator's for every configuration of rect:2x3 (more
+// than the lanes, so lanes are refilled; some runs fail, some stop at the bound), bit for bit:
+// outcome, reason, steps, effort, errors, saturated rotors and the effort curve.
+BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.16;
+  const Structure s(load_form("rect:2x3"), weak);
+  const auto traj = load_trajectory("lissajous:1");
+  const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
+  simulation::Options o;
+  o.time_phases = false;
+  simulation::Simulator scalar(s, reference, o);
+  simulation::BatchSimulator batch(s, reference, o);
+  std::vector<Config> ks;
+  for (int index = 0; index < 64; ++index) {
+    Config k(6);
+    for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
+    ks.push_back(k);
+  }
+  for (const double bound : {std::numeric_limits<double>::infinity(), 2.0}) {
+    std::vector<std::vector<double>> curves;
+    const std::vector<simulation::Result> got = batch.run(ks, bound, &curves);
+    BOOST_TEST(got.size() == ks.size());
+    std::map<Outcome, int> outcomes;
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      std::vector<double> curve;
+      const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
+      ++outcomes[want.outcome];
+      BOOST_TEST((got[i].outcome == want.outcome), "configuration " << i);
+      BOOST_TEST(got[i].reason == want.reason);
+      BOOST_TEST(got[i].steps == want.steps);
+      BOOST_TEST(std::memcmp(&got[i].effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
+      BOOST_TEST(std::memcmp(&got[i].partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
+      BOOST_TEST(got[i].time_reached_s == want.time_reached_s);
+      BOOST_TEST(got[i].rms_position_error_m == want.rms_position_error_m);
+      BOOST_TEST(got[i].max_attitude_error_rad == want.max_attitude_error_rad);
+      BOOST_TEST(got[i].saturated_rotor_updates == want.saturated_rotor_updates);
+      BOOST_TEST(got[i].integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
+      BOOST_TEST((curves[i] == curve));
+    }
+    BOOST_TEST_MESSAGE("bound " << bound << ": " << outcomes.size() << " distinct outcomes");
+    BOOST_TEST(outcomes.size() >= 2u);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

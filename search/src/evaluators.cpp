@@ -3,18 +3,40 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/fnv1a.hpp"
+#include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 namespace modopt::search {
+
+std::vector<Evaluation> Evaluator::evaluate_batch(const std::vector<Config>& ks, double bound) {
+  std::vector<Evaluation> done;
+  done.reserve(ks.size());
+  for (const Config& k : ks) done.push_back(evaluate(k, bound));
+  return done;
+}
+
 namespace {
+
+// MODOPT_BATCH: whether the simulate evaluator runs the engine's batches in lockstep.
+bool batched_from_environment() {
+  const char* chosen = std::getenv("MODOPT_BATCH");
+  if (!chosen || !*chosen || std::strcmp(chosen, "off") == 0) return false;
+  if (std::strcmp(chosen, "on") == 0) return true;
+  throw std::invalid_argument(std::string("MODOPT_BATCH=") + chosen + ": expected on or off");
+}
+
+// Configurations per evaluate_batch: enough for each lane to take several in turn, so that
+// lanes whose runs end early are refilled while the others run.
+constexpr int kRunsPerLane = 4;
 
 // ‖u‖ of a static distribution: each module's thrust ‖F_i‖ split evenly over its 4 rotors.
 double static_rotor_norm(const Eigen::VectorXd& forces) {
@@ -51,6 +73,8 @@ class SimulateEvaluator final : public Evaluator {
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
                     std::shared_ptr<const simulation::TabulatedTrajectory> reference)
       : s_(s), t_(t), o_(o), reference_(std::move(reference)), sim_(s, *reference_, untimed(o)),
+        batch_(batched_from_environment() ? std::make_unique<simulation::BatchSimulator>(s, *reference_, untimed(o))
+                                          : nullptr),
         alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)) {
     // Feed-forward wrenches (zero tracking error) at 64 points: the surrogate's task.
     const int samples = 64;
@@ -70,6 +94,19 @@ class SimulateEvaluator final : public Evaluator {
     e.step = 1.0 / o_.control_rate_hz;
     return e;
   }
+  int batch_size() const override { return batch_ ? kRunsPerLane * simulation::BatchSimulator::lanes() : 1; }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound) override {
+    if (!batch_) return Evaluator::evaluate_batch(ks, bound);
+    std::vector<std::vector<double>> curves;
+    std::vector<simulation::Result> runs = batch_->run(ks, bound, &curves);
+    std::vector<Evaluation> done(ks.size());
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      static_cast<RunSummary&>(done[i]) = runs[i];
+      done[i].curve = std::move(curves[i]);
+      done[i].step = 1.0 / o_.control_rate_hz;
+    }
+    return done;
+  }
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
   }
@@ -80,6 +117,7 @@ class SimulateEvaluator final : public Evaluator {
   simulation::Options o_;
   std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
   simulation::Simulator sim_;
+  std::unique_ptr<simulation::BatchSimulator> batch_;  // with MODOPT_BATCH=on
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
   Matrix6X a_;

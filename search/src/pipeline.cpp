@@ -71,9 +71,13 @@ class Pipeline final : public WorkQueue {
     fail_locked(position, error);
   }
 
-  // A local thread: one item at a time, with the best bound known when it is taken.
+  // A local thread: the evaluator's batch of items at a time (one for most), with the best bound
+  // known when they are taken.
   void work(const Structure& s, double rank_tol, Evaluator& ev) {
+    const std::size_t batch = static_cast<std::size_t>(std::max(1, ev.batch_size()));
     std::uint64_t position = 0;
+    std::vector<Config> configs;
+    std::vector<Evaluation> evals;
     try {
       for (;;) {
         Chunk chunk;
@@ -81,14 +85,15 @@ class Pipeline final : public WorkQueue {
           std::unique_lock<std::mutex> lock(mu_);
           room_cv_.wait(lock, [&] { return stop_ || next_ >= limit() || next_ < emitted_ + window_; });
           if (stop_ || next_ >= limit()) return;
-          chunk = take_locked(1);
+          chunk = take_locked(batch);
         }
-        for (auto& item : chunk.items) {
-          position = item.position;
-          Evaluation eval;
-          Row row = evaluate_row(s, ev, item.config, spec_.skip_singular, chunk.bound, rank_tol, eval);
-          deliver(position, std::move(row), std::move(eval));
-        }
+        if (chunk.items.empty()) continue;
+        position = chunk.items.front().position;  // a failure is the batch's, at its first item
+        configs.clear();
+        for (const auto& item : chunk.items) configs.push_back(item.config);
+        std::vector<Row> rows = evaluate_rows(s, ev, configs, spec_.skip_singular, chunk.bound, rank_tol, evals);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          deliver(chunk.items[i].position, std::move(rows[i]), std::move(evals[i]));
       }
     } catch (...) {
       fail(position, std::current_exception());
@@ -215,22 +220,56 @@ struct JoinGuard {
 
 }  // namespace
 
+namespace {
+
+// The row's configuration and rank; true when its run is skipped (then the row is complete).
+bool rank_row(const Structure& s, const Config& k, bool skip_singular, double rank_tol, Row& row) {
+  row.bits = modopt::to_string(k);
+  row.rank = structure_rank(allocation_matrix(s, k), rank_tol);
+  if (!skip_singular || row.rank >= 6) return false;
+  row.outcome = Outcome::pruned_singular;
+  row.reason = "rank " + std::to_string(row.rank) + " < 6";
+  return true;
+}
+
+void take_run(const Evaluation& eval, Row& row) {
+  static_cast<RunSummary&>(row) = eval;
+  if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
                  double rank_tol, Evaluation& eval) {
   const auto t0 = Clock::now();
   Row row;
-  row.bits = modopt::to_string(k);
-  row.rank = structure_rank(allocation_matrix(s, k), rank_tol);
-  if (skip_singular && row.rank < 6) {
-    row.outcome = Outcome::pruned_singular;
-    row.reason = "rank " + std::to_string(row.rank) + " < 6";
-  } else {
+  if (!rank_row(s, k, skip_singular, rank_tol, row)) {
     eval = ev.evaluate(k, bound);
-    static_cast<RunSummary&>(row) = eval;
-    if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+    take_run(eval, row);
   }
   row.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return row;
+}
+
+std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vector<Config>& ks, bool skip_singular,
+                               double bound, double rank_tol, std::vector<Evaluation>& evals) {
+  const auto t0 = Clock::now();
+  std::vector<Row> rows(ks.size());
+  evals.assign(ks.size(), Evaluation());
+  std::vector<Config> runs;
+  std::vector<std::size_t> run_of;  // row index of each run
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    if (!rank_row(s, ks[i], skip_singular, rank_tol, rows[i])) runs.push_back(ks[i]), run_of.push_back(i);
+  if (!runs.empty()) {
+    std::vector<Evaluation> done = ev.evaluate_batch(runs, bound);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      take_run(done[r], rows[run_of[r]]);
+      evals[run_of[r]] = std::move(done[r]);
+    }
+  }
+  const double share = std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(ks.size());
+  for (Row& row : rows) row.wall_time_s = share;
+  return rows;
 }
 
 void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<Evaluator>>& evaluators,

@@ -81,11 +81,9 @@ const Eigen::Matrix2d& SplitStepper::propagator_of(int node) const {
 
 void SplitStepper::sweep_nodes() {
   const int n = plant_.modules(), count = static_cast<int>(nodes_.size());
-  // Node m starts from the roll errors at its substep's start.
-  auto start_of = [&](int m) { return m == 0 ? 0 : (m - 1) / 2; };
   if (level_ == kernels::SimdLevel::scalar) {
     for (int m = 0; m < count; ++m) {
-      const double* e = starts_.data() + 2 * n * start_of(m);
+      const double* e = start_of_node(m);
       nodes_[m] = node(propagator_of(m), e, e + n);
     }
     return;
@@ -110,23 +108,70 @@ void SplitStepper::sweep_nodes() {
       const int m = std::min(first + l, count - 1);  // spare lanes repeat the last node
       const Eigen::Matrix2d& p = propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
-      const double* e = starts_.data() + 2 * n * start_of(m);
+      const double* e = start_of_node(m);
       for (int i = 0; i < n; ++i) lanes_[i * kernels::kLanes + l] = e[i], lanes_[(n + i) * kernels::kLanes + l] = e[n + i];
     }
     kernels::node_sweep(level_, in, out);
-    for (int l = 0; l < kernels::kLanes && first + l < count; ++l) {
-      NodeSums& sums = nodes_[first + l];
-      sums.force = {out.force[0][l], out.force[1][l], out.force[2][l]};
-      sums.moment = {out.moment[0][l], out.moment[1][l], out.moment[2][l]};
-      sums.u_norm = out.u_norm[l];
-      sums.rolls_near = out.rolls_near[l] != 0;
-      sums.saturated = out.saturated[l];
-    }
+    for (int l = 0; l < kernels::kLanes && first + l < count; ++l) nodes_[first + l] = sums_of_lane(out, l);
   }
 }
 
-bool SplitStepper::advance(double t, double h, double* y, double* q) {
+void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
+  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers sweep together");
+  const SplitStepper& first = *steppers[0];
+  const Plant& plant = first.plant_;
+  const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
+  constexpr int L = kernels::kLanes;
+  // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
+  // errors and rates. Spare lanes repeat the last stepper.
+  std::vector<double>& buffer = steppers[0]->batch_;
+  buffer.resize(10 * n * L);
+  double* modules = buffer.data();
+  double* errors = buffer.data() + 8 * n * L;
+  for (int l = 0; l < L; ++l) {
+    const Plant& p = steppers[std::min(l, count - 1)]->plant_;
+    for (int i = 0; i < n; ++i) {
+      const ModuleCommand& c = p.commands()[i];
+      const ModuleGeometry& g = p.geometry()[i];
+      const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
+      for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
+    }
+  }
+  kernels::NodeSweepInput in;
+  in.modules = n;
+  in.per_lane_modules = true;
+  in.sin_ref = modules, in.cos_ref = modules + n * L, in.fy = modules + 2 * n * L, in.fz = modules + 3 * n * L;
+  in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L, in.y = modules + 7 * n * L;
+  in.roll_error = errors, in.roll_rate = errors + n * L;
+  in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
+  in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
+  kernels::NodeSweepOutput out;
+  for (int m = 0; m < nodes; ++m) {
+    for (int l = 0; l < L; ++l) {
+      const SplitStepper& s = *steppers[std::min(l, count - 1)];
+      const Eigen::Matrix2d& p = s.propagator_of(m);
+      in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
+      const double* e = s.start_of_node(m);
+      for (int i = 0; i < n; ++i) errors[i * L + l] = e[i], errors[(n + i) * L + l] = e[n + i];
+    }
+    kernels::node_sweep(first.level_, in, out);
+    for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(out, l);
+  }
+}
+
+SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput& out, int l) {
+  NodeSums sums;
+  sums.force = {out.force[0][l], out.force[1][l], out.force[2][l]};
+  sums.moment = {out.moment[0][l], out.moment[1][l], out.moment[2][l]};
+  sums.u_norm = out.u_norm[l];
+  sums.rolls_near = out.rolls_near[l] != 0;
+  sums.saturated = out.saturated[l];
+  return sums;
+}
+
+void SplitStepper::begin(double t, double h, const double* y) {
   const double hs = h / substeps_;
+  t_ = t, hs_ = hs;
   // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
   if (std::abs(hs - h_) > 1e-12 * hs) {
     h_ = hs;
@@ -149,7 +194,12 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
       to[n + i] = full_(1, 0) * e0 + full_(1, 1) * e1;
     }
   }
-  sweep_nodes();
+}
+
+bool SplitStepper::end(double* y, double* q) {
+  const double t = t_, hs = hs_;
+  const int n = plant_.modules();
+  const std::vector<ModuleCommand>& commands = plant_.commands();
   saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
   for (const NodeSums& at : nodes_)
     if (!at.ok()) return false;
@@ -202,12 +252,17 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-modopt::Outcome SplitIntegrator::advance(double t_out, double* y, double* q) {
+void SplitIntegrator::begin(double t_out, double* y, double* q) {
+  t_out_ = t_out;
   std::copy(y0_.begin(), y0_.end(), y);
   std::copy(q0_.begin(), q0_.end(), q);
-  if (!split_.advance(t0_, t_out - t0_, y, q)) {
+  split_.begin(t0_, t_out - t0_, y);
+}
+
+modopt::Outcome SplitIntegrator::end(double* y, double* q) {
+  if (!split_.end(y, q)) {
     fallback_->reset(t0_, y0_.data(), q0_.data());
-    const modopt::Outcome fallback = fallback_->advance(t_out, y, q);
+    const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
     message_ = fallback_->message();
     return fallback;
   }

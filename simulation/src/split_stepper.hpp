@@ -30,7 +30,20 @@ class SplitStepper {
   SplitStepper(Plant&&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   // [t, t + h]: true with y and q advanced, or false, with y and q untouched, when a rotor
   // saturates or a roll error exceeds 0.25 rad at a node.
-  bool advance(double t, double h, double* y, double* q);
+  bool advance(double t, double h, double* y, double* q) {
+    begin(t, h, y);
+    sweep_nodes();
+    return end(y, q);
+  }
+  // advance in its three phases, so that BatchSimulator can sweep the nodes of many steppers
+  // together (sweep_together) between begin and end.
+  void begin(double t, double h, const double* y);  // the propagators and the roll errors at the substeps' starts
+  void sweep_nodes();                                // this stepper's nodes, by its level
+  bool end(double* y, double* q);                    // the rigid body and quadratures from the nodes
+  // sweep_nodes of every stepper, after each one's begin, as the lanes of one kernel call per
+  // node (lanes that are configurations), bit for bit the same. The steppers share the level
+  // (not scalar), the module count and the substeps; at most kernels::kLanes of them.
+  static void sweep_together(SplitStepper* const* steppers, int count);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
   // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
@@ -50,12 +63,14 @@ class SplitStepper {
   NodeSums node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const;
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
   const Eigen::Matrix2d& propagator_of(int node) const;
-  // nodes_ from starts_, by the level's kernel or one node at a time.
-  void sweep_nodes();
+  static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
+  // The roll errors node m starts from: those at its substep's start.
+  const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * (m == 0 ? 0 : (m - 1) / 2); }
 
   const Plant& plant_;
   int substeps_;
-  double h_ = -1;                // substep length of the propagators below
+  double t_ = 0, hs_ = 0;        // the period's start and substep length, from begin
+  double h_ = -1;                // substep length of the propagators below (within 1e-12 of hs_)
   int saturated_at_start_ = -1;
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
@@ -63,6 +78,7 @@ class SplitStepper {
   std::vector<double> starts_;
   std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
   std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
+  std::vector<double> batch_;           // sweep_together's inputs, kept by the first stepper
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -74,7 +90,15 @@ class SplitIntegrator final : public integrators::Integrator {
                   kernels::SimdLevel level = kernels::default_simd_level());
   SplitIntegrator(PlantOde&&, const integrators::Options&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
-  modopt::Outcome advance(double t_out, double* y, double* q) override;
+  modopt::Outcome advance(double t_out, double* y, double* q) override {
+    begin(t_out, y, q);
+    split_.sweep_nodes();
+    return end(y, q);
+  }
+  // advance in phases: begin, then stepper().sweep_nodes() or SplitStepper::sweep_together, then end.
+  void begin(double t_out, double* y, double* q);
+  modopt::Outcome end(double* y, double* q);
+  SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
   // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
@@ -84,7 +108,7 @@ class SplitIntegrator final : public integrators::Integrator {
  private:
   SplitStepper split_;
   std::unique_ptr<integrators::Integrator> fallback_;
-  double t0_ = 0;
+  double t0_ = 0, t_out_ = 0;
   std::vector<double> y0_, q0_;
   std::string message_;
   long split_steps_ = 0, split_nodes_ = 0;

@@ -30,11 +30,14 @@ SimdLevel best_simd_level();      // avx512 or avx2 when supported, else scalar
 // naming a bad or unsupported MODOPT_SIMD.
 SimdLevel default_simd_level();
 
-// Per module i: the held command and geometry, shared by the lanes. Per module i and lane l,
-// element [i * kLanes + l]: the roll error and rate the lane's propagator starts from. Per lane:
-// the propagator exp(A τ) of the roll-error dynamics. Unused lanes may hold anything finite.
+// The held command and geometry: per module i, shared by the lanes (nodes of one run), or, with
+// per_lane_modules, per module i and lane l at [i * kLanes + l] (lanes that are different
+// configurations, BatchSimulator). Per module i and lane l, element [i * kLanes + l]: the roll
+// error and rate the lane's propagator starts from. Per lane: the propagator exp(A τ) of the
+// roll-error dynamics. Unused lanes may hold anything finite.
 struct NodeSweepInput {
   int modules = 0;
+  bool per_lane_modules = false;
   const double *sin_ref = nullptr, *cos_ref = nullptr;  // of the roll set point φ_i*
   const double *fy = nullptr, *fz = nullptr;            // allocated force in M_i
   const double *axis_x = nullptr, *axis_y = nullptr;    // ThrustAxis of k_i

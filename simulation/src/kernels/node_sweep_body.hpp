@@ -38,7 +38,19 @@ inline void store(double* p, Lanes<W> v) {
 }
 
 template <int W>
-inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
+inline Lanes<W> splat(double s) {
+  Lanes<W> v;
+  for (int l = 0; l < W; ++l) v[l] = s;
+  return v;
+}
+// Module i's value of a command or geometry array for lanes base .. base + W - 1.
+template <int W, bool PerLane>
+inline Lanes<W> module_value(const double* p, int i, int base) {
+  return PerLane ? load<W>(p + i * kLanes + base) : splat<W>(p[i]);
+}
+
+template <int W, bool PerLane>
+inline void node_sweep_lanes(const NodeSweepInput& in, NodeSweepOutput& out) {
   static_assert(kLanes % W == 0, "the lanes split into whole registers");
   using V = Lanes<W>;
   const double kp = in.kp, kd = in.kd, ipa = in.inertia_per_arm, fmax = in.force_max;
@@ -49,8 +61,10 @@ inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
     const V p00 = load<W>(in.p00 + base), p01 = load<W>(in.p01 + base), p10 = load<W>(in.p10 + base),
             p11 = load<W>(in.p11 + base);
     for (int i = 0; i < in.modules; ++i) {
-      const double px = in.x[i], py = in.y[i], sr = in.sin_ref[i], cr = in.cos_ref[i], fy = in.fy[i], fz = in.fz[i];
-      const double ax = in.axis_x[i], ay = in.axis_y[i];
+      const V px = module_value<W, PerLane>(in.x, i, base), py = module_value<W, PerLane>(in.y, i, base);
+      const V sr = module_value<W, PerLane>(in.sin_ref, i, base), cr = module_value<W, PerLane>(in.cos_ref, i, base);
+      const V fy = module_value<W, PerLane>(in.fy, i, base), fz = module_value<W, PerLane>(in.fz, i, base);
+      const V ax = module_value<W, PerLane>(in.axis_x, i, base), ay = module_value<W, PerLane>(in.axis_y, i, base);
       const V e0 = load<W>(in.roll_error + i * kLanes + base), e1 = load<W>(in.roll_rate + i * kLanes + base);
       const V e = p00 * e0 + p01 * e1, rate = p10 * e0 + p11 * e1;
       const V e2 = e * e;
@@ -79,6 +93,11 @@ inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
       out.saturated[base + l] = 2 * static_cast<int>(bad_count[l]);  // 2 rotors per pair
     }
   }
+}
+
+template <int W>
+inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
+  in.per_lane_modules ? node_sweep_lanes<W, true>(in, out) : node_sweep_lanes<W, false>(in, out);
 }
 
 }  // namespace

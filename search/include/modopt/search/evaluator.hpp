@@ -31,10 +31,18 @@ class Evaluator {
   virtual std::string signature() const = 0;
   // Stops early once the running effort exceeds `bound` (outcome stopped_at_bound).
   virtual Evaluation evaluate(const Config& k, double bound) = 0;
+  // How many configurations the engine hands evaluate_batch at once (1: one at a time).
+  virtual int batch_size() const { return 1; }
+  // evaluate(ks[i], bound) for every i, in order; evaluators that run configurations together
+  // (the batched simulator) override it.
+  virtual std::vector<Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound);
   // Cheap static estimate of the effort (lower first; +inf when a sampled wrench is infeasible).
   virtual double surrogate(const Config& k) = 0;
 };
 
+// MODOPT_BATCH=on runs the configurations of each batch the engine hands out in lockstep
+// (simulation::BatchSimulator), with the same rows; unset or off, one at a time. Throws
+// std::invalid_argument naming any other value.
 std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& trajectory,
                                                    const simulation::Options& options);
 // Wrenches in S, one (fx, fy, fz, mx, my, mz) each.

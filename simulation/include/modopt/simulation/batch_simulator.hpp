@@ -1,0 +1,42 @@
+#pragma once
+// Several configurations' closed-loop runs in lockstep: up to lanes() runs at once, each at its
+// own control step, whose split-scheme node sweeps are the lanes of one SIMD kernel call per
+// node (lanes that are configurations; the Simulator's kernel sweeps the nodes of one run). A
+// lane whose run ends takes the next configuration. Everything else of a step (controller,
+// allocation with its exact solver, module commands, the rigid body, the full-RHS fallback of
+// a period that saturates) runs per lane by the Simulator's own code, so every result is the
+// Simulator's bit for bit.
+#include "modopt/simulation/simulator.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace modopt::simulation {
+
+class ClosedLoopRun;
+
+class BatchSimulator {
+ public:
+  // As Simulator: borrows the structure and trajectory. The node sweeps are batched for the
+  // split scheme at a SIMD level other than scalar (kernels::default_simd_level()); otherwise
+  // the lanes sweep their own nodes, with the same results.
+  BatchSimulator(const Structure& s, const Trajectory& trajectory, const Options& options);
+  BatchSimulator(Structure&&, const Trajectory&, const Options&) = delete;
+  BatchSimulator(const Structure&, Trajectory&&, const Options&) = delete;
+  ~BatchSimulator();
+  static int lanes();
+  // results[i] = Simulator::run(ks[i], effort_bound, nullptr, curves ? &(*curves)[i] : nullptr)
+  // for every i (wall_time_s is the lane's, which shares the time with the other lanes).
+  std::vector<Result> run(const std::vector<Config>& ks, double effort_bound = std::numeric_limits<double>::infinity(),
+                          std::vector<std::vector<double>>* effort_curves = nullptr);
+  const Options& options() const { return options_; }
+
+ private:
+  const Structure& s_;
+  const Trajectory& trajectory_;
+  Options options_;
+  bool together_;  // the node sweeps of the lanes as one kernel call
+  std::vector<std::unique_ptr<ClosedLoopRun>> lanes_;
+};
+
+}  // namespace modopt::simulation

@@ -1,0 +1,153 @@
+#include "closed_loop_run.hpp"
+
+#include "control_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace modopt::simulation {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The split scheme's integrator, kept by type so that the saturated rotors at each update come
+// from its first node sweep; any other scheme through make_plant_integrator.
+std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const IntegratorOptions& o, SplitIntegrator*& split) {
+  split = nullptr;
+  if (o.scheme != Scheme::split) return make_plant_integrator(ode, o);
+  o.validate();
+  auto made = std::make_unique<SplitIntegrator>(ode, o.full_rhs(), o.split_substeps);
+  split = made.get();
+  return made;
+}
+
+}  // namespace
+
+ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, const Options& options)
+    : s_(s),
+      trajectory_(trajectory),
+      options_(options),
+      plant_(s, Config(s.size(), 0), options.roll_gains, trajectory),
+      ode_(plant_),
+      allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()), options.allocation)),
+      integrator_(make_integrator(ode_, options.integrator, split_)),
+      y_(plant_.state_size()),
+      q_(Plant::quadrature_size()) {}
+
+void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observer, std::vector<double>* effort_curve) {
+  start_ = Clock::now();
+  const int n = s_.size();
+  plant_.set_config(k);
+  fill_allocation_matrix(s_, k, a_);
+  allocator_->set_matrix(a_);
+  stats_before_ = integrator_->stats();
+  bound_ = effort_bound, observer_ = observer, curve_ = effort_curve;
+  tf_ = trajectory_.duration_s(), dt_ = 1.0 / options_.control_rate_hz;
+  steps_ = control_steps_for(tf_, options_.control_rate_hz);
+  const TrajectoryPoint ref0 = trajectory_.sample(0.0);
+  set_rigid_state({ref0.position, ref0.velocity, ref0.attitude, ref0.angular_velocity}, y_.data());
+  for (int i = 0; i < n; ++i) y_[state::roll(i)] = y_[state::roll_rate(i)] = 0.0;
+  std::fill(q_.begin(), q_.end(), 0.0);
+  if (curve_) curve_->clear(), curve_->reserve(steps_);
+  r_ = Result();
+  t_ = 0, j_ = 0;
+  finished_ = false;
+}
+
+void ClosedLoopRun::finish(Outcome o, std::string reason) {
+  r_.finish(o, q_[0]);
+  r_.reason = std::move(reason);
+  r_.time_reached_s = t_;
+  r_.rms_position_error_m = t_ > 0 ? std::sqrt(q_[1] / t_) : 0.0;
+  r_.integrator_stats = integrator_->stats().since(stats_before_);
+  r_.wall_time_s = seconds_since(start_);
+  control_steps_total_ += r_.steps;
+  finished_ = true;
+}
+
+bool ClosedLoopRun::check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref) {
+  const TrackingError e = tracking_error(x, ref);
+  r_.max_position_error_m = std::max(r_.max_position_error_m, e.position_m);
+  r_.max_attitude_error_rad = std::max(r_.max_attitude_error_rad, e.attitude_rad);
+  sample_.attitude_error_rad = e.attitude_rad;
+  return e.position_m <= options_.max_position_error_m && e.attitude_rad <= options_.max_attitude_error_rad;
+}
+
+bool ClosedLoopRun::update() {
+  if (j_ == steps_) {
+    if (!check_tracking(rigid_state(y_.data()), trajectory_.sample(tf_)))
+      finish(Outcome::diverged, "tracking error beyond the divergence thresholds at the end");
+    else
+      finish(Outcome::completed, "");
+    return false;
+  }
+  const int n = s_.size();
+  t_ = control_time(j_, dt_);
+  t_next_ = period_end(j_, dt_, tf_);
+  const RigidBodyState x = rigid_state(y_.data());
+  const TrajectoryPoint ref = trajectory_.sample(t_);
+  if (!check_tracking(x, ref)) {
+    finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t_) + " s");
+    return false;
+  }
+  const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
+  const bool timed = options_.time_phases;
+  const auto alloc_start = timed ? Clock::now() : Clock::time_point();
+  allocator_->solve(wrench, alloc_);
+  if (timed) r_.allocation_time_s += seconds_since(alloc_start);
+  if (alloc_.status != Outcome::completed) {
+    finish(alloc_.status, "allocation " + std::string(to_string(alloc_.status)) + " at t = " + std::to_string(t_) +
+                              " s: " + alloc_.message);
+    return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    ModuleCommand& c = plant_.commands()[i];
+    c = ModuleCommand::for_force(alloc_.forces[2 * i], alloc_.forces[2 * i + 1], s_.params().roll_limit_rad);
+    if (j_ == 0) y_[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
+  }
+  if (!split_) r_.saturated_rotor_updates += plant_.saturated_rotors(y_.data());
+  if (observer_) {
+    sample_.t = t_;
+    sample_.reference = ref;
+    sample_.state = x;
+    sample_.wrench = wrench;
+    sample_.effort = q_[0];
+    sample_.thrust.resize(n);
+    sample_.roll.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const ModuleCommand& c = plant_.commands()[i];
+      sample_.roll[i] = y_[state::roll(i)];
+      sample_.thrust[i] = thrust_along_roll(c.fy(), c.fz(), sample_.roll[i]);
+    }
+    observer_->on_sample(sample_);
+  }
+  return true;
+}
+
+void ClosedLoopRun::begin_hold() {
+  if (options_.time_phases) hold_start_ = Clock::now();
+  integrator_->reset(t_, y_.data(), q_.data());
+  if (split_) split_->begin(t_next_, y_.data(), q_.data());
+}
+
+void ClosedLoopRun::sweep_nodes() {
+  if (split_) split_->stepper().sweep_nodes();
+}
+
+void ClosedLoopRun::end_hold() {
+  const modopt::Outcome advanced = split_ ? split_->end(y_.data(), q_.data())
+                                          : integrator_->advance(t_next_, y_.data(), q_.data());
+  if (options_.time_phases) r_.integration_time_s += seconds_since(hold_start_);
+  // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
+  if (split_) r_.saturated_rotor_updates += split_->saturated_rotors_at_start();
+  if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, integrator_->message());
+  ++r_.steps;
+  ++j_;
+  t_ = t_next_;
+  if (curve_) curve_->push_back(q_[0]);
+  if (q_[0] > bound_) finish(Outcome::stopped_at_bound, "effort exceeded the bound");
+}
+
+}  // namespace modopt::simulation

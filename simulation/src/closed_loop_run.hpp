@@ -1,0 +1,70 @@
+#pragma once
+// One closed-loop run (paper Fig. 4) as a sequence of control steps, each in phases, so that the
+// Simulator and the BatchSimulator run the same code: the batch only sweeps the split scheme's
+// nodes of several runs together between begin_hold and end_hold.
+#include "modopt/simulation/plant_ode.hpp"
+#include "modopt/simulation/simulator.hpp"
+#include "split_stepper.hpp"
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace modopt::simulation {
+
+class ClosedLoopRun {
+ public:
+  // Borrows all three: they must outlive the run. `options` must be valid.
+  ClosedLoopRun(const Structure& s, const Trajectory& trajectory, const Options& options);
+  ClosedLoopRun(const ClosedLoopRun&) = delete;
+  ClosedLoopRun& operator=(const ClosedLoopRun&) = delete;
+
+  // A new run of configuration k; the workspace is reused.
+  void start(const Config& k, double effort_bound, Observer* observer, std::vector<double>* effort_curve);
+  // The control update of the current step: tracking check, controller, allocation, module
+  // commands. True when a hold period follows; false when the run has finished (result()).
+  bool update();
+  // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
+  // SplitStepper::sweep_together over several runs' split()), then end_hold, which may finish the run.
+  void begin_hold();
+  void sweep_nodes();
+  void end_hold();
+  // The split scheme's stepper between begin_hold and end_hold, or null for another scheme.
+  SplitStepper* split() { return split_ ? &split_->stepper() : nullptr; }
+
+  bool finished() const { return finished_; }
+  const Result& result() const { return r_; }
+  long control_steps_total() const { return control_steps_total_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void finish(Outcome o, std::string reason);
+  bool check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref);
+
+  const Structure& s_;
+  const Trajectory& trajectory_;
+  const Options& options_;
+  Plant plant_;
+  PlantOde ode_;
+  std::unique_ptr<allocation::Allocator> allocator_;
+  SplitIntegrator* split_ = nullptr;  // set before `integrator_`, which owns it, when the scheme is split
+  std::unique_ptr<integrators::Integrator> integrator_;
+  std::vector<double> y_, q_;
+  Matrix6X a_;
+  allocation::Result alloc_;
+  long control_steps_total_ = 0;
+
+  // The current run.
+  Clock::time_point start_, hold_start_;
+  integrators::Stats stats_before_;
+  double bound_ = 0, tf_ = 0, dt_ = 0, t_ = 0, t_next_ = 0;
+  long steps_ = 0, j_ = 0;  // control steps of the run; the current one
+  Observer* observer_ = nullptr;
+  std::vector<double>* curve_ = nullptr;
+  Result r_;
+  Sample sample_;
+  bool finished_ = true;
+};
+
+}  // namespace modopt::simulation

@@ -97,8 +97,9 @@ foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/p
             ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
 endforeach()
 
-# The split scheme's SIMD node sweeps against its scalar sweeps, row for row, on every level
-# this CPU runs: rect-2x5 along lissajous (1024 rows), rect-2x7 along its first half second (16384).
+# The split scheme's SIMD node sweeps and the batched simulator against the scalar sweeps one
+# configuration at a time, row for row, on every level this CPU runs: rect-2x5 along lissajous
+# (1024 rows), rect-2x7 along its first half second (16384).
 add_test(NAME search_simd_levels_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
           --form rect:2x5 --trajectory lissajous)

@@ -9,8 +9,10 @@
 #include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
+#include "kernels/rigid_body.hpp"
 #include "split_stepper.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -171,8 +173,45 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
   BOOST_TEST(declined > 50);
 }
 
-// Steppers of different configurations swept together (one lane each, 1 to 8 of them) take
-// each one's period bit for bit as the scalar stepper alone: state, quadratures, whether it was
+// The rigid-body kernel gives Plant::rigid_rhs bit for bit in every lane, on every level here,
+// for random states (unnormalised attitudes among them), forces and moments.
+BOOST_AUTO_TEST_CASE(the_rigid_body_kernel_gives_the_plants_rhs_in_every_lane) {
+  using namespace simulation::kernels;
+  const Structure s(load_form("corner:3"), ModuleParams{});
+  const Plant plant(s, Config(s.size(), 0), RollGains{});
+  RigidBodyConstants body;
+  const Eigen::Matrix3d inverse = s.inertia().inverse();
+  body.mass = s.total_mass_kg(), body.gravity = s.params().gravity_m_s2;
+  std::copy(s.inertia().data(), s.inertia().data() + 9, body.inertia);
+  std::copy(inverse.data(), inverse.data() + 9, body.inertia_inverse);
+  std::mt19937 rng(2527);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int compared = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!supported(level)) continue;
+    for (int trial = 0; trial < 50; ++trial) {
+      double y[kRigidLaneStates * kLanes], f[3 * kLanes], m[3 * kLanes], out[kRigidLaneStates * kLanes];
+      for (double& v : y) v = unit(rng);
+      for (double& v : f) v = 5 * unit(rng);
+      for (double& v : m) v = unit(rng);
+      rigid_rhs(level, body, y, f, m, out);
+      for (int l = 0; l < kLanes; ++l) {
+        double yl[kRigidStates], want[kRigidStates];
+        for (int j = 0; j < kRigidStates; ++j) yl[j] = y[j * kLanes + l];
+        plant.rigid_rhs(yl, {f[l], f[kLanes + l], f[2 * kLanes + l]}, {m[l], m[kLanes + l], m[2 * kLanes + l]}, want);
+        for (int j = 0; j < kRigidStates; ++j)
+          BOOST_TEST(std::memcmp(&out[j * kLanes + l], &want[j], sizeof(double)) == 0,
+                     to_string(level) << " state " << j << ": " << out[j * kLanes + l] << " != " << want[j]);
+        ++compared;
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("lanes compared: " << compared);
+}
+
+// Steppers of different configurations swept and ended together (one lane each, 1 to 8 of
+// them, a period taken by some and declined by others) take each one's period bit for bit as
+// the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here.
 BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
   using simulation::kernels::SimdLevel;
@@ -213,11 +252,16 @@ BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
         std::vector<simulation::SplitStepper*> lanes;
         for (auto& t : together) lanes.push_back(t.get());
         simulation::SplitStepper::sweep_together(lanes.data(), count);
+        std::vector<double*> ys, qs;
+        for (int l = 0; l < count; ++l) y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
+        bool taken_together[kLanes];
+        simulation::SplitStepper::end_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
         for (int l = 0; l < count; ++l) {
-          std::vector<double> ya = y0[l], qa = q0[l], yt = y0[l], qt = q0[l];
+          std::vector<double> ya = y0[l], qa = q0[l];
+          const std::vector<double> &yt = y[l], &qt = q[l];
           const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
           (ok ? taken : declined)++;
-          BOOST_TEST(together[l]->end(yt.data(), qt.data()) == ok);
+          BOOST_TEST(taken_together[l] == ok);
           BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
                      to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
           BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);

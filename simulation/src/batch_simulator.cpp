@@ -27,6 +27,7 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
   std::size_t next = 0;
   std::vector<ClosedLoopRun*> holding;
   std::vector<SplitStepper*> steppers;
+  std::vector<double*> states, quadratures;
   for (;;) {
     // Every lane at a control update of a run, or idle once the configurations are taken.
     holding.clear();
@@ -49,13 +50,17 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
     if (holding.empty()) return results;
     for (ClosedLoopRun* lane : holding) lane->begin_hold();
     if (together_) {
-      steppers.clear();
-      for (ClosedLoopRun* lane : holding) steppers.push_back(lane->split());
-      SplitStepper::sweep_together(steppers.data(), static_cast<int>(steppers.size()));
+      const int used = static_cast<int>(holding.size());
+      steppers.clear(), states.clear(), quadratures.clear();
+      for (ClosedLoopRun* lane : holding)
+        steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
+      SplitStepper::sweep_together(steppers.data(), used);
+      bool taken[kernels::kLanes];
+      SplitStepper::end_together(steppers.data(), used, states.data(), quadratures.data(), taken);
+      for (int l = 0; l < used; ++l) holding[l]->end_hold(taken[l]);
     } else {
-      for (ClosedLoopRun* lane : holding) lane->sweep_nodes();
+      for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
     }
-    for (ClosedLoopRun* lane : holding) lane->end_hold();
     for (std::size_t l = 0; l < lanes_.size(); ++l)
       if (item[l] != count && lanes_[l]->finished()) results[item[l]] = lanes_[l]->result(), item[l] = count;
   }

@@ -137,8 +137,12 @@ void ClosedLoopRun::sweep_nodes() {
 }
 
 void ClosedLoopRun::end_hold() {
-  const modopt::Outcome advanced = split_ ? split_->end(y_.data(), q_.data())
-                                          : integrator_->advance(t_next_, y_.data(), q_.data());
+  after_hold(split_ ? split_->end(y_.data(), q_.data()) : integrator_->advance(t_next_, y_.data(), q_.data()));
+}
+
+void ClosedLoopRun::end_hold(bool split_taken) { after_hold(split_->conclude(split_taken, y_.data(), q_.data())); }
+
+void ClosedLoopRun::after_hold(modopt::Outcome advanced) {
   if (options_.time_phases) r_.integration_time_s += seconds_since(hold_start_);
   // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
   if (split_) r_.saturated_rotor_updates += split_->saturated_rotors_at_start();

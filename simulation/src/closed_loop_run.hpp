@@ -30,6 +30,11 @@ class ClosedLoopRun {
   void begin_hold();
   void sweep_nodes();
   void end_hold();
+  // For SplitStepper::end_together between begin_hold and end_hold: the run's state and
+  // quadratures, and end_hold once it has taken (or declined) the period.
+  double* state() { return y_.data(); }
+  double* quadratures() { return q_.data(); }
+  void end_hold(bool split_taken);
   // The split scheme's stepper between begin_hold and end_hold, or null for another scheme.
   SplitStepper* split() { return split_ ? &split_->stepper() : nullptr; }
 
@@ -41,6 +46,7 @@ class ClosedLoopRun {
   using Clock = std::chrono::steady_clock;
   void finish(Outcome o, std::string reason);
   bool check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref);
+  void after_hold(modopt::Outcome advanced);
 
   const Structure& s_;
   const Trajectory& trajectory_;

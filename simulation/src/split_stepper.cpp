@@ -3,6 +3,7 @@
 #include "control_grid.hpp"
 #include "modopt/roll_trig.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -196,13 +197,25 @@ void SplitStepper::begin(double t, double h, const double* y) {
   }
 }
 
+bool SplitStepper::nodes_ok() {
+  saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
+  return std::all_of(nodes_.begin(), nodes_.end(), [](const NodeSums& at) { return at.ok(); });
+}
+
+void SplitStepper::write_end(double* y, double* q, double effort, double error) const {
+  const int n = plant_.modules();
+  const double* last = starts_.data() + 2 * n * substeps_;
+  for (int i = 0; i < n; ++i) {
+    y[state::roll(i)] = plant_.commands()[i].roll() + last[i];
+    y[state::roll_rate(i)] = last[n + i];
+  }
+  q[0] = effort;
+  q[1] = error;
+}
+
 bool SplitStepper::end(double* y, double* q) {
   const double t = t_, hs = hs_;
-  const int n = plant_.modules();
-  const std::vector<ModuleCommand>& commands = plant_.commands();
-  saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
-  for (const NodeSums& at : nodes_)
-    if (!at.ok()) return false;
+  if (!nodes_ok()) return false;
 
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
@@ -229,14 +242,91 @@ bool SplitStepper::end(double* y, double* q) {
     ref_start = ref_end;
   }
   std::copy(rigid, rigid + kRigidStates, y);
-  const double* last = starts_.data() + 2 * n * substeps_;
-  for (int i = 0; i < n; ++i) {
-    y[state::roll(i)] = commands[i].roll() + last[i];
-    y[state::roll_rate(i)] = last[n + i];
-  }
-  q[0] = effort;
-  q[1] = error;
+  write_end(y, q, effort, error);
   return true;
+}
+
+void SplitStepper::end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
+                                bool* taken) {
+  constexpr int L = kernels::kLanes, R = kRigidStates;
+  static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
+  int lanes[L], used = 0;  // the steppers whose periods are taken
+  for (int l = 0; l < count; ++l)
+    if ((taken[l] = steppers[l]->nodes_ok())) lanes[used++] = l;
+  if (used == 0) return;
+  SplitStepper& first = *steppers[0];
+  if (first.body_.mass == 0) {
+    const Structure& s = first.plant_.structure();
+    const Eigen::Matrix3d inverse = s.inertia().inverse();  // as Plant's
+    first.body_.mass = s.total_mass_kg(), first.body_.gravity = s.params().gravity_m_s2;
+    std::copy(s.inertia().data(), s.inertia().data() + 9, first.body_.inertia);
+    std::copy(inverse.data(), inverse.data() + 9, first.body_.inertia_inverse);
+  }
+  // Per lane, element [j * L + lane]: the state, a stage, the 4 slopes; forces and moments.
+  // Spare lanes repeat the last taken stepper.
+  std::vector<double>& buffer = first.batch_;
+  buffer.resize(6 * R * L + 6 * L);
+  double *rigid = buffer.data(), *stage = rigid + R * L, *k = stage + R * L, *force = k + 4 * R * L,
+         *moment = force + 3 * L;
+  auto stepper_of = [&](int lane) -> SplitStepper& { return *steppers[lanes[std::min(lane, used - 1)]]; };
+  for (int lane = 0; lane < L; ++lane) {
+    const double* from = y[lanes[std::min(lane, used - 1)]];
+    for (int j = 0; j < R; ++j) rigid[j * L + lane] = from[j];
+  }
+  double effort[L], error[L], position[R];
+  Eigen::Vector3d ref_start[L], ref_mid[L], ref_end[L];
+  for (int u = 0; u < used; ++u) {
+    const SplitStepper& st = *steppers[lanes[u]];
+    effort[u] = q[lanes[u]][0], error[u] = q[lanes[u]][1];
+    ref_start[u] = st.plant_.reference_position(st.t_);
+  }
+  // error_rate of lane u at a state: the plant's own, from the lane's position.
+  auto error_rate = [&](int u, const Eigen::Vector3d& ref, const double* state) {
+    for (int j = 0; j < 3; ++j) position[state::kPosition + j] = state[(state::kPosition + j) * L + u];
+    return steppers[lanes[u]]->plant_.error_rate(ref, position);
+  };
+  for (int sub = 0; sub < first.substeps_; ++sub) {
+    double e[4][L];
+    for (int u = 0; u < used; ++u) {
+      const SplitStepper& st = *steppers[lanes[u]];
+      ref_mid[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 1));
+      ref_end[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 2));
+    }
+    for (int s = 0; s < 4; ++s) {
+      const int node = s == 0 ? 2 * sub : s == 3 ? 2 * sub + 2 : 2 * sub + 1;
+      for (int lane = 0; lane < L; ++lane) {
+        const NodeSums& at = stepper_of(lane).nodes_[node];
+        for (int c = 0; c < 3; ++c) force[c * L + lane] = at.force[c], moment[c * L + lane] = at.moment[c];
+      }
+      double* from = rigid;
+      if (s > 0) {
+        for (int lane = 0; lane < L; ++lane) {
+          const double hs = stepper_of(lane).hs_, c = s == 3 ? hs : hs / 2;
+          for (int j = 0; j < R; ++j) stage[j * L + lane] = rigid[j * L + lane] + c * k[((s - 1) * R + j) * L + lane];
+        }
+        from = stage;
+      }
+      kernels::rigid_rhs(first.level_, first.body_, from, force, moment, k + s * R * L);
+      for (int u = 0; u < used; ++u) e[s][u] = error_rate(u, s == 0 ? ref_start[u] : s == 3 ? ref_end[u] : ref_mid[u], from);
+    }
+    for (int u = 0; u < used; ++u) {
+      const SplitStepper& st = *steppers[lanes[u]];
+      const double hs = st.hs_;
+      for (int j = 0; j < R; ++j) {
+        const int at = j * L + u;
+        rigid[at] += hs / 6 * (k[at] + 2 * k[R * L + at] + 2 * k[2 * R * L + at] + k[3 * R * L + at]);
+      }
+      error[u] += hs / 6 * (e[0][u] + 2 * e[1][u] + 2 * e[2][u] + e[3][u]);
+      const NodeSums &start = st.nodes_[2 * sub], &mid = st.nodes_[2 * sub + 1], &end = st.nodes_[2 * sub + 2];
+      effort[u] += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
+      ref_start[u] = ref_end[u];
+    }
+  }
+  for (int u = 0; u < used; ++u) {
+    double* to = y[lanes[u]];
+    for (int j = 0; j < R; ++j) to[j] = rigid[j * L + u];
+    steppers[lanes[u]]->write_end(to, q[lanes[u]], effort[u], error[u]);
+  }
 }
 
 SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
@@ -259,8 +349,8 @@ void SplitIntegrator::begin(double t_out, double* y, double* q) {
   split_.begin(t0_, t_out - t0_, y);
 }
 
-modopt::Outcome SplitIntegrator::end(double* y, double* q) {
-  if (!split_.end(y, q)) {
+modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
+  if (!taken) {
     fallback_->reset(t0_, y0_.data(), q0_.data());
     const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
     message_ = fallback_->message();

@@ -10,6 +10,7 @@
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "kernels/node_sweep.hpp"
+#include "kernels/rigid_body.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -44,6 +45,10 @@ class SplitStepper {
   // node (lanes that are configurations), bit for bit the same. The steppers share the level
   // (not scalar), the module count and the substeps; at most kernels::kLanes of them.
   static void sweep_together(SplitStepper* const* steppers, int count);
+  // end of every stepper after sweep_together, the rigid bodies of the periods taken as the
+  // lanes of one kernel call per RK4 stage, bit for bit the same: taken[l] is what end would
+  // return for steppers[l], and y[l], q[l] are left as it leaves them.
+  static void end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q, bool* taken);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
   // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
@@ -64,6 +69,10 @@ class SplitStepper {
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
   const Eigen::Matrix2d& propagator_of(int node) const;
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
+  // saturated_at_start_ from the first node; whether every node lets the split scheme take the period.
+  bool nodes_ok();
+  // The roll states at the period's end into y, and the quadratures into q.
+  void write_end(double* y, double* q, double effort, double error) const;
   // The roll errors node m starts from: those at its substep's start.
   const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * (m == 0 ? 0 : (m - 1) / 2); }
 
@@ -78,7 +87,8 @@ class SplitStepper {
   std::vector<double> starts_;
   std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
   std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
-  std::vector<double> batch_;           // sweep_together's inputs, kept by the first stepper
+  std::vector<double> batch_;           // sweep_together's and end_together's lanes, kept by the first stepper
+  kernels::RigidBodyConstants body_;    // the structure's, for end_together
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -97,7 +107,10 @@ class SplitIntegrator final : public integrators::Integrator {
   }
   // advance in phases: begin, then stepper().sweep_nodes() or SplitStepper::sweep_together, then end.
   void begin(double t_out, double* y, double* q);
-  modopt::Outcome end(double* y, double* q);
+  modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
+  // end after the stepper's end, or SplitStepper::end_together, returned `taken`: the full-RHS
+  // fallback for a period it declined, the finiteness check for one it took.
+  modopt::Outcome conclude(bool taken, double* y, double* q);
   SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;

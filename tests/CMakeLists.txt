@@ -103,6 +103,11 @@ endforeach()
 add_test(NAME search_simd_levels_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
           --form rect:2x5 --trajectory lissajous)
+# The batched simulator under the bound of exhaustive-bound (runs stopped at a bound weaker
+# than B_j, rewritten at emission), row for row against one at a time; a bad MODOPT_BATCH refused.
+add_test(NAME search_batched_bound_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/2x5
+          --form rect:2x5 --trajectory lissajous --method exhaustive-bound)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
           --form rect:2x7 --trajectory lissajous:0.5)

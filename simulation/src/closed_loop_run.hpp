@@ -15,7 +15,7 @@ namespace modopt::simulation {
 
 class ClosedLoopRun {
  public:
-  // Borrows all three: they must outlive the run. `options` must be valid.
+  // Borrows the structure and trajectory: they must outlive the run. `options` must be valid.
   ClosedLoopRun(const Structure& s, const Trajectory& trajectory, const Options& options);
   ClosedLoopRun(const ClosedLoopRun&) = delete;
   ClosedLoopRun& operator=(const ClosedLoopRun&) = delete;
@@ -50,7 +50,7 @@ class ClosedLoopRun {
 
   const Structure& s_;
   const Trajectory& trajectory_;
-  const Options& options_;
+  const Options options_;  // a copy: the run does not depend on where its owner lives
   Plant plant_;
   PlantOde ode_;
   std::unique_ptr<allocation::Allocator> allocator_;

@@ -123,27 +123,28 @@ void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
   constexpr int L = kernels::kLanes;
+  const int starts = first.substeps_ + 1;
   // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
-  // errors and rates. Spare lanes repeat the last stepper.
+  // errors and rates at each substep's start (2 arrays per start). Spare lanes repeat the last stepper.
   std::vector<double>& buffer = steppers[0]->batch_;
-  buffer.resize(10 * n * L);
+  buffer.resize((8 + 2 * starts) * n * L);
   double* modules = buffer.data();
   double* errors = buffer.data() + 8 * n * L;
   for (int l = 0; l < L; ++l) {
-    const Plant& p = steppers[std::min(l, count - 1)]->plant_;
+    const SplitStepper& s = *steppers[std::min(l, count - 1)];
     for (int i = 0; i < n; ++i) {
-      const ModuleCommand& c = p.commands()[i];
-      const ModuleGeometry& g = p.geometry()[i];
+      const ModuleCommand& c = s.plant_.commands()[i];
+      const ModuleGeometry& g = s.plant_.geometry()[i];
       const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
       for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
     }
+    for (int e = 0; e < 2 * starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
   }
   kernels::NodeSweepInput in;
   in.modules = n;
   in.per_lane_modules = true;
   in.sin_ref = modules, in.cos_ref = modules + n * L, in.fy = modules + 2 * n * L, in.fz = modules + 3 * n * L;
   in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L, in.y = modules + 7 * n * L;
-  in.roll_error = errors, in.roll_rate = errors + n * L;
   in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
   in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
   kernels::NodeSweepOutput out;
@@ -152,9 +153,9 @@ void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
       const SplitStepper& s = *steppers[std::min(l, count - 1)];
       const Eigen::Matrix2d& p = s.propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
-      const double* e = s.start_of_node(m);
-      for (int i = 0; i < n; ++i) errors[i * L + l] = e[i], errors[(n + i) * L + l] = e[n + i];
     }
+    const double* at_start = errors + 2 * n * L * start_of(m);
+    in.roll_error = at_start, in.roll_rate = at_start + n * L;
     kernels::node_sweep(first.level_, in, out);
     for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(out, l);
   }

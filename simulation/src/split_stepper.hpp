@@ -74,7 +74,8 @@ class SplitStepper {
   // The roll states at the period's end into y, and the quadratures into q.
   void write_end(double* y, double* q, double effort, double error) const;
   // The roll errors node m starts from: those at its substep's start.
-  const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * (m == 0 ? 0 : (m - 1) / 2); }
+  static int start_of(int m) { return m == 0 ? 0 : (m - 1) / 2; }
+  const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * start_of(m); }
 
   const Plant& plant_;
   int substeps_;

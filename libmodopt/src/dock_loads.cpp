@@ -67,6 +67,18 @@ std::vector<Dock> docks_of(const Structure& s) {
   return out;
 }
 
+std::vector<int> payload_carriers(const Structure& s) {
+  std::vector<int> carrier;
+  for (std::size_t j = 0; j < s.payload().masses.size(); ++j) {
+    const Eigen::Vector3d& q = s.payload_positions()[j];
+    int best = 0;
+    for (int i = 1; i < s.size(); ++i)
+      if ((s.positions()[i] - q).squaredNorm() < (s.positions()[best] - q).squaredNorm()) best = i;
+    carrier.push_back(best);  // a mass at a cell's centre is nearest to that cell's module
+  }
+  return carrier;
+}
+
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& forces,
                                   const Eigen::Vector3d& w) {
   const int n = s.size();
@@ -75,23 +87,40 @@ std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::V
                                 std::to_string(n) + " modules");
   const double m = s.params().mass_kg;
   const auto& r = s.positions();
+  const auto& q = s.payload_positions();
+  const std::vector<PointMass>& payload = s.payload().masses;
   Eigen::Vector3d total = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   double xy = 0;
   for (int i = 0; i < n; ++i) total += forces[i], moment += r[i].cross(forces[i]), xy += r[i].x() * r[i].y();
-  // The motion of Sec. II: M a = ΣF + M g (gravity then loads nothing), I_S α = ΣM − ω × I_S ω.
+  double payload_xy = 0;
+  for (std::size_t j = 0; j < payload.size(); ++j) payload_xy += payload[j].mass_kg * q[j].x() * q[j].y();
+  // The motion of Sec. II: M a = ΣF + M g, I_S α = ΣM − ω × I_S ω. Gravity pulls every mass in
+  // proportion to it, as the motion does, so it loads no dock.
   const Eigen::Matrix3d& is = s.inertia();
-  const Eigen::Vector3d a = total / (n * m);
+  const Eigen::Vector3d a = total / s.total_mass_kg();
   const Eigen::Vector3d alpha = is.ldlt().solve(moment - w.cross(is * w));
-  // I_S − (the true inertia) = m Σ x y in the xy entries: the product of inertia that the paper's
+  const auto acceleration_at = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return a + alpha.cross(p) + w.cross(w.cross(p));
+  };
+  const auto rotation_load = [&](const Eigen::Matrix3d& own) -> Eigen::Vector3d { return own * alpha + w.cross(own * w); };
+  // I_S − (the true inertia) = Σ m x y in the xy entries: the product of inertia that the paper's
   // I_S omits. Its moment is shared equally, so that the loads balance the motion exactly.
   Eigen::Matrix3d omitted = Eigen::Matrix3d::Zero();
-  omitted(0, 1) = omitted(1, 0) = m * xy;
+  omitted(0, 1) = omitted(1, 0) = m * xy + payload_xy;
   const Eigen::Matrix3d own = s.params().inertia_kg_m2.asDiagonal();
-  const Eigen::Vector3d shared = (omitted * alpha + w.cross(omitted * w)) / n;
+  const Eigen::Vector3d shared = rotation_load(omitted) / n;
   std::vector<Vector6> loads(n);
   for (int i = 0; i < n; ++i) {
-    loads[i].head<3>() = m * (a + alpha.cross(r[i]) + w.cross(w.cross(r[i]))) - forces[i];
-    loads[i].tail<3>() = own * alpha + w.cross(own * w) + shared;
+    loads[i].head<3>() = m * acceleration_at(r[i]) - forces[i];
+    loads[i].tail<3>() = rotation_load(own) + shared;
+  }
+  // Each payload mass rides on its carrier module: the docks move it with that module.
+  const std::vector<int> carrier = payload_carriers(s);
+  for (std::size_t j = 0; j < payload.size(); ++j) {
+    const int i = carrier[j];
+    const Eigen::Vector3d f = payload[j].mass_kg * acceleration_at(q[j]);
+    loads[i].head<3>() += f;
+    loads[i].tail<3>() += rotation_load(payload[j].inertia_kg_m2.asDiagonal()) + (q[j] - r[i]).cross(f);
   }
   return loads;
 }

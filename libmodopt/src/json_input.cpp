@@ -14,7 +14,7 @@ namespace {
 
 }  // namespace
 
-nlohmann::json parse_object(const std::string& text, const std::string& origin, const std::string& what) {
+nlohmann::json parse_value(const std::string& text, const std::string& origin) {
   using event = nlohmann::json::parse_event_t;
   std::vector<std::set<std::string>> keys;  // the keys seen so far in each open object
   const auto check = [&](int depth, event e, nlohmann::json& parsed) {
@@ -32,6 +32,11 @@ nlohmann::json parse_object(const std::string& text, const std::string& origin, 
     // nlohmann quotes the token it read, which may be the whole file: keep the head.
     fail(origin + ": malformed JSON (" + std::string(e.what()).substr(0, 200) + ")");
   }
+  return j;
+}
+
+nlohmann::json parse_object(const std::string& text, const std::string& origin, const std::string& what) {
+  nlohmann::json j = parse_value(text, origin);
   if (!j.is_object()) fail(origin + ": " + what);
   return j;
 }

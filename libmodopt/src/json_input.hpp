@@ -12,6 +12,8 @@ namespace modopt::json_input {
 // Deeper than any modopt file needs (a form's cells are at depth 3).
 constexpr int kMaxJsonDepth = 16;
 
+// The JSON value (of any type) in text.
+nlohmann::json parse_value(const std::string& text, const std::string& origin);
 // The JSON object in text; `what` says what the object holds ("a form file is a JSON object with ...").
 nlohmann::json parse_object(const std::string& text, const std::string& origin, const std::string& what);
 // A finite number at key.

@@ -1,6 +1,7 @@
 #include "modopt/structure.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -16,20 +17,44 @@ constexpr double kMaxModuleDistanceM = 1e4;
   throw std::invalid_argument("form '" + form.name + "': " + problem);
 }
 
+// Point mass m at p (z = 0) about the origin: m diag(y², x², x² + y²), the paper's I_S terms.
+Eigen::Vector3d planar_inertia(double m, const Eigen::Vector3d& p) {
+  return m * Eigen::Vector3d(p.y() * p.y(), p.x() * p.x(), p.x() * p.x() + p.y() * p.y());
+}
+
 }  // namespace
 
-Structure::Structure(Form form, ModuleParams params) : form_(std::move(form)), params_(params) {
+Structure::Structure(Form form, ModuleParams params, Payload payload)
+    : form_(std::move(form)), params_(params), payload_(std::move(payload)) {
   validate_form(form_);
   params_.validate();
+  validate_payload(payload_);
   spacing_m_ = form_.spacing_m.value_or(params_.spacing_m);
   const int n = size();
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const auto& c : form_.cells) centroid += Eigen::Vector2d(c.col, c.row);
   centroid /= n;
+  const auto from_centroid = [&](const Cell& c) {
+    const Eigen::Vector2d p = spacing_m_ * (Eigen::Vector2d(c.col, c.row) - centroid);
+    return Eigen::Vector3d(p.x(), p.y(), 0.0);
+  };
+  // The modules' own centre of mass is the centroid; the payload moves it.
+  total_mass_kg_ = params_.mass_kg * n + payload_.mass_kg();
+  Eigen::Vector3d payload_moment = Eigen::Vector3d::Zero();
+  payload_positions_.resize(payload_.masses.size());
+  for (std::size_t j = 0; j < payload_.masses.size(); ++j) {
+    const PointMass& m = payload_.masses[j];
+    if (m.cell && std::find(form_.cells.begin(), form_.cells.end(), *m.cell) == form_.cells.end())
+      refuse_geometry(form_, "payload mass " + std::to_string(j) + ": cell [" + std::to_string(m.cell->col) + ", " +
+                                 std::to_string(m.cell->row) + "] is not a cell of the form");
+    payload_positions_[j] = m.cell ? from_centroid(*m.cell) : m.position_m;
+    payload_moment += m.mass_kg * payload_positions_[j];
+  }
+  centre_of_mass_offset_ = payload_moment / total_mass_kg_;
   positions_.resize(n);
   inertia_ = n * params_.inertia_kg_m2.asDiagonal().toDenseMatrix();
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d p = spacing_m_ * (Eigen::Vector2d(form_.cells[i].col, form_.cells[i].row) - centroid);
+    const Eigen::Vector3d p = from_centroid(form_.cells[i]) - centre_of_mass_offset_;
     const double distance = std::hypot(p.x(), p.y());  // p.norm() would overflow first
     if (!(distance <= kMaxModuleDistanceM)) {        // also catches inf and NaN
       std::ostringstream msg;
@@ -37,8 +62,13 @@ Structure::Structure(Form form, ModuleParams params) : form_(std::move(form)), p
           << "; the limit is " << kMaxModuleDistanceM << " m";
       refuse_geometry(form_, msg.str());
     }
-    positions_[i] = Eigen::Vector3d(p.x(), p.y(), 0.0);
-    inertia_.diagonal() += params_.mass_kg * Eigen::Vector3d(p.y() * p.y(), p.x() * p.x(), p.squaredNorm());
+    positions_[i] = p;
+    inertia_.diagonal() += planar_inertia(params_.mass_kg, p);
+  }
+  for (std::size_t j = 0; j < payload_.masses.size(); ++j) {
+    const PointMass& m = payload_.masses[j];
+    payload_positions_[j] -= centre_of_mass_offset_;
+    inertia_.diagonal() += m.inertia_kg_m2 + planar_inertia(m.mass_kg, payload_positions_[j]);
   }
   if (!inertia_.allFinite())
     refuse_geometry(form_, "the structure inertia overflows (mass_kg or inertia_kg_m2 too large)");

@@ -114,12 +114,15 @@ class WritersHere {
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
   char spacing[40];
   std::snprintf(spacing, sizeof spacing, "%.17g", s.spacing_m());
-  return {{{"form", form_signature(s.form())},
-           {"modules", std::to_string(s.size())},
-           {"spacing_m", spacing},
-           {"module", s.params().describe()},
-           {"task", evaluator.signature()},
-           {"method", options.describe()}}};
+  ResultsStamp stamp{{{"form", form_signature(s.form())},
+                      {"modules", std::to_string(s.size())},
+                      {"spacing_m", spacing},
+                      {"module", s.params().describe()}}};
+  // Only a loaded structure has the line, so the files of unloaded runs keep their stamp.
+  if (!s.payload().empty()) stamp.fields.push_back({"payload", s.payload().describe()});
+  stamp.fields.push_back({"task", evaluator.signature()});
+  stamp.fields.push_back({"method", options.describe()});
+  return stamp;
 }
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)

@@ -39,9 +39,14 @@ std::vector<Dock> docks_of(const Structure& s);
 
 // The wrench (force in S, N; moment about the module's centre r_i, N m) that the docks must
 // apply to each module, given each module's thrust vector in S (N) and the structure's angular
-// velocity in S (rad/s). Gravity loads no dock (every module has the same mass). The loads sum
+// velocity in S (rad/s). A payload mass loads its carrier (payload_carriers). Gravity loads no
+// dock (it pulls every mass in proportion, as the motion does). The loads sum
 // to zero, as force and as moment about any point, exactly (docs/dock_loads.md: the paper's I_S
 // omits the product of inertia of an asymmetric form; its share is spread over the modules).
+// The module that carries each payload mass: the module nearest to it (the lowest index on a
+// tie), which for a mass at a cell is that cell's module (docs/payload.md).
+std::vector<int> payload_carriers(const Structure& s);
+
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& module_forces,
                                   const Eigen::Vector3d& angular_velocity);
 

@@ -8,6 +8,7 @@
 #include "modopt/config.hpp"
 #include "modopt/form.hpp"
 #include "modopt/params.hpp"
+#include "modopt/payload.hpp"
 
 #include <Eigen/Core>
 #include <vector>
@@ -19,24 +20,35 @@ using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 class Structure {
  public:
-  // Uses form.spacing_m when set, else params.spacing_m. Validates both.
-  Structure(Form form, ModuleParams params);
+  // Uses form.spacing_m when set, else params.spacing_m. Validates both, and the payload (its
+  // cells must be cells of the form). S sits at the centre of mass of modules and payload.
+  Structure(Form form, ModuleParams params, Payload payload = {});
 
   const Form& form() const { return form_; }
   const ModuleParams& params() const { return params_; }
   int size() const { return form_.size(); }
   double spacing_m() const { return spacing_m_; }
-  // r_i in S, metres (z = 0).
+  // r_i in S, metres (z = 0): from the centre of mass, payload included.
   const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
-  // I_S = n I + m Σ diag(y_i², x_i², x_i² + y_i²), kg m².
+  // I_S = n I + m Σ diag(y_i², x_i², x_i² + y_i²) + Σ_j (I_j + m_j diag(y_j², x_j², x_j² + y_j²))
+  // over the payload masses j, kg m² (products of inertia omitted, as in the paper's I_S).
   const Eigen::Matrix3d& inertia() const { return inertia_; }
-  double total_mass_kg() const { return params_.mass_kg * size(); }
+  // n m plus the payload's mass.
+  double total_mass_kg() const { return total_mass_kg_; }
+  const Payload& payload() const { return payload_; }
+  // Position of payload mass j in S (from the centre of mass), metres.
+  const std::vector<Eigen::Vector3d>& payload_positions() const { return payload_positions_; }
+  // The centre of mass seen from the centroid of the module cells (zero without a payload), metres.
+  const Eigen::Vector3d& centre_of_mass_offset() const { return centre_of_mass_offset_; }
 
  private:
   Form form_;
   ModuleParams params_;
   double spacing_m_;
-  std::vector<Eigen::Vector3d> positions_;
+  Payload payload_;
+  double total_mass_kg_;
+  Eigen::Vector3d centre_of_mass_offset_;
+  std::vector<Eigen::Vector3d> positions_, payload_positions_;
   Eigen::Matrix3d inertia_;
 };
 

@@ -20,7 +20,7 @@ struct AllocateOptions {
 };
 
 void run(const AllocateOptions& o) {
-  const Structure s = load_structure(o.form, load_parameters(o.params));
+  const Structure s = load_structure(o.form, load_parameters(o.params), o.params);
   const Config k = parse_config(o.config, s.size());
   const Vector6 w = parse_wrench(o.wrench);
   const auto limits = allocation::ForceLimits::from(s.params());

@@ -62,7 +62,7 @@ nlohmann::json to_json(const Structure& s, const simulation::DockLoadRecorder& r
 
 void run(const LoadsOptions& o) {
   const experiment::Experiment e = cli_experiment({}, o.form, o.params, o.sim);
-  const Structure s(load_form(e.form), e.module);
+  const Structure s = experiment::make_structure(e);
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;

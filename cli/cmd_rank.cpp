@@ -38,7 +38,7 @@ void print_text(const std::string& bits, const RankReport& r) {
 }
 
 void run(const RankCliOptions& o) {
-  const Structure s = load_structure(o.form, load_parameters(o.params));
+  const Structure s = load_structure(o.form, load_parameters(o.params), o.params);
   RankOptions ro;
   ro.rel_tol = o.rel_tol;
   ro.validate();

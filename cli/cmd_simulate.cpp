@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/experiment/report.hpp"
+#include "modopt/search/results_file.hpp"
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/errors.hpp"
@@ -15,6 +16,8 @@
 namespace modopt::cli {
 namespace {
 
+constexpr const char* kSeriesMagic = "# modopt simulate time series v1";
+
 struct SimulateOptions {
   FormOptions form;
   ParamOptions params;
@@ -24,10 +27,11 @@ struct SimulateOptions {
   bool overwrite = false;
 };
 
-// Writes one CSV row per control update.
+// Writes the stamp, then one CSV row per control update (columns: docs/simulate_output.md).
 class CsvSeries final : public simulation::Observer {
  public:
-  CsvSeries(std::ostream& out, int n) : out_(out) {
+  CsvSeries(std::ostream& out, const search::ResultsStamp& stamp, int n) : out_(out) {
+    out_ << kSeriesMagic << '\n' << search::stamp_text(stamp);
     out_ << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,qw,qx,qy,qz,attitude_error_rad,fx_n,fy_n,fz_n,mx_n_m,my_n_m,mz_n_m";
     for (int i = 0; i < n; ++i) out_ << ",thrust_" << i << "_n";
     for (int i = 0; i < n; ++i) out_ << ",roll_" << i << "_rad";
@@ -50,6 +54,17 @@ class CsvSeries final : public simulation::Observer {
   std::ostream& out_;
 };
 
+// The structure's lines of a results stamp, then what a flight adds: the configuration, the
+// trajectory and the simulation settings, each at full precision.
+search::ResultsStamp series_stamp(const Structure& s, const std::string& config, const Trajectory& trajectory,
+                                  const simulation::Options& options) {
+  search::ResultsStamp stamp = search::structure_stamp(s);
+  stamp.fields.push_back({"config", config});
+  stamp.fields.push_back({"trajectory", trajectory.signature()});
+  stamp.fields.push_back({"simulation", options.describe()});
+  return stamp;
+}
+
 void run(const SimulateOptions& o) {
   experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
   if (!o.config.empty()) e.config = o.config;
@@ -58,7 +73,7 @@ void run(const SimulateOptions& o) {
     return;
   }
   if (e.config.empty()) throw std::invalid_argument("--config is required (or an --experiment file's \"config\")");
-  const Structure s(load_form(e.form), e.module);
+  const Structure s = experiment::make_structure(e);
   const Config k = parse_config(e.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
@@ -67,7 +82,7 @@ void run(const SimulateOptions& o) {
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
     csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    series = std::make_unique<CsvSeries>(csv->stream(), s.size());
+    series = std::make_unique<CsvSeries>(csv->stream(), series_stamp(s, e.config, *trajectory, options), s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
   if (csv) csv->commit();
@@ -88,7 +103,8 @@ void run(const SimulateOptions& o) {
               << " rhs evaluations\n"
               << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "
               << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
-              << " kg, g = " << s.params().gravity_m_s2 << " m/s^2\n";
+              << " kg" << (s.payload().empty() ? "" : " + payload " + format_number(s.payload().mass_kg()) + " kg")
+              << ", g = " << s.params().gravity_m_s2 << " m/s^2\n";
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
 }

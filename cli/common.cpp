@@ -17,9 +17,14 @@ void add_form_options(CLI::App& app, FormOptions& options, bool required) {
 void add_param_options(CLI::App& app, ParamOptions& options) {
   std::string keys;
   for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
+  std::string presets;
+  for (const ParameterPreset& p : parameter_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
   app.add_option("--params", options.params_file,
-                 "JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+                 "a preset (" + presets + "; docs/parameters.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
                  "{\"controller\": {\"kp\": ...}}): " + keys);
+  app.add_option("--payload", options.payload,
+                 "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
+                 "\"position_m\": [x, y, 0], \"inertia_kg_m2\": [Ixx, Iyy, Izz]}, ...] (docs/payload.md)");
 }
 
 ParameterSet load_parameters(const ParamOptions& options) {
@@ -72,6 +77,7 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
     const ParameterSet p = load_parameter_file(params.params_file);
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
+  if (!params.payload.empty()) e.payload = params.payload;
   if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;
   if (o.trajectory) e.trajectory = *o.trajectory;
@@ -88,8 +94,8 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
   return e;
 }
 
-Structure load_structure(const FormOptions& form, const ParameterSet& parameters) {
-  return Structure(load_form(form.form), parameters.module);
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params) {
+  return Structure(load_form(form.form), parameters.module, params.payload.empty() ? Payload{} : load_payload(params.payload));
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }

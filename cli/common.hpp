@@ -29,6 +29,7 @@ void add_form_options(CLI::App& app, FormOptions& options, bool required = true)
 // (parameter_file.hpp).
 struct ParamOptions {
   std::string params_file;
+  std::string payload;  // --payload FILE or LIST (payload.hpp)
 };
 void add_param_options(CLI::App& app, ParamOptions& options);
 ParameterSet load_parameters(const ParamOptions& options);
@@ -56,7 +57,8 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
                                       const ParamOptions& params, const SimulationCliOptions& sim);
 
-Structure load_structure(const FormOptions& form, const ParameterSet& parameters);
+// The form with the parameters and the --payload of `params`.
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params);
 
 // A run that went but did not succeed (infeasible, none found): exit code 1, not an error.
 class NegativeOutcome : public std::runtime_error {

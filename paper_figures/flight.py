@@ -1,9 +1,22 @@
 """Figs. 10-11: a structure flying the trajectory with its SubGroup configuration: reference and
-actual position per axis, and the position and attitude errors."""
+actual position per axis, and the position and attitude errors. Given a `modopt simulate --out`
+file instead (docs/simulate_output.md), its flight: position against the reference, the position
+error, each module's rotor use and roll against their limits."""
+import math
+
 import plotting
+
+# The first line of a `modopt simulate --out` file, read by plotting.Table as a stamp key.
+SIMULATE_MAGIC = "modopt simulate time series v1"
+COMMON = ["t_s", "ref_x_m", "ref_y_m", "ref_z_m", "x_m", "y_m", "z_m"]
+STUDY = ["instance", "n", "trajectory", "method", "outcome", "rms_position_error_m", "max_attitude_error_deg",
+         "attitude_error_deg"]
 
 
 def draw(table):
+    if SIMULATE_MAGIC in table.stamp:
+        return draw_simulate(table)
+    table.require(STUDY)
     rows = table.where(instance=table.rows[0]["instance"])
     t = plotting.numbers(rows, "t_s")
     fig, axes = plotting.plt.subplots(2, 2, figsize=(10, 6.4))
@@ -26,7 +39,46 @@ def draw(table):
     return fig
 
 
+def module_parameter(table, name):
+    """A value of the stamp's module line ("mass_kg=0.04 ... rotor_force_max_n=0.149 ...")."""
+    for item in table.stamp.get("module", "").split():
+        key, _, value = item.partition("=")
+        if key == name:
+            return float(value)
+    raise SystemExit(f"{table.path}: the stamp's module line has no {name}")
+
+
+def draw_simulate(table):
+    rows, n = table.rows, int(table.stamp.get("modules", "0"))
+    table.require([f"thrust_{i}_n" for i in range(n)] + [f"roll_{i}_rad" for i in range(n)])
+    module_thrust_max = 4 * module_parameter(table, "rotor_force_max_n")
+    roll_limit_deg = math.degrees(module_parameter(table, "roll_limit_rad"))
+    t = plotting.numbers(rows, "t_s")
+    fig, axes = plotting.plt.subplots(2, 2, figsize=(10, 6.4))
+    ax = axes[0][0]
+    for axis, color in zip("xyz", ("#1f77b4", "#2ca02c", "#d62728")):
+        ax.plot(t, plotting.numbers(rows, f"ref_{axis}_m"), "--", color="k", lw=0.8)
+        ax.plot(t, plotting.numbers(rows, f"{axis}_m"), color=color, lw=1.2, label=axis)
+    plotting.label(ax, "t [s]", "position [m] (dashed: reference)", legend=7)
+    ax = axes[0][1]
+    ax.plot(t, [100 * sum((plotting.number(r[f"{a}_m"]) - plotting.number(r[f"ref_{a}_m"])) ** 2 for a in "xyz") ** 0.5
+                for r in rows], color="#d62728")
+    plotting.label(ax, "t [s]", "position error [cm]", legend=0)
+    ax = axes[1][0]
+    for i in range(n):
+        ax.plot(t, [v / module_thrust_max for v in plotting.numbers(rows, f"thrust_{i}_n")], lw=0.9, label=f"{i}")
+    ax.axhline(1.0, color="k", lw=0.8, ls=":")
+    plotting.label(ax, "t [s]", "module thrust / 4 f_max", legend=6 if n <= 12 else 0)
+    ax = axes[1][1]
+    for i in range(n):
+        ax.plot(t, [math.degrees(v) for v in plotting.numbers(rows, f"roll_{i}_rad")], lw=0.9)
+    for limit in (roll_limit_deg, -roll_limit_deg):
+        ax.axhline(limit, color="k", lw=0.8, ls=":")
+    plotting.label(ax, "t [s]", "module roll [deg]", legend=0)
+    fig.suptitle(f"{table.stamp.get('config', '?')} on {table.stamp.get('form', '?')[:60]} along "
+                 f"{table.stamp.get('trajectory', '?')[:60]}", fontsize=9)
+    return fig
+
+
 if __name__ == "__main__":
-    plotting.main(__doc__, ["instance", "n", "trajectory", "method", "outcome", "rms_position_error_m",
-                            "max_attitude_error_deg", "t_s", "ref_x_m", "ref_y_m", "ref_z_m", "x_m", "y_m", "z_m",
-                            "attitude_error_deg"], draw)
+    plotting.main(__doc__, COMMON, draw)

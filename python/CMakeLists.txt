@@ -20,7 +20,7 @@ if(NOT MODOPT_BUILD_PYTHON)
   return()
 endif()
 
-pybind11_add_module(modopt_python modopt_module.cpp convert.cpp bind_structure.cpp bind_simulate.cpp
+pybind11_add_module(modopt_python modopt_module.cpp convert.cpp bind_structure.cpp bind_simulate.cpp trajectory_arrays.cpp
                     bind_search.cpp)
 target_link_libraries(modopt_python PRIVATE modopt::experiment)
 set_target_properties(modopt_python PROPERTIES OUTPUT_NAME _modopt

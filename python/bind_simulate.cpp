@@ -32,7 +32,8 @@ class Series final : public simulation::Observer {
 
 py::dict simulate(const Structure& s, py::handle config, py::handle trajectory_name, const py::kwargs& kwargs) {
   const Config k = to_config(config, s.size());
-  const auto trajectory = load_trajectory(to_trajectory(trajectory_name));
+  const auto trajectory = is_trajectory_arrays(trajectory_name) ? trajectory_from_arrays(trajectory_name)
+                                                                : load_trajectory(to_trajectory(trajectory_name));
   const simulation::Options options = to_simulation_options(kwargs);
   simulation::Simulator sim(s, *trajectory, options);
   Series series;
@@ -64,7 +65,9 @@ void bind_simulate(py::module_& m) {
       "Fly one configuration along a trajectory in closed loop (releases the GIL while it runs).\n\n"
       "config: bit string, list of 0/1 or int/bool array of n bits. trajectory: lissajous,\n"
       "lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file (waypoints\n"
-      "too) or a CSV of samples (docs/trajectories.md).\n"
+      "too) or a CSV of samples (docs/trajectories.md), or a dict of numpy arrays (or sequences)\n"
+      "{\"t\": (N,), \"p\": (N, 3), optional \"v\", \"a\": (N, 3), \"yaw\": (N,)}: the same samples as that CSV,\n"
+      "flown exactly as the file would be. To fly a function of t, tabulate it into these arrays.\n"
       "Options (keywords; a dotted name is a dict, gains={\"kp\": 12}; a setting the integrator does\n"
       "not use is refused):\n" + field_help(field_docs(simulation::Options{})) + "\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"

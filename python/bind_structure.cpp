@@ -105,17 +105,29 @@ void bind_structure(py::module_& m) {
   py::class_<Structure>(m, "Structure",
                         "A form with module parameters (paper Sec. II): positions about the centre of mass S,\n"
                         "inertia I_S, and the matrices S(k) and A(k). Wrench order (Fx, Fy, Fz, Mx, My, Mz) in S.")
-      .def(py::init([](py::handle form, py::handle params) { return Structure(to_form(form), to_params(params)); }),
-           py::arg("form"), py::arg("params") = py::none(),
+      .def(py::init([](py::handle form, py::handle params, py::handle payload) {
+             return Structure(to_form(form), to_params(params), to_payload(payload));
+           }),
+           py::arg("form"), py::arg("params") = py::none(), py::kw_only(), py::arg("payload") = py::none(),
            "form: a modopt.Form, a form file or a spec. params: None (the defaults) or a dict of module\n"
            "parameter fields in SI units, e.g. {\"mass_kg\": 0.05}: mass_kg, roll_inertia_kg_m2, spacing_m,\n"
-           "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2 ([Ixx, Iyy, Izz]).")
+           "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2 ([Ixx, Iyy, Izz]).\n"
+           "payload: None, a payload file, or a list of point masses {\"mass_kg\", \"cell\": (col, row) or\n"
+           "\"position_m\": (x, y, 0), optional \"inertia_kg_m2\": (Ixx, Iyy, Izz)} (docs/payload.md); the\n"
+           "centre of mass, positions, mass and inertia then include it.")
       .def_property_readonly("form", &Structure::form, "The modopt.Form (a copy).")
       .def_property_readonly("n", &Structure::size, "Number of modules (int).")
       .def_property_readonly("params", [](const Structure& s) { return params_dict(s.params()); },
                              "The module parameters as a dict (SI units).")
       .def_property_readonly("spacing_m", &Structure::spacing_m, "Grid pitch in metres.")
-      .def_property_readonly("mass_kg", &Structure::total_mass_kg, "Total mass n m in kg.")
+      .def_property_readonly("mass_kg", &Structure::total_mass_kg, "Total mass n m plus the payload, in kg.")
+      .def_property_readonly(
+          "centre_of_mass_offset",
+          [](const Structure& s) {
+            const Eigen::Vector3d& c = s.centre_of_mass_offset();
+            return py::make_tuple(c.x(), c.y(), c.z());
+          },
+          "The centre of mass seen from the centroid of the module cells, metres (zero without a payload).")
       .def_property_readonly(
           "positions",
           [](py::object self) {

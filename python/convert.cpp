@@ -138,6 +138,13 @@ ModuleParams to_params(py::handle value) {
   return p;
 }
 
+Payload to_payload(py::handle value) {
+  if (value.is_none()) return {};
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
+    return payload_from_json(py::module_::import("json").attr("dumps")(value).cast<std::string>(), "payload");
+  return load_payload(to_path(value, "payload"));
+}
+
 namespace {
 // Every field as a Python value under its name, in visit() order (3-vectors as tuples).
 struct DictWriter {

@@ -4,6 +4,7 @@
 #include "modopt/config.hpp"
 #include "modopt/form.hpp"
 #include "modopt/params.hpp"
+#include "modopt/payload.hpp"
 #include "modopt/simulation/simulator.hpp"
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,10 @@ std::string to_path(py::handle value, const std::string& what);
 
 // A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike).
 std::string to_trajectory(py::handle value);
+// A dict of arrays {"t": (N,), "p": (N, 3), optional "v", "a": (N, 3), "yaw": (N,)}
+// (trajectory_arrays.cpp): the sampled trajectory of the same CSV (docs/trajectories.md).
+bool is_trajectory_arrays(py::handle value);
+std::unique_ptr<Trajectory> trajectory_from_arrays(py::handle value);
 
 // A bit string, a sequence of 0/1 or a numpy integer or bool array, checked as parse_config does.
 Config to_config(py::handle value, int n);
@@ -57,6 +62,8 @@ Config to_config(py::handle value, int n);
 Form to_form(py::handle value);
 // None (the defaults) or a dict of ModuleParams fields (ModuleParams::visit).
 ModuleParams to_params(py::handle value);
+// None (no payload), a payload file (str or os.PathLike) or a list of dicts (payload.hpp).
+Payload to_payload(py::handle value);
 py::dict params_dict(const ModuleParams& p);
 // The keyword options of simulate and search: the fields of simulation::Options::visit, with the
 // command line's refusal of a setting the integrator does not use.

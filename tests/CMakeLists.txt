@@ -49,6 +49,11 @@ modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-
 add_test(NAME animate_tiny_flight
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
+# A stamped `modopt simulate --out` file with a payload, plotted by paper_figures/flight.py.
+add_test(NAME flight_plot_of_simulate_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_plot/simulate_and_plot.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
+set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
 modopt_test(test_dual_active_set)

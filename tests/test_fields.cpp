@@ -227,7 +227,7 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
 // name an experiment file gives it.
 BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
   const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
-  BOOST_TEST(docs.size() == 4u + 8u + 23u + 4u);  // form, trajectory, wrenches, config, then the groups
+  BOOST_TEST(docs.size() == 5u + 8u + 23u + 4u);  // form, trajectory, wrenches, payload, config, then the groups
   for (const char* command : {"search", "simulate"}) {
     const std::string help = test::run_cli(std::string(command) + " --help").out;
     for (const FieldDoc& d : docs)

@@ -4,6 +4,7 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/dock_loads.hpp"
 #include "modopt/form.hpp"
+#include "modopt/parameter_file.hpp"
 #include "modopt/payload.hpp"
 #include "modopt/search/evaluator.hpp"
 #include "modopt/search/results_file.hpp"
@@ -180,4 +181,21 @@ BOOST_AUTO_TEST_CASE(only_a_loaded_structure_has_a_payload_line_in_its_stamp) {
   BOOST_TEST(names(s) == (std::vector<std::string>{"form", "modules", "spacing_m", "module", "payload", "task", "method"}),
              boost::test_tools::per_element());
   BOOST_TEST(s.payload().describe() == "mass_kg=0.02 cell=1,0 inertia_kg_m2=(0,0,0)");
+}
+
+BOOST_AUTO_TEST_CASE(each_parameter_preset_loads_and_equals_its_file) {
+  BOOST_TEST(parameter_presets().size() == 2u);
+  for (const ParameterPreset& p : parameter_presets()) {
+    const std::string file = test::data_path(std::string("params/") + p.name + ".json");
+    const ParameterSet by_name = load_parameter_file(p.name), from_file = load_parameter_file(file);
+    BOOST_TEST(describe_fields(by_name) == describe_fields(from_file), p.name);
+  }
+  // crazyflie-modquad is the library's defaults, written out.
+  BOOST_TEST(describe_fields(load_parameter_file("crazyflie-modquad")) == describe_fields(ParameterSet{}));
+  // paper: the authors' simulator's 0.33 kg modules, with rotors at the Crazyflie's thrust/weight 2.25.
+  const ParameterSet paper = load_parameter_file("paper");
+  BOOST_TEST(paper.module.mass_kg == 0.33);
+  BOOST_TEST(std::abs(4 * paper.module.rotor_force_max_n / (paper.module.mass_kg * 9.81) - 2.25) < 1e-15);
+  const std::string unknown = test::error_of([] { load_parameter_file("crazyflie"); });
+  BOOST_TEST(test::contains(unknown, "no parameter file or preset 'crazyflie' (presets: crazyflie-modquad, paper)"), unknown);
 }

@@ -9,7 +9,7 @@ namespace modopt::experiment {
 PreparedSearch prepare_search(const Experiment& e) {
   e.validate();
   if (e.form.empty()) throw std::invalid_argument("the experiment has no form (a file or spec such as rect:2x5)");
-  return prepare_search(e, Structure(load_form(e.form), e.module));
+  return prepare_search(e, make_structure(e));
 }
 
 PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {

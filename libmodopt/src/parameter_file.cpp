@@ -20,8 +20,16 @@ ParameterSet parameters_from_json(const std::string& text, const std::string& or
   return p;
 }
 
-ParameterSet load_parameter_file(const std::string& path) {
-  return parameters_from_json(read_text_file(path, "parameter file"), path);
+ParameterSet load_parameter_file(const std::string& path_or_preset) {
+  if (path_exists(path_or_preset))
+    return parameters_from_json(read_text_file(path_or_preset, "parameter file"), path_or_preset);
+  std::vector<std::string> names;
+  for (const ParameterPreset& p : parameter_presets()) {
+    if (path_or_preset == p.name) return parameters_from_json(p.text, "preset '" + path_or_preset + "'");
+    names.push_back(p.name);
+  }
+  throw std::invalid_argument("no parameter file or preset " + quote(path_or_preset) + " (presets: " +
+                              join_names(names) + ")");
 }
 
 }  // namespace modopt

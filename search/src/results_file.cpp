@@ -111,7 +111,7 @@ class WritersHere {
 
 }  // namespace
 
-ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
+ResultsStamp structure_stamp(const Structure& s) {
   char spacing[40];
   std::snprintf(spacing, sizeof spacing, "%.17g", s.spacing_m());
   ResultsStamp stamp{{{"form", form_signature(s.form())},
@@ -120,6 +120,17 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
                       {"module", s.params().describe()}}};
   // Only a loaded structure has the line, so the files of unloaded runs keep their stamp.
   if (!s.payload().empty()) stamp.fields.push_back({"payload", s.payload().describe()});
+  return stamp;
+}
+
+std::string stamp_text(const ResultsStamp& stamp) {
+  std::string text;
+  for (const auto& f : stamp.fields) text += stamp_line(f) + "\n";
+  return text;
+}
+
+ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
+  ResultsStamp stamp = structure_stamp(s);
   stamp.fields.push_back({"task", evaluator.signature()});
   stamp.fields.push_back({"method", options.describe()});
   return stamp;
@@ -147,7 +158,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   }
   fd_.file = WritersHere::add(fd_.fd);
   std::string header = kMagic + std::string("\n");
-  for (const auto& f : stamp.fields) header += stamp_line(f) + "\n";
+  header += stamp_text(stamp);
   header += std::string(kResultsColumns) + "\n";
 
   if (resume && exists && st.st_size > 0) {

@@ -9,6 +9,7 @@
 #include "modopt/params.hpp"
 
 #include <string>
+#include <vector>
 
 namespace modopt {
 
@@ -31,7 +32,16 @@ struct ParameterSet {
 
 // Throws std::invalid_argument starting with origin.
 ParameterSet parameters_from_json(const std::string& text, const std::string& origin);
-// The file at path, at most kMaxInputBytes (text_input.hpp).
-ParameterSet load_parameter_file(const std::string& path);
+// The file at path, at most kMaxInputBytes (text_input.hpp), or, when nothing is at path, the
+// preset of that name (parameter_presets); neither: the error lists the presets.
+ParameterSet load_parameter_file(const std::string& path_or_preset);
+
+// A parameter file shipped in data/params/NAME.json (docs/parameters.md, Presets), compiled in.
+struct ParameterPreset {
+  const char* name;
+  const char* text;  // the file's text
+};
+// In name order.
+const std::vector<ParameterPreset>& parameter_presets();
 
 }  // namespace modopt

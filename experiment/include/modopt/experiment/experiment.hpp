@@ -11,6 +11,7 @@
 #include "modopt/fields.hpp"
 #include "modopt/params.hpp"
 #include "modopt/search/search.hpp"
+#include "modopt/structure.hpp"
 #include "modopt/simulation/simulator.hpp"
 
 #include <string>
@@ -21,6 +22,7 @@ struct Experiment {
   std::string form;                // a form file or spec (load_form)
   ModuleParams module;
   std::string trajectory = "lissajous";
+  std::string payload;             // a payload file or list (payload.hpp); empty: no payload
   std::string wrenches;            // a wrench-set CSV: when given, the task instead of the trajectory
   std::string config;              // simulate: the configuration flown
   simulation::Options simulation;  // the controller gains and the roll gains among them
@@ -32,6 +34,7 @@ struct Experiment {
     v(group(module, "module", "module parameters"));
     v(field(trajectory, "trajectory", "", "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS) or a JSON file"));
     v(field(wrenches, "wrenches", "", "a CSV of wrenches fx,fy,fz,mx,my,mz as the task instead of the trajectory"));
+    v(field(payload, "payload", "", "point masses carried: a payload file or its JSON list [{mass_kg, cell or position_m, inertia_kg_m2}] (docs/payload.md)"));
     v(field(config, "config", "", "simulate: the configuration bit string, character i = k_i"));
     v(group(simulation, "simulation", "closed-loop simulation settings"));
     v(group(search, "search", "search settings"));
@@ -40,7 +43,11 @@ struct Experiment {
   void validate() const;
 };
 
-// The experiment of an experiment file's text; throws std::invalid_argument starting with origin.
+// The structure of the experiment's form, module parameters and payload.
+Structure make_structure(const Experiment& e);
+
+// The experiment of an experiment file's text; a "payload" given as a JSON list is kept as its
+// text (load_payload reads either); throws std::invalid_argument starting with origin.
 Experiment experiment_from_json(const std::string& text, const std::string& origin);
 // The file at path (at most kMaxInputBytes, text_input.hpp).
 Experiment load_experiment(const std::string& path);

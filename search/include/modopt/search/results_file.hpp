@@ -23,7 +23,12 @@ namespace modopt::search {
 struct ResultsStamp {
   std::vector<std::pair<std::string, std::string>> fields;
 };
-// The stamp of a search of `s` with `evaluator` and `options`.
+// The lines that identify the structure: form, modules, spacing_m, module and, only when it has
+// one, payload (the first lines of make_stamp and of a `simulate --out` file).
+ResultsStamp structure_stamp(const Structure& s);
+// Each field as a "# key: value" line, newline-terminated.
+std::string stamp_text(const ResultsStamp& stamp);
+// The stamp of a search of `s` with `evaluator` and `options`: structure_stamp, task, method.
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options);
 
 extern const char* const kResultsColumns;

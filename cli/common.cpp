@@ -20,7 +20,7 @@ void add_param_options(CLI::App& app, ParamOptions& options) {
   std::string presets;
   for (const ParameterPreset& p : parameter_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
   app.add_option("--params", options.params_file,
-                 "a preset (" + presets + "; docs/parameters.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+                 "a preset (" + presets + "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
                  "{\"controller\": {\"kp\": ...}}): " + keys);
   app.add_option("--payload", options.payload,
                  "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "

@@ -65,8 +65,9 @@ std::unique_ptr<Trajectory> trajectory_from_arrays(py::handle value) {
       }
     text += '\n';
   }
-  // NaN and inf print as "nan" and "inf", which the CSV reader refuses with the sample's line.
-  return sampled_trajectory_from_csv(text, "trajectory arrays");
+  // NaN and inf print as "nan" and "inf", which the CSV reader refuses with the sample's line;
+  // the origin says how a line maps back to the arrays (line 1 is the header).
+  return sampled_trajectory_from_csv(text, "trajectory arrays (line k is sample k - 2, from 0)");
 }
 
 }  // namespace modopt::python

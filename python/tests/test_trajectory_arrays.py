@@ -49,7 +49,7 @@ def test_arrays_fly_exactly_as_the_csv_file(tmp_path, with_derivatives):
     (lambda d: d.update(q=d["t"]), "unknown key 'q'"),
     (lambda d: d.pop("p"), 'need "t" and "p"'),
     (lambda d: d.update(a=d["p"]), '"a" needs "v"'),
-    (lambda d: d["t"].__setitem__(5, d["t"][4]), "increase"),
+    (lambda d: d["t"].__setitem__(5, d["t"][4]), "sample k - 2, from 0):7: t = 0.4 is not after t = 0.4"),
     (lambda d: d["p"].__setitem__((3, 1), float("nan")), "nan"),
 ])
 def test_bad_arrays_are_refused_naming_the_problem(change, message):

@@ -72,3 +72,17 @@ def test_a_payload_given_as_a_list_moves_the_centre_of_mass():
     assert r["outcome"] == "completed" and r["max_position_error_m"] < 1e-9
     with pytest.raises(ValueError, match=r"payload mass 0: mass_kg must lie in \(0, 1000\], got -1"):
         modopt.Structure("rect:2x3", payload=[{"mass_kg": -1, "cell": (0, 0)}])
+
+
+def test_an_experiment_takes_the_payload_list_and_searches_as_the_structure_does():
+    payload = [{"mass_kg": 0.03, "cell": [0, 0]}, {"mass_kg": 0.01, "position_m": [0.2, 0.06, 0]}]
+    e = modopt.Experiment({"form": "rect:2x3", "payload": payload, "trajectory": "hover:0.3",
+                           "search": {"method": "exhaustive", "threads": 1}})
+    by_experiment = e.search(rows=False)
+    by_structure = modopt.search(modopt.Structure("rect:2x3", payload=payload), trajectory="hover:0.3",
+                                 method="exhaustive", threads=1, rows=False)
+    assert by_experiment["best_effort"] == by_structure["best_effort"]
+    unloaded = modopt.search(modopt.Structure("rect:2x3"), trajectory="hover:0.3", method="exhaustive", threads=1,
+                             rows=False)
+    assert by_experiment["best_effort"] > unloaded["best_effort"]
+    assert modopt.Experiment(e.to_dict()).search(rows=False)["best_effort"] == by_experiment["best_effort"]

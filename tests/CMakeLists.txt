@@ -49,6 +49,11 @@ modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-
 add_test(NAME animate_tiny_flight
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
+# A stamped `modopt simulate --out` file with a payload, plotted by paper_figures/flight.py.
+add_test(NAME flight_plot_of_simulate_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_plot/simulate_and_plot.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
+set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
 modopt_test(test_dual_active_set)
@@ -59,6 +64,8 @@ modopt_test(test_simulation_internals)
 target_link_libraries(test_simulation_internals PRIVATE modopt::simulation)
 target_include_directories(test_simulation_internals PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
 modopt_test(test_search)
+modopt_test(test_payload)
+target_link_libraries(test_payload PRIVATE modopt::search)
 target_link_libraries(test_search PRIVATE modopt::search)
 modopt_test(test_regression)
 target_link_libraries(test_regression PRIVATE modopt::search nlohmann_json::nlohmann_json)

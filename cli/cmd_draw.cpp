@@ -17,6 +17,7 @@ struct DrawCliOptions {
   std::string config, out;
   bool has_config = false;  // --config given, even as an empty (and then refused) string
   bool overwrite = false;
+  bool no_axes = false;
   DrawOptions draw;
 };
 
@@ -32,7 +33,7 @@ void run(const DrawCliOptions& o) {
   }
   if (o.form.json) {
     nlohmann::json j = {{"form", s.form().name}, {"modules", s.size()}, {"config", o.config},
-                        {"subgroups", o.draw.show_subgroups}};
+                        {"subgroups", o.draw.show_subgroups}, {"axes", o.draw.show_axes}};
     if (o.out.empty()) j["svg"] = svg;
     else j["out"] = o.out;
     print_json(j);
@@ -50,7 +51,8 @@ void register_draw(CLI::App& app) {
   add_form_options(*cmd, opt->form);
   auto* config = cmd->add_option("--config", opt->config,
                   "configuration bit string, character i = k_i; without it no force planes are drawn");
-  cmd->add_flag("--subgroups", opt->draw.show_subgroups, "colour the subgroups of Alg. 2 in search order, with a legend");
+  cmd->add_flag("--subgroups", opt->draw.show_subgroups, "colour the subgroups of Alg. 2 and number them in search order, with a legend");
+  cmd->add_flag("--no-axes", opt->no_axes, "leave out the x and y axes of S (they cover the central modules' arrows)");
   cmd->add_option("--cage-px", opt->draw.cage_px, "side of one cage in pixels")
       ->capture_default_str()
       ->check(CLI::Range(kMinCagePx, kMaxCagePx));
@@ -58,6 +60,7 @@ void register_draw(CLI::App& app) {
   cmd->add_flag("--overwrite", opt->overwrite, "let --out replace an existing file")->needs(out);
   cmd->callback([opt, config]() {
     opt->has_config = config->count() > 0;
+    opt->draw.show_axes = !opt->no_axes;
     run(*opt);
   });
 }

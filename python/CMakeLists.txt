@@ -21,11 +21,16 @@ if(NOT MODOPT_BUILD_PYTHON)
 endif()
 
 pybind11_add_module(modopt_python modopt_module.cpp convert.cpp bind_structure.cpp bind_simulate.cpp
-                    bind_search.cpp)
+                    bind_search.cpp bind_draw.cpp)
 target_link_libraries(modopt_python PRIVATE modopt::experiment)
 set_target_properties(modopt_python PROPERTIES OUTPUT_NAME _modopt
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modopt)
-configure_file(modopt/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/modopt/__init__.py COPYONLY)
+# Every pure-Python file of the package (modopt/*.py), beside the module and installed with it.
+file(GLOB modopt_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/modopt/*.py)
+foreach(file ${modopt_python_files})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/modopt/${name} COPYONLY)
+endforeach()
 
 # Site-packages relative to the interpreter's prefix, placed under CMAKE_INSTALL_PREFIX.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.prefix, end='')"
@@ -34,6 +39,6 @@ file(RELATIVE_PATH modopt_python_site ${modopt_python_prefix} ${Python3_SITEARCH
 set(MODOPT_PYTHON_INSTALL_DIR ${modopt_python_site} CACHE STRING
     "Where `cmake --install` puts the package modopt, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS modopt_python LIBRARY DESTINATION ${MODOPT_PYTHON_INSTALL_DIR}/modopt)
-install(FILES modopt/__init__.py DESTINATION ${MODOPT_PYTHON_INSTALL_DIR}/modopt)
+install(FILES ${modopt_python_files} DESTINATION ${MODOPT_PYTHON_INSTALL_DIR}/modopt)
 message(STATUS "modopt: Python module ON (${Python3_EXECUTABLE}, pybind11 ${pybind11_VERSION}; "
                "installs to <prefix>/${MODOPT_PYTHON_INSTALL_DIR})")

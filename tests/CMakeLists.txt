@@ -215,6 +215,16 @@ if(MODOPT_BUILD_PYTHON)
                        PASS_REGULAR_EXPRESSION "SubGroup is \\+0\\.105 % from the optimum")
 endif()
 
+# `pip install .` into a fresh venv (pyproject.toml, setup.py): import, search, uninstall. Two
+# build jobs; ccache, when present, reuses the main build's objects.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME python_pip_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip/pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
+  set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2"
+                       PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 1200)
+endif()
+
 # Guided search against exhaustive, and the stored ground truth (read by the study library).
 if(MODOPT_BUILD_BENCHMARKS)
   modopt_test(test_guided)

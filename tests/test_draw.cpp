@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -126,6 +127,37 @@ BOOST_AUTO_TEST_CASE(without_a_configuration_no_force_planes) {
   BOOST_TEST(with_class(tags(svg, "path"), "axis").size() == 2u);
 }
 
+BOOST_AUTO_TEST_CASE(axes_can_be_left_out_and_the_canvas_then_hugs_the_structure) {
+  for (const char* form : {"line:1", "line:20", "rect:20x1", "forms/fig9-1.json"}) {
+    BOOST_TEST_CONTEXT(form) {
+      const Structure s = structure(form_source(form));
+      DrawOptions options;
+      options.show_axes = false;
+      const std::string without = draw_svg(s, nullptr, options), with = draw_svg(s, nullptr, {});
+      BOOST_TEST(with_class(tags(without, "path"), "axis").empty());
+      BOOST_TEST(!contains(without, "axis-label"));
+      BOOST_TEST(!contains(without, "class=\"com\""));
+      // The cages' bounding box (an independent measure) plus 12 px padding on each side, unless
+      // the heading is wider than that; with the axes the margin is one cage side (48 px).
+      const double inset = 0.015 * options.cage_px;
+      const auto extent = [&](const std::string& svg) {
+        double left = 1e9, right = -1e9, x0, y0, width, height;
+        for (const auto& cage : with_class(tags(svg, "rect"), "module")) {
+          left = std::min(left, std::stod(attribute(cage, "x")) - inset);
+          right = std::max(right, std::stod(attribute(cage, "x")) + std::stod(attribute(cage, "width")) + inset);
+        }
+        std::istringstream(attribute(tags(svg, "svg").at(0), "viewBox")) >> x0 >> y0 >> width >> height;
+        return std::array<double, 3>{left, right, width};
+      };
+      const auto [left, right, width] = extent(without);
+      BOOST_TEST(left == 12.0, boost::test_tools::tolerance(1e-3));
+      BOOST_TEST(width >= right + 12.0 - 0.01);
+      if (right - left > 600) BOOST_TEST(width == right + 12.0, boost::test_tools::tolerance(1e-3));
+      BOOST_TEST(extent(with)[0] == 48.0, boost::test_tools::tolerance(1e-3));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
   for (const char* form : {"forms/fig9-1.json", "rect:2x5", "forms/cross-12.txt", "square:6", "square:16"}) {
     BOOST_TEST_CONTEXT(form) {
@@ -143,7 +175,7 @@ BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
         const std::size_t g = std::stoul(attribute(item, "data-subgroup"));
         BOOST_REQUIRE(g < groups.size());
         fill[g] = attribute(tags(item, "rect").at(0), "fill");
-        std::string label = "G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+        std::string label = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
         for (int i : groups[g]) label += ' ' + std::to_string(i);
         BOOST_TEST(contains(item, ">" + label + "</text>"), item);
       }

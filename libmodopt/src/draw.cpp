@@ -107,7 +107,7 @@ std::string arrow_path(double x, double y, double dx, double dy, double c, doubl
 }
 
 std::string subgroup_label(const Subgroups& groups, std::size_t g) {
-  std::string text = "G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+  std::string text = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
   for (int i : groups[g]) text += ' ' + std::to_string(i);
   return text;
 }
@@ -146,7 +146,9 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
     const long perpendicular = std::count(k->begin(), k->end(), 1);
     lines.push_back((n <= kMaxBitsInHeading ? "configuration " + bits : "configuration of " + std::to_string(n) + " bits") +
                     ": " + std::to_string(perpendicular) + " of " + std::to_string(n) + " perpendicular");
-    lines.push_back("\u2195 k=0 parallel: tilts along y; \u2194 k=1 perpendicular: tilts along x");
+    // Two short lines rather than one long one, so that the heading does not widen a small structure's canvas.
+    lines.push_back("\u2195 k=0 parallel: force tilts along y");
+    lines.push_back("\u2194 k=1 perpendicular: force tilts along x");
     summary += ", configuration " + bits;
   } else {
     lines.push_back("no configuration given: force planes not drawn");
@@ -156,13 +158,15 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   for (std::size_t l = 1; l < lines.size(); ++l) heading_width = std::max(heading_width, text_width(lines[l], kTextPx));
   const double heading_height = kPad + kTitlePx + (lines.size() - 1) * (kLineGap + kTextPx) + kPad;
 
-  // Layout: heading on top, the structure below it with a margin for the axes, the legend to its right.
-  const double margin = std::max(c, 3 * kTextPx), left = margin, top = heading_height + margin;
+  // Layout: heading on top, the structure below it with a margin (wide enough for the axes when they
+  // are drawn: they reach 0.9 c beyond the centre of mass), the legend to its right.
+  const double margin = options.show_axes ? std::max(c, 3 * kTextPx) : kPad, left = margin,
+               top = heading_height + margin;
   const auto px = [&](double uu) { return left + (uu - *umin + 0.5) * c; };
   const auto py = [&](double vv) { return top + (*vmax - vv + 0.5) * c; };
   // The legend fills columns about as tall as the structure, so that a large form's many
   // subgroups do not make the picture a tall strip.
-  const std::string legend_title = "subgroups of Alg. 2, in search order";
+  const std::string legend_title = "subgroups of Alg. 2, numbered in search order";
   const auto per_column = static_cast<std::size_t>(std::max(8.0, std::floor(height_s / kLegendRowPx) - 1));
   double column_width = 0, legend_width = 0, legend_height = 0;
   if (!groups.empty()) {
@@ -225,22 +229,24 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
 
   // Axes of S at the centre of mass, drawn last so that they stay visible; each label sits on a
   // white copy of itself (a halo) so that it reads over a cage edge.
-  const double axis = 0.9 * c, label_px = 0.3 * c, ox = px(0), oy = py(0);
-  const auto label = [&](double x, double y, const char* colour, const char* text) {
-    for (const char* paint : {"fill=\"white\" stroke=\"white\"", colour})
-      svg << "<text class=\"axis-label\" x=\"" << num(x) << "\" y=\"" << num(y) << "\" " << paint << '>' << text
-          << "</text>\n";
-  };
-  svg << "<g class=\"axes\" stroke-width=\"" << num(c / 20) << "\" font-size=\"" << num(label_px) << "\">\n"
-      << "<path class=\"axis x\" fill=\"#c62828\" stroke=\"#c62828\" d=\""
-      << arrow_path(ox + axis / 2, oy, 1, 0, c, axis / 2, false) << "\"/>\n"
-      << "<path class=\"axis y\" fill=\"#2e7d32\" stroke=\"#2e7d32\" d=\""
-      << arrow_path(ox, oy - axis / 2, 0, -1, c, axis / 2, false) << "\"/>\n"
-      << "<circle class=\"com\" cx=\"" << num(ox) << "\" cy=\"" << num(oy) << "\" r=\"" << num(0.06 * c)
-      << "\" fill=\"#1a1a1a\"/>\n";
-  label(ox + axis + 0.08 * c, oy + label_px / 3, "fill=\"#c62828\" stroke=\"none\"", "x");
-  label(ox - label_px / 3, oy - axis - 0.08 * c, "fill=\"#2e7d32\" stroke=\"none\"", "y");
-  svg << "</g>\n";
+  if (options.show_axes) {
+    const double axis = 0.9 * c, label_px = 0.3 * c, ox = px(0), oy = py(0);
+    const auto label = [&](double x, double y, const char* colour, const char* text) {
+      for (const char* paint : {"fill=\"white\" stroke=\"white\"", colour})
+        svg << "<text class=\"axis-label\" x=\"" << num(x) << "\" y=\"" << num(y) << "\" " << paint << '>' << text
+            << "</text>\n";
+    };
+    svg << "<g class=\"axes\" stroke-width=\"" << num(c / 20) << "\" font-size=\"" << num(label_px) << "\">\n"
+        << "<path class=\"axis x\" fill=\"#c62828\" stroke=\"#c62828\" d=\""
+        << arrow_path(ox + axis / 2, oy, 1, 0, c, axis / 2, false) << "\"/>\n"
+        << "<path class=\"axis y\" fill=\"#2e7d32\" stroke=\"#2e7d32\" d=\""
+        << arrow_path(ox, oy - axis / 2, 0, -1, c, axis / 2, false) << "\"/>\n"
+        << "<circle class=\"com\" cx=\"" << num(ox) << "\" cy=\"" << num(oy) << "\" r=\"" << num(0.06 * c)
+        << "\" fill=\"#1a1a1a\"/>\n";
+    label(ox + axis + 0.08 * c, oy + label_px / 3, "fill=\"#c62828\" stroke=\"none\"", "x");
+    label(ox - label_px / 3, oy - axis - 0.08 * c, "fill=\"#2e7d32\" stroke=\"none\"", "y");
+    svg << "</g>\n";
+  }
 
   if (!groups.empty()) {
     svg << "<g class=\"legend\" font-size=\"" << num(kTextPx) << "\">\n"

@@ -30,3 +30,17 @@ finally:
         del _os.environ["OPENBLAS_NUM_THREADS"]
 
 __all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]
+
+# The SVG drawing (the extension is loaded above, under the BLAS setting).
+from ._modopt import draw  # noqa: E402
+
+__all__ += ["draw"]
+
+
+def __getattr__(name):
+    """modopt.plot (matplotlib helpers) on first use, so that `import modopt` does not import matplotlib."""
+    if name == "plot":
+        import importlib
+
+        return importlib.import_module(".plot", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

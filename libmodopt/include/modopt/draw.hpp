@@ -1,15 +1,17 @@
 #pragma once
 // Top view of a structure as SVG text, for `modopt draw` and for scripts: one cage per module
 // (+x right, +y up), the direction in which each module's quadrotor can tilt its force for a
-// configuration (along y of S for k_i = 0, along x for k_i = 1), module indices, the x and y axes
-// of S at the centre of mass, and optionally the subgroups of Alg. 2 coloured in search order with
-// a legend. The text is built here with the standard library only; callers write it.
+// configuration (along y of S for k_i = 0, along x for k_i = 1), module indices, optionally the x
+// and y axes of S at the centre of mass, and optionally the subgroups of Alg. 2 coloured and
+// numbered in search order with a legend. The canvas is the structure plus a margin that is only
+// as wide as the axes need (and the heading and legend). The text is built here with the standard library only; callers write it.
 //
 // The elements carry marks that tests and scripts can read:
 //   cage        <rect class="module" | "module parallel" | "module perpendicular" data-index="i"
 //                     [data-subgroup="g"] fill="#rrggbb" .../>   (parallel/perpendicular only with k)
 //   force plane <path class="force-plane along-y" | "force-plane along-x" data-index="i" .../>
 //   subgroup    <g class="legend-item" data-subgroup="g"><rect class="swatch" fill=.../><text>…</text></g>
+//               with the text "<g + 1>. G<m - g> (<size>): <modules>" (search step, then the paper's name)
 // where g is the position of the subgroup in search order (0 first, as create_subgroups returns).
 #include "modopt/config.hpp"
 #include "modopt/structure.hpp"
@@ -21,6 +23,7 @@ namespace modopt {
 struct DrawOptions {
   bool show_subgroups = false;  // colour the cages by subgroup and add a legend
   double cage_px = 48.0;        // side of one cage in SVG user units (pixels)
+  bool show_axes = true;        // the x and y axes of S at the centre of mass (they cover central labels)
 };
 
 constexpr double kMinCagePx = 8.0, kMaxCagePx = 512.0;

@@ -225,6 +225,10 @@ if(MODOPT_BUILD_PYTHON)
                        PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 1200)
 endif()
 
+# scripts/setup.sh --minimal: a subset of the default list that holds what the build requires.
+add_test(NAME setup_minimal_list COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_lists.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(setup_minimal_list PROPERTIES PASS_REGULAR_EXPRESSION "setup lists: ok")
+
 # Guided search against exhaustive, and the stored ground truth (read by the study library).
 if(MODOPT_BUILD_BENCHMARKS)
   modopt_test(test_guided)

@@ -225,6 +225,16 @@ if(MODOPT_BUILD_PYTHON)
                        PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 1200)
 endif()
 
+# The notebooks of examples/notebooks run headless (nbclient, ipykernel) so that they cannot rot.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME notebook_tour
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebook.py
+            ${PROJECT_SOURCE_DIR}/examples/notebooks/tour.ipynb ${CMAKE_CURRENT_BINARY_DIR}/notebooks 2)
+  set_tests_properties(notebook_tour PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYDEVD_DISABLE_FILE_VALIDATION=1"
+    PASS_REGULAR_EXPRESSION "notebook ran: tour.ipynb")
+endif()
+
 # scripts/setup.sh --minimal: a subset of the default list that holds what the build requires.
 add_test(NAME setup_minimal_list COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_lists.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(setup_minimal_list PROPERTIES PASS_REGULAR_EXPRESSION "setup lists: ok")

@@ -5,7 +5,7 @@ import plotting
 
 
 def draw(table):
-    fig, (left, right) = plotting.plt.subplots(1, 2, figsize=(10, 4.2))
+    fig, ((left,), (keys,), (right,)) = plotting.subplots(3, row_height_in=2.3)
     styles = {"square": "-", "line": "--"}
     markers = {"square": "o", "line": "s"}
     for family in table.distinct("family"):
@@ -24,8 +24,9 @@ def draw(table):
             counts = [max(c, 0.8) for c in plotting.numbers(mrows, "configurations_simulated")]
             left.plot(plotting.numbers(mrows, "n"), counts, markers.get(family, "x"), mfc="none",
                       color=plotting.color(method), label=f"{method} simulated, {family}s")
-    plotting.label(left, "modules n", "configurations", "to check (lines) and simulated (markers)", log="xy", legend=7)
-    plotting.label(right, "modules n", "configurations", "SubGroup: Σ 2^|G| grows linearly in n", legend=7)
+    plotting.label(left, "modules n", "configurations", "to check (lines) and simulated (markers)", log="xy", legend=0)
+    plotting.legend_panel(keys, left)
+    plotting.label(right, "modules n", "configurations", "SubGroup: Σ 2^|G| grows linearly in n")
     return fig
 
 

@@ -8,9 +8,7 @@ import plotting
 
 def draw(table):
     instances = table.distinct("instance")
-    cols = min(2, len(instances))
-    lines = math.ceil(len(instances) / cols)
-    fig, axes = plotting.plt.subplots(lines, cols, figsize=(5.2 * cols, 3.6 * lines), squeeze=False)
+    fig, axes = plotting.subplots(len(instances), row_height_in=2.8)
     for ax in axes.flat[len(instances):]:
         ax.set_axis_off()
     for ax, instance in zip(axes.flat, instances):
@@ -43,15 +41,15 @@ def draw(table):
             inset = ax.inset_axes([0.58, 0.1, 0.39, 0.33])
             for method, (t, diff) in curves.items():
                 inset.plot(t, diff, color=plotting.color(method), lw=1)
-            inset.set_title("e(t) − e_exhaustive(t) [mN s]", fontsize=6)
-            inset.tick_params(labelsize=6)
+            inset.set_title("SubGroup − optimum [mN s]", fontsize=plotting.MIN_PT)
+            inset.tick_params(labelsize=plotting.MIN_PT)
             inset.grid(True, alpha=0.3)
         failed = [m for m in finals if finals[m] != finals[m]]
         if failed:
             ax.text(0.98, 0.04, "no configuration completed: " + ", ".join(failed), transform=ax.transAxes,
-                    ha="right", fontsize=7, color="#b2182b")
-        plotting.label(ax, "t [s]", "accumulated effort ∫‖u‖dt [N s]",
-                       f"{plotting.short(instance)} (n = {rows[0]['n']}) along {rows[0]['trajectory']}", legend=7)
+                    ha="right", fontsize=plotting.MIN_PT, color="#b2182b")
+        plotting.label(ax, "t [s]", "effort ∫‖u‖dt [N s]",
+                       f"{plotting.short(instance)} (n = {rows[0]['n']}) along {rows[0]['trajectory']}")
     return fig
 
 

@@ -1,5 +1,6 @@
 """Guided search against SubGroup (bench_guided): gap to the exhaustive optimum against n, and
-simulations against n (one point per form and task; "none" drawn at the top of the gap panel),
+simulations against n (one point per form and task; a search that found nothing is a cross in
+its own strip above the gap panel),
 then the surrogate against the simulated effort for the suite's scatter forms (read from the
 study's second CSV, CSV with "_surrogate" before ".csv")."""
 import math
@@ -14,32 +15,41 @@ def draw(table):
     surrogate = plotting.Table(table.path[:-4] + "_surrogate.csv")
     points = surrogate.where(kind="point")
     scatter = surrogate.distinct("instance", points)[:2]
-    fig, axes = plotting.plt.subplots(1, 2 + len(scatter), figsize=(4.2 * (2 + len(scatter)), 3.8))
-    gaps = [g for g in plotting.numbers(table.where(method="subgroup") + table.where(method="guided"), "gap_percent")
-            if not math.isnan(g)]
-    ceiling = 1.15 * max(gaps + [0.01])
+    # A thin strip above the gap panel holds the runs that found no configuration, as their own mark.
+    fig, panels = plotting.subplots(3 + len(scatter), row_height_in=1.9,
+                                    gridspec_kw={"height_ratios": [0.22, 1, 1] + [1] * len(scatter)})
+    none_strip, *axes = [row[0] for row in panels]
+    none_strip.sharex(axes[0])
     for method in METHODS:
         for task in table.distinct("task"):
             rows = table.where(method=method, task=task)
-            n = plotting.numbers(rows, "n")
             offset = -0.12 if method == "subgroup" else 0.12
-            gap = [ceiling if r["found"] == "none" else plotting.number(r["gap_percent"]) for r in rows]
+            found = [r for r in rows if r["found"] != "none"]
+            missed = [r for r in rows if r["found"] == "none"]
             kw = dict(color=plotting.color(method), marker=MARKERS.get(task, "o"), alpha=0.7, s=18, linewidths=0)
-            axes[0].scatter([v + offset for v in n], gap, label=f"{method}, {task}", **kw)
-            axes[1].scatter([v + offset for v in n], plotting.numbers(rows, "configurations_simulated"), **kw)
-    axes[0].axhline(ceiling, color="0.5", lw=0.6, ls="--")
-    axes[0].text(axes[0].get_xlim()[0], ceiling, " none found", va="bottom", fontsize=7, color="0.4")
-    plotting.label(axes[0], "modules n", "gap to exhaustive optimum [%]", "e_min gap", legend=6)
+            axes[0].scatter([v + offset for v in plotting.numbers(found, "n")], plotting.numbers(found, "gap_percent"),
+                            label=f"{method}, {task}", **kw)
+            none_strip.scatter([v + offset for v in plotting.numbers(missed, "n")], [0] * len(missed),
+                               color=plotting.color(method), marker="x", s=22, linewidths=1)
+            axes[1].scatter([v + offset for v in plotting.numbers(rows, "n")],
+                            plotting.numbers(rows, "configurations_simulated"), **kw)
+    none_strip.set_yticks([0])
+    none_strip.set_yticklabels(["none found"])
+    none_strip.tick_params(axis="x", labelbottom=False)
+    none_strip.set_ylim(-1, 1)
+    none_strip.grid(True, axis="x", alpha=0.3)
+    none_strip.set_title("e_min gap (×: no configuration found)")
+    plotting.label(axes[0], "modules n", "gap to optimum [%]")
     n_all = sorted({int(v) for v in plotting.numbers(table.rows, "n")})
     axes[1].plot(n_all, [6 * v for v in n_all], color="0.5", lw=0.8, ls="--", label="6n")
-    plotting.label(axes[1], "modules n", "configurations simulated", "Simulations", legend=6)
+    plotting.label(axes[1], "modules n", "simulated", "Simulations")
     for ax, instance in zip(axes[2:], scatter):
         rows = [r for r in points if r["instance"] == instance and r["completed"] == "1"
                 and not math.isinf(plotting.number(r["surrogate"]))]
         ax.scatter(plotting.numbers(rows, "surrogate"), plotting.numbers(rows, "effort_n_s"), s=5, alpha=0.5,
                    color=plotting.color("guided"), label=f"{len(rows)} completing")
         plotting.label(ax, "surrogate (static effort) [N s]", "simulated effort [N s]",
-                       f"{plotting.short(instance)}, {rows[0]['task'] if rows else ''}", legend=7)
+                       f"{plotting.short(instance)}, {rows[0]['task'] if rows else ''}")
     return fig
 
 

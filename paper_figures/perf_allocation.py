@@ -4,7 +4,7 @@ import plotting
 
 
 def draw(table):
-    fig, ax = plotting.plt.subplots(figsize=(6.4, 4.4))
+    fig, ((ax,),) = plotting.subplots(1, row_height_in=2.6)
     for backend in table.distinct("backend"):
         rows = table.where(backend=backend)
         ns = sorted({int(r["n"]) for r in rows})
@@ -12,7 +12,7 @@ def draw(table):
         p99 = [min(plotting.number(r["p99_us"]) for r in rows if int(r["n"]) == n) for n in ns]
         ax.errorbar(ns, med, yerr=[[0] * len(ns), [p - m for p, m in zip(p99, med)]], marker="o", capsize=3,
                     color=plotting.color(backend), label=backend)
-    plotting.label(ax, "modules n", "time per solve [µs] (median, bar to p99)", "Force allocation (eq. 6) per solve",
+    plotting.label(ax, "modules n", "per solve [µs] (median, bar: p99)", "Force allocation (eq. 6) per solve",
                    log="xy")
     return fig
 

@@ -1,5 +1,5 @@
-"""Search cost: wall time of every method on every form, one bar per thread count, with the
-configurations simulated written above each bar."""
+"""Search cost: wall time of every method on every form (one panel per form), one bar per thread
+count, with the configurations each method simulated in its tick label."""
 import plotting
 
 
@@ -7,23 +7,21 @@ def draw(table):
     instances = table.distinct("instance")
     methods = table.distinct("method")
     threads = table.distinct("threads")
-    fig, ax = plotting.plt.subplots(figsize=(max(8, 1.6 * len(instances) + 4), 4.6))
-    width = 0.8 / (len(methods) * len(threads))
-    for i, instance in enumerate(instances):
-        for j, method in enumerate(methods):
+    fig, axes = plotting.subplots(len(instances), row_height_in=1.9)
+    width = 0.8 / len(threads)
+    for (ax,), instance in zip(axes, instances):
+        present = [m for m in methods if table.where(instance=instance, method=m)]
+        for j, method in enumerate(present):
             for t, count in enumerate(threads):
                 rows = table.where(instance=instance, method=method, threads=count)
-                if not rows:
-                    continue
-                x = i + (j * len(threads) + t) * width - 0.4 + width / 2
-                wall = min(plotting.numbers(rows, "wall_s"))
-                ax.bar(x, wall, width, color=plotting.color(method), alpha=1.0 if t == len(threads) - 1 else 0.45,
-                       label=f"{method}, {count} thread(s)" if i == 0 else None)
-                ax.text(x, wall, rows[0]["configurations_simulated"], ha="center", va="bottom", fontsize=5, rotation=90)
-    ax.set_xticks(range(len(instances)))
-    ax.set_xticklabels([plotting.short(s) for s in instances])
-    plotting.label(ax, "", "wall time [s]", "Search wall time by method (numbers: configurations simulated)", log="y",
-                   legend=7, legend_outside=True)
+                if rows:
+                    ax.bar(j + t * width - 0.4 + width / 2, min(plotting.numbers(rows, "wall_s")), width,
+                           color=plotting.color(method), alpha=1.0 if t == len(threads) - 1 else 0.45)
+        ax.set_xticks(range(len(present)))
+        ax.set_xticklabels([f"{m}\n{table.where(instance=instance, method=m)[0]['configurations_simulated']} sim."
+                            for m in present], fontsize=plotting.MIN_PT, rotation=30, ha="right")
+        plotting.label(ax, "", "wall time [s]", f"{plotting.short(instance)}: threads " + ", ".join(threads)
+                       + " (light to dark)", log="y", legend=0)
     return fig
 
 

@@ -13,6 +13,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# Every figure is drawn at its print size, one paper column (85 mm) wide, so that a point is a
+# point on paper; save() refuses text smaller than MIN_PT there or outside the figure.
+COLUMN_IN = 85 / 25.4
+MIN_PT = 7
+plt.rcParams.update({"font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "xtick.labelsize": 7,
+                     "ytick.labelsize": 7, "legend.fontsize": 7, "figure.titlesize": 8, "legend.frameon": False})
+
 # Methods, allocators and integrators get colours by their position in the library's own lists,
 # which every study CSV stamps ("# methods: ...", "# allocators: ...", "# integrators: ..."),
 # so no name is typed here; anything else (the min-norm floor) is grey.
@@ -79,9 +86,14 @@ def color(key):
     return PALETTE[_positions[key] % len(PALETTE)] if key in _positions else "#7f7f7f"
 
 
-def label(ax, xlabel, ylabel, title=None, log=(), legend=8, legend_outside=False):
+def subplots(rows, cols=1, row_height_in=2.0, **kw):
+    """A figure one column wide with rows x cols panels (a 2-D array of axes)."""
+    return plt.subplots(rows, cols, figsize=(COLUMN_IN, rows * row_height_in), squeeze=False, **kw)
+
+
+def label(ax, xlabel, ylabel, title=None, log=(), legend=MIN_PT):
     """Axis labels, optional title, log scales ("x", "y" in log), grid and legend (font size;
-    0 for none), optionally to the right of the axes."""
+    0 for none)."""
     if "x" in log:
         ax.set_xscale("log")
     if "y" in log:
@@ -91,14 +103,55 @@ def label(ax, xlabel, ylabel, title=None, log=(), legend=8, legend_outside=False
     if title:
         ax.set_title(title)
     ax.grid(True, which="major", alpha=0.3)
-    if legend and legend_outside:
-        ax.legend(fontsize=legend, bbox_to_anchor=(1.01, 1), loc="upper left")
-    elif legend:
+    if legend:
         ax.legend(fontsize=legend)
+
+
+def drawn_texts(fig):
+    """Every text the figure prints: titles, annotations, legends, and the labels of visible axes."""
+    texts = list(fig.texts) + ([fig._suptitle] if fig._suptitle else [])
+    for ax in fig.axes:
+        texts += [ax.title, ax._left_title, ax._right_title, *ax.texts]
+        if ax.get_legend():
+            texts += [*ax.get_legend().get_texts(), ax.get_legend().get_title()]
+        if ax.axison:
+            for axis in (ax.xaxis, ax.yaxis):
+                low, high = sorted(axis.get_view_interval())
+                texts += [axis.label] + [tick.label1 for tick in axis.get_major_ticks() + axis.get_minor_ticks()
+                                         if tick.label1.get_visible() and low <= tick.get_loc() <= high]
+    return texts
+
+
+def illegible(fig):
+    """The texts that would print smaller than MIN_PT at a column's width, or reach outside the figure."""
+    fig.canvas.draw()
+    scale = min(1.0, COLUMN_IN / fig.get_figwidth())
+    box = fig.bbox.padded(1)
+    found = []
+    for text in drawn_texts(fig):
+        if not text.get_visible() or not text.get_text().strip():
+            continue
+        extent = text.get_window_extent()
+        if text.get_fontsize() * scale < MIN_PT - 1e-9:
+            found.append(f"{text.get_text()!r} at {text.get_fontsize() * scale:.1f} pt")
+        elif not (box.contains(extent.x0, extent.y0) and box.contains(extent.x1, extent.y1)):
+            found.append(f"{text.get_text()!r} outside the figure")
+    return found
+
+
+def legend_panel(panel, source):
+    """The legend of the axes `source` alone in the axes `panel` (a column has no room beside a plot)."""
+    panel.set_axis_off()
+    handles, labels = source.get_legend_handles_labels()
+    columns = 2 if max(map(len, labels), default=0) <= 24 else 1  # two columns of 24 characters fill 85 mm
+    panel.legend(handles, labels, loc="center", ncol=columns, fontsize=MIN_PT)
 
 
 def save(fig, prefix, dpi):
     fig.tight_layout()
+    bad = illegible(fig)
+    if bad:
+        sys.exit(f"{prefix}: text not legible at {round(COLUMN_IN * 25.4)} mm width: " + "; ".join(bad))
     for ext in ("png", "pdf"):
         fig.savefig(f"{prefix}.{ext}", dpi=dpi)
     plt.close(fig)

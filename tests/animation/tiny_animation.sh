@@ -16,8 +16,13 @@ awk -F, -v OFS=, '{
   print line
 }' "$out/run.csv" > "$out/run-quaternion.csv"
 for run in run run-quaternion; do
-  "$python" "$script" "$out/$run.csv" "$out/$run.gif" --form rect:2x2 --modopt "$modopt" --frames 4
+  "$python" "$script" "$out/$run.csv" "$out/$run.gif" --form rect:2x2 --config 0110 --modopt "$modopt" --frames 4
   [ -s "$out/$run.gif" ] || { echo "$out/$run.gif is missing or empty"; exit 1; }
   [ "$(head -c 4 "$out/$run.gif")" = GIF8 ] || { echo "$out/$run.gif is not a GIF"; exit 1; }
 done
+# A configuration that does not fit the form is refused with a message, before any frame.
+if message=$("$python" "$script" "$out/run.csv" "$out/bad.gif" --form rect:2x2 --config 011 --modopt "$modopt" 2>&1); then
+  echo "a 3-bit --config for 4 modules was accepted"; exit 1
+fi
+case "$message" in *"--config must have 4 bits"*) ;; *) echo "unexpected message: $message"; exit 1;; esac
 echo "animations written"

@@ -13,7 +13,7 @@ minimal=(
   build-essential cmake pkg-config
   coinor-libipopt-dev libsundials-dev libeigen3-dev libsuitesparse-dev
   libcli11-dev nlohmann-json3-dev
-  python3-numpy python3-pybind11 python3-matplotlib  # import modopt; modopt.plot
+  python3-dev python3-numpy python3-pybind11 python3-matplotlib  # import modopt (Python.h: pybind11-dev does not pull it); modopt.plot
   python3-venv python3-pip python3-setuptools  # pip install . (pyproject.toml, setup.py)
 )
 full=(

@@ -42,7 +42,7 @@ while read -r study suite name script; do
   "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "$out/$name"
   if [ "$docs" = 1 ]; then
     mkdir -p docs/figures
-    "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "docs/figures/$name" --dpi 70 > /dev/null
+    "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "docs/figures/$name" --dpi 150 > /dev/null  # 85 mm at 150 dpi: 502 px
     rm -f "docs/figures/$name.pdf"
   fi
 done <<'STUDIES'

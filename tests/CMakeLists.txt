@@ -173,6 +173,12 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(guided bench_guided bench_guided guided
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
 
+  # Fig. 3's arrows are modopt draw's, module by module (the CSV of study_fig3).
+  add_test(NAME study_fig3_glyphs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_figure_glyphs.py
+           $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/studies/fig3.csv ${PROJECT_SOURCE_DIR}/data/forms/corner-3.json)
+  set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                       PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
+
   # bench_scaling runs modopt alone and under mpiexec.
   if(MODOPT_MPI)
     add_test(NAME study_scaling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/scaling_study.sh

@@ -24,7 +24,6 @@ full=(
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan and UBSan
   libopenmpi-dev openmpi-bin  # distributed search (mpiexec modopt search)
   jupyter-nbconvert python3-ipykernel python3-nbclient  # examples/notebooks, executed by the tests
-  librsvg2-bin  # rsvg-convert: the SVG drawings as PNG (scripts/figures.sh)
 )
 
 packages=("${full[@]}") list_only=0

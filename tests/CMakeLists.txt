@@ -214,6 +214,11 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/python_example.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/README.md
             ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-python)
   set_tests_properties(python_readme_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # The README's five-minute tour (command line, then modopt.plot) runs verbatim.
+  add_test(NAME readme_tour
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/tour.sh ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/readme-tour)
+  set_tests_properties(readme_tour PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "README tour: ok")
   add_test(NAME python_quickstart
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
             --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)

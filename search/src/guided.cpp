@@ -1,8 +1,9 @@
 // Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
 // local search: the best completing configuration not yet expanded has its single and
 // mirror-pair flips simulated, so the search descends while it can and then goes on from the
-// next best configuration it knows instead of stopping at the first local minimum; all within
-// a hard budget of configurations.
+// next best configuration it knows instead of stopping at the first local minimum, and from
+// then on every second expansion is of the configuration the surrogate underrates most; all
+// within a hard budget of configurations.
 // Every batch is a function of the rows before it and of the surrogate (deterministic), so the
 // rows do not depend on the thread count and a resumed search replays exactly.
 #include "strategies.hpp"
@@ -80,11 +81,17 @@ class Guided {
       if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
     simulate(start);
     climb();
-    // Expand the best configuration not yet expanded; when there is none (nothing completed, or
-    // every completing one is expanded), simulate the next n of the surrogate ranking.
-    for (std::size_t next = 0; simulated_ < budget_;) {
-      if (const auto centre = best_unexpanded()) {
+    // Expand the best completing configuration not yet expanded; once that has failed to improve
+    // on the best (a local minimum), every second expansion is of the one the surrogate
+    // underrates most instead. When there is none (nothing completed, or every completing one is
+    // expanded), simulate the next n of the surrogate ranking.
+    bool stuck = false;
+    for (std::size_t next = 0, escapes = 0; simulated_ < budget_;) {
+      const bool underrated = stuck && escapes++ % 2 == 1;
+      if (const auto centre = unexpanded(underrated)) {
+        const std::string before = best_;
         expand(*centre, true);
+        stuck = stuck || (!underrated && best_ == before);
         continue;
       }
       std::vector<Config> batch;
@@ -95,7 +102,7 @@ class Guided {
     }
     if (best_.empty() && simulated_ >= budget_)
       result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
-                       " configurations; guided is not exhaustive: raise --budget or use exhaustive";
+                       " configurations; guided is not exhaustive: raise its budget or use exhaustive";
     else if (best_.empty())
       result.message = "no configuration completed: guided considered all " + std::to_string(simulated_) +
                        " configurations it ranks, within its budget of " + std::to_string(budget_);
@@ -225,11 +232,21 @@ class Guided {
     simulate(moves);
   }
 
-  // The completing configuration of least effort (ties: bits) not yet expanded.
-  std::optional<Config> best_unexpanded() const {
-    for (const auto& [effort, bits] : completed_)
-      if (!expanded_.count(bits)) return parse_config(bits, n_);
-    return std::nullopt;
+  // A completing configuration not yet expanded: the one of least effort (ties: bits), or with
+  // underrated, the one whose effort is the smallest fraction of its surrogate (ties: effort,
+  // bits). Where the closed loop beats the static surrogate most, the surrogate's ranking is
+  // least to be trusted (on demanding tasks the optimum often leans into the acceleration, which
+  // the surrogate, at zero attitude error, cannot see), so half the escapes look there.
+  std::optional<Config> unexpanded(bool underrated) {
+    std::optional<std::pair<double, std::string>> pick;
+    for (const auto& [effort, bits] : completed_) {
+      if (expanded_.count(bits)) continue;
+      if (!underrated) return parse_config(bits, n_);
+      const double ratio = effort / surrogate(parse_config(bits, n_));
+      if (!pick || ratio < pick->first) pick.emplace(ratio, bits);
+    }
+    if (!pick) return std::nullopt;
+    return parse_config(pick->second, n_);
   }
 
   // While nothing completes: expand the run that flew longest while that changes it, so the

@@ -3,6 +3,7 @@
 #include "control_grid.hpp"
 #include "modopt/roll_trig.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -81,11 +82,9 @@ const Eigen::Matrix2d& SplitStepper::propagator_of(int node) const {
 
 void SplitStepper::sweep_nodes() {
   const int n = plant_.modules(), count = static_cast<int>(nodes_.size());
-  // Node m starts from the roll errors at its substep's start.
-  auto start_of = [&](int m) { return m == 0 ? 0 : (m - 1) / 2; };
   if (level_ == kernels::SimdLevel::scalar) {
     for (int m = 0; m < count; ++m) {
-      const double* e = starts_.data() + 2 * n * start_of(m);
+      const double* e = start_of_node(m);
       nodes_[m] = node(propagator_of(m), e, e + n);
     }
     return;
@@ -110,23 +109,71 @@ void SplitStepper::sweep_nodes() {
       const int m = std::min(first + l, count - 1);  // spare lanes repeat the last node
       const Eigen::Matrix2d& p = propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
-      const double* e = starts_.data() + 2 * n * start_of(m);
+      const double* e = start_of_node(m);
       for (int i = 0; i < n; ++i) lanes_[i * kernels::kLanes + l] = e[i], lanes_[(n + i) * kernels::kLanes + l] = e[n + i];
     }
     kernels::node_sweep(level_, in, out);
-    for (int l = 0; l < kernels::kLanes && first + l < count; ++l) {
-      NodeSums& sums = nodes_[first + l];
-      sums.force = {out.force[0][l], out.force[1][l], out.force[2][l]};
-      sums.moment = {out.moment[0][l], out.moment[1][l], out.moment[2][l]};
-      sums.u_norm = out.u_norm[l];
-      sums.rolls_near = out.rolls_near[l] != 0;
-      sums.saturated = out.saturated[l];
-    }
+    for (int l = 0; l < kernels::kLanes && first + l < count; ++l) nodes_[first + l] = sums_of_lane(out, l);
   }
 }
 
-bool SplitStepper::advance(double t, double h, double* y, double* q) {
+void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
+  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers sweep together");
+  const SplitStepper& first = *steppers[0];
+  const Plant& plant = first.plant_;
+  const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
+  constexpr int L = kernels::kLanes;
+  const int starts = first.substeps_ + 1;
+  // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
+  // errors and rates at each substep's start (2 arrays per start). Spare lanes repeat the last stepper.
+  std::vector<double>& buffer = steppers[0]->batch_;
+  buffer.resize((8 + 2 * starts) * n * L);
+  double* modules = buffer.data();
+  double* errors = buffer.data() + 8 * n * L;
+  for (int l = 0; l < L; ++l) {
+    const SplitStepper& s = *steppers[std::min(l, count - 1)];
+    for (int i = 0; i < n; ++i) {
+      const ModuleCommand& c = s.plant_.commands()[i];
+      const ModuleGeometry& g = s.plant_.geometry()[i];
+      const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
+      for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
+    }
+    for (int e = 0; e < 2 * starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
+  }
+  kernels::NodeSweepInput in;
+  in.modules = n;
+  in.per_lane_modules = true;
+  in.sin_ref = modules, in.cos_ref = modules + n * L, in.fy = modules + 2 * n * L, in.fz = modules + 3 * n * L;
+  in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L, in.y = modules + 7 * n * L;
+  in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
+  in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
+  kernels::NodeSweepOutput out;
+  for (int m = 0; m < nodes; ++m) {
+    for (int l = 0; l < L; ++l) {
+      const SplitStepper& s = *steppers[std::min(l, count - 1)];
+      const Eigen::Matrix2d& p = s.propagator_of(m);
+      in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
+    }
+    const double* at_start = errors + 2 * n * L * start_of(m);
+    in.roll_error = at_start, in.roll_rate = at_start + n * L;
+    kernels::node_sweep(first.level_, in, out);
+    for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(out, l);
+  }
+}
+
+SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput& out, int l) {
+  NodeSums sums;
+  sums.force = {out.force[0][l], out.force[1][l], out.force[2][l]};
+  sums.moment = {out.moment[0][l], out.moment[1][l], out.moment[2][l]};
+  sums.u_norm = out.u_norm[l];
+  sums.rolls_near = out.rolls_near[l] != 0;
+  sums.saturated = out.saturated[l];
+  return sums;
+}
+
+void SplitStepper::begin(double t, double h, const double* y) {
   const double hs = h / substeps_;
+  t_ = t, hs_ = hs;
   // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
   if (std::abs(hs - h_) > 1e-12 * hs) {
     h_ = hs;
@@ -149,10 +196,27 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
       to[n + i] = full_(1, 0) * e0 + full_(1, 1) * e1;
     }
   }
-  sweep_nodes();
+}
+
+bool SplitStepper::nodes_ok() {
   saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
-  for (const NodeSums& at : nodes_)
-    if (!at.ok()) return false;
+  return std::all_of(nodes_.begin(), nodes_.end(), [](const NodeSums& at) { return at.ok(); });
+}
+
+void SplitStepper::write_end(double* y, double* q, double effort, double error) const {
+  const int n = plant_.modules();
+  const double* last = starts_.data() + 2 * n * substeps_;
+  for (int i = 0; i < n; ++i) {
+    y[state::roll(i)] = plant_.commands()[i].roll() + last[i];
+    y[state::roll_rate(i)] = last[n + i];
+  }
+  q[0] = effort;
+  q[1] = error;
+}
+
+bool SplitStepper::end(double* y, double* q) {
+  const double t = t_, hs = hs_;
+  if (!nodes_ok()) return false;
 
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
@@ -179,14 +243,91 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
     ref_start = ref_end;
   }
   std::copy(rigid, rigid + kRigidStates, y);
-  const double* last = starts_.data() + 2 * n * substeps_;
-  for (int i = 0; i < n; ++i) {
-    y[state::roll(i)] = commands[i].roll() + last[i];
-    y[state::roll_rate(i)] = last[n + i];
-  }
-  q[0] = effort;
-  q[1] = error;
+  write_end(y, q, effort, error);
   return true;
+}
+
+void SplitStepper::end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
+                                bool* taken) {
+  constexpr int L = kernels::kLanes, R = kRigidStates;
+  static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
+  int lanes[L], used = 0;  // the steppers whose periods are taken
+  for (int l = 0; l < count; ++l)
+    if ((taken[l] = steppers[l]->nodes_ok())) lanes[used++] = l;
+  if (used == 0) return;
+  SplitStepper& first = *steppers[0];
+  if (first.body_.mass == 0) {
+    const Structure& s = first.plant_.structure();
+    const Eigen::Matrix3d inverse = s.inertia().inverse();  // as Plant's
+    first.body_.mass = s.total_mass_kg(), first.body_.gravity = s.params().gravity_m_s2;
+    std::copy(s.inertia().data(), s.inertia().data() + 9, first.body_.inertia);
+    std::copy(inverse.data(), inverse.data() + 9, first.body_.inertia_inverse);
+  }
+  // Per lane, element [j * L + lane]: the state, a stage, the 4 slopes; forces and moments.
+  // Spare lanes repeat the last taken stepper.
+  std::vector<double>& buffer = first.batch_;
+  buffer.resize(6 * R * L + 6 * L);
+  double *rigid = buffer.data(), *stage = rigid + R * L, *k = stage + R * L, *force = k + 4 * R * L,
+         *moment = force + 3 * L;
+  auto stepper_of = [&](int lane) -> SplitStepper& { return *steppers[lanes[std::min(lane, used - 1)]]; };
+  for (int lane = 0; lane < L; ++lane) {
+    const double* from = y[lanes[std::min(lane, used - 1)]];
+    for (int j = 0; j < R; ++j) rigid[j * L + lane] = from[j];
+  }
+  double effort[L], error[L], position[R];
+  Eigen::Vector3d ref_start[L], ref_mid[L], ref_end[L];
+  for (int u = 0; u < used; ++u) {
+    const SplitStepper& st = *steppers[lanes[u]];
+    effort[u] = q[lanes[u]][0], error[u] = q[lanes[u]][1];
+    ref_start[u] = st.plant_.reference_position(st.t_);
+  }
+  // error_rate of lane u at a state: the plant's own, from the lane's position.
+  auto error_rate = [&](int u, const Eigen::Vector3d& ref, const double* state) {
+    for (int j = 0; j < 3; ++j) position[state::kPosition + j] = state[(state::kPosition + j) * L + u];
+    return steppers[lanes[u]]->plant_.error_rate(ref, position);
+  };
+  for (int sub = 0; sub < first.substeps_; ++sub) {
+    double e[4][L];
+    for (int u = 0; u < used; ++u) {
+      const SplitStepper& st = *steppers[lanes[u]];
+      ref_mid[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 1));
+      ref_end[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 2));
+    }
+    for (int s = 0; s < 4; ++s) {
+      const int node = s == 0 ? 2 * sub : s == 3 ? 2 * sub + 2 : 2 * sub + 1;
+      for (int lane = 0; lane < L; ++lane) {
+        const NodeSums& at = stepper_of(lane).nodes_[node];
+        for (int c = 0; c < 3; ++c) force[c * L + lane] = at.force[c], moment[c * L + lane] = at.moment[c];
+      }
+      double* from = rigid;
+      if (s > 0) {
+        for (int lane = 0; lane < L; ++lane) {
+          const double hs = stepper_of(lane).hs_, c = s == 3 ? hs : hs / 2;
+          for (int j = 0; j < R; ++j) stage[j * L + lane] = rigid[j * L + lane] + c * k[((s - 1) * R + j) * L + lane];
+        }
+        from = stage;
+      }
+      kernels::rigid_rhs(first.level_, first.body_, from, force, moment, k + s * R * L);
+      for (int u = 0; u < used; ++u) e[s][u] = error_rate(u, s == 0 ? ref_start[u] : s == 3 ? ref_end[u] : ref_mid[u], from);
+    }
+    for (int u = 0; u < used; ++u) {
+      const SplitStepper& st = *steppers[lanes[u]];
+      const double hs = st.hs_;
+      for (int j = 0; j < R; ++j) {
+        const int at = j * L + u;
+        rigid[at] += hs / 6 * (k[at] + 2 * k[R * L + at] + 2 * k[2 * R * L + at] + k[3 * R * L + at]);
+      }
+      error[u] += hs / 6 * (e[0][u] + 2 * e[1][u] + 2 * e[2][u] + e[3][u]);
+      const NodeSums &start = st.nodes_[2 * sub], &mid = st.nodes_[2 * sub + 1], &end = st.nodes_[2 * sub + 2];
+      effort[u] += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
+      ref_start[u] = ref_end[u];
+    }
+  }
+  for (int u = 0; u < used; ++u) {
+    double* to = y[lanes[u]];
+    for (int j = 0; j < R; ++j) to[j] = rigid[j * L + u];
+    steppers[lanes[u]]->write_end(to, q[lanes[u]], effort[u], error[u]);
+  }
 }
 
 SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
@@ -202,12 +343,17 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-modopt::Outcome SplitIntegrator::advance(double t_out, double* y, double* q) {
+void SplitIntegrator::begin(double t_out, double* y, double* q) {
+  t_out_ = t_out;
   std::copy(y0_.begin(), y0_.end(), y);
   std::copy(q0_.begin(), q0_.end(), q);
-  if (!split_.advance(t0_, t_out - t0_, y, q)) {
+  split_.begin(t0_, t_out - t0_, y);
+}
+
+modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
+  if (!taken) {
     fallback_->reset(t0_, y0_.data(), q0_.data());
-    const modopt::Outcome fallback = fallback_->advance(t_out, y, q);
+    const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
     message_ = fallback_->message();
     return fallback;
   }

@@ -10,6 +10,7 @@
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "kernels/node_sweep.hpp"
+#include "kernels/rigid_body.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -30,7 +31,24 @@ class SplitStepper {
   SplitStepper(Plant&&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   // [t, t + h]: true with y and q advanced, or false, with y and q untouched, when a rotor
   // saturates or a roll error exceeds 0.25 rad at a node.
-  bool advance(double t, double h, double* y, double* q);
+  bool advance(double t, double h, double* y, double* q) {
+    begin(t, h, y);
+    sweep_nodes();
+    return end(y, q);
+  }
+  // advance in its three phases, so that BatchSimulator can sweep the nodes of many steppers
+  // together (sweep_together) between begin and end.
+  void begin(double t, double h, const double* y);  // the propagators and the roll errors at the substeps' starts
+  void sweep_nodes();                                // this stepper's nodes, by its level
+  bool end(double* y, double* q);                    // the rigid body and quadratures from the nodes
+  // sweep_nodes of every stepper, after each one's begin, as the lanes of one kernel call per
+  // node (lanes that are configurations), bit for bit the same. The steppers share the level
+  // (not scalar), the module count and the substeps; at most kernels::kLanes of them.
+  static void sweep_together(SplitStepper* const* steppers, int count);
+  // end of every stepper after sweep_together, the rigid bodies of the periods taken as the
+  // lanes of one kernel call per RK4 stage, bit for bit the same: taken[l] is what end would
+  // return for steppers[l], and y[l], q[l] are left as it leaves them.
+  static void end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q, bool* taken);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
   // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
@@ -50,12 +68,19 @@ class SplitStepper {
   NodeSums node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const;
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
   const Eigen::Matrix2d& propagator_of(int node) const;
-  // nodes_ from starts_, by the level's kernel or one node at a time.
-  void sweep_nodes();
+  static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
+  // saturated_at_start_ from the first node; whether every node lets the split scheme take the period.
+  bool nodes_ok();
+  // The roll states at the period's end into y, and the quadratures into q.
+  void write_end(double* y, double* q, double effort, double error) const;
+  // The roll errors node m starts from: those at its substep's start.
+  static int start_of(int m) { return m == 0 ? 0 : (m - 1) / 2; }
+  const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * start_of(m); }
 
   const Plant& plant_;
   int substeps_;
-  double h_ = -1;                // substep length of the propagators below
+  double t_ = 0, hs_ = 0;        // the period's start and substep length, from begin
+  double h_ = -1;                // substep length of the propagators below (within 1e-12 of hs_)
   int saturated_at_start_ = -1;
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
@@ -63,6 +88,8 @@ class SplitStepper {
   std::vector<double> starts_;
   std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
   std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
+  std::vector<double> batch_;           // sweep_together's and end_together's lanes, kept by the first stepper
+  kernels::RigidBodyConstants body_;    // the structure's, for end_together
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -74,7 +101,18 @@ class SplitIntegrator final : public integrators::Integrator {
                   kernels::SimdLevel level = kernels::default_simd_level());
   SplitIntegrator(PlantOde&&, const integrators::Options&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
-  modopt::Outcome advance(double t_out, double* y, double* q) override;
+  modopt::Outcome advance(double t_out, double* y, double* q) override {
+    begin(t_out, y, q);
+    split_.sweep_nodes();
+    return end(y, q);
+  }
+  // advance in phases: begin, then stepper().sweep_nodes() or SplitStepper::sweep_together, then end.
+  void begin(double t_out, double* y, double* q);
+  modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
+  // end after the stepper's end, or SplitStepper::end_together, returned `taken`: the full-RHS
+  // fallback for a period it declined, the finiteness check for one it took.
+  modopt::Outcome conclude(bool taken, double* y, double* q);
+  SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
   // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
@@ -84,7 +122,7 @@ class SplitIntegrator final : public integrators::Integrator {
  private:
   SplitStepper split_;
   std::unique_ptr<integrators::Integrator> fallback_;
-  double t0_ = 0;
+  double t0_ = 0, t_out_ = 0;
   std::vector<double> y0_, q0_;
   std::string message_;
   long split_steps_ = 0, split_nodes_ = 0;

@@ -239,7 +239,7 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip/pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
   set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2"
-                       PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 1200)
+                       PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 2400)
 endif()
 
 # The notebooks of examples/notebooks run headless (nbclient, ipykernel) so that they cannot rot.

@@ -186,6 +186,12 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(guided bench_guided bench_guided guided
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
 
+  # Fig. 3's arrows are modopt draw's, module by module (the CSV of study_fig3).
+  add_test(NAME study_fig3_glyphs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_figure_glyphs.py
+           $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/studies/fig3.csv ${PROJECT_SOURCE_DIR}/data/forms/corner-3.json)
+  set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                       PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
+
   # bench_scaling runs modopt alone and under mpiexec.
   if(MODOPT_MPI)
     add_test(NAME study_scaling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/scaling_study.sh
@@ -221,12 +227,41 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/python_example.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/README.md
             ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-python)
   set_tests_properties(python_readme_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # The README's five-minute tour (command line, then modopt.plot) runs verbatim.
+  add_test(NAME readme_tour
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/tour.sh ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/readme-tour)
+  set_tests_properties(readme_tour PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "README tour: ok")
   add_test(NAME python_quickstart
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
             --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)
   set_tests_properties(python_quickstart PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
                        PASS_REGULAR_EXPRESSION "SubGroup is \\+0\\.105 % from the optimum")
 endif()
+
+# `pip install .` into a fresh venv (pyproject.toml, setup.py): import, search, uninstall. Two
+# build jobs; ccache, when present, reuses the main build's objects.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME python_pip_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip/pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
+  set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2"
+                       PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 2400)
+endif()
+
+# The notebooks of examples/notebooks run headless (nbclient, ipykernel) so that they cannot rot.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME notebook_tour
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebook.py
+            ${PROJECT_SOURCE_DIR}/examples/notebooks/tour.ipynb ${CMAKE_CURRENT_BINARY_DIR}/notebooks 2)
+  set_tests_properties(notebook_tour PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYDEVD_DISABLE_FILE_VALIDATION=1"
+    PASS_REGULAR_EXPRESSION "notebook ran: tour.ipynb")
+endif()
+
+# scripts/setup.sh --minimal: a subset of the default list that holds what the build requires.
+add_test(NAME setup_minimal_list COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_lists.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(setup_minimal_list PROPERTIES PASS_REGULAR_EXPRESSION "setup lists: ok")
 
 # Guided search against exhaustive, and the stored ground truth (read by the study library).
 if(MODOPT_BUILD_BENCHMARKS)

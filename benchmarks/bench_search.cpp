@@ -48,7 +48,7 @@ void run(const study::StudyContext& ctx) {
             const double gap = found ? 100 * (res.best_effort - optimum) / optimum : NAN;
             csv.row({r.name, form, study::cell(s.size()), r.trajectory, method, study::cell(threads), study::cell(rep),
                      res.best_config, found ? study::cell(res.best_effort) : "", study::cell(optimum),
-                     std::isnan(gap) ? "" : study::cell(gap), res.configurations_total,
+                     std::isnan(gap) ? "" : study::cell(gap), res.configurations_total.to_string(),
                      study::cell(res.configurations_simulated), study::cell(res.pruned_singular),
                      study::cell(res.pruned_bound), study::cell(res.control_steps), study::cell(res.wall_time_s)});
             ctx.progress(++done, total, form + " " + method + " on " + std::to_string(o.threads) + " threads: " +

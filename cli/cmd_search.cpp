@@ -1,6 +1,7 @@
 // `modopt search`: find the configuration with the least effort (paper Sec. IV).
 #include "commands.hpp"
 #include "common.hpp"
+#include "outcome_text.hpp"
 #include "progress_meter.hpp"
 #include "search_estimate.hpp"
 #include "search_world.hpp"
@@ -96,13 +97,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
     print_json(summary);
   } else {
-    std::cout << std::left << std::setw(18) << search::to_string(r.method) << std::setw(14) << s.form().name.substr(0, s.form().name.find(' ')).substr(0, 13)
-              << std::setw(std::max<std::size_t>(12, r.best_config.size() + 2))
-              << (r.best_config.empty() ? "none" : r.best_config) << std::right << std::setw(12) << std::setprecision(6)
-              << (r.best_config.empty() ? 0.0 : r.best_effort) << std::setw(10) << r.configurations_total
-              << std::setw(10) << r.configurations_simulated << std::setw(9) << r.pruned_singular << std::setw(9)
-              << r.pruned_bound << std::setw(11) << r.control_steps << std::setw(10) << std::setprecision(3)
-              << r.wall_time_s << '\n';
+    print_search_table(std::cout, r, s, /*wrench_set=*/!in.trajectory);
   }
   if (r.best_config.empty())
     throw NegativeOutcome(r.message.empty() ? "no configuration completed the task" : r.message);

@@ -1,6 +1,7 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
+#include "outcome_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/simulation/simulator.hpp"
 
@@ -50,6 +51,13 @@ class CsvSeries final : public simulation::Observer {
   std::ostream& out_;
 };
 
+// Position and attitude errors; `when` qualifies them for a run that stopped early.
+void print_tracking(const simulation::Result& r, const std::string& when) {
+  std::cout << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max " << r.max_position_error_m * 100
+            << " cm" << when << "\n  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg" << when
+            << '\n';
+}
+
 void run(const SimulateOptions& o) {
   experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
   if (!o.config.empty()) e.config = o.config;
@@ -76,14 +84,24 @@ void run(const SimulateOptions& o) {
     print_json(summary);
   } else {
     std::cout << "configuration " << e.config << " on " << s.form().name << " along " << trajectory->name() << ": "
-              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
-              << std::setprecision(6) << "  effort            "
-              << (r.completed() ? "" : "none (the run did not complete; partial ") << r.partial_effort_n_s << " N s"
-              << (r.completed() ? "" : ")") << " over " << r.time_reached_s << " s\n"
-              << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
-              << r.max_position_error_m * 100 << " cm\n"
-              << "  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg\n"
-              << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
+              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n' << std::setprecision(6);
+    if (r.completed()) {
+      std::cout << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n";
+      print_tracking(r, "");
+    } else {
+      // Nothing here may read as a result: the effort is partial, the errors are those of the time flown.
+      std::cout << "  outcome           " << to_string(r.outcome) << " at t = " << r.time_reached_s << " s of "
+                << trajectory->duration_s() << " s\n"
+                << "  effort            none (the run did not complete); partial effort " << r.partial_effort_n_s
+                << " N s over the " << r.time_reached_s << " s flown\n";
+      if (r.time_reached_s > 0) print_tracking(r, " over the time flown");
+      else std::cout << "  tracking          none: nothing was flown\n";
+      if (summary["static_reasons"].empty())
+        std::cout << "  static reason     none: the trajectory stays within configuration " << e.config
+                  << "'s static bounds (docs/static_feasibility.md)\n";
+      print_static_reasons(std::cout, summary["static_reasons"]);
+    }
+    std::cout << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
               << " ms, integration " << r.integration_time_s * 1e3 << " ms), " << r.integrator_stats.rhs_evals
               << " rhs evaluations\n"
               << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "

@@ -128,7 +128,10 @@ void bind_search(py::module_& m) {
       "(the rows are in out=).\n"
       "Other keywords are simulation options as in simulate():\n" + field_help(field_docs(simulation::Options{})) +
       "\nReturns the summary of `modopt search --json` (best_config [None if none completed],\n"
-      "best_effort [N s], method, configurations_total, ..., task) and, with rows=True, rows: a list of\n"
+      "best_effort [N s], method, configurations_total [int] and configurations_total_means, ..., task,\n"
+      "failures: rows not completed by outcome and reason, earliest_failure, longest_run; static_reasons:\n"
+      "when none completed, the task's demand beyond the static bounds, docs/static_feasibility.md)\n"
+      "and, with rows=True, rows: a list of\n"
       "dicts (bits, rank, outcome, reason, effort_n_s [None unless completed], time_reached_s,\n"
       "control_steps, wall_time_s), in the file's order. Ctrl-C raises KeyboardInterrupt after the\n"
       "current row is written; resume=True then completes the file to the uninterrupted result.";

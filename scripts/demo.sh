@@ -12,10 +12,9 @@ modopt=./build/cli/modopt
 form=data/forms/rect-2x5.txt
 $modopt subgroups --form "$form"
 echo
-printf '%-18s%-14s%-12s%12s%10s%10s%9s%9s%11s%10s\n' method form best effort_Ns count simulated singular bound steps wall_s
 for method in subgroup subgroup-rank exhaustive-rank exhaustive-bound exhaustive; do
   $modopt search --form "$form" --trajectory lissajous --method "$method" --quiet \
     --out "results/rect-2x5-lissajous-$method.csv" --overwrite
+  echo
 done
-echo
 echo "one row per configuration considered: results/rect-2x5-lissajous-*.csv"

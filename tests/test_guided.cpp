@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
         long most_done = 0, total = 0;
         const auto r = run_with_budget(s, *ev, m, budget, rows, most_done, total);
         const long cap = budget ? budget : 6L * s.size();
-        BOOST_TEST(r.configurations_total == std::to_string(cap), t.form << " budget " << budget);
+        BOOST_TEST(r.configurations_total.to_string() == std::to_string(cap), t.form << " budget " << budget);
         BOOST_TEST(static_cast<long>(rows.size()) <= cap);
         BOOST_TEST(r.configurations_considered == static_cast<long>(rows.size()));
         BOOST_TEST(most_done <= total);
@@ -258,7 +258,7 @@ BOOST_AUTO_TEST_CASE(nothing_completes_in_a_space_smaller_than_the_budget) {
   long done = 0, total = 0;
   const auto r = run_with_budget(c.s, *c.ev, search::Method::guided, 0, rows, done, total);
   BOOST_TEST(rows.size() == 8u);
-  BOOST_TEST(r.configurations_total == "18");
+  BOOST_TEST(r.configurations_total.to_string() == "18");
   BOOST_TEST(test::contains(r.message, "guided considered all 8 configurations it ranks"), r.message);
 }
 
@@ -309,14 +309,14 @@ BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
   BOOST_TEST(r.best_config.empty());
   BOOST_TEST(rows.empty());
   BOOST_TEST(r.configurations_considered == 0);
-  BOOST_TEST(r.configurations_total == "42");
+  BOOST_TEST(r.configurations_total.to_string() == "42");
   BOOST_TEST(test::contains(r.message, "every configuration of this form is singular"), r.message);
   BOOST_TEST(test::contains(r.message, "use guided"), r.message);
   const auto cli = test::run_cli("search --form line:12 --method guided-rank --trajectory lissajous:1 --quiet --json");
   BOOST_TEST(cli.exit_code == 1, cli.out);
   BOOST_TEST(test::contains(cli.out, "every configuration of this form is singular: its modules lie on one line"), cli.out);
   BOOST_TEST(test::contains(cli.out, "\"configurations_considered\": 0"), cli.out);
-  BOOST_TEST(test::contains(cli.out, "\"configurations_total\": \"72\""), cli.out);
+  BOOST_TEST(test::contains(cli.out, "\"configurations_total\": 72"), cli.out);
   // guided itself is not refused: it flies singular configurations too.
   BOOST_TEST(run(c.s, *c.ev, search::Method::guided, 2).message.find("singular") == std::string::npos);
 }
@@ -339,7 +339,7 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   const auto sg = test::run_cli("search --form rect:2x3 --method subgroup --budget 5 --quiet");
   BOOST_TEST(sg.exit_code == 2);
   const auto ok = test::run_cli("search --form rect:2x3 --method guided --budget 5 --trajectory lissajous:1 --quiet --json");
-  BOOST_TEST(test::contains(ok.out, "\"configurations_total\": \"5\""), ok.out);
+  BOOST_TEST(test::contains(ok.out, "\"configurations_total\": 5"), ok.out);
   BOOST_TEST(test::contains(ok.out, "\"configurations_considered\": 5"), ok.out);
 }
 

@@ -381,7 +381,7 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   const auto ev = search::make_simulate_evaluator(s, *traj2, simulation::Options{});
   std::vector<search::Row> rows;
   const auto sg = run(s, *ev, search::Method::subgroup, 2, &rows);
-  BOOST_TEST(sg.configurations_total == "36");
+  BOOST_TEST(sg.configurations_total.to_string() == "36");
   BOOST_TEST(sg.configurations_considered == static_cast<long>(rows.size()));
   BOOST_TEST(rows.size() <= 36u);
   BOOST_TEST(rows.size() >= 33u);  // 36 settings, a few repeat the current configuration

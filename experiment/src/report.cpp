@@ -22,7 +22,8 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
   return {{"best_config", found ? nlohmann::json(r.best_config) : nlohmann::json()},
           {"best_effort", found ? nlohmann::json(r.best_effort) : nlohmann::json()},
           {"method", search::to_string(r.method)},
-          {"configurations_total", r.configurations_total},
+          {"configurations_total", to_json(r.configurations_total)},
+          {"configurations_total_means", search::configurations_total_meaning(r.method)},
           {"configurations_considered", r.configurations_considered},
           {"configurations_simulated", r.configurations_simulated},
           {"pruned_singular", r.pruned_singular},
@@ -31,7 +32,9 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
           {"wall_time_s", r.wall_time_s},
           {"threads", threads},
           {"form", s.form().name},
-          {"task", task}};
+          {"task", task},
+          {"failures", to_json(r.failures)},
+          {"static_reasons", to_json(r.static_reasons)}};
 }
 
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
@@ -51,6 +54,10 @@ nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Co
           {"rhs_evaluations", r.integrator_stats.rhs_evals},
           {"integrator_steps", r.integrator_stats.steps},
           {"saturated_rotor_updates", r.saturated_rotor_updates},
+          {"static_reasons", to_json(r.completed() ? std::vector<StaticShortfall>()
+                                                  : static_shortfalls(s, feed_forward_wrenches(s, options.gains, trajectory,
+                                                                                               1.0 / options.control_rate_hz),
+                                                                      DemandKind::trajectory, &k))},
           {"config", to_string(k)},
           {"trajectory", trajectory.name()},
           {"integrator", options.integrator.describe()},

@@ -156,6 +156,7 @@ void Engine::account(const Row& row, bool distinct, bool resumed) {
     else ++result_.configurations_simulated;
     if (row.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
     result_.control_steps += row.steps;
+    result_.failures.add(row);
     if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, result_.best_config)) {
       best_effort_ = row.effort_n_s;
       result_.best_config = row.bits;

@@ -73,6 +73,10 @@ class SimulateEvaluator final : public Evaluator {
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
   }
+  std::vector<StaticShortfall> static_shortfalls() const override {
+    return modopt::static_shortfalls(s_, feed_forward_wrenches(s_, o_.gains, t_, 1.0 / o_.control_rate_hz),
+                                     DemandKind::trajectory);
+  }
 
  private:
   const Structure& s_;
@@ -146,6 +150,9 @@ class WrenchSetEvaluator final : public Evaluator {
   // Every wrench: +inf unless all can be allocated (the conjunction), else the sum of their
   // static ‖u‖, which is the effort evaluate() reports.
   double surrogate(const Config& k) override { return static_cost(s_, *alloc_, k, canonical_, 1.0, a_, r_); }
+  std::vector<StaticShortfall> static_shortfalls() const override {
+    return modopt::static_shortfalls(s_, wrench_set_demand(ws_), DemandKind::wrench_set);
+  }
 
  private:
   const Structure& s_;

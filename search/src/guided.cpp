@@ -67,7 +67,7 @@ class Guided {
   void run() {
     engine_.set_total(budget_);
     Result& result = engine_.result();
-    result.configurations_total = std::to_string(budget_);
+    result.configurations_total = ConfigCount{static_cast<std::uint64_t>(budget_)};
     if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
       result.message = "every configuration of this form is singular: its modules lie on one line, which has no "
                        "moment about that line; use guided";

@@ -45,6 +45,19 @@ Method parse_method(const std::string& name) {
   throw std::invalid_argument("unknown search method '" + name + "' (known: " + join_names(method_names()) + ")");
 }
 
+const char* configurations_total_meaning(Method m) {
+  switch (m) {
+    case Method::subgroup:
+    case Method::subgroup_rank: return "sum of 2^|G| over the subgroups (Alg. 3)";
+    case Method::guided:
+    case Method::guided_rank: return "the budget: configurations considered at most";
+    case Method::exhaustive:
+    case Method::exhaustive_rank:
+    case Method::exhaustive_bound: return "2^n: every configuration (Alg. 1)";
+  }
+  return "";
+}
+
 bool is_exact(Method m) { return m == Method::exhaustive || m == Method::exhaustive_bound; }
 
 bool prunes_singular(Method m) {
@@ -83,6 +96,7 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   }
   Result r = engine.result();
   r.method = o.method;
+  if (r.best_config.empty()) r.static_reasons = prototype.static_shortfalls();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

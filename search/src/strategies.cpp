@@ -37,7 +37,7 @@ void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, b
   } else {
     engine.stream(count, [n](std::uint64_t j) { return config_from_index(j, n); }, skip_singular, false);
   }
-  engine.result().configurations_total = exhaustive_count(n).to_string();
+  engine.result().configurations_total = exhaustive_count(n);
 }
 
 void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
@@ -58,7 +58,7 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
       if (rows[j].completed() && better(rows[j].effort_n_s, rows[j].bits, best, best_bits))
         best = rows[j].effort_n_s, best_bits = rows[j].bits, k = batch[j];
   }
-  engine.result().configurations_total = subgroup_count(groups).to_string();
+  engine.result().configurations_total = subgroup_count(groups);
 }
 
 }  // namespace modopt::search

@@ -5,6 +5,7 @@
 #include "modopt/config.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "modopt/static_feasibility.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
 
@@ -20,12 +21,21 @@ nlohmann::json number_or_null(double x);
 nlohmann::json to_json(const search::Row& row);
 
 // The summary of a search of s with `task` its evaluator's signature: best_config and
-// best_effort (null when none completed), method, counts, control_steps, wall_time_s, threads,
-// form and task.
+// best_effort (null when none completed), method, counts (numbers; configurations_total_means
+// says what configurations_total counts), control_steps, wall_time_s, threads, form, task,
+// failures and static_reasons.
 nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads);
 
-// The summary of one flight of configuration k along `trajectory`.
+// The summary of one flight of configuration k along `trajectory`; a run that did not complete
+// has its static_reasons (k's bounds that the trajectory exceeds, static_feasibility.hpp).
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options);
+
+// A count as a JSON number: exact when it fits 64 bits, else 2^log2 as a double.
+nlohmann::json to_json(const ConfigCount& c);
+// failed, by_outcome, by_reason, earliest_failure and longest_run ({config, time_reached_s} or null).
+nlohmann::json to_json(const search::FailureSummary& f);
+// One object per reason: quantity, unit, asked, available, at_s (null: all the time), message.
+nlohmann::json to_json(const std::vector<StaticShortfall>& reasons);
 
 }  // namespace modopt::experiment

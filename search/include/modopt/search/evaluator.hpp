@@ -7,6 +7,7 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/outcome.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "modopt/static_feasibility.hpp"
 #include "modopt/structure.hpp"
 
 #include <limits>
@@ -33,6 +34,9 @@ class Evaluator {
   virtual Evaluation evaluate(const Config& k, double bound) = 0;
   // Cheap static estimate of the effort (lower first; +inf when a sampled wrench is infeasible).
   virtual double surrogate(const Config& k) = 0;
+  // The task's demand beyond the static bounds of the best configuration
+  // (modopt/static_feasibility.hpp): why no configuration can fly it, in numbers.
+  virtual std::vector<StaticShortfall> static_shortfalls() const { return {}; }
 };
 
 std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& trajectory,

@@ -16,6 +16,8 @@
 // every row before it has been delivered to on_row.
 #include "modopt/rank.hpp"
 #include "modopt/search/evaluator.hpp"
+#include "modopt/search/failure_summary.hpp"
+#include "modopt/static_feasibility.hpp"
 #include "modopt/subgroups.hpp"
 
 #include <functional>
@@ -30,6 +32,8 @@ const char* to_string(Method m);  // "exhaustive", "exhaustive-rank", ...
 Method parse_method(const std::string& name);
 std::vector<Method> all_methods();
 std::vector<std::string> method_names();
+// What Result::configurations_total counts for m: "2^n: every configuration", ...
+const char* configurations_total_meaning(Method m);
 // True for the methods that are exact by construction (exhaustive, exhaustive-bound).
 bool is_exact(Method m);
 // True for the -rank methods, which skip configurations with rank(S(k)) < 6 without simulating.
@@ -96,13 +100,17 @@ struct Result {
   Method method = Method::subgroup;
   std::string best_config;                // empty when no configuration completed
   double best_effort = 0;
-  std::string configurations_total;       // 2^n, Σ 2^|G| for SubGroup (the paper's count), guided's budget
+  ConfigCount configurations_total;       // the method's space: configurations_total_meaning(method)
   long configurations_considered = 0;     // rows
   long configurations_simulated = 0;      // evaluator runs (rows not pruned before simulating)
   long pruned_singular = 0, pruned_bound = 0;
   long control_steps = 0;                 // canonical steps simulated (for the bound's savings)
   double wall_time_s = 0;
   std::string message;                    // why best_config is empty, when the method can say
+  FailureSummary failures;                // the rows that did not complete
+  // When nothing completed: the task's demand beyond what any configuration can give
+  // (Evaluator::static_shortfalls), the static reason in numbers; empty when none is exceeded.
+  std::vector<StaticShortfall> static_reasons;
 };
 
 // guided's budget for n modules: Options::budget, or 6n when it is 0.

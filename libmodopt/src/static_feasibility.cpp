@@ -1,0 +1,235 @@
+#include "modopt/static_feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace modopt {
+namespace {
+
+// A demand counts as beyond a bound only past rounding.
+constexpr double kRelTol = 1e-9;
+
+bool exceeds(double asked, double available, double scale) { return asked > available + kRelTol * scale; }
+
+// Three significant digits, as the messages print numbers ("0.172").
+std::string num(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+struct Peak {
+  double value = 0;  // the largest |component| (or component, for signed peaks)
+  double t_s = 0;
+};
+
+Peak peak_abs(const std::vector<DemandedWrench>& demand, int row) {
+  Peak p;
+  for (const DemandedWrench& d : demand)
+    if (std::abs(d.wrench[row]) > p.value) p = {std::abs(d.wrench[row]), d.t_s};
+  return p;
+}
+
+class Diagnosis {
+ public:
+  Diagnosis(const Structure& s, const std::vector<DemandedWrench>& demand, DemandKind kind, const Config* k)
+      : s_(s), demand_(demand), trajectory_(kind == DemandKind::trajectory), k_(k), n_(s.size()),
+        m_(s.total_mass_kg()), g_(s.params().gravity_m_s2), fy_(s.params().fy_max_n()), fz_(s.params().fz_max_n()) {
+    if (k && static_cast<int>(k->size()) != n_)
+      throw std::invalid_argument("configuration has " + std::to_string(k->size()) + " modules, the structure " +
+                                  std::to_string(n_));
+  }
+
+  std::vector<StaticShortfall> run() {
+    const bool hover_fails = trajectory_ && hover();
+    if (demand_.empty()) return out_;
+    if (!hover_fails) vertical();
+    const bool x_fails = lateral(0), y_fails = lateral(1);
+    if (!k_ && !x_fails && !y_fails) lateral_both();
+    tilt(3);
+    tilt(4);
+    yaw();
+    return out_;
+  }
+
+ private:
+  // "at t = 2.3 s" or "wrench 3": where a peak is.
+  std::string where(double t_s) const {
+    return trajectory_ ? "at t = " + num(t_s) + " s" : "in wrench " + std::to_string(static_cast<long>(t_s));
+  }
+  std::string who() const { return k_ ? "configuration " + to_string(*k_) : std::string("the best configuration"); }
+  std::string asks() const { return trajectory_ ? "the trajectory asks for " : "the wrench set asks for "; }
+  void add(std::string quantity, std::string unit, double asked, double available, double at_s, std::string message) {
+    out_.push_back({std::move(quantity), std::move(unit), asked, available, at_s, std::move(message)});
+  }
+
+  // m g / (4n) per rotor against rotor_force_max_n.
+  bool hover() {
+    const double need = m_ * g_ / (4.0 * n_), f_max = s_.params().rotor_force_max_n;
+    if (!exceeds(need, f_max, f_max)) return false;
+    add("hover", "N", need, f_max, std::numeric_limits<double>::quiet_NaN(),
+        "hover needs " + num(need) + " N per rotor (" + std::to_string(n_) + " modules, " + num(m_) +
+            " kg); rotor_force_max_n is " + num(f_max) + " N");
+    return true;
+  }
+
+  // 0 ≤ Fz ≤ n fz_max for every configuration (the Fz columns do not depend on k).
+  void vertical() {
+    Peak up{-std::numeric_limits<double>::infinity(), 0}, down{std::numeric_limits<double>::infinity(), 0};
+    for (const DemandedWrench& d : demand_) {
+      if (d.wrench[2] > up.value) up = {d.wrench[2], d.t_s};
+      if (d.wrench[2] < down.value) down = {d.wrench[2], d.t_s};
+    }
+    const double cap = n_ * fz_;
+    if (exceeds(up.value, cap, cap)) {
+      if (trajectory_)
+        add("upward", "m/s^2", up.value / m_ - g_, cap / m_ - g_, up.t_s,
+            asks() + num(up.value / m_ - g_) + " m/s^2 upward " + where(up.t_s) + "; the rotors can give at most " +
+                num(cap / m_ - g_) + " m/s^2 (every rotor at rotor_force_max_n)");
+      else
+        add("upward", "N", up.value, cap, up.t_s,
+            asks() + "Fz = " + num(up.value) + " N " + where(up.t_s) + "; the rotors can give at most " + num(cap) + " N");
+    }
+    if (exceeds(0.0, down.value, cap)) {
+      if (trajectory_)
+        add("downward", "m/s^2", g_ - down.value / m_, g_, down.t_s,
+            asks() + num(g_ - down.value / m_) + " m/s^2 downward " + where(down.t_s) +
+                "; the rotors only push up, so at most g = " + num(g_) + " m/s^2");
+      else
+        add("downward", "N", down.value, 0.0, down.t_s,
+            asks() + "Fz = " + num(down.value) + " N " + where(down.t_s) + "; the rotors only push up (Fz >= 0)");
+    }
+  }
+
+  // Module i's lateral force lies along -x of S when k_i = 1, along +y when k_i = 0 (eq. 4-5).
+  int pushing_along(int axis) const {
+    if (!k_) return n_;
+    int count = 0;
+    for (std::uint8_t b : *k_) count += (axis == 0) == (b != 0);
+    return count;
+  }
+
+  bool lateral(int axis) {
+    const Peak p = peak_abs(demand_, axis);
+    const int count = pushing_along(axis);
+    const double cap = count * fy_;
+    if (!exceeds(p.value, cap, fy_)) return false;
+    const char* name = axis == 0 ? "x" : "y";
+    const std::string modules = (k_ ? std::to_string(count) + " of " + std::to_string(n_) + " modules push"
+                                    : "all " + std::to_string(n_) + " modules pushing") +
+                                " along " + name + ", " + num(fy_) + " N each";
+    const double scale = trajectory_ ? 1.0 / m_ : 1.0;
+    const std::string unit = trajectory_ ? " m/s^2" : " N";
+    add(std::string("lateral ") + name, trajectory_ ? "m/s^2" : "N", p.value * scale, cap * scale, p.t_s,
+        asks() + num(p.value * scale) + unit + " along " + name + " " + where(p.t_s) + "; " + who() + " can give " +
+            num(cap * scale) + unit + " (" + modules + ")");
+    return true;
+  }
+
+  // One configuration for the whole task: ⌈peak_x / fy⌉ modules along x and ⌈peak_y / fy⌉ along y.
+  void lateral_both() {
+    const Peak px = peak_abs(demand_, 0), py = peak_abs(demand_, 1);
+    auto needed = [this](double f) { return static_cast<int>(std::ceil(f / fy_ - kRelTol)); };
+    const int nx = needed(px.value), ny = needed(py.value);
+    if (nx + ny <= n_) return;
+    const double scale = trajectory_ ? 1.0 / m_ : 1.0;
+    const std::string unit = trajectory_ ? " m/s^2" : " N";
+    add("lateral x+y", "modules", nx + ny, n_, std::numeric_limits<double>::quiet_NaN(),
+        asks() + num(px.value * scale) + unit + " along x " + where(px.t_s) + " and " + num(py.value * scale) + unit +
+            " along y " + where(py.t_s) + ": that takes " + std::to_string(nx) + " modules pushing along x and " +
+            std::to_string(ny) + " along y (" + num(fy_) + " N each), and there are " + std::to_string(n_));
+  }
+
+  // Mx = Σ y_i Fz_i, My = -Σ x_i Fz_i with 0 ≤ Fz_i ≤ fz_max and Σ Fz_i = Fz(t): the extremes put
+  // fz_max on the modules of largest (smallest) arm first.
+  void tilt(int row) {
+    std::vector<double> arms;
+    for (const auto& r : s_.positions()) arms.push_back(row == 3 ? r.y() : -r.x());
+    std::sort(arms.begin(), arms.end());
+    auto extreme = [&](double fz_total, bool largest) {
+      double left = fz_total, m = 0;
+      for (int j = 0; j < n_ && left > 0; ++j) {
+        const double f = std::min(fz_, left);
+        m += f * arms[largest ? n_ - 1 - j : j];
+        left -= f;
+      }
+      return m;
+    };
+    const double scale = n_ * fz_ * s_.spacing_m();
+    const DemandedWrench* worst = nullptr;
+    double worst_excess = 0, worst_lo = 0, worst_hi = 0;
+    for (const DemandedWrench& d : demand_) {
+      const double fz_total = d.wrench[2];
+      if (fz_total < 0 || fz_total > n_ * fz_) continue;  // reported as vertical
+      const double lo = extreme(fz_total, false), hi = extreme(fz_total, true), m = d.wrench[row];
+      const double excess = std::max(m - hi, lo - m);
+      if (excess > kRelTol * scale && excess > worst_excess) worst = &d, worst_excess = excess, worst_lo = lo, worst_hi = hi;
+    }
+    if (!worst) return;
+    const double m = worst->wrench[row], inertia = s_.inertia()(row - 3, row - 3);
+    const char* name = row == 3 ? "Mx" : "My";
+    const char* axis = row == 3 ? "x" : "y";
+    add(name, "N m", m, m > worst_hi ? worst_hi : worst_lo, worst->t_s,
+        asks() + "a moment " + name + " = " + num(m) + " N m" +
+            (trajectory_ ? " (" + num(m / inertia) + " rad/s^2 about " + axis + ")" : std::string()) + " " +
+            where(worst->t_s) + "; with the thrust asked then (Fz = " + num(worst->wrench[2]) +
+            " N) the rotors can give " + name + " from " + num(worst_lo) + " to " + num(worst_hi) + " N m");
+  }
+
+  // Mz = Σ lever_i Fy_i, lever |y_i| for a module along x, |x_i| along y; |Fy_i| ≤ fy_max.
+  void yaw() {
+    const Peak p = peak_abs(demand_, 5);
+    double levers = 0;
+    for (int i = 0; i < n_; ++i) {
+      const double x = std::abs(s_.positions()[i].x()), y = std::abs(s_.positions()[i].y());
+      levers += k_ ? ((*k_)[i] ? y : x) : std::max(x, y);
+    }
+    const double cap = fy_ * levers;
+    if (!exceeds(p.value, cap, fy_ * s_.spacing_m())) return;
+    const double inertia = s_.inertia()(2, 2);
+    auto accel = [&](double m) { return trajectory_ ? " (" + num(m / inertia) + " rad/s^2)" : std::string(); };
+    add("Mz", "N m", p.value, cap, p.t_s,
+        asks() + "a yaw moment of " + num(p.value) + " N m" + accel(p.value) + " " + where(p.t_s) + "; " + who() +
+            " can give " + num(cap) + " N m" + accel(cap) +
+            (k_ ? std::string() : " (every module turned to its longer lever arm)"));
+  }
+
+  const Structure& s_;
+  const std::vector<DemandedWrench>& demand_;
+  bool trajectory_;
+  const Config* k_;
+  int n_;
+  double m_, g_, fy_, fz_;
+  std::vector<StaticShortfall> out_;
+};
+
+}  // namespace
+
+std::vector<DemandedWrench> feed_forward_wrenches(const Structure& s, const ControllerGains& gains,
+                                                  const Trajectory& trajectory, double dt_s) {
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("the demand's time step must be positive");
+  const double tf = trajectory.duration_s();
+  std::vector<DemandedWrench> out;
+  auto at = [&](double t) {
+    const TrajectoryPoint ref = trajectory.sample(t);
+    out.push_back({t, desired_wrench(s, gains, {ref.position, ref.velocity, ref.attitude, ref.angular_velocity}, ref)});
+  };
+  for (long j = 0; j * dt_s < tf; ++j) at(j * dt_s);
+  at(tf);
+  return out;
+}
+
+std::vector<DemandedWrench> wrench_set_demand(const std::vector<Vector6>& wrenches) {
+  std::vector<DemandedWrench> out;
+  for (std::size_t j = 0; j < wrenches.size(); ++j) out.push_back({static_cast<double>(j + 1), wrenches[j]});
+  return out;
+}
+
+std::vector<StaticShortfall> static_shortfalls(const Structure& s, const std::vector<DemandedWrench>& demand,
+                                               DemandKind kind, const Config* k) {
+  return Diagnosis(s, demand, kind, k).run();
+}
+
+}  // namespace modopt

@@ -1,0 +1,37 @@
+#pragma once
+// Why a search's runs failed, to answer "why did nothing fly": the rows that did not complete,
+// counted by outcome and by reason class (the reason without its time or wrench number, so runs
+// that failed the same way count together), and the earliest failure and the longest run among
+// them. Rows are canonical, so the summary does not depend on the thread or rank count.
+#include "modopt/outcome.hpp"
+
+#include <limits>
+#include <map>
+#include <string>
+
+namespace modopt::search {
+
+struct Row;
+
+// "allocation infeasible at t = 1.230000 s: wrench outside ..." -> "allocation infeasible: wrench outside ...".
+std::string reason_class(const std::string& reason);
+
+struct FailureSummary {
+  // Reason classes kept apart; the rest count under kOtherReasons.
+  static constexpr std::size_t kMaxReasonClasses = 16;
+  static constexpr const char* kOtherReasons = "other reasons";
+
+  long failed = 0;                         // rows not completed, pruning included
+  std::map<std::string, long> by_outcome;  // outcome name -> rows
+  std::map<std::string, long> by_reason;   // reason class -> rows
+  // Among the rows that ran and failed (not pruned, not stopped at the bound): the one that
+  // failed earliest and the one that got furthest (ties: the first row), time_reached_s of each
+  // (a wrench set: wrenches allocated). Empty config: no such row.
+  std::string earliest_config, longest_config;
+  double earliest_failure_s = std::numeric_limits<double>::quiet_NaN();
+  double longest_run_s = std::numeric_limits<double>::quiet_NaN();
+
+  void add(const Row& row);
+};
+
+}  // namespace modopt::search

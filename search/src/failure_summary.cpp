@@ -1,0 +1,29 @@
+#include "modopt/search/failure_summary.hpp"
+
+#include "modopt/search/search.hpp"
+
+#include <regex>
+
+namespace modopt::search {
+
+std::string reason_class(const std::string& reason) {
+  // The simulator's and integrators' times, and the wrench set's row numbers (evaluators.cpp).
+  static const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )");
+  return std::regex_replace(std::regex_replace(reason, time, ""), wrench, "wrench ");
+}
+
+void FailureSummary::add(const Row& row) {
+  if (row.completed()) return;
+  ++failed;
+  ++by_outcome[to_string(row.outcome)];
+  std::string cls = reason_class(row.reason);
+  if (!by_reason.count(cls) && by_reason.size() + 1 >= kMaxReasonClasses) cls = kOtherReasons;
+  ++by_reason[cls];
+  if (row.outcome == Outcome::pruned_singular || row.outcome == Outcome::stopped_at_bound) return;
+  if (earliest_config.empty() || row.time_reached_s < earliest_failure_s)
+    earliest_config = row.bits, earliest_failure_s = row.time_reached_s;
+  if (longest_config.empty() || row.time_reached_s > longest_run_s)
+    longest_config = row.bits, longest_run_s = row.time_reached_s;
+}
+
+}  // namespace modopt::search

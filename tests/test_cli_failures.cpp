@@ -1,0 +1,125 @@
+#define BOOST_TEST_MODULE cli_failures
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.hpp"
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+// The text and --json answers of `search` and `simulate`: a header with units, counts as numbers,
+// and why nothing flew (docs/static_feasibility.md), checked against the results file's rows.
+using modopt::test::contains;
+using modopt::test::run_cli;
+using modopt::test::run_shell;
+using modopt::test::scratch_path;
+
+namespace {
+
+// 70 g modules: 0.07 · 9.81 / 4 = 0.172 N per rotor, above 0.149 N.
+std::string heavy_params() {
+  const std::string path = scratch_path("heavy_module.json");
+  std::ofstream(path) << R"({"mass_kg": 0.07})";
+  return path;
+}
+
+// A sway along x, 1 m/s^2 at t = 0: configuration 0000 (every module pushing along y) cannot give it.
+std::string sway_x() {
+  const std::string path = scratch_path("sway_x.json");
+  std::ofstream(path) << R"({"type": "lissajous", "amplitude_m": [1, 0, 0], "frequency_rad_s": [1, 1, 1],)"
+                         R"( "phase_rad": [1.5707963267948966, 0, 0], "duration_s": 1})";
+  return path;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> words_of(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(search_that_finds_nothing_says_why_in_text_and_json) {
+  const std::string csv = scratch_path("heavy_rows.csv");
+  const std::string search = "search --form rect:2x2 --params " + heavy_params() +
+                             " --trajectory hover:0.2 --method exhaustive --quiet";
+  const auto text = run_cli(search + " --out " + csv + " --overwrite");
+  BOOST_TEST(text.exit_code == 1, text.out);
+  BOOST_TEST(contains(text.out, "effort [N s]"), text.out);
+  BOOST_TEST(contains(text.out, "[a] configurations in the method's space: 2^n"), text.out);
+  BOOST_TEST(contains(text.out, "no configuration completed the task: 16 of 16 considered failed"), text.out);
+  BOOST_TEST(contains(text.out, "static reason     hover needs 0.172 N per rotor (4 modules, 0.28 kg); "
+                                "rotor_force_max_n is 0.149 N"),
+             text.out);
+
+  // The counts by outcome are those of the results file's rows (outcome: the third column).
+  std::map<std::string, long> outcomes;
+  std::ifstream rows(csv);
+  long data_rows = 0;
+  for (std::string line; std::getline(rows, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0) continue;
+    std::string cell;
+    std::istringstream cells(line);
+    for (int c = 0; c < 3; ++c) std::getline(cells, cell, ',');
+    ++outcomes[cell], ++data_rows;
+  }
+  BOOST_TEST(data_rows == 16);
+  const auto json = run_shell("\"$MODOPT\" " + search + " --json 2>/dev/null");
+  BOOST_TEST(json.exit_code == 1);
+  const auto j = nlohmann::json::parse(json.out);
+  BOOST_TEST(j["configurations_total"].is_number_integer());
+  BOOST_TEST(j["configurations_total"].get<long>() == 16);
+  BOOST_TEST(j["failures"]["failed"].get<long>() == 16);
+  for (const auto& [outcome, count] : outcomes) {
+    BOOST_TEST(j["failures"]["by_outcome"][outcome].get<long>() == count, outcome);
+    BOOST_TEST(contains(text.out, outcome + " " + std::to_string(count)), outcome);
+  }
+  BOOST_TEST(j["static_reasons"].size() == 1u);
+  BOOST_TEST(j["static_reasons"][0]["quantity"] == "hover");
+}
+
+BOOST_AUTO_TEST_CASE(search_table_has_a_header_with_units_over_its_row) {
+  const std::string search = "search --form rect:2x5 --trajectory hover:0.1 --method subgroup --quiet";
+  const auto text = run_cli(search);
+  BOOST_TEST_REQUIRE(text.exit_code == 0, text.out);
+  const auto lines = lines_of(text.out);
+  BOOST_TEST_REQUIRE(lines.size() == 3u, text.out);
+  BOOST_TEST(lines[0].rfind("method", 0) == 0u, lines[0]);
+  BOOST_TEST(contains(lines[0], "wall [s]"), lines[0]);
+  BOOST_TEST(lines[2] == "[a] configurations in the method's space: sum of 2^|G| over the subgroups (Alg. 3)");
+  const auto j = nlohmann::json::parse(run_cli(search + " --json").out);
+  const auto row = words_of(lines[1]);
+  BOOST_TEST_REQUIRE(row.size() == 11u, lines[1]);
+  BOOST_TEST(row[0] == "subgroup");
+  BOOST_TEST(row[2] == j["best_config"].get<std::string>());
+  BOOST_TEST(std::stod(row[3]) == j["best_effort"].get<double>(), boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(row[4] == "36");  // Σ 2^|G| of the 2x5 rectangle (Fig. 8)
+  BOOST_TEST(j["configurations_total"].get<long>() == 36);
+  BOOST_TEST(std::stol(row[6]) == j["configurations_simulated"].get<long>());
+  BOOST_TEST(j["failures"]["failed"].get<long>() == 0);
+  BOOST_TEST(j["static_reasons"].empty());
+}
+
+BOOST_AUTO_TEST_CASE(failed_simulate_prints_no_zeros_that_look_like_results) {
+  const std::string sim = "simulate --form rect:2x2 --config 0000 --trajectory " + sway_x();
+  const auto text = run_cli(sim);
+  BOOST_TEST(text.exit_code == 1, text.out);
+  BOOST_TEST(contains(text.out, "effort            none (the run did not complete); partial effort"), text.out);
+  BOOST_TEST(!contains(text.out, "rms 0 cm"), text.out);
+  BOOST_TEST(contains(text.out, "static reason     the trajectory asks for 1 m/s^2 along x at t = 0 s; "
+                                "configuration 0000 can give 0 m/s^2 (0 of 4 modules push along x"),
+             text.out);
+  const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + sim + " --json 2>/dev/null").out);
+  BOOST_TEST(j["effort_n_s"].is_null());
+  BOOST_TEST(j["static_reasons"][0]["quantity"] == "lateral x");
+  BOOST_TEST(contains(text.out, "  outcome           " + j["outcome"].get<std::string>() + " at t = "), text.out);
+}

@@ -10,7 +10,6 @@
 #include "modopt/search/search.hpp"
 
 #include <cstdio>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <thread>

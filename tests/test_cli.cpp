@@ -304,7 +304,7 @@ BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
     BOOST_TEST(j["outcome"].get<std::string>() != "completed");
     BOOST_TEST(j["effort_n_s"].is_null(), run << ": " << j["effort_n_s"]);
     BOOST_TEST(j["partial_effort_n_s"].get<double>() >= 0.0);
-    BOOST_TEST(contains(run_cli(run).out, "effort            none (the run did not complete; partial "));
+    BOOST_TEST(contains(run_cli(run).out, "effort            none (the run did not complete); partial effort "));
   }
   const auto done = json_of("simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.5 --json");
   BOOST_TEST(done["effort_n_s"].get<double>() == done["partial_effort_n_s"].get<double>());

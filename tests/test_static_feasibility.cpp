@@ -134,3 +134,13 @@ BOOST_AUTO_TEST_CASE(the_papers_task_is_within_every_bound) {
   BOOST_TEST(test::contains(test::error_of([&] { along(s, *load_trajectory("lissajous"), &wrong_size); }),
                             "configuration has 4 modules"));
 }
+
+BOOST_AUTO_TEST_CASE(a_long_task_is_sampled_at_a_bounded_number_of_instants) {
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const auto short_task = make_hover({0, 0, 0}, 1.0), long_task = make_hover({0, 0, 0}, 1e5);
+  BOOST_TEST(feed_forward_wrenches(s, ControllerGains{}, *short_task, 1.0 / 200).size() == 201u);  // 0..1 s and the end
+  const auto demand = feed_forward_wrenches(s, ControllerGains{}, *long_task, 1.0 / 200);  // 2e7 updates
+  BOOST_TEST(demand.size() <= std::size_t(kMaxDemandSamples + 2));
+  BOOST_TEST(demand.size() >= std::size_t(kMaxDemandSamples));
+  BOOST_TEST(demand.back().t_s == 1e5);
+}

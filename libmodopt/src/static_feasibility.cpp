@@ -211,6 +211,7 @@ std::vector<DemandedWrench> feed_forward_wrenches(const Structure& s, const Cont
                                                   const Trajectory& trajectory, double dt_s) {
   if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("the demand's time step must be positive");
   const double tf = trajectory.duration_s();
+  dt_s = std::max(dt_s, tf / kMaxDemandSamples);
   std::vector<DemandedWrench> out;
   auto at = [&](double t) {
     const TrajectoryPoint ref = trajectory.sample(t);

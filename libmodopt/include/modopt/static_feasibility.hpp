@@ -28,7 +28,10 @@ struct DemandedWrench {
 enum class DemandKind { trajectory, wrench_set };
 
 // W* at zero tracking error at t = 0, dt, 2 dt, ... and at the end (the instants the controller
-// asks), dt = 1 / control rate. Throws std::invalid_argument unless dt > 0.
+// asks), dt = 1 / control rate; a task longer than kMaxDemandSamples steps is sampled at
+// duration / kMaxDemandSamples instead, so memory stays bounded. Throws std::invalid_argument
+// unless dt > 0.
+constexpr long kMaxDemandSamples = 1000000;
 std::vector<DemandedWrench> feed_forward_wrenches(const Structure& s, const ControllerGains& gains,
                                                   const Trajectory& trajectory, double dt_s);
 // A wrench set's rows, numbered from 1.

@@ -7,6 +7,7 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/outcome.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "modopt/static_feasibility.hpp"
 #include "modopt/structure.hpp"
 
 #include <limits>
@@ -38,6 +39,9 @@ class Evaluator {
   virtual std::vector<Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound);
   // Cheap static estimate of the effort (lower first; +inf when a sampled wrench is infeasible).
   virtual double surrogate(const Config& k) = 0;
+  // The task's demand beyond the static bounds of the best configuration
+  // (modopt/static_feasibility.hpp): why no configuration can fly it, in numbers.
+  virtual std::vector<StaticShortfall> static_shortfalls() const { return {}; }
 };
 
 // MODOPT_BATCH=on runs the configurations of each batch the engine hands out in lockstep

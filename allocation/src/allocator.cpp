@@ -1,6 +1,7 @@
 #include "modopt/allocation/allocator.hpp"
 
 #include "active_set.hpp"
+#include "modopt/allocation/dock_active_set.hpp"
 #include "ipopt_backend.hpp"
 
 #include <Eigen/Cholesky>
@@ -54,11 +55,19 @@ Backend parse_backend(const std::string& name) {
   throw std::invalid_argument("unknown allocator '" + name + "' (known: " + join_names(backend_names()) + ")");
 }
 
-std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options) {
+std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options,
+                                          const DockModel& docks) {
   limits.validate();
   options.validate();
-  if (backend == Backend::active_set) return std::make_unique<ActiveSetAllocator>(limits, options);
-  return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone);
+  std::optional<DockConstraints> constraints;
+  if (options.dock_utilisation_max) {
+    if (!docks.structure) throw std::invalid_argument("dock_utilisation_max needs the structure whose docks it limits");
+    constraints.emplace(*docks.structure, docks.params, *options.dock_utilisation_max);
+  }
+  if (backend == Backend::active_set)
+    return constraints ? std::unique_ptr<Allocator>(std::make_unique<DockActiveSetAllocator>(limits, options, std::move(*constraints)))
+                       : std::make_unique<ActiveSetAllocator>(limits, options);
+  return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone, std::move(constraints));
 }
 
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {

@@ -7,6 +7,7 @@
 #include "ipopt_backend.hpp"
 
 #include "active_set.hpp"
+#include "modopt/allocation/dock_active_set.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -36,28 +37,36 @@ struct Triplet {
 
 class QpTnlp final : public Ipopt::TNLP {
  public:
-  QpTnlp(const ForceLimits& limits, bool cone) : limits_(limits), cone_(cone) {}
+  QpTnlp(const ForceLimits& limits, bool cone, const DockConstraints* docks)
+      : limits_(limits), cone_(cone), docks_(docks) {}
 
+  // With docks, after their own set_matrix.
   void set_matrix(const Matrix6X& a) {
     n_ = static_cast<Index>(a.cols() / 2);
     triplets_.clear();
     for (Index c = 0; c < a.cols(); ++c)
       for (Index r = 0; r < 6; ++r)
         if (a(r, c) != 0.0) triplets_.push_back({r, c, a(r, c)});
+    dock_triplets_.clear();
+    const Index first = 6 + (cone_ ? 3 * n_ : 0);
+    for (Index r = 0; docks_ && r < docks_->rows().rows(); ++r)
+      for (Index c = 0; c < a.cols(); ++c)
+        if (docks_->rows()(r, c) != 0.0) dock_triplets_.push_back({first + r, c, docks_->rows()(r, c)});
     x0_.assign(2 * n_, 0.0);
     for (Index i = 0; i < n_; ++i) x0_[2 * i + 1] = 0.5 * (limits_.fz_min + limits_.fz_max);
   }
-  void set_wrench(const Vector6& w) {
+  void set_wrench(const Vector6& w, const Eigen::Vector3d& angular_velocity) {
     w_ = w;
     x_.clear();
+    if (docks_) docks_->bounds(angular_velocity, dock_bounds_);
   }
   const std::vector<Number>& solution() const { return x_; }
   Ipopt::SolverReturn solver_status() const { return status_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = 2 * n_;
-    m = 6 + (cone_ ? 3 * n_ : 0);
-    nnz_jac = static_cast<Index>(triplets_.size()) + (cone_ ? 6 * n_ : 0);
+    m = 6 + (cone_ ? 3 * n_ : 0) + (docks_ ? static_cast<Index>(docks_->rows().rows()) : 0);
+    nnz_jac = static_cast<Index>(triplets_.size()) + (cone_ ? 6 * n_ : 0) + static_cast<Index>(dock_triplets_.size());
     nnz_h = 2 * n_;  // diagonal
     style = C_STYLE;
     return true;
@@ -74,9 +83,11 @@ class QpTnlp final : public Ipopt::TNLP {
       }
     }
     for (Index r = 0; r < 6; ++r) gl[r] = gu[r] = w_[r];
+    const Index docks_from = m - static_cast<Index>(dock_bounds_.size() * (docks_ != nullptr));
     for (Index c = 6; c < m; ++c) {
       gl[c] = -1e19;  // Ipopt's -infinity
-      gu[c] = (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max : 0.0;
+      gu[c] = c >= docks_from ? dock_bounds_[c - docks_from]
+                              : (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max : 0.0;
     }
     return true;
   }
@@ -99,6 +110,7 @@ class QpTnlp final : public Ipopt::TNLP {
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
     for (Index r = 0; r < m; ++r) g[r] = 0.0;
     for (const auto& t : triplets_) g[t.row] += t.value * x[t.col];
+    for (const auto& t : dock_triplets_) g[t.row] += t.value * x[t.col];
     for (Index i = 0; cone_ && i < n_; ++i) {
       const Number fy = x[2 * i], fz = x[2 * i + 1];
       g[6 + 3 * i] = fy * fy + fz * fz;                        // ‖F_i‖² ≤ T²
@@ -114,6 +126,8 @@ class QpTnlp final : public Ipopt::TNLP {
       for (Index i = 0, k = nt; cone_ && i < n_; ++i)
         for (Index c = 0; c < 3; ++c)
           for (Index v = 0; v < 2; ++v, ++k) rows[k] = 6 + 3 * i + c, cols[k] = 2 * i + v;
+      for (Index k = 0; k < static_cast<Index>(dock_triplets_.size()); ++k)
+        rows[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].row, cols[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].col;
       return true;
     }
     for (Index k = 0; k < nt; ++k) values[k] = triplets_[k].value;
@@ -125,6 +139,8 @@ class QpTnlp final : public Ipopt::TNLP {
       values[k++] = -1.0;
       values[k++] = -limits_.tan_roll_max;
     }
+    for (Index k = 0; k < static_cast<Index>(dock_triplets_.size()); ++k)
+      values[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].value;
     return true;
   }
   bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number* lambda, bool,
@@ -147,8 +163,10 @@ class QpTnlp final : public Ipopt::TNLP {
  private:
   ForceLimits limits_;
   bool cone_;
+  const DockConstraints* docks_;  // the allocator's, or none
   Index n_ = 0;
-  std::vector<Triplet> triplets_;
+  std::vector<Triplet> triplets_, dock_triplets_;
+  Eigen::VectorXd dock_bounds_;
   Vector6 w_ = Vector6::Zero();
   std::vector<Number> x0_, x_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
@@ -156,10 +174,13 @@ class QpTnlp final : public Ipopt::TNLP {
 
 class IpoptAllocator final : public Allocator {
  public:
-  IpoptAllocator(const ForceLimits& limits, const Options& options, bool cone)
-      : limits_(limits), options_(options), cone_(cone), certifier_(limits, options) {
+  IpoptAllocator(const ForceLimits& limits, const Options& options, bool cone, std::optional<DockConstraints> docks)
+      : limits_(limits), options_(options), cone_(cone), docks_(std::move(docks)) {
+    // The exact solver of the same box (and docks) certifies infeasibility.
+    if (docks_) certifier_ = std::make_unique<DockActiveSetAllocator>(limits, options, *docks_);
+    else certifier_ = std::make_unique<ActiveSetAllocator>(limits, options);
     std::lock_guard<std::mutex> lock(ipopt_mutex());
-    tnlp_ = new QpTnlp(limits, cone);
+    tnlp_ = new QpTnlp(limits, cone, docks_ ? &*docks_ : nullptr);
     app_ = IpoptApplicationFactory();
     auto& o = *app_->Options();
     o.SetIntegerValue("print_level", options.verbose ? 5 : 0);
@@ -188,15 +209,20 @@ class IpoptAllocator final : public Allocator {
   void set_matrix(const Matrix6X& a) override {
     if (a.rows() != 6 || a.cols() % 2 != 0 || a.cols() == 0)
       throw std::invalid_argument("allocation matrix must be 6 x 2n");
-    certifier_.set_matrix(a);
+    certifier_->set_matrix(a);
+    if (docks_) docks_->set_matrix(a);
     a_ = a;
     qp()->set_matrix(a);
+  }
+  void set_angular_velocity(const Eigen::Vector3d& w) override {
+    omega_ = w;
+    certifier_->set_angular_velocity(w);
   }
   void solve(const Vector6& w, Result& out) override {
     if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
     if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
     QpTnlp* qp = this->qp();
-    qp->set_wrench(w);
+    qp->set_wrench(w, omega_);
     if (!options_.warm_start) qp->set_matrix(a_);
     Ipopt::ApplicationReturnStatus rs;
     {
@@ -222,6 +248,12 @@ class IpoptAllocator final : public Allocator {
       if (out.status != Outcome::completed)
         out.message = "Ipopt converged to a point whose wrench misses W* by " + format_number(violation) +
                       " (limit " + format_number(limit) + ")";
+      out.dock_utilisation = docks_ ? docks_->peak_utilisation(out.forces, omega_, &out.worst_dock) : 0.0;
+      if (docks_ && out.status == Outcome::completed && out.dock_utilisation > docks_->utilisation_max()) {
+        out.status = Outcome::solver_failure;
+        out.message = "Ipopt converged to a point whose dock " + std::to_string(out.worst_dock) + " is at utilisation " +
+                      format_number(out.dock_utilisation) + " (limit " + format_number(docks_->utilisation_max()) + ")";
+      }
     } else if (rs == Ipopt::Maximum_Iterations_Exceeded || rs == Ipopt::Maximum_CpuTime_Exceeded) {
       out.status = Outcome::iteration_limit;
       out.message = "Ipopt: " + describe(rs);
@@ -240,10 +272,10 @@ class IpoptAllocator final : public Allocator {
     out.status = Outcome::solver_failure;
     out.message = "Ipopt: " + describe(rs);
     Result exact;
-    certifier_.solve(w, exact);
+    certifier_->solve(w, exact);
     if (exact.status == Outcome::infeasible) {
       out.status = Outcome::infeasible;
-      out.message += "; certified by the box's Farkas direction" + std::string(cone_ ? " (the cone lies in the box)" : "") +
+      out.message += (docks_ ? "; certified by the exact solver's Farkas direction" : "; certified by the box's Farkas direction") + std::string(cone_ ? " (the cone lies in the box)" : "") +
                      ": " + exact.message;
     } else if (exact.status == Outcome::completed) {
       out.message += cone_ ? " (no certificate: the box around the cone can produce the wrench)"
@@ -268,7 +300,9 @@ class IpoptAllocator final : public Allocator {
   ForceLimits limits_;
   Options options_;
   bool cone_;
-  ActiveSetAllocator certifier_;
+  std::optional<DockConstraints> docks_;
+  Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
+  std::unique_ptr<Allocator> certifier_;
   Matrix6X a_;
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
@@ -276,8 +310,9 @@ class IpoptAllocator final : public Allocator {
 
 }  // namespace
 
-std::unique_ptr<Allocator> make_ipopt_allocator(const ForceLimits& limits, const Options& options, bool cone) {
-  return std::make_unique<IpoptAllocator>(limits, options, cone);
+std::unique_ptr<Allocator> make_ipopt_allocator(const ForceLimits& limits, const Options& options, bool cone,
+                                               std::optional<DockConstraints> docks) {
+  return std::make_unique<IpoptAllocator>(limits, options, cone, std::move(docks));
 }
 
 }  // namespace modopt::allocation

@@ -192,11 +192,21 @@ std::vector<Vector6> DockLoadMap::dock_wrenches(const std::vector<Vector6>& load
   return out;
 }
 
+std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& p) {
+  const Eigen::Vector3d rot = rotational_stiffness(spacing_m, p);
+  const std::array<Eigen::Vector3d, 4> q = magnets(spacing_m, p);
+  std::array<Eigen::Matrix<double, 3, 6>, 4> maps;
+  for (std::size_t m = 0; m < q.size(); ++m) {
+    maps[m].leftCols<3>() = Eigen::Matrix3d::Identity() / 4;
+    maps[m].rightCols<3>() = -hat(q[m]) * rot.cwiseInverse().asDiagonal();  // θ × q = −q × θ
+  }
+  return maps;
+}
+
 double dock_utilisation(const Vector6& w, double spacing_m, const DockParams& p) {
-  const Eigen::Vector3d theta = w.tail<3>().cwiseQuotient(rotational_stiffness(spacing_m, p));
   double worst = 0;
-  for (const Eigen::Vector3d& q : magnets(spacing_m, p)) {
-    const Eigen::Vector3d f = w.head<3>() / 4 + theta.cross(q);
+  for (const Eigen::Matrix<double, 3, 6>& map : magnet_force_maps(spacing_m, p)) {
+    const Eigen::Vector3d f = map * w;
     worst = std::max(worst, std::max(f.x(), 0.0) / p.magnet_pull_n + std::hypot(f.y(), f.z()) / (p.magnet_friction * p.magnet_pull_n));
   }
   return worst;

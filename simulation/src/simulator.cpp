@@ -53,7 +53,8 @@ class Simulator::Workspace {
   Workspace(const Structure& s, const Trajectory& traj, const Options& o)
       : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
-        allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
+        allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
+                                             allocation::DockModel{&s, DockParams{}})),
         integrator(make_integrator(ode, o.integrator, split)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}
@@ -127,6 +128,7 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       return finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t) + " s");
     const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
     const auto alloc_start = timed ? Clock::now() : Clock::time_point();
+    w.allocator->set_angular_velocity(x.angular_velocity);  // dock limits: the centripetal loads
     w.allocator->solve(wrench, w.alloc);
     if (timed) r.allocation_time_s += seconds_since(alloc_start);
     if (w.alloc.status != Outcome::completed)

@@ -12,6 +12,7 @@
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <string>
@@ -77,6 +78,10 @@ class DockLoadMap {
   std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;       // per dock, in S
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // K with module 0 held
 };
+
+// The force (n, t, z) on each of a dock's four magnets as a linear map of the dock wrench, by the
+// spring model of DockLoadMap: f_m = F/4 + θ × q_m, θ the dock's rotation under the moment.
+std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& params);
 
 // Utilisation of one dock: the largest over its four magnets of tension/pull + shear/(μ pull),
 // where the magnet forces follow from the dock wrench by the same spring model. 1: it opens.

@@ -7,12 +7,14 @@
 // distribution within `Options::tolerance`), `infeasible` only with a certificate (a Farkas
 // direction of the box), `iteration_limit`, or `solver_failure`. "ipopt-cone" solves the same objective under the physical per-module limits
 // (‖F_i‖ ≤ 4 f_max, |Fy_i| ≤ tan(φ_max) Fz_i) instead of the box.
+#include "modopt/dock_loads.hpp"
 #include "modopt/outcome.hpp"
 #include "modopt/params.hpp"
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,10 @@ struct Result {
   double residual = 0;     // ‖A x − W*‖₂
   int iterations = 0;
   std::string message;     // why, when not solved
+  // With dock limits (Options::dock_utilisation_max): the exact largest dock utilisation of
+  // `forces` (dock_utilisation, not the polygon of the constraints), and that dock; else 0 and -1.
+  double dock_utilisation = 0;
+  int worst_dock = -1;
 };
 
 // Settings that change an answer are all here, and all in describe() (the results stamp).
@@ -58,6 +64,10 @@ struct Options {
   bool warm_start = true;
   double ipopt_mu_target = 1e-14;  // Ipopt's final barrier parameter (accuracy against the bounds)
   bool verbose = false;            // solver output on stdout (Ipopt); does not change an answer
+  // Dock-aware allocation: every dock's utilisation ≤ this (docs/dock_loads.md), as linear
+  // inequalities added to eq. (6) by every backend. Unset (the default): the paper's eq. (6), and
+  // the field is left out of the stamp so that earlier results files still resume.
+  std::optional<double> dock_utilisation_max;
   template <class V>
   void visit(V& v) {
     v(field(tolerance, "tolerance", "", "relative wrench residual a distribution is accepted within",
@@ -65,6 +75,9 @@ struct Options {
     v(field(max_iterations, "max_iterations", "", "iterations of one solve", Range::closed(1, 100000)));
     v(field(warm_start, "warm_start", "", "start each solve from the previous active set"));
     v(field(ipopt_mu_target, "ipopt_mu_target", "", "Ipopt's final barrier parameter", Range::open(0.0, 1e-2)));
+    v(field(dock_utilisation_max, "dock_utilisation_max", "",
+            "dock-aware allocation: every dock's utilisation at most this (unset: no dock limit)", Range::positive(),
+            /*stamped=*/dock_utilisation_max.has_value()));
     v(field(verbose, "verbose", "", "Ipopt's output on stdout", Range::any(), /*stamped=*/false));
   }
   void validate() const { check_ranges(*this); }
@@ -84,11 +97,27 @@ class Allocator {
   virtual void solve(const Vector6& wrench, Result& out) = 0;
   // Which limits the backend enforces ("box" or "cone").
   virtual bool uses_cone() const { return false; }
+  // The structure's angular velocity ω in S (rad/s) for the solves that follow: with dock limits
+  // the centripetal part of the dock loads depends on it (module_loads); the caller (the
+  // simulator, at each control update) knows the state, the allocator does not. Without dock
+  // limits it changes nothing.
+  virtual void set_angular_velocity(const Eigen::Vector3d& angular_velocity) { (void)angular_velocity; }
+};
+
+// What dock limits need: the structure (positions, mass, inertia; it must outlive the allocator)
+// and its docks' magnets.
+struct DockModel {
+  const Structure* structure = nullptr;
+  DockParams params;
 };
 
 // active-set: the dedicated exact solver (the default); ipopt: the box through Ipopt (MUMPS);
-// ipopt-cone: the physical cone through Ipopt. Throws std::invalid_argument on bad limits or options.
-std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options = {});
+// ipopt-cone: the physical cone through Ipopt. With Options::dock_utilisation_max each adds the
+// dock limits of `docks` (DockConstraints): active-set through the dual active-set method, the
+// Ipopt backends as linear constraints of the NLP. Throws std::invalid_argument on bad limits or
+// options, or a dock limit without a structure.
+std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& limits, const Options& options = {},
+                                          const DockModel& docks = {});
 
 // Unconstrained minimum-norm solve x = Aᵀ(AAᵀ)⁻¹w (the speed floor; ignores bounds).
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x);

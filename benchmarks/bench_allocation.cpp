@@ -1,14 +1,21 @@
 // bench_allocation: time per QP solve of eq. (6) for every allocation backend against n, on a
 // slowly varying wrench sequence that keeps bounds active in a good share of the steps, with
 // the unconstrained minimum-norm solve x = Aᵀ(AAᵀ)⁻¹w as the floor.
-// One row per (instance, backend, repeat); max_diff_vs_ipopt is max |F − F_ipopt|∞ / fz_max
-// over the steps both solved (for ipopt-cone it measures how far the cone's answer is from the box's).
+// One row per (instance, backend, dock limit, repeat); max_diff_vs_ipopt is max |F − F_ipopt|∞ /
+// fz_max over the steps both solved, against Ipopt with the same limits (for ipopt-cone it
+// measures how far the cone's answer is from the box's). Dock-aware allocation (the
+// "dock_instances"): the limit is "dock_limit_fraction" of the largest dock utilisation that the
+// box allocation reaches along the sequence, with the structure spinning slowly (the centripetal
+// part); dock_bound_share is the share of steps whose box allocation exceeds it, where the dual
+// active set runs. Ipopt with dock limits solves the first "dock_ipopt_steps" only (it is slow).
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/instances.hpp"
 
 #include "modopt/allocation/allocator.hpp"
+#include "modopt/allocation/dock_constraints.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -57,10 +64,18 @@ bool bound_active(const Eigen::VectorXd& f, const allocation::ForceLimits& lim) 
 struct Pass {
   std::vector<double> times_us;
   std::vector<Eigen::VectorXd> forces;  // empty vector where not solved
+  std::vector<double> peak_utilisation;  // with dock limits, per step (0 where not solved)
   long infeasible = 0, failed = 0, iterations = 0;
 };
 
-Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X& a, const std::vector<Vector6>& ws) {
+// A slow spin: ω(t) in S, rad/s.
+Eigen::Vector3d spin_at(int step, double rate_hz) {
+  const double t = step / rate_hz;
+  return {0.2 * std::sin(0.7 * t), 0.2 * std::cos(0.5 * t), 0.6 * std::sin(0.3 * t + 1)};
+}
+
+Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X& a, const std::vector<Vector6>& ws,
+                 double rate_hz, const allocation::Options& options = {}) {
   Pass p;
   p.times_us.reserve(ws.size());
   if (backend == "min-norm") {
@@ -73,10 +88,13 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
     }
     return p;
   }
-  auto alloc = allocation::make_allocator(allocation::parse_backend(backend), allocation::ForceLimits::from(s.params()));
+  auto alloc = allocation::make_allocator(allocation::parse_backend(backend), allocation::ForceLimits::from(s.params()),
+                                         options, {&s, s.params().dock});
   alloc->set_matrix(a);
   allocation::Result r;
-  for (const auto& w : ws) {
+  for (std::size_t j = 0; j < ws.size(); ++j) {
+    const Vector6& w = ws[j];
+    alloc->set_angular_velocity(spin_at(static_cast<int>(j), rate_hz));
     const auto t0 = Clock::now();
     alloc->solve(w, r);
     p.times_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
@@ -84,53 +102,97 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
     p.infeasible += r.status == Outcome::infeasible;
     p.failed += r.status != Outcome::infeasible && r.status != Outcome::completed;
     p.forces.push_back(r.status == Outcome::completed ? r.forces : Eigen::VectorXd());
+    p.peak_utilisation.push_back(r.status == Outcome::completed ? r.dock_utilisation : 0.0);
   }
   return p;
 }
 
 double max_diff(const Pass& p, const Pass& ref, double scale) {
   double d = 0;
-  for (std::size_t j = 0; j < p.forces.size(); ++j)
+  for (std::size_t j = 0; j < std::min(p.forces.size(), ref.forces.size()); ++j)
     if (p.forces[j].size() && ref.forces[j].size())
       d = std::max(d, (p.forces[j] - ref.forces[j]).lpNorm<Eigen::Infinity>() / scale);
   return d;
 }
 
+// The largest dock utilisation of the box allocation at each step, through the same exact model.
+std::vector<double> box_utilisation(const Structure& s, const Matrix6X& a, const Pass& box, double rate_hz) {
+  allocation::Options huge;
+  huge.dock_utilisation_max = 1e300;  // never active: only measures
+  allocation::DockConstraints docks(s, s.params().dock, *huge.dock_utilisation_max);
+  docks.set_matrix(a);
+  std::vector<double> out;
+  for (std::size_t j = 0; j < box.forces.size(); ++j)
+    out.push_back(box.forces[j].size() ? docks.peak_utilisation(box.forces[j], spin_at(static_cast<int>(j), rate_hz)) : 0.0);
+  return out;
+}
+
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto instances = suite.strings("instances");
+  const auto dock_instances = suite.strings("dock_instances");
   auto backends = suite.strings("backends");
+  const auto dock_backends = suite.strings("dock_backends");
   backends.push_back("min-norm");
-  const int steps = suite.count("steps"), repeats = suite.count("repeats");
-  const double rate_hz = suite.number("rate_hz");
+  const int steps = suite.count("steps"), repeats = suite.count("repeats"), ipopt_steps = suite.count("dock_ipopt_steps");
+  const double rate_hz = suite.number("rate_hz"), fraction = suite.number("dock_limit_fraction");
   if (!(rate_hz > 0)) throw std::invalid_argument(suite.path + ": rate_hz must be positive");
+  if (!(fraction > 0)) throw std::invalid_argument(suite.path + ": dock_limit_fraction must be positive");
   std::mt19937 rng(static_cast<unsigned>(suite.count("seed")));
   study::CsvWriter csv(ctx.out, suite,
-                       {"instance", "n", "config", "backend", "repeat", "solves", "active_share", "infeasible", "failed",
-                        "median_us", "p99_us", "mean_us", "mean_iterations", "max_diff_vs_ipopt"});
+                       {"instance", "n", "config", "backend", "dock_limit", "repeat", "solves", "active_share",
+                        "dock_bound_share", "infeasible", "failed", "median_us", "p99_us", "mean_us", "mean_iterations",
+                        "max_diff_vs_ipopt", "max_dock_utilisation"});
   long done = 0;
-  const long total = static_cast<long>(instances.size() * backends.size()) * repeats;
+  const long total = static_cast<long>(instances.size() * backends.size() + dock_instances.size() * dock_backends.size()) * repeats;
+  const auto report = [&](const std::string& name, const Structure& s, const Config& k, const std::string& backend,
+                          const std::string& limit, int rep, const Pass& p, double active, double dock_bound,
+                          const Pass& ipopt, double scale) {
+    const double mean = std::accumulate(p.times_us.begin(), p.times_us.end(), 0.0) / p.times_us.size();
+    const double peak = p.peak_utilisation.empty() ? 0.0 : *std::max_element(p.peak_utilisation.begin(), p.peak_utilisation.end());
+    csv.row({name, study::cell(s.size()), to_string(k), backend, limit, study::cell(rep), study::cell(p.times_us.size()),
+             study::cell(active), limit.empty() ? "" : study::cell(dock_bound), study::cell(p.infeasible),
+             study::cell(p.failed), study::cell(study::quantile(p.times_us, 0.5)),
+             study::cell(study::quantile(p.times_us, 0.99)), study::cell(mean),
+             backend == "min-norm" ? "" : study::cell(double(p.iterations) / p.times_us.size()),
+             study::cell(max_diff(p, ipopt, scale)), limit.empty() ? "" : study::cell(peak)});
+    ctx.progress(++done, total, name + " n=" + std::to_string(s.size()) + " " + backend + (limit.empty() ? "" : " docks") +
+                                    " median " + study::cell(study::quantile(p.times_us, 0.5)) + " us");
+  };
   for (const auto& name : instances) {
     const Structure s = study::structure_from(suite, name);
     const Config k = study::reference_config(s);
     const Matrix6X a = allocation_matrix(s, k);
     const auto ws = wrench_sequence(s, a, steps, rate_hz, rng);
     const auto lim = allocation::ForceLimits::from(s.params());
-    const Pass ipopt = run_backend("ipopt", s, a, ws);
+    const Pass ipopt = run_backend("ipopt", s, a, ws, rate_hz);
     long active = 0;
     for (const auto& f : ipopt.forces) active += f.size() && bound_active(f, lim);
     for (const auto& backend : backends)
-      for (int rep = 0; rep < repeats; ++rep) {
-        const Pass p = backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, ws);
-        const double mean = std::accumulate(p.times_us.begin(), p.times_us.end(), 0.0) / p.times_us.size();
-        csv.row({name, study::cell(s.size()), to_string(k), backend, study::cell(rep), study::cell(steps),
-                 study::cell(double(active) / steps), study::cell(p.infeasible), study::cell(p.failed),
-                 study::cell(study::quantile(p.times_us, 0.5)), study::cell(study::quantile(p.times_us, 0.99)),
-                 study::cell(mean), backend == "min-norm" ? "" : study::cell(double(p.iterations) / steps),
-                 study::cell(max_diff(p, ipopt, lim.fz_max))});
-        ctx.progress(++done, total, name + " n=" + std::to_string(s.size()) + " " + backend + " median " +
-                                        study::cell(study::quantile(p.times_us, 0.5)) + " us");
-      }
+      for (int rep = 0; rep < repeats; ++rep)
+        report(name, s, k, backend, "", rep, backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, ws, rate_hz),
+               double(active) / steps, 0, ipopt, lim.fz_max);
+  }
+  for (const auto& name : dock_instances) {
+    const Structure s = study::structure_from(suite, name);
+    const Config k = study::reference_config(s);
+    const Matrix6X a = allocation_matrix(s, k);
+    const auto ws = wrench_sequence(s, a, steps, rate_hz, rng);
+    const auto lim = allocation::ForceLimits::from(s.params());
+    const Pass box = run_backend("active-set", s, a, ws, rate_hz);
+    const std::vector<double> free_peaks = box_utilisation(s, a, box, rate_hz);
+    allocation::Options options;
+    options.dock_utilisation_max = fraction * *std::max_element(free_peaks.begin(), free_peaks.end());
+    long bound = 0, active = 0;
+    for (std::size_t j = 0; j < ws.size(); ++j)
+      bound += free_peaks[j] > *options.dock_utilisation_max, active += box.forces[j].size() && bound_active(box.forces[j], lim);
+    const std::vector<Vector6> first(ws.begin(), ws.begin() + std::min<std::size_t>(ws.size(), ipopt_steps));
+    const Pass ipopt = run_backend("ipopt", s, a, first, rate_hz, options);
+    for (const auto& backend : dock_backends)
+      for (int rep = 0; rep < repeats; ++rep)
+        report(name, s, k, backend, study::cell(*options.dock_utilisation_max), rep,
+               backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, backend == "ipopt" ? first : ws, rate_hz, options),
+               double(active) / steps, double(bound) / steps, ipopt, lim.fz_max);
   }
 }
 

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/draw.hpp"
+#include "modopt/experiment/dock_flight.hpp"
 #include "modopt/output_file.hpp"
 
 #include <iostream>
@@ -14,6 +15,8 @@ namespace {
 
 struct DrawCliOptions {
   FormOptions form;
+  ParamOptions params;     // with --loads: the module parameters and their docks' magnets
+  std::string loads;       // a trajectory to fly the configuration along, colouring the docks
   std::string config, out;
   bool has_config = false;  // --config given, even as an empty (and then refused) string
   bool overwrite = false;
@@ -21,10 +24,23 @@ struct DrawCliOptions {
 };
 
 void run(const DrawCliOptions& o) {
-  const Structure s(load_form(o.form.form), ModuleParams{});  // the drawing is in cage sides: no parameters needed
+  // The drawing is in cage sides: parameters matter only for the flight of --loads.
+  const Structure s(load_form(o.form.form), o.loads.empty() ? ModuleParams{} : load_parameters(o.params).module);
   std::optional<Config> k;
   if (o.has_config) k = parse_config(o.config, s.size());
-  const std::string svg = draw_svg(s, k ? &*k : nullptr, o.draw);
+  DrawOptions draw = o.draw;
+  nlohmann::json loads;
+  if (!o.loads.empty()) {
+    if (!k) throw std::invalid_argument("--loads needs --config: the configuration to fly");
+    const auto trajectory = load_trajectory(o.loads);
+    const experiment::DockFlight flight =
+        experiment::fly_with_dock_loads(s, *k, *trajectory, simulation::Options{}, s.params().dock);
+    for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);
+    loads = {{"trajectory", trajectory->name()}, {"outcome", to_string(flight.result.outcome)},
+             {"worst_dock", flight.recorder->worst_dock() < 0 ? nlohmann::json() : nlohmann::json(flight.recorder->worst_dock())},
+             {"peak_utilisation", flight.recorder->peak_utilisation()}};
+  }
+  const std::string svg = draw_svg(s, k ? &*k : nullptr, draw);
   if (!o.out.empty()) {
     AtomicFile file(o.out, o.overwrite);  // refuses an existing file (unless --overwrite) and FIFOs
     file.stream() << svg;
@@ -33,6 +49,7 @@ void run(const DrawCliOptions& o) {
   if (o.form.json) {
     nlohmann::json j = {{"form", s.form().name}, {"modules", s.size()}, {"config", o.config},
                         {"subgroups", o.draw.show_subgroups}};
+    if (!loads.is_null()) j["loads"] = loads;
     if (o.out.empty()) j["svg"] = svg;
     else j["out"] = o.out;
     print_json(j);
@@ -51,6 +68,10 @@ void register_draw(CLI::App& app) {
   auto* config = cmd->add_option("--config", opt->config,
                   "configuration bit string, character i = k_i; without it no force planes are drawn");
   cmd->add_flag("--subgroups", opt->draw.show_subgroups, "colour the subgroups of Alg. 2 in search order, with a legend");
+  cmd->add_option("--loads", opt->loads,
+                  "fly --config along this trajectory (default simulation settings) and colour every dock by its peak "
+                  "utilisation, the worst ringed (docs/dock_loads.md)");
+  add_param_options(*cmd, opt->params);
   cmd->add_option("--cage-px", opt->draw.cage_px, "side of one cage in pixels")
       ->capture_default_str()
       ->check(CLI::Range(kMinCagePx, kMaxCagePx));

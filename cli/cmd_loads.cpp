@@ -3,13 +3,15 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/json_fields.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/simulation/dock_load_recorder.hpp"
+#include "modopt/experiment/dock_flight.hpp"
 
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace modopt::cli {
 namespace {
@@ -18,47 +20,13 @@ struct LoadsOptions {
   FormOptions form;
   ParamOptions params;
   SimulationCliOptions sim;
-  DockParams dock;
+  std::optional<double> cage_height_m, magnet_pull_n, magnet_friction;  // over the module parameters' dock
   std::string config, out;
   bool overwrite = false;
 };
 
-std::string dock_name(const Structure& s, const Dock& d) {
-  const Cell a = s.form().cells[d.first], b = s.form().cells[d.second];
-  return std::to_string(d.first) + "-" + std::to_string(d.second) + " (" + std::to_string(a.col) + "," +
-         std::to_string(a.row) + ")-(" + std::to_string(b.col) + "," + std::to_string(b.row) + ")";
-}
-
-std::string cut_name(const Cut& c) {
-  return std::string(c.between_columns ? "between columns " : "between rows ") + std::to_string(c.index) + " and " +
-         std::to_string(c.index + 1);
-}
-
-nlohmann::json to_json(const Structure& s, const simulation::DockLoadRecorder& rec) {
-  nlohmann::json docks = nlohmann::json::array(), cuts = nlohmann::json::array();
-  for (std::size_t e = 0; e < rec.docks().size(); ++e) {
-    const Dock& d = rec.docks()[e];
-    const auto& p = rec.dock_peaks()[e];
-    docks.push_back({{"modules", {d.first, d.second}},
-                     {"cells", {{s.form().cells[d.first].col, s.form().cells[d.first].row},
-                                {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
-                     {"peak_utilisation", p.utilisation},
-                     {"time_s", p.time_s},
-                     {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
-  }
-  for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
-    const auto& p = rec.cut_peaks()[c];
-    cuts.push_back({{"line", cut_name(rec.cuts()[c])},
-                    {"docks", rec.cuts()[c].docks.size()},
-                    {"peak_force_n", p.force_n},
-                    {"force_time_s", p.force_time_s},
-                    {"peak_moment_n_m", p.moment_n_m},
-                    {"moment_time_s", p.moment_time_s}});
-  }
-  const int worst = rec.worst_dock();
-  return {{"docks", docks}, {"cuts", cuts}, {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
-          {"peak_utilisation", rec.peak_utilisation()}};
-}
+using experiment::cut_name;
+using experiment::dock_name;
 
 void run(const LoadsOptions& o) {
   const experiment::Experiment e = cli_experiment({}, o.form, o.params, o.sim);
@@ -66,31 +34,34 @@ void run(const LoadsOptions& o) {
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
-  o.dock.validate();
-  std::unique_ptr<AtomicFile> csv;  // in place only once complete (output_file.hpp)
+  DockParams dock = e.module.dock;
+  if (o.cage_height_m) dock.cage_height_m = *o.cage_height_m;
+  if (o.magnet_pull_n) dock.magnet_pull_n = *o.magnet_pull_n;
+  if (o.magnet_friction) dock.magnet_friction = *o.magnet_friction;
+  dock.validate();
+  const experiment::DockFlight flight = experiment::fly_with_dock_loads(s, k, *trajectory, options, dock);
+  const simulation::DockLoadRecorder& rec = *flight.recorder;
+  const simulation::Result& r = flight.result;
   if (!o.out.empty()) {
-    csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    csv->stream() << std::setprecision(10) << "t_s";
-    for (const Dock& d : docks_of(s)) csv->stream() << ",dock_" << d.first << "_" << d.second;
-    csv->stream() << '\n';
+    AtomicFile csv(o.out, o.overwrite);  // in place only once complete (output_file.hpp)
+    csv.stream() << std::setprecision(10) << "t_s";
+    for (const Dock& d : rec.docks()) csv.stream() << ",dock_" << d.first << "_" << d.second;
+    csv.stream() << '\n';
+    const experiment::DockSeries& series = *flight.series;
+    for (std::size_t j = 0; j < series.times_s.size(); ++j) {
+      csv.stream() << series.times_s[j];
+      for (std::size_t e = 0; e < rec.docks().size(); ++e) csv.stream() << ',' << series.utilisation[j * rec.docks().size() + e];
+      csv.stream() << '\n';
+    }
+    csv.commit();
   }
-  simulation::DockLoadRecorder rec(s, k, o.dock, [&](double t, const std::vector<double>& u) {
-    if (!csv) return;
-    csv->stream() << t;
-    for (const double v : u) csv->stream() << ',' << v;
-    csv->stream() << '\n';
-  });
-  simulation::Simulator sim(s, *trajectory, options);
-  const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), &rec);
-  if (csv) csv->commit();
-  nlohmann::json j = to_json(s, rec);
+  nlohmann::json j = experiment::dock_loads_to_json(s, rec);
   j["outcome"] = to_string(r.outcome);
   j["reason"] = r.reason;
   j["simulated_time_s"] = r.time_reached_s;
   j["config"] = o.config;
   j["trajectory"] = trajectory->name();
-  j["dock_parameters"] = {{"cage_height_m", o.dock.cage_height_m}, {"magnet_pull_n", o.dock.magnet_pull_n},
-                          {"magnet_friction", o.dock.magnet_friction}};
+  j["dock_parameters"] = fields_to_json(dock);
   if (o.form.json) {
     print_json(j);
   } else {
@@ -117,8 +88,8 @@ void run(const LoadsOptions& o) {
         std::cout << "  " << std::left << std::setw(31) << cut_name(rec.cuts()[c]) << std::right << std::setw(5)
                   << rec.cuts()[c].docks.size() << std::setw(16) << rec.cut_peaks()[c].force_n << std::setw(19)
                   << rec.cut_peaks()[c].moment_n_m << '\n';
-      std::cout << "  magnets: pull " << o.dock.magnet_pull_n << " N, friction " << o.dock.magnet_friction
-                << ", cage height " << o.dock.cage_height_m << " m (docs/dock_loads.md)\n";
+      std::cout << "  magnets: pull " << dock.magnet_pull_n << " N, friction " << dock.magnet_friction
+                << ", cage height " << dock.cage_height_m << " m (docs/dock_loads.md)\n";
     }
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
@@ -133,12 +104,13 @@ void register_loads(CLI::App& app) {
   add_param_options(*cmd, opt->params);
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
-  cmd->add_option("--cage-height-m", opt->dock.cage_height_m, "vertical distance between a dock's upper and lower magnets (m)")
-      ->capture_default_str();
-  cmd->add_option("--magnet-pull-n", opt->dock.magnet_pull_n, "normal force at which one magnet lets go (N)")
-      ->capture_default_str();
-  cmd->add_option("--magnet-friction", opt->dock.magnet_friction, "shear a magnet holds per newton of pull")
-      ->capture_default_str();
+  // Over `dock` of the module parameters (--params), whose defaults are DockParams'.
+  cmd->add_option("--cage-height-m", opt->cage_height_m,
+                  "vertical distance between a dock's upper and lower magnets (m; default: dock.cage_height_m, 0.04)");
+  cmd->add_option("--magnet-pull-n", opt->magnet_pull_n,
+                  "normal force at which one magnet lets go (N; default: dock.magnet_pull_n, 1)");
+  cmd->add_option("--magnet-friction", opt->magnet_friction,
+                  "shear a magnet holds per newton of pull (default: dock.magnet_friction, 0.3)");
   cmd->add_option("--out", opt->out, "write every dock's utilisation at each control update to this CSV file");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });

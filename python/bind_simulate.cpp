@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 
+#include "modopt/experiment/dock_flight.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
@@ -57,6 +58,37 @@ py::dict simulate(const Structure& s, py::handle config, py::handle trajectory_n
   return d;
 }
 
+// The flight of `modopt loads`, through the same code (experiment/dock_flight.hpp).
+py::dict loads(const Structure& s, py::handle config, py::handle trajectory_name, const py::kwargs& kwargs) {
+  const Config k = to_config(config, s.size());
+  const auto trajectory = load_trajectory(to_trajectory(trajectory_name));
+  const simulation::Options options = to_simulation_options(kwargs);
+  experiment::DockFlight flight;
+  {
+    py::gil_scoped_release release;
+    flight = experiment::fly_with_dock_loads(s, k, *trajectory, options, s.params().dock);
+  }
+  const simulation::DockLoadRecorder& rec = *flight.recorder;
+  py::dict d = to_python(experiment::dock_loads_to_json(s, rec));
+  d["outcome"] = to_string(flight.result.outcome);
+  d["reason"] = flight.result.reason;
+  d["simulated_time_s"] = flight.result.time_reached_s;
+  const py::ssize_t steps = static_cast<py::ssize_t>(flight.series->times_s.size());
+  const py::ssize_t docks = static_cast<py::ssize_t>(rec.docks().size());
+  std::vector<double> peaks, times;
+  std::vector<long> modules;
+  for (std::size_t e = 0; e < rec.docks().size(); ++e) {
+    peaks.push_back(rec.dock_peaks()[e].utilisation), times.push_back(rec.dock_peaks()[e].time_s);
+    modules.insert(modules.end(), {rec.docks()[e].first, rec.docks()[e].second});
+  }
+  d["t"] = owning_array(std::move(flight.series->times_s), {steps});
+  d["utilisation"] = owning_array(std::move(flight.series->utilisation), {steps, docks});
+  d["dock_modules"] = owning_array(std::move(modules), {docks, 2});
+  d["dock_peak_utilisation"] = owning_array(std::move(peaks), {docks});
+  d["dock_peak_time_s"] = owning_array(std::move(times), {docks});
+  return d;
+}
+
 }  // namespace
 
 void bind_simulate(py::module_& m) {
@@ -77,6 +109,12 @@ void bind_simulate(py::module_& m) {
       "A diverged or infeasible run is an outcome, not an exception.";
   m.def("simulate", &simulate, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         doc.c_str());
+  m.def("loads", &loads, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
+        "Fly one configuration and record the load on every dock (`modopt loads --json`; docs/dock_loads.md).\n\n"
+        "The magnets are the structure's params[\"dock\"]; options as for simulate. Returns the summary\n"
+        "of `modopt loads --json` (docks, cuts, worst_dock, peak_utilisation, outcome) and arrays: t\n"
+        "(steps,) s; utilisation (steps, docks), 1 = the dock opens; dock_modules (docks, 2) the module\n"
+        "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,).");
 }
 
 }  // namespace modopt::python

@@ -166,7 +166,7 @@ if(MODOPT_BUILD_BENCHMARKS)
       "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_n_s")
   endforeach()
   modopt_study_test(allocation bench_allocation bench_allocation perf_allocation
-    "instance,n,config,backend,repeat,solves,active_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt")
+    "instance,n,config,backend,dock_limit,repeat,solves,active_share,dock_bound_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt,max_dock_utilisation")
   modopt_study_test(simulation bench_simulation bench_simulation perf_simulation
     "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_n_s,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
   modopt_study_test(search bench_search bench_search perf_search

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE draw
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/dock_loads.hpp"
 #include "modopt/draw.hpp"
 #include "modopt/subgroups.hpp"
 #include "test_support.hpp"
@@ -267,4 +268,57 @@ BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
   BOOST_TEST(cut.exit_code == 3, cut.out);
   BOOST_TEST(contains(cut.out, "failed (nothing was replaced)"), cut.out);
   BOOST_TEST(!std::filesystem::exists(out));
+}
+
+// Each dock on the edge its two cages share, coloured by its utilisation, the worst ringed.
+BOOST_AUTO_TEST_CASE(docks_are_coloured_by_utilisation_and_the_worst_is_ringed) {
+  const Structure s = structure("square:3");
+  const std::vector<Dock> docks = docks_of(s);
+  DrawOptions options;
+  for (std::size_t e = 0; e < docks.size(); ++e) options.dock_utilisation.push_back(0.1 * static_cast<double>(e % 7));
+  options.dock_utilisation[5] = 1.4;  // beyond opening: red, and the worst
+  options.dock_utilisation[2] = 0.0;
+  const std::string svg = draw_svg(s, nullptr, options);
+  const auto lines = with_class(tags(svg, "line"), "dock");
+  BOOST_REQUIRE(lines.size() == docks.size());
+  const double c = options.cage_px;
+  for (const auto& line : lines) {
+    const int e = std::stoi(attribute(line, "data-dock"));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == options.dock_utilisation[e], boost::test_tools::tolerance(1e-5));
+    BOOST_TEST((classes(line).count("worst") == 1u) == (e == 5));
+    // The segment is c·0.6 long and perpendicular to the line between the two cage centres.
+    const double dx = std::stod(attribute(line, "x2")) - std::stod(attribute(line, "x1"));
+    const double dy = std::stod(attribute(line, "y2")) - std::stod(attribute(line, "y1"));
+    BOOST_TEST(std::hypot(dx, dy) == 0.6 * c, boost::test_tools::tolerance(0.02));
+    const Eigen::Vector3d between = s.positions()[docks[e].second] - s.positions()[docks[e].first];
+    BOOST_TEST(std::abs(dx * between.x() - dy * between.y()) < 1e-9);  // SVG y points down
+  }
+  BOOST_TEST(attribute(with_class(tags(svg, "line"), "worst").at(0), "stroke") == "#d72828");  // red at ≥ 1
+  BOOST_TEST(attribute(lines.at(2), "stroke") == "#28b428");  // green at 0
+  BOOST_TEST(with_class(tags(svg, "circle"), "worst-dock").size() == 1u);
+  BOOST_TEST(contains(svg, "worst " + std::to_string(docks[5].first) + "-" + std::to_string(docks[5].second) + ": 1.4"));
+  options.dock_utilisation.pop_back();
+  BOOST_CHECK_THROW(draw_svg(s, nullptr, options), std::invalid_argument);
+  options.dock_utilisation.push_back(std::nan(""));
+  BOOST_CHECK_THROW(draw_svg(s, nullptr, options), std::invalid_argument);
+}
+
+// `draw --loads` colours the docks by the peaks that `modopt loads` reports for the same flight.
+BOOST_AUTO_TEST_CASE(cli_draws_the_peaks_of_modopt_loads) {
+  const auto loads = run_cli("loads --form rect:2x3 --config 010110 --trajectory lissajous:1 --json");
+  BOOST_REQUIRE(loads.exit_code == 0);
+  const auto peaks = nlohmann::json::parse(loads.out)["docks"];
+  const auto r = run_cli("draw --form rect:2x3 --config 010110 --loads lissajous:1");
+  BOOST_REQUIRE(r.exit_code == 0);
+  const auto lines = with_class(tags(r.out, "line"), "dock");
+  BOOST_REQUIRE(lines.size() == peaks.size());
+  int worst = -1;
+  for (const auto& line : lines) {
+    const int e = std::stoi(attribute(line, "data-dock"));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == peaks[e]["peak_utilisation"].get<double>(),
+               boost::test_tools::tolerance(1e-5));
+    if (classes(line).count("worst")) worst = e;
+  }
+  BOOST_TEST(worst == nlohmann::json::parse(loads.out)["worst_dock"].get<int>());
+  BOOST_TEST(contains(run_cli("draw --form rect:2x3 --loads lissajous:1").out, "--loads needs --config"));
 }

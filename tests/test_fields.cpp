@@ -30,7 +30,7 @@ class Walk {
   template <class T>
   void operator()(const Field<T>& f) {
     if (index_++ != target_) return;
-    name = prefix_ + f.name, stamped = f.stamped, has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
+    name = prefix_ + f.name, stamped = f.stamped && group_stamped_, has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
     if constexpr (std::is_same_v<T, bool>) f.value = !f.value;
     else if constexpr (std::is_integral_v<T>) f.value = invalid_ ? T(f.range.lo - 1) : f.range.contains(f.value + 1.0) ? f.value + 1 : f.value - 1;
     else if constexpr (std::is_same_v<T, double>) f.value = invalid_ ? NAN : changed(f.value, f.range);
@@ -46,9 +46,12 @@ class Walk {
   template <class S>
   void operator()(const Group<S>& g) {
     const std::string outer = prefix_;
+    const bool outer_stamped = group_stamped_;
     prefix_ += std::string(g.name) + ".";
+    group_stamped_ = group_stamped_ && g.stamped;
     g.value.visit(*this);
     prefix_ = outer;
+    group_stamped_ = outer_stamped;
   }
   int count() const { return index_; }
   std::string name;
@@ -57,7 +60,7 @@ class Walk {
  private:
   static double changed(double x, const Range& r) { return r.contains(x * 0.5) ? x * 0.5 : x * 1.5; }
   int target_, index_ = 0;
-  bool invalid_;
+  bool invalid_, group_stamped_ = true;
   std::string prefix_;
 };
 
@@ -99,9 +102,14 @@ void check_field(int i, const std::function<std::string(const S&)>& stamp, const
   S changed = base;
   Walk walk(i);
   changed.visit(walk);
+  // Whether the changed value is stamped: a field or group may be stamped only when it differs
+  // from what earlier results files imply (dock_utilisation_max set, dock parameters changed).
+  S again = changed;
+  Walk stamped_after(i);
+  again.visit(stamped_after);
   BOOST_TEST_CONTEXT(walk.name) {
     BOOST_CHECK_NO_THROW(changed.validate());
-    BOOST_TEST((stamp(changed) != stamp(base)) == walk.stamped);
+    BOOST_TEST((stamp(changed) != stamp(base)) == stamped_after.stamped);
     const nlohmann::json j = fields_to_json(changed);
     S read;
     read_fields(read, JsonSource(j, "test"), "setting");
@@ -227,7 +235,7 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
 // name an experiment file gives it.
 BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
   const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
-  BOOST_TEST(docs.size() == 4u + 8u + 23u + 4u);  // form, trajectory, wrenches, config, then the groups
+  BOOST_TEST(docs.size() == 4u + 11u + 24u + 4u);  // form, trajectory, wrenches, config, then the groups
   for (const char* command : {"search", "simulate"}) {
     const std::string help = test::run_cli(std::string(command) + " --help").out;
     for (const FieldDoc& d : docs)

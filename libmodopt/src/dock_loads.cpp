@@ -34,19 +34,6 @@ Eigen::Vector3d rotational_stiffness(double spacing_m, const DockParams& p) {
 
 }  // namespace
 
-void DockParams::validate() const {
-  require_positive(cage_height_m, "cage_height_m");
-  require_positive(magnet_pull_n, "magnet_pull_n");
-  require_positive(magnet_friction, "magnet_friction");
-}
-
-std::string DockParams::describe() const {
-  std::ostringstream out;
-  out.precision(17);
-  out << "cage_height_m=" << cage_height_m << " magnet_pull_n=" << magnet_pull_n << " magnet_friction=" << magnet_friction;
-  return out.str();
-}
-
 std::vector<Dock> docks_of(const Structure& s) {
   std::map<std::pair<int, int>, int> at;
   for (int i = 0; i < s.size(); ++i) at[{s.form().cells[i].col, s.form().cells[i].row}] = i;

@@ -1,5 +1,6 @@
 #include "modopt/draw.hpp"
 
+#include "modopt/dock_loads.hpp"
 #include "modopt/subgroups.hpp"
 
 #include <algorithm>
@@ -27,6 +28,14 @@ std::string num(double x) {
   t.erase(t.find_last_not_of('0') + 1);
   if (t.back() == '.') t.pop_back();
   return t == "-0" ? "0" : t;
+}
+
+// A value for a data attribute: 6 significant digits, C locale.
+std::string value_text(double x) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << std::setprecision(6) << x;
+  return out.str();
 }
 
 // Length of the UTF-8 sequence at s[i] when it encodes an XML 1.0 character, else 0.
@@ -106,6 +115,16 @@ std::string arrow_path(double x, double y, double dx, double dy, double c, doubl
   return d;
 }
 
+// Colour of a dock's utilisation: green at 0, yellow at 0.5, red from 1 (the dock opens) on.
+std::string utilisation_colour(double u) {
+  const double t = std::clamp(u, 0.0, 1.0);
+  const double red = t < 0.5 ? 2 * t : 1.0, green = t < 0.5 ? 1.0 : 2 * (1 - t);
+  std::ostringstream out;
+  out << '#' << std::hex << std::setfill('0') << std::setw(2) << std::lround(40 + 175 * red) << std::setw(2)
+      << std::lround(40 + 140 * green) << std::setw(2) << 40;
+  return out.str();
+}
+
 std::string subgroup_label(const Subgroups& groups, std::size_t g) {
   std::string text = "G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
   for (int i : groups[g]) text += ' ' + std::to_string(i);
@@ -133,6 +152,17 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   const auto [vmin, vmax] = std::minmax_element(v.begin(), v.end());
   const double width_s = (*umax - *umin + 1) * c, height_s = (*vmax - *vmin + 1) * c;
 
+  const std::vector<Dock> docks = options.dock_utilisation.empty() ? std::vector<Dock>{} : docks_of(s);
+  if (docks.size() != options.dock_utilisation.size())
+    throw std::invalid_argument("dock utilisation: " + std::to_string(options.dock_utilisation.size()) +
+                                " values for " + std::to_string(docks_of(s).size()) + " docks");
+  int worst = -1;
+  for (std::size_t e = 0; e < docks.size(); ++e) {
+    const double u = options.dock_utilisation[e];
+    if (!(u >= 0) || !std::isfinite(u)) throw std::invalid_argument("dock utilisation " + num(u) + " of dock " + std::to_string(e) + " is not a finite value >= 0");
+    if (worst < 0 || u > options.dock_utilisation[worst]) worst = static_cast<int>(e);
+  }
+
   const Subgroups groups = options.show_subgroups ? create_subgroups(s.form()) : Subgroups{};
   std::vector<std::size_t> group_of(n);
   for (std::size_t g = 0; g < groups.size(); ++g)
@@ -151,6 +181,12 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   } else {
     lines.push_back("no configuration given: force planes not drawn");
     summary += ", no configuration";
+  }
+  if (worst >= 0) {
+    std::ostringstream text;
+    text << "docks by peak utilisation (green 0, red 1: opens); worst " << docks[worst].first << "-"
+         << docks[worst].second << ": " << num(options.dock_utilisation[worst]);
+    lines.push_back(text.str());
   }
   double heading_width = text_width(lines[0], kTitlePx);
   for (std::size_t l = 1; l < lines.size(); ++l) heading_width = std::max(heading_width, text_width(lines[l], kTextPx));
@@ -213,6 +249,23 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
           << "\"/>\n";
     }
     svg << "</g>\n";
+  }
+
+  if (!docks.empty()) {  // on the shared edge of the two cages, across the dock's normal
+    svg << "<g class=\"docks\" stroke-width=\"" << num(c / 8) << "\" stroke-linecap=\"round\">\n";
+    for (std::size_t e = 0; e < docks.size(); ++e) {
+      const Dock& d = docks[e];
+      const double x = px(d.point.x() / s.spacing_m()), y = py(d.point.y() / s.spacing_m());
+      const double tx = -d.frame(1, 0), ty = -d.frame(0, 0);  // along the edge, in SVG (y down)
+      svg << "<line class=\"dock" << (static_cast<int>(e) == worst ? " worst" : "") << "\" data-dock=\"" << e
+          << "\" data-utilisation=\"" << value_text(options.dock_utilisation[e]) << "\" x1=\"" << num(x - 0.3 * c * tx) << "\" y1=\""
+          << num(y - 0.3 * c * ty) << "\" x2=\"" << num(x + 0.3 * c * tx) << "\" y2=\"" << num(y + 0.3 * c * ty)
+          << "\" stroke=\"" << utilisation_colour(options.dock_utilisation[e]) << "\"/>\n";
+    }
+    const Dock& d = docks[worst];
+    svg << "<circle class=\"worst-dock\" cx=\"" << num(px(d.point.x() / s.spacing_m())) << "\" cy=\""
+        << num(py(d.point.y() / s.spacing_m())) << "\" r=\"" << num(0.42 * c) << "\" fill=\"none\" stroke=\"#1a1a1a\" stroke-width=\""
+        << num(c / 24) << "\" stroke-dasharray=\"" << num(c / 10) << "\"/>\n</g>\n";
   }
 
   // Indices in the top-left corner, small enough to stay clear of a force-plane arrow.

@@ -91,3 +91,29 @@ def test_wrench_set_search(cli, tmp_path):
     c = cli("search", "--form", form_path("rect-2x5.txt"), "--method", "exhaustive", "--threads", "2",
             "--wrenches", str(wrenches))
     assert (py["best_config"], py["best_effort"], py["task"]) == (c["best_config"], c["best_effort"], c["task"])
+
+
+def test_loads(cli, rect, tmp_path):
+    """modopt.loads is `modopt loads --json`, with the time series of `--out` as arrays."""
+    py = modopt.loads(rect, "1111100000", trajectory="lissajous:2")
+    out = tmp_path / "loads.csv"
+    c = cli("loads", "--form", form_path("rect-2x5.txt"), "--config", "1111100000", "--trajectory", "lissajous:2",
+            "--out", str(out))
+    assert py["outcome"] == c["outcome"] == "completed"
+    assert py["worst_dock"] == c["worst_dock"] and py["peak_utilisation"] == c["peak_utilisation"] > 0
+    assert py["docks"] == c["docks"] and py["cuts"] == c["cuts"]
+    series = np.loadtxt(out, delimiter=",", skiprows=1)
+    np.testing.assert_allclose(py["t"], series[:, 0], rtol=1e-9)
+    np.testing.assert_allclose(py["utilisation"], series[:, 1:], rtol=1e-9, atol=1e-12)
+    assert py["utilisation"].shape == (len(py["t"]), len(c["docks"]))
+    np.testing.assert_array_equal(py["dock_modules"], [d["modules"] for d in c["docks"]])
+    np.testing.assert_array_equal(py["dock_peak_utilisation"], py["utilisation"].max(axis=0))
+    assert py["dock_peak_utilisation"].max() == py["peak_utilisation"]
+
+
+def test_loads_reads_the_dock_parameters_of_the_structure(rect):
+    """Twice the magnet pull halves every utilisation (both terms scale with 1/P)."""
+    weak = modopt.loads(rect, "1111100000", trajectory="lissajous:1")
+    strong = modopt.loads(modopt.Structure(form_path("rect-2x5.txt"), params={"dock": {"magnet_pull_n": 2.0}}),
+                          "1111100000", trajectory="lissajous:1")
+    np.testing.assert_allclose(strong["utilisation"], weak["utilisation"] / 2, rtol=1e-12, atol=1e-15)

@@ -54,7 +54,7 @@ class Simulator::Workspace {
       : plant(s, Config(s.size(), 0), o.roll_gains, traj),
         ode(plant),
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
-                                             allocation::DockModel{&s, DockParams{}})),
+                                             allocation::DockModel{&s, s.params().dock})),
         integrator(make_integrator(ode, o.integrator, split)),
         y(plant.state_size()),
         q(Plant::quadrature_size()) {}

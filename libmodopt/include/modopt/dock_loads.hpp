@@ -9,6 +9,7 @@
 // four magnets at the corners of the shared cage face acting as equal springs between rigid
 // cages. Every frame is S (the structure frame); a dock's own frame is (n, t, z): n from its
 // first module to its second, t = z × n along the shared edge, z up.
+#include "modopt/dock_params.hpp"
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
@@ -19,15 +20,6 @@
 #include <vector>
 
 namespace modopt {
-
-// The magnets of one dock, at the four corners of the shared face, and their strength.
-struct DockParams {
-  double cage_height_m = 0.04;      // vertical distance between the upper and lower magnets
-  double magnet_pull_n = 1.0;       // normal force at which one magnet lets go
-  double magnet_friction = 0.3;     // shear one magnet holds per newton of pull capacity
-  void validate() const;            // throws std::invalid_argument naming the field
-  std::string describe() const;     // every field at full precision, for stamps
-};
 
 struct Dock {
   int first = 0, second = 0;        // module indices, second = first's neighbour along +n

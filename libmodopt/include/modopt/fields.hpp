@@ -81,11 +81,12 @@ struct Group {
   S& value;
   const char* name;
   const char* description;
+  bool stamped;  // false: left out of the stamp (a group whose values earlier files imply)
 };
 
 template <class S>
-Group<S> group(S& value, const char* name, const char* description) {
-  return {value, name, description};
+Group<S> group(S& value, const char* name, const char* description, bool stamped = true) {
+  return {value, name, description, stamped};
 }
 
 // visit() on a copy: the visitors below that only read take const structs.
@@ -150,6 +151,7 @@ class Describe {
   }
   template <class S>
   void operator()(const Group<S>& g) {
+    if (!g.stamped) return;
     Describe inner;
     visit_copy(g.value, inner);
     add(g.name, "[" + inner.text + "]");

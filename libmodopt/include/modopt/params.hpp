@@ -2,6 +2,7 @@
 // Physical parameters of one module and the structure controller gains (docs/conventions.md).
 // All values are SI; every field is listed once in visit() (fields.hpp), overridable and checked
 // by validate().
+#include "modopt/dock_params.hpp"
 #include "modopt/fields.hpp"
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@ struct ModuleParams {
   double rotor_force_max_n = 0.149;                          // per rotor
   double roll_limit_rad = 0.7853981633974483;                // ±45°
   double gravity_m_s2 = 9.81;
+  DockParams dock;                                           // the magnets between cages
 
   template <class V>
   void visit(V& v) {
@@ -39,6 +41,8 @@ struct ModuleParams {
     v(field(roll_limit_rad, "roll_limit_rad", "rad", "largest roll of a module (the thrust must keep pointing up)",
             Range::closed(1e-3, 89 * M_PI / 180)));
     v(field(gravity_m_s2, "gravity_m_s2", "m/s^2", "gravitational acceleration", Range::closed(0.1, 100)));
+    // Stamped only when changed: the files written before the docks were modelled imply the defaults.
+    v(group(dock, "dock", "the magnets that hold docked cages together (docs/dock_loads.md)", /*stamped=*/!dock.is_default()));
   }
 
   // Box bounds of eq. (6) derived from the rotor limit (docs/conventions.md).

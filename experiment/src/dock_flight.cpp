@@ -1,0 +1,59 @@
+#include "modopt/experiment/dock_flight.hpp"
+
+#include <limits>
+
+namespace modopt::experiment {
+
+DockFlight fly_with_dock_loads(const Structure& s, const Config& k, const Trajectory& trajectory,
+                               const simulation::Options& options, const DockParams& dock) {
+  dock.validate();
+  DockFlight f;
+  f.series = std::make_shared<DockSeries>();
+  f.recorder = std::make_unique<simulation::DockLoadRecorder>(
+      s, k, dock, [series = f.series](double t, const std::vector<double>& u) {
+        series->times_s.push_back(t);
+        series->utilisation.insert(series->utilisation.end(), u.begin(), u.end());
+      });
+  simulation::Simulator sim(s, trajectory, options);
+  f.result = sim.run(k, std::numeric_limits<double>::infinity(), f.recorder.get());
+  return f;
+}
+
+std::string dock_name(const Structure& s, const Dock& d) {
+  const Cell a = s.form().cells[d.first], b = s.form().cells[d.second];
+  return std::to_string(d.first) + "-" + std::to_string(d.second) + " (" + std::to_string(a.col) + "," +
+         std::to_string(a.row) + ")-(" + std::to_string(b.col) + "," + std::to_string(b.row) + ")";
+}
+
+std::string cut_name(const Cut& c) {
+  return std::string(c.between_columns ? "between columns " : "between rows ") + std::to_string(c.index) + " and " +
+         std::to_string(c.index + 1);
+}
+
+nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoadRecorder& rec) {
+  nlohmann::json docks = nlohmann::json::array(), cuts = nlohmann::json::array();
+  for (std::size_t e = 0; e < rec.docks().size(); ++e) {
+    const Dock& d = rec.docks()[e];
+    const auto& p = rec.dock_peaks()[e];
+    docks.push_back({{"modules", {d.first, d.second}},
+                     {"cells", {{s.form().cells[d.first].col, s.form().cells[d.first].row},
+                                {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
+                     {"peak_utilisation", p.utilisation},
+                     {"time_s", p.time_s},
+                     {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
+  }
+  for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
+    const auto& p = rec.cut_peaks()[c];
+    cuts.push_back({{"line", cut_name(rec.cuts()[c])},
+                    {"docks", rec.cuts()[c].docks.size()},
+                    {"peak_force_n", p.force_n},
+                    {"force_time_s", p.force_time_s},
+                    {"peak_moment_n_m", p.moment_n_m},
+                    {"moment_time_s", p.moment_time_s}});
+  }
+  const int worst = rec.worst_dock();
+  return {{"docks", docks}, {"cuts", cuts}, {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
+          {"peak_utilisation", rec.peak_utilisation()}};
+}
+
+}  // namespace modopt::experiment

@@ -159,12 +159,25 @@ void run(const study::StudyContext& ctx) {
     ctx.progress(++done, total, name + " n=" + std::to_string(s.size()) + " " + backend + (limit.empty() ? "" : " docks") +
                                     " median " + study::cell(study::quantile(p.times_us, 0.5)) + " us");
   };
-  for (const auto& name : instances) {
-    const Structure s = study::structure_from(suite, name);
-    const Config k = study::reference_config(s);
-    const Matrix6X a = allocation_matrix(s, k);
-    const auto ws = wrench_sequence(s, a, steps, rate_hz, rng);
+  // One instance: its structure at the reference configuration and its wrench sequence.
+  struct Instance {
+    Structure s;
+    Config k;
+    Matrix6X a;
+    std::vector<Vector6> ws;
+    allocation::ForceLimits lim;
+  };
+  const auto instance = [&](const std::string& name) {
+    Structure s = study::structure_from(suite, name);
+    Config k = study::reference_config(s);
+    Matrix6X a = allocation_matrix(s, k);
+    std::vector<Vector6> ws = wrench_sequence(s, a, steps, rate_hz, rng);
     const auto lim = allocation::ForceLimits::from(s.params());
+    return Instance{std::move(s), std::move(k), std::move(a), std::move(ws), lim};
+  };
+  for (const auto& name : instances) {
+    const Instance in = instance(name);
+    const auto& [s, k, a, ws, lim] = in;
     const Pass ipopt = run_backend("ipopt", s, a, ws, rate_hz);
     long active = 0;
     for (const auto& f : ipopt.forces) active += f.size() && bound_active(f, lim);
@@ -174,11 +187,8 @@ void run(const study::StudyContext& ctx) {
                double(active) / steps, 0, ipopt, lim.fz_max);
   }
   for (const auto& name : dock_instances) {
-    const Structure s = study::structure_from(suite, name);
-    const Config k = study::reference_config(s);
-    const Matrix6X a = allocation_matrix(s, k);
-    const auto ws = wrench_sequence(s, a, steps, rate_hz, rng);
-    const auto lim = allocation::ForceLimits::from(s.params());
+    const Instance in = instance(name);
+    const auto& [s, k, a, ws, lim] = in;
     const Pass box = run_backend("active-set", s, a, ws, rate_hz);
     const std::vector<double> free_peaks = box_utilisation(s, a, box, rate_hz);
     allocation::Options options;

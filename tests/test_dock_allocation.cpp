@@ -9,7 +9,22 @@
 #include "test_support.hpp"
 
 #include <Eigen/Dense>
+#include <atomic>
+#include <cstdlib>
+#include <new>
 #include <random>
+
+// Every heap allocation of this test binary is counted, so that a test can show a solve makes none.
+// (GCC cannot see that these delete operators pair with the operator new below.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace modopt;
 using allocation::DockConstraints;
@@ -194,15 +209,19 @@ BOOST_AUTO_TEST_CASE(a_warm_start_changes_no_answer) {
   warm.set_matrix(a), cold.set_matrix(a);
   Eigen::VectorXd x = random_forces(s, rng), dx = 0.01 * random_forces(s, rng);
   int warm_iterations = 0, cold_iterations = 0, dual = 0;
+  allocation::Result rw, rc;  // reused, as the simulator does
   for (int step = 0; step < 40; ++step) {
     const Vector6 w = a * (x + std::sin(0.1 * step) * dx);
     const Eigen::Vector3d spin(0.1 * step, 0.5, 1.0);
     warm.set_angular_velocity(spin), cold.set_angular_velocity(spin);
-    allocation::Result rw, rc;
-    warm.solve(w, rw), cold.solve(w, rc);
+    const long before = g_allocations;
+    warm.solve(w, rw);
+    const long allocations = g_allocations - before;
+    cold.solve(w, rc);
     BOOST_REQUIRE((rw.status == rc.status));
     if (rw.status != Outcome::completed) continue;
     dual += warm.used_dual();
+    if (step > 0) BOOST_TEST(allocations == 0, "step " << step);
     BOOST_TEST((rw.forces - rc.forces).cwiseAbs().maxCoeff() < 1e-10);
     warm_iterations += rw.iterations, cold_iterations += rc.iterations;
   }

@@ -131,7 +131,7 @@ void check_field(int i, const std::function<std::string(const S&)>& stamp, const
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(every_module_parameter_is_stamped_read_checked_and_documented) {
-  BOOST_TEST(field_count<ModuleParams>() == 8);
+  BOOST_TEST(field_count<ModuleParams>() == 11);
   for (int i = 0; i < field_count<ModuleParams>(); ++i)
     check_field<ModuleParams>(i, [](const ModuleParams& m) { return stamp_text(m, {}, {}); });
 }
@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(every_module_parameter_is_stamped_read_checked_and_document
 BOOST_AUTO_TEST_CASE(every_simulation_setting_is_stamped_read_checked_and_documented) {
   // integrator (1) + 6 integrator settings + split_substeps + rate + allocator + allocation (5)
   // + gains (4) + roll gains (2) + 2 divergence thresholds
-  BOOST_TEST(field_count<simulation::Options>() == 23);
+  BOOST_TEST(field_count<simulation::Options>() == 24);
   for (int i = 0; i < field_count<simulation::Options>(); ++i)
     check_field<simulation::Options>(
         i, [](const simulation::Options& o) { return stamp_text({}, o, {}); },
@@ -157,7 +157,7 @@ BOOST_AUTO_TEST_CASE(every_search_setting_is_stamped_read_checked_and_documented
 }
 
 BOOST_AUTO_TEST_CASE(every_parameter_file_key_is_read) {
-  BOOST_TEST(field_count<ParameterSet>() == 14);
+  BOOST_TEST(field_count<ParameterSet>() == 17);
   for (int i = 0; i < field_count<ParameterSet>(); ++i)
     check_field<ParameterSet>(i, [](const ParameterSet& p) {
       simulation::Options o;

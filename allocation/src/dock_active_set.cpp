@@ -29,6 +29,8 @@ void DockActiveSetAllocator::set_matrix(const Matrix6X& a) {
     c_bounds_[nx + i] = -limits_.fy_max, c_bounds_[nx + i + 1] = -limits_.fz_max;
   }
   solver_.set_problem(Eigen::MatrixXd::Identity(nx, nx), 6, c_.cols());  // a fresh warm start
+  dual_.x.resize(nx), dual_.equality_multipliers.resize(6), dual_.inequality_multipliers.resize(c_.cols());
+  dual_.certificate_equalities.resize(6), dual_.certificate_inequalities.resize(c_.cols());  // no allocation in solve
   zero_.setZero(nx);
   slack_.resize(rows);
 }

@@ -51,7 +51,8 @@ class SimulateEvaluator final : public Evaluator {
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
                     std::shared_ptr<const simulation::TabulatedTrajectory> reference)
       : s_(s), t_(t), o_(o), reference_(std::move(reference)), sim_(s, *reference_, untimed(o)),
-        alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)) {
+        alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
+                                          {&s, s.params().dock})) {  // the surrogate's docks at ω = 0
     // Feed-forward wrenches (zero tracking error) at 64 points: the surrogate's task.
     const int samples = 64;
     for (int j = 0; j < samples; ++j) {
@@ -91,7 +92,8 @@ class WrenchSetEvaluator final : public Evaluator {
   WrenchSetEvaluator(const Structure& s, std::vector<Vector6> ws, allocation::Backend allocator, std::string name,
                      const allocation::Options& options)
       : s_(s), ws_(std::move(ws)), allocator_(allocator), name_(std::move(name)), options_(options),
-        alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()), options)) {
+        alloc_(allocation::make_allocator(allocator, allocation::ForceLimits::from(s.params()), options,
+                                          {&s, s.params().dock})) {  // static wrenches: ω = 0
     if (ws_.empty()) throw std::invalid_argument("wrench set '" + name_ + "' is empty");
     // A set, whatever the order of its rows: every result is computed in one canonical order
     // (lexicographic by value), so a permutation of the rows changes no effort, bound stop or

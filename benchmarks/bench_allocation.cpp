@@ -150,7 +150,7 @@ void run(const study::StudyContext& ctx) {
                           const Pass& ipopt, double scale) {
     const double mean = std::accumulate(p.times_us.begin(), p.times_us.end(), 0.0) / p.times_us.size();
     const double peak = p.peak_utilisation.empty() ? 0.0 : *std::max_element(p.peak_utilisation.begin(), p.peak_utilisation.end());
-    csv.row({name, study::cell(s.size()), to_string(k), backend, limit, study::cell(rep), study::cell(p.times_us.size()),
+    csv.row({name, study::cell(s.size()), to_string(k), backend, limit, study::cell(rep), study::cell(static_cast<int>(p.times_us.size())),
              study::cell(active), limit.empty() ? "" : study::cell(dock_bound), study::cell(p.infeasible),
              study::cell(p.failed), study::cell(study::quantile(p.times_us, 0.5)),
              study::cell(study::quantile(p.times_us, 0.99)), study::cell(mean),

@@ -117,3 +117,15 @@ def test_loads_reads_the_dock_parameters_of_the_structure(rect):
     strong = modopt.loads(modopt.Structure(form_path("rect-2x5.txt"), params={"dock": {"magnet_pull_n": 2.0}}),
                           "1111100000", trajectory="lissajous:1")
     np.testing.assert_allclose(strong["utilisation"], weak["utilisation"] / 2, rtol=1e-12, atol=1e-15)
+
+
+def test_dock_aware_allocation_lowers_the_peak_of_a_flight(rect):
+    """allocation.dock_utilisation_max below the box allocation's peak: the flight's docks carry less."""
+    free = modopt.loads(rect, "1111100000", trajectory="lissajous:2")
+    limit = 0.8 * free["peak_utilisation"]
+    held = modopt.loads(rect, "1111100000", trajectory="lissajous:2", allocation={"dock_utilisation_max": limit})
+    assert held["outcome"] == "completed"
+    assert held["peak_utilisation"] < free["peak_utilisation"]
+    # The allocation meets the limit at every update; the recorded thrusts follow the roll loop's
+    # lag, so the flight's peak may sit slightly above it.
+    assert held["peak_utilisation"] < 1.05 * limit

@@ -146,6 +146,12 @@ struct DictWriter {
     if constexpr (std::is_same_v<T, Eigen::Vector3d>) d[f.name] = py::make_tuple(f.value[0], f.value[1], f.value[2]);
     else d[f.name] = f.value;
   }
+  template <class S>
+  void operator()(const Group<S>& g) {  // a nested dict, as a --params file nests it
+    DictWriter inner;
+    visit_copy(g.value, inner);
+    d[g.name] = inner.d;
+  }
   py::dict d;
 };
 }  // namespace

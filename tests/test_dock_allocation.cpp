@@ -114,6 +114,7 @@ BOOST_AUTO_TEST_CASE(the_rows_bound_the_exact_utilisation_from_above_by_at_most_
       const Eigen::VectorXd pieces = dc.rows() * x - h + Eigen::VectorXd::Constant(h.size(), 1.0 - 1e-7);
       double polygon_peak = 0;
       for (int r = 0; r < pieces.size(); ++r) polygon_peak = std::max(polygon_peak, pieces[r]);
+      BOOST_TEST(dc.worst_slack(x, h) == (dc.rows() * x - h).maxCoeff(), boost::test_tools::tolerance(1e-9));
       BOOST_TEST(polygon_peak >= exact * (1 - 1e-12), spec);
       BOOST_TEST(polygon_peak <= exact * polygon * (1 + 1e-12), spec);
     }

@@ -32,7 +32,6 @@ void DockActiveSetAllocator::set_matrix(const Matrix6X& a) {
   dual_.x.resize(nx), dual_.equality_multipliers.resize(6), dual_.inequality_multipliers.resize(c_.cols());
   dual_.certificate_equalities.resize(6), dual_.certificate_inequalities.resize(c_.cols());  // no allocation in solve
   zero_.setZero(nx);
-  slack_.resize(rows);
 }
 
 void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
@@ -41,9 +40,7 @@ void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
   box_->solve(w, out);  // throws for a wrench that is not finite
   if (out.status != Outcome::completed) return;  // the box alone cannot: its certificate holds here too
   docks_.bounds(omega_, h_);
-  slack_.noalias() = docks_.rows() * out.forces;
-  slack_ -= h_;
-  if (slack_.maxCoeff() > 0) {
+  if (docks_.worst_slack(out.forces, h_) > 0) {
     used_dual_ = true;
     c_bounds_.tail(h_.size()) = -h_;
     solver_.solve(zero_, e_, w, c_, c_bounds_, options_.max_iterations, options_.warm_start, dual_);

@@ -1,6 +1,8 @@
 #include "modopt/allocation/dock_constraints.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +84,15 @@ void DockConstraints::bounds(const Eigen::Vector3d& angular_velocity, Eigen::Vec
     part.noalias() = -piece_of_wrench_ * wrenches_.segment<6>(6 * e);
     part.array() += utilisation_max_ * (1 - kMargin);
   }
+}
+
+double DockConstraints::worst_slack(const Eigen::VectorXd& x, const Eigen::VectorXd& h) const {
+  wrenches_.noalias() = wrench_of_x_ * x;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (int e = 0; e < docks(); ++e)
+    for (int r = 0; r < kRowsPerDock; ++r)
+      worst = std::max(worst, piece_of_wrench_.row(r).dot(wrenches_.segment<6>(6 * e)) - h[e * kRowsPerDock + r]);
+  return worst;
 }
 
 double DockConstraints::peak_utilisation(const Eigen::VectorXd& x, const Eigen::Vector3d& angular_velocity,

@@ -41,7 +41,7 @@ class DockActiveSetAllocator final : public Allocator {
   Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
   DualActiveSet solver_;
   Eigen::MatrixXd e_, c_;
-  Eigen::VectorXd c_bounds_, h_, slack_, zero_;
+  Eigen::VectorXd c_bounds_, h_, zero_;
   DualActiveSetResult dual_;
   bool used_dual_ = false;
 };

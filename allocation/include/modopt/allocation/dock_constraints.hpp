@@ -29,6 +29,8 @@ class DockConstraints {
   void bounds(const Eigen::Vector3d& angular_velocity, Eigen::VectorXd& h) const;
   int docks() const { return docks_; }
   double utilisation_max() const { return utilisation_max_; }
+  // max over the rows of G x − h, through the dock wrenches (6 per dock instead of the rows); no allocation.
+  double worst_slack(const Eigen::VectorXd& x, const Eigen::VectorXd& h) const;
   // The exact (not polygonal) largest dock utilisation of x at ω, and which dock; no allocation.
   double peak_utilisation(const Eigen::VectorXd& x, const Eigen::Vector3d& angular_velocity, int* dock = nullptr) const;
 

@@ -95,9 +95,9 @@ def test_wrench_set_search(cli, tmp_path):
 
 def test_loads(cli, rect, tmp_path):
     """modopt.loads is `modopt loads --json`, with the time series of `--out` as arrays."""
-    py = modopt.loads(rect, "1111100000", trajectory="lissajous:2")
+    py = modopt.loads(rect, "0100000110", trajectory="lissajous:2")
     out = tmp_path / "loads.csv"
-    c = cli("loads", "--form", form_path("rect-2x5.txt"), "--config", "1111100000", "--trajectory", "lissajous:2",
+    c = cli("loads", "--form", form_path("rect-2x5.txt"), "--config", "0100000110", "--trajectory", "lissajous:2",
             "--out", str(out))
     assert py["outcome"] == c["outcome"] == "completed"
     assert py["worst_dock"] == c["worst_dock"] and py["peak_utilisation"] == c["peak_utilisation"] > 0
@@ -113,17 +113,17 @@ def test_loads(cli, rect, tmp_path):
 
 def test_loads_reads_the_dock_parameters_of_the_structure(rect):
     """Twice the magnet pull halves every utilisation (both terms scale with 1/P)."""
-    weak = modopt.loads(rect, "1111100000", trajectory="lissajous:1")
+    weak = modopt.loads(rect, "0100000110", trajectory="lissajous:1")
     strong = modopt.loads(modopt.Structure(form_path("rect-2x5.txt"), params={"dock": {"magnet_pull_n": 2.0}}),
-                          "1111100000", trajectory="lissajous:1")
+                          "0100000110", trajectory="lissajous:1")
     np.testing.assert_allclose(strong["utilisation"], weak["utilisation"] / 2, rtol=1e-12, atol=1e-15)
 
 
 def test_dock_aware_allocation_lowers_the_peak_of_a_flight(rect):
     """allocation.dock_utilisation_max below the box allocation's peak: the flight's docks carry less."""
-    free = modopt.loads(rect, "1111100000", trajectory="lissajous:2")
+    free = modopt.loads(rect, "0100000110", trajectory="lissajous:2")
     limit = 0.8 * free["peak_utilisation"]
-    held = modopt.loads(rect, "1111100000", trajectory="lissajous:2", allocation={"dock_utilisation_max": limit})
+    held = modopt.loads(rect, "0100000110", trajectory="lissajous:2", allocation={"dock_utilisation_max": limit})
     assert held["outcome"] == "completed"
     assert held["peak_utilisation"] < free["peak_utilisation"]
     # The allocation meets the limit at every update; the recorded thrusts follow the roll loop's

@@ -37,6 +37,7 @@ void DockActiveSetAllocator::set_matrix(const Matrix6X& a) {
 void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
   if (a_.cols() == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
   used_dual_ = false;
+  out.dock_utilisation = 0, out.worst_dock = -1;
   box_->solve(w, out);  // throws for a wrench that is not finite
   if (out.status != Outcome::completed) return;  // the box alone cannot: its certificate holds here too
   docks_.bounds(omega_, h_);
@@ -49,7 +50,6 @@ void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
       out.status = dual_.status;
       out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());
       out.objective = out.residual = std::numeric_limits<double>::infinity();
-      out.dock_utilisation = 0, out.worst_dock = -1;
       out.message = dual_.status == Outcome::infeasible
                         ? "no distribution in the box keeps every dock within utilisation " +
                               format_number(docks_.utilisation_max()) + " (Farkas certificate: " + dual_.message + ")"

@@ -232,6 +232,7 @@ class IpoptAllocator final : public Allocator {
       out.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
     }
     out.message.clear();
+    out.dock_utilisation = 0, out.worst_dock = -1;
     const bool have_point = static_cast<Eigen::Index>(qp->solution().size()) == a_.cols();
     if (have_point) {
       out.forces = Eigen::Map<const Eigen::VectorXd>(qp->solution().data(), a_.cols());

@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace modopt {

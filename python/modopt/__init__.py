@@ -25,7 +25,7 @@ _blas_threads_unset = "OPENBLAS_NUM_THREADS" not in _os.environ
 if _blas_threads_unset:
     _os.environ["OPENBLAS_NUM_THREADS"] = "1"
 try:
-    from ._modopt import Experiment, Form, Structure, allocate, load_form, rank, simulate, subgroups
+    from ._modopt import Experiment, Form, Structure, allocate, load_form, loads, rank, simulate, subgroups
     from ._modopt import search as _search
 finally:
     if _blas_threads_unset:
@@ -53,7 +53,7 @@ def _search_experiment(self, *, rows=True, **kwargs):
 _search_experiment.__doc__ = _experiment_search.__doc__
 Experiment.search = _search_experiment
 
-__all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]
+__all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "loads", "rank", "search", "simulate", "subgroups"]
 
 # The SVG drawing (the extension is loaded above, under the BLAS setting).
 from ._modopt import draw  # noqa: E402

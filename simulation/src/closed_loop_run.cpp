@@ -31,7 +31,8 @@ ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, c
       options_(options),
       plant_(s, Config(s.size(), 0), options.roll_gains, trajectory),
       ode_(plant_),
-      allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()), options.allocation)),
+      allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()), options.allocation,
+                                            allocation::DockModel{&s, s.params().dock})),
       integrator_(make_integrator(ode_, options.integrator, split_)),
       y_(plant_.state_size()),
       q_(Plant::quadrature_size()) {}
@@ -95,6 +96,7 @@ bool ClosedLoopRun::update() {
   const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
   const bool timed = options_.time_phases;
   const auto alloc_start = timed ? Clock::now() : Clock::time_point();
+  allocator_->set_angular_velocity(x.angular_velocity);  // dock limits: the centripetal loads
   allocator_->solve(wrench, alloc_);
   if (timed) r_.allocation_time_s += seconds_since(alloc_start);
   if (alloc_.status != Outcome::completed) {

@@ -9,24 +9,17 @@
 // four magnets at the corners of the shared cage face acting as equal springs between rigid
 // cages. Every frame is S (the structure frame); a dock's own frame is (n, t, z): n from its
 // first module to its second, t = z × n along the shared edge, z up.
+#include "modopt/dock_params.hpp"
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
 namespace modopt {
-
-// The magnets of one dock, at the four corners of the shared face, and their strength.
-struct DockParams {
-  double cage_height_m = 0.04;      // vertical distance between the upper and lower magnets
-  double magnet_pull_n = 1.0;       // normal force at which one magnet lets go
-  double magnet_friction = 0.3;     // shear one magnet holds per newton of pull capacity
-  void validate() const;            // throws std::invalid_argument naming the field
-  std::string describe() const;     // every field at full precision, for stamps
-};
 
 struct Dock {
   int first = 0, second = 0;        // module indices, second = first's neighbour along +n
@@ -82,6 +75,10 @@ class DockLoadMap {
   std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;       // per dock, in S
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // K with module 0 held
 };
+
+// The force (n, t, z) on each of a dock's four magnets as a linear map of the dock wrench, by the
+// spring model of DockLoadMap: f_m = F/4 + θ × q_m, θ the dock's rotation under the moment.
+std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& params);
 
 // Utilisation of one dock: the largest over its four magnets of tension/pull + shear/(μ pull),
 // where the magnet forces follow from the dock wrench by the same spring model. 1: it opens.

@@ -11,4 +11,5 @@ void register_allocate(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_search(CLI::App& app);
 void register_loads(CLI::App& app);
+void register_design(CLI::App& app);
 }  // namespace modopt::cli

@@ -65,14 +65,14 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
 }
 
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o) {
+                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form) {
   experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
     const ParameterSet p = load_parameter_file(params.params_file);
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
-  if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  if (needs_form && e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;
   if (o.trajectory) e.trajectory = *o.trajectory;
   if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);

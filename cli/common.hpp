@@ -52,9 +52,10 @@ struct ExperimentCliOptions {
 };
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
 // The experiment of the file (or the defaults) with --form, --params and the simulation options
-// given on the command line over it, validated.
+// given on the command line over it, validated. needs_form false: the command chooses the forms.
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& sim);
+                                      const ParamOptions& params, const SimulationCliOptions& sim,
+                                      bool needs_form = true);
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters);
 

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   modopt::cli::register_simulate(app);
   modopt::cli::register_search(app);
   modopt::cli::register_loads(app);
+  modopt::cli::register_design(app);
   int code = kSuccess;
   try {
     app.parse(argc, argv);

@@ -1,0 +1,167 @@
+// `modopt design`: which form and which configuration for n modules and a task (design.hpp).
+#include "commands.hpp"
+#include "common.hpp"
+#include "modopt/design/design.hpp"
+#include "modopt/design/report.hpp"
+#include "modopt/draw.hpp"
+#include "modopt/output_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sys/stat.h>
+#include <thread>
+
+namespace modopt::cli {
+namespace {
+
+struct DesignCliOptions {
+  FormOptions form;  // only its --json
+  ParamOptions params;
+  SimulationCliOptions sim;
+  std::optional<std::string> wrenches, max_extent;
+  std::vector<std::string> required_cells;
+  std::string method = "fast", out, draw_best;
+  int modules = 0, top = 10;
+  std::optional<int> threads;
+  std::optional<long> budget, form_budget;
+  std::optional<double> score_slack;
+  bool full_rank = false, svg = false, resume = false, overwrite = false;
+};
+
+// "COLSxROWS" and "c,r": whole numbers, or a message naming the option.
+int whole_number(const std::string& text, const std::string& option) {
+  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw std::invalid_argument(option + " expects whole numbers, got '" + text + "'");
+  return std::stoi(text);
+}
+
+std::pair<int, int> number_pair(const std::string& text, char separator, const std::string& option) {
+  const std::size_t at = text.find(separator);
+  if (at == std::string::npos)
+    throw std::invalid_argument(option + " expects A" + std::string(1, separator) + "B, got '" + text + "'");
+  return {whole_number(text.substr(0, at), option), whole_number(text.substr(at + 1), option)};
+}
+
+design::Options design_options(const DesignCliOptions& o) {
+  design::Options d;
+  d.modules = o.modules;
+  d.mode = design::parse_mode(o.method);
+  if (o.max_extent) {
+    const auto [cols, rows] = number_pair(*o.max_extent, 'x', "--max-extent");
+    d.constraints.max_extent = Extent{cols, rows};
+  }
+  for (const std::string& c : o.required_cells) {
+    const auto [col, row] = number_pair(c, ',', "--require-cell");
+    d.constraints.required_cells.push_back({col, row});
+  }
+  d.constraints.full_rank = o.full_rank;
+  if (o.form_budget) d.form_budget = *o.form_budget;
+  if (o.score_slack) d.score_slack = *o.score_slack;
+  d.validate();
+  return d;
+}
+
+void print_table(const design::Summary& s, int top) {
+  std::cout << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched ("
+            << s.forms_resumed << " resumed), " << s.configurations_simulated << " configurations simulated, "
+            << std::setprecision(3) << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ")
+            << s.stop_reason << '\n';
+  std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
+            << std::setw(14) << "effort[N s]" << std::setw(14) << "score[N s]" << std::setw(6) << "rank" << "  "
+            << std::left << std::setw(12) << "outcome" << "cells (col:row)\n";
+  for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
+    const design::Design& d = s.ranked[i];
+    std::cout << std::left << std::setw(6) << i + 1 << std::setw(7) << d.form_index << std::setw(16) << d.best.bits
+              << std::right << std::setprecision(7) << std::setw(14);
+    if (d.completed()) std::cout << d.best.effort_n_s;
+    else std::cout << "-";
+    std::cout << std::setw(14);
+    if (std::isnan(d.score)) std::cout << "-";
+    else std::cout << d.score;
+    std::cout << std::setw(6) << d.best.rank << "  " << std::left << std::setw(12)
+              << to_string(d.best.outcome) << design::cells_text(d.cells) << '\n';
+  }
+}
+
+std::string best_svg(const design::Design& d, const ModuleParams& module) {
+  Form f;
+  f.cells = d.cells;
+  const Config k = parse_config(d.best.bits, f.size());
+  return draw_svg(Structure(f, module), &k);
+}
+
+void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw_open_error("cannot create directory", dir, errno);
+  for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
+    if (!s.ranked[i].completed()) break;
+    AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", /*replace=*/true);
+    file.stream() << best_svg(s.ranked[i], module);
+    file.commit();
+  }
+}
+
+void run(const DesignCliOptions& o) {
+  experiment::Experiment task = cli_experiment({}, {}, o.params, o.sim, /*needs_form=*/false);
+  if (o.wrenches) task.wrenches = *o.wrenches;
+  if (o.budget) task.search.budget = *o.budget;
+  task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  task.validate();
+  const design::Options options = design_options(o);
+  design::Run run;
+  run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;
+  const design::Summary s = design::run_design(task, options, run);
+  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top);
+  const bool found = !s.ranked.empty() && s.ranked.front().completed();
+  if (o.form.json) print_json(design::to_json(s, options));
+  else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
+  else print_table(s, o.top);
+  if (!found) throw NegativeOutcome("no form completed the task with any configuration searched");
+}
+
+}  // namespace
+
+void register_design(CLI::App& app) {
+  auto opt = std::make_shared<DesignCliOptions>();
+  auto* cmd = app.add_subcommand("design", "choose the form and the configuration for N modules and a task");
+  cmd->add_option("--modules", opt->modules, "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + ")")
+      ->required();
+  cmd->add_flag("--json", opt->form.json, "print the result as JSON");
+  add_param_options(*cmd, opt->params);
+  const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
+  cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
+  cmd->add_option("--method", opt->method,
+                  "exact: exhaustive search of every form; fast: surrogate screening, guided search of the best "
+                  "forms (default fast)");
+  cmd->add_option("--max-extent", opt->max_extent, "the form must fit in COLSxROWS cells");
+  cmd->add_option("--require-cell", opt->required_cells,
+                  "a cell c,r that must be occupied (columns and rows from 0 at the form's lowest); repeatable");
+  cmd->add_flag("--full-rank", opt->full_rank, "only full-rank configurations (rank S(k) = 6)");
+  cmd->add_option("--form-budget", opt->form_budget,
+                  "fast: guided search on at most this many forms (default " +
+                      std::to_string(design::kDefaultFormBudget) + ")");
+  cmd->add_option("--score-slack", opt->score_slack,
+                  "fast along a trajectory: how far below the calibrated effort/score ratio a form may lie "
+                  "and still be searched (default " + shortest_text(design::kDefaultScoreSlack) + ")");
+  cmd->add_option("--budget", opt->budget, "fast: guided's configurations per form (default 6n)");
+  cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
+  auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
+  auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
+  cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--draw-best", opt->draw_best, "write design-1.svg ... of the best designs into this directory");
+  cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
+  cmd->callback([opt, flight_options]() {
+    if (opt->wrenches)  // a wrench set is allocated, not flown
+      for (const CLI::Option* flight : flight_options)
+        if (flight->count())
+          throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
+    if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
+    run(*opt);
+  });
+}
+
+}  // namespace modopt::cli

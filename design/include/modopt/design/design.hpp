@@ -1,0 +1,108 @@
+#pragma once
+// Structure design: for n modules and a task, which form and which configuration (the paper's
+// future work, Sec. VI: "extend this study to the form configuration level"). The candidate forms
+// are the fixed polyominoes of n cells (orientation matters: a task is not symmetric under
+// rotation), filtered by the designer's constraints. Each form's configuration is found by the
+// configuration searches of modopt::search, with the experiment's task and settings:
+//   exact  every form, exhaustive search (exhaustive-rank under full_rank): every form x every
+//          configuration, the ground truth (n <= 6 or 7 in minutes)
+//   fast   every form scored by the static surrogate of guided search (its best configuration's
+//          static effort of the task's wrenches, search::Evaluator::surrogate), then guided search
+//          on the forms in score order until no remaining form can win (docs/design.md)
+// One row per form searched, written as it is known to a stamped, resumable file
+// (design_file.hpp); the ranking is those rows sorted by effort, so a resumed run ranks the same.
+#include "modopt/experiment/experiment.hpp"
+#include "modopt/form.hpp"
+#include "modopt/outcome.hpp"
+#include "modopt/polyomino.hpp"
+#include "modopt/search/search.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace modopt::design {
+
+enum class Mode { exact, fast };
+const char* to_string(Mode m);      // "exact", "fast"
+Mode parse_mode(const std::string& name);  // throws std::invalid_argument naming the known ones
+
+// What a designer requires of the form.
+struct Constraints {
+  std::optional<Extent> max_extent;  // fits in cols x rows cells
+  // Cells that must be occupied (a payload or a gripper site), in the candidates' coordinates:
+  // lowest column and lowest row 0.
+  std::vector<Cell> required_cells;
+  // Only full-rank configurations (rank S(k) = 6): collinear forms are dropped and the
+  // searches are the -rank ones.
+  bool full_rank = false;
+  std::string describe() const;  // for the stamp
+};
+
+// fast mode's defaults (docs/design.md): guided search on at most this many forms, and how far
+// below the calibrated ratio effort / score a remaining form's may lie along a trajectory (the
+// ratios measured along lissajous and lissajous-paper for n = 4, 5 span 0.9998 to 1.006).
+constexpr long kDefaultFormBudget = 64;
+constexpr double kDefaultScoreSlack = 1e-3;
+// Beyond this, the forms (about 4^n) are not enumerable here (A001168: 36446 at n = 10).
+constexpr int kMaxDesignModules = 12;
+
+struct Options {
+  int modules = 0;
+  Mode mode = Mode::exact;
+  Constraints constraints;
+  long form_budget = kDefaultFormBudget;  // fast: forms searched at most
+  double score_slack = kDefaultScoreSlack;  // fast along a trajectory: see run_design
+  void validate() const;                  // throws std::invalid_argument naming the setting
+  std::string describe() const;           // mode, its method and budget, the constraints: for the stamp
+};
+
+// One form's best configuration: `best` is the row (search/results_file.hpp) of its least-effort
+// completing configuration, or, when none completed, of the run that flew longest (its outcome
+// and reason say why it failed).
+struct Design {
+  long form_index = 0;       // position among the candidates, in enumeration order
+  std::vector<Cell> cells;   // picture order (top row first), the order of the bits
+  double score = 0;          // fast: the form's best surrogate (N s; +inf: none feasible); exact: NaN
+  long configurations_considered = 0, configurations_simulated = 0;
+  double wall_time_s = 0;    // the form's whole search
+  search::Row best;
+  bool completed() const { return best.outcome == Outcome::completed; }
+};
+
+// Best first: completed before not, then least effort, then lowest form_index.
+bool ranks_before(const Design& a, const Design& b);
+
+struct Summary {
+  std::vector<Design> ranked;  // every form searched (resumed and new), best first
+  long forms_candidate = 0;    // polyominoes that meet the constraints
+  long forms_screened = 0;     // fast: scored by the surrogate
+  long forms_searched = 0;     // rows
+  long forms_resumed = 0;      // of forms_searched: taken from the results file
+  long configurations_simulated = 0;  // over the rows
+  std::string stop_reason;     // fast: why the search stopped before the last form
+  double wall_time_s = 0;
+};
+
+struct Run {
+  std::string out;  // results file (design_file.hpp); empty: none
+  bool resume = false, overwrite = false;
+  std::function<void(const Design&)> on_design;  // each new row once it is written
+  std::function<void()> poll;  // called between forms and while screening; may throw to stop
+};
+
+// The task, module parameters and simulation settings are the experiment's (its form is unused;
+// its search.threads and search.rank_tol apply, its search.method is replaced by the mode's).
+// Throws std::invalid_argument for bad input (before any file is touched), IoError for failed I/O,
+// and what a callback throws (every row before it stays in the file).
+Summary run_design(const experiment::Experiment& task, const Options& options, const Run& run = {});
+
+// The candidate forms in enumeration order: the fixed polyominoes of n cells within the extent
+// that hold every required cell (and, under full_rank, are not collinear).
+std::vector<Form> candidate_forms(int n, const Constraints& constraints);
+// "0:0 1:0 1:1": each cell col:row, in order; and its inverse (throws std::invalid_argument).
+std::string cells_text(const std::vector<Cell>& cells);
+std::vector<Cell> parse_cells(const std::string& text);
+
+}  // namespace modopt::design

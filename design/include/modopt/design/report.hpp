@@ -1,0 +1,17 @@
+#pragma once
+// A design's results as JSON, for `modopt design --json` and Python's modopt.design() (the same
+// keys and values, as experiment/report.hpp does for searches). Non-finite numbers are null.
+#include "modopt/design/design.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace modopt::design {
+
+// form_index, cells [[col, row], ...], picture (top row first), score, the best row's keys
+// (bits, rank, outcome, reason, effort_n_s, ...) and the form's search counts and wall time.
+nlohmann::json to_json(const Design& d);
+// mode, modules, the counts, stop_reason (null when every form was searched), wall_time_s,
+// best (null when no form completed) and designs (every row, best first).
+nlohmann::json to_json(const Summary& s, const Options& o);
+
+}  // namespace modopt::design

@@ -16,6 +16,9 @@ target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 modopt_test(test_forms)
 modopt_test(test_polyomino)
+modopt_test(test_design)
+target_link_libraries(test_design PRIVATE modopt::design)
+add_dependencies(test_design modopt)
 modopt_test(test_piecewise_polynomial)
 modopt_test(test_planner_tasks)
 modopt_test(test_dock_loads)

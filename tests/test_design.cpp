@@ -1,0 +1,277 @@
+#define BOOST_TEST_MODULE design
+#include <boost/test/unit_test.hpp>
+
+#include "modopt/design/design.hpp"
+#include "modopt/design/design_file.hpp"
+#include "modopt/experiment/run.hpp"
+#include "test_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+using namespace modopt;
+using modopt::test::contains;
+using modopt::test::error_of;
+
+namespace {
+
+// lateral-and-yaw scaled to n modules (it is written for 10): the same loads per module.
+std::string scaled_wrenches(int n) {
+  const std::string path = test::scratch_path("design-wrenches-" + std::to_string(n) + ".csv");
+  std::ifstream in(test::data_path("wrenches/lateral-and-yaw.csv"));
+  std::ofstream out(path);
+  std::string line;
+  std::getline(in, line);
+  out << line << '\n';
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream cells(line);
+    for (int i = 0; i < 6; ++i) {
+      double w;
+      cells >> w;
+      out << (i ? "," : "") << w * n / 10.0;
+    }
+    out << '\n';
+  }
+  return path;
+}
+
+experiment::Experiment wrench_task(int n) {
+  experiment::Experiment e;
+  e.wrenches = scaled_wrenches(n);
+  e.search.threads = 2;
+  return e;
+}
+
+experiment::Experiment trajectory_task() {
+  experiment::Experiment e;
+  e.trajectory = "lissajous:2";
+  e.search.threads = 2;
+  return e;
+}
+
+design::Options options(int n, design::Mode mode) {
+  design::Options o;
+  o.modules = n;
+  o.mode = mode;
+  return o;
+}
+
+// Each form's exact answer from modopt::search alone: form index -> (bits, effort).
+std::map<long, std::pair<std::string, double>> exhaustive_form_by_form(const experiment::Experiment& task, int n) {
+  std::map<long, std::pair<std::string, double>> best;
+  long index = 0;
+  for_each_fixed_polyomino(n, std::nullopt, [&](const std::vector<Cell>& cells) {
+    experiment::Experiment e = task;
+    e.search.method = search::Method::exhaustive;
+    Form f;
+    f.cells = cells;
+    const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(f, e.module));
+    const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
+    best[index++] = {r.best_config, r.best_config.empty() ? NAN : r.best_effort};
+  });
+  return best;
+}
+
+void check_agrees_with_exhaustive(const experiment::Experiment& task, int n) {
+  const design::Summary s = design::run_design(task, options(n, design::Mode::exact));
+  const auto oracle = exhaustive_form_by_form(task, n);
+  BOOST_TEST(s.forms_searched == static_cast<long>(oracle.size()));
+  BOOST_TEST(s.forms_candidate == count_fixed_polyominoes(n));
+  for (const design::Design& d : s.ranked) {
+    const auto& [bits, effort] = oracle.at(d.form_index);
+    BOOST_TEST_CONTEXT("form " << d.form_index << " " << design::cells_text(d.cells)) {
+      BOOST_TEST(d.completed() == !bits.empty());
+      if (d.completed()) {
+        BOOST_TEST(d.best.bits == bits);
+        BOOST_TEST(d.best.effort_n_s == effort);
+      }
+    }
+  }
+  BOOST_TEST(std::is_sorted(s.ranked.begin(), s.ranked.end(), design::ranks_before));
+  BOOST_TEST(s.ranked.front().completed());
+}
+
+// The ranking's content without wall times.
+std::vector<std::string> ranking(const design::Summary& s) {
+  std::vector<std::string> r;
+  for (const design::Design& d : s.ranked)
+    r.push_back(std::to_string(d.form_index) + " " + d.best.bits + " " + to_string(d.best.outcome) + " " +
+                std::to_string(d.best.effort_n_s));
+  return r;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(candidates_are_the_fixed_polyominoes_once_each_at_the_origin) {
+  const std::vector<Form> forms = design::candidate_forms(5, {});
+  BOOST_TEST(forms.size() == 63u);  // A001168
+  std::set<std::string> seen;
+  for (const Form& f : forms) {
+    BOOST_TEST(seen.insert(design::cells_text(f.cells)).second);
+    validate_form(f);
+    int min_col = 99, min_row = 99;
+    for (const Cell& c : f.cells) min_col = std::min(min_col, c.col), min_row = std::min(min_row, c.row);
+    BOOST_TEST(min_col == 0);
+    BOOST_TEST(min_row == 0);
+    BOOST_TEST(design::parse_cells(design::cells_text(f.cells)) == f.cells);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(constraints_select_the_forms_that_meet_them) {
+  design::Constraints c;
+  c.max_extent = Extent{2, 2};
+  BOOST_TEST(design::candidate_forms(4, c).size() == 1u);  // the square
+  c.max_extent = Extent{4, 1};
+  BOOST_TEST(design::candidate_forms(4, c).size() == 1u);  // the line
+  design::Constraints required;
+  required.required_cells = {{1, 1}};
+  BOOST_TEST(design::candidate_forms(3, required).size() == 3u);  // the Ls holding the top right of their box
+  design::Constraints rank;
+  rank.full_rank = true;
+  BOOST_TEST(design::candidate_forms(3, rank).size() == 4u);  // the two lines have no rank-6 configuration
+
+  // Every design of a run meets them: within 3x2 and holding (0, 0).
+  design::Options o = options(4, design::Mode::exact);
+  o.constraints.max_extent = Extent{3, 2};
+  o.constraints.required_cells = {{0, 0}};
+  const design::Summary s = design::run_design(wrench_task(4), o);
+  long expected = 0;
+  for_each_fixed_polyomino(4, Extent{3, 2}, [&](const std::vector<Cell>& cells) {
+    expected += std::count(cells.begin(), cells.end(), Cell{0, 0});
+  });
+  BOOST_TEST(s.forms_candidate == expected);
+  BOOST_TEST(s.forms_searched == expected);
+  for (const design::Design& d : s.ranked) {
+    BOOST_TEST(std::count(d.cells.begin(), d.cells.end(), Cell{0, 0}) == 1);
+    for (const Cell& c : d.cells) BOOST_TEST((c.col < 3 && c.row < 2));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(exact_mode_agrees_with_exhaustive_search_form_by_form) {
+  check_agrees_with_exhaustive(wrench_task(4), 4);
+  check_agrees_with_exhaustive(trajectory_task(), 3);
+}
+
+BOOST_AUTO_TEST_CASE(fast_mode_never_reports_a_better_design_than_exact_mode) {
+  for (const auto& [task, n] : {std::pair{wrench_task(5), 5}, std::pair{trajectory_task(), 4}}) {
+    const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
+    const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
+    std::map<long, double> exact_effort;
+    for (const design::Design& d : exact.ranked) exact_effort[d.form_index] = d.best.effort_n_s;
+    BOOST_TEST(fast.forms_screened == exact.forms_candidate);
+    BOOST_TEST(fast.ranked.front().completed());
+    BOOST_TEST(fast.ranked.front().best.effort_n_s >= exact.ranked.front().best.effort_n_s);
+    for (const design::Design& d : fast.ranked)
+      if (d.completed()) BOOST_TEST(d.best.effort_n_s >= exact_effort.at(d.form_index));
+    if (!task.wrenches.empty()) {  // the score is the form's optimum: the stop is exact
+      BOOST_TEST(fast.ranked.front().best.effort_n_s == exact.ranked.front().best.effort_n_s);
+      BOOST_TEST(fast.forms_searched < exact.forms_searched);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_killed_design_resumed_ranks_as_an_uninterrupted_one) {
+  for (const design::Mode mode : {design::Mode::exact, design::Mode::fast}) {
+    const experiment::Experiment task = mode == design::Mode::exact ? wrench_task(4) : trajectory_task();
+    const design::Options o = options(4, mode);
+    const design::Summary whole = design::run_design(task, o);
+    BOOST_REQUIRE(whole.forms_searched > 3);
+    const std::string path = test::scratch_path(std::string("design-resume-") + to_string(mode) + ".csv");
+    std::remove(path.c_str());
+    design::Run killed;
+    killed.out = path;
+    int written = 0;
+    killed.on_design = [&](const design::Design&) {
+      if (++written == 3) throw std::runtime_error("killed");
+    };
+    BOOST_CHECK_THROW(design::run_design(task, o, killed), std::runtime_error);
+    std::ofstream(path, std::ios::app) << "7,0:0 1:0";  // a row cut short by the kill
+    design::Run resumed;
+    resumed.out = path;
+    resumed.resume = true;
+    const design::Summary again = design::run_design(task, o, resumed);
+    BOOST_TEST(again.forms_resumed == 3);
+    BOOST_TEST(again.forms_searched == whole.forms_searched);
+    BOOST_TEST(ranking(again) == ranking(whole), boost::test_tools::per_element());
+    // The file now holds every row: resuming once more searches nothing.
+    const design::Summary complete = design::run_design(task, o, resumed);
+    BOOST_TEST(complete.forms_resumed == whole.forms_searched);
+    BOOST_TEST(ranking(complete) == ranking(whole), boost::test_tools::per_element());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_design_file_of_another_design_is_refused) {
+  const std::string path = test::scratch_path("design-refused.csv");
+  std::remove(path.c_str());
+  design::Run run;
+  run.out = path;
+  design::run_design(wrench_task(3), options(3, design::Mode::exact), run);
+  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), options(3, design::Mode::exact), run); }),
+                      "exists: pass --resume"));
+  run.resume = true;
+  design::Options other = options(3, design::Mode::exact);
+  other.constraints.required_cells = {{0, 0}};
+  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), other, run); }),
+                      "was written for a different design"));
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_problem) {
+  BOOST_TEST(contains(error_of([] { design::run_design(wrench_task(3), options(0, design::Mode::exact)); }),
+                      "modules must lie in [1, 12], got 0"));
+  design::Options far = options(3, design::Mode::exact);
+  far.constraints.required_cells = {{5, 0}};
+  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), far); }), "lies outside every form"));
+  design::Options tight = options(3, design::Mode::exact);
+  tight.constraints.max_extent = Extent{1, 2};
+  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), tight); }), "no form of 3 modules meets"));
+  experiment::Experiment with_form = wrench_task(3);
+  with_form.form = "rect:1x3";
+  BOOST_TEST(contains(error_of([&] { design::run_design(with_form, options(3, design::Mode::exact)); }), "give no form"));
+  BOOST_TEST(contains(error_of([] { design::parse_mode("best"); }), "known: exact, fast"));
+  BOOST_TEST(contains(error_of([] { design::parse_cells("0:0 1"); }), "expected col:row"));
+}
+
+BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
+  design::Design d;
+  d.form_index = 12;
+  d.cells = {{0, 1}, {0, 0}, {1, 0}};
+  d.score = std::numeric_limits<double>::infinity();
+  d.configurations_considered = 8, d.configurations_simulated = 7, d.wall_time_s = 0.25;
+  d.best.bits = "010";
+  d.best.rank = 5;
+  d.best.outcome = Outcome::diverged;
+  d.best.reason = "diverged at t = 1.5 s, \"far\"";
+  d.best.time_reached_s = 1.5;
+  const design::Design back = design::parse_design(design::format_design(d));
+  BOOST_TEST(design::format_design(back) == design::format_design(d));
+  BOOST_TEST(back.best.reason == d.best.reason);
+  BOOST_TEST(std::isinf(back.score));
+  BOOST_TEST(contains(error_of([] { design::parse_design("1,0:0,,1,1"); }), "too few columns"));
+}
+
+BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
+  const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
+  auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");
+  BOOST_TEST(r.exit_code == 0);
+  BOOST_TEST(contains(r.out, "\"forms_searched\": 19"));
+  r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --top 2 --draw-best " + dir);
+  BOOST_TEST(r.exit_code == 0);
+  BOOST_TEST(contains(r.out, "effort[N s]"));
+  std::ifstream svg(dir + "/design-1.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  BOOST_TEST(contains(text, "<svg"));
+  r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --max-extent 3");
+  BOOST_TEST(r.exit_code == 2);
+  BOOST_TEST(contains(r.out, "--max-extent expects AxB, got '3'"));
+  r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --require-cell 1,x");
+  BOOST_TEST(r.exit_code == 2);
+  BOOST_TEST(contains(r.out, "--require-cell expects whole numbers, got 'x'"));
+  r = test::run_cli("design --modules 2 --wrenches " + wrenches);  // 2 modules cannot lift 4 modules' loads
+  BOOST_TEST(r.exit_code == 1);
+}

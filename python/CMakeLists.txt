@@ -21,8 +21,8 @@ if(NOT MODOPT_BUILD_PYTHON)
 endif()
 
 pybind11_add_module(modopt_python modopt_module.cpp convert.cpp bind_structure.cpp bind_simulate.cpp
-                    bind_search.cpp)
-target_link_libraries(modopt_python PRIVATE modopt::experiment)
+                    bind_search.cpp bind_design.cpp)
+target_link_libraries(modopt_python PRIVATE modopt::experiment modopt::design)
 set_target_properties(modopt_python PROPERTIES OUTPUT_NAME _modopt
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modopt)
 configure_file(modopt/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/modopt/__init__.py COPYONLY)

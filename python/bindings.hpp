@@ -6,4 +6,5 @@ namespace modopt::python {
 void bind_structure(pybind11::module_& m);  // Form, Structure, load_form, rank, subgroups, allocate
 void bind_simulate(pybind11::module_& m);   // simulate
 void bind_search(pybind11::module_& m);     // search
+void bind_design(pybind11::module_& m);     // design
 }  // namespace modopt::python

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_modopt, m) {
   modopt::python::bind_structure(m);
   modopt::python::bind_simulate(m);
   modopt::python::bind_search(m);
+  modopt::python::bind_design(m);
 }

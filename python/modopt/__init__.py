@@ -24,9 +24,10 @@ _blas_threads_unset = "OPENBLAS_NUM_THREADS" not in _os.environ
 if _blas_threads_unset:
     _os.environ["OPENBLAS_NUM_THREADS"] = "1"
 try:
-    from ._modopt import Experiment, Form, Structure, allocate, load_form, rank, search, simulate, subgroups
+    from ._modopt import (Experiment, Form, Structure, allocate, design, load_form, rank, search, simulate,
+                          subgroups)
 finally:
     if _blas_threads_unset:
         del _os.environ["OPENBLAS_NUM_THREADS"]
 
-__all__ = ["Experiment", "Form", "Structure", "allocate", "load_form", "rank", "search", "simulate", "subgroups"]
+__all__ = ["Experiment", "Form", "Structure", "allocate", "design", "load_form", "rank", "search", "simulate", "subgroups"]

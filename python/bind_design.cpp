@@ -1,0 +1,84 @@
+// modopt.design(): the form and configuration for n modules and a task, by design::run_design as
+// `modopt design` runs it (the same file, stamp and JSON). The design runs without the GIL;
+// between forms it takes the GIL to check for signals, so Ctrl-C raises KeyboardInterrupt with
+// every finished form in out= and resume=True continues it.
+#include "bindings.hpp"
+#include "convert.hpp"
+
+#include "modopt/design/design.hpp"
+#include "modopt/design/report.hpp"
+
+#include <pybind11/stl.h>
+
+#include <thread>
+
+namespace modopt::python {
+namespace {
+
+py::dict run(int modules, py::object trajectory, py::object wrenches, const std::string& method, py::object max_extent,
+             const std::vector<std::pair<int, int>>& require_cells, bool full_rank, long form_budget,
+             double score_slack, long budget, py::object threads, py::object module, py::object out, bool resume,
+             bool overwrite, const py::kwargs& kwargs) {
+  experiment::Experiment task;
+  task.search.threads = threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                          : threads.cast<int>();
+  task.search.budget = budget;
+  if (!module.is_none()) task.module = to_params(module);
+  task.simulation = to_simulation_options(kwargs);
+  if (!wrenches.is_none()) {
+    for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
+      if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
+        throw std::invalid_argument(key.cast<std::string>() + " is not used by a wrench-set task");
+    task.wrenches = to_path(wrenches, "wrenches");
+  } else {
+    task.trajectory = to_trajectory(trajectory);
+  }
+  design::Options o;
+  o.modules = modules;
+  o.mode = design::parse_mode(method);
+  if (!max_extent.is_none()) {
+    const auto [cols, rows] = max_extent.cast<std::pair<int, int>>();
+    o.constraints.max_extent = Extent{cols, rows};
+  }
+  for (const auto& [col, row] : require_cells) o.constraints.required_cells.push_back({col, row});
+  o.constraints.full_rank = full_rank;
+  o.form_budget = form_budget, o.score_slack = score_slack;
+  design::Run run;
+  if (!out.is_none()) run.out = to_path(out, "out");
+  run.resume = resume, run.overwrite = overwrite;
+  run.poll = [] {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+  design::Summary s;
+  {
+    py::gil_scoped_release release;
+    s = design::run_design(task, o, run);
+  }
+  return to_python(design::to_json(s, o));
+}
+
+}  // namespace
+
+void bind_design(py::module_& m) {
+  m.def("design", &run, py::arg("modules"), py::kw_only(), py::arg("trajectory") = "lissajous",
+        py::arg("wrenches") = py::none(), py::arg("method") = "fast", py::arg("max_extent") = py::none(),
+        py::arg("require_cells") = std::vector<std::pair<int, int>>{}, py::arg("full_rank") = false,
+        py::arg("form_budget") = design::kDefaultFormBudget, py::arg("score_slack") = design::kDefaultScoreSlack,
+        py::arg("budget") = 0, py::arg("threads") = py::none(), py::arg("module") = py::none(),
+        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        "Choose the form and configuration for `modules` modules and a task, as `modopt design` does\n"
+        "(docs/design.md); releases the GIL.\n\n"
+        "trajectory: as in simulate(); wrenches: a CSV of wrenches as the task instead.\n"
+        "method: 'exact' (exhaustive search of every form) or 'fast' (surrogate screening, guided search\n"
+        "of the best forms, at most form_budget of them; score_slack as --score-slack).\n"
+        "max_extent: (cols, rows) the form must fit in; require_cells: [(col, row), ...] that must be\n"
+        "occupied (from 0 at the form's lowest column and row); full_rank: only rank-6 configurations.\n"
+        "budget: guided's configurations per form (0: 6n). module: module parameters (dict).\n"
+        "out: the design CSV of `modopt design --out`; resume=True continues it, overwrite=True replaces it.\n"
+        "Other keywords are simulation options as in simulate().\n"
+        "Returns the dict of `modopt design --json`: best (None if no form completed), designs (best\n"
+        "first: cells, bits, effort_n_s, rank, outcome, score, ...), forms_candidate, forms_searched, ...");
+}
+
+}  // namespace modopt::python

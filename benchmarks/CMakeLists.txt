@@ -15,6 +15,10 @@ foreach(study IN LISTS MODOPT_STUDIES)
   target_link_libraries(${study} PRIVATE modopt_study)
 endforeach()
 
+# bench_design drives the design layer.
+add_executable(bench_design bench_design.cpp)
+target_link_libraries(bench_design PRIVATE modopt_study modopt::design)
+
 # bench_scaling measures whole modopt processes, alone or under mpiexec.
 add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE modopt_study)

@@ -141,8 +141,10 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
   summary.forms_candidate = static_cast<long>(forms.size());
   std::vector<double> scores;
   if (o.mode == Mode::fast) {
+    const auto screen_start = std::chrono::steady_clock::now();
     scores = screen_forms(task, forms, o.constraints.full_rank, task.search.threads, run.poll);
     summary.forms_screened = summary.forms_candidate;
+    summary.screen_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - screen_start).count();
   }
   const std::vector<long> order = search_order(scores, forms.size());
   std::vector<Design> rows = file ? file->resumed() : std::vector<Design>{};
@@ -168,7 +170,7 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
         summary.stop_reason = "form budget of " + std::to_string(o.form_budget) + " forms spent";
         break;
       }
-      if (std::isfinite(best) && std::isinf(score)) {
+      if ((std::isfinite(best) || score_is_effort) && std::isinf(score)) {  // a wrench set's +inf is certain
         summary.stop_reason = "no remaining form has a configuration the surrogate finds feasible";
         break;
       }

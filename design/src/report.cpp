@@ -33,6 +33,7 @@ nlohmann::json to_json(const Summary& s, const Options& o) {
           {"forms_resumed", s.forms_resumed},
           {"configurations_simulated", s.configurations_simulated},
           {"stop_reason", s.stop_reason.empty() ? nlohmann::json() : nlohmann::json(s.stop_reason)},
+          {"screen_wall_time_s", s.screen_wall_time_s},
           {"wall_time_s", s.wall_time_s},
           {"best", found ? designs.front() : nlohmann::json()},
           {"designs", designs}};

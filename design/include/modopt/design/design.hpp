@@ -82,6 +82,7 @@ struct Summary {
   long forms_resumed = 0;      // of forms_searched: taken from the results file
   long configurations_simulated = 0;  // over the rows
   std::string stop_reason;     // fast: why the search stopped before the last form
+  double screen_wall_time_s = 0;  // fast: the screening's share of wall_time_s
   double wall_time_s = 0;
 };
 

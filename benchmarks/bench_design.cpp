@@ -64,7 +64,7 @@ void run(const study::StudyContext& ctx) {
         const double cpu_start = cpu_seconds();
         const design::Summary s = design::run_design(task, o);
         const double cpu = cpu_seconds() - cpu_start;
-        const design::Design* best = s.ranked.front().completed() ? &s.ranked.front() : nullptr;
+        const design::Design* best = !s.ranked.empty() && s.ranked.front().completed() ? &s.ranked.front() : nullptr;
         const double effort = best ? best->best.effort_n_s : NAN;
         if (mode == design::Mode::exact) exact_effort = effort;
         csv.row({name, study::cell(n), design::to_string(mode), study::cell(s.forms_candidate),

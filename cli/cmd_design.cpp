@@ -119,7 +119,9 @@ void run(const DesignCliOptions& o) {
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
   else print_table(s, o.top);
-  if (!found) throw NegativeOutcome("no form completed the task with any configuration searched");
+  if (!found)
+    throw NegativeOutcome("no form completed the task with any configuration searched" +
+                          (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));
 }
 
 }  // namespace

@@ -55,6 +55,7 @@ bench_allocation bench_allocation allocation perf_allocation
 bench_simulation bench_simulation simulation perf_simulation
 bench_search bench_search search perf_search
 bench_guided bench_guided guided guided
+bench_design bench_design design design
 STUDIES
 "$python" paper_figures/tables.py "$out/csv" > "$out/tables.md"
 if [ "$animate" = 1 ]; then

@@ -176,6 +176,9 @@ if(MODOPT_BUILD_BENCHMARKS)
   modopt_study_test(guided bench_guided bench_guided guided
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
 
+  modopt_study_test(design bench_design bench_design design
+    "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
+
   # bench_scaling runs modopt alone and under mpiexec.
   if(MODOPT_MPI)
     add_test(NAME study_scaling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studies/scaling_study.sh

@@ -1,0 +1,53 @@
+"""Structure design (bench_design): effort per module against n for each task (fast and exact
+mode), how much the most square rectangle of the same n costs over the best form, and the best
+form of each n drawn for the first task (cells coloured by k_i: 0 tilts along y, 1 along x)."""
+import math
+
+import plotting
+
+MARKERS = {"exact": "o", "fast": "x"}
+
+
+def draw_form(ax, cells, bits, title):
+    for (col, row), k in zip(cells, bits):
+        ax.add_patch(plotting.plt.Rectangle((col, row), 0.92, 0.92, color=plotting.PALETTE[0] if k == "0" else plotting.PALETTE[3]))
+        ax.plot([col + 0.46] * 2 if k == "0" else [col + 0.16, col + 0.76],
+                [row + 0.16, row + 0.76] if k == "0" else [row + 0.46] * 2, color="white", lw=1.5)
+    ax.set_xlim(-0.2, max(c for c, _ in cells) + 1.1)
+    ax.set_ylim(-0.2, max(r for _, r in cells) + 1.1)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title(title, fontsize=8)
+
+
+def parse_cells(text):
+    return [tuple(int(v) for v in cell.split(":")) for cell in text.split()]
+
+
+def draw(table):
+    tasks = table.distinct("task")
+    best = [r for r in table.where(task=tasks[0], mode="fast") if r["best_cells"]]
+    fig = plotting.plt.figure(figsize=(4.2 * 2 + 1.6 * max(1, len(best)), 3.8))
+    grid = fig.add_gridspec(2, 2 + max(1, len(best)))
+    effort_ax, excess_ax = fig.add_subplot(grid[:, 0]), fig.add_subplot(grid[:, 1])
+    for t, task in enumerate(tasks):
+        for mode in ("exact", "fast"):
+            rows = [r for r in table.where(task=task, mode=mode) if not math.isnan(plotting.number(r["best_effort_n_s"]))]
+            if not rows:
+                continue
+            kw = dict(color=plotting.PALETTE[t % len(plotting.PALETTE)], marker=MARKERS[mode], label=f"{task}, {mode}")
+            effort_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "effort_per_module_n_s"), lw=0.8, **kw)
+            if mode == "fast":
+                excess_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "rectangle_excess_percent"), lw=0.8,
+                               **kw)
+    plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module", legend=6)
+    plotting.label(excess_ax, "modules n", "rectangle over best form [%]", "Best rectangle's excess", legend=6)
+    for i, r in enumerate(best):
+        draw_form(fig.add_subplot(grid[0, 2 + i]), parse_cells(r["best_cells"]), r["best_bits"],
+                  f"n = {r['n']}, {tasks[0]}")
+    return fig
+
+
+if __name__ == "__main__":
+    plotting.main(__doc__, ["task", "n", "mode", "best_cells", "best_bits", "best_effort_n_s", "effort_per_module_n_s",
+                            "rectangle_excess_percent"], draw)

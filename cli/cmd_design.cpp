@@ -90,6 +90,7 @@ void print_table(const design::Summary& s, int top) {
 std::string best_svg(const design::Design& d, const ModuleParams& module) {
   Form f;
   f.cells = d.cells;
+  f.name = "candidate-" + std::to_string(d.form_index);
   const Config k = parse_config(d.best.bits, f.size());
   return draw_svg(Structure(f, module), &k);
 }
@@ -161,6 +162,8 @@ void register_design(CLI::App& app) {
       for (const CLI::Option* flight : flight_options)
         if (flight->count())
           throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
+    if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))
+      throw std::invalid_argument("--budget, --form-budget and --score-slack apply to --method fast");
     if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
     run(*opt);
   });

@@ -272,6 +272,26 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --require-cell 1,x");
   BOOST_TEST(r.exit_code == 2);
   BOOST_TEST(contains(r.out, "--require-cell expects whole numbers, got 'x'"));
+  // A file cut after two rows and inside the third (a kill), resumed on the command line.
+  const std::string out = test::scratch_path("design-cli.csv");
+  const std::string run = "design --modules 4 --trajectory lissajous:2 --threads 1 --json --out " + out;
+  const auto whole = test::run_cli(run + " --overwrite");
+  BOOST_TEST(whole.exit_code == 0);
+  const auto killed = test::run_shell("head -c $(( $(grep -v '^[0-9]' " + out + " | wc -c) + " +
+                                      "$(grep '^[0-9]' " + out + " | head -2 | wc -c) + 9 )) " + out + " > " + out +
+                                      ".cut && mv " + out + ".cut " + out);
+  BOOST_TEST(killed.exit_code == 0);
+  const auto resumed = test::run_cli(run + " --resume");
+  BOOST_TEST(resumed.exit_code == 0);
+  BOOST_TEST(contains(resumed.out, "\"forms_resumed\": 2"));
+  auto without_times = [](std::string text) {  // wall times differ between runs, and what was resumed
+    std::string kept;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+      if (!contains(line, "wall_time_s") && !contains(line, "forms_resumed")) kept += line + "\n";
+    return kept;
+  };
+  BOOST_TEST(without_times(resumed.out) == without_times(whole.out));
   r = test::run_cli("design --modules 2 --wrenches " + wrenches);  // 2 modules cannot lift 4 modules' loads
   BOOST_TEST(r.exit_code == 1);
 }

@@ -68,9 +68,18 @@ search::Method form_method(Mode mode, bool full_rank) {
   return full_rank ? search::Method::guided_rank : search::Method::guided;
 }
 
+// The task of one form's search: the experiment's, with the mode's method.
+experiment::Experiment form_task(const experiment::Experiment& task, search::Method method) {
+  experiment::Experiment e = task;
+  e.search.method = method;
+  if (search::is_exact(method) || method == search::Method::exhaustive_rank) e.search.budget = 0;  // refused there
+  return e;
+}
+
 // The stamp of a design: as a search's (search::make_stamp) but for every form of n modules.
 search::ResultsStamp design_stamp(const experiment::Experiment& task, const Options& o, const Form& first) {
-  const experiment::PreparedSearch p = experiment::prepare_search(task, Structure(first, task.module));
+  const experiment::Experiment e = form_task(task, form_method(o.mode, o.constraints.full_rank));
+  const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(first, e.module));
   return {{{"modules", std::to_string(o.modules)},
            {"spacing_m", number_text(p.structure->spacing_m())},
            {"module", task.module.describe()},
@@ -82,10 +91,7 @@ search::ResultsStamp design_stamp(const experiment::Experiment& task, const Opti
 // One form's search: its best row, or the run that flew longest when none completed.
 Design search_form(const experiment::Experiment& task, search::Method method, const Form& form, long index,
                    double score, const std::function<void()>& poll) {
-  experiment::Experiment e = task;
-  e.search.method = method;
-  const bool guided = method == search::Method::guided || method == search::Method::guided_rank;
-  e.search.budget = guided ? task.search.budget : 0;  // the exhaustive methods refuse a budget
+  const experiment::Experiment e = form_task(task, method);
   const auto start = std::chrono::steady_clock::now();
   const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(form, e.module));
   search::Options so = p.options;

@@ -52,6 +52,11 @@ modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-
 add_test(NAME animate_tiny_flight
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
+# A stamped `modopt simulate --out` file with a payload, plotted by paper_figures/flight.py.
+add_test(NAME flight_plot_of_simulate_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_plot/simulate_and_plot.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
+set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
 modopt_test(test_dual_active_set)
@@ -62,6 +67,8 @@ modopt_test(test_simulation_internals)
 target_link_libraries(test_simulation_internals PRIVATE modopt::simulation)
 target_include_directories(test_simulation_internals PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
 modopt_test(test_search)
+modopt_test(test_payload)
+target_link_libraries(test_payload PRIVATE modopt::search)
 target_link_libraries(test_search PRIVATE modopt::search)
 modopt_test(test_regression)
 target_link_libraries(test_regression PRIVATE modopt::search nlohmann_json::nlohmann_json)
@@ -100,11 +107,17 @@ foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/p
             ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
 endforeach()
 
-# The split scheme's SIMD node sweeps against its scalar sweeps, row for row, on every level
-# this CPU runs: rect-2x5 along lissajous (1024 rows), rect-2x7 along its first half second (16384).
+# The split scheme's SIMD node sweeps and the batched simulator against the scalar sweeps one
+# configuration at a time, row for row, on every level this CPU runs: rect-2x5 along lissajous
+# (1024 rows), rect-2x7 along its first half second (16384).
 add_test(NAME search_simd_levels_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
           --form rect:2x5 --trajectory lissajous)
+# The batched simulator under the bound of exhaustive-bound (runs stopped at a bound weaker
+# than B_j, rewritten at emission), row for row against one at a time; a bad MODOPT_BATCH refused.
+add_test(NAME search_batched_bound_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/2x5
+          --form rect:2x5 --trajectory lissajous --method exhaustive-bound)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
           --form rect:2x7 --trajectory lissajous:0.5)

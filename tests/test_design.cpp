@@ -233,6 +233,10 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_problem) {
   experiment::Experiment with_form = wrench_task(3);
   with_form.form = "rect:1x3";
   BOOST_TEST(contains(error_of([&] { design::run_design(with_form, options(3, design::Mode::exact)); }), "give no form"));
+  experiment::Experiment with_payload = wrench_task(3);
+  with_payload.payload = R"([{"mass_kg": 0.01, "cell": [0, 0]}])";
+  BOOST_TEST(contains(error_of([&] { design::run_design(with_payload, options(3, design::Mode::exact)); }),
+                      "carries no payload"));
   BOOST_TEST(contains(error_of([] { design::parse_mode("best"); }), "known: exact, fast"));
   BOOST_TEST(contains(error_of([] { design::parse_cells("0:0 1"); }), "expected col:row"));
 }

@@ -135,6 +135,8 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
   o.validate();
   if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a design file");
   if (!task.form.empty()) throw std::invalid_argument("a design searches the forms itself: give no form");
+  if (!task.payload.empty())  // a payload is placed on cells or positions of one form
+    throw std::invalid_argument("a design carries no payload yet: it searches forms without one");
   const std::vector<Form> forms = candidate_forms(o.modules, o.constraints);
   if (forms.empty())
     throw std::invalid_argument("no form of " + std::to_string(o.modules) + " modules meets the constraints (" +

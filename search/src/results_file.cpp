@@ -111,15 +111,29 @@ class WritersHere {
 
 }  // namespace
 
-ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
+ResultsStamp structure_stamp(const Structure& s) {
   char spacing[40];
   std::snprintf(spacing, sizeof spacing, "%.17g", s.spacing_m());
-  return {{{"form", form_signature(s.form())},
-           {"modules", std::to_string(s.size())},
-           {"spacing_m", spacing},
-           {"module", s.params().describe()},
-           {"task", evaluator.signature()},
-           {"method", options.describe()}}};
+  ResultsStamp stamp{{{"form", form_signature(s.form())},
+                      {"modules", std::to_string(s.size())},
+                      {"spacing_m", spacing},
+                      {"module", s.params().describe()}}};
+  // Only a loaded structure has the line, so the files of unloaded runs keep their stamp.
+  if (!s.payload().empty()) stamp.fields.push_back({"payload", s.payload().describe()});
+  return stamp;
+}
+
+std::string stamp_text(const ResultsStamp& stamp) {
+  std::string text;
+  for (const auto& f : stamp.fields) text += stamp_line(f) + "\n";
+  return text;
+}
+
+ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options) {
+  ResultsStamp stamp = structure_stamp(s);
+  stamp.fields.push_back({"task", evaluator.signature()});
+  stamp.fields.push_back({"method", options.describe()});
+  return stamp;
 }
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
@@ -134,7 +148,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
   if (fd_.fd < 0 && errno == EEXIST)
-    throw std::invalid_argument("results file '" + path + "' exists: pass --resume to continue it or --overwrite");
+    throw FileExistsError("results file '" + path + "' exists", true);
   if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
     struct stat held {};
@@ -144,7 +158,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   }
   fd_.file = WritersHere::add(fd_.fd);
   std::string header = kMagic + std::string("\n");
-  for (const auto& f : stamp.fields) header += stamp_line(f) + "\n";
+  header += stamp_text(stamp);
   header += std::string(kResultsColumns) + "\n";
 
   if (resume && exists && st.st_size > 0) {

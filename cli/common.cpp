@@ -70,7 +70,7 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
 }
 
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o) {
+                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form) {
   experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
@@ -78,7 +78,7 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
   if (!params.payload.empty()) e.payload = params.payload;
-  if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  if (needs_form && e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;
   if (o.trajectory) e.trajectory = *o.trajectory;
   if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);

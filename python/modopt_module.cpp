@@ -21,4 +21,5 @@ PYBIND11_MODULE(_modopt, m) {
   modopt::python::bind_simulate(m);
   modopt::python::bind_search(m);
   modopt::python::bind_draw(m);
+  modopt::python::bind_design(m);
 }

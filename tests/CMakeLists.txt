@@ -16,6 +16,9 @@ target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 modopt_test(test_forms)
 modopt_test(test_polyomino)
+modopt_test(test_design)
+target_link_libraries(test_design PRIVATE modopt::design)
+add_dependencies(test_design modopt)
 modopt_test(test_piecewise_polynomial)
 modopt_test(test_planner_tasks)
 modopt_test(test_dock_loads)
@@ -199,6 +202,8 @@ if(MODOPT_BUILD_BENCHMARKS)
            $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/studies/fig3.csv ${PROJECT_SOURCE_DIR}/data/forms/corner-3.json)
   set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
                        PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
+  modopt_study_test(design bench_design bench_design design
+    "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
 
   # bench_scaling runs modopt alone and under mpiexec.
   if(MODOPT_MPI)

@@ -25,7 +25,7 @@ pybind11_add_module(modopt_python modopt_module.cpp convert.cpp bind_structure.c
 target_link_libraries(modopt_python PRIVATE modopt::experiment modopt::design)
 set_target_properties(modopt_python PROPERTIES OUTPUT_NAME _modopt
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modopt)
-set(modopt_python_sources modopt/__init__.py modopt/_rows.py modopt/plot.py)
+set(modopt_python_sources modopt/__init__.py modopt/_rows.py modopt/_trajectory.py modopt/plot.py)
 foreach(source IN LISTS modopt_python_sources)
   configure_file(${source} ${CMAKE_CURRENT_BINARY_DIR}/${source} COPYONLY)
 endforeach()

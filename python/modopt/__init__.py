@@ -25,21 +25,49 @@ _blas_threads_unset = "OPENBLAS_NUM_THREADS" not in _os.environ
 if _blas_threads_unset:
     _os.environ["OPENBLAS_NUM_THREADS"] = "1"
 try:
-    from ._modopt import Experiment, Form, Structure, allocate, design, load_form, loads, rank, simulate, subgroups
+    from ._modopt import Experiment, Form, Structure, allocate, load_form, loads, rank, subgroups
+    from ._modopt import design as _design
     from ._modopt import search as _search
+    from ._modopt import simulate as _simulate
 finally:
     if _blas_threads_unset:
         del _os.environ["OPENBLAS_NUM_THREADS"]
 from ._rows import iterate_rows as _iterate_rows
+from ._trajectory import SampledFile as _SampledFile
+from ._trajectory import as_arrays as _as_arrays
+from ._trajectory import tabulate
+
+# A trajectory may also be a callable, given as (function, duration_s[, rate_hz]) and tabulated by
+# modopt.tabulate; a search or a design takes arrays too, through a CSV file of the samples.
+_CALLABLE_NOTE = """
+A trajectory may also be (function, duration_s[, rate_hz]): function(t) returns (p, v, a) or
+(p, v, a, yaw), tabulated once by modopt.tabulate before anything flies."""
 
 
-def search(structure, *, rows=True, **kwargs):
+def simulate(structure, config, trajectory="lissajous", **kwargs):
+    return _simulate(structure, config, _as_arrays(trajectory), **kwargs)
+
+
+def search(structure, *, trajectory="lissajous", rows=True, **kwargs):
     if rows == "iterator":
-        return _iterate_rows(_search, structure, **kwargs)
-    return _search(structure, rows=rows, **kwargs)
+        return _search_rows(_search, structure, trajectory, kwargs)
+    with _SampledFile(trajectory) as path:
+        return _search(structure, trajectory=path, rows=rows, **kwargs)
 
 
-search.__doc__ = _search.__doc__
+def _search_rows(run, structure, trajectory, kwargs):
+    with _SampledFile(trajectory) as path:  # kept until the last row
+        return (yield from _iterate_rows(run, structure, trajectory=path, **kwargs))
+
+
+def design(modules, *, trajectory="lissajous", **kwargs):
+    with _SampledFile(trajectory) as path:
+        return _design(modules, trajectory=path, **kwargs)
+
+
+simulate.__doc__ = _simulate.__doc__ + _CALLABLE_NOTE
+search.__doc__ = _search.__doc__ + _CALLABLE_NOTE + " Arrays as in simulate() are accepted too."
+design.__doc__ = _design.__doc__ + _CALLABLE_NOTE + " Arrays as in simulate() are accepted too."
 
 _experiment_search = Experiment.search
 
@@ -53,7 +81,7 @@ def _search_experiment(self, *, rows=True, **kwargs):
 _search_experiment.__doc__ = _experiment_search.__doc__
 Experiment.search = _search_experiment
 
-__all__ = ["Experiment", "Form", "Structure", "allocate", "design", "load_form", "loads", "rank", "search", "simulate", "subgroups"]
+__all__ = ["Experiment", "Form", "Structure", "allocate", "design", "load_form", "loads", "rank", "search", "simulate", "subgroups", "tabulate"]
 
 # The SVG drawing (the extension is loaded above, under the BLAS setting).
 from ._modopt import draw  # noqa: E402

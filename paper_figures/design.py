@@ -17,7 +17,7 @@ def draw_form(ax, cells, bits, title):
     ax.set_ylim(-0.2, max(r for _, r in cells) + 1.1)
     ax.set_aspect("equal")
     ax.axis("off")
-    ax.set_title(title, fontsize=8)
+    ax.set_title(title, fontsize=plotting.MIN_PT)
 
 
 def parse_cells(text):
@@ -27,9 +27,10 @@ def parse_cells(text):
 def draw(table):
     tasks = table.distinct("task")
     best = [r for r in table.where(task=tasks[0], mode="fast") if r["best_cells"]]
-    fig = plotting.plt.figure(figsize=(4.2 * 2 + 1.6 * max(1, len(best)), 3.8))
-    grid = fig.add_gridspec(2, 2 + max(1, len(best)))
-    effort_ax, excess_ax = fig.add_subplot(grid[:, 0]), fig.add_subplot(grid[:, 1])
+    columns = max(1, len(best))  # one column wide: the two panels, then the best forms side by side
+    fig = plotting.plt.figure(figsize=(plotting.COLUMN_IN, 5.2))
+    grid = fig.add_gridspec(3, columns, height_ratios=[2, 2, 1.1])
+    effort_ax, excess_ax = fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, :])
     for t, task in enumerate(tasks):
         for mode in ("exact", "fast"):
             rows = [r for r in table.where(task=task, mode=mode) if not math.isnan(plotting.number(r["best_effort_n_s"]))]
@@ -40,11 +41,12 @@ def draw(table):
             if mode == "fast":
                 excess_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "rectangle_excess_percent"), lw=0.8,
                                **kw)
-    plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module", legend=6)
-    plotting.label(excess_ax, "modules n", "rectangle over best form [%]", "Best rectangle's excess", legend=6)
+    plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module")
+    plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess")
     for i, r in enumerate(best):
-        draw_form(fig.add_subplot(grid[0, 2 + i]), parse_cells(r["best_cells"]), r["best_bits"],
-                  f"n = {r['n']}, {tasks[0]}")
+        draw_form(fig.add_subplot(grid[2, i]), parse_cells(r["best_cells"]), r["best_bits"], f"n = {r['n']}")
+    fig.suptitle(f"best forms along {tasks[0]} (fast mode)", y=0.005, va="bottom", fontsize=plotting.MIN_PT)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     return fig
 
 

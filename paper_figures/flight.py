@@ -55,29 +55,30 @@ def draw_simulate(table):
     module_thrust_max = 4 * module_parameter(table, "rotor_force_max_n")
     roll_limit_deg = math.degrees(module_parameter(table, "roll_limit_rad"))
     t = plotting.numbers(rows, "t_s")
-    fig, axes = plotting.plt.subplots(2, 2, figsize=(10, 6.4))
+    fig, axes = plotting.subplots(4, 1, row_height_in=1.5, sharex=True)  # one column wide, legible there
     ax = axes[0][0]
     for axis, color in zip("xyz", ("#1f77b4", "#2ca02c", "#d62728")):
         ax.plot(t, plotting.numbers(rows, f"ref_{axis}_m"), "--", color="k", lw=0.8)
         ax.plot(t, plotting.numbers(rows, f"{axis}_m"), color=color, lw=1.2, label=axis)
-    plotting.label(ax, "t [s]", "position [m] (dashed: reference)", legend=7)
-    ax = axes[0][1]
+    plotting.label(ax, "", "position [m]\n(dashed: reference)", legend=plotting.MIN_PT)
+    ax = axes[1][0]
     ax.plot(t, [100 * sum((plotting.number(r[f"{a}_m"]) - plotting.number(r[f"ref_{a}_m"])) ** 2 for a in "xyz") ** 0.5
                 for r in rows], color="#d62728")
-    plotting.label(ax, "t [s]", "position error [cm]", legend=0)
-    ax = axes[1][0]
+    plotting.label(ax, "", "position error [cm]", legend=0)
+    ax = axes[2][0]
     for i in range(n):
-        ax.plot(t, [v / module_thrust_max for v in plotting.numbers(rows, f"thrust_{i}_n")], lw=0.9, label=f"{i}")
+        ax.plot(t, [v / module_thrust_max for v in plotting.numbers(rows, f"thrust_{i}_n")], lw=0.9)
     ax.axhline(1.0, color="k", lw=0.8, ls=":")
-    plotting.label(ax, "t [s]", "module thrust / 4 f_max", legend=6 if n <= 12 else 0)
-    ax = axes[1][1]
+    plotting.label(ax, "", "thrust / 4 f_max\n(each module)", legend=0)
+    ax = axes[3][0]
     for i in range(n):
         ax.plot(t, [math.degrees(v) for v in plotting.numbers(rows, f"roll_{i}_rad")], lw=0.9)
     for limit in (roll_limit_deg, -roll_limit_deg):
         ax.axhline(limit, color="k", lw=0.8, ls=":")
-    plotting.label(ax, "t [s]", "module roll [deg]", legend=0)
-    fig.suptitle(f"{table.stamp.get('config', '?')} on {table.stamp.get('form', '?')[:60]} along "
-                 f"{table.stamp.get('trajectory', '?')[:60]}", fontsize=9)
+    plotting.label(ax, "t [s]", "roll [deg]\n(dotted: limit)", legend=0)
+    fig.suptitle(f"{table.stamp.get('config', '?')} on {plotting.short(table.stamp.get('form', '?'))[:28]}\n"
+                 f"along {table.stamp.get('trajectory', '?')[:36]}", fontsize=plotting.MIN_PT)
+    fig.tight_layout()
     return fig
 
 

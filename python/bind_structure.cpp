@@ -111,7 +111,8 @@ void bind_structure(py::module_& m) {
            py::arg("form"), py::arg("params") = py::none(), py::kw_only(), py::arg("payload") = py::none(),
            "form: a modopt.Form, a form file or a spec. params: None (the defaults) or a dict of module\n"
            "parameter fields in SI units, e.g. {\"mass_kg\": 0.05}: mass_kg, roll_inertia_kg_m2, spacing_m,\n"
-           "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2 ([Ixx, Iyy, Izz]).\n"
+           "rotor_offset_m, rotor_force_max_n, roll_limit_rad, gravity_m_s2, inertia_kg_m2 ([Ixx, Iyy, Izz]),\n"
+           "dock; or a preset name (crazyflie-modquad, paper) or a parameter file, as --params takes.\n"
            "payload: None, a payload file, or a list of point masses {\"mass_kg\", \"cell\": (col, row) or\n"
            "\"position_m\": (x, y, 0), optional \"inertia_kg_m2\": (Ixx, Iyy, Izz)} (docs/payload.md); the\n"
            "centre of mass, positions, mass and inertia then include it.")

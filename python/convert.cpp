@@ -2,6 +2,7 @@
 
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/field_reader.hpp"
+#include "modopt/parameter_file.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -132,7 +133,16 @@ Form to_form(py::handle value) {
 ModuleParams to_params(py::handle value) {
   ModuleParams p;
   if (value.is_none()) return p;
-  if (!py::isinstance<py::dict>(value)) throw std::invalid_argument("params must be a dict of module parameters or None");
+  if (!py::isinstance<py::dict>(value)) {  // a preset name or a parameter file, as --params takes
+    const std::string name = py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "params");
+    const ParameterSet set = load_parameter_file(name);
+    // A structure holds module parameters only: gains it would drop are refused, not ignored.
+    if (describe_fields(set.controller) != describe_fields(ControllerGains{}) ||
+        describe_fields(set.roll) != describe_fields(RollGains{}))
+      throw std::invalid_argument("params '" + name + "' also sets controller or roll gains, which a Structure "
+                                  "does not hold: pass them to simulate() or search() as keywords");
+    return set.module;
+  }
   read_fields(p, PySource(value, "params"), "parameter");
   p.validate();
   return p;

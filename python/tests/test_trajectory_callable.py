@@ -57,3 +57,15 @@ def test_a_search_over_arrays_equals_the_search_over_their_csv_file(tmp_path):
     assert stamp(tmp_path / "a.csv") == stamp(tmp_path / "b.csv")  # samples hashed, not the file's name
     streamed = list(modopt.search(s, trajectory=arrays, rows="iterator", **task))
     assert [(r["bits"], r["effort_n_s"]) for r in streamed] == [(r[0], r[2]) for r in bits(from_file)]
+
+
+def test_a_structure_takes_a_preset_or_a_parameter_file_by_name(tmp_path):
+    paper = modopt.Structure("rect:2x3", "paper")
+    assert paper.mass_kg == pytest.approx(6 * 0.33) and paper.params["spacing_m"] == 0.6
+    assert modopt.Structure("rect:2x3", "crazyflie-modquad").params == modopt.Structure("rect:2x3").params
+    tuned = tmp_path / "tuned.json"
+    tuned.write_text('{"mass_kg": 0.05, "controller": {"kp": 12.0}}')
+    with pytest.raises(ValueError, match="also sets controller or roll gains"):
+        modopt.Structure("rect:2x3", tuned)
+    with pytest.raises(ValueError, match="presets: "):
+        modopt.Structure("rect:2x3", "no-such-preset")

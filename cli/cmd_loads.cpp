@@ -18,7 +18,6 @@ struct LoadsOptions {
   FormOptions form;
   ParamOptions params;
   SimulationCliOptions sim;
-  DockParams dock;
   std::string config, out;
   bool overwrite = false;
 };
@@ -66,7 +65,7 @@ void run(const LoadsOptions& o) {
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
-  o.dock.validate();
+  const DockParams& dock = options.docks;
   std::unique_ptr<AtomicFile> csv;  // in place only once complete (output_file.hpp)
   if (!o.out.empty()) {
     csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
@@ -74,7 +73,7 @@ void run(const LoadsOptions& o) {
     for (const Dock& d : docks_of(s)) csv->stream() << ",dock_" << d.first << "_" << d.second;
     csv->stream() << '\n';
   }
-  simulation::DockLoadRecorder rec(s, k, o.dock, [&](double t, const std::vector<double>& u) {
+  simulation::DockLoadRecorder rec(s, k, dock, [&](double t, const std::vector<double>& u) {
     if (!csv) return;
     csv->stream() << t;
     for (const double v : u) csv->stream() << ',' << v;
@@ -89,8 +88,8 @@ void run(const LoadsOptions& o) {
   j["simulated_time_s"] = r.time_reached_s;
   j["config"] = o.config;
   j["trajectory"] = trajectory->name();
-  j["dock_parameters"] = {{"cage_height_m", o.dock.cage_height_m}, {"magnet_pull_n", o.dock.magnet_pull_n},
-                          {"magnet_friction", o.dock.magnet_friction}};
+  j["dock_parameters"] = {{"cage_height_m", dock.cage_height_m}, {"magnet_pull_n", dock.magnet_pull_n},
+                          {"magnet_friction", dock.magnet_friction}};
   if (o.form.json) {
     print_json(j);
   } else {
@@ -117,8 +116,8 @@ void run(const LoadsOptions& o) {
         std::cout << "  " << std::left << std::setw(31) << cut_name(rec.cuts()[c]) << std::right << std::setw(5)
                   << rec.cuts()[c].docks.size() << std::setw(16) << rec.cut_peaks()[c].force_n << std::setw(19)
                   << rec.cut_peaks()[c].moment_n_m << '\n';
-      std::cout << "  magnets: pull " << o.dock.magnet_pull_n << " N, friction " << o.dock.magnet_friction
-                << ", cage height " << o.dock.cage_height_m << " m (docs/dock_loads.md)\n";
+      std::cout << "  magnets: pull " << dock.magnet_pull_n << " N, friction " << dock.magnet_friction
+                << ", cage height " << dock.cage_height_m << " m (docs/dock_loads.md)\n";
     }
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
@@ -133,12 +132,6 @@ void register_loads(CLI::App& app) {
   add_param_options(*cmd, opt->params);
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
-  cmd->add_option("--cage-height-m", opt->dock.cage_height_m, "vertical distance between a dock's upper and lower magnets (m)")
-      ->capture_default_str();
-  cmd->add_option("--magnet-pull-n", opt->dock.magnet_pull_n, "normal force at which one magnet lets go (N)")
-      ->capture_default_str();
-  cmd->add_option("--magnet-friction", opt->dock.magnet_friction, "shear a magnet holds per newton of pull")
-      ->capture_default_str();
   cmd->add_option("--out", opt->out, "write every dock's utilisation at each control update to this CSV file");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });

@@ -1,8 +1,10 @@
 // `modopt search`: find the configuration with the least effort (paper Sec. IV).
 #include "commands.hpp"
 #include "common.hpp"
+#include "margins_text.hpp"
 #include "progress_meter.hpp"
 #include "search_estimate.hpp"
+#include "search_top.hpp"
 #include "search_world.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/experiment/run.hpp"
@@ -31,6 +33,7 @@ struct SearchCliOptions {
   std::optional<double> rank_tol;
   std::optional<long> budget;
   std::optional<int> threads;
+  std::optional<int> top;
   std::string out;
   bool resume = false, overwrite = false, quiet = false;
 };
@@ -89,11 +92,19 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
   }
   ProgressMeter meter;
   if (!o.quiet && isatty(STDERR_FILENO)) run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
+  TopRows top(static_cast<std::size_t>(std::max(1, o.top.value_or(1))));  // the best row's margins at least
+  run.on_resumed_row = run.on_row = [&top](const search::Row& row) { top.add(row); };
   const search::Result r = experiment::run_search(in, run);
   meter.finish();
+  const search::Row* best = nullptr;
+  for (const search::Row& row : top.rows())
+    if (row.bits == r.best_config) best = &row;
+  const EffortAccuracy accuracy = effort_accuracy(search_experiment(o, 1));
   if (o.form.json) {
     nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
+    summary["best_row"] = best ? experiment::to_json(*best) : nlohmann::json();
+    if (o.top) summary["top"] = top_json(top.rows(), accuracy);
     print_json(summary);
   } else {
     std::cout << std::left << std::setw(18) << search::to_string(r.method) << std::setw(14) << s.form().name.substr(0, s.form().name.find(' ')).substr(0, 13)
@@ -103,6 +114,8 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
               << std::setw(10) << r.configurations_simulated << std::setw(9) << r.pruned_singular << std::setw(9)
               << r.pruned_bound << std::setw(11) << r.control_steps << std::setw(10) << std::setprecision(3)
               << r.wall_time_s << '\n';
+    if (best) print_margins(std::cout, *best, s.params());
+    if (o.top) print_top(std::cout, top.rows(), accuracy, s.params().roll_limit_rad);
   }
   if (r.best_config.empty())
     throw NegativeOutcome(r.message.empty() ? "no configuration completed the task" : r.message);
@@ -140,6 +153,8 @@ void register_search(CLI::App& app) {
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
+  cmd->add_option("--top", opt->top, "list the K completed configurations of least effort with their margins")
+      ->check(CLI::PositiveNumber);
   cmd->callback([opt, out, flight_options]() {
     if (opt->budget && *opt->budget < 1) throw std::invalid_argument("--budget must be at least 1 configuration");
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");

@@ -1,6 +1,7 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
+#include "margins_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/simulation/simulator.hpp"
 
@@ -89,6 +90,7 @@ void run(const SimulateOptions& o) {
               << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "
               << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
               << " kg, g = " << s.params().gravity_m_s2 << " m/s^2\n";
+    print_margins(std::cout, r, s.params());
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
 }

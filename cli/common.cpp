@@ -53,6 +53,11 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   flight.push_back(app.add_option("--atol", o.abs_tol, help_of("abs_tol")));
   flight.push_back(app.add_option("--rk4-step", o.rk4_step_s, help_of("rk4_step_s")));
   flight.push_back(app.add_option("--split-substeps", o.split_substeps, help_of("split_substeps")));
+  flight.push_back(app.add_flag("--dock-loads", o.dock_loads, help_of("dock_loads")));
+  flight.push_back(app.add_option("--dock-limit", o.dock_limit, help_of("dock_limit")));
+  flight.push_back(app.add_option("--cage-height-m", o.cage_height_m, help_of("docks.cage_height_m")));
+  flight.push_back(app.add_option("--magnet-pull-n", o.magnet_pull_n, help_of("docks.magnet_pull_n")));
+  flight.push_back(app.add_option("--magnet-friction", o.magnet_friction, help_of("docks.magnet_friction")));
   return flight;
 }
 
@@ -84,6 +89,11 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
   if (o.rk4_step_s) given.push_back("rk4_step_s"), integrator.settings.rk4_step_s = *o.rk4_step_s;
   if (o.split_substeps) given.push_back("split_substeps"), integrator.split_substeps = *o.split_substeps;
   simulation::refuse_unused(integrator.scheme, given);
+  if (o.dock_loads) e.simulation.dock_loads = true;
+  if (o.dock_limit) e.simulation.dock_limit = o.dock_limit;
+  if (o.cage_height_m) e.simulation.docks.cage_height_m = *o.cage_height_m;
+  if (o.magnet_pull_n) e.simulation.docks.magnet_pull_n = *o.magnet_pull_n;
+  if (o.magnet_friction) e.simulation.docks.magnet_friction = *o.magnet_friction;
   e.validate();
   return e;
 }

@@ -40,6 +40,8 @@ struct SimulationCliOptions {
   std::optional<std::string> trajectory, integrator, allocator;
   std::optional<double> rate_hz, rel_tol, abs_tol, rk4_step_s;
   std::optional<int> split_substeps;
+  std::optional<double> dock_limit, cage_height_m, magnet_pull_n, magnet_friction;
+  bool dock_loads = false;
 };
 // Returns the options that only a flight uses (all but --allocator), which a wrench-set task refuses.
 std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& options);

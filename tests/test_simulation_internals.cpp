@@ -83,7 +83,7 @@ BOOST_AUTO_TEST_CASE(runs_beyond_the_table_limit_read_the_trajectory) {
   BOOST_TEST(same_bits(table.position(1.0), t->position(1.0)));
 }
 
-BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does) {
+BOOST_AUTO_TEST_CASE(the_split_scheme_counts_rotor_use_as_the_plant_does) {
   ModuleParams weak;
   weak.rotor_force_max_n = 0.12;
   const Structure s(load_form("rect:2x3"), weak);
@@ -105,11 +105,13 @@ BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does)
       y[state::roll(i)] = plant.commands()[i].roll() + e;
       y[state::roll_rate(i)] = rate(rng);
     }
-    const int expected = plant.saturated_rotors(y.data());
-    saturating += expected > 0;
+    const RotorUse expected = plant.rotor_use(y.data());
+    saturating += expected.saturated > 0;
     split.reset(0.0, y.data(), q.data());
     split.advance(0.005, y.data(), q.data());
-    BOOST_TEST(split.saturated_rotors_at_start() == expected, "trial " << trial);
+    BOOST_TEST(split.rotor_use_at_start().saturated == expected.saturated, "trial " << trial);
+    // The same rotor forces by the node sweep's roll series and the plant's: equal to rounding.
+    BOOST_TEST(split.rotor_use_at_start().peak_force_n == expected.peak_force_n, boost::test_tools::tolerance(1e-12));
   }
   BOOST_TEST(saturating > 50);
   BOOST_TEST(far > 10);

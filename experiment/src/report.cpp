@@ -6,8 +6,17 @@ namespace modopt::experiment {
 
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
+namespace {
+void add_margins(const RunSummary& r, nlohmann::json& j) {
+  j["peak_rotor_use"] = number_or_null(r.peak_rotor_use);
+  j["peak_roll_rad"] = number_or_null(r.peak_roll_rad);
+  j["saturated_rotor_updates"] = r.saturated_rotor_updates;
+  j["peak_dock_utilisation"] = number_or_null(r.peak_dock_utilisation);
+}
+}  // namespace
+
 nlohmann::json to_json(const search::Row& r) {
-  return {{"bits", r.bits},
+  nlohmann::json j = {{"bits", r.bits},
           {"rank", r.rank},
           {"outcome", to_string(r.outcome)},
           {"reason", r.reason},
@@ -15,6 +24,8 @@ nlohmann::json to_json(const search::Row& r) {
           {"time_reached_s", r.time_reached_s},
           {"control_steps", r.steps},
           {"wall_time_s", r.wall_time_s}};
+  add_margins(r, j);
+  return j;
 }
 
 nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads) {
@@ -36,7 +47,7 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
 
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options) {
-  return {{"outcome", to_string(r.outcome)},
+  nlohmann::json j = {{"outcome", to_string(r.outcome)},
           {"reason", r.reason},
           {"effort_n_s", number_or_null(r.effort_n_s)},  // NaN unless completed (RunSummary::finish)
           {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
@@ -50,7 +61,6 @@ nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Co
           {"integration_time_s", r.integration_time_s},
           {"rhs_evaluations", r.integrator_stats.rhs_evals},
           {"integrator_steps", r.integrator_stats.steps},
-          {"saturated_rotor_updates", r.saturated_rotor_updates},
           {"config", to_string(k)},
           {"trajectory", trajectory.name()},
           {"integrator", options.integrator.describe()},
@@ -61,7 +71,10 @@ nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Co
             {"mass_kg", s.params().mass_kg},
             {"gravity_m_s2", s.params().gravity_m_s2},
             {"spacing_m", s.spacing_m()},
-            {"rotor_force_max_n", s.params().rotor_force_max_n}}}};
+            {"rotor_force_max_n", s.params().rotor_force_max_n},
+            {"roll_limit_rad", s.params().roll_limit_rad}}}};
+  add_margins(r, j);
+  return j;
 }
 
 }  // namespace modopt::experiment

@@ -17,6 +17,7 @@ const char* to_string(Outcome o) {
     case Outcome::integrator_failure: return "integrator-failure";
     case Outcome::stopped_at_bound: return "stopped-at-bound";
     case Outcome::pruned_singular: return "pruned-singular";
+    case Outcome::dock_overload: return "dock-overload";
   }
   return "?";
 }
@@ -24,7 +25,8 @@ const char* to_string(Outcome o) {
 std::vector<Outcome> all_outcomes() {
   return {Outcome::not_run,        Outcome::completed, Outcome::infeasible,
           Outcome::iteration_limit, Outcome::solver_failure, Outcome::diverged,
-          Outcome::integrator_failure, Outcome::stopped_at_bound, Outcome::pruned_singular};
+          Outcome::integrator_failure, Outcome::stopped_at_bound, Outcome::pruned_singular,
+          Outcome::dock_overload};
 }
 
 Outcome parse_outcome(const std::string& name) {

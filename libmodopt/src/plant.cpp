@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace modopt {
@@ -118,14 +119,17 @@ void Plant::rhs(double t, const double* y, double* ydot) const { rhs_and_quadrat
 
 void Plant::quadratures(double t, const double* y, double* qdot) const { rhs_and_quadratures(t, y, nullptr, qdot); }
 
-int Plant::saturated_rotors(const double* y) const {
-  int count = 0;
+RotorUse Plant::rotor_use(const double* y) const {
+  RotorUse use;
+  use.peak_force_n = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < n_; ++i) {
     double sn, cs;
     detail::roll_sincos(commands_[i], y[roll(i)], sn, cs);
-    count += mix(i, y[roll(i)], y[roll_rate(i)], sn, cs).saturated;
+    const MixResult m = mix(i, y[roll(i)], y[roll_rate(i)], sn, cs);
+    use.saturated += m.saturated;
+    use.peak_force_n = std::max(use.peak_force_n, m.commanded.maxCoeff());
   }
-  return count;
+  return use;
 }
 
 void Plant::jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const {

@@ -17,16 +17,19 @@ using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A run that got past B_j (possible when it ran with a weaker bound) is recorded as stopped
-// where its running effort first exceeded B_j.
+// where its running effort first exceeded B_j. How far a stopped run flew past B_j depends on
+// the bound it ran with, so its margins are not kept.
 void canonicalise(Row& row, const Evaluation& e, double bj) {
   if (!(bj < kInf) || row.outcome == Outcome::pruned_singular) return;
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
-  if (it == e.curve.end()) return;  // never exceeded B_j: the run's own outcome stands
-  const long steps = static_cast<long>(it - e.curve.begin()) + 1;
-  row.finish(Outcome::stopped_at_bound, *it);
-  row.reason = "effort exceeded the bound";
-  row.steps = steps;
-  row.time_reached_s = steps * e.step;
+  if (it != e.curve.end()) {  // else it never exceeded B_j: the run's own outcome stands
+    const long steps = static_cast<long>(it - e.curve.begin()) + 1;
+    row.finish(Outcome::stopped_at_bound, *it);
+    row.reason = "effort exceeded the bound";
+    row.steps = steps;
+    row.time_reached_s = steps * e.step;
+  }
+  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
 }
 
 class Pipeline final : public WorkQueue {

@@ -19,8 +19,11 @@
 
 namespace modopt::search {
 
-const char* const kResultsColumns =
+const char* const kResultsColumnsWithoutMargins =
     "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s";
+const char* const kResultsColumns =
+    "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s,peak_rotor_use,peak_roll_rad,"
+    "saturated_rotor_updates,peak_dock_utilisation";
 
 namespace {
 
@@ -163,7 +166,9 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
         refuse("was written for a different " + f.first + " (file: " + line.substr(prefix.size()) +
                "; this search: " + f.second + ")");
     }
-    if (!in.next(line) || line != kResultsColumns) refuse("has no column header after its stamp");
+    if (!in.next(line) || (line != kResultsColumns && line != kResultsColumnsWithoutMargins))
+      refuse("has no column header after its stamp");
+    margins_ = line == kResultsColumns;
     rows_begin_ = rows_end_ = in.offset();
     const std::size_t modules = stamp.fields.size() > 1 ? static_cast<std::size_t>(std::stoul(stamp.fields[1].second)) : 0;
     long number_of_line = static_cast<long>(stamp.fields.size()) + 2;
@@ -171,7 +176,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
       ++number_of_line;
       try {
         if (line.size() > kMaxLine) throw std::invalid_argument("line too long");
-        const Row r = parse_row(line);
+        const Row r = parse_row(line, margins_);
         if (modules && r.bits.size() != modules)
           throw std::invalid_argument("bits '" + r.bits + "' do not have " + std::to_string(modules) + " modules");
       } catch (const std::invalid_argument& e) {
@@ -196,7 +201,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
 
 void ResultsWriter::for_each_row(const RowVisitor& visit) const {
   LineReader in(fd_.fd, rows_begin_, rows_end_, path_);
-  for (std::string line; in.next(line);) visit(parse_row(line));
+  for (std::string line; in.next(line);) visit(parse_row(line, margins_));
 }
 
 std::vector<Row> ResultsWriter::rows() const {
@@ -220,6 +225,6 @@ void ResultsWriter::write_text(const std::string& text) {
   }
 }
 
-void ResultsWriter::write(const Row& r) { write_text(format_row(r) + "\n"); }
+void ResultsWriter::write(const Row& r) { write_text(format_row(r, margins_) + "\n"); }
 
 }  // namespace modopt::search

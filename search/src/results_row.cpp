@@ -64,17 +64,13 @@ long strict_long(const std::string& s, const char* what) {
   return std::stol(s);
 }
 
-}  // namespace
-
-std::string format_row(const Row& r) {
-  return r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
-         (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
-         std::to_string(r.steps) + ',' + number(r.wall_time_s, 6);
+// Empty when not measured (NaN).
+std::string measured(double x) { return std::isnan(x) ? "" : number(x, 17); }
+double measured(const std::string& cell, const char* what) {
+  return cell.empty() ? std::numeric_limits<double>::quiet_NaN() : strict_double(cell, what);
 }
 
-Row parse_row(const std::string& line) {
-  const auto c = split_csv(line);
-  if (c.size() != 8) throw std::invalid_argument("expected 8 cells, found " + std::to_string(c.size()));
+Row parse_cells(const std::vector<std::string>& c) {
   Row r;
   r.bits = c[0];
   if (r.bits.empty() || r.bits.find_first_not_of("01") != std::string::npos)
@@ -92,7 +88,42 @@ Row parse_row(const std::string& line) {
   r.wall_time_s = strict_double(c[7], "wall time");
   if (r.time_reached_s < 0 || r.wall_time_s < 0 || (r.completed() && r.effort_n_s < 0))
     throw std::invalid_argument("a negative time or effort");
+  if (c.size() == kRowCells) {
+    r.peak_rotor_use = measured(c[8], "peak rotor use");
+    r.peak_roll_rad = measured(c[9], "peak roll");
+    r.saturated_rotor_updates = strict_long(c[10], "saturated rotor updates");
+    r.peak_dock_utilisation = measured(c[11], "peak dock utilisation");
+  }
   return r;
+}
+
+}  // namespace
+
+std::string format_row(const Row& r, bool margins) {
+  std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
+                     (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
+                     std::to_string(r.steps) + ',' + number(r.wall_time_s, 6);
+  if (margins)
+    line += ',' + measured(r.peak_rotor_use) + ',' + measured(r.peak_roll_rad) + ',' +
+            std::to_string(r.saturated_rotor_updates) + ',' + measured(r.peak_dock_utilisation);
+  return line;
+}
+
+Row parse_row(const std::string& line) {
+  const auto c = split_csv(line);
+  if (c.size() != kRowCells && c.size() != kRowCellsWithoutMargins)
+    throw std::invalid_argument("expected " + std::to_string(kRowCells) + " cells (or " +
+                                std::to_string(kRowCellsWithoutMargins) + " without margins), found " +
+                                std::to_string(c.size()));
+  return parse_cells(c);
+}
+
+Row parse_row(const std::string& line, bool margins) {
+  const auto c = split_csv(line);
+  const std::size_t expected = margins ? kRowCells : kRowCellsWithoutMargins;
+  if (c.size() != expected)
+    throw std::invalid_argument("expected " + std::to_string(expected) + " cells, found " + std::to_string(c.size()));
+  return parse_cells(c);
 }
 
 }  // namespace modopt::search

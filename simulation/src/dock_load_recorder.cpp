@@ -20,10 +20,15 @@ DockLoadRecorder::DockLoadRecorder(const Structure& s, const Config& k, const Do
   }
 }
 
+void thrust_vectors(const Config& k, const std::vector<double>& thrust, const std::vector<double>& roll,
+                    std::vector<Eigen::Vector3d>& out) {
+  out.resize(k.size());
+  for (std::size_t i = 0; i < k.size(); ++i)
+    out[i] = module_rotation(k[i]) * Eigen::Vector3d(0, -std::sin(roll[i]), std::cos(roll[i])) * thrust[i];
+}
+
 void DockLoadRecorder::on_sample(const Sample& sample) {
-  for (int i = 0; i < s_.size(); ++i)  // thrust along (0, −sin φ, cos φ) of module frame M_i
-    forces_[i] = module_rotation(k_[i]) *
-                 Eigen::Vector3d(0, -std::sin(sample.roll[i]), std::cos(sample.roll[i])) * sample.thrust[i];
+  thrust_vectors(k_, sample.thrust, sample.roll, forces_);
   const std::vector<Vector6> loads = module_loads(s_, forces_, sample.state.angular_velocity);
   const std::vector<Vector6> wrenches = map_.dock_wrenches(loads);
   for (std::size_t e = 0; e < wrenches.size(); ++e) {

@@ -1,6 +1,7 @@
 #include "modopt/simulation/simulator.hpp"
 
 #include "control_grid.hpp"
+#include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "split_stepper.hpp"
 
@@ -14,6 +15,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The rotor margins of one control update.
+void count_rotor_use(Result& r, const RotorUse& use, double force_max) {
+  r.saturated_rotor_updates += use.saturated;
+  r.peak_rotor_use = std::max(r.peak_rotor_use, use.peak_force_n / force_max);
+}
+
 }  // namespace
 
 void Options::validate() const { check_ranges(*this); }
@@ -23,7 +30,12 @@ std::string Options::describe() const {
   return "rate_hz=" + full_precision(control_rate_hz) + " gains=" + values_tuple(gains) +
          " roll_gains=" + values_tuple(roll_gains) + " allocator=" + allocation::to_string(allocator) + " [" +
          allocation.describe() + "] integrator=[" + integrator.describe() + "] divergence=(" +
-         full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)";
+         full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)" +
+         // Only when dock loads are computed, so that the stamps of every other run stay as they were.
+         (measures_docks() ? " docks=(loads=" + fields_detail::value_text(dock_loads) + " limit=" +
+                                 fields_detail::value_text(dock_limit) + " " +
+                                 values_tuple(docks) + ")"
+                           : "");
 }
 
 long control_steps_for(double duration_s, double rate_hz) {
@@ -56,7 +68,9 @@ class Simulator::Workspace {
         allocator(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation)),
         integrator(make_integrator(ode, o.integrator, split)),
         y(plant.state_size()),
-        q(Plant::quadrature_size()) {}
+        q(Plant::quadrature_size()) {
+    if (o.measures_docks()) docks = std::make_unique<DockMeter>(s, o.docks);
+  }
   Plant plant;
   PlantOde ode;
   std::unique_ptr<allocation::Allocator> allocator;
@@ -65,6 +79,7 @@ class Simulator::Workspace {
   std::vector<double> y, q;
   Matrix6X a;
   allocation::Result alloc;
+  std::unique_ptr<DockMeter> docks;  // when Options::measures_docks
   long control_steps_total = 0;
 };
 
@@ -97,10 +112,13 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
   if (effort_curve) effort_curve->clear(), effort_curve->reserve(steps);
 
   Result r;
+  bool measured = false;  // the margins stay NaN until an update has allocated forces
+  const double force_max = s_.params().rotor_force_max_n;
   Sample sample;
   double t = 0;
   auto finish = [&](Outcome o, std::string reason) {
     r.finish(o, w.q[0]);
+    if (!measured) r.peak_rotor_use = r.peak_roll_rad = r.peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
     r.reason = std::move(reason);
     r.time_reached_s = t;
     r.rms_position_error_m = t > 0 ? std::sqrt(w.q[1] / t) : 0.0;
@@ -137,13 +155,14 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
       c = ModuleCommand::for_force(w.alloc.forces[2 * i], w.alloc.forces[2 * i + 1], s_.params().roll_limit_rad);
       if (j == 0) w.y[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
     }
-    if (!w.split) r.saturated_rotor_updates += w.plant.saturated_rotors(w.y.data());
-    if (observer) {
-      sample.t = t;
-      sample.reference = ref;
-      sample.state = x;
-      sample.wrench = wrench;
-      sample.effort = w.q[0];
+    if (!measured) {
+      measured = true;
+      r.peak_rotor_use = r.peak_roll_rad = 0;
+      if (w.docks) r.peak_dock_utilisation = 0;
+    }
+    for (int i = 0; i < n; ++i) r.peak_roll_rad = std::max(r.peak_roll_rad, std::abs(w.y[state::roll(i)]));
+    if (!w.split) count_rotor_use(r, w.plant.rotor_use(w.y.data()), force_max);
+    if (observer || w.docks) {
       sample.thrust.resize(n);
       sample.roll.resize(n);
       for (int i = 0; i < n; ++i) {
@@ -151,14 +170,37 @@ Result Simulator::run(const Config& k, double effort_bound, Observer* observer, 
         sample.roll[i] = w.y[state::roll(i)];
         sample.thrust[i] = thrust_along_roll(c.fy(), c.fz(), sample.roll[i]);
       }
+    }
+    if (observer) {
+      sample.t = t;
+      sample.reference = ref;
+      sample.state = x;
+      sample.wrench = wrench;
+      sample.effort = w.q[0];
+      sample.roll_rate.resize(n);
+      sample.roll_setpoint.resize(n);
+      for (int i = 0; i < n; ++i)
+        sample.roll_rate[i] = w.y[state::roll_rate(i)], sample.roll_setpoint[i] = w.plant.commands()[i].roll();
       observer->on_sample(sample);
+    }
+    if (w.docks) {
+      const DockMeter::Worst worst = w.docks->measure(k, sample.thrust, sample.roll, x.angular_velocity);
+      r.peak_dock_utilisation = std::max(r.peak_dock_utilisation, worst.utilisation);
+      if (options_.dock_limit && worst.utilisation > *options_.dock_limit) {
+        // The split scheme counts an update's rotors while it advances, which this one will not.
+        if (w.split) count_rotor_use(r, w.plant.rotor_use(w.y.data()), force_max);
+        return finish(Outcome::dock_overload, w.docks->name(worst.dock) + " at utilisation " +
+                                                  format_number(worst.utilisation) + " (limit " +
+                                                  format_number(*options_.dock_limit) + ") at t = " + std::to_string(t) +
+                                                  " s");
+      }
     }
     const auto int_start = timed ? Clock::now() : Clock::time_point();
     w.integrator->reset(t, w.y.data(), w.q.data());
     const modopt::Outcome advanced = w.integrator->advance(t_next, w.y.data(), w.q.data());
     if (timed) r.integration_time_s += seconds_since(int_start);
     // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
-    if (w.split) r.saturated_rotor_updates += w.split->saturated_rotors_at_start();
+    if (w.split) count_rotor_use(r, w.split->rotor_use_at_start(), force_max);
     if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, w.integrator->message());
     ++r.steps;
     t = t_next;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,7 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator, con
   double u2 = 0;
   bool rolls_near = true;
   int saturated = 0;
+  double peak = -std::numeric_limits<double>::infinity();
   const int n = plant_.modules();
   for (int i = 0; i < n; ++i) {
     const double e = p00 * e0[i] + p01 * e1[i], rate = p10 * e0[i] + p11 * e1[i];
@@ -65,13 +67,14 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator, con
     const RotorPair f = mixer.command(thrust, roll_acceleration(gains, e, rate));
     // Rotors 0 and 1 carry plus(), 2 and 3 minus().
     saturated += 2 * (!mixer.within_limits(f.plus()) + !mixer.within_limits(f.minus()));
+    peak = std::max(peak, std::max(f.plus(), f.minus()));
     // While no rotor saturates the rotor forces add up to the commanded thrust.
     const Eigen::Vector3d force = thrust * thrust_direction(geometry[i].axis, sn, cs);
     force_sum += force;
     moment_sum += moment_about_centre(geometry[i], force);
     u2 += f.norm2();
   }
-  return {force_sum, moment_sum, std::sqrt(u2), rolls_near, saturated};
+  return {force_sum, moment_sum, std::sqrt(u2), rolls_near, saturated, peak};
 }
 
 const Eigen::Matrix2d& SplitStepper::propagator_of(int node) const {
@@ -121,6 +124,7 @@ void SplitStepper::sweep_nodes() {
       sums.u_norm = out.u_norm[l];
       sums.rolls_near = out.rolls_near[l] != 0;
       sums.saturated = out.saturated[l];
+      sums.peak_rotor = out.peak_rotor[l];
     }
   }
 }
@@ -150,7 +154,7 @@ bool SplitStepper::advance(double t, double h, double* y, double* q) {
     }
   }
   sweep_nodes();
-  saturated_at_start_ = nodes_[0].rolls_near ? nodes_[0].saturated : -1;
+  rotor_use_at_start_ = {nodes_[0].rolls_near ? nodes_[0].saturated : -1, nodes_[0].peak_rotor};
   for (const NodeSums& at : nodes_)
     if (!at.ok()) return false;
 
@@ -221,9 +225,9 @@ modopt::Outcome SplitIntegrator::advance(double t_out, double* y, double* q) {
   return modopt::Outcome::completed;
 }
 
-int SplitIntegrator::saturated_rotors_at_start() const {
-  const int counted = split_.saturated_at_start();
-  return counted >= 0 ? counted : split_.plant().saturated_rotors(y0_.data());
+RotorUse SplitIntegrator::rotor_use_at_start() const {
+  const RotorUse swept = split_.rotor_use_at_start();
+  return swept.saturated >= 0 ? swept : split_.plant().rotor_use(y0_.data());
 }
 
 integrators::Stats SplitIntegrator::stats() const {

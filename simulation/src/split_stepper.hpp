@@ -33,10 +33,9 @@ class SplitStepper {
   bool advance(double t, double h, double* y, double* q);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
-  // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
-  // Plant::saturated_rotors, or -1 when a roll error there exceeded 0.25 rad (the series of
-  // roll_trig.hpp is not what the plant uses then).
-  int saturated_at_start() const { return saturated_at_start_; }
+  // Plant::rotor_use at the start of the last advance, or saturated = -1 when a roll error there
+  // exceeded 0.25 rad (the series of roll_trig.hpp is not what the plant uses then).
+  RotorUse rotor_use_at_start() const { return rotor_use_at_start_; }
 
  private:
   struct NodeSums {
@@ -44,6 +43,7 @@ class SplitStepper {
     double u_norm = 0;              // ‖u‖₂ over all rotors
     bool rolls_near = false;        // every roll error within 0.25 rad
     int saturated = 0;              // rotors commanded outside [0, f_max]
+    double peak_rotor = 0;          // the largest commanded rotor force
     bool ok() const { return rolls_near && saturated == 0; }
   };
   // The module sums with every roll error at propagator · (e0, e1), per module, one node.
@@ -56,7 +56,7 @@ class SplitStepper {
   const Plant& plant_;
   int substeps_;
   double h_ = -1;                // substep length of the propagators below
-  int saturated_at_start_ = -1;
+  RotorUse rotor_use_at_start_{-1, 0};
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
   // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
@@ -77,9 +77,9 @@ class SplitIntegrator final : public integrators::Integrator {
   modopt::Outcome advance(double t_out, double* y, double* q) override;
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
-  // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
-  // sweep when it could tell (no extra sweep), else from the plant.
-  int saturated_rotors_at_start() const;
+  // Plant::rotor_use at the state of the last reset, from the split scheme's first node sweep
+  // when it could tell (no extra sweep), else from the plant.
+  RotorUse rotor_use_at_start() const;
 
  private:
   SplitStepper split_;

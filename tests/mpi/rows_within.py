@@ -2,7 +2,8 @@
 """rows_within.py STORED OUT [REL]: the results rows of OUT are those of STORED (either may be
 gzipped): the same stamp, and per row the same bits, rank, outcome, reason, time reached and
 control steps exactly, the effort within REL relative (default 1e-12; the allocation's fast path
-and its exact solver agree to rounding, not bit for bit). wall_time_s is not compared."""
+and its exact solver agree to rounding, not bit for bit). wall_time_s is not compared. A STORED
+file written before the margins columns has only the first eight: those are compared."""
 import csv, gzip, sys
 
 
@@ -20,7 +21,7 @@ def main():
     rel = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-12
     s_stamp, s_head, s_rows = read(stored)
     o_stamp, o_head, o_rows = read(out)
-    if s_stamp != o_stamp or s_head != o_head:
+    if s_stamp != o_stamp or o_head[:len(s_head)] != s_head:
         sys.exit(f"FAIL: the stamp or header of {out} differs from {stored}")
     if len(s_rows) != len(o_rows):
         sys.exit(f"FAIL: {len(o_rows)} rows in {out}, {len(s_rows)} in {stored}")

@@ -9,6 +9,7 @@
 // four magnets at the corners of the shared cage face acting as equal springs between rigid
 // cages. Every frame is S (the structure frame); a dock's own frame is (n, t, z): n from its
 // first module to its second, t = z × n along the shared edge, z up.
+#include "modopt/fields.hpp"
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
@@ -24,6 +25,13 @@ struct DockParams {
   double cage_height_m = 0.04;      // vertical distance between the upper and lower magnets
   double magnet_pull_n = 1.0;       // normal force at which one magnet lets go
   double magnet_friction = 0.3;     // shear one magnet holds per newton of pull capacity
+  template <class V>
+  void visit(V& v) {
+    v(field(cage_height_m, "cage_height_m", "m", "vertical distance between a dock's upper and lower magnets",
+            Range::positive()));
+    v(field(magnet_pull_n, "magnet_pull_n", "N", "normal force at which one magnet lets go", Range::positive()));
+    v(field(magnet_friction, "magnet_friction", "", "shear a magnet holds per newton of pull", Range::positive()));
+  }
   void validate() const;            // throws std::invalid_argument naming the field
   std::string describe() const;     // every field at full precision, for stamps
 };

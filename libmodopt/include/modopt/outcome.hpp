@@ -19,6 +19,7 @@ enum class Outcome {
   integrator_failure,  // the integrator could not advance (step failure, non-finite state)
   stopped_at_bound,    // the running effort passed the search's bound (branch and bound)
   pruned_singular,     // a search skipped a singular configuration (rank S(k) < 6) unsimulated
+  dock_overload,       // a dock's utilisation passed the simulation's dock_limit
 };
 
 // "not-run", "completed", "infeasible", ...: the names used in every file and message.
@@ -38,7 +39,18 @@ struct RunSummary {
   double effort_n_s = std::numeric_limits<double>::quiet_NaN();          // ∫‖u‖₂dt; NaN unless completed
   double partial_effort_n_s = std::numeric_limits<double>::quiet_NaN();  // ∫‖u‖₂dt up to time_reached_s
   long steps = 0;              // control steps taken (a wrench set: wrenches allocated)
+  // Margins of a simulated run up to time_reached_s, at its control updates (NaN: not measured,
+  // as for a wrench set or a run that stopped before its first update; docs/results.md).
+  double peak_rotor_use = std::numeric_limits<double>::quiet_NaN();  // max over rotors of f/f_max as commanded (> 1: saturated)
+  double peak_roll_rad = std::numeric_limits<double>::quiet_NaN();   // max over modules of |φ_i|
+  long saturated_rotor_updates = 0;  // rotors commanded outside [0, f_max] at control updates
+  // Peak over docks of dock_utilisation (1: a dock opens); NaN unless the run computed dock loads.
+  double peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
   bool completed() const { return outcome == Outcome::completed; }
+  void clear_margins() {
+    peak_rotor_use = peak_roll_rad = peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
+    saturated_rotor_updates = 0;
+  }
   // Sets the outcome and the efforts by that rule from the effort reached.
   void finish(Outcome o, double effort_reached) {
     outcome = o;

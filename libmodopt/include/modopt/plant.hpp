@@ -17,6 +17,12 @@
 
 namespace modopt {
 
+// What eq. (7) asks of the rotors at one instant.
+struct RotorUse {
+  int saturated = 0;        // rotors commanded outside [0, f_max]
+  double peak_force_n = 0;  // the largest commanded rotor force, before saturation
+};
+
 // The plant's state y, 13 + 2n values: p (3, world), v (3, world), q (4, w x y z: S -> W),
 // Ω (3, in S), then (φ_i, φ̇_i) for each module i.
 constexpr int kRigidStates = 13;
@@ -72,8 +78,9 @@ class Plant {
   // Values in pattern order (analytic for module columns, finite differences for the rigid block).
   void jacobian_values(double t, const double* y, double* values) const;
 
-  // Rotors commanded outside [0, f_max] at state y, over all modules.
-  int saturated_rotors(const double* y) const;
+  // Over all modules at state y: the rotors commanded outside [0, f_max] and the largest
+  // commanded rotor force (the run's margins, docs/results.md).
+  RotorUse rotor_use(const double* y) const;
 
   // Sec. II: the 13 rigid-state derivatives of y under the module force and moment sums in S.
   void rigid_rhs(const double* y, const Eigen::Vector3d& force, const Eigen::Vector3d& moment, double* rigid_dot) const;

@@ -51,6 +51,7 @@ struct NodeSweepOutput {
   double u_norm[kLanes];                       // ‖u‖₂ over all rotors
   int rolls_near[kLanes];                      // 1 when every roll error is within 0.25 rad
   int saturated[kLanes];                       // rotors commanded outside [0, f_max]
+  double peak_rotor[kLanes];                   // the largest commanded rotor force, before saturation
 };
 
 // level must be supported(): SplitStepper checks it once, so the sweeps of every period do not.

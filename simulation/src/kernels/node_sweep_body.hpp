@@ -46,6 +46,7 @@ inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
     const V zero = {}, one = zero + 1;
     V fx = zero, fy_sum = zero, fz_sum = zero, mx = zero, my = zero, mz = zero, u2 = zero;
     V far = zero, bad = zero;  // roll errors beyond the series' range; rotor pairs out of limits
+    V peak = zero - __builtin_inf();
     const V p00 = load<W>(in.p00 + base), p01 = load<W>(in.p01 + base), p10 = load<W>(in.p10 + base),
             p11 = load<W>(in.p11 + base);
     for (int i = 0; i < in.modules; ++i) {
@@ -64,6 +65,8 @@ inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
       const V plus = quarter + spread, minus = quarter - spread;
       bad += ((plus >= 0) & (plus <= fmax)) ? zero : one;
       bad += ((minus >= 0) & (minus <= fmax)) ? zero : one;
+      peak = plus > peak ? plus : peak;
+      peak = minus > peak ? minus : peak;
       const V f0 = thrust * (ax * sn), f1 = thrust * (ay * sn), f2 = thrust * cs;
       fx += f0, fy_sum += f1, fz_sum += f2;
       mx += py * f2, my += -px * f2, mz += px * f1 - py * f0;
@@ -73,6 +76,7 @@ inline void node_sweep_body(const NodeSweepInput& in, NodeSweepOutput& out) {
     store<W>(out.moment[0] + base, mx), store<W>(out.moment[1] + base, my), store<W>(out.moment[2] + base, mz);
     double norm2[W], far_count[W], bad_count[W];
     store<W>(norm2, u2), store<W>(far_count, far), store<W>(bad_count, bad);
+    store<W>(out.peak_rotor + base, peak);
     for (int l = 0; l < W; ++l) {
       out.u_norm[base + l] = __builtin_sqrt(norm2[l]);
       out.rolls_near[base + l] = far_count[l] == 0;

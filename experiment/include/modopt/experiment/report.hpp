@@ -16,7 +16,8 @@ namespace modopt::experiment {
 nlohmann::json number_or_null(double x);
 
 // One results row: bits, rank, outcome, reason, effort_n_s (null unless completed),
-// time_reached_s, control_steps, wall_time_s.
+// time_reached_s, control_steps, wall_time_s and the margins (peak_rotor_use, peak_roll_rad,
+// saturated_rotor_updates, peak_dock_utilisation; null when not measured).
 nlohmann::json to_json(const search::Row& row);
 
 // The summary of a search of s with `task` its evaluator's signature: best_config and
@@ -24,7 +25,7 @@ nlohmann::json to_json(const search::Row& row);
 // form and task.
 nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads);
 
-// The summary of one flight of configuration k along `trajectory`.
+// The summary of one flight of configuration k along `trajectory`, with its margins as a row's.
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options);
 

@@ -9,7 +9,10 @@
 // writing the same file is refused instead of interleaving rows.
 //
 // Columns: bits, rank, outcome, reason, effort_n_s (empty unless completed), time_reached_s,
-// control_steps, wall_time_s. Cells holding a comma or a quote are quoted (RFC 4180).
+// control_steps, wall_time_s, then the run's margins: peak_rotor_use, peak_roll_rad,
+// saturated_rotor_updates, peak_dock_utilisation (empty when not measured; docs/results.md).
+// Files written before the margins have only the first eight: they resume, and go on without
+// them. Cells holding a comma or a quote are quoted (RFC 4180).
 #include "modopt/search/search.hpp"
 
 #include <string>
@@ -27,6 +30,8 @@ struct ResultsStamp {
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options);
 
 extern const char* const kResultsColumns;
+extern const char* const kResultsColumnsWithoutMargins;  // files written before the margins
+constexpr std::size_t kRowCells = 12, kRowCellsWithoutMargins = 8;
 
 class ResultsWriter {
  public:
@@ -38,6 +43,8 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   // The rows the file held when it was opened, in file order (Options::resume_from).
   long resumed_rows() const { return resumed_; }
+  // False when it resumed a file written before the margins: its rows go on without them.
+  bool writes_margins() const { return margins_; }
   void for_each_row(const RowVisitor& visit) const;
   std::vector<Row> rows() const;  // all of them at once, for small searches
   // Appends one row and hands it to the kernel; throws IoError when the write fails.
@@ -55,10 +62,13 @@ class ResultsWriter {
   Descriptor fd_;
   off_t rows_begin_ = 0, rows_end_ = 0;  // the resumed rows' bytes
   long resumed_ = 0;
+  bool margins_ = true;
 };
 
-// One results row as written (no newline), and its inverse (throws std::invalid_argument).
-std::string format_row(const Row& row);
+// One results row as written (no newline), with or without the margins, and its inverse, which
+// reads either, or with `margins` given only that one (throws std::invalid_argument).
+std::string format_row(const Row& row, bool margins = true);
 Row parse_row(const std::string& line);
+Row parse_row(const std::string& line, bool margins);
 
 }  // namespace modopt::search

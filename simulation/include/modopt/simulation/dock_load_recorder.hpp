@@ -12,6 +12,11 @@
 
 namespace modopt::simulation {
 
+// Each module's thrust vector in S (N): module i of k thrusting thrust[i] along (0, −sin φ, cos φ)
+// of its frame M_i, φ = roll[i]. out is resized to the modules.
+void thrust_vectors(const Config& k, const std::vector<double>& thrust, const std::vector<double>& roll,
+                    std::vector<Eigen::Vector3d>& out);
+
 struct DockPeak {
   double utilisation = 0;           // 1: the dock opens
   double time_s = 0;

@@ -8,6 +8,7 @@
 // the structure and trajectory it was built with (temporaries are refused at compile time).
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
+#include "modopt/dock_loads.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/module_control.hpp"
 #include "modopt/outcome.hpp"
@@ -17,6 +18,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,13 @@ struct Options {
   IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
+  // Dock loads (dock_loads.hpp) at every control update cost about as much as the rest of the
+  // step (docs/dock_loads.md), so a run computes them only when asked or limited. Off: the
+  // paper's runs and stamps.
+  bool dock_loads = false;              // report each run's peak dock utilisation
+  std::optional<double> dock_limit;     // a run whose dock utilisation exceeds it is dock-overload
+  DockParams docks;                     // the magnets, when dock loads are computed
+  bool measures_docks() const { return dock_loads || dock_limit.has_value(); }
   // Clock reads around each step's allocation and integration, for Result's allocation_time_s
   // and integration_time_s. A search turns them off (they cost ~8 % of a step); wall_time_s is
   // always measured, once per run. Changes no number of a run, so describe() and
@@ -53,6 +62,10 @@ struct Options {
             Range::positive()));
     v(field(max_attitude_error_rad, "max_attitude_error_rad", "rad", "a run diverges beyond this attitude error",
             Range::positive()));
+    v(field(dock_loads, "dock_loads", "", "compute every run's peak dock utilisation (dock_limit implies it)"));
+    v(field(dock_limit, "dock_limit", "", "a run whose dock utilisation exceeds this fails as dock-overload (unset: off)",
+            Range::positive()));
+    v(group(docks, "docks", "the dock magnets (docs/dock_loads.md), used when dock loads are computed"));
   }
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
@@ -60,13 +73,12 @@ struct Options {
   std::string describe() const;
 };
 
-// The summary (outcome, reason, time reached, effort ∫‖u‖₂dt in N s, control steps) and the
-// run's tracking and timing figures.
+// The summary (outcome, reason, time reached, effort ∫‖u‖₂dt in N s, control steps, margins)
+// and the run's tracking and timing figures.
 struct Result : RunSummary {
   double rms_position_error_m = 0;
   double max_position_error_m = 0;
   double max_attitude_error_rad = 0;
-  long saturated_rotor_updates = 0;  // rotors commanded outside [0, f_max] at control updates
   double wall_time_s = 0;
   double allocation_time_s = 0;   // zero unless Options::time_phases
   double integration_time_s = 0;  // zero unless Options::time_phases
@@ -81,6 +93,7 @@ struct Sample {
   double attitude_error_rad = 0;
   Vector6 wrench;
   std::vector<double> thrust, roll;  // per module: allocated thrust along the current roll, roll angle
+  std::vector<double> roll_rate, roll_setpoint;  // per module: φ̇_i and the held φ_i*
   double effort = 0;
 };
 

@@ -1,0 +1,23 @@
+#include "margins_text.hpp"
+
+#include <cmath>
+#include <iomanip>
+
+namespace modopt::cli {
+
+void print_margins(std::ostream& out, const RunSummary& r, const ModuleParams& module) {
+  if (std::isnan(r.peak_rotor_use)) {
+    out << "  margins           none (no control update allocated forces)\n";
+    return;
+  }
+  const double deg = 180 / M_PI;
+  out << std::setprecision(4) << "  rotor use         peak f/f_max " << r.peak_rotor_use << " (f_max "
+      << module.rotor_force_max_n << " N), " << r.saturated_rotor_updates << " saturated rotor updates\n"
+      << "  roll              peak |phi| " << r.peak_roll_rad * deg << " deg, limit " << module.roll_limit_rad * deg
+      << " deg (roll_limit_rad)\n"
+      << "  dock utilisation  ";
+  if (std::isnan(r.peak_dock_utilisation)) out << "not computed (--dock-loads or --dock-limit)\n";
+  else out << "peak " << r.peak_dock_utilisation << (r.peak_dock_utilisation >= 1 ? " (a dock opens)" : "") << '\n';
+}
+
+}  // namespace modopt::cli

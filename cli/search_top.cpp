@@ -1,0 +1,100 @@
+#include "search_top.hpp"
+
+#include "modopt/experiment/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace modopt::cli {
+namespace {
+
+bool better(const search::Row& a, const search::Row& b) {
+  return a.effort_n_s != b.effort_n_s ? a.effort_n_s < b.effort_n_s : a.bits < b.bits;
+}
+
+std::string cell(double x, int precision) {
+  if (std::isnan(x)) return "-";
+  std::ostringstream s;
+  s << std::setprecision(precision) << x;
+  return s.str();
+}
+
+}  // namespace
+
+void TopRows::add(const search::Row& row) {
+  if (!row.completed() || k_ == 0) return;
+  if (rows_.size() == k_ && !better(row, rows_.back())) return;
+  // A configuration is one row (search methods revisit none), so no duplicate check.
+  rows_.insert(std::upper_bound(rows_.begin(), rows_.end(), row, better), row);
+  if (rows_.size() > k_) rows_.pop_back();
+}
+
+EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
+  if (!e.wrenches.empty()) return {0, "wrench set: sums of exact allocations, equal efforts only"};
+  const simulation::IntegratorOptions& o = e.simulation.integrator;
+  const double control_rate_hz = e.simulation.control_rate_hz;
+  // The documented error, 5e-7 relative against CVODE at rtol 1e-10, is for the defaults: split
+  // with 2 substeps of a 200 Hz period, and RK4 at h = 1.25 ms; both are 4th order in the step.
+  constexpr double kDefaultError = 5e-7;
+  if (o.scheme == simulation::Scheme::split) {
+    const double ratio = (200.0 / control_rate_hz) * (2.0 / o.split_substeps);
+    return {kDefaultError * std::pow(ratio, 4),
+            "split scheme: 5e-7 relative against tight CVODE at 2 substeps of a 200 Hz period (docs/architecture.md), "
+            "scaled by step^4"};
+  }
+  if (o.scheme == simulation::Scheme::rk4)
+    return {kDefaultError * std::pow(o.settings.rk4_step_s / 1.25e-3, 4),
+            "rk4: 5e-7 relative against tight CVODE at h = 1.25 ms (docs/architecture.md), scaled by step^4"};
+  return {o.settings.rel_tol, "cvode: its relative tolerance rel_tol"};
+}
+
+int within_accuracy(const std::vector<search::Row>& top, double relative) {
+  if (top.empty()) return 0;
+  const double best = top.front().effort_n_s;
+  return static_cast<int>(std::count_if(top.begin(), top.end(),
+                                        [&](const search::Row& r) { return r.effort_n_s - best <= relative * best; }));
+}
+
+void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
+               double roll_limit_rad) {
+  const double deg = 180 / M_PI;
+  const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
+  const char* const headers[] = {"effort (N s)", "vs best (rel)", "rotor use (f/f_max)", "peak |roll| (deg)",
+                                 "saturated rotor updates", "dock utilisation"};
+  out << "top " << top.size() << " completed configurations (peak |roll| against the roll limit of "
+      << std::setprecision(4) << roll_limit_rad * deg << " deg)\n"
+      << std::left << std::setw(6) << "rank" << std::setw(bits) << "configuration" << std::right;
+  for (const char* h : headers) out << "  " << h;
+  out << '\n';
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    const search::Row& r = top[i];
+    const double best = top.front().effort_n_s;
+    const std::string cells[] = {cell(r.effort_n_s, 10), cell((r.effort_n_s - best) / best, 3),
+                                 cell(r.peak_rotor_use, 4), cell(r.peak_roll_rad * deg, 4),
+                                 std::to_string(r.saturated_rotor_updates), cell(r.peak_dock_utilisation, 4)};
+    out << std::left << std::setw(6) << i + 1 << std::setw(bits) << r.bits << std::right;
+    for (std::size_t c = 0; c < std::size(cells); ++c)
+      out << "  " << std::setw(static_cast<int>(std::string(headers[c]).size())) << cells[c];
+    out << '\n';
+  }
+  const int tied = within_accuracy(top, accuracy.relative);
+  if (tied > 1)
+    out << "the best " << tied << " differ by less than the effort's accuracy (" << cell(accuracy.relative, 2)
+        << " relative; " << accuracy.source << "): the effort does not order them\n";
+  else if (top.size() > 1)
+    out << "the best is ahead of the next by more than the effort's accuracy (" << cell(accuracy.relative, 2)
+        << " relative; " << accuracy.source << ")\n";
+}
+
+nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const search::Row& r : top) rows.push_back(experiment::to_json(r));
+  return {{"configurations", rows},
+          {"effort_accuracy_relative", accuracy.relative},
+          {"effort_accuracy_source", accuracy.source},
+          {"within_accuracy_of_best", within_accuracy(top, accuracy.relative)}};
+}
+
+}  // namespace modopt::cli

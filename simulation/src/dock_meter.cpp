@@ -1,0 +1,30 @@
+#include "dock_meter.hpp"
+
+#include "modopt/simulation/dock_load_recorder.hpp"
+
+namespace modopt::simulation {
+
+DockMeter::DockMeter(const Structure& s, const DockParams& params)
+    : s_(s), params_(params), map_(s, params), forces_(s.size()) {}
+
+DockMeter::Worst DockMeter::measure(const Config& k, const std::vector<double>& thrust, const std::vector<double>& roll,
+                                    const Eigen::Vector3d& angular_velocity) {
+  thrust_vectors(k, thrust, roll, forces_);
+  const std::vector<Vector6> wrenches = map_.dock_wrenches(module_loads(s_, forces_, angular_velocity));
+  Worst worst;
+  for (std::size_t e = 0; e < wrenches.size(); ++e) {
+    const double u = dock_utilisation(wrenches[e], s_.spacing_m(), params_);
+    if (worst.dock < 0 || u > worst.utilisation) worst = {static_cast<int>(e), u};
+  }
+  return worst;
+}
+
+std::string DockMeter::name(int dock) const {
+  const Dock& d = map_.docks()[dock];
+  const Cell a = s_.form().cells[d.first], b = s_.form().cells[d.second];
+  return "dock " + std::to_string(d.first) + "-" + std::to_string(d.second) + " between cells (" +
+         std::to_string(a.col) + "," + std::to_string(a.row) + ") and (" + std::to_string(b.col) + "," +
+         std::to_string(b.row) + ")";
+}
+
+}  // namespace modopt::simulation

@@ -130,12 +130,15 @@ BOOST_AUTO_TEST_CASE(every_module_parameter_is_stamped_read_checked_and_document
 
 BOOST_AUTO_TEST_CASE(every_simulation_setting_is_stamped_read_checked_and_documented) {
   // integrator (1) + 6 integrator settings + split_substeps + rate + allocator + allocation (5)
-  // + gains (4) + roll gains (2) + 2 divergence thresholds
-  BOOST_TEST(field_count<simulation::Options>() == 23);
+  // + gains (4) + roll gains (2) + 2 divergence thresholds + dock_loads, dock_limit + docks (3)
+  BOOST_TEST(field_count<simulation::Options>() == 28);
   for (int i = 0; i < field_count<simulation::Options>(); ++i)
     check_field<simulation::Options>(
         i, [](const simulation::Options& o) { return stamp_text({}, o, {}); },
-        [](simulation::Options& o, const std::string& name) { o.integrator.scheme = scheme_using(name); });
+        [](simulation::Options& o, const std::string& name) {
+          o.integrator.scheme = scheme_using(name);
+          if (name.rfind("docks.", 0) == 0) o.dock_loads = true;  // the magnets matter only then
+        });
 }
 
 BOOST_AUTO_TEST_CASE(every_search_setting_is_stamped_read_checked_and_documented) {
@@ -227,7 +230,7 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
 // name an experiment file gives it.
 BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
   const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
-  BOOST_TEST(docs.size() == 4u + 8u + 23u + 4u);  // form, trajectory, wrenches, config, then the groups
+  BOOST_TEST(docs.size() == 4u + 8u + 28u + 4u);  // form, trajectory, wrenches, config, then the groups
   for (const char* command : {"search", "simulate"}) {
     const std::string help = test::run_cli(std::string(command) + " --help").out;
     for (const FieldDoc& d : docs)

@@ -161,7 +161,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
           BOOST_TEST(std::memcmp(yb.data(), y.data(), y.size() * sizeof(double)) == 0,
                      spec << " substeps " << substeps << " level " << to_string(levels[b]) << " trial " << trial);
           BOOST_TEST(std::memcmp(qb.data(), q.data(), q.size() * sizeof(double)) == 0);
-          BOOST_TEST(batched[b].saturated_at_start() == reference.saturated_at_start());
+          BOOST_TEST(batched[b].rotor_use_at_start().saturated == reference.rotor_use_at_start().saturated);
+          BOOST_TEST(batched[b].rotor_use_at_start().peak_force_n == reference.rotor_use_at_start().peak_force_n);
         }
       }
     }

@@ -1,0 +1,101 @@
+#define BOOST_TEST_MODULE cli_margins
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+// `search --top`, `--dock-loads` and `--dock-limit` from the command line, checked with
+// `modopt loads`.
+using modopt::test::contains;
+using modopt::test::run_cli;
+using modopt::test::scratch_path;
+
+namespace {
+
+const std::string kTask = " --form rect:2x3 --trajectory lissajous:2 --quiet";
+
+nlohmann::json json_of(const std::string& args, int exit_code = 0) {
+  const auto r = run_cli(args);
+  BOOST_REQUIRE_MESSAGE(r.exit_code == exit_code, args + " -> " + r.out);
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(top_lists_the_best_completed_configurations_with_their_margins) {
+  const auto j = json_of("search --method exhaustive --dock-loads --json --top 4" + kTask);
+  const auto& top = j["top"]["configurations"];
+  BOOST_REQUIRE(top.size() == 4u);
+  BOOST_TEST(top[0]["bits"] == j["best_config"]);
+  BOOST_TEST(j["best_row"]["bits"] == j["best_config"]);
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    BOOST_TEST(top[i]["outcome"] == "completed");
+    BOOST_TEST(top[i]["peak_rotor_use"].is_number());
+    BOOST_TEST(top[i]["peak_roll_rad"].is_number());
+    BOOST_TEST(top[i]["peak_dock_utilisation"].is_number());
+    if (i) BOOST_TEST(top[i]["effort_n_s"].get<double>() >= top[i - 1]["effort_n_s"].get<double>());
+  }
+  BOOST_TEST(j["top"]["effort_accuracy_relative"].get<double>() == 5e-7);  // split at its defaults
+  // rect:2x3 is symmetric: its best configuration has mirror images of the same effort.
+  BOOST_TEST(j["top"]["within_accuracy_of_best"].get<int>() >= 2);
+
+  const auto text = run_cli("search --method exhaustive --top 3" + kTask);
+  BOOST_TEST(text.exit_code == 0);
+  BOOST_TEST(contains(text.out, "configuration  effort (N s)  vs best (rel)  rotor use (f/f_max)"), text.out);
+  BOOST_TEST(contains(text.out, "differ by less than the effort's accuracy (5e-07 relative"), text.out);
+  BOOST_TEST(contains(text.out, "  rotor use         peak f/f_max"), text.out);
+}
+
+BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_that_loads_confirms) {
+  const auto free = json_of("search --method exhaustive --dock-loads --json --top 64" + kTask);
+  const double best_peak = free["best_row"]["peak_dock_utilisation"];
+  double limit = -1;  // the largest peak below the unconstrained optimum's
+  for (const auto& r : free["top"]["configurations"])
+    if (r["peak_dock_utilisation"].get<double>() < best_peak) limit = std::max(limit, r["peak_dock_utilisation"].get<double>());
+  BOOST_REQUIRE(limit > 0);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", limit);
+  const std::string out = scratch_path("dock_limit.csv");
+  for (const std::string method : {"exhaustive", "guided"}) {
+    const auto limited = json_of("search --method " + method + " --dock-limit " + text + " --json --overwrite --out " +
+                                 out + kTask);
+    const std::string best = limited["best_config"];
+    BOOST_TEST(best != free["best_config"].get<std::string>());
+    const auto loads = json_of("loads --form rect:2x3 --trajectory lissajous:2 --json --config " + best);
+    BOOST_TEST(loads["peak_utilisation"].get<double>() <= limit, method);
+    std::ifstream in(out);
+    int overloads = 0;
+    for (std::string line; std::getline(in, line);)
+      if (contains(line, ",dock-overload,")) {
+        ++overloads;
+        BOOST_TEST(contains(line, "between cells ("), line);
+      }
+    BOOST_TEST(overloads > 0, method);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_simulation_over_its_dock_limit_fails_with_a_reason) {
+  const auto j = json_of("simulate --form rect:2x3 --config 100001 --dock-limit 0.001 --json 2>/dev/null", 1);
+  BOOST_TEST(j["outcome"] == "dock-overload");
+  BOOST_TEST(contains(j["reason"], "between cells ("), j["reason"]);
+  BOOST_TEST(contains(j["reason"], "(limit 0.001) at t = 0.000000 s"), j["reason"]);
+  BOOST_TEST(j["effort_n_s"].is_null());
+  const auto plain = json_of("simulate --form rect:2x3 --config 100001 --json");
+  BOOST_TEST(plain["peak_dock_utilisation"].is_null());
+  BOOST_TEST(plain["peak_rotor_use"].get<double>() > 0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_margin_options_are_refused_by_name) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"simulate --form rect:2x3 --config 100001 --dock-limit -1", "dock_limit must lie in"},
+      {"simulate --form rect:2x3 --config 100001 --dock-loads --magnet-pull-n 0", "magnet_pull_n must lie in"},
+      {"search --form rect:2x3 --top 0", "--top"},
+      {"search --form rect:2x3 --wrenches x.csv --dock-limit 1", "--dock-limit is not used by a wrench-set task"}};
+  for (const auto& [args, message] : cases) {
+    const auto r = run_cli(args);
+    BOOST_TEST(r.exit_code == 2, args);
+    BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+  }
+}

@@ -88,3 +88,15 @@ def test_refused_results_file(rect, tmp_path):
         modopt.search(rect, method="subgroup", out=out, trajectory="hover:0.1")
     with pytest.raises(ValueError):  # another task's file
         modopt.search(rect, method="subgroup", out=out, trajectory="hover:0.2", resume=True)
+
+
+def test_margins_and_the_dock_limit():
+    small = modopt.Structure("rect:2x3")
+    run = modopt.simulate(small, "100001", trajectory="lissajous:2", dock_loads=True)
+    assert run["outcome"] == "completed" and 0 < run["peak_rotor_use"] < 1
+    assert run["peak_dock_utilisation"] > 0 and run["saturated_rotor_updates"] == 0
+    assert modopt.simulate(small, "100001", trajectory="lissajous:2")["peak_dock_utilisation"] is None
+    over = modopt.simulate(small, "100001", trajectory="lissajous:2", dock_limit=run["peak_dock_utilisation"] / 2)
+    assert over["outcome"] == "dock-overload" and "between cells" in over["reason"]
+    found = modopt.search(small, method="exhaustive", trajectory="lissajous:2", dock_limit=1.0)
+    assert all("peak_dock_utilisation" in row for row in found["rows"])

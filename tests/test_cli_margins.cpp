@@ -99,3 +99,24 @@ BOOST_AUTO_TEST_CASE(bad_margin_options_are_refused_by_name) {
     BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
   }
 }
+
+// The stored ground truth predates the margins: cut short, it resumes, and the rows it gains keep
+// its eight columns and match the stored ones.
+BOOST_AUTO_TEST_CASE(a_stored_ground_truth_file_resumes_in_its_own_columns) {
+  const std::string stored = modopt::test::data_path("ground_truth/lissajous/rect-2x5.csv.gz");
+  const std::string cut = scratch_path("ground_truth_cut.csv"), full = scratch_path("ground_truth_full.csv");
+  BOOST_REQUIRE(modopt::test::run_shell("gzip -dc " + stored + " > " + full + " && head -n 508 " + full + " > " + cut)
+                    .exit_code == 0);
+  const auto r = run_cli("search --form " + modopt::test::data_path("forms/rect-2x5.txt") +
+                         " --method exhaustive --threads 2 --quiet --resume --out " + cut);
+  BOOST_TEST(r.exit_code == 0, r.out);
+  // The rows as stored (efforts to rounding, as tests/mpi/ground_truth.sh holds them), the header
+  // included, and the last row, appended now, with as many cells as the stored one.
+  const auto same = modopt::test::run_shell("python3 " + modopt::test::data_path("../tests/mpi/rows_within.py") + " " +
+                                            stored + " " + cut);
+  BOOST_TEST(same.exit_code == 0, same.out);
+  const auto cells = [](const std::string& path) {
+    return modopt::test::run_shell("tail -n 1 " + path + " | tr -cd , | wc -c").out;
+  };
+  BOOST_TEST(cells(cut) == cells(full));
+}

@@ -235,9 +235,11 @@ bool rank_row(const Structure& s, const Config& k, bool skip_singular, double ra
   return true;
 }
 
+// A run stopped by its bound keeps no margins: how far it flew depends on the bound it ran with.
 void take_run(const Evaluation& eval, Row& row) {
   static_cast<RunSummary&>(row) = eval;
   if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
 }
 
 }  // namespace

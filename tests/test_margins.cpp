@@ -228,7 +228,7 @@ BOOST_AUTO_TEST_CASE(results_rows_carry_the_margins_and_old_rows_still_read) {
   r.peak_roll_rad = 0.5;
   r.saturated_rotor_updates = 3;
   const std::string line = search::format_row(r);
-  BOOST_TEST(line.substr(line.size() - 13) == ",0.875,0.5,3,");  // dock: not measured
+  BOOST_TEST(line.substr(line.size() - 15) == ",0.875,0.5,3,,0");  // dock: not measured; the wall time last
   r.peak_rotor_use = 0.8739123456789012;  // every digit back
   const search::Row back = search::parse_row(search::format_row(r));
   BOOST_TEST(back.peak_rotor_use == r.peak_rotor_use);
@@ -238,7 +238,7 @@ BOOST_AUTO_TEST_CASE(results_rows_carry_the_margins_and_old_rows_still_read) {
   BOOST_TEST(std::isnan(old.peak_rotor_use));
   BOOST_TEST(search::format_row(old, false) == "0110,6,completed,,2.5,6.25,1250,0.001");
   BOOST_CHECK_THROW(search::parse_row(line, false), std::invalid_argument);
-  BOOST_CHECK_THROW(search::parse_row("0110,6,completed,,2.5,6.25,1250,0.001,1", true), std::invalid_argument);
+  BOOST_CHECK_THROW(search::parse_row("0110,6,completed,,2.5,6.25,1250,1,0.001", true), std::invalid_argument);
 }
 
 // A file written before the margins (the stored ground truth's header) resumes, and its new

@@ -22,8 +22,8 @@ namespace modopt::search {
 const char* const kResultsColumnsWithoutMargins =
     "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s";
 const char* const kResultsColumns =
-    "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s,peak_rotor_use,peak_roll_rad,"
-    "saturated_rotor_updates,peak_dock_utilisation";
+    "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,peak_rotor_use,peak_roll_rad,"
+    "saturated_rotor_updates,peak_dock_utilisation,wall_time_s";
 
 namespace {
 

@@ -85,14 +85,14 @@ Row parse_cells(const std::vector<std::string>& c) {
   r.effort_n_s = r.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
   r.time_reached_s = strict_double(c[5], "time reached");
   r.steps = strict_long(c[6], "control steps");
-  r.wall_time_s = strict_double(c[7], "wall time");
+  r.wall_time_s = strict_double(c.back(), "wall time");
   if (r.time_reached_s < 0 || r.wall_time_s < 0 || (r.completed() && r.effort_n_s < 0))
     throw std::invalid_argument("a negative time or effort");
   if (c.size() == kRowCells) {
-    r.peak_rotor_use = measured(c[8], "peak rotor use");
-    r.peak_roll_rad = measured(c[9], "peak roll");
-    r.saturated_rotor_updates = strict_long(c[10], "saturated rotor updates");
-    r.peak_dock_utilisation = measured(c[11], "peak dock utilisation");
+    r.peak_rotor_use = measured(c[7], "peak rotor use");
+    r.peak_roll_rad = measured(c[8], "peak roll");
+    r.saturated_rotor_updates = strict_long(c[9], "saturated rotor updates");
+    r.peak_dock_utilisation = measured(c[10], "peak dock utilisation");
   }
   return r;
 }
@@ -102,11 +102,11 @@ Row parse_cells(const std::vector<std::string>& c) {
 std::string format_row(const Row& r, bool margins) {
   std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
                      (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
-                     std::to_string(r.steps) + ',' + number(r.wall_time_s, 6);
-  if (margins)
-    line += ',' + measured(r.peak_rotor_use) + ',' + measured(r.peak_roll_rad) + ',' +
-            std::to_string(r.saturated_rotor_updates) + ',' + measured(r.peak_dock_utilisation);
-  return line;
+                     std::to_string(r.steps) + ',';
+  if (margins)  // before the wall time, which stays the last column
+    line += measured(r.peak_rotor_use) + ',' + measured(r.peak_roll_rad) + ',' + std::to_string(r.saturated_rotor_updates) +
+            ',' + measured(r.peak_dock_utilisation) + ',';
+  return line + number(r.wall_time_s, 6);
 }
 
 Row parse_row(const std::string& line) {

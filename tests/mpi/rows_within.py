@@ -3,7 +3,7 @@
 gzipped): the same stamp, and per row the same bits, rank, outcome, reason, time reached and
 control steps exactly, the effort within REL relative (default 1e-12; the allocation's fast path
 and its exact solver agree to rounding, not bit for bit). wall_time_s is not compared. A STORED
-file written before the margins columns has only the first eight: those are compared."""
+file written before the margins columns lacks them: its columns are compared, by name."""
 import csv, gzip, sys
 
 
@@ -21,8 +21,10 @@ def main():
     rel = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-12
     s_stamp, s_head, s_rows = read(stored)
     o_stamp, o_head, o_rows = read(out)
-    if s_stamp != o_stamp or o_head[:len(s_head)] != s_head:
+    if s_stamp != o_stamp or not set(s_head) <= set(o_head):
         sys.exit(f"FAIL: the stamp or header of {out} differs from {stored}")
+    # The stored file's columns, by name, in both (a file written before the margins lacks them).
+    o_rows = [[r[o_head.index(name)] for name in s_head] for r in o_rows]
     if len(s_rows) != len(o_rows):
         sys.exit(f"FAIL: {len(o_rows)} rows in {out}, {len(s_rows)} in {stored}")
     effort = s_head.index("effort_n_s")

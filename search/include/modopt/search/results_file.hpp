@@ -9,10 +9,9 @@
 // writing the same file is refused instead of interleaving rows.
 //
 // Columns: bits, rank, outcome, reason, effort_n_s (empty unless completed), time_reached_s,
-// control_steps, wall_time_s, then the run's margins: peak_rotor_use, peak_roll_rad,
-// saturated_rotor_updates, peak_dock_utilisation (empty when not measured; docs/results.md).
-// Files written before the margins have only the first eight: they resume, and go on without
-// them. Cells holding a comma or a quote are quoted (RFC 4180).
+// control_steps, the run's margins peak_rotor_use, peak_roll_rad, saturated_rotor_updates,
+// peak_dock_utilisation (empty when not measured; docs/results.md), and wall_time_s last.
+// Files written before the margins lack those four: they resume, and go on without them. Cells holding a comma or a quote are quoted (RFC 4180).
 #include "modopt/search/search.hpp"
 
 #include <string>

@@ -3,13 +3,15 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/json_fields.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/simulation/dock_load_recorder.hpp"
+#include "modopt/experiment/dock_flight.hpp"
 
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace modopt::cli {
 namespace {
@@ -22,74 +24,39 @@ struct LoadsOptions {
   bool overwrite = false;
 };
 
-std::string dock_name(const Structure& s, const Dock& d) {
-  const Cell a = s.form().cells[d.first], b = s.form().cells[d.second];
-  return std::to_string(d.first) + "-" + std::to_string(d.second) + " (" + std::to_string(a.col) + "," +
-         std::to_string(a.row) + ")-(" + std::to_string(b.col) + "," + std::to_string(b.row) + ")";
-}
-
-std::string cut_name(const Cut& c) {
-  return std::string(c.between_columns ? "between columns " : "between rows ") + std::to_string(c.index) + " and " +
-         std::to_string(c.index + 1);
-}
-
-nlohmann::json to_json(const Structure& s, const simulation::DockLoadRecorder& rec) {
-  nlohmann::json docks = nlohmann::json::array(), cuts = nlohmann::json::array();
-  for (std::size_t e = 0; e < rec.docks().size(); ++e) {
-    const Dock& d = rec.docks()[e];
-    const auto& p = rec.dock_peaks()[e];
-    docks.push_back({{"modules", {d.first, d.second}},
-                     {"cells", {{s.form().cells[d.first].col, s.form().cells[d.first].row},
-                                {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
-                     {"peak_utilisation", p.utilisation},
-                     {"time_s", p.time_s},
-                     {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
-  }
-  for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
-    const auto& p = rec.cut_peaks()[c];
-    cuts.push_back({{"line", cut_name(rec.cuts()[c])},
-                    {"docks", rec.cuts()[c].docks.size()},
-                    {"peak_force_n", p.force_n},
-                    {"force_time_s", p.force_time_s},
-                    {"peak_moment_n_m", p.moment_n_m},
-                    {"moment_time_s", p.moment_time_s}});
-  }
-  const int worst = rec.worst_dock();
-  return {{"docks", docks}, {"cuts", cuts}, {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
-          {"peak_utilisation", rec.peak_utilisation()}};
-}
+using experiment::cut_name;
+using experiment::dock_name;
 
 void run(const LoadsOptions& o) {
   const experiment::Experiment e = cli_experiment({}, o.form, o.params, o.sim);
-  const Structure s(load_form(e.form), e.module);
+  const Structure s = experiment::make_structure(e);
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
-  const DockParams& dock = options.docks;
-  std::unique_ptr<AtomicFile> csv;  // in place only once complete (output_file.hpp)
+  const DockParams& dock = s.params().dock;  // --params' dock with the magnet flags over it (common.cpp)
+  const experiment::DockFlight flight = experiment::fly_with_dock_loads(s, k, *trajectory, options, dock);
+  const simulation::DockLoadRecorder& rec = *flight.recorder;
+  const simulation::Result& r = flight.result;
   if (!o.out.empty()) {
-    csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    csv->stream() << std::setprecision(10) << "t_s";
-    for (const Dock& d : docks_of(s)) csv->stream() << ",dock_" << d.first << "_" << d.second;
-    csv->stream() << '\n';
+    AtomicFile csv(o.out, o.overwrite);  // in place only once complete (output_file.hpp)
+    csv.stream() << std::setprecision(10) << "t_s";
+    for (const Dock& d : rec.docks()) csv.stream() << ",dock_" << d.first << "_" << d.second;
+    csv.stream() << '\n';
+    const experiment::DockSeries& series = *flight.series;
+    for (std::size_t j = 0; j < series.times_s.size(); ++j) {
+      csv.stream() << series.times_s[j];
+      for (std::size_t e = 0; e < rec.docks().size(); ++e) csv.stream() << ',' << series.utilisation[j * rec.docks().size() + e];
+      csv.stream() << '\n';
+    }
+    csv.commit();
   }
-  simulation::DockLoadRecorder rec(s, k, dock, [&](double t, const std::vector<double>& u) {
-    if (!csv) return;
-    csv->stream() << t;
-    for (const double v : u) csv->stream() << ',' << v;
-    csv->stream() << '\n';
-  });
-  simulation::Simulator sim(s, *trajectory, options);
-  const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), &rec);
-  if (csv) csv->commit();
-  nlohmann::json j = to_json(s, rec);
+  nlohmann::json j = experiment::dock_loads_to_json(s, rec);
   j["outcome"] = to_string(r.outcome);
   j["reason"] = r.reason;
   j["simulated_time_s"] = r.time_reached_s;
   j["config"] = o.config;
   j["trajectory"] = trajectory->name();
-  j["dock_parameters"] = {{"cage_height_m", dock.cage_height_m}, {"magnet_pull_n", dock.magnet_pull_n},
-                          {"magnet_friction", dock.magnet_friction}};
+  j["dock_parameters"] = fields_to_json(dock);
   if (o.form.json) {
     print_json(j);
   } else {

@@ -2,7 +2,9 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "margins_text.hpp"
+#include "outcome_text.hpp"
 #include "modopt/experiment/report.hpp"
+#include "modopt/search/results_file.hpp"
 #include "modopt/simulation/simulator.hpp"
 
 #include "modopt/errors.hpp"
@@ -16,6 +18,8 @@
 namespace modopt::cli {
 namespace {
 
+constexpr const char* kSeriesMagic = "# modopt simulate time series v1";
+
 struct SimulateOptions {
   FormOptions form;
   ParamOptions params;
@@ -25,10 +29,11 @@ struct SimulateOptions {
   bool overwrite = false;
 };
 
-// Writes one CSV row per control update.
+// Writes the stamp, then one CSV row per control update (columns: docs/simulate_output.md).
 class CsvSeries final : public simulation::Observer {
  public:
-  CsvSeries(std::ostream& out, int n) : out_(out) {
+  CsvSeries(std::ostream& out, const search::ResultsStamp& stamp, int n) : out_(out) {
+    out_ << kSeriesMagic << '\n' << search::stamp_text(stamp);
     out_ << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,qw,qx,qy,qz,attitude_error_rad,fx_n,fy_n,fz_n,mx_n_m,my_n_m,mz_n_m";
     for (int i = 0; i < n; ++i) out_ << ",thrust_" << i << "_n";
     for (int i = 0; i < n; ++i) out_ << ",roll_" << i << "_rad";
@@ -51,6 +56,24 @@ class CsvSeries final : public simulation::Observer {
   std::ostream& out_;
 };
 
+// The structure's lines of a results stamp, then what a flight adds: the configuration, the
+// trajectory and the simulation settings, each at full precision.
+search::ResultsStamp series_stamp(const Structure& s, const std::string& config, const Trajectory& trajectory,
+                                  const simulation::Options& options) {
+  search::ResultsStamp stamp = search::structure_stamp(s);
+  stamp.fields.push_back({"config", config});
+  stamp.fields.push_back({"trajectory", trajectory.signature()});
+  stamp.fields.push_back({"simulation", options.describe()});
+  return stamp;
+}
+
+// Position and attitude errors; `when` qualifies them for a run that stopped early.
+void print_tracking(const simulation::Result& r, const std::string& when) {
+  std::cout << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max " << r.max_position_error_m * 100
+            << " cm" << when << "\n  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg" << when
+            << '\n';
+}
+
 void run(const SimulateOptions& o) {
   experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
   if (!o.config.empty()) e.config = o.config;
@@ -59,7 +82,7 @@ void run(const SimulateOptions& o) {
     return;
   }
   if (e.config.empty()) throw std::invalid_argument("--config is required (or an --experiment file's \"config\")");
-  const Structure s(load_form(e.form), e.module);
+  const Structure s = experiment::make_structure(e);
   const Config k = parse_config(e.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
@@ -68,7 +91,7 @@ void run(const SimulateOptions& o) {
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
     csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    series = std::make_unique<CsvSeries>(csv->stream(), s.size());
+    series = std::make_unique<CsvSeries>(csv->stream(), series_stamp(s, e.config, *trajectory, options), s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
   if (csv) csv->commit();
@@ -77,19 +100,30 @@ void run(const SimulateOptions& o) {
     print_json(summary);
   } else {
     std::cout << "configuration " << e.config << " on " << s.form().name << " along " << trajectory->name() << ": "
-              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
-              << std::setprecision(6) << "  effort            "
-              << (r.completed() ? "" : "none (the run did not complete; partial ") << r.partial_effort_n_s << " N s"
-              << (r.completed() ? "" : ")") << " over " << r.time_reached_s << " s\n"
-              << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max "
-              << r.max_position_error_m * 100 << " cm\n"
-              << "  attitude error    max " << r.max_attitude_error_rad * 180 / M_PI << " deg\n"
-              << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
+              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n' << std::setprecision(6);
+    if (r.completed()) {
+      std::cout << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n";
+      print_tracking(r, "");
+    } else {
+      // Nothing here may read as a result: the effort is partial, the errors are those of the time flown.
+      std::cout << "  outcome           " << to_string(r.outcome) << " at t = " << r.time_reached_s << " s of "
+                << trajectory->duration_s() << " s\n"
+                << "  effort            none (the run did not complete); partial effort " << r.partial_effort_n_s
+                << " N s over the " << r.time_reached_s << " s flown\n";
+      if (r.time_reached_s > 0) print_tracking(r, " over the time flown");
+      else std::cout << "  tracking          none: nothing was flown\n";
+      if (summary["static_reasons"].empty())
+        std::cout << "  static reason     none: the trajectory stays within configuration " << e.config
+                  << "'s static bounds (docs/static_feasibility.md)\n";
+      print_static_reasons(std::cout, summary["static_reasons"]);
+    }
+    std::cout << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
               << " ms, integration " << r.integration_time_s * 1e3 << " ms), " << r.integrator_stats.rhs_evals
               << " rhs evaluations\n"
               << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "
               << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
-              << " kg, g = " << s.params().gravity_m_s2 << " m/s^2\n";
+              << " kg" << (s.payload().empty() ? "" : " + payload " + format_number(s.payload().mass_kg()) + " kg")
+              << ", g = " << s.params().gravity_m_s2 << " m/s^2\n";
     print_margins(std::cout, r, s.params());
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));

@@ -17,9 +17,14 @@ void add_form_options(CLI::App& app, FormOptions& options, bool required) {
 void add_param_options(CLI::App& app, ParamOptions& options) {
   std::string keys;
   for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
+  std::string presets;
+  for (const ParameterPreset& p : parameter_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
   app.add_option("--params", options.params_file,
-                 "JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+                 "a preset (" + presets + "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
                  "{\"controller\": {\"kp\": ...}}): " + keys);
+  app.add_option("--payload", options.payload,
+                 "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
+                 "\"position_m\": [x, y, 0], \"inertia_kg_m2\": [Ixx, Iyy, Izz]}, ...] (docs/payload.md)");
 }
 
 ParameterSet load_parameters(const ParamOptions& options) {
@@ -29,13 +34,21 @@ ParameterSet load_parameters(const ParamOptions& options) {
 namespace {
 
 // The help of an option from its field (fields.hpp): "description [unit] (default D, in R)".
-std::string help_of(const std::string& name) {
-  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+std::string help_in(const std::vector<FieldDoc>& docs, const std::string& name) {
   for (const FieldDoc& d : docs)
     if (d.name == name)
       return d.description + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" + d.name + ", default " +
              d.default_value + (d.range.empty() ? "" : d.kind == "name" ? ": " + d.range : ", in " + d.range) + ")";
-  throw std::logic_error("no simulation field " + name);
+  throw std::logic_error("no field " + name);
+}
+std::string help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+  return help_in(docs, name);
+}
+// A module parameter's option: it overrides --params (or the experiment file's module).
+std::string module_help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(ModuleParams{});
+  return help_in(docs, name) + ", over --params";
 }
 
 }  // namespace
@@ -55,9 +68,10 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   flight.push_back(app.add_option("--split-substeps", o.split_substeps, help_of("split_substeps")));
   flight.push_back(app.add_flag("--dock-loads", o.dock_loads, help_of("dock_loads")));
   flight.push_back(app.add_option("--dock-limit", o.dock_limit, help_of("dock_limit")));
-  flight.push_back(app.add_option("--cage-height-m", o.cage_height_m, help_of("docks.cage_height_m")));
-  flight.push_back(app.add_option("--magnet-pull-n", o.magnet_pull_n, help_of("docks.magnet_pull_n")));
-  flight.push_back(app.add_option("--magnet-friction", o.magnet_friction, help_of("docks.magnet_friction")));
+  // The magnets are module parameters: the dock-aware allocation uses them in a wrench-set task too.
+  app.add_option("--cage-height-m", o.cage_height_m, module_help_of("dock.cage_height_m"));
+  app.add_option("--magnet-pull-n", o.magnet_pull_n, module_help_of("dock.magnet_pull_n"));
+  app.add_option("--magnet-friction", o.magnet_friction, module_help_of("dock.magnet_friction"));
   return flight;
 }
 
@@ -70,14 +84,15 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
 }
 
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o) {
+                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form) {
   experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
     const ParameterSet p = load_parameter_file(params.params_file);
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
-  if (e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  if (!params.payload.empty()) e.payload = params.payload;
+  if (needs_form && e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;
   if (o.trajectory) e.trajectory = *o.trajectory;
   if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);
@@ -91,15 +106,15 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
   simulation::refuse_unused(integrator.scheme, given);
   if (o.dock_loads) e.simulation.dock_loads = true;
   if (o.dock_limit) e.simulation.dock_limit = o.dock_limit;
-  if (o.cage_height_m) e.simulation.docks.cage_height_m = *o.cage_height_m;
-  if (o.magnet_pull_n) e.simulation.docks.magnet_pull_n = *o.magnet_pull_n;
-  if (o.magnet_friction) e.simulation.docks.magnet_friction = *o.magnet_friction;
+  if (o.cage_height_m) e.module.dock.cage_height_m = *o.cage_height_m;
+  if (o.magnet_pull_n) e.module.dock.magnet_pull_n = *o.magnet_pull_n;
+  if (o.magnet_friction) e.module.dock.magnet_friction = *o.magnet_friction;
   e.validate();
   return e;
 }
 
-Structure load_structure(const FormOptions& form, const ParameterSet& parameters) {
-  return Structure(load_form(form.form), parameters.module);
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params) {
+  return Structure(load_form(form.form), parameters.module, params.payload.empty() ? Payload{} : load_payload(params.payload));
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }

@@ -29,6 +29,7 @@ void add_form_options(CLI::App& app, FormOptions& options, bool required = true)
 // (parameter_file.hpp).
 struct ParamOptions {
   std::string params_file;
+  std::string payload;  // --payload FILE or LIST (payload.hpp)
 };
 void add_param_options(CLI::App& app, ParamOptions& options);
 ParameterSet load_parameters(const ParamOptions& options);
@@ -40,7 +41,8 @@ struct SimulationCliOptions {
   std::optional<std::string> trajectory, integrator, allocator;
   std::optional<double> rate_hz, rel_tol, abs_tol, rk4_step_s;
   std::optional<int> split_substeps;
-  std::optional<double> dock_limit, cage_height_m, magnet_pull_n, magnet_friction;
+  std::optional<double> dock_limit;
+  std::optional<double> cage_height_m, magnet_pull_n, magnet_friction;  // over the module parameters' dock
   bool dock_loads = false;
 };
 // Returns the options that only a flight uses (all but --allocator), which a wrench-set task refuses.
@@ -54,11 +56,13 @@ struct ExperimentCliOptions {
 };
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
 // The experiment of the file (or the defaults) with --form, --params and the simulation options
-// given on the command line over it, validated.
+// given on the command line over it, validated. needs_form false: the command chooses the forms.
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& sim);
+                                      const ParamOptions& params, const SimulationCliOptions& sim,
+                                      bool needs_form = true);
 
-Structure load_structure(const FormOptions& form, const ParameterSet& parameters);
+// The form with the parameters and the --payload of `params`.
+Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params);
 
 // A run that went but did not succeed (infeasible, none found): exit code 1, not an error.
 class NegativeOutcome : public std::runtime_error {

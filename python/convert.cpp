@@ -138,6 +138,13 @@ ModuleParams to_params(py::handle value) {
   return p;
 }
 
+Payload to_payload(py::handle value) {
+  if (value.is_none()) return {};
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
+    return payload_from_json(py::module_::import("json").attr("dumps")(value).cast<std::string>(), "payload");
+  return load_payload(to_path(value, "payload"));
+}
+
 namespace {
 // Every field as a Python value under its name, in visit() order (3-vectors as tuples).
 struct DictWriter {
@@ -145,6 +152,12 @@ struct DictWriter {
   void operator()(const Field<T>& f) {
     if constexpr (std::is_same_v<T, Eigen::Vector3d>) d[f.name] = py::make_tuple(f.value[0], f.value[1], f.value[2]);
     else d[f.name] = f.value;
+  }
+  template <class S>
+  void operator()(const Group<S>& g) {  // a nested dict, as a --params file nests it
+    DictWriter inner;
+    visit_copy(g.value, inner);
+    d[g.name] = inner.d;
   }
   py::dict d;
 };

@@ -42,7 +42,7 @@ while read -r study suite name script; do
   "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "$out/$name"
   if [ "$docs" = 1 ]; then
     mkdir -p docs/figures
-    "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "docs/figures/$name" --dpi 70 > /dev/null
+    "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "docs/figures/$name" --dpi 150 > /dev/null  # 85 mm at 150 dpi: 502 px
     rm -f "docs/figures/$name.pdf"
   fi
 done <<'STUDIES'
@@ -55,6 +55,7 @@ bench_allocation bench_allocation allocation perf_allocation
 bench_simulation bench_simulation simulation perf_simulation
 bench_search bench_search search perf_search
 bench_guided bench_guided guided guided
+bench_design bench_design design design
 STUDIES
 "$python" paper_figures/tables.py "$out/csv" > "$out/tables.md"
 if [ "$animate" = 1 ]; then
@@ -64,8 +65,10 @@ if [ "$animate" = 1 ]; then
     best=$("$modopt" search --form "$form" --method subgroup --json |
            "$python" -c 'import json, sys; print(json.load(sys.stdin)["best_config"])')
     "$modopt" simulate --form "$form" --config "$best" --trajectory lissajous --out "$run" > /dev/null
+    echo "$best" > "${run%.csv}.config"  # the CSV has no stamp; --replot reads the configuration here
   fi
   case "$mode" in full) frames=150 ;; quick) frames=60 ;; *) frames=10 ;; esac
-  "$python" paper_figures/animate.py "$run" "$out/flight-rect-2x5.gif" --form "$form" --modopt "$modopt" --frames "$frames"
+  "$python" paper_figures/animate.py "$run" "$out/flight-rect-2x5.gif" --form "$form" --modopt "$modopt" --frames "$frames" \
+    --config "$(cat "${run%.csv}.config")"
 fi
 echo "figures in $out/, CSV in $out/csv/, README tables in $out/tables.md"

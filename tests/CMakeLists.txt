@@ -16,6 +16,9 @@ target_include_directories(modopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 modopt_test(test_forms)
 modopt_test(test_polyomino)
+modopt_test(test_design)
+target_link_libraries(test_design PRIVATE modopt::design)
+add_dependencies(test_design modopt)
 modopt_test(test_piecewise_polynomial)
 modopt_test(test_planner_tasks)
 modopt_test(test_dock_loads)
@@ -23,6 +26,7 @@ add_dependencies(test_dock_loads modopt)
 target_link_libraries(test_dock_loads PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_planner_tasks modopt)
 modopt_test(test_structure)
+modopt_test(test_static_feasibility)
 modopt_test(test_subgroups)
 modopt_test(test_cli)
 modopt_test(test_cli_margins)
@@ -30,6 +34,9 @@ add_dependencies(test_cli_margins modopt)
 target_link_libraries(test_cli_margins PRIVATE nlohmann_json::nlohmann_json)
 modopt_test(test_margins)
 target_link_libraries(test_margins PRIVATE modopt::search)
+modopt_test(test_cli_failures)
+add_dependencies(test_cli_failures modopt)
+target_link_libraries(test_cli_failures PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_cli modopt)
 modopt_test(test_draw)
 add_dependencies(test_draw modopt)
@@ -54,16 +61,27 @@ modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-
 add_test(NAME animate_tiny_flight
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animation/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
           ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
+# A stamped `modopt simulate --out` file with a payload, plotted by paper_figures/flight.py.
+add_test(NAME flight_plot_of_simulate_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_plot/simulate_and_plot.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
+set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
 modopt_test(test_allocation)
 target_link_libraries(test_allocation PRIVATE modopt::allocation Threads::Threads)
 modopt_test(test_dual_active_set)
 target_link_libraries(test_dual_active_set PRIVATE modopt::allocation)
+modopt_test(test_dock_allocation)
+target_link_libraries(test_dock_allocation PRIVATE modopt::allocation)
 modopt_test(test_simulation)
 target_link_libraries(test_simulation PRIVATE modopt::simulation)
 modopt_test(test_simulation_internals)
 target_link_libraries(test_simulation_internals PRIVATE modopt::simulation)
 target_include_directories(test_simulation_internals PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
 modopt_test(test_search)
+modopt_test(test_payload)
+target_link_libraries(test_payload PRIVATE modopt::search)
+modopt_test(test_failure_summary)
+target_link_libraries(test_failure_summary PRIVATE modopt::search)
 target_link_libraries(test_search PRIVATE modopt::search)
 modopt_test(test_regression)
 target_link_libraries(test_regression PRIVATE modopt::search nlohmann_json::nlohmann_json)
@@ -175,7 +193,7 @@ if(MODOPT_BUILD_BENCHMARKS)
       "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_n_s")
   endforeach()
   modopt_study_test(allocation bench_allocation bench_allocation perf_allocation
-    "instance,n,config,backend,repeat,solves,active_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt")
+    "instance,n,config,backend,dock_limit,repeat,solves,active_share,dock_bound_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt,max_dock_utilisation")
   modopt_study_test(simulation bench_simulation bench_simulation perf_simulation
     "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_n_s,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
   modopt_study_test(search bench_search bench_search perf_search
@@ -183,6 +201,14 @@ if(MODOPT_BUILD_BENCHMARKS)
 
   modopt_study_test(guided bench_guided bench_guided guided
     "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
+
+  # Fig. 3's arrows are modopt draw's, module by module (the CSV of study_fig3).
+  add_test(NAME study_fig3_glyphs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_figure_glyphs.py
+           $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/studies/fig3.csv ${PROJECT_SOURCE_DIR}/data/forms/corner-3.json)
+  set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                       PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
+  modopt_study_test(design bench_design bench_design design
+    "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
 
   # bench_scaling runs modopt alone and under mpiexec.
   if(MODOPT_MPI)
@@ -219,12 +245,41 @@ if(MODOPT_BUILD_PYTHON)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/python_example.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/README.md
             ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-python)
   set_tests_properties(python_readme_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # The README's five-minute tour (command line, then modopt.plot) runs verbatim.
+  add_test(NAME readme_tour
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/tour.sh ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/readme-tour)
+  set_tests_properties(readme_tour PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "README tour: ok")
   add_test(NAME python_quickstart
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/quickstart.py
             --out ${CMAKE_CURRENT_BINARY_DIR}/python-quickstart.png)
   set_tests_properties(python_quickstart PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
                        PASS_REGULAR_EXPRESSION "SubGroup is \\+0\\.105 % from the optimum")
 endif()
+
+# `pip install .` into a fresh venv (pyproject.toml, setup.py): import, search, uninstall. Two
+# build jobs; ccache, when present, reuses the main build's objects.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME python_pip_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip/pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
+  set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2"
+                       PASS_REGULAR_EXPRESSION "pip install: ok" TIMEOUT 2400)
+endif()
+
+# The notebooks of examples/notebooks run headless (nbclient, ipykernel) so that they cannot rot.
+if(MODOPT_BUILD_PYTHON)
+  add_test(NAME notebook_tour
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebook.py
+            ${PROJECT_SOURCE_DIR}/examples/notebooks/tour.ipynb ${CMAKE_CURRENT_BINARY_DIR}/notebooks 2)
+  set_tests_properties(notebook_tour PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYDEVD_DISABLE_FILE_VALIDATION=1"
+    PASS_REGULAR_EXPRESSION "notebook ran: tour.ipynb")
+endif()
+
+# scripts/setup.sh --minimal: a subset of the default list that holds what the build requires.
+add_test(NAME setup_minimal_list COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_lists.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(setup_minimal_list PROPERTIES PASS_REGULAR_EXPRESSION "setup lists: ok")
 
 # Guided search against exhaustive, and the stored ground truth (read by the study library).
 if(MODOPT_BUILD_BENCHMARKS)

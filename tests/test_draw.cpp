@@ -1,12 +1,14 @@
 #define BOOST_TEST_MODULE draw
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/dock_loads.hpp"
 #include "modopt/draw.hpp"
 #include "modopt/subgroups.hpp"
 #include "test_support.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -126,6 +128,37 @@ BOOST_AUTO_TEST_CASE(without_a_configuration_no_force_planes) {
   BOOST_TEST(with_class(tags(svg, "path"), "axis").size() == 2u);
 }
 
+BOOST_AUTO_TEST_CASE(axes_can_be_left_out_and_the_canvas_then_hugs_the_structure) {
+  for (const char* form : {"line:1", "line:20", "rect:20x1", "forms/fig9-1.json"}) {
+    BOOST_TEST_CONTEXT(form) {
+      const Structure s = structure(form_source(form));
+      DrawOptions options;
+      options.show_axes = false;
+      const std::string without = draw_svg(s, nullptr, options), with = draw_svg(s, nullptr, {});
+      BOOST_TEST(with_class(tags(without, "path"), "axis").empty());
+      BOOST_TEST(!contains(without, "axis-label"));
+      BOOST_TEST(!contains(without, "class=\"com\""));
+      // The cages' bounding box (an independent measure) plus 12 px padding on each side, unless
+      // the heading is wider than that; with the axes the margin is one cage side (48 px).
+      const double inset = 0.015 * options.cage_px;
+      const auto extent = [&](const std::string& svg) {
+        double left = 1e9, right = -1e9, x0, y0, width, height;
+        for (const auto& cage : with_class(tags(svg, "rect"), "module")) {
+          left = std::min(left, std::stod(attribute(cage, "x")) - inset);
+          right = std::max(right, std::stod(attribute(cage, "x")) + std::stod(attribute(cage, "width")) + inset);
+        }
+        std::istringstream(attribute(tags(svg, "svg").at(0), "viewBox")) >> x0 >> y0 >> width >> height;
+        return std::array<double, 3>{left, right, width};
+      };
+      const auto [left, right, width] = extent(without);
+      BOOST_TEST(left == 12.0, boost::test_tools::tolerance(1e-3));
+      BOOST_TEST(width >= right + 12.0 - 0.01);
+      if (right - left > 600) BOOST_TEST(width == right + 12.0, boost::test_tools::tolerance(1e-3));
+      BOOST_TEST(extent(with)[0] == 48.0, boost::test_tools::tolerance(1e-3));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
   for (const char* form : {"forms/fig9-1.json", "rect:2x5", "forms/cross-12.txt", "square:6", "square:16"}) {
     BOOST_TEST_CONTEXT(form) {
@@ -143,7 +176,7 @@ BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
         const std::size_t g = std::stoul(attribute(item, "data-subgroup"));
         BOOST_REQUIRE(g < groups.size());
         fill[g] = attribute(tags(item, "rect").at(0), "fill");
-        std::string label = "G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+        std::string label = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
         for (int i : groups[g]) label += ' ' + std::to_string(i);
         BOOST_TEST(contains(item, ">" + label + "</text>"), item);
       }
@@ -267,4 +300,57 @@ BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
   BOOST_TEST(cut.exit_code == 3, cut.out);
   BOOST_TEST(contains(cut.out, "failed (nothing was replaced)"), cut.out);
   BOOST_TEST(!std::filesystem::exists(out));
+}
+
+// Each dock on the edge its two cages share, coloured by its utilisation, the worst ringed.
+BOOST_AUTO_TEST_CASE(docks_are_coloured_by_utilisation_and_the_worst_is_ringed) {
+  const Structure s = structure("square:3");
+  const std::vector<Dock> docks = docks_of(s);
+  DrawOptions options;
+  for (std::size_t e = 0; e < docks.size(); ++e) options.dock_utilisation.push_back(0.1 * static_cast<double>(e % 7));
+  options.dock_utilisation[5] = 1.4;  // beyond opening: red, and the worst
+  options.dock_utilisation[2] = 0.0;
+  const std::string svg = draw_svg(s, nullptr, options);
+  const auto lines = with_class(tags(svg, "line"), "dock");
+  BOOST_REQUIRE(lines.size() == docks.size());
+  const double c = options.cage_px;
+  for (const auto& line : lines) {
+    const int e = std::stoi(attribute(line, "data-dock"));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == options.dock_utilisation[e], boost::test_tools::tolerance(1e-5));
+    BOOST_TEST((classes(line).count("worst") == 1u) == (e == 5));
+    // The segment is c·0.6 long and perpendicular to the line between the two cage centres.
+    const double dx = std::stod(attribute(line, "x2")) - std::stod(attribute(line, "x1"));
+    const double dy = std::stod(attribute(line, "y2")) - std::stod(attribute(line, "y1"));
+    BOOST_TEST(std::hypot(dx, dy) == 0.6 * c, boost::test_tools::tolerance(0.02));
+    const Eigen::Vector3d between = s.positions()[docks[e].second] - s.positions()[docks[e].first];
+    BOOST_TEST(std::abs(dx * between.x() - dy * between.y()) < 1e-9);  // SVG y points down
+  }
+  BOOST_TEST(attribute(with_class(tags(svg, "line"), "worst").at(0), "stroke") == "#d72828");  // red at ≥ 1
+  BOOST_TEST(attribute(lines.at(2), "stroke") == "#28b428");  // green at 0
+  BOOST_TEST(with_class(tags(svg, "circle"), "worst-dock").size() == 1u);
+  BOOST_TEST(contains(svg, "worst " + std::to_string(docks[5].first) + "-" + std::to_string(docks[5].second) + ": 1.4"));
+  options.dock_utilisation.pop_back();
+  BOOST_CHECK_THROW(draw_svg(s, nullptr, options), std::invalid_argument);
+  options.dock_utilisation.push_back(std::nan(""));
+  BOOST_CHECK_THROW(draw_svg(s, nullptr, options), std::invalid_argument);
+}
+
+// `draw --loads` colours the docks by the peaks that `modopt loads` reports for the same flight.
+BOOST_AUTO_TEST_CASE(cli_draws_the_peaks_of_modopt_loads) {
+  const auto loads = run_cli("loads --form rect:2x3 --config 010110 --trajectory lissajous:1 --json");
+  BOOST_REQUIRE(loads.exit_code == 0);
+  const auto peaks = nlohmann::json::parse(loads.out)["docks"];
+  const auto r = run_cli("draw --form rect:2x3 --config 010110 --loads lissajous:1");
+  BOOST_REQUIRE(r.exit_code == 0);
+  const auto lines = with_class(tags(r.out, "line"), "dock");
+  BOOST_REQUIRE(lines.size() == peaks.size());
+  int worst = -1;
+  for (const auto& line : lines) {
+    const int e = std::stoi(attribute(line, "data-dock"));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == peaks[e]["peak_utilisation"].get<double>(),
+               boost::test_tools::tolerance(1e-5));
+    if (classes(line).count("worst")) worst = e;
+  }
+  BOOST_TEST(worst == nlohmann::json::parse(loads.out)["worst_dock"].get<int>());
+  BOOST_TEST(contains(run_cli("draw --form rect:2x3 --loads lissajous:1").out, "--loads needs --config"));
 }

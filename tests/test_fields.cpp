@@ -30,7 +30,7 @@ class Walk {
   template <class T>
   void operator()(const Field<T>& f) {
     if (index_++ != target_) return;
-    name = prefix_ + f.name, stamped = f.stamped, has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
+    name = prefix_ + f.name, stamped = f.stamped && group_stamped_, has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
     if constexpr (std::is_same_v<T, bool>) f.value = !f.value;
     else if constexpr (std::is_integral_v<T>) f.value = invalid_ ? T(f.range.lo - 1) : f.range.contains(f.value + 1.0) ? f.value + 1 : f.value - 1;
     else if constexpr (std::is_same_v<T, double>) f.value = invalid_ ? NAN : changed(f.value, f.range);
@@ -46,9 +46,12 @@ class Walk {
   template <class S>
   void operator()(const Group<S>& g) {
     const std::string outer = prefix_;
+    const bool outer_stamped = group_stamped_;
     prefix_ += std::string(g.name) + ".";
+    group_stamped_ = group_stamped_ && g.stamped;
     g.value.visit(*this);
     prefix_ = outer;
+    group_stamped_ = outer_stamped;
   }
   int count() const { return index_; }
   std::string name;
@@ -57,7 +60,7 @@ class Walk {
  private:
   static double changed(double x, const Range& r) { return r.contains(x * 0.5) ? x * 0.5 : x * 1.5; }
   int target_, index_ = 0;
-  bool invalid_;
+  bool invalid_, group_stamped_ = true;
   std::string prefix_;
 };
 
@@ -99,9 +102,14 @@ void check_field(int i, const std::function<std::string(const S&)>& stamp, const
   S changed = base;
   Walk walk(i);
   changed.visit(walk);
+  // Whether the changed value is stamped: a field or group may be stamped only when it differs
+  // from what earlier results files imply (dock_utilisation_max set, dock parameters changed).
+  S again = changed;
+  Walk stamped_after(i);
+  again.visit(stamped_after);
   BOOST_TEST_CONTEXT(walk.name) {
     BOOST_CHECK_NO_THROW(changed.validate());
-    BOOST_TEST((stamp(changed) != stamp(base)) == walk.stamped);
+    BOOST_TEST((stamp(changed) != stamp(base)) == stamped_after.stamped);
     const nlohmann::json j = fields_to_json(changed);
     S read;
     read_fields(read, JsonSource(j, "test"), "setting");
@@ -123,22 +131,19 @@ void check_field(int i, const std::function<std::string(const S&)>& stamp, const
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(every_module_parameter_is_stamped_read_checked_and_documented) {
-  BOOST_TEST(field_count<ModuleParams>() == 8);
+  BOOST_TEST(field_count<ModuleParams>() == 11);
   for (int i = 0; i < field_count<ModuleParams>(); ++i)
     check_field<ModuleParams>(i, [](const ModuleParams& m) { return stamp_text(m, {}, {}); });
 }
 
 BOOST_AUTO_TEST_CASE(every_simulation_setting_is_stamped_read_checked_and_documented) {
-  // integrator (1) + 6 integrator settings + split_substeps + rate + allocator + allocation (5)
-  // + gains (4) + roll gains (2) + 2 divergence thresholds + dock_loads, dock_limit + docks (3)
-  BOOST_TEST(field_count<simulation::Options>() == 28);
+  // integrator (1) + 6 integrator settings + split_substeps + rate + allocator + allocation (6)
+  // + gains (4) + roll gains (2) + 2 divergence thresholds + dock_loads, dock_limit
+  BOOST_TEST(field_count<simulation::Options>() == 26);
   for (int i = 0; i < field_count<simulation::Options>(); ++i)
     check_field<simulation::Options>(
         i, [](const simulation::Options& o) { return stamp_text({}, o, {}); },
-        [](simulation::Options& o, const std::string& name) {
-          o.integrator.scheme = scheme_using(name);
-          if (name.rfind("docks.", 0) == 0) o.dock_loads = true;  // the magnets matter only then
-        });
+        [](simulation::Options& o, const std::string& name) { o.integrator.scheme = scheme_using(name); });
 }
 
 BOOST_AUTO_TEST_CASE(every_search_setting_is_stamped_read_checked_and_documented) {
@@ -152,7 +157,7 @@ BOOST_AUTO_TEST_CASE(every_search_setting_is_stamped_read_checked_and_documented
 }
 
 BOOST_AUTO_TEST_CASE(every_parameter_file_key_is_read) {
-  BOOST_TEST(field_count<ParameterSet>() == 14);
+  BOOST_TEST(field_count<ParameterSet>() == 17);
   for (int i = 0; i < field_count<ParameterSet>(); ++i)
     check_field<ParameterSet>(i, [](const ParameterSet& p) {
       simulation::Options o;
@@ -230,7 +235,7 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
 // name an experiment file gives it.
 BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
   const std::vector<FieldDoc> docs = field_docs(experiment::Experiment{});
-  BOOST_TEST(docs.size() == 4u + 8u + 28u + 4u);  // form, trajectory, wrenches, config, then the groups
+  BOOST_TEST(docs.size() == 5u + 11u + 26u + 4u);  // form, trajectory, wrenches, payload, config, then the groups
   for (const char* command : {"search", "simulate"}) {
     const std::string help = test::run_cli(std::string(command) + " --help").out;
     for (const FieldDoc& d : docs)

@@ -87,14 +87,15 @@ BOOST_AUTO_TEST_CASE(a_run_that_allocates_nothing_has_no_margins) {
 }
 
 BOOST_AUTO_TEST_CASE(peak_dock_utilisation_equals_the_recorders_and_changes_nothing_else) {
-  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  ModuleParams module;
+  module.dock.magnet_pull_n = 0.7;
+  const Structure s(load_form("rect:2x3"), module);
   const auto traj = load_trajectory("lissajous");
   const Config k = parse_config("100001", 6);
   simulation::Options o;
   const simulation::Result plain = simulation::Simulator(s, *traj, o).run(k);
   o.dock_loads = true;
-  o.docks.magnet_pull_n = 0.7;
-  simulation::DockLoadRecorder rec(s, k, o.docks);
+  simulation::DockLoadRecorder rec(s, k, s.params().dock);
   const simulation::Result r = simulation::Simulator(s, *traj, o).run(k, INFINITY, &rec);
   BOOST_REQUIRE(r.completed());
   BOOST_TEST(r.peak_dock_utilisation == rec.peak_utilisation());
@@ -115,7 +116,7 @@ BOOST_AUTO_TEST_CASE(a_dock_limit_fails_the_run_naming_the_dock_time_and_value) 
   BOOST_TEST(simulation::Simulator(s, *traj, o).run(k).completed());
   o.dock_limit = 0.8 * peak;
   std::vector<std::pair<double, double>> series;  // (t, worst utilisation) of the recorder
-  simulation::DockLoadRecorder rec(s, k, o.docks, [&](double t, const std::vector<double>& u) {
+  simulation::DockLoadRecorder rec(s, k, s.params().dock, [&](double t, const std::vector<double>& u) {
     series.emplace_back(t, *std::max_element(u.begin(), u.end()));
   });
   const simulation::Result r = simulation::Simulator(s, *traj, o).run(k, INFINITY, &rec);
@@ -180,7 +181,7 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_whose_d
       const auto rows = search_rows(s, *traj, o, m, &limited);
       BOOST_REQUIRE(!limited.best_config.empty());
       const Config k = parse_config(limited.best_config, s.size());
-      simulation::DockLoadRecorder rec(s, k, o.docks);
+      simulation::DockLoadRecorder rec(s, k, s.params().dock);
       simulation::Options free_options = o;
       free_options.dock_limit.reset();
       BOOST_REQUIRE(simulation::Simulator(s, *traj, free_options).run(k, INFINITY, &rec).completed());

@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace modopt {
@@ -34,19 +33,6 @@ Eigen::Vector3d rotational_stiffness(double spacing_m, const DockParams& p) {
 
 }  // namespace
 
-void DockParams::validate() const {
-  require_positive(cage_height_m, "cage_height_m");
-  require_positive(magnet_pull_n, "magnet_pull_n");
-  require_positive(magnet_friction, "magnet_friction");
-}
-
-std::string DockParams::describe() const {
-  std::ostringstream out;
-  out.precision(17);
-  out << "cage_height_m=" << cage_height_m << " magnet_pull_n=" << magnet_pull_n << " magnet_friction=" << magnet_friction;
-  return out.str();
-}
-
 std::vector<Dock> docks_of(const Structure& s) {
   std::map<std::pair<int, int>, int> at;
   for (int i = 0; i < s.size(); ++i) at[{s.form().cells[i].col, s.form().cells[i].row}] = i;
@@ -67,6 +53,18 @@ std::vector<Dock> docks_of(const Structure& s) {
   return out;
 }
 
+std::vector<int> payload_carriers(const Structure& s) {
+  std::vector<int> carrier;
+  for (std::size_t j = 0; j < s.payload().masses.size(); ++j) {
+    const Eigen::Vector3d& q = s.payload_positions()[j];
+    int best = 0;
+    for (int i = 1; i < s.size(); ++i)
+      if ((s.positions()[i] - q).squaredNorm() < (s.positions()[best] - q).squaredNorm()) best = i;
+    carrier.push_back(best);  // a mass at a cell's centre is nearest to that cell's module
+  }
+  return carrier;
+}
+
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& forces,
                                   const Eigen::Vector3d& w) {
   const int n = s.size();
@@ -75,23 +73,40 @@ std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::V
                                 std::to_string(n) + " modules");
   const double m = s.params().mass_kg;
   const auto& r = s.positions();
+  const auto& q = s.payload_positions();
+  const std::vector<PointMass>& payload = s.payload().masses;
   Eigen::Vector3d total = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   double xy = 0;
   for (int i = 0; i < n; ++i) total += forces[i], moment += r[i].cross(forces[i]), xy += r[i].x() * r[i].y();
-  // The motion of Sec. II: M a = ΣF + M g (gravity then loads nothing), I_S α = ΣM − ω × I_S ω.
+  double payload_xy = 0;
+  for (std::size_t j = 0; j < payload.size(); ++j) payload_xy += payload[j].mass_kg * q[j].x() * q[j].y();
+  // The motion of Sec. II: M a = ΣF + M g, I_S α = ΣM − ω × I_S ω. Gravity pulls every mass in
+  // proportion to it, as the motion does, so it loads no dock.
   const Eigen::Matrix3d& is = s.inertia();
-  const Eigen::Vector3d a = total / (n * m);
+  const Eigen::Vector3d a = total / s.total_mass_kg();
   const Eigen::Vector3d alpha = is.ldlt().solve(moment - w.cross(is * w));
-  // I_S − (the true inertia) = m Σ x y in the xy entries: the product of inertia that the paper's
+  const auto acceleration_at = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return a + alpha.cross(p) + w.cross(w.cross(p));
+  };
+  const auto rotation_load = [&](const Eigen::Matrix3d& own) -> Eigen::Vector3d { return own * alpha + w.cross(own * w); };
+  // I_S − (the true inertia) = Σ m x y in the xy entries: the product of inertia that the paper's
   // I_S omits. Its moment is shared equally, so that the loads balance the motion exactly.
   Eigen::Matrix3d omitted = Eigen::Matrix3d::Zero();
-  omitted(0, 1) = omitted(1, 0) = m * xy;
+  omitted(0, 1) = omitted(1, 0) = m * xy + payload_xy;
   const Eigen::Matrix3d own = s.params().inertia_kg_m2.asDiagonal();
-  const Eigen::Vector3d shared = (omitted * alpha + w.cross(omitted * w)) / n;
+  const Eigen::Vector3d shared = rotation_load(omitted) / n;
   std::vector<Vector6> loads(n);
   for (int i = 0; i < n; ++i) {
-    loads[i].head<3>() = m * (a + alpha.cross(r[i]) + w.cross(w.cross(r[i]))) - forces[i];
-    loads[i].tail<3>() = own * alpha + w.cross(own * w) + shared;
+    loads[i].head<3>() = m * acceleration_at(r[i]) - forces[i];
+    loads[i].tail<3>() = rotation_load(own) + shared;
+  }
+  // Each payload mass rides on its carrier module: the docks move it with that module.
+  const std::vector<int> carrier = payload_carriers(s);
+  for (std::size_t j = 0; j < payload.size(); ++j) {
+    const int i = carrier[j];
+    const Eigen::Vector3d f = payload[j].mass_kg * acceleration_at(q[j]);
+    loads[i].head<3>() += f;
+    loads[i].tail<3>() += rotation_load(payload[j].inertia_kg_m2.asDiagonal()) + (q[j] - r[i]).cross(f);
   }
   return loads;
 }
@@ -192,11 +207,21 @@ std::vector<Vector6> DockLoadMap::dock_wrenches(const std::vector<Vector6>& load
   return out;
 }
 
+std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& p) {
+  const Eigen::Vector3d rot = rotational_stiffness(spacing_m, p);
+  const std::array<Eigen::Vector3d, 4> q = magnets(spacing_m, p);
+  std::array<Eigen::Matrix<double, 3, 6>, 4> maps;
+  for (std::size_t m = 0; m < q.size(); ++m) {
+    maps[m].leftCols<3>() = Eigen::Matrix3d::Identity() / 4;
+    maps[m].rightCols<3>() = -hat(q[m]) * rot.cwiseInverse().asDiagonal();  // θ × q = −q × θ
+  }
+  return maps;
+}
+
 double dock_utilisation(const Vector6& w, double spacing_m, const DockParams& p) {
-  const Eigen::Vector3d theta = w.tail<3>().cwiseQuotient(rotational_stiffness(spacing_m, p));
   double worst = 0;
-  for (const Eigen::Vector3d& q : magnets(spacing_m, p)) {
-    const Eigen::Vector3d f = w.head<3>() / 4 + theta.cross(q);
+  for (const Eigen::Matrix<double, 3, 6>& map : magnet_force_maps(spacing_m, p)) {
+    const Eigen::Vector3d f = map * w;
     worst = std::max(worst, std::max(f.x(), 0.0) / p.magnet_pull_n + std::hypot(f.y(), f.z()) / (p.magnet_friction * p.magnet_pull_n));
   }
   return worst;

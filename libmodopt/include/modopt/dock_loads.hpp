@@ -9,32 +9,17 @@
 // four magnets at the corners of the shared cage face acting as equal springs between rigid
 // cages. Every frame is S (the structure frame); a dock's own frame is (n, t, z): n from its
 // first module to its second, t = z × n along the shared edge, z up.
-#include "modopt/fields.hpp"
+#include "modopt/dock_params.hpp"
 #include "modopt/structure.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
 namespace modopt {
-
-// The magnets of one dock, at the four corners of the shared face, and their strength.
-struct DockParams {
-  double cage_height_m = 0.04;      // vertical distance between the upper and lower magnets
-  double magnet_pull_n = 1.0;       // normal force at which one magnet lets go
-  double magnet_friction = 0.3;     // shear one magnet holds per newton of pull capacity
-  template <class V>
-  void visit(V& v) {
-    v(field(cage_height_m, "cage_height_m", "m", "vertical distance between a dock's upper and lower magnets",
-            Range::positive()));
-    v(field(magnet_pull_n, "magnet_pull_n", "N", "normal force at which one magnet lets go", Range::positive()));
-    v(field(magnet_friction, "magnet_friction", "", "shear a magnet holds per newton of pull", Range::positive()));
-  }
-  void validate() const;            // throws std::invalid_argument naming the field
-  std::string describe() const;     // every field at full precision, for stamps
-};
 
 struct Dock {
   int first = 0, second = 0;        // module indices, second = first's neighbour along +n
@@ -47,9 +32,14 @@ std::vector<Dock> docks_of(const Structure& s);
 
 // The wrench (force in S, N; moment about the module's centre r_i, N m) that the docks must
 // apply to each module, given each module's thrust vector in S (N) and the structure's angular
-// velocity in S (rad/s). Gravity loads no dock (every module has the same mass). The loads sum
+// velocity in S (rad/s). A payload mass loads its carrier (payload_carriers). Gravity loads no
+// dock (it pulls every mass in proportion, as the motion does). The loads sum
 // to zero, as force and as moment about any point, exactly (docs/dock_loads.md: the paper's I_S
 // omits the product of inertia of an asymmetric form; its share is spread over the modules).
+// The module that carries each payload mass: the module nearest to it (the lowest index on a
+// tie), which for a mass at a cell is that cell's module (docs/payload.md).
+std::vector<int> payload_carriers(const Structure& s);
+
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& module_forces,
                                   const Eigen::Vector3d& angular_velocity);
 
@@ -85,6 +75,10 @@ class DockLoadMap {
   std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;       // per dock, in S
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // K with module 0 held
 };
+
+// The force (n, t, z) on each of a dock's four magnets as a linear map of the dock wrench, by the
+// spring model of DockLoadMap: f_m = F/4 + θ × q_m, θ the dock's rotation under the moment.
+std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& params);
 
 // Utilisation of one dock: the largest over its four magnets of tension/pull + shear/(μ pull),
 // where the magnet forces follow from the dock wrench by the same spring model. 1: it opens.

@@ -38,10 +38,9 @@ struct Options {
   double max_attitude_error_rad = 1.0;   // ≈ 57°
   // Dock loads (dock_loads.hpp) at every control update cost about 2.5 times the rest of the
   // step (docs/dock_loads.md), so a run computes them only when asked or limited. Off: the
-  // paper's runs and stamps.
+  // paper's runs and stamps. The magnets are the structure's (ModuleParams::dock).
   bool dock_loads = false;              // report each run's peak dock utilisation
   std::optional<double> dock_limit;     // a run whose dock utilisation exceeds it is dock-overload
-  DockParams docks;                     // the magnets, when dock loads are computed
   bool measures_docks() const { return dock_loads || dock_limit.has_value(); }
   // Clock reads around each step's allocation and integration, for Result's allocation_time_s
   // and integration_time_s. A search turns them off (they cost ~8 % of a step); wall_time_s is
@@ -65,7 +64,6 @@ struct Options {
     v(field(dock_loads, "dock_loads", "", "compute every run's peak dock utilisation (dock_limit implies it)"));
     v(field(dock_limit, "dock_limit", "", "a run whose dock utilisation exceeds this fails as dock-overload (unset: off)",
             Range::positive()));
-    v(group(docks, "docks", "the dock magnets (docs/dock_loads.md), used when dock loads are computed"));
   }
   // Throws std::invalid_argument naming the bad value.
   void validate() const;

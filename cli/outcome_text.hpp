@@ -1,0 +1,29 @@
+#pragma once
+// The text forms of `search` and `simulate` results that need more than a line: the search's
+// table (a header with units, and what its configurations column counts), and why runs failed.
+#include "search_top.hpp"
+#include "modopt/search/search.hpp"
+#include "modopt/structure.hpp"
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+namespace modopt::cli {
+
+// What follows a search's row when a configuration completed: the best row's margins
+// (margins_text.hpp) and, for --top K, the K best rows (search_top.hpp).
+struct SearchMargins {
+  const search::Row* best = nullptr;              // none: no margins line
+  const std::vector<search::Row>* top = nullptr;  // none: no --top table
+  EffortAccuracy accuracy;
+};
+
+// Header, one row, the configurations column's meaning, then the margins or, when nothing
+// completed, the failures and the static reasons. wrench_set: the task is a wrench set (runs
+// reach wrenches, not seconds).
+void print_search_table(std::ostream& out, const search::Result& r, const Structure& s, bool wrench_set,
+                        const SearchMargins& margins = {});
+// "  static reason     hover needs ..." for each element of a to_json(std::vector<StaticShortfall>) array.
+void print_static_reasons(std::ostream& out, const nlohmann::json& reasons);
+
+}  // namespace modopt::cli

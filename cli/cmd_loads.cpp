@@ -20,7 +20,6 @@ struct LoadsOptions {
   FormOptions form;
   ParamOptions params;
   SimulationCliOptions sim;
-  std::optional<double> cage_height_m, magnet_pull_n, magnet_friction;  // over the module parameters' dock
   std::string config, out;
   bool overwrite = false;
 };
@@ -34,11 +33,7 @@ void run(const LoadsOptions& o) {
   const Config k = parse_config(o.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
-  DockParams dock = e.module.dock;
-  if (o.cage_height_m) dock.cage_height_m = *o.cage_height_m;
-  if (o.magnet_pull_n) dock.magnet_pull_n = *o.magnet_pull_n;
-  if (o.magnet_friction) dock.magnet_friction = *o.magnet_friction;
-  dock.validate();
+  const DockParams& dock = s.params().dock;  // --params' dock with the magnet flags over it (common.cpp)
   const experiment::DockFlight flight = experiment::fly_with_dock_loads(s, k, *trajectory, options, dock);
   const simulation::DockLoadRecorder& rec = *flight.recorder;
   const simulation::Result& r = flight.result;
@@ -104,13 +99,6 @@ void register_loads(CLI::App& app) {
   add_param_options(*cmd, opt->params);
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i")->required();
-  // Over `dock` of the module parameters (--params), whose defaults are DockParams'.
-  cmd->add_option("--cage-height-m", opt->cage_height_m,
-                  "vertical distance between a dock's upper and lower magnets (m; default: dock.cage_height_m, 0.04)");
-  cmd->add_option("--magnet-pull-n", opt->magnet_pull_n,
-                  "normal force at which one magnet lets go (N; default: dock.magnet_pull_n, 1)");
-  cmd->add_option("--magnet-friction", opt->magnet_friction,
-                  "shear a magnet holds per newton of pull (default: dock.magnet_friction, 0.3)");
   cmd->add_option("--out", opt->out, "write every dock's utilisation at each control update to this CSV file");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });

@@ -1,6 +1,7 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
+#include "margins_text.hpp"
 #include "outcome_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/search/results_file.hpp"
@@ -123,6 +124,7 @@ void run(const SimulateOptions& o) {
               << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
               << " kg" << (s.payload().empty() ? "" : " + payload " + format_number(s.payload().mass_kg()) + " kg")
               << ", g = " << s.params().gravity_m_s2 << " m/s^2\n";
+    print_margins(std::cout, r, s.params());
   }
   if (!r.completed()) throw NegativeOutcome(std::string("run ") + to_string(r.outcome));
 }

@@ -34,13 +34,21 @@ ParameterSet load_parameters(const ParamOptions& options) {
 namespace {
 
 // The help of an option from its field (fields.hpp): "description [unit] (default D, in R)".
-std::string help_of(const std::string& name) {
-  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+std::string help_in(const std::vector<FieldDoc>& docs, const std::string& name) {
   for (const FieldDoc& d : docs)
     if (d.name == name)
       return d.description + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" + d.name + ", default " +
              d.default_value + (d.range.empty() ? "" : d.kind == "name" ? ": " + d.range : ", in " + d.range) + ")";
-  throw std::logic_error("no simulation field " + name);
+  throw std::logic_error("no field " + name);
+}
+std::string help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(simulation::Options{});
+  return help_in(docs, name);
+}
+// A module parameter's option: it overrides --params (or the experiment file's module).
+std::string module_help_of(const std::string& name) {
+  static const std::vector<FieldDoc> docs = field_docs(ModuleParams{});
+  return help_in(docs, name) + ", over --params";
 }
 
 }  // namespace
@@ -58,6 +66,12 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   flight.push_back(app.add_option("--atol", o.abs_tol, help_of("abs_tol")));
   flight.push_back(app.add_option("--rk4-step", o.rk4_step_s, help_of("rk4_step_s")));
   flight.push_back(app.add_option("--split-substeps", o.split_substeps, help_of("split_substeps")));
+  flight.push_back(app.add_flag("--dock-loads", o.dock_loads, help_of("dock_loads")));
+  flight.push_back(app.add_option("--dock-limit", o.dock_limit, help_of("dock_limit")));
+  // The magnets are module parameters: the dock-aware allocation uses them in a wrench-set task too.
+  app.add_option("--cage-height-m", o.cage_height_m, module_help_of("dock.cage_height_m"));
+  app.add_option("--magnet-pull-n", o.magnet_pull_n, module_help_of("dock.magnet_pull_n"));
+  app.add_option("--magnet-friction", o.magnet_friction, module_help_of("dock.magnet_friction"));
   return flight;
 }
 
@@ -90,6 +104,11 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
   if (o.rk4_step_s) given.push_back("rk4_step_s"), integrator.settings.rk4_step_s = *o.rk4_step_s;
   if (o.split_substeps) given.push_back("split_substeps"), integrator.split_substeps = *o.split_substeps;
   simulation::refuse_unused(integrator.scheme, given);
+  if (o.dock_loads) e.simulation.dock_loads = true;
+  if (o.dock_limit) e.simulation.dock_limit = o.dock_limit;
+  if (o.cage_height_m) e.module.dock.cage_height_m = *o.cage_height_m;
+  if (o.magnet_pull_n) e.module.dock.magnet_pull_n = *o.magnet_pull_n;
+  if (o.magnet_friction) e.module.dock.magnet_friction = *o.magnet_friction;
   e.validate();
   return e;
 }

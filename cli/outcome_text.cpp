@@ -1,5 +1,6 @@
 #include "outcome_text.hpp"
 
+#include "margins_text.hpp"
 #include "modopt/experiment/report.hpp"
 
 #include <algorithm>
@@ -71,7 +72,8 @@ void print_static_reasons(std::ostream& out, const nlohmann::json& reasons) {
   for (const auto& reason : reasons) out << "  static reason     " << reason["message"].get<std::string>() << '\n';
 }
 
-void print_search_table(std::ostream& out, const search::Result& r, const Structure& s, bool wrench_set) {
+void print_search_table(std::ostream& out, const search::Result& r, const Structure& s, bool wrench_set,
+                        const SearchMargins& margins) {
   const bool found = !r.best_config.empty();
   const std::string form = s.form().name.substr(0, s.form().name.find(' '));
   print_columns(out, {{"method", search::to_string(r.method), true},
@@ -87,7 +89,11 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"control steps", std::to_string(r.control_steps)},
                       {"wall [s]", text(r.wall_time_s, 3)}});
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
-  if (found) return;
+  if (found) {
+    if (margins.best) print_margins(out, *margins.best, s.params());
+    if (margins.top) print_top(out, *margins.top, margins.accuracy, s.params().roll_limit_rad);
+    return;
+  }
   if (!r.message.empty()) out << r.message << '\n';
   print_failures(out, r, wrench_set);
   if (r.static_reasons.empty())

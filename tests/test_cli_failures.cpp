@@ -92,7 +92,8 @@ BOOST_AUTO_TEST_CASE(search_table_has_a_header_with_units_over_its_row) {
   const auto text = run_cli(search);
   BOOST_TEST_REQUIRE(text.exit_code == 0, text.out);
   const auto lines = lines_of(text.out);
-  BOOST_TEST_REQUIRE(lines.size() == 3u, text.out);
+  BOOST_TEST_REQUIRE(lines.size() == 6u, text.out);  // then the best run's margins (test_cli_margins.cpp)
+  BOOST_TEST(lines[3].rfind("  rotor use", 0) == 0u, lines[3]);
   BOOST_TEST(lines[0].rfind("method", 0) == 0u, lines[0]);
   BOOST_TEST(contains(lines[0], "wall [s]"), lines[0]);
   BOOST_TEST(lines[2] == "[a] configurations in the method's space: sum of 2^|G| over the subgroups (Alg. 3)");

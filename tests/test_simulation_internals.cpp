@@ -88,7 +88,7 @@ BOOST_AUTO_TEST_CASE(runs_beyond_the_table_limit_read_the_trajectory) {
   BOOST_TEST(same_bits(table.position(1.0), t->position(1.0)));
 }
 
-BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does) {
+BOOST_AUTO_TEST_CASE(the_split_scheme_counts_rotor_use_as_the_plant_does) {
   ModuleParams weak;
   weak.rotor_force_max_n = 0.12;
   const Structure s(load_form("rect:2x3"), weak);
@@ -110,11 +110,13 @@ BOOST_AUTO_TEST_CASE(the_split_scheme_counts_saturated_rotors_as_the_plant_does)
       y[state::roll(i)] = plant.commands()[i].roll() + e;
       y[state::roll_rate(i)] = rate(rng);
     }
-    const int expected = plant.saturated_rotors(y.data());
-    saturating += expected > 0;
+    const RotorUse expected = plant.rotor_use(y.data());
+    saturating += expected.saturated > 0;
     split.reset(0.0, y.data(), q.data());
     split.advance(0.005, y.data(), q.data());
-    BOOST_TEST(split.saturated_rotors_at_start() == expected, "trial " << trial);
+    BOOST_TEST(split.rotor_use_at_start().saturated == expected.saturated, "trial " << trial);
+    // The same rotor forces by the node sweep's roll series and the plant's: equal to rounding.
+    BOOST_TEST(split.rotor_use_at_start().peak_force_n == expected.peak_force_n, boost::test_tools::tolerance(1e-12));
   }
   BOOST_TEST(saturating > 50);
   BOOST_TEST(far > 10);
@@ -164,7 +166,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
           BOOST_TEST(std::memcmp(yb.data(), y.data(), y.size() * sizeof(double)) == 0,
                      spec << " substeps " << substeps << " level " << to_string(levels[b]) << " trial " << trial);
           BOOST_TEST(std::memcmp(qb.data(), q.data(), q.size() * sizeof(double)) == 0);
-          BOOST_TEST(batched[b].saturated_at_start() == reference.saturated_at_start());
+          BOOST_TEST(batched[b].rotor_use_at_start().saturated == reference.rotor_use_at_start().saturated);
+          BOOST_TEST(batched[b].rotor_use_at_start().peak_force_n == reference.rotor_use_at_start().peak_force_n);
         }
       }
     }
@@ -265,7 +268,8 @@ BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
           BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
                      to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
           BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
-          BOOST_TEST(together[l]->saturated_at_start() == alone[l]->saturated_at_start());
+          BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
+          BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
           ++compared;
         }
       }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace modopt::simulation {
 namespace {
@@ -35,12 +36,15 @@ ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, c
                                             allocation::DockModel{&s, s.params().dock})),
       integrator_(make_integrator(ode_, options.integrator, split_)),
       y_(plant_.state_size()),
-      q_(Plant::quadrature_size()) {}
+      q_(Plant::quadrature_size()) {
+  if (options.measures_docks()) docks_ = std::make_unique<DockMeter>(s, s.params().dock);
+}
 
 void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observer, std::vector<double>* effort_curve) {
   start_ = Clock::now();
   const int n = s_.size();
   plant_.set_config(k);
+  k_ = k;
   fill_allocation_matrix(s_, k, a_);
   allocator_->set_matrix(a_);
   stats_before_ = integrator_->stats();
@@ -55,10 +59,12 @@ void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observ
   r_ = Result();
   t_ = 0, j_ = 0;
   finished_ = false;
+  measured_ = false;
 }
 
 void ClosedLoopRun::finish(Outcome o, std::string reason) {
   r_.finish(o, q_[0]);
+  if (!measured_) r_.peak_rotor_use = r_.peak_roll_rad = r_.peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
   r_.reason = std::move(reason);
   r_.time_reached_s = t_;
   r_.rms_position_error_m = t_ > 0 ? std::sqrt(q_[1] / t_) : 0.0;
@@ -74,6 +80,11 @@ bool ClosedLoopRun::check_tracking(const RigidBodyState& x, const TrajectoryPoin
   r_.max_attitude_error_rad = std::max(r_.max_attitude_error_rad, e.attitude_rad);
   sample_.attitude_error_rad = e.attitude_rad;
   return e.position_m <= options_.max_position_error_m && e.attitude_rad <= options_.max_attitude_error_rad;
+}
+
+void ClosedLoopRun::count_rotor_use(const RotorUse& use) {
+  r_.saturated_rotor_updates += use.saturated;
+  r_.peak_rotor_use = std::max(r_.peak_rotor_use, use.peak_force_n / s_.params().rotor_force_max_n);
 }
 
 bool ClosedLoopRun::update() {
@@ -109,13 +120,14 @@ bool ClosedLoopRun::update() {
     c = ModuleCommand::for_force(alloc_.forces[2 * i], alloc_.forces[2 * i + 1], s_.params().roll_limit_rad);
     if (j_ == 0) y_[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
   }
-  if (!split_) r_.saturated_rotor_updates += plant_.saturated_rotors(y_.data());
-  if (observer_) {
-    sample_.t = t_;
-    sample_.reference = ref;
-    sample_.state = x;
-    sample_.wrench = wrench;
-    sample_.effort = q_[0];
+  if (!measured_) {
+    measured_ = true;
+    r_.peak_rotor_use = r_.peak_roll_rad = 0;
+    if (docks_) r_.peak_dock_utilisation = 0;
+  }
+  for (int i = 0; i < n; ++i) r_.peak_roll_rad = std::max(r_.peak_roll_rad, std::abs(y_[state::roll(i)]));
+  if (!split_) count_rotor_use(plant_.rotor_use(y_.data()));
+  if (observer_ || docks_) {
     sample_.thrust.resize(n);
     sample_.roll.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -123,7 +135,30 @@ bool ClosedLoopRun::update() {
       sample_.roll[i] = y_[state::roll(i)];
       sample_.thrust[i] = thrust_along_roll(c.fy(), c.fz(), sample_.roll[i]);
     }
+  }
+  if (observer_) {
+    sample_.t = t_;
+    sample_.reference = ref;
+    sample_.state = x;
+    sample_.wrench = wrench;
+    sample_.effort = q_[0];
+    sample_.roll_rate.resize(n);
+    sample_.roll_setpoint.resize(n);
+    for (int i = 0; i < n; ++i)
+      sample_.roll_rate[i] = y_[state::roll_rate(i)], sample_.roll_setpoint[i] = plant_.commands()[i].roll();
     observer_->on_sample(sample_);
+  }
+  if (docks_) {
+    const DockMeter::Worst worst = docks_->measure(k_, sample_.thrust, sample_.roll, x.angular_velocity);
+    r_.peak_dock_utilisation = std::max(r_.peak_dock_utilisation, worst.utilisation);
+    if (options_.dock_limit && worst.utilisation > *options_.dock_limit) {
+      // The split scheme counts an update's rotors while it advances, which this one will not.
+      if (split_) count_rotor_use(plant_.rotor_use(y_.data()));
+      finish(Outcome::dock_overload, docks_->name(worst.dock) + " at utilisation " + format_number(worst.utilisation) +
+                                         " (limit " + format_number(*options_.dock_limit) + ") at t = " +
+                                         std::to_string(t_) + " s");
+      return false;
+    }
   }
   return true;
 }
@@ -147,7 +182,7 @@ void ClosedLoopRun::end_hold(bool split_taken) { after_hold(split_->conclude(spl
 void ClosedLoopRun::after_hold(modopt::Outcome advanced) {
   if (options_.time_phases) r_.integration_time_s += seconds_since(hold_start_);
   // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
-  if (split_) r_.saturated_rotor_updates += split_->saturated_rotors_at_start();
+  if (split_) count_rotor_use(split_->rotor_use_at_start());
   if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, integrator_->message());
   ++r_.steps;
   ++j_;

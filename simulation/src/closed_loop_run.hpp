@@ -2,6 +2,7 @@
 // One closed-loop run (paper Fig. 4) as a sequence of control steps, each in phases, so that the
 // Simulator and the BatchSimulator run the same code: the batch only sweeps the split scheme's
 // nodes of several runs together between begin_hold and end_hold.
+#include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "split_stepper.hpp"
@@ -46,6 +47,7 @@ class ClosedLoopRun {
   using Clock = std::chrono::steady_clock;
   void finish(Outcome o, std::string reason);
   bool check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref);
+  void count_rotor_use(const RotorUse& use);  // the rotor margins of one control update
   void after_hold(modopt::Outcome advanced);
 
   const Structure& s_;
@@ -59,9 +61,11 @@ class ClosedLoopRun {
   std::vector<double> y_, q_;
   Matrix6X a_;
   allocation::Result alloc_;
+  std::unique_ptr<DockMeter> docks_;  // when Options::measures_docks
   long control_steps_total_ = 0;
 
   // The current run.
+  Config k_;
   Clock::time_point start_, hold_start_;
   integrators::Stats stats_before_;
   double bound_ = 0, tf_ = 0, dt_ = 0, t_ = 0, t_next_ = 0;
@@ -71,6 +75,7 @@ class ClosedLoopRun {
   Result r_;
   Sample sample_;
   bool finished_ = true;
+  bool measured_ = false;  // the margins stay NaN until an update has allocated forces
 };
 
 }  // namespace modopt::simulation

@@ -15,7 +15,11 @@ std::string Options::describe() const {
   return "rate_hz=" + full_precision(control_rate_hz) + " gains=" + values_tuple(gains) +
          " roll_gains=" + values_tuple(roll_gains) + " allocator=" + allocation::to_string(allocator) + " [" +
          allocation.describe() + "] integrator=[" + integrator.describe() + "] divergence=(" +
-         full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)";
+         full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)" +
+         // Only when dock loads are computed, so that the stamps of every other run stay as they were.
+         (measures_docks() ? " docks=(loads=" + fields_detail::value_text(dock_loads) + " limit=" +
+                                 fields_detail::value_text(dock_limit) + ")"
+                           : "");
 }
 
 long control_steps_for(double duration_s, double rate_hz) {

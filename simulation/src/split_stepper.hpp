@@ -51,10 +51,9 @@ class SplitStepper {
   static void end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q, bool* taken);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
-  // Rotors commanded outside [0, f_max] at the start of the last advance, the count of
-  // Plant::saturated_rotors, or -1 when a roll error there exceeded 0.25 rad (the series of
-  // roll_trig.hpp is not what the plant uses then).
-  int saturated_at_start() const { return saturated_at_start_; }
+  // Plant::rotor_use at the start of the last advance, or saturated = -1 when a roll error there
+  // exceeded 0.25 rad (the series of roll_trig.hpp is not what the plant uses then).
+  RotorUse rotor_use_at_start() const { return rotor_use_at_start_; }
 
  private:
   struct NodeSums {
@@ -62,6 +61,7 @@ class SplitStepper {
     double u_norm = 0;              // ‖u‖₂ over all rotors
     bool rolls_near = false;        // every roll error within 0.25 rad
     int saturated = 0;              // rotors commanded outside [0, f_max]
+    double peak_rotor = 0;          // the largest commanded rotor force
     bool ok() const { return rolls_near && saturated == 0; }
   };
   // The module sums with every roll error at propagator · (e0, e1), per module, one node.
@@ -69,7 +69,7 @@ class SplitStepper {
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
   const Eigen::Matrix2d& propagator_of(int node) const;
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
-  // saturated_at_start_ from the first node; whether every node lets the split scheme take the period.
+  // rotor_use_at_start_ from the first node; whether every node lets the split scheme take the period.
   bool nodes_ok();
   // The roll states at the period's end into y, and the quadratures into q.
   void write_end(double* y, double* q, double effort, double error) const;
@@ -81,7 +81,7 @@ class SplitStepper {
   int substeps_;
   double t_ = 0, hs_ = 0;        // the period's start and substep length, from begin
   double h_ = -1;                // substep length of the propagators below (within 1e-12 of hs_)
-  int saturated_at_start_ = -1;
+  RotorUse rotor_use_at_start_{-1, 0};
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
   // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
@@ -115,9 +115,9 @@ class SplitIntegrator final : public integrators::Integrator {
   SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
-  // Plant::saturated_rotors at the state of the last reset, from the split scheme's first node
-  // sweep when it could tell (no extra sweep), else from the plant.
-  int saturated_rotors_at_start() const;
+  // Plant::rotor_use at the state of the last reset, from the split scheme's first node sweep
+  // when it could tell (no extra sweep), else from the plant.
+  RotorUse rotor_use_at_start() const;
 
  private:
   SplitStepper split_;

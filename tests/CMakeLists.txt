@@ -292,3 +292,15 @@ endif()
 modopt_test(test_fields)
 target_link_libraries(test_fields PRIVATE modopt::experiment)
 add_dependencies(test_fields modopt)
+
+# The README's "Your robot and your task": a waypoint task on a loaded form, --top, and the best
+# configuration whose docks hold under --dock-limit (the example's numbers, recomputed).
+set(modopt_readme_task --form rect:2x3 --trajectory ${PROJECT_SOURCE_DIR}/data/trajectories/waypoints-box.json
+    --payload ${PROJECT_SOURCE_DIR}/data/payloads/gripper-and-camera.json --params crazyflie-modquad
+    --method exhaustive --quiet)
+add_test(NAME readme_your_task_top COMMAND modopt search ${modopt_readme_task} --top 3 --dock-loads)
+set_tests_properties(readme_your_task_top PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION
+  "exhaustive +rect:2x3 +001110 +4\\.55615 .*\n2 +010101 +4\\.556198909 .*\n3 +100011 +4\\.556246824")
+add_test(NAME readme_your_task_dock_limit COMMAND modopt search ${modopt_readme_task} --dock-limit 0.186)
+set_tests_properties(readme_your_task_dock_limit PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "exhaustive +rect:2x3 +100011 +4\\.55625 ")

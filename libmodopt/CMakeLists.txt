@@ -11,7 +11,7 @@ target_link_libraries(modopt_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nl
 # Parameter presets (data/params/NAME.json, installed with data/) are compiled in as well, so that
 # `--params NAME` works wherever the binary or the Python module runs. Editing a preset re-runs
 # the configure step, which regenerates the table.
-file(GLOB MODOPT_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/params/*.json)
+file(GLOB MODOPT_PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../data/params/*.json)  # also from fuzz/
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MODOPT_PRESET_FILES})
 set(MODOPT_PRESET_ENTRIES "")
 foreach(preset_file ${MODOPT_PRESET_FILES})

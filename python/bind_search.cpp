@@ -81,7 +81,6 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
   }
   if (pending) throw *pending;  // every row was resumed, none new: raise it now
   py::dict d = to_python(experiment::to_json(r, *p.structure, p.evaluator->signature(), p.options.threads));
-  d["message"] = r.message.empty() ? py::object(py::none()) : py::object(py::str(r.message));
   if (keep_rows) {
     py::list row_list;
     for (const auto& row : rows) row_list.append(to_python(experiment::to_json(row)));

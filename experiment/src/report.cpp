@@ -45,7 +45,8 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
           {"form", s.form().name},
           {"task", task},
           {"failures", to_json(r.failures)},
-          {"static_reasons", to_json(r.static_reasons)}};
+          {"static_reasons", to_json(r.static_reasons)},
+          {"message", r.message.empty() ? nlohmann::json() : nlohmann::json(r.message)}};
 }
 
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,

@@ -76,7 +76,8 @@ def test_search(cli, method, tmp_path):
     c = cli("search", "--form", form_path("rect-2x5.txt"), "--method", method, "--threads", "2",
             "--out", str(tmp_path / "cli.csv"))
     for key in ["best_config", "best_effort", "method", "configurations_total", "configurations_considered",
-                "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "form", "task"]:
+                "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "form", "task",
+                "message", "failures", "static_reasons"]:
         assert py[key] == c[key], key
     assert len(py["rows"]) == c["configurations_considered"]
     # The same results file (the wall-time column aside).

@@ -28,7 +28,10 @@ Eigen::VectorXd stacked(const std::vector<Vector6>& wrenches) {
 }  // namespace
 
 DockConstraints::DockConstraints(const Structure& s, const DockParams& params, double utilisation_max)
-    : params_(params), spacing_m_(s.spacing_m()), utilisation_max_(utilisation_max), n_(s.size()) {
+    : params_(params),
+      magnets_(magnet_force_maps(s.spacing_m(), params)),
+      utilisation_max_(utilisation_max),
+      n_(s.size()) {
   if (!(utilisation_max > 0) || !std::isfinite(utilisation_max))
     throw std::invalid_argument("dock_utilisation_max must lie in (0, inf), got " + std::to_string(utilisation_max));
   const DockLoadMap map(s, params);
@@ -55,7 +58,7 @@ DockConstraints::DockConstraints(const Structure& s, const DockParams& params, d
   piece_of_wrench_.resize(kRowsPerDock, 6);
   const double pull = params.magnet_pull_n, shear = std::cos(M_PI / kShearFacets) * params.magnet_friction * pull;
   int row = 0;
-  for (const Eigen::Matrix<double, 3, 6>& magnet : magnet_force_maps(spacing_m_, params))
+  for (const Eigen::Matrix<double, 3, 6>& magnet : magnets_)
     for (const bool with_pull : {false, true})
       for (int k = 0; k < kShearFacets; ++k, ++row) {
         const double angle = 2 * M_PI * k / kShearFacets;
@@ -103,7 +106,7 @@ double DockConstraints::peak_utilisation(const Eigen::VectorXd& x, const Eigen::
   double peak = 0;
   int worst = -1;
   for (int e = 0; e < docks(); ++e) {
-    const double u = dock_utilisation(wrenches_.segment<6>(6 * e), spacing_m_, params_);
+    const double u = dock_utilisation(wrenches_.segment<6>(6 * e), magnets_, params_);
     if (u > peak || worst < 0) peak = u, worst = e;
   }
   if (dock) *dock = worst;

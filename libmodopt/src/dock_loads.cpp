@@ -160,6 +160,7 @@ DockLoadMap::DockLoadMap(const Structure& s, const DockParams& params) : docks_(
     const Eigen::Matrix<double, 6, 6> k = q * local.asDiagonal() * q.transpose();
     compatibility_.push_back(b);
     stiffness_.push_back(k);
+    wrench_maps_.push_back(k * b);
   }
   // K = Σ Bᵀ K B, with module 0 held (its 6 rigid-body modes): the dock loads of self-balanced
   // module loads do not depend on which module is held.
@@ -196,10 +197,11 @@ std::vector<Vector6> DockLoadMap::dock_wrenches(const std::vector<Vector6>& load
     u.tail(6 * (n_ - 1)) = solver_.solve(rhs);
   }
   std::vector<Vector6> out;
+  out.reserve(docks_.size());
   for (std::size_t e = 0; e < docks_.size(); ++e) {
     Eigen::Matrix<double, 12, 1> ue;
     ue << u.segment<6>(6 * docks_[e].first), u.segment<6>(6 * docks_[e].second);
-    const Vector6 w = stiffness_[e] * compatibility_[e] * ue;  // in S
+    const Vector6 w = wrench_maps_[e] * ue;  // in S
     Vector6 local;
     local << docks_[e].frame.transpose() * w.head<3>(), docks_[e].frame.transpose() * w.tail<3>();
     out.push_back(local);
@@ -219,8 +221,12 @@ std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, c
 }
 
 double dock_utilisation(const Vector6& w, double spacing_m, const DockParams& p) {
+  return dock_utilisation(w, magnet_force_maps(spacing_m, p), p);
+}
+
+double dock_utilisation(const Vector6& w, const MagnetForceMaps& maps, const DockParams& p) {
   double worst = 0;
-  for (const Eigen::Matrix<double, 3, 6>& map : magnet_force_maps(spacing_m, p)) {
+  for (const Eigen::Matrix<double, 3, 6>& map : maps) {
     const Eigen::Vector3d f = map * w;
     worst = std::max(worst, std::max(f.x(), 0.0) / p.magnet_pull_n + std::hypot(f.y(), f.z()) / (p.magnet_friction * p.magnet_pull_n));
   }

@@ -7,7 +7,7 @@ namespace modopt::simulation {
 
 DockLoadRecorder::DockLoadRecorder(const Structure& s, const Config& k, const DockParams& params,
                                    std::function<void(double, const std::vector<double>&)> per_sample)
-    : s_(s), k_(k), params_(params), map_(s, params), cuts_(straight_cuts(s, map_.docks())),
+    : s_(s), k_(k), params_(params), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)), cuts_(straight_cuts(s, map_.docks())),
       dock_peaks_(map_.docks().size()), cut_peaks_(cuts_.size()), per_sample_(std::move(per_sample)),
       forces_(s.size()), utilisation_(map_.docks().size()) {
   if (static_cast<int>(k_.size()) != s.size())
@@ -32,7 +32,7 @@ void DockLoadRecorder::on_sample(const Sample& sample) {
   const std::vector<Vector6> loads = module_loads(s_, forces_, sample.state.angular_velocity);
   const std::vector<Vector6> wrenches = map_.dock_wrenches(loads);
   for (std::size_t e = 0; e < wrenches.size(); ++e) {
-    utilisation_[e] = dock_utilisation(wrenches[e], s_.spacing_m(), params_);
+    utilisation_[e] = dock_utilisation(wrenches[e], magnets_, params_);
     if (utilisation_[e] > dock_peaks_[e].utilisation) dock_peaks_[e] = {utilisation_[e], sample.t, wrenches[e]};
   }
   for (std::size_t c = 0; c < cuts_.size(); ++c) {

@@ -5,7 +5,7 @@
 namespace modopt::simulation {
 
 DockMeter::DockMeter(const Structure& s, const DockParams& params)
-    : s_(s), params_(params), map_(s, params), forces_(s.size()) {}
+    : s_(s), params_(params), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)), forces_(s.size()) {}
 
 DockMeter::Worst DockMeter::measure(const Config& k, const std::vector<double>& thrust, const std::vector<double>& roll,
                                     const Eigen::Vector3d& angular_velocity) {
@@ -13,7 +13,7 @@ DockMeter::Worst DockMeter::measure(const Config& k, const std::vector<double>& 
   const std::vector<Vector6> wrenches = map_.dock_wrenches(module_loads(s_, forces_, angular_velocity));
   Worst worst;
   for (std::size_t e = 0; e < wrenches.size(); ++e) {
-    const double u = dock_utilisation(wrenches[e], s_.spacing_m(), params_);
+    const double u = dock_utilisation(wrenches[e], magnets_, params_);
     if (worst.dock < 0 || u > worst.utilisation) worst = {static_cast<int>(e), u};
   }
   return worst;

@@ -28,6 +28,7 @@ class DockMeter {
   const Structure& s_;
   DockParams params_;
   DockLoadMap map_;
+  MagnetForceMaps magnets_;  // magnet_force_maps, once
   std::vector<Eigen::Vector3d> forces_;
 };
 

@@ -73,6 +73,7 @@ class DockLoadMap {
   int n_ = 0;
   std::vector<Eigen::Matrix<double, 6, 12>> compatibility_;  // per dock, on (first, second)
   std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;       // per dock, in S
+  std::vector<Eigen::Matrix<double, 6, 12>> wrench_maps_;    // per dock, stiffness * compatibility
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // K with module 0 held
 };
 
@@ -83,5 +84,8 @@ std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, c
 // Utilisation of one dock: the largest over its four magnets of tension/pull + shear/(μ pull),
 // where the magnet forces follow from the dock wrench by the same spring model. 1: it opens.
 double dock_utilisation(const Vector6& dock_wrench, double spacing_m, const DockParams& params);
+// The same with the maps of magnet_force_maps computed once (a flight evaluates every dock per step).
+using MagnetForceMaps = std::array<Eigen::Matrix<double, 3, 6>, 4>;
+double dock_utilisation(const Vector6& dock_wrench, const MagnetForceMaps& maps, const DockParams& params);
 
 }  // namespace modopt

@@ -36,7 +36,7 @@ class DockConstraints {
 
  private:
   DockParams params_;
-  double spacing_m_;
+  MagnetForceMaps magnets_;  // magnet_force_maps, once
   double utilisation_max_;
   int docks_;
   int n_;

@@ -48,6 +48,7 @@ class DockLoadRecorder final : public Observer {
   Config k_;
   DockParams params_;
   DockLoadMap map_;
+  MagnetForceMaps magnets_;  // magnet_force_maps, once
   std::vector<Cut> cuts_;
   std::vector<Eigen::Vector3d> cut_points_;
   std::vector<DockPeak> dock_peaks_;

@@ -7,6 +7,8 @@
 #include "test_support.hpp"
 
 #include <Eigen/QR>
+#include <cmath>
+#include <cstring>
 #include <random>
 #include <thread>
 
@@ -304,6 +306,44 @@ BOOST_AUTO_TEST_CASE(interior_solutions_take_the_fast_path_and_the_rest_the_exac
   heavy[2] = 2 * s.size() * kLimits.fz_max;
   alloc->solve(heavy, r);
   BOOST_TEST((r.status == Outcome::infeasible));
+}
+
+// solve_forces (the step loop's) gives solve's distribution bit for bit, with the same warm
+// starts, interior and exact solves and infeasible wrenches alike, and leaves out only the
+// objective and residual, which solve computes from the forces.
+BOOST_AUTO_TEST_CASE(solve_forces_gives_solves_forces_without_the_diagnostics) {
+  std::mt19937 rng(26);
+  auto full = make_allocator(Backend::active_set, kLimits), lean = make_allocator(Backend::active_set, kLimits);
+  Result rf, rl;
+  int compared = 0, refused = 0;
+  for (const char* spec : {"rect:2x5", "square:6"}) {
+    const Structure s(load_form(spec), kParams);
+    const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
+    full->set_matrix(a);
+    lean->set_matrix(a);
+    for (int step = 0; step < 24; ++step) {
+      Vector6 w = reachable_wrench(a, rng, step % 3 == 0 ? 0.3 : 1.0);
+      if (step % 8 == 7) w[2] = 2 * s.size() * kLimits.fz_max;  // beyond the reachable set
+      full->solve(w, rf);
+      lean->solve_forces(w, rl);
+      BOOST_TEST((rl.status == rf.status));
+      BOOST_TEST(rl.iterations == rf.iterations);
+      BOOST_REQUIRE(rl.forces.size() == rf.forces.size());
+      BOOST_TEST(std::memcmp(rl.forces.data(), rf.forces.data(), sizeof(double) * rf.forces.size()) == 0);
+      if (rf.status != Outcome::completed) {
+        ++refused;
+        BOOST_TEST(rl.message == rf.message);
+        continue;
+      }
+      ++compared;
+      BOOST_TEST(std::isnan(rl.objective));
+      BOOST_TEST(std::isnan(rl.residual));
+      BOOST_TEST(rf.objective == 0.5 * rf.forces.squaredNorm());
+      BOOST_TEST(rf.residual == (a * rf.forces - w).norm());
+    }
+  }
+  BOOST_TEST(compared > 20);
+  BOOST_TEST(refused >= 2);
 }
 
 BOOST_AUTO_TEST_CASE(rotor_mixing_reproduces_thrust_and_moment) {

@@ -62,11 +62,26 @@ BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_
         BOOST_TEST(same_bits(p.acceleration, q.acceleration));
         BOOST_TEST(std::memcmp(p.attitude.data(), q.attitude.data(), sizeof(double) * 9) == 0);
         BOOST_TEST(same_bits(p.angular_velocity, q.angular_velocity));
+        const Eigen::Vector3d* nodes = table.node_positions(j, o);
+        BOOST_REQUIRE(nodes != nullptr);
         for (int m = 0; m <= 2 * substeps; ++m) {
           const double node = simulation::split_node_time(at, hs, m);
           BOOST_TEST(same_bits(table.position(node), t->position(node)), name << " node " << m << " of period " << j);
+          BOOST_TEST(same_bits(nodes[m], t->position(node)), name << " node " << m << " of period " << j);
         }
       }
+      // Node positions only for the grid tabulated: not past its periods, nor for other runs.
+      BOOST_TEST(table.node_positions(steps, o) == nullptr);
+      BOOST_TEST(table.node_positions(-1, o) == nullptr);
+      simulation::Options other = o;
+      other.integrator.split_substeps = substeps + 1;
+      BOOST_TEST(table.node_positions(0, other) == nullptr);
+      other = o;
+      other.control_rate_hz = 200;
+      BOOST_TEST(table.node_positions(0, other) == nullptr);
+      other = o;
+      other.integrator.scheme = simulation::Scheme::rk4;
+      BOOST_TEST(table.node_positions(0, other) == nullptr);
       BOOST_TEST(same_bits(table.sample(tf).position, t->sample(tf).position));
       BOOST_TEST(counted.calls == 0, name << ": " << counted.calls << " calls reached the trajectory at nodes");
       const double between = 0.3 * dt;  // no node: the trajectory answers
@@ -176,43 +191,7 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
   BOOST_TEST(declined > 50);
 }
 
-// The rigid-body kernel gives Plant::rigid_rhs bit for bit in every lane, on every level here,
-// for random states (unnormalised attitudes among them), forces and moments.
-BOOST_AUTO_TEST_CASE(the_rigid_body_kernel_gives_the_plants_rhs_in_every_lane) {
-  using namespace simulation::kernels;
-  const Structure s(load_form("corner:3"), ModuleParams{});
-  const Plant plant(s, Config(s.size(), 0), RollGains{});
-  RigidBodyConstants body;
-  const Eigen::Matrix3d inverse = s.inertia().inverse();
-  body.mass = s.total_mass_kg(), body.gravity = s.params().gravity_m_s2;
-  std::copy(s.inertia().data(), s.inertia().data() + 9, body.inertia);
-  std::copy(inverse.data(), inverse.data() + 9, body.inertia_inverse);
-  std::mt19937 rng(2527);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  int compared = 0;
-  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
-    if (!supported(level)) continue;
-    for (int trial = 0; trial < 50; ++trial) {
-      double y[kRigidLaneStates * kLanes], f[3 * kLanes], m[3 * kLanes], out[kRigidLaneStates * kLanes];
-      for (double& v : y) v = unit(rng);
-      for (double& v : f) v = 5 * unit(rng);
-      for (double& v : m) v = unit(rng);
-      rigid_rhs(level, body, y, f, m, out);
-      for (int l = 0; l < kLanes; ++l) {
-        double yl[kRigidStates], want[kRigidStates];
-        for (int j = 0; j < kRigidStates; ++j) yl[j] = y[j * kLanes + l];
-        plant.rigid_rhs(yl, {f[l], f[kLanes + l], f[2 * kLanes + l]}, {m[l], m[kLanes + l], m[2 * kLanes + l]}, want);
-        for (int j = 0; j < kRigidStates; ++j)
-          BOOST_TEST(std::memcmp(&out[j * kLanes + l], &want[j], sizeof(double)) == 0,
-                     to_string(level) << " state " << j << ": " << out[j * kLanes + l] << " != " << want[j]);
-        ++compared;
-      }
-    }
-  }
-  BOOST_TEST_MESSAGE("lanes compared: " << compared);
-}
-
-// Steppers of different configurations swept and ended together (one lane each, 1 to 8 of
+// Steppers of different configurations advanced together (one lane each, 1 to 8 of
 // them, a period taken by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here.
@@ -254,11 +233,10 @@ BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
         }
         std::vector<simulation::SplitStepper*> lanes;
         for (auto& t : together) lanes.push_back(t.get());
-        simulation::SplitStepper::sweep_together(lanes.data(), count);
         std::vector<double*> ys, qs;
         for (int l = 0; l < count; ++l) y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
         bool taken_together[kLanes];
-        simulation::SplitStepper::end_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
+        simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
         for (int l = 0; l < count; ++l) {
           std::vector<double> ya = y0[l], qa = q0[l];
           const std::vector<double> &yt = y[l], &qt = q[l];

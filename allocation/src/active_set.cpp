@@ -29,6 +29,13 @@ void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
 }
 
 void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
+  solve_forces(w, out);
+  if (out.status != Outcome::completed) return;
+  out.objective = 0.5 * out.forces.squaredNorm();
+  out.residual = (a_ * out.forces - w).norm();
+}
+
+void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) {
   const Eigen::Index n = a_.cols() / 2;
   if (n == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
   if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
@@ -49,8 +56,7 @@ void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
       out.forces[2 * i + 1] = vertical_.x()[i];
     }
     out.status = Outcome::completed;
-    out.objective = 0.5 * out.forces.squaredNorm();
-    out.residual = (a_ * out.forces - w).norm();
+    out.objective = out.residual = std::numeric_limits<double>::quiet_NaN();
     out.message.clear();
   } else {
     out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());

@@ -12,6 +12,7 @@ class ActiveSetAllocator final : public Allocator {
   std::string name() const override { return to_string(Backend::active_set); }
   void set_matrix(const Matrix6X& a) override;
   void solve(const Vector6& wrench, Result& out) override;
+  void solve_forces(const Vector6& wrench, Result& out) override;  // objective and residual NaN
 
  private:
   ForceLimits limits_;

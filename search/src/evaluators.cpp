@@ -26,11 +26,12 @@ std::vector<Evaluation> Evaluator::evaluate_batch(const std::vector<Config>& ks,
 
 namespace {
 
-// MODOPT_BATCH: whether the simulate evaluator runs the engine's batches in lockstep.
+// MODOPT_BATCH: whether the simulate evaluator runs the engine's lockstep batches (exhaustive
+// search) in lockstep; on unless set to off.
 bool batched_from_environment() {
   const char* chosen = std::getenv("MODOPT_BATCH");
-  if (!chosen || !*chosen || std::strcmp(chosen, "off") == 0) return false;
-  if (std::strcmp(chosen, "on") == 0) return true;
+  if (chosen && std::strcmp(chosen, "off") == 0) return false;
+  if (!chosen || !*chosen || std::strcmp(chosen, "on") == 0) return true;
   throw std::invalid_argument(std::string("MODOPT_BATCH=") + chosen + ": expected on or off");
 }
 
@@ -122,7 +123,7 @@ class SimulateEvaluator final : public Evaluator {
   simulation::Options o_;
   std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
   simulation::Simulator sim_;
-  std::unique_ptr<simulation::BatchSimulator> batch_;  // with MODOPT_BATCH=on
+  std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
   Matrix6X a_;

@@ -74,10 +74,10 @@ class Pipeline final : public WorkQueue {
     fail_locked(position, error);
   }
 
-  // A local thread: the evaluator's batch of items at a time (one for most), with the best bound
-  // known when they are taken.
+  // A local thread: the evaluator's batch of items at a time (lockstep batches; else one), with
+  // the best bound known when they are taken.
   void work(const Structure& s, double rank_tol, Evaluator& ev) {
-    const std::size_t batch = static_cast<std::size_t>(std::max(1, ev.batch_size()));
+    const std::size_t batch = spec_.lockstep ? static_cast<std::size_t>(std::max(1, ev.batch_size())) : 1;
     std::uint64_t position = 0;
     std::vector<Config> configs;
     std::vector<Evaluation> evals;

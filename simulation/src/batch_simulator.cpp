@@ -54,9 +54,8 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
       steppers.clear(), states.clear(), quadratures.clear();
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
-      SplitStepper::sweep_together(steppers.data(), used);
       bool taken[kernels::kLanes];
-      SplitStepper::end_together(steppers.data(), used, states.data(), quadratures.data(), taken);
+      SplitStepper::advance_together(steppers.data(), used, states.data(), quadratures.data(), taken);
       for (int l = 0; l < used; ++l) holding[l]->end_hold(taken[l]);
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();

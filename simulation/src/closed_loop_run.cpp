@@ -29,6 +29,7 @@ std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const In
 ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, const Options& options)
     : s_(s),
       trajectory_(trajectory),
+      table_(dynamic_cast<const TabulatedTrajectory*>(&trajectory)),
       options_(options),
       plant_(s, Config(s.size(), 0), options.roll_gains, trajectory),
       ode_(plant_),
@@ -108,7 +109,7 @@ bool ClosedLoopRun::update() {
   const bool timed = options_.time_phases;
   const auto alloc_start = timed ? Clock::now() : Clock::time_point();
   allocator_->set_angular_velocity(x.angular_velocity);  // dock limits: the centripetal loads
-  allocator_->solve(wrench, alloc_);
+  allocator_->solve_forces(wrench, alloc_);  // the loop reads no objective or residual
   if (timed) r_.allocation_time_s += seconds_since(alloc_start);
   if (alloc_.status != Outcome::completed) {
     finish(alloc_.status, "allocation " + std::string(to_string(alloc_.status)) + " at t = " + std::to_string(t_) +
@@ -166,7 +167,7 @@ bool ClosedLoopRun::update() {
 void ClosedLoopRun::begin_hold() {
   if (options_.time_phases) hold_start_ = Clock::now();
   integrator_->reset(t_, y_.data(), q_.data());
-  if (split_) split_->begin(t_next_, y_.data(), q_.data());
+  if (split_) split_->begin(t_next_, y_.data(), q_.data(), table_ ? table_->node_positions(j_, options_) : nullptr);
 }
 
 void ClosedLoopRun::sweep_nodes() {

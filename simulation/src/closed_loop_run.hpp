@@ -5,6 +5,7 @@
 #include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "modopt/simulation/tabulated_trajectory.hpp"
 #include "split_stepper.hpp"
 
 #include <chrono>
@@ -27,11 +28,11 @@ class ClosedLoopRun {
   // commands. True when a hold period follows; false when the run has finished (result()).
   bool update();
   // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
-  // SplitStepper::sweep_together over several runs' split()), then end_hold, which may finish the run.
+  // SplitStepper::advance_together over several runs' split()), then end_hold, which may finish the run.
   void begin_hold();
   void sweep_nodes();
   void end_hold();
-  // For SplitStepper::end_together between begin_hold and end_hold: the run's state and
+  // For SplitStepper::advance_together between begin_hold and end_hold: the run's state and
   // quadratures, and end_hold once it has taken (or declined) the period.
   double* state() { return y_.data(); }
   double* quadratures() { return q_.data(); }
@@ -52,6 +53,7 @@ class ClosedLoopRun {
 
   const Structure& s_;
   const Trajectory& trajectory_;
+  const TabulatedTrajectory* table_;  // the trajectory when it is one (the split nodes' positions)
   const Options options_;  // a copy: the run does not depend on where its owner lives
   Plant plant_;
   PlantOde ode_;

@@ -120,21 +120,31 @@ void SplitStepper::sweep_nodes() {
   }
 }
 
-void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
-  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers sweep together");
-  const SplitStepper& first = *steppers[0];
+void SplitStepper::advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
+                                    bool* taken) {
+  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers advance together");
+  constexpr int L = kernels::kLanes, R = kRigidStates;
+  static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
+  SplitStepper& first = *steppers[0];
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
-  constexpr int L = kernels::kLanes;
   const int starts = first.substeps_ + 1;
   // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
-  // errors and rates at each substep's start (2 arrays per start). Spare lanes repeat the last stepper.
-  std::vector<double>& buffer = steppers[0]->batch_;
-  buffer.resize((8 + 2 * starts) * n * L);
+  // errors and rates at each substep's start (2 arrays per start); then the rigid states
+  // [j * L + l] and the reference positions at the nodes. Spare lanes repeat the last stepper.
+  std::vector<double>& buffer = first.batch_;
+  buffer.resize((8 + 2 * starts) * n * L + R * L + 3 * nodes * L);
   double* modules = buffer.data();
-  double* errors = buffer.data() + 8 * n * L;
+  double* errors = modules + 8 * n * L;
+  double* rigid = errors + 2 * starts * n * L;
+  double* reference = rigid + R * L;
+  kernels::RigidPeriodInput period;
+  period.substeps = first.substeps_;
+  period.reference = plant.has_reference() ? reference : nullptr;
+  double effort[L], error[L];
   for (int l = 0; l < L; ++l) {
-    const SplitStepper& s = *steppers[std::min(l, count - 1)];
+    const int from = std::min(l, count - 1);
+    const SplitStepper& s = *steppers[from];
     for (int i = 0; i < n; ++i) {
       const ModuleCommand& c = s.plant_.commands()[i];
       const ModuleGeometry& g = s.plant_.geometry()[i];
@@ -142,6 +152,16 @@ void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
       for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
     }
     for (int e = 0; e < 2 * starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
+    for (int j = 0; j < R; ++j) rigid[j * L + l] = y[from][j];
+    effort[l] = q[from][0], error[l] = q[from][1];
+    period.hs[l] = s.hs_;
+    if (l < count && period.reference)
+      for (int m = 0; m < nodes; ++m) {
+        const Eigen::Vector3d p = s.reference_at(m);
+        for (int c = 0; c < 3; ++c) reference[(3 * m + c) * L + l] = p[c];
+      }
+    else if (period.reference)
+      for (int m = 0; m < 3 * nodes; ++m) reference[m * L + l] = reference[m * L + count - 1];
   }
   kernels::NodeSweepInput in;
   in.modules = n;
@@ -150,17 +170,34 @@ void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
   in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L, in.y = modules + 7 * n * L;
   in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
   in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
-  kernels::NodeSweepOutput out;
+  std::vector<kernels::NodeSweepOutput>& swept = first.swept_;
+  swept.resize(nodes);
   for (int m = 0; m < nodes; ++m) {
     for (int l = 0; l < L; ++l) {
-      const SplitStepper& s = *steppers[std::min(l, count - 1)];
-      const Eigen::Matrix2d& p = s.propagator_of(m);
+      const Eigen::Matrix2d& p = steppers[std::min(l, count - 1)]->propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
     }
     const double* at_start = errors + 2 * n * L * start_of(m);
     in.roll_error = at_start, in.roll_rate = at_start + n * L;
-    kernels::node_sweep(first.level_, in, out);
-    for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(out, l);
+    kernels::node_sweep(first.level_, in, swept[m]);
+    for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(swept[m], l);
+  }
+  bool any = false;
+  for (int l = 0; l < count; ++l) any |= (taken[l] = steppers[l]->nodes_ok());
+  if (!any) return;
+  if (first.body_.mass == 0) {
+    const Structure& s = plant.structure();
+    const Eigen::Matrix3d inverse = s.inertia().inverse();  // as Plant's
+    first.body_.mass = s.total_mass_kg(), first.body_.gravity = s.params().gravity_m_s2;
+    std::copy(s.inertia().data(), s.inertia().data() + 9, first.body_.inertia);
+    std::copy(inverse.data(), inverse.data() + 9, first.body_.inertia_inverse);
+  }
+  period.nodes = swept.data();
+  kernels::rigid_period(first.level_, first.body_, period, rigid, effort, error);
+  for (int l = 0; l < count; ++l) {
+    if (!taken[l]) continue;
+    for (int j = 0; j < R; ++j) y[l][j] = rigid[j * L + l];
+    steppers[l]->write_end(y[l], q[l], effort[l], error[l]);
   }
 }
 
@@ -175,9 +212,10 @@ SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput
   return sums;
 }
 
-void SplitStepper::begin(double t, double h, const double* y) {
+void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vector3d* node_references) {
   const double hs = h / substeps_;
   t_ = t, hs_ = hs;
+  references_ = node_references;
   // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
   if (std::abs(hs - h_) > 1e-12 * hs) {
     h_ = hs;
@@ -219,18 +257,17 @@ void SplitStepper::write_end(double* y, double* q, double effort, double error) 
 }
 
 bool SplitStepper::end(double* y, double* q) {
-  const double t = t_, hs = hs_;
+  const double hs = hs_;
   if (!nodes_ok()) return false;
 
   double rigid[kRigidStates], stage[kRigidStates], k[4][kRigidStates];
   std::copy(y, y + kRigidStates, rigid);
   double effort = q[0], error = q[1];
-  Eigen::Vector3d ref_start = plant_.reference_position(t);
+  Eigen::Vector3d ref_start = reference_at(0);
   for (int sub = 0; sub < substeps_; ++sub) {
     // A substep's end is the next one's start.
     const NodeSums &start = nodes_[2 * sub], &mid = nodes_[2 * sub + 1], &end = nodes_[2 * sub + 2];
-    const Eigen::Vector3d ref_mid = plant_.reference_position(split_node_time(t, hs, 2 * sub + 1)),
-                          ref_end = plant_.reference_position(split_node_time(t, hs, 2 * sub + 2));
+    const Eigen::Vector3d ref_mid = reference_at(2 * sub + 1), ref_end = reference_at(2 * sub + 2);
     double e[4];
     plant_.rigid_rhs(rigid, start.force, start.moment, k[0]);
     e[0] = plant_.error_rate(ref_start, rigid);
@@ -251,89 +288,6 @@ bool SplitStepper::end(double* y, double* q) {
   return true;
 }
 
-void SplitStepper::end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
-                                bool* taken) {
-  constexpr int L = kernels::kLanes, R = kRigidStates;
-  static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
-  int lanes[L], used = 0;  // the steppers whose periods are taken
-  for (int l = 0; l < count; ++l)
-    if ((taken[l] = steppers[l]->nodes_ok())) lanes[used++] = l;
-  if (used == 0) return;
-  SplitStepper& first = *steppers[0];
-  if (first.body_.mass == 0) {
-    const Structure& s = first.plant_.structure();
-    const Eigen::Matrix3d inverse = s.inertia().inverse();  // as Plant's
-    first.body_.mass = s.total_mass_kg(), first.body_.gravity = s.params().gravity_m_s2;
-    std::copy(s.inertia().data(), s.inertia().data() + 9, first.body_.inertia);
-    std::copy(inverse.data(), inverse.data() + 9, first.body_.inertia_inverse);
-  }
-  // Per lane, element [j * L + lane]: the state, a stage, the 4 slopes; forces and moments.
-  // Spare lanes repeat the last taken stepper.
-  std::vector<double>& buffer = first.batch_;
-  buffer.resize(6 * R * L + 6 * L);
-  double *rigid = buffer.data(), *stage = rigid + R * L, *k = stage + R * L, *force = k + 4 * R * L,
-         *moment = force + 3 * L;
-  auto stepper_of = [&](int lane) -> SplitStepper& { return *steppers[lanes[std::min(lane, used - 1)]]; };
-  for (int lane = 0; lane < L; ++lane) {
-    const double* from = y[lanes[std::min(lane, used - 1)]];
-    for (int j = 0; j < R; ++j) rigid[j * L + lane] = from[j];
-  }
-  double effort[L], error[L], position[R];
-  Eigen::Vector3d ref_start[L], ref_mid[L], ref_end[L];
-  for (int u = 0; u < used; ++u) {
-    const SplitStepper& st = *steppers[lanes[u]];
-    effort[u] = q[lanes[u]][0], error[u] = q[lanes[u]][1];
-    ref_start[u] = st.plant_.reference_position(st.t_);
-  }
-  // error_rate of lane u at a state: the plant's own, from the lane's position.
-  auto error_rate = [&](int u, const Eigen::Vector3d& ref, const double* state) {
-    for (int j = 0; j < 3; ++j) position[state::kPosition + j] = state[(state::kPosition + j) * L + u];
-    return steppers[lanes[u]]->plant_.error_rate(ref, position);
-  };
-  for (int sub = 0; sub < first.substeps_; ++sub) {
-    double e[4][L];
-    for (int u = 0; u < used; ++u) {
-      const SplitStepper& st = *steppers[lanes[u]];
-      ref_mid[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 1));
-      ref_end[u] = st.plant_.reference_position(split_node_time(st.t_, st.hs_, 2 * sub + 2));
-    }
-    for (int s = 0; s < 4; ++s) {
-      const int node = s == 0 ? 2 * sub : s == 3 ? 2 * sub + 2 : 2 * sub + 1;
-      for (int lane = 0; lane < L; ++lane) {
-        const NodeSums& at = stepper_of(lane).nodes_[node];
-        for (int c = 0; c < 3; ++c) force[c * L + lane] = at.force[c], moment[c * L + lane] = at.moment[c];
-      }
-      double* from = rigid;
-      if (s > 0) {
-        for (int lane = 0; lane < L; ++lane) {
-          const double hs = stepper_of(lane).hs_, c = s == 3 ? hs : hs / 2;
-          for (int j = 0; j < R; ++j) stage[j * L + lane] = rigid[j * L + lane] + c * k[((s - 1) * R + j) * L + lane];
-        }
-        from = stage;
-      }
-      kernels::rigid_rhs(first.level_, first.body_, from, force, moment, k + s * R * L);
-      for (int u = 0; u < used; ++u) e[s][u] = error_rate(u, s == 0 ? ref_start[u] : s == 3 ? ref_end[u] : ref_mid[u], from);
-    }
-    for (int u = 0; u < used; ++u) {
-      const SplitStepper& st = *steppers[lanes[u]];
-      const double hs = st.hs_;
-      for (int j = 0; j < R; ++j) {
-        const int at = j * L + u;
-        rigid[at] += hs / 6 * (k[at] + 2 * k[R * L + at] + 2 * k[2 * R * L + at] + k[3 * R * L + at]);
-      }
-      error[u] += hs / 6 * (e[0][u] + 2 * e[1][u] + 2 * e[2][u] + e[3][u]);
-      const NodeSums &start = st.nodes_[2 * sub], &mid = st.nodes_[2 * sub + 1], &end = st.nodes_[2 * sub + 2];
-      effort[u] += hs / 6 * (start.u_norm + 4 * mid.u_norm + end.u_norm);
-      ref_start[u] = ref_end[u];
-    }
-  }
-  for (int u = 0; u < used; ++u) {
-    double* to = y[lanes[u]];
-    for (int j = 0; j < R; ++j) to[j] = rigid[j * L + u];
-    steppers[lanes[u]]->write_end(to, q[lanes[u]], effort[u], error[u]);
-  }
-}
-
 SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
                                  kernels::SimdLevel level)
     : split_(ode.plant(), substeps, level),
@@ -347,11 +301,11 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-void SplitIntegrator::begin(double t_out, double* y, double* q) {
+void SplitIntegrator::begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references) {
   t_out_ = t_out;
   std::copy(y0_.begin(), y0_.end(), y);
   std::copy(q0_.begin(), q0_.end(), q);
-  split_.begin(t0_, t_out - t0_, y);
+  split_.begin(t0_, t_out - t0_, y, node_references);
 }
 
 modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {

@@ -6,6 +6,7 @@
 // rigid body takes RK4 steps driven by them at each step's start, middle and end, and the
 // effort and error quadratures use the same nodes (Simpson). A period in which a rotor
 // saturates or a roll error exceeds 0.25 rad is integrated with the full right-hand side by RK4.
+#include "control_grid.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
@@ -37,18 +38,20 @@ class SplitStepper {
     return end(y, q);
   }
   // advance in its three phases, so that BatchSimulator can sweep the nodes of many steppers
-  // together (sweep_together) between begin and end.
-  void begin(double t, double h, const double* y);  // the propagators and the roll errors at the substeps' starts
+  // together (advance_together) between begin and end.
+  // The propagators and the roll errors at the substeps' starts. node_references, when given,
+  // holds the plant's reference_position at the period's 2·substeps + 1 node times
+  // (TabulatedTrajectory::node_positions), so that the period need not look them up.
+  void begin(double t, double h, const double* y, const Eigen::Vector3d* node_references = nullptr);
   void sweep_nodes();                                // this stepper's nodes, by its level
   bool end(double* y, double* q);                    // the rigid body and quadratures from the nodes
-  // sweep_nodes of every stepper, after each one's begin, as the lanes of one kernel call per
-  // node (lanes that are configurations), bit for bit the same. The steppers share the level
-  // (not scalar), the module count and the substeps; at most kernels::kLanes of them.
-  static void sweep_together(SplitStepper* const* steppers, int count);
-  // end of every stepper after sweep_together, the rigid bodies of the periods taken as the
-  // lanes of one kernel call per RK4 stage, bit for bit the same: taken[l] is what end would
-  // return for steppers[l], and y[l], q[l] are left as it leaves them.
-  static void end_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q, bool* taken);
+  // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
+  // call per node and one for the rigid body's period (lanes that are configurations), bit for
+  // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
+  // it leaves them. The steppers share the level (not scalar), the plant's structure, reference
+  // and gains, and the substeps; at most kernels::kLanes of them.
+  static void advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
+                               bool* taken);
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
   // Plant::rotor_use at the start of the last advance, or saturated = -1 when a roll error there
@@ -73,6 +76,10 @@ class SplitStepper {
   bool nodes_ok();
   // The roll states at the period's end into y, and the quadratures into q.
   void write_end(double* y, double* q, double effort, double error) const;
+  // The plant's reference position at node m of the period.
+  Eigen::Vector3d reference_at(int m) const {
+    return references_ ? references_[m] : plant_.reference_position(split_node_time(t_, hs_, m));
+  }
   // The roll errors node m starts from: those at its substep's start.
   static int start_of(int m) { return m == 0 ? 0 : (m - 1) / 2; }
   const double* start_of_node(int m) const { return starts_.data() + 2 * plant_.modules() * start_of(m); }
@@ -80,6 +87,7 @@ class SplitStepper {
   const Plant& plant_;
   int substeps_;
   double t_ = 0, hs_ = 0;        // the period's start and substep length, from begin
+  const Eigen::Vector3d* references_ = nullptr;  // begin's node_references
   double h_ = -1;                // substep length of the propagators below (within 1e-12 of hs_)
   RotorUse rotor_use_at_start_{-1, 0};
   kernels::SimdLevel level_;
@@ -88,8 +96,9 @@ class SplitStepper {
   std::vector<double> starts_;
   std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
   std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
-  std::vector<double> batch_;           // sweep_together's and end_together's lanes, kept by the first stepper
-  kernels::RigidBodyConstants body_;    // the structure's, for end_together
+  std::vector<double> batch_;                   // advance_together's lanes, kept by the first stepper
+  std::vector<kernels::NodeSweepOutput> swept_;  // its node sums, per node
+  kernels::RigidBodyConstants body_;             // the structure's, for advance_together
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -106,10 +115,10 @@ class SplitIntegrator final : public integrators::Integrator {
     split_.sweep_nodes();
     return end(y, q);
   }
-  // advance in phases: begin, then stepper().sweep_nodes() or SplitStepper::sweep_together, then end.
-  void begin(double t_out, double* y, double* q);
+  // advance in phases: begin, then stepper().sweep_nodes() and end, or SplitStepper::advance_together and conclude.
+  void begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references = nullptr);
   modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
-  // end after the stepper's end, or SplitStepper::end_together, returned `taken`: the full-RHS
+  // end after the stepper's end, or SplitStepper::advance_together, returned `taken`: the full-RHS
   // fallback for a period it declined, the finiteness check for one it took.
   modopt::Outcome conclude(bool taken, double* y, double* q);
   SplitStepper& stepper() { return split_; }

@@ -17,6 +17,7 @@ TabulatedTrajectory::TabulatedTrajectory(const Trajectory& trajectory, const Opt
   const double tf = duration_s_, dt = 1.0 / rate_hz_;
   const bool split = options.integrator.scheme == Scheme::split;
   const int substeps = options.integrator.split_substeps;
+  substeps_ = substeps;
   nodes_per_period_ = split ? 2 * substeps + 1 : 0;
   for (long j = 0; j <= steps; ++j) {
     const double t = j < steps ? control_time(j, dt) : tf;
@@ -53,6 +54,13 @@ Eigen::Vector3d TabulatedTrajectory::position(double t) const {
     if (node_times_[at] == t) return node_positions_[at];
   }
   return trajectory_.position(t);
+}
+
+const Eigen::Vector3d* TabulatedTrajectory::node_positions(long j, const Options& options) const {
+  const bool same_grid = options.control_rate_hz == rate_hz_ && options.integrator.scheme == Scheme::split &&
+                         options.integrator.split_substeps == substeps_ && nodes_per_period_ > 0;
+  if (!same_grid || j < 0 || j >= static_cast<long>(node_positions_.size()) / nodes_per_period_) return nullptr;
+  return node_positions_.data() + j * nodes_per_period_;
 }
 
 }  // namespace modopt::simulation

@@ -85,6 +85,7 @@ class Plant {
   // Sec. II: the 13 rigid-state derivatives of y under the module force and moment sums in S.
   void rigid_rhs(const double* y, const Eigen::Vector3d& force, const Eigen::Vector3d& moment, double* rigid_dot) const;
   Eigen::Vector3d reference_position(double t) const;  // p*(t); zero without a reference
+  bool has_reference() const { return reference_ != nullptr; }
   // ‖p − p*‖² for the rigid states of y and p* = reference; zero without a reference.
   double error_rate(const Eigen::Vector3d& reference, const double* y) const;
 

@@ -11,9 +11,9 @@ namespace modopt::simulation::kernels {
 void node_sweep_portable(const NodeSweepInput& in, NodeSweepOutput& out);
 void node_sweep_avx2(const NodeSweepInput& in, NodeSweepOutput& out);
 void node_sweep_avx512(const NodeSweepInput& in, NodeSweepOutput& out);
-void rigid_rhs_portable(const RigidBodyConstants&, const double*, const double*, const double*, double*);
-void rigid_rhs_avx2(const RigidBodyConstants&, const double*, const double*, const double*, double*);
-void rigid_rhs_avx512(const RigidBodyConstants&, const double*, const double*, const double*, double*);
+void rigid_period_portable(const RigidBodyConstants&, const RigidPeriodInput&, double*, double*, double*);
+void rigid_period_avx2(const RigidBodyConstants&, const RigidPeriodInput&, double*, double*, double*);
+void rigid_period_avx512(const RigidBodyConstants&, const RigidPeriodInput&, double*, double*, double*);
 
 const char* to_string(SimdLevel level) {
   switch (level) {
@@ -75,13 +75,13 @@ void node_sweep(SimdLevel level, const NodeSweepInput& in, NodeSweepOutput& out)
 
 namespace modopt::simulation::kernels {
 
-void rigid_rhs(SimdLevel level, const RigidBodyConstants& body, const double* y, const double* force,
-               const double* moment, double* out) {
+void rigid_period(SimdLevel level, const RigidBodyConstants& body, const RigidPeriodInput& in, double* rigid,
+                  double* effort, double* error) {
   switch (level) {  // supported(level) was checked where the level was chosen
     case SimdLevel::scalar: throw std::logic_error("rigid body: the scalar level has no kernel");
-    case SimdLevel::portable: return rigid_rhs_portable(body, y, force, moment, out);
-    case SimdLevel::avx2: return rigid_rhs_avx2(body, y, force, moment, out);
-    case SimdLevel::avx512: return rigid_rhs_avx512(body, y, force, moment, out);
+    case SimdLevel::portable: return rigid_period_portable(body, in, rigid, effort, error);
+    case SimdLevel::avx2: return rigid_period_avx2(body, in, rigid, effort, error);
+    case SimdLevel::avx512: return rigid_period_avx512(body, in, rigid, effort, error);
   }
 }
 

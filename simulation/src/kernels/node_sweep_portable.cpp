@@ -1,11 +1,11 @@
 // The kernels at the portable level (flags in simulation/CMakeLists.txt): the node sweep and the
-// rigid body's right-hand side.
+// rigid body's hold period.
 #include "rigid_body_body.hpp"
 
 namespace modopt::simulation::kernels {
 void node_sweep_portable(const NodeSweepInput& in, NodeSweepOutput& out) { node_sweep_body<2>(in, out); }
-void rigid_rhs_portable(const RigidBodyConstants& body, const double* y, const double* force, const double* moment,
-                  double* out) {
-  rigid_rhs_body<2>(body, y, force, moment, out);
+void rigid_period_portable(const RigidBodyConstants& body, const RigidPeriodInput& in, double* rigid, double* effort,
+                           double* error) {
+  rigid_period_body<2>(body, in, rigid, effort, error);
 }
 }  // namespace modopt::simulation::kernels

@@ -95,6 +95,10 @@ class Allocator {
   virtual void set_matrix(const Matrix6X& a) = 0;
   // Solves for W*; `out` is reused across calls (no allocation once sized).
   virtual void solve(const Vector6& wrench, Result& out) = 0;
+  // solve for a caller that reads only the distribution (status, forces, message, dock
+  // utilisation), such as the simulation's step loop: a backend may then leave objective and
+  // residual unset, which costs it a 6 x 2n product per solve. The forces are solve's, bit for bit.
+  virtual void solve_forces(const Vector6& wrench, Result& out) { solve(wrench, out); }
   // Which limits the backend enforces ("box" or "cone").
   virtual bool uses_cone() const { return false; }
   // The structure's angular velocity ω in S (rad/s) for the solves that follow: with dock limits

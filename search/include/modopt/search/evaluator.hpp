@@ -44,9 +44,10 @@ class Evaluator {
   virtual std::vector<StaticShortfall> static_shortfalls() const { return {}; }
 };
 
-// MODOPT_BATCH=on runs the configurations of each batch the engine hands out in lockstep
-// (simulation::BatchSimulator), with the same rows; unset or off, one at a time. Throws
-// std::invalid_argument naming any other value.
+// The configurations of each lockstep batch the engine hands out (exhaustive search) run in
+// lockstep (simulation::BatchSimulator), with the same rows as one at a time; MODOPT_BATCH=off
+// runs them one at a time, on (or unset) batched. Throws std::invalid_argument naming any other
+// value.
 std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& trajectory,
                                                    const simulation::Options& options);
 // Wrenches in S, one (fx, fy, fz, mx, my, mz) each.

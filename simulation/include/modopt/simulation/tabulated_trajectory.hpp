@@ -22,10 +22,14 @@ class TabulatedTrajectory final : public Trajectory {
   TrajectoryPoint sample(double t) const override;
   Eigen::Vector3d position(double t) const override;
   bool tabulated() const { return !samples_.empty(); }
+  // position() at the split nodes of hold period j (node m at [m]), for runs with `options`'
+  // rate and substeps; null when they are not tabulated (another scheme or grid, j off the table).
+  const Eigen::Vector3d* node_positions(long j, const Options& options) const;
 
  private:
   const Trajectory& trajectory_;
   double rate_hz_ = 0;
+  int substeps_ = 0;
   int nodes_per_period_ = 0;  // split nodes of a hold period, its start included (0 when not split)
   std::vector<double> sample_times_, node_times_;
   std::vector<TrajectoryPoint> samples_;

@@ -128,15 +128,15 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   SplitStepper& first = *steppers[0];
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
-  const int starts = first.substeps_ + 1;
+  const int swept_starts = first.substeps_;  // the nodes start from every substep's start but the period's end
   // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
   // errors and rates at each substep's start (2 arrays per start); then the rigid states
   // [j * L + l] and the reference positions at the nodes. Spare lanes repeat the last stepper.
   std::vector<double>& buffer = first.batch_;
-  buffer.resize((8 + 2 * starts) * n * L + R * L + 3 * nodes * L);
+  buffer.resize((8 + 2 * swept_starts) * n * L + R * L + 3 * nodes * L);
   double* modules = buffer.data();
   double* errors = modules + 8 * n * L;
-  double* rigid = errors + 2 * starts * n * L;
+  double* rigid = errors + 2 * swept_starts * n * L;
   double* reference = rigid + R * L;
   kernels::RigidPeriodInput period;
   period.substeps = first.substeps_;
@@ -151,7 +151,7 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
       const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
       for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
     }
-    for (int e = 0; e < 2 * starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
+    for (int e = 0; e < 2 * swept_starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
     for (int j = 0; j < R; ++j) rigid[j * L + l] = y[from][j];
     effort[l] = q[from][0], error[l] = q[from][1];
     period.hs[l] = s.hs_;
@@ -180,10 +180,9 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
     const double* at_start = errors + 2 * n * L * start_of(m);
     in.roll_error = at_start, in.roll_rate = at_start + n * L;
     kernels::node_sweep(first.level_, in, swept[m]);
-    for (int l = 0; l < count; ++l) steppers[l]->nodes_[m] = sums_of_lane(swept[m], l);
   }
   bool any = false;
-  for (int l = 0; l < count; ++l) any |= (taken[l] = steppers[l]->nodes_ok());
+  for (int l = 0; l < count; ++l) any |= (taken[l] = steppers[l]->lane_ok(swept.data(), l));
   if (!any) return;
   if (first.body_.mass == 0) {
     const Structure& s = plant.structure();
@@ -238,6 +237,14 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
       to[n + i] = full_(1, 0) * e0 + full_(1, 1) * e1;
     }
   }
+}
+
+bool SplitStepper::lane_ok(const kernels::NodeSweepOutput* swept, int l) {
+  const kernels::NodeSweepOutput& start = swept[0];
+  rotor_use_at_start_ = {start.rolls_near[l] ? start.saturated[l] : -1, start.peak_rotor[l]};
+  for (std::size_t m = 0; m < nodes_.size(); ++m)
+    if (!swept[m].rolls_near[l] || swept[m].saturated[l] != 0) return false;
+  return true;
 }
 
 bool SplitStepper::nodes_ok() {

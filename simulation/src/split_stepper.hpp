@@ -74,6 +74,8 @@ class SplitStepper {
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
   // rotor_use_at_start_ from the first node; whether every node lets the split scheme take the period.
   bool nodes_ok();
+  // nodes_ok from lane l of advance_together's kernel outputs (one per node).
+  bool lane_ok(const kernels::NodeSweepOutput* swept, int l);
   // The roll states at the period's end into y, and the quadratures into q.
   void write_end(double* y, double* q, double effort, double error) const;
   // The plant's reference position at node m of the period.

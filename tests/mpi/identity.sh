@@ -2,7 +2,7 @@
 # Every search method on RANKS MPI ranks (oversubscribed) against one process: identical rows
 # (wall_time_s aside) and result.
 # usage: identity.sh MODOPT MPIEXEC RANKS WORKDIR SEARCH_ARGS...
-source "$(dirname "$0")/common.sh"
+source "$(dirname "$0")/../support/common.sh"
 modopt=$1 mpiexec=$2 ranks=$3 work=$4
 shift 4
 mkdir -p "$work" && cd "$work"

@@ -4,7 +4,7 @@
 #   1. mpiexec -n 3, rank 1 killed (SIGKILL) once 300 rows are written; resumed on 2 ranks;
 #   2. one process killed (SIGKILL) once 300 rows are written; resumed on 3 ranks.
 # usage: kill_and_resume.sh MODOPT MPIEXEC DATA_DIR WORKDIR
-source "$(dirname "$0")/common.sh"
+source "$(dirname "$0")/../support/common.sh"
 modopt=$1 mpiexec=$2 data=$3 work=$4
 mkdir -p "$work" && cd "$work" && rm -f ./*.csv ./*.json
 search=(search --form "$data/forms/random/poly-11-s9.txt" --method exhaustive --trajectory lissajous:2 --threads 1 --quiet --json)

@@ -41,7 +41,7 @@ constexpr double kMinRk4Step = 1e-6;  // s
 // (simulation/scheme.hpp); visit() lists the settings a user gives.
 // The default is RK4 at h = 1.25 ms: on the plant, with the input jumping at every 200 Hz
 // control update, CVODE restarts at order 1 each period and costs 10-40x more for the same
-// effort (see tests/test_simulation.cpp and bench_simulation).
+// effort (see tests/unit/test_simulation.cpp and bench_simulation).
 struct Options {
   Kind kind = Kind::rk4;
   Method method = Method::adams;

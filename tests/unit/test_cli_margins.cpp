@@ -110,9 +110,9 @@ BOOST_AUTO_TEST_CASE(a_stored_ground_truth_file_resumes_in_its_own_columns) {
   const auto r = run_cli("search --form " + modopt::test::data_path("forms/rect-2x5.txt") +
                          " --method exhaustive --threads 2 --quiet --resume --out " + cut);
   BOOST_TEST(r.exit_code == 0, r.out);
-  // The rows as stored (efforts to rounding, as tests/mpi/ground_truth.sh holds them), the header
+  // The rows as stored (efforts to rounding, as tests/support/ground_truth.sh holds them), the header
   // included, and the last row, appended now, with as many cells as the stored one.
-  const auto same = modopt::test::run_shell("python3 " + modopt::test::data_path("../tests/mpi/rows_within.py") + " " +
+  const auto same = modopt::test::run_shell("python3 " + modopt::test::data_path("../tests/support/rows_within.py") + " " +
                                             stored + " " + cut);
   BOOST_TEST(same.exit_code == 0, same.out);
   const auto cells = [](const std::string& path) {

@@ -3,7 +3,7 @@ build requires when tests, benchmarks and MPI are off: each modopt_require(... P
 files outside an if() on MODOPT_BUILD_TESTS or MODOPT_MPI, each "Debian package 'X'" that a
 FATAL_ERROR names for the Python module, and what pip install . needs (docs/dependencies.md).
 
-usage: check_lists.py SOURCE_DIR"""
+usage: check_setup_lists.py SOURCE_DIR"""
 import pathlib
 import re
 import subprocess

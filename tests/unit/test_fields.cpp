@@ -212,7 +212,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_listing_the_known_ones) {
 BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lists) {
   const std::string generated =
       "# Settings\n\n"
-      "Generated from the field lists (`visit()` in each options struct; tests/test_fields.cpp checks\n"
+      "Generated from the field lists (`visit()` in each options struct; tests/unit/test_fields.cpp checks\n"
       "that this file is current). The names are the keys of parameter and experiment files and the\n"
       "keywords of Python's `modopt.simulate` and `modopt.search`; a dotted name is a nested object\n"
       "(`gains.kp` is `{\"gains\": {\"kp\": ...}}`).\n\n"

@@ -22,7 +22,7 @@ for level in scalar portable avx2 avx512; do
       if grep -q "this CPU does not run it" "$out.err"; then echo "skipped $level: not on this CPU"; break; fi
       cat "$out.err"; exit 1
     fi
-    echo -n "$level, batch $batch: " && python3 "$here/mpi/rows_within.py" scalar.csv "$out.csv" 0
+    echo -n "$level, batch $batch: " && python3 "$here/../support/rows_within.py" scalar.csv "$out.csv" 0
     compared=$((compared + 1))
   done
 done

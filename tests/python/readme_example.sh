@@ -1,6 +1,6 @@
 #!/bin/bash
 # The README's Python example runs verbatim, from a fresh directory holding only data/.
-# usage: python_example.sh PYTHON README DATA_DIR WORKDIR  (PYTHONPATH: the module)
+# usage: readme_example.sh PYTHON README DATA_DIR WORKDIR  (PYTHONPATH: the module)
 set -eu
 python=$1 readme=$2 data=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"

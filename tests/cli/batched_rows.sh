@@ -11,7 +11,7 @@ mkdir -p "$work" && cd "$work"
 for batch in off on; do
   MODOPT_BATCH=$batch "$modopt" search "$@" --threads 2 --quiet --overwrite --out "batch-$batch.csv" > /dev/null
 done
-python3 "$here/mpi/rows_within.py" batch-off.csv batch-on.csv 0
+python3 "$here/../support/rows_within.py" batch-off.csv batch-on.csv 0
 if MODOPT_BATCH=yes "$modopt" search "$@" --threads 1 --quiet --overwrite --out bad.csv > /dev/null 2> bad.err; then
   echo "FAIL: MODOPT_BATCH=yes was accepted"; exit 1
 fi

@@ -1,7 +1,7 @@
 #!/bin/bash
 # The README's five-minute tour runs verbatim: its sh block, from a fresh directory whose build/
 # is the build tree (as at the repository root after the build).
-# usage: tour.sh README BUILD_DIR WORKDIR
+# usage: readme_tour.sh README BUILD_DIR WORKDIR
 set -eu
 readme=$1 build=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"

@@ -1,5 +1,6 @@
-# Shared by the MPI tests: rows of a results file without wall_time_s (the last column, the only
-# one that may differ between runs) and the JSON summary without its timing and worker counts.
+# Shared by the ground-truth and MPI tests: rows of a results file without wall_time_s (the last
+# column, the only one that may differ between runs) and the JSON summary without its timing and
+# worker counts.
 set -euo pipefail
 
 header_lines=8  # a results file's magic line, six stamp lines and the column header

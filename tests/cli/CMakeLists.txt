@@ -1,0 +1,80 @@
+# The modopt command run by ctest directly or by the scripts beside this file.
+
+# `modopt draw` output is well-formed XML, parsed by Python's XML parser.
+function(modopt_draw_xml_test name)
+  list(JOIN ARGN " " args)
+  add_test(NAME draw_xml_${name}
+    COMMAND bash -c "set -o pipefail; '$<TARGET_FILE:modopt>' draw ${args} | '${Python3_EXECUTABLE}' -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.stdin)'")
+endfunction()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json
+  "{\"name\": \"<a & \\\"b\\\"> 'c' \\u00e9\", \"cells\": [[0, 0], [1, 0], [1, 1]]}")
+modopt_draw_xml_test(fig9_1 --form ${PROJECT_SOURCE_DIR}/data/forms/fig9-1.json --subgroups --config 0101010101)
+modopt_draw_xml_test(rect_2x5 --form rect:2x5 --config 1111100000)
+modopt_draw_xml_test(square_64 --form square:64 --subgroups --cage-px 8)
+modopt_draw_xml_test(markup_name --form ${CMAKE_CURRENT_BINARY_DIR}/draw/markup-name.json --subgroups --config 011)
+# paper_figures/animate.py on a tiny flight, from the CSV layout of today and the newer one.
+add_test(NAME animate_tiny_flight
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiny_animation.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/animate.py ${CMAKE_CURRENT_BINARY_DIR}/animation)
+# A stamped `modopt simulate --out` file with a payload, plotted by paper_figures/flight.py.
+add_test(NAME flight_plot_of_simulate_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_and_plot.sh ${Python3_EXECUTABLE} $<TARGET_FILE:modopt>
+          ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
+set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
+
+# Under ulimit -v every command exits, and threads it cannot start are an error naming the limit
+# (not under the sanitizers, whose shadow memory does not fit in any such limit).
+if(NOT MODOPT_SANITIZE)
+  set(python_module_args)
+  if(MODOPT_BUILD_PYTHON)
+    set(python_module_args ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME memory_limit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit.sh $<TARGET_FILE:modopt>
+            ${CMAKE_CURRENT_BINARY_DIR}/limits ${python_module_args})
+endif()
+
+# Exhaustive search reproduces results files of data/ground_truth/, which the engine wrote before
+# it streamed (one process, 2 threads; the script is shared with the MPI tests).
+set(stored ${PROJECT_SOURCE_DIR}/data/ground_truth)
+foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/poly-8-s1:random/poly-8-s1.txt
+              lissajous/poly-9-s5:random/poly-9-s5.txt lateral-and-yaw/fig9-2:fig9-2.json)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 file)
+  list(GET parts 1 form)
+  set(task)
+  if(file MATCHES "^lateral-and-yaw/")
+    set(task --wrenches ${PROJECT_SOURCE_DIR}/data/wrenches/lateral-and-yaw.csv)
+  endif()
+  string(REPLACE "/" "_" name ${file})
+  add_test(NAME search_ground_truth_${name}
+    COMMAND bash ${MODOPT_TEST_SUPPORT}/ground_truth.sh $<TARGET_FILE:modopt> none 1 ${stored}/${file}.csv.gz
+            ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
+endforeach()
+
+# The split scheme's SIMD node sweeps and the batched simulator against the scalar sweeps one
+# configuration at a time, row for row, on every level this CPU runs: rect-2x5 along lissajous
+# (1024 rows), rect-2x7 along its first half second (16384).
+add_test(NAME search_simd_levels_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
+          --form rect:2x5 --trajectory lissajous)
+# The batched simulator under the bound of exhaustive-bound (runs stopped at a bound weaker
+# than B_j, rewritten at emission), row for row against one at a time; a bad MODOPT_BATCH refused.
+add_test(NAME search_batched_bound_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/2x5
+          --form rect:2x5 --trajectory lissajous --method exhaustive-bound)
+add_test(NAME search_simd_levels_rect_2x7
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
+          --form rect:2x7 --trajectory lissajous:0.5)
+
+# The README's "Your robot and your task": a waypoint task on a loaded form, --top, and the best
+# configuration whose docks hold under --dock-limit (the example's numbers, recomputed).
+set(modopt_readme_task --form rect:2x3 --trajectory ${PROJECT_SOURCE_DIR}/data/trajectories/waypoints-box.json
+    --payload ${PROJECT_SOURCE_DIR}/data/payloads/gripper-and-camera.json --params crazyflie-modquad
+    --method exhaustive --quiet)
+add_test(NAME readme_your_task_top COMMAND modopt search ${modopt_readme_task} --top 3 --dock-loads)
+set_tests_properties(readme_your_task_top PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION
+  "exhaustive +rect:2x3 +001110 +4\\.55615 .*\n2 +010101 +4\\.556198909 .*\n3 +100011 +4\\.556246824")
+add_test(NAME readme_your_task_dock_limit COMMAND modopt search ${modopt_readme_task} --dock-limit 0.186)
+set_tests_properties(readme_your_task_dock_limit PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "exhaustive +rect:2x3 +100011 +4\\.55625 ")

@@ -1,0 +1,59 @@
+# Every study in tiny mode: documented CSV columns, then its figure script (docs/benchmarks.md).
+set(suites ${PROJECT_SOURCE_DIR}/data/suites)
+set(figures ${PROJECT_SOURCE_DIR}/paper_figures)
+function(modopt_study_test name study suite script header)
+  add_test(NAME study_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiny_study.sh ${Python3_EXECUTABLE} $<TARGET_FILE:${study}> ${suites}/${suite}.json
+            ${CMAKE_CURRENT_BINARY_DIR} ${name} ${figures}/${script}.py "${header}")
+  set_tests_properties(study_${name} PROPERTIES FIXTURES_SETUP study_csv)
+endfunction()
+modopt_study_test(fig3 study_fig3 study_fig3 fig3
+  "instance,n,cells,config,rank,singular,sigma1,sigma2,sigma3,sigma4,sigma5,sigma6,condition_number,rank_tol,lost_wrenches")
+modopt_study_test(fig8 study_fig8 study_fig8 fig8
+  "family,instance,n,method,configurations_to_check,log2_to_check,configurations_simulated,pruned_singular,pruned_bound,best_config,wall_s")
+modopt_study_test(fig9 study_fig9 study_fig9 fig9
+  "instance,n,trajectory,method,best_config,final_effort_n_s,configurations_simulated,search_wall_s,t_s,effort_n_s")
+foreach(fig fig10 fig11)
+  modopt_study_test(${fig} study_flight ${fig} flight
+    "instance,n,trajectory,method,search_trajectory,config,outcome,rms_position_error_m,max_attitude_error_deg,t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,attitude_error_deg,effort_n_s")
+endforeach()
+modopt_study_test(allocation bench_allocation bench_allocation perf_allocation
+  "instance,n,config,backend,dock_limit,repeat,solves,active_share,dock_bound_share,infeasible,failed,median_us,p99_us,mean_us,mean_iterations,max_diff_vs_ipopt,max_dock_utilisation")
+modopt_study_test(simulation bench_simulation bench_simulation perf_simulation
+  "run,instance,n,config,trajectory,integrator,allocator,repeat,outcome,sim_time_s,wall_s,wall_per_sim_s,allocation_share,integrator_share,control_steps,rhs_evals,jacobian_evals,effort_n_s,rms_position_error_m,max_position_error_m,max_attitude_error_deg,saturated_rotor_updates")
+modopt_study_test(search bench_search bench_search perf_search
+  "run,instance,n,trajectory,method,threads,repeat,best_config,best_effort_n_s,optimum_effort_n_s,gap_percent,configurations_total,configurations_simulated,pruned_singular,pruned_bound,control_steps,wall_s")
+
+modopt_study_test(guided bench_guided bench_guided guided
+  "run,instance,n,task,method,found,best_config,best_effort_n_s,optimum_config,optimum_effort_n_s,gap_percent,configurations_simulated,control_steps,wall_s")
+
+# Fig. 3's arrows are modopt draw's, module by module (the CSV of study_fig3).
+add_test(NAME study_fig3_glyphs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_figure_glyphs.py
+         $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/fig3.csv ${PROJECT_SOURCE_DIR}/data/forms/corner-3.json)
+set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                     PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
+modopt_study_test(design bench_design bench_design design
+  "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
+
+# bench_scaling runs modopt alone and under mpiexec.
+if(MODOPT_MPI)
+  add_test(NAME study_scaling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaling_study.sh
+           $<TARGET_FILE:bench_scaling> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(study_scaling PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    RESOURCE_LOCK mpi_ranks)
+endif()
+
+# The README tables come from the same CSVs.
+add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
+
+# Bad suites are refused with a message naming the file and the problem.
+set(bad ${CMAKE_CURRENT_BINARY_DIR}/bad-suites)
+file(WRITE ${bad}/malformed.json "{\"study\": \"bench_search\", \"full\": {")
+add_test(NAME study_refuses_malformed_suite COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+set_tests_properties(study_refuses_malformed_suite PROPERTIES WILL_FAIL ON)
+add_test(NAME study_malformed_suite_message COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+set_tests_properties(study_malformed_suite_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.json: malformed JSON")
+add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv)
+set_tests_properties(study_refuses_other_study_suite PROPERTIES
+  PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")

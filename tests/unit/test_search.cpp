@@ -137,7 +137,44 @@ class LeadRecorder final : public search::Evaluator {
   const std::atomic<long>& emitted_;
   std::atomic<long>& lead_;
 };
+
+// An evaluator that asks for batches of 5 and records the largest batch it was handed.
+class BatchRecorder final : public search::Evaluator {
+ public:
+  BatchRecorder(std::unique_ptr<search::Evaluator> inner, std::atomic<std::size_t>& largest)
+      : inner_(std::move(inner)), largest_(largest) {}
+  std::unique_ptr<search::Evaluator> clone() const override {
+    return std::make_unique<BatchRecorder>(inner_->clone(), largest_);
+  }
+  std::string signature() const override { return inner_->signature(); }
+  search::Evaluation evaluate(const Config& k, double bound) override { return inner_->evaluate(k, bound); }
+  int batch_size() const override { return 5; }
+  std::vector<search::Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound) override {
+    for (std::size_t seen = largest_; ks.size() > seen && !largest_.compare_exchange_weak(seen, ks.size());) {
+    }
+    return Evaluator::evaluate_batch(ks, bound);
+  }
+  double surrogate(const Config& k) override { return inner_->surrogate(k); }
+
+ private:
+  std::unique_ptr<search::Evaluator> inner_;
+  std::atomic<std::size_t>& largest_;
+};
 }  // namespace
+
+// The engine hands an evaluator's batches to exhaustive search (lockstep batches, the batched
+// simulator's) and one configuration at a time to the methods whose batches are small.
+BOOST_AUTO_TEST_CASE(only_exhaustive_search_hands_out_lockstep_batches) {
+  Fixture f;
+  for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::subgroup,
+                                 search::Method::guided}) {
+    std::atomic<std::size_t> largest{0};
+    const BatchRecorder recorder(wrench_set(f.rect), largest);
+    run(f.rect, recorder, m, 2);
+    const bool exhaustive = m == search::Method::exhaustive || m == search::Method::exhaustive_bound;
+    BOOST_TEST(largest == (exhaustive ? 5u : 1u), to_string(m) << ": largest batch " << largest);
+  }
+}
 
 // Memory does not grow with 2^n: no worker runs more than 64 items per thread ahead of the rows
 // emitted, and a 30-module exhaustive search emits its first rows at once.

@@ -195,7 +195,7 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 // them, a period taken by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here.
-BOOST_AUTO_TEST_CASE(steppers_swept_together_step_exactly_like_each_alone) {
+BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   using simulation::kernels::SimdLevel;
   using simulation::kernels::kLanes;
   ModuleParams weak;

@@ -122,7 +122,8 @@ void SplitStepper::sweep_nodes() {
 
 void SplitStepper::advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
                                     bool* taken) {
-  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers advance together");
+  if (count < 1 || count > kernels::kLanes)
+    throw std::logic_error("split scheme: 1 to kLanes steppers advance together");
   constexpr int L = kernels::kLanes, R = kRigidStates;
   static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
   SplitStepper& first = *steppers[0];

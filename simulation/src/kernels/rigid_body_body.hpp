@@ -81,7 +81,8 @@ inline void rigid_period_body(const RigidBodyConstants& body, const RigidPeriodI
         rigid_rhs_lanes<W>(body, from, f, m, k[s]);
         if (in.reference) {  // Plant::error_rate: ‖p − p*‖² in Eigen's order
           const double* ref = in.reference + 3 * node * kLanes + base;
-          const V d0 = from[0] - load<W>(ref), d1 = from[1] - load<W>(ref + kLanes), d2 = from[2] - load<W>(ref + 2 * kLanes);
+          const V d0 = from[0] - load<W>(ref), d1 = from[1] - load<W>(ref + kLanes),
+                  d2 = from[2] - load<W>(ref + 2 * kLanes);
           e[s] = (d0 * d0 + d1 * d1) + d2 * d2;
         } else {
           e[s] = V{};

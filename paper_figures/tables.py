@@ -64,19 +64,35 @@ def flights(tables):
 
 
 def allocation(t):
-    ns = sorted({int(r["n"]) for r in t.rows})
-    backends = t.distinct("backend")
-    median = {(b, n): statistics.median(plotting.numbers(t.where(backend=b, n=str(n)), "median_us")) for b in backends for n in ns}
+    box = [r for r in t.rows if not r["dock_limit"]]
+    ns = sorted({int(r["n"]) for r in box})
+    backends = t.distinct("backend", box)
+    where = lambda **m: [r for r in box if all(r[k] == v for k, v in m.items())]  # noqa: E731
+    median = {(b, n): statistics.median(plotting.numbers(where(backend=b, n=str(n)), "median_us")) for b in backends for n in ns}
     rows = []
     for n in ns:
-        active = t.where(n=str(n))[0]["active_share"]
+        active = where(n=str(n))[0]["active_share"]
         cells = [f"{median[(b, n)]:.3g}" for b in backends]
         ratio_floor = median[("active-set", n)] / median[("min-norm", n)]
         ratio_ipopt = median[("ipopt", n)] / median[("active-set", n)]
-        diff = max(plotting.numbers(t.where(backend="active-set", n=str(n)), "max_diff_vs_ipopt"))
+        diff = max(plotting.numbers(where(backend="active-set", n=str(n)), "max_diff_vs_ipopt"))
         rows.append([n, f"{100 * float(active):.0f} %"] + cells + [f"{ratio_floor:.2f}", f"{ratio_ipopt:.0f}", f"{diff:.1e}"])
-    return table(["n", "bounds active"] + [f"{b} [µs]" for b in backends] +
-                 ["active-set / floor", "ipopt / active-set", "max ΔF vs ipopt"], rows)
+    out = table(["n", "bounds active"] + [f"{b} [µs]" for b in backends] +
+                ["active-set / floor", "ipopt / active-set", "max ΔF vs ipopt"], rows)
+    return out + "\n" + docks(t)
+
+
+def docks(t):
+    """The dock-limited solves (dock-aware allocation), one row per n and backend."""
+    limited = [r for r in t.rows if r["dock_limit"]]
+    rows = []
+    for n in sorted({int(r["n"]) for r in limited}):
+        for b in t.distinct("backend", limited):
+            rr = [r for r in limited if r["backend"] == b and int(r["n"]) == n]
+            if rr:
+                rows.append([n, b, rr[0]["dock_limit"], rr[0]["solves"], f"{statistics.median(plotting.numbers(rr, 'median_us')):.3g}",
+                             f"{max(plotting.numbers(rr, 'p99_us')):.3g}"])
+    return table(["n", "backend", "dock limit", "solves", "median [µs]", "p99 [µs]"], rows)
 
 
 def simulation(t):

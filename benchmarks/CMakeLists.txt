@@ -1,11 +1,9 @@
 # Benchmark and study executables: each reads a suite from data/suites/ and writes long-format
 # CSV (see docs/benchmarks.md). They share the study library; none is installed.
-# zlib reads and writes the gzipped ground truth (data/ground_truth/).
-find_package(ZLIB REQUIRED)
 add_library(modopt_study STATIC study/suite.cpp study/csv.cpp study/app.cpp study/instances.cpp
-  study/ground_truth.cpp study/child_process.cpp)
+  study/child_process.cpp)
 target_include_directories(modopt_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE ZLIB::ZLIB)
+target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(modopt_study PRIVATE
   MODOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MODOPT_VERSION="${PROJECT_VERSION}")
 
@@ -14,6 +12,9 @@ foreach(study IN LISTS MODOPT_STUDIES)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE modopt_study)
 endforeach()
+
+# bench_guided reads and writes the stored ground truth (ground_truth/).
+target_link_libraries(bench_guided PRIVATE modopt_ground_truth)
 
 # bench_design drives the design layer.
 add_executable(bench_design bench_design.cpp)

@@ -14,8 +14,9 @@
 // against the same order.
 #include "study/app.hpp"
 #include "study/csv.hpp"
-#include "study/ground_truth.hpp"
 #include "study/instances.hpp"
+
+#include "ground_truth.hpp"
 
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
@@ -69,8 +70,8 @@ struct Task {
 };
 
 // The exhaustive rows of `s` for the task: stored, computed and stored, or computed in memory.
-std::vector<search::Row> ground_truth(const study::Suite& suite, const std::string& run, const std::string& form,
-                                      const Structure& s, const search::Evaluator& ev, int threads) {
+std::vector<search::Row> exhaustive_rows(const study::Suite& suite, const std::string& run, const std::string& form,
+                                         const Structure& s, const search::Evaluator& ev, int threads) {
   search::Options o;
   o.method = search::Method::exhaustive;
   o.threads = threads;
@@ -87,7 +88,7 @@ std::vector<search::Row> ground_truth(const study::Suite& suite, const std::stri
   const fs::path dir = fs::path(suite.resolve(suite.string("ground_truth"))) / run;
   std::string name = fs::path(form).stem().string();
   const fs::path stored = dir / (name + ".csv.gz");
-  if (fs::exists(stored)) return study::read_ground_truth(stored.string(), stamp);
+  if (fs::exists(stored)) return ground_truth::read(stored.string(), stamp);
   if (mode == "read")
     throw std::invalid_argument("no ground truth " + stored.string() + " (run bench_guided in full mode to compute it)");
   fs::create_directories(dir);
@@ -97,7 +98,7 @@ std::vector<search::Row> ground_truth(const study::Suite& suite, const std::stri
     o.on_row = [&](const search::Row& r) { w.write(r), rows.push_back(r); };
     search::run_search(s, ev, o);
   }
-  study::gzip_file(plain.string(), stored.string());
+  ground_truth::gzip_file(plain.string(), stored.string());
   return rows;
 }
 
@@ -172,7 +173,7 @@ void run(const study::StudyContext& ctx) {
     for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);
       const auto ev = task.evaluator(s);
-      const auto truth = ground_truth(suite, r.name, form, s, *ev, threads);
+      const auto truth = exhaustive_rows(suite, r.name, form, s, *ev, threads);
       const search::Row* opt = nullptr;
       long steps = 0;
       double wall = 0;

@@ -2,7 +2,8 @@
 # are added without editing the others: unit/ (Boost.Test executables), cli/ (the modopt command
 # run by scripts), studies/ (the benchmark studies and their figure scripts), mpi/ (distributed
 # search), python/ (import modopt, the README and the notebooks), install/ (the installed package
-# and the setup lists). support/ holds the scripts that several kinds share.
+# and the setup lists), source/ (checks of the source tree). support/ holds the scripts that
+# several kinds share.
 
 # Boost.Test suites: what every unit test links, and where it finds the data and the modopt binary.
 set(MODOPT_TEST_ARGS --color_output=no --log_level=test_suite --report_level=short)
@@ -21,6 +22,7 @@ set(MODOPT_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(install)
+add_subdirectory(source)
 if(MODOPT_BUILD_BENCHMARKS)
   add_subdirectory(studies)
 endif()

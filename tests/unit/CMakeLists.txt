@@ -55,12 +55,10 @@ modopt_test(test_parsers)
 target_link_libraries(test_parsers PRIVATE modopt::search)
 add_dependencies(test_parsers modopt)
 
-# Guided search against exhaustive, and the stored ground truth (read by the study library).
-if(MODOPT_BUILD_BENCHMARKS)
-  modopt_test(test_guided)
-  target_link_libraries(test_guided PRIVATE modopt_study)
-  add_dependencies(test_guided modopt)
-endif()
+# Guided search against exhaustive, and the stored ground truth (ground_truth/).
+modopt_test(test_guided)
+target_link_libraries(test_guided PRIVATE modopt_ground_truth)
+add_dependencies(test_guided modopt)
 
 # Every field of every options struct in the stamp, the readers, the checks and the docs.
 modopt_test(test_fields)

@@ -1,9 +1,9 @@
 #define BOOST_TEST_MODULE guided
 #include <boost/test/unit_test.hpp>
 
+#include "ground_truth.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
-#include "study/ground_truth.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
   const auto ev = search::make_wrench_set_evaluator(s, wrenches, allocation::Backend::active_set, "lateral-and-yaw");
   search::Options o;
   o.method = search::Method::exhaustive;
-  const auto rows = study::read_ground_truth(stored, search::make_stamp(s, *ev, o));
+  const auto rows = ground_truth::read(stored, search::make_stamp(s, *ev, o));
   BOOST_REQUIRE(rows.size() == 1024u);
   double best = INFINITY;
   for (const auto& r : rows)
@@ -124,13 +124,13 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
 
   const Structure other(load_form(test::data_path("forms/fig9-3.json")), kParams);
   const auto other_ev = search::make_wrench_set_evaluator(other, wrenches, allocation::Backend::active_set, "x");
-  BOOST_CHECK_EXCEPTION(study::read_ground_truth(stored, search::make_stamp(other, *other_ev, o)),
+  BOOST_CHECK_EXCEPTION(ground_truth::read(stored, search::make_stamp(other, *other_ev, o)),
                         std::invalid_argument, [](const std::invalid_argument& e) {
                           return std::string(e.what()).find("does not match: its form is") != std::string::npos;
                         });
   const auto traj = load_trajectory("lissajous:1");
   const auto sim = search::make_simulate_evaluator(s, *traj, simulation::Options{});
-  BOOST_CHECK_EXCEPTION(study::read_ground_truth(stored, search::make_stamp(s, *sim, o)), std::invalid_argument,
+  BOOST_CHECK_EXCEPTION(ground_truth::read(stored, search::make_stamp(s, *sim, o)), std::invalid_argument,
                         [](const std::invalid_argument& e) {
                           return std::string(e.what()).find("does not match: its task is") != std::string::npos;
                         });
@@ -293,7 +293,7 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
     Case c(test::data_path("forms/random/poly-10-s28.txt"), test::data_path(std::string("trajectories/") + task + ".json"));
     search::Options o;
     o.method = search::Method::exhaustive;
-    const auto truth = study::read_ground_truth(test::data_path(std::string("ground_truth/") + task + "/poly-10-s28.csv.gz"),
+    const auto truth = ground_truth::read(test::data_path(std::string("ground_truth/") + task + "/poly-10-s28.csv.gz"),
                                                 search::make_stamp(c.s, *c.ev, o));
     BOOST_REQUIRE(truth.size() == 1024u);
     std::map<std::string, search::Row> stored;
@@ -329,7 +329,7 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
   search::Options o;
   o.method = search::Method::exhaustive;
   double best = INFINITY;
-  for (const auto& r : study::read_ground_truth(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
+  for (const auto& r : ground_truth::read(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
                                                 search::make_stamp(c.s, *c.ev, o)))
     if (r.completed()) best = std::min(best, r.effort_n_s);
   const auto g = run(c.s, *c.ev, search::Method::guided, 2);

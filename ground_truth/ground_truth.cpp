@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace modopt::study {
+namespace modopt::ground_truth {
 namespace {
 
 struct GzCloser {
@@ -33,7 +33,7 @@ std::vector<std::string> read_lines(const std::string& path) {
 
 }  // namespace
 
-std::vector<search::Row> read_ground_truth(const std::string& path, const search::ResultsStamp& expected) {
+std::vector<search::Row> read(const std::string& path, const search::ResultsStamp& expected) {
   const std::vector<std::string> lines = read_lines(path);
   std::size_t at = 0;
   if (lines.empty() || lines[0].rfind("# modopt search results", 0) != 0)
@@ -76,4 +76,4 @@ void gzip_file(const std::string& from, const std::string& to) {
   std::remove(from.c_str());
 }
 
-}  // namespace modopt::study
+}  // namespace modopt::ground_truth

@@ -1,0 +1,6 @@
+# Checks of the source tree itself (no build output needed).
+
+# The tests stand on the libraries and ground_truth/, never on benchmarks/.
+add_test(NAME tests_link_no_benchmarks
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests_link_no_benchmarks.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(tests_link_no_benchmarks PROPERTIES PASS_REGULAR_EXPRESSION "tests link no benchmarks: ok")

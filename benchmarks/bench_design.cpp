@@ -65,7 +65,7 @@ void run(const study::StudyContext& ctx) {
         const design::Summary s = design::run_design(task, o);
         const double cpu = cpu_seconds() - cpu_start;
         const design::Design* best = !s.ranked.empty() && s.ranked.front().completed() ? &s.ranked.front() : nullptr;
-        const double effort = best ? best->best.effort_n_s : NAN;
+        const double effort = best ? best->best.run.effort_n_s : NAN;
         if (mode == design::Mode::exact) exact_effort = effort;
         csv.row({name, study::cell(n), design::to_string(mode), study::cell(s.forms_candidate),
                  study::cell(s.forms_screened), study::cell(s.forms_searched), s.stop_reason,

@@ -178,11 +178,12 @@ void run(const study::StudyContext& ctx) {
       long steps = 0;
       double wall = 0;
       for (const auto& row : truth) {
-        steps += row.steps, wall += row.wall_time_s;
-        if (row.completed() && (!opt || row.effort_n_s < opt->effort_n_s || (row.effort_n_s == opt->effort_n_s && row.bits < opt->bits)))
+        steps += row.run.steps, wall += row.wall_time_s;
+        if (row.run.completed() && (!opt || row.run.effort_n_s < opt->run.effort_n_s ||
+                                    (row.run.effort_n_s == opt->run.effort_n_s && row.bits < opt->bits)))
           opt = &row;
       }
-      const double optimum = opt ? opt->effort_n_s : NAN;
+      const double optimum = opt ? opt->run.effort_n_s : NAN;
       const std::string base[] = {r.name, form, study::cell(s.size()), task.name};
       auto emit = [&](const std::string& method, bool found, const std::string& best, double effort, long simulated,
                       long control_steps, double wall_s) {
@@ -208,11 +209,11 @@ void run(const study::StudyContext& ctx) {
       const bool points = std::find(scatter.begin(), scatter.end(), form) != scatter.end();
       for (const auto& row : truth) {
         const double g = ev->surrogate(parse_config(row.bits, s.size()));
-        agree += (g < INFINITY) == row.completed();
-        if (row.completed()) sv.push_back(g), ev_completed.push_back(row.effort_n_s);
+        agree += (g < INFINITY) == row.run.completed();
+        if (row.run.completed()) sv.push_back(g), ev_completed.push_back(row.run.effort_n_s);
         if (points)
           sur.row({"point", base[0], base[1], base[2], base[3], row.bits, study::cell(g),
-                   row.completed() ? study::cell(row.effort_n_s) : "", row.completed() ? "1" : "0", "", "", ""});
+                   row.run.completed() ? study::cell(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0", "", "", ""});
       }
       sur.row({"summary", base[0], base[1], base[2], base[3], "", "", "", "", study::cell(static_cast<long>(sv.size())),
                study::cell(spearman(sv, ev_completed)),

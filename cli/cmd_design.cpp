@@ -77,13 +77,13 @@ void print_table(const design::Summary& s, int top) {
     const design::Design& d = s.ranked[i];
     std::cout << std::left << std::setw(6) << i + 1 << std::setw(7) << d.form_index << std::setw(16) << d.best.bits
               << std::right << std::setprecision(7) << std::setw(14);
-    if (d.completed()) std::cout << d.best.effort_n_s;
+    if (d.completed()) std::cout << d.best.run.effort_n_s;
     else std::cout << "-";
     std::cout << std::setw(14);
     if (std::isnan(d.score)) std::cout << "-";
     else std::cout << d.score;
     std::cout << std::setw(6) << d.best.rank << "  " << std::left << std::setw(12)
-              << to_string(d.best.outcome) << design::cells_text(d.cells) << '\n';
+              << to_string(d.best.run.outcome) << design::cells_text(d.cells) << '\n';
   }
 }
 

@@ -90,7 +90,7 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"wall [s]", text(r.wall_time_s, 3)}});
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
   if (found) {
-    if (margins.best) print_margins(out, *margins.best, s.params());
+    if (margins.best) print_margins(out, margins.best->run, s.params());
     if (margins.top) print_top(out, *margins.top, margins.accuracy, s.params().roll_limit_rad);
     return;
   }

@@ -11,7 +11,7 @@ namespace modopt::cli {
 namespace {
 
 bool better(const search::Row& a, const search::Row& b) {
-  return a.effort_n_s != b.effort_n_s ? a.effort_n_s < b.effort_n_s : a.bits < b.bits;
+  return a.run.effort_n_s != b.run.effort_n_s ? a.run.effort_n_s < b.run.effort_n_s : a.bits < b.bits;
 }
 
 std::string cell(double x, int precision) {
@@ -24,7 +24,7 @@ std::string cell(double x, int precision) {
 }  // namespace
 
 void TopRows::add(const search::Row& row) {
-  if (!row.completed() || k_ == 0) return;
+  if (!row.run.completed() || k_ == 0) return;
   if (rows_.size() == k_ && !better(row, rows_.back())) return;
   // A configuration is one row (search methods revisit none), so no duplicate check.
   rows_.insert(std::upper_bound(rows_.begin(), rows_.end(), row, better), row);
@@ -52,9 +52,9 @@ EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
 
 int within_accuracy(const std::vector<search::Row>& top, double relative) {
   if (top.empty()) return 0;
-  const double best = top.front().effort_n_s;
+  const double best = top.front().run.effort_n_s;
   return static_cast<int>(std::count_if(top.begin(), top.end(),
-                                        [&](const search::Row& r) { return r.effort_n_s - best <= relative * best; }));
+                                        [&](const search::Row& r) { return r.run.effort_n_s - best <= relative * best; }));
 }
 
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
@@ -70,10 +70,10 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
   out << '\n';
   for (std::size_t i = 0; i < top.size(); ++i) {
     const search::Row& r = top[i];
-    const double best = top.front().effort_n_s;
-    const std::string cells[] = {cell(r.effort_n_s, 10), cell((r.effort_n_s - best) / best, 3),
-                                 cell(r.peak_rotor_use, 4), cell(r.peak_roll_rad * deg, 4),
-                                 std::to_string(r.saturated_rotor_updates), cell(r.peak_dock_utilisation, 4)};
+    const double best = top.front().run.effort_n_s;
+    const std::string cells[] = {cell(r.run.effort_n_s, 10), cell((r.run.effort_n_s - best) / best, 3),
+                                 cell(r.run.peak_rotor_use, 4), cell(r.run.peak_roll_rad * deg, 4),
+                                 std::to_string(r.run.saturated_rotor_updates), cell(r.run.peak_dock_utilisation, 4)};
     out << std::left << std::setw(6) << i + 1 << std::setw(bits) << r.bits << std::right;
     for (std::size_t c = 0; c < std::size(cells); ++c)
       out << "  " << std::setw(static_cast<int>(std::string(headers[c]).size())) << cells[c];

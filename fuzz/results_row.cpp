@@ -8,7 +8,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return modopt::fuzz::run(data, size, [](const std::string& text) {
     const modopt::search::Row row = modopt::search::parse_row(text);
-    modopt::fuzz::require(row.completed() == std::isfinite(row.effort_n_s), "an effort exactly when completed");
+    modopt::fuzz::require(row.run.completed() == std::isfinite(row.run.effort_n_s), "an effort exactly when completed");
     const modopt::search::Row again = modopt::search::parse_row(modopt::search::format_row(row));
     modopt::fuzz::require(modopt::search::format_row(again) == modopt::search::format_row(row),
                           "a row reads back from its own text");

@@ -57,7 +57,7 @@ std::string Options::describe() const {
 
 bool ranks_before(const Design& a, const Design& b) {
   if (a.completed() != b.completed()) return a.completed();
-  if (a.completed() && a.best.effort_n_s != b.best.effort_n_s) return a.best.effort_n_s < b.best.effort_n_s;
+  if (a.completed() && a.best.run.effort_n_s != b.best.run.effort_n_s) return a.best.run.effort_n_s < b.best.run.effort_n_s;
   return a.form_index < b.form_index;
 }
 
@@ -106,11 +106,11 @@ Design search_form(const experiment::Experiment& task, search::Method method, co
   d.configurations_considered = r.configurations_considered;
   d.configurations_simulated = r.configurations_simulated;
   auto chosen = std::max_element(rows.begin(), rows.end(), [](const search::Row& a, const search::Row& b) {
-    return a.time_reached_s < b.time_reached_s;  // the first of the longest flights
+    return a.run.time_reached_s < b.run.time_reached_s;  // the first of the longest flights
   });
   if (!r.best_config.empty())
     chosen = std::find_if(rows.begin(), rows.end(), [&](const search::Row& row) {
-      return row.bits == r.best_config && row.outcome == Outcome::completed;
+      return row.bits == r.best_config && row.run.outcome == Outcome::completed;
     });
   if (chosen == rows.end()) throw std::logic_error("the search of " + cells_text(form.cells) + " returned no rows");
   d.best = *chosen;
@@ -197,8 +197,8 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
     }
     const Design& d = rows[i];
     if (d.completed()) {
-      best = std::min(best, d.best.effort_n_s);
-      if (std::isfinite(d.score) && d.score > 0) ratio = std::min(ratio, d.best.effort_n_s / d.score);
+      best = std::min(best, d.best.run.effort_n_s);
+      if (std::isfinite(d.score) && d.score > 0) ratio = std::min(ratio, d.best.run.effort_n_s / d.score);
     }
   }
   summary.forms_searched = static_cast<long>(rows.size());

@@ -151,7 +151,7 @@ class WorkerRank {
     for (const auto& c : chunks_) {
       if (c.grant.batch != chunk.grant.batch) continue;
       for (std::size_t j = 0; j < c.grant.items.size(); ++j)
-        if (c.grant.items[j].position < position && c.rows[j].completed()) bound = std::min(bound, c.rows[j].effort_n_s);
+        if (c.grant.items[j].position < position && c.rows[j].run.completed()) bound = std::min(bound, c.rows[j].run.effort_n_s);
     }
     return bound;
   }

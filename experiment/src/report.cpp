@@ -18,13 +18,13 @@ void add_margins(const RunSummary& r, nlohmann::json& j) {
 nlohmann::json to_json(const search::Row& r) {
   nlohmann::json j = {{"bits", r.bits},
           {"rank", r.rank},
-          {"outcome", to_string(r.outcome)},
-          {"reason", r.reason},
-          {"effort_n_s", r.completed() ? number_or_null(r.effort_n_s) : nlohmann::json()},
-          {"time_reached_s", r.time_reached_s},
-          {"control_steps", r.steps},
+          {"outcome", to_string(r.run.outcome)},
+          {"reason", r.run.reason},
+          {"effort_n_s", r.run.completed() ? number_or_null(r.run.effort_n_s) : nlohmann::json()},
+          {"time_reached_s", r.run.time_reached_s},
+          {"control_steps", r.run.steps},
           {"wall_time_s", r.wall_time_s}};
-  add_margins(r, j);
+  add_margins(r.run, j);
   return j;
 }
 

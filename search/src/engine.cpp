@@ -85,7 +85,7 @@ void Engine::stream(std::uint64_t count, const std::function<Config(std::uint64_
                                   " where " + to_string(o_.method) + " has " + expected +
                                   " (only a file this search wrote, in its order, can be continued)");
     account(r, true, true);
-    if (r.completed()) spec.bound = std::min(spec.bound, r.effort_n_s);
+    if (r.run.completed()) spec.bound = std::min(spec.bound, r.run.effort_n_s);
     ++spec.first;
   });
   spec.end = count;
@@ -152,15 +152,15 @@ void Engine::account(const Row& row, bool distinct, bool resumed) {
   if (resumed) ++resumed_;
   if (distinct) {
     ++result_.configurations_considered;
-    if (row.outcome == Outcome::pruned_singular) ++result_.pruned_singular;
+    if (row.run.outcome == Outcome::pruned_singular) ++result_.pruned_singular;
     else ++result_.configurations_simulated;
-    if (row.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
-    result_.control_steps += row.steps;
+    if (row.run.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
+    result_.control_steps += row.run.steps;
     result_.failures.add(row);
-    if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, result_.best_config)) {
-      best_effort_ = row.effort_n_s;
+    if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_, result_.best_config)) {
+      best_effort_ = row.run.effort_n_s;
       result_.best_config = row.bits;
-      result_.best_effort = row.effort_n_s;
+      result_.best_effort = row.run.effort_n_s;
     }
   }
   if (o_.on_progress) {

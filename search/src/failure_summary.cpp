@@ -13,17 +13,17 @@ std::string reason_class(const std::string& reason) {
 }
 
 void FailureSummary::add(const Row& row) {
-  if (row.completed()) return;
+  if (row.run.completed()) return;
   ++failed;
-  ++by_outcome[to_string(row.outcome)];
-  std::string cls = reason_class(row.reason);
+  ++by_outcome[to_string(row.run.outcome)];
+  std::string cls = reason_class(row.run.reason);
   if (!by_reason.count(cls) && by_reason.size() + 1 >= kMaxReasonClasses) cls = kOtherReasons;
   ++by_reason[cls];
-  if (row.outcome == Outcome::pruned_singular || row.outcome == Outcome::stopped_at_bound) return;
-  if (earliest_config.empty() || row.time_reached_s < earliest_failure_s)
-    earliest_config = row.bits, earliest_failure_s = row.time_reached_s;
-  if (longest_config.empty() || row.time_reached_s > longest_run_s)
-    longest_config = row.bits, longest_run_s = row.time_reached_s;
+  if (row.run.outcome == Outcome::pruned_singular || row.run.outcome == Outcome::stopped_at_bound) return;
+  if (earliest_config.empty() || row.run.time_reached_s < earliest_failure_s)
+    earliest_config = row.bits, earliest_failure_s = row.run.time_reached_s;
+  if (longest_config.empty() || row.run.time_reached_s > longest_run_s)
+    longest_config = row.bits, longest_run_s = row.run.time_reached_s;
 }
 
 }  // namespace modopt::search

@@ -193,9 +193,9 @@ class Guided {
       const Row& row = rows[j];
       ++simulated_;
       rows_[row.bits] = row;
-      if (row.completed()) completed_.insert({row.effort_n_s, row.bits});
-      if (row.completed() && better(row.effort_n_s, row.bits, best_effort_, best_))
-        best_effort_ = row.effort_n_s, best_ = row.bits;
+      if (row.run.completed()) completed_.insert({row.run.effort_n_s, row.bits});
+      if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_, best_))
+        best_effort_ = row.run.effort_n_s, best_ = row.bits;
       // Without a completing run, the one that flew longest leads (ties: surrogate, bits).
       if (best_.empty() && furthest(row, batch[j])) furthest_ = batch[j];
     }
@@ -205,7 +205,7 @@ class Guided {
   bool furthest(const Row& row, const Config& k) {
     if (furthest_.empty()) return true;
     const Row& lead = rows_.at(modopt::to_string(furthest_));
-    if (row.time_reached_s != lead.time_reached_s) return row.time_reached_s > lead.time_reached_s;
+    if (row.run.time_reached_s != lead.run.time_reached_s) return row.run.time_reached_s > lead.run.time_reached_s;
     return std::make_pair(surrogate(k), row.bits) < std::make_pair(surrogate(furthest_), lead.bits);
   }
 

@@ -20,16 +20,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // where its running effort first exceeded B_j. How far a stopped run flew past B_j depends on
 // the bound it ran with, so its margins are not kept.
 void canonicalise(Row& row, const Evaluation& e, double bj) {
-  if (!(bj < kInf) || row.outcome == Outcome::pruned_singular) return;
+  if (!(bj < kInf) || row.run.outcome == Outcome::pruned_singular) return;
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
   if (it != e.curve.end()) {  // else it never exceeded B_j: the run's own outcome stands
     const long steps = static_cast<long>(it - e.curve.begin()) + 1;
-    row.finish(Outcome::stopped_at_bound, *it);
-    row.reason = "effort exceeded the bound";
-    row.steps = steps;
-    row.time_reached_s = steps * e.step;
+    row.run.finish(Outcome::stopped_at_bound, *it);
+    row.run.reason = "effort exceeded the bound";
+    row.run.steps = steps;
+    row.run.time_reached_s = steps * e.step;
   }
-  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
+  if (row.run.outcome == Outcome::stopped_at_bound) row.run.clear_margins();
 }
 
 class Pipeline final : public WorkQueue {
@@ -131,7 +131,7 @@ class Pipeline final : public WorkQueue {
       if (fresh && spec_.bounded) canonicalise(row, eval, bj_);
       {
         std::lock_guard<std::mutex> lock(mu_);
-        if (row.completed()) bj_ = std::min(bj_, row.effort_n_s);
+        if (row.run.completed()) bj_ = std::min(bj_, row.run.effort_n_s);
         emitted_ = position + 1;
       }
       room_cv_.notify_all();
@@ -191,7 +191,7 @@ class Pipeline final : public WorkQueue {
     double bound = bj_;
     for (std::uint64_t q = position > emitted_ + kBoundScan ? position - kBoundScan : emitted_; q < position; ++q) {
       const Slot& slot = slot_of(q);
-      if (slot.ready && slot.row.completed()) bound = std::min(bound, slot.row.effort_n_s);
+      if (slot.ready && slot.row.run.completed()) bound = std::min(bound, slot.row.run.effort_n_s);
     }
     return bound;
   }
@@ -230,16 +230,16 @@ bool rank_row(const Structure& s, const Config& k, bool skip_singular, double ra
   row.bits = modopt::to_string(k);
   row.rank = structure_rank(allocation_matrix(s, k), rank_tol);
   if (!skip_singular || row.rank >= 6) return false;
-  row.outcome = Outcome::pruned_singular;
-  row.reason = "rank " + std::to_string(row.rank) + " < 6";
+  row.run.outcome = Outcome::pruned_singular;
+  row.run.reason = "rank " + std::to_string(row.rank) + " < 6";
   return true;
 }
 
 // A run stopped by its bound keeps no margins: how far it flew depends on the bound it ran with.
 void take_run(const Evaluation& eval, Row& row) {
-  static_cast<RunSummary&>(row) = eval;
-  if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
-  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
+  row.run = eval;  // the summary part of the evaluation (its curve stays behind)
+  if (!row.run.completed()) row.run.effort_n_s = std::numeric_limits<double>::quiet_NaN();
+  if (row.run.outcome == Outcome::stopped_at_bound) row.run.clear_margins();
 }
 
 }  // namespace

@@ -77,22 +77,22 @@ Row parse_cells(const std::vector<std::string>& c) {
     throw std::invalid_argument("bits '" + r.bits + "' is not a bit string");
   r.rank = static_cast<int>(strict_long(c[1], "rank"));
   if (r.rank > 6) throw std::invalid_argument("rank " + c[1] + " exceeds 6");
-  r.outcome = parse_outcome(c[2]);
-  if (r.outcome == Outcome::not_run) throw std::invalid_argument("a row cannot be 'not-run'");
-  r.reason = c[3];
-  if (r.completed() != !c[4].empty())
-    throw std::invalid_argument(r.completed() ? "a completed row has no effort" : "a row that did not complete has an effort");
-  r.effort_n_s = r.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
-  r.time_reached_s = strict_double(c[5], "time reached");
-  r.steps = strict_long(c[6], "control steps");
+  r.run.outcome = parse_outcome(c[2]);
+  if (r.run.outcome == Outcome::not_run) throw std::invalid_argument("a row cannot be 'not-run'");
+  r.run.reason = c[3];
+  if (r.run.completed() != !c[4].empty())
+    throw std::invalid_argument(r.run.completed() ? "a completed row has no effort" : "a row that did not complete has an effort");
+  r.run.effort_n_s = r.run.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
+  r.run.time_reached_s = strict_double(c[5], "time reached");
+  r.run.steps = strict_long(c[6], "control steps");
   r.wall_time_s = strict_double(c.back(), "wall time");
-  if (r.time_reached_s < 0 || r.wall_time_s < 0 || (r.completed() && r.effort_n_s < 0))
+  if (r.run.time_reached_s < 0 || r.wall_time_s < 0 || (r.run.completed() && r.run.effort_n_s < 0))
     throw std::invalid_argument("a negative time or effort");
   if (c.size() == kRowCells) {
-    r.peak_rotor_use = measured(c[7], "peak rotor use");
-    r.peak_roll_rad = measured(c[8], "peak roll");
-    r.saturated_rotor_updates = strict_long(c[9], "saturated rotor updates");
-    r.peak_dock_utilisation = measured(c[10], "peak dock utilisation");
+    r.run.peak_rotor_use = measured(c[7], "peak rotor use");
+    r.run.peak_roll_rad = measured(c[8], "peak roll");
+    r.run.saturated_rotor_updates = strict_long(c[9], "saturated rotor updates");
+    r.run.peak_dock_utilisation = measured(c[10], "peak dock utilisation");
   }
   return r;
 }
@@ -100,12 +100,12 @@ Row parse_cells(const std::vector<std::string>& c) {
 }  // namespace
 
 std::string format_row(const Row& r, bool margins) {
-  std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.outcome) + ',' + quoted(r.reason) + ',' +
-                     (r.completed() ? number(r.effort_n_s, 17) : "") + ',' + number(r.time_reached_s, 17) + ',' +
-                     std::to_string(r.steps) + ',';
+  std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.run.outcome) + ',' + quoted(r.run.reason) + ',' +
+                     (r.run.completed() ? number(r.run.effort_n_s, 17) : "") + ',' + number(r.run.time_reached_s, 17) + ',' +
+                     std::to_string(r.run.steps) + ',';
   if (margins)  // before the wall time, which stays the last column
-    line += measured(r.peak_rotor_use) + ',' + measured(r.peak_roll_rad) + ',' + std::to_string(r.saturated_rotor_updates) +
-            ',' + measured(r.peak_dock_utilisation) + ',';
+    line += measured(r.run.peak_rotor_use) + ',' + measured(r.run.peak_roll_rad) + ',' + std::to_string(r.run.saturated_rotor_updates) +
+            ',' + measured(r.run.peak_dock_utilisation) + ',';
   return line + number(r.wall_time_s, 6);
 }
 

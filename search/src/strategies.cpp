@@ -55,8 +55,8 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
     double best = std::numeric_limits<double>::infinity();
     std::string best_bits;
     for (std::size_t j = 0; j < rows.size(); ++j)
-      if (rows[j].completed() && better(rows[j].effort_n_s, rows[j].bits, best, best_bits))
-        best = rows[j].effort_n_s, best_bits = rows[j].bits, k = batch[j];
+      if (rows[j].run.completed() && better(rows[j].run.effort_n_s, rows[j].bits, best, best_bits))
+        best = rows[j].run.effort_n_s, best_bits = rows[j].bits, k = batch[j];
   }
   engine.result().configurations_total = subgroup_count(groups);
 }

@@ -89,7 +89,7 @@ void check_agrees_with_exhaustive(const experiment::Experiment& task, int n) {
       BOOST_TEST(d.completed() == !bits.empty());
       if (d.completed()) {
         BOOST_TEST(d.best.bits == bits);
-        BOOST_TEST(d.best.effort_n_s == effort);
+        BOOST_TEST(d.best.run.effort_n_s == effort);
       }
     }
   }
@@ -101,8 +101,8 @@ void check_agrees_with_exhaustive(const experiment::Experiment& task, int n) {
 std::vector<std::string> ranking(const design::Summary& s) {
   std::vector<std::string> r;
   for (const design::Design& d : s.ranked)
-    r.push_back(std::to_string(d.form_index) + " " + d.best.bits + " " + to_string(d.best.outcome) + " " +
-                std::to_string(d.best.effort_n_s));
+    r.push_back(std::to_string(d.form_index) + " " + d.best.bits + " " + to_string(d.best.run.outcome) + " " +
+                std::to_string(d.best.run.effort_n_s));
   return r;
 }
 
@@ -163,14 +163,14 @@ BOOST_AUTO_TEST_CASE(fast_mode_never_reports_a_better_design_than_exact_mode) {
     const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
     const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
     std::map<long, double> exact_effort;
-    for (const design::Design& d : exact.ranked) exact_effort[d.form_index] = d.best.effort_n_s;
+    for (const design::Design& d : exact.ranked) exact_effort[d.form_index] = d.best.run.effort_n_s;
     BOOST_TEST(fast.forms_screened == exact.forms_candidate);
     BOOST_TEST(fast.ranked.front().completed());
-    BOOST_TEST(fast.ranked.front().best.effort_n_s >= exact.ranked.front().best.effort_n_s);
+    BOOST_TEST(fast.ranked.front().best.run.effort_n_s >= exact.ranked.front().best.run.effort_n_s);
     for (const design::Design& d : fast.ranked)
-      if (d.completed()) BOOST_TEST(d.best.effort_n_s >= exact_effort.at(d.form_index));
+      if (d.completed()) BOOST_TEST(d.best.run.effort_n_s >= exact_effort.at(d.form_index));
     if (!task.wrenches.empty()) {  // the score is the form's optimum: the stop is exact
-      BOOST_TEST(fast.ranked.front().best.effort_n_s == exact.ranked.front().best.effort_n_s);
+      BOOST_TEST(fast.ranked.front().best.run.effort_n_s == exact.ranked.front().best.run.effort_n_s);
       BOOST_TEST(fast.forms_searched < exact.forms_searched);
     }
   }
@@ -249,12 +249,12 @@ BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
   d.configurations_considered = 8, d.configurations_simulated = 7, d.wall_time_s = 0.25;
   d.best.bits = "010";
   d.best.rank = 5;
-  d.best.outcome = Outcome::diverged;
-  d.best.reason = "diverged at t = 1.5 s, \"far\"";
-  d.best.time_reached_s = 1.5;
+  d.best.run.outcome = Outcome::diverged;
+  d.best.run.reason = "diverged at t = 1.5 s, \"far\"";
+  d.best.run.time_reached_s = 1.5;
   const design::Design back = design::parse_design(design::format_design(d));
   BOOST_TEST(design::format_design(back) == design::format_design(d));
-  BOOST_TEST(back.best.reason == d.best.reason);
+  BOOST_TEST(back.best.run.reason == d.best.run.reason);
   BOOST_TEST(std::isinf(back.score));
   BOOST_TEST(contains(error_of([] { design::parse_design("1,0:0,,1,1"); }), "too few columns"));
 }

@@ -13,8 +13,8 @@ namespace {
 
 Row row(const std::string& bits, Outcome o, const std::string& reason, double t) {
   Row r;
-  r.bits = bits, r.reason = reason, r.time_reached_s = t;
-  r.finish(o, 0.0);
+  r.bits = bits, r.run.reason = reason, r.run.time_reached_s = t;
+  r.run.finish(o, 0.0);
   return r;
 }
 

@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
   BOOST_REQUIRE(rows.size() == 1024u);
   double best = INFINITY;
   for (const auto& r : rows)
-    if (r.completed()) best = std::min(best, r.effort_n_s);
+    if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
   // The stored efforts hold to 1e-12 relative (the allocation's fast path agrees with the exact
   // solver to rounding), as in the search_ground_truth tests.
   for (search::Method m : kGuided) BOOST_TEST(run(s, *ev, m, 2).best_effort >= best * (1 - 1e-12));
@@ -148,7 +148,7 @@ struct WrenchCase {
 };
 
 std::string without_reason(search::Row r) {  // a row without its wall time and message
-  r.reason.clear();
+  r.run.reason.clear();
   return cut(r);
 }
 
@@ -300,7 +300,7 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
     double best = INFINITY;
     for (const auto& r : truth) {
       stored.emplace(r.bits, r);
-      if (r.completed()) best = std::min(best, r.effort_n_s);
+      if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
     }
     BOOST_REQUIRE(best < INFINITY);
     for (search::Method m : kGuided) {
@@ -311,9 +311,10 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
       BOOST_TEST(rows.size() <= 60u);
       for (const auto& r : rows) {  // to rounding: the allocator's warm start depends on what ran before
         const search::Row& s = stored.at(r.bits);
-        BOOST_TEST((r.outcome == s.outcome), task << " " << r.bits);
-        BOOST_TEST(r.steps == s.steps, task << " " << r.bits);
-        if (r.completed()) BOOST_TEST(std::abs(r.effort_n_s - s.effort_n_s) <= 1e-9 * s.effort_n_s, task << " " << r.bits);
+        BOOST_TEST((r.run.outcome == s.run.outcome), task << " " << r.bits);
+        BOOST_TEST(r.run.steps == s.run.steps, task << " " << r.bits);
+        if (r.run.completed())
+          BOOST_TEST(std::abs(r.run.effort_n_s - s.run.effort_n_s) <= 1e-9 * s.run.effort_n_s, task << " " << r.bits);
       }
     }
   }
@@ -331,7 +332,7 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
   double best = INFINITY;
   for (const auto& r : ground_truth::read(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
                                                 search::make_stamp(c.s, *c.ev, o)))
-    if (r.completed()) best = std::min(best, r.effort_n_s);
+    if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
   const auto g = run(c.s, *c.ev, search::Method::guided, 2);
   BOOST_TEST(g.best_effort >= best * (1 - 1e-12));
   BOOST_TEST(g.best_effort <= best * 1.002, g.best_config << " " << g.best_effort << " against " << best);

@@ -167,12 +167,12 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_whose_d
   // The limit: the largest peak below the unconstrained optimum's.
   double limit = -1;
   for (const auto& r : free_rows)
-    if (r.completed() && r.peak_dock_utilisation < best_free->peak_dock_utilisation)
-      limit = std::max(limit, r.peak_dock_utilisation);
+    if (r.run.completed() && r.run.peak_dock_utilisation < best_free->run.peak_dock_utilisation)
+      limit = std::max(limit, r.run.peak_dock_utilisation);
   BOOST_REQUIRE(limit > 0);
   double expected = INFINITY;
   for (const auto& r : free_rows)
-    if (r.completed() && r.peak_dock_utilisation <= limit) expected = std::min(expected, r.effort_n_s);
+    if (r.run.completed() && r.run.peak_dock_utilisation <= limit) expected = std::min(expected, r.run.effort_n_s);
 
   o.dock_limit = limit;
   for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::guided}) {
@@ -189,10 +189,10 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_whose_d
       if (m != search::Method::guided) BOOST_TEST(limited.best_effort == expected, tt::tolerance(1e-12));
       long overloads = 0;
       for (const auto& r : rows)
-        if (r.outcome == Outcome::dock_overload) {
+        if (r.run.outcome == Outcome::dock_overload) {
           ++overloads;
-          BOOST_TEST(test::contains(r.reason, "between cells ("), r.reason);
-          BOOST_TEST(r.peak_dock_utilisation > limit);
+          BOOST_TEST(test::contains(r.run.reason, "between cells ("), r.run.reason);
+          BOOST_TEST(r.run.peak_dock_utilisation > limit);
         }
       BOOST_TEST(overloads > 0);
     }
@@ -210,10 +210,10 @@ BOOST_AUTO_TEST_CASE(dock_loads_change_no_row_but_its_dock_column) {
   BOOST_REQUIRE(plain.size() == docks.size());
   for (std::size_t i = 0; i < plain.size(); ++i) {
     search::Row a = plain[i], b = docks[i];
-    BOOST_TEST(std::isnan(a.peak_dock_utilisation));
-    BOOST_TEST(!std::isnan(b.peak_dock_utilisation) == (b.steps > 0 || b.completed()));
+    BOOST_TEST(std::isnan(a.run.peak_dock_utilisation));
+    BOOST_TEST(!std::isnan(b.run.peak_dock_utilisation) == (b.run.steps > 0 || b.run.completed()));
     a.wall_time_s = b.wall_time_s = 0;
-    b.peak_dock_utilisation = a.peak_dock_utilisation;
+    b.run.peak_dock_utilisation = a.run.peak_dock_utilisation;
     BOOST_TEST(search::format_row(a) == search::format_row(b));
   }
 }
@@ -222,21 +222,21 @@ BOOST_AUTO_TEST_CASE(results_rows_carry_the_margins_and_old_rows_still_read) {
   search::Row r;
   r.bits = "0110";
   r.rank = 6;
-  r.finish(Outcome::completed, 2.5);
-  r.time_reached_s = 6.25;
-  r.steps = 1250;
-  r.peak_rotor_use = 0.875;
-  r.peak_roll_rad = 0.5;
-  r.saturated_rotor_updates = 3;
+  r.run.finish(Outcome::completed, 2.5);
+  r.run.time_reached_s = 6.25;
+  r.run.steps = 1250;
+  r.run.peak_rotor_use = 0.875;
+  r.run.peak_roll_rad = 0.5;
+  r.run.saturated_rotor_updates = 3;
   const std::string line = search::format_row(r);
   BOOST_TEST(line.substr(line.size() - 15) == ",0.875,0.5,3,,0");  // dock: not measured; the wall time last
-  r.peak_rotor_use = 0.8739123456789012;  // every digit back
+  r.run.peak_rotor_use = 0.8739123456789012;  // every digit back
   const search::Row back = search::parse_row(search::format_row(r));
-  BOOST_TEST(back.peak_rotor_use == r.peak_rotor_use);
-  BOOST_TEST(back.saturated_rotor_updates == 3);
-  BOOST_TEST(std::isnan(back.peak_dock_utilisation));
+  BOOST_TEST(back.run.peak_rotor_use == r.run.peak_rotor_use);
+  BOOST_TEST(back.run.saturated_rotor_updates == 3);
+  BOOST_TEST(std::isnan(back.run.peak_dock_utilisation));
   const search::Row old = search::parse_row("0110,6,completed,,2.5,6.25,1250,0.001");
-  BOOST_TEST(std::isnan(old.peak_rotor_use));
+  BOOST_TEST(std::isnan(old.run.peak_rotor_use));
   BOOST_TEST(search::format_row(old, false) == "0110,6,completed,,2.5,6.25,1250,0.001");
   BOOST_CHECK_THROW(search::parse_row(line, false), std::invalid_argument);
   BOOST_CHECK_THROW(search::parse_row("0110,6,completed,,2.5,6.25,1250,1,0.001", true), std::invalid_argument);
@@ -256,7 +256,7 @@ BOOST_AUTO_TEST_CASE(a_results_file_without_margins_resumes_without_them) {
   BOOST_TEST(!w.writes_margins());
   BOOST_TEST(w.resumed_rows() == 1);
   search::Row r = search::parse_row("1001,6,completed,,2.5,6.25,1250,0.001");
-  r.peak_rotor_use = 0.5;
+  r.run.peak_rotor_use = 0.5;
   w.write(r);
   BOOST_TEST(w.rows().size() == 1u);  // the rows it was opened with
   std::ifstream in(path);

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <type_traits>
 
 using namespace modopt;
 
@@ -69,7 +70,7 @@ std::vector<search::Row> sequential_rows(const Structure& s, const search::Evalu
     search::Evaluation e;
     rows.push_back(search::evaluate_row(s, *ev, config_from_index(i, n), m == search::Method::exhaustive_rank,
                                         m == search::Method::exhaustive_bound ? bj : INFINITY, kDefaultRankTol, e));
-    if (rows.back().completed()) bj = std::min(bj, rows.back().effort_n_s);
+    if (rows.back().run.completed()) bj = std::min(bj, rows.back().run.effort_n_s);
   }
   return rows;
 }
@@ -86,7 +87,7 @@ void check_against_sequential(const Structure& s, const search::Evaluator& ev, i
     BOOST_TEST(differ == 0u, what << " " << to_string(m) << " on " << threads << " threads");
     double best = INFINITY;
     for (const auto& row : expected)
-      if (row.completed()) best = std::min(best, row.effort_n_s);
+      if (row.run.completed()) best = std::min(best, row.run.effort_n_s);
     if (best < INFINITY) BOOST_TEST(r.best_effort == best, what << " " << to_string(m));
     else BOOST_TEST(r.best_config.empty(), what << " " << to_string(m));
   }
@@ -96,6 +97,35 @@ void check_against_sequential(const Structure& s, const search::Evaluator& ev, i
 
 // Every form of data/forms with at most 12 modules, along the wrench set (fast), and two small
 // ones along lissajous: the streaming engine gives exactly the rows of one-by-one evaluation.
+// A row holds its run's summary as a member (never a base a row could be sliced to), and takes
+// every field of it from the evaluator's run, the margins and the partial effort included.
+BOOST_AUTO_TEST_CASE(a_row_holds_the_whole_summary_of_its_run) {
+  static_assert(!std::is_base_of_v<RunSummary, search::Row>, "a Row is not a RunSummary");
+  Fixture f;
+  simulation::Options dock_loads;
+  dock_loads.dock_loads = true;
+  const auto ev = search::make_simulate_evaluator(f.rect, *f.traj, dock_loads);
+  for (const char* bits : {"110011", "000000"}) {
+    BOOST_TEST_CONTEXT(bits) {
+      const Config k = parse_config(bits, f.rect.size());
+      search::Evaluation eval;
+      const search::Row row = search::evaluate_row(f.rect, *ev, k, false, INFINITY, kDefaultRankTol, eval);
+      const simulation::Result direct = simulation::Simulator(f.rect, *f.traj, dock_loads).run(k, INFINITY);
+      const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+      BOOST_TEST((row.run.outcome == direct.outcome));
+      BOOST_TEST(row.run.reason == direct.reason);
+      BOOST_TEST(same(row.run.effort_n_s, direct.effort_n_s));
+      BOOST_TEST(same(row.run.partial_effort_n_s, direct.partial_effort_n_s));
+      BOOST_TEST(row.run.time_reached_s == direct.time_reached_s);
+      BOOST_TEST(row.run.steps == direct.steps);
+      BOOST_TEST(same(row.run.peak_rotor_use, direct.peak_rotor_use));
+      BOOST_TEST(same(row.run.peak_roll_rad, direct.peak_roll_rad));
+      BOOST_TEST(row.run.saturated_rotor_updates == direct.saturated_rotor_updates);
+      BOOST_TEST(same(row.run.peak_dock_utilisation, direct.peak_dock_utilisation));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(exhaustive_rows_equal_one_by_one_evaluation_on_every_small_form) {
   int forms = 0;
   for (const auto& dir : {test::data_path("forms"), test::data_path("forms/random")})
@@ -266,7 +296,7 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   const std::size_t kept = 100;
   BOOST_REQUIRE(full.size() == 256u);
   const long stopped = std::count_if(full.begin() + kept, full.end(),
-                                     [](const search::Row& r) { return r.outcome == Outcome::stopped_at_bound; });
+                                     [](const search::Row& r) { return r.run.outcome == Outcome::stopped_at_bound; });
   BOOST_TEST(stopped > 0);  // the bound matters after the resumed rows
   search::Options again = o;
   again.resume_rows.assign(full.begin(), full.begin() + kept);
@@ -402,10 +432,10 @@ BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture)
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
       BOOST_TEST(one[i].bits == two[i].bits);
-      BOOST_TEST((one[i].outcome == two[i].outcome));
-      BOOST_TEST(one[i].reason == two[i].reason);
-      BOOST_TEST((one[i].effort_n_s == two[i].effort_n_s || (std::isnan(one[i].effort_n_s) && std::isnan(two[i].effort_n_s))));
-      BOOST_TEST(one[i].steps == two[i].steps);
+      BOOST_TEST((one[i].run.outcome == two[i].run.outcome));
+      BOOST_TEST(one[i].run.reason == two[i].run.reason);
+      BOOST_TEST((one[i].run.effort_n_s == two[i].run.effort_n_s || (std::isnan(one[i].run.effort_n_s) && std::isnan(two[i].run.effort_n_s))));
+      BOOST_TEST(one[i].run.steps == two[i].run.steps);
     }
   }
 }
@@ -536,12 +566,12 @@ BOOST_FIXTURE_TEST_CASE(failed_rows_carry_outcome_and_reason, Fixture) {
   search::run_search(rect, *sim, o);
   const search::Row& parallel = rows.front();  // 000000: no Fx, and lissajous needs it at t = 0
   BOOST_TEST(parallel.bits == "000000");
-  BOOST_TEST(to_string(parallel.outcome) == "infeasible");
-  BOOST_TEST(test::contains(parallel.reason, "allocation infeasible at t = 0"), parallel.reason);
-  BOOST_TEST(std::isnan(parallel.effort_n_s));
+  BOOST_TEST(to_string(parallel.run.outcome) == "infeasible");
+  BOOST_TEST(test::contains(parallel.run.reason, "allocation infeasible at t = 0"), parallel.run.reason);
+  BOOST_TEST(std::isnan(parallel.run.effort_n_s));
   const std::string line = search::format_row(parallel);
   BOOST_TEST(test::contains(line, ",infeasible,"), line);
-  BOOST_TEST(search::parse_row(line).reason == parallel.reason);
+  BOOST_TEST(search::parse_row(line).run.reason == parallel.run.reason);
   BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,,0,0,0"), std::invalid_argument);  // no effort
   BOOST_CHECK_THROW(search::parse_row("000000,5,infeasible,x,0x1,0,0,0"), std::invalid_argument);
   BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,inf,0,0,0"), std::invalid_argument);

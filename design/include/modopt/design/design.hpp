@@ -68,7 +68,7 @@ struct Design {
   long configurations_considered = 0, configurations_simulated = 0;
   double wall_time_s = 0;    // the form's whole search
   search::Row best;
-  bool completed() const { return best.outcome == Outcome::completed; }
+  bool completed() const { return best.run.outcome == Outcome::completed; }
 };
 
 // Best first: completed before not, then least effort, then lowest form_index.

@@ -39,8 +39,10 @@ bool is_exact(Method m);
 // True for the -rank methods, which skip configurations with rank(S(k)) < 6 without simulating.
 bool prunes_singular(Method m);
 
-// One configuration considered: its summary (effort_n_s is NaN unless completed), rank and wall time.
-struct Row : RunSummary {
+// One configuration considered: the summary of its run (run.effort_n_s is NaN unless completed),
+// rank and wall time. The summary is a member, not a base, so that no Row is ever sliced to one.
+struct Row {
+  RunSummary run;
   std::string bits;
   int rank = 0;
   double wall_time_s = 0;

@@ -1,6 +1,6 @@
 #include "search_estimate.hpp"
 
-#include "modopt/search/remote.hpp"
+#include "modopt/search/evaluate_row.hpp"
 #include "modopt/subgroups.hpp"
 
 #include <algorithm>

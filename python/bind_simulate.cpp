@@ -1,6 +1,7 @@
 // One closed-loop flight (paper Fig. 4): the summary of `modopt simulate --json` and the time series.
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "trajectory_arrays.hpp"
 
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/experiment/report.hpp"

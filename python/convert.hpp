@@ -51,10 +51,6 @@ std::string to_path(py::handle value, const std::string& what);
 
 // A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike).
 std::string to_trajectory(py::handle value);
-// A dict of arrays {"t": (N,), "p": (N, 3), optional "v", "a": (N, 3), "yaw": (N,)}
-// (trajectory_arrays.cpp): the sampled trajectory of the same CSV (docs/trajectories.md).
-bool is_trajectory_arrays(py::handle value);
-std::unique_ptr<Trajectory> trajectory_from_arrays(py::handle value);
 
 // A bit string, a sequence of 0/1 or a numpy integer or bool array, checked as parse_config does.
 Config to_config(py::handle value, int n);

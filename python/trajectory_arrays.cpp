@@ -1,7 +1,7 @@
 // A trajectory given as arrays becomes the sampled trajectory of the same samples as a CSV file
 // (sampled_trajectory.hpp): the arrays are written as that CSV's text with 17 significant
 // digits, which read back as the same doubles, so the flight is the same bit for bit.
-#include "convert.hpp"
+#include "trajectory_arrays.hpp"
 
 #include "modopt/sampled_trajectory.hpp"
 

@@ -1,5 +1,5 @@
 // The candidate forms of a design and their text in results files.
-#include "modopt/design/design.hpp"
+#include "modopt/design/candidates.hpp"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,6 +1,6 @@
 #include "wire.hpp"
 
-#include "modopt/search/results_file.hpp"
+#include "modopt/search/results_row.hpp"
 
 #include <cstring>
 #include <stdexcept>

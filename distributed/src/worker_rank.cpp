@@ -2,6 +2,8 @@
 
 #include "polling.hpp"
 #include "wire.hpp"
+
+#include "modopt/search/evaluate_row.hpp"
 #include "modopt/threads.hpp"
 
 #include <algorithm>

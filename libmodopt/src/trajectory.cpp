@@ -1,11 +1,10 @@
 #include "modopt/trajectory.hpp"
 
-#include "json_input.hpp"
 #include "modopt/params.hpp"
 #include "modopt/sampled_trajectory.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
-#include "waypoint_json.hpp"
+#include "trajectory_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -128,72 +127,6 @@ class Yaw final : public Trajectory {
   double a_, w_;
 };
 
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
-// A duration in seconds: finite, > 0 and at most kMaxTrajectoryDurationS.
-double checked_duration(double seconds, const std::string& origin) {
-  require_positive(seconds, origin + ": duration_s");
-  if (seconds > kMaxTrajectoryDurationS)
-    fail(origin + ": duration_s " + number_text(seconds) + " exceeds the limit of " +
-         number_text(kMaxTrajectoryDurationS) + " s");
-  return seconds;
-}
-
-// Type and parameters of a trajectory; defaults are docs/conventions.md. Names and files both fill one.
-struct TrajectorySpec {
-  std::string type, name;
-  Eigen::Vector3d amplitude_m{2, 1, 0.5}, frequency_rad_s{1, 2, 1}, phase_rad{M_PI / 2, 0, 0};  // lissajous
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();                                          // hover
-  double radius_m = 0.5, climb_m_s = 0.1;                                                        // helix
-  double amplitude_rad = M_PI / 4;                                                               // yaw
-  double scalar_frequency_rad_s = 1.0;                                                           // helix, yaw
-  double duration_s = 0;  // 0: the type's default
-
-  double default_duration_s() const { return type == "hover" ? 2.0 : 2 * M_PI; }
-};
-
-// Every sample of a spec is finite when its peak position, velocity and acceleration and its
-// largest phase ω t are: checked here, so that no parameter overflows into inf or NaN later.
-// ω² on its own too, since the samples may form a ω² as a (ω²), where a = 0 and ω² = inf is NaN.
-void require_finite_motion(const TrajectorySpec& t, double tf, const std::string& origin) {
-  std::vector<double> peaks;
-  const auto add = [&](double amplitude, double frequency) {
-    const double a = std::abs(amplitude), w = std::abs(frequency);
-    peaks.insert(peaks.end(), {a * w, w * w, a * w * w, w * tf});
-  };
-  if (t.type == "lissajous")
-    for (int i = 0; i < 3; ++i) {
-      add(t.amplitude_m[i], t.frequency_rad_s[i]);
-      peaks.push_back(std::abs(t.frequency_rad_s[i]) * tf + std::abs(t.phase_rad[i]));
-    }
-  if (t.type == "helix") {
-    add(t.radius_m, t.scalar_frequency_rad_s);
-    peaks.push_back(std::abs(t.climb_m_s) * tf);
-  }
-  if (t.type == "yaw") add(t.amplitude_rad, t.scalar_frequency_rad_s);
-  for (const double p : peaks)
-    if (!std::isfinite(p))
-      fail(origin + ": the " + t.type +
-           " parameters overflow (amplitude x frequency^2 or frequency x duration is not finite)");
-}
-
-std::unique_ptr<Trajectory> build(const TrajectorySpec& t, const std::string& origin) {
-  const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();  // files and names check theirs
-  require_finite_motion(t, tf, origin);
-  if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
-  if (t.type == "hover") return make_hover(t.position_m, tf, t.name);
-  if (t.type == "helix") {
-    require_positive(t.radius_m, origin + ": radius_m");
-    return make_helix(t.radius_m, t.scalar_frequency_rad_s, t.climb_m_s, tf, t.name);
-  }
-  if (t.type == "yaw") return make_yaw(t.amplitude_rad, t.scalar_frequency_rad_s, tf, t.name);
-  fail(origin + ": unknown trajectory type \"" + t.type + "\" (" + join_names(trajectory_file_types()) + ")");
-}
-
 }  // namespace
 
 std::unique_ptr<Trajectory> make_lissajous(const Eigen::Vector3d& a, const Eigen::Vector3d& w, const Eigen::Vector3d& d,
@@ -215,41 +148,7 @@ std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf, std::string 
   return std::make_unique<Yaw>(a, w, tf, std::move(name));
 }
 
-std::vector<std::string> trajectory_file_types() { return {"lissajous", "hover", "helix", "yaw", "waypoints"}; }
-
 std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-paper", "hover", "helix", "yaw"}; }
-
-std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const std::string& origin) {
-  const nlohmann::json j =
-      json_input::parse_object(text, origin, "a trajectory file is a JSON object with a \"type\"");
-  if (!j.contains("type")) fail(origin + ": a trajectory file is a JSON object with a \"type\"");
-  TrajectorySpec t;
-  t.type = json_input::string(j.at("type"), "type", origin);
-  const auto types = trajectory_file_types();
-  if (std::find(types.begin(), types.end(), t.type) == types.end())
-    fail(origin + ": unknown trajectory type \"" + t.type + "\" (" + join_names(types) + ")");
-  if (t.type == "waypoints") return waypoints_from_json(j, origin);
-  t.name = origin;
-  using json_input::number, json_input::vector3;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const std::string& type = t.type;
-    if (k == "type") continue;
-    if (k == "description") json_input::string(*it, k, origin);
-    else if (k == "name") t.name = json_input::string(*it, k, origin);
-    else if (k == "duration_s") t.duration_s = checked_duration(number(*it, k, origin), origin);
-    else if (type == "lissajous" && k == "amplitude_m") t.amplitude_m = vector3(*it, k, origin);
-    else if (type == "lissajous" && k == "frequency_rad_s") t.frequency_rad_s = vector3(*it, k, origin);
-    else if (type == "lissajous" && k == "phase_rad") t.phase_rad = vector3(*it, k, origin);
-    else if (type == "hover" && k == "position_m") t.position_m = vector3(*it, k, origin);
-    else if (type == "helix" && k == "radius_m") t.radius_m = number(*it, k, origin);
-    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") t.scalar_frequency_rad_s = number(*it, k, origin);
-    else if (type == "helix" && k == "climb_m_s") t.climb_m_s = number(*it, k, origin);
-    else if (type == "yaw" && k == "amplitude_rad") t.amplitude_rad = number(*it, k, origin);
-    else fail(origin + ": unknown field \"" + k + "\" for a " + type + " trajectory");
-  }
-  return build(t, origin);
-}
 
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
@@ -275,7 +174,7 @@ std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
       t.frequency_rad_s *= 0.75;
       if (duration == 0) t.duration_s = 4 * M_PI;
     }
-    return build(t, origin);
+    return make_trajectory(t, origin);
   }
   fail("unknown trajectory " + quote(source) + " (known: " + join_names(names) + ", or a JSON or CSV file)");
 }

@@ -6,7 +6,7 @@
 // within a hard budget of configurations.
 // Every batch is a function of the rows before it and of the surrogate (deterministic), so the
 // rows do not depend on the thread count and a resumed search replays exactly.
-#include "strategies.hpp"
+#include "guided.hpp"
 
 #include <algorithm>
 #include <cmath>

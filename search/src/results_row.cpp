@@ -1,6 +1,6 @@
-// One results row as text and back (results_file.hpp): RFC 4180 cells, plain decimal numbers,
-// full precision. On its own so that the fuzz target builds it without the rest of the search.
-#include "modopt/search/results_file.hpp"
+// One results row as text and back: RFC 4180 cells, plain decimal numbers, full precision. On
+// its own so that the fuzz target builds it without the rest of the search.
+#include "modopt/search/results_row.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,6 +2,7 @@
 #include "modopt/search/search.hpp"
 
 #include "engine.hpp"
+#include "guided.hpp"
 #include "strategies.hpp"
 
 #include <algorithm>

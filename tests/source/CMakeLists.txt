@@ -4,3 +4,8 @@
 add_test(NAME tests_link_no_benchmarks
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests_link_no_benchmarks.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(tests_link_no_benchmarks PROPERTIES PASS_REGULAR_EXPRESSION "tests link no benchmarks: ok")
+
+# Each header's functions are defined in the source file of the same name (or a part of it).
+add_test(NAME header_placement
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/header_placement.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(header_placement PROPERTIES PASS_REGULAR_EXPRESSION "header placement: ok")

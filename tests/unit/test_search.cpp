@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE search
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/search/evaluate_row.hpp"
 #include "modopt/search/remote.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"

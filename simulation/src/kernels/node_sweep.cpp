@@ -1,5 +1,4 @@
 #include "node_sweep.hpp"
-#include "rigid_body.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -11,9 +10,6 @@ namespace modopt::simulation::kernels {
 void node_sweep_portable(const NodeSweepInput& in, NodeSweepOutput& out);
 void node_sweep_avx2(const NodeSweepInput& in, NodeSweepOutput& out);
 void node_sweep_avx512(const NodeSweepInput& in, NodeSweepOutput& out);
-void rigid_rhs_portable(const RigidBodyConstants&, const double*, const double*, const double*, double*);
-void rigid_rhs_avx2(const RigidBodyConstants&, const double*, const double*, const double*, double*);
-void rigid_rhs_avx512(const RigidBodyConstants&, const double*, const double*, const double*, double*);
 
 const char* to_string(SimdLevel level) {
   switch (level) {
@@ -68,20 +64,6 @@ void node_sweep(SimdLevel level, const NodeSweepInput& in, NodeSweepOutput& out)
     case SimdLevel::portable: return node_sweep_portable(in, out);
     case SimdLevel::avx2: return node_sweep_avx2(in, out);
     case SimdLevel::avx512: return node_sweep_avx512(in, out);
-  }
-}
-
-}  // namespace modopt::simulation::kernels
-
-namespace modopt::simulation::kernels {
-
-void rigid_rhs(SimdLevel level, const RigidBodyConstants& body, const double* y, const double* force,
-               const double* moment, double* out) {
-  switch (level) {  // supported(level) was checked where the level was chosen
-    case SimdLevel::scalar: throw std::logic_error("rigid body: the scalar level has no kernel");
-    case SimdLevel::portable: return rigid_rhs_portable(body, y, force, moment, out);
-    case SimdLevel::avx2: return rigid_rhs_avx2(body, y, force, moment, out);
-    case SimdLevel::avx512: return rigid_rhs_avx512(body, y, force, moment, out);
   }
 }
 

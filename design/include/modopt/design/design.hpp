@@ -11,6 +11,7 @@
 //          on the forms in score order until no remaining form can win (docs/design.md)
 // One row per form searched, written as it is known to a stamped, resumable file
 // (design_file.hpp); the ranking is those rows sorted by effort, so a resumed run ranks the same.
+#include "modopt/design/candidates.hpp"
 #include "modopt/experiment/experiment.hpp"
 #include "modopt/form.hpp"
 #include "modopt/outcome.hpp"
@@ -27,18 +28,6 @@ namespace modopt::design {
 enum class Mode { exact, fast };
 const char* to_string(Mode m);      // "exact", "fast"
 Mode parse_mode(const std::string& name);  // throws std::invalid_argument naming the known ones
-
-// What a designer requires of the form.
-struct Constraints {
-  std::optional<Extent> max_extent;  // fits in cols x rows cells
-  // Cells that must be occupied (a payload or a gripper site), in the candidates' coordinates:
-  // lowest column and lowest row 0.
-  std::vector<Cell> required_cells;
-  // Only full-rank configurations (rank S(k) = 6): collinear forms are dropped and the
-  // searches are the -rank ones.
-  bool full_rank = false;
-  std::string describe() const;  // for the stamp
-};
 
 // fast mode's defaults (docs/design.md): guided search on at most this many forms, and how far
 // below the calibrated ratio effort / score a remaining form's may lie along a trajectory (the
@@ -98,12 +87,5 @@ struct Run {
 // Throws std::invalid_argument for bad input (before any file is touched), IoError for failed I/O,
 // and what a callback throws (every row before it stays in the file).
 Summary run_design(const experiment::Experiment& task, const Options& options, const Run& run = {});
-
-// The candidate forms in enumeration order: the fixed polyominoes of n cells within the extent
-// that hold every required cell (and, under full_rank, are not collinear).
-std::vector<Form> candidate_forms(int n, const Constraints& constraints);
-// "0:0 1:0 1:1": each cell col:row, in order; and its inverse (throws std::invalid_argument).
-std::string cells_text(const std::vector<Cell>& cells);
-std::vector<Cell> parse_cells(const std::string& text);
 
 }  // namespace modopt::design

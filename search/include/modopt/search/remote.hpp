@@ -1,7 +1,7 @@
 #pragma once
 // Evaluation outside the searching process (modopt's MPI driver implements it). The engine
 // offers the items of each batch to RemoteWorkers through a WorkQueue; they are evaluated
-// elsewhere with evaluate_row and handed back raw. The engine canonicalises and emits them like
+// elsewhere with evaluate_row (evaluate_row.hpp) and handed back raw. The engine canonicalises and emits them like
 // its own rows, so rows and result do not depend on where an item was evaluated. Nothing here
 // knows MPI.
 #include "modopt/search/search.hpp"
@@ -27,15 +27,6 @@ struct WorkerTask {
   int threads = 1;
   std::string stamp;
 };
-
-// A configuration's row as any worker computes it, before the engine canonicalises it against
-// the bound: the rank, then the evaluator's run (skipped when skip_singular and the rank is < 6).
-Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
-                 double rank_tol, Evaluation& eval);
-// evaluate_row of every configuration, in order, all with `bound`: the runs of those not skipped
-// through one Evaluator::evaluate_batch. A row's wall time is its share of the whole.
-std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vector<Config>& ks, bool skip_singular,
-                               double bound, double rank_tol, std::vector<Evaluation>& evals);
 
 // One batch, as the engine hands it out.
 class WorkQueue {

@@ -7,11 +7,8 @@
 // the last complete row. The rows of a resumed file are checked and counted when it is opened,
 // and read again on demand (for_each_row), never all held: a 2^20-row file is about 100 MB. The writer holds an exclusive lock on the file, so a second process
 // writing the same file is refused instead of interleaving rows.
-//
-// Columns: bits, rank, outcome, reason, effort_n_s (empty unless completed), time_reached_s,
-// control_steps, the run's margins peak_rotor_use, peak_roll_rad, saturated_rotor_updates,
-// peak_dock_utilisation (empty when not measured; docs/results.md), and wall_time_s last.
-// Files written before the margins lack those four: they resume, and go on without them. Cells holding a comma or a quote are quoted (RFC 4180).
+// The rows' columns: results_row.hpp.
+#include "modopt/search/results_row.hpp"
 #include "modopt/search/search.hpp"
 
 #include <string>
@@ -35,7 +32,6 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
 
 extern const char* const kResultsColumns;
 extern const char* const kResultsColumnsWithoutMargins;  // files written before the margins
-constexpr std::size_t kRowCells = 12, kRowCellsWithoutMargins = 8;
 
 class ResultsWriter {
  public:
@@ -68,11 +64,5 @@ class ResultsWriter {
   long resumed_ = 0;
   bool margins_ = true;
 };
-
-// One results row as written (no newline), with or without the margins, and its inverse, which
-// reads either, or with `margins` given only that one (throws std::invalid_argument).
-std::string format_row(const Row& row, bool margins = true);
-Row parse_row(const std::string& line);
-Row parse_row(const std::string& line, bool margins);
 
 }  // namespace modopt::search

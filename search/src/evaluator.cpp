@@ -3,6 +3,8 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/fnv1a.hpp"
+#include "modopt/text_input.hpp"
+#include "modopt/wrench_text.hpp"
 #include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
 
@@ -218,6 +220,11 @@ std::unique_ptr<Evaluator> make_wrench_set_evaluator(const Structure& s, std::ve
                                                      allocation::Backend allocator, std::string name,
                                                      const allocation::Options& options) {
   return std::make_unique<WrenchSetEvaluator>(s, std::move(ws), allocator, std::move(name), options);
+}
+
+// The format is wrench_set_from_csv's (wrench_text.hpp).
+std::vector<Vector6> load_wrench_set(const std::string& path) {
+  return wrench_set_from_csv(read_text_file(path, "wrench file"), path);
 }
 
 }  // namespace modopt::search

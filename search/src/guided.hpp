@@ -1,0 +1,13 @@
+#pragma once
+// Guided search, not in the paper: a start screened by the surrogate, then best-first local
+// search over single and mirror-pair flips, within a hard budget of guided_budget(options, n)
+// configurations, fallback included (docs/guided.md).
+#include "engine.hpp"
+
+namespace modopt::search {
+
+// A sequence of Engine batches, like the strategies of strategies.hpp. When nothing completes,
+// Result::message says why.
+void guided_search(const Structure& s, Engine& engine, bool skip_singular);
+
+}  // namespace modopt::search

@@ -29,7 +29,7 @@ std::pair<std::string, double> best_rectangle(const experiment::Experiment& task
   e.form = "rect:" + std::to_string(rows) + "x" + std::to_string(n / rows);
   const experiment::PreparedSearch p = experiment::prepare_search(e);
   const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
-  return {e.form, r.best_config.empty() ? NAN : r.best_effort};
+  return {e.form, r.best_effort.value_or(NAN)};
 }
 
 void run(const study::StudyContext& ctx) {

@@ -200,7 +200,7 @@ void run(const study::StudyContext& ctx) {
         o.method = search::parse_method(method);
         o.threads = threads;
         const search::Result res = search::run_search(s, *ev, o);
-        emit(method, !res.best_config.empty(), res.best_config, res.best_effort, res.configurations_simulated,
+        emit(method, res.best_effort.has_value(), res.best_config, res.best_effort.value_or(NAN), res.configurations_simulated,
              res.control_steps, res.wall_time_s);
       }
       // Surrogate against simulation over every configuration.

@@ -44,10 +44,10 @@ void run(const study::StudyContext& ctx) {
             o.threads = threads;
             const search::Result res = search::run_search(s, *evaluator, o);
             const bool found = !res.best_config.empty();
-            if (found && search::is_exact(o.method)) optimum = res.best_effort;
-            const double gap = found ? 100 * (res.best_effort - optimum) / optimum : NAN;
+            if (found && search::is_exact(o.method)) optimum = *res.best_effort;
+            const double gap = found ? 100 * (*res.best_effort - optimum) / optimum : NAN;
             csv.row({r.name, form, study::cell(s.size()), r.trajectory, method, study::cell(threads), study::cell(rep),
-                     res.best_config, found ? study::cell(res.best_effort) : "", study::cell(optimum),
+                     res.best_config, found ? study::cell(*res.best_effort) : "", study::cell(optimum),
                      std::isnan(gap) ? "" : study::cell(gap), res.configurations_total.to_string(),
                      study::cell(res.configurations_simulated), study::cell(res.pruned_singular),
                      study::cell(res.pruned_bound), study::cell(res.control_steps), study::cell(res.wall_time_s)});

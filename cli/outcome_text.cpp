@@ -58,12 +58,13 @@ void print_failures(std::ostream& out, const search::Result& r, bool wrench_set)
         << (reason.empty() ? "(no reason given)" : reason) << '\n';
     first = false;
   }
-  if (f.earliest_config.empty()) return;
-  if (f.earliest_failure_s == f.longest_run_s)
-    out << "  reached           every run stopped at " << reached(f.earliest_failure_s, wrench_set) << '\n';
+  if (!f.earliest_failure) return;
+  if (f.earliest_failure->time_reached_s == f.longest_run->time_reached_s)
+    out << "  reached           every run stopped at " << reached(f.earliest_failure->time_reached_s, wrench_set) << '\n';
   else
-    out << "  earliest failure  " << f.earliest_config << " at " << reached(f.earliest_failure_s, wrench_set)
-        << "; the longest run, " << f.longest_config << ", reached " << reached(f.longest_run_s, wrench_set) << '\n';
+    out << "  earliest failure  " << f.earliest_failure->config << " at "
+        << reached(f.earliest_failure->time_reached_s, wrench_set) << "; the longest run, " << f.longest_run->config
+        << ", reached " << reached(f.longest_run->time_reached_s, wrench_set) << '\n';
 }
 
 }  // namespace
@@ -80,7 +81,7 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"form", form, true},
                       {"best config", found ? r.best_config : "none", true},
                       // a wrench set's effort is Σ‖u‖ over its wrenches (N)
-                      {wrench_set ? "effort [N]" : "effort [N s]", found ? text(r.best_effort, 6) : "-"},
+                      {wrench_set ? "effort [N]" : "effort [N s]", found ? text(*r.best_effort, 6) : "-"},
                       {"configurations [a]", r.configurations_total.to_string()},
                       {"considered", std::to_string(r.configurations_considered)},
                       {"simulated", std::to_string(r.configurations_simulated)},

@@ -20,12 +20,14 @@ void ProgressMeter::update(const search::Progress& p) {
   const Sample& from = recent_.front();
   const double span = p.elapsed_s - from.elapsed_s;
   const double rate = span > 0 ? (evaluated - from.evaluated) / span : 0;
+  // "best -" until a configuration completed.
+  char best[64] = "-";
+  if (p.best_effort) std::snprintf(best, sizeof best, "%s %.6g", p.best_config.c_str(), *p.best_effort);
   if (rate > 0)
-    std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s %.6g   ", p.done, p.total, rate,
-                 (p.total - p.done) / rate, p.best_config.empty() ? "-" : p.best_config.c_str(), p.best_effort);
+    std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s   ", p.done, p.total, rate, (p.total - p.done) / rate,
+                 best);
   else
-    std::fprintf(stderr, "\r%ld/%ld  best %s %.6g   ", p.done, p.total, p.best_config.empty() ? "-" : p.best_config.c_str(),
-                 p.best_effort);
+    std::fprintf(stderr, "\r%ld/%ld  best %s   ", p.done, p.total, best);
   line_open_ = !last;
   if (last) std::fprintf(stderr, "\n");
 }

@@ -26,7 +26,7 @@ py::dict progress_dict(const search::Progress& p) {
   py::dict d;
   d["done"] = p.done, d["total"] = p.total;
   d["best_config"] = p.best_config.empty() ? py::object(py::none()) : py::object(py::str(p.best_config));
-  d["best_effort"] = number_or_none(p.best_effort);
+  d["best_effort"] = p.best_effort ? py::object(py::float_(*p.best_effort)) : py::object(py::none());
   d["elapsed_s"] = p.elapsed_s;
   return d;
 }
@@ -126,8 +126,8 @@ void bind_search(py::module_& m) {
       "out: a results file (str, bytes or os.PathLike, as open() takes), the same CSV as\n"
       "`modopt search --out`, written row by row; resume=True continues it (its stamp must match),\n"
       "overwrite=True replaces it (not both).\n"
-      "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s],\n"
-      "elapsed_s [s]), called on this thread. rank_tol: relative singular-value tolerance of the -rank\n"
+      "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s]; both None\n"
+      "until a configuration completed; elapsed_s [s]), called on this thread. rank_tol: relative singular-value tolerance of the -rank\n"
       "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
       "instead of the trajectory (then only allocator and allocation apply).\n"
@@ -136,7 +136,7 @@ void bind_search(py::module_& m) {
       "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) as it is written.\n"
       "Other keywords are simulation options as in simulate():\n" + field_help(field_docs(simulation::Options{})) +
       "\nReturns the summary of `modopt search --json` (best_config [None if none completed],\n"
-      "best_effort [N s], method, configurations_total [int] and configurations_total_means, ..., task,\n"
+      "best_effort [N s, None if none completed], method, configurations_total [int] and configurations_total_means, ..., task,\n"
       "failures: rows not completed by outcome and reason, earliest_failure, longest_run; static_reasons:\n"
       "when none completed, the task's demand beyond the static bounds, docs/static_feasibility.md)\n"
       "and, with rows=True, rows: a list of\n"

@@ -6,9 +6,9 @@
 namespace modopt::experiment {
 namespace {
 
-nlohmann::json run_or_null(const std::string& config, double time_reached_s) {
-  if (config.empty()) return nlohmann::json();
-  return {{"config", config}, {"time_reached_s", time_reached_s}};
+nlohmann::json run_or_null(const std::optional<search::FailedRun>& run) {
+  if (!run) return nlohmann::json();
+  return {{"config", run->config}, {"time_reached_s", run->time_reached_s}};
 }
 
 }  // namespace
@@ -21,8 +21,8 @@ nlohmann::json to_json(const search::FailureSummary& f) {
   return {{"failed", f.failed},
           {"by_outcome", f.by_outcome},
           {"by_reason", f.by_reason},
-          {"earliest_failure", run_or_null(f.earliest_config, f.earliest_failure_s)},
-          {"longest_run", run_or_null(f.longest_config, f.longest_run_s)}};
+          {"earliest_failure", run_or_null(f.earliest_failure)},
+          {"longest_run", run_or_null(f.longest_run)}};
 }
 
 nlohmann::json to_json(const std::vector<StaticShortfall>& reasons) {

@@ -31,7 +31,7 @@ nlohmann::json to_json(const search::Row& r) {
 nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads) {
   const bool found = !r.best_config.empty();
   return {{"best_config", found ? nlohmann::json(r.best_config) : nlohmann::json()},
-          {"best_effort", found ? nlohmann::json(r.best_effort) : nlohmann::json()},
+          {"best_effort", r.best_effort ? nlohmann::json(*r.best_effort) : nlohmann::json()},
           {"method", search::to_string(r.method)},
           {"configurations_total", to_json(r.configurations_total)},
           {"configurations_total_means", search::configurations_total_meaning(r.method)},

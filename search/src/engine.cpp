@@ -26,7 +26,7 @@ bool better(double e, const std::string& bits, double best_e, const std::string&
 }
 
 Engine::Engine(const Structure& s, const Evaluator& proto, const Options& o)
-    : s_(s), o_(o), start_(Clock::now()), best_effort_(kInf) {
+    : s_(s), o_(o), start_(Clock::now()) {
   for (int t = 0; t < std::max(1, o.threads); ++t) evaluators_.push_back(proto.clone());
 }
 
@@ -157,8 +157,8 @@ void Engine::account(const Row& row, bool distinct, bool resumed) {
     if (row.run.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
     result_.control_steps += row.run.steps;
     result_.failures.add(row);
-    if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_, result_.best_config)) {
-      best_effort_ = row.run.effort_n_s;
+    if (row.run.completed() &&
+        better(row.run.effort_n_s, row.bits, result_.best_effort.value_or(kInf), result_.best_config)) {
       result_.best_config = row.bits;
       result_.best_effort = row.run.effort_n_s;
     }
@@ -166,7 +166,7 @@ void Engine::account(const Row& row, bool distinct, bool resumed) {
   if (o_.on_progress) {
     Progress p;
     p.done = done_, p.total = total_, p.resumed = resumed_;
-    p.best_effort = result_.best_config.empty() ? kInf : best_effort_;
+    p.best_effort = result_.best_effort;
     p.best_config = result_.best_config;
     p.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
     o_.on_progress(p);

@@ -63,7 +63,6 @@ class Engine {
   std::map<std::string, Row> known_;  // run batches only
   std::set<std::string> counted_;     // run batches only: configurations already in the result
   Result result_;
-  double best_effort_;
   long done_ = 0, resumed_ = 0, total_ = 0;
 };
 

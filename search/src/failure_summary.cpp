@@ -20,10 +20,9 @@ void FailureSummary::add(const Row& row) {
   if (!by_reason.count(cls) && by_reason.size() + 1 >= kMaxReasonClasses) cls = kOtherReasons;
   ++by_reason[cls];
   if (row.run.outcome == Outcome::pruned_singular || row.run.outcome == Outcome::stopped_at_bound) return;
-  if (earliest_config.empty() || row.run.time_reached_s < earliest_failure_s)
-    earliest_config = row.bits, earliest_failure_s = row.run.time_reached_s;
-  if (longest_config.empty() || row.run.time_reached_s > longest_run_s)
-    longest_config = row.bits, longest_run_s = row.run.time_reached_s;
+  const FailedRun run{row.bits, row.run.time_reached_s};
+  if (!earliest_failure || run.time_reached_s < earliest_failure->time_reached_s) earliest_failure = run;
+  if (!longest_run || run.time_reached_s > longest_run->time_reached_s) longest_run = run;
 }
 
 }  // namespace modopt::search

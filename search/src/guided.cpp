@@ -194,7 +194,7 @@ class Guided {
       ++simulated_;
       rows_[row.bits] = row;
       if (row.run.completed()) completed_.insert({row.run.effort_n_s, row.bits});
-      if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_, best_))
+      if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_.value_or(kInf), best_))
         best_effort_ = row.run.effort_n_s, best_ = row.bits;
       // Without a completing run, the one that flew longest leads (ties: surrogate, bits).
       if (best_.empty() && furthest(row, batch[j])) furthest_ = batch[j];
@@ -273,7 +273,7 @@ class Guided {
   std::set<std::pair<double, std::string>> completed_;  // (effort, bits) of every completing row
   std::set<std::string> expanded_;
   std::string best_;
-  double best_effort_ = kInf;
+  std::optional<double> best_effort_;  // none until a configuration completed
   Config furthest_;
 };
 

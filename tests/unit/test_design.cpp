@@ -73,7 +73,7 @@ std::map<long, std::pair<std::string, double>> exhaustive_form_by_form(const exp
     f.cells = cells;
     const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(f, e.module));
     const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
-    best[index++] = {r.best_config, r.best_config.empty() ? NAN : r.best_effort};
+    best[index++] = {r.best_config, r.best_effort.value_or(NAN)};
   });
   return best;
 }

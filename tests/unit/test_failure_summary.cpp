@@ -49,10 +49,22 @@ BOOST_AUTO_TEST_CASE(summary_counts_by_outcome_and_reason_and_finds_the_earliest
   BOOST_TEST(f.by_outcome.count("completed") == 0u);
   BOOST_TEST(f.by_reason.at("allocation infeasible: x") == 2);
   // Pruned and bound-stopped rows are not runs that failed: 1000 ran furthest but is not the longest.
-  BOOST_TEST(f.earliest_config == "0001");
-  BOOST_TEST(f.earliest_failure_s == 0.0);
-  BOOST_TEST(f.longest_config == "0010");
-  BOOST_TEST(f.longest_run_s == 3.0);
+  BOOST_REQUIRE(f.earliest_failure && f.longest_run);
+  BOOST_TEST(f.earliest_failure->config == "0001");
+  BOOST_TEST(f.earliest_failure->time_reached_s == 0.0);
+  BOOST_TEST(f.longest_run->config == "0010");
+  BOOST_TEST(f.longest_run->time_reached_s == 3.0);
+}
+
+// Without a failed run there is no earliest failure and no longest run (not an empty config
+// beside a NaN time).
+BOOST_AUTO_TEST_CASE(no_failed_run_leaves_the_earliest_and_longest_empty) {
+  FailureSummary f;
+  f.add(row("0100", Outcome::pruned_singular, "rank 5 < 6", 0.0));
+  f.add(row("1000", Outcome::stopped_at_bound, "effort exceeded the bound", 9.0));
+  BOOST_TEST(f.failed == 2);
+  BOOST_TEST(!f.earliest_failure.has_value());
+  BOOST_TEST(!f.longest_run.has_value());
 }
 
 BOOST_AUTO_TEST_CASE(reason_classes_past_the_limit_count_as_other) {

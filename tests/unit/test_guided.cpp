@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(guided_flies_t10_and_l10_and_never_beats_exhaustive) {
     for (search::Method m : kGuided) {
       const auto g = run(c.s, *c.ev, m, 2);
       BOOST_TEST(!g.best_config.empty(), form << " " << to_string(m));
-      BOOST_TEST(g.best_effort >= ex.best_effort, form << " " << to_string(m));
+      BOOST_TEST((g.best_effort >= ex.best_effort), form << " " << to_string(m));
       BOOST_TEST(g.configurations_simulated < ex.configurations_simulated);
     }
   }
@@ -75,7 +75,7 @@ BOOST_AUTO_TEST_CASE(rows_do_not_depend_on_thread_count) {
     std::vector<search::Row> one, two;
     const auto r1 = run(c.s, *c.ev, m, 1, &one), r2 = run(c.s, *c.ev, m, 2, &two);
     BOOST_TEST(r1.best_config == r2.best_config);
-    BOOST_TEST(r1.best_effort == r2.best_effort);
+    BOOST_TEST((r1.best_effort == r2.best_effort));
     BOOST_TEST(r1.configurations_simulated == static_cast<long>(one.size()) - r1.pruned_singular);
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) BOOST_TEST(cut(one[i]) == cut(two[i]));
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result) {
     o.on_row = [&](const search::Row& r) { appended.push_back(r); };
     const auto resumed = search::run_search(c.s, *c.ev, o);
     BOOST_TEST(resumed.best_config == whole.best_config);
-    BOOST_TEST(resumed.best_effort == whole.best_effort);
+    BOOST_TEST((resumed.best_effort == whole.best_effort));
     BOOST_TEST(resumed.configurations_simulated == whole.configurations_simulated);
     BOOST_REQUIRE(appended.size() + 12 == full.size());
     for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(cut(appended[i]) == cut(full[12 + i]));
@@ -119,8 +119,8 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
     if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
   // The stored efforts hold to 1e-12 relative (the allocation's fast path agrees with the exact
   // solver to rounding), as in the search_ground_truth tests.
-  for (search::Method m : kGuided) BOOST_TEST(run(s, *ev, m, 2).best_effort >= best * (1 - 1e-12));
-  BOOST_TEST(std::abs(run(s, *ev, search::Method::exhaustive, 2).best_effort - best) <= 1e-12 * best);
+  for (search::Method m : kGuided) BOOST_TEST(run(s, *ev, m, 2).best_effort.value() >= best * (1 - 1e-12));
+  BOOST_TEST(std::abs(run(s, *ev, search::Method::exhaustive, 2).best_effort.value() - best) <= 1e-12 * best);
 
   const Structure other(load_form(test::data_path("forms/fig9-3.json")), kParams);
   const auto other_ev = search::make_wrench_set_evaluator(other, wrenches, allocation::Backend::active_set, "x");
@@ -184,7 +184,7 @@ BOOST_AUTO_TEST_CASE(wrench_set_row_order_changes_no_row_and_no_result) {
         std::vector<search::Row> a, b;
         const auto ra = run(base.s, *base.ev, m, 2, &a), rb = run(other.s, *other.ev, m, 2, &b);
         BOOST_TEST(ra.best_config == rb.best_config, form << " " << to_string(m));
-        BOOST_TEST(ra.best_effort == rb.best_effort);
+        BOOST_TEST((ra.best_effort == rb.best_effort));
         BOOST_REQUIRE(a.size() == b.size());
         for (std::size_t i = 0; i < a.size(); ++i) BOOST_TEST(without_reason(a[i]) == without_reason(b[i]));
       }
@@ -280,7 +280,7 @@ BOOST_AUTO_TEST_CASE(guided_never_beats_exhaustive_on_small_forms) {
     for (search::Method m : kGuided) {
       const auto g = run(c.s, *c.ev, m, 2);
       BOOST_TEST(g.best_config.empty() == ex.best_config.empty(), form);
-      if (!g.best_config.empty()) BOOST_TEST(g.best_effort >= ex.best_effort, form);
+      if (!g.best_config.empty()) BOOST_TEST((g.best_effort >= ex.best_effort), form);
     }
   }
 }
@@ -307,7 +307,7 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
       std::vector<search::Row> rows;
       const auto g = run(c.s, *c.ev, m, 2, &rows);
       BOOST_TEST(!g.best_config.empty(), task);
-      BOOST_TEST(g.best_effort >= best * (1 - 1e-12), task);
+      BOOST_TEST(g.best_effort.value() >= best * (1 - 1e-12), task);
       BOOST_TEST(rows.size() <= 60u);
       for (const auto& r : rows) {  // to rounding: the allocator's warm start depends on what ran before
         const search::Row& s = stored.at(r.bits);
@@ -334,8 +334,8 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
                                                 search::make_stamp(c.s, *c.ev, o)))
     if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
   const auto g = run(c.s, *c.ev, search::Method::guided, 2);
-  BOOST_TEST(g.best_effort >= best * (1 - 1e-12));
-  BOOST_TEST(g.best_effort <= best * 1.002, g.best_config << " " << g.best_effort << " against " << best);
+  BOOST_TEST(g.best_effort.value() >= best * (1 - 1e-12));
+  BOOST_TEST(g.best_effort.value() <= best * 1.002, g.best_config << " " << g.best_effort.value() << " against " << best);
 }
 
 // A resume cut inside the escape phase, with a budget given, replays exactly.
@@ -355,7 +355,7 @@ BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
     o.on_row = [&](const search::Row& r) { appended.push_back(r); };
     const auto resumed = search::run_search(c.s, *c.ev, o);
     BOOST_TEST(resumed.best_config == whole.best_config);
-    BOOST_TEST(resumed.best_effort == whole.best_effort);
+    BOOST_TEST((resumed.best_effort == whole.best_effort));
     BOOST_REQUIRE(appended.size() + cut_at == full.size());
     for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(cut(appended[i]) == cut(full[cut_at + i]));
   }

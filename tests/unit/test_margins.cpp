@@ -186,7 +186,7 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_whose_d
       free_options.dock_limit.reset();
       BOOST_REQUIRE(simulation::Simulator(s, *traj, free_options).run(k, INFINITY, &rec).completed());
       BOOST_TEST(rec.peak_utilisation() <= limit);
-      if (m != search::Method::guided) BOOST_TEST(limited.best_effort == expected, tt::tolerance(1e-12));
+      if (m != search::Method::guided) BOOST_TEST(limited.best_effort.value() == expected, tt::tolerance(1e-12));
       long overloads = 0;
       for (const auto& r : rows)
         if (r.run.outcome == Outcome::dock_overload) {

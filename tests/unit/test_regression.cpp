@@ -47,8 +47,8 @@ BOOST_AUTO_TEST_CASE(headline_results_are_unchanged) {
       BOOST_TEST(sg.best_config.empty(), name << ": SubGroup now finds " << sg.best_config);
     } else {
       BOOST_TEST(sg.best_config == f["subgroup"].get<std::string>(), name);
-      BOOST_TEST(std::abs(sg.best_effort - f["subgroup_effort"].get<double>()) <= rel * optimum, name);
-      const double gap = 100 * (sg.best_effort - optimum) / optimum;
+      BOOST_TEST(std::abs(sg.best_effort.value() - f["subgroup_effort"].get<double>()) <= rel * optimum, name);
+      const double gap = 100 * (sg.best_effort.value() - optimum) / optimum;
       BOOST_TEST(std::abs(gap - f["subgroup_gap_percent"].get<double>()) <= gap_tol, name << " gap " << gap);
     }
     const auto guided = search_with(s, *ev, search::Method::guided);
@@ -64,5 +64,5 @@ BOOST_AUTO_TEST_CASE(exhaustive_search_finds_the_pinned_optimum) {
   const auto ex = search_with(s, *ev, search::Method::exhaustive);
   BOOST_TEST(ex.best_config == f["optimum"].get<std::string>());
   const double optimum = f["optimum_effort"];
-  BOOST_TEST(std::abs(ex.best_effort - optimum) <= reference()["effort_rel_tol"].get<double>() * optimum);
+  BOOST_TEST(std::abs(ex.best_effort.value() - optimum) <= reference()["effort_rel_tol"].get<double>() * optimum);
 }

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 #include <type_traits>
 
@@ -89,7 +90,7 @@ void check_against_sequential(const Structure& s, const search::Evaluator& ev, i
     double best = INFINITY;
     for (const auto& row : expected)
       if (row.run.completed()) best = std::min(best, row.run.effort_n_s);
-    if (best < INFINITY) BOOST_TEST(r.best_effort == best, what << " " << to_string(m));
+    if (best < INFINITY) BOOST_TEST(r.best_effort.value() == best, what << " " << to_string(m));
     else BOOST_TEST(r.best_config.empty(), what << " " << to_string(m));
   }
 }
@@ -125,6 +126,42 @@ BOOST_AUTO_TEST_CASE(a_row_holds_the_whole_summary_of_its_run) {
       BOOST_TEST(same(row.run.peak_dock_utilisation, direct.peak_dock_utilisation));
     }
   }
+}
+
+// "No value" is one spelling: the best effort is empty (not 0 or +inf) while no configuration
+// has completed, in the result and in every progress report, and then the best so far.
+BOOST_AUTO_TEST_CASE(the_best_effort_is_empty_until_a_configuration_completes) {
+  const Structure line(load_form("rect:1x3"), kParams);  // collinear: every configuration singular
+  const auto traj = load_trajectory("lissajous:1");
+  const auto singular = search::make_simulate_evaluator(line, *traj, simulation::Options{});
+  search::Options o;
+  o.method = search::Method::exhaustive_rank;
+  long reports = 0, with_a_best = 0;
+  o.on_progress = [&](const search::Progress& p) {
+    ++reports;
+    with_a_best += p.best_effort.has_value() || !p.best_config.empty();
+  };
+  const search::Result none = search::run_search(line, *singular, o);
+  BOOST_TEST(none.best_config.empty());
+  BOOST_TEST(!none.best_effort.has_value());
+  BOOST_TEST(reports == 8);
+  BOOST_TEST(with_a_best == 0);
+
+  Fixture f;
+  o.method = search::Method::exhaustive;
+  std::vector<search::Row> rows;
+  std::vector<std::optional<double>> reported;
+  o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+  o.on_progress = [&](const search::Progress& p) { reported.push_back(p.best_effort); };
+  const search::Result r = search::run_search(f.rect, *f.sim, o);
+  BOOST_REQUIRE(reported.size() == rows.size());
+  std::optional<double> best;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].run.completed() && (!best || rows[i].run.effort_n_s < *best)) best = rows[i].run.effort_n_s;
+    BOOST_TEST((reported[i] == best), "after row " << i);
+  }
+  BOOST_TEST(!rows.front().run.completed());  // 000000 cannot fly lissajous: an empty start
+  BOOST_TEST((r.best_effort == best));
 }
 
 BOOST_AUTO_TEST_CASE(exhaustive_rows_equal_one_by_one_evaluation_on_every_small_form) {
@@ -307,7 +344,7 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   BOOST_REQUIRE(appended.size() + kept == full.size());
   for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(canonical(appended[i]) == canonical(full[kept + i]));
   BOOST_TEST(resumed.best_config == whole.best_config);
-  BOOST_TEST(resumed.best_effort == whole.best_effort);
+  BOOST_TEST((resumed.best_effort == whole.best_effort));
 }
 
 BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit) {
@@ -397,7 +434,7 @@ BOOST_FIXTURE_TEST_CASE(exact_variants_return_the_exhaustive_optimum, Fixture) {
     for (search::Method m : {search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
       const auto r = run(rect, *ev, m, 2);
       BOOST_TEST(r.best_config == ex.best_config, to_string(m));
-      BOOST_TEST(r.best_effort == ex.best_effort, to_string(m));
+      BOOST_TEST((r.best_effort == ex.best_effort), to_string(m));
       BOOST_TEST(r.control_steps <= ex.control_steps, to_string(m));
     }
     const auto ranked = run(rect, *ev, search::Method::exhaustive_rank, 1);
@@ -421,7 +458,7 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   BOOST_TEST(rows[1].bits == "0000000001");
   BOOST_TEST(rows[2].bits == "0000010000");
   const auto ex = run(rect, *sim, search::Method::exhaustive, 2), sg_small = run(rect, *sim, search::Method::subgroup, 2);
-  BOOST_TEST(sg_small.best_effort >= ex.best_effort);
+  BOOST_TEST((sg_small.best_effort >= ex.best_effort));
 }
 
 BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture) {
@@ -429,7 +466,7 @@ BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture)
     std::vector<search::Row> one, two;
     const auto r1 = run(rect, *sim, m, 1, &one), r2 = run(rect, *sim, m, 2, &two);
     BOOST_TEST(r1.best_config == r2.best_config);
-    BOOST_TEST(r1.best_effort == r2.best_effort);
+    BOOST_TEST((r1.best_effort == r2.best_effort));
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
       BOOST_TEST(one[i].bits == two[i].bits);
@@ -476,7 +513,7 @@ BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixtu
     resumed = search::run_search(rect, *sim, again);
   }
   BOOST_TEST(resumed.best_config == whole.best_config);
-  BOOST_TEST(resumed.best_effort == whole.best_effort);
+  BOOST_TEST((resumed.best_effort == whole.best_effort));
   BOOST_REQUIRE(appended.size() + 20 == full.size());
   for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(search::format_row(appended[i]).substr(0, 60) ==
                                                                search::format_row(full[20 + i]).substr(0, 60));

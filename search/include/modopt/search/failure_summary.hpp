@@ -5,8 +5,8 @@
 // them. Rows are canonical, so the summary does not depend on the thread or rank count.
 #include "modopt/outcome.hpp"
 
-#include <limits>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace modopt::search {
@@ -15,6 +15,12 @@ struct Row;
 
 // "allocation infeasible at t = 1.230000 s: wrench outside ..." -> "allocation infeasible: wrench outside ...".
 std::string reason_class(const std::string& reason);
+
+// A configuration's run and how far it got: time_reached_s (a wrench set: wrenches allocated).
+struct FailedRun {
+  std::string config;
+  double time_reached_s = 0;
+};
 
 struct FailureSummary {
   // Reason classes kept apart; the rest count under kOtherReasons.
@@ -25,11 +31,8 @@ struct FailureSummary {
   std::map<std::string, long> by_outcome;  // outcome name -> rows
   std::map<std::string, long> by_reason;   // reason class -> rows
   // Among the rows that ran and failed (not pruned, not stopped at the bound): the one that
-  // failed earliest and the one that got furthest (ties: the first row), time_reached_s of each
-  // (a wrench set: wrenches allocated). Empty config: no such row.
-  std::string earliest_config, longest_config;
-  double earliest_failure_s = std::numeric_limits<double>::quiet_NaN();
-  double longest_run_s = std::numeric_limits<double>::quiet_NaN();
+  // failed earliest and the one that got furthest (ties: the first row); none without such rows.
+  std::optional<FailedRun> earliest_failure, longest_run;
 
   void add(const Row& row);
 };

@@ -21,6 +21,7 @@
 #include "modopt/subgroups.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,8 @@ struct Row {
 struct Progress {
   long done = 0, total = 0;
   long resumed = 0;  // of done: rows taken from resume_rows / resume_from, not evaluated now
-  double best_effort = 0;
-  std::string best_config;
+  std::optional<double> best_effort;  // none until a configuration completed
+  std::string best_config;            // empty until then
   double elapsed_s = 0;
 };
 
@@ -101,7 +102,7 @@ struct Options {
 struct Result {
   Method method = Method::subgroup;
   std::string best_config;                // empty when no configuration completed
-  double best_effort = 0;
+  std::optional<double> best_effort;      // none when no configuration completed
   ConfigCount configurations_total;       // the method's space: configurations_total_meaning(method)
   long configurations_considered = 0;     // rows
   long configurations_simulated = 0;      // evaluator runs (rows not pruned before simulating)

@@ -7,7 +7,8 @@ namespace modopt::cli {
 
 void run_search_world(const std::function<search::WorkerTask(int)>& setup,
                       const std::function<void(search::RemoteWorkers*)>& lead) {
-  distributed::run_search_world(setup, lead);
+  distributed::run_search_world(setup, lead,
+                                ": the same command with --resume, on any number of ranks, completes the search.");
 }
 
 }  // namespace modopt::cli

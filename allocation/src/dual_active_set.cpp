@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace modopt::allocation {
 namespace {
@@ -13,10 +14,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependent = 1e-12;  // relative: a constraint normal in the span of the active ones
 constexpr double kViolation = 1e-10;  // relative: a constraint counts as violated below this
 
+std::string shape(const Eigen::MatrixXd& m) { return std::to_string(m.rows()) + "x" + std::to_string(m.cols()); }
+
+// "g 6, E 6x2, e 2, C 6x12, c 12": the sizes of a solve's data, for a message.
+std::string sizes(Eigen::Index g, Eigen::Index e_rows, Eigen::Index e_cols, Eigen::Index e, Eigen::Index c_rows,
+                  Eigen::Index c_cols, Eigen::Index c) {
+  const auto n = [](Eigen::Index i) { return std::to_string(i); };
+  return "g " + n(g) + ", E " + n(e_rows) + "x" + n(e_cols) + ", e " + n(e) + ", C " + n(c_rows) + "x" + n(c_cols) +
+         ", c " + n(c);
+}
+
 }  // namespace
 
 void DualActiveSet::set_problem(const Eigen::MatrixXd& G, Eigen::Index equalities, Eigen::Index inequalities) {
-  if (G.rows() != G.cols()) throw std::invalid_argument("dual active set: G is not square");
+  if (G.rows() != G.cols()) throw std::invalid_argument("dual active set: G is " + shape(G) + ", not square");
   const Eigen::LLT<Eigen::MatrixXd> llt(G);
   if (llt.info() != Eigen::Success) throw std::invalid_argument("dual active set: G is not positive definite");
   n_ = G.rows(), p_ = equalities, m_ = inequalities;
@@ -110,7 +121,11 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
                           DualActiveSetResult& out) {
   if (g.size() != n_ || E.rows() != n_ || E.cols() != p_ || e.size() != p_ || C.rows() != n_ || C.cols() != m_ ||
       c.size() != m_)
-    throw std::invalid_argument("dual active set: the sizes of G, g, E, e, C and c disagree");
+    throw std::invalid_argument("dual active set: got " +
+                                sizes(g.size(), E.rows(), E.cols(), e.size(), C.rows(), C.cols(), c.size()) +
+                                "; G of set_problem is " + std::to_string(n_) + "x" + std::to_string(n_) + " with " +
+                                std::to_string(p_) + " equalities and " + std::to_string(m_) +
+                                " inequalities, which needs " + sizes(n_, n_, p_, p_, n_, m_, m_));
   j_ = j0_, r_.setZero(), q_ = 0;
   active_.clear();
   std::fill(is_active_.begin(), is_active_.end(), 0);
@@ -201,7 +216,8 @@ DualActiveSetResult solve_dual_active_set(const Eigen::MatrixXd& G, const Eigen:
                                           const Eigen::VectorXd& e, const Eigen::MatrixXd& C, const Eigen::VectorXd& c,
                                           int max_iterations) {
   if (G.rows() != G.cols() || g.size() != G.rows())
-    throw std::invalid_argument("dual active set: the sizes of G, g, E, e, C and c disagree");
+    throw std::invalid_argument("dual active set: G is " + shape(G) + " and g has " + std::to_string(g.size()) +
+                                " entries (G must be square, with one entry of g per row)");
   DualActiveSet solver;
   solver.set_problem(G, E.cols(), C.cols());
   DualActiveSetResult out;

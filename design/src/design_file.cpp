@@ -110,7 +110,7 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
   require_regular_or_absent(path, "design file");
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | (resume || overwrite ? 0 : O_EXCL), 0644);
   if (fd_ < 0 && errno == EEXIST)
-    throw std::invalid_argument("design file '" + path + "' exists: pass --resume to continue it or --overwrite");
+    throw FileExistsError("design file '" + path + "' exists", /*resumable=*/true);  // each front end names its remedy
   if (fd_ < 0) throw_open_error("cannot open design file", path, errno);
   try {
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)

@@ -8,19 +8,24 @@
 #include <csignal>
 #include <exception>
 #include <optional>
+#include <string_view>
 #include <unistd.h>
 
 namespace modopt::distributed {
 namespace {
 
+// The front end's words for what to do next (run_search_world), set before the handler is.
+std::string_view termination_next_step;
+
 // mpiexec and srun end a job whose rank died by sending SIGTERM to the others: rank 0 says what
-// that means for the results file before it goes.
+// that means for the results file before it goes (write(2) only: async-signal-safe).
 void explain_termination(int signal) {
   static const char text[] =
       "\nmodopt search: ended by SIGTERM (mpiexec and srun end the job so when a rank dies, or when it is "
-      "cancelled). Every row written so far is in the results file: the same command with --resume, on any "
-      "number of ranks, completes the search.\n";
-  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text, sizeof text - 1);
+      "cancelled). Every row written so far is in the results file";
+  [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, text, sizeof text - 1);
+  n = ::write(STDERR_FILENO, termination_next_step.data(), termination_next_step.size());
+  n = ::write(STDERR_FILENO, "\n", 1);
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }
@@ -28,7 +33,7 @@ void explain_termination(int signal) {
 }  // namespace
 
 void run_search_world(const std::function<search::WorkerTask(int)>& setup,
-                      const std::function<void(search::RemoteWorkers*)>& lead) {
+                      const std::function<void(search::RemoteWorkers*)>& lead, std::string_view next_step) {
   std::optional<Session> session_holder;
   {
     JoinWatchdog watchdog;
@@ -55,6 +60,7 @@ void run_search_world(const std::function<search::WorkerTask(int)>& setup,
   Coordinator coordinator(session, failure ? nullptr : &task);
   if (failure) std::rethrow_exception(failure);  // the coordinator's destructor releases the ranks
   coordinator.check();
+  termination_next_step = next_step;
   std::signal(SIGTERM, explain_termination);
   lead(&coordinator);
   coordinator.shutdown();

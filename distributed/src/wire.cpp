@@ -50,7 +50,10 @@ class Unpacker {
   // `min_item_bytes` each (so a corrupt count is a message error, not an allocation of 2^64).
   std::uint64_t count(std::size_t min_item_bytes) {
     const std::uint64_t n = u64();
-    if (n > (bytes_.size() - at_) / min_item_bytes) throw std::runtime_error("malformed message: count too large");
+    if (n > (bytes_.size() - at_) / min_item_bytes)
+      throw std::runtime_error("malformed message: a count of " + std::to_string(n) + " items of at least " +
+                               std::to_string(min_item_bytes) + " bytes with " + std::to_string(bytes_.size() - at_) +
+                               " bytes left");
     return n;
   }
   void raw(void* p, std::size_t n) {
@@ -59,12 +62,15 @@ class Unpacker {
     at_ += n;
   }
   void end() const {
-    if (at_ != bytes_.size()) throw std::runtime_error("malformed message: trailing bytes");
+    if (at_ != bytes_.size())
+      throw std::runtime_error("malformed message: " + std::to_string(bytes_.size() - at_) + " trailing bytes");
   }
 
  private:
   void need(std::uint64_t n) const {
-    if (n > bytes_.size() - at_) throw std::runtime_error("malformed message: cut short");
+    if (n > bytes_.size() - at_)
+      throw std::runtime_error("malformed message: cut short (" + std::to_string(n) + " bytes needed, " +
+                               std::to_string(bytes_.size() - at_) + " left)");
   }
   const std::string& bytes_;
   std::size_t at_ = 0;

@@ -92,7 +92,8 @@ class PieceSystem {
 PiecewisePolynomial::PiecewisePolynomial(std::vector<double> knots, std::vector<Coefficients> pieces)
     : knots_(std::move(knots)), pieces_(std::move(pieces)) {
   if (knots_.size() != pieces_.size() + 1 || pieces_.empty())
-    throw std::invalid_argument("a piecewise polynomial has one piece fewer than knots");
+    throw std::invalid_argument("a piecewise polynomial of " + std::to_string(pieces_.size()) + " pieces has " +
+                                std::to_string(knots_.size()) + " knots (it needs one more knot than pieces, and a piece)");
 }
 
 double PiecewisePolynomial::eval(double t, int order) const {

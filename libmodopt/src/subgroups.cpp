@@ -69,7 +69,9 @@ ConfigCount exhaustive_count(int n) {
 ConfigCount subgroup_count(const Subgroups& groups) {
   ConfigCount c;
   for (const auto& g : groups) {
-    if (g.size() >= 63) throw std::overflow_error("subgroup too large to count");
+    if (g.size() >= 63)
+      throw std::overflow_error("a subgroup of " + std::to_string(g.size()) + " modules has 2^" + std::to_string(g.size()) +
+                                " settings, more than a 64-bit count holds");
     c.exact += std::uint64_t{1} << g.size();
   }
   return c;

@@ -189,7 +189,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
     while (in.next(line)) {  // every row is checked here; for_each_row reads them again
       ++number_of_line;
       try {
-        if (line.size() > kMaxLine) throw std::invalid_argument("line too long");
+        if (line.size() > kMaxLine)
+          throw std::invalid_argument("a line longer than the limit of " + std::to_string(kMaxLine) + " characters");
         const Row r = parse_row(line, margins_);
         if (modules && r.bits.size() != modules)
           throw std::invalid_argument("bits '" + r.bits + "' do not have " + std::to_string(modules) + " modules");

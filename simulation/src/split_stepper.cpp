@@ -121,7 +121,9 @@ void SplitStepper::sweep_nodes() {
 }
 
 void SplitStepper::sweep_together(SplitStepper* const* steppers, int count) {
-  if (count < 1 || count > kernels::kLanes) throw std::logic_error("split scheme: 1 to kLanes steppers sweep together");
+  if (count < 1 || count > kernels::kLanes)
+    throw std::logic_error("split scheme: " + std::to_string(count) + " steppers cannot sweep together (1 to " +
+                           std::to_string(kernels::kLanes) + ")");
   const SplitStepper& first = *steppers[0];
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());

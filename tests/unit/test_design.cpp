@@ -3,6 +3,7 @@
 
 #include "modopt/design/design.hpp"
 #include "modopt/design/design_file.hpp"
+#include "modopt/errors.hpp"
 #include "modopt/experiment/run.hpp"
 #include "test_support.hpp"
 
@@ -212,8 +213,11 @@ BOOST_AUTO_TEST_CASE(a_design_file_of_another_design_is_refused) {
   design::Run run;
   run.out = path;
   design::run_design(wrench_task(3), options(3, design::Mode::exact), run);
-  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), options(3, design::Mode::exact), run); }),
-                      "exists: pass --resume"));
+  // The library says what exists; each front end names its own remedy (--resume, resume=True).
+  BOOST_CHECK_EXCEPTION(design::run_design(wrench_task(3), options(3, design::Mode::exact), run), FileExistsError,
+                        [&](const FileExistsError& e) {
+                          return e.what() == "design file '" + path + "' exists" && e.resumable;
+                        });
   run.resume = true;
   design::Options other = options(3, design::Mode::exact);
   other.constraints.required_cells = {{0, 0}};
@@ -287,6 +291,10 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(killed.exit_code == 0);
   const auto resumed = test::run_cli(run + " --resume");
   BOOST_TEST(resumed.exit_code == 0);
+  const auto again = test::run_cli(run);
+  BOOST_TEST(again.exit_code == 2);
+  BOOST_TEST(contains(again.out, "design file '" + out + "' exists: pass --overwrite to replace it or --resume to continue it"),
+             again.out);
   BOOST_TEST(contains(resumed.out, "\"forms_resumed\": 2"));
   auto without_times = [](std::string text) {  // wall times differ between runs, and what was resumed
     std::string kept;

@@ -162,3 +162,20 @@ BOOST_AUTO_TEST_CASE(the_box_allocation_of_eq_6_equals_the_dedicated_solvers) {
   BOOST_TEST(infeasible > 0);
   BOOST_TEST(infeasible < 60);
 }
+
+// Data of the wrong size is refused with the sizes given and the sizes G asks for.
+BOOST_AUTO_TEST_CASE(wrong_sizes_are_refused_with_the_numbers) {
+  const Eigen::MatrixXd G = Eigen::MatrixXd::Identity(3, 3);
+  allocation::DualActiveSet solver;
+  solver.set_problem(G, 1, 2);
+  allocation::DualActiveSetResult out;
+  BOOST_TEST(test::error_of([&] {
+    solver.solve(Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Zero(3, 1), Eigen::VectorXd::Zero(1),
+                 Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(2), 50, false, out);
+  }) == "dual active set: got g 2, E 3x1, e 1, C 3x2, c 2; G of set_problem is 3x3 with 1 equalities and 2 "
+        "inequalities, which needs g 3, E 3x1, e 1, C 3x2, c 2");
+  BOOST_TEST(test::error_of([&] {
+    solve_dual_active_set(Eigen::MatrixXd::Identity(3, 2), Eigen::VectorXd::Zero(3), Eigen::MatrixXd(3, 0),
+                          Eigen::VectorXd(0), Eigen::MatrixXd(3, 0), Eigen::VectorXd(0));
+  }) == "dual active set: G is 3x2 and g has 3 entries (G must be square, with one entry of g per row)");
+}

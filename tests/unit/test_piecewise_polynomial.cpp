@@ -210,3 +210,12 @@ BOOST_AUTO_TEST_CASE(hermite_takes_the_given_derivatives_at_every_sample) {
     }
   BOOST_TEST(test::contains(test::error_of([] { hermite({0, 1}, {0, 1}, {0}); }), "2 knots but 1 values"));
 }
+
+// A piecewise polynomial needs one knot more than pieces; the refusal counts both.
+BOOST_AUTO_TEST_CASE(knots_and_pieces_that_do_not_fit_are_refused_with_their_counts) {
+  using P = PiecewisePolynomial;
+  BOOST_TEST(test::error_of([] { P({0, 1, 2}, std::vector<P::Coefficients>(3)); }) ==
+             "a piecewise polynomial of 3 pieces has 3 knots (it needs one more knot than pieces, and a piece)");
+  BOOST_TEST(test::error_of([] { P({0}, {}); }) ==
+             "a piecewise polynomial of 0 pieces has 1 knots (it needs one more knot than pieces, and a piece)");
+}

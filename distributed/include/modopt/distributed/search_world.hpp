@@ -6,6 +6,7 @@
 #include "modopt/search/remote.hpp"
 
 #include <functional>
+#include <string_view>
 
 namespace modopt::distributed {
 
@@ -13,8 +14,10 @@ namespace modopt::distributed {
 // process evaluates with; ranks_on_node processes of the job share this machine's cores.
 // lead(remote) runs the search on the leading process, remote being null when it runs alone.
 // A rank that does not join in time ends the job (join_watchdog.hpp), and rank 0 explains a
-// SIGTERM from the launcher (every row written stays; --resume completes the search).
+// SIGTERM from the launcher: every row written stays in the results file, then next_step, the
+// front end's words for continuing it (": the same command with --resume ..."), which must
+// outlive the call.
 void run_search_world(const std::function<search::WorkerTask(int ranks_on_node)>& setup,
-                      const std::function<void(search::RemoteWorkers* remote)>& lead);
+                      const std::function<void(search::RemoteWorkers* remote)>& lead, std::string_view next_step);
 
 }  // namespace modopt::distributed

@@ -29,7 +29,7 @@ std::pair<std::string, double> best_rectangle(const experiment::Experiment& task
   e.form = "rect:" + std::to_string(rows) + "x" + std::to_string(n / rows);
   const experiment::PreparedSearch p = experiment::prepare_search(e);
   const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
-  return {e.form, r.best_config.empty() ? NAN : r.best_effort};
+  return {e.form, r.best_effort.value_or(NAN)};
 }
 
 void run(const study::StudyContext& ctx) {
@@ -65,7 +65,7 @@ void run(const study::StudyContext& ctx) {
         const design::Summary s = design::run_design(task, o);
         const double cpu = cpu_seconds() - cpu_start;
         const design::Design* best = !s.ranked.empty() && s.ranked.front().completed() ? &s.ranked.front() : nullptr;
-        const double effort = best ? best->best.effort_n_s : NAN;
+        const double effort = best ? best->best.run.effort_n_s : NAN;
         if (mode == design::Mode::exact) exact_effort = effort;
         csv.row({name, study::cell(n), design::to_string(mode), study::cell(s.forms_candidate),
                  study::cell(s.forms_screened), study::cell(s.forms_searched), s.stop_reason,

@@ -1,6 +1,6 @@
 #include "pipeline.hpp"
 
-#include "modopt/rank.hpp"
+#include "modopt/search/evaluate_row.hpp"
 #include "modopt/threads.hpp"
 
 #include <algorithm>
@@ -13,23 +13,22 @@
 namespace modopt::search {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A run that got past B_j (possible when it ran with a weaker bound) is recorded as stopped
 // where its running effort first exceeded B_j. How far a stopped run flew past B_j depends on
 // the bound it ran with, so its margins are not kept.
 void canonicalise(Row& row, const Evaluation& e, double bj) {
-  if (!(bj < kInf) || row.outcome == Outcome::pruned_singular) return;
+  if (!(bj < kInf) || row.run.outcome == Outcome::pruned_singular) return;
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
   if (it != e.curve.end()) {  // else it never exceeded B_j: the run's own outcome stands
     const long steps = static_cast<long>(it - e.curve.begin()) + 1;
-    row.finish(Outcome::stopped_at_bound, *it);
-    row.reason = "effort exceeded the bound";
-    row.steps = steps;
-    row.time_reached_s = steps * e.step;
+    row.run.finish(Outcome::stopped_at_bound, *it);
+    row.run.reason = "effort exceeded the bound";
+    row.run.steps = steps;
+    row.run.time_reached_s = steps * e.step;
   }
-  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
+  if (row.run.outcome == Outcome::stopped_at_bound) row.run.clear_margins();
 }
 
 class Pipeline final : public WorkQueue {
@@ -131,7 +130,7 @@ class Pipeline final : public WorkQueue {
       if (fresh && spec_.bounded) canonicalise(row, eval, bj_);
       {
         std::lock_guard<std::mutex> lock(mu_);
-        if (row.completed()) bj_ = std::min(bj_, row.effort_n_s);
+        if (row.run.completed()) bj_ = std::min(bj_, row.run.effort_n_s);
         emitted_ = position + 1;
       }
       room_cv_.notify_all();
@@ -191,7 +190,7 @@ class Pipeline final : public WorkQueue {
     double bound = bj_;
     for (std::uint64_t q = position > emitted_ + kBoundScan ? position - kBoundScan : emitted_; q < position; ++q) {
       const Slot& slot = slot_of(q);
-      if (slot.ready && slot.row.completed()) bound = std::min(bound, slot.row.effort_n_s);
+      if (slot.ready && slot.row.run.completed()) bound = std::min(bound, slot.row.run.effort_n_s);
     }
     return bound;
   }
@@ -222,60 +221,6 @@ struct JoinGuard {
 };
 
 }  // namespace
-
-namespace {
-
-// The row's configuration and rank; true when its run is skipped (then the row is complete).
-bool rank_row(const Structure& s, const Config& k, bool skip_singular, double rank_tol, Row& row) {
-  row.bits = modopt::to_string(k);
-  row.rank = structure_rank(allocation_matrix(s, k), rank_tol);
-  if (!skip_singular || row.rank >= 6) return false;
-  row.outcome = Outcome::pruned_singular;
-  row.reason = "rank " + std::to_string(row.rank) + " < 6";
-  return true;
-}
-
-// A run stopped by its bound keeps no margins: how far it flew depends on the bound it ran with.
-void take_run(const Evaluation& eval, Row& row) {
-  static_cast<RunSummary&>(row) = eval;
-  if (!row.completed()) row.effort_n_s = std::numeric_limits<double>::quiet_NaN();
-  if (row.outcome == Outcome::stopped_at_bound) row.clear_margins();
-}
-
-}  // namespace
-
-Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
-                 double rank_tol, Evaluation& eval) {
-  const auto t0 = Clock::now();
-  Row row;
-  if (!rank_row(s, k, skip_singular, rank_tol, row)) {
-    eval = ev.evaluate(k, bound);
-    take_run(eval, row);
-  }
-  row.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  return row;
-}
-
-std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vector<Config>& ks, bool skip_singular,
-                               double bound, double rank_tol, std::vector<Evaluation>& evals) {
-  const auto t0 = Clock::now();
-  std::vector<Row> rows(ks.size());
-  evals.assign(ks.size(), Evaluation());
-  std::vector<Config> runs;
-  std::vector<std::size_t> run_of;  // row index of each run
-  for (std::size_t i = 0; i < ks.size(); ++i)
-    if (!rank_row(s, ks[i], skip_singular, rank_tol, rows[i])) runs.push_back(ks[i]), run_of.push_back(i);
-  if (!runs.empty()) {
-    std::vector<Evaluation> done = ev.evaluate_batch(runs, bound);
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      take_run(done[r], rows[run_of[r]]);
-      evals[run_of[r]] = std::move(done[r]);
-    }
-  }
-  const double share = std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(ks.size());
-  for (Row& row : rows) row.wall_time_s = share;
-  return rows;
-}
 
 void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<Evaluator>>& evaluators,
                RemoteWorkers* remote, const BatchSpec& spec, const EmitRow& emit) {

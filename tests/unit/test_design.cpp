@@ -3,6 +3,7 @@
 
 #include "modopt/design/design.hpp"
 #include "modopt/design/design_file.hpp"
+#include "modopt/errors.hpp"
 #include "modopt/experiment/run.hpp"
 #include "test_support.hpp"
 
@@ -73,7 +74,7 @@ std::map<long, std::pair<std::string, double>> exhaustive_form_by_form(const exp
     f.cells = cells;
     const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(f, e.module));
     const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
-    best[index++] = {r.best_config, r.best_config.empty() ? NAN : r.best_effort};
+    best[index++] = {r.best_config, r.best_effort.value_or(NAN)};
   });
   return best;
 }
@@ -89,7 +90,7 @@ void check_agrees_with_exhaustive(const experiment::Experiment& task, int n) {
       BOOST_TEST(d.completed() == !bits.empty());
       if (d.completed()) {
         BOOST_TEST(d.best.bits == bits);
-        BOOST_TEST(d.best.effort_n_s == effort);
+        BOOST_TEST(d.best.run.effort_n_s == effort);
       }
     }
   }
@@ -101,8 +102,8 @@ void check_agrees_with_exhaustive(const experiment::Experiment& task, int n) {
 std::vector<std::string> ranking(const design::Summary& s) {
   std::vector<std::string> r;
   for (const design::Design& d : s.ranked)
-    r.push_back(std::to_string(d.form_index) + " " + d.best.bits + " " + to_string(d.best.outcome) + " " +
-                std::to_string(d.best.effort_n_s));
+    r.push_back(std::to_string(d.form_index) + " " + d.best.bits + " " + to_string(d.best.run.outcome) + " " +
+                std::to_string(d.best.run.effort_n_s));
   return r;
 }
 
@@ -163,14 +164,14 @@ BOOST_AUTO_TEST_CASE(fast_mode_never_reports_a_better_design_than_exact_mode) {
     const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
     const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
     std::map<long, double> exact_effort;
-    for (const design::Design& d : exact.ranked) exact_effort[d.form_index] = d.best.effort_n_s;
+    for (const design::Design& d : exact.ranked) exact_effort[d.form_index] = d.best.run.effort_n_s;
     BOOST_TEST(fast.forms_screened == exact.forms_candidate);
     BOOST_TEST(fast.ranked.front().completed());
-    BOOST_TEST(fast.ranked.front().best.effort_n_s >= exact.ranked.front().best.effort_n_s);
+    BOOST_TEST(fast.ranked.front().best.run.effort_n_s >= exact.ranked.front().best.run.effort_n_s);
     for (const design::Design& d : fast.ranked)
-      if (d.completed()) BOOST_TEST(d.best.effort_n_s >= exact_effort.at(d.form_index));
+      if (d.completed()) BOOST_TEST(d.best.run.effort_n_s >= exact_effort.at(d.form_index));
     if (!task.wrenches.empty()) {  // the score is the form's optimum: the stop is exact
-      BOOST_TEST(fast.ranked.front().best.effort_n_s == exact.ranked.front().best.effort_n_s);
+      BOOST_TEST(fast.ranked.front().best.run.effort_n_s == exact.ranked.front().best.run.effort_n_s);
       BOOST_TEST(fast.forms_searched < exact.forms_searched);
     }
   }
@@ -212,8 +213,11 @@ BOOST_AUTO_TEST_CASE(a_design_file_of_another_design_is_refused) {
   design::Run run;
   run.out = path;
   design::run_design(wrench_task(3), options(3, design::Mode::exact), run);
-  BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), options(3, design::Mode::exact), run); }),
-                      "exists: pass --resume"));
+  // The library says what exists; each front end names its own remedy (--resume, resume=True).
+  BOOST_CHECK_EXCEPTION(design::run_design(wrench_task(3), options(3, design::Mode::exact), run), FileExistsError,
+                        [&](const FileExistsError& e) {
+                          return e.what() == "design file '" + path + "' exists" && e.resumable;
+                        });
   run.resume = true;
   design::Options other = options(3, design::Mode::exact);
   other.constraints.required_cells = {{0, 0}};
@@ -249,12 +253,12 @@ BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
   d.configurations_considered = 8, d.configurations_simulated = 7, d.wall_time_s = 0.25;
   d.best.bits = "010";
   d.best.rank = 5;
-  d.best.outcome = Outcome::diverged;
-  d.best.reason = "diverged at t = 1.5 s, \"far\"";
-  d.best.time_reached_s = 1.5;
+  d.best.run.outcome = Outcome::diverged;
+  d.best.run.reason = "diverged at t = 1.5 s, \"far\"";
+  d.best.run.time_reached_s = 1.5;
   const design::Design back = design::parse_design(design::format_design(d));
   BOOST_TEST(design::format_design(back) == design::format_design(d));
-  BOOST_TEST(back.best.reason == d.best.reason);
+  BOOST_TEST(back.best.run.reason == d.best.run.reason);
   BOOST_TEST(std::isinf(back.score));
   BOOST_TEST(contains(error_of([] { design::parse_design("1,0:0,,1,1"); }), "too few columns"));
 }
@@ -287,6 +291,10 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(killed.exit_code == 0);
   const auto resumed = test::run_cli(run + " --resume");
   BOOST_TEST(resumed.exit_code == 0);
+  const auto again = test::run_cli(run);
+  BOOST_TEST(again.exit_code == 2);
+  BOOST_TEST(contains(again.out, "design file '" + out + "' exists: pass --overwrite to replace it or --resume to continue it"),
+             again.out);
   BOOST_TEST(contains(resumed.out, "\"forms_resumed\": 2"));
   auto without_times = [](std::string text) {  // wall times differ between runs, and what was resumed
     std::string kept;

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE search
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/search/evaluate_row.hpp"
 #include "modopt/search/remote.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
@@ -15,7 +16,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
+#include <type_traits>
 
 using namespace modopt;
 
@@ -69,7 +72,7 @@ std::vector<search::Row> sequential_rows(const Structure& s, const search::Evalu
     search::Evaluation e;
     rows.push_back(search::evaluate_row(s, *ev, config_from_index(i, n), m == search::Method::exhaustive_rank,
                                         m == search::Method::exhaustive_bound ? bj : INFINITY, kDefaultRankTol, e));
-    if (rows.back().completed()) bj = std::min(bj, rows.back().effort_n_s);
+    if (rows.back().run.completed()) bj = std::min(bj, rows.back().run.effort_n_s);
   }
   return rows;
 }
@@ -86,8 +89,8 @@ void check_against_sequential(const Structure& s, const search::Evaluator& ev, i
     BOOST_TEST(differ == 0u, what << " " << to_string(m) << " on " << threads << " threads");
     double best = INFINITY;
     for (const auto& row : expected)
-      if (row.completed()) best = std::min(best, row.effort_n_s);
-    if (best < INFINITY) BOOST_TEST(r.best_effort == best, what << " " << to_string(m));
+      if (row.run.completed()) best = std::min(best, row.run.effort_n_s);
+    if (best < INFINITY) BOOST_TEST(r.best_effort.value() == best, what << " " << to_string(m));
     else BOOST_TEST(r.best_config.empty(), what << " " << to_string(m));
   }
 }
@@ -96,6 +99,71 @@ void check_against_sequential(const Structure& s, const search::Evaluator& ev, i
 
 // Every form of data/forms with at most 12 modules, along the wrench set (fast), and two small
 // ones along lissajous: the streaming engine gives exactly the rows of one-by-one evaluation.
+// A row holds its run's summary as a member (never a base a row could be sliced to), and takes
+// every field of it from the evaluator's run, the margins and the partial effort included.
+BOOST_AUTO_TEST_CASE(a_row_holds_the_whole_summary_of_its_run) {
+  static_assert(!std::is_base_of_v<RunSummary, search::Row>, "a Row is not a RunSummary");
+  Fixture f;
+  simulation::Options dock_loads;
+  dock_loads.dock_loads = true;
+  const auto ev = search::make_simulate_evaluator(f.rect, *f.traj, dock_loads);
+  for (const char* bits : {"110011", "000000"}) {
+    BOOST_TEST_CONTEXT(bits) {
+      const Config k = parse_config(bits, f.rect.size());
+      search::Evaluation eval;
+      const search::Row row = search::evaluate_row(f.rect, *ev, k, false, INFINITY, kDefaultRankTol, eval);
+      const simulation::Result direct = simulation::Simulator(f.rect, *f.traj, dock_loads).run(k, INFINITY);
+      const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+      BOOST_TEST((row.run.outcome == direct.outcome));
+      BOOST_TEST(row.run.reason == direct.reason);
+      BOOST_TEST(same(row.run.effort_n_s, direct.effort_n_s));
+      BOOST_TEST(same(row.run.partial_effort_n_s, direct.partial_effort_n_s));
+      BOOST_TEST(row.run.time_reached_s == direct.time_reached_s);
+      BOOST_TEST(row.run.steps == direct.steps);
+      BOOST_TEST(same(row.run.peak_rotor_use, direct.peak_rotor_use));
+      BOOST_TEST(same(row.run.peak_roll_rad, direct.peak_roll_rad));
+      BOOST_TEST(row.run.saturated_rotor_updates == direct.saturated_rotor_updates);
+      BOOST_TEST(same(row.run.peak_dock_utilisation, direct.peak_dock_utilisation));
+    }
+  }
+}
+
+// "No value" is one spelling: the best effort is empty (not 0 or +inf) while no configuration
+// has completed, in the result and in every progress report, and then the best so far.
+BOOST_AUTO_TEST_CASE(the_best_effort_is_empty_until_a_configuration_completes) {
+  const Structure line(load_form("rect:1x3"), kParams);  // collinear: every configuration singular
+  const auto traj = load_trajectory("lissajous:1");
+  const auto singular = search::make_simulate_evaluator(line, *traj, simulation::Options{});
+  search::Options o;
+  o.method = search::Method::exhaustive_rank;
+  long reports = 0, with_a_best = 0;
+  o.on_progress = [&](const search::Progress& p) {
+    ++reports;
+    with_a_best += p.best_effort.has_value() || !p.best_config.empty();
+  };
+  const search::Result none = search::run_search(line, *singular, o);
+  BOOST_TEST(none.best_config.empty());
+  BOOST_TEST(!none.best_effort.has_value());
+  BOOST_TEST(reports == 8);
+  BOOST_TEST(with_a_best == 0);
+
+  Fixture f;
+  o.method = search::Method::exhaustive;
+  std::vector<search::Row> rows;
+  std::vector<std::optional<double>> reported;
+  o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+  o.on_progress = [&](const search::Progress& p) { reported.push_back(p.best_effort); };
+  const search::Result r = search::run_search(f.rect, *f.sim, o);
+  BOOST_REQUIRE(reported.size() == rows.size());
+  std::optional<double> best;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].run.completed() && (!best || rows[i].run.effort_n_s < *best)) best = rows[i].run.effort_n_s;
+    BOOST_TEST((reported[i] == best), "after row " << i);
+  }
+  BOOST_TEST(!rows.front().run.completed());  // 000000 cannot fly lissajous: an empty start
+  BOOST_TEST((r.best_effort == best));
+}
+
 BOOST_AUTO_TEST_CASE(exhaustive_rows_equal_one_by_one_evaluation_on_every_small_form) {
   int forms = 0;
   for (const auto& dir : {test::data_path("forms"), test::data_path("forms/random")})
@@ -266,7 +334,7 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   const std::size_t kept = 100;
   BOOST_REQUIRE(full.size() == 256u);
   const long stopped = std::count_if(full.begin() + kept, full.end(),
-                                     [](const search::Row& r) { return r.outcome == Outcome::stopped_at_bound; });
+                                     [](const search::Row& r) { return r.run.outcome == Outcome::stopped_at_bound; });
   BOOST_TEST(stopped > 0);  // the bound matters after the resumed rows
   search::Options again = o;
   again.resume_rows.assign(full.begin(), full.begin() + kept);
@@ -276,7 +344,7 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   BOOST_REQUIRE(appended.size() + kept == full.size());
   for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(canonical(appended[i]) == canonical(full[kept + i]));
   BOOST_TEST(resumed.best_config == whole.best_config);
-  BOOST_TEST(resumed.best_effort == whole.best_effort);
+  BOOST_TEST((resumed.best_effort == whole.best_effort));
 }
 
 BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit) {
@@ -366,7 +434,7 @@ BOOST_FIXTURE_TEST_CASE(exact_variants_return_the_exhaustive_optimum, Fixture) {
     for (search::Method m : {search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
       const auto r = run(rect, *ev, m, 2);
       BOOST_TEST(r.best_config == ex.best_config, to_string(m));
-      BOOST_TEST(r.best_effort == ex.best_effort, to_string(m));
+      BOOST_TEST((r.best_effort == ex.best_effort), to_string(m));
       BOOST_TEST(r.control_steps <= ex.control_steps, to_string(m));
     }
     const auto ranked = run(rect, *ev, search::Method::exhaustive_rank, 1);
@@ -390,7 +458,7 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   BOOST_TEST(rows[1].bits == "0000000001");
   BOOST_TEST(rows[2].bits == "0000010000");
   const auto ex = run(rect, *sim, search::Method::exhaustive, 2), sg_small = run(rect, *sim, search::Method::subgroup, 2);
-  BOOST_TEST(sg_small.best_effort >= ex.best_effort);
+  BOOST_TEST((sg_small.best_effort >= ex.best_effort));
 }
 
 BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture) {
@@ -398,14 +466,14 @@ BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture)
     std::vector<search::Row> one, two;
     const auto r1 = run(rect, *sim, m, 1, &one), r2 = run(rect, *sim, m, 2, &two);
     BOOST_TEST(r1.best_config == r2.best_config);
-    BOOST_TEST(r1.best_effort == r2.best_effort);
+    BOOST_TEST((r1.best_effort == r2.best_effort));
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
       BOOST_TEST(one[i].bits == two[i].bits);
-      BOOST_TEST((one[i].outcome == two[i].outcome));
-      BOOST_TEST(one[i].reason == two[i].reason);
-      BOOST_TEST((one[i].effort_n_s == two[i].effort_n_s || (std::isnan(one[i].effort_n_s) && std::isnan(two[i].effort_n_s))));
-      BOOST_TEST(one[i].steps == two[i].steps);
+      BOOST_TEST((one[i].run.outcome == two[i].run.outcome));
+      BOOST_TEST(one[i].run.reason == two[i].run.reason);
+      BOOST_TEST((one[i].run.effort_n_s == two[i].run.effort_n_s || (std::isnan(one[i].run.effort_n_s) && std::isnan(two[i].run.effort_n_s))));
+      BOOST_TEST(one[i].run.steps == two[i].run.steps);
     }
   }
 }
@@ -445,7 +513,7 @@ BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixtu
     resumed = search::run_search(rect, *sim, again);
   }
   BOOST_TEST(resumed.best_config == whole.best_config);
-  BOOST_TEST(resumed.best_effort == whole.best_effort);
+  BOOST_TEST((resumed.best_effort == whole.best_effort));
   BOOST_REQUIRE(appended.size() + 20 == full.size());
   for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(search::format_row(appended[i]).substr(0, 60) ==
                                                                search::format_row(full[20 + i]).substr(0, 60));
@@ -536,12 +604,12 @@ BOOST_FIXTURE_TEST_CASE(failed_rows_carry_outcome_and_reason, Fixture) {
   search::run_search(rect, *sim, o);
   const search::Row& parallel = rows.front();  // 000000: no Fx, and lissajous needs it at t = 0
   BOOST_TEST(parallel.bits == "000000");
-  BOOST_TEST(to_string(parallel.outcome) == "infeasible");
-  BOOST_TEST(test::contains(parallel.reason, "allocation infeasible at t = 0"), parallel.reason);
-  BOOST_TEST(std::isnan(parallel.effort_n_s));
+  BOOST_TEST(to_string(parallel.run.outcome) == "infeasible");
+  BOOST_TEST(test::contains(parallel.run.reason, "allocation infeasible at t = 0"), parallel.run.reason);
+  BOOST_TEST(std::isnan(parallel.run.effort_n_s));
   const std::string line = search::format_row(parallel);
   BOOST_TEST(test::contains(line, ",infeasible,"), line);
-  BOOST_TEST(search::parse_row(line).reason == parallel.reason);
+  BOOST_TEST(search::parse_row(line).run.reason == parallel.run.reason);
   BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,,0,0,0"), std::invalid_argument);  // no effort
   BOOST_CHECK_THROW(search::parse_row("000000,5,infeasible,x,0x1,0,0,0"), std::invalid_argument);
   BOOST_CHECK_THROW(search::parse_row("000000,5,completed,,inf,0,0,0"), std::invalid_argument);

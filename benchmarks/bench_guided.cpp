@@ -14,8 +14,9 @@
 // against the same order.
 #include "study/app.hpp"
 #include "study/csv.hpp"
-#include "study/ground_truth.hpp"
 #include "study/instances.hpp"
+
+#include "ground_truth.hpp"
 
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
@@ -69,8 +70,8 @@ struct Task {
 };
 
 // The exhaustive rows of `s` for the task: stored, computed and stored, or computed in memory.
-std::vector<search::Row> ground_truth(const study::Suite& suite, const std::string& run, const std::string& form,
-                                      const Structure& s, const search::Evaluator& ev, int threads) {
+std::vector<search::Row> exhaustive_rows(const study::Suite& suite, const std::string& run, const std::string& form,
+                                         const Structure& s, const search::Evaluator& ev, int threads) {
   search::Options o;
   o.method = search::Method::exhaustive;
   o.threads = threads;
@@ -87,7 +88,7 @@ std::vector<search::Row> ground_truth(const study::Suite& suite, const std::stri
   const fs::path dir = fs::path(suite.resolve(suite.string("ground_truth"))) / run;
   std::string name = fs::path(form).stem().string();
   const fs::path stored = dir / (name + ".csv.gz");
-  if (fs::exists(stored)) return study::read_ground_truth(stored.string(), stamp);
+  if (fs::exists(stored)) return ground_truth::read(stored.string(), stamp);
   if (mode == "read")
     throw std::invalid_argument("no ground truth " + stored.string() + " (run bench_guided in full mode to compute it)");
   fs::create_directories(dir);
@@ -97,7 +98,7 @@ std::vector<search::Row> ground_truth(const study::Suite& suite, const std::stri
     o.on_row = [&](const search::Row& r) { w.write(r), rows.push_back(r); };
     search::run_search(s, ev, o);
   }
-  study::gzip_file(plain.string(), stored.string());
+  ground_truth::gzip_file(plain.string(), stored.string());
   return rows;
 }
 
@@ -172,16 +173,17 @@ void run(const study::StudyContext& ctx) {
     for (const auto& form : r.forms) {
       const Structure s = study::structure_from(suite, form);
       const auto ev = task.evaluator(s);
-      const auto truth = ground_truth(suite, r.name, form, s, *ev, threads);
+      const auto truth = exhaustive_rows(suite, r.name, form, s, *ev, threads);
       const search::Row* opt = nullptr;
       long steps = 0;
       double wall = 0;
       for (const auto& row : truth) {
-        steps += row.steps, wall += row.wall_time_s;
-        if (row.completed() && (!opt || row.effort_n_s < opt->effort_n_s || (row.effort_n_s == opt->effort_n_s && row.bits < opt->bits)))
+        steps += row.run.steps, wall += row.wall_time_s;
+        if (row.run.completed() && (!opt || row.run.effort_n_s < opt->run.effort_n_s ||
+                                    (row.run.effort_n_s == opt->run.effort_n_s && row.bits < opt->bits)))
           opt = &row;
       }
-      const double optimum = opt ? opt->effort_n_s : NAN;
+      const double optimum = opt ? opt->run.effort_n_s : NAN;
       const std::string base[] = {r.name, form, study::cell(s.size()), task.name};
       auto emit = [&](const std::string& method, bool found, const std::string& best, double effort, long simulated,
                       long control_steps, double wall_s) {
@@ -198,7 +200,7 @@ void run(const study::StudyContext& ctx) {
         o.method = search::parse_method(method);
         o.threads = threads;
         const search::Result res = search::run_search(s, *ev, o);
-        emit(method, !res.best_config.empty(), res.best_config, res.best_effort, res.configurations_simulated,
+        emit(method, res.best_effort.has_value(), res.best_config, res.best_effort.value_or(NAN), res.configurations_simulated,
              res.control_steps, res.wall_time_s);
       }
       // Surrogate against simulation over every configuration.
@@ -207,11 +209,11 @@ void run(const study::StudyContext& ctx) {
       const bool points = std::find(scatter.begin(), scatter.end(), form) != scatter.end();
       for (const auto& row : truth) {
         const double g = ev->surrogate(parse_config(row.bits, s.size()));
-        agree += (g < INFINITY) == row.completed();
-        if (row.completed()) sv.push_back(g), ev_completed.push_back(row.effort_n_s);
+        agree += (g < INFINITY) == row.run.completed();
+        if (row.run.completed()) sv.push_back(g), ev_completed.push_back(row.run.effort_n_s);
         if (points)
           sur.row({"point", base[0], base[1], base[2], base[3], row.bits, study::cell(g),
-                   row.completed() ? study::cell(row.effort_n_s) : "", row.completed() ? "1" : "0", "", "", ""});
+                   row.run.completed() ? study::cell(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0", "", "", ""});
       }
       sur.row({"summary", base[0], base[1], base[2], base[3], "", "", "", "", study::cell(static_cast<long>(sv.size())),
                study::cell(spearman(sv, ev_completed)),

@@ -18,20 +18,20 @@ void add_margins(const RunSummary& r, nlohmann::json& j) {
 nlohmann::json to_json(const search::Row& r) {
   nlohmann::json j = {{"bits", r.bits},
           {"rank", r.rank},
-          {"outcome", to_string(r.outcome)},
-          {"reason", r.reason},
-          {"effort_n_s", r.completed() ? number_or_null(r.effort_n_s) : nlohmann::json()},
-          {"time_reached_s", r.time_reached_s},
-          {"control_steps", r.steps},
+          {"outcome", to_string(r.run.outcome)},
+          {"reason", r.run.reason},
+          {"effort_n_s", r.run.completed() ? number_or_null(r.run.effort_n_s) : nlohmann::json()},
+          {"time_reached_s", r.run.time_reached_s},
+          {"control_steps", r.run.steps},
           {"wall_time_s", r.wall_time_s}};
-  add_margins(r, j);
+  add_margins(r.run, j);
   return j;
 }
 
 nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads) {
   const bool found = !r.best_config.empty();
   return {{"best_config", found ? nlohmann::json(r.best_config) : nlohmann::json()},
-          {"best_effort", found ? nlohmann::json(r.best_effort) : nlohmann::json()},
+          {"best_effort", r.best_effort ? nlohmann::json(*r.best_effort) : nlohmann::json()},
           {"method", search::to_string(r.method)},
           {"configurations_total", to_json(r.configurations_total)},
           {"configurations_total_means", search::configurations_total_meaning(r.method)},

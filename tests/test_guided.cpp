@@ -209,6 +209,37 @@ BOOST_AUTO_TEST_CASE(wrench_set_surrogate_scores_every_wrench) {
   BOOST_TEST(infeasible > 0);  // the first row alone (lateral) would not tell these apart
 }
 
+// A preview is the same flight with the controller at 100 Hz and RK4 steps of 5 ms: an
+// independent Simulator with those settings gives its effort, +inf where that flight does not complete; a wrench set's preview is its
+// surrogate, the effort itself.
+BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
+  Case c(test::data_path("forms/rect-2x5.txt"), "lissajous:2");
+  simulation::Options coarse;
+  coarse.control_rate_hz = 100;
+  coarse.integrator.settings.rk4_step_s = 5e-3;
+  simulation::Simulator sim(c.s, *c.traj, coarse);
+  int completed = 0, failed = 0;
+  for (std::uint64_t i = 0; i < 1024; i += 37) {
+    const Config k = config_from_index(i, 10);
+    const simulation::Result r = sim.run(k);
+    const double p = c.ev->preview(k);
+    if (r.completed()) {
+      ++completed;
+      BOOST_TEST(p == r.effort_n_s, boost::test_tools::tolerance(1e-12));
+    } else {
+      ++failed;
+      BOOST_TEST(std::isinf(p));
+    }
+  }
+  BOOST_TEST(completed > 0);
+  BOOST_TEST(failed > 0);
+  WrenchCase w(test::data_path("forms/fig9-1.json"), search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")));
+  for (std::uint64_t i = 0; i < 1024; i += 97) {
+    const Config k = config_from_index(i, 10);
+    BOOST_TEST(w.ev->preview(k) == w.ev->surrogate(k));
+  }
+}
+
 // The budget is hard: rows, the progress count and the result never pass it, the fallback
 // included, and configurations_total is the budget; where nothing completes the result says so.
 BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {

@@ -98,8 +98,8 @@ void Engine::stream(std::uint64_t count, const std::function<Config(std::uint64_
   });
 }
 
-void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body) {
-  constexpr std::uint64_t kBlock = 1024;
+void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body,
+                          std::uint64_t block) {
   constexpr auto kPollEvery = std::chrono::milliseconds(50);
   std::atomic<std::uint64_t> next{0};
   std::exception_ptr failure;
@@ -113,8 +113,8 @@ void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluato
   };
   auto work = [&](Evaluator& ev) {
     try {
-      for (std::uint64_t begin; (begin = next.fetch_add(kBlock)) < count;)
-        for (std::uint64_t j = begin; j < std::min(count, begin + kBlock); ++j) body(ev, j);
+      for (std::uint64_t begin; (begin = next.fetch_add(block)) < count;)
+        for (std::uint64_t j = begin; j < std::min(count, begin + block); ++j) body(ev, j);
     } catch (...) {
       stop_with(std::current_exception());
     }

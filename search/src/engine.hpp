@@ -38,9 +38,11 @@ class Engine {
   // stops once its running effort exceeds the best complete effort before it.
   void stream(std::uint64_t count, const std::function<Config(std::uint64_t)>& item, bool skip_singular,
               bool bounded);
-  // body(evaluator, j) for j in [0, count) on the local threads, each with its own evaluator;
-  // the calling thread meanwhile calls Options::poll (an exception from it stops the loop).
-  void parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body);
+  // body(evaluator, j) for j in [0, count) on the local threads, each with its own evaluator,
+  // `block` consecutive j at a time (1 for items as dear as a flight); the calling thread
+  // meanwhile calls Options::poll (an exception from it stops the loop).
+  void parallel_for(std::uint64_t count, const std::function<void(Evaluator&, std::uint64_t)>& body,
+                    std::uint64_t block = 1024);
   // Options::poll, for strategies working on the calling thread.
   void poll() const {
     if (o_.poll) o_.poll();

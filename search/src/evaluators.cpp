@@ -65,14 +65,33 @@ simulation::Options untimed(simulation::Options o) {
   return o;
 }
 
+// The preview's flight: the controller at half the paper's 200 Hz, and RK4 steps of 5 ms where
+// the split scheme falls back to them (the roll loop, ω_n = 120 rad/s, then takes ω_n h = 0.6).
+// The attitude (≈ 2.2 rad/s) and position (≈ 3.2 rad/s) loops, whose lag lets a structure lean,
+// are still sampled 30 times per radian. On the benchmark's demanding tasks a preview costs
+// about half a flight and ranks the optimum first where the surrogate ranks it 36th to 2000th
+// (docs/guided.md).
+constexpr double kPreviewRateHz = 100.0;
+constexpr double kPreviewRk4StepS = 5e-3;
+
+simulation::Options preview_options(simulation::Options o) {
+  o = untimed(o);
+  o.control_rate_hz = std::min(o.control_rate_hz, kPreviewRateHz);
+  o.integrator.settings.rk4_step_s = std::max(o.integrator.settings.rk4_step_s, kPreviewRk4StepS);
+  return o;
+}
+
 class SimulateEvaluator final : public Evaluator {
  public:
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o)
-      : SimulateEvaluator(s, t, o, std::make_shared<const simulation::TabulatedTrajectory>(t, o)) {}
-  // The clones share the prototype's reference table.
+      : SimulateEvaluator(s, t, o, std::make_shared<const simulation::TabulatedTrajectory>(t, o),
+                          std::make_shared<const simulation::TabulatedTrajectory>(t, preview_options(o))) {}
+  // The clones share the prototype's reference tables.
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
-                    std::shared_ptr<const simulation::TabulatedTrajectory> reference)
-      : s_(s), t_(t), o_(o), reference_(std::move(reference)), sim_(s, *reference_, untimed(o)),
+                    std::shared_ptr<const simulation::TabulatedTrajectory> reference,
+                    std::shared_ptr<const simulation::TabulatedTrajectory> preview_reference)
+      : s_(s), t_(t), o_(o), reference_(std::move(reference)), preview_reference_(std::move(preview_reference)),
+        sim_(s, *reference_, untimed(o)), preview_sim_(s, *preview_reference_, preview_options(o)),
         batch_(batched_from_environment() ? std::make_unique<simulation::BatchSimulator>(s, *reference_, untimed(o))
                                           : nullptr),
         alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
@@ -86,7 +105,7 @@ class SimulateEvaluator final : public Evaluator {
     }
   }
   std::unique_ptr<Evaluator> clone() const override {
-    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_);
+    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_, preview_reference_);
   }
   std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
@@ -111,6 +130,10 @@ class SimulateEvaluator final : public Evaluator {
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
   }
+  double preview(const Config& k) override {
+    const simulation::Result r = preview_sim_.run(k);
+    return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
+  }
   std::vector<StaticShortfall> static_shortfalls() const override {
     return modopt::static_shortfalls(s_, feed_forward_wrenches(s_, o_.gains, t_, 1.0 / o_.control_rate_hz),
                                      DemandKind::trajectory);
@@ -120,8 +143,8 @@ class SimulateEvaluator final : public Evaluator {
   const Structure& s_;
   const Trajectory& t_;
   simulation::Options o_;
-  std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
-  simulation::Simulator sim_;
+  std::shared_ptr<const simulation::TabulatedTrajectory> reference_, preview_reference_;
+  simulation::Simulator sim_, preview_sim_;  // preview_sim_: preview_options
   std::unique_ptr<simulation::BatchSimulator> batch_;  // with MODOPT_BATCH=on
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;

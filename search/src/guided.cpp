@@ -1,11 +1,13 @@
-// Guided search (docs/guided.md): a start screened by the static surrogate, then best-first
-// local search: the best completing configuration not yet expanded has its single and
-// mirror-pair flips simulated, so the search descends while it can and then goes on from the
-// next best configuration it knows instead of stopping at the first local minimum, and from
-// then on every second expansion is of the configuration the surrogate underrates most; all
-// within a hard budget of configurations.
-// Every batch is a function of the rows before it and of the surrogate (deterministic), so the
-// rows do not depend on the thread count and a resumed search replays exactly.
+// Guided search (docs/guided.md): the static surrogate screens, a best-first local search on
+// previews (the flight at a coarse control rate, which sees a structure that leans) picks the
+// start, then best-first local search on flights: the best completing configuration not yet
+// expanded has its single and mirror-pair flips simulated, so the search descends while it can
+// and then goes on from the next best configuration it knows instead of stopping at the first
+// local minimum, and from then on every second expansion is of the configuration the surrogate
+// underrates most; all within a hard budget of configurations.
+// Every batch is a function of the rows before it, of the surrogate and of the previews
+// (deterministic), so the rows do not depend on the thread count and a resumed search replays
+// exactly.
 #include "strategies.hpp"
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 
 namespace modopt::search {
 namespace {
@@ -23,6 +26,7 @@ constexpr int kSampleCount = 4096;      // the surrogate screens min(2^n, this m
 constexpr int kSampleBits = 12;         // 2^12 = kSampleCount: beyond, a seeded sample and a descent
 constexpr double kMirrorTol = 1e-9;     // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr long kPreviewsPerThreeBudget = 8;  // the preview search: 8 previews per 3 of the budget
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
 std::uint64_t splitmix(std::uint64_t& state) {
@@ -75,11 +79,9 @@ class Guided {
       return;
     }
     const std::vector<Config> ranked = screen();
-    // The start: the best-ranked half-n configurations the surrogate finds feasible.
-    std::vector<Config> start;
-    for (const Config& k : ranked)
-      if (static_cast<int>(start.size()) < (n_ + 1) / 2 && surrogate(k) < kInf && admissible(k)) start.push_back(k);
-    simulate(start);
+    // The start: the half-n configurations of least preview that a local search on the
+    // previews finds from the best-ranked ones the surrogate finds feasible.
+    simulate(preview_search(ranked));
     climb();
     // Expand the best completing configuration not yet expanded; once that has failed to improve
     // on the best (a local minimum), every second expansion is of the one the surrogate
@@ -176,6 +178,92 @@ class Guided {
     return out;
   }
 
+  // Previews of the configurations not yet previewed, on the engine's threads.
+  void compute_previews(const std::vector<Config>& ks) {
+    std::vector<Config> todo;
+    for (const Config& k : ks)
+      if (!preview_.count(modopt::to_string(k))) todo.push_back(k);
+    std::vector<double> values(todo.size());
+    engine_.parallel_for(
+        todo.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.preview(todo[j]); }, 1);
+    for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(modopt::to_string(todo[j]), values[j]);
+  }
+
+  // Best-first local search on the previews, within 8/3 of the budget of them (16n for 6n
+  // flights; a preview costs about half a flight): from the n best-ranked configurations the
+  // surrogate finds feasible, the completing preview of least effort not yet expanded has the n
+  // of its moves (single, mirror-pair and swap flips) of least surrogate that the surrogate
+  // finds feasible previewed. The static surrogate ranks configurations that hold their attitude
+  // first; the previews see the ones that lean. Swaps keep how many modules are turned, which
+  // sets the balance of lateral force in x and y, so they move along a level that single flips
+  // can only cross. Returns the half-n of least preview (ties: surrogate, bits), failed previews
+  // last.
+  std::vector<Config> preview_search(const std::vector<Config>& ranked) {
+    const std::size_t limit = static_cast<std::size_t>((kPreviewsPerThreeBudget * budget_ + 2) / 3);
+    std::vector<Config> seeds;
+    for (const Config& k : ranked)
+      if (static_cast<int>(seeds.size()) < n_ && surrogate(k) < kInf && admissible(k)) seeds.push_back(k);
+    seeds.resize(std::min(seeds.size(), limit));
+    compute_previews(seeds);
+    for (std::set<std::string> expanded; preview_.size() < limit;) {
+      const auto centre = least_preview(expanded);
+      if (!centre) break;
+      expanded.insert(modopt::to_string(*centre));
+      std::vector<Config> candidates = flips(*centre);
+      for (int i = 0; i < n_; ++i)
+        for (int j = 0; j < n_; ++j)
+          if ((*centre)[i] == 1 && (*centre)[j] == 0) {
+            Config c = *centre;
+            c[i] = 0, c[j] = 1;
+            candidates.push_back(c);
+          }
+      order(candidates);
+      std::vector<Config> moves;
+      for (const Config& c : candidates)
+        if (static_cast<int>(moves.size()) < n_ && preview_.size() + moves.size() < limit &&
+            !preview_.count(modopt::to_string(c)) && surrogate(c) < kInf && admissible(c) &&
+            std::find(moves.begin(), moves.end(), c) == moves.end())
+          moves.push_back(c);
+      compute_previews(moves);
+    }
+    std::vector<std::pair<std::tuple<double, double, std::string>, Config>> keyed;
+    for (const auto& [bits, value] : preview_) {
+      const Config k = parse_config(bits, n_);
+      keyed.push_back({{value, surrogate(k), bits}, k});
+    }
+    std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Config> start;
+    for (const auto& [key, k] : keyed)
+      if (static_cast<int>(start.size()) < (n_ + 1) / 2) start.push_back(k);
+    return start;
+  }
+
+  // The previewed configuration of least completing preview not in `expanded` (ties: bits).
+  std::optional<Config> least_preview(const std::set<std::string>& expanded) const {
+    std::optional<std::pair<double, std::string>> pick;
+    for (const auto& [bits, value] : preview_)
+      if (value < kInf && !expanded.count(bits) && (!pick || std::make_pair(value, bits) < *pick))
+        pick.emplace(value, bits);
+    if (!pick) return std::nullopt;
+    return parse_config(pick->second, n_);
+  }
+
+  // k's single flips, then its mirror-pair flips.
+  std::vector<Config> flips(const Config& k) const {
+    std::vector<Config> moves;
+    for (int i = 0; i < n_; ++i) {
+      Config c = k;
+      c[i] ^= 1U;
+      moves.push_back(c);
+    }
+    for (const auto& [i, j] : pairs_) {
+      Config c = k;
+      c[i] ^= 1U, c[j] ^= 1U;
+      moves.push_back(c);
+    }
+    return moves;
+  }
+
   // Simulates the configurations not yet seen, in the given order, while the budget lasts;
   // returns how many.
   int simulate(const std::vector<Config>& ks) {
@@ -214,17 +302,7 @@ class Guided {
   // and a statically infeasible neighbour all but never flies).
   void expand(const Config& k, bool feasible_only) {
     expanded_.insert(modopt::to_string(k));
-    std::vector<Config> moves;
-    for (int i = 0; i < n_; ++i) {
-      Config c = k;
-      c[i] ^= 1U;
-      moves.push_back(c);
-    }
-    for (const auto& [i, j] : pairs_) {
-      Config c = k;
-      c[i] ^= 1U, c[j] ^= 1U;
-      moves.push_back(c);
-    }
+    std::vector<Config> moves = flips(k);
     order(moves);
     if (feasible_only)
       moves.erase(std::find_if(moves.begin(), moves.end(), [this](const Config& c) { return !(surrogate(c) < kInf); }),
@@ -268,6 +346,7 @@ class Guided {
   const long budget_;
   long simulated_ = 0;  // configurations considered, resumed ones included
   std::map<std::string, double> surrogate_;
+  std::map<std::string, double> preview_;  // Evaluator::preview, +inf where it does not complete
   std::map<std::string, bool> full_rank_;
   std::map<std::string, Row> rows_;
   std::set<std::pair<double, std::string>> completed_;  // (effort, bits) of every completing row

@@ -240,6 +240,23 @@ BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   }
 }
 
+// Along lissajous-demanding the optimum of rect-2x5 leans 0.33 rad into the acceleration and costs
+// 0.23 % less than guided's old answer, which holds its attitude; the static surrogate orders
+// the two the other way round, the preview as the stored exhaustive flights do (docs/guided.md).
+BOOST_AUTO_TEST_CASE(preview_orders_a_leaning_optimum_as_the_flights_do) {
+  Case c(test::data_path("forms/rect-2x5.txt"), test::data_path("trajectories/lissajous-demanding.json"));
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  std::map<std::string, double> effort;
+  for (const auto& r : study::read_ground_truth(test::data_path("ground_truth/lissajous-demanding/rect-2x5.csv.gz"),
+                                                search::make_stamp(c.s, *c.ev, o)))
+    if (r.completed()) effort[r.bits] = r.effort_n_s;
+  const Config leaning = parse_config("0010011001", 10), upright = parse_config("0100000110", 10);
+  BOOST_REQUIRE(effort.at("0010011001") < effort.at("0100000110"));
+  BOOST_TEST(c.ev->surrogate(leaning) > c.ev->surrogate(upright));
+  BOOST_TEST(c.ev->preview(leaning) < c.ev->preview(upright));
+}
+
 // The budget is hard: rows, the progress count and the result never pass it, the fallback
 // included, and configurations_total is the budget; where nothing completes the result says so.
 BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {

@@ -11,10 +11,10 @@ void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, b
 // Alg. 3 with the subgroups of Alg. 2: from k = 0, each subgroup's 2^|G| settings with the other
 // bits fixed, keeping the least-effort completing setting (none: the bits stay).
 void subgroup_search(const Structure& s, Engine& engine, bool skip_singular);
-// Not in the paper: a start screened by the surrogate, then best-first local search over
-// single and mirror-pair flips, within a hard budget of guided_budget(options, n)
-// configurations, fallback included (docs/guided.md). When nothing completes, Result::message
-// says why.
+// Not in the paper: a start screened by the surrogate and picked by a local search on the
+// evaluator's previews, then best-first local search over single and mirror-pair flips, within
+// a hard budget of guided_budget(options, n) configurations, fallback included
+// (docs/guided.md). When nothing completes, Result::message says why.
 void guided_search(const Structure& s, Engine& engine, bool skip_singular);
 
 }  // namespace modopt::search

@@ -210,8 +210,8 @@ BOOST_AUTO_TEST_CASE(wrench_set_surrogate_scores_every_wrench) {
 }
 
 // A preview is the same flight with the controller at 100 Hz and RK4 steps of 5 ms: an
-// independent Simulator with those settings gives its effort, +inf where that flight does not complete; a wrench set's preview is its
-// surrogate, the effort itself.
+// independent Simulator with those settings gives its effort, +inf where that flight does not
+// complete; a wrench set's preview is its surrogate, the effort itself.
 BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   Case c(test::data_path("forms/rect-2x5.txt"), "lissajous:2");
   simulation::Options coarse;
@@ -233,15 +233,16 @@ BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   }
   BOOST_TEST(completed > 0);
   BOOST_TEST(failed > 0);
-  WrenchCase w(test::data_path("forms/fig9-1.json"), search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")));
+  WrenchCase w(test::data_path("forms/fig9-1.json"),
+               search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")));
   for (std::uint64_t i = 0; i < 1024; i += 97) {
     const Config k = config_from_index(i, 10);
     BOOST_TEST(w.ev->preview(k) == w.ev->surrogate(k));
   }
 }
 
-// Along lissajous-demanding the optimum of rect-2x5 leans 0.33 rad into the acceleration and costs
-// 0.23 % less than guided's old answer, which holds its attitude; the static surrogate orders
+// Along lissajous-demanding the optimum of rect-2x5 leans 0.33 rad into the acceleration and
+// costs 0.23 % less than guided's old answer, which holds its attitude; the static surrogate orders
 // the two the other way round, the preview as the stored exhaustive flights do (docs/guided.md).
 BOOST_AUTO_TEST_CASE(preview_orders_a_leaning_optimum_as_the_flights_do) {
   Case c(test::data_path("forms/rect-2x5.txt"), test::data_path("trajectories/lissajous-demanding.json"));

@@ -41,9 +41,9 @@ class Evaluator {
   virtual double surrogate(const Config& k) = 0;
   // A closed-loop estimate of the effort, dearer than the surrogate and cheaper than evaluate:
   // the same flight with the controller at 100 Hz and coarser RK4 steps (+inf when that flight
-  // does not complete). It sees what the static surrogate cannot, such as a structure that leans into
-  // the acceleration and so needs less lateral force. Default: the surrogate (for a wrench set
-  // it is the effort itself).
+  // does not complete). It sees what the static surrogate cannot, such as a structure that
+  // leans into the acceleration and so needs less lateral force. Default: the surrogate (for a
+  // wrench set it is the effort itself).
   virtual double preview(const Config& k) { return surrogate(k); }
   // The task's demand beyond the static bounds of the best configuration
   // (modopt/static_feasibility.hpp): why no configuration can fly it, in numbers.

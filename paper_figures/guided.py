@@ -20,6 +20,7 @@ def draw(table):
                                     gridspec_kw={"height_ratios": [0.22, 1, 1] + [1] * len(scatter)})
     none_strip, *axes = [row[0] for row in panels]
     none_strip.sharex(axes[0])
+    labelled = set()  # one legend entry per method and marker: the tasks without one share "other tasks"
     for method in METHODS:
         for task in table.distinct("task"):
             rows = table.where(method=method, task=task)
@@ -27,8 +28,10 @@ def draw(table):
             found = [r for r in rows if r["found"] != "none"]
             missed = [r for r in rows if r["found"] == "none"]
             kw = dict(color=plotting.color(method), marker=MARKERS.get(task, "o"), alpha=0.7, s=18, linewidths=0)
+            label = f"{method}, {task if task in MARKERS else 'other tasks'}"
             axes[0].scatter([v + offset for v in plotting.numbers(found, "n")], plotting.numbers(found, "gap_percent"),
-                            label=f"{method}, {task}", **kw)
+                            label=label if label not in labelled else "_nolegend_", **kw)
+            labelled.add(label)
             none_strip.scatter([v + offset for v in plotting.numbers(missed, "n")], [0] * len(missed),
                                color=plotting.color(method), marker="x", s=22, linewidths=1)
             axes[1].scatter([v + offset for v in plotting.numbers(rows, "n")],

@@ -1,7 +1,8 @@
 #pragma once
-// Guided search, not in the paper: a start screened by the surrogate, then best-first local
-// search over single and mirror-pair flips, within a hard budget of guided_budget(options, n)
-// configurations, fallback included (docs/guided.md).
+// Guided search, not in the paper: a start screened by the surrogate and picked by a local
+// search on the evaluator's previews, then best-first local search over single and mirror-pair
+// flips, within a hard budget of guided_budget(options, n) configurations, fallback included
+// (docs/guided.md).
 #include "engine.hpp"
 
 namespace modopt::search {

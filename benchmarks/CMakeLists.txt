@@ -9,7 +9,8 @@ target_link_libraries(modopt_study PUBLIC modopt::search nlohmann_json::nlohmann
 target_compile_definitions(modopt_study PRIVATE
   MODOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MODOPT_VERSION="${PROJECT_VERSION}")
 
-set(MODOPT_STUDIES bench_allocation bench_simulation bench_search bench_guided study_fig3 study_fig8 study_fig9 study_flight)
+set(MODOPT_STUDIES bench_allocation bench_simulation bench_search bench_guided study_fig3 study_fig8 study_fig9 study_flight
+  study_docks)
 foreach(study IN LISTS MODOPT_STUDIES)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE modopt_study)

@@ -110,9 +110,60 @@ def search(t):
     return table(["form", "method", "threads", "k", "e [N s]", "gap %", "simulated", "control steps", "wall [s]"], rows)
 
 
+def docks(t):
+    """Two tables: per task and form the effort optimum's peak dock utilisation and what each dock
+    limit costs; per curve form e_min against the magnets' pull, with the weakest pull that flies."""
+    def effort(r):
+        return f"{r['best_config']}, +{plotting.number(r['excess_percent']):.3f} %" if r["best_config"] else "none"
+
+    def peak(r):
+        return f"{plotting.number(r['peak_dock_utilisation']):.4f}" if r["best_config"] else "-"
+
+    def share(r):
+        return f"{100 * plotting.number(r['holding_share']):.1f} %" if r["holding_share"] else "-"
+
+    rows = []
+    for o in t.where(kind="optimum"):
+        for fraction in t.distinct("limit_fraction", [r for r in t.rows if r["kind"] == "limit"]):
+            found = {r["allocation"]: r for r in t.where(kind="limit", trajectory=o["trajectory"], instance=o["instance"],
+                                                         limit_fraction=fraction)}
+            if not found:
+                continue
+            box, aware = found.get("box"), found.get("dock-aware")
+            rows.append([o["trajectory"], plotting.short(o["instance"]), o["method"],
+                         f"{o['best_config']}, {plotting.number(o['effort_n_s']):.5f}", peak(o), share(o),
+                         f"{float(fraction):g} u* = {plotting.number(box['dock_limit']):.4f}", effort(box), share(box),
+                         effort(aware), peak(aware)])
+    limits = table(["task", "form", "method", "optimum k, e_min [N s]", "u*", "docks hold (u ≤ 1)", "limit U",
+                    "box + constraint", "hold under U", "dock-aware", "flown u"], rows)
+    rows = []
+    for key in dict.fromkeys((r["trajectory"], r["instance"]) for r in t.rows if r["kind"] == "curve"):
+        trajectory, instance = key
+        for pull in t.distinct("magnet_pull_n", t.where(kind="curve", trajectory=trajectory, instance=instance)):
+            found = {r["allocation"]: r for r in t.where(kind="curve", trajectory=trajectory, instance=instance,
+                                                         magnet_pull_n=pull)}
+            cells = []
+            for allocation in ("box", "dock-aware"):
+                cells += [effort_cell(found[allocation]), share(found[allocation])]
+            rows.append([trajectory, plotting.short(instance), f"{plotting.number(pull):.4g}"] + cells)
+        for r in t.rows:
+            if r["kind"] in ("threshold", "infeasible") and (r["trajectory"], r["instance"]) == key:
+                what = "weakest that flies" if r["kind"] == "threshold" else "strongest that does not"
+                rows.append([trajectory, plotting.short(instance), f"{plotting.number(r['magnet_pull_n']):.4g}: {what}",
+                             *(([effort_cell(r), share(r)] if r["allocation"] == "box" else ["", ""]) +
+                               ([effort_cell(r), share(r)] if r["allocation"] == "dock-aware" else ["", ""]))])
+    curve = table(["task", "form", "pull P [N]", "box e_min (k)", "box: fly, docks hold", "dock-aware e_min (k)",
+                   "dock-aware: fly"], rows)
+    return limits + "\n" + curve
+
+
+def effort_cell(r):
+    return f"{plotting.number(r['effort_n_s']):.5f} ({r['best_config']})" if r["best_config"] else "none"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("csv_dir", help="folder with fig3.csv ... search.csv")
+    parser.add_argument("csv_dir", help="folder with fig3.csv ... search.csv, docks.csv")
     args = parser.parse_args()
     load = lambda name: plotting.Table(os.path.join(args.csv_dir, name + ".csv"))  # noqa: E731
     print("### Fig. 3\n\n" + fig3(load("fig3")))
@@ -122,6 +173,7 @@ def main():
     print("### Allocation per solve (median)\n\n" + allocation(load("allocation")))
     print("### Simulation cost\n\n" + simulation(load("simulation")))
     print("### Search\n\n" + search(load("search")))
+    print("### Docks\n\n" + docks(load("docks")))
 
 
 if __name__ == "__main__":

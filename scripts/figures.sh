@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates every study CSV and every figure (paper Figs. 3, 8-11 and the performance figures).
+# Regenerates every study CSV and every figure (paper Figs. 3, 8-11, the performance figures and the dock study).
 #   scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot] [--animate]
 #   --quick   minutes on 2 cores (shorter sequences, fewer forms and repeats); default: full
 #   --out     output folder (default figures-out/, ignored by git): DIR/csv/*.csv, DIR/*.png|pdf
@@ -56,6 +56,7 @@ bench_simulation bench_simulation simulation perf_simulation
 bench_search bench_search search perf_search
 bench_guided bench_guided guided guided
 bench_design bench_design design design
+study_docks study_docks docks docks
 STUDIES
 "$python" paper_figures/tables.py "$out/csv" > "$out/tables.md"
 if [ "$animate" = 1 ]; then

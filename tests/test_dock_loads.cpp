@@ -3,15 +3,30 @@
 
 #include "modopt/dock_loads.hpp"
 #include "modopt/form.hpp"
+#include "modopt/payload.hpp"
 #include "test_support.hpp"
 
 #include <Eigen/Dense>
+#include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <functional>
 #include <random>
 #include <set>
+
+// Every heap allocation of this test binary is counted, so that a test can show that the buffered
+// dock path makes none. (GCC cannot see that these delete operators pair with the operator new below.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace modopt;
 
@@ -72,6 +87,34 @@ BOOST_AUTO_TEST_CASE(module_loads_balance_the_motion_on_every_form) {
       return all;
     }(), Eigen::Vector3d(0.2, -0.1, 0.05));
     BOOST_TEST(total.norm() < 1e-13 * scale(loads), f << ": " << total.transpose());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(buffered_loads_and_wrenches_are_the_one_shot_ones_and_allocate_nothing) {
+  std::mt19937 rng(3);
+  const Payload payload = payload_from_json(
+      R"([{"mass_kg": 0.03, "cell": [1, 0]}, {"mass_kg": 0.01, "position_m": [0.2, 0.06, 0], "inertia_kg_m2": [1e-5, 2e-5, 3e-5]}])",
+      "test");
+  std::vector<Structure> forms;
+  for (const auto& f : kForms) forms.push_back(make(form_source(f)));
+  forms.emplace_back(load_form(test::data_path("forms/fig9-1.json")), ModuleParams{}, payload);  // Σxy ≠ 0, carriers
+  for (const Structure& s : forms) {
+    const ModuleLoads loads_of(s);
+    const DockLoadMap map(s, DockParams{});
+    std::vector<Vector6> loads, wrenches;
+    DockLoadMap::Workspace work;
+    for (int step = 0; step < 3; ++step) {
+      const auto forces = random_forces(s.size(), rng);
+      const Eigen::Vector3d w(0.3 * step, -0.7, 1.9);
+      const long before = g_allocations;
+      loads_of.compute(forces, w, loads);
+      map.dock_wrenches(loads, wrenches, work);
+      const long allocations = g_allocations - before;
+      if (step > 0) BOOST_TEST(allocations == 0, s.form().name << " step " << step);
+      const auto one_shot = module_loads(s, forces, w);
+      BOOST_TEST((loads == one_shot), s.form().name);  // bit for bit
+      BOOST_TEST((wrenches == map.dock_wrenches(one_shot)), s.form().name);
+    }
   }
 }
 

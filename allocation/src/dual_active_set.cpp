@@ -121,7 +121,7 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
   out.certificate_equalities.setZero(p_), out.certificate_inequalities.setZero(m_);
   if (!warm_start) previous_.clear();
   std::size_t next_previous = 0;
-  for (Eigen::Index j = 0; j < m_; ++j) norms_[j] = C.col(j).norm();
+  norms_.setConstant(-1);  // computed when first needed: most constraints are never near violated
 
   for (Eigen::Index i = 0; i < p_; ++i) {  // the equalities, each held from here on
     directions(E.col(i));
@@ -139,11 +139,16 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
     }
   }
 
+  double x_norm = 0;  // ‖x‖ while the constraints are scanned (x does not change meanwhile)
   const auto violation = [&](Eigen::Index j) {  // the slack when below −tolerance, else 0
     const double slack = C.col(j).dot(x_) - c[j];
-    return slack < -kViolation * std::max({1.0, std::abs(c[j]), norms_[j] * x_.norm()}) ? slack : 0.0;
+    const double floor = -kViolation * std::max(1.0, std::abs(c[j]));
+    if (slack >= floor) return 0.0;  // the tolerance below is at least this wide
+    if (norms_[j] < 0) norms_[j] = C.col(j).norm();
+    return slack < -kViolation * std::max({1.0, std::abs(c[j]), norms_[j] * x_norm}) ? slack : 0.0;
   };
   while (true) {
+    x_norm = x_.norm();
     if (++out.iterations > max_iterations) {
       out.message = "no solution within " + std::to_string(max_iterations) + " iterations";
       return finish(Outcome::iteration_limit, g, out);

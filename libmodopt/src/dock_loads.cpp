@@ -67,48 +67,57 @@ std::vector<int> payload_carriers(const Structure& s) {
 
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& forces,
                                   const Eigen::Vector3d& w) {
-  const int n = s.size();
+  std::vector<Vector6> loads;
+  ModuleLoads(s).compute(forces, w, loads);
+  return loads;
+}
+
+ModuleLoads::ModuleLoads(const Structure& s)
+    : s_(s), inertia_(s.inertia()), own_(s.params().inertia_kg_m2.asDiagonal()), carriers_(payload_carriers(s)) {
+  // I_S − (the true inertia) = Σ m x y in the xy entries: the product of inertia that the paper's
+  // I_S omits. Its moment is shared equally, so that the loads balance the motion exactly.
+  double xy = 0, payload_xy = 0;
+  for (const Eigen::Vector3d& r : s.positions()) xy += r.x() * r.y();
+  for (std::size_t j = 0; j < s.payload().masses.size(); ++j)
+    payload_xy += s.payload().masses[j].mass_kg * s.payload_positions()[j].x() * s.payload_positions()[j].y();
+  omitted_.setZero();
+  omitted_(0, 1) = omitted_(1, 0) = s.params().mass_kg * xy + payload_xy;
+}
+
+void ModuleLoads::compute(const std::vector<Eigen::Vector3d>& forces, const Eigen::Vector3d& w,
+                          std::vector<Vector6>& loads) const {
+  const int n = s_.size();
   if (static_cast<int>(forces.size()) != n)
     throw std::invalid_argument("module loads: " + std::to_string(forces.size()) + " module forces for " +
                                 std::to_string(n) + " modules");
-  const double m = s.params().mass_kg;
-  const auto& r = s.positions();
-  const auto& q = s.payload_positions();
-  const std::vector<PointMass>& payload = s.payload().masses;
+  const double m = s_.params().mass_kg;
+  const auto& r = s_.positions();
+  const auto& q = s_.payload_positions();
+  const std::vector<PointMass>& payload = s_.payload().masses;
   Eigen::Vector3d total = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  double xy = 0;
-  for (int i = 0; i < n; ++i) total += forces[i], moment += r[i].cross(forces[i]), xy += r[i].x() * r[i].y();
-  double payload_xy = 0;
-  for (std::size_t j = 0; j < payload.size(); ++j) payload_xy += payload[j].mass_kg * q[j].x() * q[j].y();
+  for (int i = 0; i < n; ++i) total += forces[i], moment += r[i].cross(forces[i]);
   // The motion of Sec. II: M a = ΣF + M g, I_S α = ΣM − ω × I_S ω. Gravity pulls every mass in
   // proportion to it, as the motion does, so it loads no dock.
-  const Eigen::Matrix3d& is = s.inertia();
-  const Eigen::Vector3d a = total / s.total_mass_kg();
-  const Eigen::Vector3d alpha = is.ldlt().solve(moment - w.cross(is * w));
+  const Eigen::Matrix3d& is = s_.inertia();
+  const Eigen::Vector3d a = total / s_.total_mass_kg();
+  const Eigen::Vector3d alpha = inertia_.solve(moment - w.cross(is * w));
   const auto acceleration_at = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
     return a + alpha.cross(p) + w.cross(w.cross(p));
   };
   const auto rotation_load = [&](const Eigen::Matrix3d& own) -> Eigen::Vector3d { return own * alpha + w.cross(own * w); };
-  // I_S − (the true inertia) = Σ m x y in the xy entries: the product of inertia that the paper's
-  // I_S omits. Its moment is shared equally, so that the loads balance the motion exactly.
-  Eigen::Matrix3d omitted = Eigen::Matrix3d::Zero();
-  omitted(0, 1) = omitted(1, 0) = m * xy + payload_xy;
-  const Eigen::Matrix3d own = s.params().inertia_kg_m2.asDiagonal();
-  const Eigen::Vector3d shared = rotation_load(omitted) / n;
-  std::vector<Vector6> loads(n);
+  const Eigen::Vector3d shared = rotation_load(omitted_) / n;
+  loads.resize(n);
   for (int i = 0; i < n; ++i) {
     loads[i].head<3>() = m * acceleration_at(r[i]) - forces[i];
-    loads[i].tail<3>() = rotation_load(own) + shared;
+    loads[i].tail<3>() = rotation_load(own_) + shared;
   }
   // Each payload mass rides on its carrier module: the docks move it with that module.
-  const std::vector<int> carrier = payload_carriers(s);
   for (std::size_t j = 0; j < payload.size(); ++j) {
-    const int i = carrier[j];
+    const int i = carriers_[j];
     const Eigen::Vector3d f = payload[j].mass_kg * acceleration_at(q[j]);
     loads[i].head<3>() += f;
     loads[i].tail<3>() += rotation_load(payload[j].inertia_kg_m2.asDiagonal()) + (q[j] - r[i]).cross(f);
   }
-  return loads;
 }
 
 std::vector<Cut> straight_cuts(const Structure& s, const std::vector<Dock>& docks) {
@@ -187,26 +196,42 @@ DockLoadMap::DockLoadMap(const Structure& s, const DockParams& params) : docks_(
 }
 
 std::vector<Vector6> DockLoadMap::dock_wrenches(const std::vector<Vector6>& loads) const {
+  std::vector<Vector6> wrenches;
+  Workspace work;
+  dock_wrenches(loads, wrenches, work);
+  return wrenches;
+}
+
+void DockLoadMap::dock_wrenches(const std::vector<Vector6>& loads, std::vector<Vector6>& wrenches,
+                                Workspace& work) const {
   if (static_cast<int>(loads.size()) != n_)
     throw std::invalid_argument("dock wrenches: " + std::to_string(loads.size()) + " module loads for " +
                                 std::to_string(n_) + " modules");
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(6 * n_);
+  Eigen::VectorXd& u = work.displacements;
+  u.setZero(6 * n_);
   if (n_ > 1) {
-    Eigen::VectorXd rhs(6 * (n_ - 1));
-    for (int i = 1; i < n_; ++i) rhs.segment<6>(6 * (i - 1)) = -loads[i];
-    u.tail(6 * (n_ - 1)) = solver_.solve(rhs);
+    const Eigen::Index size = 6 * (n_ - 1);
+    work.rhs.resize(size), work.solved.resize(size);
+    for (int i = 1; i < n_; ++i) work.rhs.segment<6>(6 * (i - 1)) = -loads[i];
+    // SimplicialLDLT::solve step by step (Eigen 3.4's _solve_impl, the same operations in the same
+    // order), with its last permutation out of place: in place it allocates a mask per solve.
+    Eigen::VectorXd& y = work.solved;
+    const bool permuted = solver_.permutationP().size() > 0;
+    if (permuted) y = solver_.permutationP() * work.rhs;
+    else y = work.rhs;
+    solver_.matrixL().solveInPlace(y);
+    y = solver_.vectorD().asDiagonal().inverse() * y;
+    solver_.matrixU().solveInPlace(y);
+    if (permuted) u.tail(size) = solver_.permutationPinv() * y;
+    else u.tail(size) = y;
   }
-  std::vector<Vector6> out;
-  out.reserve(docks_.size());
+  wrenches.resize(docks_.size());
   for (std::size_t e = 0; e < docks_.size(); ++e) {
     Eigen::Matrix<double, 12, 1> ue;
     ue << u.segment<6>(6 * docks_[e].first), u.segment<6>(6 * docks_[e].second);
     const Vector6 w = wrench_maps_[e] * ue;  // in S
-    Vector6 local;
-    local << docks_[e].frame.transpose() * w.head<3>(), docks_[e].frame.transpose() * w.tail<3>();
-    out.push_back(local);
+    wrenches[e] << docks_[e].frame.transpose() * w.head<3>(), docks_[e].frame.transpose() * w.tail<3>();
   }
-  return out;
 }
 
 std::array<Eigen::Matrix<double, 3, 6>, 4> magnet_force_maps(double spacing_m, const DockParams& p) {

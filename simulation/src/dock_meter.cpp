@@ -5,15 +5,17 @@
 namespace modopt::simulation {
 
 DockMeter::DockMeter(const Structure& s, const DockParams& params)
-    : s_(s), params_(params), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)), forces_(s.size()) {}
+    : s_(s), params_(params), module_loads_(s), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)),
+      forces_(s.size()) {}
 
 DockMeter::Worst DockMeter::measure(const Config& k, const std::vector<double>& thrust, const std::vector<double>& roll,
                                     const Eigen::Vector3d& angular_velocity) {
   thrust_vectors(k, thrust, roll, forces_);
-  const std::vector<Vector6> wrenches = map_.dock_wrenches(module_loads(s_, forces_, angular_velocity));
+  module_loads_.compute(forces_, angular_velocity, loads_);
+  map_.dock_wrenches(loads_, wrenches_, work_);
   Worst worst;
-  for (std::size_t e = 0; e < wrenches.size(); ++e) {
-    const double u = dock_utilisation(wrenches[e], magnets_, params_);
+  for (std::size_t e = 0; e < wrenches_.size(); ++e) {
+    const double u = dock_utilisation(wrenches_[e], magnets_, params_);
     if (worst.dock < 0 || u > worst.utilisation) worst = {static_cast<int>(e), u};
   }
   return worst;

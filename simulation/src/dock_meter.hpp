@@ -1,7 +1,7 @@
 #pragma once
 // The peak dock utilisation of a run at its control updates (Options::measures_docks): the same
 // loads as DockLoadRecorder, with only the worst dock kept. The compliance model is factorised
-// once per form, when the simulator is built.
+// once per form, when the simulator is built, and a measurement allocates nothing.
 #include "modopt/config.hpp"
 #include "modopt/dock_loads.hpp"
 
@@ -27,9 +27,13 @@ class DockMeter {
  private:
   const Structure& s_;
   DockParams params_;
+  ModuleLoads module_loads_;
   DockLoadMap map_;
   MagnetForceMaps magnets_;  // magnet_force_maps, once
+  // The buffers of every update, so that measuring allocates nothing.
   std::vector<Eigen::Vector3d> forces_;
+  std::vector<Vector6> loads_, wrenches_;
+  DockLoadMap::Workspace work_;
 };
 
 }  // namespace modopt::simulation

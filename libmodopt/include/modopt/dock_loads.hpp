@@ -12,9 +12,10 @@
 #include "modopt/dock_params.hpp"
 #include "modopt/structure.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <array>
 #include <Eigen/SparseCholesky>
+#include <array>
 #include <Eigen/SparseCore>
 #include <string>
 #include <vector>
@@ -43,6 +44,24 @@ std::vector<int> payload_carriers(const Structure& s);
 std::vector<Vector6> module_loads(const Structure& s, const std::vector<Eigen::Vector3d>& module_forces,
                                   const Eigen::Vector3d& angular_velocity);
 
+// module_loads for one form at many instants (a flight's control updates): what does not depend
+// on the forces (I_S factorised, the omitted product of inertia, the payload carriers) is computed
+// once, and `compute` writes into the caller's buffer, allocating nothing once it has its size.
+// The same numbers as module_loads, bit for bit (module_loads is one of these, used once).
+class ModuleLoads {
+ public:
+  explicit ModuleLoads(const Structure& s);
+  ModuleLoads(Structure&&) = delete;  // holds the structure by reference
+  void compute(const std::vector<Eigen::Vector3d>& module_forces, const Eigen::Vector3d& angular_velocity,
+               std::vector<Vector6>& loads) const;
+
+ private:
+  const Structure& s_;
+  Eigen::LDLT<Eigen::Matrix3d> inertia_;  // I_S
+  Eigen::Matrix3d omitted_, own_;         // Σ m x y in the xy entries; one module's inertia
+  std::vector<int> carriers_;             // payload_carriers
+};
+
 // A straight grid line between two columns (along y) or two rows (along x) with modules on both
 // sides; `side` holds the modules below it (smaller coordinate).
 struct Cut {
@@ -67,6 +86,12 @@ class DockLoadMap {
   // in the dock frame (n, t, z). Force along n > 0 pulls the first module towards the second:
   // the dock holds against a pull (tension); < 0 the faces press together.
   std::vector<Vector6> dock_wrenches(const std::vector<Vector6>& loads) const;
+  // The same into `wrenches`, with the solve's vectors in `work`: no allocation once they have
+  // their sizes (a flight's control updates). The same numbers, bit for bit.
+  struct Workspace {
+    Eigen::VectorXd rhs, solved, displacements;
+  };
+  void dock_wrenches(const std::vector<Vector6>& loads, std::vector<Vector6>& wrenches, Workspace& work) const;
 
  private:
   std::vector<Dock> docks_;

@@ -54,7 +54,7 @@ class DualActiveSet {
   int q_ = 0;
   std::vector<Eigen::Index> active_, previous_;  // ids: 0..p-1 equalities, p + j inequality j
   std::vector<char> is_active_;
-  Eigen::VectorXd x_, u_, d_, z_, r_dir_, gx_, norms_;  // norms_: of the columns of C
+  Eigen::VectorXd x_, u_, d_, z_, r_dir_, gx_, norms_;  // norms_: of the columns of C, when needed (-1: not yet)
 };
 
 // One solve with a fresh workspace (tests and one-off problems). Throws std::invalid_argument when

@@ -1,7 +1,8 @@
 // study_docks: docks that hold (docs/dock_loads.md, "Studies"). For each form and trajectory of
 // the suite: the effort optimum and its peak dock utilisation u* (exhaustive up to
 // "exhaustive_max_n" modules, else the best of the "large_methods"); the best configuration
-// under dock limits U = f u* (the "limit_fractions" f) with the box allocator and the search
+// under dock limits U = f u* (the "limit_fractions" f; on large forms by the best of the
+// "large_limit_methods", since dock-aware flights cost ~25x at n = 64) with the box allocator and the search
 // constraint (simulation dock_limit) and with dock-aware allocation
 // (allocation.dock_utilisation_max); and, for the "curve_forms", e_min against the magnets'
 // pull force scaled by each of "magnet_scales" with the limit at 1 (the dock opens), with the
@@ -95,6 +96,7 @@ void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   const auto forms = suite.strings("forms"), trajectories = suite.strings("trajectories");
   const auto large_methods = suite.strings("large_methods"), curve_forms = suite.strings("curve_forms");
+  const auto large_limit_methods = suite.strings("large_limit_methods");
   const int exhaustive_max_n = suite.count("exhaustive_max_n"), threads = suite.count("threads");
   const int bisections = suite.params.value("threshold_bisections", 0);
   std::vector<double> fractions, scales;
@@ -122,6 +124,7 @@ void run(const study::StudyContext& ctx) {
       const int n = s.size();
       const bool exhaustive = n <= exhaustive_max_n;
       const std::vector<std::string> methods = exhaustive ? std::vector<std::string>{"exhaustive"} : large_methods;
+      const std::vector<std::string> limit_methods = exhaustive ? methods : large_limit_methods;
       const double pull = s.params().dock.magnet_pull_n, all = std::ldexp(1.0, n);
       const Found optimum = search_best(s, *trajectory, base, methods, threads);
       const auto row = [&](const std::string& kind, const std::string& allocation, double pull_n, double limit,
@@ -144,9 +147,9 @@ void run(const study::StudyContext& ctx) {
         simulation::Options box = base, aware = base;
         box.dock_limit = limit;
         aware.allocation.dock_utilisation_max = limit;
-        const Found b = search_best(s, *trajectory, box, methods, threads);
+        const Found b = search_best(s, *trajectory, box, limit_methods, threads);
         row("limit", "box", pull, limit, f, b, exhaustive ? b.completed / all : kNaN);
-        const Found a = search_best(s, *trajectory, aware, methods, threads);
+        const Found a = search_best(s, *trajectory, aware, limit_methods, threads);
         row("limit", "dock-aware", pull, limit, f, a, exhaustive ? a.completed / all : kNaN);
         ctx.progress(done, total, form + " U = " + study::cell(limit) + ": box " + b.config + ", dock-aware " + a.config);
       }

@@ -29,7 +29,7 @@ def curve_panels(table, ax_effort, ax_share):
             for t in table.where(kind="threshold", trajectory=trajectory, instance=instance, allocation=allocation):
                 ax_effort.plot([plotting.number(t["magnet_pull_n"])], [plotting.number(t["effort_n_s"])],
                                MARKER[allocation], color=colour, ms=4, mfc="none")
-    plotting.label(ax_effort, "magnet pull P [N]", "e_min [N s]", "e_min against magnet strength (○ □: weakest that flies)",
+    plotting.label(ax_effort, "magnet pull P [N]", "e_min [N s]", "e_min vs pull (○ □: weakest that flies)",
                    log="x", legend=0)
     plotting.label(ax_share, "magnet pull P [N]", "completing, docks held [%]", "Share of configurations", log="x",
                    legend=0)

@@ -25,6 +25,7 @@ void DualActiveSet::set_problem(const Eigen::MatrixXd& G, Eigen::Index equalitie
   llt.matrixU().solveInPlace(j0_);  // L⁻ᵀ
   j_.resize(n_, n_), r_.resize(n_, n_);
   active_.reserve(n_ + 1), previous_.reserve(n_ + 1);
+  previous_.clear();  // a new problem starts cold: its answers must not depend on the last one's
   is_active_.assign(p_ + m_, 0);
   x_.resize(n_), u_.resize(n_ + 1), d_.resize(n_), z_.resize(n_), r_dir_.resize(n_), gx_.resize(n_);
   norms_.resize(m_);

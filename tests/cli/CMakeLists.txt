@@ -63,6 +63,17 @@ add_test(NAME search_simd_levels_rect_2x5
 add_test(NAME search_batched_bound_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/2x5
           --form rect:2x5 --trajectory lissajous --method exhaustive-bound)
+# Dock loads in the batched simulator: a dock limit (823 of 1024 rows dock-overload) and
+# dock-aware allocation (its dual active set warm started within a run, never across runs), row
+# for row against one configuration at a time.
+add_test(NAME search_batched_dock_limit_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/docks
+          --form rect:2x5 --trajectory lissajous --method exhaustive --dock-limit 0.12)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json "{\"simulation\": {\"allocation\": {\"dock_utilisation_max\": 0.1}}}")
+add_test(NAME search_batched_dock_aware_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware
+          --experiment ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json --form rect:2x5 --trajectory lissajous
+          --method exhaustive --dock-loads)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
           --form rect:2x7 --trajectory lissajous:0.5)

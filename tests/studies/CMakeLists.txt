@@ -34,6 +34,14 @@ set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv EN
                      PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
 modopt_study_test(design bench_design bench_design design
   "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
+modopt_study_test(docks study_docks study_docks docks
+  "kind,trajectory,instance,n,method,allocation,magnet_pull_n,dock_limit,limit_fraction,best_config,effort_n_s,excess_percent,peak_dock_utilisation,configurations_simulated,configurations_completed,holding_share,wall_s")
+# Every row of the dock study against modopt search itself (the rows of an exhaustive search,
+# --dock-limit, --magnet-pull-n, dock-aware allocation from an experiment file).
+add_test(NAME study_docks_rows COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_docks_study.py
+         $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/docks.csv ${CMAKE_CURRENT_BINARY_DIR}/docks-check)
+set_tests_properties(study_docks_rows PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+                     PASS_REGULAR_EXPRESSION "docks study: [0-9]+ results agree with modopt search")
 
 # bench_scaling runs modopt alone and under mpiexec.
 if(MODOPT_MPI)

@@ -105,6 +105,30 @@ BOOST_AUTO_TEST_CASE(peak_dock_utilisation_equals_the_recorders_and_changes_noth
   BOOST_TEST(r.steps == plain.steps);
 }
 
+// A run's row must not depend on the runs its simulator flew before (threads, batches): with
+// dock-aware allocation the dual active set's warm start once carried over from the last
+// configuration, so batched and scalar rows differed in their last bits.
+BOOST_AUTO_TEST_CASE(a_dock_aware_run_does_not_depend_on_the_runs_before_it) {
+  const Structure s(load_form("rect:2x5"), ModuleParams{});
+  const auto traj = load_trajectory("lissajous");
+  simulation::Options o;
+  o.dock_loads = true;
+  o.allocation.dock_utilisation_max = 0.1;
+  const Config k = parse_config("0000001111", 10);
+  const simulation::Result alone = simulation::Simulator(s, *traj, o).run(k);
+  BOOST_REQUIRE(alone.steps > 100);  // the docks bind long enough for a warm start to matter
+  simulation::Simulator used(s, *traj, o);
+  for (std::uint64_t before = 0; before < 15; ++before) {
+    used.run(config_from_index(before, 10));
+    const simulation::Result r = used.run(k);
+    BOOST_TEST((r.outcome == alone.outcome), before);
+    BOOST_TEST(r.reason == alone.reason, before);
+    BOOST_TEST(r.steps == alone.steps, before);
+    BOOST_TEST(r.peak_rotor_use == alone.peak_rotor_use, before);  // bit for bit
+    BOOST_TEST(r.peak_dock_utilisation == alone.peak_dock_utilisation, before);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_dock_limit_fails_the_run_naming_the_dock_time_and_value) {
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const auto traj = load_trajectory("lissajous");

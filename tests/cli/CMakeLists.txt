@@ -89,3 +89,11 @@ set_tests_properties(readme_your_task_top PROPERTIES ENVIRONMENT "OPENBLAS_NUM_T
 add_test(NAME readme_your_task_dock_limit COMMAND modopt search ${modopt_readme_task} --dock-limit 0.186)
 set_tests_properties(readme_your_task_dock_limit PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
   PASS_REGULAR_EXPRESSION "exhaustive +rect:2x3 +100011 +4\\.55625 ")
+
+# The README's picture of docks coloured by load: the worst dock that `modopt loads` names, and
+# every dock at 5x its 1 N utilisation with magnets of 0.2 N.
+add_test(NAME readme_dock_picture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_docks.sh $<TARGET_FILE:modopt> ${PROJECT_SOURCE_DIR}/README.md
+          ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-docks)
+set_tests_properties(readme_dock_picture PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "README docks: worst dock 10 at 0.725711")

@@ -93,7 +93,7 @@ BOOST_AUTO_TEST_CASE(module_loads_balance_the_motion_on_every_form) {
 BOOST_AUTO_TEST_CASE(buffered_loads_and_wrenches_are_the_one_shot_ones_and_allocate_nothing) {
   std::mt19937 rng(3);
   const Payload payload = payload_from_json(
-      R"([{"mass_kg": 0.03, "cell": [1, 0]}, {"mass_kg": 0.01, "position_m": [0.2, 0.06, 0], "inertia_kg_m2": [1e-5, 2e-5, 3e-5]}])",
+      R"([{"mass_kg": 0.03, "cell": [1, 1]}, {"mass_kg": 0.01, "position_m": [0.2, 0.06, 0], "inertia_kg_m2": [1e-5, 2e-5, 3e-5]}])",
       "test");
   std::vector<Structure> forms;
   for (const auto& f : kForms) forms.push_back(make(form_source(f)));

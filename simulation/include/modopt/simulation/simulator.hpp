@@ -36,7 +36,7 @@ struct Options {
   IntegratorOptions integrator;  // scheme, tolerances and steps
   double max_position_error_m = 1.0;     // beyond this the run has diverged
   double max_attitude_error_rad = 1.0;   // ≈ 57°
-  // Dock loads (dock_loads.hpp) at every control update cost about 2.5 times the rest of the
+  // Dock loads (dock_loads.hpp) at every control update cost about 1.7 times the rest of the
   // step (docs/dock_loads.md), so a run computes them only when asked or limited. Off: the
   // paper's runs and stamps. The magnets are the structure's (ModuleParams::dock).
   bool dock_loads = false;              // report each run's peak dock utilisation

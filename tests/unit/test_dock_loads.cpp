@@ -16,17 +16,7 @@
 #include <random>
 #include <set>
 
-// Every heap allocation of this test binary is counted, so that a test can show that the buffered
-// dock path makes none. (GCC cannot see that these delete operators pair with the operator new below.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "count_allocations.hpp"  // g_allocations
 
 using namespace modopt;
 

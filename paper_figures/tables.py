@@ -144,7 +144,8 @@ def docks(t):
                                                          magnet_pull_n=pull)}
             cells = []
             for allocation in ("box", "dock-aware"):
-                cells += [effort_cell(found[allocation]), share(found[allocation])]
+                r = found.get(allocation)  # missing while the study still runs
+                cells += [effort_cell(r), share(r)] if r else ["", ""]
             rows.append([trajectory, plotting.short(instance), f"{plotting.number(pull):.4g}"] + cells)
         for r in t.rows:
             if r["kind"] in ("threshold", "infeasible") and (r["trajectory"], r["instance"]) == key:

@@ -15,8 +15,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
-#include <array>
 #include <Eigen/SparseCore>
+#include <array>
 #include <string>
 #include <vector>
 

@@ -31,7 +31,8 @@ struct DualActiveSetResult {
 // The solver as a workspace: `set_problem` factors G and sizes everything once; `solve` then
 // allocates nothing on success (only a failure's message), however often it is called. With
 // `warm_start`, a solve first adds (when violated) the inequalities active at the previous
-// solution, in their order, before the most violated ones: any violated constraint may enter a
+// solution since set_problem (a new problem starts cold, so that its answers do not depend on
+// the problems before it), in their order, before the most violated ones: any violated constraint may enter a
 // dual active-set iteration, so the answer is the same, only reached in fewer iterations when
 // consecutive problems are alike (control steps).
 class DualActiveSet {

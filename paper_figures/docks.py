@@ -1,5 +1,5 @@
-"""Docks that hold (study_docks): e_min against the magnets' pull with the box allocator under the
-search constraint (solid) and with dock-aware allocation (dashed), the smallest pull at which
+"""Docks that hold (study_docks): e_min (over the 1 N optimum) against the magnets' pull with the
+box allocator under the search constraint (solid) and with dock-aware allocation (dashed), the smallest pull at which
 anything completes marked; the share of configurations that complete with their docks held; and
 per trajectory the effort that each dock limit U = f u* costs over the optimum (× where no
 configuration completes under it)."""
@@ -21,15 +21,15 @@ def curve_panels(table, ax_effort, ax_share):
             rows = sorted(table.where(kind="curve", trajectory=trajectory, instance=instance, allocation=allocation),
                           key=lambda r: plotting.number(r["magnet_pull_n"]))
             name = f"{plotting.short(instance)}, {trajectory}, {allocation}"
-            ax_effort.plot(plotting.numbers(rows, "magnet_pull_n"), plotting.numbers(rows, "effort_n_s"),
+            ax_effort.plot(plotting.numbers(rows, "magnet_pull_n"), plotting.numbers(rows, "excess_percent"),
                            STYLE[allocation], color=colour, lw=1.2, label=name)
             ax_share.plot(plotting.numbers(rows, "magnet_pull_n"),
                           [100 * v for v in plotting.numbers(rows, "holding_share")], STYLE[allocation], color=colour,
                           lw=1.2)
             for t in table.where(kind="threshold", trajectory=trajectory, instance=instance, allocation=allocation):
-                ax_effort.plot([plotting.number(t["magnet_pull_n"])], [plotting.number(t["effort_n_s"])],
+                ax_effort.plot([plotting.number(t["magnet_pull_n"])], [plotting.number(t["excess_percent"])],
                                MARKER[allocation], color=colour, ms=4, mfc="none")
-    plotting.label(ax_effort, "magnet pull P [N]", "e_min [N s]", "e_min vs pull (○ □: weakest that flies)",
+    plotting.label(ax_effort, "magnet pull P [N]", "e_min over the optimum [%]", "e_min vs pull (○ □: weakest that flies)",
                    log="x", legend=0)
     plotting.label(ax_share, "magnet pull P [N]", "completing, docks held [%]", "Share of configurations", log="x",
                    legend=0)

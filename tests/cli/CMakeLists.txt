@@ -63,6 +63,17 @@ add_test(NAME search_simd_levels_rect_2x5
 add_test(NAME search_batched_bound_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/2x5
           --form rect:2x5 --trajectory lissajous --method exhaustive-bound)
+# Dock loads in the batched simulator: a dock limit (823 of 1024 rows dock-overload) and
+# dock-aware allocation (its dual active set warm started within a run, never across runs), row
+# for row against one configuration at a time.
+add_test(NAME search_batched_dock_limit_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/docks
+          --form rect:2x5 --trajectory lissajous --method exhaustive --dock-limit 0.12)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json "{\"simulation\": {\"allocation\": {\"dock_utilisation_max\": 0.1}}}")
+add_test(NAME search_batched_dock_aware_rect_2x5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware
+          --experiment ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json --form rect:2x5 --trajectory lissajous
+          --method exhaustive --dock-loads)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
           --form rect:2x7 --trajectory lissajous:0.5)
@@ -78,3 +89,11 @@ set_tests_properties(readme_your_task_top PROPERTIES ENVIRONMENT "OPENBLAS_NUM_T
 add_test(NAME readme_your_task_dock_limit COMMAND modopt search ${modopt_readme_task} --dock-limit 0.186)
 set_tests_properties(readme_your_task_dock_limit PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
   PASS_REGULAR_EXPRESSION "exhaustive +rect:2x3 +100011 +4\\.55625 ")
+
+# The README's picture of docks coloured by load: the worst dock that `modopt loads` names, and
+# every dock at 5x its 1 N utilisation with magnets of 0.2 N.
+add_test(NAME readme_dock_picture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_docks.sh $<TARGET_FILE:modopt> ${PROJECT_SOURCE_DIR}/README.md
+          ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/readme-docks)
+set_tests_properties(readme_dock_picture PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "README docks: worst dock 10 at 0.725711")

@@ -1,8 +1,9 @@
 // bench_design: the structure design of modopt design (design/) for each number of modules along
 // each task of the suite: the best form and configuration of fast mode, and of exact mode where
-// the suite's "exact_max_modules" allows, the gap between them, forms screened and searched,
-// configurations simulated, wall and CPU time; and the best rectangle of the same n (the most
-// square r x c = n, searched exhaustively) against the best form.
+// the suite's "exact_max_modules" allows, the gap between them, forms screened, probed and
+// searched, configurations simulated, wall and CPU time; local mode for the suite's
+// "local_modules" (past enumeration); and the best rectangle of the same n (the most square
+// r x c = n, searched exhaustively) against the best form.
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/instances.hpp"
@@ -10,6 +11,7 @@
 #include "modopt/design/design.hpp"
 #include "modopt/experiment/run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -34,12 +36,14 @@ std::pair<std::string, double> best_rectangle(const experiment::Experiment& task
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const std::vector<int> modules = study::counts_in(suite.params, "modules", suite.path);
+  std::vector<int> modules = study::counts_in(suite.params, "modules", suite.path);
+  const std::vector<int> local_modules = study::counts_in(suite.params, "local_modules", suite.path);
+  modules.insert(modules.end(), local_modules.begin(), local_modules.end());
   const int exact_max = suite.count("exact_max_modules"), threads = suite.count("threads");
   const nlohmann::json& tasks = suite.at("tasks");
   const ParameterSet parameters = study::parameters_of(suite);
   study::CsvWriter csv(ctx.out, suite,
-                       {"task", "n", "mode", "forms_candidate", "forms_screened", "forms_searched", "stop_reason",
+                       {"task", "n", "mode", "forms_candidate", "forms_screened", "forms_probed", "local_moves", "forms_searched", "stop_reason",
                         "configurations_simulated", "best_form_index", "best_cells", "best_bits", "best_rank",
                         "best_effort_n_s", "effort_per_module_n_s", "exact_effort_n_s", "gap_percent", "rectangle",
                         "rectangle_effort_n_s", "rectangle_excess_percent", "screen_wall_s", "wall_s", "cpu_s"});
@@ -56,8 +60,9 @@ void run(const study::StudyContext& ctx) {
     for (int n : modules) {
       const auto [rectangle, rectangle_effort] = best_rectangle(task, n);
       double exact_effort = NAN;
-      for (const design::Mode mode : {design::Mode::exact, design::Mode::fast}) {
-        if (mode == design::Mode::exact && n > exact_max) continue;
+      const bool local = std::find(local_modules.begin(), local_modules.end(), n) != local_modules.end();
+      for (const design::Mode mode : {design::Mode::exact, design::Mode::fast, design::Mode::local}) {
+        if ((mode == design::Mode::exact && n > exact_max) || (mode == design::Mode::local) != local) continue;
         design::Options o;
         o.modules = n;
         o.mode = mode;
@@ -68,7 +73,8 @@ void run(const study::StudyContext& ctx) {
         const double effort = best ? best->best.effort_n_s : NAN;
         if (mode == design::Mode::exact) exact_effort = effort;
         csv.row({name, study::cell(n), design::to_string(mode), study::cell(s.forms_candidate),
-                 study::cell(s.forms_screened), study::cell(s.forms_searched), s.stop_reason,
+                 study::cell(s.forms_screened), study::cell(s.forms_probed), study::cell(s.local_moves),
+                 study::cell(s.forms_searched), s.stop_reason,
                  study::cell(s.configurations_simulated), best ? study::cell(best->form_index) : "",
                  best ? design::cells_text(best->cells) : "", best ? best->best.bits : "",
                  best ? study::cell(best->best.rank) : "", study::cell(effort), study::cell(effort / n),

@@ -27,7 +27,7 @@ struct DesignCliOptions {
   std::string method = "fast", out, draw_best;
   int modules = 0, top = 10;
   std::optional<int> threads;
-  std::optional<long> budget, form_budget;
+  std::optional<long> budget, form_budget, local_budget;
   std::optional<double> score_slack;
   bool full_rank = false, svg = false, resume = false, overwrite = false;
 };
@@ -60,6 +60,7 @@ design::Options design_options(const DesignCliOptions& o) {
   }
   d.constraints.full_rank = o.full_rank;
   if (o.form_budget) d.form_budget = *o.form_budget;
+  if (o.local_budget) d.local_budget = *o.local_budget;
   if (o.score_slack) d.score_slack = *o.score_slack;
   d.validate();
   return d;
@@ -70,8 +71,14 @@ void print_table(const design::Summary& s, int top) {
             << s.forms_resumed << " resumed), " << s.configurations_simulated << " configurations simulated, "
             << std::setprecision(3) << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ")
             << s.stop_reason << '\n';
+  if (s.local_moves > 0 || !s.local_stop_reason.empty())
+    std::cout << "# local search: " << s.forms_screened << " forms screened, " << s.local_moves << " moves; "
+              << s.local_stop_reason << '\n';
+  const bool docks = std::any_of(s.ranked.begin(), s.ranked.end(),
+                                 [](const design::Design& d) { return !std::isnan(d.best.peak_dock_utilisation); });
   std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
-            << std::setw(14) << "effort[N s]" << std::setw(14) << "score[N s]" << std::setw(6) << "rank" << "  "
+            << std::setw(14) << "effort[N s]" << std::setw(14) << "score[N s]" << std::setw(6) << "rank"
+            << (docks ? "  peak-dock" : "") << "  "
             << std::left << std::setw(12) << "outcome" << "cells (col:row)\n";
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     const design::Design& d = s.ranked[i];
@@ -82,7 +89,9 @@ void print_table(const design::Summary& s, int top) {
     std::cout << std::setw(14);
     if (std::isnan(d.score)) std::cout << "-";
     else std::cout << d.score;
-    std::cout << std::setw(6) << d.best.rank << "  " << std::left << std::setw(12)
+    std::cout << std::setw(6) << d.best.rank;
+    if (docks) std::cout << std::setw(11) << std::setprecision(4) << d.best.peak_dock_utilisation;
+    std::cout << "  " << std::left << std::setw(12)
               << to_string(d.best.outcome) << design::cells_text(d.cells) << '\n';
   }
 }
@@ -137,19 +146,25 @@ void register_design(CLI::App& app) {
   const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method,
-                  "exact: exhaustive search of every form; fast: surrogate screening, guided search of the best "
-                  "forms (default fast)");
+                  "exact: exhaustive search of every form; fast: every form screened (surrogate, then one "
+                  "simulation), guided search of the best; local: a local search over forms from row-filled "
+                  "shapes, for sizes past enumeration (up to " + std::to_string(design::kMaxLocalModules) +
+                  " modules), then as fast (default fast)");
   cmd->add_option("--max-extent", opt->max_extent, "the form must fit in COLSxROWS cells");
   cmd->add_option("--require-cell", opt->required_cells,
                   "a cell c,r that must be occupied (columns and rows from 0 at the form's lowest); repeatable");
   cmd->add_flag("--full-rank", opt->full_rank, "only full-rank configurations (rank S(k) = 6)");
   cmd->add_option("--form-budget", opt->form_budget,
-                  "fast: guided search on at most this many forms (default " +
+                  "fast, local: guided search on at most this many forms (default " +
                       std::to_string(design::kDefaultFormBudget) + ")");
   cmd->add_option("--score-slack", opt->score_slack,
-                  "fast along a trajectory: how far below the calibrated effort/score ratio a form may lie "
-                  "and still be searched (default " + shortest_text(design::kDefaultScoreSlack) + ")");
-  cmd->add_option("--budget", opt->budget, "fast: guided's configurations per form (default 6n)");
+                  "fast, local along a trajectory: how far below the least effort/score ratio of the forms "
+                  "searched a form may lie and still be searched (default " +
+                      shortest_text(design::kDefaultScoreSlack) + ")");
+  cmd->add_option("--local-budget", opt->local_budget,
+                  "local: forms the local search screens at most (default " +
+                      std::to_string(design::kDefaultLocalBudget) + ")");
+  cmd->add_option("--budget", opt->budget, "fast, local: guided's configurations per form (default 6n)");
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
@@ -163,7 +178,9 @@ void register_design(CLI::App& app) {
         if (flight->count())
           throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
     if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))
-      throw std::invalid_argument("--budget, --form-budget and --score-slack apply to --method fast");
+      throw std::invalid_argument("--budget, --form-budget and --score-slack apply to --method fast and local");
+    if (opt->method != "local" && opt->local_budget)
+      throw std::invalid_argument("--local-budget applies to --method local");
     if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
     run(*opt);
   });

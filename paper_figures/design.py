@@ -1,11 +1,13 @@
-"""Structure design (bench_design): effort per module against n for each task (fast and exact
-mode), how much the most square rectangle of the same n costs over the best form, and the best
-form of each n drawn for the first task (cells coloured by k_i: 0 tilts along y, 1 along x)."""
+"""Structure design (bench_design): effort per module against n for each task (exact, fast and,
+past enumeration, local mode), how much the most square rectangle of the same n costs over the
+best form, and the best form of each n drawn for the first task (cells coloured by k_i: 0 tilts
+along y, 1 along x)."""
 import math
 
 import plotting
 
-MARKERS = {"exact": "o", "fast": "x"}
+MARKERS = {"exact": "o", "fast": "x", "local": "s"}
+SEARCHED = ("fast", "local")  # the modes that run for every n: fast, then local past enumeration
 
 
 def draw_form(ax, cells, bits, title):
@@ -26,26 +28,26 @@ def parse_cells(text):
 
 def draw(table):
     tasks = table.distinct("task")
-    best = [r for r in table.where(task=tasks[0], mode="fast") if r["best_cells"]]
+    best = [r for mode in SEARCHED for r in table.where(task=tasks[0], mode=mode) if r["best_cells"]]
     columns = max(1, len(best))  # one column wide: the two panels, then the best forms side by side
     fig = plotting.plt.figure(figsize=(plotting.COLUMN_IN, 5.2))
     grid = fig.add_gridspec(3, columns, height_ratios=[2, 2, 1.1])
     effort_ax, excess_ax = fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, :])
     for t, task in enumerate(tasks):
-        for mode in ("exact", "fast"):
+        for mode in MARKERS:
             rows = [r for r in table.where(task=task, mode=mode) if not math.isnan(plotting.number(r["best_effort_n_s"]))]
             if not rows:
                 continue
             kw = dict(color=plotting.PALETTE[t % len(plotting.PALETTE)], marker=MARKERS[mode], label=f"{task}, {mode}")
             effort_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "effort_per_module_n_s"), lw=0.8, **kw)
-            if mode == "fast":
+            if mode in SEARCHED:
                 excess_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "rectangle_excess_percent"), lw=0.8,
                                **kw)
     plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module")
     plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess")
     for i, r in enumerate(best):
         draw_form(fig.add_subplot(grid[2, i]), parse_cells(r["best_cells"]), r["best_bits"], f"n = {r['n']}")
-    fig.suptitle(f"best forms along {tasks[0]} (fast mode)", y=0.005, va="bottom", fontsize=plotting.MIN_PT)
+    fig.suptitle(f"best forms along {tasks[0]} (fast, then local mode)", y=0.005, va="bottom", fontsize=plotting.MIN_PT)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     return fig
 

@@ -17,13 +17,18 @@ namespace {
 
 py::dict run(int modules, py::object trajectory, py::object wrenches, const std::string& method, py::object max_extent,
              const std::vector<std::pair<int, int>>& require_cells, bool full_rank, long form_budget,
-             double score_slack, long budget, py::object threads, py::object module, py::object out, bool resume,
+             double score_slack, long local_budget, long budget, py::object threads, py::object module, py::object payload,
+             py::object out, bool resume,
              bool overwrite, const py::kwargs& kwargs) {
   experiment::Experiment task;
   task.search.threads = threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                                           : threads.cast<int>();
   task.search.budget = budget;
   if (!module.is_none()) task.module = to_params(module);
+  if (py::isinstance<py::list>(payload) || py::isinstance<py::tuple>(payload))  // as the experiment keeps a list
+    task.payload = py::module_::import("json").attr("dumps")(payload).cast<std::string>();
+  else if (!payload.is_none())
+    task.payload = to_path(payload, "payload");
   task.simulation = to_simulation_options(kwargs);
   if (!wrenches.is_none()) {
     for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
@@ -42,7 +47,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
   }
   for (const auto& [col, row] : require_cells) o.constraints.required_cells.push_back({col, row});
   o.constraints.full_rank = full_rank;
-  o.form_budget = form_budget, o.score_slack = score_slack;
+  o.form_budget = form_budget, o.score_slack = score_slack, o.local_budget = local_budget;
   design::Run run;
   if (!out.is_none()) run.out = to_path(out, "out");
   run.resume = resume, run.overwrite = overwrite;
@@ -65,16 +70,20 @@ void bind_design(py::module_& m) {
         py::arg("wrenches") = py::none(), py::arg("method") = "fast", py::arg("max_extent") = py::none(),
         py::arg("require_cells") = std::vector<std::pair<int, int>>{}, py::arg("full_rank") = false,
         py::arg("form_budget") = design::kDefaultFormBudget, py::arg("score_slack") = design::kDefaultScoreSlack,
-        py::arg("budget") = 0, py::arg("threads") = py::none(), py::arg("module") = py::none(),
-        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        py::arg("local_budget") = design::kDefaultLocalBudget, py::arg("budget") = 0, py::arg("threads") = py::none(), py::arg("module") = py::none(),
+        py::arg("payload") = py::none(), py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         "Choose the form and configuration for `modules` modules and a task, as `modopt design` does\n"
         "(docs/design.md); releases the GIL.\n\n"
         "trajectory: as in simulate(); wrenches: a CSV of wrenches as the task instead.\n"
-        "method: 'exact' (exhaustive search of every form) or 'fast' (surrogate screening, guided search\n"
-        "of the best forms, at most form_budget of them; score_slack as --score-slack).\n"
+        "method: 'exact' (exhaustive search of every form), 'fast' (every form screened by the surrogate\n"
+        "and one simulation, guided search of the best forms, at most form_budget of them; score_slack as\n"
+        "--score-slack) or 'local' (a local search over forms screening at most local_budget forms, past\n"
+        "the enumerable sizes, then as fast).\n"
         "max_extent: (cols, rows) the form must fit in; require_cells: [(col, row), ...] that must be\n"
         "occupied (from 0 at the form's lowest column and row); full_rank: only rank-6 configurations.\n"
         "budget: guided's configurations per form (0: 6n). module: module parameters (dict).\n"
+        "payload: a payload file or a list of point masses as Structure takes, each at a \"cell\"; only\n"
+        "the forms holding those cells are candidates.\n"
         "out: the design CSV of `modopt design --out`; resume=True continues it, overwrite=True replaces it.\n"
         "Other keywords are simulation options as in simulate().\n"
         "Returns the dict of `modopt design --json`: best (None if no form completed), designs (best\n"

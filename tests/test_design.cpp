@@ -176,6 +176,116 @@ BOOST_AUTO_TEST_CASE(fast_mode_never_reports_a_better_design_than_exact_mode) {
   }
 }
 
+// The issue's target on the sizes a test affords: fast mode finds exact mode's optimum.
+BOOST_AUTO_TEST_CASE(fast_mode_finds_exact_modes_optimum_on_small_forms) {
+  for (const auto& [task, n] : {std::pair{wrench_task(4), 4}, std::pair{trajectory_task(), 4}, std::pair{trajectory_task(), 5}}) {
+    const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
+    const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
+    BOOST_TEST_CONTEXT("n = " << n << (task.wrenches.empty() ? " along lissajous:2" : " over the wrench set")) {
+      BOOST_TEST(fast.ranked.front().best.effort_n_s == exact.ranked.front().best.effort_n_s);
+      BOOST_TEST(fast.ranked.front().best.bits == exact.ranked.front().best.bits);
+      BOOST_TEST(fast.configurations_simulated < exact.configurations_simulated);
+    }
+  }
+}
+
+// Along a trajectory a form's score is the least closed-loop effort of its ceil(n/2) configurations
+// of least surrogate, which plain runs of those configurations reproduce; its design is never worse.
+BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_simulated_effort_of_its_best_surrogate_configurations) {
+  const experiment::Experiment task = trajectory_task();
+  const int n = 5, probes = 3;
+  const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
+  BOOST_TEST(fast.forms_probed == fast.forms_screened);
+  BOOST_TEST(fast.configurations_probed == probes * fast.forms_screened);
+  long simulated = fast.configurations_probed;
+  for (const design::Design& d : fast.ranked) {
+    simulated += d.configurations_simulated;
+    Form f;
+    f.cells = d.cells;
+    const experiment::PreparedSearch p = experiment::prepare_search(task, Structure(f, task.module));
+    std::vector<std::pair<double, std::uint64_t>> by_surrogate;
+    for (std::uint64_t i = 0; i < (1u << n); ++i) by_surrogate.emplace_back(p.evaluator->surrogate(config_from_index(i, n)), i);
+    std::sort(by_surrogate.begin(), by_surrogate.end());
+    BOOST_TEST(d.surrogate == by_surrogate.front().first);
+    double least = INFINITY;
+    for (int i = 0; i < probes; ++i) {
+      const search::Evaluation e = p.evaluator->evaluate(config_from_index(by_surrogate[i].second, n), INFINITY);
+      if (e.outcome == Outcome::completed) least = std::min(least, e.effort_n_s);
+    }
+    BOOST_TEST_CONTEXT("form " << design::cells_text(d.cells)) {
+      BOOST_TEST(d.score == least);
+      if (d.completed()) BOOST_TEST(d.best.effort_n_s <= d.score);
+    }
+  }
+  BOOST_TEST(fast.configurations_simulated == simulated);
+}
+
+// Design rows carry the peak dock utilisation of their configuration, the value a search of that
+// form alone reports for it, and a dock limit fails the configurations that exceed it.
+BOOST_AUTO_TEST_CASE(design_rows_carry_the_peak_dock_utilisation_and_honour_the_dock_limit) {
+  experiment::Experiment task = trajectory_task();
+  task.simulation.dock_loads = true;
+  const design::Summary s = design::run_design(task, options(3, design::Mode::exact));
+  double highest = 0;
+  for (const design::Design& d : s.ranked) {
+    BOOST_REQUIRE(d.completed());
+    experiment::Experiment one = task;
+    one.search.method = search::Method::exhaustive;
+    Form f;
+    f.cells = d.cells;
+    const experiment::PreparedSearch p = experiment::prepare_search(one, Structure(f, task.module));
+    search::Options so = p.options;
+    double peak = NAN;
+    so.on_row = [&](const search::Row& r) {
+      if (r.bits == d.best.bits) peak = r.peak_dock_utilisation;
+    };
+    search::run_search(*p.structure, *p.evaluator, so);
+    BOOST_TEST(d.best.peak_dock_utilisation == peak);
+    BOOST_TEST(peak > 0);
+    highest = std::max(highest, peak);
+  }
+  experiment::Experiment limited = trajectory_task();
+  const double limit = 0.999 * highest;
+  limited.simulation.dock_limit = limit;
+  const design::Summary l = design::run_design(limited, options(3, design::Mode::exact));
+  long overloaded = 0;
+  for (const design::Design& d : l.ranked) {
+    if (d.completed()) BOOST_TEST(d.best.peak_dock_utilisation <= limit);
+    else overloaded += d.best.outcome == Outcome::dock_overload;
+  }
+  BOOST_TEST(l.ranked.front().completed());
+  const bool changed = overloaded > 0 || ranking(l) != ranking(s);
+  BOOST_TEST(changed);
+}
+
+// A payload at a cell: only the forms holding that cell are candidates, and each is searched
+// carrying it, as modopt search searches that form with that payload.
+BOOST_AUTO_TEST_CASE(a_payload_at_a_cell_restricts_the_forms_to_those_holding_it) {
+  experiment::Experiment task = wrench_task(4);
+  task.payload = R"([{"mass_kg": 0.02, "cell": [1, 1]}])";
+  const design::Summary s = design::run_design(task, options(4, design::Mode::exact));
+  long holding = 0;
+  for_each_fixed_polyomino(4, std::nullopt, [&](const std::vector<Cell>& cells) {
+    holding += std::count(cells.begin(), cells.end(), Cell{1, 1});
+  });
+  BOOST_TEST(s.forms_candidate == holding);
+  for (const design::Design& d : s.ranked) {
+    BOOST_TEST(std::count(d.cells.begin(), d.cells.end(), Cell{1, 1}) == 1);
+    experiment::Experiment one = task;
+    one.search.method = search::Method::exhaustive;
+    Form f;
+    f.cells = d.cells;
+    const experiment::PreparedSearch p =
+        experiment::prepare_search(one, Structure(f, task.module, load_payload(task.payload)));
+    const search::Result r = search::run_search(*p.structure, *p.evaluator, p.options);
+    BOOST_TEST(d.completed() == !r.best_config.empty());
+    if (d.completed()) BOOST_TEST((d.best.bits == r.best_config && d.best.effort_n_s == r.best_effort));
+  }
+  // The payload changes the answer: heavier structures need more effort for the same wrenches.
+  const design::Summary unloaded = design::run_design(wrench_task(4), options(4, design::Mode::exact));
+  BOOST_TEST(s.ranked.front().best.effort_n_s != unloaded.ranked.front().best.effort_n_s);
+}
+
 BOOST_AUTO_TEST_CASE(a_killed_design_resumed_ranks_as_an_uninterrupted_one) {
   for (const design::Mode mode : {design::Mode::exact, design::Mode::fast}) {
     const experiment::Experiment task = mode == design::Mode::exact ? wrench_task(4) : trajectory_task();
@@ -233,11 +343,17 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_problem) {
   experiment::Experiment with_form = wrench_task(3);
   with_form.form = "rect:1x3";
   BOOST_TEST(contains(error_of([&] { design::run_design(with_form, options(3, design::Mode::exact)); }), "give no form"));
-  experiment::Experiment with_payload = wrench_task(3);
-  with_payload.payload = R"([{"mass_kg": 0.01, "cell": [0, 0]}])";
-  BOOST_TEST(contains(error_of([&] { design::run_design(with_payload, options(3, design::Mode::exact)); }),
-                      "carries no payload"));
-  BOOST_TEST(contains(error_of([] { design::parse_mode("best"); }), "known: exact, fast"));
+  experiment::Experiment at_position = wrench_task(3);
+  at_position.payload = R"([{"mass_kg": 0.01, "position_m": [0.01, 0, 0]}])";
+  BOOST_TEST(contains(error_of([&] { design::run_design(at_position, options(3, design::Mode::exact)); }),
+                      "payload masses must sit at cells"));
+  experiment::Experiment off_every_form = wrench_task(3);
+  off_every_form.payload = R"([{"mass_kg": 0.01, "cell": [3, 0]}])";
+  BOOST_TEST(contains(error_of([&] { design::run_design(off_every_form, options(3, design::Mode::exact)); }),
+                      "payload cell 3,0 lies outside every form of 3 modules"));
+  BOOST_TEST(contains(error_of([] { design::parse_mode("best"); }), "known: exact, fast, local"));
+  BOOST_TEST(contains(error_of([] { design::run_design(wrench_task(3), options(13, design::Mode::fast)); }),
+                      "--method local searches over forms"));
   BOOST_TEST(contains(error_of([] { design::parse_cells("0:0 1"); }), "expected col:row"));
 }
 
@@ -245,8 +361,10 @@ BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
   design::Design d;
   d.form_index = 12;
   d.cells = {{0, 1}, {0, 0}, {1, 0}};
+  d.surrogate = 1.5;
   d.score = std::numeric_limits<double>::infinity();
   d.configurations_considered = 8, d.configurations_simulated = 7, d.wall_time_s = 0.25;
+  d.best.peak_dock_utilisation = 0.625;
   d.best.bits = "010";
   d.best.rank = 5;
   d.best.outcome = Outcome::diverged;
@@ -256,7 +374,13 @@ BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
   BOOST_TEST(design::format_design(back) == design::format_design(d));
   BOOST_TEST(back.best.reason == d.best.reason);
   BOOST_TEST(std::isinf(back.score));
-  BOOST_TEST(contains(error_of([] { design::parse_design("1,0:0,,1,1"); }), "too few columns"));
+  BOOST_TEST(back.surrogate == 1.5);
+  BOOST_TEST(back.best.peak_dock_utilisation == 0.625);
+  BOOST_TEST(contains(error_of([] { design::parse_design("1,0:0,,,1,1"); }), "too few columns"));
+  // The header names every column a row has (v1 left the search row's margins unnamed).
+  const std::string header = design::kDesignColumns, row = design::format_design(d);
+  BOOST_TEST(std::count(header.begin(), header.end(), ',') ==
+             std::count(row.begin(), row.end(), ',') - 1);  // less the comma quoted in the reason
 }
 
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {

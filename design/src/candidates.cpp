@@ -14,14 +14,23 @@ std::string Constraints::describe() const {
   return d + " full_rank " + (full_rank ? "yes" : "no");
 }
 
+bool meets_constraints(const std::vector<Cell>& cells, const Constraints& constraints) {
+  if (constraints.max_extent)
+    for (const Cell& c : cells)
+      if (c.col >= constraints.max_extent->cols || c.row >= constraints.max_extent->rows) return false;
+  for (const Cell& required : constraints.required_cells)
+    if (std::find(cells.begin(), cells.end(), required) == cells.end()) return false;
+  Form f;
+  f.cells = cells;
+  return !(constraints.full_rank && never_fully_actuated(f));
+}
+
 std::vector<Form> candidate_forms(int n, const Constraints& constraints) {
   std::vector<Form> forms;
   for_each_fixed_polyomino(n, constraints.max_extent, [&](const std::vector<Cell>& cells) {
-    for (const Cell& required : constraints.required_cells)
-      if (std::find(cells.begin(), cells.end(), required) == cells.end()) return;
+    if (!meets_constraints(cells, constraints)) return;
     Form f;
     f.cells = cells;
-    if (constraints.full_rank && never_fully_actuated(f)) return;
     forms.push_back(std::move(f));
   });
   for (std::size_t i = 0; i < forms.size(); ++i) forms[i].name = "candidate-" + std::to_string(i);

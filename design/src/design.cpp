@@ -3,6 +3,7 @@
 
 #include "modopt/design/design_file.hpp"
 #include "modopt/experiment/run.hpp"
+#include "local_search.hpp"
 #include "screen.hpp"
 
 #include <algorithm>
@@ -16,12 +17,19 @@
 
 namespace modopt::design {
 
-const char* to_string(Mode m) { return m == Mode::exact ? "exact" : "fast"; }
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::exact: return "exact";
+    case Mode::fast: return "fast";
+    case Mode::local: return "local";
+  }
+  return "?";
+}
 
 Mode parse_mode(const std::string& name) {
-  if (name == "exact") return Mode::exact;
-  if (name == "fast") return Mode::fast;
-  throw std::invalid_argument("unknown design method '" + name + "' (known: exact, fast)");
+  for (const Mode m : {Mode::exact, Mode::fast, Mode::local})
+    if (name == to_string(m)) return m;
+  throw std::invalid_argument("unknown design method '" + name + "' (known: exact, fast, local)");
 }
 
 namespace {
@@ -33,9 +41,11 @@ std::string number_text(double x) {
 }  // namespace
 
 void Options::validate() const {
-  if (modules < 1 || modules > kMaxDesignModules)
-    throw std::invalid_argument("modules must lie in [1, " + std::to_string(kMaxDesignModules) + "], got " +
-                                std::to_string(modules));
+  const int most = mode == Mode::local ? kMaxLocalModules : kMaxDesignModules;
+  if (modules < 1 || modules > most)
+    throw std::invalid_argument("modules must lie in [1, " + std::to_string(most) + "]" +
+                                (mode == Mode::local ? " in local mode" : "") + ", got " + std::to_string(modules) +
+                                (mode != Mode::local && modules > most ? " (beyond, --method local searches over forms)" : ""));
   if (constraints.max_extent && (constraints.max_extent->cols < 1 || constraints.max_extent->rows < 1))
     throw std::invalid_argument("the maximum extent must be at least 1x1 cells");
   for (const Cell& c : constraints.required_cells)
@@ -44,15 +54,16 @@ void Options::validate() const {
                                   " lies outside every form of " + std::to_string(modules) +
                                   " modules (columns and rows count from 0)");
   if (form_budget < 1) throw std::invalid_argument("the form budget must be at least 1 form");
+  if (local_budget < 1) throw std::invalid_argument("the local budget must be at least 1 form");
   if (!(score_slack >= 0 && score_slack < 1))
     throw std::invalid_argument("the score slack must lie in [0, 1), got " + std::to_string(score_slack));
 }
 
 std::string Options::describe() const {
-  return std::string(to_string(mode)) + " modules " + std::to_string(modules) +
-         (mode == Mode::fast ? " form_budget " + std::to_string(form_budget) + " score_slack " + number_text(score_slack)
-                             : std::string()) + " " +
-         constraints.describe();
+  std::string d = std::string(to_string(mode)) + " modules " + std::to_string(modules);
+  if (mode != Mode::exact) d += " form_budget " + std::to_string(form_budget) + " score_slack " + number_text(score_slack);
+  if (mode == Mode::local) d += " local_budget " + std::to_string(local_budget);
+  return d + " " + constraints.describe();
 }
 
 bool ranks_before(const Design& a, const Design& b) {
@@ -76,24 +87,30 @@ experiment::Experiment form_task(const experiment::Experiment& task, search::Met
   return e;
 }
 
-// The stamp of a design: as a search's (search::make_stamp) but for every form of n modules.
-search::ResultsStamp design_stamp(const experiment::Experiment& task, const Options& o, const Form& first) {
+// The stamp of a design: as a search's (search::make_stamp) but for every form of n modules; the
+// payload only when there is one, as there.
+search::ResultsStamp design_stamp(const experiment::Experiment& task, const Payload& payload, const Options& o,
+                                  const Form& first) {
   const experiment::Experiment e = form_task(task, form_method(o.mode, o.constraints.full_rank));
-  const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(first, e.module));
-  return {{{"modules", std::to_string(o.modules)},
-           {"spacing_m", number_text(p.structure->spacing_m())},
-           {"module", task.module.describe()},
-           {"task", p.evaluator->signature()},
-           {"design", o.describe()},
-           {"search", p.options.describe()}}};
+  const experiment::PreparedSearch p = experiment::prepare_search(e, candidate_structure(e, payload, first));
+  search::ResultsStamp stamp{{{"modules", std::to_string(o.modules)},
+                              {"spacing_m", number_text(p.structure->spacing_m())},
+                              {"module", task.module.describe()}}};
+  if (!payload.empty()) stamp.fields.push_back({"payload", payload.describe()});
+  stamp.fields.push_back({"task", p.evaluator->signature()});
+  stamp.fields.push_back({"design", o.describe()});
+  stamp.fields.push_back({"search", p.options.describe()});
+  return stamp;
 }
 
-// One form's search: its best row, or the run that flew longest when none completed.
-Design search_form(const experiment::Experiment& task, search::Method method, const Form& form, long index,
-                   double score, const std::function<void()>& poll) {
+// One form's search: its best row, or the run that flew longest when none completed. The probe
+// is one of the form's configurations too: the row keeps it when the search found nothing better,
+// so a form's effort never exceeds its score.
+Design search_form(const experiment::Experiment& task, const Payload& payload, search::Method method, const Form& form,
+                   long index, const Screening* screening, const std::function<void()>& poll) {
   const experiment::Experiment e = form_task(task, method);
   const auto start = std::chrono::steady_clock::now();
-  const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(form, e.module));
+  const experiment::PreparedSearch p = experiment::prepare_search(e, candidate_structure(e, payload, form));
   search::Options so = p.options;
   std::vector<search::Row> rows;
   so.on_row = [&](const search::Row& r) { rows.push_back(r); };
@@ -102,7 +119,8 @@ Design search_form(const experiment::Experiment& task, search::Method method, co
   Design d;
   d.form_index = index;
   d.cells = form.cells;
-  d.score = score;
+  d.surrogate = screening ? screening->surrogate : std::nan("");
+  d.score = screening ? screening->score() : std::nan("");
   d.configurations_considered = r.configurations_considered;
   d.configurations_simulated = r.configurations_simulated;
   auto chosen = std::max_element(rows.begin(), rows.end(), [](const search::Row& a, const search::Row& b) {
@@ -114,47 +132,93 @@ Design search_form(const experiment::Experiment& task, search::Method method, co
     });
   if (chosen == rows.end()) throw std::logic_error("the search of " + cells_text(form.cells) + " returned no rows");
   d.best = *chosen;
+  if (screening && screening->probe && screening->probe->completed() &&
+      (!d.completed() || screening->probe->effort_n_s < d.best.effort_n_s))
+    d.best = *screening->probe;
   d.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return d;
 }
 
-// fast mode: the forms by score (ties by index); the unscored forms (exact mode) in index order.
-std::vector<long> search_order(const std::vector<double>& scores, std::size_t forms) {
+// fast and local mode: the forms by score (ties by index); the unscored forms (exact mode) in index order.
+std::vector<long> search_order(const std::vector<Screening>& screenings, std::size_t forms) {
   std::vector<long> order(forms);
   std::iota(order.begin(), order.end(), 0L);
-  if (!scores.empty())
-    std::stable_sort(order.begin(), order.end(), [&](long a, long b) { return scores[a] < scores[b]; });
+  if (!screenings.empty())
+    std::stable_sort(order.begin(), order.end(),
+                     [&](long a, long b) { return screenings[a].score() < screenings[b].score(); });
   return order;
+}
+
+// The payload of a design: its masses at cells, which every candidate must hold.
+Payload design_payload(const experiment::Experiment& task, int modules) {
+  if (task.payload.empty()) return {};
+  const Payload payload = load_payload(task.payload);
+  for (const PointMass& m : payload.masses) {
+    if (!m.cell)
+      throw std::invalid_argument(
+          "a design's payload masses must sit at cells: a position_m is measured from the centroid of the form's "
+          "cells, which moves from candidate to candidate, so it names no one place on them");
+    if (m.cell->col < 0 || m.cell->row < 0 || m.cell->col >= modules || m.cell->row >= modules)
+      throw std::invalid_argument("payload cell " + std::to_string(m.cell->col) + "," + std::to_string(m.cell->row) +
+                                  " lies outside every form of " + std::to_string(modules) +
+                                  " modules (columns and rows count from 0)");
+  }
+  return payload;
+}
+
+// The designer's constraints with the payload's cells required.
+Options with_payload_cells(Options o, const Payload& payload) {
+  for (const PointMass& m : payload.masses)
+    if (std::find(o.constraints.required_cells.begin(), o.constraints.required_cells.end(), *m.cell) ==
+        o.constraints.required_cells.end())
+      o.constraints.required_cells.push_back(*m.cell);
+  return o;
 }
 
 }  // namespace
 
-Summary run_design(const experiment::Experiment& task, const Options& o, const Run& run) {
+Summary run_design(const experiment::Experiment& task, const Options& options, const Run& run) {
   const auto start = std::chrono::steady_clock::now();
   task.validate();
-  o.validate();
+  options.validate();
   if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a design file");
   if (!task.form.empty()) throw std::invalid_argument("a design searches the forms itself: give no form");
-  if (!task.payload.empty())  // a payload is placed on cells or positions of one form
-    throw std::invalid_argument("a design carries no payload yet: it searches forms without one");
-  const std::vector<Form> forms = candidate_forms(o.modules, o.constraints);
-  if (forms.empty())
-    throw std::invalid_argument("no form of " + std::to_string(o.modules) + " modules meets the constraints (" +
-                                o.constraints.describe() + ")");
-  std::unique_ptr<DesignFile> file;
-  if (!run.out.empty())
-    file = std::make_unique<DesignFile>(run.out, design_stamp(task, o, forms.front()), run.resume, run.overwrite);
+  const Payload payload = design_payload(task, options.modules);
+  const Options o = with_payload_cells(options, payload);
 
   Summary summary;
-  summary.forms_candidate = static_cast<long>(forms.size());
-  std::vector<double> scores;
-  if (o.mode == Mode::fast) {
-    const auto screen_start = std::chrono::steady_clock::now();
-    scores = screen_forms(task, forms, o.constraints.full_rank, task.search.threads, run.poll);
-    summary.forms_screened = summary.forms_candidate;
+  std::vector<Form> forms;
+  std::vector<Screening> screenings;
+  if (o.mode != Mode::local) {
+    forms = candidate_forms(o.modules, o.constraints);
+    if (forms.empty())
+      throw std::invalid_argument("no form of " + std::to_string(o.modules) + " modules meets the constraints (" +
+                                  o.constraints.describe() + ")");
+  }
+  std::unique_ptr<DesignFile> file;
+  if (!run.out.empty())
+    file = std::make_unique<DesignFile>(run.out,
+                                        design_stamp(task, payload, o, o.mode == Mode::local ? first_start(o) : forms.front()),
+                                        run.resume, run.overwrite);
+  const auto screen_start = std::chrono::steady_clock::now();
+  if (o.mode == Mode::local) {
+    Visited v = descend(task, payload, o, run.poll);
+    forms = std::move(v.forms), screenings = std::move(v.screenings);
+    summary.local_moves = v.moves;
+    summary.local_stop_reason = v.stop_reason;
+  } else if (o.mode == Mode::fast) {
+    screenings = screen_forms(task, payload, forms, o.constraints.full_rank, task.search.threads, run.poll);
+  }
+  if (o.mode != Mode::exact) {
+    summary.forms_screened = static_cast<long>(forms.size());
+    for (const Screening& sc : screenings) {
+      summary.forms_probed += sc.probe ? 1 : 0;
+      summary.configurations_probed += sc.probes;
+    }
     summary.screen_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - screen_start).count();
   }
-  const std::vector<long> order = search_order(scores, forms.size());
+  summary.forms_candidate = static_cast<long>(forms.size());
+  const std::vector<long> order = search_order(screenings, forms.size());
   std::vector<Design> rows = file ? file->resumed() : std::vector<Design>{};
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (i >= order.size() || rows[i].form_index != order[i] || rows[i].cells != forms[order[i]].cells)
@@ -164,34 +228,36 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
                                   (i < order.size() ? "form " + std::to_string(order[i]) : std::string("no more forms")));
   summary.forms_resumed = static_cast<long>(rows.size());
 
-  // fast mode stops once no remaining form can win: for a wrench set once its score reaches the
-  // best effort (the score is the form's optimum); along a trajectory once score * (ratio -
-  // score_slack) does, ratio being the least effort / score of the forms searched, a calibrated
-  // guess; the form budget caps both (docs/design.md).
+  // fast and local mode stop once no remaining form can win. For a wrench set the score is the
+  // form's optimum, so once it reaches the best effort. Along a trajectory the score is a simulated
+  // effort of the form, an upper bound on its optimum; ratio, the least effort / score of the forms
+  // searched (at most 1), says how far a form's optimum has come below its score, and the search
+  // stops once score * (ratio - score_slack) reaches the best effort, a calibrated guess. The form
+  // budget caps both (docs/design.md).
   const bool score_is_effort = !task.wrenches.empty();
   double best = std::numeric_limits<double>::infinity(), ratio = std::numeric_limits<double>::infinity();
   const search::Method method = form_method(o.mode, o.constraints.full_rank);
   for (std::size_t i = 0; i < order.size(); ++i) {
-    if (o.mode == Mode::fast) {
-      const double score = scores[order[i]];
+    const Screening* screening = screenings.empty() ? nullptr : &screenings[order[i]];
+    if (screening) {
+      const double score = screening->score();
       if (static_cast<long>(i) >= o.form_budget) {
         summary.stop_reason = "form budget of " + std::to_string(o.form_budget) + " forms spent";
         break;
       }
-      if ((std::isfinite(best) || score_is_effort) && std::isinf(score)) {  // a wrench set's +inf is certain
+      if ((std::isfinite(best) || score_is_effort) && std::isinf(screening->surrogate)) {  // certain for a wrench set
         summary.stop_reason = "no remaining form has a configuration the surrogate finds feasible";
         break;
       }
       const double floor = score_is_effort ? 1.0 : ratio - o.score_slack;
-      if (std::isfinite(best) && std::isfinite(floor) && score * floor >= best) {
+      if (std::isfinite(best) && std::isfinite(floor) && std::isfinite(score) && score * floor >= best) {
         summary.stop_reason = "no remaining form's score can beat the best effort";
         break;
       }
     }
     if (i == rows.size()) {
       if (run.poll) run.poll();
-      rows.push_back(search_form(task, method, forms[order[i]], order[i], scores.empty() ? std::nan("") : scores[order[i]],
-                                 run.poll));
+      rows.push_back(search_form(task, payload, method, forms[order[i]], order[i], screening, run.poll));
       if (file) file->write(rows.back());
       if (run.on_design) run.on_design(rows.back());
     }
@@ -202,6 +268,7 @@ Summary run_design(const experiment::Experiment& task, const Options& o, const R
     }
   }
   summary.forms_searched = static_cast<long>(rows.size());
+  summary.configurations_simulated = summary.configurations_probed;
   for (const Design& d : rows) summary.configurations_simulated += d.configurations_simulated;
   std::sort(rows.begin(), rows.end(), ranks_before);
   summary.ranked = std::move(rows);

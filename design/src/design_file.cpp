@@ -17,14 +17,15 @@
 
 namespace modopt::design {
 
-const char* const kDesignColumns =
-    "form_index,cells,score,configurations_considered,configurations_simulated,search_wall_time_s,"
-    "bits,rank,outcome,reason,effort_n_s,time_reached_s,control_steps,wall_time_s";
+const std::string kDesignColumns =
+    std::string("form_index,cells,surrogate,score,configurations_considered,configurations_simulated,"
+                "search_wall_time_s,") + search::kResultsColumns;
 
 namespace {
 
-const char* const kMagic = "# modopt design results v1";
-constexpr int kPrefixColumns = 6;  // before the search row's columns
+// v2: the surrogate column, and the header names the search row's margins (v1 wrote them unnamed).
+const char* const kMagic = "# modopt design results v2";
+constexpr int kPrefixColumns = 7;  // before the search row's columns
 
 std::string number(double x) {
   if (std::isnan(x)) return "";
@@ -75,7 +76,7 @@ void write_text(int fd, const std::string& text, const std::string& path) {
 }  // namespace
 
 std::string format_design(const Design& d) {
-  return std::to_string(d.form_index) + "," + cells_text(d.cells) + "," + number(d.score) + "," +
+  return std::to_string(d.form_index) + "," + cells_text(d.cells) + "," + number(d.surrogate) + "," + number(d.score) + "," +
          std::to_string(d.configurations_considered) + "," + std::to_string(d.configurations_simulated) + "," +
          number(d.wall_time_s) + "," + search::format_row(d.best);
 }
@@ -86,18 +87,19 @@ Design parse_design(const std::string& line) {
   for (int i = 0; i < kPrefixColumns; ++i) {
     const std::size_t comma = line.find(',', at);
     if (comma == std::string::npos)
-      throw std::invalid_argument("expected " + std::string(kDesignColumns) + ", got too few columns");
+      throw std::invalid_argument("expected " + kDesignColumns + ", got too few columns");
     cells.push_back(line.substr(at, comma - at));
     at = comma + 1;
   }
   Design d;
   d.form_index = parse_count(cells[0], "form_index");
   d.cells = parse_cells(cells[1]);
-  d.score = parse_number(cells[2], "score", true);
-  d.configurations_considered = parse_count(cells[3], "configurations_considered");
-  d.configurations_simulated = parse_count(cells[4], "configurations_simulated");
-  d.wall_time_s = parse_number(cells[5], "search_wall_time_s", false);
-  d.best = search::parse_row(line.substr(at));
+  d.surrogate = parse_number(cells[2], "surrogate", true);
+  d.score = parse_number(cells[3], "score", true);
+  d.configurations_considered = parse_count(cells[4], "configurations_considered");
+  d.configurations_simulated = parse_count(cells[5], "configurations_simulated");
+  d.wall_time_s = parse_number(cells[6], "search_wall_time_s", false);
+  d.best = search::parse_row(line.substr(at), /*margins=*/true);
   if (d.best.bits.size() != d.cells.size())
     throw std::invalid_argument("bits '" + d.best.bits + "' do not have one bit per cell");
   return d;
@@ -117,7 +119,7 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
       throw std::invalid_argument("design file '" + path + "' is being written by another search (it holds the lock)");
     std::string header = std::string(kMagic) + "\n";
     for (const auto& [key, value] : stamp.fields) header += "# " + key + ": " + value + "\n";
-    header += std::string(kDesignColumns) + "\n";
+    header += kDesignColumns + "\n";
     const std::string text = resume ? read_all(fd_, path) : std::string();
     if (text.empty()) {
       if (::ftruncate(fd_, 0) != 0) throw IoError("cannot truncate design file '" + path + "': " + std::strerror(errno));
@@ -135,7 +137,7 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
       return true;
     };
     std::string line;
-    if (!next_line(line) || line != kMagic) refuse("is not a modopt design results file (v1)");
+    if (!next_line(line) || line != kMagic) refuse("is not a modopt design results file (v2)");
     for (const auto& [key, value] : stamp.fields) {
       const std::string prefix = "# " + key + ": ";
       if (!next_line(line) || line.compare(0, prefix.size(), prefix) != 0)

@@ -13,6 +13,7 @@ nlohmann::json to_json(const Design& d) {
   j["form_index"] = d.form_index;
   j["cells"] = cells;
   j["picture"] = draw_form(f);
+  j["surrogate"] = experiment::number_or_null(d.surrogate);
   j["score"] = experiment::number_or_null(d.score);
   j["configurations_considered"] = d.configurations_considered;
   j["configurations_simulated"] = d.configurations_simulated;
@@ -29,6 +30,10 @@ nlohmann::json to_json(const Summary& s, const Options& o) {
           {"constraints", o.constraints.describe()},
           {"forms_candidate", s.forms_candidate},
           {"forms_screened", s.forms_screened},
+          {"forms_probed", s.forms_probed},
+          {"configurations_probed", s.configurations_probed},
+          {"local_moves", s.local_moves},
+          {"local_stop_reason", s.local_stop_reason.empty() ? nlohmann::json() : nlohmann::json(s.local_stop_reason)},
           {"forms_searched", s.forms_searched},
           {"forms_resumed", s.forms_resumed},
           {"configurations_simulated", s.configurations_simulated},

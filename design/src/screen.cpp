@@ -2,34 +2,63 @@
 
 #include "modopt/experiment/run.hpp"
 #include "modopt/rank.hpp"
+#include "modopt/search/remote.hpp"
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <thread>
 
 namespace modopt::design {
-namespace {
 
-double form_score(const experiment::Experiment& task, const Form& form, bool full_rank) {
-  const experiment::PreparedSearch p = experiment::prepare_search(task, Structure(form, task.module));
+double Screening::score() const {
+  if (!probe) return surrogate;
+  return probe->completed() ? probe->effort_n_s : std::numeric_limits<double>::infinity();
+}
+
+Structure candidate_structure(const experiment::Experiment& task, const Payload& payload, const Form& form) {
+  return Structure(form, task.module, payload);
+}
+
+int probe_count(int n) { return (n + 1) / 2; }
+
+Screening screen_form(const experiment::Experiment& task, const Payload& payload, const Form& form, bool full_rank) {
+  const experiment::PreparedSearch p = experiment::prepare_search(task, candidate_structure(task, payload, form));
   const int n = form.size();
-  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, std::uint64_t>> ranked;  // (surrogate, index) of the feasible configurations
   for (std::uint64_t index = 0; index < (std::uint64_t{1} << n); ++index) {
     const Config k = config_from_index(index, n);
     if (full_rank && structure_rank(allocation_matrix(*p.structure, k), task.search.rank_tol) < 6) continue;
-    best = std::min(best, p.evaluator->surrogate(k));
+    const double cost = p.evaluator->surrogate(k);
+    if (std::isfinite(cost)) ranked.emplace_back(cost, index);
   }
-  return best;
+  Screening s;
+  s.surrogate = std::numeric_limits<double>::infinity();
+  if (ranked.empty()) return s;
+  const std::size_t m = std::min(ranked.size(), static_cast<std::size_t>(probe_count(n)));
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(m), ranked.end());  // ties to the lower index
+  s.surrogate = ranked.front().first;
+  if (!task.wrenches.empty()) return s;
+  std::vector<Config> ks;
+  for (std::size_t i = 0; i < m; ++i) ks.push_back(config_from_index(ranked[i].second, n));
+  std::vector<search::Evaluation> evals;
+  const std::vector<search::Row> rows = search::evaluate_rows(*p.structure, *p.evaluator, ks, /*skip_singular=*/false,
+                                                              std::numeric_limits<double>::infinity(),
+                                                              task.search.rank_tol, evals);
+  s.probes = static_cast<long>(rows.size());
+  s.probe = rows.front();  // the best that completed, in surrogate order on ties; else the first
+  for (const search::Row& r : rows)
+    if (r.completed() && (!s.probe->completed() || r.effort_n_s < s.probe->effort_n_s)) s.probe = r;
+  return s;
 }
 
-}  // namespace
-
-std::vector<double> screen_forms(const experiment::Experiment& task, const std::vector<Form>& forms, bool full_rank,
-                                 int threads, const std::function<void()>& poll) {
-  std::vector<double> scores(forms.size());
+std::vector<Screening> screen_forms(const experiment::Experiment& task, const Payload& payload,
+                                    const std::vector<Form>& forms, bool full_rank, int threads,
+                                    const std::function<void()>& poll) {
+  std::vector<Screening> screenings(forms.size());
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
@@ -37,7 +66,7 @@ std::vector<double> screen_forms(const experiment::Experiment& task, const std::
   auto work = [&](bool caller) {
     try {
       for (std::size_t i; !stop && (i = next++) < forms.size();) {
-        scores[i] = form_score(task, forms[i], full_rank);
+        screenings[i] = screen_form(task, payload, forms[i], full_rank);
         if (caller && poll) poll();
       }
     } catch (...) {
@@ -51,7 +80,7 @@ std::vector<double> screen_forms(const experiment::Experiment& task, const std::
   work(true);
   for (auto& h : helpers) h.join();
   if (failure) std::rethrow_exception(failure);
-  return scores;
+  return screenings;
 }
 
 }  // namespace modopt::design

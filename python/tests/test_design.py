@@ -34,3 +34,15 @@ def test_design_refuses_bad_input():
         modopt.design(3, method="best")
     with pytest.raises(ValueError, match="modules must lie in"):
         modopt.design(0)
+
+
+def test_design_local_mode_payload_and_docks():
+    r = modopt.design(5, trajectory="lissajous:2", method="local", local_budget=20, form_budget=3, dock_loads=True,
+                      payload=[{"mass_kg": 0.01, "cell": [0, 0]}], threads=1)
+    assert r["mode"] == "local" and r["forms_screened"] <= 20 and r["forms_searched"] <= 3
+    assert r["local_stop_reason"]
+    for d in r["designs"]:
+        assert [0, 0] in d["cells"]
+    assert r["best"]["peak_dock_utilisation"] > 0
+    with pytest.raises(ValueError, match="payload masses must sit at cells"):
+        modopt.design(3, payload=[{"mass_kg": 0.01, "position_m": [0, 0, 0]}])

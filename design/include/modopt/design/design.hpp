@@ -6,9 +6,11 @@
 // configuration searches of modopt::search, with the experiment's task and settings:
 //   exact  every form, exhaustive search (exhaustive-rank under full_rank): every form x every
 //          configuration, the ground truth (n <= 6 or 7 in minutes)
-//   fast   every form scored by the static surrogate of guided search (its best configuration's
-//          static effort of the task's wrenches, search::Evaluator::surrogate), then guided search
+//   fast   every form screened (its least static surrogate, then along a trajectory flights of
+//          its ceil(n/2) best by the surrogate: the form's score, screen.hpp), then guided search
 //          on the forms in score order until no remaining form can win (docs/design.md)
+//   local  beyond the enumerable sizes: the forms a local search over forms visits (local_search.
+//          hpp), screened as in fast mode, then searched as fast mode searches its forms
 // One row per form searched, written as it is known to a stamped, resumable file
 // (design_file.hpp); the ranking is those rows sorted by effort, so a resumed run ranks the same.
 #include "modopt/experiment/experiment.hpp"
@@ -24,8 +26,8 @@
 
 namespace modopt::design {
 
-enum class Mode { exact, fast };
-const char* to_string(Mode m);      // "exact", "fast"
+enum class Mode { exact, fast, local };
+const char* to_string(Mode m);      // "exact", "fast", "local"
 Mode parse_mode(const std::string& name);  // throws std::invalid_argument naming the known ones
 
 // What a designer requires of the form.
@@ -40,20 +42,25 @@ struct Constraints {
   std::string describe() const;  // for the stamp
 };
 
-// fast mode's defaults (docs/design.md): guided search on at most this many forms, and how far
-// below the calibrated ratio effort / score a remaining form's may lie along a trajectory (the
-// ratios measured along lissajous and lissajous-paper for n = 4, 5 span 0.9998 to 1.006).
+// fast and local mode's defaults (docs/design.md): guided search on at most this many forms, and
+// how far below the least ratio effort / score of the forms searched a remaining form's may lie
+// along a trajectory (the score is a simulated effort there, so the ratio is at most 1).
 constexpr long kDefaultFormBudget = 64;
 constexpr double kDefaultScoreSlack = 1e-3;
+// local mode: forms screened by the local search at most.
+constexpr long kDefaultLocalBudget = 256;
 // Beyond this, the forms (about 4^n) are not enumerable here (A001168: 36446 at n = 10).
 constexpr int kMaxDesignModules = 12;
+// local mode screens every configuration of each form it visits (2^n surrogates).
+constexpr int kMaxLocalModules = 16;
 
 struct Options {
   int modules = 0;
   Mode mode = Mode::exact;
   Constraints constraints;
-  long form_budget = kDefaultFormBudget;  // fast: forms searched at most
-  double score_slack = kDefaultScoreSlack;  // fast along a trajectory: see run_design
+  long form_budget = kDefaultFormBudget;  // fast, local: forms searched at most
+  double score_slack = kDefaultScoreSlack;  // fast, local along a trajectory: see run_design
+  long local_budget = kDefaultLocalBudget;  // local: forms the local search screens at most
   void validate() const;                  // throws std::invalid_argument naming the setting
   std::string describe() const;           // mode, its method and budget, the constraints: for the stamp
 };
@@ -64,7 +71,9 @@ struct Options {
 struct Design {
   long form_index = 0;       // position among the candidates, in enumeration order
   std::vector<Cell> cells;   // picture order (top row first), the order of the bits
-  double score = 0;          // fast: the form's best surrogate (N s; +inf: none feasible); exact: NaN
+  // fast, local: the form's least surrogate and its score (screen.hpp; N s, +inf: none feasible or
+  // the probe did not complete); exact: NaN
+  double surrogate = 0, score = 0;
   long configurations_considered = 0, configurations_simulated = 0;
   double wall_time_s = 0;    // the form's whole search
   search::Row best;
@@ -76,13 +85,17 @@ bool ranks_before(const Design& a, const Design& b);
 
 struct Summary {
   std::vector<Design> ranked;  // every form searched (resumed and new), best first
-  long forms_candidate = 0;    // polyominoes that meet the constraints
-  long forms_screened = 0;     // fast: scored by the surrogate
+  long forms_candidate = 0;    // polyominoes that meet the constraints (local: the forms visited)
+  long forms_screened = 0;     // fast, local: scored by the surrogate
+  long forms_probed = 0;       // fast, local along a trajectory: forms probed (screen.hpp)
+  long configurations_probed = 0;  // their probes' simulations
+  long local_moves = 0;        // local: moves to a better neighbour
   long forms_searched = 0;     // rows
   long forms_resumed = 0;      // of forms_searched: taken from the results file
-  long configurations_simulated = 0;  // over the rows
-  std::string stop_reason;     // fast: why the search stopped before the last form
-  double screen_wall_time_s = 0;  // fast: the screening's share of wall_time_s
+  long configurations_simulated = 0;  // over the rows and the probes
+  std::string stop_reason;     // fast, local: why the search stopped before the last form
+  std::string local_stop_reason;  // local: why the descent over forms ended
+  double screen_wall_time_s = 0;  // fast, local: the screening's (and descent's) share of wall_time_s
   double wall_time_s = 0;
 };
 
@@ -93,15 +106,19 @@ struct Run {
   std::function<void()> poll;  // called between forms and while screening; may throw to stop
 };
 
-// The task, module parameters and simulation settings are the experiment's (its form is unused;
-// its search.threads and search.rank_tol apply, its search.method is replaced by the mode's).
+// The task, module parameters, payload and simulation settings are the experiment's (it has no
+// form; its search.threads and search.rank_tol apply, its search.method is replaced by the
+// mode's). A payload's masses must sit at cells (docs/design.md): those cells are required.
 // Throws std::invalid_argument for bad input (before any file is touched), IoError for failed I/O,
 // and what a callback throws (every row before it stays in the file).
 Summary run_design(const experiment::Experiment& task, const Options& options, const Run& run = {});
 
-// The candidate forms in enumeration order: the fixed polyominoes of n cells within the extent
-// that hold every required cell (and, under full_rank, are not collinear).
+// The candidate forms in enumeration order: the fixed polyominoes of n cells that meet the
+// constraints (meets_constraints).
 std::vector<Form> candidate_forms(int n, const Constraints& constraints);
+// Cells at the origin (lowest column and row 0) fit in the extent, hold every required cell and,
+// under full_rank, are not collinear.
+bool meets_constraints(const std::vector<Cell>& cells, const Constraints& constraints);
 // "0:0 1:0 1:1": each cell col:row, in order; and its inverse (throws std::invalid_argument).
 std::string cells_text(const std::vector<Cell>& cells);
 std::vector<Cell> parse_cells(const std::string& text);

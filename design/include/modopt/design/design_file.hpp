@@ -5,10 +5,10 @@
 // precision. --resume checks every stamp line, naming the first that differs, drops a last row
 // cut short by a kill, and continues. The writer holds an exclusive lock on the file.
 //
-// Columns: form_index, cells ("col:row ..."), score (empty in exact mode), configurations_
-// considered, configurations_simulated, search_wall_time_s, then the best row's columns of a
-// search results file (bits, rank, outcome, reason, effort_n_s, time_reached_s, control_steps,
-// wall_time_s).
+// Columns: form_index, cells ("col:row ..."), surrogate and score (empty in exact mode),
+// configurations_considered, configurations_simulated, search_wall_time_s, then the best row's
+// columns of a search results file (search::kResultsColumns: bits, rank, outcome, reason,
+// effort_n_s, time_reached_s, control_steps, the margins with peak_dock_utilisation, wall_time_s).
 #include "modopt/design/design.hpp"
 #include "modopt/search/results_file.hpp"
 
@@ -17,7 +17,7 @@
 
 namespace modopt::design {
 
-extern const char* const kDesignColumns;
+extern const std::string kDesignColumns;
 
 class DesignFile {
  public:

@@ -7,10 +7,12 @@
 
 namespace modopt::design {
 
-// form_index, cells [[col, row], ...], picture (top row first), score, the best row's keys
-// (bits, rank, outcome, reason, effort_n_s, ...) and the form's search counts and wall time.
+// form_index, cells [[col, row], ...], picture (top row first), surrogate, score, the best row's
+// keys (bits, rank, outcome, reason, effort_n_s, the margins, ...) and the form's search counts
+// and wall time.
 nlohmann::json to_json(const Design& d);
-// mode, modules, the counts, stop_reason (null when every form was searched), wall_time_s,
+// mode, modules, the counts, stop_reason (null when every form was searched), local_stop_reason
+// (null but in local mode), wall_time_s,
 // best (null when no form completed) and designs (every row, best first).
 nlohmann::json to_json(const Summary& s, const Options& o);
 

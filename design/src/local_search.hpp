@@ -1,0 +1,25 @@
+#pragma once
+// The descent of local_search.hpp over screened forms, for run_design.
+#include "modopt/design/local_search.hpp"
+#include "screen.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace modopt::design {
+
+struct Visited {
+  std::vector<Form> forms;            // in the order screened (starts first)
+  std::vector<Screening> screenings;  // one per form
+  long moves = 0;
+  std::string stop_reason;            // why the descent ended
+};
+
+// The first start shape that meets the constraints; throws std::invalid_argument when none does.
+Form first_start(const Options& o);
+// The descent from every start that meets the constraints (first_start's check first).
+Visited descend(const experiment::Experiment& task, const Payload& payload, const Options& o,
+                const std::function<void()>& poll);
+
+}  // namespace modopt::design

@@ -289,7 +289,8 @@ BOOST_AUTO_TEST_CASE(a_payload_at_a_cell_restricts_the_forms_to_those_holding_it
 BOOST_AUTO_TEST_CASE(a_killed_design_resumed_ranks_as_an_uninterrupted_one) {
   for (const design::Mode mode : {design::Mode::exact, design::Mode::fast}) {
     const experiment::Experiment task = mode == design::Mode::exact ? wrench_task(4) : trajectory_task();
-    const design::Options o = options(4, mode);
+    design::Options o = options(4, mode);
+    o.score_slack = 0.5;  // fast: more forms than its stop would search, so that the kill falls inside
     const design::Summary whole = design::run_design(task, o);
     BOOST_REQUIRE(whole.forms_searched > 3);
     const std::string path = test::scratch_path(std::string("design-resume-") + to_string(mode) + ".csv");
@@ -402,7 +403,7 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(r.out, "--require-cell expects whole numbers, got 'x'"));
   // A file cut after two rows and inside the third (a kill), resumed on the command line.
   const std::string out = test::scratch_path("design-cli.csv");
-  const std::string run = "design --modules 4 --trajectory lissajous:2 --threads 1 --json --out " + out;
+  const std::string run = "design --modules 4 --trajectory lissajous:2 --threads 1 --score-slack 0.5 --json --out " + out;
   const auto whole = test::run_cli(run + " --overwrite");
   BOOST_TEST(whole.exit_code == 0);
   const auto killed = test::run_shell("head -c $(( $(grep -v '^[0-9]' " + out + " | wc -c) + " +

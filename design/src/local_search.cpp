@@ -51,8 +51,7 @@ std::vector<std::vector<Cell>> neighbour_forms(const std::vector<Cell>& cells) {
   for (std::size_t moved = 0; moved < cells.size(); ++moved) {
     std::vector<Cell> rest = cells;
     rest.erase(rest.begin() + static_cast<long>(moved));
-    if (!edge_connected(rest)) continue;
-    std::vector<Cell> free;  // beside the rest, so the new form is connected
+    std::vector<Cell> free;  // beside the rest: a connected form's new cell touches it
     for (const Cell& c : rest)
       for (const Cell& step : kSteps) {
         const Cell next{c.col + step.col, c.row + step.row};
@@ -63,6 +62,7 @@ std::vector<std::vector<Cell>> neighbour_forms(const std::vector<Cell>& cells) {
     for (const Cell& c : free) {
       std::vector<Cell> form = rest;
       form.push_back(c);
+      if (!edge_connected(form)) continue;  // the rest may be in two parts that c does not join
       form = at_origin(std::move(form));
       if (seen.insert(key_of(form)).second) out.push_back(std::move(form));
     }

@@ -33,7 +33,7 @@ add_test(NAME study_fig3_glyphs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SO
 set_tests_properties(study_fig3_glyphs PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
                      PASS_REGULAR_EXPRESSION "fig3 glyphs: 8 configurations")
 modopt_study_test(design bench_design bench_design design
-  "task,n,mode,forms_candidate,forms_screened,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
+  "task,n,mode,forms_candidate,forms_screened,forms_probed,local_moves,forms_searched,stop_reason,configurations_simulated,best_form_index,best_cells,best_bits,best_rank,best_effort_n_s,effort_per_module_n_s,exact_effort_n_s,gap_percent,rectangle,rectangle_effort_n_s,rectangle_excess_percent,screen_wall_s,wall_s,cpu_s")
 
 # bench_scaling runs modopt alone and under mpiexec.
 if(MODOPT_MPI)

@@ -15,7 +15,8 @@ namespace modopt::design {
 // left to right): how candidates are written, so equal forms have equal cells.
 std::vector<Cell> at_origin(std::vector<Cell> cells);
 bool edge_connected(const std::vector<Cell>& cells);
-// Every form one move away (a module taken to another free cell, the form still edge-connected),
+// Every form one move away (a module taken to another free cell, the form edge-connected after
+// the move; the others need not be connected without it),
 // at the origin, each once, without the form itself; in the order of the module moved, then of
 // the free cell (row, then column).
 std::vector<std::vector<Cell>> neighbour_forms(const std::vector<Cell>& cells);

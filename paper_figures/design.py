@@ -26,6 +26,10 @@ def parse_cells(text):
     return [tuple(int(v) for v in cell.split(":")) for cell in text.split()]
 
 
+def flew(row):
+    return not math.isnan(plotting.number(row["best_effort_n_s"]))
+
+
 def draw(table):
     tasks = table.distinct("task")
     best = [r for mode in SEARCHED for r in table.where(task=tasks[0], mode=mode) if r["best_cells"]]
@@ -34,15 +38,22 @@ def draw(table):
     grid = fig.add_gridspec(3, columns, height_ratios=[2, 2, 1.1])
     effort_ax, excess_ax = fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, :])
     for t, task in enumerate(tasks):
-        for mode in MARKERS:
-            rows = [r for r in table.where(task=task, mode=mode) if not math.isnan(plotting.number(r["best_effort_n_s"]))]
-            if not rows:
-                continue
-            kw = dict(color=plotting.PALETTE[t % len(plotting.PALETTE)], marker=MARKERS[mode], label=f"{task}, {mode}")
-            effort_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "effort_per_module_n_s"), lw=0.8, **kw)
-            if mode in SEARCHED:
-                excess_ax.plot(plotting.numbers(rows, "n"), plotting.numbers(rows, "rectangle_excess_percent"), lw=0.8,
-                               **kw)
+        color = plotting.PALETTE[t % len(plotting.PALETTE)]
+        exact = [r for r in table.where(task=task, mode="exact") if flew(r)]
+        searched = sorted((r for mode in SEARCHED for r in table.where(task=task, mode=mode) if flew(r)),
+                          key=lambda r: plotting.number(r["n"]))
+        if exact:
+            effort_ax.plot(plotting.numbers(exact, "n"), plotting.numbers(exact, "effort_per_module_n_s"), lw=0.8,
+                           color=color, marker=MARKERS["exact"], label=f"{task}, exact")
+        if searched:
+            for ax, column in ((effort_ax, "effort_per_module_n_s"), (excess_ax, "rectangle_excess_percent")):
+                ax.plot(plotting.numbers(searched, "n"), plotting.numbers(searched, column), lw=0.8, color=color,
+                        marker=MARKERS["fast"], label=f"{task}, fast" + (", local" if any(
+                            r["mode"] == "local" for r in searched) else ""))
+                local = [r for r in searched if r["mode"] == "local"]
+                if local:  # past enumeration: the local search's point, marked apart
+                    ax.plot(plotting.numbers(local, "n"), plotting.numbers(local, column), ls="none", color=color,
+                            marker=MARKERS["local"])
     plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module")
     plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess")
     for i, r in enumerate(best):

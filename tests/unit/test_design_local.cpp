@@ -33,13 +33,6 @@ bool one_move_apart(const std::vector<Cell>& p, const std::vector<Cell>& q) {
   return false;
 }
 
-experiment::Experiment lissajous_task() {
-  experiment::Experiment e;
-  e.trajectory = "lissajous:2";
-  e.search.threads = 2;
-  return e;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_neighbours_are_the_polyominoes_one_move_away_each_once) {
@@ -77,7 +70,9 @@ BOOST_AUTO_TEST_CASE(the_starts_are_the_row_filled_shapes_at_the_origin) {
 // the constraints, visited once; the result is never worse than the best start's score, and never
 // better than exact mode's optimum.
 BOOST_AUTO_TEST_CASE(local_mode_visits_connected_forms_once_and_improves_on_its_start) {
-  const experiment::Experiment task = lissajous_task();
+  experiment::Experiment task;
+  task.trajectory = "lissajous:2";
+  task.search.threads = 2;
   design::Options o;
   o.modules = 5;
   o.mode = design::Mode::local;

@@ -16,9 +16,8 @@ namespace modopt::design {
 std::vector<Cell> at_origin(std::vector<Cell> cells);
 bool edge_connected(const std::vector<Cell>& cells);
 // Every form one move away (a module taken to another free cell, the form edge-connected after
-// the move; the others need not be connected without it),
-// at the origin, each once, without the form itself; in the order of the module moved, then of
-// the free cell (row, then column).
+// the move; the others need not be connected without it), at the origin, each once, without the
+// form itself; in the order of the module moved, then of the free cell (row, then column).
 std::vector<std::vector<Cell>> neighbour_forms(const std::vector<Cell>& cells);
 // The starts: for each number of rows r, n modules filled row by row into r rows of ceil(n / r)
 // (the rectangles r x n/r where r divides n, the line both ways), at the origin, each once.

@@ -44,18 +44,18 @@ def draw(table):
                           key=lambda r: plotting.number(r["n"]))
         if exact:
             effort_ax.plot(plotting.numbers(exact, "n"), plotting.numbers(exact, "effort_per_module_n_s"), lw=0.8,
-                           color=color, marker=MARKERS["exact"], label=f"{task}, exact")
+                           color=color, marker=MARKERS["exact"])
         if searched:
             for ax, column in ((effort_ax, "effort_per_module_n_s"), (excess_ax, "rectangle_excess_percent")):
                 ax.plot(plotting.numbers(searched, "n"), plotting.numbers(searched, column), lw=0.8, color=color,
-                        marker=MARKERS["fast"], label=f"{task}, fast" + (", local" if any(
-                            r["mode"] == "local" for r in searched) else ""))
+                        marker=MARKERS["fast"], label=task)
                 local = [r for r in searched if r["mode"] == "local"]
                 if local:  # past enumeration: the local search's point, marked apart
                     ax.plot(plotting.numbers(local, "n"), plotting.numbers(local, column), ls="none", color=color,
                             marker=MARKERS["local"])
-    plotting.label(effort_ax, "modules n", "best effort / n [N s]", "Effort per module")
-    plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess")
+    plotting.label(effort_ax, "modules n", "best effort / n [N s]",
+                   "Effort per module (o exact, x fast, \u25a0 local mode)")
+    plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess over the best form")
     for i, r in enumerate(best):
         draw_form(fig.add_subplot(grid[2, i]), parse_cells(r["best_cells"]), r["best_bits"], f"n = {r['n']}")
     fig.suptitle(f"best forms along {tasks[0]} (fast, then local mode)", y=0.005, va="bottom", fontsize=plotting.MIN_PT)

@@ -22,9 +22,12 @@ struct Constraints {
   std::string describe() const;  // for the stamp
 };
 
-// The candidate forms in enumeration order: the fixed polyominoes of n cells within the extent
-// that hold every required cell (and, under full_rank, are not collinear).
+// The candidate forms in enumeration order: the fixed polyominoes of n cells that meet the
+// constraints (meets_constraints).
 std::vector<Form> candidate_forms(int n, const Constraints& constraints);
+// Cells at the origin (lowest column and row 0) fit in the extent, hold every required cell and,
+// under full_rank, are not collinear.
+bool meets_constraints(const std::vector<Cell>& cells, const Constraints& constraints);
 // "0:0 1:0 1:1": each cell col:row, in order; and its inverse (throws std::invalid_argument).
 std::string cells_text(const std::vector<Cell>& cells);
 std::vector<Cell> parse_cells(const std::string& text);

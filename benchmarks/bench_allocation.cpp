@@ -63,7 +63,7 @@ bool bound_active(const Eigen::VectorXd& f, const allocation::ForceLimits& lim) 
 
 struct Pass {
   std::vector<double> times_us;
-  std::vector<Eigen::VectorXd> forces;  // empty vector where not solved
+  std::vector<Eigen::VectorXd> forces;   // empty vector where not solved
   std::vector<double> peak_utilisation;  // with dock limits, per step (0 where not solved)
   long infeasible = 0, failed = 0, iterations = 0;
 };
@@ -89,7 +89,7 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
     return p;
   }
   auto alloc = allocation::make_allocator(allocation::parse_backend(backend), allocation::ForceLimits::from(s.params()),
-                                         options, {&s, s.params().dock});
+                                          options, {&s, s.params().dock});
   alloc->set_matrix(a);
   allocation::Result r;
   for (std::size_t j = 0; j < ws.size(); ++j) {
@@ -123,7 +123,8 @@ std::vector<double> box_utilisation(const Structure& s, const Matrix6X& a, const
   docks.set_matrix(a);
   std::vector<double> out;
   for (std::size_t j = 0; j < box.forces.size(); ++j)
-    out.push_back(box.forces[j].size() ? docks.peak_utilisation(box.forces[j], spin_at(static_cast<int>(j), rate_hz)) : 0.0);
+    out.push_back(box.forces[j].size() ? docks.peak_utilisation(box.forces[j], spin_at(static_cast<int>(j), rate_hz))
+                                       : 0.0);
   return out;
 }
 
@@ -134,7 +135,8 @@ void run(const study::StudyContext& ctx) {
   auto backends = suite.strings("backends");
   const auto dock_backends = suite.strings("dock_backends");
   backends.push_back("min-norm");
-  const int steps = suite.count("steps"), repeats = suite.count("repeats"), ipopt_steps = suite.count("dock_ipopt_steps");
+  const int steps = suite.count("steps"), repeats = suite.count("repeats"),
+            ipopt_steps = suite.count("dock_ipopt_steps");
   const double rate_hz = suite.number("rate_hz"), fraction = suite.number("dock_limit_fraction");
   if (!(rate_hz > 0)) throw std::invalid_argument(suite.path + ": rate_hz must be positive");
   if (!(fraction > 0)) throw std::invalid_argument(suite.path + ": dock_limit_fraction must be positive");
@@ -144,20 +146,23 @@ void run(const study::StudyContext& ctx) {
                         "dock_bound_share", "infeasible", "failed", "median_us", "p99_us", "mean_us", "mean_iterations",
                         "max_diff_vs_ipopt", "max_dock_utilisation"});
   long done = 0;
-  const long total = static_cast<long>(instances.size() * backends.size() + dock_instances.size() * dock_backends.size()) * repeats;
+  const long total =
+      static_cast<long>(instances.size() * backends.size() + dock_instances.size() * dock_backends.size()) * repeats;
   const auto report = [&](const std::string& name, const Structure& s, const Config& k, const std::string& backend,
                           const std::string& limit, int rep, const Pass& p, double active, double dock_bound,
                           const Pass& ipopt, double scale) {
     const double mean = std::accumulate(p.times_us.begin(), p.times_us.end(), 0.0) / p.times_us.size();
-    const double peak = p.peak_utilisation.empty() ? 0.0 : *std::max_element(p.peak_utilisation.begin(), p.peak_utilisation.end());
-    csv.row({name, study::cell(s.size()), to_string(k), backend, limit, study::cell(rep), study::cell(static_cast<int>(p.times_us.size())),
-             study::cell(active), limit.empty() ? "" : study::cell(dock_bound), study::cell(p.infeasible),
-             study::cell(p.failed), study::cell(study::quantile(p.times_us, 0.5)),
-             study::cell(study::quantile(p.times_us, 0.99)), study::cell(mean),
-             backend == "min-norm" ? "" : study::cell(double(p.iterations) / p.times_us.size()),
+    const double peak =
+        p.peak_utilisation.empty() ? 0.0 : *std::max_element(p.peak_utilisation.begin(), p.peak_utilisation.end());
+    csv.row({name, study::cell(s.size()), to_string(k), backend, limit, study::cell(rep),
+             study::cell(static_cast<int>(p.times_us.size())), study::cell(active),
+             limit.empty() ? "" : study::cell(dock_bound), study::cell(p.infeasible), study::cell(p.failed),
+             study::cell(study::quantile(p.times_us, 0.5)), study::cell(study::quantile(p.times_us, 0.99)),
+             study::cell(mean), backend == "min-norm" ? "" : study::cell(double(p.iterations) / p.times_us.size()),
              study::cell(max_diff(p, ipopt, scale)), limit.empty() ? "" : study::cell(peak)});
-    ctx.progress(++done, total, name + " n=" + std::to_string(s.size()) + " " + backend + (limit.empty() ? "" : " docks") +
-                                    " median " + study::cell(study::quantile(p.times_us, 0.5)) + " us");
+    ctx.progress(++done, total,
+                 name + " n=" + std::to_string(s.size()) + " " + backend + (limit.empty() ? "" : " docks") +
+                     " median " + study::cell(study::quantile(p.times_us, 0.5)) + " us");
   };
   // One instance: its structure at the reference configuration and its wrench sequence.
   struct Instance {
@@ -183,8 +188,9 @@ void run(const study::StudyContext& ctx) {
     for (const auto& f : ipopt.forces) active += f.size() && bound_active(f, lim);
     for (const auto& backend : backends)
       for (int rep = 0; rep < repeats; ++rep)
-        report(name, s, k, backend, "", rep, backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, ws, rate_hz),
-               double(active) / steps, 0, ipopt, lim.fz_max);
+        report(name, s, k, backend, "", rep,
+               backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, ws, rate_hz), double(active) / steps,
+               0, ipopt, lim.fz_max);
   }
   for (const auto& name : dock_instances) {
     const Instance in = instance(name);
@@ -195,13 +201,16 @@ void run(const study::StudyContext& ctx) {
     options.dock_utilisation_max = fraction * *std::max_element(free_peaks.begin(), free_peaks.end());
     long bound = 0, active = 0;
     for (std::size_t j = 0; j < ws.size(); ++j)
-      bound += free_peaks[j] > *options.dock_utilisation_max, active += box.forces[j].size() && bound_active(box.forces[j], lim);
+      bound += free_peaks[j] > *options.dock_utilisation_max,
+          active += box.forces[j].size() && bound_active(box.forces[j], lim);
     const std::vector<Vector6> first(ws.begin(), ws.begin() + std::min<std::size_t>(ws.size(), ipopt_steps));
     const Pass ipopt = run_backend("ipopt", s, a, first, rate_hz, options);
     for (const auto& backend : dock_backends)
       for (int rep = 0; rep < repeats; ++rep)
         report(name, s, k, backend, study::cell(*options.dock_utilisation_max), rep,
-               backend == "ipopt" && rep == 0 ? ipopt : run_backend(backend, s, a, backend == "ipopt" ? first : ws, rate_hz, options),
+               backend == "ipopt" && rep == 0
+                   ? ipopt
+                   : run_backend(backend, s, a, backend == "ipopt" ? first : ws, rate_hz, options),
                double(active) / steps, double(bound) / steps, ipopt, lim.fz_max);
   }
 }

@@ -43,10 +43,30 @@ void run(const study::StudyContext& ctx) {
   const nlohmann::json& tasks = suite.at("tasks");
   const ParameterSet parameters = study::parameters_of(suite);
   study::CsvWriter csv(ctx.out, suite,
-                       {"task", "n", "mode", "forms_candidate", "forms_screened", "forms_probed", "local_moves", "forms_searched", "stop_reason",
-                        "configurations_simulated", "best_form_index", "best_cells", "best_bits", "best_rank",
-                        "best_effort_n_s", "effort_per_module_n_s", "exact_effort_n_s", "gap_percent", "rectangle",
-                        "rectangle_effort_n_s", "rectangle_excess_percent", "screen_wall_s", "wall_s", "cpu_s"});
+                       {"task",
+                        "n",
+                        "mode",
+                        "forms_candidate",
+                        "forms_screened",
+                        "forms_probed",
+                        "local_moves",
+                        "forms_searched",
+                        "stop_reason",
+                        "configurations_simulated",
+                        "best_form_index",
+                        "best_cells",
+                        "best_bits",
+                        "best_rank",
+                        "best_effort_n_s",
+                        "effort_per_module_n_s",
+                        "exact_effort_n_s",
+                        "gap_percent",
+                        "rectangle",
+                        "rectangle_effort_n_s",
+                        "rectangle_excess_percent",
+                        "screen_wall_s",
+                        "wall_s",
+                        "cpu_s"});
   long done = 0;
   const long total = static_cast<long>(tasks.size() * modules.size());
   for (const auto& t : tasks) {
@@ -72,15 +92,30 @@ void run(const study::StudyContext& ctx) {
         const design::Design* best = !s.ranked.empty() && s.ranked.front().completed() ? &s.ranked.front() : nullptr;
         const double effort = best ? best->best.run.effort_n_s : NAN;
         if (mode == design::Mode::exact) exact_effort = effort;
-        csv.row({name, study::cell(n), design::to_string(mode), study::cell(s.forms_candidate),
-                 study::cell(s.forms_screened), study::cell(s.forms_probed), study::cell(s.local_moves),
-                 study::cell(s.forms_searched), s.stop_reason,
-                 study::cell(s.configurations_simulated), best ? study::cell(best->form_index) : "",
-                 best ? design::cells_text(best->cells) : "", best ? best->best.bits : "",
-                 best ? study::cell(best->best.rank) : "", study::cell(effort), study::cell(effort / n),
-                 study::cell(exact_effort), study::cell(100 * (effort - exact_effort) / exact_effort), rectangle,
-                 study::cell(rectangle_effort), study::cell(100 * (rectangle_effort - effort) / effort),
-                 study::cell(s.screen_wall_time_s), study::cell(s.wall_time_s), study::cell(cpu)});
+        csv.row({name,
+                 study::cell(n),
+                 design::to_string(mode),
+                 study::cell(s.forms_candidate),
+                 study::cell(s.forms_screened),
+                 study::cell(s.forms_probed),
+                 study::cell(s.local_moves),
+                 study::cell(s.forms_searched),
+                 s.stop_reason,
+                 study::cell(s.configurations_simulated),
+                 best ? study::cell(best->form_index) : "",
+                 best ? design::cells_text(best->cells) : "",
+                 best ? best->best.bits : "",
+                 best ? study::cell(best->best.rank) : "",
+                 study::cell(effort),
+                 study::cell(effort / n),
+                 study::cell(exact_effort),
+                 study::cell(100 * (effort - exact_effort) / exact_effort),
+                 rectangle,
+                 study::cell(rectangle_effort),
+                 study::cell(100 * (rectangle_effort - effort) / effort),
+                 study::cell(s.screen_wall_time_s),
+                 study::cell(s.wall_time_s),
+                 study::cell(cpu)});
       }
       ctx.progress(++done, total, name + " n = " + std::to_string(n));
     }

@@ -22,8 +22,8 @@
 #include "modopt/search/search.hpp"
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <numeric>
 
@@ -53,7 +53,8 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b) {
   const double mean = 0.5 * (a.size() - 1);
   double sab = 0, saa = 0, sbb = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    sab += (ra[i] - mean) * (rb[i] - mean), saa += (ra[i] - mean) * (ra[i] - mean), sbb += (rb[i] - mean) * (rb[i] - mean);
+    sab += (ra[i] - mean) * (rb[i] - mean), saa += (ra[i] - mean) * (ra[i] - mean),
+        sbb += (rb[i] - mean) * (rb[i] - mean);
   return sab / std::sqrt(saa * sbb);
 }
 
@@ -90,7 +91,8 @@ std::vector<search::Row> exhaustive_rows(const study::Suite& suite, const std::s
   const fs::path stored = dir / (name + ".csv.gz");
   if (fs::exists(stored)) return ground_truth::read(stored.string(), stamp);
   if (mode == "read")
-    throw std::invalid_argument("no ground truth " + stored.string() + " (run bench_guided in full mode to compute it)");
+    throw std::invalid_argument("no ground truth " + stored.string() +
+                                " (run bench_guided in full mode to compute it)");
   fs::create_directories(dir);
   const fs::path plain = dir / (name + ".csv");
   {
@@ -148,10 +150,10 @@ void run(const study::StudyContext& ctx) {
   }
   long total = 0, done = 0;
   for (const auto& r : runs) total += static_cast<long>(r.forms.size());
-  study::CsvWriter csv(ctx.out, suite,
-                       {"run", "instance", "n", "task", "method", "found", "best_config", "best_effort_n_s",
-                        "optimum_config", "optimum_effort_n_s", "gap_percent", "configurations_simulated",
-                        "control_steps", "wall_s"});
+  study::CsvWriter csv(
+      ctx.out, suite,
+      {"run", "instance", "n", "task", "method", "found", "best_config", "best_effort_n_s", "optimum_config",
+       "optimum_effort_n_s", "gap_percent", "configurations_simulated", "control_steps", "wall_s"});
   study::CsvWriter sur(study::companion_csv(ctx.out, "_surrogate"), suite,
                        {"kind", "run", "instance", "n", "task", "bits", "surrogate", "effort_n_s", "completed",
                         "completing", "spearman", "feasibility_agreement"});
@@ -200,8 +202,8 @@ void run(const study::StudyContext& ctx) {
         o.method = search::parse_method(method);
         o.threads = threads;
         const search::Result res = search::run_search(s, *ev, o);
-        emit(method, res.best_effort.has_value(), res.best_config, res.best_effort.value_or(NAN), res.configurations_simulated,
-             res.control_steps, res.wall_time_s);
+        emit(method, res.best_effort.has_value(), res.best_config, res.best_effort.value_or(NAN),
+             res.configurations_simulated, res.control_steps, res.wall_time_s);
       }
       // Surrogate against simulation over every configuration.
       std::vector<double> sv, ev_completed;
@@ -213,7 +215,8 @@ void run(const study::StudyContext& ctx) {
         if (row.run.completed()) sv.push_back(g), ev_completed.push_back(row.run.effort_n_s);
         if (points)
           sur.row({"point", base[0], base[1], base[2], base[3], row.bits, study::cell(g),
-                   row.run.completed() ? study::cell(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0", "", "", ""});
+                   row.run.completed() ? study::cell(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0", "", "",
+                   ""});
       }
       sur.row({"summary", base[0], base[1], base[2], base[3], "", "", "", "", study::cell(static_cast<long>(sv.size())),
                study::cell(spearman(sv, ev_completed)),

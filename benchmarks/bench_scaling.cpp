@@ -20,8 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -71,9 +71,7 @@ std::vector<std::string> command(const Layout& l, const std::vector<std::string>
 }
 
 // A results file's stamp, blank and column-header lines, which carry no row.
-bool is_header_line(const std::string& line) {
-  return line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0;
-}
+bool is_header_line(const std::string& line) { return line.empty() || line[0] == '#' || line.rfind("bits,", 0) == 0; }
 
 // The wall_time_s column of a results file.
 std::vector<double> row_seconds(const std::string& path) {
@@ -93,15 +91,16 @@ double imbalance(const std::vector<double>& seconds, int workers, Owner owner) {
   return *std::max_element(load.begin(), load.end()) / (sum / workers);
 }
 
-void write_partitions(study::CsvWriter& csv, const std::string& run, const std::string& form, const std::string& results,
-                      const std::vector<int>& worker_counts) {
+void write_partitions(study::CsvWriter& csv, const std::string& run, const std::string& form,
+                      const std::string& results, const std::vector<int>& worker_counts) {
   const std::vector<double> seconds = row_seconds(results);
   const std::size_t m = seconds.size();
   for (int w : worker_counts) {
     const std::size_t workers = static_cast<std::size_t>(w);
     csv.row({run, form, study::cell(w), "contiguous",
              study::cell(imbalance(seconds, w, [&](std::size_t j) { return j * workers / m; }))});
-    csv.row({run, form, study::cell(w), "interleaved", study::cell(imbalance(seconds, w, [&](std::size_t j) { return j % workers; }))});
+    csv.row({run, form, study::cell(w), "interleaved",
+             study::cell(imbalance(seconds, w, [&](std::size_t j) { return j % workers; }))});
   }
 }
 
@@ -133,8 +132,7 @@ RowsDigest digest_rows(const std::string& path) {
 double mean_row_bytes(const std::string& path, std::size_t rows) {
   std::ifstream in(path);
   std::size_t header = 0;
-  for (std::string line; std::getline(in, line) && is_header_line(line);)
-    header += line.size() + 1;
+  for (std::string line; std::getline(in, line) && is_header_line(line);) header += line.size() + 1;
   return rows ? static_cast<double>(fs::file_size(path) - header) / rows : 0;
 }
 
@@ -175,7 +173,8 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
   double efficiency = 1;
   for (const auto& m : measured)
     if (!std::isnan(m.efficiency)) efficiency = std::min(efficiency, m.efficiency);
-  const double row_bytes = std::max_element(measured.begin(), measured.end(), [](auto& a, auto& b) { return a.n < b.n; })->row_bytes;
+  const double row_bytes =
+      std::max_element(measured.begin(), measured.end(), [](auto& a, auto& b) { return a.n < b.n; })->row_bytes;
   study::CsvWriter csv(study::companion_csv(ctx.out, "_projection"), ctx.suite,
                        {"n", "cores", "configurations", "seconds_each", "efficiency", "wall_s", "bound_by",
                         "rank0_rows_per_s", "rank0_seconds_per_row", "rank0_busy", "results_file_gb"});
@@ -184,9 +183,9 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
       const double configurations = std::ldexp(1.0, n), each = cost_at(measured, n);
       const double by_workers = configurations * each / (cores * efficiency), by_rank0 = configurations * row_cost;
       const double wall = std::max(by_workers, by_rank0);
-      csv.row({study::cell(n), study::cell(cores), study::cell(configurations), study::cell(each), study::cell(efficiency),
-               study::cell(wall), by_workers >= by_rank0 ? "workers" : "rank 0", study::cell(configurations / wall),
-               study::cell(row_cost), study::cell(configurations / wall * row_cost),
+      csv.row({study::cell(n), study::cell(cores), study::cell(configurations), study::cell(each),
+               study::cell(efficiency), study::cell(wall), by_workers >= by_rank0 ? "workers" : "rank 0",
+               study::cell(configurations / wall), study::cell(row_cost), study::cell(configurations / wall * row_cost),
                study::cell(configurations * row_bytes / 1e9)});
     }
 }
@@ -215,8 +214,7 @@ void run(const study::StudyContext& ctx) {
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "task", "method", "ranks", "threads", "workers", "repeat",
                         "configurations", "wall_s", "configurations_per_s", "efficiency", "search_wall_s",
-                        "search_efficiency", "peak_rss_mb", "best_config",
-                        "best_effort_n_s", "rows_match_first"});
+                        "search_efficiency", "peak_rss_mb", "best_config", "best_effort_n_s", "rows_match_first"});
   study::CsvWriter partitions(study::companion_csv(ctx.out, "_partition"), suite,
                               {"run", "instance", "workers", "partition", "max_over_mean"});
   const std::vector<int> partition_workers = study::counts_in(suite.params, "partition_workers", suite.path);
@@ -265,13 +263,15 @@ void run(const study::StudyContext& ctx) {
                    study::cell(child.peak_rss_mb), summary.value("best_config", std::string()),
                    summary["best_effort"].is_null() ? "" : study::cell(summary["best_effort"].get<double>()),
                    rows == first ? "yes" : "no"});
-          ctx.progress(++done, total, r.name + " " + form + " on " + l.text() + ": " + study::cell(child.wall_s) +
-                                          " s, " + study::cell(child.peak_rss_mb) + " MB");
+          ctx.progress(++done, total,
+                       r.name + " " + form + " on " + l.text() + ": " + study::cell(child.wall_s) + " s, " +
+                           study::cell(child.peak_rss_mb) + " MB");
         }
       }
       std::size_t fewest = 0;
       for (std::size_t li = 0; li < layouts.size(); ++li)
-        if (parse_layout(layouts[li], r.where).workers() < parse_layout(layouts[fewest], r.where).workers()) fewest = li;
+        if (parse_layout(layouts[li], r.where).workers() < parse_layout(layouts[fewest], r.where).workers())
+          fewest = li;
       const int fewest_workers = parse_layout(layouts[fewest], r.where).workers();
       m.seconds_each = least_wall[fewest] * fewest_workers / std::ldexp(1.0, n);
       for (std::size_t li = 0; li < layouts.size(); ++li) {
@@ -291,7 +291,7 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_scaling",
-                          "Exhaustive search on MPI ranks x threads: wall time, rate, efficiency, memory; writes long-format CSV.",
-                          run);
+  return study::run_study(
+      argc, argv, "bench_scaling",
+      "Exhaustive search on MPI ranks x threads: wall time, rate, efficiency, memory; writes long-format CSV.", run);
 }

@@ -23,7 +23,8 @@ void run(const study::StudyContext& ctx) {
   long total = 0, done = 0;  // also checks every run before the CSV is created
   for (const auto& r : runs)
     total += static_cast<long>(r.forms.size() * study::strings_in(r.entry, "methods", r.where).size() *
-                               study::counts_in(r.entry, "threads", r.where).size()) * repeats;
+                               study::counts_in(r.entry, "threads", r.where).size()) *
+             repeats;
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "trajectory", "method", "threads", "repeat", "best_config",
                         "best_effort_n_s", "optimum_effort_n_s", "gap_percent", "configurations_total",
@@ -51,9 +52,9 @@ void run(const study::StudyContext& ctx) {
                      std::isnan(gap) ? "" : study::cell(gap), res.configurations_total.to_string(),
                      study::cell(res.configurations_simulated), study::cell(res.pruned_singular),
                      study::cell(res.pruned_bound), study::cell(res.control_steps), study::cell(res.wall_time_s)});
-            ctx.progress(++done, total, form + " " + method + " on " + std::to_string(o.threads) + " threads: " +
-                                            (found ? res.best_config : "none") + " in " +
-                                            study::cell(res.wall_time_s) + " s");
+            ctx.progress(++done, total,
+                         form + " " + method + " on " + std::to_string(o.threads) + " threads: " +
+                             (found ? res.best_config : "none") + " in " + study::cell(res.wall_time_s) + " s");
           }
     }
   }
@@ -62,7 +63,7 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_search",
-                          "Search strategies compared on effort, configurations, steps and wall time; writes long-format CSV.",
-                          run);
+  return study::run_study(
+      argc, argv, "bench_search",
+      "Search strategies compared on effort, configurations, steps and wall time; writes long-format CSV.", run);
 }

@@ -22,12 +22,31 @@ void run(const study::StudyContext& ctx) {
   long total = 0, done = 0;  // also checks every run before the CSV is created
   for (const auto& r : runs)
     total += static_cast<long>(r.forms.size() * study::strings_in(r.entry, "integrators", r.where).size() *
-                               study::strings_in(r.entry, "allocators", r.where).size()) * repeats;
+                               study::strings_in(r.entry, "allocators", r.where).size()) *
+             repeats;
   study::CsvWriter csv(ctx.out, suite,
-                       {"run", "instance", "n", "config", "trajectory", "integrator", "allocator", "repeat", "outcome",
-                        "sim_time_s", "wall_s", "wall_per_sim_s", "allocation_share", "integrator_share",
-                        "control_steps", "rhs_evals", "jacobian_evals", "effort_n_s", "rms_position_error_m",
-                        "max_position_error_m", "max_attitude_error_deg", "saturated_rotor_updates"});
+                       {"run",
+                        "instance",
+                        "n",
+                        "config",
+                        "trajectory",
+                        "integrator",
+                        "allocator",
+                        "repeat",
+                        "outcome",
+                        "sim_time_s",
+                        "wall_s",
+                        "wall_per_sim_s",
+                        "allocation_share",
+                        "integrator_share",
+                        "control_steps",
+                        "rhs_evals",
+                        "jacobian_evals",
+                        "effort_n_s",
+                        "rms_position_error_m",
+                        "max_position_error_m",
+                        "max_attitude_error_deg",
+                        "saturated_rotor_updates"});
   for (const auto& r : runs) {
     const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
     for (const auto& form : r.forms) {
@@ -43,18 +62,31 @@ void run(const study::StudyContext& ctx) {
           for (int rep = 0; rep < repeats; ++rep) {
             const simulation::Result res = sim.run(k);
             const double sim_t = res.time_reached_s;
-            csv.row({r.name, form, study::cell(s.size()), to_string(k), r.trajectory, integrator, allocator,
-                     study::cell(rep), to_string(res.outcome), study::cell(sim_t),
-                     study::cell(res.wall_time_s), study::cell(sim_t > 0 ? res.wall_time_s / sim_t : NAN),
+            csv.row({r.name,
+                     form,
+                     study::cell(s.size()),
+                     to_string(k),
+                     r.trajectory,
+                     integrator,
+                     allocator,
+                     study::cell(rep),
+                     to_string(res.outcome),
+                     study::cell(sim_t),
+                     study::cell(res.wall_time_s),
+                     study::cell(sim_t > 0 ? res.wall_time_s / sim_t : NAN),
                      study::cell(res.allocation_time_s / res.wall_time_s),
-                     study::cell(res.integration_time_s / res.wall_time_s), study::cell(res.steps),
-                     study::cell(res.integrator_stats.rhs_evals), study::cell(res.integrator_stats.jacobian_evals),
-                     study::cell(res.effort_n_s), study::cell(res.rms_position_error_m),
-                     study::cell(res.max_position_error_m), study::cell(res.max_attitude_error_rad * 180 / M_PI),
+                     study::cell(res.integration_time_s / res.wall_time_s),
+                     study::cell(res.steps),
+                     study::cell(res.integrator_stats.rhs_evals),
+                     study::cell(res.integrator_stats.jacobian_evals),
+                     study::cell(res.effort_n_s),
+                     study::cell(res.rms_position_error_m),
+                     study::cell(res.max_position_error_m),
+                     study::cell(res.max_attitude_error_rad * 180 / M_PI),
                      study::cell(res.saturated_rotor_updates)});
-            ctx.progress(++done, total, r.name + " " + form + " " + integrator + " " + allocator + ": " +
-                                            to_string(res.outcome) + ", " +
-                                            study::cell(res.wall_time_s * 1e3) + " ms");
+            ctx.progress(++done, total,
+                         r.name + " " + form + " " + integrator + " " + allocator + ": " + to_string(res.outcome) +
+                             ", " + study::cell(res.wall_time_s * 1e3) + " ms");
           }
         }
     }

@@ -77,7 +77,8 @@ Found holding_at(const std::vector<search::Row>& rows, double scale) {
   for (const search::Row& r : rows)
     if (r.completed() && r.peak_dock_utilisation <= scale) {
       ++f.completed;
-      if (!(r.effort_n_s >= f.effort)) f.config = r.bits, f.effort = r.effort_n_s, f.peak = r.peak_dock_utilisation / scale;
+      if (!(r.effort_n_s >= f.effort))
+        f.config = r.bits, f.effort = r.effort_n_s, f.peak = r.peak_dock_utilisation / scale;
     }
   f.simulated = static_cast<long>(rows.size());
   return f;
@@ -136,8 +137,8 @@ void run(const study::StudyContext& ctx) {
       };
       const double holding = exhaustive ? holding_at(optimum.rows, 1.0).completed / all : kNaN;
       row("optimum", "box", pull, kNaN, kNaN, optimum, holding);
-      ctx.progress(done, total, form + " along " + traj_name + ": optimum " + optimum.config + " u* " +
-                                    study::cell(optimum.peak));
+      ctx.progress(done, total,
+                   form + " along " + traj_name + ": optimum " + optimum.config + " u* " + study::cell(optimum.peak));
       if (optimum.config.empty()) {
         ++done;
         continue;  // kept in the data: nothing completes, so no limit can say more
@@ -151,7 +152,8 @@ void run(const study::StudyContext& ctx) {
         row("limit", "box", pull, limit, f, b, exhaustive ? b.completed / all : kNaN);
         const Found a = search_best(s, *trajectory, aware, limit_methods, threads);
         row("limit", "dock-aware", pull, limit, f, a, exhaustive ? a.completed / all : kNaN);
-        ctx.progress(done, total, form + " U = " + study::cell(limit) + ": box " + b.config + ", dock-aware " + a.config);
+        ctx.progress(done, total,
+                     form + " U = " + study::cell(limit) + ": box " + b.config + ", dock-aware " + a.config);
       }
       if (exhaustive && std::find(curve_forms.begin(), curve_forms.end(), form) != curve_forms.end()) {
         simulation::Options aware = base;

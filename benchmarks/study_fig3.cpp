@@ -25,15 +25,16 @@ void run(const study::StudyContext& ctx) {
   for (const auto& form : forms) {
     const Structure s = study::structure_from(suite, form);
     if (s.size() > max_n)
-      throw std::invalid_argument(form + ": " + std::to_string(s.size()) + " modules exceeds max_modules = " +
-                                  std::to_string(max_n));
+      throw std::invalid_argument(form + ": " + std::to_string(s.size()) +
+                                  " modules exceeds max_modules = " + std::to_string(max_n));
     std::string cells;  // "col:row" per module, module order, for drawing the form
-    for (const auto& c : s.form().cells) cells += (cells.empty() ? "" : " ") + std::to_string(c.col) + ":" + std::to_string(c.row);
+    for (const auto& c : s.form().cells)
+      cells += (cells.empty() ? "" : " ") + std::to_string(c.col) + ":" + std::to_string(c.row);
     for (std::uint64_t i = 0; i < (std::uint64_t{1} << s.size()); ++i) {
       const Config k = config_from_index(i, s.size());
       const RankReport r = analyze_rank(s, k, ro);
-      std::vector<std::string> row = {form, study::cell(s.size()), cells, to_string(k), study::cell(r.rank),
-                                      r.singular ? "1" : "0"};
+      std::vector<std::string> row = {form,         study::cell(s.size()), cells,
+                                      to_string(k), study::cell(r.rank),   r.singular ? "1" : "0"};
       for (int j = 0; j < 6; ++j) row.push_back(study::cell(r.singular_values[j]));
       std::string lost;
       for (const auto& l : r.lost) lost += (lost.empty() ? "" : "; ") + l;

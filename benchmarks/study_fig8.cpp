@@ -22,7 +22,8 @@ void run(const study::StudyContext& ctx) {
   const auto methods = suite.strings("simulated_methods");
   const auto trajectory = load_trajectory(suite.resolve(suite.string("trajectory")));
   const auto& families = suite.at("families");
-  if (!families.is_array() || families.empty()) throw std::invalid_argument(suite.path + ": \"families\" must be a non-empty list");
+  if (!families.is_array() || families.empty())
+    throw std::invalid_argument(suite.path + ": \"families\" must be a non-empty list");
   study::CsvWriter csv(ctx.out, suite,
                        {"family", "instance", "n", "method", "configurations_to_check", "log2_to_check",
                         "configurations_simulated", "pruned_singular", "pruned_bound", "best_config", "wall_s"});
@@ -59,5 +60,6 @@ void run(const study::StudyContext& ctx) {
 
 int main(int argc, char** argv) {
   return study::run_study(argc, argv, "study_fig8",
-                          "Configurations to check and simulated against n (paper Fig. 8); writes long-format CSV.", run);
+                          "Configurations to check and simulated against n (paper Fig. 8); writes long-format CSV.",
+                          run);
 }

@@ -37,16 +37,18 @@ void run(const study::StudyContext& ctx) {
   const simulation::Options sim_options = study::simulation_options_of(suite);
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "trajectory", "method", "search_trajectory", "config", "outcome",
-                        "rms_position_error_m", "max_attitude_error_deg", "t_s", "ref_x_m", "ref_y_m", "ref_z_m",
-                        "x_m", "y_m", "z_m", "attitude_error_deg", "effort_n_s"});
+                        "rms_position_error_m", "max_attitude_error_deg", "t_s", "ref_x_m", "ref_y_m", "ref_z_m", "x_m",
+                        "y_m", "z_m", "attitude_error_deg", "effort_n_s"});
   long done = 0;
   for (const auto& form : forms) {
     const Structure s = study::structure_from(suite, form);
     search::Options o;
     o.method = search::parse_method(method);
     o.threads = threads;
-    const search::Result r = search::run_search(s, *search::make_simulate_evaluator(s, *search_trajectory, sim_options), o);
-    if (r.best_config.empty()) throw std::runtime_error(form + ": " + method + " found no configuration that completes " + search_traj_name);
+    const search::Result r =
+        search::run_search(s, *search::make_simulate_evaluator(s, *search_trajectory, sim_options), o);
+    if (r.best_config.empty())
+      throw std::runtime_error(form + ": " + method + " found no configuration that completes " + search_traj_name);
     Recorder rec(every);
     simulation::Simulator sim(s, *trajectory, sim_options);
     const simulation::Result flight = sim.run(parse_config(r.best_config, s.size()), INFINITY, &rec);

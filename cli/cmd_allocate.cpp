@@ -35,13 +35,20 @@ void run(const AllocateOptions& o) {
       forces.push_back(ok ? nlohmann::json{r.forces[2 * i], r.forces[2 * i + 1]} : nlohmann::json());
       positions.push_back({s.positions()[i].x(), s.positions()[i].y()});
     }
-    nlohmann::json bounds = alloc->uses_cone()
-        ? nlohmann::json{{"thrust_max", limits.thrust_max}, {"tan_roll_max", limits.tan_roll_max}, {"fz_min", 0.0}}
-        : nlohmann::json{{"fy_max", limits.fy_max}, {"fz_min", limits.fz_min}, {"fz_max", limits.fz_max}};
-    print_json({{"status", to_string(r.status)}, {"message", r.message}, {"forces", forces},
-                {"objective", number_or_null(r.objective)}, {"residual", number_or_null(r.residual)},
-                {"allocator", alloc->name()}, {"bounds", bounds}, {"positions_m", positions},
-                {"iterations", r.iterations}, {"config", o.config}});
+    nlohmann::json bounds =
+        alloc->uses_cone()
+            ? nlohmann::json{{"thrust_max", limits.thrust_max}, {"tan_roll_max", limits.tan_roll_max}, {"fz_min", 0.0}}
+            : nlohmann::json{{"fy_max", limits.fy_max}, {"fz_min", limits.fz_min}, {"fz_max", limits.fz_max}};
+    print_json({{"status", to_string(r.status)},
+                {"message", r.message},
+                {"forces", forces},
+                {"objective", number_or_null(r.objective)},
+                {"residual", number_or_null(r.residual)},
+                {"allocator", alloc->name()},
+                {"bounds", bounds},
+                {"positions_m", positions},
+                {"iterations", r.iterations},
+                {"config", o.config}});
   } else {
     std::cout << "allocator " << alloc->name() << ": " << to_string(r.status);
     if (!ok) std::cout << " (" << r.message << ")";
@@ -55,8 +62,8 @@ void run(const AllocateOptions& o) {
                   << std::setw(12) << thrust_along_roll(fy, fz, roll) << std::setprecision(2) << std::setw(12)
                   << roll * 180 / M_PI << '\n';
       }
-      std::cout << std::setprecision(6) << "objective " << r.objective << ", residual " << std::scientific
-                << r.residual << '\n';
+      std::cout << std::setprecision(6) << "objective " << r.objective << ", residual " << std::scientific << r.residual
+                << '\n';
     }
   }
   if (!ok) throw NegativeOutcome(std::string("allocation ") + to_string(r.status) + ": " + r.message);

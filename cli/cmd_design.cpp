@@ -6,13 +6,13 @@
 #include "modopt/draw.hpp"
 #include "modopt/output_file.hpp"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sys/stat.h>
 #include <thread>
 
 namespace modopt::cli {
@@ -67,10 +67,9 @@ design::Options design_options(const DesignCliOptions& o) {
 }
 
 void print_table(const design::Summary& s, int top) {
-  std::cout << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched ("
-            << s.forms_resumed << " resumed), " << s.configurations_simulated << " configurations simulated, "
-            << std::setprecision(3) << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ")
-            << s.stop_reason << '\n';
+  std::cout << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched (" << s.forms_resumed
+            << " resumed), " << s.configurations_simulated << " configurations simulated, " << std::setprecision(3)
+            << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ") << s.stop_reason << '\n';
   if (s.local_moves > 0 || !s.local_stop_reason.empty())
     std::cout << "# local search: " << s.forms_screened << " forms screened, " << s.local_moves << " moves; "
               << s.local_stop_reason << '\n';
@@ -78,8 +77,8 @@ void print_table(const design::Summary& s, int top) {
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
   std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
             << std::setw(14) << "effort[N s]" << std::setw(14) << "score[N s]" << std::setw(6) << "rank"
-            << (docks ? "  peak-dock" : "") << "  "
-            << std::left << std::setw(12) << "outcome" << "cells (col:row)\n";
+            << (docks ? "  peak-dock" : "") << "  " << std::left << std::setw(12) << "outcome"
+            << "cells (col:row)\n";
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     const design::Design& d = s.ranked[i];
     std::cout << std::left << std::setw(6) << i + 1 << std::setw(7) << d.form_index << std::setw(16) << d.best.bits
@@ -91,8 +90,8 @@ void print_table(const design::Summary& s, int top) {
     else std::cout << d.score;
     std::cout << std::setw(6) << d.best.rank;
     if (docks) std::cout << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
-    std::cout << "  " << std::left << std::setw(12)
-              << to_string(d.best.run.outcome) << design::cells_text(d.cells) << '\n';
+    std::cout << "  " << std::left << std::setw(12) << to_string(d.best.run.outcome) << design::cells_text(d.cells)
+              << '\n';
   }
 }
 
@@ -139,7 +138,8 @@ void run(const DesignCliOptions& o) {
 void register_design(CLI::App& app) {
   auto opt = std::make_shared<DesignCliOptions>();
   auto* cmd = app.add_subcommand("design", "choose the form and the configuration for N modules and a task");
-  cmd->add_option("--modules", opt->modules, "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + ")")
+  cmd->add_option("--modules", opt->modules,
+                  "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + ")")
       ->required();
   cmd->add_flag("--json", opt->form.json, "print the result as JSON");
   add_param_options(*cmd, opt->params);
@@ -148,8 +148,8 @@ void register_design(CLI::App& app) {
   cmd->add_option("--method", opt->method,
                   "exact: exhaustive search of every form; fast: every form screened (surrogate, then one "
                   "simulation), guided search of the best; local: a local search over forms from row-filled "
-                  "shapes, for sizes past enumeration (up to " + std::to_string(design::kMaxLocalModules) +
-                  " modules), then as fast (default fast)");
+                  "shapes, for sizes past enumeration (up to " +
+                      std::to_string(design::kMaxLocalModules) + " modules), then as fast (default fast)");
   cmd->add_option("--max-extent", opt->max_extent, "the form must fit in COLSxROWS cells");
   cmd->add_option("--require-cell", opt->required_cells,
                   "a cell c,r that must be occupied (columns and rows from 0 at the form's lowest); repeatable");
@@ -161,15 +161,16 @@ void register_design(CLI::App& app) {
                   "fast, local along a trajectory: how far below the least effort/score ratio of the forms "
                   "searched a form may lie and still be searched (default " +
                       shortest_text(design::kDefaultScoreSlack) + ")");
-  cmd->add_option("--local-budget", opt->local_budget,
-                  "local: forms the local search screens at most (default " +
-                      std::to_string(design::kDefaultLocalBudget) + ")");
+  cmd->add_option(
+      "--local-budget", opt->local_budget,
+      "local: forms the local search screens at most (default " + std::to_string(design::kDefaultLocalBudget) + ")");
   cmd->add_option("--budget", opt->budget, "fast, local: guided's configurations per form (default 6n)");
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
-  cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--draw-best", opt->draw_best, "write design-1.svg ... of the best designs into this directory");
   cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
   cmd->callback([opt, flight_options]() {

@@ -15,8 +15,8 @@ namespace {
 
 struct DrawCliOptions {
   FormOptions form;
-  ParamOptions params;     // with --loads: the module parameters and their docks' magnets
-  std::string loads;       // a trajectory to fly the configuration along, colouring the docks
+  ParamOptions params;  // with --loads: the module parameters and their docks' magnets
+  std::string loads;    // a trajectory to fly the configuration along, colouring the docks
   std::string config, out;
   bool has_config = false;  // --config given, even as an empty (and then refused) string
   bool overwrite = false;
@@ -37,8 +37,10 @@ void run(const DrawCliOptions& o) {
     const experiment::DockFlight flight =
         experiment::fly_with_dock_loads(s, *k, *trajectory, simulation::Options{}, s.params().dock);
     for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);
-    loads = {{"trajectory", trajectory->name()}, {"outcome", to_string(flight.result.outcome)},
-             {"worst_dock", flight.recorder->worst_dock() < 0 ? nlohmann::json() : nlohmann::json(flight.recorder->worst_dock())},
+    loads = {{"trajectory", trajectory->name()},
+             {"outcome", to_string(flight.result.outcome)},
+             {"worst_dock",
+              flight.recorder->worst_dock() < 0 ? nlohmann::json() : nlohmann::json(flight.recorder->worst_dock())},
              {"peak_utilisation", flight.recorder->peak_utilisation()}};
   }
   const std::string svg = draw_svg(s, k ? &*k : nullptr, draw);
@@ -48,8 +50,11 @@ void run(const DrawCliOptions& o) {
     file.commit();
   }
   if (o.form.json) {
-    nlohmann::json j = {{"form", s.form().name}, {"modules", s.size()}, {"config", o.config},
-                        {"subgroups", o.draw.show_subgroups}, {"axes", o.draw.show_axes}};
+    nlohmann::json j = {{"form", s.form().name},
+                        {"modules", s.size()},
+                        {"config", o.config},
+                        {"subgroups", o.draw.show_subgroups},
+                        {"axes", o.draw.show_axes}};
     if (!loads.is_null()) j["loads"] = loads;
     if (o.out.empty()) j["svg"] = svg;
     else j["out"] = o.out;
@@ -67,8 +72,9 @@ void register_draw(CLI::App& app) {
   auto* cmd = app.add_subcommand("draw", "top view of the structure in SVG: cages, force planes, indices, axes of S");
   add_form_options(*cmd, opt->form);
   auto* config = cmd->add_option("--config", opt->config,
-                  "configuration bit string, character i = k_i; without it no force planes are drawn");
-  cmd->add_flag("--subgroups", opt->draw.show_subgroups, "colour the subgroups of Alg. 2 and number them in search order, with a legend");
+                                 "configuration bit string, character i = k_i; without it no force planes are drawn");
+  cmd->add_flag("--subgroups", opt->draw.show_subgroups,
+                "colour the subgroups of Alg. 2 and number them in search order, with a legend");
   cmd->add_flag("--no-axes", opt->no_axes, "leave out the x and y axes of S (they cover the central modules' arrows)");
   cmd->add_option("--loads", opt->loads,
                   "fly --config along this trajectory (default simulation settings) and colour every dock by its peak "

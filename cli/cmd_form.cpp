@@ -18,8 +18,11 @@ void register_form(CLI::App& app) {
     if (opt->json) {
       nlohmann::json cells = nlohmann::json::array();
       for (const auto& c : form.cells) cells.push_back({c.col, c.row});
-      print_json({{"name", form.name}, {"modules", form.size()}, {"cells", cells},
-                  {"never_fully_actuated", !limit.empty()}, {"reason", limit}});
+      print_json({{"name", form.name},
+                  {"modules", form.size()},
+                  {"cells", cells},
+                  {"never_fully_actuated", !limit.empty()},
+                  {"reason", limit}});
       return;
     }
     std::cout << "form " << form.name << ": " << form.size() << " modules\n" << draw_form(form);

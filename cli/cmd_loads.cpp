@@ -3,9 +3,9 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/experiment/dock_flight.hpp"
 #include "modopt/json_fields.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/experiment/dock_flight.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -45,7 +45,8 @@ void run(const LoadsOptions& o) {
     const experiment::DockSeries& series = *flight.series;
     for (std::size_t j = 0; j < series.times_s.size(); ++j) {
       csv.stream() << series.times_s[j];
-      for (std::size_t e = 0; e < rec.docks().size(); ++e) csv.stream() << ',' << series.utilisation[j * rec.docks().size() + e];
+      for (std::size_t e = 0; e < rec.docks().size(); ++e)
+        csv.stream() << ',' << series.utilisation[j * rec.docks().size() + e];
       csv.stream() << '\n';
     }
     csv.commit();
@@ -67,17 +68,18 @@ void run(const LoadsOptions& o) {
     if (worst < 0) {
       std::cout << "  a single module has no docks\n";
     } else {
-      std::cout << std::setprecision(4) << "  worst dock        " << dock_name(s, rec.docks()[worst]) << ": utilisation "
-                << rec.peak_utilisation() << " at t = " << rec.dock_peaks()[worst].time_s << " s"
-                << (rec.peak_utilisation() >= 1 ? "  (opens)" : "") << "\n  dock  modules (cells)              peak   at t (s)\n";
+      std::cout << std::setprecision(4) << "  worst dock        " << dock_name(s, rec.docks()[worst])
+                << ": utilisation " << rec.peak_utilisation() << " at t = " << rec.dock_peaks()[worst].time_s << " s"
+                << (rec.peak_utilisation() >= 1 ? "  (opens)" : "")
+                << "\n  dock  modules (cells)              peak   at t (s)\n";
       std::vector<int> order(rec.docks().size());
       for (std::size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return rec.dock_peaks()[a].utilisation > rec.dock_peaks()[b].utilisation;
-      });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return rec.dock_peaks()[a].utilisation > rec.dock_peaks()[b].utilisation; });
       for (const int e : order)
-        std::cout << "  " << std::left << std::setw(5) << e << std::setw(28) << dock_name(s, rec.docks()[e]) << std::right
-                  << std::setw(7) << rec.dock_peaks()[e].utilisation << std::setw(10) << rec.dock_peaks()[e].time_s << '\n';
+        std::cout << "  " << std::left << std::setw(5) << e << std::setw(28) << dock_name(s, rec.docks()[e])
+                  << std::right << std::setw(7) << rec.dock_peaks()[e].utilisation << std::setw(10)
+                  << rec.dock_peaks()[e].time_s << '\n';
       std::cout << "  cut                            docks  peak force (N)  peak moment (N m)\n";
       for (std::size_t c = 0; c < rec.cuts().size(); ++c)
         std::cout << "  " << std::left << std::setw(31) << cut_name(rec.cuts()[c]) << std::right << std::setw(5)
@@ -94,7 +96,8 @@ void run(const LoadsOptions& o) {
 
 void register_loads(CLI::App& app) {
   auto opt = std::make_shared<LoadsOptions>();
-  auto* cmd = app.add_subcommand("loads", "fly one configuration and report the load on every dock (docs/dock_loads.md)");
+  auto* cmd =
+      app.add_subcommand("loads", "fly one configuration and report the load on every dock (docs/dock_loads.md)");
   add_form_options(*cmd, opt->form);
   add_param_options(*cmd, opt->params);
   add_simulation_options(*cmd, opt->sim);

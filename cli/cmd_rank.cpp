@@ -25,9 +25,9 @@ struct RankCliOptions {
 
 nlohmann::json to_json(const RankReport& r) {
   std::vector<double> sv(r.singular_values.data(), r.singular_values.data() + 6);
-  return {{"rank", r.rank}, {"singular", r.singular}, {"singular_values", sv},
-          {"condition_number", number_or_null(r.condition_number)}, {"tolerance", r.tolerance},
-          {"lost", r.lost}};
+  return {{"rank", r.rank},           {"singular", r.singular},
+          {"singular_values", sv},    {"condition_number", number_or_null(r.condition_number)},
+          {"tolerance", r.tolerance}, {"lost", r.lost}};
 }
 
 void print_text(const std::string& bits, const RankReport& r) {
@@ -77,8 +77,12 @@ void run(const RankCliOptions& o) {
     }
   }
   if (o.form.json) {
-    print_json({{"form", s.form().name}, {"modules", n}, {"tolerance", ro.rel_tol}, {"configurations", records},
-                {"singular_count", singular}, {"full_rank_count", static_cast<long long>(total) - singular}});
+    print_json({{"form", s.form().name},
+                {"modules", n},
+                {"tolerance", ro.rel_tol},
+                {"configurations", records},
+                {"singular_count", singular},
+                {"full_rank_count", static_cast<long long>(total) - singular}});
   } else {
     std::cout << singular << " singular, " << total - singular << " full rank of " << total
               << " configurations (rank tolerance " << ro.rel_tol << ")\n";

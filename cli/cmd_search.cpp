@@ -1,20 +1,20 @@
 // `modopt search`: find the configuration with the least effort (paper Sec. IV).
 #include "commands.hpp"
 #include "common.hpp"
+#include "modopt/experiment/report.hpp"
+#include "modopt/experiment/run.hpp"
+#include "modopt/search/search.hpp"
 #include "outcome_text.hpp"
 #include "progress_meter.hpp"
 #include "search_estimate.hpp"
 #include "search_top.hpp"
 #include "search_world.hpp"
-#include "modopt/experiment/report.hpp"
-#include "modopt/experiment/run.hpp"
-#include "modopt/search/search.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <thread>
-#include <unistd.h>
 
 namespace modopt::cli {
 namespace {
@@ -80,9 +80,9 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
   if (!o.quiet) {
     run.before_run = [&](long resumed_rows) {
       // Threads beyond this machine's cores add no speed.
-      const auto estimate = estimate_search(s, *in.evaluator, so, resumed_rows,
-                                            std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0),
-                                            kAnnounceSeconds);
+      const auto estimate =
+          estimate_search(s, *in.evaluator, so, resumed_rows,
+                          std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
       if (estimate.seconds() > kAnnounceSeconds)
         std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
                      duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
@@ -132,14 +132,17 @@ void register_search(CLI::App& app) {
   add_experiment_options(*cmd, opt->experiment);
   const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
-  cmd->add_option("--method", opt->method, "search method: " + join_names(search::method_names()) + " (default " +
-                                               search::to_string(search::Options{}.method) + ")");
-  cmd->add_option("--rank-tol", opt->rank_tol, "relative singular-value tolerance of rank(S(k)) (the -rank methods; default " +
-                                                   shortest_text(kDefaultRankTol) + ")");
+  cmd->add_option("--method", opt->method,
+                  "search method: " + join_names(search::method_names()) + " (default " +
+                      search::to_string(search::Options{}.method) + ")");
+  cmd->add_option("--rank-tol", opt->rank_tol,
+                  "relative singular-value tolerance of rank(S(k)) (the -rank methods; default " +
+                      shortest_text(kDefaultRankTol) + ")");
   cmd->add_option("--budget", opt->budget,
                   "guided, guided-rank: at most this many configurations, fallback included (default 6n)");
-  cmd->add_option(
-      "--threads", opt->threads, "worker threads of this process (default: the --experiment file's, else the cores, shared among the MPI ranks on this machine)");
+  cmd->add_option("--threads", opt->threads,
+                  "worker threads of this process (default: the --experiment file's, else the cores, shared among the "
+                  "MPI ranks on this machine)");
   auto* out = cmd->add_option("--out", opt->out, "CSV of every configuration considered, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted search in --out")->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);

@@ -2,10 +2,10 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "margins_text.hpp"
-#include "outcome_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "outcome_text.hpp"
 
 #include "modopt/errors.hpp"
 #include "modopt/output_file.hpp"
@@ -34,7 +34,8 @@ class CsvSeries final : public simulation::Observer {
  public:
   CsvSeries(std::ostream& out, const search::ResultsStamp& stamp, int n) : out_(out) {
     out_ << kSeriesMagic << '\n' << search::stamp_text(stamp);
-    out_ << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,qw,qx,qy,qz,attitude_error_rad,fx_n,fy_n,fz_n,mx_n_m,my_n_m,mz_n_m";
+    out_
+        << "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,qw,qx,qy,qz,attitude_error_rad,fx_n,fy_n,fz_n,mx_n_m,my_n_m,mz_n_m";
     for (int i = 0; i < n; ++i) out_ << ",thrust_" << i << "_n";
     for (int i = 0; i < n; ++i) out_ << ",roll_" << i << "_rad";
     out_ << ",effort_n_s\n" << std::setprecision(10);
@@ -100,7 +101,8 @@ void run(const SimulateOptions& o) {
     print_json(summary);
   } else {
     std::cout << "configuration " << e.config << " on " << s.form().name << " along " << trajectory->name() << ": "
-              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n' << std::setprecision(6);
+              << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << '\n'
+              << std::setprecision(6);
     if (r.completed()) {
       std::cout << "  effort            " << r.effort_n_s << " N s over " << r.time_reached_s << " s\n";
       print_tracking(r, "");
@@ -120,9 +122,9 @@ void run(const SimulateOptions& o) {
     std::cout << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3
               << " ms, integration " << r.integration_time_s * 1e3 << " ms), " << r.integrator_stats.rhs_evals
               << " rhs evaluations\n"
-              << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator) << ", "
-              << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg
-              << " kg" << (s.payload().empty() ? "" : " + payload " + format_number(s.payload().mass_kg()) + " kg")
+              << "  " << options.integrator.describe() << ", allocator " << allocation::to_string(options.allocator)
+              << ", " << options.control_rate_hz << " Hz, n = " << s.size() << ", m = " << s.params().mass_kg << " kg"
+              << (s.payload().empty() ? "" : " + payload " + format_number(s.payload().mass_kg()) + " kg")
               << ", g = " << s.params().gravity_m_s2 << " m/s^2\n";
     print_margins(std::cout, r, s.params());
   }
@@ -138,7 +140,8 @@ void register_simulate(CLI::App& app) {
   add_param_options(*cmd, opt->params);
   add_experiment_options(*cmd, opt->experiment);
   add_simulation_options(*cmd, opt->sim);
-  cmd->add_option("--config", opt->config, "configuration bit string, character i = k_i (required unless in --experiment)");
+  cmd->add_option("--config", opt->config,
+                  "configuration bit string, character i = k_i (required unless in --experiment)");
   cmd->add_option("--out", opt->out, "write the time series (one row per control update) to this CSV file");
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file");
   cmd->callback([opt]() { run(*opt); });

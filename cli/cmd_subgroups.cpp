@@ -18,8 +18,11 @@ void register_subgroups(CLI::App& app) {
     const ConfigCount sub = subgroup_count(groups), exh = exhaustive_count(form.size());
     if (opt->json) {
       nlohmann::json ex = exh.fits ? nlohmann::json(exh.exact) : nlohmann::json(exh.to_string());
-      print_json({{"form", form.name}, {"modules", form.size()}, {"subgroups", groups},
-                  {"subgroup_configurations", sub.exact}, {"exhaustive_configurations", ex},
+      print_json({{"form", form.name},
+                  {"modules", form.size()},
+                  {"subgroups", groups},
+                  {"subgroup_configurations", sub.exact},
+                  {"exhaustive_configurations", ex},
                   {"exhaustive_log2", exh.log2}});
       return;
     }

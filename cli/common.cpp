@@ -19,9 +19,12 @@ void add_param_options(CLI::App& app, ParamOptions& options) {
   for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
   std::string presets;
   for (const ParameterPreset& p : parameter_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
-  app.add_option("--params", options.params_file,
-                 "a preset (" + presets + "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
-                 "{\"controller\": {\"kp\": ...}}): " + keys);
+  app.add_option(
+      "--params", options.params_file,
+      "a preset (" + presets +
+          "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
+          "{\"controller\": {\"kp\": ...}}): " +
+          keys);
   app.add_option("--payload", options.payload,
                  "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
                  "\"position_m\": [x, y, 0], \"inertia_kg_m2\": [Ixx, Iyy, Izz]}, ...] (docs/payload.md)");
@@ -38,7 +41,11 @@ std::string help_in(const std::vector<FieldDoc>& docs, const std::string& name) 
   for (const FieldDoc& d : docs)
     if (d.name == name)
       return d.description + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" + d.name + ", default " +
-             d.default_value + (d.range.empty() ? "" : d.kind == "name" ? ": " + d.range : ", in " + d.range) + ")";
+             d.default_value +
+             (d.range.empty()    ? ""
+              : d.kind == "name" ? ": " + d.range
+                                 : ", in " + d.range) +
+             ")";
   throw std::logic_error("no field " + name);
 }
 std::string help_of(const std::string& name) {
@@ -92,7 +99,8 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
   if (!params.payload.empty()) e.payload = params.payload;
-  if (needs_form && e.form.empty()) throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
+  if (needs_form && e.form.empty())
+    throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;
   if (o.trajectory) e.trajectory = *o.trajectory;
   if (o.integrator) integrator.scheme = simulation::parse_scheme(*o.integrator);
@@ -114,7 +122,8 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
 }
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params) {
-  return Structure(load_form(form.form), parameters.module, params.payload.empty() ? Payload{} : load_payload(params.payload));
+  return Structure(load_form(form.form), parameters.module,
+                   params.payload.empty() ? Payload{} : load_payload(params.payload));
 }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << '\n'; }

@@ -18,8 +18,7 @@ enum ExitCode { kSuccess = 0, kNegativeOutcome = 1, kBadInput = 2, kFailure = 3 
 int fail(bool json, ExitCode code, const char* kind, const std::string& message) {
   std::cerr << "modopt: " << (code == kNegativeOutcome ? "" : "error: ") << message << '\n';
   if (json && code != kNegativeOutcome)  // a negative outcome has printed its own JSON result
-    std::cout << nlohmann::json{{"error", {{"kind", kind}, {"message", message}}}, {"exit_code", code}}.dump(2)
-              << '\n';
+    std::cout << nlohmann::json{{"error", {{"kind", kind}, {"message", message}}}, {"exit_code", code}}.dump(2) << '\n';
   return code;
 }
 
@@ -28,8 +27,9 @@ int fail(bool json, ExitCode code, const char* kind, const std::string& message)
 int main(int argc, char** argv) {
   bool json = false;
   for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;
-  CLI::App app{"modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)\n"
-               "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure"};
+  CLI::App app{
+      "modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)\n"
+      "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure"};
   app.require_subcommand(1);
   modopt::cli::register_form(app);
   modopt::cli::register_rank(app);
@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
     code = fail(json, kNegativeOutcome, "outcome", e.what());
   } catch (const modopt::FileExistsError& e) {
     code = fail(json, kBadInput, "bad-input",
-                std::string(e.what()) + ": pass --overwrite to replace it" + (e.resumable ? " or --resume to continue it" : ""));
+                std::string(e.what()) + ": pass --overwrite to replace it" +
+                    (e.resumable ? " or --resume to continue it" : ""));
   } catch (const std::invalid_argument& e) {
     code = fail(json, kBadInput, "bad-input", e.what());
   } catch (const modopt::IoError& e) {

@@ -50,7 +50,8 @@ void print_failures(std::ostream& out, const search::Result& r, bool wrench_set)
   out << "no configuration completed the task: " << f.failed << " of " << r.configurations_considered
       << " considered failed\n  by outcome        ";
   const auto outcomes = by_count(f.by_outcome);
-  for (std::size_t j = 0; j < outcomes.size(); ++j) out << (j ? ", " : "") << outcomes[j].first << ' ' << outcomes[j].second;
+  for (std::size_t j = 0; j < outcomes.size(); ++j)
+    out << (j ? ", " : "") << outcomes[j].first << ' ' << outcomes[j].second;
   out << '\n';
   bool first = true;
   for (const auto& [reason, count] : by_count(f.by_reason)) {
@@ -60,7 +61,8 @@ void print_failures(std::ostream& out, const search::Result& r, bool wrench_set)
   }
   if (!f.earliest_failure) return;
   if (f.earliest_failure->time_reached_s == f.longest_run->time_reached_s)
-    out << "  reached           every run stopped at " << reached(f.earliest_failure->time_reached_s, wrench_set) << '\n';
+    out << "  reached           every run stopped at " << reached(f.earliest_failure->time_reached_s, wrench_set)
+        << '\n';
   else
     out << "  earliest failure  " << f.earliest_failure->config << " at "
         << reached(f.earliest_failure->time_reached_s, wrench_set) << "; the longest run, " << f.longest_run->config

@@ -1,9 +1,9 @@
 #pragma once
 // The text forms of `search` and `simulate` results that need more than a line: the search's
 // table (a header with units, and what its configurations column counts), and why runs failed.
-#include "search_top.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/structure.hpp"
+#include "search_top.hpp"
 
 #include <nlohmann/json.hpp>
 #include <ostream>

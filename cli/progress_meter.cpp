@@ -24,10 +24,9 @@ void ProgressMeter::update(const search::Progress& p) {
   char best[64] = "-";
   if (p.best_effort) std::snprintf(best, sizeof best, "%s %.6g", p.best_config.c_str(), *p.best_effort);
   if (rate > 0)
-    std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s   ", p.done, p.total, rate, (p.total - p.done) / rate,
-                 best);
-  else
-    std::fprintf(stderr, "\r%ld/%ld  best %s   ", p.done, p.total, best);
+    std::fprintf(stderr, "\r%ld/%ld  %.1f cfg/s  %.0f s left  best %s   ", p.done, p.total, rate,
+                 (p.total - p.done) / rate, best);
+  else std::fprintf(stderr, "\r%ld/%ld  best %s   ", p.done, p.total, best);
   line_open_ = !last;
   if (last) std::fprintf(stderr, "\n");
 }

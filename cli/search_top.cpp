@@ -53,16 +53,16 @@ EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
 int within_accuracy(const std::vector<search::Row>& top, double relative) {
   if (top.empty()) return 0;
   const double best = top.front().run.effort_n_s;
-  return static_cast<int>(std::count_if(top.begin(), top.end(),
-                                        [&](const search::Row& r) { return r.run.effort_n_s - best <= relative * best; }));
+  return static_cast<int>(std::count_if(
+      top.begin(), top.end(), [&](const search::Row& r) { return r.run.effort_n_s - best <= relative * best; }));
 }
 
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
                double roll_limit_rad) {
   const double deg = 180 / M_PI;
   const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
-  const char* const headers[] = {"effort (N s)", "vs best (rel)", "rotor use (f/f_max)", "peak |roll| (deg)",
-                                 "saturated rotor updates", "dock utilisation"};
+  const char* const headers[] = {"effort (N s)",      "vs best (rel)",           "rotor use (f/f_max)",
+                                 "peak |roll| (deg)", "saturated rotor updates", "dock utilisation"};
   out << "top " << top.size() << " completed configurations (peak |roll| against the roll limit of "
       << std::setprecision(4) << roll_limit_rad * deg << " deg)\n"
       << std::left << std::setw(6) << "rank" << std::setw(bits) << "configuration" << std::right;
@@ -71,9 +71,12 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
   for (std::size_t i = 0; i < top.size(); ++i) {
     const search::Row& r = top[i];
     const double best = top.front().run.effort_n_s;
-    const std::string cells[] = {cell(r.run.effort_n_s, 10), cell((r.run.effort_n_s - best) / best, 3),
-                                 cell(r.run.peak_rotor_use, 4), cell(r.run.peak_roll_rad * deg, 4),
-                                 std::to_string(r.run.saturated_rotor_updates), cell(r.run.peak_dock_utilisation, 4)};
+    const std::string cells[] = {cell(r.run.effort_n_s, 10),
+                                 cell((r.run.effort_n_s - best) / best, 3),
+                                 cell(r.run.peak_rotor_use, 4),
+                                 cell(r.run.peak_roll_rad * deg, 4),
+                                 std::to_string(r.run.saturated_rotor_updates),
+                                 cell(r.run.peak_dock_utilisation, 4)};
     out << std::left << std::setw(6) << i + 1 << std::setw(bits) << r.bits << std::right;
     for (std::size_t c = 0; c < std::size(cells); ++c)
       out << "  " << std::setw(static_cast<int>(std::string(headers[c]).size())) << cells[c];

@@ -2,8 +2,8 @@
 // `modopt search --top K`: the K completed configurations of least effort with their margins,
 // and whether the effort tells them apart at all: an effort is only as accurate as the
 // integrator that computed it (effort_accuracy), so configurations closer than that are a tie.
-#include "modopt/search/search.hpp"
 #include "modopt/experiment/experiment.hpp"
+#include "modopt/search/search.hpp"
 
 #include <nlohmann/json.hpp>
 #include <ostream>

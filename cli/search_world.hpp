@@ -13,6 +13,7 @@ namespace modopt::cli {
 // setup(ranks_on_node) runs on every process (it throws for bad input) and returns what that
 // process evaluates with; ranks_on_node processes of the job share this machine's cores.
 // lead(remote) runs the search on the leading process, remote being null when it runs alone.
-void run_search_world(const std::function<search::WorkerTask(int)>& setup, const std::function<void(search::RemoteWorkers*)>& lead);
+void run_search_world(const std::function<search::WorkerTask(int)>& setup,
+                      const std::function<void(search::RemoteWorkers*)>& lead);
 
 }  // namespace modopt::cli

@@ -3,7 +3,8 @@
 
 namespace modopt::cli {
 
-void run_search_world(const std::function<search::WorkerTask(int)>& setup, const std::function<void(search::RemoteWorkers*)>& lead) {
+void run_search_world(const std::function<search::WorkerTask(int)>& setup,
+                      const std::function<void(search::RemoteWorkers*)>& lead) {
   setup(1);
   lead(nullptr);
 }

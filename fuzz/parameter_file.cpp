@@ -1,6 +1,6 @@
 // parameters_from_json: what it accepts passes every part's validate().
-#include "fuzz_support.hpp"
 #include "modopt/parameter_file.hpp"
+#include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return modopt::fuzz::run(data, size, [](const std::string& text) {

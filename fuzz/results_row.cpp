@@ -1,7 +1,7 @@
 // parse_row (a results file's rows, read on --resume): an accepted row writes back as a row that
 // reads the same, and only a completed row has an effort.
-#include "fuzz_support.hpp"
 #include "modopt/search/results_row.hpp"
+#include "fuzz_support.hpp"
 
 #include <cmath>
 

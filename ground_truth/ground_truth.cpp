@@ -49,7 +49,8 @@ std::vector<search::Row> read(const std::string& path, const search::ResultsStam
                                   "', expected '" + value + "'");
     ++at;
   }
-  if (at >= lines.size() || (lines[at] != search::kResultsColumns && lines[at] != search::kResultsColumnsWithoutMargins))
+  if (at >= lines.size() ||
+      (lines[at] != search::kResultsColumns && lines[at] != search::kResultsColumnsWithoutMargins))
     throw std::invalid_argument("ground truth '" + path + "' has no column line after its stamp");
   std::vector<search::Row> rows;
   for (++at; at < lines.size(); ++at) {

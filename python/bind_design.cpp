@@ -17,18 +17,16 @@ namespace {
 
 py::dict run(int modules, py::object trajectory, py::object wrenches, const std::string& method, py::object max_extent,
              const std::vector<std::pair<int, int>>& require_cells, bool full_rank, long form_budget,
-             double score_slack, long local_budget, long budget, py::object threads, py::object module, py::object payload,
-             py::object out, bool resume,
-             bool overwrite, const py::kwargs& kwargs) {
+             double score_slack, long local_budget, long budget, py::object threads, py::object module,
+             py::object payload, py::object out, bool resume, bool overwrite, const py::kwargs& kwargs) {
   experiment::Experiment task;
-  task.search.threads = threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
-                                          : threads.cast<int>();
+  task.search.threads =
+      threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads.cast<int>();
   task.search.budget = budget;
   if (!module.is_none()) task.module = to_params(module);
   if (py::isinstance<py::list>(payload) || py::isinstance<py::tuple>(payload))  // as the experiment keeps a list
     task.payload = py::module_::import("json").attr("dumps")(payload).cast<std::string>();
-  else if (!payload.is_none())
-    task.payload = to_path(payload, "payload");
+  else if (!payload.is_none()) task.payload = to_path(payload, "payload");
   task.simulation = to_simulation_options(kwargs);
   if (!wrenches.is_none()) {
     for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
@@ -70,8 +68,9 @@ void bind_design(py::module_& m) {
         py::arg("wrenches") = py::none(), py::arg("method") = "fast", py::arg("max_extent") = py::none(),
         py::arg("require_cells") = std::vector<std::pair<int, int>>{}, py::arg("full_rank") = false,
         py::arg("form_budget") = design::kDefaultFormBudget, py::arg("score_slack") = design::kDefaultScoreSlack,
-        py::arg("local_budget") = design::kDefaultLocalBudget, py::arg("budget") = 0, py::arg("threads") = py::none(), py::arg("module") = py::none(),
-        py::arg("payload") = py::none(), py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        py::arg("local_budget") = design::kDefaultLocalBudget, py::arg("budget") = 0, py::arg("threads") = py::none(),
+        py::arg("module") = py::none(), py::arg("payload") = py::none(), py::arg("out") = py::none(),
+        py::arg("resume") = false, py::arg("overwrite") = false,
         "Choose the form and configuration for `modules` modules and a task, as `modopt design` does\n"
         "(docs/design.md); releases the GIL.\n\n"
         "trajectory: as in simulate(); wrenches: a CSV of wrenches as the task instead.\n"

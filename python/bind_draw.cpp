@@ -13,7 +13,7 @@ namespace {
 std::string draw(py::handle structure, py::handle config, bool subgroups, double cage_px, bool axes) {
   // The drawing is in cage sides: a form (or spec, or file) needs no module parameters.
   const Structure s = py::isinstance<Structure>(structure) ? structure.cast<Structure>()
-                                                          : Structure(to_form(structure), ModuleParams{});
+                                                           : Structure(to_form(structure), ModuleParams{});
   std::optional<Config> k;
   if (!config.is_none()) k = to_config(config, s.size());
   DrawOptions options;

@@ -8,8 +8,8 @@
 
 #include "modopt/experiment/report.hpp"
 #include "modopt/experiment/run.hpp"
-#include "modopt/json_fields.hpp"
 #include "modopt/field_reader.hpp"
+#include "modopt/json_fields.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
@@ -121,22 +121,28 @@ experiment::Experiment experiment_from_dict(py::handle d) {
 void bind_search(py::module_& m) {
   static const std::string doc =
       "Find the configuration with the least control effort (paper Sec. IV); releases the GIL.\n\n"
-      "trajectory: as in simulate(). method: " + join_names(search::method_names()) + ".\n"
+      "trajectory: as in simulate(). method: " +
+      join_names(search::method_names()) +
+      ".\n"
       "threads: worker threads (None: all cores); the result does not depend on it.\n"
       "out: a results file (str, bytes or os.PathLike, as open() takes), the same CSV as\n"
       "`modopt search --out`, written row by row; resume=True continues it (its stamp must match),\n"
       "overwrite=True replaces it (not both).\n"
       "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s]; both None\n"
-      "until a configuration completed; elapsed_s [s]), called on this thread. rank_tol: relative singular-value tolerance of the -rank\n"
+      "until a configuration completed; elapsed_s [s]), called on this thread. rank_tol: relative singular-value "
+      "tolerance of the -rank\n"
       "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
       "instead of the trajectory (then only allocator and allocation apply).\n"
       "rows: True to return every row; False keeps none, so that memory does not grow with 2^n\n"
       "(the rows are in out=); \"iterator\" gives a generator of the rows as they are written, whose\n"
-      "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) as it is written.\n"
-      "Other keywords are simulation options as in simulate():\n" + field_help(field_docs(simulation::Options{})) +
+      "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) "
+      "as it is written.\n"
+      "Other keywords are simulation options as in simulate():\n" +
+      field_help(field_docs(simulation::Options{})) +
       "\nReturns the summary of `modopt search --json` (best_config [None if none completed],\n"
-      "best_effort [N s, None if none completed], method, configurations_total [int] and configurations_total_means, ..., task,\n"
+      "best_effort [N s, None if none completed], method, configurations_total [int] and configurations_total_means, "
+      "..., task,\n"
       "failures: rows not completed by outcome and reason, earliest_failure, longest_run; static_reasons:\n"
       "when none completed, the task's demand beyond the static bounds, docs/static_feasibility.md)\n"
       "and, with rows=True, rows: a list of\n"
@@ -155,10 +161,12 @@ void bind_search(py::module_& m) {
                                      "listed in docs/parameters.md and by `modopt search --help`.")
       .def(py::init([](py::object d) { return d.is_none() ? experiment::Experiment{} : experiment_from_dict(d); }),
            py::arg("settings") = py::none(), "From a dict of settings (as to_dict() gives); None: the defaults.")
-      .def_static("from_file", [](py::object path) { return experiment::load_experiment(to_path(path, "path")); },
-                  py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
-      .def("to_dict", [](const experiment::Experiment& e) { return to_python(fields_to_json(e)); },
-           "Every setting as a dict (what `modopt search --print-experiment` prints).")
+      .def_static(
+          "from_file", [](py::object path) { return experiment::load_experiment(to_path(path, "path")); },
+          py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
+      .def(
+          "to_dict", [](const experiment::Experiment& e) { return to_python(fields_to_json(e)); },
+          "Every setting as a dict (what `modopt search --print-experiment` prints).")
       .def(
           "search",
           [](const experiment::Experiment& e, py::object out, bool resume, bool overwrite, py::object progress,

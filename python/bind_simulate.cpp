@@ -102,9 +102,12 @@ void bind_simulate(py::module_& m) {
       "{\"t\": (N,), \"p\": (N, 3), optional \"v\", \"a\": (N, 3), \"yaw\": (N,)}: the same samples as that CSV,\n"
       "flown exactly as the file would be. To fly a function of t, tabulate it into these arrays.\n"
       "Options (keywords; a dotted name is a dict, gains={\"kp\": 12}; a setting the integrator does\n"
-      "not use is refused):\n" + field_help(field_docs(simulation::Options{})) + "\n"
+      "not use is refused):\n" +
+      field_help(field_docs(simulation::Options{})) +
+      "\n"
       "Returns the summary of `modopt simulate --json` (outcome, reason, effort_n_s [N s, None unless\n"
-      "completed], partial_effort_n_s [N s spent up to simulated_time_s, whatever the outcome], rms/max position error [m], max_attitude_error_rad, simulated_time_s,\n"
+      "completed], partial_effort_n_s [N s spent up to simulated_time_s, whatever the outcome], rms/max position error "
+      "[m], max_attitude_error_rad, simulated_time_s,\n"
       "control_steps, the margins peak_rotor_use, peak_roll_rad, saturated_rotor_updates,\n"
       "peak_dock_utilisation [None unless dock_loads or dock_limit; docs/results.md], ..., static_reasons: for a run\n"
       "that did not complete, the trajectory's demand beyond configuration k's static bounds,\n"

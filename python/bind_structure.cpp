@@ -85,7 +85,8 @@ void bind_structure(py::module_& m) {
   py::class_<Form>(m, "Form", "A form (paper Def. 4): the grid cells of n docked modules, in module order.")
       .def_readonly("name", &Form::name, "The form's name (str).")
       .def_property_readonly("n", &Form::size, "Number of modules (int).")
-      .def_readonly("spacing_m", &Form::spacing_m, "Grid pitch in metres from the form file; 0 means the module parameters' spacing_m.")
+      .def_readonly("spacing_m", &Form::spacing_m,
+                    "Grid pitch in metres from the form file; 0 means the module parameters' spacing_m.")
       .def_property_readonly(
           "cells",
           [](py::object self) {
@@ -95,12 +96,14 @@ void bind_structure(py::module_& m) {
           },
           "(n, 2) int32 read-only view: grid (col, row) of module i, col along +x and row along +y of S.")
       .def("draw", &draw_form, "The top view as text, with module indices (str).")
-      .def("__repr__", [](const Form& f) { return "modopt.Form('" + f.name + "', n=" + std::to_string(f.size()) + ")"; });
+      .def("__repr__",
+           [](const Form& f) { return "modopt.Form('" + f.name + "', n=" + std::to_string(f.size()) + ")"; });
 
-  m.def("load_form", [](py::handle spec_or_path) { return to_form(spec_or_path); }, py::arg("spec_or_path"),
-        "Load and validate a form.\n\n"
-        "spec_or_path: a JSON or picture file (str or os.PathLike), or a spec line:N, rect:RxC, square:N,\n"
-        "ring:N, corner:N. Raises ValueError naming the problem (not connected, duplicate cells, ...).");
+  m.def(
+      "load_form", [](py::handle spec_or_path) { return to_form(spec_or_path); }, py::arg("spec_or_path"),
+      "Load and validate a form.\n\n"
+      "spec_or_path: a JSON or picture file (str or os.PathLike), or a spec line:N, rect:RxC, square:N,\n"
+      "ring:N, corner:N. Raises ValueError naming the problem (not connected, duplicate cells, ...).");
 
   py::class_<Structure>(m, "Structure",
                         "A form with module parameters (paper Sec. II): positions about the centre of mass S,\n"
@@ -118,8 +121,9 @@ void bind_structure(py::module_& m) {
            "centre of mass, positions, mass and inertia then include it.")
       .def_property_readonly("form", &Structure::form, "The modopt.Form (a copy).")
       .def_property_readonly("n", &Structure::size, "Number of modules (int).")
-      .def_property_readonly("params", [](const Structure& s) { return params_dict(s.params()); },
-                             "The module parameters as a dict (SI units).")
+      .def_property_readonly(
+          "params", [](const Structure& s) { return params_dict(s.params()); },
+          "The module parameters as a dict (SI units).")
       .def_property_readonly("spacing_m", &Structure::spacing_m, "Grid pitch in metres.")
       .def_property_readonly("mass_kg", &Structure::total_mass_kg, "Total mass n m plus the payload, in kg.")
       .def_property_readonly(
@@ -144,14 +148,17 @@ void bind_structure(py::module_& m) {
             return read_only_view<double>(s.inertia().data(), {3, 3}, {sizeof(double), 3 * sizeof(double)}, self);
           },
           "(3, 3) float64 read-only view: I_S in kg m^2, in S.")
-      .def("matrix", [](const Structure& s, py::handle config) { return structure_matrix(s, to_config(config, s.size())); },
-           py::arg("config"),
-           "S(k) of eq. (4)-(5): (6, 3n) float64; column 3i + j is module i's force component j (x, y, z\n"
-           "in its frame M_i, newtons) and row r the wrench component r in S (N, N m).\n"
-           "config: a bit string, a list of 0/1 or an int/bool array of n bits (k_i = 1: perpendicular).")
-      .def("allocation_matrix",
-           [](const Structure& s, py::handle config) { return allocation_matrix(s, to_config(config, s.size())); },
-           py::arg("config"), "A(k): (6, 2n) float64, the columns (Fy_i, Fz_i) of S(k). config as in matrix().")
+      .def(
+          "matrix",
+          [](const Structure& s, py::handle config) { return structure_matrix(s, to_config(config, s.size())); },
+          py::arg("config"),
+          "S(k) of eq. (4)-(5): (6, 3n) float64; column 3i + j is module i's force component j (x, y, z\n"
+          "in its frame M_i, newtons) and row r the wrench component r in S (N, N m).\n"
+          "config: a bit string, a list of 0/1 or an int/bool array of n bits (k_i = 1: perpendicular).")
+      .def(
+          "allocation_matrix",
+          [](const Structure& s, py::handle config) { return allocation_matrix(s, to_config(config, s.size())); },
+          py::arg("config"), "A(k): (6, 2n) float64, the columns (Fy_i, Fz_i) of S(k). config as in matrix().")
       .def("__repr__", [](const Structure& s) {
         return "modopt.Structure('" + s.form().name + "', n=" + std::to_string(s.size()) + ")";
       });
@@ -164,11 +171,14 @@ void bind_structure(py::module_& m) {
         "the wrenches S(k) cannot produce, in words), lost_basis ((6 - rank, 6) float64, left null space\n"
         "in row-echelon form, wrench order Fx..Mz), config (str).");
 
-  m.def("subgroups", [](py::handle form) {
-          return create_subgroups(py::isinstance<Structure>(form) ? form.cast<const Structure&>().form() : to_form(form));
-        }, py::arg("form"),
-        "The subgroups of Alg. 2 in search order (list[list[int]] of module indices).\n"
-        "form: a modopt.Form, a modopt.Structure, a form file or a spec.");
+  m.def(
+      "subgroups",
+      [](py::handle form) {
+        return create_subgroups(py::isinstance<Structure>(form) ? form.cast<const Structure&>().form() : to_form(form));
+      },
+      py::arg("form"),
+      "The subgroups of Alg. 2 in search order (list[list[int]] of module indices).\n"
+      "form: a modopt.Form, a modopt.Structure, a form file or a spec.");
 
   m.def("allocate", &allocate_dict, py::arg("structure"), py::arg("config"), py::arg("wrench"),
         py::arg("allocator") = allocation::to_string(allocation::kDefaultBackend),

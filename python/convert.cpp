@@ -139,7 +139,8 @@ ModuleParams to_params(py::handle value) {
     // A structure holds module parameters only: gains it would drop are refused, not ignored.
     if (describe_fields(set.controller) != describe_fields(ControllerGains{}) ||
         describe_fields(set.roll) != describe_fields(RollGains{}))
-      throw std::invalid_argument("params '" + name + "' also sets controller or roll gains, which a Structure "
+      throw std::invalid_argument("params '" + name +
+                                  "' also sets controller or roll gains, which a Structure "
                                   "does not hold: pass them to simulate() or search() as keywords");
     return set.module;
   }

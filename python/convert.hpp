@@ -7,9 +7,9 @@
 #include "modopt/payload.hpp"
 #include "modopt/simulation/simulator.hpp"
 
-#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <memory>

@@ -17,14 +17,14 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 Array column_block(const py::dict& d, const char* key, py::ssize_t n, int columns) {
   const Array a = Array::ensure(d[key]);
   if (!a) throw std::invalid_argument(std::string("trajectory[\"") + key + "\"] is not an array of numbers");
-  const bool ok = columns == 0 ? a.ndim() == 1 && a.shape(0) == n
-                               : a.ndim() == 2 && a.shape(0) == n && a.shape(1) == columns;
+  const bool ok =
+      columns == 0 ? a.ndim() == 1 && a.shape(0) == n : a.ndim() == 2 && a.shape(0) == n && a.shape(1) == columns;
   if (!ok) {
     std::string shape;
     for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
     throw std::invalid_argument(std::string("trajectory[\"") + key + "\"] must have shape (" + std::to_string(n) +
-                                (columns ? ", " + std::to_string(columns) : std::string(",")) +
-                                "), got (" + shape + ")");
+                                (columns ? ", " + std::to_string(columns) : std::string(",")) + "), got (" + shape +
+                                ")");
   }
   return a;
 }

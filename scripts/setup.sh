@@ -19,7 +19,7 @@ minimal=(
 full=(
   "${minimal[@]}"
   libboost-test-dev  # the unit tests
-  universal-ctags  # the header placement check (tests/source/)
+  universal-ctags clang-format  # the header placement and format checks (tests/source/)
   zlib1g-dev  # the gzipped ground truth that the studies and the tests read (ground_truth/)
   python3-pil python3-pytest  # the flight GIF; the Python tests
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan and UBSan

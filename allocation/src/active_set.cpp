@@ -19,8 +19,9 @@ void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
       lat(r, i) = a(kLateralRows[r], 2 * i);
       vert(r, i) = a(kVerticalRows[r], 2 * i + 1);
       if (a(kVerticalRows[r], 2 * i) != 0.0 || a(kLateralRows[r], 2 * i + 1) != 0.0)
-        throw std::invalid_argument("active-set allocator: matrix is not a structure allocation matrix "
-                                    "(Fy columns must touch only Fx, Fy, Mz; Fz columns only Fz, Mx, My)");
+        throw std::invalid_argument(
+            "active-set allocator: matrix is not a structure allocation matrix "
+            "(Fy columns must touch only Fx, Fy, Mz; Fz columns only Fz, Mx, My)");
     }
   }
   a_ = a;
@@ -42,12 +43,12 @@ void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) {
   if (!options_.warm_start) lateral_.reset_warm_start(), vertical_.reset_warm_start();
   int it_lat = 0, it_vert = 0;
   const double scale = w.cwiseAbs().maxCoeff();  // each part is held to the whole wrench's scale
-  const Outcome s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), scale, options_.tolerance,
-                                        options_.max_iterations, it_vert);
+  const Outcome s_vert =
+      vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), scale, options_.tolerance, options_.max_iterations, it_vert);
   const Outcome s_lat = s_vert == Outcome::completed
-                           ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), scale, options_.tolerance,
-                                            options_.max_iterations, it_lat)
-                           : s_vert;
+                            ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), scale, options_.tolerance,
+                                             options_.max_iterations, it_lat)
+                            : s_vert;
   out.iterations = it_lat + it_vert;
   out.forces.resize(2 * n);
   if (s_vert == Outcome::completed && s_lat == Outcome::completed) {
@@ -64,7 +65,8 @@ void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) {
     out.objective = out.residual = std::numeric_limits<double>::infinity();
     const char* part = s_vert != Outcome::completed ? "vertical (Fz, Mx, My)" : "lateral (Fx, Fy, Mz)";
     out.message = std::string(out.status == Outcome::infeasible ? "wrench outside the reachable set in its "
-                                                               : "iteration limit in the ") + part + " part";
+                                                                : "iteration limit in the ") +
+                  part + " part";
   }
 }
 

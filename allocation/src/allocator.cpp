@@ -1,8 +1,8 @@
 #include "modopt/allocation/allocator.hpp"
 
 #include "active_set.hpp"
-#include "modopt/allocation/dock_active_set.hpp"
 #include "ipopt_backend.hpp"
+#include "modopt/allocation/dock_active_set.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -65,7 +65,8 @@ std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& li
     constraints.emplace(*docks.structure, docks.params, *options.dock_utilisation_max);
   }
   if (backend == Backend::active_set)
-    return constraints ? std::unique_ptr<Allocator>(std::make_unique<DockActiveSetAllocator>(limits, options, std::move(*constraints)))
+    return constraints ? std::unique_ptr<Allocator>(
+                             std::make_unique<DockActiveSetAllocator>(limits, options, std::move(*constraints)))
                        : std::make_unique<ActiveSetAllocator>(limits, options);
   return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone, std::move(constraints));
 }

@@ -39,8 +39,7 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
   // test accepted x = 0 for any wrench. Only the Farkas test, whose support function sums terms
   // of the size of the bounds, keeps the bounds in its scale.
   wrench_scale = std::max(wrench_scale, w.cwiseAbs().maxCoeff());
-  const double farkas_tol =
-      rel_tol * std::max({wrench_scale, std::abs(lo_), std::abs(hi_)}) * col_scale_ * sqrt_terms;
+  const double farkas_tol = rel_tol * std::max({wrench_scale, std::abs(lo_), std::abs(hi_)}) * col_scale_ * sqrt_terms;
   iterations = 0;
   if (solve_interior(w, wrench_scale, rel_tol * sqrt_terms)) return Outcome::completed;
   for (iterations = 0; iterations < max_iterations; ++iterations) {

@@ -38,7 +38,7 @@ void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
   if (a_.cols() == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
   used_dual_ = false;
   out.dock_utilisation = 0, out.worst_dock = -1;
-  box_->solve(w, out);  // throws for a wrench that is not finite
+  box_->solve(w, out);                           // throws for a wrench that is not finite
   if (out.status != Outcome::completed) return;  // the box alone cannot: its certificate holds here too
   docks_.bounds(omega_, h_);
   if (docks_.worst_slack(out.forces, h_) > 0) {

@@ -28,9 +28,7 @@ Eigen::VectorXd stacked(const std::vector<Vector6>& wrenches) {
 }  // namespace
 
 DockConstraints::DockConstraints(const Structure& s, const DockParams& params, double utilisation_max)
-    : params_(params),
-      magnets_(magnet_force_maps(s.spacing_m(), params)),
-      utilisation_max_(utilisation_max),
+    : params_(params), magnets_(magnet_force_maps(s.spacing_m(), params)), utilisation_max_(utilisation_max),
       n_(s.size()) {
   if (!(utilisation_max > 0) || !std::isfinite(utilisation_max))
     throw std::invalid_argument("dock_utilisation_max must lie in (0, inf), got " + std::to_string(utilisation_max));

@@ -122,11 +122,10 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
                           DualActiveSetResult& out) {
   if (g.size() != n_ || E.rows() != n_ || E.cols() != p_ || e.size() != p_ || C.rows() != n_ || C.cols() != m_ ||
       c.size() != m_)
-    throw std::invalid_argument("dual active set: got " +
-                                sizes(g.size(), E.rows(), E.cols(), e.size(), C.rows(), C.cols(), c.size()) +
-                                "; G of set_problem is " + std::to_string(n_) + "x" + std::to_string(n_) + " with " +
-                                std::to_string(p_) + " equalities and " + std::to_string(m_) +
-                                " inequalities, which needs " + sizes(n_, n_, p_, p_, n_, m_, m_));
+    throw std::invalid_argument(
+        "dual active set: got " + sizes(g.size(), E.rows(), E.cols(), e.size(), C.rows(), C.cols(), c.size()) +
+        "; G of set_problem is " + std::to_string(n_) + "x" + std::to_string(n_) + " with " + std::to_string(p_) +
+        " equalities and " + std::to_string(m_) + " inequalities, which needs " + sizes(n_, n_, p_, p_, n_, m_, m_));
   j_ = j0_, r_.setZero(), q_ = 0;
   active_.clear();
   std::fill(is_active_.begin(), is_active_.end(), 0);
@@ -148,7 +147,8 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
     u_[q_] = step;
     if (!add(i)) {  // depends on earlier equalities: consistent, or no x satisfies them
       u_[q_] = 0;
-      if (std::abs(E.col(i).dot(x_) - e[i]) > kViolation * std::max({1.0, std::abs(e[i]), E.col(i).norm() * x_.norm()})) {
+      if (std::abs(E.col(i).dot(x_) - e[i]) >
+          kViolation * std::max({1.0, std::abs(e[i]), E.col(i).norm() * x_.norm()})) {
         out.message = "equality " + std::to_string(i + 1) + " contradicts the earlier ones";
         return finish(Outcome::infeasible, g, out);
       }
@@ -189,7 +189,8 @@ void DualActiveSet::solve(const Eigen::VectorXd& g, const Eigen::MatrixXd& E, co
       double dual_step = kInf;
       int leaving = -1;
       for (int k = 0; k < q_; ++k)
-        if (active_[k] >= p_ && r_dir_[k] > 0 && u_[k] / r_dir_[k] < dual_step) dual_step = u_[k] / r_dir_[k], leaving = k;
+        if (active_[k] >= p_ && r_dir_[k] > 0 && u_[k] / r_dir_[k] < dual_step)
+          dual_step = u_[k] / r_dir_[k], leaving = k;
       const double curvature = z_.dot(np);
       const double slack = np.dot(x_) - c[worst];
       const double primal_step = curvature > kDependent * d_.squaredNorm() ? -slack / curvature : kInf;

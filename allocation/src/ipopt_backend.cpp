@@ -86,8 +86,9 @@ class QpTnlp final : public Ipopt::TNLP {
     const Index docks_from = m - static_cast<Index>(dock_bounds_.size() * (docks_ != nullptr));
     for (Index c = 6; c < m; ++c) {
       gl[c] = -1e19;  // Ipopt's -infinity
-      gu[c] = c >= docks_from ? dock_bounds_[c - docks_from]
-                              : (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max : 0.0;
+      gu[c] = c >= docks_from    ? dock_bounds_[c - docks_from]
+              : (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max
+                                 : 0.0;
     }
     return true;
   }
@@ -113,9 +114,9 @@ class QpTnlp final : public Ipopt::TNLP {
     for (const auto& t : dock_triplets_) g[t.row] += t.value * x[t.col];
     for (Index i = 0; cone_ && i < n_; ++i) {
       const Number fy = x[2 * i], fz = x[2 * i + 1];
-      g[6 + 3 * i] = fy * fy + fz * fz;                        // ‖F_i‖² ≤ T²
-      g[6 + 3 * i + 1] = fy - limits_.tan_roll_max * fz;       // Fy ≤ tanφ Fz
-      g[6 + 3 * i + 2] = -fy - limits_.tan_roll_max * fz;      // −Fy ≤ tanφ Fz
+      g[6 + 3 * i] = fy * fy + fz * fz;                    // ‖F_i‖² ≤ T²
+      g[6 + 3 * i + 1] = fy - limits_.tan_roll_max * fz;   // Fy ≤ tanφ Fz
+      g[6 + 3 * i + 2] = -fy - limits_.tan_roll_max * fz;  // −Fy ≤ tanφ Fz
     }
     return true;
   }
@@ -127,7 +128,8 @@ class QpTnlp final : public Ipopt::TNLP {
         for (Index c = 0; c < 3; ++c)
           for (Index v = 0; v < 2; ++v, ++k) rows[k] = 6 + 3 * i + c, cols[k] = 2 * i + v;
       for (Index k = 0; k < static_cast<Index>(dock_triplets_.size()); ++k)
-        rows[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].row, cols[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].col;
+        rows[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].row,
+                                         cols[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].col;
       return true;
     }
     for (Index k = 0; k < nt; ++k) values[k] = triplets_[k].value;
@@ -143,8 +145,8 @@ class QpTnlp final : public Ipopt::TNLP {
       values[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].value;
     return true;
   }
-  bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number* lambda, bool,
-              Index, Index* rows, Index* cols, Number* values) override {
+  bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number* lambda, bool, Index, Index* rows,
+              Index* cols, Number* values) override {
     if (values == nullptr) {
       for (Index i = 0; i < n; ++i) rows[i] = cols[i] = i;
       return true;
@@ -247,13 +249,14 @@ class IpoptAllocator final : public Allocator {
       const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
       out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
       if (out.status != Outcome::completed)
-        out.message = "Ipopt converged to a point whose wrench misses W* by " + format_number(violation) +
-                      " (limit " + format_number(limit) + ")";
+        out.message = "Ipopt converged to a point whose wrench misses W* by " + format_number(violation) + " (limit " +
+                      format_number(limit) + ")";
       out.dock_utilisation = docks_ ? docks_->peak_utilisation(out.forces, omega_, &out.worst_dock) : 0.0;
       if (docks_ && out.status == Outcome::completed && out.dock_utilisation > docks_->utilisation_max()) {
         out.status = Outcome::solver_failure;
-        out.message = "Ipopt converged to a point whose dock " + std::to_string(out.worst_dock) + " is at utilisation " +
-                      format_number(out.dock_utilisation) + " (limit " + format_number(docks_->utilisation_max()) + ")";
+        out.message = "Ipopt converged to a point whose dock " + std::to_string(out.worst_dock) +
+                      " is at utilisation " + format_number(out.dock_utilisation) + " (limit " +
+                      format_number(docks_->utilisation_max()) + ")";
       }
     } else if (rs == Ipopt::Maximum_Iterations_Exceeded || rs == Ipopt::Maximum_CpuTime_Exceeded) {
       out.status = Outcome::iteration_limit;
@@ -276,8 +279,9 @@ class IpoptAllocator final : public Allocator {
     certifier_->solve(w, exact);
     if (exact.status == Outcome::infeasible) {
       out.status = Outcome::infeasible;
-      out.message += (docks_ ? "; certified by the exact solver's Farkas direction" : "; certified by the box's Farkas direction") + std::string(cone_ ? " (the cone lies in the box)" : "") +
-                     ": " + exact.message;
+      out.message += (docks_ ? "; certified by the exact solver's Farkas direction"
+                             : "; certified by the box's Farkas direction") +
+                     std::string(cone_ ? " (the cone lies in the box)" : "") + ": " + exact.message;
     } else if (exact.status == Outcome::completed) {
       out.message += cone_ ? " (no certificate: the box around the cone can produce the wrench)"
                            : " (the wrench is reachable: the exact solver found a distribution)";
@@ -312,7 +316,7 @@ class IpoptAllocator final : public Allocator {
 }  // namespace
 
 std::unique_ptr<Allocator> make_ipopt_allocator(const ForceLimits& limits, const Options& options, bool cone,
-                                               std::optional<DockConstraints> docks) {
+                                                std::optional<DockConstraints> docks) {
   return std::make_unique<IpoptAllocator>(limits, options, cone, std::move(docks));
 }
 

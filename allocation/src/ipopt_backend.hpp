@@ -10,5 +10,5 @@
 namespace modopt::allocation {
 // With `docks`, their rows G x ≤ h(ω) are linear constraints of the NLP.
 std::unique_ptr<Allocator> make_ipopt_allocator(const ForceLimits& limits, const Options& options, bool cone,
-                                               std::optional<DockConstraints> docks = std::nullopt);
-}
+                                                std::optional<DockConstraints> docks = std::nullopt);
+}  // namespace modopt::allocation

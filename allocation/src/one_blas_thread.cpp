@@ -11,9 +11,9 @@
 // run, when OpenBLAS is loaded and the variable is unset (an explicit value is kept). If the
 // re-execution fails (no /proc), the program goes on as before. Shared objects cannot have a
 // .preinit_array: the Python module sets the variable while it loads (python/modopt/__init__.py).
-#include <cstring>
 #include <link.h>
 #include <unistd.h>
+#include <cstring>
 
 namespace {
 
@@ -38,5 +38,5 @@ void one_blas_thread(int, char** argv, char** envp) {
 
 }  // namespace
 
-__attribute__((section(".preinit_array"), used)) static void (*const modopt_one_blas_thread)(int, char**, char**) =
-    one_blas_thread;
+__attribute__((section(".preinit_array"), used)) static void (*const modopt_one_blas_thread)(int, char**,
+                                                                                             char**) = one_blas_thread;

@@ -5,8 +5,8 @@
 
 #include "modopt/config.hpp"
 #include "modopt/parameter_file.hpp"
-#include "modopt/simulation/simulator.hpp"
 #include "modopt/rank.hpp"
+#include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 
 #include <string>

@@ -33,7 +33,8 @@ Suite load_suite(const std::string& path, const std::string& mode, const std::st
   s.mode = mode;
   if (s.study != expected_study)
     fail(path, "this suite drives the study '" + s.study + "', not '" + expected_study + "'");
-  if (mode != "full" && mode != "quick" && mode != "tiny") fail(path, "unknown mode '" + mode + "' (full, quick, tiny)");
+  if (mode != "full" && mode != "quick" && mode != "tiny")
+    fail(path, "unknown mode '" + mode + "' (full, quick, tiny)");
   if (!j.contains("full") || !j["full"].is_object()) fail(path, "missing the \"full\" parameters object");
   s.params = j["full"];
   if (mode != "full") {
@@ -58,7 +59,8 @@ const nlohmann::json& Suite::at(const std::string& key) const {
 
 std::string string_in(const nlohmann::json& o, const std::string& key, const std::string& where) {
   if (!o.contains(key)) fail(where, "missing \"" + key + "\"");
-  if (!o[key].is_string() || o[key].get<std::string>().empty()) fail(where, "\"" + key + "\" must be a non-empty string");
+  if (!o[key].is_string() || o[key].get<std::string>().empty())
+    fail(where, "\"" + key + "\" must be a non-empty string");
   return o[key];
 }
 

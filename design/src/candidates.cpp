@@ -8,8 +8,9 @@
 namespace modopt::design {
 
 std::string Constraints::describe() const {
-  std::string d = "max_extent " + (max_extent ? std::to_string(max_extent->cols) + "x" + std::to_string(max_extent->rows)
-                                              : std::string("none"));
+  std::string d =
+      "max_extent " +
+      (max_extent ? std::to_string(max_extent->cols) + "x" + std::to_string(max_extent->rows) : std::string("none"));
   d += " required_cells " + (required_cells.empty() ? std::string("none") : cells_text(required_cells));
   return d + " full_rank " + (full_rank ? "yes" : "no");
 }

@@ -1,9 +1,9 @@
 // run_design: the candidates, in the mode's order, each searched by modopt::search (design.hpp).
 #include "modopt/design/design.hpp"
 
+#include "local_search.hpp"
 #include "modopt/design/design_file.hpp"
 #include "modopt/experiment/run.hpp"
-#include "local_search.hpp"
 #include "screen.hpp"
 
 #include <algorithm>
@@ -43,9 +43,10 @@ std::string number_text(double x) {
 void Options::validate() const {
   const int most = mode == Mode::local ? kMaxLocalModules : kMaxDesignModules;
   if (modules < 1 || modules > most)
-    throw std::invalid_argument("modules must lie in [1, " + std::to_string(most) + "]" +
-                                (mode == Mode::local ? " in local mode" : "") + ", got " + std::to_string(modules) +
-                                (mode != Mode::local && modules > most ? " (beyond, --method local searches over forms)" : ""));
+    throw std::invalid_argument(
+        "modules must lie in [1, " + std::to_string(most) + "]" + (mode == Mode::local ? " in local mode" : "") +
+        ", got " + std::to_string(modules) +
+        (mode != Mode::local && modules > most ? " (beyond, --method local searches over forms)" : ""));
   if (constraints.max_extent && (constraints.max_extent->cols < 1 || constraints.max_extent->rows < 1))
     throw std::invalid_argument("the maximum extent must be at least 1x1 cells");
   for (const Cell& c : constraints.required_cells)
@@ -61,14 +62,16 @@ void Options::validate() const {
 
 std::string Options::describe() const {
   std::string d = std::string(to_string(mode)) + " modules " + std::to_string(modules);
-  if (mode != Mode::exact) d += " form_budget " + std::to_string(form_budget) + " score_slack " + number_text(score_slack);
+  if (mode != Mode::exact)
+    d += " form_budget " + std::to_string(form_budget) + " score_slack " + number_text(score_slack);
   if (mode == Mode::local) d += " local_budget " + std::to_string(local_budget);
   return d + " " + constraints.describe();
 }
 
 bool ranks_before(const Design& a, const Design& b) {
   if (a.completed() != b.completed()) return a.completed();
-  if (a.completed() && a.best.run.effort_n_s != b.best.run.effort_n_s) return a.best.run.effort_n_s < b.best.run.effort_n_s;
+  if (a.completed() && a.best.run.effort_n_s != b.best.run.effort_n_s)
+    return a.best.run.effort_n_s < b.best.run.effort_n_s;
   return a.form_index < b.form_index;
 }
 
@@ -197,9 +200,9 @@ Summary run_design(const experiment::Experiment& task, const Options& options, c
   }
   std::unique_ptr<DesignFile> file;
   if (!run.out.empty())
-    file = std::make_unique<DesignFile>(run.out,
-                                        design_stamp(task, payload, o, o.mode == Mode::local ? first_start(o) : forms.front()),
-                                        run.resume, run.overwrite);
+    file = std::make_unique<DesignFile>(
+        run.out, design_stamp(task, payload, o, o.mode == Mode::local ? first_start(o) : forms.front()), run.resume,
+        run.overwrite);
   const auto screen_start = std::chrono::steady_clock::now();
   if (o.mode == Mode::local) {
     Visited v = descend(task, payload, o, run.poll);
@@ -222,10 +225,10 @@ Summary run_design(const experiment::Experiment& task, const Options& options, c
   std::vector<Design> rows = file ? file->resumed() : std::vector<Design>{};
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (i >= order.size() || rows[i].form_index != order[i] || rows[i].cells != forms[order[i]].cells)
-      throw std::invalid_argument("cannot resume: '" + run.out + "' row " + std::to_string(i + 1) + " is form " +
-                                  std::to_string(rows[i].form_index) + " (" + cells_text(rows[i].cells) +
-                                  "), where this design searches " +
-                                  (i < order.size() ? "form " + std::to_string(order[i]) : std::string("no more forms")));
+      throw std::invalid_argument(
+          "cannot resume: '" + run.out + "' row " + std::to_string(i + 1) + " is form " +
+          std::to_string(rows[i].form_index) + " (" + cells_text(rows[i].cells) + "), where this design searches " +
+          (i < order.size() ? "form " + std::to_string(order[i]) : std::string("no more forms")));
   summary.forms_resumed = static_cast<long>(rows.size());
 
   // fast and local mode stop once no remaining form can win. For a wrench set the score is the

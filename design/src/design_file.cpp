@@ -3,23 +3,25 @@
 #include "modopt/errors.hpp"
 #include "modopt/output_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <limits>
 #include <stdexcept>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace modopt::design {
 
 const std::string kDesignColumns =
-    std::string("form_index,cells,surrogate,score,configurations_considered,configurations_simulated,"
-                "search_wall_time_s,") + search::kResultsColumns;
+    std::string(
+        "form_index,cells,surrogate,score,configurations_considered,configurations_simulated,"
+        "search_wall_time_s,") +
+    search::kResultsColumns;
 
 namespace {
 
@@ -76,8 +78,8 @@ void write_text(int fd, const std::string& text, const std::string& path) {
 }  // namespace
 
 std::string format_design(const Design& d) {
-  return std::to_string(d.form_index) + "," + cells_text(d.cells) + "," + number(d.surrogate) + "," + number(d.score) + "," +
-         std::to_string(d.configurations_considered) + "," + std::to_string(d.configurations_simulated) + "," +
+  return std::to_string(d.form_index) + "," + cells_text(d.cells) + "," + number(d.surrogate) + "," + number(d.score) +
+         "," + std::to_string(d.configurations_considered) + "," + std::to_string(d.configurations_simulated) + "," +
          number(d.wall_time_s) + "," + search::format_row(d.best);
 }
 
@@ -86,8 +88,7 @@ Design parse_design(const std::string& line) {
   std::size_t at = 0;
   for (int i = 0; i < kPrefixColumns; ++i) {
     const std::size_t comma = line.find(',', at);
-    if (comma == std::string::npos)
-      throw std::invalid_argument("expected " + kDesignColumns + ", got too few columns");
+    if (comma == std::string::npos) throw std::invalid_argument("expected " + kDesignColumns + ", got too few columns");
     cells.push_back(line.substr(at, comma - at));
     at = comma + 1;
   }
@@ -108,7 +109,8 @@ Design parse_design(const std::string& line) {
 DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stamp, bool resume, bool overwrite)
     : path_(path) {
   if (resume && overwrite)
-    throw std::invalid_argument("resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");
+    throw std::invalid_argument(
+        "resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");
   require_regular_or_absent(path, "design file");
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | (resume || overwrite ? 0 : O_EXCL), 0644);
   if (fd_ < 0 && errno == EEXIST)
@@ -122,7 +124,8 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
     header += kDesignColumns + "\n";
     const std::string text = resume ? read_all(fd_, path) : std::string();
     if (text.empty()) {
-      if (::ftruncate(fd_, 0) != 0) throw IoError("cannot truncate design file '" + path + "': " + std::strerror(errno));
+      if (::ftruncate(fd_, 0) != 0)
+        throw IoError("cannot truncate design file '" + path + "': " + std::strerror(errno));
       write_text(fd_, header, path);
       return;
     }
@@ -143,7 +146,8 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
       if (!next_line(line) || line.compare(0, prefix.size(), prefix) != 0)
         refuse("has no '" + key + "' stamp line where expected");
       if (line.substr(prefix.size()) != value)
-        refuse("was written for a different " + key + " (file: " + line.substr(prefix.size()) + "; this design: " + value + ")");
+        refuse("was written for a different " + key + " (file: " + line.substr(prefix.size()) +
+               "; this design: " + value + ")");
     }
     if (!next_line(line) || line != kDesignColumns) refuse("has no column header after its stamp");
     std::size_t rows_end = at;
@@ -166,7 +170,8 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
 DesignFile::~DesignFile() { ::close(fd_); }
 
 void DesignFile::write(const Design& d) {
-  if (::lseek(fd_, 0, SEEK_END) < 0) throw IoError("cannot seek in design file '" + path_ + "': " + std::strerror(errno));
+  if (::lseek(fd_, 0, SEEK_END) < 0)
+    throw IoError("cannot seek in design file '" + path_ + "': " + std::strerror(errno));
   write_text(fd_, format_design(d) + "\n", path_);
 }
 

@@ -92,7 +92,8 @@ Form first_start(const Options& o) {
     }
   throw std::invalid_argument("no start shape of " + std::to_string(o.modules) +
                               " modules (n modules filled row by row into r rows, docs/design.md) meets the "
-                              "constraints (" + o.constraints.describe() + ")");
+                              "constraints (" +
+                              o.constraints.describe() + ")");
 }
 
 Visited descend(const experiment::Experiment& task, const Payload& payload, const Options& o,
@@ -110,7 +111,8 @@ Visited descend(const experiment::Experiment& task, const Payload& payload, cons
       f.name = "candidate-" + std::to_string(v.forms.size() + fresh.size());
       fresh.push_back(std::move(f));
     }
-    const std::vector<Screening> s = screen_forms(task, payload, fresh, o.constraints.full_rank, task.search.threads, poll);
+    const std::vector<Screening> s =
+        screen_forms(task, payload, fresh, o.constraints.full_rank, task.search.threads, poll);
     std::vector<std::size_t> at;
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       at.push_back(v.forms.size());
@@ -120,7 +122,8 @@ Visited descend(const experiment::Experiment& task, const Payload& payload, cons
     return at;
   };
   auto better = [&](std::size_t a, std::size_t b) {  // by score, ties to the earlier visited
-    return v.screenings[a].score() < v.screenings[b].score() || (v.screenings[a].score() == v.screenings[b].score() && a < b);
+    return v.screenings[a].score() < v.screenings[b].score() ||
+           (v.screenings[a].score() == v.screenings[b].score() && a < b);
   };
   first_start(o);
   std::vector<std::size_t> starts = visit(start_shapes(o.modules));

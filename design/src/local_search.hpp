@@ -13,7 +13,7 @@ struct Visited {
   std::vector<Form> forms;            // in the order screened (starts first)
   std::vector<Screening> screenings;  // one per form
   long moves = 0;
-  std::string stop_reason;            // why the descent ended
+  std::string stop_reason;  // why the descent ended
 };
 
 // The first start shape that meets the constraints; throws std::invalid_argument when none does.

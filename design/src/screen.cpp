@@ -45,9 +45,9 @@ Screening screen_form(const experiment::Experiment& task, const Payload& payload
   std::vector<Config> ks;
   for (std::size_t i = 0; i < m; ++i) ks.push_back(config_from_index(ranked[i].second, n));
   std::vector<search::Evaluation> evals;
-  const std::vector<search::Row> rows = search::evaluate_rows(*p.structure, *p.evaluator, ks, /*skip_singular=*/false,
-                                                              std::numeric_limits<double>::infinity(),
-                                                              task.search.rank_tol, evals);
+  const std::vector<search::Row> rows =
+      search::evaluate_rows(*p.structure, *p.evaluator, ks, /*skip_singular=*/false,
+                            std::numeric_limits<double>::infinity(), task.search.rank_tol, evals);
   s.probes = static_cast<long>(rows.size());
   s.probe = rows.front();  // the best that completed, in surrogate order on ties; else the first
   for (const search::Row& r : rows)

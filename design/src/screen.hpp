@@ -24,9 +24,9 @@
 namespace modopt::design {
 
 struct Screening {
-  double surrogate = 0;          // N s; +inf: no configuration is statically feasible
+  double surrogate = 0;              // N s; +inf: no configuration is statically feasible
   std::optional<search::Row> probe;  // along a trajectory, when the surrogate is finite: the best probe
-  long probes = 0;               // configurations flown
+  long probes = 0;                   // configurations flown
   double score() const;
 };
 

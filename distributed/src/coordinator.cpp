@@ -56,8 +56,8 @@ void Coordinator::check() const {
       throw std::invalid_argument("rank " + std::to_string(r) + " could not set up the search: " + ranks_[r].error);
   for (std::size_t r = 1; r < ranks_.size(); ++r)
     if (ranks_[r].stamp != stamp_)
-      throw std::invalid_argument("rank " + std::to_string(r) + " set up a different search: " +
-                                  first_difference(stamp_, ranks_[r].stamp));
+      throw std::invalid_argument("rank " + std::to_string(r) +
+                                  " set up a different search: " + first_difference(stamp_, ranks_[r].stamp));
 }
 
 int Coordinator::threads() const {
@@ -69,7 +69,8 @@ int Coordinator::threads() const {
 std::size_t Coordinator::chunk_size(const search::WorkQueue& queue, const Rank& rank) const {
   const double t = std::max(1, rank.threads), cost = queue.mean_item_seconds();
   const double by_time = cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t;
-  const double by_tail = std::ceil(static_cast<double>(queue.remaining()) / (2.0 * (queue.local_threads() + threads())));
+  const double by_tail =
+      std::ceil(static_cast<double>(queue.remaining()) / (2.0 * (queue.local_threads() + threads())));
   const double by_window = search::kWindowPerThread / 4 * t;  // two held leave room for the others
   return static_cast<std::size_t>(std::max(1.0, std::min({by_time, by_tail, by_window})));
 }
@@ -107,8 +108,8 @@ void Coordinator::serve(search::WorkQueue& queue) {
       } else if (m.tag == kError) {
         const ItemError e = decode_error(m.bytes);
         if (e.batch == batch_)
-          queue.fail(e.position, std::make_exception_ptr(std::runtime_error("rank " + std::to_string(m.source) + ": " +
-                                                                            e.message)));
+          queue.fail(e.position, std::make_exception_ptr(
+                                     std::runtime_error("rank " + std::to_string(m.source) + ": " + e.message)));
       }
     }
     outbox.flush();

@@ -33,8 +33,10 @@ JoinWatchdog::~JoinWatchdog() {
 void JoinWatchdog::watch() {
   std::unique_lock<std::mutex> lock(mu_);
   if (cv_.wait_for(lock, std::chrono::duration<double>(seconds_), [this] { return joined_; })) return;
-  std::fprintf(stderr, "modopt: error: not every rank of the MPI job joined the search within %g s "
-                       "(does every rank run the same modopt search?)\n", seconds_);
+  std::fprintf(stderr,
+               "modopt: error: not every rank of the MPI job joined the search within %g s "
+               "(does every rank run the same modopt search?)\n",
+               seconds_);
   std::_Exit(2);  // MPI cannot be left cleanly from here; mpiexec then ends the other ranks
 }
 

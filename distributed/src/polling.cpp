@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 namespace modopt::distributed {
 namespace {
@@ -44,8 +44,8 @@ void Outbox::send(int destination, int tag, std::string bytes) {
     throw std::runtime_error("MPI: a message of " + std::to_string(bytes.size()) + " bytes is over the 2 GiB limit");
   Pending& p = pending_.emplace_back();
   p.bytes = std::move(bytes);
-  const int rc = MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, tag,
-                           MPI_COMM_WORLD, &p.request);
+  const int rc = MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD,
+                           &p.request);
   if (rc != MPI_SUCCESS) pending_.pop_back();  // no request to test later
   check(rc, "MPI_Isend");
 }

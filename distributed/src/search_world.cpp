@@ -5,11 +5,11 @@
 #include "modopt/distributed/session.hpp"
 #include "modopt/distributed/worker_rank.hpp"
 
+#include <unistd.h>
 #include <csignal>
 #include <exception>
 #include <optional>
 #include <string_view>
-#include <unistd.h>
 
 namespace modopt::distributed {
 namespace {

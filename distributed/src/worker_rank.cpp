@@ -153,7 +153,8 @@ class WorkerRank {
     for (const auto& c : chunks_) {
       if (c.grant.batch != chunk.grant.batch) continue;
       for (std::size_t j = 0; j < c.grant.items.size(); ++j)
-        if (c.grant.items[j].position < position && c.rows[j].run.completed()) bound = std::min(bound, c.rows[j].run.effort_n_s);
+        if (c.grant.items[j].position < position && c.rows[j].run.completed())
+          bound = std::min(bound, c.rows[j].run.effort_n_s);
     }
     return bound;
   }
@@ -167,7 +168,7 @@ class WorkerRank {
   const search::WorkerTask& task_;
   std::mutex mu_;
   std::condition_variable work_cv_, done_cv_;  // an item to take; a chunk complete
-  std::list<LiveChunk> chunks_;                 // a list: the workers hold pointers into it
+  std::list<LiveChunk> chunks_;                // a list: the workers hold pointers into it
   double incumbent_ = kInf;
   std::uint64_t batch_ = 0;
   bool stop_ = false;

@@ -35,12 +35,14 @@ nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoad
   for (std::size_t e = 0; e < rec.docks().size(); ++e) {
     const Dock& d = rec.docks()[e];
     const auto& p = rec.dock_peaks()[e];
-    docks.push_back({{"modules", {d.first, d.second}},
-                     {"cells", {{s.form().cells[d.first].col, s.form().cells[d.first].row},
-                                {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
-                     {"peak_utilisation", p.utilisation},
-                     {"time_s", p.time_s},
-                     {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
+    docks.push_back(
+        {{"modules", {d.first, d.second}},
+         {"cells",
+          {{s.form().cells[d.first].col, s.form().cells[d.first].row},
+           {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
+         {"peak_utilisation", p.utilisation},
+         {"time_s", p.time_s},
+         {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
   }
   for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
     const auto& p = rec.cut_peaks()[c];
@@ -52,7 +54,9 @@ nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoad
                     {"moment_time_s", p.moment_time_s}});
   }
   const int worst = rec.worst_dock();
-  return {{"docks", docks}, {"cuts", cuts}, {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
+  return {{"docks", docks},
+          {"cuts", cuts},
+          {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
           {"peak_utilisation", rec.peak_utilisation()}};
 }
 

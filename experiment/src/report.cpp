@@ -17,13 +17,13 @@ void add_margins(const RunSummary& r, nlohmann::json& j) {
 
 nlohmann::json to_json(const search::Row& r) {
   nlohmann::json j = {{"bits", r.bits},
-          {"rank", r.rank},
-          {"outcome", to_string(r.run.outcome)},
-          {"reason", r.run.reason},
-          {"effort_n_s", r.run.completed() ? number_or_null(r.run.effort_n_s) : nlohmann::json()},
-          {"time_reached_s", r.run.time_reached_s},
-          {"control_steps", r.run.steps},
-          {"wall_time_s", r.wall_time_s}};
+                      {"rank", r.rank},
+                      {"outcome", to_string(r.run.outcome)},
+                      {"reason", r.run.reason},
+                      {"effort_n_s", r.run.completed() ? number_or_null(r.run.effort_n_s) : nlohmann::json()},
+                      {"time_reached_s", r.run.time_reached_s},
+                      {"control_steps", r.run.steps},
+                      {"wall_time_s", r.wall_time_s}};
   add_margins(r.run, j);
   return j;
 }
@@ -51,36 +51,38 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
 
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options) {
-  nlohmann::json j = {{"outcome", to_string(r.outcome)},
-          {"reason", r.reason},
-          {"effort_n_s", number_or_null(r.effort_n_s)},  // NaN unless completed (RunSummary::finish)
-          {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
-          {"rms_position_error_m", r.rms_position_error_m},
-          {"max_position_error_m", r.max_position_error_m},
-          {"max_attitude_error_rad", r.max_attitude_error_rad},
-          {"simulated_time_s", r.time_reached_s},
-          {"control_steps", r.steps},
-          {"wall_time_s", r.wall_time_s},
-          {"allocation_time_s", r.allocation_time_s},
-          {"integration_time_s", r.integration_time_s},
-          {"rhs_evaluations", r.integrator_stats.rhs_evals},
-          {"integrator_steps", r.integrator_stats.steps},
-          {"static_reasons", to_json(r.completed() ? std::vector<StaticShortfall>()
-                                                  : static_shortfalls(s, feed_forward_wrenches(s, options.gains, trajectory,
-                                                                                               1.0 / options.control_rate_hz),
-                                                                      DemandKind::trajectory, &k))},
-          {"config", to_string(k)},
-          {"trajectory", trajectory.name()},
-          {"integrator", options.integrator.describe()},
-          {"allocator", allocation::to_string(options.allocator)},
-          {"control_rate_hz", options.control_rate_hz},
-          {"parameters",
-           {{"n", s.size()},
-            {"mass_kg", s.params().mass_kg},
-            {"gravity_m_s2", s.params().gravity_m_s2},
-            {"spacing_m", s.spacing_m()},
-            {"rotor_force_max_n", s.params().rotor_force_max_n},
-            {"roll_limit_rad", s.params().roll_limit_rad}}}};
+  nlohmann::json j = {
+      {"outcome", to_string(r.outcome)},
+      {"reason", r.reason},
+      {"effort_n_s", number_or_null(r.effort_n_s)},  // NaN unless completed (RunSummary::finish)
+      {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
+      {"rms_position_error_m", r.rms_position_error_m},
+      {"max_position_error_m", r.max_position_error_m},
+      {"max_attitude_error_rad", r.max_attitude_error_rad},
+      {"simulated_time_s", r.time_reached_s},
+      {"control_steps", r.steps},
+      {"wall_time_s", r.wall_time_s},
+      {"allocation_time_s", r.allocation_time_s},
+      {"integration_time_s", r.integration_time_s},
+      {"rhs_evaluations", r.integrator_stats.rhs_evals},
+      {"integrator_steps", r.integrator_stats.steps},
+      {"static_reasons", to_json(r.completed() ? std::vector<StaticShortfall>()
+                                               : static_shortfalls(s,
+                                                                   feed_forward_wrenches(s, options.gains, trajectory,
+                                                                                         1.0 / options.control_rate_hz),
+                                                                   DemandKind::trajectory, &k))},
+      {"config", to_string(k)},
+      {"trajectory", trajectory.name()},
+      {"integrator", options.integrator.describe()},
+      {"allocator", allocation::to_string(options.allocator)},
+      {"control_rate_hz", options.control_rate_hz},
+      {"parameters",
+       {{"n", s.size()},
+        {"mass_kg", s.params().mass_kg},
+        {"gravity_m_s2", s.params().gravity_m_s2},
+        {"spacing_m", s.spacing_m()},
+        {"rotor_force_max_n", s.params().rotor_force_max_n},
+        {"roll_limit_rad", s.params().roll_limit_rad}}}};
   add_margins(r, j);
   return j;
 }

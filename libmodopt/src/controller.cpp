@@ -14,8 +14,7 @@ Vector6 desired_wrench(const Structure& s, const ControllerGains& g, const Rigid
   const double nm = s.total_mass_kg();
   const Eigen::Matrix3d& r = x.attitude;
   const Eigen::Vector3d acc = ref.acceleration + g.kp * (ref.position - x.position) +
-                              g.kd * (ref.velocity - x.velocity) +
-                              Eigen::Vector3d(0, 0, s.params().gravity_m_s2);
+                              g.kd * (ref.velocity - x.velocity) + Eigen::Vector3d(0, 0, s.params().gravity_m_s2);
   const Eigen::Matrix3d rel = r.transpose() * ref.attitude;  // Rᵀ R*
   const Eigen::Vector3d e_r = 0.5 * vee(rel - rel.transpose());
   const Eigen::Vector3d e_w = rel * ref.angular_velocity - x.angular_velocity;

@@ -104,7 +104,9 @@ void ModuleLoads::compute(const std::vector<Eigen::Vector3d>& forces, const Eige
   const auto acceleration_at = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
     return a + alpha.cross(p) + w.cross(w.cross(p));
   };
-  const auto rotation_load = [&](const Eigen::Matrix3d& own) -> Eigen::Vector3d { return own * alpha + w.cross(own * w); };
+  const auto rotation_load = [&](const Eigen::Matrix3d& own) -> Eigen::Vector3d {
+    return own * alpha + w.cross(own * w);
+  };
   const Eigen::Vector3d shared = rotation_load(omitted_) / n;
   loads.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -132,7 +134,8 @@ std::vector<Cut> straight_cuts(const Structure& s, const std::vector<Dock>& dock
       for (int i = 0; i < s.size(); ++i)
         if (coord(i) <= line) cut.side.push_back(i);
       for (std::size_t e = 0; e < docks.size(); ++e)
-        if ((coord(docks[e].first) <= line) != (coord(docks[e].second) <= line)) cut.docks.push_back(static_cast<int>(e));
+        if ((coord(docks[e].first) <= line) != (coord(docks[e].second) <= line))
+          cut.docks.push_back(static_cast<int>(e));
       cuts.push_back(std::move(cut));
     }
   }
@@ -253,7 +256,8 @@ double dock_utilisation(const Vector6& w, const MagnetForceMaps& maps, const Doc
   double worst = 0;
   for (const Eigen::Matrix<double, 3, 6>& map : maps) {
     const Eigen::Vector3d f = map * w;
-    worst = std::max(worst, std::max(f.x(), 0.0) / p.magnet_pull_n + std::hypot(f.y(), f.z()) / (p.magnet_friction * p.magnet_pull_n));
+    worst = std::max(worst, std::max(f.x(), 0.0) / p.magnet_pull_n +
+                                std::hypot(f.y(), f.z()) / (p.magnet_friction * p.magnet_pull_n));
   }
   return worst;
 }

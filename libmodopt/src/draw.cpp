@@ -41,7 +41,9 @@ std::string value_text(double x) {
 // Length of the UTF-8 sequence at s[i] when it encodes an XML 1.0 character, else 0.
 std::size_t xml_char_length(const std::string& s, std::size_t i) {
   const auto byte = [&](std::size_t j) { return j < s.size() ? static_cast<unsigned char>(s[j]) : 0u; };
-  const auto cont = [&](std::size_t j, unsigned lo = 0x80, unsigned hi = 0xBF) { return byte(j) >= lo && byte(j) <= hi; };
+  const auto cont = [&](std::size_t j, unsigned lo = 0x80, unsigned hi = 0xBF) {
+    return byte(j) >= lo && byte(j) <= hi;
+  };
   const unsigned b = byte(i);
   if (b < 0x80) return b >= 0x20 || b == '\t' || b == '\n' || b == '\r' ? 1 : 0;
   if (b >= 0xC2 && b <= 0xDF) return cont(i + 1) ? 2 : 0;
@@ -126,7 +128,8 @@ std::string utilisation_colour(double u) {
 }
 
 std::string subgroup_label(const Subgroups& groups, std::size_t g) {
-  std::string text = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+  std::string text = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" +
+                     std::to_string(groups[g].size()) + "):";
   for (int i : groups[g]) text += ' ' + std::to_string(i);
   return text;
 }
@@ -159,7 +162,9 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   int worst = -1;
   for (std::size_t e = 0; e < docks.size(); ++e) {
     const double u = options.dock_utilisation[e];
-    if (!(u >= 0) || !std::isfinite(u)) throw std::invalid_argument("dock utilisation " + num(u) + " of dock " + std::to_string(e) + " is not a finite value >= 0");
+    if (!(u >= 0) || !std::isfinite(u))
+      throw std::invalid_argument("dock utilisation " + num(u) + " of dock " + std::to_string(e) +
+                                  " is not a finite value >= 0");
     if (worst < 0 || u > options.dock_utilisation[worst]) worst = static_cast<int>(e);
   }
 
@@ -174,8 +179,9 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   if (k) {
     const std::string bits = to_string(*k);
     const long perpendicular = std::count(k->begin(), k->end(), 1);
-    lines.push_back((n <= kMaxBitsInHeading ? "configuration " + bits : "configuration of " + std::to_string(n) + " bits") +
-                    ": " + std::to_string(perpendicular) + " of " + std::to_string(n) + " perpendicular");
+    lines.push_back(
+        (n <= kMaxBitsInHeading ? "configuration " + bits : "configuration of " + std::to_string(n) + " bits") + ": " +
+        std::to_string(perpendicular) + " of " + std::to_string(n) + " perpendicular");
     // Two short lines rather than one long one, so that the heading does not widen a small structure's canvas.
     lines.push_back("\u2195 k=0 parallel: force tilts along y");
     lines.push_back("\u2194 k=1 perpendicular: force tilts along x");
@@ -220,8 +226,8 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
 
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << num(width) << ' ' << num(height)
-      << "\" width=\"" << num(width) << "\" height=\"" << num(height) << "\" font-family=\"sans-serif\">\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << num(width) << ' ' << num(height) << "\" width=\""
+      << num(width) << "\" height=\"" << num(height) << "\" font-family=\"sans-serif\">\n"
       << "<title>" << xml(summary) << "</title>\n"
       << "<rect class=\"background\" width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   double baseline = kPad + kTitlePx;
@@ -249,9 +255,8 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
     svg << "<g class=\"force-planes\" fill=\"#1a1a1a\" stroke=\"#1a1a1a\" stroke-width=\"" << num(c / 20) << "\">\n";
     for (int i = 0; i < n; ++i) {
       const bool along_x = (*k)[i];
-      svg << "<path class=\"force-plane " << (along_x ? "along-x" : "along-y") << "\" data-index=\"" << i
-          << "\" d=\"" << arrow_path(px(u[i]), py(v[i]), along_x ? 1 : 0, along_x ? 0 : 1, c, 0.36 * c, true)
-          << "\"/>\n";
+      svg << "<path class=\"force-plane " << (along_x ? "along-x" : "along-y") << "\" data-index=\"" << i << "\" d=\""
+          << arrow_path(px(u[i]), py(v[i]), along_x ? 1 : 0, along_x ? 0 : 1, c, 0.36 * c, true) << "\"/>\n";
     }
     svg << "</g>\n";
   }
@@ -263,14 +268,15 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
       const double x = px(d.point.x() / s.spacing_m()), y = py(d.point.y() / s.spacing_m());
       const double tx = -d.frame(1, 0), ty = -d.frame(0, 0);  // along the edge, in SVG (y down)
       svg << "<line class=\"dock" << (static_cast<int>(e) == worst ? " worst" : "") << "\" data-dock=\"" << e
-          << "\" data-utilisation=\"" << value_text(options.dock_utilisation[e]) << "\" x1=\"" << num(x - 0.3 * c * tx) << "\" y1=\""
-          << num(y - 0.3 * c * ty) << "\" x2=\"" << num(x + 0.3 * c * tx) << "\" y2=\"" << num(y + 0.3 * c * ty)
-          << "\" stroke=\"" << utilisation_colour(options.dock_utilisation[e]) << "\"/>\n";
+          << "\" data-utilisation=\"" << value_text(options.dock_utilisation[e]) << "\" x1=\"" << num(x - 0.3 * c * tx)
+          << "\" y1=\"" << num(y - 0.3 * c * ty) << "\" x2=\"" << num(x + 0.3 * c * tx) << "\" y2=\""
+          << num(y + 0.3 * c * ty) << "\" stroke=\"" << utilisation_colour(options.dock_utilisation[e]) << "\"/>\n";
     }
     const Dock& d = docks[worst];
     svg << "<circle class=\"worst-dock\" cx=\"" << num(px(d.point.x() / s.spacing_m())) << "\" cy=\""
-        << num(py(d.point.y() / s.spacing_m())) << "\" r=\"" << num(0.42 * c) << "\" fill=\"none\" stroke=\"#1a1a1a\" stroke-width=\""
-        << num(c / 24) << "\" stroke-dasharray=\"" << num(c / 10) << "\"/>\n</g>\n";
+        << num(py(d.point.y() / s.spacing_m())) << "\" r=\"" << num(0.42 * c)
+        << "\" fill=\"none\" stroke=\"#1a1a1a\" stroke-width=\"" << num(c / 24) << "\" stroke-dasharray=\""
+        << num(c / 10) << "\"/>\n</g>\n";
   }
 
   // Indices in the top-left corner, small enough to stay clear of a force-plane arrow.
@@ -307,11 +313,10 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
         << "<text x=\"" << num(legend_left) << "\" y=\"" << num(top + kTextPx) << "\">" << legend_title << "</text>\n";
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const double x = legend_left + (g / per_column) * column_width, row = top + (g % per_column + 1) * kLegendRowPx;
-      svg << "<g class=\"legend-item\" data-subgroup=\"" << g << "\"><rect class=\"swatch\" x=\"" << num(x)
-          << "\" y=\"" << num(row + kTextPx - kSwatchPx) << "\" width=\"" << num(kSwatchPx) << "\" height=\""
-          << num(kSwatchPx) << "\" fill=\"" << subgroup_colour(g) << "\" stroke=\"#333333\"/><text x=\""
-          << num(x + kSwatchPx + kLineGap) << "\" y=\"" << num(row + kTextPx) << "\">"
-          << subgroup_label(groups, g) << "</text></g>\n";
+      svg << "<g class=\"legend-item\" data-subgroup=\"" << g << "\"><rect class=\"swatch\" x=\"" << num(x) << "\" y=\""
+          << num(row + kTextPx - kSwatchPx) << "\" width=\"" << num(kSwatchPx) << "\" height=\"" << num(kSwatchPx)
+          << "\" fill=\"" << subgroup_colour(g) << "\" stroke=\"#333333\"/><text x=\"" << num(x + kSwatchPx + kLineGap)
+          << "\" y=\"" << num(row + kTextPx) << "\">" << subgroup_label(groups, g) << "</text></g>\n";
     }
     svg << "</g>\n";
   }

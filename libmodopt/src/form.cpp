@@ -45,8 +45,8 @@ bool coordinate_in_range(long long x) { return x >= -kMaxCoordinate && x <= kMax
 int json_coordinate(const nlohmann::json& v, const std::string& where) {
   if (v.is_number_float()) fail(where + ": coordinate " + json_input::excerpt(v) + " is not an integer grid index");
   if (!v.is_number_integer()) fail(where + ": coordinate must be an integer, got " + json_input::excerpt(v));
-  const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxCoordinate
-                                               : coordinate_in_range(v.get<std::int64_t>());
+  const bool in_range =
+      v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxCoordinate : coordinate_in_range(v.get<std::int64_t>());
   if (!in_range) fail(where + ": coordinate " + v.dump() + " is not " + cell_range_text());
   return v.get<int>();
 }
@@ -104,8 +104,7 @@ Form form_from_spec(const std::string& spec) {
 }
 
 Form form_from_json(const std::string& text, const std::string& origin) {
-  const nlohmann::json j =
-      json_input::parse_object(text, origin, "a form file is a JSON object with a \"cells\" list");
+  const nlohmann::json j = json_input::parse_object(text, origin, "a form file is a JSON object with a \"cells\" list");
   Form f;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& key = it.key();
@@ -119,8 +118,7 @@ Form form_from_json(const std::string& text, const std::string& origin) {
       int index = 0;
       for (const auto& c : *it) {
         const std::string where = origin + ": cell " + std::to_string(index++);
-        if (!c.is_array() || c.size() != 2)
-          fail(where + " must be a [col,row] pair, got " + json_input::excerpt(c));
+        if (!c.is_array() || c.size() != 2) fail(where + " must be a [col,row] pair, got " + json_input::excerpt(c));
         f.cells.push_back({json_coordinate(c[0], where), json_coordinate(c[1], where)});
         require_module_count(f, origin);
       }
@@ -170,8 +168,8 @@ Form form_from_picture(const std::string& text, const std::string& origin) {
       const char ch = row[c];
       if (ch == '#') {
         if (c > kMaxCoordinate || grid_row > kMaxCoordinate)  // before the cast to int
-          fail(origin + ": line " + std::to_string(li + 1) + ": a module at column " + std::to_string(c) +
-               ", row " + std::to_string(grid_row) + " is not " + cell_range_text());
+          fail(origin + ": line " + std::to_string(li + 1) + ": a module at column " + std::to_string(c) + ", row " +
+               std::to_string(grid_row) + " is not " + cell_range_text());
         f.cells.push_back({static_cast<int>(c), static_cast<int>(grid_row)});
         require_module_count(f, origin);
       } else if (ch != '.' && ch != ' ' && ch != '\t') {
@@ -214,8 +212,8 @@ void validate_form(const Form& form) {
     const auto key = std::make_pair(form.cells[i].col, form.cells[i].row);
     const auto [it, inserted] = index.emplace(key, i);
     if (!inserted)
-      fail(who + ": modules " + std::to_string(it->second) + " and " + std::to_string(i) +
-           " share the cell [" + std::to_string(key.first) + "," + std::to_string(key.second) + "]");
+      fail(who + ": modules " + std::to_string(it->second) + " and " + std::to_string(i) + " share the cell [" +
+           std::to_string(key.first) + "," + std::to_string(key.second) + "]");
   }
   std::vector<bool> seen(form.size(), false);
   std::queue<int> todo;
@@ -238,8 +236,7 @@ void validate_form(const Form& form) {
   if (reached != form.size()) {
     int first = 0;
     while (seen[first]) ++first;
-    fail(who + " is not one edge-connected piece: module " + std::to_string(first) +
-         " is not docked to module 0");
+    fail(who + " is not one edge-connected piece: module " + std::to_string(first) + " is not docked to module 0");
   }
 }
 

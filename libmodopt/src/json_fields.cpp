@@ -41,10 +41,14 @@ bool JsonSource::flag(const std::string& key) const {
 
 std::string JsonSource::text(const std::string& key) const { return json_input::string(j_.at(key), key, where_); }
 
-Eigen::Vector3d JsonSource::vector3(const std::string& key) const { return json_input::vector3(j_.at(key), key, where_); }
+Eigen::Vector3d JsonSource::vector3(const std::string& key) const {
+  return json_input::vector3(j_.at(key), key, where_);
+}
 
 bool JsonSource::is_null(const std::string& key) const { return j_.at(key).is_null(); }
 
-JsonSource JsonSource::child(const std::string& key) const { return JsonSource(j_.at(key), where_ + ": \"" + key + "\""); }
+JsonSource JsonSource::child(const std::string& key) const {
+  return JsonSource(j_.at(key), where_ + ": \"" + key + "\"");
+}
 
 }  // namespace modopt

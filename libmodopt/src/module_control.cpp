@@ -35,6 +35,8 @@ ModuleCommand ModuleCommand::with_roll(double fy, double fz, double roll) {
   return c;
 }
 
-double thrust_along_roll(double fy, double fz, double roll) { return thrust_along(fy, fz, std::sin(roll), std::cos(roll)); }
+double thrust_along_roll(double fy, double fz, double roll) {
+  return thrust_along(fy, fz, std::sin(roll), std::cos(roll));
+}
 
 }  // namespace modopt

@@ -23,10 +23,9 @@ const char* to_string(Outcome o) {
 }
 
 std::vector<Outcome> all_outcomes() {
-  return {Outcome::not_run,        Outcome::completed, Outcome::infeasible,
-          Outcome::iteration_limit, Outcome::solver_failure, Outcome::diverged,
-          Outcome::integrator_failure, Outcome::stopped_at_bound, Outcome::pruned_singular,
-          Outcome::dock_overload};
+  return {Outcome::not_run,         Outcome::completed,    Outcome::infeasible,         Outcome::iteration_limit,
+          Outcome::solver_failure,  Outcome::diverged,     Outcome::integrator_failure, Outcome::stopped_at_bound,
+          Outcome::pruned_singular, Outcome::dock_overload};
 }
 
 Outcome parse_outcome(const std::string& name) {

@@ -2,14 +2,14 @@
 
 #include "modopt/errors.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <stdexcept>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vector>
 
 namespace modopt {
@@ -54,8 +54,7 @@ void throw_open_error(const std::string& what, const std::string& path, int erro
 
 AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), replace_(replace) {
   require_regular_or_absent(path, "output file");
-  if (!replace && !describe_path(path).empty())
-    throw FileExistsError("'" + path + "' exists", false);
+  if (!replace && !describe_path(path).empty()) throw FileExistsError("'" + path + "' exists", false);
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);

@@ -22,8 +22,9 @@ ParameterSet parameters_from_json(const std::string& text, const std::string& or
 
 ParameterSet load_parameter_file(const std::string& path_or_preset) {
   // A preset name has no '/' and no ".json": such an argument is a path, and a missing file is named as one.
-  const bool looks_like_path = path_or_preset.find('/') != std::string::npos ||
-                               (path_or_preset.size() > 5 && path_or_preset.compare(path_or_preset.size() - 5, 5, ".json") == 0);
+  const bool looks_like_path =
+      path_or_preset.find('/') != std::string::npos ||
+      (path_or_preset.size() > 5 && path_or_preset.compare(path_or_preset.size() - 5, 5, ".json") == 0);
   if (looks_like_path || path_exists(path_or_preset))
     return parameters_from_json(read_text_file(path_or_preset, "parameter file"), path_or_preset);
   std::vector<std::string> names;
@@ -31,8 +32,8 @@ ParameterSet load_parameter_file(const std::string& path_or_preset) {
     if (path_or_preset == p.name) return parameters_from_json(p.text, "preset '" + path_or_preset + "'");
     names.push_back(p.name);
   }
-  throw std::invalid_argument("no parameter file or preset " + quote(path_or_preset) + " (presets: " +
-                              join_names(names) + ")");
+  throw std::invalid_argument("no parameter file or preset " + quote(path_or_preset) +
+                              " (presets: " + join_names(names) + ")");
 }
 
 }  // namespace modopt

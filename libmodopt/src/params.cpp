@@ -19,8 +19,7 @@ std::string format_number(double x) {
 
 void require_positive(double value, const std::string& name) {
   if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(name + " must be a finite positive number (got " +
-                                format_number(value) + ")");
+    throw std::invalid_argument(name + " must be a finite positive number (got " + format_number(value) + ")");
 }
 
 double ModuleParams::fy_max_n() const { return fz_max_n() * std::sin(roll_limit_rad); }

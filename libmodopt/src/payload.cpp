@@ -24,7 +24,8 @@ Cell read_cell(const nlohmann::json& v, const std::string& where) {
 }
 
 PointMass read_mass(const nlohmann::json& v, const std::string& where) {
-  if (!v.is_object()) refuse(where, "must be an object {\"mass_kg\", \"cell\" or \"position_m\"}, got " + json_input::excerpt(v));
+  if (!v.is_object())
+    refuse(where, "must be an object {\"mass_kg\", \"cell\" or \"position_m\"}, got " + json_input::excerpt(v));
   PointMass m;
   bool has_mass = false, has_position = false;
   for (const auto& [key, value] : v.items()) {
@@ -70,7 +71,8 @@ void validate_payload(const Payload& p) {
     const PointMass& m = p.masses[i];
     const std::string where = mass_name(i);
     if (!(m.mass_kg > 0 && m.mass_kg <= kMaxPayloadMassKg))
-      refuse(where, "mass_kg must lie in (0, " + format_number(kMaxPayloadMassKg) + "], got " + format_number(m.mass_kg));
+      refuse(where,
+             "mass_kg must lie in (0, " + format_number(kMaxPayloadMassKg) + "], got " + format_number(m.mass_kg));
     for (int a = 0; a < 3; ++a)
       if (!(m.inertia_kg_m2[a] >= 0 && m.inertia_kg_m2[a] <= kMaxPayloadInertiaKgM2))
         refuse(where, "inertia_kg_m2 must lie in [0, " + format_number(kMaxPayloadInertiaKgM2) + "], got " +

@@ -21,7 +21,8 @@ double falling_factorial(int j, int k) {
 }
 
 void check_samples(const std::vector<double>& knots, const std::vector<std::vector<double>>& columns) {
-  if (knots.size() < 2) throw std::invalid_argument("a path needs at least 2 knots, got " + std::to_string(knots.size()));
+  if (knots.size() < 2)
+    throw std::invalid_argument("a path needs at least 2 knots, got " + std::to_string(knots.size()));
   for (const auto& column : columns)
     if (column.size() != knots.size())
       throw std::invalid_argument("a path has " + std::to_string(knots.size()) + " knots but " +
@@ -40,8 +41,8 @@ void check_samples(const std::vector<double>& knots, const std::vector<std::vect
 class PieceSystem {
  public:
   PieceSystem(const std::vector<double>& knots, int degree)
-      : knots_(knots), degree_(degree), pieces_(static_cast<int>(knots.size()) - 1),
-        size_((degree + 1) * pieces_), rhs_(Eigen::VectorXd::Zero(size_)) {}
+      : knots_(knots), degree_(degree), pieces_(static_cast<int>(knots.size()) - 1), size_((degree + 1) * pieces_),
+        rhs_(Eigen::VectorXd::Zero(size_)) {}
 
   double h(int s) const { return knots_[s + 1] - knots_[s]; }
   // d^k x/dt^k of piece s at its start (at_end false) or end equals value.
@@ -56,12 +57,11 @@ class PieceSystem {
     ++row_;
   }
   // The coefficient of τ^j in piece s is zero.
-  void zero(int s, int j) {
-    entries_.emplace_back(row_++, (degree_ + 1) * s + j, 1.0);
-  }
+  void zero(int s, int j) { entries_.emplace_back(row_++, (degree_ + 1) * s + j, 1.0); }
   PiecewisePolynomial solve() {
-    if (row_ != size_) throw std::logic_error("piece system with " + std::to_string(row_) + " conditions for " +
-                                              std::to_string(size_) + " unknowns");
+    if (row_ != size_)
+      throw std::logic_error("piece system with " + std::to_string(row_) + " conditions for " + std::to_string(size_) +
+                             " unknowns");
     Eigen::SparseMatrix<double> system(size_, size_);
     system.setFromTriplets(entries_.begin(), entries_.end());
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
@@ -93,11 +93,13 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> knots, std::vector<
     : knots_(std::move(knots)), pieces_(std::move(pieces)) {
   if (knots_.size() != pieces_.size() + 1 || pieces_.empty())
     throw std::invalid_argument("a piecewise polynomial of " + std::to_string(pieces_.size()) + " pieces has " +
-                                std::to_string(knots_.size()) + " knots (it needs one more knot than pieces, and a piece)");
+                                std::to_string(knots_.size()) +
+                                " knots (it needs one more knot than pieces, and a piece)");
 }
 
 double PiecewisePolynomial::eval(double t, int order) const {
-  if (order < 0 || order > kDegree) throw std::invalid_argument("derivative order " + std::to_string(order) + " of 0..7");
+  if (order < 0 || order > kDegree)
+    throw std::invalid_argument("derivative order " + std::to_string(order) + " of 0..7");
   t = std::clamp(t, knots_.front(), knots_.back());
   const auto it = std::upper_bound(knots_.begin() + 1, knots_.end() - 1, t);
   const std::size_t s = static_cast<std::size_t>(it - knots_.begin()) - 1;
@@ -132,7 +134,8 @@ PiecewisePolynomial min_snap(const std::vector<double>& knots, const std::vector
                              const EndDerivatives& start, const EndDerivatives& end) {
   check_samples(knots, {values});
   for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(start[k]) || !std::isfinite(end[k])) throw std::invalid_argument("a path's end derivative is not finite");
+    if (!std::isfinite(start[k]) || !std::isfinite(end[k]))
+      throw std::invalid_argument("a path's end derivative is not finite");
   const int m = static_cast<int>(knots.size()) - 1;
   PieceSystem system(knots, kDegree);
   for (int s = 0; s < m; ++s) system.fix(s, 0, false, values[s]), system.fix(s, 0, true, values[s + 1]);

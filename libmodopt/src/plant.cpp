@@ -38,12 +38,7 @@ Plant::Plant(const Structure& s, const Config& k, const RollGains& roll_gains, c
     : Plant(s, k, roll_gains, &reference) {}
 
 Plant::Plant(const Structure& s, const Config& k, const RollGains& roll_gains, const Trajectory* reference)
-    : s_(s),
-      gains_(roll_gains),
-      mixer_(s.params()),
-      reference_(reference),
-      n_(s.size()),
-      geometry_(s.size()),
+    : s_(s), gains_(roll_gains), mixer_(s.params()), reference_(reference), n_(s.size()), geometry_(s.size()),
       commands_(s.size()) {
   roll_gains.validate();
   inertia_inv_ = s.inertia().inverse();

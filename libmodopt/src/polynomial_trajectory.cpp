@@ -5,8 +5,9 @@
 
 namespace modopt {
 
-PolynomialTrajectory::PolynomialTrajectory(std::vector<PiecewisePolynomial> axes, std::optional<PiecewisePolynomial> yaw,
-                                           double tf, std::string name, std::string signature)
+PolynomialTrajectory::PolynomialTrajectory(std::vector<PiecewisePolynomial> axes,
+                                           std::optional<PiecewisePolynomial> yaw, double tf, std::string name,
+                                           std::string signature)
     : axes_(std::move(axes)), yaw_(std::move(yaw)) {
   duration_s_ = tf;
   name_ = std::move(name);

@@ -31,7 +31,8 @@ class Enumerator {
   bool fits() const {
     if (!extent_) return true;
     int cmin = 0, cmax = 0, rmax = 0;  // the origin is in every polyomino and row >= 0
-    for (const Cell& c : cells_) cmin = std::min(cmin, c.col), cmax = std::max(cmax, c.col), rmax = std::max(rmax, c.row);
+    for (const Cell& c : cells_)
+      cmin = std::min(cmin, c.col), cmax = std::max(cmax, c.col), rmax = std::max(rmax, c.row);
     return cmax - cmin < extent_->cols && rmax < extent_->rows;  // a bounding box only grows
   }
 
@@ -46,7 +47,8 @@ class Enumerator {
         } else {
           std::vector<Cell> next = untried;
           std::vector<Cell> offered;
-          for (const Cell d : {Cell{c.col + 1, c.row}, Cell{c.col - 1, c.row}, Cell{c.col, c.row + 1}, Cell{c.col, c.row - 1}})
+          for (const Cell d :
+               {Cell{c.col + 1, c.row}, Cell{c.col - 1, c.row}, Cell{c.col, c.row + 1}, Cell{c.col, c.row - 1}})
             if (inside(d) && !seen_[index(d)]) mark(d), offered.push_back(d), next.push_back(d);
           grow(std::move(next));
           for (const Cell& d : offered) seen_[index(d)] = 0;
@@ -61,9 +63,8 @@ class Enumerator {
     int cmin = out[0].col;
     for (const Cell& c : out) cmin = std::min(cmin, c.col);
     for (Cell& c : out) c.col -= cmin;
-    std::sort(out.begin(), out.end(), [](const Cell& a, const Cell& b) {
-      return a.row != b.row ? a.row > b.row : a.col < b.col;
-    });
+    std::sort(out.begin(), out.end(),
+              [](const Cell& a, const Cell& b) { return a.row != b.row ? a.row > b.row : a.col < b.col; });
     visit_(out);
   }
 

@@ -53,7 +53,10 @@ std::string describe_lost_wrench(const Vector6& v) {
   // Solve for a moment component when there is one (moments are the "tied" quantity), else the last.
   int lhs = nz.back();
   for (int i : nz)
-    if (i >= 3) { lhs = i; break; }
+    if (i >= 3) {
+      lhs = i;
+      break;
+    }
   std::vector<int> rest;
   for (int i : nz)
     if (i != lhs) rest.push_back(i);
@@ -63,8 +66,8 @@ std::string describe_lost_wrench(const Vector6& v) {
   for (int i : rest) {
     const double c = -v[i] / v[lhs];
     const bool mixed = (lhs >= 3) != (i >= 3);  // moment in terms of force: metres
-    out << (first ? " " : (c < 0 ? " - " : " + ")) << std::setprecision(4)
-        << (first ? c : std::abs(c)) << (mixed ? (lhs >= 3 ? " m·" : " /m·") : "·") << wrench_name(i);
+    out << (first ? " " : (c < 0 ? " - " : " + ")) << std::setprecision(4) << (first ? c : std::abs(c))
+        << (mixed ? (lhs >= 3 ? " m·" : " /m·") : "·") << wrench_name(i);
     first = false;
   }
   return out.str();

@@ -33,11 +33,12 @@ std::map<std::string, std::size_t> read_header(const std::string& line, const st
     if (!at.emplace(name, i).second) fail(where + ": column " + quote(name) + " appears twice");
   }
   for (const char* required : {"t", "x", "y", "z"})
-    if (!has(at, required)) fail(where + ": the header has no column '" + std::string(required) + "' (t, x, y, z are required)");
+    if (!has(at, required))
+      fail(where + ": the header has no column '" + std::string(required) + "' (t, x, y, z are required)");
   for (const char* group : {"v", "a"}) {
-    const int count = has(at, std::string(group) + "x") + has(at, std::string(group) + "y") + has(at, std::string(group) + "z");
-    if (count != 0 && count != 3)
-      fail(where + ": give all of " + group + "x, " + group + "y, " + group + "z or none");
+    const int count =
+        has(at, std::string(group) + "x") + has(at, std::string(group) + "y") + has(at, std::string(group) + "z");
+    if (count != 0 && count != 3) fail(where + ": give all of " + group + "x, " + group + "y, " + group + "z or none");
   }
   if (has(at, "ax") && !has(at, "vx")) fail(where + ": accelerations need the velocities vx, vy, vz too");
   return at;
@@ -110,7 +111,8 @@ std::unique_ptr<Trajectory> sampled_trajectory_from_csv(const std::string& text,
   }
   std::ostringstream signature;
   signature.precision(17);
-  signature << "sampled samples=" << n << " fnv1a64=" << content_hash(columns) << " interpolation=" << interpolation << " tf=" << tf;
+  signature << "sampled samples=" << n << " fnv1a64=" << content_hash(columns) << " interpolation=" << interpolation
+            << " tf=" << tf;
   return std::make_unique<PolynomialTrajectory>(std::move(axes), std::move(yaw), tf, origin, signature.str());
 }
 

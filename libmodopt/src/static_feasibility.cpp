@@ -35,8 +35,8 @@ Peak peak_abs(const std::vector<DemandedWrench>& demand, int row) {
 class Diagnosis {
  public:
   Diagnosis(const Structure& s, const std::vector<DemandedWrench>& demand, DemandKind kind, const Config* k)
-      : s_(s), demand_(demand), trajectory_(kind == DemandKind::trajectory), k_(k), n_(s.size()),
-        m_(s.total_mass_kg()), g_(s.params().gravity_m_s2), fy_(s.params().fy_max_n()), fz_(s.params().fz_max_n()) {
+      : s_(s), demand_(demand), trajectory_(kind == DemandKind::trajectory), k_(k), n_(s.size()), m_(s.total_mass_kg()),
+        g_(s.params().gravity_m_s2), fy_(s.params().fy_max_n()), fz_(s.params().fz_max_n()) {
     if (k && static_cast<int>(k->size()) != n_)
       throw std::invalid_argument("configuration has " + std::to_string(k->size()) + " modules, the structure " +
                                   std::to_string(n_));
@@ -90,7 +90,8 @@ class Diagnosis {
                 num(cap / m_ - g_) + " m/s^2 (every rotor at rotor_force_max_n)");
       else
         add("upward", "N", up.value, cap, up.t_s,
-            asks() + "Fz = " + num(up.value) + " N " + where(up.t_s) + "; the rotors can give at most " + num(cap) + " N");
+            asks() + "Fz = " + num(up.value) + " N " + where(up.t_s) + "; the rotors can give at most " + num(cap) +
+                " N");
     }
     if (exceeds(0.0, down.value, cap)) {
       if (trajectory_)
@@ -165,7 +166,8 @@ class Diagnosis {
       if (fz_total < 0 || fz_total > n_ * fz_) continue;  // reported as vertical
       const double lo = extreme(fz_total, false), hi = extreme(fz_total, true), m = d.wrench[row];
       const double excess = std::max(m - hi, lo - m);
-      if (excess > kRelTol * scale && excess > worst_excess) worst = &d, worst_excess = excess, worst_lo = lo, worst_hi = hi;
+      if (excess > kRelTol * scale && excess > worst_excess)
+        worst = &d, worst_excess = excess, worst_lo = lo, worst_hi = hi;
     }
     if (!worst) return;
     const double m = worst->wrench[row], inertia = s_.inertia()(row - 3, row - 3);

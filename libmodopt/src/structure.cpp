@@ -56,7 +56,7 @@ Structure::Structure(Form form, ModuleParams params, Payload payload)
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = from_centroid(form_.cells[i]) - centre_of_mass_offset_;
     const double distance = std::hypot(p.x(), p.y());  // p.norm() would overflow first
-    if (!(distance <= kMaxModuleDistanceM)) {        // also catches inf and NaN
+    if (!(distance <= kMaxModuleDistanceM)) {          // also catches inf and NaN
       std::ostringstream msg;
       msg << "module " << i << " lies " << distance << " m from the centre of mass with spacing_m " << spacing_m_
           << "; the limit is " << kMaxModuleDistanceM << " m";
@@ -103,7 +103,7 @@ void fill_allocation_matrix(const Structure& s, const Config& k, Matrix6X& a) {
     if (k[i]) {  // M_i y-axis = -x_S: force (-1,0,0), moment r × (-1,0,0) = (0, 0, y)
       a(0, 2 * i) = -1.0;
       a(5, 2 * i) = y;
-    } else {     // M_i y-axis = +y_S: force (0,1,0), moment r × (0,1,0) = (0, 0, x)
+    } else {  // M_i y-axis = +y_S: force (0,1,0), moment r × (0,1,0) = (0, 0, x)
       a(1, 2 * i) = 1.0;
       a(5, 2 * i) = x;
     }

@@ -51,9 +51,7 @@ Subgroups create_subgroups(const Form& form, double rel_tol) {
   return groups;
 }
 
-std::string ConfigCount::to_string() const {
-  return fits ? std::to_string(exact) : "2^" + std::to_string(log2);
-}
+std::string ConfigCount::to_string() const { return fits ? std::to_string(exact) : "2^" + std::to_string(log2); }
 
 ConfigCount exhaustive_count(int n) {
   ConfigCount c;
@@ -70,8 +68,8 @@ ConfigCount subgroup_count(const Subgroups& groups) {
   ConfigCount c;
   for (const auto& g : groups) {
     if (g.size() >= 63)
-      throw std::overflow_error("a subgroup of " + std::to_string(g.size()) + " modules has 2^" + std::to_string(g.size()) +
-                                " settings, more than a 64-bit count holds");
+      throw std::overflow_error("a subgroup of " + std::to_string(g.size()) + " modules has 2^" +
+                                std::to_string(g.size()) + " settings, more than a 64-bit count holds");
     c.exact += std::uint64_t{1} << g.size();
   }
   return c;

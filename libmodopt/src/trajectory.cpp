@@ -152,7 +152,8 @@ std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-pa
 
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
-  const bool path_like = source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
+  const bool path_like =
+      source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
   if (path_like || path_exists(source)) {
     const std::string text = read_text_file(source, "trajectory file");
     return ends_with(source, ".csv") ? sampled_trajectory_from_csv(text, source) : trajectory_from_json(text, source);

@@ -19,8 +19,7 @@ namespace {
 std::vector<std::string> trajectory_file_types() { return {"lissajous", "hover", "helix", "yaw", "waypoints"}; }
 
 std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const std::string& origin) {
-  const nlohmann::json j =
-      json_input::parse_object(text, origin, "a trajectory file is a JSON object with a \"type\"");
+  const nlohmann::json j = json_input::parse_object(text, origin, "a trajectory file is a JSON object with a \"type\"");
   if (!j.contains("type")) fail(origin + ": a trajectory file is a JSON object with a \"type\"");
   TrajectorySpec t;
   t.type = json_input::string(j.at("type"), "type", origin);
@@ -42,7 +41,8 @@ std::unique_ptr<Trajectory> trajectory_from_json(const std::string& text, const 
     else if (type == "lissajous" && k == "phase_rad") t.phase_rad = vector3(*it, k, origin);
     else if (type == "hover" && k == "position_m") t.position_m = vector3(*it, k, origin);
     else if (type == "helix" && k == "radius_m") t.radius_m = number(*it, k, origin);
-    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s") t.scalar_frequency_rad_s = number(*it, k, origin);
+    else if ((type == "helix" || type == "yaw") && k == "frequency_rad_s")
+      t.scalar_frequency_rad_s = number(*it, k, origin);
     else if (type == "helix" && k == "climb_m_s") t.climb_m_s = number(*it, k, origin);
     else if (type == "yaw" && k == "amplitude_rad") t.amplitude_rad = number(*it, k, origin);
     else fail(origin + ": unknown field \"" + k + "\" for a " + type + " trajectory");

@@ -15,11 +15,11 @@ namespace modopt {
 struct TrajectorySpec {
   std::string type, name;
   Eigen::Vector3d amplitude_m{2, 1, 0.5}, frequency_rad_s{1, 2, 1}, phase_rad{M_PI / 2, 0, 0};  // lissajous
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();                                          // hover
-  double radius_m = 0.5, climb_m_s = 0.1;                                                        // helix
-  double amplitude_rad = M_PI / 4;                                                               // yaw
-  double scalar_frequency_rad_s = 1.0;                                                           // helix, yaw
-  double duration_s = 0;  // 0: the type's default
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();                                         // hover
+  double radius_m = 0.5, climb_m_s = 0.1;                                                       // helix
+  double amplitude_rad = M_PI / 4;                                                              // yaw
+  double scalar_frequency_rad_s = 1.0;                                                          // helix, yaw
+  double duration_s = 0;                                                                        // 0: the type's default
 
   double default_duration_s() const { return type == "hover" ? 2.0 : 2 * M_PI; }
 };

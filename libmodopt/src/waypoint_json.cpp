@@ -18,7 +18,8 @@ std::unique_ptr<Trajectory> waypoints_from_json(const nlohmann::json& j, const s
   WaypointSpec w;
   w.name = origin;
   const auto numbers = [&](const nlohmann::json& value, const std::string& key) {
-    if (!value.is_array()) fail(origin + ": \"" + key + "\" must be a list of numbers, got " + json_input::excerpt(value));
+    if (!value.is_array())
+      fail(origin + ": \"" + key + "\" must be a list of numbers, got " + json_input::excerpt(value));
     std::vector<double> out;
     for (const auto& x : value) out.push_back(number(x, key, origin));
     return out;
@@ -40,7 +41,8 @@ std::unique_ptr<Trajectory> waypoints_from_json(const nlohmann::json& j, const s
     else
       fail(origin + ": unknown field \"" + k + "\" for a waypoints trajectory (known: " +
            join_names({"points", "times_s", "speed_m_s", "yaw_rad", "start_velocity_m_s", "end_velocity_m_s",
-                       "duration_s", "name", "description"}) + ")");
+                       "duration_s", "name", "description"}) +
+           ")");
   }
   if (w.points_m.empty()) fail(origin + ": a waypoints trajectory needs \"points\"");
   return make_waypoints(w);

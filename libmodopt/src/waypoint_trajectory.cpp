@@ -1,7 +1,7 @@
 #include "modopt/waypoint_trajectory.hpp"
 
-#include "modopt/piecewise_polynomial.hpp"
 #include "modopt/params.hpp"
+#include "modopt/piecewise_polynomial.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
 #include "polynomial_trajectory.hpp"
@@ -34,8 +34,8 @@ std::vector<double> point_times(const WaypointSpec& w, const std::string& origin
     if (w.times_s[0] != 0) fail(origin + ": times_s must start at 0 (the start of the task)");
     for (std::size_t i = 1; i < w.times_s.size(); ++i)
       if (!(w.times_s[i] > w.times_s[i - 1]))
-        fail(origin + ": times_s must increase (point " + std::to_string(i + 1) + " at " +
-             format_number(w.times_s[i]) + " s is not after point " + std::to_string(i) + ")");
+        fail(origin + ": times_s must increase (point " + std::to_string(i + 1) + " at " + format_number(w.times_s[i]) +
+             " s is not after point " + std::to_string(i) + ")");
     return w.times_s;
   }
   if (!w.speed_m_s) fail(origin + ": give times_s (one per point) or speed_m_s");
@@ -58,7 +58,8 @@ std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
   const std::size_t n = w.points_m.size();
   if (n < 2) fail(origin + ": needs at least 2 points, got " + std::to_string(n));
   if (n > static_cast<std::size_t>(kMaxTrajectorySamples))
-    fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " + std::to_string(kMaxTrajectorySamples));
+    fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " +
+         std::to_string(kMaxTrajectorySamples));
   for (std::size_t i = 0; i < n; ++i)
     if (!w.points_m[i].allFinite()) fail(origin + ": point " + std::to_string(i + 1) + " is not finite");
   if (!w.yaw_rad.empty() && w.yaw_rad.size() != n)
@@ -78,7 +79,8 @@ std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
     tf = *w.duration_s;
   }
   if (tf > kMaxTrajectoryDurationS)
-    fail(origin + ": lasts " + format_number(tf) + " s, beyond the limit of " + format_number(kMaxTrajectoryDurationS) + " s");
+    fail(origin + ": lasts " + format_number(tf) + " s, beyond the limit of " + format_number(kMaxTrajectoryDurationS) +
+         " s");
 
   std::vector<PiecewisePolynomial> axes;
   std::vector<double> flat;

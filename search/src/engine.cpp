@@ -1,7 +1,7 @@
 #include "engine.hpp"
 
-#include "pipeline.hpp"
 #include "modopt/threads.hpp"
+#include "pipeline.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -25,8 +25,7 @@ bool better(double e, const std::string& bits, double best_e, const std::string&
   return e < best_e || (e == best_e && (best_bits.empty() || bits < best_bits));
 }
 
-Engine::Engine(const Structure& s, const Evaluator& proto, const Options& o)
-    : s_(s), o_(o), start_(Clock::now()) {
+Engine::Engine(const Structure& s, const Evaluator& proto, const Options& o) : s_(s), o_(o), start_(Clock::now()) {
   for (int t = 0; t < std::max(1, o.threads); ++t) evaluators_.push_back(proto.clone());
 }
 

@@ -36,8 +36,7 @@ class Engine {
   std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular);
   // Positions 0..count-1, item(j) the configuration at j (called concurrently). bounded: item j
   // stops once its running effort exceeds the best complete effort before it.
-  void stream(std::uint64_t count, const std::function<Config(std::uint64_t)>& item, bool skip_singular,
-              bool bounded);
+  void stream(std::uint64_t count, const std::function<Config(std::uint64_t)>& item, bool skip_singular, bool bounded);
   // body(evaluator, j) for j in [0, count) on the local threads, each with its own evaluator,
   // `block` consecutive j at a time (1 for items as dear as a flight); the calling thread
   // meanwhile calls Options::poll (an exception from it stops the loop).

@@ -30,8 +30,8 @@ void take_run(const Evaluation& eval, Row& row) {
 
 }  // namespace
 
-Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
-                 double rank_tol, Evaluation& eval) {
+Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound, double rank_tol,
+                 Evaluation& eval) {
   const auto t0 = Clock::now();
   Row row;
   if (!rank_row(s, k, skip_singular, rank_tol, row)) {

@@ -3,10 +3,10 @@
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/fnv1a.hpp"
-#include "modopt/text_input.hpp"
-#include "modopt/wrench_text.hpp"
 #include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
+#include "modopt/text_input.hpp"
+#include "modopt/wrench_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -147,7 +147,7 @@ class SimulateEvaluator final : public Evaluator {
   const Trajectory& t_;
   simulation::Options o_;
   std::shared_ptr<const simulation::TabulatedTrajectory> reference_, preview_reference_;
-  simulation::Simulator sim_, preview_sim_;  // preview_sim_: preview_options
+  simulation::Simulator sim_, preview_sim_;            // preview_sim_: preview_options
   std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
@@ -222,9 +222,9 @@ class WrenchSetEvaluator final : public Evaluator {
 
  private:
   const Structure& s_;
-  std::vector<Vector6> ws_;          // file order (the signature)
-  std::vector<std::size_t> order_;   // canonical position -> file row
-  std::vector<Vector6> canonical_;   // ws_ in canonical order
+  std::vector<Vector6> ws_;         // file order (the signature)
+  std::vector<std::size_t> order_;  // canonical position -> file row
+  std::vector<Vector6> canonical_;  // ws_ in canonical order
   allocation::Backend allocator_;
   std::string name_;
   allocation::Options options_;

@@ -22,9 +22,9 @@
 namespace modopt::search {
 namespace {
 
-constexpr int kSampleCount = 4096;      // the surrogate screens min(2^n, this many) configurations
-constexpr int kSampleBits = 12;         // 2^12 = kSampleCount: beyond, a seeded sample and a descent
-constexpr double kMirrorTol = 1e-9;     // relative, on module positions
+constexpr int kSampleCount = 4096;   // the surrogate screens min(2^n, this many) configurations
+constexpr int kSampleBits = 12;      // 2^12 = kSampleCount: beyond, a seeded sample and a descent
+constexpr double kMirrorTol = 1e-9;  // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kPreviewsPerThreeBudget = 8;  // the preview search: 8 previews per 3 of the budget
 
@@ -74,8 +74,9 @@ class Guided {
     Result& result = engine_.result();
     result.configurations_total = ConfigCount{static_cast<std::uint64_t>(budget_)};
     if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
-      result.message = "every configuration of this form is singular: its modules lie on one line, which has no "
-                       "moment about that line; use guided";
+      result.message =
+          "every configuration of this form is singular: its modules lie on one line, which has no "
+          "moment about that line; use guided";
       return;
     }
     const std::vector<Config> ranked = screen();
@@ -167,7 +168,8 @@ class Guided {
         for (int i = 0; i < n_; ++i) {
           Config c = k;
           c[i] ^= 1U;
-          if (std::make_pair(surrogate(c), modopt::to_string(c)) < std::make_pair(surrogate(best), modopt::to_string(best)))
+          if (std::make_pair(surrogate(c), modopt::to_string(c)) <
+              std::make_pair(surrogate(best), modopt::to_string(best)))
             best = c;
         }
         if (best == k) break;

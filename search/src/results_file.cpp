@@ -3,19 +3,19 @@
 #include "modopt/errors.hpp"
 #include "modopt/output_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <limits>
 #include <mutex>
 #include <set>
 #include <stdexcept>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace modopt::search {
 
@@ -142,7 +142,8 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
     : path_(path) {
   if (resume && overwrite)
-    throw std::invalid_argument("resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");
+    throw std::invalid_argument(
+        "resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");
   require_regular_or_absent(path, "results file");  // a FIFO would block; a dangling link is named
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
@@ -150,8 +151,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   // the stat) is refused here.
   const int create = resume || overwrite ? O_CREAT : O_CREAT | O_EXCL;
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
-  if (fd_.fd < 0 && errno == EEXIST)
-    throw FileExistsError("results file '" + path + "' exists", true);
+  if (fd_.fd < 0 && errno == EEXIST) throw FileExistsError("results file '" + path + "' exists", true);
   if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
   if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
     struct stat held {};
@@ -167,9 +167,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   if (resume && exists && st.st_size > 0) {
     LineReader in(fd_.fd, 0, st.st_size, path);
     std::string line;
-    auto refuse = [&](const std::string& why) {
-      throw std::invalid_argument("cannot resume: '" + path + "' " + why);
-    };
+    auto refuse = [&](const std::string& why) { throw std::invalid_argument("cannot resume: '" + path + "' " + why); };
     if (!in.next(line) || line != kMagic) refuse("is not a modopt search results file (v2)");
     for (const auto& f : stamp.fields) {
       const std::string expected = stamp_line(f), prefix = "# " + f.first + ": ";
@@ -184,7 +182,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
       refuse("has no column header after its stamp");
     margins_ = line == kResultsColumns;
     rows_begin_ = rows_end_ = in.offset();
-    const std::size_t modules = stamp.fields.size() > 1 ? static_cast<std::size_t>(std::stoul(stamp.fields[1].second)) : 0;
+    const std::size_t modules =
+        stamp.fields.size() > 1 ? static_cast<std::size_t>(std::stoul(stamp.fields[1].second)) : 0;
     long number_of_line = static_cast<long>(stamp.fields.size()) + 2;
     while (in.next(line)) {  // every row is checked here; for_each_row reads them again
       ++number_of_line;
@@ -195,8 +194,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
         if (modules && r.bits.size() != modules)
           throw std::invalid_argument("bits '" + r.bits + "' do not have " + std::to_string(modules) + " modules");
       } catch (const std::invalid_argument& e) {
-        refuse("has a malformed row at line " + std::to_string(number_of_line) + " (" + e.what() + "): " +
-               line.substr(0, 200));
+        refuse("has a malformed row at line " + std::to_string(number_of_line) + " (" + e.what() +
+               "): " + line.substr(0, 200));
       }
       rows_end_ = in.offset();
       ++resumed_;

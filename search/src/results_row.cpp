@@ -54,7 +54,8 @@ double strict_double(const std::string& s, const char* what) {
     throw std::invalid_argument(std::string(what) + " '" + s + "' is not a decimal number");
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (*end != '\0' || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " '" + s + "' is not a finite number");
+  if (*end != '\0' || !std::isfinite(v))
+    throw std::invalid_argument(std::string(what) + " '" + s + "' is not a finite number");
   return v;
 }
 
@@ -81,7 +82,8 @@ Row parse_cells(const std::vector<std::string>& c) {
   if (r.run.outcome == Outcome::not_run) throw std::invalid_argument("a row cannot be 'not-run'");
   r.run.reason = c[3];
   if (r.run.completed() != !c[4].empty())
-    throw std::invalid_argument(r.run.completed() ? "a completed row has no effort" : "a row that did not complete has an effort");
+    throw std::invalid_argument(r.run.completed() ? "a completed row has no effort"
+                                                  : "a row that did not complete has an effort");
   r.run.effort_n_s = r.run.completed() ? strict_double(c[4], "effort") : std::numeric_limits<double>::quiet_NaN();
   r.run.time_reached_s = strict_double(c[5], "time reached");
   r.run.steps = strict_long(c[6], "control steps");
@@ -100,12 +102,12 @@ Row parse_cells(const std::vector<std::string>& c) {
 }  // namespace
 
 std::string format_row(const Row& r, bool margins) {
-  std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.run.outcome) + ',' + quoted(r.run.reason) + ',' +
-                     (r.run.completed() ? number(r.run.effort_n_s, 17) : "") + ',' + number(r.run.time_reached_s, 17) + ',' +
-                     std::to_string(r.run.steps) + ',';
+  std::string line = r.bits + ',' + std::to_string(r.rank) + ',' + to_string(r.run.outcome) + ',' +
+                     quoted(r.run.reason) + ',' + (r.run.completed() ? number(r.run.effort_n_s, 17) : "") + ',' +
+                     number(r.run.time_reached_s, 17) + ',' + std::to_string(r.run.steps) + ',';
   if (margins)  // before the wall time, which stays the last column
-    line += measured(r.run.peak_rotor_use) + ',' + measured(r.run.peak_roll_rad) + ',' + std::to_string(r.run.saturated_rotor_updates) +
-            ',' + measured(r.run.peak_dock_utilisation) + ',';
+    line += measured(r.run.peak_rotor_use) + ',' + measured(r.run.peak_roll_rad) + ',' +
+            std::to_string(r.run.saturated_rotor_updates) + ',' + measured(r.run.peak_dock_utilisation) + ',';
   return line + number(r.wall_time_s, 6);
 }
 

@@ -12,7 +12,7 @@
 namespace modopt::search {
 namespace {
 
-constexpr long kBudgetPerModule = 6;          // guided's default budget: 6n configurations
+constexpr long kBudgetPerModule = 6;  // guided's default budget: 6n configurations
 
 }  // namespace
 
@@ -30,8 +30,8 @@ const char* to_string(Method m) {
 }
 
 std::vector<Method> all_methods() {
-  return {Method::exhaustive, Method::exhaustive_rank, Method::exhaustive_bound, Method::subgroup,
-          Method::subgroup_rank, Method::guided, Method::guided_rank};
+  return {Method::exhaustive,    Method::exhaustive_rank, Method::exhaustive_bound, Method::subgroup,
+          Method::subgroup_rank, Method::guided,          Method::guided_rank};
 }
 
 std::vector<std::string> method_names() {

@@ -31,11 +31,15 @@ void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, b
   if (bounded) {
     // The surrogate order (ties: lowest bits), the only thing exhaustive search keeps per configuration.
     std::vector<std::pair<double, std::uint64_t>> keys(count);
-    engine.parallel_for(count, [&](Evaluator& ev, std::uint64_t i) { keys[i] = {ev.surrogate(config_from_index(i, n)), i}; });
+    engine.parallel_for(count, [&](Evaluator& ev, std::uint64_t i) {
+      keys[i] = {ev.surrogate(config_from_index(i, n)), i};
+    });
     std::sort(keys.begin(), keys.end());
-    engine.stream(count, [&](std::uint64_t j) { return config_from_index(keys[j].second, n); }, skip_singular, true);
+    engine.stream(
+        count, [&](std::uint64_t j) { return config_from_index(keys[j].second, n); }, skip_singular, true);
   } else {
-    engine.stream(count, [n](std::uint64_t j) { return config_from_index(j, n); }, skip_singular, false);
+    engine.stream(
+        count, [n](std::uint64_t j) { return config_from_index(j, n); }, skip_singular, false);
   }
   engine.result().configurations_total = exhaustive_count(n);
 }

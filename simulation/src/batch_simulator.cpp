@@ -9,7 +9,8 @@ BatchSimulator::BatchSimulator(const Structure& s, const Trajectory& trajectory,
     : s_(s), trajectory_(trajectory), options_(options) {
   options_.validate();
   control_steps_for(trajectory.duration_s(), options_.control_rate_hz);
-  together_ = options_.integrator.scheme == Scheme::split && kernels::default_simd_level() != kernels::SimdLevel::scalar;
+  together_ =
+      options_.integrator.scheme == Scheme::split && kernels::default_simd_level() != kernels::SimdLevel::scalar;
   for (int l = 0; l < lanes(); ++l) lanes_.push_back(std::make_unique<ClosedLoopRun>(s, trajectory, options_));
 }
 

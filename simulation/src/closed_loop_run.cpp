@@ -15,7 +15,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // The split scheme's integrator, kept by type so that the saturated rotors at each update come
 // from its first node sweep; any other scheme through make_plant_integrator.
-std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const IntegratorOptions& o, SplitIntegrator*& split) {
+std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const IntegratorOptions& o,
+                                                         SplitIntegrator*& split) {
   split = nullptr;
   if (o.scheme != Scheme::split) return make_plant_integrator(ode, o);
   o.validate();
@@ -27,16 +28,11 @@ std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const In
 }  // namespace
 
 ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, const Options& options)
-    : s_(s),
-      trajectory_(trajectory),
-      table_(dynamic_cast<const TabulatedTrajectory*>(&trajectory)),
-      options_(options),
-      plant_(s, Config(s.size(), 0), options.roll_gains, trajectory),
-      ode_(plant_),
-      allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()), options.allocation,
-                                            allocation::DockModel{&s, s.params().dock})),
-      integrator_(make_integrator(ode_, options.integrator, split_)),
-      y_(plant_.state_size()),
+    : s_(s), trajectory_(trajectory), table_(dynamic_cast<const TabulatedTrajectory*>(&trajectory)), options_(options),
+      plant_(s, Config(s.size(), 0), options.roll_gains, trajectory), ode_(plant_),
+      allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()),
+                                            options.allocation, allocation::DockModel{&s, s.params().dock})),
+      integrator_(make_integrator(ode_, options.integrator, split_)), y_(plant_.state_size()),
       q_(Plant::quadrature_size()) {
   if (options.measures_docks()) docks_ = std::make_unique<DockMeter>(s, s.params().dock);
 }
@@ -65,7 +61,8 @@ void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observ
 
 void ClosedLoopRun::finish(Outcome o, std::string reason) {
   r_.finish(o, q_[0]);
-  if (!measured_) r_.peak_rotor_use = r_.peak_roll_rad = r_.peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
+  if (!measured_)
+    r_.peak_rotor_use = r_.peak_roll_rad = r_.peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
   r_.reason = std::move(reason);
   r_.time_reached_s = t_;
   r_.rms_position_error_m = t_ > 0 ? std::sqrt(q_[1] / t_) : 0.0;
@@ -92,8 +89,7 @@ bool ClosedLoopRun::update() {
   if (j_ == steps_) {
     if (!check_tracking(rigid_state(y_.data()), trajectory_.sample(tf_)))
       finish(Outcome::diverged, "tracking error beyond the divergence thresholds at the end");
-    else
-      finish(Outcome::completed, "");
+    else finish(Outcome::completed, "");
     return false;
   }
   const int n = s_.size();
@@ -109,7 +105,7 @@ bool ClosedLoopRun::update() {
   const bool timed = options_.time_phases;
   const auto alloc_start = timed ? Clock::now() : Clock::time_point();
   allocator_->set_angular_velocity(x.angular_velocity);  // dock limits: the centripetal loads
-  allocator_->solve_forces(wrench, alloc_);  // the loop reads no objective or residual
+  allocator_->solve_forces(wrench, alloc_);              // the loop reads no objective or residual
   if (timed) r_.allocation_time_s += seconds_since(alloc_start);
   if (alloc_.status != Outcome::completed) {
     finish(alloc_.status, "allocation " + std::string(to_string(alloc_.status)) + " at t = " + std::to_string(t_) +
@@ -156,8 +152,8 @@ bool ClosedLoopRun::update() {
       // The split scheme counts an update's rotors while it advances, which this one will not.
       if (split_) count_rotor_use(plant_.rotor_use(y_.data()));
       finish(Outcome::dock_overload, docks_->name(worst.dock) + " at utilisation " + format_number(worst.utilisation) +
-                                         " (limit " + format_number(*options_.dock_limit) + ") at t = " +
-                                         std::to_string(t_) + " s");
+                                         " (limit " + format_number(*options_.dock_limit) +
+                                         ") at t = " + std::to_string(t_) + " s");
       return false;
     }
   }

@@ -54,7 +54,7 @@ class ClosedLoopRun {
   const Structure& s_;
   const Trajectory& trajectory_;
   const TabulatedTrajectory* table_;  // the trajectory when it is one (the split nodes' positions)
-  const Options options_;  // a copy: the run does not depend on where its owner lives
+  const Options options_;             // a copy: the run does not depend on where its owner lives
   Plant plant_;
   PlantOde ode_;
   std::unique_ptr<allocation::Allocator> allocator_;

@@ -7,12 +7,12 @@ namespace modopt::simulation {
 
 DockLoadRecorder::DockLoadRecorder(const Structure& s, const Config& k, const DockParams& params,
                                    std::function<void(double, const std::vector<double>&)> per_sample)
-    : s_(s), k_(k), params_(params), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)), cuts_(straight_cuts(s, map_.docks())),
-      dock_peaks_(map_.docks().size()), cut_peaks_(cuts_.size()), per_sample_(std::move(per_sample)),
-      forces_(s.size()), utilisation_(map_.docks().size()) {
+    : s_(s), k_(k), params_(params), map_(s, params), magnets_(magnet_force_maps(s.spacing_m(), params)),
+      cuts_(straight_cuts(s, map_.docks())), dock_peaks_(map_.docks().size()), cut_peaks_(cuts_.size()),
+      per_sample_(std::move(per_sample)), forces_(s.size()), utilisation_(map_.docks().size()) {
   if (static_cast<int>(k_.size()) != s.size())
-    throw std::invalid_argument("dock loads: configuration has " + std::to_string(k_.size()) + " bits but the form has " +
-                                std::to_string(s.size()) + " modules");
+    throw std::invalid_argument("dock loads: configuration has " + std::to_string(k_.size()) +
+                                " bits but the form has " + std::to_string(s.size()) + " modules");
   for (const Cut& cut : cuts_) {
     Eigen::Vector3d middle = Eigen::Vector3d::Zero();
     for (const int e : cut.docks) middle += map_.docks()[e].point;

@@ -17,8 +17,8 @@ std::string Options::describe() const {
          allocation.describe() + "] integrator=[" + integrator.describe() + "] divergence=(" +
          full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)" +
          // Only when dock loads are computed, so that the stamps of every other run stay as they were.
-         (measures_docks() ? " docks=(loads=" + fields_detail::value_text(dock_loads) + " limit=" +
-                                 fields_detail::value_text(dock_limit) + ")"
+         (measures_docks() ? " docks=(loads=" + fields_detail::value_text(dock_loads) +
+                                 " limit=" + fields_detail::value_text(dock_limit) + ")"
                            : "");
 }
 

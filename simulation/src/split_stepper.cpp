@@ -34,13 +34,8 @@ bool all_finite(const double* v, int size) {
 }  // namespace
 
 SplitStepper::SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel level)
-    : plant_(plant),
-      substeps_(substeps),
-      level_(level),
-      starts_(2 * (substeps + 1) * plant.modules()),
-      nodes_(2 * substeps + 1),
-      shared_(8 * plant.modules()),
-      lanes_(2 * kernels::kLanes * plant.modules()) {
+    : plant_(plant), substeps_(substeps), level_(level), starts_(2 * (substeps + 1) * plant.modules()),
+      nodes_(2 * substeps + 1), shared_(8 * plant.modules()), lanes_(2 * kernels::kLanes * plant.modules()) {
   if (level != kernels::SimdLevel::scalar && !kernels::supported(level))
     throw std::invalid_argument(std::string("split scheme: this CPU does not run the ") + kernels::to_string(level) +
                                 " kernels");
@@ -113,7 +108,8 @@ void SplitStepper::sweep_nodes() {
       const Eigen::Matrix2d& p = propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
       const double* e = start_of_node(m);
-      for (int i = 0; i < n; ++i) lanes_[i * kernels::kLanes + l] = e[i], lanes_[(n + i) * kernels::kLanes + l] = e[n + i];
+      for (int i = 0; i < n; ++i)
+        lanes_[i * kernels::kLanes + l] = e[i], lanes_[(n + i) * kernels::kLanes + l] = e[n + i];
     }
     kernels::node_sweep(level_, in, out);
     for (int l = 0; l < kernels::kLanes && first + l < count; ++l) nodes_[first + l] = sums_of_lane(out, l);
@@ -169,7 +165,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   in.modules = n;
   in.per_lane_modules = true;
   in.sin_ref = modules, in.cos_ref = modules + n * L, in.fy = modules + 2 * n * L, in.fz = modules + 3 * n * L;
-  in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L, in.y = modules + 7 * n * L;
+  in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L,
+  in.y = modules + 7 * n * L;
   in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
   in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
   std::vector<kernels::NodeSweepOutput>& swept = first.swept_;
@@ -299,9 +296,7 @@ bool SplitStepper::end(double* y, double* q) {
 
 SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
                                  kernels::SimdLevel level)
-    : split_(ode.plant(), substeps, level),
-      fallback_(integrators::make_integrator(ode, fallback)),
-      y0_(ode.size()),
+    : split_(ode.plant(), substeps, level), fallback_(integrators::make_integrator(ode, fallback)), y0_(ode.size()),
       q0_(ode.quadrature_size()) {}
 
 void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {

@@ -7,11 +7,11 @@
 // effort and error quadratures use the same nodes (Simpson). A period in which a rotor
 // saturates or a roll error exceeds 0.25 rad is integrated with the full right-hand side by RK4.
 #include "control_grid.hpp"
+#include "kernels/node_sweep.hpp"
+#include "kernels/rigid_body.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"
-#include "kernels/node_sweep.hpp"
-#include "kernels/rigid_body.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -43,8 +43,8 @@ class SplitStepper {
   // holds the plant's reference_position at the period's 2·substeps + 1 node times
   // (TabulatedTrajectory::node_positions), so that the period need not look them up.
   void begin(double t, double h, const double* y, const Eigen::Vector3d* node_references = nullptr);
-  void sweep_nodes();                                // this stepper's nodes, by its level
-  bool end(double* y, double* q);                    // the rigid body and quadratures from the nodes
+  void sweep_nodes();              // this stepper's nodes, by its level
+  bool end(double* y, double* q);  // the rigid body and quadratures from the nodes
   // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
   // call per node and one for the rigid body's period (lanes that are configurations), bit for
   // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
@@ -88,17 +88,17 @@ class SplitStepper {
 
   const Plant& plant_;
   int substeps_;
-  double t_ = 0, hs_ = 0;        // the period's start and substep length, from begin
+  double t_ = 0, hs_ = 0;                        // the period's start and substep length, from begin
   const Eigen::Vector3d* references_ = nullptr;  // begin's node_references
-  double h_ = -1;                // substep length of the propagators below (within 1e-12 of hs_)
+  double h_ = -1;                                // substep length of the propagators below (within 1e-12 of hs_)
   RotorUse rotor_use_at_start_{-1, 0};
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
   // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
   std::vector<double> starts_;
-  std::vector<NodeSums> nodes_;       // node m = 0 .. 2·substeps of the period
-  std::vector<double> shared_, lanes_;  // the kernel's per-module and per-lane inputs
-  std::vector<double> batch_;                   // advance_together's lanes, kept by the first stepper
+  std::vector<NodeSums> nodes_;                  // node m = 0 .. 2·substeps of the period
+  std::vector<double> shared_, lanes_;           // the kernel's per-module and per-lane inputs
+  std::vector<double> batch_;                    // advance_together's lanes, kept by the first stepper
   std::vector<kernels::NodeSweepOutput> swept_;  // its node sums, per node
   kernels::RigidBodyConstants body_;             // the structure's, for advance_together
 };
@@ -110,7 +110,8 @@ class SplitIntegrator final : public integrators::Integrator {
   // Borrows ode and its plant: temporaries are refused.
   SplitIntegrator(PlantOde& ode, const integrators::Options& fallback, int substeps,
                   kernels::SimdLevel level = kernels::default_simd_level());
-  SplitIntegrator(PlantOde&&, const integrators::Options&, int, kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
+  SplitIntegrator(PlantOde&&, const integrators::Options&, int,
+                  kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
   modopt::Outcome advance(double t_out, double* y, double* q) override {
     begin(t_out, y, q);

@@ -9,3 +9,8 @@ set_tests_properties(tests_link_no_benchmarks PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME header_placement
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/header_placement.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(header_placement PROPERTIES PASS_REGULAR_EXPRESSION "header placement: ok")
+
+# Every C++ file is as clang-format 14 writes it (.clang-format); scripts/check_format.sh --fix
+# rewrites the ones that are not.
+add_test(NAME source_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(source_format PROPERTIES PASS_REGULAR_EXPRESSION "check_format: [0-9]+ C\\+\\+ files formatted")

@@ -139,9 +139,8 @@ BOOST_AUTO_TEST_CASE(cone_backend_respects_physical_limits) {
     bool inactive = true;
     for (int i = 0; i < s.size(); ++i) {
       const double fy = re.forces[2 * i], fz = re.forces[2 * i + 1], m = 1e-6;
-      inactive = inactive && std::abs(fy) < kLimits.fy_max - m && fz > kLimits.fz_min + m &&
-                 fz < kLimits.fz_max - m && std::hypot(fy, fz) < kLimits.thrust_max - m &&
-                 std::abs(fy) < kLimits.tan_roll_max * fz - m;
+      inactive = inactive && std::abs(fy) < kLimits.fy_max - m && fz > kLimits.fz_min + m && fz < kLimits.fz_max - m &&
+                 std::hypot(fy, fz) < kLimits.thrust_max - m && std::abs(fy) < kLimits.tan_roll_max * fz - m;
     }
     if (inactive) {
       BOOST_TEST((re.forces - rc.forces).cwiseAbs().maxCoeff() < 1e-6 * kLimits.fz_max);
@@ -231,7 +230,8 @@ BOOST_AUTO_TEST_CASE(warm_start_matches_cold_start_on_a_slowly_varying_sequence)
   const Matrix6X a = allocation_matrix(s, full_rank_config(s, rng));
   Options cold;
   cold.warm_start = false;
-  auto warm_alloc = make_allocator(Backend::active_set, kLimits), cold_alloc = make_allocator(Backend::active_set, kLimits, cold);
+  auto warm_alloc = make_allocator(Backend::active_set, kLimits),
+       cold_alloc = make_allocator(Backend::active_set, kLimits, cold);
   warm_alloc->set_matrix(a);
   cold_alloc->set_matrix(a);
   const Vector6 w0 = reachable_wrench(a, rng, 1.0), w1 = reachable_wrench(a, rng, 0.9);

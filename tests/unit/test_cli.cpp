@@ -109,12 +109,13 @@ BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
 // that it uses takes effect (an RK4 step h gives ceil(period / h) steps per control period).
 BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   const std::string flight = "simulate --form rect:2x5 --config 0000000000 --trajectory hover:0.1 ";
-  expect_usage_errors(flight, {
-      {"--rtol 1e-3", "rel_tol is not used by integrator split"},
-      {"--atol 1e-6 --integrator rk4", "abs_tol is not used by integrator rk4"},
-      {"--rk4-step 1e-4 --integrator cvode-klu", "rk4_step_s is not used by integrator cvode-klu"},
-      {"--split-substeps 4 --integrator cvode", "split_substeps is not used by integrator cvode"},
-  });
+  expect_usage_errors(flight,
+                      {
+                          {"--rtol 1e-3", "rel_tol is not used by integrator split"},
+                          {"--atol 1e-6 --integrator rk4", "abs_tol is not used by integrator rk4"},
+                          {"--rk4-step 1e-4 --integrator cvode-klu", "rk4_step_s is not used by integrator cvode-klu"},
+                          {"--split-substeps 4 --integrator cvode", "split_substeps is not used by integrator cvode"},
+                      });
   const auto rk4 = json_of(flight + "--integrator rk4 --rk4-step 1e-4 --json");
   BOOST_TEST(rk4["control_steps"].get<long>() == 20);  // 0.1 s at 200 Hz
   BOOST_TEST(rk4["integrator_steps"].get<long>() == 20 * 50);
@@ -122,8 +123,9 @@ BOOST_AUTO_TEST_CASE(integrator_options_apply_to_their_schemes_only) {
   BOOST_TEST(split["integrator"].get<std::string>() == "split substeps=3 (rk4 h=0.0001 where rotors saturate)");
   BOOST_TEST(split["integrator_steps"].get<long>() == 20 * 3);  // no rotor saturates while hovering
   const auto cvode = json_of(flight + "--integrator cvode-dense --rtol 1e-6 --atol 1e-9 --json");
-  BOOST_TEST(cvode["integrator"].get<std::string>() == "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09 "
-                                                     "initial_step_s=unset max_steps=100000");
+  BOOST_TEST(cvode["integrator"].get<std::string>() ==
+             "cvode-adams-dense rtol=9.9999999999999995e-07 atol=1.0000000000000001e-09 "
+             "initial_step_s=unset max_steps=100000");
 }
 
 // Options that would change nothing, or contradict each other, are usage errors (exit 2).
@@ -131,15 +133,16 @@ BOOST_AUTO_TEST_CASE(search_refuses_options_that_would_do_nothing) {
   const std::string search = "search --form rect:2x3 --method subgroup --quiet ";
   const std::string wrenches = "--wrenches " + data_path("wrenches/lateral-and-yaw.csv") + " ";
   expect_usage_errors(search, {
-      {wrenches + "--trajectory hover:1", "--trajectory is not used by a wrench-set task"},
-      {wrenches + "--integrator rk4", "--integrator is not used by a wrench-set task"},
-      {wrenches + "--rate 100", "--rate is not used by a wrench-set task"},
-      {"--out x.csv --resume --overwrite", "excludes"},
-      {"--overwrite", "requires --out"},
-      {"--resume", "requires --out"},
-      {"--out ''", "--out needs a file name"},
-      {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9", "rk4_step_s must lie in [1e-06, inf), got 1e-09"},
-  });
+                                  {wrenches + "--trajectory hover:1", "--trajectory is not used by a wrench-set task"},
+                                  {wrenches + "--integrator rk4", "--integrator is not used by a wrench-set task"},
+                                  {wrenches + "--rate 100", "--rate is not used by a wrench-set task"},
+                                  {"--out x.csv --resume --overwrite", "excludes"},
+                                  {"--overwrite", "requires --out"},
+                                  {"--resume", "requires --out"},
+                                  {"--out ''", "--out needs a file name"},
+                                  {"--trajectory hover:1 --integrator rk4 --rk4-step 1e-9",
+                                   "rk4_step_s must lie in [1e-06, inf), got 1e-09"},
+                              });
 }
 
 BOOST_AUTO_TEST_CASE(json_errors_are_an_object_on_stdout) {
@@ -202,10 +205,12 @@ BOOST_AUTO_TEST_CASE(read_only_file_system_is_an_io_failure) {
   const std::string dir = modopt::test::scratch_path("read-only");
   run_shell("mkdir -p " + dir);
   if (run_shell("unshare -m true").exit_code != 0) return;
-  const std::string mount = "unshare -m bash -c '\''mount -t tmpfs -o ro none " + dir + " && exec \"$0\" \"$@\"'\'' \"$MODOPT\" ";
-  for (const std::string& args : {"search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out " + dir + "/r.csv",
-                                  "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out " + dir + "/s.csv",
-                                  "draw --form rect:2x5 --out " + dir + "/d.svg"}) {
+  const std::string mount =
+      "unshare -m bash -c '\''mount -t tmpfs -o ro none " + dir + " && exec \"$0\" \"$@\"'\'' \"$MODOPT\" ";
+  for (const std::string& args :
+       {"search --form rect:2x3 --trajectory hover:0.1 --method subgroup --quiet --out " + dir + "/r.csv",
+        "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 --out " + dir + "/s.csv",
+        "draw --form rect:2x5 --out " + dir + "/d.svg"}) {
     const auto r = run_shell(mount + args);
     BOOST_TEST(r.exit_code == 3, args << " -> " << r.exit_code << ": " << r.out);
     BOOST_TEST(contains(r.out, "Read-only file system"), args << " -> " << r.out);
@@ -217,7 +222,8 @@ BOOST_AUTO_TEST_CASE(read_only_file_system_is_an_io_failure) {
 BOOST_AUTO_TEST_CASE(search_out_write_error_keeps_rows_and_resumes) {
   const std::string path = modopt::test::scratch_path("search_full_disk.csv");
   std::remove(path.c_str());
-  const std::string search = "search --form rect:2x3 --trajectory lissajous:1 --method exhaustive --quiet --out " + path;
+  const std::string search =
+      "search --form rect:2x3 --trajectory lissajous:1 --method exhaustive --quiet --out " + path;
   const auto cut = run_shell("ulimit -f 2; trap \"\" XFSZ; \"$MODOPT\" " + search);
   BOOST_TEST(cut.exit_code == 3, cut.out);
   BOOST_TEST(contains(cut.out, "writing results file failed"));
@@ -258,26 +264,31 @@ BOOST_AUTO_TEST_CASE(params_file_sets_module_and_gains) {
 BOOST_AUTO_TEST_CASE(an_experiment_file_round_trips_to_the_same_stamp) {
   const std::string exp = scratch_path("round-trip.json"), a = scratch_path("round-trip-a.csv"),
                     b = scratch_path("round-trip-b.csv"), c = scratch_path("round-trip-c.csv");
-  const std::string flags = "--form rect:2x3 --method exhaustive-bound --trajectory hover:0.2 --integrator cvode-bdf "
-                            "--rtol 1e-7 --rate 150 --rank-tol 1e-8 --quiet";
+  const std::string flags =
+      "--form rect:2x3 --method exhaustive-bound --trajectory hover:0.2 --integrator cvode-bdf "
+      "--rtol 1e-7 --rate 150 --rank-tol 1e-8 --quiet";
   BOOST_TEST(run_cli("search " + flags + " --print-experiment > " + exp).exit_code == 0);
   BOOST_TEST(run_cli("search " + flags + " --out " + a + " --overwrite").exit_code == 0);
   BOOST_TEST(run_cli("search --experiment " + exp + " --out " + b + " --overwrite --quiet").exit_code == 0);
   const auto stamp = [](const std::string& path) { return run_shell("sed -n '1,/^bits,/p' " + path).out; };
-  BOOST_TEST(contains(stamp(a), "cvode-bdf-auto rtol=9.9999999999999995e-08 atol=1e-10 initial_step_s=unset "
-                                "max_steps=100000 klu_from_states=80"));
+  BOOST_TEST(contains(stamp(a),
+                      "cvode-bdf-auto rtol=9.9999999999999995e-08 atol=1e-10 initial_step_s=unset "
+                      "max_steps=100000 klu_from_states=80"));
   BOOST_TEST(stamp(a) == stamp(b));
   BOOST_TEST(run_shell("diff <(cut -d, -f1-7 " + a + ") <(cut -d, -f1-7 " + b + ")").exit_code == 0);
   // A command-line option overrides the file; the file's other settings stay.
-  BOOST_TEST(run_cli("search --experiment " + exp + " --method exhaustive --out " + c + " --overwrite --quiet").exit_code == 0);
+  BOOST_TEST(
+      run_cli("search --experiment " + exp + " --method exhaustive --out " + c + " --overwrite --quiet").exit_code ==
+      0);
   BOOST_TEST(contains(stamp(c), "# method: exhaustive rank_tol=1e-08"));
   BOOST_TEST(contains(stamp(c), "rate_hz=150"));
   // The printed experiment of the file is the file.
-  BOOST_TEST(run_shell("diff " + exp + " <(\"$MODOPT\" search --experiment " + exp + " --print-experiment)").exit_code == 0);
+  BOOST_TEST(
+      run_shell("diff " + exp + " <(\"$MODOPT\" search --experiment " + exp + " --print-experiment)").exit_code == 0);
   expect_usage_errors("search ", {
-      {"--method exhaustive", "--form is required (or an --experiment file's \"form\")"},
-      {"--experiment /nonexistent.json", "/nonexistent.json"},
-  });
+                                     {"--method exhaustive", "--form is required (or an --experiment file's \"form\")"},
+                                     {"--experiment /nonexistent.json", "/nonexistent.json"},
+                                 });
   const std::string bad = scratch_path("bad-experiment.json");
   run_shell("echo '{\"simulation\": {\"gains\": {\"kq\": 1}}}' > " + bad);
   expect_usage_errors("search ", {{"--experiment " + bad,
@@ -288,7 +299,8 @@ BOOST_AUTO_TEST_CASE(simulate_reads_an_experiment_file_too) {
   const std::string exp = scratch_path("simulate.json");
   const std::string flags = "--form rect:2x5 --config 0100000110 --trajectory hover:0.2 --integrator rk4";
   BOOST_TEST(run_cli("simulate " + flags + " --print-experiment > " + exp).exit_code == 0);
-  const auto direct = json_of("simulate " + flags + " --json"), file = json_of("simulate --experiment " + exp + " --json");
+  const auto direct = json_of("simulate " + flags + " --json"),
+             file = json_of("simulate --experiment " + exp + " --json");
   BOOST_TEST(direct["effort_n_s"].get<double>() == file["effort_n_s"].get<double>());
   BOOST_TEST(direct["integrator"] == file["integrator"]);
 }
@@ -296,8 +308,9 @@ BOOST_AUTO_TEST_CASE(simulate_reads_an_experiment_file_too) {
 // One rule everywhere: no effort unless the run completed; what a stopped run spent is its
 // partial effort. A script taking the least effort can then never pick a failure.
 BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
-  for (const std::string& run : {"simulate --form " + data_path("forms/l-10.txt") + " --config 0100000100",
-                                 std::string("simulate --form rect:2x5 --config 0000000000 --trajectory lissajous:1")}) {
+  for (const std::string& run :
+       {"simulate --form " + data_path("forms/l-10.txt") + " --config 0100000100",
+        std::string("simulate --form rect:2x5 --config 0000000000 --trajectory lissajous:1")}) {
     const auto r = run_cli(run + " --json");
     BOOST_TEST(r.exit_code == 1, run);
     const auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
@@ -314,9 +327,9 @@ BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
 BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
   const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 ";
   expect_usage_errors(sim, {
-      {"--rate 1e300", "simulation.control_rate_hz must lie in (0, 100000], got 1e+300"},
-      {"--rate -1", "simulation.control_rate_hz must lie in (0, 100000], got -1"},
-  });
+                               {"--rate 1e300", "simulation.control_rate_hz must lie in (0, 100000], got 1e+300"},
+                               {"--rate -1", "simulation.control_rate_hz must lie in (0, 100000], got -1"},
+                           });
   expect_usage_errors("rank --form corner:3 --all ", {{"--rank-tol 1e300", "got 1e+300"}});
 }
 
@@ -325,7 +338,8 @@ BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
 BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
   const std::string path = modopt::test::scratch_path("held.csv");
   std::remove(path.c_str());
-  const auto r = run_shell("flock -n " + path + " \"$MODOPT\" search --form rect:2x3 --trajectory hover:0.1 --quiet --resume --out " + path);
+  const auto r = run_shell("flock -n " + path +
+                           " \"$MODOPT\" search --form rect:2x3 --trajectory hover:0.1 --quiet --resume --out " + path);
   BOOST_TEST(r.exit_code == 2, r.out);
   BOOST_TEST(contains(r.out, "is being written by another process (it holds the lock)"), r.out);
   std::remove(path.c_str());
@@ -344,7 +358,7 @@ BOOST_AUTO_TEST_CASE(the_result_starts_its_own_line_after_the_progress_meter) {
   const std::size_t result = r.out.find("guided ");
   BOOST_REQUIRE(result != std::string::npos);
   BOOST_TEST((result == 0 || r.out[result - 1] == '\n'), r.out);  // the terminal turns \n into \r\n
-  BOOST_TEST(contains(r.out, "best"), r.out);  // the meter did draw
+  BOOST_TEST(contains(r.out, "best"), r.out);                     // the meter did draw
 }
 
 // Subgroup and guided keep every row they resume; a configuration written twice (an appended,
@@ -353,8 +367,8 @@ BOOST_AUTO_TEST_CASE(resume_refuses_a_repeated_configuration) {
   const std::string path = modopt::test::scratch_path("repeated.csv");
   for (const char* method : {"subgroup", "guided"}) {
     std::remove(path.c_str());
-    const std::string search = std::string("search --form rect:2x3 --trajectory hover:0.2 --quiet --method ") + method +
-                               " --out " + path;
+    const std::string search =
+        std::string("search --form rect:2x3 --trajectory hover:0.2 --quiet --method ") + method + " --out " + path;
     BOOST_REQUIRE(run_cli(search).exit_code == 0);
     // The first row again, completed with a larger effort.
     run_shell("grep -v '^#' " + path + " | sed -n 2p | awk -F, -v OFS=, '{$5 = $5 * 2; print}' >> " + path);

@@ -50,15 +50,16 @@ std::vector<std::string> words_of(const std::string& line) {
 
 BOOST_AUTO_TEST_CASE(search_that_finds_nothing_says_why_in_text_and_json) {
   const std::string csv = scratch_path("heavy_rows.csv");
-  const std::string search = "search --form rect:2x2 --params " + heavy_params() +
-                             " --trajectory hover:0.2 --method exhaustive --quiet";
+  const std::string search =
+      "search --form rect:2x2 --params " + heavy_params() + " --trajectory hover:0.2 --method exhaustive --quiet";
   const auto text = run_cli(search + " --out " + csv + " --overwrite");
   BOOST_TEST(text.exit_code == 1, text.out);
   BOOST_TEST(contains(text.out, "effort [N s]"), text.out);
   BOOST_TEST(contains(text.out, "[a] configurations in the method's space: 2^n"), text.out);
   BOOST_TEST(contains(text.out, "no configuration completed the task: 16 of 16 considered failed"), text.out);
-  BOOST_TEST(contains(text.out, "static reason     hover needs 0.172 N per rotor (4 modules, 0.28 kg); "
-                                "rotor_force_max_n is 0.149 N"),
+  BOOST_TEST(contains(text.out,
+                      "static reason     hover needs 0.172 N per rotor (4 modules, 0.28 kg); "
+                      "rotor_force_max_n is 0.149 N"),
              text.out);
 
   // The counts by outcome are those of the results file's rows (outcome: the third column).
@@ -116,8 +117,9 @@ BOOST_AUTO_TEST_CASE(failed_simulate_prints_no_zeros_that_look_like_results) {
   BOOST_TEST(text.exit_code == 1, text.out);
   BOOST_TEST(contains(text.out, "effort            none (the run did not complete); partial effort"), text.out);
   BOOST_TEST(!contains(text.out, "rms 0 cm"), text.out);
-  BOOST_TEST(contains(text.out, "static reason     the trajectory asks for 1 m/s^2 along x at t = 0 s; "
-                                "configuration 0000 can give 0 m/s^2 (0 of 4 modules push along x"),
+  BOOST_TEST(contains(text.out,
+                      "static reason     the trajectory asks for 1 m/s^2 along x at t = 0 s; "
+                      "configuration 0000 can give 0 m/s^2 (0 of 4 modules push along x"),
              text.out);
   const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + sim + " --json 2>/dev/null").out);
   BOOST_TEST(j["effort_n_s"].is_null());

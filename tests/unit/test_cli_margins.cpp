@@ -53,14 +53,15 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_that_lo
   const double best_peak = free["best_row"]["peak_dock_utilisation"];
   double limit = -1;  // the largest peak below the unconstrained optimum's
   for (const auto& r : free["top"]["configurations"])
-    if (r["peak_dock_utilisation"].get<double>() < best_peak) limit = std::max(limit, r["peak_dock_utilisation"].get<double>());
+    if (r["peak_dock_utilisation"].get<double>() < best_peak)
+      limit = std::max(limit, r["peak_dock_utilisation"].get<double>());
   BOOST_REQUIRE(limit > 0);
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", limit);
   const std::string out = scratch_path("dock_limit.csv");
   for (const std::string method : {"exhaustive", "guided"}) {
-    const auto limited = json_of("search --method " + method + " --dock-limit " + text + " --json --overwrite --out " +
-                                 out + kTask);
+    const auto limited =
+        json_of("search --method " + method + " --dock-limit " + text + " --json --overwrite --out " + out + kTask);
     const std::string best = limited["best_config"];
     BOOST_TEST(best != free["best_config"].get<std::string>());
     const auto loads = json_of("loads --form rect:2x3 --trajectory lissajous:2 --json --config " + best);
@@ -112,8 +113,8 @@ BOOST_AUTO_TEST_CASE(a_stored_ground_truth_file_resumes_in_its_own_columns) {
   BOOST_TEST(r.exit_code == 0, r.out);
   // The rows as stored (efforts to rounding, as tests/support/ground_truth.sh holds them), the header
   // included, and the last row, appended now, with as many cells as the stored one.
-  const auto same = modopt::test::run_shell("python3 " + modopt::test::data_path("../tests/support/rows_within.py") + " " +
-                                            stored + " " + cut);
+  const auto same = modopt::test::run_shell("python3 " + modopt::test::data_path("../tests/support/rows_within.py") +
+                                            " " + stored + " " + cut);
   BOOST_TEST(same.exit_code == 0, same.out);
   const auto cells = [](const std::string& path) {
     return modopt::test::run_shell("tail -n 1 " + path + " | tr -cd , | wc -c").out;

@@ -179,7 +179,8 @@ BOOST_AUTO_TEST_CASE(fast_mode_never_reports_a_better_design_than_exact_mode) {
 
 // The issue's target on the sizes a test affords: fast mode finds exact mode's optimum.
 BOOST_AUTO_TEST_CASE(fast_mode_finds_exact_modes_optimum_on_small_forms) {
-  for (const auto& [task, n] : {std::pair{wrench_task(4), 4}, std::pair{trajectory_task(), 4}, std::pair{trajectory_task(), 5}}) {
+  for (const auto& [task, n] :
+       {std::pair{wrench_task(4), 4}, std::pair{trajectory_task(), 4}, std::pair{trajectory_task(), 5}}) {
     const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
     const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
     BOOST_TEST_CONTEXT("n = " << n << (task.wrenches.empty() ? " along lissajous:2" : " over the wrench set")) {
@@ -205,7 +206,8 @@ BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_simulated_effort_of_its_best_sur
     f.cells = d.cells;
     const experiment::PreparedSearch p = experiment::prepare_search(task, Structure(f, task.module));
     std::vector<std::pair<double, std::uint64_t>> by_surrogate;
-    for (std::uint64_t i = 0; i < (1u << n); ++i) by_surrogate.emplace_back(p.evaluator->surrogate(config_from_index(i, n)), i);
+    for (std::uint64_t i = 0; i < (1u << n); ++i)
+      by_surrogate.emplace_back(p.evaluator->surrogate(config_from_index(i, n)), i);
     std::sort(by_surrogate.begin(), by_surrogate.end());
     BOOST_TEST(d.surrogate == by_surrogate.front().first);
     double least = INFINITY;
@@ -325,10 +327,9 @@ BOOST_AUTO_TEST_CASE(a_design_file_of_another_design_is_refused) {
   run.out = path;
   design::run_design(wrench_task(3), options(3, design::Mode::exact), run);
   // The library says what exists; each front end names its own remedy (--resume, resume=True).
-  BOOST_CHECK_EXCEPTION(design::run_design(wrench_task(3), options(3, design::Mode::exact), run), FileExistsError,
-                        [&](const FileExistsError& e) {
-                          return e.what() == "design file '" + path + "' exists" && e.resumable;
-                        });
+  BOOST_CHECK_EXCEPTION(
+      design::run_design(wrench_task(3), options(3, design::Mode::exact), run), FileExistsError,
+      [&](const FileExistsError& e) { return e.what() == "design file '" + path + "' exists" && e.resumable; });
   run.resume = true;
   design::Options other = options(3, design::Mode::exact);
   other.constraints.required_cells = {{0, 0}};
@@ -347,7 +348,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_problem) {
   BOOST_TEST(contains(error_of([&] { design::run_design(wrench_task(3), tight); }), "no form of 3 modules meets"));
   experiment::Experiment with_form = wrench_task(3);
   with_form.form = "rect:1x3";
-  BOOST_TEST(contains(error_of([&] { design::run_design(with_form, options(3, design::Mode::exact)); }), "give no form"));
+  BOOST_TEST(
+      contains(error_of([&] { design::run_design(with_form, options(3, design::Mode::exact)); }), "give no form"));
   experiment::Experiment at_position = wrench_task(3);
   at_position.payload = R"([{"mass_kg": 0.01, "position_m": [0.01, 0, 0]}])";
   BOOST_TEST(contains(error_of([&] { design::run_design(at_position, options(3, design::Mode::exact)); }),
@@ -407,18 +409,20 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(r.out, "--require-cell expects whole numbers, got 'x'"));
   // A file cut after two rows and inside the third (a kill), resumed on the command line.
   const std::string out = test::scratch_path("design-cli.csv");
-  const std::string run = "design --modules 4 --trajectory lissajous:2 --threads 1 --score-slack 0.5 --json --out " + out;
+  const std::string run =
+      "design --modules 4 --trajectory lissajous:2 --threads 1 --score-slack 0.5 --json --out " + out;
   const auto whole = test::run_cli(run + " --overwrite");
   BOOST_TEST(whole.exit_code == 0);
-  const auto killed = test::run_shell("head -c $(( $(grep -v '^[0-9]' " + out + " | wc -c) + " +
-                                      "$(grep '^[0-9]' " + out + " | head -2 | wc -c) + 9 )) " + out + " > " + out +
-                                      ".cut && mv " + out + ".cut " + out);
+  const auto killed =
+      test::run_shell("head -c $(( $(grep -v '^[0-9]' " + out + " | wc -c) + " + "$(grep '^[0-9]' " + out +
+                      " | head -2 | wc -c) + 9 )) " + out + " > " + out + ".cut && mv " + out + ".cut " + out);
   BOOST_TEST(killed.exit_code == 0);
   const auto resumed = test::run_cli(run + " --resume");
   BOOST_TEST(resumed.exit_code == 0);
   const auto again = test::run_cli(run);
   BOOST_TEST(again.exit_code == 2);
-  BOOST_TEST(contains(again.out, "design file '" + out + "' exists: pass --overwrite to replace it or --resume to continue it"),
+  BOOST_TEST(contains(again.out,
+                      "design file '" + out + "' exists: pass --overwrite to replace it or --resume to continue it"),
              again.out);
   BOOST_TEST(contains(resumed.out, "\"forms_resumed\": 2"));
   auto without_times = [](std::string text) {  // wall times differ between runs, and what was resumed

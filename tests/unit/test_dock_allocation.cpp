@@ -50,10 +50,12 @@ Eigen::Vector3d random_spin(std::mt19937& rng) {
 double exact_peak(const Structure& s, const Config& k, const Eigen::VectorXd& x, const Eigen::Vector3d& w,
                   const DockParams& p) {
   std::vector<Eigen::Vector3d> forces;
-  for (int i = 0; i < s.size(); ++i) forces.push_back(module_rotation(k[i]) * Eigen::Vector3d(0, x[2 * i], x[2 * i + 1]));
+  for (int i = 0; i < s.size(); ++i)
+    forces.push_back(module_rotation(k[i]) * Eigen::Vector3d(0, x[2 * i], x[2 * i + 1]));
   const DockLoadMap map(s, p);
   double peak = 0;
-  for (const Vector6& d : map.dock_wrenches(module_loads(s, forces, w))) peak = std::max(peak, dock_utilisation(d, s.spacing_m(), p));
+  for (const Vector6& d : map.dock_wrenches(module_loads(s, forces, w)))
+    peak = std::max(peak, dock_utilisation(d, s.spacing_m(), p));
   return peak;
 }
 
@@ -177,7 +179,8 @@ BOOST_AUTO_TEST_CASE(dock_limits_agree_with_ipopt_meet_kkt_and_hold) {
                                         dedicated.inequality_normals() * d.certificate_inequalities;
           BOOST_TEST(combo.norm() < 1e-9 * (1 + d.certificate_inequalities.norm()));
           BOOST_TEST(d.certificate_inequalities.minCoeff() >= 0);
-          BOOST_TEST(w.dot(d.certificate_equalities) + dedicated.inequality_bounds().dot(d.certificate_inequalities) > 0);
+          BOOST_TEST(w.dot(d.certificate_equalities) + dedicated.inequality_bounds().dot(d.certificate_inequalities) >
+                     0);
           BOOST_TEST(test::contains(r.message, "Farkas"));
         }
       }
@@ -222,10 +225,12 @@ BOOST_AUTO_TEST_CASE(a_warm_start_changes_no_answer) {
 
 BOOST_AUTO_TEST_CASE(a_dock_limit_needs_a_structure_and_is_stamped_only_when_set) {
   const auto lim = allocation::ForceLimits::from(ModuleParams{});
-  BOOST_TEST(test::contains(test::error_of([&] { allocation::make_allocator(allocation::Backend::active_set, lim, with_limit(0.5)); }),
-                            "dock_utilisation_max needs the structure"));
-  BOOST_TEST(test::contains(test::error_of([&] { allocation::make_allocator(allocation::Backend::active_set, lim, with_limit(-1)); }),
-                            "dock_utilisation_max must lie in (0, inf)"));
+  BOOST_TEST(test::contains(
+      test::error_of([&] { allocation::make_allocator(allocation::Backend::active_set, lim, with_limit(0.5)); }),
+      "dock_utilisation_max needs the structure"));
+  BOOST_TEST(test::contains(
+      test::error_of([&] { allocation::make_allocator(allocation::Backend::active_set, lim, with_limit(-1)); }),
+      "dock_utilisation_max must lie in (0, inf)"));
   BOOST_TEST(allocation::Options{}.describe().find("dock") == std::string::npos);
   BOOST_TEST(test::contains(with_limit(0.5).describe(), "dock_utilisation_max=0.5"));
 }

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 
@@ -47,8 +47,15 @@ double scale(const std::vector<Vector6>& loads) {
   return s;
 }
 
-const std::vector<std::string> kForms{"rect:2x5", "line:5", "corner:5", "square:3", "ring:4", "data/forms/l-10.txt", "data/forms/cross-20-asym.txt",
-                                      "data/forms/t-10.txt", "data/forms/fig9-2.json"};
+const std::vector<std::string> kForms{"rect:2x5",
+                                      "line:5",
+                                      "corner:5",
+                                      "square:3",
+                                      "ring:4",
+                                      "data/forms/l-10.txt",
+                                      "data/forms/cross-20-asym.txt",
+                                      "data/forms/t-10.txt",
+                                      "data/forms/fig9-2.json"};
 
 std::string form_source(const std::string& f) { return f.rfind("data/", 0) == 0 ? test::data_path(f.substr(5)) : f; }
 
@@ -71,11 +78,14 @@ BOOST_AUTO_TEST_CASE(module_loads_balance_the_motion_on_every_form) {
   for (const auto& f : kForms) {
     const Structure s = make(form_source(f));
     const auto loads = module_loads(s, random_forces(s.size(), rng), Eigen::Vector3d(0.3, -0.7, 1.9));
-    const Vector6 total = cut_wrench(s, loads, [&] {
-      std::vector<int> all(s.size());
-      for (int i = 0; i < s.size(); ++i) all[i] = i;
-      return all;
-    }(), Eigen::Vector3d(0.2, -0.1, 0.05));
+    const Vector6 total = cut_wrench(
+        s, loads,
+        [&] {
+          std::vector<int> all(s.size());
+          for (int i = 0; i < s.size(); ++i) all[i] = i;
+          return all;
+        }(),
+        Eigen::Vector3d(0.2, -0.1, 0.05));
     BOOST_TEST(total.norm() < 1e-13 * scale(loads), f << ": " << total.transpose());
   }
 }
@@ -185,7 +195,7 @@ BOOST_AUTO_TEST_CASE(yaw_acceleration_gives_the_hand_written_tangential_and_cent
   const auto wrenches = map.dock_wrenches(loads);
   const Dock& d = map.docks()[1];  // modules 1 -> 2, n = +x, t = +y
   BOOST_REQUIRE((d.first == 1 && d.second == 2));
-  BOOST_TEST(wrenches[1][0] == m * w * w * sp, boost::test_tools::tolerance(1e-10));     // tension
+  BOOST_TEST(wrenches[1][0] == m * w * w * sp, boost::test_tools::tolerance(1e-10));         // tension
   BOOST_TEST(wrenches[1][1] == push - m * alpha * sp, boost::test_tools::tolerance(1e-10));  // shear
   BOOST_TEST(wrenches[1][5] == -(own * alpha + sp / 2 * (m * alpha * sp - push)), boost::test_tools::tolerance(1e-10));
 }
@@ -229,8 +239,8 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   const auto hover = test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory hover:0.5 --json");
   BOOST_TEST(hover.exit_code == 0, hover.out);
   const auto h = nlohmann::json::parse(hover.out);
-  BOOST_TEST(h["docks"].size() == 13u);  // 2 x 4 along the rows and 5 between them
-  BOOST_TEST(h["cuts"].size() == 5u);    // 4 between columns, 1 between the rows
+  BOOST_TEST(h["docks"].size() == 13u);                    // 2 x 4 along the rows and 5 between them
+  BOOST_TEST(h["cuts"].size() == 5u);                      // 4 between columns, 1 between the rows
   BOOST_TEST(h["peak_utilisation"].get<double>() < 1e-9);  // uniform hover loads no dock
 
   const auto flight = test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory lissajous --json");
@@ -239,13 +249,15 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   double peak = 0;
   int worst = -1;
   for (std::size_t e = 0; e < f["docks"].size(); ++e)
-    if (f["docks"][e]["peak_utilisation"].get<double>() > peak) peak = f["docks"][e]["peak_utilisation"], worst = static_cast<int>(e);
+    if (f["docks"][e]["peak_utilisation"].get<double>() > peak)
+      peak = f["docks"][e]["peak_utilisation"], worst = static_cast<int>(e);
   BOOST_TEST(peak > 0.01);
   BOOST_TEST(f["worst_dock"].get<int>() == worst);
   BOOST_TEST(f["peak_utilisation"].get<double>() == peak);
   // Weaker magnets, the same loads: utilisation scales with 1/pull.
   const auto weak = nlohmann::json::parse(
-      test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory lissajous --json --magnet-pull-n 0.25").out);
+      test::run_cli("loads --form rect:2x5 --config 0110000110 --trajectory lissajous --json --magnet-pull-n 0.25")
+          .out);
   BOOST_TEST(weak["peak_utilisation"].get<double>() == 4 * peak, boost::test_tools::tolerance(1e-9));
 
   const std::string csv = test::scratch_path("loads-series.csv");
@@ -265,7 +277,8 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   const std::string fifo = test::scratch_path("loads-fifo");
   std::filesystem::remove(fifo);
   test::run_shell("mkfifo " + fifo);
-  const auto refused = test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --overwrite --out " + fifo);
+  const auto refused =
+      test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --overwrite --out " + fifo);
   BOOST_TEST(refused.exit_code == 2, refused.out);
   BOOST_TEST(test::contains(refused.out, "is a FIFO"), refused.out);
   std::filesystem::remove(fifo);

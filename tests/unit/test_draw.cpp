@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -15,7 +16,6 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 using namespace modopt;
 using test::contains;
@@ -73,8 +73,8 @@ std::vector<std::string> cages_by_index(const std::string& svg, int n) {
 bool well_formed(const std::string& svg) {
   const auto path = std::filesystem::temp_directory_path() / ("modopt-draw-" + std::to_string(getpid()) + ".svg");
   std::ofstream(path, std::ios::binary) << svg;
-  const std::string cmd = "/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' " +
-                          path.string();
+  const std::string cmd =
+      "/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' " + path.string();
   const int status = std::system(cmd.c_str());
   std::filesystem::remove(path);
   return status == 0;
@@ -176,7 +176,8 @@ BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
         const std::size_t g = std::stoul(attribute(item, "data-subgroup"));
         BOOST_REQUIRE(g < groups.size());
         fill[g] = attribute(tags(item, "rect").at(0), "fill");
-        std::string label = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" + std::to_string(groups[g].size()) + "):";
+        std::string label = std::to_string(g + 1) + ". G" + std::to_string(groups.size() - g) + " (" +
+                            std::to_string(groups[g].size()) + "):";
         for (int i : groups[g]) label += ' ' + std::to_string(i);
         BOOST_TEST(contains(item, ">" + label + "</text>"), item);
       }
@@ -210,7 +211,8 @@ BOOST_AUTO_TEST_CASE(the_view_box_holds_every_cage_and_swatch) {
           if (classes(r).count("background")) continue;
           const double x = std::stod(attribute(r, "x")), y = std::stod(attribute(r, "y"));
           BOOST_TEST((x >= 0 && y >= 0 && x + std::stod(attribute(r, "width")) <= width &&
-                      y + std::stod(attribute(r, "height")) <= height), r);
+                      y + std::stod(attribute(r, "height")) <= height),
+                     r);
         }
       }
     }
@@ -296,7 +298,8 @@ BOOST_AUTO_TEST_CASE(cli_reports_bad_input_and_write_errors) {
   // A file size limit stands in for a full disk: exit 3, and no file is left behind.
   const std::string out = modopt::test::scratch_path("cut.svg");
   std::remove(out.c_str());
-  const auto cut = modopt::test::run_shell("ulimit -f 0; trap \"\" XFSZ; \"$MODOPT\" draw --form square:8 --out " + out);
+  const auto cut =
+      modopt::test::run_shell("ulimit -f 0; trap \"\" XFSZ; \"$MODOPT\" draw --form square:8 --out " + out);
   BOOST_TEST(cut.exit_code == 3, cut.out);
   BOOST_TEST(contains(cut.out, "failed (nothing was replaced)"), cut.out);
   BOOST_TEST(!std::filesystem::exists(out));
@@ -316,7 +319,8 @@ BOOST_AUTO_TEST_CASE(docks_are_coloured_by_utilisation_and_the_worst_is_ringed) 
   const double c = options.cage_px;
   for (const auto& line : lines) {
     const int e = std::stoi(attribute(line, "data-dock"));
-    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == options.dock_utilisation[e], boost::test_tools::tolerance(1e-5));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == options.dock_utilisation[e],
+               boost::test_tools::tolerance(1e-5));
     BOOST_TEST((classes(line).count("worst") == 1u) == (e == 5));
     // The segment is c·0.6 long and perpendicular to the line between the two cage centres.
     const double dx = std::stod(attribute(line, "x2")) - std::stod(attribute(line, "x1"));
@@ -326,9 +330,10 @@ BOOST_AUTO_TEST_CASE(docks_are_coloured_by_utilisation_and_the_worst_is_ringed) 
     BOOST_TEST(std::abs(dx * between.x() - dy * between.y()) < 1e-9);  // SVG y points down
   }
   BOOST_TEST(attribute(with_class(tags(svg, "line"), "worst").at(0), "stroke") == "#d72828");  // red at ≥ 1
-  BOOST_TEST(attribute(lines.at(2), "stroke") == "#28b428");  // green at 0
+  BOOST_TEST(attribute(lines.at(2), "stroke") == "#28b428");                                   // green at 0
   BOOST_TEST(with_class(tags(svg, "circle"), "worst-dock").size() == 1u);
-  BOOST_TEST(contains(svg, "worst " + std::to_string(docks[5].first) + "-" + std::to_string(docks[5].second) + ": 1.4"));
+  BOOST_TEST(
+      contains(svg, "worst " + std::to_string(docks[5].first) + "-" + std::to_string(docks[5].second) + ": 1.4"));
   options.dock_utilisation.pop_back();
   BOOST_CHECK_THROW(draw_svg(s, nullptr, options), std::invalid_argument);
   options.dock_utilisation.push_back(std::nan(""));

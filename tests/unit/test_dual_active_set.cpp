@@ -121,9 +121,11 @@ BOOST_AUTO_TEST_CASE(contradictions_are_proven_infeasible) {
   BOOST_TEST((twice.status == Outcome::infeasible));
   BOOST_TEST(test::contains(twice.message, "equality 2"));
   BOOST_TEST(test::contains(test::error_of([] {
-    solve_dual_active_set(-Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Zero(2), Eigen::MatrixXd(2, 0),
-                          Eigen::VectorXd(0), Eigen::MatrixXd(2, 0), Eigen::VectorXd(0));
-  }), "not positive definite"));
+                              solve_dual_active_set(-Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Zero(2),
+                                                    Eigen::MatrixXd(2, 0), Eigen::VectorXd(0), Eigen::MatrixXd(2, 0),
+                                                    Eigen::VectorXd(0));
+                            }),
+                            "not positive definite"));
 }
 
 BOOST_AUTO_TEST_CASE(the_box_allocation_of_eq_6_equals_the_dedicated_solvers) {
@@ -144,13 +146,13 @@ BOOST_AUTO_TEST_CASE(the_box_allocation_of_eq_6_equals_the_dedicated_solvers) {
     Eigen::VectorXd lower(40);
     c.setZero();
     for (int i = 0; i < 10; ++i) {
-      c(2 * i, 4 * i) = 1, lower[4 * i] = -limits.fy_max;         //  Fy ≥ −fy_max
+      c(2 * i, 4 * i) = 1, lower[4 * i] = -limits.fy_max;           //  Fy ≥ −fy_max
       c(2 * i, 4 * i + 1) = -1, lower[4 * i + 1] = -limits.fy_max;  // −Fy ≥ −fy_max
       c(2 * i + 1, 4 * i + 2) = 1, lower[4 * i + 2] = limits.fz_min;
       c(2 * i + 1, 4 * i + 3) = -1, lower[4 * i + 3] = -limits.fz_max;
     }
-    const auto r = solve_dual_active_set(Eigen::MatrixXd::Identity(20, 20), Eigen::VectorXd::Zero(20), a.transpose(),
-                                         w, c, lower);
+    const auto r =
+        solve_dual_active_set(Eigen::MatrixXd::Identity(20, 20), Eigen::VectorXd::Zero(20), a.transpose(), w, c, lower);
     box->set_matrix(a);
     allocation::Result ref;
     box->solve(w, ref);
@@ -170,12 +172,13 @@ BOOST_AUTO_TEST_CASE(wrong_sizes_are_refused_with_the_numbers) {
   solver.set_problem(G, 1, 2);
   allocation::DualActiveSetResult out;
   BOOST_TEST(test::error_of([&] {
-    solver.solve(Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Zero(3, 1), Eigen::VectorXd::Zero(1),
-                 Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(2), 50, false, out);
-  }) == "dual active set: got g 2, E 3x1, e 1, C 3x2, c 2; G of set_problem is 3x3 with 1 equalities and 2 "
-        "inequalities, which needs g 3, E 3x1, e 1, C 3x2, c 2");
+               solver.solve(Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Zero(3, 1), Eigen::VectorXd::Zero(1),
+                            Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(2), 50, false, out);
+             }) ==
+             "dual active set: got g 2, E 3x1, e 1, C 3x2, c 2; G of set_problem is 3x3 with 1 equalities and 2 "
+             "inequalities, which needs g 3, E 3x1, e 1, C 3x2, c 2");
   BOOST_TEST(test::error_of([&] {
-    solve_dual_active_set(Eigen::MatrixXd::Identity(3, 2), Eigen::VectorXd::Zero(3), Eigen::MatrixXd(3, 0),
-                          Eigen::VectorXd(0), Eigen::MatrixXd(3, 0), Eigen::VectorXd(0));
-  }) == "dual active set: G is 3x2 and g has 3 entries (G must be square, with one entry of g per row)");
+               solve_dual_active_set(Eigen::MatrixXd::Identity(3, 2), Eigen::VectorXd::Zero(3), Eigen::MatrixXd(3, 0),
+                                     Eigen::VectorXd(0), Eigen::MatrixXd(3, 0), Eigen::VectorXd(0));
+             }) == "dual active set: G is 3x2 and g has 3 entries (G must be square, with one entry of g per row)");
 }

@@ -30,11 +30,14 @@ class Walk {
   template <class T>
   void operator()(const Field<T>& f) {
     if (index_++ != target_) return;
-    name = prefix_ + f.name, stamped = f.stamped && group_stamped_, has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
+    name = prefix_ + f.name, stamped = f.stamped && group_stamped_,
+    has_range = f.range.lo > -INFINITY || f.range.hi < INFINITY;
     if constexpr (std::is_same_v<T, bool>) f.value = !f.value;
-    else if constexpr (std::is_integral_v<T>) f.value = invalid_ ? T(f.range.lo - 1) : f.range.contains(f.value + 1.0) ? f.value + 1 : f.value - 1;
+    else if constexpr (std::is_integral_v<T>)
+      f.value = invalid_ ? T(f.range.lo - 1) : f.range.contains(f.value + 1.0) ? f.value + 1 : f.value - 1;
     else if constexpr (std::is_same_v<T, double>) f.value = invalid_ ? NAN : changed(f.value, f.range);
-    else if constexpr (std::is_same_v<T, std::optional<double>>) f.value = invalid_ ? NAN : f.value ? changed(*f.value, f.range) : 1e-4;
+    else if constexpr (std::is_same_v<T, std::optional<double>>)
+      f.value = invalid_ ? NAN : f.value ? changed(*f.value, f.range) : 1e-4;
     else if constexpr (std::is_same_v<T, Eigen::Vector3d>) f.value[1] = invalid_ ? NAN : changed(f.value[1], f.range);
   }
   template <class E>
@@ -93,7 +96,8 @@ simulation::Scheme scheme_using(const std::string& name) {
 // Field `i` of S changed, in `stamp` (given the changed struct) unless it changes no answer, read
 // back from JSON, and refused by name outside its range.
 template <class S>
-void check_field(int i, const std::function<std::string(const S&)>& stamp, const std::function<void(S&, const std::string&)>& prepare = {}) {
+void check_field(int i, const std::function<std::string(const S&)>& stamp,
+                 const std::function<void(S&, const std::string&)>& prepare = {}) {
   S base;
   Walk probe(i);
   S probe_copy;
@@ -170,14 +174,16 @@ BOOST_AUTO_TEST_CASE(every_parameter_file_key_is_read) {
 // lists (data/ground_truth), so that those files still resume.
 BOOST_AUTO_TEST_CASE(the_default_stamp_is_unchanged) {
   const ModuleParams m;
-  BOOST_TEST(m.describe() ==
-             "mass_kg=0.040000000000000001 inertia_kg_m2=(2.3951000000000002e-05,2.3951000000000002e-05,3.2347e-05) "
-             "roll_inertia_kg_m2=1.395e-05 spacing_m=0.115 rotor_offset_m=0.032500000000000001 "
-             "rotor_force_max_n=0.14899999999999999 roll_limit_rad=0.78539816339744828 gravity_m_s2=9.8100000000000005");
-  BOOST_TEST(simulation::Options{}.describe() ==
-             "rate_hz=200 gains=(10,5,5,3) roll_gains=(14400,240) allocator=active-set [tolerance=9.9999999999999998e-13 "
-             "max_iterations=200 warm_start=1 ipopt_mu_target=1e-14] integrator=[split substeps=2 (rk4 h=0.00125 where "
-             "rotors saturate)] divergence=(1 m,1 rad)");
+  BOOST_TEST(
+      m.describe() ==
+      "mass_kg=0.040000000000000001 inertia_kg_m2=(2.3951000000000002e-05,2.3951000000000002e-05,3.2347e-05) "
+      "roll_inertia_kg_m2=1.395e-05 spacing_m=0.115 rotor_offset_m=0.032500000000000001 "
+      "rotor_force_max_n=0.14899999999999999 roll_limit_rad=0.78539816339744828 gravity_m_s2=9.8100000000000005");
+  BOOST_TEST(
+      simulation::Options{}.describe() ==
+      "rate_hz=200 gains=(10,5,5,3) roll_gains=(14400,240) allocator=active-set [tolerance=9.9999999999999998e-13 "
+      "max_iterations=200 warm_start=1 ipopt_mu_target=1e-14] integrator=[split substeps=2 (rk4 h=0.00125 where "
+      "rotors saturate)] divergence=(1 m,1 rad)");
   BOOST_TEST(search::Options{}.describe() == "subgroup rank_tol=1.0000000000000001e-09");
 }
 
@@ -200,11 +206,14 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_listing_the_known_ones) {
   });
   BOOST_TEST(error == "exp.json: \"gains\": unknown setting \"kq\" (allowed: kp, kd, kr, komega)");
   BOOST_TEST(test::contains(test::error_of([&] {
-    read_fields(o, JsonSource(nlohmann::json{{"max_steps", 1e20}}, "exp.json"), "setting");
-  }), "exp.json: \"max_steps\" must be an integer"));
-  BOOST_TEST(test::contains(test::error_of([&] {
-    read_fields(o, JsonSource(nlohmann::json{{"split_substeps", 5000000000LL}}, "exp.json"), "setting");
-  }), "exp.json: \"split_substeps\" must lie in [1, 1000], got 5000000000"));
+                              read_fields(o, JsonSource(nlohmann::json{{"max_steps", 1e20}}, "exp.json"), "setting");
+                            }),
+                            "exp.json: \"max_steps\" must be an integer"));
+  BOOST_TEST(test::contains(
+      test::error_of([&] {
+        read_fields(o, JsonSource(nlohmann::json{{"split_substeps", 5000000000LL}}, "exp.json"), "setting");
+      }),
+      "exp.json: \"split_substeps\" must lie in [1, 1000], got 5000000000"));
 }
 
 // docs/parameters.md is the field lists' table; when a field changes, the test writes the new
@@ -227,7 +236,8 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
   const std::string stored((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (stored != generated) {
     std::ofstream(test::scratch_path("parameters.md")) << generated;
-    BOOST_ERROR("docs/parameters.md is not the generated table; the current one is " + test::scratch_path("parameters.md"));
+    BOOST_ERROR("docs/parameters.md is not the generated table; the current one is " +
+                test::scratch_path("parameters.md"));
   }
 }
 
@@ -250,8 +260,9 @@ BOOST_AUTO_TEST_CASE(an_experiment_reads_back_what_it_writes) {
   e.simulation.integrator.settings.initial_step_s = 1e-5, e.search.method = search::Method::guided;
   const std::string text = experiment::experiment_to_json(e);
   BOOST_TEST(experiment::experiment_to_json(experiment::experiment_from_json(text, "e.json")) == text);
-  BOOST_TEST(test::error_of([] { experiment::experiment_from_json(R"({"simulation": {"gains": {"kp": -1}}})", "e.json"); }) ==
-             "e.json: simulation.gains.kp must lie in (0, inf), got -1");
+  BOOST_TEST(test::error_of([] {
+               experiment::experiment_from_json(R"({"simulation": {"gains": {"kp": -1}}})", "e.json");
+             }) == "e.json: simulation.gains.kp must lie in (0, inf), got -1");
   BOOST_TEST(test::contains(test::error_of([] { experiment::experiment_from_json(R"({"forms": 1})", "e.json"); }),
                             "e.json: unknown setting \"forms\" (allowed: form, module, trajectory"));
 }

@@ -124,8 +124,8 @@ BOOST_AUTO_TEST_CASE(stored_ground_truth_is_checked_against_its_stamp) {
 
   const Structure other(load_form(test::data_path("forms/fig9-3.json")), kParams);
   const auto other_ev = search::make_wrench_set_evaluator(other, wrenches, allocation::Backend::active_set, "x");
-  BOOST_CHECK_EXCEPTION(ground_truth::read(stored, search::make_stamp(other, *other_ev, o)),
-                        std::invalid_argument, [](const std::invalid_argument& e) {
+  BOOST_CHECK_EXCEPTION(ground_truth::read(stored, search::make_stamp(other, *other_ev, o)), std::invalid_argument,
+                        [](const std::invalid_argument& e) {
                           return std::string(e.what()).find("does not match: its form is") != std::string::npos;
                         });
   const auto traj = load_trajectory("lissajous:1");
@@ -274,12 +274,14 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
   // Nothing completes: a lift of 100 N is beyond every configuration; alone, and after a hover
   // that every configuration allocates (its surrogate must not stop at the first wrench).
   tasks.push_back({"forms/random/poly-8-s2.txt", nullptr, {Vector6(0, 0, 100, 0, 0, 0)}, true});
-  tasks.push_back({"forms/random/poly-10-s28.txt", nullptr, {Vector6(0, 0, 3.924, 0, 0, 0), Vector6(0, 0, 100, 0, 0, 0)},
-                   true});
+  tasks.push_back(
+      {"forms/random/poly-10-s28.txt", nullptr, {Vector6(0, 0, 3.924, 0, 0, 0), Vector6(0, 0, 100, 0, 0, 0)}, true});
   tasks.push_back({"forms/fig9-3.json", load_trajectory("lissajous:0.5"), {}});
   // Tasks and forms guided was not designed on.
-  tasks.push_back({"forms/random/poly-11-s29.txt", load_trajectory(test::data_path("trajectories/waypoints-box-fast.json")), {}});
-  tasks.push_back({"forms/random/poly-12-s31.txt", load_trajectory(test::data_path("trajectories/helix-fast.json")), {}});
+  tasks.push_back(
+      {"forms/random/poly-11-s29.txt", load_trajectory(test::data_path("trajectories/waypoints-box-fast.json")), {}});
+  tasks.push_back(
+      {"forms/random/poly-12-s31.txt", load_trajectory(test::data_path("trajectories/helix-fast.json")), {}});
   for (const auto& t : tasks) {
     const Structure s(load_form(test::data_path(t.form)), kParams);
     const auto ev = t.traj ? search::make_simulate_evaluator(s, *t.traj, simulation::Options{})
@@ -339,11 +341,12 @@ BOOST_AUTO_TEST_CASE(guided_never_beats_exhaustive_on_small_forms) {
 // configuration it flies has the outcome, steps and effort of its stored exhaustive row.
 BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks) {
   for (const char* task : {"helix-fast", "waypoints-box-fast"}) {
-    Case c(test::data_path("forms/random/poly-10-s28.txt"), test::data_path(std::string("trajectories/") + task + ".json"));
+    Case c(test::data_path("forms/random/poly-10-s28.txt"),
+           test::data_path(std::string("trajectories/") + task + ".json"));
     search::Options o;
     o.method = search::Method::exhaustive;
     const auto truth = ground_truth::read(test::data_path(std::string("ground_truth/") + task + "/poly-10-s28.csv.gz"),
-                                                search::make_stamp(c.s, *c.ev, o));
+                                          search::make_stamp(c.s, *c.ev, o));
     BOOST_REQUIRE(truth.size() == 1024u);
     std::map<std::string, search::Row> stored;
     double best = INFINITY;
@@ -380,11 +383,12 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
   o.method = search::Method::exhaustive;
   double best = INFINITY;
   for (const auto& r : ground_truth::read(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
-                                                search::make_stamp(c.s, *c.ev, o)))
+                                          search::make_stamp(c.s, *c.ev, o)))
     if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
   const auto g = run(c.s, *c.ev, search::Method::guided, 2);
   BOOST_TEST(g.best_effort.value() >= best * (1 - 1e-12));
-  BOOST_TEST(g.best_effort.value() <= best * 1.002, g.best_config << " " << g.best_effort.value() << " against " << best);
+  BOOST_TEST(g.best_effort.value() <= best * 1.002,
+             g.best_config << " " << g.best_effort.value() << " against " << best);
 }
 
 // A resume cut inside the escape phase, with a budget given, replays exactly.
@@ -424,7 +428,8 @@ BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
   BOOST_TEST(test::contains(r.message, "use guided"), r.message);
   const auto cli = test::run_cli("search --form line:12 --method guided-rank --trajectory lissajous:1 --quiet --json");
   BOOST_TEST(cli.exit_code == 1, cli.out);
-  BOOST_TEST(test::contains(cli.out, "every configuration of this form is singular: its modules lie on one line"), cli.out);
+  BOOST_TEST(test::contains(cli.out, "every configuration of this form is singular: its modules lie on one line"),
+             cli.out);
   BOOST_TEST(test::contains(cli.out, "\"configurations_considered\": 0"), cli.out);
   BOOST_TEST(test::contains(cli.out, "\"configurations_total\": 72"), cli.out);
   // guided itself is not refused: it flies singular configurations too.
@@ -448,7 +453,8 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   BOOST_TEST(test::contains(zero.out, "--budget must be at least 1"), zero.out);
   const auto sg = test::run_cli("search --form rect:2x3 --method subgroup --budget 5 --quiet");
   BOOST_TEST(sg.exit_code == 2);
-  const auto ok = test::run_cli("search --form rect:2x3 --method guided --budget 5 --trajectory lissajous:1 --quiet --json");
+  const auto ok =
+      test::run_cli("search --form rect:2x3 --method guided --budget 5 --trajectory lissajous:1 --quiet --json");
   BOOST_TEST(test::contains(ok.out, "\"configurations_total\": 5"), ok.out);
   BOOST_TEST(test::contains(ok.out, "\"configurations_considered\": 5"), ok.out);
 }

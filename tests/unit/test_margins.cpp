@@ -35,8 +35,7 @@ Oracle margins_of(const std::vector<simulation::Sample>& samples, const ModulePa
   Oracle o;
   for (const auto& s : samples)
     for (std::size_t i = 0; i < s.thrust.size(); ++i) {
-      const MixResult m =
-          mixer.mix(s.thrust[i], roll_acceleration(g, s.roll[i] - s.roll_setpoint[i], s.roll_rate[i]));
+      const MixResult m = mixer.mix(s.thrust[i], roll_acceleration(g, s.roll[i] - s.roll_setpoint[i], s.roll_rate[i]));
       o.peak_rotor_use = std::max(o.peak_rotor_use, m.commanded.maxCoeff() / p.rotor_force_max_n);
       o.saturated += m.saturated;
       o.peak_roll_rad = std::max(o.peak_roll_rad, std::abs(s.roll[i]));
@@ -80,7 +79,8 @@ BOOST_AUTO_TEST_CASE(margins_equal_an_independent_pass_over_the_recorded_flight)
 BOOST_AUTO_TEST_CASE(a_run_that_allocates_nothing_has_no_margins) {
   const Structure s(load_form("rect:2x5"), ModuleParams{});
   const auto traj = load_trajectory("lissajous");
-  const simulation::Result r = simulation::Simulator(s, *traj, {}).run(Config(10, 0));  // all parallel: infeasible at t = 0
+  const simulation::Result r =
+      simulation::Simulator(s, *traj, {}).run(Config(10, 0));  // all parallel: infeasible at t = 0
   BOOST_REQUIRE(r.outcome == Outcome::infeasible);
   BOOST_TEST(std::isnan(r.peak_rotor_use));
   BOOST_TEST(std::isnan(r.peak_roll_rad));
@@ -148,7 +148,8 @@ BOOST_AUTO_TEST_CASE(a_dock_limit_fails_the_run_naming_the_dock_time_and_value) 
   BOOST_TEST(!r.completed());
   BOOST_TEST(std::isnan(r.effort_n_s));
   // It stops at the first update whose worst dock exceeds the limit, and says so.
-  const auto first = std::find_if(series.begin(), series.end(), [&](const auto& p) { return p.second > *o.dock_limit; });
+  const auto first =
+      std::find_if(series.begin(), series.end(), [&](const auto& p) { return p.second > *o.dock_limit; });
   BOOST_REQUIRE(first != series.end());
   BOOST_TEST((first + 1 == series.end()));
   BOOST_TEST(r.time_reached_s == first->first);
@@ -199,7 +200,8 @@ BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_whose_d
     if (r.run.completed() && r.run.peak_dock_utilisation <= limit) expected = std::min(expected, r.run.effort_n_s);
 
   o.dock_limit = limit;
-  for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::guided}) {
+  for (const search::Method m :
+       {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::guided}) {
     BOOST_TEST_CONTEXT(search::to_string(m)) {
       search::Result limited;
       const auto rows = search_rows(s, *traj, o, m, &limited);
@@ -254,7 +256,7 @@ BOOST_AUTO_TEST_CASE(results_rows_carry_the_margins_and_old_rows_still_read) {
   r.run.saturated_rotor_updates = 3;
   const std::string line = search::format_row(r);
   BOOST_TEST(line.substr(line.size() - 15) == ",0.875,0.5,3,,0");  // dock: not measured; the wall time last
-  r.run.peak_rotor_use = 0.8739123456789012;  // every digit back
+  r.run.peak_rotor_use = 0.8739123456789012;                       // every digit back
   const search::Row back = search::parse_row(search::format_row(r));
   BOOST_TEST(back.run.peak_rotor_use == r.run.peak_rotor_use);
   BOOST_TEST(back.run.saturated_rotor_updates == 3);

@@ -209,9 +209,9 @@ BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
       trajectory_error(R"({"type":"lissajous","amplitude_m":[1e200,0,0],"frequency_rad_s":[1e200,1,1]})"),
       "t.json: the lissajous parameters overflow"));
   // Found by fuzz_trajectory_json: a zero amplitude times an infinite ω² is NaN.
-  BOOST_TEST(test::contains(
-      trajectory_error(R"({"type":"lissajous","amplitude_m":[0,0,0],"frequency_rad_s":[1e200,1,1]})"),
-      "t.json: the lissajous parameters overflow"));
+  BOOST_TEST(
+      test::contains(trajectory_error(R"({"type":"lissajous","amplitude_m":[0,0,0],"frequency_rad_s":[1e200,1,1]})"),
+                     "t.json: the lissajous parameters overflow"));
   BOOST_TEST(
       test::contains(trajectory_error(R"({"type":"yaw","frequency_rad_s":1e305,"duration_s":1e4})"), "overflow"));
   BOOST_TEST(test::contains(trajectory_error(R"({"type":"helix","radius_m":-1})"), "t.json: radius_m"));
@@ -268,7 +268,8 @@ BOOST_AUTO_TEST_CASE(parameter_files_hold_module_parameters_and_gains) {
 }
 
 BOOST_AUTO_TEST_CASE(bit_strings_and_indices_are_checked) {
-  BOOST_TEST(error_of([] { require_config_size(Config(9, 0), 10); }) == "configuration has 9 bits but the form has 10 modules");
+  BOOST_TEST(error_of([] { require_config_size(Config(9, 0), 10); }) ==
+             "configuration has 9 bits but the form has 10 modules");
   BOOST_TEST(test::contains(error_of([] { parse_config("01\r", 3); }), "bit 2 is '\\x0d'"));
   BOOST_TEST(test::contains(error_of([] { parse_config("", -1); }), "the form has -1 modules"));
   BOOST_TEST(test::contains(error_of([] { config_from_index(0, -1); }), "cannot be enumerated"));

@@ -68,8 +68,9 @@ BOOST_AUTO_TEST_CASE(an_off_centre_payload_moves_the_centre_of_mass_and_adds_par
   // Parallel axis: the modules' I about their centroid plus 6 m |c|² terms, and the payload about
   // the new centre of mass at (x, y) − c, plus its own inertia.
   const double mm = 6 * p.mass_kg, px = x - c.x(), py = y - c.y();
-  const Eigen::Vector3d expected = bare.inertia().diagonal() + mm * Eigen::Vector3d(c.y() * c.y(), c.x() * c.x(), c.squaredNorm()) +
-                                   own + mp * Eigen::Vector3d(py * py, px * px, px * px + py * py);
+  const Eigen::Vector3d expected = bare.inertia().diagonal() +
+                                   mm * Eigen::Vector3d(c.y() * c.y(), c.x() * c.x(), c.squaredNorm()) + own +
+                                   mp * Eigen::Vector3d(py * py, px * px, px * px + py * py);
   BOOST_TEST((s.inertia().diagonal() - expected).norm() < 1e-15);
   BOOST_TEST(s.inertia()(0, 1) == 0.0);
   BOOST_TEST((s.payload_positions()[0] - Eigen::Vector3d(px, py, 0)).norm() < 1e-16);
@@ -150,7 +151,8 @@ BOOST_AUTO_TEST_CASE(dock_loads_carry_a_payload_on_its_module) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_payloads_are_refused_with_the_field_named) {
-  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": -1, "cell": [0, 0]}])"), "payload mass 0: mass_kg must lie in (0, 1000], got -1"));
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": -1, "cell": [0, 0]}])"),
+                            "payload mass 0: mass_kg must lie in (0, 1000], got -1"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0, 0]}, {"mass_kg": 0.1, "cell": [9, 9]}])"),
                             "payload mass 1: cell [9, 9] is not a cell of the form"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "position_m": [0, 0, 0.1]}])"), "position_m z must be 0"));
@@ -162,8 +164,10 @@ BOOST_AUTO_TEST_CASE(bad_payloads_are_refused_with_the_field_named) {
   BOOST_TEST(test::contains(refusal(R"({"mass_kg": 0.1})"), "a payload is a JSON list"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0.5, 0]}])"), "two integers"));
   // NaN cannot be written in JSON; through the library it is refused like a negative mass.
-  BOOST_TEST(test::contains(test::error_of([] { loaded("rect:2x3", {at_position(NAN, 0, 0)}); }), "mass_kg must lie in"));
-  BOOST_TEST(test::contains(test::error_of([] { loaded("rect:2x3", {at_position(0.1, NAN, 0)}); }), "position_m must be finite"));
+  BOOST_TEST(
+      test::contains(test::error_of([] { loaded("rect:2x3", {at_position(NAN, 0, 0)}); }), "mass_kg must lie in"));
+  BOOST_TEST(test::contains(test::error_of([] { loaded("rect:2x3", {at_position(0.1, NAN, 0)}); }),
+                            "position_m must be finite"));
 }
 
 BOOST_AUTO_TEST_CASE(only_a_loaded_structure_has_a_payload_line_in_its_stamp) {
@@ -178,8 +182,9 @@ BOOST_AUTO_TEST_CASE(only_a_loaded_structure_has_a_payload_line_in_its_stamp) {
   };
   BOOST_TEST(names(bare) == (std::vector<std::string>{"form", "modules", "spacing_m", "module", "task", "method"}),
              boost::test_tools::per_element());
-  BOOST_TEST(names(s) == (std::vector<std::string>{"form", "modules", "spacing_m", "module", "payload", "task", "method"}),
-             boost::test_tools::per_element());
+  BOOST_TEST(
+      names(s) == (std::vector<std::string>{"form", "modules", "spacing_m", "module", "payload", "task", "method"}),
+      boost::test_tools::per_element());
   BOOST_TEST(s.payload().describe() == "mass_kg=0.02 cell=1,0 inertia_kg_m2=(0,0,0)");
 }
 
@@ -197,5 +202,6 @@ BOOST_AUTO_TEST_CASE(each_parameter_preset_loads_and_equals_its_file) {
   BOOST_TEST(paper.module.mass_kg == 0.33);
   BOOST_TEST(std::abs(4 * paper.module.rotor_force_max_n / (paper.module.mass_kg * 9.81) - 2.25) < 1e-15);
   const std::string unknown = test::error_of([] { load_parameter_file("crazyflie"); });
-  BOOST_TEST(test::contains(unknown, "no parameter file or preset 'crazyflie' (presets: crazyflie-modquad, paper)"), unknown);
+  BOOST_TEST(test::contains(unknown, "no parameter file or preset 'crazyflie' (presets: crazyflie-modquad, paper)"),
+             unknown);
 }

@@ -5,8 +5,8 @@
 #include "test_support.hpp"
 
 #include <Eigen/Dense>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace modopt;
@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(two_waypoints_give_the_rest_to_rest_septic) {
   const PiecewisePolynomial p = min_snap({1.0, 3.0}, {0.5, 2.5});
   const double expected[8] = {0.5, 0, 0, 0, 2 * 35.0, 2 * -84.0, 2 * 70.0, 2 * -20.0};
   for (int j = 0; j < 8; ++j) BOOST_TEST(p.pieces()[0][j] == expected[j], boost::test_tools::tolerance(1e-9));
-  BOOST_TEST(p.eval(2.0) == 1.5, boost::test_tools::tolerance(1e-12));             // symmetric midpoint
+  BOOST_TEST(p.eval(2.0) == 1.5, boost::test_tools::tolerance(1e-12));                           // symmetric midpoint
   BOOST_TEST(p.eval(2.0, 1) == (2.0 / 2.0) * 35.0 / 16.0, boost::test_tools::tolerance(1e-12));  // Δ/h · 35/16
   BOOST_TEST(p.eval(0.0) == 0.5);  // held before the first knot and after the last
   BOOST_TEST(p.eval(9.0) == 2.5, boost::test_tools::tolerance(1e-12));
@@ -179,7 +179,8 @@ BOOST_AUTO_TEST_CASE(cubic_spline_is_c2_not_a_knot_and_exact_on_cubics) {
   // Any samples: C² at every knot, C³ at the second and the last but one.
   const std::vector<double> y{0, 1, -1, 2, 0.5, 0};
   const PiecewisePolynomial q = cubic_spline(t, y);
-  for (std::size_t s = 0; s < t.size(); ++s) BOOST_TEST(q.eval(t[s]) + 1 == y[s] + 1, boost::test_tools::tolerance(1e-12));
+  for (std::size_t s = 0; s < t.size(); ++s)
+    BOOST_TEST(q.eval(t[s]) + 1 == y[s] + 1, boost::test_tools::tolerance(1e-12));
   for (std::size_t s = 1; s + 1 < t.size(); ++s)
     for (int k = 1; k <= 3; ++k) {
       const double jump = std::abs(q.eval(t[s] - 1e-9, k) - q.eval(t[s] + 1e-9, k));
@@ -214,8 +215,9 @@ BOOST_AUTO_TEST_CASE(hermite_takes_the_given_derivatives_at_every_sample) {
 // A piecewise polynomial needs one knot more than pieces; the refusal counts both.
 BOOST_AUTO_TEST_CASE(knots_and_pieces_that_do_not_fit_are_refused_with_their_counts) {
   using P = PiecewisePolynomial;
-  BOOST_TEST(test::error_of([] { P({0, 1, 2}, std::vector<P::Coefficients>(3)); }) ==
-             "a piecewise polynomial of 3 pieces has 3 knots (it needs one more knot than pieces, and a piece)");
+  BOOST_TEST(test::error_of([] {
+               P({0, 1, 2}, std::vector<P::Coefficients>(3));
+             }) == "a piecewise polynomial of 3 pieces has 3 knots (it needs one more knot than pieces, and a piece)");
   BOOST_TEST(test::error_of([] { P({0}, {}); }) ==
              "a piecewise polynomial of 0 pieces has 1 knots (it needs one more knot than pieces, and a piece)");
 }

@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(speed_gives_times_by_length_and_a_longer_duration_hovers_at
   const auto t = trajectory_from_json(
       R"({"type":"waypoints","points":[[0,0,0],[3,0,0],[3,4,0]],"speed_m_s":0.5,"duration_s":20})", "w");
   BOOST_TEST(t->duration_s() == 20.0);
-  BOOST_TEST(t->sample(6.0).position.x() == 3.0, tolerance(1e-12));  // 3 m at 0.5 m/s
+  BOOST_TEST(t->sample(6.0).position.x() == 3.0, tolerance(1e-12));   // 3 m at 0.5 m/s
   BOOST_TEST(t->sample(14.0).position.y() == 4.0, tolerance(1e-12));  // then 4 m more
   BOOST_TEST((t->sample(17.0).position - Eigen::Vector3d(3, 4, 0)).norm() < 1e-12);
   BOOST_TEST(t->sample(17.0).velocity.norm() < 1e-12);
@@ -82,8 +82,10 @@ BOOST_AUTO_TEST_CASE(speed_gives_times_by_length_and_a_longer_duration_hovers_at
   const auto two = trajectory_from_json(R"({"type":"waypoints","points":[[0,0,0],[0,3,0]],"speed_m_s":0.5})", "w");
   BOOST_TEST(two->duration_s() == 6.0, tolerance(1e-15));
   BOOST_TEST(two->sample(3.0).velocity.y() == 0.5 * 35 / 16, tolerance(1e-9));
-  BOOST_TEST(t->signature() != trajectory_from_json(
-      R"({"type":"waypoints","points":[[0,0,0],[3,0,0],[3,4,0]],"speed_m_s":0.5,"duration_s":21})", "w")->signature());
+  BOOST_TEST(t->signature() !=
+             trajectory_from_json(
+                 R"({"type":"waypoints","points":[[0,0,0],[3,0,0],[3,4,0]],"speed_m_s":0.5,"duration_s":21})", "w")
+                 ->signature());
 }
 
 BOOST_AUTO_TEST_CASE(bad_waypoint_tasks_are_named) {
@@ -91,20 +93,25 @@ BOOST_AUTO_TEST_CASE(bad_waypoint_tasks_are_named) {
                             "unknown trajectory type \"waypoint\" (lissajous, hover, helix, yaw, waypoints)"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"time_s":[0,1]})"),
                             "unknown field \"time_s\" for a waypoints trajectory (known: points, times_s"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0]],"times_s":[0]})"), "at least 2 points"));
+  BOOST_TEST(
+      test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0]],"times_s":[0]})"), "at least 2 points"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0],[2,0,0]],"times_s":[0,2,2]})"),
                             "point 3 at 2 s is not after point 2"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[1,2]})"), "start at 0"));
+  BOOST_TEST(
+      test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[1,2]})"), "start at 0"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1,2]})"),
                             "3 times for 2 points"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[0,0,0]],"speed_m_s":1})"),
                             "points 1 and 2 coincide"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]]})"), "give times_s"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"speed_m_s":-1})"), "speed_m_s"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1],"yaw_rad":[0]})"),
-                            "1 angles for 2 points"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2],"duration_s":1})"),
-                            "ends before the last point"));
+  BOOST_TEST(
+      test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"speed_m_s":-1})"), "speed_m_s"));
+  BOOST_TEST(
+      test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1],"yaw_rad":[0]})"),
+                     "1 angles for 2 points"));
+  BOOST_TEST(
+      test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2],"duration_s":1})"),
+                     "ends before the last point"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2],)"
                                        R"("end_velocity_m_s":[1,0,0],"duration_s":3})"),
                             "end at rest"));
@@ -146,7 +153,8 @@ BOOST_AUTO_TEST_CASE(samples_with_velocities_are_followed_with_the_planners_deri
 }
 
 BOOST_AUTO_TEST_CASE(positions_alone_use_the_not_a_knot_spline_and_times_start_at_the_first_sample) {
-  const auto t = sampled_trajectory_from_csv("# a plan\nt, x, y, z\n10, 0, 0, 1\n10.5, 1, 0, 1\n11, 2, 1, 1\n12, 3, 3, 1\n", "p");
+  const auto t =
+      sampled_trajectory_from_csv("# a plan\nt, x, y, z\n10, 0, 0, 1\n10.5, 1, 0, 1\n11, 2, 1, 1\n12, 3, 3, 1\n", "p");
   BOOST_TEST(t->duration_s() == 2.0);
   const PiecewisePolynomial x = cubic_spline({0, 0.5, 1, 2}, {0, 1, 2, 3});
   for (double at = 0; at <= 2; at += 0.1) {
@@ -154,11 +162,14 @@ BOOST_AUTO_TEST_CASE(positions_alone_use_the_not_a_knot_spline_and_times_start_a
     BOOST_TEST(t->sample(at).acceleration.x() == x.eval(at, 2));
   }
   BOOST_TEST(test::contains(t->signature(), "interpolation=cubic-spline"));
-  const auto q = sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,ax,ay,az\n0,0,0,0,0,0,0,0,0,0\n1,1,0,0,1,0,0,2,0,0\n", "q");
+  const auto q =
+      sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,ax,ay,az\n0,0,0,0,0,0,0,0,0,0\n1,1,0,0,1,0,0,2,0,0\n", "q");
   BOOST_TEST(q->sample(1.0).acceleration.x() == 2.0, tolerance(1e-10));
   BOOST_TEST(test::contains(q->signature(), "interpolation=hermite5"));
   BOOST_TEST(q->signature() != sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,ax,ay,az\n0,0,0,0,0,0,0,0,0,0\n"
-                                                           "1,1,0,0,1,0,0,2.0000001,0,0\n", "q")->signature());
+                                                           "1,1,0,0,1,0,0,2.0000001,0,0\n",
+                                                           "q")
+                                   ->signature());
 }
 
 BOOST_AUTO_TEST_CASE(bad_samples_are_named_with_their_line) {
@@ -169,7 +180,8 @@ BOOST_AUTO_TEST_CASE(bad_samples_are_named_with_their_line) {
   BOOST_TEST(test::contains(csv_error("t,x,y,z,ax,ay,az\n"), "accelerations need the velocities"));
   BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,1\n"), "plan.csv:3: 3 fields, but the header names 4"));
   BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,,1\n"), "plan.csv:3: column 'y' is empty"));
-  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,nan,1\n"), "plan.csv:3: y: 'nan' is not a finite decimal number"));
+  BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n1,1,nan,1\n"),
+                            "plan.csv:3: y: 'nan' is not a finite decimal number"));
   BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n# skip\n0.5,1,1,1\n0.5,1,1,1\n"),
                             "plan.csv:5: t = 0.5 is not after t = 0.5 on line 4"));
   BOOST_TEST(test::contains(csv_error("t,x,y,z\n0,0,0,0\n"), "1 samples; a task needs at least 2"));
@@ -187,8 +199,9 @@ BOOST_AUTO_TEST_CASE(a_structure_flies_a_sampled_task) {
 
 BOOST_AUTO_TEST_CASE(every_trajectory_file_keeps_its_name) {
   for (const char* type : {"lissajous", "hover", "helix", "yaw"})
-    BOOST_TEST(trajectory_from_json("{\"type\":\"" + std::string(type) + "\",\"name\":\"mine\"}", "f.json")->name() == "mine",
-               type);
+    BOOST_TEST(
+        trajectory_from_json("{\"type\":\"" + std::string(type) + "\",\"name\":\"mine\"}", "f.json")->name() == "mine",
+        type);
   BOOST_TEST(trajectory_from_json(R"({"type":"hover"})", "f.json")->name() == "f.json");
 }
 
@@ -199,5 +212,6 @@ BOOST_AUTO_TEST_CASE(every_shipped_trajectory_loads_and_each_file_type_has_an_ex
     BOOST_TEST(t->duration_s() > 0, entry.path());
     types.insert(t->signature().substr(0, t->signature().find(' ')));
   }
-  for (const char* type : {"lissajous", "hover", "helix", "yaw", "waypoints", "sampled"}) BOOST_TEST(types.count(type) == 1, type);
+  for (const char* type : {"lissajous", "hover", "helix", "yaw", "waypoints", "sampled"})
+    BOOST_TEST(types.count(type) == 1, type);
 }

@@ -30,9 +30,9 @@ struct Fixture {
   Structure rect{load_form("rect:2x3"), kParams};
   std::unique_ptr<Trajectory> traj = load_trajectory("lissajous:1");
   std::unique_ptr<search::Evaluator> sim = search::make_simulate_evaluator(rect, *traj, simulation::Options{});
-  std::unique_ptr<search::Evaluator> wrenches = search::make_wrench_set_evaluator(
-      rect, search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")), allocation::Backend::active_set,
-      "lateral-and-yaw");
+  std::unique_ptr<search::Evaluator> wrenches =
+      search::make_wrench_set_evaluator(rect, search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")),
+                                        allocation::Backend::active_set, "lateral-and-yaw");
 };
 
 search::Result run(const Structure& s, const search::Evaluator& ev, search::Method method, int threads,
@@ -79,7 +79,8 @@ std::vector<search::Row> sequential_rows(const Structure& s, const search::Evalu
 
 void check_against_sequential(const Structure& s, const search::Evaluator& ev, int threads, const std::string& what,
                               search::RemoteWorkers* remote = nullptr) {
-  for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
+  for (search::Method m :
+       {search::Method::exhaustive, search::Method::exhaustive_rank, search::Method::exhaustive_bound}) {
     const std::vector<search::Row> expected = sequential_rows(s, ev, m);
     std::vector<search::Row> rows;
     const auto r = run(s, ev, m, threads, &rows, remote);
@@ -276,7 +277,8 @@ namespace {
 // Throws on every configuration from index fail_at on, as a failing worker would.
 class FailingFrom final : public search::Evaluator {
  public:
-  FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at) : inner_(std::move(inner)), fail_at_(fail_at) {}
+  FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at)
+      : inner_(std::move(inner)), fail_at_(fail_at) {}
   std::unique_ptr<search::Evaluator> clone() const override {
     return std::make_unique<FailingFrom>(inner_->clone(), fail_at_);
   }
@@ -412,7 +414,10 @@ BOOST_AUTO_TEST_CASE(exhaustive_resume_streams_the_file_and_refuses_rows_out_of_
   {
     search::ResultsWriter w(path, stamp, false, true);
     search::Options first = o;
-    first.on_row = [&](const search::Row& r) { w.write(r); full.push_back(r); };
+    first.on_row = [&](const search::Row& r) {
+      w.write(r);
+      full.push_back(r);
+    };
     search::run_search(s, *ev, first);
   }
   std::ifstream in(path);
@@ -434,7 +439,10 @@ BOOST_AUTO_TEST_CASE(exhaustive_resume_streams_the_file_and_refuses_rows_out_of_
     BOOST_TEST(w.resumed_rows() == static_cast<long>(kept));
     search::Options again = o;
     again.resume_from = [&w](const search::RowVisitor& visit) { w.for_each_row(visit); };
-    again.on_row = [&](const search::Row& r) { w.write(r); appended.push_back(r); };
+    again.on_row = [&](const search::Row& r) {
+      w.write(r);
+      appended.push_back(r);
+    };
     again.on_progress = [&](const search::Progress& p) { last = p; };
     resumed = search::run_search(s, *ev, again);
   }
@@ -494,7 +502,8 @@ BOOST_FIXTURE_TEST_CASE(subgroup_visits_its_count_and_never_beats_exhaustive, Fi
   BOOST_TEST(rows[0].bits == "0000000000");
   BOOST_TEST(rows[1].bits == "0000000001");
   BOOST_TEST(rows[2].bits == "0000010000");
-  const auto ex = run(rect, *sim, search::Method::exhaustive, 2), sg_small = run(rect, *sim, search::Method::subgroup, 2);
+  const auto ex = run(rect, *sim, search::Method::exhaustive, 2),
+             sg_small = run(rect, *sim, search::Method::subgroup, 2);
   BOOST_TEST((sg_small.best_effort >= ex.best_effort));
 }
 
@@ -509,7 +518,8 @@ BOOST_FIXTURE_TEST_CASE(rows_and_results_do_not_depend_on_thread_count, Fixture)
       BOOST_TEST(one[i].bits == two[i].bits);
       BOOST_TEST((one[i].run.outcome == two[i].run.outcome));
       BOOST_TEST(one[i].run.reason == two[i].run.reason);
-      BOOST_TEST((one[i].run.effort_n_s == two[i].run.effort_n_s || (std::isnan(one[i].run.effort_n_s) && std::isnan(two[i].run.effort_n_s))));
+      BOOST_TEST((one[i].run.effort_n_s == two[i].run.effort_n_s ||
+                  (std::isnan(one[i].run.effort_n_s) && std::isnan(two[i].run.effort_n_s))));
       BOOST_TEST(one[i].run.steps == two[i].run.steps);
     }
   }
@@ -526,7 +536,10 @@ BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixtu
   {
     search::ResultsWriter w(path, stamp, false, true);
     search::Options first = o;
-    first.on_row = [&](const search::Row& r) { w.write(r); full.push_back(r); };
+    first.on_row = [&](const search::Row& r) {
+      w.write(r);
+      full.push_back(r);
+    };
     whole = search::run_search(rect, *sim, first);
   }
   // Simulate a kill: keep the stamp, the column line and 20 rows, plus half a row.
@@ -546,14 +559,17 @@ BOOST_FIXTURE_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result, Fixtu
     BOOST_TEST(w.rows().size() == 20u);
     search::Options again = o;
     again.resume_rows = w.rows();
-    again.on_row = [&](const search::Row& r) { w.write(r); appended.push_back(r); };
+    again.on_row = [&](const search::Row& r) {
+      w.write(r);
+      appended.push_back(r);
+    };
     resumed = search::run_search(rect, *sim, again);
   }
   BOOST_TEST(resumed.best_config == whole.best_config);
   BOOST_TEST((resumed.best_effort == whole.best_effort));
   BOOST_REQUIRE(appended.size() + 20 == full.size());
-  for (std::size_t i = 0; i < appended.size(); ++i) BOOST_TEST(search::format_row(appended[i]).substr(0, 60) ==
-                                                               search::format_row(full[20 + i]).substr(0, 60));
+  for (std::size_t i = 0; i < appended.size(); ++i)
+    BOOST_TEST(search::format_row(appended[i]).substr(0, 60) == search::format_row(full[20 + i]).substr(0, 60));
   // The file now reads back as exactly the rows of the uninterrupted search (wall time aside).
   search::ResultsWriter reread(path, stamp, true, false);
   const std::vector<search::Row> back = reread.rows();

@@ -42,7 +42,7 @@ BOOST_AUTO_TEST_CASE(hover_effort_is_the_closed_form_for_every_configuration) {
     for (const char* integrator : {"split", "rk4", "cvode"}) {
       simulation::Simulator sim(s, *hover, with_integrator(integrator));
       const std::uint64_t total = std::uint64_t{1} << s.size();
-      for (std::uint64_t idx = 0; idx < total; idx += total > 8 ? 97 : 1) {
+      for (std::uint64_t idx = 0; idx<total; idx += total> 8 ? 97 : 1) {
         const auto r = sim.run(config_from_index(idx, s.size()));
         BOOST_REQUIRE_MESSAGE(r.completed(), r.reason);
         BOOST_TEST(std::abs(r.effort_n_s - expected) <= 1e-6 * expected);
@@ -236,8 +236,9 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected) {
   o = {};
   o.control_rate_hz = 2e4;  // the longest trajectory, 1e5 s of hover, at 2e4 Hz would be 2e9 steps
   const auto endless = load_trajectory("hover:100000");
-  BOOST_CHECK_EXCEPTION(simulation::Simulator(s, *endless, o), std::invalid_argument,
-                        [](const std::invalid_argument& e) { return test::contains(e.what(), "control steps (limit"); });
+  BOOST_CHECK_EXCEPTION(
+      simulation::Simulator(s, *endless, o), std::invalid_argument,
+      [](const std::invalid_argument& e) { return test::contains(e.what(), "control steps (limit"); });
   BOOST_CHECK_THROW(allocation::parse_backend("nope"), std::invalid_argument);
   ModuleParams p;
   p.mass_kg = std::nan("");
@@ -305,9 +306,11 @@ BOOST_AUTO_TEST_CASE(schemes_parse_their_names_and_describe_themselves_at_full_p
   BOOST_TEST(o.describe() == "split substeps=2 (rk4 h=0.00125 where rotors saturate)");
   o.scheme = simulation::Scheme::cvode_klu;
   o.settings.rel_tol = 1.0 / 3;
-  BOOST_TEST(o.describe() == "cvode-adams-klu rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
+  BOOST_TEST(o.describe() ==
+             "cvode-adams-klu rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
   o.scheme = simulation::Scheme::cvode;
-  BOOST_TEST(o.describe() == "cvode-adams-fixedpoint rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
+  BOOST_TEST(o.describe() ==
+             "cvode-adams-fixedpoint rtol=0.33333333333333331 atol=1e-10 initial_step_s=unset max_steps=100000");
 }
 
 BOOST_AUTO_TEST_CASE(a_non_finite_derivative_is_an_integrator_failure_with_a_reason) {

@@ -5,11 +5,11 @@
 // reference table against the trajectory, the split scheme's saturated-rotor count against the
 // plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator.
 #include "control_grid.hpp"
+#include "kernels/rigid_body.hpp"
 #include "modopt/roll_trig.hpp"
 #include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/tabulated_trajectory.hpp"
-#include "kernels/rigid_body.hpp"
 #include "split_stepper.hpp"
 
 #include <Eigen/LU>
@@ -36,7 +36,9 @@ class CountingTrajectory final : public Trajectory {
   const Trajectory& t_;
 };
 
-bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
 
 }  // namespace
 
@@ -196,8 +198,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 // the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here.
 BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
-  using simulation::kernels::SimdLevel;
   using simulation::kernels::kLanes;
+  using simulation::kernels::SimdLevel;
   ModuleParams weak;
   weak.rotor_force_max_n = 0.12;
   std::mt19937 rng(2526);
@@ -234,12 +236,13 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
         std::vector<simulation::SplitStepper*> lanes;
         for (auto& t : together) lanes.push_back(t.get());
         std::vector<double*> ys, qs;
-        for (int l = 0; l < count; ++l) y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
+        for (int l = 0; l < count; ++l)
+          y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
         bool taken_together[kLanes];
         simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
         for (int l = 0; l < count; ++l) {
           std::vector<double> ya = y0[l], qa = q0[l];
-          const std::vector<double> &yt = y[l], &qt = q[l];
+          const std::vector<double>&yt = y[l], &qt = q[l];
           const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
           (ok ? taken : declined)++;
           BOOST_TEST(taken_together[l] == ok);

@@ -48,7 +48,7 @@ BOOST_AUTO_TEST_CASE(module_heavier_than_its_rotors_lift_gives_the_hover_reason)
 BOOST_AUTO_TEST_CASE(trajectory_too_fast_laterally_gives_the_acceleration_reason) {
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const double fy = 4 * 0.149 * std::sin(M_PI / 4), m = 6 * 0.040;
-  const double best = 6 * fy / m;  // every module pushing along x: 10.5 m/s^2
+  const double best = 6 * fy / m;      // every module pushing along x: 10.5 m/s^2
   const auto fast = sway_x(1.0, 4.0);  // 16 m/s^2
   const StaticShortfall r = only(along(s, *fast), "lateral x");
   BOOST_TEST(r.asked == 16.0, boost::test_tools::tolerance(kTol));
@@ -110,8 +110,8 @@ BOOST_AUTO_TEST_CASE(wrench_set_bounds_on_thrust_and_tilt_moments) {
   down << 0, 0, -0.1, 0, 0, 0;
   full_thrust_rolls << 0, 0, n * fz, 0.01, 0, 0;       // every rotor at its limit: Mx = fz Σ y_i = 0
   one_module_rolls << 0, 0, fz, 2 * fz * y_max, 0, 0;  // the thrust of one module: Mx ≤ fz max y_i
-  const auto v = static_shortfalls(s, wrench_set_demand({up, down, full_thrust_rolls, one_module_rolls}),
-                                   DemandKind::wrench_set);
+  const auto v =
+      static_shortfalls(s, wrench_set_demand({up, down, full_thrust_rolls, one_module_rolls}), DemandKind::wrench_set);
   BOOST_TEST_REQUIRE(v.size() == 3u);
   BOOST_TEST(v[0].quantity == "upward");
   BOOST_TEST(v[0].asked == 1.5 * n * fz, boost::test_tools::tolerance(kTol));
@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(a_long_task_is_sampled_at_a_bounded_number_of_instants) {
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const auto short_task = make_hover({0, 0, 0}, 1.0), long_task = make_hover({0, 0, 0}, 1e5);
   BOOST_TEST(feed_forward_wrenches(s, ControllerGains{}, *short_task, 1.0 / 200).size() == 201u);  // 0..1 s and the end
-  const auto demand = feed_forward_wrenches(s, ControllerGains{}, *long_task, 1.0 / 200);  // 2e7 updates
+  const auto demand = feed_forward_wrenches(s, ControllerGains{}, *long_task, 1.0 / 200);          // 2e7 updates
   BOOST_TEST(demand.size() <= std::size_t(kMaxDemandSamples + 2));
   BOOST_TEST(demand.size() >= std::size_t(kMaxDemandSamples));
   BOOST_TEST(demand.back().t_s == 1e5);

@@ -22,8 +22,7 @@ Eigen::MatrixXd paper_product(const Structure& s, const Config& k) {
                   ic = Eigen::MatrixXd::Zero(3 * n, 3 * n);
   for (int i = 0; i < n; ++i) {
     p.block(0, 3 * i, 3, 3).setIdentity();
-    for (int c = 0; c < 3; ++c)
-      p.block(3, 3 * i + c, 3, 1) = s.positions()[i].cross(Eigen::Vector3d::Unit(c));
+    for (int c = 0; c < 3; ++c) p.block(3, 3 * i + c, 3, 1) = s.positions()[i].cross(Eigen::Vector3d::Unit(c));
     const double a = k[i] ? M_PI / 2 : 0.0;
     r.block(3 * i, 3 * i, 3, 3) << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
     ic(3 * i + 1, 3 * i + 1) = ic(3 * i + 2, 3 * i + 2) = 1.0;

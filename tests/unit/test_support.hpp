@@ -1,12 +1,12 @@
 #pragma once
 // Helpers shared by the test suites: data paths and running the modopt command line.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
-#include <sys/wait.h>
 
 namespace modopt::test {
 

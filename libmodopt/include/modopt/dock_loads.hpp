@@ -23,9 +23,9 @@
 namespace modopt {
 
 struct Dock {
-  int first = 0, second = 0;        // module indices, second = first's neighbour along +n
-  Eigen::Vector3d point;            // the middle of the shared face, in S
-  Eigen::Matrix3d frame;            // columns n, t, z in S
+  int first = 0, second = 0;  // module indices, second = first's neighbour along +n
+  Eigen::Vector3d point;      // the middle of the shared face, in S
+  Eigen::Matrix3d frame;      // columns n, t, z in S
 };
 
 // Every pair of edge-neighbour modules, in the order (first, second) with first < second.
@@ -66,9 +66,9 @@ class ModuleLoads {
 // sides; `side` holds the modules below it (smaller coordinate).
 struct Cut {
   bool between_columns = true;
-  int index = 0;                    // between column (or row) index and index + 1
+  int index = 0;  // between column (or row) index and index + 1
   std::vector<int> side;
-  std::vector<int> docks;           // indices into docks_of(s) that the line crosses
+  std::vector<int> docks;  // indices into docks_of(s) that the line crosses
 };
 std::vector<Cut> straight_cuts(const Structure& s, const std::vector<Dock>& docks);
 
@@ -96,9 +96,9 @@ class DockLoadMap {
  private:
   std::vector<Dock> docks_;
   int n_ = 0;
-  std::vector<Eigen::Matrix<double, 6, 12>> compatibility_;  // per dock, on (first, second)
-  std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;       // per dock, in S
-  std::vector<Eigen::Matrix<double, 6, 12>> wrench_maps_;    // per dock, stiffness * compatibility
+  std::vector<Eigen::Matrix<double, 6, 12>> compatibility_;    // per dock, on (first, second)
+  std::vector<Eigen::Matrix<double, 6, 6>> stiffness_;         // per dock, in S
+  std::vector<Eigen::Matrix<double, 6, 12>> wrench_maps_;      // per dock, stiffness * compatibility
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // K with module 0 held
 };
 

@@ -4,7 +4,8 @@
 // configuration (along y of S for k_i = 0, along x for k_i = 1), module indices, optionally the x
 // and y axes of S at the centre of mass, and optionally the subgroups of Alg. 2 coloured and
 // numbered in search order with a legend. The canvas is the structure plus a margin that is only
-// as wide as the axes need (and the heading and legend). The text is built here with the standard library only; callers write it.
+// as wide as the axes need (and the heading and legend). The text is built here with the standard library only; callers
+// write it.
 //
 // The elements carry marks that tests and scripts can read:
 //   cage        <rect class="module" | "module parallel" | "module perpendicular" data-index="i"

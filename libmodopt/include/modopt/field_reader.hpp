@@ -73,7 +73,8 @@ class FieldReader {
       if (std::find(names_.begin(), names_.end(), key) == names_.end()) {
         std::string known;
         for (const auto& n : names_) known += (known.empty() ? "" : ", ") + n;
-        throw std::invalid_argument(source_.where() + ": unknown " + what_ + " \"" + key + "\" (allowed: " + known + ")");
+        throw std::invalid_argument(source_.where() + ": unknown " + what_ + " \"" + key + "\" (allowed: " + known +
+                                    ")");
       }
   }
 

@@ -209,10 +209,10 @@ class Docs {
   explicit Docs(std::string prefix, std::vector<FieldDoc>& out) : prefix_(std::move(prefix)), out_(out) {}
   template <class T>
   void operator()(const Field<T>& f) {
-    std::string range = f.range.lo == -std::numeric_limits<double>::infinity() &&
-                                f.range.hi == std::numeric_limits<double>::infinity()
-                            ? ""
-                            : f.range.text();
+    std::string range =
+        f.range.lo == -std::numeric_limits<double>::infinity() && f.range.hi == std::numeric_limits<double>::infinity()
+            ? ""
+            : f.range.text();
     out_.push_back({prefix_ + f.name, f.unit, kind<T>(), default_text(f.value), range, f.description});
   }
   template <class E>

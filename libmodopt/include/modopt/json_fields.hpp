@@ -44,7 +44,8 @@ class JsonWriter {
  public:
   template <class T>
   void operator()(const Field<T>& f) {
-    if constexpr (std::is_same_v<T, std::optional<double>>) out[f.name] = f.value ? nlohmann::json(*f.value) : nlohmann::json();
+    if constexpr (std::is_same_v<T, std::optional<double>>)
+      out[f.name] = f.value ? nlohmann::json(*f.value) : nlohmann::json();
     else if constexpr (std::is_same_v<T, Eigen::Vector3d>) out[f.name] = {f.value[0], f.value[1], f.value[2]};
     else out[f.name] = f.value;
   }

@@ -77,9 +77,9 @@ inline double rotor_roll_moment(const RotorForces& f, double rotor_offset_m) {
 
 // The mixer's output for all four rotors.
 struct MixResult {
-  RotorForces commanded;   // before saturation
-  RotorForces applied;     // after saturation
-  int saturated = 0;       // rotors clipped
+  RotorForces commanded;  // before saturation
+  RotorForces applied;    // after saturation
+  int saturated = 0;      // rotors clipped
   double thrust() const { return rotor_thrust(applied); }
   // Actual roll moment Σ y_j f_j after saturation.
   double roll_moment(double rotor_offset_m) const { return rotor_roll_moment(applied, rotor_offset_m); }
@@ -99,8 +99,7 @@ inline RotorForces rotor_forces(const RotorPair& f) { return {f.plus(), f.plus()
 class RotorMixer {
  public:
   explicit RotorMixer(const ModuleParams& p)
-      : offset_(p.rotor_offset_m),
-        inertia_per_arm_(p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m)),
+      : offset_(p.rotor_offset_m), inertia_per_arm_(p.roll_inertia_kg_m2 / (4 * p.rotor_offset_m)),
         force_max_(p.rotor_force_max_n) {}
   // For thrust F and the roll moment M_x = I_x · roll_accel, so that M_x/(4d) is one product
   // (the split scheme's node loop runs this). Linear in both, so it also maps derivatives.

@@ -31,18 +31,19 @@ std::vector<Outcome> all_outcomes();
 // What one run (a simulation, or a wrench set's allocations) reached.
 struct RunSummary {
   Outcome outcome = Outcome::not_run;
-  std::string reason;          // why, when not completed ("allocation infeasible at t = 1.23 s: ...")
-  double time_reached_s = 0;   // simulated time reached (a wrench set: wrenches allocated)
+  std::string reason;         // why, when not completed ("allocation infeasible at t = 1.23 s: ...")
+  double time_reached_s = 0;  // simulated time reached (a wrench set: wrenches allocated)
   // One rule everywhere (results, --json, Python, files): a run has an effort only when it
   // completed, so the least effort can never be a run that stopped early. What a stopped run
   // had spent is its partial effort.
   double effort_n_s = std::numeric_limits<double>::quiet_NaN();          // ∫‖u‖₂dt; NaN unless completed
   double partial_effort_n_s = std::numeric_limits<double>::quiet_NaN();  // ∫‖u‖₂dt up to time_reached_s
-  long steps = 0;              // control steps taken (a wrench set: wrenches allocated)
+  long steps = 0;  // control steps taken (a wrench set: wrenches allocated)
   // Margins of a simulated run up to time_reached_s, at its control updates (NaN: not measured,
   // as for a wrench set or a run that stopped before its first update; docs/results.md).
-  double peak_rotor_use = std::numeric_limits<double>::quiet_NaN();  // max over rotors of f/f_max as commanded (> 1: saturated)
-  double peak_roll_rad = std::numeric_limits<double>::quiet_NaN();   // max over modules of |φ_i|
+  double peak_rotor_use =
+      std::numeric_limits<double>::quiet_NaN();  // max over rotors of f/f_max as commanded (> 1: saturated)
+  double peak_roll_rad = std::numeric_limits<double>::quiet_NaN();  // max over modules of |φ_i|
   long saturated_rotor_updates = 0;  // rotors commanded outside [0, f_max] at control updates
   // Peak over docks of dock_utilisation (1: a dock opens); NaN unless the run computed dock loads.
   double peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();

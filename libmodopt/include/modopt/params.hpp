@@ -13,15 +13,15 @@
 namespace modopt {
 
 struct ModuleParams {
-  double mass_kg = 0.040;                                    // module with cage
+  double mass_kg = 0.040;                                          // module with cage
   Eigen::Vector3d inertia_kg_m2{2.3951e-5, 2.3951e-5, 3.2347e-5};  // diagonal, module frame
-  double roll_inertia_kg_m2 = 1.395e-5;                      // quadrotor about its roll axis
-  double spacing_m = 0.115;                                  // grid pitch = cage side
-  double rotor_offset_m = 0.0325;                            // lateral rotor offset d from the roll axis
-  double rotor_force_max_n = 0.149;                          // per rotor
-  double roll_limit_rad = 0.7853981633974483;                // ±45°
+  double roll_inertia_kg_m2 = 1.395e-5;                            // quadrotor about its roll axis
+  double spacing_m = 0.115;                                        // grid pitch = cage side
+  double rotor_offset_m = 0.0325;                                  // lateral rotor offset d from the roll axis
+  double rotor_force_max_n = 0.149;                                // per rotor
+  double roll_limit_rad = 0.7853981633974483;                      // ±45°
   double gravity_m_s2 = 9.81;
-  DockParams dock;                                           // the magnets between cages
+  DockParams dock;  // the magnets between cages
 
   template <class V>
   void visit(V& v) {
@@ -42,7 +42,8 @@ struct ModuleParams {
             Range::closed(1e-3, 89 * M_PI / 180)));
     v(field(gravity_m_s2, "gravity_m_s2", "m/s^2", "gravitational acceleration", Range::closed(0.1, 100)));
     // Stamped only when changed: the files written before the docks were modelled imply the defaults.
-    v(group(dock, "dock", "the magnets that hold docked cages together (docs/dock_loads.md)", /*stamped=*/!dock.is_default()));
+    v(group(dock, "dock", "the magnets that hold docked cages together (docs/dock_loads.md)",
+            /*stamped=*/!dock.is_default()));
   }
 
   // Box bounds of eq. (6) derived from the rotor limit (docs/conventions.md).
@@ -57,10 +58,10 @@ struct ModuleParams {
 
 // Acceleration-level gains of eq. (1)-(2); the moment gains are multiplied by I_S.
 struct ControllerGains {
-  double kp = 10.0;      // 1/s^2
-  double kd = 5.0;       // 1/s
-  double kr = 5.0;       // 1/s^2
-  double komega = 3.0;   // 1/s
+  double kp = 10.0;     // 1/s^2
+  double kd = 5.0;      // 1/s
+  double kr = 5.0;      // 1/s^2
+  double komega = 3.0;  // 1/s
   template <class V>
   void visit(V& v) {
     v(field(kp, "kp", "1/s^2", "position gain Kp of eq. (1)", Range::positive()));

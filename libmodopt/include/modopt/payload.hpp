@@ -18,8 +18,8 @@ namespace modopt {
 
 struct PointMass {
   double mass_kg = 0;
-  std::optional<Cell> cell;                             // set: at this cell's centre
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // when cell is unset
+  std::optional<Cell> cell;                                 // set: at this cell's centre
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();     // when cell is unset
   Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d::Zero();  // diagonal, about its centre, axes of S
 };
 

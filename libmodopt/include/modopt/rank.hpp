@@ -21,12 +21,12 @@ struct RankOptions {
 
 struct RankReport {
   int rank = 0;
-  bool singular = true;        // rank < 6
-  Vector6 singular_values;     // descending
-  double condition_number = 0; // σ_max / σ_min (infinite when singular)
-  double tolerance = 0;        // the rel_tol used
-  std::vector<Vector6> lost_basis;   // left null space, one vector per lost dimension
-  std::vector<std::string> lost;     // plain words, one per basis vector
+  bool singular = true;             // rank < 6
+  Vector6 singular_values;          // descending
+  double condition_number = 0;      // σ_max / σ_min (infinite when singular)
+  double tolerance = 0;             // the rel_tol used
+  std::vector<Vector6> lost_basis;  // left null space, one vector per lost dimension
+  std::vector<std::string> lost;    // plain words, one per basis vector
 };
 
 RankReport analyze_rank(const Matrix6X& allocation, const RankOptions& options = {});

@@ -16,8 +16,8 @@ constexpr double kMaxRollError = 0.25;  // rad
 // result is as exact as std::sin and std::cos. Returns whether |e| ≤ kMaxRollError.
 inline bool sincos_about(double sin_ref, double cos_ref, double e, double& sn, double& cs) {
   constexpr double s[6] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800};
-  constexpr double c[7] = {-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
-                           -1.0 / 87178291200};
+  constexpr double c[7] = {-1.0 / 2,       1.0 / 24,        -1.0 / 720,        1.0 / 40320,
+                           -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200};
   const double e2 = e * e;
   const double se = e * (1 + e2 * (s[0] + e2 * (s[1] + e2 * (s[2] + e2 * (s[3] + e2 * (s[4] + e2 * s[5]))))));
   const double ce = 1 + e2 * (c[0] + e2 * (c[1] + e2 * (c[2] + e2 * (c[3] + e2 * (c[4] + e2 * (c[5] + e2 * c[6]))))));

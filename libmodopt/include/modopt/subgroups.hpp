@@ -21,7 +21,7 @@ Subgroups create_subgroups(const Form& form, double rel_tol = kSubgroupRelTol);
 struct ConfigCount {
   std::uint64_t exact = 0;  // valid when fits
   bool fits = true;
-  int log2 = 0;             // when !fits, the count is 2^log2
+  int log2 = 0;  // when !fits, the count is 2^log2
   std::string to_string() const;
 };
 

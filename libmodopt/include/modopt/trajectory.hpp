@@ -10,8 +10,8 @@
 namespace modopt {
 
 struct TrajectoryPoint {
-  Eigen::Vector3d position, velocity, acceleration;  // world frame, m, m/s, m/s²
-  Eigen::Matrix3d attitude = Eigen::Matrix3d::Identity();  // R*: S -> W
+  Eigen::Vector3d position, velocity, acceleration;                // world frame, m, m/s, m/s²
+  Eigen::Matrix3d attitude = Eigen::Matrix3d::Identity();          // R*: S -> W
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();      // Ω* in the desired frame
   Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  // Ω̇* in the desired frame
 };
@@ -35,12 +35,14 @@ class Trajectory {
 // r*(t) = −a∘sin δ + a∘sin(ω t + δ), R* = I.
 std::unique_ptr<Trajectory> make_lissajous(const Eigen::Vector3d& amplitude_m, const Eigen::Vector3d& frequency_rad_s,
                                            const Eigen::Vector3d& phase_rad, double duration_s, std::string name);
-std::unique_ptr<Trajectory> make_hover(const Eigen::Vector3d& position_m, double duration_s, std::string name = "hover");
+std::unique_ptr<Trajectory> make_hover(const Eigen::Vector3d& position_m, double duration_s,
+                                       std::string name = "hover");
 // Circle of radius r in the xy plane starting at the origin, climbing at climb_m_s.
 std::unique_ptr<Trajectory> make_helix(double radius_m, double frequency_rad_s, double climb_m_s, double duration_s,
                                        std::string name = "helix");
 // Hover at the origin while yawing ψ(t) = A (1 − cos ω t).
-std::unique_ptr<Trajectory> make_yaw(double amplitude_rad, double frequency_rad_s, double duration_s, std::string name = "yaw");
+std::unique_ptr<Trajectory> make_yaw(double amplitude_rad, double frequency_rad_s, double duration_s,
+                                     std::string name = "yaw");
 
 std::vector<std::string> trajectory_names();
 // NAME (optionally "NAME:DURATION_S"), a JSON file (trajectory_file.hpp) or a CSV of samples

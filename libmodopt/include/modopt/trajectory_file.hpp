@@ -1,7 +1,7 @@
 #pragma once
 // A trajectory written as JSON, the FILE of load_trajectory (trajectory.hpp):
-// {"type": lissajous|hover|helix|yaw|waypoints (waypoint_trajectory.hpp), "name", "description", the type's parameters, "duration_s"},
-// each key at most once. Also the limits that a file and a NAME:SECONDS must both respect.
+// {"type": lissajous|hover|helix|yaw|waypoints (waypoint_trajectory.hpp), "name", "description", the type's parameters,
+// "duration_s"}, each key at most once. Also the limits that a file and a NAME:SECONDS must both respect.
 #include "modopt/trajectory.hpp"
 
 #include <memory>

@@ -54,7 +54,8 @@ SimdLevel default_simd_level() {
   const char* chosen = std::getenv("MODOPT_SIMD");
   if (!chosen || !*chosen) return best_simd_level();
   const SimdLevel level = parse_simd_level(chosen);
-  if (!supported(level)) throw std::invalid_argument(std::string("MODOPT_SIMD=") + chosen + ": this CPU does not run it");
+  if (!supported(level))
+    throw std::invalid_argument(std::string("MODOPT_SIMD=") + chosen + ": this CPU does not run it");
   return level;
 }
 

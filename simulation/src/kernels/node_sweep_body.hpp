@@ -9,8 +9,8 @@ namespace {
 
 // roll_trig.hpp's series, coefficient for coefficient.
 constexpr double kS[6] = {-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800};
-constexpr double kC[7] = {-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600,
-                          -1.0 / 87178291200};
+constexpr double kC[7] = {-1.0 / 2,       1.0 / 24,        -1.0 / 720,        1.0 / 40320,
+                          -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200};
 constexpr double kMaxRollError = 0.25;
 
 // W doubles (GCC/Clang vector extensions), W the unit's register width: 2 for SSE2, 4 for

@@ -5,8 +5,8 @@
 // Every backend sits behind Allocator; backends are chosen by `Backend` and their solver types
 // never appear here. Outcomes use the one vocabulary of modopt/outcome.hpp: `completed` (a
 // distribution within `Options::tolerance`), `infeasible` only with a certificate (a Farkas
-// direction of the box), `iteration_limit`, or `solver_failure`. "ipopt-cone" solves the same objective under the physical per-module limits
-// (‖F_i‖ ≤ 4 f_max, |Fy_i| ≤ tan(φ_max) Fz_i) instead of the box.
+// direction of the box), `iteration_limit`, or `solver_failure`. "ipopt-cone" solves the same objective under the
+// physical per-module limits (‖F_i‖ ≤ 4 f_max, |Fy_i| ≤ tan(φ_max) Fz_i) instead of the box.
 #include "modopt/dock_loads.hpp"
 #include "modopt/outcome.hpp"
 #include "modopt/params.hpp"
@@ -22,8 +22,8 @@ namespace modopt::allocation {
 
 // Per-module limits, newtons; identical for every module.
 struct ForceLimits {
-  double fy_max = 0;   // box: |Fy_i| ≤ fy_max
-  double fz_min = 0;   // box: fz_min ≤ Fz_i ≤ fz_max
+  double fy_max = 0;  // box: |Fy_i| ≤ fy_max
+  double fz_min = 0;  // box: fz_min ≤ Fz_i ≤ fz_max
   double fz_max = 0;
   double thrust_max = 0;    // cone: ‖F_i‖ ≤ thrust_max
   double tan_roll_max = 0;  // cone: |Fy_i| ≤ tan_roll_max · Fz_i
@@ -44,7 +44,7 @@ struct Result {
   double objective = 0;    // ½‖x‖²
   double residual = 0;     // ‖A x − W*‖₂
   int iterations = 0;
-  std::string message;     // why, when not solved
+  std::string message;  // why, when not solved
   // With dock limits (Options::dock_utilisation_max): the exact largest dock utilisation of
   // `forces` (dock_utilisation, not the polygon of the constraints), and that dock; else 0 and -1.
   double dock_utilisation = 0;

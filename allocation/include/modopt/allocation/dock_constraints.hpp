@@ -40,10 +40,10 @@ class DockConstraints {
   double utilisation_max_;
   int docks_;
   int n_;
-  Eigen::MatrixXd wrench_of_force_;   // 6·docks x 3n: dock wrenches (dock frames) of module thrusts in S
-  Eigen::MatrixXd wrench_of_spin_;    // 6·docks x 6: of the monomials of ω (ω_x², ω_y², ω_z², ω_xω_y, ω_xω_z, ω_yω_z)
-  Eigen::MatrixXd piece_of_wrench_;   // kRowsPerDock x 6: the linear pieces of one dock's utilisation
-  Eigen::MatrixXd wrench_of_x_;       // 6·docks x 2n for the configuration
+  Eigen::MatrixXd wrench_of_force_;  // 6·docks x 3n: dock wrenches (dock frames) of module thrusts in S
+  Eigen::MatrixXd wrench_of_spin_;  // 6·docks x 6: of the monomials of ω (ω_x², ω_y², ω_z², ω_xω_y, ω_xω_z, ω_yω_z)
+  Eigen::MatrixXd piece_of_wrench_;  // kRowsPerDock x 6: the linear pieces of one dock's utilisation
+  Eigen::MatrixXd wrench_of_x_;      // 6·docks x 2n for the configuration
   Eigen::MatrixXd rows_;
   mutable Eigen::VectorXd wrenches_;  // 6·docks, the workspace of bounds and peak_utilisation
 };

@@ -17,8 +17,8 @@
 namespace modopt::allocation {
 
 struct DualActiveSetResult {
-  Outcome status = Outcome::not_run;  // completed, infeasible or iteration_limit
-  Eigen::VectorXd x;                  // the minimiser (completed)
+  Outcome status = Outcome::not_run;                             // completed, infeasible or iteration_limit
+  Eigen::VectorXd x;                                             // the minimiser (completed)
   Eigen::VectorXd equality_multipliers, inequality_multipliers;  // λ (free), μ ≥ 0: Gx + g = Eλ + Cμ
   double objective = 0;
   int iterations = 0;

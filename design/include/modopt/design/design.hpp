@@ -28,7 +28,7 @@
 namespace modopt::design {
 
 enum class Mode { exact, fast, local };
-const char* to_string(Mode m);      // "exact", "fast", "local"
+const char* to_string(Mode m);             // "exact", "fast", "local"
 Mode parse_mode(const std::string& name);  // throws std::invalid_argument naming the known ones
 
 // fast and local mode's defaults (docs/design.md): guided search on at most this many forms, and
@@ -47,24 +47,24 @@ struct Options {
   int modules = 0;
   Mode mode = Mode::exact;
   Constraints constraints;
-  long form_budget = kDefaultFormBudget;  // fast, local: forms searched at most
+  long form_budget = kDefaultFormBudget;    // fast, local: forms searched at most
   double score_slack = kDefaultScoreSlack;  // fast, local along a trajectory: see run_design
   long local_budget = kDefaultLocalBudget;  // local: forms the local search screens at most
-  void validate() const;                  // throws std::invalid_argument naming the setting
-  std::string describe() const;           // mode, its method and budget, the constraints: for the stamp
+  void validate() const;                    // throws std::invalid_argument naming the setting
+  std::string describe() const;             // mode, its method and budget, the constraints: for the stamp
 };
 
 // One form's best configuration: `best` is the row (search/results_file.hpp) of its least-effort
 // completing configuration, or, when none completed, of the run that flew longest (its outcome
 // and reason say why it failed).
 struct Design {
-  long form_index = 0;       // position among the candidates, in enumeration order
-  std::vector<Cell> cells;   // picture order (top row first), the order of the bits
+  long form_index = 0;      // position among the candidates, in enumeration order
+  std::vector<Cell> cells;  // picture order (top row first), the order of the bits
   // fast, local: the form's least surrogate and its score (screen.hpp; N s, +inf: none feasible or
   // the probe did not complete); exact: NaN
   double surrogate = 0, score = 0;
   long configurations_considered = 0, configurations_simulated = 0;
-  double wall_time_s = 0;    // the form's whole search
+  double wall_time_s = 0;  // the form's whole search
   search::Row best;
   bool completed() const { return best.run.outcome == Outcome::completed; }
 };
@@ -73,18 +73,18 @@ struct Design {
 bool ranks_before(const Design& a, const Design& b);
 
 struct Summary {
-  std::vector<Design> ranked;  // every form searched (resumed and new), best first
-  long forms_candidate = 0;    // polyominoes that meet the constraints (local: the forms visited)
-  long forms_screened = 0;     // fast, local: scored by the surrogate
-  long forms_probed = 0;       // fast, local along a trajectory: forms probed (screen.hpp)
-  long configurations_probed = 0;  // their probes' simulations
-  long local_moves = 0;        // local: moves to a better neighbour
-  long forms_searched = 0;     // rows
-  long forms_resumed = 0;      // of forms_searched: taken from the results file
+  std::vector<Design> ranked;         // every form searched (resumed and new), best first
+  long forms_candidate = 0;           // polyominoes that meet the constraints (local: the forms visited)
+  long forms_screened = 0;            // fast, local: scored by the surrogate
+  long forms_probed = 0;              // fast, local along a trajectory: forms probed (screen.hpp)
+  long configurations_probed = 0;     // their probes' simulations
+  long local_moves = 0;               // local: moves to a better neighbour
+  long forms_searched = 0;            // rows
+  long forms_resumed = 0;             // of forms_searched: taken from the results file
   long configurations_simulated = 0;  // over the rows and the probes
-  std::string stop_reason;     // fast, local: why the search stopped before the last form
-  std::string local_stop_reason;  // local: why the descent over forms ended
-  double screen_wall_time_s = 0;  // fast, local: the screening's (and descent's) share of wall_time_s
+  std::string stop_reason;            // fast, local: why the search stopped before the last form
+  std::string local_stop_reason;      // local: why the descent over forms ended
+  double screen_wall_time_s = 0;      // fast, local: the screening's (and descent's) share of wall_time_s
   double wall_time_s = 0;
 };
 
@@ -92,7 +92,7 @@ struct Run {
   std::string out;  // results file (design_file.hpp); empty: none
   bool resume = false, overwrite = false;
   std::function<void(const Design&)> on_design;  // each new row once it is written
-  std::function<void()> poll;  // called between forms and while screening; may throw to stop
+  std::function<void()> poll;                    // called between forms and while screening; may throw to stop
 };
 
 // The task, module parameters, payload and simulation settings are the experiment's (it has no

@@ -29,7 +29,7 @@ class DesignFile {
   DesignFile& operator=(const DesignFile&) = delete;
   ~DesignFile();
   const std::vector<Design>& resumed() const { return resumed_; }  // in file order
-  void write(const Design& d);  // throws IoError when the write fails
+  void write(const Design& d);                                     // throws IoError when the write fails
 
  private:
   std::string path_;

@@ -46,7 +46,7 @@ class Coordinator final : public search::RemoteWorkers {
   std::size_t chunk_size(const search::WorkQueue& queue, const Rank& rank) const;
   const Session& session_;
   std::string stamp_;
-  std::vector<Rank> ranks_;  // index = rank; ranks_[0] unused
+  std::vector<Rank> ranks_;         // index = rank; ranks_[0] unused
   std::unique_ptr<Outbox> outbox_;  // grants keep their bytes until sent, across batches
   std::uint64_t batch_ = 0;
   bool shut_down_ = false;

@@ -19,7 +19,7 @@ struct DockSeries {
 struct DockFlight {
   simulation::Result result;
   std::unique_ptr<simulation::DockLoadRecorder> recorder;  // peaks per dock and per cut
-  std::shared_ptr<DockSeries> series;                       // shared with the recorder's callback
+  std::shared_ptr<DockSeries> series;                      // shared with the recorder's callback
 };
 
 // Flies k of s along the trajectory; the docks' magnets are `dock`. Throws std::invalid_argument

@@ -11,15 +11,15 @@
 #include "modopt/fields.hpp"
 #include "modopt/params.hpp"
 #include "modopt/search/search.hpp"
-#include "modopt/structure.hpp"
 #include "modopt/simulation/simulator.hpp"
+#include "modopt/structure.hpp"
 
 #include <string>
 
 namespace modopt::experiment {
 
 struct Experiment {
-  std::string form;                // a form file or spec (load_form)
+  std::string form;  // a form file or spec (load_form)
   ModuleParams module;
   std::string trajectory = "lissajous";
   std::string payload;             // a payload file or list (payload.hpp); empty: no payload
@@ -32,9 +32,12 @@ struct Experiment {
   void visit(V& v) {
     v(field(form, "form", "", "a form file (.json or picture) or a spec line:N, rect:RxC, square:N, ring:N, corner:N"));
     v(group(module, "module", "module parameters"));
-    v(field(trajectory, "trajectory", "", "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS) or a JSON file"));
+    v(field(trajectory, "trajectory", "",
+            "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS) or a JSON file"));
     v(field(wrenches, "wrenches", "", "a CSV of wrenches fx,fy,fz,mx,my,mz as the task instead of the trajectory"));
-    v(field(payload, "payload", "", "point masses carried: a payload file or its JSON list [{mass_kg, cell or position_m, inertia_kg_m2}] (docs/payload.md)"));
+    v(field(payload, "payload", "",
+            "point masses carried: a payload file or its JSON list [{mass_kg, cell or position_m, inertia_kg_m2}] "
+            "(docs/payload.md)"));
     v(field(config, "config", "", "simulate: the configuration bit string, character i = k_i"));
     v(group(simulation, "simulation", "closed-loop simulation settings"));
     v(group(search, "search", "search settings"));

@@ -21,7 +21,7 @@ struct PreparedSearch {
   std::unique_ptr<Structure> structure;
   std::unique_ptr<Trajectory> trajectory;  // null for a wrench-set task
   std::unique_ptr<search::Evaluator> evaluator;
-  search::Options options;                 // the experiment's settings, no callbacks
+  search::Options options;  // the experiment's settings, no callbacks
   search::ResultsStamp stamp() const { return search::make_stamp(*structure, *evaluator, options); }
 };
 
@@ -31,7 +31,7 @@ PreparedSearch prepare_search(const Experiment& e);
 PreparedSearch prepare_search(const Experiment& e, const Structure& structure);
 
 struct SearchRun {
-  std::string out;                  // results file; empty: none
+  std::string out;  // results file; empty: none
   bool resume = false, overwrite = false;
   search::RemoteWorkers* remote = nullptr;
   // Each row taken from the results file (resume), and each new row once it is written.

@@ -46,13 +46,13 @@ struct Options {
   Kind kind = Kind::rk4;
   Method method = Method::adams;
   LinearSolver linear_solver = LinearSolver::automatic;
-  int klu_from_states = 80;   // automatic: KLU from this many states on (dense below)
-  bool adams_fixed_point = false;  // Adams with functional iteration (no Jacobian) instead of Newton
+  int klu_from_states = 80;              // automatic: KLU from this many states on (dense below)
+  bool adams_fixed_point = false;        // Adams with functional iteration (no Jacobian) instead of Newton
   std::optional<double> initial_step_s;  // unset: CVODE estimates it after every reset
   double rel_tol = 1e-8;
   double abs_tol = 1e-10;
   double rk4_step_s = 1.25e-3;  // the longest step (an interval shorter than it is one step); >= kMinRk4Step
-  long max_steps = 100000;    // per advance() call
+  long max_steps = 100000;      // per advance() call
   template <class V>
   void visit(V& v) {
     v(field(rel_tol, "rel_tol", "", "cvode: relative tolerance", Range::positive()));
@@ -61,8 +61,7 @@ struct Options {
             Range::closed_open(kMinRk4Step, std::numeric_limits<double>::infinity())));
     v(field(initial_step_s, "initial_step_s", "s", "cvode: first step after each reset (unset: estimated)",
             Range::positive()));
-    v(field(max_steps, "max_steps", "", "cvode: steps per control period before it fails",
-            Range::closed(1, 1e12)));
+    v(field(max_steps, "max_steps", "", "cvode: steps per control period before it fails", Range::closed(1, 1e12)));
     v(field(klu_from_states, "klu_from_states", "", "cvode-bdf: the KLU sparse solver from this many states on",
             Range::closed(1, 1e9)));
   }

@@ -9,8 +9,8 @@
 namespace modopt::search {
 
 // The rank, then the evaluator's run (skipped when skip_singular and the rank is < 6).
-Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound,
-                 double rank_tol, Evaluation& eval);
+Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_singular, double bound, double rank_tol,
+                 Evaluation& eval);
 // evaluate_row of every configuration, in order, all with `bound`: the runs of those not skipped
 // through one Evaluator::evaluate_batch. A row's wall time is its share of the whole.
 std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vector<Config>& ks, bool skip_singular,

@@ -36,7 +36,7 @@ class WorkQueue {
     Config config;
   };
   struct Chunk {
-    std::vector<Item> items;  // increasing positions
+    std::vector<Item> items;                                 // increasing positions
     double bound = std::numeric_limits<double>::infinity();  // a complete effort before the first item: valid for all
   };
   virtual ~WorkQueue() = default;

@@ -5,14 +5,14 @@
 // precision and files by content hash, the method and its rank tolerance). --resume checks every
 // stamp line and refuses a file whose stamp differs, naming the field; it then continues after
 // the last complete row. The rows of a resumed file are checked and counted when it is opened,
-// and read again on demand (for_each_row), never all held: a 2^20-row file is about 100 MB. The writer holds an exclusive lock on the file, so a second process
-// writing the same file is refused instead of interleaving rows.
-// The rows' columns: results_row.hpp.
+// and read again on demand (for_each_row), never all held: a 2^20-row file is about 100 MB. The writer holds an
+// exclusive lock on the file, so a second process writing the same file is refused instead of interleaving rows. The
+// rows' columns: results_row.hpp.
 #include "modopt/search/results_row.hpp"
 #include "modopt/search/search.hpp"
 
-#include <string>
 #include <sys/types.h>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,7 +37,8 @@ class ResultsWriter {
  public:
   // resume = false: the file must not exist unless overwrite. resume = true: an existing file
   // must match `stamp` (its rows are read by for_each_row and new rows are appended); a missing
-  // one is started; resume and overwrite together are refused. Throws std::invalid_argument for a refused file, IoError when I/O fails.
+  // one is started; resume and overwrite together are refused. Throws std::invalid_argument for a refused file, IoError
+  // when I/O fails.
   ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;

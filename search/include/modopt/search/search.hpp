@@ -52,7 +52,7 @@ struct Row {
 
 struct Progress {
   long done = 0, total = 0;
-  long resumed = 0;  // of done: rows taken from resume_rows / resume_from, not evaluated now
+  long resumed = 0;                   // of done: rows taken from resume_rows / resume_from, not evaluated now
   std::optional<double> best_effort;  // none until a configuration completed
   std::string best_config;            // empty until then
   double elapsed_s = 0;
@@ -67,14 +67,14 @@ constexpr long kMaxBudget = 1000000000;
 struct Options {
   Method method = Method::subgroup;
   int threads = 1;
-  double rank_tol = kDefaultRankTol;             // rank(S(k)) from σ_i > rank_tol σ_max
-  std::vector<Row> resume_rows;                 // rows already known (from a results file)
+  double rank_tol = kDefaultRankTol;  // rank(S(k)) from σ_i > rank_tol σ_max
+  std::vector<Row> resume_rows;       // rows already known (from a results file)
   // The same, streamed (ResultsWriter::for_each_row), for files too large to hold: called once
   // with a visitor for every row in file order. Exhaustive methods need the rows to be a prefix
   // of their order (as they write it) and refuse a file that is not.
   std::function<void(const RowVisitor&)> resume_from;
-  RemoteWorkers* remote = nullptr;              // evaluation in other processes (MPI ranks)
-  std::function<void(const Row&)> on_row;       // each new row, in canonical order
+  RemoteWorkers* remote = nullptr;         // evaluation in other processes (MPI ranks)
+  std::function<void(const Row&)> on_row;  // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
   // Called on the calling thread at least every 0.1 s of work that emits no rows (the surrogate
   // screening of guided and exhaustive-bound); an exception from it stops the search and is
@@ -102,16 +102,16 @@ struct Options {
 
 struct Result {
   Method method = Method::subgroup;
-  std::string best_config;                // empty when no configuration completed
-  std::optional<double> best_effort;      // none when no configuration completed
-  ConfigCount configurations_total;       // the method's space: configurations_total_meaning(method)
-  long configurations_considered = 0;     // rows
-  long configurations_simulated = 0;      // evaluator runs (rows not pruned before simulating)
+  std::string best_config;             // empty when no configuration completed
+  std::optional<double> best_effort;   // none when no configuration completed
+  ConfigCount configurations_total;    // the method's space: configurations_total_meaning(method)
+  long configurations_considered = 0;  // rows
+  long configurations_simulated = 0;   // evaluator runs (rows not pruned before simulating)
   long pruned_singular = 0, pruned_bound = 0;
-  long control_steps = 0;                 // canonical steps simulated (for the bound's savings)
+  long control_steps = 0;  // canonical steps simulated (for the bound's savings)
   double wall_time_s = 0;
-  std::string message;                    // why best_config is empty, when the method can say
-  FailureSummary failures;                // the rows that did not complete
+  std::string message;      // why best_config is empty, when the method can say
+  FailureSummary failures;  // the rows that did not complete
   // When nothing completed: the task's demand beyond what any configuration can give
   // (Evaluator::static_shortfalls), the static reason in numbers; empty when none is exceeded.
   std::vector<StaticShortfall> static_reasons;

@@ -18,7 +18,7 @@ void thrust_vectors(const Config& k, const std::vector<double>& thrust, const st
                     std::vector<Eigen::Vector3d>& out);
 
 struct DockPeak {
-  double utilisation = 0;           // 1: the dock opens
+  double utilisation = 0;  // 1: the dock opens
   double time_s = 0;
   Vector6 wrench = Vector6::Zero();  // at the peak: second on first, dock frame (n, t, z)
 };

@@ -25,7 +25,8 @@ struct IntegratorOptions {
   int split_substeps = 2;  // split: RK4 steps of the rigid body per hold period
   template <class V>
   void visit(V& v) {
-    v(choice(scheme, "integrator", "how the plant is integrated between control updates", &scheme_names, &parse_scheme));
+    v(choice(scheme, "integrator", "how the plant is integrated between control updates", &scheme_names,
+             &parse_scheme));
     settings.visit(v);
     v(field(split_substeps, "split_substeps", "", "split: rigid-body RK4 steps per control period",
             Range::closed(1, 1000)));

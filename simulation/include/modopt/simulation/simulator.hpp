@@ -33,14 +33,14 @@ struct Options {
   double control_rate_hz = 200.0;
   allocation::Backend allocator = allocation::kDefaultBackend;
   allocation::Options allocation;
-  IntegratorOptions integrator;  // scheme, tolerances and steps
-  double max_position_error_m = 1.0;     // beyond this the run has diverged
-  double max_attitude_error_rad = 1.0;   // ≈ 57°
+  IntegratorOptions integrator;         // scheme, tolerances and steps
+  double max_position_error_m = 1.0;    // beyond this the run has diverged
+  double max_attitude_error_rad = 1.0;  // ≈ 57°
   // Dock loads (dock_loads.hpp) at every control update cost about 1.7 times the rest of the
   // step (docs/dock_loads.md), so a run computes them only when asked or limited. Off: the
   // paper's runs and stamps. The magnets are the structure's (ModuleParams::dock).
-  bool dock_loads = false;              // report each run's peak dock utilisation
-  std::optional<double> dock_limit;     // a run whose dock utilisation exceeds it is dock-overload
+  bool dock_loads = false;           // report each run's peak dock utilisation
+  std::optional<double> dock_limit;  // a run whose dock utilisation exceeds it is dock-overload
   bool measures_docks() const { return dock_loads || dock_limit.has_value(); }
   // Clock reads around each step's allocation and integration, for Result's allocation_time_s
   // and integration_time_s. A search turns them off (they cost ~8 % of a step); wall_time_s is
@@ -62,8 +62,8 @@ struct Options {
     v(field(max_attitude_error_rad, "max_attitude_error_rad", "rad", "a run diverges beyond this attitude error",
             Range::positive()));
     v(field(dock_loads, "dock_loads", "", "compute every run's peak dock utilisation (dock_limit implies it)"));
-    v(field(dock_limit, "dock_limit", "", "a run whose dock utilisation exceeds this fails as dock-overload (unset: off)",
-            Range::positive()));
+    v(field(dock_limit, "dock_limit", "",
+            "a run whose dock utilisation exceeds this fails as dock-overload (unset: off)", Range::positive()));
   }
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
@@ -90,7 +90,7 @@ struct Sample {
   RigidBodyState state;
   double attitude_error_rad = 0;
   Vector6 wrench;
-  std::vector<double> thrust, roll;  // per module: allocated thrust along the current roll, roll angle
+  std::vector<double> thrust, roll;              // per module: allocated thrust along the current roll, roll angle
   std::vector<double> roll_rate, roll_setpoint;  // per module: φ̇_i and the held φ_i*
   double effort = 0;
 };

@@ -58,11 +58,11 @@ Found search_best(const Structure& s, const Trajectory& trajectory, const simula
     const search::Result r = search::run_search(s, *evaluator, o);
     best.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best.simulated += r.configurations_simulated;
-    for (const search::Row& row : rows) best.completed += row.completed();
-    if (!r.best_config.empty() && !(r.best_effort >= best.effort)) {
-      best.method = method, best.config = r.best_config, best.effort = r.best_effort;
+    for (const search::Row& row : rows) best.completed += row.run.completed();
+    if (r.best_effort && !(*r.best_effort >= best.effort)) {
+      best.method = method, best.config = r.best_config, best.effort = *r.best_effort;
       for (const search::Row& row : rows)
-        if (row.bits == r.best_config) best.peak = row.peak_dock_utilisation;
+        if (row.bits == r.best_config) best.peak = row.run.peak_dock_utilisation;
     }
     if (methods.size() == 1) best.rows = std::move(rows);
   }
@@ -75,10 +75,10 @@ Found holding_at(const std::vector<search::Row>& rows, double scale) {
   Found f;
   f.method = "exhaustive";
   for (const search::Row& r : rows)
-    if (r.completed() && r.peak_dock_utilisation <= scale) {
+    if (r.run.completed() && r.run.peak_dock_utilisation <= scale) {
       ++f.completed;
-      if (!(r.effort_n_s >= f.effort))
-        f.config = r.bits, f.effort = r.effort_n_s, f.peak = r.peak_dock_utilisation / scale;
+      if (!(r.run.effort_n_s >= f.effort))
+        f.config = r.bits, f.effort = r.run.effort_n_s, f.peak = r.run.peak_dock_utilisation / scale;
     }
   f.simulated = static_cast<long>(rows.size());
   return f;
@@ -173,7 +173,7 @@ void run(const study::StudyContext& ctx) {
         }
         double u_min = INFINITY;
         for (const search::Row& r : optimum.rows)
-          if (r.completed()) u_min = std::min(u_min, r.peak_dock_utilisation);
+          if (r.run.completed()) u_min = std::min(u_min, r.run.peak_dock_utilisation);
         const Found b = holding_at(optimum.rows, u_min);
         row("threshold", "box", u_min * pull, 1.0, kNaN, b, b.completed / all);
         // Between the weakest pull that completed and the strongest that did not, geometrically.

@@ -135,8 +135,8 @@ Design search_form(const experiment::Experiment& task, const Payload& payload, s
     });
   if (chosen == rows.end()) throw std::logic_error("the search of " + cells_text(form.cells) + " returned no rows");
   d.best = *chosen;
-  if (screening && screening->probe && screening->probe->completed() &&
-      (!d.completed() || screening->probe->effort_n_s < d.best.run.effort_n_s))
+  if (screening && screening->probe && screening->probe->run.completed() &&
+      (!d.completed() || screening->probe->run.effort_n_s < d.best.run.effort_n_s))
     d.best = *screening->probe;
   d.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return d;

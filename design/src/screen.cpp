@@ -2,7 +2,7 @@
 
 #include "modopt/experiment/run.hpp"
 #include "modopt/rank.hpp"
-#include "modopt/search/remote.hpp"
+#include "modopt/search/evaluate_row.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -16,7 +16,7 @@ namespace modopt::design {
 
 double Screening::score() const {
   if (!probe) return surrogate;
-  return probe->completed() ? probe->effort_n_s : std::numeric_limits<double>::infinity();
+  return probe->run.completed() ? probe->run.effort_n_s : std::numeric_limits<double>::infinity();
 }
 
 Structure candidate_structure(const experiment::Experiment& task, const Payload& payload, const Form& form) {
@@ -51,7 +51,7 @@ Screening screen_form(const experiment::Experiment& task, const Payload& payload
   s.probes = static_cast<long>(rows.size());
   s.probe = rows.front();  // the best that completed, in surrogate order on ties; else the first
   for (const search::Row& r : rows)
-    if (r.completed() && (!s.probe->completed() || r.effort_n_s < s.probe->effort_n_s)) s.probe = r;
+    if (r.run.completed() && (!s.probe->run.completed() || r.run.effort_n_s < s.probe->run.effort_n_s)) s.probe = r;
   return s;
 }
 

@@ -240,7 +240,7 @@ BOOST_AUTO_TEST_CASE(design_rows_carry_the_peak_dock_utilisation_and_honour_the_
     search::Options so = p.options;
     double peak = NAN;
     so.on_row = [&](const search::Row& r) {
-      if (r.bits == d.best.bits) peak = r.peak_dock_utilisation;
+      if (r.bits == d.best.bits) peak = r.run.peak_dock_utilisation;
     };
     search::run_search(*p.structure, *p.evaluator, so);
     BOOST_TEST(d.best.run.peak_dock_utilisation == peak);

@@ -249,9 +249,9 @@ BOOST_AUTO_TEST_CASE(preview_orders_a_leaning_optimum_as_the_flights_do) {
   search::Options o;
   o.method = search::Method::exhaustive;
   std::map<std::string, double> effort;
-  for (const auto& r : study::read_ground_truth(test::data_path("ground_truth/lissajous-demanding/rect-2x5.csv.gz"),
-                                                search::make_stamp(c.s, *c.ev, o)))
-    if (r.completed()) effort[r.bits] = r.effort_n_s;
+  for (const auto& r : ground_truth::read(test::data_path("ground_truth/lissajous-demanding/rect-2x5.csv.gz"),
+                                          search::make_stamp(c.s, *c.ev, o)))
+    if (r.run.completed()) effort[r.bits] = r.run.effort_n_s;
   const Config leaning = parse_config("0010011001", 10), upright = parse_config("0100000110", 10);
   BOOST_REQUIRE(effort.at("0010011001") < effort.at("0100000110"));
   BOOST_TEST(c.ev->surrogate(leaning) > c.ev->surrogate(upright));

@@ -79,10 +79,10 @@ def allocation(t):
         rows.append([n, f"{100 * float(active):.0f} %"] + cells + [f"{ratio_floor:.2f}", f"{ratio_ipopt:.0f}", f"{diff:.1e}"])
     out = table(["n", "bounds active"] + [f"{b} [µs]" for b in backends] +
                 ["active-set / floor", "ipopt / active-set", "max ΔF vs ipopt"], rows)
-    return out + "\n" + docks(t)
+    return out + "\n" + dock_limited(t)
 
 
-def docks(t):
+def dock_limited(t):
     """The dock-limited solves (dock-aware allocation), one row per n and backend."""
     limited = [r for r in t.rows if r["dock_limit"]]
     rows = []

@@ -46,14 +46,20 @@ std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singula
         throw std::invalid_argument("cannot resume: resumed row " + std::to_string(number) + " repeats configuration " +
                                     r.bits + " of resumed row " + std::to_string(it->second) +
                                     " (a search writes each configuration once)");
-      known_.emplace(r.bits, r);
+      Config k;
+      try {
+        k = parse_config(r.bits, s_.size());
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("cannot resume: resumed row " + std::to_string(number) + ": " + e.what());
+      }
+      known_.emplace(std::move(k), r);
     });
     known_loaded_ = true;
   }
   // Resolved before the batch starts: the emitter adds to known_ while the workers take items.
   std::vector<const Row*> known(batch.size(), nullptr);
   for (std::size_t j = 0; j < batch.size(); ++j)
-    if (auto it = known_.find(modopt::to_string(batch[j])); it != known_.end()) known[j] = &it->second;
+    if (auto it = known_.find(batch[j]); it != known_.end()) known[j] = &it->second;
   BatchSpec spec;
   spec.end = batch.size();
   spec.config = [&](std::uint64_t j) { return batch[j]; };
@@ -61,12 +67,12 @@ std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singula
   spec.skip_singular = skip_singular;
   std::vector<Row> rows;
   rows.reserve(batch.size());
-  run_batch(s_, o_.rank_tol, evaluators_, o_.remote, spec, [&](std::uint64_t, const Row& row, bool fresh) {
+  run_batch(s_, o_.rank_tol, evaluators_, o_.remote, spec, [&](std::uint64_t j, const Row& row, bool fresh) {
     // A row known before it was fresh here came from the results file.
-    const bool distinct = counted_.insert(row.bits).second;
+    const bool distinct = counted_.insert(batch[j]).second;
     account(row, distinct, distinct && !fresh);
     if (fresh) {
-      known_.emplace(row.bits, row);
+      known_.emplace(batch[j], row);
       if (o_.on_row) o_.on_row(row);
     }
     rows.push_back(row);

@@ -61,8 +61,8 @@ class Engine {
   std::chrono::steady_clock::time_point start_;
   std::vector<std::unique_ptr<Evaluator>> evaluators_;
   bool known_loaded_ = false;
-  std::map<std::string, Row> known_;  // run batches only
-  std::set<std::string> counted_;     // run batches only: configurations already in the result
+  std::map<Config, Row> known_;  // run batches only
+  std::set<Config> counted_;     // run batches only: configurations already in the result
   Result result_;
   long done_ = 0, resumed_ = 0, total_ = 0;
 };

@@ -99,7 +99,7 @@ class Guided {
       }
       std::vector<Config> batch;
       for (; next < ranked.size() && static_cast<int>(batch.size()) < n_; ++next)
-        if (!rows_.count(modopt::to_string(ranked[next])) && admissible(ranked[next])) batch.push_back(ranked[next]);
+        if (!rows_.count(ranked[next]) && admissible(ranked[next])) batch.push_back(ranked[next]);
       if (batch.empty()) break;
       simulate(batch);
     }
@@ -113,26 +113,24 @@ class Guided {
 
  private:
   double surrogate(const Config& k) {
-    const std::string bits = modopt::to_string(k);
-    auto it = surrogate_.find(bits);
-    if (it == surrogate_.end()) it = surrogate_.emplace(bits, engine_.evaluator().surrogate(k)).first;
+    auto it = surrogate_.find(k);
+    if (it == surrogate_.end()) it = surrogate_.emplace(k, engine_.evaluator().surrogate(k)).first;
     return it->second;
   }
 
   // guided-rank considers full-rank configurations only, so its budget is spent on simulations.
   bool admissible(const Config& k) {
     if (!skip_singular_) return true;
-    const std::string bits = modopt::to_string(k);
-    auto it = full_rank_.find(bits);
+    auto it = full_rank_.find(k);
     if (it == full_rank_.end())
-      it = full_rank_.emplace(bits, structure_rank(allocation_matrix(s_, k), engine_.options().rank_tol) == 6).first;
+      it = full_rank_.emplace(k, structure_rank(allocation_matrix(s_, k), engine_.options().rank_tol) == 6).first;
     return it->second;
   }
 
-  // Lower surrogate first, ties to the lowest bit string.
+  // Lower surrogate first, ties to the lowest bit string (a Config orders as its bits do).
   void order(std::vector<Config>& ks) {
-    std::vector<std::pair<std::pair<double, std::string>, Config>> keyed;
-    for (auto& k : ks) keyed.push_back({{surrogate(k), modopt::to_string(k)}, std::move(k)});
+    std::vector<std::pair<std::pair<double, Config>, Config>> keyed;
+    for (auto& k : ks) keyed.push_back({{surrogate(k), k}, std::move(k)});
     std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     ks.clear();
     for (auto& e : keyed) ks.push_back(std::move(e.second));
@@ -159,7 +157,7 @@ class Guided {
     }
     std::vector<double> values(out.size());
     engine_.parallel_for(out.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.surrogate(out[j]); });
-    for (std::size_t j = 0; j < out.size(); ++j) surrogate_.emplace(modopt::to_string(out[j]), values[j]);
+    for (std::size_t j = 0; j < out.size(); ++j) surrogate_.emplace(out[j], values[j]);
     order(out);
     if (n_ > kSampleBits) {
       for (Config k = out.front();;) {  // single-flip descent on the surrogate
@@ -168,9 +166,7 @@ class Guided {
         for (int i = 0; i < n_; ++i) {
           Config c = k;
           c[i] ^= 1U;
-          if (std::make_pair(surrogate(c), modopt::to_string(c)) <
-              std::make_pair(surrogate(best), modopt::to_string(best)))
-            best = c;
+          if (std::make_pair(surrogate(c), c) < std::make_pair(surrogate(best), best)) best = c;
         }
         if (best == k) break;
         out.push_back(k = best);
@@ -184,11 +180,11 @@ class Guided {
   void compute_previews(const std::vector<Config>& ks) {
     std::vector<Config> todo;
     for (const Config& k : ks)
-      if (!preview_.count(modopt::to_string(k))) todo.push_back(k);
+      if (!preview_.count(k)) todo.push_back(k);
     std::vector<double> values(todo.size());
     engine_.parallel_for(
         todo.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.preview(todo[j]); }, 1);
-    for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(modopt::to_string(todo[j]), values[j]);
+    for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(todo[j], values[j]);
   }
 
   // Best-first local search on the previews, within 8/3 of the budget of them (16n for 6n
@@ -207,10 +203,10 @@ class Guided {
       if (static_cast<int>(seeds.size()) < n_ && surrogate(k) < kInf && admissible(k)) seeds.push_back(k);
     seeds.resize(std::min(seeds.size(), limit));
     compute_previews(seeds);
-    for (std::set<std::string> expanded; preview_.size() < limit;) {
+    for (std::set<Config> expanded; preview_.size() < limit;) {
       const auto centre = least_preview(expanded);
       if (!centre) break;
-      expanded.insert(modopt::to_string(*centre));
+      expanded.insert(*centre);
       std::vector<Config> candidates = flips(*centre);
       for (int i = 0; i < n_; ++i)
         for (int j = 0; j < n_; ++j)
@@ -222,17 +218,13 @@ class Guided {
       order(candidates);
       std::vector<Config> moves;
       for (const Config& c : candidates)
-        if (static_cast<int>(moves.size()) < n_ && preview_.size() + moves.size() < limit &&
-            !preview_.count(modopt::to_string(c)) && surrogate(c) < kInf && admissible(c) &&
-            std::find(moves.begin(), moves.end(), c) == moves.end())
+        if (static_cast<int>(moves.size()) < n_ && preview_.size() + moves.size() < limit && !preview_.count(c) &&
+            surrogate(c) < kInf && admissible(c) && std::find(moves.begin(), moves.end(), c) == moves.end())
           moves.push_back(c);
       compute_previews(moves);
     }
-    std::vector<std::pair<std::tuple<double, double, std::string>, Config>> keyed;
-    for (const auto& [bits, value] : preview_) {
-      const Config k = parse_config(bits, n_);
-      keyed.push_back({{value, surrogate(k), bits}, k});
-    }
+    std::vector<std::pair<std::tuple<double, double, Config>, Config>> keyed;
+    for (const auto& [k, value] : preview_) keyed.push_back({{value, surrogate(k), k}, k});
     std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<Config> start;
     for (const auto& [key, k] : keyed)
@@ -241,13 +233,12 @@ class Guided {
   }
 
   // The previewed configuration of least completing preview not in `expanded` (ties: bits).
-  std::optional<Config> least_preview(const std::set<std::string>& expanded) const {
-    std::optional<std::pair<double, std::string>> pick;
-    for (const auto& [bits, value] : preview_)
-      if (value < kInf && !expanded.count(bits) && (!pick || std::make_pair(value, bits) < *pick))
-        pick.emplace(value, bits);
+  std::optional<Config> least_preview(const std::set<Config>& expanded) const {
+    std::optional<std::pair<double, Config>> pick;
+    for (const auto& [k, value] : preview_)
+      if (value < kInf && !expanded.count(k) && (!pick || std::make_pair(value, k) < *pick)) pick.emplace(value, k);
     if (!pick) return std::nullopt;
-    return parse_config(pick->second, n_);
+    return pick->second;
   }
 
   // k's single flips, then its mirror-pair flips.
@@ -270,11 +261,10 @@ class Guided {
   // returns how many.
   int simulate(const std::vector<Config>& ks) {
     std::vector<Config> batch;
-    std::set<std::string> queued;
+    std::set<Config> queued;
     for (const Config& k : ks) {
       if (simulated_ + static_cast<long>(batch.size()) >= budget_) break;
-      const std::string bits = modopt::to_string(k);
-      if (rows_.count(bits) || !queued.insert(bits).second || !admissible(k)) continue;
+      if (rows_.count(k) || !queued.insert(k).second || !admissible(k)) continue;
       batch.push_back(k);
     }
     if (batch.empty()) return 0;
@@ -282,8 +272,8 @@ class Guided {
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Row& row = rows[j];
       ++simulated_;
-      rows_[row.bits] = row;
-      if (row.run.completed()) completed_.insert({row.run.effort_n_s, row.bits});
+      rows_[batch[j]] = row;
+      if (row.run.completed()) completed_.insert({row.run.effort_n_s, batch[j]});
       if (row.run.completed() && better(row.run.effort_n_s, row.bits, best_effort_.value_or(kInf), best_))
         best_effort_ = row.run.effort_n_s, best_ = row.bits;
       // Without a completing run, the one that flew longest leads (ties: surrogate, bits).
@@ -294,16 +284,16 @@ class Guided {
 
   bool furthest(const Row& row, const Config& k) {
     if (furthest_.empty()) return true;
-    const Row& lead = rows_.at(modopt::to_string(furthest_));
+    const Row& lead = rows_.at(furthest_);
     if (row.run.time_reached_s != lead.run.time_reached_s) return row.run.time_reached_s > lead.run.time_reached_s;
-    return std::make_pair(surrogate(k), row.bits) < std::make_pair(surrogate(furthest_), lead.bits);
+    return std::make_pair(surrogate(k), k) < std::make_pair(surrogate(furthest_), furthest_);
   }
 
   // Simulates the single and mirror-pair flips of k not yet seen, in surrogate order; with
   // feasible_only, only those the surrogate finds feasible (one completing run is known then,
   // and a statically infeasible neighbour all but never flies).
   void expand(const Config& k, bool feasible_only) {
-    expanded_.insert(modopt::to_string(k));
+    expanded_.insert(k);
     std::vector<Config> moves = flips(k);
     order(moves);
     if (feasible_only)
@@ -318,22 +308,21 @@ class Guided {
   // least to be trusted (on demanding tasks the optimum often leans into the acceleration, which
   // the surrogate, at zero attitude error, cannot see), so half the escapes look there.
   std::optional<Config> unexpanded(bool underrated) {
-    std::optional<std::pair<double, std::string>> pick;
-    for (const auto& [effort, bits] : completed_) {
-      if (expanded_.count(bits)) continue;
-      if (!underrated) return parse_config(bits, n_);
-      const double ratio = effort / surrogate(parse_config(bits, n_));
-      if (!pick || ratio < pick->first) pick.emplace(ratio, bits);
+    std::optional<std::pair<double, Config>> pick;
+    for (const auto& [effort, k] : completed_) {
+      if (expanded_.count(k)) continue;
+      if (!underrated) return k;
+      const double ratio = effort / surrogate(k);
+      if (!pick || ratio < pick->first) pick.emplace(ratio, k);
     }
     if (!pick) return std::nullopt;
-    return parse_config(pick->second, n_);
+    return pick->second;
   }
 
   // While nothing completes: expand the run that flew longest while that changes it, so the
   // search climbs out of an infeasible plateau.
   void climb() {
-    while (best_.empty() && !furthest_.empty() && simulated_ < budget_ &&
-           !expanded_.count(modopt::to_string(furthest_))) {
+    while (best_.empty() && !furthest_.empty() && simulated_ < budget_ && !expanded_.count(furthest_)) {
       const Config lead = furthest_;
       expand(lead, false);
       if (furthest_ == lead) return;
@@ -347,12 +336,13 @@ class Guided {
   const std::vector<std::pair<int, int>> pairs_;
   const long budget_;
   long simulated_ = 0;  // configurations considered, resumed ones included
-  std::map<std::string, double> surrogate_;
-  std::map<std::string, double> preview_;  // Evaluator::preview, +inf where it does not complete
-  std::map<std::string, bool> full_rank_;
-  std::map<std::string, Row> rows_;
-  std::set<std::pair<double, std::string>> completed_;  // (effort, bits) of every completing row
-  std::set<std::string> expanded_;
+  // Keyed by configuration; a Config orders as its bit string does, so every tie breaks as before.
+  std::map<Config, double> surrogate_;
+  std::map<Config, double> preview_;  // Evaluator::preview, +inf where it does not complete
+  std::map<Config, bool> full_rank_;
+  std::map<Config, Row> rows_;
+  std::set<std::pair<double, Config>> completed_;  // (effort, configuration) of every completing row
+  std::set<Config> expanded_;
   std::string best_;
   std::optional<double> best_effort_;  // none until a configuration completed
   Config furthest_;

@@ -386,6 +386,24 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   BOOST_TEST((resumed.best_effort == whole.best_effort));
 }
 
+// The engine keys resumed rows by configuration: a row whose bits are not a configuration of
+// the form is refused, naming the row and the sizes.
+BOOST_AUTO_TEST_CASE(a_resumed_row_whose_bits_do_not_fit_the_form_is_refused_naming_it) {
+  const Structure s(load_form("rect:2x2"), kParams);
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  search::Row good, bad;
+  good.bits = "0000";
+  bad.bits = "00000";
+  o.resume_rows = {good, bad};
+  try {
+    search::run_search(s, *wrench_set(s), o);
+    BOOST_ERROR("a 5-bit row resumed on a 4-module form");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(test::contains(e.what(), "cannot resume: resumed row 2"), e.what());
+  }
+}
+
 BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit) {
   const Structure line41(load_form("line:41"), kParams), line29(load_form("line:29"), kParams);
   auto refused = [](const Structure& s, search::Method m, const std::string& limit) {

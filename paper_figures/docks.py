@@ -62,8 +62,11 @@ def limit_panel(table, ax, trajectory):
 def draw(table):
     trajectories = table.distinct("trajectory", [r for r in table.rows if r["kind"] == "limit"])
     has_curve = any(r["kind"] == "curve" for r in table.rows)
-    panels = (3 if has_curve else 0) + len(trajectories) + 1
-    fig, axes = plotting.subplots(panels, row_height_in=2.1)
+    # Legend rows are short: a curve legend has a line per curve, the limits' one a single line.
+    curves = len({(r["trajectory"], r["instance"]) for r in table.rows if r["kind"] == "curve"})
+    heights = ([2.1, 2.1, 0.25 + 0.16 * 2 * curves] if has_curve else []) + [2.1] * len(trajectories) + [0.45]
+    fig, axes = plotting.subplots(len(heights), row_height_in=sum(heights) / len(heights),
+                                  gridspec_kw={"height_ratios": heights})
     axes = [row[0] for row in axes]
     at = 0
     if has_curve:

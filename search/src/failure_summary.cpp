@@ -7,7 +7,7 @@
 namespace modopt::search {
 
 std::string reason_class(const std::string& reason) {
-  // The simulator's and integrators' times, and the wrench set's row numbers (evaluators.cpp).
+  // The simulator's and integrators' times, and the wrench set's row numbers (evaluator.cpp).
   static const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )");
   return std::regex_replace(std::regex_replace(reason, time, ""), wrench, "wrench ");
 }

@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -84,17 +86,23 @@ simulation::Options preview_options(simulation::Options o) {
   return o;
 }
 
+// The preview's reference table, built once on the first preview of any clone.
+struct PreviewTable {
+  std::once_flag once;
+  std::shared_ptr<const simulation::TabulatedTrajectory> table;
+};
+
 class SimulateEvaluator final : public Evaluator {
  public:
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o)
       : SimulateEvaluator(s, t, o, std::make_shared<const simulation::TabulatedTrajectory>(t, o),
-                          std::make_shared<const simulation::TabulatedTrajectory>(t, preview_options(o))) {}
+                          std::make_shared<PreviewTable>()) {}
   // The clones share the prototype's reference tables.
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
                     std::shared_ptr<const simulation::TabulatedTrajectory> reference,
-                    std::shared_ptr<const simulation::TabulatedTrajectory> preview_reference)
-      : s_(s), t_(t), o_(o), reference_(std::move(reference)), preview_reference_(std::move(preview_reference)),
-        sim_(s, *reference_, untimed(o)), preview_sim_(s, *preview_reference_, preview_options(o)),
+                    std::shared_ptr<PreviewTable> preview_table)
+      : s_(s), t_(t), o_(o), reference_(std::move(reference)), preview_table_(std::move(preview_table)),
+        sim_(s, *reference_, untimed(o)),
         batch_(batched_from_environment() ? std::make_unique<simulation::BatchSimulator>(s, *reference_, untimed(o))
                                           : nullptr),
         alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
@@ -108,7 +116,7 @@ class SimulateEvaluator final : public Evaluator {
     }
   }
   std::unique_ptr<Evaluator> clone() const override {
-    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_, preview_reference_);
+    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_, preview_table_);
   }
   std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
@@ -134,7 +142,13 @@ class SimulateEvaluator final : public Evaluator {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
   }
   double preview(const Config& k) override {
-    const simulation::Result r = preview_sim_.run(k);
+    if (!preview_sim_) {  // only guided previews: the other methods never build its table
+      std::call_once(preview_table_->once, [&] {
+        preview_table_->table = std::make_shared<const simulation::TabulatedTrajectory>(t_, preview_options(o_));
+      });
+      preview_sim_.emplace(s_, *preview_table_->table, preview_options(o_));
+    }
+    const simulation::Result r = preview_sim_->run(k);
     return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
   }
   std::vector<StaticShortfall> static_shortfalls() const override {
@@ -146,8 +160,10 @@ class SimulateEvaluator final : public Evaluator {
   const Structure& s_;
   const Trajectory& t_;
   simulation::Options o_;
-  std::shared_ptr<const simulation::TabulatedTrajectory> reference_, preview_reference_;
-  simulation::Simulator sim_, preview_sim_;            // preview_sim_: preview_options
+  std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
+  std::shared_ptr<PreviewTable> preview_table_;  // shared by the clones
+  simulation::Simulator sim_;
+  std::optional<simulation::Simulator> preview_sim_;   // preview_options, built on the first preview
   std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;

@@ -50,7 +50,9 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
     }
     if (holding.empty()) return results;
     for (ClosedLoopRun* lane : holding) lane->begin_hold();
-    if (together_) {
+    // A lone lane sweeps its own nodes as the kernel's lanes: one kernel call per period, not
+    // one per node with the other lanes idle (which doubled the CPU of batches of one).
+    if (together_ && holding.size() > 1) {
       const int used = static_cast<int>(holding.size());
       steppers.clear(), states.clear(), quadratures.clear();
       for (ClosedLoopRun* lane : holding)

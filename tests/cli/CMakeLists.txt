@@ -74,6 +74,11 @@ add_test(NAME search_batched_dock_aware_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware
           --experiment ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json --form rect:2x5 --trajectory lissajous
           --method exhaustive --dock-loads)
+# SubGroup hands the batch simulator one configuration at a time (a lone lane sweeps its own
+# nodes); its rows against the plain simulator's.
+add_test(NAME search_batched_subgroup_rect_3x4
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/subgroup
+          --form rect:3x4 --trajectory lissajous --method subgroup)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
           --form rect:2x7 --trajectory lissajous:0.5)

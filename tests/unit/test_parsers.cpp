@@ -149,6 +149,21 @@ BOOST_AUTO_TEST_CASE(wrench_csv_header_is_names_only) {
   BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("fx,fy,fz,mx,my,mz\n", "w.csv"); }), "no wrenches"));
 }
 
+// A header names the columns: reordered, the rows are read by name (not silently as fx,fy,fz,...),
+// and a header that is not the six components once each is refused.
+BOOST_AUTO_TEST_CASE(wrench_csv_header_orders_the_columns) {
+  const auto in_order = wrench_set_from_csv("fx,fy,fz,mx,my,mz\n1,2,3,4,5,6\n", "w.csv");
+  const auto reordered = wrench_set_from_csv("Mz, fz,FX,my,fy,mx\n6,3,1,5,2,4\n", "w.csv");
+  BOOST_TEST_REQUIRE(reordered.size() == 1u);
+  BOOST_TEST((reordered[0] == in_order[0]), reordered[0].transpose());
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("fz,fx,fy,mx,my,f\n1,2,3,4,5,6\n", "w.csv"); }),
+                            "w.csv:1: unknown column 'f' (known: fx, fy, fz, mx, my, mz)"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("fx,fy,fz,mx,my,fx\n1,2,3,4,5,6\n", "w.csv"); }),
+                            "w.csv:1: column 'fx' appears twice"));
+  BOOST_TEST(test::contains(error_of([] { wrench_set_from_csv("# t\na,b,c,d,e,f\n1,2,3,4,5,6\n", "w.csv"); }),
+                            "w.csv:2: unknown column 'a'"));
+}
+
 BOOST_AUTO_TEST_CASE(files_are_read_up_to_a_limit) {
   Scratch s;
   const std::string small = s.write("small.txt", "0123456789abc");

@@ -12,8 +12,9 @@ namespace modopt {
 // Throws std::invalid_argument naming the field and the problem.
 Vector6 parse_wrench(const std::string& text);
 // One wrench a line. Blank lines and lines starting with '#' are skipped; the first other line may
-// be a header of 6 column names (each a letter followed by letters, digits or '_', such as
-// fx,fy,fz,mx,my,mz; "inf" and "nan" are numbers, not names). CRLF reads like LF. Throws
+// be a header of 6 column names (a field that starts with a letter, other than "inf" and "nan",
+// is a name): fx, fy, fz, mx, my, mz in any order and any case, each once, and the rows are read
+// in the header's order; other names are refused. CRLF reads like LF. Throws
 // std::invalid_argument naming origin:line, or origin when there is no wrench.
 std::vector<Vector6> wrench_set_from_csv(const std::string& text, const std::string& origin);
 

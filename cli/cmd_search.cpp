@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -148,7 +149,7 @@ void register_search(CLI::App& app) {
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
   cmd->add_option("--top", opt->top, "list the K completed configurations of least effort with their margins")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   cmd->callback([opt, out, flight_options]() {
     if (opt->budget && *opt->budget < 1) throw std::invalid_argument("--budget must be at least 1 configuration");
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");

@@ -331,6 +331,9 @@ BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
                                {"--rate -1", "simulation.control_rate_hz must lie in (0, 100000], got -1"},
                            });
   expect_usage_errors("rank --form corner:3 --all ", {{"--rank-tol 1e300", "got 1e+300"}});
+  // CLI::PositiveNumber printed "not in range 0.000000 to " and the 309 digits of DBL_MAX.
+  expect_usage_errors("search --form rect:2x2 --trajectory hover:0.1 --quiet ",
+                      {{"--top 0", "--top: Value 0 not in range 1 to 2147483647"}});
 }
 
 // A second search of this process on the same results file is told so; another process's lock

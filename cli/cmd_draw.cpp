@@ -4,6 +4,7 @@
 #include "modopt/draw.hpp"
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/output_file.hpp"
+#include "modopt/params.hpp"
 
 #include <iostream>
 #include <memory>
@@ -31,17 +32,25 @@ void run(const DrawCliOptions& o) {
   if (o.has_config) k = parse_config(o.config, s.size());
   DrawOptions draw = o.draw;
   nlohmann::json loads;
+  std::string flight_failure;  // with --loads, why the flight did not complete
   if (!o.loads.empty()) {
     if (!k) throw std::invalid_argument("--loads needs --config: the configuration to fly");
     const auto trajectory = load_trajectory(o.loads);
     const experiment::DockFlight flight =
         experiment::fly_with_dock_loads(s, *k, *trajectory, simulation::Options{}, s.params().dock);
-    for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);
+    const simulation::Result& r = flight.result;
+    if (flight.recorder->samples() > 0)  // else the docks stay uncoloured: nothing was measured
+      for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);
+    const nlohmann::json measured = experiment::dock_loads_to_json(s, *flight.recorder);
     loads = {{"trajectory", trajectory->name()},
-             {"outcome", to_string(flight.result.outcome)},
-             {"worst_dock",
-              flight.recorder->worst_dock() < 0 ? nlohmann::json() : nlohmann::json(flight.recorder->worst_dock())},
-             {"peak_utilisation", flight.recorder->peak_utilisation()}};
+             {"outcome", to_string(r.outcome)},
+             {"worst_dock", measured["worst_dock"]},
+             {"peak_utilisation", measured["peak_utilisation"]}};
+    if (!r.completed())
+      flight_failure = "the flight along " + trajectory->name() + " stopped at t = " + format_number(r.time_reached_s) +
+                       " s, " + to_string(r.outcome) + (r.reason.empty() ? "" : ": " + r.reason) + "; " +
+                       (draw.dock_utilisation.empty() ? "the docks are not coloured"
+                                                      : "the docks show the loads of the time flown only");
   }
   const std::string svg = draw_svg(s, k ? &*k : nullptr, draw);
   if (!o.out.empty()) {
@@ -63,6 +72,7 @@ void run(const DrawCliOptions& o) {
     std::cout << svg;
   }
   if (!std::cout.flush()) throw std::runtime_error("writing to stdout failed");
+  if (!flight_failure.empty()) throw NegativeOutcome(flight_failure);
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ void run(const LoadsOptions& o) {
     const int worst = rec.worst_dock();
     if (worst < 0) {
       std::cout << "  a single module has no docks\n";
+    } else if (rec.samples() == 0) {
+      std::cout << "  dock loads        none: nothing was flown\n";
     } else {
       std::cout << std::setprecision(4) << "  worst dock        " << dock_name(s, rec.docks()[worst])
                 << ": utilisation " << rec.peak_utilisation() << " at t = " << rec.dock_peaks()[worst].time_s << " s"

@@ -10,6 +10,7 @@
 #include "modopt/trajectory.hpp"
 
 #include <Eigen/Geometry>
+#include <limits>
 
 namespace modopt::python {
 namespace {
@@ -79,8 +80,11 @@ py::dict loads(const Structure& s, py::handle config, py::handle trajectory_name
   const py::ssize_t docks = static_cast<py::ssize_t>(rec.docks().size());
   std::vector<double> peaks, times;
   std::vector<long> modules;
+  const double unmeasured = std::numeric_limits<double>::quiet_NaN();  // nothing was flown
   for (std::size_t e = 0; e < rec.docks().size(); ++e) {
-    peaks.push_back(rec.dock_peaks()[e].utilisation), times.push_back(rec.dock_peaks()[e].time_s);
+    const bool flown = rec.samples() > 0;
+    peaks.push_back(flown ? rec.dock_peaks()[e].utilisation : unmeasured);
+    times.push_back(flown ? rec.dock_peaks()[e].time_s : unmeasured);
     modules.insert(modules.end(), {rec.docks()[e].first, rec.docks()[e].second});
   }
   d["t"] = owning_array(std::move(flight.series->times_s), {steps});
@@ -124,7 +128,8 @@ void bind_simulate(py::module_& m) {
         "The magnets are the structure's params[\"dock\"]; options as for simulate. Returns the summary\n"
         "of `modopt loads --json` (docks, cuts, worst_dock, peak_utilisation, outcome) and arrays: t\n"
         "(steps,) s; utilisation (steps, docks), 1 = the dock opens; dock_modules (docks, 2) the module\n"
-        "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,).");
+        "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,). A run stopped\n"
+        "before its first control update measured nothing: its peaks are None (NaN in the arrays).");
 }
 
 }  // namespace modopt::python

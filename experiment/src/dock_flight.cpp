@@ -31,6 +31,10 @@ std::string cut_name(const Cut& c) {
 }
 
 nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoadRecorder& rec) {
+  // A run stopped before its first control update measured no load: every peak is null, not 0.
+  const auto measured = [flown = rec.samples() > 0](const nlohmann::json& value) {
+    return flown ? value : nlohmann::json();
+  };
   nlohmann::json docks = nlohmann::json::array(), cuts = nlohmann::json::array();
   for (std::size_t e = 0; e < rec.docks().size(); ++e) {
     const Dock& d = rec.docks()[e];
@@ -40,24 +44,24 @@ nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoad
          {"cells",
           {{s.form().cells[d.first].col, s.form().cells[d.first].row},
            {s.form().cells[d.second].col, s.form().cells[d.second].row}}},
-         {"peak_utilisation", p.utilisation},
-         {"time_s", p.time_s},
-         {"wrench_at_peak", {p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]}}});
+         {"peak_utilisation", measured(p.utilisation)},
+         {"time_s", measured(p.time_s)},
+         {"wrench_at_peak", measured({p.wrench[0], p.wrench[1], p.wrench[2], p.wrench[3], p.wrench[4], p.wrench[5]})}});
   }
   for (std::size_t c = 0; c < rec.cuts().size(); ++c) {
     const auto& p = rec.cut_peaks()[c];
     cuts.push_back({{"line", cut_name(rec.cuts()[c])},
                     {"docks", rec.cuts()[c].docks.size()},
-                    {"peak_force_n", p.force_n},
-                    {"force_time_s", p.force_time_s},
-                    {"peak_moment_n_m", p.moment_n_m},
-                    {"moment_time_s", p.moment_time_s}});
+                    {"peak_force_n", measured(p.force_n)},
+                    {"force_time_s", measured(p.force_time_s)},
+                    {"peak_moment_n_m", measured(p.moment_n_m)},
+                    {"moment_time_s", measured(p.moment_time_s)}});
   }
   const int worst = rec.worst_dock();
   return {{"docks", docks},
           {"cuts", cuts},
-          {"worst_dock", worst < 0 ? nlohmann::json() : nlohmann::json(worst)},
-          {"peak_utilisation", rec.peak_utilisation()}};
+          {"worst_dock", worst < 0 ? nlohmann::json() : measured(worst)},
+          {"peak_utilisation", measured(rec.peak_utilisation())}};
 }
 
 }  // namespace modopt::experiment

@@ -51,14 +51,18 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
 
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options) {
+  // A run stopped at t = 0 tracked nothing: its errors are null, not a perfect 0.
+  const auto tracking = [flown = r.time_reached_s > 0](double error) {
+    return flown ? nlohmann::json(error) : nlohmann::json();
+  };
   nlohmann::json j = {
       {"outcome", to_string(r.outcome)},
       {"reason", r.reason},
       {"effort_n_s", number_or_null(r.effort_n_s)},  // NaN unless completed (RunSummary::finish)
       {"partial_effort_n_s", number_or_null(r.partial_effort_n_s)},
-      {"rms_position_error_m", r.rms_position_error_m},
-      {"max_position_error_m", r.max_position_error_m},
-      {"max_attitude_error_rad", r.max_attitude_error_rad},
+      {"rms_position_error_m", tracking(r.rms_position_error_m)},
+      {"max_position_error_m", tracking(r.max_position_error_m)},
+      {"max_attitude_error_rad", tracking(r.max_attitude_error_rad)},
       {"simulated_time_s", r.time_reached_s},
       {"control_steps", r.steps},
       {"wall_time_s", r.wall_time_s},

@@ -112,6 +112,16 @@ def test_loads(cli, rect, tmp_path):
     assert py["dock_peak_utilisation"].max() == py["peak_utilisation"]
 
 
+def test_loads_of_a_flight_stopped_at_the_start_measure_nothing(cli, rect):
+    """Configuration 0 cannot give lissajous' Fx at t = 0: no load was measured, so no peak is 0."""
+    py = modopt.loads(rect, "0" * 10, trajectory="lissajous:1")
+    c = cli("loads", "--form", form_path("rect-2x5.txt"), "--config", "0" * 10, "--trajectory", "lissajous:1")
+    assert py["outcome"] == c["outcome"] == "infeasible" and py["simulated_time_s"] == 0
+    assert py["peak_utilisation"] is None and py["worst_dock"] is None and py["docks"] == c["docks"]
+    assert all(d["peak_utilisation"] is None for d in py["docks"]) and py["utilisation"].shape == (0, 13)
+    assert np.isnan(py["dock_peak_utilisation"]).all() and np.isnan(py["dock_peak_time_s"]).all()
+
+
 def test_loads_reads_the_dock_parameters_of_the_structure(rect):
     """Twice the magnet pull halves every utilisation (both terms scale with 1/P)."""
     weak = modopt.loads(rect, "0100000110", trajectory="lissajous:1")

@@ -28,6 +28,7 @@ void thrust_vectors(const Config& k, const std::vector<double>& thrust, const st
 }
 
 void DockLoadRecorder::on_sample(const Sample& sample) {
+  ++samples_;
   thrust_vectors(k_, sample.thrust, sample.roll, forces_);
   const std::vector<Vector6> loads = module_loads(s_, forces_, sample.state.angular_velocity);
   const std::vector<Vector6> wrenches = map_.dock_wrenches(loads);

@@ -123,6 +123,40 @@ BOOST_AUTO_TEST_CASE(failed_simulate_prints_no_zeros_that_look_like_results) {
              text.out);
   const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + sim + " --json 2>/dev/null").out);
   BOOST_TEST(j["effort_n_s"].is_null());
+  for (const char* error : {"rms_position_error_m", "max_position_error_m", "max_attitude_error_rad"})
+    BOOST_TEST(j[error].is_null(), error << " of a run stopped at t = 0: " << j[error]);
   BOOST_TEST(j["static_reasons"][0]["quantity"] == "lateral x");
   BOOST_TEST(contains(text.out, "  outcome           " + j["outcome"].get<std::string>() + " at t = "), text.out);
+}
+
+// A flight stopped at t = 0 measured no dock load: `loads` says so and its peaks are null, not 0;
+// `draw --loads` leaves the docks uncoloured, and a flight that stopped later colours them by the
+// time flown; both are a negative outcome naming why.
+BOOST_AUTO_TEST_CASE(dock_loads_of_a_failed_flight_are_not_zeros) {
+  const std::string loads = "loads --form rect:2x2 --config 0000 --trajectory " + sway_x();
+  const auto text = run_cli(loads);
+  BOOST_TEST(text.exit_code == 1, text.out);
+  BOOST_TEST(contains(text.out, "dock loads        none: nothing was flown"), text.out);
+  BOOST_TEST(!contains(text.out, "worst dock"), text.out);
+  const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + loads + " --json 2>/dev/null").out);
+  BOOST_TEST(j["peak_utilisation"].is_null());
+  BOOST_TEST(j["worst_dock"].is_null());
+  BOOST_TEST(j["docks"].size() == 4u);
+  for (const auto& dock : j["docks"]) BOOST_TEST(dock["peak_utilisation"].is_null());
+  for (const auto& cut : j["cuts"]) BOOST_TEST(cut["peak_force_n"].is_null());
+
+  const auto none = run_shell("\"$MODOPT\" draw --form rect:2x2 --config 0000 --loads " + sway_x() + " 2>&1");
+  BOOST_TEST(none.exit_code == 1, none.out);
+  BOOST_TEST(!contains(none.out, "data-utilisation"), none.out);
+  BOOST_TEST(contains(none.out, "stopped at t = 0 s, infeasible: allocation infeasible"), none.out);
+  BOOST_TEST(contains(none.out, "the docks are not coloured"), none.out);
+  // Yawing 100 rad in 1 s: the structure follows for 0.04 s, then Mz runs out.
+  const std::string spin = scratch_path("spin.json");
+  std::ofstream(spin) << R"({"type": "waypoints", "points": [[0, 0, 0], [1, 0, 0]], "times_s": [0, 1],)"
+                         R"( "yaw_rad": [0, 100]})";
+  const auto part = run_shell("\"$MODOPT\" draw --form rect:2x3 --config 001110 --loads " + spin + " 2>&1");
+  BOOST_TEST(part.exit_code == 1, part.out);
+  BOOST_TEST(contains(part.out, "data-utilisation"), part.out);
+  BOOST_TEST(contains(part.out, "the docks show the loads of the time flown only"), part.out);
+  BOOST_TEST(run_cli("draw --form rect:2x3 --config 001110 --loads hover:0.2").exit_code == 0);
 }

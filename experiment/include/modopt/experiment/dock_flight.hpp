@@ -32,7 +32,8 @@ std::string dock_name(const Structure& s, const Dock& d);
 std::string cut_name(const Cut& c);
 
 // Per dock (modules, cells, peak utilisation, its time, the wrench then) and per cut, the worst
-// dock and the peak: the object of `modopt loads --json`.
+// dock and the peak: the object of `modopt loads --json`. A run that stopped before its first
+// control update has them all null.
 nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoadRecorder& recorder);
 
 }  // namespace modopt::experiment

@@ -42,6 +42,9 @@ class DockLoadRecorder final : public Observer {
   // The dock with the largest peak utilisation (-1 for a single module: no docks).
   int worst_dock() const;
   double peak_utilisation() const;
+  // Control updates observed: 0 when the run stopped before its first, and then the peaks above
+  // are no measurement.
+  std::size_t samples() const { return samples_; }
 
  private:
   const Structure& s_;
@@ -56,6 +59,7 @@ class DockLoadRecorder final : public Observer {
   std::function<void(double, const std::vector<double>&)> per_sample_;
   std::vector<Eigen::Vector3d> forces_;
   std::vector<double> utilisation_;
+  std::size_t samples_ = 0;
 };
 
 }  // namespace modopt::simulation

@@ -8,6 +8,7 @@
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
+#include "modopt/trajectory_file.hpp"
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -123,6 +124,7 @@ void bind_simulate(py::module_& m) {
       "A diverged or infeasible run is an outcome, not an exception.";
   m.def("simulate", &simulate, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         doc.c_str());
+  m.attr("MAX_TRAJECTORY_SAMPLES") = kMaxTrajectorySamples;  // tabulate refuses more before sampling
   m.def("loads", &loads, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         "Fly one configuration and record the load on every dock (`modopt loads --json`; docs/dock_loads.md).\n\n"
         "The magnets are the structure's params[\"dock\"]; options as for simulate. Returns the summary\n"

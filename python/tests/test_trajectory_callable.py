@@ -37,6 +37,13 @@ def test_tabulate_samples_at_the_rate_and_refuses_what_it_cannot_use():
         modopt.tabulate(lambda t: (0, 0), 1.0)
     with pytest.raises(ValueError, match="v must be 3 numbers"):
         modopt.tabulate(lambda t: ([0, 0, t], [0, 0], [0, 0, 0]), 1.0)
+    # More samples than a task takes is refused before the function is called once (1e9 s at 1 kHz
+    # tried to allocate 7 TiB; 200 s called it 200001 times to be refused by the reader).
+    calls = []
+    for duration, rate in [(200.0, 1000.0), (1e9, 1000.0), (1.0, 1e308)]:
+        with pytest.raises(ValueError, match=f"a sampled task takes at most {modopt._modopt.MAX_TRAJECTORY_SAMPLES}"):
+            modopt.tabulate(lambda t: calls.append(t) or lissajous(t), duration, rate_hz=rate)
+    assert not calls
 
 
 def test_a_search_over_arrays_equals_the_search_over_their_csv_file(tmp_path):

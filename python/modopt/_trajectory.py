@@ -19,9 +19,10 @@ def tabulate(function, duration_s, rate_hz=1000.0):
         raise ValueError(f"duration_s must be a positive number of seconds, got {duration_s}")
     if not (np.isfinite(rate_hz) and rate_hz >= 200):
         raise ValueError(f"rate_hz must be at least the 200 Hz control rate, got {rate_hz}")
-    if duration_s * rate_hz + 1 > MAX_TRAJECTORY_SAMPLES:  # refused before sampling, not by the reader after it
-        raise ValueError(f"{duration_s:g} s at {rate_hz:g} Hz is {duration_s * rate_hz + 1:.0f} samples; a sampled task "
-                         f"takes at most {MAX_TRAJECTORY_SAMPLES} (lower rate_hz, at least 200, or shorten the task)")
+    samples = duration_s * rate_hz + 1
+    if samples > MAX_TRAJECTORY_SAMPLES:  # refused before sampling, not by the reader after it
+        raise ValueError(f"{duration_s:g} s at {rate_hz:g} Hz is {samples:.6g} samples; a sampled task takes at most "
+                         f"{MAX_TRAJECTORY_SAMPLES} (lower rate_hz, at least 200, or shorten the task)")
     times = np.linspace(0.0, duration_s, int(round(duration_s * rate_hz)) + 1)
     samples = [function(float(t)) for t in times]
     width = {len(s) for s in samples}

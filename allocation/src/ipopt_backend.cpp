@@ -13,6 +13,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -35,6 +37,22 @@ struct Triplet {
   Number value;
 };
 
+// The rows of A x = W* that Ipopt gets: all six, except with fewer than six forces (one or two
+// modules), where Ipopt refuses more equalities than unknowns (Not_Enough_Degrees_Of_Freedom) and
+// gets a largest independent subset of the rows instead. The others are combinations of those on
+// the range of A, and the residual check on all six rows refuses a W* outside it.
+std::vector<Index> equality_rows(const Matrix6X& a) {
+  std::vector<Index> rows;
+  if (a.cols() >= 6) {
+    for (Index r = 0; r < 6; ++r) rows.push_back(r);
+    return rows;
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a.transpose());  // pivots: independent rows of A
+  for (Eigen::Index j = 0; j < qr.rank(); ++j) rows.push_back(static_cast<Index>(qr.colsPermutation().indices()[j]));
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
 class QpTnlp final : public Ipopt::TNLP {
  public:
   QpTnlp(const ForceLimits& limits, bool cone, const DockConstraints* docks)
@@ -43,12 +61,13 @@ class QpTnlp final : public Ipopt::TNLP {
   // With docks, after their own set_matrix.
   void set_matrix(const Matrix6X& a) {
     n_ = static_cast<Index>(a.cols() / 2);
+    wrench_rows_ = equality_rows(a);
     triplets_.clear();
     for (Index c = 0; c < a.cols(); ++c)
-      for (Index r = 0; r < 6; ++r)
-        if (a(r, c) != 0.0) triplets_.push_back({r, c, a(r, c)});
+      for (Index e = 0; e < equalities(); ++e)
+        if (a(wrench_rows_[e], c) != 0.0) triplets_.push_back({e, c, a(wrench_rows_[e], c)});
     dock_triplets_.clear();
-    const Index first = 6 + (cone_ ? 3 * n_ : 0);
+    const Index first = equalities() + (cone_ ? 3 * n_ : 0);
     for (Index r = 0; docks_ && r < docks_->rows().rows(); ++r)
       for (Index c = 0; c < a.cols(); ++c)
         if (docks_->rows()(r, c) != 0.0) dock_triplets_.push_back({first + r, c, docks_->rows()(r, c)});
@@ -65,7 +84,7 @@ class QpTnlp final : public Ipopt::TNLP {
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = 2 * n_;
-    m = 6 + (cone_ ? 3 * n_ : 0) + (docks_ ? static_cast<Index>(docks_->rows().rows()) : 0);
+    m = equalities() + (cone_ ? 3 * n_ : 0) + (docks_ ? static_cast<Index>(docks_->rows().rows()) : 0);
     nnz_jac = static_cast<Index>(triplets_.size()) + (cone_ ? 6 * n_ : 0) + static_cast<Index>(dock_triplets_.size());
     nnz_h = 2 * n_;  // diagonal
     style = C_STYLE;
@@ -82,13 +101,14 @@ class QpTnlp final : public Ipopt::TNLP {
         xl[2 * i + 1] = limits_.fz_min, xu[2 * i + 1] = limits_.fz_max;
       }
     }
-    for (Index r = 0; r < 6; ++r) gl[r] = gu[r] = w_[r];
+    const Index eq = equalities();
+    for (Index e = 0; e < eq; ++e) gl[e] = gu[e] = w_[wrench_rows_[e]];
     const Index docks_from = m - static_cast<Index>(dock_bounds_.size() * (docks_ != nullptr));
-    for (Index c = 6; c < m; ++c) {
+    for (Index c = eq; c < m; ++c) {
       gl[c] = -1e19;  // Ipopt's -infinity
-      gu[c] = c >= docks_from    ? dock_bounds_[c - docks_from]
-              : (c - 6) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max
-                                 : 0.0;
+      gu[c] = c >= docks_from     ? dock_bounds_[c - docks_from]
+              : (c - eq) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max
+                                  : 0.0;
     }
     return true;
   }
@@ -114,9 +134,10 @@ class QpTnlp final : public Ipopt::TNLP {
     for (const auto& t : dock_triplets_) g[t.row] += t.value * x[t.col];
     for (Index i = 0; cone_ && i < n_; ++i) {
       const Number fy = x[2 * i], fz = x[2 * i + 1];
-      g[6 + 3 * i] = fy * fy + fz * fz;                    // ‖F_i‖² ≤ T²
-      g[6 + 3 * i + 1] = fy - limits_.tan_roll_max * fz;   // Fy ≤ tanφ Fz
-      g[6 + 3 * i + 2] = -fy - limits_.tan_roll_max * fz;  // −Fy ≤ tanφ Fz
+      const Index c = equalities() + 3 * i;
+      g[c] = fy * fy + fz * fz;                    // ‖F_i‖² ≤ T²
+      g[c + 1] = fy - limits_.tan_roll_max * fz;   // Fy ≤ tanφ Fz
+      g[c + 2] = -fy - limits_.tan_roll_max * fz;  // −Fy ≤ tanφ Fz
     }
     return true;
   }
@@ -126,7 +147,7 @@ class QpTnlp final : public Ipopt::TNLP {
       for (Index k = 0; k < nt; ++k) rows[k] = triplets_[k].row, cols[k] = triplets_[k].col;
       for (Index i = 0, k = nt; cone_ && i < n_; ++i)
         for (Index c = 0; c < 3; ++c)
-          for (Index v = 0; v < 2; ++v, ++k) rows[k] = 6 + 3 * i + c, cols[k] = 2 * i + v;
+          for (Index v = 0; v < 2; ++v, ++k) rows[k] = equalities() + 3 * i + c, cols[k] = 2 * i + v;
       for (Index k = 0; k < static_cast<Index>(dock_triplets_.size()); ++k)
         rows[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].row,
                                          cols[nt + (cone_ ? 6 * n_ : 0) + k] = dock_triplets_[k].col;
@@ -151,7 +172,7 @@ class QpTnlp final : public Ipopt::TNLP {
       for (Index i = 0; i < n; ++i) rows[i] = cols[i] = i;
       return true;
     }
-    for (Index i = 0; i < n; ++i) values[i] = obj_factor + (cone_ ? 2.0 * lambda[6 + 3 * (i / 2)] : 0.0);
+    for (Index i = 0; i < n; ++i) values[i] = obj_factor + (cone_ ? 2.0 * lambda[equalities() + 3 * (i / 2)] : 0.0);
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
@@ -163,10 +184,13 @@ class QpTnlp final : public Ipopt::TNLP {
   }
 
  private:
+  Index equalities() const { return static_cast<Index>(wrench_rows_.size()); }
+
   ForceLimits limits_;
   bool cone_;
   const DockConstraints* docks_;  // the allocator's, or none
   Index n_ = 0;
+  std::vector<Index> wrench_rows_;  // the rows of A x = W* given to Ipopt (equality_rows)
   std::vector<Triplet> triplets_, dock_triplets_;
   Eigen::VectorXd dock_bounds_;
   Vector6 w_ = Vector6::Zero();
@@ -248,9 +272,11 @@ class IpoptAllocator final : public Allocator {
       const double limit = residual_limit(options_, a_, w, out.forces);
       const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
       out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
-      if (out.status != Outcome::completed)
+      if (out.status != Outcome::completed) {
         out.message = "Ipopt converged to a point whose wrench misses W* by " + format_number(violation) + " (limit " +
                       format_number(limit) + ")";
+        certify_infeasible(w, out);
+      }
       out.dock_utilisation = docks_ ? docks_->peak_utilisation(out.forces, omega_, &out.worst_dock) : 0.0;
       if (docks_ && out.status == Outcome::completed && out.dock_utilisation > docks_->utilisation_max()) {
         out.status = Outcome::solver_failure;
@@ -275,6 +301,10 @@ class IpoptAllocator final : public Allocator {
   void classify_failure(Ipopt::ApplicationReturnStatus rs, const Vector6& w, Result& out) {
     out.status = Outcome::solver_failure;
     out.message = "Ipopt: " + describe(rs);
+    certify_infeasible(w, out);
+  }
+  // A solver failure in out becomes infeasible when the exact solver proves it, and says so.
+  void certify_infeasible(const Vector6& w, Result& out) {
     Result exact;
     certifier_->solve(w, exact);
     if (exact.status == Outcome::infeasible) {

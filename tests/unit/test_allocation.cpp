@@ -203,6 +203,48 @@ BOOST_AUTO_TEST_CASE(huge_force_limits_still_produce_the_wrench) {
   }
 }
 
+// One or two modules have fewer forces than the six rows of A x = W*, which Ipopt refused as
+// "not enough degrees of freedom" for every wrench. Every backend gives the exact solver's
+// distribution of a reachable wrench, and a wrench outside the range of A is infeasible.
+BOOST_AUTO_TEST_CASE(every_backend_allocates_for_one_and_two_modules) {
+  const double mg = kParams.mass_kg * kParams.gravity_m_s2;
+  Vector6 lateral = Vector6::Zero();  // Fx and Fy with the hover thrust: reachable by "01" and "1"
+  lateral << 0.02, 0.01, 0, 0, 0, 0;
+  int compared = 0;
+  for (const auto& [spec, bits] : std::vector<std::pair<std::string, std::string>>{
+           {"line:1", "0"}, {"line:1", "1"}, {"line:2", "00"}, {"line:2", "01"}, {"rect:1x2", "11"}}) {
+    const Structure s(load_form(spec), kParams);
+    const Matrix6X a = allocation_matrix(s, parse_config(bits, s.size()));
+    Vector6 hover = Vector6::Zero();
+    hover[2] = s.size() * mg;
+    Vector6 pitch = hover;  // My: one module on the x axis of two can give it, a single module cannot
+    pitch[4] = 0.002;
+    Vector6 roll = hover;  // Mx: no module off the x axis, so no backend can give it
+    roll[3] = 0.002;
+    auto exact = make_allocator(Backend::active_set, kLimits);
+    exact->set_matrix(a);
+    for (const auto& name : backend_names()) {
+      auto alloc = make_allocator(parse_backend(name), kLimits);
+      alloc->set_matrix(a);
+      for (const Vector6& w : {hover, pitch, Vector6(hover + lateral), roll}) {
+        Result want, got;
+        exact->solve(w, want);
+        alloc->solve(w, got);
+        BOOST_TEST((got.status == want.status), name << " " << spec << " " << bits << " " << w.transpose() << ": "
+                                                     << to_string(got.status) << " (" << got.message << ")");
+        if (want.status == Outcome::completed && got.status == Outcome::completed) {
+          BOOST_TEST((got.forces - want.forces).cwiseAbs().maxCoeff() <= 1e-7, name << " " << spec << " " << bits);
+          ++compared;
+        }
+      }
+      Result r;
+      alloc->solve(roll, r);
+      BOOST_TEST((r.status == Outcome::infeasible), name << " " << spec << ": Mx from modules on the x axis");
+    }
+  }
+  BOOST_TEST(compared >= 20);  // hover everywhere, pitch and lateral where reachable
+}
+
 BOOST_AUTO_TEST_CASE(infeasible_wrenches_are_infeasible_for_every_backend) {
   const Structure s(load_form("rect:2x5"), kParams);
   Vector6 too_heavy = Vector6::Zero();

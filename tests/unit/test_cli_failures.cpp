@@ -32,6 +32,11 @@ std::string sway_x() {
   return path;
 }
 
+// The --json answer of a negative outcome (exit 1, its message on stderr).
+nlohmann::json json_of_failure(const std::string& args) {
+  return nlohmann::json::parse(run_shell("\"$MODOPT\" " + args + " --json 2>/dev/null").out);
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -121,7 +126,7 @@ BOOST_AUTO_TEST_CASE(failed_simulate_prints_no_zeros_that_look_like_results) {
                       "static reason     the trajectory asks for 1 m/s^2 along x at t = 0 s; "
                       "configuration 0000 can give 0 m/s^2 (0 of 4 modules push along x"),
              text.out);
-  const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + sim + " --json 2>/dev/null").out);
+  const auto j = json_of_failure(sim);
   BOOST_TEST(j["effort_n_s"].is_null());
   for (const char* error : {"rms_position_error_m", "max_position_error_m", "max_attitude_error_rad"})
     BOOST_TEST(j[error].is_null(), error << " of a run stopped at t = 0: " << j[error]);
@@ -138,7 +143,7 @@ BOOST_AUTO_TEST_CASE(dock_loads_of_a_failed_flight_are_not_zeros) {
   BOOST_TEST(text.exit_code == 1, text.out);
   BOOST_TEST(contains(text.out, "dock loads        none: nothing was flown"), text.out);
   BOOST_TEST(!contains(text.out, "worst dock"), text.out);
-  const auto j = nlohmann::json::parse(run_shell("\"$MODOPT\" " + loads + " --json 2>/dev/null").out);
+  const auto j = json_of_failure(loads);
   BOOST_TEST(j["peak_utilisation"].is_null());
   BOOST_TEST(j["worst_dock"].is_null());
   BOOST_TEST(j["docks"].size() == 4u);

@@ -66,7 +66,8 @@ design::Options design_options(const DesignCliOptions& o) {
   return d;
 }
 
-void print_table(const design::Summary& s, int top) {
+// wrench_set: the efforts are sums of static rotor-force norms (N), not flight integrals (N s).
+void print_table(const design::Summary& s, int top, bool wrench_set) {
   std::cout << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched (" << s.forms_resumed
             << " resumed), " << s.configurations_simulated << " configurations simulated, " << std::setprecision(3)
             << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ") << s.stop_reason << '\n';
@@ -76,8 +77,9 @@ void print_table(const design::Summary& s, int top) {
   const bool docks = std::any_of(s.ranked.begin(), s.ranked.end(),
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
   std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
-            << std::setw(14) << "effort[N s]" << std::setw(14) << "score[N s]" << std::setw(6) << "rank"
-            << (docks ? "  peak-dock" : "") << "  " << std::left << std::setw(12) << "outcome"
+            << std::setw(14) << (wrench_set ? "effort[N]" : "effort[N s]") << std::setw(14)
+            << (wrench_set ? "score[N]" : "score[N s]") << std::setw(6) << "rank" << (docks ? "  peak-dock" : "")
+            << "  " << std::left << std::setw(12) << "outcome"
             << "cells (col:row)\n";
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     const design::Design& d = s.ranked[i];
@@ -127,7 +129,7 @@ void run(const DesignCliOptions& o) {
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
-  else print_table(s, o.top);
+  else print_table(s, o.top, /*wrench_set=*/!task.wrenches.empty());
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

@@ -52,9 +52,13 @@ experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on
   return e;
 }
 
-// Everything one process searches with, validated before any results file is touched.
-search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experiment::PreparedSearch& in) {
-  in = experiment::prepare_search(search_experiment(o, ranks_on_node));
+// Everything one process searches with, validated before any results file is touched. Every file
+// is read here once: a pipe (--params <(...)) gives its text to the first reading only.
+search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experiment::PreparedSearch& in,
+                          EffortAccuracy& accuracy) {
+  const experiment::Experiment e = search_experiment(o, ranks_on_node);
+  accuracy = effort_accuracy(e);
+  in = experiment::prepare_search(e);
   std::string stamp;
   for (const auto& [key, value] : in.stamp().fields) stamp += key + ": " + value + "\n";
   // Compared among the ranks too, though not in the file: an --out given only to a rank other
@@ -73,7 +77,8 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, search::RemoteWorkers* remote) {
+void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const EffortAccuracy& accuracy,
+          search::RemoteWorkers* remote) {
   const Structure& s = *in.structure;
   const search::Options& so = in.options;
   experiment::SearchRun run;
@@ -99,7 +104,6 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, searc
   const search::Row* best = nullptr;
   for (const search::Row& row : top.rows())
     if (row.bits == r.best_config) best = &row;
-  const EffortAccuracy accuracy = effort_accuracy(search_experiment(o, 1));
   if (o.form.json) {
     nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
@@ -119,8 +123,9 @@ void run(const SearchCliOptions& o) {
     return;
   }
   experiment::PreparedSearch in;
-  run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in); },
-                   [&](search::RemoteWorkers* remote) { lead(o, in, remote); });
+  EffortAccuracy accuracy;
+  run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in, accuracy); },
+                   [&](search::RemoteWorkers* remote) { lead(o, in, accuracy, remote); });
 }
 
 }  // namespace

@@ -323,6 +323,23 @@ BOOST_AUTO_TEST_CASE(failed_runs_carry_no_effort) {
   BOOST_TEST(done["effort_n_s"].get<double>() == done["partial_effort_n_s"].get<double>());
 }
 
+// Every input file is read once, so a pipe works as one: search read --params, --payload and
+// --experiment a second time after the search (for the effort's accuracy) and failed on the empty
+// pipe ("malformed JSON"), losing the answer.
+BOOST_AUTO_TEST_CASE(search_reads_its_files_once_so_pipes_work) {
+  const std::string params = modopt::test::scratch_path("pipe_params.json");
+  std::ofstream(params) << R"({"mass_kg": 0.05})";
+  const std::string search = "search --form rect:2x2 --trajectory hover:0.1 --quiet --method exhaustive --json ";
+  const auto from_file = json_of(search + "--params " + params);
+  for (const std::string& pipe :
+       {"--params <(cat " + params + ")", "--experiment <(echo '{\"module\": {\"mass_kg\": 0.05}}')",
+        "--params " + params + " --payload <(echo '[{\"mass_kg\": 1e-9, \"cell\": [0, 0]}]')"}) {
+    const auto j = json_of(search + pipe);
+    BOOST_TEST(j["best_config"] == from_file["best_config"], pipe);
+    BOOST_TEST(std::abs(j["best_effort"].get<double>() / from_file["best_effort"].get<double>() - 1) < 1e-6, pipe);
+  }
+}
+
 // Numbers in messages are printed %g-like: 1e300 is "1e+300", not 301 digits.
 BOOST_AUTO_TEST_CASE(numbers_in_messages_are_short) {
   const std::string sim = "simulate --form rect:2x5 --config 1000110001 --trajectory hover:0.1 ";

@@ -331,9 +331,9 @@ BOOST_AUTO_TEST_CASE(search_reads_its_files_once_so_pipes_work) {
   std::ofstream(params) << R"({"mass_kg": 0.05})";
   const std::string search = "search --form rect:2x2 --trajectory hover:0.1 --quiet --method exhaustive --json ";
   const auto from_file = json_of(search + "--params " + params);
-  for (const std::string& pipe :
-       {"--params <(cat " + params + ")", "--experiment <(echo '{\"module\": {\"mass_kg\": 0.05}}')",
-        "--params " + params + " --payload <(echo '[{\"mass_kg\": 1e-9, \"cell\": [0, 0]}]')"}) {
+  for (const std::string& pipe : std::vector<std::string>{
+           "--params <(cat " + params + ")", "--experiment <(echo '{\"module\": {\"mass_kg\": 0.05}}')",
+           "--params " + params + " --payload <(echo '[{\"mass_kg\": 1e-9, \"cell\": [0, 0]}]')"}) {
     const auto j = json_of(search + pipe);
     BOOST_TEST(j["best_config"] == from_file["best_config"], pipe);
     BOOST_TEST(std::abs(j["best_effort"].get<double>() / from_file["best_effort"].get<double>() - 1) < 1e-6, pipe);

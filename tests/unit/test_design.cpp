@@ -397,7 +397,8 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(r.out, "\"forms_searched\": 19"));
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --top 2 --draw-best " + dir);
   BOOST_TEST(r.exit_code == 0);
-  BOOST_TEST(contains(r.out, "effort[N]    score[N]"), r.out);  // a wrench set's effort is N, not N s
+  BOOST_TEST(contains(r.out, "effort[N] "), r.out);  // a wrench set's effort is N, not N s
+  BOOST_TEST(!contains(r.out, "[N s]"), r.out);
   std::ifstream svg(dir + "/design-1.svg");
   const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
   BOOST_TEST(contains(text, "<svg"));

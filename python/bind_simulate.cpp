@@ -8,8 +8,10 @@
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
+#include "modopt/trajectory_file.hpp"
 
 #include <Eigen/Geometry>
+#include <limits>
 
 namespace modopt::python {
 namespace {
@@ -79,8 +81,11 @@ py::dict loads(const Structure& s, py::handle config, py::handle trajectory_name
   const py::ssize_t docks = static_cast<py::ssize_t>(rec.docks().size());
   std::vector<double> peaks, times;
   std::vector<long> modules;
+  const double unmeasured = std::numeric_limits<double>::quiet_NaN();  // nothing was flown
   for (std::size_t e = 0; e < rec.docks().size(); ++e) {
-    peaks.push_back(rec.dock_peaks()[e].utilisation), times.push_back(rec.dock_peaks()[e].time_s);
+    const bool flown = rec.samples() > 0;
+    peaks.push_back(flown ? rec.dock_peaks()[e].utilisation : unmeasured);
+    times.push_back(flown ? rec.dock_peaks()[e].time_s : unmeasured);
     modules.insert(modules.end(), {rec.docks()[e].first, rec.docks()[e].second});
   }
   d["t"] = owning_array(std::move(flight.series->times_s), {steps});
@@ -119,12 +124,14 @@ void bind_simulate(py::module_& m) {
       "A diverged or infeasible run is an outcome, not an exception.";
   m.def("simulate", &simulate, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         doc.c_str());
+  m.attr("MAX_TRAJECTORY_SAMPLES") = kMaxTrajectorySamples;  // tabulate refuses more before sampling
   m.def("loads", &loads, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         "Fly one configuration and record the load on every dock (`modopt loads --json`; docs/dock_loads.md).\n\n"
         "The magnets are the structure's params[\"dock\"]; options as for simulate. Returns the summary\n"
         "of `modopt loads --json` (docks, cuts, worst_dock, peak_utilisation, outcome) and arrays: t\n"
         "(steps,) s; utilisation (steps, docks), 1 = the dock opens; dock_modules (docks, 2) the module\n"
-        "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,).");
+        "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,). A run stopped\n"
+        "before its first control update measured nothing: its peaks are None (NaN in the arrays).");
 }
 
 }  // namespace modopt::python

@@ -27,6 +27,7 @@ constexpr int kSampleBits = 12;      // 2^12 = kSampleCount: beyond, a seeded sa
 constexpr double kMirrorTol = 1e-9;  // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kPreviewsPerThreeBudget = 8;  // the preview search: 8 previews per 3 of the budget
+constexpr int kPreviewStep = 4;              // moves previewed at once before the centre is chosen anew
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
 std::uint64_t splitmix(std::uint64_t& state) {
@@ -188,40 +189,37 @@ class Guided {
   }
 
   // Best-first local search on the previews, within 8/3 of the budget of them (16n for 6n
-  // flights; a preview costs about half a flight): from the n best-ranked configurations the
-  // surrogate finds feasible, the completing preview of least effort not yet expanded has the n
-  // of its moves (single, mirror-pair and swap flips) of least surrogate that the surrogate
-  // finds feasible previewed. The static surrogate ranks configurations that hold their attitude
-  // first; the previews see the ones that lean. Swaps keep how many modules are turned, which
-  // sets the balance of lateral force in x and y, so they move along a level that single flips
-  // can only cross. Returns the half-n of least preview (ties: surrogate, bits), failed previews
-  // last.
+  // flights; a preview costs about half a flight): from the seeds, the completing preview of
+  // least effort whose moves are not all used has its next 4 moves previewed, so the search
+  // follows an improvement as soon as one is seen. A configuration's moves are the n of its
+  // single, mirror-pair and swap flips of least surrogate that the surrogate finds feasible. The
+  // static surrogate ranks configurations that hold their attitude first; the previews see the
+  // ones that lean. Swaps keep how many modules are turned, which sets the balance of lateral
+  // force in x and y, so they move along a level that single flips can only cross. Returns the
+  // half-n of least preview (ties: surrogate, bits), failed previews last.
   std::vector<Config> preview_search(const std::vector<Config>& ranked) {
     const std::size_t limit = static_cast<std::size_t>((kPreviewsPerThreeBudget * budget_ + 2) / 3);
-    std::vector<Config> seeds;
-    for (const Config& k : ranked)
-      if (static_cast<int>(seeds.size()) < n_ && surrogate(k) < kInf && admissible(k)) seeds.push_back(k);
+    std::vector<Config> seeds = preview_seeds(ranked);
     seeds.resize(std::min(seeds.size(), limit));
     compute_previews(seeds);
-    for (std::set<Config> expanded; preview_.size() < limit;) {
-      const auto centre = least_preview(expanded);
+    std::map<Config, Moves> moves;  // of every configuration chosen as a centre
+    for (std::set<Config> spent; preview_.size() < limit;) {
+      const auto centre = least_preview(spent);
       if (!centre) break;
-      expanded.insert(*centre);
-      std::vector<Config> candidates = flips(*centre);
-      for (int i = 0; i < n_; ++i)
-        for (int j = 0; j < n_; ++j)
-          if ((*centre)[i] == 1 && (*centre)[j] == 0) {
-            Config c = *centre;
-            c[i] = 0, c[j] = 1;
-            candidates.push_back(c);
-          }
-      order(candidates);
-      std::vector<Config> moves;
-      for (const Config& c : candidates)
-        if (static_cast<int>(moves.size()) < n_ && preview_.size() + moves.size() < limit && !preview_.count(c) &&
-            surrogate(c) < kInf && admissible(c) && std::find(moves.begin(), moves.end(), c) == moves.end())
-          moves.push_back(c);
-      compute_previews(moves);
+      auto it = moves.find(*centre);
+      if (it == moves.end()) it = moves.emplace(*centre, Moves{preview_moves(*centre)}).first;
+      Moves& m = it->second;
+      std::vector<Config> step;
+      for (; m.next < m.ordered.size() && m.used < n_ && static_cast<int>(step.size()) < kPreviewStep &&
+             preview_.size() + step.size() < limit;
+           ++m.next) {
+        const Config& c = m.ordered[m.next];
+        if (!preview_.count(c) && surrogate(c) < kInf && admissible(c) &&
+            std::find(step.begin(), step.end(), c) == step.end())
+          step.push_back(c), ++m.used;
+      }
+      if (m.next >= m.ordered.size() || m.used >= n_) spent.insert(*centre);
+      compute_previews(step);
     }
     std::vector<std::pair<std::tuple<double, double, Config>, Config>> keyed;
     for (const auto& [k, value] : preview_) keyed.push_back({{value, surrogate(k), k}, k});
@@ -230,6 +228,45 @@ class Guided {
     for (const auto& [key, k] : keyed)
       if (static_cast<int>(start.size()) < (n_ + 1) / 2) start.push_back(k);
     return start;
+  }
+
+  // A centre's candidate moves, in surrogate order: single and mirror-pair flips, then swaps.
+  struct Moves {
+    std::vector<Config> ordered;
+    std::size_t next = 0;  // the first not yet looked at
+    int used = 0;          // how many were previewed from this centre
+  };
+  std::vector<Config> preview_moves(const Config& centre) {
+    std::vector<Config> candidates = flips(centre);
+    for (int i = 0; i < n_; ++i)
+      for (int j = 0; j < n_; ++j)
+        if (centre[i] == 1 && centre[j] == 0) {
+          Config c = centre;
+          c[i] = 0, c[j] = 1;
+          candidates.push_back(c);
+        }
+    order(candidates);
+    return candidates;
+  }
+
+  // The preview search's n seeds among the configurations the surrogate finds feasible (F of
+  // them, in surrogate order): the best half-n, then the ranks F^(i/(n-1)) - 1 (i = 0 .. n-1),
+  // dense at the top and reaching the worst, that are not among them. The surrogate's best hold
+  // their attitude, and an optimum that leans may lie anywhere in its ranking.
+  std::vector<Config> preview_seeds(const std::vector<Config>& ranked) {
+    std::vector<Config> feasible;
+    std::set<Config> seen;  // beyond 2^12 the surrogate descent may revisit a sampled configuration
+    for (const Config& k : ranked)
+      if (surrogate(k) < kInf && admissible(k) && seen.insert(k).second) feasible.push_back(k);
+    const std::size_t best = std::min(feasible.size(), static_cast<std::size_t>((n_ + 1) / 2));
+    std::vector<Config> seeds(feasible.begin(), feasible.begin() + static_cast<std::ptrdiff_t>(best));
+    const double f = static_cast<double>(feasible.size());
+    for (int i = 0; i < n_ && !feasible.empty() && static_cast<int>(seeds.size()) < n_; ++i) {
+      const double rank = std::round(std::pow(f, n_ > 1 ? static_cast<double>(i) / (n_ - 1) : 0.0)) - 1;
+      const auto r = static_cast<std::size_t>(rank);
+      if (r >= best && std::find(seeds.begin(), seeds.end(), feasible[r]) == seeds.end()) seeds.push_back(feasible[r]);
+    }
+    return seeds;
   }
 
   // The previewed configuration of least completing preview not in `expanded` (ties: bits).

@@ -391,6 +391,29 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
              g.best_config << " " << g.best_effort.value() << " against " << best);
 }
 
+// Two optima that lean (stored exhaustive ground truth, checked against its stamp): rect-2x5's
+// along lissajous-demanding lies at rank 157 of the surrogate's 1024 and along
+// waypoints-box-fast at rank 332. A preview search seeded only from the surrogate's best stopped
+// 0.163 % and 0.177 % above them; with seeds spread over the surrogate's ranking and moves
+// previewed 4 at a time, guided finds both (docs/guided.md).
+BOOST_AUTO_TEST_CASE(spread_seeds_reach_optima_that_lean) {
+  for (const char* task : {"lissajous-demanding", "waypoints-box-fast"}) {
+    Case c(test::data_path("forms/rect-2x5.txt"), test::data_path(std::string("trajectories/") + task + ".json"));
+    search::Options o;
+    o.method = search::Method::exhaustive;
+    const search::Row* optimum = nullptr;
+    const auto truth = ground_truth::read(test::data_path(std::string("ground_truth/") + task + "/rect-2x5.csv.gz"),
+                                          search::make_stamp(c.s, *c.ev, o));
+    for (const auto& r : truth)
+      if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = &r;
+    BOOST_REQUIRE(optimum);
+    const auto g = run(c.s, *c.ev, search::Method::guided, 2);
+    BOOST_TEST(g.best_config == optimum->bits, task);
+    BOOST_TEST(std::abs(g.best_effort.value() - optimum->run.effort_n_s) <= 1e-9 * optimum->run.effort_n_s, task);
+    BOOST_TEST(g.configurations_simulated <= 60);
+  }
+}
+
 // A resume cut inside the escape phase, with a budget given, replays exactly.
 BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
   Case c(test::data_path("forms/random/poly-9-s5.txt"), "lissajous:1");

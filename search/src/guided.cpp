@@ -1,9 +1,10 @@
-// Guided search (docs/guided.md): the static surrogate screens, a best-first local search on
-// previews (the flight at a coarse control rate, which sees a structure that leans) picks the
-// start, then best-first local search on flights: the best completing configuration not yet
-// expanded has its single and mirror-pair flips simulated, so the search descends while it can
-// and then goes on from the next best configuration it knows instead of stopping at the first
-// local minimum, and from then on every second expansion is of the configuration the surrogate
+// Guided search (docs/guided.md): the static surrogate screens; a best-first local search on
+// previews (the flight at a coarse control rate, which sees a structure that leans), seeded
+// from the surrogate's best and from configurations spread over its ranking, picks the start;
+// then best-first local search on flights: the best completing configuration not yet expanded
+// has its single and mirror-pair flips simulated, so the search descends while it can and then
+// goes on from the next best configuration it knows instead of stopping at the first local
+// minimum, and from then on every second expansion is of the configuration the surrogate
 // underrates most; all within a hard budget of configurations.
 // Every batch is a function of the rows before it, of the surrogate and of the previews
 // (deterministic), so the rows do not depend on the thread count and a resumed search replays

@@ -71,8 +71,8 @@ void print_table(const design::Summary& s, int top) {
             << " resumed), " << s.configurations_simulated << " configurations simulated, " << std::setprecision(3)
             << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ") << s.stop_reason << '\n';
   if (s.local_moves > 0 || !s.local_stop_reason.empty())
-    std::cout << "# local search: " << s.forms_screened << " forms screened, " << s.local_moves << " moves; "
-              << s.local_stop_reason << '\n';
+    std::cout << "# local search: " << s.forms_screened << " forms screened (and " << s.seed_forms_screened
+              << " smaller ones for the seeds), " << s.local_moves << " moves; " << s.local_stop_reason << '\n';
   const bool docks = std::any_of(s.ranked.begin(), s.ranked.end(),
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
   std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
@@ -146,9 +146,9 @@ void register_design(CLI::App& app) {
   const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method,
-                  "exact: exhaustive search of every form; fast: every form screened (surrogate, then one "
-                  "simulation), guided search of the best; local: a local search over forms from row-filled "
-                  "shapes, for sizes past enumeration (up to " +
+                  "exact: exhaustive search of every form; fast: every form screened (surrogate, then ceil(n/2) "
+                  "flights), guided search of the best; local: a local search over forms from row-filled "
+                  "shapes and the best enumerated shapes grown, for sizes past enumeration (up to " +
                       std::to_string(design::kMaxLocalModules) + " modules), then as fast (default fast)");
   cmd->add_option("--max-extent", opt->max_extent, "the form must fit in COLSxROWS cells");
   cmd->add_option("--require-cell", opt->required_cells,

@@ -208,6 +208,8 @@ Summary run_design(const experiment::Experiment& task, const Options& options, c
     Visited v = descend(task, payload, o, run.poll);
     forms = std::move(v.forms), screenings = std::move(v.screenings);
     summary.local_moves = v.moves;
+    summary.seed_forms_screened = v.seed_forms_screened;
+    summary.configurations_probed += v.seed_configurations_probed;
     summary.local_stop_reason = v.stop_reason;
   } else if (o.mode == Mode::fast) {
     screenings = screen_forms(task, payload, forms, o.constraints.full_rank, task.search.threads, run.poll);

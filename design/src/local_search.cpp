@@ -70,6 +70,72 @@ std::vector<std::vector<Cell>> neighbour_forms(const std::vector<Cell>& cells) {
   return out;
 }
 
+std::vector<std::vector<Cell>> grown_forms(const std::vector<Cell>& cells) {
+  std::vector<std::vector<Cell>> out;
+  std::set<Key> seen;
+  for (const Cell& c : cells)
+    for (const Cell& step : kSteps) {
+      const Cell next{c.col + step.col, c.row + step.row};
+      if (occupied(cells, next)) continue;
+      std::vector<Cell> form = cells;
+      form.push_back(next);
+      form = at_origin(std::move(form));
+      if (seen.insert(key_of(form)).second) out.push_back(std::move(form));
+    }
+  return out;
+}
+
+namespace {
+
+// The kSeedBeam best of the forms by score, ties to their order.
+std::vector<std::vector<Cell>> best_by_score(const experiment::Experiment& task, const Options& o,
+                                             const std::vector<std::vector<Cell>>& cells, Seeds& seeds,
+                                             const std::function<void()>& poll) {
+  std::vector<Form> forms;
+  for (const std::vector<Cell>& c : cells) {
+    Form f;
+    f.cells = c;
+    f.name = "seed-" + std::to_string(forms.size());
+    forms.push_back(std::move(f));
+  }
+  const std::vector<Screening> s =
+      screen_forms(task, Payload{}, forms, o.constraints.full_rank, task.search.threads, poll);
+  seeds.forms_screened += static_cast<long>(forms.size());
+  for (const Screening& one : s) seeds.configurations_probed += one.probes;
+  std::vector<std::size_t> order(forms.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[a].score() < s[b].score(); });
+  std::vector<std::vector<Cell>> best;
+  for (std::size_t i = 0; i < order.size() && static_cast<int>(i) < kSeedBeam; ++i) best.push_back(cells[order[i]]);
+  return best;
+}
+
+// Every form one cell larger than the kept ones, within the extent, each once, in the kept forms' order.
+std::vector<std::vector<Cell>> grown_once(const std::vector<std::vector<Cell>>& kept, const Constraints& extent) {
+  std::vector<std::vector<Cell>> out;
+  std::set<Key> seen;
+  for (const std::vector<Cell>& form : kept)
+    for (std::vector<Cell>& g : grown_forms(form))
+      if (meets_constraints(g, extent) && seen.insert(key_of(g)).second) out.push_back(std::move(g));
+  return out;
+}
+
+}  // namespace
+
+Seeds seed_forms(const experiment::Experiment& task, const Options& o, const std::function<void()>& poll) {
+  Seeds seeds;
+  const int m = std::min(o.modules - 1, kSeedModules);
+  if (m < 1) return seeds;
+  Constraints extent;  // a smaller form of a form in the box is in the box; required cells move with the growth
+  extent.max_extent = o.constraints.max_extent;
+  std::vector<std::vector<Cell>> level;
+  for (const Form& f : candidate_forms(m, extent)) level.push_back(f.cells);
+  std::vector<std::vector<Cell>> kept = best_by_score(task, o, level, seeds, poll);
+  for (int size = m + 1; size < o.modules; ++size) kept = best_by_score(task, o, grown_once(kept, extent), seeds, poll);
+  seeds.forms = grown_once(kept, extent);
+  return seeds;
+}
+
 std::vector<std::vector<Cell>> start_shapes(int n) {
   std::vector<std::vector<Cell>> starts;
   for (int rows = 1; rows <= n; ++rows) {
@@ -126,7 +192,12 @@ Visited descend(const experiment::Experiment& task, const Payload& payload, cons
            (v.screenings[a].score() == v.screenings[b].score() && a < b);
   };
   first_start(o);
-  std::vector<std::size_t> starts = visit(start_shapes(o.modules));
+  std::vector<std::vector<Cell>> start_forms = start_shapes(o.modules);
+  const Seeds seeds = seed_forms(task, o, poll);
+  v.seed_forms_screened = seeds.forms_screened;
+  v.seed_configurations_probed = seeds.configurations_probed;
+  start_forms.insert(start_forms.end(), seeds.forms.begin(), seeds.forms.end());
+  std::vector<std::size_t> starts = visit(start_forms);
   std::sort(starts.begin(), starts.end(), better);
   for (std::size_t current : starts) {
     for (;;) {

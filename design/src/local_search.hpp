@@ -13,12 +13,14 @@ struct Visited {
   std::vector<Form> forms;            // in the order screened (starts first)
   std::vector<Screening> screenings;  // one per form
   long moves = 0;
+  long seed_forms_screened = 0, seed_configurations_probed = 0;  // seed_forms's, below n cells
   std::string stop_reason;  // why the descent ended
 };
 
 // The first start shape that meets the constraints; throws std::invalid_argument when none does.
 Form first_start(const Options& o);
-// The descent from every start that meets the constraints (first_start's check first).
+// The descent from every start that meets the constraints (first_start's check first): the row-filled
+// shapes and the seeds (seed_forms), best score first.
 Visited descend(const experiment::Experiment& task, const Payload& payload, const Options& o,
                 const std::function<void()>& poll);
 

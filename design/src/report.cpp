@@ -33,6 +33,7 @@ nlohmann::json to_json(const Summary& s, const Options& o) {
           {"forms_probed", s.forms_probed},
           {"configurations_probed", s.configurations_probed},
           {"local_moves", s.local_moves},
+          {"seed_forms_screened", s.seed_forms_screened},
           {"local_stop_reason", s.local_stop_reason.empty() ? nlohmann::json() : nlohmann::json(s.local_stop_reason)},
           {"forms_searched", s.forms_searched},
           {"forms_resumed", s.forms_resumed},

@@ -54,6 +54,37 @@ BOOST_AUTO_TEST_CASE(the_neighbours_are_the_polyominoes_one_move_away_each_once)
   }
 }
 
+// Independent oracle of a growth: q, at some translation, holds every cell of p.
+bool holds(const std::vector<Cell>& q, const std::vector<Cell>& p) {
+  const int n = static_cast<int>(q.size());
+  for (int dc = -n; dc <= n; ++dc)
+    for (int dr = -n; dr <= n; ++dr) {
+      int shared = 0;
+      for (const Cell& c : p) shared += std::count(q.begin(), q.end(), Cell{c.col + dc, c.row + dr});
+      if (shared == static_cast<int>(p.size())) return true;
+    }
+  return false;
+}
+
+// The polyominoes of n + 1 cells that hold p: every growth of p, by brute force.
+std::set<std::string> growths_of(const std::vector<Cell>& p) {
+  std::set<std::string> out;
+  for_each_fixed_polyomino(static_cast<int>(p.size()) + 1, std::nullopt, [&](const std::vector<Cell>& q) {
+    if (holds(q, p)) out.insert(design::cells_text(q));
+  });
+  return out;
+}
+
+BOOST_AUTO_TEST_CASE(the_growths_are_the_polyominoes_one_cell_larger_that_hold_the_form_each_once) {
+  for (int n : {1, 2, 3, 4}) {
+    for_each_fixed_polyomino(n, std::nullopt, [&](const std::vector<Cell>& p) {
+      const auto grown = design::grown_forms(p);
+      BOOST_TEST(texts(grown).size() == grown.size());
+      BOOST_TEST(texts(grown) == growths_of(p), boost::test_tools::per_element());
+    });
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_starts_are_the_row_filled_shapes_at_the_origin) {
   const auto starts = design::start_shapes(6);  // rows 1, 2, 3, 6 (4 and 5 rows hold 6 in fewer)
   BOOST_TEST(starts.size() == 4u);
@@ -90,17 +121,42 @@ BOOST_AUTO_TEST_CASE(local_mode_visits_connected_forms_once_and_improves_on_its_
     BOOST_TEST(design::meets_constraints(d.cells, o.constraints));
     BOOST_TEST(d.cells.size() == 5u);
   }
-  // The starts' best score, from fast mode's screening of the same forms.
-  design::Options fast = o;
-  fast.mode = design::Mode::fast;
-  fast.form_budget = 1000;
-  fast.score_slack = 0.9;  // searches every form: the oracle of every form's screening
-  const design::Summary all = design::run_design(task, fast);
+  // The starts' best score (the row-filled shapes and the seeds), from fast mode's screening of the same forms.
+  const auto every_form = [&](int n) {
+    design::Options fast = o;
+    fast.modules = n;
+    fast.mode = design::Mode::fast;
+    fast.form_budget = 1000;
+    fast.score_slack = 0.9;  // searches every form: the oracle of every form's screening
+    if (n < 5) fast.constraints.required_cells.clear();  // the seeds' sizes hold no required cells
+    return design::run_design(task, fast);
+  };
+  const design::Summary all = every_form(5);
+  const design::Seeds seeds = design::seed_forms(task, o);
+  BOOST_TEST(local.seed_forms_screened == seeds.forms_screened);
   double start_score = INFINITY;
-  for (const design::Design& d : all.ranked)
-    for (const auto& s : design::start_shapes(5))
-      if (d.cells == s) start_score = std::min(start_score, d.score);
+  for (const design::Design& d : all.ranked) {
+    const bool seed = std::find(seeds.forms.begin(), seeds.forms.end(), d.cells) != seeds.forms.end();
+    const auto rows = design::start_shapes(5);
+    if ((seed || std::find(rows.begin(), rows.end(), d.cells) != rows.end()) &&
+        design::meets_constraints(d.cells, o.constraints))
+      start_score = std::min(start_score, d.score);
+  }
   BOOST_REQUIRE(std::isfinite(start_score));
+  // The seeds are the growths of the kSeedBeam best forms of 4 cells by score (ties to enumeration order).
+  std::vector<design::Design> four = every_form(4).ranked;
+  BOOST_TEST_REQUIRE(four.size() == 19u);  // A001168
+  std::stable_sort(four.begin(), four.end(), [](const design::Design& a, const design::Design& b) {
+    return a.score < b.score || (a.score == b.score && a.form_index < b.form_index);
+  });
+  std::set<std::string> grown;
+  for (int i = 0; i < design::kSeedBeam; ++i) {
+    const std::set<std::string> g = growths_of(four[i].cells);
+    grown.insert(g.begin(), g.end());
+  }
+  BOOST_TEST(seeds.forms_screened == 19);
+  BOOST_TEST(texts(seeds.forms).size() == seeds.forms.size());
+  BOOST_TEST(texts(seeds.forms) == grown, boost::test_tools::per_element());
   BOOST_TEST(local.ranked.front().completed());
   BOOST_TEST(local.ranked.front().best.run.effort_n_s <= start_score);
   BOOST_TEST(local.ranked.front().best.run.effort_n_s >= all.ranked.front().best.run.effort_n_s);

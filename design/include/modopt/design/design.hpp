@@ -10,7 +10,8 @@
 //          its ceil(n/2) best by the surrogate: the form's score, screen.hpp), then guided search
 //          on the forms in score order until no remaining form can win (docs/design.md)
 //   local  beyond the enumerable sizes: the forms a local search over forms visits (local_search.
-//          hpp), screened as in fast mode, then searched as fast mode searches its forms
+//          hpp) from the row-filled shapes and the best enumerated shapes grown, screened as in
+//          fast mode, then searched as fast mode searches its forms
 // One row per form searched, written as it is known to a stamped, resumable file
 // (design_file.hpp); the ranking is those rows sorted by effort, so a resumed run ranks the same.
 #include "modopt/design/candidates.hpp"
@@ -77,8 +78,9 @@ struct Summary {
   long forms_candidate = 0;           // polyominoes that meet the constraints (local: the forms visited)
   long forms_screened = 0;            // fast, local: scored by the surrogate
   long forms_probed = 0;              // fast, local along a trajectory: forms probed (screen.hpp)
-  long configurations_probed = 0;     // their probes' simulations
+  long configurations_probed = 0;     // their probes' simulations (local: the seeds' too)
   long local_moves = 0;               // local: moves to a better neighbour
+  long seed_forms_screened = 0;       // local: smaller forms screened for the seeds (local_search.hpp)
   long forms_searched = 0;            // rows
   long forms_resumed = 0;             // of forms_searched: taken from the results file
   long configurations_simulated = 0;  // over the rows and the probes

@@ -104,7 +104,8 @@ std::vector<std::vector<Cell>> best_by_score(const experiment::Experiment& task,
   for (const Screening& one : s) seeds.configurations_probed += one.probes;
   std::vector<std::size_t> order(forms.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[a].score() < s[b].score(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return s[a].score() < s[b].score(); });
   std::vector<std::vector<Cell>> best;
   for (std::size_t i = 0; i < order.size() && static_cast<int>(i) < kSeedBeam; ++i) best.push_back(cells[order[i]]);
   return best;

@@ -14,7 +14,7 @@ struct Visited {
   std::vector<Screening> screenings;  // one per form
   long moves = 0;
   long seed_forms_screened = 0, seed_configurations_probed = 0;  // seed_forms's, below n cells
-  std::string stop_reason;  // why the descent ended
+  std::string stop_reason;                                       // why the descent ended
 };
 
 // The first start shape that meets the constraints; throws std::invalid_argument when none does.

@@ -52,6 +52,13 @@ foreach(case lissajous/rect-2x5:rect-2x5.txt lissajous/t-10:t-10.txt lissajous/p
             ${CMAKE_CURRENT_BINARY_DIR}/ground_truth --form ${PROJECT_SOURCE_DIR}/data/forms/${form} ${task})
 endforeach()
 
+# Fast mode finds the optimum of a stored exact design (docs/design.md): the lateral-and-yaw wrench
+# set at n = 8 (2725 forms x 256 configurations; n = 9 is stored too, 28 s of exact CPU to write).
+add_test(NAME design_ground_truth_lateral_and_yaw_8
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_ground_truth.sh $<TARGET_FILE:modopt>
+          ${stored}/design/lateral-and-yaw-8.csv.gz ${CMAKE_CURRENT_BINARY_DIR}/design_ground_truth 8
+          --wrenches ${PROJECT_SOURCE_DIR}/data/wrenches/lateral-and-yaw.csv)
+
 # The split scheme's SIMD node sweeps and the batched simulator against the scalar sweeps one
 # configuration at a time, row for row, on every level this CPU runs: rect-2x5 along lissajous
 # (1024 rows), rect-2x7 along its first half second (16384).

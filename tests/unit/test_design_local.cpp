@@ -127,7 +127,7 @@ BOOST_AUTO_TEST_CASE(local_mode_visits_connected_forms_once_and_improves_on_its_
     fast.modules = n;
     fast.mode = design::Mode::fast;
     fast.form_budget = 1000;
-    fast.score_slack = 0.9;  // searches every form: the oracle of every form's screening
+    fast.score_slack = 0.9;                              // searches every form: the oracle of every form's screening
     if (n < 5) fast.constraints.required_cells.clear();  // the seeds' sizes hold no required cells
     return design::run_design(task, fast);
   };

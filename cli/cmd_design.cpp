@@ -118,7 +118,6 @@ void run(const DesignCliOptions& o) {
   if (o.wrenches) task.wrenches = *o.wrenches;
   if (o.budget) task.search.budget = *o.budget;
   task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  task.validate();
   const design::Options options = design_options(o);
   design::Run run;
   run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;

@@ -180,10 +180,12 @@ Options with_payload_cells(Options o, const Payload& payload) {
 
 }  // namespace
 
-Summary run_design(const experiment::Experiment& task, const Options& options, const Run& run) {
+Summary run_design(const experiment::Experiment& given, const Options& options, const Run& run) {
   const auto start = std::chrono::steady_clock::now();
-  task.validate();
   options.validate();
+  // The task with the mode's method throughout (screening too): the budget is guided's.
+  const experiment::Experiment task = form_task(given, form_method(options.mode, options.constraints.full_rank));
+  task.validate();
   if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a design file");
   if (!task.form.empty()) throw std::invalid_argument("a design searches the forms itself: give no form");
   const Payload payload = design_payload(task, options.modules);

@@ -395,6 +395,8 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");
   BOOST_TEST(r.exit_code == 0);
   BOOST_TEST(contains(r.out, "\"forms_searched\": 19"));
+  r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --budget 5 --json --threads 1");
+  BOOST_TEST(r.exit_code == 0, r.out);  // guided's budget, not the task's default method's
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --top 2 --draw-best " + dir);
   BOOST_TEST(r.exit_code == 0);
   BOOST_TEST(contains(r.out, "effort[N s]"));

@@ -21,16 +21,31 @@ std::set<std::string> texts(const std::vector<std::vector<Cell>>& forms) {
   return t;
 }
 
-// Independent oracle of a move: q, at some translation, shares all but one cell with p.
-bool one_move_apart(const std::vector<Cell>& p, const std::vector<Cell>& q) {
-  const int n = static_cast<int>(p.size());
+// The independent oracle of moves and growths: the most cells q shares with p at any translation.
+int most_shared(const std::vector<Cell>& p, const std::vector<Cell>& q) {
+  const int n = static_cast<int>(std::max(p.size(), q.size()));
+  int most = 0;
   for (int dc = -n; dc <= n; ++dc)
     for (int dr = -n; dr <= n; ++dr) {
       int shared = 0;
       for (const Cell& c : q) shared += std::count(p.begin(), p.end(), Cell{c.col + dc, c.row + dr});
-      if (shared == n - 1) return true;
+      most = std::max(most, shared);
     }
-  return false;
+  return most;
+}
+
+// A move: q shares all but one cell with p.
+bool one_move_apart(const std::vector<Cell>& p, const std::vector<Cell>& q) {
+  return most_shared(p, q) == static_cast<int>(p.size()) - 1;
+}
+
+// The polyominoes of n + 1 cells that hold p: every growth of p, by brute force.
+std::set<std::string> growths_of(const std::vector<Cell>& p) {
+  std::set<std::string> out;
+  for_each_fixed_polyomino(static_cast<int>(p.size()) + 1, std::nullopt, [&](const std::vector<Cell>& q) {
+    if (most_shared(q, p) == static_cast<int>(p.size())) out.insert(design::cells_text(q));
+  });
+  return out;
 }
 
 }  // namespace
@@ -52,27 +67,6 @@ BOOST_AUTO_TEST_CASE(the_neighbours_are_the_polyominoes_one_move_away_each_once)
       }
     }
   }
-}
-
-// Independent oracle of a growth: q, at some translation, holds every cell of p.
-bool holds(const std::vector<Cell>& q, const std::vector<Cell>& p) {
-  const int n = static_cast<int>(q.size());
-  for (int dc = -n; dc <= n; ++dc)
-    for (int dr = -n; dr <= n; ++dr) {
-      int shared = 0;
-      for (const Cell& c : p) shared += std::count(q.begin(), q.end(), Cell{c.col + dc, c.row + dr});
-      if (shared == static_cast<int>(p.size())) return true;
-    }
-  return false;
-}
-
-// The polyominoes of n + 1 cells that hold p: every growth of p, by brute force.
-std::set<std::string> growths_of(const std::vector<Cell>& p) {
-  std::set<std::string> out;
-  for_each_fixed_polyomino(static_cast<int>(p.size()) + 1, std::nullopt, [&](const std::vector<Cell>& q) {
-    if (holds(q, p)) out.insert(design::cells_text(q));
-  });
-  return out;
 }
 
 BOOST_AUTO_TEST_CASE(the_growths_are_the_polyominoes_one_cell_larger_that_hold_the_form_each_once) {

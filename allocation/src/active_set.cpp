@@ -5,8 +5,8 @@
 
 namespace modopt::allocation {
 namespace {
-constexpr int kLateralRows[3] = {0, 1, 5};   // Fx, Fy, Mz
-constexpr int kVerticalRows[3] = {2, 3, 4};  // Fz, Mx, My
+constexpr const int* kLateralRows = InteriorPath::kLateralRows;    // Fx, Fy, Mz
+constexpr const int* kVerticalRows = InteriorPath::kVerticalRows;  // Fz, Mx, My
 }  // namespace
 
 void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
@@ -27,6 +27,27 @@ void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
   a_ = a;
   lateral_.set(lat, -limits_.fy_max, limits_.fy_max);
   vertical_.set(vert, limits_.fz_min, limits_.fz_max);
+  interior_.part[0] = vertical_.interior_part(options_.tolerance);
+  interior_.part[1] = lateral_.interior_part(options_.tolerance);
+}
+
+void ActiveSetAllocator::write_forces(const double* lateral, const double* vertical, Result& out) const {
+  const Eigen::Index n = a_.cols() / 2;
+  out.iterations = 0;
+  out.forces.resize(2 * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.forces[2 * i] = lateral[i];
+    out.forces[2 * i + 1] = vertical[i];
+  }
+  out.status = Outcome::completed;
+  out.objective = out.residual = std::numeric_limits<double>::quiet_NaN();
+  out.message.clear();
+}
+
+void ActiveSetAllocator::accept_interior(const double* const x[2], const double* const lambda[2], Result& out) {
+  vertical_.accept_interior(lambda[0]);
+  lateral_.accept_interior(lambda[1]);
+  write_forces(x[1], x[0], out);
 }
 
 void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
@@ -49,17 +70,12 @@ void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) {
                             ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), scale, options_.tolerance,
                                              options_.max_iterations, it_lat)
                             : s_vert;
-  out.iterations = it_lat + it_vert;
-  out.forces.resize(2 * n);
   if (s_vert == Outcome::completed && s_lat == Outcome::completed) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      out.forces[2 * i] = lateral_.x()[i];
-      out.forces[2 * i + 1] = vertical_.x()[i];
-    }
-    out.status = Outcome::completed;
-    out.objective = out.residual = std::numeric_limits<double>::quiet_NaN();
-    out.message.clear();
+    write_forces(lateral_.x().data(), vertical_.x().data(), out);
+    out.iterations = it_lat + it_vert;
   } else {
+    out.iterations = it_lat + it_vert;
+    out.forces.resize(2 * n);
     out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());
     out.status = s_vert != Outcome::completed ? s_vert : s_lat;
     out.objective = out.residual = std::numeric_limits<double>::infinity();

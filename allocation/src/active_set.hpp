@@ -13,12 +13,17 @@ class ActiveSetAllocator final : public Allocator {
   void set_matrix(const Matrix6X& a) override;
   void solve(const Vector6& wrench, Result& out) override;
   void solve_forces(const Vector6& wrench, Result& out) override;  // objective and residual NaN
+  const InteriorPath* interior_path() const override { return &interior_; }
+  void accept_interior(const double* const x[2], const double* const lambda[2], Result& out) override;
 
  private:
+  // The forces of both parts' x into out, as a completed solve.
+  void write_forces(const double* lateral, const double* vertical, Result& out) const;
   ForceLimits limits_;
   Options options_;
   Matrix6X a_;
   BoxQp3 lateral_, vertical_;
+  InteriorPath interior_;  // of the matrix of set_matrix
 };
 
 }  // namespace modopt::allocation

@@ -71,6 +71,10 @@ std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& li
   return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone, std::move(constraints));
 }
 
+void Allocator::accept_interior(const double* const[2], const double* const[2], Result&) {
+  throw std::logic_error("allocator " + name() + " has no fast path to accept");
+}
+
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {
   const Eigen::Matrix<double, 6, 6> g = a * a.transpose();
   x.noalias() = a.transpose() * g.ldlt().solve(wrench);

@@ -10,6 +10,7 @@
 // whenever it lies in the box, which along a trajectory is nearly every solve; solve() takes it
 // when it does and its residual is within the tolerance, and runs the exact solver otherwise.
 #include "modopt/allocation/allocator.hpp"
+#include "modopt/allocation/interior_path.hpp"
 
 #include <Eigen/Core>
 
@@ -24,6 +25,10 @@ class BoxQp3 {
   // residual is accepted within rel_tol · max(wrench_scale, ‖|B| |x|‖∞) · √(n + 1).
   Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations);
   const Eigen::VectorXd& x() const { return x_; }
+  // The fast path as data (interior_path.hpp), with the residual tolerance for rel_tol.
+  InteriorPart interior_part(double rel_tol) const;
+  // The warm start solve leaves when the fast path holds: λ = (BBᵀ)⁻¹w.
+  void accept_interior(const double* lambda) { lambda_ = Eigen::Vector3d(lambda[0], lambda[1], lambda[2]); }
 
  private:
   double clip(double s) const { return s < lo_ ? lo_ : (s > hi_ ? hi_ : s); }

@@ -16,6 +16,16 @@ void BoxQp3::set_interior() {
   if (has_interior_) gram_inverse_ = llt.solve(Eigen::Matrix3d::Identity());
 }
 
+InteriorPart BoxQp3::interior_part(double rel_tol) const {
+  InteriorPart p;
+  p.columns = static_cast<int>(b_.cols());
+  p.b = b_.data();
+  p.gram_inverse = has_interior_ ? gram_inverse_.data() : nullptr;
+  p.lo = lo_, p.hi = hi_;
+  p.residual_tol = rel_tol * std::sqrt(static_cast<double>(b_.cols()) + 1.0);  // as solve's
+  return p;
+}
+
 bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol) {
   if (!has_interior_) return false;
   const Eigen::Vector3d lambda = gram_inverse_ * w;

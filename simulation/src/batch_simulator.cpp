@@ -2,6 +2,9 @@
 
 #include "closed_loop_run.hpp"
 #include "control_grid.hpp"
+#include "lane_allocation.hpp"
+
+#include <algorithm>
 
 namespace modopt::simulation {
 
@@ -12,6 +15,10 @@ BatchSimulator::BatchSimulator(const Structure& s, const Trajectory& trajectory,
   together_ =
       options_.integrator.scheme == Scheme::split && kernels::default_simd_level() != kernels::SimdLevel::scalar;
   for (int l = 0; l < lanes(); ++l) lanes_.push_back(std::make_unique<ClosedLoopRun>(s, trajectory, options_));
+  // The allocations together when the backend has a fast path (active-set without dock limits)
+  // and no one times them per run.
+  if (together_ && !options_.time_phases && lanes_[0]->allocator().interior_path())
+    allocation_ = std::make_unique<LaneAllocation>(s.size(), kernels::default_simd_level());
 }
 
 BatchSimulator::~BatchSimulator() = default;
@@ -26,28 +33,52 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
   // Per lane: the index of its configuration, or count when it has none.
   std::vector<std::size_t> item(lanes_.size(), count);
   std::size_t next = 0;
-  std::vector<ClosedLoopRun*> holding;
+  std::vector<int> pending, asking, ready;
+  std::vector<ClosedLoopRun*> runs, holding;
+  for (auto& lane : lanes_) runs.push_back(lane.get());
   std::vector<SplitStepper*> steppers;
   std::vector<double*> states, quadratures;
   for (;;) {
-    // Every lane at a control update of a run, or idle once the configurations are taken.
-    holding.clear();
-    for (std::size_t l = 0; l < lanes_.size(); ++l) {
-      ClosedLoopRun& lane = *lanes_[l];
-      for (;;) {
-        if (item[l] == count) {
-          if (next == count) break;
-          item[l] = next++;
-          lane.start(ks[item[l]], effort_bound, nullptr, effort_curves ? &(*effort_curves)[item[l]] : nullptr);
+    // Every lane at a control update of a run, or idle once the configurations are taken. A
+    // lane whose run ends at an update takes the next configuration and updates again.
+    pending.clear(), ready.clear();
+    for (int l = 0; l < lanes(); ++l) pending.push_back(l);
+    while (!pending.empty()) {
+      asking.clear();
+      for (int l : pending) {
+        ClosedLoopRun& lane = *lanes_[l];
+        for (;;) {
+          if (item[l] == count) {
+            if (next == count) break;
+            item[l] = next++;
+            lane.start(ks[item[l]], effort_bound, nullptr, effort_curves ? &(*effort_curves)[item[l]] : nullptr);
+            if (allocation_) allocation_->load(l, lane.allocator().interior_path());
+          }
+          if (lane.update_to_allocation()) {
+            asking.push_back(l);
+            break;
+          }
+          results[item[l]] = lane.result();
+          item[l] = count;
         }
-        if (lane.update()) {
-          holding.push_back(&lane);
-          break;
+      }
+      if (allocation_) allocation_->allocate(runs.data(), asking);
+      else
+        for (int l : asking) lanes_[l]->allocate();
+      pending.clear();
+      for (int l : asking) {
+        if (lanes_[l]->update_from_allocation()) {
+          ready.push_back(l);
+          continue;
         }
-        results[item[l]] = lane.result();
+        results[item[l]] = lanes_[l]->result();
         item[l] = count;
+        pending.push_back(l);
       }
     }
+    std::sort(ready.begin(), ready.end());
+    holding.clear();
+    for (int l : ready) holding.push_back(runs[l]);
     if (holding.empty()) return results;
     for (ClosedLoopRun* lane : holding) lane->begin_hold();
     if (together_) {
@@ -61,7 +92,7 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
     }
-    for (std::size_t l = 0; l < lanes_.size(); ++l)
+    for (int l = 0; l < lanes(); ++l)
       if (item[l] != count && lanes_[l]->finished()) results[item[l]] = lanes_[l]->result(), item[l] = count;
   }
 }

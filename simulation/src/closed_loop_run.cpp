@@ -86,27 +86,43 @@ void ClosedLoopRun::count_rotor_use(const RotorUse& use) {
 }
 
 bool ClosedLoopRun::update() {
+  if (!update_to_allocation()) return false;
+  allocate();
+  return update_from_allocation();
+}
+
+bool ClosedLoopRun::update_to_allocation() {
   if (j_ == steps_) {
     if (!check_tracking(rigid_state(y_.data()), trajectory_.sample(tf_)))
       finish(Outcome::diverged, "tracking error beyond the divergence thresholds at the end");
     else finish(Outcome::completed, "");
     return false;
   }
-  const int n = s_.size();
   t_ = control_time(j_, dt_);
   t_next_ = period_end(j_, dt_, tf_);
-  const RigidBodyState x = rigid_state(y_.data());
-  const TrajectoryPoint ref = trajectory_.sample(t_);
-  if (!check_tracking(x, ref)) {
+  x_ = rigid_state(y_.data());
+  ref_ = trajectory_.sample(t_);
+  if (!check_tracking(x_, ref_)) {
     finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t_) + " s");
     return false;
   }
-  const Vector6 wrench = desired_wrench(s_, options_.gains, x, ref);
+  wrench_ = desired_wrench(s_, options_.gains, x_, ref_);
+  allocator_->set_angular_velocity(x_.angular_velocity);  // dock limits: the centripetal loads
+  return true;
+}
+
+void ClosedLoopRun::allocate() {
   const bool timed = options_.time_phases;
   const auto alloc_start = timed ? Clock::now() : Clock::time_point();
-  allocator_->set_angular_velocity(x.angular_velocity);  // dock limits: the centripetal loads
-  allocator_->solve_forces(wrench, alloc_);              // the loop reads no objective or residual
+  allocator_->solve_forces(wrench_, alloc_);  // the loop reads no objective or residual
   if (timed) r_.allocation_time_s += seconds_since(alloc_start);
+}
+
+bool ClosedLoopRun::update_from_allocation() {
+  const int n = s_.size();
+  const RigidBodyState& x = x_;
+  const TrajectoryPoint& ref = ref_;
+  const Vector6& wrench = wrench_;
   if (alloc_.status != Outcome::completed) {
     finish(alloc_.status, "allocation " + std::string(to_string(alloc_.status)) + " at t = " + std::to_string(t_) +
                               " s: " + alloc_.message);

@@ -27,6 +27,16 @@ class ClosedLoopRun {
   // The control update of the current step: tracking check, controller, allocation, module
   // commands. True when a hold period follows; false when the run has finished (result()).
   bool update();
+  // update in its three phases, so that BatchSimulator can allocate several runs' wrenches
+  // together: update_to_allocation (false when the run has finished), then allocate, or
+  // allocator().accept_interior into allocation(), then update_from_allocation (false when the
+  // run has finished).
+  bool update_to_allocation();
+  const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
+  void allocate();
+  allocation::Allocator& allocator() { return *allocator_; }
+  allocation::Result& allocation() { return alloc_; }
+  bool update_from_allocation();
   // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
   // SplitStepper::advance_together over several runs' split()), then end_hold, which may finish the run.
   void begin_hold();
@@ -75,6 +85,9 @@ class ClosedLoopRun {
   Observer* observer_ = nullptr;
   std::vector<double>* curve_ = nullptr;
   Result r_;
+  RigidBodyState x_;     // the state at the current update
+  TrajectoryPoint ref_;  // the reference there
+  Vector6 wrench_;       // its desired wrench
   Sample sample_;
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces

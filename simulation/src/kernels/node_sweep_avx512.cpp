@@ -1,5 +1,6 @@
 // The kernels at the avx512 level (flags in simulation/CMakeLists.txt): the node sweep and the
-// rigid body's hold period.
+// rigid body's hold period, and the allocation's fast path.
+#include "box_interior_body.hpp"
 #include "rigid_body_body.hpp"
 
 namespace modopt::simulation::kernels {
@@ -7,5 +8,8 @@ void node_sweep_avx512(const NodeSweepInput& in, NodeSweepOutput& out) { node_sw
 void rigid_period_avx512(const RigidBodyConstants& body, const RigidPeriodInput& in, double* rigid, double* effort,
                          double* error) {
   rigid_period_body<8>(body, in, rigid, effort, error);
+}
+void box_interior_avx512(const BoxInteriorInput& in, double* x, double* lambda, int* accepted) {
+  box_interior_body<8>(in, x, lambda, accepted);
 }
 }  // namespace modopt::simulation::kernels

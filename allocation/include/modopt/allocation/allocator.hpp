@@ -7,6 +7,7 @@
 // distribution within `Options::tolerance`), `infeasible` only with a certificate (a Farkas
 // direction of the box), `iteration_limit`, or `solver_failure`. "ipopt-cone" solves the same objective under the
 // physical per-module limits (‖F_i‖ ≤ 4 f_max, |Fy_i| ≤ tan(φ_max) Fz_i) instead of the box.
+#include "modopt/allocation/interior_path.hpp"
 #include "modopt/dock_loads.hpp"
 #include "modopt/outcome.hpp"
 #include "modopt/params.hpp"
@@ -106,6 +107,12 @@ class Allocator {
   // simulator, at each control update) knows the state, the allocator does not. Without dock
   // limits it changes nothing.
   virtual void set_angular_velocity(const Eigen::Vector3d& angular_velocity) { (void)angular_velocity; }
+  // The fast path as data (interior_path.hpp) for the matrix of set_matrix, or null when the
+  // backend has none (only active-set without dock limits has one). Valid until set_matrix.
+  virtual const InteriorPath* interior_path() const { return nullptr; }
+  // solve_forces's result, and the warm start it leaves, when the caller found both parts of
+  // interior_path inside: x[p] (n values) and lambda[p] (3) of part p. Only with interior_path.
+  virtual void accept_interior(const double* const x[2], const double* const lambda[2], Result& out);
 };
 
 // What dock limits need: the structure (positions, mass, inertia; it must outlive the allocator)

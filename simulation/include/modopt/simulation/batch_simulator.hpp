@@ -1,11 +1,12 @@
 #pragma once
 // Several configurations' closed-loop runs in lockstep: up to lanes() runs at once, each at its
 // own control step, whose split-scheme node sweeps are the lanes of one SIMD kernel call per
-// node (lanes that are configurations; the Simulator's kernel sweeps the nodes of one run). A
-// lane whose run ends takes the next configuration. Everything else of a step (controller,
-// allocation with its exact solver, module commands, the rigid body, the full-RHS fallback of
-// a period that saturates) runs per lane by the Simulator's own code, so every result is the
-// Simulator's bit for bit.
+// node (lanes that are configurations; the Simulator's kernel sweeps the nodes of one run), whose
+// rigid bodies advance over the period as one more, and whose allocations' fast paths are one
+// call per part (lane_allocation.hpp). A lane whose run ends takes the next configuration.
+// Everything else of a step (controller, the allocation's exact solver, module commands, the
+// full-RHS fallback of a period that saturates) runs per lane by the Simulator's own code, so
+// every result is the Simulator's bit for bit.
 #include "modopt/simulation/simulator.hpp"
 
 #include <memory>
@@ -14,6 +15,7 @@
 namespace modopt::simulation {
 
 class ClosedLoopRun;
+class LaneAllocation;
 
 class BatchSimulator {
  public:
@@ -37,6 +39,7 @@ class BatchSimulator {
   Options options_;
   bool together_;  // the node sweeps of the lanes as one kernel call
   std::vector<std::unique_ptr<ClosedLoopRun>> lanes_;
+  std::unique_ptr<LaneAllocation> allocation_;  // the lanes' allocations as one kernel call per part, or null
 };
 
 }  // namespace modopt::simulation

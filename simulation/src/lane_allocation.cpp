@@ -1,0 +1,66 @@
+#include "lane_allocation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace modopt::simulation {
+
+constexpr int L = kernels::kLanes;
+
+LaneAllocation::LaneAllocation(int modules, kernels::SimdLevel level)
+    : n_(modules), level_(level), gathered_(2 * modules + 6) {
+  for (int p = 0; p < 2; ++p) {  // zeros in idle lanes: finite
+    b_[p].assign(3 * n_ * L, 0.0), gram_inverse_[p].assign(9 * L, 0.0), w_[p].assign(3 * L, 0.0);
+    x_[p].assign(n_ * L, 0.0), lambda_[p].assign(3 * L, 0.0);
+  }
+}
+
+void LaneAllocation::load(int lane, const allocation::InteriorPath* path) {
+  has_path_[lane] = path && path->part[0].gram_inverse && path->part[1].gram_inverse;
+  if (!has_path_[lane]) return;
+  for (int p = 0; p < 2; ++p) {
+    const allocation::InteriorPart& part = path->part[p];
+    lo_[p] = part.lo, hi_[p] = part.hi, residual_tol_[p] = part.residual_tol;  // the same for every configuration
+    for (int e = 0; e < 3 * n_; ++e) b_[p][e * L + lane] = part.b[e];
+    for (int e = 0; e < 9; ++e) gram_inverse_[p][e * L + lane] = part.gram_inverse[e];
+  }
+}
+
+void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>& lanes) {
+  using allocation::InteriorPath;
+  for (int l : lanes) {
+    const Vector6& w = runs[l]->wrench();
+    double scale = 0;  // ActiveSetAllocator's w.cwiseAbs().maxCoeff()
+    for (int r = 0; r < 6; ++r) scale = std::max(scale, std::abs(w[r]));
+    scale_[l] = scale;
+    for (int r = 0; r < 3; ++r) {
+      w_[0][r * L + l] = w[InteriorPath::kVerticalRows[r]];
+      w_[1][r * L + l] = w[InteriorPath::kLateralRows[r]];
+    }
+  }
+  for (int p = 0; p < 2; ++p) {
+    kernels::BoxInteriorInput in;
+    in.columns = n_;
+    in.b = b_[p].data(), in.gram_inverse = gram_inverse_[p].data(), in.w = w_[p].data(), in.scale = scale_;
+    in.lo = lo_[p], in.hi = hi_[p], in.residual_tol = residual_tol_[p];
+    kernels::box_interior(level_, in, x_[p].data(), lambda_[p].data(), accepted_[p]);
+  }
+  double* x[2] = {gathered_.data(), gathered_.data() + n_};
+  double* lambda[2] = {gathered_.data() + 2 * n_, gathered_.data() + 2 * n_ + 3};
+  for (int l : lanes) {
+    ClosedLoopRun& run = *runs[l];
+    if (!has_path_[l] || !accepted_[0][l] || !accepted_[1][l]) {
+      run.allocate();  // the exact solver
+      continue;
+    }
+    for (int p = 0; p < 2; ++p) {
+      for (int i = 0; i < n_; ++i) x[p][i] = x_[p][i * L + l];
+      for (int r = 0; r < 3; ++r) lambda[p][r] = lambda_[p][r * L + l];
+    }
+    const double* const xs[2] = {x[0], x[1]};
+    const double* const lambdas[2] = {lambda[0], lambda[1]};
+    run.allocator().accept_interior(xs, lambdas, run.allocation());
+  }
+}
+
+}  // namespace modopt::simulation

@@ -1,0 +1,35 @@
+#pragma once
+// The allocations of BatchSimulator's lanes at one control update as lanes of one SIMD kernel
+// call per part (kernels/box_interior.hpp): each lane's fast path of the active-set backend
+// (allocation/interior_path.hpp) with its box and residual test; a lane whose test fails, or
+// whose configuration has no fast path, takes its allocator's own solve_forces (the exact
+// solver, with its certificates of infeasibility). Every result is solve_forces's bit for bit.
+#include "closed_loop_run.hpp"
+#include "kernels/box_interior.hpp"
+
+#include <vector>
+
+namespace modopt::simulation {
+
+class LaneAllocation {
+ public:
+  // For allocators with an interior_path(); level as the lanes' split scheme (not scalar).
+  LaneAllocation(int modules, kernels::SimdLevel level);
+  // Lane `lane` has started a configuration: its fast path (null: none) into the lanes.
+  void load(int lane, const allocation::InteriorPath* path);
+  // The allocation of runs[l] for every l in lanes (each after its update_to_allocation).
+  void allocate(ClosedLoopRun* const* runs, const std::vector<int>& lanes);
+
+ private:
+  int n_;
+  kernels::SimdLevel level_;
+  double lo_[2] = {}, hi_[2] = {}, residual_tol_[2] = {};
+  bool has_path_[kernels::kLanes] = {};
+  // Per part, in lane layout (box_interior.hpp): B, (BBᵀ)⁻¹, w, and the outputs x and λ.
+  std::vector<double> b_[2], gram_inverse_[2], w_[2], x_[2], lambda_[2];
+  double scale_[kernels::kLanes] = {};
+  int accepted_[2][kernels::kLanes] = {};
+  std::vector<double> gathered_;  // one lane's x and λ of both parts, for accept_interior
+};
+
+}  // namespace modopt::simulation

@@ -1,0 +1,117 @@
+#define BOOST_TEST_MODULE lane_allocation
+#include <boost/test/unit_test.hpp>
+
+// The allocation fast path's SIMD kernel (simulation/src/kernels/box_interior.hpp), on every
+// level this CPU runs, against the active-set allocator it stands in for: each lane's verdict,
+// forces and warm start are solve_forces's, bit for bit.
+#include "kernels/box_interior.hpp"
+#include "modopt/allocation/allocator.hpp"
+#include "modopt/form.hpp"
+#include "modopt/structure.hpp"
+
+#include <cstring>
+#include <memory>
+#include <random>
+#include <vector>
+
+using namespace modopt;
+using simulation::kernels::kLanes;
+using simulation::kernels::SimdLevel;
+
+namespace {
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) {
+  const ModuleParams params;
+  const allocation::ForceLimits limits = allocation::ForceLimits::from(params);
+  std::mt19937 rng(2525);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int accepted = 0, rejected = 0, singular = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!simulation::kernels::supported(level)) continue;
+    for (const char* spec : {"rect:2x5", "square:6", "corner:3"}) {
+      const Structure s(load_form(spec), params);
+      const int n = s.size();
+      // Lane l: a configuration (some with a singular BBᵀ: no fast path), its kernel-path
+      // allocator and a reference allocator with the same matrix.
+      std::vector<std::unique_ptr<allocation::Allocator>> path, reference;
+      std::vector<double> b[2], gram[2], w[2], x[2], lambda[2];
+      for (int p = 0; p < 2; ++p)
+        b[p].assign(3 * n * kLanes, 0), gram[p].assign(9 * kLanes, 0), w[p].assign(3 * kLanes, 0),
+            x[p].assign(n * kLanes, 0), lambda[p].assign(3 * kLanes, 0);
+      bool has_path[kLanes];
+      double scale[kLanes];
+      std::vector<Vector6> wrenches(kLanes);
+      for (int l = 0; l < kLanes; ++l) {
+        Config k(n);
+        for (auto& bit : k) bit = l == 0 ? 0 : rng() & 1U;  // all zeros: rank-deficient
+        Matrix6X a;
+        fill_allocation_matrix(s, k, a);
+        path.push_back(allocation::make_allocator(allocation::Backend::active_set, limits));
+        reference.push_back(allocation::make_allocator(allocation::Backend::active_set, limits));
+        path.back()->set_matrix(a), reference.back()->set_matrix(a);
+        const allocation::InteriorPath* ip = path.back()->interior_path();
+        BOOST_REQUIRE(ip);
+        has_path[l] = ip->part[0].gram_inverse && ip->part[1].gram_inverse;
+        singular += !has_path[l];
+        for (int p = 0; p < 2 && has_path[l]; ++p) {
+          for (int e = 0; e < 3 * n; ++e) b[p][e * kLanes + l] = ip->part[p].b[e];
+          for (int e = 0; e < 9; ++e) gram[p][e * kLanes + l] = ip->part[p].gram_inverse[e];
+        }
+      }
+      for (int trial = 0; trial < 12; ++trial) {
+        // Around hover, pushed further out with the trial: inside the box at first, then not.
+        const double push = 0.02 * trial;
+        for (int l = 0; l < kLanes; ++l) {
+          Vector6& wr = wrenches[l];
+          for (int r = 0; r < 6; ++r) wr[r] = push * n * limits.fy_max * unit(rng);
+          wr[2] += 0.5 * n * limits.fz_max;
+          scale[l] = wr.cwiseAbs().maxCoeff();
+          for (int r = 0; r < 3; ++r)
+            w[0][r * kLanes + l] = wr[allocation::InteriorPath::kVerticalRows[r]],
+                              w[1][r * kLanes + l] = wr[allocation::InteriorPath::kLateralRows[r]];
+        }
+        int verdict[2][kLanes];
+        const allocation::InteriorPath* ip0 = path[1]->interior_path();
+        for (int p = 0; p < 2; ++p) {
+          simulation::kernels::BoxInteriorInput in;
+          in.columns = n, in.b = b[p].data(), in.gram_inverse = gram[p].data(), in.w = w[p].data(), in.scale = scale;
+          in.lo = ip0->part[p].lo, in.hi = ip0->part[p].hi, in.residual_tol = ip0->part[p].residual_tol;
+          simulation::kernels::box_interior(level, in, x[p].data(), lambda[p].data(), verdict[p]);
+        }
+        for (int l = 0; l < kLanes; ++l) {
+          allocation::Result want, got;
+          reference[l]->solve_forces(wrenches[l], want);
+          if (has_path[l] && verdict[0][l] && verdict[1][l]) {
+            ++accepted;
+            std::vector<double> xs[2], ls[2];
+            for (int p = 0; p < 2; ++p) {
+              for (int i = 0; i < n; ++i) xs[p].push_back(x[p][i * kLanes + l]);
+              for (int r = 0; r < 3; ++r) ls[p].push_back(lambda[p][r * kLanes + l]);
+            }
+            const double* const xp[2] = {xs[0].data(), xs[1].data()};
+            const double* const lp[2] = {ls[0].data(), ls[1].data()};
+            path[l]->accept_interior(xp, lp, got);
+            BOOST_TEST(want.iterations == 0, spec << " lane " << l << ": the allocator took its fast path too");
+          } else {
+            ++rejected;
+            path[l]->solve_forces(wrenches[l], got);
+            // Where the kernel refused, so did the allocator's fast path: its exact solver iterated.
+            if (has_path[l] && want.status == Outcome::completed) BOOST_TEST(want.iterations > 0);
+          }
+          BOOST_TEST((got.status == want.status));
+          if (want.status == Outcome::completed)
+            BOOST_TEST(same_bits(got.forces, want.forces), to_string(level) << " " << spec << " lane " << l);
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("lanes accepted " << accepted << ", refused " << rejected << ", singular " << singular);
+  BOOST_TEST(accepted > 50);
+  BOOST_TEST(rejected > 50);
+}

@@ -48,14 +48,19 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
       for (int l : pending) {
         ClosedLoopRun& lane = *lanes_[l];
         for (;;) {
+          // A run's first update is the lane's own: one that ends there (an infeasible hover)
+          // takes the next configuration at once, before the lanes after it, which keeps the
+          // lanes fuller at the end of the batch.
+          bool first = false;
           if (item[l] == count) {
             if (next == count) break;
             item[l] = next++;
             lane.start(ks[item[l]], effort_bound, nullptr, effort_curves ? &(*effort_curves)[item[l]] : nullptr);
             if (allocation_) allocation_->load(l, lane.allocator().interior_path());
+            first = true;
           }
-          if (lane.update_to_allocation()) {
-            asking.push_back(l);
+          if (first ? lane.update() : lane.update_to_allocation()) {
+            (first ? ready : asking).push_back(l);
             break;
           }
           results[item[l]] = lane.result();

@@ -222,18 +222,21 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
   }
   // The roll errors and rates at every substep's start: a substep moves them by exp(A hs).
   const int n = plant_.modules();
-  const std::vector<ModuleCommand>& commands = plant_.commands();
+  const ModuleCommand* commands = plant_.commands().data();
+  double* starts = starts_.data();
   for (int i = 0; i < n; ++i) {
-    starts_[i] = y[state::roll(i)] - commands[i].roll();
-    starts_[n + i] = y[state::roll_rate(i)];
+    starts[i] = y[state::roll(i)] - commands[i].roll();
+    starts[n + i] = y[state::roll_rate(i)];
   }
+  // The coefficients in locals: the stores cannot alias them, so nothing is reloaded per module.
+  const double f00 = full_(0, 0), f01 = full_(0, 1), f10 = full_(1, 0), f11 = full_(1, 1);
   for (int sub = 0; sub < substeps_; ++sub) {
-    const double* from = starts_.data() + 2 * n * sub;
-    double* to = starts_.data() + 2 * n * (sub + 1);
+    const double* from = starts + 2 * n * sub;
+    double* to = starts + 2 * n * (sub + 1);
     for (int i = 0; i < n; ++i) {
       const double e0 = from[i], e1 = from[n + i];
-      to[i] = full_(0, 0) * e0 + full_(0, 1) * e1;
-      to[n + i] = full_(1, 0) * e0 + full_(1, 1) * e1;
+      to[i] = f00 * e0 + f01 * e1;
+      to[n + i] = f10 * e0 + f11 * e1;
     }
   }
 }
@@ -254,8 +257,9 @@ bool SplitStepper::nodes_ok() {
 void SplitStepper::write_end(double* y, double* q, double effort, double error) const {
   const int n = plant_.modules();
   const double* last = starts_.data() + 2 * n * substeps_;
+  const ModuleCommand* commands = plant_.commands().data();
   for (int i = 0; i < n; ++i) {
-    y[state::roll(i)] = plant_.commands()[i].roll() + last[i];
+    y[state::roll(i)] = commands[i].roll() + last[i];
     y[state::roll_rate(i)] = last[n + i];
   }
   q[0] = effort;

@@ -7,8 +7,9 @@ namespace modopt::simulation::kernels {
 namespace {
 
 template <int W>
-inline Lanes<W> abs_lanes(Lanes<W> v) {
-  return v < 0 ? -v : v;
+inline Lanes<W> abs_lanes(Lanes<W> v) {  // std::abs: the sign bit cleared
+  typedef long long Bits __attribute__((vector_size(8 * W)));
+  return (Lanes<W>)((Bits)v & ~(Bits)splat<W>(-0.0));
 }
 template <int W>
 inline Lanes<W> max_lanes(Lanes<W> a, Lanes<W> b) {  // std::max(a, b)
@@ -20,6 +21,8 @@ inline void box_interior_body(const BoxInteriorInput& in, double* x_out, double*
   static_assert(kLanes % W == 0, "the lanes split into whole registers");
   using V = Lanes<W>;
   constexpr int L = kLanes;
+  const int columns = in.columns;
+  const V lo = splat<W>(in.lo), hi = splat<W>(in.hi), tol = splat<W>(in.residual_tol);  // no reloads after the stores
   for (int base = 0; base < L; base += W) {
     const V zero = {}, one = zero + 1;
     V g[9];
@@ -31,12 +34,12 @@ inline void box_interior_body(const BoxInteriorInput& in, double* x_out, double*
     const V l1 = (g[1] * w0 + g[4] * w1) + g[7] * w2;
     const V l2 = g[2] * w0 + (g[5] * w1 + g[8] * w2);
     V r0 = w0, r1 = w1, r2 = w2, t0 = zero, t1 = zero, t2 = zero, outside = zero;
-    for (int i = 0; i < in.columns; ++i) {
+    for (int i = 0; i < columns; ++i) {
       const double* bi = in.b + 3 * i * L + base;
       const V b0 = load<W>(bi), b1 = load<W>(bi + L), b2 = load<W>(bi + 2 * L);
       const V x = (b0 * l0 + b1 * l1) + b2 * l2;  // Eigen's 3-vector dot
       store<W>(x_out + i * L + base, x);
-      outside += ((x >= in.lo) & (x <= in.hi)) ? zero : one;  // NaN counts as outside
+      outside += ((x >= lo) & (x <= hi)) ? zero : one;  // NaN counts as outside
       r0 -= x * b0, r1 -= x * b1, r2 -= x * b2;
       const V ax = abs_lanes<W>(x);
       t0 += ax * abs_lanes<W>(b0), t1 += ax * abs_lanes<W>(b1), t2 += ax * abs_lanes<W>(b2);
@@ -44,7 +47,7 @@ inline void box_interior_body(const BoxInteriorInput& in, double* x_out, double*
     store<W>(lambda_out + base, l0), store<W>(lambda_out + L + base, l1), store<W>(lambda_out + 2 * L + base, l2);
     const V residual = max_lanes<W>(max_lanes<W>(abs_lanes<W>(r0), abs_lanes<W>(r1)), abs_lanes<W>(r2));
     const V terms = max_lanes<W>(max_lanes<W>(t0, t1), t2);
-    const V limit = in.residual_tol * max_lanes<W>(load<W>(in.scale + base), terms);
+    const V limit = tol * max_lanes<W>(load<W>(in.scale + base), terms);
     const V fails = outside + ((residual <= limit) ? zero : one);  // a NaN residual fails
     double failed[W];
     store<W>(failed, fails);

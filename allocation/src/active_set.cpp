@@ -44,10 +44,10 @@ void ActiveSetAllocator::write_forces(const double* lateral, const double* verti
   out.message.clear();
 }
 
-void ActiveSetAllocator::accept_interior(const double* const x[2], const double* const lambda[2], Result& out) {
-  vertical_.accept_interior(lambda[0]);
-  lateral_.accept_interior(lambda[1]);
-  write_forces(x[1], x[0], out);
+void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) { solve_parts(w, nullptr, out); }
+
+void ActiveSetAllocator::solve_forces_found(const Vector6& w, const InteriorFound found[2], Result& out) {
+  solve_parts(w, found, out);
 }
 
 void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
@@ -57,18 +57,18 @@ void ActiveSetAllocator::solve(const Vector6& w, Result& out) {
   out.residual = (a_ * out.forces - w).norm();
 }
 
-void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) {
+void ActiveSetAllocator::solve_parts(const Vector6& w, const InteriorFound* found, Result& out) {
   const Eigen::Index n = a_.cols() / 2;
   if (n == 0) throw std::logic_error("active-set allocator: set_matrix() was not called");
   if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
   if (!options_.warm_start) lateral_.reset_warm_start(), vertical_.reset_warm_start();
   int it_lat = 0, it_vert = 0;
   const double scale = w.cwiseAbs().maxCoeff();  // each part is held to the whole wrench's scale
-  const Outcome s_vert =
-      vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), scale, options_.tolerance, options_.max_iterations, it_vert);
+  const Outcome s_vert = vertical_.solve(Eigen::Vector3d(w[2], w[3], w[4]), scale, options_.tolerance,
+                                         options_.max_iterations, it_vert, found ? &found[0] : nullptr);
   const Outcome s_lat = s_vert == Outcome::completed
                             ? lateral_.solve(Eigen::Vector3d(w[0], w[1], w[5]), scale, options_.tolerance,
-                                             options_.max_iterations, it_lat)
+                                             options_.max_iterations, it_lat, found ? &found[1] : nullptr)
                             : s_vert;
   if (s_vert == Outcome::completed && s_lat == Outcome::completed) {
     write_forces(lateral_.x().data(), vertical_.x().data(), out);

@@ -14,11 +14,13 @@ class ActiveSetAllocator final : public Allocator {
   void solve(const Vector6& wrench, Result& out) override;
   void solve_forces(const Vector6& wrench, Result& out) override;  // objective and residual NaN
   const InteriorPath* interior_path() const override { return &interior_; }
-  void accept_interior(const double* const x[2], const double* const lambda[2], Result& out) override;
+  void solve_forces_found(const Vector6& wrench, const InteriorFound found[2], Result& out) override;
 
  private:
   // The forces of both parts' x into out, as a completed solve.
   void write_forces(const double* lateral, const double* vertical, Result& out) const;
+  // solve_forces, with what a caller's fast path found (solve_forces_found) or without (null).
+  void solve_parts(const Vector6& wrench, const InteriorFound* found, Result& out);
   ForceLimits limits_;
   Options options_;
   Matrix6X a_;

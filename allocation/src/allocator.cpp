@@ -71,8 +71,8 @@ std::unique_ptr<Allocator> make_allocator(Backend backend, const ForceLimits& li
   return make_ipopt_allocator(limits, options, backend == Backend::ipopt_cone, std::move(constraints));
 }
 
-void Allocator::accept_interior(const double* const[2], const double* const[2], Result&) {
-  throw std::logic_error("allocator " + name() + " has no fast path to accept");
+void Allocator::solve_forces_found(const Vector6&, const InteriorFound[2], Result&) {
+  throw std::logic_error("allocator " + name() + " has no fast path");
 }
 
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {

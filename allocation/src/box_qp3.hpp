@@ -23,12 +23,13 @@ class BoxQp3 {
   // Returns completed, infeasible (a Farkas certificate) or iteration_limit; x() holds the
   // forces when completed. w is part of a wrench whose largest component is wrench_scale; the
   // residual is accepted within rel_tol · max(wrench_scale, ‖|B| |x|‖∞) · √(n + 1).
-  Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations);
+  // `found`, when given, is what the caller's fast path found for w (interior_path.hpp), taken
+  // instead of solve_interior's.
+  Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations,
+                const InteriorFound* found = nullptr);
   const Eigen::VectorXd& x() const { return x_; }
   // The fast path as data (interior_path.hpp), with the residual tolerance for rel_tol.
   InteriorPart interior_part(double rel_tol) const;
-  // The warm start solve leaves when the fast path holds: λ = (BBᵀ)⁻¹w.
-  void accept_interior(const double* lambda) { lambda_ = Eigen::Vector3d(lambda[0], lambda[1], lambda[2]); }
 
  private:
   double clip(double s) const { return s < lo_ ? lo_ : (s > hi_ ? hi_ : s); }
@@ -39,6 +40,8 @@ class BoxQp3 {
   // The fast path: true with x_ and the warm start λ = (BBᵀ)⁻¹w when x(λ) = Bᵀλ lies in the
   // box and B x − w is within tol; false, with the warm start untouched, otherwise.
   bool solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol);
+  // solve_interior's effect from what a caller found: x_ and λ when accepted.
+  bool take_interior(const InteriorFound& found);
 
   Eigen::Matrix<double, 3, Eigen::Dynamic> b_;
   double lo_ = 0, hi_ = 0, col_scale_ = 1;

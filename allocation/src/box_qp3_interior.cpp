@@ -26,6 +26,13 @@ InteriorPart BoxQp3::interior_part(double rel_tol) const {
   return p;
 }
 
+bool BoxQp3::take_interior(const InteriorFound& found) {
+  if (!found.accepted) return false;
+  std::copy(found.x, found.x + x_.size(), x_.data());
+  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[1], found.lambda[2]);
+  return true;
+}
+
 bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol) {
   if (!has_interior_) return false;
   const Eigen::Vector3d lambda = gram_inverse_ * w;

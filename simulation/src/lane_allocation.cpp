@@ -45,21 +45,22 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
     in.lo = lo_[p], in.hi = hi_[p], in.residual_tol = residual_tol_[p];
     kernels::box_interior(level_, in, x_[p].data(), lambda_[p].data(), accepted_[p]);
   }
-  double* x[2] = {gathered_.data(), gathered_.data() + n_};
-  double* lambda[2] = {gathered_.data() + 2 * n_, gathered_.data() + 2 * n_ + 3};
   for (int l : lanes) {
     ClosedLoopRun& run = *runs[l];
-    if (!has_path_[l] || !accepted_[0][l] || !accepted_[1][l]) {
+    if (!has_path_[l]) {
       run.allocate();  // the exact solver
       continue;
     }
+    allocation::InteriorFound found[2];
     for (int p = 0; p < 2; ++p) {
-      for (int i = 0; i < n_; ++i) x[p][i] = x_[p][i * L + l];
-      for (int r = 0; r < 3; ++r) lambda[p][r] = lambda_[p][r * L + l];
+      found[p].accepted = accepted_[p][l] != 0;
+      if (!found[p].accepted) continue;
+      double* x = gathered_.data() + p * (n_ + 3);
+      for (int i = 0; i < n_; ++i) x[i] = x_[p][i * L + l];
+      for (int r = 0; r < 3; ++r) x[n_ + r] = lambda_[p][r * L + l];
+      found[p].x = x, found[p].lambda = x + n_;
     }
-    const double* const xs[2] = {x[0], x[1]};
-    const double* const lambdas[2] = {lambda[0], lambda[1]};
-    run.allocator().accept_interior(xs, lambdas, run.allocation());
+    run.allocator().solve_forces_found(run.wrench(), found, run.allocation());
   }
 }
 

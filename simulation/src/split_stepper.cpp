@@ -73,11 +73,6 @@ SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator, con
   return {force_sum, moment_sum, std::sqrt(u2), rolls_near, saturated, peak};
 }
 
-const Eigen::Matrix2d& SplitStepper::propagator_of(int node) const {
-  static const Eigen::Matrix2d identity = Eigen::Matrix2d::Identity();
-  return node == 0 ? identity : node % 2 ? half_ : full_;
-}
-
 void SplitStepper::sweep_nodes() {
   const int n = plant_.modules(), count = static_cast<int>(nodes_.size());
   if (level_ == kernels::SimdLevel::scalar) {

@@ -70,7 +70,7 @@ class SplitStepper {
   // The module sums with every roll error at propagator · (e0, e1), per module, one node.
   NodeSums node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const;
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
-  const Eigen::Matrix2d& propagator_of(int node) const;
+  const Eigen::Matrix2d& propagator_of(int node) const { return node == 0 ? identity_ : node % 2 ? half_ : full_; }
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
   // rotor_use_at_start_ from the first node; whether every node lets the split scheme take the period.
   bool nodes_ok();
@@ -94,6 +94,7 @@ class SplitStepper {
   RotorUse rotor_use_at_start_{-1, 0};
   kernels::SimdLevel level_;
   Eigen::Matrix2d half_, full_;  // exp(A h/2), exp(A h)
+  const Eigen::Matrix2d identity_ = Eigen::Matrix2d::Identity();
   // Per substep s = 0 .. substeps: φ_i − φ_i* at [2 n s + i] and φ̇_i at [2 n s + n + i], at its start.
   std::vector<double> starts_;
   std::vector<NodeSums> nodes_;                  // node m = 0 .. 2·substeps of the period

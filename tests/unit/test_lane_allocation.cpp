@@ -3,7 +3,7 @@
 
 // The allocation fast path's SIMD kernel (simulation/src/kernels/box_interior.hpp), on every
 // level this CPU runs, against the active-set allocator it stands in for: each lane's verdict,
-// forces and warm start are solve_forces's, bit for bit.
+// and the forces and warm start of solve_forces_found from it, are solve_forces's, bit for bit.
 #include "kernels/box_interior.hpp"
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/form.hpp"
@@ -87,24 +87,29 @@ BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) 
         for (int l = 0; l < kLanes; ++l) {
           allocation::Result want, got;
           reference[l]->solve_forces(wrenches[l], want);
+          if (has_path[l]) {
+            std::vector<double> found_x[2], found_lambda[2];
+            allocation::InteriorFound found[2];
+            for (int p = 0; p < 2; ++p) {
+              found[p].accepted = verdict[p][l] != 0;
+              for (int i = 0; i < n; ++i) found_x[p].push_back(x[p][i * kLanes + l]);
+              for (int r = 0; r < 3; ++r) found_lambda[p].push_back(lambda[p][r * kLanes + l]);
+              found[p].x = found_x[p].data(), found[p].lambda = found_lambda[p].data();
+            }
+            path[l]->solve_forces_found(wrenches[l], found, got);
+          } else {
+            path[l]->solve_forces(wrenches[l], got);
+          }
           if (has_path[l] && verdict[0][l] && verdict[1][l]) {
             ++accepted;
-            std::vector<double> xs[2], ls[2];
-            for (int p = 0; p < 2; ++p) {
-              for (int i = 0; i < n; ++i) xs[p].push_back(x[p][i * kLanes + l]);
-              for (int r = 0; r < 3; ++r) ls[p].push_back(lambda[p][r * kLanes + l]);
-            }
-            const double* const xp[2] = {xs[0].data(), xs[1].data()};
-            const double* const lp[2] = {ls[0].data(), ls[1].data()};
-            path[l]->accept_interior(xp, lp, got);
             BOOST_TEST(want.iterations == 0, spec << " lane " << l << ": the allocator took its fast path too");
           } else {
             ++rejected;
-            path[l]->solve_forces(wrenches[l], got);
             // Where the kernel refused, so did the allocator's fast path: its exact solver iterated.
             if (has_path[l] && want.status == Outcome::completed) BOOST_TEST(want.iterations > 0);
           }
           BOOST_TEST((got.status == want.status));
+          BOOST_TEST(got.iterations == want.iterations);
           if (want.status == Outcome::completed)
             BOOST_TEST(same_bits(got.forces, want.forces), to_string(level) << " " << spec << " lane " << l);
         }

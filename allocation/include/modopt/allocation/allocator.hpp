@@ -110,9 +110,11 @@ class Allocator {
   // The fast path as data (interior_path.hpp) for the matrix of set_matrix, or null when the
   // backend has none (only active-set without dock limits has one). Valid until set_matrix.
   virtual const InteriorPath* interior_path() const { return nullptr; }
-  // solve_forces's result, and the warm start it leaves, when the caller found both parts of
-  // interior_path inside: x[p] (n values) and lambda[p] (3) of part p. Only with interior_path.
-  virtual void accept_interior(const double* const x[2], const double* const lambda[2], Result& out);
+  // solve_forces, and the warm start it leaves, bit for bit, for a caller that has taken
+  // interior_path's fast path for both parts of `wrench` (found[p] for part p): an accepted part
+  // is taken as found, a refused one goes to the exact solver without the fast path again. Only
+  // with interior_path.
+  virtual void solve_forces_found(const Vector6& wrench, const InteriorFound found[2], Result& out);
 };
 
 // What dock limits need: the structure (positions, mass, inertia; it must outlive the allocator)

@@ -3,9 +3,9 @@
 // take it for many configurations at once, as the batched simulator's SIMD lanes do: eq. (6)
 // splits into two 3-row box QPs (active_set.hpp), and each part's minimum-norm solution
 // x = Bᵀλ, λ = (BBᵀ)⁻¹w, is the answer when it lies in the box and its residual is within the
-// tolerance (box_qp3.hpp). A caller that finds both parts inside hands x and λ back through
-// Allocator::accept_interior and gets solve_forces's result bit for bit, provided it does
-// BoxQp3::solve_interior's operations in its order.
+// tolerance (box_qp3.hpp). A caller that has taken the fast path hands what it found back
+// through Allocator::solve_forces_found and gets solve_forces's result bit for bit, provided it
+// does BoxQp3::solve_interior's operations in its order.
 namespace modopt::allocation {
 
 struct InteriorPart {
@@ -13,7 +13,7 @@ struct InteriorPart {
   const double* b = nullptr;             // B, 3 x n, column-major
   const double* gram_inverse = nullptr;  // (BBᵀ)⁻¹, 3 x 3 column-major; null when BBᵀ is singular (no fast path)
   double lo = 0, hi = 0;                 // the box of every x_i
-  double residual_tol = 0;               // accepted: ‖w − Bx‖∞ ≤ residual_tol · max(‖W*‖∞, ‖|B| |x|‖∞)
+  double residual_tol = 0;  // accepted: ‖w − Bx‖∞ ≤ residual_tol · max(‖W*‖∞, ‖|B| |x|‖∞)
 };
 
 // Part 0 is vertical (Fz, Mx, My: rows 2, 3, 4 of W*, the Fz of each module), part 1 lateral
@@ -22,6 +22,13 @@ struct InteriorPath {
   static constexpr int kVerticalRows[3] = {2, 3, 4};
   static constexpr int kLateralRows[3] = {0, 1, 5};
   InteriorPart part[2];
+};
+
+// What a caller's fast path found for one part of a wrench.
+struct InteriorFound {
+  bool accepted = false;           // x lies in the box and the residual test holds
+  const double* x = nullptr;       // n values, when accepted
+  const double* lambda = nullptr;  // λ, 3 values, when accepted
 };
 
 }  // namespace modopt::allocation

@@ -33,7 +33,6 @@ void ActiveSetAllocator::set_matrix(const Matrix6X& a) {
 
 void ActiveSetAllocator::write_forces(const double* lateral, const double* vertical, Result& out) const {
   const Eigen::Index n = a_.cols() / 2;
-  out.iterations = 0;
   out.forces.resize(2 * n);
   for (Eigen::Index i = 0; i < n; ++i) {
     out.forces[2 * i] = lateral[i];

@@ -32,6 +32,8 @@ double BoxQp3::slope(double t, double dtw) const {
 
 Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations,
                       int& iterations, const InteriorFound* found) {
+  iterations = 0;
+  if (found && take_interior(*found)) return Outcome::completed;
   const Eigen::Index n = b_.cols();
   const double sqrt_terms = std::sqrt(static_cast<double>(n) + 1.0);
   // The residual is measured against the wrench asked for and the terms that make it up (what
@@ -40,8 +42,7 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
   // of the size of the bounds, keeps the bounds in its scale.
   wrench_scale = std::max(wrench_scale, w.cwiseAbs().maxCoeff());
   const double farkas_tol = rel_tol * std::max({wrench_scale, std::abs(lo_), std::abs(hi_)}) * col_scale_ * sqrt_terms;
-  iterations = 0;
-  if (found ? take_interior(*found) : solve_interior(w, wrench_scale, rel_tol * sqrt_terms)) return Outcome::completed;
+  if (!found && solve_interior(w, wrench_scale, rel_tol * sqrt_terms)) return Outcome::completed;
   for (iterations = 0; iterations < max_iterations; ++iterations) {
     Eigen::Vector3d r = w, terms = Eigen::Vector3d::Zero();
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();

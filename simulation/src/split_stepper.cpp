@@ -27,8 +27,12 @@ Eigen::Matrix2d roll_propagator(const RollGains& g, double tau) {
   return sum;
 }
 
+// x · 0 is ±0 for finite x and NaN otherwise, so the sum is 0 exactly when every x is finite;
+// no branch per element.
 bool all_finite(const double* v, int size) {
-  return std::all_of(v, v + size, [](double x) { return std::isfinite(x); });
+  double zeros = 0;
+  for (int i = 0; i < size; ++i) zeros += v[i] * 0.0;
+  return zeros == 0;
 }
 
 }  // namespace

@@ -143,6 +143,29 @@ BOOST_AUTO_TEST_CASE(the_split_scheme_counts_rotor_use_as_the_plant_does) {
 // the quadratures, whether the period was taken and the saturated rotors, on random commands
 // and roll states (some saturating, some with roll errors beyond the series' range), for 1 to 4
 // substeps (up to 9 nodes: more than one pass of 8 lanes) and structures of 1 to 17 modules.
+// A period the split scheme took is refused when any state or quadrature is not finite, and
+// only then: the largest finite values pass.
+BOOST_AUTO_TEST_CASE(the_split_scheme_refuses_a_non_finite_period_and_only_that) {
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const auto traj = load_trajectory("hover:1");
+  Plant plant(s, parse_config("101100", 6), RollGains{}, *traj);
+  simulation::PlantOde ode(plant);
+  simulation::SplitIntegrator split(ode, integrators::Options{}, 2);
+  const std::vector<double> y0(plant.state_size(), 0.5), q0(2, 0.0);
+  split.reset(0.0, y0.data(), q0.data());
+  const double big = std::numeric_limits<double>::max(), inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {inf, -inf, std::numeric_limits<double>::quiet_NaN()})
+    for (std::size_t at = 0; at < y0.size() + q0.size(); at += 5) {
+      std::vector<double> y(y0.size(), -big), q(q0.size(), big);
+      (at < y.size() ? y[at] : q[at - y.size()]) = bad;
+      BOOST_TEST((split.conclude(true, y.data(), q.data()) == Outcome::integrator_failure),
+                 "value " << bad << " at " << at);
+    }
+  std::vector<double> y(y0.size(), -big), q(q0.size(), big);
+  y[1] = -0.0, y[2] = std::numeric_limits<double>::denorm_min();
+  BOOST_TEST((split.conclude(true, y.data(), q.data()) == Outcome::completed));
+}
+
 BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
   using simulation::kernels::SimdLevel;
   std::vector<SimdLevel> levels;

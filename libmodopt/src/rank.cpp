@@ -1,5 +1,6 @@
 #include "modopt/rank.hpp"
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
 #include <iomanip>
@@ -38,6 +39,32 @@ std::string join_names(const std::vector<int>& rows) {
   return s;
 }
 
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+struct Svd6 {
+  Vector6 singular_values;  // descending; zeros beyond the rank of a 6 x m matrix with m < 6
+  Matrix6 v;                // the right singular vectors of A^T (left ones of A), if asked for
+};
+
+// The SVD of A^T (m x 6) by a 6x6 Jacobi SVD of fixed size, which allocates nothing. Eigen's
+// JacobiSVD of a dynamic non-square matrix is not exception-safe: its QR preconditioner destroys
+// its QR and placement-news one of the new size, and when that allocation throws (std::bad_alloc
+// in a search thread under ulimit -v) the SVD's destructor destroys that QR again, freeing its
+// buffers twice. So the reduction is done here as the preconditioner does it: A^T P = Q R has the
+// singular values of R and V = P V_R; fewer than 6 rows are padded with zero rows.
+Svd6 svd_of_transpose(const Matrix6X& a, bool compute_v) {
+  Matrix6 r = Matrix6::Zero(), p = Matrix6::Identity();
+  if (a.cols() > 6) {
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a.transpose());
+    r = qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
+    p = qr.colsPermutation();
+  } else {
+    r.topRows(a.cols()) = a.transpose();
+  }
+  const Eigen::JacobiSVD<Matrix6> svd(r, compute_v ? Eigen::ComputeFullV : 0);
+  return {svd.singularValues(), compute_v ? Matrix6(p * svd.matrixV()) : p};
+}
+
 }  // namespace
 
 void RankOptions::validate() const {
@@ -74,8 +101,7 @@ std::string describe_lost_wrench(const Vector6& v) {
 }
 
 int structure_rank(const Matrix6X& a, double rel_tol) {
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose());
-  const auto& s = svd.singularValues();
+  const Vector6 s = svd_of_transpose(a, false).singular_values;
   int rank = 0;
   for (int i = 0; i < s.size(); ++i)
     if (s[i] > rel_tol * s[0]) ++rank;
@@ -85,19 +111,17 @@ int structure_rank(const Matrix6X& a, double rel_tol) {
 RankReport analyze_rank(const Matrix6X& a, const RankOptions& options) {
   options.validate();
   // Full U of A (6x6) from the SVD of A^T (2n x 6): V of A^T = U of A.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose(), Eigen::ComputeFullV);
+  const Svd6 svd = svd_of_transpose(a, true);
   RankReport r;
   r.tolerance = options.rel_tol;
-  r.singular_values.setZero();
-  const auto& s = svd.singularValues();
-  r.singular_values.head(s.size()) = s;
+  r.singular_values = svd.singular_values;
   const double smax = r.singular_values[0];
   for (int i = 0; i < 6; ++i)
     if (r.singular_values[i] > options.rel_tol * smax && smax > 0) ++r.rank;
   r.singular = r.rank < 6;
   r.condition_number = r.singular ? std::numeric_limits<double>::infinity() : smax / r.singular_values[5];
   if (r.rank < 6) {
-    const Eigen::MatrixXd null = svd.matrixV().rightCols(6 - r.rank).transpose();
+    const Eigen::MatrixXd null = svd.v.rightCols(6 - r.rank).transpose();
     const Eigen::MatrixXd basis = rref(null);
     for (int i = 0; i < basis.rows(); ++i) {
       Vector6 v = basis.row(i).transpose();

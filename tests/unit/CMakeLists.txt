@@ -69,3 +69,7 @@ add_dependencies(test_guided modopt)
 modopt_test(test_fields)
 target_link_libraries(test_fields PRIVATE modopt::experiment)
 add_dependencies(test_fields modopt)
+# It replaces malloc, which the sanitizers' own allocator does not allow.
+if(NOT MODOPT_SANITIZE)
+  modopt_test(test_rank_out_of_memory)
+endif()

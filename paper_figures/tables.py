@@ -130,7 +130,7 @@ def docks(t):
     """Two tables: per task and form the effort optimum's peak dock utilisation and what each dock
     limit costs; per curve form e_min against the magnets' pull, with the weakest pull that flies."""
     def effort(r):
-        return f"{r['best_config']}, +{plotting.number(r['excess_percent']):.3f} %" if r["best_config"] else "none"
+        return f"{r['best_config']}, {plotting.number(r['excess_percent']):+.3f} %" if r["best_config"] else "none"
 
     def peak(r):
         return f"{plotting.number(r['peak_dock_utilisation']):.4f}" if r["best_config"] else "-"

@@ -43,7 +43,7 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 struct Svd6 {
   Vector6 singular_values;  // descending; zeros beyond the rank of a 6 x m matrix with m < 6
-  Matrix6 v;                // the right singular vectors of A^T (left ones of A), if asked for
+  Matrix6 v;                // the right singular vectors of A^T (left ones of A); zero unless asked for
 };
 
 // The SVD of A^T (m x 6) by a 6x6 Jacobi SVD of fixed size, which allocates nothing. Eigen's
@@ -62,7 +62,7 @@ Svd6 svd_of_transpose(const Matrix6X& a, bool compute_v) {
     r.topRows(a.cols()) = a.transpose();
   }
   const Eigen::JacobiSVD<Matrix6> svd(r, compute_v ? Eigen::ComputeFullV : 0);
-  return {svd.singularValues(), compute_v ? Matrix6(p * svd.matrixV()) : p};
+  return {svd.singularValues(), compute_v ? Matrix6(p * svd.matrixV()) : Matrix6::Zero()};
 }
 
 }  // namespace

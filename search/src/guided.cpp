@@ -270,11 +270,11 @@ class Guided {
     return seeds;
   }
 
-  // The previewed configuration of least completing preview not in `expanded` (ties: bits).
-  std::optional<Config> least_preview(const std::set<Config>& expanded) const {
+  // The previewed configuration of least completing preview not in `spent` (ties: bits).
+  std::optional<Config> least_preview(const std::set<Config>& spent) const {
     std::optional<std::pair<double, Config>> pick;
     for (const auto& [k, value] : preview_)
-      if (value < kInf && !expanded.count(k) && (!pick || std::make_pair(value, k) < *pick)) pick.emplace(value, k);
+      if (value < kInf && !spent.count(k) && (!pick || std::make_pair(value, k) < *pick)) pick.emplace(value, k);
     if (!pick) return std::nullopt;
     return pick->second;
   }

@@ -1,8 +1,5 @@
 #include "lane_allocation.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace modopt::simulation {
 
 constexpr int L = kernels::kLanes;
@@ -30,9 +27,7 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
   using allocation::InteriorPath;
   for (int l : lanes) {
     const Vector6& w = runs[l]->wrench();
-    double scale = 0;  // ActiveSetAllocator's w.cwiseAbs().maxCoeff()
-    for (int r = 0; r < 6; ++r) scale = std::max(scale, std::abs(w[r]));
-    scale_[l] = scale;
+    scale_[l] = w.cwiseAbs().maxCoeff();  // as ActiveSetAllocator's
     for (int r = 0; r < 3; ++r) {
       w_[0][r * L + l] = w[InteriorPath::kVerticalRows[r]];
       w_[1][r * L + l] = w[InteriorPath::kLateralRows[r]];

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/output_file.hpp"
 
 #include <cstring>
 #include <exception>
@@ -25,6 +26,7 @@ int fail(bool json, ExitCode code, const char* kind, const std::string& message)
 }  // namespace
 
 int main(int argc, char** argv) {
+  modopt::remove_temporary_files_on_termination();  // Ctrl-C leaves no hidden half-written file
   bool json = false;
   for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;
   CLI::App app{

@@ -4,6 +4,7 @@
 #include "modopt/distributed/coordinator.hpp"
 #include "modopt/distributed/session.hpp"
 #include "modopt/distributed/worker_rank.hpp"
+#include "modopt/output_file.hpp"
 
 #include <unistd.h>
 #include <csignal>
@@ -26,6 +27,7 @@ void explain_termination(int signal) {
   [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, text, sizeof text - 1);
   n = ::write(STDERR_FILENO, termination_next_step.data(), termination_next_step.size());
   n = ::write(STDERR_FILENO, "\n", 1);
+  remove_temporary_files();
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }

@@ -5,10 +5,13 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -30,7 +33,55 @@ std::string link_target(const std::string& path) {
   return n < 0 ? std::string("?") : std::string(buf.data(), static_cast<std::size_t>(n));
 }
 
+// The temporary files open now, for a signal handler: a slot is claimed (busy), its path copied,
+// then published (live); the handler unlinks only live slots.
+struct TemporaryFileSlot {
+  enum State { kFree, kBusy, kLive };
+  std::atomic<int> state{kFree};
+  char path[4096];
+};
+static_assert(std::atomic<int>::is_always_lock_free, "read from a signal handler");
+TemporaryFileSlot temporary_files[32];
+
+int register_temporary_file(const std::string& path) {
+  if (path.size() >= sizeof temporary_files[0].path) return -1;
+  for (int i = 0; i < static_cast<int>(std::size(temporary_files)); ++i) {
+    int expected = TemporaryFileSlot::kFree;
+    if (!temporary_files[i].state.compare_exchange_strong(expected, TemporaryFileSlot::kBusy)) continue;
+    std::memcpy(temporary_files[i].path, path.c_str(), path.size() + 1);
+    temporary_files[i].state = TemporaryFileSlot::kLive;
+    return i;
+  }
+  return -1;  // more than 32 at once: that one is left to its destructor alone
+}
+
+void release_temporary_file(int slot) {
+  if (slot >= 0) temporary_files[slot].state = TemporaryFileSlot::kFree;
+}
+
+void remove_temporary_files_and_end(int signal) {
+  remove_temporary_files();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
 }  // namespace
+
+void remove_temporary_files() noexcept {
+  for (TemporaryFileSlot& slot : temporary_files)
+    if (slot.state == TemporaryFileSlot::kLive) ::unlink(slot.path);
+}
+
+void remove_temporary_files_on_termination() {
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction action {
+    }, previous{};
+    action.sa_handler = remove_temporary_files_and_end;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(signal, nullptr, &previous);
+    if (previous.sa_handler != SIG_IGN) ::sigaction(signal, &action, nullptr);
+  }
+}
 
 std::string describe_path(const std::string& path) {
   struct stat st {};
@@ -62,6 +113,7 @@ AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), rep
   const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
   if (fd < 0) throw_open_error("cannot write", path, errno);
   temp_ = pattern;
+  slot_ = register_temporary_file(temp_);
   const mode_t mask = ::umask(0);  // mkstemp makes 0600; the file gets the mode any other new file would
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
@@ -69,12 +121,14 @@ AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), rep
   out_.open(temp_, std::ios::trunc);
   if (!out_) {
     ::unlink(temp_.c_str());
+    release_temporary_file(slot_);
     throw IoError("cannot write '" + temp_ + "'");
   }
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) ::unlink(temp_.c_str());
+  release_temporary_file(slot_);
 }
 
 void AtomicFile::commit() {
@@ -90,6 +144,8 @@ void AtomicFile::commit() {
     throw_open_error("cannot write", path_, errno);
   }
   committed_ = true;
+  release_temporary_file(slot_);
+  slot_ = -1;
 }
 
 }  // namespace modopt

@@ -27,7 +27,7 @@ std::map<std::string, std::size_t> read_header(const std::string& line, const st
   std::map<std::string, std::size_t> at;
   const auto fields = split_fields(line, ',');
   for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string name = trim(fields[i]);
+    const std::string name = lowercase(trim(fields[i]));
     if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end())
       fail(where + ": unknown column " + quote(name) + " (known: " + join_names(kColumns) + ")");
     if (!at.emplace(name, i).second) fail(where + ": column " + quote(name) + " appears twice");

@@ -2,6 +2,8 @@
 
 #include "modopt/errors.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -123,6 +125,11 @@ std::vector<std::string> split_fields(const std::string& text, char sep) {
 std::string trim(const std::string& text) {
   const auto b = text.find_first_not_of(" \t"), e = text.find_last_not_of(" \t");
   return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+}
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {

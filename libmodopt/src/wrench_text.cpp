@@ -14,11 +14,6 @@ namespace {
 using Columns = std::array<int, 6>;
 constexpr Columns kInOrder = {0, 1, 2, 3, 4, 5};
 
-std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
-}
-
 // The wrench in one line of text; errors start with where.
 Vector6 wrench_fields(const std::string& text, const std::string& where, const Columns& column = kInOrder) {
   const std::vector<std::string> fields = split_fields(text, ',');

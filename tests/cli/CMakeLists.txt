@@ -22,6 +22,11 @@ add_test(NAME flight_plot_of_simulate_output
           ${PROJECT_SOURCE_DIR}/paper_figures/flight.py ${CMAKE_CURRENT_BINARY_DIR}/flight_plot)
 set_tests_properties(flight_plot_of_simulate_output PROPERTIES PASS_REGULAR_EXPRESSION "flight plot ok")
 
+# A signal that ends a run removes its half-written output file.
+add_test(NAME signal_removes_temporary_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_cleanup.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/signals)
+set_tests_properties(signal_removes_temporary_files PROPERTIES PASS_REGULAR_EXPRESSION "signal cleanup ok")
+
 # Under ulimit -v every command exits, and threads it cannot start are an error naming the limit
 # (not under the sanitizers, whose shadow memory does not fit in any such limit).
 if(NOT MODOPT_SANITIZE)

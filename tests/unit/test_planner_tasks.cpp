@@ -172,6 +172,15 @@ BOOST_AUTO_TEST_CASE(positions_alone_use_the_not_a_knot_spline_and_times_start_a
                                    ->signature());
 }
 
+BOOST_AUTO_TEST_CASE(column_names_are_read_in_any_case_as_a_wrench_file_s_are) {
+  const std::string rows = "0,0,0,1,0,0,0,0\n1,1,0,1,1,0,0,0.5\n2,2,1,1,1,1,0,1\n";
+  const auto lower = sampled_trajectory_from_csv("t,x,y,z,vx,vy,vz,yaw\n" + rows, "p");
+  const auto mixed = sampled_trajectory_from_csv("T, X ,y,Z,VX,vY,Vz,YAW\n" + rows, "p");
+  BOOST_TEST(mixed->signature() == lower->signature());
+  for (double at = 0; at <= 2; at += 0.25) BOOST_TEST(mixed->sample(at).position == lower->sample(at).position);
+  BOOST_TEST(test::contains(csv_error("t,x,y,z,X\n"), "column 'x' appears twice"));
+}
+
 BOOST_AUTO_TEST_CASE(bad_samples_are_named_with_their_line) {
   BOOST_TEST(test::contains(csv_error("t,x,y\n0,0,0\n"), "plan.csv:1: the header has no column 'z'"));
   BOOST_TEST(test::contains(csv_error("t,x,y,z,w\n"), "unknown column 'w' (known: t, x, y, z, vx"));

@@ -22,6 +22,15 @@ void require_regular_or_absent(const std::string& path, const std::string& what)
 // "<what> '<path>': <OS reason>".
 [[noreturn]] void throw_open_error(const std::string& what, const std::string& path, int error);
 
+// A signal that ends the process (SIGINT, SIGTERM, SIGHUP) skips destructors, so AtomicFile's
+// temporary files would stay behind as hidden files. After this call those signals first remove
+// every temporary file still open, then end the process as before (the default action); a signal
+// the process was started ignoring stays ignored. For programs (the CLI), not libraries.
+void remove_temporary_files_on_termination();
+// Removes every AtomicFile temporary file not yet committed: async-signal-safe (unlink(2) only),
+// for a signal handler of the program's own that ends the process.
+void remove_temporary_files() noexcept;
+
 class AtomicFile {
  public:
   // Opens a temporary file beside path; throws as throw_open_error does ("cannot write").
@@ -36,6 +45,7 @@ class AtomicFile {
 
  private:
   std::string path_, temp_;
+  int slot_ = -1;  // in the table that remove_temporary_files() empties; -1 when it was full
   bool replace_, committed_ = false;
   std::ofstream out_;
 };

@@ -31,6 +31,8 @@ std::vector<std::string> split_lines(const std::string& text);
 std::vector<std::string> split_fields(const std::string& text, char sep);
 // text without leading and trailing spaces and tabs.
 std::string trim(const std::string& text);
+// text with ASCII letters in lower case (column names are read in any case).
+std::string lowercase(std::string text);
 // True when text ends with suffix (".json" picks the reader of a file).
 bool ends_with(const std::string& text, const std::string& suffix);
 // text for an error message, in single quotes: at most 64 characters, control and non-ASCII bytes

@@ -74,6 +74,9 @@ struct Options {
 // The summary (outcome, reason, time reached, effort ∫‖u‖₂dt in N s, control steps, margins)
 // and the run's tracking and timing figures.
 struct Result : RunSummary {
+  // The RMS integrates ‖p − p*‖² between the control updates (the split scheme's quadrature);
+  // the maxima are over the control updates, so a flight that tracks to the integrator's floor
+  // (about 1e-7 m) can show an RMS a hair above its maximum.
   double rms_position_error_m = 0;
   double max_position_error_m = 0;
   double max_attitude_error_rad = 0;

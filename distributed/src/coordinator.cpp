@@ -43,6 +43,7 @@ Coordinator::Coordinator(const Session& session, const search::WorkerTask* task)
     if (m.tag != kHello) continue;
     const Hello hello = decode_hello(m.bytes);
     rank.threads = hello.threads;
+    rank.batch = hello.batch;
     (hello.ok ? rank.stamp : rank.error) = hello.text;
     ++hellos;
   }
@@ -68,11 +69,15 @@ int Coordinator::threads() const {
 
 std::size_t Coordinator::chunk_size(const search::WorkQueue& queue, const Rank& rank) const {
   const double t = std::max(1, rank.threads), cost = queue.mean_item_seconds();
-  const double by_time = cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t;
+  const double batch = queue.lockstep() ? std::max(1, rank.batch) : 1;
+  const double by_time = cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t * batch;
   const double by_tail =
       std::ceil(static_cast<double>(queue.remaining()) / (2.0 * (queue.local_threads() + threads())));
-  const double by_window = search::kWindowPerThread / 4 * t;  // two held leave room for the others
-  return static_cast<std::size_t>(std::max(1.0, std::min({by_time, by_tail, by_window})));
+  // Two held leave room for the others; at least a batch for each thread to run in lockstep.
+  const double by_window = std::max<double>(search::kWindowPerThread / 4, batch) * t;
+  const double size = std::max(1.0, std::min({by_time, by_tail, by_window}));
+  // Whole batches where there is more than one, so that no thread runs a remnant of its lanes.
+  return static_cast<std::size_t>(size > batch ? std::floor(size / batch) * batch : size);
 }
 
 void Coordinator::serve(search::WorkQueue& queue) {
@@ -91,8 +96,8 @@ void Coordinator::serve(search::WorkQueue& queue) {
       rank.outstanding += chunk.items.size();
       rank.wants_work = false;
       outbox.send(static_cast<int>(r), kGrant,
-                  encode(Grant{batch_, queue.skip_singular(), queue.bounded(), chunk.bound, queue.incumbent(),
-                               std::move(chunk.items)}));
+                  encode(Grant{batch_, queue.skip_singular(), queue.bounded(), queue.lockstep(), chunk.bound,
+                               queue.incumbent(), std::move(chunk.items)}));
       active = true;
     }
     for (Incoming m; poll(m);) {

@@ -79,7 +79,12 @@ class Unpacker {
 }  // namespace
 
 std::string encode(const Hello& m) {
-  return Packer().u64(m.ok).u64(static_cast<std::uint64_t>(m.threads)).text(m.text).take();
+  return Packer()
+      .u64(m.ok)
+      .u64(static_cast<std::uint64_t>(m.threads))
+      .u64(static_cast<std::uint64_t>(m.batch))
+      .text(m.text)
+      .take();
 }
 
 Hello decode_hello(const std::string& bytes) {
@@ -87,6 +92,7 @@ Hello decode_hello(const std::string& bytes) {
   Hello m;
   m.ok = in.u64() != 0;
   m.threads = static_cast<int>(in.u64());
+  m.batch = static_cast<int>(in.u64());
   m.text = in.text();
   in.end();
   return m;
@@ -94,7 +100,13 @@ Hello decode_hello(const std::string& bytes) {
 
 std::string encode(const Grant& m) {
   Packer out;
-  out.u64(m.batch).u64(m.skip_singular).u64(m.bounded).f64(m.bound).f64(m.incumbent).u64(m.items.size());
+  out.u64(m.batch)
+      .u64(m.skip_singular)
+      .u64(m.bounded)
+      .u64(m.lockstep)
+      .f64(m.bound)
+      .f64(m.incumbent)
+      .u64(m.items.size());
   for (const auto& item : m.items) out.u64(item.position).text(modopt::to_string(item.config));
   return out.take();
 }
@@ -105,6 +117,7 @@ Grant decode_grant(const std::string& bytes) {
   m.batch = in.u64();
   m.skip_singular = in.u64() != 0;
   m.bounded = in.u64() != 0;
+  m.lockstep = in.u64() != 0;
   m.bound = in.f64();
   m.incumbent = in.f64();
   m.items.resize(in.count(2 * sizeof(std::uint64_t)));  // a position and a text length each

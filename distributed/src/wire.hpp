@@ -23,13 +23,14 @@ enum Tag : int {
 struct Hello {
   bool ok = false;
   int threads = 0;
+  int batch = 1;     // the evaluator's batch_size(): the items a thread evaluates at once
   std::string text;  // the stamp, or the setup error
 };
 
 struct Grant {
   std::uint64_t batch = 0;
-  bool skip_singular = false, bounded = false;
-  double bound = 0;      // valid for every item of the chunk
+  bool skip_singular = false, bounded = false, lockstep = false;  // WorkQueue's
+  double bound = 0;                                               // valid for every item of the chunk
   double incumbent = 0;  // valid for every item not yet delivered, this chunk's and earlier ones
   std::vector<search::WorkQueue::Item> items;
 };

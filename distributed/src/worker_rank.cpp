@@ -105,8 +105,13 @@ class WorkerRank {
       outbox.send(0, kError, encode(ItemError{c.grant.batch, c.grant.items[c.failed].position, c.error}));
   }
 
-  // A worker thread: the first item not taken, of the oldest chunk that has one.
+  // A worker thread: the first items not taken, of the oldest chunk that has some; in lockstep
+  // batches the evaluator's batch_size() of them together, with the bound before the first (as
+  // the engine's own threads do), else one.
   void compute(search::Evaluator& ev) {
+    const std::size_t batch = static_cast<std::size_t>(std::max(1, ev.batch_size()));
+    std::vector<Config> configs;
+    std::vector<search::Evaluation> evals;
     std::unique_lock<std::mutex> lock(mu_);
     for (;;) {
       LiveChunk* chunk = nullptr;
@@ -117,21 +122,23 @@ class WorkerRank {
         return false;
       });
       if (stop_) return;
-      const std::size_t i = chunk->next++;
-      if (i > chunk->failed) {  // after the chunk's first failure: its row would not be sent
-        if (++chunk->finished == chunk->grant.items.size()) done_cv_.notify_all();
+      const std::size_t first = chunk->next, size = chunk->grant.items.size();
+      const std::size_t end = std::min(size, first + (chunk->grant.lockstep ? batch : 1));
+      chunk->next = end;
+      if (first > chunk->failed) {  // after the chunk's first failure: their rows would not be sent
+        if ((chunk->finished += end - first) == size) done_cv_.notify_all();
         continue;
       }
-      const search::WorkQueue::Item& item = chunk->grant.items[i];
-      const double bound = chunk->grant.bounded ? bound_for(*chunk, item.position) : kInf;
+      const double bound = chunk->grant.bounded ? bound_for(*chunk, chunk->grant.items[first].position) : kInf;
+      configs.clear();
+      for (std::size_t i = first; i < end; ++i) configs.push_back(chunk->grant.items[i].config);
       lock.unlock();
-      search::Row row;
-      search::Evaluation eval;
+      std::vector<search::Row> rows;
       bool failed = false;
       std::string error;
       try {
-        row = search::evaluate_row(*task_.structure, ev, item.config, chunk->grant.skip_singular, bound, task_.rank_tol,
-                                   eval);
+        rows = search::evaluate_rows(*task_.structure, ev, configs, chunk->grant.skip_singular, bound, task_.rank_tol,
+                                     evals);
       } catch (const std::exception& e) {
         failed = true;
         error = *e.what() ? e.what() : "an exception without a message";
@@ -140,10 +147,15 @@ class WorkerRank {
         error = "an unknown failure";
       }
       lock.lock();
-      if (failed && i < chunk->failed) chunk->failed = i, chunk->error = error;
-      chunk->rows[i] = std::move(row);
-      if (chunk->grant.bounded) chunk->evals[i] = std::move(eval);  // only bounded rows need their curve
-      if (++chunk->finished == chunk->grant.items.size()) done_cv_.notify_all();
+      if (failed) {  // a batch's failure is at its first item, as in the engine's own threads
+        if (first < chunk->failed) chunk->failed = first, chunk->error = error;
+      } else {
+        for (std::size_t i = first; i < end; ++i) {
+          chunk->rows[i] = std::move(rows[i - first]);
+          if (chunk->grant.bounded) chunk->evals[i] = std::move(evals[i - first]);  // only bounded rows need curves
+        }
+      }
+      if ((chunk->finished += end - first) == size) done_cv_.notify_all();
     }
   }
 
@@ -181,9 +193,9 @@ void serve_rank(const std::function<search::WorkerTask()>& setup) {
   Hello hello;
   try {
     task = setup();
-    hello = {true, std::max(1, task.threads), task.stamp};
+    hello = {true, std::max(1, task.threads), std::max(1, task.evaluator->batch_size()), task.stamp};
   } catch (const std::exception& e) {
-    hello = {false, 0, e.what()};
+    hello = {false, 0, 1, e.what()};
   }
   Outbox outbox;
   outbox.send(0, kHello, encode(hello));

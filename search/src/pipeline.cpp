@@ -39,6 +39,7 @@ class Pipeline final : public WorkQueue {
 
   bool skip_singular() const override { return spec_.skip_singular; }
   bool bounded() const override { return spec_.bounded; }
+  bool lockstep() const override { return spec_.lockstep; }
   int local_threads() const override { return local_threads_; }
   Chunk take(std::size_t max) override {
     std::lock_guard<std::mutex> lock(mu_);

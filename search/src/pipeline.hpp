@@ -22,8 +22,8 @@ struct BatchSpec {
   std::function<Config(std::uint64_t)> config;     // the item at a position; called concurrently
   std::function<const Row*(std::uint64_t)> known;  // its row if known already (then not evaluated)
   bool skip_singular = false, bounded = false;
-  // Local threads take the evaluator's batch_size() positions at a time (exhaustive search:
-  // many items, taken in order); otherwise one at a time.
+  // Local threads, and the threads of remote workers, take the evaluator's batch_size()
+  // positions at a time (exhaustive search: many items, taken in order); otherwise one at a time.
   bool lockstep = false;
   double bound = std::numeric_limits<double>::infinity();  // B_first, from resumed rows
 };

@@ -1,6 +1,7 @@
-# Distributed search (MPI): ranks against one process and against the stored ground truth, a
-# killed job resumed on another rank count, setup errors, and the link order that keeps MUMPS'
-# do-nothing MPI_Init out of the way. Short runs (n ≤ 11, lissajous:1–2 or the wrench set).
+# Distributed search (MPI): ranks against one process and against the stored ground truth,
+# batched ranks against one configuration at a time, a killed job resumed on another rank count,
+# setup errors, and the link order that keeps MUMPS' do-nothing MPI_Init out of the way. Short
+# runs (n ≤ 11; lissajous:1–2, the wrench set, or rect:2x5's 1024 along all of lissajous).
 set(mpi ${CMAKE_CURRENT_SOURCE_DIR})
 set(mpi_work ${CMAKE_CURRENT_BINARY_DIR})
 set(forms ${PROJECT_SOURCE_DIR}/data/forms)
@@ -19,7 +20,15 @@ add_test(NAME mpi_kill_and_resume
 add_test(NAME mpi_setup_errors
   COMMAND bash ${mpi}/setup_errors.sh $<TARGET_FILE:modopt> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/data
           ${mpi_work}/setup)
+# Exhaustive search's lockstep batches on the ranks: rows identical to one process batched and to
+# one configuration at a time (MODOPT_BATCH=off), under exhaustive-bound's bounds and a dock limit.
+add_test(NAME mpi_batched_rect_2x5
+  COMMAND bash ${mpi}/batched_rows.sh $<TARGET_FILE:modopt> ${MPIEXEC_EXECUTABLE} ${mpi_work}/batched
+          "exhaustive exhaustive-bound" --form rect:2x5 --trajectory lissajous)
+add_test(NAME mpi_batched_dock_limit_rect_2x5
+  COMMAND bash ${mpi}/batched_rows.sh $<TARGET_FILE:modopt> ${MPIEXEC_EXECUTABLE} ${mpi_work}/batched-docks
+          exhaustive --form rect:2x5 --trajectory lissajous --dock-limit 0.12)
 # Root may run Open MPI only when asked; the tests take both cores, so one at a time.
 set_tests_properties(mpi_identity_2_ranks mpi_identity_3_ranks mpi_ground_truth_3_ranks mpi_kill_and_resume
-  mpi_setup_errors PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  mpi_setup_errors mpi_batched_rect_2x5 mpi_batched_dock_limit_rect_2x5 PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   RESOURCE_LOCK mpi_ranks TIMEOUT 300)  # a protocol deadlock fails instead of hanging ctest

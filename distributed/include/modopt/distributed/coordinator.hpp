@@ -6,7 +6,8 @@
 // about kChunkSeconds of that rank's threads at the mean cost measured so far, never more than
 // 1/(2 × all threads) of what remains (guided self-scheduling, so the last chunks are small) nor
 // a quarter of that rank's share of the engine's window (it holds two, and the emitter waits for
-// the oldest position). Configurations differ in cost by 100× (failed
+// the oldest position), or in exhaustive search's lockstep batches one evaluator batch per
+// thread when that is more, in whole batches. Configurations differ in cost by 100× (failed
 // runs stop early), which a static split cannot absorb.
 #include "modopt/distributed/session.hpp"
 #include "modopt/search/remote.hpp"
@@ -38,7 +39,7 @@ class Coordinator final : public search::RemoteWorkers {
 
  private:
   struct Rank {
-    int threads = 0;
+    int threads = 0, batch = 1;  // its threads; the items each evaluates at once in lockstep batches
     std::string stamp, error;
     bool wants_work = false;
     std::size_t outstanding = 0;  // items handed out in this batch, not yet back

@@ -42,6 +42,10 @@ class WorkQueue {
   virtual ~WorkQueue() = default;
   virtual bool skip_singular() const = 0;
   virtual bool bounded() const = 0;
+  // Exhaustive search's batches: a worker may take the evaluator's batch_size() items of a chunk
+  // at a time and evaluate them together (evaluate_rows) with the bound known before the first,
+  // as the engine's own threads do; otherwise one item at a time.
+  virtual bool lockstep() const = 0;
   virtual int local_threads() const = 0;
   // Up to `max` items not taken yet; none while the engine's window is full. Never blocks.
   virtual Chunk take(std::size_t max) = 0;

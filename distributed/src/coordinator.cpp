@@ -69,12 +69,12 @@ int Coordinator::threads() const {
 
 std::size_t Coordinator::chunk_size(const search::WorkQueue& queue, const Rank& rank) const {
   const double t = std::max(1, rank.threads), cost = queue.mean_item_seconds();
-  const double batch = queue.lockstep() ? std::max(1, rank.batch) : 1;
-  const double by_time = cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t * batch;
+  // In lockstep batches each thread runs the evaluator's batch together: a batch per thread at least.
+  const double batch = queue.lockstep() ? std::max(1, rank.batch) : 1, lanes = batch > 1 ? batch * t : 1;
+  const double by_time = std::max(cost > 0 ? std::ceil(kChunkSeconds * t / cost) : t, lanes);
   const double by_tail =
       std::ceil(static_cast<double>(queue.remaining()) / (2.0 * (queue.local_threads() + threads())));
-  // Two held leave room for the others; at least a batch for each thread to run in lockstep.
-  const double by_window = std::max<double>(search::kWindowPerThread / 4, batch) * t;
+  const double by_window = std::max<double>(search::kWindowPerThread / 4 * t, lanes);  // two held leave room
   const double size = std::max(1.0, std::min({by_time, by_tail, by_window}));
   // Whole batches where there is more than one, so that no thread runs a remnant of its lanes.
   return static_cast<std::size_t>(size > batch ? std::floor(size / batch) * batch : size);

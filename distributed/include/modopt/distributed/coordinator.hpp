@@ -6,8 +6,9 @@
 // about kChunkSeconds of that rank's threads at the mean cost measured so far, never more than
 // 1/(2 × all threads) of what remains (guided self-scheduling, so the last chunks are small) nor
 // a quarter of that rank's share of the engine's window (it holds two, and the emitter waits for
-// the oldest position), or in exhaustive search's lockstep batches one evaluator batch per
-// thread when that is more, in whole batches. Configurations differ in cost by 100× (failed
+// the oldest position); in exhaustive search's lockstep batches at least one evaluator batch
+// per thread (Evaluator::batch_size(), which the rank runs together) within those limits of the
+// tail, in whole batches. Configurations differ in cost by 100× (failed
 // runs stop early), which a static split cannot absorb.
 #include "modopt/distributed/session.hpp"
 #include "modopt/search/remote.hpp"

@@ -29,7 +29,7 @@ struct Hello {
 
 struct Grant {
   std::uint64_t batch = 0;
-  bool skip_singular = false, bounded = false, lockstep = false;  // WorkQueue's
+  bool skip_singular = false, bounded = false, lockstep = false;  // the batch's (search::WorkQueue)
   double bound = 0;                                               // valid for every item of the chunk
   double incumbent = 0;  // valid for every item not yet delivered, this chunk's and earlier ones
   std::vector<search::WorkQueue::Item> items;

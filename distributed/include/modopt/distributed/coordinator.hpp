@@ -6,10 +6,10 @@
 // about kChunkSeconds of that rank's threads at the mean cost measured so far, never more than
 // 1/(2 × all threads) of what remains (guided self-scheduling, so the last chunks are small) nor
 // a quarter of that rank's share of the engine's window (it holds two, and the emitter waits for
-// the oldest position); in exhaustive search's lockstep batches at least one evaluator batch
-// per thread (Evaluator::batch_size(), which the rank runs together) within those limits of the
-// tail, in whole batches. Configurations differ in cost by 100× (failed
-// runs stop early), which a static split cannot absorb.
+// the oldest position). In exhaustive search's lockstep batches a chunk holds at least one
+// evaluator batch per thread (Evaluator::batch_size(), which a rank thread runs together) unless
+// the tail is shorter, and whole batches. Configurations differ in cost by 100× (failed runs stop
+// early), which a static split cannot absorb.
 #include "modopt/distributed/session.hpp"
 #include "modopt/search/remote.hpp"
 

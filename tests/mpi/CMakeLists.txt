@@ -24,10 +24,10 @@ add_test(NAME mpi_setup_errors
 # one configuration at a time (MODOPT_BATCH=off), under exhaustive-bound's bounds and a dock limit.
 add_test(NAME mpi_batched_rect_2x5
   COMMAND bash ${mpi}/batched_rows.sh $<TARGET_FILE:modopt> ${MPIEXEC_EXECUTABLE} ${mpi_work}/batched
-          "exhaustive exhaustive-bound" --form rect:2x5 --trajectory lissajous)
+          "exhaustive exhaustive-bound" "2 3 off" --form rect:2x5 --trajectory lissajous)
 add_test(NAME mpi_batched_dock_limit_rect_2x5
   COMMAND bash ${mpi}/batched_rows.sh $<TARGET_FILE:modopt> ${MPIEXEC_EXECUTABLE} ${mpi_work}/batched-docks
-          exhaustive --form rect:2x5 --trajectory lissajous --dock-limit 0.12)
+          exhaustive 3 --form rect:2x5 --trajectory lissajous --dock-limit 0.12)
 # Root may run Open MPI only when asked; the tests take both cores, so one at a time.
 set_tests_properties(mpi_identity_2_ranks mpi_identity_3_ranks mpi_ground_truth_3_ranks mpi_kill_and_resume
   mpi_setup_errors mpi_batched_rect_2x5 mpi_batched_dock_limit_rect_2x5 PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"

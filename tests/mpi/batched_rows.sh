@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Ranks evaluate exhaustive search's lockstep batches as the engine's own threads do, with the
 # same rows: for each METHOD, one process one configuration at a time (MODOPT_BATCH=off), one
-# process batched (the default), 2 and 3 ranks batched and 3 ranks one at a time, every row and
-# the result identical (wall_time_s aside). The rows of one evaluate_batch share its wall time
-# (evaluate_row.hpp), so rows alone in their wall time were evaluated alone: on batched ranks at
-# most a quarter of them (only the last small chunks), one at a time nearly all (wall times have
-# 5 digits: neighbours may agree by chance).
-# usage: batched_rows.sh MODOPT MPIEXEC WORKDIR "METHOD..." SEARCH_ARGS...
+# process batched (the default), and each LAYOUT (a rank count, batched; `off`: 3 ranks one at a
+# time), every row and the result identical (wall_time_s aside). The rows of one evaluate_batch
+# share its wall time (evaluate_row.hpp), so rows alone in their wall time were evaluated alone:
+# on batched ranks at most a quarter of them (only the last small chunks), one at a time nearly
+# all (wall times have 5 digits: neighbours may agree by chance).
+# usage: batched_rows.sh MODOPT MPIEXEC WORKDIR "METHOD..." "LAYOUT..." SEARCH_ARGS...
 source "$(dirname "$0")/../support/common.sh"
-modopt=$1 mpiexec=$2 work=$3 methods=$4
-shift 4
+modopt=$1 mpiexec=$2 work=$3 methods=$4 layouts=$5
+shift 5
 mkdir -p "$work" && cd "$work"
 
 # Rows of a results file whose wall time differs from both neighbours'.
@@ -21,7 +21,6 @@ for method in $methods; do
   env -u MODOPT_BATCH "$modopt" "${args[@]}" --threads 2 --out "local-$method.csv" > "local-$method.json"
   same_search "$method batched in one process" "off-$method.csv" "off-$method.json" "local-$method.csv" "local-$method.json"
   rows=$(($(wc -l < "off-$method.csv") - header_lines))
-  [ "$method" = "${methods%% *}" ] && layouts="2 3 off" || layouts="2 3"  # off once: the check's control
   for ranks in $layouts; do
     if [ "$ranks" = off ]; then
       MODOPT_BATCH=off "$mpiexec" --oversubscribe -n 3 "$modopt" "${args[@]}" --threads 1 --out ranks.csv > ranks.json

@@ -1,5 +1,7 @@
 #include "modopt/search/evaluator.hpp"
 
+#include "static_cost.hpp"
+
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/fnv1a.hpp"
@@ -42,27 +44,6 @@ bool batched_from_environment() {
 // Configurations per evaluate_batch: enough for each lane to take several in turn, so that
 // lanes whose runs end early are refilled while the others run.
 constexpr int kRunsPerLane = 4;
-
-// ‖u‖ of a static distribution: each module's thrust ‖F_i‖ split evenly over its 4 rotors.
-double static_rotor_norm(const Eigen::VectorXd& forces) {
-  double sum = 0;
-  for (Eigen::Index i = 0; i < forces.size(); i += 2) sum += forces[i] * forces[i] + forces[i + 1] * forces[i + 1];
-  return 0.5 * std::sqrt(sum);
-}
-
-// Σ over wrenches of the static ‖u‖, weighted by dt; +inf when one cannot be allocated.
-double static_cost(const Structure& s, allocation::Allocator& alloc, const Config& k, const std::vector<Vector6>& ws,
-                   double dt, Matrix6X& a, allocation::Result& r) {
-  fill_allocation_matrix(s, k, a);
-  alloc.set_matrix(a);
-  double cost = 0;
-  for (const auto& w : ws) {
-    alloc.solve(w, r);
-    if (r.status != Outcome::completed) return std::numeric_limits<double>::infinity();
-    cost += dt * static_rotor_norm(r.forces);
-  }
-  return cost;
-}
 
 // A search's runs read no clock per step.
 simulation::Options untimed(simulation::Options o) {
@@ -139,7 +120,7 @@ class SimulateEvaluator final : public Evaluator {
     return done;
   }
   double surrogate(const Config& k) override {
-    return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
+    return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), static_);
   }
   double preview(const Config& k) override {
     if (!preview_sim_) {  // only guided previews: the other methods never build its table
@@ -167,8 +148,7 @@ class SimulateEvaluator final : public Evaluator {
   std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
-  Matrix6X a_;
-  allocation::Result r_;
+  StaticCostBuffers static_;
 };
 
 class WrenchSetEvaluator final : public Evaluator {
@@ -231,7 +211,7 @@ class WrenchSetEvaluator final : public Evaluator {
   }
   // Every wrench: +inf unless all can be allocated (the conjunction), else the sum of their
   // static ‖u‖, which is the effort evaluate() reports.
-  double surrogate(const Config& k) override { return static_cost(s_, *alloc_, k, canonical_, 1.0, a_, r_); }
+  double surrogate(const Config& k) override { return static_cost(s_, *alloc_, k, canonical_, 1.0, static_); }
   std::vector<StaticShortfall> static_shortfalls() const override {
     return modopt::static_shortfalls(s_, wrench_set_demand(ws_), DemandKind::wrench_set);
   }
@@ -247,6 +227,7 @@ class WrenchSetEvaluator final : public Evaluator {
   std::unique_ptr<allocation::Allocator> alloc_;
   Matrix6X a_;
   allocation::Result r_;
+  StaticCostBuffers static_;
 };
 
 }  // namespace

@@ -7,7 +7,11 @@
 #include "modopt/search/search.hpp"
 #include "test_support.hpp"
 
+#include "modopt/allocation/allocator.hpp"
+#include "modopt/controller.hpp"
 #include "modopt/errors.hpp"
+#include "modopt/polyomino.hpp"
+#include "modopt/trajectory.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -725,4 +729,94 @@ BOOST_AUTO_TEST_CASE(bad_input_fails_clearly) {
   const auto e = test::run_cli("search --form rect:2x3 --wrenches " + empty);
   BOOST_TEST(e.exit_code == 2);
   std::remove(empty.c_str());
+}
+
+namespace {
+// The surrogate the slow way, the oracle of the batched static_cost: each wrench solved by the
+// allocator on its own, in order (its warm start from the wrench before), Σ dt · ½ ‖F‖.
+double surrogate_wrench_by_wrench(const Structure& s, const Config& k, const std::vector<Vector6>& ws, double dt) {
+  const auto alloc =
+      allocation::make_allocator(allocation::Backend::active_set, allocation::ForceLimits::from(s.params()),
+                                 allocation::Options{}, {&s, s.params().dock});
+  alloc->set_matrix(allocation_matrix(s, k));
+  double cost = 0;
+  allocation::Result r;
+  for (const Vector6& w : ws) {
+    alloc->solve(w, r);
+    if (r.status != Outcome::completed) return INFINITY;
+    double sum = 0;
+    for (Eigen::Index i = 0; i < r.forces.size(); ++i) sum += r.forces[i] * r.forces[i];
+    cost += dt * 0.5 * std::sqrt(sum);
+  }
+  return cost;
+}
+
+// The feed-forward wrenches the simulate evaluator's surrogate sums: 64 points of the task.
+std::vector<Vector6> feed_forward_64(const Structure& s, const Trajectory& t) {
+  const simulation::Options o;
+  std::vector<Vector6> ws;
+  for (int j = 0; j < 64; ++j) {
+    const TrajectoryPoint ref = t.sample(t.duration_s() * j / 64);
+    ws.push_back(desired_wrench(s, o.gains, {ref.position, ref.velocity, ref.attitude, ref.angular_velocity}, ref));
+  }
+  return ws;
+}
+}  // namespace
+
+// The batched surrogate (static_cost: every wrench through the fast path at once, the exact
+// solver for the parts that leave the box) equals the wrench-by-wrench solve on every
+// configuration of every 5-cell form and of some 7-cell ones, along trajectories that do and
+// do not saturate rotors and over wrench sets that some configurations cannot lift: relative
+// 1e-12, and +inf exactly where the oracle is.
+BOOST_AUTO_TEST_CASE(batched_surrogate_matches_wrench_by_wrench_solves) {
+  std::vector<Form> forms;
+  for_each_fixed_polyomino(5, std::nullopt, [&](const std::vector<Cell>& cells) { forms.push_back({"", cells, {}}); });
+  int seven = 0;
+  for_each_fixed_polyomino(7, std::nullopt, [&](const std::vector<Cell>& cells) {
+    if (seven++ % 97 == 0) forms.push_back({"", cells, {}});
+  });
+  const std::vector<Vector6> lateral = search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv"));
+  const std::vector<Vector6> climb = search::load_wrench_set(test::data_path("wrenches/climb-and-turn.csv"));
+  const auto paper = load_trajectory("lissajous-paper");
+  const auto dash = load_trajectory(test::data_path("trajectories/waypoints-zigzag-fast.json"));
+  long finite = 0, infinite = 0;
+  double worst = 0;
+  for (const Form& form : forms) {
+    const Structure s(form, kParams);
+    const auto wrench_sets = {std::pair{&lateral, "lateral-and-yaw"}, std::pair{&climb, "climb-and-turn"}};
+    struct Case {
+      std::unique_ptr<search::Evaluator> evaluator;
+      std::vector<Vector6> wrenches;  // in the evaluator's order
+      double dt;
+    };
+    std::vector<Case> cases;
+    for (const Trajectory* t : {paper.get(), dash.get()})
+      cases.push_back({search::make_simulate_evaluator(s, *t, simulation::Options{}), feed_forward_64(s, *t),
+                       t->duration_s() / 64});
+    for (const auto& [ws, name] : wrench_sets) {
+      std::vector<Vector6> sorted = *ws;  // the evaluator's canonical order
+      std::stable_sort(sorted.begin(), sorted.end(), [](const Vector6& a, const Vector6& b) {
+        return std::lexicographical_compare(a.data(), a.data() + 6, b.data(), b.data() + 6);
+      });
+      cases.push_back({search::make_wrench_set_evaluator(s, *ws, allocation::Backend::active_set, name), sorted, 1.0});
+    }
+    for (Case& c : cases)
+      for (std::uint64_t i = 0; i < (std::uint64_t{1} << s.size()); ++i) {
+        const Config k = config_from_index(i, s.size());
+        const double expected = surrogate_wrench_by_wrench(s, k, c.wrenches, c.dt);
+        const double got = c.evaluator->surrogate(k);
+        if (std::isinf(expected)) {
+          ++infinite;
+          BOOST_TEST(std::isinf(got), form_signature(form) << " " << to_string(k));
+          continue;
+        }
+        ++finite;
+        BOOST_REQUIRE_MESSAGE(std::isfinite(got), form_signature(form) << " " << to_string(k));
+        worst = std::max(worst, std::abs(got - expected) / expected);
+      }
+  }
+  BOOST_TEST(worst <= 1e-12);
+  BOOST_TEST(finite > 1000);  // both kinds occur, so both are compared
+  BOOST_TEST(infinite > 1000);
+  BOOST_TEST_MESSAGE("largest relative difference " << worst << " over " << finite << " finite surrogates");
 }

@@ -102,6 +102,8 @@ search::ResultsStamp design_stamp(const experiment::Experiment& task, const Payl
   if (!payload.empty()) stamp.fields.push_back({"payload", payload.describe()});
   stamp.fields.push_back({"task", p.evaluator->signature()});
   stamp.fields.push_back({"design", o.describe()});
+  if (o.mode != Mode::exact)  // how forms are scored: a file of another probe ranks them otherwise
+    stamp.fields.push_back({"probe", "flights=ceil(n/2) of least preview among previews=2n of least surrogate"});
   stamp.fields.push_back({"search", p.options.describe()});
   return stamp;
 }

@@ -25,6 +25,8 @@ Structure candidate_structure(const experiment::Experiment& task, const Payload&
 
 int probe_count(int n) { return (n + 1) / 2; }
 
+int preview_count(int n) { return 2 * n; }
+
 Screening screen_form(const experiment::Experiment& task, const Payload& payload, const Form& form, bool full_rank) {
   const experiment::PreparedSearch p = experiment::prepare_search(task, candidate_structure(task, payload, form));
   const int n = form.size();
@@ -38,18 +40,24 @@ Screening screen_form(const experiment::Experiment& task, const Payload& payload
   Screening s;
   s.surrogate = std::numeric_limits<double>::infinity();
   if (ranked.empty()) return s;
-  const std::size_t m = std::min(ranked.size(), static_cast<std::size_t>(probe_count(n)));
-  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(m), ranked.end());  // ties to the lower index
+  const std::size_t previewed = std::min(ranked.size(), static_cast<std::size_t>(preview_count(n)));
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(previewed), ranked.end());  // ties: index
   s.surrogate = ranked.front().first;
   if (!task.wrenches.empty()) return s;
+  // (preview, surrogate rank) of the surrogate's best: the flights go to the least previews.
+  std::vector<std::pair<double, std::size_t>> by_preview;
+  for (std::size_t i = 0; i < previewed; ++i)
+    by_preview.emplace_back(p.evaluator->preview(config_from_index(ranked[i].second, n)), i);
+  const std::size_t m = std::min(previewed, static_cast<std::size_t>(probe_count(n)));
+  std::partial_sort(by_preview.begin(), by_preview.begin() + static_cast<long>(m), by_preview.end());
   std::vector<Config> ks;
-  for (std::size_t i = 0; i < m; ++i) ks.push_back(config_from_index(ranked[i].second, n));
+  for (std::size_t i = 0; i < m; ++i) ks.push_back(config_from_index(ranked[by_preview[i].second].second, n));
   std::vector<search::Evaluation> evals;
   const std::vector<search::Row> rows =
       search::evaluate_rows(*p.structure, *p.evaluator, ks, /*skip_singular=*/false,
                             std::numeric_limits<double>::infinity(), task.search.rank_tol, evals);
   s.probes = static_cast<long>(rows.size());
-  s.probe = rows.front();  // the best that completed, in surrogate order on ties; else the first
+  s.probe = rows.front();  // the best that completed, in preview order on ties; else the first
   for (const search::Row& r : rows)
     if (r.run.completed() && (!s.probe->run.completed() || r.run.effort_n_s < s.probe->run.effort_n_s)) s.probe = r;
   return s;

@@ -4,12 +4,14 @@
 //              task's wrenches that guided search ranks by) over all configurations (the
 //              full-rank ones under full_rank); +inf when none is feasible. For a wrench set the
 //              surrogate is the effort itself, so it is the form's optimum and the screening ends.
-//   probe      along a trajectory, a closed-loop flight of each of the ceil(n/2) configurations
-//              with the least surrogates (ties to the lower index; guided search's start batch):
-//              the least effort among them is a real effort of the form, an upper bound on its
-//              optimum that carries the closed loop's differences between forms, which the
-//              surrogate does not, and survives the surrogate misordering a form's best few
-//              configurations (docs/design.md).
+//   probe      along a trajectory, the 2n configurations with the least surrogates (ties to the
+//              lower index) are previewed (search::Evaluator::preview, the flight at a coarse
+//              control rate, about half a flight), and the ceil(n/2) of least preview (ties:
+//              surrogate order) are flown in closed loop: the least effort among them is a real
+//              effort of the form, an upper bound on its optimum that carries the closed loop's
+//              differences between forms, which the surrogate does not, and survives the
+//              surrogate misordering a form's best configurations, as on a short aggressive
+//              flight where the static effort misses what holding the path costs (docs/design.md).
 // A form's score is its probe's effort (+inf when no probe completed) along a trajectory and its
 // surrogate for a wrench set: the order in which forms are searched.
 #include "modopt/experiment/experiment.hpp"
@@ -30,8 +32,10 @@ struct Screening {
   double score() const;
 };
 
-// Configurations a form of n modules is probed with: ceil(n/2).
+// Configurations a form of n modules is probed with: ceil(n/2), the best by preview of
+// preview_count(n) = 2n by surrogate.
 int probe_count(int n);
+int preview_count(int n);
 
 // The structure of a candidate: the form with the task's module parameters and payload.
 Structure candidate_structure(const experiment::Experiment& task, const Payload& payload, const Form& form);

@@ -191,15 +191,16 @@ BOOST_AUTO_TEST_CASE(fast_mode_finds_exact_modes_optimum_on_small_forms) {
   }
 }
 
-// Along a trajectory a form's score is the least closed-loop effort of its ceil(n/2) configurations
-// of least surrogate, which plain runs of those configurations reproduce; its design is never worse.
-BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_simulated_effort_of_its_best_surrogate_configurations) {
+// Along a trajectory a form's score is the least closed-loop effort of the ceil(n/2) configurations
+// of least preview among its 2n of least surrogate, which plain runs of those configurations
+// reproduce; its design is never worse.
+BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_effort_of_its_best_previews_among_its_best_surrogates) {
   const experiment::Experiment task = trajectory_task();
-  const int n = 5, probes = 3;
+  const int n = 5, probes = 3, previews = 10;
   const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
   BOOST_TEST(fast.forms_probed == fast.forms_screened);
   BOOST_TEST(fast.configurations_probed == probes * fast.forms_screened);
-  long simulated = fast.configurations_probed;
+  long simulated = fast.configurations_probed, reordered = 0;
   for (const design::Design& d : fast.ranked) {
     simulated += d.configurations_simulated;
     Form f;
@@ -210,9 +211,15 @@ BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_simulated_effort_of_its_best_sur
       by_surrogate.emplace_back(p.evaluator->surrogate(config_from_index(i, n)), i);
     std::sort(by_surrogate.begin(), by_surrogate.end());
     BOOST_TEST(d.surrogate == by_surrogate.front().first);
+    std::vector<std::pair<double, int>> by_preview;  // (preview, surrogate rank)
+    for (int i = 0; i < previews; ++i)
+      by_preview.emplace_back(p.evaluator->preview(config_from_index(by_surrogate[i].second, n)), i);
+    std::sort(by_preview.begin(), by_preview.end());
     double least = INFINITY;
     for (int i = 0; i < probes; ++i) {
-      const search::Evaluation e = p.evaluator->evaluate(config_from_index(by_surrogate[i].second, n), INFINITY);
+      reordered += by_preview[i].second >= probes;
+      const search::Evaluation e =
+          p.evaluator->evaluate(config_from_index(by_surrogate[by_preview[i].second].second, n), INFINITY);
       if (e.outcome == Outcome::completed) least = std::min(least, e.effort_n_s);
     }
     BOOST_TEST_CONTEXT("form " << design::cells_text(d.cells)) {
@@ -220,6 +227,7 @@ BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_simulated_effort_of_its_best_sur
       if (d.completed()) BOOST_TEST(d.best.run.effort_n_s <= d.score);
     }
   }
+  BOOST_TEST(reordered > 0);  // the previews fly configurations the surrogate alone would not
   BOOST_TEST(fast.configurations_simulated == simulated);
 }
 

@@ -16,7 +16,8 @@ using allocation::InteriorPath;
 // in the box, with the residual within the tolerance. The wrenches are the inner index (J of
 // them), so every step is one pass over all of them.
 // Wider vectors where the processor has them; the same operations, so the same values (no FMA).
-__attribute__((target_clones("avx2", "default"))) void interior_part(const InteriorPart& part, std::size_t J, const double* scale, StaticCostBuffers::Part& b) {
+__attribute__((target_clones("avx2", "default"))) void interior_part(const InteriorPart& part, std::size_t J,
+                                                                     const double* scale, StaticCostBuffers::Part& b) {
   if (!part.gram_inverse) {
     std::fill(b.accepted.begin(), b.accepted.end(), 0.0);
     return;  // a singular BBᵀ: every solve is the exact solver's

@@ -28,6 +28,13 @@ std::vector<Evaluation> Evaluator::evaluate_batch(const std::vector<Config>& ks,
   return done;
 }
 
+std::vector<double> Evaluator::preview_batch(const std::vector<Config>& ks) {
+  std::vector<double> values;
+  values.reserve(ks.size());
+  for (const Config& k : ks) values.push_back(preview(k));
+  return values;
+}
+
 namespace {
 
 // MODOPT_BATCH: whether the simulate evaluator runs the engine's lockstep batches (exhaustive
@@ -141,15 +148,13 @@ class SimulateEvaluator final : public Evaluator {
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), a_, r_);
   }
-  double preview(const Config& k) override {
-    if (!preview_sim_) {  // only guided previews: the other methods never build its table
-      std::call_once(preview_table_->once, [&] {
-        preview_table_->table = std::make_shared<const simulation::TabulatedTrajectory>(t_, preview_options(o_));
-      });
-      preview_sim_.emplace(s_, *preview_table_->table, preview_options(o_));
-    }
-    const simulation::Result r = preview_sim_->run(k);
-    return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
+  double preview(const Config& k) override { return preview_effort(preview_simulator().run(k)); }
+  std::vector<double> preview_batch(const std::vector<Config>& ks) override {
+    if (!batch_) return Evaluator::preview_batch(ks);
+    if (!preview_batch_) preview_batch_ = std::make_unique<simulation::BatchSimulator>(s_, preview_table(), preview_options(o_));
+    std::vector<double> values;
+    for (const simulation::Result& r : preview_batch_->run(ks)) values.push_back(preview_effort(r));
+    return values;
   }
   std::vector<StaticShortfall> static_shortfalls() const override {
     return modopt::static_shortfalls(s_, feed_forward_wrenches(s_, o_.gains, t_, 1.0 / o_.control_rate_hz),
@@ -157,6 +162,21 @@ class SimulateEvaluator final : public Evaluator {
   }
 
  private:
+  // Only guided previews: the other methods never build the preview's table or simulators.
+  const simulation::TabulatedTrajectory& preview_table() {
+    std::call_once(preview_table_->once, [&] {
+      preview_table_->table = std::make_shared<const simulation::TabulatedTrajectory>(t_, preview_options(o_));
+    });
+    return *preview_table_->table;
+  }
+  simulation::Simulator& preview_simulator() {
+    if (!preview_sim_) preview_sim_.emplace(s_, preview_table(), preview_options(o_));
+    return *preview_sim_;
+  }
+  static double preview_effort(const simulation::Result& r) {
+    return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
+  }
+
   const Structure& s_;
   const Trajectory& t_;
   simulation::Options o_;
@@ -164,6 +184,7 @@ class SimulateEvaluator final : public Evaluator {
   std::shared_ptr<PreviewTable> preview_table_;  // shared by the clones
   simulation::Simulator sim_;
   std::optional<simulation::Simulator> preview_sim_;   // preview_options, built on the first preview
+  std::unique_ptr<simulation::BatchSimulator> preview_batch_;  // the same in lockstep, on the first batch
   std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;

@@ -178,14 +178,23 @@ class Guided {
     return out;
   }
 
-  // Previews of the configurations not yet previewed, on the engine's threads.
+  // Previews of the configurations not yet previewed, on the engine's threads, the evaluator's
+  // batch of them at a time (in lockstep; the values are those of one at a time).
   void compute_previews(const std::vector<Config>& ks) {
     std::vector<Config> todo;
     for (const Config& k : ks)
       if (!preview_.count(k)) todo.push_back(k);
+    const std::size_t per = static_cast<std::size_t>(std::max(1, engine_.evaluator().batch_size()));
     std::vector<double> values(todo.size());
     engine_.parallel_for(
-        todo.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.preview(todo[j]); }, 1);
+        (todo.size() + per - 1) / per,
+        [&](Evaluator& ev, std::uint64_t c) {
+          const auto first = todo.begin() + static_cast<std::ptrdiff_t>(c * per);
+          const std::vector<Config> part(first, first + static_cast<std::ptrdiff_t>(std::min(per, todo.size() - c * per)));
+          const std::vector<double> done = ev.preview_batch(part);
+          std::copy(done.begin(), done.end(), values.begin() + static_cast<std::ptrdiff_t>(c * per));
+        },
+        1);
     for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(todo[j], values[j]);
   }
 

@@ -45,6 +45,9 @@ class Evaluator {
   // leans into the acceleration and so needs less lateral force. Default: the surrogate (for a
   // wrench set it is the effort itself).
   virtual double preview(const Config& k) { return surrogate(k); }
+  // preview(ks[i]) for every i, in order; the simulate evaluator runs them in lockstep (as
+  // evaluate_batch), with the same values.
+  virtual std::vector<double> preview_batch(const std::vector<Config>& ks);
   // The task's demand beyond the static bounds of the best configuration
   // (modopt/static_feasibility.hpp): why no configuration can fly it, in numbers.
   virtual std::vector<StaticShortfall> static_shortfalls() const { return {}; }

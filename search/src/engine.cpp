@@ -34,7 +34,7 @@ void Engine::for_each_resumed(const RowVisitor& visit) const {
   if (o_.resume_from) o_.resume_from(visit);
 }
 
-std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singular) {
+std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singular, bool lockstep) {
   if (!known_loaded_) {
     // A search writes each configuration once, so a repeated one means an edited file; keeping
     // either copy could change the result, so it is refused.
@@ -65,6 +65,9 @@ std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singula
   spec.config = [&](std::uint64_t j) { return batch[j]; };
   spec.known = [&](std::uint64_t j) { return known[j]; };
   spec.skip_singular = skip_singular;
+  spec.lockstep = lockstep;
+  const std::size_t threads = std::max<std::size_t>(1, evaluators_.size());
+  spec.lockstep_at_most = (batch.size() + threads - 1) / threads;
   std::vector<Row> rows;
   rows.reserve(batch.size());
   run_batch(s_, o_.rank_tol, evaluators_, o_.remote, spec, [&](std::uint64_t j, const Row& row, bool fresh) {

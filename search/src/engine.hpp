@@ -33,7 +33,9 @@ class Engine {
   Engine(Structure&&, const Evaluator&, const Options&) = delete;
 
   // Rows of `batch`, in order. skip_singular: rank-deficient configurations are not simulated.
-  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular);
+  // lockstep: each local thread runs its share of the batch (at most the evaluator's batch_size())
+  // in lockstep: the same rows, less CPU per run.
+  std::vector<Row> run(const std::vector<Config>& batch, bool skip_singular, bool lockstep = false);
   // Positions 0..count-1, item(j) the configuration at j (called concurrently). bounded: item j
   // stops once its running effort exceeds the best complete effort before it.
   void stream(std::uint64_t count, const std::function<Config(std::uint64_t)>& item, bool skip_singular, bool bounded);
@@ -49,6 +51,7 @@ class Engine {
   const Options& options() const { return o_; }
   void set_total(long total) { total_ = total; }
   Evaluator& evaluator() { return *evaluators_.front(); }
+  std::size_t local_threads() const { return evaluators_.size(); }
   Result& result() { return result_; }
 
  private:

@@ -151,7 +151,8 @@ class SimulateEvaluator final : public Evaluator {
   double preview(const Config& k) override { return preview_effort(preview_simulator().run(k)); }
   std::vector<double> preview_batch(const std::vector<Config>& ks) override {
     if (!batch_) return Evaluator::preview_batch(ks);
-    if (!preview_batch_) preview_batch_ = std::make_unique<simulation::BatchSimulator>(s_, preview_table(), preview_options(o_));
+    if (!preview_batch_)
+      preview_batch_ = std::make_unique<simulation::BatchSimulator>(s_, preview_table(), preview_options(o_));
     std::vector<double> values;
     for (const simulation::Result& r : preview_batch_->run(ks)) values.push_back(preview_effort(r));
     return values;
@@ -183,9 +184,9 @@ class SimulateEvaluator final : public Evaluator {
   std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
   std::shared_ptr<PreviewTable> preview_table_;  // shared by the clones
   simulation::Simulator sim_;
-  std::optional<simulation::Simulator> preview_sim_;   // preview_options, built on the first preview
+  std::optional<simulation::Simulator> preview_sim_;           // preview_options, built on the first preview
   std::unique_ptr<simulation::BatchSimulator> preview_batch_;  // the same in lockstep, on the first batch
-  std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
+  std::unique_ptr<simulation::BatchSimulator> batch_;          // unless MODOPT_BATCH=off
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
   Matrix6X a_;

@@ -178,23 +178,25 @@ class Guided {
     return out;
   }
 
-  // Previews of the configurations not yet previewed, on the engine's threads, the evaluator's
-  // batch of them at a time (in lockstep; the values are those of one at a time).
+  // Previews of the configurations not yet previewed, on the engine's threads, each its share in
+  // lockstep (Evaluator::preview_batch: the values of one at a time).
   void compute_previews(const std::vector<Config>& ks) {
     std::vector<Config> todo;
     for (const Config& k : ks)
       if (!preview_.count(k)) todo.push_back(k);
-    const std::size_t per = static_cast<std::size_t>(std::max(1, engine_.evaluator().batch_size()));
+    const std::size_t threads = engine_.local_threads();  // each thread its share, in lockstep
+    const std::size_t per = std::max<std::size_t>(
+        1, std::min<std::size_t>(engine_.evaluator().batch_size(), (todo.size() + threads - 1) / threads));
     std::vector<double> values(todo.size());
-    engine_.parallel_for(
-        (todo.size() + per - 1) / per,
-        [&](Evaluator& ev, std::uint64_t c) {
-          const auto first = todo.begin() + static_cast<std::ptrdiff_t>(c * per);
-          const std::vector<Config> part(first, first + static_cast<std::ptrdiff_t>(std::min(per, todo.size() - c * per)));
-          const std::vector<double> done = ev.preview_batch(part);
-          std::copy(done.begin(), done.end(), values.begin() + static_cast<std::ptrdiff_t>(c * per));
-        },
-        1);
+    engine_.parallel_for((todo.size() + per - 1) / per,
+                         [&](Evaluator& ev, std::uint64_t c) {
+                           const auto first = todo.begin() + static_cast<std::ptrdiff_t>(c * per);
+                           const std::vector<Config> part(
+                               first, first + static_cast<std::ptrdiff_t>(std::min(per, todo.size() - c * per)));
+                           const std::vector<double> done = ev.preview_batch(part);
+                           std::copy(done.begin(), done.end(), values.begin() + static_cast<std::ptrdiff_t>(c * per));
+                         },
+                         1);
     for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(todo[j], values[j]);
   }
 
@@ -304,8 +306,8 @@ class Guided {
     return moves;
   }
 
-  // Simulates the configurations not yet seen, in the given order, while the budget lasts;
-  // returns how many.
+  // Simulates the configurations not yet seen, in the given order, while the budget lasts (each
+  // thread its share in lockstep: the rows of one at a time); returns how many.
   int simulate(const std::vector<Config>& ks) {
     std::vector<Config> batch;
     std::set<Config> queued;
@@ -315,7 +317,7 @@ class Guided {
       batch.push_back(k);
     }
     if (batch.empty()) return 0;
-    const std::vector<Row> rows = engine_.run(batch, skip_singular_);
+    const std::vector<Row> rows = engine_.run(batch, skip_singular_, true);
     for (std::size_t j = 0; j < rows.size(); ++j) {
       const Row& row = rows[j];
       ++simulated_;

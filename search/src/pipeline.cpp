@@ -76,7 +76,8 @@ class Pipeline final : public WorkQueue {
   // A local thread: the evaluator's batch of items at a time (lockstep batches; else one), with
   // the best bound known when they are taken.
   void work(const Structure& s, double rank_tol, Evaluator& ev) {
-    const std::size_t batch = spec_.lockstep ? static_cast<std::size_t>(std::max(1, ev.batch_size())) : 1;
+    std::size_t batch = spec_.lockstep ? static_cast<std::size_t>(std::max(1, ev.batch_size())) : 1;
+    if (spec_.lockstep && spec_.lockstep_at_most > 0) batch = std::min(batch, spec_.lockstep_at_most);
     std::uint64_t position = 0;
     std::vector<Config> configs;
     std::vector<Evaluation> evals;

@@ -25,6 +25,7 @@ struct BatchSpec {
   // Local threads take the evaluator's batch_size() positions at a time (exhaustive search:
   // many items, taken in order); otherwise one at a time.
   bool lockstep = false;
+  std::size_t lockstep_at_most = 0;  // with lockstep: at most this many at a time (0: batch_size())
   double bound = std::numeric_limits<double>::infinity();  // B_first, from resumed rows
 };
 

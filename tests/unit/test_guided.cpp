@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 
@@ -80,6 +81,22 @@ BOOST_AUTO_TEST_CASE(rows_do_not_depend_on_thread_count) {
     BOOST_REQUIRE(one.size() == two.size());
     for (std::size_t i = 0; i < one.size(); ++i) BOOST_TEST(cut(one[i]) == cut(two[i]));
   }
+}
+
+// Guided's flights and previews run in lockstep, each thread its share: one at a time
+// (MODOPT_BATCH=off) gives the same rows and result.
+BOOST_AUTO_TEST_CASE(rows_do_not_depend_on_lockstep) {
+  Case batched(test::data_path("forms/fig9-1.json"), "lissajous:1");
+  setenv("MODOPT_BATCH", "off", 1);
+  Case alone(test::data_path("forms/fig9-1.json"), "lissajous:1");
+  unsetenv("MODOPT_BATCH");
+  std::vector<search::Row> together, single;
+  const auto r1 = run(batched.s, *batched.ev, search::Method::guided, 2, &together);
+  const auto r2 = run(alone.s, *alone.ev, search::Method::guided, 2, &single);
+  BOOST_TEST(r1.best_config == r2.best_config);
+  BOOST_TEST((r1.best_effort == r2.best_effort));
+  BOOST_REQUIRE(together.size() == single.size());
+  for (std::size_t i = 0; i < together.size(); ++i) BOOST_TEST(cut(together[i]) == cut(single[i]));
 }
 
 BOOST_AUTO_TEST_CASE(resume_after_a_cut_gives_the_same_rows_and_result) {
@@ -219,10 +236,14 @@ BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   coarse.integrator.settings.rk4_step_s = 5e-3;
   simulation::Simulator sim(c.s, *c.traj, coarse);
   int completed = 0, failed = 0;
-  for (std::uint64_t i = 0; i < 1024; i += 37) {
-    const Config k = config_from_index(i, 10);
-    const simulation::Result r = sim.run(k);
-    const double p = c.ev->preview(k);
+  std::vector<Config> ks;
+  for (std::uint64_t i = 0; i < 1024; i += 37) ks.push_back(config_from_index(i, 10));
+  const std::vector<double> together = c.ev->preview_batch(ks);  // in lockstep
+  BOOST_REQUIRE(together.size() == ks.size());
+  for (std::size_t j = 0; j < ks.size(); ++j) {
+    const simulation::Result r = sim.run(ks[j]);
+    const double p = c.ev->preview(ks[j]);
+    BOOST_TEST((together[j] == p || (std::isinf(p) && std::isinf(together[j]))));  // bit for bit
     if (r.completed()) {
       ++completed;
       BOOST_TEST(p == r.effort_n_s, boost::test_tools::tolerance(1e-12));

@@ -232,8 +232,9 @@ class BatchRecorder final : public search::Evaluator {
 }  // namespace
 
 // The engine hands an evaluator's batches to exhaustive search (lockstep batches, the batched
-// simulator's) and one configuration at a time to the methods whose batches are small.
-BOOST_AUTO_TEST_CASE(only_exhaustive_search_hands_out_lockstep_batches) {
+// simulator's) and to guided (each thread its share of a batch, at most the evaluator's), and
+// one configuration at a time to SubGroup.
+BOOST_AUTO_TEST_CASE(exhaustive_and_guided_search_hand_out_lockstep_batches) {
   Fixture f;
   for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::subgroup,
                                  search::Method::guided}) {
@@ -241,7 +242,8 @@ BOOST_AUTO_TEST_CASE(only_exhaustive_search_hands_out_lockstep_batches) {
     const BatchRecorder recorder(wrench_set(f.rect), largest);
     run(f.rect, recorder, m, 2);
     const bool exhaustive = m == search::Method::exhaustive || m == search::Method::exhaustive_bound;
-    BOOST_TEST(largest == (exhaustive ? 5u : 1u), to_string(m) << ": largest batch " << largest);
+    if (m == search::Method::guided) BOOST_TEST((largest > 1u && largest <= 5u), "guided: largest batch " << largest);
+    else BOOST_TEST(largest == (exhaustive ? 5u : 1u), to_string(m) << ": largest batch " << largest);
   }
 }
 

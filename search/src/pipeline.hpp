@@ -23,7 +23,8 @@ struct BatchSpec {
   std::function<const Row*(std::uint64_t)> known;  // its row if known already (then not evaluated)
   bool skip_singular = false, bounded = false;
   // Local threads take the evaluator's batch_size() positions at a time (exhaustive search:
-  // many items, taken in order); otherwise one at a time.
+  // many items, taken in order; guided: each thread its share of a small batch); otherwise one
+  // at a time.
   bool lockstep = false;
   std::size_t lockstep_at_most = 0;  // with lockstep: at most this many at a time (0: batch_size())
   double bound = std::numeric_limits<double>::infinity();  // B_first, from resumed rows

@@ -45,9 +45,11 @@ Screening screen_form(const experiment::Experiment& task, const Payload& payload
   s.surrogate = ranked.front().first;
   if (!task.wrenches.empty()) return s;
   // (preview, surrogate rank) of the surrogate's best: the flights go to the least previews.
+  std::vector<Config> candidates;
+  for (std::size_t i = 0; i < previewed; ++i) candidates.push_back(config_from_index(ranked[i].second, n));
+  const std::vector<double> previews = p.evaluator->preview_batch(candidates);  // in lockstep
   std::vector<std::pair<double, std::size_t>> by_preview;
-  for (std::size_t i = 0; i < previewed; ++i)
-    by_preview.emplace_back(p.evaluator->preview(config_from_index(ranked[i].second, n)), i);
+  for (std::size_t i = 0; i < previewed; ++i) by_preview.emplace_back(previews[i], i);
   const std::size_t m = std::min(previewed, static_cast<std::size_t>(probe_count(n)));
   std::partial_sort(by_preview.begin(), by_preview.begin() + static_cast<long>(m), by_preview.end());
   std::vector<Config> ks;

@@ -1,28 +1,22 @@
 #include "modopt/module_control.hpp"
 
+#include "modopt/reproducible_atan2.hpp"
+#include "modopt/reproducible_atan2_body.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace modopt {
 
 double desired_roll(double fy, double fz, double roll_limit_rad) {
-  return std::clamp(std::atan2(-fy, fz), -roll_limit_rad, roll_limit_rad);
+  return std::clamp(reproducible_atan2(-fy, fz), -roll_limit_rad, roll_limit_rad);
 }
 
 ModuleCommand ModuleCommand::for_force(double fy, double fz, double roll_limit_rad) {
-  ModuleCommand c;
-  c.fy_ = fy;
-  c.fz_ = fz;
-  c.roll_ = desired_roll(fy, fz, roll_limit_rad);
-  const double norm = std::sqrt(fy * fy + fz * fz);
-  if (norm > 0 && std::abs(c.roll_) < roll_limit_rad) {
-    c.sin_roll_ = -fy / norm;
-    c.cos_roll_ = fz / norm;
-  } else {
-    c.sin_roll_ = std::sin(c.roll_);
-    c.cos_roll_ = std::cos(c.roll_);
-  }
-  return c;
+  double roll, sin_roll, cos_roll;
+  if (detail::roll_set_point_ops<detail::ScalarOps>(fy, fz, roll_limit_rad, roll, sin_roll, cos_roll))
+    return from_set_point(fy, fz, roll, sin_roll, cos_roll);
+  return with_roll(fy, fz, roll);
 }
 
 ModuleCommand ModuleCommand::with_roll(double fy, double fz, double roll) {

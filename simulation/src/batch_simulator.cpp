@@ -3,6 +3,7 @@
 #include "closed_loop_run.hpp"
 #include "control_grid.hpp"
 #include "lane_allocation.hpp"
+#include "lane_commands.hpp"
 
 #include <algorithm>
 
@@ -19,6 +20,8 @@ BatchSimulator::BatchSimulator(const Structure& s, const Trajectory& trajectory,
   // and no one times them per run.
   if (together_ && !options_.time_phases && lanes_[0]->allocator().interior_path())
     allocation_ = std::make_unique<LaneAllocation>(s.size(), kernels::default_simd_level());
+  if (together_)
+    commands_ = std::make_unique<LaneCommands>(s.size(), s.params().roll_limit_rad, kernels::default_simd_level());
 }
 
 BatchSimulator::~BatchSimulator() = default;
@@ -33,7 +36,7 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
   // Per lane: the index of its configuration, or count when it has none.
   std::vector<std::size_t> item(lanes_.size(), count);
   std::size_t next = 0;
-  std::vector<int> pending, asking, ready;
+  std::vector<int> pending, asking, commanded, ready;
   std::vector<ClosedLoopRun*> runs, holding;
   for (auto& lane : lanes_) runs.push_back(lane.get());
   std::vector<SplitStepper*> steppers;
@@ -70,9 +73,16 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
       if (allocation_) allocation_->allocate(runs.data(), asking);
       else
         for (int l : asking) lanes_[l]->allocate();
+      commanded.clear();
+      if (commands_) {
+        for (int l : asking)
+          if (lanes_[l]->allocation().status == Outcome::completed) commanded.push_back(l);
+        commands_->set(runs.data(), commanded);
+      }
       pending.clear();
       for (int l : asking) {
-        if (lanes_[l]->update_from_allocation()) {
+        const bool has_commands = commands_ && lanes_[l]->allocation().status == Outcome::completed;
+        if (has_commands ? lanes_[l]->update_from_commands() : lanes_[l]->update_from_allocation()) {
           ready.push_back(l);
           continue;
         }

@@ -119,20 +119,24 @@ void ClosedLoopRun::allocate() {
 }
 
 bool ClosedLoopRun::update_from_allocation() {
-  const int n = s_.size();
-  const RigidBodyState& x = x_;
-  const TrajectoryPoint& ref = ref_;
-  const Vector6& wrench = wrench_;
   if (alloc_.status != Outcome::completed) {
     finish(alloc_.status, "allocation " + std::string(to_string(alloc_.status)) + " at t = " + std::to_string(t_) +
                               " s: " + alloc_.message);
     return false;
   }
-  for (int i = 0; i < n; ++i) {
-    ModuleCommand& c = plant_.commands()[i];
-    c = ModuleCommand::for_force(alloc_.forces[2 * i], alloc_.forces[2 * i + 1], s_.params().roll_limit_rad);
-    if (j_ == 0) y_[state::roll(i)] = c.roll();  // start trimmed: the roll loop is already settled
-  }
+  for (int i = 0; i < s_.size(); ++i)
+    plant_.commands()[i] =
+        ModuleCommand::for_force(alloc_.forces[2 * i], alloc_.forces[2 * i + 1], s_.params().roll_limit_rad);
+  return update_from_commands();
+}
+
+bool ClosedLoopRun::update_from_commands() {
+  const int n = s_.size();
+  const RigidBodyState& x = x_;
+  const TrajectoryPoint& ref = ref_;
+  const Vector6& wrench = wrench_;
+  if (j_ == 0)  // start trimmed: the roll loop is already settled
+    for (int i = 0; i < n; ++i) y_[state::roll(i)] = plant_.commands()[i].roll();
   if (!measured_) {
     measured_ = true;
     r_.peak_rotor_use = r_.peak_roll_rad = 0;

@@ -29,14 +29,18 @@ class ClosedLoopRun {
   bool update();
   // update in its three phases, so that BatchSimulator can allocate several runs' wrenches
   // together: update_to_allocation (false when the run has finished), then allocate, or
-  // allocator().accept_interior into allocation(), then update_from_allocation (false when the
-  // run has finished).
+  // LaneAllocation for several runs, then update_from_allocation (false when the
+  // run has finished; it sets the module commands, then update_from_commands).
   bool update_to_allocation();
   const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
   void allocate();
   allocation::Allocator& allocator() { return *allocator_; }
   allocation::Result& allocation() { return alloc_; }
   bool update_from_allocation();
+  // update_from_allocation after a completed allocation whose module commands (for_force's)
+  // the caller has set, as LaneCommands does for several runs at once.
+  std::vector<ModuleCommand>& commands() { return plant_.commands(); }
+  bool update_from_commands();
   // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
   // SplitStepper::advance_together over several runs' split()), then end_hold, which may finish the run.
   void begin_hold();

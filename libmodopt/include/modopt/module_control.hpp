@@ -31,19 +31,28 @@ struct RollGains {
   void validate() const { check_ranges(*this); }
 };
 
-// Desired roll φ* = atan2(−Fy, Fz), clamped to ±roll_limit_rad.
+// Desired roll φ* = atan2(−Fy, Fz), clamped to ±roll_limit_rad; the atan2 is
+// reproducible_atan2, so that φ* has the same bits on every CPU and in the batched kernels.
 double desired_roll(double fy, double fz, double roll_limit_rad);
 
 // A module's held command: the allocated force in M_i (N) and the roll set point φ_i* (rad),
-// with the sine and cosine of φ_i* that the plant evaluates rolls about. Only the two factories
+// with the sine and cosine of φ_i* that the plant evaluates rolls about. Only the factories
 // build one, so the sine and cosine always belong to the set point.
 class ModuleCommand {
  public:
   ModuleCommand() = default;  // no force, zero roll
   // φ* = desired_roll(fy, fz); its sine and cosine from (−Fy, Fz)/‖F‖ unless φ* is clamped.
   static ModuleCommand for_force(double fy, double fz, double roll_limit_rad);
-  // Any set point, independent of the force (open-loop use, tests).
+  // Any set point, independent of the force (open-loop use, tests); std::sin and std::cos of it
+  // (what for_force takes for a clamped or zero force).
   static ModuleCommand with_roll(double fy, double fz, double roll);
+  // for_force's command from its set point computed elsewhere: the simulation's lane kernel
+  // (roll_set_point_ops of reproducible_atan2_body.hpp) where it returned true.
+  static ModuleCommand from_set_point(double fy, double fz, double roll, double sin_roll, double cos_roll) {
+    ModuleCommand c;
+    c.fy_ = fy, c.fz_ = fz, c.roll_ = roll, c.sin_roll_ = sin_roll, c.cos_roll_ = cos_roll;
+    return c;
+  }
   double fy() const { return fy_; }
   double fz() const { return fz_; }
   double roll() const { return roll_; }

@@ -1,7 +1,8 @@
 // The kernels at the avx512 level (flags in simulation/CMakeLists.txt): the node sweep and the
-// rigid body's hold period, and the allocation's fast path.
+// rigid body's hold period, the allocation's fast path and the roll set points.
 #include "box_interior_body.hpp"
 #include "rigid_body_body.hpp"
+#include "roll_set_points_body.hpp"
 
 namespace modopt::simulation::kernels {
 void node_sweep_avx512(const NodeSweepInput& in, NodeSweepOutput& out) { node_sweep_body<8>(in, out); }
@@ -11,5 +12,9 @@ void rigid_period_avx512(const RigidBodyConstants& body, const RigidPeriodInput&
 }
 void box_interior_avx512(const BoxInteriorInput& in, double* x, double* lambda, int* accepted) {
   box_interior_body<8>(in, x, lambda, accepted);
+}
+void roll_set_points_avx512(int count, const double* fy, const double* fz, double roll_limit_rad, double* roll,
+                            double* sin_roll, double* cos_roll, int* exact) {
+  roll_set_points_body<8>(count, fy, fz, roll_limit_rad, roll, sin_roll, cos_roll, exact);
 }
 }  // namespace modopt::simulation::kernels

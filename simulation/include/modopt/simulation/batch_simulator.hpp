@@ -16,6 +16,7 @@ namespace modopt::simulation {
 
 class ClosedLoopRun;
 class LaneAllocation;
+class LaneCommands;
 
 class BatchSimulator {
  public:
@@ -40,6 +41,7 @@ class BatchSimulator {
   bool together_;  // the node sweeps of the lanes as one kernel call
   std::vector<std::unique_ptr<ClosedLoopRun>> lanes_;
   std::unique_ptr<LaneAllocation> allocation_;  // the lanes' allocations as one kernel call per part, or null
+  std::unique_ptr<LaneCommands> commands_;      // the lanes' module commands as one kernel call, or null
 };
 
 }  // namespace modopt::simulation

@@ -33,8 +33,20 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 |
 // Both signs of zeros, infinities, NaN, the extremes of the range, values about the atan
 // reduction's breakpoints (7/16, 11/16, 1), and random values of every magnitude.
 std::vector<double> grid_values() {
-  std::vector<double> v = {0.0, kInf, kNaN, std::numeric_limits<double>::denorm_min(), DBL_MIN, DBL_MAX, 1.0,
-                           0.4375, 0.6875, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 3.0, 1e-200, 1e200};
+  std::vector<double> v = {0.0,
+                           kInf,
+                           kNaN,
+                           std::numeric_limits<double>::denorm_min(),
+                           DBL_MIN,
+                           DBL_MAX,
+                           1.0,
+                           0.4375,
+                           0.6875,
+                           std::nextafter(1.0, 0.0),
+                           std::nextafter(1.0, 2.0),
+                           3.0,
+                           1e-200,
+                           1e200};
   std::mt19937_64 rng(25);
   std::uniform_real_distribution<double> exponent(-1070, 1020), near(-10, 10), mantissa(1, 2);
   for (int i = 0; i < 120; ++i) v.push_back(std::ldexp(mantissa(rng), static_cast<int>(exponent(rng))));

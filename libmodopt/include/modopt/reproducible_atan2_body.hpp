@@ -41,15 +41,14 @@ inline V reproducible_atan2_ops(V y, V x) {
   const auto swap = ax < ay;
   const V num = swap ? ax : ay, den = swap ? ay : ax;
   V r = num / den;
-  r = num == den ? one : r;   // two infinities (two equal finite values give 1 anyway)
+  r = num == den ? one : r;    // two infinities (two equal finite values give 1 anyway)
   r = num == zero ? zero : r;  // two zeros
   const auto mid = r >= 0.4375, high = r >= 0.6875;
   const V t = (high ? r - 1.0 : mid ? 2.0 * r - 1.0 : r) / (high ? r + 1.0 : mid ? 2.0 + r : one);
   const V c_hi = high ? zero + kAtanOneHi : mid ? zero + kAtanHalfHi : zero;
   const V c_lo = high ? zero + kAtanOneLo : mid ? zero + kAtanHalfLo : zero;
   const V z = t * t, w = z * z;
-  const V odd =
-      z * (kAtan[0] + w * (kAtan[2] + w * (kAtan[4] + w * (kAtan[6] + w * (kAtan[8] + w * kAtan[10])))));
+  const V odd = z * (kAtan[0] + w * (kAtan[2] + w * (kAtan[4] + w * (kAtan[6] + w * (kAtan[8] + w * kAtan[10])))));
   const V even = w * (kAtan[1] + w * (kAtan[3] + w * (kAtan[5] + w * (kAtan[7] + w * kAtan[9]))));
   const V a = c_hi - ((t * (odd + even) - c_lo) - t);  // atan r; c = 0 gives t − t(odd + even) exactly
   // atan r, π/2 − atan r, π − atan r or π/2 + atan r, the constant's low part first.

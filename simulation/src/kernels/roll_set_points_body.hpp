@@ -27,8 +27,7 @@ struct LaneOps {
       return V{lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]};
     } else if constexpr (W == 4) {
       return (V)_mm256_sqrt_pd((__m256d)v);
-    }
-    else return (V)_mm_sqrt_pd((__m128d)v);
+    } else return (V)_mm_sqrt_pd((__m128d)v);
 #else
     for (int l = 0; l < W; ++l) v[l] = __builtin_sqrt(v[l]);
     return v;
@@ -44,8 +43,8 @@ inline void roll_set_points_body(int count, const double* fy, const double* fz, 
   const V limit = splat<W>(roll_limit_rad);
   for (int base = 0; base < count; base += W) {
     V r, s, c;
-    const auto ok = modopt::detail::roll_set_point_ops<LaneOps<W>>(load<W>(fy + base), load<W>(fz + base), limit, r,
-                                                                   s, c);
+    const auto ok =
+        modopt::detail::roll_set_point_ops<LaneOps<W>>(load<W>(fy + base), load<W>(fz + base), limit, r, s, c);
     store<W>(roll + base, r), store<W>(sin_roll + base, s), store<W>(cos_roll + base, c);
     for (int l = 0; l < W; ++l) exact[base + l] = ok[l] != 0;
   }

@@ -25,6 +25,7 @@ full=(
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan and UBSan
   libopenmpi-dev openmpi-bin  # distributed search (mpiexec modopt search)
   jupyter-nbconvert python3-ipykernel python3-nbclient  # examples/notebooks, executed by the tests
+  ccache  # scripts/test.sh: python_pip_install rebuilds the libraries, and hits the Release build's objects
 )
 
 packages=("${full[@]}") list_only=0

@@ -11,11 +11,19 @@ build_dir=build
 flags=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-sanitize
-  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DMODOPT_SANITIZE=ON -DMODOPT_BUILD_BENCHMARKS=OFF)
+  # Line tables (-g1) are all the sanitizers' stack traces need; full -g made the build a fifth slower.
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DMODOPT_SANITIZE=ON
+         -DMODOPT_BUILD_BENCHMARKS=OFF)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
+# ccache with paths relative to the checkout: ctest's python_pip_install builds the libraries again
+# in a copy under build/, and then finds the objects this build compiled.
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1
+  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B "$build_dir" "${flags[@]}"
 cmake --build "$build_dir" -j "$jobs"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"

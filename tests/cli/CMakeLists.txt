@@ -67,6 +67,14 @@ add_test(NAME design_ground_truth_lateral_and_yaw_8
 # The split scheme's SIMD node sweeps and the batched simulator against the scalar sweeps one
 # configuration at a time, row for row, on every level this CPU runs: rect-2x5 along lissajous
 # (1024 rows), rect-2x7 along its first half second (16384).
+# Under the sanitizers (10-20x slower) the two longest row comparisons fly shorter: the memory
+# checks need every code path, which a tenth of a second takes; the Release suite compares the rows.
+set(modopt_2x7_flight lissajous:0.5)
+set(modopt_dock_aware_flight lissajous)
+if(MODOPT_SANITIZE)
+  set(modopt_2x7_flight lissajous:0.1)
+  set(modopt_dock_aware_flight lissajous:0.3)
+endif()
 add_test(NAME search_simd_levels_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x5
           --form rect:2x5 --trajectory lissajous)
@@ -84,8 +92,8 @@ add_test(NAME search_batched_dock_limit_rect_2x5
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json "{\"simulation\": {\"allocation\": {\"dock_utilisation_max\": 0.1}}}")
 add_test(NAME search_batched_dock_aware_rect_2x5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batched_rows.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware
-          --experiment ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json --form rect:2x5 --trajectory lissajous
-          --method exhaustive --dock-loads)
+          --experiment ${CMAKE_CURRENT_BINARY_DIR}/batched/dock-aware.json --form rect:2x5
+          --trajectory ${modopt_dock_aware_flight} --method exhaustive --dock-loads)
 # SubGroup hands the batch simulator one configuration at a time (a lone lane sweeps its own
 # nodes); its rows against the plain simulator's.
 add_test(NAME search_batched_subgroup_rect_3x4
@@ -93,7 +101,7 @@ add_test(NAME search_batched_subgroup_rect_3x4
           --form rect:3x4 --trajectory lissajous --method subgroup)
 add_test(NAME search_simd_levels_rect_2x7
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simd_levels.sh $<TARGET_FILE:modopt> ${CMAKE_CURRENT_BINARY_DIR}/simd/2x7
-          --form rect:2x7 --trajectory lissajous:0.5)
+          --form rect:2x7 --trajectory ${modopt_2x7_flight})
 
 # The README's "Your robot and your task": a waypoint task on a loaded form, --top, and the best
 # configuration whose docks hold under --dock-limit (the example's numbers, recomputed).

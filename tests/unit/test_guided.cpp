@@ -4,6 +4,7 @@
 #include "ground_truth.hpp"
 #include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
+#include "sanitizers.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -307,8 +308,13 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
     const Structure s(load_form(test::data_path(t.form)), kParams);
     const auto ev = t.traj ? search::make_simulate_evaluator(s, *t.traj, simulation::Options{})
                            : search::make_wrench_set_evaluator(s, t.ws, allocation::Backend::active_set, "t");
-    for (search::Method m : kGuided)
-      for (long budget : {0L, 1L, 7L, 3L * s.size()}) {
+    const std::vector<search::Method> methods =
+        test::kUnderSanitizers ? std::vector<search::Method>{search::Method::guided}
+                               : std::vector<search::Method>(std::begin(kGuided), std::end(kGuided));
+    const std::vector<long> budgets =
+        test::kUnderSanitizers ? std::vector<long>{0L, 7L} : std::vector<long>{0L, 1L, 7L, 3L * s.size()};
+    for (search::Method m : methods)
+      for (long budget : budgets) {
         std::vector<search::Row> rows;
         long most_done = 0, total = 0;
         const auto r = run_with_budget(s, *ev, m, budget, rows, most_done, total);

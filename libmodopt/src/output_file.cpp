@@ -3,6 +3,7 @@
 #include "modopt/errors.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <atomic>
@@ -110,10 +111,18 @@ AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), rep
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   std::string pattern = dir + "." + base + ".XXXXXX";
+  // A termination signal between creating the file and registering it would leave the file
+  // behind (seen under heavy load): the signals wait until both are done.
+  sigset_t termination, previous;
+  sigemptyset(&termination);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&termination, signal);
+  ::pthread_sigmask(SIG_BLOCK, &termination, &previous);
   const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
-  if (fd < 0) throw_open_error("cannot write", path, errno);
+  const int error = errno;
+  if (fd >= 0) slot_ = register_temporary_file(pattern);
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  if (fd < 0) throw_open_error("cannot write", path, error);
   temp_ = pattern;
-  slot_ = register_temporary_file(temp_);
   const mode_t mask = ::umask(0);  // mkstemp makes 0600; the file gets the mode any other new file would
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);

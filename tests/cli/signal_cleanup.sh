@@ -12,7 +12,7 @@ for signal in INT TERM HUP; do
   "$modopt" simulate --form rect:4x5 --config 00111001000000011100 --trajectory lissajous:600 \
     --out "out-$signal.csv" >/dev/null 2>&1 &
   pid=$!
-  for _ in $(seq 200); do  # up to 20 s for the temporary file to appear
+  for _ in $(seq 600); do  # up to 60 s for the temporary file to appear (a loaded machine)
     compgen -G ".out-$signal.csv.*" >/dev/null && break
     sleep 0.1
   done

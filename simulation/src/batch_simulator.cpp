@@ -95,10 +95,11 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
     holding.clear();
     for (int l : ready) holding.push_back(runs[l]);
     if (holding.empty()) return results;
-    for (ClosedLoopRun* lane : holding) lane->begin_hold();
     // A lone lane sweeps its own nodes as the kernel's lanes: one kernel call per period, not
     // one per node with the other lanes idle (which doubled the CPU of batches of one).
-    if (together_ && holding.size() > 1) {
+    const bool together = together_ && holding.size() > 1;
+    for (ClosedLoopRun* lane : holding) lane->begin_hold(together);
+    if (together) {
       const int used = static_cast<int>(holding.size());
       steppers.clear(), states.clear(), quadratures.clear();
       for (ClosedLoopRun* lane : holding)

@@ -41,6 +41,7 @@ void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observ
   start_ = Clock::now();
   const int n = s_.size();
   plant_.set_config(k);
+  if (split_) split_->stepper().configuration_changed();
   k_ = k;
   fill_allocation_matrix(s_, k, a_);
   allocator_->set_matrix(a_);
@@ -180,10 +181,11 @@ bool ClosedLoopRun::update_from_commands() {
   return true;
 }
 
-void ClosedLoopRun::begin_hold() {
+void ClosedLoopRun::begin_hold(bool together) {
   if (options_.time_phases) hold_start_ = Clock::now();
   integrator_->reset(t_, y_.data(), q_.data());
-  if (split_) split_->begin(t_next_, y_.data(), q_.data(), table_ ? table_->node_positions(j_, options_) : nullptr);
+  if (split_)
+    split_->begin(t_next_, y_.data(), q_.data(), table_ ? table_->node_positions(j_, options_) : nullptr, together);
 }
 
 void ClosedLoopRun::sweep_nodes() {

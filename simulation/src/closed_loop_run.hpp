@@ -42,8 +42,9 @@ class ClosedLoopRun {
   std::vector<ModuleCommand>& commands() { return plant_.commands(); }
   bool update_from_commands();
   // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
-  // SplitStepper::advance_together over several runs' split()), then end_hold, which may finish the run.
-  void begin_hold();
+  // SplitStepper::advance_together over several runs' split(), which begin_hold(true) leaves the
+  // roll errors to), then end_hold, which may finish the run.
+  void begin_hold(bool together = false);
   void sweep_nodes();
   void end_hold();
   // For SplitStepper::advance_together between begin_hold and end_hold: the run's state and

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -43,6 +44,12 @@ SplitStepper::SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel 
   if (level != kernels::SimdLevel::scalar && !kernels::supported(level))
     throw std::invalid_argument(std::string("split scheme: this CPU does not run the ") + kernels::to_string(level) +
                                 " kernels");
+  configuration_changed();
+}
+
+void SplitStepper::configuration_changed() {
+  static std::atomic<unsigned long long> geometries{0};  // across threads: every batch's lanes name theirs apart
+  geometry_id_ = ++geometries;
 }
 
 SplitStepper::NodeSums SplitStepper::node(const Eigen::Matrix2d& propagator, const double* e0, const double* e1) const {
@@ -124,32 +131,45 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   static_assert(R == kernels::kRigidLaneStates, "the kernel's state is the plant's rigid state");
   SplitStepper& first = *steppers[0];
   const Plant& plant = first.plant_;
-  const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size());
-  const int swept_starts = first.substeps_;  // the nodes start from every substep's start but the period's end
+  const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size()), substeps = first.substeps_;
   // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
-  // errors and rates at each substep's start (2 arrays per start); then the rigid states
-  // [j * L + l] and the reference positions at the nodes. Spare lanes repeat the last stepper.
+  // errors and rates at each substep's start and the period's end (2 arrays each); then the
+  // rigid states [j * L + l] and the reference positions at the nodes. Spare lanes repeat the
+  // last stepper. The geometry stays from the call before when the lane holds it already.
   std::vector<double>& buffer = first.batch_;
-  buffer.resize((8 + 2 * swept_starts) * n * L + R * L + 3 * nodes * L);
+  buffer.resize((8 + 2 * (substeps + 1)) * n * L + R * L + 3 * nodes * L);
   double* modules = buffer.data();
   double* errors = modules + 8 * n * L;
-  double* rigid = errors + 2 * swept_starts * n * L;
+  double* rigid = errors + 2 * (substeps + 1) * n * L;
   double* reference = rigid + R * L;
   kernels::RigidPeriodInput period;
-  period.substeps = first.substeps_;
+  period.substeps = substeps;
   period.reference = plant.has_reference() ? reference : nullptr;
-  double effort[L], error[L];
+  double effort[L], error[L], f00[L], f01[L], f10[L], f11[L];
   for (int l = 0; l < L; ++l) {
     const int from = std::min(l, count - 1);
     const SplitStepper& s = *steppers[from];
+    const ModuleCommand* commands = s.plant_.commands().data();
     for (int i = 0; i < n; ++i) {
-      const ModuleCommand& c = s.plant_.commands()[i];
-      const ModuleGeometry& g = s.plant_.geometry()[i];
-      const double values[8] = {c.sin_roll(), c.cos_roll(), c.fy(), c.fz(), g.axis.x, g.axis.y, g.x, g.y};
-      for (int v = 0; v < 8; ++v) modules[(v * n + i) * L + l] = values[v];
+      const ModuleCommand& c = commands[i];
+      modules[i * L + l] = c.sin_roll(), modules[(n + i) * L + l] = c.cos_roll();
+      modules[(2 * n + i) * L + l] = c.fy(), modules[(3 * n + i) * L + l] = c.fz();
     }
-    for (int e = 0; e < 2 * swept_starts * n; ++e) errors[e * L + l] = s.starts_[e];  // starts_ has the same order
-    for (int j = 0; j < R; ++j) rigid[j * L + l] = y[from][j];
+    if (first.lane_geometry_[l] != s.geometry_id_) {
+      first.lane_geometry_[l] = s.geometry_id_;
+      const ModuleGeometry* geometry = s.plant_.geometry().data();
+      for (int i = 0; i < n; ++i) {
+        const ModuleGeometry& g = geometry[i];
+        modules[(4 * n + i) * L + l] = g.axis.x, modules[(5 * n + i) * L + l] = g.axis.y;
+        modules[(6 * n + i) * L + l] = g.x, modules[(7 * n + i) * L + l] = g.y;
+      }
+    }
+    // The roll errors at the period's start, as begin forms them.
+    const double* yl = y[from];
+    for (int i = 0; i < n; ++i)
+      errors[i * L + l] = yl[state::roll(i)] - commands[i].roll(), errors[(n + i) * L + l] = yl[state::roll_rate(i)];
+    f00[l] = s.full_(0, 0), f01[l] = s.full_(0, 1), f10[l] = s.full_(1, 0), f11[l] = s.full_(1, 1);
+    for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
     effort[l] = q[from][0], error[l] = q[from][1];
     period.hs[l] = s.hs_;
     if (l < count && period.reference)
@@ -159,6 +179,17 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
       }
     else if (period.reference)
       for (int m = 0; m < 3 * nodes; ++m) reference[m * L + l] = reference[m * L + count - 1];
+  }
+  // A substep moves them by exp(A hs), begin's operations lane by lane.
+  for (int sub = 0; sub < substeps; ++sub) {
+    const double* at = errors + 2 * n * L * sub;
+    double* next = errors + 2 * n * L * (sub + 1);
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < L; ++l) {
+        const double e0 = at[i * L + l], e1 = at[(n + i) * L + l];
+        next[i * L + l] = f00[l] * e0 + f01[l] * e1;
+        next[(n + i) * L + l] = f10[l] * e0 + f11[l] * e1;
+      }
   }
   kernels::NodeSweepInput in;
   in.modules = n;
@@ -191,10 +222,15 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   }
   period.nodes = swept.data();
   kernels::rigid_period(first.level_, first.body_, period, rigid, effort, error);
+  const double* last = errors + 2 * n * L * substeps;  // the period's end
   for (int l = 0; l < count; ++l) {
     if (!taken[l]) continue;
-    for (int j = 0; j < R; ++j) y[l][j] = rigid[j * L + l];
-    steppers[l]->write_end(y[l], q[l], effort[l], error[l]);
+    double* yl = y[l];
+    for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
+    const ModuleCommand* commands = steppers[l]->plant_.commands().data();
+    for (int i = 0; i < n; ++i)  // write_end's
+      yl[state::roll(i)] = commands[i].roll() + last[i * L + l], yl[state::roll_rate(i)] = last[(n + i) * L + l];
+    q[l][0] = effort[l], q[l][1] = error[l];
   }
 }
 
@@ -209,7 +245,7 @@ SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput
   return sums;
 }
 
-void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vector3d* node_references) {
+void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vector3d* node_references, bool together) {
   const double hs = h / substeps_;
   t_ = t, hs_ = hs;
   references_ = node_references;
@@ -219,6 +255,7 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
     half_ = roll_propagator(plant_.roll_gains(), hs / 2);
     full_ = roll_propagator(plant_.roll_gains(), hs);
   }
+  if (together) return;
   // The roll errors and rates at every substep's start: a substep moves them by exp(A hs).
   const int n = plant_.modules();
   const ModuleCommand* commands = plant_.commands().data();
@@ -308,11 +345,11 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-void SplitIntegrator::begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references) {
+void SplitIntegrator::begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references, bool together) {
   t_out_ = t_out;
   std::copy(y0_.begin(), y0_.end(), y);
   std::copy(q0_.begin(), q0_.end(), q);
-  split_.begin(t0_, t_out - t0_, y, node_references);
+  split_.begin(t0_, t_out - t0_, y, node_references, together);
 }
 
 modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {

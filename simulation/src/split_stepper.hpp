@@ -42,7 +42,10 @@ class SplitStepper {
   // The propagators and the roll errors at the substeps' starts. node_references, when given,
   // holds the plant's reference_position at the period's 2·substeps + 1 node times
   // (TabulatedTrajectory::node_positions), so that the period need not look them up.
-  void begin(double t, double h, const double* y, const Eigen::Vector3d* node_references = nullptr);
+  // together: advance_together follows, which forms the roll errors at the substeps' starts
+  // itself, in its lanes, so begin does not.
+  void begin(double t, double h, const double* y, const Eigen::Vector3d* node_references = nullptr,
+             bool together = false);
   void sweep_nodes();              // this stepper's nodes, by its level
   bool end(double* y, double* q);  // the rigid body and quadratures from the nodes
   // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
@@ -50,8 +53,11 @@ class SplitStepper {
   // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
   // it leaves them. The steppers share the level (not scalar), the plant's structure, reference
   // and gains, and the substeps; at most kernels::kLanes of them.
+  // The lanes' geometry stays in the first stepper's lanes between calls; a stepper whose plant
+  // changed configuration (Plant::set_config) must say so by configuration_changed first.
   static void advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
                                bool* taken);
+  void configuration_changed();
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
   // Plant::rotor_use at the start of the last advance, or saturated = -1 when a roll error there
@@ -102,6 +108,10 @@ class SplitStepper {
   std::vector<double> batch_;                    // advance_together's lanes, kept by the first stepper
   std::vector<kernels::NodeSweepOutput> swept_;  // its node sums, per node
   kernels::RigidBodyConstants body_;             // the structure's, for advance_together
+  // The plant's geometry, named by a number no other stepper's geometry has, and for each lane
+  // of batch_ the geometry it holds (0: none).
+  unsigned long long geometry_id_ = 0;
+  unsigned long long lane_geometry_[kernels::kLanes] = {};
 };
 
 // The split scheme behind the integrator interface, with RK4 of the full right-hand side for
@@ -120,7 +130,8 @@ class SplitIntegrator final : public integrators::Integrator {
     return end(y, q);
   }
   // advance in phases: begin, then stepper().sweep_nodes() and end, or SplitStepper::advance_together and conclude.
-  void begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references = nullptr);
+  void begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references = nullptr,
+             bool together = false);
   modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
   // end after the stepper's end, or SplitStepper::advance_together, returned `taken`: the full-RHS
   // fallback for a period it declined, the finiteness check for one it took.

@@ -254,27 +254,39 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           q0[l] = {unit(rng), unit(rng)};
           alone.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, SimdLevel::scalar));
           together.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, level));
-          together.back()->begin(0.01, 0.005, y0[l].data());
         }
         std::vector<simulation::SplitStepper*> lanes;
         for (auto& t : together) lanes.push_back(t.get());
-        std::vector<double*> ys, qs;
-        for (int l = 0; l < count; ++l)
-          y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
-        bool taken_together[kLanes];
-        simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
-        for (int l = 0; l < count; ++l) {
-          std::vector<double> ya = y0[l], qa = q0[l];
-          const std::vector<double>&yt = y[l], &qt = q[l];
-          const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
-          (ok ? taken : declined)++;
-          BOOST_TEST(taken_together[l] == ok);
-          BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
-                     to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
-          BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
-          BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
-          BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
-          ++compared;
+        // Twice: the second time with new configurations in the odd lanes, whose geometry the
+        // first stepper's lanes must then reload (the even ones keep theirs).
+        for (int round = 0; round < 2; ++round) {
+          for (int l = 0; l < count; ++l) {
+            if (round == 1 && l % 2) {
+              Config k(s.size());
+              for (auto& b : k) b = rng() & 1U;
+              plants[l]->set_config(k);
+              together[l]->configuration_changed();
+            }
+            together[l]->begin(0.01, 0.005, y0[l].data(), nullptr, (l + round) % 2 == 0);  // the roll errors either way
+          }
+          std::vector<double*> ys, qs;
+          for (int l = 0; l < count; ++l)
+            y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
+          bool taken_together[kLanes];
+          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
+          for (int l = 0; l < count; ++l) {
+            std::vector<double> ya = y0[l], qa = q0[l];
+            const std::vector<double>&yt = y[l], &qt = q[l];
+            const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
+            (ok ? taken : declined)++;
+            BOOST_TEST(taken_together[l] == ok);
+            BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
+                       to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
+            BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
+            BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
+            BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
+            ++compared;
+          }
         }
       }
     }

@@ -1,6 +1,8 @@
 // BoxQp3's fast path: the QP's solution when no bound is active (box_qp3.hpp).
 #include "box_qp3.hpp"
 
+#include "modopt/allocation/box_interior_ops.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -35,20 +37,14 @@ bool BoxQp3::take_interior(const InteriorFound& found) {
 
 bool BoxQp3::solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol) {
   if (!has_interior_) return false;
-  const Eigen::Vector3d lambda = gram_inverse_ * w;
-  Eigen::Vector3d r = w, terms = Eigen::Vector3d::Zero();
-  bool inside = true;
-  for (Eigen::Index i = 0; i < b_.cols(); ++i) {
-    const auto bi = b_.col(i);
-    const double x = bi.dot(lambda);
-    x_[i] = x;
-    inside &= x >= lo_ && x <= hi_;
-    r.noalias() -= x * bi;
-    terms.noalias() += std::abs(x) * bi.cwiseAbs();
-  }
-  // The exact solver's acceptance test (box_qp3.hpp), so both paths accept the same residuals.
-  if (!inside || !(r.cwiseAbs().maxCoeff() <= residual_tol * std::max(wrench_scale, terms.maxCoeff()))) return false;
-  lambda_ = lambda;
+  const double* b = b_.data();
+  double lambda[3];
+  const double failed = detail::box_interior_ops<double>(
+      gram_inverse_.data(), w.data(), static_cast<int>(b_.cols()), lo_, hi_, wrench_scale, residual_tol,
+      [b](int i, double& b0, double& b1, double& b2) { b0 = b[3 * i], b1 = b[3 * i + 1], b2 = b[3 * i + 2]; },
+      [this](int i, double x) { x_[i] = x; }, lambda);
+  if (failed != 0) return false;
+  lambda_ = Eigen::Vector3d(lambda[0], lambda[1], lambda[2]);
   return true;
 }
 

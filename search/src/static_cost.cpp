@@ -1,7 +1,10 @@
 #include "static_cost.hpp"
 
+#include "modopt/allocation/box_interior_ops.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace modopt::search {
@@ -11,52 +14,53 @@ using allocation::InteriorFound;
 using allocation::InteriorPart;
 using allocation::InteriorPath;
 
-// Part p of every wrench through the fast path, in BoxQp3::solve_interior's operations
-// (box_qp3_interior.cpp), so that it accepts what solve_forces would: λ = (BBᵀ)⁻¹w and x = Bᵀλ
-// in the box, with the residual within the tolerance. The wrenches are the inner index (J of
-// them), so every step is one pass over all of them.
-// Wider vectors where the processor has them; the same operations, so the same values (no FMA).
+// Four wrenches as the lanes of one vector (GCC vector extensions). The helpers take and return
+// vectors, which GCC warns changes the ABI without AVX; they are inlined, so no call takes one.
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double Wrenches __attribute__((vector_size(32)));
+constexpr int kWrenches = sizeof(Wrenches) / sizeof(double);
+
+template <class V>
+inline V gather(const double* p) {  // p[0 .. width) as V, or one double
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+inline void scatter(double* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Wrenches j .. j + width of part p through the fast path, by the allocator's own operations
+// (box_interior_ops.hpp), so that it accepts what solve_forces would, with the same x and λ.
+template <class V>
+__attribute__((always_inline)) inline void interior_wrenches(const InteriorPart& part, std::size_t J, std::size_t j,
+                                                             const double* scale, StaticCostBuffers::Part& b) {
+  V g[9], w[3], lambda[3];
+  for (int e = 0; e < 9; ++e) g[e] = V{} + part.gram_inverse[e];  // shared by the wrenches
+  for (int row = 0; row < 3; ++row) w[row] = gather<V>(b.w.data() + row * J + j);
+  const double* bs = part.b;
+  double* x = b.x.data() + j;
+  const V failed = allocation::detail::box_interior_ops<V>(
+      g, w, part.columns, V{} + part.lo, V{} + part.hi, gather<V>(scale + j), V{} + part.residual_tol,
+      [bs](int i, V& b0, V& b1, V& b2) { b0 = V{} + bs[3 * i], b1 = V{} + bs[3 * i + 1], b2 = V{} + bs[3 * i + 2]; },
+      [x, J](int i, V xi) { scatter(x + static_cast<std::size_t>(i) * J, xi); }, lambda);
+  for (int row = 0; row < 3; ++row) scatter(b.lambda.data() + row * J + j, lambda[row]);
+  scatter(b.accepted.data() + j, failed == 0 ? V{} + 1.0 : V{});
+}
+
+// Part p of every wrench through the fast path, kWrenches at a time. The wrenches are the inner
+// index (J of them). Wider vectors where the processor has them; the same operations, so the
+// same values (no FMA).
 __attribute__((target_clones("avx2", "default"))) void interior_part(const InteriorPart& part, std::size_t J,
                                                                      const double* scale, StaticCostBuffers::Part& b) {
   if (!part.gram_inverse) {
     std::fill(b.accepted.begin(), b.accepted.end(), 0.0);
     return;  // a singular BBᵀ: every solve is the exact solver's
   }
-  const double* g = part.gram_inverse;  // column-major
-  const double* __restrict w = b.w.data();
-  double* __restrict lambda = b.lambda.data();
-  for (int row = 0; row < 3; ++row)
-    for (std::size_t j = 0; j < J; ++j)
-      lambda[row * J + j] = g[row] * w[j] + g[row + 3] * w[J + j] + g[row + 6] * w[2 * J + j];
-  double* __restrict r = b.residual.data();
-  double* __restrict terms = b.terms.data();
-  // The largest excess of an x_i over the box: > 0 exactly where one leaves it (a difference of
-  // two distinct doubles is never 0).
-  double* __restrict excess = b.accepted.data();
-  std::fill(excess, excess + J, -std::numeric_limits<double>::infinity());
-  std::copy(w, w + 3 * J, r);
-  std::fill(terms, terms + 3 * J, 0.0);
-  const double lo = part.lo, hi = part.hi;
-  for (int i = 0; i < part.columns; ++i) {
-    const double* bi = part.b + 3 * i;
-    const double b0 = bi[0], b1 = bi[1], b2 = bi[2];
-    const double a0 = std::abs(b0), a1 = std::abs(b1), a2 = std::abs(b2);
-    double* __restrict xi = b.x.data() + static_cast<std::size_t>(i) * J;
-#pragma GCC ivdep
-    for (std::size_t j = 0; j < J; ++j) {
-      const double x = b0 * lambda[j] + b1 * lambda[J + j] + b2 * lambda[2 * J + j];
-      xi[j] = x;
-      excess[j] = std::max(excess[j], std::max(lo - x, x - hi));
-      const double ax = std::abs(x);
-      r[j] -= x * b0, r[J + j] -= x * b1, r[2 * J + j] -= x * b2;
-      terms[j] += ax * a0, terms[J + j] += ax * a1, terms[2 * J + j] += ax * a2;
-    }
-  }
-  for (std::size_t j = 0; j < J; ++j) {
-    const double worst = std::max(std::max(std::abs(r[j]), std::abs(r[J + j])), std::abs(r[2 * J + j]));
-    const double held = std::max(std::max(terms[j], terms[J + j]), terms[2 * J + j]);
-    excess[j] = excess[j] <= 0 && worst <= part.residual_tol * std::max(scale[j], held) ? 1.0 : 0.0;
-  }
+  std::size_t j = 0;
+  for (; j + kWrenches <= J; j += kWrenches) interior_wrenches<Wrenches>(part, J, j, scale, b);
+  for (; j < J; ++j) interior_wrenches<double>(part, J, j, scale, b);
 }
 
 // What the fast path found for part p of wrench j, gathered into `into` (n + 3 values).
@@ -114,7 +118,7 @@ double static_cost(const Structure& s, allocation::Allocator& alloc, const Confi
   for (int p = 0; p < 2; ++p) {
     const int* rows = p == 0 ? InteriorPath::kVerticalRows : InteriorPath::kLateralRows;
     StaticCostBuffers::Part& part = b.part[p];
-    part.w.resize(3 * J), part.lambda.resize(3 * J), part.residual.resize(3 * J), part.terms.resize(3 * J);
+    part.w.resize(3 * J), part.lambda.resize(3 * J);
     part.accepted.resize(J), part.x.resize(static_cast<std::size_t>(n) * J);
     for (int row = 0; row < 3; ++row)
       for (std::size_t j = 0; j < J; ++j) part.w[row * J + j] = ws[j][rows[row]];

@@ -16,9 +16,9 @@ template <int W>
 struct LaneOps {
   using V = Lanes<W>;
   using Bits = decltype(V{} < V{});  // the comparisons' masks, so that they combine with them
-  static V magnitude(V v) { return abs_lanes<W>(v); }
+  static V magnitude(V v) { return allocation::detail::magnitude(v); }
   static Bits negative(V v) { return ((Bits)v & (Bits)splat<W>(-0.0)) != 0; }
-  static V with_sign(V z, V s) { return (V)((Bits)abs_lanes<W>(z) | ((Bits)s & (Bits)splat<W>(-0.0))); }
+  static V with_sign(V z, V s) { return (V)((Bits)magnitude(z) | ((Bits)s & (Bits)splat<W>(-0.0))); }
   static V root(V v) {  // correctly rounded, as std::sqrt
 #if defined(__x86_64__)
     if constexpr (W == 8) {  // as two halves: GCC 12's _mm512_sqrt_pd warns of an uninitialised operand

@@ -184,8 +184,7 @@ bool ClosedLoopRun::update_from_commands() {
 void ClosedLoopRun::begin_hold(bool together) {
   if (options_.time_phases) hold_start_ = Clock::now();
   integrator_->reset(t_, y_.data(), q_.data());
-  if (split_)
-    split_->begin(t_next_, y_.data(), q_.data(), table_ ? table_->node_positions(j_, options_) : nullptr, together);
+  if (split_) split_->begin(t_next_, y_.data(), table_ ? table_->node_positions(j_, options_) : nullptr, together);
 }
 
 void ClosedLoopRun::sweep_nodes() {

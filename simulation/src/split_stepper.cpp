@@ -345,10 +345,8 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-void SplitIntegrator::begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references, bool together) {
+void SplitIntegrator::begin(double t_out, const double* y, const Eigen::Vector3d* node_references, bool together) {
   t_out_ = t_out;
-  std::copy(y0_.begin(), y0_.end(), y);
-  std::copy(q0_.begin(), q0_.end(), q);
   split_.begin(t0_, t_out - t0_, y, node_references, together);
 }
 

@@ -14,6 +14,7 @@
 #include "modopt/simulation/plant_ode.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -125,13 +126,15 @@ class SplitIntegrator final : public integrators::Integrator {
                   kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
   modopt::Outcome advance(double t_out, double* y, double* q) override {
-    begin(t_out, y, q);
+    std::copy(y0_.begin(), y0_.end(), y);
+    std::copy(q0_.begin(), q0_.end(), q);
+    begin(t_out, y);
     split_.sweep_nodes();
     return end(y, q);
   }
   // advance in phases: begin, then stepper().sweep_nodes() and end, or SplitStepper::advance_together and conclude.
-  void begin(double t_out, double* y, double* q, const Eigen::Vector3d* node_references = nullptr,
-             bool together = false);
+  // y must hold the state of the last reset (as a ClosedLoopRun's does), which advance copies there first.
+  void begin(double t_out, const double* y, const Eigen::Vector3d* node_references = nullptr, bool together = false);
   modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
   // end after the stepper's end, or SplitStepper::advance_together, returned `taken`: the full-RHS
   // fallback for a period it declined, the finiteness check for one it took.

@@ -40,8 +40,8 @@ inline V larger(V a, V b) {  // std::max(a, b)
 // of B; take_x(i, x) receives x_i. λ goes to lambda[3]. Returns 0 where the part is accepted
 // and the number of failed tests elsewhere.
 template <class V, class Column, class TakeX>
-inline V box_interior_ops(const V* g, const V* w, int columns, V lo, V hi, V scale, V tol, Column column,
-                          TakeX take_x, V* lambda) {
+inline V box_interior_ops(const V* g, const V* w, int columns, V lo, V hi, V scale, V tol, Column column, TakeX take_x,
+                          V* lambda) {
   const V zero = V{}, one = zero + 1.0;
   const V l0 = (g[0] * w[0] + g[3] * w[1]) + g[6] * w[2];
   const V l1 = (g[1] * w[0] + g[4] * w[1]) + g[7] * w[2];

@@ -12,6 +12,7 @@
 // all 2^n configurations, both on one thread in CPU seconds, along every trajectory of the suite
 // for each form of "cost_forms", and guided's screening (guided with a budget of one flight)
 // against the same order.
+// A suite's optional "guided_budget_per_module" sets guided's budget (else 6n) in both CSVs.
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/instances.hpp"
@@ -104,6 +105,12 @@ std::vector<search::Row> exhaustive_rows(const study::Suite& suite, const std::s
   return rows;
 }
 
+// Guided's budget for n modules: the suite's "guided_budget_per_module" times n, to measure what a
+// smaller budget costs and finds; absent, 0 (guided's default of 6n).
+long guided_budget_of(const study::Suite& suite, int n) {
+  return suite.params.contains("guided_budget_per_module") ? long{suite.count("guided_budget_per_module")} * n : 0;
+}
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 void cost_rows(const study::Suite& suite, const std::string& run, const Task& task, study::CsvWriter& out) {
@@ -119,6 +126,7 @@ void cost_rows(const study::Suite& suite, const std::string& run, const Task& ta
     search::Options o;
     o.method = search::Method::guided;
     o.threads = 1;
+    o.budget = guided_budget_of(suite, n);
     start = cpu_seconds();
     const search::Result r = search::run_search(s, *ev, o);
     const double guided_s = cpu_seconds() - start;
@@ -201,6 +209,8 @@ void run(const study::StudyContext& ctx) {
         search::Options o;
         o.method = search::parse_method(method);
         o.threads = threads;
+        if (o.method == search::Method::guided || o.method == search::Method::guided_rank)
+          o.budget = guided_budget_of(suite, s.size());
         const search::Result res = search::run_search(s, *ev, o);
         emit(method, res.best_effort.has_value(), res.best_config, res.best_effort.value_or(NAN),
              res.configurations_simulated, res.control_steps, res.wall_time_s);

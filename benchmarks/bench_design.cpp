@@ -3,7 +3,8 @@
 // the suite's "exact_max_modules" allows, the gap between them, forms screened, probed and
 // searched, configurations simulated, wall and CPU time; local mode for the suite's
 // "local_modules" (past enumeration); and the best rectangle of the same n (the most square
-// r x c = n, searched exhaustively) against the best form.
+// r x c = n, searched exhaustively) against the best form. With "designs_dir", each row's designs
+// (every form searched, design_file.hpp) go to DIR/TASK-N-MODE.csv.
 #include "study/app.hpp"
 #include "study/csv.hpp"
 #include "study/instances.hpp"
@@ -37,9 +38,16 @@ std::pair<std::string, double> best_rectangle(const experiment::Experiment& task
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
   std::vector<int> modules = study::counts_in(suite.params, "modules", suite.path);
-  const std::vector<int> local_modules = study::counts_in(suite.params, "local_modules", suite.path);
+  // A suite may leave local mode out (a run of chosen rows).
+  const std::vector<int> local_modules = suite.params.contains("local_modules")
+                                             ? study::counts_in(suite.params, "local_modules", suite.path)
+                                             : std::vector<int>{};
   modules.insert(modules.end(), local_modules.begin(), local_modules.end());
   const int exact_max = suite.count("exact_max_modules"), threads = suite.count("threads");
+  // A suite may keep every row's designs (one results file per row, design_file.hpp) in a directory.
+  const std::string designs_dir = suite.params.contains("designs_dir")
+                                      ? suite.resolve(study::string_in(suite.params, "designs_dir", suite.path))
+                                      : "";
   const nlohmann::json& tasks = suite.at("tasks");
   const ParameterSet parameters = study::parameters_of(suite);
   study::CsvWriter csv(ctx.out, suite,
@@ -87,7 +95,12 @@ void run(const study::StudyContext& ctx) {
         o.modules = n;
         o.mode = mode;
         const double cpu_start = cpu_seconds();
-        const design::Summary s = design::run_design(task, o);
+        design::Run files;
+        if (!designs_dir.empty()) {
+          files.out = designs_dir + "/" + name + "-" + std::to_string(n) + "-" + design::to_string(mode) + ".csv";
+          files.overwrite = true;
+        }
+        const design::Summary s = design::run_design(task, o, files);
         const double cpu = cpu_seconds() - cpu_start;
         const design::Design* best = !s.ranked.empty() && s.ranked.front().completed() ? &s.ranked.front() : nullptr;
         const double effort = best ? best->best.run.effort_n_s : NAN;

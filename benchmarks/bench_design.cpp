@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 
 namespace {
 
@@ -48,6 +49,7 @@ void run(const study::StudyContext& ctx) {
   const std::string designs_dir = suite.params.contains("designs_dir")
                                       ? suite.resolve(study::string_in(suite.params, "designs_dir", suite.path))
                                       : "";
+  if (!designs_dir.empty()) std::filesystem::create_directories(designs_dir);
   const nlohmann::json& tasks = suite.at("tasks");
   const ParameterSet parameters = study::parameters_of(suite);
   study::CsvWriter csv(ctx.out, suite,

@@ -65,3 +65,7 @@ set_tests_properties(study_malformed_suite_message PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv)
 set_tests_properties(study_refuses_other_study_suite PROPERTIES
   PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
+# bench_design with chosen rows (no local mode) keeps each row's designs file, whose best is the row's.
+add_test(NAME study_design_rows COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_design_rows.py
+         $<TARGET_FILE:bench_design> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/design_rows)
+set_tests_properties(study_design_rows PROPERTIES PASS_REGULAR_EXPRESSION "design rows: 4 rows")

@@ -147,9 +147,10 @@ void register_design(CLI::App& app) {
   const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method,
-                  "exact: exhaustive search of every form; fast: every form screened (surrogate, then ceil(n/2) "
-                  "flights), guided search of the best; local: a local search over forms from row-filled "
-                  "shapes and the best enumerated shapes grown, for sizes past enumeration (up to " +
+                  "exact: exhaustive search of every form; fast: every form screened (surrogate, previews of its 2n "
+                  "best configurations, flights of the ceil(n/2) best previews), guided search of the best; "
+                  "local: a local search over forms from row-filled shapes and the best enumerated shapes "
+                  "grown, for sizes past enumeration (up to " +
                       std::to_string(design::kMaxLocalModules) + " modules), then as fast (default fast)");
   cmd->add_option("--max-extent", opt->max_extent, "the form must fit in COLSxROWS cells");
   cmd->add_option("--require-cell", opt->required_cells,

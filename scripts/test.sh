@@ -19,9 +19,10 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 # ccache with paths relative to the checkout: ctest's python_pip_install builds the libraries again
-# in a copy under build/, and then finds the objects this build compiled.
+# in a copy under build/, and then finds the objects this build compiled. The cache lives in build/
+# unless CCACHE_DIR says otherwise, so that a machine without a writable home still builds.
 if command -v ccache > /dev/null; then
-  export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1
+  export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1 CCACHE_DIR=${CCACHE_DIR:-$PWD/build/ccache}
   flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 cmake -S . -B "$build_dir" "${flags[@]}"

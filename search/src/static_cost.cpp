@@ -15,19 +15,20 @@ using allocation::InteriorPart;
 using allocation::InteriorPath;
 
 // Four wrenches as the lanes of one vector (GCC vector extensions). The helpers take and return
-// vectors, which GCC warns changes the ABI without AVX; they are inlined, so no call takes one.
+// vectors, whose calling convention differs between interior_part's AVX2 clone and its default
+// one: they are always inlined (box_interior_ops.hpp says why), lambdas included.
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Wrenches __attribute__((vector_size(32)));
 constexpr int kWrenches = sizeof(Wrenches) / sizeof(double);
 
 template <class V>
-inline V gather(const double* p) {  // p[0 .. width) as V, or one double
+__attribute__((always_inline)) inline V gather(const double* p) {  // p[0 .. width) as V, or one double
   V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 template <class V>
-inline void scatter(double* p, V v) {
+__attribute__((always_inline)) inline void scatter(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
@@ -43,8 +44,10 @@ __attribute__((always_inline)) inline void interior_wrenches(const InteriorPart&
   double* x = b.x.data() + j;
   const V failed = allocation::detail::box_interior_ops<V>(
       g, w, part.columns, V{} + part.lo, V{} + part.hi, gather<V>(scale + j), V{} + part.residual_tol,
-      [bs](int i, V& b0, V& b1, V& b2) { b0 = V{} + bs[3 * i], b1 = V{} + bs[3 * i + 1], b2 = V{} + bs[3 * i + 2]; },
-      [x, J](int i, V xi) { scatter(x + static_cast<std::size_t>(i) * J, xi); }, lambda);
+      [bs](int i, V& b0, V& b1, V& b2)
+          __attribute__((always_inline)) { b0 = V{} + bs[3 * i], b1 = V{} + bs[3 * i + 1], b2 = V{} + bs[3 * i + 2]; },
+      [ x, J ](int i, V xi) __attribute__((always_inline)) { scatter(x + static_cast<std::size_t>(i) * J, xi); },
+      lambda);
   for (int row = 0; row < 3; ++row) scatter(b.lambda.data() + row * J + j, lambda[row]);
   scatter(b.accepted.data() + j, failed == 0 ? V{} + 1.0 : V{});
 }

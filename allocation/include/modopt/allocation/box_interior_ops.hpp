@@ -17,13 +17,15 @@
 namespace modopt::allocation::detail {
 namespace {
 
-// The operations take and return vectors, which GCC warns changes the ABI in a unit without AVX;
-// they have internal linkage and are inlined, so no call takes one.
+// The operations take and return vectors, whose calling convention depends on the target: a caller
+// built for AVX2 (a target_clones clone, static_cost.cpp) and a copy of the callee emitted out of
+// line for the default target would disagree (seen under the sanitizers' -O2). So they are always
+// inlined, and no call takes a vector.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 template <class V>
-inline V magnitude(V v) {  // std::abs: the sign bit cleared
+__attribute__((always_inline)) inline V magnitude(V v) {  // std::abs: the sign bit cleared
   if constexpr (std::is_same_v<V, double>) {
     return __builtin_fabs(v);
   } else {
@@ -32,7 +34,7 @@ inline V magnitude(V v) {  // std::abs: the sign bit cleared
   }
 }
 template <class V>
-inline V larger(V a, V b) {  // std::max(a, b)
+__attribute__((always_inline)) inline V larger(V a, V b) {  // std::max(a, b)
   return a < b ? b : a;
 }
 
@@ -40,8 +42,8 @@ inline V larger(V a, V b) {  // std::max(a, b)
 // of B; take_x(i, x) receives x_i. λ goes to lambda[3]. Returns 0 where the part is accepted
 // and the number of failed tests elsewhere.
 template <class V, class Column, class TakeX>
-inline V box_interior_ops(const V* g, const V* w, int columns, V lo, V hi, V scale, V tol, Column column, TakeX take_x,
-                          V* lambda) {
+__attribute__((always_inline)) inline V box_interior_ops(const V* g, const V* w, int columns, V lo, V hi, V scale,
+                                                         V tol, Column column, TakeX take_x, V* lambda) {
   const V zero = V{}, one = zero + 1.0;
   const V l0 = (g[0] * w[0] + g[3] * w[1]) + g[6] * w[2];
   const V l1 = (g[1] * w[0] + g[4] * w[1]) + g[7] * w[2];

@@ -36,6 +36,29 @@ bool all_finite(const double* v, int size) {
   return zeros == 0;
 }
 
+// The roll errors and rates at every substep's start and the period's end, from the period's
+// start y: a substep moves them by exp(A hs) = f. Element e of start `sub` goes to
+// out[(2 n sub + e) * stride], so that one stepper's array (stride 1) and one lane of the
+// lockstep buffer (stride L) are formed by the same operations.
+void roll_errors_at_starts(const double* y, const ModuleCommand* commands, int n, int substeps,
+                           const Eigen::Matrix2d& f, double* out, int stride) {
+  for (int i = 0; i < n; ++i) {
+    out[i * stride] = y[state::roll(i)] - commands[i].roll();
+    out[(n + i) * stride] = y[state::roll_rate(i)];
+  }
+  // The coefficients in locals: the stores cannot alias them, so nothing is reloaded per module.
+  const double f00 = f(0, 0), f01 = f(0, 1), f10 = f(1, 0), f11 = f(1, 1);
+  for (int sub = 0; sub < substeps; ++sub) {
+    const double* from = out + 2 * n * sub * stride;
+    double* to = out + 2 * n * (sub + 1) * stride;
+    for (int i = 0; i < n; ++i) {
+      const double e0 = from[i * stride], e1 = from[(n + i) * stride];
+      to[i * stride] = f00 * e0 + f01 * e1;
+      to[(n + i) * stride] = f10 * e0 + f11 * e1;
+    }
+  }
+}
+
 }  // namespace
 
 SplitStepper::SplitStepper(const Plant& plant, int substeps, kernels::SimdLevel level)
@@ -145,7 +168,7 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   kernels::RigidPeriodInput period;
   period.substeps = substeps;
   period.reference = plant.has_reference() ? reference : nullptr;
-  double effort[L], error[L], f00[L], f01[L], f10[L], f11[L];
+  double effort[L], error[L];
   for (int l = 0; l < L; ++l) {
     const int from = std::min(l, count - 1);
     const SplitStepper& s = *steppers[from];
@@ -164,11 +187,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
         modules[(6 * n + i) * L + l] = g.x, modules[(7 * n + i) * L + l] = g.y;
       }
     }
-    // The roll errors at the period's start, as begin forms them.
     const double* yl = y[from];
-    for (int i = 0; i < n; ++i)
-      errors[i * L + l] = yl[state::roll(i)] - commands[i].roll(), errors[(n + i) * L + l] = yl[state::roll_rate(i)];
-    f00[l] = s.full_(0, 0), f01[l] = s.full_(0, 1), f10[l] = s.full_(1, 0), f11[l] = s.full_(1, 1);
+    roll_errors_at_starts(yl, commands, n, substeps, s.full_, errors + l, L);  // as begin forms them
     for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
     effort[l] = q[from][0], error[l] = q[from][1];
     period.hs[l] = s.hs_;
@@ -179,17 +199,6 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
       }
     else if (period.reference)
       for (int m = 0; m < 3 * nodes; ++m) reference[m * L + l] = reference[m * L + count - 1];
-  }
-  // A substep moves them by exp(A hs), begin's operations lane by lane.
-  for (int sub = 0; sub < substeps; ++sub) {
-    const double* at = errors + 2 * n * L * sub;
-    double* next = errors + 2 * n * L * (sub + 1);
-    for (int i = 0; i < n; ++i)
-      for (int l = 0; l < L; ++l) {
-        const double e0 = at[i * L + l], e1 = at[(n + i) * L + l];
-        next[i * L + l] = f00[l] * e0 + f01[l] * e1;
-        next[(n + i) * L + l] = f10[l] * e0 + f11[l] * e1;
-      }
   }
   kernels::NodeSweepInput in;
   in.modules = n;
@@ -255,26 +264,8 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
     half_ = roll_propagator(plant_.roll_gains(), hs / 2);
     full_ = roll_propagator(plant_.roll_gains(), hs);
   }
-  if (together) return;
-  // The roll errors and rates at every substep's start: a substep moves them by exp(A hs).
-  const int n = plant_.modules();
-  const ModuleCommand* commands = plant_.commands().data();
-  double* starts = starts_.data();
-  for (int i = 0; i < n; ++i) {
-    starts[i] = y[state::roll(i)] - commands[i].roll();
-    starts[n + i] = y[state::roll_rate(i)];
-  }
-  // The coefficients in locals: the stores cannot alias them, so nothing is reloaded per module.
-  const double f00 = full_(0, 0), f01 = full_(0, 1), f10 = full_(1, 0), f11 = full_(1, 1);
-  for (int sub = 0; sub < substeps_; ++sub) {
-    const double* from = starts + 2 * n * sub;
-    double* to = starts + 2 * n * (sub + 1);
-    for (int i = 0; i < n; ++i) {
-      const double e0 = from[i], e1 = from[n + i];
-      to[i] = f00 * e0 + f01 * e1;
-      to[n + i] = f10 * e0 + f11 * e1;
-    }
-  }
+  if (!together)
+    roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data(), 1);
 }
 
 bool SplitStepper::lane_ok(const kernels::NodeSweepOutput* swept, int l) {

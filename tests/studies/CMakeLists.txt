@@ -68,4 +68,5 @@ set_tests_properties(study_refuses_other_study_suite PROPERTIES
 # bench_design with chosen rows (no local mode) keeps each row's designs file, whose best is the row's.
 add_test(NAME study_design_rows COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_design_rows.py
          $<TARGET_FILE:bench_design> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/design_rows)
-set_tests_properties(study_design_rows PROPERTIES PASS_REGULAR_EXPRESSION "design rows: 4 rows")
+# The lissajous rows must fly (2 of 4), or every row could pass by having no best design.
+set_tests_properties(study_design_rows PROPERTIES PASS_REGULAR_EXPRESSION "design rows: 4 rows, .*\\(2 flew\\)")

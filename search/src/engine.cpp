@@ -101,6 +101,7 @@ void Engine::stream(std::uint64_t count, const std::function<Config(std::uint64_
   spec.skip_singular = skip_singular;
   spec.bounded = bounded;
   spec.lockstep = true;
+  spec.refill = true;
   run_batch(s_, o_.rank_tol, evaluators_, o_.remote, spec, [&](std::uint64_t, const Row& row, bool) {
     account(row, true, false);
     if (o_.on_row) o_.on_row(row);

@@ -8,7 +8,8 @@
 //           counts once in the result; the engine remembers every row it has seen.
 //   stream  every configuration once (exhaustive): positions are generated on demand and rows are
 //           emitted and forgotten, so memory does not depend on the batch size; resumed rows must
-//           be its first positions, which are counted and skipped.
+//           be its first positions, which are counted and skipped. An evaluator that streams()
+//           (the batched simulator) takes them one at a time, whenever one of its lanes is free.
 // An exception in a worker or in on_row stops the batch: the workers are joined and the exception
 // of the earliest failing item is rethrown, after every row before that item was emitted.
 #include "modopt/search/search.hpp"

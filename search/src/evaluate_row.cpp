@@ -3,8 +3,10 @@
 
 #include "modopt/rank.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
+#include <utility>
 
 namespace modopt::search {
 namespace {
@@ -61,6 +63,39 @@ std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vec
   const double share = std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(ks.size());
   for (Row& row : rows) row.wall_time_s = share;
   return rows;
+}
+
+void evaluate_row_stream(const Structure& s, Evaluator& ev, bool skip_singular, double rank_tol,
+                         const Evaluator::TakeItem& take, const RowDone& done) {
+  auto last = Clock::now();
+  auto since_last = [&] {
+    const auto now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    return seconds;
+  };
+  std::vector<std::pair<std::uint64_t, Row>> running;  // ranked, in the evaluator
+  ev.evaluate_stream(
+      [&](Config& k, double& bound, std::uint64_t& id) {
+        for (;;) {  // a skipped configuration's row is complete: the evaluator gets the next one
+          if (!take(k, bound, id)) return false;
+          Row row;
+          if (!rank_row(s, k, skip_singular, rank_tol, row)) {
+            running.emplace_back(id, std::move(row));
+            return true;
+          }
+          row.wall_time_s = since_last();
+          done(id, std::move(row), Evaluation());
+        }
+      },
+      [&](std::uint64_t id, Evaluation&& eval) {
+        const auto it = std::find_if(running.begin(), running.end(), [&](const auto& r) { return r.first == id; });
+        Row row = std::move(it->second);
+        running.erase(it);
+        take_run(eval, row);
+        row.wall_time_s = since_last();
+        done(id, std::move(row), std::move(eval));
+      });
 }
 
 }  // namespace modopt::search

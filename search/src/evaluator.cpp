@@ -30,6 +30,13 @@ std::vector<Evaluation> Evaluator::evaluate_batch(const std::vector<Config>& ks,
   return done;
 }
 
+void Evaluator::evaluate_stream(const TakeItem& take, const ItemDone& done) {
+  Config k;
+  double bound = 0;
+  std::uint64_t id = 0;
+  while (take(k, bound, id)) done(id, evaluate(k, bound));
+}
+
 std::vector<double> Evaluator::preview_batch(const std::vector<Config>& ks) {
   std::vector<double> values;
   values.reserve(ks.size());
@@ -125,6 +132,20 @@ class SimulateEvaluator final : public Evaluator {
       done[i].step = 1.0 / o_.control_rate_hz;
     }
     return done;
+  }
+  bool streams() const override { return batch_ != nullptr; }
+  void evaluate_stream(const TakeItem& take, const ItemDone& done) override {
+    if (!batch_) return Evaluator::evaluate_stream(take, done);
+    batch_->run_stream(
+        [&](simulation::BatchSimulator::Item& item) { return take(item.config, item.effort_bound, item.id); },
+        [&](std::uint64_t id, const simulation::Result& r, std::vector<double>& curve) {
+          Evaluation e;
+          static_cast<RunSummary&>(e) = r;
+          e.curve = std::move(curve);
+          e.step = 1.0 / o_.control_rate_hz;
+          done(id, std::move(e));
+        },
+        true);
   }
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), static_);

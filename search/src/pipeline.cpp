@@ -33,8 +33,10 @@ void canonicalise(Row& row, const Evaluation& e, double bj) {
 
 class Pipeline final : public WorkQueue {
  public:
-  Pipeline(const BatchSpec& spec, int local_threads, std::size_t window)
-      : spec_(spec), local_threads_(local_threads), window_(window), slots_(window), next_(spec.first),
+  // refill: spec.refill, unless remote workers take part (they and rank 0's threads run batches,
+  // docs/distributed.md).
+  Pipeline(const BatchSpec& spec, int local_threads, std::size_t window, bool refill)
+      : spec_(spec), local_threads_(local_threads), window_(window), refill_(refill), slots_(window), next_(spec.first),
         emitted_(spec.first), failed_at_(spec.end), bj_(spec.bound) {}
 
   bool skip_singular() const override { return spec_.skip_singular; }
@@ -77,6 +79,7 @@ class Pipeline final : public WorkQueue {
   // A local thread: the evaluator's batch of items at a time (lockstep batches; else one), with
   // the best bound known when they are taken.
   void work(const Structure& s, double rank_tol, Evaluator& ev) {
+    if (spec_.lockstep && refill_ && ev.streams()) return stream(s, rank_tol, ev);
     std::size_t batch = spec_.lockstep ? static_cast<std::size_t>(std::max(1, ev.batch_size())) : 1;
     if (spec_.lockstep && spec_.lockstep_at_most > 0) batch = std::min(batch, spec_.lockstep_at_most);
     std::uint64_t position = 0;
@@ -101,6 +104,39 @@ class Pipeline final : public WorkQueue {
       }
     } catch (...) {
       fail(position, std::current_exception());
+    }
+  }
+
+  // A local thread whose evaluator streams: an item at a time, whenever a lane is free and the
+  // window has room, with the best bound known when it is taken. Nothing blocks while the
+  // evaluator holds items (the emitter may be waiting for one of them); with none held the
+  // thread waits for room.
+  void stream(const Structure& s, double rank_tol, Evaluator& ev) {
+    std::vector<std::uint64_t> held;   // taken and not yet delivered
+    std::uint64_t last = spec_.first;  // the last position taken
+    auto take_one = [&](Config& k, double& bound, std::uint64_t& position) {
+      Chunk chunk = take(1);
+      if (chunk.items.empty()) return false;
+      position = last = chunk.items.front().position;
+      k = std::move(chunk.items.front().config), bound = chunk.bound;
+      held.push_back(position);
+      return true;
+    };
+    auto put = [&](std::uint64_t position, Row&& row, Evaluation&& eval) {
+      held.erase(std::find(held.begin(), held.end(), position));
+      deliver(position, std::move(row), std::move(eval));
+    };
+    try {
+      for (;;) {
+        {
+          std::unique_lock<std::mutex> lock(mu_);
+          room_cv_.wait(lock, [&] { return stop_ || next_ >= limit() || next_ < emitted_ + window_; });
+          if (stop_ || next_ >= limit()) return;
+        }
+        evaluate_row_stream(s, ev, spec_.skip_singular, rank_tol, take_one, put);
+      }
+    } catch (...) {  // the earliest item held fails: every row before it is delivered or another thread's
+      fail(held.empty() ? last : *std::min_element(held.begin(), held.end()), std::current_exception());
     }
   }
 
@@ -200,6 +236,7 @@ class Pipeline final : public WorkQueue {
   const BatchSpec& spec_;
   const int local_threads_;
   const std::size_t window_;
+  const bool refill_;
   mutable std::mutex mu_;
   std::condition_variable ready_cv_, room_cv_;  // a slot became ready; the window moved or ended
   std::vector<Slot> slots_;
@@ -229,7 +266,7 @@ void run_batch(const Structure& s, double rank_tol, std::vector<std::unique_ptr<
   if (spec.first >= spec.end) return;
   const int local = static_cast<int>(evaluators.size());
   const std::size_t window = kWindowPerThread * static_cast<std::size_t>(local + (remote ? remote->threads() : 0));
-  Pipeline pipeline(spec, local, window);
+  Pipeline pipeline(spec, local, window, spec.refill && !remote);
   std::vector<std::thread> threads;
   JoinGuard guard{pipeline, threads};
   for (auto& ev : evaluators) threads.push_back(start_thread([&, e = ev.get()] { pipeline.work(s, rank_tol, *e); }));

@@ -27,6 +27,11 @@ struct BatchSpec {
   // thread its share of a small batch); otherwise one at a time.
   bool lockstep = false;
   std::size_t lockstep_at_most = 0;  // with lockstep: at most this many at a time (0: batch_size())
+  // With lockstep, local threads whose evaluator streams() take one item at a time as its lanes
+  // free, each with the best bound known then, instead of batches whose last runs leave lanes
+  // idle (exhaustive search: many items, taken in order). Not with RemoteWorkers: then every
+  // thread runs batches, as the ranks do.
+  bool refill = false;
   double bound = std::numeric_limits<double>::infinity();  // B_first, from resumed rows
 };
 

@@ -30,20 +30,41 @@ int BatchSimulator::lanes() { return kernels::kLanes; }
 
 std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double effort_bound,
                                         std::vector<std::vector<double>>* effort_curves) {
-  const std::size_t count = ks.size();
-  std::vector<Result> results(count);
-  if (effort_curves) effort_curves->assign(count, {});
-  // Per lane: the index of its configuration, or count when it has none.
-  std::vector<std::size_t> item(lanes_.size(), count);
+  std::vector<Result> results(ks.size());
+  if (effort_curves) effort_curves->assign(ks.size(), {});
   std::size_t next = 0;
+  run_stream(
+      [&](Item& item) {
+        if (next == ks.size()) return false;
+        item.id = next, item.config = ks[next++], item.effort_bound = effort_bound;
+        return true;
+      },
+      [&](std::uint64_t id, const Result& r, std::vector<double>& curve) {
+        results[id] = r;
+        if (effort_curves) (*effort_curves)[id] = std::move(curve);
+      },
+      effort_curves != nullptr);
+  return results;
+}
+
+void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_curves) {
+  // Per lane: whether it runs a configuration, and the caller's id of it.
+  bool busy[kernels::kLanes] = {};
+  std::uint64_t id[kernels::kLanes] = {};
+  Item item;
+  curves_.resize(lanes_.size());
+  auto conclude = [&](int l) {
+    busy[l] = false;
+    done(id[l], lanes_[l]->result(), curves_[l]);
+  };
   std::vector<int> pending, asking, commanded, ready;
   std::vector<ClosedLoopRun*> runs, holding;
   for (auto& lane : lanes_) runs.push_back(lane.get());
   std::vector<SplitStepper*> steppers;
   std::vector<double*> states, quadratures;
   for (;;) {
-    // Every lane at a control update of a run, or idle once the configurations are taken. A
-    // lane whose run ends at an update takes the next configuration and updates again.
+    // Every lane at a control update of a run, or idle while take gives none. A lane whose run
+    // ends at an update takes the next configuration and updates again.
     pending.clear(), ready.clear();
     for (int l = 0; l < lanes(); ++l) pending.push_back(l);
     while (!pending.empty()) {
@@ -53,12 +74,13 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
         for (;;) {
           // A run's first update is the lane's own: one that ends there (an infeasible hover)
           // takes the next configuration at once, before the lanes after it, which keeps the
-          // lanes fuller at the end of the batch.
+          // lanes fuller.
           bool first = false;
-          if (item[l] == count) {
-            if (next == count) break;
-            item[l] = next++;
-            lane.start(ks[item[l]], effort_bound, nullptr, effort_curves ? &(*effort_curves)[item[l]] : nullptr);
+          if (!busy[l]) {
+            if (!take(item)) break;
+            busy[l] = true, id[l] = item.id;
+            curves_[l].clear();
+            lane.start(item.config, item.effort_bound, nullptr, effort_curves ? &curves_[l] : nullptr);
             if (allocation_) allocation_->load(l, lane.allocator().interior_path());
             first = true;
           }
@@ -66,8 +88,7 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
             (first ? ready : asking).push_back(l);
             break;
           }
-          results[item[l]] = lane.result();
-          item[l] = count;
+          conclude(l);
         }
       }
       if (allocation_) allocation_->allocate(runs.data(), asking);
@@ -86,15 +107,14 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
           ready.push_back(l);
           continue;
         }
-        results[item[l]] = lanes_[l]->result();
-        item[l] = count;
+        conclude(l);
         pending.push_back(l);
       }
     }
     std::sort(ready.begin(), ready.end());
     holding.clear();
     for (int l : ready) holding.push_back(runs[l]);
-    if (holding.empty()) return results;
+    if (holding.empty()) return;
     // A lone lane sweeps its own nodes as the kernel's lanes: one kernel call per period, not
     // one per node with the other lanes idle (which doubled the CPU of batches of one).
     const bool together = together_ && holding.size() > 1;
@@ -111,7 +131,7 @@ std::vector<Result> BatchSimulator::run(const std::vector<Config>& ks, double ef
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
     }
     for (int l = 0; l < lanes(); ++l)
-      if (item[l] != count && lanes_[l]->finished()) results[item[l]] = lanes_[l]->result(), item[l] = count;
+      if (busy[l] && lanes_[l]->finished()) conclude(l);
   }
 }
 

@@ -211,13 +211,15 @@ class LeadRecorder final : public search::Evaluator {
   std::atomic<long>& lead_;
 };
 
-// An evaluator that asks for batches of 5 and records the largest batch it was handed.
+// An evaluator that asks for batches of 5 and records the largest batch it was handed, and,
+// when it streams, how many configurations were streamed through it.
 class BatchRecorder final : public search::Evaluator {
  public:
-  BatchRecorder(std::unique_ptr<search::Evaluator> inner, std::atomic<std::size_t>& largest)
-      : inner_(std::move(inner)), largest_(largest) {}
+  BatchRecorder(std::unique_ptr<search::Evaluator> inner, std::atomic<std::size_t>& largest, bool streams = false,
+                std::atomic<std::size_t>* streamed = nullptr)
+      : inner_(std::move(inner)), largest_(largest), streams_(streams), streamed_(streamed) {}
   std::unique_ptr<search::Evaluator> clone() const override {
-    return std::make_unique<BatchRecorder>(inner_->clone(), largest_);
+    return std::make_unique<BatchRecorder>(inner_->clone(), largest_, streams_, streamed_);
   }
   std::string signature() const override { return inner_->signature(); }
   search::Evaluation evaluate(const Config& k, double bound) override { return inner_->evaluate(k, bound); }
@@ -227,28 +229,39 @@ class BatchRecorder final : public search::Evaluator {
     }
     return Evaluator::evaluate_batch(ks, bound);
   }
+  bool streams() const override { return streams_; }
+  void evaluate_stream(const TakeItem& take, const ItemDone& done) override {
+    Evaluator::evaluate_stream(
+        [&](Config& k, double& bound, std::uint64_t& id) { return take(k, bound, id) && ++*streamed_; }, done);
+  }
   double surrogate(const Config& k) override { return inner_->surrogate(k); }
 
  private:
   std::unique_ptr<search::Evaluator> inner_;
   std::atomic<std::size_t>& largest_;
+  bool streams_;
+  std::atomic<std::size_t>* streamed_;
 };
 }  // namespace
 
 // The engine hands an evaluator's batches to exhaustive search (lockstep batches, the batched
 // simulator's) and to guided (each thread its share of a batch, at most the evaluator's), and
-// one configuration at a time to SubGroup.
+// one configuration at a time to SubGroup. An evaluator that streams gets exhaustive search's
+// configurations as a stream instead (every one of them, no batch), and the same batches elsewhere.
 BOOST_AUTO_TEST_CASE(exhaustive_and_guided_search_hand_out_lockstep_batches) {
   Fixture f;
-  for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound, search::Method::subgroup,
-                                 search::Method::guided}) {
-    std::atomic<std::size_t> largest{0};
-    const BatchRecorder recorder(wrench_set(f.rect), largest);
-    run(f.rect, recorder, m, 2);
-    const bool exhaustive = m == search::Method::exhaustive || m == search::Method::exhaustive_bound;
-    if (m == search::Method::guided) BOOST_TEST((largest > 1u && largest <= 5u), "guided: largest batch " << largest);
-    else BOOST_TEST(largest == (exhaustive ? 5u : 1u), to_string(m) << ": largest batch " << largest);
-  }
+  for (const bool streams : {false, true})
+    for (const search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound,
+                                   search::Method::subgroup, search::Method::guided}) {
+      std::atomic<std::size_t> largest{0}, streamed{0};
+      const BatchRecorder recorder(wrench_set(f.rect), largest, streams, &streamed);
+      run(f.rect, recorder, m, 2);
+      const bool exhaustive = m == search::Method::exhaustive || m == search::Method::exhaustive_bound;
+      BOOST_TEST(streamed == (streams && exhaustive ? 64u : 0u), to_string(m) << ": streamed " << streamed);
+      if (m == search::Method::guided) BOOST_TEST((largest > 1u && largest <= 5u), "guided: largest batch " << largest);
+      else if (streams && exhaustive) BOOST_TEST(largest == 0u, to_string(m) << ": largest batch " << largest);
+      else BOOST_TEST(largest == (exhaustive ? 5u : 1u), to_string(m) << ": largest batch " << largest);
+    }
 }
 
 // Memory does not grow with 2^n: no worker runs more than 64 items per thread ahead of the rows
@@ -280,15 +293,17 @@ BOOST_AUTO_TEST_CASE(exhaustive_search_streams_through_a_bounded_window) {
 }
 
 namespace {
-// Throws on every configuration from index fail_at on, as a failing worker would.
+// Throws on every configuration from index fail_at on, as a failing worker would; with
+// `streams`, exhaustive search streams the configurations through it (Evaluator::evaluate_stream).
 class FailingFrom final : public search::Evaluator {
  public:
-  FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at)
-      : inner_(std::move(inner)), fail_at_(fail_at) {}
+  FailingFrom(std::unique_ptr<search::Evaluator> inner, std::uint64_t fail_at, bool streams = false)
+      : inner_(std::move(inner)), fail_at_(fail_at), streams_(streams) {}
   std::unique_ptr<search::Evaluator> clone() const override {
-    return std::make_unique<FailingFrom>(inner_->clone(), fail_at_);
+    return std::make_unique<FailingFrom>(inner_->clone(), fail_at_, streams_);
   }
   std::string signature() const override { return inner_->signature(); }
+  bool streams() const override { return streams_; }
   search::Evaluation evaluate(const Config& k, double bound) override {
     if (config_index(k) >= fail_at_) throw std::runtime_error("item failed on " + to_string(k));
     return inner_->evaluate(k, bound);
@@ -298,6 +313,7 @@ class FailingFrom final : public search::Evaluator {
  private:
   std::unique_ptr<search::Evaluator> inner_;
   std::uint64_t fail_at_;
+  bool streams_;
 };
 
 // RemoteWorkers in this process: takes chunks of up to 7 items, evaluates them with the chunk's
@@ -693,18 +709,19 @@ BOOST_FIXTURE_TEST_CASE(failed_rows_carry_outcome_and_reason, Fixture) {
 }
 
 BOOST_FIXTURE_TEST_CASE(a_failing_worker_ends_the_search_with_its_error_after_the_rows_before_it, Fixture) {
-  const FailingFrom failing(sim->clone(), config_index(parse_config("001010", 6)));
-  for (int threads : {1, 2}) {
-    std::vector<search::Row> rows;
-    search::Options o;
-    o.method = search::Method::exhaustive;
-    o.threads = threads;
-    o.on_row = [&](const search::Row& r) { rows.push_back(r); };
-    BOOST_CHECK_EXCEPTION(search::run_search(rect, failing, o), std::runtime_error,
-                          [](const std::runtime_error& e) { return test::contains(e.what(), "001010"); });
-    BOOST_TEST(rows.size() == 10u);  // 000000 ... 001001, in order
-    for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 6)));
-  }
+  for (const bool streams : {false, true})
+    for (int threads : {1, 2}) {
+      const FailingFrom failing(sim->clone(), config_index(parse_config("001010", 6)), streams);
+      std::vector<search::Row> rows;
+      search::Options o;
+      o.method = search::Method::exhaustive;
+      o.threads = threads;
+      o.on_row = [&](const search::Row& r) { rows.push_back(r); };
+      BOOST_CHECK_EXCEPTION(search::run_search(rect, failing, o), std::runtime_error,
+                            [](const std::runtime_error& e) { return test::contains(e.what(), "001010"); });
+      BOOST_TEST(rows.size() == 10u);  // 000000 ... 001001, in order
+      for (std::size_t i = 0; i < rows.size(); ++i) BOOST_TEST(rows[i].bits == to_string(config_from_index(i, 6)));
+    }
   // A failing consumer (a write error on --out) ends the search the same way.
   search::Options o;
   o.method = search::Method::exhaustive;

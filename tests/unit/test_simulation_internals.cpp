@@ -13,6 +13,7 @@
 #include "split_stepper.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -300,7 +301,9 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
 
 // The batch simulator's results are the Simulator's for every configuration of rect:2x3 (more
 // than the lanes, so lanes are refilled; some runs fail, some stop at the bound), bit for bit:
-// outcome, reason, steps, effort, errors, saturated rotors and the effort curve.
+// outcome, reason, steps, effort, errors, saturated rotors and the effort curve. The same
+// through run_stream, each configuration with its own bound, from a source that sometimes has
+// none to give (a lane idles and asks again) and pauses until run_stream has returned.
 BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
   ModuleParams weak;
   weak.rotor_force_max_n = 0.16;
@@ -317,30 +320,64 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
     for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
     ks.push_back(k);
   }
+  std::map<Outcome, int> outcomes;
+  auto check = [&](const simulation::Result& got, const std::vector<double>& got_curve, std::size_t i, double bound) {
+    std::vector<double> curve;
+    const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
+    ++outcomes[want.outcome];
+    BOOST_TEST((got.outcome == want.outcome), "configuration " << i << ", bound " << bound);
+    BOOST_TEST(got.reason == want.reason);
+    BOOST_TEST(got.steps == want.steps);
+    BOOST_TEST(std::memcmp(&got.effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
+    BOOST_TEST(std::memcmp(&got.partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
+    BOOST_TEST(got.time_reached_s == want.time_reached_s);
+    BOOST_TEST(got.rms_position_error_m == want.rms_position_error_m);
+    BOOST_TEST(got.max_attitude_error_rad == want.max_attitude_error_rad);
+    BOOST_TEST(got.saturated_rotor_updates == want.saturated_rotor_updates);
+    BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
+    BOOST_TEST((got_curve == curve));
+  };
   for (const double bound : {std::numeric_limits<double>::infinity(), 2.0}) {
     std::vector<std::vector<double>> curves;
     const std::vector<simulation::Result> got = batch.run(ks, bound, &curves);
     BOOST_TEST(got.size() == ks.size());
-    std::map<Outcome, int> outcomes;
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      std::vector<double> curve;
-      const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
-      ++outcomes[want.outcome];
-      BOOST_TEST((got[i].outcome == want.outcome), "configuration " << i);
-      BOOST_TEST(got[i].reason == want.reason);
-      BOOST_TEST(got[i].steps == want.steps);
-      BOOST_TEST(std::memcmp(&got[i].effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
-      BOOST_TEST(std::memcmp(&got[i].partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
-      BOOST_TEST(got[i].time_reached_s == want.time_reached_s);
-      BOOST_TEST(got[i].rms_position_error_m == want.rms_position_error_m);
-      BOOST_TEST(got[i].max_attitude_error_rad == want.max_attitude_error_rad);
-      BOOST_TEST(got[i].saturated_rotor_updates == want.saturated_rotor_updates);
-      BOOST_TEST(got[i].integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
-      BOOST_TEST((curves[i] == curve));
-    }
+    outcomes.clear();
+    for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound);
     BOOST_TEST_MESSAGE("bound " << bound << ": " << outcomes.size() << " distinct outcomes");
     BOOST_TEST(outcomes.size() >= 2u);
   }
+
+  auto bound_of = [](std::size_t i) {
+    return i % 2 ? 0.3 : std::numeric_limits<double>::infinity();
+  };  // some runs stop at 0.3 N s
+  const std::size_t pause_at = 20;
+  std::vector<simulation::Result> got(ks.size());
+  std::vector<std::vector<double>> curves(ks.size());
+  std::vector<int> done(ks.size(), 0);
+  std::size_t next = 0, asked = 0, calls = 0;
+  bool paused = true;
+  for (; next < ks.size(); paused = false) {
+    ++calls;
+    batch.run_stream(
+        [&](simulation::BatchSimulator::Item& item) {
+          if (next == ks.size() || ++asked % 7 == 0 || (paused && next == pause_at)) return false;
+          item.id = next, item.config = ks[next], item.effort_bound = bound_of(next);
+          ++next;
+          return true;
+        },
+        [&](std::uint64_t id, const simulation::Result& r, std::vector<double>& curve) {
+          ++done[id];
+          got[id] = r, curves[id] = std::move(curve);
+        },
+        true);
+    if (calls == 1) BOOST_TEST(std::count(done.begin(), done.end(), 1) == static_cast<long>(pause_at));
+  }
+  BOOST_TEST(calls == 2u);
+  BOOST_TEST(std::count(done.begin(), done.end(), 1) == static_cast<long>(ks.size()));
+  outcomes.clear();
+  for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound_of(i));
+  BOOST_TEST(outcomes.count(Outcome::stopped_at_bound) == 1u);
+  BOOST_TEST(outcomes.count(Outcome::completed) == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

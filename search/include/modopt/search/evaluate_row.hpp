@@ -4,6 +4,8 @@
 #include "modopt/search/evaluator.hpp"
 #include "modopt/search/search.hpp"
 
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace modopt::search {
@@ -15,5 +17,11 @@ Row evaluate_row(const Structure& s, Evaluator& ev, const Config& k, bool skip_s
 // through one Evaluator::evaluate_batch. A row's wall time is its share of the whole.
 std::vector<Row> evaluate_rows(const Structure& s, Evaluator& ev, const std::vector<Config>& ks, bool skip_singular,
                                double bound, double rank_tol, std::vector<Evaluation>& evals);
+// evaluate_row of configurations as they come (take, as Evaluator::evaluate_stream's), each with
+// its own bound, the runs through one Evaluator::evaluate_stream; done(id, row, evaluation) as
+// each row is made, in any order. A row's wall time is the time since the row before it.
+using RowDone = std::function<void(std::uint64_t id, Row&& row, Evaluation&& eval)>;
+void evaluate_row_stream(const Structure& s, Evaluator& ev, bool skip_singular, double rank_tol,
+                         const Evaluator::TakeItem& take, const RowDone& done);
 
 }  // namespace modopt::search

@@ -10,6 +10,8 @@
 #include "modopt/static_feasibility.hpp"
 #include "modopt/structure.hpp"
 
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -37,6 +39,15 @@ class Evaluator {
   // evaluate(ks[i], bound) for every i, in order; evaluators that run configurations together
   // (the batched simulator) override it.
   virtual std::vector<Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound);
+  // Configurations as they come instead of in batches: take(k, bound, id) gives the next one
+  // (false: none now), done(id, evaluation) receives each evaluation as it ends, in any order;
+  // returns once take gives none and every configuration taken is done. The default evaluates
+  // them one at a time; evaluators that refill a lane as soon as its run ends (the batched
+  // simulator) say streams(), and the engine then streams exhaustive search through them.
+  using TakeItem = std::function<bool(Config& k, double& bound, std::uint64_t& id)>;
+  using ItemDone = std::function<void(std::uint64_t id, Evaluation&& evaluation)>;
+  virtual bool streams() const { return false; }
+  virtual void evaluate_stream(const TakeItem& take, const ItemDone& done);
   // Cheap static estimate of the effort (lower first; +inf when a sampled wrench is infeasible).
   virtual double surrogate(const Config& k) = 0;
   // A closed-loop estimate of the effort, dearer than the surrogate and cheaper than evaluate:

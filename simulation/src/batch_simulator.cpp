@@ -124,9 +124,9 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       steppers.clear(), states.clear(), quadratures.clear();
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
-      bool taken[kernels::kLanes];
-      SplitStepper::advance_together(steppers.data(), used, states.data(), quadratures.data(), taken);
-      for (int l = 0; l < used; ++l) holding[l]->end_hold(taken[l]);
+      bool taken[kernels::kLanes], finite[kernels::kLanes];
+      SplitStepper::advance_together(steppers.data(), used, states.data(), quadratures.data(), taken, finite);
+      for (int l = 0; l < used; ++l) holding[l]->end_hold(taken[l], finite[l]);
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
     }

@@ -195,7 +195,9 @@ void ClosedLoopRun::end_hold() {
   after_hold(split_ ? split_->end(y_.data(), q_.data()) : integrator_->advance(t_next_, y_.data(), q_.data()));
 }
 
-void ClosedLoopRun::end_hold(bool split_taken) { after_hold(split_->conclude(split_taken, y_.data(), q_.data())); }
+void ClosedLoopRun::end_hold(bool split_taken, bool finite) {
+  after_hold(split_->conclude(split_taken, finite, y_.data(), q_.data()));
+}
 
 void ClosedLoopRun::after_hold(modopt::Outcome advanced) {
   if (options_.time_phases) r_.integration_time_s += seconds_since(hold_start_);

@@ -48,10 +48,10 @@ class ClosedLoopRun {
   void sweep_nodes();
   void end_hold();
   // For SplitStepper::advance_together between begin_hold and end_hold: the run's state and
-  // quadratures, and end_hold once it has taken (or declined) the period.
+  // quadratures, and end_hold once it has taken (or declined) the period, with its finiteness.
   double* state() { return y_.data(); }
   double* quadratures() { return q_.data(); }
-  void end_hold(bool split_taken);
+  void end_hold(bool split_taken, bool finite);
   // The split scheme's stepper between begin_hold and end_hold, or null for another scheme.
   SplitStepper* split() { return split_ ? &split_->stepper() : nullptr; }
 

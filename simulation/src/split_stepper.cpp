@@ -146,7 +146,7 @@ void SplitStepper::sweep_nodes() {
 }
 
 void SplitStepper::advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
-                                    bool* taken) {
+                                    bool* taken, bool* finite) {
   if (count < 1 || count > kernels::kLanes)
     throw std::logic_error("split scheme: " + std::to_string(count) + " steppers cannot advance together (1 to " +
                            std::to_string(kernels::kLanes) + ")");
@@ -232,14 +232,24 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   period.nodes = swept.data();
   kernels::rigid_period(first.level_, first.body_, period, rigid, effort, error);
   const double* last = errors + 2 * n * L * substeps;  // the period's end
+  // The finiteness check as all_finite's sums of x · 0, the rigid states' in lane layout.
+  double zeros[L];
+  for (int l = 0; l < L; ++l) zeros[l] = effort[l] * 0.0 + error[l] * 0.0;
+  for (int j = 0; j < R; ++j)
+    for (int l = 0; l < L; ++l) zeros[l] += rigid[j * L + l] * 0.0;
   for (int l = 0; l < count; ++l) {
     if (!taken[l]) continue;
     double* yl = y[l];
     for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
     const ModuleCommand* commands = steppers[l]->plant_.commands().data();
-    for (int i = 0; i < n; ++i)  // write_end's
-      yl[state::roll(i)] = commands[i].roll() + last[i * L + l], yl[state::roll_rate(i)] = last[(n + i) * L + l];
+    double roll_zeros = 0;
+    for (int i = 0; i < n; ++i) {  // write_end's
+      const double roll = commands[i].roll() + last[i * L + l], rate = last[(n + i) * L + l];
+      yl[state::roll(i)] = roll, yl[state::roll_rate(i)] = rate;
+      roll_zeros += roll * 0.0 + rate * 0.0;
+    }
     q[l][0] = effort[l], q[l][1] = error[l];
+    finite[l] = zeros[l] + roll_zeros == 0;
   }
 }
 
@@ -342,6 +352,11 @@ void SplitIntegrator::begin(double t_out, const double* y, const Eigen::Vector3d
 }
 
 modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
+  return conclude(
+      taken, taken && all_finite(y, static_cast<int>(y0_.size())) && all_finite(q, static_cast<int>(q0_.size())), y, q);
+}
+
+modopt::Outcome SplitIntegrator::conclude(bool taken, bool finite, double* y, double* q) {
   if (!taken) {
     fallback_->reset(t0_, y0_.data(), q0_.data());
     const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
@@ -350,7 +365,7 @@ modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
   }
   split_steps_ += split_.substeps();
   split_nodes_ += 2L * split_.substeps() + 1;
-  if (!all_finite(y, static_cast<int>(y0_.size())) || !all_finite(q, static_cast<int>(q0_.size()))) {
+  if (!finite) {
     message_ = "split: non-finite state in the period from t = " + std::to_string(t0_) + " s";
     return modopt::Outcome::integrator_failure;
   }

@@ -52,12 +52,12 @@ class SplitStepper {
   // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
   // call per node and one for the rigid body's period (lanes that are configurations), bit for
   // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
-  // it leaves them. The steppers share the level (not scalar), the plant's structure, reference
-  // and gains, and the substeps; at most kernels::kLanes of them.
+  // it leaves them; for a taken period, finite[l] says whether y[l] and q[l] are all finite. The steppers share the
+  // level (not scalar), the plant's structure, reference and gains, and the substeps; at most kernels::kLanes of them.
   // The lanes' geometry stays in the first stepper's lanes between calls; a stepper whose plant
   // changed configuration (Plant::set_config) must say so by configuration_changed first.
   static void advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
-                               bool* taken);
+                               bool* taken, bool* finite);
   void configuration_changed();
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }
@@ -139,6 +139,9 @@ class SplitIntegrator final : public integrators::Integrator {
   // end after the stepper's end, or SplitStepper::advance_together, returned `taken`: the full-RHS
   // fallback for a period it declined, the finiteness check for one it took.
   modopt::Outcome conclude(bool taken, double* y, double* q);
+  // conclude when the caller has checked whether a taken period's y and q are all finite
+  // (advance_together's `finite`).
+  modopt::Outcome conclude(bool taken, bool finite, double* y, double* q);
   SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;

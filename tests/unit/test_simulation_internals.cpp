@@ -220,7 +220,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 // Steppers of different configurations advanced together (one lane each, 1 to 8 of
 // them, a period taken by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
-// taken and the saturated rotors, on random commands and roll states, on every level here.
+// taken and the saturated rotors, on random commands and roll states, on every level here; and
+// say of a taken period whether its state and quadratures are finite (lane 1 overflows).
 BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   using simulation::kernels::kLanes;
   using simulation::kernels::SimdLevel;
@@ -230,7 +231,7 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   std::uniform_real_distribution<double> force(-0.1, 0.6), light(0.2, 0.3), roll(-0.3, 0.3), rate(-10, 10), unit(-1, 1);
   const Structure s(load_form("rect:2x5"), weak);
   const auto traj = load_trajectory("lissajous:1");
-  int taken = 0, declined = 0, compared = 0;
+  int taken = 0, declined = 0, compared = 0, finite_periods = 0, overflowed = 0;
   for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
     if (!simulation::kernels::supported(level)) continue;
     for (int substeps = 1; substeps <= 3; ++substeps) {
@@ -253,6 +254,7 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             y0[l][state::roll_rate(i)] = (mild ? 0.01 : 1.0) * rate(rng);
           }
           q0[l] = {unit(rng), unit(rng)};
+          if (l == 1) y0[l][3] = std::numeric_limits<double>::max();  // a velocity whose RK4 sum overflows
           alone.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, SimdLevel::scalar));
           together.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, level));
         }
@@ -273,8 +275,8 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           std::vector<double*> ys, qs;
           for (int l = 0; l < count; ++l)
             y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
-          bool taken_together[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
+          bool taken_together[kLanes], finite[kLanes];
+          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together, finite);
           for (int l = 0; l < count; ++l) {
             std::vector<double> ya = y0[l], qa = q0[l];
             const std::vector<double>&yt = y[l], &qt = q[l];
@@ -286,6 +288,13 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
             BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
             BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
+            if (ok) {
+              const auto is_finite = [](double v) { return std::isfinite(v); };
+              const bool all =
+                  std::all_of(yt.begin(), yt.end(), is_finite) && std::all_of(qt.begin(), qt.end(), is_finite);
+              BOOST_TEST(finite[l] == all);
+              (all ? finite_periods : overflowed)++;
+            }
             ++compared;
           }
         }
@@ -296,6 +305,8 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   if (compared > 0) {
     BOOST_TEST(taken > 20);
     BOOST_TEST(declined > 20);
+    BOOST_TEST(finite_periods > 20);
+    BOOST_TEST(overflowed > 0);
   }
 }
 

@@ -116,7 +116,11 @@ class Pipeline final : public WorkQueue {
     std::uint64_t last = spec_.first;  // the last position taken
     auto take_one = [&](Config& k, double& bound, std::uint64_t& position) {
       Chunk chunk = take(1);
-      if (chunk.items.empty()) return false;
+      if (chunk.items.empty()) {
+        // The window is full: the emitter, which may share this core, must run to move it.
+        if (remaining() > 0) std::this_thread::yield();
+        return false;
+      }
       position = last = chunk.items.front().position;
       k = std::move(chunk.items.front().config), bound = chunk.bound;
       held.push_back(position);

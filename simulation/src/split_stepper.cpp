@@ -238,6 +238,7 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   for (int j = 0; j < R; ++j)
     for (int l = 0; l < L; ++l) zeros[l] += rigid[j * L + l] * 0.0;
   for (int l = 0; l < count; ++l) {
+    finite[l] = false;
     if (!taken[l]) continue;
     double* yl = y[l];
     for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];

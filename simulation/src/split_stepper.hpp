@@ -52,8 +52,9 @@ class SplitStepper {
   // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
   // call per node and one for the rigid body's period (lanes that are configurations), bit for
   // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
-  // it leaves them; for a taken period, finite[l] says whether y[l] and q[l] are all finite. The steppers share the
-  // level (not scalar), the plant's structure, reference and gains, and the substeps; at most kernels::kLanes of them.
+  // it leaves them; finite[l] says whether y[l] and q[l] are all finite after a taken period
+  // (false for a declined one). The steppers share the level (not scalar), the plant's
+  // structure, reference and gains, and the substeps; at most kernels::kLanes of them.
   // The lanes' geometry stays in the first stepper's lanes between calls; a stepper whose plant
   // changed configuration (Plant::set_config) must say so by configuration_changed first.
   static void advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,

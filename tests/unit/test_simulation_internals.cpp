@@ -13,6 +13,7 @@
 #include "split_stepper.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -219,7 +220,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 // Steppers of different configurations advanced together (one lane each, 1 to 8 of
 // them, a period taken by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
-// taken and the saturated rotors, on random commands and roll states, on every level here.
+// taken and the saturated rotors, on random commands and roll states, on every level here; and
+// say of a taken period whether its state and quadratures are finite (lane 1 overflows).
 BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   using simulation::kernels::kLanes;
   using simulation::kernels::SimdLevel;
@@ -229,7 +231,7 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   std::uniform_real_distribution<double> force(-0.1, 0.6), light(0.2, 0.3), roll(-0.3, 0.3), rate(-10, 10), unit(-1, 1);
   const Structure s(load_form("rect:2x5"), weak);
   const auto traj = load_trajectory("lissajous:1");
-  int taken = 0, declined = 0, compared = 0;
+  int taken = 0, declined = 0, compared = 0, finite_periods = 0, overflowed = 0;
   for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
     if (!simulation::kernels::supported(level)) continue;
     for (int substeps = 1; substeps <= 3; ++substeps) {
@@ -252,6 +254,7 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             y0[l][state::roll_rate(i)] = (mild ? 0.01 : 1.0) * rate(rng);
           }
           q0[l] = {unit(rng), unit(rng)};
+          if (l == 1) y0[l][3] = std::numeric_limits<double>::max();  // a velocity whose RK4 sum overflows
           alone.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, SimdLevel::scalar));
           together.push_back(std::make_unique<simulation::SplitStepper>(plant, substeps, level));
         }
@@ -272,8 +275,8 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           std::vector<double*> ys, qs;
           for (int l = 0; l < count; ++l)
             y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
-          bool taken_together[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together);
+          bool taken_together[kLanes], finite[kLanes];
+          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together, finite);
           for (int l = 0; l < count; ++l) {
             std::vector<double> ya = y0[l], qa = q0[l];
             const std::vector<double>&yt = y[l], &qt = q[l];
@@ -285,6 +288,13 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
             BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
             BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
+            if (ok) {
+              const auto is_finite = [](double v) { return std::isfinite(v); };
+              const bool all =
+                  std::all_of(yt.begin(), yt.end(), is_finite) && std::all_of(qt.begin(), qt.end(), is_finite);
+              BOOST_TEST(finite[l] == all);
+              (all ? finite_periods : overflowed)++;
+            }
             ++compared;
           }
         }
@@ -295,12 +305,16 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   if (compared > 0) {
     BOOST_TEST(taken > 20);
     BOOST_TEST(declined > 20);
+    BOOST_TEST(finite_periods > 20);
+    BOOST_TEST(overflowed > 0);
   }
 }
 
 // The batch simulator's results are the Simulator's for every configuration of rect:2x3 (more
 // than the lanes, so lanes are refilled; some runs fail, some stop at the bound), bit for bit:
-// outcome, reason, steps, effort, errors, saturated rotors and the effort curve.
+// outcome, reason, steps, effort, errors, saturated rotors and the effort curve. The same
+// through run_stream, each configuration with its own bound, from a source that sometimes has
+// none to give (a lane idles and asks again) and pauses until run_stream has returned.
 BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
   ModuleParams weak;
   weak.rotor_force_max_n = 0.16;
@@ -317,30 +331,64 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
     for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
     ks.push_back(k);
   }
+  std::map<Outcome, int> outcomes;
+  auto check = [&](const simulation::Result& got, const std::vector<double>& got_curve, std::size_t i, double bound) {
+    std::vector<double> curve;
+    const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
+    ++outcomes[want.outcome];
+    BOOST_TEST((got.outcome == want.outcome), "configuration " << i << ", bound " << bound);
+    BOOST_TEST(got.reason == want.reason);
+    BOOST_TEST(got.steps == want.steps);
+    BOOST_TEST(std::memcmp(&got.effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
+    BOOST_TEST(std::memcmp(&got.partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
+    BOOST_TEST(got.time_reached_s == want.time_reached_s);
+    BOOST_TEST(got.rms_position_error_m == want.rms_position_error_m);
+    BOOST_TEST(got.max_attitude_error_rad == want.max_attitude_error_rad);
+    BOOST_TEST(got.saturated_rotor_updates == want.saturated_rotor_updates);
+    BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
+    BOOST_TEST((got_curve == curve));
+  };
   for (const double bound : {std::numeric_limits<double>::infinity(), 2.0}) {
     std::vector<std::vector<double>> curves;
     const std::vector<simulation::Result> got = batch.run(ks, bound, &curves);
     BOOST_TEST(got.size() == ks.size());
-    std::map<Outcome, int> outcomes;
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      std::vector<double> curve;
-      const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
-      ++outcomes[want.outcome];
-      BOOST_TEST((got[i].outcome == want.outcome), "configuration " << i);
-      BOOST_TEST(got[i].reason == want.reason);
-      BOOST_TEST(got[i].steps == want.steps);
-      BOOST_TEST(std::memcmp(&got[i].effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
-      BOOST_TEST(std::memcmp(&got[i].partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
-      BOOST_TEST(got[i].time_reached_s == want.time_reached_s);
-      BOOST_TEST(got[i].rms_position_error_m == want.rms_position_error_m);
-      BOOST_TEST(got[i].max_attitude_error_rad == want.max_attitude_error_rad);
-      BOOST_TEST(got[i].saturated_rotor_updates == want.saturated_rotor_updates);
-      BOOST_TEST(got[i].integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
-      BOOST_TEST((curves[i] == curve));
-    }
+    outcomes.clear();
+    for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound);
     BOOST_TEST_MESSAGE("bound " << bound << ": " << outcomes.size() << " distinct outcomes");
     BOOST_TEST(outcomes.size() >= 2u);
   }
+
+  auto bound_of = [](std::size_t i) {
+    return i % 2 ? 0.3 : std::numeric_limits<double>::infinity();
+  };  // some runs stop at 0.3 N s
+  const std::size_t pause_at = 20;
+  std::vector<simulation::Result> got(ks.size());
+  std::vector<std::vector<double>> curves(ks.size());
+  std::vector<int> done(ks.size(), 0);
+  std::size_t next = 0, asked = 0, calls = 0;
+  bool paused = true;
+  for (; next < ks.size(); paused = false) {
+    ++calls;
+    batch.run_stream(
+        [&](simulation::BatchSimulator::Item& item) {
+          if (next == ks.size() || ++asked % 7 == 0 || (paused && next == pause_at)) return false;
+          item.id = next, item.config = ks[next], item.effort_bound = bound_of(next);
+          ++next;
+          return true;
+        },
+        [&](std::uint64_t id, const simulation::Result& r, std::vector<double>& curve) {
+          ++done[id];
+          got[id] = r, curves[id] = std::move(curve);
+        },
+        true);
+    if (calls == 1) BOOST_TEST(std::count(done.begin(), done.end(), 1) == static_cast<long>(pause_at));
+  }
+  BOOST_TEST(calls == 2u);
+  BOOST_TEST(std::count(done.begin(), done.end(), 1) == static_cast<long>(ks.size()));
+  outcomes.clear();
+  for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound_of(i));
+  BOOST_TEST(outcomes.count(Outcome::stopped_at_bound) == 1u);
+  BOOST_TEST(outcomes.count(Outcome::completed) == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

@@ -74,25 +74,77 @@ simulation::Options preview_options(simulation::Options o) {
   return o;
 }
 
-// The preview's reference table, built once on the first preview of any clone.
-struct PreviewTable {
+// The coarse preview's flight (guided's broad sample, docs/guided.md fifth part): the preview
+// with one rigid-body step per period instead of two. Of the cheaper flights measured it is the
+// one whose least is the exhaustive optimum on the benchmark's misses (at 50 or 25 Hz, or with
+// RK4 steps of 10 ms, the least is 0.08-0.25 % above it); it costs about 0.85 of a preview.
+simulation::Options coarse_preview_options(simulation::Options o) {
+  o = preview_options(o);
+  o.integrator.split_substeps = 1;
+  return o;
+}
+
+// A reduced flight's reference table, built once on the first run of any clone.
+struct SharedTable {
   std::once_flag once;
   std::shared_ptr<const simulation::TabulatedTrajectory> table;
 };
+
+// A flight at reduced settings (a preview or a coarse preview): its reference table shared by
+// the clones, its simulators built on the first run, so that a method that never previews
+// builds neither.
+class ReducedFlight {
+ public:
+  ReducedFlight(const Structure& s, const Trajectory& t, simulation::Options o, std::shared_ptr<SharedTable> table)
+      : s_(s), t_(t), o_(std::move(o)), table_(std::move(table)) {}
+  std::shared_ptr<SharedTable> table() const { return table_; }
+  simulation::Result run(const Config& k) {
+    if (!one_) one_.emplace(s_, reference(), o_);
+    return one_->run(k);
+  }
+  // In lockstep (the values of one at a time), or one at a time.
+  std::vector<simulation::Result> run(const std::vector<Config>& ks, bool lockstep) {
+    if (!lockstep) {
+      std::vector<simulation::Result> done;
+      for (const Config& k : ks) done.push_back(run(k));
+      return done;
+    }
+    if (!batch_) batch_ = std::make_unique<simulation::BatchSimulator>(s_, reference(), o_);
+    return batch_->run(ks);
+  }
+
+ private:
+  const simulation::TabulatedTrajectory& reference() {
+    std::call_once(table_->once,
+                   [&] { table_->table = std::make_shared<const simulation::TabulatedTrajectory>(t_, o_); });
+    return *table_->table;
+  }
+  const Structure& s_;
+  const Trajectory& t_;
+  simulation::Options o_;
+  std::shared_ptr<SharedTable> table_;
+  std::optional<simulation::Simulator> one_;
+  std::unique_ptr<simulation::BatchSimulator> batch_;
+};
+
+double effort_or_inf(const simulation::Result& r) {
+  return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
+}
 
 class SimulateEvaluator final : public Evaluator {
  public:
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o)
       : SimulateEvaluator(s, t, o, std::make_shared<const simulation::TabulatedTrajectory>(t, o),
-                          std::make_shared<PreviewTable>()) {}
+                          std::make_shared<SharedTable>(), std::make_shared<SharedTable>()) {}
   // The clones share the prototype's reference tables.
   SimulateEvaluator(const Structure& s, const Trajectory& t, const simulation::Options& o,
                     std::shared_ptr<const simulation::TabulatedTrajectory> reference,
-                    std::shared_ptr<PreviewTable> preview_table)
-      : s_(s), t_(t), o_(o), reference_(std::move(reference)), preview_table_(std::move(preview_table)),
-        sim_(s, *reference_, untimed(o)),
+                    std::shared_ptr<SharedTable> preview_table, std::shared_ptr<SharedTable> coarse_table)
+      : s_(s), t_(t), o_(o), reference_(std::move(reference)), sim_(s, *reference_, untimed(o)),
         batch_(batched_from_environment() ? std::make_unique<simulation::BatchSimulator>(s, *reference_, untimed(o))
                                           : nullptr),
+        preview_(s, t, preview_options(o), std::move(preview_table)),
+        coarse_(s, t, coarse_preview_options(o), std::move(coarse_table)),
         alloc_(allocation::make_allocator(o.allocator, allocation::ForceLimits::from(s.params()), o.allocation,
                                           {&s, s.params().dock})) {  // the surrogate's docks at ω = 0
     // Feed-forward wrenches (zero tracking error) at 64 points: the surrogate's task.
@@ -104,7 +156,7 @@ class SimulateEvaluator final : public Evaluator {
     }
   }
   std::unique_ptr<Evaluator> clone() const override {
-    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_, preview_table_);
+    return std::make_unique<SimulateEvaluator>(s_, t_, o_, reference_, preview_.table(), coarse_.table());
   }
   std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
@@ -129,13 +181,17 @@ class SimulateEvaluator final : public Evaluator {
   double surrogate(const Config& k) override {
     return static_cost(s_, *alloc_, k, feed_forward_, t_.duration_s() / feed_forward_.size(), static_);
   }
-  double preview(const Config& k) override { return preview_effort(preview_simulator().run(k)); }
+  double preview(const Config& k) override { return effort_or_inf(preview_.run(k)); }
   std::vector<double> preview_batch(const std::vector<Config>& ks) override {
-    if (!batch_) return Evaluator::preview_batch(ks);
-    if (!preview_batch_)
-      preview_batch_ = std::make_unique<simulation::BatchSimulator>(s_, preview_table(), preview_options(o_));
     std::vector<double> values;
-    for (const simulation::Result& r : preview_batch_->run(ks)) values.push_back(preview_effort(r));
+    for (const simulation::Result& r : preview_.run(ks, batch_ != nullptr)) values.push_back(effort_or_inf(r));
+    return values;
+  }
+  bool has_coarse_preview() const override { return true; }
+  std::vector<CoarsePreview> coarse_preview_batch(const std::vector<Config>& ks) override {
+    std::vector<CoarsePreview> values;
+    for (const simulation::Result& r : coarse_.run(ks, batch_ != nullptr))
+      values.push_back({effort_or_inf(r), std::min(1.0, r.time_reached_s / t_.duration_s())});
     return values;
   }
   std::vector<StaticShortfall> static_shortfalls() const override {
@@ -144,30 +200,15 @@ class SimulateEvaluator final : public Evaluator {
   }
 
  private:
-  // Only guided previews: the other methods never build the preview's table or simulators.
-  const simulation::TabulatedTrajectory& preview_table() {
-    std::call_once(preview_table_->once, [&] {
-      preview_table_->table = std::make_shared<const simulation::TabulatedTrajectory>(t_, preview_options(o_));
-    });
-    return *preview_table_->table;
-  }
-  simulation::Simulator& preview_simulator() {
-    if (!preview_sim_) preview_sim_.emplace(s_, preview_table(), preview_options(o_));
-    return *preview_sim_;
-  }
-  static double preview_effort(const simulation::Result& r) {
-    return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
-  }
-
   const Structure& s_;
   const Trajectory& t_;
   simulation::Options o_;
   std::shared_ptr<const simulation::TabulatedTrajectory> reference_;
-  std::shared_ptr<PreviewTable> preview_table_;  // shared by the clones
   simulation::Simulator sim_;
-  std::optional<simulation::Simulator> preview_sim_;           // preview_options, built on the first preview
-  std::unique_ptr<simulation::BatchSimulator> preview_batch_;  // the same in lockstep, on the first batch
-  std::unique_ptr<simulation::BatchSimulator> batch_;          // unless MODOPT_BATCH=off
+  std::unique_ptr<simulation::BatchSimulator> batch_;  // unless MODOPT_BATCH=off
+  // Only guided previews: the other methods never build the previews' tables or simulators.
+  ReducedFlight preview_;  // preview_options
+  ReducedFlight coarse_;   // coarse_preview_options
   std::unique_ptr<allocation::Allocator> alloc_;
   std::vector<Vector6> feed_forward_;
   StaticCostBuffers static_;

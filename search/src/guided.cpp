@@ -1,6 +1,8 @@
-// Guided search (docs/guided.md): the static surrogate screens; a best-first local search on
-// previews (the flight at a coarse control rate, which sees a structure that leans), seeded
-// from the surrogate's best and from configurations spread over its ranking, picks the start;
+// Guided search (docs/guided.md): the static surrogate screens; a coarse stage samples a seeded
+// spread of the screened configurations (the statically infeasible too) and descends on coarse
+// previews; a best-first local search on previews (the flight at a coarse control rate, which
+// sees a structure that leans), seeded from the coarse stage's best, the surrogate's best and
+// configurations spread over its ranking, picks the start;
 // then best-first local search on flights: the best completing configuration not yet expanded
 // has its single and mirror-pair flips simulated, so the search descends while it can and then
 // goes on from the next best configuration it knows instead of stopping at the first local
@@ -29,6 +31,13 @@ constexpr double kMirrorTol = 1e-9;  // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kPreviewsPerThreeBudget = 8;  // the preview search: 8 previews per 3 of the budget
 constexpr int kPreviewStep = 4;              // moves previewed at once before the centre is chosen anew
+// The coarse stage (docs/guided.md, fifth part): coarse previews worth kCoarseFlightsPerThreeBudget
+// flights per 3 of the budget (2n for 6n), a coarse preview counted at kCoarseCost flights (its
+// measured cost) times the fraction of the task it flew, at least kCoarseFloor of that; half on
+// the sample, the rest on descents.
+constexpr double kCoarseFlightsPerThreeBudget = 1;
+constexpr double kCoarseCost = 0.45;
+constexpr double kCoarseFloor = 1.0 / 16;
 
 // splitmix64: a fixed, portable stream for the sample (std:: distributions are not portable).
 std::uint64_t splitmix(std::uint64_t& state) {
@@ -82,9 +91,10 @@ class Guided {
       return;
     }
     const std::vector<Config> ranked = screen();
-    // The start: the half-n configurations of least preview that a local search on the
-    // previews finds from the best-ranked ones the surrogate finds feasible.
-    simulate(preview_search(ranked));
+    // The start: the half-n configurations of least preview that a local search on the previews
+    // finds from the best of a coarse search and from the best-ranked ones the surrogate finds
+    // feasible.
+    simulate(preview_search(ranked, coarse_search(ranked)));
     climb();
     // Expand the best completing configuration not yet expanded; once that has failed to improve
     // on the best (a local minimum), every second expansion is of the one the surrogate
@@ -178,26 +188,103 @@ class Guided {
     return out;
   }
 
-  // Previews of the configurations not yet previewed, on the engine's threads, each its share in
-  // lockstep (Evaluator::preview_batch: the values of one at a time).
+  // fn(evaluator, part) on consecutive parts of ks, each thread its share in lockstep; the values
+  // in the order of ks, whatever the thread count (each part's values are those of one at a time).
+  template <class T, class Fn>
+  std::vector<T> on_threads(const std::vector<Config>& ks, Fn fn) {
+    const std::size_t threads = engine_.local_threads();
+    const std::size_t per = std::max<std::size_t>(
+        1, std::min<std::size_t>(engine_.evaluator().batch_size(), (ks.size() + threads - 1) / threads));
+    std::vector<T> values(ks.size());
+    engine_.parallel_for((ks.size() + per - 1) / per,
+                         [&](Evaluator& ev, std::uint64_t c) {
+                           const auto first = ks.begin() + static_cast<std::ptrdiff_t>(c * per);
+                           const std::vector<Config> part(
+                               first, first + static_cast<std::ptrdiff_t>(std::min(per, ks.size() - c * per)));
+                           const std::vector<T> done = fn(ev, part);
+                           std::copy(done.begin(), done.end(), values.begin() + static_cast<std::ptrdiff_t>(c * per));
+                         },
+                         1);
+    return values;
+  }
+
+  // Previews of the configurations not yet previewed.
   void compute_previews(const std::vector<Config>& ks) {
     std::vector<Config> todo;
     for (const Config& k : ks)
       if (!preview_.count(k)) todo.push_back(k);
-    const std::size_t threads = engine_.local_threads();  // each thread its share, in lockstep
-    const std::size_t per = std::max<std::size_t>(
-        1, std::min<std::size_t>(engine_.evaluator().batch_size(), (todo.size() + threads - 1) / threads));
-    std::vector<double> values(todo.size());
-    engine_.parallel_for((todo.size() + per - 1) / per,
-                         [&](Evaluator& ev, std::uint64_t c) {
-                           const auto first = todo.begin() + static_cast<std::ptrdiff_t>(c * per);
-                           const std::vector<Config> part(
-                               first, first + static_cast<std::ptrdiff_t>(std::min(per, todo.size() - c * per)));
-                           const std::vector<double> done = ev.preview_batch(part);
-                           std::copy(done.begin(), done.end(), values.begin() + static_cast<std::ptrdiff_t>(c * per));
-                         },
-                         1);
+    const std::vector<double> values =
+        on_threads<double>(todo, [](Evaluator& ev, const std::vector<Config>& part) { return ev.preview_batch(part); });
     for (std::size_t j = 0; j < todo.size(); ++j) preview_.emplace(todo[j], values[j]);
+  }
+
+  // Coarse previews of the configurations not yet coarse-previewed, and their cost (counted after
+  // the whole batch ran, so that it does not depend on the threads).
+  void compute_coarse(const std::vector<Config>& ks) {
+    std::vector<Config> todo;
+    for (const Config& k : ks)
+      if (!coarse_.count(k) && std::find(todo.begin(), todo.end(), k) == todo.end()) todo.push_back(k);
+    using Coarse = Evaluator::CoarsePreview;
+    const std::vector<Coarse> values = on_threads<Coarse>(
+        todo, [](Evaluator& ev, const std::vector<Config>& part) { return ev.coarse_preview_batch(part); });
+    for (std::size_t j = 0; j < todo.size(); ++j) {
+      coarse_.emplace(todo[j], values[j].effort);
+      coarse_spent_ += kCoarseCost * std::max(values[j].flown, kCoarseFloor);
+    }
+  }
+
+  // The coarse stage (multi-fidelity): the optimum may lean, lie anywhere in the surrogate's
+  // ranking, or be statically infeasible, in a basin of a few percent of the configurations that
+  // previews do not lead into from outside. So coarse previews (Evaluator::coarse_preview_batch)
+  // of a seeded spread of the screened configurations, the statically infeasible
+  // included, until half the coarse budget is spent; then single- and mirror-pair-flip
+  // best-improvement descents on coarse previews, from the least coarse preview not yet
+  // descended from, until the rest is spent. Returns the ceil(n/4) of least coarse preview (ties:
+  // bits); none for an evaluator without coarse previews.
+  std::vector<Config> coarse_search(const std::vector<Config>& ranked) {
+    if (!engine_.evaluator().has_coarse_preview()) return {};
+    const double budget = kCoarseFlightsPerThreeBudget * static_cast<double>(budget_) / 3;
+    std::vector<Config> spread;
+    std::set<Config> seen;  // beyond 2^12 the surrogate descent may revisit a sampled configuration
+    for (const Config& k : ranked)
+      if (admissible(k) && seen.insert(k).second) spread.push_back(k);
+    std::uint64_t state = 0x636F61727365ULL;  // fixed seed: "coarse"
+    for (std::size_t i = spread.size(); i > 1; --i) std::swap(spread[i - 1], spread[splitmix(state) % i]);
+    for (std::size_t next = 0; next < spread.size() && coarse_spent_ < budget / 2;) {
+      engine_.poll();
+      const std::size_t end = std::min(spread.size(), next + static_cast<std::size_t>(n_));
+      compute_coarse(
+          {spread.begin() + static_cast<std::ptrdiff_t>(next), spread.begin() + static_cast<std::ptrdiff_t>(end)});
+      next = end;
+    }
+    for (std::set<Config> descended; coarse_spent_ < budget;) {
+      std::optional<std::pair<double, Config>> start;
+      for (const auto& [k, value] : coarse_)
+        if (value < kInf && !descended.count(k) && (!start || std::make_pair(value, k) < *start))
+          start.emplace(value, k);
+      if (!start) break;
+      for (Config k = start->second; coarse_spent_ < budget;) {
+        engine_.poll();
+        descended.insert(k);
+        std::vector<Config> moves = flips(k);
+        moves.erase(std::remove_if(moves.begin(), moves.end(), [this](const Config& c) { return !admissible(c); }),
+                    moves.end());
+        compute_coarse(moves);
+        Config best = k;
+        for (const Config& c : moves)
+          if (std::make_pair(coarse_.at(c), c) < std::make_pair(coarse_.at(best), best)) best = c;
+        if (best == k || descended.count(best)) break;
+        k = best;
+      }
+    }
+    std::vector<std::pair<double, Config>> keyed;
+    for (const auto& [k, value] : coarse_)
+      if (value < kInf) keyed.emplace_back(value, k);
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<Config> best;
+    for (const auto& [value, k] : keyed)
+      if (static_cast<int>(best.size()) < (n_ + 3) / 4) best.push_back(k);
+    return best;
   }
 
   // Best-first local search on the previews, within 8/3 of the budget of them (16n for 6n
@@ -209,9 +296,11 @@ class Guided {
   // ones that lean. Swaps keep how many modules are turned, which sets the balance of lateral
   // force in x and y, so they move along a level that single flips can only cross. Returns the
   // half-n of least preview (ties: surrogate, bits), failed previews last.
-  std::vector<Config> preview_search(const std::vector<Config>& ranked) {
+  std::vector<Config> preview_search(const std::vector<Config>& ranked, const std::vector<Config>& coarse_best) {
     const std::size_t limit = static_cast<std::size_t>((kPreviewsPerThreeBudget * budget_ + 2) / 3);
-    std::vector<Config> seeds = preview_seeds(ranked);
+    std::vector<Config> seeds = coarse_best;
+    for (const Config& k : preview_seeds(ranked))
+      if (std::find(seeds.begin(), seeds.end(), k) == seeds.end()) seeds.push_back(k);
     seeds.resize(std::min(seeds.size(), limit));
     compute_previews(seeds);
     std::map<Config, Moves> moves;  // of every configuration chosen as a centre
@@ -388,6 +477,8 @@ class Guided {
   // Keyed by configuration; a Config orders as its bit string does, so every tie breaks as before.
   std::map<Config, double> surrogate_;
   std::map<Config, double> preview_;  // Evaluator::preview, +inf where it does not complete
+  std::map<Config, double> coarse_;   // Evaluator::coarse_preview_batch's effort, +inf likewise
+  double coarse_spent_ = 0;           // the coarse previews' cost, in flights
   std::map<Config, bool> full_rank_;
   std::map<Config, Row> rows_;
   std::set<std::pair<double, Config>> completed_;  // (effort, configuration) of every completing row

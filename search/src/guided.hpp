@@ -1,7 +1,7 @@
 #pragma once
-// Guided search, not in the paper: a start screened by the surrogate and picked by a local
-// search on the evaluator's previews, then best-first local search over single and mirror-pair
-// flips, within a hard budget of guided_budget(options, n) configurations, fallback included
+// Guided search, not in the paper: a start screened by the surrogate, sampled by coarse
+// previews and picked by a local search on the evaluator's previews, then best-first local search over single and
+// mirror-pair flips, within a hard budget of guided_budget(options, n) configurations, fallback included
 // (docs/guided.md).
 #include "engine.hpp"
 

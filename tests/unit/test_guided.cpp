@@ -227,9 +227,10 @@ BOOST_AUTO_TEST_CASE(wrench_set_surrogate_scores_every_wrench) {
   BOOST_TEST(infeasible > 0);  // the first row alone (lateral) would not tell these apart
 }
 
-// A preview is the same flight with the controller at 100 Hz and RK4 steps of 5 ms: an
-// independent Simulator with those settings gives its effort, +inf where that flight does not
-// complete; a wrench set's preview is its surrogate, the effort itself.
+// A preview is the same flight with the controller at 100 Hz and RK4 steps of 5 ms, a coarse
+// preview the same with one rigid-body step per period instead of two: independent
+// Simulators with those settings give their efforts, +inf where the flight does not complete; a
+// wrench set's preview is its surrogate, the effort itself, and it has no coarse preview.
 BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   Case c(test::data_path("forms/rect-2x5.txt"), "lissajous:2");
   simulation::Options coarse;
@@ -255,12 +256,32 @@ BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   }
   BOOST_TEST(completed > 0);
   BOOST_TEST(failed > 0);
+  // The coarse preview: the preview with one rigid-body step per period; its cost is the
+  // fraction of the task flown.
+  simulation::Options coarser = coarse;
+  coarser.integrator.split_substeps = 1;
+  simulation::Simulator glance(c.s, *c.traj, coarser);
+  BOOST_REQUIRE(c.ev->has_coarse_preview());
+  const auto coarse_together = c.ev->coarse_preview_batch(ks);
+  BOOST_REQUIRE(coarse_together.size() == ks.size());
+  int coarse_failed = 0;
+  for (std::size_t j = 0; j < ks.size(); ++j) {
+    const simulation::Result r = glance.run(ks[j]);
+    BOOST_TEST(coarse_together[j].flown == std::min(1.0, r.time_reached_s / c.traj->duration_s()),
+               boost::test_tools::tolerance(1e-12));
+    if (r.completed()) BOOST_TEST(coarse_together[j].effort == r.effort_n_s, boost::test_tools::tolerance(1e-12));
+    else ++coarse_failed;
+    if (!r.completed()) BOOST_TEST(std::isinf(coarse_together[j].effort));
+  }
+  BOOST_TEST(coarse_failed > 0);
   WrenchCase w(test::data_path("forms/fig9-1.json"),
                search::load_wrench_set(test::data_path("wrenches/lateral-and-yaw.csv")));
   for (std::uint64_t i = 0; i < 1024; i += 97) {
     const Config k = config_from_index(i, 10);
     BOOST_TEST(w.ev->preview(k) == w.ev->surrogate(k));
   }
+  BOOST_TEST(!w.ev->has_coarse_preview());  // a wrench set's preview is already its effort
+  BOOST_TEST(w.ev->coarse_preview_batch(ks).empty());
 }
 
 // Along lissajous-demanding the optimum of rect-2x5 leans 0.33 rad into the acceleration and
@@ -418,22 +439,28 @@ BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
              g.best_config << " " << g.best_effort.value() << " against " << best);
 }
 
-// Two optima that lean (stored exhaustive ground truth, checked against its stamp): rect-2x5's
+// Three optima that lean (stored exhaustive ground truth, checked against its stamp): rect-2x5's
 // along lissajous-demanding lies at rank 157 of the surrogate's 1024 and along
 // waypoints-box-fast at rank 332. A preview search seeded only from the surrogate's best stopped
 // 0.163 % and 0.177 % above them; with seeds spread over the surrogate's ranking and moves
-// previewed 4 at a time, guided finds both (docs/guided.md).
+// previewed 4 at a time, guided finds both. t-10's along waypoints-zigzag-fast is statically
+// infeasible, so neither a seed nor a move of the preview search; guided stopped 0.244 % above
+// it until the coarse stage, whose sample takes statically infeasible configurations too
+// (docs/guided.md).
 BOOST_AUTO_TEST_CASE(spread_seeds_reach_optima_that_lean) {
-  for (const char* task : {"lissajous-demanding", "waypoints-box-fast"}) {
-    Case c(test::data_path("forms/rect-2x5.txt"), test::data_path(std::string("trajectories/") + task + ".json"));
+  for (const auto& [form, task] : {std::pair<std::string, std::string>{"rect-2x5", "lissajous-demanding"},
+                                   {"rect-2x5", "waypoints-box-fast"},
+                                   {"t-10", "waypoints-zigzag-fast"}}) {
+    Case c(test::data_path("forms/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
     search::Options o;
     o.method = search::Method::exhaustive;
     const search::Row* optimum = nullptr;
-    const auto truth = ground_truth::read(test::data_path(std::string("ground_truth/") + task + "/rect-2x5.csv.gz"),
+    const auto truth = ground_truth::read(test::data_path("ground_truth/" + task + "/" + form + ".csv.gz"),
                                           search::make_stamp(c.s, *c.ev, o));
     for (const auto& r : truth)
       if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = &r;
     BOOST_REQUIRE(optimum);
+    if (form == "t-10") BOOST_TEST(std::isinf(c.ev->surrogate(parse_config(optimum->bits, 10))));
     const auto g = run(c.s, *c.ev, search::Method::guided, 2);
     BOOST_TEST(g.best_config == optimum->bits, task);
     BOOST_TEST(std::abs(g.best_effort.value() - optimum->run.effort_n_s) <= 1e-9 * optimum->run.effort_n_s, task);

@@ -48,6 +48,16 @@ class Evaluator {
   // preview(ks[i]) for every i, in order; the simulate evaluator runs them in lockstep (as
   // evaluate_batch), with the same values.
   virtual std::vector<double> preview_batch(const std::vector<Config>& ks);
+  // A cheaper flight than the preview, for guided's broad sample (docs/guided.md, fifth part):
+  // the preview with one rigid-body step per period. Only evaluators that fly have one (a wrench
+  // set's preview is already its effort).
+  virtual bool has_coarse_preview() const { return false; }
+  struct CoarsePreview {
+    double effort = std::numeric_limits<double>::infinity();  // +inf unless that flight completes
+    double flown = 0;  // the fraction of the task's duration it reached, which its cost scales with
+  };
+  // The coarse previews of ks, in order, in lockstep where the flights are; empty without one.
+  virtual std::vector<CoarsePreview> coarse_preview_batch(const std::vector<Config>&) { return {}; }
   // The task's demand beyond the static bounds of the best configuration
   // (modopt/static_feasibility.hpp): why no configuration can fly it, in numbers.
   virtual std::vector<StaticShortfall> static_shortfalls() const { return {}; }

@@ -5,10 +5,10 @@
 //   exhaustive-rank, subgroup-rank   the same, singular configurations skipped unsimulated
 //   exhaustive-bound  exact branch and bound: surrogate order, each run stops once its running
 //                     effort exceeds the best complete effort before it in that order
-//   guided, guided-rank  a start screened by the surrogate and picked by a local search on
-//                     previews (the flight at 100 Hz), then best-first local search over single
-//                     and mirror-pair flips, which goes on past local minima, within a hard
-//                     budget of 6n configurations (Options::budget) (docs/guided.md); not exact
+//   guided, guided-rank  a start screened by the surrogate, sampled by coarse previews and
+//                     picked by a local search on previews (the flight at 100 Hz), then best-first local search over
+//                     single and mirror-pair flips, which goes on past local minima, within a hard budget of 6n
+//                     configurations (Options::budget) (docs/guided.md); not exact
 // Ties go to the lowest bit string. Rows are canonical, so the rows and the result are the same
 // for every thread count (and every number of MPI ranks), and a resumed search ends exactly like
 // an uninterrupted one. Exhaustive search streams: memory does not grow with 2^n (n ≤ 40), except

@@ -8,7 +8,7 @@
 // goes on from the next best configuration it knows instead of stopping at the first local
 // minimum, and from then on every second expansion is of the configuration the surrogate
 // underrates most; all within a hard budget of configurations.
-// Every batch is a function of the rows before it, of the surrogate and of the previews
+// Every batch is a function of the rows before it, of the surrogate and of the (coarse) previews
 // (deterministic), so the rows do not depend on the thread count and a resumed search replays
 // exactly.
 #include "guided.hpp"

@@ -134,6 +134,15 @@ class ReducedFlight {
   std::unique_ptr<simulation::BatchSimulator> batch_;
 };
 
+// A flight's row values, its effort curve and the curve's step.
+Evaluation evaluation_of(const simulation::Result& r, std::vector<double>&& curve, double rate_hz) {
+  Evaluation e;
+  static_cast<RunSummary&>(e) = r;
+  e.curve = std::move(curve);
+  e.step = 1.0 / rate_hz;
+  return e;
+}
+
 double effort_or_inf(const simulation::Result& r) {
   return r.outcome == Outcome::completed ? r.effort_n_s : std::numeric_limits<double>::infinity();
 }
@@ -167,22 +176,19 @@ class SimulateEvaluator final : public Evaluator {
   }
   std::string signature() const override { return "simulate " + t_.signature() + " " + o_.describe(); }
   Evaluation evaluate(const Config& k, double bound) override {
-    Evaluation e;
-    static_cast<RunSummary&>(e) = sim_.run(k, bound, nullptr, &e.curve);
-    e.step = 1.0 / o_.control_rate_hz;
-    return e;
+    std::vector<double> curve;
+    const simulation::Result r = sim_.run(k, bound, nullptr, &curve);
+    return evaluation_of(r, std::move(curve), o_.control_rate_hz);
   }
   int batch_size() const override { return batch_ ? kRunsPerLane * simulation::BatchSimulator::lanes() : 1; }
   std::vector<Evaluation> evaluate_batch(const std::vector<Config>& ks, double bound) override {
     if (!batch_) return Evaluator::evaluate_batch(ks, bound);
     std::vector<std::vector<double>> curves;
     std::vector<simulation::Result> runs = batch_->run(ks, bound, &curves);
-    std::vector<Evaluation> done(ks.size());
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      static_cast<RunSummary&>(done[i]) = runs[i];
-      done[i].curve = std::move(curves[i]);
-      done[i].step = 1.0 / o_.control_rate_hz;
-    }
+    std::vector<Evaluation> done;
+    done.reserve(ks.size());
+    for (std::size_t i = 0; i < ks.size(); ++i)
+      done.push_back(evaluation_of(runs[i], std::move(curves[i]), o_.control_rate_hz));
     return done;
   }
   bool streams() const override { return batch_ != nullptr; }
@@ -191,11 +197,7 @@ class SimulateEvaluator final : public Evaluator {
     batch_->run_stream(
         [&](simulation::BatchSimulator::Item& item) { return take(item.config, item.effort_bound, item.id); },
         [&](std::uint64_t id, const simulation::Result& r, std::vector<double>& curve) {
-          Evaluation e;
-          static_cast<RunSummary&>(e) = r;
-          e.curve = std::move(curve);
-          e.step = 1.0 / o_.control_rate_hz;
-          done(id, std::move(e));
+          done(id, evaluation_of(r, std::move(curve), o_.control_rate_hz));
         },
         true);
   }

@@ -4,6 +4,7 @@
 #include "control_grid.hpp"
 #include "lane_allocation.hpp"
 #include "lane_commands.hpp"
+#include "lane_controller.hpp"
 
 #include <algorithm>
 
@@ -20,6 +21,7 @@ BatchSimulator::BatchSimulator(const Structure& s, const Trajectory& trajectory,
   // and no one times them per run.
   if (together_ && !options_.time_phases && lanes_[0]->allocator().interior_path())
     allocation_ = std::make_unique<LaneAllocation>(s.size(), kernels::default_simd_level());
+  if (together_) controller_ = std::make_unique<LaneController>(s, options_.gains, kernels::default_simd_level());
   if (together_)
     commands_ = std::make_unique<LaneCommands>(s.size(), s.params().roll_limit_rad, kernels::default_simd_level());
 }
@@ -57,7 +59,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
     busy[l] = false;
     done(id[l], lanes_[l]->result(), curves_[l]);
   };
-  std::vector<int> pending, asking, commanded, ready;
+  std::vector<int> pending, restarting, controlled, asking, commanded, ready;
   std::vector<ClosedLoopRun*> runs, holding;
   for (auto& lane : lanes_) runs.push_back(lane.get());
   std::vector<SplitStepper*> steppers;
@@ -68,7 +70,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
     pending.clear(), ready.clear();
     for (int l = 0; l < lanes(); ++l) pending.push_back(l);
     while (!pending.empty()) {
-      asking.clear();
+      asking.clear(), controlled.clear();
       for (int l : pending) {
         ClosedLoopRun& lane = *lanes_[l];
         for (;;) {
@@ -84,11 +86,26 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
             if (allocation_) allocation_->load(l, lane.allocator().interior_path());
             first = true;
           }
-          if (first ? lane.update() : lane.update_to_allocation()) {
-            (first ? ready : asking).push_back(l);
+          if (first ? lane.update() : controller_ ? lane.begin_update() : lane.update_to_allocation()) {
+            (first ? ready : controller_ ? controlled : asking).push_back(l);
             break;
           }
           conclude(l);
+        }
+      }
+      // A lane whose run diverges at the controller's tracking check takes the next
+      // configuration in the next round.
+      restarting.clear();
+      if (controller_ && !controlled.empty()) {
+        bool going_on[kernels::kLanes];
+        controller_->update(runs.data(), controlled, going_on);
+        for (int l : controlled) {
+          if (going_on[l]) {
+            asking.push_back(l);
+            continue;
+          }
+          conclude(l);
+          restarting.push_back(l);
         }
       }
       if (allocation_) allocation_->allocate(runs.data(), asking);
@@ -100,7 +117,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
           if (lanes_[l]->allocation().status == Outcome::completed) commanded.push_back(l);
         commands_->set(runs.data(), commanded);
       }
-      pending.clear();
+      pending.swap(restarting);
       for (int l : asking) {
         const bool has_commands = commands_ && lanes_[l]->allocation().status == Outcome::completed;
         if (has_commands ? lanes_[l]->update_from_commands() : lanes_[l]->update_from_allocation()) {

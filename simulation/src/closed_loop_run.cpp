@@ -73,8 +73,7 @@ void ClosedLoopRun::finish(Outcome o, std::string reason) {
   finished_ = true;
 }
 
-bool ClosedLoopRun::check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref) {
-  const TrackingError e = tracking_error(x, ref);
+bool ClosedLoopRun::check_tracking(const TrackingError& e) {
   r_.max_position_error_m = std::max(r_.max_position_error_m, e.position_m);
   r_.max_attitude_error_rad = std::max(r_.max_attitude_error_rad, e.attitude_rad);
   sample_.attitude_error_rad = e.attitude_rad;
@@ -93,23 +92,40 @@ bool ClosedLoopRun::update() {
 }
 
 bool ClosedLoopRun::update_to_allocation() {
+  if (!begin_update()) return false;
+  x_ = rigid_state(y_.data());
+  if (!check_tracking(tracking_error(x_, ref_))) return diverged();
+  wrench_ = desired_wrench(s_, options_.gains, x_, ref_);
+  allocator_->set_angular_velocity(x_.angular_velocity);  // dock limits: the centripetal loads
+  return true;
+}
+
+bool ClosedLoopRun::begin_update() {
   if (j_ == steps_) {
-    if (!check_tracking(rigid_state(y_.data()), trajectory_.sample(tf_)))
+    if (!check_tracking(tracking_error(rigid_state(y_.data()), trajectory_.sample(tf_))))
       finish(Outcome::diverged, "tracking error beyond the divergence thresholds at the end");
     else finish(Outcome::completed, "");
     return false;
   }
   t_ = control_time(j_, dt_);
   t_next_ = period_end(j_, dt_, tf_);
-  x_ = rigid_state(y_.data());
   ref_ = trajectory_.sample(t_);
-  if (!check_tracking(x_, ref_)) {
-    finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t_) + " s");
-    return false;
-  }
-  wrench_ = desired_wrench(s_, options_.gains, x_, ref_);
-  allocator_->set_angular_velocity(x_.angular_velocity);  // dock limits: the centripetal loads
   return true;
+}
+
+bool ClosedLoopRun::update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench) {
+  if (!check_tracking({position_error, std::acos(std::clamp(attitude_cosine, -1.0, 1.0))})) return diverged();
+  // The state as rigid_state gives it, where update_from_commands reads more than Ω.
+  if (observer_ || docks_) x_ = rigid_state(y_.data());
+  else x_.angular_velocity = Eigen::Map<const Eigen::Vector3d>(y_.data() + state::kAngularVelocity);
+  wrench_ = wrench;
+  allocator_->set_angular_velocity(x_.angular_velocity);
+  return true;
+}
+
+bool ClosedLoopRun::diverged() {
+  finish(Outcome::diverged, "tracking error beyond the divergence thresholds at t = " + std::to_string(t_) + " s");
+  return false;
 }
 
 void ClosedLoopRun::allocate() {

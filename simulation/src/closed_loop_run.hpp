@@ -32,6 +32,14 @@ class ClosedLoopRun {
   // LaneAllocation for several runs, then update_from_allocation (false when the
   // run has finished; it sets the module commands, then update_from_commands).
   bool update_to_allocation();
+  // update_to_allocation in two phases, so that BatchSimulator can form several runs' tracking
+  // checks and desired wrenches in one kernel call (LaneController): begin_update (false when
+  // the run has finished), then, from the rigid state() and the reference(), the position
+  // error, the attitude error's cosine (tracking_error's before its clamp) and the wrench into
+  // update_to_allocation (false when the run has finished).
+  bool begin_update();
+  const TrajectoryPoint& reference() const { return ref_; }
+  bool update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench);
   const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
   void allocate();
   allocation::Allocator& allocator() { return *allocator_; }
@@ -62,7 +70,8 @@ class ClosedLoopRun {
  private:
   using Clock = std::chrono::steady_clock;
   void finish(Outcome o, std::string reason);
-  bool check_tracking(const RigidBodyState& x, const TrajectoryPoint& ref);
+  bool diverged();  // finishes the run at a failed tracking check; false
+  bool check_tracking(const TrackingError& e);  // within the divergence thresholds; the maxima and sample updated
   void count_rotor_use(const RotorUse& use);  // the rotor margins of one control update
   void after_hold(modopt::Outcome advanced);
 

@@ -41,6 +41,21 @@ bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
 
+// A batched run's result is the Simulator's: outcome, reason, steps, effort, errors, rotor use.
+void same_result(const simulation::Result& got, const simulation::Result& want) {
+  BOOST_TEST((got.outcome == want.outcome));
+  BOOST_TEST(got.reason == want.reason);
+  BOOST_TEST(got.steps == want.steps);
+  BOOST_TEST(std::memcmp(&got.effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
+  BOOST_TEST(std::memcmp(&got.partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
+  BOOST_TEST(got.time_reached_s == want.time_reached_s);
+  BOOST_TEST(got.rms_position_error_m == want.rms_position_error_m);
+  BOOST_TEST(got.max_position_error_m == want.max_position_error_m);
+  BOOST_TEST(got.max_attitude_error_rad == want.max_attitude_error_rad);
+  BOOST_TEST(got.saturated_rotor_updates == want.saturated_rotor_updates);
+  BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_calls_it_only_between_nodes) {
@@ -336,16 +351,7 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
     std::vector<double> curve;
     const simulation::Result want = scalar.run(ks[i], bound, nullptr, &curve);
     ++outcomes[want.outcome];
-    BOOST_TEST((got.outcome == want.outcome), "configuration " << i << ", bound " << bound);
-    BOOST_TEST(got.reason == want.reason);
-    BOOST_TEST(got.steps == want.steps);
-    BOOST_TEST(std::memcmp(&got.effort_n_s, &want.effort_n_s, sizeof(double)) == 0);
-    BOOST_TEST(std::memcmp(&got.partial_effort_n_s, &want.partial_effort_n_s, sizeof(double)) == 0);
-    BOOST_TEST(got.time_reached_s == want.time_reached_s);
-    BOOST_TEST(got.rms_position_error_m == want.rms_position_error_m);
-    BOOST_TEST(got.max_attitude_error_rad == want.max_attitude_error_rad);
-    BOOST_TEST(got.saturated_rotor_updates == want.saturated_rotor_updates);
-    BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
+    BOOST_TEST_CONTEXT("configuration " << i << ", bound " << bound) same_result(got, want);
     BOOST_TEST((got_curve == curve));
   };
   for (const double bound : {std::numeric_limits<double>::infinity(), 2.0}) {
@@ -389,6 +395,38 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
   for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound_of(i));
   BOOST_TEST(outcomes.count(Outcome::stopped_at_bound) == 1u);
   BOOST_TEST(outcomes.count(Outcome::completed) == 1u);
+}
+
+// Runs that diverge at the tracking check, each at its own step (tight thresholds), end there
+// as the Simulator's do while the other lanes go on: the batch's controller kernel decides
+// each lane's check as the scalar controller does.
+BOOST_AUTO_TEST_CASE(the_batch_simulator_diverges_where_the_simulator_does) {
+  const Structure s(load_form("rect:2x5"), ModuleParams{});
+  const auto traj = load_trajectory("lissajous:1");
+  const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
+  std::vector<Config> ks;
+  for (int index = 0; index < 40; ++index) {
+    Config k(10);
+    for (int b = 0; b < 10; ++b) k[b] = ((index * 37 + 11) >> b) & 1;
+    ks.push_back(k);
+  }
+  for (const auto& [position_m, attitude_rad] : {std::pair{0.004, 1.0}, std::pair{1.0, 0.01}}) {
+    simulation::Options o;
+    o.time_phases = false;
+    o.max_position_error_m = position_m, o.max_attitude_error_rad = attitude_rad;
+    simulation::Simulator scalar(s, reference, o);
+    simulation::BatchSimulator batch(s, reference, o);
+    const std::vector<simulation::Result> got = batch.run(ks);
+    std::map<long, int> diverged_at;
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const simulation::Result want = scalar.run(ks[i]);
+      if (want.outcome == Outcome::diverged) ++diverged_at[want.steps];
+      BOOST_TEST_CONTEXT("configuration " << i << ", thresholds " << position_m << " m, " << attitude_rad << " rad")
+      same_result(got[i], want);
+    }
+    BOOST_TEST_MESSAGE(diverged_at.size() << " distinct steps of divergence");
+    BOOST_TEST(diverged_at.size() >= 3u);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

@@ -21,6 +21,7 @@ namespace modopt::simulation {
 class ClosedLoopRun;
 class LaneAllocation;
 class LaneCommands;
+class LaneController;
 
 class BatchSimulator {
  public:
@@ -61,6 +62,7 @@ class BatchSimulator {
   std::vector<std::vector<double>> curves_;     // per lane, its run's effort curve
   std::unique_ptr<LaneAllocation> allocation_;  // the lanes' allocations as one kernel call per part, or null
   std::unique_ptr<LaneCommands> commands_;      // the lanes' module commands as one kernel call, or null
+  std::unique_ptr<LaneController> controller_;  // the lanes' tracking checks and wrenches as one kernel call, or null
 };
 
 }  // namespace modopt::simulation

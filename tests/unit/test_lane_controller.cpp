@@ -1,0 +1,126 @@
+#define BOOST_TEST_MODULE lane_controller
+#include <boost/test/unit_test.hpp>
+
+// The controller's SIMD kernel (simulation/src/kernels/controller.hpp), on every level this CPU
+// runs, against the scalar functions it stands in for: rigid_state, tracking_error and
+// desired_wrench, bit for bit, over random states and references, with lanes far off their
+// reference (runs that diverge), a zero quaternion, attitudes at and opposite their reference
+// (the clamp of the cosine), infinities and NaN.
+#include "kernels/controller.hpp"
+#include "modopt/controller.hpp"
+#include "modopt/form.hpp"
+#include "modopt/plant.hpp"
+#include "modopt/structure.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace modopt;
+using namespace simulation::kernels;
+
+namespace {
+
+// The same bits, or NaN for NaN (the payload and sign of a NaN are not the arithmetic's).
+bool same(double a, double b) { return std::isnan(a) ? std::isnan(b) : std::memcmp(&a, &b, sizeof a) == 0; }
+
+struct Case {
+  double y[kRigidStates];
+  TrajectoryPoint ref;
+};
+
+Case random_case(std::mt19937& rng, int kind) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Case c;
+  const Eigen::Quaterniond qr = Eigen::Quaterniond::UnitRandom();
+  c.ref.position = {unit(rng), unit(rng), 1 + unit(rng)};
+  c.ref.velocity = Eigen::Vector3d::Random(), c.ref.acceleration = 3 * Eigen::Vector3d::Random();
+  c.ref.attitude = qr.toRotationMatrix();
+  c.ref.angular_velocity = Eigen::Vector3d::Random(), c.ref.angular_acceleration = Eigen::Vector3d::Random();
+  // A state near the reference, its quaternion not quite of unit norm.
+  const Eigen::Quaterniond near = qr * Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * unit(rng), Eigen::Vector3d::Random().normalized()));
+  const double scale = 1 + 1e-3 * unit(rng);
+  double q[4] = {scale * near.w(), scale * near.x(), scale * near.y(), scale * near.z()};
+  Eigen::Vector3d p = c.ref.position + 0.1 * Eigen::Vector3d::Random(), v = Eigen::Vector3d::Random(),
+                  w = 2 * Eigen::Vector3d::Random();
+  switch (kind) {
+    case 1: p += 50 * Eigen::Vector3d::Random(); break;  // far off: the run diverges
+    case 2: q[0] = q[1] = q[2] = q[3] = 0; break;        // Eigen leaves a zero quaternion as it is
+    case 3: q[0] = qr.w(), q[1] = qr.x(), q[2] = qr.y(), q[3] = qr.z(); break;    // at the reference
+    case 4: q[0] = -qr.z(), q[1] = qr.y(), q[2] = -qr.x(), q[3] = qr.w(); break;  // opposite it: cosine -1
+    case 5: p[1] = std::numeric_limits<double>::quiet_NaN(); break;
+    case 6: w[2] = std::numeric_limits<double>::infinity(); break;
+    case 7: q[2] = std::numeric_limits<double>::quiet_NaN(); break;
+    case 8: v *= 1e300, w *= 1e200; break;  // overflow to infinities
+    default: break;
+  }
+  for (int j = 0; j < 3; ++j)
+    c.y[state::kPosition + j] = p[j], c.y[state::kVelocity + j] = v[j], c.y[state::kAngularVelocity + j] = w[j];
+  for (int j = 0; j < 4; ++j) c.y[state::kAttitude + j] = q[j];
+  return c;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scalar_controller) {
+  std::mt19937 rng(2510);
+  const Structure s(load_form("rect:2x5"), ModuleParams{});
+  ControllerGains tuned;
+  tuned.kp = 7.3, tuned.kd = 4.1, tuned.kr = 6.7, tuned.komega = 2.9;
+  int levels = 0, compared = 0, clamped = 0, diverging = 0, nan = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!supported(level)) continue;
+    ++levels;
+    for (const ControllerGains& gains : {ControllerGains{}, tuned}) {
+      ControllerInput in;
+      std::vector<double> rigid(kRigidStates * kLanes), reference(kReferenceFields * kLanes);
+      in.rigid = rigid.data(), in.reference = reference.data();
+      in.mass = s.total_mass_kg(), in.gravity = s.params().gravity_m_s2;
+      std::copy(s.inertia().data(), s.inertia().data() + 9, in.inertia);
+      in.kp = gains.kp, in.kd = gains.kd, in.kr = gains.kr, in.komega = gains.komega;
+      for (int trial = 0; trial < 400; ++trial) {
+        std::vector<Case> cases;
+        for (int l = 0; l < kLanes; ++l) {
+          cases.push_back(random_case(rng, (trial + 3 * l) % 12));
+          const Case& c = cases.back();
+          for (int j = 0; j < kRigidStates; ++j) rigid[j * kLanes + l] = c.y[j];
+          const TrajectoryPoint& r = c.ref;
+          const Eigen::Vector3d* vectors[5] = {&r.position, &r.velocity, &r.acceleration, &r.angular_velocity,
+                                               &r.angular_acceleration};
+          const int at[5] = {kReferencePosition, kReferenceVelocity, kReferenceAcceleration,
+                             kReferenceAngularVelocity, kReferenceAngularAcceleration};
+          for (int f = 0; f < 5; ++f)
+            for (int k = 0; k < 3; ++k) reference[(at[f] + k) * kLanes + l] = (*vectors[f])[k];
+          for (int e = 0; e < 9; ++e) reference[(kReferenceAttitude + e) * kLanes + l] = r.attitude.data()[e];
+        }
+        ControllerOutput out;
+        controller(level, in, out);
+        for (int l = 0; l < kLanes; ++l) {
+          const RigidBodyState x = rigid_state(cases[l].y);
+          const TrackingError want = tracking_error(x, cases[l].ref);
+          const Vector6 wrench = desired_wrench(s, gains, x, cases[l].ref);
+          const double c = out.attitude_cosine[l];
+          BOOST_TEST(same(out.position_error[l], want.position_m), to_string(level) << " trial " << trial << " lane " << l);
+          BOOST_TEST(same(std::acos(std::clamp(c, -1.0, 1.0)), want.attitude_rad),
+                     to_string(level) << " trial " << trial << " lane " << l);
+          for (int r = 0; r < 6; ++r)
+            BOOST_TEST(same(out.wrench[r][l], wrench[r]), to_string(level) << " trial " << trial << " lane " << l << " row " << r);
+          ++compared;
+          clamped += std::abs(c) > 1;
+          diverging += want.position_m > 1;
+          nan += std::isnan(want.position_m) || std::isnan(wrench[5]);
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(levels << " levels, lanes compared " << compared << ", clamped " << clamped << ", diverging "
+                            << diverging << ", NaN " << nan);
+  BOOST_TEST(levels >= 1);
+  BOOST_TEST(clamped > 0);
+  BOOST_TEST(diverging > 0);
+  BOOST_TEST(nan > 0);
+}

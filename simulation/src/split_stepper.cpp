@@ -38,23 +38,22 @@ bool all_finite(const double* v, int size) {
 
 // The roll errors and rates at every substep's start and the period's end, from the period's
 // start y: a substep moves them by exp(A hs) = f. Element e of start `sub` goes to
-// out[(2 n sub + e) * stride], so that one stepper's array (stride 1) and one lane of the
-// lockstep buffer (stride L) are formed by the same operations.
+// out[2 n sub + e] (kernels/roll_errors.hpp forms the lanes' with the same operations).
 void roll_errors_at_starts(const double* y, const ModuleCommand* commands, int n, int substeps,
-                           const Eigen::Matrix2d& f, double* out, int stride) {
+                           const Eigen::Matrix2d& f, double* out) {
   for (int i = 0; i < n; ++i) {
-    out[i * stride] = y[state::roll(i)] - commands[i].roll();
-    out[(n + i) * stride] = y[state::roll_rate(i)];
+    out[i] = y[state::roll(i)] - commands[i].roll();
+    out[n + i] = y[state::roll_rate(i)];
   }
   // The coefficients in locals: the stores cannot alias them, so nothing is reloaded per module.
   const double f00 = f(0, 0), f01 = f(0, 1), f10 = f(1, 0), f11 = f(1, 1);
   for (int sub = 0; sub < substeps; ++sub) {
-    const double* from = out + 2 * n * sub * stride;
-    double* to = out + 2 * n * (sub + 1) * stride;
+    const double* from = out + 2 * n * sub;
+    double* to = out + 2 * n * (sub + 1);
     for (int i = 0; i < n; ++i) {
-      const double e0 = from[i * stride], e1 = from[(n + i) * stride];
-      to[i * stride] = f00 * e0 + f01 * e1;
-      to[(n + i) * stride] = f10 * e0 + f11 * e1;
+      const double e0 = from[i], e1 = from[n + i];
+      to[i] = f00 * e0 + f01 * e1;
+      to[n + i] = f10 * e0 + f11 * e1;
     }
   }
 }
@@ -156,15 +155,21 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size()), substeps = first.substeps_;
   // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
-  // errors and rates at each substep's start and the period's end (2 arrays each); then the
-  // rigid states [j * L + l] and the reference positions at the nodes. Spare lanes repeat the
-  // last stepper. The geometry stays from the call before when the lane holds it already.
+  // errors and rates at each substep's start and the period's end (2 arrays each), the rolls,
+  // rates and set points at the period's start and the rolls at its end; then the rigid states
+  // [j * L + l] and the reference positions at the nodes. Spare lanes repeat the last stepper.
+  // The geometry stays from the call before when the lane holds it already.
   std::vector<double>& buffer = first.batch_;
-  buffer.resize((8 + 2 * (substeps + 1)) * n * L + R * L + 3 * nodes * L);
+  buffer.resize((8 + 2 * (substeps + 1) + 4) * n * L + R * L + 3 * nodes * L);
   double* modules = buffer.data();
   double* errors = modules + 8 * n * L;
-  double* rigid = errors + 2 * (substeps + 1) * n * L;
+  double* rolls = errors + 2 * (substeps + 1) * n * L;  // φ, φ̇, φ* at the start, φ at the end
+  double* rigid = rolls + 4 * n * L;
   double* reference = rigid + R * L;
+  kernels::RollErrorsInput roll_in;
+  roll_in.modules = n, roll_in.substeps = substeps;
+  roll_in.roll = rolls, roll_in.roll_rate = rolls + n * L, roll_in.set_point = rolls + 2 * n * L;
+  double* roll_end = rolls + 3 * n * L;
   kernels::RigidPeriodInput period;
   period.substeps = substeps;
   period.reference = plant.has_reference() ? reference : nullptr;
@@ -173,11 +178,16 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
     const int from = std::min(l, count - 1);
     const SplitStepper& s = *steppers[from];
     const ModuleCommand* commands = s.plant_.commands().data();
+    const double* yl = y[from];
     for (int i = 0; i < n; ++i) {
       const ModuleCommand& c = commands[i];
       modules[i * L + l] = c.sin_roll(), modules[(n + i) * L + l] = c.cos_roll();
       modules[(2 * n + i) * L + l] = c.fy(), modules[(3 * n + i) * L + l] = c.fz();
+      rolls[i * L + l] = yl[state::roll(i)], rolls[(n + i) * L + l] = yl[state::roll_rate(i)];
+      rolls[(2 * n + i) * L + l] = c.roll();
     }
+    const Eigen::Matrix2d& f = s.full_;
+    roll_in.f00[l] = f(0, 0), roll_in.f01[l] = f(0, 1), roll_in.f10[l] = f(1, 0), roll_in.f11[l] = f(1, 1);
     if (first.lane_geometry_[l] != s.geometry_id_) {
       first.lane_geometry_[l] = s.geometry_id_;
       const ModuleGeometry* geometry = s.plant_.geometry().data();
@@ -187,8 +197,6 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
         modules[(6 * n + i) * L + l] = g.x, modules[(7 * n + i) * L + l] = g.y;
       }
     }
-    const double* yl = y[from];
-    roll_errors_at_starts(yl, commands, n, substeps, s.full_, errors + l, L);  // as begin forms them
     for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
     effort[l] = q[from][0], error[l] = q[from][1];
     period.hs[l] = s.hs_;
@@ -200,6 +208,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
     else if (period.reference)
       for (int m = 0; m < 3 * nodes; ++m) reference[m * L + l] = reference[m * L + count - 1];
   }
+  double roll_zeros[L];
+  kernels::roll_errors(first.level_, roll_in, errors, roll_end, roll_zeros);  // as begin and write_end form them
   kernels::NodeSweepInput in;
   in.modules = n;
   in.per_lane_modules = true;
@@ -231,7 +241,7 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   }
   period.nodes = swept.data();
   kernels::rigid_period(first.level_, first.body_, period, rigid, effort, error);
-  const double* last = errors + 2 * n * L * substeps;  // the period's end
+  const double* last_rate = errors + (2 * substeps + 1) * n * L;  // at the period's end
   // The finiteness check as all_finite's sums of x · 0, the rigid states' in lane layout.
   double zeros[L];
   for (int l = 0; l < L; ++l) zeros[l] = effort[l] * 0.0 + error[l] * 0.0;
@@ -242,15 +252,9 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
     if (!taken[l]) continue;
     double* yl = y[l];
     for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
-    const ModuleCommand* commands = steppers[l]->plant_.commands().data();
-    double roll_zeros = 0;
-    for (int i = 0; i < n; ++i) {  // write_end's
-      const double roll = commands[i].roll() + last[i * L + l], rate = last[(n + i) * L + l];
-      yl[state::roll(i)] = roll, yl[state::roll_rate(i)] = rate;
-      roll_zeros += roll * 0.0 + rate * 0.0;
-    }
+    for (int i = 0; i < n; ++i) yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
     q[l][0] = effort[l], q[l][1] = error[l];
-    finite[l] = zeros[l] + roll_zeros == 0;
+    finite[l] = zeros[l] + roll_zeros[l] == 0;
   }
 }
 
@@ -276,7 +280,7 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
     full_ = roll_propagator(plant_.roll_gains(), hs);
   }
   if (!together)
-    roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data(), 1);
+    roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
 }
 
 bool SplitStepper::lane_ok(const kernels::NodeSweepOutput* swept, int l) {

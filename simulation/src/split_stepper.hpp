@@ -9,6 +9,7 @@
 #include "control_grid.hpp"
 #include "kernels/node_sweep.hpp"
 #include "kernels/rigid_body.hpp"
+#include "kernels/roll_errors.hpp"
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/simulation/plant_ode.hpp"

@@ -1,5 +1,5 @@
 // The controller kernel's dispatch by level (controller.hpp); each level's kernel is defined in
-// its controller_LEVEL.cpp, built with that level's flags.
+// its lanes_LEVEL.cpp, built with that level's flags.
 #include "controller.hpp"
 
 #include <stdexcept>

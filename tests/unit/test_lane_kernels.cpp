@@ -1,12 +1,14 @@
-#define BOOST_TEST_MODULE lane_controller
+#define BOOST_TEST_MODULE lane_kernels
 #include <boost/test/unit_test.hpp>
 
-// The controller's SIMD kernel (simulation/src/kernels/controller.hpp), on every level this CPU
-// runs, against the scalar functions it stands in for: rigid_state, tracking_error and
-// desired_wrench, bit for bit, over random states and references, with lanes far off their
-// reference (runs that diverge), a zero quaternion, attitudes at and opposite their reference
-// (the clamp of the cosine), infinities and NaN.
+// The SIMD kernels of the lanes' control update and roll errors (simulation/src/kernels/
+// controller.hpp, roll_errors.hpp), on every level this CPU runs, against the scalar
+// computations they stand in for, bit for bit: rigid_state, tracking_error and desired_wrench
+// over random states and references, with lanes far off their reference (runs that diverge),
+// a zero quaternion, attitudes at and opposite their reference (the clamp of the cosine),
+// infinities and NaN; the roll errors against the split scheme's recurrence.
 #include "kernels/controller.hpp"
+#include "kernels/roll_errors.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/form.hpp"
 #include "modopt/plant.hpp"
@@ -123,4 +125,56 @@ BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scala
   BOOST_TEST(clamped > 0);
   BOOST_TEST(diverging > 0);
   BOOST_TEST(nan > 0);
+}
+
+// The roll errors at the substeps' starts follow e ← f e from φ − φ*, each lane with its own f,
+// and the end's rolls are φ* + e; the zeros are 0 exactly for lanes whose end is finite.
+BOOST_AUTO_TEST_CASE(the_roll_errors_kernel_follows_the_split_schemes_recurrence) {
+  std::mt19937 rng(2511);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int levels = 0, infinite = 0, finite = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!supported(level)) continue;
+    ++levels;
+    for (const auto& [n, substeps] : {std::pair{1, 1}, std::pair{10, 2}, std::pair{7, 5}}) {
+      std::vector<double> start(3 * n * kLanes), errors(2 * n * (substeps + 1) * kLanes), end(n * kLanes);
+      RollErrorsInput in;
+      in.modules = n, in.substeps = substeps;
+      in.roll = start.data(), in.roll_rate = start.data() + n * kLanes, in.set_point = start.data() + 2 * n * kLanes;
+      for (int trial = 0; trial < 50; ++trial) {
+        for (double& v : start) v = unit(rng);
+        for (int l = 0; l < kLanes; ++l) {
+          const double tau = 1e-3 * (1 + unit(rng));  // exp(A τ) near the identity, each lane its own
+          in.f00[l] = 1 + tau * unit(rng), in.f01[l] = tau, in.f10[l] = -40 * tau, in.f11[l] = 1 - 10 * tau;
+        }
+        const int odd = trial % kLanes;  // one lane's rate or set point not finite
+        start[(trial % 2 ? n : 2 * n) * kLanes + odd] =
+            trial % 3 ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+        double zeros[kLanes];
+        roll_errors(level, in, errors.data(), end.data(), zeros);
+        for (int l = 0; l < kLanes; ++l) {
+          bool all_finite = true;
+          for (int i = 0; i < n; ++i) {
+            const double set_point = in.set_point[i * kLanes + l];
+            double e0 = in.roll[i * kLanes + l] - set_point, e1 = in.roll_rate[i * kLanes + l];
+            for (int s = 0; s <= substeps; ++s) {
+              if (s > 0) {
+                const double next0 = in.f00[l] * e0 + in.f01[l] * e1;
+                e1 = in.f10[l] * e0 + in.f11[l] * e1, e0 = next0;
+              }
+              BOOST_TEST(same(errors[(2 * n * s + i) * kLanes + l], e0), to_string(level) << " lane " << l << " start " << s);
+              BOOST_TEST(same(errors[(2 * n * s + n + i) * kLanes + l], e1));
+            }
+            BOOST_TEST(same(end[i * kLanes + l], set_point + e0));
+            all_finite &= std::isfinite(set_point + e0) && std::isfinite(e1);
+          }
+          BOOST_TEST((zeros[l] == 0) == all_finite, to_string(level) << " lane " << l);
+          (all_finite ? finite : infinite)++;
+        }
+      }
+    }
+  }
+  BOOST_TEST(levels >= 1);
+  BOOST_TEST(infinite > 0);
+  BOOST_TEST(finite > 0);
 }

@@ -88,6 +88,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
           }
           if (first ? lane.update() : controller_ ? lane.begin_update() : lane.update_to_allocation()) {
             (first ? ready : controller_ ? controlled : asking).push_back(l);
+            if (first && commands_) commands_->hold(l, lane.commands());
             break;
           }
           conclude(l);
@@ -116,6 +117,8 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
         for (int l : asking)
           if (lanes_[l]->allocation().status == Outcome::completed) commanded.push_back(l);
         commands_->set(runs.data(), commanded);
+        for (int l : commanded)
+          if (lanes_[l]->reads_commands()) commands_->write_back(l, lanes_[l]->commands());
       }
       pending.swap(restarting);
       for (int l : asking) {
@@ -134,7 +137,11 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
     if (holding.empty()) return;
     // A lone lane sweeps its own nodes as the kernel's lanes: one kernel call per period, not
     // one per node with the other lanes idle (which doubled the CPU of batches of one).
+    // The lanes' commands stay in LaneCommands unless the scalar path reads them: a lone lane's
+    // period, or one the split scheme declines.
     const bool together = together_ && holding.size() > 1;
+    if (commands_ && !together)
+      for (int l : ready) commands_->write_back(l, lanes_[l]->commands());
     for (ClosedLoopRun* lane : holding) lane->begin_hold(together);
     if (together) {
       const int used = static_cast<int>(holding.size());
@@ -142,8 +149,12 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
       bool taken[kernels::kLanes], finite[kernels::kLanes];
-      SplitStepper::advance_together(steppers.data(), used, states.data(), quadratures.data(), taken, finite);
-      for (int l = 0; l < used; ++l) holding[l]->end_hold(taken[l], finite[l]);
+      SplitStepper::advance_together(steppers.data(), ready.data(), used, commands_->arrays(), states.data(),
+                                     quadratures.data(), taken, finite);
+      for (int k = 0; k < used; ++k) {
+        if (!taken[k]) commands_->write_back(ready[k], holding[k]->commands());
+        holding[k]->end_hold(taken[k], finite[k]);
+      }
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
     }

@@ -48,6 +48,7 @@ class ClosedLoopRun {
   // update_from_allocation after a completed allocation whose module commands (for_force's)
   // the caller has set, as LaneCommands does for several runs at once.
   std::vector<ModuleCommand>& commands() { return plant_.commands(); }
+  bool reads_commands() const { return observer_ || docks_; }  // whether update_from_commands reads them
   bool update_from_commands();
   // The hold period: begin_hold, then the split scheme's node sweeps (sweep_nodes, or
   // SplitStepper::advance_together over several runs' split(), which begin_hold(true) leaves the

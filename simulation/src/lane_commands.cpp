@@ -1,29 +1,42 @@
 #include "lane_commands.hpp"
 
+#include <cmath>
+
 namespace modopt::simulation {
+
+constexpr int L = kernels::kLanes;
 
 LaneCommands::LaneCommands(int modules, double roll_limit_rad, kernels::SimdLevel level)
     : n_(modules), roll_limit_rad_(roll_limit_rad), level_(level) {
-  const int size = modules * kernels::kLanes;  // whole registers, as the kernel reads them
-  for (auto* v : {&fy_, &fz_, &roll_, &sin_roll_, &cos_roll_}) v->assign(size, 0.0);
-  exact_.assign(size, 0);
+  for (auto* v : {&fy_, &fz_, &roll_, &sin_roll_, &cos_roll_}) v->assign(modules * L, 0.0);
+  exact_.assign(modules * L, 0);
 }
 
 void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes) {
-  const int count = static_cast<int>(lanes.size()) * n_;
-  for (std::size_t k = 0; k < lanes.size(); ++k) {
-    const double* forces = runs[lanes[k]]->allocation().forces.data();
-    for (int i = 0; i < n_; ++i) fy_[k * n_ + i] = forces[2 * i], fz_[k * n_ + i] = forces[2 * i + 1];
+  for (int l : lanes) {
+    const double* forces = runs[l]->allocation().forces.data();
+    for (int i = 0; i < n_; ++i) fy_[i * L + l] = forces[2 * i], fz_[i * L + l] = forces[2 * i + 1];
   }
-  kernels::roll_set_points(level_, count, fy_.data(), fz_.data(), roll_limit_rad_, roll_.data(), sin_roll_.data(),
+  // Every lane, in whole registers: the others' commands come out as they were (for_force's of
+  // the same forces), and leftovers stay finite.
+  kernels::roll_set_points(level_, n_ * L, fy_.data(), fz_.data(), roll_limit_rad_, roll_.data(), sin_roll_.data(),
                            cos_roll_.data(), exact_.data());
-  for (std::size_t k = 0; k < lanes.size(); ++k) {
-    std::vector<ModuleCommand>& commands = runs[lanes[k]]->commands();
-    for (int i = 0; i < n_; ++i) {
-      const int e = static_cast<int>(k) * n_ + i;
-      commands[i] = exact_[e] ? ModuleCommand::from_set_point(fy_[e], fz_[e], roll_[e], sin_roll_[e], cos_roll_[e])
-                              : ModuleCommand::with_roll(fy_[e], fz_[e], roll_[e]);  // for_force's sin and cos
-    }
+  for (int e = 0; e < n_ * L; ++e)
+    if (!exact_[e]) sin_roll_[e] = std::sin(roll_[e]), cos_roll_[e] = std::cos(roll_[e]);  // with_roll's, as for_force
+}
+
+void LaneCommands::hold(int lane, const std::vector<ModuleCommand>& commands) {
+  for (int i = 0; i < n_; ++i) {
+    const ModuleCommand& c = commands[i];
+    const int e = i * L + lane;
+    fy_[e] = c.fy(), fz_[e] = c.fz(), roll_[e] = c.roll(), sin_roll_[e] = c.sin_roll(), cos_roll_[e] = c.cos_roll();
+  }
+}
+
+void LaneCommands::write_back(int lane, std::vector<ModuleCommand>& commands) const {
+  for (int i = 0; i < n_; ++i) {
+    const int e = i * L + lane;
+    commands[i] = ModuleCommand::from_set_point(fy_[e], fz_[e], roll_[e], sin_roll_[e], cos_roll_[e]);
   }
 }
 

@@ -1,9 +1,12 @@
 #pragma once
-// The module commands of BatchSimulator's lanes at one control update, from their completed
-// allocations, as one call of the roll set points' SIMD kernel (kernels/roll_set_points.hpp)
-// over every module of every lane: ModuleCommand::for_force's commands, bit for bit.
+// The module commands of BatchSimulator's lanes, held in lane layout from one control update to
+// the hold period that reads them (SplitStepper::advance_together): at each update, one call of
+// the roll set points' SIMD kernel (kernels/roll_set_points.hpp) over every module of every
+// lane, ModuleCommand::for_force's commands bit for bit. A run's own ModuleCommands are written
+// only where the scalar code reads them (write_back).
 #include "closed_loop_run.hpp"
 #include "kernels/roll_set_points.hpp"
+#include "split_stepper.hpp"
 
 #include <vector>
 
@@ -13,14 +16,21 @@ class LaneCommands {
  public:
   // level as the lanes' split scheme (not scalar).
   LaneCommands(int modules, double roll_limit_rad, kernels::SimdLevel level);
-  // The commands of runs[l] for every l in lanes, each after a completed allocation.
+  // Into lane l, for every l in lanes: the commands of runs[l]'s completed allocation.
   void set(ClosedLoopRun* const* runs, const std::vector<int>& lanes);
+  // Into lane l: commands a run set itself (ClosedLoopRun::update's).
+  void hold(int lane, const std::vector<ModuleCommand>& commands);
+  // Lane l's commands into a run's.
+  void write_back(int lane, std::vector<ModuleCommand>& commands) const;
+  SplitStepper::LaneCommandArrays arrays() const {
+    return {fy_.data(), fz_.data(), roll_.data(), sin_roll_.data(), cos_roll_.data()};
+  }
 
  private:
   int n_;
   double roll_limit_rad_;
   kernels::SimdLevel level_;
-  // Module i of the k-th lane of `lanes` at [k n + i], padded to whole registers.
+  // Module i of lane l at [i kLanes + l] (lanes without commands hold finite leftovers).
   std::vector<double> fy_, fz_, roll_, sin_roll_, cos_roll_;
   std::vector<int> exact_;
 };

@@ -144,8 +144,9 @@ void SplitStepper::sweep_nodes() {
   }
 }
 
-void SplitStepper::advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
-                                    bool* taken, bool* finite) {
+void SplitStepper::advance_together(SplitStepper* const* steppers, const int* lanes, int count,
+                                    const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,
+                                    bool* finite) {
   if (count < 1 || count > kernels::kLanes)
     throw std::logic_error("split scheme: " + std::to_string(count) + " steppers cannot advance together (1 to " +
                            std::to_string(kernels::kLanes) + ")");
@@ -154,75 +155,71 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   SplitStepper& first = *steppers[0];
   const Plant& plant = first.plant_;
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size()), substeps = first.substeps_;
-  // Per module and lane, element [i * L + l]: 8 arrays of commands and geometry, then the roll
-  // errors and rates at each substep's start and the period's end (2 arrays each), the rolls,
-  // rates and set points at the period's start and the rolls at its end; then the rigid states
-  // [j * L + l] and the reference positions at the nodes. Spare lanes repeat the last stepper.
-  // The geometry stays from the call before when the lane holds it already.
+  // Per module and lane, element [i * L + l]: 4 arrays of geometry, then the roll errors and
+  // rates at each substep's start and the period's end (2 arrays each), the rolls and rates at
+  // the period's start and the rolls at its end; then the rigid states [j * L + l] and the
+  // reference positions at the nodes. The geometry stays from the call before when the lane
+  // holds it already; a lane no stepper uses keeps what it held (finite, and unread).
   std::vector<double>& buffer = first.batch_;
-  buffer.resize((8 + 2 * (substeps + 1) + 4) * n * L + R * L + 3 * nodes * L);
-  double* modules = buffer.data();
-  double* errors = modules + 8 * n * L;
-  double* rolls = errors + 2 * (substeps + 1) * n * L;  // φ, φ̇, φ* at the start, φ at the end
-  double* rigid = rolls + 4 * n * L;
+  buffer.resize((4 + 2 * (substeps + 1) + 3) * n * L + R * L + 3 * nodes * L);
+  double* geometry = buffer.data();
+  double* errors = geometry + 4 * n * L;
+  double* rolls = errors + 2 * (substeps + 1) * n * L;  // φ, φ̇ at the start, φ at the end
+  double* rigid = rolls + 3 * n * L;
   double* reference = rigid + R * L;
   kernels::RollErrorsInput roll_in;
   roll_in.modules = n, roll_in.substeps = substeps;
-  roll_in.roll = rolls, roll_in.roll_rate = rolls + n * L, roll_in.set_point = rolls + 2 * n * L;
-  double* roll_end = rolls + 3 * n * L;
+  roll_in.roll = rolls, roll_in.roll_rate = rolls + n * L, roll_in.set_point = commands.roll;
+  double* roll_end = rolls + 2 * n * L;
   kernels::RigidPeriodInput period;
   period.substeps = substeps;
   period.reference = plant.has_reference() ? reference : nullptr;
   double effort[L], error[L];
+  // The stepper of each lane; the last one's for a lane without one (its per-lane constants).
+  int stepper_of[L];
+  for (int l = 0, k = 0; l < L; ++l) stepper_of[l] = k < count && lanes[k] == l ? k++ : count - 1;
   for (int l = 0; l < L; ++l) {
-    const int from = std::min(l, count - 1);
-    const SplitStepper& s = *steppers[from];
-    const ModuleCommand* commands = s.plant_.commands().data();
-    const double* yl = y[from];
-    for (int i = 0; i < n; ++i) {
-      const ModuleCommand& c = commands[i];
-      modules[i * L + l] = c.sin_roll(), modules[(n + i) * L + l] = c.cos_roll();
-      modules[(2 * n + i) * L + l] = c.fy(), modules[(3 * n + i) * L + l] = c.fz();
-      rolls[i * L + l] = yl[state::roll(i)], rolls[(n + i) * L + l] = yl[state::roll_rate(i)];
-      rolls[(2 * n + i) * L + l] = c.roll();
-    }
+    const SplitStepper& s = *steppers[stepper_of[l]];
     const Eigen::Matrix2d& f = s.full_;
     roll_in.f00[l] = f(0, 0), roll_in.f01[l] = f(0, 1), roll_in.f10[l] = f(1, 0), roll_in.f11[l] = f(1, 1);
+    period.hs[l] = s.hs_;
+    effort[l] = error[l] = 0;
+  }
+  for (int k = 0; k < count; ++k) {
+    const int l = lanes[k];
+    const SplitStepper& s = *steppers[k];
+    const double* yl = y[k];
+    for (int i = 0; i < n; ++i) rolls[i * L + l] = yl[state::roll(i)], rolls[(n + i) * L + l] = yl[state::roll_rate(i)];
     if (first.lane_geometry_[l] != s.geometry_id_) {
       first.lane_geometry_[l] = s.geometry_id_;
-      const ModuleGeometry* geometry = s.plant_.geometry().data();
+      const ModuleGeometry* g = s.plant_.geometry().data();
       for (int i = 0; i < n; ++i) {
-        const ModuleGeometry& g = geometry[i];
-        modules[(4 * n + i) * L + l] = g.axis.x, modules[(5 * n + i) * L + l] = g.axis.y;
-        modules[(6 * n + i) * L + l] = g.x, modules[(7 * n + i) * L + l] = g.y;
+        geometry[i * L + l] = g[i].axis.x, geometry[(n + i) * L + l] = g[i].axis.y;
+        geometry[(2 * n + i) * L + l] = g[i].x, geometry[(3 * n + i) * L + l] = g[i].y;
       }
     }
     for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
-    effort[l] = q[from][0], error[l] = q[from][1];
-    period.hs[l] = s.hs_;
-    if (l < count && period.reference)
+    effort[l] = q[k][0], error[l] = q[k][1];
+    if (period.reference)
       for (int m = 0; m < nodes; ++m) {
         const Eigen::Vector3d p = s.reference_at(m);
         for (int c = 0; c < 3; ++c) reference[(3 * m + c) * L + l] = p[c];
       }
-    else if (period.reference)
-      for (int m = 0; m < 3 * nodes; ++m) reference[m * L + l] = reference[m * L + count - 1];
   }
   double roll_zeros[L];
   kernels::roll_errors(first.level_, roll_in, errors, roll_end, roll_zeros);  // as begin and write_end form them
   kernels::NodeSweepInput in;
   in.modules = n;
   in.per_lane_modules = true;
-  in.sin_ref = modules, in.cos_ref = modules + n * L, in.fy = modules + 2 * n * L, in.fz = modules + 3 * n * L;
-  in.axis_x = modules + 4 * n * L, in.axis_y = modules + 5 * n * L, in.x = modules + 6 * n * L,
-  in.y = modules + 7 * n * L;
+  in.sin_ref = commands.sin_roll, in.cos_ref = commands.cos_roll, in.fy = commands.fy, in.fz = commands.fz;
+  in.axis_x = geometry, in.axis_y = geometry + n * L, in.x = geometry + 2 * n * L, in.y = geometry + 3 * n * L;
   in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
   in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
   std::vector<kernels::NodeSweepOutput>& swept = first.swept_;
   swept.resize(nodes);
   for (int m = 0; m < nodes; ++m) {
     for (int l = 0; l < L; ++l) {
-      const Eigen::Matrix2d& p = steppers[std::min(l, count - 1)]->propagator_of(m);
+      const Eigen::Matrix2d& p = steppers[stepper_of[l]]->propagator_of(m);
       in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
     }
     const double* at_start = errors + 2 * n * L * start_of(m);
@@ -230,7 +227,7 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
     kernels::node_sweep(first.level_, in, swept[m]);
   }
   bool any = false;
-  for (int l = 0; l < count; ++l) any |= (taken[l] = steppers[l]->lane_ok(swept.data(), l));
+  for (int k = 0; k < count; ++k) any |= (taken[k] = steppers[k]->lane_ok(swept.data(), lanes[k]));
   if (!any) return;
   if (first.body_.mass == 0) {
     const Structure& s = plant.structure();
@@ -247,14 +244,15 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, int count, do
   for (int l = 0; l < L; ++l) zeros[l] = effort[l] * 0.0 + error[l] * 0.0;
   for (int j = 0; j < R; ++j)
     for (int l = 0; l < L; ++l) zeros[l] += rigid[j * L + l] * 0.0;
-  for (int l = 0; l < count; ++l) {
-    finite[l] = false;
-    if (!taken[l]) continue;
-    double* yl = y[l];
+  for (int k = 0; k < count; ++k) {
+    finite[k] = false;
+    if (!taken[k]) continue;
+    const int l = lanes[k];
+    double* yl = y[k];
     for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
     for (int i = 0; i < n; ++i) yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
-    q[l][0] = effort[l], q[l][1] = error[l];
-    finite[l] = zeros[l] + roll_zeros[l] == 0;
+    q[k][0] = effort[l], q[k][1] = error[l];
+    finite[k] = zeros[l] + roll_zeros[l] == 0;
   }
 }
 

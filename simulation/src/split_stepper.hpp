@@ -50,16 +50,23 @@ class SplitStepper {
              bool together = false);
   void sweep_nodes();              // this stepper's nodes, by its level
   bool end(double* y, double* q);  // the rigid body and quadratures from the nodes
+  // The commands of advance_together's lanes: module i of lane l at [i * kernels::kLanes + l]
+  // (LaneCommands), for_force's values.
+  struct LaneCommandArrays {
+    const double *fy, *fz, *roll, *sin_roll, *cos_roll;
+  };
   // sweep_nodes and end of every stepper, after each one's begin, as the lanes of one kernel
   // call per node and one for the rigid body's period (lanes that are configurations), bit for
-  // bit the same: taken[l] is what end would return for steppers[l], and y[l], q[l] are left as
-  // it leaves them; finite[l] says whether y[l] and q[l] are all finite after a taken period
+  // bit the same, from the commands in `commands` instead of the plants': steppers[k] in lane
+  // lanes[k] (increasing), taken[k] is what end would return for it, and y[k], q[k] are left as
+  // it leaves them; finite[k] says whether y[k] and q[k] are all finite after a taken period
   // (false for a declined one). The steppers share the level (not scalar), the plant's
   // structure, reference and gains, and the substeps; at most kernels::kLanes of them.
   // The lanes' geometry stays in the first stepper's lanes between calls; a stepper whose plant
   // changed configuration (Plant::set_config) must say so by configuration_changed first.
-  static void advance_together(SplitStepper* const* steppers, int count, double* const* y, double* const* q,
-                               bool* taken, bool* finite);
+  static void advance_together(SplitStepper* const* steppers, const int* lanes, int count,
+                               const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,
+                               bool* finite);
   void configuration_changed();
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }

@@ -233,7 +233,8 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 }
 
 // Steppers of different configurations advanced together (one lane each, 1 to 8 of
-// them, a period taken by some and declined by others) take each one's period bit for bit as
+// them, in the first lanes or spread over them, their commands in lane layout, a period taken
+// by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here; and
 // say of a taken period whether its state and quadratures are finite (lane 1 overflows).
@@ -290,8 +291,27 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           std::vector<double*> ys, qs;
           for (int l = 0; l < count; ++l)
             y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
+          // Stepper l in lane l, or spread over the lanes in the second round; the commands in
+          // lane layout, the lanes without a stepper holding finite leftovers.
+          const int n = s.size();
+          std::vector<int> lane_of(count);
+          for (int l = 0; l < count; ++l) lane_of[l] = round == 0 ? l : l * kLanes / count;
+          std::vector<double> held[5];
+          for (auto& v : held) {
+            v.resize(n * kLanes);
+            for (double& x : v) x = unit(rng);
+          }
+          for (int l = 0; l < count; ++l)
+            for (int i = 0; i < n; ++i) {
+              const ModuleCommand& c = plants[l]->commands()[i];
+              const double values[5] = {c.fy(), c.fz(), c.roll(), c.sin_roll(), c.cos_roll()};
+              for (int v = 0; v < 5; ++v) held[v][i * kLanes + lane_of[l]] = values[v];
+            }
+          const simulation::SplitStepper::LaneCommandArrays commands{held[0].data(), held[1].data(), held[2].data(),
+                                                                     held[3].data(), held[4].data()};
           bool taken_together[kLanes], finite[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), count, ys.data(), qs.data(), taken_together, finite);
+          simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), count, commands, ys.data(), qs.data(),
+                                                     taken_together, finite);
           for (int l = 0; l < count; ++l) {
             std::vector<double> ya = y0[l], qa = q0[l];
             const std::vector<double>&yt = y[l], &qt = q[l];

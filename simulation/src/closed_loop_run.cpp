@@ -94,8 +94,8 @@ bool ClosedLoopRun::update() {
 bool ClosedLoopRun::update_to_allocation() {
   if (!begin_update()) return false;
   x_ = rigid_state(y_.data());
-  if (!check_tracking(tracking_error(x_, ref_))) return diverged();
-  wrench_ = desired_wrench(s_, options_.gains, x_, ref_);
+  if (!check_tracking(tracking_error(x_, *ref_))) return diverged();
+  wrench_ = desired_wrench(s_, options_.gains, x_, *ref_);
   allocator_->set_angular_velocity(x_.angular_velocity);  // dock limits: the centripetal loads
   return true;
 }
@@ -109,7 +109,8 @@ bool ClosedLoopRun::begin_update() {
   }
   t_ = control_time(j_, dt_);
   t_next_ = period_end(j_, dt_, tf_);
-  ref_ = trajectory_.sample(t_);
+  ref_ = table_ ? table_->sample_at(j_, options_) : nullptr;
+  if (!ref_) sampled_ = trajectory_.sample(t_), ref_ = &sampled_;
   return true;
 }
 
@@ -150,7 +151,7 @@ bool ClosedLoopRun::update_from_allocation() {
 bool ClosedLoopRun::update_from_commands() {
   const int n = s_.size();
   const RigidBodyState& x = x_;
-  const TrajectoryPoint& ref = ref_;
+  const TrajectoryPoint& ref = *ref_;
   const Vector6& wrench = wrench_;
   if (j_ == 0)  // start trimmed: the roll loop is already settled
     for (int i = 0; i < n; ++i) y_[state::roll(i)] = plant_.commands()[i].roll();
@@ -199,7 +200,8 @@ bool ClosedLoopRun::update_from_commands() {
 
 void ClosedLoopRun::begin_hold(bool together) {
   if (options_.time_phases) hold_start_ = Clock::now();
-  integrator_->reset(t_, y_.data(), q_.data());
+  if (together) split_->reset_in_place(t_);  // advance_together leaves a declined period's y_ and q_ as they are
+  else integrator_->reset(t_, y_.data(), q_.data());
   if (split_) split_->begin(t_next_, y_.data(), table_ ? table_->node_positions(j_, options_) : nullptr, together);
 }
 

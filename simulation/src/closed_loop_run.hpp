@@ -38,7 +38,7 @@ class ClosedLoopRun {
   // error, the attitude error's cosine (tracking_error's before its clamp) and the wrench into
   // update_to_allocation (false when the run has finished).
   bool begin_update();
-  const TrajectoryPoint& reference() const { return ref_; }
+  const TrajectoryPoint& reference() const { return *ref_; }
   bool update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench);
   const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
   void allocate();
@@ -101,7 +101,8 @@ class ClosedLoopRun {
   std::vector<double>* curve_ = nullptr;
   Result r_;
   RigidBodyState x_;     // the state at the current update
-  TrajectoryPoint ref_;  // the reference there
+  const TrajectoryPoint* ref_ = nullptr;  // the reference there: the table's, or sampled_
+  TrajectoryPoint sampled_;
   Vector6 wrench_;       // its desired wrench
   Sample sample_;
   bool finished_ = true;

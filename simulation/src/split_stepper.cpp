@@ -226,8 +226,18 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     in.roll_error = at_start, in.roll_rate = at_start + n * L;
     kernels::node_sweep(first.level_, in, swept[m]);
   }
+  // nodes_ok of every lane at once.
+  int ok[L];
+  for (int l = 0; l < L; ++l) ok[l] = 1;
+  for (int m = 0; m < nodes; ++m)
+    for (int l = 0; l < L; ++l) ok[l] &= swept[m].rolls_near[l] & (swept[m].saturated[l] == 0);
   bool any = false;
-  for (int k = 0; k < count; ++k) any |= (taken[k] = steppers[k]->lane_ok(swept.data(), lanes[k]));
+  for (int k = 0; k < count; ++k) {
+    const int l = lanes[k];
+    const kernels::NodeSweepOutput& start = swept[0];
+    steppers[k]->rotor_use_at_start_ = {start.rolls_near[l] ? start.saturated[l] : -1, start.peak_rotor[l]};
+    any |= (taken[k] = ok[l] != 0);
+  }
   if (!any) return;
   if (first.body_.mass == 0) {
     const Structure& s = plant.structure();
@@ -279,14 +289,6 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
   }
   if (!together)
     roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
-}
-
-bool SplitStepper::lane_ok(const kernels::NodeSweepOutput* swept, int l) {
-  const kernels::NodeSweepOutput& start = swept[0];
-  rotor_use_at_start_ = {start.rolls_near[l] ? start.saturated[l] : -1, start.peak_rotor[l]};
-  for (std::size_t m = 0; m < nodes_.size(); ++m)
-    if (!swept[m].rolls_near[l] || swept[m].saturated[l] != 0) return false;
-  return true;
 }
 
 bool SplitStepper::nodes_ok() {
@@ -344,7 +346,7 @@ SplitIntegrator::SplitIntegrator(PlantOde& ode, const integrators::Options& fall
       q0_(ode.quadrature_size()) {}
 
 void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
-  t0_ = t0;
+  t0_ = t0, start_in_y_ = false;
   std::copy(y0, y0 + y0_.size(), y0_.begin());
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
@@ -361,6 +363,7 @@ modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
 
 modopt::Outcome SplitIntegrator::conclude(bool taken, bool finite, double* y, double* q) {
   if (!taken) {
+    if (start_in_y_) reset(t0_, y, q);
     fallback_->reset(t0_, y0_.data(), q0_.data());
     const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
     message_ = fallback_->message();

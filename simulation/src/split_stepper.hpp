@@ -90,8 +90,6 @@ class SplitStepper {
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
   // rotor_use_at_start_ from the first node; whether every node lets the split scheme take the period.
   bool nodes_ok();
-  // nodes_ok from lane l of advance_together's kernel outputs (one per node).
-  bool lane_ok(const kernels::NodeSweepOutput* swept, int l);
   // The roll states at the period's end into y, and the quadratures into q.
   void write_end(double* y, double* q, double effort, double error) const;
   // The plant's reference position at node m of the period.
@@ -134,6 +132,9 @@ class SplitIntegrator final : public integrators::Integrator {
   SplitIntegrator(PlantOde&&, const integrators::Options&, int,
                   kernels::SimdLevel = kernels::SimdLevel::scalar) = delete;
   void reset(double t0, const double* y0, const double* q0) override;
+  // reset when the caller's y and q keep the start until conclude, as advance_together leaves
+  // a declined period's: conclude copies them for the fallback then.
+  void reset_in_place(double t0) { t0_ = t0, start_in_y_ = true; }
   modopt::Outcome advance(double t_out, double* y, double* q) override {
     std::copy(y0_.begin(), y0_.end(), y);
     std::copy(q0_.begin(), q0_.end(), q);
@@ -162,6 +163,7 @@ class SplitIntegrator final : public integrators::Integrator {
   SplitStepper split_;
   std::unique_ptr<integrators::Integrator> fallback_;
   double t0_ = 0, t_out_ = 0;
+  bool start_in_y_ = false;  // reset_in_place's
   std::vector<double> y0_, q0_;
   std::string message_;
   long split_steps_ = 0, split_nodes_ = 0;

@@ -63,4 +63,10 @@ const Eigen::Vector3d* TabulatedTrajectory::node_positions(long j, const Options
   return node_positions_.data() + j * nodes_per_period_;
 }
 
+const TrajectoryPoint* TabulatedTrajectory::sample_at(long j, const Options& options) const {
+  const long steps = static_cast<long>(samples_.size()) - 1;  // the last sample is the end's
+  if (options.control_rate_hz != rate_hz_ || j < 0 || j >= steps) return nullptr;
+  return &samples_[j];
+}
+
 }  // namespace modopt::simulation

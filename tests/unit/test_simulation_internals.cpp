@@ -80,6 +80,9 @@ BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_
         BOOST_TEST(same_bits(p.acceleration, q.acceleration));
         BOOST_TEST(std::memcmp(p.attitude.data(), q.attitude.data(), sizeof(double) * 9) == 0);
         BOOST_TEST(same_bits(p.angular_velocity, q.angular_velocity));
+        const TrajectoryPoint* at_j = table.sample_at(j, o);
+        BOOST_REQUIRE(at_j != nullptr);
+        BOOST_TEST(std::memcmp(&at_j->position, &p.position, sizeof(TrajectoryPoint)) == 0);
         const Eigen::Vector3d* nodes = table.node_positions(j, o);
         BOOST_REQUIRE(nodes != nullptr);
         for (int m = 0; m <= 2 * substeps; ++m) {
@@ -97,6 +100,9 @@ BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_
       other = o;
       other.control_rate_hz = 200;
       BOOST_TEST(table.node_positions(0, other) == nullptr);
+      BOOST_TEST(table.sample_at(0, other) == nullptr);
+      BOOST_TEST(table.sample_at(steps, o) == nullptr);  // the end is sampled by time
+      BOOST_TEST(table.sample_at(-1, o) == nullptr);
       other = o;
       other.integrator.scheme = simulation::Scheme::rk4;
       BOOST_TEST(table.node_positions(0, other) == nullptr);

@@ -22,6 +22,9 @@ class TabulatedTrajectory final : public Trajectory {
   TrajectoryPoint sample(double t) const override;
   Eigen::Vector3d position(double t) const override;
   bool tabulated() const { return !samples_.empty(); }
+  // sample() at control update j of runs with `options`' rate, without the look-up by time;
+  // null when it is not tabulated (another grid, j off the table).
+  const TrajectoryPoint* sample_at(long j, const Options& options) const;
   // position() at the split nodes of hold period j (node m at [m]), for runs with `options`'
   // rate and substeps; null when they are not tabulated (another scheme or grid, j off the table).
   const Eigen::Vector3d* node_positions(long j, const Options& options) const;

@@ -71,9 +71,9 @@ class ClosedLoopRun {
  private:
   using Clock = std::chrono::steady_clock;
   void finish(Outcome o, std::string reason);
-  bool diverged();  // finishes the run at a failed tracking check; false
+  bool diverged();                              // finishes the run at a failed tracking check; false
   bool check_tracking(const TrackingError& e);  // within the divergence thresholds; the maxima and sample updated
-  void count_rotor_use(const RotorUse& use);  // the rotor margins of one control update
+  void count_rotor_use(const RotorUse& use);    // the rotor margins of one control update
   void after_hold(modopt::Outcome advanced);
 
   const Structure& s_;
@@ -100,10 +100,10 @@ class ClosedLoopRun {
   Observer* observer_ = nullptr;
   std::vector<double>* curve_ = nullptr;
   Result r_;
-  RigidBodyState x_;     // the state at the current update
+  RigidBodyState x_;                      // the state at the current update
   const TrajectoryPoint* ref_ = nullptr;  // the reference there: the table's, or sampled_
   TrajectoryPoint sampled_;
-  Vector6 wrench_;       // its desired wrench
+  Vector6 wrench_;  // its desired wrench
   Sample sample_;
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces

@@ -260,7 +260,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     const int l = lanes[k];
     double* yl = y[k];
     for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
-    for (int i = 0; i < n; ++i) yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
+    for (int i = 0; i < n; ++i)
+      yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
     q[k][0] = effort[l], q[k][1] = error[l];
     finite[k] = zeros[l] + roll_zeros[l] == 0;
   }
@@ -287,8 +288,7 @@ void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vecto
     half_ = roll_propagator(plant_.roll_gains(), hs / 2);
     full_ = roll_propagator(plant_.roll_gains(), hs);
   }
-  if (!together)
-    roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
+  if (!together) roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
 }
 
 bool SplitStepper::nodes_ok() {

@@ -44,7 +44,8 @@ Case random_case(std::mt19937& rng, int kind) {
   c.ref.attitude = qr.toRotationMatrix();
   c.ref.angular_velocity = Eigen::Vector3d::Random(), c.ref.angular_acceleration = Eigen::Vector3d::Random();
   // A state near the reference, its quaternion not quite of unit norm.
-  const Eigen::Quaterniond near = qr * Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * unit(rng), Eigen::Vector3d::Random().normalized()));
+  const Eigen::Quaterniond near =
+      qr * Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * unit(rng), Eigen::Vector3d::Random().normalized()));
   const double scale = 1 + 1e-3 * unit(rng);
   double q[4] = {scale * near.w(), scale * near.x(), scale * near.y(), scale * near.z()};
   Eigen::Vector3d p = c.ref.position + 0.1 * Eigen::Vector3d::Random(), v = Eigen::Vector3d::Random(),
@@ -93,8 +94,8 @@ BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scala
           const TrajectoryPoint& r = c.ref;
           const Eigen::Vector3d* vectors[5] = {&r.position, &r.velocity, &r.acceleration, &r.angular_velocity,
                                                &r.angular_acceleration};
-          const int at[5] = {kReferencePosition, kReferenceVelocity, kReferenceAcceleration,
-                             kReferenceAngularVelocity, kReferenceAngularAcceleration};
+          const int at[5] = {kReferencePosition, kReferenceVelocity, kReferenceAcceleration, kReferenceAngularVelocity,
+                             kReferenceAngularAcceleration};
           for (int f = 0; f < 5; ++f)
             for (int k = 0; k < 3; ++k) reference[(at[f] + k) * kLanes + l] = (*vectors[f])[k];
           for (int e = 0; e < 9; ++e) reference[(kReferenceAttitude + e) * kLanes + l] = r.attitude.data()[e];
@@ -106,11 +107,13 @@ BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scala
           const TrackingError want = tracking_error(x, cases[l].ref);
           const Vector6 wrench = desired_wrench(s, gains, x, cases[l].ref);
           const double c = out.attitude_cosine[l];
-          BOOST_TEST(same(out.position_error[l], want.position_m), to_string(level) << " trial " << trial << " lane " << l);
+          BOOST_TEST(same(out.position_error[l], want.position_m), to_string(level)
+                                                                       << " trial " << trial << " lane " << l);
           BOOST_TEST(same(std::acos(std::clamp(c, -1.0, 1.0)), want.attitude_rad),
                      to_string(level) << " trial " << trial << " lane " << l);
           for (int r = 0; r < 6; ++r)
-            BOOST_TEST(same(out.wrench[r][l], wrench[r]), to_string(level) << " trial " << trial << " lane " << l << " row " << r);
+            BOOST_TEST(same(out.wrench[r][l], wrench[r]), to_string(level)
+                                                              << " trial " << trial << " lane " << l << " row " << r);
           ++compared;
           clamped += std::abs(c) > 1;
           diverging += want.position_m > 1;
@@ -162,7 +165,8 @@ BOOST_AUTO_TEST_CASE(the_roll_errors_kernel_follows_the_split_schemes_recurrence
                 const double next0 = in.f00[l] * e0 + in.f01[l] * e1;
                 e1 = in.f10[l] * e0 + in.f11[l] * e1, e0 = next0;
               }
-              BOOST_TEST(same(errors[(2 * n * s + i) * kLanes + l], e0), to_string(level) << " lane " << l << " start " << s);
+              BOOST_TEST(same(errors[(2 * n * s + i) * kLanes + l], e0), to_string(level)
+                                                                             << " lane " << l << " start " << s);
               BOOST_TEST(same(errors[(2 * n * s + n + i) * kLanes + l], e1));
             }
             BOOST_TEST(same(end[i * kLanes + l], set_point + e0));

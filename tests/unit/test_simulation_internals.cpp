@@ -316,8 +316,8 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           const simulation::SplitStepper::LaneCommandArrays commands{held[0].data(), held[1].data(), held[2].data(),
                                                                      held[3].data(), held[4].data()};
           bool taken_together[kLanes], finite[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), count, commands, ys.data(), qs.data(),
-                                                     taken_together, finite);
+          simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), count, commands, ys.data(),
+                                                     qs.data(), taken_together, finite);
           for (int l = 0; l < count; ++l) {
             std::vector<double> ya = y0[l], qa = q0[l];
             const std::vector<double>&yt = y[l], &qt = q[l];

@@ -1,7 +1,8 @@
 #pragma once
 // One closed-loop run (paper Fig. 4) as a sequence of control steps, each in phases, so that the
-// Simulator and the BatchSimulator run the same code: the batch only sweeps the split scheme's
-// nodes of several runs together between begin_hold and end_hold.
+// Simulator and the BatchSimulator run the same code: the batch runs the arithmetic of some
+// phases for several runs at once (the controller, the allocation's fast path, the module
+// commands, the split scheme's period) and the rest of each run here.
 #include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"

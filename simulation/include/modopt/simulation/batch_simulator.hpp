@@ -2,13 +2,14 @@
 // Several configurations' closed-loop runs in lockstep: up to lanes() runs at once, each at its
 // own control step, whose split-scheme node sweeps are the lanes of one SIMD kernel call per
 // node (lanes that are configurations; the Simulator's kernel sweeps the nodes of one run), whose
-// rigid bodies advance over the period as one more, and whose allocations' fast paths are one
-// call per part (lane_allocation.hpp). A lane whose run ends takes the next configuration, from
-// the batch (run) or from the caller as it comes (run_stream), so that no lane idles while there
-// are configurations left.
-// Everything else of a step (controller, the allocation's exact solver, module commands, the
-// full-RHS fallback of a period that saturates) runs per lane by the Simulator's own code, so
-// every result is the Simulator's bit for bit.
+// rigid bodies advance over the period as one more, whose tracking checks and desired wrenches
+// are one per update (lane_controller.hpp), whose allocations' fast paths are one call per part
+// (lane_allocation.hpp) and whose module commands one more (lane_commands.hpp). A lane whose run
+// ends takes the next configuration, from the batch (run) or from the caller as it comes
+// (run_stream), so that no lane idles while there are configurations left.
+// Everything else of a step (the tracking check's acos, the allocation's exact solver, the
+// full-RHS fallback of a period that saturates, each run's bookkeeping) runs per lane by the
+// Simulator's own code, so every result is the Simulator's bit for bit.
 #include "modopt/simulation/simulator.hpp"
 
 #include <cstdint>

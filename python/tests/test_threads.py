@@ -47,7 +47,11 @@ def rows_of(path):
 def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
     out = tmp_path / "interrupted.csv"
     progress = None
+    trajectory = "lissajous"
     if deliver == "timer":
+        # A flight 5 times longer than lissajous's, so that the search is still running at 0.3 s
+        # (lissajous's took 0.23-0.28 s on 2 threads here and then ended before the signal).
+        trajectory = "lissajous:30"
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
         timer.start()
     else:
@@ -56,12 +60,12 @@ def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
                 os.kill(os.getpid(), signal.SIGINT)
     started = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        modopt.search(rect, method="exhaustive", threads=2, out=out, progress=progress)
+        modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=2, out=out, progress=progress)
     assert time.monotonic() - started < 5
     kept = rows_of(out)
     assert 1 < len(kept) < 1024 + 1  # the header and some rows, not all
-    resumed = modopt.search(rect, method="exhaustive", threads=2, out=out, resume=True)
-    whole = modopt.search(rect, method="exhaustive", threads=1, out=tmp_path / "whole.csv")
+    resumed = modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=2, out=out, resume=True)
+    whole = modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=1, out=tmp_path / "whole.csv")
     assert resumed["best_config"] == whole["best_config"] and resumed["best_effort"] == whole["best_effort"]
     assert rows_of(out)[: len(kept)] == kept
     assert rows_of(out) == rows_of(tmp_path / "whole.csv")

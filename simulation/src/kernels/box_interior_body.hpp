@@ -26,9 +26,7 @@ inline void box_interior_body(const BoxInteriorInput& in, double* x_out, double*
         },
         [&](int i, V x) { store<W>(x_out + i * L + base, x); }, lambda);
     for (int r = 0; r < 3; ++r) store<W>(lambda_out + r * L + base, lambda[r]);
-    double failed[W];
-    store<W>(failed, fails);
-    for (int l = 0; l < W; ++l) accepted[base + l] = failed[l] == 0;
+    store<W>(accepted + base, ones_where<W>(fails == 0));
   }
 }
 

@@ -2,7 +2,12 @@
 // The node sweep's body, included once by each level's translation unit and compiled with that
 // unit's target flags. Everything here has internal linkage and calls no library function, so
 // no code built with one unit's flags can be picked by the linker for another (node_sweep.hpp).
+#include "modopt/allocation/box_interior_ops.hpp"
 #include "node_sweep.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace modopt::simulation::kernels {
 namespace {
@@ -35,6 +40,40 @@ inline Lanes<W> load(const double* p) {
 template <int W>
 inline void store(double* p, Lanes<W> v) {
   __builtin_memcpy(p, &v, sizeof v);
+}
+
+// W ints, for the per-lane counts and verdicts the kernels return.
+template <int W>
+struct IntVector {
+  typedef int type __attribute__((vector_size(4 * W)));
+};
+template <int W>
+using IntLanes = typename IntVector<W>::type;
+template <int W>
+inline void store(int* p, IntLanes<W> v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+// 1 where a lane's mask (a comparison's -1 or 0) is set, else 0.
+template <int W, class Mask>
+inline IntLanes<W> ones_where(Mask m) {
+  return -__builtin_convertvector(m, IntLanes<W>);
+}
+
+// The correctly rounded square root of each lane, as std::sqrt (a negative lane gives the same
+// default NaN), in one instruction of the unit's width instead of W scalar ones.
+template <int W>
+inline Lanes<W> root(Lanes<W> v) {
+#if defined(__AVX512F__)
+  if constexpr (W == 8) return (Lanes<W>)_mm512_mask_sqrt_pd((__m512d)v, 0xff, (__m512d)v);
+#endif
+#if defined(__AVX__)
+  if constexpr (W == 4) return (Lanes<W>)_mm256_sqrt_pd((__m256d)v);
+#endif
+#if defined(__SSE2__)
+  if constexpr (W == 2) return (Lanes<W>)_mm_sqrt_pd((__m128d)v);
+#endif
+  for (int l = 0; l < W; ++l) v[l] = __builtin_sqrt(v[l]);
+  return v;
 }
 
 template <int W>
@@ -73,7 +112,7 @@ inline void node_sweep_lanes(const NodeSweepInput& in, NodeSweepOutput& out) {
       const V ce =
           1 + e2 * (kC[0] + e2 * (kC[1] + e2 * (kC[2] + e2 * (kC[3] + e2 * (kC[4] + e2 * (kC[5] + e2 * kC[6]))))));
       const V sn = sr * ce + cr * se, cs = cr * ce - sr * se;
-      far += ((e < 0 ? -e : e) <= kMaxRollError) ? zero : one;  // NaN counts as far
+      far += (allocation::detail::magnitude(e) <= kMaxRollError) ? zero : one;  // NaN counts as far
       const V thrust = -fy * sn + fz * cs;
       const V quarter = thrust / 4, spread = ipa * -(kp * e + kd * rate);
       const V plus = quarter + spread, minus = quarter - spread;
@@ -88,14 +127,10 @@ inline void node_sweep_lanes(const NodeSweepInput& in, NodeSweepOutput& out) {
     }
     store<W>(out.force[0] + base, fx), store<W>(out.force[1] + base, fy_sum), store<W>(out.force[2] + base, fz_sum);
     store<W>(out.moment[0] + base, mx), store<W>(out.moment[1] + base, my), store<W>(out.moment[2] + base, mz);
-    double norm2[W], far_count[W], bad_count[W];
-    store<W>(norm2, u2), store<W>(far_count, far), store<W>(bad_count, bad);
-    store<W>(out.peak_rotor + base, peak);
-    for (int l = 0; l < W; ++l) {
-      out.u_norm[base + l] = __builtin_sqrt(norm2[l]);
-      out.rolls_near[base + l] = far_count[l] == 0;
-      out.saturated[base + l] = 2 * static_cast<int>(bad_count[l]);  // 2 rotors per pair
-    }
+    store<W>(out.peak_rotor + base, peak), store<W>(out.u_norm + base, root<W>(u2));
+    store<W>(out.rolls_near + base, ones_where<W>(far == 0));
+    const IntLanes<W> pairs = __builtin_convertvector(bad, IntLanes<W>);
+    store<W>(out.saturated + base, pairs + pairs);  // 2 rotors per pair
   }
 }
 

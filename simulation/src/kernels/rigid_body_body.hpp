@@ -17,10 +17,7 @@ inline void rigid_rhs_lanes(const RigidBodyConstants& body, const Lanes<W>* y, c
   // Eigen's Quaternion::normalized (squaredNorm over (x, y, z, w) in SSE2 pairs) and toRotationMatrix.
   const V qw = y[6], qx = y[7], qy = y[8], qz = y[9];
   const V z2 = (qx * qx + qz * qz) + (qy * qy + qw * qw);
-  double squared[W], root[W];
-  store<W>(squared, z2);
-  for (int l = 0; l < W; ++l) root[l] = __builtin_sqrt(squared[l]);
-  const V norm = load<W>(root);
+  const V norm = root<W>(z2);
   const auto scaled = z2 > 0;  // Eigen leaves a zero quaternion as it is
   const V x = scaled ? qx / norm : qx, yq = scaled ? qy / norm : qy, z = scaled ? qz / norm : qz,
           w = scaled ? qw / norm : qw;

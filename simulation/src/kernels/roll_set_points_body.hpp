@@ -4,10 +4,6 @@
 #include "modopt/reproducible_atan2_body.hpp"
 #include "roll_set_points.hpp"
 
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
-
 namespace modopt::simulation::kernels {
 namespace {
 
@@ -19,20 +15,7 @@ struct LaneOps {
   static V magnitude(V v) { return allocation::detail::magnitude(v); }
   static Bits negative(V v) { return ((Bits)v & (Bits)splat<W>(-0.0)) != 0; }
   static V with_sign(V z, V s) { return (V)((Bits)magnitude(z) | ((Bits)s & (Bits)splat<W>(-0.0))); }
-  static V root(V v) {  // correctly rounded, as std::sqrt
-#if defined(__x86_64__)
-    if constexpr (W == 8) {  // as two halves: GCC 12's _mm512_sqrt_pd warns of an uninitialised operand
-      const __m256d lo = _mm256_sqrt_pd(_mm256_set_pd(v[3], v[2], v[1], v[0]));
-      const __m256d hi = _mm256_sqrt_pd(_mm256_set_pd(v[7], v[6], v[5], v[4]));
-      return V{lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]};
-    } else if constexpr (W == 4) {
-      return (V)_mm256_sqrt_pd((__m256d)v);
-    } else return (V)_mm_sqrt_pd((__m128d)v);
-#else
-    for (int l = 0; l < W; ++l) v[l] = __builtin_sqrt(v[l]);
-    return v;
-#endif
-  }
+  static V root(V v) { return kernels::root<W>(v); }
 };
 
 template <int W>
@@ -46,7 +29,7 @@ inline void roll_set_points_body(int count, const double* fy, const double* fz, 
     const auto ok =
         modopt::detail::roll_set_point_ops<LaneOps<W>>(load<W>(fy + base), load<W>(fz + base), limit, r, s, c);
     store<W>(roll + base, r), store<W>(sin_roll + base, s), store<W>(cos_roll + base, c);
-    for (int l = 0; l < W; ++l) exact[base + l] = ok[l] != 0;
+    store<W>(exact + base, ones_where<W>(ok));
   }
 }
 

@@ -118,8 +118,8 @@ inline void node_sweep_lanes(const NodeSweepInput& in, NodeSweepOutput& out) {
       const V plus = quarter + spread, minus = quarter - spread;
       bad += ((plus >= 0) & (plus <= fmax)) ? zero : one;
       bad += ((minus >= 0) & (minus <= fmax)) ? zero : one;
-      peak = plus > peak ? plus : peak;
-      peak = minus > peak ? minus : peak;
+      // The scalar sweep's std::max(peak, std::max(plus, minus)), whose NaN plus leaves peak as it is.
+      peak = allocation::detail::larger(peak, allocation::detail::larger(plus, minus));
       const V f0 = thrust * (ax * sn), f1 = thrust * (ay * sn), f2 = thrust * cs;
       fx += f0, fy_sum += f1, fz_sum += f2;
       mx += py * f2, my += -px * f2, mz += px * f1 - py * f0;

@@ -30,8 +30,9 @@ InteriorPart BoxQp3::interior_part(double rel_tol) const {
 
 bool BoxQp3::take_interior(const InteriorFound& found) {
   if (!found.accepted) return false;
-  std::copy(found.x, found.x + x_.size(), x_.data());
-  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[1], found.lambda[2]);
+  const long s = found.stride;
+  for (Eigen::Index i = 0; i < x_.size(); ++i) x_[i] = found.x[i * s];
+  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[s], found.lambda[2 * s]);
   return true;
 }
 

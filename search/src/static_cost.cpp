@@ -66,24 +66,18 @@ __attribute__((target_clones("avx2", "default"))) void interior_part(const Inter
   for (; j < J; ++j) interior_wrenches<double>(part, J, j, scale, b);
 }
 
-// What the fast path found for part p of wrench j, gathered into `into` (n + 3 values).
-InteriorFound found_part(const StaticCostBuffers::Part& b, int n, std::size_t J, std::size_t j, double* into) {
+// What the fast path found for part p of wrench j, where the buffers hold it.
+InteriorFound found_part(const StaticCostBuffers::Part& b, std::size_t J, std::size_t j) {
   InteriorFound f;
   f.accepted = b.accepted[j] != 0;
-  if (!f.accepted) return f;
-  for (int i = 0; i < n; ++i) into[i] = b.x[static_cast<std::size_t>(i) * J + j];
-  for (int row = 0; row < 3; ++row) into[n + row] = b.lambda[row * J + j];
-  f.x = into, f.lambda = into + n;
+  f.x = b.x.data() + j, f.lambda = b.lambda.data() + j, f.stride = static_cast<long>(J);
   return f;
 }
 
 // Wrench j through the allocator with what the fast path found: the result and the warm start
 // a solve of it would leave.
-void solve_found(allocation::Allocator& alloc, const std::vector<Vector6>& ws, std::size_t j, int n,
-                 StaticCostBuffers& b) {
-  b.found_x.resize(2 * (static_cast<std::size_t>(n) + 3));
-  const InteriorFound found[2] = {found_part(b.part[0], n, ws.size(), j, b.found_x.data()),
-                                  found_part(b.part[1], n, ws.size(), j, b.found_x.data() + n + 3)};
+void solve_found(allocation::Allocator& alloc, const std::vector<Vector6>& ws, std::size_t j, StaticCostBuffers& b) {
+  const InteriorFound found[2] = {found_part(b.part[0], ws.size(), j), found_part(b.part[1], ws.size(), j)};
   alloc.solve_forces_found(ws[j], found, b.result);
 }
 
@@ -144,8 +138,8 @@ double static_cost(const Structure& s, allocation::Allocator& alloc, const Confi
       allocator_current = false;
       continue;
     }
-    if (!allocator_current) solve_found(alloc, ws, j - 1, n, b);
-    solve_found(alloc, ws, j, n, b);
+    if (!allocator_current) solve_found(alloc, ws, j - 1, b);
+    solve_found(alloc, ws, j, b);
     if (b.result.status != Outcome::completed) return std::numeric_limits<double>::infinity();
     cost += dt * static_rotor_norm(b.result.forces);
     allocator_current = true;

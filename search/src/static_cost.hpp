@@ -25,7 +25,7 @@ struct StaticCostBuffers {
     std::vector<double> x;                      // n x J
     std::vector<double> accepted;               // J: 1 where the fast path holds
   } part[2];                                    // vertical, lateral (interior_path.hpp)
-  std::vector<double> scale, squares, found_x;  // J, J (Σ x² over both parts), 2 (n + 3)
+  std::vector<double> scale, squares;           // J, J (Σ x² over both parts)
 };
 
 double static_cost(const Structure& s, allocation::Allocator& alloc, const Config& k, const std::vector<Vector6>& ws,

@@ -5,7 +5,7 @@ namespace modopt::simulation {
 constexpr int L = kernels::kLanes;
 
 LaneAllocation::LaneAllocation(int modules, kernels::SimdLevel level)
-    : n_(modules), level_(level), gathered_(2 * modules + 6) {
+    : n_(modules), level_(level) {
   for (int p = 0; p < 2; ++p) {  // zeros in idle lanes: finite
     b_[p].assign(3 * n_ * L, 0.0), gram_inverse_[p].assign(9 * L, 0.0), w_[p].assign(3 * L, 0.0);
     x_[p].assign(n_ * L, 0.0), lambda_[p].assign(3 * L, 0.0);
@@ -49,11 +49,7 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
     allocation::InteriorFound found[2];
     for (int p = 0; p < 2; ++p) {
       found[p].accepted = accepted_[p][l] != 0;
-      if (!found[p].accepted) continue;
-      double* x = gathered_.data() + p * (n_ + 3);
-      for (int i = 0; i < n_; ++i) x[i] = x_[p][i * L + l];
-      for (int r = 0; r < 3; ++r) x[n_ + r] = lambda_[p][r * L + l];
-      found[p].x = x, found[p].lambda = x + n_;
+      found[p].x = x_[p].data() + l, found[p].lambda = lambda_[p].data() + l, found[p].stride = L;
     }
     run.allocator().solve_forces_found(run.wrench(), found, run.allocation());
   }

@@ -29,7 +29,6 @@ class LaneAllocation {
   std::vector<double> b_[2], gram_inverse_[2], w_[2], x_[2], lambda_[2];
   double scale_[kernels::kLanes] = {};
   int accepted_[2][kernels::kLanes] = {};
-  std::vector<double> gathered_;  // one lane's x and λ of each part, for solve_forces_found
 };
 
 }  // namespace modopt::simulation

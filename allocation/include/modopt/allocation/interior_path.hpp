@@ -24,11 +24,14 @@ struct InteriorPath {
   InteriorPart part[2];
 };
 
-// What a caller's fast path found for one part of a wrench.
+// What a caller's fast path found for one part of a wrench, read where the caller keeps it
+// (x_i at x[i · stride], λ_r at lambda[r · stride]: a lane or wrench of its lane layout), so
+// that it need not gather them first.
 struct InteriorFound {
   bool accepted = false;           // x lies in the box and the residual test holds
   const double* x = nullptr;       // n values, when accepted
   const double* lambda = nullptr;  // λ, 3 values, when accepted
+  long stride = 1;
 };
 
 }  // namespace modopt::allocation

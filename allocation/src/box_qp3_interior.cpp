@@ -31,7 +31,8 @@ InteriorPart BoxQp3::interior_part(double rel_tol) const {
 bool BoxQp3::take_interior(const InteriorFound& found) {
   if (!found.accepted) return false;
   const long s = found.stride;
-  for (Eigen::Index i = 0; i < x_.size(); ++i) x_[i] = found.x[i * s];
+  const double* from = found.x;
+  for (double *to = x_.data(), *end = to + x_.size(); to != end; ++to, from += s) *to = *from;
   lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[s], found.lambda[2 * s]);
   return true;
 }

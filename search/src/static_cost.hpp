@@ -20,12 +20,12 @@ double static_rotor_norm(const Eigen::VectorXd& forces);
 struct StaticCostBuffers {
   Matrix6X a;
   allocation::Result result;
-  struct Part {                                 // the fast path's values for every wrench, the wrench the inner index
-    std::vector<double> w, lambda;              // 3 x J
-    std::vector<double> x;                      // n x J
-    std::vector<double> accepted;               // J: 1 where the fast path holds
-  } part[2];                                    // vertical, lateral (interior_path.hpp)
-  std::vector<double> scale, squares;           // J, J (Σ x² over both parts)
+  struct Part {                        // the fast path's values for every wrench, the wrench the inner index
+    std::vector<double> w, lambda;     // 3 x J
+    std::vector<double> x;             // n x J
+    std::vector<double> accepted;      // J: 1 where the fast path holds
+  } part[2];                           // vertical, lateral (interior_path.hpp)
+  std::vector<double> scale, squares;  // J, J (Σ x² over both parts)
 };
 
 double static_cost(const Structure& s, allocation::Allocator& alloc, const Config& k, const std::vector<Vector6>& ws,

@@ -4,8 +4,7 @@ namespace modopt::simulation {
 
 constexpr int L = kernels::kLanes;
 
-LaneAllocation::LaneAllocation(int modules, kernels::SimdLevel level)
-    : n_(modules), level_(level) {
+LaneAllocation::LaneAllocation(int modules, kernels::SimdLevel level) : n_(modules), level_(level) {
   for (int p = 0; p < 2; ++p) {  // zeros in idle lanes: finite
     b_[p].assign(3 * n_ * L, 0.0), gram_inverse_[p].assign(9 * L, 0.0), w_[p].assign(3 * L, 0.0);
     x_[p].assign(n_ * L, 0.0), lambda_[p].assign(3 * L, 0.0);

@@ -10,16 +10,17 @@
 // stepper's bit for bit, one stepper at a time (the nodes as lanes) and advanced together
 // (configurations as lanes).
 #include "modopt/plant.hpp"
+#include "same_bits.hpp"
 #include "split_stepper.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <random>
 #include <vector>
 
 using namespace modopt;
+using modopt::test::same_bits;
 using simulation::kernels::kLanes;
 using simulation::kernels::SimdLevel;
 
@@ -28,14 +29,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kEdgeCases = 9;
-
-// The same bits, or both NaN (which NaN an operation returns depends on its operands' order).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b); }
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same_bits(a[i], b[i])) return false;
-  return a.size() == b.size();
-}
 
 std::vector<SimdLevel> levels_here() {
   std::vector<SimdLevel> levels;
@@ -58,15 +51,17 @@ std::vector<double> edge_state(Plant& plant, int edge, std::mt19937& rng, double
   }
   const double set_point = plant.commands()[odd].roll();
   switch (edge) {
-    case 0: break;                                                     // every node within range: taken
-    case 1: y[state::roll(odd)] = kNaN; break;                         // a NaN roll error
-    case 2: y[state::roll_rate(odd)] = kInf; break;                    // an infinite rate: e and the spread not finite
-    case 3: y[state::roll(odd)] = set_point + 0.25; break;             // at the series' range, rate 0.01: beyond it later
+    case 0: break;                                          // every node within range: taken
+    case 1: y[state::roll(odd)] = kNaN; break;              // a NaN roll error
+    case 2: y[state::roll_rate(odd)] = kInf; break;         // an infinite rate: e and the spread not finite
+    case 3: y[state::roll(odd)] = set_point + 0.25; break;  // at the series' range, rate 0.01: beyond it later
     case 4: y[state::roll(odd)] = set_point + std::nextafter(0.25, 1.0), y[state::roll_rate(odd)] = 0; break;
     case 5: plant.commands()[odd] = ModuleCommand::for_force(0, 40, roll_limit); break;  // rotors far above f_max
-    case 6: for (int j = 6; j < 10; ++j) y[j] = 0; break;               // a zero attitude: left unnormalised
-    case 7: y[7] = kNaN; break;                                         // a NaN attitude
-    case 8:  // an infinite thrust and rate: no rotor force finite
+    case 6:
+      for (int j = 6; j < 10; ++j) y[j] = 0;
+      break;                     // a zero attitude: left unnormalised
+    case 7: y[7] = kNaN; break;  // a NaN attitude
+    case 8:                      // an infinite thrust and rate: no rotor force finite
       plant.commands()[odd] = ModuleCommand::for_force(0, kInf, roll_limit), y[state::roll_rate(odd)] = kInf;
       break;
   }
@@ -99,11 +94,12 @@ BOOST_AUTO_TEST_CASE(each_levels_node_sweeps_and_rigid_period_are_the_scalar_ste
         for (std::size_t b = 0; b < lanes.size(); ++b) {
           std::vector<double> yb = y0, qb = q0;
           BOOST_TEST(lanes[b]->advance(0.01, 0.005, yb.data(), qb.data()) == ok);
-          BOOST_TEST(same_bits(yb, y), spec << " substeps " << substeps << " " << to_string(levels[b]) << " edge "
-                                            << trial % kEdgeCases);
+          BOOST_TEST(same_bits(yb, y),
+                     spec << " substeps " << substeps << " " << to_string(levels[b]) << " edge " << trial % kEdgeCases);
           BOOST_TEST(same_bits(qb, q));
           BOOST_TEST(lanes[b]->rotor_use_at_start().saturated == reference.rotor_use_at_start().saturated);
-          BOOST_TEST(same_bits(lanes[b]->rotor_use_at_start().peak_force_n, reference.rotor_use_at_start().peak_force_n));
+          BOOST_TEST(
+              same_bits(lanes[b]->rotor_use_at_start().peak_force_n, reference.rotor_use_at_start().peak_force_n));
         }
       }
     }
@@ -140,14 +136,15 @@ BOOST_AUTO_TEST_CASE(lanes_advanced_together_at_the_edges_are_each_scalar_steppe
             ys.push_back(y[l].data()), qs.push_back(q[l].data());
           }
           bool taken_together[kLanes], finite[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), kLanes, ys.data(), qs.data(), taken_together, finite);
+          simulation::SplitStepper::advance_together(lanes.data(), kLanes, ys.data(), qs.data(), taken_together,
+                                                     finite);
           for (int l = 0; l < kLanes; ++l) {
             std::vector<double> ya = y0[l], qa = {0.5, 0.25};
             const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
             taken += ok;
             BOOST_TEST(taken_together[l] == ok);
-            BOOST_TEST(same_bits(y[l], ya), to_string(level) << " " << spec << " lane " << l << " edge "
-                                                             << (l + round) % kEdgeCases);
+            BOOST_TEST(same_bits(y[l], ya),
+                       to_string(level) << " " << spec << " lane " << l << " edge " << (l + round) % kEdgeCases);
             BOOST_TEST(same_bits(q[l], qa));
             BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
             BOOST_TEST(

@@ -9,16 +9,17 @@
 #include "kernels/roll_set_points.hpp"
 #include "modopt/module_control.hpp"
 #include "modopt/reproducible_atan2.hpp"
+#include "same_bits.hpp"
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
 
 using namespace modopt;
+using modopt::test::same_bits;
 using simulation::kernels::kLanes;
 using simulation::kernels::SimdLevel;
 
@@ -26,9 +27,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The same bits, or both NaN (a NaN's sign comes from whichever operand the compiler adds first).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b); }
 
 // Both signs of zeros, infinities, NaN, the extremes of the range, values about the atan
 // reduction's breakpoints (7/16, 11/16, 1), and random values of every magnitude.

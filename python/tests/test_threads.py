@@ -47,6 +47,9 @@ def rows_of(path):
 def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
     out = tmp_path / "interrupted.csv"
     progress = None
+    # The timer's search is 5 times as long, so that the interrupt falls inside it on a fast machine
+    # too (the whole search along lissajous took 0.25 s on 2 cores of one).
+    trajectory = "lissajous:30" if deliver == "timer" else "lissajous"
     if deliver == "timer":
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
         timer.start()
@@ -56,12 +59,12 @@ def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
                 os.kill(os.getpid(), signal.SIGINT)
     started = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        modopt.search(rect, method="exhaustive", threads=2, out=out, progress=progress)
+        modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=2, out=out, progress=progress)
     assert time.monotonic() - started < 5
     kept = rows_of(out)
     assert 1 < len(kept) < 1024 + 1  # the header and some rows, not all
-    resumed = modopt.search(rect, method="exhaustive", threads=2, out=out, resume=True)
-    whole = modopt.search(rect, method="exhaustive", threads=1, out=tmp_path / "whole.csv")
+    resumed = modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=2, out=out, resume=True)
+    whole = modopt.search(rect, trajectory=trajectory, method="exhaustive", threads=1, out=tmp_path / "whole.csv")
     assert resumed["best_config"] == whole["best_config"] and resumed["best_effort"] == whole["best_effort"]
     assert rows_of(out)[: len(kept)] == kept
     assert rows_of(out) == rows_of(tmp_path / "whole.csv")

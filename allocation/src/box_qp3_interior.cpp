@@ -30,8 +30,10 @@ InteriorPart BoxQp3::interior_part(double rel_tol) const {
 
 bool BoxQp3::take_interior(const InteriorFound& found) {
   if (!found.accepted) return false;
-  std::copy(found.x, found.x + x_.size(), x_.data());
-  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[1], found.lambda[2]);
+  const long s = found.stride;
+  const double* from = found.x;
+  for (double *to = x_.data(), *end = to + x_.size(); to != end; ++to, from += s) *to = *from;
+  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[s], found.lambda[2 * s]);
   return true;
 }
 

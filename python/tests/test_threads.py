@@ -47,11 +47,10 @@ def rows_of(path):
 def test_ctrl_c_leaves_a_resumable_file(rect, tmp_path, deliver):
     out = tmp_path / "interrupted.csv"
     progress = None
-    trajectory = "lissajous"
+    # The timer's search is 5 times as long, so that the interrupt falls inside it on a fast machine
+    # too (the whole search along lissajous took 0.25 s on 2 cores of one).
+    trajectory = "lissajous:30" if deliver == "timer" else "lissajous"
     if deliver == "timer":
-        # A flight 5 times longer than lissajous's, so that the search is still running at 0.3 s
-        # (lissajous's took 0.23-0.28 s on 2 threads here and then ended before the signal).
-        trajectory = "lissajous:30"
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
         timer.start()
     else:

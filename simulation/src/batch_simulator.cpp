@@ -84,6 +84,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
             curves_[l].clear();
             lane.start(item.config, item.effort_bound, nullptr, effort_curves ? &curves_[l] : nullptr);
             if (allocation_) allocation_->load(l, lane.allocator().interior_path());
+            if (controller_) controller_->set_loaded(l, false);
             first = true;
           }
           if (first ? lane.update() : controller_ ? lane.begin_update() : lane.update_to_allocation()) {
@@ -149,14 +150,18 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
       bool taken[kernels::kLanes], finite[kernels::kLanes];
+      const SplitStepper::RigidLanes rigid = controller_->rigid_lanes();
       SplitStepper::advance_together(steppers.data(), ready.data(), used, commands_->arrays(), states.data(),
-                                     quadratures.data(), taken, finite);
+                                     quadratures.data(), taken, finite, &rigid);
       for (int k = 0; k < used; ++k) {
+        controller_->set_loaded(ready[k], taken[k]);  // a declined period's fallback advances state() alone
         if (!taken[k]) commands_->write_back(ready[k], holding[k]->commands());
         holding[k]->end_hold(taken[k], finite[k]);
       }
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();
+      if (controller_)
+        for (int l : ready) controller_->set_loaded(l, false);
     }
     for (int l = 0; l < lanes(); ++l)
       if (busy[l] && lanes_[l]->finished()) conclude(l);

@@ -18,8 +18,11 @@ LaneController::LaneController(const Structure& s, const ControllerGains& gains,
 void LaneController::update(ClosedLoopRun* const* runs, const std::vector<int>& lanes, bool* going_on) {
   using namespace kernels;
   for (int l : lanes) {
-    const double* y = runs[l]->state();
-    for (int j = 0; j < kRigidStates; ++j) rigid_[j * L + l] = y[j];
+    if (!loaded_[l]) {
+      const double* y = runs[l]->state();
+      for (int j = 0; j < kRigidStates; ++j) rigid_[j * L + l] = y[j];
+      loaded_[l] = true;
+    }
     const TrajectoryPoint& ref = runs[l]->reference();
     double* to = reference_.data() + l;
     for (int c = 0; c < 3; ++c) {

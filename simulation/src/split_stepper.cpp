@@ -146,7 +146,7 @@ void SplitStepper::sweep_nodes() {
 
 void SplitStepper::advance_together(SplitStepper* const* steppers, const int* lanes, int count,
                                     const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,
-                                    bool* finite) {
+                                    bool* finite, const RigidLanes* rigid_lanes) {
   if (count < 1 || count > kernels::kLanes)
     throw std::logic_error("split scheme: " + std::to_string(count) + " steppers cannot advance together (1 to " +
                            std::to_string(kernels::kLanes) + ")");
@@ -157,16 +157,18 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size()), substeps = first.substeps_;
   // Per module and lane, element [i * L + l]: 4 arrays of geometry, then the roll errors and
   // rates at each substep's start and the period's end (2 arrays each), the rolls and rates at
-  // the period's start and the rolls at its end; then the rigid states [j * L + l] and the
-  // reference positions at the nodes. The geometry stays from the call before when the lane
-  // holds it already; a lane no stepper uses keeps what it held (finite, and unread).
+  // the period's start and the rolls at its end; then the rigid states [j * L + l] (used unless
+  // the caller keeps them, rigid_lanes) and the reference positions at the nodes. The geometry
+  // stays from the call before when the lane holds it already; a lane no stepper uses keeps what
+  // it held (finite, and unread).
   std::vector<double>& buffer = first.batch_;
   buffer.resize((4 + 2 * (substeps + 1) + 3) * n * L + R * L + 3 * nodes * L);
   double* geometry = buffer.data();
   double* errors = geometry + 4 * n * L;
   double* rolls = errors + 2 * (substeps + 1) * n * L;  // φ, φ̇ at the start, φ at the end
-  double* rigid = rolls + 3 * n * L;
-  double* reference = rigid + R * L;
+  double* const own_rigid = rolls + 3 * n * L;
+  double* reference = own_rigid + R * L;
+  double* rigid = rigid_lanes ? rigid_lanes->state : own_rigid;
   kernels::RollErrorsInput roll_in;
   roll_in.modules = n, roll_in.substeps = substeps;
   roll_in.roll = rolls, roll_in.roll_rate = rolls + n * L, roll_in.set_point = commands.roll;
@@ -198,7 +200,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
         geometry[(2 * n + i) * L + l] = g[i].x, geometry[(3 * n + i) * L + l] = g[i].y;
       }
     }
-    for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
+    if (!rigid_lanes || !rigid_lanes->loaded[l])
+      for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
     effort[l] = q[k][0], error[l] = q[k][1];
     if (period.reference)
       for (int m = 0; m < nodes; ++m) {

@@ -150,9 +150,9 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
       bool taken[kernels::kLanes], finite[kernels::kLanes];
-      const SplitStepper::RigidLanes rigid = controller_->rigid_lanes();
+      const SplitStepper::LaneStates lane_states = controller_->lane_states();
       SplitStepper::advance_together(steppers.data(), ready.data(), used, commands_->arrays(), states.data(),
-                                     quadratures.data(), taken, finite, &rigid);
+                                     quadratures.data(), taken, finite, &lane_states);
       for (int k = 0; k < used; ++k) {
         controller_->set_loaded(ready[k], taken[k]);  // a declined period's fallback advances state() alone
         if (!taken[k]) commands_->write_back(ready[k], holding[k]->commands());

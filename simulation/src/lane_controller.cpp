@@ -8,7 +8,8 @@ constexpr int L = kernels::kLanes;
 static_assert(kernels::kControllerStates == kRigidStates, "the kernel's state is the plant's rigid state");
 
 LaneController::LaneController(const Structure& s, const ControllerGains& gains, kernels::SimdLevel level)
-    : level_(level), rigid_(kRigidStates * L, 0.0), reference_(kernels::kReferenceFields * L, 0.0) {
+    : level_(level), rigid_(kRigidStates * L, 0.0), reference_(kernels::kReferenceFields * L, 0.0),
+      roll_(s.size() * L, 0.0), roll_rate_(s.size() * L, 0.0) {
   in_.rigid = rigid_.data(), in_.reference = reference_.data();
   in_.mass = s.total_mass_kg(), in_.gravity = s.params().gravity_m_s2;
   std::copy(s.inertia().data(), s.inertia().data() + 9, in_.inertia);
@@ -21,7 +22,6 @@ void LaneController::update(ClosedLoopRun* const* runs, const std::vector<int>& 
     if (!loaded_[l]) {
       const double* y = runs[l]->state();
       for (int j = 0; j < kRigidStates; ++j) rigid_[j * L + l] = y[j];
-      loaded_[l] = true;
     }
     const TrajectoryPoint& ref = runs[l]->reference();
     double* to = reference_.data() + l;

@@ -17,18 +17,20 @@ class LaneController {
   // update_to_allocation of runs[l] for every l in lanes, each after its begin_update:
   // going_on[l] is what it returns (false: the run has finished).
   void update(ClosedLoopRun* const* runs, const std::vector<int>& lanes, bool* going_on);
-  // The lanes' rigid states stay here, in lane layout, from the control update to the hold
-  // period and back (SplitStepper::advance_together reads and writes them): a lane gathers its
-  // run's state() only when it is not loaded, that is after its run started or its state was
-  // advanced elsewhere (a lone lane's period, a declined one).
-  SplitStepper::RigidLanes rigid_lanes() { return {rigid_.data(), loaded_}; }
+  // The lanes' rigid states, rolls and roll rates stay here, in lane layout, from the hold period
+  // to the control update and the next period (SplitStepper::advance_together reads and writes
+  // them): a lane is loaded after a period that advance_together took, and unloaded after its
+  // run started or its state was advanced elsewhere (a lone lane's period, a declined one); the
+  // update then gathers its rigid state, and advance_together its state, from its run's state().
+  SplitStepper::LaneStates lane_states() { return {rigid_.data(), roll_.data(), roll_rate_.data(), loaded_}; }
   void set_loaded(int lane, bool loaded) { loaded_[lane] = loaded; }
 
  private:
   kernels::SimdLevel level_;
   kernels::ControllerInput in_;
   std::vector<double> rigid_, reference_;  // in lane layout (controller.hpp)
-  bool loaded_[kernels::kLanes] = {};      // lane l of rigid_ holds its run's state()
+  std::vector<double> roll_, roll_rate_;   // module i of lane l at [i kLanes + l]
+  bool loaded_[kernels::kLanes] = {};      // lane l of rigid_, roll_ and roll_rate_ holds its run's state()
   kernels::ControllerOutput out_;
 };
 

@@ -146,7 +146,7 @@ void SplitStepper::sweep_nodes() {
 
 void SplitStepper::advance_together(SplitStepper* const* steppers, const int* lanes, int count,
                                     const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,
-                                    bool* finite, const RigidLanes* rigid_lanes) {
+                                    bool* finite, const LaneStates* states) {
   if (count < 1 || count > kernels::kLanes)
     throw std::logic_error("split scheme: " + std::to_string(count) + " steppers cannot advance together (1 to " +
                            std::to_string(kernels::kLanes) + ")");
@@ -157,8 +157,9 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   const int n = plant.modules(), nodes = static_cast<int>(first.nodes_.size()), substeps = first.substeps_;
   // Per module and lane, element [i * L + l]: 4 arrays of geometry, then the roll errors and
   // rates at each substep's start and the period's end (2 arrays each), the rolls and rates at
-  // the period's start and the rolls at its end; then the rigid states [j * L + l] (used unless
-  // the caller keeps them, rigid_lanes) and the reference positions at the nodes. The geometry
+  // the period's start and the rolls at its end; then the rigid states [j * L + l] (these and the
+  // rolls and rates at the start unless the caller keeps them: states) and the reference
+  // positions at the nodes. The geometry
   // stays from the call before when the lane holds it already; a lane no stepper uses keeps what
   // it held (finite, and unread).
   std::vector<double>& buffer = first.batch_;
@@ -168,10 +169,12 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   double* rolls = errors + 2 * (substeps + 1) * n * L;  // φ, φ̇ at the start, φ at the end
   double* const own_rigid = rolls + 3 * n * L;
   double* reference = own_rigid + R * L;
-  double* rigid = rigid_lanes ? rigid_lanes->state : own_rigid;
+  double* rigid = states ? states->rigid : own_rigid;
   kernels::RollErrorsInput roll_in;
   roll_in.modules = n, roll_in.substeps = substeps;
-  roll_in.roll = rolls, roll_in.roll_rate = rolls + n * L, roll_in.set_point = commands.roll;
+  double* const roll = states ? states->roll : rolls;
+  double* const roll_rate = states ? states->roll_rate : rolls + n * L;
+  roll_in.roll = roll, roll_in.roll_rate = roll_rate, roll_in.set_point = commands.roll;
   double* roll_end = rolls + 2 * n * L;
   kernels::RigidPeriodInput period;
   period.substeps = substeps;
@@ -191,7 +194,6 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     const int l = lanes[k];
     const SplitStepper& s = *steppers[k];
     const double* yl = y[k];
-    for (int i = 0; i < n; ++i) rolls[i * L + l] = yl[state::roll(i)], rolls[(n + i) * L + l] = yl[state::roll_rate(i)];
     if (first.lane_geometry_[l] != s.geometry_id_) {
       first.lane_geometry_[l] = s.geometry_id_;
       const ModuleGeometry* g = s.plant_.geometry().data();
@@ -200,8 +202,10 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
         geometry[(2 * n + i) * L + l] = g[i].x, geometry[(3 * n + i) * L + l] = g[i].y;
       }
     }
-    if (!rigid_lanes || !rigid_lanes->loaded[l])
+    if (!states || !states->loaded[l]) {
       for (int j = 0; j < R; ++j) rigid[j * L + l] = yl[j];
+      for (int i = 0; i < n; ++i) roll[i * L + l] = yl[state::roll(i)], roll_rate[i * L + l] = yl[state::roll_rate(i)];
+    }
     effort[l] = q[k][0], error[l] = q[k][1];
     if (period.reference)
       for (int m = 0; m < nodes; ++m) {
@@ -268,6 +272,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     q[k][0] = effort[l], q[k][1] = error[l];
     finite[k] = zeros[l] + roll_zeros[l] == 0;
   }
+  // The next period starts where this one ends: every lane at once (a declined lane's are then unread).
+  if (states) std::copy(roll_end, roll_end + n * L, roll), std::copy(last_rate, last_rate + n * L, roll_rate);
 }
 
 SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput& out, int l) {

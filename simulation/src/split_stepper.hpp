@@ -64,17 +64,18 @@ class SplitStepper {
   // structure, reference and gains, and the substeps; at most kernels::kLanes of them.
   // The lanes' geometry stays in the first stepper's lanes between calls; a stepper whose plant
   // changed configuration (Plant::set_config) must say so by configuration_changed first.
-  // The rigid states of advance_together's lanes when the caller keeps them between calls
-  // (LaneController): state j of lane l at [j * kernels::kLanes + l], and loaded[l] true when lane
-  // l holds its stepper's y already, which the call then does not copy in. After the call a lane
-  // holds its period's end state where the period was taken, anything elsewhere.
-  struct RigidLanes {
-    double* state;
+  // The states of advance_together's lanes when the caller keeps them between calls
+  // (LaneController): rigid state j of lane l at [j * kernels::kLanes + l], module i's roll and
+  // roll rate at [i * kernels::kLanes + l], and loaded[l] true when lane l holds its stepper's y
+  // already, which the call then does not copy in. After the call a lane holds its period's end
+  // state where the period was taken, anything elsewhere.
+  struct LaneStates {
+    double *rigid, *roll, *roll_rate;
     const bool* loaded;
   };
   static void advance_together(SplitStepper* const* steppers, const int* lanes, int count,
                                const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,
-                               bool* finite, const RigidLanes* rigid_lanes = nullptr);
+                               bool* finite, const LaneStates* states = nullptr);
   void configuration_changed();
   int substeps() const { return substeps_; }
   const Plant& plant() const { return plant_; }

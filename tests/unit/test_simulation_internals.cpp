@@ -239,7 +239,7 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 }
 
 // Steppers of different configurations advanced together (one lane each, 1 to 8 of
-// them, in the first lanes or spread over them, their commands in lane layout, their rigid
+// them, in the first lanes or spread over them, their commands in lane layout, their
 // states in the caller's lanes or not (some loaded there, some not yet), a period taken
 // by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
@@ -316,20 +316,25 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             }
           const simulation::SplitStepper::LaneCommandArrays commands{held[0].data(), held[1].data(), held[2].data(),
                                                                      held[3].data(), held[4].data()};
-          // The rigid states in the caller's lanes in the second round: the even steppers' loaded
+          // The states in the caller's lanes in the second round: the even steppers' loaded
           // already, the odd ones' lanes holding finite leftovers, which the call must replace.
-          std::vector<double> rigid_state(kRigidStates * kLanes);
-          for (double& x : rigid_state) x = unit(rng);
+          std::vector<double> rigid_state(kRigidStates * kLanes), roll(n * kLanes), roll_rate(n * kLanes);
+          for (auto* v : {&rigid_state, &roll, &roll_rate})
+            for (double& x : *v) x = unit(rng);
           bool loaded[kLanes] = {};
           for (int l = 0; l < count; l += 2) {
             loaded[lane_of[l]] = true;
             for (int j = 0; j < kRigidStates; ++j) rigid_state[j * kLanes + lane_of[l]] = y0[l][j];
+            for (int i = 0; i < n; ++i)
+              roll[i * kLanes + lane_of[l]] = y0[l][state::roll(i)],
+              roll_rate[i * kLanes + lane_of[l]] = y0[l][state::roll_rate(i)];
           }
-          const simulation::SplitStepper::RigidLanes rigid_lanes{rigid_state.data(), loaded};
+          const simulation::SplitStepper::LaneStates lane_states{rigid_state.data(), roll.data(), roll_rate.data(),
+                                                                 loaded};
           bool taken_together[kLanes], finite[kLanes];
           simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), count, commands, ys.data(),
                                                      qs.data(), taken_together, finite,
-                                                     round == 1 ? &rigid_lanes : nullptr);
+                                                     round == 1 ? &lane_states : nullptr);
           for (int l = 0; l < count; ++l) {
             std::vector<double> ya = y0[l], qa = q0[l];
             const std::vector<double>&yt = y[l], &qt = q[l];
@@ -341,9 +346,15 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
             BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
             BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
-            if (ok && round == 1)
+            if (ok && round == 1) {  // the lanes hold the period's end
               for (int j = 0; j < kRigidStates; ++j)
                 BOOST_TEST(std::memcmp(&rigid_state[j * kLanes + lane_of[l]], &ya[j], sizeof(double)) == 0);
+              for (int i = 0; i < n; ++i) {
+                BOOST_TEST(std::memcmp(&roll[i * kLanes + lane_of[l]], &ya[state::roll(i)], sizeof(double)) == 0);
+                BOOST_TEST(std::memcmp(&roll_rate[i * kLanes + lane_of[l]], &ya[state::roll_rate(i)], sizeof(double)) ==
+                           0);
+              }
+            }
             if (ok) {
               const auto is_finite = [](double v) { return std::isfinite(v); };
               const bool all =

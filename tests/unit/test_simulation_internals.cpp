@@ -325,9 +325,10 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           for (int l = 0; l < count; l += 2) {
             loaded[lane_of[l]] = true;
             for (int j = 0; j < kRigidStates; ++j) rigid_state[j * kLanes + lane_of[l]] = y0[l][j];
-            for (int i = 0; i < n; ++i)
-              roll[i * kLanes + lane_of[l]] = y0[l][state::roll(i)],
+            for (int i = 0; i < n; ++i) {
+              roll[i * kLanes + lane_of[l]] = y0[l][state::roll(i)];
               roll_rate[i * kLanes + lane_of[l]] = y0[l][state::roll_rate(i)];
+            }
           }
           const simulation::SplitStepper::LaneStates lane_states{rigid_state.data(), roll.data(), roll_rate.data(),
                                                                  loaded};

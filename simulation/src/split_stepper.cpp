@@ -159,9 +159,8 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   // rates at each substep's start and the period's end (2 arrays each), the rolls and rates at
   // the period's start and the rolls at its end; then the rigid states [j * L + l] (these and the
   // rolls and rates at the start unless the caller keeps them: states) and the reference
-  // positions at the nodes. The geometry
-  // stays from the call before when the lane holds it already; a lane no stepper uses keeps what
-  // it held (finite, and unread).
+  // positions at the nodes. The geometry stays from the call before when the lane holds it
+  // already; a lane no stepper uses keeps what it held (finite, and unread).
   std::vector<double>& buffer = first.batch_;
   buffer.resize((4 + 2 * (substeps + 1) + 3) * n * L + R * L + 3 * nodes * L);
   double* geometry = buffer.data();

@@ -8,7 +8,8 @@ constexpr int L = kernels::kLanes;
 static_assert(kernels::kControllerStates == kRigidStates, "the kernel's state is the plant's rigid state");
 
 LaneController::LaneController(const Structure& s, const ControllerGains& gains, kernels::SimdLevel level)
-    : level_(level), rigid_(kRigidStates * L, 0.0), reference_(kernels::kReferenceFields * L, 0.0) {
+    : level_(level), rigid_(kRigidStates * L, 0.0), reference_(kernels::kReferenceFields * L, 0.0),
+      roll_(s.size() * L, 0.0), roll_rate_(s.size() * L, 0.0) {
   in_.rigid = rigid_.data(), in_.reference = reference_.data();
   in_.mass = s.total_mass_kg(), in_.gravity = s.params().gravity_m_s2;
   std::copy(s.inertia().data(), s.inertia().data() + 9, in_.inertia);
@@ -18,8 +19,10 @@ LaneController::LaneController(const Structure& s, const ControllerGains& gains,
 void LaneController::update(ClosedLoopRun* const* runs, const std::vector<int>& lanes, bool* going_on) {
   using namespace kernels;
   for (int l : lanes) {
-    const double* y = runs[l]->state();
-    for (int j = 0; j < kRigidStates; ++j) rigid_[j * L + l] = y[j];
+    if (!loaded_[l]) {
+      const double* y = runs[l]->state();
+      for (int j = 0; j < kRigidStates; ++j) rigid_[j * L + l] = y[j];
+    }
     const TrajectoryPoint& ref = runs[l]->reference();
     double* to = reference_.data() + l;
     for (int c = 0; c < 3; ++c) {

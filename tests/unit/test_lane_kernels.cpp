@@ -13,22 +13,20 @@
 #include "modopt/form.hpp"
 #include "modopt/plant.hpp"
 #include "modopt/structure.hpp"
+#include "same_bits.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
 
 using namespace modopt;
 using namespace simulation::kernels;
+using modopt::test::same_bits;
 
 namespace {
-
-// The same bits, or NaN for NaN (the payload and sign of a NaN are not the arithmetic's).
-bool same(double a, double b) { return std::isnan(a) ? std::isnan(b) : std::memcmp(&a, &b, sizeof a) == 0; }
 
 struct Case {
   double y[kRigidStates];
@@ -107,13 +105,13 @@ BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scala
           const TrackingError want = tracking_error(x, cases[l].ref);
           const Vector6 wrench = desired_wrench(s, gains, x, cases[l].ref);
           const double c = out.attitude_cosine[l];
-          BOOST_TEST(same(out.position_error[l], want.position_m), to_string(level)
-                                                                       << " trial " << trial << " lane " << l);
-          BOOST_TEST(same(std::acos(std::clamp(c, -1.0, 1.0)), want.attitude_rad),
+          BOOST_TEST(same_bits(out.position_error[l], want.position_m), to_string(level)
+                                                                            << " trial " << trial << " lane " << l);
+          BOOST_TEST(same_bits(std::acos(std::clamp(c, -1.0, 1.0)), want.attitude_rad),
                      to_string(level) << " trial " << trial << " lane " << l);
           for (int r = 0; r < 6; ++r)
-            BOOST_TEST(same(out.wrench[r][l], wrench[r]), to_string(level)
-                                                              << " trial " << trial << " lane " << l << " row " << r);
+            BOOST_TEST(same_bits(out.wrench[r][l], wrench[r]),
+                       to_string(level) << " trial " << trial << " lane " << l << " row " << r);
           ++compared;
           clamped += std::abs(c) > 1;
           diverging += want.position_m > 1;
@@ -165,11 +163,11 @@ BOOST_AUTO_TEST_CASE(the_roll_errors_kernel_follows_the_split_schemes_recurrence
                 const double next0 = in.f00[l] * e0 + in.f01[l] * e1;
                 e1 = in.f10[l] * e0 + in.f11[l] * e1, e0 = next0;
               }
-              BOOST_TEST(same(errors[(2 * n * s + i) * kLanes + l], e0), to_string(level)
-                                                                             << " lane " << l << " start " << s);
-              BOOST_TEST(same(errors[(2 * n * s + n + i) * kLanes + l], e1));
+              BOOST_TEST(same_bits(errors[(2 * n * s + i) * kLanes + l], e0), to_string(level)
+                                                                                  << " lane " << l << " start " << s);
+              BOOST_TEST(same_bits(errors[(2 * n * s + n + i) * kLanes + l], e1));
             }
-            BOOST_TEST(same(end[i * kLanes + l], set_point + e0));
+            BOOST_TEST(same_bits(end[i * kLanes + l], set_point + e0));
             all_finite &= std::isfinite(set_point + e0) && std::isfinite(e1);
           }
           BOOST_TEST((zeros[l] == 0) == all_finite, to_string(level) << " lane " << l);

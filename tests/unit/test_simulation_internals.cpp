@@ -5,6 +5,7 @@
 // reference table against the trajectory, the split scheme's saturated-rotor count against the
 // plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator.
 #include "control_grid.hpp"
+#include "held_commands.hpp"
 #include "kernels/rigid_body.hpp"
 #include "modopt/roll_trig.hpp"
 #include "modopt/simulation/batch_simulator.hpp"
@@ -303,19 +304,11 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           const int n = s.size();
           std::vector<int> lane_of(count);
           for (int l = 0; l < count; ++l) lane_of[l] = round == 0 ? l : l * kLanes / count;
-          std::vector<double> held[5];
-          for (auto& v : held) {
-            v.resize(n * kLanes);
-            for (double& x : v) x = unit(rng);
-          }
-          for (int l = 0; l < count; ++l)
-            for (int i = 0; i < n; ++i) {
-              const ModuleCommand& c = plants[l]->commands()[i];
-              const double values[5] = {c.fy(), c.fz(), c.roll(), c.sin_roll(), c.cos_roll()};
-              for (int v = 0; v < 5; ++v) held[v][i * kLanes + lane_of[l]] = values[v];
-            }
-          const simulation::SplitStepper::LaneCommandArrays commands{held[0].data(), held[1].data(), held[2].data(),
-                                                                     held[3].data(), held[4].data()};
+          test::HeldCommands held(n);
+          for (int v = 0; v < 5; ++v)
+            for (double& x : held.values(v)) x = unit(rng);
+          for (int l = 0; l < count; ++l) held.hold(lane_of[l], plants[l]->commands());
+          const simulation::SplitStepper::LaneCommandArrays commands = held.arrays();
           // The states in the caller's lanes in the second round: the even steppers' loaded
           // already, the odd ones' lanes holding finite leftovers, which the call must replace.
           std::vector<double> rigid_state(kRigidStates * kLanes), roll(n * kLanes), roll_rate(n * kLanes);

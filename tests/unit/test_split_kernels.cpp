@@ -9,6 +9,7 @@
 // A period's state, quadratures, verdict and rotor use at its start must be the scalar
 // stepper's bit for bit, one stepper at a time (the nodes as lanes) and advanced together
 // (configurations as lanes).
+#include "held_commands.hpp"
 #include "modopt/plant.hpp"
 #include "same_bits.hpp"
 #include "split_stepper.hpp"
@@ -136,22 +137,11 @@ BOOST_AUTO_TEST_CASE(lanes_advanced_together_at_the_edges_are_each_scalar_steppe
             ys.push_back(y[l].data()), qs.push_back(q[l].data());
           }
           // The commands in lane layout, as the batch holds them: stepper l in lane l.
-          const int n = s.size();
-          std::vector<double> held[5];
-          for (auto& v : held) v.resize(n * kLanes);
+          test::HeldCommands held(s.size());
           std::vector<int> lane_of(kLanes);
-          for (int l = 0; l < kLanes; ++l) {
-            lane_of[l] = l;
-            for (int i = 0; i < n; ++i) {
-              const ModuleCommand& c = plants[l]->commands()[i];
-              const double values[5] = {c.fy(), c.fz(), c.roll(), c.sin_roll(), c.cos_roll()};
-              for (int v = 0; v < 5; ++v) held[v][i * kLanes + l] = values[v];
-            }
-          }
-          const simulation::SplitStepper::LaneCommandArrays commands{held[0].data(), held[1].data(), held[2].data(),
-                                                                     held[3].data(), held[4].data()};
+          for (int l = 0; l < kLanes; ++l) lane_of[l] = l, held.hold(l, plants[l]->commands());
           bool taken_together[kLanes], finite[kLanes];
-          simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), kLanes, commands, ys.data(),
+          simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), kLanes, held.arrays(), ys.data(),
                                                      qs.data(), taken_together, finite);
           for (int l = 0; l < kLanes; ++l) {
             std::vector<double> ya = y0[l], qa = {0.5, 0.25};

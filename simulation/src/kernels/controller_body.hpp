@@ -29,10 +29,7 @@ template <int W>
     // a zero quaternion left as it is) and toRotationMatrix.
     const V qw = y[6], qx = y[7], qy = y[8], qz = y[9];
     const V z2 = (qx * qx + qz * qz) + (qy * qy + qw * qw);
-    double squared[W], root[W];
-    store<W>(squared, z2);
-    for (int l = 0; l < W; ++l) root[l] = __builtin_sqrt(squared[l]);
-    const V norm = load<W>(root);
+    const V norm = root<W>(z2);
     const auto scaled = z2 > 0;
     const V x = scaled ? qx / norm : qx, yq = scaled ? qy / norm : qy, z = scaled ? qz / norm : qz,
             w = scaled ? qw / norm : qw;
@@ -45,9 +42,7 @@ template <int W>
     // tracking_error: ‖p* − p‖ (squaredNorm in SSE2 pairs), and Rᵀ R* summed left to right.
     const V d0 = ref[kReferencePosition] - y[0], d1 = ref[kReferencePosition + 1] - y[1],
             d2 = ref[kReferencePosition + 2] - y[2];
-    store<W>(squared, (d0 * d0 + d1 * d1) + d2 * d2);
-    for (int l = 0; l < W; ++l) root[l] = __builtin_sqrt(squared[l]);
-    store<W>(out.position_error + base, load<W>(root));
+    store<W>(out.position_error + base, root<W>((d0 * d0 + d1 * d1) + d2 * d2));
     V rel[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {

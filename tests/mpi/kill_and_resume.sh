@@ -7,7 +7,7 @@
 source "$(dirname "$0")/../support/common.sh"
 modopt=$1 mpiexec=$2 data=$3 work=$4
 mkdir -p "$work" && cd "$work" && rm -f ./*.csv ./*.json
-search=(search --form "$data/forms/random/poly-11-s9.txt" --method exhaustive --trajectory lissajous:2 --threads 1 --quiet --json)
+search=(search --form "$data/forms/random/poly-11-s9.txt" --method exhaustive --trajectory lissajous:10 --threads 1 --quiet --json)
 
 "$modopt" "${search[@]}" --out one.csv > one.json
 

@@ -1,7 +1,7 @@
 #pragma once
 // controller's body (controller.hpp), included once by each level's translation unit.
+#include "attitude_body.hpp"
 #include "controller.hpp"
-#include "node_sweep_body.hpp"
 
 namespace modopt::simulation::kernels {
 namespace {
@@ -25,20 +25,8 @@ template <int W>
     V y[kControllerStates], ref[kReferenceFields];
     for (int j = 0; j < kControllerStates; ++j) y[j] = load<W>(in.rigid + j * kLanes + base);
     for (int f = 0; f < kReferenceFields; ++f) ref[f] = load<W>(in.reference + f * kLanes + base);
-    // rigid_state: Eigen's Quaternion::normalized (squaredNorm over (x, y, z, w) in SSE2 pairs;
-    // a zero quaternion left as it is) and toRotationMatrix.
-    const V qw = y[6], qx = y[7], qy = y[8], qz = y[9];
-    const V z2 = (qx * qx + qz * qz) + (qy * qy + qw * qw);
-    const V norm = root<W>(z2);
-    const auto scaled = z2 > 0;
-    const V x = scaled ? qx / norm : qx, yq = scaled ? qy / norm : qy, z = scaled ? qz / norm : qz,
-            w = scaled ? qw / norm : qw;
-    const V tx = 2 * x, ty = 2 * yq, tz = 2 * z;
-    const V twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
-    const V tyy = ty * yq, tyz = tz * yq, tzz = tz * z;
-    const V r[3][3] = {{1 - (tyy + tzz), txy - twz, txz + twy},
-                       {txy + twz, 1 - (txx + tzz), tyz - twx},
-                       {txz - twy, tyz + twx, 1 - (txx + tyy)}};
+    V r[3][3];  // rigid_state's attitude
+    attitude_matrix<W>(y + 6, r);
     // tracking_error: ‖p* − p‖ (squaredNorm in SSE2 pairs), and Rᵀ R* summed left to right.
     const V d0 = ref[kReferencePosition] - y[0], d1 = ref[kReferencePosition + 1] - y[1],
             d2 = ref[kReferencePosition + 2] - y[2];

@@ -1,7 +1,7 @@
 #pragma once
 // rigid_period's body (rigid_body.hpp), included once by each level's
 // translation unit.
-#include "node_sweep_body.hpp"
+#include "attitude_body.hpp"
 #include "rigid_body.hpp"
 
 namespace modopt::simulation::kernels {
@@ -14,26 +14,16 @@ inline void rigid_rhs_lanes(const RigidBodyConstants& body, const Lanes<W>* y, c
   using V = Lanes<W>;
   const double* is = body.inertia;
   const double* inv = body.inertia_inverse;
-  // Eigen's Quaternion::normalized (squaredNorm over (x, y, z, w) in SSE2 pairs) and toRotationMatrix.
+  V r[3][3];
+  attitude_matrix<W>(y + 6, r);
   const V qw = y[6], qx = y[7], qy = y[8], qz = y[9];
-  const V z2 = (qx * qx + qz * qz) + (qy * qy + qw * qw);
-  const V norm = root<W>(z2);
-  const auto scaled = z2 > 0;  // Eigen leaves a zero quaternion as it is
-  const V x = scaled ? qx / norm : qx, yq = scaled ? qy / norm : qy, z = scaled ? qz / norm : qz,
-          w = scaled ? qw / norm : qw;
-  const V tx = 2 * x, ty = 2 * yq, tz = 2 * z;
-  const V twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
-  const V tyy = ty * yq, tyz = tz * yq, tzz = tz * z;
-  const V r00 = 1 - (tyy + tzz), r01 = txy - twz, r02 = txz + twy;
-  const V r10 = txy + twz, r11 = 1 - (txx + tzz), r12 = tyz - twx;
-  const V r20 = txz - twy, r21 = tyz + twx, r22 = 1 - (txx + tyy);
   const V f0 = force[0], f1 = force[1], f2 = force[2];
   for (int j = 0; j < 3; ++j) out[j] = y[3 + j];
-  out[3] = (r00 * f0 + r01 * f1 + r02 * f2) / body.mass;
-  out[4] = (r10 * f0 + r11 * f1 + r12 * f2) / body.mass;
+  out[3] = (r[0][0] * f0 + r[0][1] * f1 + r[0][2] * f2) / body.mass;
+  out[4] = (r[1][0] * f0 + r[1][1] * f1 + r[1][2] * f2) / body.mass;
   // Eigen's 3×3 product: rows 0 and 1 as an SSE2 pair of column sums, row 2 as a reduction
   // that pairs its last two terms.
-  out[5] = (r20 * f0 + (r21 * f1 + r22 * f2)) / body.mass - body.gravity;
+  out[5] = (r[2][0] * f0 + (r[2][1] * f1 + r[2][2] * f2)) / body.mass - body.gravity;
   // q̇ = ½ q ⊗ (0, Ω), from the unnormalised q as Plant::rigid_rhs.
   const V w0 = y[10], w1 = y[11], w2 = y[12];
   out[6] = -0.5 * (qx * w0 + qy * w1 + qz * w2);

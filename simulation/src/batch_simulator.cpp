@@ -143,20 +143,28 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
     const bool together = together_ && holding.size() > 1;
     if (commands_ && !together)
       for (int l : ready) commands_->write_back(l, lanes_[l]->commands());
+    // A lone lane advances its run's state itself: from the lanes, where the last period left it.
+    const SplitStepper::LaneStates lane_states = controller_ ? controller_->lane_states() : SplitStepper::LaneStates{};
+    if (controller_ && !together)
+      for (int l : ready)
+        if (lane_states.loaded[l]) lane_states.write_state(l, s_.size(), lanes_[l]->state());
     for (ClosedLoopRun* lane : holding) lane->begin_hold(together);
     if (together) {
       const int used = static_cast<int>(holding.size());
       steppers.clear(), states.clear(), quadratures.clear();
       for (ClosedLoopRun* lane : holding)
         steppers.push_back(lane->split()), states.push_back(lane->state()), quadratures.push_back(lane->quadratures());
-      bool taken[kernels::kLanes], finite[kernels::kLanes];
-      const SplitStepper::LaneStates lane_states = controller_->lane_states();
+      bool taken[kernels::kLanes], finite[kernels::kLanes], whole[kernels::kLanes];
+      double peak_roll[kernels::kLanes];
+      for (int k = 0; k < used; ++k) whole[k] = holding[k]->reads_state();
+      SplitStepper::LaneStates kept = lane_states;
+      kept.whole = whole, kept.peak_roll = peak_roll;
       SplitStepper::advance_together(steppers.data(), ready.data(), used, commands_->arrays(), states.data(),
-                                     quadratures.data(), taken, finite, &lane_states);
+                                     quadratures.data(), taken, finite, &kept);
       for (int k = 0; k < used; ++k) {
         controller_->set_loaded(ready[k], taken[k]);  // a declined period's fallback advances state() alone
         if (!taken[k]) commands_->write_back(ready[k], holding[k]->commands());
-        holding[k]->end_hold(taken[k], finite[k]);
+        holding[k]->end_hold(taken[k], finite[k], taken[k] && !whole[k] ? &peak_roll[k] : nullptr);
       }
     } else {
       for (ClosedLoopRun* lane : holding) lane->sweep_nodes(), lane->end_hold();

@@ -58,6 +58,7 @@ void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observ
   t_ = 0, j_ = 0;
   finished_ = false;
   measured_ = false;
+  rolls_in_lanes_ = false;
 }
 
 void ClosedLoopRun::finish(Outcome o, std::string reason) {
@@ -160,7 +161,9 @@ bool ClosedLoopRun::update_from_commands() {
     r_.peak_rotor_use = r_.peak_roll_rad = 0;
     if (docks_) r_.peak_dock_utilisation = 0;
   }
-  for (int i = 0; i < n; ++i) r_.peak_roll_rad = std::max(r_.peak_roll_rad, std::abs(y_[state::roll(i)]));
+  if (rolls_in_lanes_) r_.peak_roll_rad = std::max(r_.peak_roll_rad, lane_peak_roll_);
+  else
+    for (int i = 0; i < n; ++i) r_.peak_roll_rad = std::max(r_.peak_roll_rad, std::abs(y_[state::roll(i)]));
   if (!split_) count_rotor_use(plant_.rotor_use(y_.data()));
   if (observer_ || docks_) {
     sample_.thrust.resize(n);
@@ -210,10 +213,13 @@ void ClosedLoopRun::sweep_nodes() {
 }
 
 void ClosedLoopRun::end_hold() {
+  rolls_in_lanes_ = false;
   after_hold(split_ ? split_->end(y_.data(), q_.data()) : integrator_->advance(t_next_, y_.data(), q_.data()));
 }
 
-void ClosedLoopRun::end_hold(bool split_taken, bool finite) {
+void ClosedLoopRun::end_hold(bool split_taken, bool finite, const double* lane_peak_roll) {
+  rolls_in_lanes_ = lane_peak_roll != nullptr;
+  if (rolls_in_lanes_) lane_peak_roll_ = *lane_peak_roll;
   after_hold(split_->conclude(split_taken, finite, y_.data(), q_.data()));
 }
 

@@ -59,9 +59,14 @@ class ClosedLoopRun {
   void end_hold();
   // For SplitStepper::advance_together between begin_hold and end_hold: the run's state and
   // quadratures, and end_hold once it has taken (or declined) the period, with its finiteness.
+  // Whether the run reads more of its state after this period than its angular velocity and
+  // quadratures (the end's tracking check, an observer, the dock loads), which advance_together
+  // otherwise leaves in its lanes; lane_peak_roll is then the largest |φ_i| at the period's end
+  // (SplitStepper::LaneStates::peak_roll), and null where state() holds the rolls.
   double* state() { return y_.data(); }
   double* quadratures() { return q_.data(); }
-  void end_hold(bool split_taken, bool finite);
+  bool reads_state() const { return observer_ || docks_ || j_ + 1 == steps_; }
+  void end_hold(bool split_taken, bool finite, const double* lane_peak_roll = nullptr);
   // The split scheme's stepper between begin_hold and end_hold, or null for another scheme.
   SplitStepper* split() { return split_ ? &split_->stepper() : nullptr; }
 
@@ -108,6 +113,9 @@ class ClosedLoopRun {
   Sample sample_;
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces
+  // Since the last period, which advance_together took: y_'s rolls are stale, and the largest |φ_i|.
+  bool rolls_in_lanes_ = false;
+  double lane_peak_roll_ = 0;
 };
 
 }  // namespace modopt::simulation

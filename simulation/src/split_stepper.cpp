@@ -179,6 +179,9 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   period.substeps = substeps;
   period.reference = plant.has_reference() ? reference : nullptr;
   double effort[L], error[L];
+  // One node sweep input per kind of node (propagator_of): the period's start, a substep's
+  // middle, its end; each lane's propagator from its stepper.
+  kernels::NodeSweepInput in[3];
   // The stepper of each lane; the last one's for a lane without one (its per-lane constants).
   int stepper_of[L];
   for (int l = 0, k = 0; l < L; ++l) stepper_of[l] = k < count && lanes[k] == l ? k++ : count - 1;
@@ -188,6 +191,10 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     roll_in.f00[l] = f(0, 0), roll_in.f01[l] = f(0, 1), roll_in.f10[l] = f(1, 0), roll_in.f11[l] = f(1, 1);
     period.hs[l] = s.hs_;
     effort[l] = error[l] = 0;
+    for (int kind = 0; kind < 3; ++kind) {
+      const Eigen::Matrix2d& p = s.propagator_of(kind);
+      in[kind].p00[l] = p(0, 0), in[kind].p01[l] = p(0, 1), in[kind].p10[l] = p(1, 0), in[kind].p11[l] = p(1, 1);
+    }
   }
   for (int k = 0; k < count; ++k) {
     const int l = lanes[k];
@@ -206,7 +213,11 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
       for (int i = 0; i < n; ++i) roll[i * L + l] = yl[state::roll(i)], roll_rate[i * L + l] = yl[state::roll_rate(i)];
     }
     effort[l] = q[k][0], error[l] = q[k][1];
-    if (period.reference)
+    if (!period.reference) continue;
+    if (s.references_)  // read in place: no copy of each position on the way
+      for (int m = 0; m < nodes; ++m)
+        for (int c = 0; c < 3; ++c) reference[(3 * m + c) * L + l] = s.references_[m][c];
+    else
       for (int m = 0; m < nodes; ++m) {
         const Eigen::Vector3d p = s.reference_at(m);
         for (int c = 0; c < 3; ++c) reference[(3 * m + c) * L + l] = p[c];
@@ -214,23 +225,23 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
   }
   double roll_zeros[L];
   kernels::roll_errors(first.level_, roll_in, errors, roll_end, roll_zeros);  // as begin and write_end form them
-  kernels::NodeSweepInput in;
-  in.modules = n;
-  in.per_lane_modules = true;
-  in.sin_ref = commands.sin_roll, in.cos_ref = commands.cos_roll, in.fy = commands.fy, in.fz = commands.fz;
-  in.axis_x = geometry, in.axis_y = geometry + n * L, in.x = geometry + 2 * n * L, in.y = geometry + 3 * n * L;
-  in.kp = plant.roll_gains().kp, in.kd = plant.roll_gains().kd;
-  in.inertia_per_arm = plant.mixer().inertia_per_arm(), in.force_max = plant.mixer().force_max();
+  for (kernels::NodeSweepInput& input : in) {
+    input.modules = n;
+    input.per_lane_modules = true;
+    input.sin_ref = commands.sin_roll, input.cos_ref = commands.cos_roll, input.fy = commands.fy,
+    input.fz = commands.fz;
+    input.axis_x = geometry, input.axis_y = geometry + n * L, input.x = geometry + 2 * n * L,
+    input.y = geometry + 3 * n * L;
+    input.kp = plant.roll_gains().kp, input.kd = plant.roll_gains().kd;
+    input.inertia_per_arm = plant.mixer().inertia_per_arm(), input.force_max = plant.mixer().force_max();
+  }
   std::vector<kernels::NodeSweepOutput>& swept = first.swept_;
   swept.resize(nodes);
   for (int m = 0; m < nodes; ++m) {
-    for (int l = 0; l < L; ++l) {
-      const Eigen::Matrix2d& p = steppers[stepper_of[l]]->propagator_of(m);
-      in.p00[l] = p(0, 0), in.p01[l] = p(0, 1), in.p10[l] = p(1, 0), in.p11[l] = p(1, 1);
-    }
+    kernels::NodeSweepInput& input = in[m == 0 ? 0 : m % 2 ? 1 : 2];
     const double* at_start = errors + 2 * n * L * start_of(m);
-    in.roll_error = at_start, in.roll_rate = at_start + n * L;
-    kernels::node_sweep(first.level_, in, swept[m]);
+    input.roll_error = at_start, input.roll_rate = at_start + n * L;
+    kernels::node_sweep(first.level_, input, swept[m]);
   }
   // nodes_ok of every lane at once.
   int ok[L];
@@ -243,6 +254,9 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     const kernels::NodeSweepOutput& start = swept[0];
     steppers[k]->rotor_use_at_start_ = {start.rolls_near[l] ? start.saturated[l] : -1, start.peak_rotor[l]};
     any |= (taken[k] = ok[l] != 0);
+    // The fallback advances y from the period's start, which the lanes held (the rigid-body
+    // kernel below overwrites it there).
+    if (!taken[k] && states && states->loaded[l]) states->write_state(l, n, y[k]);
   }
   if (!any) return;
   if (first.body_.mass == 0) {
@@ -265,14 +279,34 @@ void SplitStepper::advance_together(SplitStepper* const* steppers, const int* la
     if (!taken[k]) continue;
     const int l = lanes[k];
     double* yl = y[k];
-    for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
-    for (int i = 0; i < n; ++i)
-      yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
+    if (!states || !states->whole || states->whole[k]) {
+      for (int j = 0; j < R; ++j) yl[j] = rigid[j * L + l];
+      for (int i = 0; i < n; ++i)
+        yl[state::roll(i)] = roll_end[i * L + l], yl[state::roll_rate(i)] = last_rate[i * L + l];
+    } else {
+      for (int j = state::kAngularVelocity; j < R; ++j) yl[j] = rigid[j * L + l];
+    }
     q[k][0] = effort[l], q[k][1] = error[l];
     finite[k] = zeros[l] + roll_zeros[l] == 0;
   }
+  if (!states) return;
+  if (states->peak_roll) {
+    // Every lane at once, in module order from 0, as a run's peak roll over y's rolls.
+    double peak[L];
+    for (int l = 0; l < L; ++l) peak[l] = 0;
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < L; ++l) peak[l] = std::max(peak[l], std::abs(roll_end[i * L + l]));
+    for (int k = 0; k < count; ++k) states->peak_roll[k] = peak[lanes[k]];
+  }
   // The next period starts where this one ends: every lane at once (a declined lane's are then unread).
-  if (states) std::copy(roll_end, roll_end + n * L, roll), std::copy(last_rate, last_rate + n * L, roll_rate);
+  std::copy(roll_end, roll_end + n * L, roll), std::copy(last_rate, last_rate + n * L, roll_rate);
+}
+
+void SplitStepper::LaneStates::write_state(int lane, int modules, double* y) const {
+  constexpr int L = kernels::kLanes;
+  for (int j = 0; j < kRigidStates; ++j) y[j] = rigid[j * L + lane];
+  for (int i = 0; i < modules; ++i)
+    y[state::roll(i)] = roll[i * L + lane], y[state::roll_rate(i)] = roll_rate[i * L + lane];
 }
 
 SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput& out, int l) {

@@ -68,10 +68,18 @@ class SplitStepper {
   // (LaneController): rigid state j of lane l at [j * kernels::kLanes + l], module i's roll and
   // roll rate at [i * kernels::kLanes + l], and loaded[l] true when lane l holds its stepper's y
   // already, which the call then does not copy in. After the call a lane holds its period's end
-  // state where the period was taken, anything elsewhere.
+  // state where the period was taken, anything elsewhere. Then y[k] of a taken period is
+  // written whole only where whole[k] (or whole is null); elsewhere only its angular velocity,
+  // and peak_roll[k] (when given) is the largest |φ_i| at the period's end, as a run's peak roll
+  // takes it from y. A declined period's y[k] holds the period's start, from the lane if it was
+  // loaded, for the full-RHS fallback.
   struct LaneStates {
     double *rigid, *roll, *roll_rate;
     const bool* loaded;
+    const bool* whole = nullptr;
+    double* peak_roll = nullptr;
+    // Lane `lane`'s state into y (modules roll states), for a caller that advances y itself.
+    void write_state(int lane, int modules, double* y) const;
   };
   static void advance_together(SplitStepper* const* steppers, const int* lanes, int count,
                                const LaneCommandArrays& commands, double* const* y, double* const* q, bool* taken,

@@ -20,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 
 using namespace modopt;
@@ -42,8 +43,14 @@ bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
 
-// A batched run's result is the Simulator's: outcome, reason, steps, effort, errors, rotor use.
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// A batched run's result is the Simulator's: outcome, reason, steps, effort, errors, rotor use,
+// the peak roll, rotor and dock loads.
 void same_result(const simulation::Result& got, const simulation::Result& want) {
+  BOOST_TEST(same_bits(got.peak_roll_rad, want.peak_roll_rad));
+  BOOST_TEST(same_bits(got.peak_rotor_use, want.peak_rotor_use));
+  BOOST_TEST(same_bits(got.peak_dock_utilisation, want.peak_dock_utilisation));
   BOOST_TEST((got.outcome == want.outcome));
   BOOST_TEST(got.reason == want.reason);
   BOOST_TEST(got.steps == want.steps);
@@ -245,7 +252,10 @@ BOOST_AUTO_TEST_CASE(every_simd_level_steps_exactly_like_the_scalar_sweeps) {
 // by some and declined by others) take each one's period bit for bit as
 // the scalar stepper alone: state, quadratures, whether it was
 // taken and the saturated rotors, on random commands and roll states, on every level here; and
-// say of a taken period whether its state and quadratures are finite (lane 1 overflows).
+// say of a taken period whether its state and quadratures are finite (lane 1 overflows). With
+// the states in the caller's lanes, a loaded stepper's y is stale before the call: a declined
+// period's y is then its start from the lanes, and a taken period's y is whole only where the
+// caller asks, elsewhere its angular velocity, with the peak |roll| of its end.
 BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
   using simulation::kernels::kLanes;
   using simulation::kernels::SimdLevel;
@@ -299,6 +309,9 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           std::vector<double*> ys, qs;
           for (int l = 0; l < count; ++l)
             y[l] = y0[l], q[l] = q0[l], ys.push_back(y[l].data()), qs.push_back(q[l].data());
+          bool whole[kLanes];  // in the second round, lanes 0 and 1 of every 4 whole, 2 and 3 not
+          double peak_roll[kLanes];
+          for (int l = 0; l < count; ++l) whole[l] = round == 0 || (l / 2) % 2 == 0, peak_roll[l] = -1;
           // Stepper l in lane l, or spread over the lanes in the second round; the commands in
           // lane layout, the lanes without a stepper holding finite leftovers.
           const int n = s.size();
@@ -315,16 +328,17 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
           for (auto* v : {&rigid_state, &roll, &roll_rate})
             for (double& x : *v) x = unit(rng);
           bool loaded[kLanes] = {};
-          for (int l = 0; l < count; l += 2) {
+          for (int l = 0; l < count && round == 1; l += 2) {
             loaded[lane_of[l]] = true;
+            for (double& v : y[l]) v = unit(rng);  // stale: the lanes hold the state
             for (int j = 0; j < kRigidStates; ++j) rigid_state[j * kLanes + lane_of[l]] = y0[l][j];
             for (int i = 0; i < n; ++i) {
               roll[i * kLanes + lane_of[l]] = y0[l][state::roll(i)];
               roll_rate[i * kLanes + lane_of[l]] = y0[l][state::roll_rate(i)];
             }
           }
-          const simulation::SplitStepper::LaneStates lane_states{rigid_state.data(), roll.data(), roll_rate.data(),
-                                                                 loaded};
+          const simulation::SplitStepper::LaneStates lane_states{
+              rigid_state.data(), roll.data(), roll_rate.data(), loaded, whole, peak_roll};
           bool taken_together[kLanes], finite[kLanes];
           simulation::SplitStepper::advance_together(lanes.data(), lane_of.data(), count, commands, ys.data(),
                                                      qs.data(), taken_together, finite,
@@ -335,8 +349,17 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             const bool ok = alone[l]->advance(0.01, 0.005, ya.data(), qa.data());
             (ok ? taken : declined)++;
             BOOST_TEST(taken_together[l] == ok);
-            BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
-                       to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
+            if (!ok || whole[l])
+              BOOST_TEST(std::memcmp(yt.data(), ya.data(), ya.size() * sizeof(double)) == 0,
+                         to_string(level) << " substeps " << substeps << " lanes " << count << " lane " << l);
+            else
+              BOOST_TEST(std::memcmp(yt.data() + state::kAngularVelocity, ya.data() + state::kAngularVelocity,
+                                     3 * sizeof(double)) == 0);
+            if (ok && round == 1) {  // as ClosedLoopRun's peak roll from y
+              double peak = 0;
+              for (int i = 0; i < n; ++i) peak = std::max(peak, std::abs(ya[state::roll(i)]));
+              BOOST_TEST(same_bits(peak_roll[l], peak));
+            }
             BOOST_TEST(std::memcmp(qt.data(), qa.data(), qa.size() * sizeof(double)) == 0);
             BOOST_TEST(together[l]->rotor_use_at_start().saturated == alone[l]->rotor_use_at_start().saturated);
             BOOST_TEST(together[l]->rotor_use_at_start().peak_force_n == alone[l]->rotor_use_at_start().peak_force_n);
@@ -352,7 +375,7 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
             if (ok) {
               const auto is_finite = [](double v) { return std::isfinite(v); };
               const bool all =
-                  std::all_of(yt.begin(), yt.end(), is_finite) && std::all_of(qt.begin(), qt.end(), is_finite);
+                  std::all_of(ya.begin(), ya.end(), is_finite) && std::all_of(qa.begin(), qa.end(), is_finite);
               BOOST_TEST(finite[l] == all);
               (all ? finite_periods : overflowed)++;
             }
@@ -441,6 +464,46 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
   for (std::size_t i = 0; i < ks.size(); ++i) check(got[i], curves[i], i, bound_of(i));
   BOOST_TEST(outcomes.count(Outcome::stopped_at_bound) == 1u);
   BOOST_TEST(outcomes.count(Outcome::completed) == 1u);
+}
+
+// With the dock loads measured, then limited at the median of the peaks measured (so that some
+// runs fail as dock-overload and others not), the batch simulator's results are the
+// Simulator's for every configuration of rect:2x3 bit for bit, the peak dock utilisation among
+// them: these runs read their whole state at each update, which the lanes must write back.
+BOOST_AUTO_TEST_CASE(the_batch_simulator_measures_the_dock_loads_as_the_simulator_does) {
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.16;
+  const Structure s(load_form("rect:2x3"), weak);
+  const auto traj = load_trajectory("lissajous:1");
+  const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
+  std::vector<Config> ks;
+  for (int index = 0; index < 64; ++index) {
+    Config k(6);
+    for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
+    ks.push_back(k);
+  }
+  std::optional<double> limit;
+  for (int pass = 0; pass < 2; ++pass) {
+    simulation::Options o;
+    o.time_phases = false;
+    o.dock_loads = true, o.dock_limit = limit;
+    simulation::Simulator scalar(s, reference, o);
+    simulation::BatchSimulator batch(s, reference, o);
+    const std::vector<simulation::Result> got = batch.run(ks);
+    std::vector<double> peaks;
+    int overloaded = 0;
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const simulation::Result want = scalar.run(ks[i]);
+      if (std::isfinite(want.peak_dock_utilisation)) peaks.push_back(want.peak_dock_utilisation);
+      overloaded += want.outcome == Outcome::dock_overload;
+      BOOST_TEST_CONTEXT("configuration " << i << ", pass " << pass) same_result(got[i], want);
+    }
+    BOOST_TEST_MESSAGE("pass " << pass << ": " << overloaded << " runs dock-overloaded");
+    BOOST_TEST((pass == 0 ? overloaded == 0 : overloaded > 0));
+    BOOST_TEST(peaks.size() > 10u);
+    std::nth_element(peaks.begin(), peaks.begin() + peaks.size() / 2, peaks.end());
+    limit = peaks[peaks.size() / 2];
+  }
 }
 
 // Runs that diverge at the tracking check, each at its own step (tight thresholds), end there

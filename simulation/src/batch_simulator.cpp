@@ -68,7 +68,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
     // Every lane at a control update of a run, or idle while take gives none. A lane whose run
     // ends at an update takes the next configuration and updates again.
     pending.clear(), ready.clear();
-    for (int l = 0; l < lanes(); ++l) pending.push_back(l);
+    for (int l = 0; l < kernels::kLanes; ++l) pending.push_back(l);
     while (!pending.empty()) {
       asking.clear(), controlled.clear();
       for (int l : pending) {
@@ -171,7 +171,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       if (controller_)
         for (int l : ready) controller_->set_loaded(l, false);
     }
-    for (int l = 0; l < lanes(); ++l)
+    for (int l = 0; l < kernels::kLanes; ++l)
       if (busy[l] && lanes_[l]->finished()) conclude(l);
   }
 }

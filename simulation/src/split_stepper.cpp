@@ -320,17 +320,14 @@ SplitStepper::NodeSums SplitStepper::sums_of_lane(const kernels::NodeSweepOutput
   return sums;
 }
 
-void SplitStepper::begin(double t, double h, const double* y, const Eigen::Vector3d* node_references, bool together) {
-  const double hs = h / substeps_;
-  t_ = t, hs_ = hs;
-  references_ = node_references;
-  // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
-  if (std::abs(hs - h_) > 1e-12 * hs) {
-    h_ = hs;
-    half_ = roll_propagator(plant_.roll_gains(), hs / 2);
-    full_ = roll_propagator(plant_.roll_gains(), hs);
-  }
-  if (!together) roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
+void SplitStepper::set_propagators(double hs) {
+  h_ = hs;
+  half_ = roll_propagator(plant_.roll_gains(), hs / 2);
+  full_ = roll_propagator(plant_.roll_gains(), hs);
+}
+
+void SplitStepper::form_roll_errors(const double* y) {
+  roll_errors_at_starts(y, plant_.commands().data(), plant_.modules(), substeps_, full_, starts_.data());
 }
 
 bool SplitStepper::nodes_ok() {
@@ -393,37 +390,22 @@ void SplitIntegrator::reset(double t0, const double* y0, const double* q0) {
   std::copy(q0, q0 + q0_.size(), q0_.begin());
 }
 
-void SplitIntegrator::begin(double t_out, const double* y, const Eigen::Vector3d* node_references, bool together) {
-  t_out_ = t_out;
-  split_.begin(t0_, t_out - t0_, y, node_references, together);
-}
-
 modopt::Outcome SplitIntegrator::conclude(bool taken, double* y, double* q) {
   return conclude(
       taken, taken && all_finite(y, static_cast<int>(y0_.size())) && all_finite(q, static_cast<int>(q0_.size())), y, q);
 }
 
-modopt::Outcome SplitIntegrator::conclude(bool taken, bool finite, double* y, double* q) {
-  if (!taken) {
-    if (start_in_y_) reset(t0_, y, q);
-    fallback_->reset(t0_, y0_.data(), q0_.data());
-    const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
-    message_ = fallback_->message();
-    return fallback;
-  }
-  split_steps_ += split_.substeps();
-  split_nodes_ += 2L * split_.substeps() + 1;
-  if (!finite) {
-    message_ = "split: non-finite state in the period from t = " + std::to_string(t0_) + " s";
-    return modopt::Outcome::integrator_failure;
-  }
-  message_.clear();
-  return modopt::Outcome::completed;
+modopt::Outcome SplitIntegrator::fall_back(double* y, double* q) {
+  if (start_in_y_) reset(t0_, y, q);
+  fallback_->reset(t0_, y0_.data(), q0_.data());
+  const modopt::Outcome fallback = fallback_->advance(t_out_, y, q);
+  message_ = fallback_->message();
+  return fallback;
 }
 
-RotorUse SplitIntegrator::rotor_use_at_start() const {
-  const RotorUse swept = split_.rotor_use_at_start();
-  return swept.saturated >= 0 ? swept : split_.plant().rotor_use(y0_.data());
+modopt::Outcome SplitIntegrator::refuse_non_finite() {
+  message_ = "split: non-finite state in the period from t = " + std::to_string(t0_) + " s";
+  return modopt::Outcome::integrator_failure;
 }
 
 integrators::Stats SplitIntegrator::stats() const {

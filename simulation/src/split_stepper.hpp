@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +48,14 @@ class SplitStepper {
   // together: advance_together follows, which forms the roll errors at the substeps' starts
   // itself, in its lanes, so begin does not.
   void begin(double t, double h, const double* y, const Eigen::Vector3d* node_references = nullptr,
-             bool together = false);
+             bool together = false) {
+    const double hs = h / substeps_;
+    t_ = t, hs_ = hs;
+    references_ = node_references;
+    // Hold periods differ only by rounding ((j+1)·dt − j·dt): the propagators are reused then.
+    if (std::abs(hs - h_) > 1e-12 * hs) set_propagators(hs);
+    if (!together) form_roll_errors(y);
+  }
   void sweep_nodes();              // this stepper's nodes, by its level
   bool end(double* y, double* q);  // the rigid body and quadratures from the nodes
   // The commands of advance_together's lanes: module i of lane l at [i * kernels::kLanes + l]
@@ -105,6 +113,8 @@ class SplitStepper {
   // exp(A τ) of node m: the identity at the period's start, then the substeps' middles and ends.
   const Eigen::Matrix2d& propagator_of(int node) const { return node == 0 ? identity_ : node % 2 ? half_ : full_; }
   static NodeSums sums_of_lane(const kernels::NodeSweepOutput& out, int lane);
+  void set_propagators(double hs);         // half_ and full_ for substeps of hs
+  void form_roll_errors(const double* y);  // starts_ from the period's start y
   // rotor_use_at_start_ from the first node; whether every node lets the split scheme take the period.
   bool nodes_ok();
   // The roll states at the period's end into y, and the quadratures into q.
@@ -161,22 +171,37 @@ class SplitIntegrator final : public integrators::Integrator {
   }
   // advance in phases: begin, then stepper().sweep_nodes() and end, or SplitStepper::advance_together and conclude.
   // y must hold the state of the last reset (as a ClosedLoopRun's does), which advance copies there first.
-  void begin(double t_out, const double* y, const Eigen::Vector3d* node_references = nullptr, bool together = false);
+  void begin(double t_out, const double* y, const Eigen::Vector3d* node_references = nullptr, bool together = false) {
+    t_out_ = t_out;
+    split_.begin(t0_, t_out - t0_, y, node_references, together);
+  }
   modopt::Outcome end(double* y, double* q) { return conclude(split_.end(y, q), y, q); }
   // end after the stepper's end, or SplitStepper::advance_together, returned `taken`: the full-RHS
   // fallback for a period it declined, the finiteness check for one it took.
   modopt::Outcome conclude(bool taken, double* y, double* q);
   // conclude when the caller has checked whether a taken period's y and q are all finite
   // (advance_together's `finite`).
-  modopt::Outcome conclude(bool taken, bool finite, double* y, double* q);
+  modopt::Outcome conclude(bool taken, bool finite, double* y, double* q) {
+    if (!taken) return fall_back(y, q);
+    split_steps_ += split_.substeps();
+    split_nodes_ += 2L * split_.substeps() + 1;
+    if (!finite) return refuse_non_finite();
+    message_.clear();
+    return modopt::Outcome::completed;
+  }
   SplitStepper& stepper() { return split_; }
   const std::string& message() const override { return message_; }
   integrators::Stats stats() const override;
   // Plant::rotor_use at the state of the last reset, from the split scheme's first node sweep
   // when it could tell (no extra sweep), else from the plant.
-  RotorUse rotor_use_at_start() const;
+  RotorUse rotor_use_at_start() const {
+    const RotorUse swept = split_.rotor_use_at_start();
+    return swept.saturated >= 0 ? swept : split_.plant().rotor_use(y0_.data());
+  }
 
  private:
+  modopt::Outcome fall_back(double* y, double* q);  // the full-RHS fallback over the period
+  modopt::Outcome refuse_non_finite();
   SplitStepper split_;
   std::unique_ptr<integrators::Integrator> fallback_;
   double t0_ = 0, t_out_ = 0;

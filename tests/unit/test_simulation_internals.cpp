@@ -64,6 +64,40 @@ void same_result(const simulation::Result& got, const simulation::Result& want) 
   BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
 }
 
+// Every configuration's batched run against the Simulator's, bit for bit (same_result), with
+// o untimed; the Simulator's results.
+std::vector<simulation::Result> batch_as_simulator(const Structure& s, const Trajectory& t, simulation::Options o,
+                                                   const std::vector<Config>& ks) {
+  o.time_phases = false;
+  simulation::Simulator scalar(s, t, o);
+  simulation::BatchSimulator batch(s, t, o);
+  const std::vector<simulation::Result> got = batch.run(ks);
+  std::vector<simulation::Result> want;
+  for (std::size_t i = 0; i < ks.size(); ++i) {
+    want.push_back(scalar.run(ks[i]));
+    BOOST_TEST_CONTEXT("configuration " << i) same_result(got[i], want.back());
+  }
+  return want;
+}
+
+// rect:2x3 with rotors weak enough that some of its configurations fail along lissajous:1.
+Structure weak_rect_2x3() {
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.16;
+  return Structure(load_form("rect:2x3"), weak);
+}
+
+// Every configuration of n modules, by the bits of 0 .. 2^n - 1.
+std::vector<Config> every_config(int n) {
+  std::vector<Config> ks;
+  for (int index = 0; index < (1 << n); ++index) {
+    Config k(n);
+    for (int b = 0; b < n; ++b) k[b] = (index >> b) & 1;
+    ks.push_back(k);
+  }
+  return ks;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_calls_it_only_between_nodes) {
@@ -400,21 +434,14 @@ BOOST_AUTO_TEST_CASE(steppers_advanced_together_step_exactly_like_each_alone) {
 // through run_stream, each configuration with its own bound, from a source that sometimes has
 // none to give (a lane idles and asks again) and pauses until run_stream has returned.
 BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
-  ModuleParams weak;
-  weak.rotor_force_max_n = 0.16;
-  const Structure s(load_form("rect:2x3"), weak);
+  const Structure s = weak_rect_2x3();
   const auto traj = load_trajectory("lissajous:1");
   const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
   simulation::Options o;
   o.time_phases = false;
   simulation::Simulator scalar(s, reference, o);
   simulation::BatchSimulator batch(s, reference, o);
-  std::vector<Config> ks;
-  for (int index = 0; index < 64; ++index) {
-    Config k(6);
-    for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
-    ks.push_back(k);
-  }
+  const std::vector<Config> ks = every_config(6);
   std::map<Outcome, int> outcomes;
   auto check = [&](const simulation::Result& got, const std::vector<double>& got_curve, std::size_t i, double bound) {
     std::vector<double> curve;
@@ -471,32 +498,21 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_gives_the_simulators_results) {
 // Simulator's for every configuration of rect:2x3 bit for bit, the peak dock utilisation among
 // them: these runs read their whole state at each update, which the lanes must write back.
 BOOST_AUTO_TEST_CASE(the_batch_simulator_measures_the_dock_loads_as_the_simulator_does) {
-  ModuleParams weak;
-  weak.rotor_force_max_n = 0.16;
-  const Structure s(load_form("rect:2x3"), weak);
+  const Structure s = weak_rect_2x3();
   const auto traj = load_trajectory("lissajous:1");
   const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
-  std::vector<Config> ks;
-  for (int index = 0; index < 64; ++index) {
-    Config k(6);
-    for (int b = 0; b < 6; ++b) k[b] = (index >> b) & 1;
-    ks.push_back(k);
-  }
+  const std::vector<Config> ks = every_config(6);
   std::optional<double> limit;
   for (int pass = 0; pass < 2; ++pass) {
     simulation::Options o;
-    o.time_phases = false;
     o.dock_loads = true, o.dock_limit = limit;
-    simulation::Simulator scalar(s, reference, o);
-    simulation::BatchSimulator batch(s, reference, o);
-    const std::vector<simulation::Result> got = batch.run(ks);
+    std::vector<simulation::Result> runs;
+    BOOST_TEST_CONTEXT("pass " << pass) runs = batch_as_simulator(s, reference, o, ks);
     std::vector<double> peaks;
     int overloaded = 0;
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      const simulation::Result want = scalar.run(ks[i]);
-      if (std::isfinite(want.peak_dock_utilisation)) peaks.push_back(want.peak_dock_utilisation);
-      overloaded += want.outcome == Outcome::dock_overload;
-      BOOST_TEST_CONTEXT("configuration " << i << ", pass " << pass) same_result(got[i], want);
+    for (const simulation::Result& r : runs) {
+      if (std::isfinite(r.peak_dock_utilisation)) peaks.push_back(r.peak_dock_utilisation);
+      overloaded += r.outcome == Outcome::dock_overload;
     }
     BOOST_TEST_MESSAGE("pass " << pass << ": " << overloaded << " runs dock-overloaded");
     BOOST_TEST((pass == 0 ? overloaded == 0 : overloaded > 0));
@@ -521,18 +537,13 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_diverges_where_the_simulator_does) {
   }
   for (const auto& [position_m, attitude_rad] : {std::pair{0.004, 1.0}, std::pair{1.0, 0.01}}) {
     simulation::Options o;
-    o.time_phases = false;
     o.max_position_error_m = position_m, o.max_attitude_error_rad = attitude_rad;
-    simulation::Simulator scalar(s, reference, o);
-    simulation::BatchSimulator batch(s, reference, o);
-    const std::vector<simulation::Result> got = batch.run(ks);
+    std::vector<simulation::Result> runs;
+    BOOST_TEST_CONTEXT("thresholds " << position_m << " m, " << attitude_rad << " rad")
+    runs = batch_as_simulator(s, reference, o, ks);
     std::map<long, int> diverged_at;
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      const simulation::Result want = scalar.run(ks[i]);
-      if (want.outcome == Outcome::diverged) ++diverged_at[want.steps];
-      BOOST_TEST_CONTEXT("configuration " << i << ", thresholds " << position_m << " m, " << attitude_rad << " rad")
-      same_result(got[i], want);
-    }
+    for (const simulation::Result& r : runs)
+      if (r.outcome == Outcome::diverged) ++diverged_at[r.steps];
     BOOST_TEST_MESSAGE(diverged_at.size() << " distinct steps of divergence");
     BOOST_TEST(diverged_at.size() >= 3u);
   }

@@ -113,7 +113,8 @@ class ClosedLoopRun {
   Sample sample_;
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces
-  // Since the last period, which advance_together took: y_'s rolls are stale, and the largest |φ_i|.
+  // After a period that advance_together took and left in its lanes: y_'s rolls are stale, and
+  // the largest |φ_i| at the period's end.
   bool rolls_in_lanes_ = false;
   double lane_peak_roll_ = 0;
 };

@@ -201,7 +201,7 @@ class SplitIntegrator final : public integrators::Integrator {
 
  private:
   modopt::Outcome fall_back(double* y, double* q);  // the full-RHS fallback over the period
-  modopt::Outcome refuse_non_finite();
+  modopt::Outcome refuse_non_finite();              // integrator_failure, with the message why
   SplitStepper split_;
   std::unique_ptr<integrators::Integrator> fallback_;
   double t0_ = 0, t_out_ = 0;

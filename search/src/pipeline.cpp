@@ -69,7 +69,9 @@ class Pipeline final : public WorkQueue {
     slot.eval = std::move(eval);
     slot.fresh = true;
     slot.ready = true;
-    ready_cv_.notify_all();
+    // Only the row the emitter waits for wakes it: a wake per row cost a context switch on the
+    // workers' cores for every configuration.
+    if (position == emitted_) ready_cv_.notify_all();
   }
   void fail(std::uint64_t position, std::exception_ptr error) override {
     std::lock_guard<std::mutex> lock(mu_);

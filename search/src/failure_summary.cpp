@@ -2,14 +2,47 @@
 
 #include "modopt/search/search.hpp"
 
-#include <regex>
+#include <cstring>
 
 namespace modopt::search {
+namespace {
 
+bool starts_with(const std::string& s, std::size_t at, const char* prefix) {
+  return s.compare(at, std::strlen(prefix), prefix) == 0;
+}
+bool in_number(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E'; }
+
+// The end of " at t = <number> s" or " from t = <number> s" starting at `at`, else `at`. No
+// character of a number is a space, so the longest number is the only one " s" can follow.
+std::size_t end_of_time(const std::string& s, std::size_t at) {
+  std::size_t i = at;
+  if (starts_with(s, i, " at t = ")) i += 8;
+  else if (starts_with(s, i, " from t = ")) i += 10;
+  else return at;
+  const std::size_t digits = i;
+  while (i < s.size() && in_number(s[i])) ++i;
+  return i > digits && starts_with(s, i, " s") ? i + 2 : at;
+}
+
+}  // namespace
+
+// A scan, not std::regex: this runs on the thread that writes the rows, once per failed
+// configuration, where std::regex_replace took longer than writing the row.
 std::string reason_class(const std::string& reason) {
   // The simulator's and integrators' times, and the wrench set's row numbers (evaluator.cpp).
-  static const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )");
-  return std::regex_replace(std::regex_replace(reason, time, ""), wrench, "wrench ");
+  std::string out;
+  out.reserve(reason.size());
+  for (std::size_t i = 0; i < reason.size();) {
+    if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
+    else if (starts_with(reason, i, " at the end")) i += 11;
+    else out += reason[i++];
+  }
+  if (starts_with(out, 0, "wrench ")) {
+    std::size_t i = 7;
+    while (i < out.size() && out[i] >= '0' && out[i] <= '9') ++i;
+    if (i > 7 && i < out.size() && out[i] == ' ') out.erase(7, i + 1 - 7);
+  }
+  return out;
 }
 
 void FailureSummary::add(const Row& row) {

@@ -38,6 +38,10 @@ void ActiveSetAllocator::write_forces(const double* lateral, const double* verti
     out.forces[2 * i] = lateral[i];
     out.forces[2 * i + 1] = vertical[i];
   }
+  set_completed(out);
+}
+
+void ActiveSetAllocator::set_completed(Result& out) {
   out.status = Outcome::completed;
   out.objective = out.residual = std::numeric_limits<double>::quiet_NaN();
   out.message.clear();
@@ -47,6 +51,15 @@ void ActiveSetAllocator::solve_forces(const Vector6& w, Result& out) { solve_par
 
 void ActiveSetAllocator::solve_forces_found(const Vector6& w, const InteriorFound found[2], Result& out) {
   solve_parts(w, found, out);
+}
+
+void ActiveSetAllocator::take_found(const Vector6& w, const InteriorFound found[2], Result& out) {
+  if (!found[0].accepted || !found[1].accepted) throw std::logic_error("take_found: a part was refused");
+  if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
+  vertical_.take_warm_start(found[0]);
+  lateral_.take_warm_start(found[1]);
+  set_completed(out);
+  out.iterations = 0;
 }
 
 void ActiveSetAllocator::solve(const Vector6& w, Result& out) {

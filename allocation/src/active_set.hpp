@@ -15,10 +15,13 @@ class ActiveSetAllocator final : public Allocator {
   void solve_forces(const Vector6& wrench, Result& out) override;  // objective and residual NaN
   const InteriorPath* interior_path() const override { return &interior_; }
   void solve_forces_found(const Vector6& wrench, const InteriorFound found[2], Result& out) override;
+  void take_found(const Vector6& wrench, const InteriorFound found[2], Result& out) override;
 
  private:
   // The forces of both parts' x into out, as a completed solve.
   void write_forces(const double* lateral, const double* vertical, Result& out) const;
+  // out as a completed solve, but for its forces.
+  static void set_completed(Result& out);
   // solve_forces, with what a caller's fast path found (solve_forces_found) or without (null).
   void solve_parts(const Vector6& wrench, const InteriorFound* found, Result& out);
   ForceLimits limits_;

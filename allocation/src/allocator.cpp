@@ -75,6 +75,10 @@ void Allocator::solve_forces_found(const Vector6&, const InteriorFound[2], Resul
   throw std::logic_error("allocator " + name() + " has no fast path");
 }
 
+void Allocator::take_found(const Vector6&, const InteriorFound[2], Result&) {
+  throw std::logic_error("allocator " + name() + " has no fast path");
+}
+
 void min_norm_solve(const Matrix6X& a, const Vector6& wrench, Eigen::VectorXd& x) {
   const Eigen::Matrix<double, 6, 6> g = a * a.transpose();
   x.noalias() = a.transpose() * g.ldlt().solve(wrench);

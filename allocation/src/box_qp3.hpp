@@ -28,6 +28,12 @@ class BoxQp3 {
   Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations,
                 const InteriorFound* found = nullptr);
   const Eigen::VectorXd& x() const { return x_; }
+  // solve's warm start after its fast path accepted `found`, for a caller that keeps found's x:
+  // x() is then not the solution until the next solve.
+  void take_warm_start(const InteriorFound& found) {
+    const long s = found.stride;
+    lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[s], found.lambda[2 * s]);
+  }
   // The fast path as data (interior_path.hpp), with the residual tolerance for rel_tol.
   InteriorPart interior_part(double rel_tol) const;
 

@@ -33,7 +33,7 @@ bool BoxQp3::take_interior(const InteriorFound& found) {
   const long s = found.stride;
   const double* from = found.x;
   for (double *to = x_.data(), *end = to + x_.size(); to != end; ++to, from += s) *to = *from;
-  lambda_ = Eigen::Vector3d(found.lambda[0], found.lambda[s], found.lambda[2 * s]);
+  take_warm_start(found);
   return true;
 }
 

@@ -117,7 +117,7 @@ void BatchSimulator::run_stream(const Take& take, const Done& done, bool effort_
       if (commands_) {
         for (int l : asking)
           if (lanes_[l]->allocation().status == Outcome::completed) commanded.push_back(l);
-        commands_->set(runs.data(), commanded);
+        commands_->set(runs.data(), commanded, allocation_.get());
         for (int l : commanded)
           if (lanes_[l]->reads_commands()) commands_->write_back(l, lanes_[l]->commands());
       }

@@ -44,6 +44,8 @@ class ClosedLoopRun {
   const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
   void allocate();
   allocation::Allocator& allocator() { return *allocator_; }
+  // After LaneAllocation, a completed allocation's forces may be in its lanes instead
+  // (LaneAllocation::forces_in_lanes); update_from_commands reads none.
   allocation::Result& allocation() { return alloc_; }
   bool update_from_allocation();
   // update_from_allocation after a completed allocation whose module commands (for_force's)

@@ -41,6 +41,7 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
   }
   for (int l : lanes) {
     ClosedLoopRun& run = *runs[l];
+    in_lanes_[l] = false;
     if (!has_path_[l]) {
       run.allocate();  // the exact solver
       continue;
@@ -50,7 +51,9 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
       found[p].accepted = accepted_[p][l] != 0;
       found[p].x = x_[p].data() + l, found[p].lambda = lambda_[p].data() + l, found[p].stride = L;
     }
-    run.allocator().solve_forces_found(run.wrench(), found, run.allocation());
+    in_lanes_[l] = found[0].accepted && found[1].accepted;
+    if (in_lanes_[l]) run.allocator().take_found(run.wrench(), found, run.allocation());
+    else run.allocator().solve_forces_found(run.wrench(), found, run.allocation());
   }
 }
 

@@ -3,7 +3,9 @@
 // call per part (kernels/box_interior.hpp): each lane's fast path of the active-set backend
 // (allocation/interior_path.hpp) with its box and residual test; a lane whose test fails, or
 // whose configuration has no fast path, takes its allocator's own solve_forces (the exact
-// solver, with its certificates of infeasibility). Every result is solve_forces's bit for bit.
+// solver, with its certificates of infeasibility). Every result is solve_forces's bit for bit;
+// where the fast path took both parts, the forces stay here (forces_in_lanes) and the run's
+// allocation() holds only the status (Allocator::take_found).
 #include "closed_loop_run.hpp"
 #include "kernels/box_interior.hpp"
 
@@ -19,12 +21,18 @@ class LaneAllocation {
   void load(int lane, const allocation::InteriorPath* path);
   // The allocation of runs[l] for every l in lanes (each after its update_to_allocation).
   void allocate(ClosedLoopRun* const* runs, const std::vector<int>& lanes);
+  // Whether lane l's last allocation is in the lanes rather than in its run's allocation().forces:
+  // module i's Fy at lateral_forces()[i kLanes + l] and its Fz at vertical_forces()[i kLanes + l].
+  bool forces_in_lanes(int lane) const { return in_lanes_[lane]; }
+  const double* lateral_forces() const { return x_[1].data(); }
+  const double* vertical_forces() const { return x_[0].data(); }
 
  private:
   int n_;
   kernels::SimdLevel level_;
   double lo_[2] = {}, hi_[2] = {}, residual_tol_[2] = {};
   bool has_path_[kernels::kLanes] = {};
+  bool in_lanes_[kernels::kLanes] = {};
   // Per part, in lane layout (box_interior.hpp): B, (BBᵀ)⁻¹, w, and the outputs x and λ.
   std::vector<double> b_[2], gram_inverse_[2], w_[2], x_[2], lambda_[2];
   double scale_[kernels::kLanes] = {};

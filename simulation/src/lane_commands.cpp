@@ -12,8 +12,13 @@ LaneCommands::LaneCommands(int modules, double roll_limit_rad, kernels::SimdLeve
   exact_.assign(modules * L, 0);
 }
 
-void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes) {
+void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes, const LaneAllocation* allocation) {
   for (int l : lanes) {
+    if (allocation && allocation->forces_in_lanes(l)) {
+      const double *fy = allocation->lateral_forces(), *fz = allocation->vertical_forces();
+      for (int e = l; e < n_ * L; e += L) fy_[e] = fy[e], fz_[e] = fz[e];
+      continue;
+    }
     const double* forces = runs[l]->allocation().forces.data();
     for (int i = 0; i < n_; ++i) fy_[i * L + l] = forces[2 * i], fz_[i * L + l] = forces[2 * i + 1];
   }

@@ -6,6 +6,7 @@
 // only where the scalar code reads them (write_back).
 #include "closed_loop_run.hpp"
 #include "kernels/roll_set_points.hpp"
+#include "lane_allocation.hpp"
 #include "split_stepper.hpp"
 
 #include <vector>
@@ -16,8 +17,10 @@ class LaneCommands {
  public:
   // level as the lanes' split scheme (not scalar).
   LaneCommands(int modules, double roll_limit_rad, kernels::SimdLevel level);
-  // Into lane l, for every l in lanes: the commands of runs[l]'s completed allocation.
-  void set(ClosedLoopRun* const* runs, const std::vector<int>& lanes);
+  // Into lane l, for every l in lanes: the commands of runs[l]'s completed allocation, its
+  // forces read from `allocation` where they are in its lanes (LaneAllocation::forces_in_lanes;
+  // null: none are).
+  void set(ClosedLoopRun* const* runs, const std::vector<int>& lanes, const LaneAllocation* allocation);
   // Into lane l: commands a run set itself (ClosedLoopRun::update's).
   void hold(int lane, const std::vector<ModuleCommand>& commands);
   // Lane l's commands into a run's.

@@ -3,15 +3,19 @@
 
 // The allocation fast path's SIMD kernel (simulation/src/kernels/box_interior.hpp), on every
 // level this CPU runs, against the active-set allocator it stands in for: each lane's verdict,
-// and the forces and warm start of solve_forces_found from it, are solve_forces's, bit for bit.
+// and the forces and warm start of solve_forces_found from it, are solve_forces's, bit for bit;
+// take_found, where the kernel accepted both parts, leaves the status and warm start that
+// solve_forces_found leaves, and the forces unwritten.
 #include "kernels/box_interior.hpp"
 #include "modopt/allocation/allocator.hpp"
 #include "modopt/form.hpp"
 #include "modopt/structure.hpp"
 
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 using namespace modopt;
@@ -39,7 +43,8 @@ BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) 
       const int n = s.size();
       // Lane l: a configuration (some with a singular BBᵀ: no fast path), its kernel-path
       // allocator and a reference allocator with the same matrix.
-      std::vector<std::unique_ptr<allocation::Allocator>> path, reference;
+      // A third, `taken`, takes take_found where the kernel accepted both parts.
+      std::vector<std::unique_ptr<allocation::Allocator>> path, reference, taken;
       std::vector<double> b[2], gram[2], w[2], x[2], lambda[2];
       for (int p = 0; p < 2; ++p)
         b[p].assign(3 * n * kLanes, 0), gram[p].assign(9 * kLanes, 0), w[p].assign(3 * kLanes, 0),
@@ -54,7 +59,8 @@ BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) 
         fill_allocation_matrix(s, k, a);
         path.push_back(allocation::make_allocator(allocation::Backend::active_set, limits));
         reference.push_back(allocation::make_allocator(allocation::Backend::active_set, limits));
-        path.back()->set_matrix(a), reference.back()->set_matrix(a);
+        taken.push_back(allocation::make_allocator(allocation::Backend::active_set, limits));
+        path.back()->set_matrix(a), reference.back()->set_matrix(a), taken.back()->set_matrix(a);
         const allocation::InteriorPath* ip = path.back()->interior_path();
         BOOST_REQUIRE(ip);
         has_path[l] = ip->part[0].gram_inverse && ip->part[1].gram_inverse;
@@ -97,6 +103,20 @@ BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) 
               found[p].x = found_x[p].data(), found[p].lambda = found_lambda[p].data();
             }
             path[l]->solve_forces_found(wrenches[l], found, got);
+            // Its warm start decides the exact solves of the trials after it: their iterations
+            // and forces below are solve_forces's only if take_found left λ as it should.
+            allocation::Result kept;
+            kept.forces = Eigen::VectorXd::Constant(2 * n, -7.0);
+            if (found[0].accepted && found[1].accepted) {
+              taken[l]->take_found(wrenches[l], found, kept);
+              BOOST_TEST((kept.forces.array() == -7.0).all(), "take_found wrote the forces");
+            } else {
+              taken[l]->solve_forces_found(wrenches[l], found, kept);
+              if (want.status == Outcome::completed) BOOST_TEST(same_bits(kept.forces, want.forces));
+            }
+            BOOST_TEST((kept.status == want.status));
+            BOOST_TEST(kept.iterations == want.iterations);
+            BOOST_TEST(kept.message == want.message);
           } else {
             path[l]->solve_forces(wrenches[l], got);
           }
@@ -119,4 +139,24 @@ BOOST_AUTO_TEST_CASE(the_kernel_decides_and_solves_as_the_active_set_allocator) 
   BOOST_TEST_MESSAGE("lanes accepted " << accepted << ", refused " << rejected << ", singular " << singular);
   BOOST_TEST(accepted > 50);
   BOOST_TEST(rejected > 50);
+}
+
+BOOST_AUTO_TEST_CASE(take_found_refuses_a_wrench_that_is_not_finite) {
+  const ModuleParams params;
+  const Structure s(load_form("rect:2x5"), params);
+  Matrix6X a;
+  fill_allocation_matrix(s, Config(s.size(), 1), a);
+  const auto alloc = allocation::make_allocator(allocation::Backend::active_set, allocation::ForceLimits::from(params));
+  alloc->set_matrix(a);
+  const double zeros[3 * 10] = {};
+  allocation::InteriorFound found[2];
+  for (auto& f : found) f.accepted = true, f.x = zeros, f.lambda = zeros;
+  Vector6 w = Vector6::Zero();
+  w[2] = std::numeric_limits<double>::quiet_NaN();
+  allocation::Result out;
+  BOOST_CHECK_THROW(alloc->take_found(w, found, out), std::invalid_argument);
+  BOOST_CHECK_THROW(alloc->solve_forces(w, out), std::invalid_argument);  // as the exact path
+  w[2] = 0;
+  found[1].accepted = false;
+  BOOST_CHECK_THROW(alloc->take_found(w, found, out), std::logic_error);
 }

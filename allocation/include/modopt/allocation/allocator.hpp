@@ -115,6 +115,11 @@ class Allocator {
   // is taken as found, a refused one goes to the exact solver without the fast path again. Only
   // with interior_path.
   virtual void solve_forces_found(const Vector6& wrench, const InteriorFound found[2], Result& out);
+  // solve_forces_found where the fast path accepted both parts, for a caller that keeps the forces
+  // where found points (the batched simulator's lanes): the warm start and out's status,
+  // iterations and message as solve_forces_found leaves them, but out.forces is not written. A
+  // wrench that is not finite throws, as in solve_forces. Only with interior_path.
+  virtual void take_found(const Vector6& wrench, const InteriorFound found[2], Result& out);
 };
 
 // What dock limits need: the structure (positions, mass, inertia; it must outlive the allocator)

@@ -9,6 +9,7 @@
 #include "lane_allocation.hpp"
 #include "split_stepper.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace modopt::simulation {
@@ -36,6 +37,13 @@ class LaneCommands {
   // Module i of lane l at [i kLanes + l] (lanes without commands hold finite leftovers).
   std::vector<double> fy_, fz_, roll_, sin_roll_, cos_roll_;
   std::vector<int> exact_;
+  // Where the kernel's sine and cosine are not the roll's (exact_ 0): std::sin and std::cos of
+  // the roll, as for_force takes them (with_roll); for the rolls a clamp or a zero force gives,
+  // ±limit and ±0, computed once.
+  void take_sin_cos(int e);
+  static constexpr int kFixedRolls = 4;
+  std::uint64_t fixed_roll_bits_[kFixedRolls];
+  double fixed_sin_[kFixedRolls], fixed_cos_[kFixedRolls];
 };
 
 }  // namespace modopt::simulation

@@ -3,10 +3,12 @@
 
 // The simulation layer's private pieces against the public models they stand in for: the
 // reference table against the trajectory, the split scheme's saturated-rotor count against the
-// plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator.
+// plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator,
+// the lanes' module commands against ModuleCommand::for_force.
 #include "control_grid.hpp"
 #include "held_commands.hpp"
 #include "kernels/rigid_body.hpp"
+#include "lane_commands.hpp"
 #include "modopt/roll_trig.hpp"
 #include "modopt/simulation/batch_simulator.hpp"
 #include "modopt/simulation/plant_ode.hpp"
@@ -473,6 +475,57 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_diverges_where_the_simulator_does) {
     BOOST_TEST_MESSAGE(diverged_at.size() << " distinct steps of divergence");
     BOOST_TEST(diverged_at.size() >= 3u);
   }
+}
+
+// LaneCommands against ModuleCommand::for_force, bit for bit, for forces whose set points the
+// kernel leaves to std::sin and std::cos (clamped at either limit, zero forces of each sign, NaN)
+// among ordinary ones, on every level, in two rounds: the lanes not set keep their commands.
+BOOST_AUTO_TEST_CASE(lane_commands_are_for_forces_commands) {
+  using simulation::kernels::SimdLevel;
+  const ModuleParams params;
+  const Structure s(load_form("rect:2x3"), params);
+  const int n = s.size(), L = simulation::kernels::kLanes;
+  const auto traj = load_trajectory("lissajous:1");
+  const double limit = params.roll_limit_rad, nan = std::numeric_limits<double>::quiet_NaN();
+  const double forces[][2] = {{0.0, 0.0},   {-0.0, 0.0},   {0.0, -0.0},           {-0.0, -0.0}, {1.0, 0.1},
+                              {-1.0, 0.1},  {0.3, -0.2},   {nan, 1.0},            {0.01, 0.2},  {-0.02, 0.15},
+                              {0.2, 0.2},   {-0.2, 0.2},   {1e-300, 0.0},         {0.0, 0.3},   {-0.05, -0.0}};
+  const int kinds = sizeof(forces) / sizeof(forces[0]);
+  std::vector<std::unique_ptr<simulation::ClosedLoopRun>> owned;
+  std::vector<simulation::ClosedLoopRun*> runs;
+  for (int l = 0; l < L; ++l) {
+    owned.push_back(std::make_unique<simulation::ClosedLoopRun>(s, *traj, simulation::Options{}));
+    runs.push_back(owned.back().get());
+    runs.back()->allocation().forces.resize(2 * n);
+  }
+  int checked = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!simulation::kernels::supported(level)) continue;
+    simulation::LaneCommands commands(n, limit, level);
+    for (int round = 0; round < 2; ++round) {
+      std::vector<int> lanes;
+      for (int l = round; l < L; l += 1 + round) {
+        lanes.push_back(l);
+        for (int i = 0; i < n; ++i)
+          for (int c = 0; c < 2; ++c) runs[l]->allocation().forces[2 * i + c] = forces[(l * n + i + 5 * round) % kinds][c];
+      }
+      commands.set(runs.data(), lanes, nullptr);
+      for (int l = 0; l < L; ++l) {
+        std::vector<ModuleCommand> got(n);
+        commands.write_back(l, got);
+        for (int i = 0; i < n; ++i) {
+          const auto& f = runs[l]->allocation().forces;
+          const ModuleCommand want = ModuleCommand::for_force(f[2 * i], f[2 * i + 1], limit);
+          const double g[5] = {got[i].fy(), got[i].fz(), got[i].roll(), got[i].sin_roll(), got[i].cos_roll()};
+          const double w[5] = {want.fy(), want.fz(), want.roll(), want.sin_roll(), want.cos_roll()};
+          BOOST_TEST(std::memcmp(g, w, sizeof g) == 0, to_string(level) << " round " << round << " lane " << l
+                                                                          << " module " << i << " roll " << w[2]);
+          ++checked;
+        }
+      }
+    }
+  }
+  BOOST_TEST(checked >= 2 * L * n);
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

@@ -33,7 +33,7 @@ ClosedLoopRun::ClosedLoopRun(const Structure& s, const Trajectory& trajectory, c
       allocator_(allocation::make_allocator(options.allocator, allocation::ForceLimits::from(s.params()),
                                             options.allocation, allocation::DockModel{&s, s.params().dock})),
       integrator_(make_integrator(ode_, options.integrator, split_)), y_(plant_.state_size()),
-      q_(Plant::quadrature_size()) {
+      q_(Plant::quadrature_size()), attitude_bound_(options.max_attitude_error_rad) {
   if (options.measures_docks()) docks_ = std::make_unique<DockMeter>(s, s.params().dock);
 }
 
@@ -55,6 +55,7 @@ void ClosedLoopRun::start(const Config& k, double effort_bound, Observer* observ
   std::fill(q_.begin(), q_.end(), 0.0);
   if (curve_) curve_->clear(), curve_->reserve(steps_);
   r_ = Result();
+  attitude_bound_.start();
   t_ = 0, j_ = 0;
   finished_ = false;
   measured_ = false;
@@ -115,7 +116,14 @@ bool ClosedLoopRun::begin_update() {
 }
 
 bool ClosedLoopRun::update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench) {
-  if (!check_tracking({position_error, std::acos(std::clamp(attitude_cosine, -1.0, 1.0))})) return diverged();
+  if (!observer_ && attitude_bound_.certain(attitude_cosine)) {  // the acos would pass and raise no maximum
+    r_.max_position_error_m = std::max(r_.max_position_error_m, position_error);
+    if (!(position_error <= options_.max_position_error_m)) return diverged();
+  } else {
+    const double attitude = std::acos(std::clamp(attitude_cosine, -1.0, 1.0));
+    if (attitude >= r_.max_attitude_error_rad) attitude_bound_.maximum_at(attitude_cosine);
+    if (!check_tracking({position_error, attitude})) return diverged();
+  }
   // The state as rigid_state gives it, where update_from_commands reads more than Ω.
   if (observer_ || docks_) x_ = rigid_state(y_.data());
   else x_.angular_velocity = Eigen::Map<const Eigen::Vector3d>(y_.data() + state::kAngularVelocity);

@@ -3,6 +3,7 @@
 // Simulator and the BatchSimulator run the same code: the batch runs the arithmetic of some
 // phases for several runs at once (the controller, the allocation's fast path, the module
 // commands, the split scheme's period) and the rest of each run here.
+#include "attitude_bound.hpp"
 #include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
@@ -37,7 +38,8 @@ class ClosedLoopRun {
   // checks and desired wrenches in one kernel call (LaneController): begin_update (false when
   // the run has finished), then, from the rigid state() and the reference(), the position
   // error, the attitude error's cosine (tracking_error's before its clamp) and the wrench into
-  // update_to_allocation (false when the run has finished).
+  // update_to_allocation (false when the run has finished). Its acos is taken only where it can
+  // change the check, the maximal attitude error or the observer's sample (attitude_bound.hpp).
   bool begin_update();
   const TrajectoryPoint& reference() const { return *ref_; }
   bool update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench);
@@ -108,6 +110,7 @@ class ClosedLoopRun {
   TrajectoryPoint sampled_;
   Vector6 wrench_;  // its desired wrench
   Sample sample_;
+  AttitudeBound attitude_bound_;  // where update_to_allocation(position error, cosine, wrench) needs no acos
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces
 };

@@ -4,7 +4,8 @@
 // The simulation layer's private pieces against the public models they stand in for: the
 // reference table against the trajectory, the split scheme's saturated-rotor count against the
 // plant's, the SIMD node sweeps and the batch simulator against the scalar stepper and Simulator,
-// the lanes' module commands against ModuleCommand::for_force.
+// the lanes' module commands against ModuleCommand::for_force, the acos left out against acos.
+#include "attitude_bound.hpp"
 #include "control_grid.hpp"
 #include "held_commands.hpp"
 #include "kernels/rigid_body.hpp"
@@ -526,6 +527,84 @@ BOOST_AUTO_TEST_CASE(lane_commands_are_for_forces_commands) {
     }
   }
   BOOST_TEST(checked >= 2 * L * n);
+}
+
+// AttitudeBound against the acos it stands in for: along walks of cosines across the threshold's
+// cosine and the running maximum's, one ulp at a time at the edges, beyond ±1 and NaN, a cosine
+// it calls certain passes the check and leaves the maximum's bits as they were.
+BOOST_AUTO_TEST_CASE(the_attitude_bound_skips_only_acos_that_change_nothing) {
+  std::mt19937 rng(25);
+  long skipped = 0, taken = 0, near_edge = 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double threshold : {0.01, 0.3, 1.0, 2.5, M_PI, 4.0, 1e-12, std::numeric_limits<double>::infinity(),
+                                 std::acos(0.999), std::acos(-0.25)}) {
+    const simulation::AttitudeBound bound_of(threshold);
+    for (int walk = 0; walk < 40; ++walk) {
+      simulation::AttitudeBound bound = bound_of;
+      bound.start();
+      double maximum = 0, at_maximum = 1;
+      const double centre = walk % 2 ? std::cos(std::min(threshold, M_PI)) : 1.0 - 1e-3 * (walk % 5);
+      std::uniform_real_distribution<double> step(-3e-9, 3e-9), jump(-0.02, 0.02);
+      double c = centre;
+      for (int k = 0; k < 400; ++k) {
+        if (k % 97 == 0) c = centre + jump(rng);
+        else if (k % 13 == 0) c = std::nextafter(at_maximum + simulation::AttitudeBound::kMargin, k % 2 ? 2.0 : -2.0);
+        else if (k % 11 == 0) c = std::nextafter(std::cos(std::min(threshold, M_PI)), k % 2 ? 2.0 : -2.0);
+        else if (k % 31 == 0) c = k % 2 ? 1.0 + 1e-15 : -1.0 - 1e-15;
+        else if (k == 399) c = nan;
+        else c += step(rng);
+        const double attitude = std::acos(std::clamp(c, -1.0, 1.0));
+        const double raised = std::max(maximum, attitude);
+        if (std::abs(c - at_maximum) < 2 * simulation::AttitudeBound::kMargin) ++near_edge;
+        if (bound.certain(c)) {
+          ++skipped;
+          BOOST_TEST(attitude <= threshold, "cosine " << c << " threshold " << threshold);
+          BOOST_TEST(std::memcmp(&raised, &maximum, sizeof(double)) == 0, "cosine " << c << " raised the maximum");
+        } else {
+          ++taken;
+          if (attitude >= maximum) bound.maximum_at(c), at_maximum = c;
+        }
+        maximum = raised;
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("skipped " << skipped << ", taken " << taken << ", near the maximum's edge " << near_edge);
+  BOOST_TEST(skipped > 10000);
+  BOOST_TEST(taken > 10000);
+  BOOST_TEST(near_edge > 1000);
+  BOOST_TEST(!simulation::AttitudeBound(nan).certain(1.0));  // a NaN threshold fails every check
+  BOOST_TEST(!simulation::AttitudeBound(1.0).certain(nan));
+}
+
+// At the edge of the check: thresholds of exactly a run's maximal attitude error (the run
+// passes at its worst step) and the next double below (it diverges there), batched and scalar.
+BOOST_AUTO_TEST_CASE(the_batch_simulator_checks_the_attitude_at_its_edge_as_the_simulator_does) {
+  const Structure s(load_form("rect:2x5"), ModuleParams{});
+  const auto traj = load_trajectory("lissajous:1");
+  const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
+  std::vector<Config> ks;
+  for (int index = 0; index < 24; ++index) {
+    Config k(10);
+    for (int b = 0; b < 10; ++b) k[b] = ((index * 41 + 7) >> b) & 1;
+    ks.push_back(k);
+  }
+  simulation::Options o;
+  o.time_phases = false;
+  const simulation::Result free_run = simulation::Simulator(s, reference, o).run(ks[3]);
+  BOOST_REQUIRE(free_run.outcome == Outcome::completed);
+  std::map<Outcome, int> outcomes;
+  for (const double threshold : {free_run.max_attitude_error_rad, std::nextafter(free_run.max_attitude_error_rad, 0.0)}) {
+    o.max_attitude_error_rad = threshold;
+    simulation::Simulator scalar(s, reference, o);
+    const std::vector<simulation::Result> got = simulation::BatchSimulator(s, reference, o).run(ks);
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const simulation::Result want = scalar.run(ks[i]);
+      ++outcomes[want.outcome];
+      if (i == 3) BOOST_TEST((want.outcome == (threshold == free_run.max_attitude_error_rad ? Outcome::completed : Outcome::diverged)));
+      BOOST_TEST_CONTEXT("configuration " << i << ", threshold " << threshold) same_result(got[i], want);
+    }
+  }
+  BOOST_TEST(outcomes.size() >= 2u);
 }
 
 BOOST_AUTO_TEST_CASE(simd_levels_parse_and_refuse_what_the_cpu_cannot_run) {

@@ -20,8 +20,9 @@ LaneCommands::LaneCommands(int modules, double roll_limit_rad, kernels::SimdLeve
 }
 
 void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes, const LaneAllocation* allocation) {
-  const bool all_in_lanes = allocation && static_cast<int>(lanes.size()) == L &&
-                            std::all_of(lanes.begin(), lanes.end(), [&](int l) { return allocation->forces_in_lanes(l); });
+  const bool all_in_lanes =
+      allocation && static_cast<int>(lanes.size()) == L &&
+      std::all_of(lanes.begin(), lanes.end(), [&](int l) { return allocation->forces_in_lanes(l); });
   if (all_in_lanes) {  // the lanes are distinct: every lane's forces, as they lie
     std::copy_n(allocation->lateral_forces(), n_ * L, fy_.data());
     std::copy_n(allocation->vertical_forces(), n_ * L, fz_.data());

@@ -60,6 +60,17 @@ void same_result(const simulation::Result& got, const simulation::Result& want) 
   BOOST_TEST(got.integrator_stats.rhs_evals == want.integrator_stats.rhs_evals);
 }
 
+// `count` configurations of 10 modules spread over the 1024: the bits of index · step + offset.
+std::vector<Config> spread_configs(int count, int step, int offset) {
+  std::vector<Config> ks;
+  for (int index = 0; index < count; ++index) {
+    Config k(10);
+    for (int b = 0; b < 10; ++b) k[b] = ((index * step + offset) >> b) & 1;
+    ks.push_back(k);
+  }
+  return ks;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_reference_table_returns_the_trajectory_bit_for_bit_and_calls_it_only_between_nodes) {
@@ -453,12 +464,7 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_diverges_where_the_simulator_does) {
   const Structure s(load_form("rect:2x5"), ModuleParams{});
   const auto traj = load_trajectory("lissajous:1");
   const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
-  std::vector<Config> ks;
-  for (int index = 0; index < 40; ++index) {
-    Config k(10);
-    for (int b = 0; b < 10; ++b) k[b] = ((index * 37 + 11) >> b) & 1;
-    ks.push_back(k);
-  }
+  const std::vector<Config> ks = spread_configs(40, 37, 11);
   for (const auto& [position_m, attitude_rad] : {std::pair{0.004, 1.0}, std::pair{1.0, 0.01}}) {
     simulation::Options o;
     o.time_phases = false;
@@ -488,9 +494,9 @@ BOOST_AUTO_TEST_CASE(lane_commands_are_for_forces_commands) {
   const int n = s.size(), L = simulation::kernels::kLanes;
   const auto traj = load_trajectory("lissajous:1");
   const double limit = params.roll_limit_rad, nan = std::numeric_limits<double>::quiet_NaN();
-  const double forces[][2] = {{0.0, 0.0},   {-0.0, 0.0},   {0.0, -0.0},           {-0.0, -0.0}, {1.0, 0.1},
-                              {-1.0, 0.1},  {0.3, -0.2},   {nan, 1.0},            {0.01, 0.2},  {-0.02, 0.15},
-                              {0.2, 0.2},   {-0.2, 0.2},   {1e-300, 0.0},         {0.0, 0.3},   {-0.05, -0.0}};
+  const double forces[][2] = {{0.0, 0.0},  {-0.0, 0.0}, {0.0, -0.0},   {-0.0, -0.0}, {1.0, 0.1},
+                              {-1.0, 0.1}, {0.3, -0.2}, {nan, 1.0},    {0.01, 0.2},  {-0.02, 0.15},
+                              {0.2, 0.2},  {-0.2, 0.2}, {1e-300, 0.0}, {0.0, 0.3},   {-0.05, -0.0}};
   const int kinds = sizeof(forces) / sizeof(forces[0]);
   std::vector<std::unique_ptr<simulation::ClosedLoopRun>> owned;
   std::vector<simulation::ClosedLoopRun*> runs;
@@ -508,7 +514,8 @@ BOOST_AUTO_TEST_CASE(lane_commands_are_for_forces_commands) {
       for (int l = round; l < L; l += 1 + round) {
         lanes.push_back(l);
         for (int i = 0; i < n; ++i)
-          for (int c = 0; c < 2; ++c) runs[l]->allocation().forces[2 * i + c] = forces[(l * n + i + 5 * round) % kinds][c];
+          for (int c = 0; c < 2; ++c)
+            runs[l]->allocation().forces[2 * i + c] = forces[(l * n + i + 5 * round) % kinds][c];
       }
       commands.set(runs.data(), lanes, nullptr);
       for (int l = 0; l < L; ++l) {
@@ -519,8 +526,8 @@ BOOST_AUTO_TEST_CASE(lane_commands_are_for_forces_commands) {
           const ModuleCommand want = ModuleCommand::for_force(f[2 * i], f[2 * i + 1], limit);
           const double g[5] = {got[i].fy(), got[i].fz(), got[i].roll(), got[i].sin_roll(), got[i].cos_roll()};
           const double w[5] = {want.fy(), want.fz(), want.roll(), want.sin_roll(), want.cos_roll()};
-          BOOST_TEST(std::memcmp(g, w, sizeof g) == 0, to_string(level) << " round " << round << " lane " << l
-                                                                          << " module " << i << " roll " << w[2]);
+          BOOST_TEST(std::memcmp(g, w, sizeof g) == 0,
+                     to_string(level) << " round " << round << " lane " << l << " module " << i << " roll " << w[2]);
           ++checked;
         }
       }
@@ -582,25 +589,23 @@ BOOST_AUTO_TEST_CASE(the_batch_simulator_checks_the_attitude_at_its_edge_as_the_
   const Structure s(load_form("rect:2x5"), ModuleParams{});
   const auto traj = load_trajectory("lissajous:1");
   const simulation::TabulatedTrajectory reference(*traj, simulation::Options{});
-  std::vector<Config> ks;
-  for (int index = 0; index < 24; ++index) {
-    Config k(10);
-    for (int b = 0; b < 10; ++b) k[b] = ((index * 41 + 7) >> b) & 1;
-    ks.push_back(k);
-  }
+  const std::vector<Config> ks = spread_configs(24, 41, 7);
   simulation::Options o;
   o.time_phases = false;
   const simulation::Result free_run = simulation::Simulator(s, reference, o).run(ks[3]);
   BOOST_REQUIRE(free_run.outcome == Outcome::completed);
   std::map<Outcome, int> outcomes;
-  for (const double threshold : {free_run.max_attitude_error_rad, std::nextafter(free_run.max_attitude_error_rad, 0.0)}) {
+  for (const double threshold :
+       {free_run.max_attitude_error_rad, std::nextafter(free_run.max_attitude_error_rad, 0.0)}) {
     o.max_attitude_error_rad = threshold;
     simulation::Simulator scalar(s, reference, o);
     const std::vector<simulation::Result> got = simulation::BatchSimulator(s, reference, o).run(ks);
     for (std::size_t i = 0; i < ks.size(); ++i) {
       const simulation::Result want = scalar.run(ks[i]);
       ++outcomes[want.outcome];
-      if (i == 3) BOOST_TEST((want.outcome == (threshold == free_run.max_attitude_error_rad ? Outcome::completed : Outcome::diverged)));
+      if (i == 3)
+        BOOST_TEST(
+            (want.outcome == (threshold == free_run.max_attitude_error_rad ? Outcome::completed : Outcome::diverged)));
       BOOST_TEST_CONTEXT("configuration " << i << ", threshold " << threshold) same_result(got[i], want);
     }
   }

@@ -20,22 +20,22 @@ LaneCommands::LaneCommands(int modules, double roll_limit_rad, kernels::SimdLeve
 }
 
 void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes, const LaneAllocation* allocation) {
-  const bool all_in_lanes =
-      allocation && static_cast<int>(lanes.size()) == L &&
-      std::all_of(lanes.begin(), lanes.end(), [&](int l) { return allocation->forces_in_lanes(l); });
-  if (all_in_lanes) {  // the lanes are distinct: every lane's forces, as they lie
+  // Every lane set (the lanes are distinct): the fast path's lanes copied whole, then the
+  // forces of the lanes it refused over them.
+  const bool every_lane = allocation && static_cast<int>(lanes.size()) == L;
+  if (every_lane) {
     std::copy_n(allocation->lateral_forces(), n_ * L, fy_.data());
     std::copy_n(allocation->vertical_forces(), n_ * L, fz_.data());
-  } else {
-    for (int l : lanes) {
-      if (allocation && allocation->forces_in_lanes(l)) {
-        const double *fy = allocation->lateral_forces(), *fz = allocation->vertical_forces();
-        for (int e = l; e < n_ * L; e += L) fy_[e] = fy[e], fz_[e] = fz[e];
-        continue;
-      }
-      const double* forces = runs[l]->allocation().forces.data();
-      for (int i = 0; i < n_; ++i) fy_[i * L + l] = forces[2 * i], fz_[i * L + l] = forces[2 * i + 1];
+  }
+  for (int l : lanes) {
+    if (allocation && allocation->forces_in_lanes(l)) {
+      if (every_lane) continue;
+      const double *fy = allocation->lateral_forces(), *fz = allocation->vertical_forces();
+      for (int e = l; e < n_ * L; e += L) fy_[e] = fy[e], fz_[e] = fz[e];
+      continue;
     }
+    const double* forces = runs[l]->allocation().forces.data();
+    for (int i = 0; i < n_; ++i) fy_[i * L + l] = forces[2 * i], fz_[i * L + l] = forces[2 * i + 1];
   }
   // Every lane, in whole registers: the others' commands come out as they were (for_force's of
   // the same forces), and leftovers stay finite.

@@ -3,6 +3,7 @@
 // Simulator and the BatchSimulator run the same code: the batch runs the arithmetic of some
 // phases for several runs at once (the controller, the allocation's fast path, the module
 // commands, the split scheme's period) and the rest of each run here.
+#include "attitude_bound.hpp"
 #include "dock_meter.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/simulator.hpp"
@@ -37,13 +38,16 @@ class ClosedLoopRun {
   // checks and desired wrenches in one kernel call (LaneController): begin_update (false when
   // the run has finished), then, from the rigid state() and the reference(), the position
   // error, the attitude error's cosine (tracking_error's before its clamp) and the wrench into
-  // update_to_allocation (false when the run has finished).
+  // update_to_allocation (false when the run has finished). Its acos is taken only where it can
+  // change the check, the maximal attitude error or the observer's sample (attitude_bound.hpp).
   bool begin_update();
   const TrajectoryPoint& reference() const { return *ref_; }
   bool update_to_allocation(double position_error, double attitude_cosine, const Vector6& wrench);
   const Vector6& wrench() const { return wrench_; }  // the desired wrench W*, after update_to_allocation
   void allocate();
   allocation::Allocator& allocator() { return *allocator_; }
+  // After LaneAllocation, a completed allocation's forces may be in its lanes instead
+  // (LaneAllocation::forces_in_lanes); update_from_commands reads none.
   allocation::Result& allocation() { return alloc_; }
   bool update_from_allocation();
   // update_from_allocation after a completed allocation whose module commands (for_force's)
@@ -111,6 +115,7 @@ class ClosedLoopRun {
   TrajectoryPoint sampled_;
   Vector6 wrench_;  // its desired wrench
   Sample sample_;
+  AttitudeBound attitude_bound_;  // where update_to_allocation(position error, cosine, wrench) needs no acos
   bool finished_ = true;
   bool measured_ = false;  // the margins stay NaN until an update has allocated forces
   // After a period that advance_together took and left in its lanes: y_'s rolls are stale, and

@@ -6,8 +6,10 @@
 // only where the scalar code reads them (write_back).
 #include "closed_loop_run.hpp"
 #include "kernels/roll_set_points.hpp"
+#include "lane_allocation.hpp"
 #include "split_stepper.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace modopt::simulation {
@@ -16,8 +18,10 @@ class LaneCommands {
  public:
   // level as the lanes' split scheme (not scalar).
   LaneCommands(int modules, double roll_limit_rad, kernels::SimdLevel level);
-  // Into lane l, for every l in lanes: the commands of runs[l]'s completed allocation.
-  void set(ClosedLoopRun* const* runs, const std::vector<int>& lanes);
+  // Into lane l, for every l in lanes: the commands of runs[l]'s completed allocation, its
+  // forces read from `allocation` where they are in its lanes (LaneAllocation::forces_in_lanes;
+  // null: none are).
+  void set(ClosedLoopRun* const* runs, const std::vector<int>& lanes, const LaneAllocation* allocation);
   // Into lane l: commands a run set itself (ClosedLoopRun::update's).
   void hold(int lane, const std::vector<ModuleCommand>& commands);
   // Lane l's commands into a run's.
@@ -33,6 +37,13 @@ class LaneCommands {
   // Module i of lane l at [i kLanes + l] (lanes without commands hold finite leftovers).
   std::vector<double> fy_, fz_, roll_, sin_roll_, cos_roll_;
   std::vector<int> exact_;
+  // Where the kernel's sine and cosine are not the roll's (exact_ 0): std::sin and std::cos of
+  // the roll, as for_force takes them (with_roll); for the rolls a clamp or a zero force gives,
+  // ±limit and ±0, computed once.
+  void take_sin_cos(int e);
+  static constexpr int kFixedRolls = 4;
+  std::uint64_t fixed_roll_bits_[kFixedRolls];
+  double fixed_sin_[kFixedRolls], fixed_cos_[kFixedRolls];
 };
 
 }  // namespace modopt::simulation

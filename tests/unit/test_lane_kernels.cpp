@@ -78,32 +78,25 @@ BOOST_AUTO_TEST_CASE(the_kernel_gives_the_tracking_check_and_wrench_of_the_scala
     ++levels;
     for (const ControllerGains& gains : {ControllerGains{}, tuned}) {
       ControllerInput in;
-      std::vector<double> rigid(kRigidStates * kLanes), reference(kReferenceFields * kLanes);
-      in.rigid = rigid.data(), in.reference = reference.data();
+      std::vector<double> rigid(kRigidStates * kLanes);
+      in.rigid = rigid.data();
       in.mass = s.total_mass_kg(), in.gravity = s.params().gravity_m_s2;
       std::copy(s.inertia().data(), s.inertia().data() + 9, in.inertia);
       in.kp = gains.kp, in.kd = gains.kd, in.kr = gains.kr, in.komega = gains.komega;
       for (int trial = 0; trial < 400; ++trial) {
         std::vector<Case> cases;
+        for (int l = 0; l < kLanes; ++l) cases.push_back(random_case(rng, (trial + 3 * l) % 12));
         for (int l = 0; l < kLanes; ++l) {
-          cases.push_back(random_case(rng, (trial + 3 * l) % 12));
-          const Case& c = cases.back();
-          for (int j = 0; j < kRigidStates; ++j) rigid[j * kLanes + l] = c.y[j];
-          const TrajectoryPoint& r = c.ref;
-          const Eigen::Vector3d* vectors[5] = {&r.position, &r.velocity, &r.acceleration, &r.angular_velocity,
-                                               &r.angular_acceleration};
-          const int at[5] = {kReferencePosition, kReferenceVelocity, kReferenceAcceleration, kReferenceAngularVelocity,
-                             kReferenceAngularAcceleration};
-          for (int f = 0; f < 5; ++f)
-            for (int k = 0; k < 3; ++k) reference[(at[f] + k) * kLanes + l] = (*vectors[f])[k];
-          for (int e = 0; e < 9; ++e) reference[(kReferenceAttitude + e) * kLanes + l] = r.attitude.data()[e];
+          for (int j = 0; j < kRigidStates; ++j) rigid[j * kLanes + l] = cases[l].y[j];
+          in.reference[l] = cases[l].ref.position.data();  // where its case keeps it
         }
         ControllerOutput out;
         controller(level, in, out);
         for (int l = 0; l < kLanes; ++l) {
           const RigidBodyState x = rigid_state(cases[l].y);
-          const TrackingError want = tracking_error(x, cases[l].ref);
-          const Vector6 wrench = desired_wrench(s, gains, x, cases[l].ref);
+          const TrajectoryPoint& ref = cases[l].ref;
+          const TrackingError want = tracking_error(x, ref);
+          const Vector6 wrench = desired_wrench(s, gains, x, ref);
           const double c = out.attitude_cosine[l];
           BOOST_TEST(same_bits(out.position_error[l], want.position_m), to_string(level)
                                                                             << " trial " << trial << " lane " << l);

@@ -10,7 +10,7 @@
 
 namespace modopt::simulation::kernels {
 
-// A TrajectoryPoint as consecutive fields (the attitude column-major).
+// A TrajectoryPoint as consecutive fields (the attitude column-major), as it lies in memory.
 constexpr int kReferencePosition = 0, kReferenceVelocity = 3, kReferenceAcceleration = 6, kReferenceAttitude = 9,
               kReferenceAngularVelocity = 18, kReferenceAngularAcceleration = 21, kReferenceFields = 24;
 
@@ -18,7 +18,7 @@ constexpr int kReferencePosition = 0, kReferenceVelocity = 3, kReferenceAccelera
 // Idle lanes may hold anything.
 struct ControllerInput {
   const double* rigid = nullptr;      // rigid state j (plant.hpp's layout) of lane l at [j kLanes + l]
-  const double* reference = nullptr;  // reference field f of lane l at [f kLanes + l]
+  const double* reference[kLanes] = {};  // reference field f of lane l at reference[l][f]
   double mass = 0, gravity = 0;       // n m and g
   double inertia[9] = {};             // I_S, column-major
   double kp = 0, kd = 0, kr = 0, komega = 0;

@@ -14,6 +14,31 @@ template <int W>
   out[2] = m[2][0] * v[0] + (m[2][1] * v[1] + m[2][2] * v[2]);
 }
 
+// Lanes base .. base + W − 1 of the reference fields f0 .. f0 + W − 1 (ref[c] holds field f0 + c):
+// each lane's W consecutive fields loaded as one vector, then the W × W block transposed in
+// log₂ W rounds, each of which interleaves vector k with vector k + W/2 (an index's and a
+// position's bits rotated by one place per round).
+template <int W>
+struct ShuffleIndex {
+  typedef long type __attribute__((vector_size(8 * W)));
+};
+
+template <int W>
+[[gnu::always_inline]] inline void transposed_fields(const double* const* rows, int base, int f0, Lanes<W>* ref) {
+  Lanes<W> v[W];
+  for (int l = 0; l < W; ++l) v[l] = load<W>(rows[base + l] + f0);
+  typename ShuffleIndex<W>::type low, high;
+  for (int p = 0; p < W; ++p) low[p] = p / 2 + (p % 2) * W, high[p] = low[p] + W / 2;
+  for (int round = 1; round < W; round *= 2) {
+    Lanes<W> next[W];
+    for (int k = 0; k < W / 2; ++k)
+      next[2 * k] = __builtin_shuffle(v[k], v[k + W / 2], low),
+               next[2 * k + 1] = __builtin_shuffle(v[k], v[k + W / 2], high);
+    for (int k = 0; k < W; ++k) v[k] = next[k];
+  }
+  for (int c = 0; c < W; ++c) ref[c] = v[c];
+}
+
 template <int W>
 [[gnu::always_inline]] inline void controller_body(const ControllerInput& in, ControllerOutput& out) {
   static_assert(kLanes % W == 0, "the lanes split into whole registers");
@@ -24,7 +49,8 @@ template <int W>
   for (int base = 0; base < kLanes; base += W) {
     V y[kControllerStates], ref[kReferenceFields];
     for (int j = 0; j < kControllerStates; ++j) y[j] = load<W>(in.rigid + j * kLanes + base);
-    for (int f = 0; f < kReferenceFields; ++f) ref[f] = load<W>(in.reference + f * kLanes + base);
+    static_assert(kReferenceFields % W == 0, "the fields split into whole blocks");
+    for (int f0 = 0; f0 < kReferenceFields; f0 += W) transposed_fields<W>(in.reference, base, f0, ref + f0);
     V r[3][3];  // rigid_state's attitude
     attitude_matrix<W>(y + 6, r);
     // tracking_error: ‖p* − p‖ (squaredNorm in SSE2 pairs), and Rᵀ R* summed left to right.

@@ -81,7 +81,8 @@ void LaneAllocation::allocate(ClosedLoopRun* const* runs, const std::vector<int>
 void LaneAllocation::catch_up(int l, ClosedLoopRun& run) {
   if (behind_[l]) {
     allocation::InteriorFound kept[2];
-    for (int p = 0; p < 2; ++p) kept[p].accepted = true, kept[p].lambda = kept_lambda_[p].data() + l, kept[p].stride = L;
+    for (int p = 0; p < 2; ++p)
+      kept[p].accepted = true, kept[p].lambda = kept_lambda_[p].data() + l, kept[p].stride = L;
     run.allocator().take_found(run.wrench(), kept, run.allocation());
   }
   taken_[l] = behind_[l] = false;

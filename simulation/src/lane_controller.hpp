@@ -28,12 +28,12 @@ class LaneController {
  private:
   kernels::SimdLevel level_;
   kernels::ControllerInput in_;
-  std::vector<double> rigid_;              // in lane layout (controller.hpp)
+  std::vector<double> rigid_;  // in lane layout (controller.hpp)
   // Each lane's reference is read where its run keeps it (its table's row or its own sample); a
   // lane that has not run yet reads this one.
   TrajectoryPoint idle_;
-  std::vector<double> roll_, roll_rate_;   // module i of lane l at [i kLanes + l]
-  bool loaded_[kernels::kLanes] = {};      // lane l of rigid_, roll_ and roll_rate_ holds its run's state()
+  std::vector<double> roll_, roll_rate_;  // module i of lane l at [i kLanes + l]
+  bool loaded_[kernels::kLanes] = {};     // lane l of rigid_, roll_ and roll_rate_ holds its run's state()
   kernels::ControllerOutput out_;
 };
 

@@ -11,6 +11,7 @@
 #include "modopt/form.hpp"
 #include "modopt/structure.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -159,4 +160,78 @@ BOOST_AUTO_TEST_CASE(take_found_refuses_a_wrench_that_is_not_finite) {
   w[2] = 0;
   found[1].accepted = false;
   BOOST_CHECK_THROW(alloc->take_found(w, found, out), std::logic_error);
+}
+
+// LaneAllocation takes a finite scale (‖W*‖∞) of a lane whose parts the kernel both accepted as
+// take_found's finiteness check. So the kernel must refuse every part with a NaN, and accept
+// both parts only of wrenches whose scale is infinite or whose components are all finite: here
+// each component in turn NaN, +∞ or −∞, with the rest around hover, and the box's limits
+// finite and infinite.
+BOOST_AUTO_TEST_CASE(the_kernel_accepts_no_wrench_with_a_nan_and_none_with_an_infinity_at_a_finite_scale) {
+  const ModuleParams params;
+  const Structure s(load_form("rect:2x5"), params);
+  const int n = s.size();
+  std::mt19937 rng(2514);
+  Config k(n);
+  for (auto& bit : k) bit = rng() & 1U;
+  Matrix6X a;
+  fill_allocation_matrix(s, k, a);
+  const auto alloc = allocation::make_allocator(allocation::Backend::active_set, allocation::ForceLimits::from(params));
+  alloc->set_matrix(a);
+  const allocation::InteriorPath* ip = alloc->interior_path();
+  BOOST_REQUIRE(ip && ip->part[0].gram_inverse && ip->part[1].gram_inverse);
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  int cases = 0, refused_nan = 0, both_accepted = 0;
+  for (SimdLevel level : {SimdLevel::portable, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (!simulation::kernels::supported(level)) continue;
+    for (bool infinite_box : {false, true}) {
+      for (int row = 0; row < 6; ++row) {
+        for (double odd : {nan, inf, -inf}) {
+          // Lane l: the odd value at `row`, the rest hover pushed by l.
+          std::vector<double> b[2], gram[2], w[2], x[2], lambda[2];
+          double scale[kLanes];
+          for (int p = 0; p < 2; ++p) {
+            b[p].assign(3 * n * kLanes, 0), gram[p].assign(9 * kLanes, 0), w[p].assign(3 * kLanes, 0);
+            x[p].assign(n * kLanes, 0), lambda[p].assign(3 * kLanes, 0);
+          }
+          for (int l = 0; l < kLanes; ++l) {
+            Vector6 wr = Vector6::Constant(0.01 * l);
+            wr[2] += 0.5 * n * params.rotor_force_max_n;
+            wr[row] = odd;
+            scale[l] = wr.cwiseAbs().maxCoeff();  // as LaneAllocation's
+            for (int p = 0; p < 2; ++p) {
+              const int* rows =
+                  p == 0 ? allocation::InteriorPath::kVerticalRows : allocation::InteriorPath::kLateralRows;
+              for (int r = 0; r < 3; ++r) w[p][r * kLanes + l] = wr[rows[r]];
+              for (int e = 0; e < 3 * n; ++e) b[p][e * kLanes + l] = ip->part[p].b[e];
+              for (int e = 0; e < 9; ++e) gram[p][e * kLanes + l] = ip->part[p].gram_inverse[e];
+            }
+          }
+          int verdict[2][kLanes];
+          for (int p = 0; p < 2; ++p) {
+            simulation::kernels::BoxInteriorInput in;
+            in.columns = n, in.b = b[p].data(), in.gram_inverse = gram[p].data(), in.w = w[p].data(), in.scale = scale;
+            in.lo = infinite_box ? -inf : ip->part[p].lo, in.hi = infinite_box ? inf : ip->part[p].hi;
+            in.residual_tol = ip->part[p].residual_tol;
+            simulation::kernels::box_interior(level, in, x[p].data(), lambda[p].data(), verdict[p]);
+          }
+          const int odd_part = row >= 2 && row <= 4 ? 0 : 1;
+          for (int l = 0; l < kLanes; ++l) {
+            ++cases;
+            if (std::isnan(odd)) {
+              BOOST_TEST(verdict[odd_part][l] == 0, to_string(level) << " row " << row << " lane " << l);
+              refused_nan += verdict[odd_part][l] == 0;
+            }
+            if (verdict[0][l] && verdict[1][l]) {
+              ++both_accepted;
+              BOOST_TEST(!(scale[l] <= std::numeric_limits<double>::max()),
+                         to_string(level) << " row " << row << " value " << odd << " lane " << l);
+            }
+          }
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(cases << " lanes, " << refused_nan << " refused for a NaN, " << both_accepted << " accepted");
+  BOOST_TEST(refused_nan > 0);
 }

@@ -15,12 +15,12 @@ constexpr int kReferencePosition = 0, kReferenceVelocity = 3, kReferenceAccelera
               kReferenceAngularVelocity = 18, kReferenceAngularAcceleration = 21, kReferenceFields = 24;
 
 // The lanes' rigid states and references, and what they share: the structure and the gains.
-// Idle lanes may hold anything.
+// Idle lanes may hold any values, but each lane's reference must point to 24 readable doubles.
 struct ControllerInput {
-  const double* rigid = nullptr;      // rigid state j (plant.hpp's layout) of lane l at [j kLanes + l]
+  const double* rigid = nullptr;         // rigid state j (plant.hpp's layout) of lane l at [j kLanes + l]
   const double* reference[kLanes] = {};  // reference field f of lane l at reference[l][f]
-  double mass = 0, gravity = 0;       // n m and g
-  double inertia[9] = {};             // I_S, column-major
+  double mass = 0, gravity = 0;          // n m and g
+  double inertia[9] = {};                // I_S, column-major
   double kp = 0, kd = 0, kr = 0, komega = 0;
 };
 

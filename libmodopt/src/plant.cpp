@@ -57,12 +57,15 @@ MixResult Plant::mix(int i, double roll, double roll_rate, double sin_roll, doub
                     roll_acceleration(gains_, roll - c.roll(), roll_rate));
 }
 
+// mix's applied forces as a saturated pair: the right-hand side needs no commanded forces and no count.
 Plant::ModuleForce Plant::module_force(int i, double roll, double roll_rate) const {
+  const ModuleCommand& c = commands_[i];
   double sn, cs;
-  detail::roll_sincos(commands_[i], roll, sn, cs);
-  const MixResult m = mix(i, roll, roll_rate, sn, cs);
-  return {m.thrust() * thrust_direction(geometry_[i].axis, sn, cs),
-          m.roll_moment(mixer_.rotor_offset_m()) / s_.params().roll_inertia_kg_m2, m.applied.squaredNorm()};
+  detail::roll_sincos(c, roll, sn, cs);
+  const SaturatedPair f = mixer_.saturate(
+      mixer_.command(thrust_along(c.fy(), c.fz(), sn, cs), roll_acceleration(gains_, roll - c.roll(), roll_rate)));
+  return {f.thrust() * thrust_direction(geometry_[i].axis, sn, cs),
+          f.roll_moment(mixer_.rotor_offset_m()) / s_.params().roll_inertia_kg_m2, f.norm2()};
 }
 
 void Plant::rigid_rhs(const double* y, const Eigen::Vector3d& f, const Eigen::Vector3d& m, double* out) const {
@@ -94,11 +97,15 @@ Plant::ModuleSums Plant::module_sums(const double* y, double* ydot) const {
 }
 
 void Plant::rhs_and_quadratures(double t, const double* y, double* ydot, double* qdot) const {
+  rhs_and_quadratures(qdot ? reference_position(t) : Eigen::Vector3d(Eigen::Vector3d::Zero()), y, ydot, qdot);
+}
+
+void Plant::rhs_and_quadratures(const Eigen::Vector3d& reference, const double* y, double* ydot, double* qdot) const {
   const ModuleSums sums = module_sums(y, ydot);
   if (ydot) rigid_rhs(y, sums.force, sums.moment, ydot);
   if (qdot) {
     qdot[0] = std::sqrt(sums.rotor_norm2);
-    qdot[1] = error_rate(reference_position(t), y);
+    qdot[1] = error_rate(reference, y);
   }
 }
 

@@ -104,6 +104,23 @@ struct RotorPair {
 };
 inline RotorForces rotor_forces(const RotorPair& f) { return {f.plus(), f.plus(), f.minus(), f.minus()}; }
 
+// A pair after saturation, the rotor forces (plus, plus, minus, minus): what the plant's
+// right-hand side takes of MixResult::applied, without the Vector4d. Each sum has
+// MixResult's bits: Eigen adds a Vector4d as (f0 + f2) + (f1 + f3) (SSE2 packets) or
+// (f0 + f1) + (f2 + f3), both 2 (plus + minus) exactly; the roll moment keeps rotor_roll_moment's order.
+struct SaturatedPair {
+  double plus, minus;
+  double thrust() const {
+    const double half = plus + minus;
+    return half + half;
+  }
+  double roll_moment(double rotor_offset_m) const { return rotor_offset_m * (plus + plus - minus - minus); }
+  double norm2() const {  // Σ_j f_ij², as applied.squaredNorm()
+    const double half = plus * plus + minus * minus;
+    return half + half;
+  }
+};
+
 // Eq. (7) and the saturation for one module's rotors.
 class RotorMixer {
  public:
@@ -116,6 +133,7 @@ class RotorMixer {
   // Saturation to [0, f_max]; within_limits(f) is saturate(f) == f without the clamp.
   double saturate(double rotor_force) const { return std::clamp(rotor_force, 0.0, force_max_); }
   bool within_limits(double rotor_force) const { return rotor_force >= 0 && rotor_force <= force_max_; }
+  SaturatedPair saturate(const RotorPair& f) const { return {saturate(f.plus()), saturate(f.minus())}; }
   MixResult mix(double thrust, double roll_accel) const {
     MixResult m;
     m.commanded = rotor_forces(command(thrust, roll_accel));

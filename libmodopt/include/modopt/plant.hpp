@@ -72,6 +72,8 @@ class Plant {
   void rhs(double t, const double* y, double* ydot) const;
   void quadratures(double t, const double* y, double* qdot) const;
   void rhs_and_quadratures(double t, const double* y, double* ydot, double* qdot) const;
+  // The same with p*(t) given, as reference_position(t) returned it (PlantOde keeps the last).
+  void rhs_and_quadratures(const Eigen::Vector3d& reference, const double* y, double* ydot, double* qdot) const;
   // Sparsity of ∂f/∂y in compressed columns: the rigid block is dense (13x13), module i's two
   // columns touch v̇, Ω̇ and its own two rows.
   void jacobian_pattern(std::vector<int>& colptr, std::vector<int>& rowind) const;

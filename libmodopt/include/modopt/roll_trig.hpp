@@ -27,9 +27,13 @@ inline bool sincos_about(double sin_ref, double cos_ref, double e, double& sn, d
 }
 
 // sin and cos of `roll` for a module holding command `c`: the series when roll is near the set
-// point, else the library functions.
+// point, else (a NaN error too) the library functions, without the series first.
 inline void roll_sincos(const ModuleCommand& c, double roll, double& sn, double& cs) {
-  if (!sincos_about(c.sin_roll(), c.cos_roll(), roll - c.roll(), sn, cs)) sn = std::sin(roll), cs = std::cos(roll);
+  const double e = roll - c.roll();
+  if (std::abs(e) <= kMaxRollError)
+    sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
+  else
+    sn = std::sin(roll), cs = std::cos(roll);
 }
 
 }  // namespace modopt::detail

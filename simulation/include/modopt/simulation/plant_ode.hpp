@@ -3,6 +3,8 @@
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/plant.hpp"
 
+#include <limits>
+
 namespace modopt::simulation {
 
 class PlantOde final : public integrators::OdeSystem {
@@ -14,15 +16,26 @@ class PlantOde final : public integrators::OdeSystem {
   int size() const override { return p_.state_size(); }
   int quadrature_size() const override { return Plant::quadrature_size(); }
   void rhs(double t, const double* y, double* ydot) override { p_.rhs(t, y, ydot); }
-  void quadratures(double t, const double* y, double* q) override { p_.quadratures(t, y, q); }
+  void quadratures(double t, const double* y, double* q) override {
+    p_.rhs_and_quadratures(reference_at(t), y, nullptr, q);
+  }
   void rhs_and_quadratures(double t, const double* y, double* ydot, double* q) override {
-    p_.rhs_and_quadratures(t, y, ydot, q);
+    p_.rhs_and_quadratures(q ? reference_at(t) : Eigen::Vector3d(Eigen::Vector3d::Zero()), y, ydot, q);
   }
   void jacobian_pattern(std::vector<int>& c, std::vector<int>& r) const override { p_.jacobian_pattern(c, r); }
   void jacobian_values(double t, const double* y, double* v) override { p_.jacobian_values(t, y, v); }
 
  private:
+  // p*(t) depends on t alone: evaluations at one time (RK4's two middle stages, a step's end and
+  // the next step's start) look it up once.
+  const Eigen::Vector3d& reference_at(double t) {
+    if (!(t == reference_t_)) reference_t_ = t, reference_ = p_.reference_position(t);
+    return reference_;
+  }
+
   const Plant& p_;
+  double reference_t_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace modopt::simulation

@@ -25,7 +25,8 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 // roll_sincos as it was: the series first, the library functions when it declines.
 void roll_sincos_oracle(const ModuleCommand& c, double roll, double& sn, double& cs) {
-  if (!detail::sincos_about(c.sin_roll(), c.cos_roll(), roll - c.roll(), sn, cs)) sn = std::sin(roll), cs = std::cos(roll);
+  if (!detail::sincos_about(c.sin_roll(), c.cos_roll(), roll - c.roll(), sn, cs))
+    sn = std::sin(roll), cs = std::cos(roll);
 }
 
 // Module i's contribution through MixResult's Vector4d: force in S, φ̈ and Σ f².
@@ -37,8 +38,8 @@ OracleForce module_force_oracle(const Plant& p, int i, double roll, double roll_
   const ModuleCommand& c = p.commands()[i];
   double sn, cs;
   roll_sincos_oracle(c, roll, sn, cs);
-  const MixResult m =
-      p.mixer().mix(thrust_along(c.fy(), c.fz(), sn, cs), roll_acceleration(p.roll_gains(), roll - c.roll(), roll_rate));
+  const MixResult m = p.mixer().mix(thrust_along(c.fy(), c.fz(), sn, cs),
+                                    roll_acceleration(p.roll_gains(), roll - c.roll(), roll_rate));
   return {m.thrust() * thrust_direction(p.geometry()[i].axis, sn, cs),
           m.roll_moment(p.mixer().rotor_offset_m()) / p.structure().params().roll_inertia_kg_m2,
           m.applied.squaredNorm()};
@@ -105,8 +106,9 @@ BOOST_AUTO_TEST_CASE(a_saturated_pair_sums_as_mix_result_does) {
 
 BOOST_AUTO_TEST_CASE(roll_sincos_takes_the_library_functions_exactly_where_the_series_declined) {
   const double limit = detail::kMaxRollError, nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> errors = {0.0, -0.0, limit, -limit, std::nextafter(limit, 1.0), -std::nextafter(limit, 1.0),
-                                std::nextafter(limit, 0.0), 3.0, -7.5, nan};
+  std::vector<double> errors = {
+      0.0, -0.0, limit, -limit, std::nextafter(limit, 1.0), -std::nextafter(limit, 1.0), std::nextafter(limit, 0.0),
+      3.0, -7.5, nan};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-0.6, 0.6);
   for (int k = 0; k < 20000; ++k) errors.push_back(u(rng));

@@ -30,10 +30,8 @@ inline bool sincos_about(double sin_ref, double cos_ref, double e, double& sn, d
 // point, else (a NaN error too) the library functions, without the series first.
 inline void roll_sincos(const ModuleCommand& c, double roll, double& sn, double& cs) {
   const double e = roll - c.roll();
-  if (std::abs(e) <= kMaxRollError)
-    sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
-  else
-    sn = std::sin(roll), cs = std::cos(roll);
+  if (std::abs(e) <= kMaxRollError) sincos_about(c.sin_roll(), c.cos_roll(), e, sn, cs);
+  else sn = std::sin(roll), cs = std::cos(roll);
 }
 
 }  // namespace modopt::detail

@@ -39,13 +39,33 @@ BOOST_AUTO_TEST_CASE(reason_class_drops_the_time_and_the_wrench_number) {
 // std::regex_replace (the oracle), on reasons near every edge of the scan.
 BOOST_AUTO_TEST_CASE(reason_class_is_the_regular_expressions_replacement) {
   const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )");
-  for (const std::string reason :
-       {"", " at t = 1 s", "at t = 1 s", " at t =  1 s", " at t = s", " at t = 1.5", " at t = 1.5 x s",
-        " from t = -1.5e+05 s", " from t = 1.5E-3 s: tail", "x at t = 1.0 sx", " at t = 1 s at t = 2 s",
-        " at t = 1 s at the end", " at the end at the end", " at the en", "a at the endless", " at t = . s",
-        "wrench 12 infeasible", "wrench 12", "wrench  12 x", "wrench 1 2 x", "wrench x", "wrench 3 at t = 1 s x",
-        "a wrench 12 x", "wrench 7 at the end", " at t = 1 swrench 3 x", "allocation iteration_limit at t = 0.005000 s: "
-        "iteration limit in the vertical (Fz, Mx, My) part"}) {
+  for (const std::string reason : {"",
+                                   " at t = 1 s",
+                                   "at t = 1 s",
+                                   " at t =  1 s",
+                                   " at t = s",
+                                   " at t = 1.5",
+                                   " at t = 1.5 x s",
+                                   " from t = -1.5e+05 s",
+                                   " from t = 1.5E-3 s: tail",
+                                   "x at t = 1.0 sx",
+                                   " at t = 1 s at t = 2 s",
+                                   " at t = 1 s at the end",
+                                   " at the end at the end",
+                                   " at the en",
+                                   "a at the endless",
+                                   " at t = . s",
+                                   "wrench 12 infeasible",
+                                   "wrench 12",
+                                   "wrench  12 x",
+                                   "wrench 1 2 x",
+                                   "wrench x",
+                                   "wrench 3 at t = 1 s x",
+                                   "a wrench 12 x",
+                                   "wrench 7 at the end",
+                                   " at t = 1 swrench 3 x",
+                                   "allocation iteration_limit at t = 0.005000 s: "
+                                   "iteration limit in the vertical (Fz, Mx, My) part"}) {
     const std::string expected = std::regex_replace(std::regex_replace(reason, time, ""), wrench, "wrench ");
     BOOST_TEST(reason_class(reason) == expected, "reason '" << reason << "'");
   }

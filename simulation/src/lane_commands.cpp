@@ -43,7 +43,7 @@ void LaneCommands::set(ClosedLoopRun* const* runs, const std::vector<int>& lanes
                            cos_roll_.data(), exact_.data());
   for (int e = 0; e < n_ * L; e += L) {
     int exact = exact_[e];
-    for (int l = 1; l < L; ++l) exact &= exact_[e + l];  // 1 or -1 where exact: a module exact in every lane
+    for (int l = 1; l < L; ++l) exact &= exact_[e + l];  // 1 where the module is exact in every lane
     if (exact) continue;
     for (int l = 0; l < L; ++l)
       if (!exact_[e + l]) take_sin_cos(e + l);

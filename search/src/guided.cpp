@@ -2,7 +2,8 @@
 // spread of the screened configurations (the statically infeasible too) and descends on coarse
 // previews; a best-first local search on previews (the flight at a coarse control rate, which
 // sees a structure that leans), seeded from the coarse stage's best, the surrogate's best and
-// configurations spread over its ranking, picks the start;
+// configurations spread over its ranking, every second step from the preview the surrogate
+// underrates most, picks the start;
 // then best-first local search on flights: the best completing configuration not yet expanded
 // has its single and mirror-pair flips simulated, so the search descends while it can and then
 // goes on from the next best configuration it knows instead of stopping at the first local
@@ -290,7 +291,8 @@ class Guided {
   // Best-first local search on the previews, within 8/3 of the budget of them (16n for 6n
   // flights; a preview costs about half a flight): from the seeds, the completing preview of
   // least effort whose moves are not all used has its next 4 moves previewed, so the search
-  // follows an improvement as soon as one is seen. A configuration's moves are the n of its
+  // follows an improvement as soon as one is seen; every second step, the most underrated
+  // preview's instead (most_underrated_preview). A configuration's moves are the n of its
   // single, mirror-pair and swap flips of least surrogate that the surrogate finds feasible. The
   // static surrogate ranks configurations that hold their attitude first; the previews see the
   // ones that lean. Swaps keep how many modules are turned, which sets the balance of lateral
@@ -304,8 +306,9 @@ class Guided {
     seeds.resize(std::min(seeds.size(), limit));
     compute_previews(seeds);
     std::map<Config, Moves> moves;  // of every configuration chosen as a centre
-    for (std::set<Config> spent; preview_.size() < limit;) {
-      const auto centre = least_preview(spent);
+    bool underrated = false;        // every second step's centre is the most underrated preview
+    for (std::set<Config> spent; preview_.size() < limit; underrated = !underrated) {
+      const auto centre = underrated ? most_underrated_preview(spent) : least_preview(spent);
       if (!centre) break;
       auto it = moves.find(*centre);
       if (it == moves.end()) it = moves.emplace(*centre, Moves{preview_moves(*centre)}).first;
@@ -375,6 +378,21 @@ class Guided {
     std::optional<std::pair<double, Config>> pick;
     for (const auto& [k, value] : preview_)
       if (value < kInf && !spent.count(k) && (!pick || std::make_pair(value, k) < *pick)) pick.emplace(value, k);
+    if (!pick) return std::nullopt;
+    return pick->second;
+  }
+
+  // The completing preview that is the smallest fraction of its surrogate, not in `spent` (ties:
+  // bits; one the surrogate finds infeasible comes first). The optima that lean are previews far
+  // below their surrogate, and configurations that lean cluster around them (docs/guided.md,
+  // sixth part).
+  std::optional<Config> most_underrated_preview(const std::set<Config>& spent) {
+    std::optional<std::pair<double, Config>> pick;
+    for (const auto& [k, value] : preview_)
+      if (value < kInf && !spent.count(k)) {
+        const double ratio = value / surrogate(k);
+        if (!pick || std::make_pair(ratio, k) < *pick) pick.emplace(ratio, k);
+      }
     if (!pick) return std::nullopt;
     return pick->second;
   }

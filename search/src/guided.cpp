@@ -383,18 +383,18 @@ class Guided {
   }
 
   // The completing preview that is the smallest fraction of its surrogate, not in `spent` (ties:
-  // bits; one the surrogate finds infeasible comes first). The optima that lean are previews far
-  // below their surrogate, and configurations that lean cluster around them (docs/guided.md,
-  // sixth part).
+  // preview, bits, so on a wrench set, where every ratio is 1, it is least_preview's; one the
+  // surrogate finds infeasible comes first). The optima that lean are previews far below their
+  // surrogate, and configurations that lean cluster around them (docs/guided.md, sixth part).
   std::optional<Config> most_underrated_preview(const std::set<Config>& spent) {
-    std::optional<std::pair<double, Config>> pick;
+    std::optional<std::tuple<double, double, Config>> pick;
     for (const auto& [k, value] : preview_)
       if (value < kInf && !spent.count(k)) {
-        const double ratio = value / surrogate(k);
-        if (!pick || std::make_pair(ratio, k) < *pick) pick.emplace(ratio, k);
+        const auto key = std::make_tuple(value / surrogate(k), value, k);
+        if (!pick || key < *pick) pick.emplace(key);
       }
     if (!pick) return std::nullopt;
-    return pick->second;
+    return std::get<2>(*pick);
   }
 
   // k's single flips, then its mirror-pair flips.

@@ -468,6 +468,32 @@ BOOST_AUTO_TEST_CASE(spread_seeds_reach_optima_that_lean) {
   }
 }
 
+// Two optima that lean far below their surrogate, in regions the surrogate ranks low (rank 713
+// of poly-12-s24's 2305 feasible configurations along lissajous-demanding, 212 of poly-10-s28's
+// 411 along waypoints-box-fast) and that are the only configurations within 0.05 % of the
+// optimum. A preview search that always continues from the least preview stopped 0.196 % and
+// 0.055 % above them; with every second step from the preview the surrogate underrates most,
+// guided finds both (docs/guided.md, sixth part).
+BOOST_AUTO_TEST_CASE(underrated_previews_reach_optima_the_surrogate_ranks_low) {
+  for (const auto& [form, task] : {std::pair<std::string, std::string>{"random/poly-12-s24", "lissajous-demanding"},
+                                   {"random/poly-10-s28", "waypoints-box-fast"}}) {
+    Case c(test::data_path("forms/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
+    search::Options o;
+    o.method = search::Method::exhaustive;
+    const std::string name = form.substr(form.find('/') + 1);
+    const search::Row* optimum = nullptr;
+    const auto truth = ground_truth::read(test::data_path("ground_truth/" + task + "/" + name + ".csv.gz"),
+                                          search::make_stamp(c.s, *c.ev, o));
+    for (const auto& r : truth)
+      if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = &r;
+    BOOST_REQUIRE(optimum);
+    const auto g = run(c.s, *c.ev, search::Method::guided, 2);
+    BOOST_TEST(g.best_config == optimum->bits, task);
+    BOOST_TEST(std::abs(g.best_effort.value() - optimum->run.effort_n_s) <= 1e-9 * optimum->run.effort_n_s, task);
+    BOOST_TEST(g.configurations_simulated <= 6L * c.s.size());
+  }
+}
+
 // A resume cut inside the escape phase, with a budget given, replays exactly.
 BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
   Case c(test::data_path("forms/random/poly-9-s5.txt"), "lissajous:1");

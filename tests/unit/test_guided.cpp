@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 
 using namespace modopt;
 
@@ -44,6 +45,18 @@ struct Case {
       : s(load_form(form), kParams), traj(load_trajectory(trajectory)),
         ev(search::make_simulate_evaluator(s, *traj, simulation::Options{})) {}
 };
+
+// The optimum of a stored exhaustive ground truth (checked against its stamp), by effort.
+search::Row stored_optimum(const Case& c, const std::string& task, const std::string& form) {
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  std::optional<search::Row> optimum;
+  for (const auto& r : ground_truth::read(test::data_path("ground_truth/" + task + "/" + form + ".csv.gz"),
+                                          search::make_stamp(c.s, *c.ev, o)))
+    if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = r;
+  BOOST_REQUIRE(optimum);
+  return *optimum;
+}
 
 }  // namespace
 
@@ -427,12 +440,7 @@ BOOST_AUTO_TEST_CASE(guided_rows_agree_with_the_stored_ground_truth_of_new_tasks
 // (docs/guided.md).
 BOOST_AUTO_TEST_CASE(expanding_the_underrated_reaches_a_leaning_optimum) {
   Case c(test::data_path("forms/random/poly-11-s30.txt"), test::data_path("trajectories/waypoints-box-fast.json"));
-  search::Options o;
-  o.method = search::Method::exhaustive;
-  double best = INFINITY;
-  for (const auto& r : ground_truth::read(test::data_path("ground_truth/waypoints-box-fast/poly-11-s30.csv.gz"),
-                                          search::make_stamp(c.s, *c.ev, o)))
-    if (r.run.completed()) best = std::min(best, r.run.effort_n_s);
+  const double best = stored_optimum(c, "waypoints-box-fast", "poly-11-s30").run.effort_n_s;
   const auto g = run(c.s, *c.ev, search::Method::guided, 2);
   BOOST_TEST(g.best_effort.value() >= best * (1 - 1e-12));
   BOOST_TEST(g.best_effort.value() <= best * 1.002,
@@ -452,18 +460,11 @@ BOOST_AUTO_TEST_CASE(spread_seeds_reach_optima_that_lean) {
                                    {"rect-2x5", "waypoints-box-fast"},
                                    {"t-10", "waypoints-zigzag-fast"}}) {
     Case c(test::data_path("forms/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
-    search::Options o;
-    o.method = search::Method::exhaustive;
-    const search::Row* optimum = nullptr;
-    const auto truth = ground_truth::read(test::data_path("ground_truth/" + task + "/" + form + ".csv.gz"),
-                                          search::make_stamp(c.s, *c.ev, o));
-    for (const auto& r : truth)
-      if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = &r;
-    BOOST_REQUIRE(optimum);
-    if (form == "t-10") BOOST_TEST(std::isinf(c.ev->surrogate(parse_config(optimum->bits, 10))));
+    const search::Row optimum = stored_optimum(c, task, form);
+    if (form == "t-10") BOOST_TEST(std::isinf(c.ev->surrogate(parse_config(optimum.bits, 10))));
     const auto g = run(c.s, *c.ev, search::Method::guided, 2);
-    BOOST_TEST(g.best_config == optimum->bits, task);
-    BOOST_TEST(std::abs(g.best_effort.value() - optimum->run.effort_n_s) <= 1e-9 * optimum->run.effort_n_s, task);
+    BOOST_TEST(g.best_config == optimum.bits, task);
+    BOOST_TEST(std::abs(g.best_effort.value() - optimum.run.effort_n_s) <= 1e-9 * optimum.run.effort_n_s, task);
     BOOST_TEST(g.configurations_simulated <= 60);
   }
 }
@@ -475,21 +476,13 @@ BOOST_AUTO_TEST_CASE(spread_seeds_reach_optima_that_lean) {
 // 0.055 % above them; with every second step from the preview the surrogate underrates most,
 // guided finds both (docs/guided.md, sixth part).
 BOOST_AUTO_TEST_CASE(underrated_previews_reach_optima_the_surrogate_ranks_low) {
-  for (const auto& [form, task] : {std::pair<std::string, std::string>{"random/poly-12-s24", "lissajous-demanding"},
-                                   {"random/poly-10-s28", "waypoints-box-fast"}}) {
-    Case c(test::data_path("forms/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
-    search::Options o;
-    o.method = search::Method::exhaustive;
-    const std::string name = form.substr(form.find('/') + 1);
-    const search::Row* optimum = nullptr;
-    const auto truth = ground_truth::read(test::data_path("ground_truth/" + task + "/" + name + ".csv.gz"),
-                                          search::make_stamp(c.s, *c.ev, o));
-    for (const auto& r : truth)
-      if (r.run.completed() && (!optimum || r.run.effort_n_s < optimum->run.effort_n_s)) optimum = &r;
-    BOOST_REQUIRE(optimum);
+  for (const auto& [form, task] : {std::pair<std::string, std::string>{"poly-12-s24", "lissajous-demanding"},
+                                   {"poly-10-s28", "waypoints-box-fast"}}) {
+    Case c(test::data_path("forms/random/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
+    const search::Row optimum = stored_optimum(c, task, form);
     const auto g = run(c.s, *c.ev, search::Method::guided, 2);
-    BOOST_TEST(g.best_config == optimum->bits, task);
-    BOOST_TEST(std::abs(g.best_effort.value() - optimum->run.effort_n_s) <= 1e-9 * optimum->run.effort_n_s, task);
+    BOOST_TEST(g.best_config == optimum.bits, task);
+    BOOST_TEST(std::abs(g.best_effort.value() - optimum.run.effort_n_s) <= 1e-9 * optimum.run.effort_n_s, task);
     BOOST_TEST(g.configurations_simulated <= 6L * c.s.size());
   }
 }

@@ -87,6 +87,7 @@ void run(const SimulateOptions& o) {
   const Config k = parse_config(e.config, s.size());
   const auto trajectory = load_trajectory(e.trajectory);
   const simulation::Options& options = e.simulation;
+  simulation::require_task_spans_a_control_period(*trajectory, options);
   simulation::Simulator sim(s, *trajectory, options);
   std::unique_ptr<AtomicFile> csv;  // in place only once complete
   std::unique_ptr<CsvSeries> series;

@@ -39,6 +39,7 @@ py::dict simulate(const Structure& s, py::handle config, py::handle trajectory_n
   const auto trajectory = is_trajectory_arrays(trajectory_name) ? trajectory_from_arrays(trajectory_name)
                                                                 : load_trajectory(to_trajectory(trajectory_name));
   const simulation::Options options = to_simulation_options(kwargs);
+  simulation::require_task_spans_a_control_period(*trajectory, options);
   simulation::Simulator sim(s, *trajectory, options);
   Series series;
   simulation::Result r;

@@ -14,6 +14,7 @@ DockFlight fly_with_dock_loads(const Structure& s, const Config& k, const Trajec
         series->times_s.push_back(t);
         series->utilisation.insert(series->utilisation.end(), u.begin(), u.end());
       });
+  simulation::require_task_spans_a_control_period(trajectory, options);
   simulation::Simulator sim(s, trajectory, options);
   f.result = sim.run(k, std::numeric_limits<double>::infinity(), f.recorder.get());
   return f;

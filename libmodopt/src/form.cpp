@@ -187,7 +187,8 @@ Form load_form(const std::string& source) {
   Form f;
   if (path_exists(source)) {
     const std::string text = read_text_file(source, "form file");
-    f = ends_with(source, ".json") ? form_from_json(text, source) : form_from_picture(text, source);
+    const bool json = ends_with(lowercase(source), ".json") || starts_like_json(text);
+    f = json ? form_from_json(text, source) : form_from_picture(text, source);
   } else if (source.find(':') != std::string::npos && source.find('/') == std::string::npos) {
     f = form_from_spec(source);
   } else {

@@ -18,6 +18,8 @@ namespace {
 
 [[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument(msg); }
 
+constexpr char kByteOrderMark[] = "\xEF\xBB\xBF";  // UTF-8's
+
 std::string size_text(std::size_t bytes) {
   const std::size_t mib = std::size_t{1} << 20;
   return bytes % mib == 0 ? std::to_string(bytes / mib) + " MiB" : std::to_string(bytes) + " bytes";
@@ -74,7 +76,7 @@ std::string read_text_file(const std::string& path, const std::string& what, std
     const ::ssize_t got = ::read(file.fd, buffer, sizeof buffer);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) io_failure();
-    if (got == 0) return text;
+    if (got == 0) return text.rfind(kByteOrderMark, 0) == 0 ? text.substr(sizeof kByteOrderMark - 1) : text;
     if (text.size() + static_cast<std::size_t>(got) > max_bytes) fail(too_big + " (an endless stream?)");
     text.append(buffer, static_cast<std::size_t>(got));
   }
@@ -134,6 +136,11 @@ std::string lowercase(std::string text) {
 
 bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool starts_like_json(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && text[first] == '{';
 }
 
 std::string quote(const std::string& text) {

@@ -152,11 +152,14 @@ std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-pa
 
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
+  const std::string suffix = lowercase(source);  // run.CSV is a CSV too
   const bool path_like =
-      source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
+      source.find('/') != std::string::npos || ends_with(suffix, ".json") || ends_with(suffix, ".csv");
   if (path_like || path_exists(source)) {
     const std::string text = read_text_file(source, "trajectory file");
-    return ends_with(source, ".csv") ? sampled_trajectory_from_csv(text, source) : trajectory_from_json(text, source);
+    // Neither suffix (run.txt): a JSON file is an object, a CSV of samples starts with its header.
+    const bool csv = ends_with(suffix, ".csv") || (!ends_with(suffix, ".json") && !starts_like_json(text));
+    return csv ? sampled_trajectory_from_csv(text, source) : trajectory_from_json(text, source);
   }
   const std::string origin = "trajectory " + quote(source);
   std::string name = source;

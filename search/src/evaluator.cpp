@@ -320,6 +320,7 @@ class WrenchSetEvaluator final : public Evaluator {
 
 std::unique_ptr<Evaluator> make_simulate_evaluator(const Structure& s, const Trajectory& t,
                                                    const simulation::Options& o) {
+  simulation::require_task_spans_a_control_period(t, o);
   return std::make_unique<SimulateEvaluator>(s, t, o);
 }
 

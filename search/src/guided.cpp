@@ -116,15 +116,25 @@ class Guided {
       if (batch.empty()) break;
       simulate(batch);
     }
-    if (best_.empty() && simulated_ >= budget_)
-      result.message = "no configuration completed within guided's budget of " + std::to_string(budget_) +
-                       " configurations; guided is not exhaustive: raise its budget or use exhaustive";
-    else if (best_.empty())
-      result.message = "no configuration completed: guided considered all " + std::to_string(simulated_) +
-                       " configurations it ranks, within its budget of " + std::to_string(budget_);
+    if (best_.empty()) result.message = nothing_completed();
   }
 
  private:
+  // Why nothing completed: the budget ran out, or the ranking did; and whether any configuration
+  // could have (a static reason bounds them all, so no budget helps then).
+  std::string nothing_completed() {
+    const std::string budget = std::to_string(budget_);
+    const std::string why = simulated_ >= budget_
+                          ? "no configuration completed within guided's budget of " + budget + " configurations"
+                          : "no configuration completed: guided considered all " + std::to_string(simulated_) +
+                                " configurations it ranks, within its budget of " + budget;
+    if (!engine_.evaluator().static_shortfalls().empty())
+      return why +
+             ", and none can: the task asks more than any configuration of this form gives (the static "
+             "reasons), so a larger budget would not help";
+    return simulated_ >= budget_ ? why + "; guided is not exhaustive: raise its budget or use exhaustive" : why;
+  }
+
   double surrogate(const Config& k) {
     auto it = surrogate_.find(k);
     if (it == surrogate_.end()) it = surrogate_.emplace(k, engine_.evaluator().surrogate(k)).first;

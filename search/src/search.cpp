@@ -74,7 +74,8 @@ void Options::validate() const {
 long guided_budget(const Options& o, int n) { return o.budget != 0 ? o.budget : kBudgetPerModule * n; }
 
 std::string Options::describe() const {
-  const std::string text = std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol);
+  std::string text = std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol);
+  if (method == Method::guided || method == Method::guided_rank) text += " rules=" + std::to_string(kGuidedRules);
   // A given budget changes which rows exist; the default is left out, so older stamps still match.
   return budget != 0 ? text + " budget=" + std::to_string(budget) : text;
 }

@@ -2,6 +2,7 @@
 
 #include "closed_loop_run.hpp"
 #include "control_grid.hpp"
+#include "modopt/params.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -27,6 +28,17 @@ class Simulator::Workspace : public ClosedLoopRun {
  public:
   using ClosedLoopRun::ClosedLoopRun;
 };
+
+void require_task_spans_a_control_period(const Trajectory& trajectory, const Options& options) {
+  options.validate();
+  const double duration = trajectory.duration_s(), rate = options.control_rate_hz;
+  if (control_steps_for(duration, rate) >= 2) return;
+  throw std::invalid_argument("the trajectory lasts " + format_number(duration) +
+                              " s, not more than one control period (" + format_number(1.0 / rate) + " s at " +
+                              format_number(rate) +
+                              " Hz): the controller would act only at t = 0 and the flight would say nothing "
+                              "of the rest of the task; lengthen the task or raise the control rate");
+}
 
 Simulator::Simulator(const Structure& s, const Trajectory& trajectory, const Options& options)
     : s_(s), trajectory_(trajectory), options_(options) {

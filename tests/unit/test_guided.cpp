@@ -487,6 +487,47 @@ BOOST_AUTO_TEST_CASE(underrated_previews_reach_optima_the_surrogate_ranks_low) {
   }
 }
 
+// guided's results name the revision of its rules, so a file written under other rules is refused
+// on --resume instead of being continued into a mix of both; the other methods' stamps are as
+// before (their stored files still match).
+BOOST_AUTO_TEST_CASE(guided_rules_are_stamped_and_other_rules_do_not_resume) {
+  search::Options o;
+  for (search::Method m : kGuided) {
+    o.method = m;
+    BOOST_TEST(test::contains(o.describe(), " rules=6"), o.describe());
+  }
+  o.method = search::Method::exhaustive;
+  BOOST_TEST(!test::contains(o.describe(), "rules="));
+  const std::string file = test::scratch_path("guided_rules.csv");
+  const std::string search = "search --form rect:2x3 --trajectory lissajous:1 --method guided --quiet --out " + file;
+  BOOST_REQUIRE(test::run_cli(search + " --overwrite").exit_code == 0);
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(" rules=6");
+  BOOST_REQUIRE(at != std::string::npos);
+  text.erase(at, std::string(" rules=6").size());  // as written before the rules were stamped
+  std::ofstream(file) << text;
+  const auto resumed = test::run_cli(search + " --resume");
+  BOOST_TEST(resumed.exit_code == 2, resumed.out);
+  BOOST_TEST(test::contains(resumed.out, "rules=6"), resumed.out);
+}
+
+// A bound that no configuration meets (here hover: 0.001 N rotors) is said, not "raise the budget".
+BOOST_AUTO_TEST_CASE(guided_says_when_no_configuration_can_fly) {
+  ModuleParams weak;
+  weak.rotor_force_max_n = 0.001;
+  const Structure s(load_form("rect:2x3"), weak);
+  const auto traj = load_trajectory("lissajous:1");
+  const auto ev = search::make_simulate_evaluator(s, *traj, simulation::Options{});
+  for (search::Method m : kGuided) {
+    const auto r = run(s, *ev, m, 2);
+    BOOST_TEST(r.best_config.empty());
+    BOOST_TEST(!r.static_reasons.empty());
+    BOOST_TEST(test::contains(r.message, "none can"), r.message);
+    BOOST_TEST(!test::contains(r.message, "raise its budget"), r.message);
+  }
+}
+
 // A resume cut inside the escape phase, with a budget given, replays exactly.
 BOOST_AUTO_TEST_CASE(resume_inside_the_escape_gives_the_same_rows) {
   Case c(test::data_path("forms/random/poly-9-s5.txt"), "lissajous:1");

@@ -5,6 +5,7 @@
 #include "modopt/form.hpp"
 #include "modopt/parameter_file.hpp"
 #include "modopt/search/evaluator.hpp"
+#include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
@@ -123,6 +124,55 @@ BOOST_AUTO_TEST_CASE(crlf_reads_like_lf) {
   BOOST_TEST((x[1] == y[1]));
 }
 
+// Spreadsheets write a UTF-8 byte order mark before CSV text; it is not content.
+BOOST_AUTO_TEST_CASE(a_byte_order_mark_is_not_content) {
+  Scratch s;
+  const std::string bom = "\xEF\xBB\xBF";
+  BOOST_TEST(read_text_file(s.write("b.txt", bom + "abc"), "file") == "abc");
+  BOOST_TEST(read_text_file(s.write("m.txt", "a" + bom), "file") == "a" + bom);  // only a leading one
+  const auto ws = search::load_wrench_set(s.write("w.csv", bom + "fx,fy,fz,mx,my,mz\r\n0,0,2.3544,0,0,0\r\n"));
+  BOOST_TEST(ws.size() == 1u);
+  BOOST_TEST(ws[0][2] == 2.3544);
+  BOOST_TEST(load_form(s.write("p.txt", bom + "###\n.#.\n")).cells.size() == 4u);
+  BOOST_TEST(load_trajectory(s.write("t.csv", bom + "t,x,y,z\n0,0,0,0\n1,0.1,0,0\n"))->duration_s() == 1.0);
+}
+
+// A file is read by what its name says (in any case), and by its content when the name says nothing.
+BOOST_AUTO_TEST_CASE(files_are_read_by_suffix_in_any_case_or_by_content) {
+  Scratch s;
+  const std::string samples = "t,x,y,z\n0,0,0,0\n2,0.1,0,0\n";
+  for (const char* name : {"run.CSV", "run.txt", "run"})
+    BOOST_TEST(load_trajectory(s.write(name, samples))->duration_s() == 2.0, name);
+  BOOST_TEST(load_trajectory(s.write("h.JSON", R"({"type":"hover","duration_s":3})"))->duration_s() == 3.0);
+  BOOST_TEST(load_trajectory(s.write("h.txt", R"( {"type":"hover","duration_s":3})"))->duration_s() == 3.0);
+  BOOST_TEST(load_form(s.write("f.JSON", R"({"cells":[[0,0],[1,0]]})")).cells.size() == 2u);
+  BOOST_TEST(load_form(s.write("f.txt", R"({"cells":[[0,0],[1,0],[2,0]]})")).cells.size() == 3u);
+}
+
+// A task that ends within one control period would be allocated only at t = 0, so it "completed"
+// in every configuration whatever it asked after that (0.9 m in 4 ms).
+BOOST_AUTO_TEST_CASE(tasks_within_one_control_period_are_refused) {
+  Scratch s;
+  const auto dash =
+      load_trajectory(s.write("dash.json", R"({"type":"waypoints","points":[[0,0,0],[0.9,0,0]],"times_s":[0,0.004]})"));
+  const Structure structure(load_form("rect:2x3"), ModuleParams{});
+  simulation::Options o;
+  const std::string error = error_of([&] { search::make_simulate_evaluator(structure, *dash, o); });
+  BOOST_TEST(
+      test::contains(error, "the trajectory lasts 0.004 s, not more than one control period (0.005 s at 200 Hz)"),
+      error);
+  BOOST_TEST(test::contains(
+      error_of([&] { simulation::require_task_spans_a_control_period(*load_trajectory("hover:0.005"), o); }),
+      "not more than one control period"));
+  BOOST_TEST(error_of([&] { simulation::require_task_spans_a_control_period(*load_trajectory("hover:0.0075"), o); }) ==
+             "(no error)");
+  o.control_rate_hz = 1000;  // a faster controller acts within it
+  BOOST_TEST(error_of([&] { search::make_simulate_evaluator(structure, *dash, o); }) == "(no error)");
+  const auto cli = test::run_cli("simulate --form rect:2x3 --config 010101 --trajectory hover:0.004");
+  BOOST_TEST(cli.exit_code == 2, cli.out);
+  BOOST_TEST(test::contains(cli.out, "not more than one control period"), cli.out);
+}
+
 BOOST_AUTO_TEST_CASE(wrench_strings_have_six_plain_numbers) {
   const Vector6 w = parse_wrench("1, 2 ,3,4,5,-6e-1");
   BOOST_TEST(w[1] == 2.0);
@@ -233,9 +283,25 @@ BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
 }
 
 BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
-  const Form f = form_from_json(R"({"cells":[[0,0],[1,0],[2,0]],"spacing_m":1e300})", "far.json");
-  const std::string error = error_of([&] { Structure(f, ModuleParams{}); });
-  BOOST_TEST(test::contains(error, "module 0 lies 1e+300 m from the centre of mass with spacing_m 1e+300"), error);
+  // A form's spacing_m replaces the module parameter and is held to its range (115 is millimetres
+  // typed as metres).
+  for (const char* spacing : {"1e300", "115", "1e-300"}) {
+    const Form f =
+        form_from_json(std::string(R"({"cells":[[0,0],[1,0],[2,0]],"spacing_m":)") + spacing + "}", "f.json");
+    const std::string error = error_of([&] { Structure(f, ModuleParams{}); });
+    BOOST_TEST(test::contains(error, "its spacing_m must lie in [0.01, 10], got"), error);
+    BOOST_TEST(test::contains(error, "replaces the module parameter"), error);
+  }
+  const Form picture = form_from_picture("spacing_m: 115\n###\n.#.\n", "mm.txt");
+  BOOST_TEST(test::contains(error_of([&] { Structure(picture, ModuleParams{}); }), "got 115"));
+  BOOST_TEST(
+      Structure(form_from_json(R"({"cells":[[0,0],[1,0]],"spacing_m":10})", "f.json"), ModuleParams{}).spacing_m() ==
+      10.0);
+  // Within the range a form can still reach past the distance limit: 2010 modules 10 m apart.
+  ModuleParams wide;
+  wide.spacing_m = 10;
+  const std::string error = error_of([&] { Structure(form_from_spec("line:2010"), wide); });
+  BOOST_TEST(test::contains(error, "m from the centre of mass with spacing_m 10"), error);
   BOOST_TEST(test::contains(error, "the limit is 10000 m"), error);
   BOOST_TEST(error_of([] { Structure(form_from_spec("line:3"), ModuleParams{}); }) == "(no error)");
   ModuleParams heavy;

@@ -13,8 +13,9 @@ namespace modopt {
 // Largest input file: every shipped file is a few kB; beyond this a file is a mistake.
 constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;  // 16 MiB
 
-// The whole file at path. `what` names it in errors ("form file"): missing, a directory,
-// unreadable, or larger than max_bytes. Pipes and devices are read up to max_bytes too; a FIFO
+// The whole file at path, without a leading UTF-8 byte order mark (spreadsheets write one).
+// `what` names it in errors ("form file"): missing, a directory, unreadable, or larger than
+// max_bytes. Pipes and devices are read up to max_bytes too; a FIFO
 // without a writer reads as empty instead of blocking.
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes = kMaxInputBytes);
 // True when something (a file, a directory, a device) exists at path.
@@ -35,6 +36,9 @@ std::string trim(const std::string& text);
 std::string lowercase(std::string text);
 // True when text ends with suffix (".json" picks the reader of a file).
 bool ends_with(const std::string& text, const std::string& suffix);
+// True when the first character of text that is not white space is '{' (a JSON object, whatever
+// the file's name).
+bool starts_like_json(const std::string& text);
 // text for an error message, in single quotes: at most 64 characters, control and non-ASCII bytes
 // written as \xNN.
 std::string quote(const std::string& text);

@@ -104,6 +104,12 @@ class Observer {
   virtual void on_sample(const Sample& s) = 0;
 };
 
+// Throws std::invalid_argument unless the task lasts more than one control period: otherwise the
+// controller acts only at t = 0 and a flight "completes" whatever the task asks after it. The
+// tools' entry points check the user's task with it; the reduced flights inside guided (previews)
+// fly whatever their own rate makes of a task that passed.
+void require_task_spans_a_control_period(const Trajectory& trajectory, const Options& options);
+
 class Simulator {
  public:
   // Throws std::invalid_argument when the options are bad or the run would exceed kMaxControlSteps.

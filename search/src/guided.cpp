@@ -125,9 +125,9 @@ class Guided {
   std::string nothing_completed() {
     const std::string budget = std::to_string(budget_);
     const std::string why = simulated_ >= budget_
-                          ? "no configuration completed within guided's budget of " + budget + " configurations"
-                          : "no configuration completed: guided considered all " + std::to_string(simulated_) +
-                                " configurations it ranks, within its budget of " + budget;
+                                ? "no configuration completed within guided's budget of " + budget + " configurations"
+                                : "no configuration completed: guided considered all " + std::to_string(simulated_) +
+                                      " configurations it ranks, within its budget of " + budget;
     if (!engine_.evaluator().static_shortfalls().empty())
       return why +
              ", and none can: the task asks more than any configuration of this form gives (the static "

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace modopt::allocation {
@@ -31,9 +32,16 @@ void ForceLimits::validate() const {
     throw std::invalid_argument("fz_min must lie in [0, fz_max)");
 }
 
-double residual_limit(const Options& o, const Matrix6X& a, const Vector6& w, const Eigen::VectorXd& x) {
+double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w,
+                      const Eigen::VectorXd& x) {
   const double terms = (a.cwiseAbs() * x.cwiseAbs()).maxCoeff();
-  return o.tolerance * std::max(w.cwiseAbs().maxCoeff(), terms) * std::sqrt(static_cast<double>(a.cols()) + 1.0);
+  // Floor: one rounding unit of the structure's largest thrust (every module at its limit). An
+  // interior-point solver keeps its forces off the bounds by about that much, so a zero or tiny
+  // wrench, relative to itself, was never met; it stays far below the weight the structure lifts.
+  const double capacity = static_cast<double>(a.cols() / 2) * std::max(limits.fz_max, limits.thrust_max);
+  const double floor = std::numeric_limits<double>::epsilon() * capacity;
+  return std::max(o.tolerance * std::max(w.cwiseAbs().maxCoeff(), terms), floor) *
+         std::sqrt(static_cast<double>(a.cols()) + 1.0);
 }
 
 const char* to_string(Backend b) {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace modopt::allocation {
 namespace {
@@ -20,8 +21,13 @@ void BoxQp3::set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, d
   x_.resize(n);
   g_.resize(n);
   col_scale_ = std::max(1.0, b.cwiseAbs().maxCoeff());
+  // Forces up to the larger bound summed over the n columns: a residual below one rounding unit
+  // of that sum is below what the forces can resolve (a subnormal wrench, relative to itself, is
+  // never met).
+  resolution_floor_ = std::numeric_limits<double>::epsilon() * static_cast<double>(n) * std::max(std::abs(lo), std::abs(hi));
   lambda_.setZero();
   set_interior();
+  set_unreachable();
 }
 
 double BoxQp3::slope(double t, double dtw) const {
@@ -55,15 +61,20 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
       terms.noalias() += std::abs(x_[i]) * bi.cwiseAbs();
       if (s >= lo_ && s <= hi_) h.noalias() += bi * bi.transpose();  // free (kinks count as free)
     }
-    if (r.cwiseAbs().maxCoeff() <= rel_tol * std::max(wrench_scale, terms.maxCoeff()) * sqrt_terms)
-      return Outcome::completed;
+    const double residual_tol = std::max(rel_tol * std::max(wrench_scale, terms.maxCoeff()), resolution_floor_) * sqrt_terms;
+    if (r.cwiseAbs().maxCoeff() <= residual_tol) return Outcome::completed;
+    // What no x changes is out of the step; once the rest is met, it is the certificate.
+    const Eigen::Vector3d unreachable_r = unreachable(r);
+    r -= unreachable_r;
+    if (unreachable_r != Eigen::Vector3d::Zero() && r.cwiseAbs().maxCoeff() <= residual_tol) return Outcome::infeasible;
 
     // Newton direction; a singular free set (rank-deficient S(k), or all at bounds) is regularised.
     Eigen::LLT<Eigen::Matrix3d> llt(h);
     const double min_pivot = 1e-12 * (h.trace() + col_scale_ * col_scale_);
     if (llt.info() != Eigen::Success || llt.matrixLLT().diagonal().minCoeff() < std::sqrt(min_pivot))
       llt.compute(h + min_pivot * Eigen::Matrix3d::Identity());
-    const Eigen::Vector3d d = llt.solve(r);
+    Eigen::Vector3d d = llt.solve(r);
+    d -= unreachable(d);  // the rounding of r's projection, which 1/μ would amplify, where the null space is off the axes
     const double dtw = d.dot(w);
 
     double at_infinity = -dtw;  // σ(d) − wᵀd

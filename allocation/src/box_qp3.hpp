@@ -5,6 +5,10 @@
 // line search on the convex dual; λ is kept between solves as the warm start. A Newton direction
 // d with σ(d) < wᵀd (σ the support function of the box image B·[lo,hi]^n) is a Farkas
 // certificate that w cannot be produced, so infeasibility is exact, never a NaN or a violation.
+// A rank-deficient B (modules on a line: no Mx; one orientation: no Fx) has directions of w no x
+// can produce. Their part of the residual is kept out of the Newton step (regularised, it was
+// amplified by 1/μ and held the reachable part from converging), and is itself the certificate:
+// once the reachable part meets the tolerance, what is left is infeasible.
 // All storage is sized in set(); solve() allocates nothing.
 // Fast path (box_qp3_interior.cpp): the minimum-norm solution x = Bᵀ(BBᵀ)⁻¹w solves the QP
 // whenever it lies in the box, which along a trajectory is nearly every solve; solve() takes it
@@ -22,7 +26,8 @@ class BoxQp3 {
   void reset_warm_start() { lambda_.setZero(); }
   // Returns completed, infeasible (a Farkas certificate) or iteration_limit; x() holds the
   // forces when completed. w is part of a wrench whose largest component is wrench_scale; the
-  // residual is accepted within rel_tol · max(wrench_scale, ‖|B| |x|‖∞) · √(n + 1).
+  // residual is accepted within max(rel_tol · max(wrench_scale, ‖|B| |x|‖∞), floor) · √(n + 1),
+  // floor the rounding of the n forces at their larger bound (set()).
   // `found`, when given, is what the caller's fast path found for w (interior_path.hpp), taken
   // instead of solve_interior's.
   Outcome solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations, int& iterations,
@@ -43,6 +48,10 @@ class BoxQp3 {
   double slope(double t, double dtw) const;
   // (BBᵀ)⁻¹ when BBᵀ is positive definite (then has_interior_), for the fast path.
   void set_interior();
+  // The directions of w that no x produces (the null space of BBᵀ), for unreachable().
+  void set_unreachable();
+  // The part of r along those directions; exactly r's components where B has a zero row.
+  Eigen::Vector3d unreachable(const Eigen::Vector3d& r) const;
   // The fast path: true with x_ and the warm start λ = (BBᵀ)⁻¹w when x(λ) = Bᵀλ lies in the
   // box and B x − w is within tol; false, with the warm start untouched, otherwise.
   bool solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol);
@@ -50,10 +59,14 @@ class BoxQp3 {
   bool take_interior(const InteriorFound& found);
 
   Eigen::Matrix<double, 3, Eigen::Dynamic> b_;
-  double lo_ = 0, hi_ = 0, col_scale_ = 1;
+  double lo_ = 0, hi_ = 0, col_scale_ = 1, resolution_floor_ = 0;
   Eigen::Vector3d lambda_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d gram_inverse_;
   bool has_interior_ = false;
+  // null(BBᵀ): rank 3 none; rank 2 the one vector normal_; rank ≤ 1 the complement of row_ (zero
+  // for B = 0). Each scaled so that its largest component is ±1, which makes e_j exact.
+  int rank_ = 3;
+  Eigen::Vector3d normal_ = Eigen::Vector3d::Zero(), row_ = Eigen::Vector3d::Zero();
   Eigen::VectorXd s_, x_, g_;
 };
 

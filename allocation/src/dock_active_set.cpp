@@ -59,7 +59,7 @@ void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
     out.forces = dual_.x;
     out.objective = 0.5 * out.forces.squaredNorm();
     out.residual = (a_ * out.forces - w).norm();
-    const double limit = residual_limit(options_, a_, w, out.forces);
+    const double limit = residual_limit(options_, limits_, a_, w, out.forces);
     if ((a_ * out.forces - w).cwiseAbs().maxCoeff() > limit) {
       out.status = Outcome::solver_failure;
       out.message = "dock-aware allocation: the wrench residual exceeds its limit " + format_number(limit);

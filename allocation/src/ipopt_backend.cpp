@@ -269,7 +269,7 @@ class IpoptAllocator final : public Allocator {
       out.objective = out.residual = std::numeric_limits<double>::infinity();
     }
     if (have_point && (rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level)) {
-      const double limit = residual_limit(options_, a_, w, out.forces);
+      const double limit = residual_limit(options_, limits_, a_, w, out.forces);
       const double violation = (a_ * out.forces - w).cwiseAbs().maxCoeff();
       out.status = violation <= limit ? Outcome::completed : Outcome::solver_failure;
       if (out.status != Outcome::completed) {

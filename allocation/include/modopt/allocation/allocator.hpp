@@ -55,9 +55,10 @@ struct Result {
 // Settings that change an answer are all here, and all in describe() (the results stamp).
 struct Options {
   // One meaning for every backend: a distribution is accepted when
-  //   ‖A x − W*‖∞ ≤ tolerance · max(‖W*‖∞, ‖|A| |x|‖∞) · √(2n + 1)
+  //   ‖A x − W*‖∞ ≤ max(tolerance · max(‖W*‖∞, ‖|A| |x|‖∞), ε · n F_max) · √(2n + 1)
   // (residual_limit): relative to the wrench asked for and to the terms of A x, never to the
-  // force limits. The active-set solver iterates to it (in each of its two 3-row parts, with the
+  // force limits but for the floor ε n F_max (ε the double's rounding unit, n F_max the largest
+  // thrust), which accepts a zero or subnormal wrench. The active-set solver iterates to it (in each of its two 3-row parts, with the
   // terms of that part: stricter); Ipopt gets it as its `tol` and its answer is then checked
   // against it.
   double tolerance = 1e-12;
@@ -85,8 +86,10 @@ struct Options {
   std::string describe() const { return describe_fields(*this); }  // every field that changes an answer
 };
 
-// The residual bound of Options::tolerance for A (6 x 2n), W* and the forces x (2n).
-double residual_limit(const Options& options, const Matrix6X& a, const Vector6& wrench, const Eigen::VectorXd& x);
+// The residual bound of Options::tolerance for A (6 x 2n), W* and the forces x (2n), floored at
+// the rounding of the structure's largest thrust under `limits`.
+double residual_limit(const Options& options, const ForceLimits& limits, const Matrix6X& a, const Vector6& wrench,
+                      const Eigen::VectorXd& x);
 
 class Allocator {
  public:

@@ -21,10 +21,10 @@ void BoxQp3::set(const Eigen::Matrix<double, 3, Eigen::Dynamic>& b, double lo, d
   x_.resize(n);
   g_.resize(n);
   col_scale_ = std::max(1.0, b.cwiseAbs().maxCoeff());
-  // Forces up to the larger bound summed over the n columns: a residual below one rounding unit
-  // of that sum is below what the forces can resolve (a subnormal wrench, relative to itself, is
-  // never met).
-  resolution_floor_ = std::numeric_limits<double>::epsilon() * static_cast<double>(n) * std::max(std::abs(lo), std::abs(hi));
+  // residual_limit's floor for this part: one rounding unit of n forces at the larger bound. A
+  // subnormal wrench, relative to itself alone, is never met.
+  resolution_floor_ =
+      std::numeric_limits<double>::epsilon() * static_cast<double>(n) * std::max(std::abs(lo), std::abs(hi));
   lambda_.setZero();
   set_interior();
   set_unreachable();
@@ -61,7 +61,8 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
       terms.noalias() += std::abs(x_[i]) * bi.cwiseAbs();
       if (s >= lo_ && s <= hi_) h.noalias() += bi * bi.transpose();  // free (kinks count as free)
     }
-    const double residual_tol = std::max(rel_tol * std::max(wrench_scale, terms.maxCoeff()), resolution_floor_) * sqrt_terms;
+    const double residual_tol =
+        std::max(rel_tol * std::max(wrench_scale, terms.maxCoeff()), resolution_floor_) * sqrt_terms;
     if (r.cwiseAbs().maxCoeff() <= residual_tol) return Outcome::completed;
     // What no x changes is out of the step; once the rest is met, it is the certificate.
     const Eigen::Vector3d unreachable_r = unreachable(r);
@@ -74,7 +75,7 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
     if (llt.info() != Eigen::Success || llt.matrixLLT().diagonal().minCoeff() < std::sqrt(min_pivot))
       llt.compute(h + min_pivot * Eigen::Matrix3d::Identity());
     Eigen::Vector3d d = llt.solve(r);
-    d -= unreachable(d);  // the rounding of r's projection, which 1/μ would amplify, where the null space is off the axes
+    d -= unreachable(d);  // the rounding of r's projection off the axes, which 1/μ would amplify
     const double dtw = d.dot(w);
 
     double at_infinity = -dtw;  // σ(d) − wᵀd

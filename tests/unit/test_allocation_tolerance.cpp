@@ -75,9 +75,9 @@ BOOST_AUTO_TEST_CASE(unreachable_components_are_infeasible_beyond_the_tolerance_
         const double scale = w.cwiseAbs().maxCoeff();
         Result beyond, within;
         alloc->solve(w + 1e-9 * scale * u, beyond);
-        BOOST_TEST((beyond.status == Outcome::infeasible),
-                   c.form << " " << c.config << " direction " << k << ": " << to_string(beyond.status) << " ("
-                          << beyond.message << ")");
+        BOOST_TEST((beyond.status == Outcome::infeasible), c.form << " " << c.config << " direction " << k << ": "
+                                                                  << to_string(beyond.status) << " (" << beyond.message
+                                                                  << ")");
         ++infeasible;
         const Vector6 near = w + 0.05 * options.tolerance * scale * u;
         alloc->solve(near, within);

@@ -58,9 +58,9 @@ struct Options {
   //   ‖A x − W*‖∞ ≤ max(tolerance · max(‖W*‖∞, ‖|A| |x|‖∞), ε · n F_max) · √(2n + 1)
   // (residual_limit): relative to the wrench asked for and to the terms of A x, never to the
   // force limits but for the floor ε n F_max (ε the double's rounding unit, n F_max the largest
-  // thrust), which accepts a zero or subnormal wrench. The active-set solver iterates to it (in each of its two 3-row parts, with the
-  // terms of that part: stricter); Ipopt gets it as its `tol` and its answer is then checked
-  // against it.
+  // thrust), which accepts a zero or subnormal wrench. The active-set solver iterates to it (in
+  // each of its two 3-row parts, with the terms of that part: stricter); Ipopt gets it as its
+  // `tol` and its answer is then checked against it.
   double tolerance = 1e-12;
   int max_iterations = 200;
   bool warm_start = true;

@@ -64,22 +64,27 @@ BOOST_AUTO_TEST_CASE(unreachable_components_are_infeasible_beyond_the_tolerance_
     Vector6 asked = Vector6::Zero();  // a pitch and a sideways push, less what A cannot produce
     asked << 0.01 * weight, 0.02 * weight, weight, 0.003, 0.002, 0.001;
     const Vector6 pushed = asked - null * (null.transpose() * asked);
-    for (const Vector6& w : {reachable, pushed}) {
-      auto alloc = make_allocator(Backend::active_set, kLimits, options);
-      alloc->set_matrix(a);
+    auto alloc = make_allocator(Backend::active_set, kLimits, options);
+    alloc->set_matrix(a);
+    // Cold (a fresh allocator's first solve, as `modopt allocate`) and warm from the reachable
+    // wrench's solution (as along a trajectory).
+    for (const auto& [w, cold] : {std::pair{reachable, true}, {reachable, false}, {pushed, true}, {pushed, false}}) {
       Result want;
+      if (cold) alloc->set_matrix(a);
       alloc->solve(w, want);
       BOOST_TEST_REQUIRE((want.status == Outcome::completed), c.form << " " << c.config << ": " << want.message);
       for (Eigen::Index k = 0; k < null.cols(); ++k) {
         const Eigen::VectorXd u = null.col(k) / null.col(k).cwiseAbs().maxCoeff();
         const double scale = w.cwiseAbs().maxCoeff();
         Result beyond, within;
+        if (cold) alloc->set_matrix(a);
         alloc->solve(w + 1e-9 * scale * u, beyond);
         BOOST_TEST((beyond.status == Outcome::infeasible), c.form << " " << c.config << " direction " << k << ": "
                                                                   << to_string(beyond.status) << " (" << beyond.message
                                                                   << ")");
         ++infeasible;
         const Vector6 near = w + 0.05 * options.tolerance * scale * u;
+        if (cold) alloc->set_matrix(a);
         alloc->solve(near, within);
         BOOST_TEST_REQUIRE((within.status == Outcome::completed),
                            c.form << " " << c.config << " direction " << k << ": " << within.message);
@@ -91,8 +96,8 @@ BOOST_AUTO_TEST_CASE(unreachable_components_are_infeasible_beyond_the_tolerance_
       }
     }
   }
-  BOOST_TEST(infeasible >= 14);
-  BOOST_TEST(completed >= 14);
+  BOOST_TEST(infeasible >= 28);
+  BOOST_TEST(completed >= 28);
 }
 
 // A vertical part that is Mx only, beyond the tolerance: the reason names the part.

@@ -116,8 +116,7 @@ void draw_best(const design::Summary& s, const ModuleParams& module, const std::
 }
 
 void run(const DesignCliOptions& o) {
-  experiment::Experiment task = cli_experiment({}, {}, o.params, o.sim, /*needs_form=*/false);
-  if (o.wrenches) task.wrenches = *o.wrenches;
+  experiment::Experiment task = cli_experiment({}, {}, o.params, o.sim, /*needs_form=*/false, o.wrenches);
   if (o.budget) task.search.budget = *o.budget;
   task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const design::Options options = design_options(o);
@@ -144,7 +143,7 @@ void register_design(CLI::App& app) {
       ->required();
   cmd->add_flag("--json", opt->form.json, "print the result as JSON");
   add_param_options(*cmd, opt->params);
-  const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
+  add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method,
                   "exact: exhaustive search of every form; fast: every form screened (surrogate, previews of its 2n "
@@ -166,7 +165,9 @@ void register_design(CLI::App& app) {
   cmd->add_option(
       "--local-budget", opt->local_budget,
       "local: forms the local search screens at most (default " + std::to_string(design::kDefaultLocalBudget) + ")");
-  cmd->add_option("--budget", opt->budget, "fast, local: guided's configurations per form (default 6n)");
+  cmd->add_option("--budget", opt->budget,
+                  "fast, local: guided's configurations per form, in [0, " + std::to_string(search::kMaxBudget) +
+                      "] (default 0: 6n)");
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
@@ -175,11 +176,7 @@ void register_design(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--draw-best", opt->draw_best, "write design-1.svg ... of the best designs into this directory");
   cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
-  cmd->callback([opt, flight_options]() {
-    if (opt->wrenches)  // a wrench set is allocated, not flown
-      for (const CLI::Option* flight : flight_options)
-        if (flight->count())
-          throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
+  cmd->callback([opt]() {
     if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))
       throw std::invalid_argument("--budget, --form-budget and --score-slack apply to --method fast and local");
     if (opt->method != "local" && opt->local_budget)

@@ -41,8 +41,7 @@ struct SearchCliOptions {
 // The experiment of the file and the options given; threads: --threads, else the file's, else
 // the cores, shared among the ranks of an MPI job on this machine.
 experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on_node) {
-  experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
-  if (o.wrenches) e.wrenches = *o.wrenches;
+  experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim, /*needs_form=*/true, o.wrenches);
   if (o.method) e.search.method = search::parse_method(*o.method);
   if (o.rank_tol) e.search.rank_tol = *o.rank_tol;
   if (o.budget) e.search.budget = *o.budget;
@@ -136,7 +135,7 @@ void register_search(CLI::App& app) {
   add_form_options(*cmd, opt->form, /*required=*/false);
   add_param_options(*cmd, opt->params);
   add_experiment_options(*cmd, opt->experiment);
-  const std::vector<CLI::Option*> flight_options = add_simulation_options(*cmd, opt->sim);
+  add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");
   cmd->add_option("--method", opt->method,
                   "search method: " + join_names(search::method_names()) + " (default " +
@@ -145,7 +144,8 @@ void register_search(CLI::App& app) {
                   "relative singular-value tolerance of rank(S(k)) (the -rank methods; default " +
                       shortest_text(kDefaultRankTol) + ")");
   cmd->add_option("--budget", opt->budget,
-                  "guided, guided-rank: at most this many configurations, fallback included (default 6n)");
+                  "guided, guided-rank: at most this many configurations, fallback included, in [0, " +
+                      std::to_string(search::kMaxBudget) + "] (default 0: 6n)");
   cmd->add_option("--threads", opt->threads,
                   "worker threads of this process (default: the --experiment file's, else the cores, shared among the "
                   "MPI ranks on this machine)");
@@ -155,13 +155,8 @@ void register_search(CLI::App& app) {
   cmd->add_flag("--quiet", opt->quiet, "no progress bar and no time estimate");
   cmd->add_option("--top", opt->top, "list the K completed configurations of least effort with their margins")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  cmd->callback([opt, out, flight_options]() {
-    if (opt->budget && *opt->budget < 1) throw std::invalid_argument("--budget must be at least 1 configuration");
+  cmd->callback([opt, out]() {
     if (out->count() && opt->out.empty()) throw std::invalid_argument("--out needs a file name");
-    if (opt->wrenches)  // a wrench set is allocated, not flown
-      for (const CLI::Option* flight : flight_options)
-        if (flight->count())
-          throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (--wrenches)");
     run(*opt);
   });
 }

@@ -60,8 +60,8 @@ std::string module_help_of(const std::string& name) {
 
 }  // namespace
 
-std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
-  std::vector<CLI::Option*> flight;
+void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
+  std::vector<const CLI::Option*>& flight = o.flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
                      "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file "
@@ -79,7 +79,6 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   app.add_option("--cage-height-m", o.cage_height_m, module_help_of("dock.cage_height_m"));
   app.add_option("--magnet-pull-n", o.magnet_pull_n, module_help_of("dock.magnet_pull_n"));
   app.add_option("--magnet-friction", o.magnet_friction, module_help_of("dock.magnet_friction"));
-  return flight;
 }
 
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
@@ -91,14 +90,22 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
 }
 
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form) {
+                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form,
+                                      const std::optional<std::string>& wrenches) {
   experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
-    const ParameterSet p = load_parameter_file(params.params_file);
+    const ParameterSet p =
+        load_parameter_file(params.params_file, {e.module, e.simulation.gains, e.simulation.roll_gains});
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
   if (!params.payload.empty()) e.payload = params.payload;
+  if (wrenches) e.wrenches = *wrenches;
+  if (!e.wrenches.empty())  // a wrench set is allocated, not flown
+    for (const CLI::Option* flight : o.flight)
+      if (flight->count())
+        throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (" +
+                                    (wrenches ? "--wrenches" : "the --experiment file's \"wrenches\"") + ")");
   if (needs_form && e.form.empty())
     throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;

@@ -44,9 +44,9 @@ struct SimulationCliOptions {
   std::optional<double> dock_limit;
   std::optional<double> cage_height_m, magnet_pull_n, magnet_friction;  // over the module parameters' dock
   bool dock_loads = false;
+  std::vector<const CLI::Option*> flight;  // those only a flight uses (all but --allocator)
 };
-// Returns the options that only a flight uses (all but --allocator), which a wrench-set task refuses.
-std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& options);
+void add_simulation_options(CLI::App& app, SimulationCliOptions& options);
 
 // --experiment FILE (experiment.hpp) and --print-experiment, and the footer listing every setting
 // of an experiment file.
@@ -55,11 +55,13 @@ struct ExperimentCliOptions {
   bool print = false;
 };
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
-// The experiment of the file (or the defaults) with --form, --params and the simulation options
-// given on the command line over it, validated. needs_form false: the command chooses the forms.
+// The experiment of the file (or the defaults) with --form, --params (a file changes what it
+// names, a preset replaces the module parameters and gains whole), --wrenches and the simulation
+// options given on the command line over it, validated; a flight option given to a wrench-set
+// task is refused. needs_form false: the command chooses the forms.
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
                                       const ParamOptions& params, const SimulationCliOptions& sim,
-                                      bool needs_form = true);
+                                      bool needs_form = true, const std::optional<std::string>& wrenches = {});
 
 // The form with the parameters and the --payload of `params`.
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params);

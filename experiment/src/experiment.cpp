@@ -2,17 +2,62 @@
 
 #include "modopt/form.hpp"
 #include "modopt/json_fields.hpp"
+#include "modopt/payload.hpp"
 #include "modopt/text_input.hpp"
+#include "modopt/trajectory.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace modopt::experiment {
+
+namespace {
+
+// The dotted names of the settings in j (fields_to_json) whose values differ from defaults'.
+void changed_settings(const nlohmann::json& j, const nlohmann::json& defaults, const std::string& prefix,
+                      std::vector<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const nlohmann::json& d = defaults.at(it.key());
+    if (it->is_object()) changed_settings(*it, d, prefix + it.key() + ".", out);
+    else if (*it != d) out.push_back(prefix + it.key());
+  }
+}
+
+// A setting the task never uses would change nothing: one changed from its default is refused.
+void refuse_unused_settings(const Experiment& e) {
+  std::vector<std::string> changed;
+  changed_settings(fields_to_json(e.simulation), fields_to_json(simulation::Options{}), "", changed);
+  if (e.wrenches.empty()) {
+    try {
+      simulation::refuse_unused(e.simulation.integrator.scheme, changed);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(std::string("simulation.") + error.what());
+    }
+    return;
+  }
+  if (e.trajectory != Experiment{}.trajectory)
+    throw std::invalid_argument("trajectory " + quote(e.trajectory) +
+                                " is not used by a wrench-set task (wrenches): the task is a trajectory or a wrench set");
+  for (const std::string& name : changed)
+    if (name != "allocator" && name.rfind("allocation.", 0) != 0)
+      throw std::invalid_argument("simulation." + name +
+                                  " is not used by a wrench-set task (wrenches); of the simulation settings only "
+                                  "allocator and allocation apply to it");
+}
+
+// path from dir unless it is absolute.
+std::string from(const std::string& dir, const std::string& path) {
+  return path.empty() || path.front() == '/' ? path : (std::filesystem::path(dir) / path).string();
+}
+
+}  // namespace
 
 void Experiment::validate() const {
   check_ranges(*this);  // first, so that a range error names the field by its path
   module.validate();
   simulation.validate();
   search.validate();
+  refuse_unused_settings(*this);
 }
 
 Structure make_structure(const Experiment& e) {
@@ -33,12 +78,23 @@ Experiment experiment_from_json(const std::string& text, const std::string& orig
 }
 
 Experiment load_experiment(const std::string& path) {
-  return experiment_from_json(read_text_file(path, "experiment file"), path);
+  return with_paths_from(experiment_from_json(read_text_file(path, "experiment file"), path),
+                         std::filesystem::absolute(path).parent_path().string());
+}
+
+Experiment with_paths_from(Experiment e, const std::string& dir) {
+  if (const std::string form = from(dir, e.form); path_exists(form) || !looks_like_form_spec(e.form)) e.form = form;
+  if (const std::string trajectory = from(dir, e.trajectory);
+      path_exists(trajectory) || looks_like_trajectory_file(e.trajectory))
+    e.trajectory = trajectory;
+  if (!is_payload_list(e.payload)) e.payload = from(dir, e.payload);
+  e.wrenches = from(dir, e.wrenches);
+  return e;
 }
 
 std::string experiment_to_json(const Experiment& e) {
-  nlohmann::json j = fields_to_json(e);
-  if (!trim(e.payload).empty() && trim(e.payload).front() == '[') {  // written back as the list it was read from
+  nlohmann::json j = fields_to_json(with_paths_from(e, std::filesystem::current_path().string()));
+  if (is_payload_list(e.payload)) {  // written back as the list it was read from
     const nlohmann::json list = nlohmann::json::parse(e.payload, nullptr, /*allow_exceptions=*/false);
     if (!list.is_discarded()) j["payload"] = list;
   }

@@ -182,13 +182,17 @@ Form form_from_picture(const std::string& text, const std::string& origin) {
   return f;
 }
 
+bool looks_like_form_spec(const std::string& source) {
+  return source.find(':') != std::string::npos && source.find('/') == std::string::npos;
+}
+
 Form load_form(const std::string& source) {
   if (source.empty()) fail("empty form name: give a file or a spec such as rect:2x5");
   Form f;
   if (path_exists(source)) {
     const std::string text = read_text_file(source, "form file");
     f = ends_with(source, ".json") ? form_from_json(text, source) : form_from_picture(text, source);
-  } else if (source.find(':') != std::string::npos && source.find('/') == std::string::npos) {
+  } else if (looks_like_form_spec(source)) {
     f = form_from_spec(source);
   } else {
     fail("cannot read form file '" + source + "': it does not exist (and it is not a spec such as rect:2x5)");

@@ -101,9 +101,13 @@ Payload payload_from_json(const std::string& text, const std::string& origin) {
   return p;
 }
 
-Payload load_payload(const std::string& file_or_list) {
+bool is_payload_list(const std::string& file_or_list) {
   const std::string text = trim(file_or_list);
-  if (!text.empty() && text.front() == '[') return payload_from_json(text, "payload");
+  return !text.empty() && text.front() == '[';
+}
+
+Payload load_payload(const std::string& file_or_list) {
+  if (is_payload_list(file_or_list)) return payload_from_json(trim(file_or_list), "payload");
   return payload_from_json(read_text_file(file_or_list, "payload file"), file_or_list);
 }
 

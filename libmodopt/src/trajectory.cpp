@@ -150,11 +150,13 @@ std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf, std::string 
 
 std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-paper", "hover", "helix", "yaw"}; }
 
+bool looks_like_trajectory_file(const std::string& source) {
+  return source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
+}
+
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
-  const bool path_like =
-      source.find('/') != std::string::npos || ends_with(source, ".json") || ends_with(source, ".csv");
-  if (path_like || path_exists(source)) {
+  if (looks_like_trajectory_file(source) || path_exists(source)) {
     const std::string text = read_text_file(source, "trajectory file");
     return ends_with(source, ".csv") ? sampled_trajectory_from_csv(text, source) : trajectory_from_json(text, source);
   }

@@ -30,6 +30,8 @@ constexpr int kMaxCoordinate = 1000000;
 // Loads FILE (at most kMaxInputBytes, text_input.hpp) or SPEC; throws std::invalid_argument with
 // a message naming the file, the line where it applies, and the problem.
 Form load_form(const std::string& file_or_spec);
+// Whether load_form takes source, when no file is at it, as a spec: it has a ':' and no '/'.
+bool looks_like_form_spec(const std::string& source);
 Form form_from_spec(const std::string& spec);
 // JSON: {"name", "description", "spacing_m", "cells": [[col,row], ...]}, each key at most once,
 // coordinates integers within ±kMaxCoordinate.

@@ -30,11 +30,12 @@ struct ParameterSet {
   }
 };
 
-// Throws std::invalid_argument starting with origin.
-ParameterSet parameters_from_json(const std::string& text, const std::string& origin);
-// The file at path, at most kMaxInputBytes (text_input.hpp), or, when nothing is at path, the
-// preset of that name (parameter_presets); neither: the error lists the presets.
-ParameterSet load_parameter_file(const std::string& path_or_preset);
+// The values of `over` with those the text names; throws std::invalid_argument starting with origin.
+ParameterSet parameters_from_json(const std::string& text, const std::string& origin, const ParameterSet& over = {});
+// The file at path, at most kMaxInputBytes (text_input.hpp), over `over` (a file changes only what
+// it names), or, when nothing is at path, the preset of that name (parameter_presets), which is a
+// complete set: it replaces `over` whole. Neither: the error lists the presets.
+ParameterSet load_parameter_file(const std::string& path_or_preset, const ParameterSet& over = {});
 
 // A parameter file shipped in data/params/NAME.json (docs/parameters.md, Presets), compiled in.
 struct ParameterPreset {

@@ -44,5 +44,7 @@ void validate_payload(const Payload& p);
 Payload payload_from_json(const std::string& text, const std::string& origin);
 // A payload file (at most kMaxInputBytes), or, when spec starts with '[', the list itself.
 Payload load_payload(const std::string& file_or_list);
+// Whether load_payload takes file_or_list as the list itself (it starts with '['), not a file.
+bool is_payload_list(const std::string& file_or_list);
 
 }  // namespace modopt

@@ -48,5 +48,8 @@ std::vector<std::string> trajectory_names();
 // NAME (optionally "NAME:DURATION_S"), a JSON file (trajectory_file.hpp) or a CSV of samples
 // (sampled_trajectory.hpp); throws std::invalid_argument naming the problem.
 std::unique_ptr<Trajectory> load_trajectory(const std::string& name_or_file);
+// Whether load_trajectory reads source as a file even when nothing is at it: it has a '/' or ends
+// in .json or .csv (otherwise only a file that exists is read, and anything else is a name).
+bool looks_like_trajectory_file(const std::string& source);
 
 }  // namespace modopt

@@ -42,7 +42,10 @@ struct Experiment {
     v(group(simulation, "simulation", "closed-loop simulation settings"));
     v(group(search, "search", "search settings"));
   }
-  // Every field's range, named by its path ("simulation.gains.kp must lie in ...").
+  // Every field's range, named by its path ("simulation.gains.kp must lie in ..."), and every
+  // setting changed from its default that the task does not use: a setting of another integrator
+  // ("simulation.rel_tol is not used by integrator split ..."), and with wrenches, the trajectory
+  // and every simulation setting but the allocator and the allocation's.
   void validate() const;
 };
 
@@ -52,9 +55,15 @@ Structure make_structure(const Experiment& e);
 // The experiment of an experiment file's text; a "payload" given as a JSON list is kept as its
 // text (load_payload reads either); throws std::invalid_argument starting with origin.
 Experiment experiment_from_json(const std::string& text, const std::string& origin);
-// The file at path (at most kMaxInputBytes, text_input.hpp).
+// The file at path (at most kMaxInputBytes, text_input.hpp), its relative file paths taken from
+// the file's directory (with_paths_from), so that it runs the same from any directory.
 Experiment load_experiment(const std::string& path);
-// Every field, pretty-printed (2 spaces) and newline-terminated; experiment_from_json reads it back.
+// e with each relative file path taken relative to dir: the form, trajectory, payload and wrench
+// files, told from a spec (rect:2x5), a trajectory name (hover:2) or a payload list as their
+// loaders tell them (looks_like_form_spec, looks_like_trajectory_file, is_payload_list).
+Experiment with_paths_from(Experiment e, const std::string& dir);
+// Every field, pretty-printed (2 spaces) and newline-terminated, its file paths absolute (from
+// the current directory); experiment_from_json reads it back from any directory.
 std::string experiment_to_json(const Experiment& e);
 
 }  // namespace modopt::experiment

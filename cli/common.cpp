@@ -23,7 +23,8 @@ void add_param_options(CLI::App& app, ParamOptions& options) {
       "--params", options.params_file,
       "a preset (" + presets +
           "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
-          "{\"controller\": {\"kp\": ...}}): " +
+          "{\"controller\": {\"kp\": ...}}; over an --experiment a file changes only what it names, a preset replaces "
+          "them all): " +
           keys);
   app.add_option("--payload", options.payload,
                  "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
@@ -83,8 +84,9 @@ void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
 
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
   app.add_option("--experiment", o.file,
-                 "JSON file of a whole experiment (the settings below); options given here override it");
-  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON and exit (for --experiment)");
+                 "JSON file of a whole experiment (the settings below; a relative path in it is the file's "
+                 "directory's); options given here override it");
+  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON, its paths absolute, and exit (for --experiment)");
   app.footer("Settings of an --experiment file (a dotted name is a nested object; docs/parameters.md):\n" +
              field_help(field_docs(experiment::Experiment{})));
 }

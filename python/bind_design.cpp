@@ -28,14 +28,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
     task.payload = py::module_::import("json").attr("dumps")(payload).cast<std::string>();
   else if (!payload.is_none()) task.payload = to_path(payload, "payload");
   task.simulation = to_simulation_options(kwargs);
-  if (!wrenches.is_none()) {
-    for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
-      if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
-        throw std::invalid_argument(key.cast<std::string>() + " is not used by a wrench-set task");
-    task.wrenches = to_path(wrenches, "wrenches");
-  } else {
-    task.trajectory = to_trajectory(trajectory);
-  }
+  set_task(task, trajectory, wrenches, kwargs);
   design::Options o;
   o.modules = modules;
   o.mode = design::parse_mode(method);
@@ -64,7 +57,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
 }  // namespace
 
 void bind_design(py::module_& m) {
-  m.def("design", &run, py::arg("modules"), py::kw_only(), py::arg("trajectory") = "lissajous",
+  m.def("design", &run, py::arg("modules"), py::kw_only(), py::arg("trajectory") = py::none(),
         py::arg("wrenches") = py::none(), py::arg("method") = "fast", py::arg("max_extent") = py::none(),
         py::arg("require_cells") = std::vector<std::pair<int, int>>{}, py::arg("full_rank") = false,
         py::arg("form_budget") = design::kDefaultFormBudget, py::arg("score_slack") = design::kDefaultScoreSlack,
@@ -73,7 +66,7 @@ void bind_design(py::module_& m) {
         py::arg("resume") = false, py::arg("overwrite") = false,
         "Choose the form and configuration for `modules` modules and a task, as `modopt design` does\n"
         "(docs/design.md); releases the GIL.\n\n"
-        "trajectory: as in simulate(); wrenches: a CSV of wrenches as the task instead.\n"
+        "trajectory: as in simulate() (None: lissajous); wrenches: a CSV of wrenches as the task instead (not both).\n"
         "method: 'exact' (exhaustive search of every form), 'fast' (every form screened by the surrogate,\n"
         "previews of its 2n best configurations and flights of the ceil(n/2) best previews, guided\n"
         "search of the best forms, at most form_budget of them; score_slack as --score-slack) or 'local'\n"

@@ -100,14 +100,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
   if (!threads.is_none()) settings["threads"] = threads;
   read_fields(e.search, PySource(settings, "search"), "search option");
   e.simulation = to_simulation_options(kwargs);
-  if (!wrenches.is_none()) {
-    for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
-      if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
-        throw std::invalid_argument(key.cast<std::string>() + " is not used by a wrench-set task");
-    e.wrenches = to_path(wrenches, "wrenches");
-  } else {
-    e.trajectory = to_trajectory(trajectory);
-  }
+  set_task(e, trajectory, wrenches, kwargs);
   return run_prepared(experiment::prepare_search(e, s), out, resume, overwrite, progress, keep_rows, on_row);
 }
 
@@ -121,7 +114,7 @@ experiment::Experiment experiment_from_dict(py::handle d) {
 void bind_search(py::module_& m) {
   static const std::string doc =
       "Find the configuration with the least control effort (paper Sec. IV); releases the GIL.\n\n"
-      "trajectory: as in simulate(). method: " +
+      "trajectory: as in simulate() (None: lissajous). method: " +
       join_names(search::method_names()) +
       ".\n"
       "threads: worker threads (None: all cores); the result does not depend on it.\n"
@@ -133,7 +126,7 @@ void bind_search(py::module_& m) {
       "tolerance of the -rank\n"
       "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
-      "instead of the trajectory (then only allocator and allocation apply).\n"
+      "instead of the trajectory (then only allocator and allocation apply; a trajectory too is refused).\n"
       "rows: True to return every row; False keeps none, so that memory does not grow with 2^n\n"
       "(the rows are in out=); \"iterator\" gives a generator of the rows as they are written, whose\n"
       "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) "
@@ -149,7 +142,7 @@ void bind_search(py::module_& m) {
       "dicts (bits, rank, outcome, reason, effort_n_s [None unless completed], time_reached_s,\n"
       "control_steps, wall_time_s), in the file's order. Ctrl-C raises KeyboardInterrupt after the\n"
       "current row is written; resume=True then completes the file to the uninterrupted result.";
-  m.def("search", &run, py::arg("structure"), py::kw_only(), py::arg("trajectory") = "lissajous",
+  m.def("search", &run, py::arg("structure"), py::kw_only(), py::arg("trajectory") = py::none(),
         py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("budget") = 0,

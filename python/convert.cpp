@@ -122,6 +122,19 @@ std::string to_trajectory(py::handle value) {
   return py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "trajectory");
 }
 
+void set_task(experiment::Experiment& e, py::handle trajectory, py::handle wrenches, const py::kwargs& kwargs) {
+  if (wrenches.is_none()) {
+    if (!trajectory.is_none()) e.trajectory = to_trajectory(trajectory);
+    return;
+  }
+  if (!trajectory.is_none())
+    refuse("trajectory and wrenches exclude each other: the task is a trajectory flown or a wrench set allocated");
+  for (auto [key, value] : kwargs)  // a wrench set is allocated, not flown
+    if (key.cast<std::string>() != "allocator" && key.cast<std::string>() != "allocation")
+      refuse(key.cast<std::string>() + " is not used by a wrench-set task");
+  e.wrenches = to_path(wrenches, "wrenches");
+}
+
 Form to_form(py::handle value) {
   if (py::isinstance<Form>(value)) return value.cast<Form>();
   if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) ||

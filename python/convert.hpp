@@ -2,6 +2,7 @@
 // Python values to and from modopt types: configurations, forms, module parameters, simulation
 // options, and numpy arrays that own or view C++ memory (no copies).
 #include "modopt/config.hpp"
+#include "modopt/experiment/experiment.hpp"
 #include "modopt/form.hpp"
 #include "modopt/params.hpp"
 #include "modopt/payload.hpp"
@@ -51,6 +52,9 @@ std::string to_path(py::handle value, const std::string& what);
 
 // A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike).
 std::string to_trajectory(py::handle value);
+// The task of search() and design() into e: wrenches (a path) or the trajectory (None: e's own,
+// lissajous), not both; a wrench set takes, of the simulation keywords, only allocator and allocation.
+void set_task(experiment::Experiment& e, py::handle trajectory, py::handle wrenches, const py::kwargs& kwargs);
 
 // A bit string, a sequence of 0/1 or a numpy integer or bool array, checked as parse_config does.
 Config to_config(py::handle value, int n);

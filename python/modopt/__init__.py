@@ -48,7 +48,7 @@ def simulate(structure, config, trajectory="lissajous", **kwargs):
     return _simulate(structure, config, _as_arrays(trajectory), **kwargs)
 
 
-def search(structure, *, trajectory="lissajous", rows=True, **kwargs):
+def search(structure, *, trajectory=None, rows=True, **kwargs):
     if rows == "iterator":
         return _search_rows(_search, structure, trajectory, kwargs)
     with _SampledFile(trajectory) as path:
@@ -60,7 +60,7 @@ def _search_rows(run, structure, trajectory, kwargs):
         return (yield from _iterate_rows(run, structure, trajectory=path, **kwargs))
 
 
-def design(modules, *, trajectory="lissajous", **kwargs):
+def design(modules, *, trajectory=None, **kwargs):
     with _SampledFile(trajectory) as path:
         return _design(modules, trajectory=path, **kwargs)
 

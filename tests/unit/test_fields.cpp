@@ -229,7 +229,9 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
       field_table(field_docs(ParameterSet{})) +
       "\n## Simulation (`modopt simulate`, the flight task of `modopt search`)\n\n" +
       field_table(field_docs(simulation::Options{})) +
-      "\nA setting that the integrator does not use is refused (simulation/integration.cpp).\n"
+      "\nA setting that the integrator does not use is refused (simulation/integration.cpp); in an\n"
+      "experiment file, once it differs from its default. A wrench-set task (`wrenches`) refuses a\n"
+      "trajectory and every setting here but `allocator` and `allocation.*` the same way.\n"
       "\n## Search (`modopt search`)\n\n" +
       field_table(field_docs(search::Options{}));
   std::ifstream in(test::data_path("../docs/parameters.md"));

@@ -532,8 +532,9 @@ BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
   BOOST_TEST(run(c.s, *c.ev, search::Method::guided, 2).message.find("singular") == std::string::npos);
 }
 
-// --budget is guided's; the CLI and the options refuse it elsewhere and below 1, and a given
-// budget is stamped (so a file is resumed only with the same budget).
+// --budget is guided's; the CLI and the options refuse it elsewhere and below 0 (0 is 6n, the
+// default, as experiment files write it), and a given budget is stamped (so a file is resumed only
+// with the same budget).
 BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   search::Options o;
   o.method = search::Method::subgroup;
@@ -544,9 +545,17 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   BOOST_TEST(test::contains(o.describe(), "budget=10"));
   o.budget = 0;
   BOOST_TEST(!test::contains(o.describe(), "budget"));
-  const auto zero = test::run_cli("search --form rect:2x3 --method guided --budget 0 --quiet");
-  BOOST_TEST(zero.exit_code == 2, zero.out);
-  BOOST_TEST(test::contains(zero.out, "--budget must be at least 1"), zero.out);
+  const std::string guided = "search --form rect:2x3 --method guided --trajectory lissajous:1 --quiet --json";
+  const auto zero = test::run_cli(guided + " --budget 0"), six_n = test::run_cli(guided + " --budget 36");
+  BOOST_TEST(zero.exit_code == 0, zero.out);
+  BOOST_TEST(test::contains(zero.out, "\"configurations_considered\": 36"), zero.out);
+  BOOST_TEST(zero.out.substr(0, zero.out.find("wall_time")) == six_n.out.substr(0, six_n.out.find("wall_time")));
+  for (const std::string& command : {std::string("search --form rect:2x3 --method guided"),
+                                     std::string("design --modules 3")}) {
+    const auto negative = test::run_cli(command + " --budget -1 --quiet");
+    BOOST_TEST(negative.exit_code == 2, negative.out);
+    BOOST_TEST(test::contains(negative.out, "search.budget must lie in [0, 1000000000], got -1"), negative.out);
+  }
   const auto sg = test::run_cli("search --form rect:2x3 --method subgroup --budget 5 --quiet");
   BOOST_TEST(sg.exit_code == 2);
   const auto ok =

@@ -1,0 +1,58 @@
+"""A task is a trajectory or a wrench set, never both silently; an experiment refuses settings its
+task does not use unless at their default; budget 0 is 6n; an experiment file's relative paths
+are its own directory's."""
+import json
+import os
+
+import pytest
+
+import modopt
+from conftest import DATA
+
+WRENCHES = os.path.join(DATA, "wrenches", "lateral-and-yaw.csv")
+
+
+def test_a_trajectory_with_wrenches_is_refused(rect):
+    for trajectory in ("hover", "lissajous"):  # the default name too: it was given
+        with pytest.raises(ValueError, match="trajectory and wrenches exclude each other"):
+            modopt.search(rect, trajectory=trajectory, wrenches=WRENCHES, method="subgroup")
+        with pytest.raises(ValueError, match="trajectory and wrenches exclude each other"):
+            modopt.design(3, trajectory=trajectory, wrenches=WRENCHES)
+    alone = modopt.search(rect, wrenches=WRENCHES, method="subgroup", rows=False)
+    assert alone["best_config"] is not None and alone["task"].startswith("wrench-set")
+
+
+def test_an_experiment_refuses_settings_its_task_does_not_use():
+    cases = [
+        ({"simulation": {"integrator": "cvode", "split_substeps": 3}}, "simulation.split_substeps is not used"),
+        ({"simulation": {"integrator": "split", "rel_tol": 1e-3}}, "simulation.rel_tol is not used"),
+        ({"wrenches": WRENCHES, "simulation": {"dock_limit": 1e-6}}, "simulation.dock_limit is not used by a wrench"),
+        ({"wrenches": WRENCHES, "trajectory": "hover"}, "trajectory 'hover' is not used by a wrench-set task"),
+    ]
+    for settings, message in cases:
+        with pytest.raises(ValueError, match=message):
+            modopt.Experiment({"form": "rect:2x3", **settings})
+    # Every field at its default, as to_dict() writes it, is taken.
+    printed = modopt.Experiment({"form": "rect:2x3", "wrenches": WRENCHES}).to_dict()
+    assert modopt.Experiment(printed).to_dict() == printed
+    assert modopt.Experiment({"simulation": {"integrator": "cvode", "split_substeps": 2}}).to_dict()
+
+
+def test_budget_zero_is_six_n(rect):
+    zero = modopt.search(rect, trajectory="hover:0.2", method="guided", budget=0, rows=False)
+    six_n = modopt.search(rect, trajectory="hover:0.2", method="guided", budget=60, rows=False)
+    assert zero["configurations_considered"] == 60
+    assert zero["best_config"] == six_n["best_config"] and zero["best_effort"] == six_n["best_effort"]
+    with pytest.raises(ValueError, match=r"must lie in \[0, 1000000000\], got -1"):
+        modopt.search(rect, trajectory="hover:0.2", method="guided", budget=-1)
+
+
+def test_an_experiment_files_relative_paths_are_its_own(tmp_path, monkeypatch):
+    (tmp_path / "tee.txt").write_text("###\n.#.\n")
+    path = tmp_path / "exp.json"
+    path.write_text(json.dumps({"form": "tee.txt", "trajectory": "hover:0.1", "search": {"method": "exhaustive"}}))
+    monkeypatch.chdir("/")
+    e = modopt.Experiment.from_file(str(path))
+    assert e.to_dict()["form"] == str(tmp_path / "tee.txt")
+    assert e.to_dict()["trajectory"] == "hover:0.1"
+    assert e.search(rows=False)["best_config"] is not None

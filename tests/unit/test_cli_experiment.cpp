@@ -1,0 +1,178 @@
+// An --experiment file with the command line over it: --params changes what it names, a wrench
+// set refuses a trajectory, a setting the task does not use is refused unless at its default,
+// and relative paths are the file's.
+#define BOOST_TEST_MODULE cli_experiment
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+using modopt::test::contains;
+using modopt::test::data_path;
+using modopt::test::run_cli;
+using modopt::test::run_shell;
+using modopt::test::scratch_path;
+
+namespace {
+
+// A file of the scratch directory holding text.
+std::string scratch_file(const std::string& name, const std::string& text) {
+  const std::string path = scratch_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+nlohmann::json printed(const std::string& args) {
+  const auto r = run_cli(args + " --print-experiment");
+  BOOST_REQUIRE_MESSAGE(r.exit_code == 0, args + " -> " + r.out);
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_usage_error(const std::string& args, const std::string& message) {
+  const auto r = run_cli(args);
+  BOOST_TEST(r.exit_code == 2, args << " -> " << r.out);
+  BOOST_TEST(contains(r.out, message), args << " -> " << r.out);
+}
+
+}  // namespace
+
+// A --params file overrides by name; a preset is a complete set and replaces them all.
+BOOST_AUTO_TEST_CASE(params_over_an_experiment_change_only_what_they_name) {
+  const std::string exp = scratch_file(
+      "params-over.json",
+      R"({"form": "rect:2x3", "config": "010101", "module": {"mass_kg": 0.05}, "simulation": {"gains": {"kp": 12}}})");
+  const std::string over = scratch_file("params-over-p.json", R"({"rotor_force_max_n": 0.2, "roll": {"kd": 200}})");
+  const auto j = printed("simulate --experiment " + exp + " --params " + over);
+  BOOST_TEST(j["module"]["mass_kg"].get<double>() == 0.05);
+  BOOST_TEST(j["simulation"]["gains"]["kp"].get<double>() == 12.0);
+  BOOST_TEST(j["module"]["rotor_force_max_n"].get<double>() == 0.2);
+  BOOST_TEST(j["simulation"]["roll_gains"]["kd"].get<double>() == 200.0);
+  BOOST_TEST(j["simulation"]["roll_gains"]["kp"].get<double>() == 14400.0);  // the default, not named
+  const auto preset = printed("simulate --experiment " + exp + " --params paper");
+  BOOST_TEST(preset["module"]["mass_kg"].get<double>() == 0.33);
+  BOOST_TEST(preset["simulation"]["gains"]["kp"].get<double>() == 10.0);
+  BOOST_TEST(preset["module"]["spacing_m"].get<double>() == 0.6);
+}
+
+// A trajectory is flown, a wrench set allocated: given both, neither is silently dropped.
+BOOST_AUTO_TEST_CASE(a_wrench_set_experiment_refuses_a_trajectory) {
+  const std::string wrenches = data_path("wrenches/lateral-and-yaw.csv");
+  const std::string exp = scratch_file("wrench-task.json", R"({"form": "rect:2x3", "wrenches": ")" + wrenches + "\"}");
+  expect_usage_error("search --experiment " + exp + " --trajectory hover --quiet",
+                     "--trajectory is not used by a wrench-set task (the --experiment file's \"wrenches\")");
+  expect_usage_error("search --experiment " + exp + " --integrator rk4 --quiet",
+                     "--integrator is not used by a wrench-set task");
+  expect_usage_error("simulate --experiment " + exp + " --config 010101",
+                     "simulate flies a trajectory; the --experiment file's \"wrenches\" is a wrench-set task");
+  const std::string both = scratch_file("wrench-and-trajectory.json", R"({"form": "rect:2x3", "trajectory": "hover",
+                                        "wrenches": ")" + wrenches + "\"}");
+  expect_usage_error("search --experiment " + both + " --quiet",
+                     "trajectory 'hover' is not used by a wrench-set task (wrenches)");
+  BOOST_TEST(run_cli("search --experiment " + exp + " --allocator qp --quiet").exit_code == 0);
+}
+
+// A setting changed from its default that the task never uses is refused, as the flags are.
+BOOST_AUTO_TEST_CASE(experiment_settings_the_task_does_not_use_are_refused) {
+  const std::string wrenches = data_path("wrenches/lateral-and-yaw.csv");
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"form": "rect:2x3", "config": "010101", "simulation": {"integrator": "cvode", "split_substeps": 3}})",
+       "simulation.split_substeps is not used by integrator cvode; it applies to split"},
+      {R"({"form": "rect:2x3", "config": "010101", "simulation": {"integrator": "split", "rel_tol": 1e-3}})",
+       "simulation.rel_tol is not used by integrator split; it applies to the cvode integrators"},
+      {R"({"form": "rect:2x3", "config": "010101", "simulation": {"integrator": "rk4", "klu_from_states": 9}})",
+       "simulation.klu_from_states is not used by integrator rk4"},
+      {R"({"form": "rect:2x3", "wrenches": ")" + wrenches + R"(", "simulation": {"dock_limit": 1e-6}})",
+       "simulation.dock_limit is not used by a wrench-set task (wrenches)"},
+      {R"({"form": "rect:2x3", "wrenches": ")" + wrenches + R"(", "simulation": {"gains": {"kp": 3}}})",
+       "simulation.gains.kp is not used by a wrench-set task (wrenches)"},
+  };
+  for (const auto& [text, message] : cases) {
+    const std::string exp = scratch_file("unused-setting.json", text);
+    for (const char* command : {"simulate", "search"}) {
+      if (std::string(command) == "simulate" && contains(text, "wrenches")) continue;
+      expect_usage_error(std::string(command) + " --experiment " + exp + " --quiet", message);
+    }
+  }
+  // At its default a setting changes nothing and is taken: the file says what --print-experiment wrote.
+  const std::string at_default = scratch_file(
+      "unused-at-default.json",
+      R"({"form": "rect:2x3", "config": "010101", "trajectory": "hover:0.1",
+          "simulation": {"integrator": "cvode", "split_substeps": 2, "rk4_step_s": 0.00125}})");
+  BOOST_TEST(run_cli("simulate --experiment " + at_default).exit_code == 0);
+  const std::string wrench_default = scratch_file(
+      "wrench-at-default.json", R"({"form": "rect:2x3", "trajectory": "lissajous", "wrenches": ")" + wrenches +
+                                    R"(", "simulation": {"allocator": "qp", "control_rate_hz": 200}})");
+  BOOST_TEST(run_cli("search --experiment " + wrench_default + " --quiet").exit_code == 0);
+}
+
+// Every field at its default, as --print-experiment writes it, loads back to the same experiment:
+// for each subcommand that has it, a flight and a wrench set.
+BOOST_AUTO_TEST_CASE(a_printed_experiment_loads_back_for_every_subcommand) {
+  const std::string wrenches = data_path("wrenches/lateral-and-yaw.csv");
+  for (const std::string& flags :
+       {std::string("search --form rect:2x3 --trajectory hover:0.2 --integrator cvode-bdf --rtol 1e-7"),
+        "search --form rect:2x3 --wrenches " + wrenches + " --method guided --budget 0",
+        std::string("search --form rect:2x3 --integrator split --split-substeps 3 --dock-limit 0.5"),
+        std::string("simulate --form rect:2x3 --config 010101 --integrator rk4 --rk4-step 0.001"),
+        std::string("simulate --form rect:2x3 --config 010101 --params crazyflie-modquad --dock-loads")}) {
+    const std::string command = flags.substr(0, flags.find(' '));
+    const std::string exp = scratch_path("printed-" + command + ".json");
+    BOOST_TEST(run_cli(flags + " --print-experiment > " + exp).exit_code == 0, flags);
+    const auto again = run_shell("diff " + exp + " <(\"$MODOPT\" " + command + " --experiment " + exp +
+                                 " --print-experiment)");
+    BOOST_TEST(again.exit_code == 0, flags << ": " << again.out);
+  }
+}
+
+// A relative file path in an experiment file is the file's directory's; a spec, a trajectory
+// name or a payload list is no path and stays as written. --print-experiment writes paths absolute.
+BOOST_AUTO_TEST_CASE(relative_paths_of_an_experiment_file_are_the_files) {
+  const std::string dir = scratch_path("relative-experiment");
+  std::filesystem::create_directories(dir + "/sub");
+  scratch_file("relative-experiment/sub/tee.txt", "###\n.#.\n");
+  scratch_file("relative-experiment/sub/w.csv", "0.1,0,1,0,0,0\n");
+  scratch_file("relative-experiment/sub/hold.json",
+               R"({"type": "hover", "position_m": [0, 0, 1], "duration_s": 0.1})");
+  scratch_file("relative-experiment/payload.json", R"([{"mass_kg": 0.01, "cell": [1, 0]}])");
+  const std::string flight = scratch_file(
+      "relative-experiment/flight.json",
+      R"({"form": "sub/tee.txt", "trajectory": "sub/hold.json", "payload": "payload.json", "config": "0101"})");
+  const std::string wrench_set =
+      scratch_file("relative-experiment/wrench-set.json", R"({"form": "sub/tee.txt", "wrenches": "sub/w.csv"})");
+  const auto from_root = run_shell("cd / && \"$MODOPT\" simulate --experiment " + flight);
+  BOOST_TEST(from_root.exit_code == 0, from_root.out);
+  const auto wrenches_from_root = run_shell("cd / && \"$MODOPT\" search --experiment " + wrench_set + " --quiet");
+  BOOST_TEST(wrenches_from_root.exit_code == 0, wrenches_from_root.out);
+  // Read relative to the current directory, and printed absolute, that file still loads anywhere.
+  const auto relative = run_shell("cd " + dir + " && \"$MODOPT\" simulate --experiment flight.json --print-experiment");
+  BOOST_REQUIRE_MESSAGE(relative.exit_code == 0, relative.out);
+  const auto j = nlohmann::json::parse(relative.out);
+  BOOST_TEST(j["form"].get<std::string>() == dir + "/sub/tee.txt");
+  BOOST_TEST(j["trajectory"].get<std::string>() == dir + "/sub/hold.json");
+  BOOST_TEST(j["payload"].get<std::string>() == dir + "/payload.json");
+  // Names and specs are no paths, a payload list is no path, even where a directory is given.
+  const std::string specs = scratch_file(
+      "relative-experiment/specs.json",
+      R"({"form": "rect:2x2", "trajectory": "hover:0.1", "payload": [{"mass_kg": 0.01, "cell": [0, 0]}]})");
+  const auto s = nlohmann::json::parse(run_shell("cd / && \"$MODOPT\" search --experiment " + specs +
+                                                 " --print-experiment")
+                                           .out);
+  BOOST_TEST(s["form"].get<std::string>() == "rect:2x2");
+  BOOST_TEST(s["trajectory"].get<std::string>() == "hover:0.1");
+  BOOST_TEST(s["payload"].is_array());
+  // A relative path given on the command line is the current directory's, printed absolute.
+  const auto cli = run_shell("cd " + dir + "/sub && \"$MODOPT\" search --form tee.txt --wrenches w.csv "
+                             "--print-experiment");
+  BOOST_REQUIRE_MESSAGE(cli.exit_code == 0, cli.out);
+  const auto c = nlohmann::json::parse(cli.out);
+  BOOST_TEST(c["form"].get<std::string>() == dir + "/sub/tee.txt");
+  BOOST_TEST(c["wrenches"].get<std::string>() == dir + "/sub/w.csv");
+  // A missing relative file is named by the path it was looked for at.
+  const std::string missing = scratch_file("relative-experiment/missing.json", R"({"form": "nowhere.txt"})");
+  const auto m = run_shell("cd / && \"$MODOPT\" search --experiment " + missing + " --quiet");
+  BOOST_TEST(m.exit_code == 2);
+  BOOST_TEST(contains(m.out, dir + "/nowhere.txt"), m.out);
+}

@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(a_wrench_set_experiment_refuses_a_trajectory) {
                                         "wrenches": ")" + wrenches + "\"}");
   expect_usage_error("search --experiment " + both + " --quiet",
                      "trajectory 'hover' is not used by a wrench-set task (wrenches)");
-  BOOST_TEST(run_cli("search --experiment " + exp + " --allocator qp --quiet").exit_code == 0);
+  BOOST_TEST(run_cli("search --experiment " + exp + " --allocator active-set --quiet").exit_code == 0);
 }
 
 // A setting changed from its default that the task never uses is refused, as the flags are.
@@ -93,7 +93,7 @@ BOOST_AUTO_TEST_CASE(experiment_settings_the_task_does_not_use_are_refused) {
     const std::string exp = scratch_file("unused-setting.json", text);
     for (const char* command : {"simulate", "search"}) {
       if (std::string(command) == "simulate" && contains(text, "wrenches")) continue;
-      expect_usage_error(std::string(command) + " --experiment " + exp + " --quiet", message);
+      expect_usage_error(std::string(command) + " --experiment " + exp, message);
     }
   }
   // At its default a setting changes nothing and is taken: the file says what --print-experiment wrote.
@@ -104,7 +104,7 @@ BOOST_AUTO_TEST_CASE(experiment_settings_the_task_does_not_use_are_refused) {
   BOOST_TEST(run_cli("simulate --experiment " + at_default).exit_code == 0);
   const std::string wrench_default = scratch_file(
       "wrench-at-default.json", R"({"form": "rect:2x3", "trajectory": "lissajous", "wrenches": ")" + wrenches +
-                                    R"(", "simulation": {"allocator": "qp", "control_rate_hz": 200}})");
+                                    R"(", "simulation": {"allocation": {"max_iterations": 300}, "control_rate_hz": 200}})");
   BOOST_TEST(run_cli("search --experiment " + wrench_default + " --quiet").exit_code == 0);
 }
 

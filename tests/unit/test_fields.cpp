@@ -259,6 +259,7 @@ BOOST_AUTO_TEST_CASE(every_setting_is_in_the_command_lines_help) {
 BOOST_AUTO_TEST_CASE(an_experiment_reads_back_what_it_writes) {
   experiment::Experiment e;
   e.form = "rect:2x3", e.trajectory = "hover:1", e.module.mass_kg = 0.05, e.simulation.gains.kp = 12;
+  e.simulation.integrator.scheme = simulation::Scheme::cvode_bdf;  // a scheme that uses initial_step_s
   e.simulation.integrator.settings.initial_step_s = 1e-5, e.search.method = search::Method::guided;
   const std::string text = experiment::experiment_to_json(e);
   BOOST_TEST(experiment::experiment_to_json(experiment::experiment_from_json(text, "e.json")) == text);

@@ -79,8 +79,9 @@ void run(const SimulateOptions& o) {
   experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim);
   if (!o.config.empty()) e.config = o.config;
   if (!e.wrenches.empty())
-    throw std::invalid_argument("simulate flies a trajectory; the --experiment file's \"wrenches\" is a wrench-set "
-                                "task, which modopt search takes");
+    throw std::invalid_argument(
+        "simulate flies a trajectory; the --experiment file's \"wrenches\" is a wrench-set "
+        "task, which modopt search takes");
   if (o.experiment.print) {
     std::cout << experiment::experiment_to_json(e);
     return;

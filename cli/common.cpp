@@ -86,7 +86,8 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
   app.add_option("--experiment", o.file,
                  "JSON file of a whole experiment (the settings below; a relative path in it is the file's "
                  "directory's); options given here override it");
-  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON, its paths absolute, and exit (for --experiment)");
+  app.add_flag("--print-experiment", o.print,
+               "print the effective experiment as JSON, its paths absolute, and exit (for --experiment)");
   app.footer("Settings of an --experiment file (a dotted name is a nested object; docs/parameters.md):\n" +
              field_help(field_docs(experiment::Experiment{})));
 }

@@ -36,8 +36,9 @@ void refuse_unused_settings(const Experiment& e) {
     return;
   }
   if (e.trajectory != Experiment{}.trajectory)
-    throw std::invalid_argument("trajectory " + quote(e.trajectory) +
-                                " is not used by a wrench-set task (wrenches): the task is a trajectory or a wrench set");
+    throw std::invalid_argument(
+        "trajectory " + quote(e.trajectory) +
+        " is not used by a wrench-set task (wrenches): the task is a trajectory or a wrench set");
   for (const std::string& name : changed)
     if (name != "allocator" && name.rfind("allocation.", 0) != 0)
       throw std::invalid_argument("simulation." + name +

@@ -97,14 +97,14 @@ BOOST_AUTO_TEST_CASE(experiment_settings_the_task_does_not_use_are_refused) {
     }
   }
   // At its default a setting changes nothing and is taken: the file says what --print-experiment wrote.
-  const std::string at_default = scratch_file(
-      "unused-at-default.json",
-      R"({"form": "rect:2x3", "config": "010101", "trajectory": "hover:0.1",
+  const std::string at_default = scratch_file("unused-at-default.json",
+                                              R"({"form": "rect:2x3", "config": "010101", "trajectory": "hover:0.1",
           "simulation": {"integrator": "cvode", "split_substeps": 2, "rk4_step_s": 0.00125}})");
   BOOST_TEST(run_cli("simulate --experiment " + at_default).exit_code == 0);
-  const std::string wrench_default = scratch_file(
-      "wrench-at-default.json", R"({"form": "rect:2x3", "trajectory": "lissajous", "wrenches": ")" + wrenches +
-                                    R"(", "simulation": {"allocation": {"max_iterations": 300}, "control_rate_hz": 200}})");
+  const std::string wrench_default =
+      scratch_file("wrench-at-default.json",
+                   R"({"form": "rect:2x3", "trajectory": "lissajous", "wrenches": ")" + wrenches +
+                       R"(", "simulation": {"allocation": {"max_iterations": 300}, "control_rate_hz": 200}})");
   BOOST_TEST(run_cli("search --experiment " + wrench_default + " --quiet").exit_code == 0);
 }
 
@@ -121,8 +121,8 @@ BOOST_AUTO_TEST_CASE(a_printed_experiment_loads_back_for_every_subcommand) {
     const std::string command = flags.substr(0, flags.find(' '));
     const std::string exp = scratch_path("printed-" + command + ".json");
     BOOST_TEST(run_cli(flags + " --print-experiment > " + exp).exit_code == 0, flags);
-    const auto again = run_shell("diff " + exp + " <(\"$MODOPT\" " + command + " --experiment " + exp +
-                                 " --print-experiment)");
+    const auto again =
+        run_shell("diff " + exp + " <(\"$MODOPT\" " + command + " --experiment " + exp + " --print-experiment)");
     BOOST_TEST(again.exit_code == 0, flags << ": " << again.out);
   }
 }
@@ -134,8 +134,7 @@ BOOST_AUTO_TEST_CASE(relative_paths_of_an_experiment_file_are_the_files) {
   std::filesystem::create_directories(dir + "/sub");
   scratch_file("relative-experiment/sub/tee.txt", "###\n.#.\n");
   scratch_file("relative-experiment/sub/w.csv", "0.1,0,1,0,0,0\n");
-  scratch_file("relative-experiment/sub/hold.json",
-               R"({"type": "hover", "position_m": [0, 0, 1], "duration_s": 0.1})");
+  scratch_file("relative-experiment/sub/hold.json", R"({"type": "hover", "position_m": [0, 0, 1], "duration_s": 0.1})");
   scratch_file("relative-experiment/payload.json", R"([{"mass_kg": 0.01, "cell": [1, 0]}])");
   const std::string flight = scratch_file(
       "relative-experiment/flight.json",
@@ -157,14 +156,14 @@ BOOST_AUTO_TEST_CASE(relative_paths_of_an_experiment_file_are_the_files) {
   const std::string specs = scratch_file(
       "relative-experiment/specs.json",
       R"({"form": "rect:2x2", "trajectory": "hover:0.1", "payload": [{"mass_kg": 0.01, "cell": [0, 0]}]})");
-  const auto s = nlohmann::json::parse(run_shell("cd / && \"$MODOPT\" search --experiment " + specs +
-                                                 " --print-experiment")
-                                           .out);
+  const auto s =
+      nlohmann::json::parse(run_shell("cd / && \"$MODOPT\" search --experiment " + specs + " --print-experiment").out);
   BOOST_TEST(s["form"].get<std::string>() == "rect:2x2");
   BOOST_TEST(s["trajectory"].get<std::string>() == "hover:0.1");
   BOOST_TEST(s["payload"].is_array());
   // A relative path given on the command line is the current directory's, printed absolute.
-  const auto cli = run_shell("cd " + dir + "/sub && \"$MODOPT\" search --form tee.txt --wrenches w.csv "
+  const auto cli = run_shell("cd " + dir +
+                             "/sub && \"$MODOPT\" search --form tee.txt --wrenches w.csv "
                              "--print-experiment");
   BOOST_REQUIRE_MESSAGE(cli.exit_code == 0, cli.out);
   const auto c = nlohmann::json::parse(cli.out);

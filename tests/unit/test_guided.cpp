@@ -550,8 +550,8 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   BOOST_TEST(zero.exit_code == 0, zero.out);
   BOOST_TEST(test::contains(zero.out, "\"configurations_considered\": 36"), zero.out);
   BOOST_TEST(zero.out.substr(0, zero.out.find("wall_time")) == six_n.out.substr(0, six_n.out.find("wall_time")));
-  for (const std::string& command : {std::string("search --form rect:2x3 --method guided"),
-                                     std::string("design --modules 3")}) {
+  for (const std::string& command :
+       {std::string("search --form rect:2x3 --method guided"), std::string("design --modules 3")}) {
     const auto negative = test::run_cli(command + " --budget -1");
     BOOST_TEST(negative.exit_code == 2, negative.out);
     BOOST_TEST(test::contains(negative.out, "search.budget must lie in [0, 1000000000], got -1"), negative.out);

@@ -23,7 +23,8 @@ void add_param_options(CLI::App& app, ParamOptions& options) {
       "--params", options.params_file,
       "a preset (" + presets +
           "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
-          "{\"controller\": {\"kp\": ...}}): " +
+          "{\"controller\": {\"kp\": ...}}; over an --experiment a file changes only what it names, a preset replaces "
+          "them all): " +
           keys);
   app.add_option("--payload", options.payload,
                  "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
@@ -60,8 +61,8 @@ std::string module_help_of(const std::string& name) {
 
 }  // namespace
 
-std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
-  std::vector<CLI::Option*> flight;
+void add_simulation_options(CLI::App& app, SimulationCliOptions& o) {
+  std::vector<const CLI::Option*>& flight = o.flight;
   flight.push_back(
       app.add_option("--trajectory", o.trajectory,
                      "lissajous, lissajous-paper, hover, helix, yaw (NAME:SECONDS sets the duration), a JSON file "
@@ -79,26 +80,35 @@ std::vector<CLI::Option*> add_simulation_options(CLI::App& app, SimulationCliOpt
   app.add_option("--cage-height-m", o.cage_height_m, module_help_of("dock.cage_height_m"));
   app.add_option("--magnet-pull-n", o.magnet_pull_n, module_help_of("dock.magnet_pull_n"));
   app.add_option("--magnet-friction", o.magnet_friction, module_help_of("dock.magnet_friction"));
-  return flight;
 }
 
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
   app.add_option("--experiment", o.file,
-                 "JSON file of a whole experiment (the settings below); options given here override it");
-  app.add_flag("--print-experiment", o.print, "print the effective experiment as JSON and exit (for --experiment)");
+                 "JSON file of a whole experiment (the settings below; a relative path in it is the file's "
+                 "directory's); options given here override it");
+  app.add_flag("--print-experiment", o.print,
+               "print the effective experiment as JSON, its paths absolute, and exit (for --experiment)");
   app.footer("Settings of an --experiment file (a dotted name is a nested object; docs/parameters.md):\n" +
              field_help(field_docs(experiment::Experiment{})));
 }
 
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form) {
+                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form,
+                                      const std::optional<std::string>& wrenches) {
   experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
-    const ParameterSet p = load_parameter_file(params.params_file);
+    const ParameterSet p =
+        load_parameter_file(params.params_file, {e.module, e.simulation.gains, e.simulation.roll_gains});
     e.module = p.module, e.simulation.gains = p.controller, e.simulation.roll_gains = p.roll;
   }
   if (!params.payload.empty()) e.payload = params.payload;
+  if (wrenches) e.wrenches = *wrenches;
+  if (!e.wrenches.empty())  // a wrench set is allocated, not flown
+    for (const CLI::Option* flight : o.flight)
+      if (flight->count())
+        throw std::invalid_argument(flight->get_name() + " is not used by a wrench-set task (" +
+                                    (wrenches ? "--wrenches" : "the --experiment file's \"wrenches\"") + ")");
   if (needs_form && e.form.empty())
     throw std::invalid_argument("--form is required (or an --experiment file's \"form\")");
   simulation::IntegratorOptions& integrator = e.simulation.integrator;

@@ -150,12 +150,15 @@ std::unique_ptr<Trajectory> make_yaw(double a, double w, double tf, std::string 
 
 std::vector<std::string> trajectory_names() { return {"lissajous", "lissajous-paper", "hover", "helix", "yaw"}; }
 
+bool looks_like_trajectory_file(const std::string& source) {
+  const std::string suffix = lowercase(source);
+  return source.find('/') != std::string::npos || ends_with(suffix, ".json") || ends_with(suffix, ".csv");
+}
+
 std::unique_ptr<Trajectory> load_trajectory(const std::string& source) {
   // A path is read as a file even when it is missing, so the error says so instead of listing names.
   const std::string suffix = lowercase(source);  // run.CSV is a CSV too
-  const bool path_like =
-      source.find('/') != std::string::npos || ends_with(suffix, ".json") || ends_with(suffix, ".csv");
-  if (path_like || path_exists(source)) {
+  if (looks_like_trajectory_file(source) || path_exists(source)) {
     const std::string text = read_text_file(source, "trajectory file");
     // Neither suffix (run.txt): a JSON file is an object, a CSV of samples starts with its header.
     const bool csv = ends_with(suffix, ".csv") || (!ends_with(suffix, ".json") && !starts_like_json(text));

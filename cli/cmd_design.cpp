@@ -4,7 +4,10 @@
 #include "modopt/design/design.hpp"
 #include "modopt/design/report.hpp"
 #include "modopt/draw.hpp"
+#include "modopt/experiment/run.hpp"
 #include "modopt/output_file.hpp"
+#include "modopt/payload.hpp"
+#include "outcome_text.hpp"
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -115,6 +118,21 @@ void draw_best(const design::Summary& s, const ModuleParams& module, const std::
   }
 }
 
+// Why nothing flew: the static bounds of the first-ranked form (docs/static_feasibility.md), which
+// no configuration of it meets; the hover bound is every form's.
+void print_static_reasons_of(const design::Design& d, const experiment::Experiment& task) {
+  Form f;
+  f.cells = d.cells;
+  f.name = "candidate-" + std::to_string(d.form_index);
+  const Structure structure(f, task.module, task.payload.empty() ? Payload{} : load_payload(task.payload));
+  const experiment::PreparedSearch p = experiment::prepare_search(task, structure);
+  const auto reasons = p.evaluator->static_shortfalls();
+  if (reasons.empty())
+    std::cout << "  static reason     none for the first-ranked form: its failures come from the configurations "
+                 "tried (docs/static_feasibility.md)\n";
+  print_static_reasons(std::cout, experiment::to_json(reasons));
+}
+
 void run(const DesignCliOptions& o) {
   experiment::Experiment task = cli_experiment({}, {}, o.params, o.sim, /*needs_form=*/false, o.wrenches);
   if (o.budget) task.search.budget = *o.budget;
@@ -128,6 +146,7 @@ void run(const DesignCliOptions& o) {
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
   else print_table(s, o.top, /*wrench_set=*/!task.wrenches.empty());
+  if (!found && !o.form.json && !s.ranked.empty()) print_static_reasons_of(s.ranked.front(), task);
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

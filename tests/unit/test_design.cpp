@@ -398,6 +398,16 @@ BOOST_AUTO_TEST_CASE(design_rows_round_trip_through_text) {
              std::count(row.begin(), row.end(), ',') - 1);  // less the comma quoted in the reason
 }
 
+// When no form flies, design says why, as search does: the static bound no configuration meets.
+BOOST_AUTO_TEST_CASE(the_command_line_says_why_nothing_flies) {
+  const std::string weak = test::scratch_path("design-weak.json");
+  std::ofstream(weak) << R"({"rotor_force_max_n": 0.001})";
+  const auto r = test::run_cli("design --modules 3 --trajectory lissajous:1 --threads 1 --params " + weak);
+  BOOST_TEST(r.exit_code == 1, r.out);
+  BOOST_TEST(contains(r.out, "static reason     hover needs"), r.out);
+  BOOST_TEST(contains(r.out, "rotor_force_max_n is 0.001 N"), r.out);
+}
+
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");

@@ -302,7 +302,7 @@ class Guided {
   // flights; a preview costs about half a flight): from the seeds, the completing preview of
   // least effort whose moves are not all used has its next 4 moves previewed, so the search
   // follows an improvement as soon as one is seen; every second step, the most underrated
-  // preview's instead (most_underrated_preview). A configuration's moves are the n of its
+  // preview's instead (next_centre). A configuration's moves are the n of its
   // single, mirror-pair and swap flips of least surrogate that the surrogate finds feasible. The
   // static surrogate ranks configurations that hold their attitude first; the previews see the
   // ones that lean. Swaps keep how many modules are turned, which sets the balance of lateral
@@ -318,7 +318,7 @@ class Guided {
     std::map<Config, Moves> moves;  // of every configuration chosen as a centre
     bool underrated = false;        // every second step's centre is the most underrated preview
     for (std::set<Config> spent; preview_.size() < limit; underrated = !underrated) {
-      const auto centre = underrated ? most_underrated_preview(spent) : least_preview(spent);
+      const auto centre = next_centre(spent, underrated);
       if (!centre) break;
       auto it = moves.find(*centre);
       if (it == moves.end()) it = moves.emplace(*centre, Moves{preview_moves(*centre)}).first;
@@ -383,24 +383,16 @@ class Guided {
     return seeds;
   }
 
-  // The previewed configuration of least completing preview not in `spent` (ties: bits).
-  std::optional<Config> least_preview(const std::set<Config>& spent) const {
-    std::optional<std::pair<double, Config>> pick;
-    for (const auto& [k, value] : preview_)
-      if (value < kInf && !spent.count(k) && (!pick || std::make_pair(value, k) < *pick)) pick.emplace(value, k);
-    if (!pick) return std::nullopt;
-    return pick->second;
-  }
-
-  // The completing preview that is the smallest fraction of its surrogate, not in `spent` (ties:
-  // preview, bits, so on a wrench set, where every ratio is 1, it is least_preview's; one the
-  // surrogate finds infeasible comes first). The optima that lean are previews far below their
-  // surrogate, and configurations that lean cluster around them (docs/guided.md, sixth part).
-  std::optional<Config> most_underrated_preview(const std::set<Config>& spent) {
+  // The completing preview not in `spent` of least preview (ties: bits), or with underrated, the
+  // one that is the smallest fraction of its surrogate (ties: preview, bits, so on a wrench set,
+  // where every ratio is 1, the same; one the surrogate finds infeasible comes first). The optima
+  // that lean are previews far below their surrogate, and configurations that lean cluster around
+  // them (docs/guided.md, sixth part).
+  std::optional<Config> next_centre(const std::set<Config>& spent, bool underrated) {
     std::optional<std::tuple<double, double, Config>> pick;
     for (const auto& [k, value] : preview_)
       if (value < kInf && !spent.count(k)) {
-        const auto key = std::make_tuple(value / surrogate(k), value, k);
+        const auto key = std::make_tuple(underrated ? value / surrogate(k) : 0.0, value, k);
         if (!pick || key < *pick) pick.emplace(key);
       }
     if (!pick) return std::nullopt;

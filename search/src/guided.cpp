@@ -258,9 +258,13 @@ class Guided {
     std::vector<Config> spread;
     std::set<Config> seen;  // beyond 2^12 the surrogate descent may revisit a sampled configuration
     for (const Config& k : ranked)
-      if (admissible(k) && seen.insert(k).second) spread.push_back(k);
+      if (seen.insert(k).second) spread.push_back(k);
     std::uint64_t state = 0x636F61727365ULL;  // fixed seed: "coarse"
     for (std::size_t i = spread.size(); i > 1; --i) std::swap(spread[i - 1], spread[splitmix(state) % i]);
+    // Shuffled before the inadmissible are dropped, so that guided-rank's spread is guided's
+    // without them rather than another draw.
+    spread.erase(std::remove_if(spread.begin(), spread.end(), [this](const Config& k) { return !admissible(k); }),
+                 spread.end());
     for (std::size_t next = 0; next < spread.size() && coarse_spent_ < budget / 2;) {
       engine_.poll();
       const std::size_t end = std::min(spread.size(), next + static_cast<std::size_t>(n_));

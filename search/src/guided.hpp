@@ -9,8 +9,8 @@ namespace modopt::search {
 
 // The revision of guided's rules, in its results' stamp: a rule that changes which configurations
 // guided flies raises it, so a file written under other rules does not resume into a mix of both
-// (6: docs/guided.md's sixth part).
-constexpr int kGuidedRules = 6;
+// (6: docs/guided.md's sixth part; 7: guided-rank's coarse spread is guided's without the singular).
+constexpr int kGuidedRules = 7;
 
 // A sequence of Engine batches, like the strategies of strategies.hpp. When nothing completes,
 // Result::message says why.

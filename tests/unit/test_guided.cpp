@@ -487,6 +487,26 @@ BOOST_AUTO_TEST_CASE(underrated_previews_reach_optima_the_surrogate_ranks_low) {
   }
 }
 
+// guided-rank is guided without the singular configurations, not another search: t-10's and
+// poly-12-s24's are all-parallel and all-turned, which make no Fx or no Fy and cannot fly these
+// tasks, so guided-rank flies what guided flies. When its coarse spread was shuffled after they
+// were dropped, it was another sample and stopped 0.244 % and 0.196 % above guided's optimum.
+BOOST_AUTO_TEST_CASE(guided_rank_flies_what_guided_flies_when_the_singular_cannot_fly) {
+  for (const auto& [form, task] : {std::pair<std::string, std::string>{"t-10", "waypoints-zigzag-fast"},
+                                   {"random/poly-12-s24", "lissajous-demanding"}}) {
+    Case c(test::data_path("forms/" + form + ".txt"), test::data_path("trajectories/" + task + ".json"));
+    std::vector<search::Row> guided, ranked, flown;
+    const auto g = run(c.s, *c.ev, search::Method::guided, 2, &guided);
+    const auto r = run(c.s, *c.ev, search::Method::guided_rank, 2, &ranked);
+    for (const auto& row : ranked)
+      if (row.run.outcome != Outcome::pruned_singular) flown.push_back(row);
+    BOOST_TEST(r.best_config == g.best_config, task);
+    BOOST_TEST((r.best_effort == g.best_effort), task);
+    BOOST_REQUIRE(flown.size() == guided.size());
+    for (std::size_t i = 0; i < guided.size(); ++i) BOOST_TEST(cut(flown[i]) == cut(guided[i]));
+  }
+}
+
 // guided's results name the revision of its rules, so a file written under other rules is refused
 // on --resume instead of being continued into a mix of both; the other methods' stamps are as
 // before (their stored files still match).
@@ -494,7 +514,7 @@ BOOST_AUTO_TEST_CASE(guided_rules_are_stamped_and_other_rules_do_not_resume) {
   search::Options o;
   for (search::Method m : kGuided) {
     o.method = m;
-    BOOST_TEST(test::contains(o.describe(), " rules=6"), o.describe());
+    BOOST_TEST(test::contains(o.describe(), " rules=7"), o.describe());
   }
   o.method = search::Method::exhaustive;
   BOOST_TEST(!test::contains(o.describe(), "rules="));
@@ -503,13 +523,13 @@ BOOST_AUTO_TEST_CASE(guided_rules_are_stamped_and_other_rules_do_not_resume) {
   BOOST_REQUIRE(test::run_cli(search + " --overwrite").exit_code == 0);
   std::ifstream in(file);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t at = text.find(" rules=6");
+  const std::size_t at = text.find(" rules=7");
   BOOST_REQUIRE(at != std::string::npos);
-  text.erase(at, std::string(" rules=6").size());  // as written before the rules were stamped
+  text.erase(at, std::string(" rules=7").size());  // as written before the rules were stamped
   std::ofstream(file) << text;
   const auto resumed = test::run_cli(search + " --resume");
   BOOST_TEST(resumed.exit_code == 2, resumed.out);
-  BOOST_TEST(test::contains(resumed.out, "rules=6"), resumed.out);
+  BOOST_TEST(test::contains(resumed.out, "rules=7"), resumed.out);
 }
 
 // A bound that no configuration meets (here hover: 0.001 N rotors) is said, not "raise the budget".

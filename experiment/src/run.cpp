@@ -29,6 +29,7 @@ PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {
 
 search::Result run_search(const PreparedSearch& p, const SearchRun& run) {
   if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a results file");
+  search::check_search_size(p.options.method, p.structure->size());  // before a file or an estimate
   search::Options so = p.options;
   so.remote = run.remote;
   so.on_progress = run.on_progress;

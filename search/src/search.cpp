@@ -80,8 +80,24 @@ std::string Options::describe() const {
   return budget != 0 ? text + " budget=" + std::to_string(budget) : text;
 }
 
+constexpr int kMaxExhaustiveModules = 40;  // 2^40 ≈ 1.1e12 configurations
+constexpr int kMaxBoundModules = 28;       // its order holds 16 bytes per configuration: 4 GiB at 28
+
+void check_search_size(Method method, int n) {
+  if (method != Method::exhaustive && method != Method::exhaustive_rank && method != Method::exhaustive_bound) return;
+  const bool bounded = method == Method::exhaustive_bound;
+  const int limit = bounded ? kMaxBoundModules : kMaxExhaustiveModules;
+  if (n <= limit) return;
+  throw std::invalid_argument(
+      "exhaustive search over " + std::to_string(n) + " modules (2^" + std::to_string(n) +
+      " configurations) is refused (limit " + std::to_string(limit) + " modules" +
+      (bounded ? ": exhaustive-bound sorts all 2^n surrogate keys, 16 bytes each" : "") + "); use " +
+      (bounded && n <= kMaxExhaustiveModules ? "exhaustive, subgroup or guided" : "subgroup or guided"));
+}
+
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& o) {
   o.validate();
+  check_search_size(o.method, s.size());
   const auto start = std::chrono::steady_clock::now();
   Engine engine(s, prototype, o);
   const bool skip_singular = prunes_singular(o.method);

@@ -6,26 +6,9 @@
 #include <stdexcept>
 
 namespace modopt::search {
-namespace {
-
-constexpr int kMaxExhaustiveModules = 40;  // 2^40 ≈ 1.1e12 configurations
-constexpr int kMaxBoundModules = 28;       // its order holds 16 bytes per configuration: 4 GiB at 28
-
-void check_size(int n, bool bounded) {
-  const int limit = bounded ? kMaxBoundModules : kMaxExhaustiveModules;
-  if (n <= limit) return;
-  throw std::invalid_argument(
-      "exhaustive search over " + std::to_string(n) + " modules (2^" + std::to_string(n) +
-      " configurations) is refused (limit " + std::to_string(limit) + " modules" +
-      (bounded ? ": exhaustive-bound sorts all 2^n surrogate keys, 16 bytes each" : "") + "); use " +
-      (bounded && n <= kMaxExhaustiveModules ? "exhaustive, subgroup or guided" : "subgroup or guided"));
-}
-
-}  // namespace
 
 void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, bool bounded) {
   const int n = s.size();
-  check_size(n, bounded);
   const std::uint64_t count = std::uint64_t{1} << n;
   engine.set_total(static_cast<long>(count));
   if (bounded) {

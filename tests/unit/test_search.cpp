@@ -441,6 +441,18 @@ BOOST_AUTO_TEST_CASE(too_large_exhaustive_searches_are_refused_naming_the_limit)
   refused(line29, search::Method::exhaustive_bound, "limit 28 modules");
 }
 
+// The command line refuses before it writes a results file or estimates the time: a refused
+// search left a file holding only its stamp, after "about 1.9e12 days".
+BOOST_AUTO_TEST_CASE(a_refused_search_writes_no_file_and_no_estimate) {
+  const std::string file = test::scratch_path("refused.csv");
+  std::remove(file.c_str());
+  const auto r = test::run_cli("search --form rect:8x8 --method exhaustive --out " + file);
+  BOOST_TEST(r.exit_code == 2, r.out);
+  BOOST_TEST(test::contains(r.out, "limit 40 modules"), r.out);
+  BOOST_TEST(!test::contains(r.out, "days"), r.out);
+  BOOST_TEST(!std::ifstream(file).good());
+}
+
 // Resume streams the file: its rows are counted and skipped, never all held.
 BOOST_AUTO_TEST_CASE(exhaustive_resume_streams_the_file_and_refuses_rows_out_of_order) {
   const Structure s(load_form("rect:3x4"), kParams);

@@ -120,6 +120,10 @@ struct Result {
 // guided's budget for n modules: Options::budget, or 6n when it is 0.
 long guided_budget(const Options& options, int n);
 
+// Throws std::invalid_argument when the method refuses a form of n modules (exhaustive search
+// beyond 40, exhaustive-bound beyond 28), so a caller can refuse before it writes or estimates.
+void check_search_size(Method method, int n);
+
 Result run_search(const Structure& s, const Evaluator& prototype, const Options& options);
 
 }  // namespace modopt::search

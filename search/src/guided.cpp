@@ -82,9 +82,12 @@ class Guided {
         budget_(guided_budget(engine.options(), n_)) {}
 
   void run() {
-    engine_.set_total(budget_);
+    // The cap, or the whole space where that is smaller (a budget of 10^9 on 6 modules).
+    const std::uint64_t space = n_ < 63 ? std::uint64_t{1} << n_ : std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t cap = std::min(static_cast<std::uint64_t>(budget_), space);
+    engine_.set_total(static_cast<long>(cap));
     Result& result = engine_.result();
-    result.configurations_total = ConfigCount{static_cast<std::uint64_t>(budget_)};
+    result.configurations_total = ConfigCount{cap};
     if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
       result.message =
           "every configuration of this form is singular: its modules lie on one line, which has no "

@@ -370,15 +370,16 @@ BOOST_AUTO_TEST_CASE(budget_is_never_exceeded) {
   }
 }
 
-// A space smaller than the budget: guided considers all of it, and says that rather than blaming
-// the budget.
+// A space smaller than the budget: guided considers all of it, counts the space as its total,
+// and says that rather than blaming the budget.
 BOOST_AUTO_TEST_CASE(nothing_completes_in_a_space_smaller_than_the_budget) {
   WrenchCase c("corner:3", {Vector6(0, 0, 100, 0, 0, 0)});
   std::vector<search::Row> rows;
   long done = 0, total = 0;
   const auto r = run_with_budget(c.s, *c.ev, search::Method::guided, 0, rows, done, total);
   BOOST_TEST(rows.size() == 8u);
-  BOOST_TEST(r.configurations_total.to_string() == "18");
+  BOOST_TEST(r.configurations_total.to_string() == "8");
+  BOOST_TEST(total == 8);
   BOOST_TEST(test::contains(r.message, "guided considered all 8 configurations it ranks"), r.message);
 }
 
@@ -603,6 +604,10 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
       test::run_cli("search --form rect:2x3 --method guided --budget 5 --trajectory lissajous:1 --quiet --json");
   BOOST_TEST(test::contains(ok.out, "\"configurations_total\": 5"), ok.out);
   BOOST_TEST(test::contains(ok.out, "\"configurations_considered\": 5"), ok.out);
+  // A budget beyond the form's 2^n: the total is the space (it said 1000000000 for 64).
+  const auto all = test::run_cli(
+      "search --form rect:2x3 --method guided --budget 1000000000 --trajectory lissajous:1 --quiet --json");
+  BOOST_TEST(test::contains(all.out, "\"configurations_total\": 64"), all.out);
 }
 
 // Ctrl-C is the engine's poll throwing: it is seen during the surrogate screening, before any

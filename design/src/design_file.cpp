@@ -107,7 +107,7 @@ Design parse_design(const std::string& line) {
 }
 
 DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stamp, bool resume, bool overwrite)
-    : path_(path) {
+    : path_(path), note_(path) {
   if (resume && overwrite)
     throw std::invalid_argument(
         "resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");

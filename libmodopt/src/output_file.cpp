@@ -60,13 +60,32 @@ void release_temporary_file(int slot) {
   if (slot >= 0) temporary_files[slot].state = TemporaryFileSlot::kFree;
 }
 
+// ResumeNote's text, published by its length (0: none), for the signal handler.
+char resume_note[4300];
+std::atomic<std::size_t> resume_note_length{0};
+static_assert(std::atomic<std::size_t>::is_always_lock_free, "read from a signal handler");
+
 void remove_temporary_files_and_end(int signal) {
   remove_temporary_files();
+  if (const std::size_t n = resume_note_length.load()) {
+    const ssize_t written = ::write(STDERR_FILENO, resume_note, n);
+    static_cast<void>(written);  // nothing to do about a failed write while the process ends
+  }
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }
 
 }  // namespace
+
+ResumeNote::ResumeNote(const std::string& path) {
+  resume_note_length = 0;
+  const std::string text = "\nmodopt: interrupted; what '" + path.substr(0, 4096) +
+                           "' holds is kept: the same command with --resume continues it\n";
+  std::memcpy(resume_note, text.data(), text.size());
+  resume_note_length = text.size();
+}
+
+ResumeNote::~ResumeNote() { resume_note_length = 0; }
 
 void remove_temporary_files() noexcept {
   for (TemporaryFileSlot& slot : temporary_files)

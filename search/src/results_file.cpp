@@ -140,7 +140,7 @@ ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Op
 }
 
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp, bool resume, bool overwrite)
-    : path_(path) {
+    : path_(path), note_(path) {
   if (resume && overwrite)
     throw std::invalid_argument(
         "resume and overwrite exclude each other (resume continues the file, overwrite replaces it)");

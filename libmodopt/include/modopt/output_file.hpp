@@ -31,6 +31,17 @@ void remove_temporary_files_on_termination();
 // for a signal handler of the program's own that ends the process.
 void remove_temporary_files() noexcept;
 
+// While a file that --resume continues is open, a signal that ends the process (after
+// remove_temporary_files_on_termination) says on stderr that what it holds is kept and how to
+// continue. One note at a time: the latest one constructed.
+class ResumeNote {
+ public:
+  explicit ResumeNote(const std::string& path);
+  ~ResumeNote();
+  ResumeNote(const ResumeNote&) = delete;
+  ResumeNote& operator=(const ResumeNote&) = delete;
+};
+
 class AtomicFile {
  public:
   // Opens a temporary file beside path; throws as throw_open_error does ("cannot write").

@@ -10,6 +10,7 @@
 // columns of a search results file (search::kResultsColumns: bits, rank, outcome, reason,
 // effort_n_s, time_reached_s, control_steps, the margins with peak_dock_utilisation, wall_time_s).
 #include "modopt/design/design.hpp"
+#include "modopt/output_file.hpp"
 #include "modopt/search/results_file.hpp"
 
 #include <string>
@@ -33,6 +34,7 @@ class DesignFile {
 
  private:
   std::string path_;
+  ResumeNote note_;  // an interrupted CLI says that --resume continues the file
   int fd_ = -1;
   std::vector<Design> resumed_;
 };

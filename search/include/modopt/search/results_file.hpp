@@ -8,6 +8,7 @@
 // and read again on demand (for_each_row), never all held: a 2^20-row file is about 100 MB. The writer holds an
 // exclusive lock on the file, so a second process writing the same file is refused instead of interleaving rows. The
 // rows' columns: results_row.hpp.
+#include "modopt/output_file.hpp"
 #include "modopt/search/results_row.hpp"
 #include "modopt/search/search.hpp"
 
@@ -60,6 +61,7 @@ class ResultsWriter {
     ~Descriptor();
   };
   std::string path_;
+  ResumeNote note_;  // an interrupted CLI says that --resume continues the file
   Descriptor fd_;
   off_t rows_begin_ = 0, rows_end_ = 0;  // the resumed rows' bytes
   long resumed_ = 0;

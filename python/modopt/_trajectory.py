@@ -18,7 +18,7 @@ def tabulate(function, duration_s, rate_hz=1000.0):
     if not (np.isfinite(duration_s) and duration_s > 0):
         raise ValueError(f"duration_s must be a positive number of seconds, got {duration_s}")
     if not (np.isfinite(rate_hz) and rate_hz >= 200):
-        raise ValueError(f"rate_hz must be at least the 200 Hz control rate, got {rate_hz}")
+        raise ValueError(f"rate_hz must be at least 200 Hz (the default control rate), got {rate_hz}")
     samples = duration_s * rate_hz + 1
     if samples > MAX_TRAJECTORY_SAMPLES:  # refused before sampling, not by the reader after it
         raise ValueError(f"{duration_s:g} s at {rate_hz:g} Hz is {samples:.6g} samples; a sampled task takes at most "

@@ -53,6 +53,12 @@ def test_results_shapes(rect):
     assert run["attitude_error"].shape == (steps,)
 
 
+def test_none_is_lissajous_everywhere(rect):
+    """simulate() reads trajectory=None as search() and design() do (it raised TypeError)."""
+    none = modopt.simulate(rect, "0100000110", trajectory=None)
+    assert none["effort_n_s"] == modopt.simulate(rect, "0100000110")["effort_n_s"]
+
+
 @pytest.mark.parametrize("call,message", [
     (lambda s: s.matrix("0101"), "configuration '0101' has 4 bits but the form has 10 modules"),
     (lambda s: s.matrix("01010101x1"), "configuration '01010101x1': bit 8 is 'x', expected 0 or 1"),

@@ -29,7 +29,7 @@ def test_tabulate_samples_at_the_rate_and_refuses_what_it_cannot_use():
     arrays = modopt.tabulate(lissajous, 1.0, rate_hz=400)
     assert arrays["t"].shape == (401,) and arrays["p"].shape == arrays["v"].shape == arrays["a"].shape == (401, 3)
     np.testing.assert_allclose(arrays["p"][200], lissajous(0.5)[0])
-    with pytest.raises(ValueError, match="at least the 200 Hz"):
+    with pytest.raises(ValueError, match="at least 200 Hz"):
         modopt.tabulate(lissajous, 1.0, rate_hz=50)
     with pytest.raises(ValueError, match="positive number of seconds"):
         modopt.tabulate(lissajous, float("nan"))

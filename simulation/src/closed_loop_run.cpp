@@ -68,7 +68,9 @@ void ClosedLoopRun::finish(Outcome o, std::string reason) {
     r_.peak_rotor_use = r_.peak_roll_rad = r_.peak_dock_utilisation = std::numeric_limits<double>::quiet_NaN();
   r_.reason = std::move(reason);
   r_.time_reached_s = t_;
-  r_.rms_position_error_m = t_ > 0 ? std::sqrt(q_[1] / t_) : 0.0;
+  // The quadrature takes ‖p − p*‖² at RK4 stages, predictions off the flown path by about
+  // |a| h²/8, so it overstates a mean square below (|a| h²)²; an RMS is never above the maximum.
+  r_.rms_position_error_m = t_ > 0 ? std::min(std::sqrt(q_[1] / t_), r_.max_position_error_m) : 0.0;
   r_.integrator_stats = integrator_->stats().since(stats_before_);
   r_.wall_time_s = seconds_since(start_);
   control_steps_total_ += r_.steps;

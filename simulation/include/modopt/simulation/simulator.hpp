@@ -74,9 +74,10 @@ struct Options {
 // The summary (outcome, reason, time reached, effort ∫‖u‖₂dt in N s, control steps, margins)
 // and the run's tracking and timing figures.
 struct Result : RunSummary {
-  // The RMS integrates ‖p − p*‖² between the control updates (the split scheme's quadrature);
-  // the maxima are over the control updates, so a flight that tracks to the integrator's floor
-  // (about 1e-7 m) can show an RMS a hair above its maximum.
+  // The RMS integrates ‖p − p*‖² between the control updates (the split scheme's quadrature),
+  // bounded by the maximum; the maxima are over the control updates. The quadrature's stages are
+  // off the flown path by about |a| h²/8 (3e-6 m along lissajous at h = 2.5 ms), so on a flight
+  // that tracks closer than that (a few control periods) the bound is what is reported.
   double rms_position_error_m = 0;
   double max_position_error_m = 0;
   double max_attitude_error_rad = 0;

@@ -4,6 +4,7 @@
 #include "modopt/text_input.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <queue>
 #include <sstream>
@@ -41,9 +42,15 @@ std::string cell_range_text() { return "within ±" + std::to_string(kMaxCoordina
 
 bool coordinate_in_range(long long x) { return x >= -kMaxCoordinate && x <= kMaxCoordinate; }
 
-// A grid coordinate: a JSON integer (signed or unsigned) within ±kMaxCoordinate.
+// A grid coordinate: a JSON integer (signed or unsigned) within ±kMaxCoordinate, or a number
+// written as a float whose value is such an integer (scripts write 1.0 for 1).
 int json_coordinate(const nlohmann::json& v, const std::string& where) {
-  if (v.is_number_float()) fail(where + ": coordinate " + json_input::excerpt(v) + " is not an integer grid index");
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (x != std::floor(x) || std::abs(x) > kMaxCoordinate)
+      fail(where + ": coordinate " + json_input::excerpt(v) + " is not an integer grid index " + cell_range_text());
+    return static_cast<int>(x);
+  }
   if (!v.is_number_integer()) fail(where + ": coordinate must be an integer, got " + json_input::excerpt(v));
   const bool in_range =
       v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxCoordinate : coordinate_in_range(v.get<std::int64_t>());

@@ -84,9 +84,16 @@ BOOST_AUTO_TEST_CASE(coordinates_are_integers_within_the_limit) {
   for (const char* c : {"4294967297", "18446744073709551615", "-9223372036854775808", "1000001", "-1000001"})
     BOOST_TEST(
         test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }), "within ±1000000"), c);
-  for (const char* c : {"1e30", "2.5", "1.0", "-0.0"})
-    BOOST_TEST(
-        test::contains(error_of([c] { json_form(std::string("{\"cells\":[[") + c + ",0]]}"); }), "not an integer"), c);
+  // A float is refused with its value and the range unless it is an integer within the range.
+  for (const auto& [c, shown] : std::vector<std::pair<std::string, std::string>>{
+           {"1e30", "1e+30"}, {"1e10", "10000000000.0"}, {"1000001.0", "1000001.0"}, {"1.5", "1.5"}, {"-0.5", "-0.5"}})
+    BOOST_TEST(test::contains(error_of([c = c] { json_form("{\"cells\":[[" + c + ",0]]}"); }),
+                              "coordinate '" + shown + "' is not an integer grid index within ±1000000"),
+               c);
+  // One a script wrote as a float for an integer is that integer.
+  BOOST_TEST(
+      (json_form(R"({"cells":[[1.0,2.0],[0.0,2],[-0.0,3.0]]})").cells == std::vector<Cell>{{1, 2}, {0, 2}, {0, 3}}));
+  BOOST_TEST((json_form(R"({"cells":[[1e6,-1000000.0]]})").cells[0] == Cell{kMaxCoordinate, -kMaxCoordinate}));
   BOOST_TEST((json_form(R"({"cells":[[1000000,-1000000]]})").cells[0] == Cell{kMaxCoordinate, -kMaxCoordinate}));
   // Forms built in code and pictures are held to the same limit.
   Form far{"far", {{INT_MIN, 0}}, std::nullopt};

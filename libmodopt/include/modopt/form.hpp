@@ -34,7 +34,7 @@ Form load_form(const std::string& file_or_spec);
 bool looks_like_form_spec(const std::string& source);
 Form form_from_spec(const std::string& spec);
 // JSON: {"name", "description", "spacing_m", "cells": [[col,row], ...]}, each key at most once,
-// coordinates integers within ±kMaxCoordinate.
+// coordinates integers within ±kMaxCoordinate (a float whose value is one, such as 1.0, too).
 Form form_from_json(const std::string& text, const std::string& origin);
 // Picture: '#' module, '.' empty, top line = highest row, +x to the right. Optional leading
 // lines "name: ..." and "spacing_m: ..." (each at most once). Modules are numbered row by row

@@ -32,16 +32,19 @@ void ForceLimits::validate() const {
     throw std::invalid_argument("fz_min must lie in [0, fz_max)");
 }
 
-double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w,
-                      const Eigen::VectorXd& x) {
-  const double terms = (a.cwiseAbs() * x.cwiseAbs()).maxCoeff();
-  // Floor: one rounding unit of the structure's largest thrust (every module at its limit). Below
-  // it a residual is the rounding of forces, not a wrench unmet: relative to a zero wrench alone the
+double residual_floor(const ForceLimits& limits, const Matrix6X& a) {
+  // One rounding unit of the structure's largest thrust (every module at its limit). Below it a
+  // residual is the rounding of forces, not a wrench unmet: relative to a zero wrench alone the
   // limit was 0, and Ipopt's distribution of it, 1.1e-16 N off on rect:2x3, failed. It lies far
   // below any weight the structure lifts (a limit of 2.9e-15 N on rect:2x3, which weighs 2.35 N).
   const double capacity = static_cast<double>(a.cols() / 2) * std::max(limits.fz_max, limits.thrust_max);
-  const double floor = std::numeric_limits<double>::epsilon() * capacity;
-  return std::max(o.tolerance * std::max(w.cwiseAbs().maxCoeff(), terms), floor) *
+  return std::numeric_limits<double>::epsilon() * capacity;
+}
+
+double residual_limit(const Options& o, const ForceLimits& limits, const Matrix6X& a, const Vector6& w,
+                      const Eigen::VectorXd& x) {
+  const double terms = (a.cwiseAbs() * x.cwiseAbs()).maxCoeff();
+  return std::max(o.tolerance * std::max(w.cwiseAbs().maxCoeff(), terms), residual_floor(limits, a)) *
          std::sqrt(static_cast<double>(a.cols()) + 1.0);
 }
 

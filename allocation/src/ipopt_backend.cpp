@@ -74,11 +74,20 @@ class QpTnlp final : public Ipopt::TNLP {
     x0_.assign(2 * n_, 0.0);
     for (Index i = 0; i < n_; ++i) x0_[2 * i + 1] = 0.5 * (limits_.fz_min + limits_.fz_max);
   }
-  void set_wrench(const Vector6& w, const Eigen::Vector3d& angular_velocity) {
-    w_ = w;
+  // Ipopt's tolerances are absolute, the residual limit relative to the wrench: below 1 N the
+  // problem goes to Ipopt in units of scale (forces, wrench, limits divided by it; the QP is
+  // homogeneous), so that its tol means the same relative accuracy there. At 1e-10 N it stopped
+  // at forces near 0, 1e-10 N off the wrench. The warm start stays in Ipopt's units.
+  void set_wrench(const Vector6& w, const Eigen::Vector3d& angular_velocity, double scale) {
+    scale_ = scale;
+    w_ = w / scale;
     x_.clear();
-    if (docks_) docks_->bounds(angular_velocity, dock_bounds_);
+    if (docks_) {
+      docks_->bounds(angular_velocity, dock_bounds_);
+      dock_bounds_ /= scale;
+    }
   }
+  // In newtons (the scale undone).
   const std::vector<Number>& solution() const { return x_; }
   Ipopt::SolverReturn solver_status() const { return status_; }
 
@@ -92,13 +101,14 @@ class QpTnlp final : public Ipopt::TNLP {
   }
 
   bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    const double thrust_max = limits_.thrust_max / scale_;
     for (Index i = 0; i < n / 2; ++i) {
       if (cone_) {
-        xl[2 * i] = -limits_.thrust_max, xu[2 * i] = limits_.thrust_max;
-        xl[2 * i + 1] = 0.0, xu[2 * i + 1] = limits_.thrust_max;
+        xl[2 * i] = -thrust_max, xu[2 * i] = thrust_max;
+        xl[2 * i + 1] = 0.0, xu[2 * i + 1] = thrust_max;
       } else {
-        xl[2 * i] = -limits_.fy_max, xu[2 * i] = limits_.fy_max;
-        xl[2 * i + 1] = limits_.fz_min, xu[2 * i + 1] = limits_.fz_max;
+        xl[2 * i] = -limits_.fy_max / scale_, xu[2 * i] = limits_.fy_max / scale_;
+        xl[2 * i + 1] = limits_.fz_min / scale_, xu[2 * i + 1] = limits_.fz_max / scale_;
       }
     }
     const Index eq = equalities();
@@ -106,9 +116,7 @@ class QpTnlp final : public Ipopt::TNLP {
     const Index docks_from = m - static_cast<Index>(dock_bounds_.size() * (docks_ != nullptr));
     for (Index c = eq; c < m; ++c) {
       gl[c] = -1e19;  // Ipopt's -infinity
-      gu[c] = c >= docks_from     ? dock_bounds_[c - docks_from]
-              : (c - eq) % 3 == 0 ? limits_.thrust_max * limits_.thrust_max
-                                  : 0.0;
+      gu[c] = c >= docks_from ? dock_bounds_[c - docks_from] : (c - eq) % 3 == 0 ? thrust_max * thrust_max : 0.0;
     }
     return true;
   }
@@ -179,8 +187,9 @@ class QpTnlp final : public Ipopt::TNLP {
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     status_ = status;
-    x_.assign(x, x + n);
-    if (status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT) x0_ = x_;
+    if (status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT) x0_.assign(x, x + n);
+    x_.resize(n);
+    for (Index i = 0; i < n; ++i) x_[i] = x[i] * scale_;
   }
 
  private:
@@ -193,8 +202,9 @@ class QpTnlp final : public Ipopt::TNLP {
   std::vector<Index> wrench_rows_;  // the rows of A x = W* given to Ipopt (equality_rows)
   std::vector<Triplet> triplets_, dock_triplets_;
   Eigen::VectorXd dock_bounds_;
-  Vector6 w_ = Vector6::Zero();
-  std::vector<Number> x0_, x_;
+  Vector6 w_ = Vector6::Zero();  // in Ipopt's units
+  double scale_ = 1;             // newtons per unit of Ipopt's problem
+  std::vector<Number> x0_, x_;   // the warm start in Ipopt's units; the solution in newtons
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
 };
 
@@ -248,7 +258,7 @@ class IpoptAllocator final : public Allocator {
     if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
     if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
     QpTnlp* qp = this->qp();
-    qp->set_wrench(w, omega_);
+    qp->set_wrench(w, omega_, std::clamp(w.cwiseAbs().maxCoeff(), residual_floor(limits_, a_), 1.0));
     if (!options_.warm_start) qp->set_matrix(a_);
     Ipopt::ApplicationReturnStatus rs;
     {

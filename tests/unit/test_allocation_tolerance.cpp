@@ -148,3 +148,32 @@ BOOST_AUTO_TEST_CASE(the_residual_floor_is_the_rounding_of_the_largest_thrust) {
   hover[2] = s.size() * kParams.mass_kg * kParams.gravity_m_s2;
   BOOST_TEST(residual_limit(options, kLimits, a, hover, none) == options.tolerance * hover[2] * std::sqrt(13.0));
 }
+
+// A tiny wrench is met as a large one is, relative to itself: Ipopt's tolerances are absolute,
+// and ipopt-cone stopped at forces near 0 for Fz from 1e-13 to 3e-9 N (1e-10 N off at 1e-10 N,
+// against a limit of 1.6e-15). Every backend gives the exact solver's answer, within 1e-6 of the
+// wrench (no bound is active: the minimum-norm solution).
+BOOST_AUTO_TEST_CASE(tiny_wrenches_are_met_relative_to_themselves) {
+  for (const auto& [form, config] : {std::pair{"rect:2x2", "0000"}, {"rect:2x3", "010101"}}) {
+    const Structure s(load_form(form), kParams);
+    const Matrix6X a = allocation_matrix(s, parse_config(config, s.size()));
+    auto exact = make_allocator(Backend::active_set, kLimits);
+    exact->set_matrix(a);
+    for (const auto& name : backend_names()) {
+      auto alloc = make_allocator(parse_backend(name), kLimits);
+      alloc->set_matrix(a);
+      for (double size : {1e-13, 1e-12, 3e-12, 1e-11, 1e-10, 1e-9, 3e-9, 1e-8, 1e-6}) {
+        Vector6 w = Vector6::Zero();
+        w[2] = size;
+        w[3] = size / 20;  // a roll moment too: the forces differ between modules
+        Result r, want;
+        exact->solve(w, want);
+        BOOST_REQUIRE(want.status == Outcome::completed);
+        alloc->solve(w, r);
+        BOOST_TEST((r.status == Outcome::completed), name << " " << form << " Fz " << size << ": " << r.message);
+        if (r.status == Outcome::completed)
+          BOOST_TEST((r.forces - want.forces).cwiseAbs().maxCoeff() <= 1e-6 * size, name << " " << form << " " << size);
+      }
+    }
+  }
+}

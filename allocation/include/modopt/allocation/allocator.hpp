@@ -86,6 +86,8 @@ struct Options {
   std::string describe() const { return describe_fields(*this); }  // every field that changes an answer
 };
 
+// ε n F_max: the rounding of the structure's largest thrust under `limits`, A being 6 x 2n.
+double residual_floor(const ForceLimits& limits, const Matrix6X& a);
 // The residual bound of Options::tolerance for A (6 x 2n), W* and the forces x (2n), floored at
 // the rounding of the structure's largest thrust under `limits`.
 double residual_limit(const Options& options, const ForceLimits& limits, const Matrix6X& a, const Vector6& wrench,

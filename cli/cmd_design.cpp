@@ -118,18 +118,24 @@ void draw_best(const design::Summary& s, const ModuleParams& module, const std::
   }
 }
 
-// Why nothing flew: the static bounds of the first-ranked form (docs/static_feasibility.md), which
-// no configuration of it meets; the hover bound is every form's.
-void print_static_reasons_of(const design::Design& d, const experiment::Experiment& task) {
+// Why nothing flew: the static bounds (docs/static_feasibility.md) of the first-ranked form, or,
+// when no form was searched (no form's surrogate finds a configuration feasible), of the form
+// first in the search order; no configuration of it meets them. The hover bound is every form's.
+void print_static_reasons_of(const design::Summary& s, const experiment::Experiment& task) {
+  const bool searched = !s.ranked.empty();
+  if (!searched && s.first_form_cells.empty()) return;
   Form f;
-  f.cells = d.cells;
-  f.name = "candidate-" + std::to_string(d.form_index);
+  f.cells = searched ? s.ranked.front().cells : s.first_form_cells;
+  f.name = "candidate-" + std::to_string(searched ? s.ranked.front().form_index : s.first_form_index);
   const Structure structure(f, task.module, task.payload.empty() ? Payload{} : load_payload(task.payload));
   const experiment::PreparedSearch p = experiment::prepare_search(task, structure);
   const auto reasons = p.evaluator->static_shortfalls();
+  const std::string which =
+      searched ? "the first-ranked form" : "the first form in the search order, " + design::cells_text(f.cells);
   if (reasons.empty())
-    std::cout << "  static reason     none for the first-ranked form: its failures come from the configurations "
-                 "tried (docs/static_feasibility.md)\n";
+    std::cout << "  static reason     none for " << which
+              << ": its failures come from the configurations tried (docs/static_feasibility.md)\n";
+  else if (!searched) std::cout << "  the static reasons of " << which << ":\n";
   print_static_reasons(std::cout, experiment::to_json(reasons));
 }
 
@@ -146,7 +152,7 @@ void run(const DesignCliOptions& o) {
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
   else print_table(s, o.top, /*wrench_set=*/!task.wrenches.empty());
-  if (!found && !o.form.json && !s.ranked.empty()) print_static_reasons_of(s.ranked.front(), task);
+  if (!found && !o.form.json) print_static_reasons_of(s, task);
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

@@ -228,6 +228,7 @@ Summary run_design(const experiment::Experiment& given, const Options& options, 
   }
   summary.forms_candidate = static_cast<long>(forms.size());
   const std::vector<long> order = search_order(screenings, forms.size());
+  if (!order.empty()) summary.first_form_index = order.front(), summary.first_form_cells = forms[order.front()].cells;
   std::vector<Design> rows = file ? file->resumed() : std::vector<Design>{};
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (i >= order.size() || rows[i].form_index != order[i] || rows[i].cells != forms[order[i]].cells)

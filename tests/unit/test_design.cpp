@@ -408,6 +408,23 @@ BOOST_AUTO_TEST_CASE(the_command_line_says_why_nothing_flies) {
   BOOST_TEST(contains(r.out, "rotor_force_max_n is 0.001 N"), r.out);
 }
 
+// A wrench set that no form's surrogate finds feasible searches no form: design then says why
+// from the form first in the search order (it printed only its stop reason).
+BOOST_AUTO_TEST_CASE(the_command_line_says_why_when_no_form_is_searched) {
+  const std::string wrenches = test::data_path("wrenches/lateral-and-yaw.csv");  // written for 10 modules
+  for (const char* method : {"fast", "local"}) {
+    const auto r =
+        test::run_cli("design --modules 3 --threads 1 --method " + std::string(method) + " --wrenches " + wrenches);
+    BOOST_TEST(r.exit_code == 1, r.out);
+    BOOST_TEST(contains(r.out, "no remaining form has a configuration the surrogate finds feasible"), r.out);
+    BOOST_TEST(contains(r.out, "the static reasons of the first form in the search order, "), r.out);
+    BOOST_TEST(contains(r.out,
+                        "static reason     the wrench set asks for Fz = 2.4 N in wrench 4; the rotors can give "
+                        "at most 1.79 N"),
+               r.out);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");

@@ -74,7 +74,11 @@ struct Design {
 bool ranks_before(const Design& a, const Design& b);
 
 struct Summary {
-  std::vector<Design> ranked;         // every form searched (resumed and new), best first
+  std::vector<Design> ranked;  // every form searched (resumed and new), best first
+  // The form first in the search order (fast, local: the best screened), searched or not: the
+  // one a report names when no form was searched. Index -1 and no cells when there is none.
+  long first_form_index = -1;
+  std::vector<Cell> first_form_cells;
   long forms_candidate = 0;           // polyominoes that meet the constraints (local: the forms visited)
   long forms_screened = 0;            // fast, local: scored by the surrogate
   long forms_probed = 0;              // fast, local along a trajectory: forms probed (screen.hpp)

@@ -164,7 +164,8 @@ void register_design(CLI::App& app) {
   auto opt = std::make_shared<DesignCliOptions>();
   auto* cmd = app.add_subcommand("design", "choose the form and the configuration for N modules and a task");
   cmd->add_option("--modules", opt->modules,
-                  "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + ")")
+                  "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + "; --method local: 1-" +
+                      std::to_string(design::kMaxLocalModules) + ")")
       ->required();
   cmd->add_flag("--json", opt->form.json, "print the result as JSON");
   add_param_options(*cmd, opt->params);

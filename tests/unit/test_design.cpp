@@ -425,6 +425,27 @@ BOOST_AUTO_TEST_CASE(the_command_line_says_why_when_no_form_is_searched) {
   }
 }
 
+// The ranges --help states for --modules are the ones each method accepts.
+BOOST_AUTO_TEST_CASE(the_help_states_the_module_ranges_validation_takes) {
+  const auto help = test::run_cli("design --help");
+  BOOST_TEST(contains(help.out, "number of modules N (1-12; --method local: 1-16)"), help.out);
+  design::Options o;
+  for (const auto& [mode, most] :
+       {std::pair{design::Mode::exact, 12}, {design::Mode::fast, 12}, {design::Mode::local, 16}}) {
+    o.mode = mode;
+    for (int n : {1, most}) {
+      o.modules = n;
+      BOOST_CHECK_NO_THROW(o.validate());
+    }
+    o.modules = most + 1;
+    BOOST_TEST(contains(error_of([&] { o.validate(); }), "modules must lie in [1, " + std::to_string(most) + "]"));
+  }
+  const auto refused =
+      test::run_cli("design --modules 17 --method local --wrenches " + test::data_path("wrenches/lateral-and-yaw.csv"));
+  BOOST_TEST(refused.exit_code == 2);
+  BOOST_TEST(contains(refused.out, "modules must lie in [1, 16] in local mode, got 17"), refused.out);
+}
+
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");

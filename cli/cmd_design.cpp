@@ -4,6 +4,7 @@
 #include "modopt/design/design.hpp"
 #include "modopt/design/report.hpp"
 #include "modopt/draw.hpp"
+#include "modopt/errors.hpp"
 #include "modopt/experiment/run.hpp"
 #include "modopt/output_file.hpp"
 #include "modopt/payload.hpp"
@@ -13,9 +14,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <regex>
 #include <thread>
 
 namespace modopt::cli {
@@ -108,11 +111,24 @@ std::string best_svg(const design::Design& d, const ModuleParams& module) {
   return draw_svg(Structure(f, module), &k);
 }
 
-void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top) {
+// Without --overwrite, before the design runs: no design-K.svg (K in 1..top) is in dir already,
+// as --out refuses an existing file (the directory is read, not top paths tried).
+void refuse_existing_drawings(const std::string& dir, int top) {
+  static const std::regex drawing("design-([1-9][0-9]{0,6})\\.svg");
+  std::error_code error;  // a directory that does not exist holds none
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    std::smatch place;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, place, drawing) && std::stoi(place[1]) <= top)
+      throw FileExistsError("'" + dir + "/" + name + "' exists", false);
+  }
+}
+
+void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top, bool overwrite) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw_open_error("cannot create directory", dir, errno);
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     if (!s.ranked[i].completed()) break;
-    AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", /*replace=*/true);
+    AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", overwrite);
     file.stream() << best_svg(s.ranked[i], module);
     file.commit();
   }
@@ -144,10 +160,11 @@ void run(const DesignCliOptions& o) {
   if (o.budget) task.search.budget = *o.budget;
   task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const design::Options options = design_options(o);
+  if (!o.draw_best.empty() && !o.overwrite) refuse_existing_drawings(o.draw_best, o.top);
   design::Run run;
   run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;
   const design::Summary s = design::run_design(task, options, run);
-  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top);
+  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top, o.overwrite);
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
@@ -197,10 +214,12 @@ void register_design(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
-  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file and --draw-best drawings")
+      ->excludes(resume);
   cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--draw-best", opt->draw_best, "write design-1.svg ... of the best designs into this directory");
+  cmd->add_option("--draw-best", opt->draw_best,
+                  "write design-1.svg ... of the best designs into this directory (existing ones: see --overwrite)");
   cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
   cmd->callback([opt]() {
     if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))
@@ -208,6 +227,8 @@ void register_design(CLI::App& app) {
     if (opt->method != "local" && opt->local_budget)
       throw std::invalid_argument("--local-budget applies to --method local");
     if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
+    if (opt->overwrite && opt->out.empty() && opt->draw_best.empty())
+      throw std::invalid_argument("--overwrite applies to --out and --draw-best");
     run(*opt);
   });
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -446,6 +447,33 @@ BOOST_AUTO_TEST_CASE(the_help_states_the_module_ranges_validation_takes) {
   BOOST_TEST(contains(refused.out, "modules must lie in [1, 16] in local mode, got 17"), refused.out);
 }
 
+// --draw-best refuses to replace a drawing, before the design runs, as --out refuses a file;
+// --overwrite replaces them (it overwrote them without it).
+BOOST_AUTO_TEST_CASE(drawings_are_replaced_only_with_overwrite) {
+  const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg-kept");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/design-1.svg") << "mine";
+  std::ofstream(dir + "/design-3.svg") << "beyond --top 2";
+  const std::string run = "design --modules 4 --wrenches " + wrenches + " --threads 1 --top 2 --draw-best " + dir;
+  const auto refused = test::run_cli(run);
+  BOOST_TEST(refused.exit_code == 2, refused.out);
+  BOOST_TEST(contains(refused.out, "'" + dir + "/design-1.svg' exists: pass --overwrite to replace it"), refused.out);
+  BOOST_TEST(!contains(refused.out, "effort[N]"), refused.out);  // refused before anything ran
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  BOOST_TEST(text(dir + "/design-1.svg") == "mine");
+  const auto replaced = test::run_cli(run + " --overwrite");
+  BOOST_TEST(replaced.exit_code == 0, replaced.out);
+  BOOST_TEST(contains(text(dir + "/design-1.svg"), "<svg"));
+  BOOST_TEST(text(dir + "/design-3.svg") == "beyond --top 2");
+  const auto alone = test::run_cli("design --modules 4 --wrenches " + wrenches + " --overwrite");
+  BOOST_TEST(alone.exit_code == 2);
+  BOOST_TEST(contains(alone.out, "--overwrite applies to --out and --draw-best"), alone.out);
+}
+
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");
@@ -453,6 +481,7 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(r.out, "\"forms_searched\": 19"));
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --budget 5 --json --threads 1");
   BOOST_TEST(r.exit_code == 0, r.out);  // guided's budget, not the task's default method's
+  std::filesystem::remove_all(dir);
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --top 2 --draw-best " + dir);
   BOOST_TEST(r.exit_code == 0);
   BOOST_TEST(contains(r.out, "effort[N] "), r.out);  // a wrench set's effort is N, not N s

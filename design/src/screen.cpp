@@ -3,6 +3,7 @@
 #include "modopt/experiment/run.hpp"
 #include "modopt/rank.hpp"
 #include "modopt/search/evaluate_row.hpp"
+#include "modopt/threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -86,7 +87,13 @@ std::vector<Screening> screen_forms(const experiment::Experiment& task, const Pa
     }
   };
   std::vector<std::thread> helpers;
-  for (int t = 1; t < threads; ++t) helpers.emplace_back(work, false);
+  try {
+    for (int t = 1; t < threads; ++t) helpers.push_back(start_thread([&work] { work(false); }));
+  } catch (...) {  // ThreadStartError (a memory limit): the helpers already started stop at their next form
+    stop = true;
+    for (auto& h : helpers) h.join();
+    throw;
+  }
   work(true);
   for (auto& h : helpers) h.join();
   if (failure) std::rethrow_exception(failure);

@@ -36,6 +36,9 @@ rows=$(grep -vc '^#' rows.csv 2>/dev/null)
 # 64 stacks of 8 MiB do not fit in 200 MB.
 expect 3 "cannot start a thread (Resource temporarily unavailable): the process's memory limit (ulimit -v 200000 KiB)" \
   200000 "$modopt" search --form rect:2x5 --method exhaustive --trajectory hover:0.3 --threads 64 --quiet
+# design's screening threads too (it aborted: a thread that failed to start left the started ones joinable).
+expect 3 "cannot start a thread (Resource temporarily unavailable): the process's memory limit (ulimit -v 200000 KiB)" \
+  200000 "$modopt" design --modules 4 --trajectory hover:0.3 --threads 64
 if [ -n "$python" ]; then
   expect 0 "^6$" 200000 env PYTHONPATH="$pythonpath" "$python" -c \
     'import modopt; print(modopt.rank(modopt.Structure(modopt.load_form("rect:2x5")), "0100000110")["rank"])'

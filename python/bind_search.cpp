@@ -9,7 +9,6 @@
 #include "modopt/experiment/report.hpp"
 #include "modopt/experiment/run.hpp"
 #include "modopt/field_reader.hpp"
-#include "modopt/json_fields.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
@@ -158,8 +157,9 @@ void bind_search(py::module_& m) {
           "from_file", [](py::object path) { return experiment::load_experiment(to_path(path, "path")); },
           py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
       .def(
-          "to_dict", [](const experiment::Experiment& e) { return to_python(fields_to_json(e)); },
-          "Every setting as a dict (what `modopt search --print-experiment` prints).")
+          "to_dict", [](const experiment::Experiment& e) { return to_python(experiment::experiment_fields(e)); },
+          "Every setting as a dict (what `modopt search --print-experiment` prints; a payload given as a list\n"
+          "is that list of dicts).")
       .def(
           "search",
           [](const experiment::Experiment& e, py::object out, bool resume, bool overwrite, py::object progress,

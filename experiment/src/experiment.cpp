@@ -93,13 +93,17 @@ Experiment with_paths_from(Experiment e, const std::string& dir) {
   return e;
 }
 
-std::string experiment_to_json(const Experiment& e) {
-  nlohmann::json j = fields_to_json(with_paths_from(e, std::filesystem::current_path().string()));
+nlohmann::json experiment_fields(const Experiment& e) {
+  nlohmann::json j = fields_to_json(e);
   if (is_payload_list(e.payload)) {  // written back as the list it was read from
     const nlohmann::json list = nlohmann::json::parse(e.payload, nullptr, /*allow_exceptions=*/false);
     if (!list.is_discarded()) j["payload"] = list;
   }
-  return j.dump(2) + "\n";
+  return j;
+}
+
+std::string experiment_to_json(const Experiment& e) {
+  return experiment_fields(with_paths_from(e, std::filesystem::current_path().string())).dump(2) + "\n";
 }
 
 }  // namespace modopt::experiment

@@ -3,6 +3,7 @@ task does not use unless at their default; budget 0 is 6n; an experiment file's 
 are its own directory's."""
 import json
 import os
+import subprocess
 
 import pytest
 
@@ -56,3 +57,19 @@ def test_an_experiment_files_relative_paths_are_its_own(tmp_path, monkeypatch):
     assert e.to_dict()["form"] == str(tmp_path / "tee.txt")
     assert e.to_dict()["trajectory"] == "hover:0.1"
     assert e.search(rows=False)["best_config"] is not None
+
+
+def test_a_payload_list_is_a_list_of_dicts_in_to_dict(tmp_path):
+    # to_dict() gave a payload list as its JSON text, where --print-experiment gives the list.
+    payload = [{"mass_kg": 0.02, "cell": [0, 0]}, {"mass_kg": 0.01, "position_m": [0.1, 0.05, 0.0]}]
+    e = modopt.Experiment({"form": "rect:2x3", "trajectory": "hover:0.1", "payload": payload})
+    assert e.to_dict()["payload"] == payload
+    assert modopt.Experiment(e.to_dict()).to_dict() == e.to_dict()
+    (tmp_path / "e.json").write_text(json.dumps(e.to_dict()))
+    exe = os.environ["MODOPT_CLI"]
+    printed = subprocess.run([exe, "search", "--experiment", str(tmp_path / "e.json"), "--print-experiment"],
+                             capture_output=True, text=True, check=True).stdout
+    assert json.loads(printed)["payload"] == e.to_dict()["payload"]
+    # A payload file stays its path.
+    (tmp_path / "p.json").write_text(json.dumps(payload))
+    assert modopt.Experiment({"payload": str(tmp_path / "p.json")}).to_dict()["payload"] == str(tmp_path / "p.json")

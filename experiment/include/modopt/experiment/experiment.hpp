@@ -14,6 +14,7 @@
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace modopt::experiment {
@@ -62,8 +63,10 @@ Experiment load_experiment(const std::string& path);
 // files, told from a spec (rect:2x5), a trajectory name (hover:2) or a payload list as their
 // loaders tell them (looks_like_form_spec, looks_like_trajectory_file, is_payload_list).
 Experiment with_paths_from(Experiment e, const std::string& dir);
-// Every field, pretty-printed (2 spaces) and newline-terminated, its file paths absolute (from
-// the current directory); experiment_from_json reads it back from any directory.
+// Every field as a JSON object, a payload list as the list (not its text), paths as they are.
+nlohmann::json experiment_fields(const Experiment& e);
+// experiment_fields pretty-printed (2 spaces) and newline-terminated, its file paths absolute
+// (from the current directory); experiment_from_json reads it back from any directory.
 std::string experiment_to_json(const Experiment& e);
 
 }  // namespace modopt::experiment

@@ -4,6 +4,7 @@
 #include "modopt/design/design.hpp"
 #include "modopt/design/report.hpp"
 #include "modopt/draw.hpp"
+#include "modopt/errors.hpp"
 #include "modopt/experiment/run.hpp"
 #include "modopt/output_file.hpp"
 #include "modopt/payload.hpp"
@@ -13,9 +14,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <regex>
 #include <thread>
 
 namespace modopt::cli {
@@ -108,28 +111,47 @@ std::string best_svg(const design::Design& d, const ModuleParams& module) {
   return draw_svg(Structure(f, module), &k);
 }
 
-void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top) {
+// Without --overwrite, before the design runs: no design-K.svg (K in 1..top) is in dir already,
+// as --out refuses an existing file (the directory is read, not top paths tried).
+void refuse_existing_drawings(const std::string& dir, int top) {
+  static const std::regex drawing("design-([1-9][0-9]{0,6})\\.svg");
+  std::error_code error;  // a directory that does not exist holds none
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    std::smatch place;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, place, drawing) && std::stoi(place[1]) <= top)
+      throw FileExistsError("'" + dir + "/" + name + "' exists", false);
+  }
+}
+
+void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top, bool overwrite) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw_open_error("cannot create directory", dir, errno);
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     if (!s.ranked[i].completed()) break;
-    AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", /*replace=*/true);
+    AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", overwrite);
     file.stream() << best_svg(s.ranked[i], module);
     file.commit();
   }
 }
 
-// Why nothing flew: the static bounds of the first-ranked form (docs/static_feasibility.md), which
-// no configuration of it meets; the hover bound is every form's.
-void print_static_reasons_of(const design::Design& d, const experiment::Experiment& task) {
+// Why nothing flew: the static bounds (docs/static_feasibility.md) of the first-ranked form, or,
+// when no form was searched (no form's surrogate finds a configuration feasible), of the form
+// first in the search order; no configuration of it meets them. The hover bound is every form's.
+void print_static_reasons_of(const design::Summary& s, const experiment::Experiment& task) {
+  const bool searched = !s.ranked.empty();
+  if (!searched && s.first_form_cells.empty()) return;
   Form f;
-  f.cells = d.cells;
-  f.name = "candidate-" + std::to_string(d.form_index);
+  f.cells = searched ? s.ranked.front().cells : s.first_form_cells;
+  f.name = "candidate-" + std::to_string(searched ? s.ranked.front().form_index : s.first_form_index);
   const Structure structure(f, task.module, task.payload.empty() ? Payload{} : load_payload(task.payload));
   const experiment::PreparedSearch p = experiment::prepare_search(task, structure);
   const auto reasons = p.evaluator->static_shortfalls();
+  const std::string which =
+      searched ? "the first-ranked form" : "the first form in the search order, " + design::cells_text(f.cells);
   if (reasons.empty())
-    std::cout << "  static reason     none for the first-ranked form: its failures come from the configurations "
-                 "tried (docs/static_feasibility.md)\n";
+    std::cout << "  static reason     none for " << which
+              << ": its failures come from the configurations tried (docs/static_feasibility.md)\n";
+  else if (!searched) std::cout << "  the static reasons of " << which << ":\n";
   print_static_reasons(std::cout, experiment::to_json(reasons));
 }
 
@@ -138,15 +160,16 @@ void run(const DesignCliOptions& o) {
   if (o.budget) task.search.budget = *o.budget;
   task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const design::Options options = design_options(o);
+  if (!o.draw_best.empty() && !o.overwrite) refuse_existing_drawings(o.draw_best, o.top);
   design::Run run;
   run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;
   const design::Summary s = design::run_design(task, options, run);
-  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top);
+  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top, o.overwrite);
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
   else print_table(s, o.top, /*wrench_set=*/!task.wrenches.empty());
-  if (!found && !o.form.json && !s.ranked.empty()) print_static_reasons_of(s.ranked.front(), task);
+  if (!found && !o.form.json) print_static_reasons_of(s, task);
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));
@@ -158,7 +181,8 @@ void register_design(CLI::App& app) {
   auto opt = std::make_shared<DesignCliOptions>();
   auto* cmd = app.add_subcommand("design", "choose the form and the configuration for N modules and a task");
   cmd->add_option("--modules", opt->modules,
-                  "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + ")")
+                  "number of modules N (1-" + std::to_string(design::kMaxDesignModules) + "; --method local: 1-" +
+                      std::to_string(design::kMaxLocalModules) + ")")
       ->required();
   cmd->add_flag("--json", opt->form.json, "print the result as JSON");
   add_param_options(*cmd, opt->params);
@@ -190,10 +214,12 @@ void register_design(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
   auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
-  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file")->needs(out)->excludes(resume);
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file and --draw-best drawings")
+      ->excludes(resume);
   cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--draw-best", opt->draw_best, "write design-1.svg ... of the best designs into this directory");
+  cmd->add_option("--draw-best", opt->draw_best,
+                  "write design-1.svg ... of the best designs into this directory (existing ones: see --overwrite)");
   cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
   cmd->callback([opt]() {
     if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))
@@ -201,6 +227,8 @@ void register_design(CLI::App& app) {
     if (opt->method != "local" && opt->local_budget)
       throw std::invalid_argument("--local-budget applies to --method local");
     if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
+    if (opt->overwrite && opt->out.empty() && opt->draw_best.empty())
+      throw std::invalid_argument("--overwrite applies to --out and --draw-best");
     run(*opt);
   });
 }

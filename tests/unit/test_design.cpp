@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -408,6 +409,71 @@ BOOST_AUTO_TEST_CASE(the_command_line_says_why_nothing_flies) {
   BOOST_TEST(contains(r.out, "rotor_force_max_n is 0.001 N"), r.out);
 }
 
+// A wrench set that no form's surrogate finds feasible searches no form: design then says why
+// from the form first in the search order (it printed only its stop reason).
+BOOST_AUTO_TEST_CASE(the_command_line_says_why_when_no_form_is_searched) {
+  const std::string wrenches = test::data_path("wrenches/lateral-and-yaw.csv");  // written for 10 modules
+  for (const char* method : {"fast", "local"}) {
+    const auto r =
+        test::run_cli("design --modules 3 --threads 1 --method " + std::string(method) + " --wrenches " + wrenches);
+    BOOST_TEST(r.exit_code == 1, r.out);
+    BOOST_TEST(contains(r.out, "no remaining form has a configuration the surrogate finds feasible"), r.out);
+    BOOST_TEST(contains(r.out, "the static reasons of the first form in the search order, "), r.out);
+    BOOST_TEST(contains(r.out,
+                        "static reason     the wrench set asks for Fz = 2.4 N in wrench 4; the rotors can give "
+                        "at most 1.79 N"),
+               r.out);
+  }
+}
+
+// The ranges --help states for --modules are the ones each method accepts.
+BOOST_AUTO_TEST_CASE(the_help_states_the_module_ranges_validation_takes) {
+  const auto help = test::run_cli("design --help");
+  BOOST_TEST(contains(help.out, "number of modules N (1-12; --method local: 1-16)"), help.out);
+  design::Options o;
+  for (const auto& [mode, most] :
+       {std::pair{design::Mode::exact, 12}, {design::Mode::fast, 12}, {design::Mode::local, 16}}) {
+    o.mode = mode;
+    for (int n : {1, most}) {
+      o.modules = n;
+      BOOST_CHECK_NO_THROW(o.validate());
+    }
+    o.modules = most + 1;
+    BOOST_TEST(contains(error_of([&] { o.validate(); }), "modules must lie in [1, " + std::to_string(most) + "]"));
+  }
+  const auto refused =
+      test::run_cli("design --modules 17 --method local --wrenches " + test::data_path("wrenches/lateral-and-yaw.csv"));
+  BOOST_TEST(refused.exit_code == 2);
+  BOOST_TEST(contains(refused.out, "modules must lie in [1, 16] in local mode, got 17"), refused.out);
+}
+
+// --draw-best refuses to replace a drawing, before the design runs, as --out refuses a file;
+// --overwrite replaces them (it overwrote them without it).
+BOOST_AUTO_TEST_CASE(drawings_are_replaced_only_with_overwrite) {
+  const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg-kept");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/design-1.svg") << "mine";
+  std::ofstream(dir + "/design-3.svg") << "beyond --top 2";
+  const std::string run = "design --modules 4 --wrenches " + wrenches + " --threads 1 --top 2 --draw-best " + dir;
+  const auto refused = test::run_cli(run);
+  BOOST_TEST(refused.exit_code == 2, refused.out);
+  BOOST_TEST(contains(refused.out, "'" + dir + "/design-1.svg' exists: pass --overwrite to replace it"), refused.out);
+  BOOST_TEST(!contains(refused.out, "effort[N]"), refused.out);  // refused before anything ran
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  BOOST_TEST(text(dir + "/design-1.svg") == "mine");
+  const auto replaced = test::run_cli(run + " --overwrite");
+  BOOST_TEST(replaced.exit_code == 0, replaced.out);
+  BOOST_TEST(contains(text(dir + "/design-1.svg"), "<svg"));
+  BOOST_TEST(text(dir + "/design-3.svg") == "beyond --top 2");
+  const auto alone = test::run_cli("design --modules 4 --wrenches " + wrenches + " --overwrite");
+  BOOST_TEST(alone.exit_code == 2);
+  BOOST_TEST(contains(alone.out, "--overwrite applies to --out and --draw-best"), alone.out);
+}
+
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   const std::string wrenches = scaled_wrenches(4), dir = test::scratch_path("design-svg");
   auto r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --method exact --json --threads 1");
@@ -415,6 +481,7 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(r.out, "\"forms_searched\": 19"));
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --budget 5 --json --threads 1");
   BOOST_TEST(r.exit_code == 0, r.out);  // guided's budget, not the task's default method's
+  std::filesystem::remove_all(dir);
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --top 2 --draw-best " + dir);
   BOOST_TEST(r.exit_code == 0);
   BOOST_TEST(contains(r.out, "effort[N] "), r.out);  // a wrench set's effort is N, not N s

@@ -170,14 +170,17 @@ BOOST_AUTO_TEST_CASE(split_scheme_converges_to_tight_cvode) {
   }
 }
 
-// Where a rotor saturates the roll loop is nonlinear: those periods fall back to the full RHS,
-// and the run still agrees with RK4 throughout.
 // On a flight of a few control periods the error stays below the quadrature's own error (its
 // stages are |a| h²/8 off the path): the split scheme's RMS along lissajous:0.006 was 1.17e-6 m,
-// four times the maximum 2.9e-7 m (tight CVODE: 1.3e-7 m). An RMS is never above the maximum.
+// four times the maximum 2.9e-7 m (tight CVODE: 1.3e-7 m). So was it along a parabola sampled
+// three times, tracked exactly for 2 s (RMS 1.3e-7 m, maximum 1.4e-16 m). An RMS is never above
+// the maximum.
 BOOST_AUTO_TEST_CASE(the_rms_position_error_is_never_above_the_maximum) {
   const Structure s(load_form("rect:2x2"), kParams);
-  for (const char* task : {"lissajous:0.006", "lissajous:0.011", "helix:0.006", "helix:0.011", "helix:0.5"})
+  const std::string parabola = test::scratch_path("parabola.csv");
+  std::ofstream(parabola) << "t,x,y,z\n1,0,0,0\n2,0.1,0,0\n3,0,0,0\n";
+  for (const std::string task :
+       {"lissajous:0.006", "lissajous:0.011", "helix:0.006", "helix:0.011", "helix:0.5", parabola.c_str()})
     for (const char* scheme : {"split", "rk4", "cvode"}) {
       const auto traj = load_trajectory(task);
       const auto r = simulation::Simulator(s, *traj, with_integrator(scheme)).run(parse_config("0101", 4));
@@ -187,6 +190,8 @@ BOOST_AUTO_TEST_CASE(the_rms_position_error_is_never_above_the_maximum) {
     }
 }
 
+// Where a rotor saturates the roll loop is nonlinear: those periods fall back to the full RHS,
+// and the run still agrees with RK4 throughout.
 BOOST_AUTO_TEST_CASE(split_scheme_falls_back_where_rotors_saturate) {
   ModuleParams weak = kParams;
   weak.rotor_force_max_n = 0.12;  // hover needs 0.098 N per rotor: roll moments saturate rotors

@@ -107,7 +107,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
     nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
     summary["best_row"] = best ? experiment::to_json(*best) : nlohmann::json();
-    if (o.top) summary["top"] = top_json(top.rows(), accuracy);
+    if (o.top) summary["top"] = top_json(top.rows(), accuracy, top_scope(r, s.size()));
     print_json(summary);
   } else {
     print_search_table(std::cout, r, s, /*wrench_set=*/!in.trajectory, {best, o.top ? &top.rows() : nullptr, accuracy});

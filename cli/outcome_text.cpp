@@ -94,7 +94,7 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
   if (found) {
     if (margins.best) print_margins(out, margins.best->run, s.params());
-    if (margins.top) print_top(out, *margins.top, margins.accuracy, s.params().roll_limit_rad);
+    if (margins.top) print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), s.params().roll_limit_rad);
     return;
   }
   if (!r.message.empty()) out << r.message << '\n';

@@ -1,6 +1,7 @@
 #include "search_top.hpp"
 
 #include "modopt/experiment/report.hpp"
+#include "modopt/subgroups.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,42 @@ std::string cell(double x, int precision) {
   return s.str();
 }
 
+// "every configuration", "runs flown to completion" (the bound stopped some), "configurations flown".
+const char* ranks_among(const TopScope& scope) {
+  if (scope.stopped_at_bound) return "runs flown to completion";
+  return scope.every_configuration ? "every configuration" : "configurations flown";
+}
+
+// What the ranks leave out, after "top K": "" when the method flew every configuration to the end.
+std::string scope_caption(const TopScope& scope) {
+  if (scope.stopped_at_bound)
+    return " of the runs flown to completion; the " + std::to_string(scope.stopped_at_bound) +
+           " runs stopped at the bound are not ranked";
+  if (!scope.every_configuration)
+    return " of the " + std::to_string(scope.flown) + " configurations flown; the others are not ranked";
+  return " completed configurations";
+}
+
+// After the accuracy sentence: what it cannot rule out.
+std::string scope_caveat(const TopScope& scope, const EffortAccuracy& accuracy) {
+  if (scope.stopped_at_bound)
+    return "the " + std::to_string(scope.stopped_at_bound) +
+           " runs stopped at the bound are worse than the best by an amount not measured, possibly less than the "
+           "effort's accuracy (" +
+           cell(accuracy.relative, 2) + " relative); --method exhaustive flies them to the end";
+  if (!scope.every_configuration)
+    return "this covers only the " + std::to_string(scope.flown) +
+           " configurations flown: one not flown may be better or within the effort's accuracy of the best";
+  return "";
+}
+
 }  // namespace
+
+TopScope top_scope(const search::Result& r, int modules) {
+  const ConfigCount space = exhaustive_count(modules);
+  return {r.pruned_bound, r.configurations_simulated,
+          space.fits && static_cast<std::uint64_t>(r.configurations_simulated) == space.exact};
+}
 
 void TopRows::add(const search::Row& row) {
   if (!row.run.completed() || k_ == 0) return;
@@ -58,15 +94,19 @@ int within_accuracy(const std::vector<search::Row>& top, double relative) {
 }
 
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
-               double roll_limit_rad) {
+               const TopScope& scope, double roll_limit_rad) {
   const double deg = 180 / M_PI;
   const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
   const char* const headers[] = {"effort (N s)",      "vs best (rel)",           "rotor use (f/f_max)",
                                  "peak |roll| (deg)", "saturated rotor updates", "dock utilisation"};
-  out << "top " << top.size() << " completed configurations (peak |roll| against the roll limit of "
-      << std::setprecision(4) << roll_limit_rad * deg << " deg)\n"
-      << std::left << std::setw(6) << "rank" << std::setw(bits) << "configuration" << std::right;
-  for (const char* h : headers) out << "  " << h;
+  const std::size_t columns = std::size(headers);
+  const bool partial = scope.stopped_at_bound || !scope.every_configuration;
+  const std::string rank = scope.stopped_at_bound ? "rank (completed)" : partial ? "rank (flown)" : "rank";
+  const int rank_width = static_cast<int>(std::max<std::size_t>(6, rank.size() + 2));
+  out << "top " << top.size() << scope_caption(scope);
+  out << " (peak |roll| against the roll limit of " << std::setprecision(4) << roll_limit_rad * deg << " deg)";
+  out << '\n' << std::left << std::setw(rank_width) << rank << std::setw(bits) << "configuration" << std::right;
+  for (std::size_t c = 0; c < columns; ++c) out << "  " << headers[c];
   out << '\n';
   for (std::size_t i = 0; i < top.size(); ++i) {
     const search::Row& r = top[i];
@@ -77,8 +117,8 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
                                  cell(r.run.peak_roll_rad * deg, 4),
                                  std::to_string(r.run.saturated_rotor_updates),
                                  cell(r.run.peak_dock_utilisation, 4)};
-    out << std::left << std::setw(6) << i + 1 << std::setw(bits) << r.bits << std::right;
-    for (std::size_t c = 0; c < std::size(cells); ++c)
+    out << std::left << std::setw(rank_width) << i + 1 << std::setw(bits) << r.bits << std::right;
+    for (std::size_t c = 0; c < columns; ++c)
       out << "  " << std::setw(static_cast<int>(std::string(headers[c]).size())) << cells[c];
     out << '\n';
   }
@@ -87,17 +127,22 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
     out << "the best " << tied << " differ by less than the effort's accuracy (" << cell(accuracy.relative, 2)
         << " relative; " << accuracy.source << "): the effort does not order them\n";
   else if (top.size() > 1)
-    out << "the best is ahead of the next by more than the effort's accuracy (" << cell(accuracy.relative, 2)
-        << " relative; " << accuracy.source << ")\n";
+    out << "the best is ahead of the next " << (partial ? "one ranked " : "") << "by more than the effort's accuracy ("
+        << cell(accuracy.relative, 2) << " relative; " << accuracy.source << ")\n";
+  const std::string caveat = scope_caveat(scope, accuracy);
+  if (!caveat.empty() && (top.size() > 1 || scope.stopped_at_bound)) out << caveat << '\n';
 }
 
-nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy) {
+nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy, const TopScope& scope) {
   nlohmann::json rows = nlohmann::json::array();
   for (const search::Row& r : top) rows.push_back(experiment::to_json(r));
   return {{"configurations", rows},
           {"effort_accuracy_relative", accuracy.relative},
           {"effort_accuracy_source", accuracy.source},
-          {"within_accuracy_of_best", within_accuracy(top, accuracy.relative)}};
+          {"within_accuracy_of_best", within_accuracy(top, accuracy.relative)},
+          {"ranks_among", ranks_among(scope)},
+          {"configurations_flown", scope.flown},
+          {"stopped_at_bound", scope.stopped_at_bound}};
 }
 
 }  // namespace modopt::cli

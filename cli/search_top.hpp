@@ -34,14 +34,26 @@ struct EffortAccuracy {
 // set: 0 (its efforts are sums of exact allocations).
 EffortAccuracy effort_accuracy(const experiment::Experiment& e);
 
+// Which runs a top list ranks. A method that stops runs at a bound (exhaustive-bound) or flies a
+// part of the space (subgroup, guided, the -rank methods) ranks only the runs it flew to the end:
+// its rank 1 is its best, but a stopped or unflown configuration may lie between its ranks or
+// within the effort's accuracy of its best.
+struct TopScope {
+  long stopped_at_bound = 0;        // worse than the best by an amount not measured
+  long flown = 0;                   // configurations simulated
+  bool every_configuration = true;  // flown == 2^n
+};
+TopScope top_scope(const search::Result& r, int modules);
+
 // How many of `top` (from the best) lie within the accuracy of the best effort.
 int within_accuracy(const std::vector<search::Row>& top, double relative);
 
-// The table with a header and units, and a line saying which of the best tie.
+// The table with a header and units, and a line saying which of the best tie, both saying which
+// runs they cover.
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
-               double roll_limit_rad);
+               const TopScope& scope, double roll_limit_rad);
 // {"configurations": [rows as to_json], "effort_accuracy_relative", "effort_accuracy_source",
-//  "within_accuracy_of_best"}.
-nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy);
+//  "within_accuracy_of_best", "ranks_among", "configurations_flown", "stopped_at_bound"}.
+nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy, const TopScope& scope);
 
 }  // namespace modopt::cli

@@ -121,3 +121,40 @@ BOOST_AUTO_TEST_CASE(a_stored_ground_truth_file_resumes_in_its_own_columns) {
   };
   BOOST_TEST(cells(cut) == cells(full));
 }
+
+// exhaustive-bound stops runs at the bound and subgroup flies a part of the space: their --top
+// ranks only the runs flown to the end, and its accuracy sentence cannot speak for the others
+// (adversarial finding 1). Along lissajous:2 the bound stops 26 of rect:2x3's 64 runs.
+BOOST_AUTO_TEST_CASE(top_says_which_runs_it_ranks) {
+  const auto full = json_of("search --method exhaustive --json --top 5" + kTask);
+  BOOST_TEST(full["top"]["ranks_among"] == "every configuration");
+  BOOST_TEST(full["top"]["stopped_at_bound"] == 0);
+  BOOST_TEST(full["top"]["configurations_flown"] == 64);
+  const auto bound = json_of("search --method exhaustive-bound --json --top 5" + kTask);
+  BOOST_TEST(bound["top"]["ranks_among"] == "runs flown to completion");
+  BOOST_TEST(bound["pruned_bound"].get<long>() > 0);
+  BOOST_TEST(bound["top"]["stopped_at_bound"] == bound["pruned_bound"]);
+  BOOST_TEST(bound["top"]["configurations"][0]["bits"] == full["top"]["configurations"][0]["bits"]);
+  const auto subgroup = json_of("search --method subgroup --json --top 3" + kTask);
+  BOOST_TEST(subgroup["top"]["ranks_among"] == "configurations flown");
+  BOOST_TEST(subgroup["top"]["configurations_flown"] == subgroup["configurations_simulated"]);
+
+  const auto text = run_cli("search --method exhaustive-bound --top 5" + kTask);
+  const std::string stopped = std::to_string(bound["pruned_bound"].get<long>());
+  BOOST_TEST(contains(text.out, "top 3 of the runs flown to completion; the " + stopped +
+                                    " runs stopped at the bound are not ranked"),
+             text.out);
+  BOOST_TEST(contains(text.out, "\nrank (completed)  configuration"), text.out);
+  BOOST_TEST(contains(text.out, "the " + stopped +
+                                    " runs stopped at the bound are worse than the best by an amount "
+                                    "not measured, possibly less than the effort's accuracy"),
+             text.out);
+  const auto sub_text = run_cli("search --method subgroup --top 3" + kTask);
+  BOOST_TEST(contains(sub_text.out, "\nrank (flown)  configuration"), sub_text.out);
+  BOOST_TEST(contains(sub_text.out,
+                      "this covers only the " + subgroup["configurations_simulated"].dump() + " configurations flown"),
+             sub_text.out);
+  const auto full_text = run_cli("search --method exhaustive --top 3" + kTask);
+  BOOST_TEST(contains(full_text.out, "top 3 completed configurations (peak |roll|"), full_text.out);
+  BOOST_TEST(!contains(full_text.out, "not ranked"), full_text.out);
+}

@@ -9,6 +9,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <vector>
 
 namespace modopt::cli {
 namespace {
@@ -19,16 +21,71 @@ struct AllocateOptions {
   std::string config, wrench, allocator = allocation::to_string(allocation::kDefaultBackend);
 };
 
+// What the modules deliver of a distribution: each module rolls to desired_roll, clamped to the
+// roll limit, and pushes its thrust along that roll, so a module whose force leans past the limit
+// (the box of eq. 6 allows it) delivers thrust (−sin φ*, cos φ*), not its force. The allocation is
+// not changed by the clamp (docs/conventions.md): this says what the wrench becomes.
+struct Delivery {
+  std::vector<int> clamped;   // modules whose roll the limit clamps
+  Eigen::VectorXd forces;     // (Fy_i, Fz_i) delivered
+  Vector6 wrench, shortfall;  // A x delivered, and the asked wrench minus it
+};
+
+Delivery delivered(const Matrix6X& a, const Eigen::VectorXd& forces, const Vector6& asked, double roll_limit_rad) {
+  Delivery d;
+  d.forces = forces;
+  for (Eigen::Index i = 0; 2 * i < forces.size(); ++i) {
+    const double fy = forces[2 * i], fz = forces[2 * i + 1];
+    const double roll = desired_roll(fy, fz, roll_limit_rad);
+    if (std::abs(roll) < roll_limit_rad || std::abs(std::atan2(-fy, fz)) <= roll_limit_rad) continue;
+    const double thrust = thrust_along_roll(fy, fz, roll);
+    d.clamped.push_back(static_cast<int>(i));
+    d.forces[2 * i] = -thrust * std::sin(roll), d.forces[2 * i + 1] = thrust * std::cos(roll);
+  }
+  d.wrench = a * d.forces;
+  d.shortfall = asked - d.wrench;
+  return d;
+}
+
+std::string wrench_text(const Vector6& w) {
+  std::ostringstream s;
+  s << std::setprecision(6);
+  for (int i = 0; i < 6; ++i) s << (i ? "," : "") << w[i];
+  return s.str();
+}
+
+void print_delivery(const Delivery& d, double roll_limit_rad) {
+  if (d.clamped.empty()) return;
+  std::cout << "roll limit " << std::defaultfloat << std::setprecision(4) << roll_limit_rad * 180 / M_PI
+            << " deg: " << d.clamped.size() << " of " << d.forces.size() / 2 << " modules clamped (";
+  for (std::size_t j = 0; j < d.clamped.size(); ++j) std::cout << (j ? " " : "") << d.clamped[j];
+  std::cout << "), whose thrust along the clamped roll is not their force\n"
+            << "delivered wrench " << wrench_text(d.wrench) << " (N, N m)\n"
+            << "shortfall        " << wrench_text(d.shortfall) << " (norm " << std::setprecision(6)
+            << d.shortfall.norm() << ")\n";
+}
+
+nlohmann::json delivery_json(const Delivery& d) {
+  auto list = [](const Vector6& w) { return std::vector<double>(w.data(), w.data() + 6); };
+  return {{"clamped_modules", d.clamped},
+          {"delivered_wrench", list(d.wrench)},
+          {"shortfall", list(d.shortfall)},
+          {"shortfall_norm", d.shortfall.norm()}};
+}
+
 void run(const AllocateOptions& o) {
   const Structure s = load_structure(o.form, load_parameters(o.params), o.params);
   const Config k = parse_config(o.config, s.size());
   const Vector6 w = parse_wrench(o.wrench);
   const auto limits = allocation::ForceLimits::from(s.params());
   auto alloc = allocation::make_allocator(allocation::parse_backend(o.allocator), limits);
-  alloc->set_matrix(allocation_matrix(s, k));
+  const Matrix6X a = allocation_matrix(s, k);
+  alloc->set_matrix(a);
   allocation::Result r;
   alloc->solve(w, r);
   const bool ok = r.status == Outcome::completed;
+  const double roll_limit = s.params().roll_limit_rad;
+  const Delivery delivery = ok ? delivered(a, r.forces, w, roll_limit) : Delivery{};
   if (o.form.json) {
     nlohmann::json forces = nlohmann::json::array(), positions = nlohmann::json::array();
     for (int i = 0; i < s.size(); ++i) {
@@ -39,31 +96,37 @@ void run(const AllocateOptions& o) {
         alloc->uses_cone()
             ? nlohmann::json{{"thrust_max", limits.thrust_max}, {"tan_roll_max", limits.tan_roll_max}, {"fz_min", 0.0}}
             : nlohmann::json{{"fy_max", limits.fy_max}, {"fz_min", limits.fz_min}, {"fz_max", limits.fz_max}};
-    print_json({{"status", to_string(r.status)},
-                {"message", r.message},
-                {"forces", forces},
-                {"objective", number_or_null(r.objective)},
-                {"residual", number_or_null(r.residual)},
-                {"allocator", alloc->name()},
-                {"bounds", bounds},
-                {"positions_m", positions},
-                {"iterations", r.iterations},
-                {"config", o.config}});
+    nlohmann::json result = {{"status", to_string(r.status)},
+                             {"message", r.message},
+                             {"forces", forces},
+                             {"objective", number_or_null(r.objective)},
+                             {"residual", number_or_null(r.residual)},
+                             {"allocator", alloc->name()},
+                             {"bounds", bounds},
+                             {"positions_m", positions},
+                             {"iterations", r.iterations},
+                             {"config", o.config}};
+    if (ok) result["roll_limit"] = delivery_json(delivery);
+    print_json(result);
   } else {
     std::cout << "allocator " << alloc->name() << ": " << to_string(r.status);
     if (!ok) std::cout << " (" << r.message << ")";
     std::cout << '\n';
     if (ok) {
       std::cout << "module     Fy [N]     Fz [N]  thrust [N]  roll [deg]\n" << std::fixed;
+      std::size_t next_clamped = 0;
       for (int i = 0; i < s.size(); ++i) {
         const double fy = r.forces[2 * i], fz = r.forces[2 * i + 1];
-        const double roll = desired_roll(fy, fz, s.params().roll_limit_rad);
+        const double roll = desired_roll(fy, fz, roll_limit);
+        const bool clamped = next_clamped < delivery.clamped.size() && delivery.clamped[next_clamped] == i;
+        next_clamped += clamped;
         std::cout << std::setw(6) << i << std::setprecision(5) << std::setw(11) << fy << std::setw(11) << fz
                   << std::setw(12) << thrust_along_roll(fy, fz, roll) << std::setprecision(2) << std::setw(12)
-                  << roll * 180 / M_PI << '\n';
+                  << roll * 180 / M_PI << (clamped ? "  clamped" : "") << '\n';
       }
       std::cout << std::setprecision(6) << "objective " << r.objective << ", residual " << std::scientific << r.residual
                 << '\n';
+      print_delivery(delivery, roll_limit);
     }
   }
   if (!ok) throw NegativeOutcome(std::string("allocation ") + to_string(r.status) + ": " + r.message);

@@ -7,6 +7,7 @@
 #include "ipopt_backend.hpp"
 
 #include "active_set.hpp"
+#include "modopt/allocation/cone_certificate.hpp"
 #include "modopt/allocation/dock_active_set.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -312,9 +313,23 @@ class IpoptAllocator final : public Allocator {
       out.message += (docks_ ? "; certified by the exact solver's Farkas direction"
                              : "; certified by the box's Farkas direction") +
                      std::string(cone_ ? " (the cone lies in the box)" : "") + ": " + exact.message;
+    } else if (exact.status == Outcome::completed && cone_) {
+      certify_outside_cone(w, out);
     } else if (exact.status == Outcome::completed) {
-      out.message += cone_ ? " (no certificate: the box around the cone can produce the wrench)"
-                           : " (the wrench is reachable: the exact solver found a distribution)";
+      out.message += " (the wrench is reachable: the exact solver found a distribution)";
+    }
+  }
+  // The box can produce the wrench; the polyhedron around the cone (cone_certificate.hpp) may not.
+  void certify_outside_cone(const Vector6& w, Result& out) const {
+    const DualActiveSetResult polyhedron = solve_cone_polyhedron(a_, w, limits_, options_.max_iterations);
+    if (polyhedron.status == Outcome::infeasible) {
+      out.status = Outcome::infeasible;
+      out.message +=
+          "; certified by the Farkas direction of the polyhedron around the cone (|Fy_i| <= tan(roll "
+          "limit) Fz_i, Fz_i <= T, |Fy_i| <= T sin(roll limit)): " +
+          polyhedron.message;
+    } else {
+      out.message += " (no certificate: the box around the cone and the cone's linear part can produce the wrench)";
     }
   }
 

@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modopt/allocation/allocator.hpp"
+#include "modopt/allocation/cone_certificate.hpp"
 #include "modopt/module_control.hpp"
 #include "modopt/rank.hpp"
 #include "test_support.hpp"
@@ -485,4 +486,49 @@ BOOST_AUTO_TEST_CASE(options_describe_every_setting_exactly) {
   Options bad;
   bad.tolerance = 1.0;
   BOOST_CHECK_THROW(bad.validate(), std::invalid_argument);
+}
+
+// A wrench the box of eq. (6) allows and the cone does not: every parallel module of rect:2x3
+// asked for Fy = 0.41667 N, Fz = 0.4 N (46.2 deg, past the 45 deg limit), so Σ Fy > tan φ_max Σ Fz
+// (adversarial finding 2). ipopt-cone proves it infeasible by the polyhedron around the cone; the
+// certificate is checked here independently of the solver: μ ≥ 0, Eλ + Cμ = 0, eᵀλ + cᵀμ > 0.
+BOOST_AUTO_TEST_CASE(cone_infeasibility_past_the_roll_limit_is_certified) {
+  const Structure s(load_form("rect:2x3"), kParams);
+  const Matrix6X a = allocation_matrix(s, Config(6, 0));
+  Vector6 leaning, upright;
+  leaning << 0, 2.5, 2.4, 0, 0, 0;
+  upright << 0, 2.3, 2.4, 0, 0, 0;  // Σ Fy < Σ Fz: within the cone
+  auto box = make_allocator(Backend::active_set, kLimits);
+  box->set_matrix(a);
+  Result r;
+  box->solve(leaning, r);
+  BOOST_TEST(to_string(r.status) == "completed");  // the box alone allows it
+
+  const DualActiveSetResult proof = solve_cone_polyhedron(a, leaning, kLimits, 1000);
+  BOOST_TEST_REQUIRE(to_string(proof.status) == "infeasible");
+  const Eigen::VectorXd& lambda = proof.certificate_equalities;
+  const Eigen::VectorXd& mu = proof.certificate_inequalities;
+  BOOST_TEST(mu.minCoeff() >= 0.0);
+  // The polyhedron's columns, written out again: per module tan Fz ∓ Fy ≥ 0, −Fz ≥ −T, ∓Fy ≥ −T sin φ.
+  const double t = kLimits.tan_roll_max, cap = kLimits.thrust_max * std::sin(kParams.roll_limit_rad);
+  Eigen::VectorXd combination = a.transpose() * lambda;
+  double bound = leaning.dot(lambda);
+  for (int i = 0; i < 6; ++i) {
+    const double* m = mu.data() + 5 * i;
+    combination[2 * i] += -m[0] + m[1] - m[3] + m[4];
+    combination[2 * i + 1] += t * (m[0] + m[1]) - m[2];
+    bound += -kLimits.thrust_max * m[2] - cap * (m[3] + m[4]);
+  }
+  BOOST_TEST(combination.cwiseAbs().maxCoeff() < 1e-9);
+  BOOST_TEST(bound > 1e-9);
+  BOOST_TEST(to_string(solve_cone_polyhedron(a, upright, kLimits, 1000).status) == "completed");
+
+  auto cone = make_allocator(Backend::ipopt_cone, kLimits);
+  cone->set_matrix(a);
+  cone->solve(leaning, r);
+  BOOST_TEST(to_string(r.status) == "infeasible");
+  BOOST_TEST(test::contains(r.message, "certified by the Farkas direction of the polyhedron around the cone"),
+             r.message);
+  cone->solve(upright, r);
+  BOOST_TEST(to_string(r.status) == "completed");
 }

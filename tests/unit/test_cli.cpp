@@ -426,3 +426,38 @@ BOOST_AUTO_TEST_CASE(wrench_set_stamp_names_what_its_columns_hold) {
   for (const auto& [bits, wrench] : reasons[0])
     BOOST_TEST(std::stoi(reasons[1][bits]) == 6 - std::stoi(wrench), bits);  // 5 rows
 }
+
+// The box of eq. (6) lets every module of rect:2x3 lean 46.2 deg; the module clamps its roll to
+// 45 deg and pushes its thrust along it. `allocate` says which modules are clamped and what they
+// deliver, computed here again from the forces it prints (adversarial finding 2).
+BOOST_AUTO_TEST_CASE(allocate_names_the_modules_the_roll_limit_clamps) {
+  const std::string args = "allocate --form rect:2x3 --config 000000 --wrench 0,2.5,2.4,0,0,0";
+  const auto j = json_of(args + " --json");
+  BOOST_TEST(j["status"] == "completed");
+  BOOST_TEST_REQUIRE(j.contains("roll_limit"));
+  const auto& limit = j["roll_limit"];
+  BOOST_TEST(limit["clamped_modules"] == nlohmann::json({0, 1, 2, 3, 4, 5}));
+  const double phi = M_PI / 4;  // the clamped roll φ* = −45 deg: Fy > 0 rolls the thrust towards −φ
+  double fy = 0, fz = 0;
+  for (const auto& f : j["forces"]) {
+    const double thrust = f[0].get<double>() * std::sin(phi) + f[1].get<double>() * std::cos(phi);
+    fy += thrust * std::sin(phi), fz += thrust * std::cos(phi);
+  }
+  BOOST_TEST(limit["delivered_wrench"][1].get<double>() == fy, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(limit["delivered_wrench"][2].get<double>() == fz, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(limit["shortfall"][1].get<double>() == 2.5 - fy, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(limit["shortfall"][2].get<double>() == 2.4 - fz, boost::test_tools::tolerance(1e-9));
+  const auto text = run_cli(args);
+  BOOST_TEST(contains(text.out, "-45.00  clamped\n"), text.out);
+  BOOST_TEST(contains(text.out, "6 of 6 modules clamped (0 1 2 3 4 5)"), text.out);
+  BOOST_TEST(contains(text.out, "delivered wrench 0,2.45,2.45,"), text.out);  // 6 (0.41667 + 0.4) / 2
+  // Within the limit nothing is clamped, and the text has no such lines.
+  const auto upright = json_of("allocate --form rect:2x3 --config 000000 --wrench 0,2.3,2.4,0,0,0 --json");
+  BOOST_TEST(upright["roll_limit"]["clamped_modules"].empty());
+  BOOST_TEST(upright["roll_limit"]["shortfall_norm"].get<double>() < 1e-12);
+  BOOST_TEST(!contains(run_cli("allocate --form rect:2x3 --config 000000 --wrench 0,2.3,2.4,0,0,0").out, "clamped"));
+  // The cone of ipopt-cone cannot produce the leaning wrench, and proves it.
+  const auto cone = run_cli(args + " --allocator ipopt-cone");
+  BOOST_TEST(cone.exit_code == 1);
+  BOOST_TEST(contains(cone.out, "allocator ipopt-cone: infeasible"), cone.out);
+}

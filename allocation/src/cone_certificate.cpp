@@ -1,0 +1,28 @@
+#include "modopt/allocation/cone_certificate.hpp"
+
+#include <cmath>
+
+namespace modopt::allocation {
+
+DualActiveSetResult solve_cone_polyhedron(const Matrix6X& a, const Vector6& w, const ForceLimits& limits,
+                                          int max_iterations) {
+  const Eigen::Index nx = a.cols();
+  const double t = limits.tan_roll_max, thrust = limits.thrust_max;
+  const double fy_cap = thrust * t / std::sqrt(1 + t * t);  // T sin φ_max
+  constexpr int kPerModule = 5;
+  // Cᵀ x ≥ c, five columns per module (Fy at 2i, Fz at 2i + 1); Fz ≥ 0 follows from the first two.
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(nx, kPerModule * nx / 2);
+  Eigen::VectorXd bounds = Eigen::VectorXd::Zero(c.cols());
+  for (Eigen::Index i = 0; 2 * i < nx; ++i) {
+    const Eigen::Index fy = 2 * i, fz = 2 * i + 1, j = kPerModule * i;
+    c(fy, j) = -1, c(fz, j) = t;         // tan φ_max Fz − Fy ≥ 0
+    c(fy, j + 1) = 1, c(fz, j + 1) = t;  // tan φ_max Fz + Fy ≥ 0
+    c(fz, j + 2) = -1, bounds[j + 2] = -thrust;
+    c(fy, j + 3) = -1, bounds[j + 3] = -fy_cap;
+    c(fy, j + 4) = 1, bounds[j + 4] = -fy_cap;
+  }
+  return solve_dual_active_set(Eigen::MatrixXd::Identity(nx, nx), Eigen::VectorXd::Zero(nx), a.transpose(), w, c,
+                               bounds, max_iterations);
+}
+
+}  // namespace modopt::allocation

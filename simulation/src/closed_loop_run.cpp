@@ -211,6 +211,7 @@ bool ClosedLoopRun::update_from_commands() {
 
 void ClosedLoopRun::begin_hold(bool together) {
   if (options_.time_phases) hold_start_ = Clock::now();
+  effort_at_hold_ = q_[0];
   if (together) split_->reset_in_place(t_);  // advance_together leaves a declined period's y_ and q_ as they are
   else integrator_->reset(t_, y_.data(), q_.data());
   if (split_) split_->begin(t_next_, y_.data(), table_ ? table_->node_positions(j_, options_) : nullptr, together);
@@ -235,7 +236,12 @@ void ClosedLoopRun::after_hold(modopt::Outcome advanced) {
   if (options_.time_phases) r_.integration_time_s += seconds_since(hold_start_);
   // The split scheme's first node sweep is at this update's state: it counts the saturated rotors.
   if (split_) count_rotor_use(split_->rotor_use_at_start());
-  if (advanced != Outcome::completed) return finish(Outcome::integrator_failure, integrator_->message());
+  if (advanced != Outcome::completed) {
+    // The integrators leave q_ where they stopped inside the period (split: at its end, when the
+    // state it reached is not finite); the run reached t_, and its effort is the effort there.
+    q_[0] = effort_at_hold_;
+    return finish(Outcome::integrator_failure, integrator_->message());
+  }
   ++r_.steps;
   ++j_;
   t_ = t_next_;

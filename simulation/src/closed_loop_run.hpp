@@ -106,7 +106,8 @@ class ClosedLoopRun {
   Clock::time_point start_, hold_start_;
   integrators::Stats stats_before_;
   double bound_ = 0, tf_ = 0, dt_ = 0, t_ = 0, t_next_ = 0;
-  long steps_ = 0, j_ = 0;  // control steps of the run; the current one
+  double effort_at_hold_ = 0;  // q_[0] at the hold's start: a failed hold's partial effort stops there
+  long steps_ = 0, j_ = 0;     // control steps of the run; the current one
   Observer* observer_ = nullptr;
   std::vector<double>* curve_ = nullptr;
   Result r_;

@@ -47,6 +47,7 @@ std::string reached(double t, bool wrench_set) { return text(t, 4) + (wrench_set
 
 void print_failures(std::ostream& out, const search::Result& r, bool wrench_set) {
   const search::FailureSummary& f = r.failures;
+  if (r.configurations_considered == 0) return;  // the message says why
   out << "no configuration completed the task: " << f.failed << " of " << r.configurations_considered
       << " considered failed\n  by outcome        ";
   const auto outcomes = by_count(f.by_outcome);
@@ -99,7 +100,9 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
   }
   if (!r.message.empty()) out << r.message << '\n';
   print_failures(out, r, wrench_set);
-  if (r.static_reasons.empty())
+  // A -rank method that pruned every configuration flew none: the message says so.
+  const bool all_pruned = search::prunes_singular(r.method) && r.pruned_singular == r.configurations_considered;
+  if (r.static_reasons.empty() && !all_pruned)
     out << "  static reason     none: the task is within the best configuration's static bounds, so the failures "
            "come from the configurations tried (docs/static_feasibility.md)\n";
   print_static_reasons(out, experiment::to_json(r.static_reasons));

@@ -14,6 +14,8 @@
 // exactly.
 #include "guided.hpp"
 
+#include "strategies.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -67,14 +69,6 @@ std::vector<std::pair<int, int>> mirror_pairs(const Structure& s) {
   return {pairs.begin(), pairs.end()};
 }
 
-// The Fz columns of A(k), (1, y_i, -x_i) in (Fz, Mx, My), do not depend on k. When they have rank
-// < 3 (the modules lie on one line), every configuration is singular, whatever its Fy columns.
-bool every_configuration_singular(const Structure& s, double rank_tol) {
-  Matrix6X a = allocation_matrix(s, Config(s.size(), 0));
-  for (int i = 0; i < s.size(); ++i) a.col(2 * i).setZero();
-  return structure_rank(a, rank_tol) < 3;
-}
-
 class Guided {
  public:
   Guided(const Structure& s, Engine& engine, bool skip_singular)
@@ -85,12 +79,8 @@ class Guided {
     engine_.set_total(budget_);
     Result& result = engine_.result();
     result.configurations_total = ConfigCount{static_cast<std::uint64_t>(budget_)};
-    if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) {
-      result.message =
-          "every configuration of this form is singular: its modules lie on one line, which has no "
-          "moment about that line; use guided";
-      return;
-    }
+    // run_search says why (singular_message).
+    if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) return;
     const std::vector<Config> ranked = screen();
     // The start: the half-n configurations of least preview that a local search on the previews
     // finds from the best of a coarse search and from the best-ranked ones the surrogate finds

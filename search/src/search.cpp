@@ -99,6 +99,8 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   Result r = engine.result();
   r.method = o.method;
   if (r.best_config.empty()) r.static_reasons = prototype.static_shortfalls();
+  if (r.best_config.empty() && skip_singular && r.pruned_singular == r.configurations_considered)
+    r.message = singular_message(s, o.method, o.rank_tol);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace modopt::search {
 namespace {
@@ -63,6 +64,24 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
         best = rows[j].run.effort_n_s, best_bits = rows[j].bits, k = batch[j];
   }
   engine.result().configurations_total = subgroup_count(groups);
+}
+
+bool every_configuration_singular(const Structure& s, double rank_tol) {
+  Matrix6X a = allocation_matrix(s, Config(s.size(), 0));
+  for (int i = 0; i < s.size(); ++i) a.col(2 * i).setZero();
+  return structure_rank(a, rank_tol) < 3;
+}
+
+std::string singular_message(const Structure& s, Method method, double rank_tol) {
+  const std::string unpruned = method == Method::exhaustive_rank ? "exhaustive"
+                               : method == Method::subgroup_rank ? "subgroup"
+                                                                 : "guided";
+  if (every_configuration_singular(s, rank_tol))
+    return "every configuration of this form is singular: its modules lie on one line, which has no moment about "
+           "that line; use " +
+           unpruned;
+  return std::string("every configuration ") + to_string(method) +
+         " considered is singular (rank(S(k)) < 6) and was pruned unflown; use " + unpruned;
 }
 
 }  // namespace modopt::search

@@ -179,3 +179,25 @@ BOOST_AUTO_TEST_CASE(a_run_that_fails_in_its_first_period_has_spent_nothing) {
     BOOST_TEST(j["partial_effort_n_s"].get<double>() == 0.0, integrator);
   }
 }
+
+// A form with no full-rank configuration (two modules lie on a line): the -rank methods prune
+// every configuration, and say that, not that the configurations tried failed (finding 7).
+BOOST_AUTO_TEST_CASE(rank_methods_say_when_no_configuration_has_full_rank) {
+  const std::string form = scratch_path("two_modules.json");
+  std::ofstream(form) << R"({"name": "two", "cells": [[0, 0], [1, 0]]})";
+  for (const std::string method : {"exhaustive-rank", "subgroup-rank", "guided-rank"}) {
+    const auto r = run_cli("search --form " + form + " --trajectory hover:0.2 --quiet --method " + method);
+    BOOST_TEST(r.exit_code == 1, method);
+    const std::string unpruned = method.substr(0, method.size() - 5);
+    BOOST_TEST(contains(r.out,
+                        "every configuration of this form is singular: its modules lie on one line, which has "
+                        "no moment about that line; use " +
+                            unpruned + "\n"),
+               r.out);
+    BOOST_TEST(!contains(r.out, "static reason     none"), r.out);
+    if (method == "guided-rank") {
+      BOOST_TEST(!contains(r.out, "0 of 0 considered failed"), r.out);
+      BOOST_TEST(!contains(r.out, "by outcome"), r.out);
+    }
+  }
+}

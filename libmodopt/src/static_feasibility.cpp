@@ -61,6 +61,19 @@ class Diagnosis {
   }
   std::string who() const { return k_ ? "configuration " + to_string(*k_) : std::string("the best configuration"); }
   std::string asks() const { return trajectory_ ? "the trajectory asks for " : "the wrench set asks for "; }
+  // A trajectory's runs stop at the first instant beyond a bound, not at its peak: that instant
+  // (the reason's at_s) and, when the peak is later, " (beyond the bound from t = 0 s)". A wrench
+  // set's rows have no order in time: its peak row.
+  template <class Beyond>
+  double first_beyond(double peak_s, Beyond beyond) const {
+    if (!trajectory_) return peak_s;
+    for (const DemandedWrench& d : demand_)
+      if (beyond(d.wrench)) return d.t_s;
+    return peak_s;
+  }
+  std::string from(double first_s, double peak_s) const {
+    return first_s < peak_s ? " (beyond the bound from t = " + num(first_s) + " s)" : std::string();
+  }
   void add(std::string quantity, std::string unit, double asked, double available, double at_s, std::string message) {
     out_.push_back({std::move(quantity), std::move(unit), asked, available, at_s, std::move(message)});
   }
@@ -84,19 +97,21 @@ class Diagnosis {
     }
     const double cap = n_ * fz_;
     if (exceeds(up.value, cap, cap)) {
+      const double first = first_beyond(up.t_s, [&](const Vector6& w) { return exceeds(w[2], cap, cap); });
       if (trajectory_)
-        add("upward", "m/s^2", up.value / m_ - g_, cap / m_ - g_, up.t_s,
-            asks() + num(up.value / m_ - g_) + " m/s^2 upward " + where(up.t_s) + "; the rotors can give at most " +
-                num(cap / m_ - g_) + " m/s^2 (every rotor at rotor_force_max_n)");
+        add("upward", "m/s^2", up.value / m_ - g_, cap / m_ - g_, first,
+            asks() + num(up.value / m_ - g_) + " m/s^2 upward " + where(up.t_s) + from(first, up.t_s) +
+                "; the rotors can give at most " + num(cap / m_ - g_) + " m/s^2 (every rotor at rotor_force_max_n)");
       else
         add("upward", "N", up.value, cap, up.t_s,
             asks() + "Fz = " + num(up.value) + " N " + where(up.t_s) + "; the rotors can give at most " + num(cap) +
                 " N");
     }
     if (exceeds(0.0, down.value, cap)) {
+      const double first = first_beyond(down.t_s, [&](const Vector6& w) { return exceeds(0.0, w[2], cap); });
       if (trajectory_)
-        add("downward", "m/s^2", g_ - down.value / m_, g_, down.t_s,
-            asks() + num(g_ - down.value / m_) + " m/s^2 downward " + where(down.t_s) +
+        add("downward", "m/s^2", g_ - down.value / m_, g_, first,
+            asks() + num(g_ - down.value / m_) + " m/s^2 downward " + where(down.t_s) + from(first, down.t_s) +
                 "; the rotors only push up, so at most g = " + num(g_) + " m/s^2");
       else
         add("downward", "N", down.value, 0.0, down.t_s,
@@ -123,9 +138,10 @@ class Diagnosis {
                                 " along " + name + ", " + num(fy_) + " N each";
     const double scale = trajectory_ ? 1.0 / m_ : 1.0;
     const std::string unit = trajectory_ ? " m/s^2" : " N";
-    add(std::string("lateral ") + name, trajectory_ ? "m/s^2" : "N", p.value * scale, cap * scale, p.t_s,
-        asks() + num(p.value * scale) + unit + " along " + name + " " + where(p.t_s) + "; " + who() + " can give " +
-            num(cap * scale) + unit + " (" + modules + ")");
+    const double first = first_beyond(p.t_s, [&](const Vector6& w) { return exceeds(std::abs(w[axis]), cap, fy_); });
+    add(std::string("lateral ") + name, trajectory_ ? "m/s^2" : "N", p.value * scale, cap * scale, first,
+        asks() + num(p.value * scale) + unit + " along " + name + " " + where(p.t_s) + from(first, p.t_s) + "; " +
+            who() + " can give " + num(cap * scale) + unit + " (" + modules + ")");
     return true;
   }
 
@@ -159,17 +175,24 @@ class Diagnosis {
       return m;
     };
     const double scale = n_ * fz_ * s_.spacing_m();
-    const DemandedWrench* worst = nullptr;
-    double worst_excess = 0, worst_lo = 0, worst_hi = 0;
+    // The instant reported: a trajectory's first beyond the bound (its runs stop there), a wrench
+    // set's of largest excess; the largest excess is named too when it comes later.
+    const DemandedWrench *worst = nullptr, *largest = nullptr;
+    double worst_excess = 0, worst_lo = 0, worst_hi = 0, largest_excess = 0;
     for (const DemandedWrench& d : demand_) {
       const double fz_total = d.wrench[2];
       if (fz_total < 0 || fz_total > n_ * fz_) continue;  // reported as vertical
       const double lo = extreme(fz_total, false), hi = extreme(fz_total, true), m = d.wrench[row];
       const double excess = std::max(m - hi, lo - m);
-      if (excess > kRelTol * scale && excess > worst_excess)
+      if (!(excess > kRelTol * scale)) continue;
+      if (excess > largest_excess) largest = &d, largest_excess = excess;
+      if (!worst || (!trajectory_ && excess > worst_excess))
         worst = &d, worst_excess = excess, worst_lo = lo, worst_hi = hi;
     }
     if (!worst) return;
+    const std::string later = largest != worst
+                                  ? "; the largest excess, " + num(largest_excess) + " N m, is " + where(largest->t_s)
+                                  : std::string();
     const double m = worst->wrench[row], inertia = s_.inertia()(row - 3, row - 3);
     const char* name = row == 3 ? "Mx" : "My";
     const char* axis = row == 3 ? "x" : "y";
@@ -177,7 +200,7 @@ class Diagnosis {
         asks() + "a moment " + name + " = " + num(m) + " N m" +
             (trajectory_ ? " (" + num(m / inertia) + " rad/s^2 about " + axis + ")" : std::string()) + " " +
             where(worst->t_s) + "; with the thrust asked then (Fz = " + num(worst->wrench[2]) +
-            " N) the rotors can give " + name + " from " + num(worst_lo) + " to " + num(worst_hi) + " N m");
+            " N) the rotors can give " + name + " from " + num(worst_lo) + " to " + num(worst_hi) + " N m" + later);
   }
 
   // Mz = Σ lever_i Fy_i, lever |y_i| for a module along x, |x_i| along y; |Fy_i| ≤ fy_max.
@@ -192,9 +215,11 @@ class Diagnosis {
     if (!exceeds(p.value, cap, fy_ * s_.spacing_m())) return;
     const double inertia = s_.inertia()(2, 2);
     auto accel = [&](double m) { return trajectory_ ? " (" + num(m / inertia) + " rad/s^2)" : std::string(); };
-    add("Mz", "N m", p.value, cap, p.t_s,
-        asks() + "a yaw moment of " + num(p.value) + " N m" + accel(p.value) + " " + where(p.t_s) + "; " + who() +
-            " can give " + num(cap) + " N m" + accel(cap) +
+    const double first =
+        first_beyond(p.t_s, [&](const Vector6& w) { return exceeds(std::abs(w[5]), cap, fy_ * s_.spacing_m()); });
+    add("Mz", "N m", p.value, cap, first,
+        asks() + "a yaw moment of " + num(p.value) + " N m" + accel(p.value) + " " + where(p.t_s) + from(first, p.t_s) +
+            "; " + who() + " can give " + num(cap) + " N m" + accel(cap) +
             (k_ ? std::string() : " (every module turned to its longer lever arm)"));
   }
 

@@ -144,3 +144,32 @@ BOOST_AUTO_TEST_CASE(a_long_task_is_sampled_at_a_bounded_number_of_instants) {
   BOOST_TEST(demand.size() >= std::size_t(kMaxDemandSamples));
   BOOST_TEST(demand.back().t_s == 1e5);
 }
+
+// A trajectory's runs stop at the first instant beyond a bound: the reason names that instant,
+// and the peak or largest excess when it comes later (adversarial finding 8). A wrench set's rows
+// have no time order: its reasons keep the peak row (wrench_set_bounds_on_thrust_and_tilt_moments).
+BOOST_AUTO_TEST_CASE(a_trajectory_reason_names_the_first_instant_beyond_the_bound) {
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const double fz = 4 * 0.149, fy = fz * std::sin(M_PI / 4), hover = 6 * 0.040 * 9.81;
+  double y_max = 0;
+  for (const auto& r : s.positions()) y_max = std::max(y_max, r.y());
+  std::vector<DemandedWrench> demand(4);
+  for (int j = 0; j < 4; ++j) demand[j].t_s = 0.25 * j, demand[j].wrench << 0, 0, hover, 0, 0, 0;
+  // Mx beyond its range from t = 0.25 s (just), most at t = 0.5 s; Fx beyond 6 fy at t = 0.25 s, peak at 0.75 s.
+  // Mx's top: fz on each of the three modules at +y_max, the rest of the hover thrust at -y_max.
+  const double mx_hi = (6 * fz - hover) * y_max;
+  demand[1].wrench[3] = mx_hi * 1.01, demand[2].wrench[3] = mx_hi * 1.5;
+  demand[1].wrench[0] = 6 * fy * 1.01, demand[3].wrench[0] = 6 * fy * 1.2;
+  const auto v = static_shortfalls(s, demand, DemandKind::trajectory);
+  BOOST_TEST_REQUIRE(v.size() == 2u);
+  BOOST_TEST(v[0].quantity == "lateral x");
+  BOOST_TEST(v[0].at_s == 0.25);
+  BOOST_TEST(v[0].asked * 6 * 0.040 == 6 * fy * 1.2, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(v[0].message, "along x at t = 0.75 s (beyond the bound from t = 0.25 s)"), v[0].message);
+  BOOST_TEST(v[1].quantity == "Mx");
+  BOOST_TEST(v[1].at_s == 0.25);
+  BOOST_TEST(v[1].asked == mx_hi * 1.01, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(v[1].message, "at t = 0.25 s;"), v[1].message);
+  BOOST_TEST(test::contains(v[1].message, "; the largest excess, "), v[1].message);
+  BOOST_TEST(test::contains(v[1].message, " N m, is at t = 0.5 s"), v[1].message);
+}

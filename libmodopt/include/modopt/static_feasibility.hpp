@@ -42,7 +42,9 @@ struct StaticShortfall {
   std::string quantity;  // "hover", "upward", "downward", "lateral x", "lateral y", "lateral x+y", "Mx", "My", "Mz"
   std::string unit;      // of asked and available
   double asked = 0, available = 0;
-  double at_s = std::numeric_limits<double>::quiet_NaN();  // when (a wrench set: the row); NaN: all the time
+  // A trajectory: the first instant beyond the bound (its runs stop there); a wrench set: the peak
+  // row; NaN: all the time.
+  double at_s = std::numeric_limits<double>::quiet_NaN();
   // "hover needs 0.172 N per rotor; rotor_force_max_n is 0.149 N"
   std::string message;
 };

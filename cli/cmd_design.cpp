@@ -70,33 +70,32 @@ design::Options design_options(const DesignCliOptions& o) {
 }
 
 // wrench_set: the efforts are sums of static rotor-force norms (N), not flight integrals (N s).
-void print_table(const design::Summary& s, int top, bool wrench_set) {
-  std::cout << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched (" << s.forms_resumed
-            << " resumed), " << s.configurations_simulated << " configurations simulated, " << std::setprecision(3)
-            << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ") << s.stop_reason << '\n';
+void print_table(std::ostream& out, const design::Summary& s, int top, bool wrench_set) {
+  out << "# " << s.forms_searched << " of " << s.forms_candidate << " forms searched (" << s.forms_resumed
+      << " resumed), " << s.configurations_simulated << " configurations simulated, " << std::setprecision(3)
+      << s.wall_time_s << " s" << (s.stop_reason.empty() ? "" : "; stopped: ") << s.stop_reason << '\n';
   if (s.local_moves > 0 || !s.local_stop_reason.empty())
-    std::cout << "# local search: " << s.forms_screened << " forms screened (and " << s.seed_forms_screened
-              << " smaller ones for the seeds), " << s.local_moves << " moves; " << s.local_stop_reason << '\n';
+    out << "# local search: " << s.forms_screened << " forms screened (and " << s.seed_forms_screened
+        << " smaller ones for the seeds), " << s.local_moves << " moves; " << s.local_stop_reason << '\n';
   const bool docks = std::any_of(s.ranked.begin(), s.ranked.end(),
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
-  std::cout << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
-            << std::setw(14) << (wrench_set ? "effort[N]" : "effort[N s]") << std::setw(14)
-            << (wrench_set ? "score[N]" : "score[N s]") << std::setw(6) << "rank" << (docks ? "  peak-dock" : "")
-            << "  " << std::left << std::setw(12) << "outcome"
-            << "cells (col:row)\n";
+  out << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
+      << std::setw(14) << (wrench_set ? "effort[N]" : "effort[N s]") << std::setw(14)
+      << (wrench_set ? "score[N]" : "score[N s]") << std::setw(6) << "rank" << (docks ? "  peak-dock" : "") << "  "
+      << std::left << std::setw(12) << "outcome"
+      << "cells (col:row)\n";
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     const design::Design& d = s.ranked[i];
-    std::cout << std::left << std::setw(6) << i + 1 << std::setw(7) << d.form_index << std::setw(16) << d.best.bits
-              << std::right << std::setprecision(7) << std::setw(14);
-    if (d.completed()) std::cout << d.best.run.effort_n_s;
-    else std::cout << "-";
-    std::cout << std::setw(14);
-    if (std::isnan(d.score)) std::cout << "-";
-    else std::cout << d.score;
-    std::cout << std::setw(6) << d.best.rank;
-    if (docks) std::cout << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
-    std::cout << "  " << std::left << std::setw(12) << to_string(d.best.run.outcome) << design::cells_text(d.cells)
-              << '\n';
+    out << std::left << std::setw(6) << i + 1 << std::setw(7) << d.form_index << std::setw(16) << d.best.bits
+        << std::right << std::setprecision(7) << std::setw(14);
+    if (d.completed()) out << d.best.run.effort_n_s;
+    else out << "-";
+    out << std::setw(14);
+    if (std::isnan(d.score)) out << "-";
+    else out << d.score;
+    out << std::setw(6) << d.best.rank;
+    if (docks) out << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
+    out << "  " << std::left << std::setw(12) << to_string(d.best.run.outcome) << design::cells_text(d.cells) << '\n';
   }
 }
 
@@ -120,7 +119,7 @@ void draw_best(const design::Summary& s, const ModuleParams& module, const std::
 
 // Why nothing flew: the static bounds of the first-ranked form (docs/static_feasibility.md), which
 // no configuration of it meets; the hover bound is every form's.
-void print_static_reasons_of(const design::Design& d, const experiment::Experiment& task) {
+void print_static_reasons_of(std::ostream& out, const design::Design& d, const experiment::Experiment& task) {
   Form f;
   f.cells = d.cells;
   f.name = "candidate-" + std::to_string(d.form_index);
@@ -128,9 +127,9 @@ void print_static_reasons_of(const design::Design& d, const experiment::Experime
   const experiment::PreparedSearch p = experiment::prepare_search(task, structure);
   const auto reasons = p.evaluator->static_shortfalls();
   if (reasons.empty())
-    std::cout << "  static reason     none for the first-ranked form: its failures come from the configurations "
-                 "tried (docs/static_feasibility.md)\n";
-  print_static_reasons(std::cout, experiment::to_json(reasons));
+    out << "  static reason     none for the first-ranked form: its failures come from the configurations "
+           "tried (docs/static_feasibility.md)\n";
+  print_static_reasons(out, experiment::to_json(reasons));
 }
 
 void run(const DesignCliOptions& o) {
@@ -143,10 +142,12 @@ void run(const DesignCliOptions& o) {
   const design::Summary s = design::run_design(task, options, run);
   if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top);
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
+  // With --svg, stdout is the drawing or nothing: the table of a design that found none goes to stderr.
+  std::ostream& text = o.svg ? std::cerr : std::cout;
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
-  else print_table(s, o.top, /*wrench_set=*/!task.wrenches.empty());
-  if (!found && !o.form.json && !s.ranked.empty()) print_static_reasons_of(s.ranked.front(), task);
+  else print_table(text, s, o.top, /*wrench_set=*/!task.wrenches.empty());
+  if (!found && !o.form.json && !s.ranked.empty()) print_static_reasons_of(text, s.ranked.front(), task);
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

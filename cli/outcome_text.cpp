@@ -55,7 +55,10 @@ void print_failures(std::ostream& out, const search::Result& r, bool wrench_set)
     out << (j ? ", " : "") << outcomes[j].first << ' ' << outcomes[j].second;
   out << '\n';
   bool first = true;
-  for (const auto& [reason, count] : by_count(f.by_reason)) {
+  auto reasons = by_count(f.by_reason);
+  std::stable_partition(reasons.begin(), reasons.end(),
+                        [](const auto& r) { return r.first != search::FailureSummary::kOtherReasons; });
+  for (const auto& [reason, count] : reasons) {
     out << (first ? "  by reason         " : "                    ") << std::setw(6) << count << "  "
         << (reason.empty() ? "(no reason given)" : reason) << '\n';
     first = false;
@@ -94,8 +97,9 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"wall [s]", text(r.wall_time_s, 3)}});
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
   if (found) {
-    if (margins.best) print_margins(out, margins.best->run, s.params());
-    if (margins.top) print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), s.params().roll_limit_rad);
+    if (margins.best && !wrench_set) print_margins(out, margins.best->run, s.params());  // a wrench set has none
+    if (margins.top)
+      print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), wrench_set, s.params().roll_limit_rad);
     return;
   }
   if (!r.message.empty()) out << r.message << '\n';

@@ -94,17 +94,23 @@ int within_accuracy(const std::vector<search::Row>& top, double relative) {
 }
 
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
-               const TopScope& scope, double roll_limit_rad) {
+               const TopScope& scope, bool wrench_set, double roll_limit_rad) {
   const double deg = 180 / M_PI;
   const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
-  const char* const headers[] = {"effort (N s)",      "vs best (rel)",           "rotor use (f/f_max)",
-                                 "peak |roll| (deg)", "saturated rotor updates", "dock utilisation"};
-  const std::size_t columns = std::size(headers);
+  // A wrench set's effort is Σ‖u‖ in N, and its runs have no margins (docs/results.md).
+  const char* const headers[] = {wrench_set ? "effort (N)" : "effort (N s)",
+                                 "vs best (rel)",
+                                 "rotor use (f/f_max)",
+                                 "peak |roll| (deg)",
+                                 "saturated rotor updates",
+                                 "dock utilisation"};
+  const std::size_t columns = wrench_set ? 2 : std::size(headers);
   const bool partial = scope.stopped_at_bound || !scope.every_configuration;
   const std::string rank = scope.stopped_at_bound ? "rank (completed)" : partial ? "rank (flown)" : "rank";
   const int rank_width = static_cast<int>(std::max<std::size_t>(6, rank.size() + 2));
   out << "top " << top.size() << scope_caption(scope);
-  out << " (peak |roll| against the roll limit of " << std::setprecision(4) << roll_limit_rad * deg << " deg)";
+  if (!wrench_set)
+    out << " (peak |roll| against the roll limit of " << std::setprecision(4) << roll_limit_rad * deg << " deg)";
   out << '\n' << std::left << std::setw(rank_width) << rank << std::setw(bits) << "configuration" << std::right;
   for (std::size_t c = 0; c < columns; ++c) out << "  " << headers[c];
   out << '\n';

@@ -49,9 +49,9 @@ TopScope top_scope(const search::Result& r, int modules);
 int within_accuracy(const std::vector<search::Row>& top, double relative);
 
 // The table with a header and units, and a line saying which of the best tie, both saying which
-// runs they cover.
+// runs they cover. wrench_set: the effort in N and no margins.
 void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
-               const TopScope& scope, double roll_limit_rad);
+               const TopScope& scope, bool wrench_set, double roll_limit_rad);
 // {"configurations": [rows as to_json], "effort_accuracy_relative", "effort_accuracy_source",
 //  "within_accuracy_of_best", "ranks_among", "configurations_flown", "stopped_at_bound"}.
 nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy, const TopScope& scope);

@@ -24,6 +24,18 @@ std::size_t end_of_time(const std::string& s, std::size_t at) {
   return i > digits && starts_with(s, i, " s") ? i + 2 : at;
 }
 
+// The end of "<word> <digits>" starting at `at`, else `at`: the dual active set's certificate
+// names its constraint by index ("inequality 12 cannot hold with the active ones"), which differs
+// between configurations and says nothing about why.
+std::size_t end_of_index(const std::string& s, std::size_t at, const char* word) {
+  if (!starts_with(s, at, word)) return at;
+  std::size_t i = at + std::strlen(word);
+  if (i >= s.size() || s[i] != ' ') return at;
+  const std::size_t digits = ++i;
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+  return i > digits ? i : at;
+}
+
 }  // namespace
 
 // A scan, not std::regex: this runs on the thread that writes the rows, once per failed
@@ -35,6 +47,9 @@ std::string reason_class(const std::string& reason) {
   for (std::size_t i = 0; i < reason.size();) {
     if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
     else if (starts_with(reason, i, " at the end")) i += 11;
+    else if (const std::size_t index = end_of_index(reason, i, "inequality"); index != i)
+      out += "an inequality", i = index;
+    else if (const std::size_t index = end_of_index(reason, i, "equality"); index != i) out += "an equality", i = index;
     else out += reason[i++];
   }
   if (starts_with(out, 0, "wrench ")) {

@@ -201,3 +201,26 @@ BOOST_AUTO_TEST_CASE(rank_methods_say_when_no_configuration_has_full_rank) {
     }
   }
 }
+
+// With --svg, stdout is the drawing or nothing (finding 9); the table goes to stderr.
+BOOST_AUTO_TEST_CASE(design_svg_prints_nothing_when_nothing_flies) {
+  const std::string wrenches = scratch_path("too_heavy_wrench.csv");
+  std::ofstream(wrenches) << "0,0,2.4,0,0,0\n";  // 2.4 N: more than three modules' 1.79 N
+  const std::string design = "\"$MODOPT\" design --modules 3 --wrenches " + wrenches + " --svg";
+  const auto out = run_shell(design + " 2>/dev/null");
+  BOOST_TEST(out.exit_code == 1);
+  BOOST_TEST(out.out.empty(), out.out);
+  BOOST_TEST(contains(run_shell(design + " 2>&1 >/dev/null").out, "forms searched"));
+}
+
+// A wrench set's --top: efforts in N, and no margins, which wrench sets do not have (finding 11).
+BOOST_AUTO_TEST_CASE(wrench_set_top_has_its_unit_and_no_margins) {
+  const std::string wrenches = scratch_path("two_wrenches.csv");
+  std::ofstream(wrenches) << "0,0,2.4,0,0,0\r\n0.1,0,2.4,0,0,0\r\n";
+  const auto r = run_cli("search --form rect:2x3 --method exhaustive --wrenches " + wrenches + " --quiet --top 2");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  BOOST_TEST(contains(r.out, "configuration  effort (N)  vs best (rel)\n"), r.out);
+  BOOST_TEST(!contains(r.out, "N s"), r.out);
+  BOOST_TEST(!contains(r.out, "roll"), r.out);
+  BOOST_TEST(!contains(r.out, "margins"), r.out);
+}

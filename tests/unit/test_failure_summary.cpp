@@ -33,12 +33,21 @@ BOOST_AUTO_TEST_CASE(reason_class_drops_the_time_and_the_wrench_number) {
              "rk4: non-finite state or derivative in the step");
   BOOST_TEST(reason_class("wrench 12 infeasible: wrench outside") == "wrench infeasible: wrench outside");
   BOOST_TEST(reason_class("rank 4 < 6") == "rank 4 < 6");
+  // The dual active set's certificate names its constraint by index (adversarial finding 10).
+  BOOST_TEST(reason_class("allocation infeasible at t = 0.005000 s: no distribution in the box keeps every dock "
+                          "within utilisation 0.1 (Farkas certificate: inequality 17 cannot hold with the active "
+                          "ones)") ==
+             "allocation infeasible: no distribution in the box keeps every dock within "
+             "utilisation 0.1 (Farkas certificate: an inequality cannot hold with the active "
+             "ones)");
+  BOOST_TEST(reason_class("equality 3 contradicts the earlier ones") == "an equality contradicts the earlier ones");
 }
 
 // The classes as the regular expressions that say what reason_class drops, applied by
 // std::regex_replace (the oracle), on reasons near every edge of the scan.
 BOOST_AUTO_TEST_CASE(reason_class_is_the_regular_expressions_replacement) {
-  const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )");
+  const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )"),
+      index(R"((in)?equality [0-9]+)");
   for (const std::string reason : {"",
                                    " at t = 1 s",
                                    "at t = 1 s",
@@ -64,9 +73,16 @@ BOOST_AUTO_TEST_CASE(reason_class_is_the_regular_expressions_replacement) {
                                    "a wrench 12 x",
                                    "wrench 7 at the end",
                                    " at t = 1 swrench 3 x",
+                                   "inequality 12 cannot hold",
+                                   "inequality 12",
+                                   "inequality x",
+                                   "inequality  12",
+                                   "an equality 3 contradicts",
+                                   "inequality 1 equality 2 inequality",
                                    "allocation iteration_limit at t = 0.005000 s: "
                                    "iteration limit in the vertical (Fz, Mx, My) part"}) {
-    const std::string expected = std::regex_replace(std::regex_replace(reason, time, ""), wrench, "wrench ");
+    const std::string expected = std::regex_replace(
+        std::regex_replace(std::regex_replace(reason, time, ""), index, "an $1equality"), wrench, "wrench ");
     BOOST_TEST(reason_class(reason) == expected, "reason '" << reason << "'");
   }
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Why a search's runs failed, to answer "why did nothing fly": the rows that did not complete,
-// counted by outcome and by reason class (the reason without its time or wrench number, so runs
-// that failed the same way count together), and the earliest failure and the longest run among
-// them. Rows are canonical, so the summary does not depend on the thread or rank count.
+// counted by outcome and by reason class (the reason without its time, wrench number or
+// certificate's constraint index, so runs that failed the same way count together), and the earliest failure and the
+// longest run among them. Rows are canonical, so the summary does not depend on the thread or rank count.
 #include "modopt/outcome.hpp"
 
 #include <map>
@@ -13,7 +13,8 @@ namespace modopt::search {
 
 struct Row;
 
-// "allocation infeasible at t = 1.230000 s: wrench outside ..." -> "allocation infeasible: wrench outside ...".
+// "allocation infeasible at t = 1.230000 s: wrench outside ..." -> "allocation infeasible: wrench outside ...";
+// "... inequality 12 cannot hold ..." -> "... an inequality cannot hold ...".
 std::string reason_class(const std::string& reason);
 
 // A configuration's run and how far it got: time_reached_s (a wrench set: wrenches allocated).

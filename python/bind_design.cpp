@@ -24,8 +24,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
       threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads.cast<int>();
   task.search.budget = budget;
   if (!module.is_none()) task.module = to_params(module);
-  if (py::isinstance<py::list>(payload) || py::isinstance<py::tuple>(payload))  // as the experiment keeps a list
-    task.payload = py::module_::import("json").attr("dumps")(payload).cast<std::string>();
+  if (is_payload_data(payload)) task.payload = payload_text(payload);  // as the experiment keeps a list
   else if (!payload.is_none()) task.payload = to_path(payload, "payload");
   task.simulation = to_simulation_options(kwargs);
   set_task(task, trajectory, wrenches, kwargs);

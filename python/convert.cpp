@@ -162,10 +162,22 @@ ModuleParams to_params(py::handle value) {
   return p;
 }
 
+bool is_payload_data(py::handle value) {
+  return py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::isinstance<py::dict>(value);
+}
+
+std::string payload_text(py::handle value) {
+  const py::cpp_function plain([](py::handle o) -> py::object {
+    if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+    throw py::type_error("payload: a value of type " + py::str(py::type::of(o).attr("__name__")).cast<std::string>() +
+                         " is not a number, string, list or dict");
+  });
+  return py::module_::import("json").attr("dumps")(value, py::arg("default") = plain).cast<std::string>();
+}
+
 Payload to_payload(py::handle value) {
   if (value.is_none()) return {};
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
-    return payload_from_json(py::module_::import("json").attr("dumps")(value).cast<std::string>(), "payload");
+  if (is_payload_data(value)) return payload_from_json(payload_text(value), "payload");
   return load_payload(to_path(value, "payload"));
 }
 

@@ -62,8 +62,13 @@ Config to_config(py::handle value, int n);
 Form to_form(py::handle value);
 // None (the defaults) or a dict of ModuleParams fields (ModuleParams::visit).
 ModuleParams to_params(py::handle value);
-// None (no payload), a payload file (str or os.PathLike) or a list of dicts (payload.hpp).
+// None (no payload), a payload file (str or os.PathLike) or a list of dicts (payload.hpp); a
+// dict alone is refused as the command line refuses one JSON object.
 Payload to_payload(py::handle value);
+// Whether value is a payload given as Python data (a list, tuple or dict), not a file.
+bool is_payload_data(py::handle value);
+// Such data as JSON text; numpy arrays and scalars (cells as np.array, np.int64) by tolist().
+std::string payload_text(py::handle value);
 py::dict params_dict(const ModuleParams& p);
 // The keyword options of simulate and search: the fields of simulation::Options::visit, with the
 // command line's refusal of a setting the integrator does not use.

@@ -90,7 +90,11 @@ void validate_payload(const Payload& p) {
 
 Payload payload_from_json(const std::string& text, const std::string& origin) {
   const nlohmann::json j = json_input::parse_value(text, origin);
-  if (!j.is_array()) refuse(origin, "a payload is a JSON list of {\"mass_kg\", \"cell\" or \"position_m\"}");
+  if (!j.is_array()) {
+    const std::string type = j.type_name();
+    refuse(origin, "a payload is a JSON list of masses ({\"mass_kg\", \"cell\" or \"position_m\"}, each); got " +
+                       std::string(type == "object" || type == "array" ? "an " : "a ") + type);
+  }
   Payload p;
   for (std::size_t i = 0; i < j.size(); ++i) p.masses.push_back(read_mass(j[i], origin + ": " + mass_name(i)));
   try {
@@ -103,7 +107,7 @@ Payload payload_from_json(const std::string& text, const std::string& origin) {
 
 bool is_payload_list(const std::string& file_or_list) {
   const std::string text = trim(file_or_list);
-  return !text.empty() && text.front() == '[';
+  return !text.empty() && (text.front() == '[' || text.front() == '{');
 }
 
 Payload load_payload(const std::string& file_or_list) {

@@ -100,3 +100,16 @@ def test_margins_and_the_dock_limit():
     assert over["outcome"] == "dock-overload" and "between cells" in over["reason"]
     found = modopt.search(small, method="exhaustive", trajectory="lissajous:2", dock_limit=1.0)
     assert all("peak_dock_utilisation" in row for row in found["rows"])
+
+
+def test_payload_as_data():
+    # numpy cells and masses are numbers like any other (adversarial finding 5).
+    plain = modopt.Structure("rect:2x3", payload=[{"mass_kg": 0.01, "cell": [0, 0]}])
+    numpy_cells = modopt.Structure("rect:2x3", payload=[{"mass_kg": np.float64(0.01), "cell": np.array([0, 0])}])
+    assert numpy_cells.mass_kg == plain.mass_kg
+    np.testing.assert_array_equal(numpy_cells.positions, plain.positions)
+    assert modopt.Structure("rect:2x3", payload=[{"mass_kg": 0.01, "cell": (np.int64(0), np.int32(0))}]).mass_kg == \
+        plain.mass_kg
+    # One mass not in a list is refused as the command line refuses it.
+    with pytest.raises(ValueError, match="a payload is a JSON list of masses .*; got an object"):
+        modopt.Structure("rect:2x3", payload={"mass_kg": 0.01, "cell": [0, 0]})

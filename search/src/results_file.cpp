@@ -172,8 +172,15 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
     for (const auto& f : stamp.fields) {
       const std::string expected = stamp_line(f), prefix = "# " + f.first + ": ";
       if (!in.next(line)) refuse("ends inside its stamp");
-      if (line.compare(0, prefix.size(), prefix) != 0)
+      if (line.compare(0, prefix.size(), prefix) != 0) {
+        // The payload line is the one stamp line a file may lack (an unloaded structure's).
+        const std::string payload = "# payload: ";
+        if (line.compare(0, payload.size(), payload) == 0)
+          refuse("was written with a payload (" + line.substr(payload.size(), 200) + "); this search carries none");
+        if (f.first == "payload")
+          refuse("was written without a payload; this search carries one (" + f.second.substr(0, 200) + ")");
         refuse("has no '" + f.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")");
+      }
       if (line != expected)
         refuse("was written for a different " + f.first + " (file: " + line.substr(prefix.size()) +
                "; this search: " + f.second + ")");

@@ -461,3 +461,28 @@ BOOST_AUTO_TEST_CASE(allocate_names_the_modules_the_roll_limit_clamps) {
   BOOST_TEST(cone.exit_code == 1);
   BOOST_TEST(contains(cone.out, "allocator ipopt-cone: infeasible"), cone.out);
 }
+
+// A results file written with a payload does not resume a search without one, nor the reverse,
+// and the refusal says so (adversarial finding 4); one mass not in a list is refused as such
+// (finding 5).
+BOOST_AUTO_TEST_CASE(resume_names_a_payload_mismatch_and_a_payload_must_be_a_list) {
+  const std::string csv = scratch_path("payload_rows.csv"), unloaded = scratch_path("unloaded_rows.csv");
+  const std::string search = "search --form rect:2x2 --trajectory hover:0.2 --method exhaustive --quiet --out ";
+  const std::string payload = " --payload '[{\"mass_kg\": 0.01, \"cell\": [0, 0]}]'";
+  BOOST_REQUIRE(run_cli(search + csv + " --overwrite" + payload).exit_code == 0);
+  BOOST_REQUIRE(run_cli(search + unloaded + " --overwrite").exit_code == 0);
+  const auto without = run_cli(search + csv + " --resume");
+  BOOST_TEST(without.exit_code == 2);
+  BOOST_TEST(contains(without.out, "was written with a payload (mass_kg="), without.out);
+  BOOST_TEST(contains(without.out, "); this search carries none"), without.out);
+  const auto with = run_cli(search + unloaded + " --resume" + payload);
+  BOOST_TEST(with.exit_code == 2);
+  BOOST_TEST(contains(with.out, "was written without a payload; this search carries one (mass_kg="), with.out);
+
+  const auto object = run_cli(
+      "simulate --form rect:2x3 --config 001110 --trajectory hover --payload '{\"mass_kg\": 0.03, \"cell\": [0, 0]}'");
+  BOOST_TEST(object.exit_code == 2);
+  BOOST_TEST(contains(object.out, "a payload is a JSON list of masses"), object.out);
+  BOOST_TEST(contains(object.out, "; got an object"), object.out);
+  BOOST_TEST(!contains(object.out, "does not exist"), object.out);
+}

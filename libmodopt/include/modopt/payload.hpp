@@ -42,9 +42,10 @@ constexpr double kMaxPayloadMassKg = 1e3, kMaxPayloadInertiaKgM2 = 1e3, kMaxPayl
 void validate_payload(const Payload& p);
 // The payload of a JSON list's text; throws std::invalid_argument starting with origin.
 Payload payload_from_json(const std::string& text, const std::string& origin);
-// A payload file (at most kMaxInputBytes), or, when spec starts with '[', the list itself.
+// A payload file (at most kMaxInputBytes), or, when spec starts with '[', the list itself (with
+// '{', one mass not in a list, refused as such rather than looked for as a file).
 Payload load_payload(const std::string& file_or_list);
-// Whether load_payload takes file_or_list as the list itself (it starts with '['), not a file.
+// Whether load_payload takes file_or_list as JSON text (it starts with '[' or '{'), not a file.
 bool is_payload_list(const std::string& file_or_list);
 
 }  // namespace modopt

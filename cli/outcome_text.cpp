@@ -47,6 +47,7 @@ std::string reached(double t, bool wrench_set) { return text(t, 4) + (wrench_set
 
 void print_failures(std::ostream& out, const search::Result& r, bool wrench_set) {
   const search::FailureSummary& f = r.failures;
+  if (r.configurations_considered == 0) return;  // the message says why
   out << "no configuration completed the task: " << f.failed << " of " << r.configurations_considered
       << " considered failed\n  by outcome        ";
   const auto outcomes = by_count(f.by_outcome);
@@ -54,7 +55,10 @@ void print_failures(std::ostream& out, const search::Result& r, bool wrench_set)
     out << (j ? ", " : "") << outcomes[j].first << ' ' << outcomes[j].second;
   out << '\n';
   bool first = true;
-  for (const auto& [reason, count] : by_count(f.by_reason)) {
+  auto reasons = by_count(f.by_reason);
+  std::stable_partition(reasons.begin(), reasons.end(),
+                        [](const auto& r) { return r.first != search::FailureSummary::kOtherReasons; });
+  for (const auto& [reason, count] : reasons) {
     out << (first ? "  by reason         " : "                    ") << std::setw(6) << count << "  "
         << (reason.empty() ? "(no reason given)" : reason) << '\n';
     first = false;
@@ -93,13 +97,16 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"wall [s]", text(r.wall_time_s, 3)}});
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
   if (found) {
-    if (margins.best) print_margins(out, margins.best->run, s.params());
-    if (margins.top) print_top(out, *margins.top, margins.accuracy, s.params().roll_limit_rad);
+    if (margins.best && !wrench_set) print_margins(out, margins.best->run, s.params());  // a wrench set has none
+    if (margins.top)
+      print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), wrench_set, s.params().roll_limit_rad);
     return;
   }
   if (!r.message.empty()) out << r.message << '\n';
   print_failures(out, r, wrench_set);
-  if (r.static_reasons.empty())
+  // A -rank method that pruned every configuration flew none: the message says so.
+  const bool all_pruned = search::prunes_singular(r.method) && r.pruned_singular == r.configurations_considered;
+  if (r.static_reasons.empty() && !all_pruned)
     out << "  static reason     none: the task is within the best configuration's static bounds, so the failures "
            "come from the configurations tried (docs/static_feasibility.md)\n";
   print_static_reasons(out, experiment::to_json(r.static_reasons));

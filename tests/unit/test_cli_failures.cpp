@@ -165,3 +165,62 @@ BOOST_AUTO_TEST_CASE(dock_loads_of_a_failed_flight_are_not_zeros) {
   BOOST_TEST(contains(part.out, "the docks show the loads of the time flown only"), part.out);
   BOOST_TEST(run_cli("draw --form rect:2x3 --config 001110 --loads hover:0.2").exit_code == 0);
 }
+
+// A flight that fails in its first period has flown nothing, whatever the integrator: split kept
+// the effort of the period it failed in (adversarial finding 6).
+BOOST_AUTO_TEST_CASE(a_run_that_fails_in_its_first_period_has_spent_nothing) {
+  const std::string path = scratch_path("huge_waypoints.json");
+  std::ofstream(path) << R"({"type": "waypoints", "points": [[0, 0, 0], [1e300, 0, 0]], "times_s": [0, 1]})";
+  for (const std::string integrator : {"split", "rk4", "cvode"}) {
+    const auto j = json_of_failure("simulate --form rect:2x3 --config 001110 --trajectory " + path + " --integrator " +
+                                   integrator);
+    BOOST_TEST(j["outcome"] == "integrator-failure", integrator);
+    BOOST_TEST(j["simulated_time_s"].get<double>() == 0.0, integrator);
+    BOOST_TEST(j["partial_effort_n_s"].get<double>() == 0.0, integrator);
+  }
+}
+
+// A form with no full-rank configuration (two modules lie on a line): the -rank methods prune
+// every configuration, and say that, not that the configurations tried failed (finding 7).
+BOOST_AUTO_TEST_CASE(rank_methods_say_when_no_configuration_has_full_rank) {
+  const std::string form = scratch_path("two_modules.json");
+  std::ofstream(form) << R"({"name": "two", "cells": [[0, 0], [1, 0]]})";
+  for (const std::string method : {"exhaustive-rank", "subgroup-rank", "guided-rank"}) {
+    const auto r = run_cli("search --form " + form + " --trajectory hover:0.2 --quiet --method " + method);
+    BOOST_TEST(r.exit_code == 1, method);
+    const std::string unpruned = method.substr(0, method.size() - 5);
+    BOOST_TEST(contains(r.out,
+                        "every configuration of this form is singular: its modules lie on one line, which has "
+                        "no moment about that line; use " +
+                            unpruned + "\n"),
+               r.out);
+    BOOST_TEST(!contains(r.out, "static reason     none"), r.out);
+    if (method == "guided-rank") {
+      BOOST_TEST(!contains(r.out, "0 of 0 considered failed"), r.out);
+      BOOST_TEST(!contains(r.out, "by outcome"), r.out);
+    }
+  }
+}
+
+// With --svg, stdout is the drawing or nothing (finding 9); the table goes to stderr.
+BOOST_AUTO_TEST_CASE(design_svg_prints_nothing_when_nothing_flies) {
+  const std::string wrenches = scratch_path("too_heavy_wrench.csv");
+  std::ofstream(wrenches) << "0,0,2.4,0,0,0\n";  // 2.4 N: more than three modules' 1.79 N
+  const std::string design = "\"$MODOPT\" design --modules 3 --wrenches " + wrenches + " --svg";
+  const auto out = run_shell(design + " 2>/dev/null");
+  BOOST_TEST(out.exit_code == 1);
+  BOOST_TEST(out.out.empty(), out.out);
+  BOOST_TEST(contains(run_shell(design + " 2>&1 >/dev/null").out, "forms searched"));
+}
+
+// A wrench set's --top: efforts in N, and no margins, which wrench sets do not have (finding 11).
+BOOST_AUTO_TEST_CASE(wrench_set_top_has_its_unit_and_no_margins) {
+  const std::string wrenches = scratch_path("two_wrenches.csv");
+  std::ofstream(wrenches) << "0,0,2.4,0,0,0\r\n0.1,0,2.4,0,0,0\r\n";
+  const auto r = run_cli("search --form rect:2x3 --method exhaustive --wrenches " + wrenches + " --quiet --top 2");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  BOOST_TEST(contains(r.out, "configuration  effort (N)  vs best (rel)\n"), r.out);
+  BOOST_TEST(!contains(r.out, "N s"), r.out);
+  BOOST_TEST(!contains(r.out, "roll"), r.out);
+  BOOST_TEST(!contains(r.out, "margins"), r.out);
+}

@@ -104,7 +104,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
 }
 
 experiment::Experiment experiment_from_dict(py::handle d) {
-  const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+  const std::string text = json_text(d, "experiment");  // numpy values as in Structure's payload
   return experiment::experiment_from_json(text, "experiment");
 }
 

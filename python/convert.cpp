@@ -119,6 +119,7 @@ Config to_config(py::handle value, int n) {
 }
 
 std::string to_trajectory(py::handle value) {
+  if (value.is_none()) return experiment::Experiment{}.trajectory;
   return py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "trajectory");
 }
 
@@ -166,14 +167,16 @@ bool is_payload_data(py::handle value) {
   return py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::isinstance<py::dict>(value);
 }
 
-std::string payload_text(py::handle value) {
-  const py::cpp_function plain([](py::handle o) -> py::object {
+std::string json_text(py::handle value, const std::string& what) {
+  const py::cpp_function plain([what](py::handle o) -> py::object {
     if (py::hasattr(o, "tolist")) return o.attr("tolist")();
-    throw py::type_error("payload: a value of type " + py::str(py::type::of(o).attr("__name__")).cast<std::string>() +
+    throw py::type_error(what + ": a value of type " + py::str(py::type::of(o).attr("__name__")).cast<std::string>() +
                          " is not a number, string, list or dict");
   });
   return py::module_::import("json").attr("dumps")(value, py::arg("default") = plain).cast<std::string>();
 }
+
+std::string payload_text(py::handle value) { return json_text(value, "payload"); }
 
 Payload to_payload(py::handle value) {
   if (value.is_none()) return {};

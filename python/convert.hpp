@@ -50,7 +50,8 @@ double to_number(py::handle value, const std::string& what);
 // Throws TypeError for another type.
 std::string to_path(py::handle value, const std::string& what);
 
-// A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike).
+// A trajectory name or spec (str), or a trajectory file as a path (bytes, os.PathLike); None is
+// the experiment's default (lissajous), as search() and design() read it.
 std::string to_trajectory(py::handle value);
 // The task of search() and design() into e: wrenches (a path) or the trajectory (None: e's own,
 // lissajous), not both; a wrench set takes, of the simulation keywords, only allocator and allocation.
@@ -69,6 +70,9 @@ Payload to_payload(py::handle value);
 bool is_payload_data(py::handle value);
 // Such data as JSON text; numpy arrays and scalars (cells as np.array, np.int64) by tolist().
 std::string payload_text(py::handle value);
+// Any Python value as JSON text, numpy numbers and arrays as their values (tolist); `what` names
+// it in the TypeError for a value JSON has no form for.
+std::string json_text(py::handle value, const std::string& what);
 py::dict params_dict(const ModuleParams& p);
 // The keyword options of simulate and search: the fields of simulation::Options::visit, with the
 // command line's refusal of a setting the integrator does not use.

@@ -42,22 +42,6 @@ std::string cell_range_text() { return "within ±" + std::to_string(kMaxCoordina
 
 bool coordinate_in_range(long long x) { return x >= -kMaxCoordinate && x <= kMaxCoordinate; }
 
-// A grid coordinate: a JSON integer (signed or unsigned) within ±kMaxCoordinate, or a number
-// written as a float whose value is such an integer (scripts write 1.0 for 1).
-int json_coordinate(const nlohmann::json& v, const std::string& where) {
-  if (v.is_number_float()) {
-    const double x = v.get<double>();
-    if (x != std::floor(x) || std::abs(x) > kMaxCoordinate)
-      fail(where + ": coordinate " + json_input::excerpt(v) + " is not an integer grid index " + cell_range_text());
-    return static_cast<int>(x);
-  }
-  if (!v.is_number_integer()) fail(where + ": coordinate must be an integer, got " + json_input::excerpt(v));
-  const bool in_range =
-      v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxCoordinate : coordinate_in_range(v.get<std::int64_t>());
-  if (!in_range) fail(where + ": coordinate " + v.dump() + " is not " + cell_range_text());
-  return v.get<int>();
-}
-
 void require_module_count(const Form& f, const std::string& origin) {
   if (f.size() > kMaxModules) fail(origin + ": more than " + std::to_string(kMaxModules) + " modules");
 }
@@ -126,7 +110,8 @@ Form form_from_json(const std::string& text, const std::string& origin) {
       for (const auto& c : *it) {
         const std::string where = origin + ": cell " + std::to_string(index++);
         if (!c.is_array() || c.size() != 2) fail(where + " must be a [col,row] pair, got " + json_input::excerpt(c));
-        f.cells.push_back({json_coordinate(c[0], where), json_coordinate(c[1], where)});
+        f.cells.push_back({json_input::grid_coordinate(c[0], kMaxCoordinate, where),
+                           json_input::grid_coordinate(c[1], kMaxCoordinate, where)});
         require_module_count(f, origin);
       }
     } else if (key == "description") {

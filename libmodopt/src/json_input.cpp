@@ -3,6 +3,7 @@
 #include "modopt/text_input.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -57,6 +58,21 @@ Eigen::Vector3d vector3(const nlohmann::json& value, const std::string& key, con
 std::string string(const nlohmann::json& value, const std::string& key, const std::string& origin) {
   if (!value.is_string()) fail(origin + ": \"" + key + "\" must be a string, got " + excerpt(value));
   return value.get<std::string>();
+}
+
+int grid_coordinate(const nlohmann::json& v, int limit, const std::string& origin) {
+  const std::string range = "within ±" + std::to_string(limit);
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (x != std::floor(x) || std::abs(x) > limit)
+      fail(origin + ": coordinate " + excerpt(v) + " is not an integer grid index " + range);
+    return static_cast<int>(x);
+  }
+  if (!v.is_number_integer()) fail(origin + ": coordinate must be an integer, got " + excerpt(v));
+  const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(limit)
+                                               : v.get<std::int64_t>() >= -limit && v.get<std::int64_t>() <= limit;
+  if (!in_range) fail(origin + ": coordinate " + v.dump() + " is not " + range);
+  return v.get<int>();
 }
 
 std::string excerpt(const nlohmann::json& value) {

@@ -22,6 +22,9 @@ double number(const nlohmann::json& value, const std::string& key, const std::st
 Eigen::Vector3d vector3(const nlohmann::json& value, const std::string& key, const std::string& origin);
 // A string at key.
 std::string string(const nlohmann::json& value, const std::string& key, const std::string& origin);
+// A grid index within ±limit: a JSON integer (signed or unsigned), or a number written as a
+// float whose value is such an integer (scripts write 1.0 for 1).
+int grid_coordinate(const nlohmann::json& value, int limit, const std::string& origin);
 // value as JSON text for an error message, clipped like quote().
 std::string excerpt(const nlohmann::json& value);
 

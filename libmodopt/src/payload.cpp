@@ -17,10 +17,13 @@ namespace {
 
 std::string mass_name(std::size_t i) { return "payload mass " + std::to_string(i); }
 
+// Integers, or floats whose value is one (1.0), as a form's cells take them.
 Cell read_cell(const nlohmann::json& v, const std::string& where) {
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
     refuse(where, "\"cell\" must be [col, row], two integers, got " + json_input::excerpt(v));
-  return {v[0].get<int>(), v[1].get<int>()};
+  const std::string cell = where + ": \"cell\"";
+  return {json_input::grid_coordinate(v[0], kMaxCoordinate, cell),
+          json_input::grid_coordinate(v[1], kMaxCoordinate, cell)};
 }
 
 PointMass read_mass(const nlohmann::json& v, const std::string& where) {

@@ -45,8 +45,7 @@ A trajectory may also be (function, duration_s[, rate_hz]): function(t) returns 
 
 
 def simulate(structure, config, trajectory="lissajous", **kwargs):
-    # None is lissajous, as search() and design() read it.
-    return _simulate(structure, config, _as_arrays("lissajous" if trajectory is None else trajectory), **kwargs)
+    return _simulate(structure, config, _as_arrays(trajectory), **kwargs)
 
 
 def search(structure, *, trajectory=None, rows=True, **kwargs):

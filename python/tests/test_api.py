@@ -54,9 +54,18 @@ def test_results_shapes(rect):
 
 
 def test_none_is_lissajous_everywhere(rect):
-    """simulate() reads trajectory=None as search() and design() do (it raised TypeError)."""
+    """simulate() and loads() read trajectory=None as search() and design() do (both raised TypeError)."""
     none = modopt.simulate(rect, "0100000110", trajectory=None)
     assert none["effort_n_s"] == modopt.simulate(rect, "0100000110")["effort_n_s"]
+    loads = modopt.loads(rect, "0100000110", trajectory=None)
+    assert loads["simulated_time_s"] == modopt.loads(rect, "0100000110")["simulated_time_s"]
+
+
+def test_numpy_values_in_an_experiments_payload():
+    """Experiment takes numpy numbers and arrays in a payload as Structure does (it raised TypeError)."""
+    e = modopt.Experiment({"form": "rect:2x3", "payload": [{"mass_kg": np.float64(0.02), "cell": np.array([1, 0])}]})
+    mass = e.to_dict()["payload"][0]
+    assert mass["mass_kg"] == 0.02 and list(mass["cell"]) == [1, 0]
 
 
 @pytest.mark.parametrize("call,message", [

@@ -24,6 +24,16 @@ std::size_t end_of_time(const std::string& s, std::size_t at) {
   return i > digits && starts_with(s, i, " s") ? i + 2 : at;
 }
 
+// The end of the number in SUNDIALS' "At t = <number>," ("CV_TOO_MUCH_WORK (At t = 0.005,
+// mxstep steps taken ..."), from the "=" on, else `at`.
+std::size_t end_of_sundials_time(const std::string& s, std::size_t at) {
+  if (!starts_with(s, at, "At t = ")) return at;
+  std::size_t i = at + 7;
+  const std::size_t digits = i;
+  while (i < s.size() && in_number(s[i])) ++i;
+  return i > digits ? i : at;
+}
+
 // The end of "<word> <digits>" starting at `at`, else `at`: the dual active set's certificate
 // names its constraint by index ("inequality 12 cannot hold with the active ones"), which differs
 // between configurations and says nothing about why.
@@ -41,12 +51,13 @@ std::size_t end_of_index(const std::string& s, std::size_t at, const char* word)
 // A scan, not std::regex: this runs on the thread that writes the rows, once per failed
 // configuration, where std::regex_replace took longer than writing the row.
 std::string reason_class(const std::string& reason) {
-  // The simulator's and integrators' times, and the wrench set's row numbers (evaluator.cpp).
+  // The simulator's, integrators' and SUNDIALS' times, and the wrench set's row numbers (evaluator.cpp).
   std::string out;
   out.reserve(reason.size());
   for (std::size_t i = 0; i < reason.size();) {
     if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
     else if (starts_with(reason, i, " at the end")) i += 11;
+    else if (const std::size_t time = end_of_sundials_time(reason, i); time != i) out += "At t", i = time;
     else if (const std::size_t index = end_of_index(reason, i, "inequality"); index != i)
       out += "an inequality", i = index;
     else if (const std::size_t index = end_of_index(reason, i, "equality"); index != i) out += "an equality", i = index;

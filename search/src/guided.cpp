@@ -83,7 +83,7 @@ class Guided {
     Result& result = engine_.result();
     result.configurations_total = ConfigCount{cap};
     // run_search says why (singular_message).
-    if (skip_singular_ && every_configuration_singular(s_, engine_.options().rank_tol)) return;
+    if (skip_singular_ && modules_on_one_line(s_)) return;
     const std::vector<Config> ranked = screen();
     // The start: the half-n configurations of least preview that a local search on the previews
     // finds from the best of a coarse search and from the best-ranked ones the surrogate finds

@@ -51,7 +51,7 @@ const char* configurations_total_meaning(Method m) {
     case Method::subgroup:
     case Method::subgroup_rank: return "sum of 2^|G| over the subgroups (Alg. 3)";
     case Method::guided:
-    case Method::guided_rank: return "the budget: configurations considered at most";
+    case Method::guided_rank: return "the budget, or 2^n where that is smaller: configurations considered at most";
     case Method::exhaustive:
     case Method::exhaustive_rank:
     case Method::exhaustive_bound: return "2^n: every configuration (Alg. 1)";
@@ -116,7 +116,7 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
   r.method = o.method;
   if (r.best_config.empty()) r.static_reasons = prototype.static_shortfalls();
   if (r.best_config.empty() && skip_singular && r.pruned_singular == r.configurations_considered)
-    r.message = singular_message(s, o.method, o.rank_tol);
+    r.message = singular_message(s, o.method);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

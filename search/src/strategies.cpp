@@ -49,17 +49,19 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
   engine.result().configurations_total = subgroup_count(groups);
 }
 
-bool every_configuration_singular(const Structure& s, double rank_tol) {
-  Matrix6X a = allocation_matrix(s, Config(s.size(), 0));
-  for (int i = 0; i < s.size(); ++i) a.col(2 * i).setZero();
-  return structure_rank(a, rank_tol) < 3;
+bool modules_on_one_line(const Structure& s) {
+  const std::vector<Cell>& cells = s.form().cells;
+  if (cells.size() < 3) return true;
+  const long dx = cells[1].col - cells[0].col, dy = cells[1].row - cells[0].row;  // cells are distinct
+  return std::all_of(cells.begin(), cells.end(),
+                     [&](const Cell& c) { return dx * (c.row - cells[0].row) == dy * (c.col - cells[0].col); });
 }
 
-std::string singular_message(const Structure& s, Method method, double rank_tol) {
+std::string singular_message(const Structure& s, Method method) {
   const std::string unpruned = method == Method::exhaustive_rank ? "exhaustive"
                                : method == Method::subgroup_rank ? "subgroup"
                                                                  : "guided";
-  if (every_configuration_singular(s, rank_tol))
+  if (modules_on_one_line(s))
     return "every configuration of this form is singular: its modules lie on one line, which has no moment about "
            "that line; use " +
            unpruned;

@@ -13,11 +13,13 @@ void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, b
 // bits fixed, keeping the least-effort completing setting (none: the bits stay).
 void subgroup_search(const Structure& s, Engine& engine, bool skip_singular);
 
-// The Fz columns of A(k), (1, y_i, -x_i) in (Fz, Mx, My), do not depend on k. When they have rank
-// < 3 (the modules lie on one line), every configuration is singular, whatever its Fy columns.
-bool every_configuration_singular(const Structure& s, double rank_tol);
+// The Fz columns of A(k), (1, y_i, -x_i) in (Fz, Mx, My), do not depend on k, and have rank < 3
+// exactly when the modules' cells lie on one line: then every configuration is singular,
+// whatever its Fy columns. Decided on the integer cells, not by a rank tolerance, which mixes
+// N and N m in that block (a large --rank-tol or a small spacing called a 2x2 square a line).
+bool modules_on_one_line(const Structure& s);
 // Why a -rank method found nothing when it pruned every configuration it considered (none, for
 // guided-rank on a line): the form's, or the configurations tried.
-std::string singular_message(const Structure& s, Method method, double rank_tol);
+std::string singular_message(const Structure& s, Method method);
 
 }  // namespace modopt::search

@@ -41,13 +41,17 @@ BOOST_AUTO_TEST_CASE(reason_class_drops_the_time_and_the_wrench_number) {
              "utilisation 0.1 (Farkas certificate: an inequality cannot hold with the active "
              "ones)");
   BOOST_TEST(reason_class("equality 3 contradicts the earlier ones") == "an equality contradicts the earlier ones");
+  // SUNDIALS writes its own time: 15 classes of one reason before.
+  BOOST_TEST(reason_class("cvode: CVode returned CV_TOO_MUCH_WORK (At t = 0.00503746, mxstep steps taken before "
+                          "reaching tout.)") ==
+             "cvode: CVode returned CV_TOO_MUCH_WORK (At t, mxstep steps taken before reaching tout.)");
 }
 
 // The classes as the regular expressions that say what reason_class drops, applied by
 // std::regex_replace (the oracle), on reasons near every edge of the scan.
 BOOST_AUTO_TEST_CASE(reason_class_is_the_regular_expressions_replacement) {
   const std::regex time(R"( (at|from) t = [-+0-9.eE]+ s| at the end)"), wrench(R"(^wrench [0-9]+ )"),
-      index(R"((in)?equality [0-9]+)");
+      index(R"((in)?equality [0-9]+)"), sundials(R"(At t = [-+0-9.eE]+)");
   for (const std::string reason : {"",
                                    " at t = 1 s",
                                    "at t = 1 s",
@@ -79,10 +83,16 @@ BOOST_AUTO_TEST_CASE(reason_class_is_the_regular_expressions_replacement) {
                                    "inequality  12",
                                    "an equality 3 contradicts",
                                    "inequality 1 equality 2 inequality",
+                                   "(At t = 0.00503746, mxstep",
+                                   "At t = ",
+                                   "At t = 1e-3 s",
+                                   "xAt t = -2.5E+01,",
                                    "allocation iteration_limit at t = 0.005000 s: "
                                    "iteration limit in the vertical (Fz, Mx, My) part"}) {
     const std::string expected = std::regex_replace(
-        std::regex_replace(std::regex_replace(reason, time, ""), index, "an $1equality"), wrench, "wrench ");
+        std::regex_replace(std::regex_replace(std::regex_replace(reason, time, ""), sundials, "At t"), index,
+                           "an $1equality"),
+        wrench, "wrench ");
     BOOST_TEST(reason_class(reason) == expected, "reason '" << reason << "'");
   }
 }

@@ -162,7 +162,12 @@ BOOST_AUTO_TEST_CASE(bad_payloads_are_refused_with_the_field_named) {
                             "inertia_kg_m2 must lie in [0, 1000], got -1"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cel": [0, 0]}])"), "unknown field \"cel\""));
   BOOST_TEST(test::contains(refusal(R"({"mass_kg": 0.1})"), "a payload is a JSON list"));
-  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0.5, 0]}])"), "two integers"));
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0.5, 0]}])"),
+                            "payload mass 0: \"cell\": coordinate '0.5' is not an integer grid index within ±1000000"));
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": ["1", 0]}])"), "two integers"));
+  // A cell written as integral floats (1.0) is that cell, as in a form file (it was refused).
+  BOOST_TEST((payload_from_json(R"([{"mass_kg": 0.1, "cell": [1.0, -0.0]}])", "p.json").masses.at(0).cell ==
+              payload_from_json(R"([{"mass_kg": 0.1, "cell": [1, 0]}])", "p.json").masses.at(0).cell));
   // NaN cannot be written in JSON; through the library it is refused like a negative mass.
   BOOST_TEST(
       test::contains(test::error_of([] { loaded("rect:2x3", {at_position(NAN, 0, 0)}); }), "mass_kg must lie in"));

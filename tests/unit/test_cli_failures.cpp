@@ -202,6 +202,23 @@ BOOST_AUTO_TEST_CASE(rank_methods_say_when_no_configuration_has_full_rank) {
   }
 }
 
+// A square is no line, however loose the rank tolerance: at --rank-tol 0.5 every configuration
+// of rect:2x2 is pruned, and that is what is said (the (Fz, Mx, My) block's rank, tested with the
+// tolerance, called it "a line"). Stairs are no line either; a row is.
+BOOST_AUTO_TEST_CASE(one_line_is_the_cells_geometry_not_a_tolerance) {
+  const auto square =
+      run_cli("search --form rect:2x2 --trajectory hover:0.05 --quiet --method guided-rank --rank-tol 0.5");
+  BOOST_TEST(square.exit_code == 1, square.out);
+  BOOST_TEST(!contains(square.out, "lie on one line"), square.out);
+  BOOST_TEST(contains(square.out, "is singular (rank(S(k)) < 6) and was pruned unflown; use guided"), square.out);
+  const std::string diagonal = scratch_path("diagonal.json");
+  std::ofstream(diagonal) << R"({"name": "stairs", "cells": [[0, 0], [1, 0], [1, 1], [2, 1]]})";
+  const auto stairs = run_cli("search --form " + diagonal + " --trajectory hover:0.05 --quiet --method guided-rank");
+  BOOST_TEST(!contains(stairs.out, "lie on one line"), stairs.out);  // connected stairs are not a line
+  BOOST_TEST(contains(run_cli("search --form line:5 --trajectory hover:0.05 --quiet --method exhaustive-rank").out,
+                      "its modules lie on one line"));
+}
+
 // With --svg, stdout is the drawing or nothing (finding 9); the table goes to stderr.
 BOOST_AUTO_TEST_CASE(design_svg_prints_nothing_when_nothing_flies) {
   const std::string wrenches = scratch_path("too_heavy_wrench.csv");

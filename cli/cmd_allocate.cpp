@@ -5,6 +5,7 @@
 #include "modopt/module_control.hpp"
 #include "modopt/wrench_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -114,12 +115,10 @@ void run(const AllocateOptions& o) {
     std::cout << '\n';
     if (ok) {
       std::cout << "module     Fy [N]     Fz [N]  thrust [N]  roll [deg]\n" << std::fixed;
-      std::size_t next_clamped = 0;
       for (int i = 0; i < s.size(); ++i) {
         const double fy = r.forces[2 * i], fz = r.forces[2 * i + 1];
         const double roll = desired_roll(fy, fz, roll_limit);
-        const bool clamped = next_clamped < delivery.clamped.size() && delivery.clamped[next_clamped] == i;
-        next_clamped += clamped;
+        const bool clamped = std::find(delivery.clamped.begin(), delivery.clamped.end(), i) != delivery.clamped.end();
         std::cout << std::setw(6) << i << std::setprecision(5) << std::setw(11) << fy << std::setw(11) << fz
                   << std::setw(12) << thrust_along_roll(fy, fz, roll) << std::setprecision(2) << std::setw(12)
                   << roll * 180 / M_PI << (clamped ? "  clamped" : "") << '\n';

@@ -77,11 +77,12 @@ class Guided {
 
   void run() {
     // The cap, or the whole space where that is smaller (a budget of 10^9 on 6 modules).
-    const std::uint64_t space = n_ < 63 ? std::uint64_t{1} << n_ : std::numeric_limits<std::uint64_t>::max();
-    const std::uint64_t cap = std::min(static_cast<std::uint64_t>(budget_), space);
-    engine_.set_total(static_cast<long>(cap));
+    const ConfigCount space = exhaustive_count(n_);
+    const auto cap = static_cast<std::uint64_t>(budget_);
+    const std::uint64_t cap_in_space = space.fits ? std::min(cap, space.exact) : cap;
+    engine_.set_total(static_cast<long>(cap_in_space));
     Result& result = engine_.result();
-    result.configurations_total = ConfigCount{cap};
+    result.configurations_total = ConfigCount{cap_in_space};
     // run_search says why (singular_message).
     if (skip_singular_ && modules_on_one_line(s_)) return;
     const std::vector<Config> ranked = screen();

@@ -1,13 +1,19 @@
 #include "modopt/allocation/cone_certificate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace modopt::allocation {
 
 DualActiveSetResult solve_cone_polyhedron(const Matrix6X& a, const Vector6& w, const ForceLimits& limits,
                                           int max_iterations) {
+  // The dual active set's tolerances are absolute below 1 (1e-10 of max(1, ...)): as for Ipopt
+  // (ipopt_backend.cpp), a wrench below 1 N goes to it in units of its size (forces, wrench and
+  // thrust divided by scale; the problem is homogeneous), so that a wrench 1e-6 outside the cone
+  // is certified at 1e-6 N as at 1 N. A Farkas direction holds at any positive scale.
+  const double scale = std::clamp(w.cwiseAbs().maxCoeff(), residual_floor(limits, a), 1.0);
   const Eigen::Index nx = a.cols();
-  const double t = limits.tan_roll_max, thrust = limits.thrust_max;
+  const double t = limits.tan_roll_max, thrust = limits.thrust_max / scale;
   const double fy_cap = thrust * t / std::sqrt(1 + t * t);  // T sin φ_max
   constexpr int kPerModule = 5;
   // Cᵀ x ≥ c, five columns per module (Fy at 2i, Fz at 2i + 1); Fz ≥ 0 follows from the first two.
@@ -21,8 +27,11 @@ DualActiveSetResult solve_cone_polyhedron(const Matrix6X& a, const Vector6& w, c
     c(fy, j + 3) = -1, bounds[j + 3] = -fy_cap;
     c(fy, j + 4) = 1, bounds[j + 4] = -fy_cap;
   }
-  return solve_dual_active_set(Eigen::MatrixXd::Identity(nx, nx), Eigen::VectorXd::Zero(nx), a.transpose(), w, c,
-                               bounds, max_iterations);
+  DualActiveSetResult r = solve_dual_active_set(Eigen::MatrixXd::Identity(nx, nx), Eigen::VectorXd::Zero(nx),
+                                                a.transpose(), w / scale, c, bounds, max_iterations);
+  r.x *= scale, r.objective *= scale * scale;  // in newtons again; the multipliers scale with x
+  r.equality_multipliers *= scale, r.inequality_multipliers *= scale;
+  return r;
 }
 
 }  // namespace modopt::allocation

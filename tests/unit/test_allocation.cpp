@@ -532,3 +532,34 @@ BOOST_AUTO_TEST_CASE(cone_infeasibility_past_the_roll_limit_is_certified) {
   cone->solve(upright, r);
   BOOST_TEST(to_string(r.status) == "completed");
 }
+
+// The certificate's verdict does not depend on the wrench's scale: a wrench 1e-6 outside the cone
+// (Σ Fy = (1 + 1e-6) tan φ_max Σ Fz) was certified at Fz = 1 N and a solver failure at 1e-6 N,
+// where the dual active set's absolute floor of 1e-10 hid the excess. One 1e-6 inside completes.
+// At 1e3 N the limits are scaled with the wrench (else the thrust alone refuses it).
+BOOST_AUTO_TEST_CASE(the_cone_certificate_is_the_same_at_every_scale) {
+  const Structure s(load_form("rect:2x3"), kParams);
+  const Matrix6X a = allocation_matrix(s, Config(6, 0));
+  for (double size : {1e-6, 1e-3, 1.0, 1e3}) {
+    ForceLimits limits = kLimits;
+    const double grow = std::max(size, 1.0);
+    limits.fy_max *= grow, limits.fz_max *= grow, limits.thrust_max *= grow;
+    auto cone = make_allocator(Backend::ipopt_cone, limits);
+    cone->set_matrix(a);
+    for (const double lean : {1 + 1e-6, 1 - 1e-6}) {
+      Vector6 w = Vector6::Zero();
+      w[2] = size, w[1] = lean * limits.tan_roll_max * size;
+      const bool outside = lean > 1;
+      const DualActiveSetResult proof = solve_cone_polyhedron(a, w, limits, 1000);
+      BOOST_TEST(to_string(proof.status) == (outside ? "infeasible" : "completed"), "Fz " << size << " lean " << lean);
+      if (!outside) BOOST_TEST((a * proof.x - w).cwiseAbs().maxCoeff() <= 1e-9 * size, "Fz " << size);
+      Result r;
+      cone->solve(w, r);
+      BOOST_TEST(to_string(r.status) == (outside ? "infeasible" : "completed"),
+                 "Fz " << size << " lean " << lean << ": " << r.message);
+      if (outside)
+        BOOST_TEST(test::contains(r.message, "certified by the Farkas direction of the polyhedron around the cone"),
+                   r.message);
+    }
+  }
+}

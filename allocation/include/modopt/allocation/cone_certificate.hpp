@@ -12,6 +12,7 @@ namespace modopt::allocation {
 
 // min ½‖x‖² over that polyhedron with A x = w, by the dual active-set method: infeasible with
 // its certificate, or completed (then the polyhedron, though perhaps not the cone, has a point).
+// A wrench below 1 N is solved in units of its size, so the verdict does not depend on its scale.
 DualActiveSetResult solve_cone_polyhedron(const Matrix6X& a, const Vector6& w, const ForceLimits& limits,
                                           int max_iterations);
 

@@ -146,17 +146,30 @@ class Diagnosis {
   }
 
   // One configuration for the whole task: ⌈peak_x / fy⌉ modules along x and ⌈peak_y / fy⌉ along y.
+  // Along a trajectory every configuration is beyond its bound by the first instant at which the
+  // peaks so far need more than n modules (each run stops there or before); a wrench set names
+  // both peak rows, and its at_s is NaN (no one row is the reason).
   void lateral_both() {
     const Peak px = peak_abs(demand_, 0), py = peak_abs(demand_, 1);
     auto needed = [this](double f) { return static_cast<int>(std::ceil(f / fy_ - kRelTol)); };
     const int nx = needed(px.value), ny = needed(py.value);
     if (nx + ny <= n_) return;
+    const double later_peak_s = std::max(px.t_s, py.t_s);
+    double first = std::numeric_limits<double>::quiet_NaN();
+    if (trajectory_) {
+      double x_so_far = 0, y_so_far = 0;
+      first = first_beyond(later_peak_s, [&](const Vector6& w) {
+        x_so_far = std::max(x_so_far, std::abs(w[0])), y_so_far = std::max(y_so_far, std::abs(w[1]));
+        return needed(x_so_far) + needed(y_so_far) > n_;
+      });
+    }
     const double scale = trajectory_ ? 1.0 / m_ : 1.0;
     const std::string unit = trajectory_ ? " m/s^2" : " N";
-    add("lateral x+y", "modules", nx + ny, n_, std::numeric_limits<double>::quiet_NaN(),
+    add("lateral x+y", "modules", nx + ny, n_, first,
         asks() + num(px.value * scale) + unit + " along x " + where(px.t_s) + " and " + num(py.value * scale) + unit +
-            " along y " + where(py.t_s) + ": that takes " + std::to_string(nx) + " modules pushing along x and " +
-            std::to_string(ny) + " along y (" + num(fy_) + " N each), and there are " + std::to_string(n_));
+            " along y " + where(py.t_s) + (trajectory_ ? from(first, later_peak_s) : std::string()) + ": that takes " +
+            std::to_string(nx) + " modules pushing along x and " + std::to_string(ny) + " along y (" + num(fy_) +
+            " N each), and there are " + std::to_string(n_));
   }
 
   // Mx = Σ y_i Fz_i, My = -Σ x_i Fz_i with 0 ≤ Fz_i ≤ fz_max and Σ Fz_i = Fz(t): the extremes put

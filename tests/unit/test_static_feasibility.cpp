@@ -173,3 +173,37 @@ BOOST_AUTO_TEST_CASE(a_trajectory_reason_names_the_first_instant_beyond_the_boun
   BOOST_TEST(test::contains(v[1].message, "; the largest excess, "), v[1].message);
   BOOST_TEST(test::contains(v[1].message, " N m, is at t = 0.5 s"), v[1].message);
 }
+
+// "lateral x+y" along a trajectory: every configuration is beyond its lateral bounds by the first
+// instant at which the peaks so far need more modules than there are, and the reason names that
+// instant and both peaks. Here 4 along x from t = 0.25 s and 3 along y from t = 0.5 s: 7 > 6 at
+// 0.5 s, before the x peak (5 modules) at 0.75 s. A wrench set's reason names both rows, at_s NaN.
+BOOST_AUTO_TEST_CASE(lateral_x_plus_y_names_the_first_instant_beyond_the_bound_and_both_peaks) {
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const double fy = 4 * 0.149 * std::sin(M_PI / 4), hover = 6 * 0.040 * 9.81;
+  std::vector<DemandedWrench> demand(4);
+  for (int j = 0; j < 4; ++j) demand[j].t_s = 0.25 * j, demand[j].wrench << 0, 0, hover, 0, 0, 0;
+  demand[1].wrench[0] = 3.5 * fy, demand[2].wrench[1] = 2.5 * fy, demand[3].wrench[0] = 4.5 * fy;
+  const auto v = static_shortfalls(s, demand, DemandKind::trajectory);
+  BOOST_TEST_REQUIRE(v.size() == 1u);
+  BOOST_TEST(v[0].quantity == "lateral x+y");
+  BOOST_TEST(v[0].asked == 8.0);
+  BOOST_TEST(v[0].at_s == 0.5);
+  BOOST_TEST(test::contains(v[0].message, "along x at t = 0.75 s and "), v[0].message);
+  BOOST_TEST(test::contains(v[0].message, "along y at t = 0.5 s (beyond the bound from t = 0.5 s): that takes 5"),
+             v[0].message);
+  // The x peak first: the bound is passed at the y peak, the later one, and no "from" is added.
+  std::swap(demand[1].wrench, demand[3].wrench);
+  const StaticShortfall same = static_shortfalls(s, demand, DemandKind::trajectory).at(0);
+  BOOST_TEST(same.at_s == 0.5);
+  BOOST_TEST(!test::contains(same.message, "beyond the bound from"), same.message);
+
+  std::vector<Vector6> rows(2, demand[0].wrench);
+  rows[0][0] = 4.5 * fy, rows[1][1] = 2.5 * fy;
+  const auto w = static_shortfalls(s, wrench_set_demand(rows), DemandKind::wrench_set);
+  BOOST_TEST_REQUIRE(w.size() == 1u);
+  BOOST_TEST(w[0].quantity == "lateral x+y");
+  BOOST_TEST(std::isnan(w[0].at_s));
+  BOOST_TEST(test::contains(w[0].message, "along x in wrench 1 and "), w[0].message);
+  BOOST_TEST(test::contains(w[0].message, " along y in wrench 2: that takes 5"), w[0].message);
+}

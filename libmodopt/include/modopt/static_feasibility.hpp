@@ -43,7 +43,7 @@ struct StaticShortfall {
   std::string unit;      // of asked and available
   double asked = 0, available = 0;
   // A trajectory: the first instant beyond the bound (its runs stop there); a wrench set: the peak
-  // row; NaN: all the time.
+  // row; NaN: all the time (hover), or a wrench set's "lateral x+y" (two rows, both in the message).
   double at_s = std::numeric_limits<double>::quiet_NaN();
   // "hover needs 0.172 N per rotor; rotor_force_max_n is 0.149 N"
   std::string message;

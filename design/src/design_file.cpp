@@ -1,6 +1,7 @@
 #include "modopt/design/design_file.hpp"
 
 #include "modopt/errors.hpp"
+#include "modopt/fields.hpp"
 #include "modopt/output_file.hpp"
 
 #include <fcntl.h>
@@ -146,8 +147,8 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
       if (!next_line(line) || line.compare(0, prefix.size(), prefix) != 0)
         refuse("has no '" + key + "' stamp line where expected");
       if (line.substr(prefix.size()) != value)
-        refuse("was written for a different " + key + " (file: " + line.substr(prefix.size()) +
-               "; this design: " + value + ")");
+        refuse("was written for a different " + key + " (file: " + shortest_numbers(line.substr(prefix.size())) +
+               "; this design: " + shortest_numbers(value) + ")");
     }
     if (!next_line(line) || line != kDesignColumns) refuse("has no column header after its stamp");
     std::size_t rows_end = at;

@@ -1,5 +1,6 @@
 #include "modopt/fields.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +33,28 @@ std::string shortest_text(double x) {
   }
   if (std::strchr(text, 'e') && x == std::floor(x) && std::fabs(x) < 1e16) std::snprintf(text, sizeof text, "%.0f", x);
   return text;
+}
+
+std::string shortest_numbers(const std::string& text) {
+  std::string out;
+  auto digit = [&](std::size_t i) { return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); };
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    const bool in_word =
+        i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_' || text[i - 1] == '.');
+    if (in_word || !(digit(i) || ((c == '-' || c == '+' || c == '.') && digit(i + 1)))) {
+      out += text[i++];
+      continue;
+    }
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str() + i, &end);
+    const std::string number = text.substr(i, static_cast<std::size_t>(end - text.c_str()) - i);
+    const bool decimal =
+        number.find_first_of(".eE") != std::string::npos && number.find_first_of("xX") == std::string::npos;
+    out += decimal ? shortest_text(x) : number;
+    i += number.size();
+  }
+  return out;
 }
 
 namespace fields_detail {

@@ -1,6 +1,7 @@
 #include "modopt/search/results_file.hpp"
 
 #include "modopt/errors.hpp"
+#include "modopt/fields.hpp"
 #include "modopt/output_file.hpp"
 
 #include <fcntl.h>
@@ -176,14 +177,17 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
         // The payload line is the one stamp line a file may lack (an unloaded structure's).
         const std::string payload = "# payload: ";
         if (line.compare(0, payload.size(), payload) == 0)
-          refuse("was written with a payload (" + line.substr(payload.size(), 200) + "); this search carries none");
+          refuse("was written with a payload (" + shortest_numbers(line.substr(payload.size(), 200)) +
+                 "); this search carries none");
         if (f.first == "payload")
-          refuse("was written without a payload; this search carries one (" + f.second.substr(0, 200) + ")");
+          refuse("was written without a payload; this search carries one (" +
+                 shortest_numbers(f.second.substr(0, 200)) + ")");
         refuse("has no '" + f.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")");
       }
+      // The stamp's numbers at full precision, quoted as the user wrote them (0.03, not 0.029999999999999999).
       if (line != expected)
-        refuse("was written for a different " + f.first + " (file: " + line.substr(prefix.size()) +
-               "; this search: " + f.second + ")");
+        refuse("was written for a different " + f.first + " (file: " + shortest_numbers(line.substr(prefix.size())) +
+               "; this search: " + shortest_numbers(f.second) + ")");
     }
     if (!in.next(line) || (line != kResultsColumns && line != kResultsColumnsWithoutMargins))
       refuse("has no column header after its stamp");

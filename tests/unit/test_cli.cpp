@@ -486,3 +486,18 @@ BOOST_AUTO_TEST_CASE(resume_names_a_payload_mismatch_and_a_payload_must_be_a_lis
   BOOST_TEST(contains(object.out, "; got an object"), object.out);
   BOOST_TEST(!contains(object.out, "does not exist"), object.out);
 }
+
+// A payload that differs on --resume is quoted as the user wrote it: the stamp keeps every digit
+// (0.03 is 0.029999999999999999 there), the message the shortest text of the same double.
+BOOST_AUTO_TEST_CASE(a_payload_mismatch_on_resume_quotes_the_masses_as_written) {
+  const std::string csv = scratch_path("payload_mismatch.csv");
+  const std::string search = "search --form rect:2x2 --trajectory hover:0.2 --method exhaustive --quiet --out " + csv;
+  BOOST_REQUIRE(run_cli(search + " --overwrite --payload '[{\"mass_kg\": 0.03, \"cell\": [0, 0]}]'").exit_code == 0);
+  const auto other = run_cli(search + " --resume --payload '[{\"mass_kg\": 0.07, \"cell\": [1, 0]}]'");
+  BOOST_TEST(other.exit_code == 2);
+  BOOST_TEST(contains(other.out, "was written for a different payload (file: mass_kg=0.03 cell=0,0"), other.out);
+  BOOST_TEST(contains(other.out, "; this search: mass_kg=0.07 cell=1,0"), other.out);
+  BOOST_TEST(!contains(other.out, "99999"), other.out);
+  const auto none = run_cli(search + " --resume");
+  BOOST_TEST(contains(none.out, "was written with a payload (mass_kg=0.03 cell=0,0"), none.out);
+}

@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -268,4 +269,15 @@ BOOST_AUTO_TEST_CASE(an_experiment_reads_back_what_it_writes) {
              }) == "e.json: simulation.gains.kp must lie in (0, inf), got -1");
   BOOST_TEST(test::contains(test::error_of([] { experiment::experiment_from_json(R"({"forms": 1})", "e.json"); }),
                             "e.json: unknown setting \"forms\" (allowed: form, module, trajectory"));
+}
+
+// A stamp quoted in a message: its full-precision decimals at their shortest text, each still
+// reading back as the same double; integers and digits inside words as they were.
+BOOST_AUTO_TEST_CASE(a_stamp_is_quoted_with_its_numbers_at_their_shortest) {
+  BOOST_TEST(full_precision(0.03) == "0.029999999999999999");
+  BOOST_TEST(shortest_numbers("mass_kg=" + full_precision(0.03) + " cell=1,0 inertia_kg_m2=(0,0," +
+                              full_precision(2e-6) + ")") == "mass_kg=0.03 cell=1,0 inertia_kg_m2=(0,0,2e-06)");
+  BOOST_TEST(shortest_numbers("rect:2x3 bits=001110 v2 x=-0.10000000000000001") == "rect:2x3 bits=001110 v2 x=-0.1");
+  for (double x : {0.1 + 0.2, 1.0 / 3, 6.02214076e23, -4.9e-324})
+    BOOST_TEST(std::strtod(shortest_numbers(full_precision(x)).c_str(), nullptr) == x);
 }

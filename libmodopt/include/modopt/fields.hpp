@@ -42,6 +42,10 @@ struct Range {
 std::string full_precision(double x);
 // The shortest text that reads back as x ("0.00125", "1e-08"), for help texts.
 std::string shortest_text(double x);
+// The text with each decimal number in it (one with a point or an exponent) at its shortest text
+// ("mass_kg=0.029999999999999999 cell=1,0" -> "mass_kg=0.03 cell=1,0"): a stamp as a message quotes
+// it. Integers, and digits inside a word ("kg_m2", "v2"), are left as they are.
+std::string shortest_numbers(const std::string& text);
 
 template <class T>
 struct Field {

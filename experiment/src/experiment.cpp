@@ -68,6 +68,8 @@ Structure make_structure(const Experiment& e) {
 Experiment experiment_from_json(const std::string& text, const std::string& origin) {
   nlohmann::json j = parse_json_object(text, origin, "an experiment file is a JSON object of settings");
   if (j.contains("payload") && j["payload"].is_array()) j["payload"] = j["payload"].dump();  // the list, inline
+  // One mass not in a list: the payload reader's refusal, as --payload gives it, not "must be a string".
+  if (j.contains("payload") && j["payload"].is_object()) payload_from_json(j["payload"].dump(), origin + ": payload");
   Experiment e;
   read_fields(e, JsonSource(j, origin), "setting");
   try {

@@ -127,6 +127,25 @@ BOOST_AUTO_TEST_CASE(a_printed_experiment_loads_back_for_every_subcommand) {
   }
 }
 
+// One mass not in a list, inside an experiment file, gets the payload reader's refusal that
+// --payload gives ("a payload is a JSON list of masses ...; got an object"), naming the file, not
+// the generic reader's "must be a string"; --print-experiment refuses it alike.
+BOOST_AUTO_TEST_CASE(a_payload_object_in_an_experiment_file_is_refused_as_a_payload) {
+  const std::string mass = R"({"mass_kg": 0.03, "cell": [0, 0]})";
+  const std::string exp = scratch_file("payload-object.json",
+                                       R"({"form": "rect:2x2", "trajectory": "hover:0.1", "payload": )" + mass + "}");
+  const auto given = run_cli("simulate --form rect:2x2 --trajectory hover:0.1 --config 0000 --payload '" + mass + "'");
+  BOOST_REQUIRE(given.exit_code == 2);
+  const std::string refusal = given.out.substr(given.out.find("payload: a payload is"));
+  BOOST_TEST(contains(refusal, "a payload is a JSON list of masses"), refusal);
+  for (const std::string& command : {"simulate --config 0000", "search --quiet --print-experiment"}) {
+    const auto r = run_cli(command + " --experiment " + exp);
+    BOOST_TEST(r.exit_code == 2, command);
+    BOOST_TEST(contains(r.out, exp + ": " + refusal), command << ": " << r.out);
+    BOOST_TEST(!contains(r.out, "must be a string"), r.out);
+  }
+}
+
 // A relative file path in an experiment file is the file's directory's; a spec, a trajectory
 // name or a payload list is no path and stays as written. --print-experiment writes paths absolute.
 BOOST_AUTO_TEST_CASE(relative_paths_of_an_experiment_file_are_the_files) {

@@ -38,16 +38,28 @@ std::string scope_caption(const TopScope& scope) {
   return " completed configurations";
 }
 
-// After the accuracy sentence: what it cannot rule out.
+// "5e-07 relative; split scheme: ...", or "exact: ..." for a wrench set's efforts.
+std::string accuracy_text(const EffortAccuracy& accuracy) {
+  return accuracy.exact() ? "exact: " + accuracy.source : cell(accuracy.relative, 2) + " relative; " + accuracy.source;
+}
+
+// After the accuracy sentence: what it cannot rule out. A stopped run's effort passed the bound,
+// the least complete effort then known, so it is worse than the best; by how much is measured
+// only as well as the effort is.
 std::string scope_caveat(const TopScope& scope, const EffortAccuracy& accuracy) {
+  if (scope.stopped_at_bound && accuracy.exact())
+    return "the " + std::to_string(scope.stopped_at_bound) +
+           " runs stopped at the bound are worse than the best (their partial sums passed it, and the effort is "
+           "exact); --method exhaustive allocates them all";
   if (scope.stopped_at_bound)
     return "the " + std::to_string(scope.stopped_at_bound) +
            " runs stopped at the bound are worse than the best by an amount not measured, possibly less than the "
            "effort's accuracy (" +
            cell(accuracy.relative, 2) + " relative); --method exhaustive flies them to the end";
   if (!scope.every_configuration)
-    return "this covers only the " + std::to_string(scope.flown) +
-           " configurations flown: one not flown may be better or within the effort's accuracy of the best";
+    return "this covers only the " + std::to_string(scope.flown) + " configurations flown: one not flown may be " +
+           (accuracy.exact() ? "better than the best or equal to it"
+                             : "better or within the effort's accuracy of the best");
   return "";
 }
 
@@ -68,7 +80,7 @@ void TopRows::add(const search::Row& row) {
 }
 
 EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
-  if (!e.wrenches.empty()) return {0, "wrench set: sums of exact allocations, equal efforts only"};
+  if (!e.wrenches.empty()) return {0, "a wrench set's effort is the sum of its wrenches' exact allocations"};
   const simulation::IntegratorOptions& o = e.simulation.integrator;
   const double control_rate_hz = e.simulation.control_rate_hz;
   // The documented error, 5e-7 relative against CVODE at rtol 1e-10, is for the defaults: split
@@ -129,12 +141,18 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
     out << '\n';
   }
   const int tied = within_accuracy(top, accuracy.relative);
-  if (tied > 1)
-    out << "the best " << tied << " differ by less than the effort's accuracy (" << cell(accuracy.relative, 2)
-        << " relative; " << accuracy.source << "): the effort does not order them\n";
+  const std::string next = partial ? "the next one ranked" : "the next";
+  if (tied > 1 && accuracy.exact())
+    out << "the best " << tied << " have the same effort (" << accuracy_text(accuracy)
+        << "): the effort does not order them\n";
+  else if (tied > 1)
+    out << "the best " << tied << " differ by less than the effort's accuracy (" << accuracy_text(accuracy)
+        << "): the effort does not order them\n";
+  else if (top.size() > 1 && accuracy.exact())
+    out << "the best has less effort than " << next << " (" << accuracy_text(accuracy) << ")\n";
   else if (top.size() > 1)
-    out << "the best is ahead of the next " << (partial ? "one ranked " : "") << "by more than the effort's accuracy ("
-        << cell(accuracy.relative, 2) << " relative; " << accuracy.source << ")\n";
+    out << "the best is ahead of " << next << " by more than the effort's accuracy (" << accuracy_text(accuracy)
+        << ")\n";
   const std::string caveat = scope_caveat(scope, accuracy);
   if (!caveat.empty() && (top.size() > 1 || scope.stopped_at_bound)) out << caveat << '\n';
 }

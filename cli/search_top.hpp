@@ -28,10 +28,11 @@ class TopRows {
 struct EffortAccuracy {
   double relative = 0;
   std::string source;
+  bool exact() const { return relative == 0; }  // equal efforts only tie, and the captions say "exact"
 };
 // split and rk4: 5e-7 relative against tight CVODE at their default steps (docs/architecture.md),
 // scaled by the 4th power of the step; the CVODE schemes: their relative tolerance; a wrench
-// set: 0 (its efforts are sums of exact allocations).
+// set: 0, exact (its efforts are sums of exact allocations).
 EffortAccuracy effort_accuracy(const experiment::Experiment& e);
 
 // Which runs a top list ranks. A method that stops runs at a bound (exhaustive-bound) or flies a

@@ -158,3 +158,23 @@ BOOST_AUTO_TEST_CASE(top_says_which_runs_it_ranks) {
   BOOST_TEST(contains(full_text.out, "top 3 completed configurations (peak |roll|"), full_text.out);
   BOOST_TEST(!contains(full_text.out, "not ranked"), full_text.out);
 }
+
+// A wrench set's effort is a sum of exact allocations, so its captions say "exact", not "0
+// relative": rect:2x3's three mirror configurations over lateral-and-yaw have the same effort, a
+// run stopped at the bound is worse than the best (its partial sum passed the least complete
+// effort), and the best of climb-and-turn has less effort than the next.
+BOOST_AUTO_TEST_CASE(top_of_a_wrench_set_says_its_effort_is_exact) {
+  const std::string task = " --form rect:2x3 --quiet --top 3 --wrenches " + modopt::test::data_path("wrenches/");
+  const auto bound = run_cli("search --method exhaustive-bound" + task + "lateral-and-yaw.csv");
+  BOOST_REQUIRE_MESSAGE(bound.exit_code == 0, bound.out);
+  BOOST_TEST(!contains(bound.out, "0 relative"), bound.out);
+  BOOST_TEST(contains(bound.out, "the best 3 have the same effort (exact: "), bound.out);
+  BOOST_TEST(contains(bound.out, " runs stopped at the bound are worse than the best (their partial sums passed it"),
+             bound.out);
+  const auto j = json_of("search --method exhaustive --json" + task + "lateral-and-yaw.csv");
+  BOOST_TEST(j["top"]["effort_accuracy_relative"] == 0.0);
+  BOOST_TEST(j["top"]["within_accuracy_of_best"] == 3);
+  const auto climb = run_cli("search --method exhaustive" + task + "climb-and-turn.csv");
+  BOOST_TEST(contains(climb.out, "the best has less effort than the next (exact: "), climb.out);
+  BOOST_TEST(!contains(climb.out, "0 relative"), climb.out);
+}

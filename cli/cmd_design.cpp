@@ -5,9 +5,8 @@
 #include "modopt/design/report.hpp"
 #include "modopt/draw.hpp"
 #include "modopt/errors.hpp"
-#include "modopt/experiment/run.hpp"
+#include "modopt/experiment/report.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/payload.hpp"
 #include "outcome_text.hpp"
 
 #include <sys/stat.h>
@@ -133,25 +132,18 @@ void draw_best(const design::Summary& s, const ModuleParams& module, const std::
   }
 }
 
-// Why nothing flew: the static bounds (docs/static_feasibility.md) of the first-ranked form, or,
-// when no form was searched (no form's surrogate finds a configuration feasible), of the form
-// first in the search order; no configuration of it meets them. The hover bound is every form's.
-void print_static_reasons_of(std::ostream& out, const design::Summary& s, const experiment::Experiment& task) {
+// Why nothing flew (Summary::static_reasons): the bounds of the first-ranked form, or of the form
+// first in the search order when none was searched, named then.
+void print_static_reasons_of(std::ostream& out, const design::Summary& s) {
+  if (s.static_reasons_form_index < 0) return;
   const bool searched = !s.ranked.empty();
-  if (!searched && s.first_form_cells.empty()) return;
-  Form f;
-  f.cells = searched ? s.ranked.front().cells : s.first_form_cells;
-  f.name = "candidate-" + std::to_string(searched ? s.ranked.front().form_index : s.first_form_index);
-  const Structure structure(f, task.module, task.payload.empty() ? Payload{} : load_payload(task.payload));
-  const experiment::PreparedSearch p = experiment::prepare_search(task, structure);
-  const auto reasons = p.evaluator->static_shortfalls();
-  const std::string which =
-      searched ? "the first-ranked form" : "the first form in the search order, " + design::cells_text(f.cells);
-  if (reasons.empty())
+  const std::string which = searched ? "the first-ranked form"
+                                     : "the first form in the search order, " + design::cells_text(s.first_form_cells);
+  if (s.static_reasons.empty())
     out << "  static reason     none for " << which
         << ": its failures come from the configurations tried (docs/static_feasibility.md)\n";
   else if (!searched) out << "  the static reasons of " << which << ":\n";
-  print_static_reasons(out, experiment::to_json(reasons));
+  print_static_reasons(out, experiment::to_json(s.static_reasons));
 }
 
 void run(const DesignCliOptions& o) {
@@ -170,7 +162,7 @@ void run(const DesignCliOptions& o) {
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
   else print_table(text, s, o.top, /*wrench_set=*/!task.wrenches.empty());
-  if (!found && !o.form.json) print_static_reasons_of(text, s, task);
+  if (!found && !o.form.json) print_static_reasons_of(text, s);
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

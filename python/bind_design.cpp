@@ -79,7 +79,8 @@ void bind_design(py::module_& m) {
         "out: the design CSV of `modopt design --out`; resume=True continues it, overwrite=True replaces it.\n"
         "Other keywords are simulation options as in simulate().\n"
         "Returns the dict of `modopt design --json`: best (None if no form completed), designs (best\n"
-        "first: cells, bits, effort_n_s, rank, outcome, score, ...), forms_candidate, forms_searched, ...");
+        "first: cells, bits, effort_n_s, rank, outcome, score, ...), forms_candidate, forms_searched, ...,\n"
+        "static_reasons (when no form completed: why, of form static_reasons_form_index; docs/static_feasibility.md).");
 }
 
 }  // namespace modopt::python

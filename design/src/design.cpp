@@ -180,6 +180,19 @@ Options with_payload_cells(Options o, const Payload& payload) {
   return o;
 }
 
+// Why nothing flew: the static bounds of the first-ranked form, or, when no form was searched (no
+// form's surrogate finds a configuration feasible), of the form first in the search order.
+void add_static_reasons(const experiment::Experiment& task, const Payload& payload, Summary& s) {
+  const bool searched = !s.ranked.empty();
+  if ((searched && s.ranked.front().completed()) || (!searched && s.first_form_cells.empty())) return;
+  Form f;
+  f.cells = searched ? s.ranked.front().cells : s.first_form_cells;
+  s.static_reasons_form_index = searched ? s.ranked.front().form_index : s.first_form_index;
+  f.name = "candidate-" + std::to_string(s.static_reasons_form_index);
+  s.static_reasons =
+      experiment::prepare_search(task, candidate_structure(task, payload, f)).evaluator->static_shortfalls();
+}
+
 }  // namespace
 
 Summary run_design(const experiment::Experiment& given, const Options& options, const Run& run) {
@@ -282,6 +295,7 @@ Summary run_design(const experiment::Experiment& given, const Options& options, 
   for (const Design& d : rows) summary.configurations_simulated += d.configurations_simulated;
   std::sort(rows.begin(), rows.end(), ranks_before);
   summary.ranked = std::move(rows);
+  add_static_reasons(task, payload, summary);
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

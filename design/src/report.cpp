@@ -42,7 +42,10 @@ nlohmann::json to_json(const Summary& s, const Options& o) {
           {"screen_wall_time_s", s.screen_wall_time_s},
           {"wall_time_s", s.wall_time_s},
           {"best", found ? designs.front() : nlohmann::json()},
-          {"designs", designs}};
+          {"designs", designs},
+          {"static_reasons", experiment::to_json(s.static_reasons)},
+          {"static_reasons_form_index",
+           s.static_reasons_form_index < 0 ? nlohmann::json() : nlohmann::json(s.static_reasons_form_index)}};
 }
 
 }  // namespace modopt::design

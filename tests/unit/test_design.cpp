@@ -3,6 +3,7 @@
 
 #include "modopt/design/design.hpp"
 #include "modopt/design/design_file.hpp"
+#include "modopt/design/report.hpp"
 #include "modopt/errors.hpp"
 #include "modopt/experiment/run.hpp"
 #include "test_support.hpp"
@@ -424,6 +425,35 @@ BOOST_AUTO_TEST_CASE(the_command_line_says_why_when_no_form_is_searched) {
                         "at most 1.79 N"),
                r.out);
   }
+}
+
+// design --json carries the static reasons that the text prints when nothing completes
+// (static_reasons, as a search's, of the form static_reasons_form_index), and none ([] and null)
+// when a form completes; Python's dict is the same.
+BOOST_AUTO_TEST_CASE(the_json_says_why_nothing_flies_as_the_text_does) {
+  const std::string weak = test::scratch_path("design-weak-json.json");
+  std::ofstream(weak) << R"({"rotor_force_max_n": 0.001})";
+  const std::string searched = "design --modules 3 --trajectory lissajous:1 --threads 1 --params " + weak;
+  const std::string unsearched =
+      "design --modules 3 --threads 1 --wrenches " + test::data_path("wrenches/lateral-and-yaw.csv");
+  for (const std::string& command : {searched, unsearched}) {
+    const auto text = test::run_cli(command);
+    const auto json = test::run_cli(command + " --json 2>/dev/null");
+    BOOST_TEST(json.exit_code == 1, json.out);
+    const auto j = nlohmann::json::parse(json.out);
+    BOOST_TEST_REQUIRE(j["static_reasons"].size() >= 1u, json.out);
+    for (const auto& reason : j["static_reasons"])
+      BOOST_TEST(contains(text.out, "static reason     " + reason["message"].get<std::string>()), text.out);
+    const long form = j["static_reasons_form_index"].get<long>();
+    if (command == searched) BOOST_TEST(form == j["designs"][0]["form_index"].get<long>());
+    else BOOST_TEST(j["designs"].empty());
+  }
+  const design::Options o = options(4, design::Mode::fast);
+  const design::Summary found = design::run_design(wrench_task(4), o);
+  BOOST_TEST_REQUIRE(found.ranked.front().completed());
+  const auto j = design::to_json(found, o);
+  BOOST_TEST(j["static_reasons"].empty());
+  BOOST_TEST(j["static_reasons_form_index"].is_null());
 }
 
 // The ranges --help states for --modules are the ones each method accepts.

@@ -20,6 +20,7 @@
 #include "modopt/outcome.hpp"
 #include "modopt/polyomino.hpp"
 #include "modopt/search/search.hpp"
+#include "modopt/static_feasibility.hpp"
 
 #include <functional>
 #include <optional>
@@ -92,6 +93,11 @@ struct Summary {
   std::string local_stop_reason;      // local: why the descent over forms ended
   double screen_wall_time_s = 0;      // fast, local: the screening's (and descent's) share of wall_time_s
   double wall_time_s = 0;
+  // When no form completed, why (docs/static_feasibility.md): the static bounds of the form
+  // static_reasons_form_index, the first-ranked or, when none was searched, first_form; no
+  // configuration of it meets them. Empty, and index -1, when a form completed (or there was none).
+  std::vector<StaticShortfall> static_reasons;
+  long static_reasons_form_index = -1;
 };
 
 struct Run {

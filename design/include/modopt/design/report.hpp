@@ -13,7 +13,8 @@ namespace modopt::design {
 nlohmann::json to_json(const Design& d);
 // mode, modules, the counts, stop_reason (null when every form was searched), local_stop_reason
 // (null but in local mode), wall_time_s,
-// best (null when no form completed) and designs (every row, best first).
+// best (null when no form completed), designs (every row, best first), and when no form
+// completed static_reasons (as a search's, of the form static_reasons_form_index; else [] and null).
 nlohmann::json to_json(const Summary& s, const Options& o);
 
 }  // namespace modopt::design

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <mutex>
 #include <new>
 
 namespace {
@@ -23,9 +24,23 @@ int fail(bool json, ExitCode code, const char* kind, const std::string& message)
   return code;
 }
 
+// glibc unwinds its own cleanup frames (pthread_once, under std::call_once) with libgcc_s, which
+// it dlopens when the first exception crosses one. Under ulimit -v that first exception, a search
+// thread's bad_alloc, found no memory for the dlopen, and glibc aborted ("libgcc_s.so.1 must be
+// installed for unwinding to work") in 1 of 10-40 designs at 10-11 threads. One exception through
+// call_once here, before any thread starts, loads it while memory is plenty.
+void load_the_unwinder() {
+  std::once_flag once;
+  try {
+    std::call_once(once, [] { throw 0; });
+  } catch (int) {
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  load_the_unwinder();
   modopt::remove_temporary_files_on_termination();  // Ctrl-C leaves no hidden half-written file
   bool json = false;
   for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;

@@ -65,11 +65,12 @@ if [ "$animate" = 1 ]; then
     echo "== animation (rect-2x5 along lissajous)"
     best=$("$modopt" search --form "$form" --method subgroup --json |
            "$python" -c 'import json, sys; print(json.load(sys.stdin)["best_config"])')
-    "$modopt" simulate --form "$form" --config "$best" --trajectory lissajous --out "$run" > /dev/null
-    echo "$best" > "${run%.csv}.config"  # the CSV has no stamp; --replot reads the configuration here
+    "$modopt" simulate --form "$form" --config "$best" --trajectory lissajous --out "$run" --overwrite > /dev/null
   fi
+  # The CSV's stamp names the configuration that flew (docs/simulate_output.md), so --replot reads it there.
+  config=$(sed -n '/^# config: /{s///p;q}' "$run")
   case "$mode" in full) frames=150 ;; quick) frames=60 ;; *) frames=10 ;; esac
   "$python" paper_figures/animate.py "$run" "$out/flight-rect-2x5.gif" --form "$form" --modopt "$modopt" --frames "$frames" \
-    --config "$(cat "${run%.csv}.config")"
+    --config "$config"
 fi
 echo "figures in $out/, CSV in $out/csv/, README tables in $out/tables.md"

@@ -76,6 +76,13 @@ def test_every_method_is_in_the_docstring():
         assert method in modopt.search.__doc__
 
 
+def test_every_key_of_a_row_is_in_the_docstring(rect):
+    row = modopt.search(rect, method="subgroup", trajectory="hover:0.1", threads=1)["rows"][0]
+    assert "peak_rotor_use" in row
+    for key in row:
+        assert key in modopt.search.__doc__, key
+
+
 def test_every_simulation_option_of_the_command_line_is_a_keyword(rect, cli):
     """rtol, atol, rk4 step and substeps, the roll gains and the divergence thresholds: each is
     accepted, changes what the command line's flag changes, and gives the same numbers."""

@@ -5,10 +5,15 @@
 # promise or input slower than 10 s; the input is kept in build-fuzz/findings/.
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
+usage="usage: scripts/fuzz.sh [SECONDS]   (each target runs SECONDS, a whole number, default 15)"
+case "$#:${1:-}" in
+  0:) seconds=15 ;;
+  1:-h | 1:--help) echo "$usage"; exit 0 ;;
+  *) [[ $# == 1 && "$1" =~ ^[1-9][0-9]*$ ]] || { echo "$usage" >&2; exit 2; }; seconds=$1 ;;
+esac
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 
-seconds=${1:-15}
 build=build-fuzz
 targets=(form_json form_picture form_spec trajectory_json parameter_file wrench_csv bit_string wrench_string results_row)
 json_targets=" form_json trajectory_json parameter_file "

@@ -5,9 +5,9 @@ Each form grows from one cell: at every step one cell of the frontier (free cell
 edge with the form, sorted) is added, chosen by random.Random(seed). The same (n, seed) always
 gives the same picture. Writes data/forms/random/poly-N-sSEED.txt:
     scripts/random_polyominoes.py [N:SEED ...]   (default: the suite's list below)"""
+import argparse
 import pathlib
 import random
-import sys
 
 SUITE = ["8:1", "8:2", "8:3", "8:4", "9:5", "9:6", "9:7", "9:8", "11:9", "11:10", "11:11", "11:12",
          "12:13", "12:14", "12:15", "12:16", "13:17", "13:18", "14:19", "14:20",
@@ -32,11 +32,25 @@ def picture(cells):
             for y in range(max(ys), min(ys) - 1, -1)]
 
 
+def size_and_seed(item):
+    """N:SEED as two integers, N at least 1; anything else is a usage error (exit 2)."""
+    try:
+        n, seed = (int(v) for v in item.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{item}' is not N:SEED (two integers)") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"'{item}': N must be at least 1")
+    return n, seed
+
+
 def main():
+    parser = argparse.ArgumentParser(description="Writes data/forms/random/poly-N-sSEED.txt, one seeded random "
+                                     "polyomino of N modules each (default: bench_guided's list).")
+    parser.add_argument("forms", nargs="*", type=size_and_seed, metavar="N:SEED")
+    forms = parser.parse_args().forms or [size_and_seed(item) for item in SUITE]
     out = pathlib.Path(__file__).resolve().parent.parent / "data" / "forms" / "random"
     out.mkdir(parents=True, exist_ok=True)
-    for item in sys.argv[1:] or SUITE:
-        n, seed = (int(v) for v in item.split(":"))
+    for n, seed in forms:
         path = out / f"poly-{n}-s{seed}.txt"
         lines = [f"name: poly-{n}-s{seed} (random polyomino, scripts/random_polyominoes.py n={n} seed={seed})"]
         path.write_text("\n".join(lines + picture(grow(n, seed))) + "\n")

@@ -3,13 +3,21 @@
 #   scripts/test.sh             Release build in build/
 #   scripts/test.sh --sanitize  AddressSanitizer + UBSan build in build-sanitize/
 set -euo pipefail
+usage="usage: scripts/test.sh [--sanitize]"
+sanitize=0
+case "$#:${1:-}" in
+  0:) ;;
+  1:--sanitize) sanitize=1 ;;
+  1:-h | 1:--help) echo "$usage"; exit 0 ;;
+  *) echo "$usage" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 jobs=$(nproc)  # before OMP_NUM_THREADS=1 below, which GNU nproc obeys
 
 build_dir=build
 flags=(-DCMAKE_BUILD_TYPE=Release)
-if [ "${1:-}" = "--sanitize" ]; then
+if [ "$sanitize" = 1 ]; then
   build_dir=build-sanitize
   # Line tables (-g1) are all the sanitizers' stack traces need; full -g made the build a fifth slower.
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DMODOPT_SANITIZE=ON

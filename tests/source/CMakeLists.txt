@@ -14,3 +14,8 @@ set_tests_properties(header_placement PROPERTIES PASS_REGULAR_EXPRESSION "header
 # rewrites the ones that are not.
 add_test(NAME source_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(source_format PROPERTIES PASS_REGULAR_EXPRESSION "check_format: [0-9]+ C\\+\\+ files formatted")
+
+# scripts/test.sh, fuzz.sh and random_polyominoes.py: --help and an unknown argument do no work.
+add_test(NAME script_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/script_usage.sh ${Python3_EXECUTABLE}
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/script_usage)
+set_tests_properties(script_usage PROPERTIES PASS_REGULAR_EXPRESSION "script usage: 3 scripts")

@@ -71,6 +71,7 @@ void run(const study::StudyContext& ctx) {
 
 int main(int argc, char** argv) {
   return study::run_study(argc, argv, "study_flight",
-                          "A structure flying its SubGroup configuration (paper Figs. 10-11); writes long-format CSV.",
-                          run);
+                          "A structure flying its SubGroup configuration (paper Figs. 10-11; the suites fig10 and "
+                          "fig11); writes long-format CSV.",
+                          run, "fig10");
 }

@@ -12,9 +12,10 @@ void StudyContext::progress(long done, long total, const std::string& what) cons
 }
 
 int run_study(int argc, char** argv, const std::string& study, const std::string& description,
-              const std::function<void(const StudyContext&)>& body) {
+              const std::function<void(const StudyContext&)>& body, const std::string& default_suite) {
   CLI::App app(description, study);
-  std::string suite_path = std::string(MODOPT_DATA_DIR) + "/suites/" + study + ".json";
+  std::string suite_path =
+      std::string(MODOPT_DATA_DIR) + "/suites/" + (default_suite.empty() ? study : default_suite) + ".json";
   std::string mode = "full", out = study + ".csv";
   bool quiet = false;
   app.add_option("--suite", suite_path, "suite file (JSON)")->capture_default_str();

@@ -1,7 +1,8 @@
 #pragma once
 // The command line every study executable shares:
 //   NAME [--suite FILE] [--mode full|quick|tiny] [--out FILE.csv] [--quiet]
-// The default suite is data/suites/NAME.json of the source tree; progress goes to stderr.
+// The default suite is data/suites/NAME.json of the source tree, or default_suite.json when the
+// study names one (study_flight: fig10); progress goes to stderr.
 #include "suite.hpp"
 
 #include <functional>
@@ -20,6 +21,6 @@ struct StudyContext {
 // Parses the arguments, loads the suite and runs `body`; prints errors (bad arguments, bad
 // suite, failures inside the study) on stderr and returns the process exit code.
 int run_study(int argc, char** argv, const std::string& study, const std::string& description,
-              const std::function<void(const StudyContext&)>& body);
+              const std::function<void(const StudyContext&)>& body, const std::string& default_suite = "");
 
 }  // namespace modopt::study

@@ -1,9 +1,14 @@
 # Every study in tiny mode: documented CSV columns, then its figure script (docs/benchmarks.md).
 set(suites ${PROJECT_SOURCE_DIR}/data/suites)
 set(figures ${PROJECT_SOURCE_DIR}/paper_figures)
+# A study's default suite (its name; study_flight's is fig10) runs without --suite, so that each default exists.
 function(modopt_study_test name study suite script header)
+  set(suite_arg ${suites}/${suite}.json)
+  if(suite STREQUAL study OR (study STREQUAL "study_flight" AND suite STREQUAL "fig10"))
+    set(suite_arg default=${suite_arg})
+  endif()
   add_test(NAME study_${name}
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiny_study.sh ${Python3_EXECUTABLE} $<TARGET_FILE:${study}> ${suites}/${suite}.json
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiny_study.sh ${Python3_EXECUTABLE} $<TARGET_FILE:${study}> ${suite_arg}
             ${CMAKE_CURRENT_BINARY_DIR} ${name} ${figures}/${script}.py "${header}")
   set_tests_properties(study_${name} PROPERTIES FIXTURES_SETUP study_csv)
 endfunction()

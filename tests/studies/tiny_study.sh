@@ -2,13 +2,19 @@
 # One study in tiny mode, then its figure script on that CSV:
 #   tiny_study.sh PYTHON STUDY_EXE SUITE OUT_DIR NAME FIGURE_SCRIPT EXPECTED_HEADER
 # Fails unless the study exits 0, its CSV has exactly the documented columns and at least one
-# row, and the figure script writes a non-empty PNG and PDF.
+# row, and the figure script writes a non-empty PNG and PDF. SUITE given as default=FILE is the
+# study's default suite: the study runs without --suite, and its CSV must name FILE.
 set -euo pipefail
 python=$1 exe=$2 suite=$3 out=$4 name=$5 script=$6 expected=$7
 mkdir -p "$out"
 csv="$out/$name.csv"
 rm -f "$csv" "$out/$name.png" "$out/$name.pdf"
-"$exe" --suite "$suite" --mode tiny --quiet --out "$csv"
+if [[ "$suite" == default=* ]]; then
+  "$exe" --mode tiny --quiet --out "$csv"
+  grep -qx "# suite: ${suite#default=}" "$csv" || { echo "$csv does not name the default suite ${suite#default=}"; exit 1; }
+else
+  "$exe" --suite "$suite" --mode tiny --quiet --out "$csv"
+fi
 header=$(sed -n '/^#/!{p;q}' "$csv")
 if [ "$header" != "$expected" ]; then
   echo "columns differ from the documented ones:"; echo "  got      $header"; echo "  expected $expected"; exit 1

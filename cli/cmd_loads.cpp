@@ -2,6 +2,7 @@
 // peak utilisation per dock and when, peak force and moment per straight cut, the worst dock.
 #include "commands.hpp"
 #include "common.hpp"
+#include "flight_stamp.hpp"
 #include "modopt/errors.hpp"
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/json_fields.hpp"
@@ -15,6 +16,8 @@
 
 namespace modopt::cli {
 namespace {
+
+constexpr const char* kSeriesMagic = "# modopt loads time series v1";
 
 struct LoadsOptions {
   FormOptions form;
@@ -39,7 +42,10 @@ void run(const LoadsOptions& o) {
   const simulation::Result& r = flight.result;
   if (!o.out.empty()) {
     AtomicFile csv(o.out, o.overwrite);  // in place only once complete (output_file.hpp)
-    csv.stream() << std::setprecision(10) << "t_s";
+    // simulate --out's stamp, and the magnets, which the module line leaves out (docs/dock_loads.md).
+    search::ResultsStamp stamp = flight_stamp(s, o.config, *trajectory, options);
+    stamp.fields.push_back({"dock", dock.describe()});
+    csv.stream() << kSeriesMagic << '\n' << search::stamp_text(stamp) << std::setprecision(10) << "t_s";
     for (const Dock& d : rec.docks()) csv.stream() << ",dock_" << d.first << "_" << d.second;
     csv.stream() << '\n';
     const experiment::DockSeries& series = *flight.series;

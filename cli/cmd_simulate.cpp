@@ -1,6 +1,7 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
+#include "flight_stamp.hpp"
 #include "margins_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/search/results_file.hpp"
@@ -57,17 +58,6 @@ class CsvSeries final : public simulation::Observer {
   std::ostream& out_;
 };
 
-// The structure's lines of a results stamp, then what a flight adds: the configuration, the
-// trajectory and the simulation settings, each at full precision.
-search::ResultsStamp series_stamp(const Structure& s, const std::string& config, const Trajectory& trajectory,
-                                  const simulation::Options& options) {
-  search::ResultsStamp stamp = search::structure_stamp(s);
-  stamp.fields.push_back({"config", config});
-  stamp.fields.push_back({"trajectory", trajectory.signature()});
-  stamp.fields.push_back({"simulation", options.describe()});
-  return stamp;
-}
-
 // Position and attitude errors; `when` qualifies them for a run that stopped early.
 void print_tracking(const simulation::Result& r, const std::string& when) {
   std::cout << "  position error    rms " << r.rms_position_error_m * 100 << " cm, max " << r.max_position_error_m * 100
@@ -97,7 +87,7 @@ void run(const SimulateOptions& o) {
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
     csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    series = std::make_unique<CsvSeries>(csv->stream(), series_stamp(s, e.config, *trajectory, options), s.size());
+    series = std::make_unique<CsvSeries>(csv->stream(), flight_stamp(s, e.config, *trajectory, options), s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
   if (csv) csv->commit();

@@ -103,7 +103,8 @@ def test_loads(cli, rect, tmp_path):
     assert py["outcome"] == c["outcome"] == "completed"
     assert py["worst_dock"] == c["worst_dock"] and py["peak_utilisation"] == c["peak_utilisation"] > 0
     assert py["docks"] == c["docks"] and py["cuts"] == c["cuts"]
-    series = np.loadtxt(out, delimiter=",", skiprows=1)
+    lines = [line for line in out.read_text().splitlines() if not line.startswith("#")]  # the stamp
+    series = np.loadtxt(lines[1:], delimiter=",")
     np.testing.assert_allclose(py["t"], series[:, 0], rtol=1e-9)
     np.testing.assert_allclose(py["utilisation"], series[:, 1:], rtol=1e-9, atol=1e-12)
     assert py["utilisation"].shape == (len(py["t"]), len(c["docks"]))

@@ -264,8 +264,24 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   std::filesystem::remove(csv);
   const auto series = test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --out " + csv);
   BOOST_TEST(series.exit_code == 0, series.out);
-  std::ifstream in(csv);
-  std::string header;
+  // The stamp is simulate --out's of the same flight (its first line aside) and the magnets.
+  const std::string flight = test::scratch_path("loads-flight.csv");
+  std::filesystem::remove(flight);
+  BOOST_TEST(test::run_cli("simulate --form line:3 --config 000 --trajectory hover:0.1 --out " + flight).exit_code == 0);
+  std::ifstream in(csv), flown(flight);
+  std::string line, header, flown_line;
+  std::getline(in, line);
+  BOOST_TEST(line == "# modopt loads time series v1");
+  std::getline(flown, flown_line);
+  int stamp_lines = 0;
+  while (std::getline(flown, flown_line) && flown_line.rfind("# ", 0) == 0) {
+    std::getline(in, line);
+    BOOST_TEST(line == flown_line);
+    ++stamp_lines;
+  }
+  BOOST_TEST(stamp_lines >= 7);  // form, modules, spacing, module, config, trajectory, simulation
+  std::getline(in, line);
+  BOOST_TEST(line == "# dock: " + DockParams{}.describe());
   std::getline(in, header);
   BOOST_TEST(header == "t_s,dock_0_1,dock_1_2");
   int rows = 0;

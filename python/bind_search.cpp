@@ -140,8 +140,9 @@ void bind_search(py::module_& m) {
       "and, with rows=True, rows: a list of\n"
       "dicts (bits, rank, outcome, reason, effort_n_s [None unless completed], time_reached_s,\n"
       "control_steps, the margins peak_rotor_use, peak_roll_rad [rad], saturated_rotor_updates and\n"
-      "peak_dock_utilisation [None without dock loads; docs/results.md], wall_time_s), in the file's order. Ctrl-C raises KeyboardInterrupt after the\n"
-      "current row is written; resume=True then completes the file to the uninterrupted result.";
+      "peak_dock_utilisation [None without dock loads; docs/results.md], wall_time_s), in the file's\n"
+      "order. Ctrl-C raises KeyboardInterrupt after the current row is written; resume=True then\n"
+      "completes the file to the uninterrupted result.";
   m.def("search", &run, py::arg("structure"), py::kw_only(), py::arg("trajectory") = py::none(),
         py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,

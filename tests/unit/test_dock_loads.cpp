@@ -267,7 +267,8 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   // The stamp is simulate --out's of the same flight (its first line aside) and the magnets.
   const std::string flight = test::scratch_path("loads-flight.csv");
   std::filesystem::remove(flight);
-  BOOST_TEST(test::run_cli("simulate --form line:3 --config 000 --trajectory hover:0.1 --out " + flight).exit_code == 0);
+  const auto flown_run = test::run_cli("simulate --form line:3 --config 000 --trajectory hover:0.1 --out " + flight);
+  BOOST_TEST(flown_run.exit_code == 0, flown_run.out);
   std::ifstream in(csv), flown(flight);
   std::string line, header, flown_line;
   std::getline(in, line);

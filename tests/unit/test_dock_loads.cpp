@@ -265,24 +265,25 @@ BOOST_AUTO_TEST_CASE(loads_command_reports_every_dock_and_cut) {
   const auto series = test::run_cli("loads --form line:3 --config 000 --trajectory hover:0.1 --out " + csv);
   BOOST_TEST(series.exit_code == 0, series.out);
   // The stamp is simulate --out's of the same flight (its first line aside) and the magnets.
-  const std::string flight = test::scratch_path("loads-flight.csv");
-  std::filesystem::remove(flight);
-  const auto flown_run = test::run_cli("simulate --form line:3 --config 000 --trajectory hover:0.1 --out " + flight);
+  const std::string flight_csv = test::scratch_path("loads-flight.csv");
+  std::filesystem::remove(flight_csv);
+  const auto flown_run =
+      test::run_cli("simulate --form line:3 --config 000 --trajectory hover:0.1 --out " + flight_csv);
   BOOST_TEST(flown_run.exit_code == 0, flown_run.out);
-  std::ifstream in(csv), flown(flight);
-  std::string line, header, flown_line;
-  std::getline(in, line);
-  BOOST_TEST(line == "# modopt loads time series v1");
+  std::ifstream in(csv), flown(flight_csv);
+  std::string got, header, flown_line;
+  std::getline(in, got);
+  BOOST_TEST(got == "# modopt loads time series v1");
   std::getline(flown, flown_line);
   int stamp_lines = 0;
   while (std::getline(flown, flown_line) && flown_line.rfind("# ", 0) == 0) {
-    std::getline(in, line);
-    BOOST_TEST(line == flown_line);
+    std::getline(in, got);
+    BOOST_TEST(got == flown_line);
     ++stamp_lines;
   }
   BOOST_TEST(stamp_lines >= 7);  // form, modules, spacing, module, config, trajectory, simulation
-  std::getline(in, line);
-  BOOST_TEST(line == "# dock: " + DockParams{}.describe());
+  std::getline(in, got);
+  BOOST_TEST(got == "# dock: " + DockParams{}.describe());
   std::getline(in, header);
   BOOST_TEST(header == "t_s,dock_0_1,dock_1_2");
   int rows = 0;

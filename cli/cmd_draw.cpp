@@ -31,26 +31,11 @@ void run(const DrawCliOptions& o) {
   std::optional<Config> k;
   if (o.has_config) k = parse_config(o.config, s.size());
   DrawOptions draw = o.draw;
-  nlohmann::json loads;
-  std::string flight_failure;  // with --loads, why the flight did not complete
+  experiment::DrawnLoads loads;
   if (!o.loads.empty()) {
     if (!k) throw std::invalid_argument("--loads needs --config: the configuration to fly");
-    const auto trajectory = load_trajectory(o.loads);
-    const experiment::DockFlight flight =
-        experiment::fly_with_dock_loads(s, *k, *trajectory, simulation::Options{}, s.params().dock);
-    const simulation::Result& r = flight.result;
-    if (flight.recorder->samples() > 0)  // else the docks stay uncoloured: nothing was measured
-      for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);
-    const nlohmann::json measured = experiment::dock_loads_to_json(s, *flight.recorder);
-    loads = {{"trajectory", trajectory->name()},
-             {"outcome", to_string(r.outcome)},
-             {"worst_dock", measured["worst_dock"]},
-             {"peak_utilisation", measured["peak_utilisation"]}};
-    if (!r.completed())
-      flight_failure = "the flight along " + trajectory->name() + " stopped at t = " + format_number(r.time_reached_s) +
-                       " s, " + to_string(r.outcome) + (r.reason.empty() ? "" : ": " + r.reason) + "; " +
-                       (draw.dock_utilisation.empty() ? "the docks are not coloured"
-                                                      : "the docks show the loads of the time flown only");
+    loads = experiment::loads_for_drawing(s, *k, *load_trajectory(o.loads));
+    draw.dock_utilisation = loads.dock_utilisation;
   }
   const std::string svg = draw_svg(s, k ? &*k : nullptr, draw);
   if (!o.out.empty()) {
@@ -64,7 +49,7 @@ void run(const DrawCliOptions& o) {
                         {"config", o.config},
                         {"subgroups", o.draw.show_subgroups},
                         {"axes", o.draw.show_axes}};
-    if (!loads.is_null()) j["loads"] = loads;
+    if (!o.loads.empty()) j["loads"] = loads.summary;
     if (o.out.empty()) j["svg"] = svg;
     else j["out"] = o.out;
     print_json(j);
@@ -72,7 +57,7 @@ void run(const DrawCliOptions& o) {
     std::cout << svg;
   }
   if (!std::cout.flush()) throw std::runtime_error("writing to stdout failed");
-  if (!flight_failure.empty()) throw NegativeOutcome(flight_failure);
+  if (!loads.failure.empty()) throw NegativeOutcome(loads.failure);
 }
 
 }  // namespace

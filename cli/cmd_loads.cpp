@@ -4,7 +4,6 @@
 #include "common.hpp"
 #include "modopt/errors.hpp"
 #include "modopt/experiment/dock_flight.hpp"
-#include "modopt/json_fields.hpp"
 #include "modopt/output_file.hpp"
 
 #include <algorithm>
@@ -51,15 +50,8 @@ void run(const LoadsOptions& o) {
     }
     csv.commit();
   }
-  nlohmann::json j = experiment::dock_loads_to_json(s, rec);
-  j["outcome"] = to_string(r.outcome);
-  j["reason"] = r.reason;
-  j["simulated_time_s"] = r.time_reached_s;
-  j["config"] = o.config;
-  j["trajectory"] = trajectory->name();
-  j["dock_parameters"] = fields_to_json(dock);
   if (o.form.json) {
-    print_json(j);
+    print_json(experiment::loads_to_json(s, k, *trajectory, flight, dock));
   } else {
     std::cout << "dock loads of " << o.config << " on " << s.form().name << " along " << trajectory->name() << ": "
               << to_string(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")") << " over " << r.time_reached_s

@@ -54,9 +54,9 @@ experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on
 // Everything one process searches with, validated before any results file is touched. Every file
 // is read here once: a pipe (--params <(...)) gives its text to the first reading only.
 search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experiment::PreparedSearch& in,
-                          EffortAccuracy& accuracy) {
+                          experiment::EffortAccuracy& accuracy) {
   const experiment::Experiment e = search_experiment(o, ranks_on_node);
-  accuracy = effort_accuracy(e);
+  accuracy = experiment::effort_accuracy(e);
   in = experiment::prepare_search(e);
   std::string stamp;
   for (const auto& [key, value] : in.stamp().fields) stamp += key + ": " + value + "\n";
@@ -76,7 +76,7 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const EffortAccuracy& accuracy,
+void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const experiment::EffortAccuracy& accuracy,
           search::RemoteWorkers* remote) {
   const Structure& s = *in.structure;
   const search::Options& so = in.options;
@@ -96,7 +96,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
   }
   ProgressMeter meter;
   if (!o.quiet && isatty(STDERR_FILENO)) run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
-  TopRows top(static_cast<std::size_t>(std::max(1, o.top.value_or(1))));  // the best row's margins at least
+  experiment::TopRows top(static_cast<std::size_t>(std::max(1, o.top.value_or(1))));  // the best row's margins at least
   run.on_resumed_row = run.on_row = [&top](const search::Row& row) { top.add(row); };
   const search::Result r = experiment::run_search(in, run);
   meter.finish();
@@ -107,7 +107,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
     nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
     summary["best_row"] = best ? experiment::to_json(*best) : nlohmann::json();
-    if (o.top) summary["top"] = top_json(top.rows(), accuracy, top_scope(r, s.size()));
+    if (o.top) summary["top"] = experiment::top_json(top.rows(), accuracy, experiment::top_scope(r, s.size()));
     print_json(summary);
   } else {
     print_search_table(std::cout, r, s, /*wrench_set=*/!in.trajectory, {best, o.top ? &top.rows() : nullptr, accuracy});
@@ -122,7 +122,7 @@ void run(const SearchCliOptions& o) {
     return;
   }
   experiment::PreparedSearch in;
-  EffortAccuracy accuracy;
+  experiment::EffortAccuracy accuracy;
   run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in, accuracy); },
                    [&](search::RemoteWorkers* remote) { lead(o, in, accuracy, remote); });
 }

@@ -99,7 +99,8 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
   if (found) {
     if (margins.best && !wrench_set) print_margins(out, margins.best->run, s.params());  // a wrench set has none
     if (margins.top)
-      print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), wrench_set, s.params().roll_limit_rad);
+      print_top(out, *margins.top, margins.accuracy, experiment::top_scope(r, s.size()), wrench_set,
+                s.params().roll_limit_rad);
     return;
   }
   if (!r.message.empty()) out << r.message << '\n';

@@ -15,7 +15,7 @@ namespace modopt::cli {
 struct SearchMargins {
   const search::Row* best = nullptr;              // none: no margins line
   const std::vector<search::Row>* top = nullptr;  // none: no --top table
-  EffortAccuracy accuracy;
+  experiment::EffortAccuracy accuracy;
 };
 
 // Header, one row, the configurations column's meaning, then the margins or, when nothing

@@ -1,8 +1,5 @@
 #include "search_top.hpp"
 
-#include "modopt/experiment/report.hpp"
-#include "modopt/subgroups.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -11,10 +8,6 @@
 namespace modopt::cli {
 namespace {
 
-bool better(const search::Row& a, const search::Row& b) {
-  return a.run.effort_n_s != b.run.effort_n_s ? a.run.effort_n_s < b.run.effort_n_s : a.bits < b.bits;
-}
-
 std::string cell(double x, int precision) {
   if (std::isnan(x)) return "-";
   std::ostringstream s;
@@ -22,14 +15,8 @@ std::string cell(double x, int precision) {
   return s.str();
 }
 
-// "every configuration", "runs flown to completion" (the bound stopped some), "configurations flown".
-const char* ranks_among(const TopScope& scope) {
-  if (scope.stopped_at_bound) return "runs flown to completion";
-  return scope.every_configuration ? "every configuration" : "configurations flown";
-}
-
 // What the ranks leave out, after "top K": "" when the method flew every configuration to the end.
-std::string scope_caption(const TopScope& scope) {
+std::string scope_caption(const experiment::TopScope& scope) {
   if (scope.stopped_at_bound)
     return " of the runs flown to completion; the " + std::to_string(scope.stopped_at_bound) +
            " runs stopped at the bound are not ranked";
@@ -39,7 +26,7 @@ std::string scope_caption(const TopScope& scope) {
 }
 
 // After the accuracy sentence: what it cannot rule out.
-std::string scope_caveat(const TopScope& scope, const EffortAccuracy& accuracy) {
+std::string scope_caveat(const experiment::TopScope& scope, const experiment::EffortAccuracy& accuracy) {
   if (scope.stopped_at_bound)
     return "the " + std::to_string(scope.stopped_at_bound) +
            " runs stopped at the bound are worse than the best by an amount not measured, possibly less than the "
@@ -53,48 +40,8 @@ std::string scope_caveat(const TopScope& scope, const EffortAccuracy& accuracy) 
 
 }  // namespace
 
-TopScope top_scope(const search::Result& r, int modules) {
-  const ConfigCount space = exhaustive_count(modules);
-  return {r.pruned_bound, r.configurations_simulated,
-          space.fits && static_cast<std::uint64_t>(r.configurations_simulated) == space.exact};
-}
-
-void TopRows::add(const search::Row& row) {
-  if (!row.run.completed() || k_ == 0) return;
-  if (rows_.size() == k_ && !better(row, rows_.back())) return;
-  // A configuration is one row (search methods revisit none), so no duplicate check.
-  rows_.insert(std::upper_bound(rows_.begin(), rows_.end(), row, better), row);
-  if (rows_.size() > k_) rows_.pop_back();
-}
-
-EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
-  if (!e.wrenches.empty()) return {0, "wrench set: sums of exact allocations, equal efforts only"};
-  const simulation::IntegratorOptions& o = e.simulation.integrator;
-  const double control_rate_hz = e.simulation.control_rate_hz;
-  // The documented error, 5e-7 relative against CVODE at rtol 1e-10, is for the defaults: split
-  // with 2 substeps of a 200 Hz period, and RK4 at h = 1.25 ms; both are 4th order in the step.
-  constexpr double kDefaultError = 5e-7;
-  if (o.scheme == simulation::Scheme::split) {
-    const double ratio = (200.0 / control_rate_hz) * (2.0 / o.split_substeps);
-    return {kDefaultError * std::pow(ratio, 4),
-            "split scheme: 5e-7 relative against tight CVODE at 2 substeps of a 200 Hz period (docs/architecture.md), "
-            "scaled by step^4"};
-  }
-  if (o.scheme == simulation::Scheme::rk4)
-    return {kDefaultError * std::pow(o.settings.rk4_step_s / 1.25e-3, 4),
-            "rk4: 5e-7 relative against tight CVODE at h = 1.25 ms (docs/architecture.md), scaled by step^4"};
-  return {o.settings.rel_tol, "cvode: its relative tolerance rel_tol"};
-}
-
-int within_accuracy(const std::vector<search::Row>& top, double relative) {
-  if (top.empty()) return 0;
-  const double best = top.front().run.effort_n_s;
-  return static_cast<int>(std::count_if(
-      top.begin(), top.end(), [&](const search::Row& r) { return r.run.effort_n_s - best <= relative * best; }));
-}
-
-void print_top(std::ostream& out, const std::vector<search::Row>& top, const EffortAccuracy& accuracy,
-               const TopScope& scope, bool wrench_set, double roll_limit_rad) {
+void print_top(std::ostream& out, const std::vector<search::Row>& top, const experiment::EffortAccuracy& accuracy,
+               const experiment::TopScope& scope, bool wrench_set, double roll_limit_rad) {
   const double deg = 180 / M_PI;
   const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
   // A wrench set's effort is Σ‖u‖ in N, and its runs have no margins (docs/results.md).
@@ -128,7 +75,7 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
       out << "  " << std::setw(static_cast<int>(std::string(headers[c]).size())) << cells[c];
     out << '\n';
   }
-  const int tied = within_accuracy(top, accuracy.relative);
+  const int tied = experiment::within_accuracy(top, accuracy.relative);
   if (tied > 1)
     out << "the best " << tied << " differ by less than the effort's accuracy (" << cell(accuracy.relative, 2)
         << " relative; " << accuracy.source << "): the effort does not order them\n";
@@ -137,18 +84,6 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const Eff
         << cell(accuracy.relative, 2) << " relative; " << accuracy.source << ")\n";
   const std::string caveat = scope_caveat(scope, accuracy);
   if (!caveat.empty() && (top.size() > 1 || scope.stopped_at_bound)) out << caveat << '\n';
-}
-
-nlohmann::json top_json(const std::vector<search::Row>& top, const EffortAccuracy& accuracy, const TopScope& scope) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const search::Row& r : top) rows.push_back(experiment::to_json(r));
-  return {{"configurations", rows},
-          {"effort_accuracy_relative", accuracy.relative},
-          {"effort_accuracy_source", accuracy.source},
-          {"within_accuracy_of_best", within_accuracy(top, accuracy.relative)},
-          {"ranks_among", ranks_among(scope)},
-          {"configurations_flown", scope.flown},
-          {"stopped_at_bound", scope.stopped_at_bound}};
 }
 
 }  // namespace modopt::cli

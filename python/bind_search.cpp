@@ -8,6 +8,7 @@
 
 #include "modopt/experiment/report.hpp"
 #include "modopt/experiment/run.hpp"
+#include "modopt/experiment/top_rows.hpp"
 #include "modopt/field_reader.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/structure.hpp"
@@ -30,11 +31,23 @@ py::dict progress_dict(const search::Progress& p) {
   return d;
 }
 
-// Runs the prepared search with the results file `out` (None: none): the summary of
-// `modopt search --json` and, if keep_rows, every row (resumed and new) in the file's order.
-// on_row (None or a callable) gets each of those rows as a dict once it is written, under the GIL.
-py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool resume, bool overwrite,
-                      py::object progress, bool keep_rows, py::object on_row) {
+// None, or the K of `modopt search --top K`: an int of at least 1.
+std::optional<std::size_t> to_top(py::handle top) {
+  if (top.is_none()) return std::nullopt;
+  if (!py::isinstance<py::int_>(top) || py::isinstance<py::bool_>(top) || top.cast<long long>() < 1)
+    throw std::invalid_argument("top must be None or a whole number of at least 1, got " +
+                                py::repr(top).cast<std::string>());
+  return top.cast<std::size_t>();
+}
+
+// Runs the prepared search of experiment e with the results file `out` (None: none): the summary
+// of `modopt search --json` (with top: its "top") and, if keep_rows, every row (resumed and new) in
+// the file's order. on_row (None or a callable) gets each of those rows as a dict once it is
+// written, under the GIL.
+py::dict run_prepared(const experiment::Experiment& e, const experiment::PreparedSearch& p, py::object out, bool resume,
+                      bool overwrite, py::object progress, py::handle top_count, bool keep_rows, py::object on_row) {
+  const std::optional<std::size_t> top_k = to_top(top_count);
+  experiment::TopRows top(top_k.value_or(0));
   experiment::SearchRun run;
   if (!out.is_none()) run.out = to_path(out, "out");
   run.resume = resume, run.overwrite = overwrite;
@@ -43,6 +56,7 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
   // Both run while the search holds no GIL.
   const auto hand_over = [&](const search::Row& r) {
     if (keep_rows) rows.push_back(r);
+    top.add(r);
     if (on_row.is_none()) return;
     py::gil_scoped_acquire gil;
     on_row(to_python(experiment::to_json(r)));
@@ -85,12 +99,15 @@ py::dict run_prepared(const experiment::PreparedSearch& p, py::object out, bool 
     for (const auto& row : rows) row_list.append(to_python(experiment::to_json(row)));
     d["rows"] = row_list;
   }
+  if (top_k)
+    d["top"] = to_python(experiment::top_json(top.rows(), experiment::effort_accuracy(e),
+                                              experiment::top_scope(r, p.structure->size())));
   return d;
 }
 
 py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads, py::object out,
              bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object budget,
-             py::object wrenches, bool keep_rows, py::object on_row, const py::kwargs& kwargs) {
+             py::object wrenches, py::object top, bool keep_rows, py::object on_row, const py::kwargs& kwargs) {
   // Everything is validated before the results file is touched, as on the command line.
   experiment::Experiment e;
   e.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -100,7 +117,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
   read_fields(e.search, PySource(settings, "search"), "search option");
   e.simulation = to_simulation_options(kwargs);
   set_task(e, trajectory, wrenches, kwargs);
-  return run_prepared(experiment::prepare_search(e, s), out, resume, overwrite, progress, keep_rows, on_row);
+  return run_prepared(e, experiment::prepare_search(e, s), out, resume, overwrite, progress, top, keep_rows, on_row);
 }
 
 experiment::Experiment experiment_from_dict(py::handle d) {
@@ -126,6 +143,9 @@ void bind_search(py::module_& m) {
       "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"
       "instead of the trajectory (then only allocator and allocation apply; a trajectory too is refused).\n"
+      "top: None, or K >= 1 for the result's \"top\" of `modopt search --top K --json`: the K completed\n"
+      "configurations of least effort, which of them the effort's accuracy cannot order, and which runs\n"
+      "they rank (configurations, effort_accuracy_relative, within_accuracy_of_best, ranks_among, ...).\n"
       "rows: True to return every row; False keeps none, so that memory does not grow with 2^n\n"
       "(the rows are in out=); \"iterator\" gives a generator of the rows as they are written, whose\n"
       "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) "
@@ -145,7 +165,8 @@ void bind_search(py::module_& m) {
         py::arg("method") = search::to_string(search::Options{}.method), py::arg("threads") = py::none(),
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         py::arg("progress") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("budget") = 0,
-        py::arg("wrenches") = py::none(), py::arg("rows") = true, py::arg("on_row") = py::none(), doc.c_str());
+        py::arg("wrenches") = py::none(), py::arg("top") = py::none(), py::arg("rows") = true,
+        py::arg("on_row") = py::none(), doc.c_str());
 
   py::class_<experiment::Experiment>(m, "Experiment",
                                      "A whole experiment (form, module parameters, task, simulation and search\n"
@@ -163,11 +184,13 @@ void bind_search(py::module_& m) {
       .def(
           "search",
           [](const experiment::Experiment& e, py::object out, bool resume, bool overwrite, py::object progress,
-             bool keep_rows, py::object on_row) {
-            return run_prepared(experiment::prepare_search(e), out, resume, overwrite, progress, keep_rows, on_row);
+             py::object top, bool keep_rows, py::object on_row) {
+            return run_prepared(e, experiment::prepare_search(e), out, resume, overwrite, progress, top, keep_rows,
+                                on_row);
           },
           py::kw_only(), py::arg("out") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
-          py::arg("progress") = py::none(), py::arg("rows") = true, py::arg("on_row") = py::none(),
+          py::arg("progress") = py::none(), py::arg("top") = py::none(), py::arg("rows") = true,
+          py::arg("on_row") = py::none(),
           "Runs the experiment's search as modopt.search() does, with the same results file and stamp\n"
           "as `modopt search --experiment FILE --out OUT`.");
 }

@@ -17,10 +17,10 @@ namespace {
 static_assert(sizeof(Cell) == 2 * sizeof(int), "Form.cells views Cell as two ints");
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "Structure.positions views Vector3d as 3 doubles");
 
-py::dict rank_dict(const Structure& s, py::handle config, double rel_tol) {
+py::dict rank_dict(const Structure& s, py::handle config, double rank_tol) {
   const Config k = to_config(config, s.size());
   RankOptions options;
-  options.rel_tol = rel_tol;
+  options.rel_tol = rank_tol;
   options.validate();
   const RankReport r = analyze_rank(s, k, options);
   std::vector<double> basis;
@@ -163,10 +163,11 @@ void bind_structure(py::module_& m) {
         return "modopt.Structure('" + s.form().name + "', n=" + std::to_string(s.size()) + ")";
       });
 
-  m.def("rank", &rank_dict, py::arg("structure"), py::arg("config"), py::arg("rel_tol") = kDefaultRankTol,
+  m.def("rank", &rank_dict, py::arg("structure"), py::arg("config"), py::arg("rank_tol") = kDefaultRankTol,
         "Rank and singularity of S(k) (paper Sec. III-B) from the singular values of A(k).\n\n"
-        "config: bit string, list of 0/1 or int/bool array of n bits. rel_tol: sigma_i counts when\n"
-        "sigma_i > rel_tol sigma_max. Returns a dict: rank (int), singular (bool), singular_values ((6,)\n"
+        "config: bit string, list of 0/1 or int/bool array of n bits. rank_tol (search()'s and `--rank-tol`'s\n"
+        "name): sigma_i counts when sigma_i > rank_tol sigma_max. Returns a dict: rank (int), singular (bool), "
+        "singular_values ((6,)\n"
         "float64, descending), condition_number (float, inf when singular), tolerance, lost (list of str,\n"
         "the wrenches S(k) cannot produce, in words), lost_basis ((6 - rank, 6) float64, left null space\n"
         "in row-echelon form, wrench order Fx..Mz), config (str).");

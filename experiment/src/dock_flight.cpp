@@ -1,5 +1,8 @@
 #include "modopt/experiment/dock_flight.hpp"
 
+#include "modopt/json_fields.hpp"
+#include "modopt/params.hpp"
+
 #include <limits>
 
 namespace modopt::experiment {
@@ -63,6 +66,37 @@ nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoad
           {"cuts", cuts},
           {"worst_dock", worst < 0 ? nlohmann::json() : measured(worst)},
           {"peak_utilisation", measured(rec.peak_utilisation())}};
+}
+
+nlohmann::json loads_to_json(const Structure& s, const Config& k, const Trajectory& trajectory,
+                             const DockFlight& flight, const DockParams& dock) {
+  nlohmann::json j = dock_loads_to_json(s, *flight.recorder);
+  j["outcome"] = to_string(flight.result.outcome);
+  j["reason"] = flight.result.reason;
+  j["simulated_time_s"] = flight.result.time_reached_s;
+  j["config"] = to_string(k);
+  j["trajectory"] = trajectory.name();
+  j["dock_parameters"] = fields_to_json(dock);
+  return j;
+}
+
+DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory) {
+  const DockFlight flight = fly_with_dock_loads(s, k, trajectory, simulation::Options{}, s.params().dock);
+  const simulation::Result& r = flight.result;
+  DrawnLoads d;
+  if (flight.recorder->samples() > 0)  // else the docks stay uncoloured: nothing was measured
+    for (const auto& peak : flight.recorder->dock_peaks()) d.dock_utilisation.push_back(peak.utilisation);
+  const nlohmann::json measured = dock_loads_to_json(s, *flight.recorder);
+  d.summary = {{"trajectory", trajectory.name()},
+               {"outcome", to_string(r.outcome)},
+               {"worst_dock", measured["worst_dock"]},
+               {"peak_utilisation", measured["peak_utilisation"]}};
+  if (!r.completed())
+    d.failure =
+        "the flight along " + trajectory.name() + " stopped at t = " + format_number(r.time_reached_s) + " s, " +
+        to_string(r.outcome) + (r.reason.empty() ? "" : ": " + r.reason) + "; " +
+        (d.dock_utilisation.empty() ? "the docks are not coloured" : "the docks show the loads of the time flown only");
+  return d;
 }
 
 }  // namespace modopt::experiment

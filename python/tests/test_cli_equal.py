@@ -1,4 +1,5 @@
 """The Python results equal `modopt ... --json` on the paper's forms."""
+import json
 import math
 import os
 
@@ -140,3 +141,67 @@ def test_dock_aware_allocation_lowers_the_peak_of_a_flight(rect):
     # The allocation meets the limit at every update; the recorded thrusts follow the roll loop's
     # lag, so the flight's peak may sit slightly above it.
     assert held["peak_utilisation"] < 1.05 * limit
+
+
+# Arrays that modopt.loads adds to `modopt loads --json`; every other key is the command line's.
+LOADS_ARRAYS = {"t", "utilisation", "dock_modules", "dock_peak_utilisation", "dock_peak_time_s"}
+
+
+@pytest.mark.parametrize("dock", [None, {"magnet_pull_n": 1.7, "magnet_friction": 0.3, "cage_height_m": 0.05}])
+def test_loads_has_the_command_lines_keys_and_values(cli, tmp_path, dock):
+    """config, trajectory and dock_parameters too: the key set of `modopt loads --json`, value for value."""
+    params, args = None, []
+    if dock is not None:
+        params = {"dock": dock}
+        (tmp_path / "params.json").write_text(json.dumps(params))
+        args = ["--params", str(tmp_path / "params.json")]
+    py = modopt.loads(modopt.Structure(form_path("t-10.txt"), params=params), [0, 1] * 5, trajectory="lissajous:1")
+    c = cli("loads", "--form", form_path("t-10.txt"), "--config", "0101010101", "--trajectory", "lissajous:1", *args)
+    assert set(py) - LOADS_ARRAYS == set(c)
+    assert {k: v for k, v in py.items() if k not in LOADS_ARRAYS} == c
+    assert py["config"] == "0101010101" and py["trajectory"] == "lissajous"
+    if dock is not None:
+        assert all(py["dock_parameters"][k] == v for k, v in dock.items())
+
+
+def without_wall_times(top):
+    return {**top, "configurations": [{k: v for k, v in row.items() if k != "wall_time_s"}
+                                      for row in top["configurations"]]}
+
+
+@pytest.mark.parametrize("method,k", [("subgroup", 3), ("exhaustive-bound", 4), ("exhaustive", 2)])
+def test_search_top_is_the_command_lines(cli, method, k):
+    """top=K gives the "top" of `modopt search --top K --json` (row wall times aside)."""
+    s = modopt.Structure(form_path("rect-2x5.txt"))
+    py = modopt.search(s, method=method, trajectory="lissajous:2", threads=2, top=k, rows=False)
+    c = cli("search", "--form", form_path("rect-2x5.txt"), "--method", method, "--trajectory", "lissajous:2",
+            "--threads", "2", "--top", str(k))
+    assert without_wall_times(py["top"]) == without_wall_times(c["top"])
+    assert len(py["top"]["configurations"]) == k and py["top"]["configurations"][0]["bits"] == py["best_config"]
+    assert "top" not in modopt.search(s, method=method, trajectory="lissajous:2", threads=2, rows=False)
+
+
+def test_search_top_counts_resumed_rows_and_is_refused_when_not_a_count(tmp_path):
+    s = modopt.Structure(form_path("rect-2x5.txt"))
+    out = tmp_path / "rows.csv"
+    whole = modopt.search(s, method="subgroup", trajectory="lissajous:2", threads=1, top=2, out=out)
+    resumed = modopt.search(s, method="subgroup", trajectory="lissajous:2", threads=1, top=2, out=out, resume=True)
+    assert without_wall_times(resumed["top"]) == without_wall_times(whole["top"])
+    e = modopt.Experiment({"form": form_path("rect-2x5.txt"), "trajectory": "lissajous:2",
+                           "search": {"method": "subgroup", "threads": 1}})
+    assert without_wall_times(e.search(top=2)["top"]) == without_wall_times(whole["top"])
+    for bad in [0, -1, True, 2.0, "2"]:
+        with pytest.raises(ValueError, match="top must be None or a whole number of at least 1"):
+            modopt.search(s, method="subgroup", trajectory="hover:0.2", threads=1, top=bad)
+
+
+def test_rank_takes_rank_tol_as_search_and_the_command_line_do(cli):
+    s = modopt.Structure(form_path("rect-2x5.txt"))
+    bits = "0101010101"
+    for tol in [1e-9, 0.5]:
+        py = modopt.rank(s, bits, rank_tol=tol)
+        c = cli("rank", "--form", form_path("rect-2x5.txt"), "--config", bits, "--rank-tol", repr(tol))
+        assert (py["rank"], py["tolerance"], py["lost"]) == (c["rank"], c["tolerance"], c["lost"])
+    assert modopt.rank(s, bits, rank_tol=0.5)["rank"] < modopt.rank(s, bits)["rank"]
+    with pytest.raises(TypeError):
+        modopt.rank(s, bits, rel_tol=0.5)

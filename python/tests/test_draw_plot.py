@@ -89,3 +89,44 @@ def test_flight_plots_the_series_and_saves_png_and_pdf(tmp_path):
 def test_flight_refuses_what_is_not_a_run():
     with pytest.raises(ValueError, match="'roll' is missing"):
         modopt.plot.flight({"t": [], "position": [], "position_desired": [], "config": "0"})
+
+
+def cli_stdout(*args):
+    """`modopt ARGS` (no --json): its stdout as bytes and its exit code."""
+    import os
+    import subprocess
+
+    done = subprocess.run([os.environ["MODOPT_CLI"], *args], capture_output=True, check=False)
+    return done.stdout, done.returncode
+
+
+@pytest.mark.parametrize("name,bits,trajectory", [("rect-2x5.txt", "0100000110", "lissajous:2"),
+                                                   ("t-10.txt", "0101010101", "hover:1")])
+def test_draw_with_loads_is_the_command_lines_svg(name, bits, trajectory):
+    """loads= colours the docks as `modopt draw --loads` does: the same bytes (without a payload)."""
+    svg = modopt.draw(form_path(name), bits, loads=trajectory)
+    cli, code = cli_stdout("draw", "--form", form_path(name), "--config", bits, "--loads", trajectory)
+    assert code == 0 and svg.encode() == cli
+    assert 'class="worst-dock"' in svg and svg != modopt.draw(form_path(name), bits)
+    assert modopt.draw(modopt.Structure(form_path(name)), bits, loads=trajectory) == svg
+
+
+def test_draw_with_loads_reads_the_structures_magnets(tmp_path):
+    params = {"dock": {"magnet_pull_n": 0.4}}
+    (tmp_path / "weak.json").write_text('{"dock": {"magnet_pull_n": 0.4}}')
+    s = modopt.Structure(form_path("rect-2x5.txt"), params=params)
+    svg = modopt.draw(s, "0100000110", loads="lissajous:2", cage_px=30)
+    cli, code = cli_stdout("draw", "--form", form_path("rect-2x5.txt"), "--config", "0100000110", "--loads",
+                           "lissajous:2", "--cage-px", "30", "--params", str(tmp_path / "weak.json"))
+    assert code == 0 and svg.encode() == cli
+    assert svg != modopt.draw(form_path("rect-2x5.txt"), "0100000110", loads="lissajous:2", cage_px=30)
+
+
+def test_draw_with_loads_of_a_flight_that_fails_warns_and_draws():
+    """The command line prints the drawing and exits 1; Python returns it with a RuntimeWarning."""
+    with pytest.warns(RuntimeWarning, match="the docks are not coloured"):
+        svg = modopt.draw(form_path("rect-2x5.txt"), "0" * 10, loads="lissajous:1")
+    cli, code = cli_stdout("draw", "--form", form_path("rect-2x5.txt"), "--config", "0" * 10, "--loads", "lissajous:1")
+    assert code == 1 and svg.encode() == cli
+    with pytest.raises(ValueError, match="loads needs config"):
+        modopt.draw(form_path("rect-2x5.txt"), loads="lissajous:1")

@@ -1,6 +1,7 @@
 #pragma once
 // One flight with the load on every dock recorded (docs/dock_loads.md): the one path of
 // `modopt loads`, `modopt draw --loads` and Python's `modopt.loads`.
+#include "modopt/config.hpp"
 #include "modopt/simulation/dock_load_recorder.hpp"
 #include "modopt/trajectory.hpp"
 
@@ -35,5 +36,20 @@ std::string cut_name(const Cut& c);
 // dock and the peak: the object of `modopt loads --json`. A run that stopped before its first
 // control update has them all null.
 nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoadRecorder& recorder);
+
+// The whole object of `modopt loads --json` and Python's modopt.loads: dock_loads_to_json with the
+// flight's outcome, reason and simulated_time_s, the configuration, the trajectory's name and the
+// docks' magnets (dock_parameters).
+nlohmann::json loads_to_json(const Structure& s, const Config& k, const Trajectory& trajectory,
+                             const DockFlight& flight, const DockParams& dock);
+
+// `modopt draw --loads` and Python's draw(loads=...): k flown along the trajectory at the default
+// simulation settings with the structure's own magnets.
+struct DrawnLoads {
+  std::vector<double> dock_utilisation;  // each dock's peak, DrawOptions' colours; empty: nothing measured
+  nlohmann::json summary;                // trajectory, outcome, worst_dock, peak_utilisation
+  std::string failure;                   // why the flight did not complete and what the colours show; "" when it did
+};
+DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory);
 
 }  // namespace modopt::experiment

@@ -110,8 +110,8 @@ std::string best_svg(const design::Design& d, const ModuleParams& module) {
   return draw_svg(Structure(f, module), &k);
 }
 
-// Without --overwrite, before the design runs: no design-K.svg (K in 1..top) is in dir already,
-// as --out refuses an existing file (the directory is read, not top paths tried).
+// Without --overwrite or --resume, before the design runs: no design-K.svg (K in 1..top) is in dir
+// already, as --out refuses an existing file (the directory is read, not top paths tried).
 void refuse_existing_drawings(const std::string& dir, int top) {
   static const std::regex drawing("design-([1-9][0-9]{0,6})\\.svg");
   std::error_code error;  // a directory that does not exist holds none
@@ -159,11 +159,13 @@ void run(const DesignCliOptions& o) {
   if (o.budget) task.search.budget = *o.budget;
   task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const design::Options options = design_options(o);
-  if (!o.draw_best.empty() && !o.overwrite) refuse_existing_drawings(o.draw_best, o.top);
+  // A resumed design redraws its drawings: they are a function of the design file it continues.
+  const bool replace_drawings = o.overwrite || o.resume;
+  if (!o.draw_best.empty() && !replace_drawings) refuse_existing_drawings(o.draw_best, o.top);
   design::Run run;
   run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;
   const design::Summary s = design::run_design(task, options, run);
-  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top, o.overwrite);
+  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top, replace_drawings);
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
   // With --svg, stdout is the drawing or nothing: the table of a design that found none goes to stderr.
   std::ostream& text = o.svg ? std::cerr : std::cout;
@@ -214,13 +216,16 @@ void register_design(CLI::App& app) {
                       "] (default 0: 6n)");
   cmd->add_option("--threads", opt->threads, "worker threads (default: the cores); the ranking does not depend on it");
   auto* out = cmd->add_option("--out", opt->out, "CSV of the designs, one row per form searched, written as known");
-  auto* resume = cmd->add_flag("--resume", opt->resume, "continue an interrupted design in --out")->needs(out);
+  auto* resume = cmd->add_flag("--resume", opt->resume,
+                               "continue an interrupted design in --out (and replace the --draw-best drawings it made)")
+                     ->needs(out);
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing --out file and --draw-best drawings")
       ->excludes(resume);
   cmd->add_option("--top", opt->top, "designs shown in the table and drawn (default 10)")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--draw-best", opt->draw_best,
-                  "write design-1.svg ... of the best designs into this directory (existing ones: see --overwrite)");
+  cmd->add_option(
+      "--draw-best", opt->draw_best,
+      "write design-1.svg ... of the best designs into this directory (existing ones: see --overwrite and --resume)");
   cmd->add_flag("--svg", opt->svg, "print the best design's SVG (modopt draw) instead of the table");
   cmd->callback([opt]() {
     if (opt->method == "exact" && (opt->budget || opt->form_budget || opt->score_slack))

@@ -127,7 +127,15 @@ Design search_form(const experiment::Experiment& task, const Payload& payload, s
   d.surrogate = screening ? screening->surrogate : std::nan("");
   d.score = screening ? screening->score() : std::nan("");
   d.configurations_considered = r.configurations_considered;
+  // The form's flights, each once: the probe's, and the search's that the probe had not flown.
   d.configurations_simulated = r.configurations_simulated;
+  if (screening) {
+    const auto reflown = std::count_if(rows.begin(), rows.end(), [&](const search::Row& row) {
+      return row.run.outcome != Outcome::pruned_singular &&
+             std::find(screening->probed.begin(), screening->probed.end(), row.bits) != screening->probed.end();
+    });
+    d.configurations_simulated += screening->probes - reflown;
+  }
   auto chosen = std::max_element(rows.begin(), rows.end(), [](const search::Row& a, const search::Row& b) {
     return a.run.time_reached_s < b.run.time_reached_s;  // the first of the longest flights
   });
@@ -278,8 +286,12 @@ Summary run_design(const experiment::Experiment& given, const Options& options, 
     }
   }
   summary.forms_searched = static_cast<long>(rows.size());
+  // Every flight once: a searched form's row counts its probe's (search_form), the forms screened
+  // but not searched only their probes, and local mode's seeds theirs.
   summary.configurations_simulated = summary.configurations_probed;
-  for (const Design& d : rows) summary.configurations_simulated += d.configurations_simulated;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    summary.configurations_simulated +=
+        rows[i].configurations_simulated - (screenings.empty() ? 0 : screenings[order[i]].probes);
   std::sort(rows.begin(), rows.end(), ranks_before);
   summary.ranked = std::move(rows);
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -60,6 +60,7 @@ Screening screen_form(const experiment::Experiment& task, const Payload& payload
       search::evaluate_rows(*p.structure, *p.evaluator, ks, /*skip_singular=*/false,
                             std::numeric_limits<double>::infinity(), task.search.rank_tol, evals);
   s.probes = static_cast<long>(rows.size());
+  for (const search::Row& r : rows) s.probed.push_back(r.bits);
   s.probe = rows.front();  // the best that completed, in preview order on ties; else the first
   for (const search::Row& r : rows)
     if (r.run.completed() && (!s.probe->run.completed() || r.run.effort_n_s < s.probe->run.effort_n_s)) s.probe = r;

@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace modopt::design {
@@ -29,6 +30,7 @@ struct Screening {
   double surrogate = 0;              // N s; +inf: no configuration is statically feasible
   std::optional<search::Row> probe;  // along a trajectory, when the surrogate is finite: the best probe
   long probes = 0;                   // configurations flown
+  std::vector<std::string> probed;   // their bits: the form's search may fly them again
   double score() const;
 };
 

@@ -192,18 +192,32 @@ BOOST_AUTO_TEST_CASE(fast_mode_finds_exact_modes_optimum_on_small_forms) {
   }
 }
 
+// The configurations a form's guided search flies (not pruned), from modopt::search alone.
+std::set<std::string> guided_flights(const experiment::Experiment& task, const Form& f) {
+  experiment::Experiment e = task;
+  e.search.method = search::Method::guided;
+  const experiment::PreparedSearch p = experiment::prepare_search(e, Structure(f, e.module));
+  search::Options so = p.options;
+  std::set<std::string> flown;
+  so.on_row = [&](const search::Row& r) {
+    if (r.run.outcome != Outcome::pruned_singular) flown.insert(r.bits);
+  };
+  search::run_search(*p.structure, *p.evaluator, so);
+  return flown;
+}
+
 // Along a trajectory a form's score is the least closed-loop effort of the ceil(n/2) configurations
 // of least preview among its 2n of least surrogate, which plain runs of those configurations
-// reproduce; its design is never worse.
+// reproduce; its design is never worse. A form's row counts the configurations flown for it once
+// each, the probe's and its guided search's, and the design every flight once.
 BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_effort_of_its_best_previews_among_its_best_surrogates) {
   const experiment::Experiment task = trajectory_task();
   const int n = 5, probes = 3, previews = 10;
   const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
   BOOST_TEST(fast.forms_probed == fast.forms_screened);
   BOOST_TEST(fast.configurations_probed == probes * fast.forms_screened);
-  long simulated = fast.configurations_probed, reordered = 0;
+  long simulated = probes * (fast.forms_screened - fast.forms_searched), reordered = 0, reflown = 0;
   for (const design::Design& d : fast.ranked) {
-    simulated += d.configurations_simulated;
     Form f;
     f.cells = d.cells;
     const experiment::PreparedSearch p = experiment::prepare_search(task, Structure(f, task.module));
@@ -217,18 +231,25 @@ BOOST_AUTO_TEST_CASE(a_forms_score_is_the_least_effort_of_its_best_previews_amon
       by_preview.emplace_back(p.evaluator->preview(config_from_index(by_surrogate[i].second, n)), i);
     std::sort(by_preview.begin(), by_preview.end());
     double least = INFINITY;
+    std::set<std::string> flown = guided_flights(task, f);
+    const std::size_t searched = flown.size();
     for (int i = 0; i < probes; ++i) {
       reordered += by_preview[i].second >= probes;
-      const search::Evaluation e =
-          p.evaluator->evaluate(config_from_index(by_surrogate[by_preview[i].second].second, n), INFINITY);
+      const Config k = config_from_index(by_surrogate[by_preview[i].second].second, n);
+      flown.insert(to_string(k));
+      const search::Evaluation e = p.evaluator->evaluate(k, INFINITY);
       if (e.outcome == Outcome::completed) least = std::min(least, e.effort_n_s);
     }
+    reflown += static_cast<long>(searched + probes - flown.size());
+    simulated += static_cast<long>(flown.size());
     BOOST_TEST_CONTEXT("form " << design::cells_text(d.cells)) {
       BOOST_TEST(d.score == least);
       if (d.completed()) BOOST_TEST(d.best.run.effort_n_s <= d.score);
+      BOOST_TEST(d.configurations_simulated == static_cast<long>(flown.size()));
     }
   }
   BOOST_TEST(reordered > 0);  // the previews fly configurations the surrogate alone would not
+  BOOST_TEST(reflown > 0);    // guided search flies again what the probe flew: counted once
   BOOST_TEST(fast.configurations_simulated == simulated);
 }
 
@@ -472,6 +493,53 @@ BOOST_AUTO_TEST_CASE(drawings_are_replaced_only_with_overwrite) {
   const auto alone = test::run_cli("design --modules 4 --wrenches " + wrenches + " --overwrite");
   BOOST_TEST(alone.exit_code == 2);
   BOOST_TEST(contains(alone.out, "--overwrite applies to --out and --draw-best"), alone.out);
+}
+
+// The adversarial reproducer: a design of 1 module simulated 3 configurations where 2 exist, and
+// of 2 modules 10 where at most 8 exist (the probe's flight flown again by the search, counted
+// twice). Each form's search there flies every configuration, so the count is all of them, once.
+BOOST_AUTO_TEST_CASE(a_design_counts_no_configuration_twice) {
+  experiment::Experiment task;
+  task.trajectory = "hover:1";
+  task.search.threads = 1;
+  for (const auto& [n, configurations] : {std::pair{1, 2L}, std::pair{2, 8L}, std::pair{3, 48L}}) {
+    const design::Summary fast = design::run_design(task, options(n, design::Mode::fast));
+    const design::Summary exact = design::run_design(task, options(n, design::Mode::exact));
+    BOOST_TEST_CONTEXT("n = " << n) {
+      BOOST_TEST(exact.configurations_simulated == configurations);
+      BOOST_TEST(fast.configurations_simulated <= configurations);
+      BOOST_TEST(fast.configurations_probed > 0);
+      if (n < 3) BOOST_TEST(fast.configurations_simulated == configurations);  // 6n >= 2^n: every form flown whole
+      BOOST_TEST(fast.ranked.front().best.bits == exact.ranked.front().best.bits);
+      BOOST_TEST(fast.ranked.front().best.run.effort_n_s == exact.ranked.front().best.run.effort_n_s);
+    }
+  }
+  const auto line = test::run_cli("design --modules 1 --trajectory hover:1 --threads 1");
+  BOOST_TEST(contains(line.out, "1 of 1 forms searched (0 resumed), 2 configurations simulated"), line.out);
+}
+
+// --resume replaces the drawings of --draw-best: they are drawn from the design file it continues
+// (it was refused once the run being resumed had drawn design-1.svg).
+BOOST_AUTO_TEST_CASE(a_resumed_design_redraws_its_drawings) {
+  const std::string dir = test::scratch_path("design-svg-resumed"), out = test::scratch_path("design-resumed.csv");
+  std::filesystem::remove_all(dir);
+  const std::string run =
+      "design --modules 4 --trajectory lissajous:2 --threads 1 --top 2 --draw-best " + dir + " --out " + out;
+  const auto first = test::run_cli(run + " --overwrite");
+  BOOST_TEST(first.exit_code == 0, first.out);
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string drawn = text(dir + "/design-1.svg");
+  BOOST_TEST(contains(drawn, "<svg"));
+  std::ofstream(dir + "/design-1.svg") << "stale";
+  const auto resumed = test::run_cli(run + " --resume");
+  BOOST_TEST(resumed.exit_code == 0, resumed.out);
+  BOOST_TEST(contains(resumed.out, "resumed)"), resumed.out);
+  BOOST_TEST(text(dir + "/design-1.svg") == drawn);
+  const auto again = test::run_cli(run);  // neither: refused as before
+  BOOST_TEST(again.exit_code == 2, again.out);
 }
 
 BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {

@@ -64,7 +64,10 @@ struct Design {
   // fast, local: the form's least surrogate and its score (screen.hpp; N s, +inf: none feasible or
   // the probe did not complete); exact: NaN
   double surrogate = 0, score = 0;
-  long configurations_considered = 0, configurations_simulated = 0;
+  long configurations_considered = 0;  // by the form's search
+  // The form's configurations flown, each once: its search's and (fast, local) its probe's, which
+  // the search may fly again.
+  long configurations_simulated = 0;
   double wall_time_s = 0;  // the form's whole search
   search::Row best;
   bool completed() const { return best.run.outcome == Outcome::completed; }
@@ -87,7 +90,7 @@ struct Summary {
   long seed_forms_screened = 0;       // local: smaller forms screened for the seeds (local_search.hpp)
   long forms_searched = 0;            // rows
   long forms_resumed = 0;             // of forms_searched: taken from the results file
-  long configurations_simulated = 0;  // over the rows and the probes
+  long configurations_simulated = 0;  // every flight once: the rows' and the probes of forms not searched
   std::string stop_reason;            // fast, local: why the search stopped before the last form
   std::string local_stop_reason;      // local: why the descent over forms ended
   double screen_wall_time_s = 0;      // fast, local: the screening's (and descent's) share of wall_time_s

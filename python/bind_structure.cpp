@@ -165,12 +165,12 @@ void bind_structure(py::module_& m) {
 
   m.def("rank", &rank_dict, py::arg("structure"), py::arg("config"), py::arg("rank_tol") = kDefaultRankTol,
         "Rank and singularity of S(k) (paper Sec. III-B) from the singular values of A(k).\n\n"
-        "config: bit string, list of 0/1 or int/bool array of n bits. rank_tol (search()'s and `--rank-tol`'s\n"
-        "name): sigma_i counts when sigma_i > rank_tol sigma_max. Returns a dict: rank (int), singular (bool), "
-        "singular_values ((6,)\n"
-        "float64, descending), condition_number (float, inf when singular), tolerance, lost (list of str,\n"
-        "the wrenches S(k) cannot produce, in words), lost_basis ((6 - rank, 6) float64, left null space\n"
-        "in row-echelon form, wrench order Fx..Mz), config (str).");
+        "config: bit string, list of 0/1 or int/bool array of n bits. rank_tol (as in search() and\n"
+        "`--rank-tol`): sigma_i counts when sigma_i > rank_tol sigma_max. Returns a dict: rank (int),\n"
+        "singular (bool), singular_values ((6,) float64, descending), condition_number (float, inf\n"
+        "when singular), tolerance, lost (list of str, the wrenches S(k) cannot produce, in words),\n"
+        "lost_basis ((6 - rank, 6) float64, left null space in row-echelon form, wrench order Fx..Mz),\n"
+        "config (str).");
 
   m.def(
       "subgroups",

@@ -102,12 +102,13 @@ void print_table(std::ostream& out, const design::Summary& s, int top, bool wren
   }
 }
 
-std::string best_svg(const design::Design& d, const ModuleParams& module) {
+// The design as it flew: the task's module parameters and payload, which place S.
+std::string best_svg(const design::Design& d, const experiment::Experiment& task) {
   Form f;
   f.cells = d.cells;
   f.name = "candidate-" + std::to_string(d.form_index);
   const Config k = parse_config(d.best.bits, f.size());
-  return draw_svg(Structure(f, module), &k);
+  return draw_svg(Structure(f, task.module, task.payload.empty() ? Payload{} : load_payload(task.payload)), &k);
 }
 
 // Without --overwrite, before the design runs: no design-K.svg (K in 1..top) is in dir already,
@@ -123,12 +124,13 @@ void refuse_existing_drawings(const std::string& dir, int top) {
   }
 }
 
-void draw_best(const design::Summary& s, const ModuleParams& module, const std::string& dir, int top, bool overwrite) {
+void draw_best(const design::Summary& s, const experiment::Experiment& task, const std::string& dir, int top,
+               bool overwrite) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw_open_error("cannot create directory", dir, errno);
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     if (!s.ranked[i].completed()) break;
     AtomicFile file(dir + "/design-" + std::to_string(i + 1) + ".svg", overwrite);
-    file.stream() << best_svg(s.ranked[i], module);
+    file.stream() << best_svg(s.ranked[i], task);
     file.commit();
   }
 }
@@ -163,12 +165,12 @@ void run(const DesignCliOptions& o) {
   design::Run run;
   run.out = o.out, run.resume = o.resume, run.overwrite = o.overwrite;
   const design::Summary s = design::run_design(task, options, run);
-  if (!o.draw_best.empty()) draw_best(s, task.module, o.draw_best, o.top, o.overwrite);
+  if (!o.draw_best.empty()) draw_best(s, task, o.draw_best, o.top, o.overwrite);
   const bool found = !s.ranked.empty() && s.ranked.front().completed();
   // With --svg, stdout is the drawing or nothing: the table of a design that found none goes to stderr.
   std::ostream& text = o.svg ? std::cerr : std::cout;
   if (o.form.json) print_json(design::to_json(s, options));
-  else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task.module);
+  else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task);
   else print_table(text, s, o.top, /*wrench_set=*/!task.wrenches.empty());
   if (!found && !o.form.json) print_static_reasons_of(text, s, task);
   if (!found)

@@ -4,7 +4,6 @@
 #include "modopt/draw.hpp"
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/params.hpp"
 
 #include <iostream>
 #include <memory>
@@ -16,7 +15,7 @@ namespace {
 
 struct DrawCliOptions {
   FormOptions form;
-  ParamOptions params;  // with --loads: the module parameters and their docks' magnets
+  ParamOptions params;  // the module parameters (and with --loads the gains and magnets), the payload
   std::string loads;    // a trajectory to fly the configuration along, colouring the docks
   std::string config, out;
   bool has_config = false;  // --config given, even as an empty (and then refused) string
@@ -26,8 +25,10 @@ struct DrawCliOptions {
 };
 
 void run(const DrawCliOptions& o) {
-  // The drawing is in cage sides: parameters matter only for the flight of --loads.
-  const Structure s(load_form(o.form.form), o.loads.empty() ? ModuleParams{} : load_parameters(o.params).module);
+  // The structure of every other subcommand: the module mass and the payload place S (its axes and the
+  // subgroups about it), and --loads flies it as `modopt loads` does, with the gains of --params.
+  const experiment::Experiment e = cli_experiment({}, o.form, o.params, SimulationCliOptions{});
+  const Structure s = experiment::make_structure(e);
   std::optional<Config> k;
   if (o.has_config) k = parse_config(o.config, s.size());
   DrawOptions draw = o.draw;
@@ -37,7 +38,7 @@ void run(const DrawCliOptions& o) {
     if (!k) throw std::invalid_argument("--loads needs --config: the configuration to fly");
     const auto trajectory = load_trajectory(o.loads);
     const experiment::DockFlight flight =
-        experiment::fly_with_dock_loads(s, *k, *trajectory, simulation::Options{}, s.params().dock);
+        experiment::fly_with_dock_loads(s, *k, *trajectory, e.simulation, s.params().dock);
     const simulation::Result& r = flight.result;
     if (flight.recorder->samples() > 0)  // else the docks stay uncoloured: nothing was measured
       for (const auto& peak : flight.recorder->dock_peaks()) draw.dock_utilisation.push_back(peak.utilisation);

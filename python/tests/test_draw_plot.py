@@ -1,5 +1,6 @@
 """modopt.draw equals `modopt draw` (the same SVG for the same options), and modopt.plot draws the
 same glyphs as the SVG and the series of a flight, into figures that save to PNG and PDF."""
+import json
 import re
 
 import matplotlib
@@ -25,6 +26,15 @@ def test_draw_equals_the_command_line(cli, name):
     assert modopt.draw(form_path(name), bits, subgroups=True, cage_px=30, axes=False) == cli_svg(
         cli, "--form", form_path(name), "--config", bits, "--subgroups", "--cage-px", "30", "--no-axes")
     assert modopt.draw(s, [int(b) for b in bits]) == cli_svg(cli, "--form", form_path(name), "--config", bits)
+
+
+def test_draw_of_a_loaded_structure_equals_the_command_line(cli):
+    """`draw --payload` draws what modopt.draw draws of the loaded structure: S at its centre of mass."""
+    payload = [{"mass_kg": 0.02, "cell": [1, 0]}, {"mass_kg": 0.01, "position_m": [0.05, -0.02, 0]}]
+    loaded = modopt.Structure("rect:2x3", payload=payload)
+    svg = cli_svg(cli, "--form", "rect:2x3", "--config", "001100", "--subgroups", "--payload", json.dumps(payload))
+    assert svg == modopt.draw(loaded, "001100", subgroups=True)
+    assert svg != modopt.draw(modopt.Structure("rect:2x3"), "001100", subgroups=True)
 
 
 def test_draw_without_axes_has_none_and_bad_input_is_refused():

@@ -359,3 +359,93 @@ BOOST_AUTO_TEST_CASE(cli_draws_the_peaks_of_modopt_loads) {
   BOOST_TEST(worst == nlohmann::json::parse(loads.out)["worst_dock"].get<int>());
   BOOST_TEST(contains(run_cli("draw --form rect:2x3 --loads lissajous:1").out, "--loads needs --config"));
 }
+
+namespace {
+
+// Two masses, one at a cell and one by position: S leaves the cell centroid in x and y.
+const std::string kPayload =
+    R"([{"mass_kg": 0.02, "cell": [1, 0]}, {"mass_kg": 0.01, "position_m": [0.05, -0.02, 0]}])";
+
+// The centre of the cage of module i less the centre-of-mass marker, in cages (+y up).
+Eigen::Vector2d cage_from_marker(const std::string& svg, int n, int i, double cage_px) {
+  const std::string cage = cages_by_index(svg, n)[i];
+  const std::string marker = with_class(tags(svg, "circle"), "com").at(0);
+  const double x = std::stod(attribute(cage, "x")) + std::stod(attribute(cage, "width")) / 2,
+               y = std::stod(attribute(cage, "y")) + std::stod(attribute(cage, "height")) / 2;
+  return Eigen::Vector2d(x - std::stod(attribute(marker, "cx")), std::stod(attribute(marker, "cy")) - y) / cage_px;
+}
+
+}  // namespace
+
+// `draw --payload` draws the loaded structure: S (the marker and the axes) at the centre of mass of
+// modules and payload, and the subgroups about it.
+BOOST_AUTO_TEST_CASE(cli_draws_the_centre_of_mass_that_a_payload_moves) {
+  const Structure unloaded = structure("rect:2x3"),
+                  loaded(load_form("rect:2x3"), ModuleParams{}, load_payload(kPayload));
+  const Config k = parse_config("001100", 6);
+  DrawOptions options;
+  options.show_subgroups = true;
+  const auto r = run_cli("draw --form rect:2x3 --config 001100 --subgroups --payload '" + kPayload + "'");
+  BOOST_REQUIRE(r.exit_code == 0);
+  BOOST_TEST(r.out == draw_svg(loaded, &k, options));
+  BOOST_TEST(r.out != draw_svg(unloaded, &k, options));
+  // Independently: the modules' centroid moved by Σ m_j p_j / M, p_j from the centroid of the cells.
+  const ModuleParams m;
+  const double a = m.spacing_m, mass = 6 * m.mass_kg + 0.03;
+  const Eigen::Vector2d centroid(1, 0.5),
+      shift = (0.02 * a * (Eigen::Vector2d(1, 0) - centroid) + 0.01 * Eigen::Vector2d(0.05, -0.02)) / mass;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector2d cell(loaded.form().cells[i].col, loaded.form().cells[i].row);
+    const Eigen::Vector2d expected = cell - centroid - shift / a;
+    BOOST_TEST((cage_from_marker(r.out, 6, i, options.cage_px) - expected).norm() < 0.01, "module " << i);
+  }
+}
+
+// `draw --loads --payload` flies the loaded structure, as `loads --payload` does, and a payload the
+// flight cannot carry is its negative outcome.
+BOOST_AUTO_TEST_CASE(cli_draw_loads_flies_the_payload) {
+  const std::string flight = "--form rect:2x3 --config 001100 --payload '" + kPayload + "'";
+  const auto loads = run_cli("loads " + flight + " --trajectory lissajous:1 --json");
+  BOOST_REQUIRE(loads.exit_code == 0);
+  const auto peaks = nlohmann::json::parse(loads.out)["docks"];
+  const auto bare = run_cli("loads --form rect:2x3 --config 001100 --trajectory lissajous:1 --json");
+  const auto unloaded = nlohmann::json::parse(bare.out)["docks"];
+  const auto r = run_cli("draw " + flight + " --loads lissajous:1");
+  BOOST_REQUIRE(r.exit_code == 0);
+  const auto lines = with_class(tags(r.out, "line"), "dock");
+  BOOST_REQUIRE(lines.size() == peaks.size());
+  double moved = 0;  // how far the payload moves the peaks: the comparison has teeth
+  for (const auto& line : lines) {
+    const int e = std::stoi(attribute(line, "data-dock"));
+    BOOST_TEST(std::stod(attribute(line, "data-utilisation")) == peaks[e]["peak_utilisation"].get<double>(),
+               boost::test_tools::tolerance(1e-5));
+    moved = std::max(
+        moved, std::abs(peaks[e]["peak_utilisation"].get<double>() - unloaded[e]["peak_utilisation"].get<double>()));
+  }
+  BOOST_TEST(moved > 1e-3);
+  // 0.3 kg at a corner: hover alone needs more than the rotors give.
+  const std::string heavy = "--form rect:2x3 --config 001100 --payload '[{\"mass_kg\": 0.3, \"cell\": [0, 0]}]'";
+  BOOST_TEST(run_cli("loads " + heavy + " --trajectory lissajous:1").exit_code == 1);
+  const auto refused = run_cli("draw " + heavy + " --loads lissajous:1 --out /dev/null --overwrite");
+  BOOST_TEST(refused.exit_code == 1, refused.out);
+  BOOST_TEST(contains(refused.out, "the flight along lissajous:1 stopped at t = 0 s"), refused.out);
+}
+
+// `design --svg` draws its best design as it flew, with the payload.
+BOOST_AUTO_TEST_CASE(design_draws_the_best_with_its_payload) {
+  const std::string task =
+      "design --modules 3 --method exact --trajectory hover:1 --threads 1 --payload "
+      "'[{\"mass_kg\": 0.02, \"cell\": [0, 0]}]'";
+  const auto json = run_cli(task + " --json");
+  BOOST_REQUIRE(json.exit_code == 0);
+  const auto best = nlohmann::json::parse(json.out)["best"];
+  Form f;
+  for (const auto& c : best["cells"]) f.cells.push_back({c[0].get<int>(), c[1].get<int>()});
+  f.name = "candidate-" + std::to_string(best["form_index"].get<int>());
+  const Structure s(f, ModuleParams{}, load_payload(R"([{"mass_kg": 0.02, "cell": [0, 0]}])"));
+  const Config k = parse_config(best["bits"].get<std::string>(), 3);
+  const auto svg = run_cli(task + " --svg");
+  BOOST_REQUIRE(svg.exit_code == 0);
+  BOOST_TEST(svg.out == draw_svg(s, &k));
+  BOOST_TEST(svg.out != draw_svg(Structure(f, ModuleParams{}), &k));
+}

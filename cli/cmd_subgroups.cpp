@@ -8,15 +8,26 @@
 
 namespace modopt::cli {
 
+namespace {
+
+struct SubgroupsOptions {
+  FormOptions form;
+  ParamOptions params;  // the module mass and the payload place S, about which the rings lie
+};
+
+}  // namespace
+
 void register_subgroups(CLI::App& app) {
-  auto opt = std::make_shared<FormOptions>();
+  auto opt = std::make_shared<SubgroupsOptions>();
   auto* cmd = app.add_subcommand("subgroups", "subgroups of Alg. 2 in search order, and configuration counts");
-  add_form_options(*cmd, *opt);
+  add_form_options(*cmd, opt->form);
+  add_param_options(*cmd, opt->params);
   cmd->callback([opt]() {
-    const Form form = load_form(opt->form);
-    const Subgroups groups = create_subgroups(form);
+    const Structure s = load_structure(opt->form, load_parameters(opt->params), opt->params);
+    const Form& form = s.form();
+    const Subgroups groups = create_subgroups(s);
     const ConfigCount sub = subgroup_count(groups), exh = exhaustive_count(form.size());
-    if (opt->json) {
+    if (opt->form.json) {
       nlohmann::json ex = exh.fits ? nlohmann::json(exh.exact) : nlohmann::json(exh.to_string());
       print_json({{"form", form.name},
                   {"modules", form.size()},

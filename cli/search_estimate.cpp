@@ -20,7 +20,7 @@ double configurations_of(const Structure& s, const search::Options& o) {
   switch (o.method) {
     case search::Method::subgroup:
     case search::Method::subgroup_rank: {
-      const ConfigCount c = subgroup_count(create_subgroups(s.form()));
+      const ConfigCount c = subgroup_count(create_subgroups(s));
       return c.fits ? static_cast<double>(c.exact) : std::ldexp(1.0, c.log2);
     }
     case search::Method::guided:

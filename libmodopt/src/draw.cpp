@@ -168,7 +168,7 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
     if (worst < 0 || u > options.dock_utilisation[worst]) worst = static_cast<int>(e);
   }
 
-  const Subgroups groups = options.show_subgroups ? create_subgroups(s.form()) : Subgroups{};
+  const Subgroups groups = options.show_subgroups ? create_subgroups(s) : Subgroups{};
   std::vector<std::size_t> group_of(n);
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (int i : groups[g]) group_of[i] = g;

@@ -10,14 +10,16 @@ namespace {
 
 bool close(double a, double b, double rel_tol, double scale) { return std::abs(a - b) <= rel_tol * scale; }
 
-}  // namespace
-
-Subgroups create_subgroups(const Form& form, double rel_tol) {
-  const int n = form.size();
-  if (n == 0) return {};
+// The cells' centroid, in grid units.
+std::pair<double, double> centroid(const Form& form) {
   double cx = 0, cy = 0;
   for (const auto& c : form.cells) cx += c.col, cy += c.row;
-  cx /= n, cy /= n;
+  return {cx / form.size(), cy / form.size()};
+}
+
+// Alg. 2 about the point (cx, cy) in grid units: square rings about it need not follow the grid.
+Subgroups subgroups_about(const Form& form, double cx, double cy, double rel_tol) {
+  const int n = form.size();
   std::vector<double> layer(n), dist(n);
   double scale = 1.0;
   for (int i = 0; i < n; ++i) {
@@ -49,6 +51,22 @@ Subgroups create_subgroups(const Form& form, double rel_tol) {
   }
   for (auto& g : groups) std::sort(g.begin(), g.end());
   return groups;
+}
+
+}  // namespace
+
+Subgroups create_subgroups(const Form& form, double rel_tol) {
+  if (form.cells.empty()) return {};
+  const auto [cx, cy] = centroid(form);
+  return subgroups_about(form, cx, cy, rel_tol);
+}
+
+Subgroups create_subgroups(const Structure& s, double rel_tol) {
+  // S is the centroid moved by the payload (centre_of_mass_offset, metres, zero without one, so that
+  // the unloaded groups are the form's to the bit).
+  const auto [cx, cy] = centroid(s.form());
+  const Eigen::Vector3d& c = s.centre_of_mass_offset();
+  return subgroups_about(s.form(), cx + c.x() / s.spacing_m(), cy + c.y() / s.spacing_m(), rel_tol);
 }
 
 std::string ConfigCount::to_string() const { return fits ? std::to_string(exact) : "2^" + std::to_string(log2); }

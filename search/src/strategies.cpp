@@ -29,7 +29,7 @@ void exhaustive_search(const Structure& s, Engine& engine, bool skip_singular, b
 }
 
 void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
-  const Subgroups groups = create_subgroups(s.form());
+  const Subgroups groups = create_subgroups(s);
   engine.set_total(static_cast<long>(subgroup_count(groups).exact));
   Config k(s.size(), 0);
   for (const auto& g : groups) {

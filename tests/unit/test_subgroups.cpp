@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
 
 using namespace modopt;
 
@@ -63,4 +66,60 @@ BOOST_AUTO_TEST_CASE(counts_for_large_forms) {
   const Subgroups line = create_subgroups(form_from_spec("line:9"));
   BOOST_TEST(line.size() == 5u);  // pairs at ±4, ±3, ±2, ±1 and the centre
   BOOST_TEST(subgroup_count(line).exact == 4u * 4u + 2u);
+}
+
+namespace {
+
+// Alg. 2 read off the structure itself: rings about S from r_i (metres from the centre of mass) in
+// grid units, keys rounded to 1e-9, layers then distances descending, each group's indices ascending.
+Subgroups rings_about_s(const Structure& s) {
+  std::map<std::pair<long long, long long>, std::vector<int>, std::greater<>> by_key;
+  for (int i = 0; i < s.size(); ++i) {
+    const Eigen::Vector3d g = s.positions()[i] / s.spacing_m();
+    const double layer = std::max(std::abs(g.x()), std::abs(g.y())), distance = std::hypot(g.x(), g.y());
+    by_key[{std::llround(layer * 1e9), std::llround(distance * 1e9)}].push_back(i);
+  }
+  Subgroups out;
+  for (const auto& [key, modules] : by_key) out.push_back(modules);
+  return out;
+}
+
+Structure loaded(const std::string& form, const std::string& payload) {
+  return Structure(load_form(form), ModuleParams{}, load_payload(payload));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_payload_moves_the_rings_with_s) {
+  const std::string rect = test::data_path("forms/rect-2x5.txt");
+  // Off both mirror lines: no two modules are alike about S, ten subgroups of one (20 settings, not 36).
+  const Structure corner = loaded(rect, R"([{"mass_kg": 0.05, "cell": [0, 0]}])");
+  BOOST_TEST((create_subgroups(corner) == rings_about_s(corner)));
+  BOOST_TEST(sizes(create_subgroups(corner)) == std::vector<std::size_t>(10, 1), boost::test_tools::per_element());
+  BOOST_TEST(subgroup_count(create_subgroups(corner)).exact == 20u);
+  // On the middle column S moves along y only: the left-right mirror pairs stay together.
+  const Structure middle = loaded(rect, R"([{"mass_kg": 0.05, "cell": [2, 0]}])");
+  BOOST_TEST((create_subgroups(middle) == rings_about_s(middle)));
+  BOOST_TEST(sizes(create_subgroups(middle)) == (std::vector<std::size_t>{2, 2, 2, 2, 1, 1}),
+             boost::test_tools::per_element());
+  // A mass given by position, off the grid, and a cross with a mass off its centre.
+  for (const Structure& s : {loaded(rect, R"([{"mass_kg": 0.01, "position_m": [0.013, -0.004, 0]}])"),
+                             loaded(test::data_path("forms/cross-12.txt"), R"([{"mass_kg": 0.02, "cell": [1, 0]}])")})
+    BOOST_TEST((create_subgroups(s) == rings_about_s(s)));
+}
+
+BOOST_AUTO_TEST_CASE(without_a_payload_or_with_a_balanced_one_the_structure_has_the_forms_subgroups) {
+  std::vector<std::string> forms{"rect:2x3", "line:9", "corner:4", "ring:8", "square:5"};
+  for (const auto& dir : {"forms", "forms/random"})
+    for (const auto& f : std::filesystem::directory_iterator(test::data_path(dir)))
+      if (f.is_regular_file()) forms.push_back(f.path().string());
+  for (const std::string& f : forms) {
+    const Form form = load_form(f);
+    BOOST_TEST((create_subgroups(Structure(form, ModuleParams{})) == create_subgroups(form)), f);
+  }
+  // Equal masses at mirrored corners of the 2x5 rectangle leave S at the centroid.
+  const std::string rect = test::data_path("forms/rect-2x5.txt");
+  BOOST_TEST(
+      (create_subgroups(loaded(rect, R"([{"mass_kg": 0.03, "cell": [0, 0]}, {"mass_kg": 0.03, "cell": [4, 1]}])")) ==
+       create_subgroups(load_form(rect))));
 }

@@ -4,6 +4,7 @@
 // outermost first, and within a layer modules at equal distance to S form one subgroup,
 // farthest first. Equalities use a relative tolerance.
 #include "modopt/form.hpp"
+#include "modopt/structure.hpp"
 
 #include <cstdint>
 #include <string>
@@ -15,7 +16,12 @@ using Subgroups = std::vector<std::vector<int>>;  // module indices, in search o
 
 constexpr double kSubgroupRelTol = 1e-9;
 
+// About the centroid of the cells: S of the form without a payload.
 Subgroups create_subgroups(const Form& form, double rel_tol = kSubgroupRelTol);
+// About S of the structure, its centre of mass: a payload off the centroid moves the rings, and
+// modules symmetric about the centroid but not about S fall into different subgroups. Without a
+// payload the form's groups.
+Subgroups create_subgroups(const Structure& s, double rel_tol = kSubgroupRelTol);
 
 // A number of configurations that may not fit 64 bits (2^n for large n).
 struct ConfigCount {

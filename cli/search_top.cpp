@@ -71,18 +71,19 @@ EffortAccuracy effort_accuracy(const experiment::Experiment& e) {
   if (!e.wrenches.empty()) return {0, "wrench set: sums of exact allocations, equal efforts only"};
   const simulation::IntegratorOptions& o = e.simulation.integrator;
   const double control_rate_hz = e.simulation.control_rate_hz;
-  // The documented error, 5e-7 relative against CVODE at rtol 1e-10, is for the defaults: split
+  // The documented bound, 1e-5 relative against CVODE at rtol 1e-12, is for the defaults: split
   // with 2 substeps of a 200 Hz period, and RK4 at h = 1.25 ms; both are 4th order in the step.
-  constexpr double kDefaultError = 5e-7;
+  // Measured: at most 3.5e-6 (split) over 1000 flights of 21 forms along 30 trajectories.
+  constexpr double kDefaultError = 1e-5;
   if (o.scheme == simulation::Scheme::split) {
     const double ratio = (200.0 / control_rate_hz) * (2.0 / o.split_substeps);
     return {kDefaultError * std::pow(ratio, 4),
-            "split scheme: 5e-7 relative against tight CVODE at 2 substeps of a 200 Hz period (docs/architecture.md), "
+            "split scheme: 1e-5 relative against tight CVODE at 2 substeps of a 200 Hz period (docs/architecture.md), "
             "scaled by step^4"};
   }
   if (o.scheme == simulation::Scheme::rk4)
     return {kDefaultError * std::pow(o.settings.rk4_step_s / 1.25e-3, 4),
-            "rk4: 5e-7 relative against tight CVODE at h = 1.25 ms (docs/architecture.md), scaled by step^4"};
+            "rk4: 1e-5 relative against tight CVODE at h = 1.25 ms (docs/architecture.md), scaled by step^4"};
   return {o.settings.rel_tol, "cvode: its relative tolerance rel_tol"};
 }
 

@@ -29,7 +29,7 @@ struct EffortAccuracy {
   double relative = 0;
   std::string source;
 };
-// split and rk4: 5e-7 relative against tight CVODE at their default steps (docs/architecture.md),
+// split and rk4: 1e-5 relative against tight CVODE at their default steps (docs/architecture.md),
 // scaled by the 4th power of the step; the CVODE schemes: their relative tolerance; a wrench
 // set: 0 (its efforts are sums of exact allocations).
 EffortAccuracy effort_accuracy(const experiment::Experiment& e);

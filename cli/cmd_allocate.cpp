@@ -2,7 +2,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/allocation/allocator.hpp"
-#include "modopt/module_control.hpp"
+#include "modopt/roll_delivery.hpp"
 #include "modopt/wrench_text.hpp"
 
 #include <algorithm>
@@ -22,32 +22,6 @@ struct AllocateOptions {
   std::string config, wrench, allocator = allocation::to_string(allocation::kDefaultBackend);
 };
 
-// What the modules deliver of a distribution: each module rolls to desired_roll, clamped to the
-// roll limit, and pushes its thrust along that roll, so a module whose force leans past the limit
-// (the box of eq. 6 allows it) delivers thrust (−sin φ*, cos φ*), not its force. The allocation is
-// not changed by the clamp (docs/conventions.md): this says what the wrench becomes.
-struct Delivery {
-  std::vector<int> clamped;   // modules whose roll the limit clamps
-  Eigen::VectorXd forces;     // (Fy_i, Fz_i) delivered
-  Vector6 wrench, shortfall;  // A x delivered, and the asked wrench minus it
-};
-
-Delivery delivered(const Matrix6X& a, const Eigen::VectorXd& forces, const Vector6& asked, double roll_limit_rad) {
-  Delivery d;
-  d.forces = forces;
-  for (Eigen::Index i = 0; 2 * i < forces.size(); ++i) {
-    const double fy = forces[2 * i], fz = forces[2 * i + 1];
-    const double roll = desired_roll(fy, fz, roll_limit_rad);
-    if (std::abs(roll) < roll_limit_rad || std::abs(std::atan2(-fy, fz)) <= roll_limit_rad) continue;
-    const double thrust = thrust_along_roll(fy, fz, roll);
-    d.clamped.push_back(static_cast<int>(i));
-    d.forces[2 * i] = -thrust * std::sin(roll), d.forces[2 * i + 1] = thrust * std::cos(roll);
-  }
-  d.wrench = a * d.forces;
-  d.shortfall = asked - d.wrench;
-  return d;
-}
-
 std::string wrench_text(const Vector6& w) {
   std::ostringstream s;
   s << std::setprecision(6);
@@ -55,7 +29,7 @@ std::string wrench_text(const Vector6& w) {
   return s.str();
 }
 
-void print_delivery(const Delivery& d, double roll_limit_rad) {
+void print_delivery(const RollDelivery& d, double roll_limit_rad) {
   if (d.clamped.empty()) return;
   std::cout << "roll limit " << std::defaultfloat << std::setprecision(4) << roll_limit_rad * 180 / M_PI
             << " deg: " << d.clamped.size() << " of " << d.forces.size() / 2 << " modules clamped (";
@@ -66,7 +40,7 @@ void print_delivery(const Delivery& d, double roll_limit_rad) {
             << d.shortfall.norm() << ")\n";
 }
 
-nlohmann::json delivery_json(const Delivery& d) {
+nlohmann::json delivery_json(const RollDelivery& d) {
   auto list = [](const Vector6& w) { return std::vector<double>(w.data(), w.data() + 6); };
   return {{"clamped_modules", d.clamped},
           {"delivered_wrench", list(d.wrench)},
@@ -86,11 +60,14 @@ void run(const AllocateOptions& o) {
   alloc->solve(w, r);
   const bool ok = r.status == Outcome::completed;
   const double roll_limit = s.params().roll_limit_rad;
-  const Delivery delivery = ok ? delivered(a, r.forces, w, roll_limit) : Delivery{};
+  const RollDelivery delivery = ok ? deliver_with_roll_limit(a, r.forces, w, roll_limit) : RollDelivery{};
   if (o.form.json) {
-    nlohmann::json forces = nlohmann::json::array(), positions = nlohmann::json::array();
+    nlohmann::json forces = nlohmann::json::array(), thrust = nlohmann::json::array(), roll = nlohmann::json::array(),
+                   positions = nlohmann::json::array();
     for (int i = 0; i < s.size(); ++i) {
       forces.push_back(ok ? nlohmann::json{r.forces[2 * i], r.forces[2 * i + 1]} : nlohmann::json());
+      thrust.push_back(ok ? nlohmann::json(delivery.thrust[i]) : nlohmann::json());
+      roll.push_back(ok ? nlohmann::json(delivery.roll[i]) : nlohmann::json());
       positions.push_back({s.positions()[i].x(), s.positions()[i].y()});
     }
     nlohmann::json bounds =
@@ -100,6 +77,8 @@ void run(const AllocateOptions& o) {
     nlohmann::json result = {{"status", to_string(r.status)},
                              {"message", r.message},
                              {"forces", forces},
+                             {"thrust", thrust},
+                             {"roll", roll},
                              {"objective", number_or_null(r.objective)},
                              {"residual", number_or_null(r.residual)},
                              {"allocator", alloc->name()},
@@ -116,12 +95,10 @@ void run(const AllocateOptions& o) {
     if (ok) {
       std::cout << "module     Fy [N]     Fz [N]  thrust [N]  roll [deg]\n" << std::fixed;
       for (int i = 0; i < s.size(); ++i) {
-        const double fy = r.forces[2 * i], fz = r.forces[2 * i + 1];
-        const double roll = desired_roll(fy, fz, roll_limit);
         const bool clamped = std::find(delivery.clamped.begin(), delivery.clamped.end(), i) != delivery.clamped.end();
-        std::cout << std::setw(6) << i << std::setprecision(5) << std::setw(11) << fy << std::setw(11) << fz
-                  << std::setw(12) << thrust_along_roll(fy, fz, roll) << std::setprecision(2) << std::setw(12)
-                  << roll * 180 / M_PI << (clamped ? "  clamped" : "") << '\n';
+        std::cout << std::setw(6) << i << std::setprecision(5) << std::setw(11) << r.forces[2 * i] << std::setw(11)
+                  << r.forces[2 * i + 1] << std::setw(12) << delivery.thrust[i] << std::setprecision(2) << std::setw(12)
+                  << delivery.roll[i] * 180 / M_PI << (clamped ? "  clamped" : "") << '\n';
       }
       std::cout << std::setprecision(6) << "objective " << r.objective << ", residual " << std::scientific << r.residual
                 << '\n';

@@ -5,6 +5,7 @@
 
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/experiment/report.hpp"
+#include "modopt/json_fields.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"
@@ -78,6 +79,9 @@ py::dict loads(const Structure& s, py::handle config, py::handle trajectory_name
   d["outcome"] = to_string(flight.result.outcome);
   d["reason"] = flight.result.reason;
   d["simulated_time_s"] = flight.result.time_reached_s;
+  d["config"] = to_string(k);
+  d["trajectory"] = trajectory->name();
+  d["dock_parameters"] = to_python(fields_to_json(s.params().dock));
   const py::ssize_t steps = static_cast<py::ssize_t>(flight.series->times_s.size());
   const py::ssize_t docks = static_cast<py::ssize_t>(rec.docks().size());
   std::vector<double> peaks, times;
@@ -129,7 +133,8 @@ void bind_simulate(py::module_& m) {
   m.def("loads", &loads, py::arg("structure"), py::arg("config"), py::arg("trajectory") = "lissajous",
         "Fly one configuration and record the load on every dock (`modopt loads --json`; docs/dock_loads.md).\n\n"
         "The magnets are the structure's params[\"dock\"]; options as for simulate. Returns the summary\n"
-        "of `modopt loads --json` (docks, cuts, worst_dock, peak_utilisation, outcome) and arrays: t\n"
+        "of `modopt loads --json` (docks, cuts, worst_dock, peak_utilisation, outcome, config, trajectory,\n"
+        "dock_parameters) and arrays: t\n"
         "(steps,) s; utilisation (steps, docks), 1 = the dock opens; dock_modules (docks, 2) the module\n"
         "indices of each dock; dock_peak_utilisation and dock_peak_time_s (docks,). A run stopped\n"
         "before its first control update measured nothing: its peaks are None (NaN in the arrays).");

@@ -3,8 +3,8 @@
 #include "convert.hpp"
 
 #include "modopt/allocation/allocator.hpp"
-#include "modopt/module_control.hpp"
 #include "modopt/rank.hpp"
+#include "modopt/roll_delivery.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/subgroups.hpp"
 
@@ -37,12 +37,19 @@ py::dict rank_dict(const Structure& s, py::handle config, double rel_tol) {
   return d;
 }
 
+// A 6-vector as a (6,) float64 array.
+py::array_t<double> wrench_array(const Vector6& w) {
+  return owning_array(std::vector<double>(w.data(), w.data() + 6), {6});
+}
+
+// The keys of `modopt allocate --json` (cmd_allocate.cpp), numpy arrays for its lists.
 py::dict allocate_dict(const Structure& s, py::handle config, py::handle wrench, const std::string& allocator) {
   const Config k = to_config(config, s.size());
   const Vector6 w = to_wrench(wrench);
   const auto limits = allocation::ForceLimits::from(s.params());
   auto alloc = allocation::make_allocator(allocation::parse_backend(allocator), limits);
-  alloc->set_matrix(allocation_matrix(s, k));
+  const Matrix6X a = allocation_matrix(s, k);
+  alloc->set_matrix(a);
   allocation::Result r;
   {
     py::gil_scoped_release release;
@@ -51,12 +58,15 @@ py::dict allocate_dict(const Structure& s, py::handle config, py::handle wrench,
   const int n = s.size();
   const bool ok = r.status == Outcome::completed;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> forces(2 * n, nan), thrust(n, nan), roll(n, nan);
-  for (int i = 0; ok && i < n; ++i) {
-    const double fy = r.forces[2 * i], fz = r.forces[2 * i + 1];
-    forces[2 * i] = fy, forces[2 * i + 1] = fz;
-    roll[i] = desired_roll(fy, fz, s.params().roll_limit_rad);
-    thrust[i] = thrust_along_roll(fy, fz, roll[i]);
+  const RollDelivery delivery =
+      ok ? deliver_with_roll_limit(a, r.forces, w, s.params().roll_limit_rad) : RollDelivery{};
+  std::vector<double> forces(2 * n, nan), thrust(n, nan), roll(n, nan), positions(2 * n);
+  for (int i = 0; i < n; ++i) {
+    if (ok) {
+      forces[2 * i] = r.forces[2 * i], forces[2 * i + 1] = r.forces[2 * i + 1];
+      roll[i] = delivery.roll[i], thrust[i] = delivery.thrust[i];
+    }
+    positions[2 * i] = s.positions()[i].x(), positions[2 * i + 1] = s.positions()[i].y();
   }
   py::dict bounds;
   if (alloc->uses_cone()) {
@@ -76,6 +86,15 @@ py::dict allocate_dict(const Structure& s, py::handle config, py::handle wrench,
   d["iterations"] = r.iterations;
   d["allocator"] = alloc->name();
   d["bounds"] = bounds;
+  d["positions_m"] = owning_array(std::move(positions), {n, 2});
+  if (ok) {
+    py::dict limit;
+    limit["clamped_modules"] = delivery.clamped;
+    limit["delivered_wrench"] = wrench_array(delivery.wrench);
+    limit["shortfall"] = wrench_array(delivery.shortfall);
+    limit["shortfall_norm"] = delivery.shortfall.norm();
+    d["roll_limit"] = limit;
+  }
   return d;
 }
 
@@ -174,11 +193,13 @@ void bind_structure(py::module_& m) {
   m.def(
       "subgroups",
       [](py::handle form) {
-        return create_subgroups(py::isinstance<Structure>(form) ? form.cast<const Structure&>().form() : to_form(form));
+        return py::isinstance<Structure>(form) ? create_subgroups(form.cast<const Structure&>())
+                                               : create_subgroups(to_form(form));
       },
       py::arg("form"),
-      "The subgroups of Alg. 2 in search order (list[list[int]] of module indices).\n"
-      "form: a modopt.Form, a modopt.Structure, a form file or a spec.");
+      "The subgroups of Alg. 2 in search order (list[list[int]] of module indices), as the SubGroup\n"
+      "search takes them. form: a modopt.Structure (rings about its centre of mass, which a payload\n"
+      "moves), or a modopt.Form, a form file or a spec (rings about the centroid of the cells).");
 
   m.def("allocate", &allocate_dict, py::arg("structure"), py::arg("config"), py::arg("wrench"),
         py::arg("allocator") = allocation::to_string(allocation::kDefaultBackend),
@@ -187,7 +208,10 @@ void bind_structure(py::module_& m) {
         "ipopt-cone. Returns a dict: status (\"completed\", \"infeasible\", ...; an infeasible wrench is a\n"
         "status, not an exception), message, forces ((n, 2) float64: (Fy_i, Fz_i) in M_i, newtons; NaN\n"
         "unless completed), thrust ((n,) N, along the desired roll), roll ((n,) rad, desired roll),\n"
-        "objective (1/2 |x|^2, N^2), residual, iterations, allocator, bounds, config.");
+        "objective (1/2 |x|^2, N^2), residual, iterations, allocator, bounds, positions_m ((n, 2) m: r_i\n"
+        "from the centre of mass), config, and when completed roll_limit: clamped_modules (the modules\n"
+        "whose roll the limit clamps), delivered_wrench ((6,): what the thrusts along the clamped rolls\n"
+        "give), shortfall ((6,): wrench minus it) and shortfall_norm. The keys of `modopt allocate --json`.");
 }
 
 }  // namespace modopt::python

@@ -1,4 +1,5 @@
 """The Python results equal `modopt ... --json` on the paper's forms."""
+import json
 import math
 import os
 
@@ -140,3 +141,62 @@ def test_dock_aware_allocation_lowers_the_peak_of_a_flight(rect):
     # The allocation meets the limit at every update; the recorded thrusts follow the roll loop's
     # lag, so the flight's peak may sit slightly above it.
     assert held["peak_utilisation"] < 1.05 * limit
+
+
+# What a Python result holds beyond the command line's `--json` (docs/python.md): arrays only.
+SIMULATE_SERIES = {"t", "position", "position_desired", "attitude", "attitude_error", "wrench", "thrust", "roll",
+                   "effort"}
+LOADS_SERIES = {"t", "utilisation", "dock_modules", "dock_peak_utilisation", "dock_peak_time_s"}
+
+
+def test_results_have_the_keys_of_the_command_line(cli, rect):
+    f, bits = form_path("rect-2x5.txt"), "0100000110"
+    cases = [
+        (modopt.allocate(rect, bits, [0, 0, 2.9, 0, 0, 0]),
+         cli("allocate", "--form", f, "--config", bits, "--wrench", "0,0,2.9,0,0,0"), set()),
+        (modopt.allocate(rect, "0" * 10, [50, 0, 0, 0, 0, 0]),
+         cli("allocate", "--form", f, "--config", "0" * 10, "--wrench", "50,0,0,0,0,0"), set()),
+        (modopt.rank(rect, bits), cli("rank", "--form", f, "--config", bits), {"lost_basis"}),
+        (modopt.simulate(rect, bits, trajectory="hover:0.2"),
+         cli("simulate", "--form", f, "--config", bits, "--trajectory", "hover:0.2"), SIMULATE_SERIES),
+        (modopt.loads(rect, bits, trajectory="hover:0.2"),
+         cli("loads", "--form", f, "--config", bits, "--trajectory", "hover:0.2"), LOADS_SERIES),
+    ]
+    for py, c, extra in cases:
+        assert not extra & set(c)
+        assert set(py) == set(c) | extra, (sorted(set(py) - set(c)), sorted(set(c) - set(py)))
+    py = modopt.search(rect, method="subgroup", trajectory="hover:0.2", threads=1)
+    c = cli("search", "--form", f, "--method", "subgroup", "--trajectory", "hover:0.2", "--threads", "1", "--quiet")
+    assert set(py) - set(c) == {"rows"} and set(c) - set(py) == {"best_row", "workers"}
+
+
+def test_allocate_reports_the_roll_limit_as_the_command_line(cli):
+    """Modules 2 and 3 of 001100 on rect:2x3 lean past the roll limit for this wrench: both sides name them."""
+    s = modopt.Structure("rect:2x3")
+    wrench = [-0.8, 0, 2.3544, 0, 0, 0]
+    py = modopt.allocate(s, "001100", wrench)
+    c = cli("allocate", "--form", "rect:2x3", "--config", "001100", "--wrench", ",".join(repr(w) for w in wrench))
+    assert py["roll_limit"]["clamped_modules"] == c["roll_limit"]["clamped_modules"] != []
+    for key in ["delivered_wrench", "shortfall"]:
+        np.testing.assert_array_equal(py["roll_limit"][key], c["roll_limit"][key])
+    assert py["roll_limit"]["shortfall_norm"] == c["roll_limit"]["shortfall_norm"] > 0
+    for key in ["thrust", "roll", "positions_m"]:
+        np.testing.assert_array_equal(py[key], np.array(c[key]))
+    np.testing.assert_array_equal(py["positions_m"], s.positions[:, :2])
+    clamped = np.abs(py["roll"]) >= s.params["roll_limit_rad"]
+    assert list(np.flatnonzero(clamped)) == c["roll_limit"]["clamped_modules"]
+
+
+def test_subgroups_of_a_loaded_structure_are_rings_about_its_centre_of_mass(cli):
+    """Alg. 2 about S, which the payload moves off the centroid (docs/conventions.md, docs/payload.md)."""
+    payload = [{"mass_kg": 0.05, "cell": [0, 0]}]
+    s = modopt.Structure(form_path("rect-2x5.txt"), payload=payload)
+    g = s.positions[:, :2] / s.spacing_m
+    key = [(round(float(np.abs(p).max()), 9), round(float(np.hypot(*p)), 9)) for p in g]
+    oracle = [[i for i in range(s.n) if key[i] == k] for k in sorted(set(key), reverse=True)]
+    assert len(oracle) == 10  # no two modules alike about S
+    assert modopt.subgroups(s) == oracle
+    assert cli("subgroups", "--form", form_path("rect-2x5.txt"), "--payload", json.dumps(payload))["subgroups"] == oracle
+    r = modopt.search(s, method="subgroup", trajectory="hover:0.2", threads=1)
+    assert r["configurations_total"] == sum(2 ** len(x) for x in oracle) == 20
+    assert modopt.subgroups(modopt.Structure(form_path("rect-2x5.txt"))) == [[0, 4, 5, 9], [1, 3, 6, 8], [2, 7]]

@@ -426,9 +426,9 @@ BOOST_AUTO_TEST_CASE(cli_draw_loads_flies_the_payload) {
   // 0.3 kg at a corner: hover alone needs more than the rotors give.
   const std::string heavy = "--form rect:2x3 --config 001100 --payload '[{\"mass_kg\": 0.3, \"cell\": [0, 0]}]'";
   BOOST_TEST(run_cli("loads " + heavy + " --trajectory lissajous:1").exit_code == 1);
-  const auto refused = run_cli("draw " + heavy + " --loads lissajous:1 --out /dev/null --overwrite");
+  const auto refused = run_cli("draw " + heavy + " --loads lissajous:1 > /dev/null");
   BOOST_TEST(refused.exit_code == 1, refused.out);
-  BOOST_TEST(contains(refused.out, "the flight along lissajous:1 stopped at t = 0 s"), refused.out);
+  BOOST_TEST(contains(refused.out, "the flight along lissajous stopped at t = 0 s"), refused.out);
 }
 
 // `design --svg` draws its best design as it flew, with the payload.

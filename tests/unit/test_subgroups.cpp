@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(a_payload_moves_the_rings_with_s) {
 }
 
 BOOST_AUTO_TEST_CASE(without_a_payload_or_with_a_balanced_one_the_structure_has_the_forms_subgroups) {
-  std::vector<std::string> forms{"rect:2x3", "line:9", "corner:4", "ring:8", "square:5"};
+  std::vector<std::string> forms{"rect:2x3", "line:9", "corner:5", "ring:8", "square:5"};
   for (const auto& dir : {"forms", "forms/random"})
     for (const auto& f : std::filesystem::directory_iterator(test::data_path(dir)))
       if (f.is_regular_file()) forms.push_back(f.path().string());

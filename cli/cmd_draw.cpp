@@ -4,7 +4,6 @@
 #include "modopt/draw.hpp"
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/output_file.hpp"
-#include "modopt/params.hpp"
 
 #include <iostream>
 #include <memory>
@@ -16,7 +15,7 @@ namespace {
 
 struct DrawCliOptions {
   FormOptions form;
-  ParamOptions params;  // with --loads: the module parameters and their docks' magnets
+  ParamOptions params;  // the module parameters (and with --loads the gains and magnets), the payload
   std::string loads;    // a trajectory to fly the configuration along, colouring the docks
   std::string config, out;
   bool has_config = false;  // --config given, even as an empty (and then refused) string
@@ -26,15 +25,17 @@ struct DrawCliOptions {
 };
 
 void run(const DrawCliOptions& o) {
-  // The drawing is in cage sides: parameters matter only for the flight of --loads.
-  const Structure s(load_form(o.form.form), o.loads.empty() ? ModuleParams{} : load_parameters(o.params).module);
+  // The structure of every other subcommand: the module mass and the payload place S (its axes and the
+  // subgroups about it), and --loads flies it as `modopt loads` does, with the gains of --params.
+  const experiment::Experiment e = cli_experiment({}, o.form, o.params, SimulationCliOptions{});
+  const Structure s = experiment::make_structure(e);
   std::optional<Config> k;
   if (o.has_config) k = parse_config(o.config, s.size());
   DrawOptions draw = o.draw;
   experiment::DrawnLoads loads;
   if (!o.loads.empty()) {
     if (!k) throw std::invalid_argument("--loads needs --config: the configuration to fly");
-    loads = experiment::loads_for_drawing(s, *k, *load_trajectory(o.loads));
+    loads = experiment::loads_for_drawing(s, *k, *load_trajectory(o.loads), e.simulation);
     draw.dock_utilisation = loads.dock_utilisation;
   }
   const std::string svg = draw_svg(s, k ? &*k : nullptr, draw);

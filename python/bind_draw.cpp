@@ -29,7 +29,7 @@ std::string draw(py::handle structure, py::handle config, bool subgroups, double
     experiment::DrawnLoads flown;
     {
       py::gil_scoped_release release;
-      flown = experiment::loads_for_drawing(s, *k, *trajectory);
+      flown = experiment::loads_for_drawing(s, *k, *trajectory, simulation::Options{});
     }
     options.dock_utilisation = std::move(flown.dock_utilisation);
     failure = std::move(flown.failure);

@@ -80,8 +80,9 @@ nlohmann::json loads_to_json(const Structure& s, const Config& k, const Trajecto
   return j;
 }
 
-DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory) {
-  const DockFlight flight = fly_with_dock_loads(s, k, trajectory, simulation::Options{}, s.params().dock);
+DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory,
+                             const simulation::Options& options) {
+  const DockFlight flight = fly_with_dock_loads(s, k, trajectory, options, s.params().dock);
   const simulation::Result& r = flight.result;
   DrawnLoads d;
   if (flight.recorder->samples() > 0)  // else the docks stay uncoloured: nothing was measured

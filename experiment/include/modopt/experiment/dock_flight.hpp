@@ -43,13 +43,15 @@ nlohmann::json dock_loads_to_json(const Structure& s, const simulation::DockLoad
 nlohmann::json loads_to_json(const Structure& s, const Config& k, const Trajectory& trajectory,
                              const DockFlight& flight, const DockParams& dock);
 
-// `modopt draw --loads` and Python's draw(loads=...): k flown along the trajectory at the default
-// simulation settings with the structure's own magnets.
+// `modopt draw --loads` and Python's draw(loads=...): k flown along the trajectory with the given
+// simulation settings (the command line's gains of --params; Python's defaults) and the
+// structure's own magnets.
 struct DrawnLoads {
   std::vector<double> dock_utilisation;  // each dock's peak, DrawOptions' colours; empty: nothing measured
   nlohmann::json summary;                // trajectory, outcome, worst_dock, peak_utilisation
   std::string failure;                   // why the flight did not complete and what the colours show; "" when it did
 };
-DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory);
+DrawnLoads loads_for_drawing(const Structure& s, const Config& k, const Trajectory& trajectory,
+                             const simulation::Options& options);
 
 }  // namespace modopt::experiment

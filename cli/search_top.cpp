@@ -25,7 +25,7 @@ std::string scope_caption(const experiment::TopScope& scope) {
   return " completed configurations";
 }
 
-// "5e-07 relative; split scheme: ...", or "exact: ..." for a wrench set's efforts.
+// "1e-05 relative; split scheme: ...", or "exact: ..." for a wrench set's efforts.
 std::string accuracy_text(const experiment::EffortAccuracy& accuracy) {
   return accuracy.exact() ? "exact: " + accuracy.source : cell(accuracy.relative, 2) + " relative; " + accuracy.source;
 }

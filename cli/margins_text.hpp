@@ -8,6 +8,6 @@
 
 namespace modopt::cli {
 
-void print_margins(std::ostream& out, const RunSummary& r, const ModuleParams& module);
+void print_margins(std::ostream& out, const RunSummary& r, const ModuleParams& module, bool wrench_set = false);
 
 }  // namespace modopt::cli

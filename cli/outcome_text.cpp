@@ -97,7 +97,7 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                       {"wall [s]", text(r.wall_time_s, 3)}});
   out << "[a] configurations in the method's space: " << search::configurations_total_meaning(r.method) << '\n';
   if (found) {
-    if (margins.best && !wrench_set) print_margins(out, margins.best->run, s.params());  // a wrench set has none
+    if (margins.best) print_margins(out, margins.best->run, s.params(), wrench_set);
     if (margins.top)
       print_top(out, *margins.top, margins.accuracy, top_scope(r, s.size()), wrench_set, s.params().roll_limit_rad);
     return;

@@ -30,15 +30,14 @@ Structure::Structure(Form form, ModuleParams params, Payload payload)
   params_.validate();
   validate_payload(payload_);
   if (form_.spacing_m) {  // a form's own spacing replaces the module parameter, within its range
-    ModuleParams spaced = params_;
-    spaced.spacing_m = *form_.spacing_m;
+    params_.spacing_m = *form_.spacing_m;
     try {
-      spaced.validate();
+      params_.validate();
     } catch (const std::invalid_argument& e) {
       refuse_geometry(form_, std::string("its ") + e.what() + " (a form's spacing_m replaces the module parameter)");
     }
   }
-  spacing_m_ = form_.spacing_m.value_or(params_.spacing_m);
+  spacing_m_ = params_.spacing_m;
   const int n = size();
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const auto& c : form_.cells) centroid += Eigen::Vector2d(c.col, c.row);

@@ -25,6 +25,13 @@ def test_structure(rect):
     assert positions.shape == (10, 3) and np.isfinite(positions).all()
 
 
+def test_a_forms_spacing_is_in_the_structures_params(tmp_path):
+    picture = tmp_path / "pic.txt"
+    picture.write_text("spacing_m: 0.2\n##.\n.##\n")
+    s = modopt.Structure(str(picture))
+    assert s.spacing_m == 0.2 and s.params["spacing_m"] == 0.2
+
+
 def test_matrices_and_config_forms(rect):
     bits = "1111100000"
     s = rect.matrix(bits)

@@ -283,6 +283,9 @@ class WrenchSetEvaluator final : public Evaluator {
         return e;
       }
       effort += static_rotor_norm(r_.forces);
+      add_static_margins(r_.forces, s_.params(), e);
+      if (options_.dock_utilisation_max)
+        e.peak_dock_utilisation = std::fmax(e.peak_dock_utilisation, r_.dock_utilisation);
       e.curve.push_back(effort);
       ++e.steps;
       e.time_reached_s = static_cast<double>(e.steps);

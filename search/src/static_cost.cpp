@@ -93,6 +93,15 @@ double static_rotor_norm(const Eigen::VectorXd& forces) {
   return 0.5 * std::sqrt(sum);
 }
 
+void add_static_margins(const Eigen::VectorXd& forces, const ModuleParams& module, RunSummary& r) {
+  for (Eigen::Index i = 0; i < forces.size(); i += 2) {
+    const double fy = std::abs(forces[i]), fz = forces[i + 1], rotor = 0.25 * std::hypot(fy, fz);
+    r.peak_rotor_use = std::fmax(r.peak_rotor_use, rotor / module.rotor_force_max_n);
+    r.peak_roll_rad = std::fmax(r.peak_roll_rad, std::atan2(fy, fz));
+    if (rotor > module.rotor_force_max_n) r.saturated_rotor_updates += 4;
+  }
+}
+
 double static_cost(const Structure& s, allocation::Allocator& alloc, const Config& k, const std::vector<Vector6>& ws,
                    double dt, StaticCostBuffers& b) {
   fill_allocation_matrix(s, k, b.a);

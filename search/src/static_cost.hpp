@@ -7,6 +7,7 @@
 // gets solve_forces's distribution and the warm start of the wrench before it, as a solve per
 // wrench would.
 #include "modopt/allocation/allocator.hpp"
+#include "modopt/outcome.hpp"
 #include "modopt/structure.hpp"
 
 #include <vector>
@@ -15,6 +16,11 @@ namespace modopt::search {
 
 // ‖u‖ of a static distribution: each module's thrust ‖F_i‖ split evenly over its 4 rotors.
 double static_rotor_norm(const Eigen::VectorXd& forces);
+
+// Adds a static distribution's margins to r (the first call sets them): each rotor at ‖F_i‖/4
+// against f_max, and the roll atan2(|Fy_i|, Fz_i) each module is asked, which the box of eq. (6)
+// lets pass the roll limit (the module itself stops at it).
+void add_static_margins(const Eigen::VectorXd& forces, const ModuleParams& module, RunSummary& r);
 
 // static_cost's storage, reused from configuration to configuration.
 struct StaticCostBuffers {

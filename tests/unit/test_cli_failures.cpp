@@ -3,6 +3,7 @@
 
 #include "test_support.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -230,14 +231,36 @@ BOOST_AUTO_TEST_CASE(design_svg_prints_nothing_when_nothing_flies) {
   BOOST_TEST(contains(run_shell(design + " 2>&1 >/dev/null").out, "forms searched"));
 }
 
-// A wrench set's --top: efforts in N, and no margins, which wrench sets do not have (finding 11).
-BOOST_AUTO_TEST_CASE(wrench_set_top_has_its_unit_and_no_margins) {
+// A wrench set's --top: efforts in N, and no margin columns (finding 11); the best's static
+// margins are printed above it.
+BOOST_AUTO_TEST_CASE(wrench_set_top_has_its_unit_and_no_margin_columns) {
   const std::string wrenches = scratch_path("two_wrenches.csv");
   std::ofstream(wrenches) << "0,0,2.4,0,0,0\r\n0.1,0,2.4,0,0,0\r\n";
   const auto r = run_cli("search --form rect:2x3 --method exhaustive --wrenches " + wrenches + " --quiet --top 2");
   BOOST_TEST(r.exit_code == 0, r.out);
   BOOST_TEST(contains(r.out, "configuration  effort (N)  vs best (rel)\n"), r.out);
   BOOST_TEST(!contains(r.out, "N s"), r.out);
-  BOOST_TEST(!contains(r.out, "roll"), r.out);
-  BOOST_TEST(!contains(r.out, "margins"), r.out);
+  BOOST_TEST(contains(r.out, "roll              peak |phi| asked 0 deg"), r.out);
+  BOOST_TEST(!contains(r.out, "beyond the limit"), r.out);
+}
+
+// A wrench set's margins are those of its static allocations. 2.5 N of Fx at hover on rect:2x3
+// takes all six modules turned, each with Fy 0.417 N on Fz 0.392 N: 46.7° past the 45° roll
+// limit, which the box of eq. (6) allows (|Fy| <= 0.421 N) and the row and the text say; within
+// the limit every Fz would need 0.417 N, more than hover's, so ipopt-cone finds no configuration.
+BOOST_AUTO_TEST_CASE(a_wrench_set_row_says_when_its_allocation_passes_the_roll_limit) {
+  const std::string wrenches = scratch_path("roll_past_limit.csv");
+  std::ofstream(wrenches) << "-2.5,0,2.3544,0,0,0\n";
+  const std::string search = "search --form rect:2x3 --method exhaustive --quiet --wrenches " + wrenches;
+  const auto box = nlohmann::json::parse(run_cli(search + " --json").out);
+  BOOST_TEST(box["best_config"] == "111111");
+  BOOST_TEST(box["best_row"]["peak_roll_rad"].get<double>() == std::atan2(2.5 / 6, 2.3544 / 6),
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(box["best_row"]["peak_rotor_use"].get<double>() == std::hypot(2.5 / 6, 2.3544 / 6) / 4 / 0.149,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(
+      contains(run_cli(search).out, "46.72 deg, limit 45 deg (roll_limit_rad)\n                    beyond the limit"));
+  const auto cone = run_cli(search + " --allocator ipopt-cone --json");
+  BOOST_TEST(cone.exit_code == 1);
+  BOOST_TEST(nlohmann::json::parse(cone.out)["best_row"].is_null(), cone.out);
 }

@@ -289,6 +289,17 @@ BOOST_AUTO_TEST_CASE(trajectory_durations_are_bounded) {
   BOOST_TEST(test::contains(trajectory_error(R"({"type":"helix","radius_m":-1})"), "t.json: radius_m"));
 }
 
+BOOST_AUTO_TEST_CASE(a_forms_spacing_is_the_structures_module_spacing) {
+  // The stamp's module line and Python's Structure.params come from params(): a form's own
+  // spacing must be there too, not the parameter it replaced.
+  const Structure s(form_from_picture("spacing_m: 0.2\n##.\n.##\n", "pic.txt"), ModuleParams{});
+  BOOST_TEST(s.params().spacing_m == 0.2);
+  BOOST_TEST(s.spacing_m() == 0.2);
+  BOOST_TEST((s.positions()[1] - s.positions()[0]).norm() == 0.2, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(test::contains(s.params().describe(), "spacing_m=0.2"), s.params().describe());
+  BOOST_TEST(Structure(form_from_spec("rect:2x2"), ModuleParams{}).params().spacing_m == ModuleParams{}.spacing_m);
+}
+
 BOOST_AUTO_TEST_CASE(far_modules_are_refused) {
   // A form's spacing_m replaces the module parameter and is held to its range (115 is millimetres
   // typed as metres).

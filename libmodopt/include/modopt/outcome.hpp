@@ -39,8 +39,9 @@ struct RunSummary {
   double effort_n_s = std::numeric_limits<double>::quiet_NaN();          // ∫‖u‖₂dt; NaN unless completed
   double partial_effort_n_s = std::numeric_limits<double>::quiet_NaN();  // ∫‖u‖₂dt up to time_reached_s
   long steps = 0;  // control steps taken (a wrench set: wrenches allocated)
-  // Margins of a simulated run up to time_reached_s, at its control updates (NaN: not measured,
-  // as for a wrench set or a run that stopped before its first update; docs/results.md).
+  // Margins of a simulated run up to time_reached_s, at its control updates, or of a wrench
+  // set's static allocations (NaN: not measured, as for a run that stopped before its first
+  // update; docs/results.md).
   double peak_rotor_use =
       std::numeric_limits<double>::quiet_NaN();  // max over rotors of f/f_max as commanded (> 1: saturated)
   double peak_roll_rad = std::numeric_limits<double>::quiet_NaN();  // max over modules of |φ_i|

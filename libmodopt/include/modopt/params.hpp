@@ -30,7 +30,8 @@ struct ModuleParams {
     // structure that flies (a rotor limit of 1e12 N, zero gravity, a roll limit where the thrust
     // no longer points up).
     v(field(mass_kg, "mass_kg", "kg", "mass of one module with its cage", Range::closed(1e-3, 1e3)));
-    v(field(inertia_kg_m2, "inertia_kg_m2", "kg m^2", "diagonal inertia (Ixx, Iyy, Izz) of one module in its frame",
+    v(field(inertia_kg_m2, "inertia_kg_m2", "kg m^2",
+            "diagonal inertia (Ixx, Iyy, Izz) of one module about the structure's axes, whatever its k_i (Sec. II)",
             Range::closed(1e-10, 1e3)));
     v(field(roll_inertia_kg_m2, "roll_inertia_kg_m2", "kg m^2", "inertia of a quadrotor about its roll axis",
             Range::closed(1e-10, 1e2)));

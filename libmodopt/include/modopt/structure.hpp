@@ -20,8 +20,9 @@ using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 class Structure {
  public:
-  // Uses form.spacing_m when set, else params.spacing_m. Validates both, and the payload (its
-  // cells must be cells of the form). S sits at the centre of mass of modules and payload.
+  // Uses form.spacing_m when set (params() then carries it), else params.spacing_m. Validates
+  // both, and the payload (its cells must be cells of the form). S sits at the centre of mass
+  // of modules and payload.
   Structure(Form form, ModuleParams params, Payload payload = {});
 
   const Form& form() const { return form_; }

@@ -1,6 +1,7 @@
 #include "modopt/form.hpp"
 
 #include "json_input.hpp"
+#include "modopt/params.hpp"
 #include "modopt/text_input.hpp"
 
 #include <algorithm>
@@ -196,6 +197,15 @@ Form load_form(const std::string& source) {
 
 void validate_form(const Form& form) {
   const std::string who = "form '" + form.name + "'";
+  if (form.spacing_m) {  // it replaces the module parameter, within that parameter's range
+    ModuleParams spaced;
+    spaced.spacing_m = *form.spacing_m;
+    try {
+      spaced.validate();
+    } catch (const std::invalid_argument& e) {
+      fail(who + ": its " + e.what() + " (a form's spacing_m replaces the module parameter)");
+    }
+  }
   if (form.cells.empty()) fail(who + " has no modules");
   if (form.size() > kMaxModules) fail(who + " exceeds " + std::to_string(kMaxModules) + " modules");
   for (int i = 0; i < form.size(); ++i) {

@@ -75,15 +75,15 @@ void validate_payload(const Payload& p) {
     const std::string where = mass_name(i);
     if (!(m.mass_kg > 0 && m.mass_kg <= kMaxPayloadMassKg))
       refuse(where,
-             "mass_kg must lie in (0, " + format_number(kMaxPayloadMassKg) + "], got " + format_number(m.mass_kg));
+             "mass_kg must lie in (0, " + shortest_text(kMaxPayloadMassKg) + "], got " + shortest_text(m.mass_kg));
     for (int a = 0; a < 3; ++a)
       if (!(m.inertia_kg_m2[a] >= 0 && m.inertia_kg_m2[a] <= kMaxPayloadInertiaKgM2))
-        refuse(where, "inertia_kg_m2 must lie in [0, " + format_number(kMaxPayloadInertiaKgM2) + "], got " +
-                          format_number(m.inertia_kg_m2[a]));
+        refuse(where, "inertia_kg_m2 must lie in [0, " + shortest_text(kMaxPayloadInertiaKgM2) + "], got " +
+                          shortest_text(m.inertia_kg_m2[a]));
     if (m.cell) continue;
     if (!m.position_m.allFinite()) refuse(where, "position_m must be finite");
     if (m.position_m.z() != 0)
-      refuse(where, "position_m z must be 0 (got " + format_number(m.position_m.z()) +
+      refuse(where, "position_m z must be 0 (got " + shortest_text(m.position_m.z()) +
                         "): a mass off the plane of the modules would couple lateral forces into roll and pitch, "
                         "which the allocation does not model");
     if (!(std::hypot(m.position_m.x(), m.position_m.y()) <= kMaxPayloadDistanceM))

@@ -26,18 +26,9 @@ Eigen::Vector3d planar_inertia(double m, const Eigen::Vector3d& p) {
 
 Structure::Structure(Form form, ModuleParams params, Payload payload)
     : form_(std::move(form)), params_(params), payload_(std::move(payload)) {
-  validate_form(form_);
+  validate_form(form_);  // a form's own spacing among it: it replaces the module parameter's
   params_.validate();
   validate_payload(payload_);
-  if (form_.spacing_m) {  // a form's own spacing replaces the module parameter, within its range
-    ModuleParams spaced = params_;
-    spaced.spacing_m = *form_.spacing_m;
-    try {
-      spaced.validate();
-    } catch (const std::invalid_argument& e) {
-      refuse_geometry(form_, std::string("its ") + e.what() + " (a form's spacing_m replaces the module parameter)");
-    }
-  }
   spacing_m_ = form_.spacing_m.value_or(params_.spacing_m);
   const int n = size();
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();

@@ -13,6 +13,15 @@ def test_form():
     assert modopt.load_form("corner:3").n == 3 and f.name
 
 
+def test_a_forms_spacing_is_held_to_its_range_when_read(tmp_path):
+    picture = tmp_path / "sp.txt"
+    picture.write_text("name: sp\nspacing_m: 0.005\n###\n")
+    with pytest.raises(ValueError, match=r"form 'sp': its spacing_m must lie in \[0.01, 10\], got 0.005"):
+        modopt.load_form(picture)
+    picture.write_text("spacing_m: 10\n###\n")
+    assert modopt.load_form(picture).n == 3
+
+
 def test_structure(rect):
     assert rect.positions.shape == (10, 3) and rect.positions.dtype == np.float64
     np.testing.assert_allclose(rect.positions.mean(axis=0), 0, atol=1e-15)

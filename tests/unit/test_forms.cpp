@@ -5,6 +5,7 @@
 #include "test_support.hpp"
 
 #include <filesystem>
+#include <fstream>
 
 using namespace modopt;
 using test::error_of;
@@ -56,6 +57,23 @@ BOOST_AUTO_TEST_CASE(bad_forms_are_named) {
   BOOST_TEST(test::contains(error_of([] { form_from_picture("#x#\n", "p"); }), "'x'"));
   for (const char* spec : {"rect:0x3", "line:-1", "line:abc", "square:100000", "rect:3", "blob:3", "corner:4"})
     BOOST_TEST(error_of([spec] { load_form(spec); }) != "(no error)", spec);
+}
+
+// A form's spacing_m replaces the module parameter: load_form holds it to that parameter's range
+// with the message a Structure gave (test_cli.cpp: `modopt form` refuses it as rank does).
+BOOST_AUTO_TEST_CASE(a_forms_spacing_is_held_to_the_parameters_range_when_read) {
+  const std::string path = test::scratch_path("spacing-5mm.txt");
+  std::ofstream(path) << "name: sp\nspacing_m: 0.005\n###\n";
+  const std::string message =
+      "form 'sp': its spacing_m must lie in [0.01, 10], got 0.005 (a form's spacing_m replaces the module parameter)";
+  BOOST_TEST(error_of([&] { load_form(path); }) == message);
+  BOOST_TEST(error_of([] { validate_form(form_from_json(R"({"cells":[[0,0]],"spacing_m":10.5})", "f.json")); }) ==
+             "form 'f.json': its spacing_m must lie in [0.01, 10], got 10.5 (a form's spacing_m replaces the module "
+             "parameter)");
+  for (const double edge : {0.01, 10.0}) {
+    std::ofstream(path) << "spacing_m: " << edge << "\n###\n";
+    BOOST_TEST(load_form(path).spacing_m.value_or(0) == edge);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(actuation_limits) {

@@ -160,6 +160,12 @@ BOOST_AUTO_TEST_CASE(bad_payloads_are_refused_with_the_field_named) {
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0, 0], "position_m": [0, 0, 0]}])"), "exactly one"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0, 0], "inertia_kg_m2": [0, -1, 0]}])"),
                             "inertia_kg_m2 must lie in [0, 1000], got -1"));
+  // The value refused reads back as given, not rounded onto the bound (%g printed 1000.0001 as 1000).
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 1000.0001, "cell": [0, 0]}])"),
+                            "mass_kg must lie in (0, 1000], got 1000.0001"));
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0, 0], "inertia_kg_m2": [0, 1000.0000001, 0]}])"),
+                            "inertia_kg_m2 must lie in [0, 1000], got 1000.0000001"));
+  BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "position_m": [0, 0, 0.10000001]}])"), "(got 0.10000001)"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cel": [0, 0]}])"), "unknown field \"cel\""));
   BOOST_TEST(test::contains(refusal(R"({"mass_kg": 0.1})"), "a payload is a JSON list"));
   BOOST_TEST(test::contains(refusal(R"([{"mass_kg": 0.1, "cell": [0.5, 0]}])"),

@@ -42,7 +42,8 @@ Form form_from_json(const std::string& text, const std::string& origin);
 Form form_from_picture(const std::string& text, const std::string& origin);
 
 // Throws unless the form is non-empty, at most kMaxModules, within ±kMaxCoordinate,
-// duplicate-free and edge-connected.
+// duplicate-free and edge-connected, and its spacing_m, when given, within the module
+// parameter's range (it replaces that parameter).
 void validate_form(const Form& form);
 
 // True when every module lies on one grid line (such a form is never fully actuated).

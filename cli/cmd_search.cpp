@@ -38,16 +38,19 @@ struct SearchCliOptions {
   bool resume = false, overwrite = false, quiet = false;
 };
 
-// The experiment of the file and the options given; threads: --threads, else the file's, else
-// the cores, shared among the ranks of an MPI job on this machine.
+// The experiment of the file and the options given, validated once they are all over it;
+// threads: --threads, else the file's, else the cores, shared among the ranks of an MPI job on
+// this machine.
 experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on_node) {
-  experiment::Experiment e = cli_experiment(o.experiment, o.form, o.params, o.sim, /*needs_form=*/true, o.wrenches);
+  experiment::Experiment defaults;
+  defaults.search.threads = std::max(1, machine_cores() / std::max(1, ranks_on_node));
+  experiment::Experiment e =
+      merged_experiment(o.experiment, o.form, o.params, o.sim, defaults, /*needs_form=*/true, o.wrenches);
   if (o.method) e.search.method = search::parse_method(*o.method);
   if (o.rank_tol) e.search.rank_tol = *o.rank_tol;
   if (o.budget) e.search.budget = *o.budget;
   if (o.threads) e.search.threads = *o.threads;
-  else if (o.experiment.file.empty()) e.search.threads = std::max(1, machine_cores() / std::max(1, ranks_on_node));
-  e.validate();
+  experiment::validate_search(e);
   return e;
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 namespace modopt::cli {
 
@@ -92,10 +93,12 @@ void add_experiment_options(CLI::App& app, ExperimentCliOptions& o) {
              field_help(field_docs(experiment::Experiment{})));
 }
 
-experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
-                                      const ParamOptions& params, const SimulationCliOptions& o, bool needs_form,
-                                      const std::optional<std::string>& wrenches) {
-  experiment::Experiment e = file.file.empty() ? experiment::Experiment{} : experiment::load_experiment(file.file);
+experiment::Experiment merged_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                         const ParamOptions& params, const SimulationCliOptions& o,
+                                         experiment::Experiment defaults, bool needs_form,
+                                         const std::optional<std::string>& wrenches) {
+  experiment::Experiment e =
+      file.file.empty() ? std::move(defaults) : experiment::read_experiment_file(file.file, std::move(defaults));
   if (!form.form.empty()) e.form = form.form;
   if (!params.params_file.empty()) {
     const ParameterSet p =
@@ -127,6 +130,13 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
   if (o.cage_height_m) e.module.dock.cage_height_m = *o.cage_height_m;
   if (o.magnet_pull_n) e.module.dock.magnet_pull_n = *o.magnet_pull_n;
   if (o.magnet_friction) e.module.dock.magnet_friction = *o.magnet_friction;
+  return e;
+}
+
+experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                      const ParamOptions& params, const SimulationCliOptions& sim, bool needs_form,
+                                      const std::optional<std::string>& wrenches) {
+  experiment::Experiment e = merged_experiment(file, form, params, sim, {}, needs_form, wrenches);
   e.validate();
   return e;
 }

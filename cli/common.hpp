@@ -55,10 +55,17 @@ struct ExperimentCliOptions {
   bool print = false;
 };
 void add_experiment_options(CLI::App& app, ExperimentCliOptions& options);
-// The experiment of the file (or the defaults) with --form, --params (a file changes what it
-// names, a preset replaces the module parameters and gains whole), --wrenches and the simulation
-// options given on the command line over it, validated; a flight option given to a wrench-set
-// task is refused. needs_form false: the command chooses the forms.
+// The experiment of the file over `defaults` (or the defaults) with --form, --params (a file
+// changes what it names, a preset replaces the module parameters and gains whole), --wrenches and
+// the simulation options given on the command line over it, not yet validated: the command sets
+// its own options over it and validates the whole once. Refused at once: a flight option given to
+// a wrench-set task, an integrator's option given to an integrator that does not use it (given
+// explicitly, even at its default). needs_form false: the command chooses the forms.
+experiment::Experiment merged_experiment(const ExperimentCliOptions& file, const FormOptions& form,
+                                         const ParamOptions& params, const SimulationCliOptions& sim,
+                                         experiment::Experiment defaults, bool needs_form,
+                                         const std::optional<std::string>& wrenches);
+// merged_experiment over the library's defaults, validated.
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
                                       const ParamOptions& params, const SimulationCliOptions& sim,
                                       bool needs_form = true, const std::optional<std::string>& wrenches = {});

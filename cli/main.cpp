@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)\n"
       "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure"};
-  app.require_subcommand(1);
+  // At most one here, at least one after parsing: CLI11 checks requirements before unknown
+  // options, so that `modopt --bogus` would say "A subcommand is required", not name --bogus.
+  app.require_subcommand(0, 1);
   modopt::cli::register_form(app);
   modopt::cli::register_rank(app);
   modopt::cli::register_subgroups(app);
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
   int code = kSuccess;
   try {
     app.parse(argc, argv);
+    if (app.get_subcommands().empty()) throw CLI::RequiredError::Subcommand(1);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     code = fail(json, kBadInput, "usage", std::string(e.what()) + " (see --help)");

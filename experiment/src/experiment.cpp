@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace modopt::experiment {
 
@@ -46,6 +47,16 @@ void refuse_unused_settings(const Experiment& e) {
                                   "allocator and allocation apply to it");
 }
 
+// e once validate() takes it; its refusal starts with origin.
+Experiment validated(Experiment e, const std::string& origin) {
+  try {
+    e.validate();
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(origin + ": " + error.what());
+  }
+  return e;
+}
+
 // path from dir unless it is absolute.
 std::string from(const std::string& dir, const std::string& path) {
   return path.empty() || path.front() == '/' ? path : (std::filesystem::path(dir) / path).string();
@@ -65,23 +76,23 @@ Structure make_structure(const Experiment& e) {
   return Structure(load_form(e.form), e.module, e.payload.empty() ? Payload{} : load_payload(e.payload));
 }
 
-Experiment experiment_from_json(const std::string& text, const std::string& origin) {
+Experiment read_experiment(const std::string& text, const std::string& origin, Experiment defaults) {
   nlohmann::json j = parse_json_object(text, origin, "an experiment file is a JSON object of settings");
   if (j.contains("payload") && j["payload"].is_array()) j["payload"] = j["payload"].dump();  // the list, inline
-  Experiment e;
-  read_fields(e, JsonSource(j, origin), "setting");
-  try {
-    e.validate();
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(origin + ": " + error.what());
-  }
-  return e;
+  read_fields(defaults, JsonSource(j, origin), "setting");
+  return defaults;
 }
 
-Experiment load_experiment(const std::string& path) {
-  return with_paths_from(experiment_from_json(read_text_file(path, "experiment file"), path),
+Experiment experiment_from_json(const std::string& text, const std::string& origin) {
+  return validated(read_experiment(text, origin), origin);
+}
+
+Experiment read_experiment_file(const std::string& path, Experiment defaults) {
+  return with_paths_from(read_experiment(read_text_file(path, "experiment file"), path, std::move(defaults)),
                          std::filesystem::absolute(path).parent_path().string());
 }
+
+Experiment load_experiment(const std::string& path) { return validated(read_experiment_file(path), path); }
 
 Experiment with_paths_from(Experiment e, const std::string& dir) {
   if (const std::string form = from(dir, e.form); path_exists(form) || !looks_like_form_spec(e.form)) e.form = form;

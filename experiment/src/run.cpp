@@ -1,19 +1,28 @@
 #include "modopt/experiment/run.hpp"
 
 #include "modopt/form.hpp"
+#include "modopt/text_input.hpp"
 
 #include <stdexcept>
 
 namespace modopt::experiment {
 
-PreparedSearch prepare_search(const Experiment& e) {
+void validate_search(const Experiment& e) {
   e.validate();
+  if (!e.config.empty())
+    throw std::invalid_argument("config " + quote(e.config) +
+                                " is not used by search: a search considers the configurations of its method; "
+                                "config is the one simulate flies");
+}
+
+PreparedSearch prepare_search(const Experiment& e) {
+  validate_search(e);
   if (e.form.empty()) throw std::invalid_argument("the experiment has no form (a file or spec such as rect:2x5)");
   return prepare_search(e, make_structure(e));
 }
 
 PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {
-  e.validate();
+  validate_search(e);
   PreparedSearch p;
   p.structure = std::make_unique<Structure>(structure);
   p.options = e.search;

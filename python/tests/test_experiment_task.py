@@ -39,6 +39,12 @@ def test_an_experiment_refuses_settings_its_task_does_not_use():
     assert modopt.Experiment({"simulation": {"integrator": "cvode", "split_substeps": 2}}).to_dict()
 
 
+def test_an_experiments_search_refuses_its_config():
+    experiment = modopt.Experiment({"form": "rect:2x3", "config": "001110", "trajectory": "hover:0.1"})
+    with pytest.raises(ValueError, match="config '001110' is not used by search"):
+        experiment.search(rows=False)
+
+
 def test_budget_zero_is_six_n(rect):
     zero = modopt.search(rect, trajectory="hover:0.2", method="guided", budget=0, rows=False)
     six_n = modopt.search(rect, trajectory="hover:0.2", method="guided", budget=60, rows=False)

@@ -80,6 +80,31 @@ BOOST_AUTO_TEST_CASE(bad_input_fails_with_a_message) {
   }
 }
 
+// An unknown option is named (exit 2), not reported as a missing subcommand: CLI11 checks the
+// required subcommand before the unknown arguments, so that `modopt --bogus` said only that.
+BOOST_AUTO_TEST_CASE(an_unknown_option_before_the_subcommand_is_named) {
+  for (const char* args : {"--bogus", "--json --bogus", "--bogus form --form rect:2x2"}) {
+    const auto r = run_cli(args);
+    BOOST_TEST(r.exit_code == 2, args);
+    BOOST_TEST(contains(r.out, "not expected: --bogus"), args << " -> " << r.out);
+  }
+  const auto none = run_cli("");
+  BOOST_TEST(none.exit_code == 2);
+  BOOST_TEST(contains(none.out, "A subcommand is required"), none.out);
+}
+
+// A form's spacing out of the module parameter's range is refused by `form` as by `rank`.
+BOOST_AUTO_TEST_CASE(form_refuses_a_spacing_rank_refuses) {
+  const std::string path = scratch_path("spacing-5mm-cli.txt");
+  std::ofstream(path) << "name: sp\nspacing_m: 0.005\n###\n";
+  for (const std::string& command : {"form --form " + path, "rank --form " + path + " --config 000"}) {
+    const auto r = run_cli(command);
+    BOOST_TEST(r.exit_code == 2, command);
+    BOOST_TEST(contains(r.out, "form 'sp': its spacing_m must lie in [0.01, 10], got 0.005"),
+               command << " -> " << r.out);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(every_subcommand_has_help) {
   for (const char* sub : {"form", "rank", "subgroups", "allocate", "simulate", "search"}) {
     const auto r = run_cli(std::string(sub) + " --help");

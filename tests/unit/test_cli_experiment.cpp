@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 using modopt::test::contains;
 using modopt::test::data_path;
@@ -106,6 +107,70 @@ BOOST_AUTO_TEST_CASE(experiment_settings_the_task_does_not_use_are_refused) {
                    R"({"form": "rect:2x3", "trajectory": "lissajous", "wrenches": ")" + wrenches +
                        R"(", "simulation": {"allocation": {"max_iterations": 300}, "control_rate_hz": 200}})");
   BOOST_TEST(run_cli("search --experiment " + wrench_default + " --quiet").exit_code == 0);
+}
+
+// The options given over a file are validated with it, once: an option can make the file's
+// settings consistent, and an inconsistent merge is still refused.
+BOOST_AUTO_TEST_CASE(an_experiment_is_validated_with_the_options_over_it) {
+  const std::string tolerance = scratch_file(
+      "over-rel-tol.json", R"({"form": "rect:2x3", "trajectory": "hover:0.1", "simulation": {"rel_tol": 1e-6}})");
+  const auto cvode = printed("search --experiment " + tolerance + " --integrator cvode");
+  BOOST_TEST(cvode["simulation"]["integrator"].get<std::string>() == "cvode");
+  BOOST_TEST(cvode["simulation"]["rel_tol"].get<double>() == 1e-6);
+  BOOST_TEST(
+      run_cli("search --experiment " + tolerance + " --integrator cvode --method exhaustive --quiet").exit_code == 0);
+  BOOST_TEST(run_cli("simulate --experiment " + tolerance + " --integrator cvode --config 010101").exit_code == 0);
+  expect_usage_error("search --experiment " + tolerance + " --quiet",
+                     "simulation.rel_tol is not used by integrator split; it applies to the cvode integrators");
+  const std::string cvode_file =
+      scratch_file("over-cvode.json", R"({"form": "rect:2x3", "config": "010101", "trajectory": "hover:0.1",
+                             "simulation": {"integrator": "cvode", "rel_tol": 1e-6}})");
+  expect_usage_error("simulate --experiment " + cvode_file + " --integrator split",
+                     "simulation.rel_tol is not used by integrator split");
+  // A search setting too: a file's budget is guided's once --method says guided.
+  const std::string budget = scratch_file("over-budget.json", R"({"form": "rect:2x3", "search": {"budget": 10}})");
+  BOOST_TEST(printed("search --experiment " + budget + " --method guided")["search"]["budget"].get<long>() == 10);
+  expect_usage_error("search --experiment " + budget + " --quiet",
+                     "budget applies to guided and guided-rank, not subgroup");
+}
+
+// A search considers the configurations of its method: a file's config (what simulate flies)
+// would be silently dropped, so it is refused; simulate takes it.
+BOOST_AUTO_TEST_CASE(a_search_refuses_an_experiments_config) {
+  const std::string exp =
+      scratch_file("search-config.json", R"({"form": "rect:2x3", "config": "001110", "trajectory": "hover:0.1"})");
+  for (const std::string& flags : {std::string(" --quiet"), std::string(" --print-experiment")})
+    expect_usage_error("search --experiment " + exp + flags,
+                       "config '001110' is not used by search: a search considers the configurations of its method");
+  BOOST_TEST(run_cli("simulate --experiment " + exp).exit_code == 0);
+}
+
+// Without "threads" in the file a search runs on the cores, as without a file; the file's and
+// --threads take precedence in that order.
+BOOST_AUTO_TEST_CASE(a_search_runs_on_the_cores_unless_the_file_says_otherwise) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string plain = scratch_file("threads-unset.json", R"({"form": "rect:2x3", "trajectory": "hover:0.1"})");
+  const std::string one =
+      scratch_file("threads-one.json", R"({"form": "rect:2x3", "trajectory": "hover:0.1", "search": {"threads": 1}})");
+  BOOST_TEST(printed("search --form rect:2x3")["search"]["threads"].get<int>() == cores);
+  BOOST_TEST(printed("search --experiment " + plain)["search"]["threads"].get<int>() == cores);
+  BOOST_TEST(printed("search --experiment " + one)["search"]["threads"].get<int>() == 1);
+  BOOST_TEST(printed("search --experiment " + one + " --threads 3")["search"]["threads"].get<int>() == 3);
+  const auto run = run_cli("search --experiment " + plain + " --method exhaustive --quiet --json");
+  BOOST_REQUIRE_MESSAGE(run.exit_code == 0, run.out);
+  BOOST_TEST(nlohmann::json::parse(run.out)["threads"].get<int>() == cores);
+}
+
+// An integrator's setting it does not use: given on the command line it is refused even at its
+// default (it was typed to do something); in a file only once it differs from the default, since
+// --print-experiment writes every default.
+BOOST_AUTO_TEST_CASE(an_unused_setting_at_its_default_is_refused_on_the_command_line_only) {
+  expect_usage_error("search --form rect:2x3 --trajectory hover:0.1 --integrator split --rtol 1e-8 --quiet",
+                     "rel_tol is not used by integrator split");
+  const std::string at_default = scratch_file(
+      "split-rel-tol-default.json",
+      R"({"form": "rect:2x3", "trajectory": "hover:0.1", "simulation": {"integrator": "split", "rel_tol": 1e-8}})");
+  BOOST_TEST(run_cli("search --experiment " + at_default + " --quiet").exit_code == 0);
 }
 
 // Every field at its default, as --print-experiment writes it, loads back to the same experiment:

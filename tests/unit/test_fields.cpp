@@ -229,11 +229,17 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
       field_table(field_docs(ParameterSet{})) +
       "\n## Simulation (`modopt simulate`, the flight task of `modopt search`)\n\n" +
       field_table(field_docs(simulation::Options{})) +
-      "\nA setting that the integrator does not use is refused (simulation/integration.cpp); in an\n"
-      "experiment file, once it differs from its default. A wrench-set task (`wrenches`) refuses a\n"
-      "trajectory and every setting here but `allocator` and `allocation.*` the same way.\n"
+      "\nA setting that the integrator does not use (simulation/integration.cpp) is refused: given on\n"
+      "the command line (or as a Python keyword), always, even at its default; in an experiment file,\n"
+      "once it differs from its default, since `--print-experiment` writes every default. A\n"
+      "wrench-set task (`wrenches`) refuses a trajectory and every setting here but `allocator` and\n"
+      "`allocation.*` the same way.\n"
       "\n## Search (`modopt search`)\n\n" +
-      field_table(field_docs(search::Options{}));
+      field_table(field_docs(search::Options{})) +
+      "\n`modopt search` runs on the machine's cores (shared among the MPI ranks on one machine)\n"
+      "unless `threads` is given, by `--threads` or in the experiment file; `threads` 1 is the\n"
+      "library's default. A search refuses an experiment's `config` (the configuration `modopt\n"
+      "simulate` flies).\n";
   std::ifstream in(test::data_path("../docs/parameters.md"));
   const std::string stored((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (stored != generated) {

@@ -53,11 +53,19 @@ struct Experiment {
 // The structure of the experiment's form, module parameters and payload.
 Structure make_structure(const Experiment& e);
 
-// The experiment of an experiment file's text; a "payload" given as a JSON list is kept as its
-// text (load_payload reads either); throws std::invalid_argument starting with origin.
+// The settings of an experiment file's text over `defaults`, each checked as it is read (a known
+// key of its type); a "payload" given as a JSON list is kept as its text (load_payload reads
+// either); throws std::invalid_argument starting with origin. Not validated as a whole: the
+// command line validates the experiment once its options are over it, so that an option can
+// make a file's setting consistent (--integrator cvode over a file's rel_tol).
+Experiment read_experiment(const std::string& text, const std::string& origin, Experiment defaults = {});
+// read_experiment over the defaults, validated.
 Experiment experiment_from_json(const std::string& text, const std::string& origin);
-// The file at path (at most kMaxInputBytes, text_input.hpp), its relative file paths taken from
-// the file's directory (with_paths_from), so that it runs the same from any directory.
+// read_experiment of the file at path (at most kMaxInputBytes, text_input.hpp), its relative file
+// paths taken from the file's directory (with_paths_from), so that it runs the same from any
+// directory.
+Experiment read_experiment_file(const std::string& path, Experiment defaults = {});
+// read_experiment_file over the defaults, validated.
 Experiment load_experiment(const std::string& path);
 // e with each relative file path taken relative to dir: the form, trajectory, payload and wrench
 // files, told from a spec (rect:2x5), a trajectory name (hover:2) or a payload list as their

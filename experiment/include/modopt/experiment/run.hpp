@@ -25,7 +25,12 @@ struct PreparedSearch {
   search::ResultsStamp stamp() const { return search::make_stamp(*structure, *evaluator, options); }
 };
 
-// Throws std::invalid_argument for bad input (no form, a bad file, a setting out of range).
+// e.validate(), and the setting a search does not use refused once given: config, the
+// configuration simulate flies (a search considers the configurations of its method).
+void validate_search(const Experiment& e);
+
+// Throws std::invalid_argument for bad input (no form, a bad file, a setting out of range, one
+// validate_search refuses).
 PreparedSearch prepare_search(const Experiment& e);
 // The same on a structure already built (Python's modopt.Structure): e.form and e.module unused.
 PreparedSearch prepare_search(const Experiment& e, const Structure& structure);

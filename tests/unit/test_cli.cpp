@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(bad_input_fails_with_a_message) {
       {"rank --form square:5 --all", "--max-modules"},
       {"rank --form corner:3 --all --rank-tol nan", "tolerance"},
       {"subgroups", "--form is required"},
-      {"frobnicate", "subcommand is required"},
+      {"frobnicate", "not expected: frobnicate"},  // named, as an unknown option is
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_cli(args);

@@ -34,7 +34,7 @@ void run(const study::StudyContext& ctx) {
     long done = 0;
     for (const auto& form : forms) {
       const Structure s = study::structure_from(suite, form);
-      const ConfigCount ex = exhaustive_count(s.size()), sg = subgroup_count(create_subgroups(s.form()));
+      const ConfigCount ex = exhaustive_count(s.size()), sg = subgroup_count(create_subgroups(s));
       const std::string n = study::cell(s.size());
       csv.row({family, form, n, "exhaustive", ex.to_string(), study::cell(log2_of(ex)), "", "", "", "", ""});
       csv.row({family, form, n, "subgroup", sg.to_string(), study::cell(log2_of(sg)), "", "", "", "", ""});

@@ -41,7 +41,7 @@ void run(const LoadsOptions& o) {
   const simulation::Result& r = flight.result;
   if (!o.out.empty()) {
     AtomicFile csv(o.out, o.overwrite);  // in place only once complete (output_file.hpp)
-    // simulate --out's stamp, and the magnets, which the module line leaves out (docs/dock_loads.md).
+    // simulate --out's stamp, and the magnets always (the module line has them only off their defaults).
     search::ResultsStamp stamp = flight_stamp(s, o.config, *trajectory, options);
     stamp.fields.push_back({"dock", dock.describe()});
     csv.stream() << kSeriesMagic << '\n' << search::stamp_text(stamp) << std::setprecision(10) << "t_s";

@@ -50,7 +50,7 @@ experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on
   if (o.rank_tol) e.search.rank_tol = *o.rank_tol;
   if (o.budget) e.search.budget = *o.budget;
   if (o.threads) e.search.threads = *o.threads;
-  experiment::validate_search(e);
+  validate_merged(e, o.experiment, experiment::validate_search);
   return e;
 }
 

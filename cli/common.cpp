@@ -137,8 +137,18 @@ experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const Fo
                                       const ParamOptions& params, const SimulationCliOptions& sim, bool needs_form,
                                       const std::optional<std::string>& wrenches) {
   experiment::Experiment e = merged_experiment(file, form, params, sim, {}, needs_form, wrenches);
-  e.validate();
+  validate_merged(e, file, [](const experiment::Experiment& merged) { merged.validate(); });
   return e;
+}
+
+void validate_merged(const experiment::Experiment& e, const ExperimentCliOptions& file,
+                     void (*validate)(const experiment::Experiment&)) {
+  try {
+    validate(e);
+  } catch (const std::invalid_argument& error) {
+    if (file.file.empty()) throw;
+    throw std::invalid_argument(file.file + " (with the options given over it): " + error.what());
+  }
 }
 
 Structure load_structure(const FormOptions& form, const ParameterSet& parameters, const ParamOptions& params) {

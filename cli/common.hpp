@@ -65,6 +65,10 @@ experiment::Experiment merged_experiment(const ExperimentCliOptions& file, const
                                          const ParamOptions& params, const SimulationCliOptions& sim,
                                          experiment::Experiment defaults, bool needs_form,
                                          const std::optional<std::string>& wrenches);
+// validate(e), its refusal prefixed with the experiment file's name when there is one: the
+// settings it names may be the file's.
+void validate_merged(const experiment::Experiment& e, const ExperimentCliOptions& file,
+                     void (*validate)(const experiment::Experiment&));
 // merged_experiment over the library's defaults, validated.
 experiment::Experiment cli_experiment(const ExperimentCliOptions& file, const FormOptions& form,
                                       const ParamOptions& params, const SimulationCliOptions& sim,

@@ -7,7 +7,8 @@ namespace modopt::cli {
 
 void print_margins(std::ostream& out, const RunSummary& r, const ModuleParams& module, bool wrench_set) {
   if (std::isnan(r.peak_rotor_use)) {
-    out << "  margins           none (no control update allocated forces)\n";
+    out << (wrench_set ? "  margins           none (a row written before a wrench set's rows had them)\n"
+                       : "  margins           none (no control update allocated forces)\n");
     return;
   }
   const double deg = 180 / M_PI;
@@ -22,7 +23,9 @@ void print_margins(std::ostream& out, const RunSummary& r, const ModuleParams& m
     out << "                    beyond the limit: the module stops there and the wrench falls short (modopt allocate "
            "says by how much); --allocator ipopt-cone keeps every roll within it\n";
   out << "  dock utilisation  ";
-  if (std::isnan(r.peak_dock_utilisation)) out << "not computed (--dock-loads or --dock-limit)\n";
+  if (std::isnan(r.peak_dock_utilisation))
+    out << (wrench_set ? "not computed (allocation.dock_utilisation_max)\n"
+                       : "not computed (--dock-loads or --dock-limit)\n");
   else out << "peak " << r.peak_dock_utilisation << (r.peak_dock_utilisation >= 1 ? " (a dock opens)" : "") << '\n';
 }
 

@@ -56,7 +56,7 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const exp
                const experiment::TopScope& scope, bool wrench_set, double roll_limit_rad) {
   const double deg = 180 / M_PI;
   const std::size_t bits = top.empty() ? 13 : std::max<std::size_t>(13, top.front().bits.size());
-  // A wrench set's effort is Σ‖u‖ in N, and its runs have no margins (docs/results.md).
+  // A wrench set's effort is Σ‖u‖ in N; its static margins are in its rows, not here (docs/results.md).
   const char* const headers[] = {wrench_set ? "effort (N)" : "effort (N s)",
                                  "vs best (rel)",
                                  "rotor use (f/f_max)",

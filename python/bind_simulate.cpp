@@ -5,7 +5,6 @@
 
 #include "modopt/experiment/dock_flight.hpp"
 #include "modopt/experiment/report.hpp"
-#include "modopt/json_fields.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
 #include "modopt/trajectory.hpp"

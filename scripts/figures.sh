@@ -69,6 +69,7 @@ if [ "$animate" = 1 ]; then
   fi
   # The CSV's stamp names the configuration that flew (docs/simulate_output.md), so --replot reads it there.
   config=$(sed -n '/^# config: /{s///p;q}' "$run")
+  [ -n "$config" ] || { echo "figures.sh: $run has no '# config:' line (written before its stamp): run without --replot" >&2; exit 1; }
   case "$mode" in full) frames=150 ;; quick) frames=60 ;; *) frames=10 ;; esac
   "$python" paper_figures/animate.py "$run" "$out/flight-rect-2x5.gif" --form "$form" --modopt "$modopt" --frames "$frames" \
     --config "$config"

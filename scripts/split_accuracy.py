@@ -4,6 +4,8 @@ both integrators complete, two per form of up to 12 modules, one above). One JSO
 then the largest error (docs/architecture.md, "Integrator"):
 
     PYTHONHASHSEED=0 OPENBLAS_NUM_THREADS=1 python3 scripts/split_accuracy.py build/python > split.jsonl
+
+(PYTHONHASHSEED=0 fixes the sample: the seeds are hash() of the names.)
 """
 import glob
 import json
@@ -43,4 +45,6 @@ for form in FORMS:
             found += 1
             if found == (2 if s.n <= 12 else 1):
                 break
+if not errors:
+    sys.exit("no flight completed with both integrators")
 print("largest |relative error| %.3g over %d flights" % (max(errors), len(errors)))

@@ -240,7 +240,7 @@ BOOST_AUTO_TEST_CASE(wrench_set_top_has_its_unit_and_no_margin_columns) {
   BOOST_TEST(r.exit_code == 0, r.out);
   BOOST_TEST(contains(r.out, "configuration  effort (N)  vs best (rel)\n"), r.out);
   BOOST_TEST(!contains(r.out, "N s"), r.out);
-  BOOST_TEST(contains(r.out, "roll              peak |phi| asked 0 deg"), r.out);
+  BOOST_TEST(contains(r.out, "roll              peak |phi| asked 2.386 deg"), r.out);  // atan2(0.1 / 6, 0.4)
   BOOST_TEST(!contains(r.out, "beyond the limit"), r.out);
 }
 
@@ -260,7 +260,6 @@ BOOST_AUTO_TEST_CASE(a_wrench_set_row_says_when_its_allocation_passes_the_roll_l
              boost::test_tools::tolerance(1e-9));
   BOOST_TEST(
       contains(run_cli(search).out, "46.72 deg, limit 45 deg (roll_limit_rad)\n                    beyond the limit"));
-  const auto cone = run_cli(search + " --allocator ipopt-cone --json");
-  BOOST_TEST(cone.exit_code == 1);
-  BOOST_TEST(nlohmann::json::parse(cone.out)["best_row"].is_null(), cone.out);
+  BOOST_TEST(run_shell("\"$MODOPT\" " + search + " --allocator ipopt-cone >/dev/null 2>&1").exit_code == 1);
+  BOOST_TEST(json_of_failure(search + " --allocator ipopt-cone")["best_row"].is_null());
 }

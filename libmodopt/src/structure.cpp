@@ -30,13 +30,12 @@ Structure::Structure(Form form, ModuleParams params, Payload payload)
   params_.validate();
   validate_payload(payload_);
   if (form_.spacing_m) params_.spacing_m = *form_.spacing_m;  // params() carries what the form flies with
-  spacing_m_ = params_.spacing_m;
   const int n = size();
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const auto& c : form_.cells) centroid += Eigen::Vector2d(c.col, c.row);
   centroid /= n;
   const auto from_centroid = [&](const Cell& c) {
-    const Eigen::Vector2d p = spacing_m_ * (Eigen::Vector2d(c.col, c.row) - centroid);
+    const Eigen::Vector2d p = params_.spacing_m * (Eigen::Vector2d(c.col, c.row) - centroid);
     return Eigen::Vector3d(p.x(), p.y(), 0.0);
   };
   // The modules' own centre of mass is the centroid; the payload moves it.
@@ -59,7 +58,7 @@ Structure::Structure(Form form, ModuleParams params, Payload payload)
     const double distance = std::hypot(p.x(), p.y());  // p.norm() would overflow first
     if (!(distance <= kMaxModuleDistanceM)) {          // also catches inf and NaN
       std::ostringstream msg;
-      msg << "module " << i << " lies " << distance << " m from the centre of mass with spacing_m " << spacing_m_
+      msg << "module " << i << " lies " << distance << " m from the centre of mass with spacing_m " << params_.spacing_m
           << "; the limit is " << kMaxModuleDistanceM << " m";
       refuse_geometry(form_, msg.str());
     }

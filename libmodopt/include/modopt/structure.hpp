@@ -28,7 +28,7 @@ class Structure {
   const Form& form() const { return form_; }
   const ModuleParams& params() const { return params_; }
   int size() const { return form_.size(); }
-  double spacing_m() const { return spacing_m_; }
+  double spacing_m() const { return params_.spacing_m; }
   // r_i in S, metres (z = 0): from the centre of mass, payload included.
   const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
   // I_S = n I + m Σ diag(y_i², x_i², x_i² + y_i²) + Σ_j (I_j + m_j diag(y_j², x_j², x_j² + y_j²))
@@ -45,7 +45,6 @@ class Structure {
  private:
   Form form_;
   ModuleParams params_;
-  double spacing_m_;
   Payload payload_;
   double total_mass_kg_;
   Eigen::Vector3d centre_of_mass_offset_;

@@ -7,7 +7,10 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -30,6 +33,22 @@ struct Descriptor {
   int fd;
   ~Descriptor() { ::close(fd); }
 };
+
+// The anonymous pipes read so far, by device and inode (not by path: /dev/fd/N names another pipe
+// once N is reused), and their text.
+using PipeKey = std::pair<dev_t, ino_t>;
+std::map<PipeKey, std::string> pipe_texts;
+std::mutex pipe_texts_mutex;
+
+// A pipe or socket without a name, which cannot be opened anew (a named FIFO can: its next writer
+// may write again). Linux names them "pipe:[inode]" and "socket:[inode]" under /proc/self/fd.
+bool is_anonymous_pipe(int fd) {
+  char target[64] = {};
+  const std::string link = "/proc/self/fd/" + std::to_string(fd);
+  if (::readlink(link.c_str(), target, sizeof target - 1) < 0) return false;
+  const std::string name = target;
+  return name.rfind("pipe:[", 0) == 0 || name.rfind("socket:[", 0) == 0;
+}
 
 std::size_t skip_digits(const std::string& s, std::size_t i) {
   while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
@@ -67,6 +86,18 @@ std::string read_text_file(const std::string& path, const std::string& what, std
   if (S_ISDIR(st.st_mode)) fail(who + "it is a directory");
   const std::string too_big = who + "it is larger than the limit of " + size_text(max_bytes);
   if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > max_bytes) fail(too_big);
+  // An anonymous pipe (a process substitution, a piped stdin) gives its bytes to its first reader
+  // only, and a command may read an input more than once (design reads the task once per form):
+  // every read of such a pipe after the first is its first read's text.
+  const bool pipe = is_anonymous_pipe(file.fd);
+  const PipeKey key{st.st_dev, st.st_ino};
+  if (pipe) {
+    const std::lock_guard<std::mutex> lock(pipe_texts_mutex);
+    if (const auto read_before = pipe_texts.find(key); read_before != pipe_texts.end()) {
+      if (read_before->second.size() > max_bytes) fail(too_big);
+      return read_before->second;
+    }
+  }
   // Blocking reads from here on, so a pipe whose writer is still writing is read to its end.
   const int flags = ::fcntl(file.fd, F_GETFL);
   if (flags < 0 || ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK) != 0) io_failure();
@@ -76,10 +107,16 @@ std::string read_text_file(const std::string& path, const std::string& what, std
     const ::ssize_t got = ::read(file.fd, buffer, sizeof buffer);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) io_failure();
-    if (got == 0) return text.rfind(kByteOrderMark, 0) == 0 ? text.substr(sizeof kByteOrderMark - 1) : text;
+    if (got == 0) break;
     if (text.size() + static_cast<std::size_t>(got) > max_bytes) fail(too_big + " (an endless stream?)");
     text.append(buffer, static_cast<std::size_t>(got));
   }
+  if (text.rfind(kByteOrderMark, 0) == 0) text.erase(0, sizeof kByteOrderMark - 1);
+  if (pipe) {
+    const std::lock_guard<std::mutex> lock(pipe_texts_mutex);
+    pipe_texts.emplace(key, text);
+  }
+  return text;
 }
 
 bool path_exists(const std::string& path) {

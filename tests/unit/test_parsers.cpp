@@ -255,6 +255,20 @@ BOOST_AUTO_TEST_CASE(a_fifo_neither_hangs_nor_grows_without_bound) {
   BOOST_TEST(test::contains(error, "larger than the limit of 16 MiB"), error);
 }
 
+// A process substitution (<(cat form.json)) is a pipe that a command may read more than once
+// (design reads its task once per form); a drained pipe holds nothing, so it must not read empty.
+BOOST_AUTO_TEST_CASE(a_pipe_read_again_gives_its_text_again) {
+  int ends[2];
+  BOOST_REQUIRE(::pipe(ends) == 0);
+  const std::string text = R"({"cells": [[0, 0], [1, 0], [2, 0]]})";
+  BOOST_REQUIRE(::write(ends[1], text.data(), text.size()) == static_cast<::ssize_t>(text.size()));
+  ::close(ends[1]);
+  const std::string path = "/dev/fd/" + std::to_string(ends[0]);
+  BOOST_TEST(read_text_file(path, "form file") == text);
+  BOOST_TEST(load_form(path).size() == 3u);
+  ::close(ends[0]);
+}
+
 BOOST_AUTO_TEST_CASE(messages_say_what_is_wrong_with_a_path) {
   Scratch s;
   fs::create_directories(s.dir / "form.json");

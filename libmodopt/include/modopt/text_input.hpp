@@ -16,7 +16,8 @@ constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;  // 16 MiB
 // The whole file at path, without a leading UTF-8 byte order mark (spreadsheets write one).
 // `what` names it in errors ("form file"): missing, a directory, unreadable, or larger than
 // max_bytes. Pipes and devices are read up to max_bytes too; a FIFO
-// without a writer reads as empty instead of blocking.
+// without a writer reads as empty instead of blocking. A pipe read again (the same pipe, by its
+// inode) gives its first read's text, as a file would, not the nothing a drained pipe holds.
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes = kMaxInputBytes);
 // True when something (a file, a directory, a device) exists at path.
 bool path_exists(const std::string& path);

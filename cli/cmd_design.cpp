@@ -19,7 +19,6 @@
 #include <iostream>
 #include <memory>
 #include <regex>
-#include <thread>
 
 namespace modopt::cli {
 namespace {
@@ -152,7 +151,7 @@ void print_static_reasons_of(std::ostream& out, const design::Summary& s) {
 void run(const DesignCliOptions& o) {
   experiment::Experiment task = cli_experiment({}, {}, o.params, o.sim, /*needs_form=*/false, o.wrenches);
   if (o.budget) task.search.budget = *o.budget;
-  task.search.threads = o.threads ? *o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  task.search.threads = o.threads ? *o.threads : experiment::machine_cores();
   const design::Options options = design_options(o);
   // A resumed design redraws its drawings: they are a function of the design file it continues.
   const bool replace_drawings = o.overwrite || o.resume;

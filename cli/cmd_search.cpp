@@ -11,18 +11,16 @@
 #include "search_world.hpp"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <thread>
 
 namespace modopt::cli {
 namespace {
 
 constexpr double kAnnounceSeconds = 10;  // a search expected to take longer says so first
-
-int machine_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 struct SearchCliOptions {
   FormOptions form;
@@ -43,7 +41,7 @@ struct SearchCliOptions {
 // this machine.
 experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on_node) {
   experiment::Experiment defaults;
-  defaults.search.threads = std::max(1, machine_cores() / std::max(1, ranks_on_node));
+  defaults.search.threads = std::max(1, experiment::machine_cores() / std::max(1, ranks_on_node));
   experiment::Experiment e =
       merged_experiment(o.experiment, o.form, o.params, o.sim, defaults, /*needs_form=*/true, o.wrenches);
   if (o.method) e.search.method = search::parse_method(*o.method);
@@ -90,7 +88,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
       // Threads beyond this machine's cores add no speed.
       const auto estimate =
           estimate_search(s, *in.evaluator, so, resumed_rows,
-                          std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
+                          std::min(so.threads, experiment::machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
       if (estimate.seconds() > kAnnounceSeconds)
         std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
                      duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,

@@ -10,7 +10,6 @@
 
 #include <pybind11/stl.h>
 
-#include <thread>
 
 namespace modopt::python {
 namespace {
@@ -21,7 +20,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
              py::object payload, py::object out, bool resume, bool overwrite, const py::kwargs& kwargs) {
   experiment::Experiment task;
   task.search.threads =
-      threads.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads.cast<int>();
+      threads.is_none() ? experiment::machine_cores() : threads.cast<int>();
   task.search.budget = budget;
   if (!module.is_none()) task.module = to_params(module);
   if (is_payload_data(payload)) task.payload = payload_text(payload);  // as the experiment keeps a list

@@ -17,7 +17,6 @@
 #include <pybind11/stl.h>
 
 #include <optional>
-#include <thread>
 
 namespace modopt::python {
 namespace {
@@ -109,8 +108,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
              bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object budget,
              py::object wrenches, py::object top, bool keep_rows, py::object on_row, const py::kwargs& kwargs) {
   // Everything is validated before the results file is touched, as on the command line.
-  experiment::Experiment e;
-  e.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  experiment::Experiment e = experiment::machine_defaults();
   py::dict settings;
   settings["method"] = method, settings["rank_tol"] = rank_tol, settings["budget"] = budget;
   if (!threads.is_none()) settings["threads"] = threads;
@@ -122,7 +120,7 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
 
 experiment::Experiment experiment_from_dict(py::handle d) {
   const std::string text = json_text(d, "experiment");  // numpy values as in Structure's payload
-  return experiment::experiment_from_json(text, "experiment");
+  return experiment::experiment_from_json(text, "experiment", experiment::machine_defaults());
 }
 
 }  // namespace
@@ -174,10 +172,13 @@ void bind_search(py::module_& m) {
                                      "A whole experiment (form, module parameters, task, simulation and search\n"
                                      "settings), the JSON object of `modopt search --experiment FILE`; its keys are\n"
                                      "listed in docs/parameters.md and by `modopt search --help`.")
-      .def(py::init([](py::object d) { return d.is_none() ? experiment::Experiment{} : experiment_from_dict(d); }),
-           py::arg("settings") = py::none(), "From a dict of settings (as to_dict() gives); None: the defaults.")
+      .def(py::init([](py::object d) { return d.is_none() ? experiment::machine_defaults() : experiment_from_dict(d); }),
+           py::arg("settings") = py::none(),
+           "From a dict of settings (as to_dict() gives); None: the defaults. Without search.threads, the\n"
+           "cores, as `modopt search --experiment` takes them.")
       .def_static(
-          "from_file", [](py::object path) { return experiment::load_experiment(to_path(path, "path")); },
+          "from_file",
+          [](py::object path) { return experiment::load_experiment(to_path(path, "path"), experiment::machine_defaults()); },
           py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
       .def(
           "to_dict", [](const experiment::Experiment& e) { return to_python(experiment::experiment_fields(e)); },

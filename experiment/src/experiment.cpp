@@ -6,7 +6,9 @@
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 #include <stdexcept>
 #include <utility>
 
@@ -72,6 +74,14 @@ void Experiment::validate() const {
   refuse_unused_settings(*this);
 }
 
+int machine_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+Experiment machine_defaults() {
+  Experiment e;
+  e.search.threads = machine_cores();
+  return e;
+}
+
 Structure make_structure(const Experiment& e) {
   return Structure(load_form(e.form), e.module, e.payload.empty() ? Payload{} : load_payload(e.payload));
 }
@@ -85,8 +95,8 @@ Experiment read_experiment(const std::string& text, const std::string& origin, E
   return defaults;
 }
 
-Experiment experiment_from_json(const std::string& text, const std::string& origin) {
-  return validated(read_experiment(text, origin), origin);
+Experiment experiment_from_json(const std::string& text, const std::string& origin, Experiment defaults) {
+  return validated(read_experiment(text, origin, std::move(defaults)), origin);
 }
 
 Experiment read_experiment_file(const std::string& path, Experiment defaults) {
@@ -94,7 +104,9 @@ Experiment read_experiment_file(const std::string& path, Experiment defaults) {
                          std::filesystem::absolute(path).parent_path().string());
 }
 
-Experiment load_experiment(const std::string& path) { return validated(read_experiment_file(path), path); }
+Experiment load_experiment(const std::string& path, Experiment defaults) {
+  return validated(read_experiment_file(path, std::move(defaults)), path);
+}
 
 Experiment with_paths_from(Experiment e, const std::string& dir) {
   if (const std::string form = from(dir, e.form); path_exists(form) || !looks_like_form_spec(e.form)) e.form = form;

@@ -1,5 +1,6 @@
 """Python at parity with the command line: every option of the field lists, the same refusals,
 paths as open() takes them, and strict types (issues 18 and 24)."""
+import json
 import os
 import pathlib
 
@@ -138,6 +139,19 @@ def test_an_experiment_file_gives_the_command_lines_search(tmp_path, cli):
     assert rows(tmp_path / "p.csv") == rows(tmp_path / "c.csv")
     with pytest.raises(ValueError, match='unknown setting "forms"'):
         modopt.Experiment({"forms": "rect:2x3"})
+
+
+def test_an_experiment_without_threads_runs_on_the_command_lines_threads(tmp_path):
+    exe = os.environ["MODOPT_CLI"]
+    import subprocess
+    printed = json.loads(subprocess.run([exe, "search", "--form", "rect:2x3", "--print-experiment"],
+                                        capture_output=True, text=True, check=True).stdout)
+    cores = printed["search"]["threads"]
+    del printed["search"]["threads"]
+    (tmp_path / "e.json").write_text(json.dumps(printed))
+    assert modopt.Experiment().to_dict()["search"]["threads"] == cores
+    assert modopt.Experiment(printed).to_dict()["search"]["threads"] == cores
+    assert modopt.Experiment.from_file(tmp_path / "e.json").to_dict()["search"]["threads"] == cores
 
 
 def test_rows_false_keeps_no_rows_and_resume_still_counts_them(rect, tmp_path):

@@ -50,6 +50,12 @@ struct Experiment {
   void validate() const;
 };
 
+// The cores of this machine (at least 1): the threads of a search or design that names none, on
+// the command line and in Python alike.
+int machine_cores();
+// The defaults with the machine's cores as threads, under a file or dict that names none.
+Experiment machine_defaults();
+
 // The structure of the experiment's form, module parameters and payload.
 Structure make_structure(const Experiment& e);
 
@@ -60,13 +66,13 @@ Structure make_structure(const Experiment& e);
 // make a file's setting consistent (--integrator cvode over a file's rel_tol).
 Experiment read_experiment(const std::string& text, const std::string& origin, Experiment defaults = {});
 // read_experiment over the defaults, validated.
-Experiment experiment_from_json(const std::string& text, const std::string& origin);
+Experiment experiment_from_json(const std::string& text, const std::string& origin, Experiment defaults = {});
 // read_experiment of the file at path (at most kMaxInputBytes, text_input.hpp), its relative file
 // paths taken from the file's directory (with_paths_from), so that it runs the same from any
 // directory.
 Experiment read_experiment_file(const std::string& path, Experiment defaults = {});
 // read_experiment_file over the defaults, validated.
-Experiment load_experiment(const std::string& path);
+Experiment load_experiment(const std::string& path, Experiment defaults = {});
 // e with each relative file path taken relative to dir: the form, trajectory, payload and wrench
 // files, told from a spec (rect:2x5), a trajectory name (hover:2) or a payload list as their
 // loaders tell them (looks_like_form_spec, looks_like_trajectory_file, is_payload_list).

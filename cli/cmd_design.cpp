@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -81,10 +82,13 @@ void print_table(std::ostream& out, const design::Summary& s, int top, bool wren
         << " smaller ones for the seeds), " << s.local_moves << " moves; " << s.local_stop_reason << '\n';
   const bool docks = std::any_of(s.ranked.begin(), s.ranked.end(),
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
+  int outcome_column = 12;  // "infeasible" and two spaces; "dock-overload" and others are wider
+  for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i)
+    outcome_column = std::max(outcome_column, static_cast<int>(std::strlen(to_string(s.ranked[i].best.run.outcome))) + 2);
   out << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
       << std::setw(14) << (wrench_set ? "effort[N]" : "effort[N s]") << std::setw(14)
       << (wrench_set ? "score[N]" : "score[N s]") << std::setw(6) << "rank" << (docks ? "  peak-dock" : "") << "  "
-      << std::left << std::setw(12) << "outcome"
+      << std::left << std::setw(outcome_column) << "outcome"
       << "cells (col:row)\n";
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i) {
     const design::Design& d = s.ranked[i];
@@ -96,8 +100,10 @@ void print_table(std::ostream& out, const design::Summary& s, int top, bool wren
     if (std::isnan(d.score)) out << "-";
     else out << d.score;
     out << std::setw(6) << d.best.rank;
-    if (docks) out << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
-    out << "  " << std::left << std::setw(12) << to_string(d.best.run.outcome) << design::cells_text(d.cells) << '\n';
+    if (docks && std::isnan(d.best.run.peak_dock_utilisation)) out << std::setw(11) << "-";
+    else if (docks) out << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
+    out << "  " << std::left << std::setw(outcome_column) << to_string(d.best.run.outcome) << design::cells_text(d.cells)
+        << '\n';
   }
 }
 

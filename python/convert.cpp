@@ -144,20 +144,26 @@ Form to_form(py::handle value) {
   throw std::invalid_argument("a form is a modopt.Form, a form file or a spec (line:N, rect:RxC, square:N, ...)");
 }
 
+// A structure holds module parameters only: gains it would drop are refused, not ignored.
+[[noreturn]] void refuse_gains(const std::string& params) {
+  throw std::invalid_argument(params +
+                              " also sets controller or roll gains, which a Structure does not hold: pass them to "
+                              "simulate() or search() as the keywords gains={...} and roll_gains={...}");
+}
+
 ModuleParams to_params(py::handle value) {
   ModuleParams p;
   if (value.is_none()) return p;
   if (!py::isinstance<py::dict>(value)) {  // a preset name or a parameter file, as --params takes
     const std::string name = py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "params");
     const ParameterSet set = load_parameter_file(name);
-    // A structure holds module parameters only: gains it would drop are refused, not ignored.
     if (describe_fields(set.controller) != describe_fields(ControllerGains{}) ||
         describe_fields(set.roll) != describe_fields(RollGains{}))
-      throw std::invalid_argument("params '" + name +
-                                  "' also sets controller or roll gains, which a Structure "
-                                  "does not hold: pass them to simulate() or search() as keywords");
+      refuse_gains("params '" + name + "'");
     return set.module;
   }
+  const py::dict keys = value.cast<py::dict>();
+  if (keys.contains("controller") || keys.contains("roll")) refuse_gains("params");
   read_fields(p, PySource(value, "params"), "parameter");
   p.validate();
   return p;

@@ -2,6 +2,7 @@
 
 #include "active_set.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -47,13 +48,21 @@ void DockActiveSetAllocator::solve(const Vector6& w, Result& out) {
     solver_.solve(zero_, e_, w, c_, c_bounds_, options_.max_iterations, options_.warm_start, dual_);
     out.iterations += dual_.iterations;
     if (dual_.status != Outcome::completed) {
+      // The certificate is of the rows, which are tighter than the exact utilisation: say so, and
+      // what the box distribution (still in out.forces) reaches exactly.
+      out.message = dual_.status == Outcome::infeasible
+                        ? "no distribution in the box keeps every dock within utilisation " +
+                              format_number(docks_.utilisation_max()) +
+                              " as the dock rows bound it (each shear circle by the regular " +
+                              std::to_string(DockConstraints::kShearFacets) + "-gon inside it, up to " +
+                              format_number(1 / std::cos(M_PI / DockConstraints::kShearFacets)) +
+                              " times the exact utilisation; the box distribution's is " +
+                              format_number(docks_.peak_utilisation(out.forces, omega_)) +
+                              ") (Farkas certificate: " + dual_.message + ")"
+                        : "dock-aware allocation: " + dual_.message;
       out.status = dual_.status;
       out.forces.setConstant(std::numeric_limits<double>::quiet_NaN());
       out.objective = out.residual = std::numeric_limits<double>::infinity();
-      out.message = dual_.status == Outcome::infeasible
-                        ? "no distribution in the box keeps every dock within utilisation " +
-                              format_number(docks_.utilisation_max()) + " (Farkas certificate: " + dual_.message + ")"
-                        : "dock-aware allocation: " + dual_.message;
       return;
     }
     out.forces = dual_.x;

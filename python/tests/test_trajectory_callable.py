@@ -74,5 +74,9 @@ def test_a_structure_takes_a_preset_or_a_parameter_file_by_name(tmp_path):
     tuned.write_text('{"mass_kg": 0.05, "controller": {"kp": 12.0}}')
     with pytest.raises(ValueError, match="also sets controller or roll gains"):
         modopt.Structure("rect:2x3", tuned)
+    # The same gains as a dict: the same advice, not "unknown parameter" (docs/parameters.md lists both).
+    for gains in ({"controller": {"kp": 12.0}}, {"mass_kg": 0.05, "roll": {"kd": 200.0}}):
+        with pytest.raises(ValueError, match=r"gains=\{\.\.\.\} and roll_gains"):
+            modopt.Structure("rect:2x3", params=gains)
     with pytest.raises(ValueError, match="presets: "):
         modopt.Structure("rect:2x3", "no-such-preset")

@@ -46,17 +46,30 @@ std::size_t end_of_index(const std::string& s, std::size_t at, const char* word)
   return i > digits ? i : at;
 }
 
+// The end of " at utilisation <number>" starting at `at`, else `at`: a dock overload's
+// utilisation differs from run to run, and its class is the dock and the limit ("dock 0-1 at
+// utilisation 0.0213 (limit 0.02)" is "dock 0-1 beyond its limit (limit 0.02)").
+std::size_t end_of_utilisation(const std::string& s, std::size_t at) {
+  if (!starts_with(s, at, " at utilisation ")) return at;
+  std::size_t i = at + 16;
+  const std::size_t digits = i;
+  while (i < s.size() && in_number(s[i])) ++i;
+  return i > digits ? i : at;
+}
+
 }  // namespace
 
 // A scan, not std::regex: this runs on the thread that writes the rows, once per failed
 // configuration, where std::regex_replace took longer than writing the row.
 std::string reason_class(const std::string& reason) {
-  // The simulator's, integrators' and SUNDIALS' times, and the wrench set's row numbers (evaluator.cpp).
+  // The simulator's, integrators' and SUNDIALS' times, dock utilisations, and the wrench set's row
+  // numbers (evaluator.cpp).
   std::string out;
   out.reserve(reason.size());
   for (std::size_t i = 0; i < reason.size();) {
     if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
     else if (starts_with(reason, i, " at the end")) i += 11;
+    else if (const std::size_t load = end_of_utilisation(reason, i); load != i) out += " beyond its limit", i = load;
     else if (const std::size_t time = end_of_sundials_time(reason, i); time != i) out += "At t", i = time;
     else if (const std::size_t index = end_of_index(reason, i, "inequality"); index != i)
       out += "an inequality", i = index;

@@ -41,6 +41,9 @@ BOOST_AUTO_TEST_CASE(reason_class_drops_the_time_and_the_wrench_number) {
              "utilisation 0.1 (Farkas certificate: an inequality cannot hold with the active "
              "ones)");
   BOOST_TEST(reason_class("equality 3 contradicts the earlier ones") == "an equality contradicts the earlier ones");
+  // A dock overload's utilisation differs from run to run (adversarial finding: 14 classes of 56).
+  BOOST_TEST(reason_class("dock 0-1 at utilisation 0.020000000000000125 (limit 0.02) at t = 1.230000 s") ==
+             "dock 0-1 beyond its limit (limit 0.02)");
   // SUNDIALS writes its own time: 15 classes of one reason before.
   BOOST_TEST(reason_class("cvode: CVode returned CV_TOO_MUCH_WORK (At t = 0.00503746, mxstep steps taken before "
                           "reaching tout.)") ==

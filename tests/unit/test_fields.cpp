@@ -226,7 +226,8 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
       "that this file is current). The names are the keys of parameter and experiment files and the\n"
       "keywords of Python's `modopt.simulate` and `modopt.search`; a dotted name is a nested object\n"
       "(`gains.kp` is `{\"gains\": {\"kp\": ...}}`).\n\n"
-      "## Module parameters and gains (`--params` file; `params` of `modopt.Structure`)\n\n" +
+      "## Module parameters and gains (`--params` file; `params` of `modopt.Structure` takes the module\n"
+      "parameters, `modopt.simulate` and `modopt.search` the gains as `gains` and `roll_gains`)\n\n" +
       field_table(field_docs(ParameterSet{})) +
       "\n## Simulation (`modopt simulate`, the flight task of `modopt search`)\n\n" +
       field_table(field_docs(simulation::Options{})) +

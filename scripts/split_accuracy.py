@@ -3,15 +3,16 @@ trajectories and configurations (random bits from a fixed seed per form and traj
 both integrators complete, two per form of up to 12 modules, one above). One JSON line per flight,
 then the largest error (docs/architecture.md, "Integrator"):
 
-    PYTHONHASHSEED=0 OPENBLAS_NUM_THREADS=1 python3 scripts/split_accuracy.py build/python > split.jsonl
+    OPENBLAS_NUM_THREADS=1 /usr/bin/python3 scripts/split_accuracy.py build/python > split.jsonl
 
-(PYTHONHASHSEED=0 fixes the sample: the seeds are hash() of the names.)
+(The seeds are CRC-32 of the names, so the sample is the same in every run.)
 """
 import glob
 import json
 import os
 import random
 import sys
+import zlib
 
 sys.path.insert(0, sys.argv[1] if len(sys.argv) > 1 else "build/python")
 import modopt  # noqa: E402
@@ -27,7 +28,7 @@ errors = []
 for form in FORMS:
     s = modopt.Structure(form)
     for trajectory in TRAJECTORIES:
-        rng = random.Random(hash((os.path.basename(form), os.path.basename(trajectory))) & 0xFFFF)
+        rng = random.Random(zlib.crc32(f"{os.path.basename(form)}|{os.path.basename(trajectory)}".encode()))
         found = 0
         for _ in range(12):
             bits = "".join(rng.choice("01") for _ in range(s.n))

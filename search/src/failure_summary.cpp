@@ -12,26 +12,21 @@ bool starts_with(const std::string& s, std::size_t at, const char* prefix) {
 }
 bool in_number(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E'; }
 
-// The end of " at t = <number> s" or " from t = <number> s" starting at `at`, else `at`. No
-// character of a number is a space, so the longest number is the only one " s" can follow.
-std::size_t end_of_time(const std::string& s, std::size_t at) {
-  std::size_t i = at;
-  if (starts_with(s, i, " at t = ")) i += 8;
-  else if (starts_with(s, i, " from t = ")) i += 10;
-  else return at;
-  const std::size_t digits = i;
-  while (i < s.size() && in_number(s[i])) ++i;
-  return i > digits && starts_with(s, i, " s") ? i + 2 : at;
-}
-
-// The end of the number in SUNDIALS' "At t = <number>," ("CV_TOO_MUCH_WORK (At t = 0.005,
-// mxstep steps taken ..."), from the "=" on, else `at`.
-std::size_t end_of_sundials_time(const std::string& s, std::size_t at) {
-  if (!starts_with(s, at, "At t = ")) return at;
-  std::size_t i = at + 7;
+// The end of the number after `prefix` starting at `at`, else `at`.
+std::size_t end_of_number_after(const std::string& s, std::size_t at, const char* prefix) {
+  if (!starts_with(s, at, prefix)) return at;
+  std::size_t i = at + std::strlen(prefix);
   const std::size_t digits = i;
   while (i < s.size() && in_number(s[i])) ++i;
   return i > digits ? i : at;
+}
+
+// The end of " at t = <number> s" or " from t = <number> s" starting at `at`, else `at`. No
+// character of a number is a space, so the longest number is the only one " s" can follow.
+std::size_t end_of_time(const std::string& s, std::size_t at) {
+  for (const char* prefix : {" at t = ", " from t = "})
+    if (const std::size_t i = end_of_number_after(s, at, prefix); i != at && starts_with(s, i, " s")) return i + 2;
+  return at;
 }
 
 // The end of "<word> <digits>" starting at `at`, else `at`: the dual active set's certificate
@@ -43,17 +38,6 @@ std::size_t end_of_index(const std::string& s, std::size_t at, const char* word)
   if (i >= s.size() || s[i] != ' ') return at;
   const std::size_t digits = ++i;
   while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
-  return i > digits ? i : at;
-}
-
-// The end of " at utilisation <number>" starting at `at`, else `at`: a dock overload's
-// utilisation differs from run to run, and its class is the dock and the limit ("dock 0-1 at
-// utilisation 0.0213 (limit 0.02)" is "dock 0-1 beyond its limit (limit 0.02)").
-std::size_t end_of_utilisation(const std::string& s, std::size_t at) {
-  if (!starts_with(s, at, " at utilisation ")) return at;
-  std::size_t i = at + 16;
-  const std::size_t digits = i;
-  while (i < s.size() && in_number(s[i])) ++i;
   return i > digits ? i : at;
 }
 
@@ -69,8 +53,12 @@ std::string reason_class(const std::string& reason) {
   for (std::size_t i = 0; i < reason.size();) {
     if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
     else if (starts_with(reason, i, " at the end")) i += 11;
-    else if (const std::size_t load = end_of_utilisation(reason, i); load != i) out += " beyond its limit", i = load;
-    else if (const std::size_t time = end_of_sundials_time(reason, i); time != i) out += "At t", i = time;
+    // A dock overload's utilisation differs from run to run; its class is the dock and the limit
+    // ("dock 0-1 at utilisation 0.0213 (limit 0.02)" is "dock 0-1 beyond its limit (limit 0.02)").
+    else if (const std::size_t load = end_of_number_after(reason, i, " at utilisation "); load != i)
+      out += " beyond its limit", i = load;
+    // SUNDIALS' "CV_TOO_MUCH_WORK (At t = 0.005, mxstep steps taken ...", from the "=" on.
+    else if (const std::size_t time = end_of_number_after(reason, i, "At t = "); time != i) out += "At t", i = time;
     else if (const std::size_t index = end_of_index(reason, i, "inequality"); index != i)
       out += "an inequality", i = index;
     else if (const std::size_t index = end_of_index(reason, i, "equality"); index != i) out += "an equality", i = index;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <iterator>
 #include <stdexcept>
+#include <streambuf>
 #include <vector>
 
 namespace modopt {
@@ -123,6 +124,51 @@ void throw_open_error(const std::string& what, const std::string& path, int erro
   throw std::invalid_argument(message);
 }
 
+// An output buffer on a descriptor that keeps the errno of its first failed write or close, so
+// that a failure says why (a full disk), where std::ofstream says only that it failed.
+class DescriptorBuffer : public std::streambuf {
+ public:
+  explicit DescriptorBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
+  ~DescriptorBuffer() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  DescriptorBuffer(const DescriptorBuffer&) = delete;
+  DescriptorBuffer& operator=(const DescriptorBuffer&) = delete;
+  // Writes what is buffered and closes the descriptor; false (and error()) when anything failed.
+  bool close() {
+    const bool written = flush();
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    if (closed != 0 && error_ == 0) error_ = errno;
+    return written && error_ == 0;
+  }
+  int error() const { return error_ != 0 ? error_ : EIO; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!flush()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush() ? 0 : -1; }
+
+ private:
+  bool flush() {
+    for (const char* p = pbase(); p < pptr() && error_ == 0;) {
+      const ::ssize_t wrote = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (wrote < 0 && errno == EINTR) continue;
+      if (wrote < 0) error_ = errno;
+      else p += wrote;
+    }
+    setp(buffer_, buffer_ + sizeof buffer_);
+    return error_ == 0;
+  }
+
+  int fd_;
+  int error_ = 0;
+  char buffer_[1 << 16];
+};
+
 AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), replace_(replace) {
   require_regular_or_absent(path, "output file");
   if (!replace && !describe_path(path).empty()) throw FileExistsError("'" + path + "' exists", false);
@@ -145,13 +191,8 @@ AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), rep
   const mode_t mask = ::umask(0);  // mkstemp makes 0600; the file gets the mode any other new file would
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  ::close(fd);
-  out_.open(temp_, std::ios::trunc);
-  if (!out_) {
-    ::unlink(temp_.c_str());
-    release_temporary_file(slot_);
-    throw IoError("cannot write '" + temp_ + "'");
-  }
+  buffer_ = std::make_unique<DescriptorBuffer>(fd);
+  out_.rdbuf(buffer_.get());
 }
 
 AtomicFile::~AtomicFile() {
@@ -160,8 +201,8 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-  out_.close();
-  if (out_.fail()) throw IoError("writing '" + path_ + "' failed (nothing was replaced)");
+  if (!buffer_->close() || out_.fail())
+    throw IoError("writing '" + path_ + "' failed (nothing was replaced): " + std::strerror(buffer_->error()));
   if (!replace_ && ::link(temp_.c_str(), path_.c_str()) != 0) {  // link refuses an existing path
     if (errno == EEXIST) throw FileExistsError("'" + path_ + "' exists", false);
     throw_open_error("cannot write", path_, errno);

@@ -3,6 +3,8 @@
 
 #include "test_support.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -194,6 +196,7 @@ BOOST_AUTO_TEST_CASE(simulate_out_refuses_an_existing_file_and_detects_write_err
   const auto full = run_shell("ulimit -f 4; trap \"\" XFSZ; \"$MODOPT\" " + sim + " --overwrite");
   BOOST_TEST(full.exit_code == 3, full.out);
   BOOST_TEST(contains(full.out, "failed (nothing was replaced)"), full.out);
+  BOOST_TEST(contains(full.out, std::strerror(EFBIG)), full.out);  // why, as a full disk's ENOSPC would say
   BOOST_TEST(run_shell("cksum < " + path).out == before);
   BOOST_TEST(run_shell("ls -a " + modopt::test::scratch_path("") + " | grep -c '^.series.csv.'").out == "0\n");
   std::remove(path.c_str());

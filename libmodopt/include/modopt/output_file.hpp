@@ -6,10 +6,13 @@
 // storage itself (a read-only file system, a full disk, an I/O error), which is IoError.
 // AtomicFile writes a whole file at once: into a temporary file in the same directory, renamed
 // into place only when complete, so a full disk or a kill never leaves a cut or empty file.
-#include <fstream>
+#include <memory>
+#include <ostream>
 #include <string>
 
 namespace modopt {
+
+class DescriptorBuffer;  // output_file.cpp
 
 // What is at path, for refusals: "" when nothing is, else e.g. "a regular file", "a FIFO",
 // "a directory", "a dangling symbolic link (to 'x')".
@@ -51,14 +54,16 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile();  // removes the temporary file unless committed
   std::ostream& stream() { return out_; }
-  // Flushes and renames the temporary file into place; throws IoError if writing failed.
+  // Flushes and renames the temporary file into place; throws IoError if writing failed, with
+  // the reason of the first write that failed ("No space left on device").
   void commit();
 
  private:
   std::string path_, temp_;
   int slot_ = -1;  // in the table that remove_temporary_files() empties; -1 when it was full
   bool replace_, committed_ = false;
-  std::ofstream out_;
+  std::unique_ptr<DescriptorBuffer> buffer_;
+  std::ostream out_{nullptr};
 };
 
 }  // namespace modopt

@@ -26,6 +26,10 @@ PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {
   PreparedSearch p;
   p.structure = std::make_unique<Structure>(structure);
   p.options = e.search;
+  // The default budget given by its number is the default: the same rows, so the same stamp.
+  search::Options by_default = p.options;
+  by_default.budget = 0;
+  if (p.options.budget == search::guided_budget(by_default, structure.size())) p.options.budget = 0;
   if (!e.wrenches.empty()) {
     p.evaluator = search::make_wrench_set_evaluator(*p.structure, search::load_wrench_set(e.wrenches),
                                                     e.simulation.allocator, e.wrenches, e.simulation.allocation);

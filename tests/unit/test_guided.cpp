@@ -595,8 +595,8 @@ BOOST_AUTO_TEST_CASE(guided_rank_on_an_all_singular_form_says_so) {
 }
 
 // --budget is guided's; the CLI and the options refuse it elsewhere and below 0 (0 is 6n, the
-// default, as experiment files write it), and a given budget is stamped (so a file is resumed only
-// with the same budget).
+// default, as experiment files write it), and a given budget other than 6n is stamped (so a file is
+// resumed only with the same budget).
 BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   search::Options o;
   o.method = search::Method::subgroup;
@@ -612,6 +612,13 @@ BOOST_AUTO_TEST_CASE(budget_option_is_checked_and_stamped) {
   BOOST_TEST(zero.exit_code == 0, zero.out);
   BOOST_TEST(test::contains(zero.out, "\"configurations_considered\": 36"), zero.out);
   BOOST_TEST(zero.out.substr(0, zero.out.find("wall_time")) == six_n.out.substr(0, six_n.out.find("wall_time")));
+  // So 6n given by its number is the default's search, and resumes its file (tester D3).
+  const std::string file = test::scratch_path("guided-default-budget.csv");
+  std::remove(file.c_str());
+  BOOST_TEST(test::run_cli(guided + " --out " + file).exit_code == 0);
+  const auto resumed = test::run_cli(guided + " --budget 36 --resume --out " + file);
+  BOOST_TEST(resumed.exit_code == 0, resumed.out);
+  std::remove(file.c_str());
   for (const std::string& command :
        {std::string("search --form rect:2x3 --method guided"), std::string("design --modules 3")}) {
     const auto negative = test::run_cli(command + " --budget -1");

@@ -2,6 +2,8 @@
 // Exit codes: 0 success; 1 a negative outcome (infeasible, diverged, no configuration found);
 // 2 bad input or usage; 3 an I/O or internal failure. With --json, a failure that prevents the
 // normal output prints {"error": {"kind": ..., "message": ...}, "exit_code": N} on stdout.
+// Ctrl-C, SIGTERM and SIGHUP end the process by the signal (shell status 128 + N) once the
+// temporary files are removed (output_file.hpp), with nothing on stdout.
 #include "commands.hpp"
 #include "common.hpp"
 #include "modopt/errors.hpp"
@@ -46,7 +48,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;
   CLI::App app{
       "modopt: structure configurations for flying modular robots (Gabrich et al., IROS 2021)\n"
-      "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure"};
+      "exit codes: 0 success, 1 negative outcome (infeasible, none found), 2 bad input, 3 I/O or internal failure; "
+      "Ctrl-C ends it by the signal (130), a results file keeping every row written"};
   // At most one here, at least one after parsing: CLI11 checks requirements before unknown
   // options, so that `modopt --bogus` would say "A subcommand is required", not name --bogus.
   app.require_subcommand(0, 1);

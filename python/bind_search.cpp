@@ -148,7 +148,7 @@ void bind_search(py::module_& m) {
       "(the rows are in out=); \"iterator\" gives a generator of the rows as they are written, whose\n"
       "return value (StopIteration.value) is the summary. on_row: None or a callable given each row (resumed ones too) "
       "as it is written.\n"
-      "Other keywords are simulation options as in simulate():\n" +
+      "Other keywords are simulation options as in simulate() (a dotted name is a dict: gains={\"kp\": 12}):\n" +
       field_help(field_docs(simulation::Options{})) +
       "\nReturns the summary of `modopt search --json` (best_config [None if none completed],\n"
       "best_effort [N s, None if none completed], method, configurations_total [int] and configurations_total_means, "
@@ -180,6 +180,10 @@ void bind_search(py::module_& m) {
           "from_file",
           [](py::object path) { return experiment::load_experiment(to_path(path, "path"), experiment::machine_defaults()); },
           py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
+      .def("__repr__",
+           [](const experiment::Experiment& e) {
+             return "modopt.Experiment(" + experiment::experiment_fields(e).dump() + ")";
+           })
       .def(
           "to_dict", [](const experiment::Experiment& e) { return to_python(experiment::experiment_fields(e)); },
           "Every setting as a dict (what `modopt search --print-experiment` prints; a payload given as a list\n"

@@ -152,6 +152,8 @@ def test_an_experiment_without_threads_runs_on_the_command_lines_threads(tmp_pat
     assert modopt.Experiment().to_dict()["search"]["threads"] == cores
     assert modopt.Experiment(printed).to_dict()["search"]["threads"] == cores
     assert modopt.Experiment.from_file(tmp_path / "e.json").to_dict()["search"]["threads"] == cores
+    shown = repr(modopt.Experiment(printed))  # the settings, not an address
+    assert shown.startswith("modopt.Experiment(") and json.loads(shown[18:-1]) == modopt.Experiment(printed).to_dict()
 
 
 def test_rows_false_keeps_no_rows_and_resume_still_counts_them(rect, tmp_path):

@@ -8,6 +8,7 @@
 #include "modopt/experiment/report.hpp"
 #include "modopt/output_file.hpp"
 #include "modopt/payload.hpp"
+#include "modopt/text_input.hpp"
 #include "outcome_text.hpp"
 
 #include <sys/stat.h>
@@ -38,18 +39,26 @@ struct DesignCliOptions {
   bool full_rank = false, svg = false, resume = false, overwrite = false;
 };
 
-// "COLSxROWS" and "c,r": whole numbers, or a message naming the option.
-int whole_number(const std::string& text, const std::string& option) {
-  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos)
-    throw std::invalid_argument(option + " expects whole numbers, got '" + text + "'");
-  return std::stoi(text);
-}
-
+// "COLSxROWS" and "c,r": two whole numbers from 0 to 999999, or a message naming the option and
+// what is wrong with the text.
 std::pair<int, int> number_pair(const std::string& text, char separator, const std::string& option) {
-  const std::size_t at = text.find(separator);
-  if (at == std::string::npos)
-    throw std::invalid_argument(option + " expects A" + std::string(1, separator) + "B, got '" + text + "'");
-  return {whole_number(text.substr(0, at), option), whole_number(text.substr(at + 1), option)};
+  const std::string shape = "A" + std::string(1, separator) + "B";
+  const std::vector<std::string> fields = split_fields(text, separator);
+  if (fields.size() != 2)
+    throw std::invalid_argument(option + " expects two whole numbers " + shape + ", got '" + text + "'");
+  std::pair<int, int> numbers;
+  for (int i = 0; i < 2; ++i) {
+    const std::string& field = fields[i];
+    const std::string digits = !field.empty() && field.front() == '-' ? field.substr(1) : field;
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+      throw std::invalid_argument(option + " expects two whole numbers " + shape + ", got '" + text + "'");
+    if (digits.size() != field.size())
+      throw std::invalid_argument(option + " counts from 0 (columns and rows from the form's lowest), got '" +
+                                  text + "'");
+    if (digits.size() > 6) throw std::invalid_argument(option + " takes numbers up to 999999, got '" + text + "'");
+    (i == 0 ? numbers.first : numbers.second) = std::stoi(digits);
+  }
+  return numbers;
 }
 
 design::Options design_options(const DesignCliOptions& o) {
@@ -233,6 +242,8 @@ void register_design(CLI::App& app) {
     if (opt->method != "local" && opt->local_budget)
       throw std::invalid_argument("--local-budget applies to --method local");
     if (opt->svg && opt->form.json) throw std::invalid_argument("--svg and --json exclude each other");
+    if (opt->wrenches && opt->score_slack)
+      throw std::invalid_argument("--score-slack is not used by a wrench-set task: its score is its effort");
     if (opt->overwrite && opt->out.empty() && opt->draw_best.empty())
       throw std::invalid_argument("--overwrite applies to --out and --draw-best");
     run(*opt);

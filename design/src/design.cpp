@@ -14,6 +14,7 @@
 #include <memory>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace modopt::design {
 
@@ -179,12 +180,14 @@ Payload design_payload(const experiment::Experiment& task, int modules) {
   return payload;
 }
 
-// The designer's constraints with the payload's cells required.
+// The designer's constraints with the payload's cells required, each cell once and in (row, col)
+// order: the same constraints given in another order or twice are the same design (its stamp).
 Options with_payload_cells(Options o, const Payload& payload) {
-  for (const PointMass& m : payload.masses)
-    if (std::find(o.constraints.required_cells.begin(), o.constraints.required_cells.end(), *m.cell) ==
-        o.constraints.required_cells.end())
-      o.constraints.required_cells.push_back(*m.cell);
+  std::vector<Cell>& cells = o.constraints.required_cells;
+  for (const PointMass& m : payload.masses) cells.push_back(*m.cell);
+  const auto before = [](const Cell& a, const Cell& b) { return std::tie(a.row, a.col) < std::tie(b.row, b.col); };
+  std::sort(cells.begin(), cells.end(), before);
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   return o;
 }
 

@@ -151,9 +151,13 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   // Module centres in cage sides about the centre of mass (S's origin), +y up.
   std::vector<double> u(n), v(n);
   for (int i = 0; i < n; ++i) u[i] = s.positions()[i].x() / s.spacing_m(), v[i] = s.positions()[i].y() / s.spacing_m();
-  const auto [umin, umax] = std::minmax_element(u.begin(), u.end());
-  const auto [vmin, vmax] = std::minmax_element(v.begin(), v.end());
-  const double width_s = (*umax - *umin + 1) * c, height_s = (*vmax - *vmin + 1) * c;
+  double umin = *std::min_element(u.begin(), u.end()), umax = *std::max_element(u.begin(), u.end());
+  double vmin = *std::min_element(v.begin(), v.end()), vmax = *std::max_element(v.begin(), v.end());
+  // With the axes, the centre of mass (S's origin) is in the picture too: a payload at a position_m
+  // can put it outside the modules' cells.
+  if (options.show_axes)
+    umin = std::min(umin, 0.0), umax = std::max(umax, 0.0), vmin = std::min(vmin, 0.0), vmax = std::max(vmax, 0.0);
+  const double width_s = (umax - umin + 1) * c, height_s = (vmax - vmin + 1) * c;
 
   const std::vector<Dock> docks = options.dock_utilisation.empty() ? std::vector<Dock>{} : docks_of(s);
   if (docks.size() != options.dock_utilisation.size())
@@ -204,9 +208,8 @@ std::string draw_svg(const Structure& s, const Config* k, const DrawOptions& opt
   // are drawn: they reach 0.9 c beyond the centre of mass), the legend to its right.
   const double margin = options.show_axes ? std::max(c, 3 * kTextPx) : kPad, left = margin,
                top = heading_height + margin;
-  const double u_first = *umin, v_last = *vmax;  // (clang 14 cannot capture structured bindings)
-  const auto px = [&](double uu) { return left + (uu - u_first + 0.5) * c; };
-  const auto py = [&](double vv) { return top + (v_last - vv + 0.5) * c; };
+  const auto px = [&](double uu) { return left + (uu - umin + 0.5) * c; };
+  const auto py = [&](double vv) { return top + (vmax - vv + 0.5) * c; };
   // The legend fills columns about as tall as the structure, so that a large form's many
   // subgroups do not make the picture a tall strip.
   const std::string legend_title = "subgroups of Alg. 2, numbered in search order";

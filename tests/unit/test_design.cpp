@@ -589,10 +589,27 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   BOOST_TEST(contains(text, "<svg"));
   r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --max-extent 3");
   BOOST_TEST(r.exit_code == 2);
-  BOOST_TEST(contains(r.out, "--max-extent expects AxB, got '3'"));
-  r = test::run_cli("design --modules 4 --wrenches " + wrenches + " --require-cell 1,x");
-  BOOST_TEST(r.exit_code == 2);
-  BOOST_TEST(contains(r.out, "--require-cell expects whole numbers, got 'x'"));
+  BOOST_TEST(contains(r.out, "--max-extent expects two whole numbers AxB, got '3'"));
+  // Each refusal says what is wrong with the text (tester E5: "expects whole numbers" for -1).
+  for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--require-cell 1,x", "--require-cell expects two whole numbers A,B, got '1,x'"},
+           {"--require-cell 1,0,2", "--require-cell expects two whole numbers A,B, got '1,0,2'"},
+           {"--require-cell -1,0", "--require-cell counts from 0 (columns and rows from the form's lowest), got '-1,0'"},
+           {"--max-extent 1000000000000x2", "--max-extent takes numbers up to 999999, got '1000000000000x2'"},
+           {"--max-extent 2x2x2", "--max-extent expects two whole numbers AxB, got '2x2x2'"},
+           {"--score-slack 0.5", "--score-slack is not used by a wrench-set task"}}) {
+    r = test::run_cli("design --modules 4 --wrenches " + wrenches + " " + flag);
+    BOOST_TEST(r.exit_code == 2, flag);
+    BOOST_TEST(contains(r.out, message), r.out);
+  }
+  // The same required cells in another order, or one twice, are the same design: its file resumes.
+  const std::string cells = test::scratch_path("design-cells.csv");
+  std::filesystem::remove(cells);
+  const std::string by_cells = "design --modules 4 --method exact --wrenches " + wrenches + " --out " + cells;
+  BOOST_TEST(test::run_cli(by_cells + " --require-cell 1,1 --require-cell 0,0").exit_code == 0);
+  r = test::run_cli(by_cells + " --require-cell 0,0 --require-cell 1,1 --require-cell 0,0 --resume");
+  BOOST_TEST(r.exit_code == 0, r.out);
+  std::filesystem::remove(cells);
   // A file cut after two rows and inside the third (a kill), resumed on the command line.
   const std::string out = test::scratch_path("design-cli.csv");
   const std::string run =

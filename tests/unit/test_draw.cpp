@@ -159,6 +159,30 @@ BOOST_AUTO_TEST_CASE(axes_can_be_left_out_and_the_canvas_then_hugs_the_structure
   }
 }
 
+// A payload at a position_m can move the centre of mass off the modules' cells: the axes and the
+// centre of mass stay on the canvas (tester E2: the marker at x = 517 of a 326 px canvas).
+BOOST_AUTO_TEST_CASE(the_centre_of_mass_off_the_cells_is_on_the_canvas) {
+  for (const char* payload : {R"([{"mass_kg": 2.0, "position_m": [1.0, 0, 0]}])",
+                              R"([{"mass_kg": 0.5, "position_m": [-0.5, 0.4, 0]}])"}) {
+    BOOST_TEST_CONTEXT(payload) {
+      const Structure s(load_form("rect:2x3"), ModuleParams{}, load_payload(payload));
+      DrawOptions options;
+      options.show_subgroups = true;
+      const std::string svg = draw_svg(s, nullptr, options);
+      double x0, y0, width, height;
+      std::istringstream(attribute(tags(svg, "svg").at(0), "viewBox")) >> x0 >> y0 >> width >> height;
+      const std::string com = tags(svg, "circle").at(0);
+      BOOST_REQUIRE(attribute(com, "class") == "com");
+      const double cx = std::stod(attribute(com, "cx")), cy = std::stod(attribute(com, "cy"));
+      const double axis = 0.9 * options.cage_px;  // the arrows' length from the centre of mass
+      BOOST_TEST(cx - axis >= 0);
+      BOOST_TEST(cx + axis <= width);
+      BOOST_TEST(cy - axis >= 0);
+      BOOST_TEST(cy + axis <= height);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(subgroups_colour_the_cages_and_fill_the_legend) {
   for (const char* form : {"forms/fig9-1.json", "rect:2x5", "forms/cross-12.txt", "square:6", "square:16"}) {
     BOOST_TEST_CONTEXT(form) {

@@ -53,8 +53,8 @@ std::pair<int, int> number_pair(const std::string& text, char separator, const s
     if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
       throw std::invalid_argument(option + " expects two whole numbers " + shape + ", got '" + text + "'");
     if (digits.size() != field.size())
-      throw std::invalid_argument(option + " counts from 0 (columns and rows from the form's lowest), got '" +
-                                  text + "'");
+      throw std::invalid_argument(option + " counts from 0 (columns and rows from the form's lowest), got '" + text +
+                                  "'");
     if (digits.size() > 6) throw std::invalid_argument(option + " takes numbers up to 999999, got '" + text + "'");
     (i == 0 ? numbers.first : numbers.second) = std::stoi(digits);
   }
@@ -93,7 +93,8 @@ void print_table(std::ostream& out, const design::Summary& s, int top, bool wren
                                  [](const design::Design& d) { return !std::isnan(d.best.run.peak_dock_utilisation); });
   int outcome_column = 12;  // "infeasible" and two spaces; "dock-overload" and others are wider
   for (std::size_t i = 0; i < s.ranked.size() && static_cast<int>(i) < top; ++i)
-    outcome_column = std::max(outcome_column, static_cast<int>(std::strlen(to_string(s.ranked[i].best.run.outcome))) + 2);
+    outcome_column =
+        std::max(outcome_column, static_cast<int>(std::strlen(to_string(s.ranked[i].best.run.outcome))) + 2);
   out << std::left << std::setw(6) << "place" << std::setw(7) << "form" << std::setw(16) << "bits" << std::right
       << std::setw(14) << (wrench_set ? "effort[N]" : "effort[N s]") << std::setw(14)
       << (wrench_set ? "score[N]" : "score[N s]") << std::setw(6) << "rank" << (docks ? "  peak-dock" : "") << "  "
@@ -111,8 +112,8 @@ void print_table(std::ostream& out, const design::Summary& s, int top, bool wren
     out << std::setw(6) << d.best.rank;
     if (docks && std::isnan(d.best.run.peak_dock_utilisation)) out << std::setw(11) << "-";
     else if (docks) out << std::setw(11) << std::setprecision(4) << d.best.run.peak_dock_utilisation;
-    out << "  " << std::left << std::setw(outcome_column) << to_string(d.best.run.outcome) << design::cells_text(d.cells)
-        << '\n';
+    out << "  " << std::left << std::setw(outcome_column) << to_string(d.best.run.outcome)
+        << design::cells_text(d.cells) << '\n';
   }
 }
 

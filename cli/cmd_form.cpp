@@ -25,7 +25,8 @@ void register_form(CLI::App& app) {
                   {"reason", limit}});
       return;
     }
-    std::cout << "form " << form.name << ": " << form.size() << (form.size() == 1 ? " module\n" : " modules\n") << draw_form(form);
+    std::cout << "form " << form.name << ": " << form.size() << (form.size() == 1 ? " module\n" : " modules\n")
+              << draw_form(form);
     if (!limit.empty()) std::cout << "note: never fully actuated (" << limit << ")\n";
   });
 }

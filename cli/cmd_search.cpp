@@ -86,9 +86,9 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
   if (!o.quiet) {
     run.before_run = [&](long resumed_rows) {
       // Threads beyond this machine's cores add no speed.
-      const auto estimate =
-          estimate_search(s, *in.evaluator, so, resumed_rows,
-                          std::min(so.threads, experiment::machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
+      const auto estimate = estimate_search(
+          s, *in.evaluator, so, resumed_rows,
+          std::min(so.threads, experiment::machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
       if (estimate.seconds() > kAnnounceSeconds)
         std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
                      duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,

@@ -10,7 +10,6 @@
 
 #include <pybind11/stl.h>
 
-
 namespace modopt::python {
 namespace {
 
@@ -19,8 +18,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
              double score_slack, long local_budget, long budget, py::object threads, py::object module,
              py::object payload, py::object out, bool resume, bool overwrite, const py::kwargs& kwargs) {
   experiment::Experiment task;
-  task.search.threads =
-      threads.is_none() ? experiment::machine_cores() : threads.cast<int>();
+  task.search.threads = threads.is_none() ? experiment::machine_cores() : threads.cast<int>();
   task.search.budget = budget;
   if (!module.is_none()) task.module = to_params(module);
   if (is_payload_data(payload)) task.payload = payload_text(payload);  // as the experiment keeps a list

@@ -172,13 +172,16 @@ void bind_search(py::module_& m) {
                                      "A whole experiment (form, module parameters, task, simulation and search\n"
                                      "settings), the JSON object of `modopt search --experiment FILE`; its keys are\n"
                                      "listed in docs/parameters.md and by `modopt search --help`.")
-      .def(py::init([](py::object d) { return d.is_none() ? experiment::machine_defaults() : experiment_from_dict(d); }),
-           py::arg("settings") = py::none(),
-           "From a dict of settings (as to_dict() gives); None: the defaults. Without search.threads, the\n"
-           "cores, as `modopt search --experiment` takes them.")
+      .def(
+          py::init([](py::object d) { return d.is_none() ? experiment::machine_defaults() : experiment_from_dict(d); }),
+          py::arg("settings") = py::none(),
+          "From a dict of settings (as to_dict() gives); None: the defaults. Without search.threads, the\n"
+          "cores, as `modopt search --experiment` takes them.")
       .def_static(
           "from_file",
-          [](py::object path) { return experiment::load_experiment(to_path(path, "path"), experiment::machine_defaults()); },
+          [](py::object path) {
+            return experiment::load_experiment(to_path(path, "path"), experiment::machine_defaults());
+          },
           py::arg("path"), "Reads an experiment file (str, bytes or os.PathLike).")
       .def("__repr__",
            [](const experiment::Experiment& e) {

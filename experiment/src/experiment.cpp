@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 namespace modopt::experiment {

@@ -594,7 +594,8 @@ BOOST_AUTO_TEST_CASE(the_command_line_prints_draws_and_refuses) {
   for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
            {"--require-cell 1,x", "--require-cell expects two whole numbers A,B, got '1,x'"},
            {"--require-cell 1,0,2", "--require-cell expects two whole numbers A,B, got '1,0,2'"},
-           {"--require-cell -1,0", "--require-cell counts from 0 (columns and rows from the form's lowest), got '-1,0'"},
+           {"--require-cell -1,0",
+            "--require-cell counts from 0 (columns and rows from the form's lowest), got '-1,0'"},
            {"--max-extent 1000000000000x2", "--max-extent takes numbers up to 999999, got '1000000000000x2'"},
            {"--max-extent 2x2x2", "--max-extent expects two whole numbers AxB, got '2x2x2'"},
            {"--score-slack 0.5", "--score-slack is not used by a wrench-set task"}}) {

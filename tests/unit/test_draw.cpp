@@ -162,8 +162,8 @@ BOOST_AUTO_TEST_CASE(axes_can_be_left_out_and_the_canvas_then_hugs_the_structure
 // A payload at a position_m can move the centre of mass off the modules' cells: the axes and the
 // centre of mass stay on the canvas (tester E2: the marker at x = 517 of a 326 px canvas).
 BOOST_AUTO_TEST_CASE(the_centre_of_mass_off_the_cells_is_on_the_canvas) {
-  for (const char* payload : {R"([{"mass_kg": 2.0, "position_m": [1.0, 0, 0]}])",
-                              R"([{"mass_kg": 0.5, "position_m": [-0.5, 0.4, 0]}])"}) {
+  for (const char* payload :
+       {R"([{"mass_kg": 2.0, "position_m": [1.0, 0, 0]}])", R"([{"mass_kg": 0.5, "position_m": [-0.5, 0.4, 0]}])"}) {
     BOOST_TEST_CONTEXT(payload) {
       const Structure s(load_form("rect:2x3"), ModuleParams{}, load_payload(payload));
       DrawOptions options;

@@ -137,14 +137,12 @@ void draw_best(const design::Summary& s, const experiment::Experiment& task, con
 
 // Why nothing flew (Summary::static_reasons): the bounds of the first-ranked form, or of the form
 // first in the search order when none was searched, named then.
-void print_static_reasons_of(std::ostream& out, const design::Summary& s) {
+void print_static_reasons_of(std::ostream& out, const design::Summary& s, bool wrench_set) {
   if (s.static_reasons_form_index < 0) return;
   const bool searched = !s.ranked.empty();
   const std::string which = searched ? "the first-ranked form"
                                      : "the first form in the search order, " + design::cells_text(s.first_form_cells);
-  if (s.static_reasons.empty())
-    out << "  static reason     none for " << which
-        << ": its failures come from the configurations tried (docs/static_feasibility.md)\n";
+  if (s.static_reasons.empty()) print_within_static_bounds(out, which + "'s", wrench_set, "the failures listed above say what stopped each form");
   else if (!searched) out << "  the static reasons of " << which << ":\n";
   print_static_reasons(out, experiment::to_json(s.static_reasons));
 }
@@ -167,7 +165,7 @@ void run(const DesignCliOptions& o) {
   if (o.form.json) print_json(design::to_json(s, options));
   else if (o.svg && found) std::cout << best_svg(s.ranked.front(), task);
   else print_table(text, s, o.top, /*wrench_set=*/!task.wrenches.empty());
-  if (!found && !o.form.json) print_static_reasons_of(text, s);
+  if (!found && !o.form.json) print_static_reasons_of(text, s, /*wrench_set=*/!task.wrenches.empty());
   if (!found)
     throw NegativeOutcome("no form completed the task with any configuration searched" +
                           (s.stop_reason.empty() ? std::string() : " (" + s.stop_reason + ")"));

@@ -110,8 +110,8 @@ void run(const SimulateOptions& o) {
       if (r.time_reached_s > 0) print_tracking(r, " over the time flown");
       else std::cout << "  tracking          none: nothing was flown\n";
       if (summary["static_reasons"].empty())
-        std::cout << "  static reason     none: the trajectory stays within configuration " << e.config
-                  << "'s static bounds (docs/static_feasibility.md)\n";
+        print_within_static_bounds(std::cout, "configuration " + e.config + "'s", /*wrench_set=*/false,
+                                   "the outcome above says what stopped the run");
       print_static_reasons(std::cout, summary["static_reasons"]);
     }
     std::cout << "  wall time         " << r.wall_time_s * 1e3 << " ms (allocation " << r.allocation_time_s * 1e3

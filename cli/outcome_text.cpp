@@ -79,6 +79,14 @@ void print_static_reasons(std::ostream& out, const nlohmann::json& reasons) {
   for (const auto& reason : reasons) out << "  static reason     " << reason["message"].get<std::string>() << '\n';
 }
 
+void print_within_static_bounds(std::ostream& out, const std::string& whose, bool wrench_set,
+                                const std::string& pointer) {
+  out << "  static reason     none: the task is within " << whose
+      << " static bounds (docs/static_feasibility.md), which leave out how forces and moments couple through the "
+         "modules' positions"
+      << (wrench_set ? "" : ", the closed loop's tracking") << " and the dock limits; " << pointer << "\n";
+}
+
 void print_search_table(std::ostream& out, const search::Result& r, const Structure& s, bool wrench_set,
                         const SearchMargins& margins) {
   const bool found = !r.best_config.empty();
@@ -108,8 +116,8 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
   // A -rank method that pruned every configuration flew none: the message says so.
   const bool all_pruned = search::prunes_singular(r.method) && r.pruned_singular == r.configurations_considered;
   if (r.static_reasons.empty() && !all_pruned)
-    out << "  static reason     none: the task is within the best configuration's static bounds, so the failures "
-           "come from the configurations tried (docs/static_feasibility.md)\n";
+    print_within_static_bounds(out, "the best configuration's", wrench_set,
+                               "the failures listed above say what stopped each configuration");
   print_static_reasons(out, experiment::to_json(r.static_reasons));
 }
 

@@ -25,5 +25,9 @@ void print_search_table(std::ostream& out, const search::Result& r, const Struct
                         const SearchMargins& margins = {});
 // "  static reason     hover needs ..." for each element of a to_json(std::vector<StaticShortfall>) array.
 void print_static_reasons(std::ostream& out, const nlohmann::json& reasons);
+// The line for no static reason: the task is within `whose` static bounds, which leave out what
+// they leave out (wrench_set: no closed loop), and `pointer` says where the failures are.
+void print_within_static_bounds(std::ostream& out, const std::string& whose, bool wrench_set,
+                                const std::string& pointer);
 
 }  // namespace modopt::cli

@@ -5,7 +5,7 @@ modopt_add_layer(core
   src/draw.cpp src/threads.cpp src/output_file.cpp src/polyomino.cpp src/piecewise_polynomial.cpp src/polynomial_trajectory.cpp
   src/waypoint_trajectory.cpp src/waypoint_json.cpp src/sampled_trajectory.cpp src/dock_loads.cpp
   src/module_control.cpp src/reproducible_atan2.cpp src/trajectory.cpp src/trajectory_spec.cpp src/trajectory_file.cpp src/controller.cpp src/static_feasibility.cpp src/plant.cpp
-  src/text_input.cpp src/json_input.cpp src/json_fields.cpp src/parameter_file.cpp src/wrench_text.cpp src/roll_delivery.cpp)
+  src/text_input.cpp src/json_input.cpp src/json_fields.cpp src/parameter_file.cpp src/wrench_text.cpp src/roll_delivery.cpp src/numbers_apart.cpp)
 target_link_libraries(modopt_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
 # Parameter presets (data/params/NAME.json, installed with data/) are compiled in as well, so that

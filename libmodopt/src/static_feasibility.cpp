@@ -1,8 +1,10 @@
 #include "modopt/static_feasibility.hpp"
 
+#include "modopt/numbers_apart.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace modopt {
@@ -10,15 +12,27 @@ namespace {
 
 // A demand counts as beyond a bound only past rounding.
 constexpr double kRelTol = 1e-9;
+// Hover: no looser than the allocator's relative residual (allocation::Options::tolerance), so
+// that a rotor limit the allocator refuses is reported as hover.
+constexpr double kHoverRelTol = 1e-12;
 
-bool exceeds(double asked, double available, double scale) { return asked > available + kRelTol * scale; }
+bool exceeds(double asked, double available, double scale, double rel_tol = kRelTol) {
+  return asked > available + rel_tol * scale;
+}
 
 // Three significant digits, as the messages print numbers ("0.172").
-std::string num(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
+constexpr int kDigits = 3;
+std::string num(double x) { return numbers_apart(x, x, kDigits).first; }
+// Two numbers a message compares, with the digits that tell them apart.
+std::pair<std::string, std::string> apart(double a, double b) { return numbers_apart(a, b, kDigits); }
+
+// Which limit bounds a lateral force at an instant: the allocation box (|Fy_i| <= fy_max), the
+// roll limit (|Fl_i| <= tan(phi_max) Fz_i) or the rotors' thrust (|F_i| <= fz_max).
+enum class Limit { box, roll, thrust };
+struct Bound {
+  double value;
+  Limit limit;
+};
 
 struct Peak {
   double value = 0;  // the largest |component| (or component, for signed peaks)
@@ -34,9 +48,11 @@ Peak peak_abs(const std::vector<DemandedWrench>& demand, int row) {
 
 class Diagnosis {
  public:
-  Diagnosis(const Structure& s, const std::vector<DemandedWrench>& demand, DemandKind kind, const Config* k)
-      : s_(s), demand_(demand), trajectory_(kind == DemandKind::trajectory), k_(k), n_(s.size()), m_(s.total_mass_kg()),
-        g_(s.params().gravity_m_s2), fy_(s.params().fy_max_n()), fz_(s.params().fz_max_n()) {
+  Diagnosis(const Structure& s, const std::vector<DemandedWrench>& demand, DemandKind kind, const Config* k,
+            Bounds bounds)
+      : s_(s), demand_(demand), trajectory_(kind == DemandKind::trajectory), plant_(bounds == Bounds::plant), k_(k),
+        n_(s.size()), m_(s.total_mass_kg()), g_(s.params().gravity_m_s2), fy_(s.params().fy_max_n()),
+        fz_(s.params().fz_max_n()), phi_(s.params().roll_limit_rad) {
     if (k && static_cast<int>(k->size()) != n_)
       throw std::invalid_argument("configuration has " + std::to_string(k->size()) + " modules, the structure " +
                                   std::to_string(n_));
@@ -47,7 +63,7 @@ class Diagnosis {
     if (demand_.empty()) return out_;
     if (!hover_fails) vertical();
     const bool x_fails = lateral(0), y_fails = lateral(1);
-    if (!k_ && !x_fails && !y_fails) lateral_both();
+    if (!x_fails && !y_fails && !(plant_ && lateral_sum()) && !k_) lateral_both();
     tilt(3);
     tilt(4);
     yaw();
@@ -81,10 +97,11 @@ class Diagnosis {
   // m g / (4n) per rotor against rotor_force_max_n.
   bool hover() {
     const double need = m_ * g_ / (4.0 * n_), f_max = s_.params().rotor_force_max_n;
-    if (!exceeds(need, f_max, f_max)) return false;
+    if (!exceeds(need, f_max, f_max, kHoverRelTol)) return false;
+    const auto [need_text, f_max_text] = apart(need, f_max);
     add("hover", "N", need, f_max, std::numeric_limits<double>::quiet_NaN(),
-        "hover needs " + num(need) + " N per rotor (" + std::to_string(n_) + " modules, " + num(m_) +
-            " kg); rotor_force_max_n is " + num(f_max) + " N");
+        "hover needs " + need_text + " N per rotor (" + std::to_string(n_) + " modules, " + num(m_) +
+            " kg); rotor_force_max_n is " + f_max_text + " N");
     return true;
   }
 
@@ -98,14 +115,16 @@ class Diagnosis {
     const double cap = n_ * fz_;
     if (exceeds(up.value, cap, cap)) {
       const double first = first_beyond(up.t_s, [&](const Vector6& w) { return exceeds(w[2], cap, cap); });
-      if (trajectory_)
+      if (trajectory_) {
+        const auto [asked, available] = apart(up.value / m_ - g_, cap / m_ - g_);
         add("upward", "m/s^2", up.value / m_ - g_, cap / m_ - g_, first,
-            asks() + num(up.value / m_ - g_) + " m/s^2 upward " + where(up.t_s) + from(first, up.t_s) +
-                "; the rotors can give at most " + num(cap / m_ - g_) + " m/s^2 (every rotor at rotor_force_max_n)");
-      else
+            asks() + asked + " m/s^2 upward " + where(up.t_s) + from(first, up.t_s) + "; the rotors can give at most " +
+                available + " m/s^2 (every rotor at rotor_force_max_n)");
+      } else {
+        const auto [asked, available] = apart(up.value, cap);
         add("upward", "N", up.value, cap, up.t_s,
-            asks() + "Fz = " + num(up.value) + " N " + where(up.t_s) + "; the rotors can give at most " + num(cap) +
-                " N");
+            asks() + "Fz = " + asked + " N " + where(up.t_s) + "; the rotors can give at most " + available + " N");
+      }
     }
     if (exceeds(0.0, down.value, cap)) {
       const double first = first_beyond(down.t_s, [&](const Vector6& w) { return exceeds(0.0, w[2], cap); });
@@ -127,29 +146,142 @@ class Diagnosis {
     return count;
   }
 
+  double force(double f) const { return trajectory_ ? f / m_ : f; }  // as the messages give it
+  std::string unit() const { return trajectory_ ? "m/s^2" : "N"; }
+  std::string thrust(double fz) const {
+    return trajectory_ ? "Fz / m = " + num(fz / m_) + " m/s^2" : "Fz = " + num(fz) + " N";
+  }
+
+  // A module delivers (Fl_i, Fz_i) = t (sin th, cos th), 0 <= t <= fz_max, |th| <= phi_max (the
+  // plant clamps the roll): |Fl_i| <= tan(phi_max) Fz_i (no limit from phi_max >= pi/2).
+  double roll_cap(double fz) const {
+    return phi_ >= M_PI / 2 ? std::numeric_limits<double>::infinity() : std::tan(phi_) * fz;
+  }
+  // The lateral force left to `group` modules whose thrust circles (radius fz_max each) carry what
+  // `others` modules cannot of the thrust fz.
+  double circle_cap(double fz, int group, int others) const {
+    const double carried = std::max(0.0, fz - others * fz_), radius = group * fz_;
+    return std::sqrt(std::max(0.0, radius * radius - carried * carried));
+  }
+  // The tightest bound on |F| along one axis with the thrust fz asked: the box's n_x fy_max, and
+  // at the plant the roll cone and the thrust circle (which are never looser than the box for the
+  // best configuration, n modules along the axis).
+  Bound axis_bound(double fz, int group, int others) const {
+    Bound b{group * fy_, Limit::box};
+    if (!plant_) return b;
+    for (const Bound c : {Bound{roll_cap(fz), Limit::roll}, Bound{circle_cap(fz, group, others), Limit::thrust}})
+      if (c.value < b.value) b = c;
+    return b;
+  }
+  // The instants the lateral bounds of the plant look at: 0 <= Fz <= n fz_max (the others are
+  // beyond the vertical bounds or hover, reported as such).
+  bool lifts(const Vector6& w) const { return !plant_ || (w[2] >= 0 && w[2] <= n_ * fz_); }
+
+  // A bound that varies with the instant: demand(w) gives what is asked and its bound (N). The
+  // first instant beyond (a trajectory's runs stop there) and the one of largest excess, which the
+  // message names (a wrench set: that row).
+  struct Beyond {
+    double first_s;
+    const DemandedWrench* peak;
+    double asked;
+    Bound bound;
+  };
+  template <class Demand>
+  std::optional<Beyond> scan(Demand demand) const {
+    std::optional<Beyond> out;
+    double largest = 0;
+    for (const DemandedWrench& d : demand_) {
+      if (!lifts(d.wrench)) continue;
+      const auto [asked, bound] = demand(d.wrench);
+      const double excess = asked - bound.value;
+      if (!(excess > kRelTol * fz_)) continue;
+      if (!out) out = Beyond{d.t_s, &d, asked, bound};
+      else if (excess <= largest) continue;
+      out->peak = &d, out->asked = asked, out->bound = bound, largest = excess;
+    }
+    if (out && !trajectory_) out->first_s = out->peak->t_s;
+    return out;
+  }
+
+  // "... can give 10.5 m/s^2 (all 6 modules pushing along x, 0.421 N each)", or what the roll
+  // limit or the thrust leaves with the thrust asked then.
+  std::string can_give(const Bound& b, const std::string& available, const std::string& along, int group,
+                       double fz) const {
+    const std::string amount = available + " " + unit(), whose = k_ ? who() + "'s " : std::string("the ");
+    switch (b.limit) {
+      case Limit::box:
+        return who() + " can give " + amount + " (" +
+               (k_ ? std::to_string(group) + " of " + std::to_string(n_) + " modules push"
+                   : "all " + std::to_string(n_) + " modules pushing") +
+               " " + along + ", " + num(fy_) + " N each)";
+      case Limit::roll:
+        return "within the roll limit of " + num(phi_) + " rad " + whose + "modules can give at most " + amount + " " +
+               along + " with the thrust asked then (" + thrust(fz) + ")";
+      case Limit::thrust:
+        break;
+    }
+    return "with the thrust asked then (" + thrust(fz) + ") " + whose + "modules can give at most " + amount + " " +
+           along + " (every rotor at rotor_force_max_n" +
+           (k_ && group < n_ ? ", the other " + std::to_string(n_ - group) + " carrying what they can of the thrust"
+                             : std::string()) +
+           ")";
+  }
+
   bool lateral(int axis) {
-    const Peak p = peak_abs(demand_, axis);
-    const int count = pushing_along(axis);
-    const double cap = count * fy_;
-    if (!exceeds(p.value, cap, fy_)) return false;
-    const char* name = axis == 0 ? "x" : "y";
-    const std::string modules = (k_ ? std::to_string(count) + " of " + std::to_string(n_) + " modules push"
-                                    : "all " + std::to_string(n_) + " modules pushing") +
-                                " along " + name + ", " + num(fy_) + " N each";
-    const double scale = trajectory_ ? 1.0 / m_ : 1.0;
-    const std::string unit = trajectory_ ? " m/s^2" : " N";
-    const double first = first_beyond(p.t_s, [&](const Vector6& w) { return exceeds(std::abs(w[axis]), cap, fy_); });
-    add(std::string("lateral ") + name, trajectory_ ? "m/s^2" : "N", p.value * scale, cap * scale, first,
-        asks() + num(p.value * scale) + unit + " along " + name + " " + where(p.t_s) + from(first, p.t_s) + "; " +
-            who() + " can give " + num(cap * scale) + unit + " (" + modules + ")");
+    const int group = pushing_along(axis);
+    const std::optional<Beyond> b =
+        scan([&](const Vector6& w) { return std::pair{std::abs(w[axis]), axis_bound(w[2], group, n_ - group)}; });
+    if (!b) return false;
+    const std::string name = axis == 0 ? "x" : "y";
+    const auto [asked, available] = apart(force(b->asked), force(b->bound.value));
+    add("lateral " + name, unit(), force(b->asked), force(b->bound.value), b->first_s,
+        asks() + asked + " " + unit() + " along " + name + " " + where(b->peak->t_s) + from(b->first_s, b->peak->t_s) +
+            "; " + can_give(b->bound, available, "along " + name, group, b->peak->wrench[2]));
+    return true;
+  }
+
+  // Both axes at one instant, at the plant: sum_i |Fl_i| <= tan(phi_max) Fz, so |Fx| + |Fy| <=
+  // tan(phi_max) Fz; and the thrust circles: for the best configuration (|Fx| + |Fy|, Fz) within
+  // n fz_max, for configuration k the x and y groups' circles with some split of Fz, so Fz at most
+  // sqrt((n_x fz_max)^2 - Fx^2) + sqrt((n_y fz_max)^2 - Fy^2).
+  bool lateral_sum() {
+    const int nx = pushing_along(0), ny = n_ - nx;
+    const std::optional<Beyond> b = scan([&](const Vector6& w) {
+      const double sum = std::abs(w[0]) + std::abs(w[1]);
+      const Bound roll{roll_cap(w[2]), Limit::roll};
+      if (!k_) {
+        const Bound circle{circle_cap(w[2], n_, 0), Limit::thrust};
+        return std::pair{sum, circle.value < roll.value ? circle : roll};
+      }
+      const double carry = circle_cap(std::abs(w[0]), nx, 0) + circle_cap(std::abs(w[1]), ny, 0);
+      return w[2] - carry > sum - roll.value ? std::pair{w[2], Bound{carry, Limit::thrust}} : std::pair{sum, roll};
+    });
+    if (!b) return false;
+    const Vector6& w = b->peak->wrench;
+    const std::string lateral = asks() + num(force(std::abs(w[0]))) + " " + unit() + " along x and " +
+                                num(force(std::abs(w[1]))) + " " + unit() + " along y " + where(b->peak->t_s) +
+                                from(b->first_s, b->peak->t_s);
+    const auto [asked, available] = apart(force(b->asked), force(b->bound.value));
+    std::string message;
+    if (k_ && b->bound.limit == Limit::thrust)
+      message = lateral + " with " + thrust(w[2]) + "; with those lateral forces the " + std::to_string(nx) +
+                " modules along x and the " + std::to_string(ny) + " along y of " + who() + " can carry at most " +
+                (trajectory_ ? "Fz / m = " + available + " m/s^2" : "Fz = " + available + " N") +
+                " (every rotor at rotor_force_max_n)";
+    else
+      message = lateral + " (" + asked + " " + unit() + " together); " +
+                can_give(b->bound, available, "along x and y together", n_, w[2]);
+    add("lateral x+y", unit(), force(b->asked), force(b->bound.value), b->first_s, message);
     return true;
   }
 
   // One configuration for the whole task: ⌈peak_x / fy⌉ modules along x and ⌈peak_y / fy⌉ along y.
   // Along a trajectory every configuration is beyond its bound by the first instant at which the
   // peaks so far need more than n modules (each run stops there or before); a wrench set names
-  // both peak rows, and its at_s is NaN (no one row is the reason).
+  // both peak rows, and its at_s is NaN (no one row is the reason). No lateral force at all at
+  // phi_max = 0 (fy = 0): the single axes say so.
   void lateral_both() {
+    if (!(fy_ > 0)) return;
     const Peak px = peak_abs(demand_, 0), py = peak_abs(demand_, 1);
     auto needed = [this](double f) { return static_cast<int>(std::ceil(f / fy_ - kRelTol)); };
     const int nx = needed(px.value), ny = needed(py.value);
@@ -238,10 +370,10 @@ class Diagnosis {
 
   const Structure& s_;
   const std::vector<DemandedWrench>& demand_;
-  bool trajectory_;
+  bool trajectory_, plant_;
   const Config* k_;
   int n_;
-  double m_, g_, fy_, fz_;
+  double m_, g_, fy_, fz_, phi_;
   std::vector<StaticShortfall> out_;
 };
 
@@ -269,8 +401,8 @@ std::vector<DemandedWrench> wrench_set_demand(const std::vector<Vector6>& wrench
 }
 
 std::vector<StaticShortfall> static_shortfalls(const Structure& s, const std::vector<DemandedWrench>& demand,
-                                               DemandKind kind, const Config* k) {
-  return Diagnosis(s, demand, kind, k).run();
+                                               DemandKind kind, const Config* k, Bounds bounds) {
+  return Diagnosis(s, demand, kind, k, bounds).run();
 }
 
 }  // namespace modopt

@@ -1,6 +1,7 @@
 #include "closed_loop_run.hpp"
 
 #include "control_grid.hpp"
+#include "modopt/numbers_apart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -202,8 +203,9 @@ bool ClosedLoopRun::update_from_commands() {
     if (options_.dock_limit && worst.utilisation > *options_.dock_limit) {
       // The split scheme counts an update's rotors while it advances, which this one will not.
       if (split_) count_rotor_use(plant_.rotor_use(y_.data()));
-      finish(Outcome::dock_overload, docks_->name(worst.dock) + " at utilisation " + format_number(worst.utilisation) +
-                                         " (limit " + format_number(*options_.dock_limit) +
+      // Six digits, or as many as tell the utilisation from its limit.
+      const auto [utilisation, limit] = numbers_apart(worst.utilisation, *options_.dock_limit, 6);
+      finish(Outcome::dock_overload, docks_->name(worst.dock) + " at utilisation " + utilisation + " (limit " + limit +
                                          ") at t = " + std::to_string(t_) + " s");
       return false;
     }

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE static_feasibility
 #include <boost/test/unit_test.hpp>
 
+#include "modopt/numbers_apart.hpp"
 #include "modopt/static_feasibility.hpp"
 #include "test_support.hpp"
 
@@ -46,17 +47,25 @@ BOOST_AUTO_TEST_CASE(module_heavier_than_its_rotors_lift_gives_the_hover_reason)
 }
 
 BOOST_AUTO_TEST_CASE(trajectory_too_fast_laterally_gives_the_acceleration_reason) {
+  // Level flight at t = 0 (Fz = m g): the roll limit leaves g tan(phi_max) = 9.81 m/s^2 at 45°,
+  // tighter than the box's 6 fy_max / m = 10.5 m/s^2, which the box bounds alone give.
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const double fy = 4 * 0.149 * std::sin(M_PI / 4), m = 6 * 0.040;
-  const double best = 6 * fy / m;      // every module pushing along x: 10.5 m/s^2
   const auto fast = sway_x(1.0, 4.0);  // 16 m/s^2
   const StaticShortfall r = only(along(s, *fast), "lateral x");
   BOOST_TEST(r.asked == 16.0, boost::test_tools::tolerance(kTol));
-  BOOST_TEST(r.available == best, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(r.available == 9.81 * std::tan(M_PI / 4), boost::test_tools::tolerance(kTol));
   BOOST_TEST(r.at_s == 0.0);
-  BOOST_TEST(test::contains(r.message, "the trajectory asks for 16 m/s^2 along x at t = 0 s"), r.message);
-  BOOST_TEST(test::contains(r.message, "the best configuration can give 10.5 m/s^2 (all 6 modules pushing along x"),
+  BOOST_TEST(test::contains(r.message, "the trajectory asks for 16 m/s^2 along x at t = 0 s; within the roll limit of "
+                                       "0.785 rad the modules can give at most 9.81 m/s^2 along x with the thrust "
+                                       "asked then (Fz / m = 9.81 m/s^2)"),
              r.message);
+  const StaticShortfall box = only(static_shortfalls(s, feed_forward_wrenches(s, ControllerGains{}, *fast, 1.0 / 200),
+                                                     DemandKind::trajectory, nullptr, Bounds::allocation_box),
+                                   "lateral x");
+  BOOST_TEST(box.available == 6 * fy / m, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(box.message, "the best configuration can give 10.5 m/s^2 (all 6 modules pushing along x"),
+             box.message);
 
   // 1 m/s^2 is within the best configuration's reach, not within one whose modules all push along y.
   const auto slow = sway_x(1.0, 1.0);
@@ -66,23 +75,123 @@ BOOST_AUTO_TEST_CASE(trajectory_too_fast_laterally_gives_the_acceleration_reason
   BOOST_TEST(none.available == 0.0);
   BOOST_TEST(test::contains(none.message, "configuration 000000 can give 0 m/s^2 (0 of 6 modules push along x"),
              none.message);
-  // 5 m/s^2 against two modules along x: 2 fy / m = 3.51 m/s^2.
+  // 5 m/s^2 against two modules along x: the box's 2 fy / m = 3.51 m/s^2 is tighter than the roll
+  // limit (9.81) and than two thrust circles (2 fz_max / m = 4.97, the other four carrying m g).
   const auto medium = sway_x(5.0, 1.0);
   const StaticShortfall two = only(along(s, *medium, &two_along_x), "lateral x");
   BOOST_TEST(two.available == 2 * fy / m, boost::test_tools::tolerance(kTol));
 }
 
+// The roll limit in level flight, g tan(phi_max), for the best configuration and for any k; a
+// large roll limit leaves the rotors' thrust: sqrt((n fz_max / m)^2 - g^2). The limits of the
+// parameter range (1e-3 rad, 89°) and the tester's cases (roll 0.2 rad, 2.2 m/s^2; 1.5 rad, 12).
+BOOST_AUTO_TEST_CASE(the_roll_limit_and_the_thrust_bound_level_flight_in_closed_form) {
+  const double g = 9.81, m = 6 * 0.040, thrust = 6 * 4 * 0.149 / m;  // 14.9 m/s^2
+  for (const double roll : {1e-3, 0.2, 0.5, M_PI / 4}) {  // tan(roll) g below the thrust's 11.2
+    ModuleParams p;
+    p.roll_limit_rad = roll;
+    const Structure s(load_form("rect:2x3"), p);
+    const double limit = g * std::tan(roll);
+    BOOST_TEST(along(s, *sway_x(1.0, std::sqrt(0.99 * limit))).empty(), roll);
+    const StaticShortfall r = only(along(s, *sway_x(1.0, std::sqrt(1.1 * limit))), "lateral x");
+    BOOST_TEST(r.asked == 1.1 * limit, boost::test_tools::tolerance(kTol));
+    BOOST_TEST(r.available == limit, boost::test_tools::tolerance(kTol));
+    BOOST_TEST(test::contains(r.message, "within the roll limit of"), r.message);
+    const Config all_along_x(6, 1);
+    BOOST_TEST(only(along(s, *sway_x(1.0, std::sqrt(1.1 * limit)), &all_along_x), "lateral x").available == limit,
+               boost::test_tools::tolerance(kTol));
+  }
+  {
+    ModuleParams p;
+    p.roll_limit_rad = 0.2;
+    const Structure s(load_form("rect:2x3"), p);
+    const StaticShortfall r = only(along(s, *sway_x(1.0, std::sqrt(2.2))), "lateral x");
+    BOOST_TEST(test::contains(r.message, "within the roll limit of 0.2 rad the modules can give at most 1.99 m/s^2 "
+                                         "along x with the thrust asked then"),
+               r.message);
+  }
+  for (const double roll : {1.5, 89 * M_PI / 180}) {
+    ModuleParams p;
+    p.roll_limit_rad = roll;
+    const Structure s(load_form("rect:2x3"), p);
+    const double limit = std::sqrt(thrust * thrust - g * g);  // 11.2 m/s^2
+    BOOST_TEST(along(s, *sway_x(1.0, std::sqrt(0.99 * limit))).empty(), roll);
+    const StaticShortfall r = only(along(s, *sway_x(1.0, std::sqrt(12.0))), "lateral x");
+    BOOST_TEST(r.available == limit, boost::test_tools::tolerance(kTol));
+    BOOST_TEST(test::contains(r.message, "12 m/s^2 along x at t = 0 s; with the thrust asked then (Fz / m = 9.81 "
+                                         "m/s^2) the modules can give at most 11.2 m/s^2 along x (every rotor at "
+                                         "rotor_force_max_n)"),
+               r.message);
+  }
+}
+
+// Both axes at one instant: |Fx| + |Fy| <= tan(phi_max) Fz, and (|Fx| + |Fy|, Fz) within the
+// circle of n fz_max; for configuration k, the x and y groups' circles with some split of Fz.
+BOOST_AUTO_TEST_CASE(both_axes_at_one_instant_share_the_roll_cone_and_the_thrust) {
+  const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const double fz = 4 * 0.149, mg = 6 * 0.040 * 9.81, n = 6;
+  Vector6 w;
+  w << 1.3, 1.3, mg, 0, 0, 0;  // each within tan 45° m g = 2.35 N, the two not
+  const StaticShortfall cone = only(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set), "lateral x+y");
+  BOOST_TEST(cone.asked == 2.6, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(cone.available == mg, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(cone.message, "the wrench set asks for 1.3 N along x and 1.3 N along y in wrench 1 (2.6 N "
+                                          "together); within the roll limit of 0.785 rad the modules can give at "
+                                          "most 2.35 N along x and y together"),
+             cone.message);
+  // At a large roll limit the thrust circle: sqrt((n fz)^2 - (m g)^2) = 2.69 N for both together.
+  ModuleParams wide;
+  wide.roll_limit_rad = 1.5;
+  const Structure t(load_form("rect:2x3"), wide);
+  w << 1.5, 1.5, mg, 0, 0, 0;
+  const StaticShortfall circle =
+      only(static_shortfalls(t, wrench_set_demand({w}), DemandKind::wrench_set), "lateral x+y");
+  BOOST_TEST(circle.available == std::sqrt(n * n * fz * fz - mg * mg), boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(circle.message, "the modules can give at most 2.69 N along x and y together (every rotor"),
+             circle.message);
+  // Configuration 111000, three modules along each axis, 1 N along x, 0.5 N along y, 3.22 N up:
+  // the x group's circle carries at most sqrt((3 fz)^2 - 1) of the thrust, the y group's
+  // sqrt((3 fz)^2 - 0.25), 3.2 N in all; each axis alone fits, and so do the best configuration's
+  // bounds ((1.5, 3.22) within the circle of 6 fz = 3.58 N).
+  const Config half{1, 1, 1, 0, 0, 0};
+  w << 1, 0.5, 3.22, 0, 0, 0;
+  BOOST_TEST(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set).empty());
+  const StaticShortfall split =
+      only(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set, &half), "lateral x+y");
+  BOOST_TEST(split.asked == 3.22);
+  BOOST_TEST(split.available == std::sqrt(9 * fz * fz - 1) + std::sqrt(9 * fz * fz - 0.25),
+             boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(split.message, "with those lateral forces the 3 modules along x and the 3 along y of "
+                                           "configuration 111000 can carry at most Fz = 3.2 N"),
+             split.message);
+  // The box allocators check only the box, which neither row is beyond (1.2 N takes 3 modules of
+  // fy = 0.421 N on each axis): the roll limit's 2.4 N > 2.35 N is not theirs.
+  Vector6 cone_row;
+  cone_row << 1.2, 1.2, mg, 0, 0, 0;
+  BOOST_TEST(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set, &half, Bounds::allocation_box).empty());
+  BOOST_TEST(
+      static_shortfalls(s, wrench_set_demand({cone_row}), DemandKind::wrench_set, nullptr, Bounds::allocation_box)
+          .empty());
+}
+
 BOOST_AUTO_TEST_CASE(lateral_demand_on_both_axes_needs_more_modules_than_the_form_has) {
-  // 6.76 m/s^2 along x and along y: ⌈6.76 m / fy⌉ = 4 modules each, 8 > 6 (each axis alone fits).
+  // 6.76 m/s^2 along x and along y at t = 0: with the box, ⌈6.76 m / fy⌉ = 4 modules each, 8 > 6
+  // (each axis alone fits); the roll limit says more, 13.5 m/s^2 together against g tan 45°.
   const Structure s(load_form("rect:2x3"), ModuleParams{});
   const auto both = make_lissajous({1, 1, 0}, {2.6, 2.6, 1}, {M_PI / 2, M_PI / 2, 0}, 2.0, "both");
-  const StaticShortfall r = only(along(s, *both), "lateral x+y");
+  const auto demand = feed_forward_wrenches(s, ControllerGains{}, *both, 1.0 / 200);
+  const StaticShortfall r =
+      only(static_shortfalls(s, demand, DemandKind::trajectory, nullptr, Bounds::allocation_box), "lateral x+y");
   const double fy = 4 * 0.149 * std::sin(M_PI / 4), m = 6 * 0.040;
   const double per_axis = std::ceil(2.6 * 2.6 * m / fy);
   BOOST_TEST(per_axis == 4.0);
   BOOST_TEST(r.asked == 2 * per_axis);
   BOOST_TEST(r.available == 6.0);
   BOOST_TEST(test::contains(r.message, "that takes 4 modules pushing along x and 4 along y"), r.message);
+  const StaticShortfall cone = only(along(s, *both), "lateral x+y");
+  BOOST_TEST(cone.unit == "m/s^2");
+  BOOST_TEST(cone.asked == 2 * 2.6 * 2.6, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(cone.available == 9.81, boost::test_tools::tolerance(kTol));
 }
 
 BOOST_AUTO_TEST_CASE(fast_yaw_gives_the_moment_reason_with_the_best_lever_arms) {
@@ -206,4 +315,37 @@ BOOST_AUTO_TEST_CASE(lateral_x_plus_y_names_the_first_instant_beyond_the_bound_a
   BOOST_TEST(std::isnan(w[0].at_s));
   BOOST_TEST(test::contains(w[0].message, "along x in wrench 1 and "), w[0].message);
   BOOST_TEST(test::contains(w[0].message, " along y in wrench 2: that takes 5"), w[0].message);
+}
+
+// The hover bound is no looser than the allocator (relative 1e-12): a rotor limit 5e-10 below
+// hover is reported; and the two numbers it compares print apart (0.0981 against 0.09809).
+BOOST_AUTO_TEST_CASE(hover_just_beyond_the_rotor_limit_is_reported_with_numbers_that_differ) {
+  const auto hover = make_hover({0, 0, 0}, 1.0);
+  ModuleParams weak;
+  weak.rotor_force_max_n = weak.mass_kg * weak.gravity_m_s2 / 4 * (1 - 5e-10);
+  const StaticShortfall r = only(along(Structure(load_form("rect:2x2"), weak), *hover), "hover");
+  BOOST_TEST(test::contains(r.message, "hover needs 0.0981 N per rotor"), r.message);
+  BOOST_TEST(test::contains(r.message, "rotor_force_max_n is 0.09809999995 N"), r.message);
+  weak.rotor_force_max_n = 0.09809;
+  const StaticShortfall close = only(along(Structure(load_form("rect:2x2"), weak), *hover), "hover");
+  BOOST_TEST(test::contains(close.message, "hover needs 0.0981 N per rotor (4 modules, 0.16 kg); rotor_force_max_n is "
+                                           "0.09809 N"),
+             close.message);
+}
+
+BOOST_AUTO_TEST_CASE(numbers_apart_prints_the_fewest_digits_that_tell_two_numbers_apart) {
+  using Texts = std::pair<std::string, std::string>;
+  BOOST_TEST((numbers_apart(0.0981, 0.09809, 3) == Texts{"0.0981", "0.09809"}));
+  BOOST_TEST((numbers_apart(0.0866666, 0.0866667, 6) == Texts{"0.0866666", "0.0866667"}));
+  BOOST_TEST((numbers_apart(2.5, 2.5, 3) == Texts{"2.5", "2.5"}));
+  BOOST_TEST((numbers_apart(1.0, 2.0, 3) == Texts{"1", "2"}));
+  // Neighbouring doubles need 16 or 17 digits: apart, and read back in the same order.
+  for (const double a : {0.02, 1.0 / 3, 9.81, 1e-300, 123456.789, -0.5}) {
+    const double b = std::nextafter(a, INFINITY);
+    const auto [ta, tb] = numbers_apart(a, b, 6);
+    BOOST_TEST(ta != tb, a);
+    BOOST_TEST(std::stod(ta) < std::stod(tb), ta + " " + tb);
+  }
+  // The dock-overload case of the tester: utilisation 0.020000000000000125 against 0.02.
+  BOOST_TEST((numbers_apart(0.020000000000000125, 0.02, 6) == Texts{"0.0200000000000001", "0.02"}));
 }

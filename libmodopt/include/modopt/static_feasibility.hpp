@@ -1,6 +1,6 @@
 #pragma once
-// Static feasibility: what a task asks of the structure against what the allocation box of
-// eq. (6) can give, without simulating (docs/static_feasibility.md). The demand is the wrench W*
+// Static feasibility: what a task asks of the structure against what the modules can give (the
+// allocation box of eq. (6), the roll limit and the rotors' thrust), without simulating (docs/static_feasibility.md). The demand is the wrench W*
 // of eq. (1)-(2) at zero tracking error (the reference's own derivatives) at the control updates,
 // or a wrench set's wrenches. Each bound is a necessary condition for the allocation to succeed
 // on the reference (the moment coupling is left out, so meeting them all does not mean that a
@@ -39,7 +39,8 @@ std::vector<DemandedWrench> wrench_set_demand(const std::vector<Vector6>& wrench
 
 // One bound the demand exceeds.
 struct StaticShortfall {
-  std::string quantity;  // "hover", "upward", "downward", "lateral x", "lateral y", "lateral x+y", "Mx", "My", "Mz"
+  // "hover", "upward", "downward", "lateral x", "lateral y", "lateral x+y", "Mx", "My", "Mz"
+  std::string quantity;
   std::string unit;      // of asked and available
   double asked = 0, available = 0;
   // A trajectory: the first instant beyond the bound (its runs stop there); a wrench set: the peak
@@ -49,10 +50,17 @@ struct StaticShortfall {
   std::string message;
 };
 
+// What the lateral bounds take a module to give: plant, what it delivers, (Fl_i, Fz_i) =
+// t (sin th, cos th) with 0 <= t <= 4 f_max and |th| <= phi_max (the plant clamps the roll; the
+// ipopt-cone allocator's limits); allocation_box, the box of eq. (6), which is all that the
+// box allocators check of a wrench set's rows (a row beyond the roll limit is allocated).
+enum class Bounds { plant, allocation_box };
+
 // Every bound that `demand` exceeds, in the order of the doc (hover first). k null: the bounds of
 // the best configuration for each quantity (so no configuration meets a bound reported); else
 // those of configuration k (its size must be s.size()). Empty when no bound is exceeded.
 std::vector<StaticShortfall> static_shortfalls(const Structure& s, const std::vector<DemandedWrench>& demand,
-                                               DemandKind kind, const Config* k = nullptr);
+                                               DemandKind kind, const Config* k = nullptr,
+                                               Bounds bounds = Bounds::plant);
 
 }  // namespace modopt

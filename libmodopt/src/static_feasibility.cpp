@@ -179,7 +179,7 @@ class Diagnosis {
 
   // A bound that varies with the instant: demand(w) gives what is asked and its bound (N). The
   // first instant beyond (a trajectory's runs stop there) and the one of largest excess, which the
-  // message names (a wrench set: that row).
+  // message names (a wrench set: that row); of excesses equal but for rounding, the first.
   struct Beyond {
     double first_s;
     const DemandedWrench* peak;
@@ -196,7 +196,7 @@ class Diagnosis {
       const double excess = asked - bound.value;
       if (!(excess > kRelTol * fz_)) continue;
       if (!out) out = Beyond{d.t_s, &d, asked, bound};
-      else if (excess <= largest) continue;
+      else if (!exceeds(excess, largest, fz_)) continue;  // a later peak past rounding only
       out->peak = &d, out->asked = asked, out->bound = bound, largest = excess;
     }
     if (out && !trajectory_) out->first_s = out->peak->t_s;

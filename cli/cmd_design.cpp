@@ -142,7 +142,8 @@ void print_static_reasons_of(std::ostream& out, const design::Summary& s, bool w
   const bool searched = !s.ranked.empty();
   const std::string which = searched ? "the first-ranked form"
                                      : "the first form in the search order, " + design::cells_text(s.first_form_cells);
-  if (s.static_reasons.empty()) print_within_static_bounds(out, which + "'s", wrench_set, "the failures listed above say what stopped each form");
+  if (s.static_reasons.empty())
+    print_within_static_bounds(out, which + "'s", wrench_set, "the failures listed above say what stopped each form");
   else if (!searched) out << "  the static reasons of " << which << ":\n";
   print_static_reasons(out, experiment::to_json(s.static_reasons));
 }

@@ -217,8 +217,7 @@ class Diagnosis {
       case Limit::roll:
         return "within the roll limit of " + num(phi_) + " rad " + whose + "modules can give at most " + amount + " " +
                along + " with the thrust asked then (" + thrust(fz) + ")";
-      case Limit::thrust:
-        break;
+      case Limit::thrust: break;
     }
     return "with the thrust asked then (" + thrust(fz) + ") " + whose + "modules can give at most " + amount + " " +
            along + " (every rotor at rotor_force_max_n" +
@@ -229,8 +228,9 @@ class Diagnosis {
 
   bool lateral(int axis) {
     const int group = pushing_along(axis);
-    const std::optional<Beyond> b =
-        scan([&](const Vector6& w) { return std::pair{std::abs(w[axis]), axis_bound(w[2], group, n_ - group)}; });
+    const std::optional<Beyond> b = scan([&](const Vector6& w) {
+      return std::pair{std::abs(w[axis]), axis_bound(w[2], group, n_ - group)};
+    });
     if (!b) return false;
     const std::string name = axis == 0 ? "x" : "y";
     const auto [asked, available] = apart(force(b->asked), force(b->bound.value));

@@ -302,9 +302,9 @@ class WrenchSetEvaluator final : public Evaluator {
   // static ‖u‖, which is the effort evaluate() reports.
   double surrogate(const Config& k) override { return static_cost(s_, *alloc_, k, canonical_, 1.0, static_); }
   std::vector<StaticShortfall> static_shortfalls() const override {
-    return modopt::static_shortfalls(s_, wrench_set_demand(ws_), DemandKind::wrench_set, nullptr,
-                                     allocator_ == allocation::Backend::ipopt_cone ? Bounds::plant
-                                                                                  : Bounds::allocation_box);
+    return modopt::static_shortfalls(
+        s_, wrench_set_demand(ws_), DemandKind::wrench_set, nullptr,
+        allocator_ == allocation::Backend::ipopt_cone ? Bounds::plant : Bounds::allocation_box);
   }
 
  private:

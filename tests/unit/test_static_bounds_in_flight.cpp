@@ -65,9 +65,8 @@ BOOST_AUTO_TEST_CASE(a_task_beyond_a_bound_fails_in_flight_and_a_completed_fligh
       const double level = std::min(g * std::tan(roll), std::sqrt(thrust * thrust - g * g));
       for (const double share : {0.8, 0.95, 1.05, 1.2, 1.5}) {
         const double a = share * level;
-        for (const Eigen::Vector3d& acc :
-             {Eigen::Vector3d(a, 0, 0), Eigen::Vector3d(0, a, 0), Eigen::Vector3d(a / 2, a / 2, 0),
-              Eigen::Vector3d(a / 2, 0, 1.0)}) {
+        for (const Eigen::Vector3d& acc : {Eigen::Vector3d(a, 0, 0), Eigen::Vector3d(0, a, 0),
+                                           Eigen::Vector3d(a / 2, a / 2, 0), Eigen::Vector3d(a / 2, 0, 1.0)}) {
           const auto task = constant_acceleration(acc, 2.0);
           const simulation::Options options;
           const auto demand = feed_forward_wrenches(s, options.gains, *task, 1.0 / options.control_rate_hz);

@@ -56,9 +56,10 @@ BOOST_AUTO_TEST_CASE(trajectory_too_fast_laterally_gives_the_acceleration_reason
   BOOST_TEST(r.asked == 16.0, boost::test_tools::tolerance(kTol));
   BOOST_TEST(r.available == 9.81 * std::tan(M_PI / 4), boost::test_tools::tolerance(kTol));
   BOOST_TEST(r.at_s == 0.0);
-  BOOST_TEST(test::contains(r.message, "the trajectory asks for 16 m/s^2 along x at t = 0 s; within the roll limit of "
-                                       "0.785 rad the modules can give at most 9.81 m/s^2 along x with the thrust "
-                                       "asked then (Fz / m = 9.81 m/s^2)"),
+  BOOST_TEST(test::contains(r.message,
+                            "the trajectory asks for 16 m/s^2 along x at t = 0 s; within the roll limit of "
+                            "0.785 rad the modules can give at most 9.81 m/s^2 along x with the thrust "
+                            "asked then (Fz / m = 9.81 m/s^2)"),
              r.message);
   const StaticShortfall box = only(static_shortfalls(s, feed_forward_wrenches(s, ControllerGains{}, *fast, 1.0 / 200),
                                                      DemandKind::trajectory, nullptr, Bounds::allocation_box),
@@ -87,7 +88,7 @@ BOOST_AUTO_TEST_CASE(trajectory_too_fast_laterally_gives_the_acceleration_reason
 // parameter range (1e-3 rad, 89°) and the tester's cases (roll 0.2 rad, 2.2 m/s^2; 1.5 rad, 12).
 BOOST_AUTO_TEST_CASE(the_roll_limit_and_the_thrust_bound_level_flight_in_closed_form) {
   const double g = 9.81, m = 6 * 0.040, thrust = 6 * 4 * 0.149 / m;  // 14.9 m/s^2
-  for (const double roll : {1e-3, 0.2, 0.5, M_PI / 4}) {  // tan(roll) g below the thrust's 11.2
+  for (const double roll : {1e-3, 0.2, 0.5, M_PI / 4}) {             // tan(roll) g below the thrust's 11.2
     ModuleParams p;
     p.roll_limit_rad = roll;
     const Structure s(load_form("rect:2x3"), p);
@@ -106,8 +107,9 @@ BOOST_AUTO_TEST_CASE(the_roll_limit_and_the_thrust_bound_level_flight_in_closed_
     p.roll_limit_rad = 0.2;
     const Structure s(load_form("rect:2x3"), p);
     const StaticShortfall r = only(along(s, *sway_x(1.0, std::sqrt(2.2))), "lateral x");
-    BOOST_TEST(test::contains(r.message, "within the roll limit of 0.2 rad the modules can give at most 1.99 m/s^2 "
-                                         "along x with the thrust asked then"),
+    BOOST_TEST(test::contains(r.message,
+                              "within the roll limit of 0.2 rad the modules can give at most 1.99 m/s^2 "
+                              "along x with the thrust asked then"),
                r.message);
   }
   for (const double roll : {1.5, 89 * M_PI / 180}) {
@@ -118,9 +120,10 @@ BOOST_AUTO_TEST_CASE(the_roll_limit_and_the_thrust_bound_level_flight_in_closed_
     BOOST_TEST(along(s, *sway_x(1.0, std::sqrt(0.99 * limit))).empty(), roll);
     const StaticShortfall r = only(along(s, *sway_x(1.0, std::sqrt(12.0))), "lateral x");
     BOOST_TEST(r.available == limit, boost::test_tools::tolerance(kTol));
-    BOOST_TEST(test::contains(r.message, "12 m/s^2 along x at t = 0 s; with the thrust asked then (Fz / m = 9.81 "
-                                         "m/s^2) the modules can give at most 11.2 m/s^2 along x (every rotor at "
-                                         "rotor_force_max_n)"),
+    BOOST_TEST(test::contains(r.message,
+                              "12 m/s^2 along x at t = 0 s; with the thrust asked then (Fz / m = 9.81 "
+                              "m/s^2) the modules can give at most 11.2 m/s^2 along x (every rotor at "
+                              "rotor_force_max_n)"),
                r.message);
   }
 }
@@ -132,12 +135,14 @@ BOOST_AUTO_TEST_CASE(both_axes_at_one_instant_share_the_roll_cone_and_the_thrust
   const double fz = 4 * 0.149, mg = 6 * 0.040 * 9.81, n = 6;
   Vector6 w;
   w << 1.3, 1.3, mg, 0, 0, 0;  // each within tan 45° m g = 2.35 N, the two not
-  const StaticShortfall cone = only(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set), "lateral x+y");
+  const StaticShortfall cone =
+      only(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set), "lateral x+y");
   BOOST_TEST(cone.asked == 2.6, boost::test_tools::tolerance(kTol));
   BOOST_TEST(cone.available == mg, boost::test_tools::tolerance(kTol));
-  BOOST_TEST(test::contains(cone.message, "the wrench set asks for 1.3 N along x and 1.3 N along y in wrench 1 (2.6 N "
-                                          "together); within the roll limit of 0.785 rad the modules can give at "
-                                          "most 2.35 N along x and y together"),
+  BOOST_TEST(test::contains(cone.message,
+                            "the wrench set asks for 1.3 N along x and 1.3 N along y in wrench 1 (2.6 N "
+                            "together); within the roll limit of 0.785 rad the modules can give at "
+                            "most 2.35 N along x and y together"),
              cone.message);
   // At a large roll limit the thrust circle: sqrt((n fz)^2 - (m g)^2) = 2.69 N for both together.
   ModuleParams wide;
@@ -161,14 +166,16 @@ BOOST_AUTO_TEST_CASE(both_axes_at_one_instant_share_the_roll_cone_and_the_thrust
   BOOST_TEST(split.asked == 3.22);
   BOOST_TEST(split.available == std::sqrt(9 * fz * fz - 1) + std::sqrt(9 * fz * fz - 0.25),
              boost::test_tools::tolerance(kTol));
-  BOOST_TEST(test::contains(split.message, "with those lateral forces the 3 modules along x and the 3 along y of "
-                                           "configuration 111000 can carry at most Fz = 3.2 N"),
+  BOOST_TEST(test::contains(split.message,
+                            "with those lateral forces the 3 modules along x and the 3 along y of "
+                            "configuration 111000 can carry at most Fz = 3.2 N"),
              split.message);
   // The box allocators check only the box, which neither row is beyond (1.2 N takes 3 modules of
   // fy = 0.421 N on each axis): the roll limit's 2.4 N > 2.35 N is not theirs.
   Vector6 cone_row;
   cone_row << 1.2, 1.2, mg, 0, 0, 0;
-  BOOST_TEST(static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set, &half, Bounds::allocation_box).empty());
+  BOOST_TEST(
+      static_shortfalls(s, wrench_set_demand({w}), DemandKind::wrench_set, &half, Bounds::allocation_box).empty());
   BOOST_TEST(
       static_shortfalls(s, wrench_set_demand({cone_row}), DemandKind::wrench_set, nullptr, Bounds::allocation_box)
           .empty());
@@ -328,8 +335,9 @@ BOOST_AUTO_TEST_CASE(hover_just_beyond_the_rotor_limit_is_reported_with_numbers_
   BOOST_TEST(test::contains(r.message, "rotor_force_max_n is 0.09809999995 N"), r.message);
   weak.rotor_force_max_n = 0.09809;
   const StaticShortfall close = only(along(Structure(load_form("rect:2x2"), weak), *hover), "hover");
-  BOOST_TEST(test::contains(close.message, "hover needs 0.0981 N per rotor (4 modules, 0.16 kg); rotor_force_max_n is "
-                                           "0.09809 N"),
+  BOOST_TEST(test::contains(close.message,
+                            "hover needs 0.0981 N per rotor (4 modules, 0.16 kg); rotor_force_max_n is "
+                            "0.09809 N"),
              close.message);
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // Static feasibility: what a task asks of the structure against what the modules can give (the
-// allocation box of eq. (6), the roll limit and the rotors' thrust), without simulating (docs/static_feasibility.md). The demand is the wrench W*
-// of eq. (1)-(2) at zero tracking error (the reference's own derivatives) at the control updates,
-// or a wrench set's wrenches. Each bound is a necessary condition for the allocation to succeed
-// on the reference (the moment coupling is left out, so meeting them all does not mean that a
-// configuration flies); a run may still complete past a peak by lagging the reference within the
-// divergence thresholds. Used to say why nothing flew, in numbers.
+// allocation box of eq. (6), the roll limit and the rotors' thrust), without simulating (docs/static_feasibility.md).
+// The demand is the wrench W* of eq. (1)-(2) at zero tracking error (the reference's own derivatives) at the control
+// updates, or a wrench set's wrenches. Each bound is a necessary condition for the allocation to succeed on the
+// reference (the moment coupling is left out, so meeting them all does not mean that a configuration flies); a run may
+// still complete past a peak by lagging the reference within the divergence thresholds. Used to say why nothing flew,
+// in numbers.
 #include "modopt/config.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/structure.hpp"
@@ -41,7 +41,7 @@ std::vector<DemandedWrench> wrench_set_demand(const std::vector<Vector6>& wrench
 struct StaticShortfall {
   // "hover", "upward", "downward", "lateral x", "lateral y", "lateral x+y", "Mx", "My", "Mz"
   std::string quantity;
-  std::string unit;      // of asked and available
+  std::string unit;  // of asked and available
   double asked = 0, available = 0;
   // A trajectory: the first instant beyond the bound (its runs stop there); a wrench set: the peak
   // row; NaN: all the time (hover), or a wrench set's "lateral x+y" (two rows, both in the message).

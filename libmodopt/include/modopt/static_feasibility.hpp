@@ -1,11 +1,12 @@
 #pragma once
 // Static feasibility: what a task asks of the structure against what the modules can give (the
-// allocation box of eq. (6), the roll limit and the rotors' thrust), without simulating (docs/static_feasibility.md).
-// The demand is the wrench W* of eq. (1)-(2) at zero tracking error (the reference's own derivatives) at the control
-// updates, or a wrench set's wrenches. Each bound is a necessary condition for the allocation to succeed on the
-// reference (the moment coupling is left out, so meeting them all does not mean that a configuration flies); a run may
-// still complete past a peak by lagging the reference within the divergence thresholds. Used to say why nothing flew,
-// in numbers.
+// allocation box of eq. (6), the roll limit and the rotors' thrust), without simulating
+// (docs/static_feasibility.md). The demand is the wrench W* of eq. (1)-(2) at zero tracking error
+// (the reference's own derivatives) at the control updates, or a wrench set's wrenches. Each
+// bound is a necessary condition for the wrench to be delivered along the reference (the moment
+// coupling is left out, so meeting them all does not mean that a configuration flies); a run may
+// still complete past a bound by lagging the reference within the divergence thresholds. Used to
+// say why nothing flew, in numbers.
 #include "modopt/config.hpp"
 #include "modopt/controller.hpp"
 #include "modopt/structure.hpp"

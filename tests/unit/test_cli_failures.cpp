@@ -263,3 +263,18 @@ BOOST_AUTO_TEST_CASE(a_wrench_set_row_says_when_its_allocation_passes_the_roll_l
   BOOST_TEST(run_shell("\"$MODOPT\" " + search + " --allocator ipopt-cone >/dev/null 2>&1").exit_code == 1);
   BOOST_TEST(json_of_failure(search + " --allocator ipopt-cone")["best_row"].is_null());
 }
+
+// No static bound is exceeded: the text says what the bounds leave out and points at the failures,
+// not at "the configurations tried" (every run here overloads a dock, which the bounds omit).
+BOOST_AUTO_TEST_CASE(within_the_static_bounds_the_text_points_at_the_failures) {
+  const auto r =
+      run_cli("search --form rect:2x3 --trajectory lissajous:1 --dock-limit 0.001 --quiet --method exhaustive");
+  BOOST_TEST(r.exit_code == 1, r.out);
+  BOOST_TEST(contains(r.out, "static reason     none: the task is within the best configuration's static bounds"),
+             r.out);
+  BOOST_TEST(contains(r.out,
+                      "the closed loop's tracking and the dock limits; the failures listed above say what "
+                      "stopped each configuration\n"),
+             r.out);
+  BOOST_TEST(!contains(r.out, "configurations tried"), r.out);
+}

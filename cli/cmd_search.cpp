@@ -70,15 +70,6 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experime
   return {in.structure.get(), in.evaluator.get(), in.options.rank_tol, in.options.threads, stamp};
 }
 
-std::string duration_text(double seconds) {
-  char buf[48];
-  if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-  else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
-  else if (seconds < 172800) std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
-  else std::snprintf(buf, sizeof buf, "%.1f days", seconds / 86400);
-  return buf;
-}
-
 void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const experiment::EffortAccuracy& accuracy,
           search::RemoteWorkers* remote) {
   const Structure& s = *in.structure;
@@ -92,13 +83,14 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
           estimate_search(s, *in.evaluator, so, resumed_rows,
                           std::min(so.threads, machine_cores()) + (remote ? remote->threads() : 0), kAnnounceSeconds);
       if (estimate.seconds() > kAnnounceSeconds)
-        std::fprintf(stderr, "modopt search: about %s: %.0f configurations at %.3g ms each on %d workers\n",
-                     duration_text(estimate.seconds()).c_str(), estimate.configurations, 1e3 * estimate.seconds_each,
-                     estimate.workers);
+        std::fprintf(stderr, "modopt search: %s\n", estimate_text(estimate).c_str());
     };
   }
   ProgressMeter meter;
-  if (!o.quiet && isatty(STDERR_FILENO)) run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
+  if (!o.quiet && isatty(STDERR_FILENO)) {
+    run.on_progress = [&meter](const search::Progress& p) { meter.update(p); };
+    run.on_phase = [&meter](const search::PhaseProgress& p) { meter.phase(p); };
+  }
   experiment::TopRows top(static_cast<std::size_t>(std::max(1, o.top.value_or(1))));  // the best row's margins at least
   run.on_resumed_row = run.on_row = [&top](const search::Row& row) { top.add(row); };
   const search::Result r = experiment::run_search(in, run);

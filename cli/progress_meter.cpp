@@ -1,5 +1,6 @@
 #include "progress_meter.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace modopt::cli {
@@ -14,6 +15,8 @@ void ProgressMeter::update(const search::Progress& p) {
   const bool last = p.done == p.total;
   if (!last && p.elapsed_s - last_draw_s_ < kRedrawSeconds) return;
   last_draw_s_ = p.elapsed_s;
+  if (phase_width_ > 0) std::fprintf(stderr, "\r%*s", phase_width_, "");  // the rows replace a phase's line
+  phase_width_ = 0;
   const long evaluated = p.done - p.resumed;
   recent_.push_back({p.elapsed_s, evaluated});
   while (recent_.size() > 2 && recent_[1].elapsed_s < p.elapsed_s - kRecentSeconds) recent_.pop_front();
@@ -29,6 +32,20 @@ void ProgressMeter::update(const search::Progress& p) {
   else std::fprintf(stderr, "\r%ld/%ld  best %s   ", p.done, p.total, best);
   line_open_ = !last;
   if (last) std::fprintf(stderr, "\n");
+}
+
+void ProgressMeter::phase(const search::PhaseProgress& p) {
+  const double fraction = p.total > 0 ? std::min(1.0, p.done / p.total) : 1.0;
+  if (p.phase != phase_) phase_ = p.phase, phase_start_s_ = p.elapsed_s, phase_start_fraction_ = fraction;
+  else if (p.elapsed_s - last_draw_s_ < kRedrawSeconds) return;
+  last_draw_s_ = p.elapsed_s;
+  const double span = p.elapsed_s - phase_start_s_, gained = fraction - phase_start_fraction_;
+  const int width =
+      span > 0 && gained > 0
+          ? std::fprintf(stderr, "\r%s %.0f%%  %.0f s left   ", p.phase, 100 * fraction, (1 - fraction) * span / gained)
+          : std::fprintf(stderr, "\r%s %.0f%%   ", p.phase, 100 * fraction);
+  phase_width_ = std::max(phase_width_, width - 1);  // without the \r
+  line_open_ = true;
 }
 
 void ProgressMeter::finish() {

@@ -15,6 +15,13 @@ std::string cell(double x, int precision) {
   return s.str();
 }
 
+// With its trailing zeros, so that a column of efforts of one magnitude lines up digit for digit.
+std::string effort_cell(double x) {
+  std::ostringstream s;
+  s << std::showpoint << std::setprecision(10) << x;
+  return s.str();
+}
+
 // What the ranks leave out, after "top K": "" when the method flew every configuration to the end.
 std::string scope_caption(const experiment::TopScope& scope) {
   if (scope.stopped_at_bound)
@@ -76,7 +83,7 @@ void print_top(std::ostream& out, const std::vector<search::Row>& top, const exp
   for (std::size_t i = 0; i < top.size(); ++i) {
     const search::Row& r = top[i];
     const double best = top.front().run.effort_n_s;
-    const std::string cells[] = {cell(r.run.effort_n_s, 10),
+    const std::string cells[] = {effort_cell(r.run.effort_n_s),
                                  cell((r.run.effort_n_s - best) / best, 3),
                                  cell(r.run.peak_rotor_use, 4),
                                  cell(r.run.peak_roll_rad * deg, 4),

@@ -42,6 +42,7 @@ search::Result run_search(const PreparedSearch& p, const SearchRun& run) {
   search::Options so = p.options;
   so.remote = run.remote;
   so.on_progress = run.on_progress;
+  so.on_phase = run.on_phase;
   so.poll = run.poll;
   std::unique_ptr<search::ResultsWriter> writer;
   if (!run.out.empty()) {

@@ -80,6 +80,7 @@ std::vector<Row> Engine::run(const std::vector<Config>& batch, bool skip_singula
     }
     rows.push_back(row);
   });
+  report_resumed();
   return rows;
 }
 
@@ -96,6 +97,7 @@ void Engine::stream(std::uint64_t count, const std::function<Config(std::uint64_
     if (r.run.completed()) spec.bound = std::min(spec.bound, r.run.effort_n_s);
     ++spec.first;
   });
+  report_resumed();
   spec.end = count;
   spec.config = item;
   spec.skip_singular = skip_singular;
@@ -158,29 +160,51 @@ void Engine::parallel_for(std::uint64_t count, const std::function<void(Evaluato
 }
 
 void Engine::account(const Row& row, bool distinct, bool resumed) {
+  if (!distinct) return;  // progress counts configurations considered, as the result does
   ++done_;
   if (resumed) ++resumed_;
-  if (distinct) {
-    ++result_.configurations_considered;
-    if (row.run.outcome == Outcome::pruned_singular) ++result_.pruned_singular;
-    else ++result_.configurations_simulated;
-    if (row.run.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
-    result_.control_steps += row.run.steps;
-    result_.failures.add(row);
-    if (row.run.completed() &&
-        better(row.run.effort_n_s, row.bits, result_.best_effort.value_or(kInf), result_.best_config)) {
-      result_.best_config = row.bits;
-      result_.best_effort = row.run.effort_n_s;
-    }
+  ++result_.configurations_considered;
+  if (row.run.outcome == Outcome::pruned_singular) ++result_.pruned_singular;
+  else ++result_.configurations_simulated;
+  if (row.run.outcome == Outcome::stopped_at_bound) ++result_.pruned_bound;
+  result_.control_steps += row.run.steps;
+  result_.failures.add(row);
+  if (row.run.completed() &&
+      better(row.run.effort_n_s, row.bits, result_.best_effort.value_or(kInf), result_.best_config)) {
+    result_.best_config = row.bits;
+    result_.best_effort = row.run.effort_n_s;
   }
-  if (o_.on_progress) {
-    Progress p;
-    p.done = done_, p.total = total_, p.resumed = resumed_;
-    p.best_effort = result_.best_effort;
-    p.best_config = result_.best_config;
-    p.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
-    o_.on_progress(p);
-  }
+  // Rows read back are reported together (report_resumed): one line that counts them all.
+  if (resumed) unreported_ = true;
+  else report();
 }
+
+void Engine::report_resumed() {
+  if (unreported_) report();
+}
+
+void Engine::report() {
+  unreported_ = false;
+  if (!o_.on_progress) return;
+  Progress p;
+  p.done = done_, p.total = total_, p.resumed = resumed_;
+  p.best_effort = result_.best_effort;
+  p.best_config = result_.best_config;
+  p.elapsed_s = elapsed_s();
+  o_.on_progress(p);
+}
+
+void Engine::finish() {
+  report_resumed();
+  if (done_ == total_) return;
+  total_ = done_;  // guided stops below its upper bound: the last report says what it considered
+  report();
+}
+
+void Engine::report_phase(const char* phase, double done, double total) const {
+  if (o_.on_phase) o_.on_phase({phase, done, total, elapsed_s()});
+}
+
+double Engine::elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
 }  // namespace modopt::search

@@ -50,7 +50,12 @@ class Engine {
     if (o_.poll) o_.poll();
   }
   const Options& options() const { return o_; }
+  // Progress counts the distinct configurations considered (Result::configurations_considered),
+  // of at most `total`; finish() makes the last report say the count reached.
   void set_total(long total) { total_ = total; }
+  void finish();
+  // Options::on_phase: how far a phase before the first row is (guided's screening and previews).
+  void report_phase(const char* phase, double done, double total) const;
   Evaluator& evaluator() { return *evaluators_.front(); }
   std::size_t local_threads() const { return evaluators_.size(); }
   Result& result() { return result_; }
@@ -59,6 +64,9 @@ class Engine {
   void for_each_resumed(const RowVisitor& visit) const;
   // distinct: the row's configuration is counted in the result (not seen before).
   void account(const Row& row, bool distinct, bool resumed);
+  void report();
+  void report_resumed();  // the rows read back since the last report, in one report
+  double elapsed_s() const;
 
   const Structure& s_;
   const Options& o_;
@@ -69,6 +77,7 @@ class Engine {
   std::set<Config> counted_;     // run batches only: configurations already in the result
   Result result_;
   long done_ = 0, resumed_ = 0, total_ = 0;
+  bool unreported_ = false;  // rows read back not yet in a report
 };
 
 }  // namespace modopt::search

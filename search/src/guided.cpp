@@ -32,13 +32,11 @@ constexpr int kSampleCount = 4096;   // the surrogate screens min(2^n, this many
 constexpr int kSampleBits = 12;      // 2^12 = kSampleCount: beyond, a seeded sample and a descent
 constexpr double kMirrorTol = 1e-9;  // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr long kPreviewsPerThreeBudget = 8;  // the preview search: 8 previews per 3 of the budget
 constexpr int kPreviewStep = 4;              // moves previewed at once before the centre is chosen anew
 // The coarse stage (docs/guided.md, fifth part): coarse previews worth kCoarseFlightsPerThreeBudget
-// flights per 3 of the budget (2n for 6n), a coarse preview counted at kCoarseCost flights (its
+// (guided.hpp) flights per 3 of the budget, a coarse preview counted at kCoarseCost flights (its
 // measured cost) times the fraction of the task it flew, at least kCoarseFloor of that; half on
 // the sample, the rest on descents.
-constexpr double kCoarseFlightsPerThreeBudget = 1;
 constexpr double kCoarseCost = 0.45;
 constexpr double kCoarseFloor = 1.0 / 16;
 
@@ -117,11 +115,13 @@ class Guided {
   // Why nothing completed: the budget ran out, or the ranking did; and whether any configuration
   // could have (a static reason bounds them all, so no budget helps then).
   std::string nothing_completed() {
-    const std::string budget = std::to_string(budget_);
+    const auto configurations = [](long count) {
+      return std::to_string(count) + (count == 1 ? " configuration" : " configurations");
+    };
     const std::string why = simulated_ >= budget_
-                                ? "no configuration completed within guided's budget of " + budget + " configurations"
-                                : "no configuration completed: guided considered all " + std::to_string(simulated_) +
-                                      " configurations it ranks, within its budget of " + budget;
+                                ? "no configuration completed within guided's budget of " + configurations(budget_)
+                                : "no configuration completed: guided considered all " + configurations(simulated_) +
+                                      " it ranks, within its budget of " + std::to_string(budget_);
     if (!engine_.evaluator().static_shortfalls().empty())
       return why +
              ", and none can: the task asks more than any configuration of this form gives (the static "
@@ -173,7 +173,9 @@ class Guided {
       out.assign(sample.begin(), sample.end());
     }
     std::vector<double> values(out.size());
+    engine_.report_phase("screening", 0, static_cast<double>(out.size()));
     engine_.parallel_for(out.size(), [&](Evaluator& ev, std::uint64_t j) { values[j] = ev.surrogate(out[j]); });
+    engine_.report_phase("screening", static_cast<double>(out.size()), static_cast<double>(out.size()));
     for (std::size_t j = 0; j < out.size(); ++j) surrogate_.emplace(out[j], values[j]);
     order(out);
     if (n_ > kSampleBits) {
@@ -261,6 +263,7 @@ class Guided {
                  spread.end());
     for (std::size_t next = 0; next < spread.size() && coarse_spent_ < budget / 2;) {
       engine_.poll();
+      engine_.report_phase("coarse previews", coarse_spent_, budget);
       const std::size_t end = std::min(spread.size(), next + static_cast<std::size_t>(n_));
       compute_coarse(
           {spread.begin() + static_cast<std::ptrdiff_t>(next), spread.begin() + static_cast<std::ptrdiff_t>(end)});
@@ -274,6 +277,7 @@ class Guided {
       if (!start) break;
       for (Config k = start->second; coarse_spent_ < budget;) {
         engine_.poll();
+        engine_.report_phase("coarse previews", coarse_spent_, budget);
         descended.insert(k);
         std::vector<Config> moves = flips(k);
         moves.erase(std::remove_if(moves.begin(), moves.end(), [this](const Config& c) { return !admissible(c); }),
@@ -331,6 +335,7 @@ class Guided {
           step.push_back(c), ++m.used;
       }
       if (m.next >= m.ordered.size() || m.used >= n_) spent.insert(*centre);
+      engine_.report_phase("previews", static_cast<double>(preview_.size()), static_cast<double>(limit));
       compute_previews(step);
     }
     std::vector<std::pair<std::tuple<double, double, Config>, Config>> keyed;

@@ -17,16 +17,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A run that got past B_j (possible when it ran with a weaker bound) is recorded as stopped
 // where its running effort first exceeded B_j. How far a stopped run flew past B_j depends on
-// the bound it ran with, so its margins are not kept.
+// the bound it ran with, so its margins are not kept. Curve entry i ends at i steps, except the
+// run's last, which ends at the time it reached (a flight's last period ends at the task's end,
+// control_grid.hpp), so the time is never past the task's end.
 void canonicalise(Row& row, const Evaluation& e, double bj) {
   if (!(bj < kInf) || row.run.outcome == Outcome::pruned_singular) return;
   const auto it = std::find_if(e.curve.begin(), e.curve.end(), [&](double v) { return v > bj; });
   if (it != e.curve.end()) {  // else it never exceeded B_j: the run's own outcome stands
     const long steps = static_cast<long>(it - e.curve.begin()) + 1;
+    const double reached = row.run.time_reached_s;  // the row's, which remote workers send with its curve
     row.run.finish(Outcome::stopped_at_bound, *it);
     row.run.reason = "effort exceeded the bound";
     row.run.steps = steps;
-    row.run.time_reached_s = steps * e.step;
+    row.run.time_reached_s = std::min(steps * e.step, reached);
   }
   if (row.run.outcome == Outcome::stopped_at_bound) row.run.clear_margins();
 }

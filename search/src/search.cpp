@@ -73,6 +73,10 @@ void Options::validate() const {
 
 long guided_budget(const Options& o, int n) { return o.budget != 0 ? o.budget : kBudgetPerModule * n; }
 
+double guided_flights_per_configuration() {
+  return 1 + (kCoarseFlightsPerThreeBudget + kPreviewsPerThreeBudget * kPreviewCost) / 3;
+}
+
 std::string Options::describe() const {
   std::string text = std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol);
   if (method == Method::guided || method == Method::guided_rank) text += " rules=" + std::to_string(kGuidedRules);
@@ -112,6 +116,7 @@ Result run_search(const Structure& s, const Evaluator& prototype, const Options&
       exhaustive_search(s, engine, skip_singular, o.method == Method::exhaustive_bound);
       break;
   }
+  engine.finish();
   Result r = engine.result();
   r.method = o.method;
   if (r.best_config.empty()) r.static_reasons = prototype.static_shortfalls();

@@ -408,6 +408,44 @@ BOOST_AUTO_TEST_CASE(exhaustive_bound_resume_continues_with_the_resumed_bound) {
   BOOST_TEST((resumed.best_effort == whole.best_effort));
 }
 
+namespace {
+// Flies every configuration to its end whatever the bound, so that the engine rewrites every row
+// against B_j from its effort curve.
+class IgnoresTheBound final : public search::Evaluator {
+ public:
+  explicit IgnoresTheBound(std::unique_ptr<search::Evaluator> inner) : inner_(std::move(inner)) {}
+  std::unique_ptr<search::Evaluator> clone() const override {
+    return std::make_unique<IgnoresTheBound>(inner_->clone());
+  }
+  std::string signature() const override { return inner_->signature(); }
+  search::Evaluation evaluate(const Config& k, double) override { return inner_->evaluate(k, INFINITY); }
+  double surrogate(const Config& k) override { return inner_->surrogate(k); }
+
+ private:
+  std::unique_ptr<search::Evaluator> inner_;
+};
+}  // namespace
+
+// A row rewritten as stopped at the bound says the simulated time where the effort passed B_j:
+// along a task whose end is not on the control grid (1.0013 s at 200 Hz: 201 steps, the last
+// 1.3 ms), one that passes it in the last period reached the task's end, not 201 x 5 ms.
+BOOST_AUTO_TEST_CASE(a_row_rewritten_as_stopped_at_the_bound_says_the_time_it_reached) {
+  const Structure s(load_form("rect:2x4"), kParams);
+  const auto traj = load_trajectory("lissajous:1.0013");
+  const auto ev = search::make_simulate_evaluator(s, *traj, simulation::Options{});
+  const std::vector<search::Row> expected = sequential_rows(s, *ev, search::Method::exhaustive_bound);
+  std::vector<search::Row> rows;
+  run(s, IgnoresTheBound(ev->clone()), search::Method::exhaustive_bound, 2, &rows);
+  BOOST_REQUIRE(rows.size() == expected.size());
+  long at_the_end = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    BOOST_TEST(canonical(rows[i]) == canonical(expected[i]));
+    BOOST_TEST(rows[i].run.time_reached_s <= traj->duration_s());
+    at_the_end += rows[i].run.outcome == Outcome::stopped_at_bound && rows[i].run.time_reached_s == traj->duration_s();
+  }
+  BOOST_TEST(at_the_end > 0);  // the case this test is about occurs
+}
+
 // The engine keys resumed rows by configuration: a row whose bits are not a configuration of
 // the form is refused, naming the row and the sizes.
 BOOST_AUTO_TEST_CASE(a_resumed_row_whose_bits_do_not_fit_the_form_is_refused_naming_it) {

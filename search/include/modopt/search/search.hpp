@@ -50,12 +50,23 @@ struct Row {
   double wall_time_s = 0;
 };
 
+// done: the distinct configurations considered so far (as Result::configurations_considered
+// counts them), of at most total; the last report of a search has done == total. Rows read back
+// from a results file are reported together, in one report before the first new row.
 struct Progress {
   long done = 0, total = 0;
   long resumed = 0;                   // of done: rows taken from resume_rows / resume_from, not evaluated now
   std::optional<double> best_effort;  // none until a configuration completed
   std::string best_config;            // empty until then
   double elapsed_s = 0;
+};
+
+// A phase before the first row (guided: "screening", "coarse previews", "previews"), done of
+// total in its own units (configurations screened or previewed, coarse previews' cost in flights).
+struct PhaseProgress {
+  const char* phase = "";
+  double done = 0, total = 0;
+  double elapsed_s = 0;  // since the search started
 };
 
 using RowVisitor = std::function<void(const Row&)>;
@@ -76,6 +87,7 @@ struct Options {
   RemoteWorkers* remote = nullptr;         // evaluation in other processes (MPI ranks)
   std::function<void(const Row&)> on_row;  // each new row, in canonical order
   std::function<void(const Progress&)> on_progress;
+  std::function<void(const PhaseProgress&)> on_phase;  // called on the calling thread
   // Called on the calling thread at least every 0.1 s of work that emits no rows (the surrogate
   // screening of guided and exhaustive-bound); an exception from it stops the search and is
   // rethrown (Ctrl-C in Python). Like on_row, it never changes a row.
@@ -119,6 +131,9 @@ struct Result {
 
 // guided's budget for n modules: Options::budget, or 6n when it is 0.
 long guided_budget(const Options& options, int n);
+// guided's work per configuration of its budget, in flights: the flight, its share of the coarse
+// stage (1/3 of a flight) and of the previews (8/3 previews at about half a flight each).
+double guided_flights_per_configuration();
 
 // Throws std::invalid_argument when the method refuses a form of n modules (exhaustive search
 // beyond 40, exhaustive-bound beyond 28), so a caller can refuse before it writes or estimates.

@@ -40,10 +40,9 @@ void ProgressMeter::phase(const search::PhaseProgress& p) {
   else if (p.elapsed_s - last_draw_s_ < kRedrawSeconds) return;
   last_draw_s_ = p.elapsed_s;
   const double span = p.elapsed_s - phase_start_s_, gained = fraction - phase_start_fraction_;
-  const int width =
-      span > 0 && gained > 0
-          ? std::fprintf(stderr, "\r%s %.0f%%  %.0f s left   ", p.phase, 100 * fraction, (1 - fraction) * span / gained)
-          : std::fprintf(stderr, "\r%s %.0f%%   ", p.phase, 100 * fraction);
+  const int width = span > 0 && gained > 0 ? std::fprintf(stderr, "\r%s %.0f%%  %.0f s left   ", p.phase,
+                                                          100 * fraction, (1 - fraction) * span / gained)
+                                           : std::fprintf(stderr, "\r%s %.0f%%   ", p.phase, 100 * fraction);
   phase_width_ = std::max(phase_width_, width - 1);  // without the \r
   line_open_ = true;
 }

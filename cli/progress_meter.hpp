@@ -30,7 +30,7 @@ class ProgressMeter {
     long evaluated;
   };
   std::deque<Sample> recent_;
-  std::string phase_;                   // the phase drawn last
+  std::string phase_;  // the phase drawn last
   double phase_start_s_ = 0, phase_start_fraction_ = 0;
   int phase_width_ = 0;  // the widest phase line drawn since the last row line
   double last_draw_s_ = -1;

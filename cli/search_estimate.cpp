@@ -57,7 +57,7 @@ bool is_guided(search::Method m) { return m == search::Method::guided || m == se
 // Evaluates the samples as the method's batches do until `enough` (given the samples done and
 // the seconds spent so far) and returns the seconds spent, the samples done and their control
 // steps: exhaustive search streams them through an evaluator that streams; guided runs lockstep
-// batches of a thread's share of n flips; subgroup, one at a time.
+// batches of a thread's share of n flips; subgroup, batches of one.
 struct Sampled {
   double seconds = 0;
   int done = 0;
@@ -118,7 +118,8 @@ SearchEstimate estimate_search(const Structure& s, const search::Evaluator& eval
   const Sampled r = sample(s, *ev, o, e.workers, [&](const Sampled& so_far) {
     if (so_far.done == 0) return false;
     if (so_far.seconds >= kMaxCalibrationSeconds) return true;
-    return kCostSpread * e.configurations * each(so_far) / e.workers < announce_s;  // short even if the rest cost far more
+    return kCostSpread * e.configurations * each(so_far) / e.workers <
+           announce_s;  // short even if the rest cost far more
   });
   e.seconds_each = each(r);
   return e;

@@ -32,7 +32,7 @@ constexpr int kSampleCount = 4096;   // the surrogate screens min(2^n, this many
 constexpr int kSampleBits = 12;      // 2^12 = kSampleCount: beyond, a seeded sample and a descent
 constexpr double kMirrorTol = 1e-9;  // relative, on module positions
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kPreviewStep = 4;              // moves previewed at once before the centre is chosen anew
+constexpr int kPreviewStep = 4;  // moves previewed at once before the centre is chosen anew
 // The coarse stage (docs/guided.md, fifth part): coarse previews worth kCoarseFlightsPerThreeBudget
 // (guided.hpp) flights per 3 of the budget, a coarse preview counted at kCoarseCost flights (its
 // measured cost) times the fraction of the task it flew, at least kCoarseFloor of that; half on

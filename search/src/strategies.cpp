@@ -32,7 +32,8 @@ void subgroup_search(const Structure& s, Engine& engine, bool skip_singular) {
   const Subgroups groups = create_subgroups(s);
   // Each subgroup after the first has the configuration it starts from among its settings, a
   // configuration already considered (the subgroups are disjoint, so it is the only one).
-  engine.set_total(static_cast<long>(subgroup_count(groups).exact) - std::max(0L, static_cast<long>(groups.size()) - 1));
+  engine.set_total(static_cast<long>(subgroup_count(groups).exact) -
+                   std::max(0L, static_cast<long>(groups.size()) - 1));
   Config k(s.size(), 0);
   for (const auto& g : groups) {
     std::vector<Config> batch;

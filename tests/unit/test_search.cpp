@@ -169,6 +169,92 @@ BOOST_AUTO_TEST_CASE(the_best_effort_is_empty_until_a_configuration_completes) {
   BOOST_TEST((r.best_effort == best));
 }
 
+// Progress counts the configurations considered, as the result does: subgroup's repeated
+// starting configurations and guided-rank's singular ones are not counted, and the last report
+// says done == total == configurations_considered.
+BOOST_AUTO_TEST_CASE(progress_ends_at_the_configurations_considered) {
+  Fixture f;
+  const Structure square(load_form("rect:2x2"), kParams);
+  const auto traj = load_trajectory("lissajous:1");
+  const auto small = search::make_simulate_evaluator(square, *traj, simulation::Options{});
+  const std::pair<const Structure*, const search::Evaluator*> runs[] = {{&f.rect, f.sim.get()}, {&square, small.get()}};
+  for (const auto& [s, ev] : runs)
+    for (search::Method m : {search::Method::subgroup, search::Method::subgroup_rank, search::Method::guided,
+                             search::Method::guided_rank, search::Method::exhaustive_rank}) {
+      search::Options o;
+      o.method = m;
+      o.threads = 2;
+      std::vector<search::Progress> reports;
+      o.on_progress = [&](const search::Progress& p) { reports.push_back(p); };
+      const search::Result r = search::run_search(*s, *ev, o);
+      BOOST_TEST_CONTEXT(to_string(m) << " on " << s->size() << " modules") {
+        BOOST_REQUIRE(!reports.empty());
+        BOOST_TEST(reports.back().done == r.configurations_considered);
+        BOOST_TEST(reports.back().total == r.configurations_considered);
+        for (std::size_t i = 0; i + 1 < reports.size(); ++i) {
+          BOOST_TEST(reports[i].done == static_cast<long>(i) + 1);
+          BOOST_TEST(reports[i].done <= reports[i].total);
+        }
+      }
+    }
+}
+
+// A resumed search's first report counts every row read back and shows their best, before any
+// new row; the reports after it count on from there.
+BOOST_AUTO_TEST_CASE(a_resumed_searchs_first_report_counts_the_rows_read_back) {
+  Fixture f;
+  search::Options o;
+  o.method = search::Method::exhaustive;
+  std::vector<search::Row> full;
+  o.on_row = [&](const search::Row& r) { full.push_back(r); };
+  search::run_search(f.rect, *f.sim, o);
+  const long kept = 40;
+  std::optional<double> best;
+  std::string best_bits;
+  for (long i = 0; i < kept; ++i)
+    if (full[i].run.completed() && (!best || full[i].run.effort_n_s < *best))
+      best = full[i].run.effort_n_s, best_bits = full[i].bits;
+  BOOST_REQUIRE(best.has_value());  // the rows read back hold a completed one
+  search::Options again;
+  again.method = search::Method::exhaustive;
+  again.resume_rows.assign(full.begin(), full.begin() + kept);
+  std::vector<search::Progress> reports;
+  again.on_progress = [&](const search::Progress& p) { reports.push_back(p); };
+  search::run_search(f.rect, *f.sim, again);
+  BOOST_REQUIRE(reports.size() == full.size() - kept + 1);
+  BOOST_TEST(reports.front().done == kept);
+  BOOST_TEST(reports.front().resumed == kept);
+  BOOST_TEST(reports.front().best_config == best_bits);
+  BOOST_TEST((reports.front().best_effort == best));
+  BOOST_TEST(reports[1].done == kept + 1);
+  BOOST_TEST(reports.back().done == 64);
+}
+
+// guided's phases before its first flight report how far they are, in order, each from 0 to its
+// total, all before the first row.
+BOOST_AUTO_TEST_CASE(guided_reports_its_phases_before_the_first_flight) {
+  Fixture f;
+  search::Options o;
+  o.method = search::Method::guided;
+  o.threads = 2;
+  std::vector<std::string> order;
+  std::vector<search::PhaseProgress> phases;
+  bool rows_started = false, phase_after_rows = false;
+  o.on_phase = [&](const search::PhaseProgress& p) {
+    phase_after_rows = phase_after_rows || rows_started;
+    if (order.empty() || order.back() != p.phase) order.push_back(p.phase);
+    phases.push_back(p);
+  };
+  o.on_progress = [&](const search::Progress&) { rows_started = true; };
+  search::run_search(f.rect, *f.sim, o);
+  BOOST_TEST(!phase_after_rows);
+  BOOST_TEST(order == (std::vector<std::string>{"screening", "coarse previews", "previews"}),
+             boost::test_tools::per_element());
+  for (const auto& p : phases) BOOST_TEST((p.done >= 0 && p.done <= p.total), p.phase);
+  BOOST_TEST(phases.front().done == 0);
+  BOOST_TEST(phases[1].done == phases[1].total);  // the screening's end
+}
+
 BOOST_AUTO_TEST_CASE(exhaustive_rows_equal_one_by_one_evaluation_on_every_small_form) {
   int forms = 0;
   for (const auto& dir : {test::data_path("forms"), test::data_path("forms/random")})

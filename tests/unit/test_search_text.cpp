@@ -74,7 +74,7 @@ cli::SearchEstimate estimate(const Case& c, search::Method m, Calls& calls, int 
 // The search's own way of evaluating is what the estimate times: exhaustive search streams
 // through an evaluator that streams (the batched simulator: several times cheaper per flight
 // than one at a time, which the estimate once timed), guided runs lockstep batches of a thread's
-// share of n flips, subgroup one configuration at a time.
+// share of n flips, subgroup batches of one.
 BOOST_AUTO_TEST_CASE(the_estimate_times_configurations_as_the_method_evaluates_them) {
   const Case c;
   for (search::Method m : {search::Method::exhaustive, search::Method::exhaustive_bound}) {
@@ -86,8 +86,9 @@ BOOST_AUTO_TEST_CASE(the_estimate_times_configurations_as_the_method_evaluates_t
   }
   Calls subgroup;
   estimate(c, search::Method::subgroup, subgroup, 2);
-  BOOST_TEST(subgroup.one > 0);
-  BOOST_TEST(subgroup.batches + subgroup.streamed == 0);
+  BOOST_TEST(subgroup.batches > 0);
+  BOOST_TEST(subgroup.largest_batch == 1);
+  BOOST_TEST(subgroup.one + subgroup.streamed == 0);
   Calls guided;
   estimate(c, search::Method::guided, guided, 2);
   BOOST_TEST(guided.batches > 0);

@@ -43,7 +43,7 @@ struct SearchRun {
   std::function<void(const search::Row&)> on_resumed_row, on_row;
   std::function<void(const search::Progress&)> on_progress;
   std::function<void(const search::PhaseProgress&)> on_phase;  // search::Options::on_phase
-  std::function<void()> poll;  // search::Options::poll: during work that emits no rows
+  std::function<void()> poll;                                  // search::Options::poll: during work that emits no rows
   // Once the results file is open, before anything is evaluated: the rows it already holds.
   std::function<void(long resumed_rows)> before_run;
 };

@@ -23,8 +23,11 @@ double configurations_of(const Structure& s, const search::Options& o) {
   switch (o.method) {
     case search::Method::subgroup:
     case search::Method::subgroup_rank: {
-      const ConfigCount c = subgroup_count(create_subgroups(s));
-      return c.fits ? static_cast<double>(c.exact) : std::ldexp(1.0, c.log2);
+      // Less the starting configuration of each subgroup after the first, considered before.
+      const Subgroups groups = create_subgroups(s);
+      const ConfigCount c = subgroup_count(groups);
+      const double repeated = std::max(0.0, static_cast<double>(groups.size()) - 1);
+      return c.fits ? static_cast<double>(c.exact) - repeated : std::ldexp(1.0, c.log2);
     }
     case search::Method::guided:
     case search::Method::guided_rank: return static_cast<double>(search::guided_budget(o, s.size()));
@@ -102,20 +105,23 @@ Sampled sample(const Structure& s, search::Evaluator& ev, const search::Options&
 SearchEstimate estimate_search(const Structure& s, const search::Evaluator& evaluator, const search::Options& o,
                                long resumed, int workers, double announce_s) {
   SearchEstimate e;
-  e.workers = std::max(1, workers);
+  // guided works in small batches (4 previews, n flips) between choices made on one thread, so
+  // more threads hardly shorten it (f24, budget 2000: 8.7 s of CPU on 2 threads, 6.7 s on 1, and
+  // no shorter): its work is counted on one worker.
+  const bool guided = is_guided(o.method);
+  e.workers = guided ? 1 : std::max(1, workers);
   e.configurations = std::max(0.0, configurations_of(s, o) - resumed);
   e.bounded = o.method == search::Method::exhaustive_bound;
   const auto ev = evaluator.clone();
   // guided flies mostly configurations that complete, and previews them first: a full flight's
   // worth of the samples' cost per control step, times its work per configuration in flights.
-  const bool guided = is_guided(o.method);
   const auto each = [&](const Sampled& r) {
     if (r.done == 0) return 0.0;
     if (!guided || r.steps == 0) return r.seconds / r.done;
     return r.seconds / static_cast<double>(r.steps) * static_cast<double>(r.most_steps) *
            search::guided_flights_per_configuration();
   };
-  const Sampled r = sample(s, *ev, o, e.workers, [&](const Sampled& so_far) {
+  const Sampled r = sample(s, *ev, o, std::max(1, workers), [&](const Sampled& so_far) {
     if (so_far.done == 0) return false;
     if (so_far.seconds >= kMaxCalibrationSeconds) return true;
     return kCostSpread * e.configurations * each(so_far) / e.workers <
@@ -137,7 +143,7 @@ std::string duration_text(double seconds) {
 std::string estimate_text(const SearchEstimate& e) {
   char buf[200];
   std::snprintf(buf, sizeof buf, "about %s%s: %.0f configuration%s at %.3g ms each on %d worker%s",
-                duration_text(e.seconds()).c_str(), e.bounded ? " at most (the bound stops runs early)" : "",
+                duration_text(e.seconds()).c_str(), e.bounded ? ", less where the bound stops runs early" : "",
                 e.configurations, e.configurations == 1 ? "" : "s", 1e3 * e.seconds_each, e.workers,
                 e.workers == 1 ? "" : "s");
   return buf;

@@ -13,8 +13,8 @@ namespace modopt::cli {
 struct SearchEstimate {
   double configurations = 0;  // still to evaluate
   double seconds_each = 0;    // measured on one worker (guided: its previews' share included)
-  int workers = 1;
-  bool bounded = false;  // exhaustive-bound: every run flown to its end, so an upper bound
+  int workers = 1;            // guided: 1 (search_estimate.cpp)
+  bool bounded = false;       // exhaustive-bound: timed with every run flown to its end
   double seconds() const { return configurations * seconds_each / workers; }
 };
 

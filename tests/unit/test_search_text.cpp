@@ -107,8 +107,13 @@ BOOST_AUTO_TEST_CASE(the_estimate_is_the_configurations_left_times_their_cost_ov
   BOOST_TEST(e.workers == 3);
   BOOST_TEST(e.seconds_each > 0);
   BOOST_TEST(e.seconds() == 54 * e.seconds_each / 3);
-  const cli::SearchEstimate g = estimate(c, search::Method::guided, calls, 1);
+  search::Options subgroup;
+  subgroup.method = search::Method::subgroup;
+  BOOST_TEST(estimate(c, search::Method::subgroup, calls, 1).configurations ==
+             search::run_search(c.s, *c.sim, subgroup).configurations_considered);
+  const cli::SearchEstimate g = estimate(c, search::Method::guided, calls, 2);
   BOOST_TEST(g.configurations == 36);  // 6n
+  BOOST_TEST(g.workers == 1);          // its small batches hardly spread over threads
   BOOST_TEST(search::guided_flights_per_configuration() == 1 + (1 + 8 * 0.54) / 3);
 }
 
@@ -118,7 +123,7 @@ BOOST_AUTO_TEST_CASE(the_estimate_says_one_worker_and_one_configuration) {
   BOOST_TEST(cli::estimate_text(e) == "about 20 s: 1 configuration at 2e+04 ms each on 1 worker");
   e.configurations = 16384, e.seconds_each = 1.83e-3, e.workers = 2, e.bounded = true;
   BOOST_TEST(cli::estimate_text(e) ==
-             "about 15 s at most (the bound stops runs early): 16384 configurations at 1.83 ms each on 2 workers");
+             "about 15 s, less where the bound stops runs early: 16384 configurations at 1.83 ms each on 2 workers");
   BOOST_TEST(cli::duration_text(150) == "2.5 min");
 }
 

@@ -27,6 +27,17 @@ py::dict progress_dict(const search::Progress& p) {
   d["best_config"] = p.best_config.empty() ? py::object(py::none()) : py::object(py::str(p.best_config));
   d["best_effort"] = p.best_effort ? py::object(py::float_(*p.best_effort)) : py::object(py::none());
   d["elapsed_s"] = p.elapsed_s;
+  d["phase"] = py::none();
+  return d;
+}
+
+// guided's work before its first flight: done and total in that phase's own units.
+py::dict phase_dict(const search::PhaseProgress& p) {
+  py::dict d;
+  d["done"] = p.done, d["total"] = p.total;
+  d["best_config"] = py::none(), d["best_effort"] = py::none();
+  d["elapsed_s"] = p.elapsed_s;
+  d["phase"] = p.phase;
   return d;
 }
 
@@ -75,15 +86,23 @@ py::dict run_prepared(const experiment::Experiment& e, const experiment::Prepare
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
   if (!progress.is_none()) {
-    run.on_progress = [&](const search::Progress& pr) {
+    const auto report = [&](const py::dict& d) {
       py::gil_scoped_acquire gil;
       if (pending) return;
       try {
-        progress(progress_dict(pr));
+        progress(d);
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       } catch (py::error_already_set& e) {
         pending.emplace(std::move(e));
       }
+    };
+    run.on_progress = [report](const search::Progress& pr) {  // report by value: it ends with this block
+      py::gil_scoped_acquire gil;
+      report(progress_dict(pr));
+    };
+    run.on_phase = [report](const search::PhaseProgress& ph) {
+      py::gil_scoped_acquire gil;
+      report(phase_dict(ph));
     };
   }
   search::Result r;
@@ -136,7 +155,9 @@ void bind_search(py::module_& m) {
       "`modopt search --out`, written row by row; resume=True continues it (its stamp must match),\n"
       "overwrite=True replaces it (not both).\n"
       "progress: None or a callable taking a dict (done, total, best_config, best_effort [N s]; both None\n"
-      "until a configuration completed; elapsed_s [s]), called on this thread. rank_tol: relative singular-value "
+      "until a configuration completed; elapsed_s [s]; phase: None while configurations are flown, and\n"
+      "guided's 'screening', 'coarse previews' or 'previews' before, with done and total in that phase's\n"
+      "units), called on this thread. rank_tol: relative singular-value "
       "tolerance of the -rank\n"
       "methods. budget: guided and guided-rank consider at most this many configurations (0: 6n).\n"
       "wrenches: None, or a CSV file of wrenches fx,fy,fz,mx,my,mz (N, N m, in S) as the task\n"

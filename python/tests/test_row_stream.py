@@ -62,3 +62,13 @@ def test_an_existing_results_file_names_the_keywords_that_replace_or_continue_it
         assert str(e) == f"results file '{out}' exists: pass overwrite=True to replace it or resume=True to continue it"
     else:
         raise AssertionError("an existing results file was not refused")
+
+
+def test_guided_reports_its_phases_before_its_first_flight():
+    seen = []
+    modopt.search(modopt.Structure("rect:3x4"), method="guided", trajectory="lissajous:1", threads=1, rows=False,
+                  progress=lambda p: seen.append((p["phase"], p["done"], p["total"])))
+    phases = [phase for phase, _, _ in seen]
+    assert phases.index("screening") < phases.index("previews") < phases.index(None)
+    assert all(phase is None for phase in phases[phases.index(None):])  # then configurations, counted
+    assert seen[-1][1] == seen[-1][2] == 6 * 12  # guided's budget, all considered

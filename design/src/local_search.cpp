@@ -1,9 +1,10 @@
 // local mode's descent over forms (local_search.hpp).
 #include "local_search.hpp"
 
+#include "modopt/design/constrained_starts.hpp"
+
 #include <algorithm>
 #include <set>
-#include <stdexcept>
 #include <utility>
 
 namespace modopt::design {
@@ -150,17 +151,15 @@ std::vector<std::vector<Cell>> start_shapes(int n) {
 }
 
 Form first_start(const Options& o) {
+  Form f;
+  f.name = "candidate-0";
   for (const std::vector<Cell>& cells : start_shapes(o.modules))
     if (meets_constraints(cells, o.constraints)) {
-      Form f;
       f.cells = cells;
-      f.name = "candidate-0";
       return f;
     }
-  throw std::invalid_argument("no start shape of " + std::to_string(o.modules) +
-                              " modules (n modules filled row by row into r rows, docs/design.md) meets the "
-                              "constraints (" +
-                              o.constraints.describe() + ")");
+  f.cells = constrained_starts(o.modules, o.constraints).front();
+  return f;
 }
 
 Visited descend(const experiment::Experiment& task, const Payload& payload, const Options& o,
@@ -198,6 +197,11 @@ Visited descend(const experiment::Experiment& task, const Payload& payload, cons
   v.seed_forms_screened = seeds.forms_screened;
   v.seed_configurations_probed = seeds.configurations_probed;
   start_forms.insert(start_forms.end(), seeds.forms.begin(), seeds.forms.end());
+  if (std::none_of(start_forms.begin(), start_forms.end(),
+                   [&](const std::vector<Cell>& cells) { return meets_constraints(cells, o.constraints); })) {
+    const std::vector<std::vector<Cell>> built = constrained_starts(o.modules, o.constraints);
+    start_forms.insert(start_forms.end(), built.begin(), built.end());
+  }
   std::vector<std::size_t> starts = visit(start_forms);
   std::sort(starts.begin(), starts.end(), better);
   for (std::size_t current : starts) {

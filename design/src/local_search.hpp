@@ -17,10 +17,12 @@ struct Visited {
   std::string stop_reason;                                       // why the descent ended
 };
 
-// The first start shape that meets the constraints; throws std::invalid_argument when none does.
+// The first row-filled start shape that meets the constraints, or else the first of
+// constrained_starts; throws std::invalid_argument, naming the constraint, when no form meets them.
 Form first_start(const Options& o);
 // The descent from every start that meets the constraints (first_start's check first): the row-filled
-// shapes and the seeds (seed_forms), best score first.
+// shapes and the seeds (seed_forms), best score first; constrained_starts too when none of those
+// meets them. Every form visited meets them (visit filters the starts and the moves).
 Visited descend(const experiment::Experiment& task, const Payload& payload, const Options& o,
                 const std::function<void()>& poll);
 

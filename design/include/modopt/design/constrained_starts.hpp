@@ -10,7 +10,8 @@
 namespace modopt::design {
 
 // Terminals the exact connection takes at most: the required cells and the two anchors (column 0,
-// row 0) that a form at the origin touches; 3^k subsets per cell, k = 12 about 0.1 s.
+// row 0) that a form at the origin touches; 3^k subset pairs per cell: at k = 12 in the 16 x 16 box
+// of n = 16, 0.3 s of CPU for the whole refused design (10 required cells).
 constexpr int kMostTerminals = 12;
 
 // The least number of cells of a connected form that holds the required cells and touches column 0

@@ -15,8 +15,9 @@ namespace modopt::design {
 constexpr int kMostTerminals = 12;
 
 // The least number of cells of a connected form that holds the required cells and touches column 0
-// and row 0 inside the box of cols x rows, and one such form (its cells in box order). Throws
-// std::invalid_argument past kMostTerminals.
+// and row 0 inside the box of cols x rows, and one such form (its cells in box order). The
+// required cells lie in the box (constrained_starts checks). Throws std::invalid_argument past
+// kMostTerminals.
 struct Connection {
   int cells = 0;
   std::vector<Cell> form;

@@ -45,7 +45,8 @@ Connection least_connection(const std::vector<Cell>& required, int cols, int row
   if (k > kMostTerminals)
     throw std::invalid_argument("local mode connects at most " + std::to_string(kMostTerminals) +
                                 " terminals (the required cells, and column 0 and row 0 where no required cell "
-                                "lies), got " + std::to_string(k));
+                                "lies), got " +
+                                std::to_string(k));
   const int cells = cols * rows, full = (1 << k) - 1;
   const auto at = [cols](int v) { return Cell{v % cols, v / cols}; };
   // least[s][v]: the fewest cells of a connected set that holds v and the terminals in s; how it was
@@ -62,7 +63,8 @@ Connection least_connection(const std::vector<Cell>& required, int cols, int row
     }
     for (int v = 0; v < cells; ++v)
       for (int a = (s - 1) & s; a > 0; a = (a - 1) & s)
-        if (a < (s ^ a) && least[a][v] + least[s ^ a][v] - 1 < d[v]) d[v] = least[a][v] + least[s ^ a][v] - 1, split[s][v] = a;
+        if (a < (s ^ a) && least[a][v] + least[s ^ a][v] - 1 < d[v])
+          d[v] = least[a][v] + least[s ^ a][v] - 1, split[s][v] = a;
     using Entry = std::pair<int, int>;  // cells, v
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
     for (int v = 0; v < cells; ++v) queue.push({d[v], v});
@@ -107,8 +109,8 @@ Connection least_connection(const std::vector<Cell>& required, int cols, int row
 }
 
 std::vector<std::vector<Cell>> constrained_starts(int n, const Constraints& constraints) {
-  const std::string none = "no form of " + std::to_string(n) + " modules meets the constraints (" +
-                           constraints.describe() + "): ";
+  const std::string none =
+      "no form of " + std::to_string(n) + " modules meets the constraints (" + constraints.describe() + "): ";
   // A form of n cells at the origin lies in columns and rows 0 .. n - 1.
   const Extent box{std::min(n, constraints.max_extent ? constraints.max_extent->cols : n),
                    std::min(n, constraints.max_extent ? constraints.max_extent->rows : n)};
@@ -124,7 +126,8 @@ std::vector<std::vector<Cell>> constrained_starts(int n, const Constraints& cons
                                 extent_text(box) + " is collinear, and full rank refuses collinear forms");
   const Connection core = least_connection(constraints.required_cells, box.cols, box.rows);
   if (core.cells > n)
-    throw std::invalid_argument(none + "the least form that holds the required cells and reaches column 0 and row 0 "
+    throw std::invalid_argument(none +
+                                "the least form that holds the required cells and reaches column 0 and row 0 "
                                 "(their shortest connecting paths) has " +
                                 std::to_string(core.cells) + " cells, more than " + std::to_string(n));
   // Each rule adds, while the form is short of n cells, the free cell beside it inside the box that
@@ -154,8 +157,8 @@ std::vector<std::vector<Cell>> constrained_starts(int n, const Constraints& cons
               std::find(form.begin(), form.end(), next) == form.end())
             free.push_back(next);
         }
-      form.push_back(*std::min_element(free.begin(), free.end(),
-                                       [&](const Cell& a, const Cell& b) { return first(form, a, b); }));
+      form.push_back(
+          *std::min_element(free.begin(), free.end(), [&](const Cell& a, const Cell& b) { return first(form, a, b); }));
     }
     form = at_origin(std::move(form));
     if (meets_constraints(form, constraints) && std::find(starts.begin(), starts.end(), form) == starts.end())

@@ -171,7 +171,8 @@ BOOST_AUTO_TEST_CASE(local_mode_reaches_past_the_enumerable_sizes_and_refuses_wh
   BOOST_TEST(s.ranked.front().completed());
   design::Options boxed = o;
   boxed.constraints.max_extent = Extent{3, 3};  // 9 cells hold no 13
-  BOOST_TEST(contains(error_of([&] { design::run_design(task, boxed); }), "the extent 3x3 holds 9 cells, fewer than 13"));
+  BOOST_TEST(
+      contains(error_of([&] { design::run_design(task, boxed); }), "the extent 3x3 holds 9 cells, fewer than 13"));
   o.modules = 17;
   BOOST_TEST(contains(error_of([&] { design::run_design(task, o); }), "modules must lie in [1, 16] in local mode"));
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -186,17 +187,18 @@ class Diagnosis {
     double asked;
     Bound bound;
   };
+  // scale: the quantity's, for the tolerance (fz_max for forces).
   template <class Demand>
-  std::optional<Beyond> scan(Demand demand) const {
+  std::optional<Beyond> scan(Demand demand, double scale) const {
     std::optional<Beyond> out;
     double largest = 0;
     for (const DemandedWrench& d : demand_) {
       if (!lifts(d.wrench)) continue;
       const auto [asked, bound] = demand(d.wrench);
       const double excess = asked - bound.value;
-      if (!(excess > kRelTol * fz_)) continue;
+      if (!(excess > kRelTol * scale)) continue;
       if (!out) out = Beyond{d.t_s, &d, asked, bound};
-      else if (!exceeds(excess, largest, fz_)) continue;  // a later peak past rounding only
+      else if (!exceeds(excess, largest, scale)) continue;  // a later peak past rounding only
       out->peak = &d, out->asked = asked, out->bound = bound, largest = excess;
     }
     if (out && !trajectory_) out->first_s = out->peak->t_s;
@@ -228,9 +230,11 @@ class Diagnosis {
 
   bool lateral(int axis) {
     const int group = pushing_along(axis);
-    const std::optional<Beyond> b = scan([&](const Vector6& w) {
-      return std::pair{std::abs(w[axis]), axis_bound(w[2], group, n_ - group)};
-    });
+    const std::optional<Beyond> b = scan(
+        [&](const Vector6& w) {
+          return std::pair{std::abs(w[axis]), axis_bound(w[2], group, n_ - group)};
+        },
+        fz_);
     if (!b) return false;
     const std::string name = axis == 0 ? "x" : "y";
     const auto [asked, available] = apart(force(b->asked), force(b->bound.value));
@@ -246,16 +250,18 @@ class Diagnosis {
   // sqrt((n_x fz_max)^2 - Fx^2) + sqrt((n_y fz_max)^2 - Fy^2).
   bool lateral_sum() {
     const int nx = pushing_along(0), ny = n_ - nx;
-    const std::optional<Beyond> b = scan([&](const Vector6& w) {
-      const double sum = std::abs(w[0]) + std::abs(w[1]);
-      const Bound roll{roll_cap(w[2]), Limit::roll};
-      if (!k_) {
-        const Bound circle{circle_cap(w[2], n_, 0), Limit::thrust};
-        return std::pair{sum, circle.value < roll.value ? circle : roll};
-      }
-      const double carry = circle_cap(std::abs(w[0]), nx, 0) + circle_cap(std::abs(w[1]), ny, 0);
-      return w[2] - carry > sum - roll.value ? std::pair{w[2], Bound{carry, Limit::thrust}} : std::pair{sum, roll};
-    });
+    const std::optional<Beyond> b = scan(
+        [&](const Vector6& w) {
+          const double sum = std::abs(w[0]) + std::abs(w[1]);
+          const Bound roll{roll_cap(w[2]), Limit::roll};
+          if (!k_) {
+            const Bound circle{circle_cap(w[2], n_, 0), Limit::thrust};
+            return std::pair{sum, circle.value < roll.value ? circle : roll};
+          }
+          const double carry = circle_cap(std::abs(w[0]), nx, 0) + circle_cap(std::abs(w[1]), ny, 0);
+          return w[2] - carry > sum - roll.value ? std::pair{w[2], Bound{carry, Limit::thrust}} : std::pair{sum, roll};
+        },
+        fz_);
     if (!b) return false;
     const Vector6& w = b->peak->wrench;
     const std::string lateral = asks() + num(force(std::abs(w[0]))) + " " + unit() + " along x and " +
@@ -349,23 +355,50 @@ class Diagnosis {
   }
 
   // Mz = Σ lever_i Fy_i, lever |y_i| for a module along x, |x_i| along y; |Fy_i| ≤ fy_max.
+  // |Mz| <= sum_i a_i |Fl_i|, a_i the lever arm of module i's lateral force (k_i ? |y_i| : |x_i|;
+  // the longer of the two for the best configuration). In the box |Fl_i| <= fy_max; at the plant
+  // also |Fl_i| <= tan(phi_max) Fz_i with sum_i Fz_i = Fz, so the most puts the thrust asked on
+  // the longest arms first, up to T cos(phi_max) each (where the cone reaches fy_max).
+  Bound yaw_bound(double fz, const std::vector<double>& arms) const {
+    double box = 0;
+    for (double a : arms) box += fy_ * a;
+    if (!plant_ || phi_ >= M_PI / 2) return {box, Limit::box};
+    const double each = fz_ * std::cos(phi_);
+    double left = std::max(0.0, fz), cone = 0;
+    for (double a : arms) {  // longest first
+      const double share = std::min(each, left);
+      cone += a * share, left -= share;
+    }
+    cone *= std::tan(phi_);
+    return cone < box ? Bound{cone, Limit::roll} : Bound{box, Limit::box};
+  }
+
   void yaw() {
-    const Peak p = peak_abs(demand_, 5);
-    double levers = 0;
+    std::vector<double> arms(n_);
     for (int i = 0; i < n_; ++i) {
       const double x = std::abs(s_.positions()[i].x()), y = std::abs(s_.positions()[i].y());
-      levers += k_ ? ((*k_)[i] ? y : x) : std::max(x, y);
+      arms[i] = k_ ? ((*k_)[i] ? y : x) : std::max(x, y);
     }
-    const double cap = fy_ * levers;
-    if (!exceeds(p.value, cap, fy_ * s_.spacing_m())) return;
+    std::sort(arms.begin(), arms.end(), std::greater<>());
+    const std::optional<Beyond> b = scan(
+        [&](const Vector6& w) {
+          return std::pair{std::abs(w[5]), yaw_bound(w[2], arms)};
+        },
+        fy_ * s_.spacing_m());
+    if (!b) return;
     const double inertia = s_.inertia()(2, 2);
     auto accel = [&](double m) { return trajectory_ ? " (" + num(m / inertia) + " rad/s^2)" : std::string(); };
-    const double first =
-        first_beyond(p.t_s, [&](const Vector6& w) { return exceeds(std::abs(w[5]), cap, fy_ * s_.spacing_m()); });
-    add("Mz", "N m", p.value, cap, first,
-        asks() + "a yaw moment of " + num(p.value) + " N m" + accel(p.value) + " " + where(p.t_s) + from(first, p.t_s) +
-            "; " + who() + " can give " + num(cap) + " N m" + accel(cap) +
-            (k_ ? std::string() : " (every module turned to its longer lever arm)"));
+    const auto [asked, available] = apart(b->asked, b->bound.value);
+    const std::string gives = b->bound.limit == Limit::roll
+                                  ? "within the roll limit of " + num(phi_) + " rad " +
+                                        (k_ ? who() + "'s " : std::string("the ")) + "modules can give at most " +
+                                        available + " N m" + accel(b->bound.value) + " with the thrust asked then (" +
+                                        thrust(b->peak->wrench[2]) + ")"
+                                  : who() + " can give " + available + " N m" + accel(b->bound.value) +
+                                        (k_ ? std::string() : " (every module turned to its longer lever arm)");
+    add("Mz", "N m", b->asked, b->bound.value, b->first_s,
+        asks() + "a yaw moment of " + asked + " N m" + accel(b->asked) + " " + where(b->peak->t_s) +
+            from(b->first_s, b->peak->t_s) + "; " + gives);
   }
 
   const Structure& s_;

@@ -5,7 +5,9 @@
 #include "modopt/static_feasibility.hpp"
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace modopt;
 
@@ -203,17 +205,37 @@ BOOST_AUTO_TEST_CASE(lateral_demand_on_both_axes_needs_more_modules_than_the_for
 
 BOOST_AUTO_TEST_CASE(fast_yaw_gives_the_moment_reason_with_the_best_lever_arms) {
   // ψ = A (1 - cos ω t): Mz = I_zz A ω² cos ω t, peak at t = 0; the best configuration turns every
-  // module to its longer lever arm: fy Σ max(|x_i|, |y_i|).
+  // module to its longer lever arm, s at the four corners of rect:2x3 and s/2 in the middle. In the
+  // box: fy Σ max(|x_i|, |y_i|) = 5 s fy. Within the roll limit each |Fl_i| <= tan(phi) Fz_i, and
+  // the most puts the hover thrust m g on the corners, T cos(phi) each, the rest in the middle:
+  // tan(phi) (4 s T cos(phi) + s/2 (m g - 4 T cos(phi))), 4 % below the box at 45°.
   const Structure s(load_form("rect:2x3"), ModuleParams{});
+  const double sp = 0.115, t = 4 * 0.149, phi = M_PI / 4, fy = t * std::sin(phi), mg = 6 * 0.040 * 9.81;
+  const double cone = std::tan(phi) * (4 * sp * t * std::cos(phi) + sp / 2 * (mg - 4 * t * std::cos(phi)));
+  BOOST_TEST_REQUIRE(cone < 5 * sp * fy);
   const auto yaw = make_yaw(1.0, 20.0, 1.0);
-  double levers = 0;
-  for (const auto& r : s.positions()) levers += std::max(std::abs(r.x()), std::abs(r.y()));
-  const double fy = 4 * 0.149 * std::sin(M_PI / 4);
   const StaticShortfall r = only(along(s, *yaw), "Mz");
   BOOST_TEST(r.asked == s.inertia()(2, 2) * 400.0, boost::test_tools::tolerance(kTol));
-  BOOST_TEST(r.available == fy * levers, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(r.available == cone, boost::test_tools::tolerance(kTol));
+  BOOST_TEST(test::contains(r.message, "within the roll limit of 0.785 rad"), r.message);
   BOOST_TEST(test::contains(r.message, "rad/s^2"), r.message);
   BOOST_TEST(along(s, *make_yaw(M_PI / 4, 1.0, 1.0)).empty());  // the default yaw task
+  // No distribution of the thrust gives more: random splits of m g, each module's lateral force at
+  // the most its cone, box and thrust circle allow, on its longer arm.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::vector<double> share(6);
+    double total = 0;
+    for (double& f : share) total += (f = unit(random));
+    double mz = 0;
+    for (int i = 0; i < 6; ++i) {
+      const double fz = std::min(t, mg * share[i] / total), x = s.positions()[i].x(), y = s.positions()[i].y();
+      const double lateral = std::min({fy, std::tan(phi) * fz, std::sqrt(t * t - fz * fz)});
+      mz += std::max(std::abs(x), std::abs(y)) * lateral;
+    }
+    BOOST_TEST_REQUIRE(mz <= cone * (1 + 1e-12));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(wrench_set_bounds_on_thrust_and_tilt_moments) {

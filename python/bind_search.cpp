@@ -80,9 +80,11 @@ py::dict run_prepared(const experiment::Experiment& e, const experiment::Prepare
     if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
-  // Ctrl-C during work that emits no rows (guided's screening) is seen here.
-  run.poll = [] {
+  // Ctrl-C during work that emits no rows (guided's screening) is seen here, and so is an
+  // exception of `progress` during guided's phases before its first row.
+  run.poll = [&pending] {
     py::gil_scoped_acquire gil;
+    if (pending) throw *pending;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
   if (!progress.is_none()) {

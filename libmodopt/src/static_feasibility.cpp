@@ -158,10 +158,11 @@ class Diagnosis {
   double roll_cap(double fz) const {
     return phi_ >= M_PI / 2 ? std::numeric_limits<double>::infinity() : std::tan(phi_) * fz;
   }
-  // The lateral force left to `group` modules whose thrust circles (radius fz_max each) carry what
-  // `others` modules cannot of the thrust fz.
-  double circle_cap(double fz, int group, int others) const {
-    const double carried = std::max(0.0, fz - others * fz_), radius = group * fz_;
+  // What `group` modules' thrust circles (radius fz_max each) leave of one component when they
+  // carry what `others` modules cannot of the other: the lateral force left with the thrust
+  // `component` asked, or (the circle is symmetric) the thrust left with a lateral force.
+  double circle_cap(double component, int group, int others) const {
+    const double carried = std::max(0.0, component - others * fz_), radius = group * fz_;
     return std::sqrt(std::max(0.0, radius * radius - carried * carried));
   }
   // The tightest bound on |F| along one axis with the thrust fz asked: the box's n_x fy_max, and

@@ -87,12 +87,14 @@ std::string read_text_file(const std::string& path, const std::string& what, std
   const std::string too_big = who + "it is larger than the limit of " + size_text(max_bytes);
   if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > max_bytes) fail(too_big);
   // An anonymous pipe (a process substitution, a piped stdin) gives its bytes to its first reader
-  // only, and a command may read an input more than once (design reads the task once per form):
-  // every read of such a pipe after the first is its first read's text.
+  // only, and a command may read an input more than once (design reads the task once per form, on
+  // its worker threads): every read of such a pipe after the first is its first read's text. The
+  // lock is held through the first read, so that a second thread waits for its text.
   const bool pipe = is_anonymous_pipe(file.fd);
   const PipeKey key{st.st_dev, st.st_ino};
+  std::unique_lock<std::mutex> lock(pipe_texts_mutex, std::defer_lock);
   if (pipe) {
-    const std::lock_guard<std::mutex> lock(pipe_texts_mutex);
+    lock.lock();
     if (const auto read_before = pipe_texts.find(key); read_before != pipe_texts.end()) {
       if (read_before->second.size() > max_bytes) fail(too_big);
       return read_before->second;
@@ -112,10 +114,7 @@ std::string read_text_file(const std::string& path, const std::string& what, std
     text.append(buffer, static_cast<std::size_t>(got));
   }
   if (text.rfind(kByteOrderMark, 0) == 0) text.erase(0, sizeof kByteOrderMark - 1);
-  if (pipe) {
-    const std::lock_guard<std::mutex> lock(pipe_texts_mutex);
-    pipe_texts.emplace(key, text);
-  }
+  if (pipe) pipe_texts.emplace(key, text);
   return text;
 }
 

@@ -53,12 +53,18 @@ std::string reason_class(const std::string& reason) {
   for (std::size_t i = 0; i < reason.size();) {
     if (const std::size_t end = end_of_time(reason, i); end != i) i = end;
     else if (starts_with(reason, i, " at the end")) i += 11;
-    // A dock overload's utilisation differs from run to run; its class is the dock and the limit
-    // ("dock 0-1 at utilisation 0.0213 (limit 0.02)" is "dock 0-1 beyond its limit (limit 0.02)").
-    else if (const std::size_t load = end_of_number_after(reason, i, " at utilisation "); load != i)
-      out += " beyond its limit", i = load;
+    // A dock overload's utilisation differs from run to run, and so do the digits of its limit
+    // (printed with as many as tell the two apart); its class is the dock ("dock 0-1 at
+    // utilisation 0.0213 (limit 0.02)" is "dock 0-1 beyond its utilisation limit").
+    else if (const std::size_t load = end_of_number_after(reason, i, " at utilisation "); load != i) {
+      out += " beyond its utilisation limit", i = load;
+      if (const std::size_t limit = end_of_number_after(reason, i, " (limit ");
+          limit != i && starts_with(reason, limit, ")"))
+        i = limit + 1;
+    }
     // SUNDIALS' "CV_TOO_MUCH_WORK (At t = 0.005, mxstep steps taken ...", from the "=" on.
-    else if (const std::size_t time = end_of_number_after(reason, i, "At t = "); time != i) out += "At t", i = time;
+    else if (const std::size_t time = end_of_number_after(reason, i, "At t = "); time != i)
+      out += "At t", i = time;
     else if (const std::size_t index = end_of_index(reason, i, "inequality"); index != i)
       out += "an inequality", i = index;
     else if (const std::size_t index = end_of_index(reason, i, "equality"); index != i) out += "an equality", i = index;

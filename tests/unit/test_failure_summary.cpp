@@ -43,7 +43,10 @@ BOOST_AUTO_TEST_CASE(reason_class_drops_the_time_and_the_wrench_number) {
   BOOST_TEST(reason_class("equality 3 contradicts the earlier ones") == "an equality contradicts the earlier ones");
   // A dock overload's utilisation differs from run to run (adversarial finding: 14 classes of 56).
   BOOST_TEST(reason_class("dock 0-1 at utilisation 0.020000000000000125 (limit 0.02) at t = 1.230000 s") ==
-             "dock 0-1 beyond its limit (limit 0.02)");
+             "dock 0-1 beyond its utilisation limit");
+  // The limit's digits follow the utilisation's (numbers_apart): one class for both.
+  BOOST_TEST(reason_class("dock 0-1 at utilisation 0.09 (limit 0.0866667) at t = 1 s") ==
+             reason_class("dock 0-1 at utilisation 0.0866666666668 (limit 0.0866666666667) at t = 2 s"));
   // SUNDIALS writes its own time: 15 classes of one reason before.
   BOOST_TEST(reason_class("cvode: CVode returned CV_TOO_MUCH_WORK (At t = 0.00503746, mxstep steps taken before "
                           "reaching tout.)") ==

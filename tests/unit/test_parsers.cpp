@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -266,6 +267,17 @@ BOOST_AUTO_TEST_CASE(a_pipe_read_again_gives_its_text_again) {
   const std::string path = "/dev/fd/" + std::to_string(ends[0]);
   BOOST_TEST(read_text_file(path, "form file") == text);
   BOOST_TEST(load_form(path).size() == 3u);
+  ::close(ends[0]);
+  // Design's workers read their task at once: each of them gets the text, none a drained pipe.
+  BOOST_REQUIRE(::pipe(ends) == 0);
+  BOOST_REQUIRE(::write(ends[1], text.data(), text.size()) == static_cast<::ssize_t>(text.size()));
+  ::close(ends[1]);
+  const std::string shared = "/dev/fd/" + std::to_string(ends[0]);
+  std::vector<std::string> read(8);
+  std::vector<std::thread> readers;
+  for (std::string& out : read) readers.emplace_back([&] { out = read_text_file(shared, "form file"); });
+  for (std::thread& t : readers) t.join();
+  for (const std::string& out : read) BOOST_TEST(out == text);
   ::close(ends[0]);
 }
 

@@ -114,7 +114,8 @@ BOOST_AUTO_TEST_CASE(the_estimate_is_the_configurations_left_times_their_cost_ov
   const cli::SearchEstimate g = estimate(c, search::Method::guided, calls, 2);
   BOOST_TEST(g.configurations == 36);  // 6n
   BOOST_TEST(g.workers == 1);          // its small batches hardly spread over threads
-  BOOST_TEST(search::guided_flights_per_configuration() == 1 + (1 + 8 * 0.54) / 3);
+  // docs/cli.md's figure: a flight, 1/3 of a flight of coarse previews, 8/3 previews at 0.54.
+  BOOST_TEST(search::guided_flights_per_configuration() == 2.7733, boost::test_tools::tolerance(1e-4));
 }
 
 BOOST_AUTO_TEST_CASE(the_estimate_says_one_worker_and_one_configuration) {

@@ -45,7 +45,9 @@ struct StaticShortfall {
   std::string unit;  // of asked and available
   double asked = 0, available = 0;
   // A trajectory: the first instant beyond the bound (its runs stop there); a wrench set: the peak
-  // row; NaN: all the time (hover), or a wrench set's "lateral x+y" (two rows, both in the message).
+  // row; NaN: all the time (hover), or a wrench set's module-count "lateral x+y" (two rows, both
+  // in the message). The one-instant "lateral x+y" has its instant or row; its asked and available
+  // are |Fx| + |Fy| (m/s^2 or N), or Fz when configuration k's thrust circles bind.
   double at_s = std::numeric_limits<double>::quiet_NaN();
   // "hover needs 0.172 N per rotor; rotor_force_max_n is 0.149 N"
   std::string message;

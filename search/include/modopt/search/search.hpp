@@ -52,7 +52,8 @@ struct Row {
 
 // done: the distinct configurations considered so far (as Result::configurations_considered
 // counts them), of at most total; the last report of a search has done == total. Rows read back
-// from a results file are reported together, in one report before the first new row.
+// from a results file are reported together: exhaustive search's in one report before the first
+// new row, subgroup's and guided's once per batch they are read in.
 struct Progress {
   long done = 0, total = 0;
   long resumed = 0;                   // of done: rows taken from resume_rows / resume_from, not evaluated now

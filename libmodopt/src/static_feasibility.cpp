@@ -355,14 +355,12 @@ class Diagnosis {
             " N) the rotors can give " + name + " from " + num(worst_lo) + " to " + num(worst_hi) + " N m" + later);
   }
 
-  // Mz = Σ lever_i Fy_i, lever |y_i| for a module along x, |x_i| along y; |Fy_i| ≤ fy_max.
   // |Mz| <= sum_i a_i |Fl_i|, a_i the lever arm of module i's lateral force (k_i ? |y_i| : |x_i|;
   // the longer of the two for the best configuration). In the box |Fl_i| <= fy_max; at the plant
   // also |Fl_i| <= tan(phi_max) Fz_i with sum_i Fz_i = Fz, so the most puts the thrust asked on
-  // the longest arms first, up to T cos(phi_max) each (where the cone reaches fy_max).
-  Bound yaw_bound(double fz, const std::vector<double>& arms) const {
-    double box = 0;
-    for (double a : arms) box += fy_ * a;
+  // the longest arms first, up to T cos(phi_max) each (where the cone reaches fy_max). box: the
+  // box's fy_max sum_i a_i, the same at every instant.
+  Bound yaw_bound(double fz, const std::vector<double>& arms, double box) const {
     if (!plant_ || phi_ >= M_PI / 2) return {box, Limit::box};
     const double each = fz_ * std::cos(phi_);
     double left = std::max(0.0, fz), cone = 0;
@@ -381,9 +379,11 @@ class Diagnosis {
       arms[i] = k_ ? ((*k_)[i] ? y : x) : std::max(x, y);
     }
     std::sort(arms.begin(), arms.end(), std::greater<>());
+    double box = 0;
+    for (double a : arms) box += fy_ * a;
     const std::optional<Beyond> b = scan(
         [&](const Vector6& w) {
-          return std::pair{std::abs(w[5]), yaw_bound(w[2], arms)};
+          return std::pair{std::abs(w[5]), yaw_bound(w[2], arms, box)};
         },
         fy_ * s_.spacing_m());
     if (!b) return;

@@ -51,12 +51,6 @@ Config sample_config(int i, int n) {
   return k;
 }
 
-bool is_exhaustive(search::Method m) {
-  return m == search::Method::exhaustive || m == search::Method::exhaustive_rank ||
-         m == search::Method::exhaustive_bound;
-}
-bool is_guided(search::Method m) { return m == search::Method::guided || m == search::Method::guided_rank; }
-
 // Evaluates the samples as the method's batches do until `enough` (given the samples done and
 // the seconds spent so far) and returns the seconds spent, the samples done and their control
 // steps: exhaustive search streams them through an evaluator that streams; guided runs lockstep
@@ -78,7 +72,7 @@ Sampled sample(const Structure& s, search::Evaluator& ev, const search::Options&
     r.most_steps = std::max(r.most_steps, row.run.steps);
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   };
-  if (is_exhaustive(o.method) && ev.streams()) {
+  if (search::is_exhaustive(o.method) && ev.streams()) {
     int taken = 0;
     search::evaluate_row_stream(
         s, ev, skip, o.rank_tol,
@@ -90,7 +84,8 @@ Sampled sample(const Structure& s, search::Evaluator& ev, const search::Options&
         [&](std::uint64_t, search::Row&& row, search::Evaluation&&) { count(row); });
     return r;
   }
-  const int per = is_guided(o.method) ? std::clamp((n + workers - 1) / workers, 1, std::max(1, ev.batch_size())) : 1;
+  const int per =
+      search::is_guided(o.method) ? std::clamp((n + workers - 1) / workers, 1, std::max(1, ev.batch_size())) : 1;
   std::vector<search::Evaluation> evals;
   while (r.done < kSamples && !enough(r)) {
     std::vector<Config> batch;
@@ -108,7 +103,7 @@ SearchEstimate estimate_search(const Structure& s, const search::Evaluator& eval
   // guided works in small batches (4 previews, n flips) between choices made on one thread, so
   // more threads hardly shorten it (f24, budget 2000: 8.7 s of CPU on 2 threads, 6.7 s on 1, and
   // no shorter): its work is counted on one worker.
-  const bool guided = is_guided(o.method);
+  const bool guided = search::is_guided(o.method);
   e.workers = guided ? 1 : std::max(1, workers);
   e.configurations = std::max(0.0, configurations_of(s, o) - resumed);
   e.bounded = o.method == search::Method::exhaustive_bound;

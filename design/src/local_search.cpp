@@ -191,7 +191,7 @@ Visited descend(const experiment::Experiment& task, const Payload& payload, cons
     return v.screenings[a].score() < v.screenings[b].score() ||
            (v.screenings[a].score() == v.screenings[b].score() && a < b);
   };
-  first_start(o);
+  first_start(o);  // refuses constraints no form meets before any seed is screened
   std::vector<std::vector<Cell>> start_forms = start_shapes(o.modules);
   const Seeds seeds = seed_forms(task, o, poll);
   v.seed_forms_screened = seeds.forms_screened;

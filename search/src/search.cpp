@@ -61,13 +61,19 @@ const char* configurations_total_meaning(Method m) {
 
 bool is_exact(Method m) { return m == Method::exhaustive || m == Method::exhaustive_bound; }
 
+bool is_exhaustive(Method m) {
+  return m == Method::exhaustive || m == Method::exhaustive_rank || m == Method::exhaustive_bound;
+}
+
+bool is_guided(Method m) { return m == Method::guided || m == Method::guided_rank; }
+
 bool prunes_singular(Method m) {
   return m == Method::exhaustive_rank || m == Method::subgroup_rank || m == Method::guided_rank;
 }
 
 void Options::validate() const {
   check_ranges(*this);
-  if (budget != 0 && method != Method::guided && method != Method::guided_rank)
+  if (budget != 0 && !is_guided(method))
     throw std::invalid_argument(std::string("budget applies to guided and guided-rank, not ") + to_string(method));
 }
 
@@ -79,7 +85,7 @@ double guided_flights_per_configuration() {
 
 std::string Options::describe() const {
   std::string text = std::string(to_string(method)) + " rank_tol=" + full_precision(rank_tol);
-  if (method == Method::guided || method == Method::guided_rank) text += " rules=" + std::to_string(kGuidedRules);
+  if (is_guided(method)) text += " rules=" + std::to_string(kGuidedRules);
   // A given budget changes which rows exist; the default is left out, so older stamps still match.
   return budget != 0 ? text + " budget=" + std::to_string(budget) : text;
 }
@@ -88,7 +94,7 @@ constexpr int kMaxExhaustiveModules = 40;  // 2^40 ≈ 1.1e12 configurations
 constexpr int kMaxBoundModules = 28;       // its order holds 16 bytes per configuration: 4 GiB at 28
 
 void check_search_size(Method method, int n) {
-  if (method != Method::exhaustive && method != Method::exhaustive_rank && method != Method::exhaustive_bound) return;
+  if (!is_exhaustive(method)) return;
   const bool bounded = method == Method::exhaustive_bound;
   const int limit = bounded ? kMaxBoundModules : kMaxExhaustiveModules;
   if (n <= limit) return;

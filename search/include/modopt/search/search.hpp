@@ -40,6 +40,10 @@ const char* configurations_total_meaning(Method m);
 bool is_exact(Method m);
 // True for the -rank methods, which skip configurations with rank(S(k)) < 6 without simulating.
 bool prunes_singular(Method m);
+// The three families: exhaustive, exhaustive-rank and exhaustive-bound visit all 2^n (Alg. 1);
+// guided and guided-rank work within a budget.
+bool is_exhaustive(Method m);
+bool is_guided(Method m);
 
 // One configuration considered: the summary of its run (run.effort_n_s is NaN unless completed),
 // rank and wall time. The summary is a member, not a base, so that no Row is ever sliced to one.

@@ -329,17 +329,25 @@ class IpoptAllocator final : public Allocator {
       out.message += " (the wrench is reachable: the exact solver found a distribution)";
     }
   }
-  // The box can produce the wrench; the polyhedron around the cone (cone_certificate.hpp) may not.
+  // The box can produce the wrench; the polyhedron around the cone and tangent cuts of the
+  // thrust circle (cone_certificate.hpp) may not.
   void certify_outside_cone(const Vector6& w, Result& out) const {
-    const DualActiveSetResult polyhedron = solve_cone_polyhedron(a_, w, limits_, options_.max_iterations);
-    if (polyhedron.status == Outcome::infeasible) {
+    const ConeProof proof = prove_outside_cone(a_, w, limits_, options_.max_iterations);
+    const std::string cuts =
+        std::to_string(proof.cuts.size()) + (proof.cuts.size() == 1 ? " tangent cut" : " tangent cuts");
+    if (proof.result.status == Outcome::infeasible) {
       out.status = Outcome::infeasible;
       out.message +=
           "; certified by the Farkas direction of the polyhedron around the cone (|Fy_i| <= tan(roll "
-          "limit) Fz_i, Fz_i <= T, |Fy_i| <= T sin(roll limit)): " +
-          polyhedron.message;
+          "limit) Fz_i, Fz_i <= T, |Fy_i| <= T sin(roll limit)" +
+          (proof.cuts.empty() ? std::string() : ", and " + cuts + " of the thrust circle") +
+          "): " + proof.result.message;
+    } else if (proof.in_cone) {
+      out.message += " (the wrench is reachable: the least-norm distribution over the polyhedron around the cone and " +
+                     cuts + " of the thrust circle lies in the cone)";
     } else {
-      out.message += " (no certificate: the box around the cone and the cone's linear part can produce the wrench)";
+      out.message += " (no certificate: the polyhedron around the cone and " + cuts +
+                     " of the thrust circle can produce the wrench)";
     }
   }
 

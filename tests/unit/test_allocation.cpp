@@ -533,6 +533,86 @@ BOOST_AUTO_TEST_CASE(cone_infeasibility_past_the_roll_limit_is_certified) {
   BOOST_TEST(to_string(r.status) == "completed");
 }
 
+// A wrench that the polyhedron around the cone holds but the thrust circles do not: rect:2x5 with
+// alternate modules turned, found by bench_allocation, where ipopt-cone said "solver-failure, no
+// certificate" (an LP over polygons around each module's sector found it infeasible too). Tangent
+// cuts of the thrust circle certify it; the certificate is checked here against the constraints
+// written out again, cuts included. And wherever the cutting planes say "in the cone", their
+// distribution is in the cone, produces the wrench and costs what Ipopt's does.
+BOOST_AUTO_TEST_CASE(tangent_cuts_certify_a_wrench_past_the_thrust_circles) {
+  const Structure s(load_form("rect:2x5"), kParams);
+  const Matrix6X a = allocation_matrix(s, parse_config("1010101010", 10));
+  Vector6 w;
+  w << 0.10526611806957625, 0.10526611806957625, 2.7434575628735187, 0.0025441649578298864, -0.29367613008856486,
+      0.22127589231896314;
+  BOOST_TEST(to_string(solve_cone_polyhedron(a, w, kLimits, 1000).status) == "completed");  // the polyhedron alone
+  const ConeProof proof = prove_outside_cone(a, w, kLimits, 1000);
+  BOOST_TEST_REQUIRE(to_string(proof.result.status) == "infeasible");
+  BOOST_TEST(!proof.cuts.empty());
+  const Eigen::VectorXd& lambda = proof.result.certificate_equalities;
+  const Eigen::VectorXd& mu = proof.result.certificate_inequalities;
+  BOOST_TEST(mu.minCoeff() >= 0.0);
+  const double t = kLimits.tan_roll_max, cap = kLimits.thrust_max * std::sin(kParams.roll_limit_rad);
+  Eigen::VectorXd combination = a.transpose() * lambda;
+  double bound = w.dot(lambda);
+  for (int i = 0; i < 10; ++i) {
+    const double* m = mu.data() + 5 * i;
+    combination[2 * i] += -m[0] + m[1] - m[3] + m[4];
+    combination[2 * i + 1] += t * (m[0] + m[1]) - m[2];
+    bound += -kLimits.thrust_max * m[2] - cap * (m[3] + m[4]);
+  }
+  for (std::size_t k = 0; k < proof.cuts.size(); ++k) {
+    const double m = mu[50 + static_cast<Eigen::Index>(k)];
+    const int i = proof.cuts[k].module;
+    combination[2 * i] -= std::sin(proof.cuts[k].angle_rad) * m;
+    combination[2 * i + 1] -= std::cos(proof.cuts[k].angle_rad) * m;
+    bound -= kLimits.thrust_max * m;
+  }
+  BOOST_TEST(combination.cwiseAbs().maxCoeff() < 1e-9);
+  BOOST_TEST(bound > 1e-9);
+  auto cone = make_allocator(Backend::ipopt_cone, kLimits);
+  cone->set_matrix(a);
+  Result r;
+  cone->solve(w, r);
+  BOOST_TEST(to_string(r.status) == "infeasible", r.message);
+  BOOST_TEST(test::contains(r.message, "tangent cut"), r.message);
+
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int reachable = 0, certified = 0, by_cuts = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(20, [&] { return unit(rng); });
+    Eigen::VectorXd f(20);
+    for (int i = 0; i < 10; ++i) {  // forces about the cone's rim: tilted up to φ, thrust 0.95-1.15 T
+      const double angle = kParams.roll_limit_rad * x[2 * i], size = kLimits.thrust_max * (1.05 + 0.1 * x[2 * i + 1]);
+      f[2 * i] = size * std::sin(angle), f[2 * i + 1] = size * std::cos(angle);
+    }
+    const Vector6 v = a * f;
+    const ConeProof p = prove_outside_cone(a, v, kLimits, 1000);
+    cone->solve(v, r);
+    if (p.result.status == Outcome::infeasible) {
+      ++certified, by_cuts += !p.cuts.empty();
+      BOOST_TEST(to_string(r.status) != "completed", "trial " << trial);
+    } else if (p.in_cone) {
+      ++reachable;
+      BOOST_TEST((a * p.result.x - v).cwiseAbs().maxCoeff() < 1e-9, "trial " << trial);
+      for (int i = 0; i < 10; ++i) {
+        const double fy = p.result.x[2 * i], fz = p.result.x[2 * i + 1];
+        BOOST_TEST(std::hypot(fy, fz) <= kLimits.thrust_max * (1 + 1e-9), "trial " << trial);
+        BOOST_TEST(std::abs(fy) <= kLimits.tan_roll_max * fz * (1 + 1e-9) + 1e-12, "trial " << trial);
+      }
+      if (r.status == Outcome::completed)
+        BOOST_TEST(std::abs(p.result.x.squaredNorm() - r.forces.squaredNorm()) <= 1e-5 * r.forces.squaredNorm(),
+                   "trial " << trial);
+    }
+  }
+  BOOST_TEST(reachable > 20);
+  BOOST_TEST(certified > 20);
+  BOOST_TEST(by_cuts > 10);
+  BOOST_TEST(reachable + certified == 200);  // every wrench decided
+  BOOST_TEST_MESSAGE("reachable " << reachable << " certified " << certified << " by cuts " << by_cuts);
+}
+
 // The certificate's verdict does not depend on the wrench's scale: a wrench 1e-6 outside the cone
 // (Σ Fy = (1 + 1e-6) tan φ_max Σ Fz) was certified at Fz = 1 N and a solver failure at 1e-6 N,
 // where the dual active set's absolute floor of 1e-10 hid the excess. One 1e-6 inside completes.

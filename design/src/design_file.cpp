@@ -5,7 +5,6 @@
 #include "modopt/output_file.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
@@ -118,8 +117,7 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
     throw FileExistsError("design file '" + path + "' exists", /*resumable=*/true);  // each front end names its remedy
   if (fd_ < 0) throw_open_error("cannot open design file", path, errno);
   try {
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
-      throw std::invalid_argument("design file '" + path + "' is being written by another search (it holds the lock)");
+    lock_.emplace(fd_, "design file", path);
     std::string header = std::string(kMagic) + "\n";
     for (const auto& [key, value] : stamp.fields) header += "# " + key + ": " + value + "\n";
     header += kDesignColumns + "\n";

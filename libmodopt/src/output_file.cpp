@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <pthread.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <atomic>
@@ -13,6 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <streambuf>
 #include <vector>
@@ -76,7 +79,66 @@ void remove_temporary_files_and_end(int signal) {
   std::raise(signal);
 }
 
+// The files this process's WriteLocks hold, so that a refusal can say whose lock it met: flock
+// conflicts between two descriptors of one process as between two processes.
+class WritersHere {
+ public:
+  using File = std::pair<dev_t, ino_t>;
+  static bool holds(int fd) {
+    struct stat st {};
+    std::lock_guard<std::mutex> lock(mu());
+    return ::fstat(fd, &st) == 0 && files().count({st.st_dev, st.st_ino}) > 0;
+  }
+  static File add(int fd) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) return {0, 0};
+    std::lock_guard<std::mutex> lock(mu());
+    files().insert({st.st_dev, st.st_ino});
+    return {st.st_dev, st.st_ino};
+  }
+  static void remove(const File& file) {
+    std::lock_guard<std::mutex> lock(mu());
+    files().erase(file);
+  }
+
+ private:
+  static std::mutex& mu() {
+    static std::mutex m;
+    return m;
+  }
+  static std::set<File>& files() {
+    static std::set<File> f;
+    return f;
+  }
+};
+
 }  // namespace
+
+WriteLock::WriteLock(int fd, const std::string& what, const std::string& path) {
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+    throw std::invalid_argument(what + " '" + path + "' is being written by " +
+                                (WritersHere::holds(fd) ? "another writer in this process"
+                                                        : "another process (it holds the lock)"));
+  file_ = WritersHere::add(fd);
+}
+
+WriteLock::~WriteLock() {
+  if (file_.second != 0) WritersHere::remove(file_);
+  if (own_fd_ >= 0) ::close(own_fd_);
+}
+
+std::unique_ptr<WriteLock> WriteLock::of_existing(const std::string& path, const std::string& what) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return nullptr;
+  try {
+    auto lock = std::make_unique<WriteLock>(fd, what, path);
+    lock->own_fd_ = fd;
+    return lock;
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+}
 
 ResumeNote::ResumeNote(const std::string& path) {
   resume_note_length = 0;
@@ -172,6 +234,7 @@ class DescriptorBuffer : public std::streambuf {
 AtomicFile::AtomicFile(const std::string& path, bool replace) : path_(path), replace_(replace) {
   require_regular_or_absent(path, "output file");
   if (!replace && !describe_path(path).empty()) throw FileExistsError("'" + path + "' exists", false);
+  if (replace) replaced_ = WriteLock::of_existing(path, "output file");
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -207,6 +270,7 @@ void AtomicFile::commit() {
     if (errno == EEXIST) throw FileExistsError("'" + path_ + "' exists", false);
     throw_open_error("cannot write", path_, errno);
   }
+  if (replace_ && !replaced_) replaced_ = WriteLock::of_existing(path_, "output file");  // one made since
   if (!replace_) {
     ::unlink(temp_.c_str());
   } else if (::rename(temp_.c_str(), path_.c_str()) != 0) {

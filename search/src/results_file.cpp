@@ -5,7 +5,6 @@
 #include "modopt/output_file.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
@@ -14,8 +13,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <mutex>
-#include <set>
 #include <stdexcept>
 
 namespace modopt::search {
@@ -81,38 +78,6 @@ class LineReader {
   const std::string& path_;
 };
 
-// The results files that this process's writers hold, so that a refusal can say whose lock it
-// met: flock conflicts between two descriptors of one process as between two processes.
-class WritersHere {
- public:
-  using File = std::pair<dev_t, ino_t>;
-  static bool holds(const struct stat& st) {
-    std::lock_guard<std::mutex> lock(mu());
-    return files().count({st.st_dev, st.st_ino}) > 0;
-  }
-  static File add(int fd) {
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) return {0, 0};
-    std::lock_guard<std::mutex> lock(mu());
-    files().insert({st.st_dev, st.st_ino});
-    return {st.st_dev, st.st_ino};
-  }
-  static void remove(const File& file) {
-    std::lock_guard<std::mutex> lock(mu());
-    files().erase(file);
-  }
-
- private:
-  static std::mutex& mu() {
-    static std::mutex m;
-    return m;
-  }
-  static std::set<File>& files() {
-    static std::set<File> f;
-    return f;
-  }
-};
-
 }  // namespace
 
 ResultsStamp structure_stamp(const Structure& s) {
@@ -154,13 +119,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
   fd_.fd = ::open(path.c_str(), (resume ? O_RDWR : O_WRONLY) | create | O_CLOEXEC, 0644);
   if (fd_.fd < 0 && errno == EEXIST) throw FileExistsError("results file '" + path + "' exists", true);
   if (fd_.fd < 0) throw_open_error("cannot open results file", path, errno);  // EROFS, ENOSPC: IoError
-  if (::flock(fd_.fd, LOCK_EX | LOCK_NB) != 0) {
-    struct stat held {};
-    const bool here = ::fstat(fd_.fd, &held) == 0 && WritersHere::holds(held);
-    throw std::invalid_argument("results file '" + path + "' is being written by " +
-                                (here ? "another search in this process" : "another process (it holds the lock)"));
-  }
-  fd_.file = WritersHere::add(fd_.fd);
+  lock_.emplace(fd_.fd, "results file", path);
   std::string header = kMagic + std::string("\n");
   header += stamp_text(stamp);
   header += std::string(kResultsColumns) + "\n";
@@ -236,7 +195,6 @@ std::vector<Row> ResultsWriter::rows() const {
 }
 
 ResultsWriter::Descriptor::~Descriptor() {
-  if (file.second != 0) WritersHere::remove(file);
   if (fd >= 0) ::close(fd);  // releases the lock
 }
 

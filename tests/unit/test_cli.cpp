@@ -393,6 +393,26 @@ BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
   std::remove(path.c_str());
 }
 
+// Every command that writes an --out file takes the lock a search's results file holds: a file
+// another process is writing (flock(1) holds it, as a running search would) is not replaced.
+BOOST_AUTO_TEST_CASE(no_out_file_replaces_a_held_file) {
+  const std::string path = scratch_path("held_by_search.csv");
+  for (const char* command :
+       {"simulate --form rect:2x3 --config 001110 --trajectory hover:0.1", "loads --form rect:2x3 --config 001110 "
+        "--trajectory hover:0.1", "draw --form rect:2x3", "search --form rect:2x3 --trajectory hover:0.1 --quiet",
+        "design --modules 3 --method exact --trajectory hover:0.1"}) {
+    { std::ofstream(path) << "rows of a running search\n"; }
+    const auto r = run_shell("flock -n " + path + " \"$MODOPT\" " + std::string(command) + " --out " + path + " --overwrite");
+    BOOST_TEST(r.exit_code == 2, command << " -> " << r.out);
+    BOOST_TEST(contains(r.out, "is being written by another process (it holds the lock)"), command << " -> " << r.out);
+    std::ifstream in(path);
+    std::string first;
+    std::getline(in, first);
+    BOOST_TEST(first == "rows of a running search", command);
+  }
+  std::remove(path.c_str());
+}
+
 BOOST_AUTO_TEST_CASE(draw_overwrite_needs_out) {
   expect_usage_errors("draw --form rect:2x5 ", {{"--overwrite", "--overwrite requires --out"}});
 }

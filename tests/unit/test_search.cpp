@@ -819,7 +819,7 @@ BOOST_FIXTURE_TEST_CASE(a_second_writer_of_the_same_file_is_refused, Fixture) {
     search::ResultsWriter second(path, stamp, true, false);
     BOOST_ERROR("a second writer was accepted");
   } catch (const std::invalid_argument& e) {
-    BOOST_TEST(test::contains(e.what(), "is being written by another search in this process"), e.what());
+    BOOST_TEST(test::contains(e.what(), "is being written by another writer in this process"), e.what());
   }
   std::remove(path.c_str());
 }

@@ -6,9 +6,11 @@
 // storage itself (a read-only file system, a full disk, an I/O error), which is IoError.
 // AtomicFile writes a whole file at once: into a temporary file in the same directory, renamed
 // into place only when complete, so a full disk or a kill never leaves a cut or empty file.
+#include <sys/types.h>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 
 namespace modopt {
 
@@ -45,10 +47,33 @@ class ResumeNote {
   ResumeNote& operator=(const ResumeNote&) = delete;
 };
 
+// The exclusive flock(2) of every file modopt writes, held while it writes it: a second writer of
+// the same file (another process, or another writer in this one) is refused instead of
+// interleaving rows or replacing the file under the first (results and design files hold it on
+// their descriptor; AtomicFile on the file it is about to replace).
+class WriteLock {
+ public:
+  // Locks fd, open on path, which stays the caller's to close (closing releases the lock).
+  // Throws std::invalid_argument "<what> '<path>' is being written by another process (it holds
+  // the lock)", or "by another writer in this process".
+  WriteLock(int fd, const std::string& what, const std::string& path);
+  WriteLock(const WriteLock&) = delete;
+  WriteLock& operator=(const WriteLock&) = delete;
+  ~WriteLock();
+  // The lock of the file now at path, opened for it and held until destruction; null when
+  // nothing readable is there (nothing to take it from). Throws as the constructor does.
+  static std::unique_ptr<WriteLock> of_existing(const std::string& path, const std::string& what);
+
+ private:
+  int own_fd_ = -1;                    // of_existing's descriptor
+  std::pair<dev_t, ino_t> file_{0, 0};  // registered as written by this process
+};
+
 class AtomicFile {
  public:
   // Opens a temporary file beside path; throws as throw_open_error does ("cannot write").
-  // With replace false, an existing path is refused now and again when committing.
+  // With replace false, an existing path is refused now and again when committing. The file it
+  // replaces is locked (WriteLock) now and when committing: a file another writer holds is refused.
   AtomicFile(const std::string& path, bool replace);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -62,6 +87,7 @@ class AtomicFile {
   std::string path_, temp_;
   int slot_ = -1;  // in the table that remove_temporary_files() empties; -1 when it was full
   bool replace_, committed_ = false;
+  std::unique_ptr<WriteLock> replaced_;  // the lock of the file at path, when there is one
   std::unique_ptr<DescriptorBuffer> buffer_;
   std::ostream out_{nullptr};
 };

@@ -13,6 +13,7 @@
 #include "modopt/output_file.hpp"
 #include "modopt/search/results_file.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@ class DesignFile {
   std::string path_;
   ResumeNote note_;  // an interrupted CLI says that --resume continues the file
   int fd_ = -1;
+  std::optional<WriteLock> lock_;  // on fd_
   std::vector<Design> resumed_;
 };
 

@@ -13,6 +13,7 @@
 #include "modopt/search/search.hpp"
 
 #include <sys/types.h>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,12 +58,12 @@ class ResultsWriter {
   // Closes (and so unlocks) on every exit, including a constructor that throws.
   struct Descriptor {
     int fd = -1;
-    std::pair<dev_t, ino_t> file{0, 0};  // registered as written by this process once locked
     ~Descriptor();
   };
   std::string path_;
   ResumeNote note_;  // an interrupted CLI says that --resume continues the file
   Descriptor fd_;
+  std::optional<WriteLock> lock_;  // on fd_, released before it closes
   off_t rows_begin_ = 0, rows_end_ = 0;  // the resumed rows' bytes
   long resumed_ = 0;
   bool margins_ = true;

@@ -2,9 +2,9 @@
 // peak utilisation per dock and when, peak force and moment per straight cut, the worst dock.
 #include "commands.hpp"
 #include "common.hpp"
-#include "flight_stamp.hpp"
 #include "modopt/errors.hpp"
 #include "modopt/experiment/dock_flight.hpp"
+#include "modopt/experiment/report.hpp"
 #include "modopt/output_file.hpp"
 
 #include <algorithm>
@@ -42,7 +42,7 @@ void run(const LoadsOptions& o) {
   if (!o.out.empty()) {
     AtomicFile csv(o.out, o.overwrite);  // in place only once complete (output_file.hpp)
     // simulate --out's stamp, and the magnets always (the module line has them only off their defaults).
-    search::ResultsStamp stamp = flight_stamp(s, o.config, *trajectory, options);
+    search::ResultsStamp stamp = experiment::flight_stamp(s, o.config, *trajectory, options);
     stamp.fields.push_back({"dock", dock.describe()});
     csv.stream() << kSeriesMagic << '\n' << search::stamp_text(stamp) << std::setprecision(10) << "t_s";
     for (const Dock& d : rec.docks()) csv.stream() << ",dock_" << d.first << "_" << d.second;

@@ -97,7 +97,7 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
   for (const search::Row& row : top.rows())
     if (row.bits == r.best_config) best = &row;
   if (o.form.json) {
-    nlohmann::json summary = experiment::to_json(r, s, in.evaluator->signature(), so.threads);
+    nlohmann::json summary = experiment::to_json(r, s, in.stamp(), so.threads);
     summary["workers"] = so.threads + (remote ? remote->threads() : 0);
     summary["best_row"] = best ? experiment::to_json(*best) : nlohmann::json();
     if (o.top) summary["top"] = experiment::top_json(top.rows(), accuracy, experiment::top_scope(r, s.size()));
@@ -110,8 +110,9 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
 }
 
 void run(const SearchCliOptions& o) {
-  if (o.experiment.print) {
-    std::cout << experiment::experiment_to_json(search_experiment(o, 1));
+  if (o.experiment.print) {  // what the run would refuse is refused, with its message
+    const experiment::Experiment e = search_experiment(o, 1);
+    std::cout << experiment::experiment_to_json(experiment::as_run(e, *experiment::prepare_search(e).structure));
     return;
   }
   experiment::PreparedSearch in;
@@ -126,7 +127,7 @@ void register_search(CLI::App& app) {
   auto opt = std::make_shared<SearchCliOptions>();
   auto* cmd = app.add_subcommand("search", "find the configuration with the least control effort (Sec. IV)");
   add_form_options(*cmd, opt->form, /*required=*/false);
-  add_param_options(*cmd, opt->params);
+  add_param_options(*cmd, opt->params, /*over_experiment=*/true);
   add_experiment_options(*cmd, opt->experiment);
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--wrenches", opt->wrenches, "task as a CSV of wrenches fx,fy,fz,mx,my,mz (instead of a trajectory)");

@@ -1,7 +1,6 @@
 // `modopt simulate`: fly one configuration along a trajectory; time series CSV and a summary.
 #include "commands.hpp"
 #include "common.hpp"
-#include "flight_stamp.hpp"
 #include "margins_text.hpp"
 #include "modopt/experiment/report.hpp"
 #include "modopt/search/results_file.hpp"
@@ -72,22 +71,26 @@ void run(const SimulateOptions& o) {
     throw std::invalid_argument(
         "simulate flies a trajectory; the --experiment file's \"wrenches\" is a wrench-set "
         "task, which modopt search takes");
+  if (!o.experiment.print && e.config.empty())
+    throw std::invalid_argument("--config is required (or an --experiment file's \"config\")");
+  // Each check of the run, --print-experiment's too: it refuses what the run refuses.
+  const Structure s = experiment::make_structure(e);
+  const Config k = e.config.empty() ? Config{} : parse_config(e.config, s.size());
+  const auto trajectory = load_trajectory(e.trajectory);
+  e = experiment::as_run(std::move(e), s);
+  const simulation::Options& options = e.simulation;
+  simulation::require_task_spans_a_control_period(*trajectory, options);
   if (o.experiment.print) {
     std::cout << experiment::experiment_to_json(e);
     return;
   }
-  if (e.config.empty()) throw std::invalid_argument("--config is required (or an --experiment file's \"config\")");
-  const Structure s = experiment::make_structure(e);
-  const Config k = parse_config(e.config, s.size());
-  const auto trajectory = load_trajectory(e.trajectory);
-  const simulation::Options& options = e.simulation;
-  simulation::require_task_spans_a_control_period(*trajectory, options);
   simulation::Simulator sim(s, *trajectory, options);
   std::unique_ptr<AtomicFile> csv;  // in place only once complete
   std::unique_ptr<CsvSeries> series;
   if (!o.out.empty()) {
     csv = std::make_unique<AtomicFile>(o.out, o.overwrite);
-    series = std::make_unique<CsvSeries>(csv->stream(), flight_stamp(s, e.config, *trajectory, options), s.size());
+    series = std::make_unique<CsvSeries>(csv->stream(), experiment::flight_stamp(s, e.config, *trajectory, options),
+                                         s.size());
   }
   const simulation::Result r = sim.run(k, std::numeric_limits<double>::infinity(), series.get());
   if (csv) csv->commit();
@@ -132,7 +135,7 @@ void register_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "fly one configuration along a trajectory (closed loop, Fig. 4)");
   add_form_options(*cmd, opt->form, /*required=*/false);
-  add_param_options(*cmd, opt->params);
+  add_param_options(*cmd, opt->params, /*over_experiment=*/true);
   add_experiment_options(*cmd, opt->experiment);
   add_simulation_options(*cmd, opt->sim);
   cmd->add_option("--config", opt->config,

@@ -15,7 +15,7 @@ void add_form_options(CLI::App& app, FormOptions& options, bool required) {
   app.add_flag("--json", options.json, "print one JSON object on stdout");
 }
 
-void add_param_options(CLI::App& app, ParamOptions& options) {
+void add_param_options(CLI::App& app, ParamOptions& options, bool over_experiment) {
   std::string keys;
   for (const FieldDoc& d : field_docs(ParameterSet{})) keys += (keys.empty() ? "" : ", ") + d.name;
   std::string presets;
@@ -24,9 +24,10 @@ void add_param_options(CLI::App& app, ParamOptions& options) {
       "--params", options.params_file,
       "a preset (" + presets +
           "; docs/conventions.md) or a JSON file overriding module parameters and gains, by name (\"controller.kp\" is "
-          "{\"controller\": {\"kp\": ...}}; over an --experiment a file changes only what it names, a preset replaces "
-          "them all): " +
-          keys);
+          "{\"controller\": {\"kp\": ...}}" +
+          (over_experiment ? "; over an --experiment a file changes only what it names, a preset replaces them all"
+                           : "") +
+          "): " + keys);
   app.add_option("--payload", options.payload,
                  "point masses carried: a JSON file (or the list itself) [{\"mass_kg\": 0.02, \"cell\": [col, row] or "
                  "\"position_m\": [x, y, 0], \"inertia_kg_m2\": [Ixx, Iyy, Izz]}, ...] (docs/payload.md)");

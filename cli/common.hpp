@@ -31,7 +31,8 @@ struct ParamOptions {
   std::string params_file;
   std::string payload;  // --payload FILE or LIST (payload.hpp)
 };
-void add_param_options(CLI::App& app, ParamOptions& options);
+// over_experiment: the command takes --experiment too, and --params' help says how they combine.
+void add_param_options(CLI::App& app, ParamOptions& options, bool over_experiment = false);
 ParameterSet load_parameters(const ParamOptions& options);
 
 // Options shared by simulate and search, each set only when given: it then overrides the

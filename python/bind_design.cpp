@@ -20,7 +20,7 @@ py::dict run(int modules, py::object trajectory, py::object wrenches, const std:
   experiment::Experiment task;
   task.search.threads = threads.is_none() ? experiment::machine_cores() : threads.cast<int>();
   task.search.budget = budget;
-  if (!module.is_none()) task.module = to_params(module);
+  if (!module.is_none()) task.module = to_params(module, {"module", "design()'s module", "design()"});
   if (is_payload_data(payload)) task.payload = payload_text(payload);  // as the experiment keeps a list
   else if (!payload.is_none()) task.payload = to_path(payload, "payload");
   task.simulation = to_simulation_options(kwargs);

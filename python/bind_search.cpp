@@ -16,6 +16,7 @@
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
 
 namespace modopt::python {
@@ -56,6 +57,12 @@ std::optional<std::size_t> to_top(py::handle top) {
 // written, under the GIL.
 py::dict run_prepared(const experiment::Experiment& e, const experiment::PreparedSearch& p, py::object out, bool resume,
                       bool overwrite, py::object progress, py::handle top_count, bool keep_rows, py::object on_row) {
+  // Refused before the results file is touched, as the command line refuses --overwrite without --out.
+  if (overwrite && out.is_none()) throw std::invalid_argument("overwrite needs out=FILE");
+  for (const auto& [name, callback] : {std::pair<const char*, py::handle>{"progress", progress}, {"on_row", on_row}})
+    if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
+      throw py::type_error(std::string(name) + " must be None or a callable, got " +
+                           py::repr(callback).cast<std::string>().substr(0, 80));
   const std::optional<std::size_t> top_k = to_top(top_count);
   experiment::TopRows top(top_k.value_or(0));
   experiment::SearchRun run;
@@ -113,7 +120,7 @@ py::dict run_prepared(const experiment::Experiment& e, const experiment::Prepare
     r = experiment::run_search(p, run);
   }
   if (pending) throw *pending;  // every row was resumed, none new: raise it now
-  py::dict d = to_python(experiment::to_json(r, *p.structure, p.evaluator->signature(), p.options.threads));
+  py::dict d = to_python(experiment::to_json(r, *p.structure, p.stamp(), p.options.threads));
   if (keep_rows) {
     py::list row_list;
     for (const auto& row : rows) row_list.append(to_python(experiment::to_json(row)));
@@ -125,10 +132,34 @@ py::dict run_prepared(const experiment::Experiment& e, const experiment::Prepare
   return d;
 }
 
+// search()'s own keywords, in its signature's order.
+const std::vector<std::string> kSearchKeywords = {"trajectory", "method",   "threads",  "out",    "resume",
+                                                  "overwrite",  "progress", "rank_tol", "budget", "wrenches",
+                                                  "top",        "rows",     "on_row"};
+
+// A keyword that is neither search()'s nor a simulation option is named as an unknown search
+// option, with both lists (it was told "unknown simulation option", listing only those).
+void refuse_unknown_keywords(const py::kwargs& kwargs) {
+  std::vector<std::string> simulation_keywords;
+  for (const FieldDoc& d : field_docs(simulation::Options{})) {
+    const std::string top = d.name.substr(0, d.name.find('.'));
+    if (std::find(simulation_keywords.begin(), simulation_keywords.end(), top) == simulation_keywords.end())
+      simulation_keywords.push_back(top);
+  }
+  for (const auto& item : kwargs) {
+    const std::string name = py::str(item.first).cast<std::string>();
+    if (std::find(simulation_keywords.begin(), simulation_keywords.end(), name) == simulation_keywords.end())
+      throw std::invalid_argument("unknown search option \"" + name +
+                                  "\" (search keywords: " + join_names(kSearchKeywords) +
+                                  "; simulation options: " + join_names(simulation_keywords) + ")");
+  }
+}
+
 py::dict run(const Structure& s, py::object trajectory, py::object method, py::object threads, py::object out,
              bool resume, bool overwrite, py::object progress, py::object rank_tol, py::object budget,
              py::object wrenches, py::object top, bool keep_rows, py::object on_row, const py::kwargs& kwargs) {
   // Everything is validated before the results file is touched, as on the command line.
+  refuse_unknown_keywords(kwargs);
   experiment::Experiment e = experiment::machine_defaults();
   py::dict settings;
   settings["method"] = method, settings["rank_tol"] = rank_tol, settings["budget"] = budget;
@@ -141,7 +172,9 @@ py::dict run(const Structure& s, py::object trajectory, py::object method, py::o
 
 experiment::Experiment experiment_from_dict(py::handle d) {
   const std::string text = json_text(d, "experiment");  // numpy values as in Structure's payload
-  return experiment::experiment_from_json(text, "experiment", experiment::machine_defaults());
+  // Its relative paths are taken now, as --print-experiment writes them: a later chdir changes nothing.
+  return experiment::with_absolute_paths(
+      experiment::experiment_from_json(text, "experiment", experiment::machine_defaults()));
 }
 
 }  // namespace
@@ -199,7 +232,8 @@ void bind_search(py::module_& m) {
           py::init([](py::object d) { return d.is_none() ? experiment::machine_defaults() : experiment_from_dict(d); }),
           py::arg("settings") = py::none(),
           "From a dict of settings (as to_dict() gives); None: the defaults. Without search.threads, the\n"
-          "cores, as `modopt search --experiment` takes them.")
+          "cores, as `modopt search --experiment` takes them. A relative file path is taken from the current\n"
+          "directory now, as --print-experiment writes it.")
       .def_static(
           "from_file",
           [](py::object path) {

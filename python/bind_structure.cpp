@@ -114,6 +114,11 @@ void bind_structure(py::module_& m) {
                                        {static_cast<py::ssize_t>(sizeof(Cell)), sizeof(int)}, self);
           },
           "(n, 2) int32 read-only view: grid (col, row) of module i, col along +x and row along +y of S.")
+      .def_property_readonly(
+          "never_fully_actuated", [](const Form& f) { return !actuation_limit_reason(f).empty(); },
+          "True when no configuration of the form reaches rank 6, whatever k (bool; `modopt form --json`).")
+      .def_property_readonly("reason", &actuation_limit_reason,
+                             "Why it is never fully actuated, or '' (str; `modopt form --json`'s reason).")
       .def("draw", &draw_form, "The top view as text, with module indices (str).")
       .def("__repr__",
            [](const Form& f) { return "modopt.Form('" + f.name + "', n=" + std::to_string(f.size()) + ")"; });

@@ -144,27 +144,28 @@ Form to_form(py::handle value) {
   throw std::invalid_argument("a form is a modopt.Form, a form file or a spec (line:N, rect:RxC, square:N, ...)");
 }
 
-// A structure holds module parameters only: gains it would drop are refused, not ignored.
-[[noreturn]] void refuse_gains(const std::string& params) {
-  throw std::invalid_argument(params +
-                              " also sets controller or roll gains, which a Structure does not hold: pass them to "
-                              "simulate() or search() as the keywords gains={...} and roll_gains={...}");
+// Module parameters hold no gains: gains a caller would drop are refused, not ignored, naming
+// where they go.
+[[noreturn]] void refuse_gains(const std::string& given, const ParamsKeyword& keyword) {
+  throw std::invalid_argument(given + " also sets controller or roll gains, which " + keyword.holder +
+                              " does not hold: pass them to " + keyword.gains_go_to +
+                              " as the keywords gains={...} and roll_gains={...}");
 }
 
-ModuleParams to_params(py::handle value) {
+ModuleParams to_params(py::handle value, const ParamsKeyword& keyword) {
   ModuleParams p;
   if (value.is_none()) return p;
   if (!py::isinstance<py::dict>(value)) {  // a preset name or a parameter file, as --params takes
-    const std::string name = py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, "params");
+    const std::string name = py::isinstance<py::str>(value) ? value.cast<std::string>() : to_path(value, keyword.name);
     const ParameterSet set = load_parameter_file(name);
     if (describe_fields(set.controller) != describe_fields(ControllerGains{}) ||
         describe_fields(set.roll) != describe_fields(RollGains{}))
-      refuse_gains("params '" + name + "'");
+      refuse_gains(keyword.name + " '" + name + "'", keyword);
     return set.module;
   }
   const py::dict keys = value.cast<py::dict>();
-  if (keys.contains("controller") || keys.contains("roll")) refuse_gains("params");
-  read_fields(p, PySource(value, "params"), "parameter");
+  if (keys.contains("controller") || keys.contains("roll")) refuse_gains(keyword.name, keyword);
+  read_fields(p, PySource(value, keyword.name), "parameter");
   p.validate();
   return p;
 }
@@ -220,7 +221,7 @@ simulation::Options to_simulation_options(const py::kwargs& options) {
   read_fields(s, source, "simulation option");
   simulation::refuse_unused(s.integrator.scheme, source.keys());
   s.validate();
-  return s;
+  return experiment::as_flown(s);
 }
 
 Vector6 to_wrench(py::handle value) {

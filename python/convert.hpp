@@ -61,8 +61,13 @@ void set_task(experiment::Experiment& e, py::handle trajectory, py::handle wrenc
 Config to_config(py::handle value, int n);
 // A Form, or a file or spec for load_form.
 Form to_form(py::handle value);
-// None (the defaults) or a dict of ModuleParams fields (ModuleParams::visit).
-ModuleParams to_params(py::handle value);
+// The keyword that takes module parameters, what holds them and where gains go instead.
+struct ParamsKeyword {
+  std::string name = "params", holder = "a Structure", gains_go_to = "simulate() or search()";
+};
+// None (the defaults), a preset or parameter file, or a dict of ModuleParams fields
+// (ModuleParams::visit); gains among them are refused, naming keyword.gains_go_to.
+ModuleParams to_params(py::handle value, const ParamsKeyword& keyword = {});
 // None (no payload), a payload file (str or os.PathLike) or a list of dicts (payload.hpp); a
 // dict alone is refused as the command line refuses one JSON object.
 Payload to_payload(py::handle value);

@@ -140,13 +140,9 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
     };
     std::string line;
     if (!next_line(line) || line != kMagic) refuse("is not a modopt design results file (v2)");
-    for (const auto& [key, value] : stamp.fields) {
-      const std::string prefix = "# " + key + ": ";
-      if (!next_line(line) || line.compare(0, prefix.size(), prefix) != 0)
-        refuse("has no '" + key + "' stamp line where expected");
-      if (line.substr(prefix.size()) != value)
-        refuse("was written for a different " + key + " (file: " + shortest_numbers(line.substr(prefix.size())) +
-               "; this design: " + shortest_numbers(value) + ")");
+    for (const auto& f : stamp.fields) {
+      if (!next_line(line)) refuse("ends inside its stamp");
+      if (const std::string why = search::stamp_line_mismatch(line, f, "this design"); !why.empty()) refuse(why);
     }
     if (!next_line(line) || line != kDesignColumns) refuse("has no column header after its stamp");
     std::size_t rows_end = at;

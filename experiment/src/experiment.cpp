@@ -86,6 +86,17 @@ Structure make_structure(const Experiment& e) {
   return Structure(load_form(e.form), e.module, e.payload.empty() ? Payload{} : load_payload(e.payload));
 }
 
+simulation::Options as_flown(simulation::Options o) {
+  o.dock_loads = o.measures_docks();
+  return o;
+}
+
+Experiment as_run(Experiment e, const Structure& s) {
+  e.simulation = as_flown(std::move(e.simulation));
+  e.module.spacing_m = s.spacing_m();
+  return e;
+}
+
 Experiment read_experiment(const std::string& text, const std::string& origin, Experiment defaults) {
   nlohmann::json j = parse_json_object(text, origin, "an experiment file is a JSON object of settings");
   if (j.contains("payload") && j["payload"].is_array()) j["payload"] = j["payload"].dump();  // the list, inline
@@ -127,8 +138,10 @@ nlohmann::json experiment_fields(const Experiment& e) {
   return j;
 }
 
-std::string experiment_to_json(const Experiment& e) {
-  return experiment_fields(with_paths_from(e, std::filesystem::current_path().string())).dump(2) + "\n";
+Experiment with_absolute_paths(Experiment e) {
+  return with_paths_from(std::move(e), std::filesystem::current_path().string());
 }
+
+std::string experiment_to_json(const Experiment& e) { return experiment_fields(with_absolute_paths(e)).dump(2) + "\n"; }
 
 }  // namespace modopt::experiment

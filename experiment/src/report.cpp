@@ -28,8 +28,24 @@ nlohmann::json to_json(const search::Row& r) {
   return j;
 }
 
-nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads) {
+search::ResultsStamp flight_stamp(const Structure& s, const std::string& config, const Trajectory& trajectory,
+                                  const simulation::Options& options) {
+  search::ResultsStamp stamp = search::structure_stamp(s);
+  stamp.fields.push_back({"config", config});
+  stamp.fields.push_back({"trajectory", trajectory.signature()});
+  stamp.fields.push_back({"simulation", options.describe()});
+  return stamp;
+}
+
+nlohmann::json to_json(const search::ResultsStamp& stamp) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : stamp.fields) j[key] = value;
+  return j;
+}
+
+nlohmann::json to_json(const search::Result& r, const Structure& s, const search::ResultsStamp& stamp, int threads) {
   const bool found = !r.best_config.empty();
+  const nlohmann::json identity = to_json(stamp);
   return {{"best_config", found ? nlohmann::json(r.best_config) : nlohmann::json()},
           {"best_effort", r.best_effort ? nlohmann::json(*r.best_effort) : nlohmann::json()},
           {"method", search::to_string(r.method)},
@@ -43,7 +59,8 @@ nlohmann::json to_json(const search::Result& r, const Structure& s, const std::s
           {"wall_time_s", r.wall_time_s},
           {"threads", threads},
           {"form", s.form().name},
-          {"task", task},
+          {"task", identity.value("task", "")},
+          {"stamp", identity},
           {"failures", to_json(r.failures)},
           {"static_reasons", to_json(r.static_reasons)},
           {"message", r.message.empty() ? nlohmann::json() : nlohmann::json(r.message)}};
@@ -77,6 +94,8 @@ nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Co
                                                                    DemandKind::trajectory, &k))},
       {"config", to_string(k)},
       {"trajectory", trajectory.name()},
+      {"trajectory_duration_s", trajectory.duration_s()},
+      {"stamp", to_json(flight_stamp(s, to_string(k), trajectory, options))},
       {"integrator", options.integrator.describe()},
       {"allocator", allocation::to_string(options.allocator)},
       {"control_rate_hz", options.control_rate_hz},

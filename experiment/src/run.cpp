@@ -30,19 +30,19 @@ PreparedSearch prepare_search(const Experiment& e, const Structure& structure) {
   search::Options by_default = p.options;
   by_default.budget = 0;
   if (p.options.budget == search::guided_budget(by_default, structure.size())) p.options.budget = 0;
+  search::check_search_size(p.options.method, structure.size());  // before a file or an estimate
   if (!e.wrenches.empty()) {
     p.evaluator = search::make_wrench_set_evaluator(*p.structure, search::load_wrench_set(e.wrenches),
                                                     e.simulation.allocator, e.wrenches, e.simulation.allocation);
   } else {
     p.trajectory = load_trajectory(e.trajectory);
-    p.evaluator = search::make_simulate_evaluator(*p.structure, *p.trajectory, e.simulation);
+    p.evaluator = search::make_simulate_evaluator(*p.structure, *p.trajectory, as_flown(e.simulation));
   }
   return p;
 }
 
 search::Result run_search(const PreparedSearch& p, const SearchRun& run) {
   if (run.resume && run.out.empty()) throw std::invalid_argument("resume needs a results file");
-  search::check_search_size(p.options.method, p.structure->size());  // before a file or an estimate
   search::Options so = p.options;
   so.remote = run.remote;
   so.on_progress = run.on_progress;

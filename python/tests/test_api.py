@@ -106,6 +106,33 @@ def test_bad_input_is_value_error(rect, call, message):
     assert message in str(error.value)
 
 
+def test_search_keywords_are_checked_before_any_row(tmp_path):
+    small = modopt.Structure("rect:2x2")
+    with pytest.raises(ValueError, match='unknown search option "methd"') as error:
+        modopt.search(small, trajectory="hover:0.1", methd="exhaustive")
+    assert "method" in str(error.value) and "budget" in str(error.value) and "integrator" in str(error.value)
+    with pytest.raises(ValueError, match="overwrite needs out=FILE"):
+        modopt.search(small, trajectory="hover:0.1", overwrite=True)
+    out = tmp_path / "none.csv"
+    for keyword in ("progress", "on_row"):
+        with pytest.raises(TypeError, match=keyword + " must be None or a callable, got 5"):
+            modopt.search(small, trajectory="hover:0.1", method="exhaustive", out=out, **{keyword: 5})
+        assert not out.exists()  # refused before the results file was written
+
+
+def test_gains_in_designs_module_are_sent_to_design():
+    with pytest.raises(ValueError, match=r"pass them to design\(\) as the keywords gains="):
+        modopt.design(3, trajectory="hover:0.1", module={"controller": {"kp": 11}})
+
+
+def test_a_form_says_whether_it_is_ever_fully_actuated(cli):
+    for spec in ("line:4", "rect:2x3"):
+        form, printed = modopt.load_form(spec), cli("form", "--form", spec)
+        assert form.never_fully_actuated == printed["never_fully_actuated"]
+        assert form.reason == printed["reason"]
+    assert modopt.load_form("line:4").never_fully_actuated and not modopt.load_form("rect:2x3").never_fully_actuated
+
+
 def test_error_message_equals_the_command_line(cli, rect):
     with pytest.raises(ValueError) as error:
         modopt.rank(rect, "01")

@@ -65,6 +65,20 @@ def test_an_experiment_files_relative_paths_are_its_own(tmp_path, monkeypatch):
     assert e.search(rows=False)["best_config"] is not None
 
 
+def test_a_dicts_relative_paths_are_taken_when_it_is_made(tmp_path, monkeypatch):
+    # They were kept relative, so that a later chdir changed which form the experiment searched.
+    for name, picture in (("a", "###\n.#.\n"), ("b", "#####\n")):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "f.txt").write_text(picture)
+    monkeypatch.chdir(tmp_path / "a")
+    e = modopt.Experiment({"form": "f.txt", "trajectory": "hover:0.1", "search": {"method": "exhaustive"}})
+    assert e.to_dict()["form"] == str(tmp_path / "a" / "f.txt")
+    assert modopt.Experiment({"form": "rect:2x3"}).to_dict()["form"] == "rect:2x3"  # a spec is no path
+    monkeypatch.chdir(tmp_path / "b")
+    assert len(e.search()["rows"]) == 2**4  # a's 4 modules, not b's 5
+    assert e.to_dict()["form"] == str(tmp_path / "a" / "f.txt")
+
+
 def test_a_payload_list_is_a_list_of_dicts_in_to_dict(tmp_path):
     # to_dict() gave a payload list as its JSON text, where --print-experiment gives the list.
     payload = [{"mass_kg": 0.02, "cell": [0, 0]}, {"mass_kg": 0.01, "position_m": [0.1, 0.05, 0.0]}]

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -78,7 +79,96 @@ class LineReader {
   const std::string& path_;
 };
 
+// A stamp value's settings, "key=value" words by name in order; a group's ("docks=(loads=0
+// limit=0.3)") under its owner's name ("docks.loads"), a bare word the value of the setting before
+// it at its depth or of its group's owner, and words before any setting under `lead`.
+std::vector<std::pair<std::string, std::string>> settings_of(const std::string& text, const std::string& lead) {
+  std::vector<std::pair<std::string, std::string>> settings{{lead, ""}};
+  std::vector<std::size_t> owners{0};  // the setting each open group belongs to
+  std::vector<int> depth_of{0};
+  std::string word;
+  const auto append = [&](std::string& value, const std::string& w) { value += (value.empty() ? "" : " ") + w; };
+  const auto take = [&] {
+    if (word.empty()) return;
+    const std::size_t eq = word.find('=');
+    const int depth = static_cast<int>(owners.size()) - 1;
+    if (eq != std::string::npos && eq > 0) {
+      const std::string prefix = depth > 0 ? settings[owners.back()].first + "." : "";
+      settings.push_back({prefix + word.substr(0, eq), word.substr(eq + 1)});
+      depth_of.push_back(depth);
+    } else {
+      append(settings[depth_of.back() == depth ? settings.size() - 1 : owners.back()].second, word);
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ' || c == '[' || c == '(' || c == ']' || c == ')') take();
+    else word += c;
+    if (c == '[' || c == '(') owners.push_back(settings.size() - 1);
+    if ((c == ']' || c == ')') && owners.size() > 1) owners.pop_back();
+  }
+  take();
+  return settings;
+}
+
+// "name: file A, this search B" for each setting that differs, in the file's order, at most three.
+std::string differing_settings(const std::string& file, const std::string& ours, const std::string& lead,
+                               const std::string& run) {
+  const auto in_file = settings_of(file, lead), here = settings_of(ours, lead);
+  const auto find = [](const std::vector<std::pair<std::string, std::string>>& list, const std::string& name) {
+    for (const auto& [key, value] : list)
+      if (key == name) return value.empty() ? std::string("(none)") : value;
+    return std::string("none");
+  };
+  std::vector<std::string> names;
+  for (const auto* list : {&in_file, &here})
+    for (const auto& entry : *list)
+      if (std::find(names.begin(), names.end(), entry.first) == names.end()) names.push_back(entry.first);
+  std::string said;
+  int count = 0;
+  for (const std::string& name : names) {
+    const std::string a = find(in_file, name), b = find(here, name);
+    if (a == b || (a == "none" && b == "(none)") || (a == "(none)" && b == "none")) continue;  // a group's owner
+    if (++count > 3) return said + "; ...";
+    said += (said.empty() ? "" : "; ") + name + ": file " + shortest_numbers(a.substr(0, 80)) + ", " + run + " " +
+            shortest_numbers(b.substr(0, 80));
+  }
+  return said;
+}
+
+// A stamp value as this version writes it: a task line written before a dock limit implied the
+// dock loads said "docks=(loads=0 limit=U)" for the runs now stamped loads=1 (the same rows), so
+// such a file resumes. A line with loads=0 has a limit: without one no docks are stamped.
+std::string as_stamped_now(std::string value) {
+  const std::string before = " docks=(loads=0 limit=";
+  if (const std::size_t at = value.find(before); at != std::string::npos)
+    value.replace(at, before.size(), " docks=(loads=1 limit=");
+  return value;
+}
+
 }  // namespace
+
+std::string stamp_line_mismatch(const std::string& line, const std::pair<std::string, std::string>& field,
+                                const std::string& run) {
+  const std::string prefix = "# " + field.first + ": ";
+  if (line.compare(0, prefix.size(), prefix) != 0) {
+    // The payload line is the one stamp line a file may lack (an unloaded structure's).
+    const std::string payload = "# payload: ";
+    if (line.compare(0, payload.size(), payload) == 0)
+      return "was written with a payload (" + shortest_numbers(line.substr(payload.size(), 200)) + "); " + run +
+             " carries none";
+    if (field.first == "payload")
+      return "was written without a payload; " + run + " carries one (" +
+             shortest_numbers(field.second.substr(0, 200)) + ")";
+    return "has no '" + field.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")";
+  }
+  const std::string value = line.substr(prefix.size());
+  if (as_stamped_now(value) == field.second) return "";
+  const std::string settings = differing_settings(value, field.second, field.first, run);
+  // The stamp's numbers at full precision, quoted as the user wrote them (0.03, not 0.029999999999999999).
+  return "was written for a different " + field.first + (settings.empty() ? "" : ": " + settings) +
+         " (file: " + shortest_numbers(value) + "; " + run + ": " + shortest_numbers(field.second) + ")";
+}
 
 ResultsStamp structure_stamp(const Structure& s) {
   char spacing[40];
@@ -130,23 +220,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsStamp& stamp,
     auto refuse = [&](const std::string& why) { throw std::invalid_argument("cannot resume: '" + path + "' " + why); };
     if (!in.next(line) || line != kMagic) refuse("is not a modopt search results file (v2)");
     for (const auto& f : stamp.fields) {
-      const std::string expected = stamp_line(f), prefix = "# " + f.first + ": ";
       if (!in.next(line)) refuse("ends inside its stamp");
-      if (line.compare(0, prefix.size(), prefix) != 0) {
-        // The payload line is the one stamp line a file may lack (an unloaded structure's).
-        const std::string payload = "# payload: ";
-        if (line.compare(0, payload.size(), payload) == 0)
-          refuse("was written with a payload (" + shortest_numbers(line.substr(payload.size(), 200)) +
-                 "); this search carries none");
-        if (f.first == "payload")
-          refuse("was written without a payload; this search carries one (" +
-                 shortest_numbers(f.second.substr(0, 200)) + ")");
-        refuse("has no '" + f.first + "' stamp line where expected (found \"" + line.substr(0, 200) + "\")");
-      }
-      // The stamp's numbers at full precision, quoted as the user wrote them (0.03, not 0.029999999999999999).
-      if (line != expected)
-        refuse("was written for a different " + f.first + " (file: " + shortest_numbers(line.substr(prefix.size())) +
-               "; this search: " + shortest_numbers(f.second) + ")");
+      if (const std::string why = stamp_line_mismatch(line, f, "this search"); !why.empty()) refuse(why);
     }
     if (!in.next(line) || (line != kResultsColumns && line != kResultsColumnsWithoutMargins))
       refuse("has no column header after its stamp");

@@ -115,6 +115,17 @@ BOOST_AUTO_TEST_CASE(every_subcommand_has_help) {
   }
 }
 
+// --params' help says how it combines with --experiment only where the command takes one.
+BOOST_AUTO_TEST_CASE(params_help_mentions_experiment_only_where_there_is_one) {
+  for (const std::string sub : {"rank", "allocate", "draw", "loads", "design", "subgroups", "search", "simulate"}) {
+    const auto r = run_cli(sub + " --help");
+    BOOST_TEST(r.exit_code == 0, sub);
+    const bool takes_experiment = sub == "search" || sub == "simulate";
+    BOOST_TEST(contains(r.out, "--experiment") == takes_experiment, sub);
+    BOOST_TEST(contains(r.out, "over an --experiment a file changes only what it names") == takes_experiment, sub);
+  }
+}
+
 // Exit codes: 0 success, 1 negative outcome, 2 bad input or usage, 3 I/O or internal failure.
 BOOST_AUTO_TEST_CASE(exit_codes_tell_outcomes_from_errors) {
   const std::pair<const char*, int> cases[] = {
@@ -397,12 +408,14 @@ BOOST_AUTO_TEST_CASE(a_held_results_file_names_its_holder) {
 // another process is writing (flock(1) holds it, as a running search would) is not replaced.
 BOOST_AUTO_TEST_CASE(no_out_file_replaces_a_held_file) {
   const std::string path = scratch_path("held_by_search.csv");
-  for (const char* command :
-       {"simulate --form rect:2x3 --config 001110 --trajectory hover:0.1", "loads --form rect:2x3 --config 001110 "
-        "--trajectory hover:0.1", "draw --form rect:2x3", "search --form rect:2x3 --trajectory hover:0.1 --quiet",
-        "design --modules 3 --method exact --trajectory hover:0.1"}) {
+  for (const char* command : {"simulate --form rect:2x3 --config 001110 --trajectory hover:0.1",
+                              "loads --form rect:2x3 --config 001110 "
+                              "--trajectory hover:0.1",
+                              "draw --form rect:2x3", "search --form rect:2x3 --trajectory hover:0.1 --quiet",
+                              "design --modules 3 --method exact --trajectory hover:0.1"}) {
     { std::ofstream(path) << "rows of a running search\n"; }
-    const auto r = run_shell("flock -n " + path + " \"$MODOPT\" " + std::string(command) + " --out " + path + " --overwrite");
+    const auto r =
+        run_shell("flock -n " + path + " \"$MODOPT\" " + std::string(command) + " --out " + path + " --overwrite");
     BOOST_TEST(r.exit_code == 2, command << " -> " << r.out);
     BOOST_TEST(contains(r.out, "is being written by another process (it holds the lock)"), command << " -> " << r.out);
     std::ifstream in(path);
@@ -543,9 +556,51 @@ BOOST_AUTO_TEST_CASE(a_payload_mismatch_on_resume_quotes_the_masses_as_written) 
   BOOST_REQUIRE(run_cli(search + " --overwrite --payload '[{\"mass_kg\": 0.03, \"cell\": [0, 0]}]'").exit_code == 0);
   const auto other = run_cli(search + " --resume --payload '[{\"mass_kg\": 0.07, \"cell\": [1, 0]}]'");
   BOOST_TEST(other.exit_code == 2);
-  BOOST_TEST(contains(other.out, "was written for a different payload (file: mass_kg=0.03 cell=0,0"), other.out);
+  BOOST_TEST(contains(other.out,
+                      "was written for a different payload: mass_kg: file 0.03, this search 0.07; cell: "
+                      "file 0,0, this search 1,0 (file: mass_kg=0.03 cell=0,0"),
+             other.out);
   BOOST_TEST(contains(other.out, "; this search: mass_kg=0.07 cell=1,0"), other.out);
   BOOST_TEST(!contains(other.out, "99999"), other.out);
   const auto none = run_cli(search + " --resume");
   BOOST_TEST(contains(none.out, "was written with a payload (mass_kg=0.03 cell=0,0"), none.out);
+}
+
+// A refused resume leads with the settings that differ, not only the two whole stamp lines.
+BOOST_AUTO_TEST_CASE(a_refused_resume_names_the_settings_that_differ) {
+  const std::string csv = scratch_path("settings_differ.csv");
+  const std::string search = "search --form rect:2x2 --trajectory hover:0.2 --method exhaustive --quiet --out " + csv;
+  BOOST_REQUIRE(run_cli(search + " --overwrite").exit_code == 0);
+  for (const auto& [option, said] : std::vector<std::pair<std::string, std::string>>{
+           {"--rate 201", "different task: rate_hz: file 200, this search 201 (file: simulate hover"},
+           {"--dock-loads",
+            "different task: docks.loads: file none, this search 1; docks.limit: file none, this search unset (file:"},
+           {"--split-substeps 3", "different task: integrator.substeps: file 2 rk4, this search 3 rk4 (file:"},
+           {"--allocator ipopt", "different task: allocator: file active-set, this search ipopt (file:"},
+           {"--params <(echo '{\"mass_kg\": 0.05}')", "different module: mass_kg: file 0.04, this search 0.05 (file:"},
+           {"--rank-tol 0.5", "different method: rank_tol: file 1e-09, this search 0.5 (file: exhaustive"}}) {
+    const auto r = run_cli(search + " --resume " + option);
+    BOOST_TEST(r.exit_code == 2, option);
+    BOOST_TEST(contains(r.out, said), option << " -> " << r.out);
+  }
+  std::remove(csv.c_str());
+}
+
+// design says plainly when only the payload's presence differs, as search does; it said the file
+// had "no 'task' stamp line where expected", as if it were cut.
+BOOST_AUTO_TEST_CASE(design_resume_names_a_payload_mismatch) {
+  const std::string loaded = scratch_path("design_payload.csv"), unloaded = scratch_path("design_unloaded.csv");
+  const std::string design = "design --modules 3 --method exact --trajectory hover:0.2 --out ";
+  const std::string payload = " --payload '[{\"mass_kg\": 0.01, \"cell\": [0, 0]}]'";
+  BOOST_REQUIRE(run_cli(design + loaded + " --overwrite" + payload).exit_code == 0);
+  BOOST_REQUIRE(run_cli(design + unloaded + " --overwrite").exit_code == 0);
+  const auto without = run_cli(design + loaded + " --resume");
+  BOOST_TEST(without.exit_code == 2);
+  BOOST_TEST(contains(without.out, "was written with a payload (mass_kg=0.01 cell=0,0"), without.out);
+  BOOST_TEST(contains(without.out, "); this design carries none"), without.out);
+  const auto with = run_cli(design + unloaded + " --resume" + payload);
+  BOOST_TEST(with.exit_code == 2);
+  BOOST_TEST(contains(with.out, "was written without a payload; this design carries one (mass_kg=0.01"), with.out);
+  std::remove(loaded.c_str());
+  std::remove(unloaded.c_str());
 }

@@ -6,6 +6,7 @@
 
 #include "test_support.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -258,4 +259,92 @@ BOOST_AUTO_TEST_CASE(relative_paths_of_an_experiment_file_are_the_files) {
   const auto m = run_shell("cd / && \"$MODOPT\" search --experiment " + missing + " --quiet");
   BOOST_TEST(m.exit_code == 2);
   BOOST_TEST(contains(m.out, dir + "/nowhere.txt"), m.out);
+}
+
+// --print-experiment refuses what the run refuses, with the run's message: it printed each of
+// these (exit 0), and the printed file was then refused by --experiment.
+BOOST_AUTO_TEST_CASE(print_experiment_refuses_what_the_run_refuses) {
+  const std::string missing = scratch_path("no-such-file.json");
+  const std::string off_form = R"( --payload '[{"mass_kg": 0.01, "cell": [5, 5]}]')";
+  for (const std::string& command : {"search --trajectory hover:0.1 --quiet", "simulate --trajectory hover:0.1"}) {
+    for (const std::string& args : {" --form rect:2x3" + off_form, " --form rect:2x3 --payload " + missing,
+                                    " --form " + missing, " --form rect:2x3 --trajectory " + missing}) {
+      const auto run = run_cli(command + args + (command[1] == 'i' ? " --config 001110" : ""));
+      const auto print = run_cli(command + args + " --print-experiment");
+      BOOST_TEST(run.exit_code == 2, command + args << " -> " << run.out);
+      BOOST_TEST(print.exit_code == 2, command + args << " -> " << print.out);
+      BOOST_TEST(print.out == run.out, command + args);
+    }
+  }
+  expect_usage_error("search --form rect:2x3 --wrenches " + missing + " --print-experiment", missing);
+  expect_usage_error("search --form line:41 --method exhaustive --print-experiment", "is refused (limit 40 modules");
+}
+
+// The form's own spacing_m replaces the parameter in the run and its stamp; --print-experiment
+// wrote the parameter's (0.15 where the run flew 0.2).
+BOOST_AUTO_TEST_CASE(print_experiment_writes_the_spacing_the_run_uses) {
+  const std::string form = scratch_file("spaced-form.txt", "spacing_m: 0.2\n###\n#..\n");
+  const std::string params = scratch_file("spaced-params.json", R"({"spacing_m": 0.15})");
+  for (const std::string& command : {"search", "simulate"})
+    BOOST_TEST(printed(command + " --form " + form + " --params " + params)["module"]["spacing_m"].get<double>() ==
+               0.2);
+  const auto j = nlohmann::json::parse(
+      run_cli("search --quiet --json --trajectory hover:0.1 --form " + form + " --params " + params).out);
+  BOOST_TEST(contains(j["stamp"]["module"].get<std::string>(), "spacing_m=0.2"));
+}
+
+// A dock limit implies the dock loads: with and without --dock-loads one experiment, one stamp,
+// and either resumes the other's file.
+BOOST_AUTO_TEST_CASE(a_dock_limit_with_or_without_dock_loads_is_one_experiment) {
+  const std::string search = "search --form rect:2x3 --trajectory hover:0.2 --method exhaustive --quiet ";
+  const std::string path = scratch_path("dock-limit.csv");
+  std::remove(path.c_str());
+  BOOST_REQUIRE(run_cli(search + "--dock-limit 0.3 --out " + path).exit_code == 0);
+  const auto resumed = run_cli(search + "--dock-limit 0.3 --dock-loads --resume --out " + path);
+  BOOST_TEST(resumed.exit_code == 0, resumed.out);
+  BOOST_TEST(printed(search + "--dock-limit 0.3")["simulation"]["dock_loads"].get<bool>());
+  const auto a = nlohmann::json::parse(run_cli(search + "--dock-limit 0.3 --json").out);
+  const auto b = nlohmann::json::parse(run_cli(search + "--dock-limit 0.3 --dock-loads --json").out);
+  BOOST_TEST(a["stamp"] == b["stamp"]);
+  BOOST_TEST(contains(a["task"].get<std::string>(), "docks=(loads=1 limit=0.29999999999999999)"));
+  // A file written before, whose limit alone was stamped loads=0, resumes: the rows are the same.
+  const std::string older = scratch_path("dock-limit-older.csv");
+  BOOST_REQUIRE(
+      run_shell("sed 's/docks=(loads=1 limit=/docks=(loads=0 limit=/; 30,$d' " + path + " > " + older).exit_code == 0);
+  const auto old_resumed = run_cli(search + "--dock-limit 0.3 --resume --out " + older);
+  BOOST_TEST(old_resumed.exit_code == 0, old_resumed.out);
+  BOOST_TEST(run_shell("diff <(grep -v '^#' " + path + " | cut -d, -f1-11 | sort) <(grep -v '^#' " + older +
+                       " | cut -d, -f1-11 | sort)")
+                 .exit_code == 0);
+  std::remove(older.c_str());
+  std::remove(path.c_str());
+}
+
+// search --json carries the stamp of its results file, so two searches of different experiments
+// differ in it; simulate --json names the trajectory with its duration, and the payload.
+BOOST_AUTO_TEST_CASE(json_results_identify_their_experiment) {
+  const std::string search = "search --form rect:2x3 --trajectory hover:0.2 --method exhaustive --quiet --json ";
+  const std::string path = scratch_path("identity.csv");
+  std::remove(path.c_str());
+  const std::string payload = R"( --payload '[{"mass_kg": 0.01, "cell": [0, 0]}]')";
+  const auto j = nlohmann::json::parse(run_cli(search + payload + " --out " + path).out);
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the magic line
+  for (const std::string key : {"form", "modules", "spacing_m", "module", "payload", "task", "method"}) {
+    std::getline(in, line);
+    BOOST_TEST(line == "# " + key + ": " + j["stamp"][key].get<std::string>());
+  }
+  const auto heavier = nlohmann::json::parse(run_cli(search + "--params <(echo '{\"mass_kg\": 0.05}')").out);
+  BOOST_TEST(heavier["stamp"]["module"] != j["stamp"]["module"]);
+  BOOST_TEST(!heavier["stamp"].contains("payload"));
+  const std::string sim = "simulate --form rect:2x3 --config 001110 --json --trajectory ";
+  const auto two = nlohmann::json::parse(run_cli(sim + "lissajous:2" + payload).out);
+  const auto whole = nlohmann::json::parse(run_cli(sim + "lissajous").out);
+  BOOST_TEST(two["trajectory_duration_s"].get<double>() == 2.0);
+  BOOST_TEST(whole["trajectory_duration_s"].get<double>() == 2 * M_PI, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(two["stamp"]["trajectory"] != whole["stamp"]["trajectory"]);
+  BOOST_TEST(contains(two["stamp"]["payload"].get<std::string>(), "mass_kg=0.01"));
+  BOOST_TEST(!whole["stamp"].contains("payload"));
+  std::remove(path.c_str());
 }

@@ -59,6 +59,14 @@ Experiment machine_defaults();
 // The structure of the experiment's form, module parameters and payload.
 Structure make_structure(const Experiment& e);
 
+// The simulation settings as a run flies them: a dock limit implies the dock loads (it measures
+// them to hold itself, and the rows are the same), so the two spellings are one experiment with
+// one stamp.
+simulation::Options as_flown(simulation::Options o);
+// e as the run on s uses it: as_flown settings, and in module.spacing_m the spacing s has (a
+// form's own spacing_m replaces the parameter); what --print-experiment writes.
+Experiment as_run(Experiment e, const Structure& s);
+
 // The settings of an experiment file's text over `defaults`, each checked as it is read (a known
 // key of its type); a "payload" given as a JSON list is kept as its text (load_payload reads
 // either); throws std::invalid_argument starting with origin. Not validated as a whole: the
@@ -77,6 +85,9 @@ Experiment load_experiment(const std::string& path, Experiment defaults = {});
 // files, told from a spec (rect:2x5), a trajectory name (hover:2) or a payload list as their
 // loaders tell them (looks_like_form_spec, looks_like_trajectory_file, is_payload_list).
 Experiment with_paths_from(Experiment e, const std::string& dir);
+// with_paths_from the current directory: what the experiment means wherever it is used later
+// (Python's Experiment of a dict, --print-experiment).
+Experiment with_absolute_paths(Experiment e);
 // Every field as a JSON object, a payload list as the list (not its text), paths as they are.
 nlohmann::json experiment_fields(const Experiment& e);
 // experiment_fields pretty-printed (2 spaces) and newline-terminated, its file paths absolute

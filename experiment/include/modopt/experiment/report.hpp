@@ -3,6 +3,7 @@
 // Python's dicts are made from them (python/convert.cpp), so the keys and values cannot drift.
 // A number that is not finite, or an effort that does not exist, is null (None).
 #include "modopt/config.hpp"
+#include "modopt/search/results_file.hpp"
 #include "modopt/search/search.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/static_feasibility.hpp"
@@ -21,14 +22,24 @@ nlohmann::json number_or_null(double x);
 // saturated_rotor_updates, peak_dock_utilisation; null when not measured).
 nlohmann::json to_json(const search::Row& row);
 
-// The summary of a search of s with `task` its evaluator's signature: best_config and
-// best_effort (null when none completed), method, counts (numbers; configurations_total_means
-// says what configurations_total counts), control_steps, wall_time_s, threads, form, task,
-// failures and static_reasons.
-nlohmann::json to_json(const search::Result& r, const Structure& s, const std::string& task, int threads);
+// The stamp of a flight's time series (`simulate --out`, `loads --out`): the structure's lines of
+// a results stamp, then the configuration, the trajectory and the simulation settings, each at
+// full precision (docs/simulate_output.md).
+search::ResultsStamp flight_stamp(const Structure& s, const std::string& config, const Trajectory& trajectory,
+                                  const simulation::Options& options);
+// A stamp as one JSON object of its lines, {"form": ..., "module": ..., ...}: what identifies the
+// experiment of a result, as its file's stamp does.
+nlohmann::json to_json(const search::ResultsStamp& stamp);
 
-// The summary of one flight of configuration k along `trajectory`, with its margins as a row's; a
-// run that did not complete has its static_reasons (k's bounds that the trajectory exceeds, static_feasibility.hpp).
+// The summary of a search of s whose results file has `stamp`: best_config and best_effort (null
+// when none completed), method, counts (numbers; configurations_total_means says what
+// configurations_total counts), control_steps, wall_time_s, threads, form, task (the stamp's
+// task line), stamp, failures and static_reasons.
+nlohmann::json to_json(const search::Result& r, const Structure& s, const search::ResultsStamp& stamp, int threads);
+
+// The summary of one flight of configuration k along `trajectory`, with its margins as a row's
+// and its flight_stamp; a run that did not complete has its static_reasons (k's bounds that the
+// trajectory exceeds, static_feasibility.hpp).
 nlohmann::json to_json(const simulation::Result& r, const Structure& s, const Config& k, const Trajectory& trajectory,
                        const simulation::Options& options);
 

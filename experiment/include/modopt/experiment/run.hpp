@@ -29,8 +29,9 @@ struct PreparedSearch {
 // configuration simulate flies (a search considers the configurations of its method).
 void validate_search(const Experiment& e);
 
-// Throws std::invalid_argument for bad input (no form, a bad file, a setting out of range, one
-// validate_search refuses).
+// Throws std::invalid_argument for bad input (no form, a bad file, a payload off the form, a
+// setting out of range, one validate_search refuses, a method past its size limit):
+// --print-experiment refuses what the run refuses by calling it.
 PreparedSearch prepare_search(const Experiment& e);
 // The same on a structure already built (Python's modopt.Structure): e.form and e.module unused.
 PreparedSearch prepare_search(const Experiment& e, const Structure& structure);

@@ -32,6 +32,13 @@ std::string stamp_text(const ResultsStamp& stamp);
 // The stamp of a search of `s` with `evaluator` and `options`: structure_stamp, task, method.
 ResultsStamp make_stamp(const Structure& s, const Evaluator& evaluator, const Options& options);
 
+// Why a resumed file's stamp line (without its newline) does not stand for `field` of this run's
+// stamp, or "" when it does: the payload's presence said plainly, a different value led by the
+// settings that differ ("rate_hz: file 200, this search 201"), then both values. `run` names
+// this run ("this search", "this design"). Results and design files refuse with it.
+std::string stamp_line_mismatch(const std::string& line, const std::pair<std::string, std::string>& field,
+                                const std::string& run);
+
 extern const char* const kResultsColumns;
 extern const char* const kResultsColumnsWithoutMargins;  // files written before the margins
 
@@ -63,7 +70,7 @@ class ResultsWriter {
   std::string path_;
   ResumeNote note_;  // an interrupted CLI says that --resume continues the file
   Descriptor fd_;
-  std::optional<WriteLock> lock_;  // on fd_, released before it closes
+  std::optional<WriteLock> lock_;        // on fd_, released before it closes
   off_t rows_begin_ = 0, rows_end_ = 0;  // the resumed rows' bytes
   long resumed_ = 0;
   bool margins_ = true;

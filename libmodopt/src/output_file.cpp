@@ -116,9 +116,9 @@ class WritersHere {
 
 WriteLock::WriteLock(int fd, const std::string& what, const std::string& path) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
-    throw std::invalid_argument(what + " '" + path + "' is being written by " +
-                                (WritersHere::holds(fd) ? "another writer in this process"
-                                                        : "another process (it holds the lock)"));
+    throw std::invalid_argument(
+        what + " '" + path + "' is being written by " +
+        (WritersHere::holds(fd) ? "another writer in this process" : "another process (it holds the lock)"));
   file_ = WritersHere::add(fd);
 }
 

@@ -523,22 +523,32 @@ BOOST_AUTO_TEST_CASE(allocate_names_the_modules_the_roll_limit_clamps) {
   BOOST_TEST(contains(cone.out, "allocator ipopt-cone: infeasible"), cone.out);
 }
 
+namespace {
+// `command` (a search or a design, its --out last) refuses to resume a file whose payload's
+// presence differs, in both directions, saying so; it names itself as `self` ("this search").
+void expect_payload_presence_named(const std::string& command, const std::string& self) {
+  const std::string loaded = scratch_path("payload_rows.csv"), unloaded = scratch_path("unloaded_rows.csv");
+  const std::string payload = " --payload '[{\"mass_kg\": 0.01, \"cell\": [0, 0]}]'";
+  BOOST_REQUIRE(run_cli(command + loaded + " --overwrite" + payload).exit_code == 0);
+  BOOST_REQUIRE(run_cli(command + unloaded + " --overwrite").exit_code == 0);
+  const auto without = run_cli(command + loaded + " --resume");
+  BOOST_TEST(without.exit_code == 2);
+  BOOST_TEST(contains(without.out, "was written with a payload (mass_kg=0.01 cell=0,0"), without.out);
+  BOOST_TEST(contains(without.out, "); " + self + " carries none"), without.out);
+  const auto with = run_cli(command + unloaded + " --resume" + payload);
+  BOOST_TEST(with.exit_code == 2);
+  BOOST_TEST(contains(with.out, "was written without a payload; " + self + " carries one (mass_kg=0.01"), with.out);
+  std::remove(loaded.c_str());
+  std::remove(unloaded.c_str());
+}
+}  // namespace
+
 // A results file written with a payload does not resume a search without one, nor the reverse,
 // and the refusal says so (adversarial finding 4); one mass not in a list is refused as such
 // (finding 5).
 BOOST_AUTO_TEST_CASE(resume_names_a_payload_mismatch_and_a_payload_must_be_a_list) {
-  const std::string csv = scratch_path("payload_rows.csv"), unloaded = scratch_path("unloaded_rows.csv");
-  const std::string search = "search --form rect:2x2 --trajectory hover:0.2 --method exhaustive --quiet --out ";
-  const std::string payload = " --payload '[{\"mass_kg\": 0.01, \"cell\": [0, 0]}]'";
-  BOOST_REQUIRE(run_cli(search + csv + " --overwrite" + payload).exit_code == 0);
-  BOOST_REQUIRE(run_cli(search + unloaded + " --overwrite").exit_code == 0);
-  const auto without = run_cli(search + csv + " --resume");
-  BOOST_TEST(without.exit_code == 2);
-  BOOST_TEST(contains(without.out, "was written with a payload (mass_kg="), without.out);
-  BOOST_TEST(contains(without.out, "); this search carries none"), without.out);
-  const auto with = run_cli(search + unloaded + " --resume" + payload);
-  BOOST_TEST(with.exit_code == 2);
-  BOOST_TEST(contains(with.out, "was written without a payload; this search carries one (mass_kg="), with.out);
+  expect_payload_presence_named("search --form rect:2x2 --trajectory hover:0.2 --method exhaustive --quiet --out ",
+                                "this search");
 
   const auto object = run_cli(
       "simulate --form rect:2x3 --config 001110 --trajectory hover --payload '{\"mass_kg\": 0.03, \"cell\": [0, 0]}'");
@@ -589,18 +599,5 @@ BOOST_AUTO_TEST_CASE(a_refused_resume_names_the_settings_that_differ) {
 // design says plainly when only the payload's presence differs, as search does; it said the file
 // had "no 'task' stamp line where expected", as if it were cut.
 BOOST_AUTO_TEST_CASE(design_resume_names_a_payload_mismatch) {
-  const std::string loaded = scratch_path("design_payload.csv"), unloaded = scratch_path("design_unloaded.csv");
-  const std::string design = "design --modules 3 --method exact --trajectory hover:0.2 --out ";
-  const std::string payload = " --payload '[{\"mass_kg\": 0.01, \"cell\": [0, 0]}]'";
-  BOOST_REQUIRE(run_cli(design + loaded + " --overwrite" + payload).exit_code == 0);
-  BOOST_REQUIRE(run_cli(design + unloaded + " --overwrite").exit_code == 0);
-  const auto without = run_cli(design + loaded + " --resume");
-  BOOST_TEST(without.exit_code == 2);
-  BOOST_TEST(contains(without.out, "was written with a payload (mass_kg=0.01 cell=0,0"), without.out);
-  BOOST_TEST(contains(without.out, "); this design carries none"), without.out);
-  const auto with = run_cli(design + unloaded + " --resume" + payload);
-  BOOST_TEST(with.exit_code == 2);
-  BOOST_TEST(contains(with.out, "was written without a payload; this design carries one (mass_kg=0.01"), with.out);
-  std::remove(loaded.c_str());
-  std::remove(unloaded.c_str());
+  expect_payload_presence_named("design --modules 3 --method exact --trajectory hover:0.2 --out ", "this design");
 }

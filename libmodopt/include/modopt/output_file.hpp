@@ -65,7 +65,7 @@ class WriteLock {
   static std::unique_ptr<WriteLock> of_existing(const std::string& path, const std::string& what);
 
  private:
-  int own_fd_ = -1;                    // of_existing's descriptor
+  int own_fd_ = -1;                     // of_existing's descriptor
   std::pair<dev_t, ino_t> file_{0, 0};  // registered as written by this process
 };
 

@@ -5,7 +5,6 @@
 #include "modopt/output_file.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
@@ -118,8 +117,7 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
     throw FileExistsError("design file '" + path + "' exists", /*resumable=*/true);  // each front end names its remedy
   if (fd_ < 0) throw_open_error("cannot open design file", path, errno);
   try {
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
-      throw std::invalid_argument("design file '" + path + "' is being written by another search (it holds the lock)");
+    lock_.emplace(fd_, "design file", path);
     std::string header = std::string(kMagic) + "\n";
     for (const auto& [key, value] : stamp.fields) header += "# " + key + ": " + value + "\n";
     header += kDesignColumns + "\n";
@@ -142,13 +140,9 @@ DesignFile::DesignFile(const std::string& path, const search::ResultsStamp& stam
     };
     std::string line;
     if (!next_line(line) || line != kMagic) refuse("is not a modopt design results file (v2)");
-    for (const auto& [key, value] : stamp.fields) {
-      const std::string prefix = "# " + key + ": ";
-      if (!next_line(line) || line.compare(0, prefix.size(), prefix) != 0)
-        refuse("has no '" + key + "' stamp line where expected");
-      if (line.substr(prefix.size()) != value)
-        refuse("was written for a different " + key + " (file: " + shortest_numbers(line.substr(prefix.size())) +
-               "; this design: " + shortest_numbers(value) + ")");
+    for (const auto& f : stamp.fields) {
+      if (!next_line(line)) refuse("ends inside its stamp");
+      if (const std::string why = search::stamp_line_mismatch(line, f, "this design"); !why.empty()) refuse(why);
     }
     if (!next_line(line) || line != kDesignColumns) refuse("has no column header after its stamp");
     std::size_t rows_end = at;

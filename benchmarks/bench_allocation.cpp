@@ -218,6 +218,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_allocation",
-                          "Time per allocation solve (eq. 6) by backend and n; writes long-format CSV.", run);
+  const study::StudySpec spec{"bench_allocation",
+                              "Time per allocation solve (eq. 6) by backend and n; writes long-format CSV.",
+                              {"backends", "dock_backends", "dock_instances", "dock_ipopt_steps", "dock_limit_fraction",
+                               "instances", "rate_hz", "repeats", "seed", "steps"},
+                              {}};
+  return study::run_study(argc, argv, spec, run);
 }

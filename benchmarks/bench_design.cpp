@@ -51,6 +51,7 @@ void run(const study::StudyContext& ctx) {
                                       : "";
   if (!designs_dir.empty()) std::filesystem::create_directories(designs_dir);
   const nlohmann::json& tasks = suite.at("tasks");
+  for (const auto& t : tasks) study::check_keys(t, {"name", "trajectory", "wrenches"}, suite.path + " (a task)");
   const ParameterSet parameters = study::parameters_of(suite);
   study::CsvWriter csv(ctx.out, suite,
                        {"task",
@@ -140,8 +141,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_design",
-                          "Structure design (form and configuration) per number of modules and task: fast against "
-                          "exact mode, forms and configurations searched, time; writes long-format CSV.",
-                          run);
+  const study::StudySpec spec{"bench_design",
+                              "Structure design (form and configuration) per number of modules and task: fast against "
+                              "exact mode, forms and configurations searched, time; writes long-format CSV.",
+                              {"designs_dir", "exact_max_modules", "local_modules", "modules", "tasks", "threads"},
+                              {}};
+  return study::run_study(argc, argv, spec, run);
 }

@@ -151,6 +151,7 @@ void run(const study::StudyContext& ctx) {
   for (const auto& r : suite.at("runs")) {  // a run names a trajectory or a wrench set
     study::Run run;
     run.where = suite.path + " (a run)";
+    study::check_keys(r, {"name", "forms", "trajectory", "wrenches"}, run.where);
     run.name = study::string_in(r, "name", run.where);
     run.forms = study::strings_in(r, "forms", run.where);
     run.entry = r;
@@ -239,8 +240,11 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_guided",
-                          "SubGroup and guided search against the stored exhaustive optimum, and the surrogate "
-                          "against simulation; writes long-format CSV.",
-                          run);
+  const study::StudySpec spec{"bench_guided",
+                              "SubGroup and guided search against the stored exhaustive optimum, and the surrogate "
+                              "against simulation; writes long-format CSV.",
+                              {"cost_forms", "ground_truth", "ground_truth_mode", "guided_budget_per_module", "methods",
+                               "runs", "scatter_forms", "threads"},
+                              {"_surrogate", "_cost"}};
+  return study::run_study(argc, argv, spec, run);
 }

@@ -7,7 +7,9 @@
 // 1x1 layout: the busiest of W workers against the mean, for contiguous blocks and for rows
 // dealt round robin. OUT_projection.csv projects exhaustive search to larger n and more cores
 // from the cost per configuration measured here and rank 0's measured cost per row
-// (docs/benchmarks.md states the assumptions).
+// (docs/benchmarks.md states the assumptions). SIGINT and SIGTERM reach the running modopt or
+// mpiexec too (study/child_process.hpp), and the scratch directory of results files is removed
+// however the study ends.
 #include "study/app.hpp"
 #include "study/child_process.hpp"
 #include "study/csv.hpp"
@@ -153,6 +155,18 @@ double rank0_seconds_per_row(const std::string& results, const std::string& scra
   return seconds / repeats;
 }
 
+// The scratch directory OUT.runs, removed when the study ends, by an error or a signal too.
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(fs::path d) : dir(std::move(d)) { fs::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+};
+
 // c(n) = a + b n through the measured runs (a constant from one n), the least-squares line, never
 // below the cheapest measured cost (a falling line would reach zero).
 double cost_at(const std::vector<Measured>& m, int n) {
@@ -192,13 +206,14 @@ void project(const study::StudyContext& ctx, const std::vector<Measured>& measur
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const auto runs = study::runs_of(suite);
+  const auto runs = study::runs_of(suite, {"layouts", "method", "repeats"});
   // A run may repeat itself more or less often than the suite says ("repeats" in the run).
   const int suite_repeats = suite.count("repeats");
   auto repeats_of = [&](const study::Run& r) {
     return r.entry.contains("repeats") ? study::counts_in({{"repeats", {r.entry["repeats"]}}}, "repeats", r.where)[0]
                                        : suite_repeats;
   };
+  study::check_keys(suite.at("projection"), {"n", "cores", "runs"}, suite.path + " (projection)");
   const auto projected = study::strings_in(suite.at("projection"), "runs", suite.path + " (projection)");
   long total = 0, done = 0;  // also checks every layout before the CSV is created
   for (const auto& r : runs) {
@@ -209,8 +224,8 @@ void run(const study::StudyContext& ctx) {
       total += static_cast<long>(r.forms.size()) * repeats_of(r);
     }
   }
-  const fs::path scratch = ctx.out + ".runs";
-  fs::create_directories(scratch);
+  const Scratch runs_dir(ctx.out + ".runs");
+  const fs::path& scratch = runs_dir.dir;
   study::CsvWriter csv(ctx.out, suite,
                        {"run", "instance", "n", "task", "method", "ranks", "threads", "workers", "repeat",
                         "configurations", "wall_s", "configurations_per_s", "efficiency", "search_wall_s",
@@ -236,12 +251,17 @@ void run(const study::StudyContext& ctx) {
         for (std::size_t li = 0; li < layouts.size(); ++li) {
           const Layout l = parse_layout(layouts[li], r.where);
           const std::string results = (scratch / (r.name + "-" + l.text() + ".csv")).string();
-          const auto child = study::run_child(command(
+          const auto argv = command(
               l, {"search", "--form", suite.resolve(form), "--method", method, wrenches ? "--wrenches" : "--trajectory",
-                  task, "--out", results, "--overwrite", "--quiet", "--json"}));
-          if (child.exit_code != 0)
-            throw std::runtime_error(r.name + " " + form + " on " + l.text() + ": modopt exited with " +
-                                     std::to_string(child.exit_code));
+                  task, "--out", results, "--overwrite", "--quiet", "--json"});
+          const auto child = study::run_child(argv);
+          if (child.exit_code != 0)  // under mpiexec the exit code may be mpiexec's own (it refuses root)
+            throw std::runtime_error(r.name + " " + form + " on " + l.text() + ": " +
+                                     (l.ranks > 1 ? "mpiexec (running modopt)" : std::string("modopt")) +
+                                     " exited with " + std::to_string(child.exit_code) +
+                                     (l.ranks > 1 ? "; its message is above (as root it needs "
+                                                    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)"
+                                                  : ""));
           const auto summary = nlohmann::json::parse(child.out);
           const double configurations = std::ldexp(1.0, n);
           const double search_wall = summary.at("wall_time_s").get<double>();
@@ -283,7 +303,6 @@ void run(const study::StudyContext& ctx) {
       if (std::find(projected.begin(), projected.end(), r.name) != projected.end()) measured.push_back(m);
     }
   }
-  fs::remove_all(scratch);
   if (measured.empty()) throw std::invalid_argument(suite.path + ": no run named in \"projection\" was measured");
   project(ctx, measured, row_cost);
 }
@@ -291,7 +310,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(
-      argc, argv, "bench_scaling",
-      "Exhaustive search on MPI ranks x threads: wall time, rate, efficiency, memory; writes long-format CSV.", run);
+  const study::StudySpec spec{
+      "bench_scaling",
+      "Exhaustive search on MPI ranks x threads: wall time, rate, efficiency, memory; writes long-format CSV.",
+      {"partition_workers", "projection", "repeats", "runs"},
+      {"_partition", "_projection"}};
+  return study::run_study(argc, argv, spec, run);
 }

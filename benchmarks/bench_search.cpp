@@ -18,7 +18,7 @@ using namespace modopt;
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const auto runs = study::runs_of(suite);
+  const auto runs = study::runs_of(suite, {"methods", "threads"});
   const int repeats = suite.count("repeats");
   long total = 0, done = 0;  // also checks every run before the CSV is created
   for (const auto& r : runs)
@@ -63,7 +63,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(
-      argc, argv, "bench_search",
-      "Search strategies compared on effort, configurations, steps and wall time; writes long-format CSV.", run);
+  const study::StudySpec spec{
+      "bench_search",
+      "Search strategies compared on effort, configurations, steps and wall time; writes long-format CSV.",
+      {"repeats", "runs"},
+      {}};
+  return study::run_study(argc, argv, spec, run);
 }

@@ -16,7 +16,7 @@ using namespace modopt;
 
 void run(const study::StudyContext& ctx) {
   const auto& suite = ctx.suite;
-  const auto runs = study::runs_of(suite);
+  const auto runs = study::runs_of(suite, {"integrators", "allocators"});
   const int repeats = suite.count("repeats");
   const double rate_hz = suite.number("rate_hz");
   long total = 0, done = 0;  // also checks every run before the CSV is created
@@ -96,7 +96,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "bench_simulation",
-                          "Closed-loop simulation cost against n by integrator and allocator; writes long-format CSV.",
-                          run);
+  const study::StudySpec spec{
+      "bench_simulation",
+      "Closed-loop simulation cost against n by integrator and allocator; writes long-format CSV.",
+      {"rate_hz", "repeats", "runs"},
+      {}};
+  return study::run_study(argc, argv, spec, run);
 }

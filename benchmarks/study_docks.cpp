@@ -199,9 +199,13 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "study_docks",
-                          "Docks that hold: the peak dock utilisation of the effort optimum, the best configuration "
-                          "under dock limits (box allocation with the search constraint, and dock-aware allocation), "
-                          "and e_min against the magnets' pull; writes long-format CSV.",
-                          run);
+  const study::StudySpec spec{
+      "study_docks",
+      "Docks that hold: the peak dock utilisation of the effort optimum, the best configuration "
+      "under dock limits (box allocation with the search constraint, and dock-aware allocation), "
+      "and e_min against the magnets' pull; writes long-format CSV.",
+      {"curve_forms", "exhaustive_max_n", "forms", "large_limit_methods", "large_methods", "limit_fractions",
+       "magnet_scales", "threads", "threshold_bisections", "trajectories"},
+      {}};
+  return study::run_study(argc, argv, spec, run);
 }

@@ -48,6 +48,9 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "study_fig3",
-                          "Rank and singularity of every configuration (paper Fig. 3); writes long-format CSV.", run);
+  const study::StudySpec spec{"study_fig3",
+                              "Rank and singularity of every configuration (paper Fig. 3); writes long-format CSV.",
+                              {"forms", "max_modules", "rank_tol"},
+                              {}};
+  return study::run_study(argc, argv, spec, run);
 }

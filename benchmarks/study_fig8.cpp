@@ -24,6 +24,7 @@ void run(const study::StudyContext& ctx) {
   const auto& families = suite.at("families");
   if (!families.is_array() || families.empty())
     throw std::invalid_argument(suite.path + ": \"families\" must be a non-empty list");
+  for (const auto& fam : families) study::check_keys(fam, {"name", "forms"}, suite.path + " (a family)");
   study::CsvWriter csv(ctx.out, suite,
                        {"family", "instance", "n", "method", "configurations_to_check", "log2_to_check",
                         "configurations_simulated", "pruned_singular", "pruned_bound", "best_config", "wall_s"});
@@ -59,7 +60,9 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "study_fig8",
-                          "Configurations to check and simulated against n (paper Fig. 8); writes long-format CSV.",
-                          run);
+  const study::StudySpec spec{"study_fig8",
+                              "Configurations to check and simulated against n (paper Fig. 8); writes long-format CSV.",
+                              {"families", "max_simulated_modules", "simulated_methods", "threads", "trajectory"},
+                              {}};
+  return study::run_study(argc, argv, spec, run);
 }

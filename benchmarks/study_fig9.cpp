@@ -53,7 +53,10 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(
-      argc, argv, "study_fig9",
-      "Accumulated effort of each method's e_min configuration (paper Fig. 9); writes long-format CSV.", run);
+  const study::StudySpec spec{
+      "study_fig9",
+      "Accumulated effort of each method's e_min configuration (paper Fig. 9); writes long-format CSV.",
+      {"forms", "methods", "sample_every_steps", "threads", "trajectory"},
+      {}};
+  return study::run_study(argc, argv, spec, run);
 }

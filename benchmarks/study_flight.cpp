@@ -70,8 +70,11 @@ void run(const study::StudyContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return study::run_study(argc, argv, "study_flight",
-                          "A structure flying its SubGroup configuration (paper Figs. 10-11; the suites fig10 and "
-                          "fig11); writes long-format CSV.",
-                          run, "fig10");
+  const study::StudySpec spec{"study_flight",
+                              "A structure flying its SubGroup configuration (paper Figs. 10-11; the suites fig10 and "
+                              "fig11); writes long-format CSV.",
+                              {"forms", "method", "sample_every_steps", "search_trajectory", "threads", "trajectory"},
+                              {},
+                              "fig10"};
+  return study::run_study(argc, argv, spec, run);
 }

@@ -37,7 +37,8 @@ python=${PYTHON:-/usr/bin/python3}  # Debian's, with numpy and matplotlib (docs/
 while read -r study suite name script; do
   if [ "$replot" = 0 ]; then
     echo "== $name ($study, $mode)"
-    "$bench/$study" --suite "data/suites/$suite.json" --mode "$mode" --out "$out/csv/$name.csv"
+    # --overwrite: a rerun replaces the CSV of the folder, as it always has
+    "$bench/$study" --suite "data/suites/$suite.json" --mode "$mode" --out "$out/csv/$name.csv" --overwrite
   fi
   "$python" "paper_figures/$script.py" "$out/csv/$name.csv" "$out/$name"
   if [ "$docs" = 1 ]; then

@@ -1,14 +1,24 @@
 #pragma once
 // The command line every study executable shares:
-//   NAME [--suite FILE] [--mode full|quick|tiny] [--out FILE.csv] [--quiet]
+//   NAME [--suite FILE] [--mode full|quick|tiny] [--out FILE.csv] [--overwrite] [--quiet]
 // The default suite is data/suites/NAME.json of the source tree, or default_suite.json when the
 // study names one (study_flight: fig10); progress goes to stderr.
+// Exit codes: 0 done, 2 bad input (command line or suite, found before or during the study),
+// 1 a failure inside the study; a study ended by SIGINT or SIGTERM dies of that signal.
 #include "suite.hpp"
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace modopt::study {
+
+struct StudySpec {
+  std::string name, description;
+  std::vector<std::string> keys;        // the parameters its suites may hold ("parameters" is always allowed)
+  std::vector<std::string> companions;  // the suffixes of the CSVs it writes beside --out ("_surrogate")
+  std::string default_suite;            // empty: NAME
+};
 
 struct StudyContext {
   Suite suite;
@@ -19,8 +29,10 @@ struct StudyContext {
 };
 
 // Parses the arguments, loads the suite and runs `body`; prints errors (bad arguments, bad
-// suite, failures inside the study) on stderr and returns the process exit code.
-int run_study(int argc, char** argv, const std::string& study, const std::string& description,
-              const std::function<void(const StudyContext&)>& body, const std::string& default_suite = "");
+// suite, failures inside the study) on stderr and returns the process exit code. An existing
+// --out or companion CSV is refused unless --overwrite, and then the companions are removed
+// before the study starts, so that a failed run leaves no older CSV beside the new one; --out
+// may not name the suite.
+int run_study(int argc, char** argv, const StudySpec& spec, const std::function<void(const StudyContext&)>& body);
 
 }  // namespace modopt::study

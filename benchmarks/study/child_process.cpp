@@ -5,15 +5,48 @@
 #include <unistd.h>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 
 namespace modopt::study {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+volatile pid_t g_child = 0;
+
+void pass_on(int sig) {
+  g_signal = sig;
+  if (g_child > 0) ::kill(g_child, sig);
+}
+
+void install_pass_on() {
+  static const bool installed = [] {
+    struct sigaction sa {};
+    sa.sa_handler = pass_on;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+    return true;
+  }();
+  (void)installed;
+}
+
+void throw_if_interrupted() {
+  if (g_signal) throw Interrupted(g_signal);
+}
+
+}  // namespace
+
+Interrupted::Interrupted(int sig)
+    : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM")), signal(sig) {}
 
 ChildResult run_child(const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  install_pass_on();
+  throw_if_interrupted();
   int out[2];
   if (::pipe(out) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const auto start = std::chrono::steady_clock::now();
@@ -26,6 +59,7 @@ ChildResult run_child(const std::vector<std::string>& argv) {
     ::execvp(args[0], args.data());
     ::_exit(127);
   }
+  g_child = pid;
   ::close(out[1]);
   ChildResult r;
   char buf[4096];
@@ -39,6 +73,8 @@ ChildResult run_child(const std::vector<std::string>& argv) {
   struct rusage usage {};
   while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
   }
+  g_child = 0;
+  throw_if_interrupted();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.peak_rss_mb = usage.ru_maxrss / 1024.0;  // Linux: kilobytes

@@ -57,13 +57,19 @@ void CsvWriter::row(const std::vector<std::string>& cells) {
   if (!out_) throw std::runtime_error(path_ + ": write failed");
 }
 
-std::string cell(double x) {
+namespace {
+std::string formatted(double x, const char* format) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
+  std::snprintf(buf, sizeof buf, format, x);
   return buf;
 }
+}  // namespace
+
+std::string cell(double x) { return formatted(x, "%.9g"); }
+std::string measured(double x) { return std::isnan(x) ? "" : cell(x); }
+std::string cell_exact(double x) { return formatted(x, "%.17g"); }
 
 std::string cell(long x) { return std::to_string(x); }
 std::string cell(int x) { return std::to_string(x); }

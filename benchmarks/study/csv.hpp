@@ -27,6 +27,11 @@ class CsvWriter {
 std::string cell(double x);
 std::string cell(long x);
 std::string cell(int x);
+// A cell, empty when not measured (NaN: nothing compared, no optimum, no limit).
+std::string measured(double x);
+// A number with 17 significant digits, which reads back as the same double: for cells that
+// other cells are computed from (ranks, thresholds).
+std::string cell_exact(double x);
 
 // A second CSV beside `out`: "runs.csv" with "_partition" is "runs_partition.csv".
 std::string companion_csv(const std::string& out, const std::string& suffix);

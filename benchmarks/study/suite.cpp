@@ -1,5 +1,6 @@
 #include "suite.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,7 +15,17 @@ namespace {
 
 }  // namespace
 
-Suite load_suite(const std::string& path, const std::string& mode, const std::string& expected_study) {
+void check_keys(const nlohmann::json& object, const std::vector<std::string>& known, const std::string& where) {
+  for (const auto& [key, value] : object.items())
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string names;
+      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+      fail(where, "unknown key \"" + key + "\" (known: " + names + ")");
+    }
+}
+
+Suite load_suite(const std::string& path, const std::string& mode, const std::string& expected_study,
+                 const std::vector<std::string>& known) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot read the suite file");
   std::stringstream text;
@@ -36,6 +47,11 @@ Suite load_suite(const std::string& path, const std::string& mode, const std::st
   if (mode != "full" && mode != "quick" && mode != "tiny")
     fail(path, "unknown mode '" + mode + "' (full, quick, tiny)");
   if (!j.contains("full") || !j["full"].is_object()) fail(path, "missing the \"full\" parameters object");
+  check_keys(j, {"study", "description", "full", "quick", "tiny"}, path);
+  std::vector<std::string> parameters = known;
+  parameters.push_back("parameters");
+  for (const char* m : {"full", "quick", "tiny"})
+    if (j.contains(m) && j[m].is_object()) check_keys(j[m], parameters, path + " (\"" + m + "\")");
   s.params = j["full"];
   if (mode != "full") {
     if (!j.contains(mode) || !j[mode].is_object()) fail(path, "no \"" + mode + "\" overrides");
@@ -104,13 +120,16 @@ std::vector<int> counts_in(const nlohmann::json& o, const std::string& key, cons
   return out;
 }
 
-std::vector<Run> runs_of(const Suite& suite) {
+std::vector<Run> runs_of(const Suite& suite, const std::vector<std::string>& entry_keys) {
   const auto& runs = suite.at("runs");
   if (!runs.is_array() || runs.empty()) fail(suite.path, "\"runs\" must be a non-empty list");
   std::vector<Run> out;
   for (const auto& r : runs) {
     Run run;
     run.where = suite.path + " (a run)";
+    std::vector<std::string> known = {"name", "trajectory", "forms"};
+    known.insert(known.end(), entry_keys.begin(), entry_keys.end());
+    check_keys(r, known, run.where);
     run.name = string_in(r, "name", run.where);
     run.trajectory = string_in(r, "trajectory", run.where);
     run.forms = strings_in(r, "forms", run.where);

@@ -32,11 +32,18 @@ struct Run {
   std::vector<std::string> forms;
   nlohmann::json entry;
 };
-std::vector<Run> runs_of(const Suite& suite);
+// Each entry may hold name, trajectory, forms and the study's `entry_keys`, nothing else.
+std::vector<Run> runs_of(const Suite& suite, const std::vector<std::string>& entry_keys);
 
 // Modes: "full", "quick", "tiny". Throws std::invalid_argument naming the file and the problem
-// (unreadable, malformed JSON, a different study, an unknown mode).
-Suite load_suite(const std::string& path, const std::string& mode, const std::string& expected_study);
+// (unreadable, malformed JSON, a different study, an unknown mode, a key of "full", "quick" or
+// "tiny" that is not in `known` nor "parameters": a misspelt optional key would else be ignored).
+Suite load_suite(const std::string& path, const std::string& mode, const std::string& expected_study,
+                 const std::vector<std::string>& known);
+
+// Throws std::invalid_argument naming `where`, the first key of `object` not in `known`, and the
+// known keys.
+void check_keys(const nlohmann::json& object, const std::vector<std::string>& known, const std::string& where);
 
 // The same typed access for the objects inside a suite's lists ("runs": [{...}, ...]).
 std::string string_in(const nlohmann::json& object, const std::string& key, const std::string& where);

@@ -56,6 +56,15 @@ if(MODOPT_MPI)
     RESOURCE_LOCK mpi_ranks)
 endif()
 
+# SIGINT and SIGTERM to bench_scaling end its search too (no MPI needed: one 1x1 layout).
+add_test(NAME study_scaling_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaling_interrupt.sh
+         $<TARGET_FILE:bench_scaling> ${CMAKE_CURRENT_BINARY_DIR}/scaling-interrupt)
+set_tests_properties(study_scaling_interrupt PROPERTIES PASS_REGULAR_EXPRESSION "scaling interrupt: SIGINT and SIGTERM")
+
+# Existing CSVs, the suite file, unknown keys and exit codes (benchmarks/study/app.hpp).
+add_test(NAME study_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_outputs.sh $<TARGET_FILE:study_fig3>
+         $<TARGET_FILE:bench_guided> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(study_outputs PROPERTIES PASS_REGULAR_EXPRESSION "study outputs: existing CSV kept")
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
@@ -63,11 +72,11 @@ set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_RE
 # Bad suites are refused with a message naming the file and the problem.
 set(bad ${CMAKE_CURRENT_BINARY_DIR}/bad-suites)
 file(WRITE ${bad}/malformed.json "{\"study\": \"bench_search\", \"full\": {")
-add_test(NAME study_refuses_malformed_suite COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+add_test(NAME study_refuses_malformed_suite COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv --overwrite)
 set_tests_properties(study_refuses_malformed_suite PROPERTIES WILL_FAIL ON)
-add_test(NAME study_malformed_suite_message COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+add_test(NAME study_malformed_suite_message COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv --overwrite)
 set_tests_properties(study_malformed_suite_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.json: malformed JSON")
-add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv)
+add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv --overwrite)
 set_tests_properties(study_refuses_other_study_suite PROPERTIES
   PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
 # bench_design with chosen rows (no local mode) keeps each row's designs file, whose best is the row's.

@@ -17,7 +17,7 @@ suite = {"study": "bench_design", "description": "chosen rows (check_design_rows
 path = os.path.join(work, "design_rows.json")
 json.dump(suite, open(path, "w"))
 out = os.path.join(work, "design_rows.csv")
-subprocess.run([bench, "--suite", path, "--mode", "full", "--out", out, "--quiet"], check=True)
+subprocess.run([bench, "--suite", path, "--mode", "full", "--out", out, "--overwrite", "--quiet"], check=True)
 rows = list(csv.DictReader(line for line in open(out) if not line.startswith("#")))
 assert sorted((r["task"], r["mode"]) for r in rows) == [("lateral-and-yaw", "exact"), ("lateral-and-yaw", "fast"),
                                                         ("lissajous", "exact"), ("lissajous", "fast")], rows

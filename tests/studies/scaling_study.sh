@@ -5,7 +5,7 @@
 set -euo pipefail
 exe=$1 out=$2
 mkdir -p "$out"
-"$exe" --mode tiny --quiet --out "$out/scaling.csv"
+"$exe" --mode tiny --quiet --out "$out/scaling.csv" --overwrite
 header() { sed -n '/^#/!{p;q}' "$1"; }
 expect() {
   [ "$(header "$1")" = "$2" ] || { echo "$1: columns differ:"; echo "  got      $(header "$1")"; echo "  expected $2"; exit 1; }

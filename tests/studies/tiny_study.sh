@@ -10,10 +10,10 @@ mkdir -p "$out"
 csv="$out/$name.csv"
 rm -f "$csv" "$out/$name.png" "$out/$name.pdf"
 if [[ "$suite" == default=* ]]; then
-  "$exe" --mode tiny --quiet --out "$csv"
+  "$exe" --mode tiny --quiet --out "$csv" --overwrite
   grep -qx "# suite: ${suite#default=}" "$csv" || { echo "$csv does not name the default suite ${suite#default=}"; exit 1; }
 else
-  "$exe" --suite "$suite" --mode tiny --quiet --out "$csv"
+  "$exe" --suite "$suite" --mode tiny --quiet --out "$csv" --overwrite
 fi
 header=$(sed -n '/^#/!{p;q}' "$csv")
 if [ "$header" != "$expected" ]; then

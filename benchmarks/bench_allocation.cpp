@@ -1,9 +1,13 @@
 // bench_allocation: time per QP solve of eq. (6) for every allocation backend against n, on a
 // slowly varying wrench sequence that keeps bounds active in a good share of the steps, with
-// the unconstrained minimum-norm solve x = Aᵀ(AAᵀ)⁻¹w as the floor.
+// the unconstrained minimum-norm solve x = Aᵀ(AAᵀ)⁻¹w as the floor (AAᵀ factored once per
+// configuration, as the allocators factor in set_matrix). Each form's sequence comes from its
+// own generator, seeded from the suite's seed and the form's name, so a form's rows do not depend
+// on the other forms of the suite.
 // One row per (instance, backend, dock limit, repeat); max_diff_vs_ipopt is max |F − F_ipopt|∞ /
-// fz_max over the steps both solved, against Ipopt with the same limits (for ipopt-cone it
-// measures how far the cone's answer is from the box's). Dock-aware allocation (the
+// fz_max over the steps both solved (empty when none was), against Ipopt with the same limits
+// (for ipopt-cone it measures how far the cone's answer is from the box's); `failed` counts the
+// solves that ended neither completed nor infeasible. Dock-aware allocation (the
 // "dock_instances"): the limit is "dock_limit_fraction" of the largest dock utilisation that the
 // box allocation reaches along the sequence, with the structure spinning slowly (the centripetal
 // part); dock_bound_share is the share of steps whose box allocation exceeds it, where the dual
@@ -18,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <random>
 
@@ -54,6 +59,26 @@ std::vector<Vector6> wrench_sequence(const Structure& s, const Matrix6X& a, int 
   return out;
 }
 
+// The generator of one form's wrench sequence: the suite's seed and an FNV-1a digest of the form's
+// name as the suite writes it.
+std::mt19937 stream_of(unsigned seed, const std::string& form) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : form) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  std::seed_seq seq{seed, static_cast<unsigned>(h), static_cast<unsigned>(h >> 32)};
+  return std::mt19937(seq);
+}
+
+// The floor of a solve: x = Aᵀ(AAᵀ)⁻¹w, AAᵀ factored once for the configuration.
+class MinNorm {
+ public:
+  explicit MinNorm(const Matrix6X& a) : a_(a), gram_(a * a.transpose()) {}
+  void solve(const Vector6& w, Eigen::VectorXd& x) const { x.noalias() = a_.transpose() * gram_.solve(w); }
+
+ private:
+  const Matrix6X& a_;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> gram_;
+};
+
 bool bound_active(const Eigen::VectorXd& f, const allocation::ForceLimits& lim) {
   const double eps = 1e-9 * lim.fz_max;
   for (int i = 0; i < f.size(); i += 2)
@@ -80,9 +105,10 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
   p.times_us.reserve(ws.size());
   if (backend == "min-norm") {
     Eigen::VectorXd x(a.cols());
+    const MinNorm floor(a);
     for (const auto& w : ws) {
       const auto t0 = Clock::now();
-      allocation::min_norm_solve(a, w, x);
+      floor.solve(w, x);
       p.times_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
       p.forces.push_back(x);
     }
@@ -107,11 +133,12 @@ Pass run_backend(const std::string& backend, const Structure& s, const Matrix6X&
   return p;
 }
 
+// NaN when no step was solved by both.
 double max_diff(const Pass& p, const Pass& ref, double scale) {
-  double d = 0;
+  double d = NAN;
   for (std::size_t j = 0; j < std::min(p.forces.size(), ref.forces.size()); ++j)
     if (p.forces[j].size() && ref.forces[j].size())
-      d = std::max(d, (p.forces[j] - ref.forces[j]).lpNorm<Eigen::Infinity>() / scale);
+      d = std::fmax(d, (p.forces[j] - ref.forces[j]).lpNorm<Eigen::Infinity>() / scale);
   return d;
 }
 
@@ -140,7 +167,7 @@ void run(const study::StudyContext& ctx) {
   const double rate_hz = suite.number("rate_hz"), fraction = suite.number("dock_limit_fraction");
   if (!(rate_hz > 0)) throw std::invalid_argument(suite.path + ": rate_hz must be positive");
   if (!(fraction > 0)) throw std::invalid_argument(suite.path + ": dock_limit_fraction must be positive");
-  std::mt19937 rng(static_cast<unsigned>(suite.count("seed")));
+  const unsigned seed = static_cast<unsigned>(suite.count("seed"));
   study::CsvWriter csv(ctx.out, suite,
                        {"instance", "n", "config", "backend", "dock_limit", "repeat", "solves", "active_share",
                         "dock_bound_share", "infeasible", "failed", "median_us", "p99_us", "mean_us", "mean_iterations",
@@ -159,7 +186,7 @@ void run(const study::StudyContext& ctx) {
              limit.empty() ? "" : study::cell(dock_bound), study::cell(p.infeasible), study::cell(p.failed),
              study::cell(study::quantile(p.times_us, 0.5)), study::cell(study::quantile(p.times_us, 0.99)),
              study::cell(mean), backend == "min-norm" ? "" : study::cell(double(p.iterations) / p.times_us.size()),
-             study::cell(max_diff(p, ipopt, scale)), limit.empty() ? "" : study::cell(peak)});
+             study::measured(max_diff(p, ipopt, scale)), limit.empty() ? "" : study::cell(peak)});
     ctx.progress(++done, total,
                  name + " n=" + std::to_string(s.size()) + " " + backend + (limit.empty() ? "" : " docks") +
                      " median " + study::cell(study::quantile(p.times_us, 0.5)) + " us");
@@ -176,6 +203,7 @@ void run(const study::StudyContext& ctx) {
     Structure s = study::structure_from(suite, name);
     Config k = study::reference_config(s);
     Matrix6X a = allocation_matrix(s, k);
+    std::mt19937 rng = stream_of(seed, name);
     std::vector<Vector6> ws = wrench_sequence(s, a, steps, rate_hz, rng);
     const auto lim = allocation::ForceLimits::from(s.params());
     return Instance{std::move(s), std::move(k), std::move(a), std::move(ws), lim};

@@ -65,6 +65,11 @@ set_tests_properties(study_scaling_interrupt PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME study_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_outputs.sh $<TARGET_FILE:study_fig3>
          $<TARGET_FILE:bench_guided> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
 set_tests_properties(study_outputs PROPERTIES PASS_REGULAR_EXPRESSION "study outputs: existing CSV kept")
+# bench_allocation: each form's wrench sequence its own; nothing compared is an empty cell.
+add_test(NAME study_allocation_streams COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_allocation_streams.py
+         $<TARGET_FILE:bench_allocation> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/allocation-streams)
+set_tests_properties(study_allocation_streams PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+                     PASS_REGULAR_EXPRESSION "allocation streams: [0-9]+ rows of rect:2x5 equal")
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")

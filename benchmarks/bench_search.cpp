@@ -1,7 +1,7 @@
 // bench_search: every search strategy (paper Sec. IV) on a suite's forms along its trajectory,
 // on each thread count: e_min, gap to the exact optimum, configurations and control steps
-// simulated, wall time. A run lists the exact methods first so that every later row of the
-// same instance knows the optimum its gap is measured against. Only exhaustive and
+// simulated, wall time. On each form the exact methods of the run run first, whatever the order
+// of the list, so that every row knows the optimum its gap is measured against. Only exhaustive and
 // exhaustive-bound are exact by construction; the -rank variants are exact when no singular
 // configuration completes the task, so they never set the optimum.
 #include "study/app.hpp"
@@ -10,6 +10,7 @@
 
 #include "modopt/search/search.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -30,7 +31,9 @@ void run(const study::StudyContext& ctx) {
                         "best_effort_n_s", "optimum_effort_n_s", "gap_percent", "configurations_total",
                         "configurations_simulated", "pruned_singular", "pruned_bound", "control_steps", "wall_s"});
   for (const auto& r : runs) {
-    const auto methods = study::strings_in(r.entry, "methods", r.where);
+    auto methods = study::strings_in(r.entry, "methods", r.where);
+    std::stable_partition(methods.begin(), methods.end(),
+                          [](const std::string& m) { return search::is_exact(search::parse_method(m)); });
     const auto thread_counts = study::counts_in(r.entry, "threads", r.where);
     const auto trajectory = load_trajectory(suite.resolve(r.trajectory));
     for (const auto& form : r.forms) {
@@ -48,13 +51,14 @@ void run(const study::StudyContext& ctx) {
             if (found && search::is_exact(o.method)) optimum = *res.best_effort;
             const double gap = found ? 100 * (*res.best_effort - optimum) / optimum : NAN;
             csv.row({r.name, form, study::cell(s.size()), r.trajectory, method, study::cell(threads), study::cell(rep),
-                     res.best_config, found ? study::cell(*res.best_effort) : "", study::cell(optimum),
-                     std::isnan(gap) ? "" : study::cell(gap), res.configurations_total.to_string(),
+                     res.best_config, found ? study::cell(*res.best_effort) : "", study::measured(optimum),
+                     study::measured(gap), res.configurations_total.to_string(),
                      study::cell(res.configurations_simulated), study::cell(res.pruned_singular),
                      study::cell(res.pruned_bound), study::cell(res.control_steps), study::cell(res.wall_time_s)});
             ctx.progress(++done, total,
-                         form + " " + method + " on " + std::to_string(o.threads) + " threads: " +
-                             (found ? res.best_config : "none") + " in " + study::cell(res.wall_time_s) + " s");
+                         form + " " + method + " on " + std::to_string(o.threads) +
+                             (o.threads == 1 ? " thread: " : " threads: ") + (found ? res.best_config : "none") +
+                             " in " + study::cell(res.wall_time_s) + " s");
           }
     }
   }

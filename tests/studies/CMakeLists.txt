@@ -70,6 +70,10 @@ add_test(NAME study_allocation_streams COMMAND ${Python3_EXECUTABLE} ${CMAKE_CUR
          $<TARGET_FILE:bench_allocation> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/allocation-streams)
 set_tests_properties(study_allocation_streams PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
                      PASS_REGULAR_EXPRESSION "allocation streams: [0-9]+ rows of rect:2x5 equal")
+# bench_search: the gap on every row whatever the order of the methods.
+add_test(NAME study_search_gap_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/search_gap_order.sh
+         $<TARGET_FILE:bench_search> ${CMAKE_CURRENT_BINARY_DIR}/search-order)
+set_tests_properties(study_search_gap_order PROPERTIES PASS_REGULAR_EXPRESSION "search gap order: .*with optimum and gap")
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")

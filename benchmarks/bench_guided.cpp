@@ -7,7 +7,8 @@
 // A second CSV (OUT with "_surrogate" before ".csv") holds the surrogate study: per form the
 // Spearman correlation of surrogate and simulated effort over the completing configurations
 // and how often the surrogate's feasibility verdict matches the run, plus every configuration
-// of the suite's "scatter_forms".
+// of the suite's "scatter_forms" (surrogate and effort at 17 digits, so that the summary's
+// Spearman, ties included, is recomputed from the points exactly).
 // A third CSV (OUT with "_cost") holds guided's cost against exhaustive-bound's surrogate order of
 // all 2^n configurations, both on one thread in CPU seconds, along every trajectory of the suite
 // for each form of "cost_forms", and guided's screening (guided with a budget of one flight)
@@ -200,9 +201,8 @@ void run(const study::StudyContext& ctx) {
                       long control_steps, double wall_s) {
         const double gap = found && opt ? 100 * (effort - optimum) / optimum : NAN;
         csv.row({base[0], base[1], base[2], base[3], method, found ? "found" : "none", best,
-                 found ? study::cell(effort) : "", opt ? opt->bits : "", study::cell(optimum),
-                 std::isnan(gap) ? "" : study::cell(gap), study::cell(simulated), study::cell(control_steps),
-                 study::cell(wall_s)});
+                 found ? study::cell(effort) : "", opt ? opt->bits : "", study::measured(optimum), study::measured(gap),
+                 study::cell(simulated), study::cell(control_steps), study::cell(wall_s)});
       };
       // Exhaustive: its wall time is the sum of its runs' (one thread).
       emit("exhaustive", opt != nullptr, opt ? opt->bits : "", optimum, static_cast<long>(truth.size()), steps, wall);
@@ -225,13 +225,13 @@ void run(const study::StudyContext& ctx) {
         agree += (g < INFINITY) == row.run.completed();
         if (row.run.completed()) sv.push_back(g), ev_completed.push_back(row.run.effort_n_s);
         if (points)
-          sur.row({"point", base[0], base[1], base[2], base[3], row.bits, study::cell(g),
-                   row.run.completed() ? study::cell(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0", "", "",
-                   ""});
+          sur.row({"point", base[0], base[1], base[2], base[3], row.bits, study::cell_exact(g),
+                   row.run.completed() ? study::cell_exact(row.run.effort_n_s) : "", row.run.completed() ? "1" : "0",
+                   "", "", ""});
       }
       sur.row({"summary", base[0], base[1], base[2], base[3], "", "", "", "", study::cell(static_cast<long>(sv.size())),
-               study::cell(spearman(sv, ev_completed)),
-               study::cell(truth.empty() ? NAN : static_cast<double>(agree) / truth.size())});
+               study::measured(spearman(sv, ev_completed)),
+               study::measured(truth.empty() ? NAN : static_cast<double>(agree) / truth.size())});
       ctx.progress(++done, total, r.name + " " + form + ": optimum " + (opt ? opt->bits : "none"));
     }
   }

@@ -74,6 +74,11 @@ set_tests_properties(study_allocation_streams PROPERTIES ENVIRONMENT "OPENBLAS_N
 add_test(NAME study_search_gap_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/search_gap_order.sh
          $<TARGET_FILE:bench_search> ${CMAKE_CURRENT_BINARY_DIR}/search-order)
 set_tests_properties(study_search_gap_order PROPERTIES PASS_REGULAR_EXPRESSION "search gap order: .*with optimum and gap")
+# bench_guided's Spearman from its own point rows.
+add_test(NAME study_guided_spearman COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_guided_spearman.py
+         ${CMAKE_CURRENT_BINARY_DIR}/guided_surrogate.csv)
+set_tests_properties(study_guided_spearman PROPERTIES FIXTURES_REQUIRED study_csv
+                     PASS_REGULAR_EXPRESSION "guided spearman: [1-9][0-9]* summaries recomputed")
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")

@@ -84,8 +84,14 @@ Found holding_at(const std::vector<search::Row>& rows, double scale) {
   return f;
 }
 
-// A cell, empty when not measured (no limit, no configuration).
-std::string measured(double x) { return std::isnan(x) ? "" : study::cell(x); }
+// A pull of the box threshold, rounded up at 9 digits: given back to modopt, the printed pull
+// flies (u_min times the pull itself would be 1 within a rounding, either side of the limit).
+std::string rounded_up(double x) {
+  const std::string c = study::cell(x);
+  const double back = std::stod(c);
+  if (back >= x) return c;
+  return study::cell(back + std::pow(10.0, std::floor(std::log10(std::abs(x))) - 8));
+}
 
 Structure with_pull(const Structure& s, double pull_n) {
   ModuleParams p = s.params();
@@ -128,12 +134,18 @@ void run(const study::StudyContext& ctx) {
       const std::vector<std::string> limit_methods = exhaustive ? methods : large_limit_methods;
       const double pull = s.params().dock.magnet_pull_n, all = std::ldexp(1.0, n);
       const Found optimum = search_best(s, *trajectory, base, methods, threads);
+      // Pulls the study found rather than chose are printed so that modopt, given the cell, does as the
+      // row says: the box threshold rounded up, the bisection's ends at 17 digits (what flew).
+      const auto pull_cell = [](const std::string& kind, const std::string& allocation, double pull_n) {
+        if (kind == "threshold" && allocation == "box") return rounded_up(pull_n);
+        return kind == "threshold" || kind == "infeasible" ? study::cell_exact(pull_n) : study::cell(pull_n);
+      };
       const auto row = [&](const std::string& kind, const std::string& allocation, double pull_n, double limit,
                            double fraction, const Found& f, double share) {
-        csv.row({kind, traj_name, form, study::cell(n), f.method, allocation, study::cell(pull_n), measured(limit),
-                 measured(fraction), f.config, measured(f.effort),
-                 measured(100 * (f.effort - optimum.effort) / optimum.effort), measured(f.peak),
-                 study::cell(f.simulated), study::cell(f.completed), measured(share), study::cell(f.wall_s)});
+        csv.row({kind, traj_name, form, study::cell(n), f.method, allocation, pull_cell(kind, allocation, pull_n),
+                 study::measured(limit), study::measured(fraction), f.config, study::measured(f.effort),
+                 study::measured(100 * (f.effort - optimum.effort) / optimum.effort), study::measured(f.peak),
+                 study::cell(f.simulated), study::cell(f.completed), study::measured(share), study::cell(f.wall_s)});
       };
       const double holding = exhaustive ? holding_at(optimum.rows, 1.0).completed / all : kNaN;
       row("optimum", "box", pull, kNaN, kNaN, optimum, holding);

@@ -4,8 +4,8 @@ itself. Exhaustive optima are searched again with --dock-loads, and their result
 oracle of the box rows (the least effort among the rows whose peak utilisation u is within the
 limit; at pull sP within 1, u <= s, since the box allocation does not see the magnets); each box
 row is also searched with --dock-limit (and --magnet-pull-n), each dock-aware row with an
-experiment file that sets allocation.dock_utilisation_max; the box threshold completes just
-above its pull and not just below."""
+experiment file that sets allocation.dock_utilisation_max; the box threshold completes at its
+printed pull (the cell given back to modopt) and not just below."""
 import csv
 import json
 import math
@@ -113,8 +113,8 @@ def main():
                     expect("rows", row, *from_rows(row, pull / default_pull))
                     expect("search", row, *best(search(row, "exhaustive", "--dock-limit", "1", "--magnet-pull-n",
                                                        row["magnet_pull_n"])))
-                else:  # exact: something completes just above, nothing just below
-                    above = search(row, "exhaustive", "--dock-limit", "1", "--magnet-pull-n", repr(pull * (1 + 1e-6)))
+                else:  # exact: something completes at the printed pull, nothing just below
+                    above = search(row, "exhaustive", "--dock-limit", "1", "--magnet-pull-n", row["magnet_pull_n"])
                     below = search(row, "exhaustive", "--dock-limit", "1", "--magnet-pull-n", repr(pull * (1 - 1e-6)))
                     expect("above", row, *best(above))
                     if below.get("best_config"):

@@ -102,16 +102,12 @@ def main():
                         help="grid pitch in metres (default: the module parameters' 0.115)")
     parser.add_argument("--frames", type=int, default=120, help="frames, spread evenly over the run")
     parser.add_argument("--fps", type=int, default=20)
-    parser.add_argument("--dpi", type=int, default=80)
+    parser.add_argument("--dpi", type=plotting.positive_int, default=80)
     args = parser.parse_args()
     if args.frames < 2 or args.fps < 1 or not args.spacing > 0:
         sys.exit("--frames must be at least 2, --fps at least 1 and --spacing positive")
-    movie_writer = writer(args.out, args.fps)
-    try:
-        table = plotting.Table(args.csv)
-    except OSError as e:
-        sys.exit(f"{args.csv}: {e.strerror}")
-    table.require(REQUIRED)
+    movie_writer = writer(plotting.output(args.out), args.fps)
+    table = plotting.Table(args.csv).require(REQUIRED, min_rows=2)
     has_attitude = all(c in table.columns for c in QUATERNION)
     effort = next((c for c in EFFORT if c in table.columns), None)
     cells = form_cells(args.modopt, args.form)
@@ -179,4 +175,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    plotting.run(main)

@@ -1,7 +1,8 @@
 """Structure design (bench_design): effort per module against n for each task (exact, fast and,
 past enumeration, local mode), how much the most square rectangle of the same n costs over the
 best form, and the best form of each n drawn for the first task (cells coloured by k_i: 0 tilts
-along y, 1 along x)."""
+along y, 1 along x). Along a wrench set the effort is in N (the sum over its wrenches of ‖u‖),
+along a trajectory in N s; the legend marks the wrench sets."""
 import math
 
 import plotting
@@ -32,6 +33,7 @@ def flew(row):
 
 def draw(table):
     tasks = table.distinct("task")
+    wrench_sets = {t.get("name") for t in table.params().get("tasks", []) if "wrenches" in t}
     best = [r for mode in SEARCHED for r in table.where(task=tasks[0], mode=mode) if r["best_cells"]]
     columns = max(1, len(best))  # one column wide: the two panels, then the best forms side by side
     fig = plotting.plt.figure(figsize=(plotting.COLUMN_IN, 5.2))
@@ -48,12 +50,12 @@ def draw(table):
         if searched:
             for ax, column in ((effort_ax, "effort_per_module_n_s"), (excess_ax, "rectangle_excess_percent")):
                 ax.plot(plotting.numbers(searched, "n"), plotting.numbers(searched, column), lw=0.8, color=color,
-                        marker=MARKERS["fast"], label=task)
+                        marker=MARKERS["fast"], label=f"{task} [N]" if task in wrench_sets else task)
                 local = [r for r in searched if r["mode"] == "local"]
                 if local:  # past enumeration: the local search's point, marked apart
                     ax.plot(plotting.numbers(local, "n"), plotting.numbers(local, column), ls="none", color=color,
                             marker=MARKERS["local"])
-    plotting.label(effort_ax, "modules n", "best effort / n [N s]",
+    plotting.label(effort_ax, "modules n", "best effort / n [N s; N]" if wrench_sets else "best effort / n [N s]",
                    "Effort per module (o exact, x fast, \u25a0 local mode)")
     plotting.label(excess_ax, "modules n", "rectangle over best [%]", "Best rectangle's excess over the best form")
     for i, r in enumerate(best):

@@ -27,8 +27,10 @@ def draw(table):
             dashed = method not in ("exhaustive", "subgroup")
             ax.plot(plotting.numbers(mrows, "t_s"), plotting.numbers(mrows, "effort_n_s"), "--" if dashed else "-",
                     lw=1 if dashed else 1.8, color=plotting.color(method), label=label)
-        # Inset: SubGroup's e(t) minus the exhaustive optimum's, where both flew the whole way.
-        ref = [r for r in rows if r["method"] == "exhaustive" and r["t_s"] != ""]
+        # Inset: SubGroup's e(t) minus the optimum's (exhaustive, or exhaustive-bound in quick mode),
+        # where both flew the whole way.
+        exact = "exhaustive" if "exhaustive" in finals else "exhaustive-bound"
+        ref = [r for r in rows if r["method"] == exact and r["t_s"] != ""]
         others = [m for m in table.distinct("method", rows) if m.startswith("subgroup")]
         curves = {}
         for method in others:

@@ -1,8 +1,9 @@
 """Guided search against SubGroup (bench_guided): gap to the exhaustive optimum against n, and
 simulations against n (one point per form and task; a search that found nothing is a cross in
 its own strip above the gap panel),
-then the surrogate against the simulated effort for the suite's scatter forms (read from the
-study's second CSV, CSV with "_surrogate" before ".csv")."""
+then the surrogate against the simulated effort for the first two (form, task) pairs of the
+suite's scatter forms (read from the study's second CSV, CSV with "_surrogate" before ".csv"),
+one pair a panel: a wrench set's effort is in N, a trajectory's in N s."""
 import math
 
 import plotting
@@ -12,9 +13,11 @@ MARKERS = {"lissajous": "o", "lissajous-paper": "s", "lateral-and-yaw": "^"}
 
 
 def draw(table):
-    surrogate = plotting.Table(table.path[:-4] + "_surrogate.csv")
+    surrogate = plotting.Table(table.path[:-4] + "_surrogate.csv").require(["kind", "run", "instance", "task",
+                                                                             "surrogate", "effort_n_s", "completed"])
     points = surrogate.where(kind="point")
-    scatter = surrogate.distinct("instance", points)[:2]
+    scatter = list(dict.fromkeys((r["run"], r["instance"], r["task"]) for r in points))[:2]
+    wrench_runs = {r.get("name") for r in surrogate.params().get("runs", []) if "wrenches" in r}
     # A thin strip above the gap panel holds the runs that found no configuration, as their own mark.
     fig, panels = plotting.subplots(3 + len(scatter), row_height_in=1.9,
                                     gridspec_kw={"height_ratios": [0.22, 1, 1] + [1] * len(scatter)})
@@ -46,13 +49,14 @@ def draw(table):
     n_all = sorted({int(v) for v in plotting.numbers(table.rows, "n")})
     axes[1].plot(n_all, [6 * v for v in n_all], color="0.5", lw=0.8, ls="--", label="6n")
     plotting.label(axes[1], "modules n", "simulated", "Simulations")
-    for ax, instance in zip(axes[2:], scatter):
-        rows = [r for r in points if r["instance"] == instance and r["completed"] == "1"
-                and not math.isinf(plotting.number(r["surrogate"]))]
+    for ax, (run, instance, task) in zip(axes[2:], scatter):
+        rows = [r for r in points if (r["run"], r["instance"], r["task"]) == (run, instance, task)
+                and r["completed"] == "1" and not math.isinf(plotting.number(r["surrogate"]))]
         ax.scatter(plotting.numbers(rows, "surrogate"), plotting.numbers(rows, "effort_n_s"), s=5, alpha=0.5,
                    color=plotting.color("guided"), label=f"{len(rows)} completing")
-        plotting.label(ax, "surrogate (static effort) [N s]", "simulated effort [N s]",
-                       f"{plotting.short(instance)}, {rows[0]['task'] if rows else ''}")
+        unit = "N" if run in wrench_runs else "N s"
+        plotting.label(ax, f"surrogate (static effort) [{unit}]", f"simulated effort [{unit}]",
+                       f"{plotting.short(instance)}, {task}")
     return fig
 
 

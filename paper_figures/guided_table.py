@@ -2,14 +2,16 @@
 finds, median and worst gap (and the form of the worst), simulations within guided's budget of
 6n, wall time; guided's worst case per task; then one line per form and task.
     guided_table.py GUIDED_CSV"""
+import argparse
 import statistics
-import sys
 
 import plotting
 
 
 def main():
-    table = plotting.Table(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("csv", help="bench_guided's CSV")
+    table = plotting.Table(parser.parse_args().csv)
     table.require(["run", "instance", "n", "method", "found", "gap_percent", "configurations_simulated", "wall_s"])
     print("| task | method | found / exhaustive finds | median gap | worst gap | worst form | sims ≤ 6n | total wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
@@ -35,12 +37,19 @@ def main():
     print("| task | form | n | optimum | SubGroup gap | SubGroup sims | SubGroup wall [s] | guided gap | guided sims | guided wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in table.where(method="exhaustive"):
-        sg, gd = (table.where(run=r["run"], instance=r["instance"], method=m)[0] for m in ("subgroup", "guided"))
+        sg, gd = (one_row(table, r, m) for m in ("subgroup", "guided"))
         gap = lambda x: "none" if x["found"] == "none" else f"{plotting.number(x['gap_percent']):+.4f} %"  # noqa: E731
         opt = f"{plotting.number(r['optimum_effort_n_s']):.6f}" if r["found"] == "found" else "none"
         print(f"| {r['run']} | {plotting.short(r['instance'])} | {r['n']} | {opt} | {gap(sg)} | "
               f"{sg['configurations_simulated']} | {plotting.number(sg['wall_s']):.3f} | {gap(gd)} | "
               f"{gd['configurations_simulated']} | {plotting.number(gd['wall_s']):.3f} |")
+
+
+def one_row(table, exhaustive, method):
+    rows = table.where(run=exhaustive["run"], instance=exhaustive["instance"], method=method)
+    if not rows:
+        raise plotting.FigureError(f"{table.path}: no {method} row for {exhaustive['instance']} in {exhaustive['run']}")
+    return rows[0]
 
 
 def worst_cases(table):
@@ -59,4 +68,4 @@ def worst_cases(table):
 
 
 if __name__ == "__main__":
-    main()
+    plotting.run(main)

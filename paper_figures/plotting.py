@@ -2,10 +2,16 @@
 ("# key: value" lines, then a header) and writes each figure as PNG and PDF.
 
 Every script calls main(description, required_columns, draw) and takes the CSV path and an
-output prefix as arguments, so one module serves every figure."""
+output prefix as arguments, so one module serves every figure. A script that prints instead
+(tables.py, guided_table.py) runs its body through run(). Either way, what the data cannot
+give (a missing file or column, a short row, too few rows) ends the script with one line on
+stderr and exit 1, by raising FigureError, and a bad argument with argparse's usage and exit 2."""
 import argparse
 import csv
+import json
 import math
+import os
+import statistics
 import sys
 
 import matplotlib
@@ -28,33 +34,56 @@ VOCABULARIES = ("methods", "allocators", "integrators")
 _positions = {}
 
 
+class FigureError(Exception):
+    """What the data cannot give; run() prints it as one line."""
+
+
 class Table:
-    """The rows of one study CSV, with its stamp."""
+    """The rows of one study CSV, with its stamp; refuses a missing file and rows whose cell count
+    is not the header's (a study stopped mid-row, or another file)."""
 
     def __init__(self, path):
         self.path = path
         self.stamp = {}
         lines = []
-        with open(path, newline="") as f:
-            for line in f:
-                if line.startswith("#"):
-                    key, _, value = line[1:].partition(":")
-                    self.stamp[key.strip()] = value.strip()
-                else:
-                    lines.append(line)
+        try:
+            with open(path, newline="") as f:
+                for line in f:
+                    if line.startswith("#"):
+                        key, _, value = line[1:].partition(":")
+                        self.stamp[key.strip()] = value.strip()
+                    else:
+                        lines.append(line)
+        except OSError as e:
+            raise FigureError(f"{path}: {e.strerror} (run its study first, or give its CSV)") from None
         for vocabulary in VOCABULARIES:
             for i, name in enumerate(filter(None, self.stamp.get(vocabulary, "").split(","))):
                 _positions[name] = i
         reader = csv.DictReader(lines)
         self.columns = reader.fieldnames or []
-        self.rows = list(reader)
+        self.rows = []
+        for row in reader:
+            if None in row or None in row.values():
+                raise FigureError(f"{path}: data row {len(self.rows) + 1} has "
+                                  f"{len(row) - (None in row) + len(row.get(None) or [])} cells for "
+                                  f"{len(self.columns)} columns")
+            self.rows.append(row)
 
-    def require(self, columns):
+    def require(self, columns, min_rows=1):
         missing = [c for c in columns if c not in self.columns]
         if missing:
-            sys.exit(f"{self.path}: missing column(s) {', '.join(missing)} (study {self.stamp.get('study', '?')})")
-        if not self.rows:
-            sys.exit(f"{self.path}: no data rows")
+            raise FigureError(f"{self.path}: missing column(s) {', '.join(missing)} "
+                              f"(study {self.stamp.get('study', '?')})")
+        if len(self.rows) < min_rows:
+            raise FigureError(f"{self.path}: {len(self.rows) or 'no'} data row(s), the figure needs {min_rows}")
+        return self
+
+    def params(self):
+        """The suite's effective parameters (the "# params:" stamp), {} when absent."""
+        try:
+            return json.loads(self.stamp.get("params", "{}"))
+        except ValueError:
+            return {}
 
     def where(self, **match):
         return [r for r in self.rows if all(r[k] == v for k, v in match.items())]
@@ -158,16 +187,41 @@ def save(fig, prefix, dpi):
     print(f"wrote {prefix}.png and {prefix}.pdf")
 
 
+def positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a positive integer")
+    return value
+
+
+def output(path):
+    """`path`, or FigureError when its folder does not exist (checked before any drawing)."""
+    folder = os.path.dirname(path) or "."
+    if not os.path.isdir(folder):
+        raise FigureError(f"{folder}: no such output folder")
+    return path
+
+
+def run(body, *args):
+    """body(*args), with a FigureError (or a row the script did not expect: a missing key or index,
+    a cell that is no number) as one line on stderr and exit 1 instead of a traceback."""
+    script = os.path.basename(sys.argv[0])
+    try:
+        return body(*args)
+    except FigureError as e:
+        sys.exit(f"{script}: error: {e}")
+    except (KeyError, IndexError, ValueError, ZeroDivisionError, StopIteration, statistics.StatisticsError) as e:
+        sys.exit(f"{script}: error: the CSV does not hold what the figure needs ({type(e).__name__}: {e})")
+
+
 def main(description, required_columns, draw):
     """draw(table) returns a matplotlib figure."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("csv", help="study CSV written by the benchmark executable")
     parser.add_argument("out", help="output prefix: writes OUT.png and OUT.pdf")
-    parser.add_argument("--dpi", type=int, default=150)
+    parser.add_argument("--dpi", type=positive_int, default=150)
     args = parser.parse_args()
-    try:
-        table = Table(args.csv)
-    except OSError as e:
-        sys.exit(f"{args.csv}: {e.strerror}")
-    table.require(required_columns)
-    save(draw(table), args.out, args.dpi)
+    run(lambda: save(draw(Table(args.csv).require(required_columns)), output(args.out), args.dpi))

@@ -68,6 +68,10 @@ def allocation(t):
     ns = sorted({int(r["n"]) for r in box})
     backends = t.distinct("backend", box)
     where = lambda **m: [r for r in box if all(r[k] == v for k, v in m.items())]  # noqa: E731
+    for b in ("active-set", "min-norm", "ipopt"):
+        for n in ns:
+            if not where(backend=b, n=str(n)):
+                raise plotting.FigureError(f"{t.path}: no {b} row for n = {n} (the table compares it)")
     median = {(b, n): statistics.median(plotting.numbers(where(backend=b, n=str(n)), "median_us")) for b in backends for n in ns}
     rows = []
     for n in ns:
@@ -182,7 +186,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("csv_dir", help="folder with fig3.csv ... search.csv, docks.csv")
     args = parser.parse_args()
-    load = lambda name: plotting.Table(os.path.join(args.csv_dir, name + ".csv"))  # noqa: E731
+    load = lambda name: plotting.Table(os.path.join(args.csv_dir, name + ".csv")).require([])  # noqa: E731
     print("### Fig. 3\n\n" + fig3(load("fig3")))
     print("### Fig. 8\n\n" + fig8(load("fig8")))
     print("### Fig. 9\n\n" + fig9(load("fig9")))
@@ -194,4 +198,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    plotting.run(main)

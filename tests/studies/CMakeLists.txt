@@ -79,6 +79,22 @@ add_test(NAME study_guided_spearman COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURREN
          ${CMAKE_CURRENT_BINARY_DIR}/guided_surrogate.csv)
 set_tests_properties(study_guided_spearman PROPERTIES FIXTURES_REQUIRED study_csv
                      PASS_REGULAR_EXPRESSION "guided spearman: [1-9][0-9]* summaries recomputed")
+# guided.py's scatter: one form and one task a panel, in that task's unit.
+add_test(NAME study_guided_scatter COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_guided_scatter.py
+         ${CMAKE_CURRENT_BINARY_DIR}/guided.csv)
+set_tests_properties(study_guided_scatter PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                     PASS_REGULAR_EXPRESSION "guided scatter: 2 panels")
+# fig9.py's inset against exhaustive-bound's optimum too (quick mode runs no exhaustive).
+add_test(NAME study_fig9_inset COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_fig9_inset.py
+         ${CMAKE_CURRENT_BINARY_DIR}/fig9.csv)
+set_tests_properties(study_fig9_inset PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                     PASS_REGULAR_EXPRESSION "fig9 inset: [1-9]")
+# The figure scripts on data they cannot draw: one line and exit 1, no traceback.
+add_test(NAME study_figure_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_errors.sh ${Python3_EXECUTABLE}
+         ${figures} ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figure-errors)
+set_tests_properties(study_figure_errors PROPERTIES FIXTURES_REQUIRED study_csv
+                     PASS_REGULAR_EXPRESSION "figure errors: [0-9]+ cases")
+
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")

@@ -10,16 +10,19 @@
 # The figure scripts run on Debian's /usr/bin/python3; PYTHON=... names another interpreter.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+usage="usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot] [--animate]"
 mode=full out=figures-out docs=0 replot=0 animate=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) mode=quick ;;
     --tiny) mode=tiny ;;
-    --out) out="$2"; shift ;;
+    --out) [ $# -ge 2 ] && [ -n "$2" ] || { echo "scripts/figures.sh: --out needs a folder" >&2; echo "$usage" >&2; exit 2; }
+      out="$2"; shift ;;
     --docs) docs=1 ;;
     --replot) replot=1 ;;
     --animate) animate=1 ;;
-    *) echo "usage: scripts/figures.sh [--quick|--tiny] [--out DIR] [--docs] [--replot] [--animate]" >&2; exit 2 ;;
+    -h | --help) echo "$usage"; exit 0 ;;
+    *) echo "$usage" >&2; exit 2 ;;
   esac
   shift
 done

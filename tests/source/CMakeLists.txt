@@ -18,4 +18,4 @@ set_tests_properties(source_format PROPERTIES PASS_REGULAR_EXPRESSION "check_for
 # scripts/test.sh, fuzz.sh and random_polyominoes.py: --help and an unknown argument do no work.
 add_test(NAME script_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/script_usage.sh ${Python3_EXECUTABLE}
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/script_usage)
-set_tests_properties(script_usage PROPERTIES PASS_REGULAR_EXPRESSION "script usage: 3 scripts")
+set_tests_properties(script_usage PROPERTIES PASS_REGULAR_EXPRESSION "script usage: 4 scripts")

@@ -64,8 +64,8 @@ class Table:
         self.rows = []
         for row in reader:
             if None in row or None in row.values():
-                raise FigureError(f"{path}: data row {len(self.rows) + 1} has "
-                                  f"{len(row) - (None in row) + len(row.get(None) or [])} cells for "
+                cells = sum(v is not None for k, v in row.items() if k is not None) + len(row.get(None) or [])
+                raise FigureError(f"{path}: data row {len(self.rows) + 1} has {cells} cells for "
                                   f"{len(self.columns)} columns")
             self.rows.append(row)
 

@@ -17,7 +17,7 @@ struct StudySpec {
   std::string name, description;
   std::vector<std::string> keys;        // the parameters its suites may hold ("parameters" is always allowed)
   std::vector<std::string> companions;  // the suffixes of the CSVs it writes beside --out ("_surrogate")
-  std::string default_suite;            // empty: NAME
+  std::string default_suite = "";       // empty: NAME
 };
 
 struct StudyContext {

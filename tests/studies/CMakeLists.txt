@@ -56,6 +56,45 @@ if(MODOPT_MPI)
     RESOURCE_LOCK mpi_ranks)
 endif()
 
+# SIGINT and SIGTERM to bench_scaling end its search too (no MPI needed: one 1x1 layout).
+add_test(NAME study_scaling_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaling_interrupt.sh
+         $<TARGET_FILE:bench_scaling> ${CMAKE_CURRENT_BINARY_DIR}/scaling-interrupt)
+set_tests_properties(study_scaling_interrupt PROPERTIES PASS_REGULAR_EXPRESSION "scaling interrupt: SIGINT and SIGTERM")
+
+# Existing CSVs, the suite file, unknown keys and exit codes (benchmarks/study/app.hpp).
+add_test(NAME study_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_outputs.sh $<TARGET_FILE:study_fig3>
+         $<TARGET_FILE:bench_guided> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(study_outputs PROPERTIES PASS_REGULAR_EXPRESSION "study outputs: existing CSV kept")
+# bench_allocation: each form's wrench sequence its own; nothing compared is an empty cell.
+add_test(NAME study_allocation_streams COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_allocation_streams.py
+         $<TARGET_FILE:bench_allocation> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/allocation-streams)
+set_tests_properties(study_allocation_streams PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+                     PASS_REGULAR_EXPRESSION "allocation streams: [0-9]+ rows of rect:2x5 equal")
+# bench_search: the gap on every row whatever the order of the methods.
+add_test(NAME study_search_gap_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/search_gap_order.sh
+         $<TARGET_FILE:bench_search> ${CMAKE_CURRENT_BINARY_DIR}/search-order)
+set_tests_properties(study_search_gap_order PROPERTIES PASS_REGULAR_EXPRESSION "search gap order: .*with optimum and gap")
+# bench_guided's Spearman from its own point rows.
+add_test(NAME study_guided_spearman COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_guided_spearman.py
+         ${CMAKE_CURRENT_BINARY_DIR}/guided_surrogate.csv)
+set_tests_properties(study_guided_spearman PROPERTIES FIXTURES_REQUIRED study_csv
+                     PASS_REGULAR_EXPRESSION "guided spearman: [1-9][0-9]* summaries recomputed")
+# guided.py's scatter: one form and one task a panel, in that task's unit.
+add_test(NAME study_guided_scatter COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_guided_scatter.py
+         ${CMAKE_CURRENT_BINARY_DIR}/guided.csv)
+set_tests_properties(study_guided_scatter PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                     PASS_REGULAR_EXPRESSION "guided scatter: 2 panels")
+# fig9.py's inset against exhaustive-bound's optimum too (quick mode runs no exhaustive).
+add_test(NAME study_fig9_inset COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_fig9_inset.py
+         ${CMAKE_CURRENT_BINARY_DIR}/fig9.csv)
+set_tests_properties(study_fig9_inset PROPERTIES FIXTURES_REQUIRED study_csv ENVIRONMENT "PYTHONPATH=${figures}"
+                     PASS_REGULAR_EXPRESSION "fig9 inset: [1-9]")
+# The figure scripts on data they cannot draw: one line and exit 1, no traceback.
+add_test(NAME study_figure_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_errors.sh ${Python3_EXECUTABLE}
+         ${figures} ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figure-errors)
+set_tests_properties(study_figure_errors PROPERTIES FIXTURES_REQUIRED study_csv
+                     PASS_REGULAR_EXPRESSION "figure errors: [0-9]+ cases")
+
 # The README tables come from the same CSVs.
 add_test(NAME study_tables COMMAND ${Python3_EXECUTABLE} ${figures}/tables.py ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_REGULAR_EXPRESSION "### Search")
@@ -63,11 +102,11 @@ set_tests_properties(study_tables PROPERTIES FIXTURES_REQUIRED study_csv PASS_RE
 # Bad suites are refused with a message naming the file and the problem.
 set(bad ${CMAKE_CURRENT_BINARY_DIR}/bad-suites)
 file(WRITE ${bad}/malformed.json "{\"study\": \"bench_search\", \"full\": {")
-add_test(NAME study_refuses_malformed_suite COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+add_test(NAME study_refuses_malformed_suite COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv --overwrite)
 set_tests_properties(study_refuses_malformed_suite PROPERTIES WILL_FAIL ON)
-add_test(NAME study_malformed_suite_message COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv)
+add_test(NAME study_malformed_suite_message COMMAND bench_search --suite ${bad}/malformed.json --out ${bad}/x.csv --overwrite)
 set_tests_properties(study_malformed_suite_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.json: malformed JSON")
-add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv)
+add_test(NAME study_refuses_other_study_suite COMMAND bench_search --suite ${suites}/study_fig3.json --out ${bad}/y.csv --overwrite)
 set_tests_properties(study_refuses_other_study_suite PROPERTIES
   PASS_REGULAR_EXPRESSION "drives the study 'study_fig3', not 'bench_search'")
 # bench_design with chosen rows (no local mode) keeps each row's designs file, whose best is the row's.

@@ -72,9 +72,13 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
     // Newton direction; a singular free set (rank-deficient S(k), or all at bounds) is regularised.
     Eigen::LLT<Eigen::Matrix3d> llt(h);
     const double min_pivot = 1e-12 * (h.trace() + col_scale_ * col_scale_);
-    if (llt.info() != Eigen::Success || llt.matrixLLT().diagonal().minCoeff() < std::sqrt(min_pivot))
+    if (llt.info() != Eigen::Success || llt.matrixLLT().diagonal().minCoeff() < std::sqrt(min_pivot)) {
+      if (free_null_certifies(h, r, w, farkas_tol)) return Outcome::infeasible;
       llt.compute(h + min_pivot * Eigen::Matrix3d::Identity());
+    }
     Eigen::Vector3d d = llt.solve(r);
+    // A wrench near the largest double overflows the step; only its direction matters here.
+    if (!d.allFinite()) d = llt.solve(r / r.cwiseAbs().maxCoeff());
     d -= unreachable(d);  // the rounding of r's projection off the axes, which 1/μ would amplify
     const double dtw = d.dot(w);
 

@@ -1,0 +1,36 @@
+// BoxQp3 on a face of the reachable set (box_qp3.hpp): when the free columns do not span R³, the
+// residual's part v in the null space of their Gram matrix is what the regularised step follows,
+// amplified by 1/μ, mixed with the Newton step on the free columns. Just outside a face (a wrench
+// 1e-11 to 1e-6 relative outside) the line search took 19 times that mixed step, the next
+// step came back, and λ drifted along v without end: the iteration limit, where the mix itself was
+// no certificate (rect:2x3 000111, adversarial finding 4). v alone is the face's normal, and a
+// Farkas direction of the box image whenever no force at a bound turns back along it: σ(v) < vᵀw.
+#include "box_qp3.hpp"
+
+#include <Eigen/Eigenvalues>
+
+namespace modopt::allocation {
+namespace {
+// Eigenvalues of the free Gram matrix below this fraction of its largest span no free column.
+constexpr double kNullEigenvalue = 1e-9;
+}  // namespace
+
+bool BoxQp3::free_null_certifies(const Eigen::Matrix3d& h, const Eigen::Vector3d& r, const Eigen::Vector3d& w,
+                                 double farkas_tol) const {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(h);
+  const double largest = eigen.eigenvalues()[2];
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (eigen.eigenvalues()[k] <= kNullEigenvalue * largest)
+      v += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).dot(r);
+  v -= unreachable(v);  // B's own null space has its own certificate (the caller's)
+  if (v == Eigen::Vector3d::Zero()) return false;
+  double margin = -v.dot(w);  // σ(v) − vᵀw
+  for (Eigen::Index i = 0; i < b_.cols(); ++i) {
+    const double g = b_.col(i).dot(v);
+    margin += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
+  }
+  return margin < -farkas_tol * v.lpNorm<1>();
+}
+
+}  // namespace modopt::allocation

@@ -1,5 +1,7 @@
 #include "modopt/allocation/cone_certificate.hpp"
 
+#include "solver_units.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,11 +9,11 @@ namespace modopt::allocation {
 
 DualActiveSetResult solve_cone_polyhedron(const Matrix6X& a, const Vector6& w, const ForceLimits& limits,
                                           int max_iterations) {
-  // The dual active set's tolerances are absolute below 1 (1e-10 of max(1, ...)): as for Ipopt
-  // (ipopt_backend.cpp), a wrench below 1 N goes to it in units of its size (forces, wrench and
-  // thrust divided by scale; the problem is homogeneous), so that a wrench 1e-6 outside the cone
-  // is certified at 1e-6 N as at 1 N. A Farkas direction holds at any positive scale.
-  const double scale = std::clamp(w.cwiseAbs().maxCoeff(), residual_floor(limits, a), 1.0);
+  // The dual active set's tolerances are absolute below 1 (1e-10 of max(1, ...)): as for Ipopt,
+  // the wrench goes to it in units of its size (solver_units.hpp; forces, wrench and thrust
+  // divided by scale), so that a wrench 1e-6 outside the cone is certified at 1e-6 N as at 1 N.
+  // A Farkas direction holds at any positive scale.
+  const double scale = solver_force_unit(limits, a, w);
   const Eigen::Index nx = a.cols();
   const double t = limits.tan_roll_max, thrust = limits.thrust_max / scale;
   const double fy_cap = thrust * t / std::sqrt(1 + t * t);  // T sin φ_max

@@ -9,6 +9,7 @@
 #include "active_set.hpp"
 #include "modopt/allocation/cone_certificate.hpp"
 #include "modopt/allocation/dock_active_set.hpp"
+#include "solver_units.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -59,14 +60,17 @@ class QpTnlp final : public Ipopt::TNLP {
   QpTnlp(const ForceLimits& limits, bool cone, const DockConstraints* docks)
       : limits_(limits), cone_(cone), docks_(docks) {}
 
-  // With docks, after their own set_matrix.
+  // With docks, after their own set_matrix. The moment rows go to Ipopt divided by the longest
+  // moment arm (moment_arm), so that they weigh as the force rows.
   void set_matrix(const Matrix6X& a) {
     n_ = static_cast<Index>(a.cols() / 2);
     wrench_rows_ = equality_rows(a);
+    arm_ = moment_arm(a);
     triplets_.clear();
     for (Index c = 0; c < a.cols(); ++c)
       for (Index e = 0; e < equalities(); ++e)
-        if (a(wrench_rows_[e], c) != 0.0) triplets_.push_back({e, c, a(wrench_rows_[e], c)});
+        if (a(wrench_rows_[e], c) != 0.0)
+          triplets_.push_back({e, c, a(wrench_rows_[e], c) / row_unit(wrench_rows_[e])});
     dock_triplets_.clear();
     const Index first = equalities() + (cone_ ? 3 * n_ : 0);
     for (Index r = 0; docks_ && r < docks_->rows().rows(); ++r)
@@ -75,13 +79,14 @@ class QpTnlp final : public Ipopt::TNLP {
     x0_.assign(2 * n_, 0.0);
     for (Index i = 0; i < n_; ++i) x0_[2 * i + 1] = 0.5 * (limits_.fz_min + limits_.fz_max);
   }
-  // Ipopt's tolerances are absolute, the residual limit relative to the wrench: below 1 N the
-  // problem goes to Ipopt in units of scale (forces, wrench, limits divided by it; the QP is
-  // homogeneous), so that its tol means the same relative accuracy there. At 1e-10 N it stopped
-  // at forces near 0, 1e-10 N off the wrench. The warm start stays in Ipopt's units.
+  // Ipopt's tolerances are absolute, the residual limit relative to the wrench: the problem goes
+  // to Ipopt in units of scale newtons (forces, wrench, limits divided by it; the QP is
+  // homogeneous), so that its tol means the same relative accuracy at every size
+  // (solver_units.hpp). At 1e-10 N in newtons it stopped at forces near 0, 1e-10 N off the wrench.
+  // The warm start stays in Ipopt's units.
   void set_wrench(const Vector6& w, const Eigen::Vector3d& angular_velocity, double scale) {
     scale_ = scale;
-    w_ = w / scale;
+    for (int r = 0; r < 6; ++r) w_[r] = w[r] / scale / row_unit(r);
     x_.clear();
     if (docks_) {
       docks_->bounds(angular_velocity, dock_bounds_);
@@ -195,6 +200,7 @@ class QpTnlp final : public Ipopt::TNLP {
 
  private:
   Index equalities() const { return static_cast<Index>(wrench_rows_.size()); }
+  double row_unit(Index row) const { return row >= 3 ? arm_ : 1.0; }  // metres per unit of a moment row
 
   ForceLimits limits_;
   bool cone_;
@@ -205,6 +211,7 @@ class QpTnlp final : public Ipopt::TNLP {
   Eigen::VectorXd dock_bounds_;
   Vector6 w_ = Vector6::Zero();  // in Ipopt's units
   double scale_ = 1;             // newtons per unit of Ipopt's problem
+  double arm_ = 1;               // moment_arm(A)
   std::vector<Number> x0_, x_;   // the warm start in Ipopt's units; the solution in newtons
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
 };
@@ -259,7 +266,7 @@ class IpoptAllocator final : public Allocator {
     if (a_.cols() == 0) throw std::logic_error("ipopt allocator: set_matrix() was not called");
     if (!w.allFinite()) throw std::invalid_argument("desired wrench is not finite");
     QpTnlp* qp = this->qp();
-    qp->set_wrench(w, omega_, std::clamp(w.cwiseAbs().maxCoeff(), residual_floor(limits_, a_), 1.0));
+    qp->set_wrench(w, omega_, solver_force_unit(limits_, a_, w));
     if (!options_.warm_start) qp->set_matrix(a_);
     Ipopt::ApplicationReturnStatus rs;
     {

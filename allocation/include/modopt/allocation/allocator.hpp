@@ -72,11 +72,15 @@ struct Options {
   std::optional<double> dock_utilisation_max;
   template <class V>
   void visit(V& v) {
+    // Ranges in which every backend flies: on formL along lissajous a tolerance of 5e-16 (Ipopt's
+    // tol at a few rounding units) failed both Ipopt backends at t = 0 and 1e-15 flew; an
+    // ipopt_mu_target of 2e-7 failed ipopt-cone at t = 0 and 9.9e-8 flew. Each range ends a
+    // factor 10 or more inside.
     v(field(tolerance, "tolerance", "", "relative wrench residual a distribution is accepted within",
-            Range::open(0.0, 1e-2)));
+            Range::closed_open(1e-14, 1e-2)));
     v(field(max_iterations, "max_iterations", "", "iterations of one solve", Range::closed(1, 100000)));
     v(field(warm_start, "warm_start", "", "start each solve from the previous active set"));
-    v(field(ipopt_mu_target, "ipopt_mu_target", "", "Ipopt's final barrier parameter", Range::open(0.0, 1e-2)));
+    v(field(ipopt_mu_target, "ipopt_mu_target", "", "Ipopt's final barrier parameter", Range::open(0.0, 1e-8)));
     v(field(dock_utilisation_max, "dock_utilisation_max", "",
             "dock-aware allocation: every dock's utilisation at most this (unset: no dock limit)", Range::positive(),
             /*stamped=*/dock_utilisation_max.has_value()));

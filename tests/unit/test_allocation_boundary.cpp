@@ -99,8 +99,21 @@ void check(Allocator& alloc, const Matrix6X& a, const Vector6& w, double t, cons
   }
 }
 
-const std::vector<std::pair<std::string, int>> kForms = {
-    {"rect:2x3", 6}, {"rect:2x5", 10}, {"square:3", 9}, {"ring:3", 8}, {"corner:3", 3}, {"square:4", 16}};
+// Calls visit(name, n, trial, A) for 12 random configurations of each of six forms, those whose
+// parts have rank 3.
+template <class Visit>
+void for_random_configurations(std::mt19937& rng, Visit visit) {
+  for (const char* spec : {"rect:2x3", "rect:2x5", "square:3", "ring:3", "corner:3", "square:4"}) {
+    const Structure s(load_form(spec), kParams);
+    const int n = s.size();
+    for (int trial = 0; trial < 12; ++trial) {
+      Config k(n);
+      for (auto& bit : k) bit = rng() & 1U;
+      const Matrix6X a = allocation_matrix(s, k);
+      if (full_rank_parts(a)) visit(std::string(spec) + " " + to_string(k), n, trial, a);
+    }
+  }
+}
 
 }  // namespace
 
@@ -132,39 +145,32 @@ BOOST_AUTO_TEST_CASE(wrenches_just_off_a_facet_are_certified_outside_and_allocat
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto alloc = make_allocator(Backend::active_set, kLimits);
   Tally tally;
-  for (const auto& [spec, n] : kForms) {
-    const Structure s(load_form(spec), kParams);
-    for (int trial = 0; trial < 12; ++trial) {
-      Config k(n);
-      for (auto& bit : k) bit = rng() & 1U;
-      const Matrix6X a = allocation_matrix(s, k);
-      if (!full_rank_parts(a)) continue;
-      const int which = static_cast<int>(rng() & 1U);
-      const Part p = part_of(a, which);
-      const std::vector<Eigen::Vector3d> normals = facet_normals(p);
-      const Eigen::Vector3d u = normals[rng() % normals.size()];
-      Eigen::Vector3d on_face = Eigen::Vector3d::Zero();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double g = u.dot(p.b.col(i));
-        const double x = std::abs(g) < 1e-12 * p.b.col(i).norm() ? p.lo + unit(rng) * (p.hi - p.lo)
-                                                                 : (g > 0 ? p.hi : p.lo);
-        on_face += x * p.b.col(i);
-      }
-      Vector6 face = Vector6::Zero();
-      face[2] = 0.5 * n * kLimits.fz_max;
-      const int* rows = which == 0 ? kLateral : kVertical;
-      for (int r = 0; r < 3; ++r) face[rows[r]] = on_face[r];
-      const double size = face.cwiseAbs().maxCoeff();  // what the tolerance is relative to
-      for (double delta : {-1e-6, -1e-9, -1e-11, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5}) {
-        Vector6 w = face;
-        for (int r = 0; r < 3; ++r) w[rows[r]] += delta * size * u[r];
-        const double t = largest_feasible_scale(a, w);
-        const std::string what = spec + " " + to_string(k) + " delta " + format_number(delta);
-        BOOST_TEST_REQUIRE(((t >= 1) == (delta < 0)), what << ": oracle t = " << t);
-        check(*alloc, a, w, t, what, tally);
-      }
+  for_random_configurations(rng, [&](const std::string& name, int n, int, const Matrix6X& a) {
+    const int which = static_cast<int>(rng() & 1U);
+    const Part p = part_of(a, which);
+    const std::vector<Eigen::Vector3d> normals = facet_normals(p);
+    const Eigen::Vector3d u = normals[rng() % normals.size()];
+    Eigen::Vector3d on_face = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double g = u.dot(p.b.col(i));
+      const double x =
+          std::abs(g) < 1e-12 * p.b.col(i).norm() ? p.lo + unit(rng) * (p.hi - p.lo) : (g > 0 ? p.hi : p.lo);
+      on_face += x * p.b.col(i);
     }
-  }
+    Vector6 face = Vector6::Zero();
+    face[2] = 0.5 * n * kLimits.fz_max;
+    const int* rows = which == 0 ? kLateral : kVertical;
+    for (int r = 0; r < 3; ++r) face[rows[r]] = on_face[r];
+    const double size = face.cwiseAbs().maxCoeff();  // what the tolerance is relative to
+    for (double delta : {-1e-6, -1e-9, -1e-11, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5}) {
+      Vector6 w = face;
+      for (int r = 0; r < 3; ++r) w[rows[r]] += delta * size * u[r];
+      const double t = largest_feasible_scale(a, w);
+      const std::string what = name + " delta " + format_number(delta);
+      BOOST_TEST_REQUIRE(((t >= 1) == (delta < 0)), what << ": oracle t = " << t);
+      check(*alloc, a, w, t, what, tally);
+    }
+  });
   BOOST_TEST(tally.outside > 200);
   BOOST_TEST(tally.inside > 100);
 }
@@ -177,28 +183,19 @@ BOOST_AUTO_TEST_CASE(wrenches_just_past_a_vertex_are_certified_outside_and_alloc
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto alloc = make_allocator(Backend::active_set, kLimits);
   Tally tally;
-  for (const auto& [spec, n] : kForms) {
-    const Structure s(load_form(spec), kParams);
-    for (int trial = 0; trial < 12; ++trial) {
-      Config k(n);
-      for (auto& bit : k) bit = rng() & 1U;
-      const Matrix6X a = allocation_matrix(s, k);
-      if (!full_rank_parts(a)) continue;
-      Eigen::VectorXd x(2 * n);
-      for (Eigen::Index i = 0; i < 2 * n; ++i) {
-        const bool fz = i % 2 == 1;
-        x[i] = unit(rng) < 0.5 ? (fz ? kLimits.fz_min : -kLimits.fy_max) : (fz ? kLimits.fz_max : kLimits.fy_max);
-        if (fz && trial % 2) x[i] = (0.4 + 0.2 * unit(rng)) * kLimits.fz_max;  // the vertical part inside
-      }
-      const Vector6 vertex = a * x;
-      const double t0 = largest_feasible_scale(a, vertex);
-      if (std::abs(t0 - 1) > 1e-12) continue;  // a box vertex whose image is not a vertex of the set
-      for (double delta : {-1e-6, -1e-9, -1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5}) {
-        const Vector6 w = vertex * (1 + delta);
-        check(*alloc, a, w, t0 / (1 + delta), spec + " " + to_string(k) + " delta " + format_number(delta), tally);
-      }
+  for_random_configurations(rng, [&](const std::string& name, int n, int trial, const Matrix6X& a) {
+    Eigen::VectorXd x(2 * n);
+    for (Eigen::Index i = 0; i < 2 * n; ++i) {
+      const bool fz = i % 2 == 1;
+      x[i] = unit(rng) < 0.5 ? (fz ? kLimits.fz_min : -kLimits.fy_max) : (fz ? kLimits.fz_max : kLimits.fy_max);
+      if (fz && trial % 2) x[i] = (0.4 + 0.2 * unit(rng)) * kLimits.fz_max;  // the vertical part inside
     }
-  }
+    const Vector6 vertex = a * x;
+    const double t0 = largest_feasible_scale(a, vertex);
+    if (std::abs(t0 - 1) > 1e-12) return;  // a box vertex whose image is not a vertex of the set
+    for (double delta : {-1e-6, -1e-9, -1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5})
+      check(*alloc, a, vertex * (1 + delta), t0 / (1 + delta), name + " delta " + format_number(delta), tally);
+  });
   BOOST_TEST(tally.outside > 60);
   BOOST_TEST(tally.inside > 40);
 }

@@ -85,7 +85,8 @@ BOOST_AUTO_TEST_CASE(ipopt_agrees_with_active_set_at_large_rotor_limits) {
       for (Eigen::Index i = 0; i < x.size(); ++i) {
         x[i] = i % 2 ? 0.5 * limits.fz_max * (1 + unit(rng)) : limits.fy_max * unit(rng);
         if (trial % 2)  // inside the box: reachable
-          x[i] = i % 2 ? std::clamp(x[i], limits.fz_min, limits.fz_max) : std::clamp(x[i], -limits.fy_max, limits.fy_max);
+          x[i] =
+              i % 2 ? std::clamp(x[i], limits.fz_min, limits.fz_max) : std::clamp(x[i], -limits.fy_max, limits.fy_max);
       }
       const Vector6 w = a * x;
       exact->set_matrix(a), ipopt->set_matrix(a), cone->set_matrix(a);
@@ -112,9 +113,10 @@ BOOST_AUTO_TEST_CASE(ipopt_agrees_with_active_set_at_large_rotor_limits) {
 // ends of the ranges every backend flies, within the tolerance of active-set's effort.
 BOOST_AUTO_TEST_CASE(tolerances_ipopt_cannot_meet_are_refused_and_the_ranges_fly) {
   const ForceLimits limits = ForceLimits::from(ModuleParams{});
-  for (const auto& [tolerance, mu_target, setting] :
-       {std::tuple{1e-320, 1e-14, "tolerance"}, {1e-15, 1e-14, "tolerance"}, {1e-12, 0.0099, "ipopt_mu_target"},
-        {1e-12, 1e-8, "ipopt_mu_target"}}) {
+  for (const auto& [tolerance, mu_target, setting] : {std::tuple{1e-320, 1e-14, "tolerance"},
+                                                      {1e-15, 1e-14, "tolerance"},
+                                                      {1e-12, 0.0099, "ipopt_mu_target"},
+                                                      {1e-12, 1e-8, "ipopt_mu_target"}}) {
     allocation::Options o;
     o.tolerance = tolerance, o.ipopt_mu_target = mu_target;
     for (Backend backend : {Backend::active_set, Backend::ipopt, Backend::ipopt_cone}) {
@@ -132,7 +134,8 @@ BOOST_AUTO_TEST_CASE(tolerances_ipopt_cannot_meet_are_refused_and_the_ranges_fly
     o.tolerance = tolerance, o.ipopt_mu_target = mu_target;
     for (Backend backend : {Backend::active_set, Backend::ipopt, Backend::ipopt_cone}) {
       const auto r = fly(ModuleParams{}, backend, o);
-      BOOST_TEST_REQUIRE((r.outcome == Outcome::completed), to_string(backend) << " " << o.describe() << ": " << r.reason);
+      BOOST_TEST_REQUIRE((r.outcome == Outcome::completed), to_string(backend)
+                                                                << " " << o.describe() << ": " << r.reason);
       BOOST_TEST(std::abs(r.effort_n_s / reference - 1) < 1e-7, to_string(backend) << " " << o.describe());
     }
   }

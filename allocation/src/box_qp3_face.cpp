@@ -11,7 +11,8 @@
 
 namespace modopt::allocation {
 namespace {
-// Eigenvalues of the free Gram matrix below this fraction of its largest span no free column.
+// Eigenvectors of the free Gram matrix whose eigenvalue is below this fraction of the largest are
+// its null space. Any v is safe: the test on it is exact; this one is the direction 1/μ amplifies.
 constexpr double kNullEigenvalue = 1e-9;
 }  // namespace
 

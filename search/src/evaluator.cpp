@@ -73,11 +73,13 @@ simulation::Options untimed(simulation::Options o) {
 // (docs/guided.md).
 constexpr double kPreviewRateHz = 100.0;
 constexpr double kPreviewRk4StepS = 5e-3;
+constexpr double kPreviewRollStepBound = 0.6;
 
 simulation::Options preview_options(simulation::Options o) {
   o = untimed(o);
   o.control_rate_hz = std::min(o.control_rate_hz, kPreviewRateHz);
   o.integrator.settings.rk4_step_s = std::max(o.integrator.settings.rk4_step_s, kPreviewRk4StepS);
+  o.integrator.roll_step_bound = std::max(o.integrator.roll_step_bound, kPreviewRollStepBound);
   return o;
 }
 

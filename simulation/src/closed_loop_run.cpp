@@ -21,7 +21,7 @@ std::unique_ptr<integrators::Integrator> make_integrator(PlantOde& ode, const In
   split = nullptr;
   if (o.scheme != Scheme::split) return make_plant_integrator(ode, o);
   o.validate();
-  auto made = std::make_unique<SplitIntegrator>(ode, o.full_rhs(), o.split_substeps);
+  auto made = std::make_unique<SplitIntegrator>(ode, o.full_rhs(ode.plant().roll_gains()), o.split_substeps);
   split = made.get();
   return made;
 }

@@ -9,7 +9,10 @@
 
 namespace modopt::simulation {
 
-void Options::validate() const { check_ranges(*this); }
+void Options::validate() const {
+  check_ranges(*this);
+  integrator.refuse_unresolvable(roll_gains);
+}
 
 // The layout of results files written before the field lists; the values come from them.
 std::string Options::describe() const {

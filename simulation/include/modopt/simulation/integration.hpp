@@ -9,6 +9,7 @@
 // input jumps at every control update, so CVODE restarts at order 1 each period and costs 10-40x
 // more for the same effort (see tests/unit/test_simulation.cpp and bench_simulation).
 #include "modopt/integrators/integrator.hpp"
+#include "modopt/module_control.hpp"
 #include "modopt/simulation/plant_ode.hpp"
 #include "modopt/simulation/scheme.hpp"
 
@@ -18,12 +19,24 @@
 
 namespace modopt::simulation {
 
+// RK4 steps the roll loop A = [[0, 1], [−kp, −kd]] with |λ|max h at most this (docs/architecture.md,
+// "Stiff roll loops"): the defaults (a double root at −120 1/s, h = 1.25 ms) take 0.15, where the
+// effort's 1e-5 was measured; at 0.3 the error stays within it (rollkp1e7, stiffroll: below 2e-6
+// against CVODE at rtol 1e-11), and RK4's stability ends near 2.8.
+constexpr double kRollStepBound = 0.3;
+
+// |λ|max of the roll loop's A (1/s), without overflow for any positive gains.
+double roll_loop_rate(const RollGains& g);
+
 struct IntegratorOptions {
   Scheme scheme = Scheme::split;
   // Tolerances and steps. The scheme sets the kind, method, linear solver and iteration; the
   // split scheme takes a period in which a rotor saturates by RK4 with these settings.
   integrators::Options settings;
   int split_substeps = 2;  // split: RK4 steps of the rigid body per hold period
+  // |λ|max h of the roll loop that RK4's steps keep to. Not a user setting: guided's previews,
+  // reduced flights that only rank, take 0.6 (their 5 ms steps at the default gains).
+  double roll_step_bound = kRollStepBound;
   template <class V>
   void visit(V& v) {
     v(choice(scheme, "integrator", "how the plant is integrated between control updates", &scheme_names,
@@ -38,6 +51,14 @@ struct IntegratorOptions {
   std::string describe() const;
   // The integrator of the full right-hand side: the scheme's own, or the split scheme's RK4.
   integrators::Options full_rhs() const;
+  // full_rhs with the RK4 step the roll loop of `gains` allows: rk4_step_s, or the longest step
+  // with |λ|max h <= roll_step_bound when that is shorter.
+  integrators::Options full_rhs(const RollGains& gains) const;
+  // That step (s).
+  double rk4_step_for(const RollGains& gains) const;
+  // Throws std::invalid_argument naming the gains when the scheme takes RK4 steps (split, rk4)
+  // and the step the gains allow is below kMinRk4Step: such a roll loop is not integrated.
+  void refuse_unresolvable(const RollGains& gains) const;
 };
 
 // Whether `scheme` uses the field of IntegratorOptions::visit named `name`; one it does not use

@@ -55,9 +55,9 @@ experiment::Experiment search_experiment(const SearchCliOptions& o, int ranks_on
 // Everything one process searches with, validated before any results file is touched. Every file
 // is read here once: a pipe (--params <(...)) gives its text to the first reading only.
 search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experiment::PreparedSearch& in,
-                          experiment::EffortAccuracy& accuracy) {
+                          simulation::Options& flight) {
   const experiment::Experiment e = search_experiment(o, ranks_on_node);
-  accuracy = experiment::effort_accuracy(e);
+  flight = e.simulation;
   in = experiment::prepare_search(e);
   std::string stamp;
   for (const auto& [key, value] : in.stamp().fields) stamp += key + ": " + value + "\n";
@@ -68,7 +68,7 @@ search::WorkerTask set_up(const SearchCliOptions& o, int ranks_on_node, experime
   return {in.structure.get(), in.evaluator.get(), in.options.rank_tol, in.options.threads, stamp};
 }
 
-void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const experiment::EffortAccuracy& accuracy,
+void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const simulation::Options& flight,
           search::RemoteWorkers* remote) {
   const Structure& s = *in.structure;
   const search::Options& so = in.options;
@@ -93,6 +93,9 @@ void lead(const SearchCliOptions& o, const experiment::PreparedSearch& in, const
   run.on_resumed_row = run.on_row = [&top](const search::Row& row) { top.add(row); };
   const search::Result r = experiment::run_search(in, run);
   meter.finish();
+  // Measured only for a top list, the one place that states it (four flights of the best).
+  const experiment::EffortAccuracy accuracy =
+      o.top ? experiment::effort_accuracy(in, flight, top.rows()) : experiment::EffortAccuracy{};
   const search::Row* best = nullptr;
   for (const search::Row& row : top.rows())
     if (row.bits == r.best_config) best = &row;
@@ -115,9 +118,9 @@ void run(const SearchCliOptions& o) {
     return;
   }
   experiment::PreparedSearch in;
-  experiment::EffortAccuracy accuracy;
-  run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in, accuracy); },
-                   [&](search::RemoteWorkers* remote) { lead(o, in, accuracy, remote); });
+  simulation::Options flight;
+  run_search_world([&](int ranks_on_node) { return set_up(o, ranks_on_node, in, flight); },
+                   [&](search::RemoteWorkers* remote) { lead(o, in, flight, remote); });
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ py::dict run_prepared(const experiment::Experiment& e, const experiment::Prepare
     d["rows"] = row_list;
   }
   if (top_k)
-    d["top"] = to_python(experiment::top_json(top.rows(), experiment::effort_accuracy(e),
+    d["top"] = to_python(experiment::top_json(top.rows(), experiment::effort_accuracy(p, e.simulation, top.rows()),
                                               experiment::top_scope(r, p.structure->size())));
   return d;
 }

@@ -4,7 +4,6 @@
 #include "modopt/subgroups.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace modopt::experiment {
 namespace {
@@ -33,26 +32,6 @@ void TopRows::add(const search::Row& row) {
   // A configuration is one row (search methods revisit none), so no duplicate check.
   rows_.insert(std::upper_bound(rows_.begin(), rows_.end(), row, better), row);
   if (rows_.size() > k_) rows_.pop_back();
-}
-
-EffortAccuracy effort_accuracy(const Experiment& e) {
-  if (!e.wrenches.empty()) return {0, "a wrench set's effort is the sum of its wrenches' exact allocations"};
-  const simulation::IntegratorOptions& o = e.simulation.integrator;
-  const double control_rate_hz = e.simulation.control_rate_hz;
-  // The documented bound, 1e-5 relative against CVODE at rtol 1e-12, is for the defaults: split
-  // with 2 substeps of a 200 Hz period, and RK4 at h = 1.25 ms; both are 4th order in the step.
-  // Measured: at most 3.5e-6 (split) over 1000 flights of 21 forms along 30 trajectories.
-  constexpr double kDefaultError = 1e-5;
-  if (o.scheme == simulation::Scheme::split) {
-    const double ratio = (200.0 / control_rate_hz) * (2.0 / o.split_substeps);
-    return {kDefaultError * std::pow(ratio, 4),
-            "split scheme: 1e-5 relative against tight CVODE at 2 substeps of a 200 Hz period (docs/architecture.md), "
-            "scaled by step^4"};
-  }
-  if (o.scheme == simulation::Scheme::rk4)
-    return {kDefaultError * std::pow(o.settings.rk4_step_s / 1.25e-3, 4),
-            "rk4: 1e-5 relative against tight CVODE at h = 1.25 ms (docs/architecture.md), scaled by step^4"};
-  return {o.settings.rel_tol, "cvode: its relative tolerance rel_tol"};
 }
 
 int within_accuracy(const std::vector<search::Row>& top, double relative) {

@@ -3,6 +3,7 @@
 // search(top=K)) and whether the effort tells them apart at all: an effort is only as accurate as
 // the integrator that computed it (effort_accuracy), so configurations closer than that are a tie.
 #include "modopt/experiment/experiment.hpp"
+#include "modopt/experiment/run.hpp"
 #include "modopt/search/search.hpp"
 
 #include <nlohmann/json.hpp>
@@ -29,10 +30,13 @@ struct EffortAccuracy {
   std::string source;
   bool exact() const { return relative == 0; }  // equal efforts only tie, and the captions say "exact"
 };
-// split and rk4: 1e-5 relative against tight CVODE at their default steps (docs/architecture.md),
-// scaled by the 4th power of the step; the CVODE schemes: their relative tolerance; a wrench
-// set: 0, exact (its efforts are sums of exact allocations).
-EffortAccuracy effort_accuracy(const Experiment& e);
+// Measured on `top` (least effort first) after the search: the best and the runner-up re-flown
+// with the integrator refined (split and rk4: half the steps they took, Richardson-scaled;
+// CVODE: both tolerances over 100), the larger relative difference, at least 1e-11; infinite
+// (every row a tie) when a re-flight does not complete. A wrench set's efforts: 0, exact (sums
+// of exact allocations). Costs about four flights of the best.
+EffortAccuracy effort_accuracy(const PreparedSearch& p, const simulation::Options& options,
+                               const std::vector<search::Row>& top);
 
 // Which runs a top list ranks. A method that stops runs at a bound (exhaustive-bound) or flies a
 // part of the space (subgroup, guided, the -rank methods) ranks only the runs it flew to the end:

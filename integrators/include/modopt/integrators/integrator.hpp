@@ -36,6 +36,10 @@ enum class Method { adams, bdf };
 enum class LinearSolver { automatic, dense, klu };
 
 constexpr double kMinRk4Step = 1e-6;  // s
+// CVODE's tolerances (docs/parameters.md): tighter than these, the error tests meet the rounding
+// of states of order 1 (rtol 1e-13 is the tightest the references use); looser, the steps jump
+// the control period's transients and an effort is off by percents (rtol 1e308: 3.5 %).
+constexpr double kTightestRelTol = 1e-13, kTightestAbsTol = 1e-15, kLoosestTol = 1e-3;
 
 // kind, method, linear_solver and adams_fixed_point are set by the simulation's scheme
 // (simulation/scheme.hpp); visit() lists the settings a user gives.
@@ -55,8 +59,8 @@ struct Options {
   long max_steps = 100000;      // per advance() call
   template <class V>
   void visit(V& v) {
-    v(field(rel_tol, "rel_tol", "", "cvode: relative tolerance", Range::positive()));
-    v(field(abs_tol, "abs_tol", "", "cvode: absolute tolerance", Range::positive()));
+    v(field(rel_tol, "rel_tol", "", "cvode: relative tolerance", Range::closed(kTightestRelTol, kLoosestTol)));
+    v(field(abs_tol, "abs_tol", "", "cvode: absolute tolerance", Range::closed(kTightestAbsTol, kLoosestTol)));
     v(field(rk4_step_s, "rk4_step_s", "s", "rk4: the longest step (split: in periods where a rotor saturates)",
             Range::closed_open(kMinRk4Step, std::numeric_limits<double>::infinity())));
     v(field(initial_step_s, "initial_step_s", "s", "cvode: first step after each reset (unset: estimated)",

@@ -6,6 +6,7 @@
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
 #include "polynomial_trajectory.hpp"
+#include "trajectory_spec.hpp"
 
 #include <algorithm>
 #include <map>
@@ -88,6 +89,8 @@ std::unique_ptr<Trajectory> sampled_trajectory_from_csv(const std::string& text,
   const std::size_t n = columns["t"].size();
   if (n < 2) fail(origin + ": " + std::to_string(n) + " samples; a task needs at least 2");
 
+  for (const char* name : {"x", "y", "z", "yaw"})
+    for (const double v : columns[name]) require_within_reach(v, std::string("column ") + name, origin);
   std::vector<double> t = columns["t"];
   const double t0 = t.front();
   for (double& v : t) v -= t0;

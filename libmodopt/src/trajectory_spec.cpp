@@ -4,6 +4,7 @@
 #include "modopt/params.hpp"
 #include "modopt/trajectory_file.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -44,7 +45,33 @@ void require_finite_motion(const TrajectorySpec& t, double tf, const std::string
            " parameters overflow (amplitude x frequency^2 or frequency x duration is not finite)");
 }
 
+// The positions and angles a spec gives or reaches, each within reach.
+void require_reach(const TrajectorySpec& t, double tf, const std::string& origin) {
+  const char* axes[] = {"[0]", "[1]", "[2]"};
+  for (int i = 0; i < 3; ++i) {
+    if (t.type == "lissajous") require_within_reach(t.amplitude_m[i], std::string("amplitude_m") + axes[i], origin);
+    if (t.type == "hover") require_within_reach(t.position_m[i], std::string("position_m") + axes[i], origin);
+  }
+  if (t.type == "helix") {
+    require_within_reach(t.radius_m, "radius_m", origin);
+    require_within_reach(t.climb_m_s * tf, "climb_m_s x duration_s", origin);
+  }
+  if (t.type == "yaw") require_within_reach(t.amplitude_rad, "amplitude_rad", origin);
+}
+
+Eigen::Vector3d reduced_phases(Eigen::Vector3d phase) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(phase[i]) > 2 * M_PI) phase[i] = std::atan2(std::sin(phase[i]), std::cos(phase[i]));
+  return phase;
+}
+
 }  // namespace
+
+void require_within_reach(double x, const std::string& field, const std::string& origin) {
+  if (std::abs(x) <= kMaxTrajectoryReach) return;
+  fail(origin + ": " + field + " = " + number_text(x) + " is beyond " + number_text(kMaxTrajectoryReach) +
+       " (m or rad), where a double no longer resolves a micrometre");
+}
 
 double checked_duration(double seconds, const std::string& origin) {
   require_positive(seconds, origin + ": duration_s");
@@ -57,7 +84,9 @@ double checked_duration(double seconds, const std::string& origin) {
 std::unique_ptr<Trajectory> make_trajectory(const TrajectorySpec& t, const std::string& origin) {
   const double tf = t.duration_s > 0 ? t.duration_s : t.default_duration_s();  // files and names check theirs
   require_finite_motion(t, tf, origin);
-  if (t.type == "lissajous") return make_lissajous(t.amplitude_m, t.frequency_rad_s, t.phase_rad, tf, t.name);
+  require_reach(t, tf, origin);
+  if (t.type == "lissajous")
+    return make_lissajous(t.amplitude_m, t.frequency_rad_s, reduced_phases(t.phase_rad), tf, t.name);
   if (t.type == "hover") return make_hover(t.position_m, tf, t.name);
   if (t.type == "helix") {
     require_positive(t.radius_m, origin + ": radius_m");

@@ -27,8 +27,12 @@ struct TrajectorySpec {
 // A duration in seconds: finite, > 0 and at most kMaxTrajectoryDurationS (trajectory_file.hpp);
 // throws std::invalid_argument starting with origin.
 double checked_duration(double seconds, const std::string& origin);
+// Throws std::invalid_argument "origin: field ..." unless |x| <= kMaxTrajectoryReach (trajectory_file.hpp).
+void require_within_reach(double x, const std::string& field, const std::string& origin);
 // The trajectory of the spec, its motion checked finite; throws std::invalid_argument starting
-// with origin.
+// with origin. Positions and angles are within reach; a lissajous phase beyond 2π is reduced to
+// (−π, π] with the sine and cosine of the phase as given (glibc reduces them exactly), since
+// ω t + φ would otherwise round away the motion (φ = 1e16: the reference stands still).
 std::unique_ptr<Trajectory> make_trajectory(const TrajectorySpec& t, const std::string& origin);
 
 }  // namespace modopt

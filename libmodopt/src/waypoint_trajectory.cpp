@@ -5,6 +5,7 @@
 #include "modopt/text_input.hpp"
 #include "modopt/trajectory_file.hpp"
 #include "polynomial_trajectory.hpp"
+#include "trajectory_spec.hpp"
 
 #include <cmath>
 #include <optional>
@@ -60,12 +61,15 @@ std::unique_ptr<Trajectory> make_waypoints(const WaypointSpec& w) {
   if (n > static_cast<std::size_t>(kMaxTrajectorySamples))
     fail(origin + ": has " + std::to_string(n) + " points, more than the limit of " +
          std::to_string(kMaxTrajectorySamples));
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     if (!w.points_m[i].allFinite()) fail(origin + ": point " + std::to_string(i + 1) + " is not finite");
+    for (int a = 0; a < 3; ++a) require_within_reach(w.points_m[i][a], "point " + std::to_string(i + 1), origin);
+  }
   if (!w.yaw_rad.empty() && w.yaw_rad.size() != n)
     fail(origin + ": yaw_rad has " + std::to_string(w.yaw_rad.size()) + " angles for " + std::to_string(n) + " points");
   for (const double psi : w.yaw_rad)
     if (!std::isfinite(psi)) fail(origin + ": yaw_rad is not finite");
+    else require_within_reach(psi, "yaw_rad", origin);
   if (!w.start_velocity_m_s.allFinite() || !w.end_velocity_m_s.allFinite())
     fail(origin + ": an end velocity is not finite");
   const std::vector<double> t = point_times(w, origin);

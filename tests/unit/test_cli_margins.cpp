@@ -39,39 +39,51 @@ BOOST_AUTO_TEST_CASE(top_lists_the_best_completed_configurations_with_their_marg
     BOOST_TEST(top[i]["peak_dock_utilisation"].is_number());
     if (i) BOOST_TEST(top[i]["effort_n_s"].get<double>() >= top[i - 1]["effort_n_s"].get<double>());
   }
-  BOOST_TEST(j["top"]["effort_accuracy_relative"].get<double>() == 1e-5);  // split at its defaults
+  // Measured on the best two (the next test holds it to tight CVODE): 8.8e-7 at the defaults.
+  BOOST_TEST(j["top"]["effort_accuracy_relative"].get<double>() > 1e-11);
+  BOOST_TEST(j["top"]["effort_accuracy_relative"].get<double>() < 1e-5);
   // rect:2x3 is symmetric: its best configuration has mirror images of the same effort.
   BOOST_TEST(j["top"]["within_accuracy_of_best"].get<int>() >= 2);
 
   const auto text = run_cli("search --method exhaustive --top 3" + kTask);
   BOOST_TEST(text.exit_code == 0);
   BOOST_TEST(contains(text.out, "configuration  effort (N s)  vs best (rel)  rotor use (f/f_max)"), text.out);
-  BOOST_TEST(contains(text.out, "differ by less than the effort's accuracy (1e-05 relative"), text.out);
+  BOOST_TEST(contains(text.out, "differ by less than the effort's accuracy ("), text.out);
+  BOOST_TEST(contains(text.out, " relative; measured: 001100 and "), text.out);
   BOOST_TEST(contains(text.out, "  rotor use         peak f/f_max"), text.out);
 }
 
-// The accuracy the tie sentence uses holds for split and RK4 at their defaults against CVODE at
-// rtol 1e-12 (converged to 1e-11 here), on the flights where they erred most among 1000 measured
-// (docs/architecture.md, "Integrator"): 3.2e-6 and 2.8e-6 for split, above the 5e-7 once stated.
-BOOST_AUTO_TEST_CASE(the_stated_effort_accuracy_holds_on_fast_trajectories) {
-  const double accuracy =
-      json_of("search --method exhaustive --json --top 1" + kTask)["top"]["effort_accuracy_relative"];
-  const std::pair<std::string, std::string> flights[] = {
-      {"--form square:3 --config 101111011", "waypoints-zigzag-fast.json"},
-      {"--form rect:2x3 --config 001001", "waypoints-dash.json"},
-      {"--form rect:2x3 --config 110001", "waypoints-box-fast.json"},
-      {"--form " + modopt::test::data_path("forms/rect-2x5.txt") + " --config 0100000110", "lissajous-demanding.json"}};
-  double worst = 0;
-  for (const auto& [structure, trajectory] : flights) {
-    const std::string flight =
-        "simulate " + structure + " --trajectory " + modopt::test::data_path("trajectories/" + trajectory) + " --json";
-    const double exact = json_of(flight + " --integrator cvode --rtol 1e-12 --atol 1e-14")["effort_n_s"];
-    const double split = json_of(flight)["effort_n_s"], rk4 = json_of(flight + " --integrator rk4")["effort_n_s"];
-    BOOST_TEST(std::abs(split - exact) <= accuracy * exact, flight << ": split " << (split - exact) / exact);
-    BOOST_TEST(std::abs(rk4 - exact) <= accuracy * exact, flight << ": rk4 " << (rk4 - exact) / exact);
-    worst = std::max(worst, std::abs(split - exact) / exact);
+// The accuracy the tie sentence states is measured on the best two it ranks: it bounds their
+// efforts' errors against CVODE at rtol 1e-11 (converged to 1e-11 here), at the defaults and
+// where the settings leave them (a stiff roll loop, a heavy roll inertia that saturates rotors, an
+// RK4 step beyond the period, CVODE at its default tolerance). Before it was measured, 1e-5
+// scaled from the defaults' steps: 1.6e-8 stated for a 2.8 % error (docs/architecture.md).
+BOOST_AUTO_TEST_CASE(the_stated_effort_accuracy_bounds_the_best_two_against_tight_cvode) {
+  const std::string stiff = scratch_path("stiff_roll.json"), heavy = scratch_path("heavy_roll.json");
+  std::ofstream(stiff) << R"({"roll": {"kp": 1e5, "kd": 632.4555320336759}})";
+  std::ofstream(heavy) << R"({"roll_inertia_kg_m2": 1e-4})";
+  const std::string tasks[] = {kTask,
+                               kTask + " --params " + stiff,
+                               kTask + " --params " + stiff + " --integrator rk4",
+                               kTask + " --params " + heavy,
+                               kTask + " --integrator rk4 --rk4-step 1",
+                               kTask + " --integrator cvode"};
+  double tightest = 1;
+  for (const std::string& task : tasks) {
+    const auto j = json_of("search --method exhaustive --json --top 2" + task)["top"];
+    const double accuracy = j["effort_accuracy_relative"];
+    BOOST_TEST(contains(j["effort_accuracy_source"], "measured: "), task);
+    std::string flight = task.substr(0, task.find(" --integrator"));
+    for (const auto& row : j["configurations"]) {
+      const double effort = row["effort_n_s"];
+      const double exact = json_of("simulate --json --integrator cvode --rtol 1e-11 --atol 1e-13 --config " +
+                                   row["bits"].get<std::string>() + flight)["effort_n_s"];
+      BOOST_TEST(std::abs(effort - exact) <= accuracy * exact,
+                 task << " " << row["bits"] << ": " << (effort - exact) / exact << " against " << accuracy);
+    }
+    tightest = std::min(tightest, accuracy);
   }
-  BOOST_TEST(worst > accuracy / 10);  // the flights test the bound, not far below it
+  BOOST_TEST(tightest < 1e-5);  // not a blanket large number
 }
 
 BOOST_AUTO_TEST_CASE(a_search_under_a_dock_limit_returns_a_configuration_that_loads_confirms) {

@@ -4,6 +4,7 @@
 #include "modopt/config.hpp"
 #include "modopt/form.hpp"
 #include "modopt/parameter_file.hpp"
+#include "modopt/sampled_trajectory.hpp"
 #include "modopt/search/evaluator.hpp"
 #include "modopt/simulation/simulator.hpp"
 #include "modopt/structure.hpp"
@@ -410,4 +411,44 @@ BOOST_AUTO_TEST_CASE(rank_all_enumeration_is_bounded) {
   BOOST_TEST(r.exit_code != 0);
   BOOST_TEST(test::contains(r.out, "--max-modules 64 exceeds the limit of 20"), r.out);
   BOOST_TEST(test::run_cli("rank --form line:3 --all --max-modules 20").exit_code == 0);
+}
+
+// A lissajous phase beyond 2π is reduced at parse time with the sine and cosine of the phase as
+// given: at 1e16 the reference stood still (ω t + φ rounded to φ) while its velocity moved, and
+// a flight completed 39 cm off. The reduced task is the given one to rounding: sin(ω t + φ) by
+// the angle-addition formula from libm's exact sin φ and cos φ.
+BOOST_AUTO_TEST_CASE(lissajous_phases_are_reduced_and_keep_the_motion) {
+  for (const double phase : {7.5, -40.0, 1e16, 1e308}) {
+    const std::string json = R"({"type":"lissajous","amplitude_m":[1,1,1],"frequency_rad_s":[1,2,1],"phase_rad":[)" +
+                             format_number(phase) + R"(,0,0],"duration_s":1})";
+    const auto t = trajectory_from_json(json, "t.json");
+    for (const double time : {0.0, 0.3, 0.77, 1.0}) {
+      const TrajectoryPoint p = t->sample(time);
+      // The task starts at the origin: x = sin(t + φ) − sin φ.
+      const double x = std::sin(time) * std::cos(phase) + std::cos(time) * std::sin(phase) - std::sin(phase);
+      const double vx = std::cos(time) * std::cos(phase) - std::sin(time) * std::sin(phase);
+      BOOST_TEST(std::abs(p.position.x() - x) <= 1e-14, phase << " at " << time);
+      BOOST_TEST(std::abs(p.velocity.x() - vx) <= 1e-14, phase << " at " << time);
+    }
+  }
+}
+
+// Positions and angles beyond 1e9 (m or rad), where a double resolves less than a micrometre, are
+// refused naming the field, for every kind that takes them: amplitude 1e308 flew into a
+// non-finite state instead (integrator-failure).
+BOOST_AUTO_TEST_CASE(positions_beyond_reach_are_refused_naming_the_field) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"type":"lissajous","amplitude_m":[1,1e308,1],"frequency_rad_s":[1e-300,1,1]})", "amplitude_m[1] = 1e+308"},
+      {R"({"type":"lissajous","amplitude_m":[2e9,1,1]})", "amplitude_m[0] = 2e+09 is beyond 1e+09"},
+      {R"({"type":"hover","position_m":[0,0,-5e9]})", "position_m[2] = -5e+09"},
+      {R"({"type":"helix","radius_m":1e10,"frequency_rad_s":1e-6})", "radius_m = 1e+10"},
+      {R"({"type":"helix","climb_m_s":1e6,"duration_s":2000})", "climb_m_s x duration_s = 2e+09"},
+      {R"({"type":"yaw","amplitude_rad":1e12,"frequency_rad_s":1e-9})", "amplitude_rad = 1e+12"},
+      {R"({"type":"waypoints","points":[[0,0,0],[3e9,0,0]],"speed_m_s":1e6})", "point 2 = 3e+09"},
+      {R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1],"yaw_rad":[0,1e10]})",
+       "yaw_rad = 1e+10"}};
+  for (const auto& [json, field] : cases) BOOST_TEST(test::contains(trajectory_error(json), field), json);
+  BOOST_TEST(test::contains(error_of([] { sampled_trajectory_from_csv("t,x,y,z\n0,0,0,0\n1,0,2e9,0\n", "s.csv"); }),
+                            "s.csv: column y = 2e+09"));
+  BOOST_TEST(trajectory_error(R"({"type":"hover","position_m":[1e9,0,0]})") == "(no error)");
 }

@@ -13,6 +13,10 @@ namespace modopt {
 // Longest trajectory accepted (about 28 hours): beyond this a duration is a typo, and a run would
 // not end in any useful time.
 constexpr double kMaxTrajectoryDurationS = 1e5;
+// Largest |position| (m) or |angle| (rad) a task may be given: a double there still resolves
+// 1.2e-7 m (rad), below the tracking errors a flight reports (1e-6 m and up). Beyond it the
+// reference rounds while its derivatives do not, and a flight completes on a frozen reference.
+constexpr double kMaxTrajectoryReach = 1e9;
 // Most waypoints or samples a task takes (each solve is sparse, linear in the count).
 constexpr int kMaxTrajectorySamples = 100000;
 

@@ -235,7 +235,14 @@ BOOST_AUTO_TEST_CASE(the_parameter_table_in_docs_is_generated_from_the_field_lis
       "the command line (or as a Python keyword), always, even at its default; in an experiment file,\n"
       "once it differs from its default, since `--print-experiment` writes every default. A\n"
       "wrench-set task (`wrenches`) refuses a trajectory and every setting here but `allocator` and\n"
-      "`allocation.*` the same way.\n"
+      "`allocation.*` the same way.\n\n"
+      "`rel_tol` lies in [1e-13, 1e-3] and `abs_tol` in [1e-15, 1e-3]: tighter, CVODE's error tests meet\n"
+      "the rounding of states of order 1; looser, its steps cross the control periods' transients and\n"
+      "an effort is off by percents (rtol 1e308 completed 3.5 % off). The roll gains bound the RK4 step\n"
+      "of `rk4` and of `split`'s saturated periods: |lambda| h <= 0.3 for the larger root of\n"
+      "lambda^2 + kd lambda + kp (0.15 at the defaults, which keep `rk4_step_s`; docs/architecture.md),\n"
+      "and gains that would need steps below 1e-6 s (kp above 9e10, or kd above 3e5) are refused for\n"
+      "them, naming the gains.\n"
       "\n## Search (`modopt search`)\n\n" +
       field_table(field_docs(search::Options{})) +
       "\n`modopt search` runs on the machine's cores (shared among the MPI ranks on one machine)\n"

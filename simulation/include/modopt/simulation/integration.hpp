@@ -4,8 +4,7 @@
 // the split scheme's substeps, and the integrator built from them.
 //
 // The default is the split scheme with 2 RK4 steps per 200 Hz control period (exact roll loops;
-// relative effort error against CVODE at rtol 1e-12 at most 3.5e-6 over 30 trajectories, stated
-// as 1e-5; about twice RK4's at h = 1.25 ms, at a third of its cost; docs/architecture.md). The
+// relative effort error against CVODE at rtol 1e-12 at most 3.5e-6 over 30 trajectories; about twice RK4's at h = 1.25 ms, at a third of its cost; docs/architecture.md). The
 // input jumps at every control update, so CVODE restarts at order 1 each period and costs 10-40x
 // more for the same effort (see tests/unit/test_simulation.cpp and bench_simulation).
 #include "modopt/integrators/integrator.hpp"
@@ -20,9 +19,9 @@
 namespace modopt::simulation {
 
 // RK4 steps the roll loop A = [[0, 1], [−kp, −kd]] with |λ|max h at most this (docs/architecture.md,
-// "Stiff roll loops"): the defaults (a double root at −120 1/s, h = 1.25 ms) take 0.15, where the
-// effort's 1e-5 was measured; at 0.3 the error stays within it (rollkp1e7, stiffroll: below 2e-6
-// against CVODE at rtol 1e-11), and RK4's stability ends near 2.8.
+// "Stiff roll loops"): the defaults (a double root at −120 1/s, h = 1.25 ms) take 0.15 and keep
+// their steps; RK4's stability ends near 2.8. At 0.3, roll.kp 1e5 flies within 2.6e-6 of CVODE
+// at rtol 1e-11 (2.1e-4 at the 0.4 it took before).
 constexpr double kRollStepBound = 0.3;
 
 // |λ|max of the roll loop's A (1/s), without overflow for any positive gains.

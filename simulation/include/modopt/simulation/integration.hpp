@@ -20,8 +20,8 @@ namespace modopt::simulation {
 
 // RK4 steps the roll loop A = [[0, 1], [−kp, −kd]] with |λ|max h at most this (docs/architecture.md,
 // "Stiff roll loops"): the defaults (a double root at −120 1/s, h = 1.25 ms) take 0.15 and keep
-// their steps; RK4's stability ends near 2.8. At 0.3, roll.kp 1e5 flies within 2.6e-6 of CVODE
-// at rtol 1e-11 (2.1e-4 at the 0.4 it took before).
+// their steps; RK4's stability ends near 2.8. At 0.3, roll.kp 1e5 flies within 2.7e-5 of CVODE
+// at rtol 1e-11 (2.2e-4 at the 0.4 it took before).
 constexpr double kRollStepBound = 0.3;
 
 // |λ|max of the roll loop's A (1/s), without overflow for any positive gains.

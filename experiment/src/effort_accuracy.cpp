@@ -1,7 +1,8 @@
 // effort_accuracy: the effort's error measured on the best configurations themselves, by
 // re-flying them with the integrator refined (docs/architecture.md, "The effort's accuracy").
+#include "modopt/experiment/effort_accuracy.hpp"
+
 #include "modopt/config.hpp"
-#include "modopt/experiment/top_rows.hpp"
 #include "modopt/params.hpp"
 #include "modopt/simulation/simulator.hpp"
 
@@ -17,15 +18,17 @@ namespace {
 // smooth flights, but a rotor's saturation switching inside a step lowers it: on stiffroll at
 // 1 kHz the error fell 3.2e-4, 4.2e-5, 1.4e-5, 2.3e-6 at steps of 0.3, 0.15, 0.075, 0.0375 ms.
 constexpr double kHalvingFactor = 4.0 / 3;
-// CVODE refined: both tolerances divided by this, not below the ranges' least.
-constexpr double kToleranceDivisor = 100;
+// CVODE refined: both tolerances divided by this, not below the ranges' least; twice the
+// difference as the error, since CVODE's error does not fall by exactly the divisor (at rtol
+// 1e-8 on rect:2x3 the difference to rtol 1e-10 was 0.97 of the error against rtol 1e-11).
+constexpr double kToleranceDivisor = 100, kToleranceFactor = 2;
 constexpr double kTightestRelTol = integrators::kTightestRelTol, kTightestAbsTol = integrators::kTightestAbsTol;
 // Two CVODE runs at rtol 1e-12 and 1e-13 differ by up to 1e-11: no effort is stated closer.
 constexpr double kLeastAccuracy = 1e-11;
 
 struct Refinement {
   simulation::Options options;
-  double factor;            // the difference times this bounds the error
+  double factor;             // the difference times this bounds the error
   std::string what, scaled;  // the refined settings, and how the difference becomes the error
 };
 
@@ -39,8 +42,9 @@ Refinement refinement_of(simulation::Options o) {
   if (i.scheme != Scheme::split && i.scheme != Scheme::rk4) {
     i.settings.rel_tol = std::max(i.settings.rel_tol / kToleranceDivisor, kTightestRelTol);
     i.settings.abs_tol = std::max(i.settings.abs_tol / kToleranceDivisor, kTightestAbsTol);
-    return {o, 1.0, "rtol " + format_number(i.settings.rel_tol) + " and atol " + format_number(i.settings.abs_tol),
-            "the difference as the error"};
+    return {o, kToleranceFactor,
+            "rtol " + format_number(i.settings.rel_tol) + " and atol " + format_number(i.settings.abs_tol),
+            "twice the difference as the error"};
   }
   const double h = step_taken(1 / o.control_rate_hz, i.rk4_step_for(o.roll_gains));
   i.settings.rk4_step_s = h / 2;

@@ -79,13 +79,13 @@ void IntegratorOptions::refuse_unresolvable(const RollGains& gains) const {
   if (scheme != Scheme::split && scheme != Scheme::rk4) return;
   const double step = rk4_step_for(gains);
   if (step >= integrators::kMinRk4Step) return;
-  throw std::invalid_argument(
-      "roll_gains kp = " + format_number(gains.kp) + ", kd = " + format_number(gains.kd) +
-      ": the roll loop's fastest mode, |lambda| = " + format_number(roll_loop_rate(gains)) +
-      " 1/s, needs RK4 steps of at most " + format_number(step) + " s (|lambda| h <= " +
-      format_number(roll_step_bound) + "), below the shortest, " + format_number(integrators::kMinRk4Step) +
-      " s; integrator " + to_string(scheme) + " takes RK4 steps" +
-      (scheme == Scheme::split ? " where rotors saturate" : "") + ": lower roll.kp and roll.kd or use cvode-bdf");
+  throw std::invalid_argument("roll_gains kp = " + format_number(gains.kp) + ", kd = " + format_number(gains.kd) +
+                              ": the roll loop's fastest mode, |lambda| = " + format_number(roll_loop_rate(gains)) +
+                              " 1/s, needs RK4 steps of at most " + format_number(step) +
+                              " s (|lambda| h <= " + format_number(roll_step_bound) + "), below the shortest, " +
+                              format_number(integrators::kMinRk4Step) + " s; integrator " + to_string(scheme) +
+                              " takes RK4 steps" + (scheme == Scheme::split ? " where rotors saturate" : "") +
+                              ": lower roll.kp and roll.kd or use cvode-bdf");
 }
 
 std::string IntegratorOptions::describe() const {

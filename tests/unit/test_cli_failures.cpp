@@ -167,17 +167,17 @@ BOOST_AUTO_TEST_CASE(dock_loads_of_a_failed_flight_are_not_zeros) {
   BOOST_TEST(run_cli("draw --form rect:2x3 --config 001110 --loads hover:0.2").exit_code == 0);
 }
 
-// A flight that fails in its first period has flown nothing, whatever the integrator: split kept
-// the effort of the period it failed in (adversarial finding 6).
-BOOST_AUTO_TEST_CASE(a_run_that_fails_in_its_first_period_has_spent_nothing) {
+// The flight that failed in its first period (a point at 1e300 m; split kept the effort of the
+// period it failed in, adversarial finding 6) is now refused before it flies, whatever the
+// integrator: beyond 1e9 m a double resolves less than a micrometre (docs/trajectories.md).
+BOOST_AUTO_TEST_CASE(a_waypoint_beyond_reach_is_refused_before_any_flight) {
   const std::string path = scratch_path("huge_waypoints.json");
   std::ofstream(path) << R"({"type": "waypoints", "points": [[0, 0, 0], [1e300, 0, 0]], "times_s": [0, 1]})";
   for (const std::string integrator : {"split", "rk4", "cvode"}) {
-    const auto j = json_of_failure("simulate --form rect:2x3 --config 001110 --trajectory " + path + " --integrator " +
-                                   integrator);
-    BOOST_TEST(j["outcome"] == "integrator-failure", integrator);
-    BOOST_TEST(j["simulated_time_s"].get<double>() == 0.0, integrator);
-    BOOST_TEST(j["partial_effort_n_s"].get<double>() == 0.0, integrator);
+    const auto r =
+        run_cli("simulate --form rect:2x3 --config 001110 --trajectory " + path + " --integrator " + integrator);
+    BOOST_TEST(r.exit_code == 2, integrator);
+    BOOST_TEST(contains(r.out, "point 2 = 1e+300 is beyond 1e+09"), r.out);
   }
 }
 

@@ -249,6 +249,7 @@ BOOST_AUTO_TEST_CASE(preview_is_the_flight_at_the_coarse_rate) {
   simulation::Options coarse;
   coarse.control_rate_hz = 100;
   coarse.integrator.settings.rk4_step_s = 5e-3;
+  coarse.integrator.roll_step_bound = 0.6;  // the previews' own, which keeps their 5 ms steps
   simulation::Simulator sim(c.s, *c.traj, coarse);
   int completed = 0, failed = 0;
   std::vector<Config> ks;

@@ -445,8 +445,7 @@ BOOST_AUTO_TEST_CASE(positions_beyond_reach_are_refused_naming_the_field) {
       {R"({"type":"helix","climb_m_s":1e6,"duration_s":2000})", "climb_m_s x duration_s = 2e+09"},
       {R"({"type":"yaw","amplitude_rad":1e12,"frequency_rad_s":1e-9})", "amplitude_rad = 1e+12"},
       {R"({"type":"waypoints","points":[[0,0,0],[3e9,0,0]],"speed_m_s":1e6})", "point 2 = 3e+09"},
-      {R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1],"yaw_rad":[0,1e10]})",
-       "yaw_rad = 1e+10"}};
+      {R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,1],"yaw_rad":[0,1e10]})", "yaw_rad = 1e+10"}};
   for (const auto& [json, field] : cases) BOOST_TEST(test::contains(trajectory_error(json), field), json);
   BOOST_TEST(test::contains(error_of([] { sampled_trajectory_from_csv("t,x,y,z\n0,0,0,0\n1,0,2e9,0\n", "s.csv"); }),
                             "s.csv: column y = 2e+09"));

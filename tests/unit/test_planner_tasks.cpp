@@ -115,7 +115,7 @@ BOOST_AUTO_TEST_CASE(bad_waypoint_tasks_are_named) {
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2],)"
                                        R"("end_velocity_m_s":[1,0,0],"duration_s":3})"),
                             "end at rest"));
-  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1e300,0,0]],"times_s":[0,1e-300]})"),
+  BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1e9,0,0]],"times_s":[0,1e-300]})"),
                             "too close for the distances"));
   BOOST_TEST(test::contains(task_error(R"({"type":"waypoints","points":[[0,0,0],[1,0,0]],"times_s":[0,2e5]})"),
                             "beyond the limit of 100000 s"));

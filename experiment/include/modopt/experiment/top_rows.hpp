@@ -2,8 +2,8 @@
 // The K completed configurations of least effort of a search (`modopt search --top K`, Python's
 // search(top=K)) and whether the effort tells them apart at all: an effort is only as accurate as
 // the integrator that computed it (effort_accuracy), so configurations closer than that are a tie.
+#include "modopt/experiment/effort_accuracy.hpp"
 #include "modopt/experiment/experiment.hpp"
-#include "modopt/experiment/run.hpp"
 #include "modopt/search/search.hpp"
 
 #include <nlohmann/json.hpp>
@@ -23,20 +23,6 @@ class TopRows {
   std::size_t k_;
   std::vector<search::Row> rows_;
 };
-
-// The relative accuracy of a simulated effort and where the number comes from.
-struct EffortAccuracy {
-  double relative = 0;
-  std::string source;
-  bool exact() const { return relative == 0; }  // equal efforts only tie, and the captions say "exact"
-};
-// Measured on `top` (least effort first) after the search: the best and the runner-up re-flown
-// with the integrator refined (split and rk4: half the steps they took, Richardson-scaled;
-// CVODE: both tolerances over 100), the larger relative difference, at least 1e-11; infinite
-// (every row a tie) when a re-flight does not complete. A wrench set's efforts: 0, exact (sums
-// of exact allocations). Costs about four flights of the best.
-EffortAccuracy effort_accuracy(const PreparedSearch& p, const simulation::Options& options,
-                               const std::vector<search::Row>& top);
 
 // Which runs a top list ranks. A method that stops runs at a bound (exhaustive-bound) or flies a
 // part of the space (subgroup, guided, the -rank methods) ranks only the runs it flew to the end:

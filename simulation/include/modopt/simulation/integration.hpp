@@ -4,9 +4,10 @@
 // the split scheme's substeps, and the integrator built from them.
 //
 // The default is the split scheme with 2 RK4 steps per 200 Hz control period (exact roll loops;
-// relative effort error against CVODE at rtol 1e-12 at most 3.5e-6 over 30 trajectories; about twice RK4's at h = 1.25 ms, at a third of its cost; docs/architecture.md). The
-// input jumps at every control update, so CVODE restarts at order 1 each period and costs 10-40x
-// more for the same effort (see tests/unit/test_simulation.cpp and bench_simulation).
+// relative effort error against CVODE at rtol 1e-12 at most 3.5e-6 over 30 trajectories; about twice RK4's at h = 1.25
+// ms, at a third of its cost; docs/architecture.md). The input jumps at every control update, so CVODE restarts at
+// order 1 each period and costs 10-40x more for the same effort (see tests/unit/test_simulation.cpp and
+// bench_simulation).
 #include "modopt/integrators/integrator.hpp"
 #include "modopt/module_control.hpp"
 #include "modopt/simulation/plant_ode.hpp"

@@ -2,6 +2,7 @@
 // The K completed configurations of least effort of a search (`modopt search --top K`, Python's
 // search(top=K)) and whether the effort tells them apart at all: an effort is only as accurate as
 // the integrator that computed it (effort_accuracy), so configurations closer than that are a tie.
+#include "modopt/experiment/effort_accuracy.hpp"
 #include "modopt/experiment/experiment.hpp"
 #include "modopt/search/search.hpp"
 
@@ -22,17 +23,6 @@ class TopRows {
   std::size_t k_;
   std::vector<search::Row> rows_;
 };
-
-// The relative accuracy of a simulated effort and where the number comes from.
-struct EffortAccuracy {
-  double relative = 0;
-  std::string source;
-  bool exact() const { return relative == 0; }  // equal efforts only tie, and the captions say "exact"
-};
-// split and rk4: 1e-5 relative against tight CVODE at their default steps (docs/architecture.md),
-// scaled by the 4th power of the step; the CVODE schemes: their relative tolerance; a wrench
-// set: 0, exact (its efforts are sums of exact allocations).
-EffortAccuracy effort_accuracy(const Experiment& e);
 
 // Which runs a top list ranks. A method that stops runs at a bound (exhaustive-bound) or flies a
 // part of the space (subgroup, guided, the -rank methods) ranks only the runs it flew to the end:

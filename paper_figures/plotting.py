@@ -224,4 +224,9 @@ def main(description, required_columns, draw):
     parser.add_argument("out", help="output prefix: writes OUT.png and OUT.pdf")
     parser.add_argument("--dpi", type=positive_int, default=150)
     args = parser.parse_args()
-    run(lambda: save(draw(Table(args.csv).require(required_columns)), output(args.out), args.dpi))
+
+    def body():
+        out = output(args.out)  # the folder first, before any drawing
+        save(draw(Table(args.csv).require(required_columns)), out, args.dpi)
+
+    run(body)

@@ -62,6 +62,7 @@ int run_study(int argc, char** argv, const StudySpec& spec, const std::function<
     StudyContext ctx{load_suite(suite_path, mode, spec.name, spec.keys), out, quiet};
     claim_outputs(spec, out, suite_path, overwrite);
     body(ctx);
+    throw_if_interrupted();  // a signal after the last child
     if (!quiet) std::fprintf(stderr, "%s: wrote %s\n", spec.name.c_str(), out.c_str());
     return 0;
   } catch (const Interrupted& e) {

@@ -32,11 +32,11 @@ void install_pass_on() {
   (void)installed;
 }
 
+}  // namespace
+
 void throw_if_interrupted() {
   if (g_signal) throw Interrupted(g_signal);
 }
-
-}  // namespace
 
 Interrupted::Interrupted(int sig)
     : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM")), signal(sig) {}

@@ -26,5 +26,8 @@ struct Interrupted : std::runtime_error {
 // them to its ranks), and the call throws Interrupted once the child is gone, so no child outlives
 // the study and the caller can clean up before it dies of the signal.
 ChildResult run_child(const std::vector<std::string>& argv);
+// Throws Interrupted when such a signal came since the first run_child, while no child ran (the
+// study's own work between children and after the last one).
+void throw_if_interrupted();
 
 }  // namespace modopt::study

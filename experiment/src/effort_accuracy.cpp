@@ -14,9 +14,10 @@
 namespace modopt::experiment {
 namespace {
 
-// err(h) <= |E(h) − E(h/2)| · 2^p/(2^p − 1) for a method of order p >= 2. RK4 is of order 4 on
-// smooth flights, but a rotor's saturation switching inside a step lowers it: on stiffroll at
-// 1 kHz the error fell 3.2e-4, 4.2e-5, 1.4e-5, 2.3e-6 at steps of 0.3, 0.15, 0.075, 0.0375 ms.
+// err(h) ≈ |E(h) − E(h/2)| · 2^p/(2^p − 1) for a method of order p: an estimate, a bound for
+// p >= 2. RK4 is of order 4 on smooth flights, but a rotor's saturation switching inside a step
+// lowers it: on stiffroll at 1 kHz the error fell 3.2e-4, 4.2e-5, 1.4e-5, 2.3e-6 at steps of 0.3,
+// 0.15, 0.075, 0.0375 ms, one halving at order 1.6, where 4/3 falls about 11 % short.
 constexpr double kHalvingFactor = 4.0 / 3;
 // CVODE refined: both tolerances divided by this, not below the ranges' least; twice the
 // difference as the error, since CVODE's error does not fall by exactly the divisor (at rtol

@@ -115,10 +115,13 @@ class WritersHere {
 }  // namespace
 
 WriteLock::WriteLock(int fd, const std::string& what, const std::string& path) {
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    // Only EWOULDBLOCK means a holder; anything else (ENOLCK, a file system without flock) is I/O.
+    if (errno != EWOULDBLOCK) throw IoError("cannot lock " + what + " '" + path + "': " + std::strerror(errno));
     throw std::invalid_argument(
         what + " '" + path + "' is being written by " +
         (WritersHere::holds(fd) ? "another writer in this process" : "another process (it holds the lock)"));
+  }
   file_ = WritersHere::add(fd);
 }
 

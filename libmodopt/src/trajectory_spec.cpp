@@ -69,8 +69,9 @@ Eigen::Vector3d reduced_phases(Eigen::Vector3d phase) {
 
 void require_within_reach(double x, const std::string& field, const std::string& origin) {
   if (std::abs(x) <= kMaxTrajectoryReach) return;
-  fail(origin + ": " + field + " = " + number_text(x) + " is beyond " + number_text(kMaxTrajectoryReach) +
-       " (m or rad), where a double no longer resolves a micrometre");
+  fail(
+      origin + ": " + field + " = " + number_text(x) + " is beyond " + number_text(kMaxTrajectoryReach) +
+      " (m or rad): a double resolves 1.2e-7 there, and farther out the reference rounds while its derivatives do not");
 }
 
 double checked_duration(double seconds, const std::string& origin) {

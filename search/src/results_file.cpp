@@ -81,7 +81,9 @@ class LineReader {
 
 // A stamp value's settings, "key=value" words by name in order; a group's ("docks=(loads=0
 // limit=0.3)") under its owner's name ("docks.loads"), a bare word the value of the setting before
-// it at its depth or of its group's owner, and words before any setting under `lead`.
+// it at its depth or of its group's owner, and words before any setting under `lead`. A "("
+// after a space is an aside of the enclosing group ("integrator=[split substeps=2 (rk4
+// h=0.00125 where rotors saturate)]": "integrator.h", not "integrator.substeps.h").
 std::vector<std::pair<std::string, std::string>> settings_of(const std::string& text, const std::string& lead) {
   std::vector<std::pair<std::string, std::string>> settings{{lead, ""}};
   std::vector<std::size_t> owners{0};  // the setting each open group belongs to
@@ -101,11 +103,13 @@ std::vector<std::pair<std::string, std::string>> settings_of(const std::string& 
     }
     word.clear();
   };
+  char before = ' ';
   for (char c : text) {
     if (c == ' ' || c == '[' || c == '(' || c == ']' || c == ')') take();
     else word += c;
-    if (c == '[' || c == '(') owners.push_back(settings.size() - 1);
+    if (c == '[' || c == '(') owners.push_back(c == '(' && before == ' ' ? owners.back() : settings.size() - 1);
     if ((c == ']' || c == ')') && owners.size() > 1) owners.pop_back();
+    before = c;
   }
   take();
   return settings;

@@ -16,9 +16,14 @@ void Options::validate() const {
 
 // The layout of results files written before the field lists; the values come from them.
 std::string Options::describe() const {
+  // The RK4 step the roll loop allows (IntegratorOptions::full_rhs), not only the one asked: with
+  // stiff roll gains the step taken is shorter, and a file flown with the longer step must not
+  // resume. At the defaults and presets the two are the same, so those stamps stay as they were.
+  IntegratorOptions taken = integrator;
+  taken.settings.rk4_step_s = integrator.full_rhs(roll_gains).rk4_step_s;
   return "rate_hz=" + full_precision(control_rate_hz) + " gains=" + values_tuple(gains) +
          " roll_gains=" + values_tuple(roll_gains) + " allocator=" + allocation::to_string(allocator) + " [" +
-         allocation.describe() + "] integrator=[" + integrator.describe() + "] divergence=(" +
+         allocation.describe() + "] integrator=[" + taken.describe() + "] divergence=(" +
          full_precision(max_position_error_m) + " m," + full_precision(max_attitude_error_rad) + " rad)" +
          // Only when dock loads are computed, so that the stamps of every other run stay as they were.
          (measures_docks() ? " docks=(loads=" + fields_detail::value_text(dock_loads) +

@@ -62,9 +62,9 @@ BOOST_AUTO_TEST_CASE(every_backend_scales_its_effort_with_the_robot) {
 
 // Random wrenches at rotor limits of 1e5 N (Ipopt failed 28 of 120): x uniform in 1.15 times the
 // box, so that some lie outside; ipopt gives active-set's verdict and distribution, ipopt-cone
-// distributions within the residual limit and a certificate wherever the box has one. (A wrench
-// that the box and the polyhedron around the cone allow and the cone does not stays a solver
-// failure: no certificate, 5 of these 120.)
+// distributions within the residual limit and a certificate wherever the box has one. A wrench
+// that the box and the polyhedron around the cone allow and the cone does not is certified by
+// tangent cuts of the thrust circles (cone_certificate.hpp): every ipopt-cone failure is decided.
 BOOST_AUTO_TEST_CASE(ipopt_agrees_with_active_set_at_large_rotor_limits) {
   ModuleParams p;
   p.rotor_force_max_n = 1e5;
@@ -98,6 +98,8 @@ BOOST_AUTO_TEST_CASE(ipopt_agrees_with_active_set_at_large_rotor_limits) {
       if (re.status == Outcome::completed && ri.status == Outcome::completed)
         BOOST_TEST((ri.forces - re.forces).cwiseAbs().maxCoeff() <= 1e-6 * limits.fz_max, what);
       if (re.status == Outcome::infeasible) BOOST_TEST((rc.status == Outcome::infeasible), what << ": " << rc.message);
+      if (rc.status == Outcome::solver_failure)
+        BOOST_TEST(rc.message.find("the wrench is reachable") != std::string::npos, what << ": " << rc.message);
       if (rc.status == Outcome::completed)
         BOOST_TEST((a * rc.forces - w).cwiseAbs().maxCoeff() <= residual_limit({}, limits, a, w, rc.forces), what);
       completed += re.status == Outcome::completed;

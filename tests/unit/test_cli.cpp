@@ -585,7 +585,7 @@ BOOST_AUTO_TEST_CASE(a_refused_resume_names_the_settings_that_differ) {
            {"--rate 201", "different task: rate_hz: file 200, this search 201 (file: simulate hover"},
            {"--dock-loads",
             "different task: docks.loads: file none, this search 1; docks.limit: file none, this search unset (file:"},
-           {"--split-substeps 3", "different task: integrator.substeps: file 2 rk4, this search 3 rk4 (file:"},
+           {"--split-substeps 3", "different task: integrator.substeps: file 2, this search 3 (file:"},
            {"--allocator ipopt", "different task: allocator: file active-set, this search ipopt (file:"},
            {"--params <(echo '{\"mass_kg\": 0.05}')", "different module: mass_kg: file 0.04, this search 0.05 (file:"},
            {"--rank-tol 0.5", "different method: rank_tol: file 1e-09, this search 0.5 (file: exhaustive"}}) {

@@ -492,6 +492,33 @@ BOOST_AUTO_TEST_CASE(options_describe_every_setting_exactly) {
 // asked for Fy = 0.41667 N, Fz = 0.4 N (46.2 deg, past the 45 deg limit), so Σ Fy > tan φ_max Σ Fz
 // (adversarial finding 2). ipopt-cone proves it infeasible by the polyhedron around the cone; the
 // certificate is checked here independently of the solver: μ ≥ 0, Eλ + Cμ = 0, eᵀλ + cᵀμ > 0.
+// A Farkas certificate over the polyhedron around the cone and tangent cuts, checked against the
+// constraints written out again: per module tan Fz ∓ Fy ≥ 0, −Fz ≥ −T, ∓Fy ≥ −T sin φ (five
+// columns), then per cut −sin θ Fy_i − cos θ Fz_i ≥ −T. Returns ‖Aᵀλ + Cμ‖∞ and wᵀλ + cᵀμ; a
+// certificate has μ ≥ 0, the first 0 and the second positive.
+std::pair<double, double> certificate_check(const Matrix6X& a, const Vector6& w, const DualActiveSetResult& proof,
+                                            const std::vector<TangentCut>& cuts = {}) {
+  const Eigen::VectorXd& lambda = proof.certificate_equalities;
+  const Eigen::VectorXd& mu = proof.certificate_inequalities;
+  const double t = kLimits.tan_roll_max, cap = kLimits.thrust_max * std::sin(kParams.roll_limit_rad);
+  Eigen::VectorXd combination = a.transpose() * lambda;
+  double bound = w.dot(lambda);
+  const Eigen::Index modules = a.cols() / 2;
+  for (Eigen::Index i = 0; i < modules; ++i) {
+    const double* m = mu.data() + 5 * i;
+    combination[2 * i] += -m[0] + m[1] - m[3] + m[4];
+    combination[2 * i + 1] += t * (m[0] + m[1]) - m[2];
+    bound += -kLimits.thrust_max * m[2] - cap * (m[3] + m[4]);
+  }
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const double m = mu[5 * modules + static_cast<Eigen::Index>(k)];
+    combination[2 * cuts[k].module] -= std::sin(cuts[k].angle_rad) * m;
+    combination[2 * cuts[k].module + 1] -= std::cos(cuts[k].angle_rad) * m;
+    bound -= kLimits.thrust_max * m;
+  }
+  return {combination.cwiseAbs().maxCoeff(), bound};
+}
+
 BOOST_AUTO_TEST_CASE(cone_infeasibility_past_the_roll_limit_is_certified) {
   const Structure s(load_form("rect:2x3"), kParams);
   const Matrix6X a = allocation_matrix(s, Config(6, 0));
@@ -506,20 +533,9 @@ BOOST_AUTO_TEST_CASE(cone_infeasibility_past_the_roll_limit_is_certified) {
 
   const DualActiveSetResult proof = solve_cone_polyhedron(a, leaning, kLimits, 1000);
   BOOST_TEST_REQUIRE(to_string(proof.status) == "infeasible");
-  const Eigen::VectorXd& lambda = proof.certificate_equalities;
-  const Eigen::VectorXd& mu = proof.certificate_inequalities;
-  BOOST_TEST(mu.minCoeff() >= 0.0);
-  // The polyhedron's columns, written out again: per module tan Fz ∓ Fy ≥ 0, −Fz ≥ −T, ∓Fy ≥ −T sin φ.
-  const double t = kLimits.tan_roll_max, cap = kLimits.thrust_max * std::sin(kParams.roll_limit_rad);
-  Eigen::VectorXd combination = a.transpose() * lambda;
-  double bound = leaning.dot(lambda);
-  for (int i = 0; i < 6; ++i) {
-    const double* m = mu.data() + 5 * i;
-    combination[2 * i] += -m[0] + m[1] - m[3] + m[4];
-    combination[2 * i + 1] += t * (m[0] + m[1]) - m[2];
-    bound += -kLimits.thrust_max * m[2] - cap * (m[3] + m[4]);
-  }
-  BOOST_TEST(combination.cwiseAbs().maxCoeff() < 1e-9);
+  BOOST_TEST(proof.certificate_inequalities.minCoeff() >= 0.0);
+  const auto [residual, bound] = certificate_check(a, leaning, proof);
+  BOOST_TEST(residual < 1e-9);
   BOOST_TEST(bound > 1e-9);
   BOOST_TEST(to_string(solve_cone_polyhedron(a, upright, kLimits, 1000).status) == "completed");
 
@@ -549,26 +565,9 @@ BOOST_AUTO_TEST_CASE(tangent_cuts_certify_a_wrench_past_the_thrust_circles) {
   const ConeProof proof = prove_outside_cone(a, w, kLimits, 1000);
   BOOST_TEST_REQUIRE(to_string(proof.result.status) == "infeasible");
   BOOST_TEST(!proof.cuts.empty());
-  const Eigen::VectorXd& lambda = proof.result.certificate_equalities;
-  const Eigen::VectorXd& mu = proof.result.certificate_inequalities;
-  BOOST_TEST(mu.minCoeff() >= 0.0);
-  const double t = kLimits.tan_roll_max, cap = kLimits.thrust_max * std::sin(kParams.roll_limit_rad);
-  Eigen::VectorXd combination = a.transpose() * lambda;
-  double bound = w.dot(lambda);
-  for (int i = 0; i < 10; ++i) {
-    const double* m = mu.data() + 5 * i;
-    combination[2 * i] += -m[0] + m[1] - m[3] + m[4];
-    combination[2 * i + 1] += t * (m[0] + m[1]) - m[2];
-    bound += -kLimits.thrust_max * m[2] - cap * (m[3] + m[4]);
-  }
-  for (std::size_t k = 0; k < proof.cuts.size(); ++k) {
-    const double m = mu[50 + static_cast<Eigen::Index>(k)];
-    const int i = proof.cuts[k].module;
-    combination[2 * i] -= std::sin(proof.cuts[k].angle_rad) * m;
-    combination[2 * i + 1] -= std::cos(proof.cuts[k].angle_rad) * m;
-    bound -= kLimits.thrust_max * m;
-  }
-  BOOST_TEST(combination.cwiseAbs().maxCoeff() < 1e-9);
+  BOOST_TEST(proof.result.certificate_inequalities.minCoeff() >= 0.0);
+  const auto [residual, bound] = certificate_check(a, w, proof.result, proof.cuts);
+  BOOST_TEST(residual < 1e-9);
   BOOST_TEST(bound > 1e-9);
   auto cone = make_allocator(Backend::ipopt_cone, kLimits);
   cone->set_matrix(a);

@@ -75,7 +75,7 @@ BOOST_AUTO_TEST_CASE(the_stated_effort_accuracy_bounds_the_best_two_against_tigh
     BOOST_TEST(contains(j["effort_accuracy_source"], "measured: "), task);
     std::string flight = task.substr(0, task.find(" --integrator"));
     flight.erase(flight.find(" --quiet"), 8);  // simulate has no --quiet
-    double largest_error = 1e-9;  // of the two rows, relative; the floor keeps a lucky zero from deciding
+    double largest_error = 1e-9;               // of the two rows, relative; the floor keeps a lucky zero from deciding
     for (const auto& row : j["configurations"]) {
       const double effort = row["effort_n_s"];
       const double exact = json_of("simulate --json --integrator cvode --rtol 1e-11 --atol 1e-13 --config " +

@@ -36,6 +36,16 @@ double BoxQp3::slope(double t, double dtw) const {
   return sum - dtw;
 }
 
+bool BoxQp3::is_farkas_direction(const Eigen::Vector3d& d, const Eigen::Vector3d& w, double farkas_tol) {
+  double at_infinity = -d.dot(w);  // σ(d) − wᵀd
+  for (Eigen::Index i = 0; i < b_.cols(); ++i) {
+    const double g = b_.col(i).dot(d);
+    g_[i] = g;
+    at_infinity += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
+  }
+  return at_infinity < -farkas_tol * d.lpNorm<1>();
+}
+
 Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_tol, int max_iterations,
                       int& iterations, const InteriorFound* found) {
   iterations = 0;
@@ -81,14 +91,7 @@ Outcome BoxQp3::solve(const Eigen::Vector3d& w, double wrench_scale, double rel_
     if (!d.allFinite()) d = llt.solve(r / r.cwiseAbs().maxCoeff());
     d -= unreachable(d);  // the rounding of r's projection off the axes, which 1/μ would amplify
     const double dtw = d.dot(w);
-
-    double at_infinity = -dtw;  // σ(d) − wᵀd
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double g = b_.col(i).dot(d);
-      g_[i] = g;
-      at_infinity += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
-    }
-    if (at_infinity < -farkas_tol * d.lpNorm<1>()) return Outcome::infeasible;
+    if (is_farkas_direction(d, w, farkas_tol)) return Outcome::infeasible;
 
     // Exact line search: φ' is monotone and piecewise linear, φ'(0) = −dᵀr < 0.
     const double d0 = -d.dot(r);

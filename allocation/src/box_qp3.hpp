@@ -55,7 +55,10 @@ class BoxQp3 {
   // True when the part of r that the free columns (Gram matrix h, singular) cannot change is a
   // Farkas direction: no force at a bound turns back along it (box_qp3_face.cpp).
   bool free_null_certifies(const Eigen::Matrix3d& h, const Eigen::Vector3d& r, const Eigen::Vector3d& w,
-                           double farkas_tol) const;
+                           double farkas_tol);
+  // σ(d) − wᵀd < −farkas_tol ‖d‖₁ over the box image: no x reaches w (a Farkas direction). Leaves
+  // Bᵀd in g_, which the line search along d reads.
+  bool is_farkas_direction(const Eigen::Vector3d& d, const Eigen::Vector3d& w, double farkas_tol);
   // The fast path: true with x_ and the warm start λ = (BBᵀ)⁻¹w when x(λ) = Bᵀλ lies in the
   // box and B x − w is within tol; false, with the warm start untouched, otherwise.
   bool solve_interior(const Eigen::Vector3d& w, double wrench_scale, double residual_tol);

@@ -17,7 +17,7 @@ constexpr double kNullEigenvalue = 1e-9;
 }  // namespace
 
 bool BoxQp3::free_null_certifies(const Eigen::Matrix3d& h, const Eigen::Vector3d& r, const Eigen::Vector3d& w,
-                                 double farkas_tol) const {
+                                 double farkas_tol) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(h);
   const double largest = eigen.eigenvalues()[2];
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
@@ -25,13 +25,7 @@ bool BoxQp3::free_null_certifies(const Eigen::Matrix3d& h, const Eigen::Vector3d
     if (eigen.eigenvalues()[k] <= kNullEigenvalue * largest)
       v += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).dot(r);
   v -= unreachable(v);  // B's own null space has its own certificate (the caller's)
-  if (v == Eigen::Vector3d::Zero()) return false;
-  double margin = -v.dot(w);  // σ(v) − vᵀw
-  for (Eigen::Index i = 0; i < b_.cols(); ++i) {
-    const double g = b_.col(i).dot(v);
-    margin += g > 0 ? g * hi_ : (g < 0 ? g * lo_ : 0.0);
-  }
-  return margin < -farkas_tol * v.lpNorm<1>();
+  return v != Eigen::Vector3d::Zero() && is_farkas_direction(v, w, farkas_tol);
 }
 
 }  // namespace modopt::allocation

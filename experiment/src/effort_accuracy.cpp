@@ -33,9 +33,6 @@ struct Refinement {
   std::string what, scaled;  // the refined settings, and how the difference becomes the error
 };
 
-// The step Rk4Integrator takes in a period of length `period` with steps of at most h.
-double step_taken(double period, double h) { return period / std::max(1.0, std::ceil(period / h - 1e-9)); }
-
 Refinement refinement_of(simulation::Options o) {
   using simulation::Scheme;
   o.time_phases = false;
@@ -47,16 +44,17 @@ Refinement refinement_of(simulation::Options o) {
             "rtol " + format_number(i.settings.rel_tol) + " and atol " + format_number(i.settings.abs_tol),
             "twice the difference as the error"};
   }
-  const double h = step_taken(1 / o.control_rate_hz, i.rk4_step_for(o.roll_gains));
+  const double period = 1 / o.control_rate_hz;
+  const double h = period / static_cast<double>(integrators::rk4_steps(period, i.rk4_step_for(o.roll_gains)));
   i.settings.rk4_step_s = h / 2;
   std::string what = "RK4 steps of " + format_number(h / 2) + " s (half the " + format_number(h) + " s taken)";
   if (i.scheme == Scheme::split) {
-    const int most = 1000;  // split_substeps' range
+    const int most = simulation::kMostSplitSubsteps;
     what = std::to_string(std::min(2 * i.split_substeps, most)) + " substeps and " + what;
     if (2 * i.split_substeps > most) what += "; the split periods' substeps not halved, their error not in it";
     i.split_substeps = std::min(2 * i.split_substeps, most);
   }
-  return {o, kHalvingFactor, what, "|E(h) - E(h/2)| x 4/3 as the error (Richardson, order 2 and up)"};
+  return {o, kHalvingFactor, what, "|E(h) - E(h/2)| x 4/3 as the error (Richardson for order 2 and up, an estimate)"};
 }
 
 EffortAccuracy unmeasured(const std::string& why) {

@@ -3,9 +3,13 @@
 #include "cvode_integrator.hpp"
 #include "rk4_integrator.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace modopt::integrators {
+
+long rk4_steps(double interval, double h) { return std::max(1L, static_cast<long>(std::ceil(interval / h - 1e-9))); }
 
 std::string Options::describe() const {
   if (kind == Kind::rk4) return "rk4 h=" + full_precision(rk4_step_s);

@@ -29,7 +29,7 @@ void Rk4Integrator::reset(double t0, const double* y0, const double* q0) {
 Outcome Rk4Integrator::advance(double t_out, double* y, double* q) {
   message_.clear();
   const std::size_t n = y_.size(), nq = q_.size();
-  const long steps = std::max(1L, static_cast<long>(std::ceil((t_out - t_) / options_.rk4_step_s - 1e-9)));
+  const long steps = rk4_steps(t_out - t_, options_.rk4_step_s);
   const double h = (t_out - t_) / steps;
   static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
   for (long step = 0; step < steps; ++step) {

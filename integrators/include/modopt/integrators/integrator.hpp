@@ -36,6 +36,9 @@ enum class Method { adams, bdf };
 enum class LinearSolver { automatic, dense, klu };
 
 constexpr double kMinRk4Step = 1e-6;  // s
+// The steps RK4 takes over an interval with steps of at most h: whole and equal, one when the
+// interval is shorter (a rounding's worth above a multiple of h is not one more).
+long rk4_steps(double interval, double h);
 // CVODE's tolerances (docs/parameters.md): tighter than these, the error tests meet the rounding
 // of states of order 1 (rtol 1e-13 is the tightest the references use); looser, the steps jump
 // the control period's transients and an effort is off by percents (rtol 1e308: 3.5 %).

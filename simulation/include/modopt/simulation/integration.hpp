@@ -24,6 +24,7 @@ namespace modopt::simulation {
 // their steps; RK4's stability ends near 2.8. At 0.3, roll.kp 1e5 flies within 2.7e-5 of CVODE
 // at rtol 1e-11 (2.2e-4 at the 0.4 it took before).
 constexpr double kRollStepBound = 0.3;
+constexpr int kMostSplitSubsteps = 1000;  // split_substeps' range
 
 // |λ|max of the roll loop's A (1/s), without overflow for any positive gains.
 double roll_loop_rate(const RollGains& g);
@@ -43,7 +44,7 @@ struct IntegratorOptions {
              &parse_scheme));
     settings.visit(v);
     v(field(split_substeps, "split_substeps", "", "split: rigid-body RK4 steps per control period",
-            Range::closed(1, 1000)));
+            Range::closed(1, kMostSplitSubsteps)));
   }
   void validate() const { check_ranges(*this); }
   // The effective integrator, every number at full precision (it stamps results files), e.g.
